@@ -1,0 +1,6 @@
+"""`python -m fbcli` runs the command line."""
+import sys
+
+from fbcli.cli import main
+
+sys.exit(main())

@@ -1,0 +1,89 @@
+"""Command line: argument parsing and dispatch to the front ends (imports them lazily)."""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+from fbcli import __version__
+
+DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, imprecise "
+               "corrections ('a little more to the left', 'más despacio') and approvals, "
+               "in English and Spanish.")
+
+
+def _session_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--user", default=None, help="who is teaching (default: $FBCLI_USER, else the OS user)")
+    p.add_argument("--db", default=None, help="task database file (default: $FBCLI_DB, else the user data dir)")
+    p.add_argument("--model", choices=("fuzzy", "beta"), default=None, help="family for new parameters")
+    p.add_argument("--rules", choices=("adaptive", "paper"), default=None,
+                   help="update rules: adaptive (floor, re-widening) or the paper's, literally")
+    p.add_argument("--seed", type=int, default=None, help="seed for sampling and simulation")
+    p.add_argument("--json", action="store_true", help="one Turn JSON object per input line")
+    p.add_argument("--lang", choices=("auto", "en", "es"), default=None, help="language of messages")
+    p.add_argument("--gui", action="store_true", help="open PyBullet's GUI (needs a display)")
+    p.add_argument("--strict", action="store_true", help="piped input: stop at the first line not understood")
+    p.add_argument("--config", default=None, help="config file (default: $FBCLI_CONFIG, else the user config dir)")
+    p.add_argument("--voice", action="store_true", help="push-to-talk speech input (extra 'voice')")
+    p.add_argument("--realtime", action="store_true", help="run the simulation against the wall clock")
+    p.add_argument("--rate", type=float, default=1.0, help="with --realtime: times real time")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="fbcli", description=DESCRIPTION)
+    p.add_argument("--version", action="version", version=f"fbcli {__version__}")
+    _session_options(p)
+    sub = p.add_subparsers(dest="command", metavar="{parse,export,import,listen}")
+
+    sp = sub.add_parser("parse", help="parse utterances only (no robot, no database)")
+    sp.add_argument("--json", action="store_true", dest="json", help="Intent JSON, one object per line")
+    sp.add_argument("utterances", nargs="*", help="utterances (default: one a line from stdin)")
+
+    ep = sub.add_parser("export", help="JSON of a user's learned parameters and events")
+    ep.add_argument("--user", required=True)
+    ep.add_argument("--db", default=None)
+    ep.add_argument("-o", "--output", default="-", help="file to write (default: stdout)")
+
+    ip = sub.add_parser("import", help="read back a file written by export")
+    ip.add_argument("file")
+    ip.add_argument("--db", default=None)
+
+    lp = sub.add_parser("listen", help="recognise and parse speech from WAV files (extra 'voice')")
+    lp.add_argument("--wav", nargs="+", required=True, metavar="FILE")
+    lp.add_argument("--json", action="store_true", dest="json")
+    lp.add_argument("--lang", choices=("en", "es"), default="en")
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        if args.command == "parse":
+            from fbcli import parse_cmd
+            return parse_cmd.run(args.utterances, as_json=args.json)
+        if args.command in ("export", "import"):
+            from fbcli import transfer
+            return transfer.run(args)
+        if args.command == "listen":
+            from fbcli.voice import listen
+            return listen.run(args)
+        from fbcli import frontend
+        return frontend.run(args)
+    except KeyboardInterrupt:
+        return 130
+    except BrokenPipeError:
+        try:
+            sys.stdout = open(os.devnull, "w")
+        except OSError:
+            pass
+        return 0
+    except Exception as exc:  # the last net: never a traceback for a user
+        from fbcli.errors import FbcliError
+        if isinstance(exc, FbcliError):
+            print(f"fbcli: {exc.message_en}", file=sys.stderr)
+            return 2
+        if os.environ.get("FBCLI_DEBUG"):
+            raise
+        print(f"fbcli: internal error: {type(exc).__name__}: {exc} (set FBCLI_DEBUG=1 for details)",
+              file=sys.stderr)
+        return 3

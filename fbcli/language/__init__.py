@@ -1,0 +1,1 @@
+"""Language: normalise text, parse it with the Lark grammar, build intents (no robot, no storage)."""

@@ -1,0 +1,119 @@
+"""Intents: what an utterance means, as frozen values with the Intent JSON of ARCHITECTURE.md."""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Any, Union
+
+TASKS = ("store", "pick", "give", "press", "home")
+OBJECTS = ("screwdriver", "wrench", "hammer", "pliers", "cube", "button")
+PLACES = ("shelf", "table", "box")
+REGIONS = ("left", "right", "middle", "far_end", "near_end")
+AXES = ("x", "y", "z", "speed", "force")
+POSITION_AXES = ("x", "y", "z")
+ACCURACY_AXES = ("speed", "force")
+UNITS = ("mm", "cm", "m", "%")
+META_ACTIONS = ("help", "show", "undo", "reset", "use_model", "set_user", "repeat", "stop", "quit")
+LEVEL_NAMES = {1: "very small", 2: "small", 3: "medium", 4: "big", 5: "very big"}
+
+
+def _num(v: float) -> int | float:
+    return int(v) if float(v).is_integer() else float(v)
+
+
+@dataclass(frozen=True)
+class Destination:
+    place: str
+    region: str | None = None
+
+    def to_json(self) -> dict[str, Any]:
+        return {"place": self.place, "region": self.region}
+
+
+@dataclass(frozen=True)
+class Command:
+    task: str
+    object: str | None
+    destination: Destination | None
+    lang: str = "en"
+    kind: str = "command"
+
+    def to_json(self) -> dict[str, Any]:
+        return {"kind": "command", "task": self.task, "object": self.object,
+                "destination": self.destination.to_json() if self.destination else None,
+                "lang": self.lang}
+
+
+@dataclass(frozen=True)
+class Amount:
+    value: float
+    unit: str
+
+    def to_json(self) -> dict[str, Any]:
+        return {"value": _num(self.value), "unit": self.unit}
+
+
+@dataclass(frozen=True)
+class Correction:
+    feedback: str | None          # "position" | "accuracy" | None (elliptical)
+    axis: str | None
+    direction: int | None         # +1 / -1
+    level: int | None             # 1..5 (the paper's c_1..c_5)
+    amount: Amount | None = None
+    elliptical: bool = False
+    lang: str = "en"
+    kind: str = "correction"
+
+    def to_json(self) -> dict[str, Any]:
+        return {"kind": "correction", "feedback": self.feedback, "axis": self.axis,
+                "direction": self.direction, "level": self.level,
+                "amount": self.amount.to_json() if self.amount else None,
+                "elliptical": self.elliptical, "lang": self.lang}
+
+    def resolved(self, previous: "Correction") -> "Correction":
+        """Fill an elliptical correction's feedback, axis and direction from the previous one."""
+        return replace(self, feedback=previous.feedback, axis=previous.axis,
+                       direction=previous.direction,
+                       level=self.level if self.level is not None else previous.level,
+                       amount=self.amount or None, elliptical=False)
+
+
+@dataclass(frozen=True)
+class Approval:
+    lang: str = "en"
+    kind: str = "approval"
+
+    def to_json(self) -> dict[str, Any]:
+        return {"kind": "approval", "lang": self.lang}
+
+
+@dataclass(frozen=True)
+class Meta:
+    action: str
+    arg: str | None = None
+    lang: str = "en"
+    kind: str = "meta"
+
+    def to_json(self) -> dict[str, Any]:
+        return {"kind": "meta", "action": self.action, "arg": self.arg, "lang": self.lang}
+
+
+Intent = Union[Command, Correction, Approval, Meta]
+
+
+def intent_from_json(d: dict[str, Any]) -> Intent:
+    """Rebuild an intent from its Intent JSON (the inverse of `to_json`)."""
+    kind = d.get("kind")
+    if kind == "command":
+        dest = d.get("destination")
+        return Command(d["task"], d.get("object"),
+                       Destination(dest["place"], dest.get("region")) if dest else None, d.get("lang", "en"))
+    if kind == "correction":
+        am = d.get("amount")
+        return Correction(d.get("feedback"), d.get("axis"), d.get("direction"), d.get("level"),
+                          Amount(float(am["value"]), am["unit"]) if am else None,
+                          bool(d.get("elliptical", False)), d.get("lang", "en"))
+    if kind == "approval":
+        return Approval(d.get("lang", "en"))
+    if kind == "meta":
+        return Meta(d["action"], d.get("arg"), d.get("lang", "en"))
+    raise ValueError(f"not an intent: {d!r}")

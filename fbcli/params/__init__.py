@@ -1,0 +1,1 @@
+"""The paper's maths: fuzzy numbers, beta distributions, sampling and adaptation (pure)."""

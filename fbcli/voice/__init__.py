@@ -1,0 +1,1 @@
+"""Offline speech input (the optional `voice` extra)."""

@@ -1,0 +1,1 @@
+"""The task database: schema, migrations, the seed task library and data access (SQLite)."""
