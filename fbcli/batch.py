@@ -1,0 +1,59 @@
+"""Piped front ends: a script of utterances, one a line, answered as text or as Turn JSON."""
+from __future__ import annotations
+
+import json
+import os
+import traceback
+from typing import IO
+
+from fbcli.render import Style, render_turn
+from fbcli.turn import Turn
+
+
+def script_lines(stream: IO[str]):
+    """The utterances of a script: stripped, blank lines and `#` comments skipped."""
+    for raw in iter(stream.readline, ""):
+        line = raw.strip()
+        if line and not line.startswith("#"):
+            yield line
+
+
+def safe_handle(session, line: str) -> Turn:
+    """session.handle, with a last net: an internal failure becomes an error turn, not a traceback."""
+    try:
+        return session.handle(line)
+    except Exception as exc:  # noqa: BLE001 - the front end's duty is to never show a traceback
+        if os.environ.get("FBCLI_DEBUG"):
+            traceback.print_exc()
+        msg = f"internal error: {type(exc).__name__}: {exc}"
+        return Turn(input=line, ok=False, message=msg, error=msg)
+
+
+def run_text(session, stdin: IO[str], stdout: IO[str], *, strict: bool = False, ascii: bool = False) -> int:
+    """Echo each utterance after a prompt marker and print its rendering."""
+    width = int(os.environ.get("COLUMNS", "80") or 80)
+    style = Style(width=width, ascii=ascii)
+    marker = ">" if ascii else "›"
+    for line in script_lines(stdin):
+        turn = safe_handle(session, line)
+        stdout.write(f"{marker} {line}\n")
+        for out in render_turn(turn, style):
+            stdout.write(out + "\n")
+        stdout.write("\n")
+        stdout.flush()
+        if turn.quit:
+            break
+        if strict and not turn.ok:
+            return 1
+    return 0
+
+
+def run_json(session, stdin: IO[str], stdout: IO[str]) -> int:
+    """One Turn JSON object per input line, flushed at once (a coprocess can drive fbcli)."""
+    for line in script_lines(stdin):
+        turn = safe_handle(session, line)
+        stdout.write(json.dumps(turn.to_json(), ensure_ascii=False) + "\n")
+        stdout.flush()
+        if turn.quit:
+            break
+    return 0

@@ -1,0 +1,84 @@
+"""Start a session from the command line's options and hand it to the right front end."""
+from __future__ import annotations
+
+import getpass
+import os
+import sys
+
+from fbcli import config as config_mod
+from fbcli.errors import FbcliError
+
+
+def resolve_options(args) -> dict:
+    """Flags beat the environment, which beats the config file, which beats the defaults."""
+    cfg, warnings = config_mod.load(args.config)
+    for w in warnings:
+        print(f"fbcli: {w}", file=sys.stderr)
+    try:
+        os_user = getpass.getuser()
+    except Exception:  # no passwd entry in some containers
+        os_user = "operator"
+    return {
+        "user": args.user or os.environ.get("FBCLI_USER") or cfg.user or os_user,
+        "db": args.db,
+        "family": args.model or cfg.model,
+        "rules": args.rules or cfg.rules or "adaptive",
+        "lang": args.lang or cfg.lang or "auto",
+        "seed": args.seed,
+        "gui": args.gui,
+        "ascii": (cfg.plot == "ascii") or not _can_encode(sys.stdout, "●✓▲─"),
+        "history_size": cfg.history_size,
+    }
+
+
+def _can_encode(stream, text: str) -> bool:
+    enc = getattr(stream, "encoding", None) or "ascii"
+    try:
+        text.encode(enc)
+        return True
+    except (UnicodeEncodeError, LookupError):
+        return False
+
+
+def make_session(opts: dict):
+    """The Session with its injected database, library, RNG and (lazy) robot."""
+    import numpy as np
+
+    from fbcli.dialogue import Session
+    from taskdb import TaskDB, default_db_path, load_library
+
+    db = TaskDB.open(opts["db"] or default_db_path())
+    seed = opts["seed"]
+    rng = np.random.default_rng(seed)
+
+    def robot_factory():
+        from fbcli.robot import Robot
+        return Robot(seed=seed or 0, gui=opts["gui"])
+
+    return Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
+                   family=opts["family"], rules=opts["rules"], lang=opts["lang"])
+
+
+def run(args) -> int:
+    opts = resolve_options(args)
+    try:
+        session = make_session(opts)
+    except FbcliError as e:
+        lang = opts["lang"] if opts["lang"] in ("en", "es") else "en"
+        print(f"fbcli: {e.message(lang)}", file=sys.stderr)
+        return 2
+    try:
+        if args.json:
+            from fbcli import batch
+            return batch.run_json(session, sys.stdin, sys.stdout)
+        if args.voice:
+            from fbcli.voice import session_voice
+            return session_voice.run(session, opts)
+        if sys.stdin.isatty() and sys.stdout.isatty():
+            from fbcli import repl
+            return repl.run(session, opts)
+        from fbcli import batch
+        return batch.run_text(session, sys.stdin, sys.stdout, strict=args.strict, ascii=opts["ascii"])
+    finally:
+        session.close()
+        session.db.close()

@@ -1,0 +1,73 @@
+"""Every sentence the session says, in English and Spanish."""
+from __future__ import annotations
+
+MESSAGES: dict[str, tuple[str, str]] = {
+    "started": ("{task} the {obj}: holding it at the {place} — correct me, or say OK.",
+                "{task} {obj_es}: lo sostengo en {place_es}; corrígeme o di vale."),
+    "started_noplace": ("{task}: done — correct me, or say OK.",
+                        "{task}: hecho; corrígeme o di vale."),
+    "pressed": ("Pressed the button with {force:.1f} N — correct me, or say OK.",
+                "He pulsado el botón con {force:.1f} N; corrígeme o di vale."),
+    "home": ("Back at the rest pose.", "De vuelta en la posición inicial."),
+    "moved": ("Moved {param} by {delta_world} to {world}; the function is now centred at {center:.3f}, "
+              "dispersion {dispersion:.3f}.",
+              "He movido {param} {delta_world} hasta {world}; la función queda centrada en {center:.3f}, "
+              "dispersión {dispersion:.3f}."),
+    "clipped": ("That is the edge of the {place}: I stopped there.",
+                "Ese es el borde de {place_es}: me he detenido ahí."),
+    "accuracy": ("{param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
+                 "{param} ahora {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
+    "approved": ("Good — I will remember that. Let go and moved away.",
+                 "Bien, lo recordaré. Lo he soltado y me he apartado."),
+    "approved_nothing": ("Fine. There is nothing waiting for approval.",
+                         "Bien. No hay nada pendiente de aprobar."),
+    "finished_prev": ("(Let go of the {obj} without learning from it.)",
+                      "(He soltado {obj_es} sin aprender nada.)"),
+    "no_task": ("There is no task to correct yet — ask me to do something first, "
+                "for example 'put the cube in the middle of the table'.",
+                "Todavía no hay ninguna tarea que corregir: pídeme algo primero, "
+                "por ejemplo «coloca el cubo en el centro de la mesa»."),
+    "ellipsis_alone": ("More of what? Tell me the direction first, for example 'a little more to the left'.",
+                       "¿Más de qué? Dime primero la dirección, por ejemplo «un poco más a la izquierda»."),
+    "no_param": ("The task '{task}' has no {param} to correct.", "La tarea «{task}» no tiene {param} que corregir."),
+    "need_object": ("Which object? For example 'pick up the hammer'.",
+                    "¿Qué objeto? Por ejemplo «coge el martillo»."),
+    "unreachable": ("I cannot reach that: {why} Nothing moved and nothing was learned.",
+                    "No llego ahí: {why} No se ha movido nada ni se ha aprendido nada."),
+    "robot_failed": ("The robot could not do that: {why}", "El robot no ha podido hacerlo: {why}"),
+    "undone": ("Undid the last correction of {param}: back to centre {center:.3f}, dispersion {dispersion:.3f}.",
+               "He deshecho la última corrección de {param}: vuelve al centro {center:.3f}, "
+               "dispersión {dispersion:.3f}."),
+    "nothing_to_undo": ("There is nothing to undo for this task.", "No hay nada que deshacer en esta tarea."),
+    "reset": ("Forgot what you taught me for '{task}' ({n} parameters back to their defaults).",
+              "He olvidado lo que me enseñaste para «{task}» ({n} parámetros vuelven a sus valores iniciales)."),
+    "use_model": ("New parameters use the {family} model now; converted {n} of this task's.",
+                  "Los parámetros nuevos usan ahora el modelo {family_es}; he convertido {n} de esta tarea."),
+    "set_user": ("Hello, {user}. I will use what you taught me.", "Hola, {user}. Usaré lo que me enseñaste."),
+    "bad_user": ("A name must be 1 to 64 letters, digits, spaces, '.', '_' or '-'.",
+                 "Un nombre debe tener de 1 a 64 letras, cifras, espacios, «.», «_» o «-»."),
+    "nothing_to_repeat": ("There is nothing to repeat yet.", "Todavía no hay nada que repetir."),
+    "stopped": ("Stopped; nothing was learned from this run.", "Parado; no he aprendido nada de esta ejecución."),
+    "stopped_nothing": ("Nothing is running.", "No hay nada en marcha."),
+    "bye": ("Bye.", "Adiós."),
+    "no_window": ("The task is finished; say a new command, or 'repeat'.",
+                  "La tarea ha terminado; di una orden nueva, o «repite»."),
+    "amount_unit": ("'{unit}' does not fit {param}; use {units}.", "«{unit}» no vale para {param}; usa {units}."),
+}
+
+TASK_WORDS = {
+    "store": ("Put", "Coloco"), "pick": ("Picked up", "He cogido"), "give": ("Here is", "Aquí tienes"),
+    "press": ("Pressed", "He pulsado"), "home": ("Home", "A casa"),
+}
+OBJECTS_ES = {"screwdriver": "el destornillador", "wrench": "la llave inglesa", "hammer": "el martillo",
+              "pliers": "los alicates", "cube": "el cubo", "button": "el botón"}
+PLACES_ES = {"shelf": "la estantería", "table": "la mesa", "box": "la caja", "operator": "tu mano"}
+FAMILY_ES = {"fuzzy": "difuso", "beta": "beta"}
+
+
+def say(key: str, lang: str, **fields) -> str:
+    """The message `key` in `lang` ("en" or "es"), formatted with `fields`."""
+    en, es = MESSAGES[key]
+    fields.setdefault("obj_es", OBJECTS_ES.get(fields.get("obj", ""), fields.get("obj", "")))
+    fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))
+    return (es if lang == "es" else en).format(**fields)

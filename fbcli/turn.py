@@ -1,0 +1,58 @@
+"""Turn: everything one utterance produced, for the renderer and the Turn JSON."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+
+@dataclass(frozen=True)
+class ParamChange:
+    """One parameter sampled, moved or adapted in a turn (normalised units; `spec` maps to world)."""
+
+    name: str
+    spec: Any                 # fbcli.params.ParamSpec
+    after: Any                # fbcli.params Model in force after the turn
+    value: float              # the value in use after the turn
+    event: str                # sampled | position | accuracy | approval | undo | reset | convert
+    before: Any = None        # the model before (None when only sampled)
+    value_before: float | None = None
+    delta: float | None = None
+    clipped: bool = False
+
+    def to_json(self) -> dict[str, Any]:
+        return {"model": self.after.kind, "value": round(float(self.value), 6),
+                "center": round(float(self.after.center), 6),
+                "dispersion": round(float(self.after.dispersion), 6),
+                "world": round(float(self.spec.to_world(self.value)), 6), "unit": self.spec.unit}
+
+
+@dataclass(frozen=True)
+class Turn:
+    """The answer to one input line (ARCHITECTURE.md's Turn JSON is `to_json()`)."""
+
+    input: str
+    ok: bool
+    message: str
+    lang: str = "en"
+    error: str | None = None
+    suggestion: str | None = None
+    intent: Any = None                          # the resolved Intent
+    task: dict[str, Any] | None = None          # {"name", "args"} after this turn
+    changes: tuple[ParamChange, ...] = ()
+    steps: tuple[Any, ...] = ()                 # fbcli.robot StepResult
+    robot_state: dict[str, Any] | None = None   # {"object", "object_position", "force"}
+    program_text: str | None = None             # printed with a new command
+    lines: tuple[str, ...] = field(default=())  # extra text (help, show)
+    quit: bool = False
+
+    def to_json(self) -> dict[str, Any]:
+        robot = None
+        if self.robot_state is not None or self.steps:
+            st = self.robot_state or {}
+            robot = {"steps": [s.to_json() for s in self.steps], "object": st.get("object"),
+                     "object_position": st.get("object_position"), "force": st.get("force")}
+        return {"input": self.input, "ok": self.ok, "error": self.error, "message": self.message,
+                "intent": self.intent.to_json() if self.intent is not None else None,
+                "task": self.task,
+                "parameters": {c.name: c.to_json() for c in self.changes},
+                "robot": robot}
