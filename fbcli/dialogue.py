@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import time
 import unicodedata
 from dataclasses import replace
 from typing import Any, Callable
@@ -117,8 +118,8 @@ class Session:
 
     def _command(self, text: str, cmd: Command, lang: str) -> Turn:
         prev_steps = self._close_window(lang)
-        args = planning.task_args(cmd)
         tdef = self.library.task(cmd.task)
+        args = planning.task_args(cmd, tdef.place)
         run = self._plan(cmd.task, tdef, args)
         values = run.robot_values()
         if args.get("place"):
@@ -440,4 +441,5 @@ def _fmt_delta(spec, delta: float | None) -> str:
 def _event_line(e) -> str:
     vb = "—" if e.value_before is None else f"{e.value_before:.3f}"
     va = "—" if e.value_after is None else f"{e.value_after:.3f}"
-    return f"{e.time}  {e.task:<6} {e.param or '':<8} {e.kind:<9} {vb} → {va}  {e.utterance or ''}"
+    when = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(e.time)) if e.time else "—"
+    return f"{when}  {e.task:<6} {e.param or '':<8} {e.kind:<9} {vb} → {va}  {e.utterance or ''}"

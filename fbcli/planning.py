@@ -1,7 +1,6 @@
 """Planning: a command becomes a TaskRun — the task's program and this user's parameter models."""
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -43,16 +42,17 @@ class TaskRun:
 
 def args_key(args: dict[str, Any]) -> str:
     """The key of learned parameters for these task arguments (docs/interfaces.md)."""
-    return json.dumps({k: args.get(k) for k in ("object", "place", "region")}, sort_keys=True)
+    from taskdb import args_key as key
+    return key(args.get("object"), args.get("place"), args.get("region"))
 
 
-def task_args(command) -> dict[str, Any]:
+def task_args(command, fixed_place: str | None = None) -> dict[str, Any]:
     """Object, place and region of a command, with the task's defaults filled in."""
     obj = command.object or DEFAULT_OBJECT.get(command.task)
     if command.task in NEEDS_OBJECT and obj is None:
         raise DialogueError(*_need_object())
     dest = command.destination
-    place = dest.place if dest else DEFAULT_PLACE.get(command.task)
+    place = dest.place if dest else (fixed_place or DEFAULT_PLACE.get(command.task))
     region = dest.region if dest else None
     return {"object": obj, "place": place, "region": region}
 
@@ -62,19 +62,16 @@ def _need_object() -> tuple[str, str]:
     return MESSAGES["need_object"]
 
 
-def build_spec(name: str, pdef: dict[str, Any], extent: dict[str, tuple[float, float]] | None):
+def build_spec(name: str, pdef, extent: dict[str, tuple[float, float]] | None):
     """The ParamSpec of a library parameter; place.* take their world range from the destination."""
     from fbcli.params import ParamSpec
-    world = pdef.get("world")
-    if world == "destination":
-        axis = name.split(".", 1)[1]
-        lo, hi = extent[axis]
+    if pdef.world == "destination":
+        lo, hi = extent[name.split(".", 1)[1]]
     else:
-        lo, hi = world
-    kw = {k: pdef[k] for k in ("shrink", "floor") if pdef.get(k) is not None}
-    if pdef.get("constants"):
-        kw["constants"] = tuple(float(c) for c in pdef["constants"])
-    return ParamSpec(name=name, world_lo=float(lo), world_hi=float(hi), unit=pdef.get("unit", ""), **kw)
+        lo, hi = pdef.world
+    return ParamSpec(name=name, world_lo=float(lo), world_hi=float(hi), unit=pdef.unit,
+                     constants=tuple(pdef.constants), shrink=pdef.shrink, floor=pdef.floor,
+                     domain=tuple(pdef.domain))
 
 
 def prior_center(prior: dict[str, Any] | None, object_x: float | None) -> float | None:
@@ -83,18 +80,38 @@ def prior_center(prior: dict[str, Any] | None, object_x: float | None) -> float 
         return None
     c = prior["center"]
     if c in ("away_from_object", "near_object"):
-        left = object_x is None or object_x < 0.5
-        away = 0.85 if left else 0.15
-        return away if c == "away_from_object" else 1.0 - away
+        left_end, right_end = prior.get("ends", (0.15, 0.85))
+        on_left = object_x is None or object_x < 0.5
+        away = right_end if on_left else left_end
+        near = left_end if on_left else right_end
+        return away if c == "away_from_object" else near
     return float(c)
 
 
-def default_model(pdef: dict[str, Any], family: str, prior: dict[str, Any] | None, object_x: float | None):
+def shape_model(prior: dict[str, Any]):
+    """A triangular or trapezoidal membership from a prior's points (the paper's Figs. 3 and 4)."""
+    from fbcli.params import Trapezoidal, Triangular
+    pts = [float(v) for v in prior["points"]]
+    if prior["shape"] == "triangular":
+        a, b, c = pts
+        return Triangular(center=b, left=max(b - a, 1e-3), right=max(c - b, 1e-3))
+    a, b, c, d = pts
+    center, core = (b + c) / 2, (c - b) / 2
+    return Trapezoidal(center=center, left=max(center - a, core + 1e-3), right=max(d - center, core + 1e-3),
+                       core_left=core, core_right=core)
+
+
+def default_model(pdef, family: str | None, prior: dict[str, Any] | None, object_x: float | None):
     """A parameter's model the first time a user runs the task: the prior, else the library default."""
-    from fbcli.params import model_from_dict, new_model
-    if prior and prior.get("model"):
-        return model_from_dict(prior["model"])
+    from fbcli.params import convert, new_model
+    family = family or pdef.family
+    if prior and prior.get("shape"):
+        model = shape_model(prior)
+        return convert(model, "beta") if family == "beta" else model
     center = prior_center(prior, object_x)
+    dispersion = (prior or {}).get("dispersion", pdef.dispersion)
     if center is None:
-        center = float(pdef.get("center", 0.5))
-    return new_model(family or pdef.get("family", "fuzzy"), center=center, dispersion=pdef.get("dispersion"))
+        center = pdef.center
+    if family == "beta" and dispersion is not None:
+        dispersion = dispersion / 6 ** 0.5      # a triangle's half-width -> its sigma
+    return new_model(family, center=center, dispersion=dispersion)
