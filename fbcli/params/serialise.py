@@ -1,0 +1,54 @@
+"""Models to and from small JSON dicts (the task database's form), and the paper's default models."""
+from __future__ import annotations
+
+from typing import Any, Union
+
+from fbcli.errors import ParamError
+from fbcli.params.beta import Beta, sigma_of
+from fbcli.params.fuzzy import FuzzyLR, Trapezoidal, Triangular
+from fbcli.params.shapes import Shape
+
+Model = Union[FuzzyLR, Triangular, Trapezoidal, Beta]
+KINDS: dict[str, type] = {"fuzzy-lr": FuzzyLR, "triangular": Triangular, "trapezoidal": Trapezoidal, "beta": Beta}
+
+#: The paper's initial beta: alpha = beta = 10 (section IV); its sigma (eq. 4) is 0.1091.
+PAPER_AB = 10
+SIGMA0 = sigma_of(PAPER_AB, PAPER_AB)
+
+
+def model_from_dict(d: dict[str, Any]) -> Model:
+    """Inverse of `Model.to_dict()`; raises ParamError for anything else."""
+    if not isinstance(d, dict) or d.get("kind") not in KINDS:
+        kind = d.get("kind") if isinstance(d, dict) else None
+        raise ParamError(f"not a parameter model (kind {kind!r})", f"no es un modelo de parámetro (tipo {kind!r})")
+    fields = {k: v for k, v in d.items() if k != "kind"}
+    try:
+        return KINDS[d["kind"]](**fields)
+    except (TypeError, ValueError) as e:
+        raise ParamError(f"bad {d['kind']} model: {e}", f"modelo {d['kind']} incorrecto: {e}") from None
+
+
+def new_model(family: str, center: float = 0.5, dispersion: float | None = None, *,
+              integer: bool = True, shape: Shape = Shape.LINEAR) -> Model:
+    """A parameter's first model.
+
+    beta: alpha = beta = 10 at 0.5 (the paper); at another centre, the integer (or real) alpha, beta
+    with that mean and the same sigma 0.109; `dispersion` gives sigma. fuzzy: a symmetric L-R number
+    with the beta's sigma, alpha_L = alpha_R = sqrt(6) * 0.109 = 0.267 for linear L, R (a triangle);
+    `dispersion` gives alpha directly.
+    """
+    if not 0.0 <= float(center) <= 1.0:
+        raise ParamError(f"centre must be in [0, 1], not {center}", f"el centro debe estar en [0, 1], no {center}")
+    if dispersion is not None and not (float(dispersion) > 0):
+        raise ParamError(f"dispersion must be positive, not {dispersion}",
+                         f"la dispersión debe ser positiva, no {dispersion}")
+    if family == "beta":
+        if dispersion is None and center == 0.5:
+            return Beta(PAPER_AB, PAPER_AB, integer) if integer else Beta(10.0, 10.0, False)
+        return Beta.fit(float(center), SIGMA0 if dispersion is None else float(dispersion), integer)
+    if family == "fuzzy":
+        shape = Shape(shape)
+        a = SIGMA0 / shape.sigma_per_spread if dispersion is None else float(dispersion)
+        return FuzzyLR(float(center), a, a, shape, shape)
+    raise ParamError(f"unknown model family {family!r} (use 'fuzzy' or 'beta')",
+                     f"familia de modelo desconocida {family!r} (use 'fuzzy' o 'beta')")
