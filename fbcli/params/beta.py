@@ -10,8 +10,9 @@ import numpy as np
 
 from fbcli.errors import ParamError
 
-#: alpha + beta never exceeds this (sigma >= ~1.6e-4 at the mean 0.5): keeps every number finite.
-NU_MAX = 1e7
+#: alpha + beta never exceeds this (sigma >= ~1.6e-5 at the mean 0.5, ~12 halvings of the initial
+#: 0.109): keeps log-gamma differences accurate to ~1e-6 and every number finite.
+NU_MAX = 1e9
 #: alpha, beta >= 1 (integer or real): the density stays bounded, so the sampler's M is finite.
 AB_MIN = 1.0
 #: Half-width of the integer search window around the real alpha + beta.
@@ -168,14 +169,9 @@ class Beta:
 
     @property
     def mode(self) -> float:
-        a, b = self.alpha, self.beta
-        if a == 1.0 and b == 1.0:
-            return 0.5
-        if a == 1.0:
-            return 0.0
-        if b == 1.0:
-            return 1.0
-        return (a - 1.0) / (a + b - 2.0)
+        """(alpha - 1) / (alpha + beta - 2); 0.5 for the uniform."""
+        a1, b1 = self.alpha - 1.0, self.beta - 1.0
+        return 0.5 if a1 + b1 == 0.0 else a1 / (a1 + b1)
 
     @cached_property
     def _lognorm(self) -> float:
@@ -205,8 +201,13 @@ class Beta:
 
     @cached_property
     def sup(self) -> float:
-        """Supremum M of f: its value at the mode."""
-        return math.exp(self._logpdf(self.mode))
+        """Supremum M of f: its value at the mode, (a-1)^(a-1) (b-1)^(b-1) / (a+b-2)^(a+b-2) times the
+        constant of eq. (1), in logs (0 log 0 = 0), so it stays right when the mode rounds to an edge."""
+        a1, b1 = self.alpha - 1.0, self.beta - 1.0
+        t = a1 + b1
+        la = a1 * math.log(a1 / t) if a1 > 0.0 else 0.0
+        lb = b1 * math.log(b1 / t) if b1 > 0.0 else 0.0
+        return math.exp(self._lognorm + la + lb)
 
     @cached_property
     def _support(self) -> tuple[float, float]:
@@ -251,7 +252,8 @@ def _support(a: float, b: float, mode: float, tail: float) -> tuple[float, float
         lb = 0.0 if b == 1.0 else ((b - 1.0) * math.log1p(-x) if x < 1.0 else -math.inf)
         return la + lb
 
-    top = logf(mode) - tail
+    a1, b1 = a - 1.0, b - 1.0
+    top = (a1 * math.log(a1 / (a1 + b1)) if a1 > 0 else 0.0) + (b1 * math.log(b1 / (a1 + b1)) if b1 > 0 else 0.0) - tail
 
     def edge(inside: float, outside: float) -> float:
         if logf(outside) >= top:

@@ -41,7 +41,9 @@ def move_factor(model, spec: ParamSpec, direction: int, level: int | None, rules
 
     A correction in the same direction as the last one means the last move fell short: widen by
     K per repetition (at most K ** MAX_REWIDEN), never past the prior dispersion. A big move
-    (level >= 4) means the operator changed their mind: at least the prior dispersion. The
+    (level >= 4) as the first correction after an approval (streak 0) means the operator changed
+    their mind: at least the prior dispersion. (Right after a reversal nothing widens: the
+    target is bracketed, so the dispersion shrinks.) The
     result is never below the floor. rules = "paper": 1 (no change).
     """
     if rules != "adaptive":
@@ -51,7 +53,7 @@ def move_factor(model, spec: ParamSpec, direction: int, level: int | None, rules
     target = s
     if model.streak * direction > 0:
         target = min(s * K ** min(abs(model.streak), MAX_REWIDEN), max(wide, s))
-    if level is not None and level >= 4:
+    if level is not None and level >= 4 and model.streak == 0:
         target = max(target, wide)
     target = max(target, spec.floor)
     return target / s
