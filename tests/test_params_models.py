@@ -126,10 +126,13 @@ def test_beta_defaults_are_the_papers():
     assert real.center == pytest.approx(0.3) and real.dispersion == pytest.approx(m.dispersion)
 
 
-def test_fuzzy_default_has_the_betas_sigma():
+def test_fuzzy_default_is_table_one_and_comparable_to_the_beta():
     f, b = new_model("fuzzy"), new_model("beta")
-    assert f.kind == "fuzzy-lr" and f.alpha_l == f.alpha_r == pytest.approx(math.sqrt(6) * b.dispersion)
-    assert f.mean_sigma()[1] == pytest.approx(b.dispersion)
+    assert f.kind == "fuzzy-lr" and f.alpha_l == f.alpha_r == 0.225 and f.left == f.right == Shape.LINEAR
+    assert f.mean_sigma()[1] == pytest.approx(0.225 / math.sqrt(6))
+    assert abs(f.mean_sigma()[1] / b.dispersion - 1) < 0.2
+    g = new_model("fuzzy", shape=Shape.GAUSSIAN)
+    assert g.mean_sigma()[1] == pytest.approx(f.mean_sigma()[1])
 
 
 @settings(max_examples=80, deadline=None)

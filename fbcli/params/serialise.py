@@ -14,6 +14,9 @@ KINDS: dict[str, type] = {"fuzzy-lr": FuzzyLR, "triangular": Triangular, "trapez
 #: The paper's initial beta: alpha = beta = 10 (section IV); its sigma (eq. 4) is 0.1091.
 PAPER_AB = 10
 SIGMA0 = sigma_of(PAPER_AB, PAPER_AB)
+#: The initial L-R spread: Table I's first row moved 0.225 for "more to the right" (c_3 = 1) from 0.5.
+#: Its triangle's sigma, 0.225 / sqrt(6) = 0.092, is within 16 % of the beta's 0.109.
+ALPHA0 = 0.225
 
 
 def model_from_dict(d: dict[str, Any]) -> Model:
@@ -33,9 +36,9 @@ def new_model(family: str, center: float = 0.5, dispersion: float | None = None,
     """A parameter's first model.
 
     beta: alpha = beta = 10 at 0.5 (the paper); at another centre, the integer (or real) alpha, beta
-    with that mean and the same sigma 0.109; `dispersion` gives sigma. fuzzy: a symmetric L-R number
-    with the beta's sigma, alpha_L = alpha_R = sqrt(6) * 0.109 = 0.267 for linear L, R (a triangle);
-    `dispersion` gives alpha directly.
+    with that mean and the same sigma 0.109; `dispersion` gives sigma. fuzzy: a symmetric L-R number,
+    alpha_L = alpha_R = ALPHA0 = 0.225 (Table I; for another shape, the alpha with the linear one's
+    sigma); `dispersion` gives alpha directly.
     """
     if not 0.0 <= float(center) <= 1.0:
         raise ParamError(f"centre must be in [0, 1], not {center}", f"el centro debe estar en [0, 1], no {center}")
@@ -48,7 +51,8 @@ def new_model(family: str, center: float = 0.5, dispersion: float | None = None,
         return Beta.fit(float(center), SIGMA0 if dispersion is None else float(dispersion), integer)
     if family == "fuzzy":
         shape = Shape(shape)
-        a = SIGMA0 / shape.sigma_per_spread if dispersion is None else float(dispersion)
+        sig = ALPHA0 * Shape.LINEAR.sigma_per_spread
+        a = sig / shape.sigma_per_spread if dispersion is None else float(dispersion)
         return FuzzyLR(float(center), a, a, shape, shape)
     raise ParamError(f"unknown model family {family!r} (use 'fuzzy' or 'beta')",
                      f"familia de modelo desconocida {family!r} (use 'fuzzy' o 'beta')")
