@@ -70,24 +70,24 @@ def test_interval_comes_from_the_support():
     assert interval(FuzzyLR(0.5, 0.1, 0.2)) == pytest.approx((0.4, 0.7))
     assert interval(FuzzyLR(0.05, 0.1, 0.2)) == pytest.approx((0.0, 0.25))
     lo, hi = interval(FuzzyLR(0.5, 0.01, 0.01, Shape.GAUSSIAN, Shape.EXPONENTIAL))
-    assert lo == pytest.approx(0.5 - 0.01 * math.sqrt(30)) and hi == pytest.approx(0.8)
+    assert lo == pytest.approx(0.5 - 0.01 * math.sqrt(18)) and hi == pytest.approx(0.68)
     m = Beta(4000, 6000)
     lo, hi = interval(m)
-    assert m.density(lo) / m.sup == pytest.approx(math.exp(-30), rel=1e-6)
-    assert m.density(hi) / m.sup == pytest.approx(math.exp(-30), rel=1e-6)
+    assert m.density(lo) / m.sup == pytest.approx(math.exp(-18), rel=1e-6)
+    assert m.density(hi) / m.sup == pytest.approx(math.exp(-18), rel=1e-6)
     assert interval(Beta(1, 1)) == (0.0, 1.0) and interval(Beta(1, 5))[0] == 0.0
 
 
 def test_acceptance_rates_quoted_in_the_issue():
     # alpha = beta = 10 (sigma 0.109): ~28 % over [0, 1]; after ten halvings of sigma, 0.03 % over
-    # [0, 1] but still ~21 % over a +-6 sigma interval (ours, f >= M e^-30, gives ~13 %)
+    # [0, 1] but still ~21 % over a +-6 sigma interval (ours, f >= M e^-18, is that interval)
     m = new_model("beta", integer=False)
     assert acceptance_rate(m, whole_domain=True) == pytest.approx(0.284, abs=0.005)
     narrow = Beta.fit(0.5, m.dispersion / 2 ** 10, integer=False)
     assert acceptance_rate(narrow, whole_domain=True) == pytest.approx(0.0003, rel=0.15)
     six = (0.5 - 6 * narrow.dispersion, 0.5 + 6 * narrow.dispersion)
     assert acceptance_rate(narrow, whole_domain=True, within=six) == pytest.approx(0.21, abs=0.01)
-    assert 0.1 < acceptance_rate(narrow) < 0.2
+    assert acceptance_rate(narrow) == pytest.approx(0.21, abs=0.01)
 
 
 def test_measured_acceptance_matches_the_formula():

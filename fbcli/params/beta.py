@@ -9,6 +9,7 @@ from typing import Any, Callable
 import numpy as np
 
 from fbcli.errors import ParamError
+from fbcli.params.shapes import TAIL
 
 #: alpha + beta never exceeds this (sigma >= ~1.6e-5 at the mean 0.5, ~12 halvings of the initial
 #: 0.109): keeps log-gamma differences accurate to ~1e-6 and every number finite.
@@ -211,10 +212,11 @@ class Beta:
 
     @cached_property
     def _support(self) -> tuple[float, float]:
-        return _support(self.alpha, self.beta, self.mode, 30.0)
+        return _support(self.alpha, self.beta, self.mode, TAIL)
 
     def support(self) -> tuple[float, float]:
-        """Where f >= M e^-30: f is log-concave for alpha, beta >= 1, so the mass outside is < 1e-12."""
+        """Where f >= M e^-TAIL (found by bisection): f is log-concave for alpha, beta >= 1, so this is an
+        interval and the mass outside it is about that of a normal beyond +-6 sigma (~1e-8)."""
         return self._support
 
     def mass(self, lo: float = 0.0, hi: float = 1.0) -> float:

@@ -91,7 +91,7 @@ class _Fuzzy:
         return 1.0
 
     def support(self) -> tuple[float, float]:
-        """Where mu > 0 (or > e^-30 for the unbounded shapes), on the real line."""
+        """Where mu > 0 (or >= e^-TAIL, TAIL = 18, for the unbounded shapes), on the real line."""
         return self.center - self._reach(-1), self.center + self._reach(1)
 
     def mass(self, lo: float = 0.0, hi: float = 1.0) -> float:

@@ -10,7 +10,7 @@ MAX_TRIES = 1_000_000
 
 
 def interval(model, within: tuple[float, float] | None = None) -> tuple[float, float]:
-    """[x_min, x_max] for III.C: the function's support (f >= M e^-30) clipped to [0, 1] (or `within`)."""
+    """[x_min, x_max] for III.C: the function's support (f >= M e^-18) clipped to [0, 1] (or `within`)."""
     lo, hi = model.support()
     d0, d1 = within if within is not None else (0.0, 1.0)
     lo, hi = max(lo, d0), min(hi, d1)

@@ -6,8 +6,9 @@ from enum import Enum
 
 import numpy as np
 
-#: The sampler's interval stops where a membership falls below e^-TAIL (mass beyond < 1e-12).
-TAIL = 30.0
+#: The sampler's interval stops where a function falls below M e^-TAIL: 18 is +-6 sigma for a Gaussian
+#: (mass left out 2e-9), for e^-t a mass of 1.5e-8.
+TAIL = 18.0
 
 
 class Shape(str, Enum):
