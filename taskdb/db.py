@@ -7,6 +7,7 @@ import os
 import secrets
 import sqlite3
 import time
+import urllib.parse
 from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any, Iterator
@@ -132,15 +133,17 @@ class TaskDB:
 
     # ---------------------------------------------------------------- opening
     @classmethod
-    def open(cls, path: str, *, library: Library | None = None, busy_timeout: float = BUSY_TIMEOUT_S) -> "TaskDB":
+    def open(cls, path: str, *, readonly: bool = False, library: Library | None = None,
+             busy_timeout: float = BUSY_TIMEOUT_S) -> "TaskDB":
         """Open (creating or migrating) the database at `path` (":memory:" works).
 
         Refuses, changing nothing, a file that is not an fbcli database, one from a newer fbcli,
-        and a missing or read-only directory; each with a TaskDBError saying so.
+        and a missing or read-only directory; each with a TaskDBError saying so. `readonly`
+        opens an existing, current database for reading only (export from read-only media).
         """
         path = os.fspath(path)
         library = library or load_library()
-        memory = path == ":memory:" or path.startswith("file::memory:")
+        memory = path == ":memory:"
         if not memory:
             parent = os.path.dirname(os.path.abspath(path))
             if not os.path.isdir(parent):
@@ -149,16 +152,34 @@ class TaskDB:
             if os.path.isdir(path):
                 raise TaskDBError(f"{path} is a directory, not a task database.",
                                   f"{path} es un directorio, no una base de datos de tareas.")
-            if not os.path.exists(path) and not os.access(parent, os.W_OK):
-                raise TaskDBError(f"The directory {parent} is read-only: cannot create {path}.",
-                                  f"El directorio {parent} es de solo lectura: no se puede crear {path}.")
+            exists = os.path.exists(path)
+            if readonly and not exists:
+                raise TaskDBError(f"There is no task database at {path}.",
+                                  f"No hay ninguna base de datos de tareas en {path}.")
+            if not readonly and not (os.access(parent, os.W_OK) and (not exists or os.access(path, os.W_OK))):
+                raise TaskDBError(f"{path if exists else parent} is read-only: fbcli needs to write its task "
+                                  "database there. Nothing was changed; choose another --db.",
+                                  f"{path if exists else parent} es de solo lectura: fbcli necesita escribir ahí su "
+                                  "base de datos de tareas. No se ha cambiado nada; elija otro --db.")
         try:
-            conn = sqlite3.connect(path, timeout=busy_timeout, isolation_level=None)
+            if readonly and not memory:
+                conn = sqlite3.connect(f"file:{urllib.parse.quote(os.path.abspath(path))}?mode=ro", uri=True,
+                                       timeout=busy_timeout, isolation_level=None)
+            else:
+                conn = sqlite3.connect(path, timeout=busy_timeout, isolation_level=None)
         except sqlite3.Error as exc:
-            raise cls._open_error(exc, path) from None
+            raise (from_sqlite(exc, path) if readonly else cls._open_error(exc, path)) from None
         try:
             cls._check_file(conn, path)
             conn.execute(f"PRAGMA busy_timeout = {int(busy_timeout * 1000)}")
+            if readonly:
+                if conn.execute("PRAGMA user_version").fetchone()[0] != SCHEMA_VERSION:
+                    raise TaskDBError(f"{path} is from an older fbcli and must be opened once for writing "
+                                      "to be upgraded.",
+                                      f"{path} es de un fbcli anterior y hay que abrirla una vez con escritura "
+                                      "para actualizarla.")
+                conn.execute("PRAGMA query_only = ON")
+                return cls(conn, path, library)
             if not memory:
                 conn.execute("PRAGMA journal_mode = WAL")
             conn.execute("PRAGMA synchronous = NORMAL")
@@ -172,7 +193,7 @@ class TaskDB:
             raise
         except sqlite3.Error as exc:
             conn.close()
-            raise cls._open_error(exc, path) from None
+            raise (from_sqlite(exc, path) if readonly else cls._open_error(exc, path)) from None
 
     @staticmethod
     def _open_error(exc: sqlite3.Error, path: str) -> TaskDBError:
@@ -521,13 +542,13 @@ class TaskDB:
             return export_user(self._conn, user)
 
     def import_data(self, d: Any):
-        """Import a document written by export_user, validated first: a bad one changes nothing.
+        """Import a document written by export_user (or a validated ExportDoc): a bad one changes nothing.
 
         Events already present (same uid) are skipped; the file's parameters win for the keys it
         names, each change logged as an "import" event. Returns an ImportResult.
         """
-        from taskdb.exchange import import_data, validate_export
-        doc = validate_export(d)
+        from taskdb.exchange import ExportDoc, import_data, validate_export
+        doc = d if isinstance(d, ExportDoc) else validate_export(d)
         with self.transaction():
             uid = self._uid(doc.user, create=True)
             return import_data(self, uid, doc)

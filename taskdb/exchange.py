@@ -141,7 +141,7 @@ def _model(where: str, v: Any, optional: bool) -> str | None:
     try:
         return dump_model(v, where)
     except TaskDBError as exc:
-        raise _Bad(where, exc.message_en.split(": ", 1)[-1], exc.message_es.split(": ", 1)[-1]) from None
+        raise _Bad("", exc.message_en, exc.message_es) from None
 
 
 def _intent(where: str, v: Any) -> str | None:
@@ -224,8 +224,9 @@ def validate_export(d: Any) -> ExportDoc:
     try:
         return _validate(d)
     except _Bad as bad:
-        raise TaskDBError(f"Not a valid fbcli export, nothing was changed: {bad.where} {bad.en}.",
-                          f"No es una exportación válida de fbcli, no se ha cambiado nada: {bad.where} {bad.es}.") from None
+        en, es = (f"{bad.where}: {bad.en}", f"{bad.where}: {bad.es}") if bad.where else (bad.en, bad.es)
+        raise TaskDBError(f"Not a valid fbcli export, nothing was changed: {en}.",
+                          f"No es una exportación válida de fbcli, no se ha cambiado nada: {es}.") from None
 
 
 def load_export(text: str, source: str = "the file") -> ExportDoc:
