@@ -163,8 +163,7 @@ class TaskDB:
                                   "base de datos de tareas. No se ha cambiado nada; elija otro --db.")
         try:
             if readonly and not memory:
-                conn = sqlite3.connect(f"file:{urllib.parse.quote(os.path.abspath(path))}?mode=ro", uri=True,
-                                       timeout=busy_timeout, isolation_level=None)
+                conn = cls._connect_readonly(path, busy_timeout)
             else:
                 conn = sqlite3.connect(path, timeout=busy_timeout, isolation_level=None)
         except sqlite3.Error as exc:
@@ -194,6 +193,20 @@ class TaskDB:
         except sqlite3.Error as exc:
             conn.close()
             raise (from_sqlite(exc, path) if readonly else cls._open_error(exc, path)) from None
+
+    @staticmethod
+    def _connect_readonly(path: str, busy_timeout: float) -> sqlite3.Connection:
+        """mode=ro; on a read-only filesystem, where a WAL file's -shm cannot be made, immutable=1."""
+        uri = f"file:{urllib.parse.quote(os.path.abspath(path))}?mode=ro"
+        conn = sqlite3.connect(uri, uri=True, timeout=busy_timeout, isolation_level=None)
+        try:
+            conn.execute("SELECT count(*) FROM sqlite_master").fetchone()
+            return conn
+        except sqlite3.OperationalError:
+            conn.close()
+            if os.access(os.path.dirname(os.path.abspath(path)), os.W_OK):
+                raise
+        return sqlite3.connect(uri + "&immutable=1", uri=True, timeout=busy_timeout, isolation_level=None)
 
     @staticmethod
     def _open_error(exc: sqlite3.Error, path: str) -> TaskDBError:
