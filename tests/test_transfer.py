@@ -1,0 +1,184 @@
+"""`fbcli export` / `fbcli import` run as real processes on real database files."""
+from __future__ import annotations
+
+import json
+import sqlite3
+from pathlib import Path
+
+import pytest
+
+from taskdb import TaskDB, args_key
+
+KEY = args_key("screwdriver", "shelf", "left")
+PRESS = args_key("button", None, None)
+
+
+def fz(a: float, s: float = 0.2) -> dict:
+    return {"kind": "fuzzy-lr", "a": a, "alpha_l": s, "alpha_r": s}
+
+
+def _teach(path: Path, user: str = "ana") -> None:
+    with TaskDB.open(str(path)) as db:
+        db.record(user, "store", KEY, "place.x", "position", "un poco más a la derecha", {"kind": "correction"},
+                  0.15, 0.25, fz(0.15), fz(0.25))
+        db.record(user, "store", KEY, "place.x", "position", "much more to the right", None, 0.25, 0.5,
+                  None, fz(0.5, 0.1))
+        db.undo(user, "store", utterance="undo")
+        with db.transaction():
+            db.record(user, "store", KEY, "place.x", "approval", "OK", None, 0.25, 0.25, None, fz(0.25, 0.1))
+            db.record(user, "store", KEY, "speed", "approval", "OK", None, 0.3, 0.3, None,
+                      {"kind": "beta", "alpha": 12, "beta": 28})
+        db.record(user, "press", PRESS, "force", "accuracy", "with more care", None, 0.3, 0.2, None,
+                  {"kind": "triangular", "a": 0.2, "left": 0.1, "right": 0.1})
+        db.record("bob", "store", KEY, "place.x", "position", "more to the left", None, 0.15, 0.05, None, fz(0.05))
+
+
+def _snapshot(path: Path) -> dict:
+    c = sqlite3.connect(path)
+    snap = {t: c.execute(f"SELECT * FROM {t} ORDER BY 1, 2, 3").fetchall()
+            for t in ("users", "learned", "events", "sessions")}
+    c.close()
+    return snap
+
+
+def test_export_then_import_into_another_database(run_fbcli, tmp_path):
+    src, dst, out = tmp_path / "taskdb.sqlite3", tmp_path / "other.sqlite3", tmp_path / "ana.json"
+    _teach(src)
+    r = run_fbcli("export", "--user", "ana", "-o", str(out))
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(out.read_text(encoding="utf-8"))
+    assert doc["user"] == "ana" and len(doc["parameters"]) == 3 and len(doc["events"]) == 6
+    assert {e["kind"] for e in doc["events"]} == {"position", "undo", "approval", "accuracy"}
+    assert "un poco más a la derecha" in out.read_text(encoding="utf-8")      # UTF-8, not escaped
+    r = run_fbcli("import", str(out), "--db", str(dst))
+    assert r.returncode == 0, r.stderr
+    assert "6 new events" in r.stdout
+    with TaskDB.open(str(src)) as a, TaskDB.open(str(dst)) as b:
+        assert b.parameters("ana") == a.parameters("ana") == b.replay("ana")
+        assert [(e.kind, e.utterance, e.model_after) for e in b.history("ana")] == \
+               [(e.kind, e.utterance, e.model_after) for e in a.history("ana")]
+        assert b.users() == ["ana"]                                           # bob stays at home
+        # the history came along intact: undo walks it as in the source
+        assert b.undo("ana", "store").param in ("place.x", "speed")
+        assert b.parameters("ana") == {("store", KEY, "place.x"): fz(0.25), ("press", PRESS, "force"):
+                                       {"kind": "triangular", "a": 0.2, "left": 0.1, "right": 0.1}}
+    before = _snapshot(dst)
+    r = run_fbcli("import", str(out), "--db", str(dst))                      # twice: nothing new
+    assert r.returncode == 0 and "0 new events (6 already present)" in r.stdout
+    assert "2 parameters changed" in r.stdout               # the undo above (of "OK": 2 params) is overridden
+    after = _snapshot(dst)
+    assert len(after["events"]) == len(before["events"]) + 2
+    assert [e[6] for e in after["events"][-2:]] == ["import", "import"]
+
+
+def test_export_to_stdout_and_hostile_names(run_fbcli, tmp_path):
+    name = "Robert'); DROP TABLE users;-- " + "ñ" * 280
+    _teach(tmp_path / "taskdb.sqlite3", user=name)
+    r = run_fbcli("export", "--user", name)
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert doc["user"] == name and len(doc["events"]) == 6
+    (tmp_path / "x.json").write_text(r.stdout, encoding="utf-8")
+    r = run_fbcli("import", str(tmp_path / "x.json"), "--db", str(tmp_path / "o.sqlite3"))
+    assert r.returncode == 0, r.stderr
+    with TaskDB.open(str(tmp_path / "o.sqlite3")) as b:
+        assert b.users() == [name] and len(b.parameters(name)) == 3
+
+
+def test_import_merges_the_files_parameters_win_and_are_logged(run_fbcli, tmp_path):
+    src, dst, out = tmp_path / "taskdb.sqlite3", tmp_path / "mine.sqlite3", tmp_path / "ana.json"
+    _teach(src)
+    assert run_fbcli("export", "--user", "ana", "-o", str(out)).returncode == 0
+    doc = json.loads(out.read_text())
+    doc["parameters"][0]["model"] = fz(0.9, 0.05)               # hand-edited: the file wins
+    doc["events"] = []
+    out.write_text(json.dumps(doc))
+    pick = args_key("cube", None, None)
+    with TaskDB.open(str(dst)) as db:
+        db.record("ana", "pick", pick, "speed", "accuracy", "faster", None, 0.3, 0.4, None, fz(0.4))
+    r = run_fbcli("import", str(out), "--db", str(dst))
+    assert r.returncode == 0, r.stderr
+    assert "3 parameters changed" in r.stdout
+    with TaskDB.open(str(dst)) as db:
+        p = db.parameters("ana")
+        assert p[(doc["parameters"][0]["task"], doc["parameters"][0]["args_key"],
+                  doc["parameters"][0]["param"])] == fz(0.9, 0.05)
+        assert p[("pick", pick, "speed")] == fz(0.4)            # what was there stays
+        assert p == db.replay("ana")
+        assert db.undo("ana", "store") is None                  # undo does not walk back past an import
+        assert db.undo("ana", "pick").param == "speed"
+
+
+def _doc(tmp_path: Path, run_fbcli) -> dict:
+    _teach(tmp_path / "taskdb.sqlite3")
+    r = run_fbcli("export", "--user", "ana")
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)
+
+
+def _set(path: list, value):
+    def edit(d):
+        for k in path[:-1]:
+            d = d[k]
+        d[path[-1]] = value
+    return edit
+
+
+BAD = [
+    ("not json", lambda d: "{ this is not json", "not JSON"),
+    ("a list", lambda d: [d], "must hold a JSON object"),
+    ("no events", lambda d: {k: v for k, v in d.items() if k != "events"}, "events: is missing"),
+    ("empty user", _set(["user"], ""), "user"),
+    ("unknown kind", _set(["parameters", 1, "model", "kind"], "gaussian"), "gaussian"),
+    ("NaN", _set(["events", 4, "model_after", "a"], float("nan")), "events[4].model_after.a"),
+    ("Infinity value", _set(["events", 2, "value_after"], float("inf")), "events[2].value_after"),
+    ("undo of nothing", _set(["events", 2, "undoes"], "f" * 32), "events[2].undoes"),
+    ("duplicate parameter", lambda d: dict(d, parameters=d["parameters"] + d["parameters"][:1]), "repeats"),
+    ("bad args_key", _set(["parameters", 0, "args_key"], "nope"), "args_key"),
+    ("newer format", _set(["version"], 99), "newer"),
+    ("string number", _set(["events", 0, "time"], "yesterday"), "events[0].time"),
+]
+
+
+@pytest.mark.parametrize("name, edit, why", BAD, ids=[b[0] for b in BAD])
+def test_a_bad_file_changes_nothing_and_says_why(run_fbcli, tmp_path, name, edit, why):
+    doc = _doc(tmp_path, run_fbcli)
+    dst = tmp_path / "target.sqlite3"
+    with TaskDB.open(str(dst)) as db:
+        db.record("ana", "pick", PRESS, "speed", "accuracy", "faster", None, 0.3, 0.4, None, fz(0.4))
+    before = _snapshot(dst)
+    res = edit(doc)
+    bad = doc if res is None else res
+    f = tmp_path / "bad.json"
+    f.write_text(bad if isinstance(bad, str) else json.dumps(bad), encoding="utf-8")
+    r = run_fbcli("import", str(f), "--db", str(dst))
+    assert r.returncode == 2
+    assert why in r.stderr and "nothing was changed" in r.stderr, r.stderr
+    assert "Traceback" not in r.stderr
+    assert _snapshot(dst) == before
+
+
+def test_events_of_another_user_are_refused_inside_the_transaction(run_fbcli, tmp_path):
+    doc = _doc(tmp_path, run_fbcli)
+    dst = tmp_path / "taskdb.sqlite3"                      # the same database: the uids belong to ana
+    doc["user"] = "mallory"
+    doc["events"].append(dict(doc["events"][-1], uid="a" * 32))
+    f = tmp_path / "steal.json"
+    f.write_text(json.dumps(doc))
+    before = _snapshot(dst)
+    r = run_fbcli("import", str(f))
+    assert r.returncode == 2 and "another user" in r.stderr
+    assert _snapshot(dst) == before                        # rolled back: no mallory, no event
+
+
+def test_messages_in_spanish_and_missing_things(run_fbcli, tmp_path):
+    r = run_fbcli("--lang", "es", "export", "--user", "nadie")
+    assert r.returncode == 2 and "No hay ninguna base de datos" in r.stderr
+    assert not (tmp_path / "taskdb.sqlite3").exists()     # export never creates a database
+    _teach(tmp_path / "taskdb.sqlite3")
+    r = run_fbcli("export", "--user", "nadie")
+    assert r.returncode == 2 and "no user 'nadie'" in r.stderr
+    r = run_fbcli("--lang", "es", "import", str(tmp_path / "missing.json"))
+    assert r.returncode == 2 and "No se puede leer" in r.stderr
+    r = run_fbcli("export", "--user", "ana", "-o", str(tmp_path / "no" / "dir" / "x.json"))
+    assert r.returncode == 2 and "Cannot write" in r.stderr
