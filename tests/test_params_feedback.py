@@ -209,6 +209,11 @@ def test_bad_arguments_raise_param_error(call):
     assert e.value.message("es")
 
 
+def test_numpy_scalars_are_values():
+    u = position_feedback(new_model("fuzzy"), PLACE, np.float32(0.25), 1, 3)
+    assert u.value == pytest.approx(0.475) and isinstance(u.value, float)
+
+
 def test_feedback_is_deterministic_and_pure():
     m = new_model("beta")
     before = m.to_dict()

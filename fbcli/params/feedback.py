@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from numbers import Real
 from typing import Any
 
 from fbcli.errors import ParamError
@@ -23,7 +24,7 @@ class Update:
 
 
 def _check(value: float, direction: int | None, level: int | None, amount) -> float:
-    if not isinstance(value, (int, float)) or not math.isfinite(value):
+    if not isinstance(value, Real) or not math.isfinite(value):
         raise ParamError(f"not a parameter value: {value!r}", f"no es un valor de parámetro: {value!r}")
     if direction is not None and direction not in (1, -1):
         raise ParamError(f"direction must be +1 or -1, not {direction!r}",
