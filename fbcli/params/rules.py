@@ -42,9 +42,8 @@ def move_factor(model, spec: ParamSpec, direction: int, level: int | None, rules
     A correction in the same direction as the last one means the last move fell short: widen by
     K per repetition (at most K ** MAX_REWIDEN), never past the prior dispersion. A big move
     (level >= 4) as the first correction after an approval (streak 0) means the operator changed
-    their mind: at least the prior dispersion. (Right after a reversal nothing widens: the
-    target is bracketed, so the dispersion shrinks.) The
-    result is never below the floor. rules = "paper": 1 (no change).
+    their mind: at least the prior dispersion. Right after a reversal nothing widens: the target
+    is bracketed, so the dispersion shrinks. Never below the floor. rules = "paper": 1.
     """
     if rules != "adaptive":
         return 1.0
