@@ -1,0 +1,284 @@
+"""Physical motions of the simulated arm: Cartesian moves, gripper, press, settling.
+
+Every simulated step goes through `Motion.step`, so time, the trajectory trace and the
+button's spring are kept in one place. Moves follow straight Cartesian segments: IK at
+waypoints 2 cm apart (warm-started from the previous one), joint targets interpolated
+in time under a smooth (cubic) time scaling whose duration makes the fastest joint reach
+`speed` x its velocity limit.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from fbcli.errors import RobotError
+from fbcli.robot import arm, layout
+from fbcli.robot.ik import Kinematics
+
+DT = 1.0 / 240.0
+WAYPOINT = 0.02           # m between IK waypoints
+TRACE_EVERY = 4           # steps between trace samples
+PEAK_RATE = 1.5           # peak / mean rate of the cubic time scaling s = 3u^2 - 2u^3
+PRESS_SPEED = 0.10        # m/s descent during PRESS at speed 1.0
+DOWN = (1.0, 0.0, 0.0, 0.0)   # TCP z pointing down, fingers closing along world x
+
+
+def down_yaw(yaw: float) -> tuple[float, float, float, float]:
+    """Quaternion of the gripper pointing down, turned by `yaw` about the vertical."""
+    c, s = math.cos(yaw / 2), math.sin(yaw / 2)
+    # Rz(yaw) * Rx(pi): (x, y, z, w) = (c, s, 0, 0)
+    return (c, s, 0.0, 0.0)
+
+
+def slerp(q0, q1, u: float) -> tuple[float, ...]:
+    a, b = np.array(q0, float), np.array(q1, float)
+    d = float(a @ b)
+    if d < 0:
+        b, d = -b, -d
+    if d > 0.9995:
+        r = a + u * (b - a)
+    else:
+        th = math.acos(d)
+        r = (math.sin((1 - u) * th) * a + math.sin(u * th) * b) / math.sin(th)
+    return tuple(r / np.linalg.norm(r))
+
+
+class Motion:
+    """Owns the arm's joint commands and the simulated clock of one scene."""
+
+    def __init__(self, p, robot: int, button: int, kin: Kinematics, rng: np.random.Generator, q0):
+        self.p, self.robot, self.button, self.kin, self.rng = p, robot, button, kin, rng
+        self.time = 0.0
+        self.steps = 0
+        self.trace: list[tuple[float, tuple[float, ...]]] = []
+        self.q_cmd = np.array(q0, dtype=float)
+        self.orn = DOWN
+        self.spring = False
+        for j, v in zip(arm.ARM, q0):
+            p.resetJointState(robot, j, float(v))
+        for f in arm.FINGERS:
+            p.resetJointState(robot, f, 0.0)
+        self._command(self.q_cmd)
+        self.fingers(0.0, 40.0)
+
+    # -- low level -------------------------------------------------------------
+    def _command(self, q, qd=None) -> None:
+        kw = {} if qd is None else {"targetVelocities": list(qd)}
+        self.p.setJointMotorControlArray(self.robot, arm.ARM, self.p.POSITION_CONTROL,
+                                         targetPositions=list(q), forces=arm.EFFORT,
+                                         positionGains=[0.2] * 7, velocityGains=[1.0] * 7, **kw)
+
+    def fingers(self, target: float, force: float) -> None:
+        for f in arm.FINGERS:
+            self.p.setJointMotorControl2(self.robot, f, self.p.POSITION_CONTROL, targetPosition=target,
+                                         force=force, maxVelocity=0.1)
+
+    def step(self, n: int = 1) -> None:
+        p = self.p
+        for _ in range(n):
+            if self.spring:
+                q, qd = p.getJointState(self.button, 0)[:2]
+                f = -layout.BUTTON_STIFFNESS * q - 20.0 * qd + 0.05 * 9.81
+                if q < -layout.BUTTON_TRAVEL:
+                    f += 1e5 * (-layout.BUTTON_TRAVEL - q)
+                p.setJointMotorControl2(self.button, 0, p.TORQUE_CONTROL, force=f)
+            p.stepSimulation()
+            self.steps += 1
+            self.time += DT
+            if self.steps % TRACE_EVERY == 0:
+                self.trace.append((self.time, self.joints()))
+
+    def joints(self) -> tuple[float, ...]:
+        return tuple(s[0] for s in self.p.getJointStates(self.robot, arm.ARM))
+
+    def finger_positions(self) -> tuple[float, float]:
+        a, b = self.p.getJointStates(self.robot, arm.FINGERS)
+        return a[0], b[0]
+
+    def tcp_pose(self) -> tuple[float, ...]:
+        s = self.p.getLinkState(self.robot, arm.TCP_LINK, computeForwardKinematics=True)
+        return tuple(s[4]) + tuple(s[5])
+
+    def commanded_tcp(self) -> tuple[float, float, float]:
+        return self.kin.fk(self.q_cmd)[0]
+
+    def wrench(self) -> np.ndarray:
+        return np.array(self.p.getJointState(self.robot, arm.FLANGE_JOINT)[2])
+
+    # -- planning --------------------------------------------------------------
+    def solve(self, pos, orn, seed) -> np.ndarray | None:
+        sol = self.kin.solve(pos, orn, seed, self.rng)
+        return None if sol is None else np.array(sol.q)
+
+    def line(self, q0, p1, orn1, p0=None, orn0=None) -> list[np.ndarray]:
+        """Joint waypoints along the straight TCP segment from FK(q0) (or p0) to p1."""
+        if p0 is None or orn0 is None:
+            p0, orn0 = self.kin.fk(q0)
+        p0, p1 = np.array(p0, float), np.array(p1, float)
+        n = max(1, math.ceil(float(np.linalg.norm(p1 - p0)) / WAYPOINT))
+        qs, q = [np.array(q0, float)], np.array(q0, float)
+        for k in range(1, n + 1):
+            u = k / n
+            target = p0 + (p1 - p0) * u
+            q = self.solve(tuple(target), slerp(orn0, orn1, u), q)
+            if q is None:
+                raise RobotError(f"no arm pose reaches ({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f}) m",
+                                 f"ninguna postura del brazo alcanza ({target[0]:.3f}, {target[1]:.3f}, "
+                                 f"{target[2]:.3f}) m")
+            qs.append(q)
+        return qs
+
+    # -- execution -------------------------------------------------------------
+    def run(self, qs: list[np.ndarray], speed: float, watch=None) -> float:
+        """Follow joint waypoints at `speed` (fraction of the velocity limits); returns sim seconds."""
+        t0 = self.time
+        qs_a = np.array(qs)
+        if len(qs_a) >= 2:
+            n = len(qs_a) - 1
+            rate = np.max(np.abs(np.diff(qs_a, axis=0)) / (speed * np.array(arm.VELOCITY)))
+            duration = max(PEAK_RATE * n * float(rate), 4 * DT)
+            steps = max(1, math.ceil(duration / DT))
+            for i in range(1, steps + 1):
+                u = i / steps
+                s = 3 * u * u - 2 * u ** 3
+                x = s * n
+                k = min(int(x), n - 1)
+                q = qs_a[k] + (qs_a[k + 1] - qs_a[k]) * (x - k)
+                self._command(q)
+                self.step()
+                if watch is not None:
+                    watch()
+            self.q_cmd = qs_a[-1].copy()
+        self._command(self.q_cmd)
+        self.settle_arm()
+        return self.time - t0
+
+    def settle_arm(self, tol: float = 2e-4, max_steps: int = 120) -> None:
+        """Hold the commanded pose until the joints are within `tol` rad of it."""
+        for _ in range(max_steps):
+            if np.max(np.abs(np.array(self.joints()) - self.q_cmd)) < tol:
+                return
+            self.step()
+
+    def move_line(self, p1, speed: float, orn=None, watch=None) -> float:
+        orn = self.orn if orn is None else orn
+        qs = self.line(self.q_cmd, p1, orn)
+        self.orn = orn
+        return self.run(qs, speed, watch)
+
+    def plan_from_above(self, target, orn) -> list[list[np.ndarray]]:
+        """Segments up to travel height, across, and straight down onto `target`."""
+        p0, orn0 = self.kin.fk(self.q_cmd)
+        z_travel = max(layout.TRAVEL_Z, target[2] + layout.APPROACH_CLEARANCE)
+        segs, q = [], self.q_cmd
+        pts = []
+        if p0[2] < z_travel - 1e-3:
+            pts.append(((p0[0], p0[1], z_travel), orn0))
+        pts.append(((target[0], target[1], max(z_travel, p0[2]) if p0[2] < z_travel + 0.05 else p0[2]), orn))
+        pts.append((tuple(target), orn))
+        cur, cur_o = p0, orn0
+        for pt, o in pts:
+            seg = self.line(q, pt, o, cur, cur_o)
+            segs.append(seg)
+            q, cur, cur_o = seg[-1], pt, o
+        return segs
+
+    def move_from_above(self, target, speed: float, orn=None, watch=None) -> float:
+        orn = self.orn if orn is None else orn
+        segs = self.plan_from_above(target, orn)
+        t = sum(self.run(seg, speed, watch) for seg in segs)
+        self.orn = orn
+        return t
+
+    def move_joints(self, q_goal, speed: float) -> float:
+        n = max(1, math.ceil(float(np.max(np.abs(np.array(q_goal) - self.q_cmd))) / 0.05))
+        qs = [self.q_cmd + (np.array(q_goal) - self.q_cmd) * k / n for k in range(n + 1)]
+        t = self.run(qs, speed)
+        self.orn = self.kin.fk(self.q_cmd)[1]
+        return t
+
+    def open(self, max_s: float = 0.6) -> float:
+        t0 = self.time
+        self.fingers(0.0, 40.0)
+        for _ in range(int(max_s / DT)):
+            self.step()
+            if max(self.finger_positions()) < 0.002:
+                break
+        return self.time - t0
+
+    def close(self, force: float, contact, max_s: float = 1.0) -> tuple[float, bool]:
+        """Close the fingers with `force` (N each) until both touch (`contact()`) and stop moving.
+
+        Then each finger's target is set 1 mm inside its contact position, so the pair squeezes
+        with `force` but cannot drift sideways much more than that under the object's inertia."""
+        t0 = self.time
+        self.fingers(arm.FINGER_STROKE, force)
+        still = 0
+        prev = self.finger_positions()
+        for _ in range(int(max_s / DT)):
+            self.step()
+            now = self.finger_positions()
+            moving = max(abs(a - b) for a, b in zip(now, prev)) > 2e-5
+            prev = now
+            still = still + 1 if (not moving and contact()) else 0
+            if still >= 6 or min(now) > arm.FINGER_STROKE - 1e-4:
+                break
+        for f, q in zip(arm.FINGERS, self.finger_positions()):
+            self.p.setJointMotorControl2(self.robot, f, self.p.POSITION_CONTROL,
+                                         targetPosition=min(q + 0.001, arm.FINGER_STROKE), force=force,
+                                         maxVelocity=0.1)
+        self.step(24)      # let the squeeze build up
+        return self.time - t0, contact()
+
+    def press(self, force: float, speed: float, max_depth: float = 0.06) -> tuple[float, float]:
+        """Push straight down until the wrist sensor reads `force` more than at rest, hold, come back.
+
+        Returns (sim seconds, peak force measured in N)."""
+        t0 = self.time
+        p = self.p
+        p.setJointMotorControl2(self.button, 0, p.VELOCITY_CONTROL, force=0.0)
+        self.spring = True
+        self.step(12)
+        samples = []
+        for _ in range(6):
+            self.step()
+            samples.append(self.wrench()[:3])
+        base = np.mean(samples, axis=0)
+        p0, orn = self.kin.fk(self.q_cmd)
+        v = max(speed, 0.05) * PRESS_SPEED
+        peak, z = 0.0, p0[2]
+        q = self.q_cmd
+        reached = False
+        while z > p0[2] - max_depth:
+            z -= v * DT
+            q2 = self.solve((p0[0], p0[1], z), orn, q)
+            if q2 is None:
+                break
+            q = q2
+            self._command(q)
+            self.step()
+            f = float(np.linalg.norm(self.wrench()[:3] - base))
+            peak = max(peak, f)
+            if f >= force:
+                reached = True
+                break
+        self.q_cmd = np.array(q)
+        for _ in range(24):
+            self.step()
+            peak = max(peak, float(np.linalg.norm(self.wrench()[:3] - base)))
+        self.run(self.line(self.q_cmd, p0, orn), speed)
+        self.spring = False
+        p.setJointMotorControl2(self.button, 0, p.POSITION_CONTROL, targetPosition=0.0, force=500.0)
+        self.step(6)
+        self.press_reached = reached
+        return self.time - t0, peak
+
+    def settle_object(self, body: int, max_s: float = 1.5) -> None:
+        """Step until `body` rests (slow linear and angular velocity) or `max_s` passes."""
+        for i in range(int(max_s / DT)):
+            self.step()
+            if i > 12:
+                lin, ang = self.p.getBaseVelocity(body)
+                if math.hypot(*lin) < 2e-3 and math.hypot(*ang) < 2e-2:
+                    return

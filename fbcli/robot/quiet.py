@@ -1,0 +1,50 @@
+"""Keep PyBullet's banner ("pybullet build time ...") off fds 1 and 2."""
+from __future__ import annotations
+
+import contextlib
+import os
+import sys
+from typing import Iterator
+
+
+@contextlib.contextmanager
+def silenced_fds() -> Iterator[None]:
+    """Point file descriptors 1 and 2 at /dev/null for the duration of the block."""
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (AttributeError, ValueError, OSError):
+            pass
+    saved: list[tuple[int, int]] = []
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        for fd in (1, 2):
+            try:
+                saved.append((fd, os.dup(fd)))
+            except OSError:
+                continue
+            os.dup2(devnull, fd)
+        yield
+    finally:
+        for fd, copy in saved:
+            os.dup2(copy, fd)
+            os.close(copy)
+        os.close(devnull)
+
+
+def import_pybullet():
+    """Import pybullet and its BulletClient quietly; returns (pybullet module, BulletClient class)."""
+    if "pybullet" in sys.modules and "pybullet_utils.bullet_client" in sys.modules:
+        from pybullet_utils import bullet_client
+        return sys.modules["pybullet"], bullet_client.BulletClient
+    with silenced_fds():
+        import pybullet
+        from pybullet_utils import bullet_client
+    return pybullet, bullet_client.BulletClient
+
+
+def connect(mode: int):
+    """A new BulletClient in `mode` (DIRECT or GUI), connected quietly."""
+    _, BulletClient = import_pybullet()
+    with silenced_fds():
+        return BulletClient(connection_mode=mode)

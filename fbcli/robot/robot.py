@@ -1,0 +1,370 @@
+"""`Robot`: the simulated PA-10 in its scene, running low-level programs step by step.
+
+A program runs until its WAIT (the feedback window: the object held at the place);
+`replace` moves the held object now (or grasps it again where it lies and carries it),
+`set_values` changes speed / force for later steps, `finish` runs the steps after WAIT.
+"""
+from __future__ import annotations
+
+import math
+from typing import Mapping
+
+import numpy as np
+
+from fbcli.errors import RobotError
+from fbcli.robot import arm, layout, scene
+from fbcli.robot.ik import REST, Kinematics
+from fbcli.robot.motion import DOWN, DT, Motion, down_yaw
+from fbcli.robot.program import Instruction, Op, Program, Target
+from fbcli.robot.quiet import connect, import_pybullet
+from fbcli.robot.result import StepResult
+
+DEFAULTS = {"speed": 0.5, "force": 10.0}
+SPEED_RANGE = (0.01, 1.0)          # fraction of the joints' velocity limits
+FORCE_RANGE = (0.5, 60.0)          # N
+ABOVE_CLEARANCE = 0.03             # fingertips this far above an item after MOVE above(item)
+_REGRASP = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE place(place.x, place.y, place.z) speed")
+
+
+def _err(en: str, es: str) -> RobotError:
+    return RobotError(en, es)
+
+
+class Robot:
+    """The PA-10, its gripper and wrist sensor, and the work scene, in one BulletClient."""
+
+    def __init__(self, seed: int = 0, gui: bool = False):
+        pb, _ = import_pybullet()
+        try:
+            self.p = connect(pb.GUI if gui else pb.DIRECT)
+        except Exception as e:  # PyBullet raises a bare error when no display is there
+            raise _err(f"cannot open the simulation ({'GUI' if gui else 'DIRECT'}): {e}",
+                       f"no se puede abrir la simulación ({'GUI' if gui else 'DIRECT'}): {e}") from None
+        p = self.p
+        p.setPhysicsEngineParameter(fixedTimeStep=DT, deterministicOverlappingPairs=1,
+                                   numSolverIterations=50, solverResidualThreshold=1e-4)
+        p.setGravity(0, 0, -9.81)
+        self.scene = scene.build(p)
+        self._kp = connect(pb.DIRECT)
+        self.kin = Kinematics(self._kp, scene.load_arm(self._kp))
+        self.rng = np.random.default_rng(seed)
+        home = self.kin.solve(layout.HOME_TCP, DOWN, REST, self.rng)
+        self.home_q = np.array(home.q)
+        self.motion = Motion(p, self.scene.robot, self.scene.button, self.kin, self.rng, self.home_q)
+        self.motion.step(24)
+        self._program: Program | None = None
+        self._args: dict = {}
+        self._values: dict[str, float] = dict(DEFAULTS)
+        self._after: tuple[Instruction, ...] = ()
+        self._waiting = False
+        self._held: str | None = None
+        self._grip = np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])   # TCP - object's bottom centre
+        self._force: float | None = None
+
+    # -- queries ---------------------------------------------------------------
+    @property
+    def waiting(self) -> bool:
+        """In the feedback window (stopped at the program's WAIT)."""
+        return self._waiting
+
+    @property
+    def holding(self) -> bool:
+        """The task object is between both fingers, touching them."""
+        return self._held is not None and self._touching(self._held)
+
+    def extent(self, place: str) -> dict[str, tuple[float, float]]:
+        """World extents (m) that place.x / place.y / place.z (height above the surface) map onto."""
+        return self._place(place).extent()
+
+    def object_position(self, obj: str) -> tuple[float, float, float]:
+        """Position of `obj`'s frame (its centre of mass), read back from the simulation."""
+        return tuple(self.p.getBasePositionAndOrientation(self._body(obj))[0])
+
+    def trajectory(self) -> tuple[tuple[float, tuple[float, ...]], ...]:
+        """(sim time, joint angles) sampled every few steps since the robot was made."""
+        return tuple(self.motion.trace)
+
+    @property
+    def sim_time(self) -> float:
+        return self.motion.time
+
+    # -- the program API -------------------------------------------------------
+    def start(self, program: Program, task_args: Mapping, values: Mapping[str, float]) -> list[StepResult]:
+        """Run `program` until its WAIT (or its end). A pending feedback window is finished first."""
+        merged = {**DEFAULTS, **{k: float(v) for k, v in values.items()}}
+        self._check_values(merged)
+        args = dict(task_args)
+        self._precheck(program, args, merged)
+        results = self.finish() if self._waiting else []
+        self._program, self._args, self._values = program, args, merged
+        self._force = None
+        self.motion.trace.clear() if not results else None
+        before, self._after = program.split()
+        has_wait = any(s.op is Op.WAIT for s in program.steps)
+        ok = self._run(before, results)
+        if ok and has_wait:
+            self._waiting = True
+            results.append(self._result("WAIT", True, 0.0))
+        return results
+
+    def finish(self) -> list[StepResult]:
+        """The steps after WAIT (let go, move away); nothing when not waiting."""
+        if not self._waiting:
+            return []
+        self._waiting = False
+        results: list[StepResult] = []
+        self._run(self._after, results)
+        return results
+
+    def set_values(self, values: Mapping[str, float]) -> None:
+        """Change speed / force (or other values) for the steps that follow."""
+        merged = {**self._values, **{k: float(v) for k, v in values.items()}}
+        self._check_values(merged)
+        self._values = merged
+
+    def check_place(self, place: str, values: Mapping[str, float]) -> None:
+        """Raise RobotError if the object could not be let go at these place values; moves nothing."""
+        pl = self._place(place)
+        x, y, z = self._place_values(pl, {**self._values, **values})
+        (sx0, sx1), (sy0, sy1) = pl.support
+        if not (sx0 <= x <= sx1 and sy0 <= y <= sy1) or z < 0.0:
+            raise _err(f"({x:.3f}, {y:.3f}) m is not over the {place}; the object would not rest there",
+                       f"({x:.3f}, {y:.3f}) m no está sobre {_ES.get(place, place)}; el objeto no quedaría ahí")
+        tcp = self._place_tcp(pl, x, y, z)
+        above = (tcp[0], tcp[1], max(layout.TRAVEL_Z, tcp[2] + layout.APPROACH_CLEARANCE))
+        for target in (tcp, above):
+            if self.kin.solve(target, self.motion.orn if self._held else DOWN, self.motion.q_cmd, self.rng) is None:
+                raise _err(f"the arm cannot reach ({x:.3f}, {y:.3f}) m at {z:.3f} m above the {place}",
+                           f"el brazo no alcanza ({x:.3f}, {y:.3f}) m a {z:.3f} m sobre {_ES.get(place, place)}")
+
+    def replace(self, values: Mapping[str, float]) -> list[StepResult]:
+        """Carry the object to new place values: now if held, else grasp it again where it lies."""
+        place_step = self._place_step()
+        if place_step is None:
+            raise _err("this task has no place to correct", "esta tarea no tiene un lugar que corregir")
+        merged = {**self._values, **{k: float(v) for k, v in values.items()}}
+        self._check_values(merged)
+        self.check_place(self._args["place"], merged)
+        self._values = merged
+        results: list[StepResult] = []
+        if self._waiting and self.holding:
+            pl = self._place(self._args["place"])
+            tcp = self._place_tcp(pl, *self._place_values(pl, merged))
+            try:
+                dt = self.motion.move_line(tcp, self._num("speed"))
+                dt += self._true_up(values=merged)
+                ok = self.holding
+                results.append(self._result(place_step.to_text(), ok, dt,
+                                            error=None if ok else "the object slipped out of the gripper"))
+            except RobotError as e:
+                results.append(self._result(place_step.to_text(), False, 0.0, error=e.message_en))
+            return results
+        self._waiting = False
+        if self._run(_REGRASP.steps, results):
+            self._waiting = True
+            results.append(self._result("WAIT", True, 0.0))
+        return results
+
+    def close(self) -> None:
+        for c in (self.p, self._kp):
+            try:
+                c.disconnect()
+            except Exception:
+                pass
+
+    def __enter__(self) -> "Robot":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # -- execution -------------------------------------------------------------
+    def _run(self, steps, results: list[StepResult]) -> bool:
+        for s in steps:
+            if s.op is Op.WAIT:
+                break
+            try:
+                r = self._exec(s)
+            except RobotError as e:
+                r = self._result(s.to_text(), False, 0.0, error=e.message_en)
+            results.append(r)
+            if not r.ok:
+                self._waiting = False
+                return False
+        return True
+
+    def _exec(self, s: Instruction) -> StepResult:
+        m, text = self.motion, s.to_text()
+        if s.op is Op.OPEN:
+            held = self._held
+            dt = m.open()
+            if held is not None:
+                self._held = None
+                t0 = m.time
+                m.settle_object(self.scene.objects[held])
+                dt += m.time - t0
+            return self._result(text, True, dt)
+        if s.op is Op.CLOSE:
+            obj = self._args.get("object")
+            body = self.scene.objects.get(obj) if obj else None
+            dt, touching = m.close(self._num(s.arg("force")), (lambda: self._touching(obj)) if body is not None
+                                   else (lambda: False))
+            if body is None:
+                return self._result(text, True, dt)
+            if not touching:
+                return self._result(text, False, dt, error=f"the gripper closed without holding the {obj}")
+            self._held = obj
+            tcp = np.array(m.tcp_pose()[:3])
+            self._grip = tcp - self._bottom(obj)
+            return self._result(text, True, dt)
+        if s.op is Op.MOVE:
+            pos, orn = self._target(s)
+            dt = m.move_from_above(pos, self._num(s.arg("speed")), orn)
+            if s.target is Target.PLACE and self._held is not None:
+                dt += self._true_up(s)
+            return self._after_move(text, dt)
+        if s.op in (Op.APPROACH, Op.DEPART):
+            d = self._num(s.arg("distance"))
+            x, y, z = m.commanded_tcp()
+            dt = m.move_line((x, y, z + (d if s.op is Op.DEPART else -d)), self._num(s.arg("speed")))
+            return self._after_move(text, dt)
+        if s.op is Op.PRESS:
+            dt, peak = m.press(self._num(s.arg("force")), self._num(s.arg("speed")))
+            self._force = peak
+            return self._result(text, True, dt, force=peak)
+        if s.op is Op.HOME:
+            dt = m.move_joints(self.home_q, self._num(s.arg("speed")))
+            return self._after_move(text, dt)
+        return self._result(text, True, 0.0)
+
+    def _true_up(self, s: Instruction | None = None, values: Mapping[str, float] | None = None) -> float:
+        """Closed-loop finish of a place move: shift the TCP by the held object's measured error
+        (the paper's cameras would see it), so the object, not the TCP, is where the values say."""
+        pl = self._place(self._args.get("place"))
+        if values is None:
+            values = {n: self._num(a) for n, a in zip(("place.x", "place.y", "place.z"), s.target_args)}
+        want = np.array([*self._place_values(pl, values)]) + np.array([0.0, 0.0, pl.surface])
+        t0 = self.motion.time
+        for _ in range(3):
+            self.motion.step(12)
+            err = self._bottom(self._held) - want
+            if float(np.max(np.abs(err))) < 5e-4:
+                break
+            tcp = np.array(self.motion.commanded_tcp()) - err
+            self.motion.move_line(tuple(tcp), 0.2)
+        self._grip = np.array(self.motion.tcp_pose()[:3]) - self._bottom(self._held)
+        return self.motion.time - t0
+
+    def _after_move(self, text: str, dt: float) -> StepResult:
+        if self._held is not None and not self._touching(self._held):
+            self._held = None
+            return self._result(text, False, dt, error="the object slipped out of the gripper")
+        return self._result(text, True, dt)
+
+    def _result(self, op: str, ok: bool, dt: float, force: float | None = None,
+                error: str | None = None) -> StepResult:
+        obj = self._args.get("object")
+        pos = self.object_position(obj) if obj in self.scene.objects else None
+        return StepResult(op, ok, dt, self.motion.tcp_pose(), pos, force, error)
+
+    # -- targets and values ----------------------------------------------------
+    def _target(self, s: Instruction):
+        if s.target is Target.GRASP:
+            obj = self._name(s.target_args[0])
+            body = self._body(obj)
+            pos, q = self.p.getBasePositionAndOrientation(body)
+            yaw = self.p.getEulerFromQuaternion(q)[2]
+            yaw = (yaw + math.pi / 2) % math.pi - math.pi / 2       # a parallel gripper: yaw mod pi
+            bottom = self._bottom(obj)
+            return (pos[0], pos[1], bottom[2] + layout.GRASP_TCP_HEIGHT), down_yaw(yaw)
+        if s.target is Target.PLACE:
+            pl = self._place(self._args.get("place"))
+            vals = {name: self._num(a) for name, a in zip(("place.x", "place.y", "place.z"), s.target_args)}
+            return self._place_tcp(pl, *self._place_values(pl, vals)), self.motion.orn
+        item = self._name(s.target_args[0])
+        if item != "button":
+            raise _err(f"no scene item called {item!r}", f"no hay ningún elemento llamado {item!r}")
+        x, y = layout.BUTTON_XY
+        top = layout.TABLE_TOP + layout.BUTTON_HOUSING[1] + layout.BUTTON_CAP[1]
+        return (x, y, top + ABOVE_CLEARANCE + arm.FINGERTIP_BELOW_TCP), DOWN
+
+    def _place_tcp(self, pl: layout.Place, x: float, y: float, z: float) -> tuple[float, float, float]:
+        g = self._grip if self._held else np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])
+        return (x + float(g[0]), y + float(g[1]), pl.surface + z + float(g[2]))
+
+    def _place_values(self, pl: layout.Place, values: Mapping[str, float]) -> tuple[float, float, float]:
+        mid = {a: (lo + hi) / 2 for a, (lo, hi) in pl.extent().items()}
+        return (float(values.get("place.x", mid["x"])), float(values.get("place.y", mid["y"])),
+                float(values.get("place.z", pl.z[0])))
+
+    def _place_step(self) -> Instruction | None:
+        if self._program is None:
+            return None
+        for s in self._program.steps:
+            if s.target is Target.PLACE:
+                return s
+        return None
+
+    def _num(self, a) -> float:
+        if isinstance(a, float):
+            return a
+        if a in self._values:
+            return float(self._values[a])
+        raise _err(f"no value for the parameter {a!r}", f"falta el valor del parámetro {a!r}")
+
+    def _name(self, a) -> str:
+        return str(self._args.get(a, a)) if isinstance(a, str) else str(a)
+
+    def _check_values(self, v: Mapping[str, float]) -> None:
+        s, f = v.get("speed", DEFAULTS["speed"]), v.get("force", DEFAULTS["force"])
+        if not (SPEED_RANGE[0] <= s <= SPEED_RANGE[1]):
+            raise _err(f"speed {s:g} is not a fraction of the velocity limits in [0.01, 1]",
+                       f"la velocidad {s:g} no es una fracción de los límites de velocidad en [0.01, 1]")
+        if not (FORCE_RANGE[0] <= f <= FORCE_RANGE[1]):
+            raise _err(f"force {f:g} N is outside [0.5, 60] N", f"la fuerza {f:g} N está fuera de [0.5, 60] N")
+
+    def _precheck(self, program: Program, args: dict, values: dict) -> None:
+        for s in program.steps:
+            for a in s.args:
+                if isinstance(a, str) and a not in values:
+                    raise _err(f"no value for the parameter {a!r}", f"falta el valor del parámetro {a!r}")
+            if s.target is Target.GRASP:
+                self._body(str(args.get(s.target_args[0], s.target_args[0])))
+            elif s.target is Target.PLACE:
+                place = args.get("place")
+                if place is None:
+                    raise _err("the task has no place to go to", "la tarea no tiene lugar de destino")
+                vals = {n: (a if isinstance(a, float) else values.get(a))
+                        for n, a in zip(("place.x", "place.y", "place.z"), s.target_args)}
+                held, self._held = self._held, None      # the check assumes a fresh, nominal grasp
+                try:
+                    self.check_place(place, {k: v for k, v in vals.items() if v is not None})
+                finally:
+                    self._held = held
+
+    def _place(self, place) -> layout.Place:
+        try:
+            return layout.PLACES[place]
+        except KeyError:
+            raise _err(f"unknown place {place!r} (known: {', '.join(layout.PLACES)})",
+                       f"lugar desconocido {place!r} (conocidos: {', '.join(layout.PLACES)})") from None
+
+    def _body(self, obj) -> int:
+        try:
+            return self.scene.objects[obj]
+        except KeyError:
+            raise _err(f"unknown object {obj!r} (known: {', '.join(self.scene.objects)})",
+                       f"objeto desconocido {obj!r} (conocidos: {', '.join(self.scene.objects)})") from None
+
+    def _bottom(self, obj: str) -> np.ndarray:
+        x, y, z = self.object_position(obj)
+        return np.array([x, y, z - layout.OBJECTS[obj].height / 2])
+
+    def _touching(self, obj: str | None) -> bool:
+        if obj is None:
+            return False
+        body = self.scene.objects[obj]
+        return all(self.p.getContactPoints(bodyA=self.scene.robot, bodyB=body, linkIndexA=f) for f in arm.FINGERS)
+
+
+_ES = {"table": "la mesa", "shelf": "la estantería", "box": "la caja", "operator": "la zona de entrega"}
