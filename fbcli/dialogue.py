@@ -37,7 +37,6 @@ class Session:
 
     def __init__(self, *, db, library, rng, robot_factory: Callable[[], Any], user: str,
                  family: str | None = None, rules: str = "adaptive", lang: str = "auto", parser=None):
-        from fbcli.language import Parser
         self.db = db
         self.library = library
         self.rng = rng
@@ -47,7 +46,10 @@ class Session:
         self.family = family
         self.rules = rules
         self.lang_pref = lang
-        self.parser = parser or Parser()
+        if parser is None:
+            from fbcli.language import Parser
+            parser = Parser()
+        self.parser = parser
         self.run: planning.TaskRun | None = None
         self.last_correction: Correction | None = None
         self.last_command: Command | None = None
@@ -117,6 +119,9 @@ class Session:
         return list(self.robot.finish())
 
     def _command(self, text: str, cmd: Command, lang: str) -> Turn:
+        if cmd.object is None and cmd.task in planning.NEEDS_OBJECT and self.run is not None \
+                and self.run.args.get("object") not in (None, "button"):
+            cmd = replace(cmd, object=self.run.args["object"])        # "put it on the shelf"
         prev_steps = self._close_window(lang)
         tdef = self.library.task(cmd.task)
         args = planning.task_args(cmd, tdef.place)

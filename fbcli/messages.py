@@ -2,8 +2,8 @@
 from __future__ import annotations
 
 MESSAGES: dict[str, tuple[str, str]] = {
-    "started": ("{task} the {obj}: holding it at the {place} — correct me, or say OK.",
-                "{task} {obj_es}: lo sostengo en {place_es}; corrígeme o di vale."),
+    "started": ("Holding the {obj} at the {place_en} — correct me, or say OK.",
+                "Sostengo {obj_es} en {place_es}; corrígeme o di vale."),
     "started_noplace": ("{task}: done — correct me, or say OK.",
                         "{task}: hecho; corrígeme o di vale."),
     "pressed": ("Pressed the button with {force:.1f} N — correct me, or say OK.",
@@ -61,7 +61,8 @@ TASK_WORDS = {
 }
 OBJECTS_ES = {"screwdriver": "el destornillador", "wrench": "la llave inglesa", "hammer": "el martillo",
               "pliers": "los alicates", "cube": "el cubo", "button": "el botón"}
-PLACES_ES = {"shelf": "la estantería", "table": "la mesa", "box": "la caja", "operator": "tu mano"}
+PLACES_ES = {"shelf": "la estantería", "table": "la mesa", "box": "la caja", "operator": "el punto de entrega"}
+PLACES_EN = {"operator": "hand-over point"}
 FAMILY_ES = {"fuzzy": "difuso", "beta": "beta"}
 
 
@@ -70,4 +71,5 @@ def say(key: str, lang: str, **fields) -> str:
     en, es = MESSAGES[key]
     fields.setdefault("obj_es", OBJECTS_ES.get(fields.get("obj", ""), fields.get("obj", "")))
     fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))
+    fields.setdefault("place_en", PLACES_EN.get(fields.get("place", ""), fields.get("place", "")))
     return (es if lang == "es" else en).format(**fields)

@@ -40,11 +40,17 @@ def plot(curves: list[Curve], *, value: float | None = None, value_before: float
     top = max((float(h.max()) for h, _ in cols), default=0.0) or 1.0
     grid = [[" "] * width for _ in range(height)]
     for heights, role in sorted(cols, key=lambda hc: hc[1] == "after"):   # 'after' drawn last, on top
-        for i, h in enumerate(heights):
-            if h <= 0:
+        rows = [None if h <= 0 else height - 1 - min(height - 1, int(round(h / top * (height - 1))))
+                for h in heights]
+        for i, row in enumerate(rows):
+            if row is None or row == height - 1:       # nothing, or too low to tell from the axis
                 continue
-            row = height - 1 - min(height - 1, int(round(h / top * (height - 1))))
-            grid[row][i] = sym[role]
+            # join to the neighbours so steep flanks stay continuous
+            nb = [r for r in (rows[i - 1] if i else None, rows[i + 1] if i + 1 < width else None)
+                  if r is not None]
+            low = max([row] + [min(height - 2, r - 1) for r in nb if r > row])
+            for r in range(row, low + 1):
+                grid[r][i] = sym[role]
     lines = []
     for r, row in enumerate(grid):
         label = f"{top:7.2f} {sym['tick']}" if r == 0 else f"{'':7} {sym['axis_v']}"

@@ -97,15 +97,18 @@ def render_turn(turn, style: Style = Style()) -> list[str]:
     changes = list(turn.changes)
     if not changes:
         return lines
-    sampled = [c for c in changes if c.event in ("sampled", "show")]
-    adapted = [c for c in changes if c.event not in ("sampled", "show")]
+    compact = len(changes) > 1
+    sampled = changes if compact else []
+    adapted = [] if compact else changes
     for c in changes:
         lines.append("  " + param_line(c, style))
     if sampled:
         w = max(20, (style.width - 2 - 18) // 2 - 2)
         blocks = []
         for c in sampled:
-            blocks.append([c.name] + _plot_change(c, style, w, 6))
+            head = c.name if c.before is None or c.event in ("sampled", "show") else \
+                f"{c.name} ({EVENT_WORD[c.event][1 if es else 0]})"
+            blocks.append([head] + _plot_change(c, style, w, 6))
         lines.extend(_side_by_side(blocks, w + 10))
     for c in adapted:
         w = min(60, style.width - 12)
