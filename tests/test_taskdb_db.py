@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import json
 import sqlite3
+import subprocess
+import sys
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -278,19 +280,36 @@ OPS = st.lists(st.tuples(st.sampled_from(["rec", "rec2", "undo", "reset", "tx_fa
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(ops=OPS)
-def test_learned_always_equals_the_replay_of_the_log(ops):
+def test_learned_always_equals_the_replay_and_a_reference_undo_stack(ops):
+    state: dict = {}                       # reference: (user, task, param) -> model
+    stacks: dict = {}                      # (user, task) -> batches not undone since the last reset
     with TaskDB.open(":memory:") as m:
         for op, user, task, param, v in ops:
-            if op == "rec":
-                m.record(user, task, KEY, param, "position", None, None, None, v, None, fz(v))
-            elif op == "rec2":
+            if op in ("rec", "rec2"):
+                params = [param] if op == "rec" else [param, "force"]
+                batch = []
                 with m.transaction():
-                    m.record(user, task, KEY, param, "approval", None, None, None, v, None, fz(v, 0.1))
-                    m.record(user, task, KEY, "force", "approval", None, None, None, v, None, fz(v, 0.1))
+                    for p in params:
+                        k = (user, task, p)
+                        batch.append((k, k in state, state.get(k)))
+                        state[k] = fz(v, 0.1 if op == "rec2" else 0.2)
+                        m.record(user, task, KEY, p, "position", None, None, None, v, None, state[k])
+                stacks.setdefault((user, task), []).append(batch)
             elif op == "undo":
-                m.undo(user, task)
+                undone = m.undo(user, task)
+                stack = stacks.get((user, task), [])
+                assert (undone is None) == (not stack)
+                for k, had, before in reversed(stack.pop() if stack else []):
+                    if had:
+                        state[k] = before
+                    else:
+                        del state[k]
             elif op == "reset":
-                m.reset(user, task)
+                gone = [k for k in state if k[:2] == (user, task)]
+                assert m.reset(user, task) == len(gone)
+                for k in gone:
+                    del state[k]
+                stacks[(user, task)] = []
             else:
                 try:
                     with m.transaction():
@@ -299,4 +318,14 @@ def test_learned_always_equals_the_replay_of_the_log(ops):
                 except KeyError:
                     pass
             for u in ("ana", "bob"):
-                assert m.replay(u) == m.parameters(u)
+                got = m.parameters(u)
+                assert got == m.replay(u)
+                assert got == {(k[1], KEY, k[2]): mod for k, mod in state.items() if k[0] == u}
+
+
+def test_taskdb_imports_nothing_heavy():
+    code = ("import sys, taskdb, fbcli.transfer\n"
+            "print(sorted(m for m in ('numpy', 'scipy', 'pybullet', 'prompt_toolkit', 'fbcli.params')"
+            " if m in sys.modules))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0 and r.stdout.strip() == "[]", r.stderr
