@@ -450,7 +450,8 @@ class TaskDB:
 
         Each reverted event gets an "undo" event (model_before = the model undone, model_after =
         the one restored, or None = back to defaults); repeated undo walks further back, never
-        past a reset or an import. Returns the first undo event, or None when nothing is left.
+        past a reset or an import. Returns the feedback event reverted (the latest of its batch:
+        its param, utterance, and value_before = the value to go back to), or None when nothing is left.
         """
         _text("The utterance", utterance, MAX_TEXT, optional=True)
         with self.transaction():
@@ -471,7 +472,6 @@ class TaskDB:
                 f"SELECT e.id, e.args_key, e.param, e.value_before, e.value_after, e.model_before, e.had_before"
                 f" {undoable} AND e.batch = ? ORDER BY e.id DESC",
                 (uid, task, boundary, *RESERVED_KINDS, last[0])).fetchall()
-            first = None
             for eid, akey, param, vb, va, mb, had in rows:
                 key = (task, akey, param)
                 cur = self._current(uid, key)
@@ -480,8 +480,7 @@ class TaskDB:
                                          None if cur is None else cur[0], restored, undoes=eid, session=session,
                                          had_before=cur is not None)
                 self._set_learned(uid, key, restored, vb, new)
-                first = first or new
-            return self._event(first)
+            return self._event(rows[0][0])
 
     def reset(self, user: User, task: str, *, utterance: str | None = None, session: int | None = None) -> int:
         """Delete the user's learned parameters of `task` (back to defaults), one "reset" event each.

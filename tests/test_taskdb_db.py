@@ -155,9 +155,12 @@ def test_undo_walks_back_and_is_an_event(db):
     fb(db, "ana", 0.6, 0.7)
     fb(db, "ana", 0.7, 0.65)
     fb(db, "bob", 0.5, 0.4)
-    u = db.undo("ana", "store", utterance="deshaz")
-    assert u.kind == "undo" and u.utterance == "deshaz"
+    r = db.undo("ana", "store", utterance="deshaz")
+    assert (r.kind, r.value_before, r.value_after) == ("position", 0.7, 0.65)     # the feedback reverted
+    u = db.history("ana", limit=1)[0]                                              # ... and its undo event
+    assert u.kind == "undo" and u.utterance == "deshaz" and u.undoes == r.id
     assert u.model_before == fz(0.65) and u.model_after == fz(0.7)
+    assert (u.value_before, u.value_after) == (0.65, 0.7)
     assert db.learned("ana", "store", KEY, "place.x") == fz(0.7)
     db.undo("ana", "store")
     assert db.learned("ana", "store", KEY, "place.x") == fz(0.6)
@@ -165,7 +168,8 @@ def test_undo_walks_back_and_is_an_event(db):
     db.undo("ana", "store")
     assert db.learned("ana", "store", KEY, "place.x") == fz(0.6)
     last = db.undo("ana", "store")                   # the first feedback: back to defaults
-    assert last.model_after is None
+    assert last.value_before == 0.5 and not last.had_before
+    assert db.history("ana", limit=1)[0].model_after is None
     assert db.learned("ana", "store", KEY, "place.x") is None
     assert db.undo("ana", "store") is None           # nothing left
     assert db.learned("bob", "store", KEY, "place.x") == fz(0.4)
@@ -178,8 +182,10 @@ def test_undo_reverts_one_feedback_of_several_parameters(db):
     with db.transaction():                            # "OK": every sampled parameter reinforced
         db.record("ana", "store", KEY, "place.x", "approval", "OK", None, 0.6, 0.6, None, fz(0.6, 0.1))
         db.record("ana", "store", KEY, "speed", "approval", "OK", None, 0.3, 0.3, None, fz(0.3, 0.1))
-    db.undo("ana", "store")
+    r = db.undo("ana", "store")
+    assert (r.kind, r.param) == ("approval", "speed")
     assert db.parameters("ana") == {("store", KEY, "place.x"): fz(0.6)}
+    assert [e.kind for e in db.history("ana", limit=2)] == ["undo", "undo"]
 
 
 def test_undo_is_per_task_and_stops_at_a_reset(db):
@@ -251,7 +257,7 @@ def test_hostile_names_utterances_and_arguments_go_through_bound_parameters(db, 
     (e,) = db.history(name)
     assert e.id == eid and e.user == name and e.utterance == name + " more to the left" and e.args_key == key
     assert set(db.users()) == {name, "ana"}
-    assert db.undo(name, "store").undoes == eid
+    assert db.undo(name, "store").id == eid
     assert db.learned(name, "store", key, "place.x") is None
     assert db.learned("ana", "store", KEY, "place.x") == fz(0.6)
     tables = {r[0] for r in db._conn.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
