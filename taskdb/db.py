@@ -76,12 +76,19 @@ class Event:
                 "uid": self.uid, "session": self.session, "had_before": self.had_before}
 
 
+_LABELS_ES = {"A user name": "El nombre de usuario", "The task arguments": "Los argumentos de la tarea",
+              "The task": "La tarea", "The parameter name": "El nombre del parámetro",
+              "The event kind": "El tipo de evento", "The utterance": "La frase"}
+
+
 def _text(where: str, v: Any, limit: int = MAX_NAME, optional: bool = False) -> str | None:
     if v is None and optional:
         return None
     if not isinstance(v, str) or (not optional and not v.strip()) or len(v) > limit or "\x00" in v:
-        raise TaskDBError(f"{where} must be a non-empty text of at most {limit} characters.",
-                          f"{where} debe ser un texto no vacío de como mucho {limit} caracteres.")
+        raise TaskDBError(f"{where} must be a{'' if optional else ' non-empty'} text of at most {limit} "
+                          "characters, without NUL.",
+                          f"{_LABELS_ES.get(where, where)} debe ser un texto{'' if optional else ' no vacío'} de "
+                          f"como mucho {limit} caracteres, sin NUL.")
     return v
 
 
