@@ -52,7 +52,7 @@ def test_parameters_per_task_in_the_interface_format():
     for tid, names in expected.items():
         assert set(lib.task(tid).params) == names, tid
     raw = _raw()
-    keys = {"family", "center", "dispersion", "world", "unit", "constants", "shrink", "floor"}
+    keys = {"family", "center", "dispersion", "world", "unit", "constants", "shrink", "floor", "domain"}
     for tid, t in raw["tasks"].items():
         for name, p in t["params"].items():
             assert keys <= set(p), (tid, name)
