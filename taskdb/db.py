@@ -179,6 +179,9 @@ class TaskDB:
             cls._check_file(conn, path)
             conn.execute(f"PRAGMA busy_timeout = {int(busy_timeout * 1000)}")
             if readonly:
+                if conn.execute("PRAGMA user_version").fetchone()[0] == 0:
+                    raise TaskDBError(f"There is no task database at {path} (the file is empty).",
+                                      f"No hay ninguna base de datos de tareas en {path} (el archivo está vacío).")
                 if conn.execute("PRAGMA user_version").fetchone()[0] != SCHEMA_VERSION:
                     raise TaskDBError(f"{path} is from an older fbcli and must be opened once for writing "
                                       "to be upgraded.",
