@@ -182,3 +182,12 @@ def test_messages_in_spanish_and_missing_things(run_fbcli, tmp_path):
     assert r.returncode == 2 and "No se puede leer" in r.stderr
     r = run_fbcli("export", "--user", "ana", "-o", str(tmp_path / "no" / "dir" / "x.json"))
     assert r.returncode == 2 and "Cannot write" in r.stderr
+
+
+def test_import_from_stdin(run_fbcli, tmp_path):
+    _teach(tmp_path / "taskdb.sqlite3")
+    text = run_fbcli("export", "--user", "bob").stdout
+    r = run_fbcli("import", "-", "--db", str(tmp_path / "b.sqlite3"), input=text)
+    assert r.returncode == 0 and "1 new events" in r.stdout, r.stderr
+    with TaskDB.open(str(tmp_path / "b.sqlite3")) as db:
+        assert db.parameters("bob") == {("store", KEY, "place.x"): fz(0.05)}
