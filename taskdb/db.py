@@ -76,12 +76,19 @@ class Event:
                 "uid": self.uid, "session": self.session, "had_before": self.had_before}
 
 
+_LABELS_ES = {"A user name": "El nombre de usuario", "The task arguments": "Los argumentos de la tarea",
+              "The task": "La tarea", "The parameter name": "El nombre del parámetro",
+              "The event kind": "El tipo de evento", "The utterance": "La frase"}
+
+
 def _text(where: str, v: Any, limit: int = MAX_NAME, optional: bool = False) -> str | None:
     if v is None and optional:
         return None
     if not isinstance(v, str) or (not optional and not v.strip()) or len(v) > limit or "\x00" in v:
-        raise TaskDBError(f"{where} must be a non-empty text of at most {limit} characters.",
-                          f"{where} debe ser un texto no vacío de como mucho {limit} caracteres.")
+        raise TaskDBError(f"{where} must be a{'' if optional else ' non-empty'} text of at most {limit} "
+                          "characters, without NUL.",
+                          f"{_LABELS_ES.get(where, where)} debe ser un texto{'' if optional else ' no vacío'} de "
+                          f"como mucho {limit} caracteres, sin NUL.")
     return v
 
 
@@ -172,6 +179,9 @@ class TaskDB:
             cls._check_file(conn, path)
             conn.execute(f"PRAGMA busy_timeout = {int(busy_timeout * 1000)}")
             if readonly:
+                if conn.execute("PRAGMA user_version").fetchone()[0] == 0:
+                    raise TaskDBError(f"There is no task database at {path} (the file is empty).",
+                                      f"No hay ninguna base de datos de tareas en {path} (el archivo está vacío).")
                 if conn.execute("PRAGMA user_version").fetchone()[0] != SCHEMA_VERSION:
                     raise TaskDBError(f"{path} is from an older fbcli and must be opened once for writing "
                                       "to be upgraded.",
@@ -450,7 +460,8 @@ class TaskDB:
 
         Each reverted event gets an "undo" event (model_before = the model undone, model_after =
         the one restored, or None = back to defaults); repeated undo walks further back, never
-        past a reset or an import. Returns the first undo event, or None when nothing is left.
+        past a reset or an import. Returns the feedback event reverted (the latest of its batch:
+        its param, utterance, and value_before = the value to go back to), or None when nothing is left.
         """
         _text("The utterance", utterance, MAX_TEXT, optional=True)
         with self.transaction():
@@ -471,7 +482,6 @@ class TaskDB:
                 f"SELECT e.id, e.args_key, e.param, e.value_before, e.value_after, e.model_before, e.had_before"
                 f" {undoable} AND e.batch = ? ORDER BY e.id DESC",
                 (uid, task, boundary, *RESERVED_KINDS, last[0])).fetchall()
-            first = None
             for eid, akey, param, vb, va, mb, had in rows:
                 key = (task, akey, param)
                 cur = self._current(uid, key)
@@ -480,8 +490,7 @@ class TaskDB:
                                          None if cur is None else cur[0], restored, undoes=eid, session=session,
                                          had_before=cur is not None)
                 self._set_learned(uid, key, restored, vb, new)
-                first = first or new
-            return self._event(first)
+            return self._event(rows[0][0])
 
     def reset(self, user: User, task: str, *, utterance: str | None = None, session: int | None = None) -> int:
         """Delete the user's learned parameters of `task` (back to defaults), one "reset" event each.

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import json
 import sqlite3
+import subprocess
+import sys
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -153,9 +155,12 @@ def test_undo_walks_back_and_is_an_event(db):
     fb(db, "ana", 0.6, 0.7)
     fb(db, "ana", 0.7, 0.65)
     fb(db, "bob", 0.5, 0.4)
-    u = db.undo("ana", "store", utterance="deshaz")
-    assert u.kind == "undo" and u.utterance == "deshaz"
+    r = db.undo("ana", "store", utterance="deshaz")
+    assert (r.kind, r.value_before, r.value_after) == ("position", 0.7, 0.65)     # the feedback reverted
+    u = db.history("ana", limit=1)[0]                                              # ... and its undo event
+    assert u.kind == "undo" and u.utterance == "deshaz" and u.undoes == r.id
     assert u.model_before == fz(0.65) and u.model_after == fz(0.7)
+    assert (u.value_before, u.value_after) == (0.65, 0.7)
     assert db.learned("ana", "store", KEY, "place.x") == fz(0.7)
     db.undo("ana", "store")
     assert db.learned("ana", "store", KEY, "place.x") == fz(0.6)
@@ -163,7 +168,8 @@ def test_undo_walks_back_and_is_an_event(db):
     db.undo("ana", "store")
     assert db.learned("ana", "store", KEY, "place.x") == fz(0.6)
     last = db.undo("ana", "store")                   # the first feedback: back to defaults
-    assert last.model_after is None
+    assert last.value_before == 0.5 and not last.had_before
+    assert db.history("ana", limit=1)[0].model_after is None
     assert db.learned("ana", "store", KEY, "place.x") is None
     assert db.undo("ana", "store") is None           # nothing left
     assert db.learned("bob", "store", KEY, "place.x") == fz(0.4)
@@ -176,8 +182,10 @@ def test_undo_reverts_one_feedback_of_several_parameters(db):
     with db.transaction():                            # "OK": every sampled parameter reinforced
         db.record("ana", "store", KEY, "place.x", "approval", "OK", None, 0.6, 0.6, None, fz(0.6, 0.1))
         db.record("ana", "store", KEY, "speed", "approval", "OK", None, 0.3, 0.3, None, fz(0.3, 0.1))
-    db.undo("ana", "store")
+    r = db.undo("ana", "store")
+    assert (r.kind, r.param) == ("approval", "speed")
     assert db.parameters("ana") == {("store", KEY, "place.x"): fz(0.6)}
+    assert [e.kind for e in db.history("ana", limit=2)] == ["undo", "undo"]
 
 
 def test_undo_is_per_task_and_stops_at_a_reset(db):
@@ -249,7 +257,7 @@ def test_hostile_names_utterances_and_arguments_go_through_bound_parameters(db, 
     (e,) = db.history(name)
     assert e.id == eid and e.user == name and e.utterance == name + " more to the left" and e.args_key == key
     assert set(db.users()) == {name, "ana"}
-    assert db.undo(name, "store").undoes == eid
+    assert db.undo(name, "store").id == eid
     assert db.learned(name, "store", key, "place.x") is None
     assert db.learned("ana", "store", KEY, "place.x") == fz(0.6)
     tables = {r[0] for r in db._conn.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
@@ -278,19 +286,36 @@ OPS = st.lists(st.tuples(st.sampled_from(["rec", "rec2", "undo", "reset", "tx_fa
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(ops=OPS)
-def test_learned_always_equals_the_replay_of_the_log(ops):
+def test_learned_always_equals_the_replay_and_a_reference_undo_stack(ops):
+    state: dict = {}                       # reference: (user, task, param) -> model
+    stacks: dict = {}                      # (user, task) -> batches not undone since the last reset
     with TaskDB.open(":memory:") as m:
         for op, user, task, param, v in ops:
-            if op == "rec":
-                m.record(user, task, KEY, param, "position", None, None, None, v, None, fz(v))
-            elif op == "rec2":
+            if op in ("rec", "rec2"):
+                params = [param] if op == "rec" else [param, "force"]
+                batch = []
                 with m.transaction():
-                    m.record(user, task, KEY, param, "approval", None, None, None, v, None, fz(v, 0.1))
-                    m.record(user, task, KEY, "force", "approval", None, None, None, v, None, fz(v, 0.1))
+                    for p in params:
+                        k = (user, task, p)
+                        batch.append((k, k in state, state.get(k)))
+                        state[k] = fz(v, 0.1 if op == "rec2" else 0.2)
+                        m.record(user, task, KEY, p, "position", None, None, None, v, None, state[k])
+                stacks.setdefault((user, task), []).append(batch)
             elif op == "undo":
-                m.undo(user, task)
+                undone = m.undo(user, task)
+                stack = stacks.get((user, task), [])
+                assert (undone is None) == (not stack)
+                for k, had, before in reversed(stack.pop() if stack else []):
+                    if had:
+                        state[k] = before
+                    else:
+                        del state[k]
             elif op == "reset":
-                m.reset(user, task)
+                gone = [k for k in state if k[:2] == (user, task)]
+                assert m.reset(user, task) == len(gone)
+                for k in gone:
+                    del state[k]
+                stacks[(user, task)] = []
             else:
                 try:
                     with m.transaction():
@@ -299,4 +324,14 @@ def test_learned_always_equals_the_replay_of_the_log(ops):
                 except KeyError:
                     pass
             for u in ("ana", "bob"):
-                assert m.replay(u) == m.parameters(u)
+                got = m.parameters(u)
+                assert got == m.replay(u)
+                assert got == {(k[1], KEY, k[2]): mod for k, mod in state.items() if k[0] == u}
+
+
+def test_taskdb_imports_nothing_heavy():
+    code = ("import sys, taskdb, fbcli.transfer\n"
+            "print(sorted(m for m in ('numpy', 'scipy', 'pybullet', 'prompt_toolkit', 'fbcli.params')"
+            " if m in sys.modules))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0 and r.stdout.strip() == "[]", r.stderr
