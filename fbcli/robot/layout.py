@@ -83,7 +83,7 @@ OBJECTS: dict[str, ObjectSpec] = {o.name: o for o in (
     ObjectSpec("screwdriver", (Part((0.026, 0.20, 0.026)),), 0.10, (-0.45, 0.02)),
     ObjectSpec("wrench", (Part((0.030, 0.20, 0.012)),), 0.15, (-0.38, 0.02)),
     ObjectSpec("pliers", (Part((0.036, 0.18, 0.016)),), 0.20, (-0.31, 0.02)),
-    ObjectSpec("cube", (Part((0.040, 0.040, 0.040)),), 0.06, (-0.30, 0.22)),
+    ObjectSpec("cube", (Part((0.040, 0.040, 0.040)),), 0.17, (-0.30, 0.22)),     # aluminium
     # handle 0.25 m with a 0.10 m wide head at its near end; frame at the centre of mass
     ObjectSpec("hammer", (Part((0.030, 0.25, 0.028), (0.0, 0.045, 0.0)),
                           Part((0.100, 0.032, 0.028), (0.0, -0.096, 0.0))), 0.45, (-0.20, -0.02)),

@@ -2,7 +2,7 @@
 
 Every simulated step goes through `Motion.step`, so time, the trajectory trace and the
 button's spring are kept in one place. Moves follow straight Cartesian segments: IK at
-waypoints 2 cm apart (warm-started from the previous one), joint targets interpolated
+waypoints 4 cm apart (warm-started from the previous one), joint targets interpolated
 in time under a smooth (cubic) time scaling whose duration makes the fastest joint reach
 `speed` x its velocity limit.
 """
@@ -17,8 +17,9 @@ from fbcli.robot import arm, layout
 from fbcli.robot.ik import Kinematics
 
 DT = 1.0 / 240.0
-WAYPOINT = 0.02           # m between IK waypoints
-TRACE_EVERY = 4           # steps between trace samples
+WAYPOINT = 0.04           # m between IK waypoints
+TRACE_EVERY = 8           # steps between trace samples
+CONTROL_EVERY = 2         # steps between joint-target updates along a trajectory
 PEAK_RATE = 1.5           # peak / mean rate of the cubic time scaling s = 3u^2 - 2u^3
 PRESS_SPEED = 0.10        # m/s descent during PRESS at speed 1.0
 DOWN = (1.0, 0.0, 0.0, 0.0)   # TCP z pointing down, fingers closing along world x
@@ -44,6 +45,29 @@ def slerp(q0, q1, u: float) -> tuple[float, ...]:
     return tuple(r / np.linalg.norm(r))
 
 
+R_CLEAR = 0.42             # m: keep the TCP this far from the base axis when travelling
+
+
+def _around_base(a, b) -> list[tuple[float, float]]:
+    """Via points (x, y) from a to b that keep R_CLEAR from the arm's base axis: an arc in
+    polar coordinates about the base when the straight line would come closer; else none."""
+    bx, by = layout.ROBOT_BASE[:2]
+    a, b, c = np.array(a, float), np.array(b, float), np.array((bx, by))
+    d = b - a
+    u = float(np.clip(np.dot(c - a, d) / max(float(d @ d), 1e-12), 0.0, 1.0))
+    if float(np.linalg.norm(a + u * d - c)) >= R_CLEAR:
+        return []
+    ra, rb = max(float(np.linalg.norm(a - c)), R_CLEAR), max(float(np.linalg.norm(b - c)), R_CLEAR)
+    ta, tb = math.atan2(*(a - c)[::-1]), math.atan2(*(b - c)[::-1])
+    dt = (tb - ta + math.pi) % (2 * math.pi) - math.pi
+    n = max(2, math.ceil(abs(dt) / 0.25))
+    out = []
+    for k in range(1, n):
+        t, r = ta + dt * k / n, max(ra + (rb - ra) * k / n, R_CLEAR)
+        out.append((bx + r * math.cos(t), by + r * math.sin(t)))
+    return out
+
+
 class Motion:
     """Owns the arm's joint commands and the simulated clock of one scene."""
 
@@ -55,6 +79,7 @@ class Motion:
         self.q_cmd = np.array(q0, dtype=float)
         self.orn = DOWN
         self.spring = False
+        self.watch = None         # called every TRACE_EVERY steps (the grasp monitor)
         for j, v in zip(arm.ARM, q0):
             p.resetJointState(robot, j, float(v))
         for f in arm.FINGERS:
@@ -88,6 +113,8 @@ class Motion:
             self.time += DT
             if self.steps % TRACE_EVERY == 0:
                 self.trace.append((self.time, self.joints()))
+                if self.watch is not None:
+                    self.watch()
 
     def joints(self) -> tuple[float, ...]:
         return tuple(s[0] for s in self.p.getJointStates(self.robot, arm.ARM))
@@ -130,7 +157,7 @@ class Motion:
         return qs
 
     # -- execution -------------------------------------------------------------
-    def run(self, qs: list[np.ndarray], speed: float, watch=None) -> float:
+    def run(self, qs: list[np.ndarray], speed: float) -> float:
         """Follow joint waypoints at `speed` (fraction of the velocity limits); returns sim seconds."""
         t0 = self.time
         qs_a = np.array(qs)
@@ -139,16 +166,14 @@ class Motion:
             rate = np.max(np.abs(np.diff(qs_a, axis=0)) / (speed * np.array(arm.VELOCITY)))
             duration = max(PEAK_RATE * n * float(rate), 4 * DT)
             steps = max(1, math.ceil(duration / DT))
-            for i in range(1, steps + 1):
-                u = i / steps
+            for i in range(CONTROL_EVERY, steps + CONTROL_EVERY, CONTROL_EVERY):
+                u = min(i / steps, 1.0)
                 s = 3 * u * u - 2 * u ** 3
                 x = s * n
                 k = min(int(x), n - 1)
                 q = qs_a[k] + (qs_a[k + 1] - qs_a[k]) * (x - k)
                 self._command(q)
-                self.step()
-                if watch is not None:
-                    watch()
+                self.step(CONTROL_EVERY)
             self.q_cmd = qs_a[-1].copy()
         self._command(self.q_cmd)
         self.settle_arm()
@@ -161,33 +186,39 @@ class Motion:
                 return
             self.step()
 
-    def move_line(self, p1, speed: float, orn=None, watch=None) -> float:
+    def move_line(self, p1, speed: float, orn=None) -> float:
         orn = self.orn if orn is None else orn
         qs = self.line(self.q_cmd, p1, orn)
         self.orn = orn
-        return self.run(qs, speed, watch)
+        return self.run(qs, speed)
 
     def plan_from_above(self, target, orn) -> list[list[np.ndarray]]:
-        """Segments up to travel height, across, and straight down onto `target`."""
+        """Segments up to travel height, across (around the arm's base when a straight line
+        would pass through the dead zone near it), and straight down onto `target`."""
         p0, orn0 = self.kin.fk(self.q_cmd)
         z_travel = max(layout.TRAVEL_Z, target[2] + layout.APPROACH_CLEARANCE)
-        segs, q = [], self.q_cmd
+        z_across = max(z_travel, p0[2]) if p0[2] < z_travel + 0.05 else p0[2]
         pts = []
         if p0[2] < z_travel - 1e-3:
             pts.append(((p0[0], p0[1], z_travel), orn0))
-        pts.append(((target[0], target[1], max(z_travel, p0[2]) if p0[2] < z_travel + 0.05 else p0[2]), orn))
+        start = pts[-1][0] if pts else p0
+        via = _around_base(start[:2], target[:2])
+        for k, (x, y) in enumerate(via, 1):
+            u = k / (len(via) + 1)
+            pts.append(((x, y, start[2] + (z_across - start[2]) * u), slerp(orn0, orn, u)))
+        pts.append(((target[0], target[1], z_across), orn))
         pts.append((tuple(target), orn))
-        cur, cur_o = p0, orn0
+        segs, q, cur, cur_o = [], self.q_cmd, p0, orn0
         for pt, o in pts:
             seg = self.line(q, pt, o, cur, cur_o)
             segs.append(seg)
             q, cur, cur_o = seg[-1], pt, o
         return segs
 
-    def move_from_above(self, target, speed: float, orn=None, watch=None) -> float:
+    def move_from_above(self, target, speed: float, orn=None) -> float:
         orn = self.orn if orn is None else orn
         segs = self.plan_from_above(target, orn)
-        t = sum(self.run(seg, speed, watch) for seg in segs)
+        t = sum(self.run(seg, speed) for seg in segs)
         self.orn = orn
         return t
 
@@ -199,7 +230,12 @@ class Motion:
         return t
 
     def open(self, max_s: float = 0.6) -> float:
+        """Open the fingers: first relax the squeeze where they are (no kick), then open."""
         t0 = self.time
+        for f, q in zip(arm.FINGERS, self.finger_positions()):
+            self.p.setJointMotorControl2(self.robot, f, self.p.POSITION_CONTROL, targetPosition=q,
+                                         force=2.0, maxVelocity=0.05)
+        self.step(8)
         self.fingers(0.0, 40.0)
         for _ in range(int(max_s / DT)):
             self.step()

@@ -22,6 +22,8 @@ from fbcli.robot.result import StepResult
 DEFAULTS = {"speed": 0.5, "force": 10.0}
 SPEED_RANGE = (0.01, 1.0)          # fraction of the joints' velocity limits
 FORCE_RANGE = (0.5, 60.0)          # N
+GRIP_MAX = 15.0                    # N: the gripper's rated squeeze (above it small tools twist out)
+HOLD_SAFETY = 3.0                  # squeeze >= 3 x what friction needs to carry the object's weight
 ABOVE_CLEARANCE = 0.03             # fingertips this far above an item after MOVE above(item)
 _REGRASP = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE place(place.x, place.y, place.z) speed")
 
@@ -60,6 +62,9 @@ class Robot:
         self._held: str | None = None
         self._grip = np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])   # TCP - object's bottom centre
         self._force: float | None = None
+        self._constraint: int | None = None      # the fixed-constraint fallback, when friction failed
+        self._grasp_rel = None
+        self.friction_failures = 0
 
     # -- queries ---------------------------------------------------------------
     @property
@@ -197,6 +202,10 @@ class Robot:
         m, text = self.motion, s.to_text()
         if s.op is Op.OPEN:
             held = self._held
+            m.watch = None
+            if self._constraint is not None:
+                self.p.removeConstraint(self._constraint)
+                self._constraint = None
             dt = m.open()
             if held is not None:
                 self._held = None
@@ -207,8 +216,8 @@ class Robot:
         if s.op is Op.CLOSE:
             obj = self._args.get("object")
             body = self.scene.objects.get(obj) if obj else None
-            dt, touching = m.close(self._num(s.arg("force")), (lambda: self._touching(obj)) if body is not None
-                                   else (lambda: False))
+            dt, touching = m.close(self._squeeze(obj, self._num(s.arg("force"))),
+                                   (lambda: self._touching(obj)) if body is not None else (lambda: False))
             if body is None:
                 return self._result(text, True, dt)
             if not touching:
@@ -216,6 +225,8 @@ class Robot:
             self._held = obj
             tcp = np.array(m.tcp_pose()[:3])
             self._grip = tcp - self._bottom(obj)
+            self._grasp_rel = self._relative(obj)
+            m.watch = self._watch_grasp
             return self._result(text, True, dt)
         if s.op is Op.MOVE:
             pos, orn = self._target(s)
@@ -248,12 +259,48 @@ class Robot:
         for _ in range(3):
             self.motion.step(12)
             err = self._bottom(self._held) - want
-            if float(np.max(np.abs(err))) < 5e-4:
-                break
+            if float(np.max(np.abs(err))) < 5e-4 or float(np.max(np.abs(err))) > 0.03:
+                break       # there, or not in the grip as grasped (then the step reports the slip)
             tcp = np.array(self.motion.commanded_tcp()) - err
             self.motion.move_line(tuple(tcp), 0.2)
         self._grip = np.array(self.motion.tcp_pose()[:3]) - self._bottom(self._held)
         return self.motion.time - t0
+
+    def _relative(self, obj: str):
+        """The object's pose in the TCP frame."""
+        p = self.p
+        tcp = p.getLinkState(self.scene.robot, arm.TCP_LINK, computeForwardKinematics=True)
+        inv = p.invertTransform(tcp[4], tcp[5])
+        pos, orn = p.getBasePositionAndOrientation(self.scene.objects[obj])
+        return p.multiplyTransforms(inv[0], inv[1], pos, orn)
+
+    def _watch_grasp(self) -> None:
+        """Friction grasp monitor: if the held object shifts (> 3 mm) or turns (> 0.05 rad) in
+        the fingers, friction has proved unstable, and a fixed constraint is made where the
+        object is now, with both fingers still touching it (nothing is moved to make it)."""
+        if self._held is None or self._constraint is not None or self._grasp_rel is None:
+            return
+        (p1, o1), (p0, o0) = self._relative(self._held), self._grasp_rel
+        turn = 2.0 * math.acos(min(1.0, abs(sum(a * b for a, b in zip(o0, o1)))))
+        if math.dist(p1, p0) < 0.003 and turn < 0.05:
+            return
+        if not self._touching(self._held):
+            return
+        self._constraint = self.p.createConstraint(
+            self.scene.robot, arm.TCP_LINK, self.scene.objects[self._held], -1, self.p.JOINT_FIXED,
+            (0, 0, 0), p1, (0, 0, 0), o1)
+        self.p.changeConstraint(self._constraint, maxForce=200.0)
+        self.friction_failures += 1
+
+    @staticmethod
+    def _squeeze(obj: str | None, force: float) -> float:
+        """Finger force for CLOSE: the force parameter, limited to the gripper's rated squeeze
+        (GRIP_MAX), and never less than friction needs to hold the object's weight with a
+        safety factor (a gripper controller's holding floor)."""
+        if obj not in layout.OBJECTS:
+            return min(force, GRIP_MAX)
+        mu = scene.FRICTION_FINGER * scene.FRICTION_OBJECT
+        return max(min(force, GRIP_MAX), HOLD_SAFETY * layout.OBJECTS[obj].mass * 9.81 / (2.0 * mu))
 
     def _after_move(self, text: str, dt: float) -> StepResult:
         if self._held is not None and not self._touching(self._held):
