@@ -40,13 +40,13 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("utterances", nargs="*", help="utterances (default: one a line from stdin)")
 
     ep = sub.add_parser("export", help="JSON of a user's learned parameters and events")
-    ep.add_argument("--user", required=True)
-    ep.add_argument("--db", default=None)
+    ep.add_argument("--user", default=argparse.SUPPRESS, help="whose parameters (required)")
+    ep.add_argument("--db", default=argparse.SUPPRESS)
     ep.add_argument("-o", "--output", default="-", help="file to write (default: stdout)")
 
     ip = sub.add_parser("import", help="read back a file written by export")
     ip.add_argument("file")
-    ip.add_argument("--db", default=None)
+    ip.add_argument("--db", default=argparse.SUPPRESS)
 
     lp = sub.add_parser("listen", help="recognise and parse speech from WAV files (extra 'voice')")
     lp.add_argument("--wav", nargs="+", required=True, metavar="FILE")
@@ -56,7 +56,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.command == "export" and not args.user:
+        parser.error("export needs --user NAME")
     try:
         if args.command == "parse":
             from fbcli import parse_cmd

@@ -10,7 +10,7 @@ from typing import Any, Callable
 from fbcli import planning
 from fbcli.errors import DialogueError, FbcliError, ParseError, RobotError
 from fbcli.language.intent import Command, Correction, Meta
-from fbcli.messages import FAMILY_ES, TASK_WORDS, say
+from fbcli.messages import FAMILY_ES, say
 from fbcli.turn import ParamChange, Turn
 
 POSITION_PARAM = {"x": "place.x", "y": "place.y", "z": "place.z"}
@@ -156,10 +156,9 @@ class Session:
             return say("home", lang)
         if run.task == "press":
             return say("pressed", lang, force=force or 0.0)
-        verb = TASK_WORDS[run.task][1 if lang == "es" else 0]
         if run.args.get("place"):
-            return say("started", lang, task=verb, obj=run.args["object"], place=run.args["place"])
-        return say("started_noplace", lang, task=verb)
+            return say("started", lang, obj=run.args["object"], place=run.args["place"])
+        return say("picked", lang, obj=run.args["object"])
 
     def _plan(self, task: str, tdef, args: dict[str, Any]) -> planning.TaskRun:
         from fbcli.params import model_from_dict, sample
@@ -292,17 +291,19 @@ class Session:
         if run is None or run.phase != "window":
             return self._turn(text, lang, say("approved_nothing", lang), intent=intent)
         changes = []
-        for name in list(run.values):
-            spec, model, value = run.specs[name], run.models[name], run.values[name]
-            upd = self._persist(name, "approval", text, intent, value,
-                                lambda m, s=spec, v=value: approve(m, s, v, rules=self.rules))
-            run.models[name], run.values[name] = upd.model, upd.value
-            changes.append(ParamChange(name, spec, upd.model, upd.value, "approval", before=model,
-                                       value_before=value, delta=upd.delta))
+        with self.db.transaction():          # one feedback: one undo takes it all back
+            for name in list(run.values):
+                spec, model, value = run.specs[name], run.models[name], run.values[name]
+                upd = self._persist(name, "approval", text, intent, value,
+                                    lambda m, s=spec, v=value: approve(m, s, v, rules=self.rules))
+                run.models[name], run.values[name] = upd.model, upd.value
+                changes.append(ParamChange(name, spec, upd.model, upd.value, "approval", before=model,
+                                           value_before=value, delta=upd.delta))
         steps = list(self.robot.finish())
         run.phase = "done"
         self.last_correction = None
-        return self._turn(text, lang, say("approved", lang), intent=intent, changes=tuple(changes),
+        msg = say("approved", lang) + (" " + say("let_go", lang) if run.args.get("place") else "")
+        return self._turn(text, lang, msg, intent=intent, changes=tuple(changes),
                           steps=tuple(steps), robot_state=self._robot_state())
 
     # ------------------------------------------------------------------ meta
@@ -349,47 +350,59 @@ class Session:
         return self._turn(text, lang, say("set_user", lang, user=name), intent=m, steps=tuple(steps))
 
     def _use_model(self, text: str, m: Meta, lang: str) -> Turn:
-        from fbcli.params import convert
+        """New parameters use `family`; this task's parameters are converted (centre = mean, eq. 3-4)."""
         family = m.arg if m.arg in ("fuzzy", "beta") else "fuzzy"
         self.family = family
         changes = []
         if self.run is not None:
-            for name in list(self.run.models):
-                old = self.run.models[name]
-                if (old.kind == "beta") == (family == "beta"):
-                    continue
-                value = self.run.values[name]
-                upd = self._persist(name, "convert", text, m, value, lambda mm: _Converted(convert(mm, family), value))
-                self.run.models[name] = upd.model
-                changes.append(ParamChange(name, self.run.specs[name], upd.model, value, "convert", before=old,
-                                           value_before=value))
+            with self.db.transaction():
+                changes = self._convert_all(text, m, family)
         msg = say("use_model", lang, family=family, family_es=FAMILY_ES[family], n=len(changes))
         return self._turn(text, lang, msg, intent=m, changes=tuple(changes))
 
+    def _convert_all(self, text: str, m: Meta, family: str) -> list[ParamChange]:
+        from fbcli.params import convert
+        changes = []
+        for name in list(self.run.models):
+            old = self.run.models[name]
+            if (old.kind == "beta") == (family == "beta"):
+                continue
+            value = self.run.values[name]
+            upd = self._persist(name, "convert", text, m, value,
+                                lambda mm, v=value: _Converted(convert(mm, family), v))
+            self.run.models[name] = upd.model
+            changes.append(ParamChange(name, self.run.specs[name], upd.model, value, "convert", before=old,
+                                       value_before=value))
+        return changes
+
     def _undo(self, text: str, m: Meta, lang: str) -> Turn:
+        """Revert the user's last feedback on this task (all parameters it changed) from the log."""
         from fbcli.params import model_from_dict
         run = self.run
-        ev = self.db.undo(self.user, run.task)
+        ev = self.db.undo(self.user, run.task, utterance=text)
         if ev is None:
             return self._turn(text, lang, say("nothing_to_undo", lang), ok=False, intent=m)
-        name = ev.param
-        if name not in run.specs:
-            return self._turn(text, lang, say("nothing_to_undo", lang), ok=False, intent=m)
-        stored = self.db.learned(self.user, run.task, run.args_key, name)
-        model = model_from_dict(stored) if stored is not None else self._default_model(name)
-        before, value_before = run.models[name], run.values[name]
-        run.models[name] = model
-        steps: list = []
-        if ev.value_before is not None and ev.args_key == run.args_key:
-            run.values[name] = float(ev.value_before)
-            if name.startswith("place.") and self._robot is not None:
+        changes, steps = [], []
+        old_values = dict(run.values)
+        if ev.args_key == run.args_key and ev.param in run.values and ev.value_before is not None \
+                and ev.kind in ("position", "accuracy"):
+            run.values[ev.param] = float(ev.value_before)
+        for name in run.models:
+            stored = self.db.learned(self.user, run.task, run.args_key, name)
+            model = model_from_dict(stored) if stored is not None else self._default_model(name)
+            if model.to_dict() != run.models[name].to_dict() or run.values[name] != old_values[name]:
+                changes.append(ParamChange(name, run.specs[name], model, run.values[name], "undo",
+                                           before=run.models[name], value_before=old_values[name]))
+                run.models[name] = model
+        if self._robot is not None and run.values != old_values:
+            if ev.param.startswith("place.") and run.phase == "window":
                 steps = list(self.robot.replace(run.robot_values()))
-            elif self._robot is not None:
+            else:
                 self.robot.set_values(run.robot_values())
-        change = ParamChange(name, run.specs[name], model, run.values[name], "undo", before=before,
-                             value_before=value_before)
-        msg = say("undone", lang, param=name, center=model.center, dispersion=model.dispersion)
-        return self._turn(text, lang, msg, intent=m, changes=(change,), steps=tuple(steps))
+        self.last_correction = None
+        shown = changes[0].after if changes else run.models.get(ev.param)
+        msg = say("undone", lang, param=ev.param, center=shown.center, dispersion=shown.dispersion)
+        return self._turn(text, lang, msg, intent=m, changes=tuple(changes), steps=tuple(steps))
 
     def _reset(self, text: str, m: Meta, lang: str) -> Turn:
         run = self.run

@@ -4,8 +4,7 @@ from __future__ import annotations
 MESSAGES: dict[str, tuple[str, str]] = {
     "started": ("Holding the {obj} at the {place_en} — correct me, or say OK.",
                 "Sostengo {obj_es} en {place_es}; corrígeme o di vale."),
-    "started_noplace": ("{task}: done — correct me, or say OK.",
-                        "{task}: hecho; corrígeme o di vale."),
+    "picked": ("Holding up the {obj} — correct me, or say OK.", "Sostengo {obj_es} en alto; corrígeme o di vale."),
     "pressed": ("Pressed the button with {force:.1f} N — correct me, or say OK.",
                 "He pulsado el botón con {force:.1f} N; corrígeme o di vale."),
     "home": ("Back at the rest pose.", "De vuelta en la posición inicial."),
@@ -17,8 +16,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
                 "Ese es el borde de {place_es}: me he detenido ahí."),
     "accuracy": ("{param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
                  "{param} ahora {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
-    "approved": ("Good — I will remember that. Let go and moved away.",
-                 "Bien, lo recordaré. Lo he soltado y me he apartado."),
+    "approved": ("Good — I will remember that.", "Bien, lo recordaré."),
+    "let_go": ("Let go and moved away.", "Lo he soltado y me he apartado."),
     "approved_nothing": ("Fine. There is nothing waiting for approval.",
                          "Bien. No hay nada pendiente de aprobar."),
     "finished_prev": ("(Let go of the {obj} without learning from it.)",
@@ -55,10 +54,6 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "amount_unit": ("'{unit}' does not fit {param}; use {units}.", "«{unit}» no vale para {param}; usa {units}."),
 }
 
-TASK_WORDS = {
-    "store": ("Put", "Coloco"), "pick": ("Picked up", "He cogido"), "give": ("Here is", "Aquí tienes"),
-    "press": ("Pressed", "He pulsado"), "home": ("Home", "A casa"),
-}
 OBJECTS_ES = {"screwdriver": "el destornillador", "wrench": "la llave inglesa", "hammer": "el martillo",
               "pliers": "los alicates", "cube": "el cubo", "button": "el botón"}
 PLACES_ES = {"shelf": "la estantería", "table": "la mesa", "box": "la caja", "operator": "el punto de entrega"}
