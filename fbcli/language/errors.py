@@ -1,0 +1,56 @@
+"""The language layer's error: how far an utterance was understood, what could follow, a did-you-mean."""
+from __future__ import annotations
+
+from fbcli.errors import ParseError as _BaseParseError
+
+MAX_SHOWN = 12
+
+
+class ParseError(_BaseParseError):
+    """An utterance outside the grammar (or too long, or empty).
+
+    `understood`: the words parsed before the problem; `word`: the word not understood ("" when
+    the utterance stops too early); `expected`: words that could come next; `suggestion`: a
+    corrected utterance that does parse, or None; `lang`: the utterance's language.
+    """
+
+    def __init__(self, message_en: str, message_es: str, *, understood: str = "", word: str = "",
+                 expected: list[str] | None = None, suggestion: str | None = None, lang: str = "en"):
+        super().__init__(message_en, message_es)
+        self.understood = understood
+        self.word = word
+        self.expected = list(expected or [])
+        self.suggestion = suggestion
+        self.lang = lang
+
+    def __str__(self) -> str:
+        return self.message(self.lang)
+
+    @classmethod
+    def not_understood(cls, understood: str, word: str, expected: list[str], suggestion: str | None,
+                       lang: str) -> "ParseError":
+        shown = ", ".join(expected[:MAX_SHOWN]) + (", …" if len(expected) > MAX_SHOWN else "")
+        if not word:
+            en = f"I understood '{understood}' but it stops there; after it I expect: {shown}"
+            es = f"Entendí '{understood}' pero ahí se acaba; después espero: {shown}"
+        elif not understood:
+            en = f"I did not understand '{word}'; I expect one of: {shown}"
+            es = f"No entendí '{word}'; espero una de: {shown}"
+        else:
+            en = f"I understood '{understood}' but not '{word}'; after it I expect: {shown}"
+            es = f"Entendí '{understood}' pero no '{word}'; después espero: {shown}"
+        if suggestion:
+            en += f". Did you mean '{suggestion}'?"
+            es += f". ¿Quisiste decir '{suggestion}'?"
+        return cls(en, es, understood=understood, word=word, expected=expected, suggestion=suggestion,
+                   lang=lang)
+
+    @classmethod
+    def too_long(cls, length: int, limit: int, lang: str = "en") -> "ParseError":
+        return cls(f"That is {length} characters long; I only parse utterances of up to {limit}.",
+                   f"Eso tiene {length} caracteres; solo analizo frases de hasta {limit}.", lang=lang)
+
+    @classmethod
+    def empty(cls) -> "ParseError":
+        return cls("There is nothing to parse: say a command, a correction or 'help'.",
+                   "No hay nada que analizar: di una orden, una corrección o 'ayuda'.")

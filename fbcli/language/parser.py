@@ -1,0 +1,151 @@
+"""Parser: text -> Intent with the one grammar; explains what it could not parse."""
+from __future__ import annotations
+
+import difflib
+import re
+from dataclasses import replace
+
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
+
+from fbcli.language import grammar
+from fbcli.language.build import IntentBuilder
+from fbcli.language.errors import ParseError
+from fbcli.language.intent import Intent
+from fbcli.language.normalise import MAX_CHARS, collapse, normalise
+from fbcli.language.vocab import FILLERS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
+
+_WORD_CHAR = re.compile(r"\w")
+_MAX_FIXES = 3
+
+
+class _Glued(Exception):
+    """A word token that does not end at a word boundary ("a" matched at the start of "ala")."""
+
+    def __init__(self, pos: int):
+        self.pos = pos
+
+
+class Parser:
+    """The bilingual grammar, loaded once; `parse` is pure and safe to call again and again."""
+
+    def __init__(self, *, cache_dir: str | None = None, use_cache: bool = True, strict: bool = False):
+        self._lark = grammar.build(IntentBuilder(), cache_dir=cache_dir, strict=strict, use_cache=use_cache)
+        self._vocab = Vocabulary.from_terminals(self._lark.terminals)
+
+    # ------------------------------------------------------------------ parsing
+    def parse(self, text: str) -> Intent:
+        """The intent of `text`; raises ParseError (with understood/expected/suggestion) otherwise."""
+        if not isinstance(text, str):
+            raise ParseError("An utterance must be text.", "Una frase debe ser texto.")
+        if len(text) > MAX_CHARS:
+            raise ParseError.too_long(len(text), MAX_CHARS, self._vocab.guess_lang(text[:MAX_CHARS]))
+        norm = normalise(text)
+        if not norm.strip():
+            raise ParseError.empty()
+        try:
+            return self._parse(norm)
+        except (UnexpectedInput, _Glued) as e:
+            raise self._explain(norm, e) from None
+
+    def _parse(self, norm: str) -> Intent:
+        ip = self._lark.parse_interactive(norm)
+        en = es = 0
+        first = None
+        end = len(norm)
+        for tok in ip.iter_parse():
+            t = tok.type
+            if t[:3] == "EN_":
+                en += 1
+                first = first or "en"
+            elif t[:3] == "ES_":
+                es += 1
+                first = first or "es"
+            e = tok.end_pos
+            if e < end and t not in PLACEHOLDERS and _WORD_CHAR.match(norm, e):
+                raise _Glued(tok.start_pos)
+        intent = ip.feed_eof()
+        lang = decide_lang(en, es, first)
+        return intent if lang == "en" else replace(intent, lang=lang)
+
+    def _error_pos(self, norm: str, e: Exception) -> int:
+        if isinstance(e, _Glued):
+            return e.pos
+        if isinstance(e, UnexpectedToken) and e.token.type == "$END":
+            return len(norm)
+        if isinstance(e, UnexpectedCharacters):
+            return e.pos_in_stream
+        return e.token.start_pos if e.token.start_pos is not None else len(norm)
+
+    def _explain(self, norm: str, e: Exception, depth: int = 0) -> ParseError:
+        pos = self._error_pos(norm, e)
+        if pos >= len(norm.rstrip()):                     # it stops too early
+            pos = len(norm)
+        while pos > 0 and pos < len(norm) and not norm[pos - 1].isspace():   # back to the word's start
+            pos -= 1
+        stop = pos
+        while stop < len(norm) and not norm[stop].isspace():
+            stop += 1
+        understood, word = collapse(norm[:pos]), norm[pos:stop]
+        lang = self._vocab.guess_lang(norm)
+        terminals = self._accepts(norm[:pos])
+        expected = self._shown(terminals, lang)
+        suggestion = self._suggest(norm, pos, stop, word, terminals, depth) if word else None
+        return ParseError.not_understood(understood, word, expected, suggestion, lang)
+
+    # ------------------------------------------------------------------ what may come next
+    def _accepts(self, prefix: str) -> set[str]:
+        """Terminals the grammar accepts after `prefix` (empty set if `prefix` itself fails)."""
+        try:
+            ip = self._lark.parse_interactive(prefix)
+            for tok in ip.iter_parse():
+                pass
+            return set(ip.accepts()) - {"$END"}
+        except UnexpectedInput:
+            return set()
+
+    def _shown(self, terminals: set[str], lang: str | None) -> list[str]:
+        names = [t for t in terminals if t not in FILLERS] or list(terminals)
+        if lang:
+            mine = [t for t in names if lang_of(t) in (lang, None)]
+            names = mine or names
+        return sorted({w for w in (self._vocab.shown(t) for t in names) if w})
+
+    def expected_next(self, prefix: str) -> list[str]:
+        """Words that may follow `prefix`.
+
+        A prefix ending in a space (or empty) gives the possible next words; otherwise its last,
+        unfinished word is completed ("more to the le" -> ["left"]). [] if the prefix cannot be parsed.
+        """
+        norm = normalise(prefix or "")[:MAX_CHARS]
+        partial = "" if not norm or norm[-1].isspace() else norm.split()[-1]
+        head = norm[: len(norm) - len(partial)]
+        terminals = {t for t in self._accepts(head) if t not in PLACEHOLDERS and t not in FILLERS}
+        out = set()
+        low = partial.lower()
+        for t in terminals:
+            spellings = self._vocab.spellings.get(t, ())
+            if any(s.startswith(low) for s in spellings):
+                out.add(spellings[0])
+        return sorted(out)
+
+    def vocabulary(self) -> set[str]:
+        """Every word of the grammar, in every spelling it accepts (lower case)."""
+        return self._vocab.words()
+
+    # ------------------------------------------------------------------ did you mean
+    def _suggest(self, norm: str, pos: int, stop: int, word: str, terminals: set[str], depth: int) -> str | None:
+        if depth >= _MAX_FIXES:
+            return None
+        low = word.lower()
+        here = [s for t in terminals for s in self._vocab.spellings.get(t, ())]
+        match = difflib.get_close_matches(low, here, n=1, cutoff=0.7) or \
+            difflib.get_close_matches(low, list(self._vocab.by_spelling), n=1, cutoff=0.8)
+        if not match or match[0] == low:
+            return None
+        fixed = norm[:pos] + match[0] + norm[stop:]
+        try:
+            self._parse(fixed)
+            return collapse(fixed)
+        except (UnexpectedInput, _Glued) as e:
+            err = self._explain(fixed, e, depth + 1)
+            return err.suggestion

@@ -1,0 +1,81 @@
+"""The grammar's words: spellings of each terminal, its shown form, its language."""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+_SPELLING = re.compile(r'\(\?i:((?:[^()\\]|\\.)*)\)')
+# Terminals that are not words of a language: shown as placeholders, never completed.
+PLACEHOLDERS = {"NUMBER": "<number>", "NAME": "<name>", "PERCENT_SIGN": "%"}
+# Courtesy words tolerated around an utterance: left out of "I expect" lists and completions.
+FILLERS = frozenset({"EN_PLEASE", "ROBOT", "EN_NOW", "ES_AHORA", "EN_THANKS", "EN_THANK", "ES_GRACIAS",
+                     "EN_HEY", "ES_OYE", "EN_AND", "ES_Y", "EN_THEN", "ES_VENGA", "EN_CAN", "EN_COULD",
+                     "ES_PUEDES", "ES_FAVOR"})
+
+
+def lang_of(terminal: str) -> str | None:
+    """'en' / 'es' from the terminal's name prefix; None for words of both languages."""
+    if terminal.startswith("EN_"):
+        return "en"
+    if terminal.startswith("ES_"):
+        return "es"
+    return None
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    """Spellings per terminal (first = shown form) and the reverse index spelling -> terminals."""
+
+    spellings: dict[str, tuple[str, ...]]
+    by_spelling: dict[str, frozenset[str]]
+
+    @classmethod
+    def from_terminals(cls, terminals) -> "Vocabulary":
+        spellings: dict[str, tuple[str, ...]] = {}
+        for t in terminals:
+            if t.name in PLACEHOLDERS or t.name.startswith("__"):
+                continue
+            p = t.pattern
+            if p.type == "str":
+                words = (p.value.lower(),)
+            else:
+                words = tuple(w.lower() for w in _SPELLING.findall(p.value))
+            if words:
+                spellings[t.name] = words
+        index: dict[str, set[str]] = {}
+        for name, words in spellings.items():
+            for w in words:
+                index.setdefault(w, set()).add(name)
+        return cls(spellings, {w: frozenset(n) for w, n in index.items()})
+
+    def shown(self, terminal: str) -> str | None:
+        """The form a user is shown for `terminal` ("más"), a placeholder, or None."""
+        if terminal in PLACEHOLDERS:
+            return PLACEHOLDERS[terminal]
+        words = self.spellings.get(terminal)
+        return words[0] if words else None
+
+    def words(self) -> set[str]:
+        """Every spelling of every word terminal."""
+        return set(self.by_spelling)
+
+    def guess_lang(self, text: str) -> str:
+        """Majority language of the known words of `text` (ties: the first marked word; none: 'en')."""
+        counts = {"en": 0, "es": 0}
+        first = None
+        for w in text.lower().split():
+            langs = {lang_of(n) for n in self.by_spelling.get(w, ())} - {None}
+            if len(langs) == 1:
+                (lang,) = langs
+                counts[lang] += 1
+                first = first or lang
+        return decide_lang(counts["en"], counts["es"], first)
+
+
+def decide_lang(en: int, es: int, first: str | None) -> str:
+    """The utterance's language: the majority of marked words; a tie goes to the first one."""
+    if es > en:
+        return "es"
+    if en > es:
+        return "en"
+    return first or "en"
