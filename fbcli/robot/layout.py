@@ -46,7 +46,7 @@ PLACES: dict[str, Place] = {
     # the usable extent starts right of the tool rack at the table's left end
     "table": Place("table", TABLE_TOP, (-0.10, 0.40), (-0.15, 0.10), (0.005, 0.10), (TABLE_X, TABLE_Y)),
     "shelf": Place("shelf", SHELF_TOP, (0.60, 0.76), (0.24, 0.36), (0.005, 0.10), (SHELF_X, SHELF_Y)),
-    "box": Place("box", BOX_FLOOR, (-0.77, -0.63), (0.27, 0.37), (0.005, 0.10), (BOX_X, BOX_Y)),
+    "box": Place("box", BOX_FLOOR, (-0.77, -0.63), (0.26, 0.34), (0.005, 0.10), (BOX_X, BOX_Y)),
     # the hand-over zone for `give`: over the table's near edge, in the air
     "operator": Place("operator", TABLE_TOP, (-0.15, 0.15), (-0.24, -0.18), (0.10, 0.25), (TABLE_X, TABLE_Y)),
 }

@@ -179,10 +179,13 @@ class Motion:
         self.settle_arm()
         return self.time - t0
 
-    def settle_arm(self, tol: float = 2e-4, max_steps: int = 120) -> None:
-        """Hold the commanded pose until the joints are within `tol` rad of it."""
-        for _ in range(max_steps):
-            if np.max(np.abs(np.array(self.joints()) - self.q_cmd)) < tol:
+    def settle_arm(self, tol: float = 5e-4, max_steps: int = 60) -> None:
+        """Hold the commanded pose until the joints are within `tol` rad of it, or have stopped
+        (a steady-state error under gravity of a few 1e-4 rad, well under 0.1 mm at the TCP)."""
+        for i in range(max_steps):
+            states = self.p.getJointStates(self.robot, arm.ARM)
+            err = max(abs(s[0] - c) for s, c in zip(states, self.q_cmd))
+            if err < tol or (i >= 4 and max(abs(s[1]) for s in states) < 2e-3 and err < 4 * tol):
                 return
             self.step()
 

@@ -23,7 +23,7 @@ DEFAULTS = {"speed": 0.5, "force": 10.0}
 SPEED_RANGE = (0.01, 1.0)          # fraction of the joints' velocity limits
 FORCE_RANGE = (0.5, 60.0)          # N
 GRIP_MAX = 15.0                    # N: the gripper's rated squeeze (above it small tools twist out)
-HOLD_SAFETY = 3.0                  # squeeze >= 3 x what friction needs to carry the object's weight
+HOLD_SAFETY = 4.0                  # squeeze >= 4 x what friction needs to carry the object's weight
 ABOVE_CLEARANCE = 0.03             # fingertips this far above an item after MOVE above(item)
 _REGRASP = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE place(place.x, place.y, place.z) speed")
 
@@ -44,7 +44,7 @@ class Robot:
                        f"no se puede abrir la simulación ({'GUI' if gui else 'DIRECT'}): {e}") from None
         p = self.p
         p.setPhysicsEngineParameter(fixedTimeStep=DT, deterministicOverlappingPairs=1,
-                                   numSolverIterations=50, solverResidualThreshold=1e-4)
+                                   numSolverIterations=20, solverResidualThreshold=1e-4)
         p.setGravity(0, 0, -9.81)
         self.scene = scene.build(p)
         self._kp = connect(pb.DIRECT)
