@@ -103,7 +103,6 @@ class Robot:
         results = self.finish() if self._waiting else []
         self._program, self._args, self._values = program, args, merged
         self._force = None
-        self.motion.trace.clear() if not results else None
         before, self._after = program.split()
         has_wait = any(s.op is Op.WAIT for s in program.steps)
         ok = self._run(before, results)
