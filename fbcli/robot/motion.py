@@ -9,6 +9,7 @@ in time under a smooth (cubic) time scaling whose duration makes the fastest joi
 from __future__ import annotations
 
 import math
+from collections import deque
 
 import numpy as np
 
@@ -19,6 +20,7 @@ from fbcli.robot.ik import Kinematics
 DT = 1.0 / 240.0
 WAYPOINT = 0.04           # m between IK waypoints
 TRACE_EVERY = 8           # steps between trace samples
+TRACE_MAX = 200_000        # samples kept (about 1.8 h of simulated time)
 CONTROL_EVERY = 2         # steps between joint-target updates along a trajectory
 PEAK_RATE = 1.5           # peak / mean rate of the cubic time scaling s = 3u^2 - 2u^3
 PRESS_SPEED = 0.10        # m/s descent during PRESS at speed 1.0
@@ -75,11 +77,12 @@ class Motion:
         self.p, self.robot, self.button, self.kin, self.rng = p, robot, button, kin, rng
         self.time = 0.0
         self.steps = 0
-        self.trace: list[tuple[float, tuple[float, ...]]] = []
+        self.trace: deque[tuple[float, tuple[float, ...]]] = deque(maxlen=TRACE_MAX)
         self.q_cmd = np.array(q0, dtype=float)
         self.orn = DOWN
         self.spring = False
         self.watch = None         # called every TRACE_EVERY steps (the grasp monitor)
+        self.press_reached = False
         for j, v in zip(arm.ARM, q0):
             p.resetJointState(robot, j, float(v))
         for f in arm.FINGERS:
@@ -286,15 +289,16 @@ class Motion:
         base = np.mean(samples, axis=0)
         p0, orn = self.kin.fk(self.q_cmd)
         v = max(speed, 0.05) * PRESS_SPEED
-        peak, z = 0.0, p0[2]
-        q = self.q_cmd
-        reached = False
-        while z > p0[2] - max_depth:
-            z -= v * DT
-            q2 = self.solve((p0[0], p0[1], z), orn, q)
-            if q2 is None:
-                break
-            q = q2
+        # the joint path straight down to the deepest point (IK once, not per step)
+        bottom = (p0[0], p0[1], p0[2] - max_depth)
+        path = np.array(self.line(self.q_cmd, bottom, orn, p0, orn) if max_depth > 0 else [self.q_cmd])
+        n = len(path) - 1
+        peak, q, reached = 0.0, self.q_cmd, False
+        steps = int(max_depth / (v * DT))
+        for i in range(1, steps + 1):
+            x = n * i / steps
+            k = min(int(x), n - 1)
+            q = path[k] + (path[k + 1] - path[k]) * (x - k)
             self._command(q)
             self.step()
             f = float(np.linalg.norm(self.wrench()[:3] - base))

@@ -44,7 +44,8 @@ class Robot:
                        f"no se puede abrir la simulación ({'GUI' if gui else 'DIRECT'}): {e}") from None
         p = self.p
         p.setPhysicsEngineParameter(fixedTimeStep=DT, deterministicOverlappingPairs=1,
-                                   numSolverIterations=20, solverResidualThreshold=1e-4)
+                                   numSolverIterations=20, solverResidualThreshold=1e-4,
+                                   enableConeFriction=0)
         p.setGravity(0, 0, -9.81)
         self.scene = scene.build(p)
         self._kp = connect(pb.DIRECT)
@@ -82,7 +83,10 @@ class Robot:
         return self._place(place).extent()
 
     def object_position(self, obj: str) -> tuple[float, float, float]:
-        """Position of `obj`'s frame (its centre of mass), read back from the simulation."""
+        """Position of `obj`'s frame (its centre of mass; for "button" the cap's top), read back."""
+        if obj == "button":
+            x, y, z = self.p.getLinkState(self.scene.button, 0, computeForwardKinematics=True)[4]
+            return (x, y, z + layout.BUTTON_CAP[1] / 2)
         return tuple(self.p.getBasePositionAndOrientation(self._body(obj))[0])
 
     def trajectory(self) -> tuple[tuple[float, tuple[float, ...]], ...]:
