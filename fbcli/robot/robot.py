@@ -23,7 +23,7 @@ DEFAULTS = {"speed": 0.5, "force": 10.0}
 SPEED_RANGE = (0.01, 1.0)          # fraction of the joints' velocity limits
 FORCE_RANGE = (0.5, 60.0)          # N
 GRIP_MAX = 15.0                    # N: the gripper's rated squeeze (above it small tools twist out)
-HOLD_SAFETY = 3.0                  # squeeze >= 3 x what friction needs to carry the object's weight
+HOLD_SAFETY = 4.0                  # squeeze >= 4 x what friction needs to carry the object's weight
 ABOVE_CLEARANCE = 0.03             # fingertips this far above an item after MOVE above(item)
 _REGRASP = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE place(place.x, place.y, place.z) speed")
 
@@ -44,7 +44,8 @@ class Robot:
                        f"no se puede abrir la simulación ({'GUI' if gui else 'DIRECT'}): {e}") from None
         p = self.p
         p.setPhysicsEngineParameter(fixedTimeStep=DT, deterministicOverlappingPairs=1,
-                                   numSolverIterations=50, solverResidualThreshold=1e-4)
+                                   numSolverIterations=20, solverResidualThreshold=1e-4,
+                                   enableConeFriction=0)
         p.setGravity(0, 0, -9.81)
         self.scene = scene.build(p)
         self._kp = connect(pb.DIRECT)
@@ -82,7 +83,10 @@ class Robot:
         return self._place(place).extent()
 
     def object_position(self, obj: str) -> tuple[float, float, float]:
-        """Position of `obj`'s frame (its centre of mass), read back from the simulation."""
+        """Position of `obj`'s frame (its centre of mass; for "button" the cap's top), read back."""
+        if obj == "button":
+            x, y, z = self.p.getLinkState(self.scene.button, 0, computeForwardKinematics=True)[4]
+            return (x, y, z + layout.BUTTON_CAP[1] / 2)
         return tuple(self.p.getBasePositionAndOrientation(self._body(obj))[0])
 
     def trajectory(self) -> tuple[tuple[float, tuple[float, ...]], ...]:
@@ -103,7 +107,6 @@ class Robot:
         results = self.finish() if self._waiting else []
         self._program, self._args, self._values = program, args, merged
         self._force = None
-        self.motion.trace.clear() if not results else None
         before, self._after = program.split()
         has_wait = any(s.op is Op.WAIT for s in program.steps)
         ok = self._run(before, results)
