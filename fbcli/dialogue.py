@@ -347,7 +347,9 @@ class Session:
         self.user = name
         self.db.user(name)
         self.run, self.last_correction, self.last_command = None, None, None
-        return self._turn(text, lang, say("set_user", lang, user=name), intent=m, steps=tuple(steps))
+        known = bool(self.db.parameters(name))
+        return self._turn(text, lang, say("set_user" if known else "new_user", lang, user=name), intent=m,
+                          steps=tuple(steps))
 
     def _use_model(self, text: str, m: Meta, lang: str) -> Turn:
         """New parameters use `family`; this task's parameters are converted (centre = mean, eq. 3-4)."""

@@ -38,11 +38,13 @@ MESSAGES: dict[str, tuple[str, str]] = {
                "He deshecho la última corrección de {param}: vuelve al centro {center:.3f}, "
                "dispersión {dispersion:.3f}."),
     "nothing_to_undo": ("There is nothing to undo for this task.", "No hay nada que deshacer en esta tarea."),
-    "reset": ("Forgot what you taught me for '{task}' ({n} parameters back to their defaults).",
-              "He olvidado lo que me enseñaste para «{task}» ({n} parámetros vuelven a sus valores iniciales)."),
+    "reset": ("Forgot what you taught me for '{task}': its parameters are back to their defaults ({n} reset).",
+              "He olvidado lo que me enseñaste para «{task}»: sus parámetros vuelven a los valores iniciales "
+              "({n} reiniciados)."),
     "use_model": ("New parameters use the {family} model now; converted {n} of this task's.",
                   "Los parámetros nuevos usan ahora el modelo {family_es}; he convertido {n} de esta tarea."),
     "set_user": ("Hello, {user}. I will use what you taught me.", "Hola, {user}. Usaré lo que me enseñaste."),
+    "new_user": ("Hello, {user}. You have not taught me anything yet.", "Hola, {user}. Todavía no me has enseñado nada."),
     "bad_user": ("A name must be 1 to 64 letters, digits, spaces, '.', '_' or '-'.",
                  "Un nombre debe tener de 1 a 64 letras, cifras, espacios, «.», «_» o «-»."),
     "nothing_to_repeat": ("There is nothing to repeat yet.", "Todavía no hay nada que repetir."),

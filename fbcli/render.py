@@ -75,9 +75,8 @@ def render_turn(turn, style: Style = Style()) -> list[str]:
     lines: list[str] = []
     if not turn.ok:
         lines.append(f"{style.bad} {turn.message}")
-        if turn.suggestion:
-            lines.append(("  ¿Quisiste decir: " if es else "  Did you mean: ") + turn.suggestion
-                         + ("?" if not es else "?"))
+        if turn.suggestion and turn.suggestion not in turn.message:
+            lines.append(("  ¿Quisiste decir: " if es else "  Did you mean: ") + turn.suggestion + "?")
         return lines
     if turn.program_text and turn.task:
         args = " ".join(f"{k}={v}" for k, v in turn.task["args"].items() if v)

@@ -1,0 +1,150 @@
+"""The session core with the real parser, learning core, PyBullet robot and SQLite task database."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fbcli.dialogue import Session
+from fbcli.robot import Robot
+from taskdb import TaskDB, load_library
+
+
+@pytest.fixture
+def robot():
+    r = Robot(seed=0)
+    yield r
+    r.close()
+
+
+@pytest.fixture
+def make_session(tmp_path, robot):
+    dbs = []
+
+    def make(user="ana", seed=3, family=None, rules="adaptive", path=None):
+        db = TaskDB.open(str(path or tmp_path / "taskdb.sqlite3"))
+        dbs.append(db)
+        return Session(db=db, library=load_library(), rng=np.random.default_rng(seed),
+                       robot_factory=lambda: robot, user=user, family=family, rules=rules)
+
+    yield make
+    for db in dbs:
+        db.close()
+
+
+def _pos(turn):
+    return turn.to_json()["robot"]["object_position"]
+
+
+def test_command_samples_places_and_reports_the_physical_object(make_session):
+    s = make_session()
+    t = s.handle("put the cube in the middle of the table")
+    assert t.ok, t.message
+    j = t.to_json()
+    assert j["task"] == {"name": "store", "args": {"object": "cube", "place": "table", "region": "middle"}}
+    assert set(j["parameters"]) >= {"place.x", "place.y", "place.z", "speed", "force"}
+    px = j["parameters"]["place.x"]
+    assert 0.0 <= px["value"] <= 1.0
+    # the object is held at the sampled place: its x is where place.x says
+    assert abs(_pos(t)[0] - px["world"]) < 0.01
+
+
+def test_position_correction_moves_now_and_narrows_the_function(make_session):
+    s = make_session()
+    t0 = s.handle("put the cube in the middle of the table")
+    x0 = _pos(t0)[0]
+    before = t0.to_json()["parameters"]["place.x"]
+    t1 = s.handle("a little more to the left")
+    assert t1.ok, t1.message
+    after = t1.to_json()["parameters"]["place.x"]
+    assert after["value"] < before["value"]
+    assert after["center"] == pytest.approx(after["value"])
+    assert after["dispersion"] < before["dispersion"]
+    x1 = _pos(t1)[0]
+    assert x1 < x0 - 0.005
+    assert abs(x1 - after["world"]) < 0.01
+    events = s.db.history("ana", "store")
+    assert [e.kind for e in events][:1] == ["position"]
+
+
+def test_ellipsis_repeats_the_last_correction_at_its_own_level(make_session):
+    s = make_session()
+    s.handle("put the cube in the middle of the table")
+    s.handle("a little more to the left")
+    t = s.handle("much more")
+    assert t.ok, t.message
+    assert t.intent.axis == "x" and t.intent.direction == -1 and t.intent.level == 4
+    assert t.intent.elliptical is False
+
+
+def test_ellipsis_with_nothing_before_asks_and_changes_nothing(make_session):
+    s = make_session()
+    s.handle("put the cube in the middle of the table")
+    n = len(s.db.history("ana", None, limit=1000))
+    t = s.handle("much more")
+    assert not t.ok and "more of what" in t.message.lower()
+    assert len(s.db.history("ana", None, limit=1000)) == n
+    es = s.handle("mucho más")
+    assert not es.ok and "más de qué" in es.message.lower()
+
+
+def test_correction_before_any_task_is_explained(make_session):
+    s = make_session()
+    t = s.handle("more to the left")
+    assert not t.ok and "no task" in t.message.lower()
+    t = s.handle("más a la izquierda")
+    assert not t.ok and "ninguna tarea" in t.message.lower()
+
+
+def test_what_a_user_taught_is_used_next_time_and_not_by_others(make_session):
+    s = make_session(user="ana")
+    s.handle("put the cube in the middle of the table")
+    s.handle("much more to the right")
+    taught = s.run.models["place.x"].to_dict()
+    assert s.handle("OK").ok
+    again = make_session(user="ana", seed=99)
+    t = again.handle("put the cube in the middle of the table")
+    assert again.run.models["place.x"].center == pytest.approx(s.run.models["place.x"].center)
+    assert t.ok
+    other = make_session(user="bob")
+    other.handle("put the cube in the middle of the table")
+    assert other.run.models["place.x"].to_dict() != taught
+    assert other.run.models["place.x"].center == pytest.approx(0.5, abs=1e-9)
+
+
+def test_accuracy_feedback_changes_speed_not_the_place(make_session):
+    s = make_session()
+    t0 = s.handle("put the cube in the middle of the table")
+    sp0 = t0.to_json()["parameters"]["speed"]["value"]
+    x0 = _pos(t0)[0]
+    t = s.handle("more slowly")
+    assert t.ok, t.message
+    p = t.to_json()["parameters"]
+    assert list(p) == ["speed"] and p["speed"]["value"] < sp0
+    assert abs(_pos(t)[0] - x0) < 0.002
+
+
+def test_undo_restores_the_model_before(make_session):
+    s = make_session()
+    s.handle("put the cube in the middle of the table")
+    m0 = s.run.models["place.x"].to_dict()
+    s.handle("much more to the right")
+    t = s.handle("undo")
+    assert t.ok, t.message
+    assert s.run.models["place.x"].to_dict() == m0
+
+
+def test_unreachable_or_bad_amount_changes_nothing(make_session):
+    s = make_session()
+    s.handle("put the cube in the middle of the table")
+    m0 = {k: v.to_dict() for k, v in s.run.models.items()}
+    t = s.handle("20 % to the left")
+    assert not t.ok
+    assert {k: v.to_dict() for k, v in s.run.models.items()} == m0
+
+
+def test_spanish_session_answers_in_spanish(make_session):
+    s = make_session()
+    t = s.handle("coloca el cubo en el centro de la mesa")
+    assert t.ok and t.lang == "es" and "vale" in t.message
+    t = s.handle("un poco más a la derecha")
+    assert t.ok and "He movido" in t.message

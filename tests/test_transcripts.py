@@ -1,0 +1,52 @@
+"""Transcript snapshots: each tests/transcripts/NAME.fb script, piped into fbcli, must print NAME.out.
+
+A script's first line `#! ARGS` gives fbcli's options; a line `#--- new process` starts a second
+fbcli process on the same database. Regenerate after an intended change with
+`FBCLI_UPDATE_SNAPSHOTS=1 make test` — then read every changed .out: they are the product's face.
+"""
+from __future__ import annotations
+
+import os
+import shlex
+from pathlib import Path
+
+import pytest
+
+HERE = Path(__file__).resolve().parent / "transcripts"
+SCRIPTS = sorted(HERE.glob("*.fb"))
+SEPARATOR = "#--- new process"
+
+
+def run_script(run_fbcli, script: Path, env: dict | None = None) -> str:
+    text = script.read_text(encoding="utf-8")
+    first, _, body = text.partition("\n")
+    args = shlex.split(first[2:]) if first.startswith("#!") else []
+    body = body if first.startswith("#!") else text
+    out = []
+    for i, section in enumerate(body.split(SEPARATOR + "\n")):
+        if i:
+            out.append(f"=== new process: fbcli {' '.join(args)}\n")
+        r = run_fbcli(*args, input=section, env=env)
+        assert r.returncode == 0, r.stderr
+        assert "Traceback" not in r.stdout + r.stderr
+        assert "pybullet build time" not in r.stdout + r.stderr
+        out.append(r.stdout)
+    return "".join(out)
+
+
+@pytest.mark.parametrize("script", SCRIPTS, ids=[s.stem for s in SCRIPTS])
+def test_transcript(run_fbcli, script):
+    got = run_script(run_fbcli, script)
+    expected_file = script.with_suffix(".out")
+    if os.environ.get("FBCLI_UPDATE_SNAPSHOTS") or not expected_file.exists():
+        expected_file.write_text(got, encoding="utf-8")
+        if not os.environ.get("FBCLI_UPDATE_SNAPSHOTS"):
+            pytest.fail(f"wrote a new snapshot {expected_file.name}; read it and commit it")
+    assert got == expected_file.read_text(encoding="utf-8")
+
+
+def test_the_same_seed_gives_the_same_transcript(run_fbcli, tmp_path):
+    script = HERE / "table2_beta.fb"
+    first = run_script(run_fbcli, script, env={"FBCLI_DB": str(tmp_path / "a.sqlite3")})
+    second = run_script(run_fbcli, script, env={"FBCLI_DB": str(tmp_path / "b.sqlite3")})
+    assert first == second
