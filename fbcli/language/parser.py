@@ -114,12 +114,16 @@ class Parser:
         """Words that may follow `prefix`.
 
         A prefix ending in a space (or empty) gives the possible next words; otherwise its last,
-        unfinished word is completed ("more to the le" -> ["left"]). [] if the prefix cannot be parsed.
+        unfinished word is completed ("more to the le" -> ["left"]). Words of the prefix's language
+        come first: the other language's only when none fit. [] if the prefix cannot be parsed.
         """
         norm = normalise(prefix or "")[:MAX_CHARS]
         partial = "" if not norm or norm[-1].isspace() else norm.split()[-1]
         head = norm[: len(norm) - len(partial)]
         terminals = {t for t in self._accepts(head) if t not in PLACEHOLDERS and t not in FILLERS}
+        lang = self._vocab.guess_lang(head, default=None)
+        if lang:                                          # words of the prefix's language (and both)
+            terminals = {t for t in terminals if lang_of(t) in (lang, None)} or terminals
         out = set()
         low = partial.lower()
         for t in terminals:

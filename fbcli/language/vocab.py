@@ -59,8 +59,8 @@ class Vocabulary:
         """Every spelling of every word terminal."""
         return set(self.by_spelling)
 
-    def guess_lang(self, text: str) -> str:
-        """Majority language of the known words of `text` (ties: the first marked word; none: 'en')."""
+    def guess_lang(self, text: str, default: str | None = "en") -> str | None:
+        """Majority language of the known words of `text` (ties: the first marked word; none: `default`)."""
         counts = {"en": 0, "es": 0}
         first = None
         for w in text.lower().split():
@@ -69,6 +69,8 @@ class Vocabulary:
                 (lang,) = langs
                 counts[lang] += 1
                 first = first or lang
+        if first is None:
+            return default
         return decide_lang(counts["en"], counts["es"], first)
 
 

@@ -1,0 +1,217 @@
+"""fbcli.language with the real grammar: the utterance table, errors in both languages, fuzzing."""
+from __future__ import annotations
+
+import json
+import unicodedata
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from fbcli.errors import FbcliError
+from fbcli.language import ParseError, Parser
+from fbcli.language.intent import intent_from_json
+
+DATA = Path(__file__).parent / "data" / "utterances.tsv"
+SHARED = Path(__file__).resolve().parents[2] / "shared" / "examples" / "utterances.tsv"
+
+
+def _rows(path: Path) -> list[tuple[str, dict]]:
+    rows = []
+    for line in path.read_text(encoding="utf-8").splitlines():
+        if line.strip() and not line.startswith("#"):
+            utterance, expected = line.split("\t")
+            rows.append((utterance, json.loads(expected)))
+    return rows
+
+
+ROWS = _rows(DATA)
+
+
+@pytest.fixture(scope="session")
+def parser(tmp_path_factory) -> Parser:
+    return Parser(cache_dir=str(tmp_path_factory.getbasetemp() / "lark-cache"))
+
+
+def _subset(expected, actual) -> bool:
+    if isinstance(expected, dict):
+        return isinstance(actual, dict) and all(k in actual and _subset(v, actual[k]) for k, v in expected.items())
+    return expected == actual
+
+
+def test_table_is_big_and_varied():
+    assert len(ROWS) >= 300
+    langs = {e["lang"] for _, e in ROWS}
+    kinds = {e["kind"] for _, e in ROWS}
+    assert langs == {"en", "es"} and kinds == {"command", "correction", "approval", "meta"}
+
+
+@pytest.mark.skipif(not SHARED.exists(), reason="shared examples not beside the checkout")
+def test_table_includes_every_shared_example():
+    mine = dict(ROWS)
+    for utterance, expected in _rows(SHARED):
+        assert utterance in mine and _subset(expected, mine[utterance]), utterance
+
+
+@pytest.mark.parametrize("utterance,expected", ROWS, ids=[f"{i}:{u}" for i, (u, _) in enumerate(ROWS)])
+def test_utterance_table(parser, utterance, expected):
+    got = parser.parse(utterance).to_json()
+    assert _subset(expected, got), got
+    assert intent_from_json(got).to_json() == got     # the JSON round-trips exactly
+
+
+def test_decomposed_accents_parse_like_composed(parser):
+    nfd = unicodedata.normalize("NFD", "más rápido")
+    assert nfd != "más rápido"
+    assert parser.parse(nfd) == parser.parse("más rápido")
+
+
+def test_set_user_keeps_the_users_casing(parser):
+    assert parser.parse("soy McEnroe").arg == "McEnroe"
+    assert parser.parse("I am ANA").arg == "ANA"
+
+
+def test_lang_is_the_majority_of_the_words(parser):
+    assert parser.parse("more a la izquierda").lang == "es"          # more vs la, izquierda ("a" is both)
+    assert parser.parse("much more a la izquierda").lang == "en"     # a tie: the first marked word decides
+    assert parser.parse("ok").lang == "en"                              # no marked word
+    assert parser.parse("vale").lang == "es"
+
+
+def test_words_glued_together_are_not_split(parser):
+    with pytest.raises(ParseError) as e:
+        parser.parse("ala izquierda")
+    assert e.value.word == "ala"
+    with pytest.raises(ParseError) as e:
+        parser.parse("more to the lefty")
+    assert e.value.word == "lefty" and e.value.understood == "more to the"
+
+
+# ------------------------------------------------------------------ errors
+def test_error_says_how_far_and_what_may_follow_en(parser):
+    with pytest.raises(ParseError) as e:
+        parser.parse("much more to the sideways")
+    err = e.value
+    assert err.understood == "much more to the" and err.word == "sideways" and err.lang == "en"
+    assert err.expected == ["left", "right"]
+    assert err.message("en") == "I understood 'much more to the' but not 'sideways'; after it I expect: left, right"
+    assert err.message("es").startswith("Entendí 'much more to the' pero no 'sideways'")
+
+
+def test_error_in_spanish_with_did_you_mean(parser):
+    with pytest.raises(ParseError) as e:
+        parser.parse("un poco más a la izquerda")
+    err = e.value
+    assert err.lang == "es" and err.word == "izquerda"
+    assert "izquierda" in err.expected and "left" not in err.expected
+    assert err.suggestion == "un poco más a la izquierda"
+    assert err.message("es").startswith("Entendí 'un poco más a la' pero no 'izquerda'; después espero: ")
+    assert err.message("es").endswith("¿Quisiste decir 'un poco más a la izquierda'?")
+    assert parser.parse(err.suggestion).axis == "x"
+
+
+def test_did_you_mean_english(parser):
+    with pytest.raises(ParseError) as e:
+        parser.parse("a little more to the lef")
+    assert e.value.suggestion == "a little more to the left"
+    assert e.value.message("en").endswith("Did you mean 'a little more to the left'?")
+
+
+def test_did_you_mean_fixes_two_words(parser):
+    with pytest.raises(ParseError) as e:
+        parser.parse("pick up the hamer plese")
+    assert e.value.suggestion == "pick up the hammer please"
+
+
+def test_unfinished_utterance(parser):
+    with pytest.raises(ParseError) as e:
+        parser.parse("much more to the")
+    err = e.value
+    assert err.word == "" and err.understood == "much more to the" and err.expected == ["left", "right"]
+    assert "stops there" in err.message("en") and "se acaba" in err.message("es")
+
+
+def test_refuses_more_than_500_characters(parser):
+    long_text = "más a la izquierda " * 30
+    with pytest.raises(ParseError) as e:
+        parser.parse(long_text)
+    assert "500" in e.value.message("en") and "500" in e.value.message("es")
+    assert e.value.lang == "es"
+    assert parser.parse("a little more to the left").level == 2
+
+
+def test_empty_and_punctuation_only(parser):
+    for text in ("", "   ", "¿?!", "..."):
+        with pytest.raises(ParseError) as e:
+            parser.parse(text)
+        assert "nothing" in e.value.message("en").lower()
+
+
+def test_parse_error_is_the_projects_error(parser):
+    with pytest.raises(FbcliError):
+        parser.parse("sideways")
+    from fbcli.errors import ParseError as LayerError
+    assert issubclass(ParseError, LayerError)
+
+
+# ------------------------------------------------------------------ completion, vocabulary
+def test_expected_next(parser):
+    assert parser.expected_next("much more to the ") == ["left", "right"]
+    assert parser.expected_next("much more to the le") == ["left"]
+    assert "izquierda" in parser.expected_next("más a la ")
+    assert parser.expected_next("sideways ") == []
+    first = parser.expected_next("")
+    assert {"more", "más", "store", "pon", "ok", "vale"} <= set(first)
+    assert "please" not in first                                   # fillers are not suggested
+
+
+def test_vocabulary_has_both_languages_and_all_spellings(parser):
+    vocab = parser.vocabulary()
+    assert {"left", "izquierda", "más", "mas", "estantería", "estanteria", "botón"} <= vocab
+    assert all(w == w.lower() for w in vocab)
+
+
+def test_strict_build_has_no_conflicts_or_collisions():
+    strict = Parser(strict=True)          # Lark raises on any LALR conflict or terminal collision
+    assert strict.parse("más a la izquierda").axis == "x"
+
+
+def test_cache_dir_unwritable_still_parses(tmp_path):
+    blocked = tmp_path / "file-not-dir"
+    blocked.write_text("x")
+    p = Parser(cache_dir=str(blocked / "cache"))
+    assert p.parse("ok").kind == "approval"
+
+
+def test_cache_is_written_and_reused(tmp_path):
+    d = tmp_path / "cache"
+    Parser(cache_dir=str(d))
+    files = list(d.glob("grammar-*.lark-cache"))
+    assert len(files) == 1 and files[0].stat().st_size > 0
+    assert Parser(cache_dir=str(d)).parse("vale").lang == "es"
+    assert not list(d.glob("*.tmp"))
+
+
+# ------------------------------------------------------------------ fuzzing
+WORDS = sorted({"more", "to", "the", "left", "más", "a", "la", "izquierda", "un", "poco",
+                                     "not", "so", "cm", "5", "2,5", "%", "store", "the", "cube", "soy", "I", "am"})
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.text(max_size=80))
+def test_fuzz_any_text_raises_only_parse_error(parser, text):
+    try:
+        parser.parse(text)
+    except ParseError as e:
+        assert isinstance(e.message("en"), str) and isinstance(e.message("es"), str)
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(st.sampled_from(WORDS), max_size=8).map(" ".join))
+def test_fuzz_word_salad_raises_only_parse_error(parser, text):
+    try:
+        intent = parser.parse(text)
+        assert intent.to_json()["lang"] in ("en", "es")
+    except ParseError as e:
+        assert e.suggestion is None or parser.parse(e.suggestion) is not None

@@ -1,0 +1,94 @@
+"""`fbcli parse` end to end (a real subprocess, the real grammar) and what it must not import."""
+from __future__ import annotations
+
+import io
+import json
+import subprocess
+import sys
+
+import pytest
+
+from fbcli import parse_cmd
+
+HEAVY = ("pybullet", "scipy.stats", "prompt_toolkit")
+
+
+@pytest.fixture(scope="module")
+def cache_env(tmp_path_factory):
+    """A Lark cache dir shared by this module's subprocesses (the first one builds it)."""
+    return {"XDG_CACHE_HOME": str(tmp_path_factory.getbasetemp() / "xdg-cache")}
+
+
+def test_json_lines_one_per_utterance_from_stdin(run_fbcli, cache_env):
+    r = run_fbcli("parse", "--json", env=cache_env,
+                  input="un poco más a la izquierda\n\n# a comment\nmuch more to the sideways\nok\n")
+    assert r.returncode == 0, r.stderr
+    lines = [json.loads(line) for line in r.stdout.splitlines()]
+    assert [d["input"] for d in lines] == ["un poco más a la izquierda", "much more to the sideways", "ok"]
+    assert lines[0] == {"input": "un poco más a la izquierda", "ok": True, "intent": {
+        "kind": "correction", "feedback": "position", "axis": "x", "direction": -1, "level": 2,
+        "amount": None, "elliptical": False, "lang": "es"}}
+    assert lines[1]["ok"] is False and set(lines[1]) == {"input", "ok", "error", "suggestion"}
+    assert lines[1]["error"].startswith("I understood 'much more to the' but not 'sideways'")
+    assert lines[2]["intent"] == {"kind": "approval", "lang": "en"}
+
+
+def test_text_mode_summaries_and_exit_status(run_fbcli, cache_env):
+    r = run_fbcli("parse", "un poco más a la izquierda", "put the screwdriver at the other end of the table",
+                  env=cache_env)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.splitlines() == ["correction · position · x ← · level 2 (small) · es",
+                                     "command · store · screwdriver · → table (far_end) · en"]
+    bad = run_fbcli("parse", "más a la izquerda", env=cache_env)
+    assert bad.returncode == 1
+    assert "no 'izquerda'" in bad.stdout and "¿Quisiste decir 'más a la izquierda'?" in bad.stdout
+    assert "Traceback" not in bad.stdout + bad.stderr
+
+
+def test_json_mode_exit_zero_even_when_nothing_parses(run_fbcli, cache_env):
+    r = run_fbcli("parse", "--json", "gibberish words", env=cache_env)
+    assert r.returncode == 0
+    assert json.loads(r.stdout)["ok"] is False
+
+
+def test_run_streams_each_answer_as_its_line_arrives():
+    class Lines(io.StringIO):
+        """stdin that records how many answers were written before each line was read."""
+        def __init__(self, lines, out):
+            super().__init__()
+            self._lines, self._out, self.seen = list(lines), out, []
+
+        def __iter__(self):
+            for line in self._lines:
+                self.seen.append(self._out.getvalue().count("\n"))
+                yield line
+
+    out = io.StringIO()
+    stdin = Lines(["more\n", "less than nothing\n", "ok\n"], out)
+    assert parse_cmd.run([], as_json=True, stdin=stdin, stdout=out) == 0
+    assert stdin.seen == [0, 1, 2]
+    assert [json.loads(x)["ok"] for x in out.getvalue().splitlines()] == [True, False, True]
+
+
+def test_unencodable_output_still_valid_json():
+    raw = io.BytesIO()
+    out = io.TextIOWrapper(raw, encoding="ascii")
+    parse_cmd.run(["más rápido"], as_json=True, stdout=out)
+    line = raw.getvalue().decode("ascii").strip()
+    assert json.loads(line)["input"] == "más rápido"
+
+
+def _modules_after(args: list[str], env: dict) -> set[str]:
+    code = ("import sys, json\nfrom fbcli.cli import main\n"
+            "try:\n    main(%r)\nexcept SystemExit:\n    pass\n"
+            "sys.stderr.write('\\nMODULES' + json.dumps(sorted(sys.modules)))\n") % (args,)
+    import os
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, input="",
+                       env={**os.environ, **env})
+    return set(json.loads(r.stderr.rsplit("MODULES", 1)[1]))
+
+
+def test_fbcli_parse_imports_nothing_heavy(cache_env):
+    mods = _modules_after(["parse", "--json", "un poco más a la izquierda"], cache_env)
+    assert "fbcli.language.parser" in mods           # it really parsed
+    assert not [m for m in HEAVY if m in mods]
