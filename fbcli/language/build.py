@@ -133,6 +133,9 @@ class IntentBuilder(Transformer):
         d = _first(children, Dir).opposite()
         return Correction(d.feedback, d.axis, d.sign, NOT_SO)
 
+    def correction(self, children):
+        return _first(children, Correction)
+
     def elliptical(self, children):
         level = _first(children, Level)
         return Correction(None, None, None, level.n if level else NO_HEDGE, _first(children, Amount),

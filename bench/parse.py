@@ -1,0 +1,114 @@
+"""Parse latency per utterance (p50/p99 over tests/data/utterances.tsv) and grammar load time.
+
+    python bench/parse.py [--rounds N]
+
+Load times are measured in fresh interpreters: "cold" builds the LALR tables from the grammar,
+"cached" loads them from Lark's cache file in a (temporary) user cache dir.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+TABLE = ROOT / "tests" / "data" / "utterances.tsv"
+
+_LOAD = r"""
+import json, sys, time
+t0 = time.perf_counter()
+from fbcli.language import Parser
+t1 = time.perf_counter()
+p = Parser(cache_dir=sys.argv[1], use_cache=sys.argv[2] == "cache")
+t2 = time.perf_counter()
+p.parse("un poco más a la izquierda")
+t3 = time.perf_counter()
+print(json.dumps({"import": t1 - t0, "load": t2 - t1, "first": t3 - t2}))
+"""
+
+
+def _utterances() -> list[str]:
+    rows = [line.split("\t")[0] for line in TABLE.read_text(encoding="utf-8").splitlines()
+            if line.strip() and not line.startswith("#")]
+    return rows
+
+
+def _load_times(mode: str, cache_dir: str, runs: int) -> dict[str, float]:
+    samples = []
+    for _ in range(runs):
+        r = subprocess.run([sys.executable, "-c", _LOAD, cache_dir, mode], capture_output=True, text=True,
+                           check=True, cwd=ROOT)
+        samples.append(json.loads(r.stdout))
+    return {k: statistics.median(s[k] for s in samples) for k in samples[0]}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--rounds", type=int, default=20, help="parses of each utterance (default 20)")
+    ap.add_argument("--load-runs", type=int, default=3, help="fresh interpreters per load measurement")
+    args = ap.parse_args()
+
+    sys.path.insert(0, str(ROOT))
+    from fbcli.language import Parser, ParseError
+
+    with tempfile.TemporaryDirectory() as cache:
+        cold = _load_times("nocache", cache, args.load_runs)
+        _load_times("cache", cache, 1)                      # writes the cache
+        cached = _load_times("cache", cache, args.load_runs)
+        parser = Parser(cache_dir=cache)
+
+    utterances = _utterances()
+    per_utterance = []
+    samples = []
+    for u in utterances:
+        try:
+            parser.parse(u)
+        except ParseError:
+            pass
+        ts = []
+        for _ in range(args.rounds):
+            t = time.perf_counter_ns()
+            parser.parse(u)
+            ts.append(time.perf_counter_ns() - t)
+        samples += ts
+        per_utterance.append(statistics.median(ts))
+    samples.sort()
+    per_utterance.sort()
+
+    def pct(xs, q):
+        return xs[min(len(xs) - 1, int(q * len(xs)))] / 1000
+
+    try:
+        import interegular  # noqa: F401
+        inter = "yes (Lark validates terminals on a cold build)"
+    except ImportError:
+        inter = "no"
+    from fbcli.language.grammar import HAVE_REGEX
+    print(f"utterances: {len(utterances)}  rounds: {args.rounds}  python {sys.version.split()[0]}  "
+          f"regex module: {'yes' if HAVE_REGEX else 'no'}  interegular: {inter}")
+    print()
+    print(f"{'measure':44} {'value':>12}")
+    print(f"{'-' * 44} {'-' * 12}")
+    rows = [
+        ("parse p50 per utterance (µs)", pct(per_utterance, 0.50)),
+        ("parse p99 per utterance (µs)", pct(per_utterance, 0.99)),
+        ("parse p50 over all parses (µs)", pct(samples, 0.50)),
+        ("parse p99 over all parses (µs)", pct(samples, 0.99)),
+        ("import fbcli.language (ms)", cached["import"] * 1000),
+        ("grammar load, cold: no cache (ms)", cold["load"] * 1000),
+        ("grammar load, from the cache (ms)", cached["load"] * 1000),
+        ("first parse after a cached load (ms)", cached["first"] * 1000),
+    ]
+    for name, value in rows:
+        print(f"{name:44} {value:12.1f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
