@@ -42,27 +42,19 @@ def _cache_file(cache_dir: str, text: str) -> str:
 def build(transformer, cache_dir: str | None = None, strict: bool = False, use_cache: bool = True) -> lark.Lark:
     """The grammar as a Lark LALR parser with the contextual lexer, `transformer` applied inline.
 
-    With `use_cache`, Lark's serialised tables are kept in `cache_dir` (default: the user cache
-    dir) and loaded from there next time; an unwritable or broken cache only costs a rebuild.
-    `strict=True` makes Lark refuse any LALR conflict or terminal collision (needs interegular).
+    With `use_cache`, Lark keeps its tables in `cache_dir` (default: the user cache dir) in a file
+    named from a hash of the grammar and the versions, and loads them from there next time. Lark
+    checks the file's own hash and rebuilds a stale or damaged file; an unwritable dir only means
+    no cache. `strict=True` makes Lark refuse any LALR conflict or terminal collision (interegular).
     """
     text = grammar_text()
     options = dict(parser="lalr", lexer="contextual", transformer=transformer, strict=strict,
                    regex=HAVE_REGEX, maybe_placeholders=False)
     if not use_cache or strict:
         return lark.Lark(text, **options)
-    cache_dir = cache_dir or default_cache_dir()
-    path = _cache_file(cache_dir, text)
-    if os.path.exists(path):
-        return lark.Lark(text, cache=path, **options)   # Lark re-checks its hash and rebuilds if stale
+    path = _cache_file(cache_dir or default_cache_dir(), text)
     try:
-        os.makedirs(cache_dir, exist_ok=True)
+        os.makedirs(os.path.dirname(path), exist_ok=True)
     except OSError:
         return lark.Lark(text, **options)
-    tmp = f"{path}.{os.getpid()}.tmp"
-    parser = lark.Lark(text, cache=tmp, **options)        # Lark ignores a failed write
-    try:
-        os.replace(tmp, path)                             # atomic: a reader never sees half a file
-    except OSError:
-        pass
-    return parser
+    return lark.Lark(text, cache=path, **options)   # Lark ignores a failed write
