@@ -189,8 +189,9 @@ def test_cache_is_written_and_reused(tmp_path):
     Parser(cache_dir=str(d))
     files = list(d.glob("grammar-*.lark-cache"))
     assert len(files) == 1 and files[0].stat().st_size > 0
+    before = files[0].stat().st_mtime_ns
     assert Parser(cache_dir=str(d)).parse("vale").lang == "es"
-    assert not list(d.glob("*.tmp"))
+    assert files[0].stat().st_mtime_ns == before        # loaded from the cache, not rebuilt and rewritten
 
 
 # ------------------------------------------------------------------ fuzzing
