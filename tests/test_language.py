@@ -216,3 +216,10 @@ def test_fuzz_word_salad_raises_only_parse_error(parser, text):
         assert intent.to_json()["lang"] in ("en", "es")
     except ParseError as e:
         assert e.suggestion is None or parser.parse(e.suggestion) is not None
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.text(max_size=60))
+def test_fuzz_expected_next_never_raises(parser, prefix):
+    words = parser.expected_next(prefix)
+    assert isinstance(words, list) and all(isinstance(w, str) and w for w in words)
