@@ -8,13 +8,14 @@ from dataclasses import replace
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
 from fbcli.language import grammar
-from fbcli.language.build import IntentBuilder
+from fbcli.language.build import NUMBER_WORDS, IntentBuilder
 from fbcli.language.errors import ParseError
 from fbcli.language.intent import Intent
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
 from fbcli.language.vocab import FILLERS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
 
 _WORD_CHAR = re.compile(r"\w")
+_NUMBER_ONLY = frozenset(NUMBER_WORDS) - {"A", "ES_UN", "ES_MEDIO"}   # words that are only numbers
 _MAX_FIXES = 3
 
 
@@ -108,7 +109,9 @@ class Parser:
         if lang:
             mine = [t for t in names if lang_of(t) in (lang, None)]
             names = mine or names
-        return sorted({w for w in (self._vocab.shown(t) for t in names) if w})
+        # number words ("cinco", "twenty") are shown as one "<number>", not twenty words
+        shown = {PLACEHOLDERS["NUMBER"] if t in _NUMBER_ONLY else self._vocab.shown(t) for t in names}
+        return sorted(w for w in shown if w)
 
     def expected_next(self, prefix: str) -> list[str]:
         """Words that may follow `prefix`.
