@@ -8,13 +8,14 @@ from dataclasses import replace
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
 from fbcli.language import grammar
-from fbcli.language.build import IntentBuilder
+from fbcli.language.build import NUMBER_WORDS, IntentBuilder
 from fbcli.language.errors import ParseError
 from fbcli.language.intent import Intent
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
 from fbcli.language.vocab import FILLERS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
 
 _WORD_CHAR = re.compile(r"\w")
+_NUMBER_ONLY = frozenset(NUMBER_WORDS) - {"A", "ES_UN", "ES_MEDIO"}   # words that are only numbers
 _MAX_FIXES = 3
 
 
@@ -108,18 +109,24 @@ class Parser:
         if lang:
             mine = [t for t in names if lang_of(t) in (lang, None)]
             names = mine or names
-        return sorted({w for w in (self._vocab.shown(t) for t in names) if w})
+        # number words ("cinco", "twenty") are shown as one "<number>", not twenty words
+        shown = {PLACEHOLDERS["NUMBER"] if t in _NUMBER_ONLY else self._vocab.shown(t) for t in names}
+        return sorted(w for w in shown if w)
 
     def expected_next(self, prefix: str) -> list[str]:
         """Words that may follow `prefix`.
 
         A prefix ending in a space (or empty) gives the possible next words; otherwise its last,
-        unfinished word is completed ("more to the le" -> ["left"]). [] if the prefix cannot be parsed.
+        unfinished word is completed ("more to the le" -> ["left"]). Words of the prefix's language
+        come first: the other language's only when none fit. [] if the prefix cannot be parsed.
         """
         norm = normalise(prefix or "")[:MAX_CHARS]
         partial = "" if not norm or norm[-1].isspace() else norm.split()[-1]
         head = norm[: len(norm) - len(partial)]
         terminals = {t for t in self._accepts(head) if t not in PLACEHOLDERS and t not in FILLERS}
+        lang = self._vocab.guess_lang(head, default=None)
+        if lang:                                          # words of the prefix's language (and both)
+            terminals = {t for t in terminals if lang_of(t) in (lang, None)} or terminals
         out = set()
         low = partial.lower()
         for t in terminals:
