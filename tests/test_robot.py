@@ -266,3 +266,18 @@ def test_the_pybullet_banner_never_reaches_output():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert out.stdout == "" and out.stderr == ""
+
+
+def test_gui_without_a_display_is_a_clean_error(monkeypatch):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    if not sys.platform.startswith("linux"):
+        pytest.skip("the DISPLAY check is for Linux")
+    with pytest.raises(RobotError):
+        Robot(0, gui=True)
+
+
+def test_non_numeric_values_are_robot_errors(robot):
+    with pytest.raises(RobotError):
+        robot.check_place("table", {"place.x": "left"})
+    with pytest.raises(RobotError):
+        robot.set_values({"speed": None})

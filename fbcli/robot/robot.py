@@ -7,6 +7,8 @@ A program runs until its WAIT (the feedback window: the object held at the place
 from __future__ import annotations
 
 import math
+import os
+import sys
 from typing import Mapping
 
 import numpy as np
@@ -23,6 +25,7 @@ DEFAULTS = {"speed": 0.5, "force": 10.0}
 SPEED_RANGE = (0.01, 1.0)          # fraction of the joints' velocity limits
 FORCE_RANGE = (0.5, 60.0)          # N
 GRIP_MAX = 15.0                    # N: the gripper's rated squeeze (above it small tools twist out)
+SLIP_SHIFT, SLIP_TURN = 0.005, 0.12   # m, rad: a held object moving more has slipped
 HOLD_SAFETY = 4.0                  # squeeze >= 4 x what friction needs to carry the object's weight
 ABOVE_CLEARANCE = 0.03             # fingertips this far above an item after MOVE above(item)
 _REGRASP = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE place(place.x, place.y, place.z) speed")
@@ -37,6 +40,9 @@ class Robot:
 
     def __init__(self, seed: int = 0, gui: bool = False):
         pb, _ = import_pybullet()
+        if gui and sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
+            raise _err("--gui needs a display (DISPLAY is not set); run without it for headless",
+                       "--gui necesita una pantalla (DISPLAY no está definida); sin --gui funciona sin pantalla")
         try:
             self.p = connect(pb.GUI if gui else pb.DIRECT)
         except Exception as e:  # PyBullet raises a bare error when no display is there
@@ -75,8 +81,8 @@ class Robot:
 
     @property
     def holding(self) -> bool:
-        """The task object is between both fingers, touching them."""
-        return self._held is not None and self._touching(self._held)
+        """The task object is between both fingers, touching them (or fixed to them, see _watch_grasp)."""
+        return self._held is not None and (self._constraint is not None or self._touching(self._held))
 
     def extent(self, place: str) -> dict[str, tuple[float, float]]:
         """World extents (m) that place.x / place.y / place.z (height above the surface) map onto."""
@@ -100,7 +106,7 @@ class Robot:
     # -- the program API -------------------------------------------------------
     def start(self, program: Program, task_args: Mapping, values: Mapping[str, float]) -> list[StepResult]:
         """Run `program` until its WAIT (or its end). A pending feedback window is finished first."""
-        merged = {**DEFAULTS, **{k: float(v) for k, v in values.items()}}
+        merged = {**DEFAULTS, **_floats(values)}
         self._check_values(merged)
         args = dict(task_args)
         self._precheck(program, args, merged)
@@ -126,14 +132,14 @@ class Robot:
 
     def set_values(self, values: Mapping[str, float]) -> None:
         """Change speed / force (or other values) for the steps that follow."""
-        merged = {**self._values, **{k: float(v) for k, v in values.items()}}
+        merged = {**self._values, **_floats(values)}
         self._check_values(merged)
         self._values = merged
 
     def check_place(self, place: str, values: Mapping[str, float]) -> None:
         """Raise RobotError if the object could not be let go at these place values; moves nothing."""
         pl = self._place(place)
-        x, y, z = self._place_values(pl, {**self._values, **values})
+        x, y, z = self._place_values(pl, {**self._values, **_floats(values)})
         (sx0, sx1), (sy0, sy1) = pl.support
         if not (sx0 <= x <= sx1 and sy0 <= y <= sy1) or z < 0.0:
             raise _err(f"({x:.3f}, {y:.3f}) m is not over the {place}; the object would not rest there",
@@ -150,7 +156,7 @@ class Robot:
         place_step = self._place_step()
         if place_step is None:
             raise _err("this task has no place to correct", "esta tarea no tiene un lugar que corregir")
-        merged = {**self._values, **{k: float(v) for k, v in values.items()}}
+        merged = {**self._values, **_floats(values)}
         self._check_values(merged)
         self.check_place(self._args["place"], merged)
         self._values = merged
@@ -278,14 +284,14 @@ class Robot:
         return p.multiplyTransforms(inv[0], inv[1], pos, orn)
 
     def _watch_grasp(self) -> None:
-        """Friction grasp monitor: if the held object shifts (> 3 mm) or turns (> 0.05 rad) in
+        """Friction grasp monitor: if the held object shifts (> 5 mm) or turns (> 0.12 rad) in
         the fingers, friction has proved unstable, and a fixed constraint is made where the
         object is now, with both fingers still touching it (nothing is moved to make it)."""
         if self._held is None or self._constraint is not None or self._grasp_rel is None:
             return
         (p1, o1), (p0, o0) = self._relative(self._held), self._grasp_rel
         turn = 2.0 * math.acos(min(1.0, abs(sum(a * b for a, b in zip(o0, o1)))))
-        if math.dist(p1, p0) < 0.003 and turn < 0.05:
+        if math.dist(p1, p0) < SLIP_SHIFT and turn < SLIP_TURN:
             return
         if not self._touching(self._held):
             return
@@ -306,7 +312,7 @@ class Robot:
         return max(min(force, GRIP_MAX), HOLD_SAFETY * layout.OBJECTS[obj].mass * 9.81 / (2.0 * mu))
 
     def _after_move(self, text: str, dt: float) -> StepResult:
-        if self._held is not None and not self._touching(self._held):
+        if self._held is not None and not self.holding:
             self._held = None
             return self._result(text, False, dt, error="the object slipped out of the gripper")
         return self._result(text, True, dt)
@@ -415,6 +421,13 @@ class Robot:
             return False
         body = self.scene.objects[obj]
         return all(self.p.getContactPoints(bodyA=self.scene.robot, bodyB=body, linkIndexA=f) for f in arm.FINGERS)
+
+
+def _floats(values: Mapping) -> dict[str, float]:
+    try:
+        return {str(k): float(v) for k, v in values.items()}
+    except (TypeError, ValueError, AttributeError):
+        raise _err(f"values must be numbers: {values!r}", f"los valores deben ser números: {values!r}") from None
 
 
 _ES = {"table": "la mesa", "shelf": "la estantería", "box": "la caja", "operator": "la zona de entrega"}
