@@ -250,10 +250,8 @@ class Motion:
         return self.time - t0
 
     def close(self, force: float, contact, max_s: float = 1.0) -> tuple[float, bool]:
-        """Close the fingers with `force` (N each) until both touch (`contact()`) and stop moving.
-
-        Then each finger's target is set 1 mm inside its contact position, so the pair squeezes
-        with `force` but cannot drift sideways much more than that under the object's inertia."""
+        """Close the fingers with `force` (N each) until both touch (`contact()`) and stop moving;
+        the motors stay saturated at `force`, which is the squeeze (the gear keeps the pair centred)."""
         t0 = self.time
         self.fingers(arm.FINGER_STROKE, force)
         still = 0
@@ -266,10 +264,6 @@ class Motion:
             still = still + 1 if (not moving and contact()) else 0
             if still >= 6 or min(now) > arm.FINGER_STROKE - 1e-4:
                 break
-        for f, q in zip(arm.FINGERS, self.finger_positions()):
-            self.p.setJointMotorControl2(self.robot, f, self.p.POSITION_CONTROL,
-                                         targetPosition=min(q + 0.001, arm.FINGER_STROKE), force=force,
-                                         maxVelocity=0.1)
         self.step(24)      # let the squeeze build up
         return self.time - t0, contact()
 
