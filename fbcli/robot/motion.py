@@ -47,6 +47,7 @@ def slerp(q0, q1, u: float) -> tuple[float, ...]:
     return tuple(r / np.linalg.norm(r))
 
 
+_KP, _KD = [0.2] * 7, [1.0] * 7   # the arm's position-control gains
 R_CLEAR = 0.42             # m: keep the TCP this far from the base axis when travelling
 
 
@@ -83,6 +84,8 @@ class Motion:
         self.spring = False
         self.watch = None         # called every TRACE_EVERY steps (the grasp monitor)
         self.press_reached = False
+        self._stepsim = p.stepSimulation          # bound once (BulletClient wraps every lookup)
+        self._control_array = p.setJointMotorControlArray
         for j, v in zip(arm.ARM, q0):
             p.resetJointState(robot, j, float(v))
         for f in arm.FINGERS:
@@ -93,9 +96,8 @@ class Motion:
     # -- low level -------------------------------------------------------------
     def _command(self, q, qd=None) -> None:
         kw = {} if qd is None else {"targetVelocities": list(qd)}
-        self.p.setJointMotorControlArray(self.robot, arm.ARM, self.p.POSITION_CONTROL,
-                                         targetPositions=list(q), forces=arm.EFFORT,
-                                         positionGains=[0.2] * 7, velocityGains=[1.0] * 7, **kw)
+        self._control_array(self.robot, arm.ARM, self.p.POSITION_CONTROL, targetPositions=list(q),
+                            forces=arm.EFFORT, positionGains=_KP, velocityGains=_KD, **kw)
 
     def fingers(self, target: float, force: float) -> None:
         for f in arm.FINGERS:
@@ -104,6 +106,7 @@ class Motion:
 
     def step(self, n: int = 1) -> None:
         p = self.p
+        stepsim = self._stepsim
         for _ in range(n):
             if self.spring:
                 q, qd = p.getJointState(self.button, 0)[:2]
@@ -111,7 +114,7 @@ class Motion:
                 if q < -layout.BUTTON_TRAVEL:
                     f += 1e5 * (-layout.BUTTON_TRAVEL - q)
                 p.setJointMotorControl2(self.button, 0, p.TORQUE_CONTROL, force=f)
-            p.stepSimulation()
+            stepsim()
             self.steps += 1
             self.time += DT
             if self.steps % TRACE_EVERY == 0:
