@@ -287,7 +287,7 @@ def test_close_grasps_by_friction_squeezing_with_the_force(fresh):
     r = fresh
     prog = Program.parse("OPEN / MOVE grasp(object) speed / CLOSE force")
     r.start(prog, {"object": "pliers"}, {"speed": 1.0, "force": 8.0})
-    assert r.holding and r.p.getNumConstraints() == 1          # only the fingers' gear: no fixed joint
+    assert r.holding and r.p.getNumConstraints() == 0          # no fixed joint: friction
     normal = [sum(c[9] for c in r.p.getContactPoints(bodyA=r.scene.robot, bodyB=r.scene.objects["pliers"],
                                                       linkIndexA=f)) for f in arm.FINGERS]
     assert all(n == pytest.approx(8.0, rel=0.3) for n in normal)

@@ -84,6 +84,7 @@ class Motion:
         self.spring = False
         self.watch = None         # called every TRACE_EVERY steps (the grasp monitor)
         self.press_reached = False
+        self.mimic_force = 0.0    # > 0: the right finger follows the left one (see close())
         self._stepsim = p.stepSimulation          # bound once (BulletClient wraps every lookup)
         self._control_array = p.setJointMotorControlArray
         for j, v in zip(arm.ARM, q0):
@@ -108,6 +109,10 @@ class Motion:
         p = self.p
         stepsim = self._stepsim
         for _ in range(n):
+            if self.mimic_force:
+                q_left = p.getJointState(self.robot, arm.FINGERS[0])[0]
+                p.setJointMotorControl2(self.robot, arm.FINGERS[1], p.POSITION_CONTROL, targetPosition=q_left,
+                                        force=self.mimic_force, maxVelocity=0.2, positionGain=1.0)
             if self.spring:
                 q, qd = p.getJointState(self.button, 0)[:2]
                 f = -layout.BUTTON_STIFFNESS * q - 20.0 * qd + 0.05 * 9.81
@@ -241,6 +246,7 @@ class Motion:
     def open(self, max_s: float = 0.6) -> float:
         """Open the fingers: first relax the squeeze where they are (no kick), then open."""
         t0 = self.time
+        self.mimic_force = 0.0
         for f, q in zip(arm.FINGERS, self.finger_positions()):
             self.p.setJointMotorControl2(self.robot, f, self.p.POSITION_CONTROL, targetPosition=q,
                                          force=2.0, maxVelocity=0.05)
@@ -253,10 +259,13 @@ class Motion:
         return self.time - t0
 
     def close(self, force: float, contact, max_s: float = 1.0) -> tuple[float, bool]:
-        """Close the fingers with `force` (N each) until both touch (`contact()`) and stop moving;
-        the motors stay saturated at `force`, which is the squeeze (the gear keeps the pair centred)."""
+        """Close the fingers until both touch (`contact()`) and stop moving. The left finger's
+        motor pushes with `force`, saturated, which is the squeeze; the right finger follows its
+        position (a mimic joint, stiffer), so the pair closes centred and cannot drift."""
         t0 = self.time
-        self.fingers(arm.FINGER_STROKE, force)
+        self.p.setJointMotorControl2(self.robot, arm.FINGERS[0], self.p.POSITION_CONTROL,
+                                     targetPosition=arm.FINGER_STROKE, force=force, maxVelocity=0.1)
+        self.mimic_force = 3.0 * force
         still = 0
         prev = self.finger_positions()
         for _ in range(int(max_s / DT)):

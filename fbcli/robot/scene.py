@@ -74,10 +74,6 @@ def build(p) -> Scene:
     for link in arm.FINGERS:
         p.changeDynamics(robot, link, lateralFriction=FRICTION_FINGER, spinningFriction=0.01)
     p.enableJointForceTorqueSensor(robot, arm.FLANGE_JOINT, True)
-    # the fingers move together, as on a parallel gripper's rack (a gear constraint: q_left = q_right)
-    gear = p.createConstraint(robot, arm.FINGERS[0], robot, arm.FINGERS[1], p.JOINT_GEAR, (1, 0, 0),
-                              (0, 0, 0), (0, 0, 0))
-    p.changeConstraint(gear, gearRatio=-1, erp=0.2, maxForce=200)
     return Scene(robot, objects, button, tuple(statics))
 
 
