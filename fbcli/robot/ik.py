@@ -59,10 +59,9 @@ class Kinematics:
         s = self.p.getLinkState(self.body, link, computeForwardKinematics=True)
         return s[4], s[5]
 
-    def _refine(self, pos, orn, q0, iters: int) -> Solution:
+    def _refine(self, pos, orn, q0, iters: int, near: bool = False) -> Solution:
         q = np.clip(np.asarray(q0, dtype=float), self._lo, self._hi)
         best = None
-        near = False
         for _ in range(iters):
             self.set(q)
             if near:    # close: plain damped least squares, which the rest pose no longer biases
@@ -84,9 +83,12 @@ class Kinematics:
         return best
 
     def solve(self, pos, orn, seed, rng: np.random.Generator | None = None,
-              iters: int = 12, restarts: int = 8) -> Solution | None:
-        """Joint angles putting the TCP at (pos, orn), near `seed`; None when unreachable."""
-        sol = self._refine(pos, orn, seed, iters)
+              iters: int = 12, restarts: int = 8, warm: bool = False) -> Solution | None:
+        """Joint angles putting the TCP at (pos, orn), near `seed`; None when unreachable.
+
+        `warm`: the seed is a solution for a nearby target (a path's previous waypoint), so
+        start with plain IK."""
+        sol = self._refine(pos, orn, seed, iters, near=warm)
         if sol.pos_error < POS_TOL and sol.orn_error < ORN_TOL:
             return sol
         starts = [REST]

@@ -145,8 +145,8 @@ class Motion:
         return np.array(self.p.getJointState(self.robot, arm.FLANGE_JOINT)[2])
 
     # -- planning --------------------------------------------------------------
-    def solve(self, pos, orn, seed) -> np.ndarray | None:
-        sol = self.kin.solve(pos, orn, seed, self.rng)
+    def solve(self, pos, orn, seed, warm: bool = False) -> np.ndarray | None:
+        sol = self.kin.solve(pos, orn, seed, self.rng, warm=warm)
         return None if sol is None else np.array(sol.q)
 
     def line(self, q0, p1, orn1, p0=None, orn0=None) -> list[np.ndarray]:
@@ -159,7 +159,7 @@ class Motion:
         for k in range(1, n + 1):
             u = k / n
             target = p0 + (p1 - p0) * u
-            q = self.solve(tuple(target), slerp(orn0, orn1, u), q)
+            q = self.solve(tuple(target), slerp(orn0, orn1, u), q, warm=k > 1)
             if q is None:
                 raise RobotError(f"no arm pose reaches ({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f}) m",
                                  f"ninguna postura del brazo alcanza ({target[0]:.3f}, {target[1]:.3f}, "
