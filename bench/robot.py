@@ -4,6 +4,7 @@ Run: python bench/robot.py   (prints a results table; wall times on this machine
 """
 from __future__ import annotations
 
+import os
 import statistics
 import sys
 import time
@@ -36,7 +37,7 @@ def main() -> None:
     from fbcli.robot import layout
     Robot(0).close()                       # first one pays the import of pybullet
     t_import = time.perf_counter() - t0
-    rows: list[tuple[str, str, str, str]] = []
+    rows: list[tuple[str, ...]] = []
 
     times = []
     for i in range(5):
@@ -66,42 +67,44 @@ def main() -> None:
              ("pick", {"object": "wrench"}, None),
              ("give", {"object": "cube", "place": "operator"}, "operator"),
              ("press", {}, None), ("home", {}, None)]
-    total_sim = total_wall = 0.0
+    total_sim = total_wall = total_cpu = 0.0
     for speed in (1.0, 0.5):
         r = Robot(0)
         for task, args, place in cases:
             v = _mid(r, place, speed) if place else {"speed": speed, "force": 10.0}
-            s0, t = r.sim_time, time.perf_counter()
+            s0, t, c = r.sim_time, time.perf_counter(), time.process_time()
             r.start(Program.parse(SEEDS[task]), args, v)
             r.finish()
-            wall, sim = time.perf_counter() - t, r.sim_time - s0
-            total_sim, total_wall = total_sim + sim, total_wall + wall
+            wall, cpu, sim = time.perf_counter() - t, time.process_time() - c, r.sim_time - s0
+            total_sim, total_wall, total_cpu = total_sim + sim, total_wall + wall, total_cpu + cpu
             rows.append((f"{task} {args.get('object', '')} (speed {speed})", f"{1000 * wall:.0f} ms",
-                         f"sim {sim:.2f} s", f"{sim / wall:.0f}x"))
+                         f"sim {sim:.2f} s", f"{sim / wall:.0f}x", f"{sim / cpu:.0f}x"))
         r.close()
     rows.append(("all seed tasks above", f"{1000 * total_wall:.0f} ms", f"sim {total_sim:.2f} s",
-                 f"{total_sim / total_wall:.0f}x"))
+                 f"{total_sim / total_wall:.0f}x", f"{total_sim / total_cpu:.0f}x"))
 
     r = Robot(0)
     v = _mid(r, "table", 1.0)
     r.start(Program.parse(SEEDS["store"]), {"object": "pliers", "place": "table"}, v)
-    s0, t = r.sim_time, time.perf_counter()
+    s0, t, c = r.sim_time, time.perf_counter(), time.process_time()
     r.replace(dict(v, **{"place.x": v["place.x"] + 0.05}))
-    wall, sim = time.perf_counter() - t, r.sim_time - s0
+    wall, cpu, sim = time.perf_counter() - t, time.process_time() - c, r.sim_time - s0
     rows.append(("correction while held: replace(+5 cm)", f"{1000 * wall:.0f} ms", f"sim {sim:.2f} s",
-                 f"{sim / wall:.0f}x"))
+                 f"{sim / wall:.0f}x", f"{sim / cpu:.0f}x"))
     r.finish()
-    s0, t = r.sim_time, time.perf_counter()
+    s0, t, c = r.sim_time, time.perf_counter(), time.process_time()
     r.replace(dict(v, **{"place.x": v["place.x"] - 0.05}))
-    wall, sim = time.perf_counter() - t, r.sim_time - s0
-    rows.append(("correction after let go: re-grasp and carry (-10 cm)", f"{1000 * wall:.0f} ms", f"sim {sim:.2f} s",
-                 f"{sim / wall:.0f}x"))
+    wall, cpu, sim = time.perf_counter() - t, time.process_time() - c, r.sim_time - s0
+    rows.append(("correction after let go: re-grasp and carry (-10 cm)", f"{1000 * wall:.0f} ms",
+                 f"sim {sim:.2f} s", f"{sim / wall:.0f}x", f"{sim / cpu:.0f}x"))
     r.close()
 
     w = max(len(a) for a, *_ in rows)
-    print(f"{'what':<{w}}  {'wall':>10}  {'simulated':>12}  {'sim/wall':>8}")
-    for a, b, c, d in rows:
-        print(f"{a:<{w}}  {b:>10}  {c:>12}  {d:>8}")
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; sim/CPU = simulated / process CPU time")
+    print(f"{'what':<{w}}  {'wall':>10}  {'simulated':>12}  {'sim/wall':>8}  {'sim/CPU':>8}")
+    for row in rows:
+        a, b, c, d, e = (*row, "", "", "", "")[:5]
+        print(f"{a:<{w}}  {b:>10}  {c:>12}  {d:>8}  {e:>8}")
 
 
 if __name__ == "__main__":
