@@ -260,9 +260,12 @@ def test_step_result_json():
     assert j["op"] == "OPEN" and j["ok"] is True and j["sim_time"] == 0.25 and j["object_position"] == [0.1, 0.2, 0.73]
 
 
-def test_the_pybullet_banner_never_reaches_output():
+def test_the_pybullet_banner_and_warnings_never_reach_output():
     code = ("from fbcli.robot import Robot, Program\n"
-            "r = Robot(0)\nr.start(Program.parse('HOME speed'), {}, {'speed': 1.0})\nr.close()\n")
+            "r = Robot(0)\nr.start(Program.parse('HOME speed'), {}, {'speed': 1.0})\n"
+            "r.start(Program.parse('OPEN / MOVE grasp(object) speed / CLOSE force / MOVE place(place.x, place.y, "
+            "place.z) speed / WAIT / OPEN / DEPART 0.1 speed'), {'object': 'cube', 'place': 'box'}, "
+            "{'speed': 1.0, 'force': 5.0})\nr.replace({'place.x': -0.7})\nr.finish()\nr.close()\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert out.stdout == "" and out.stderr == ""

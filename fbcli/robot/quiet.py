@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import contextlib
+import functools
 import os
 import sys
 from typing import Iterator
@@ -30,6 +31,16 @@ def silenced_fds() -> Iterator[None]:
             os.dup2(copy, fd)
             os.close(copy)
         os.close(devnull)
+
+
+def quiet(method):
+    """Run `method` with fds 1 and 2 silenced: PyBullet's C code prints warnings straight to
+    them, which would break the one-JSON-object-a-line output of the front end."""
+    @functools.wraps(method)
+    def wrapper(*args, **kwargs):
+        with silenced_fds():
+            return method(*args, **kwargs)
+    return wrapper
 
 
 def import_pybullet():

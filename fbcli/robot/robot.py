@@ -18,7 +18,7 @@ from fbcli.robot import arm, layout, scene
 from fbcli.robot.ik import REST, Kinematics
 from fbcli.robot.motion import DOWN, DT, Motion, down_yaw
 from fbcli.robot.program import Instruction, Op, Program, Target
-from fbcli.robot.quiet import connect, import_pybullet
+from fbcli.robot.quiet import connect, import_pybullet, quiet
 from fbcli.robot.result import StepResult
 
 DEFAULTS = {"speed": 0.5, "force": 10.0}
@@ -104,6 +104,7 @@ class Robot:
         return self.motion.time
 
     # -- the program API -------------------------------------------------------
+    @quiet
     def start(self, program: Program, task_args: Mapping, values: Mapping[str, float]) -> list[StepResult]:
         """Run `program` until its WAIT (or its end). A pending feedback window is finished first."""
         merged = {**DEFAULTS, **_floats(values)}
@@ -121,6 +122,7 @@ class Robot:
             results.append(self._result("WAIT", True, 0.0))
         return results
 
+    @quiet
     def finish(self) -> list[StepResult]:
         """The steps after WAIT (let go, move away); nothing when not waiting."""
         if not self._waiting:
@@ -151,6 +153,7 @@ class Robot:
                 raise _err(f"the arm cannot reach ({x:.3f}, {y:.3f}) m at {z:.3f} m above the {place}",
                            f"el brazo no alcanza ({x:.3f}, {y:.3f}) m a {z:.3f} m sobre {_ES.get(place, place)}")
 
+    @quiet
     def replace(self, values: Mapping[str, float]) -> list[StepResult]:
         """Carry the object to new place values: now if held, else grasp it again where it lies."""
         place_step = self._place_step()
