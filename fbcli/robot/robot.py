@@ -15,6 +15,7 @@ import numpy as np
 
 from fbcli.errors import RobotError
 from fbcli.robot import arm, layout, scene
+from fbcli.robot.grasp import Grasp, squeeze
 from fbcli.robot.ik import REST, Kinematics
 from fbcli.robot.motion import DOWN, DT, Motion, down_yaw
 from fbcli.robot.program import Instruction, Op, Program, Target
@@ -24,9 +25,6 @@ from fbcli.robot.result import StepResult
 DEFAULTS = {"speed": 0.5, "force": 10.0}
 SPEED_RANGE = (0.01, 1.0)          # fraction of the joints' velocity limits
 FORCE_RANGE = (0.5, 60.0)          # N
-GRIP_MAX = 15.0                    # N: the gripper's rated squeeze (above it small tools twist out)
-SLIP_SHIFT, SLIP_TURN = 0.005, 0.12   # m, rad: a held object moving more has slipped
-HOLD_SAFETY = 4.0                  # squeeze >= 4 x what friction needs to carry the object's weight
 ABOVE_CLEARANCE = 0.03             # fingertips this far above an item after MOVE above(item)
 _REGRASP = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE place(place.x, place.y, place.z) speed")
 
@@ -66,12 +64,9 @@ class Robot:
         self._values: dict[str, float] = dict(DEFAULTS)
         self._after: tuple[Instruction, ...] = ()
         self._waiting = False
-        self._held: str | None = None
+        self.grasp = Grasp(p, self.scene)
         self._grip = np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])   # TCP - object's bottom centre
         self._force: float | None = None
-        self._constraint: int | None = None      # the fixed-constraint fallback, when friction failed
-        self._grasp_rel = None
-        self.friction_failures = 0
 
     # -- queries ---------------------------------------------------------------
     @property
@@ -81,8 +76,13 @@ class Robot:
 
     @property
     def holding(self) -> bool:
-        """The task object is between both fingers, touching them (or fixed to them, see _watch_grasp)."""
-        return self._held is not None and (self._constraint is not None or self._touching(self._held))
+        """The task object is between both fingers, touching them (or fixed to them: grasp.py)."""
+        return self.grasp.holding
+
+    @property
+    def friction_failures(self) -> int:
+        """How many grasps needed the fixed-constraint fallback (friction proved unstable)."""
+        return self.grasp.friction_failures
 
     def extent(self, place: str) -> dict[str, tuple[float, float]]:
         """World extents (m) that place.x / place.y / place.z (height above the surface) map onto."""
@@ -149,7 +149,7 @@ class Robot:
         tcp = self._place_tcp(pl, x, y, z)
         above = (tcp[0], tcp[1], max(layout.TRAVEL_Z, tcp[2] + layout.APPROACH_CLEARANCE))
         for target in (tcp, above):
-            if self.kin.solve(target, self.motion.orn if self._held else DOWN, self.motion.q_cmd, self.rng) is None:
+            if self.kin.solve(target, self.motion.orn if self.grasp.held else DOWN, self.motion.q_cmd, self.rng) is None:
                 raise _err(f"the arm cannot reach ({x:.3f}, {y:.3f}) m at {z:.3f} m above the {place}",
                            f"el brazo no alcanza ({x:.3f}, {y:.3f}) m a {z:.3f} m sobre {_ES.get(place, place)}")
 
@@ -213,14 +213,10 @@ class Robot:
     def _exec(self, s: Instruction) -> StepResult:
         m, text = self.motion, s.to_text()
         if s.op is Op.OPEN:
-            held = self._held
             m.watch = None
-            if self._constraint is not None:
-                self.p.removeConstraint(self._constraint)
-                self._constraint = None
+            held = self.grasp.release()
             dt = m.open()
             if held is not None:
-                self._held = None
                 t0 = m.time
                 m.settle_object(self.scene.objects[held])
                 dt += m.time - t0
@@ -228,22 +224,21 @@ class Robot:
         if s.op is Op.CLOSE:
             obj = self._args.get("object")
             body = self.scene.objects.get(obj) if obj else None
-            dt, touching = m.close(self._squeeze(obj, self._num(s.arg("force"))),
-                                   (lambda: self._touching(obj)) if body is not None else (lambda: False))
+            dt, touching = m.close(squeeze(obj, self._num(s.arg("force"))),
+                                   (lambda: self.grasp.touching(obj)) if body is not None else (lambda: False))
             if body is None:
                 return self._result(text, True, dt)
             if not touching:
                 return self._result(text, False, dt, error=f"the gripper closed without holding the {obj}")
-            self._held = obj
+            self.grasp.take(obj)
             tcp = np.array(m.tcp_pose()[:3])
             self._grip = tcp - self._bottom(obj)
-            self._grasp_rel = self._relative(obj)
-            m.watch = self._watch_grasp
+            m.watch = self.grasp.watch
             return self._result(text, True, dt)
         if s.op is Op.MOVE:
             pos, orn = self._target(s)
             dt = m.move_from_above(pos, self._num(s.arg("speed")), orn)
-            if s.target is Target.PLACE and self._held is not None:
+            if s.target is Target.PLACE and self.grasp.held is not None:
                 dt += self._true_up(s)
             return self._after_move(text, dt)
         if s.op in (Op.APPROACH, Op.DEPART):
@@ -270,53 +265,18 @@ class Robot:
         t0 = self.motion.time
         for _ in range(3):
             self.motion.step(12)
-            err = self._bottom(self._held) - want
+            err = self._bottom(self.grasp.held) - want
             if float(np.max(np.abs(err))) < 5e-4 or float(np.max(np.abs(err))) > 0.03:
                 break       # there, or not in the grip as grasped (then the step reports the slip)
             tcp = np.array(self.motion.commanded_tcp()) - err
             self.motion.move_line(tuple(tcp), 0.2)
-        self._grip = np.array(self.motion.tcp_pose()[:3]) - self._bottom(self._held)
+        self._grip = np.array(self.motion.tcp_pose()[:3]) - self._bottom(self.grasp.held)
         return self.motion.time - t0
 
-    def _relative(self, obj: str):
-        """The object's pose in the TCP frame."""
-        p = self.p
-        tcp = p.getLinkState(self.scene.robot, arm.TCP_LINK, computeForwardKinematics=True)
-        inv = p.invertTransform(tcp[4], tcp[5])
-        pos, orn = p.getBasePositionAndOrientation(self.scene.objects[obj])
-        return p.multiplyTransforms(inv[0], inv[1], pos, orn)
-
-    def _watch_grasp(self) -> None:
-        """Friction grasp monitor: if the held object shifts (> 5 mm) or turns (> 0.12 rad) in
-        the fingers, friction has proved unstable, and a fixed constraint is made where the
-        object is now, with both fingers still touching it (nothing is moved to make it)."""
-        if self._held is None or self._constraint is not None or self._grasp_rel is None:
-            return
-        (p1, o1), (p0, o0) = self._relative(self._held), self._grasp_rel
-        turn = 2.0 * math.acos(min(1.0, abs(sum(a * b for a, b in zip(o0, o1)))))
-        if math.dist(p1, p0) < SLIP_SHIFT and turn < SLIP_TURN:
-            return
-        if not self._touching(self._held):
-            return
-        self._constraint = self.p.createConstraint(
-            self.scene.robot, arm.TCP_LINK, self.scene.objects[self._held], -1, self.p.JOINT_FIXED,
-            (0, 0, 0), p1, (0, 0, 0), o1)
-        self.p.changeConstraint(self._constraint, maxForce=200.0)
-        self.friction_failures += 1
-
-    @staticmethod
-    def _squeeze(obj: str | None, force: float) -> float:
-        """Finger force for CLOSE: the force parameter, limited to the gripper's rated squeeze
-        (GRIP_MAX), and never less than friction needs to hold the object's weight with a
-        safety factor (a gripper controller's holding floor)."""
-        if obj not in layout.OBJECTS:
-            return min(force, GRIP_MAX)
-        mu = scene.FRICTION_FINGER * scene.FRICTION_OBJECT
-        return max(min(force, GRIP_MAX), HOLD_SAFETY * layout.OBJECTS[obj].mass * 9.81 / (2.0 * mu))
-
     def _after_move(self, text: str, dt: float) -> StepResult:
-        if self._held is not None and not self.holding:
-            self._held = None
+        if self.grasp.held is not None and not self.grasp.holding:
+            self.grasp.release()
+            self.motion.watch = None
             return self._result(text, False, dt, error="the object slipped out of the gripper")
         return self._result(text, True, dt)
 
@@ -348,7 +308,7 @@ class Robot:
         return (x, y, top + ABOVE_CLEARANCE + arm.FINGERTIP_BELOW_TCP), DOWN
 
     def _place_tcp(self, pl: layout.Place, x: float, y: float, z: float) -> tuple[float, float, float]:
-        g = self._grip if self._held else np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])
+        g = self._grip if self.grasp.held else np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])
         return (x + float(g[0]), y + float(g[1]), pl.surface + z + float(g[2]))
 
     def _place_values(self, pl: layout.Place, values: Mapping[str, float]) -> tuple[float, float, float]:
@@ -395,11 +355,11 @@ class Robot:
                     raise _err("the task has no place to go to", "la tarea no tiene lugar de destino")
                 vals = {n: (a if isinstance(a, float) else values.get(a))
                         for n, a in zip(("place.x", "place.y", "place.z"), s.target_args)}
-                held, self._held = self._held, None      # the check assumes a fresh, nominal grasp
+                held, self.grasp.held = self.grasp.held, None      # the check assumes a fresh, nominal grasp
                 try:
                     self.check_place(place, {k: v for k, v in vals.items() if v is not None})
                 finally:
-                    self._held = held
+                    self.grasp.held = held
 
     def _place(self, place) -> layout.Place:
         try:
@@ -418,12 +378,6 @@ class Robot:
     def _bottom(self, obj: str) -> np.ndarray:
         x, y, z = self.object_position(obj)
         return np.array([x, y, z - layout.OBJECTS[obj].height / 2])
-
-    def _touching(self, obj: str | None) -> bool:
-        if obj is None:
-            return False
-        body = self.scene.objects[obj]
-        return all(self.p.getContactPoints(bodyA=self.scene.robot, bodyB=body, linkIndexA=f) for f in arm.FINGERS)
 
 
 def _floats(values: Mapping) -> dict[str, float]:

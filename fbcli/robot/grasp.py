@@ -1,0 +1,79 @@
+"""What the gripper holds and how: by friction, or — once friction has proved unstable —
+by a fixed constraint made where the object is, with both fingers touching it."""
+from __future__ import annotations
+
+import math
+
+from fbcli.robot import arm, layout, scene
+
+GRIP_MAX = 15.0                       # N: the gripper's rated squeeze (above it small tools twist out)
+HOLD_SAFETY = 4.0                     # squeeze >= 4 x what friction needs to carry the object's weight
+SLIP_SHIFT, SLIP_TURN = 0.005, 0.12   # m, rad: a held object moving more in the fingers has slipped
+
+
+def squeeze(obj: str | None, force: float) -> float:
+    """Finger force for CLOSE: the force parameter, limited to the gripper's rated squeeze
+    (GRIP_MAX), and never less than friction needs to hold the object's weight with a
+    safety factor (a gripper controller's holding floor)."""
+    if obj not in layout.OBJECTS:
+        return min(force, GRIP_MAX)
+    mu = scene.FRICTION_FINGER * scene.FRICTION_OBJECT
+    return max(min(force, GRIP_MAX), HOLD_SAFETY * layout.OBJECTS[obj].mass * 9.81 / (2.0 * mu))
+
+
+class Grasp:
+    """The held object (or None), its pose in the TCP frame at grasp time, the fallback constraint."""
+
+    def __init__(self, p, sc: scene.Scene):
+        self.p, self.scene = p, sc
+        self.held: str | None = None
+        self.constraint: int | None = None
+        self.friction_failures = 0
+        self._rel0 = None
+
+    def touching(self, obj: str | None) -> bool:
+        """Both fingers touch `obj`."""
+        if obj is None:
+            return False
+        body = self.scene.objects[obj]
+        return all(self.p.getContactPoints(bodyA=self.scene.robot, bodyB=body, linkIndexA=f) for f in arm.FINGERS)
+
+    @property
+    def holding(self) -> bool:
+        return self.held is not None and (self.constraint is not None or self.touching(self.held))
+
+    def relative(self, obj: str):
+        """The object's pose in the TCP frame."""
+        p = self.p
+        tcp = p.getLinkState(self.scene.robot, arm.TCP_LINK, computeForwardKinematics=True)
+        inv = p.invertTransform(tcp[4], tcp[5])
+        pos, orn = p.getBasePositionAndOrientation(self.scene.objects[obj])
+        return p.multiplyTransforms(inv[0], inv[1], pos, orn)
+
+    def take(self, obj: str) -> None:
+        """The fingers have closed on `obj` (by friction)."""
+        self.held, self._rel0 = obj, self.relative(obj)
+
+    def watch(self) -> None:
+        """Friction grasp monitor: if the held object shifts (> 5 mm) or turns (> 0.12 rad) in
+        the fingers, friction has proved unstable, and a fixed constraint is made where the
+        object is now, with both fingers still touching it (nothing is moved to make it)."""
+        if self.held is None or self.constraint is not None or self._rel0 is None:
+            return
+        (p1, o1), (p0, o0) = self.relative(self.held), self._rel0
+        turn = 2.0 * math.acos(min(1.0, abs(sum(a * b for a, b in zip(o0, o1)))))
+        if (math.dist(p1, p0) < SLIP_SHIFT and turn < SLIP_TURN) or not self.touching(self.held):
+            return
+        self.constraint = self.p.createConstraint(
+            self.scene.robot, arm.TCP_LINK, self.scene.objects[self.held], -1, self.p.JOINT_FIXED,
+            (0, 0, 0), p1, (0, 0, 0), o1)
+        self.p.changeConstraint(self.constraint, maxForce=200.0)
+        self.friction_failures += 1
+
+    def release(self) -> str | None:
+        """Let go (the fingers are about to open): drop the fallback constraint; returns what was held."""
+        if self.constraint is not None:
+            self.p.removeConstraint(self.constraint)
+            self.constraint = None
+        held, self.held, self._rel0 = self.held, None, None
+        return held
