@@ -1,6 +1,7 @@
 """Robot simulation benchmark: scene creation, one IK solve, each seed task, a correction.
 
-Run: python bench/robot.py   (prints a results table; wall times on this machine)
+Run: python bench/robot.py           (prints a results table; wall times on this machine)
+     python bench/robot.py --sweep   (the grasp sweep of docs/robot.md: 80 store/give runs)
 """
 from __future__ import annotations
 
@@ -107,5 +108,33 @@ def main() -> None:
         print(f"{a:<{w}}  {b:>10}  {c:>12}  {d:>8}  {e:>8}")
 
 
+def sweep() -> None:
+    """5 tools x 4 places x force 2 / 40 N x speed 0.5 / 1.0 at a random point of each extent."""
+    import itertools
+    import math
+    from fbcli.robot import Program, Robot
+    from fbcli.robot import layout
+    ok_runs = fallback = 0
+    cases = list(itertools.product(layout.OBJECTS, ["table", "shelf", "box", "operator"], [2.0, 40.0], [1.0, 0.5]))
+    for i, (obj, place, force, speed) in enumerate(cases):
+        r = Robot(1)
+        rng = np.random.default_rng(i)
+        e = r.extent(place)
+        v = {f"place.{a}": rng.uniform(*e[a]) for a in "xyz"} | {"speed": speed, "force": force}
+        res = r.start(Program.parse(SEEDS["give" if place == "operator" else "store"]), {"object": obj, "place": place}, v)
+        held = r.object_position(obj)
+        res += r.finish()
+        rest = r.object_position(obj)
+        at = held if place == "operator" else rest
+        err = math.hypot(at[0] - v["place.x"], at[1] - v["place.y"])
+        good = all(s.ok for s in res) and err < 0.01
+        ok_runs += good
+        fallback += r.friction_failures > 0
+        print(f"{obj:12s} {place:8s} {force:4.0f} N  speed {speed:.1f}  error {1000 * err:5.1f} mm  "
+              f"{'ok' if good else 'FAILED'}{'  (constraint fallback)' if r.friction_failures else ''}")
+        r.close()
+    print(f"{ok_runs} of {len(cases)} within 1 cm; the constraint fallback engaged in {fallback}")
+
+
 if __name__ == "__main__":
-    main()
+    sweep() if "--sweep" in sys.argv[1:] else main()
