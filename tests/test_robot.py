@@ -294,3 +294,16 @@ def test_close_grasps_by_friction_squeezing_with_the_force(fresh):
     normal = [sum(c[9] for c in r.p.getContactPoints(bodyA=r.scene.robot, bodyB=r.scene.objects["pliers"],
                                                       linkIndexA=f)) for f in arm.FINGERS]
     assert all(n == pytest.approx(8.0, rel=0.3) for n in normal)
+
+
+def test_realtime_pacing_does_not_change_the_simulation():
+    prog = Program.parse("MOVE above(button) speed / HOME speed")
+    runs = []
+    for rate in (None, 200.0):
+        r = Robot(seed=4)
+        r.set_realtime(rate)
+        runs.append(([x.to_json() for x in r.start(prog, {}, {"speed": 1.0})], r.trajectory()))
+        with pytest.raises(RobotError):
+            r.set_realtime(0)
+        r.close()
+    assert runs[0] == runs[1]

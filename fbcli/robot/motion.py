@@ -9,6 +9,7 @@ in time under a smooth (cubic) time scaling whose duration makes the fastest joi
 from __future__ import annotations
 
 import math
+import time as _time
 from collections import deque
 
 import numpy as np
@@ -85,6 +86,8 @@ class Motion:
         self.watch = None         # called every TRACE_EVERY steps (the grasp monitor)
         self.press_reached = False
         self.mimic_force = 0.0    # > 0: the right finger follows the left one (see close())
+        self.rate: float | None = None     # run against the wall clock at `rate` x real time
+        self._clock0: tuple[float, float] | None = None
         self._stepsim = p.stepSimulation          # bound once (BulletClient wraps every lookup)
         self._control_array = p.setJointMotorControlArray
         for j, v in zip(arm.ARM, q0):
@@ -126,6 +129,18 @@ class Motion:
                 self.trace.append((self.time, self.joints()))
                 if self.watch is not None:
                     self.watch()
+                if self.rate:
+                    self._pace()
+
+    def _pace(self) -> None:
+        """Sleep so that simulated time runs at most `rate` x the wall clock."""
+        now = _time.perf_counter()
+        if self._clock0 is None or now - self._clock0[0] > 0.5 + (self.time - self._clock0[1]) / self.rate:
+            self._clock0 = (now, self.time)      # (re)anchor after a pause between calls
+            return
+        ahead = (self.time - self._clock0[1]) / self.rate - (now - self._clock0[0])
+        if ahead > 0:
+            _time.sleep(ahead)
 
     def joints(self) -> tuple[float, ...]:
         return tuple(s[0] for s in self.p.getJointStates(self.robot, arm.ARM))

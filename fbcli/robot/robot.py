@@ -51,6 +51,10 @@ class Robot:
                                    numSolverIterations=20, solverResidualThreshold=1e-4,
                                    enableConeFriction=0)
         p.setGravity(0, 0, -9.81)
+        if gui:
+            p.configureDebugVisualizer(p.COV_ENABLE_GUI, 0)
+            p.resetDebugVisualizerCamera(cameraDistance=1.9, cameraYaw=0.0, cameraPitch=-35.0,
+                                         cameraTargetPosition=(0.0, 0.1, 0.75))
         self.scene = scene.build(p)
         self._kp = connect(pb.DIRECT)
         self.kin = Kinematics(self._kp, scene.load_arm(self._kp))
@@ -101,7 +105,14 @@ class Robot:
 
     @property
     def sim_time(self) -> float:
+        """Simulated seconds since the robot was made."""
         return self.motion.time
+
+    def set_realtime(self, rate: float | None) -> None:
+        """Run the simulation against the wall clock at `rate` x real time (None: as fast as it goes)."""
+        if rate is not None and not rate > 0:
+            raise _err(f"rate must be positive, not {rate!r}", f"la velocidad de reproducción debe ser positiva, no {rate!r}")
+        self.motion.rate, self.motion._clock0 = rate, None
 
     # -- the program API -------------------------------------------------------
     @quiet
