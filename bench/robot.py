@@ -1,9 +1,11 @@
 """Robot simulation benchmark: scene creation, one IK solve, each seed task, a correction.
 
-Run: python bench/robot.py   (prints a results table; wall times on this machine)
+Run: python bench/robot.py           (prints a results table; wall times on this machine)
+     python bench/robot.py --sweep   (the grasp sweep of docs/robot.md: 80 store/give runs)
 """
 from __future__ import annotations
 
+import os
 import statistics
 import sys
 import time
@@ -36,7 +38,7 @@ def main() -> None:
     from fbcli.robot import layout
     Robot(0).close()                       # first one pays the import of pybullet
     t_import = time.perf_counter() - t0
-    rows: list[tuple[str, str, str, str]] = []
+    rows: list[tuple[str, ...]] = []
 
     times = []
     for i in range(5):
@@ -66,43 +68,73 @@ def main() -> None:
              ("pick", {"object": "wrench"}, None),
              ("give", {"object": "cube", "place": "operator"}, "operator"),
              ("press", {}, None), ("home", {}, None)]
-    total_sim = total_wall = 0.0
+    total_sim = total_wall = total_cpu = 0.0
     for speed in (1.0, 0.5):
         r = Robot(0)
         for task, args, place in cases:
             v = _mid(r, place, speed) if place else {"speed": speed, "force": 10.0}
-            s0, t = r.sim_time, time.perf_counter()
+            s0, t, c = r.sim_time, time.perf_counter(), time.process_time()
             r.start(Program.parse(SEEDS[task]), args, v)
             r.finish()
-            wall, sim = time.perf_counter() - t, r.sim_time - s0
-            total_sim, total_wall = total_sim + sim, total_wall + wall
+            wall, cpu, sim = time.perf_counter() - t, time.process_time() - c, r.sim_time - s0
+            total_sim, total_wall, total_cpu = total_sim + sim, total_wall + wall, total_cpu + cpu
             rows.append((f"{task} {args.get('object', '')} (speed {speed})", f"{1000 * wall:.0f} ms",
-                         f"sim {sim:.2f} s", f"{sim / wall:.0f}x"))
+                         f"sim {sim:.2f} s", f"{sim / wall:.0f}x", f"{sim / cpu:.0f}x"))
         r.close()
     rows.append(("all seed tasks above", f"{1000 * total_wall:.0f} ms", f"sim {total_sim:.2f} s",
-                 f"{total_sim / total_wall:.0f}x"))
+                 f"{total_sim / total_wall:.0f}x", f"{total_sim / total_cpu:.0f}x"))
 
     r = Robot(0)
     v = _mid(r, "table", 1.0)
     r.start(Program.parse(SEEDS["store"]), {"object": "pliers", "place": "table"}, v)
-    s0, t = r.sim_time, time.perf_counter()
+    s0, t, c = r.sim_time, time.perf_counter(), time.process_time()
     r.replace(dict(v, **{"place.x": v["place.x"] + 0.05}))
-    wall, sim = time.perf_counter() - t, r.sim_time - s0
+    wall, cpu, sim = time.perf_counter() - t, time.process_time() - c, r.sim_time - s0
     rows.append(("correction while held: replace(+5 cm)", f"{1000 * wall:.0f} ms", f"sim {sim:.2f} s",
-                 f"{sim / wall:.0f}x"))
+                 f"{sim / wall:.0f}x", f"{sim / cpu:.0f}x"))
     r.finish()
-    s0, t = r.sim_time, time.perf_counter()
+    s0, t, c = r.sim_time, time.perf_counter(), time.process_time()
     r.replace(dict(v, **{"place.x": v["place.x"] - 0.05}))
-    wall, sim = time.perf_counter() - t, r.sim_time - s0
-    rows.append(("correction after let go: re-grasp and carry (-10 cm)", f"{1000 * wall:.0f} ms", f"sim {sim:.2f} s",
-                 f"{sim / wall:.0f}x"))
+    wall, cpu, sim = time.perf_counter() - t, time.process_time() - c, r.sim_time - s0
+    rows.append(("correction after let go: re-grasp and carry (-10 cm)", f"{1000 * wall:.0f} ms",
+                 f"sim {sim:.2f} s", f"{sim / wall:.0f}x", f"{sim / cpu:.0f}x"))
     r.close()
 
     w = max(len(a) for a, *_ in rows)
-    print(f"{'what':<{w}}  {'wall':>10}  {'simulated':>12}  {'sim/wall':>8}")
-    for a, b, c, d in rows:
-        print(f"{a:<{w}}  {b:>10}  {c:>12}  {d:>8}")
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; sim/CPU = simulated / process CPU time")
+    print(f"{'what':<{w}}  {'wall':>10}  {'simulated':>12}  {'sim/wall':>8}  {'sim/CPU':>8}")
+    for row in rows:
+        a, b, c, d, e = (*row, "", "", "", "")[:5]
+        print(f"{a:<{w}}  {b:>10}  {c:>12}  {d:>8}  {e:>8}")
+
+
+def sweep() -> None:
+    """5 tools x 4 places x force 2 / 40 N x speed 0.5 / 1.0 at a random point of each extent."""
+    import itertools
+    import math
+    from fbcli.robot import Program, Robot
+    from fbcli.robot import layout
+    ok_runs = fallback = 0
+    cases = list(itertools.product(layout.OBJECTS, ["table", "shelf", "box", "operator"], [2.0, 40.0], [1.0, 0.5]))
+    for i, (obj, place, force, speed) in enumerate(cases):
+        r = Robot(1)
+        rng = np.random.default_rng(i)
+        e = r.extent(place)
+        v = {f"place.{a}": rng.uniform(*e[a]) for a in "xyz"} | {"speed": speed, "force": force}
+        res = r.start(Program.parse(SEEDS["give" if place == "operator" else "store"]), {"object": obj, "place": place}, v)
+        held = r.object_position(obj)
+        res += r.finish()
+        rest = r.object_position(obj)
+        at = held if place == "operator" else rest
+        err = math.hypot(at[0] - v["place.x"], at[1] - v["place.y"])
+        good = all(s.ok for s in res) and err < 0.01
+        ok_runs += good
+        fallback += r.friction_failures > 0
+        print(f"{obj:12s} {place:8s} {force:4.0f} N  speed {speed:.1f}  error {1000 * err:5.1f} mm  "
+              f"{'ok' if good else 'FAILED'}{'  (constraint fallback)' if r.friction_failures else ''}")
+        r.close()
+    print(f"{ok_runs} of {len(cases)} within 1 cm; the constraint fallback engaged in {fallback}")
 
 
 if __name__ == "__main__":
-    main()
+    sweep() if "--sweep" in sys.argv[1:] else main()

@@ -260,9 +260,50 @@ def test_step_result_json():
     assert j["op"] == "OPEN" and j["ok"] is True and j["sim_time"] == 0.25 and j["object_position"] == [0.1, 0.2, 0.73]
 
 
-def test_the_pybullet_banner_never_reaches_output():
+def test_the_pybullet_banner_and_warnings_never_reach_output():
     code = ("from fbcli.robot import Robot, Program\n"
-            "r = Robot(0)\nr.start(Program.parse('HOME speed'), {}, {'speed': 1.0})\nr.close()\n")
+            "r = Robot(0)\nr.start(Program.parse('HOME speed'), {}, {'speed': 1.0})\n"
+            "r.start(Program.parse('OPEN / MOVE grasp(object) speed / CLOSE force / MOVE place(place.x, place.y, "
+            "place.z) speed / WAIT / OPEN / DEPART 0.1 speed'), {'object': 'cube', 'place': 'box'}, "
+            "{'speed': 1.0, 'force': 5.0})\nr.replace({'place.x': -0.7})\nr.finish()\nr.close()\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert out.stdout == "" and out.stderr == ""
+
+
+def test_gui_without_a_display_is_a_clean_error(monkeypatch):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    if not sys.platform.startswith("linux"):
+        pytest.skip("the DISPLAY check is for Linux")
+    with pytest.raises(RobotError):
+        Robot(0, gui=True)
+
+
+def test_non_numeric_values_are_robot_errors(robot):
+    with pytest.raises(RobotError):
+        robot.check_place("table", {"place.x": "left"})
+    with pytest.raises(RobotError):
+        robot.set_values({"speed": None})
+
+
+def test_close_grasps_by_friction_squeezing_with_the_force(fresh):
+    r = fresh
+    prog = Program.parse("OPEN / MOVE grasp(object) speed / CLOSE force")
+    r.start(prog, {"object": "pliers"}, {"speed": 1.0, "force": 8.0})
+    assert r.holding and r.p.getNumConstraints() == 0          # no fixed joint: friction
+    normal = [sum(c[9] for c in r.p.getContactPoints(bodyA=r.scene.robot, bodyB=r.scene.objects["pliers"],
+                                                      linkIndexA=f)) for f in arm.FINGERS]
+    assert all(n == pytest.approx(8.0, rel=0.3) for n in normal)
+
+
+def test_realtime_pacing_does_not_change_the_simulation():
+    prog = Program.parse("MOVE above(button) speed / HOME speed")
+    runs = []
+    for rate in (None, 200.0):
+        r = Robot(seed=4)
+        r.set_realtime(rate)
+        runs.append(([x.to_json() for x in r.start(prog, {}, {"speed": 1.0})], r.trajectory()))
+        with pytest.raises(RobotError):
+            r.set_realtime(0)
+        r.close()
+    assert runs[0] == runs[1]

@@ -9,6 +9,7 @@ in time under a smooth (cubic) time scaling whose duration makes the fastest joi
 from __future__ import annotations
 
 import math
+import time as _time
 from collections import deque
 
 import numpy as np
@@ -47,6 +48,7 @@ def slerp(q0, q1, u: float) -> tuple[float, ...]:
     return tuple(r / np.linalg.norm(r))
 
 
+_KP, _KD = [0.2] * 7, [1.0] * 7   # the arm's position-control gains
 R_CLEAR = 0.42             # m: keep the TCP this far from the base axis when travelling
 
 
@@ -83,6 +85,11 @@ class Motion:
         self.spring = False
         self.watch = None         # called every TRACE_EVERY steps (the grasp monitor)
         self.press_reached = False
+        self.mimic_force = 0.0    # > 0: the right finger follows the left one (see close())
+        self.rate: float | None = None     # run against the wall clock at `rate` x real time
+        self._clock0: tuple[float, float] | None = None
+        self._stepsim = p.stepSimulation          # bound once (BulletClient wraps every lookup)
+        self._control_array = p.setJointMotorControlArray
         for j, v in zip(arm.ARM, q0):
             p.resetJointState(robot, j, float(v))
         for f in arm.FINGERS:
@@ -93,9 +100,8 @@ class Motion:
     # -- low level -------------------------------------------------------------
     def _command(self, q, qd=None) -> None:
         kw = {} if qd is None else {"targetVelocities": list(qd)}
-        self.p.setJointMotorControlArray(self.robot, arm.ARM, self.p.POSITION_CONTROL,
-                                         targetPositions=list(q), forces=arm.EFFORT,
-                                         positionGains=[0.2] * 7, velocityGains=[1.0] * 7, **kw)
+        self._control_array(self.robot, arm.ARM, self.p.POSITION_CONTROL, targetPositions=list(q),
+                            forces=arm.EFFORT, positionGains=_KP, velocityGains=_KD, **kw)
 
     def fingers(self, target: float, force: float) -> None:
         for f in arm.FINGERS:
@@ -104,20 +110,37 @@ class Motion:
 
     def step(self, n: int = 1) -> None:
         p = self.p
+        stepsim = self._stepsim
         for _ in range(n):
+            if self.mimic_force:
+                q_left = p.getJointState(self.robot, arm.FINGERS[0])[0]
+                p.setJointMotorControl2(self.robot, arm.FINGERS[1], p.POSITION_CONTROL, targetPosition=q_left,
+                                        force=self.mimic_force, maxVelocity=0.2, positionGain=1.0)
             if self.spring:
                 q, qd = p.getJointState(self.button, 0)[:2]
                 f = -layout.BUTTON_STIFFNESS * q - 20.0 * qd + 0.05 * 9.81
                 if q < -layout.BUTTON_TRAVEL:
                     f += 1e5 * (-layout.BUTTON_TRAVEL - q)
                 p.setJointMotorControl2(self.button, 0, p.TORQUE_CONTROL, force=f)
-            p.stepSimulation()
+            stepsim()
             self.steps += 1
             self.time += DT
             if self.steps % TRACE_EVERY == 0:
                 self.trace.append((self.time, self.joints()))
                 if self.watch is not None:
                     self.watch()
+                if self.rate:
+                    self._pace()
+
+    def _pace(self) -> None:
+        """Sleep so that simulated time runs at most `rate` x the wall clock."""
+        now = _time.perf_counter()
+        if self._clock0 is None or now - self._clock0[0] > 0.5 + (self.time - self._clock0[1]) / self.rate:
+            self._clock0 = (now, self.time)      # (re)anchor after a pause between calls
+            return
+        ahead = (self.time - self._clock0[1]) / self.rate - (now - self._clock0[0])
+        if ahead > 0:
+            _time.sleep(ahead)
 
     def joints(self) -> tuple[float, ...]:
         return tuple(s[0] for s in self.p.getJointStates(self.robot, arm.ARM))
@@ -137,8 +160,8 @@ class Motion:
         return np.array(self.p.getJointState(self.robot, arm.FLANGE_JOINT)[2])
 
     # -- planning --------------------------------------------------------------
-    def solve(self, pos, orn, seed) -> np.ndarray | None:
-        sol = self.kin.solve(pos, orn, seed, self.rng)
+    def solve(self, pos, orn, seed, warm: bool = False) -> np.ndarray | None:
+        sol = self.kin.solve(pos, orn, seed, self.rng, warm=warm)
         return None if sol is None else np.array(sol.q)
 
     def line(self, q0, p1, orn1, p0=None, orn0=None) -> list[np.ndarray]:
@@ -151,7 +174,7 @@ class Motion:
         for k in range(1, n + 1):
             u = k / n
             target = p0 + (p1 - p0) * u
-            q = self.solve(tuple(target), slerp(orn0, orn1, u), q)
+            q = self.solve(tuple(target), slerp(orn0, orn1, u), q, warm=k > 1)
             if q is None:
                 raise RobotError(f"no arm pose reaches ({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f}) m",
                                  f"ninguna postura del brazo alcanza ({target[0]:.3f}, {target[1]:.3f}, "
@@ -238,6 +261,7 @@ class Motion:
     def open(self, max_s: float = 0.6) -> float:
         """Open the fingers: first relax the squeeze where they are (no kick), then open."""
         t0 = self.time
+        self.mimic_force = 0.0
         for f, q in zip(arm.FINGERS, self.finger_positions()):
             self.p.setJointMotorControl2(self.robot, f, self.p.POSITION_CONTROL, targetPosition=q,
                                          force=2.0, maxVelocity=0.05)
@@ -250,12 +274,13 @@ class Motion:
         return self.time - t0
 
     def close(self, force: float, contact, max_s: float = 1.0) -> tuple[float, bool]:
-        """Close the fingers with `force` (N each) until both touch (`contact()`) and stop moving.
-
-        Then each finger's target is set 1 mm inside its contact position, so the pair squeezes
-        with `force` but cannot drift sideways much more than that under the object's inertia."""
+        """Close the fingers until both touch (`contact()`) and stop moving. The left finger's
+        motor pushes with `force`, saturated, which is the squeeze; the right finger follows its
+        position (a mimic joint, stiffer), so the pair closes centred and cannot drift."""
         t0 = self.time
-        self.fingers(arm.FINGER_STROKE, force)
+        self.p.setJointMotorControl2(self.robot, arm.FINGERS[0], self.p.POSITION_CONTROL,
+                                     targetPosition=arm.FINGER_STROKE, force=force, maxVelocity=0.1)
+        self.mimic_force = 3.0 * force
         still = 0
         prev = self.finger_positions()
         for _ in range(int(max_s / DT)):
@@ -266,10 +291,6 @@ class Motion:
             still = still + 1 if (not moving and contact()) else 0
             if still >= 6 or min(now) > arm.FINGER_STROKE - 1e-4:
                 break
-        for f, q in zip(arm.FINGERS, self.finger_positions()):
-            self.p.setJointMotorControl2(self.robot, f, self.p.POSITION_CONTROL,
-                                         targetPosition=min(q + 0.001, arm.FINGER_STROKE), force=force,
-                                         maxVelocity=0.1)
         self.step(24)      # let the squeeze build up
         return self.time - t0, contact()
 
