@@ -68,6 +68,9 @@ def run(args) -> int:
         print(f"fbcli: {e.message(lang)}", file=sys.stderr)
         return 2
     try:
+        if args.realtime:
+            from fbcli import realtime
+            return realtime.run(session, opts, args, sys.stdin, sys.stdout)
         if args.json:
             from fbcli import batch
             return batch.run_json(session, sys.stdin, sys.stdout)
