@@ -133,8 +133,13 @@ class Session:
             except RobotError as e:
                 return self._turn(text, lang, say("unreachable", lang, why=e.message(lang)), ok=False,
                                   intent=cmd, steps=tuple(prev_steps))
-        steps = list(self.robot.start(run.program, dict(args), values))
-        self.run, self.last_command, self.last_correction = run, cmd, None
+        prev = self.run, self.last_command, self.last_correction
+        self.run, self.last_command, self.last_correction = run, cmd, None   # in flight (realtime)
+        try:
+            steps = list(self.robot.start(run.program, dict(args), values))
+        except FbcliError:
+            self.run, self.last_command, self.last_correction = prev
+            raise
         changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "sampled")
                         for n in run.values)
         failed = [s for s in steps if not s.ok]

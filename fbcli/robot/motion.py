@@ -16,6 +16,7 @@ import numpy as np
 
 from fbcli.errors import RobotError
 from fbcli.robot import arm, layout
+from fbcli.robot.control import Control, Halted, Retarget
 from fbcli.robot.ik import Kinematics
 
 DT = 1.0 / 240.0
@@ -88,6 +89,7 @@ class Motion:
         self.mimic_force = 0.0    # > 0: the right finger follows the left one (see close())
         self.rate: float | None = None     # run against the wall clock at `rate` x real time
         self._clock0: tuple[float, float] | None = None
+        self.control = Control()          # in-flight re-timing, halt, re-target (control.py)
         self._stepsim = p.stepSimulation          # bound once (BulletClient wraps every lookup)
         self._control_array = p.setJointMotorControlArray
         for j, v in zip(arm.ARM, q0):
@@ -131,6 +133,11 @@ class Motion:
                     self.watch()
                 if self.rate:
                     self._pace()
+            ctl = self.control
+            if ctl.on_step is not None:
+                ctl.on_step()
+                if ctl.halt_requested:
+                    self._halt()
 
     def _pace(self) -> None:
         """Sleep so that simulated time runs at most `rate` x the wall clock."""
@@ -141,6 +148,14 @@ class Motion:
         ahead = (self.time - self._clock0[1]) / self.rate - (now - self._clock0[0])
         if ahead > 0:
             _time.sleep(ahead)
+
+    def _halt(self) -> None:
+        """Hold the joints where they are now, at zero velocity, from the next step on."""
+        ctl = self.control
+        ctl.halt_requested, ctl.halted_at = False, self.time
+        self.q_cmd = np.array(self.joints())
+        self._command(self.q_cmd, np.zeros(len(arm.ARM)))
+        raise Halted()
 
     def joints(self) -> tuple[float, ...]:
         return tuple(s[0] for s in self.p.getJointStates(self.robot, arm.ARM))
@@ -192,14 +207,27 @@ class Motion:
             rate = np.max(np.abs(np.diff(qs_a, axis=0)) / (speed * np.array(arm.VELOCITY)))
             duration = max(PEAK_RATE * n * float(rate), 4 * DT)
             steps = max(1, math.ceil(duration / DT))
-            for i in range(CONTROL_EVERY, steps + CONTROL_EVERY, CONTROL_EVERY):
-                u = min(i / steps, 1.0)
+            ctl = self.control
+            done = 0.0             # progress in steps at the planned speed (x ctl.factor when re-timed)
+            while done < steps:
+                f = ctl.factor
+                ahead = done + CONTROL_EVERY * f
+                u = min(ahead / steps, 1.0)
                 s = 3 * u * u - 2 * u ** 3
                 x = s * n
                 k = min(int(x), n - 1)
                 q = qs_a[k] + (qs_a[k + 1] - qs_a[k]) * (x - k)
                 self._command(q)
-                self.step(CONTROL_EVERY)
+                ctl.progress = u
+                for j in range(1, CONTROL_EVERY + 1):
+                    self.step()
+                    if ctl.factor != f or ctl.retarget_requested:
+                        break
+                done = ahead if j == CONTROL_EVERY else done + j * f
+                if ctl.retarget_requested:
+                    ctl.retarget_requested = False
+                    self.q_cmd = np.array(q)
+                    raise Retarget()
             self.q_cmd = qs_a[-1].copy()
         self._command(self.q_cmd)
         self.settle_arm()

@@ -15,6 +15,7 @@ import numpy as np
 
 from fbcli.errors import RobotError
 from fbcli.robot import arm, layout, scene
+from fbcli.robot.control import Control, Halted, Retarget
 from fbcli.robot.grasp import Grasp, squeeze
 from fbcli.robot.ik import REST, Kinematics
 from fbcli.robot.motion import DOWN, DT, Motion, down_yaw
@@ -108,6 +109,19 @@ class Robot:
         """Simulated seconds since the robot was made."""
         return self.motion.time
 
+    @property
+    def control(self) -> Control:
+        """The in-flight control of the motion in progress (fbcli/robot/control.py)."""
+        return self.motion.control
+
+    def joint_velocities(self) -> tuple[float, ...]:
+        """The arm's seven joint velocities now (rad/s), read back from the simulation."""
+        return tuple(s[1] for s in self.p.getJointStates(self.scene.robot, arm.ARM))
+
+    def halt(self) -> None:
+        """Stop the arm within one control period; the rest of the program is cancelled."""
+        self.motion.control.halt()
+
     def set_realtime(self, rate: float | None) -> None:
         """Run the simulation against the wall clock at `rate` x real time (None: as fast as it goes)."""
         if rate is not None and not rate > 0:
@@ -148,6 +162,8 @@ class Robot:
         merged = {**self._values, **_floats(values)}
         self._check_values(merged)
         self._values = merged
+        if self.control.in_flight and "speed" in values:
+            self.control.retime(merged["speed"])      # the move in progress, too
 
     def check_place(self, place: str, values: Mapping[str, float]) -> None:
         """Raise RobotError if the object could not be let go at these place values; moves nothing."""
@@ -173,6 +189,13 @@ class Robot:
         merged = {**self._values, **_floats(values)}
         self._check_values(merged)
         self.check_place(self._args["place"], merged)
+        if self.control.in_flight:
+            if not self.control.retargetable:
+                raise _err("only the move to the place can be corrected while the arm moves",
+                           "mientras el brazo se mueve solo se puede corregir el movimiento hacia el lugar")
+            self._values = merged
+            self.control.retarget()          # the move in flight goes to the new place
+            return []
         self._values = merged
         results: list[StepResult] = []
         if self._waiting and self.holding:
@@ -211,10 +234,18 @@ class Robot:
         for s in steps:
             if s.op is Op.WAIT:
                 break
+            t0 = self.motion.time
+            speed = self._values.get("speed", DEFAULTS["speed"])
+            self.control.begin(s.to_text(), float(speed), s.op is Op.MOVE and s.target is Target.PLACE)
             try:
                 r = self._exec(s)
+            except Halted as e:
+                self._halted()
+                r = self._result(s.to_text(), False, self.motion.time - t0, error=e.message_en)
             except RobotError as e:
                 r = self._result(s.to_text(), False, 0.0, error=e.message_en)
+            finally:
+                self.control.end()
             results.append(r)
             if not r.ok:
                 self._waiting = False
@@ -247,11 +278,17 @@ class Robot:
             m.watch = self.grasp.watch
             return self._result(text, True, dt)
         if s.op is Op.MOVE:
-            pos, orn = self._target(s)
-            dt = m.move_from_above(pos, self._num(s.arg("speed")), orn)
-            if s.target is Target.PLACE and self.grasp.held is not None:
-                dt += self._true_up(s)
-            return self._after_move(text, dt)
+            t0, retargeted = m.time, False
+            while True:
+                try:
+                    pos, orn = self._target(s)
+                    dt = m.move_from_above(pos, self._num(s.arg("speed")), orn)
+                    if s.target is Target.PLACE and self.grasp.held is not None:
+                        dt += self._true_up(s)
+                    break
+                except Retarget:       # corrected in flight: plan again from here (control.py)
+                    retargeted = True
+            return self._after_move(text, m.time - t0 if retargeted else dt)
         if s.op in (Op.APPROACH, Op.DEPART):
             d = self._num(s.arg("distance"))
             x, y, z = m.commanded_tcp()
@@ -265,6 +302,19 @@ class Robot:
             dt = m.move_joints(self.home_q, self._num(s.arg("speed")))
             return self._after_move(text, dt)
         return self._result(text, True, 0.0)
+
+    def _halted(self) -> None:
+        """After a halt: nothing after it runs; the arm holds; the button's spring is let go."""
+        self._after, self._waiting = (), False
+        self.control.end()              # not in flight any more: what is said now waits
+        for _ in range(120):            # the brake: hold the pose the arm had at the halt
+            if max(abs(v) for v in self.joint_velocities()) < 2e-3:
+                break
+            self.motion.step()
+        if self.motion.spring:
+            self.motion.spring = False
+            self.p.setJointMotorControl2(self.scene.button, 0, self.p.POSITION_CONTROL, targetPosition=0.0,
+                                         force=500.0)
 
     def _true_up(self, s: Instruction | None = None, values: Mapping[str, float] | None = None) -> float:
         """Closed-loop finish of a place move: shift the TCP by the held object's measured error

@@ -1,0 +1,202 @@
+"""The live controller: lines said while the arm moves take effect at the next simulated step.
+
+Installed as the robot's `control.on_step`, it is called after every simulated step (one
+control period, motion.DT). A line that is due is applied at once when it can change the
+motion in progress — a speed correction re-times it, "stop" halts it, a position correction
+during the move to the place re-targets it — and otherwise waits for the motion to end.
+Everything runs in the thread that steps the simulation; nothing here is global.
+"""
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Callable
+
+from fbcli.batch import safe_handle
+from fbcli.errors import ParseError
+from fbcli.messages import say
+from fbcli.realtime.timeline import Line
+from fbcli.turn import Turn
+
+AFTER_STEPS = 24          # joint velocities "after" are read this many steps (0.1 s) after a line
+
+
+@dataclass
+class _Record:
+    """Timing of one line while it is being measured (mutable until `after` is read)."""
+
+    at: float
+    before: tuple[float, ...]
+    due: float                     # simulated time at which `after` is read
+    after: tuple[float, ...] | None = None
+
+
+@dataclass(frozen=True)
+class Timing:
+    """When a line took effect (s after its timeline's start) and the joint velocities around it."""
+
+    at: float
+    before: tuple[float, ...]
+    after: tuple[float, ...]
+
+    def to_json(self) -> dict:
+        return {"at": round(self.at, 6), "joint_velocities_before": [round(v, 6) for v in self.before],
+                "joint_velocities_after": [round(v, 6) for v in self.after]}
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """One line's answer: the line, its Turn, and its timing (for timed or live lines)."""
+
+    line: Line
+    turn: Turn
+    timing: Timing | None = None
+
+
+@dataclass(eq=False)
+class Live:
+    """Applies due lines to one session's robot while it moves; collects the answers."""
+
+    session: object
+    robot: object
+    source: Callable[[float], list[Line]]            # lines due `elapsed` s after the start
+    t0: float = 0.0
+    waiting: deque = field(default_factory=deque)    # due while moving, applied after the motion
+    outcomes: list[Outcome] = field(default_factory=list)
+    _measuring: list = field(default_factory=list)   # [(_Record, index in outcomes)]
+
+    def __post_init__(self) -> None:
+        self.robot.control.on_step = self.tick
+
+    def close(self) -> None:
+        self.robot.control.on_step = None
+
+    # ------------------------------------------------------------ the clock
+    def elapsed(self) -> float:
+        return self.robot.sim_time - self.t0
+
+    def restart(self) -> None:
+        """A new untimed line starts: timed lines count from now."""
+        self.t0 = self.robot.sim_time
+
+    def tick(self) -> None:
+        """After every simulated step: read pending velocities, apply the lines due now."""
+        if self._measuring:
+            now = self.robot.sim_time
+            for item in [m for m in self._measuring if now >= m[0].due - 1e-9]:
+                self._finish(item)
+        for line in self.source(self.elapsed()):
+            self.apply(line)
+
+    def _record(self) -> _Record:
+        return _Record(self.elapsed(), self.robot.joint_velocities(),
+                       self.robot.sim_time + AFTER_STEPS * _dt())
+
+    def _finish(self, item) -> None:
+        rec, i = item
+        rec.after = self.robot.joint_velocities()
+        self._measuring.remove(item)
+        o = self.outcomes[i]
+        self.outcomes[i] = Outcome(o.line, o.turn, Timing(rec.at, rec.before, rec.after))
+
+    def settle(self) -> None:
+        """The motion is over: velocities still owed are read now."""
+        for item in list(self._measuring):
+            self._finish(item)
+
+    def _add(self, line: Line, turn: Turn, rec: _Record) -> None:
+        self.outcomes.append(Outcome(line, turn, Timing(rec.at, rec.before, rec.before)))
+        self._measuring.append((rec, len(self.outcomes) - 1))
+
+    # ------------------------------------------------------------ applying
+    def apply(self, line: Line) -> None:
+        """A line is due while the arm moves: act now if it changes the motion, else let it wait."""
+        ctl = self.robot.control
+        if not ctl.in_flight or ctl.halt_requested:
+            self.waiting.append(line)
+            return
+        if line.error is not None:
+            self._add(line, self.error_turn(line), self._record())
+            return
+        kind, intent = self.classify(line.text)
+        if kind == "wait":
+            self.waiting.append(line)
+            return
+        rec = self._record()
+        if kind == "stop":
+            turn = self.stop_turn(line.text, intent)
+        else:                       # "now": the session re-times or re-targets through the robot
+            turn = safe_handle(self.session, line.text)
+        self._add(line, turn, rec)
+
+    def classify(self, text: str):
+        """("now" | "stop" | "wait", intent): what a line said during a motion does."""
+        s = self.session
+        try:
+            intent = s.parser.parse(text)
+        except ParseError:
+            return "now", None                  # answered (not understood) without moving
+        if intent.kind == "meta" and intent.action == "stop":
+            return "stop", intent
+        if intent.kind != "correction":
+            return "wait", intent
+        c = intent
+        if c.elliptical:
+            if s.last_correction is None:
+                return "now", intent            # "more of what?": changes nothing
+            c = c.resolved(s.last_correction)
+        if c.feedback == "accuracy" and c.axis == "speed":
+            return "now", intent
+        if c.feedback == "position" and self.robot.control.retargetable:
+            return "now", intent
+        return "wait", intent
+
+    def stop_turn(self, text: str, intent) -> Turn:
+        """Halt within one control period; the rest of the program is cancelled; nothing learned."""
+        s = self.session
+        self.robot.halt()
+        run = s.run
+        if run is not None:
+            run.phase = "done"
+        lang = s.lang_pref if s.lang_pref in ("en", "es") else (intent.lang or "en")
+        return Turn(input=text, ok=True, message=say("stopped", lang), lang=lang, intent=intent,
+                    task=run.task_json() if run is not None else None)
+
+    def error_turn(self, line: Line) -> Turn:
+        en, es = line.error
+        lang = self.session.lang_pref if self.session.lang_pref == "es" else "en"
+        msg = es if lang == "es" else en
+        return Turn(input=line.text, ok=False, message=msg, error=msg, lang=lang)
+
+    # ------------------------------------------------------------ after the motion
+    def handle(self, line: Line) -> Outcome:
+        """A line handled as usual (the arm is idle): its Turn, timed if the line was."""
+        if line.error is not None:
+            return self._done(line, self.error_turn(line), self._record())
+        rec = self._record()
+        turn = safe_handle(self.session, line.text)
+        return self._done(line, turn, rec)
+
+    def _done(self, line: Line, turn: Turn, rec: _Record) -> Outcome:
+        self._add(line, turn, rec)
+        return self.outcomes[-1]
+
+    def drain(self, pending: deque) -> None:
+        """After a motion: the lines that waited, then the timed lines not yet due, in order."""
+        while self.waiting or pending:
+            line = self.waiting.popleft() if self.waiting else pending.popleft()
+            self.handle(line)
+            if self.outcomes[-1].turn.quit:
+                break
+        self.settle()
+
+    def take(self) -> list[Outcome]:
+        """The answers collected so far, in input order; the list starts again empty."""
+        self.settle()
+        out, self.outcomes = sorted(self.outcomes, key=lambda o: o.line.index), []
+        return out
+
+
+def _dt() -> float:
+    from fbcli.robot.motion import DT
+    return DT

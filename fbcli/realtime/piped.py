@@ -1,0 +1,72 @@
+"""Piped `--realtime`: a deterministic timeline. `@T text` is applied T simulated seconds after
+the last untimed line started; output is one answer per input line, in input order."""
+from __future__ import annotations
+
+import json
+import os
+from collections import deque
+from typing import IO
+
+from fbcli.realtime.live import Live, Outcome
+from fbcli.realtime.timeline import Line, groups, script
+from fbcli.render import Style, render_turn
+
+EPS = 1e-9
+
+
+def run(session, robot, stdin: IO[str], stdout: IO[str], *, json_mode: bool = False,
+        strict: bool = False, ascii: bool = False) -> int:
+    """Run the script on stdin against the simulation; returns the exit status."""
+    pending: deque[Line] = deque()
+
+    def due(elapsed: float) -> list[Line]:
+        out = []
+        while pending and (pending[0].at is None or elapsed >= pending[0].at - EPS):
+            out.append(pending.popleft())
+        return out
+
+    live = Live(session, robot, due)
+    style = Style(width=int(os.environ.get("COLUMNS", "80") or 80), ascii=ascii)
+    try:
+        for head, timed in groups(script(stdin)):
+            pending.extend(timed)
+            live.restart()
+            if head is not None:
+                live.handle(head)
+            if not (head is not None and live.outcomes[-1].turn.quit):
+                live.drain(pending)
+            pending.clear()
+            for o in live.take():
+                _emit(o, stdout, json_mode, style)
+                if o.turn.quit:
+                    return 0
+                if strict and not o.turn.ok:
+                    return 1
+    finally:
+        live.close()
+    return 0
+
+
+def _emit(o: Outcome, stdout: IO[str], json_mode: bool, style: Style) -> None:
+    if json_mode:
+        d = o.turn.to_json()
+        if o.line.at is not None and o.timing is not None:
+            d["realtime"] = o.timing.to_json()
+        stdout.write(json.dumps(d, ensure_ascii=False) + "\n")
+    else:
+        marker = ">" if style.ascii else "›"
+        said = f"@{o.line.at:g} {o.line.text}" if o.line.at is not None else o.line.text
+        stdout.write(f"{marker} {said}\n")
+        for out in render_turn(o.turn, style):
+            stdout.write(out + "\n")
+        if o.line.at is not None and o.timing is not None:
+            stdout.write(timing_text(o.timing, style) + "\n")
+        stdout.write("\n")
+    stdout.flush()
+
+
+def timing_text(t, style: Style) -> str:
+    """One line: when it took effect and the fastest joint's speed before and after."""
+    b = max((abs(v) for v in t.before), default=0.0)
+    a = max((abs(v) for v in t.after), default=0.0)
+    return f"  at {t.at:.3f} s (simulated): fastest joint {b:.3f} {style.arrow} {a:.3f} rad/s"
