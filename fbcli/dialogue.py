@@ -133,6 +133,8 @@ class Session:
             except RobotError as e:
                 return self._turn(text, lang, say("unreachable", lang, why=e.message(lang)), ok=False,
                                   intent=cmd, steps=tuple(prev_steps))
+        changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "sampled")
+                        for n in run.values)       # as sampled, before any correction in flight
         prev = self.run, self.last_command, self.last_correction
         self.run, self.last_command, self.last_correction = run, cmd, None   # in flight (realtime)
         try:
@@ -140,8 +142,6 @@ class Session:
         except FbcliError:
             self.run, self.last_command, self.last_correction = prev
             raise
-        changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "sampled")
-                        for n in run.values)
         failed = [s for s in steps if not s.ok]
         force = max((s.force for s in steps if s.force is not None), default=None)
         if failed:

@@ -60,6 +60,7 @@ class Live:
     session: object
     robot: object
     source: Callable[[float], list[Line]]            # lines due `elapsed` s after the start
+    observe: Callable[[], None] | None = None        # called first at every tick (benchmarks, tests)
     t0: float = 0.0
     waiting: deque = field(default_factory=deque)    # due while moving, applied after the motion
     outcomes: list[Outcome] = field(default_factory=list)
@@ -81,6 +82,8 @@ class Live:
 
     def tick(self) -> None:
         """After every simulated step: read pending velocities, apply the lines due now."""
+        if self.observe is not None:
+            self.observe()
         if self._measuring:
             now = self.robot.sim_time
             for item in [m for m in self._measuring if now >= m[0].due - 1e-9]:

@@ -15,8 +15,9 @@ EPS = 1e-9
 
 
 def run(session, robot, stdin: IO[str], stdout: IO[str], *, json_mode: bool = False,
-        strict: bool = False, ascii: bool = False) -> int:
-    """Run the script on stdin against the simulation; returns the exit status."""
+        strict: bool = False, ascii: bool = False, observe=None) -> int:
+    """Run the script on stdin against the simulation; returns the exit status.
+    `observe()` is called after every simulated step, before due lines are applied."""
     pending: deque[Line] = deque()
 
     def due(elapsed: float) -> list[Line]:
@@ -25,7 +26,7 @@ def run(session, robot, stdin: IO[str], stdout: IO[str], *, json_mode: bool = Fa
             out.append(pending.popleft())
         return out
 
-    live = Live(session, robot, due)
+    live = Live(session, robot, due, observe=observe)
     style = Style(width=int(os.environ.get("COLUMNS", "80") or 80), ascii=ascii)
     try:
         for head, timed in groups(script(stdin)):
