@@ -236,3 +236,41 @@ def test_cli_realtime_json_and_text(run_fbcli):
     t = run_fbcli("--realtime", "--rate", "1000", "--seed", "1", input="go home\n@0 más despacio\n")
     assert t.returncode == 0, t.stderr
     assert "› @0 más despacio" in t.stdout and "(simulated)" in t.stdout and "Traceback" not in t.stdout + t.stderr
+
+
+def test_interactive_prompt_stops_the_arm_while_it_moves(make):
+    """Through prompt-toolkit's pipe input: the command, then 'stop' typed while it runs."""
+    from prompt_toolkit.input import create_pipe_input
+    from prompt_toolkit.output import DummyOutput
+
+    from fbcli.realtime import prompt
+
+    robot, s = make("tty")
+    robot.set_realtime(1.0)              # against the wall clock, as at a terminal
+    shown: list[str] = []
+    with create_pipe_input() as inp:
+        inp.send_text(f"{COMMAND}\nstop\nquit\n")
+        assert prompt.run(s, robot, {}, input=inp, output=DummyOutput(), write=shown.append) == 0
+    text = "\n".join(shown)
+    assert "› stop\nStopped" in text
+    assert "stopped by the operator" in text
+    assert "› quit\nBye." in text
+    assert text.index("› stop") < text.index(f"› {COMMAND}")      # the stop is shown at once
+    assert s.run.phase == "done" and s.db.history("ana") == []
+    assert robot.control.halted_at is not None and robot.control.halted_at < 1.0
+    assert "WAIT" not in text
+
+
+def test_status_line_shows_the_step_in_progress(make):
+    from fbcli.realtime.prompt import status_text
+
+    robot, s = make("status")
+    seen: list[str] = []
+    assert status_text(robot) == ""
+    run_json(robot, s, "go home\n", log=None)
+    robot.set_realtime(None)
+    out = io.StringIO()
+    piped.run(s, robot, io.StringIO("pick up the hammer\n"), out, json_mode=True,
+              observe=lambda: seen.append(status_text(robot)))
+    assert any(x.startswith("▶ MOVE grasp(object) speed") and "%" in x for x in seen)
+    assert status_text(robot) == ""

@@ -61,6 +61,7 @@ class Live:
     robot: object
     source: Callable[[float], list[Line]]            # lines due `elapsed` s after the start
     observe: Callable[[], None] | None = None        # called first at every tick (benchmarks, tests)
+    notify: Callable[[Outcome], None] | None = None  # told at once of a line applied in flight
     t0: float = 0.0
     waiting: deque = field(default_factory=deque)    # due while moving, applied after the motion
     outcomes: list[Outcome] = field(default_factory=list)
@@ -131,6 +132,8 @@ class Live:
         else:                       # "now": the session re-times or re-targets through the robot
             turn = safe_handle(self.session, line.text)
         self._add(line, turn, rec)
+        if self.notify is not None:
+            self.notify(self.outcomes[-1])
 
     def classify(self, text: str):
         """("now" | "stop" | "wait", intent): what a line said during a motion does."""

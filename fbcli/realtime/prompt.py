@@ -1,0 +1,186 @@
+"""Interactive `--realtime`: the simulation runs against the wall clock in a worker thread
+while prompt-toolkit's asyncio prompt stays live; the step in progress is shown above it.
+
+Everything that touches the session or the robot runs in the worker (the thread that steps
+the simulation): the prompt only queues what is typed. A line typed while the arm moves is
+due at once ("now"), so the live controller applies it at the next simulated step.
+"""
+from __future__ import annotations
+
+import asyncio
+import os
+import queue
+import sys
+import threading
+from collections import deque
+from typing import Callable
+
+from fbcli.realtime.live import Live, Outcome
+from fbcli.realtime.timeline import Line
+from fbcli.render import Style, render_turn
+
+BANNER = ("fbcli --realtime — the arm moves while you talk: 'more slowly', 'stop', "
+          "'a little more to the left' act at once. quit (Ctrl-D) to leave, Ctrl-C stops the arm.")
+
+
+def status_text(robot) -> str:
+    """The step in progress and its progress along the current segment, or '' when idle."""
+    ctl = robot.control
+    op = ctl.op
+    if op is None:
+        return ""
+    n = 20
+    done = int(round(max(0.0, min(1.0, ctl.progress)) * n))
+    return f"▶ {op}  [{'#' * done}{'.' * (n - done)}] {ctl.progress:4.0%}  t={robot.sim_time:7.2f} s"
+
+
+class Worker:
+    """Handles every line against the session in the thread that owns it (and the robot and
+    the database); while the arm moves, typed lines are applied live by the controller."""
+
+    def __init__(self, session, robot, write: Callable[[str], None], style: Style):
+        self.session, self.robot, self.write, self.style = session, robot, write, style
+        self.inbox: queue.SimpleQueue[Line | None] = queue.SimpleQueue()
+        self._n = 0
+        self._shown: set[int] = set()
+
+    def say(self, text: str) -> None:
+        """Queue a typed line (called from the prompt's thread)."""
+        self.inbox.put(Line(self._n, text))
+        self._n += 1
+
+    def finish(self) -> None:
+        self.inbox.put(None)
+
+    def _typed(self, elapsed: float) -> list[Line]:
+        out = []
+        while True:
+            try:
+                line = self.inbox.get_nowait()
+            except queue.Empty:
+                return out
+            if line is None:            # Ctrl-D while moving: handled after the motion
+                self.inbox.put(None)
+                return out
+            out.append(line)
+
+    def run(self) -> None:
+        live = Live(self.session, self.robot, self._typed)
+        live.notify = self._show
+        try:
+            while True:
+                line = self.inbox.get()
+                if line is None:
+                    break
+                live.restart()
+                live.handle(line)
+                live.drain(deque())
+                quit_ = False
+                for o in live.take():
+                    if o.line.index not in self._shown:
+                        self._show(o)
+                    quit_ = quit_ or o.turn.quit
+                self._shown.clear()
+                if quit_:
+                    break
+        except Exception as exc:  # noqa: BLE001 - never a traceback at the prompt
+            self.write(f"internal error: {type(exc).__name__}: {exc}")
+        finally:
+            live.close()
+
+    def _show(self, o: Outcome) -> None:
+        self._shown.add(o.line.index)
+        lines = [f"› {o.line.text}"] + list(render_turn(o.turn, self.style))
+        self.write("\n".join(lines))
+
+
+class PromptThread(threading.Thread):
+    """prompt-toolkit's asyncio prompt (with patched stdout) in its own thread and event loop."""
+
+    def __init__(self, worker: Worker, robot, parser, input, output):
+        super().__init__(name="fbcli-prompt", daemon=True)
+        self.worker, self.robot, self.parser, self.input, self.output = worker, robot, parser, input, output
+        self.ready = threading.Event()
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._done: asyncio.Event | None = None
+        self._ps = None
+        self.error: BaseException | None = None
+
+    def run(self) -> None:
+        try:
+            asyncio.run(self._main())
+        except BaseException as exc:  # noqa: BLE001 - reported by the caller, never a traceback
+            self.error = exc
+        finally:
+            self.ready.set()
+            self.worker.finish()
+
+    def quit(self) -> None:
+        """Leave the prompt (called from the worker's thread)."""
+        loop = self._loop
+        if loop is None or loop.is_closed():
+            return
+
+        def stop() -> None:
+            self._done.set()
+            if self._ps is not None and self._ps.app.is_running:
+                self._ps.app.exit(exception=EOFError())
+        try:
+            loop.call_soon_threadsafe(stop)
+        except RuntimeError:       # the loop has just closed
+            pass
+
+    async def _main(self) -> None:
+        from prompt_toolkit import PromptSession
+        from prompt_toolkit.application import create_app_session
+        from prompt_toolkit.patch_stdout import patch_stdout
+
+        from fbcli.repl import GrammarCompleter
+
+        self._loop, self._done = asyncio.get_running_loop(), asyncio.Event()
+        with create_app_session(input=self.input, output=self.output):
+            self._ps = PromptSession(completer=GrammarCompleter(self.parser), refresh_interval=0.1)
+            with patch_stdout(raw=True):
+                self.ready.set()
+
+                def message() -> str:
+                    s = status_text(self.robot)
+                    return (s + "\n" if s else "") + "fbcli> "
+
+                while not self._done.is_set():
+                    try:
+                        text = await self._ps.prompt_async(message)
+                    except KeyboardInterrupt:
+                        if self.robot.control.in_flight:
+                            self.worker.say("stop")
+                        continue
+                    except EOFError:
+                        break
+                    if text.strip():
+                        self.worker.say(text.strip())
+
+
+def run(session, robot, opts: dict, *, input=None, output=None, write=None) -> int:
+    """The live prompt; returns when the user quits (or Ctrl-D)."""
+    if output is None:
+        from prompt_toolkit.output import create_output
+        # the robot points fds 1 and 2 at /dev/null while it steps (PyBullet's C warnings);
+        # the prompt writes to its own copy of the terminal, so it stays visible meanwhile
+        out = os.fdopen(os.dup(sys.stdout.fileno()), "w", encoding=sys.stdout.encoding or "utf-8")
+        output = create_output(stdout=out)
+    width = int(os.environ.get("COLUMNS", "0") or 0) or 80
+    worker = Worker(session, robot, write or (lambda text: print(text, flush=True)),
+                    Style(width=width, ascii=opts.get("ascii", False)))
+    ui = PromptThread(worker, robot, session.parser, input, output)
+    ui.start()
+    ui.ready.wait()
+    worker.write(BANNER)
+    try:
+        worker.run()
+    finally:
+        ui.quit()
+        ui.join(timeout=5)
+    if ui.error is not None and not isinstance(ui.error, (EOFError, KeyboardInterrupt)):
+        print(f"fbcli: the prompt failed: {type(ui.error).__name__}: {ui.error}", file=sys.stderr)
+        return 1
+    return 0
