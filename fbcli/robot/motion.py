@@ -134,7 +134,9 @@ class Motion:
                 if self.rate:
                     self._pace()
             ctl = self.control
-            if ctl.on_step is not None:
+            if ctl.on_step is not None:       # live (control.py): pace every step, then listen
+                if self.rate:
+                    self._pace()
                 ctl.on_step()
                 if ctl.halt_requested:
                     self._halt()

@@ -201,14 +201,21 @@ class Robot:
         if self._waiting and self.holding:
             pl = self._place(self._args["place"])
             tcp = self._place_tcp(pl, *self._place_values(pl, merged))
+            t0 = self.motion.time
+            self.control.begin(place_step.to_text(), self._num("speed"), False)
             try:
                 dt = self.motion.move_line(tcp, self._num("speed"))
                 dt += self._true_up(values=merged)
                 ok = self.holding
                 results.append(self._result(place_step.to_text(), ok, dt,
                                             error=None if ok else "the object slipped out of the gripper"))
+            except Halted as e:
+                self._halted()
+                results.append(self._result(place_step.to_text(), False, self.motion.time - t0, error=e.message_en))
             except RobotError as e:
                 results.append(self._result(place_step.to_text(), False, 0.0, error=e.message_en))
+            finally:
+                self.control.end()
             return results
         self._waiting = False
         if self._run(_REGRASP.steps, results):
