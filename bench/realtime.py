@@ -155,6 +155,7 @@ def main() -> None:
     # a miss right after a pause of > 10 ms with no step (IK planning of the next segment, the
     # database, the GIL held by the prompt's redraw) versus one in the middle of a trajectory
     flags = [x > DT for x in lags]
+    episodes = sum(1 for i, f in enumerate(flags) if f and (i == 0 or not flags[i - 1]))
     after_pause = 0
     for i, miss in enumerate(flags):
         if miss:
@@ -175,6 +176,7 @@ def main() -> None:
     print(f"missed deadlines (> 1/240 s behind): {missed} in {minutes:.2f} min of motion = "
           f"{missed / max(minutes, 1e-9):.1f} per minute ({100 * missed / max(len(lags), 1):.2f} % of steps); "
           f"> 20 ms behind: {sum(1 for x in lags if x > 0.020)}")
+    print(f"  in {episodes} episodes (runs of late steps) = {episodes / max(minutes, 1e-9):.1f} per minute")
     print(f"  of the misses, {after_pause} are in a run of late steps that began right after a pause of "
           f"> 10 ms without a step (planning the next segment); {missed - after_pause} are not")
 

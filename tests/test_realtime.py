@@ -274,3 +274,22 @@ def test_status_line_shows_the_step_in_progress(make):
               observe=lambda: seen.append(status_text(robot)))
     assert any(x.startswith("▶ MOVE grasp(object) speed") and "%" in x for x in seen)
     assert status_text(robot) == ""
+
+
+def test_stop_during_a_feedback_window_move_learns_nothing(make):
+    robot, s = make("window")
+    turns = run_json(robot, s, f"{COMMAND}\nmuch more to the left\n@0.2 para\nOK\n")
+    cmd, corr, stop, ok = turns
+    assert cmd["ok"] and stop["ok"] and stop["message"].startswith("Parado")
+    assert 0.2 <= stop["realtime"]["at"] < 0.2 + DT + 1e-9
+    assert not corr["ok"] and corr["robot"]["steps"][-1]["error"] == "stopped by the operator"
+    assert robot.holding and s.db.history("ana") == []
+    assert "nothing" in ok["message"].lower()
+
+
+def test_the_piped_path_imports_no_prompt_toolkit():
+    import subprocess
+    import sys
+    code = "import sys, fbcli.realtime, fbcli.realtime.piped; print('prompt_toolkit' in sys.modules)"
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert r.stdout.strip() == "False", r.stderr
