@@ -292,7 +292,9 @@ class Robot:
                     dt = m.move_from_above(pos, self._num(s.arg("speed")), orn)
                     if s.target is Target.PLACE and self.grasp.held is not None:
                         dt += self._true_up(s)
-                    break
+                    if not self.control.retarget_requested:     # (one may come during the true-up)
+                        break
+                    self.control.retarget_requested, retargeted = False, True
                 except Retarget:       # corrected in flight: plan again from here (control.py)
                     retargeted = True
             return self._after_move(text, m.time - t0 if retargeted else dt)
