@@ -72,7 +72,7 @@ def main() -> None:
     moving_sim = [0.0]
     last_sim = [robot.sim_time]
 
-    worker = prompt.Worker(session, robot, lambda s: None, Style())
+    worker = prompt.Worker(session, robot, lambda s: None, Style(), observe=lambda: observe())
     say = worker.say
 
     def timed_say(text: str) -> None:
@@ -131,19 +131,11 @@ def main() -> None:
             timed_say("quit")
         feed = threading.Thread(target=feeder, daemon=True)
         t0 = time.perf_counter()
-        from fbcli.realtime import live as live_mod
-        orig = live_mod.Live.__init__
-
-        def init(self, *args, **kw):
-            orig(self, *args, **kw)
-            self.observe = observe
-        live_mod.Live.__init__ = init           # the worker's Live: add the measuring hook
         feed.start()
         try:
             worker._show = notified
             worker.run()
         finally:
-            live_mod.Live.__init__ = orig
             ui.quit()
             ui.join(timeout=5)
         wall = time.perf_counter() - t0

@@ -38,8 +38,10 @@ class Worker:
     """Handles every line against the session in the thread that owns it (and the robot and
     the database); while the arm moves, typed lines are applied live by the controller."""
 
-    def __init__(self, session, robot, write: Callable[[str], None], style: Style):
+    def __init__(self, session, robot, write: Callable[[str], None], style: Style,
+                 observe: Callable[[], None] | None = None):
         self.session, self.robot, self.write, self.style = session, robot, write, style
+        self.observe = observe            # called after every simulated step (benchmarks)
         self.inbox: queue.SimpleQueue[Line | None] = queue.SimpleQueue()
         self._n = 0
         self._shown: set[int] = set()
@@ -65,7 +67,7 @@ class Worker:
             out.append(line)
 
     def run(self) -> None:
-        live = Live(self.session, self.robot, self._typed)
+        live = Live(self.session, self.robot, self._typed, observe=self.observe)
         live.notify = self._show
         try:
             while True:
