@@ -258,9 +258,11 @@ class Robot:
             dt = m.move_line((x, y, z + (d if s.op is Op.DEPART else -d)), self._num(s.arg("speed")))
             return self._after_move(text, dt)
         if s.op is Op.PRESS:
-            dt, peak = m.press(self._num(s.arg("force")), self._num(s.arg("speed")))
+            want = self._num(s.arg("force"))
+            dt, peak = m.press(want, self._num(s.arg("speed")))
             self._force = peak
-            return self._result(text, True, dt, force=peak)
+            err = None if m.press_reached else f"the wrist sensor never read {want:g} N (peak {peak:.1f} N)"
+            return self._result(text, m.press_reached, dt, force=peak, error=err)
         if s.op is Op.HOME:
             dt = m.move_joints(self.home_q, self._num(s.arg("speed")))
             return self._after_move(text, dt)
