@@ -310,8 +310,8 @@ class Session:
     def _meta(self, text: str, m: Meta, lang: str) -> Turn:
         a = m.action
         if a == "help":
-            return self._turn(text, lang, HELP_ES[0] if lang == "es" else HELP_EN[0], intent=m,
-                              lines=HELP_ES[1:] if lang == "es" else HELP_EN[1:])
+            first, second = (HELP_ES, HELP_EN) if lang == "es" else (HELP_EN, HELP_ES)
+            return self._turn(text, lang, first[0], intent=m, lines=first[1:] + ("",) + second)
         if a == "quit":
             self._close_window(lang)
             return self._turn(text, lang, say("bye", lang), intent=m, quit=True)

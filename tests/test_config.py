@@ -1,0 +1,52 @@
+"""The config file: defaults from TOML, bad files named by line and key, flags beat env beat file."""
+import json
+
+from fbcli import config
+
+
+def test_defaults_when_no_file(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path))
+    monkeypatch.delenv("FBCLI_CONFIG", raising=False)
+    cfg, warnings = config.load()
+    assert cfg == config.Config() and warnings == []
+
+
+def test_values_and_bad_keys_are_reported_by_line(tmp_path):
+    f = tmp_path / "c.toml"
+    f.write_text('user = "ana"\nmodel = "gaussian"\ncolour = "red"\nhistory_size = 50\n', encoding="utf-8")
+    cfg, warnings = config.load(str(f))
+    assert cfg.user == "ana" and cfg.history_size == 50 and cfg.model is None
+    assert any("line 2" in w and "'model'" in w for w in warnings)
+    assert any("line 3" in w and "'colour'" in w for w in warnings)
+
+
+def test_broken_toml_gives_the_defaults_and_a_message(tmp_path):
+    f = tmp_path / "c.toml"
+    f.write_text('user = "ana\n', encoding="utf-8")
+    cfg, warnings = config.load(str(f))
+    assert cfg == config.Config() and len(warnings) == 1 and "line 1" in warnings[0]
+
+
+def test_flags_beat_environment_beat_file(run_fbcli, tmp_path):
+    f = tmp_path / "c.toml"
+    f.write_text('user = "from_file"\nmodel = "beta"\nlang = "es"\n', encoding="utf-8")
+    line = "put the cube in the middle of the table\n"
+    r = run_fbcli("--json", "--config", str(f), "--seed", "1", input=line + "vale\n",
+                  env={"FBCLI_USER": "from_env"})
+    turn = json.loads(r.stdout.splitlines()[0])
+    assert turn["parameters"]["place.x"]["model"] == "beta"          # the file's model
+    assert "Sostengo" in turn["message"]                              # the file's language
+    r = run_fbcli("--json", "--config", str(f), "--model", "fuzzy", "--lang", "en", input=line)
+    turn = json.loads(r.stdout)
+    assert turn["parameters"]["place.x"]["model"] == "fuzzy-lr" and "Holding" in turn["message"]
+    assert json.loads(run_fbcli("export", "--user", "from_env").stdout)["parameters"]   # the environment's user
+    other = run_fbcli("export", "--user", "from_file")
+    assert other.returncode != 0 or not json.loads(other.stdout)["parameters"]
+
+
+def test_a_bad_config_file_still_runs(run_fbcli, tmp_path):
+    f = tmp_path / "c.toml"
+    f.write_text("this is not toml\n", encoding="utf-8")
+    r = run_fbcli("--json", "--config", str(f), input="help\n")
+    assert r.returncode == 0 and json.loads(r.stdout)["ok"]
+    assert "config file" in r.stderr and "line 1" in r.stderr
