@@ -60,7 +60,7 @@ def first_prompt() -> float:
         t = time.perf_counter()
         child = pexpect.spawn(sys.executable, ["-m", "fbcli", "--user", "bench"], env=_env(tmp), cwd=tmp,
                               encoding="utf-8", timeout=60)
-        child.expect("fbcli> ")
+        child.expect("fbcli>")
         dt = time.perf_counter() - t
         child.sendcontrol("d")
         child.expect(pexpect.EOF)
@@ -88,17 +88,17 @@ def script_100() -> float:
 
 
 def main() -> None:
-    cor, cmd = turn_latency()
-    print(f"correction turn via --json: n={len(cor)} p50 {statistics.median(cor) * 1e3:.1f} ms, "
-          f"p95 {pct(cor, 0.95) * 1e3:.1f} ms")
-    print(f"command turn via --json:    n={len(cmd)} p50 {statistics.median(cmd) * 1e3:.1f} ms, "
-          f"p95 {pct(cmd, 0.95) * 1e3:.1f} ms")
     fp = [first_prompt() for _ in range(5)]
     ni = [naive_imports() for _ in range(5)]
     print(f"start to first prompt:      median {statistics.median(fp) * 1e3:.0f} ms "
           f"(naive import of numpy, scipy.stats, pybullet, lark, prompt_toolkit, rich: "
           f"{statistics.median(ni) * 1e3:.0f} ms)")
     print(f"100-line script end to end: {script_100():.2f} s")
+    cor, cmd = turn_latency()
+    print(f"correction turn via --json: n={len(cor)} p50 {statistics.median(cor) * 1e3:.1f} ms, "
+          f"p95 {pct(cor, 0.95) * 1e3:.1f} ms")
+    print(f"command turn via --json:    n={len(cmd)} p50 {statistics.median(cmd) * 1e3:.1f} ms, "
+          f"p95 {pct(cmd, 0.95) * 1e3:.1f} ms")
 
 
 if __name__ == "__main__":

@@ -61,6 +61,21 @@ def make_session(opts: dict):
 
 def run(args) -> int:
     opts = resolve_options(args)
+    interactive = not (args.json or args.voice or args.realtime) and sys.stdin.isatty() and sys.stdout.isatty()
+    if interactive:
+        from fbcli import repl
+        deferred = repl.Deferred(lambda: make_session(opts))
+        try:
+            return repl.run(deferred, opts)
+        finally:
+            if deferred.ready:
+                try:
+                    s = deferred.get()
+                except FbcliError:
+                    s = None
+                if s is not None:
+                    s.close()
+                    s.db.close()
     try:
         session = make_session(opts)
     except FbcliError as e:
@@ -77,9 +92,6 @@ def run(args) -> int:
         if args.voice:
             from fbcli.voice import session_voice
             return session_voice.run(session, opts)
-        if sys.stdin.isatty() and sys.stdout.isatty():
-            from fbcli import repl
-            return repl.run(session, opts)
         from fbcli import batch
         return batch.run_text(session, sys.stdin, sys.stdout, strict=args.strict, ascii=opts["ascii"])
     finally:

@@ -172,7 +172,9 @@ class TaskDB:
             if readonly and not memory:
                 conn = cls._connect_readonly(path, busy_timeout)
             else:
-                conn = sqlite3.connect(path, timeout=busy_timeout, isolation_level=None)
+                # the REPL opens the database in a start-up thread and uses it in the main one
+                conn = sqlite3.connect(path, timeout=busy_timeout, isolation_level=None,
+                                       check_same_thread=False)
         except sqlite3.Error as exc:
             raise (from_sqlite(exc, path) if readonly else cls._open_error(exc, path)) from None
         try:
@@ -208,7 +210,8 @@ class TaskDB:
     def _connect_readonly(path: str, busy_timeout: float) -> sqlite3.Connection:
         """mode=ro; on a read-only filesystem, where a WAL file's -shm cannot be made, immutable=1."""
         uri = f"file:{urllib.parse.quote(os.path.abspath(path))}?mode=ro"
-        conn = sqlite3.connect(uri, uri=True, timeout=busy_timeout, isolation_level=None)
+        conn = sqlite3.connect(uri, uri=True, timeout=busy_timeout, isolation_level=None,
+                               check_same_thread=False)
         try:
             conn.execute("SELECT count(*) FROM sqlite_master").fetchone()
             return conn
@@ -216,7 +219,8 @@ class TaskDB:
             conn.close()
             if os.access(os.path.dirname(os.path.abspath(path)), os.W_OK):
                 raise
-        return sqlite3.connect(uri + "&immutable=1", uri=True, timeout=busy_timeout, isolation_level=None)
+        return sqlite3.connect(uri + "&immutable=1", uri=True, timeout=busy_timeout, isolation_level=None,
+                               check_same_thread=False)
 
     @staticmethod
     def _open_error(exc: sqlite3.Error, path: str) -> TaskDBError:
