@@ -1,0 +1,117 @@
+"""Planning: a command becomes a TaskRun — the task's program and this user's parameter models."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from fbcli.errors import DialogueError
+
+DEFAULT_PLACE = {"store": "shelf", "give": "operator"}
+DEFAULT_OBJECT = {"press": "button"}
+NEEDS_OBJECT = ("store", "pick", "give")
+
+
+@dataclass
+class TaskRun:
+    """One execution of a task: what it is, its models, the values in use, and where it stands."""
+
+    task: str
+    args: dict[str, Any]                 # object, place, region
+    args_key: str
+    program: Any                         # fbcli.robot.Program
+    program_text: str
+    specs: dict[str, Any]                # name -> ParamSpec
+    models: dict[str, Any]               # name -> Model
+    values: dict[str, float] = field(default_factory=dict)   # name -> normalised value in use
+    phase: str = "window"                # "window" (feedback window) | "done"
+
+    def world(self, name: str) -> float:
+        return float(self.specs[name].to_world(self.values[name]))
+
+    def robot_values(self) -> dict[str, float]:
+        """World values for the executor; speed goes as a fraction of the velocity limits."""
+        out = {}
+        for name in self.values:
+            w = self.world(name)
+            out[name] = w / 100.0 if self.specs[name].unit == "%" else w
+        return out
+
+    def task_json(self) -> dict[str, Any]:
+        return {"name": self.task, "args": dict(self.args)}
+
+
+def args_key(args: dict[str, Any]) -> str:
+    """The key of learned parameters for these task arguments (docs/interfaces.md)."""
+    from taskdb import args_key as key
+    return key(args.get("object"), args.get("place"), args.get("region"))
+
+
+def task_args(command, fixed_place: str | None = None) -> dict[str, Any]:
+    """Object, place and region of a command, with the task's defaults filled in."""
+    obj = command.object or DEFAULT_OBJECT.get(command.task)
+    if command.task in NEEDS_OBJECT and obj is None:
+        raise DialogueError(*_need_object())
+    dest = command.destination
+    place = dest.place if dest else (fixed_place or DEFAULT_PLACE.get(command.task))
+    region = dest.region if dest else None
+    return {"object": obj, "place": place, "region": region}
+
+
+def _need_object() -> tuple[str, str]:
+    from fbcli.messages import MESSAGES
+    return MESSAGES["need_object"]
+
+
+def build_spec(name: str, pdef, extent: dict[str, tuple[float, float]] | None):
+    """The ParamSpec of a library parameter; place.* take their world range from the destination."""
+    from fbcli.params import ParamSpec
+    if pdef.world == "destination":
+        lo, hi = extent[name.split(".", 1)[1]]
+    else:
+        lo, hi = pdef.world
+    return ParamSpec(name=name, world_lo=float(lo), world_hi=float(hi), unit=pdef.unit,
+                     constants=tuple(pdef.constants), shrink=pdef.shrink, floor=pdef.floor,
+                     domain=tuple(pdef.domain))
+
+
+def prior_center(prior: dict[str, Any] | None, object_x: float | None) -> float | None:
+    """The centre a destination phrase asks for; "the other end" is away from where the object lies."""
+    if not prior or "center" not in prior:
+        return None
+    c = prior["center"]
+    if c in ("away_from_object", "near_object"):
+        left_end, right_end = prior.get("ends", (0.15, 0.85))
+        on_left = object_x is None or object_x < 0.5
+        away = right_end if on_left else left_end
+        near = left_end if on_left else right_end
+        return away if c == "away_from_object" else near
+    return float(c)
+
+
+def shape_model(prior: dict[str, Any]):
+    """A triangular or trapezoidal membership from a prior's points (the paper's Figs. 3 and 4)."""
+    from fbcli.params import Trapezoidal, Triangular
+    pts = [float(v) for v in prior["points"]]
+    if prior["shape"] == "triangular":
+        a, b, c = pts
+        return Triangular(center=b, left=max(b - a, 1e-3), right=max(c - b, 1e-3))
+    a, b, c, d = pts
+    center, core = (b + c) / 2, (c - b) / 2
+    return Trapezoidal(center=center, left=max(center - a, core + 1e-3), right=max(d - center, core + 1e-3),
+                       core_left=core, core_right=core)
+
+
+def default_model(pdef, family: str | None, prior: dict[str, Any] | None, object_x: float | None):
+    """A parameter's model the first time a user runs the task: the prior, else the library default."""
+    from fbcli.params import convert, new_model
+    family = family or pdef.family
+    if prior and prior.get("shape"):
+        model = shape_model(prior)
+        return convert(model, "beta") if family == "beta" else model
+    center = prior_center(prior, object_x)
+    dispersion = (prior or {}).get("dispersion", pdef.dispersion)
+    if center is None:
+        center = pdef.center
+    if family == "beta" and dispersion is not None:
+        dispersion = dispersion / 6 ** 0.5      # a triangle's half-width -> its sigma
+    return new_model(family, center=center, dispersion=dispersion)
