@@ -6,7 +6,7 @@ import os
 import traceback
 from typing import IO
 
-from fbcli.render import Style, render_turn
+from fbcli.render import Style, render_turn, to_ascii
 from fbcli.turn import Turn
 
 
@@ -36,9 +36,9 @@ def run_text(session, stdin: IO[str], stdout: IO[str], *, strict: bool = False, 
     marker = ">" if ascii else "›"
     for line in script_lines(stdin):
         turn = safe_handle(session, line)
-        stdout.write(f"{marker} {line}\n")
-        for out in render_turn(turn, style):
-            stdout.write(out + "\n")
+        lines = [f"{marker} {line}", *render_turn(turn, style)]
+        for out in lines:
+            stdout.write((to_ascii(out) if ascii else out) + "\n")
         stdout.write("\n")
         stdout.flush()
         if turn.quit:
@@ -50,9 +50,14 @@ def run_text(session, stdin: IO[str], stdout: IO[str], *, strict: bool = False, 
 
 def run_json(session, stdin: IO[str], stdout: IO[str]) -> int:
     """One Turn JSON object per input line, flushed at once (a coprocess can drive fbcli)."""
+    try:
+        "áñ—›".encode(getattr(stdout, "encoding", None) or "ascii")
+        escape = False
+    except (UnicodeEncodeError, LookupError):
+        escape = True           # \u escapes where the output cannot take UTF-8
     for line in script_lines(stdin):
         turn = safe_handle(session, line)
-        stdout.write(json.dumps(turn.to_json(), ensure_ascii=False) + "\n")
+        stdout.write(json.dumps(turn.to_json(), ensure_ascii=escape) + "\n")
         stdout.flush()
         if turn.quit:
             break

@@ -1,6 +1,7 @@
 """Text rendering of a Turn: task, program, steps, parameters and plots (pure: returns lines)."""
 from __future__ import annotations
 
+import unicodedata
 from dataclasses import dataclass
 
 from fbcli.plots import Curve, plot
@@ -27,6 +28,17 @@ class Style:
     @property
     def arrow(self) -> str:
         return "->" if self.ascii else "→"
+
+
+ASCII_SUBSTITUTES = str.maketrans({"—": "-", "–": "-", "·": "|", "→": "->", "←": "<-", "…": "...", "«": '"',
+                                   "»": '"', "¿": "", "¡": "", "‹": "<", "›": ">", "✓": "ok", "✗": "x",
+                                   "σ": "sigma", "α": "alpha", "×": "x", "±": "+-"})
+
+
+def to_ascii(line: str) -> str:
+    """A line for an output that cannot show Unicode: symbols spelt out, accents dropped."""
+    line = unicodedata.normalize("NFKD", line.translate(ASCII_SUBSTITUTES))
+    return "".join(ch for ch in line if not unicodedata.combining(ch)).encode("ascii", "replace").decode()
 
 
 def world_text(spec, x: float) -> str:
