@@ -403,7 +403,8 @@ class Session:
                 self.robot.set_values(run.robot_values())
         self.last_correction = None
         shown = changes[0].after if changes else run.models.get(ev.param)
-        msg = say("undone", lang, param=ev.param, center=shown.center, dispersion=shown.dispersion)
+        msg = say("undone", lang, what=ev.utterance or ev.kind, param=ev.param, center=shown.center,
+                  dispersion=shown.dispersion)
         return self._turn(text, lang, msg, intent=m, changes=tuple(changes), steps=tuple(steps))
 
     def _reset(self, text: str, m: Meta, lang: str) -> Turn:

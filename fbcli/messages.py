@@ -34,9 +34,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "unreachable": ("I cannot reach that: {why} Nothing moved and nothing was learned.",
                     "No llego ahí: {why} No se ha movido nada ni se ha aprendido nada."),
     "robot_failed": ("The robot could not do that: {why}", "El robot no ha podido hacerlo: {why}"),
-    "undone": ("Undid the last correction of {param}: back to centre {center:.3f}, dispersion {dispersion:.3f}.",
-               "He deshecho la última corrección de {param}: vuelve al centro {center:.3f}, "
-               "dispersión {dispersion:.3f}."),
+    "undone": ("Undid '{what}': {param} is back to centre {center:.3f}, dispersion {dispersion:.3f}.",
+               "He deshecho «{what}»: {param} vuelve al centro {center:.3f}, dispersión {dispersion:.3f}."),
     "nothing_to_undo": ("There is nothing to undo for this task.", "No hay nada que deshacer en esta tarea."),
     "reset": ("Forgot what you taught me for '{task}': its parameters are back to their defaults ({n} reset).",
               "He olvidado lo que me enseñaste para «{task}»: sus parámetros vuelven a los valores iniciales "
