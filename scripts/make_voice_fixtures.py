@@ -6,7 +6,7 @@
 
 Each utterance is synthesised by espeak-ng with one of several voices and speeds
 (rotating, so every kind of utterance is heard in more than one voice), converted by
-sox to 16 kHz mono 16-bit, trimmed of silence and padded with 0.15 s either side.
+sox to 16 kHz mono 16-bit, trimmed of silence and padded with 0.3 s either side.
 The manifest (tab-separated) gives file, utterance, the expected intent as a JSON
 subset (every key given must match the parsed intent; "REJECT" = out of grammar:
 must be refused), voice and speed. The output is deterministic for a given
@@ -23,8 +23,8 @@ from pathlib import Path
 
 OUT = Path(__file__).resolve().parent.parent / "tests" / "data" / "voice"
 
-VOICES = ("en-us", "en-gb", "en-us+f3", "en-gb-x-rp+m3", "en-us-nyc", "en-us+f2", "en-gb+m7")
-SPEEDS = (150, 175, 135, 165, 190, 145, 160)
+VOICES = ("en-us+f2", "en-us+f5", "en-us+m5", "en-us+m6", "en-us+f3", "en-us")
+SPEEDS = (120, 115, 125, 120, 130, 115, 125)
 
 
 def C(task, obj=None, place=None, region=None):
@@ -187,7 +187,7 @@ def synth(text: str, voice: str, wpm: int, dest: Path, tmp: Path) -> None:
     subprocess.run(["espeak-ng", "-v", voice, "-s", str(wpm), "-w", str(raw), text], check=True)
     subprocess.run(["sox", str(raw), "-r", "16000", "-c", "1", "-b", "16", "-e", "signed-integer", str(dest),
                     "silence", "1", "0.02", "0.5%", "reverse", "silence", "1", "0.02", "0.5%", "reverse",
-                    "pad", "0.15", "0.15"], check=True)
+                    "pad", "0.3", "0.3"], check=True)
 
 
 def main() -> int:

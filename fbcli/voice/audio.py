@@ -106,8 +106,8 @@ def resample(x: np.ndarray, rate: int, target: int = RATE) -> np.ndarray:
 
 
 def to_int16(x: np.ndarray) -> np.ndarray:
-    """Float samples in [-1, 1] to 16-bit integers (clipped, rounded)."""
-    return np.clip(np.round(x * 32767.0), -32768, 32767).astype(np.int16)
+    """Float samples in [-1, 1] to 16-bit integers (clipped, rounded; exact for 16-bit input)."""
+    return np.clip(np.round(x * 32768.0), -32768, 32767).astype(np.int16)
 
 
 def load(path: str | Path, rate: int = RATE) -> Audio:

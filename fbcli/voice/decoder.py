@@ -19,13 +19,16 @@ import math
 import time
 from dataclasses import dataclass
 
+import numpy as np
+
 from fbcli.voice.audio import RATE, Audio
 from fbcli.voice.errors import VoiceError, extra_missing
 from fbcli.voice.models import AcousticModel
 
-R0 = 0.0            # ratio at confidence 0.5 (calibrated in docs/voice.md)
-SCALE = 1.0         # logistic width
+R0 = -9.5           # ratio at confidence 0.5 (calibrated on the fixtures, docs/voice.md)
+SCALE = 2.0         # logistic width
 THRESHOLD = 0.5     # below it: not understood
+MAX_UNCOVERED = 0.25  # seconds of speech outside every recognised word: heard only in part
 GRAMMAR_SEARCH, PHONE_SEARCH = "fbcli_grammar", "fbcli_phones"
 
 
@@ -37,8 +40,14 @@ class Recognition:
     confidence: float            # 0..1
     ratio: float | None          # per-frame log-likelihood ratio grammar : phone loop
     frames: int                  # 10 ms frames decoded
+    uncovered: float             # seconds of speech (by energy) that no recognised word covers
     audio_seconds: float
     decode_seconds: float        # wall time of both searches
+
+    @property
+    def truncated(self) -> bool:
+        """Speech went on where no word was recognised: a partial or forced hypothesis."""
+        return self.uncovered > MAX_UNCOVERED
 
     @property
     def rtf(self) -> float:
@@ -54,6 +63,20 @@ def confidence_from_ratio(r: float, r0: float = R0, scale: float = SCALE) -> flo
     return 1.0 / (1.0 + math.exp(-z))
 
 
+def speech_frames(audio: Audio, frame: int = RATE // 100) -> np.ndarray:
+    """Which 10 ms frames hold speech: energy 6 dB over the noise floor and within 35 dB of the peak.
+
+    The floor is the 10th percentile of the frame energies (the pauses around an utterance).
+    """
+    x = audio.samples.astype(np.float64)
+    n = len(x) // frame
+    if n == 0:
+        return np.zeros(0, dtype=bool)
+    e = 10.0 * np.log10(np.mean(x[:n * frame].reshape(n, frame) ** 2, axis=1) + 1e-9)
+    floor, peak = np.percentile(e, 10), e.max()
+    return e > max(floor + 6.0, peak - 35.0)
+
+
 def _ln(x: float) -> float:
     return math.log(x) if x > 0 else float("-inf")
 
@@ -61,19 +84,20 @@ def _ln(x: float) -> float:
 class Recognizer:
     """One pocketsphinx decoder, with the grammar search and the phone-loop search loaded."""
 
-    def __init__(self, model: AcousticModel, jsgf: str, *, threshold: float = THRESHOLD):
+    def __init__(self, model: AcousticModel, fsg_path: str, *, threshold: float = THRESHOLD):
         try:
             from pocketsphinx import Decoder
         except ImportError:
             raise extra_missing() from None
         self.model = model
-        self.jsgf = jsgf
         self.threshold = threshold
         t0 = time.perf_counter()
         try:
+            # bestpath off: its lattice rescoring preferred a path of silence over a final
+            # word (the grammar's final state then unreached); topn 16: more exact Gaussians.
             self._dec = Decoder(hmm=model.hmm, dict=model.dictionary, lm=None, samprate=RATE,
-                                logfn="/dev/null")
-            self._dec.add_jsgf_string(GRAMMAR_SEARCH, jsgf)
+                                bestpath=False, topn=16, logfn="/dev/null")
+            self._dec.add_fsg(GRAMMAR_SEARCH, self._dec.read_fsg(fsg_path))
             if model.phone_lm:
                 self._dec.add_allphone_file(PHONE_SEARCH, model.phone_lm)
         except (RuntimeError, ValueError) as e:
@@ -82,7 +106,7 @@ class Recognizer:
         self._lnbase = math.log(float(self._dec.config["logbase"]))
         self.startup_seconds = time.perf_counter() - t0
 
-    def _decode(self, search: str, raw: bytes) -> tuple[str, float, float, int]:
+    def _decode(self, search: str, raw: bytes) -> tuple[str, float, float, int, list[tuple[int, int]]]:
         d = self._dec
         d.activate_search(search)
         d.start_utt()
@@ -91,8 +115,10 @@ class Recognizer:
         h = d.hyp()
         n = d.n_frames()
         if h is None:
-            return "", float("-inf"), 0.0, n
-        return h.hypstr.strip(), _ln(h.score), h.prob, n
+            return "", float("-inf"), 0.0, n, []
+        spans = [(sg.start_frame, sg.end_frame) for sg in (d.seg() or [])
+                 if not sg.word.startswith(("<", "[", "+"))]
+        return h.hypstr.strip(), _ln(h.score), h.prob, n, spans
 
     def recognise(self, audio: Audio) -> Recognition:
         """Decode one utterance (16 kHz mono)."""
@@ -100,17 +126,23 @@ class Recognizer:
             raise VoiceError(f"audio must be {RATE} Hz", f"el audio debe estar a {RATE} Hz")
         raw = audio.raw()
         t0 = time.perf_counter()
-        heard, s_g, post, frames = self._decode(GRAMMAR_SEARCH, raw)
+        heard, s_g, post, frames, spans = self._decode(GRAMMAR_SEARCH, raw)
+        speech = speech_frames(audio)
+        covered = np.zeros(len(speech), dtype=bool)
+        for a, b in spans:
+            covered[a:b + 1] = True
+        uncovered = float(np.count_nonzero(speech & ~covered)) / 100.0
         ratio = None
         if not heard or frames == 0:
             conf = 0.0
         elif self.model.phone_lm:
-            _, s_p, _, _ = self._decode(PHONE_SEARCH, raw)
+            _, s_p, _, _, _ = self._decode(PHONE_SEARCH, raw)
             ratio = (s_g - s_p) / (frames * self._lnbase) if math.isfinite(s_g) and math.isfinite(s_p) else float("-inf")
             conf = confidence_from_ratio(ratio) if math.isfinite(ratio) else 0.0
         else:
             conf = float(post)
-        return Recognition(heard, round(conf, 4), ratio, frames, audio.seconds, time.perf_counter() - t0)
+        return Recognition(heard, round(conf, 4), ratio, frames, uncovered, audio.seconds,
+                           time.perf_counter() - t0)
 
     def close(self) -> None:
         self._dec = None

@@ -33,6 +33,9 @@ except ImportError:                     # pragma: no cover
 GRAMMAR_PACKAGE, GRAMMAR_FILE = "grammars", "spanish_english.lark"
 MAX_PHRASES = 256                       # a regex with more strings than this is "not finite" here
 Phrase = tuple[str, ...]                # words of one way to say a terminal
+# Rules of the .lark that could be left out of the recogniser (none: leaving out the
+# fillers "please", "now", "robot" ... changed nothing measurable on the fixtures).
+SPOKEN_EXCLUDE: frozenset[str] = frozenset()
 
 
 @dataclass(frozen=True)
@@ -178,6 +181,7 @@ def lark_terminal_lang(name: str, phrase: Phrase) -> str | None:
 # --------------------------------------------------------------------------- pruning + emission
 def speakable(g: LarkGrammar, lang: str, known_word: Callable[[str], bool] | None = None,
               terminal_lang: Callable[[str, Phrase], str | None] = lark_terminal_lang,
+              exclude: frozenset[str] = frozenset(),
               ) -> tuple[dict[str, tuple[tuple[str, ...], ...]], dict[str, tuple[Phrase, ...]]]:
     """The part of `g` that can be said in `lang` with the model's words: (rules, terminals)."""
     known = known_word or (lambda w: True)
@@ -189,7 +193,7 @@ def speakable(g: LarkGrammar, lang: str, known_word: Callable[[str], bool] | Non
                      and all(known(w) for w in p))
         if keep:
             terms[name] = keep
-    rules = {k: list(v) for k, v in g.rules.items()}
+    rules = {k: list(v) for k, v in g.rules.items() if k not in exclude}
     changed = True
     while changed:
         changed = False
@@ -249,10 +253,11 @@ def emit(rules, terms, start: str, name: str = "fbcli") -> str:
 
 
 def generate(text: str | None = None, lang: str = "en",
-             known_word: Callable[[str], bool] | None = None) -> str:
+             known_word: Callable[[str], bool] | None = None,
+             exclude: frozenset[str] = SPOKEN_EXCLUDE) -> str:
     """The JSGF for `lang` from the .lark text (default: the packaged grammar)."""
     g = load_lark(text if text is not None else grammar_text())
-    rules, terms = speakable(g, lang, known_word)
+    rules, terms = speakable(g, lang, known_word, exclude=exclude)
     if g.start not in rules:
         from fbcli.voice.errors import VoiceError
         raise VoiceError(f"the grammar has nothing that can be said in '{lang}' with this acoustic model",

@@ -1,0 +1,53 @@
+"""`fbcli listen --wav FILE ... [--json] [--lang en|es]`: recognise and parse speech files."""
+from __future__ import annotations
+
+import json
+import sys
+from typing import IO
+
+from fbcli.voice.errors import VoiceError
+
+
+def answer(path: str, recognizer, parse, lang: str = "en") -> dict:
+    """One file's answer: {"file","ok","heard","confidence","intent"} or {"file","ok":false,"error"}."""
+    from fbcli.voice import audio
+    from fbcli.voice.understand import understand
+    try:
+        sound = audio.load(path)
+    except VoiceError as e:
+        return {"file": path, "ok": False, "error": e.message(lang)}
+    rec = recognizer.recognise(sound)
+    u = understand(rec.heard, rec.confidence, recognizer.threshold, parse, truncated=rec.truncated)
+    if not u.ok:
+        return {"file": path, "ok": False, "error": u.error(lang)}
+    return {"file": path, "ok": True, "heard": u.heard, "confidence": u.confidence,
+            "intent": u.intent.to_json()}
+
+
+def _text(a: dict) -> str:
+    if not a["ok"]:
+        return f"{a['file']}: {a['error']}"
+    it = a["intent"]
+    what = " ".join(f"{k}={v}" for k, v in it.items() if k not in ("kind", "lang") and v is not None)
+    return f"{a['file']}: heard \"{a['heard']}\" (confidence {a['confidence']:.2f}) -> {it['kind']} {what}".rstrip()
+
+
+def run(args, stdout: IO[str] | None = None, stderr: IO[str] | None = None) -> int:
+    """0 when every file was understood, 1 when some were not, 2 when speech input cannot run."""
+    out, err = stdout or sys.stdout, stderr or sys.stderr
+    lang = getattr(args, "lang", "en") or "en"
+    try:
+        from fbcli.voice.engine import open_recognizer
+        rec = open_recognizer(lang)
+    except VoiceError as e:
+        print(f"fbcli: {e.message(lang)}", file=err)
+        return 2
+    from fbcli.language import parse
+    status = 0
+    for path in args.wav:
+        a = answer(path, rec, parse, lang)
+        status = status or (0 if a["ok"] else 1)
+        out.write((json.dumps(a, ensure_ascii=False) if args.json else _text(a)) + "\n")
+        out.flush()
+    rec.close()
+    return status

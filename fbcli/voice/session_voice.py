@@ -1,0 +1,129 @@
+"""`fbcli --voice`: the session spoken to, push-to-talk (Enter starts and stops a recording).
+
+The heard text is echoed before it is handled; a typed line is handled as typed.
+Recording goes through an external recorder on the default input device — sox's
+`rec` or ALSA's `arecord` — so the `voice` extra needs no audio library of its own.
+"""
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from typing import IO
+
+import numpy as np
+
+from fbcli.voice.errors import VoiceError
+
+RECORDERS = (
+    ("rec", ["rec", "-q", "-t", "raw", "-r", "16000", "-c", "1", "-b", "16", "-e", "signed-integer", "-"]),
+    ("arecord", ["arecord", "-q", "-t", "raw", "-f", "S16_LE", "-r", "16000", "-c", "1"]),
+)
+
+
+def no_recorder() -> VoiceError:
+    return VoiceError(
+        "push-to-talk needs a recorder for the default input device: install sox (`rec`) or "
+        "alsa-utils (`arecord`), e.g. apt-get install sox. Without one, use `fbcli listen --wav FILE`.",
+        "pulsar para hablar necesita un grabador para el dispositivo de entrada: instale sox (`rec`) o "
+        "alsa-utils (`arecord`), p. ej. apt-get install sox. Sin él, use `fbcli listen --wav FICHERO`.")
+
+
+def no_device(detail: str) -> VoiceError:
+    return VoiceError(
+        f"no sound input device could be opened ({detail}). Connect a microphone (or check the ALSA/"
+        "PulseAudio default source); meanwhile type, or use `fbcli listen --wav FILE`.",
+        f"no se pudo abrir ningún dispositivo de entrada de sonido ({detail}). Conecte un micrófono "
+        "(o revise la fuente por defecto de ALSA/PulseAudio); mientras tanto, escriba o use "
+        "`fbcli listen --wav FICHERO`.")
+
+
+@dataclass
+class Recorder:
+    """One external recorder process writing raw 16 kHz mono 16-bit samples to a pipe."""
+
+    argv: list[str]
+    proc: subprocess.Popen | None = None
+
+    def start(self) -> None:
+        self.proc = subprocess.Popen(self.argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        time.sleep(0.2)
+        if self.proc.poll() is not None:             # died at once: no device
+            detail = (self.proc.stderr.read() or b"").decode(errors="replace").strip().splitlines()
+            self.proc = None
+            raise no_device(detail[-1] if detail else f"{self.argv[0]} exited")
+
+    def stop(self) -> np.ndarray:
+        proc, self.proc = self.proc, None
+        if proc is None:
+            return np.zeros(0, dtype=np.int16)
+        proc.terminate()
+        data, _ = proc.communicate(timeout=5)
+        return np.frombuffer(data[: len(data) // 2 * 2], dtype="<i2").astype(np.int16)
+
+
+def find_recorder(path: str | None = None) -> Recorder:
+    """The first recorder on PATH, or VoiceError saying how to get one."""
+    for name, argv in RECORDERS:
+        if shutil.which(name, path=path):
+            return Recorder(list(argv))
+    raise no_recorder()
+
+
+def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | None = None,
+        recorder: Recorder | None = None) -> int:
+    """The spoken session. Exit 2 (with a message, no traceback) when speech input cannot work."""
+    from fbcli.voice import audio
+    from fbcli.voice.engine import open_recognizer
+    from fbcli.voice.understand import understand
+    inp, out = stdin or sys.stdin, stdout or sys.stdout
+    lang = opts.get("lang") if opts.get("lang") in ("en", "es") else "en"
+    try:
+        rec = open_recognizer("en")
+        mic = recorder or find_recorder()
+        mic.start()                                   # probe the device once, before the first turn
+        mic.stop()
+    except VoiceError as e:
+        print(f"fbcli: {e.message(lang)}", file=sys.stderr)
+        return 2
+    from fbcli.batch import safe_handle
+    from fbcli.render import Style, render_turn
+    style = Style(width=80, ascii=opts.get("ascii", False))
+    out.write("Press Enter to speak, Enter again to stop (or type an utterance; Ctrl-D quits).\n")
+    while True:
+        out.write("fbcli (voice)> ")
+        out.flush()
+        line = inp.readline()
+        if not line:
+            break
+        text = line.strip()
+        if not text:
+            try:
+                mic.start()
+            except VoiceError as e:
+                out.write(e.message(lang) + "\n")
+                continue
+            out.write("  … listening (Enter to stop)\n")
+            out.flush()
+            inp.readline()
+            samples = mic.stop()
+            if len(samples) < 1600:
+                out.write("  (nothing recorded)\n")
+                continue
+            r = rec.recognise(audio.from_int16(samples, audio.RATE))
+            u = understand(r.heard, r.confidence, rec.threshold, session.parser.parse, truncated=r.truncated)
+            if not u.ok:
+                out.write(f"  {u.error(lang)}\n")
+                continue
+            out.write(f"  heard: \"{u.heard}\" (confidence {u.confidence:.2f})\n")
+            text = u.heard
+        turn = safe_handle(session, text)
+        for ln in render_turn(turn, style):
+            out.write(ln + "\n")
+        out.flush()
+        if turn.quit:
+            break
+    rec.close()
+    return 0

@@ -1,0 +1,112 @@
+"""The recogniser's grammar is derived from grammars/spanish_english.lark, and says only what it parses."""
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fbcli.errors import ParseError
+from fbcli.language import parse
+from fbcli.voice import fsg, jsgf
+
+DATA = Path(__file__).parent / "data" / "voice"
+ROOT = Path(__file__).resolve().parent.parent
+LARK = (ROOT / "grammars" / "spanish_english.lark").read_text(encoding="utf-8")
+
+
+@pytest.fixture(scope="module")
+def en_words():
+    pytest.importorskip("pocketsphinx")
+    from fbcli.voice.models import find_model
+    return find_model("en").words()
+
+
+@pytest.fixture(scope="module")
+def gram(en_words):
+    return jsgf.generate(LARK, "en", known_word=en_words.__contains__)
+
+
+@pytest.fixture(scope="module")
+def dfa(gram):
+    return fsg.compile_jsgf(gram)
+
+
+def _manifest():
+    with open(DATA / "manifest.tsv", encoding="utf-8") as f:
+        return list(csv.DictReader(f, delimiter="\t"))
+
+
+def test_packaged_grammar_is_the_checkout_file():
+    assert jsgf.grammar_text() == LARK
+
+
+def test_a_word_added_to_the_lark_appears_in_the_jsgf(en_words):
+    before = jsgf.generate(LARK, "en", known_word=en_words.__contains__)
+    assert "zebra" not in jsgf.vocabulary(before)
+    changed = LARK.replace("(EN_HAMMER | ES_MARTILLO)", "(EN_HAMMER | EN_ZEBRA | ES_MARTILLO)") + '\nEN_ZEBRA: "zebra"i\n'
+    assert changed != LARK
+    after = jsgf.generate(changed, "en", known_word=en_words.__contains__)
+    assert "zebra" in jsgf.vocabulary(after)
+    assert fsg.accepts(fsg.compile_jsgf(after), "put the zebra on the shelf".split())
+
+
+def test_english_side_only(gram):
+    vocab = jsgf.vocabulary(gram)
+    g = jsgf.load_lark(LARK)
+    spanish = {w for name, ph in g.terminals.items() if name.startswith("ES_") and ph for p in ph for w in p}
+    english = {w for name, ph in g.terminals.items() if not name.startswith("ES_") and ph for p in ph for w in p}
+    assert vocab <= english
+    assert not (vocab & (spanish - english))          # "mesa", "pon", "mas" are in cmudict, yet left out
+    assert {"screwdriver", "left", "slower", "okay"} <= vocab
+
+
+def test_regex_terminals_enumerated():
+    assert sorted(jsgf.regex_strings(r"m[aá]s")) == ["mas", "más"]
+    assert jsgf.regex_strings(r"that'?s\s+right") == ["thats right", "that's right"]
+    assert jsgf.regex_strings(r"\d+") is None                      # infinite: not speakable
+
+
+def test_fixture_sentences_are_in_the_grammar_and_out_of_grammar_ones_are_not(dfa):
+    for row in _manifest():
+        words = row["utterance"].split()
+        assert fsg.accepts(dfa, words) == (row["expected"] != "REJECT"), row["utterance"]
+
+
+def test_every_sentence_the_recogniser_can_say_parses(dfa):
+    """Random walks through the FSG: each sentence must parse (the JSGF is a subset of the .lark)."""
+    rng = np.random.default_rng(11)
+    for _ in range(300):
+        q, words = 0, []
+        while True:
+            out = sorted(dfa.arcs[q].items())
+            stop = q in dfa.finals and (not out or rng.random() < 0.3)
+            if stop or len(words) > 14:
+                break
+            w, q = out[rng.integers(len(out))]
+            words.append(w)
+        if q not in dfa.finals:
+            continue
+        try:
+            parse(" ".join(words))
+        except ParseError as e:
+            pytest.fail(f"recogniser sentence not parseable: {' '.join(words)!r}: {e}")
+
+
+def test_fixture_expectations_agree_with_the_parser():
+    """The manifest's expected intents are what the typed parser says of the same words."""
+    for row in _manifest():
+        if row["expected"] == "REJECT":
+            continue
+        exp = json.loads(row["expected"])
+        got = parse(row["utterance"]).to_json()
+        assert {k: got.get(k) for k in exp} == exp, row["utterance"]
+
+
+def test_fsg_is_small_and_deterministic(dfa):
+    assert dfa.n < 1000
+    text = fsg.to_fsg_text(dfa)
+    assert text.startswith("FSG_BEGIN") and text.rstrip().endswith("FSG_END")
+    assert f"NUM_STATES {dfa.n + 1}" in text
