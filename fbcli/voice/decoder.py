@@ -4,9 +4,10 @@ A grammar search always finds *some* sentence of the grammar, even for "what tim
 is it". So each utterance is decoded twice: once with the JSGF generated from the
 .lark, once with a free phone loop (the model's phone language model). Speech the
 grammar explains scores about as well per frame as the phone loop; speech outside
-it scores much worse. The per-frame log-likelihood ratio
+it scores much worse. The ratio is taken per frame of speech (by energy), so that
+pauses and background noise, which both searches explain alike, do not dilute it. The per-frame log-likelihood ratio
 
-    r = (log_b S_grammar - log_b S_phones) / frames
+    r = (log_b S_grammar - log_b S_phones) / speech frames
         (S: pocketsphinx path scores; b: its log base, 1.0001 — r is in its native units)
 
 is mapped to a confidence in [0, 1] by a logistic calibrated on the fixtures
@@ -25,8 +26,8 @@ from fbcli.voice.audio import RATE, Audio
 from fbcli.voice.errors import VoiceError, extra_missing
 from fbcli.voice.models import AcousticModel
 
-R0 = -9.5           # ratio at confidence 0.5 (calibrated on the fixtures, docs/voice.md)
-SCALE = 2.0         # logistic width
+R0 = -10.0          # ratio at confidence 0.5 (calibrated on the fixtures, docs/voice.md)
+SCALE = 1.5         # logistic width
 THRESHOLD = 0.5     # below it: not understood
 MAX_UNCOVERED = 0.25  # seconds of speech outside every recognised word: heard only in part
 GRAMMAR_SEARCH, PHONE_SEARCH = "fbcli_grammar", "fbcli_phones"
@@ -137,7 +138,8 @@ class Recognizer:
             conf = 0.0
         elif self.model.phone_lm:
             _, s_p, _, _, _ = self._decode(PHONE_SEARCH, raw)
-            ratio = (s_g - s_p) / (frames * self._lnbase) if math.isfinite(s_g) and math.isfinite(s_p) else float("-inf")
+            n_speech = max(int(np.count_nonzero(speech)), 1)
+            ratio = (s_g - s_p) / (n_speech * self._lnbase) if math.isfinite(s_g) and math.isfinite(s_p) else float("-inf")
             conf = confidence_from_ratio(ratio) if math.isfinite(ratio) else 0.0
         else:
             conf = float(post)
