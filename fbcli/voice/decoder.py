@@ -92,6 +92,7 @@ class Recognizer:
             raise extra_missing() from None
         self.model = model
         self.threshold = threshold
+        self.grammar = None          # engine.CompiledGrammar, when built by engine.open_recognizer
         t0 = time.perf_counter()
         try:
             # bestpath off: its lattice rescoring preferred a path of silence over a final

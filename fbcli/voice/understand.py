@@ -31,8 +31,9 @@ def understand(heard: str, confidence: float, threshold: float, parse: Callable[
                              "no entendido: no se reconoció nada")
     if truncated:
         return Understanding(False, heard, confidence, None,
-                             f"not understood: heard only the start of something ('{heard}')",
-                             f"no entendido: solo se oyó el principio de algo ('{heard}')")
+                             f"not understood: part of the speech matched nothing fbcli knows (best guess '{heard}')",
+                             f"no entendido: parte de lo dicho no corresponde a nada que fbcli conozca "
+                             f"(lo más parecido: '{heard}')")
     if confidence < threshold:
         return Understanding(False, heard, confidence, None,
                              f"not understood: '{heard}' was heard with too low a confidence ({confidence:.2f})",
