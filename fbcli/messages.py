@@ -2,10 +2,9 @@
 from __future__ import annotations
 
 MESSAGES: dict[str, tuple[str, str]] = {
-    "started": ("{task} the {obj}: holding it at the {place} — correct me, or say OK.",
-                "{task} {obj_es}: lo sostengo en {place_es}; corrígeme o di vale."),
-    "started_noplace": ("{task}: done — correct me, or say OK.",
-                        "{task}: hecho; corrígeme o di vale."),
+    "started": ("Holding the {obj} at the {place_en} — correct me, or say OK.",
+                "Sostengo {obj_es} en {place_es}; corrígeme o di vale."),
+    "picked": ("Holding up the {obj} — correct me, or say OK.", "Sostengo {obj_es} en alto; corrígeme o di vale."),
     "pressed": ("Pressed the button with {force:.1f} N — correct me, or say OK.",
                 "He pulsado el botón con {force:.1f} N; corrígeme o di vale."),
     "home": ("Back at the rest pose.", "De vuelta en la posición inicial."),
@@ -17,8 +16,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
                 "Ese es el borde de {place_es}: me he detenido ahí."),
     "accuracy": ("{param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
                  "{param} ahora {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
-    "approved": ("Good — I will remember that. Let go and moved away.",
-                 "Bien, lo recordaré. Lo he soltado y me he apartado."),
+    "approved": ("Good — I will remember that.", "Bien, lo recordaré."),
+    "let_go": ("Let go and moved away.", "Lo he soltado y me he apartado."),
     "approved_nothing": ("Fine. There is nothing waiting for approval.",
                          "Bien. No hay nada pendiente de aprobar."),
     "finished_prev": ("(Let go of the {obj} without learning from it.)",
@@ -39,11 +38,13 @@ MESSAGES: dict[str, tuple[str, str]] = {
                "He deshecho la última corrección de {param}: vuelve al centro {center:.3f}, "
                "dispersión {dispersion:.3f}."),
     "nothing_to_undo": ("There is nothing to undo for this task.", "No hay nada que deshacer en esta tarea."),
-    "reset": ("Forgot what you taught me for '{task}' ({n} parameters back to their defaults).",
-              "He olvidado lo que me enseñaste para «{task}» ({n} parámetros vuelven a sus valores iniciales)."),
+    "reset": ("Forgot what you taught me for '{task}': its parameters are back to their defaults ({n} reset).",
+              "He olvidado lo que me enseñaste para «{task}»: sus parámetros vuelven a los valores iniciales "
+              "({n} reiniciados)."),
     "use_model": ("New parameters use the {family} model now; converted {n} of this task's.",
                   "Los parámetros nuevos usan ahora el modelo {family_es}; he convertido {n} de esta tarea."),
     "set_user": ("Hello, {user}. I will use what you taught me.", "Hola, {user}. Usaré lo que me enseñaste."),
+    "new_user": ("Hello, {user}. You have not taught me anything yet.", "Hola, {user}. Todavía no me has enseñado nada."),
     "bad_user": ("A name must be 1 to 64 letters, digits, spaces, '.', '_' or '-'.",
                  "Un nombre debe tener de 1 a 64 letras, cifras, espacios, «.», «_» o «-»."),
     "nothing_to_repeat": ("There is nothing to repeat yet.", "Todavía no hay nada que repetir."),
@@ -55,13 +56,10 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "amount_unit": ("'{unit}' does not fit {param}; use {units}.", "«{unit}» no vale para {param}; usa {units}."),
 }
 
-TASK_WORDS = {
-    "store": ("Put", "Coloco"), "pick": ("Picked up", "He cogido"), "give": ("Here is", "Aquí tienes"),
-    "press": ("Pressed", "He pulsado"), "home": ("Home", "A casa"),
-}
 OBJECTS_ES = {"screwdriver": "el destornillador", "wrench": "la llave inglesa", "hammer": "el martillo",
               "pliers": "los alicates", "cube": "el cubo", "button": "el botón"}
-PLACES_ES = {"shelf": "la estantería", "table": "la mesa", "box": "la caja", "operator": "tu mano"}
+PLACES_ES = {"shelf": "la estantería", "table": "la mesa", "box": "la caja", "operator": "el punto de entrega"}
+PLACES_EN = {"operator": "hand-over point"}
 FAMILY_ES = {"fuzzy": "difuso", "beta": "beta"}
 
 
@@ -70,4 +68,5 @@ def say(key: str, lang: str, **fields) -> str:
     en, es = MESSAGES[key]
     fields.setdefault("obj_es", OBJECTS_ES.get(fields.get("obj", ""), fields.get("obj", "")))
     fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))
+    fields.setdefault("place_en", PLACES_EN.get(fields.get("place", ""), fields.get("place", "")))
     return (es if lang == "es" else en).format(**fields)

@@ -189,8 +189,9 @@ def test_cache_is_written_and_reused(tmp_path):
     Parser(cache_dir=str(d))
     files = list(d.glob("grammar-*.lark-cache"))
     assert len(files) == 1 and files[0].stat().st_size > 0
+    before = files[0].stat().st_mtime_ns
     assert Parser(cache_dir=str(d)).parse("vale").lang == "es"
-    assert not list(d.glob("*.tmp"))
+    assert files[0].stat().st_mtime_ns == before        # loaded from the cache, not rebuilt and rewritten
 
 
 # ------------------------------------------------------------------ fuzzing
@@ -215,3 +216,10 @@ def test_fuzz_word_salad_raises_only_parse_error(parser, text):
         assert intent.to_json()["lang"] in ("en", "es")
     except ParseError as e:
         assert e.suggestion is None or parser.parse(e.suggestion) is not None
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.text(max_size=60))
+def test_fuzz_expected_next_never_raises(parser, prefix):
+    words = parser.expected_next(prefix)
+    assert isinstance(words, list) and all(isinstance(w, str) and w for w in words)

@@ -117,7 +117,7 @@ def _is_space_class(op, av) -> bool:
 def _node(op, av, limit: int) -> list[str]:
     if op is sre_c.LITERAL:
         return [chr(av)]
-    if op is sre_c.AT:                               # ^ $ \b: match no characters
+    if op in (sre_c.AT, sre_c.ASSERT, sre_c.ASSERT_NOT):   # ^ $ \b, look-arounds: zero width
         return [""]
     if _is_space_class(op, av):
         return [" "]
@@ -154,7 +154,7 @@ def _node(op, av, limit: int) -> list[str]:
             if n >= lo:
                 out.extend(cur)
         return out
-    raise _Infinite                                  # ANY, back-references, look-arounds ...
+    raise _Infinite                                  # ANY, back-references ...
 
 
 # --------------------------------------------------------------------------- language of a terminal
