@@ -9,7 +9,11 @@ from pathlib import Path
 from fbcli.voice import fsg, jsgf
 from fbcli.voice.models import AcousticModel, find_model
 
-GENERATOR_VERSION = "1"        # bump when jsgf.py or fsg.py change what they write
+
+
+def _generator_digest() -> str:
+    """The generator's own source, so a changed jsgf.py or fsg.py never reuses an old cache entry."""
+    return hashlib.sha256(Path(jsgf.__file__).read_bytes() + Path(fsg.__file__).read_bytes()).hexdigest()
 
 
 @dataclass(frozen=True)
@@ -37,7 +41,8 @@ def compile_grammar(model: AcousticModel, lark_text: str | None = None, director
                     ) -> CompiledGrammar:
     """The JSGF of the model's language side of the .lark and its minimal FSG, written once per content."""
     text = lark_text if lark_text is not None else jsgf.grammar_text()
-    key = hashlib.sha256("\0".join((GENERATOR_VERSION, model.lang, model.dictionary, text)).encode()).hexdigest()[:16]
+    parts = (_generator_digest(), model.lang, model.dictionary, text)
+    key = hashlib.sha256("\0".join(parts).encode()).hexdigest()[:16]
     d = directory or cache_dir()
     jp, fp = d / f"fbcli-{model.lang}-{key}.jsgf", d / f"fbcli-{model.lang}-{key}.fsg"
     cached = jp.is_file() and fp.is_file()
