@@ -110,3 +110,17 @@ def test_fsg_is_small_and_deterministic(dfa):
     text = fsg.to_fsg_text(dfa)
     assert text.startswith("FSG_BEGIN") and text.rstrip().endswith("FSG_END")
     assert f"NUM_STATES {dfa.n + 1}" in text
+
+
+def test_grammar_cache_follows_the_lark(tmp_path):
+    pytest.importorskip("pocketsphinx")
+    from fbcli.voice.engine import compile_grammar
+    from fbcli.voice.models import find_model
+    model = find_model("en")
+    first = compile_grammar(model, LARK, directory=tmp_path)
+    again = compile_grammar(model, LARK, directory=tmp_path)
+    assert not first.cached and again.cached and again.fsg_path == first.fsg_path
+    changed = LARK.replace("(EN_HAMMER | ES_MARTILLO)", "(EN_HAMMER | EN_ZEBRA | ES_MARTILLO)") + '\nEN_ZEBRA: "zebra"i\n'
+    other = compile_grammar(model, changed, directory=tmp_path)
+    assert not other.cached and other.fsg_path != first.fsg_path
+    assert " zebra" in Path(other.fsg_path).read_text() and " zebra" not in Path(first.fsg_path).read_text()
