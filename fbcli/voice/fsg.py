@@ -242,9 +242,9 @@ def compile_jsgf(text: str) -> DFA:
 def to_fsg_text(d: DFA, name: str = "fbcli") -> str:
     """pocketsphinx FSG text with one final state and no null transitions.
 
-    The search only ends in its single FINAL_STATE and does not follow null arcs
-    into it reliably, so a word that can end the sentence gets a second arc, straight
-    to the final state. Probabilities: uniform over the arcs that leave a state.
+    An FSG has a single FINAL_STATE; rather than null arcs from every accepting state,
+    a word that can end the sentence gets a second arc straight to the final state.
+    Probabilities: uniform over the arcs that leave a state.
     """
     final = d.n
     lines = [f"FSG_BEGIN {name}", f"NUM_STATES {d.n + 1}", "START_STATE 0", f"FINAL_STATE {final}"]
