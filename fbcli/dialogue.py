@@ -315,8 +315,8 @@ class Session:
     def _meta(self, text: str, m: Meta, lang: str) -> Turn:
         a = m.action
         if a == "help":
-            return self._turn(text, lang, HELP_ES[0] if lang == "es" else HELP_EN[0], intent=m,
-                              lines=HELP_ES[1:] if lang == "es" else HELP_EN[1:])
+            first, second = (HELP_ES, HELP_EN) if lang == "es" else (HELP_EN, HELP_ES)
+            return self._turn(text, lang, first[0], intent=m, lines=first[1:] + ("",) + second)
         if a == "quit":
             self._close_window(lang)
             return self._turn(text, lang, say("bye", lang), intent=m, quit=True)
@@ -408,7 +408,8 @@ class Session:
                 self.robot.set_values(run.robot_values())
         self.last_correction = None
         shown = changes[0].after if changes else run.models.get(ev.param)
-        msg = say("undone", lang, param=ev.param, center=shown.center, dispersion=shown.dispersion)
+        msg = say("undone", lang, what=ev.utterance or ev.kind, param=ev.param, center=shown.center,
+                  dispersion=shown.dispersion)
         return self._turn(text, lang, msg, intent=m, changes=tuple(changes), steps=tuple(steps))
 
     def _reset(self, text: str, m: Meta, lang: str) -> Turn:
