@@ -81,6 +81,19 @@ _LABELS_ES = {"A user name": "El nombre de usuario", "The task arguments": "Los 
               "The event kind": "El tipo de evento", "The utterance": "La frase"}
 
 
+def _retry_busy(step, timeout: float):
+    """Run `step`, retrying while SQLite reports the file busy (a lock change that skips the busy
+    handler, as when two processes create the same new database at once), up to `timeout` s."""
+    deadline = time.monotonic() + timeout
+    while True:
+        try:
+            return step()
+        except sqlite3.OperationalError as exc:
+            if "locked" not in str(exc) and "busy" not in str(exc) or time.monotonic() > deadline:
+                raise
+            time.sleep(0.01)
+
+
 def _text(where: str, v: Any, limit: int = MAX_NAME, optional: bool = False) -> str | None:
     if v is None and optional:
         return None
@@ -192,10 +205,10 @@ class TaskDB:
                 conn.execute("PRAGMA query_only = ON")
                 return cls(conn, path, library)
             if not memory:
-                conn.execute("PRAGMA journal_mode = WAL")
+                _retry_busy(lambda: conn.execute("PRAGMA journal_mode = WAL"), busy_timeout)
             conn.execute("PRAGMA synchronous = NORMAL")
             conn.execute("PRAGMA foreign_keys = ON")
-            migrate(conn)
+            _retry_busy(lambda: migrate(conn), busy_timeout)
             db = cls(conn, path, library)
             db._sync_library()
             return db
@@ -233,9 +246,13 @@ class TaskDB:
     @staticmethod
     def _check_file(conn: sqlite3.Connection, path: str) -> None:
         """Refuse a file that is not ours or is newer than this fbcli, before writing anything."""
-        app = conn.execute("PRAGMA application_id").fetchone()[0]
-        version = conn.execute("PRAGMA user_version").fetchone()[0]
-        objects = conn.execute("SELECT count(*) FROM sqlite_master").fetchone()[0]
+        conn.execute("BEGIN")          # one snapshot: another fbcli may be creating the file right now
+        try:
+            objects = conn.execute("SELECT count(*) FROM sqlite_master").fetchone()[0]
+            app = conn.execute("PRAGMA application_id").fetchone()[0]
+            version = conn.execute("PRAGMA user_version").fetchone()[0]
+        finally:
+            conn.execute("COMMIT")
         if app != APPLICATION_ID and (app != 0 or version != 0 or objects != 0):
             raise TaskDBError(f"{path} is an SQLite database but not an fbcli task database. Nothing was changed.",
                               f"{path} es una base de datos SQLite pero no de tareas de fbcli. No se ha cambiado nada.")

@@ -260,3 +260,29 @@ def test_a_full_disk_file_size_limit(tmp_path):
     size = max(f.stat().st_size for f in tmp_path.iterdir())
     res = _fill_and_check(path, size + 64 * 1024, before=1)
     assert "nothing was saved" in res["error"]
+
+
+# ------------------------------------------------------------------ several processes creating one new file
+OPENER = """
+import sys, time
+from pathlib import Path
+from taskdb import TaskDB
+path, go = sys.argv[1], Path(sys.argv[2])
+while not go.exists():
+    time.sleep(0.0005)
+TaskDB.open(path).close()
+"""
+
+
+def test_processes_creating_the_same_new_database_at_once_all_succeed(tmp_path):
+    """The race two first-time fbcli processes run into: both see an empty file, one creates it."""
+    for i in range(30):                     # the race is narrow: ~2 % of opens hit it before the fix
+        path, go = str(tmp_path / f"t{i}.sqlite3"), tmp_path / f"go{i}"
+        procs = [_python(OPENER, path, str(go)) for _ in range(3)]
+        time.sleep(0.15)
+        go.touch()
+        for p in procs:
+            _, err = p.communicate(timeout=120)
+            assert p.returncode == 0, err
+        with TaskDB.open(path) as db:
+            assert db.integrity_check() == "ok" and db.schema_version == SCHEMA_VERSION
