@@ -15,15 +15,14 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-SEEDS = {
-    "store": "OPEN / MOVE grasp(object) speed / CLOSE force / MOVE place(place.x, place.y, place.z) speed / "
-             "WAIT / OPEN / DEPART 0.10 speed",
-    "pick": "OPEN / MOVE grasp(object) speed / CLOSE force / DEPART 0.15 speed / WAIT",
-    "give": "OPEN / MOVE grasp(object) speed / CLOSE force / MOVE place(place.x, place.y, place.z) speed / "
-            "WAIT / OPEN / DEPART 0.10 speed",
-    "press": "MOVE above(button) speed / PRESS force speed / WAIT / DEPART 0.10 speed",
-    "home": "HOME speed",
-}
+def _seed_programs() -> dict[str, str]:
+    """The seed task library's programs (taskdb/library.json), the ones fbcli runs."""
+    from taskdb import load_library
+    lib = load_library()
+    return {t: lib.task(t).program_text for t in ("store", "pick", "give", "press", "home")}
+
+
+SEEDS = _seed_programs()
 
 
 def _mid(r, place, speed):
