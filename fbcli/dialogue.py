@@ -390,6 +390,8 @@ class Session:
         if ev is None:
             return self._turn(text, lang, say("nothing_to_undo", lang), ok=False, intent=m)
         changes, steps = [], []
+        if ev.kind == "convert" and ev.model_before:    # "use the beta model" undone: the family too
+            self.family = "beta" if ev.model_before.get("kind") == "beta" else "fuzzy"
         old_values = dict(run.values)
         if ev.args_key == run.args_key and ev.param in run.values and ev.value_before is not None \
                 and ev.kind in ("position", "accuracy"):
@@ -407,9 +409,16 @@ class Session:
             else:
                 self.robot.set_values(run.robot_values())
         self.last_correction = None
-        shown = changes[0].after if changes else run.models.get(ev.param)
-        msg = say("undone", lang, what=ev.utterance or ev.kind, param=ev.param, center=shown.center,
-                  dispersion=shown.dispersion)
+        shown = run.models.get(ev.param) if ev.args_key == run.args_key else None
+        if shown is None and ev.model_before:
+            shown = model_from_dict(ev.model_before)        # feedback given to other arguments of the task
+        if ev.kind in ("approval", "convert"):           # one feedback that changed every parameter
+            msg = say("undone_all", lang, what=ev.utterance or ev.kind)
+        elif shown is None:
+            msg = say("undone_plain", lang, what=ev.utterance or ev.kind, param=ev.param)
+        else:
+            msg = say("undone", lang, what=ev.utterance or ev.kind, param=ev.param, center=shown.center,
+                      dispersion=shown.dispersion)
         return self._turn(text, lang, msg, intent=m, changes=tuple(changes), steps=tuple(steps))
 
     def _reset(self, text: str, m: Meta, lang: str) -> Turn:

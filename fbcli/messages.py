@@ -36,6 +36,10 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "robot_failed": ("The robot could not do that: {why}", "El robot no ha podido hacerlo: {why}"),
     "undone": ("Undid '{what}': {param} is back to centre {center:.3f}, dispersion {dispersion:.3f}.",
                "He deshecho «{what}»: {param} vuelve al centro {center:.3f}, dispersión {dispersion:.3f}."),
+    "undone_plain": ("Undid '{what}': {param} is back to its defaults.",
+                     "He deshecho «{what}»: {param} vuelve a sus valores iniciales."),
+    "undone_all": ("Undid '{what}': the task's parameters are back to what they were before it.",
+                   "He deshecho «{what}»: los parámetros de la tarea vuelven a como estaban antes."),
     "nothing_to_undo": ("There is nothing to undo for this task.", "No hay nada que deshacer en esta tarea."),
     "reset": ("Forgot what you taught me for '{task}': its parameters are back to their defaults ({n} reset).",
               "He olvidado lo que me enseñaste para «{task}»: sus parámetros vuelven a los valores iniciales "

@@ -148,3 +148,18 @@ def test_spanish_session_answers_in_spanish(make_session):
     assert t.ok and t.lang == "es" and "vale" in t.message
     t = s.handle("un poco más a la derecha")
     assert t.ok and "He movido" in t.message
+
+
+def test_undo_of_a_model_switch_restores_the_family(make_session):
+    s = make_session()
+    s.handle("put the cube at the left end of the table")
+    s.handle("much more to the right")
+    assert s.handle("use the beta model").ok
+    assert all(m.kind == "beta" for m in s.run.models.values())
+    t = s.handle("undo")
+    assert t.ok and "before it" in t.message
+    assert all(m.kind == "fuzzy-lr" for m in s.run.models.values())
+    t = s.handle("undo")
+    assert t.ok and "much more to the right" in t.message
+    assert s.run.models["place.x"].center == pytest.approx(0.15)
+    assert s.run.models["place.x"].kind == "fuzzy-lr"
