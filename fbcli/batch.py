@@ -6,7 +6,7 @@ import os
 import traceback
 from typing import IO
 
-from fbcli.render import Style, render_turn, to_ascii
+from fbcli.render import Style, can_encode, render_turn, to_ascii
 from fbcli.turn import Turn
 
 
@@ -50,11 +50,7 @@ def run_text(session, stdin: IO[str], stdout: IO[str], *, strict: bool = False, 
 
 def run_json(session, stdin: IO[str], stdout: IO[str]) -> int:
     """One Turn JSON object per input line, flushed at once (a coprocess can drive fbcli)."""
-    try:
-        "áñ—›".encode(getattr(stdout, "encoding", None) or "ascii")
-        escape = False
-    except (UnicodeEncodeError, LookupError):
-        escape = True           # \u escapes where the output cannot take UTF-8
+    escape = not can_encode(stdout)          # \u escapes where the output cannot take UTF-8
     for line in script_lines(stdin):
         turn = safe_handle(session, line)
         stdout.write(json.dumps(turn.to_json(), ensure_ascii=escape) + "\n")

@@ -10,7 +10,7 @@ from typing import Any, Callable
 from fbcli import planning
 from fbcli.errors import DialogueError, FbcliError, ParseError, RobotError
 from fbcli.language.intent import Command, Correction, Meta
-from fbcli.messages import FAMILY_ES, say
+from fbcli.messages import FAMILY_ES, delta_text, say, world_text
 from fbcli.turn import ParamChange, Turn
 
 POSITION_PARAM = {"x": "place.x", "y": "place.y", "z": "place.z"}
@@ -111,7 +111,7 @@ class Session:
             return self._turn(text, lang, e.message(lang), ok=False, intent=intent)
 
     # ------------------------------------------------------------------ commands
-    def _close_window(self, lang: str) -> list:
+    def _close_window(self) -> list:
         """A new command lets go of what is held and moves away without adapting anything."""
         if self.run is None or self.run.phase != "window":
             return []
@@ -122,7 +122,7 @@ class Session:
         if cmd.object is None and cmd.task in planning.NEEDS_OBJECT and self.run is not None \
                 and self.run.args.get("object") not in (None, "button"):
             cmd = replace(cmd, object=self.run.args["object"])        # "put it on the shelf"
-        prev_steps = self._close_window(lang)
+        prev_steps = self._close_window()
         tdef = self.library.task(cmd.task)
         args = planning.task_args(cmd, tdef.place)
         run = self._plan(cmd.task, tdef, args)
@@ -150,7 +150,7 @@ class Session:
             return self._turn(text, lang, msg, ok=False, intent=cmd, changes=changes,
                               steps=tuple(prev_steps + steps), program_text=run.program_text,
                               robot_state=self._robot_state(force))
-        if not getattr(self.robot, "waiting", False):
+        if not self.robot.waiting:
             run.phase = "done"
         msg = self._started_message(run, lang, force)
         return self._turn(text, lang, msg, intent=cmd, changes=changes, steps=tuple(prev_steps + steps),
@@ -170,32 +170,27 @@ class Session:
         from fbcli.robot import Program
         key = planning.args_key(args)
         extent = self.robot.extent(args["place"]) if args.get("place") else None
-        object_x = None
         specs, models, values = {}, {}, {}
         for name, pdef in tdef.params.items():
-            spec = planning.build_spec(name, pdef, extent)
-            specs[name] = spec
-            if name == "place.x" and args.get("object") and extent is not None:
-                object_x = float(spec.from_world(self.robot.object_position(args["object"])[0]))
+            specs[name] = planning.build_spec(name, pdef, extent)
             learned = self.db.learned(self.user, task, key, name)
-            if learned is not None:
-                model = model_from_dict(learned)
-            else:
-                prior = self.library.prior(args.get("place"), args.get("region"), name)
-                model = planning.default_model(pdef, self.family, prior, object_x)
-            models[name] = model
-            values[name] = float(sample(model, self.rng))
+            models[name] = (model_from_dict(learned) if learned is not None
+                            else self._first_model(tdef, args, name, specs[name]))
+            values[name] = float(sample(models[name], self.rng))
         program = Program.parse(tdef.program_text)
         return planning.TaskRun(task, args, key, program, program.to_text(), specs, models, values)
 
+    def _first_model(self, tdef, args: dict[str, Any], name: str, spec):
+        """The model a parameter starts from for this user: the destination's prior, else the library's."""
+        prior = self.library.prior(args.get("place"), args.get("region"), name)
+        object_x = None          # where the object lies now decides "the other end"
+        if name == "place.x" and args.get("object") and args.get("place"):
+            object_x = float(spec.from_world(self.robot.object_position(args["object"])[0]))
+        return planning.default_model(tdef.params[name], self.family, prior, object_x)
+
     def _default_model(self, name: str):
         run = self.run
-        tdef = self.library.task(run.task)
-        prior = self.library.prior(run.args.get("place"), run.args.get("region"), name)
-        object_x = None
-        if name == "place.x" and run.args.get("object") and run.args.get("place"):
-            object_x = float(run.specs[name].from_world(self.robot.object_position(run.args["object"])[0]))
-        return planning.default_model(tdef.params[name], self.family, prior, object_x)
+        return self._first_model(self.library.task(run.task), run.args, name, run.specs[name])
 
     # ------------------------------------------------------------------ corrections
     def _correction(self, text: str, c: Correction, lang: str) -> Turn:
@@ -203,7 +198,6 @@ class Session:
             if self.last_correction is None:
                 return self._turn(text, lang, say("ellipsis_alone", lang), ok=False, intent=c)
             c = c.resolved(self.last_correction)
-            c = replace(c, lang=lang if self.lang_pref == "auto" else c.lang)
         if self.run is None:
             return self._turn(text, lang, say("no_task", lang), ok=False, intent=c)
         name = POSITION_PARAM.get(c.axis, c.axis)
@@ -214,7 +208,7 @@ class Session:
             return self._position(text, c, name, lang)
         return self._accuracy(text, c, name, lang)
 
-    def _amount(self, c: Correction, name: str, lang: str):
+    def _amount(self, c: Correction, name: str):
         if c.amount is None:
             return None
         unit = c.amount.unit
@@ -228,10 +222,10 @@ class Session:
         from fbcli.params import position_feedback
         run = self.run
         spec, model, value = run.specs[name], run.models[name], run.values[name]
-        amount = self._amount(c, name, lang)
+        amount = self._amount(c, name)
         upd = position_feedback(model, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules)
         new_values = dict(run.values, **{name: upd.value})
-        trial = planning.TaskRun(**{**run.__dict__, "values": new_values})
+        trial = replace(run, values=new_values)
         try:
             self.robot.check_place(run.args["place"], trial.robot_values())
         except RobotError as e:
@@ -244,12 +238,13 @@ class Session:
         upd = self._persist(name, "position", text, c, value, lambda m: position_feedback(
             m, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules), upd)
         run.values[name], run.models[name] = upd.value, upd.model
-        run.phase = "window" if getattr(self.robot, "waiting", True) else run.phase
+        if self.robot.waiting:             # held again (re-grasped if it had been let go)
+            run.phase = "window"
         self.last_correction = c
         change = ParamChange(name, spec, upd.model, upd.value, "position", before=model, value_before=value,
                              delta=upd.delta, clipped=upd.clipped)
-        msg = say("moved", lang, param=name, delta_world=_fmt_delta(spec, upd.delta),
-                  world=_fmt_world(spec, upd.value), center=upd.model.center, dispersion=upd.model.dispersion)
+        msg = say("moved", lang, param=name, delta_world=delta_text(spec, upd.delta),
+                  world=world_text(spec, upd.value), center=upd.model.center, dispersion=upd.model.dispersion)
         if upd.clipped:
             msg += " " + say("clipped", lang, place=run.args.get("place"))
         return self._turn(text, lang, msg, intent=c, changes=(change,), steps=tuple(steps))
@@ -258,7 +253,7 @@ class Session:
         from fbcli.params import accuracy_feedback
         run = self.run
         spec, model, value = run.specs[name], run.models[name], run.values[name]
-        amount = self._amount(c, name, lang)
+        amount = self._amount(c, name)
         upd = self._persist(name, "accuracy", text, c, value, lambda m: accuracy_feedback(
             m, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules))
         run.values[name], run.models[name] = upd.value, upd.model
@@ -267,7 +262,7 @@ class Session:
         self.last_correction = c
         change = ParamChange(name, spec, upd.model, upd.value, "accuracy", before=model, value_before=value,
                              delta=upd.delta, clipped=upd.clipped)
-        msg = say("accuracy", lang, param=name, world=_fmt_world(spec, upd.value),
+        msg = say("accuracy", lang, param=name, world=world_text(spec, upd.value),
                   center=upd.model.center, dispersion=upd.model.dispersion)
         return self._turn(text, lang, msg, intent=c, changes=(change,), robot_state=self._robot_state())
 
@@ -318,7 +313,7 @@ class Session:
             first, second = (HELP_ES, HELP_EN) if lang == "es" else (HELP_EN, HELP_ES)
             return self._turn(text, lang, first[0], intent=m, lines=first[1:] + ("",) + second)
         if a == "quit":
-            self._close_window(lang)
+            self._close_window()
             return self._turn(text, lang, say("bye", lang), intent=m, quit=True)
         if a == "show":
             return self._show(text, m, lang)
@@ -329,7 +324,7 @@ class Session:
         if a == "stop":
             if self.run is None or self.run.phase != "window":
                 return self._turn(text, lang, say("stopped_nothing", lang), intent=m)
-            steps = self._close_window(lang)
+            steps = self._close_window()
             return self._turn(text, lang, say("stopped", lang), intent=m, steps=tuple(steps))
         if a == "set_user":
             return self._set_user(text, m, lang)
@@ -348,7 +343,7 @@ class Session:
         name = (m.arg or "").strip()
         if not (1 <= len(name) <= 64) or any(unicodedata.category(ch)[0] == "C" for ch in name):
             return self._turn(text, lang, say("bad_user", lang), ok=False, intent=m)
-        steps = self._close_window(lang)
+        steps = self._close_window()
         self.user = name
         self.db.user(name)
         self.run, self.last_correction, self.last_command = None, None, None
@@ -368,7 +363,7 @@ class Session:
         return self._turn(text, lang, msg, intent=m, changes=tuple(changes))
 
     def _convert_all(self, text: str, m: Meta, family: str) -> list[ParamChange]:
-        from fbcli.params import convert
+        from fbcli.params import Update, convert
         changes = []
         for name in list(self.run.models):
             old = self.run.models[name]
@@ -376,7 +371,7 @@ class Session:
                 continue
             value = self.run.values[name]
             upd = self._persist(name, "convert", text, m, value,
-                                lambda mm, v=value: _Converted(convert(mm, family), v))
+                                lambda mm, v=value: Update(convert(mm, family), v, 0.0, False))
             self.run.models[name] = upd.model
             changes.append(ParamChange(name, self.run.specs[name], upd.model, value, "convert", before=old,
                                        value_before=value))
@@ -450,27 +445,6 @@ class Session:
         changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "show") for n in run.values)
         head = "Parámetros:" if lang == "es" else "Parameters:"
         return self._turn(text, lang, head, intent=m, changes=changes)
-
-
-class _Converted:
-    """An Update-like result for a family conversion (no move, no delta)."""
-
-    def __init__(self, model, value):
-        self.model, self.value, self.delta, self.clipped = model, value, 0.0, False
-
-
-def _fmt_world(spec, value: float) -> str:
-    w = float(spec.to_world(value))
-    if spec.unit == "m":
-        return f"{w:+.3f} m"
-    return f"{w:.1f} {spec.unit}"
-
-
-def _fmt_delta(spec, delta: float | None) -> str:
-    d = float(delta or 0.0) * (spec.world_hi - spec.world_lo)
-    if spec.unit == "m":
-        return f"{d * 100:+.1f} cm"
-    return f"{d:+.1f} {spec.unit}"
 
 
 def _event_line(e) -> str:

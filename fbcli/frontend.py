@@ -7,6 +7,7 @@ import sys
 
 from fbcli import config as config_mod
 from fbcli.errors import FbcliError
+from fbcli.render import can_encode
 
 
 def resolve_options(args) -> dict:
@@ -26,18 +27,9 @@ def resolve_options(args) -> dict:
         "lang": args.lang or cfg.lang or "auto",
         "seed": args.seed,
         "gui": args.gui,
-        "ascii": (cfg.plot == "ascii") or not _can_encode(sys.stdout, "●✓▲─"),
+        "ascii": (cfg.plot == "ascii") or not can_encode(sys.stdout),
         "history_size": cfg.history_size,
     }
-
-
-def _can_encode(stream, text: str) -> bool:
-    enc = getattr(stream, "encoding", None) or "ascii"
-    try:
-        text.encode(enc)
-        return True
-    except (UnicodeEncodeError, LookupError):
-        return False
 
 
 def make_session(opts: dict):

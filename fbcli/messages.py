@@ -73,3 +73,15 @@ def say(key: str, lang: str, **fields) -> str:
     fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("place_en", PLACES_EN.get(fields.get("place", ""), fields.get("place", "")))
     return (es if lang == "es" else en).format(**fields)
+
+
+def world_text(spec, x: float) -> str:
+    """A normalised value in its parameter's world units: "+0.215 m", "26.2 %", "10.9 N"."""
+    w = float(spec.to_world(x))
+    return f"{w:+.3f} m" if spec.unit == "m" else f"{w:.1f} {spec.unit}"
+
+
+def delta_text(spec, delta: float | None) -> str:
+    """A normalised displacement in world units: "-5.6 cm", "+4.0 %"."""
+    d = float(delta or 0.0) * (spec.world_hi - spec.world_lo)
+    return f"{d * 100:+.1f} cm" if spec.unit == "m" else f"{d:+.1f} {spec.unit}"

@@ -5,8 +5,9 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from fbcli.errors import DialogueError
+from fbcli.messages import MESSAGES
 
-DEFAULT_PLACE = {"store": "shelf", "give": "operator"}
+DEFAULT_PLACE = {"store": "shelf"}        # give's place ("operator") comes from the library
 DEFAULT_OBJECT = {"press": "button"}
 NEEDS_OBJECT = ("store", "pick", "give")
 
@@ -50,16 +51,11 @@ def task_args(command, fixed_place: str | None = None) -> dict[str, Any]:
     """Object, place and region of a command, with the task's defaults filled in."""
     obj = command.object or DEFAULT_OBJECT.get(command.task)
     if command.task in NEEDS_OBJECT and obj is None:
-        raise DialogueError(*_need_object())
+        raise DialogueError(*MESSAGES["need_object"])
     dest = command.destination
     place = dest.place if dest else (fixed_place or DEFAULT_PLACE.get(command.task))
     region = dest.region if dest else None
     return {"object": obj, "place": place, "region": region}
-
-
-def _need_object() -> tuple[str, str]:
-    from fbcli.messages import MESSAGES
-    return MESSAGES["need_object"]
 
 
 def build_spec(name: str, pdef, extent: dict[str, tuple[float, float]] | None):

@@ -4,6 +4,7 @@ from __future__ import annotations
 import unicodedata
 from dataclasses import dataclass
 
+from fbcli.messages import world_text
 from fbcli.plots import Curve, plot
 
 EVENT_WORD = {"sampled": ("sampled", "muestreado"), "position": ("position feedback", "corrección de posición"),
@@ -35,15 +36,19 @@ ASCII_SUBSTITUTES = str.maketrans({"—": "-", "–": "-", "·": "|", "→": "->
                                    "σ": "sigma", "α": "alpha", "×": "x", "±": "+-"})
 
 
+def can_encode(stream, text: str = "●✓▲─·áñ") -> bool:
+    """Whether `stream`'s encoding can show `text` (else: plain ASCII output)."""
+    try:
+        text.encode(getattr(stream, "encoding", None) or "ascii")
+        return True
+    except (UnicodeEncodeError, LookupError):
+        return False
+
+
 def to_ascii(line: str) -> str:
     """A line for an output that cannot show Unicode: symbols spelt out, accents dropped."""
     line = unicodedata.normalize("NFKD", line.translate(ASCII_SUBSTITUTES))
     return "".join(ch for ch in line if not unicodedata.combining(ch)).encode("ascii", "replace").decode()
-
-
-def world_text(spec, x: float) -> str:
-    w = float(spec.to_world(x))
-    return f"{w:+.3f} m" if spec.unit == "m" else f"{w:.1f} {spec.unit}"
 
 
 def param_line(change, style: Style) -> str:

@@ -133,7 +133,7 @@ def test_undo_restores_the_model_before(make_session):
     assert s.run.models["place.x"].to_dict() == m0
 
 
-def test_unreachable_or_bad_amount_changes_nothing(make_session):
+def test_an_amount_in_the_wrong_unit_changes_nothing(make_session):
     s = make_session()
     s.handle("put the cube in the middle of the table")
     m0 = {k: v.to_dict() for k, v in s.run.models.items()}
