@@ -179,13 +179,35 @@ UTTERANCES: list[tuple[str, str, object]] = [
     ("oog_coffee", "i would like a cup of coffee", REJECT),
     ("oog_station", "where is the nearest station", REJECT),
     ("oog_name", "my name is not important", REJECT),
+    # more of them, for calibrating the confidence: everyday requests, and near misses that
+    # share words with the command language (added later: the rotation above is unchanged)
+    ("oog_alarm", "set an alarm for seven", REJECT),
+    ("oog_news", "read me the news", REJECT),
+    ("oog_kettle", "put the kettle on", REJECT),
+    ("oog_car", "move the car to the garage", REJECT),
+    ("oog_morning", "good morning everybody", REJECT),
+    ("oog_taxi", "can you call a taxi", REJECT),
+    ("oog_window", "close the window", REJECT),
+    ("oog_joke", "tell me a joke", REJECT),
+    ("oog_sugar", "a little more sugar in my tea", REJECT),
+    ("oog_dog", "take the dog for a walk", REJECT),
+    ("oog_email", "send an email to my boss", REJECT),
+    ("oog_weekend", "what are you doing this weekend", REJECT),
+    ("oog_milk", "we need to buy some milk", REJECT),
+    ("oog_train", "the train leaves at nine", REJECT),
+    ("oog_volume", "turn the volume down", REJECT),
+    ("oog_birthday", "happy birthday to you", REJECT),
+    ("oog_keys", "where did i leave my keys", REJECT),
+    ("oog_lunch", "let us have lunch together", REJECT),
+    ("oog_lamp", "switch off the lamp in the kitchen", REJECT),
+    ("oog_football", "who won the football match", REJECT),
 ]
 
 
 def synth(text: str, voice: str, wpm: int, dest: Path, tmp: Path) -> None:
     raw = tmp / "raw.wav"
     subprocess.run(["espeak-ng", "-v", voice, "-s", str(wpm), "-w", str(raw), text], check=True)
-    subprocess.run(["sox", str(raw), "-r", "16000", "-c", "1", "-b", "16", "-e", "signed-integer", str(dest),
+    subprocess.run(["sox", "-D", str(raw), "-r", "16000", "-c", "1", "-b", "16", "-e", "signed-integer", str(dest),
                     "silence", "1", "0.02", "0.5%", "reverse", "silence", "1", "0.02", "0.5%", "reverse",
                     "pad", "0.3", "0.3"], check=True)
 

@@ -124,3 +124,38 @@ def test_listen_answer_shapes(recognizer, tmp_path):
     audio.write_wav(silent, audio.Audio(np.zeros(16000, dtype=np.int16), 16000))
     quiet = answer(str(silent), recognizer, parse)
     assert quiet["ok"] is False
+
+
+def test_what_is_accepted_in_noise_is_mostly_right(noisy):
+    accepted = [(r, u) for r, u in noisy if u.ok and r["expected"] != "REJECT"]
+    wrong = [r["utterance"] for r, u in accepted if not _matches(json.loads(r["expected"]), u.intent.to_json())]
+    assert accepted
+    assert len(wrong) / len(accepted) <= 0.10, wrong
+
+
+def test_noise_suppression_recovers_words_lost_in_noise(recognizer):
+    """The same noisy recordings decoded without the noise suppression: clearly fewer right.
+
+    First hypotheses, no refusal, the first 30 in-grammar fixtures at 10 dB SNR (over all
+    89: 63 right with it, 34 without; docs/voice.md).
+    """
+    from fbcli.voice.decoder import Recognizer
+    plain = Recognizer(recognizer.model, recognizer.fsg_path, suppress_noise=False)
+    rows = [r for r in _manifest() if r["expected"] != "REJECT"][:30]
+    rng = np.random.default_rng(7)
+    with_it = without = 0
+    for row in rows:
+        sound = audio.add_white_noise(audio.load(DATA / row["file"]), 10.0, rng)
+        expected = json.loads(row["expected"])
+        with_it += _matches(expected, _intent(recognizer.recognise(sound).heard))
+        without += _matches(expected, _intent(plain.recognise(sound).heard))
+    plain.close()
+    assert with_it >= without + 5, (with_it, without)
+
+
+def _intent(heard: str) -> dict | None:
+    from fbcli.errors import ParseError
+    try:
+        return parse(heard).to_json()
+    except ParseError:
+        return None

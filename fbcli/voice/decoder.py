@@ -11,8 +11,12 @@ pauses and background noise, which both searches explain alike, do not dilute it
         (S: pocketsphinx path scores; b: its log base, 1.0001 — r is in its native units)
 
 is mapped to a confidence in [0, 1] by a logistic calibrated on the fixtures
-(docs/voice.md): c = 1 / (1 + exp(-(r - R0) / SCALE)). Without a phone LM (a model
-that ships none) the hypothesis posterior stands in.
+(docs/voice.md): c = 1 / (1 + exp(-(r - R0) / SCALE)), with R0 for clean recordings
+and a stricter one for recordings that were noisy (estimated SNR under
+denoise.NOISY_BELOW_DB: those are cleaned first, and noise makes every sentence fit
+the phone loop less well). All senones are scored in every frame, so both searches'
+path scores are normalised by the same per-frame best score and can be compared.
+Without a phone LM (a model that ships none) the hypothesis posterior stands in.
 """
 from __future__ import annotations
 
@@ -26,7 +30,8 @@ from fbcli.voice.audio import RATE, Audio
 from fbcli.voice.errors import VoiceError, extra_missing
 from fbcli.voice.models import AcousticModel
 
-R0 = -10.0          # ratio at confidence 0.5 (calibrated on the fixtures, docs/voice.md)
+R0 = -3.5           # ratio at confidence 0.5, clean recordings (calibrated on the fixtures, docs/voice.md)
+R0_NOISY = 1.5      # the same for recordings cleaned of noise first
 SCALE = 1.5         # logistic width
 THRESHOLD = 0.5     # below it: not understood
 MAX_UNCOVERED = 0.25  # seconds of speech outside every recognised word: heard only in part
@@ -43,7 +48,9 @@ class Recognition:
     frames: int                  # 10 ms frames decoded
     uncovered: float             # seconds of speech (by energy) that no recognised word covers
     audio_seconds: float
-    decode_seconds: float        # wall time of both searches
+    decode_seconds: float        # wall time of noise suppression and both searches
+    snr_db: float = float("inf")  # estimated SNR of the recording (denoise.estimate_snr_db)
+    denoised: bool = False       # cleaned by denoise.suppress_noise before decoding
 
     @property
     def truncated(self) -> bool:
@@ -85,20 +92,29 @@ def _ln(x: float) -> float:
 class Recognizer:
     """One pocketsphinx decoder, with the grammar search and the phone-loop search loaded."""
 
-    def __init__(self, model: AcousticModel, fsg_path: str, *, threshold: float = THRESHOLD):
+    def __init__(self, model: AcousticModel, fsg_path: str, *, threshold: float = THRESHOLD,
+                 suppress_noise: bool = True, **decoder_options):
         try:
             from pocketsphinx import Decoder
         except ImportError:
             raise extra_missing() from None
         self.model = model
+        self.fsg_path = fsg_path
         self.threshold = threshold
+        self.suppress_noise = suppress_noise   # clean noisy recordings first (denoise.prepare)
         self.grammar = None          # engine.CompiledGrammar, when built by engine.open_recognizer
         t0 = time.perf_counter()
         try:
             # bestpath off: its lattice rescoring preferred a path of silence over a final
-            # word (the grammar's final state then unreached); topn 16: more exact Gaussians.
+            # word (the grammar's final state then unreached); topn 16: more exact Gaussians;
+            # compallsen: every senone scored, so the two searches' scores share one scale;
+            # wide beams: at 10 dB SNR the default ones pruned the right sentence away
+            # (54 of 89 fixtures' first hypothesis right against 63; docs/voice.md).
+            options = dict(bestpath=False, topn=16, compallsen=True, beam=1e-80, pbeam=1e-80,
+                           wbeam=1e-60, maxhmmpf=-1)
+            options.update(decoder_options)
             self._dec = Decoder(hmm=model.hmm, dict=model.dictionary, lm=None, samprate=RATE,
-                                bestpath=False, topn=16, logfn="/dev/null")
+                                logfn="/dev/null", **options)
             self._dec.add_fsg(GRAMMAR_SEARCH, self._dec.read_fsg(fsg_path))
             if model.phone_lm:
                 self._dec.add_allphone_file(PHONE_SEARCH, model.phone_lm)
@@ -126,8 +142,10 @@ class Recognizer:
         """Decode one utterance (16 kHz mono)."""
         if audio.rate != RATE:
             raise VoiceError(f"audio must be {RATE} Hz", f"el audio debe estar a {RATE} Hz")
-        raw = audio.raw()
+        from fbcli.voice.denoise import NOISY_BELOW_DB, prepare
         t0 = time.perf_counter()
+        audio, snr, denoised = prepare(audio, NOISY_BELOW_DB if self.suppress_noise else float("-inf"))
+        raw = audio.raw()
         heard, s_g, post, frames, spans = self._decode(GRAMMAR_SEARCH, raw)
         speech = speech_frames(audio)
         covered = np.zeros(len(speech), dtype=bool)
@@ -141,11 +159,12 @@ class Recognizer:
             _, s_p, _, _, _ = self._decode(PHONE_SEARCH, raw)
             n_speech = max(int(np.count_nonzero(speech)), 1)
             ratio = (s_g - s_p) / (n_speech * self._lnbase) if math.isfinite(s_g) and math.isfinite(s_p) else float("-inf")
-            conf = confidence_from_ratio(ratio) if math.isfinite(ratio) else 0.0
+            r0 = R0_NOISY if denoised else R0
+            conf = confidence_from_ratio(ratio, r0) if math.isfinite(ratio) else 0.0
         else:
             conf = float(post)
         return Recognition(heard, round(conf, 4), ratio, frames, uncovered, audio.seconds,
-                           time.perf_counter() - t0)
+                           time.perf_counter() - t0, snr, denoised)
 
     def close(self) -> None:
         self._dec = None

@@ -1,0 +1,65 @@
+"""Noise suppression and dither before recognition (fbcli/voice/denoise.py), on the speech fixtures."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from fbcli.voice import audio, denoise
+
+DATA = Path(__file__).parent / "data" / "voice"
+
+
+def _speech() -> audio.Audio:
+    return audio.load(DATA / "cmd_store_screwdriver_shelf.wav")
+
+
+def _snr(reference: np.ndarray, estimate: np.ndarray) -> float:
+    err = estimate.astype(np.float64) - reference.astype(np.float64)
+    return 10 * np.log10(np.mean(reference.astype(np.float64) ** 2) / np.mean(err ** 2))
+
+
+def test_snr_estimate_tells_clean_from_noisy():
+    clean = _speech()
+    assert denoise.estimate_snr_db(clean) > denoise.NOISY_BELOW_DB
+    noisy = audio.add_white_noise(clean, 10.0, np.random.default_rng(1))
+    assert 5.0 < denoise.estimate_snr_db(noisy) < denoise.NOISY_BELOW_DB
+    assert denoise.estimate_snr_db(audio.Audio(np.zeros(100, dtype=np.int16), 16000)) == float("inf")
+
+
+def test_suppression_brings_the_signal_closer_to_the_clean_speech():
+    clean = _speech()
+    noisy = audio.add_white_noise(clean, 10.0, np.random.default_rng(2))
+    cleaned = denoise.suppress_noise(noisy)
+    assert len(cleaned.samples) == len(noisy.samples) and cleaned.rate == noisy.rate
+    before, after = _snr(clean.samples, noisy.samples), _snr(clean.samples, cleaned.samples)
+    assert after > before + 3.0, (before, after)
+
+
+def test_lsa_gains_pass_strong_bins_and_attenuate_noise_alone():
+    noise = np.ones(4)
+    power = np.array([[1000.0, 1.0, 1000.0, 1.0]] * 20)
+    g = denoise.lsa_gains(power, noise)
+    assert g[-1, 0] > 0.95 and g[-1, 2] > 0.95
+    assert g[-1, 1] < 0.3 and g[-1, 3] >= 10 ** (denoise.GAIN_FLOOR_DB / 20) - 1e-12
+
+
+def test_prepare_leaves_clean_speech_alone_but_for_the_dither():
+    clean = _speech()
+    out, snr, cleaned = denoise.prepare(clean)
+    assert not cleaned and snr > denoise.NOISY_BELOW_DB
+    diff = out.samples.astype(np.int32) - clean.samples.astype(np.int32)
+    assert np.abs(diff).max() <= 1 and np.count_nonzero(diff) > 0
+
+
+def test_prepare_cleans_noisy_speech():
+    noisy = audio.add_white_noise(_speech(), 10.0, np.random.default_rng(3))
+    out, snr, cleaned = denoise.prepare(noisy)
+    assert cleaned and not np.array_equal(out.samples, noisy.samples)
+
+
+def test_dither_is_repeatable_and_fills_digital_silence():
+    silence = audio.Audio(np.zeros(16000, dtype=np.int16), 16000)
+    a, b = denoise.dither(silence), denoise.dither(silence)
+    assert np.array_equal(a.samples, b.samples)
+    assert set(np.unique(a.samples)) <= {-1, 0, 1} and np.count_nonzero(a.samples) > 4000
