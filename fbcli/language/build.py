@@ -1,15 +1,14 @@
 """Turn the grammar's rules into intents: one Transformer method per rule or alias of the grammar.
 
-Lark runs it inside the LALR parser (no tree is built). Children are Tokens (ignored) and the
-small values below; each method picks what it needs by type.
+The LALR parser (lalr.py) runs it inline (no tree is built). Children are Tokens (ignored) and
+the small values below; each method picks what it needs by type.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from lark import Token, Transformer
-
 from fbcli.language.intent import Amount, Approval, Command, Correction, Destination, Meta
+from fbcli.language.lexer import Token
 
 NUMBER_WORDS = {
     "EN_ONE": 1, "EN_TWO": 2, "EN_THREE": 3, "EN_FOUR": 4, "EN_FIVE": 5, "EN_SIX": 6, "EN_SEVEN": 7,
@@ -76,7 +75,7 @@ def _const(value):
     return lambda self, _children: value
 
 
-class IntentBuilder(Transformer):
+class IntentBuilder:
     """Rule callbacks -> intents (Command, Correction, Approval, Meta) with lang 'en'; the parser sets lang."""
 
     # -- hedges and directions

@@ -1,12 +1,18 @@
-"""Load grammars/spanish_english.lark (importlib.resources) into a Lark LALR parser, with a disk cache."""
+"""Load grammars/spanish_english.lark (importlib.resources) as an LALR parser, tables cached on disk.
+
+A cold build runs Lark once (tables.py) and keeps what the parser needs in the user cache dir
+(cache.py); later loads read that file and parse with lalr.py and lexer.py, without Lark.
+"""
 from __future__ import annotations
 
-import hashlib
 import os
+import pickle
 import sys
 from importlib import resources
 
-import lark
+from fbcli.language import cache
+from fbcli.language.lalr import InteractiveParser, LalrParser
+from fbcli.language.lexer import ContextualLexer, Scanner
 
 GRAMMAR_PACKAGE = "grammars"
 GRAMMAR_FILE = "spanish_english.lark"
@@ -34,27 +40,43 @@ def default_cache_dir() -> str:
     return platformdirs.user_cache_dir("fbcli")
 
 
-def _cache_file(cache_dir: str, text: str) -> str:
-    key = f"{text}\0{lark.__version__}\0{sys.version_info[:2]}\0{HAVE_REGEX}".encode("utf-8")
-    return os.path.join(cache_dir, f"grammar-{hashlib.sha256(key).hexdigest()[:16]}.lark-cache")
+class Grammar:
+    """The loaded grammar: `parse_interactive(text)`, and `terminals` as (name, kind, pattern)."""
+
+    def __init__(self, data: dict, transformer):
+        self.terminals = [tuple(t) for t in data["terminals"]]
+        self._parser = LalrParser(data["states"], data["rules"], data["start"], data["end"], transformer)
+        blobs = data["scanners"]
+        self._lexer = ContextualLexer(data["state_scanner"], lambda i: Scanner(*pickle.loads(blobs[i])),
+                                      frozenset(data["ignore"]))
+        self._lexer.scanner(self._parser.start)       # every parse needs it; a bad blob fails here
+
+    def parse_interactive(self, text: str) -> InteractiveParser:
+        return InteractiveParser(self._parser, self._lexer, text)
 
 
-def build(transformer, cache_dir: str | None = None, strict: bool = False, use_cache: bool = True) -> lark.Lark:
-    """The grammar as a Lark LALR parser with the contextual lexer, `transformer` applied inline.
+def build(transformer, cache_dir: str | None = None, strict: bool = False, use_cache: bool = True,
+          text: str | None = None) -> Grammar:
+    """The grammar (default: the packaged one) with `transformer`'s methods as its rules' callbacks.
 
-    With `use_cache`, Lark keeps its tables in `cache_dir` (default: the user cache dir) in a file
-    named from a hash of the grammar and the versions, and loads them from there next time. Lark
-    checks the file's own hash and rebuilds a stale or damaged file; an unwritable dir only means
-    no cache. `strict=True` makes Lark refuse any LALR conflict or terminal collision (interegular).
+    With `use_cache`, the tables are read from `cache_dir` (default: the user cache dir), from a
+    file named from a hash of the grammar, this code and the versions; a missing, stale or
+    damaged file means a cold build that rewrites it, and an unwritable dir only means no cache.
+    `strict=True` always builds cold and makes Lark refuse any LALR conflict or terminal collision.
     """
-    text = grammar_text()
-    options = dict(parser="lalr", lexer="contextual", transformer=transformer, strict=strict,
-                   regex=HAVE_REGEX, maybe_placeholders=False)
-    if not use_cache or strict:
-        return lark.Lark(text, **options)
-    path = _cache_file(cache_dir or default_cache_dir(), text)
-    try:
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-    except OSError:
-        return lark.Lark(text, **options)
-    return lark.Lark(text, cache=path, **options)   # Lark ignores a failed write
+    text = grammar_text() if text is None else text
+    path = None
+    if use_cache and not strict:
+        key = cache.key(text, HAVE_REGEX)
+        path = cache.path_for(cache_dir or default_cache_dir(), key)
+        data = cache.read(path, key)
+        if data is not None:
+            try:
+                return Grammar(data, transformer)
+            except Exception:       # a file that passed its checks but is not what this code reads
+                pass
+    from fbcli.language import tables
+    data = tables.from_lark(text, strict=strict, use_regex=HAVE_REGEX)
+    if path is not None:
+        cache.write(path, key, data)
+    return Grammar(data, transformer)

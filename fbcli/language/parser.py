@@ -5,12 +5,11 @@ import difflib
 import re
 from dataclasses import replace
 
-from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
-
 from fbcli.language import grammar
 from fbcli.language.build import IntentBuilder
 from fbcli.language.errors import ParseError
 from fbcli.language.intent import Intent
+from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
 from fbcli.language.vocab import FILLERS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
 
@@ -29,8 +28,8 @@ class Parser:
     """The bilingual grammar, loaded once; `parse` is pure and safe to call again and again."""
 
     def __init__(self, *, cache_dir: str | None = None, use_cache: bool = True, strict: bool = False):
-        self._lark = grammar.build(IntentBuilder(), cache_dir=cache_dir, strict=strict, use_cache=use_cache)
-        self._vocab = Vocabulary.from_terminals(self._lark.terminals)
+        self._grammar = grammar.build(IntentBuilder(), cache_dir=cache_dir, strict=strict, use_cache=use_cache)
+        self._vocab = Vocabulary.from_terminals(self._grammar.terminals)
 
     # ------------------------------------------------------------------ parsing
     def parse(self, text: str) -> Intent:
@@ -48,7 +47,7 @@ class Parser:
             raise self._explain(norm, e) from None
 
     def _parse(self, norm: str) -> Intent:
-        ip = self._lark.parse_interactive(norm)
+        ip = self._grammar.parse_interactive(norm)
         en = es = 0
         first = None
         end = len(norm)
@@ -68,13 +67,7 @@ class Parser:
         return intent if lang == "en" else replace(intent, lang=lang)
 
     def _error_pos(self, norm: str, e: Exception) -> int:
-        if isinstance(e, _Glued):
-            return e.pos
-        if isinstance(e, UnexpectedToken) and e.token.type == "$END":
-            return len(norm)
-        if isinstance(e, UnexpectedCharacters):
-            return e.pos_in_stream
-        return e.token.start_pos if e.token.start_pos is not None else len(norm)
+        return e.pos              # _Glued, or UnexpectedInput (at $END: the end of the input)
 
     def _explain(self, norm: str, e: Exception, depth: int = 0) -> ParseError:
         pos = self._error_pos(norm, e)
@@ -96,7 +89,7 @@ class Parser:
     def _accepts(self, prefix: str) -> set[str]:
         """Terminals the grammar accepts after `prefix` (empty set if `prefix` itself fails)."""
         try:
-            ip = self._lark.parse_interactive(prefix)
+            ip = self._grammar.parse_interactive(prefix)
             for tok in ip.iter_parse():
                 pass
             return set(ip.accepts()) - {"$END"}

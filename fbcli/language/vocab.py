@@ -32,16 +32,15 @@ class Vocabulary:
     @classmethod
     def from_terminals(cls, terminals) -> "Vocabulary":
         spellings: dict[str, tuple[str, ...]] = {}
-        for t in terminals:
-            if t.name in PLACEHOLDERS or t.name.startswith("__"):
+        for name, kind, pattern in terminals:
+            if name in PLACEHOLDERS or name.startswith("__"):
                 continue
-            p = t.pattern
-            if p.type == "str":
-                words = (p.value.lower(),)
+            if kind == "str":
+                words = (pattern.lower(),)
             else:
-                words = tuple(w.lower() for w in _SPELLING.findall(p.value))
+                words = tuple(w.lower() for w in _SPELLING.findall(pattern))
             if words:
-                spellings[t.name] = words
+                spellings[name] = words
         index: dict[str, set[str]] = {}
         for name, words in spellings.items():
             for w in words:

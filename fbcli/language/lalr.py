@@ -1,0 +1,153 @@
+"""The LALR(1) driver over plain tables: shift/reduce, rule callbacks run inline, what may come next.
+
+A state's actions are {symbol: n}: n >= 0 shifts (or goes) to state n, n < 0 reduces rule ~n.
+Rules are (origin, size, callback name, expand1, include) as Lark's tree builder made them.
+"""
+from __future__ import annotations
+
+import marshal
+from typing import Any, Iterator
+
+from fbcli.language.lexer import ContextualLexer, Token, UnexpectedToken
+
+
+class Tree:
+    """A rule's result when the transformer has no method for it (children kept as they are)."""
+
+    __slots__ = ("data", "children")
+
+    def __init__(self, data: str, children: list):
+        self.data = data
+        self.children = children
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, Tree) and (self.data, self.children) == (other.data, other.children)
+
+    def __repr__(self) -> str:
+        return f"Tree({self.data!r}, {self.children!r})"
+
+
+class _States(dict):
+    """State -> actions, each state decoded from its marshal blob the first time it is visited."""
+
+    def __init__(self, blobs: list[bytes]):
+        super().__init__()
+        self._blobs = blobs
+
+    def __missing__(self, state: int) -> dict[str, int]:
+        actions = self[state] = marshal.loads(self._blobs[state])
+        return actions
+
+
+def _callback(transformer, name: str, expand1: bool, include):
+    """Lark's callback for one rule: drop/inline children (`include`), lift a single child, call."""
+    try:
+        f = getattr(transformer, name)
+    except AttributeError:
+        def f(children, _name=name):
+            return Tree(_name, children)
+    if expand1:
+        def f(children, _f=f):
+            return children[0] if len(children) == 1 else _f(children)
+    if include is not None:
+        def f(children, _f=f, _include=include):
+            filtered = []
+            for i, inline in _include:
+                if inline:
+                    if filtered:
+                        filtered += children[i].children
+                    else:
+                        filtered = children[i].children
+                else:
+                    filtered.append(children[i])
+            return _f(filtered)
+    return f
+
+
+class LalrParser:
+    """The tables plus one transformer whose methods are the rules' callbacks (made on first use)."""
+
+    def __init__(self, state_blobs: list[bytes], rules: list[tuple], start: int, end: int, transformer: Any):
+        self.states = _States(state_blobs)
+        self.rules = rules
+        self.start = start
+        self.end = end
+        self._transformer = transformer
+        self._callbacks: list = [None] * len(rules)
+
+    def callback(self, i: int):
+        f = self._callbacks[i]
+        if f is None:
+            _origin, _size, name, expand1, include = self.rules[i]
+            f = self._callbacks[i] = _callback(self._transformer, name, expand1, include)
+        return f
+
+    def feed(self, stack: list[int], values: list, token: Token) -> Any:
+        """Shift `token` after the reductions it calls for; at $END, the start rule's value."""
+        states, rules, t = self.states, self.rules, token.type
+        is_end = t == "$END"
+        while True:
+            actions = states[stack[-1]]
+            try:
+                a = actions[t]
+            except KeyError:
+                raise UnexpectedToken(token, {s for s in actions if s.isupper()}) from None
+            if a >= 0:
+                stack.append(a)
+                values.append(token)
+                return None
+            origin, size = rules[~a][0], rules[~a][1]
+            if size:
+                children = values[-size:]
+                del stack[-size:]
+                del values[-size:]
+            else:
+                children = []
+            value = self.callback(~a)(children)
+            stack.append(states[stack[-1]][origin])
+            values.append(value)
+            if is_end and stack[-1] == self.end:
+                return value
+
+    def would_shift(self, stack: list[int], terminal: str) -> bool:
+        """Whether `terminal` is accepted next (for $END: whether the input may stop here)."""
+        states, rules = self.states, self.rules
+        stack = list(stack)
+        while True:
+            a = states[stack[-1]].get(terminal)
+            if a is None:
+                return False
+            if a >= 0:
+                return True
+            origin, size = rules[~a][0], rules[~a][1]
+            if size:
+                del stack[-size:]
+            stack.append(states[stack[-1]][origin])
+            if terminal == "$END" and stack[-1] == self.end:
+                return True
+
+
+class InteractiveParser:
+    """One parse of `text`: iterate its tokens (each fed after it is yielded), then feed $END."""
+
+    def __init__(self, parser: LalrParser, lexer: ContextualLexer, text: str):
+        self._parser = parser
+        self._lexer = lexer
+        self._text = text
+        self.state_stack = [parser.start]
+        self.value_stack: list = []
+
+    def iter_parse(self) -> Iterator[Token]:
+        stack = self.state_stack
+        for token in self._lexer.lex(self._text, lambda: stack[-1]):
+            yield token
+            self._parser.feed(stack, self.value_stack, token)
+
+    def feed_eof(self) -> Any:
+        end = len(self._text)
+        return self._parser.feed(self.state_stack, self.value_stack, Token("$END", "", end, end))
+
+    def accepts(self) -> set[str]:
+        """The terminals (and $END) the parser accepts in its current state."""
+        stack, p = self.state_stack, self._parser
+        return {t for t in p.states[stack[-1]] if t.isupper() and p.would_shift(stack, t)}
