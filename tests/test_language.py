@@ -187,7 +187,7 @@ def test_cache_dir_unwritable_still_parses(tmp_path):
 def test_cache_is_written_and_reused(tmp_path):
     d = tmp_path / "cache"
     Parser(cache_dir=str(d))
-    files = list(d.glob("grammar-*.lark-cache"))
+    files = list(d.glob("grammar-*.fbcache"))
     assert len(files) == 1 and files[0].stat().st_size > 0
     before = files[0].stat().st_mtime_ns
     assert Parser(cache_dir=str(d)).parse("vale").lang == "es"

@@ -1,0 +1,247 @@
+"""The grammar's own LALR runtime and table cache: same results as Lark, cold or cached; bad caches rebuilt."""
+from __future__ import annotations
+
+import json
+import marshal
+import os
+import subprocess
+import sys
+import zlib
+from pathlib import Path
+
+import lark
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from fbcli.language import ParseError, Parser, grammar
+from fbcli.language import cache as gcache
+from fbcli.language.build import IntentBuilder
+from fbcli.language.lalr import Tree
+from fbcli.language.lexer import Token, UnexpectedInput
+from fbcli.language.normalise import normalise
+
+ROOT = Path(__file__).resolve().parent.parent
+DATA = ROOT / "tests" / "data" / "utterances.tsv"
+UTTERANCES = [line.split("\t")[0] for line in DATA.read_text(encoding="utf-8").splitlines()
+              if line.strip() and not line.startswith("#")]
+# Utterances that fail at different points: unknown word, glued word, too early, a word out of place.
+BROKEN = ["much more to the sideways", "un poco más a la izquerda", "ala izquierda", "much more to the",
+          "more to the lefty", "pick up the hamer plese", "store store", "left more", "soy", "5 cm",
+          "más más", "please", "¿?", "vale vale", "mueve el cubo a la", "I am 5"]
+
+
+def _outcome(p: Parser, text: str):
+    """What `Parser.parse` gives for `text`, as comparable JSON text (the intent or the error)."""
+    try:
+        return json.dumps(p.parse(text).to_json(), sort_keys=True, ensure_ascii=False)
+    except ParseError as e:
+        return json.dumps({"en": e.message("en"), "es": e.message("es"), "expected": e.expected,
+                           "suggestion": e.suggestion, "lang": e.lang}, sort_keys=True, ensure_ascii=False)
+
+
+@pytest.fixture(scope="module")
+def cache_dir(tmp_path_factory):
+    d = tmp_path_factory.mktemp("gram-cache")
+    Parser(cache_dir=str(d))                 # a cold build that writes the cache
+    return d
+
+
+@pytest.fixture(scope="module")
+def cached(cache_dir):
+    return Parser(cache_dir=str(cache_dir))
+
+
+@pytest.fixture(scope="module")
+def cold():
+    return Parser(use_cache=False)
+
+
+@pytest.fixture(scope="module")
+def reference():
+    """Lark's own LALR parser and contextual lexer over the same grammar (building a tree)."""
+    return lark.Lark(grammar.grammar_text(), parser="lalr", lexer="contextual", regex=grammar.HAVE_REGEX,
+                     maybe_placeholders=False)
+
+
+def _cache_file(d: Path) -> Path:
+    (f,) = d.glob("grammar-*.fbcache")
+    return f
+
+
+# ------------------------------------------------------------------ same results as Lark, cached as cold
+def _lark_run(lk: lark.Lark, text: str):
+    """Tokens, then the intent (the tree through IntentBuilder) or the error position, with Lark."""
+    def build(node):
+        if isinstance(node, lark.Token):
+            return Token(node.type, node.value, node.start_pos, node.end_pos)
+        children = [build(c) for c in node.children]
+        f = getattr(IntentBuilder(), str(node.data), None)
+        return f(children) if f else Tree(str(node.data), children)
+
+    ip = lk.parse_interactive(text)
+    tokens = []
+    try:
+        for tok in ip.iter_parse():
+            tokens.append((tok.type, str(tok), tok.start_pos, tok.end_pos))
+        accepts = ip.accepts()
+        tree = ip.feed_eof()
+    except lark.exceptions.UnexpectedCharacters as e:
+        return tokens, ("error", e.pos_in_stream), ip.accepts()
+    except lark.exceptions.UnexpectedToken as e:
+        return tokens, ("error", len(text) if e.token.type == "$END" else e.token.start_pos), ip.accepts()
+    return tokens, ("ok", build(tree)), accepts
+
+
+def _own_run(g: grammar.Grammar, text: str):
+    ip = g.parse_interactive(text)
+    tokens = []
+    try:
+        for tok in ip.iter_parse():
+            tokens.append((tok.type, str(tok), tok.start_pos, tok.end_pos))
+        accepts = ip.accepts()
+        value = ip.feed_eof()
+    except UnexpectedInput as e:
+        return tokens, ("error", e.pos), ip.accepts()
+    return tokens, ("ok", value), accepts
+
+
+def test_tokens_intents_errors_and_next_words_are_larks_for_every_utterance(cached, reference):
+    texts = [normalise(u) for u in UTTERANCES + BROKEN]
+    for text in texts + [t[:n] for t in texts for n in (3, len(t) // 2)]:
+        assert _own_run(cached._grammar, text) == _lark_run(reference, text), text
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(st.sampled_from(["más", "a", "la", "izquierda", "more", "to", "the", "left", "5", "cm",
+                                 "store", "cube", "soy", "ana", "un", "poco", "ok", "ala", "please"]),
+                max_size=7).map(" ".join))
+def test_word_salad_runs_like_lark(cached, reference, text):
+    assert _own_run(cached._grammar, text) == _lark_run(reference, text)
+
+
+def test_cached_and_cold_parsers_give_identical_results_over_the_table(cached, cold):
+    for text in UTTERANCES + BROKEN:
+        assert _outcome(cached, text) == _outcome(cold, text), text
+    for prefix in ("", "más a la ", "much more to the le", "store the ", "sideways "):
+        assert cached.expected_next(prefix) == cold.expected_next(prefix)
+    assert cached.vocabulary() == cold.vocabulary()
+
+
+# ------------------------------------------------------------------ the runtime on a small grammar
+SMALL = r"""
+start: _item+ tail?
+_item: pair | single | word | _inner
+?single: NAME | NAME NUMBER -> named_number
+pair: "(" NUMBER "," NUMBER ")"
+!word: "go" | "stop"
+_inner: "<" NAME ">"
+tail: ";" empty
+empty:
+NAME: /[a-z]+/
+NUMBER: /\d+/
+%ignore " "
+"""
+
+
+def _lark_tree(node):
+    if isinstance(node, lark.Token):
+        return (node.type, str(node))
+    return (str(node.data), [_lark_tree(c) for c in node.children])
+
+
+def _own_tree(node):
+    if isinstance(node, Token):
+        return (node.type, str(node))
+    return (node.data, [_own_tree(c) for c in node.children])
+
+
+@pytest.mark.parametrize("text", ["go", "stop abc", "gone", "(1, 2) x 7 <y>", "x ;", "go stop (3,4);", "<go>"])
+def test_small_grammar_trees_are_larks(text):
+    """Inlined _rules, ?rules, !rules, filtered punctuation, an empty rule, and keyword embedding
+    ("go" is also a NAME: the NAME token that is exactly "go" is retyped) all as Lark does them."""
+    small = grammar.build(None, text=SMALL, use_cache=False)
+    lk = lark.Lark(SMALL, parser="lalr", lexer="contextual", regex=grammar.HAVE_REGEX, maybe_placeholders=False)
+    ip = small.parse_interactive(text)
+    for _ in ip.iter_parse():
+        pass
+    assert _own_tree(ip.feed_eof()) == _lark_tree(lk.parse(text))
+
+
+# ------------------------------------------------------------------ the cache file
+def test_warm_load_uses_the_cache_and_not_lark(cache_dir):
+    code = ("import sys; from fbcli.language import Parser; p = Parser(cache_dir=sys.argv[1]); "
+            "print(p.parse('más a la izquierda').axis, 'lark' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code, str(cache_dir)], capture_output=True, text=True,
+                         check=True, cwd=ROOT).stdout.split()
+    assert out == ["x", "False"]
+
+
+def _damage(f: Path, how: str) -> None:
+    blob = f.read_bytes()
+    if how == "truncated":
+        f.write_bytes(blob[: len(blob) // 2])
+    elif how == "empty":
+        f.write_bytes(b"")
+    elif how == "flipped":
+        i = len(blob) - 1000
+        f.write_bytes(blob[:i] + bytes([blob[i] ^ 0xFF]) + blob[i + 1:])
+    elif how == "garbage":
+        f.write_bytes(os.urandom(len(blob)))
+    elif how == "not-our-data":              # intact header and checksum around the wrong payload
+        payload = marshal.dumps({"states": 3})
+        key = blob[len(gcache.MAGIC):len(gcache.MAGIC) + 32]
+        f.write_bytes(gcache.MAGIC + key + zlib.crc32(payload).to_bytes(4, "big") + payload)
+
+
+@pytest.mark.parametrize("how", ["truncated", "empty", "flipped", "garbage", "not-our-data"])
+def test_damaged_cache_is_rebuilt_and_still_parses(tmp_path, how):
+    Parser(cache_dir=str(tmp_path))
+    f = _cache_file(tmp_path)
+    key = gcache.key(grammar.grammar_text(), grammar.HAVE_REGEX)
+    _damage(f, how)
+    assert gcache.read(str(f), key) is None or how == "not-our-data"     # that one fails in Grammar()
+    assert Parser(cache_dir=str(tmp_path)).parse("un poco más a la izquierda").axis == "x"
+    assert gcache.read(str(f), key) is not None          # the cold build rewrote it
+    assert [p.name for p in tmp_path.iterdir()] == [f.name]   # no temp file left behind
+
+
+def test_file_with_another_key_is_not_used(tmp_path):
+    Parser(cache_dir=str(tmp_path))
+    f = _cache_file(tmp_path)
+    blob = bytearray(f.read_bytes())
+    blob[len(gcache.MAGIC)] ^= 1                        # same name, stale key inside
+    f.write_bytes(bytes(blob))
+    key = gcache.key(grammar.grammar_text(), grammar.HAVE_REGEX)
+    assert gcache.read(str(f), key) is None
+    assert Parser(cache_dir=str(tmp_path)).parse("ok").kind == "approval"
+    assert gcache.read(str(f), key) is not None
+
+
+def test_changed_grammar_gets_its_own_cache(tmp_path):
+    text = grammar.grammar_text()
+    old = grammar.build(IntentBuilder(), cache_dir=str(tmp_path), text=text)
+    changed = text.replace('EN_LEFT: "left"i', 'EN_LEFT: "left"i | "leftward"i')
+    assert changed != text
+    new = grammar.build(IntentBuilder(), cache_dir=str(tmp_path), text=changed)
+    assert len(list(tmp_path.glob("grammar-*.fbcache"))) == 2
+    for g, leftward_parses in ((old, False), (new, True)):
+        assert (_own_run(g, "more to the leftward")[1][0] == "ok") is leftward_parses
+    again = grammar.build(IntentBuilder(), cache_dir=str(tmp_path), text=changed)   # from its cache
+    assert _own_run(again, "more to the leftward")[1][0] == "ok"
+
+
+def test_key_covers_the_grammar_and_the_code_that_makes_and_reads_the_tables():
+    text = grammar.grammar_text()
+    assert gcache.key(text, True) == gcache.key(text, True)
+    assert gcache.key(text + " ", True) != gcache.key(text, True)
+    here = Path(grammar.__file__).parent
+    modules = {"grammar.py", "tables.py", "cache.py", "lalr.py", "lexer.py"}
+    assert modules <= set(gcache._CODE) and all((here / m).is_file() for m in gcache._CODE)
+
+
+def test_unwritable_cache_dir_still_parses_and_writes_nothing(tmp_path):
+    blocked = tmp_path / "file-not-dir"
+    blocked.write_text("x")
+    assert not gcache.write(str(blocked / "c" / "g.fbcache"), b"k" * 32, {"a": 1})
+    assert Parser(cache_dir=str(blocked / "cache")).parse("vale").lang == "es"
