@@ -31,7 +31,7 @@ ROWS = _rows(DATA)
 
 @pytest.fixture(scope="session")
 def parser(tmp_path_factory) -> Parser:
-    return Parser(cache_dir=str(tmp_path_factory.getbasetemp() / "lark-cache"))
+    return Parser(cache_dir=str(tmp_path_factory.getbasetemp() / "grammar-cache"))
 
 
 def _subset(expected, actual) -> bool:
