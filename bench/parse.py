@@ -1,9 +1,9 @@
 """Parse latency per utterance (p50/p99 over tests/data/utterances.tsv) and grammar load time.
 
-    python bench/parse.py [--rounds N]
+    python bench/parse.py [--rounds N] [--load-runs N]
 
-Load times are measured in fresh interpreters: "cold" builds the LALR tables from the grammar,
-"cached" loads them from Lark's cache file in a (temporary) user cache dir.
+Load times are measured in fresh interpreters: "cold" builds the tables with Lark (no cache),
+"cached" reads fbcli's table cache (fbcli/language/cache.py) from a temporary cache dir.
 """
 from __future__ import annotations
 
@@ -29,7 +29,7 @@ p = Parser(cache_dir=sys.argv[1], use_cache=sys.argv[2] == "cache")
 t2 = time.perf_counter()
 p.parse("un poco más a la izquierda")
 t3 = time.perf_counter()
-print(json.dumps({"import": t1 - t0, "load": t2 - t1, "first": t3 - t2}))
+print(json.dumps({"import": t1 - t0, "load": t2 - t1, "first": t3 - t2, "lark": "lark" in sys.modules}))
 """
 
 
@@ -45,7 +45,8 @@ def _load_times(mode: str, cache_dir: str, runs: int) -> dict[str, float]:
         r = subprocess.run([sys.executable, "-c", _LOAD, cache_dir, mode], capture_output=True, text=True,
                            check=True, cwd=ROOT)
         samples.append(json.loads(r.stdout))
-    return {k: statistics.median(s[k] for s in samples) for k in samples[0]}
+    return {k: (statistics.median(s[k] for s in samples) if k != "lark" else any(s[k] for s in samples))
+            for k in samples[0]}
 
 
 def main() -> int:
@@ -61,6 +62,7 @@ def main() -> int:
         cold = _load_times("nocache", cache, args.load_runs)
         _load_times("cache", cache, 1)                      # writes the cache
         cached = _load_times("cache", cache, args.load_runs)
+        size = sum(p.stat().st_size for p in Path(cache).glob("grammar-*.fbcache"))
         parser = Parser(cache_dir=cache)
 
     utterances = _utterances()
@@ -104,9 +106,12 @@ def main() -> int:
         ("grammar load, cold: no cache (ms)", cold["load"] * 1000),
         ("grammar load, from the cache (ms)", cached["load"] * 1000),
         ("first parse after a cached load (ms)", cached["first"] * 1000),
+        ("import + cached load + first parse (ms)", (cached["import"] + cached["load"] + cached["first"]) * 1000),
+        ("cache file (kB)", size / 1000),
     ]
     for name, value in rows:
         print(f"{name:44} {value:12.1f}")
+    print(f"Lark imported by a cached load: {'yes' if cached['lark'] else 'no'}")
     return 0
 
 
