@@ -231,6 +231,12 @@ def test_changed_grammar_gets_its_own_cache(tmp_path):
     assert _own_run(again, "more to the leftward")[1][0] == "ok"
 
 
+def test_grammar_text_is_the_packaged_resource():
+    from importlib import resources
+    packaged = resources.files("grammars").joinpath("spanish_english.lark").read_text(encoding="utf-8")
+    assert grammar.grammar_text() == packaged == (ROOT / "grammars" / "spanish_english.lark").read_text("utf-8")
+
+
 def test_key_covers_the_grammar_and_the_code_that_makes_and_reads_the_tables():
     text = grammar.grammar_text()
     assert gcache.key(text, True) == gcache.key(text, True)

@@ -8,7 +8,7 @@ from __future__ import annotations
 import os
 import pickle
 import sys
-from importlib import resources
+from importlib.util import find_spec
 
 from fbcli.language import cache
 from fbcli.language.lalr import InteractiveParser, LalrParser
@@ -25,7 +25,19 @@ except ImportError:  # pragma: no cover - regex is a runtime dependency; stay co
 
 
 def grammar_text() -> str:
-    """The grammar's source, read from the installed `grammars` package."""
+    """The grammar's source, read from the installed `grammars` package.
+
+    Straight from the package's directory when it has one (importlib.resources costs a few ms
+    of imports on first use); through importlib.resources otherwise (e.g. a zip).
+    """
+    spec = find_spec(GRAMMAR_PACKAGE)
+    for where in (spec.submodule_search_locations or ()) if spec else ():
+        try:
+            with open(os.path.join(where, GRAMMAR_FILE), encoding="utf-8") as f:
+                return f.read()
+        except OSError:
+            pass
+    from importlib import resources
     return resources.files(GRAMMAR_PACKAGE).joinpath(GRAMMAR_FILE).read_text(encoding="utf-8")
 
 
