@@ -9,7 +9,7 @@ Each utterance is synthesised by espeak-ng with one of several voices and speeds
 sox to 16 kHz mono 16-bit, trimmed of silence and padded with 0.3 s either side.
 The manifest (tab-separated) gives file, utterance, the expected intent as a JSON
 subset (every key given must match the parsed intent; "REJECT" = out of grammar:
-must be refused), voice and speed. The output is deterministic for a given
+must be refused), voice and speed. The output (sox without dither, -D) is the same for a given
 espeak-ng and sox; the committed WAVs let CI run without either.
 """
 from __future__ import annotations
