@@ -30,13 +30,19 @@ class Grasp:
         self.constraint: int | None = None
         self.friction_failures = 0
         self._rel0 = None
+        # called every few steps by the monitor: bound once (see Motion.__init__)
+        self._contacts = p.getContactPoints
+        self._link_state = p.getLinkState
+        self._base_pose = p.getBasePositionAndOrientation
+        self._invert = p.invertTransform
+        self._multiply = p.multiplyTransforms
 
     def touching(self, obj: str | None) -> bool:
         """Both fingers touch `obj`."""
         if obj is None:
             return False
-        body = self.scene.objects[obj]
-        return all(self.p.getContactPoints(bodyA=self.scene.robot, bodyB=body, linkIndexA=f) for f in arm.FINGERS)
+        body, robot = self.scene.objects[obj], self.scene.robot
+        return all(self._contacts(bodyA=robot, bodyB=body, linkIndexA=f) for f in arm.FINGERS)
 
     @property
     def holding(self) -> bool:
@@ -44,11 +50,10 @@ class Grasp:
 
     def relative(self, obj: str):
         """The object's pose in the TCP frame."""
-        p = self.p
-        tcp = p.getLinkState(self.scene.robot, arm.TCP_LINK, computeForwardKinematics=True)
-        inv = p.invertTransform(tcp[4], tcp[5])
-        pos, orn = p.getBasePositionAndOrientation(self.scene.objects[obj])
-        return p.multiplyTransforms(inv[0], inv[1], pos, orn)
+        tcp = self._link_state(self.scene.robot, arm.TCP_LINK, computeForwardKinematics=True)
+        inv = self._invert(tcp[4], tcp[5])
+        pos, orn = self._base_pose(self.scene.objects[obj])
+        return self._multiply(inv[0], inv[1], pos, orn)
 
     def take(self, obj: str) -> None:
         """The fingers have closed on `obj` (by friction)."""

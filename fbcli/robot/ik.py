@@ -48,15 +48,24 @@ class Kinematics:
         self.rest = list(REST) + [0.0, 0.0]
         self._lo = np.array(arm.LOWER)
         self._hi = np.array(arm.UPPER)
+        self._reset = p.resetJointStatesMultiDof       # bound once (see Motion.__init__)
+        self._link_state = p.getLinkState
+        self._ik = p.calculateInverseKinematics
+        self._null_kw = {"lowerLimits": self.lower, "upperLimits": self.upper, "jointRanges": self.ranges,
+                         "restPoses": self.rest, "maxNumIterations": 60, "residualThreshold": 1e-5}
+        self._at: list[float] | None = None            # the copy's joint angles now (None: unknown)
 
     def set(self, q) -> None:
-        for j, v in zip(arm.ARM, q):
-            self.p.resetJointState(self.body, j, float(v))
+        """Put the copy's arm joints at q (at rest)."""
+        v = [float(x) for x in q]
+        if v != self._at:
+            self._reset(self.body, arm.ARM, [[x] for x in v])
+            self._at = v
 
     def fk(self, q, link: int = arm.TCP_LINK) -> tuple[tuple[float, ...], tuple[float, ...]]:
         """World position and orientation of `link` (default the TCP) at joint angles q."""
         self.set(q)
-        s = self.p.getLinkState(self.body, link, computeForwardKinematics=True)
+        s = self._link_state(self.body, link, computeForwardKinematics=True)
         return s[4], s[5]
 
     def _refine(self, pos, orn, q0, iters: int, near: bool = False) -> Solution:
@@ -65,12 +74,9 @@ class Kinematics:
         for _ in range(iters):
             self.set(q)
             if near:    # close: plain damped least squares, which the rest pose no longer biases
-                sol = self.p.calculateInverseKinematics(self.body, arm.TCP_LINK, pos, orn,
-                                                        maxNumIterations=40, residualThreshold=1e-6)
+                sol = self._ik(self.body, arm.TCP_LINK, pos, orn, maxNumIterations=40, residualThreshold=1e-6)
             else:       # far: null-space IK keeps the joints inside their limits, near the rest pose
-                sol = self.p.calculateInverseKinematics(
-                    self.body, arm.TCP_LINK, pos, orn, lowerLimits=self.lower, upperLimits=self.upper,
-                    jointRanges=self.ranges, restPoses=self.rest, maxNumIterations=60, residualThreshold=1e-5)
+                sol = self._ik(self.body, arm.TCP_LINK, pos, orn, **self._null_kw)
             q = np.clip(np.array(sol[:7]), self._lo, self._hi)
             p_now, o_now = self.fk(q)
             e_pos = math.dist(p_now, pos)

@@ -90,8 +90,14 @@ class Motion:
         self.rate: float | None = None     # run against the wall clock at `rate` x real time
         self._clock0: tuple[float, float] | None = None
         self.control = Control()          # in-flight re-timing, halt, re-target (control.py)
-        self._stepsim = p.stepSimulation          # bound once (BulletClient wraps every lookup)
+        # hot calls bound once (BulletClient builds a new partial at every attribute lookup)
+        self._stepsim = p.stepSimulation
         self._control_array = p.setJointMotorControlArray
+        self._motor = p.setJointMotorControl2
+        self._joint_state = p.getJointState
+        self._joint_states = p.getJointStates
+        self._POS = p.POSITION_CONTROL
+        self._cmd_kw = {"forces": arm.EFFORT, "positionGains": _KP, "velocityGains": _KD}
         for j, v in zip(arm.ARM, q0):
             p.resetJointState(robot, j, float(v))
         for f in arm.FINGERS:
@@ -101,9 +107,12 @@ class Motion:
 
     # -- low level -------------------------------------------------------------
     def _command(self, q, qd=None) -> None:
-        kw = {} if qd is None else {"targetVelocities": list(qd)}
-        self._control_array(self.robot, arm.ARM, self.p.POSITION_CONTROL, targetPositions=list(q),
-                            forces=arm.EFFORT, positionGains=_KP, velocityGains=_KD, **kw)
+        if qd is None:
+            self._control_array(self.robot, arm.ARM, self._POS, targetPositions=np.asarray(q).tolist(),
+                                **self._cmd_kw)
+        else:
+            self._control_array(self.robot, arm.ARM, self._POS, targetPositions=list(q),
+                                targetVelocities=list(qd), **self._cmd_kw)
 
     def fingers(self, target: float, force: float) -> None:
         for f in arm.FINGERS:
@@ -112,12 +121,13 @@ class Motion:
 
     def step(self, n: int = 1) -> None:
         p = self.p
-        stepsim = self._stepsim
+        stepsim, robot = self._stepsim, self.robot
+        left, right = arm.FINGERS
         for _ in range(n):
             if self.mimic_force:
-                q_left = p.getJointState(self.robot, arm.FINGERS[0])[0]
-                p.setJointMotorControl2(self.robot, arm.FINGERS[1], p.POSITION_CONTROL, targetPosition=q_left,
-                                        force=self.mimic_force, maxVelocity=0.2, positionGain=1.0)
+                q_left = self._joint_state(robot, left)[0]
+                self._motor(robot, right, self._POS, targetPosition=q_left,
+                            force=self.mimic_force, maxVelocity=0.2, positionGain=1.0)
             if self.spring:
                 q, qd = p.getJointState(self.button, 0)[:2]
                 f = -layout.BUTTON_STIFFNESS * q - 20.0 * qd + 0.05 * 9.81
@@ -160,10 +170,10 @@ class Motion:
         raise Halted()
 
     def joints(self) -> tuple[float, ...]:
-        return tuple(s[0] for s in self.p.getJointStates(self.robot, arm.ARM))
+        return tuple([s[0] for s in self._joint_states(self.robot, arm.ARM)])
 
     def finger_positions(self) -> tuple[float, float]:
-        a, b = self.p.getJointStates(self.robot, arm.FINGERS)
+        a, b = self._joint_states(self.robot, arm.FINGERS)
         return a[0], b[0]
 
     def tcp_pose(self) -> tuple[float, ...]:
@@ -210,6 +220,8 @@ class Motion:
             duration = max(PEAK_RATE * n * float(rate), 4 * DT)
             steps = max(1, math.ceil(duration / DT))
             ctl = self.control
+            delta = qs_a[1:] - qs_a[:-1]
+            step, command = self.step, self._command
             done = 0.0             # progress in steps at the planned speed (x ctl.factor when re-timed)
             while done < steps:
                 f = ctl.factor
@@ -218,11 +230,11 @@ class Motion:
                 s = 3 * u * u - 2 * u ** 3
                 x = s * n
                 k = min(int(x), n - 1)
-                q = qs_a[k] + (qs_a[k + 1] - qs_a[k]) * (x - k)
-                self._command(q)
+                q = qs_a[k] + delta[k] * (x - k)
+                command(q)
                 ctl.progress = u
                 for j in range(1, CONTROL_EVERY + 1):
-                    self.step()
+                    step()
                     if ctl.factor != f or ctl.retarget_requested:
                         break
                 done = ahead if j == CONTROL_EVERY else done + j * f
@@ -239,7 +251,7 @@ class Motion:
         """Hold the commanded pose until the joints are within `tol` rad of it, or have stopped
         (a steady-state error under gravity of a few 1e-4 rad, well under 0.1 mm at the TCP)."""
         for i in range(max_steps):
-            states = self.p.getJointStates(self.robot, arm.ARM)
+            states = self._joint_states(self.robot, arm.ARM)
             err = max(abs(s[0] - c) for s, c in zip(states, self.q_cmd))
             if err < tol or (i >= 4 and max(abs(s[1]) for s in states) < 2e-3 and err < 4 * tol):
                 return
