@@ -1,10 +1,11 @@
 """Physical motions of the simulated arm: Cartesian moves, gripper, press, settling.
 
-Every simulated step goes through `Motion.step`, so time, the trajectory trace and the
-button's spring are kept in one place. Moves follow straight Cartesian segments: IK at
-waypoints 4 cm apart (warm-started from the previous one), joint targets interpolated
-in time under a smooth (cubic) time scaling whose duration makes the fastest joint reach
-`speed` x its velocity limit.
+Every simulated step goes through `Motion.step`, so time, the trajectory trace, the button's
+spring and background planning are kept in one place. Moves follow straight Cartesian
+segments (plan.py: IK at waypoints 4 cm apart, warm-started from the previous one), joint
+targets interpolated in time under a smooth (cubic) time scaling whose duration makes the
+fastest joint reach `speed` x its velocity limit. A move's first segment is planned before it
+starts; the later ones are planned a waypoint every control update while it runs.
 """
 from __future__ import annotations
 
@@ -14,13 +15,12 @@ from collections import deque
 
 import numpy as np
 
-from fbcli.errors import RobotError
 from fbcli.robot import arm, layout
 from fbcli.robot.control import Control, Halted, Retarget
 from fbcli.robot.ik import Kinematics
+from fbcli.robot.plan import Path, slerp
 
 DT = 1.0 / 240.0
-WAYPOINT = 0.04           # m between IK waypoints
 TRACE_EVERY = 8           # steps between trace samples
 TRACE_MAX = 200_000        # samples kept (about 1.8 h of simulated time)
 CONTROL_EVERY = 2         # steps between joint-target updates along a trajectory
@@ -34,19 +34,6 @@ def down_yaw(yaw: float) -> tuple[float, float, float, float]:
     c, s = math.cos(yaw / 2), math.sin(yaw / 2)
     # Rz(yaw) * Rx(pi): (x, y, z, w) = (c, s, 0, 0)
     return (c, s, 0.0, 0.0)
-
-
-def slerp(q0, q1, u: float) -> tuple[float, ...]:
-    a, b = np.array(q0, float), np.array(q1, float)
-    d = float(a @ b)
-    if d < 0:
-        b, d = -b, -d
-    if d > 0.9995:
-        r = a + u * (b - a)
-    else:
-        th = math.acos(d)
-        r = (math.sin((1 - u) * th) * a + math.sin(u * th) * b) / math.sin(th)
-    return tuple(r / np.linalg.norm(r))
 
 
 _KP, _KD = [0.2] * 7, [1.0] * 7   # the arm's position-control gains
@@ -90,6 +77,7 @@ class Motion:
         self.rate: float | None = None     # run against the wall clock at `rate` x real time
         self._clock0: tuple[float, float] | None = None
         self.control = Control()          # in-flight re-timing, halt, re-target (control.py)
+        self.planning: Path | None = None  # the path of the move in progress: a waypoint per update
         # hot calls bound once (BulletClient builds a new partial at every attribute lookup)
         self._stepsim = p.stepSimulation
         self._control_array = p.setJointMotorControlArray
@@ -137,6 +125,8 @@ class Motion:
             stepsim()
             self.steps += 1
             self.time += DT
+            if self.planning is not None and self.steps % CONTROL_EVERY == 0:
+                self.planning.advance()
             if self.steps % TRACE_EVERY == 0:
                 self.trace.append((self.time, self.joints()))
                 if self.watch is not None:
@@ -150,6 +140,11 @@ class Motion:
                 ctl.on_step()
                 if ctl.halt_requested:
                     self._halt()
+
+    def resume(self) -> None:
+        """The simulation resumes after standing still (the robot waited for a call): pace
+        from now on, without catching up the wall time that passed meanwhile."""
+        self._clock0 = None
 
     def _pace(self) -> None:
         """Sleep so that simulated time runs at most `rate` x the wall clock."""
@@ -191,23 +186,15 @@ class Motion:
         sol = self.kin.solve(pos, orn, seed, self.rng, warm=warm)
         return None if sol is None else np.array(sol.q)
 
-    def line(self, q0, p1, orn1, p0=None, orn0=None) -> list[np.ndarray]:
-        """Joint waypoints along the straight TCP segment from FK(q0) (or p0) to p1."""
+    def path(self, q0, points, p0=None, orn0=None) -> Path:
+        """The joint path from q0 (TCP at FK(q0), or p0 / orn0) through `points` [(pos, orn)]."""
         if p0 is None or orn0 is None:
             p0, orn0 = self.kin.fk(q0)
-        p0, p1 = np.array(p0, float), np.array(p1, float)
-        n = max(1, math.ceil(float(np.linalg.norm(p1 - p0)) / WAYPOINT))
-        qs, q = [np.array(q0, float)], np.array(q0, float)
-        for k in range(1, n + 1):
-            u = k / n
-            target = p0 + (p1 - p0) * u
-            q = self.solve(tuple(target), slerp(orn0, orn1, u), q, warm=k > 1)
-            if q is None:
-                raise RobotError(f"no arm pose reaches ({target[0]:.3f}, {target[1]:.3f}, {target[2]:.3f}) m",
-                                 f"ninguna postura del brazo alcanza ({target[0]:.3f}, {target[1]:.3f}, "
-                                 f"{target[2]:.3f}) m")
-            qs.append(q)
-        return qs
+        return Path(self.solve, q0, p0, orn0, points)
+
+    def line(self, q0, p1, orn1, p0=None, orn0=None) -> list[np.ndarray]:
+        """Joint waypoints along the straight TCP segment from FK(q0) (or p0) to p1."""
+        return self.path(q0, [(p1, orn1)], p0, orn0).segment(0)
 
     # -- execution -------------------------------------------------------------
     def run(self, qs: list[np.ndarray], speed: float) -> float:
@@ -263,9 +250,9 @@ class Motion:
         self.orn = orn
         return self.run(qs, speed)
 
-    def plan_from_above(self, target, orn) -> list[list[np.ndarray]]:
+    def plan_from_above(self, target, orn) -> Path:
         """Segments up to travel height, across (around the arm's base when a straight line
-        would pass through the dead zone near it), and straight down onto `target`."""
+        would pass through the dead zone near it), and straight down onto `target` (unsolved yet)."""
         p0, orn0 = self.kin.fk(self.q_cmd)
         z_travel = max(layout.TRAVEL_Z, target[2] + layout.APPROACH_CLEARANCE)
         z_across = max(z_travel, p0[2]) if p0[2] < z_travel + 0.05 else p0[2]
@@ -279,17 +266,19 @@ class Motion:
             pts.append(((x, y, start[2] + (z_across - start[2]) * u), slerp(orn0, orn, u)))
         pts.append(((target[0], target[1], z_across), orn))
         pts.append((tuple(target), orn))
-        segs, q, cur, cur_o = [], self.q_cmd, p0, orn0
-        for pt, o in pts:
-            seg = self.line(q, pt, o, cur, cur_o)
-            segs.append(seg)
-            q, cur, cur_o = seg[-1], pt, o
-        return segs
+        return self.path(self.q_cmd, pts, p0, orn0)
 
     def move_from_above(self, target, speed: float, orn=None) -> float:
         orn = self.orn if orn is None else orn
-        segs = self.plan_from_above(target, orn)
-        t = sum(self.run(seg, speed) for seg in segs)
+        path = self.plan_from_above(target, orn)
+        t = 0.0
+        try:
+            for i in range(path.count):
+                seg = path.segment(i)          # the first one now; the later ones are mostly ready
+                self.planning = path           # plan ahead while this one runs
+                t += self.run(seg, speed)
+        finally:
+            self.planning = None
         self.orn = orn
         return t
 

@@ -132,6 +132,7 @@ class Robot:
     @quiet
     def start(self, program: Program, task_args: Mapping, values: Mapping[str, float]) -> list[StepResult]:
         """Run `program` until its WAIT (or its end). A pending feedback window is finished first."""
+        self.motion.resume()
         merged = {**DEFAULTS, **_floats(values)}
         self._check_values(merged)
         args = dict(task_args)
@@ -152,6 +153,7 @@ class Robot:
         """The steps after WAIT (let go, move away); nothing when not waiting."""
         if not self._waiting:
             return []
+        self.motion.resume()
         self._waiting = False
         results: list[StepResult] = []
         self._run(self._after, results)
@@ -197,6 +199,7 @@ class Robot:
             self.control.retarget()          # the move in flight goes to the new place
             return []
         self._values = merged
+        self.motion.resume()
         results: list[StepResult] = []
         if self._waiting and self.holding:
             pl = self._place(self._args["place"])
