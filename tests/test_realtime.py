@@ -152,9 +152,10 @@ def test_stop_halts_within_one_control_period_and_no_later_step_runs(make, base)
     assert stop["ok"] and stop["intent"]["action"] == "stop"
     at = stop["realtime"]["at"]
     assert mid <= at < mid + DT + 1e-9
-    # the halt was applied at that very step (within 1/240 s of the line's moment)
+    # the halt was applied at that very step (within 1/240 s of the line's moment; `at` is
+    # rounded to 1e-6 s in the JSON)
     t_halt = robot.control.halted_at - base["t0"]
-    assert abs(t_halt - at) < 1e-9
+    assert abs(t_halt - at) <= 5e-7 + 1e-12
     # the move in progress is the last step; nothing after it (no WAIT, no OPEN, no DEPART) ran
     steps = cmd["robot"]["steps"]
     assert steps[-1]["op"].startswith("MOVE place") and not steps[-1]["ok"]
