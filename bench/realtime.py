@@ -12,7 +12,9 @@ types a speed correction about every 0.7 s of wall time while the arm moves.
   control change (the motion re-timed: the model adapted and stored, the new factor in
   force), and the part of it spent handling the line (parse + adapt + one transaction);
 - missed deadlines: steps finishing more than one control period (1/240 s) behind the
-  pacer's schedule (`Motion._pace`'s anchor: wall = anchor + sim / rate), per minute.
+  pacer's schedule (`Motion._pace`'s anchor: wall = anchor + sim / rate, re-anchored when the
+  robot resumes after waiting), per minute; whether a run of late steps began after a pause
+  (> 10 ms without a step) and whether that pause came before an instruction's first step.
 """
 from __future__ import annotations
 
@@ -69,6 +71,8 @@ def main() -> None:
     lags: list[float] = []
     gaps: list[float] = []             # wall time since the step before (a pause = planning)
     prev_wall = [None]
+    prev_op = [None]
+    starts: list[bool] = []
     moving_sim = [0.0]
     last_sim = [robot.sim_time]
 
@@ -107,7 +111,9 @@ def main() -> None:
         if anchor is not None:
             lags.append(now - (anchor[0] + (s - anchor[1]) / a.rate))
             gaps.append(0.0 if prev_wall[0] is None else now - prev_wall[0])
+            starts.append(robot.control.op != prev_op[0])     # the first step of an instruction
         prev_wall[0] = now
+        prev_op[0] = robot.control.op
 
     with create_pipe_input() as inp:
         ui = prompt.PromptThread(worker, robot, session.parser, inp, output)
@@ -148,13 +154,14 @@ def main() -> None:
     # database, the GIL held by the prompt's redraw) versus one in the middle of a trajectory
     flags = [x > DT for x in lags]
     episodes = sum(1 for i, f in enumerate(flags) if f and (i == 0 or not flags[i - 1]))
-    after_pause = 0
+    after_pause = at_start = 0
     for i, miss in enumerate(flags):
         if miss:
             j = i
             while j > 0 and flags[j - 1] and gaps[j] <= 0.010:
                 j -= 1
             after_pause += gaps[j] > 0.010
+            at_start += gaps[j] > 0.010 and starts[j]
     print(f"rate {a.rate:g}: {moving_sim[0]:.1f} s simulated motion in {wall:.1f} s wall, "
           f"{len(lags)} steps observed, prompt live (status redrawn every 0.1 s)")
     print()
@@ -170,7 +177,8 @@ def main() -> None:
           f"> 20 ms behind: {sum(1 for x in lags if x > 0.020)}")
     print(f"  in {episodes} episodes (runs of late steps) = {episodes / max(minutes, 1e-9):.1f} per minute")
     print(f"  of the misses, {after_pause} are in a run of late steps that began right after a pause of "
-          f"> 10 ms without a step (planning the next segment); {missed - after_pause} are not")
+          f"> 10 ms without a step, {at_start} of them at an instruction's first step (planning its first "
+          f"segment); {missed - after_pause} are not")
 
 
 def _row(name: str, xs: list[float]) -> str:
