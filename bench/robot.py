@@ -2,6 +2,8 @@
 
 Run: python bench/robot.py           (prints a results table; wall times on this machine)
      python bench/robot.py --sweep   (the grasp sweep of docs/robot.md: 80 store/give runs)
+     python bench/robot.py --tasks   (only the seed tasks at speed 1.0 and 0.5: a fixed workload
+                                      to count instructions with, e.g. under valgrind's callgrind)
 """
 from __future__ import annotations
 
@@ -23,6 +25,13 @@ def _seed_programs() -> dict[str, str]:
 
 
 SEEDS = _seed_programs()
+
+
+CASES = [("store", {"object": "screwdriver", "place": "shelf"}, "shelf"),
+         ("store", {"object": "hammer", "place": "table"}, "table"),
+         ("pick", {"object": "wrench"}, None),
+         ("give", {"object": "cube", "place": "operator"}, "operator"),
+         ("press", {}, None), ("home", {}, None)]
 
 
 def _mid(r, place, speed):
@@ -62,15 +71,10 @@ def main() -> None:
                  f"{1000 * statistics.median(ik_t):.2f} ms", f"max {1000 * max(ik_t):.2f} ms", ""))
     r.close()
 
-    cases = [("store", {"object": "screwdriver", "place": "shelf"}, "shelf"),
-             ("store", {"object": "hammer", "place": "table"}, "table"),
-             ("pick", {"object": "wrench"}, None),
-             ("give", {"object": "cube", "place": "operator"}, "operator"),
-             ("press", {}, None), ("home", {}, None)]
     total_sim = total_wall = total_cpu = 0.0
     for speed in (1.0, 0.5):
         r = Robot(0)
-        for task, args, place in cases:
+        for task, args, place in CASES:
             v = _mid(r, place, speed) if place else {"speed": speed, "force": 10.0}
             s0, t, c = r.sim_time, time.perf_counter(), time.process_time()
             r.start(Program.parse(SEEDS[task]), args, v)
@@ -135,5 +139,21 @@ def sweep() -> None:
     print(f"{ok_runs} of {len(cases)} within 1 cm; the constraint fallback engaged in {fallback}")
 
 
+def tasks() -> None:
+    """The seed tasks of main() at speed 1.0 and 0.5, nothing else timed."""
+    from fbcli.robot import Program, Robot
+    sim = 0.0
+    for speed in (1.0, 0.5):
+        r = Robot(0)
+        for task, args, place in CASES:
+            v = _mid(r, place, speed) if place else {"speed": speed, "force": 10.0}
+            r.start(Program.parse(SEEDS[task]), args, v)
+            r.finish()
+        sim += r.sim_time
+        r.close()
+    print(f"seed tasks: {sim:.2f} s simulated (including 2 x 0.1 s of scene set-up)")
+
+
 if __name__ == "__main__":
-    sweep() if "--sweep" in sys.argv[1:] else main()
+    args = sys.argv[1:]
+    sweep() if "--sweep" in args else tasks() if "--tasks" in args else main()

@@ -92,7 +92,7 @@ def _object(p, spec: layout.ObjectSpec) -> int:
     body = p.createMultiBody(baseMass=spec.mass, baseCollisionShapeIndex=col, baseVisualShapeIndex=vis,
                              basePosition=(x, y, layout.TABLE_TOP + spec.height / 2))
     p.changeDynamics(body, -1, lateralFriction=FRICTION_OBJECT, spinningFriction=0.005,
-                     rollingFriction=0.0, restitution=0.0, linearDamping=0.04, angularDamping=0.04,
+                     rollingFriction=0.0005, restitution=0.0, linearDamping=0.04, angularDamping=0.04,
                      activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING)
     p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_SLEEP)   # it starts at rest
     return body
