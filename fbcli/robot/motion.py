@@ -331,6 +331,7 @@ class Motion:
         Returns (sim seconds, peak force measured in N)."""
         t0 = self.time
         p = self.p
+        p.changeDynamics(self.button, -1, activationState=p.ACTIVATION_STATE_WAKE_UP)
         p.setJointMotorControl2(self.button, 0, p.VELOCITY_CONTROL, force=0.0)
         self.spring = True
         self.step(12)

@@ -114,4 +114,5 @@ def _button(p) -> int:
         linkParentIndices=[0], linkJointTypes=[p.JOINT_PRISMATIC], linkJointAxis=[(0, 0, 1)])
     p.changeDynamics(body, 0, lateralFriction=FRICTION_SURFACE, restitution=0.0)
     p.setJointMotorControl2(body, 0, p.POSITION_CONTROL, targetPosition=0.0, force=500.0)
+    p.changeDynamics(body, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING)
     return body
