@@ -119,9 +119,23 @@ def test_the_pacer_starts_afresh_when_the_robot_resumes_after_waiting():
     """The wall time the robot spent waiting is not caught up by running faster afterwards."""
     r = Robot(seed=6)
     r.set_realtime(1e6)
-    prog = Program.parse("HOME speed / WAIT / HOME speed")
+    prog = Program.parse("MOVE above(button) speed / WAIT / HOME speed")
     r.start(prog, {}, {"speed": 1.0})
     t_wait = r.sim_time
+    assert r.motion._clock0 is not None and r.motion._clock0[1] < t_wait   # anchored in start()
     r.finish()
     assert r.motion._clock0 is not None and r.motion._clock0[1] > t_wait   # anchored in finish()
+    r.close()
+
+
+def test_the_button_sleeps_until_touched_and_press_still_reads_the_force():
+    """Nothing but the arm is solved while the arm moves alone (the button's island sleeps)."""
+    r = Robot(seed=7)
+    r.motion.step(600)                                  # 2.5 s at rest: past Bullet's sleep delay
+    r.p.setPhysicsEngineParameter(reportSolverAnalytics=1)
+    islands = r.p.stepSimulation()
+    r.p.setPhysicsEngineParameter(reportSolverAnalytics=0)
+    assert len(islands) == 1 and islands[0]["numBodies"] == 11      # the arm's links only
+    res = r.start(Program.parse("MOVE above(button) speed\nPRESS force speed"), {}, {"force": 12.0, "speed": 0.5})
+    assert all(s.ok for s in res) and res[1].force == pytest.approx(12.0, rel=0.25)
     r.close()
