@@ -92,3 +92,79 @@ def test_help_does_not_import_pocketsphinx():
     code = "import sys, fbcli.cli as c\ntry:\n    c.main(['--help'])\nexcept SystemExit: pass\nprint('pocketsphinx' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True).stdout
     assert out.strip().endswith("False")
+
+
+FAKE_RECORDER = r'''#!{python}
+"""A stand-in for sox's `rec`: streams a WAV's samples like a sound device, 4x real time.
+
+Like a device it does not wait for a reader: a chunk that does not fit in the pipe is
+lost (an overrun). It writes the file named by FAKE_DONE when the whole WAV was offered.
+"""
+import os, sys, time, wave
+with wave.open(os.environ["FAKE_WAV"], "rb") as w:
+    data = w.readframes(w.getnframes())
+os.set_blocking(1, False)
+for i in range(0, len(data), 3200):                 # 100 ms of audio every 25 ms
+    try:
+        os.write(1, data[i:i + 3200])
+    except BlockingIOError:
+        pass
+    time.sleep(0.025)
+open(os.environ["FAKE_DONE"], "w").close()
+time.sleep(600)
+'''
+
+
+def test_push_to_talk_hears_a_whole_long_utterance(tmp_path):
+    """`fbcli --voice` end to end with a recorder on PATH: Enter, speech longer than a pipe holds, Enter.
+
+    3.8 s of speech is 120 KB, more than a 64 KiB pipe: without draining the recorder while it
+    records, the end of the sentence was lost.
+    """
+    pytest.importorskip("pocketsphinx")
+    import os
+    import subprocess
+    import threading
+    import time
+    wav = DATA / "cmd_store_hammer_near.wav"
+    bindir = tmp_path / "bin"
+    bindir.mkdir()
+    rec = bindir / "rec"
+    rec.write_text(FAKE_RECORDER.replace("{python}", sys.executable))
+    rec.chmod(0o755)
+    done = tmp_path / "done"
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
+    env.update({"PATH": f"{bindir}{os.pathsep}{env.get('PATH', '')}", "FAKE_WAV": str(wav), "FAKE_DONE": str(done),
+                "FBCLI_DB": str(tmp_path / "db.sqlite3"), "FBCLI_USER": "tester", "NO_COLOR": "1",
+                "XDG_CACHE_HOME": str(tmp_path / "cache"), "XDG_CONFIG_HOME": str(tmp_path / "config")})
+    proc = subprocess.Popen([sys.executable, "-m", "fbcli", "--voice", "--seed", "0"], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=tmp_path)
+    out: list[str] = []
+    reader = threading.Thread(target=lambda: out.extend(iter(lambda: proc.stdout.read(1), "")), daemon=True)
+    reader.start()
+
+    def wait_for(cond, what):
+        end = time.monotonic() + 240
+        while not cond():
+            assert proc.poll() is None or cond(), f"fbcli exited waiting for {what}: {''.join(out)}"
+            assert time.monotonic() < end, f"timed out waiting for {what}: {''.join(out)}"
+            time.sleep(0.05)
+
+    try:
+        wait_for(lambda: "Press Enter" in "".join(out), "the first prompt")
+        proc.stdin.write("\n")
+        proc.stdin.flush()
+        wait_for(lambda: "listening" in "".join(out), "the recording")
+        wait_for(done.exists, "the recorder to offer the whole file")
+        proc.stdin.write("\n")
+        proc.stdin.flush()
+        wait_for(lambda: "heard" in "".join(out) or "not understood" in "".join(out), "the recognition")
+        proc.stdin.close()
+        proc.wait(timeout=240)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    reader.join(timeout=10)
+    text = "".join(out)
+    assert proc.returncode == 0, proc.stderr.read()
+    assert 'heard: "place the hammer at the near end of the table"' in text, text

@@ -9,8 +9,9 @@ from __future__ import annotations
 import shutil
 import subprocess
 import sys
+import threading
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import IO
 
 import numpy as np
@@ -42,25 +43,54 @@ def no_device(detail: str) -> VoiceError:
 
 @dataclass
 class Recorder:
-    """One external recorder process writing raw 16 kHz mono 16-bit samples to a pipe."""
+    """One external recorder process writing raw 16 kHz mono 16-bit samples to a pipe.
+
+    A thread drains the pipe while recording: a pipe holds 64 KiB, about 2 s of speech,
+    and a recorder blocked on a full pipe drops the rest of the utterance.
+    """
 
     argv: list[str]
     proc: subprocess.Popen | None = None
+    _chunks: list[bytes] = field(default_factory=list)
+    _reader: threading.Thread | None = None
 
     def start(self) -> None:
         self.proc = subprocess.Popen(self.argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        self._chunks = []
+        self._reader = threading.Thread(target=self._drain, args=(self.proc.stdout, self._chunks), daemon=True)
+        self._reader.start()
         time.sleep(0.2)
         if self.proc.poll() is not None:             # died at once: no device
             detail = (self.proc.stderr.read() or b"").decode(errors="replace").strip().splitlines()
+            self._finish(self.proc)
             self.proc = None
             raise no_device(detail[-1] if detail else f"{self.argv[0]} exited")
+
+    @staticmethod
+    def _drain(pipe, chunks: list[bytes]) -> None:
+        while True:
+            data = pipe.read1(65536)
+            if not data:
+                return
+            chunks.append(data)
+
+    def _finish(self, proc: subprocess.Popen) -> bytes:
+        try:
+            proc.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+        if self._reader is not None:
+            self._reader.join(timeout=5)
+        self._reader = None
+        return b"".join(self._chunks)
 
     def stop(self) -> np.ndarray:
         proc, self.proc = self.proc, None
         if proc is None:
             return np.zeros(0, dtype=np.int16)
         proc.terminate()
-        data, _ = proc.communicate(timeout=5)
+        data = self._finish(proc)
         return np.frombuffer(data[: len(data) // 2 * 2], dtype="<i2").astype(np.int16)
 
 
