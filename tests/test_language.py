@@ -70,6 +70,22 @@ def test_decomposed_accents_parse_like_composed(parser):
 def test_set_user_keeps_the_users_casing(parser):
     assert parser.parse("soy McEnroe").arg == "McEnroe"
     assert parser.parse("I am ANA").arg == "ANA"
+    assert parser.parse("soy  maría   JOSÉ").arg == "maría JOSÉ"        # one space between the words
+
+
+@pytest.mark.parametrize("utterance,understood,word", [
+    ("I am Ana go home", "I am Ana", "go"),                 # a command is never part of a name
+    ("soy Ana pon el cubo en la caja", "soy Ana", "pon"),
+    ("I'm Ana undo", "I'm Ana", "undo"),
+    ("soy Ana María más despacio", "soy Ana María", "más"),
+    ("soy María de", "soy María", "de"),                    # a particle only inside a name
+    ("soy Ana de por favor", "soy Ana", "de"),
+    ("soy Ana María José Luis", "soy Ana María José", "Luis"),   # three words at most
+])
+def test_set_user_refuses_what_is_not_a_name(parser, utterance, understood, word):
+    with pytest.raises(ParseError) as e:
+        parser.parse(utterance)
+    assert (e.value.understood, e.value.word) == (understood, word)
 
 
 def test_lang_is_the_majority_of_the_words(parser):

@@ -217,8 +217,8 @@ class IntentBuilder:
         return Meta("use_model", str(_first(children, _Model)))
 
     def set_user(self, children):
-        name = next(c for c in children if isinstance(c, Token) and c.type == "NAME")
-        return Meta("set_user", str(name))
+        words = [str(c) for c in children if isinstance(c, Token) and c.type == "NAME"]
+        return Meta("set_user", " ".join(words))
 
     def start(self, children):
         return next(c for c in children if isinstance(c, (Command, Correction, Approval, Meta)))

@@ -15,13 +15,24 @@ from fbcli.language.vocab import FILLERS, PLACEHOLDERS, Vocabulary, decide_lang,
 
 _WORD_CHAR = re.compile(r"\w")
 _MAX_FIXES = 3
+# Words of the grammar that may stand inside a name of several words ("María del Carmen"),
+# though not at its end; any other word of the grammar there ends the name ("I am Ana go home").
+_NAME_PARTICLES = frozenset({"ES_DE", "ES_DEL", "ES_LA", "ES_LAS", "ES_LOS"})
 
 
-class _Glued(Exception):
-    """A word token that does not end at a word boundary ("a" matched at the start of "ala")."""
+class _Refused(Exception):
+    """A token the tables accept but the parser refuses at `pos`."""
 
     def __init__(self, pos: int):
         self.pos = pos
+
+
+class _Glued(_Refused):
+    """A word token that does not end at a word boundary ("a" matched at the start of "ala")."""
+
+
+class _WordInName(_Refused):
+    """A word of the grammar read as the second or third word of a name."""
 
 
 class Parser:
@@ -43,7 +54,7 @@ class Parser:
             raise ParseError.empty()
         try:
             return self._parse(norm)
-        except (UnexpectedInput, _Glued) as e:
+        except (UnexpectedInput, _Refused) as e:
             raise self._explain(norm, e) from None
 
     def _parse(self, norm: str) -> Intent:
@@ -51,8 +62,13 @@ class Parser:
         en = es = 0
         first = None
         end = len(norm)
+        prev = particle = None
         for tok in ip.iter_parse():
             t = tok.type
+            if particle is not None and t != "NAME":
+                raise _WordInName(particle.start_pos)
+            if t == "NAME" and prev == "NAME":
+                particle = self._name_word(tok)
             if t[:3] == "EN_":
                 en += 1
                 first = first or "en"
@@ -62,12 +78,24 @@ class Parser:
             e = tok.end_pos
             if e < end and t not in PLACEHOLDERS and _WORD_CHAR.match(norm, e):
                 raise _Glued(tok.start_pos)
+            prev = t
+        if particle is not None:
+            raise _WordInName(particle.start_pos)
         intent = ip.feed_eof()
         lang = decide_lang(en, es, first)
         return intent if lang == "en" else replace(intent, lang=lang)
 
+    def _name_word(self, tok):
+        """Check a later word of a name: None if a plain name, `tok` if a particle; else refuse it."""
+        terminals = self._vocab.by_spelling.get(tok.value.lower())
+        if not terminals:
+            return None
+        if terminals <= _NAME_PARTICLES:
+            return tok
+        raise _WordInName(tok.start_pos)
+
     def _error_pos(self, norm: str, e: Exception) -> int:
-        return e.pos              # _Glued, or UnexpectedInput (at $END: the end of the input)
+        return e.pos              # _Refused, or UnexpectedInput (at $END: the end of the input)
 
     def _explain(self, norm: str, e: Exception, depth: int = 0) -> ParseError:
         pos = self._error_pos(norm, e)
@@ -143,6 +171,6 @@ class Parser:
         try:
             self._parse(fixed)
             return collapse(fixed)
-        except (UnexpectedInput, _Glued) as e:
+        except (UnexpectedInput, _Refused) as e:
             err = self._explain(fixed, e, depth + 1)
             return err.suggestion
