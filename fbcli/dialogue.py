@@ -54,6 +54,7 @@ class Session:
         self.last_correction: Correction | None = None
         self.last_command: Command | None = None
         self.db.user(user)
+        self.user = self.db.user_name(user) or user        # as first typed, whatever the case now
 
     # ------------------------------------------------------------------ plumbing
     @property
@@ -344,8 +345,8 @@ class Session:
         if not (1 <= len(name) <= 64) or any(unicodedata.category(ch)[0] == "C" for ch in name):
             return self._turn(text, lang, say("bad_user", lang), ok=False, intent=m)
         steps = self._close_window()
-        self.user = name
         self.db.user(name)
+        self.user = name = self.db.user_name(name) or name      # "soy ana" is Ana, shown as first typed
         self.run, self.last_correction, self.last_command = None, None, None
         known = bool(self.db.parameters(name))
         return self._turn(text, lang, say("set_user" if known else "new_user", lang, user=name), intent=m,

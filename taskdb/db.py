@@ -17,6 +17,7 @@ from fbcli.errors import TaskDBError
 from taskdb.errors import from_sqlite
 from taskdb.library import Library, load_library
 from taskdb.models import dump_model, load_model
+from taskdb.names import find_user, user_key
 from taskdb.schema import APPLICATION_ID, SCHEMA_VERSION, migrate
 
 BUSY_TIMEOUT_S = 10.0
@@ -345,19 +346,22 @@ class TaskDB:
 
     # ---------------------------------------------------------------- users
     def user(self, name: str) -> int:
-        """The id of user `name`, created if new."""
+        """The id of user `name` (any case: taskdb/names.py), created if new."""
         _text("A user name", name)
         if name in self._users:
             return self._users[name]
         with self._guard():
-            row = self._conn.execute("SELECT id FROM users WHERE name = ?", (name,)).fetchone()
+            row = self._find_user(name)
             if row is None:
                 with self.transaction():
-                    self._conn.execute("INSERT OR IGNORE INTO users (name, created) VALUES (?, ?)",
-                                       (name, time.time()))
-                    row = self._conn.execute("SELECT id FROM users WHERE name = ?", (name,)).fetchone()
+                    self._conn.execute("INSERT OR IGNORE INTO users (name, created, key) VALUES (?, ?, ?)",
+                                       (name, time.time(), user_key(name)))
+                    row = self._find_user(name)
         self._users[name] = row[0]
         return row[0]
+
+    def _find_user(self, name: str) -> tuple[int, str] | None:
+        return find_user(self._conn, name)
 
     def _uid(self, user: User, create: bool) -> int | None:
         if isinstance(user, int) and not isinstance(user, bool):
@@ -367,10 +371,17 @@ class TaskDB:
         _text("A user name", user)
         if user in self._users:
             return self._users[user]
-        row = self._conn.execute("SELECT id FROM users WHERE name = ?", (user,)).fetchone()
+        row = self._find_user(user)
         if row is not None:
             self._users[user] = row[0]
         return None if row is None else row[0]
+
+    def user_name(self, name: str) -> str | None:
+        """The user `name` as first typed ("Ana" for "ana"), or None if there is none."""
+        _text("A user name", name)
+        with self._guard():
+            row = self._find_user(name)
+        return None if row is None else row[1]
 
     def users(self) -> list[str]:
         with self._guard():

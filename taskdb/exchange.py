@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING, Any
 from fbcli.errors import TaskDBError
 
 from taskdb.models import dump_model
+from taskdb.names import find_user
 from taskdb.schema import SCHEMA_VERSION
 
 if TYPE_CHECKING:
@@ -67,11 +68,11 @@ class ImportResult:
 
 def export_user(conn: sqlite3.Connection, user: str) -> dict[str, Any]:
     """{"format", "version", "schema", "exported", "user", "parameters": [...], "events": [...]}."""
-    row = conn.execute("SELECT id FROM users WHERE name = ?", (user,)).fetchone()
+    row = find_user(conn, user)
     if row is None:
         raise TaskDBError(f"There is no user {user!r} in this task database.",
                           f"No hay ningún usuario {user!r} en esta base de datos de tareas.")
-    uid = row[0]
+    uid, user = row
     params = [{"task": t, "args_key": k, "args": json.loads(k), "param": p, "model": json.loads(m),
                "value": v, "updated": u}
               for t, k, p, m, v, u in conn.execute(

@@ -6,9 +6,10 @@ import sqlite3
 from importlib import resources
 
 from fbcli.errors import TaskDBError
+from taskdb.names import SQL_FUNCTION, user_key
 
 APPLICATION_ID = 0x46424331          # "FBC1" in PRAGMA application_id
-SCHEMA_VERSION = 3                   # PRAGMA user_version of the current schema
+SCHEMA_VERSION = 4                   # PRAGMA user_version of the current schema
 _MIGRATION = re.compile(r"^(\d{3})_[a-z0-9_]+\.sql$")
 
 
@@ -53,6 +54,7 @@ def migrate(conn: sqlite3.Connection, target: int = SCHEMA_VERSION) -> int:
     """
     if conn.execute("PRAGMA user_version").fetchone()[0] >= target:
         return target
+    conn.create_function(SQL_FUNCTION, 1, user_key, deterministic=True)
     conn.execute("BEGIN IMMEDIATE")
     try:
         old = conn.execute("PRAGMA user_version").fetchone()[0]

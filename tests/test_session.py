@@ -163,3 +163,40 @@ def test_undo_of_a_model_switch_restores_the_family(make_session):
     assert t.ok and "much more to the right" in t.message
     assert s.run.models["place.x"].center == pytest.approx(0.15)
     assert s.run.models["place.x"].kind == "fuzzy-lr"
+
+
+def test_move_it_to_a_place_carries_the_current_object(make_session):
+    s = make_session()
+    assert s.handle("put the cube in the middle of the table").ok
+    t = s.handle("move it to the box")
+    assert t.ok, t.message
+    j = t.to_json()
+    assert j["intent"]["kind"] == "command" and j["intent"]["object"] == "cube"
+    assert j["task"] == {"name": "store", "args": {"object": "cube", "place": "box", "region": None}}
+    t = s.handle("muévelo al estante")
+    assert t.ok and t.to_json()["task"]["args"] == {"object": "cube", "place": "shelf", "region": None}
+    assert s.handle("move it to the left").to_json()["intent"]["kind"] == "correction"
+
+
+def test_move_it_with_nothing_to_move_explains_and_changes_nothing(make_session):
+    s = make_session()
+    t = s.handle("move it to the box")
+    assert not t.ok and t.message and s.run is None
+
+
+def test_a_user_is_the_same_in_any_case_and_keeps_the_name_first_typed(make_session, tmp_path):
+    s = make_session(user="Ana María")
+    s.handle("put the cube in the middle of the table")
+    s.handle("much more to the right")
+    assert s.handle("OK").ok
+    centre = s.run.models["place.x"].center
+    other = make_session(user="bob")
+    t = other.handle("soy ana maría")
+    assert t.ok and t.message == "Hola, Ana María. Usaré lo que me enseñaste."
+    assert other.user == "Ana María" and other.db.users() == ["Ana María", "bob"]
+    other.handle("put the cube in the middle of the table")
+    assert other.run.models["place.x"].center == pytest.approx(centre)
+    again = make_session(user="ANA MARÍA")
+    assert again.user == "Ana María"
+    t = again.handle("I am Bob")
+    assert t.message == "Hello, bob. You have not taught me anything yet."

@@ -11,7 +11,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from fbcli.errors import TaskDBError
-from taskdb import TaskDB, args_key, default_db_path
+from taskdb import SCHEMA_VERSION, TaskDB, args_key, default_db_path
 
 KEY = args_key("screwdriver", "shelf", "left")
 
@@ -38,7 +38,7 @@ def test_open_sets_wal_busy_timeout_and_synchronous_normal(db):
     assert c.execute("PRAGMA synchronous").fetchone()[0] == 1          # NORMAL
     assert c.execute("PRAGMA busy_timeout").fetchone()[0] >= 1000
     assert c.execute("PRAGMA foreign_keys").fetchone()[0] == 1
-    assert db.schema_version == 3
+    assert db.schema_version == SCHEMA_VERSION
 
 
 def test_memory_database_works():
@@ -335,3 +335,23 @@ def test_taskdb_imports_nothing_heavy():
             " if m in sys.modules))")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0 and r.stdout.strip() == "[]", r.stderr
+
+
+def test_a_user_is_one_user_in_any_case_and_keeps_the_name_first_typed(db):
+    ana = db.user("Ana")
+    assert db.user("ana") == db.user("ANA") == db.user("  ana ") == ana
+    assert db.users() == ["Ana"] and db.user_name("ana") == "Ana" and db.user_name("bob") is None
+    fb(db, "ANA", 0.5, 0.6)
+    assert db.learned("ana", "store", KEY, "place.x") == fz(0.6)
+    assert db.export_user("ana")["user"] == "Ana"
+    nfd = "Jose\u0301"                                   # José with a combining accent
+    assert db.user(nfd) == db.user("JOSÉ") != db.user("Jose")
+    assert db.user_name("josé") == nfd                   # shown as first typed
+
+
+def test_users_differing_in_case_cannot_be_created_twice(db):
+    db._conn.execute("INSERT OR IGNORE INTO users (name, created, key) VALUES ('ana', 0, 'ana')")
+    db.user("Ana")
+    with pytest.raises(sqlite3.IntegrityError):
+        db._conn.execute("INSERT INTO users (name, created, key) VALUES ('ANA', 0, 'ana')")
+    assert db.users() == ["ana"]

@@ -37,10 +37,12 @@ def _old_db(path: str, version: int) -> None:
         return
     migrate(conn, target=version)
     conn.execute("INSERT INTO users (id, name, created) VALUES (1, 'ana', 1.0)")
+    extra = ", uid, batch" if version >= 3 else ""          # fbcli of version 3 wrote these itself
+    values = ", '00112233445566778899aabbccddeeff', 'b1'" if version >= 3 else ""
     conn.execute("INSERT INTO events (id, time, user_id, task, args_key, param, kind, utterance, intent,"
-                 " value_before, value_after, model_before, model_after) VALUES"
-                 " (1, 2.0, 1, 'store', ?, 'place.x', 'position', 'more to the right', NULL, 0.5, 0.7, NULL, ?)",
-                 (KEY, json.dumps(M1)))
+                 f" value_before, value_after, model_before, model_after{extra}) VALUES"
+                 " (1, 2.0, 1, 'store', ?, 'place.x', 'position', 'more to the right', NULL, 0.5, 0.7, NULL, ?"
+                 f"{values})", (KEY, json.dumps(M1)))
     conn.execute("INSERT INTO learned VALUES (1, 'store', ?, 'place.x', ?, 0.7, 2.0, 1)", (KEY, json.dumps(M1)))
     conn.close()
 
@@ -101,3 +103,37 @@ def test_migration_gives_distinct_uids(tmp_path):
     with TaskDB.open(path) as db:
         uids = {e.uid for e in db.history("ana", limit=100)}
         assert len(uids) == 50
+
+
+def _v3_with_users(path: str, names: list[str]) -> None:
+    conn = sqlite3.connect(path, isolation_level=None)
+    migrate(conn, target=3)
+    for i, name in enumerate(names, 1):
+        conn.execute("INSERT INTO users (id, name, created) VALUES (?, ?, ?)", (i, name, float(i)))
+        conn.execute("INSERT INTO learned VALUES (?, 'store', ?, 'place.x', ?, 0.7, 2.0, ?)",
+                     (i, KEY, json.dumps({**M1, "a": 0.1 * i}), i))
+    conn.close()
+
+
+def test_a_version_3_user_is_found_by_any_case(tmp_path):
+    path = str(tmp_path / "v3.sqlite3")
+    _v3_with_users(path, ["Ana", "José"])
+    with TaskDB.open(path) as db:
+        assert db.schema_version == SCHEMA_VERSION
+        for name in ("Ana", "ana", "ANA", " ana "):
+            assert db.learned(name, "store", KEY, "place.x")["a"] == pytest.approx(0.1), name
+            assert db.user_name(name) == "Ana"
+        assert db.user("ANA") == 1 and db.user("josé") == db.user("JOSE\u0301") == 2
+        assert db.user("Jose") == 3                       # accents are not case
+        assert db.users() == ["Ana", "Jose", "José"]
+
+
+def test_version_3_users_differing_only_in_case_are_kept_apart(tmp_path):
+    path = str(tmp_path / "v3.sqlite3")
+    _v3_with_users(path, ["Ana", "ana"])
+    with TaskDB.open(path) as db:
+        assert db.users() == ["Ana", "ana"]               # nothing merged, nothing lost
+        assert db.learned("Ana", "store", KEY, "place.x")["a"] == pytest.approx(0.1)
+        assert db.learned("ana", "store", KEY, "place.x")["a"] == pytest.approx(0.2)
+        assert db.user("ANA") == 1                        # any other spelling: the first created
+        assert db.user_name("aNa") == "Ana"
