@@ -14,8 +14,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
               "dispersión {dispersion:.3f}."),
     "clipped": ("That is the edge of the {place}: I stopped there.",
                 "Ese es el borde de {place_es}: me he detenido ahí."),
-    "accuracy": ("{param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
-                 "{param} ahora {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
+    "accuracy": ("{Param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
+                 "{Param} ahora {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
     "approved": ("Good — I will remember that.", "Bien, lo recordaré."),
     "let_go": ("Let go and moved away.", "Lo he soltado y me he apartado."),
     "approved_nothing": ("Fine. There is nothing waiting for approval.",
@@ -64,14 +64,26 @@ OBJECTS_ES = {"screwdriver": "el destornillador", "wrench": "la llave inglesa", 
 PLACES_ES = {"shelf": "la estantería", "table": "la mesa", "box": "la caja", "operator": "el punto de entrega"}
 PLACES_EN = {"operator": "hand-over point"}
 FAMILY_ES = {"fuzzy": "difuso", "beta": "beta"}
+# How a sentence names a parameter; the Turn JSON and the parameter listing keep the ids.
+PARAM_NAMES = {"place.x": ("place, x", "lugar, x"), "place.y": ("place, y", "lugar, y"),
+               "place.z": ("place, z", "lugar, z"), "speed": ("speed", "velocidad"), "force": ("force", "fuerza")}
+
+
+def param_name(param: str, lang: str) -> str:
+    """A parameter id as a sentence says it in `lang`: "place.x" -> "place, x" / "lugar, x"."""
+    en, es = PARAM_NAMES.get(param, (param, param))
+    return es if lang == "es" else en
 
 
 def say(key: str, lang: str, **fields) -> str:
-    """The message `key` in `lang` ("en" or "es"), formatted with `fields`."""
+    """The message `key` in `lang` ("en" or "es"), formatted with `fields` (`param`: a parameter id)."""
     en, es = MESSAGES[key]
     fields.setdefault("obj_es", OBJECTS_ES.get(fields.get("obj", ""), fields.get("obj", "")))
     fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("place_en", PLACES_EN.get(fields.get("place", ""), fields.get("place", "")))
+    if "param" in fields:                                     # an id ("place.x") -> its name here
+        fields["param"] = param_name(fields["param"], lang)
+        fields["Param"] = fields["param"][:1].upper() + fields["param"][1:]
     return (es if lang == "es" else en).format(**fields)
 
 

@@ -150,6 +150,26 @@ def test_spanish_session_answers_in_spanish(make_session):
     assert t.ok and "He movido" in t.message
 
 
+def test_messages_name_parameters_in_the_users_language_and_the_json_keeps_the_ids(make_session):
+    s = make_session()
+    s.handle("coloca el cubo en el centro de la mesa")
+    t = s.handle("un poco más a la derecha")
+    assert t.message.startswith("He movido lugar, x ") and "place.x" not in t.message
+    assert list(t.to_json()["parameters"]) == ["place.x"]
+    t = s.handle("más despacio")
+    assert t.message.startswith("Velocidad ahora ") and list(t.to_json()["parameters"]) == ["speed"]
+    t = s.handle("2 cm más")                             # elliptical: more slowly, by 2 cm
+    assert not t.ok and "«cm» no vale para velocidad" in t.message
+    t = s.handle("con más fuerza")
+    assert t.message.startswith("Fuerza ahora ") and list(t.to_json()["parameters"]) == ["force"]
+    t = s.handle("deshaz")
+    assert "fuerza" in t.message and "force" not in t.message
+    t = s.handle("2 cm higher")
+    assert t.message.startswith("Moved place, z ") and list(t.to_json()["parameters"]) == ["place.z"]
+    t = s.handle("faster")
+    assert t.message.startswith("Speed now ")
+
+
 def test_undo_of_a_model_switch_restores_the_family(make_session):
     s = make_session()
     s.handle("put the cube at the left end of the table")
