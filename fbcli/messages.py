@@ -65,12 +65,13 @@ PLACES_ES = {"shelf": "la estantería", "table": "la mesa", "box": "la caja", "o
 PLACES_EN = {"operator": "hand-over point"}
 FAMILY_ES = {"fuzzy": "difuso", "beta": "beta"}
 # How a sentence names a parameter; the Turn JSON and the parameter listing keep the ids.
-PARAM_NAMES = {"place.x": ("place, x", "lugar, x"), "place.y": ("place, y", "lugar, y"),
-               "place.z": ("place, z", "lugar, z"), "speed": ("speed", "velocidad"), "force": ("force", "fuerza")}
+PARAM_NAMES = {"place.x": ("place x", "la x del lugar"), "place.y": ("place y", "la y del lugar"),
+               "place.z": ("place z", "la z del lugar"), "speed": ("speed", "la velocidad"),
+               "force": ("force", "la fuerza")}
 
 
 def param_name(param: str, lang: str) -> str:
-    """A parameter id as a sentence says it in `lang`: "place.x" -> "place, x" / "lugar, x"."""
+    """A parameter id as a sentence says it in `lang`: "place.x" -> "place x" / "la x del lugar"."""
     en, es = PARAM_NAMES.get(param, (param, param))
     return es if lang == "es" else en
 

@@ -154,18 +154,18 @@ def test_messages_name_parameters_in_the_users_language_and_the_json_keeps_the_i
     s = make_session()
     s.handle("coloca el cubo en el centro de la mesa")
     t = s.handle("un poco más a la derecha")
-    assert t.message.startswith("He movido lugar, x ") and "place.x" not in t.message
+    assert t.message.startswith("He movido la x del lugar ") and "place.x" not in t.message
     assert list(t.to_json()["parameters"]) == ["place.x"]
     t = s.handle("más despacio")
-    assert t.message.startswith("Velocidad ahora ") and list(t.to_json()["parameters"]) == ["speed"]
+    assert t.message.startswith("La velocidad ahora ") and list(t.to_json()["parameters"]) == ["speed"]
     t = s.handle("2 cm más")                             # elliptical: more slowly, by 2 cm
-    assert not t.ok and "«cm» no vale para velocidad" in t.message
+    assert not t.ok and "«cm» no vale para la velocidad" in t.message
     t = s.handle("con más fuerza")
-    assert t.message.startswith("Fuerza ahora ") and list(t.to_json()["parameters"]) == ["force"]
+    assert t.message.startswith("La fuerza ahora ") and list(t.to_json()["parameters"]) == ["force"]
     t = s.handle("deshaz")
     assert "fuerza" in t.message and "force" not in t.message
     t = s.handle("2 cm higher")
-    assert t.message.startswith("Moved place, z ") and list(t.to_json()["parameters"]) == ["place.z"]
+    assert t.message.startswith("Moved place z ") and list(t.to_json()["parameters"]) == ["place.z"]
     t = s.handle("faster")
     assert t.message.startswith("Speed now ")
 
