@@ -28,7 +28,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
                 "por ejemplo «coloca el cubo en el centro de la mesa»."),
     "ellipsis_alone": ("More of what? Tell me the direction first, for example 'a little more to the left'.",
                        "¿Más de qué? Dime primero la dirección, por ejemplo «un poco más a la izquierda»."),
-    "no_param": ("The task '{task}' has no {param} to correct.", "La tarea «{task}» no tiene {param} que corregir."),
+    "no_param": ("The task '{task}' has no {param} to correct.", "La tarea «{task_es}» no tiene {param} que corregir."),
     "need_object": ("Which object? For example 'pick up the hammer'.",
                     "¿Qué objeto? Por ejemplo «coge el martillo»."),
     "unreachable": ("I cannot reach that: {why} Nothing moved and nothing was learned.",
@@ -42,7 +42,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
                    "He deshecho «{what}»: los parámetros de la tarea vuelven a como estaban antes."),
     "nothing_to_undo": ("There is nothing to undo for this task.", "No hay nada que deshacer en esta tarea."),
     "reset": ("Forgot what you taught me for '{task}': its parameters are back to their defaults ({n} reset).",
-              "He olvidado lo que me enseñaste para «{task}»: sus parámetros vuelven a los valores iniciales "
+              "He olvidado lo que me enseñaste para «{task_es}»: sus parámetros vuelven a los valores iniciales "
               "({n} reiniciados)."),
     "use_model": ("New parameters use the {family} model now; converted {n} of this task's.",
                   "Los parámetros nuevos usan ahora el modelo {family_es}; he convertido {n} de esta tarea."),
@@ -63,6 +63,7 @@ OBJECTS_ES = {"screwdriver": "el destornillador", "wrench": "la llave inglesa", 
               "pliers": "los alicates", "cube": "el cubo", "button": "el botón"}
 PLACES_ES = {"shelf": "la estantería", "table": "la mesa", "box": "la caja", "operator": "el punto de entrega"}
 PLACES_EN = {"operator": "hand-over point"}
+TASKS_ES = {"store": "guardar", "pick": "coger", "give": "dar", "press": "pulsar", "home": "volver a casa"}
 FAMILY_ES = {"fuzzy": "difuso", "beta": "beta"}
 # How a sentence names a parameter; the Turn JSON and the parameter listing keep the ids.
 PARAM_NAMES = {"place.x": ("place x", "la x del lugar"), "place.y": ("place y", "la y del lugar"),
@@ -82,6 +83,7 @@ def say(key: str, lang: str, **fields) -> str:
     fields.setdefault("obj_es", OBJECTS_ES.get(fields.get("obj", ""), fields.get("obj", "")))
     fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("place_en", PLACES_EN.get(fields.get("place", ""), fields.get("place", "")))
+    fields.setdefault("task_es", TASKS_ES.get(fields.get("task", ""), fields.get("task", "")))
     if "param" in fields:                                     # an id ("place.x") -> its name here
         fields["param"] = param_name(fields["param"], lang)
         fields["Param"] = fields["param"][:1].upper() + fields["param"][1:]

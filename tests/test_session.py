@@ -220,3 +220,10 @@ def test_a_user_is_the_same_in_any_case_and_keeps_the_name_first_typed(make_sess
     assert again.user == "Ana María"
     t = again.handle("I am Bob")
     assert t.message == "Hello, bob. You have not taught me anything yet."
+
+
+def test_spanish_messages_name_the_task_in_spanish(make_session):
+    s = make_session()
+    s.handle("pulsa el botón")
+    t = s.handle("un poco más a la izquierda")
+    assert not t.ok and "«pulsar»" in t.message and "press" not in t.message, t.message
