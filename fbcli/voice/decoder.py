@@ -12,9 +12,8 @@ pauses and background noise, which both searches explain alike, do not dilute it
 
 is mapped to a confidence in [0, 1] by a logistic calibrated on the fixtures
 (docs/voice.md): c = 1 / (1 + exp(-(r - R0) / SCALE)), with R0 for clean recordings
-and a stricter one for recordings that were noisy (estimated SNR under
-denoise.NOISY_BELOW_DB: those are cleaned first, and noise makes every sentence fit
-the phone loop less well). All senones are scored in every frame, so both searches'
+and a stricter R0_NOISY for noisy ones (estimated SNR under denoise.NOISY_BELOW_DB:
+those are cleaned first, and in noise out-of-grammar speech reaches higher ratios). All senones are scored in every frame, so both searches'
 path scores are normalised by the same per-frame best score and can be compared.
 Without a phone LM (a model that ships none) the hypothesis posterior stands in.
 """
@@ -31,7 +30,7 @@ from fbcli.voice.errors import VoiceError, extra_missing
 from fbcli.voice.models import AcousticModel
 
 R0 = -3.5           # ratio at confidence 0.5, clean recordings (calibrated on the fixtures, docs/voice.md)
-R0_NOISY = 1.5      # the same for recordings cleaned of noise first
+R0_NOISY = 1.5      # the same for noisy recordings (calibrated on them after noise suppression)
 SCALE = 1.5         # logistic width
 THRESHOLD = 0.5     # below it: not understood
 MAX_UNCOVERED = 0.25  # seconds of speech outside every recognised word: heard only in part
@@ -159,7 +158,7 @@ class Recognizer:
             _, s_p, _, _, _ = self._decode(PHONE_SEARCH, raw)
             n_speech = max(int(np.count_nonzero(speech)), 1)
             ratio = (s_g - s_p) / (n_speech * self._lnbase) if math.isfinite(s_g) and math.isfinite(s_p) else float("-inf")
-            r0 = R0_NOISY if denoised else R0
+            r0 = R0_NOISY if snr < NOISY_BELOW_DB else R0
             conf = confidence_from_ratio(ratio, r0) if math.isfinite(ratio) else 0.0
         else:
             conf = float(post)
