@@ -88,6 +88,23 @@ def test_set_user_refuses_what_is_not_a_name(parser, utterance, understood, word
     assert (e.value.understood, e.value.word) == (understood, word)
 
 
+@pytest.mark.parametrize("utterance, understood, word", [
+    ("much more softly slightly", "much more softly", "slightly"),        # two hedges
+    ("a little more to the left a bit", "a little more to the left a", "bit"),   # "a" may start "a centimetre"
+    ("slightly a the left", "slightly a", "the"),                        # Spanish "a" + English "the"
+])
+def test_one_hedge_at_most_and_no_half_spanish_preposition(parser, utterance, understood, word):
+    """Paths no speaker means: refused typed, and (the same grammar) never heard by the recogniser."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(utterance)
+    assert f"'{understood}' but not '{word}'" in e.value.message_en
+
+
+def test_a_hedge_with_an_amount_is_still_an_amount(parser):
+    it = parser.parse("a little more to the left by 2 cm").to_json()
+    assert it["axis"] == "x" and it["direction"] == -1 and it["amount"] == {"value": 2, "unit": "cm"}
+
+
 def test_lang_is_the_majority_of_the_words(parser):
     assert parser.parse("more a la izquierda").lang == "es"          # more vs la, izquierda ("a" is both)
     assert parser.parse("much more a la izquierda").lang == "en"     # a tie: the first marked word decides

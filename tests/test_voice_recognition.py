@@ -137,7 +137,7 @@ def test_noise_suppression_recovers_words_lost_in_noise(recognizer):
     """The same noisy recordings decoded without the noise suppression: clearly fewer right.
 
     First hypotheses, no refusal, the first 30 in-grammar fixtures at 10 dB SNR (over all
-    89: 63 right with it, 34 without; docs/voice.md).
+    89: 64 right with it, 34 without; docs/voice.md).
     """
     from fbcli.voice.decoder import Recognizer
     plain = Recognizer(recognizer.model, recognizer.fsg_path, suppress_noise=False)

@@ -30,7 +30,7 @@ from fbcli.voice.errors import VoiceError, extra_missing
 from fbcli.voice.models import AcousticModel
 
 R0 = -3.5           # ratio at confidence 0.5, clean recordings (calibrated on the fixtures, docs/voice.md)
-R0_NOISY = 1.5      # the same for noisy recordings (calibrated on them after noise suppression)
+R0_NOISY = 2.0      # the same for noisy recordings (after noise suppression; docs/voice.md)
 SCALE = 1.5         # logistic width
 THRESHOLD = 0.5     # below it: not understood
 MAX_UNCOVERED = 0.25  # seconds of speech outside every recognised word: heard only in part
