@@ -127,6 +127,13 @@ def from_int16(samples: np.ndarray, rate: int) -> Audio:
     return Audio(to_int16(resample(f, rate, RATE)), RATE)
 
 
+def frame_power(audio: Audio, frame: int = RATE // 100) -> np.ndarray:
+    """Mean square of each whole `frame`-sample frame (10 ms at 16 kHz); a tail shorter than one is left out."""
+    x = audio.samples.astype(np.float64)
+    n = len(x) // frame
+    return np.mean(x[:n * frame].reshape(n, frame) ** 2, axis=1) if n else np.zeros(0)
+
+
 def add_white_noise(audio: Audio, snr_db: float, rng: np.random.Generator) -> Audio:
     """The same audio plus Gaussian white noise at `snr_db` dB below the speech power.
 

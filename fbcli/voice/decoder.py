@@ -25,7 +25,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fbcli.voice.audio import RATE, Audio
+from fbcli.voice.audio import RATE, Audio, frame_power
+from fbcli.voice.denoise import NOISY_BELOW_DB, prepare
 from fbcli.voice.errors import VoiceError, extra_missing
 from fbcli.voice.models import AcousticModel
 
@@ -70,16 +71,15 @@ def confidence_from_ratio(r: float, r0: float = R0, scale: float = SCALE) -> flo
     return 1.0 / (1.0 + math.exp(-z))
 
 
-def speech_frames(audio: Audio, frame: int = RATE // 100) -> np.ndarray:
+def speech_frames(audio: Audio) -> np.ndarray:
     """Which 10 ms frames hold speech: energy 6 dB over the noise floor and within 35 dB of the peak.
 
     The floor is the 10th percentile of the frame energies (the pauses around an utterance).
     """
-    x = audio.samples.astype(np.float64)
-    n = len(x) // frame
-    if n == 0:
+    power = frame_power(audio)
+    if len(power) == 0:
         return np.zeros(0, dtype=bool)
-    e = 10.0 * np.log10(np.mean(x[:n * frame].reshape(n, frame) ** 2, axis=1) + 1e-9)
+    e = 10.0 * np.log10(power + 1e-9)
     floor, peak = np.percentile(e, 10), e.max()
     return e > max(floor + 6.0, peak - 35.0)
 
@@ -92,7 +92,7 @@ class Recognizer:
     """One pocketsphinx decoder, with the grammar search and the phone-loop search loaded."""
 
     def __init__(self, model: AcousticModel, fsg_path: str, *, threshold: float = THRESHOLD,
-                 suppress_noise: bool = True, **decoder_options):
+                 suppress_noise: bool = True):
         try:
             from pocketsphinx import Decoder
         except ImportError:
@@ -109,11 +109,9 @@ class Recognizer:
             # compallsen: every senone scored, so the two searches' scores share one scale;
             # wide beams: at 10 dB SNR the default ones pruned the right sentence away
             # (54 of 89 fixtures' first hypothesis right against 63; docs/voice.md).
-            options = dict(bestpath=False, topn=16, compallsen=True, beam=1e-80, pbeam=1e-80,
-                           wbeam=1e-60, maxhmmpf=-1)
-            options.update(decoder_options)
             self._dec = Decoder(hmm=model.hmm, dict=model.dictionary, lm=None, samprate=RATE,
-                                logfn="/dev/null", **options)
+                                logfn="/dev/null", bestpath=False, topn=16, compallsen=True,
+                                beam=1e-80, pbeam=1e-80, wbeam=1e-60, maxhmmpf=-1)
             self._dec.add_fsg(GRAMMAR_SEARCH, self._dec.read_fsg(fsg_path))
             if model.phone_lm:
                 self._dec.add_allphone_file(PHONE_SEARCH, model.phone_lm)
@@ -141,7 +139,6 @@ class Recognizer:
         """Decode one utterance (16 kHz mono)."""
         if audio.rate != RATE:
             raise VoiceError(f"audio must be {RATE} Hz", f"el audio debe estar a {RATE} Hz")
-        from fbcli.voice.denoise import NOISY_BELOW_DB, prepare
         t0 = time.perf_counter()
         audio, snr, denoised = prepare(audio, NOISY_BELOW_DB if self.suppress_noise else float("-inf"))
         raw = audio.raw()

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fbcli.voice.audio import Audio
+from fbcli.voice.audio import Audio, frame_power
 
 NOISY_BELOW_DB = 30.0   # estimated SNR under which a recording is cleaned (docs/voice.md)
 FFT, HOP = 512, 128     # 32 ms windows, 8 ms hop at 16 kHz (square-root Hann: perfect reconstruction)
@@ -21,18 +21,16 @@ ALPHA = 0.98            # decision-directed smoothing of the a-priori SNR
 GAIN_FLOOR_DB = -25.0   # never attenuate more than this (less musical noise)
 
 
-def estimate_snr_db(audio: Audio, frame: int = 160) -> float:
+def estimate_snr_db(audio: Audio) -> float:
     """Loud frames' power over quiet frames' power, in dB (10 ms frames).
 
     Loud: the top 3/7 of the frames by energy; quiet: the bottom 1/7. Digital silence
     gives a very large value; a recording with no pause underestimates the SNR.
     """
-    x = audio.samples.astype(np.float64)
-    n = len(x) // frame
-    if n < 7:
+    e = np.sort(frame_power(audio)) + 1e-3
+    if len(e) < 7:
         return float("inf")
-    e = np.sort(np.mean(x[:n * frame].reshape(n, frame) ** 2, axis=1)) + 1e-3
-    k = n // 7
+    k = len(e) // 7
     return float(10.0 * np.log10(e[-3 * k:].mean() / e[:k].mean()))
 
 
