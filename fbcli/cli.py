@@ -26,33 +26,83 @@ def _session_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--config", default=None, help="config file (default: $FBCLI_CONFIG, else the user config dir)")
     p.add_argument("--voice", action="store_true", help="push-to-talk speech input (extra 'voice')")
     p.add_argument("--realtime", action="store_true", help="run the simulation against the wall clock")
-    p.add_argument("--rate", type=float, default=1.0, help="with --realtime: times real time")
+    p.add_argument("--rate", type=float, default=None, help="with --realtime: times real time (default 1)")
+    p.add_argument("--plots", choices=("all", "changed", "none"), default=None,
+                   help="plots after a turn: every parameter, the one that matters (default), or none")
+    p.add_argument("--verbose", action="store_true", help="show the program and every step in full")
+    p.add_argument("-c", "--command", dest="commands", action="append", default=None, metavar="TEXT",
+                   help="say TEXT and exit (repeatable: -c 'put the cube on the shelf' -c OK)")
+
+
+EXAMPLES = """examples:
+  fbcli                                   talk to the arm at a prompt (help or ? lists what it understands)
+  fbcli --user ana --seed 1 < script.fb   a piped script, one utterance a line
+  fbcli -c "put the cube on the shelf" -c OK
+                                          one-shot: say these lines, print the answers, exit
+  fbcli --json < script.fb                one Turn JSON object per line, for other programs
+  fbcli --realtime                        correct the arm while it moves
+  fbcli parse "un poco más a la izquierda"
+  fbcli export --user ana -o ana.json     then: fbcli import ana.json
+  fbcli listen a.wav b.wav                recognise speech files (extra 'voice')
+"""
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="fbcli", description=DESCRIPTION)
+    p = argparse.ArgumentParser(prog="fbcli", description=DESCRIPTION, epilog=EXAMPLES,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"fbcli {__version__}")
     _session_options(p)
-    sub = p.add_subparsers(dest="command", metavar="{parse,export,import,listen}")
+    sub = p.add_subparsers(dest="command", metavar="{parse,do,export,import,listen}")
 
-    sp = sub.add_parser("parse", help="parse utterances only (no robot, no database)")
+    sp = sub.add_parser("parse", help="parse utterances only (no robot, no database)",
+                        description="Parse utterances and print what they mean; nothing moves, nothing is stored.")
     sp.add_argument("--json", action="store_true", dest="json", help="Intent JSON, one object per line")
     sp.add_argument("utterances", nargs="*", help="utterances (default: one a line from stdin)")
 
-    ep = sub.add_parser("export", help="JSON of a user's learned parameters and events")
+    dp = sub.add_parser("do", help="say the utterances given and exit (like -c)",
+                        description="Say each utterance in turn, print the answers as a piped script would, exit.")
+    dp.add_argument("utterances", nargs="+", help="utterances, e.g. 'put the cube on the shelf' OK")
+
+    ep = sub.add_parser("export", help="JSON of a user's learned parameters and events",
+                        description="Write a user's learned parameters and events as JSON (read back by import).")
     ep.add_argument("--user", default=argparse.SUPPRESS, help="whose parameters (required)")
-    ep.add_argument("--db", default=argparse.SUPPRESS)
+    ep.add_argument("--db", default=argparse.SUPPRESS, help="task database file")
     ep.add_argument("-o", "--output", default="-", help="file to write (default: stdout)")
 
-    ip = sub.add_parser("import", help="read back a file written by export")
-    ip.add_argument("file")
-    ip.add_argument("--db", default=argparse.SUPPRESS)
+    ip = sub.add_parser("import", help="read back a file written by export",
+                        description="Merge a file written by `fbcli export` into the task database.")
+    ip.add_argument("file", help="the JSON file written by export")
+    ip.add_argument("--db", default=argparse.SUPPRESS, help="task database file")
 
-    lp = sub.add_parser("listen", help="recognise and parse speech from WAV files (extra 'voice')")
-    lp.add_argument("--wav", nargs="+", required=True, metavar="FILE")
-    lp.add_argument("--json", action="store_true", dest="json")
-    lp.add_argument("--lang", choices=("en", "es"), default="en")
+    lp = sub.add_parser("listen", help="recognise and parse speech from WAV files (extra 'voice')",
+                        description="Recognise each WAV file (16 kHz mono is best) and print what was understood.")
+    lp.add_argument("files", nargs="*", metavar="FILE", help="WAV files")
+    lp.add_argument("--wav", nargs="+", default=[], metavar="FILE", help="WAV files (the same as FILE ...)")
+    lp.add_argument("--json", action="store_true", dest="json", help="one JSON object per file")
+    lp.add_argument("--lang", choices=("en", "es"), default="en", help="the language spoken")
+    p._fbcli_sub = {"export": ep, "listen": lp}
     return p
+
+
+def check_options(parser: argparse.ArgumentParser, args) -> None:
+    """Option combinations that cannot work are refused before anything starts."""
+    subs = getattr(parser, "_fbcli_sub", {})
+    if args.command == "export" and not args.user:
+        subs["export"].error("export needs --user NAME")
+    if args.command == "listen":
+        args.wav = list(args.files) + list(args.wav)
+        if not args.wav:
+            subs["listen"].error("listen needs one or more WAV files: fbcli listen a.wav b.wav")
+    if args.rate is not None and not args.realtime:
+        parser.error("--rate only applies with --realtime")
+    if args.rate is None:
+        args.rate = 1.0
+    if args.commands and args.command is not None:
+        parser.error("-c cannot be combined with a subcommand")
+    if args.command == "do":
+        args.commands = list(args.utterances)
+    if args.commands and (args.realtime or args.voice):
+        parser.error("-c and do take typed lines; --realtime and --voice read their own input")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -60,10 +110,11 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if sys.stdin is not None and not sys.stdin.isatty() and hasattr(sys.stdin, "reconfigure"):
         sys.stdin.reconfigure(encoding="utf-8", errors="replace")     # scripts are UTF-8 whatever the locale
-    if args.command == "export" and not args.user:
-        parser.error("export needs --user NAME")
+    check_options(parser, args)
     try:
         if args.command == "parse":
+            if not args.utterances and sys.stdin is not None and sys.stdin.isatty():
+                print("Type utterances, one a line; Ctrl-D ends.", file=sys.stderr)
             from fbcli import parse_cmd
             return parse_cmd.run(args.utterances, as_json=args.json)
         if args.command in ("export", "import"):

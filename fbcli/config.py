@@ -7,7 +7,7 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 
 CHOICES = {"model": ("fuzzy", "beta"), "rules": ("adaptive", "paper"), "lang": ("auto", "en", "es"),
-           "plot": ("unicode", "ascii")}
+           "plot": ("unicode", "ascii"), "plots": ("all", "changed", "none")}
 
 
 @dataclass(frozen=True)
@@ -17,6 +17,7 @@ class Config:
     rules: str | None = None
     lang: str | None = None
     plot: str | None = None
+    plots: str | None = None          # which plots after a turn: all | changed | none
     history_size: int = 1000
 
 

@@ -29,6 +29,8 @@ def resolve_options(args) -> dict:
         "gui": args.gui,
         "ascii": (cfg.plot == "ascii") or not can_encode(sys.stdout),
         "history_size": cfg.history_size,
+        "plots": getattr(args, "plots", None) or getattr(cfg, "plots", None) or "changed",
+        "verbose": bool(getattr(args, "verbose", False)),
     }
 
 
@@ -47,15 +49,32 @@ def make_session(opts: dict):
         from fbcli.robot import Robot
         return Robot(seed=seed or 0, gui=opts["gui"])
 
-    return Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
-                   family=opts["family"], rules=opts["rules"], lang=opts["lang"])
+    session = Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
+                      family=opts["family"], rules=opts["rules"], lang=opts["lang"])
+    if opts["gui"]:                      # a GUI that cannot open fails now, not at the first command
+        try:
+            session.robot
+        except BaseException:
+            session.close()
+            db.close()
+            raise
+    return session
+
+
+def output_style(opts: dict):
+    """The one output style of the text front ends (render.Style.from_env)."""
+    from fbcli.render import Style
+    return Style.from_env(sys.stdout, ascii=True if opts["ascii"] else None, plots=opts.get("plots"),
+                          verbose=opts.get("verbose", False))
 
 
 def run(args) -> int:
     opts = resolve_options(args)
-    interactive = not (args.json or args.voice or args.realtime) and sys.stdin.isatty() and sys.stdout.isatty()
+    one_shot = bool(getattr(args, "commands", None))
+    interactive = not (one_shot or args.json or args.voice or args.realtime) \
+        and sys.stdin.isatty() and sys.stdout.isatty()
     if interactive:
-        from fbcli import repl
+        from fbcli.modes import repl
         deferred = repl.Deferred(lambda: make_session(opts))
         try:
             return repl.run(deferred, opts)
@@ -74,18 +93,20 @@ def run(args) -> int:
         lang = opts["lang"] if opts["lang"] in ("en", "es") else "en"
         print(f"fbcli: {e.message(lang)}", file=sys.stderr)
         return 2
+    from fbcli.modes.common import given_lines, script_lines
+    lines = given_lines(args.commands) if one_shot else script_lines(sys.stdin)
     try:
         if args.realtime:
-            from fbcli import realtime
+            from fbcli.modes import realtime
             return realtime.run(session, opts, args, sys.stdin, sys.stdout)
         if args.json:
-            from fbcli import batch
-            return batch.run_json(session, sys.stdin, sys.stdout)
+            from fbcli.modes import json as json_mode
+            return json_mode.run(session, lines, sys.stdout)
         if args.voice:
-            from fbcli.voice import session_voice
-            return session_voice.run(session, opts)
-        from fbcli import batch
-        return batch.run_text(session, sys.stdin, sys.stdout, strict=args.strict, ascii=opts["ascii"])
+            from fbcli.modes import voice
+            return voice.run(session, opts)
+        from fbcli.modes import text
+        return text.run(session, lines, sys.stdout, output_style(opts), strict=args.strict)
     finally:
         session.close()
         session.db.close()

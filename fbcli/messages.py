@@ -52,12 +52,67 @@ MESSAGES: dict[str, tuple[str, str]] = {
                  "Un nombre debe tener de 1 a 64 letras, cifras, espacios, «.», «_» o «-»."),
     "nothing_to_repeat": ("There is nothing to repeat yet.", "Todavía no hay nada que repetir."),
     "stopped": ("Stopped; nothing was learned from this run.", "Parado; no he aprendido nada de esta ejecución."),
+    "stopped_kept": ("Stopped. What you taught during this run is kept ({what}); nothing else was learned.",
+                     "Parado. Lo que me enseñaste durante esta ejecución se queda ({what}); nada más se ha aprendido."),
     "stopped_nothing": ("Nothing is running.", "No hay nada en marcha."),
     "bye": ("Bye.", "Adiós."),
     "no_window": ("The task is finished; say a new command, or 'repeat'.",
                   "La tarea ha terminado; di una orden nueva, o «repite»."),
     "amount_unit": ("'{unit}' does not fit {param}; use {units}.", "«{unit}» no vale para {param}; usa {units}."),
+    "next_correction": ("Say OK to keep this, correct me again, or undo.",
+                        "Di vale para quedártelo, corrígeme otra vez o deshaz."),
+    "next_done": ("What next? Give me a new command, or say 'repeat'.",
+                  "¿Y ahora? Dame una orden nueva o di «repite»."),
+    "interrupted": ("Stopped (Ctrl-C); nothing was learned from this run. Give me a new command, or say 'repeat'.",
+                    "Parado (Ctrl-C); no he aprendido nada de esta ejecución. Dame una orden nueva o di «repite»."),
+    "interrupt_again": ("Press Ctrl-C again within a second to quit.",
+                        "Pulsa Ctrl-C otra vez antes de un segundo para salir."),
+    "let_go_on_quit": ("(Let go of the {obj} before leaving.)", "(He soltado {obj_es} antes de salir.)"),
+    "step_folded": ("{mark} 1 step, {t:.1f} s simulated: {ops}", "{mark} 1 paso, {t:.1f} s simulados: {ops}"),
+    "steps_folded": ("{mark} {n} steps, {t:.1f} s simulated: {ops}", "{mark} {n} pasos, {t:.1f} s simulados: {ops}"),
+    "clear_piped": ("('clear' clears the screen only at the interactive prompt; Ctrl-L there does it too.)",
+                    "(«limpia» borra la pantalla solo en el indicador interactivo; allí también Ctrl-L.)"),
+    "history_more": ("({shown} of {total} events shown; the newest last)",
+                     "(se muestran {shown} de {total} eventos; el más reciente al final)"),
 }
+
+# Words of the rendered screen (labels, table headings), English and Spanish.
+LABELS: dict[str, tuple[str, str]] = {
+    "task": ("Task", "Tarea"), "program": ("Program", "Programa"), "centre": ("centre", "centro"),
+    "dispersion": ("dispersion", "dispersión"), "was": ("was", "antes"), "before": ("before", "antes"),
+    "after": ("after", "después"), "did_you_mean": ("Did you mean", "¿Quisiste decir"),
+    "object": ("object", "objeto"), "place": ("place", "lugar"), "region": ("region", "región"),
+    "object_at": ("object at", "objeto en"), "force": ("force", "fuerza"),
+    "parameters": ("Parameters", "Parámetros"), "history": ("History", "Historial"),
+    "no_history": ("(no history)", "(sin historial)"),
+    "when": ("when", "cuándo"), "param": ("param", "parám."), "event": ("event", "evento"),
+    "value": ("value", "valor"), "said": ("said", "dicho"), "args": ("object/place", "objeto/lugar"),
+}
+
+# What each logged event is called in a history row.
+EVENTS: dict[str, tuple[str, str]] = {
+    "sampled": ("sampled", "muestreado"), "position": ("position", "posición"),
+    "accuracy": ("accuracy", "magnitud"), "approval": ("approval", "aprobación"), "undo": ("undone", "deshecho"),
+    "reset": ("reset", "reiniciado"), "convert": ("converted", "convertido"), "show": ("", ""),
+    "import": ("imported", "importado"),
+}
+
+REGIONS_ES = {"far_end": "el otro extremo", "near_end": "este extremo", "middle": "el centro",
+              "left": "la izquierda", "right": "la derecha", "front": "delante", "back": "el fondo"}
+
+# The robot's step errors (English only in a StepResult) as Spanish sentences.
+STEP_ERRORS_ES: tuple[tuple[str, str], ...] = (
+    (r"stopped by the operator", "parado por el operador"),
+    (r"the gripper closed without holding the (\w+)", "la pinza se cerró sin sujetar {obj}"),
+    (r"the object slipped out of the gripper", "el objeto se ha escurrido de la pinza"),
+    (r"the wrist sensor never read ([\d.]+) N \(peak ([\d.]+) N\)",
+     "el sensor de la muñeca nunca leyó {0} N (pico {1} N)"),
+    (r"no arm pose reaches \(([^)]*)\) m", "ninguna postura del brazo llega a ({0}) m"),
+    (r"\(([^)]*)\) m is not over the (\w+); the object would not rest there",
+     "({0}) m no está sobre {place}; el objeto no se quedaría ahí"),
+    (r"the arm cannot reach \(([^)]*)\) m at ([\d.]+) m above the (\w+)",
+     "el brazo no llega a ({0}) m a {1} m sobre {place}"),
+)
 
 OBJECTS_ES = {"screwdriver": "el destornillador", "wrench": "la llave inglesa", "hammer": "el martillo",
               "pliers": "los alicates", "cube": "el cubo", "button": "el botón"}
@@ -88,6 +143,34 @@ def say(key: str, lang: str, **fields) -> str:
         fields["param"] = param_name(fields["param"], lang)
         fields["Param"] = fields["param"][:1].upper() + fields["param"][1:]
     return (es if lang == "es" else en).format(**fields)
+
+
+def label(key: str, lang: str) -> str:
+    """A word of the screen (LABELS) in `lang`."""
+    en, es = LABELS[key]
+    return es if lang == "es" else en
+
+
+def event_word(kind: str, lang: str) -> str:
+    """A logged event's name in a history row."""
+    en, es = EVENTS.get(kind, (kind, kind))
+    return es if lang == "es" else en
+
+
+def step_error(text: str | None, lang: str) -> str:
+    """A robot step's error (English in a StepResult) in `lang`; unknown ones stay as they are."""
+    import re
+    if not text or lang != "es":
+        return text or ""
+    for pattern, es in STEP_ERRORS_ES:
+        m = re.fullmatch(pattern, text.strip())
+        if m is None:
+            continue
+        names = [g for g in m.groups() if g in OBJECTS_ES or g in PLACES_ES]
+        obj = OBJECTS_ES.get(names[0], names[0]) if names and names[0] in OBJECTS_ES else ""
+        place = PLACES_ES.get(names[-1], names[-1]) if names and names[-1] in PLACES_ES else ""
+        return es.format(*m.groups(), obj=obj, place=place)
+    return text
 
 
 def world_text(spec, x: float) -> str:

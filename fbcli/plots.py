@@ -12,6 +12,7 @@ UNICODE = {"after": "●", "before": "·", "axis_v": "│", "axis_h": "─", "co
 ASCII = {"after": "*", "before": ".", "axis_v": "|", "axis_h": "-", "corner": "+", "tick": "+",
          "value": "^", "value_before": "'"}
 SUBSAMPLES = 8
+PEAK_POINTS = 20001
 
 
 @dataclass(frozen=True)
@@ -30,13 +31,21 @@ def _column_heights(density, width: int, lo: float, hi: float):
     return ys.reshape(width, SUBSAMPLES).max(axis=1)
 
 
+def _peak(density, lo: float, hi: float) -> float:
+    """The function's maximum on a fine grid (the y-axis top: 1.00 for a membership function)."""
+    import numpy as np
+    xs = np.linspace(lo, hi, PEAK_POINTS)
+    ys = np.nan_to_num(np.asarray(density(xs), dtype=float), nan=0.0, posinf=0.0, neginf=0.0)
+    return float(ys.max()) if ys.size else 0.0
+
+
 def plot(curves: list[Curve], *, value: float | None = None, value_before: float | None = None,
          width: int = 60, height: int = 12, ascii: bool = False, lo: float = 0.0, hi: float = 1.0,
          left_label: str = "", right_label: str = "") -> list[str]:
     """Lines of a plot of `curves` over [lo, hi] with markers at `value` (and `value_before`)."""
     sym = ASCII if ascii else UNICODE
     cols = [(_column_heights(c.density, width, lo, hi), c.role) for c in curves]
-    top = max((float(h.max()) for h, _ in cols), default=0.0) or 1.0
+    top = max((_peak(c.density, lo, hi) for c in curves), default=0.0) or 1.0
     grid = [[" "] * width for _ in range(height)]
     for heights, role in sorted(cols, key=lambda hc: hc[1] == "after"):   # 'after' drawn last, on top
         rows = [None if h <= 0 else height - 1 - min(height - 1, int(round(h / top * (height - 1))))

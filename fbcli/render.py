@@ -1,22 +1,48 @@
-"""Text rendering of a Turn: task, program, steps, parameters and plots (pure: returns lines)."""
+"""Text rendering of a Turn (pure: returns lines that fit the style's width).
+
+The screen after a command: one line for the task, the steps (folded to one line when all
+succeed, unless verbose), a top-down map of the table, the plot of the parameter that matters,
+and last, right above the prompt, what the operator can do next. After a correction: the
+before/after plot of that one parameter (and the map when a place moved), what moved and by
+how much, then what to do next. `show parameters` lists and plots every parameter.
+"""
 from __future__ import annotations
 
+import os
 import unicodedata
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
-from fbcli.messages import world_text
+from fbcli.messages import event_word, label, say, step_error, world_text
 from fbcli.plots import Curve, plot
+from fbcli.wrap import fit, output_width
 
-EVENT_WORD = {"sampled": ("sampled", "muestreado"), "position": ("position feedback", "corrección de posición"),
-              "accuracy": ("accuracy feedback", "corrección de magnitud"), "approval": ("approval", "aprobación"),
-              "undo": ("undone", "deshecho"), "reset": ("reset", "reiniciado"), "convert": ("converted", "convertido"),
-              "show": ("", "")}
+PLOTS = ("all", "changed", "none")
+PLOT_DATA_MIN = 24                 # narrowest plot area worth drawing (columns)
+PLOT_MARGIN = 9                    # the y-axis labels left of a plot's area
+MAP_MIN, MAP_MAX = 34, 56          # columns of the table map beside a plot
+MAP_ALONE = 44                     # columns of the table map on its own
+GAP = 2
 
 
 @dataclass(frozen=True)
 class Style:
+    """How turns are drawn: width, plain ASCII or Unicode, which plots, how much detail."""
+
     width: int = 80
     ascii: bool = False
+    plots: str = "changed"         # all | changed | none
+    verbose: bool = False
+
+    @classmethod
+    def from_env(cls, stream=None, *, ascii: bool | None = None, plots: str | None = None,
+                 verbose: bool = False, environ=None) -> "Style":
+        """The one output style of every front end: the width rule (wrap.output_width), ASCII
+        when `stream` cannot show Unicode, the plots choice."""
+        environ = os.environ if environ is None else environ
+        if ascii is None:
+            ascii = stream is not None and not can_encode(stream)
+        return cls(width=output_width(stream, environ), ascii=bool(ascii),
+                   plots=plots if plots in PLOTS else "changed", verbose=bool(verbose))
 
     @property
     def ok(self) -> str:
@@ -30,13 +56,17 @@ class Style:
     def arrow(self) -> str:
         return "->" if self.ascii else "→"
 
+    @property
+    def prompt_marker(self) -> str:
+        return ">" if self.ascii else "›"
+
 
 ASCII_SUBSTITUTES = str.maketrans({"—": "-", "–": "-", "·": "|", "→": "->", "←": "<-", "…": "...", "«": '"',
                                    "»": '"', "¿": "", "¡": "", "‹": "<", "›": ">", "✓": "ok", "✗": "x",
                                    "σ": "sigma", "α": "alpha", "×": "x", "±": "+-"})
 
 
-def can_encode(stream, text: str = "●✓▲─·áñ") -> bool:
+def can_encode(stream, text: str = "●✓▲─·áñ░") -> bool:
     """Whether `stream`'s encoding can show `text` (else: plain ASCII output)."""
     try:
         text.encode(getattr(stream, "encoding", None) or "ascii")
@@ -51,85 +81,235 @@ def to_ascii(line: str) -> str:
     return "".join(ch for ch in line if not unicodedata.combining(ch)).encode("ascii", "replace").decode()
 
 
-def param_line(change, style: Style) -> str:
-    m = change.after
-    line = (f"{change.name:<8} = {change.value:.3f} ({world_text(change.spec, change.value)})  "
-            f"{m.kind}  centre {m.center:.3f}  dispersion {m.dispersion:.3f}")
-    if change.before is not None and change.event != "show":
-        line += f"  (was centre {change.before.center:.3f}, dispersion {change.before.dispersion:.3f})"
-    return line
+def echo(text: str, style: Style) -> list[str]:
+    """The echo of an input line, as every front end shows it."""
+    return fit([f"{style.prompt_marker} {text}"], style.width)
 
 
+# ---------------------------------------------------------------- parameter text
+def param_line(change, style: Style, lang: str = "en") -> str:
+    """One parameter row, shrunk (short 'was', no model kind, no normalised value) to fit."""
+    m, c = change.after, change
+    was = c.before is not None and c.event != "show"
+    centre, disp, was_w = label("centre", lang), label("dispersion", lang), label("was", lang)
+    world = world_text(c.spec, c.value)
+    core = f"{centre} {m.center:.3f}  {disp} {m.dispersion:.3f}"
+    tails = [f"  ({was_w} {centre} {c.before.center:.3f}, {disp} {c.before.dispersion:.3f})",
+             f"  ({was_w} {c.before.center:.3f}, {c.before.dispersion:.3f})"] if was else ["", ""]
+    variants = [f"  {c.name:<8} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[0]}",
+                f"  {c.name:<8} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[1]}",
+                f"  {c.name:<8} = {c.value:.3f} ({world})  {core}{tails[1]}",
+                f"  {c.name:<8} {world}  {core}{tails[1]}"]
+    return next((v for v in variants if len(v) <= style.width), variants[-1])
+
+
+def values_line(changes) -> str:
+    """The values in use, one line: "place.x +0.363 m · speed 28.9 % · …"."""
+    return "  " + " · ".join(f"{c.name} {world_text(c.spec, c.value)}" for c in changes)
+
+
+# ---------------------------------------------------------------- pictures
 def _plot_change(change, style: Style, width: int, height: int) -> list[str]:
     curves = [Curve(change.after.density, "after")]
     if change.before is not None and change.event not in ("sampled", "show"):
         curves.insert(0, Curve(change.before.density, "before"))
     spec = change.spec
-    return plot(curves, value=change.value,
-                value_before=change.value_before if change.event == "position" else None,
+    moved = change.event in ("position", "accuracy", "undo") and change.value_before is not None \
+        and abs(change.value_before - change.value) > 1e-12
+    return plot(curves, value=change.value, value_before=change.value_before if moved else None,
                 width=width, height=height, ascii=style.ascii,
                 left_label=world_text(spec, 0.0), right_label=world_text(spec, 1.0))
 
 
-def _side_by_side(blocks: list[list[str]], width: int, gap: int = 2) -> list[str]:
-    out = []
-    for i in range(0, len(blocks), 2):
-        pair = blocks[i:i + 2]
-        if len(pair) == 1:
-            out.extend(pair[0])
-            continue
-        a, b = pair
-        n = max(len(a), len(b))
-        a = a + [""] * (n - len(a))
-        b = b + [""] * (n - len(b))
-        out.extend((x.ljust(width) + " " * gap + y).rstrip() for x, y in zip(a, b))
+def plot_block(change, style: Style, width: int, height: int, lang: str) -> list[str]:
+    """A titled plot `width` columns wide in all (axis labels included)."""
+    data = max(PLOT_DATA_MIN, width - PLOT_MARGIN)
+    title = change.name
+    if change.before is not None and change.event not in ("sampled", "show"):
+        b, a = (".", "*") if style.ascii else ("·", "●")
+        title += f" ({event_word(change.event, lang)}): {label('before', lang)} {b}  {label('after', lang)} {a}"
+    return [title] + _plot_change(change, style, data, height)
+
+
+def side_by_side(a: list[str], b: list[str], width_a: int, gap: int = GAP) -> list[str]:
+    """Two blocks next to each other; `a` padded to `width_a` columns."""
+    n = max(len(a), len(b))
+    a, b = a + [""] * (n - len(a)), b + [""] * (n - len(b))
+    return [(x.ljust(width_a) + " " * gap + y).rstrip() for x, y in zip(a, b)]
+
+
+def _grid(blocks: list[list[str]], style: Style, block_width: int) -> list[str]:
+    """Blocks two abreast when two fit the width, else one under the other."""
+    out: list[str] = []
+    two = 2 * block_width + GAP <= style.width
+    step = 2 if two else 1
+    for i in range(0, len(blocks), step):
+        pair = blocks[i:i + step]
+        out.extend(side_by_side(pair[0], pair[1], block_width) if len(pair) == 2 else pair[0])
     return out
 
 
-def render_turn(turn, style: Style = Style()) -> list[str]:
-    """The lines a person sees for one turn."""
-    es = turn.lang == "es"
-    lines: list[str] = []
-    if not turn.ok:
-        lines.append(f"{style.bad} {turn.message}")
-        if turn.suggestion and turn.suggestion not in turn.message:
-            lines.append(("  ¿Quisiste decir: " if es else "  Did you mean: ") + turn.suggestion + "?")
-        return lines
-    if turn.program_text and turn.task:
-        args = " ".join(f"{k}={v}" for k, v in turn.task["args"].items() if v)
-        lines.append(("Tarea: " if es else "Task: ") + f"{turn.task['name']}  {args}".rstrip())
-        lines.append("Programa:" if es else "Program:")
-        lines.extend("  " + ln for ln in turn.program_text.splitlines())
-    for s in turn.steps:
+def map_and_plot(scene, change, style: Style, lang: str, plot_height: int) -> list[str]:
+    """The table map and one plot: side by side when both fit, else the map above the plot."""
+    from fbcli.table_map import draw_map, legend
+    es = lang == "es"
+    plot_min = PLOT_MARGIN + PLOT_DATA_MIN + 6
+    if change is not None and style.width >= MAP_MIN + GAP + plot_min:
+        map_w = min(MAP_MAX, max(MAP_MIN, (style.width - GAP) * 9 // 20))
+        grid = draw_map(scene, map_w, ascii=style.ascii, es=es)
+        chart = plot_block(change, style, style.width - map_w - GAP, plot_height, lang)
+        body = side_by_side(grid, chart, map_w)
+    else:
+        map_w = min(MAP_ALONE, style.width)
+        body = draw_map(scene, map_w, ascii=style.ascii, es=es)
+        if change is not None:
+            body += plot_block(change, style, style.width, plot_height, lang)
+    return body + fit([legend(scene, ascii=style.ascii, es=es)], style.width)
+
+
+def main_param(turn) -> str | None:
+    """The parameter that matters after a command: where it goes along the table for a
+    place task, the force for press, else the speed."""
+    names = [c.name for c in turn.changes]
+    task = (turn.task or {}).get("name")
+    for name in (("force",) if task == "press" else ()) + ("place.x", "speed"):
+        if name in names:
+            return name
+    return names[0] if names else None
+
+
+# ---------------------------------------------------------------- steps
+def _op_short(op: str) -> str:
+    """"MOVE grasp(object) speed" -> "MOVE grasp"; "CLOSE force" -> "CLOSE"."""
+    words = op.split()
+    if not words:
+        return op
+    if words[0].upper() == "MOVE" and len(words) > 1:
+        return f"MOVE {words[1].split('(')[0]}"
+    return words[0]
+
+
+def step_lines(steps, style: Style, lang: str) -> list[str]:
+    """The steps: one line when all succeeded (unless verbose), else one line each."""
+    if not steps:
+        return []
+    if all(s.ok for s in steps) and not style.verbose:
+        total = sum(s.sim_time for s in steps)
+        ops = " · ".join(_op_short(s.op) for s in steps)
+        key = "steps_folded" if len(steps) > 1 else "step_folded"
+        return fit(["  " + say(key, lang, mark=style.ok, n=len(steps), t=total, ops=ops)],
+                   style.width)
+    wide = max(len(s.op) for s in steps) if style.verbose else max(len(_op_short(s.op)) for s in steps)
+    out = []
+    for s in steps:
         mark = style.ok if s.ok else style.bad
-        extra = ""
-        if getattr(s, "object_position", None) is not None and s.op.upper().startswith(("OPEN", "MOVE")):
-            extra = "  object at (" + ", ".join(f"{v:+.3f}" for v in s.object_position) + ")"
+        op = s.op if style.verbose else _op_short(s.op)
+        line = f"  {mark} {op:<{wide}} {s.sim_time:6.2f} s"
+        if style.verbose and getattr(s, "object_position", None) is not None \
+                and s.op.upper().startswith(("OPEN", "MOVE")):
+            line += f"  {label('object_at', lang)} (" + ", ".join(f"{v:+.3f}" for v in s.object_position) + ")"
         if getattr(s, "force", None) is not None:
-            extra += f"  force {s.force:.1f} N"
-        lines.append(f"  {mark} {s.op:<44} {s.sim_time:6.2f} s{extra}")
-    lines.append(turn.message)
-    lines.extend("  " + ln for ln in turn.lines)
+            line += f"  {label('force', lang)} {s.force:.1f} N"
+        if not s.ok and s.error:
+            line += f": {step_error(s.error, lang)}"
+        out.append(line)
+    return fit(out, style.width)
+
+
+def task_line(turn, lang: str) -> str:
+    from fbcli.messages import OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES
+    task = turn.task
+    args = task.get("args", {})
+    if lang == "es":
+        names = {"object": OBJECTS_ES, "place": PLACES_ES, "region": REGIONS_ES}
+        words = " ".join(f"{label(k, lang)}={names.get(k, {}).get(v, v).split(' ', 1)[-1]}"
+                         for k, v in args.items() if v)
+        return f"{label('task', lang)}: {TASKS_ES.get(task['name'], task['name'])}  {words}".rstrip()
+    words = " ".join(f"{k}={v}" for k, v in args.items() if v)
+    return f"{label('task', lang)}: {task['name']}  {words}".rstrip()
+
+
+# ---------------------------------------------------------------- the turn
+def next_hint(turn, lang: str) -> str | None:
+    """What the operator can do next, when the turn's own message does not say it."""
+    kind = getattr(turn.intent, "kind", None)
+    if not turn.ok:
+        return None
+    if kind == "correction" and turn.changes:
+        return say("next_correction", lang)
+    if kind == "approval" and turn.changes:
+        return say("next_done", lang)
+    return None
+
+
+def render_turn(turn, style: Style = Style(), scene=None) -> list[str]:
+    """The lines a person sees for one turn; `scene` (a table_map.SceneView) adds the map."""
+    lang = "es" if turn.lang == "es" else "en"
+    width = style.width
+    out: list[str] = []
+    if not turn.ok:
+        out += step_lines(turn.steps, style, lang)
+        out += fit([f"{style.bad} {turn.message}"], width)
+        if turn.suggestion and turn.suggestion not in turn.message:
+            out += fit([f"  {label('did_you_mean', lang)}: {turn.suggestion}?"], width)
+        return out
     changes = list(turn.changes)
+    events = {c.event for c in changes}
+    listing = bool(turn.lines) or events == {"show"}          # help, show …: the heading first
+    if turn.program_text and turn.task:
+        out.append(task_line(turn, lang))
+        if style.verbose:
+            out.append(label("program", lang) + ":")
+            out.extend("  " + ln for ln in turn.program_text.splitlines())
+    out += step_lines(turn.steps, style, lang)
+    if listing:
+        out += fit([turn.message], width)
+        out += fit(turn.lines, width)
+    out += _changes(turn, changes, style, scene, lang)
+    if not listing:
+        out += fit([turn.message], width)
+        hint = next_hint(turn, lang)
+        if hint:
+            out += fit([hint], width)
+    return out
+
+
+def _changes(turn, changes, style: Style, scene, lang: str) -> list[str]:
     if not changes:
-        return lines
-    compact = len(changes) > 1
-    sampled = changes if compact else []
-    adapted = [] if compact else changes
-    for c in changes:
-        lines.append("  " + param_line(c, style))
+        return []
+    width, out = style.width, []
+    events = {c.event for c in changes}
+    sampled = events == {"sampled"}
+    if sampled and not style.verbose:
+        out += fit([values_line(changes)], width)
+    else:
+        out += fit([param_line(c, style, lang) for c in changes], width)
+    if style.plots == "none":
+        return out
+    show_all = style.plots == "all" or events == {"show"}
+    if show_all and len(changes) > 1:
+        block_w = max(PLOT_MARGIN + PLOT_DATA_MIN, min(60, (width - GAP) // 2))
+        blocks = [plot_block(c, style, block_w, 6, lang) for c in changes]
+        out += _grid(blocks, style, block_w)
+        if scene is not None:
+            out += map_and_plot(scene, None, style, lang, 6)
+        return out
     if sampled:
-        w = max(20, (style.width - 2 - 18) // 2 - 2)
-        blocks = []
-        for c in sampled:
-            head = c.name if c.before is None or c.event in ("sampled", "show") else \
-                f"{c.name} ({EVENT_WORD[c.event][1 if es else 0]})"
-            blocks.append([head] + _plot_change(c, style, w, 6))
-        lines.extend(_side_by_side(blocks, w + 10))
-    for c in adapted:
-        w = min(60, style.width - 12)
-        legend = (f"{c.name}: " + ("antes · después" if es else "before · after")) if not style.ascii else \
-            (f"{c.name}: " + ("antes . despues *" if es else "before . after *"))
-        lines.append(legend if c.before is not None else c.name)
-        lines.extend(_plot_change(c, style, w, 12))
-    return lines
+        name = main_param(turn)
+        main = next((c for c in changes if c.name == name), None)
+        if scene is not None and (turn.task or {}).get("args", {}).get("place"):
+            out += map_and_plot(scene, main, style, lang, 6)
+        elif main is not None:
+            out += plot_block(main, style, min(width, 70), 6, lang)
+        return out
+    if len(changes) == 1:
+        c = changes[0]
+        if scene is not None and c.name.startswith("place.") and c.event in ("position", "undo", "reset"):
+            out += map_and_plot(scene, c, style, lang, 8)
+        else:
+            out += plot_block(c, style, min(width, 70), 8, lang)
+    return out
+
+
+def with_width(style: Style, width: int) -> Style:
+    return replace(style, width=width)

@@ -28,3 +28,79 @@ def test_quit_ends_the_script(run_fbcli):
     r = run_fbcli("--seed", "1", input="help\nquit\nput the cube in the middle of the table\n")
     assert r.returncode == 0
     assert "Bye." in r.stdout and "Task: store" not in r.stdout
+
+
+CMD = "put the cube in the middle of the table"
+
+
+def test_one_shot_lines_print_what_the_same_piped_script_prints(run_fbcli, tmp_path):
+    def db(name):
+        return {"FBCLI_DB": str(tmp_path / f"{name}.sqlite3")}
+    piped = run_fbcli("--seed", "2", input=f"{CMD}\na little more to the left\n", env=db("a"))
+    once = run_fbcli("--seed", "2", "-c", CMD, "-c", "a little more to the left", input="", env=db("b"))
+    assert once.returncode == 0, once.stderr
+    assert once.stdout == piped.stdout
+    do = run_fbcli("--seed", "2", "do", CMD, "a little more to the left", input="", env=db("c"))
+    assert do.stdout == piped.stdout
+
+
+def test_every_line_fits_the_width_and_wraps_between_words(run_fbcli):
+    r = run_fbcli("--seed", "1", input=f"help\n{CMD}\nmuch more to the left\nshow parameters\n",
+                  env={"COLUMNS": "60"})
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    assert max(len(x) for x in lines) <= 60
+    assert not any(x.rstrip().endswith(("pl", "dispersi")) for x in lines)     # no word cut in two
+    words = set(r.stdout.split())
+    assert "pliers" in words and "dispersion" in words
+
+
+def test_the_compact_screen_has_a_map_one_plot_and_what_to_do_next_last(run_fbcli):
+    r = run_fbcli("--seed", "1", input=f"{CMD}\nmore slowly\n")
+    first, second = r.stdout.split("\n› ")[0], r.stdout.split("\n› ")[1]
+    assert "Top view" in first and "┌" in first and "C held" in first    # the map, the cube in the gripper
+    assert first.count("0.00 └") == 1                                      # one plot, not five
+    assert first.strip().splitlines()[-1].endswith("correct me, or say OK.")
+    assert "Program:" not in first and first.count("✓") == 1             # steps folded to one line
+    assert second.strip().splitlines()[-1].startswith("Say OK to keep this")
+    assert "speed (accuracy): before" in second and "△" in second         # the old value is marked
+
+
+def test_plots_all_none_and_verbose(run_fbcli):
+    every = run_fbcli("--seed", "1", "--plots", "all", "--verbose", input=f"{CMD}\n")
+    assert every.stdout.count("0.00 └") == 5 and "Program:" in every.stdout and "object at" in every.stdout
+    none = run_fbcli("--seed", "1", "--plots", "none", input=f"{CMD}\n")
+    assert "0.00 └" not in none.stdout and "Top view" not in none.stdout and "Holding" in none.stdout
+
+
+def test_question_mark_is_help_and_clear_explains_itself(run_fbcli):
+    r = run_fbcli("--seed", "1", input="?\nclear\n")
+    assert "Commands:" in r.stdout and "Did you mean" not in r.stdout
+    assert "clears the screen only at the interactive prompt" in r.stdout
+
+
+def test_spanish_screen_labels_are_spanish(run_fbcli):
+    r = run_fbcli("--seed", "1", input="coloca el cubo en el centro de la mesa\nmás despacio\n")
+    out = r.stdout
+    assert "Tarea: guardar" in out and "pasos" in out and "Vista desde arriba" in out
+    assert "(antes" in out and "centro" in out and "dispersión" in out
+    for english in ("Task:", "(was", "centre ", "dispersion ", "before", "Top view"):
+        assert english not in out
+
+
+def test_option_mistakes_are_refused_with_the_right_usage(run_fbcli):
+    r = run_fbcli("--rate", "5", input="")
+    assert r.returncode == 2 and "--rate only applies with --realtime" in r.stderr
+    r = run_fbcli("export", input="")
+    assert r.returncode == 2 and "usage: fbcli export" in r.stderr and "--user" in r.stderr
+    r = run_fbcli("listen", input="")
+    assert r.returncode == 2 and "usage: fbcli listen" in r.stderr
+    r = run_fbcli("--help", input="")
+    assert "examples:" in r.stdout and "-c TEXT" in r.stdout
+    r = run_fbcli("export", "--help", input="")
+    assert "task database file" in r.stdout
+
+
+def test_gui_without_a_display_fails_before_the_first_line(run_fbcli):
+    r = run_fbcli("--gui", input=f"{CMD}\n", env={"DISPLAY": ""})
+    assert r.returncode == 2 and "display" in r.stderr and r.stdout == ""

@@ -255,8 +255,10 @@ def test_interactive_prompt_stops_the_arm_while_it_moves(make):
     text = "\n".join(shown)
     assert "› stop\nStopped" in text
     assert "stopped by the operator" in text
-    assert "› quit\nBye." in text
-    assert text.index("› stop") < text.index(f"› {COMMAND}")      # the stop is shown at once
+    # in the order typed: the command's answer, the stop typed while it moved (named, as the
+    # prompt showed it long before), then quit — never echoed twice, never out of order
+    assert f"› {COMMAND}" not in text and text.rstrip().endswith("Bye.")
+    assert text.index("stopped by the operator") < text.index("› stop") < text.index("Bye.")
     assert s.run.phase == "done" and s.db.history("ana") == []
     assert robot.control.halted_at is not None and robot.control.halted_at < 1.0
     assert "WAIT" not in text

@@ -50,3 +50,39 @@ def test_the_same_seed_gives_the_same_transcript(run_fbcli, tmp_path):
     first = run_script(run_fbcli, script, env={"FBCLI_DB": str(tmp_path / "a.sqlite3")})
     second = run_script(run_fbcli, script, env={"FBCLI_DB": str(tmp_path / "b.sqlite3")})
     assert first == second
+
+
+def test_no_snapshot_line_is_wider_than_80_columns():
+    """The snapshots are piped at COLUMNS=80 (conftest): every line must fit."""
+    for out in sorted(HERE.glob("*.out")):
+        for n, line in enumerate(out.read_text(encoding="utf-8").splitlines(), 1):
+            assert len(line) <= 80, f"{out.name}:{n} is {len(line)} columns: {line!r}"
+
+
+def _blocks(text: str) -> list[list[str]]:
+    """The answers of a transcript: (echo line, the lines after it)."""
+    blocks, cur = [], None
+    for line in text.splitlines():
+        if line.startswith(("› ", "> ")):
+            cur = [line]
+            blocks.append(cur)
+        elif cur is not None and line.strip():
+            cur.append(line)
+    return blocks
+
+
+NEXT_WORDS = ("correct me", "say OK", "Say OK", "corrígeme", "di vale", "Di vale", "new command",
+              "orden nueva", "repeat", "repite")
+
+
+def test_the_last_line_after_a_command_or_a_correction_says_what_to_do_next():
+    checked = 0
+    for out in sorted(HERE.glob("*.out")):
+        for block in _blocks(out.read_text(encoding="utf-8")):
+            body = " ".join(block[1:])
+            moved = ("Holding" in body or "Sostengo" in body or "Moved " in body or "He movido" in body)
+            if not moved or "✗" in body:
+                continue
+            checked += 1
+            assert any(w in block[-1] for w in NEXT_WORDS), f"{out.name}: {block[0]!r} ends {block[-1]!r}"
+    assert checked >= 10

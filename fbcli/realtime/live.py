@@ -165,7 +165,9 @@ class Live:
         if run is not None:
             run.phase = "done"
         lang = s.lang_pref if s.lang_pref in ("en", "es") else (intent.lang or "en")
-        return Turn(input=text, ok=True, message=say("stopped", lang), lang=lang, intent=intent,
+        kept = [o.line.text for o in self.outcomes if o.turn.ok and o.turn.changes]   # saved in flight
+        msg = say("stopped_kept", lang, what="; ".join(kept)) if kept else say("stopped", lang)
+        return Turn(input=text, ok=True, message=msg, lang=lang, intent=intent,
                     task=run.task_json() if run is not None else None)
 
     def error_turn(self, line: Line) -> Turn:

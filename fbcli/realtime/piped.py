@@ -3,13 +3,13 @@ the last untimed line started; output is one answer per input line, in input ord
 from __future__ import annotations
 
 import json
-import os
 from collections import deque
 from typing import IO
 
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line, groups, script
-from fbcli.render import Style, render_turn
+from fbcli.modes.common import turn_lines, write_lines
+from fbcli.render import Style, echo
 
 EPS = 1e-9
 
@@ -27,7 +27,7 @@ def run(session, robot, stdin: IO[str], stdout: IO[str], *, json_mode: bool = Fa
         return out
 
     live = Live(session, robot, due, observe=observe)
-    style = Style(width=int(os.environ.get("COLUMNS", "80") or 80), ascii=ascii)
+    style = Style.from_env(stdout, ascii=True if ascii else None)
     try:
         for head, timed in groups(script(stdin)):
             pending.extend(timed)
@@ -38,7 +38,7 @@ def run(session, robot, stdin: IO[str], stdout: IO[str], *, json_mode: bool = Fa
                 live.drain(pending)
             pending.clear()
             for o in live.take():
-                _emit(o, stdout, json_mode, style)
+                _emit(o, stdout, json_mode, style, session)
                 if o.turn.quit:
                     return 0
                 if strict and not o.turn.ok:
@@ -48,21 +48,18 @@ def run(session, robot, stdin: IO[str], stdout: IO[str], *, json_mode: bool = Fa
     return 0
 
 
-def _emit(o: Outcome, stdout: IO[str], json_mode: bool, style: Style) -> None:
+def _emit(o: Outcome, stdout: IO[str], json_mode: bool, style: Style, session=None) -> None:
     if json_mode:
         d = o.turn.to_json()
         if o.line.at is not None and o.timing is not None:
             d["realtime"] = o.timing.to_json()
         stdout.write(json.dumps(d, ensure_ascii=False) + "\n")
     else:
-        marker = ">" if style.ascii else "›"
         said = f"@{o.line.at:g} {o.line.text}" if o.line.at is not None else o.line.text
-        stdout.write(f"{marker} {said}\n")
-        for out in render_turn(o.turn, style):
-            stdout.write(out + "\n")
+        lines = [*echo(said, style), *turn_lines(session, o.turn, style)]
         if o.line.at is not None and o.timing is not None:
-            stdout.write(timing_text(o.timing, style) + "\n")
-        stdout.write("\n")
+            lines.append(timing_text(o.timing, style))
+        write_lines(stdout, [*lines, ""], style)
     stdout.flush()
 
 

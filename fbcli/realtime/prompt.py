@@ -1,5 +1,7 @@
 """Interactive `--realtime`: the simulation runs against the wall clock in a worker thread
-while prompt-toolkit's asyncio prompt stays live; the step in progress is shown above it.
+while prompt-toolkit's asyncio prompt stays live; the step in progress is shown in the
+toolbar under it (never over the output), and the answers print in the order the lines
+were typed, once the motion they arrived in is over.
 
 Everything that touches the session or the robot runs in the worker (the thread that steps
 the simulation): the prompt only queues what is typed. A line typed while the arm moves is
@@ -17,21 +19,23 @@ from typing import Callable
 
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line
-from fbcli.render import Style, render_turn
+from fbcli.render import Style
 
 BANNER = ("fbcli --realtime — the arm moves while you talk: 'more slowly', 'stop', "
           "'a little more to the left' act at once. quit (Ctrl-D) to leave, Ctrl-C stops the arm.")
 
 
-def status_text(robot) -> str:
-    """The step in progress and its progress along the current segment, or '' when idle."""
+def status_text(robot, heard: str | None = None) -> str:
+    """The step in progress and its progress along the current segment, or '' when idle;
+    `heard`: the last line taken while the arm moves."""
     ctl = robot.control
     op = ctl.op
     if op is None:
         return ""
     n = 20
     done = int(round(max(0.0, min(1.0, ctl.progress)) * n))
-    return f"▶ {op}  [{'#' * done}{'.' * (n - done)}] {ctl.progress:4.0%}  t={robot.sim_time:7.2f} s"
+    text = f"▶ {op}  [{'#' * done}{'.' * (n - done)}] {ctl.progress:4.0%}  t={robot.sim_time:7.2f} s"
+    return text + (f"  · heard: {heard}" if heard else "")
 
 
 class Worker:
@@ -43,8 +47,9 @@ class Worker:
         self.session, self.robot, self.write, self.style = session, robot, write, style
         self.observe = observe            # called after every simulated step (benchmarks)
         self.inbox: queue.SimpleQueue[Line | None] = queue.SimpleQueue()
+        self._head = -1
         self._n = 0
-        self._shown: set[int] = set()
+        self.heard: str | None = None      # the last line applied while the arm moved (the toolbar)
 
     def say(self, text: str) -> None:
         """Queue a typed line (called from the prompt's thread)."""
@@ -68,21 +73,21 @@ class Worker:
 
     def run(self) -> None:
         live = Live(self.session, self.robot, self._typed, observe=self.observe)
-        live.notify = self._show
+        live.notify = self._heard
         try:
             while True:
                 line = self.inbox.get()
                 if line is None:
                     break
                 live.restart()
+                self._head = line.index
                 live.handle(line)
                 live.drain(deque())
                 quit_ = False
-                for o in live.take():
-                    if o.line.index not in self._shown:
-                        self._show(o)
+                for o in live.take():             # in the order typed
+                    self._show(o)
                     quit_ = quit_ or o.turn.quit
-                self._shown.clear()
+                self.heard = None
                 if quit_:
                     break
         except Exception as exc:  # noqa: BLE001 - never a traceback at the prompt
@@ -90,10 +95,14 @@ class Worker:
         finally:
             live.close()
 
+    def _heard(self, o: Outcome) -> None:
+        self.heard = o.line.text
+
     def _show(self, o: Outcome) -> None:
-        self._shown.add(o.line.index)
-        lines = [f"› {o.line.text}"] + list(render_turn(o.turn, self.style))
-        self.write("\n".join(lines))
+        """One answer; a line typed while the arm moved is named first (the prompt showed it earlier)."""
+        from fbcli.modes.common import turn_lines
+        head = [f"{self.style.prompt_marker} {o.line.text}"] if o.line.index != self._head else []
+        self.write("\n".join(head + turn_lines(self.session, o.turn, self.style) + [""]))
 
 
 class PromptThread(threading.Thread):
@@ -141,17 +150,16 @@ class PromptThread(threading.Thread):
 
         self._loop, self._done = asyncio.get_running_loop(), asyncio.Event()
         with create_app_session(input=self.input, output=self.output):
-            self._ps = PromptSession(completer=GrammarCompleter(self.parser), refresh_interval=0.1)
+            def toolbar() -> str:
+                return " " + (status_text(self.robot, self.worker.heard) or "idle — say a command")[:200] + " "
+
+            self._ps = PromptSession(completer=GrammarCompleter(self.parser), refresh_interval=0.1,
+                                     bottom_toolbar=toolbar)
             with patch_stdout(raw=True):
                 self.ready.set()
-
-                def message() -> str:
-                    s = status_text(self.robot)
-                    return (s + "\n" if s else "") + "fbcli> "
-
                 while not self._done.is_set():
                     try:
-                        text = await self._ps.prompt_async(message)
+                        text = await self._ps.prompt_async("fbcli> ")
                     except KeyboardInterrupt:
                         if self.robot.control.in_flight:
                             self.worker.say("stop")
@@ -170,9 +178,9 @@ def run(session, robot, opts: dict, *, input=None, output=None, write=None) -> i
         # the prompt writes to its own copy of the terminal, so it stays visible meanwhile
         out = os.fdopen(os.dup(sys.stdout.fileno()), "w", encoding=sys.stdout.encoding or "utf-8")
         output = create_output(stdout=out)
-    width = int(os.environ.get("COLUMNS", "0") or 0) or 80
     worker = Worker(session, robot, write or (lambda text: print(text, flush=True)),
-                    Style(width=width, ascii=opts.get("ascii", False)))
+                    Style.from_env(sys.stdout, ascii=True if opts.get("ascii") else None,
+                                   plots=opts.get("plots"), verbose=opts.get("verbose", False)))
     ui = PromptThread(worker, robot, session.parser, input, output)
     ui.start()
     ui.ready.wait()

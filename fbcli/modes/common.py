@@ -1,0 +1,76 @@
+"""What every front end shares: reading lines, echoing them, handling them safely, writing output."""
+from __future__ import annotations
+
+import os
+import traceback
+from typing import IO, Iterable, Iterator
+
+from fbcli.render import Style, echo, render_turn, to_ascii
+from fbcli.turn import Turn
+
+# Words a newcomer types that are not in the grammar but have one obvious meaning here.
+ALIASES = {"?": "help", "h": "help", "exit()": "quit", "quit()": "quit"}
+CLEAR_WORDS = ("clear", "cls", "limpia", "borra la pantalla")
+
+
+def script_lines(stream: IO[str]) -> Iterator[str]:
+    """The utterances of a script: stripped, blank lines and `#` comments skipped."""
+    for raw in iter(stream.readline, ""):
+        line = raw.strip()
+        if line and not line.startswith("#"):
+            yield line
+
+
+def given_lines(lines: Iterable[str]) -> Iterator[str]:
+    """One-shot lines (`-c TEXT`), stripped, blank ones skipped."""
+    for raw in lines:
+        line = raw.strip()
+        if line:
+            yield line
+
+
+def alias(text: str) -> str:
+    """`?` is help, and so on (ALIASES); anything else as typed."""
+    return ALIASES.get(text.strip().lower(), text)
+
+
+def is_clear(text: str) -> bool:
+    return text.strip().lower() in CLEAR_WORDS
+
+
+def safe_handle(session, line: str) -> Turn:
+    """session.handle, with a last net: an internal failure becomes an error turn, not a traceback."""
+    try:
+        return session.handle(alias(line))
+    except Exception as exc:  # noqa: BLE001 - the front end's duty is to never show a traceback
+        if os.environ.get("FBCLI_DEBUG"):
+            traceback.print_exc()
+        msg = f"internal error: {type(exc).__name__}: {exc}"
+        return Turn(input=line, ok=False, message=msg, error=msg)
+
+
+def scene_of(session, style: Style):
+    """The table map's view of the session now, when plots are on (else None)."""
+    if style.plots == "none":
+        return None
+    from fbcli.table_map import scene_view
+    return scene_view(session)
+
+
+def turn_lines(session, turn: Turn, style: Style) -> list[str]:
+    """The rendering of one turn of `session` (with the map of its table)."""
+    return render_turn(turn, style, scene=scene_of(session, style) if turn.ok else None)
+
+
+def write_lines(stream: IO[str], lines: Iterable[str], style: Style) -> None:
+    """The one output point of the text front ends: plain ASCII where the output needs it."""
+    for out in lines:
+        stream.write((to_ascii(out) if style.ascii else out) + "\n")
+    stream.flush()
+
+
+def answer(session, line: str, style: Style, stream: IO[str]) -> Turn:
+    """Echo `line`, handle it, print its turn and a blank line; the turn."""
+    turn = safe_handle(session, line)
+    write_lines(stream, [*echo(line, style), *turn_lines(session, turn, style), ""], style)
+    return turn

@@ -1,0 +1,71 @@
+"""Ctrl-C while a line is being handled: the first stops the arm within one control period
+(as `stop` does) and the REPL goes on; a second within a second quits."""
+from __future__ import annotations
+
+import signal
+import threading
+import time
+from typing import Callable
+
+DOUBLE_PRESS_S = 1.0
+
+
+class Interrupts:
+    """A context manager around one `handle`: SIGINT halts `robot()`'s motion instead of
+    raising, until it comes twice within DOUBLE_PRESS_S seconds (then KeyboardInterrupt).
+
+    `robot()` gives the robot, or None while it is not built yet. A Ctrl-C between two
+    instructions is honoured at the next simulated step (the control hook below).
+    """
+
+    def __init__(self, robot: Callable[[], object], clock: Callable[[], float] = time.monotonic,
+                 on_first: Callable[[], None] | None = None):
+        self._robot, self._clock, self._on_first = robot, clock, on_first
+        self.requested = False
+        self._last: float | None = None
+        self._previous = None
+        self._hooked = None
+
+    def __enter__(self) -> "Interrupts":
+        self.requested, self._last = False, None
+        if threading.current_thread() is threading.main_thread():
+            self._previous = signal.signal(signal.SIGINT, self._on_sigint)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._previous is not None:
+            signal.signal(signal.SIGINT, self._previous)
+            self._previous = None
+        self._unhook()
+
+    def _on_sigint(self, signum, frame) -> None:
+        now = self._clock()
+        if self._last is not None and now - self._last <= DOUBLE_PRESS_S:
+            raise KeyboardInterrupt
+        self._last = now
+        self.requested = True
+        self.halt()
+        if self._on_first is not None:
+            self._on_first()
+
+    def halt(self) -> None:
+        """Halt the motion in progress, and any instruction that starts before this line ends."""
+        robot = self._robot()
+        if robot is None:
+            return
+        robot.halt()
+        ctl = robot.control
+        if self._hooked is None:
+            previous = ctl.on_step
+
+            def hook() -> None:
+                if previous is not None:
+                    previous()
+                if self.requested:
+                    robot.halt()
+            ctl.on_step, self._hooked = hook, (ctl, previous)
+
+    def _unhook(self) -> None:
+        if self._hooked is not None:
+            ctl, previous = self._hooked
+            ctl.on_step, self._hooked = previous, None

@@ -1,0 +1,222 @@
+"""The interactive front end: prompt-toolkit with history, grammar completion and a toolbar.
+
+Ctrl-C at the prompt clears the line; Ctrl-C while a command runs stops the arm (a second one
+within a second quits); Ctrl-D says goodbye as `quit` does (and lets go of what is held).
+"""
+from __future__ import annotations
+
+import os
+import threading
+from dataclasses import replace
+from pathlib import Path
+
+from prompt_toolkit import PromptSession
+from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
+from prompt_toolkit.completion import Completer, Completion
+from prompt_toolkit.history import FileHistory, History, InMemoryHistory
+
+BANNER = ("fbcli — talk to the PA-10. Try: put the cube in the middle of the table · "
+          "a little more to the left · OK · help (or ?) · quit (Ctrl-D). Ctrl-C stops the arm.")
+PROMPT = "fbcli> "
+
+
+class Deferred:
+    """A value built in a background thread while the prompt is already up."""
+
+    def __init__(self, factory):
+        self._value = self._error = None
+        self._thread = threading.Thread(target=self._build, args=(factory,), daemon=True)
+        self._thread.start()
+
+    def _build(self, factory) -> None:
+        try:
+            self._value = factory()
+        except BaseException as e:  # handed to the caller of get()
+            self._error = e
+
+    @property
+    def ready(self) -> bool:
+        return not self._thread.is_alive()
+
+    def get(self):
+        self._thread.join()
+        if self._error is not None:
+            raise self._error
+        return self._value
+
+
+class GrammarCompleter(Completer):
+    """Completes the word being typed with what the grammar accepts after the words before it.
+
+    `parser` is a Parser, or a callable giving one (None while it is still being built).
+    """
+
+    def __init__(self, parser):
+        self._parser = parser
+
+    @property
+    def parser(self):
+        return self._parser() if callable(self._parser) else self._parser
+
+    def get_completions(self, document, complete_event):
+        text = document.text_before_cursor
+        cut = max(text.rfind(" "), -1) + 1
+        prefix, partial = text[:cut], text[cut:].lower()
+        parser = self.parser
+        if parser is None:
+            return
+        try:
+            words = parser.expected_next(prefix)
+        except Exception:  # completion must never break typing
+            return
+        for w in sorted(set(words)):
+            if w.lower().startswith(partial) and w.lower() != partial:
+                yield Completion(w, start_position=-len(partial))
+
+
+class UnderstoodHistory(History):
+    """A history that keeps only the lines that were understood: a typo is never suggested
+    again. The prompt appends every line; `keep()` or `drop()` then decides."""
+
+    def __init__(self, inner: History):
+        super().__init__()
+        self.inner = inner
+        self._pending: str | None = None
+
+    def load_history_strings(self):
+        yield from self.inner.load_history_strings()
+
+    def store_string(self, string: str) -> None:
+        self._pending = string
+
+    def keep(self) -> None:
+        if self._pending is not None:
+            self.inner.store_string(self._pending)
+        self._pending = None
+
+    def drop(self) -> None:
+        """The last line was not understood: out of the history (and so of the suggestions)."""
+        if self._pending is not None and self._loaded_strings and self._loaded_strings[0] == self._pending:
+            self._loaded_strings.pop(0)
+        self._pending = None
+
+
+def history_file() -> Path | None:
+    from platformdirs import user_data_dir
+    try:
+        d = Path(user_data_dir("fbcli"))
+        d.mkdir(parents=True, exist_ok=True)
+        return d / "history"
+    except OSError:
+        return None
+
+
+def toolbar_text(session) -> str:
+    """Who, which task, which model family, and the last value in use, each labelled."""
+    if session is None:
+        return " starting the simulation… (you can type already) "
+    run = session.run
+    task = run.task if run else "—"
+    model = session.family or (next(iter(run.models.values())).kind if run and run.models else "library")
+    last = "—"
+    if run and run.values:
+        name = next(iter(run.values))
+        last = f"{name} {run.values[name]:.3f}"
+    es = session.lang_pref == "es"
+    words = ("usuario", "tarea", "modelo", "valor") if es else ("user", "task", "model", "value")
+    return " " + " · ".join(f"{w}: {v}" for w, v in zip(words, (session.user, task, model, last))) + " "
+
+
+def make_prompt(get_session, *, input=None, output=None, history=None) -> PromptSession:
+    """The prompt; `get_session()` gives the Session, or None while it is still being built."""
+    from prompt_toolkit.styles import Style as PTStyle
+    if history is None:
+        path = history_file()
+        history = UnderstoodHistory(FileHistory(str(path)) if path else InMemoryHistory())
+
+    def parser():
+        s = get_session()
+        return s.parser if s is not None else None
+
+    # with NO_COLOR the grey of a suggestion is gone: underline tells it from what was typed
+    style = PTStyle.from_dict({"auto-suggestion": "underline"}) if os.environ.get("NO_COLOR") else None
+    return PromptSession(history=history, completer=GrammarCompleter(parser),
+                         auto_suggest=AutoSuggestFromHistory(), bottom_toolbar=lambda: toolbar_text(get_session()),
+                         complete_while_typing=True, input=input, output=output, style=style,
+                         refresh_interval=0.5)
+
+
+def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
+    """The read-eval-print loop. `session` is a Session or a Deferred one (built in the
+    background: the prompt appears at once)."""
+    from rich.console import Console
+
+    from fbcli.errors import FbcliError
+    from fbcli.messages import say
+    from fbcli.modes.common import is_clear, safe_handle, turn_lines
+    from fbcli.modes.interrupt import Interrupts
+    from fbcli.render import Style, can_encode
+    console = console or Console(highlight=False, markup=False, no_color=bool(os.environ.get("NO_COLOR")))
+    deferred = session if isinstance(session, Deferred) else None
+
+    def current():
+        if deferred is None:
+            return session
+        return deferred.get() if deferred.ready else None
+
+    def robot():
+        s = current()
+        return getattr(s, "_robot", None) if s is not None else None
+
+    prompt = make_prompt(current, input=input, output=output)
+    history = prompt.history if isinstance(prompt.history, UnderstoodHistory) else None
+    ascii_ = opts.get("ascii", False) or not can_encode(console.file)
+    lang = opts.get("lang") if opts.get("lang") in ("en", "es") else "en"
+
+    def show(lines, failed: bool = False) -> None:
+        for line in lines:
+            console.print(line, style="red" if failed and line.startswith(("✗", "x ")) else None,
+                          soft_wrap=True)
+
+    def style() -> Style:          # the width is read at every turn: the terminal may be resized
+        return Style(width=max(30, console.width), ascii=ascii_, plots=opts.get("plots") or "changed",
+                     verbose=bool(opts.get("verbose")))
+
+    interrupts = Interrupts(robot, on_first=lambda: console.print(say("interrupt_again", lang)))
+    console.print(BANNER)
+    while True:
+        try:
+            text = prompt.prompt(PROMPT)
+        except KeyboardInterrupt:
+            continue
+        except EOFError:
+            text = None
+        except FbcliError as e:           # the deferred session could not start (bad database ...)
+            console.print(f"fbcli: {e.message(lang)}")
+            return 2
+        if text is not None and not text.strip():
+            continue
+        if text is not None and is_clear(text):
+            console.clear()
+            continue
+        try:
+            s = deferred.get() if deferred is not None else session
+        except FbcliError as e:
+            console.print(f"fbcli: {e.message(lang)}")
+            return 2
+        line = text.strip() if text is not None else ("salir" if lang == "es" else "quit")   # Ctrl-D
+        try:
+            with interrupts:
+                turn = safe_handle(s, line)
+        except KeyboardInterrupt:         # Ctrl-C twice within a second: leave
+            console.print(say("bye", lang))
+            return 130
+        lang = turn.lang if turn.lang in ("en", "es") else lang
+        if history is not None:
+            history.keep() if turn.ok else history.drop()
+        if interrupts.requested and not turn.ok:
+            turn = replace(turn, message=say("interrupted", lang))
+        show(turn_lines(s, turn, style()), failed=not turn.ok)
+        if turn.quit or text is None:
+            break
+    return 0
