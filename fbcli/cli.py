@@ -33,7 +33,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="fbcli", description=DESCRIPTION)
     p.add_argument("--version", action="version", version=f"fbcli {__version__}")
     _session_options(p)
-    sub = p.add_subparsers(dest="command", metavar="{parse,export,import,listen}")
+    sub = p.add_subparsers(dest="command", metavar="{parse,export,import,listen,report}")
 
     sp = sub.add_parser("parse", help="parse utterances only (no robot, no database)")
     sp.add_argument("--json", action="store_true", dest="json", help="Intent JSON, one object per line")
@@ -47,6 +47,16 @@ def build_parser() -> argparse.ArgumentParser:
     ip = sub.add_parser("import", help="read back a file written by export")
     ip.add_argument("file")
     ip.add_argument("--db", default=argparse.SUPPRESS)
+
+    rp = sub.add_parser("report", help="learning curves: corrections and dispersion per execution, per user and task")
+    rp.add_argument("--user", action="append", dest="users", metavar="U",
+                    help="only this user (repeat for several, side by side; default: everyone)")
+    rp.add_argument("--task", default=None, metavar="T", help="only this task (store, pick, give, press, home)")
+    rp.add_argument("--since", default=None, metavar="DATE", help="only events from DATE (YYYY-MM-DD[ HH:MM])")
+    rp.add_argument("--json", action="store_true", dest="json", help="one JSON document (docs/interfaces.md)")
+    rp.add_argument("--html", default=None, metavar="FILE", help="write a self-contained HTML report to FILE")
+    rp.add_argument("--db", default=argparse.SUPPRESS)
+    rp.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS)
 
     lp = sub.add_parser("listen", help="recognise and parse speech from WAV files (extra 'voice')")
     lp.add_argument("--wav", nargs="+", required=True, metavar="FILE")
@@ -69,6 +79,9 @@ def main(argv: list[str] | None = None) -> int:
         if args.command in ("export", "import"):
             from fbcli import transfer
             return transfer.run(args)
+        if args.command == "report":
+            from fbcli.report import command
+            return command.run(args)
         if args.command == "listen":
             from fbcli.voice import listen
             return listen.run(args)

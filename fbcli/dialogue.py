@@ -53,6 +53,7 @@ class Session:
         self.run: planning.TaskRun | None = None
         self.last_correction: Correction | None = None
         self.last_command: Command | None = None
+        self._db_session: int | None = None           # the task database's session row, made on first write
         self.db.user(user)
         self.user = self.db.user_name(user) or user        # as first typed, whatever the case now
 
@@ -62,6 +63,14 @@ class Session:
         if self._robot is None:
             self._robot = self._robot_factory()
         return self._robot
+
+    def _log_session(self) -> int:
+        """The id of this conversation's row in the database's sessions (who, which rules), made when
+        it first writes: every event it logs carries it, so a report can tell rules apart. Call it
+        outside a transaction, so a rollback cannot take back a row this session keeps using."""
+        if self._db_session is None:
+            self._db_session = self.db.start_session(self.user, {"rules": self.rules, "family": self.family})
+        return self._db_session
 
     def close(self) -> None:
         if self._robot is not None:
@@ -275,6 +284,7 @@ class Session:
         """
         from fbcli.params import model_from_dict
         run = self.run
+        session = self._log_session()
         with self.db.transaction():
             stored = self.db.learned(self.user, run.task, run.args_key, name)
             before = model_from_dict(stored) if stored is not None else run.models[name]
@@ -282,7 +292,7 @@ class Session:
             upd = provisional if (provisional is not None and same) else update(before)
             self.db.record(self.user, run.task, run.args_key, name, kind, text,
                            json.dumps(intent.to_json(), ensure_ascii=False) if intent is not None else None,
-                           value, upd.value, before.to_dict(), upd.model.to_dict())
+                           value, upd.value, before.to_dict(), upd.model.to_dict(), session=session)
         return upd
 
     # ------------------------------------------------------------------ approval
@@ -292,6 +302,7 @@ class Session:
         if run is None or run.phase != "window":
             return self._turn(text, lang, say("approved_nothing", lang), intent=intent)
         changes = []
+        self._log_session()                  # before the transaction: a rollback must not take its row
         with self.db.transaction():          # one feedback: one undo takes it all back
             for name in list(run.values):
                 spec, model, value = run.specs[name], run.models[name], run.values[name]
@@ -347,6 +358,7 @@ class Session:
         steps = self._close_window()
         self.db.user(name)
         self.user = name = self.db.user_name(name) or name      # "soy ana" is Ana, shown as first typed
+        self._db_session = None
         self.run, self.last_correction, self.last_command = None, None, None
         known = bool(self.db.parameters(name))
         return self._turn(text, lang, say("set_user" if known else "new_user", lang, user=name), intent=m,
@@ -358,6 +370,7 @@ class Session:
         self.family = family
         changes = []
         if self.run is not None:
+            self._log_session()
             with self.db.transaction():
                 changes = self._convert_all(text, m, family)
         msg = say("use_model", lang, family=family, family_es=FAMILY_ES[family], n=len(changes))
@@ -382,7 +395,7 @@ class Session:
         """Revert the user's last feedback on this task (all parameters it changed) from the log."""
         from fbcli.params import model_from_dict
         run = self.run
-        ev = self.db.undo(self.user, run.task, utterance=text)
+        ev = self.db.undo(self.user, run.task, utterance=text, session=self._log_session())
         if ev is None:
             return self._turn(text, lang, say("nothing_to_undo", lang), ok=False, intent=m)
         changes, steps = [], []
@@ -419,7 +432,7 @@ class Session:
 
     def _reset(self, text: str, m: Meta, lang: str) -> Turn:
         run = self.run
-        n = self.db.reset(self.user, run.task)
+        n = self.db.reset(self.user, run.task, session=self._log_session())
         changes = []
         for name in run.models:
             before = run.models[name]

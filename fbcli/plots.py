@@ -65,3 +65,56 @@ def plot(curves: list[Curve], *, value: float | None = None, value_before: float
         gap = max(1, width - len(left_label) - len(right_label))
         lines.append(" " * 9 + left_label + " " * gap + right_label)
     return lines
+
+
+SERIES_MARKS = ("●", "▲", "■", "◆", "✚", "○")
+SERIES_MARKS_ASCII = ("*", "^", "#", "@", "+", "o")
+
+
+def series_plot(series: list[tuple[str, list[float | None]]], *, width: int = 60, height: int = 8,
+                ascii: bool = False, integer: bool = False) -> list[str]:
+    """Lines of a plot of y against run number 1..n, one mark per series (None: no point), with
+    the same axes as `plot`; a legend line names each series' mark when there are several. More
+    runs than columns: each column shows the mean of its runs."""
+    sym = ASCII if ascii else UNICODE
+    marks = SERIES_MARKS_ASCII if ascii else SERIES_MARKS
+    n = max((len(ys) for _, ys in series), default=0)
+    width = max(width, 1)
+    if n > width:
+        series = [(label, _binned(ys, n, width)) for label, ys in series]
+        n_shown, n = n, width
+    else:
+        n_shown = n
+    values = [y for _, ys in series for y in ys if y is not None]
+    top = max(values, default=0.0) or 1.0
+    if integer:
+        top = float(max(1, int(top + 0.999)))
+    grid = [[" "] * width for _ in range(height)]
+    col = (lambda i: 0) if n <= 1 else (lambda i: int(round(i * (width - 1) / (n - 1))))
+    for k, (_, ys) in enumerate(series):
+        for i, y in enumerate(ys):
+            if y is not None:
+                grid[height - 1 - int(round(max(0.0, y) / top * (height - 1)))][col(i)] = marks[k % len(marks)]
+    fmt = "{:7d} " if integer else "{:7.2f} "
+    lines = []
+    for r, row in enumerate(grid):                  # the bottom row is y = 0, the top one y = top
+        label = (fmt.format(int(top) if integer else top) + sym["tick"] if r == 0 else
+                 fmt.format(0 if integer else 0.0) + sym["tick"] if r == height - 1 else f"{'':7} {sym['axis_v']}")
+        lines.append(label + "".join(row).rstrip())
+    lines.append(f"{'':7} {sym['corner']}" + sym["axis_h"] * width)
+    ticks = f"1{'':>{max(0, width - 1 - len(str(n_shown)))}}{n_shown}" if n_shown > 1 else "1"
+    lines.append(" " * 9 + ticks)
+    if len(series) > 1:
+        lines.append(" " * 9 + "  ".join(f"{marks[k % len(marks)]} {label}" for k, (label, _) in enumerate(series)))
+    return lines
+
+
+def _binned(ys: list[float | None], n: int, width: int) -> list[float | None]:
+    """`ys` (of n runs) as `width` column means (None where a column has no value)."""
+    sums, counts = [0.0] * width, [0] * width
+    for i, y in enumerate(ys):
+        if y is not None:
+            c = i * width // n
+            sums[c] += y
+            counts[c] += 1
+    return [s / c if c else None for s, c in zip(sums, counts)]

@@ -562,6 +562,39 @@ class TaskDB:
                                       f" WHERE {where} ORDER BY e.id DESC LIMIT ?", (*args, int(limit))).fetchall()
         return [Event._from_row(r) for r in rows]
 
+    def events(self, users: list[str] | None = None, task: str | None = None,
+               since: float | None = None, batch_rows: int = 2000) -> Iterator[Event]:
+        """Every event of `users` (all users if None; names in any case, unknown ones match nothing),
+        of `task` if given, at or after Unix time `since` if given, oldest first, streamed."""
+        where, args = ["1 = 1"], []
+        if users is not None:
+            ids = [i for i in (self._uid(u, create=False) for u in users) if i is not None]
+            where.append(f"e.user_id IN ({', '.join('?' * len(ids)) or 'NULL'})")
+            args += ids
+        if task is not None:
+            where.append("e.task = ?")
+            args.append(task)
+        if since is not None:
+            where.append("e.time >= ?")
+            args.append(float(since))
+        with self._guard():
+            cur = self._conn.execute(f"SELECT {_EVENT_COLS} FROM events e JOIN users u ON u.id = e.user_id"
+                                     f" WHERE {' AND '.join(where)} ORDER BY e.id", args)
+            while rows := cur.fetchmany(batch_rows):
+                yield from (Event._from_row(r) for r in rows)
+
+    def session_info(self, session_ids: list[int]) -> dict[int, dict[str, Any]]:
+        """The `info` JSON (model family, rules, ...) of the sessions with these ids, by id."""
+        out: dict[int, dict[str, Any]] = {}
+        ids = sorted(set(session_ids))
+        with self._guard():
+            for i in range(0, len(ids), 500):
+                part = ids[i:i + 500]
+                for sid, info in self._conn.execute(
+                        f"SELECT id, info FROM sessions WHERE id IN ({', '.join('?' * len(part))})", part):
+                    out[sid] = json.loads(info) if info else {}
+        return out
+
     def event_count(self, user: User | None = None) -> int:
         with self._guard():
             if user is None:

@@ -1,0 +1,93 @@
+"""`fbcli report`: read the task database (never writing to it) and print or write the report."""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import sys
+from datetime import datetime
+from typing import Any
+
+from fbcli.errors import FbcliError, TaskDBError
+
+
+def parse_since(text: str) -> float:
+    """Unix time of an ISO date or date-time ("2026-12-16", "2026-12-16 14:30"); local time unless
+    it names a zone."""
+    try:
+        when = datetime.fromisoformat(text.strip())
+    except ValueError:
+        raise TaskDBError(f"--since {text!r} is not a date: write it as YYYY-MM-DD or 'YYYY-MM-DD HH:MM'.",
+                          f"--since {text!r} no es una fecha: escríbala como AAAA-MM-DD o "
+                          "'AAAA-MM-DD HH:MM'.") from None
+    return when.timestamp()
+
+
+def _open(path: str):
+    """The database at `path`, read-only unless it must be upgraded first; never creates one."""
+    from taskdb import TaskDB
+    if "://" not in path and (not os.path.exists(path) or not os.access(path, os.W_OK)):
+        return TaskDB.open(path, readonly=True)
+    return TaskDB.open(path)
+
+
+def _users(db, names: list[str] | None) -> list[str] | None:
+    if not names:
+        return None
+    known = []
+    for name in names:
+        found = db.user_name(name)
+        if found is None:
+            others = ", ".join(db.users()) or "—"
+            raise TaskDBError(f"There is no user {name!r} in {db.path} (users: {others}).",
+                              f"No hay ningún usuario {name!r} en {db.path} (usuarios: {others}).")
+        if found not in known:
+            known.append(found)
+    return known
+
+
+def _task(db, task: str | None) -> str | None:
+    if task is not None and task not in db.library.tasks:
+        names = ", ".join(sorted(db.library.tasks))
+        raise TaskDBError(f"There is no task {task!r} (tasks: {names}).",
+                          f"No hay ninguna tarea {task!r} (tareas: {names}).")
+    return task
+
+
+def make(db_path: str, *, users: list[str] | None, task: str | None, since: str | None) -> dict[str, Any]:
+    """The report document of the database at `db_path` with these filters (as typed)."""
+    from fbcli.report.document import build
+    t0 = None if since is None else parse_since(since)
+    with _open(db_path) as db:
+        names, task = _users(db, users), _task(db, task)
+        filters = {"users": names, "task": task, "since": since, "since_time": t0}
+        return build(db, users=names, task=task, since=t0, filters=filters)
+
+
+def run(args: Any) -> int:
+    """Entry point of `fbcli report`; 0 on success, 2 with a message otherwise."""
+    from fbcli.transfer import _lang, _write
+    lang = _lang(args)
+    try:
+        from taskdb import default_db_path
+        doc = make(args.db or default_db_path(), users=args.users, task=args.task, since=args.since)
+        if args.html:
+            from fbcli.report.html import render_html
+            _write(args.html, render_html(doc, lang=lang))
+            n = len(doc["executions"])
+            print(f"Informe ({n} ejecuciones) escrito en {args.html}." if lang == "es"
+                  else f"Report ({n} executions) written to {args.html}.", file=sys.stderr)
+        if args.json:
+            sys.stdout.write(json.dumps(doc, ensure_ascii=False, indent=1, allow_nan=False) + "\n")
+        elif not args.html:
+            from fbcli.render import can_encode, to_ascii
+            from fbcli.report.text import render
+            ascii = not can_encode(sys.stdout)
+            width = shutil.get_terminal_size((80, 24)).columns
+            for line in render(doc, width=max(40, width), ascii=ascii, lang=lang):
+                print(to_ascii(line) if ascii else line)
+        sys.stdout.flush()
+        return 0
+    except FbcliError as exc:
+        print(f"fbcli: {exc.message(lang)}", file=sys.stderr)
+        return 2

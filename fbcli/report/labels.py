@@ -1,0 +1,39 @@
+"""Words of the report's tables and plots, in English and Spanish (the JSON keys stay English)."""
+from __future__ import annotations
+
+LABELS = {
+    "title": ("fbcli report", "informe de fbcli"),
+    "overview": ("{users} user(s), {keys} task key(s), {runs} execution(s) from {events} event(s)",
+                 "{users} usuario(s), {keys} tarea(s), {runs} ejecución(es) de {events} evento(s)"),
+    "empty": ("No executions in the log{which}: nothing has been corrected or approved yet.",
+              "No hay ejecuciones en el registro{which}: aún no se ha corregido ni aprobado nada."),
+    "summary": ("Summary (per user and task key)", "Resumen (por usuario y tarea)"),
+    "methods": ("Model families and update rules compared", "Familias de modelos y reglas comparadas"),
+    "user": ("user", "usuario"), "key": ("task key", "tarea"), "runs": ("runs", "ejec."),
+    "corr": ("corr.", "corr."), "first": ("first", "1.ª"), "later": ("later", "después"),
+    "clean": ("1st w/o corr.", "1.ª sin corr."), "ok": ("OK", "OK"), "undone": ("undone", "deshechas"),
+    "reset": ("reset", "reinicio"), "family": ("family", "familia"), "rules": ("rules", "reglas"),
+    "seqs": ("keys", "tareas"), "n": ("#", "n.º"), "params": ("after it: centre ± dispersion",
+                                                          "después: centro ± dispersión"),
+    "curve": ("corrections per execution", "correcciones por ejecución"),
+    "dispersion": ("dispersion per execution ({param})", "dispersión por ejecución ({param})"),
+    "dispersion_all": ("dispersion per execution", "dispersión por ejecución"),
+    "execution": ("execution", "ejecución"), "yes": ("yes", "sí"), "no": ("no", "no"),
+    "median_note": ("first, later: corrections on the first run and the median on later runs; "
+                    "1st w/o corr.: the number of the first run with no correction",
+                    "1.ª, después: correcciones en la primera ejecución y mediana en las siguientes; "
+                    "1.ª sin corr.: el número de la primera ejecución sin corrección"),
+    "segment_note": ("Executions are recovered from the feedback logged (docs/interfaces.md): a run "
+                     "with no correction and no OK leaves nothing to count.",
+                     "Las ejecuciones se reconstruyen a partir de las correcciones registradas "
+                     "(docs/interfaces.md): una ejecución sin corrección ni OK no deja nada que contar."),
+    "no_progress": ("No progress yet for {who}: correct or approve a run first.",
+                    "Aún no hay progreso de {who}: corrige o aprueba una ejecución antes."),
+    "progress": ("Progress of {user}:", "Progreso de {user}:"),
+}
+
+
+def label(key: str, lang: str, **kw) -> str:
+    en, es = LABELS[key]
+    text = es if lang == "es" else en
+    return text.format(**kw) if kw else text

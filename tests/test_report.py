@@ -1,0 +1,209 @@
+"""`fbcli report`: the counts of a scripted session (real parser, learning core, PyBullet robot and
+SQLite), an empty database, undo and reset, two users and two rule sets, a 100 000-event log,
+and the terminal, JSON and HTML views showing the same numbers."""
+from __future__ import annotations
+
+import html as htmllib
+import json
+import re
+
+import numpy as np
+import pytest
+
+from fbcli.dialogue import Session
+from fbcli.report import build, render_html, render_text
+from fbcli.report.executions import executions
+from fbcli.robot import Robot
+from taskdb import TaskDB, args_key, load_library
+
+SCREWDRIVER = "put the screwdriver at the other end of the table"
+CUBE = "put the cube in the middle of the table"
+
+
+@pytest.fixture(scope="module")
+def robot():
+    r = Robot(seed=0)
+    yield r
+    r.close()
+
+
+def _session(db, robot, user, seed=5, rules="adaptive", family=None):
+    return Session(db=db, library=load_library(), rng=np.random.default_rng(seed), robot_factory=lambda: robot,
+                   user=user, rules=rules, family=family)
+
+
+def _say(s, *lines):
+    for line in lines:
+        t = s.handle(line)
+        assert t.ok, (line, t.message)
+
+
+@pytest.fixture(scope="module")
+def scripted(tmp_path_factory, robot):
+    """A database taught by a script whose corrections are known (the EXPECTED table below)."""
+    path = tmp_path_factory.mktemp("report") / "taskdb.sqlite3"
+    db = TaskDB.open(str(path))
+    ana = _session(db, robot, "Ana")
+    _say(ana, SCREWDRIVER, "a little more to the left", "a little more to the left", "more slowly", "OK")   # 1: 3
+    _say(ana, SCREWDRIVER, "a little more to the right", "OK")                                           # 2: 1
+    _say(ana, SCREWDRIVER, "OK")                                                                         # 3: 0
+    _say(ana, SCREWDRIVER, "a little more to the left")               # 4: 1, not approved: the command again
+    _say(ana, SCREWDRIVER, "a little more to the left", "more slowly", "undo", "OK")           # 5: 2, 1 undone
+    _say(ana, CUBE, "OK")                                                                        # cube 1: 0
+    _say(ana, SCREWDRIVER, "OK", "undo", "a little more to the right", "OK")    # 6: OK undone, then 1, then OK
+    bob = _session(db, robot, "bob", seed=9, rules="paper")
+    _say(bob, SCREWDRIVER, "much more to the left", "OK")                                       # bob 1: 1
+    _say(bob, SCREWDRIVER, "a little more to the left", "reset", "OK")                          # bob 2: 1, reset
+    yield db
+    db.close()
+
+
+KEY = args_key("screwdriver", "table", "far_end")
+# (user, key, corrections, by parameter, approved, undone, reset) for each execution, in order
+EXPECTED = [
+    ("Ana", KEY, 3, {"place.x": 2, "speed": 1}, True, 0, False),
+    ("Ana", KEY, 1, {"place.x": 1}, True, 0, False),
+    ("Ana", KEY, 0, {}, True, 0, False),
+    ("Ana", KEY, 1, {"place.x": 1}, False, 0, False),
+    ("Ana", KEY, 2, {"place.x": 1, "speed": 1}, True, 1, False),
+    ("Ana", args_key("cube", "table", "middle"), 0, {}, True, 0, False),
+    ("Ana", KEY, 1, {"place.x": 1}, True, 1, False),
+    ("bob", KEY, 1, {"place.x": 1}, True, 0, False),
+    ("bob", KEY, 1, {"place.x": 1}, True, 0, True),
+]
+
+
+def _row_tuple(r):
+    nonzero = {p: n for p, n in r["corrections_by_param"].items() if n}
+    return (r["user"], r["args_key"], r["corrections"], nonzero, r["approved"], r["undone"], r["reset"])
+
+
+def test_the_reports_counts_are_what_the_session_did(scripted):
+    doc = build(scripted)
+    assert [_row_tuple(r) for r in doc["executions"]] == EXPECTED
+    ana = [r for r in doc["executions"] if r["user"] == "Ana" and r["args_key"] == KEY]
+    assert [r["execution"] for r in ana] == [1, 2, 3, 4, 5, 6]
+    assert all(isinstance(r["corrections"], int) for r in doc["executions"])
+    # every parameter of the task has a count, so the rows load as one table
+    assert set(ana[2]["corrections_by_param"]) == {"place.x", "place.y", "place.z", "speed", "force"}
+    assert {r["rules"] for r in doc["executions"] if r["user"] == "bob"} == {"paper"}
+    assert {r["rules"] for r in doc["executions"] if r["user"] == "Ana"} == {"adaptive"}
+
+
+def test_the_summary_has_medians_and_the_first_run_without_correction(scripted):
+    doc = build(scripted)
+    s = {(r["user"], r["args_key"]): r for r in doc["summary"]}
+    ana = s[("Ana", KEY)]
+    assert ana["executions"] == 6 and ana["corrections"] == 8
+    assert ana["median_first"] == 3 and ana["median_later"] == 1       # later: 1, 0, 1, 2, 1
+    assert ana["first_without_correction"] == 3
+    assert ana["approved"] == 5 and ana["undone"] == 2 and ana["resets"] == 0
+    assert s[("bob", KEY)]["resets"] == 1 and s[("bob", KEY)]["first_without_correction"] is None
+    methods = {(m["family"], m["rules"]): m for m in doc["methods"]}
+    assert methods[("fuzzy", "paper")]["executions"] == 2
+    assert methods[("fuzzy", "adaptive")]["sequences"] == 2          # Ana's screwdriver and cube
+
+
+def test_centre_and_dispersion_after_each_run_are_the_models_the_session_left(scripted, robot):
+    doc = build(scripted, users=["Ana"])
+    last = [r for r in doc["executions"] if r["args_key"] == KEY][-1]
+    stored = scripted.learned("Ana", "store", KEY, "place.x")
+    from fbcli.params import model_from_dict
+    m = model_from_dict(stored)
+    assert last["params"]["place.x"]["center"] == pytest.approx(m.center, abs=1e-6)
+    assert last["params"]["place.x"]["dispersion"] == pytest.approx(m.dispersion, abs=1e-6)
+    first = [r for r in doc["executions"] if r["args_key"] == KEY][0]["params"]["place.x"]
+    assert first["dispersion"] > last["params"]["place.x"]["dispersion"]     # it narrowed
+    assert 0.0 <= first["sampled"] <= 1.0 and first["value"] < first["sampled"]   # moved left twice
+
+
+def test_filters_by_user_task_and_date(scripted):
+    assert {r["user"] for r in build(scripted, users=["bob"])["executions"]} == {"bob"}
+    assert build(scripted, task="pick")["executions"] == []
+    assert build(scripted, since=4102444800.0)["executions"] == []           # 2100-01-01
+    both = build(scripted, users=["Ana", "bob"])
+    assert len(both["executions"]) == len(EXPECTED)
+
+
+def test_terminal_json_and_html_show_the_same_numbers(scripted):
+    doc = build(scripted)
+    text = render_text(doc, width=100)
+    summary_rows = [line.split() for line in text if line.startswith(("Ana ", "bob "))]
+    # the summary rows: runs, corrections, first, later, first w/o corr, OK, undone, reset (last 8 cells)
+    for s in doc["summary"]:
+        cells = [r for r in summary_rows if r[0] == s["user"] and s["object"] in r][0]
+        want = [s["executions"], s["corrections"], s["median_first"], s["median_later"],
+                s["first_without_correction"], s["approved"], s["undone"], s["resets"]]
+        assert cells[-8:] == ["—" if v is None else str(int(v)) if float(v).is_integer() else f"{v:.1f}"
+                              for v in want]
+    # each execution row: user, number, corrections
+    exec_rows = [r for r in summary_rows if len(r) >= 3 and r[1].isdigit() and r[2].isdigit()]
+    assert sorted((r[0], r[1], r[2]) for r in exec_rows) == \
+        sorted((r["user"], str(r["execution"]), str(r["corrections"])) for r in doc["executions"])
+    page = render_html(doc)
+    cells = re.findall(r'<table class="executions">.*?</table>', page, re.S)
+    html_rows = [[htmllib.unescape(c) for c in re.findall(r"<td>(.*?)</td>", tr)]
+                 for t in cells for tr in re.findall(r"<tr>(.*?)</tr>", t)]
+    html_rows = [r for r in html_rows if r]
+    assert sorted((r[0], r[1], r[2]) for r in html_rows) == \
+        sorted((r["user"], str(r["execution"]), str(r["corrections"])) for r in doc["executions"])
+    embedded = re.search(r'<script type="application/json" id="report-data">(.*?)</script>', page, re.S)
+    assert json.loads(embedded.group(1).replace("<\\/", "</")) == json.loads(json.dumps(doc))
+
+
+def test_an_empty_database_has_an_empty_report_and_a_plain_message(tmp_path):
+    db = TaskDB.open(str(tmp_path / "empty.sqlite3"))
+    doc = build(db)
+    db.close()
+    assert doc["executions"] == [] and doc["summary"] == [] and doc["methods"] == [] and doc["events"] == 0
+    text = render_text(doc)
+    assert any("No executions" in line for line in text)
+    assert any("No hay ejecuciones" in line for line in render_text(doc, lang="es"))
+    assert "<svg" not in render_html(doc)
+
+
+class _Ev:
+    """A log row as executions() reads it (the fields TaskDB's Event has)."""
+
+    _ids = iter(range(1, 10**9))
+
+    def __init__(self, kind, param, vb, va, batch, undoes=None, user="u", akey="{}", session=1):
+        self.id, self.kind, self.param, self.value_before, self.value_after = next(self._ids), kind, param, vb, va
+        self.batch, self.undoes, self.user, self.task, self.args_key, self.session = batch, undoes, user, "t", akey, session
+        self.time = float(self.id)
+        self.model_after = {"kind": "triangular", "center": va or 0.5, "left": 0.1, "right": 0.1}
+
+
+def test_a_new_session_or_a_new_sample_starts_a_new_execution():
+    a = _Ev("position", "p", 0.5, 0.4, "a")
+    b = _Ev("position", "p", 0.4, 0.3, "b")                # same run: it goes on from 0.4
+    c = _Ev("position", "p", 0.7, 0.6, "c")                # a new sample: 0.7 was never in use
+    d = _Ev("position", "p", 0.6, 0.5, "d", session=2)     # another session
+    runs = executions([a, b, c, d])
+    assert [r.corrections for r in runs] == [2, 1, 1]
+    assert [r.params["p"].sampled for r in runs] == [0.5, 0.7, 0.6]
+
+
+def test_a_large_log_is_reported_in_full():
+    """100 000 events written through TaskDB.record: 20 000 runs of 4 corrections and an OK."""
+    db = TaskDB.open(":memory:")             # the log in memory: no disk writes to wait for
+    model = {"kind": "triangular", "center": 0.5, "left": 0.2, "right": 0.2, "streak": 0, "prior": None}
+    keys = [args_key("cube", "table", r) for r in ("middle", "left_end", "right_end", "far_end")]
+    runs = 20_000
+    for i in range(runs):                 # each feedback its own transaction, as a session writes them
+        user, akey = ("ana", "bob")[i % 2], keys[(i // 2) % len(keys)]
+        v = 0.1 + 0.8 * ((i * 7919) % 1000) / 1000
+        for k in range(4):
+            m = dict(model, left=0.2 / (k + 2), right=0.2 / (k + 2))
+            db.record(user, "store", akey, "place.x", "position", "a little more to the left", None,
+                      v - k * 1e-3, v - (k + 1) * 1e-3, None, m)
+        db.record(user, "store", akey, "place.x", "approval", "OK", None, v - 4e-3, v - 4e-3, None, model)
+    assert db.event_count() == 100_000
+    doc = build(db)
+    db.close()
+    assert doc["events"] == 100_000
+    assert len(doc["executions"]) == runs
+    assert all(r["corrections"] == 4 and r["approved"] for r in doc["executions"])
+    assert sum(s["executions"] for s in doc["summary"]) == runs and len(doc["summary"]) == 8
+    lines = render_text(doc, width=80)
+    assert max(len(line) for line in lines if "┤" in line or "│" in line) <= 80
