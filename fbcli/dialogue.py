@@ -7,7 +7,7 @@ import unicodedata
 from dataclasses import replace
 from typing import Any, Callable
 
-from fbcli import planning
+from fbcli import confirm, planning
 from fbcli.errors import DialogueError, FbcliError, ParseError, RobotError
 from fbcli.language.intent import Command, Correction, Meta
 from fbcli.messages import FAMILY_ES, delta_text, say, world_text
@@ -53,6 +53,8 @@ class Session:
         self.run: planning.TaskRun | None = None
         self.last_correction: Correction | None = None
         self.last_command: Command | None = None
+        self.pending: confirm.Proposal | None = None     # asked "did you mean …?", not yet answered
+        self._pending_lang = "en"
         self.db.user(user)
         self.user = self.db.user_name(user) or user        # as first typed, whatever the case now
 
@@ -92,13 +94,35 @@ class Session:
     def handle(self, text: str) -> Turn:
         """Answer one utterance; never raises for anything a user can type."""
         text = unicodedata.normalize("NFC", text)
+        pending, self.pending = self.pending, None
+        if pending is not None:                      # the answer to "did you mean …?"
+            answer = confirm.reply(text)
+            if answer == "yes":
+                return replace(self._act(pending.text, pending.intent), input=text)
+            if answer == "no":
+                return self._turn(text, self._pending_lang, confirm.dropped(self._pending_lang))
         try:
             intent = self.parser.parse(text)
         except ParseError as e:
             lang = self._lang(getattr(e, "lang", None))
+            candidate = getattr(e, "candidate", None)
+            if candidate is not None:
+                return self.propose(text, confirm.Proposal(candidate.text, candidate.intent, "paraphrase",
+                                                           distance=candidate.distance), lang)
             return Turn(input=text, ok=False, message=e.message(lang), error=e.message(lang), lang=lang,
                         suggestion=getattr(e, "suggestion", None),
                         task=self.run.task_json() if self.run else None)
+        return self._act(text, intent)
+
+    def propose(self, text: str, proposal: confirm.Proposal, lang: str) -> Turn:
+        """Keep `proposal` pending and ask "Did you mean '…'? (yes / no)"; nothing moves."""
+        self.pending, self._pending_lang = proposal, lang
+        keys = proposal.turn_keys()
+        return self._turn(text, lang, confirm.question(proposal, lang), ok=False,
+                          understood_as=keys.get("understood_as"), voice=keys.get("voice"))
+
+    def _act(self, text: str, intent) -> Turn:
+        """Act on an intent understood from `text` (parsed, or a confirmed proposal)."""
         lang = self._lang(intent.lang)
         try:
             if intent.kind == "command":

@@ -24,12 +24,19 @@ def _write(out: TextIO, obj: dict) -> None:
 
 
 def result_json(text: str, parser) -> dict:
-    """{"input","ok","intent"} or {"input","ok":false,"error","suggestion"} for one utterance."""
+    """{"input","ok","intent"} or {"input","ok":false,"error","suggestion"} for one utterance.
+
+    A failed parse adds "understood_as": {"text","intent","distance"} when the fallback found the
+    sentence it would ask about ("did you mean …?"); "ok" stays false.
+    """
     from fbcli.language import ParseError
     try:
         return {"input": text, "ok": True, "intent": parser.parse(text).to_json()}
     except ParseError as e:
-        return {"input": text, "ok": False, "error": e.message(e.lang), "suggestion": e.suggestion}
+        out = {"input": text, "ok": False, "error": e.message(e.lang), "suggestion": e.suggestion}
+        if e.candidate is not None:
+            out["understood_as"] = e.candidate.to_json()
+        return out
 
 
 def run(utterances: list[str], as_json: bool, stdin: TextIO | None = None, stdout: TextIO | None = None) -> int:

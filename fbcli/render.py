@@ -90,6 +90,8 @@ def render_turn(turn, style: Style = Style()) -> list[str]:
     """The lines a person sees for one turn."""
     es = turn.lang == "es"
     lines: list[str] = []
+    if getattr(turn, "asks", False):             # "Did you mean '…'? (yes / no)": a question, not an error
+        return [f"? {turn.message}"]
     if not turn.ok:
         lines.append(f"{style.bad} {turn.message}")
         if turn.suggestion and turn.suggestion not in turn.message:

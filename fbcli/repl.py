@@ -138,8 +138,8 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
         except FbcliError as e:           # the deferred session could not start (bad database ...)
             console.print(f"fbcli: {e.message_en}")
             return 2
-        if not text.strip():
-            continue
+        if not text.strip() and getattr(current(), "pending", None) is None:
+            continue                      # Enter alone answers "did you mean …?" with yes; else nothing
         try:
             s = deferred.get() if deferred is not None else session
         except FbcliError as e:

@@ -44,6 +44,14 @@ class Turn:
     program_text: str | None = None             # printed with a new command
     lines: tuple[str, ...] = field(default=())  # extra text (help, show)
     quit: bool = False
+    understood_as: dict[str, Any] | None = None  # {"text", "intent", "distance"}: a proposal pending
+    voice: dict[str, Any] | None = None          # {"heard", "confidence", "outcome"} (voice front end)
+
+    @property
+    def asks(self) -> bool:
+        """Whether this turn asks the operator to confirm a proposal (fbcli.confirm)."""
+        return not self.ok and (self.understood_as is not None or
+                                (self.voice is not None and self.voice.get("outcome") == "confirm"))
 
     def to_json(self) -> dict[str, Any]:
         robot = None
@@ -51,8 +59,13 @@ class Turn:
             st = self.robot_state or {}
             robot = {"steps": [s.to_json() for s in self.steps], "object": st.get("object"),
                      "object_position": st.get("object_position"), "force": st.get("force")}
-        return {"input": self.input, "ok": self.ok, "error": self.error, "message": self.message,
-                "intent": self.intent.to_json() if self.intent is not None else None,
-                "task": self.task,
-                "parameters": {c.name: c.to_json() for c in self.changes},
-                "robot": robot}
+        out = {"input": self.input, "ok": self.ok, "error": self.error, "message": self.message,
+               "intent": self.intent.to_json() if self.intent is not None else None,
+               "task": self.task,
+               "parameters": {c.name: c.to_json() for c in self.changes},
+               "robot": robot}
+        if self.understood_as is not None:
+            out["understood_as"] = self.understood_as
+        if self.voice is not None:
+            out["voice"] = self.voice
+        return out

@@ -11,7 +11,9 @@ class ParseError(_BaseParseError):
 
     `understood`: the words parsed before the problem; `word`: the word not understood ("" when
     the utterance stops too early); `expected`: words that could come next; `suggestion`: a
-    corrected utterance that does parse, or None; `lang`: the utterance's language.
+    corrected utterance that does parse, or None; `lang`: the utterance's language;
+    `candidate`: the nearest in-grammar sentence (fbcli.language.fallback.Candidate) when one is
+    close enough to ask "did you mean …?", else None.
     """
 
     def __init__(self, message_en: str, message_es: str, *, understood: str = "", word: str = "",
@@ -22,6 +24,7 @@ class ParseError(_BaseParseError):
         self.expected = list(expected or [])
         self.suggestion = suggestion
         self.lang = lang
+        self.candidate = None
 
     def __str__(self) -> str:
         return self.message(self.lang)

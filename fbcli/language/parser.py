@@ -44,7 +44,18 @@ class Parser:
 
     # ------------------------------------------------------------------ parsing
     def parse(self, text: str) -> Intent:
-        """The intent of `text`; raises ParseError (with understood/expected/suggestion) otherwise."""
+        """The intent of `text`; raises ParseError (with understood/expected/suggestion) otherwise.
+
+        The error's `candidate` is the nearest in-grammar sentence (fallback.py) when there is one
+        close enough to ask about; the intent is never taken from it here.
+        """
+        return self._parse_text(text, fallback=True)
+
+    def parse_exact(self, text: str) -> Intent:
+        """`parse` without looking for a nearest sentence (the error's `candidate` stays None)."""
+        return self._parse_text(text, fallback=False)
+
+    def _parse_text(self, text: str, fallback: bool) -> Intent:
         if not isinstance(text, str):
             raise ParseError("An utterance must be text.", "Una frase debe ser texto.")
         if len(text) > MAX_CHARS:
@@ -55,7 +66,15 @@ class Parser:
         try:
             return self._parse(norm)
         except (UnexpectedInput, _Refused) as e:
-            raise self._explain(norm, e) from None
+            err = self._explain(norm, e)
+        if fallback:
+            err.candidate = self.nearest(norm, err.suggestion)
+        raise err
+
+    def nearest(self, text: str, suggestion: str | None = None):
+        """The in-grammar sentence nearest to `text` when close enough and unambiguous, else None."""
+        from fbcli.language.fallback import nearest
+        return nearest(self, text, suggestion)
 
     def _parse(self, norm: str) -> Intent:
         ip = self._grammar.parse_interactive(norm)

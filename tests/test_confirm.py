@@ -1,0 +1,151 @@
+"""The one confirm mechanism (fbcli/confirm.py): propose, ask, then yes acts / no drops / else goes on."""
+from __future__ import annotations
+
+import json
+import os
+
+import numpy as np
+import pytest
+from prompt_toolkit.application import create_app_session
+from prompt_toolkit.input import create_pipe_input
+from prompt_toolkit.output import DummyOutput
+from rich.console import Console
+
+from fbcli import confirm, repl
+from fbcli.dialogue import Session
+from fbcli.language import Parser
+from fbcli.render import render_turn
+from fbcli.robot import Robot
+from taskdb import TaskDB, load_library
+
+MISSPELT = "a litle more to the left"            # one word off: the fallback proposes the sentence
+PROPOSED = "a little more to the left"
+
+
+@pytest.fixture(scope="module")
+def parser():
+    return Parser()
+
+
+@pytest.fixture
+def session(tmp_path, parser):
+    db = TaskDB.open(str(tmp_path / "t.sqlite3"))
+    robot = Robot(seed=0)
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(3), robot_factory=lambda: robot,
+                user="ana", parser=parser)
+    yield s
+    robot.close()
+    db.close()
+
+
+@pytest.mark.parametrize("text,answer", [
+    ("yes", "yes"), ("Yes!", "yes"), ("", "yes"), ("  ", "yes"), ("sí", "yes"), ("si", "yes"),
+    ("exactly", "yes"), ("Exacto.", "yes"), ("ok", "yes"), ("vale", "yes"), ("eso es", "yes"),
+    ("no", "no"), ("No thanks", "no"), ("no, gracias", "no"), ("nope", "no"),
+    ("right", None), ("more to the left", None), ("no tan rápido", None), ("yes more", None)])
+def test_reply_tells_answers_from_utterances(text, answer):
+    assert confirm.reply(text) == answer
+
+
+def test_proposal_json_and_question_in_both_languages(parser):
+    p = confirm.Proposal(PROPOSED, parser.parse(PROPOSED), "paraphrase", distance=0.0909)
+    assert p.understood_as() == {"text": PROPOSED, "intent": parser.parse(PROPOSED).to_json(),
+                                 "distance": 0.091}
+    assert confirm.question(p, "en") == "Did you mean 'a little more to the left'? (yes / no)"
+    assert confirm.question(p, "es") == "¿Querías decir «a little more to the left»? (sí / no)"
+    v = confirm.Proposal(PROPOSED, p.intent, "voice", heard="a little more to the lift", confidence=0.61)
+    assert v.turn_keys()["voice"] == {"heard": "a little more to the lift", "confidence": 0.61,
+                                      "outcome": "confirm"}
+    with pytest.raises(ValueError):
+        confirm.Proposal(PROPOSED, p.intent, "guess")
+
+
+def _start(session):
+    t = session.handle("put the cube in the middle of the table")
+    assert t.ok
+    return session.run.values["place.x"]
+
+
+def test_nothing_moves_before_yes_and_yes_acts_on_the_proposal(session):
+    x0 = _start(session)
+    asked = session.handle(MISSPELT)
+    assert not asked.ok and asked.asks and not asked.steps and not asked.changes
+    assert asked.message == "Did you mean 'a little more to the left'? (yes / no)"
+    js = asked.to_json()
+    assert js["understood_as"]["text"] == PROPOSED and js["understood_as"]["intent"]["direction"] == -1
+    assert js["intent"] is None and session.pending is not None
+    assert session.run.values["place.x"] == x0                       # nothing moved
+    assert all(e.kind != "position" for e in session.db.history("ana", "store", limit=10))
+    done = session.handle("yes")
+    assert done.ok and done.input == "yes" and done.intent.direction == -1 and done.intent.level == 2
+    assert session.run.values["place.x"] < x0 and session.pending is None
+    assert "understood_as" not in done.to_json()
+    ev = [e for e in session.db.history("ana", "store", limit=10) if e.kind == "position"]
+    assert len(ev) == 1 and ev[0].utterance == PROPOSED             # the sentence acted on is logged
+
+
+def test_no_drops_it_in_the_operators_language(session):
+    x0 = _start(session)
+    assert session.handle("más a la izquerda").asks
+    t = session.handle("no")
+    assert t.ok and t.message == "Descartado." and session.pending is None
+    assert session.run.values["place.x"] == x0
+    assert session.handle("no").ok is False                         # no proposal now: "no" is just text
+
+
+def test_anything_else_drops_it_and_is_handled_as_usual(session):
+    x0 = _start(session)
+    assert session.handle(MISSPELT).asks
+    t = session.handle("much more to the right")
+    assert t.ok and t.intent.direction == 1 and session.pending is None
+    assert session.run.values["place.x"] > x0
+    assert session.handle("yes").intent.kind == "approval"           # nothing pending: "yes" approves
+
+
+def test_enter_confirms_in_the_repl(session):
+    x0 = _start(session)
+    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
+    with create_pipe_input() as inp:
+        inp.send_text(MISSPELT + "\r")
+        inp.send_text("\r")                   # Enter alone: yes
+        inp.send_text("\r")                   # nothing pending: an empty line does nothing
+        inp.send_text("\x04")
+        with create_app_session(input=inp, output=DummyOutput()):
+            assert repl.run(session, {"ascii": False}, input=inp, output=DummyOutput(), console=console) == 0
+    text = console.export_text()
+    assert "? Did you mean 'a little more to the left'? (yes / no)" in text
+    assert "Moved place x" in text
+    assert session.run.values["place.x"] < x0
+
+
+def test_render_shows_a_question_not_an_error(session):
+    _start(session)
+    lines = render_turn(session.handle(MISSPELT))
+    assert lines == ["? Did you mean 'a little more to the left'? (yes / no)"]
+
+
+def test_piped_script_answers_yes(run_fbcli):
+    r = run_fbcli("--seed", "1", input="put the cube in the middle of the table\n" + MISSPELT + "\nyes\nOK\n")
+    assert r.returncode == 0 and "Traceback" not in r.stderr
+    assert "? Did you mean 'a little more to the left'? (yes / no)" in r.stdout
+    after = r.stdout.split("› yes", 1)[1]
+    assert "Moved place x" in after and "I will remember that" in after
+
+
+def test_json_mode_carries_understood_as_while_pending(run_fbcli):
+    r = run_fbcli("--json", "--seed", "1",
+                  input="put the cube in the middle of the table\n" + MISSPELT + "\nsí\n" + MISSPELT + "\nno\n")
+    turns = [json.loads(ln) for ln in r.stdout.splitlines()]
+    assert [t["ok"] for t in turns] == [True, False, True, False, True]
+    assert turns[1]["understood_as"]["text"] == PROPOSED and turns[1]["robot"] is None
+    assert turns[2]["intent"]["kind"] == "correction" and turns[2]["parameters"]["place.x"]
+    assert "understood_as" not in turns[2]
+    assert turns[4]["message"] == "Dropped." and turns[4]["parameters"] == {}
+
+
+def test_parse_json_adds_understood_as(run_fbcli):
+    r = run_fbcli("parse", "--json", MISSPELT, "what is the weather")
+    a, b = (json.loads(ln) for ln in r.stdout.splitlines())
+    assert a["ok"] is False and a["understood_as"]["text"] == PROPOSED
+    assert a["understood_as"]["intent"]["level"] == 2 and a["understood_as"]["distance"] > 0
+    assert b["ok"] is False and "understood_as" not in b
