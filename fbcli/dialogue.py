@@ -1,35 +1,32 @@
-"""Session.handle(utterance) -> Turn: parse, resolve, plan, execute, adapt, persist (no terminal)."""
+"""Session: one operator's conversation — parse, resolve, plan, execute, adapt, persist (no terminal).
+
+The public API, the only part front ends use (docs/architecture.md):
+    parse(text) -> Intent        raises ParseError; pure (nothing changes)
+    resolve(intent) -> Intent    an elliptical correction ("much more") filled from the last one
+    act(intent, text) -> Turn    what the intent does; never raises for anything a user can type
+    handle(text) -> Turn         act(parse(text), text), a parse error answered as a Turn
+    stop(text) -> Turn           halt the motion in progress, else close the feedback window
+    language(lang) -> str        the language an answer is given in
+    refuse(text, en, es) -> Turn an input the front end could not take (e.g. a bad timeline line)
+Meta actions live in fbcli/meta.py.
+"""
 from __future__ import annotations
 
 import json
-import time
 import unicodedata
 from dataclasses import replace
 from typing import Any, Callable
 
-from fbcli import planning
+from fbcli import meta, planning
 from fbcli.errors import DialogueError, FbcliError, ParseError, RobotError
-from fbcli.language.intent import Command, Correction, Meta
-from fbcli.messages import FAMILY_ES, delta_text, say, world_text
+from fbcli.language import Parser
+from fbcli.language.intent import Command, Correction, Intent
+from fbcli.messages import delta_text, say, world_text
+from fbcli.params import accuracy_feedback, approve, model_from_dict, position_feedback, sample
+from fbcli.robot.program import Program
 from fbcli.turn import ParamChange, Turn
 
 POSITION_PARAM = {"x": "place.x", "y": "place.y", "z": "place.z"}
-HELP_EN = (
-    "Commands:    put the screwdriver at the other end of the table · pick up the hammer · "
-    "give me the pliers · press the button · go home",
-    "Corrections: a little more to the left · much more to the right · further · up a bit · "
-    "3 cm to the left · more slowly · not so fast · with more care · harder",
-    "Also:        more / much more (the last correction again) · OK · undo · reset · "
-    "show parameters|program|history · use the beta model · I am Ana · repeat · stop · quit",
-)
-HELP_ES = (
-    "Órdenes:     coloca el cubo en el centro de la mesa · coge el martillo · dame los alicates · "
-    "pulsa el botón · vuelve a casa",
-    "Correcciones: un poco más a la izquierda · mucho más a la derecha · más al fondo · "
-    "3 cm a la izquierda · más despacio · no tan rápido · con más cuidado · más fuerte",
-    "También:     más / mucho más (otra vez la última corrección) · vale · deshaz · reinicia · "
-    "muestra los parámetros|el programa|el historial · usa el modelo beta · soy Ana · repite · para · salir",
-)
 
 
 class Session:
@@ -46,10 +43,7 @@ class Session:
         self.family = family
         self.rules = rules
         self.lang_pref = lang
-        if parser is None:
-            from fbcli.language import Parser
-            parser = Parser()
-        self.parser = parser
+        self.parser = parser if parser is not None else Parser()
         self.run: planning.TaskRun | None = None
         self.last_correction: Correction | None = None
         self.last_command: Command | None = None
@@ -68,7 +62,8 @@ class Session:
             self._robot.close()
             self._robot = None
 
-    def _lang(self, intent_lang: str | None) -> str:
+    def language(self, intent_lang: str | None = None) -> str:
+        """The answer's language: the --lang preference, else the utterance's, else English."""
         return self.lang_pref if self.lang_pref in ("en", "es") else (intent_lang or "en")
 
     def _robot_state(self, force: float | None = None) -> dict[str, Any] | None:
@@ -88,18 +83,31 @@ class Session:
         return Turn(input=text, ok=ok, message=message, lang=lang, error=None if ok else message,
                     task=task, robot_state=state, **kw)
 
-    # ------------------------------------------------------------------ entry
+    # ------------------------------------------------------------------ public API
+    def parse(self, text: str) -> Intent:
+        """What `text` means (NFC-normalised first); raises ParseError. Changes nothing."""
+        return self.parser.parse(unicodedata.normalize("NFC", text))
+
+    def resolve(self, intent: Intent) -> Intent:
+        """An elliptical correction ("more", "much more") as the last correction again; anything
+        else, or an ellipsis with no correction before it, unchanged."""
+        if isinstance(intent, Correction) and intent.elliptical and self.last_correction is not None:
+            return intent.resolved(self.last_correction)
+        return intent
+
     def handle(self, text: str) -> Turn:
-        """Answer one utterance; never raises for anything a user can type."""
+        """Answer one utterance: act(parse(text), text); never raises for anything a user can type."""
         text = unicodedata.normalize("NFC", text)
         try:
-            intent = self.parser.parse(text)
+            intent = self.parse(text)
         except ParseError as e:
-            lang = self._lang(getattr(e, "lang", None))
-            return Turn(input=text, ok=False, message=e.message(lang), error=e.message(lang), lang=lang,
-                        suggestion=getattr(e, "suggestion", None),
-                        task=self.run.task_json() if self.run else None)
-        lang = self._lang(intent.lang)
+            return self.not_understood(text, e)
+        return self.act(intent, text)
+
+    def act(self, intent: Intent, text: str) -> Turn:
+        """Do what `intent` (parsed from `text`) says; never raises for anything a user can type."""
+        text = unicodedata.normalize("NFC", text)
+        lang = self.language(intent.lang)
         try:
             if intent.kind == "command":
                 return self._command(text, intent, lang)
@@ -107,9 +115,37 @@ class Session:
                 return self._correction(text, intent, lang)
             if intent.kind == "approval":
                 return self._approval(text, intent, lang)
-            return self._meta(text, intent, lang)
+            return meta.act(self, text, intent, lang)
         except FbcliError as e:
             return self._turn(text, lang, e.message(lang), ok=False, intent=intent)
+
+    def stop(self, text: str = "stop", intent: Intent | None = None) -> Turn:
+        """Halt the motion in progress (within one control period; the rest of the program is
+        cancelled, nothing learned), else let go and move away from the feedback window."""
+        lang = self.language(intent.lang if intent is not None else None)
+        if self._robot is not None and self._robot.control.in_flight:
+            self._robot.halt()
+            if self.run is not None:
+                self.run.phase = "done"
+            return Turn(input=text, ok=True, message=say("stopped", lang), lang=lang, intent=intent,
+                        task=self.run.task_json() if self.run is not None else None)
+        if self.run is None or self.run.phase != "window":
+            return self._turn(text, lang, say("stopped_nothing", lang), intent=intent)
+        steps = self._close_window()
+        return self._turn(text, lang, say("stopped", lang), intent=intent, steps=tuple(steps))
+
+    def not_understood(self, text: str, e: ParseError) -> Turn:
+        """The Turn of an utterance the grammar does not take (with a suggestion when there is one)."""
+        lang = self.language(getattr(e, "lang", None))
+        return Turn(input=text, ok=False, message=e.message(lang), error=e.message(lang), lang=lang,
+                    suggestion=getattr(e, "suggestion", None),
+                    task=self.run.task_json() if self.run else None)
+
+    def refuse(self, text: str, en: str, es: str) -> Turn:
+        """A line the front end could not take (not for the grammar): the message in the user's language."""
+        lang = "es" if self.lang_pref == "es" else "en"
+        msg = es if lang == "es" else en
+        return Turn(input=text, ok=False, message=msg, error=msg, lang=lang)
 
     # ------------------------------------------------------------------ commands
     def _close_window(self) -> list:
@@ -167,8 +203,6 @@ class Session:
         return say("picked", lang, obj=run.args["object"])
 
     def _plan(self, task: str, tdef, args: dict[str, Any]) -> planning.TaskRun:
-        from fbcli.params import model_from_dict, sample
-        from fbcli.robot import Program
         key = planning.args_key(args)
         extent = self.robot.extent(args["place"]) if args.get("place") else None
         specs, models, values = {}, {}, {}
@@ -195,10 +229,9 @@ class Session:
 
     # ------------------------------------------------------------------ corrections
     def _correction(self, text: str, c: Correction, lang: str) -> Turn:
+        c = self.resolve(c)
         if c.elliptical:
-            if self.last_correction is None:
-                return self._turn(text, lang, say("ellipsis_alone", lang), ok=False, intent=c)
-            c = c.resolved(self.last_correction)
+            return self._turn(text, lang, say("ellipsis_alone", lang), ok=False, intent=c)
         if self.run is None:
             return self._turn(text, lang, say("no_task", lang), ok=False, intent=c)
         name = POSITION_PARAM.get(c.axis, c.axis)
@@ -220,7 +253,6 @@ class Session:
         return (float(c.amount.value), unit)
 
     def _position(self, text: str, c: Correction, name: str, lang: str) -> Turn:
-        from fbcli.params import position_feedback
         run = self.run
         spec, model, value = run.specs[name], run.models[name], run.values[name]
         amount = self._amount(c, name)
@@ -251,7 +283,6 @@ class Session:
         return self._turn(text, lang, msg, intent=c, changes=(change,), steps=tuple(steps))
 
     def _accuracy(self, text: str, c: Correction, name: str, lang: str) -> Turn:
-        from fbcli.params import accuracy_feedback
         run = self.run
         spec, model, value = run.specs[name], run.models[name], run.values[name]
         amount = self._amount(c, name)
@@ -273,7 +304,6 @@ class Session:
         The model is re-read inside the transaction, so a second process teaching the same user
         at the same time loses nothing: the update applies to what is stored now.
         """
-        from fbcli.params import model_from_dict
         run = self.run
         with self.db.transaction():
             stored = self.db.learned(self.user, run.task, run.args_key, name)
@@ -287,7 +317,6 @@ class Session:
 
     # ------------------------------------------------------------------ approval
     def _approval(self, text: str, intent, lang: str) -> Turn:
-        from fbcli.params import approve
         run = self.run
         if run is None or run.phase != "window":
             return self._turn(text, lang, say("approved_nothing", lang), intent=intent)
@@ -306,150 +335,3 @@ class Session:
         msg = say("approved", lang) + (" " + say("let_go", lang) if run.args.get("place") else "")
         return self._turn(text, lang, msg, intent=intent, changes=tuple(changes),
                           steps=tuple(steps), robot_state=self._robot_state())
-
-    # ------------------------------------------------------------------ meta
-    def _meta(self, text: str, m: Meta, lang: str) -> Turn:
-        a = m.action
-        if a == "help":
-            first, second = (HELP_ES, HELP_EN) if lang == "es" else (HELP_EN, HELP_ES)
-            return self._turn(text, lang, first[0], intent=m, lines=first[1:] + ("",) + second)
-        if a == "quit":
-            self._close_window()
-            return self._turn(text, lang, say("bye", lang), intent=m, quit=True)
-        if a == "show":
-            return self._show(text, m, lang)
-        if a == "repeat":
-            if self.last_command is None:
-                return self._turn(text, lang, say("nothing_to_repeat", lang), ok=False, intent=m)
-            return self._command(text, self.last_command, lang)
-        if a == "stop":
-            if self.run is None or self.run.phase != "window":
-                return self._turn(text, lang, say("stopped_nothing", lang), intent=m)
-            steps = self._close_window()
-            return self._turn(text, lang, say("stopped", lang), intent=m, steps=tuple(steps))
-        if a == "set_user":
-            return self._set_user(text, m, lang)
-        if a == "use_model":
-            return self._use_model(text, m, lang)
-        if self.run is None:
-            return self._turn(text, lang, say("nothing_to_undo", lang) if a == "undo" else say("no_task", lang),
-                              ok=False, intent=m)
-        if a == "undo":
-            return self._undo(text, m, lang)
-        if a == "reset":
-            return self._reset(text, m, lang)
-        raise DialogueError(f"unknown action {a}", f"acción desconocida {a}")
-
-    def _set_user(self, text: str, m: Meta, lang: str) -> Turn:
-        name = (m.arg or "").strip()
-        if not (1 <= len(name) <= 64) or any(unicodedata.category(ch)[0] == "C" for ch in name):
-            return self._turn(text, lang, say("bad_user", lang), ok=False, intent=m)
-        steps = self._close_window()
-        self.db.user(name)
-        self.user = name = self.db.user_name(name) or name      # "soy ana" is Ana, shown as first typed
-        self.run, self.last_correction, self.last_command = None, None, None
-        known = bool(self.db.parameters(name))
-        return self._turn(text, lang, say("set_user" if known else "new_user", lang, user=name), intent=m,
-                          steps=tuple(steps))
-
-    def _use_model(self, text: str, m: Meta, lang: str) -> Turn:
-        """New parameters use `family`; this task's parameters are converted (centre = mean, eq. 3-4)."""
-        family = m.arg if m.arg in ("fuzzy", "beta") else "fuzzy"
-        self.family = family
-        changes = []
-        if self.run is not None:
-            with self.db.transaction():
-                changes = self._convert_all(text, m, family)
-        msg = say("use_model", lang, family=family, family_es=FAMILY_ES[family], n=len(changes))
-        return self._turn(text, lang, msg, intent=m, changes=tuple(changes))
-
-    def _convert_all(self, text: str, m: Meta, family: str) -> list[ParamChange]:
-        from fbcli.params import Update, convert
-        changes = []
-        for name in list(self.run.models):
-            old = self.run.models[name]
-            if (old.kind == "beta") == (family == "beta"):
-                continue
-            value = self.run.values[name]
-            upd = self._persist(name, "convert", text, m, value,
-                                lambda mm, v=value: Update(convert(mm, family), v, 0.0, False))
-            self.run.models[name] = upd.model
-            changes.append(ParamChange(name, self.run.specs[name], upd.model, value, "convert", before=old,
-                                       value_before=value))
-        return changes
-
-    def _undo(self, text: str, m: Meta, lang: str) -> Turn:
-        """Revert the user's last feedback on this task (all parameters it changed) from the log."""
-        from fbcli.params import model_from_dict
-        run = self.run
-        ev = self.db.undo(self.user, run.task, utterance=text)
-        if ev is None:
-            return self._turn(text, lang, say("nothing_to_undo", lang), ok=False, intent=m)
-        changes, steps = [], []
-        if ev.kind == "convert" and ev.model_before:    # "use the beta model" undone: the family too
-            self.family = "beta" if ev.model_before.get("kind") == "beta" else "fuzzy"
-        old_values = dict(run.values)
-        if ev.args_key == run.args_key and ev.param in run.values and ev.value_before is not None \
-                and ev.kind in ("position", "accuracy"):
-            run.values[ev.param] = float(ev.value_before)
-        for name in run.models:
-            stored = self.db.learned(self.user, run.task, run.args_key, name)
-            model = model_from_dict(stored) if stored is not None else self._default_model(name)
-            if model.to_dict() != run.models[name].to_dict() or run.values[name] != old_values[name]:
-                changes.append(ParamChange(name, run.specs[name], model, run.values[name], "undo",
-                                           before=run.models[name], value_before=old_values[name]))
-                run.models[name] = model
-        if self._robot is not None and run.values != old_values:
-            if ev.param.startswith("place.") and run.phase == "window":
-                steps = list(self.robot.replace(run.robot_values()))
-            else:
-                self.robot.set_values(run.robot_values())
-        self.last_correction = None
-        shown = run.models.get(ev.param) if ev.args_key == run.args_key else None
-        if shown is None and ev.model_before:
-            shown = model_from_dict(ev.model_before)        # feedback given to other arguments of the task
-        if ev.kind in ("approval", "convert"):           # one feedback that changed every parameter
-            msg = say("undone_all", lang, what=ev.utterance or ev.kind)
-        elif shown is None:
-            msg = say("undone_plain", lang, what=ev.utterance or ev.kind, param=ev.param)
-        else:
-            msg = say("undone", lang, what=ev.utterance or ev.kind, param=ev.param, center=shown.center,
-                      dispersion=shown.dispersion)
-        return self._turn(text, lang, msg, intent=m, changes=tuple(changes), steps=tuple(steps))
-
-    def _reset(self, text: str, m: Meta, lang: str) -> Turn:
-        run = self.run
-        n = self.db.reset(self.user, run.task)
-        changes = []
-        for name in run.models:
-            before = run.models[name]
-            run.models[name] = self._default_model(name)
-            changes.append(ParamChange(name, run.specs[name], run.models[name], run.values[name], "reset",
-                                       before=before))
-        self.last_correction = None
-        return self._turn(text, lang, say("reset", lang, task=run.task, n=n), intent=m, changes=tuple(changes))
-
-    def _show(self, text: str, m: Meta, lang: str) -> Turn:
-        what = m.arg or "parameters"
-        run = self.run
-        if what == "history":
-            events = self.db.history(self.user, run.task if run else None, limit=20)
-            lines = tuple(_event_line(e) for e in events) or (("(sin historial)" if lang == "es"
-                                                                 else "(no history)"),)
-            head = "Historial:" if lang == "es" else "History:"
-            return self._turn(text, lang, head, intent=m, lines=lines)
-        if run is None:
-            return self._turn(text, lang, say("no_task", lang), ok=False, intent=m)
-        if what == "program":
-            head = "Programa:" if lang == "es" else "Program:"
-            return self._turn(text, lang, head, intent=m, lines=tuple(run.program_text.splitlines()))
-        changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "show") for n in run.values)
-        head = "Parámetros:" if lang == "es" else "Parameters:"
-        return self._turn(text, lang, head, intent=m, changes=changes)
-
-
-def _event_line(e) -> str:
-    vb = "—" if e.value_before is None else f"{e.value_before:.3f}"
-    va = "—" if e.value_after is None else f"{e.value_after:.3f}"
-    when = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(e.time)) if e.time else "—"
-    return f"{when}  {e.task:<6} {e.param or '':<8} {e.kind:<9} {vb} → {va}  {e.utterance or ''}"

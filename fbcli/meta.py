@@ -1,0 +1,202 @@
+"""Meta actions (help, quit, show, repeat, stop, set_user, use_model, undo, reset): one function
+each, found in ACTIONS by the intent's `action`.
+
+Each takes (session, text, meta, lang) and returns the Turn. They are part of the Session
+(fbcli/dialogue.py) and use its underscore members; front ends never call them directly.
+"""
+from __future__ import annotations
+
+import time
+import unicodedata
+from typing import Callable
+
+from fbcli.errors import DialogueError
+from fbcli.language.intent import Meta
+from fbcli.messages import FAMILY_ES, say
+from fbcli.params import Update, convert, model_from_dict
+from fbcli.turn import ParamChange, Turn
+
+HELP_EN = (
+    "Commands:    put the screwdriver at the other end of the table · pick up the hammer · "
+    "give me the pliers · press the button · go home",
+    "Corrections: a little more to the left · much more to the right · further · up a bit · "
+    "3 cm to the left · more slowly · not so fast · with more care · harder",
+    "Also:        more / much more (the last correction again) · OK · undo · reset · "
+    "show parameters|program|history · use the beta model · I am Ana · repeat · stop · quit",
+)
+HELP_ES = (
+    "Órdenes:     coloca el cubo en el centro de la mesa · coge el martillo · dame los alicates · "
+    "pulsa el botón · vuelve a casa",
+    "Correcciones: un poco más a la izquierda · mucho más a la derecha · más al fondo · "
+    "3 cm a la izquierda · más despacio · no tan rápido · con más cuidado · más fuerte",
+    "También:     más / mucho más (otra vez la última corrección) · vale · deshaz · reinicia · "
+    "muestra los parámetros|el programa|el historial · usa el modelo beta · soy Ana · repite · para · salir",
+)
+FAMILIES = ("fuzzy", "beta")
+
+
+def act(s, text: str, m: Meta, lang: str) -> Turn:
+    """The Turn of a meta intent; undo and reset need a task in hand."""
+    action = ACTIONS.get(m.action)
+    if action is None:
+        raise DialogueError(f"unknown action {m.action}", f"acción desconocida {m.action}")
+    if m.action in NEED_TASK and s.run is None:
+        key = "nothing_to_undo" if m.action == "undo" else "no_task"
+        return s._turn(text, lang, say(key, lang), ok=False, intent=m)
+    return action(s, text, m, lang)
+
+
+def help_(s, text: str, m: Meta, lang: str) -> Turn:
+    first, second = (HELP_ES, HELP_EN) if lang == "es" else (HELP_EN, HELP_ES)
+    return s._turn(text, lang, first[0], intent=m, lines=first[1:] + ("",) + second)
+
+
+def quit_(s, text: str, m: Meta, lang: str) -> Turn:
+    s._close_window()
+    return s._turn(text, lang, say("bye", lang), intent=m, quit=True)
+
+
+def repeat(s, text: str, m: Meta, lang: str) -> Turn:
+    if s.last_command is None:
+        return s._turn(text, lang, say("nothing_to_repeat", lang), ok=False, intent=m)
+    return s._command(text, s.last_command, lang)
+
+
+def stop(s, text: str, m: Meta, lang: str) -> Turn:
+    return s.stop(text, m)
+
+
+def set_user(s, text: str, m: Meta, lang: str) -> Turn:
+    name = (m.arg or "").strip()
+    if not (1 <= len(name) <= 64) or any(unicodedata.category(ch)[0] == "C" for ch in name):
+        return s._turn(text, lang, say("bad_user", lang), ok=False, intent=m)
+    steps = s._close_window()
+    s.db.user(name)
+    s.user = name = s.db.user_name(name) or name      # "soy ana" is Ana, shown as first typed
+    s.run, s.last_correction, s.last_command = None, None, None
+    known = bool(s.db.parameters(name))
+    return s._turn(text, lang, say("set_user" if known else "new_user", lang, user=name), intent=m,
+                   steps=tuple(steps))
+
+
+def use_model(s, text: str, m: Meta, lang: str) -> Turn:
+    """New parameters use `family`; this task's parameters are converted (centre = mean, eq. 3-4)."""
+    family = m.arg if m.arg in FAMILIES else "fuzzy"
+    s.family = family
+    changes = []
+    if s.run is not None:
+        with s.db.transaction():
+            changes = _convert_all(s, text, m, family)
+    msg = say("use_model", lang, family=family, family_es=FAMILY_ES[family], n=len(changes))
+    return s._turn(text, lang, msg, intent=m, changes=tuple(changes))
+
+
+def _convert_all(s, text: str, m: Meta, family: str) -> list[ParamChange]:
+    run, changes = s.run, []
+    for name in list(run.models):
+        old = run.models[name]
+        if (old.kind == "beta") == (family == "beta"):
+            continue
+        value = run.values[name]
+        upd = s._persist(name, "convert", text, m, value,
+                         lambda mm, v=value: Update(convert(mm, family), v, 0.0, False))
+        run.models[name] = upd.model
+        changes.append(ParamChange(name, run.specs[name], upd.model, value, "convert", before=old,
+                                   value_before=value))
+    return changes
+
+
+def undo(s, text: str, m: Meta, lang: str) -> Turn:
+    """Revert the user's last feedback on this task (all parameters it changed) from the log."""
+    run = s.run
+    ev = s.db.undo(s.user, run.task, utterance=text)
+    if ev is None:
+        return s._turn(text, lang, say("nothing_to_undo", lang), ok=False, intent=m)
+    if ev.kind == "convert" and ev.model_before:    # "use the beta model" undone: the family too
+        s.family = "beta" if ev.model_before.get("kind") == "beta" else "fuzzy"
+    old_values = dict(run.values)
+    if ev.args_key == run.args_key and ev.param in run.values and ev.value_before is not None \
+            and ev.kind in ("position", "accuracy"):
+        run.values[ev.param] = float(ev.value_before)
+    changes = _reload_models(s, old_values)
+    steps = []
+    if s._robot is not None and run.values != old_values:
+        if ev.param.startswith("place.") and run.phase == "window":
+            steps = list(s.robot.replace(run.robot_values()))
+        else:
+            s.robot.set_values(run.robot_values())
+    s.last_correction = None
+    return s._turn(text, lang, _undone_message(ev, run, lang), intent=m, changes=tuple(changes),
+                   steps=tuple(steps))
+
+
+def _reload_models(s, old_values: dict[str, float]) -> list[ParamChange]:
+    """The task's models as stored now (the library's first model where nothing is stored)."""
+    run, changes = s.run, []
+    for name in run.models:
+        stored = s.db.learned(s.user, run.task, run.args_key, name)
+        model = model_from_dict(stored) if stored is not None else s._default_model(name)
+        if model.to_dict() != run.models[name].to_dict() or run.values[name] != old_values[name]:
+            changes.append(ParamChange(name, run.specs[name], model, run.values[name], "undo",
+                                       before=run.models[name], value_before=old_values[name]))
+            run.models[name] = model
+    return changes
+
+
+def _undone_message(ev, run, lang: str) -> str:
+    shown = run.models.get(ev.param) if ev.args_key == run.args_key else None
+    if shown is None and ev.model_before:
+        shown = model_from_dict(ev.model_before)        # feedback given to other arguments of the task
+    if ev.kind in ("approval", "convert"):           # one feedback that changed every parameter
+        return say("undone_all", lang, what=ev.utterance or ev.kind)
+    if shown is None:
+        return say("undone_plain", lang, what=ev.utterance or ev.kind, param=ev.param)
+    return say("undone", lang, what=ev.utterance or ev.kind, param=ev.param, center=shown.center,
+               dispersion=shown.dispersion)
+
+
+def reset(s, text: str, m: Meta, lang: str) -> Turn:
+    run = s.run
+    n = s.db.reset(s.user, run.task)
+    changes = []
+    for name in run.models:
+        before = run.models[name]
+        run.models[name] = s._default_model(name)
+        changes.append(ParamChange(name, run.specs[name], run.models[name], run.values[name], "reset",
+                                   before=before))
+    s.last_correction = None
+    return s._turn(text, lang, say("reset", lang, task=run.task, n=n), intent=m, changes=tuple(changes))
+
+
+def show(s, text: str, m: Meta, lang: str) -> Turn:
+    what = m.arg or "parameters"
+    run = s.run
+    if what == "history":
+        events = s.db.history(s.user, run.task if run else None, limit=20)
+        lines = tuple(event_line(e) for e in events) or (("(sin historial)" if lang == "es"
+                                                           else "(no history)"),)
+        head = "Historial:" if lang == "es" else "History:"
+        return s._turn(text, lang, head, intent=m, lines=lines)
+    if run is None:
+        return s._turn(text, lang, say("no_task", lang), ok=False, intent=m)
+    if what == "program":
+        head = "Programa:" if lang == "es" else "Program:"
+        return s._turn(text, lang, head, intent=m, lines=tuple(run.program_text.splitlines()))
+    changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "show") for n in run.values)
+    head = "Parámetros:" if lang == "es" else "Parameters:"
+    return s._turn(text, lang, head, intent=m, changes=changes)
+
+
+def event_line(e) -> str:
+    """One line of `show history`: when, task, parameter, event, value before → after, utterance."""
+    vb = "—" if e.value_before is None else f"{e.value_before:.3f}"
+    va = "—" if e.value_after is None else f"{e.value_after:.3f}"
+    when = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(e.time)) if e.time else "—"
+    return f"{when}  {e.task:<6} {e.param or '':<8} {e.kind:<9} {vb} → {va}  {e.utterance or ''}"
+
+
+ACTIONS: dict[str, Callable[..., Turn]] = {
+    "help": help_, "quit": quit_, "show": show, "repeat": repeat, "stop": stop,
+    "set_user": set_user, "use_model": use_model, "undo": undo, "reset": reset,
+}
+NEED_TASK = ("undo", "reset")

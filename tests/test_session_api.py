@@ -1,0 +1,81 @@
+"""Session's public API: parse, resolve, act, handle = act ∘ parse, stop; the meta dispatch table."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fbcli import meta
+from fbcli.dialogue import Session
+from fbcli.errors import ParseError
+from fbcli.language.intent import META_ACTIONS, Correction, Meta
+from taskdb import TaskDB, load_library
+
+
+def _no_robot():
+    raise AssertionError("this test must not build a robot")
+
+
+@pytest.fixture
+def session(tmp_path):
+    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=_no_robot,
+                user="ana")
+    yield s
+    db.close()
+
+
+def test_parse_is_pure_and_raises_for_what_the_grammar_does_not_take(session):
+    i = session.parse("a little more to the left")
+    assert isinstance(i, Correction) and i.axis == "x" and i.direction == -1
+    with pytest.raises(ParseError):
+        session.parse("fly to the moon")
+    assert session.run is None and session.last_correction is None
+
+
+def test_resolve_fills_an_ellipsis_from_the_last_correction_only(session):
+    more = session.parse("much more")
+    assert session.resolve(more) is more                   # nothing to repeat: unchanged
+    session.last_correction = session.parse("a little more to the left")
+    r = session.resolve(more)
+    assert (r.elliptical, r.feedback, r.axis, r.direction, r.level) == (False, "position", "x", -1, 4)
+    cmd = session.parse("go home")
+    assert session.resolve(cmd) is cmd
+
+
+def test_handle_is_act_after_parse(session):
+    text = "show history"
+    a = session.handle(text).to_json()
+    b = session.act(session.parse(text), text).to_json()
+    assert a == b and a["ok"] and a["intent"]["action"] == "show"
+
+
+def test_handle_answers_a_parse_error_as_a_turn(session):
+    t = session.handle("fly to the moon")
+    assert not t.ok and t.error and t.intent is None
+
+
+def test_act_answers_an_ellipsis_with_nothing_before_it(session):
+    t = session.act(session.parse("más"), "más")
+    assert not t.ok and t.lang == "es"
+
+
+def test_stop_with_nothing_moving_or_held(session):
+    t = session.stop("stop", Meta("stop"))
+    assert t.ok and t.message == "Nothing is running." and t.steps == ()
+    assert session.handle("para").message == "No hay nada en marcha."
+
+
+def test_every_meta_action_has_an_entry_in_the_dispatch_table():
+    assert set(meta.ACTIONS) == set(META_ACTIONS)
+
+
+def test_undo_and_reset_without_a_task_change_nothing(session):
+    for text in ("undo", "reset", "deshaz"):
+        t = session.handle(text)
+        assert not t.ok and t.changes == ()
+
+
+def test_help_is_bilingual(session):
+    en, es = session.handle("help"), session.handle("ayuda")
+    assert en.message.startswith("Commands") and es.message.startswith("Órdenes")
+    assert any(ln.startswith("Órdenes") for ln in en.lines)
