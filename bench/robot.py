@@ -91,13 +91,13 @@ def main() -> None:
     v = _mid(r, "table", 1.0)
     r.start(Program.parse(SEEDS["store"]), {"object": "pliers", "place": "table"}, v)
     s0, t, c = r.sim_time, time.perf_counter(), time.process_time()
-    r.replace(dict(v, **{"place.x": v["place.x"] + 0.05}))
+    r.move_held(dict(v, **{"place.x": v["place.x"] + 0.05}))
     wall, cpu, sim = time.perf_counter() - t, time.process_time() - c, r.sim_time - s0
-    rows.append(("correction while held: replace(+5 cm)", f"{1000 * wall:.0f} ms", f"sim {sim:.2f} s",
+    rows.append(("correction while held: move_held(+5 cm)", f"{1000 * wall:.0f} ms", f"sim {sim:.2f} s",
                  f"{sim / wall:.0f}x", f"{sim / cpu:.0f}x"))
     r.finish()
     s0, t, c = r.sim_time, time.perf_counter(), time.process_time()
-    r.replace(dict(v, **{"place.x": v["place.x"] - 0.05}))
+    r.move_held(dict(v, **{"place.x": v["place.x"] - 0.05}))
     wall, cpu, sim = time.perf_counter() - t, time.process_time() - c, r.sim_time - s0
     rows.append(("correction after let go: re-grasp and carry (-10 cm)", f"{1000 * wall:.0f} ms",
                  f"sim {sim:.2f} s", f"{sim / wall:.0f}x", f"{sim / cpu:.0f}x"))

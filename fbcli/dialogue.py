@@ -23,6 +23,8 @@ from fbcli.language import Parser
 from fbcli.language.intent import Command, Correction, Intent
 from fbcli.messages import delta_text, say, world_text
 from fbcli.params import accuracy_feedback, approve, model_from_dict, position_feedback, sample
+from fbcli.robot import layout
+from fbcli.robot.port import RobotPort
 from fbcli.robot.program import Program
 from fbcli.turn import ParamChange, Turn
 
@@ -32,7 +34,7 @@ POSITION_PARAM = {"x": "place.x", "y": "place.y", "z": "place.z"}
 class Session:
     """One operator's conversation with the robot; all state is here, injected, none global."""
 
-    def __init__(self, *, db, library, rng, robot_factory: Callable[[], Any], user: str,
+    def __init__(self, *, db, library, rng, robot_factory: Callable[[], RobotPort], user: str,
                  family: str | None = None, rules: str = "adaptive", lang: str = "auto", parser=None):
         self.db = db
         self.library = library
@@ -52,7 +54,8 @@ class Session:
 
     # ------------------------------------------------------------------ plumbing
     @property
-    def robot(self):
+    def robot(self) -> RobotPort:
+        """The robot, built on first use (planning alone needs none: extents come from the layout)."""
         if self._robot is None:
             self._robot = self._robot_factory()
         return self._robot
@@ -204,7 +207,7 @@ class Session:
 
     def _plan(self, task: str, tdef, args: dict[str, Any]) -> planning.TaskRun:
         key = planning.args_key(args)
-        extent = self.robot.extent(args["place"]) if args.get("place") else None
+        extent = layout.place(args["place"]).extent() if args.get("place") else None
         specs, models, values = {}, {}, {}
         for name, pdef in tdef.params.items():
             specs[name] = planning.build_spec(name, pdef, extent)
@@ -263,7 +266,7 @@ class Session:
             self.robot.check_place(run.args["place"], trial.robot_values())
         except RobotError as e:
             return self._turn(text, lang, say("unreachable", lang, why=e.message(lang)), ok=False, intent=c)
-        steps = list(self.robot.replace(trial.robot_values()))
+        steps = list(self.robot.move_held(trial.robot_values()))
         failed = [s for s in steps if not s.ok]
         if failed:
             return self._turn(text, lang, say("robot_failed", lang, why=failed[0].error or failed[0].op),

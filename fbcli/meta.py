@@ -122,7 +122,7 @@ def undo(s, text: str, m: Meta, lang: str) -> Turn:
     steps = []
     if s._robot is not None and run.values != old_values:
         if ev.param.startswith("place.") and run.phase == "window":
-            steps = list(s.robot.replace(run.robot_values()))
+            steps = list(s.robot.move_held(run.robot_values()))
         else:
             s.robot.set_values(run.robot_values())
     s.last_correction = None

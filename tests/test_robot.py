@@ -185,7 +185,7 @@ def test_replace_while_held_moves_the_object_and_it_ends_there(fresh):
     v = _mid(robot, "table", **{"place.x": 0.1})
     robot.start(Program.parse(SEEDS["store"]), {"object": "wrench", "place": "table"}, v)
     v2 = dict(v, **{"place.x": 0.25, "place.y": 0.0})
-    res = robot.replace(v2)
+    res = robot.move_held(v2)
     assert res and all(s.ok for s in res) and robot.waiting and robot.holding
     robot.finish()
     assert _resting_error(robot, "wrench", v2) < PLACE_TOL
@@ -197,7 +197,7 @@ def test_replace_after_let_go_grasps_again_and_carries_it(fresh):
     robot.start(Program.parse(SEEDS["store"]), {"object": "pliers", "place": "shelf"}, v)
     robot.finish()
     v2 = dict(v, **{"place.x": v["place.x"] - 0.06})
-    res = robot.replace(v2)
+    res = robot.move_held(v2)
     assert [s.op.split()[0] for s in res] == ["OPEN", "MOVE", "CLOSE", "MOVE", "WAIT"]
     assert robot.waiting and robot.holding
     robot.set_values({"speed": 0.4})
@@ -223,7 +223,7 @@ def test_unreachable_place_is_refused_before_anything_moves():
     r.start(Program.parse(SEEDS["store"]), {"object": "cube", "place": "table"}, v)
     held = r.object_position("cube")
     with pytest.raises(RobotError):
-        r.replace({"place.x": 2.0})
+        r.move_held({"place.x": 2.0})
     assert r.object_position("cube") == held and r.waiting
     r.close()
 
@@ -265,7 +265,7 @@ def test_the_pybullet_banner_and_warnings_never_reach_output():
             "r = Robot(0)\nr.start(Program.parse('HOME speed'), {}, {'speed': 1.0})\n"
             "r.start(Program.parse('OPEN / MOVE grasp(object) speed / CLOSE force / MOVE place(place.x, place.y, "
             "place.z) speed / WAIT / OPEN / DEPART 0.1 speed'), {'object': 'cube', 'place': 'box'}, "
-            "{'speed': 1.0, 'force': 5.0})\nr.replace({'place.x': -0.7})\nr.finish()\nr.close()\n")
+            "{'speed': 1.0, 'force': 5.0})\nr.move_held({'place.x': -0.7})\nr.finish()\nr.close()\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     assert out.stdout == "" and out.stderr == ""

@@ -1,17 +1,23 @@
-"""The session core with the real parser, learning core, PyBullet robot and SQLite task database."""
+"""The session core with the real parser, learning core and SQLite task database, on the
+kinematic FakeRobot; the tests where the physics is the point run on the PyBullet robot too."""
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from fake_robot import FakeRobot
 
 from fbcli.dialogue import Session
 from fbcli.robot import Robot
+from fbcli.robot.port import RobotPort
 from taskdb import TaskDB, load_library
 
+BOTH = pytest.mark.parametrize("robot", ["fake", pytest.param("pybullet", marks=pytest.mark.physical)],
+                               indirect=True)
 
-@pytest.fixture
-def robot():
-    r = Robot(seed=0)
+
+@pytest.fixture(params=["fake"])
+def robot(request):
+    r = Robot(seed=0) if request.param == "pybullet" else FakeRobot()
     yield r
     r.close()
 
@@ -35,6 +41,12 @@ def _pos(turn):
     return turn.to_json()["robot"]["object_position"]
 
 
+@BOTH
+def test_both_robots_honour_the_port(robot):
+    assert isinstance(robot, RobotPort)
+
+
+@BOTH
 def test_command_samples_places_and_reports_the_physical_object(make_session):
     s = make_session()
     t = s.handle("put the cube in the middle of the table")
@@ -48,6 +60,7 @@ def test_command_samples_places_and_reports_the_physical_object(make_session):
     assert abs(_pos(t)[0] - px["world"]) < 0.01
 
 
+@BOTH
 def test_position_correction_moves_now_and_narrows_the_function(make_session):
     s = make_session()
     t0 = s.handle("put the cube in the middle of the table")
@@ -111,6 +124,7 @@ def test_what_a_user_taught_is_used_next_time_and_not_by_others(make_session):
     assert other.run.models["place.x"].center == pytest.approx(0.5, abs=1e-9)
 
 
+@BOTH
 def test_accuracy_feedback_changes_speed_not_the_place(make_session):
     s = make_session()
     t0 = s.handle("put the cube in the middle of the table")
@@ -185,6 +199,7 @@ def test_undo_of_a_model_switch_restores_the_family(make_session):
     assert s.run.models["place.x"].kind == "fuzzy-lr"
 
 
+@BOTH
 def test_move_it_to_a_place_carries_the_current_object(make_session):
     s = make_session()
     assert s.handle("put the cube in the middle of the table").ok

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fbcli.errors import RobotError
+
 TABLE_TOP = 0.72                              # z of the work table's surface
 TABLE_X = (-0.50, 0.50)                       # 1.0 m along x
 TABLE_Y = (-0.30, 0.30)                       # 0.6 m along y
@@ -50,6 +52,15 @@ PLACES: dict[str, Place] = {
     # the hand-over zone for `give`: over the table's near edge, in the air
     "operator": Place("operator", TABLE_TOP, (-0.15, 0.15), (-0.24, -0.18), (0.10, 0.25), (TABLE_X, TABLE_Y)),
 }
+
+
+def place(name) -> Place:
+    """The destination called `name`; RobotError (both languages) for one the scene does not have."""
+    try:
+        return PLACES[name]
+    except KeyError:
+        raise RobotError(f"unknown place {name!r} (known: {', '.join(PLACES)})",
+                         f"lugar desconocido {name!r} (conocidos: {', '.join(PLACES)})") from None
 
 
 @dataclass(frozen=True)

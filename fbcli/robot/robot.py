@@ -1,7 +1,7 @@
 """`Robot`: the simulated PA-10 in its scene, running low-level programs step by step.
 
 A program runs until its WAIT (the feedback window: the object held at the place);
-`replace` moves the held object now (or grasps it again where it lies and carries it),
+`move_held` moves the held object now (or grasps it again where it lies and carries it),
 `set_values` changes speed / force for later steps, `finish` runs the steps after WAIT.
 """
 from __future__ import annotations
@@ -183,7 +183,7 @@ class Robot:
                            f"el brazo no alcanza ({x:.3f}, {y:.3f}) m a {z:.3f} m sobre {_ES.get(place, place)}")
 
     @quiet
-    def replace(self, values: Mapping[str, float]) -> list[StepResult]:
+    def move_held(self, values: Mapping[str, float]) -> list[StepResult]:
         """Carry the object to new place values: now if held, else grasp it again where it lies."""
         place_step = self._place_step()
         if place_step is None:
@@ -437,11 +437,7 @@ class Robot:
                     self.grasp.held = held
 
     def _place(self, place) -> layout.Place:
-        try:
-            return layout.PLACES[place]
-        except KeyError:
-            raise _err(f"unknown place {place!r} (known: {', '.join(layout.PLACES)})",
-                       f"lugar desconocido {place!r} (conocidos: {', '.join(layout.PLACES)})") from None
+        return layout.place(place)
 
     def _body(self, obj) -> int:
         try:
