@@ -17,7 +17,7 @@ import unicodedata
 from dataclasses import replace
 from typing import Any, Callable
 
-from fbcli import meta, planning
+from fbcli import confirm, meta, planning
 from fbcli.errors import DialogueError, FbcliError, ParseError, RobotError
 from fbcli.language import Parser
 from fbcli.language.intent import Command, Correction, Intent
@@ -49,6 +49,8 @@ class Session:
         self.run: planning.TaskRun | None = None
         self.last_correction: Correction | None = None
         self.last_command: Command | None = None
+        self.pending: confirm.Proposal | None = None     # asked "did you mean …?", not yet answered
+        self._pending_lang = "en"
         self.db.user(user)
         self.user = self.db.user_name(user) or user        # as first typed, whatever the case now
 
@@ -101,11 +103,25 @@ class Session:
     def handle(self, text: str) -> Turn:
         """Answer one utterance: act(parse(text), text); never raises for anything a user can type."""
         text = unicodedata.normalize("NFC", text)
+        pending, self.pending = self.pending, None
+        if pending is not None:                      # the answer to "did you mean …?"
+            answer = confirm.reply(text)
+            if answer == "yes":
+                return replace(self.act(pending.intent, pending.text), input=text)
+            if answer == "no":
+                return self._turn(text, self._pending_lang, confirm.dropped(self._pending_lang))
         try:
             intent = self.parse(text)
         except ParseError as e:
             return self.not_understood(text, e)
         return self.act(intent, text)
+
+    def propose(self, text: str, proposal: confirm.Proposal, lang: str) -> Turn:
+        """Keep `proposal` pending and ask "Did you mean '…'? (yes / no)"; nothing moves."""
+        self.pending, self._pending_lang = proposal, lang
+        keys = proposal.turn_keys()
+        return self._turn(text, lang, confirm.question(proposal, lang), ok=False,
+                          understood_as=keys.get("understood_as"), voice=keys.get("voice"))
 
     def act(self, intent: Intent, text: str) -> Turn:
         """Do what `intent` (parsed from `text`) says; never raises for anything a user can type."""
@@ -138,8 +154,13 @@ class Session:
         return self._turn(text, lang, say("stopped", lang), intent=intent, steps=tuple(steps))
 
     def not_understood(self, text: str, e: ParseError) -> Turn:
-        """The Turn of an utterance the grammar does not take (with a suggestion when there is one)."""
+        """The Turn of an utterance the grammar does not take: "did you mean …?" when the parser found
+        a nearest sentence (a pending proposal), else the error (with a suggestion when there is one)."""
         lang = self.language(getattr(e, "lang", None))
+        candidate = getattr(e, "candidate", None)
+        if candidate is not None:
+            return self.propose(text, confirm.Proposal(candidate.text, candidate.intent, "paraphrase",
+                                                       distance=candidate.distance), lang)
         return Turn(input=text, ok=False, message=e.message(lang), error=e.message(lang), lang=lang,
                     suggestion=getattr(e, "suggestion", None),
                     task=self.run.task_json() if self.run else None)
