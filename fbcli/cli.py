@@ -52,7 +52,7 @@ def build_parser() -> argparse.ArgumentParser:
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"fbcli {__version__}")
     _session_options(p)
-    sub = p.add_subparsers(dest="command", metavar="{parse,do,export,import,listen}")
+    sub = p.add_subparsers(dest="command", metavar="{parse,do,export,import,listen,report}")
 
     sp = sub.add_parser("parse", help="parse utterances only (no robot, no database)",
                         description="Parse utterances and print what they mean; nothing moves, nothing is stored.")
@@ -73,6 +73,16 @@ def build_parser() -> argparse.ArgumentParser:
                         description="Merge a file written by `fbcli export` into the task database.")
     ip.add_argument("file", help="the JSON file written by export")
     ip.add_argument("--db", default=argparse.SUPPRESS, help="task database file")
+
+    rp = sub.add_parser("report", help="learning curves: corrections and dispersion per execution, per user and task")
+    rp.add_argument("--user", action="append", dest="users", metavar="U",
+                    help="only this user (repeat for several, side by side; default: everyone)")
+    rp.add_argument("--task", default=None, metavar="T", help="only this task (store, pick, give, press, home)")
+    rp.add_argument("--since", default=None, metavar="DATE", help="only events from DATE (YYYY-MM-DD[ HH:MM])")
+    rp.add_argument("--json", action="store_true", dest="json", help="one JSON document (docs/interfaces.md)")
+    rp.add_argument("--html", default=None, metavar="FILE", help="write a self-contained HTML report to FILE")
+    rp.add_argument("--db", default=argparse.SUPPRESS, help="task database file")
+    rp.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS, help="language of the report")
 
     lp = sub.add_parser("listen", help="recognise and parse speech from WAV files (extra 'voice')",
                         description="Recognise each WAV file (16 kHz mono is best) and print what was understood.")
@@ -120,6 +130,9 @@ def main(argv: list[str] | None = None) -> int:
         if args.command in ("export", "import"):
             from fbcli import transfer
             return transfer.run(args)
+        if args.command == "report":
+            from fbcli.report import command
+            return command.run(args)
         if args.command == "listen":
             from fbcli.voice import listen
             return listen.run(args)

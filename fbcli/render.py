@@ -247,6 +247,8 @@ def render_turn(turn, style: Style = Style(), scene=None) -> list[str]:
     lang = "es" if turn.lang == "es" else "en"
     width = style.width
     out: list[str] = []
+    if getattr(turn, "asks", False):             # "Did you mean '…'? (yes / no)": a question, not an error
+        return fit([f"? {turn.message}"], width)
     if not turn.ok:
         out += step_lines(turn.steps, style, lang)
         out += fit([f"{style.bad} {turn.message}"], width)

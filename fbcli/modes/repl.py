@@ -194,8 +194,8 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
         except FbcliError as e:           # the deferred session could not start (bad database ...)
             console.print(f"fbcli: {e.message(lang)}")
             return 2
-        if text is not None and not text.strip():
-            continue
+        if text is not None and not text.strip() and getattr(current(), "pending", None) is None:
+            continue                      # Enter alone answers "did you mean …?" with yes; else nothing
         if text is not None and is_clear(text):
             console.clear()
             continue
