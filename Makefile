@@ -9,13 +9,14 @@ STAMP  := $(VENV)/.installed-stamp
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip >/dev/null 2>&1 || true
-	$(BIN)/python -m pip install -q -e '.[test,voice]'
+	$(BIN)/python -m pip install -q -e '.[test,voice,postgres]'
 	@touch $(STAMP)
 
 run: $(STAMP)
 	$(BIN)/fbcli --user $${FBCLI_USER:-demo}
 
 test: $(STAMP)
+	@bash scripts/ensure-postgres.sh
 	$(BIN)/python -m pytest -q
 
 bench: $(STAMP)

@@ -1,7 +1,7 @@
-"""The task database: schema, migrations, the seed task library and data access (SQLite).
+"""The task database: schema, migrations, the seed task library and data access (SQLite or PostgreSQL).
 
     from taskdb import TaskDB, default_db_path, load_library, args_key
-    db = TaskDB.open(default_db_path())
+    db = TaskDB.open(default_db_path())          # a file, or "postgresql://user@host:port/dbname"
     with db.transaction():                       # read, compute, write: atomic
         model = db.learned("ana", "store", key, "place.x") or default
         db.record("ana", "store", key, "place.x", "position", utterance, intent, v0, v1, model, new)

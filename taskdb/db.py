@@ -1,30 +1,29 @@
-"""TaskDB: what each user taught, kept in SQLite (WAL); every learned value rebuildable from the log."""
+"""TaskDB: what each user taught, in SQLite (a file) or PostgreSQL (a lab's server); every learned
+value rebuildable from the append-only log. The SQL is written once; taskdb/backends/ holds the rest."""
 from __future__ import annotations
 
 import json
-import math
 import os
 import secrets
-import sqlite3
 import time
-import urllib.parse
 from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Any, Iterator
 
 from fbcli.errors import TaskDBError
 
-from taskdb.errors import from_sqlite
+from taskdb import backends
+from taskdb import validate as v
+from taskdb.exchange import ExportDoc, ImportResult, export_document, validate_export
 from taskdb.library import Library, load_library
 from taskdb.models import dump_model, load_model
 from taskdb.names import find_user, user_key
-from taskdb.schema import APPLICATION_ID, SCHEMA_VERSION, migrate
 
 BUSY_TIMEOUT_S = 10.0
 RESERVED_KINDS = ("undo", "reset", "import")   # written by TaskDB itself; record() refuses them
 BOUNDARY_KINDS = ("reset", "import")           # undo never walks back past these
-MAX_NAME = 1000
-MAX_TEXT = 10000
+MAX_NAME = v.MAX_NAME
+MAX_TEXT = v.MAX_TEXT
 
 Key = tuple[str, str, str]                     # (task, args_key, param)
 User = int | str                               # a user id (from user()) or a name
@@ -82,197 +81,63 @@ _LABELS_ES = {"A user name": "El nombre de usuario", "The task arguments": "Los 
               "The event kind": "El tipo de evento", "The utterance": "La frase"}
 
 
-def _retry_busy(step, timeout: float):
-    """Run `step`, retrying while SQLite reports the file busy (a lock change that skips the busy
-    handler, as when two processes create the same new database at once), up to `timeout` s."""
-    deadline = time.monotonic() + timeout
-    while True:
-        try:
-            return step()
-        except sqlite3.OperationalError as exc:
-            if "locked" not in str(exc) and "busy" not in str(exc) or time.monotonic() > deadline:
-                raise
-            time.sleep(0.01)
-
-
-def _text(where: str, v: Any, limit: int = MAX_NAME, optional: bool = False) -> str | None:
-    if v is None and optional:
-        return None
-    if not isinstance(v, str) or (not optional and not v.strip()) or len(v) > limit or "\x00" in v:
-        raise TaskDBError(f"{where} must be a{'' if optional else ' non-empty'} text of at most {limit} "
-                          "characters, without NUL.",
-                          f"{_LABELS_ES.get(where, where)} debe ser un texto{'' if optional else ' no vacío'} de "
-                          f"como mucho {limit} caracteres, sin NUL.")
-    return v
-
-
-def _number(where: str, v: Any) -> float | None:
-    if v is None:
-        return None
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-        raise TaskDBError(f"{where} must be a finite number or null.", f"{where} debe ser un número finito o null.")
-    return float(v)
-
-
-def _args_key(v: Any) -> str:
-    _text("The task arguments", v, MAX_TEXT)
+def _check(step, *args, **kw):
+    """Run a validate.* check with an English label; its TaskDBError names the label in both languages."""
     try:
-        ok = isinstance(json.loads(v), dict)
-    except ValueError:
-        ok = False
-    if not ok:
-        raise TaskDBError("The task arguments key must be a JSON object (see taskdb.args_key).",
-                          "La clave de argumentos de la tarea debe ser un objeto JSON (véase taskdb.args_key).")
-    return v
+        return step(*args, **kw)
+    except v.Invalid as bad:
+        raise bad.as_error() from None
 
 
-def _intent(v: Any) -> str | None:
-    if v is None:
-        return None
-    if isinstance(v, str):
-        try:
-            json.loads(v)
-        except ValueError:
-            raise TaskDBError("The intent must be JSON.", "La intención debe ser JSON.") from None
-        return v
-    try:
-        return json.dumps(v, sort_keys=True, ensure_ascii=False, allow_nan=False)
-    except (TypeError, ValueError):
-        raise TaskDBError("The intent must be JSON-serialisable.", "La intención debe poder pasarse a JSON.") from None
+def _text(where: str, value: Any, limit: int = v.MAX_NAME, optional: bool = False) -> str | None:
+    return _check(v.text, where, value, limit, optional, where_es=_LABELS_ES.get(where, where))
 
 
 class TaskDB:
-    """A connection to one task database. Open with `TaskDB.open(path)`; not shared across threads."""
+    """A connection to one task database. Open with `TaskDB.open(path_or_url)`; not shared across threads."""
 
-    def __init__(self, conn: sqlite3.Connection, path: str, library: Library):
+    def __init__(self, conn: backends.Connection, library: Library):
         self._conn = conn
-        self.path = path
+        self.path = conn.where               # the file, or the server URL without a password
         self.library = library
         self._depth = 0
         self._batch = ""
         self._users: dict[str, int] = {}
+        self._locked: set[int] = set()       # users locked by the current transaction
 
     # ---------------------------------------------------------------- opening
     @classmethod
-    def open(cls, path: str, *, readonly: bool = False, library: Library | None = None,
+    def open(cls, target: str, *, readonly: bool = False, library: Library | None = None,
              busy_timeout: float = BUSY_TIMEOUT_S) -> "TaskDB":
-        """Open (creating or migrating) the database at `path` (":memory:" works).
+        """Open (creating or migrating) the task database `target`: a file (":memory:" works) or a
+        `postgresql://user@host:port/dbname` URL.
 
-        Refuses, changing nothing, a file that is not an fbcli database, one from a newer fbcli,
-        and a missing or read-only directory; each with a TaskDBError saying so. `readonly`
-        opens an existing, current database for reading only (export from read-only media).
+        Refuses, changing nothing, a database that is not fbcli's or is newer, and a missing or
+        read-only place; each with a TaskDBError saying so. `readonly` opens an existing, current
+        database for reading only (export from read-only media or with a read-only role).
         """
-        path = os.fspath(path)
         library = library or load_library()
-        memory = path == ":memory:"
-        if not memory:
-            parent = os.path.dirname(os.path.abspath(path))
-            if not os.path.isdir(parent):
-                raise TaskDBError(f"The directory {parent} does not exist: create it or choose another --db.",
-                                  f"El directorio {parent} no existe: créelo o elija otro --db.")
-            if os.path.isdir(path):
-                raise TaskDBError(f"{path} is a directory, not a task database.",
-                                  f"{path} es un directorio, no una base de datos de tareas.")
-            exists = os.path.exists(path)
-            if readonly and not exists:
-                raise TaskDBError(f"There is no task database at {path}.",
-                                  f"No hay ninguna base de datos de tareas en {path}.")
-            if not readonly and not (os.access(parent, os.W_OK) and (not exists or os.access(path, os.W_OK))):
-                raise TaskDBError(f"{path if exists else parent} is read-only: fbcli needs to write its task "
-                                  "database there. Nothing was changed; choose another --db.",
-                                  f"{path if exists else parent} es de solo lectura: fbcli necesita escribir ahí su "
-                                  "base de datos de tareas. No se ha cambiado nada; elija otro --db.")
-        try:
-            if readonly and not memory:
-                conn = cls._connect_readonly(path, busy_timeout)
-            else:
-                # the REPL opens the database in a start-up thread and uses it in the main one
-                conn = sqlite3.connect(path, timeout=busy_timeout, isolation_level=None,
-                                       check_same_thread=False)
-        except sqlite3.Error as exc:
-            raise (from_sqlite(exc, path) if readonly else cls._open_error(exc, path)) from None
-        try:
-            cls._check_file(conn, path)
-            conn.execute(f"PRAGMA busy_timeout = {int(busy_timeout * 1000)}")
-            if readonly:
-                if conn.execute("PRAGMA user_version").fetchone()[0] == 0:
-                    raise TaskDBError(f"There is no task database at {path} (the file is empty).",
-                                      f"No hay ninguna base de datos de tareas en {path} (el archivo está vacío).")
-                if conn.execute("PRAGMA user_version").fetchone()[0] != SCHEMA_VERSION:
-                    raise TaskDBError(f"{path} is from an older fbcli and must be opened once for writing "
-                                      "to be upgraded.",
-                                      f"{path} es de un fbcli anterior y hay que abrirla una vez con escritura "
-                                      "para actualizarla.")
-                conn.execute("PRAGMA query_only = ON")
-                return cls(conn, path, library)
-            if not memory:
-                _retry_busy(lambda: conn.execute("PRAGMA journal_mode = WAL"), busy_timeout)
-            conn.execute("PRAGMA synchronous = NORMAL")
-            conn.execute("PRAGMA foreign_keys = ON")
-            _retry_busy(lambda: migrate(conn), busy_timeout)
-            db = cls(conn, path, library)
-            db._sync_library()
-            return db
-        except TaskDBError:
-            conn.close()
-            raise
-        except sqlite3.Error as exc:
-            conn.close()
-            raise (from_sqlite(exc, path) if readonly else cls._open_error(exc, path)) from None
-
-    @staticmethod
-    def _connect_readonly(path: str, busy_timeout: float) -> sqlite3.Connection:
-        """mode=ro; on a read-only filesystem, where a WAL file's -shm cannot be made, immutable=1."""
-        uri = f"file:{urllib.parse.quote(os.path.abspath(path))}?mode=ro"
-        conn = sqlite3.connect(uri, uri=True, timeout=busy_timeout, isolation_level=None,
-                               check_same_thread=False)
-        try:
-            conn.execute("SELECT count(*) FROM sqlite_master").fetchone()
-            return conn
-        except sqlite3.OperationalError:
-            conn.close()
-            if os.access(os.path.dirname(os.path.abspath(path)), os.W_OK):
+        conn = backends.connect(os.fspath(target), readonly=readonly, busy_timeout=busy_timeout)
+        db = cls(conn, library)
+        if not readonly:
+            try:
+                db._sync_library()
+            except BaseException:
+                conn.close()
                 raise
-        return sqlite3.connect(uri + "&immutable=1", uri=True, timeout=busy_timeout, isolation_level=None,
-                               check_same_thread=False)
-
-    @staticmethod
-    def _open_error(exc: sqlite3.Error, path: str) -> TaskDBError:
-        parent = os.path.dirname(os.path.abspath(path))
-        if path != ":memory:" and not os.access(parent, os.W_OK):
-            return TaskDBError(f"The directory {parent} is read-only: cannot open {path} for writing.",
-                               f"El directorio {parent} es de solo lectura: no se puede abrir {path} para escribir.")
-        return from_sqlite(exc, path)
-
-    @staticmethod
-    def _check_file(conn: sqlite3.Connection, path: str) -> None:
-        """Refuse a file that is not ours or is newer than this fbcli, before writing anything."""
-        conn.execute("BEGIN")          # one snapshot: another fbcli may be creating the file right now
-        try:
-            objects = conn.execute("SELECT count(*) FROM sqlite_master").fetchone()[0]
-            app = conn.execute("PRAGMA application_id").fetchone()[0]
-            version = conn.execute("PRAGMA user_version").fetchone()[0]
-        finally:
-            conn.execute("COMMIT")
-        if app != APPLICATION_ID and (app != 0 or version != 0 or objects != 0):
-            raise TaskDBError(f"{path} is an SQLite database but not an fbcli task database. Nothing was changed.",
-                              f"{path} es una base de datos SQLite pero no de tareas de fbcli. No se ha cambiado nada.")
-        if version > SCHEMA_VERSION:
-            raise TaskDBError(f"{path} was written by a newer fbcli (database version {version}; this fbcli "
-                              f"reads up to {SCHEMA_VERSION}). Upgrade fbcli. Nothing was changed.",
-                              f"{path} la escribió un fbcli más nuevo (versión {version}; este fbcli lee hasta la "
-                              f"{SCHEMA_VERSION}). Actualice fbcli. No se ha cambiado nada.")
+        return db
 
     def _sync_library(self) -> None:
         """Store the library's task definitions (one row per task and library version) if new."""
         lib = self.library
-        have = self._conn.execute("SELECT count(*) FROM tasks WHERE version = ?", (lib.version,)).fetchone()[0]
+        with self._guard():
+            have = self._conn.execute("SELECT count(*) FROM tasks WHERE version = ?", (lib.version,)).fetchone()[0]
         if have >= len(lib.tasks):
             return
         with self.transaction():
             now = time.time()
             self._conn.executemany(
-                "INSERT OR IGNORE INTO tasks (id, version, definition, loaded) VALUES (?, ?, ?, ?)",
+                "INSERT INTO tasks (id, version, definition, loaded) VALUES (?, ?, ?, ?) ON CONFLICT DO NOTHING",
                 [(t.id, lib.version, json.dumps(t.to_dict(), sort_keys=True), now) for t in lib.tasks.values()])
 
     def close(self) -> None:
@@ -285,64 +150,84 @@ class TaskDB:
         self.close()
 
     @property
+    def dialect(self) -> str:
+        """"sqlite" or "postgres"."""
+        return self._conn.dialect
+
+    @property
     def schema_version(self) -> int:
-        return self._conn.execute("PRAGMA user_version").fetchone()[0]
+        with self._guard():
+            return self._conn.schema_version()
 
     # ---------------------------------------------------------------- transactions
     @contextmanager
     def _guard(self) -> Iterator[None]:
+        """Driver errors become TaskDBError; outside a transaction, first check the database is still there."""
         try:
+            if not self._depth:
+                self._conn.ensure()
             yield
-        except sqlite3.Error as exc:
-            raise from_sqlite(exc, self.path) from None
+        except TaskDBError:
+            self._users.clear()      # the database may be another one now (replaced, reconnected)
+            raise
+        except Exception as exc:
+            err = self._conn.translate(exc)
+            if err is None:
+                raise
+            self._users.clear()
+            raise err from None
 
     @contextmanager
     def transaction(self) -> Iterator["TaskDB"]:
-        """BEGIN IMMEDIATE ... COMMIT (ROLLBACK on any exception); nested use is a savepoint.
+        """BEGIN (SQLite: IMMEDIATE) ... COMMIT, ROLLBACK on any exception; nested use is a savepoint.
 
-        Read `learned()`, compute and `record()` inside one so no other process writes in between;
-        every event written inside one outermost transaction is one feedback (undone together).
+        Read `learned()`, compute and `record()` inside one so no other process writes in between
+        (PostgreSQL: the user's row is locked on first use); every event written inside one
+        outermost transaction is one feedback (undone together).
         """
-        conn = self._conn
         if self._depth:
-            name = f"taskdb_sp{self._depth}"
-            with self._guard():
-                conn.execute(f"SAVEPOINT {name}")
-            self._depth += 1
-            try:
-                yield self
-            except BaseException:
-                self._users.clear()
-                if conn.in_transaction:
-                    with self._guard():
-                        conn.execute(f"ROLLBACK TO {name}")
-                        conn.execute(f"RELEASE {name}")
-                raise
-            else:
-                with self._guard():
-                    conn.execute(f"RELEASE {name}")
-            finally:
-                self._depth -= 1
+            yield from self._savepoint()
             return
         with self._guard():
-            conn.execute("BEGIN IMMEDIATE")
+            self._conn.begin()
         self._depth, self._batch = 1, secrets.token_hex(8)
         try:
             yield self
             with self._guard():
-                conn.execute("COMMIT")
+                self._conn.commit()
         except BaseException as exc:
             self._users.clear()      # ids of users created in the rolled-back transaction are gone
-            if conn.in_transaction:
-                try:
-                    conn.execute("ROLLBACK")
-                except sqlite3.Error:
-                    pass
-            if isinstance(exc, sqlite3.Error):
-                raise from_sqlite(exc, self.path) from None
+            try:
+                self._conn.rollback()
+            except Exception:        # the connection is gone: the server rolled it back
+                pass
+            err = None if isinstance(exc, TaskDBError) else self._conn.translate(exc)
+            if err is not None:
+                raise err from None
             raise
         finally:
             self._depth = 0
+            self._locked.clear()
+
+    def _savepoint(self) -> Iterator["TaskDB"]:
+        conn, name = self._conn, f"taskdb_sp{self._depth}"
+        with self._guard():
+            conn.execute(f"SAVEPOINT {name}")
+        self._depth += 1
+        try:
+            yield self
+        except BaseException:
+            self._users.clear()
+            if conn.in_transaction:
+                with self._guard():
+                    conn.execute(f"ROLLBACK TO {name}")
+                    conn.execute(f"RELEASE {name}")
+            raise
+        else:
+            with self._guard():
+                conn.execute(f"RELEASE {name}")
+        finally:
+            self._depth -= 1
 
     # ---------------------------------------------------------------- users
     def user(self, name: str) -> int:
@@ -354,8 +239,8 @@ class TaskDB:
             row = self._find_user(name)
             if row is None:
                 with self.transaction():
-                    self._conn.execute("INSERT OR IGNORE INTO users (name, created, key) VALUES (?, ?, ?)",
-                                       (name, time.time(), user_key(name)))
+                    self._conn.execute("INSERT INTO users (name, created, key) VALUES (?, ?, ?)"
+                                       " ON CONFLICT DO NOTHING", (name, time.time(), user_key(name)))
                     row = self._find_user(name)
         self._users[name] = row[0]
         return row[0]
@@ -364,17 +249,25 @@ class TaskDB:
         return find_user(self._conn, name)
 
     def _uid(self, user: User, create: bool) -> int | None:
+        """The id of `user` (None if unknown and not `create`). Inside a transaction the user is
+        locked (PostgreSQL), so what is read next is what the transaction writes on top of."""
         if isinstance(user, int) and not isinstance(user, bool):
-            return user
-        if create:
-            return self.user(user)
-        _text("A user name", user)
-        if user in self._users:
-            return self._users[user]
-        row = self._find_user(user)
-        if row is not None:
-            self._users[user] = row[0]
-        return None if row is None else row[0]
+            uid = user
+        elif create:
+            uid = self.user(user)
+        else:
+            _text("A user name", user)
+            if user in self._users:
+                uid = self._users[user]
+            else:
+                row = self._find_user(user)
+                if row is None:
+                    return None
+                uid = self._users[user] = row[0]
+        if self._depth and uid not in self._locked:
+            self._conn.lock_user(uid)
+            self._locked.add(uid)
+        return uid
 
     def user_name(self, name: str) -> str | None:
         """The user `name` as first typed ("Ana" for "ana"), or None if there is none."""
@@ -385,16 +278,16 @@ class TaskDB:
 
     def users(self) -> list[str]:
         with self._guard():
-            return [r[0] for r in self._conn.execute("SELECT name FROM users ORDER BY name")]
+            return sorted(r[0] for r in self._conn.execute("SELECT name FROM users"))
 
     # ---------------------------------------------------------------- sessions
     def start_session(self, user: User, info: dict[str, Any] | None = None) -> int:
         """A new session of `user` (info: model family, rules, seed, front end); its id for record()."""
+        info_json = _check(v.intent, "The session info", info)
         with self.transaction():
             uid = self._uid(user, create=True)
-            cur = self._conn.execute("INSERT INTO sessions (user_id, started, info) VALUES (?, ?, ?)",
-                                     (uid, time.time(), _intent(info)))
-            return int(cur.lastrowid)
+            return int(self._conn.execute("INSERT INTO sessions (user_id, started, info) VALUES (?, ?, ?)"
+                                          " RETURNING id", (uid, time.time(), info_json)).fetchone()[0])
 
     def end_session(self, session: int) -> None:
         with self.transaction():
@@ -402,14 +295,16 @@ class TaskDB:
 
     # ---------------------------------------------------------------- learned parameters
     def learned(self, user: User, task: str, args_key: str, param: str) -> dict[str, Any] | None:
-        """The user's learned model of `param` for (task, args_key), or None: use the defaults/prior."""
+        """The user's learned model of `param` for (task, args_key), or None: use the defaults/prior.
+
+        Inside a transaction a new user is created there and then, so that two stations teaching
+        one new user at once serialise on that user (PostgreSQL) rather than both start from None.
+        """
         with self._guard():
-            uid = self._uid(user, create=False)
+            uid = self._uid(user, create=self._depth > 0)
             if uid is None:
                 return None
-            row = self._conn.execute(
-                "SELECT model FROM learned WHERE user_id = ? AND task = ? AND args_key = ? AND param = ?",
-                (uid, task, args_key, param)).fetchone()
+            row = self._current(uid, (task, args_key, param))
         return None if row is None else json.loads(row[0])
 
     def parameters(self, user: User, task: str | None = None) -> dict[Key, dict[str, Any]]:
@@ -427,13 +322,13 @@ class TaskDB:
                       intent: str | None, vb: float | None, va: float | None, mb: str | None, ma: str | None,
                       *, undoes: int | None = None, session: int | None = None, had_before: bool = False,
                       when: float | None = None, uid_text: str | None = None, batch: str | None = None) -> int:
-        cur = self._conn.execute(
+        return int(self._conn.execute(
             "INSERT INTO events (time, user_id, task, args_key, param, kind, utterance, intent, value_before,"
             " value_after, model_before, model_after, undoes, session_id, uid, batch, had_before)"
-            " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+            " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id",
             (time.time() if when is None else when, uid, task, akey, param, kind, utterance, intent, vb, va,
-             mb, ma, undoes, session, uid_text or secrets.token_hex(16), batch or self._batch, int(had_before)))
-        return int(cur.lastrowid)
+             mb, ma, undoes, session, uid_text or secrets.token_hex(16), batch or self._batch,
+             int(had_before))).fetchone()[0])
 
     def _set_learned(self, uid: int, key: Key, model: str | None, value: float | None, event_id: int) -> None:
         if model is None:
@@ -460,15 +355,15 @@ class TaskDB:
         Inside `transaction()` it joins it; otherwise it opens its own. Returns the event id.
         """
         _text("The task", task, 200)
-        akey = _args_key(args_key)
+        akey = _check(v.args_key, "The task arguments", args_key, where_es=_LABELS_ES["The task arguments"])
         _text("The parameter name", param, 200)
         _text("The event kind", event_kind, 40)
         if event_kind in RESERVED_KINDS:
             raise TaskDBError(f"The event kind {event_kind!r} is reserved (use undo() or reset()).",
                               f"El tipo de evento {event_kind!r} está reservado (use undo() o reset()).")
         _text("The utterance", utterance, MAX_TEXT, optional=True)
-        intent = _intent(intent_json)
-        vb, va = _number("value_before", value_before), _number("value_after", value_after)
+        intent = _check(v.intent, "The intent", intent_json, where_es="La intención")
+        vb, va = _check(v.number, "value_before", value_before), _check(v.number, "value_after", value_after)
         mb, ma = dump_model(model_before, "model_before"), dump_model(model_after, "model_after")
         if ma is None:
             raise TaskDBError("record() needs the model after the feedback (use reset() to go back to defaults).",
@@ -534,9 +429,8 @@ class TaskDB:
             uid = self._uid(user, create=False)
             if uid is None:
                 return 0
-            rows = self._conn.execute("SELECT args_key, param, model, value FROM learned"
-                                      " WHERE user_id = ? AND task = ? ORDER BY args_key, param",
-                                      (uid, task)).fetchall()
+            rows = sorted(self._conn.execute("SELECT args_key, param, model, value FROM learned"
+                                             " WHERE user_id = ? AND task = ?", (uid, task)).fetchall())
             for akey, param, model, value in rows:
                 eid = self._insert_event(uid, task, akey, param, "reset", utterance, None, value, None, model, None,
                                          session=session, had_before=True)
@@ -582,27 +476,86 @@ class TaskDB:
             for task, akey, param, ma in self._conn.execute(
                     "SELECT task, args_key, param, model_after FROM events WHERE user_id = ? ORDER BY id", (uid,)):
                 last[(task, akey, param)] = ma
-        return {k: json.loads(v) for k, v in last.items() if v is not None}
+        return {k: json.loads(m) for k, m in last.items() if m is not None}
 
     def integrity_check(self) -> str:
+        """"ok", or the problems the engine finds (SQLite: integrity and foreign-key checks), one a line."""
         with self._guard():
-            return self._conn.execute("PRAGMA integrity_check").fetchone()[0]
+            return "\n".join(self._conn.integrity()) or "ok"
 
     # ---------------------------------------------------------------- export / import
     def export_user(self, user: str) -> dict[str, Any]:
         """JSON-able {"user", "parameters", "events", ...} of everything `user` taught (see docs/taskdb.md)."""
-        from taskdb.exchange import export_user
+        _text("A user name", user)
         with self._guard():
-            return export_user(self._conn, user)
+            row = self._find_user(user)
+            if row is None:
+                raise TaskDBError(f"There is no user {user!r} in this task database.",
+                                  f"No hay ningún usuario {user!r} en esta base de datos de tareas.")
+            uid, name = row
+            params = self._conn.execute("SELECT task, args_key, param, model, value, updated FROM learned"
+                                        " WHERE user_id = ?", (uid,)).fetchall()
+            events = self._conn.execute(
+                "SELECT e.uid, e.time, e.task, e.args_key, e.param, e.kind, e.utterance, e.intent, e.value_before,"
+                " e.value_after, e.model_before, e.model_after, t.uid, e.batch, e.had_before"
+                " FROM events e LEFT JOIN events t ON t.id = e.undoes WHERE e.user_id = ? ORDER BY e.id",
+                (uid,)).fetchall()
+        return export_document(name, params, events)
 
-    def import_data(self, d: Any):
+    def import_data(self, d: Any) -> ImportResult:
         """Import a document written by export_user (or a validated ExportDoc): a bad one changes nothing.
 
         Events already present (same uid) are skipped; the file's parameters win for the keys it
         names, each change logged as an "import" event. Returns an ImportResult.
         """
-        from taskdb.exchange import ExportDoc, import_data, validate_export
         doc = d if isinstance(d, ExportDoc) else validate_export(d)
         with self.transaction():
             uid = self._uid(doc.user, create=True)
-            return import_data(self, uid, doc)
+            added, skipped, touched = self._import_events(uid, doc)
+            for key in sorted(touched):        # learned = the replay of the log for every key the file touched
+                last = self._conn.execute(
+                    "SELECT id, model_after, value_after FROM events WHERE user_id = ? AND task = ?"
+                    " AND args_key = ? AND param = ? ORDER BY id DESC LIMIT 1", (uid, *key)).fetchone()
+                self._set_learned(uid, key, last[1], last[2], last[0])
+            changed = self._import_parameters(uid, doc)
+        return ImportResult(doc.user, added, skipped, changed)
+
+    def _import_events(self, uid: int, doc: ExportDoc) -> tuple[int, int, set[Key]]:
+        """Append the file's events this database lacks (by uid); (added, skipped, keys touched)."""
+        ids: dict[str, int] = {}
+        added = skipped = 0
+        touched: set[Key] = set()
+        for ev in doc.events:
+            row = self._conn.execute("SELECT id, user_id FROM events WHERE uid = ?", (ev.uid,)).fetchone()
+            if row is not None:
+                if row[1] != uid:
+                    raise TaskDBError(f"Event {ev.uid} of the file already belongs to another user in this "
+                                      "database; nothing was changed.",
+                                      f"El evento {ev.uid} del archivo ya pertenece a otro usuario en esta base de "
+                                      "datos; no se ha cambiado nada.")
+                ids[ev.uid] = row[0]
+                skipped += 1
+                continue
+            key = (ev.task, ev.args_key, ev.param)
+            ids[ev.uid] = self._insert_event(uid, *key, ev.kind, ev.utterance, ev.intent, ev.value_before,
+                                             ev.value_after, ev.model_before, ev.model_after,
+                                             undoes=None if ev.undoes is None else ids[ev.undoes],
+                                             had_before=ev.had_before, when=ev.time, uid_text=ev.uid,
+                                             batch=ev.batch or "import-" + ev.uid)
+            touched.add(key)
+            added += 1
+        return added, skipped, touched
+
+    def _import_parameters(self, uid: int, doc: ExportDoc) -> int:
+        """The file's parameters win; each change is an "import" event. How many changed."""
+        changed = 0
+        for p in doc.parameters:
+            key = (p.task, p.args_key, p.param)
+            cur = self._current(uid, key)
+            if cur is not None and json.loads(cur[0]) == json.loads(p.model):
+                continue
+            eid = self._insert_event(uid, *key, "import", None, None, None if cur is None else cur[1], p.value,
+                                     None if cur is None else cur[0], p.model, had_before=cur is not None)
+            self._set_learned(uid, key, p.model, p.value, eid)
+            changed += 1
+        return changed

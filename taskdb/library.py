@@ -5,24 +5,22 @@ import copy
 import functools
 import json
 import math
-import re
 from dataclasses import dataclass
 from importlib import resources
 from types import MappingProxyType
 from typing import Any, Mapping
 
-from fbcli.errors import TaskDBError
+from fbcli.errors import FbcliError, TaskDBError
+from fbcli.program import Program
 
 TASK_IDS = ("store", "pick", "give", "press", "home")
 PARAM_NAMES = ("place.x", "place.y", "place.z", "speed", "force")
 REGIONS = ("left", "right", "middle", "far_end", "near_end")
 FAMILIES = ("fuzzy", "beta")
 SHRINKS = ("halve", "sqrt")
-OPS = ("OPEN", "CLOSE", "MOVE", "APPROACH", "DEPART", "PRESS", "WAIT", "HOME")
 TASK_ARGS = ("object", "place", "button")      # names a program may use besides parameters
 SYMBOLIC_CENTRES = ("away_from_object", "near_object")
 SHAPES = {"triangular": 3, "trapezoidal": 4}
-_TOKEN = re.compile(r"[A-Za-z_][A-Za-z_0-9.]*|[-+]?\d+(?:\.\d+)?")
 
 
 def _bad(en: str, es: str) -> TaskDBError:
@@ -117,34 +115,31 @@ class TaskDef:
 
 
 def _check_program(task: str, lines: Any, params: Mapping[str, ParamDef]) -> str:
+    """The program's text, parsed by the one program parser (fbcli/program.py); every name it uses is
+    a defined parameter or a task argument, and every defined parameter is used."""
     if not (isinstance(lines, list) and lines and all(isinstance(s, str) for s in lines)):
         raise _bad(f"task {task!r}: program must be a list of lines",
                    f"tarea {task!r}: el programa debe ser una lista de líneas")
+    text = "\n".join(lines)
+    try:
+        program = Program.parse(text)
+    except FbcliError as exc:
+        raise _bad(f"task {task!r}: {exc.message_en}", f"tarea {task!r}: {exc.message_es}") from None
     used: set[str] = set()
-    for line in lines:
-        code = line.split("#", 1)[0].strip()
-        if not code:
-            continue
-        op, *rest = code.split(None, 1)
-        if op not in OPS:
-            raise _bad(f"task {task!r}: unknown instruction {op!r}",
-                       f"tarea {task!r}: instrucción desconocida {op!r}")
-        for tok in _TOKEN.findall(rest[0] if rest else ""):
-            if tok[0].isdigit() or tok[0] in "+-" or tok in ("grasp", "place", "above"):
-                continue
-            if tok in PARAM_NAMES:
-                if tok not in params:
-                    raise _bad(f"task {task!r}: the program uses {tok!r}, which has no definition",
-                               f"tarea {task!r}: el programa usa {tok!r}, que no está definido")
-                used.add(tok)
-            elif tok not in TASK_ARGS:
-                raise _bad(f"task {task!r}: unknown name {tok!r} in the program",
-                           f"tarea {task!r}: nombre desconocido {tok!r} en el programa")
+    for name in program.parameters():
+        if name in PARAM_NAMES:
+            if name not in params:
+                raise _bad(f"task {task!r}: the program uses {name!r}, which has no definition",
+                           f"tarea {task!r}: el programa usa {name!r}, que no está definido")
+            used.add(name)
+        elif name not in TASK_ARGS:
+            raise _bad(f"task {task!r}: unknown name {name!r} in the program",
+                       f"tarea {task!r}: nombre desconocido {name!r} en el programa")
     unused = sorted(set(params) - used)
     if unused:
         raise _bad(f"task {task!r}: parameters {unused} are not used by its program",
                    f"tarea {task!r}: el programa no usa los parámetros {unused}")
-    return "\n".join(lines)
+    return text
 
 
 def _check_prior(where: str, p: Any) -> dict[str, Any]:

@@ -1,8 +1,8 @@
 """A user's identity: the key one name is found by, whatever its case or Unicode composition."""
 from __future__ import annotations
 
-import sqlite3
 import unicodedata
+from typing import Any
 
 SQL_FUNCTION = "fbcli_user_key"      # user_key() as an SQL function (migration 004 calls it)
 
@@ -14,7 +14,9 @@ def user_key(name: str) -> str:
     return " ".join(unicodedata.normalize("NFC", folded).split())
 
 
-def find_user(conn: sqlite3.Connection, name: str) -> tuple[int, str] | None:
-    """(id, name as first typed) of the user `name` names: that exact name, else its key."""
+def find_user(conn: Any, name: str) -> tuple[int, str] | None:
+    """(id, name as first typed) of the user `name` names: that exact name, else its key.
+
+    `conn`: a backends.Connection (or anything with execute(sql, params) taking `?` placeholders)."""
     return conn.execute("SELECT id, name FROM users WHERE name = ? OR key = ? ORDER BY name = ? DESC LIMIT 1",
                         (name, user_key(name), name)).fetchone()

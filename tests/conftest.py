@@ -25,3 +25,58 @@ def run_fbcli(tmp_path):
                               text=True, env=e, timeout=timeout, cwd=tmp_path)
 
     return run
+
+
+# ------------------------------------------------------------------ PostgreSQL: one throw-away server per run
+_PG: dict = {}
+
+
+@pytest.fixture(scope="session")
+def pg_cluster():
+    """A real PostgreSQL server (tests/pgcluster.py) for the whole run; the tests that need one are
+    skipped, with the reason, only when none can be started here."""
+    from pgcluster import Cluster, Unavailable
+    if "skip" in _PG:
+        pytest.skip(_PG["skip"])
+    try:
+        import psycopg  # noqa: F401 - the optional extra `postgres`; make test installs it
+    except ImportError:
+        _PG["skip"] = "psycopg is not installed (pip install -e '.[postgres]'; make test does it)"
+        pytest.skip(_PG["skip"])
+    try:
+        cluster = Cluster.start()
+    except Unavailable as exc:
+        _PG["skip"] = f"no PostgreSQL server could be started: {exc}"
+        pytest.skip(_PG["skip"])
+    old = {k: os.environ.get(k) for k in cluster.env()}
+    os.environ.update(cluster.env())          # the password, as a lab sets PGPASSWORD (never in the URL)
+    try:
+        yield cluster
+    finally:
+        for k, v in old.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+        try:
+            cluster.stop()
+        finally:
+            cluster.remove()
+
+
+@pytest.fixture
+def pg_url(pg_cluster):
+    """A new, empty database on the server for one test; dropped after it."""
+    import secrets
+    name = "t_" + secrets.token_hex(6)
+    url = pg_cluster.create_database(name)
+    yield url
+    pg_cluster.drop_database(name)
+
+
+@pytest.fixture(params=["sqlite", "postgres"])
+def db_target(request, tmp_path):
+    """Where a test's task database lives: a new SQLite file, then a new PostgreSQL database."""
+    if request.param == "sqlite":
+        return str(tmp_path / "taskdb.sqlite3")
+    return request.getfixturevalue("pg_url")

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import json
-import sqlite3
 import subprocess
 import sys
 
@@ -21,8 +20,9 @@ def fz(a: float, s: float = 0.2, n: int = 0) -> dict:
 
 
 @pytest.fixture
-def db(tmp_path):
-    d = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
+def db(db_target):
+    """The task database on each backend: an SQLite file, a PostgreSQL database."""
+    d = TaskDB.open(db_target)
     yield d
     d.close()
 
@@ -32,13 +32,15 @@ def fb(db, user, a_before, a_after, param="place.x", task="store", key=KEY, kind
                      fz(a_before), fz(a_after))
 
 
-def test_open_sets_wal_busy_timeout_and_synchronous_normal(db):
-    c = db._conn
+def test_open_sets_wal_busy_timeout_and_synchronous_normal(tmp_path):
+    db = TaskDB.open(str(tmp_path / "t.sqlite3"))
+    c = db._conn.raw
     assert c.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
     assert c.execute("PRAGMA synchronous").fetchone()[0] == 1          # NORMAL
     assert c.execute("PRAGMA busy_timeout").fetchone()[0] >= 1000
     assert c.execute("PRAGMA foreign_keys").fetchone()[0] == 1
     assert db.schema_version == SCHEMA_VERSION
+    db.close()
 
 
 def test_memory_database_works():
@@ -59,8 +61,8 @@ def test_first_run_uses_defaults_then_what_the_user_taught_other_users_untouched
     assert db.learned("ana", "store", KEY, "place.x") == fz(0.25)
 
 
-def test_learned_survives_reopening(tmp_path):
-    p = str(tmp_path / "t.sqlite3")
+def test_learned_survives_reopening(db_target):
+    p = db_target
     with TaskDB.open(p) as d:
         fb(d, "ana", 0.5, 0.7)
     with TaskDB.open(p) as d:
@@ -229,8 +231,9 @@ def test_history_newest_first_with_limit_and_task(db):
 def test_events_are_append_only(db):
     fb(db, "ana", 0.5, 0.6)
     for sql in ("UPDATE events SET kind = 'x'", "DELETE FROM events"):
-        with pytest.raises(sqlite3.IntegrityError):
-            db._conn.execute(sql)
+        with pytest.raises(Exception, match="append-only"):      # the driver's error: a trigger refuses
+            with db.transaction():
+                db._conn.execute(sql)
     assert db.event_count() == 1
 
 
@@ -260,7 +263,7 @@ def test_hostile_names_utterances_and_arguments_go_through_bound_parameters(db, 
     assert db.undo(name, "store").id == eid
     assert db.learned(name, "store", key, "place.x") is None
     assert db.learned("ana", "store", KEY, "place.x") == fz(0.6)
-    tables = {r[0] for r in db._conn.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+    tables = set(db._conn.tables())
     assert {"users", "tasks", "learned", "events", "sessions"} <= tables
 
 
@@ -350,8 +353,8 @@ def test_a_user_is_one_user_in_any_case_and_keeps_the_name_first_typed(db):
 
 
 def test_users_differing_in_case_cannot_be_created_twice(db):
-    db._conn.execute("INSERT OR IGNORE INTO users (name, created, key) VALUES ('ana', 0, 'ana')")
+    db._conn.execute("INSERT INTO users (name, created, key) VALUES ('ana', 0, 'ana') ON CONFLICT DO NOTHING")
     db.user("Ana")
-    with pytest.raises(sqlite3.IntegrityError):
+    with pytest.raises(Exception, match="(?i)unique"):            # the driver's integrity error
         db._conn.execute("INSERT INTO users (name, created, key) VALUES ('ANA', 0, 'ana')")
     assert db.users() == ["ana"]

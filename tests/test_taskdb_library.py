@@ -106,6 +106,11 @@ def _broken(edit) -> dict:
     (lambda d: d["tasks"].pop("home"), "missing tasks"),
     (lambda d: d["tasks"]["store"]["program"].append("JUMP 3"), "JUMP"),
     (lambda d: d["tasks"]["pick"]["program"].append("HOME velocity"), "velocity"),
+    # what only the one program parser (fbcli/program.py) refuses: arity, MOVE targets, two WAITs
+    (lambda d: d["tasks"]["press"]["program"].append("PRESS force"), "PRESS takes force speed"),
+    (lambda d: d["tasks"]["pick"]["program"].append("MOVE grasp(object, place) speed"), "grasp() takes 1"),
+    (lambda d: d["tasks"]["pick"]["program"].append("MOVE speed"), "MOVE needs a target"),
+    (lambda d: d["tasks"]["store"]["program"].append("WAIT"), "at most one WAIT"),
     (lambda d: d["tasks"]["home"]["params"].update(force=d["tasks"]["pick"]["params"]["force"]), "not used"),
     (lambda d: d["tasks"]["store"]["params"]["speed"].update(constants=[0.3, 0.2, 0.4, 0.5, 0.6]), "increasing"),
     (lambda d: d["tasks"]["store"]["params"]["speed"].update(family="gauss"), "fuzzy or beta"),

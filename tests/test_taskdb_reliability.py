@@ -36,42 +36,54 @@ def _files(d: Path) -> dict[str, str]:
     return {f.name: _digest(f) for f in sorted(d.iterdir()) if f.is_file()}
 
 
-# ------------------------------------------------------------------ two processes, no lost update
-CORRECTOR = """
+# ------------------------------------------------------------------ N stations at once, nothing lost
+STATION = """
 import sys, time
 from pathlib import Path
 from taskdb import TaskDB, args_key
-path, who, n, go = sys.argv[1], sys.argv[2], int(sys.argv[3]), Path(sys.argv[4])
+target, user, who, n, go = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), Path(sys.argv[5])
 while not go.exists():
     time.sleep(0.001)
-db = TaskDB.open(path)
+db = TaskDB.open(target)
 key = args_key("screwdriver", "shelf", None)
 for i in range(n):
-    with db.transaction():               # read, compute, write: atomic against the other process
-        m = db.learned("ana", "store", key, "place.x") or {"kind": "fuzzy-lr", "a": 0.5, "alpha_l": 0.3,
-                                                           "alpha_r": 0.3, "n": 0}
+    with db.transaction():               # read, compute, write: atomic against the other stations
+        m = db.learned(user, "store", key, "place.x") or {"kind": "fuzzy-lr", "a": 0.5, "alpha_l": 0.3,
+                                                          "alpha_r": 0.3, "n": 0}
         new = dict(m, a=(m["a"] + 0.001) % 1.0, n=m["n"] + 1, by=who)
-        db.record("ana", "store", key, "place.x", "position", f"{who} more to the right {i}", None,
-                  m["a"], new["a"], m, new)
+        eid = db.record(user, "store", key, "place.x", "position", f"{who} more to the right {i}", None,
+                        m["a"], new["a"], m, new)
+    print(eid, flush=True)               # acknowledged: committed
 db.close()
 """
 
 
-def test_two_processes_correcting_at_once_lose_no_update(tmp_path):
-    path, go = str(tmp_path / "t.sqlite3"), tmp_path / "go"
-    procs = [_python(CORRECTOR, path, who, "200", str(go)) for who in ("p1", "p2")]
-    time.sleep(0.2)
-    go.touch()                                         # both start on a new file at the same moment
+@pytest.mark.parametrize("stations, corrections, users", [(2, 200, 1), (16, 100, 4)])
+def test_stations_correcting_at_once_lose_nothing(db_target, tmp_path, stations, corrections, users):
+    """N stations x M corrections; `users` operators, each at N/users stations teaching one key."""
+    go = tmp_path / "go"
+    procs = [_python(STATION, db_target, f"op{i % users}", f"s{i}", str(corrections), str(go))
+             for i in range(stations)]
+    time.sleep(0.3)
+    go.touch()                                         # all start at the same moment (a new database)
+    acked = []
     for p in procs:
-        out, err = p.communicate(timeout=120)
-        assert p.returncode == 0, err
-    with TaskDB.open(path) as db:
-        assert db.event_count("ana") == 400
-        final = db.learned("ana", "store", KEY, "place.x")
-        assert final["n"] == 400                       # every read-modify-write saw the one before
-        assert db.replay("ana") == db.parameters("ana")
-        whos = [e.utterance.split()[0] for e in db.history("ana", limit=400)]
-        assert whos.count("p1") == whos.count("p2") == 200
+        out, err = p.communicate(timeout=600)
+        assert p.returncode == 0, err                  # 0 errors
+        acked += [int(x) for x in out.split()]
+    assert len(acked) == stations * corrections
+    with TaskDB.open(db_target) as db:
+        assert db.event_count() == stations * corrections
+        per_user = stations // users * corrections
+        for u in range(users):
+            user = f"op{u}"
+            assert db.event_count(user) == per_user
+            final = db.learned(user, "store", KEY, "place.x")
+            assert final["n"] == per_user              # every read-modify-write saw the one before
+            assert db.replay(user) == db.parameters(user)
+            logged = {e.id for e in db.history(user, limit=per_user)}
+            mine = {e for i, e in enumerate(acked) if (i // corrections) % users == u}
+            assert mine <= logged                      # every acknowledged correction is in the log
         assert db.integrity_check() == "ok"
 
 
@@ -89,27 +101,28 @@ while True:
             db.record("ana", "store", key, p, "approval", "OK " * 50, None, None, 0.5, m,
                       dict(m, alpha=m["alpha"] + 1, n=m["n"] + 1))
     i += 1
-    if i % 20 == 0:
-        print(i, flush=True)
+    print(i, flush=True)                 # acknowledged
 """
 
 
-def test_sigkill_mid_burst_leaves_a_sound_database_equal_to_its_replay(tmp_path):
-    path = str(tmp_path / "t.sqlite3")
-    p = _python(BURST, path)
+def test_sigkill_mid_burst_leaves_a_sound_database_equal_to_its_replay(db_target, tmp_path):
+    p = _python(BURST, db_target)
+    acked = 0
     for line in p.stdout:                               # let it run a few hundred transactions
-        if int(line) >= 300:
+        acked = int(line)
+        if acked >= 300:
             break
     os.kill(p.pid, signal.SIGKILL)
     p.wait(timeout=30)
     assert p.returncode == -signal.SIGKILL
-    assert (tmp_path / "t.sqlite3-wal").exists()       # killed with a live WAL: recovery needed
-    with TaskDB.open(path) as db:
+    if not db_target.startswith("postgresql://"):
+        assert (tmp_path / "taskdb.sqlite3-wal").exists()   # killed with a live WAL: recovery needed
+    with TaskDB.open(db_target) as db:
         assert db.integrity_check() == "ok"
         params = db.parameters("ana")
         assert params == db.replay("ana")
         n = db.event_count("ana")
-        assert n >= 900 and n % 3 == 0                 # whole feedbacks only
+        assert n >= 3 * acked and n % 3 == 0           # all it acknowledged, and whole feedbacks only
         assert {m["n"] for m in params.values()} == {n // 3}
 
 
@@ -278,11 +291,25 @@ def test_processes_creating_the_same_new_database_at_once_all_succeed(tmp_path):
     """The race two first-time fbcli processes run into: both see an empty file, one creates it."""
     for i in range(30):                     # the race is narrow: ~2 % of opens hit it before the fix
         path, go = str(tmp_path / f"t{i}.sqlite3"), tmp_path / f"go{i}"
-        procs = [_python(OPENER, path, str(go)) for _ in range(3)]
-        time.sleep(0.15)
-        go.touch()
-        for p in procs:
-            _, err = p.communicate(timeout=120)
-            assert p.returncode == 0, err
-        with TaskDB.open(path) as db:
-            assert db.integrity_check() == "ok" and db.schema_version == SCHEMA_VERSION
+        _open_at_once(path, go)
+
+
+def test_stations_creating_the_same_new_server_database_at_once_all_succeed(pg_cluster, tmp_path):
+    for i in range(5):                      # migrations run under an advisory lock: one creates, all open
+        name = f"race_{os.getpid()}_{i}"
+        url = pg_cluster.create_database(name)
+        try:
+            _open_at_once(url, tmp_path / f"go{i}")
+        finally:
+            pg_cluster.drop_database(name)
+
+
+def _open_at_once(path: str, go: Path) -> None:
+    procs = [_python(OPENER, path, str(go)) for _ in range(3)]
+    time.sleep(0.15)
+    go.touch()
+    for p in procs:
+        _, err = p.communicate(timeout=120)
+        assert p.returncode == 0, err
+    with TaskDB.open(path) as db:
+        assert db.integrity_check() == "ok" and db.schema_version == SCHEMA_VERSION

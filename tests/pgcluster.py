@@ -1,0 +1,124 @@
+"""A throw-away PostgreSQL cluster for the tests and the benchmark: initdb in a temporary directory,
+run as an unprivileged user, listening on 127.0.0.1 only, on a free port; stopped and removed after.
+
+    with Cluster.start() as c:                     # Unavailable(reason) if no server can be started
+        url = c.create_database("t1")              # postgresql://fbcli@127.0.0.1:PORT/t1 (PGPASSWORD set)
+"""
+from __future__ import annotations
+
+import glob
+import os
+import pwd
+import secrets
+import shutil
+import socket
+import subprocess
+import tempfile
+from pathlib import Path
+
+ROLE = "fbcli"                      # the cluster's superuser (fbcli connects as it over TCP, with a password)
+UNPRIVILEGED = "nobody"             # who runs the server when the tests run as root
+
+
+class Unavailable(Exception):
+    """No PostgreSQL server can be started here (the reason says why)."""
+
+
+def bindir() -> str | None:
+    """The directory of initdb / pg_ctl: Debian's /usr/lib/postgresql/N/bin (newest), else PATH."""
+    found = sorted(glob.glob("/usr/lib/postgresql/*/bin/initdb"), key=lambda p: int(Path(p).parts[-3]))
+    if found:
+        return str(Path(found[-1]).parent)
+    initdb = shutil.which("initdb")
+    return str(Path(initdb).resolve().parent) if initdb else None
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Cluster:
+    def __init__(self, bin_dir: str, root: Path, port: int, password: str, user: str | None):
+        self.bin, self.root, self.port, self.password, self._user = bin_dir, root, port, password, user
+        self.data, self.log = root / "data", root / "server.log"
+
+    # ------------------------------------------------------------ life
+    @classmethod
+    def start(cls) -> "Cluster":
+        b = bindir()
+        if b is None:
+            raise Unavailable("initdb not found (install the Debian package postgresql: make test does it as root)")
+        user = UNPRIVILEGED if os.geteuid() == 0 else None
+        root = Path(tempfile.mkdtemp(prefix="fbcli-pg-"))
+        if user:
+            pw = pwd.getpwnam(user)
+            os.chown(root, pw.pw_uid, pw.pw_gid)
+        password = secrets.token_hex(12)
+        (root / "pw").write_text(password + "\n")
+        if user:
+            os.chown(root / "pw", pw.pw_uid, pw.pw_gid)
+        c = cls(b, root, _free_port(), password, user)
+        try:
+            c._run("initdb", "-D", str(c.data), "-U", ROLE, "-E", "UTF8", "--locale=C", "--auth-local=trust",
+                   "--auth-host=scram-sha-256", f"--pwfile={root / 'pw'}")
+            c._pg_ctl("start")
+        except Unavailable:
+            c.remove()
+            raise
+        return c
+
+    def _run(self, tool: str, *args: str) -> str:
+        try:
+            r = subprocess.run([os.path.join(self.bin, tool), *args], capture_output=True, text=True,
+                               user=self._user, cwd=self.root, timeout=120)
+        except (OSError, subprocess.SubprocessError) as exc:
+            raise Unavailable(f"{tool}: {exc}") from None
+        if r.returncode != 0:
+            raise Unavailable(f"{tool} failed: {(r.stderr or r.stdout).strip()[-400:]}")
+        return r.stdout
+
+    def _pg_ctl(self, action: str, *extra: str) -> None:
+        opts = f"-p {self.port} -c listen_addresses=127.0.0.1 -k {self.root} -c max_connections=60"
+        self._run("pg_ctl", action, "-D", str(self.data), "-l", str(self.log), "-w", "-t", "60", "-o", opts, *extra)
+
+    def stop(self) -> None:
+        self._pg_ctl("stop", "-m", "fast")
+
+    def restart(self) -> None:
+        """A server restart: every open connection is cut."""
+        self._pg_ctl("restart", "-m", "fast")
+
+    def remove(self) -> None:
+        shutil.rmtree(self.root, ignore_errors=True)
+
+    def __enter__(self) -> "Cluster":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        try:
+            self.stop()
+        finally:
+            self.remove()
+
+    # ------------------------------------------------------------ use
+    def url(self, dbname: str = "postgres", role: str = ROLE) -> str:
+        return f"postgresql://{role}@127.0.0.1:{self.port}/{dbname}"
+
+    def env(self) -> dict[str, str]:
+        """What a client needs besides the URL: the password (never in the URL)."""
+        return {"PGPASSWORD": self.password}
+
+    def admin(self, sql: str, dbname: str = "postgres", params: tuple = ()) -> list[tuple]:
+        import psycopg
+        with psycopg.connect(self.url(dbname), password=self.password, autocommit=True) as c:
+            cur = c.execute(sql, params)
+            return cur.fetchall() if cur.description else []
+
+    def create_database(self, name: str) -> str:
+        self.admin(f'CREATE DATABASE "{name}"')
+        return self.url(name)
+
+    def drop_database(self, name: str) -> None:
+        self.admin(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)')
