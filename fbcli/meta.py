@@ -178,6 +178,10 @@ def show(s, text: str, m: Meta, lang: str) -> Turn:
                                                            else "(no history)"),)
         head = "Historial:" if lang == "es" else "History:"
         return s._turn(text, lang, head, intent=m, lines=lines)
+    if what == "progress":
+        from fbcli.report.progress import progress_lines
+        head, lines = progress_lines(s.db, s.user, run.task if run else None, run.args_key if run else None, lang)
+        return s._turn(text, lang, head, intent=m, lines=lines)
     if run is None:
         return s._turn(text, lang, say("no_task", lang), ok=False, intent=m)
     if what == "program":

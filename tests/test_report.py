@@ -137,9 +137,11 @@ def test_terminal_json_and_html_show_the_same_numbers(scripted):
         assert cells[-8:] == ["—" if v is None else str(int(v)) if float(v).is_integer() else f"{v:.1f}"
                               for v in want]
     # each execution row: user, number, corrections
+    # the screwdriver's runs (two users: a user column), each row: user, number, corrections
     exec_rows = [r for r in summary_rows if len(r) >= 3 and r[1].isdigit() and r[2].isdigit()]
     assert sorted((r[0], r[1], r[2]) for r in exec_rows) == \
-        sorted((r["user"], str(r["execution"]), str(r["corrections"])) for r in doc["executions"])
+        sorted((r["user"], str(r["execution"]), str(r["corrections"])) for r in doc["executions"]
+               if r["args_key"] == KEY)
     page = render_html(doc)
     cells = re.findall(r'<table class="executions">.*?</table>', page, re.S)
     html_rows = [[htmllib.unescape(c) for c in re.findall(r"<td>(.*?)</td>", tr)]
@@ -207,3 +209,23 @@ def test_a_large_log_is_reported_in_full():
     assert sum(s["executions"] for s in doc["summary"]) == runs and len(doc["summary"]) == 8
     lines = render_text(doc, width=80)
     assert max(len(line) for line in lines if "┤" in line or "│" in line) <= 80
+
+
+def test_show_progress_in_the_session_is_the_report_of_the_user_and_task(scripted, robot):
+    ana = _session(scripted, robot, "ana")
+    t = ana.handle("show progress")                     # no task yet: every key of Ana's
+    assert t.ok and t.message == "Progress of Ana:"
+    rows = [line.split() for line in t.lines]           # one user: no user column
+    runs = [(r[0], r[1]) for r in rows if len(r) > 2 and r[0].isdigit() and r[1].isdigit()]
+    assert runs == [(str(i), str(e[2])) for i, e in enumerate((e for e in EXPECTED if e[:2] == ("Ana", KEY)), 1)] \
+        + [("1", "0")]
+    assert any("corrections per execution" in line for line in t.lines)
+    assert ana.handle(CUBE).ok
+    t = ana.handle("muestra el progreso")               # the current key only, in Spanish
+    assert t.message == "Progreso de Ana:"
+    assert any("correcciones por ejecución" in line for line in t.lines)
+    assert not any("screwdriver" in line for line in t.lines)
+    assert max(len(line) for line in t.lines) <= 76
+    bob = _session(scripted, robot, "carla")
+    t = bob.handle("show progress")
+    assert t.ok and "No progress yet for carla" in t.message

@@ -206,6 +206,7 @@ class IntentBuilder:
     parameters = _const(_ShowWhat("parameters"))
     program = _const(_ShowWhat("program"))
     history = _const(_ShowWhat("history"))
+    progress = _const(_ShowWhat("progress"))
     fuzzy = _const(_Model("fuzzy"))
     beta = _const(_Model("beta"))
 

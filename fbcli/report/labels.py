@@ -11,8 +11,8 @@ LABELS = {
     "methods": ("Model families and update rules compared", "Familias de modelos y reglas comparadas"),
     "user": ("user", "usuario"), "key": ("task key", "tarea"), "runs": ("runs", "ejec."),
     "corr": ("corr.", "corr."), "first": ("first", "1.ª"), "later": ("later", "después"),
-    "clean": ("1st w/o corr.", "1.ª sin corr."), "ok": ("OK", "OK"), "undone": ("undone", "deshechas"),
-    "reset": ("reset", "reinicio"), "family": ("family", "familia"), "rules": ("rules", "reglas"),
+    "clean": ("1st zero", "1.ª cero"), "ok": ("OK", "OK"), "undone": ("undone", "desh."),
+    "reset": ("reset", "rein."), "family": ("family", "familia"), "rules": ("rules", "reglas"),
     "seqs": ("keys", "tareas"), "n": ("#", "n.º"), "params": ("after it: centre ± dispersion",
                                                           "después: centro ± dispersión"),
     "curve": ("corrections per execution", "correcciones por ejecución"),
@@ -20,9 +20,9 @@ LABELS = {
     "dispersion_all": ("dispersion per execution", "dispersión por ejecución"),
     "execution": ("execution", "ejecución"), "yes": ("yes", "sí"), "no": ("no", "no"),
     "median_note": ("first, later: corrections on the first run and the median on later runs; "
-                    "1st w/o corr.: the number of the first run with no correction",
+                    "1st zero: the number of the first run with no correction",
                     "1.ª, después: correcciones en la primera ejecución y mediana en las siguientes; "
-                    "1.ª sin corr.: el número de la primera ejecución sin corrección"),
+                    "1.ª cero: el número de la primera ejecución sin corrección"),
     "segment_note": ("Executions are recovered from the feedback logged (docs/interfaces.md): a run "
                      "with no correction and no OK leaves nothing to count.",
                      "Las ejecuciones se reconstruyen a partir de las correcciones registradas "
@@ -30,6 +30,11 @@ LABELS = {
     "no_progress": ("No progress yet for {who}: correct or approve a run first.",
                     "Aún no hay progreso de {who}: corrige o aprueba una ejecución antes."),
     "progress": ("Progress of {user}:", "Progreso de {user}:"),
+    "sentence": ("{user}: {runs} execution(s), {corr} correction(s); first run {first}, later runs "
+                 "{later} (median); first run with none: {clean}; {ok} approved, {undone} undone, {resets} reset",
+                 "{user}: {runs} ejecución(es), {corr} corrección(es); primera {first}, siguientes {later} "
+                 "(mediana); primera sin ninguna: {clean}; {ok} aprobada(s), {undone} deshecha(s), "
+                 "{resets} reinicio(s)"),
 }
 
 

@@ -18,15 +18,23 @@ def _num(v: float | int | None) -> str:
     return str(int(v)) if float(v).is_integer() else f"{v:.1f}"
 
 
-def _table(header: list[str], rows: list[list[str]]) -> list[str]:
-    """Columns padded to their widest cell; the first column left-aligned, the rest right-aligned."""
+def _table(header: list[str], rows: list[list[str]], left: int = 2) -> list[str]:
+    """Columns padded to their widest cell; the first `left` columns left-aligned, the rest right."""
     cols = list(zip(header, *rows)) if rows else [(h,) for h in header]
     widths = [max(len(c) for c in col) for col in cols]
     out = []
     for r in [header, *rows]:
-        cells = [c.ljust(w) if i < 2 else c.rjust(w) for i, (c, w) in enumerate(zip(r, widths))]
+        cells = [c.ljust(w) if i < left else c.rjust(w) for i, (c, w) in enumerate(zip(r, widths))]
         out.append("  ".join(cells).rstrip())
     return out
+
+
+def _drop_user(lines_rows: tuple[list[str], list[list[str]]], one_user: bool) -> list[str]:
+    """The table without its user column when every row is the same user's (the title says whose)."""
+    head, rows = lines_rows
+    if one_user:
+        return _table(head[1:], [r[1:] for r in rows], left=0)
+    return _table(head, rows)
 
 
 def summary_lines(doc: dict[str, Any], lang: str) -> list[str]:
@@ -37,6 +45,14 @@ def summary_lines(doc: dict[str, Any], lang: str) -> list[str]:
              _num(s["median_later"]), _num(s["first_without_correction"]), str(s["approved"]), str(s["undone"]),
              str(s["resets"])] for s in doc["summary"]]
     return _table(head, rows)
+
+
+def summary_sentence(s: dict[str, Any], lang: str) -> str:
+    """One summary row in words."""
+    return label("sentence", lang, user=s["user"], runs=s["executions"], corr=s["corrections"],
+                 first=_num(s["median_first"]), later=_num(s["median_later"]),
+                 clean=_num(s["first_without_correction"]), ok=s["approved"], undone=s["undone"],
+                 resets=s["resets"])
 
 
 def method_lines(doc: dict[str, Any], lang: str) -> list[str]:
@@ -65,7 +81,7 @@ def execution_lines(rows: list[dict[str, Any]], lang: str, ok: str, params: list
               *(str(r["corrections_by_param"].get(p, 0)) for p in params),
               ok if r["approved"] else "", str(r["undone"]) if r["undone"] else "", ok if r["reset"] else ""]
              for r in rows]
-    return _table(head, table)
+    return _drop_user((head, table), len({r["user"] for r in rows}) == 1)
 
 
 def measure_lines(rows: list[dict[str, Any]], lang: str, pm: str, params: list[str]) -> list[str]:
@@ -76,7 +92,8 @@ def measure_lines(rows: list[dict[str, Any]], lang: str, pm: str, params: list[s
         if not m or m["center"] is None:
             return ""
         return f"{m['center']:.3f}{pm}{m['dispersion']:.3f}"
-    return _table(head, [[r["user"], str(r["execution"]), *(cell(r, p) for p in params)] for r in rows])
+    return _drop_user((head, [[r["user"], str(r["execution"]), *(cell(r, p) for p in params)] for r in rows]),
+                      len({r["user"] for r in rows}) == 1)
 
 
 def _dispersions(rows: list[dict[str, Any]], param: str) -> list[float | None]:
@@ -94,7 +111,11 @@ def key_lines(doc: dict[str, Any], task: str, akey: str, *, width: int, ascii: b
     params = _params_of(rows)
     ok, pm, rule = ("ok", "+-", "-") if ascii else ("✓", "±", "─")
     title = key_label(rows[0])
-    lines = [rule * 2 + " " + title + " " + rule * max(2, min(width, 80) - len(title) - 4), ""]
+    lines = [rule * 2 + " " + title + " " + rule * max(2, width - len(title) - 4), ""]
+    for s in doc["summary"]:
+        if s["task"] == task and s["args_key"] == akey:
+            lines += textwrap.wrap(summary_sentence(s, lang), width)
+    lines.append("")
     lines += execution_lines(rows, lang, ok, params) + [""]
     lines += [label("params", lang)] + measure_lines(rows, lang, pm, params) + [""]
     plot_w = max(10, width - 12)
