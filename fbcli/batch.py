@@ -18,10 +18,11 @@ def script_lines(stream: IO[str]):
             yield line
 
 
-def safe_handle(session, line: str) -> Turn:
-    """session.handle, with a last net: an internal failure becomes an error turn, not a traceback."""
+def safe_handle(session, line: str, intent=None) -> Turn:
+    """session.handle(line) — or session.act(intent, line) when the front end has parsed `line`
+    already — with a last net: an internal failure becomes an error turn, not a traceback."""
     try:
-        return session.handle(line)
+        return session.handle(line) if intent is None else session.act(intent, line)
     except Exception as exc:  # noqa: BLE001 - the front end's duty is to never show a traceback
         if os.environ.get("FBCLI_DEBUG"):
             traceback.print_exc()

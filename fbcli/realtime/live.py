@@ -14,7 +14,6 @@ from typing import Callable
 
 from fbcli.batch import safe_handle
 from fbcli.errors import ParseError
-from fbcli.messages import say
 from fbcli.realtime.timeline import Line
 from fbcli.turn import Turn
 
@@ -128,51 +127,38 @@ class Live:
             return
         rec = self._record()
         if kind == "stop":
-            turn = self.stop_turn(line.text, intent)
+            turn = self.session.stop(line.text, intent)
+        elif isinstance(intent, ParseError):    # answered (not understood) without moving
+            turn = self.session.not_understood(line.text, intent)
         else:                       # "now": the session re-times or re-targets through the robot
-            turn = safe_handle(self.session, line.text)
+            turn = safe_handle(self.session, line.text, intent)
         self._add(line, turn, rec)
         if self.notify is not None:
             self.notify(self.outcomes[-1])
 
     def classify(self, text: str):
-        """("now" | "stop" | "wait", intent): what a line said during a motion does."""
+        """("now" | "stop" | "wait", intent or ParseError): what a line said during a motion does.
+        The line is parsed here, once; the Session's public API does the rest."""
         s = self.session
         try:
-            intent = s.parser.parse(text)
-        except ParseError:
-            return "now", None                  # answered (not understood) without moving
+            intent = s.parse(text)
+        except ParseError as e:
+            return "now", e
         if intent.kind == "meta" and intent.action == "stop":
             return "stop", intent
         if intent.kind != "correction":
             return "wait", intent
-        c = intent
+        c = s.resolve(intent)
         if c.elliptical:
-            if s.last_correction is None:
-                return "now", intent            # "more of what?": changes nothing
-            c = c.resolved(s.last_correction)
+            return "now", intent                # "more of what?": changes nothing
         if c.feedback == "accuracy" and c.axis == "speed":
             return "now", intent
         if c.feedback == "position" and self.robot.control.retargetable:
             return "now", intent
         return "wait", intent
 
-    def stop_turn(self, text: str, intent) -> Turn:
-        """Halt within one control period; the rest of the program is cancelled; nothing learned."""
-        s = self.session
-        self.robot.halt()
-        run = s.run
-        if run is not None:
-            run.phase = "done"
-        lang = s.lang_pref if s.lang_pref in ("en", "es") else (intent.lang or "en")
-        return Turn(input=text, ok=True, message=say("stopped", lang), lang=lang, intent=intent,
-                    task=run.task_json() if run is not None else None)
-
     def error_turn(self, line: Line) -> Turn:
-        en, es = line.error
-        lang = self.session.lang_pref if self.session.lang_pref == "es" else "en"
-        msg = es if lang == "es" else en
-        return Turn(input=line.text, ok=False, message=msg, error=msg, lang=lang)
+        return self.session.refuse(line.text, *line.error)
 
     # ------------------------------------------------------------ after the motion
     def handle(self, line: Line) -> Outcome:

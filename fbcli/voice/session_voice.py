@@ -143,13 +143,15 @@ def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | 
                 out.write("  (nothing recorded)\n")
                 continue
             r = rec.recognise(audio.from_int16(samples, audio.RATE))
-            u = understand(r.heard, r.confidence, rec.threshold, session.parser.parse, truncated=r.truncated)
+            u = understand(r.heard, r.confidence, rec.threshold, session.parse, truncated=r.truncated)
             if not u.ok:
                 out.write(f"  {u.error(lang)}\n")
                 continue
             out.write(f"  heard: \"{u.heard}\" (confidence {u.confidence:.2f})\n")
-            text = u.heard
-        turn = safe_handle(session, text)
+            text, intent = u.heard, u.intent          # parsed once, by understand
+        else:
+            intent = None                             # typed: handle parses it
+        turn = safe_handle(session, text, intent)
         for ln in render_turn(turn, style):
             out.write(ln + "\n")
         out.flush()
