@@ -6,6 +6,7 @@ import os
 import sys
 
 from fbcli import __version__
+from fbcli.domain import FAMILIES
 
 DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, imprecise "
                "corrections ('a little more to the left', 'más despacio') and approvals, "
@@ -15,7 +16,7 @@ DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, im
 def _session_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--user", default=None, help="who is teaching (default: $FBCLI_USER, else the OS user)")
     p.add_argument("--db", default=None, help="task database file (default: $FBCLI_DB, else the user data dir)")
-    p.add_argument("--model", choices=("fuzzy", "beta"), default=None, help="family for new parameters")
+    p.add_argument("--model", choices=FAMILIES, default=None, help="family for new parameters")
     p.add_argument("--rules", choices=("adaptive", "paper"), default=None,
                    help="update rules: adaptive (floor, re-widening) or the paper's, literally")
     p.add_argument("--seed", type=int, default=None, help="seed for sampling and simulation")

@@ -6,7 +6,9 @@ import tomllib
 from dataclasses import dataclass, fields
 from pathlib import Path
 
-CHOICES = {"model": ("fuzzy", "beta"), "rules": ("adaptive", "paper"), "lang": ("auto", "en", "es"),
+from fbcli.domain import FAMILIES
+
+CHOICES = {"model": FAMILIES, "rules": ("adaptive", "paper"), "lang": ("auto", "en", "es"),
            "plot": ("unicode", "ascii")}
 
 

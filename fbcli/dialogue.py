@@ -18,6 +18,7 @@ from dataclasses import replace
 from typing import Any, Callable
 
 from fbcli import confirm, meta, planning
+from fbcli.domain import LENGTH_UNITS, POSITION_PARAM
 from fbcli.errors import DialogueError, FbcliError, ParseError, RobotError
 from fbcli.language import Parser
 from fbcli.language.intent import Command, Correction, Intent
@@ -27,9 +28,6 @@ from fbcli.robot import layout
 from fbcli.robot.port import RobotPort
 from fbcli.robot.program import Program
 from fbcli.turn import ParamChange, Turn
-
-POSITION_PARAM = {"x": "place.x", "y": "place.y", "z": "place.z"}
-
 
 class Session:
     """One operator's conversation with the robot; all state is here, injected, none global."""
@@ -124,7 +122,9 @@ class Session:
                           understood_as=keys.get("understood_as"), voice=keys.get("voice"))
 
     def act(self, intent: Intent, text: str) -> Turn:
-        """Do what `intent` (parsed from `text`) says; never raises for anything a user can type."""
+        """Do what `intent` (parsed from `text`) says; never raises for anything a user can type.
+        A proposal still pending is dropped: the user said something else."""
+        self.pending = None
         text = unicodedata.normalize("NFC", text)
         lang = self.language(intent.lang)
         try:
@@ -270,7 +270,7 @@ class Session:
         if c.amount is None:
             return None
         unit = c.amount.unit
-        is_length = unit in ("mm", "cm", "m")
+        is_length = unit in LENGTH_UNITS
         if (name.startswith("place.") and not is_length) or (not name.startswith("place.") and is_length):
             units = "mm, cm, m" if name.startswith("place.") else "%"
             raise DialogueError(*(say("amount_unit", x, unit=unit, param=name, units=units) for x in ("en", "es")))

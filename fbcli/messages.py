@@ -1,6 +1,8 @@
 """Every sentence the session says, in English and Spanish."""
 from __future__ import annotations
 
+from fbcli.domain import FAMILY_ES, OBJECTS_ES, PLACES_EN, PLACES_ES, TASKS_ES  # noqa: F401  (FAMILY_ES: re-exported)
+
 MESSAGES: dict[str, tuple[str, str]] = {
     "started": ("Holding the {obj} at the {place_en} — correct me, or say OK.",
                 "Sostengo {obj_es} en {place_es}; corrígeme o di vale."),
@@ -59,12 +61,6 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "amount_unit": ("'{unit}' does not fit {param}; use {units}.", "«{unit}» no vale para {param}; usa {units}."),
 }
 
-OBJECTS_ES = {"screwdriver": "el destornillador", "wrench": "la llave inglesa", "hammer": "el martillo",
-              "pliers": "los alicates", "cube": "el cubo", "button": "el botón"}
-PLACES_ES = {"shelf": "la estantería", "table": "la mesa", "box": "la caja", "operator": "el punto de entrega"}
-PLACES_EN = {"operator": "hand-over point"}
-TASKS_ES = {"store": "guardar", "pick": "coger", "give": "dar", "press": "pulsar", "home": "volver a casa"}
-FAMILY_ES = {"fuzzy": "difuso", "beta": "beta"}
 # How a sentence names a parameter; the Turn JSON and the parameter listing keep the ids.
 PARAM_NAMES = {"place.x": ("place x", "la x del lugar"), "place.y": ("place y", "la y del lugar"),
                "place.z": ("place z", "la z del lugar"), "speed": ("speed", "la velocidad"),

@@ -12,7 +12,8 @@ from typing import Callable
 
 from fbcli.errors import DialogueError
 from fbcli.language.intent import Meta
-from fbcli.messages import FAMILY_ES, say
+from fbcli.domain import FAMILIES, FAMILY_ES
+from fbcli.messages import say
 from fbcli.params import Update, convert, model_from_dict
 from fbcli.turn import ParamChange, Turn
 
@@ -32,7 +33,6 @@ HELP_ES = (
     "También:     más / mucho más (otra vez la última corrección) · vale · deshaz · reinicia · "
     "muestra los parámetros|el programa|el historial · usa el modelo beta · soy Ana · repite · para · salir",
 )
-FAMILIES = ("fuzzy", "beta")
 
 
 def act(s, text: str, m: Meta, lang: str) -> Turn:

@@ -4,12 +4,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from fbcli.domain import NEEDS_OBJECT  # noqa: F401  (re-exported)
 from fbcli.errors import DialogueError
 from fbcli.messages import MESSAGES
 
 DEFAULT_PLACE = {"store": "shelf"}        # give's place ("operator") comes from the library
 DEFAULT_OBJECT = {"press": "button"}
-NEEDS_OBJECT = ("store", "pick", "give")
 
 
 @dataclass

@@ -11,12 +11,11 @@ from importlib import resources
 from types import MappingProxyType
 from typing import Any, Mapping
 
+from fbcli.domain import FAMILIES, PARAM_IDS, REGIONS, TASKS
 from fbcli.errors import TaskDBError
 
-TASK_IDS = ("store", "pick", "give", "press", "home")
-PARAM_NAMES = ("place.x", "place.y", "place.z", "speed", "force")
-REGIONS = ("left", "right", "middle", "far_end", "near_end")
-FAMILIES = ("fuzzy", "beta")
+TASK_IDS = TASKS
+PARAM_NAMES = PARAM_IDS
 SHRINKS = ("halve", "sqrt")
 OPS = ("OPEN", "CLOSE", "MOVE", "APPROACH", "DEPART", "PRESS", "WAIT", "HOME")
 TASK_ARGS = ("object", "place", "button")      # names a program may use besides parameters

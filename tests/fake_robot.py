@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from typing import Mapping
 
+from fbcli.domain import PLACE_PARAMS
 from fbcli.errors import RobotError
 from fbcli.robot import layout
 from fbcli.robot.control import Control
@@ -21,7 +22,7 @@ TCP_SPEED = 1.0                   # m/s of the TCP at speed 1 (the whole velocit
 GRIPPER_S = 0.3                   # s to open or close the fingers
 REACH = 0.95                      # m from the arm's base axis (horizontal) it can reach
 DOWN = (1.0, 0.0, 0.0, 0.0)       # the TCP's orientation: pointing down
-PLACE_PARAMS = ("place.x", "place.y", "place.z")
+
 
 
 class FakeRobot:

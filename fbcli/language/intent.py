@@ -1,18 +1,11 @@
-"""Intents: what an utterance means, as frozen values with the Intent JSON of ARCHITECTURE.md."""
+"""Intents: what an utterance means, as frozen values with the Intent JSON of docs/architecture.md."""
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
 from typing import Any, Union
 
-TASKS = ("store", "pick", "give", "press", "home")
-OBJECTS = ("screwdriver", "wrench", "hammer", "pliers", "cube", "button")
-PLACES = ("shelf", "table", "box")
-REGIONS = ("left", "right", "middle", "far_end", "near_end")
-AXES = ("x", "y", "z", "speed", "force")
-POSITION_AXES = ("x", "y", "z")
-ACCURACY_AXES = ("speed", "force")
-UNITS = ("mm", "cm", "m", "%")
-META_ACTIONS = ("help", "show", "undo", "reset", "use_model", "set_user", "repeat", "stop", "quit")
+from fbcli.domain import (ACCURACY_AXES, AXES, META_ACTIONS, OBJECTS, PLACES, POSITION_AXES,  # noqa: F401
+                          REGIONS, TASKS, UNITS)
 LEVEL_NAMES = {1: "very small", 2: "small", 3: "medium", 4: "big", 5: "very big"}
 
 

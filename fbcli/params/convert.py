@@ -1,12 +1,12 @@
 """Switching a parameter between the families: centre = mean, spread from sigma."""
 from __future__ import annotations
 
+from fbcli.domain import FAMILIES
 from fbcli.errors import ParamError
 from fbcli.params.beta import Beta
 from fbcli.params.fuzzy import FuzzyLR
 from fbcli.params.shapes import Shape
 
-FAMILIES = ("fuzzy", "beta")
 
 
 def family_of(model) -> str:

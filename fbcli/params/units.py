@@ -3,12 +3,12 @@ from __future__ import annotations
 
 import math
 
+from fbcli.domain import LENGTH_UNITS, UNITS  # noqa: F401  (UNITS: re-exported)
 from fbcli.errors import ParamError
 from fbcli.params.spec import ParamSpec
 
 #: Metres per length unit (amounts and spec units alike).
-LENGTHS = {"mm": 1e-3, "cm": 1e-2, "m": 1.0}
-UNITS = (*LENGTHS, "%")
+LENGTHS = dict(zip(LENGTH_UNITS, (1e-3, 1e-2, 1.0)))
 
 
 def amount_to_delta(spec: ParamSpec, value: float, amount: tuple[float, str]) -> float:

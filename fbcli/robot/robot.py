@@ -13,6 +13,7 @@ from typing import Mapping
 
 import numpy as np
 
+from fbcli.domain import PLACE_PARAMS, PLACES_ES
 from fbcli.errors import RobotError
 from fbcli.robot import arm, layout, scene
 from fbcli.robot.control import Control, Halted, Retarget
@@ -174,13 +175,13 @@ class Robot:
         (sx0, sx1), (sy0, sy1) = pl.support
         if not (sx0 <= x <= sx1 and sy0 <= y <= sy1) or z < 0.0:
             raise _err(f"({x:.3f}, {y:.3f}) m is not over the {place}; the object would not rest there",
-                       f"({x:.3f}, {y:.3f}) m no está sobre {_ES.get(place, place)}; el objeto no quedaría ahí")
+                       f"({x:.3f}, {y:.3f}) m no está sobre {PLACES_ES.get(place, place)}; el objeto no quedaría ahí")
         tcp = self._place_tcp(pl, x, y, z)
         above = (tcp[0], tcp[1], max(layout.TRAVEL_Z, tcp[2] + layout.APPROACH_CLEARANCE))
         for target in (tcp, above):
             if self.kin.solve(target, self.motion.orn if self.grasp.held else DOWN, self.motion.q_cmd, self.rng) is None:
                 raise _err(f"the arm cannot reach ({x:.3f}, {y:.3f}) m at {z:.3f} m above the {place}",
-                           f"el brazo no alcanza ({x:.3f}, {y:.3f}) m a {z:.3f} m sobre {_ES.get(place, place)}")
+                           f"el brazo no alcanza ({x:.3f}, {y:.3f}) m a {z:.3f} m sobre {PLACES_ES.get(place, place)}")
 
     @quiet
     def move_held(self, values: Mapping[str, float]) -> list[StepResult]:
@@ -335,7 +336,7 @@ class Robot:
         (the paper's cameras would see it), so the object, not the TCP, is where the values say."""
         pl = self._place(self._args.get("place"))
         if values is None:
-            values = {n: self._num(a) for n, a in zip(("place.x", "place.y", "place.z"), s.target_args)}
+            values = {n: self._num(a) for n, a in zip(PLACE_PARAMS, s.target_args)}
         want = np.array([*self._place_values(pl, values)]) + np.array([0.0, 0.0, pl.surface])
         t0 = self.motion.time
         for _ in range(3):
@@ -373,7 +374,7 @@ class Robot:
             return (pos[0], pos[1], bottom[2] + layout.GRASP_TCP_HEIGHT), down_yaw(yaw)
         if s.target is Target.PLACE:
             pl = self._place(self._args.get("place"))
-            vals = {name: self._num(a) for name, a in zip(("place.x", "place.y", "place.z"), s.target_args)}
+            vals = {name: self._num(a) for name, a in zip(PLACE_PARAMS, s.target_args)}
             return self._place_tcp(pl, *self._place_values(pl, vals)), self.motion.orn
         item = self._name(s.target_args[0])
         if item != "button":
@@ -429,7 +430,7 @@ class Robot:
                 if place is None:
                     raise _err("the task has no place to go to", "la tarea no tiene lugar de destino")
                 vals = {n: (a if isinstance(a, float) else values.get(a))
-                        for n, a in zip(("place.x", "place.y", "place.z"), s.target_args)}
+                        for n, a in zip(PLACE_PARAMS, s.target_args)}
                 held, self.grasp.held = self.grasp.held, None      # the check assumes a fresh, nominal grasp
                 try:
                     self.check_place(place, {k: v for k, v in vals.items() if v is not None})
@@ -458,4 +459,3 @@ def _floats(values: Mapping) -> dict[str, float]:
         raise _err(f"values must be numbers: {values!r}", f"los valores deben ser números: {values!r}") from None
 
 
-_ES = {"table": "la mesa", "shelf": "la estantería", "box": "la caja", "operator": "la zona de entrega"}
