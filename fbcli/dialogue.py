@@ -49,6 +49,7 @@ class Session:
         self.last_command: Command | None = None
         self.pending: confirm.Proposal | None = None     # asked "did you mean …?", not yet answered
         self._pending_lang = "en"
+        self._db_session: tuple[str, int] | None = None   # (user, its sessions row), made on first write
         self.db.user(user)
         self.user = self.db.user_name(user) or user        # as first typed, whatever the case now
 
@@ -59,6 +60,15 @@ class Session:
         if self._robot is None:
             self._robot = self._robot_factory()
         return self._robot
+
+    def log_session(self) -> int:
+        """The id of this conversation's row in the database's sessions (who, which rules), made when
+        it first writes for the current user: every event it logs carries it, so a report can tell
+        rules apart. Call it outside a transaction, so a rollback cannot take back a row in use."""
+        if self._db_session is None or self._db_session[0] != self.user:
+            sid = self.db.start_session(self.user, {"rules": self.rules, "family": self.family})
+            self._db_session = (self.user, sid)
+        return self._db_session[1]
 
     def close(self) -> None:
         if self._robot is not None:
@@ -329,6 +339,7 @@ class Session:
         at the same time loses nothing: the update applies to what is stored now.
         """
         run = self.run
+        session = self.log_session()
         with self.db.transaction():
             stored = self.db.learned(self.user, run.task, run.args_key, name)
             before = model_from_dict(stored) if stored is not None else run.models[name]
@@ -336,7 +347,7 @@ class Session:
             upd = provisional if (provisional is not None and same) else update(before)
             self.db.record(self.user, run.task, run.args_key, name, kind, text,
                            json.dumps(intent.to_json(), ensure_ascii=False) if intent is not None else None,
-                           value, upd.value, before.to_dict(), upd.model.to_dict())
+                           value, upd.value, before.to_dict(), upd.model.to_dict(), session=session)
         return upd
 
     # ------------------------------------------------------------------ approval
@@ -345,6 +356,7 @@ class Session:
         if run is None or run.phase != "window":
             return self._turn(text, lang, say("approved_nothing", lang), intent=intent)
         changes = []
+        self.log_session()                   # before the transaction: a rollback must not take its row
         with self.db.transaction():          # one feedback: one undo takes it all back
             for name in list(run.values):
                 spec, model, value = run.specs[name], run.models[name], run.values[name]

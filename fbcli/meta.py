@@ -85,6 +85,7 @@ def use_model(s, text: str, m: Meta, lang: str) -> Turn:
     s.family = family
     changes = []
     if s.run is not None:
+        s.log_session()                    # before the transaction: a rollback must not take its row
         with s.db.transaction():
             changes = _convert_all(s, text, m, family)
     msg = say("use_model", lang, family=family, family_es=FAMILY_ES[family], n=len(changes))
@@ -109,7 +110,7 @@ def _convert_all(s, text: str, m: Meta, family: str) -> list[ParamChange]:
 def undo(s, text: str, m: Meta, lang: str) -> Turn:
     """Revert the user's last feedback on this task (all parameters it changed) from the log."""
     run = s.run
-    ev = s.db.undo(s.user, run.task, utterance=text)
+    ev = s.db.undo(s.user, run.task, utterance=text, session=s.log_session())
     if ev is None:
         return s._turn(text, lang, say("nothing_to_undo", lang), ok=False, intent=m)
     if ev.kind == "convert" and ev.model_before:    # "use the beta model" undone: the family too
@@ -157,7 +158,7 @@ def _undone_message(ev, run, lang: str) -> str:
 
 def reset(s, text: str, m: Meta, lang: str) -> Turn:
     run = s.run
-    n = s.db.reset(s.user, run.task)
+    n = s.db.reset(s.user, run.task, session=s.log_session())
     changes = []
     for name in run.models:
         before = run.models[name]
