@@ -10,13 +10,12 @@ from importlib import resources
 from types import MappingProxyType
 from typing import Any, Mapping
 
+from fbcli.domain import FAMILIES, PARAM_IDS, REGIONS, TASKS
 from fbcli.errors import FbcliError, TaskDBError
 from fbcli.program import Program
 
-TASK_IDS = ("store", "pick", "give", "press", "home")
-PARAM_NAMES = ("place.x", "place.y", "place.z", "speed", "force")
-REGIONS = ("left", "right", "middle", "far_end", "near_end")
-FAMILIES = ("fuzzy", "beta")
+TASK_IDS = TASKS
+PARAM_NAMES = PARAM_IDS
 SHRINKS = ("halve", "sqrt")
 TASK_ARGS = ("object", "place", "button")      # names a program may use besides parameters
 SYMBOLIC_CENTRES = ("away_from_object", "near_object")
