@@ -229,3 +229,31 @@ def test_show_progress_in_the_session_is_the_report_of_the_user_and_task(scripte
     bob = _session(scripted, robot, "carla")
     t = bob.handle("show progress")
     assert t.ok and "No progress yet for carla" in t.message
+
+
+def test_the_command_line_report_json_and_its_refusals(tmp_path, run_fbcli):
+    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
+    m = {"kind": "triangular", "center": 0.4, "left": 0.1, "right": 0.1, "streak": 0, "prior": None}
+    key = args_key("cube", "table", "middle")
+    db.record("Ana", "store", key, "place.x", "position", "more to the left", None, 0.5, 0.4, None, m)
+    db.record("Ana", "store", key, "place.x", "approval", "OK", None, 0.4, 0.4, None, m)
+    db.close()
+    p = run_fbcli("report", "--json")
+    assert p.returncode == 0, p.stderr
+    doc = json.loads(p.stdout)
+    assert [(r["user"], r["execution"], r["corrections"], r["approved"]) for r in doc["executions"]] == \
+        [("Ana", 1, 1, True)]
+    assert doc["executions"][0]["params"]["place.x"] == {"sampled": 0.5, "value": 0.4, "model": "triangular",
+                                                         "center": 0.4, "dispersion": 0.1}
+    p = run_fbcli("report", "--user", "ana", "--task", "store", "--since", "2000-01-01")
+    assert p.returncode == 0 and "Ana" in p.stdout and "corrections per execution" in p.stdout
+    for args, en, es in [(("--user", "zoe"), "There is no user 'zoe'", "No hay ningún usuario 'zoe'"),
+                         (("--task", "fly"), "There is no task 'fly'", "No hay ninguna tarea 'fly'"),
+                         (("--since", "yesterday"), "is not a date", "no es una fecha")]:
+        p = run_fbcli("report", *args)
+        assert p.returncode == 2 and en in p.stderr and "Traceback" not in p.stderr, p.stderr
+        p = run_fbcli("--lang", "es", "report", *args)
+        assert p.returncode == 2 and es in p.stderr, p.stderr
+    p = run_fbcli("report", "--db", str(tmp_path / "none.sqlite3"))
+    assert p.returncode == 2 and "There is no task database" in p.stderr
+    assert not (tmp_path / "none.sqlite3").exists()                   # a report never creates one

@@ -8,13 +8,13 @@ from typing import Any
 
 from fbcli.report.document import key_label, rows_of, task_keys, users_of
 from fbcli.report.labels import label
-from fbcli.report.text import _dispersions, _num, _params_of
+from fbcli.report.text import _dispersions, _num, _params_of, summary_sentence
 
 COLOURS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b")
 W, H, LEFT, RIGHT, TOP, BOTTOM = 640, 240, 48, 16, 28, 36
 
 CSS = """body{font:14px/1.4 system-ui,sans-serif;margin:2em;color:#222}
-table{border-collapse:collapse;margin:.5em 0 1em}th,td{padding:2px 8px;text-align:right;border-bottom:1px solid #ddd}
+table{border-collapse:collapse;margin:.5em 0 1em}th,td{padding:2px 8px;text-align:right;border-bottom:1px solid #ddd;white-space:nowrap}
 th:first-child,td:first-child,th:nth-child(2),td:nth-child(2){text-align:left}
 h2{margin-top:2em;border-bottom:2px solid #444}.note{color:#555;font-size:12px}
 svg{display:block;margin:.5em 0}svg text{font:11px sans-serif}"""
@@ -96,17 +96,19 @@ def _key(doc: dict[str, Any], task: str, akey: str, lang: str) -> str:
     L = lambda k, **kw: label(k, lang, **kw)     # noqa: E731
     rows = rows_of(doc, task, akey)
     users, params = users_of(rows), _params_of(rows)
-    head = [L("user"), L("n"), L("corr"), *params, L("ok"), L("undone"), L("reset"),
-            *(f"{p}: {L('params')}" for p in params)]
+    head = [L("user"), L("n"), L("corr"), *params, L("ok"), L("undone"), L("reset")]
 
     def measure(r, p):
         m = r["params"].get(p)
         return "" if not m or m["center"] is None else f"{m['center']:.3f} ± {m['dispersion']:.3f}"
     table = [[r["user"], r["execution"], r["corrections"], *(r["corrections_by_param"].get(p, 0) for p in params),
-              "✓" if r["approved"] else "", r["undone"] or "", "✓" if r["reset"] else "",
-              *(measure(r, p) for p in params)] for r in rows]
+              "✓" if r["approved"] else "", r["undone"] or "", "✓" if r["reset"] else ""] for r in rows]
+    measures = [[r["user"], r["execution"], *(measure(r, p) for p in params)] for r in rows]
     per_user = [(u, rows_of(doc, task, akey, u)) for u in users]
-    parts = [f"<h2>{_e(key_label(rows[0]))}</h2>", _table(head, table, "executions"),
+    sentences = "".join(f'<p class="sentence">{_e(summary_sentence(s, lang))}</p>' for s in doc["summary"]
+                        if s["task"] == task and s["args_key"] == akey)
+    parts = [f"<h2>{_e(key_label(rows[0]))}</h2>", sentences, _table(head, table, "executions"),
+             f"<p>{_e(L('params'))}</p>", _table([L("user"), L("n"), *params], measures, "measures"),
              svg_chart([(u, [r["corrections"] for r in rs]) for u, rs in per_user], L("curve"), integer=True,
                        x_label=L("execution"))]
     with_disp = [p for p in params if any(v is not None for v in _dispersions(rows, p))]
