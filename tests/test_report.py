@@ -129,13 +129,17 @@ def test_terminal_json_and_html_show_the_same_numbers(scripted):
     doc = build(scripted)
     text = render_text(doc, width=100)
     summary_rows = [line.split() for line in text if line.startswith(("Ana ", "bob "))]
-    # the summary rows: runs, corrections, first, later, first w/o corr, OK, undone, reset (last 8 cells)
+    joined = " ".join(text)                                  # sentences are wrapped to the width
+    # the summary rows: runs, corrections, first, later, first without correction (the last 5 cells);
+    # OK, undone and resets in each key's sentence
     for s in doc["summary"]:
         cells = [r for r in summary_rows if r[0] == s["user"] and s["object"] in r][0]
         want = [s["executions"], s["corrections"], s["median_first"], s["median_later"],
-                s["first_without_correction"], s["approved"], s["undone"], s["resets"]]
-        assert cells[-8:] == ["—" if v is None else str(int(v)) if float(v).is_integer() else f"{v:.1f}"
+                s["first_without_correction"]]
+        assert cells[-5:] == ["—" if v is None else str(int(v)) if float(v).is_integer() else f"{v:.1f}"
                               for v in want]
+        assert (f"{s['user']}: {s['executions']} execution(s), {s['corrections']} correction(s)" in joined and
+                f"{s['approved']} approved, {s['undone']} undone, {s['resets']} reset" in joined)
     # each execution row: user, number, corrections
     # the screwdriver's runs (two users: a user column), each row: user, number, corrections
     exec_rows = [r for r in summary_rows if len(r) >= 3 and r[1].isdigit() and r[2].isdigit()]

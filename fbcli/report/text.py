@@ -39,12 +39,10 @@ def _drop_user(lines_rows: tuple[list[str], list[list[str]]], one_user: bool) ->
 
 def summary_lines(doc: dict[str, Any], lang: str) -> list[str]:
     L = lambda k: label(k, lang)     # noqa: E731
-    head = [L("user"), L("key"), L("runs"), L("corr"), L("first"), L("later"), L("clean"), L("ok"),
-            L("undone"), L("reset")]
+    head = [L("user"), L("key"), L("runs"), L("corr"), L("first"), L("later"), L("clean")]
     rows = [[s["user"], key_label(s), str(s["executions"]), str(s["corrections"]), _num(s["median_first"]),
-             _num(s["median_later"]), _num(s["first_without_correction"]), str(s["approved"]), str(s["undone"]),
-             str(s["resets"])] for s in doc["summary"]]
-    return _table(head, rows)
+             _num(s["median_later"]), _num(s["first_without_correction"])] for s in doc["summary"]]
+    return _table(head, rows)            # OK, undone and resets: in each key's summary sentence
 
 
 def summary_sentence(s: dict[str, Any], lang: str) -> str:
