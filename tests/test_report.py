@@ -261,3 +261,22 @@ def test_the_command_line_report_json_and_its_refusals(tmp_path, run_fbcli):
     p = run_fbcli("report", "--db", str(tmp_path / "none.sqlite3"))
     assert p.returncode == 2 and "There is no task database" in p.stderr
     assert not (tmp_path / "none.sqlite3").exists()                   # a report never creates one
+
+
+def test_the_report_reads_either_backend(db_target):
+    """The same log through SQLite and PostgreSQL gives the same executions (TaskDB.events is portable SQL)."""
+    db = TaskDB.open(db_target)
+    m = {"kind": "triangular", "center": 0.4, "left": 0.1, "right": 0.1, "streak": 0, "prior": None}
+    key = args_key("cube", "table", "middle")
+    sid = db.start_session("ana", {"rules": "paper", "family": None})
+    db.record("ana", "store", key, "place.x", "position", "left", None, 0.5, 0.4, None, m, session=sid)
+    db.record("ana", "store", key, "place.x", "position", "left", None, 0.4, 0.3, None, m, session=sid)
+    db.undo("ana", "store", session=sid)
+    db.record("ana", "store", key, "place.x", "approval", "OK", None, 0.4, 0.4, None, m, session=sid)
+    db.record("ana", "store", key, "place.x", "position", "left", None, 0.8, 0.7, None, m, session=sid)
+    db.reset("ana", "store", session=sid)
+    doc = build(db, users=["ANA"])
+    db.close()
+    assert [(r["corrections"], r["approved"], r["undone"], r["reset"], r["rules"]) for r in doc["executions"]] == \
+        [(2, True, 1, False, "paper"), (1, False, 0, True, "paper")]
+    assert doc["executions"][0]["params"]["place.x"]["value"] == 0.4
