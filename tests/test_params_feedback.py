@@ -8,7 +8,7 @@ from hypothesis import given, settings, strategies as st
 from fbcli.errors import ParamError
 from fbcli.params import (Beta, FuzzyLR, ParamSpec, Shape, Trapezoidal, Triangular, accuracy_feedback,
                           approve, model_from_dict, new_model, position_feedback)
-from fbcli.params.rules import GAIN_BETA, GAIN_FUZZY
+from fbcli.params.rules import GAIN_BETA, GAIN_FUZZY, KAPPA, STEP_GAIN
 
 PLACE = ParamSpec("place.x", 0.10, 0.90, "m")            # 0.8 m of table
 SPEED = ParamSpec("speed", 5.0, 100.0, "%")
@@ -144,7 +144,9 @@ def test_rewidening_on_repeated_same_direction():
     u1 = position_feedback(m, PLACE, 0.5, 1, 2)
     u2 = position_feedback(u1.model, PLACE, u1.value, 1, 2)
     p2 = position_feedback(u1.model, PLACE, u1.value, 1, 2, rules="paper")
-    assert u2.delta == pytest.approx(2 * p2.delta)           # widened by k for the move
+    # widened by k for the move; the repeat also says level 2's step was short (learned c_2 x STEP_GAIN);
+    # the default rules move a fuzzy number by c_i KAPPA alpha, the paper's by c_i alpha
+    assert u2.delta == pytest.approx(2 * STEP_GAIN * KAPPA * p2.delta)
     assert u2.model.dispersion == pytest.approx(u1.model.dispersion)  # holds instead of halving
     assert u2.model.streak == 2 and p2.model.dispersion == pytest.approx(u1.model.dispersion / 2)
     r = position_feedback(u2.model, PLACE, u2.value, -1, 2)  # a reversal brackets the target: shrink
@@ -161,7 +163,8 @@ def test_big_correction_after_approval_rewidens_to_the_prior():
     big = position_feedback(m, PLACE, v, -1, 5)
     assert big.delta == pytest.approx(-C[4] * m.prior, rel=1e-9)
     small = position_feedback(m, PLACE, v, -1, 2)
-    assert abs(small.delta) == pytest.approx(C[1] * m.dispersion)
+    assert m.steps[1] < C[1]                 # three reversals at level 2: its step was learned shorter
+    assert abs(small.delta) == pytest.approx(m.steps[1] * m.dispersion)
 
 
 @pytest.mark.parametrize("family", ["fuzzy", "beta"])
@@ -210,7 +213,7 @@ def test_bad_arguments_raise_param_error(call):
 
 
 def test_numpy_scalars_are_values():
-    u = position_feedback(new_model("fuzzy"), PLACE, np.float32(0.25), 1, 3)
+    u = position_feedback(new_model("fuzzy"), PLACE, np.float32(0.25), 1, 3, rules="paper")
     assert u.value == pytest.approx(0.475) and isinstance(u.value, float)
 
 

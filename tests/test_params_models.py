@@ -12,6 +12,9 @@ from fbcli.errors import ParamError
 from fbcli.params import (Beta, FuzzyLR, Shape, Trapezoidal, Triangular, convert, model_from_dict,
                           new_model)
 from fbcli.params.beta import NU_MAX, dsigma_dalpha, sigma_of, solve_integer, solve_real
+from fbcli.params.convert import RHO
+from fbcli.params.feedback import position_feedback
+from fbcli.params.spec import ParamSpec
 
 SHAPES = st.sampled_from(list(Shape))
 CENTRES = st.floats(0.0, 1.0)
@@ -190,7 +193,7 @@ def test_family_conversion_round_trips(c, s, shape):
     b = Beta.fit(c, s, integer=False)
     f = convert(b, "fuzzy", shape=shape)
     assert f.kind == "fuzzy-lr" and f.center == pytest.approx(b.center)
-    assert f.mean_sigma()[1] == pytest.approx(b.dispersion, rel=1e-9)
+    assert RHO * f.mean_sigma()[1] == pytest.approx(b.dispersion, rel=1e-9)
     back = convert(f, "beta", integer=False)
     assert back.center == pytest.approx(b.center, rel=1e-9) and back.dispersion == pytest.approx(b.dispersion, rel=1e-6)
     again = convert(back, "fuzzy", shape=shape)
@@ -198,10 +201,23 @@ def test_family_conversion_round_trips(c, s, shape):
     assert convert(b, "beta") is b and convert(f, "fuzzy") is f
 
 
+def test_conversion_maps_default_to_default_and_a_round_trip_keeps_the_move():
+    """Item 5 of the learning issue: a round trip through the other family left alpha at 0.267, so
+    'much more' moved 2.45 times as far; now each default converts to the other and back."""
+    f0, b0 = new_model("fuzzy"), new_model("beta")
+    assert convert(f0, "beta", integer=False).dispersion == pytest.approx(b0.dispersion, rel=1e-9)
+    assert convert(b0, "fuzzy").alpha_l == pytest.approx(f0.alpha_l, rel=1e-9)
+    back = convert(convert(f0, "beta"), "fuzzy")          # integer beta: within its rounding
+    assert back.alpha_l == pytest.approx(0.225, rel=0.02)
+    spec = ParamSpec("place.x", 0.0, 0.8, "m")
+    far = position_feedback(back, spec, 0.5, 1, 4).delta
+    assert far == pytest.approx(position_feedback(f0, spec, 0.5, 1, 4).delta, rel=0.02)
+
+
 def test_conversion_keeps_learning_state():
     b = Beta(30, 12, streak=-2)
     f = convert(b, "fuzzy")
-    assert f.streak == -2 and f.prior == pytest.approx(b.prior * math.sqrt(6))
+    assert f.streak == -2 and f.prior == pytest.approx(b.prior * math.sqrt(6) / RHO)
     assert convert(f, "beta").streak == -2
 
 

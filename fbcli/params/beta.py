@@ -10,6 +10,7 @@ import numpy as np
 
 from fbcli.errors import ParamError
 from fbcli.params.shapes import TAIL
+from fbcli.params.state import init_state, state_dict
 
 #: alpha + beta never exceeds this (sigma >= ~1.6e-5 at the mean 0.5, ~12 halvings of the initial
 #: 0.109): keeps log-gamma differences accurate to ~1e-6 and every number finite.
@@ -49,6 +50,22 @@ def sigma_max(m: float) -> float:
     return math.sqrt(m * (1.0 - m) / (nu + 1.0))
 
 
+def mean_range(s: float) -> tuple[float, float]:
+    """The means a beta with alpha, beta >= 1 can have with sigma s: [m, 1 - m], sigma_max(m) = s."""
+    if s <= 0.0:
+        return 0.0, 1.0
+    near, far = 1e-12, 0.5
+    if sigma_max(far) < s:
+        return 0.5, 0.5
+    for _ in range(80):
+        mid = 0.5 * (near + far)
+        if sigma_max(mid) >= s:
+            far = mid
+        else:
+            near = mid
+    return far, 1.0 - far
+
+
 def _feasible(m: float, s: float) -> tuple[float, float]:
     """(m, s) moved to the nearest pair reachable with alpha, beta >= 1 and alpha + beta <= NU_MAX.
 
@@ -84,11 +101,13 @@ def solve_real(m: float, s: float) -> tuple[float, float]:
     return max(a, AB_MIN), max(b, AB_MIN)
 
 
-def solve_integer(m: float, s: float, s_min: float = 0.0) -> tuple[int, int]:
+def solve_integer(m: float, s: float, s_min: float = 0.0,
+                  accept: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None) -> tuple[int, int] | None:
     """Integer alpha, beta >= 1 approximately solving eqs. (11)-(12), as the paper's real-time method.
 
     Search: every n = alpha + beta within WINDOW of the real solution's, alpha in {floor, ceil}(m n);
     pick the least ((mean - m)/s)^2 + ((sigma - s)/s)^2 among those with sigma >= s_min (if any).
+    `accept(means, sigmas)` is a hard constraint (a boolean mask); None when no candidate meets it.
     """
     m, s = _feasible(m, s)
     nu = m * (1.0 - m) / (s * s) - 1.0
@@ -105,8 +124,20 @@ def solve_integer(m: float, s: float, s_min: float = 0.0) -> tuple[int, int]:
         ok = sig >= s_min
         if ok.any():
             err = np.where(ok, err, np.inf)
+    if accept is not None:
+        ok = accept(means, sig)
+        if not ok.any():
+            return None
+        err = np.where(ok, err, np.inf)
     i = int(np.argmin(err))
     return int(a[i]), int(b[i])
+
+
+def _check_finite(m: float, s: float) -> None:
+    if not (isinstance(m, (int, float, np.floating, np.integer)) and isinstance(s, (int, float, np.floating, np.integer))
+            and math.isfinite(m) and math.isfinite(s)):
+        raise ParamError(f"a beta needs a finite mean and sigma, not ({m!r}, {s!r})",
+                         f"una beta necesita media y sigma finitas, no ({m!r}, {s!r})")
 
 
 @dataclass(frozen=True)
@@ -122,9 +153,18 @@ class Beta:
     integer: bool = True
     streak: int = 0
     prior: float = 0.0
+    approvals: int = 0
+    steps: tuple[float, ...] | None = None
+    last_level: int | None = None
     kind: str = field(default="beta", init=False)
 
     def __post_init__(self) -> None:
+        if any(isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer))
+               for v in (self.alpha, self.beta)) or not (isinstance(self.integer, (bool, np.bool_)) or self.integer in (0, 1)):
+            raise ParamError(f"beta needs numbers alpha, beta and a boolean integer, not "
+                             f"({self.alpha!r}, {self.beta!r}, {self.integer!r})",
+                             f"la beta necesita números alfa, beta y un booleano integer, no "
+                             f"({self.alpha!r}, {self.beta!r}, {self.integer!r})")
         a, b = float(self.alpha), float(self.beta)
         if not (math.isfinite(a) and math.isfinite(b) and a >= AB_MIN and b >= AB_MIN and a + b <= NU_MAX * 1.0001):
             raise ParamError(f"beta needs 1 <= alpha, beta and alpha + beta <= {NU_MAX:g}, not ({a}, {b})",
@@ -135,12 +175,12 @@ class Beta:
         object.__setattr__(self, "alpha", int(a) if self.integer else a)
         object.__setattr__(self, "beta", int(b) if self.integer else b)
         object.__setattr__(self, "integer", bool(self.integer))
-        object.__setattr__(self, "streak", int(self.streak))
-        object.__setattr__(self, "prior", float(self.prior) if self.prior else self.dispersion)
+        init_state(self, self.dispersion)
 
     @classmethod
     def fit(cls, m: float, s: float, integer: bool = True, s_min: float = 0.0, **state: Any) -> "Beta":
         """The beta with mean m (eq. 12) and sigma s (eq. 11), exactly (real) or approximately (integer)."""
+        _check_finite(m, s)
         if integer:
             a, b = solve_integer(m, s, s_min)
         else:
@@ -236,7 +276,7 @@ class Beta:
 
     def refit(self, center: float, spread: Callable[[float], float], s_min: float = 0.0, **state: Any) -> "Beta":
         """The beta with mean `center` and sigma spread(sigma) (eqs. 11-12), in this model's mode."""
-        st = {"streak": self.streak, "prior": self.prior}
+        st = {k: getattr(self, k) for k in ("streak", "prior", "approvals", "steps", "last_level")}
         st.update(state)
         return Beta.fit(center, spread(self.dispersion), self.integer, s_min, **st)
 
@@ -245,7 +285,7 @@ class Beta:
 
     def to_dict(self) -> dict[str, Any]:
         return {"kind": self.kind, "alpha": self.alpha, "beta": self.beta, "integer": self.integer,
-                "streak": self.streak, "prior": self.prior}
+                **state_dict(self)}
 
 
 def _support(a: float, b: float, mode: float, tail: float) -> tuple[float, float]:

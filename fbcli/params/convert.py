@@ -4,9 +4,14 @@ from __future__ import annotations
 from fbcli.errors import ParamError
 from fbcli.params.beta import Beta
 from fbcli.params.fuzzy import FuzzyLR
+from fbcli.params.serialise import ALPHA0, SIGMA0
 from fbcli.params.shapes import Shape
 
 FAMILIES = ("fuzzy", "beta")
+#: beta sigma per unit of the membership's sigma: the paper's two defaults map onto each other
+#: (alpha = 0.225, a triangle of sigma 0.092 <-> alpha = beta = 10, sigma 0.109), so a converted model
+#: keeps its place in its family's calibration and a hedge moves the same share of the default spread.
+RHO = SIGMA0 / (ALPHA0 * Shape.LINEAR.sigma_per_spread)
 
 
 def family_of(model) -> str:
@@ -15,10 +20,11 @@ def family_of(model) -> str:
 
 
 def convert(model, family: str, *, integer: bool = True, shape: Shape = Shape.LINEAR):
-    """The model in `family`. To beta: mean = the fuzzy centre, sigma = the sigma of mu read as a density.
-    To fuzzy: a symmetric L-R number at the mean whose membership has that sigma
-    (alpha = sigma / sigma_per_spread, sqrt(6) sigma for the linear shape). Learning state carries over,
-    the prior dispersion converted the same way. A model already in `family` is returned as it is."""
+    """The model in `family`. To beta: mean = the fuzzy centre, sigma = RHO times the sigma of mu read as
+    a density. To fuzzy: a symmetric L-R number at the mean whose membership has sigma / RHO
+    (alpha = sigma / (RHO sigma_per_spread)). Either default converts to the other's default and a
+    round trip is the identity (exact in real mode). Learning state carries over, the prior dispersion
+    converted the same way. A model already in `family` is returned as it is."""
     if family not in FAMILIES:
         raise ParamError(f"unknown model family {family!r} (use 'fuzzy' or 'beta')",
                          f"familia de modelo desconocida {family!r} (use 'fuzzy' o 'beta')")
@@ -26,9 +32,16 @@ def convert(model, family: str, *, integer: bool = True, shape: Shape = Shape.LI
         return model
     if family == "beta":
         _, sigma = model.mean_sigma()
-        ratio = sigma / model.dispersion
-        return Beta.fit(model.center, sigma, integer, streak=model.streak, prior=model.prior * ratio)
+        ratio = RHO * sigma / model.dispersion
+        return Beta.fit(model.center, RHO * sigma, integer, **_state(model, model.prior * ratio))
     shape = Shape(shape)
-    alpha = model.dispersion / shape.sigma_per_spread
-    return FuzzyLR(model.center, alpha, alpha, shape, shape, streak=model.streak,
-                   prior=model.prior / shape.sigma_per_spread)
+    per = RHO * shape.sigma_per_spread
+    alpha = model.dispersion / per
+    return FuzzyLR(model.center, alpha, alpha, shape, shape, **_state(model, model.prior / per))
+
+
+def _state(model, prior: float) -> dict:
+    """The learning state a converted model keeps: all of it (the steps c_i multiply a dispersion that
+    RHO keeps in the same place of the family's calibration)."""
+    return {"streak": model.streak, "prior": prior, "approvals": model.approvals, "steps": model.steps,
+            "last_level": model.last_level}

@@ -9,6 +9,7 @@ import numpy as np
 
 from fbcli.errors import ParamError
 from fbcli.params.shapes import Shape
+from fbcli.params.state import check_spread_bound, init_state, state_dict
 
 #: No spread goes below this (eqs. 8-9 applied forever would underflow to 0 and divide by it).
 MIN_SPREAD = 1e-12
@@ -19,14 +20,20 @@ def _bad(what: str, es: str) -> ParamError:
 
 
 def _check_spread(name: str, v: float) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
+        raise _bad(f"fuzzy spread {name} must be a number, not {v!r}",
+                   f"la dispersión difusa {name} debe ser un número, no {v!r}")
     v = float(v)
     if not (math.isfinite(v) and v > 0):
         raise _bad(f"fuzzy spread {name} must be a positive number, not {v}",
                    f"la dispersión difusa {name} debe ser un número positivo, no {v}")
+    check_spread_bound(f"fuzzy spread {name}", v)
     return v
 
 
 def _check_center(c: float) -> float:
+    if isinstance(c, bool) or not isinstance(c, (int, float, np.floating, np.integer)):
+        raise _bad(f"centre must be a number, not {c!r}", f"el centro debe ser un número, no {c!r}")
     c = float(c)
     if not math.isfinite(c):
         raise _bad(f"centre must be finite, not {c}", f"el centro debe ser finito, no {c}")
@@ -132,6 +139,9 @@ class FuzzyLR(_Fuzzy):
     right: Shape = Shape.LINEAR
     streak: int = 0
     prior: float = 0.0
+    approvals: int = 0
+    steps: tuple[float, ...] | None = None
+    last_level: int | None = None
     kind: str = field(default="fuzzy-lr", init=False)
 
     def __post_init__(self) -> None:
@@ -140,8 +150,7 @@ class FuzzyLR(_Fuzzy):
         object.__setattr__(self, "alpha_r", _check_spread("alpha_R", self.alpha_r))
         object.__setattr__(self, "left", Shape(self.left))
         object.__setattr__(self, "right", Shape(self.right))
-        object.__setattr__(self, "streak", int(self.streak))
-        object.__setattr__(self, "prior", float(self.prior) if self.prior else self.dispersion)
+        init_state(self, self.dispersion)
 
     def spreads(self) -> tuple[float, float]:
         return self.alpha_l, self.alpha_r
@@ -167,7 +176,7 @@ class FuzzyLR(_Fuzzy):
 
     def to_dict(self) -> dict[str, Any]:
         return {"kind": self.kind, "center": self.center, "alpha_l": self.alpha_l, "alpha_r": self.alpha_r,
-                "left": self.left.value, "right": self.right.value, "streak": self.streak, "prior": self.prior}
+                "left": self.left.value, "right": self.right.value, **state_dict(self)}
 
 
 @dataclass(frozen=True)
@@ -179,14 +188,16 @@ class Triangular(_Fuzzy):
     right: float
     streak: int = 0
     prior: float = 0.0
+    approvals: int = 0
+    steps: tuple[float, ...] | None = None
+    last_level: int | None = None
     kind: str = field(default="triangular", init=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "center", _check_center(self.center))
         object.__setattr__(self, "left", _check_spread("left", self.left))
         object.__setattr__(self, "right", _check_spread("right", self.right))
-        object.__setattr__(self, "streak", int(self.streak))
-        object.__setattr__(self, "prior", float(self.prior) if self.prior else self.dispersion)
+        init_state(self, self.dispersion)
 
     def spreads(self) -> tuple[float, float]:
         return self.left, self.right
@@ -211,7 +222,7 @@ class Triangular(_Fuzzy):
 
     def to_dict(self) -> dict[str, Any]:
         return {"kind": self.kind, "center": self.center, "left": self.left, "right": self.right,
-                "streak": self.streak, "prior": self.prior}
+                **state_dict(self)}
 
 
 @dataclass(frozen=True)
@@ -226,6 +237,9 @@ class Trapezoidal(_Fuzzy):
     core_right: float
     streak: int = 0
     prior: float = 0.0
+    approvals: int = 0
+    steps: tuple[float, ...] | None = None
+    last_level: int | None = None
     kind: str = field(default="trapezoidal", init=False)
 
     def __post_init__(self) -> None:
@@ -239,8 +253,7 @@ class Trapezoidal(_Fuzzy):
                 raise _bad(f"trapezoid {name} must be in [0, spread), not {v}",
                            f"el {name} del trapecio debe estar en [0, dispersión), no {v}")
             object.__setattr__(self, name, v)
-        object.__setattr__(self, "streak", int(self.streak))
-        object.__setattr__(self, "prior", float(self.prior) if self.prior else self.dispersion)
+        init_state(self, self.dispersion)
 
     def spreads(self) -> tuple[float, float]:
         return self.left, self.right
@@ -281,4 +294,4 @@ class Trapezoidal(_Fuzzy):
     def to_dict(self) -> dict[str, Any]:
         return {"kind": self.kind, "center": self.center, "left": self.left, "right": self.right,
                 "core_left": self.core_left, "core_right": self.core_right,
-                "streak": self.streak, "prior": self.prior}
+                **state_dict(self)}

@@ -26,9 +26,16 @@ def model_from_dict(d: dict[str, Any]) -> Model:
         raise ParamError(f"not a parameter model (kind {kind!r})", f"no es un modelo de parámetro (tipo {kind!r})")
     fields = {k: v for k, v in d.items() if k != "kind"}
     try:
-        return KINDS[d["kind"]](**fields)
-    except (TypeError, ValueError) as e:
+        model = KINDS[d["kind"]](**fields)
+    except ParamError as e:
+        raise ParamError(f"bad {d['kind']} model: {e.message('en')}",
+                         f"modelo {d['kind']} incorrecto: {e.message('es')}") from None
+    except (TypeError, ValueError, OverflowError) as e:
         raise ParamError(f"bad {d['kind']} model: {e}", f"modelo {d['kind']} incorrecto: {e}") from None
+    if not 0.0 <= model.center <= 1.0:
+        raise ParamError(f"bad {d['kind']} model: its centre {model.center:g} is outside [0, 1]",
+                         f"modelo {d['kind']} incorrecto: su centro {model.center:g} está fuera de [0, 1]")
+    return model
 
 
 def new_model(family: str, center: float = 0.5, dispersion: float | None = None, *,

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fbcli.params.feedback import approve, position_feedback
-from fbcli.params.sampling import sample
+from fbcli.params.choose import value_to_use
 from fbcli.params.spec import ParamSpec
 
 #: What the operator means by each hedge level 1..5 (normalised units): the initial beta's moves.
@@ -32,15 +32,16 @@ class Episode:
 
 
 def run_once(model, spec: ParamSpec, target: float, rng: np.random.Generator, rules: str,
-             approval: bool = True, tol: float = TOLERANCE) -> Episode:
-    """Sample a value; the operator corrects until within `tol`, then says OK (if `approval`)."""
-    x = sample(model, rng)
+             approval: bool = True, tol: float = TOLERANCE, nominal: tuple[float, ...] = NOMINAL) -> Episode:
+    """The run's value (sampled, or the taught centre); the operator corrects until within `tol`, then
+    says OK (if `approval`)."""
+    x = value_to_use(model, spec, rng, rules).value
     n = 0
     while abs(target - x) > tol:
         if n >= MAX_CORRECTIONS:
             return Episode(n, model, False)
         e = target - x
-        u = position_feedback(model, spec, x, 1 if e > 0 else -1, hedge(e), rules=rules)
+        u = position_feedback(model, spec, x, 1 if e > 0 else -1, hedge(e, nominal), rules=rules)
         model, x, n = u.model, u.value, n + 1
     if approval:
         model = approve(model, spec, x, rules=rules).model
