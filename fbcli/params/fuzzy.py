@@ -9,7 +9,7 @@ import numpy as np
 
 from fbcli.errors import ParamError
 from fbcli.params.shapes import Shape
-from fbcli.params.state import check_spread_bound, init_state, state_dict
+from fbcli.params.state import MAX_SPREAD, check_spread_bound, init_state, state_dict
 
 #: No spread goes below this (eqs. 8-9 applied forever would underflow to 0 and divide by it).
 MIN_SPREAD = 1e-12
@@ -29,6 +29,12 @@ def _check_spread(name: str, v: float) -> float:
                    f"la dispersión difusa {name} debe ser un número positivo, no {v}")
     check_spread_bound(f"fuzzy spread {name}", v)
     return v
+
+
+def _bounded(s: float) -> float:
+    """A spread a refit may produce: at least MIN_SPREAD, at most MAX_SPREAD (eq. 10 read literally, as
+    --rules paper does, would otherwise grow it without bound)."""
+    return min(max(s, MIN_SPREAD), MAX_SPREAD)
 
 
 def _check_center(c: float) -> float:
@@ -171,8 +177,8 @@ class FuzzyLR(_Fuzzy):
         return self.alpha_r * self.right.reach if side > 0 else self.alpha_l * self.left.reach
 
     def refit(self, center: float, spread: Callable[[float], float], **state: Any) -> "FuzzyLR":
-        return replace(self, center=center, alpha_l=max(spread(self.alpha_l), MIN_SPREAD),
-                       alpha_r=max(spread(self.alpha_r), MIN_SPREAD), **state)
+        return replace(self, center=center, alpha_l=_bounded(spread(self.alpha_l)),
+                       alpha_r=_bounded(spread(self.alpha_r)), **state)
 
     def to_dict(self) -> dict[str, Any]:
         return {"kind": self.kind, "center": self.center, "alpha_l": self.alpha_l, "alpha_r": self.alpha_r,
@@ -217,8 +223,8 @@ class Triangular(_Fuzzy):
         return self.right if side > 0 else self.left
 
     def refit(self, center: float, spread: Callable[[float], float], **state: Any) -> "Triangular":
-        return replace(self, center=center, left=max(spread(self.left), MIN_SPREAD),
-                       right=max(spread(self.right), MIN_SPREAD), **state)
+        return replace(self, center=center, left=_bounded(spread(self.left)),
+                       right=_bounded(spread(self.right)), **state)
 
     def to_dict(self) -> dict[str, Any]:
         return {"kind": self.kind, "center": self.center, "left": self.left, "right": self.right,
@@ -287,7 +293,7 @@ class Trapezoidal(_Fuzzy):
         return self.right if side > 0 else self.left
 
     def refit(self, center: float, spread: Callable[[float], float], **state: Any) -> "Trapezoidal":
-        left, right = max(spread(self.left), MIN_SPREAD), max(spread(self.right), MIN_SPREAD)
+        left, right = _bounded(spread(self.left)), _bounded(spread(self.right))
         return replace(self, center=center, left=left, right=right, core_left=self.core_left * left / self.left,
                        core_right=self.core_right * right / self.right, **state)
 
