@@ -18,6 +18,9 @@ def _session_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--model", choices=("fuzzy", "beta"), default=None, help="family for new parameters")
     p.add_argument("--rules", choices=("adaptive", "paper"), default=None,
                    help="update rules: adaptive (floor, re-widening) or the paper's, literally")
+    p.add_argument("--no-shared-priors", dest="shared_priors", action="store_false", default=None,
+                   help="a new user's first models come from the library only, not from what other "
+                        "users of the same database taught")
     p.add_argument("--seed", type=int, default=None, help="seed for sampling and simulation")
     p.add_argument("--json", action="store_true", help="one Turn JSON object per input line")
     p.add_argument("--lang", choices=("auto", "en", "es"), default=None, help="language of messages")

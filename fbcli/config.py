@@ -18,6 +18,7 @@ class Config:
     lang: str | None = None
     plot: str | None = None
     history_size: int = 1000
+    shared_priors: bool | None = None
 
 
 def config_path(explicit: str | None = None) -> Path:
@@ -50,6 +51,11 @@ def load(explicit: str | None = None) -> tuple[Config, list[str]]:
         where = next((f"line {i + 1}" for i, ln in enumerate(lines) if ln.strip().startswith(key)), "")
         if key not in known:
             warnings.append(f"config file {path} {where}: unknown key '{key}' ignored")
+        elif key == "shared_priors":
+            if isinstance(val, bool):
+                values[key] = val
+            else:
+                warnings.append(f"config file {path} {where}: 'shared_priors' must be true or false")
         elif key == "history_size":
             if isinstance(val, int) and not isinstance(val, bool) and 0 < val <= 10**6:
                 values[key] = val

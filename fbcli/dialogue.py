@@ -21,8 +21,10 @@ from fbcli import confirm, meta, planning
 from fbcli.errors import DialogueError, FbcliError, ParseError, RobotError
 from fbcli.language import Parser
 from fbcli.language.intent import Command, Correction, Intent
-from fbcli.messages import delta_text, say, world_text
-from fbcli.params import accuracy_feedback, approve, model_from_dict, position_feedback, sample
+from fbcli.messages import delta_text, param_name, say, world_text
+from fbcli.params import accuracy_feedback, approve, model_from_dict, position_feedback
+from fbcli.params.choose import TAUGHT, value_to_use
+from fbcli.params.pool import pool
 from fbcli.robot.program import Program
 from fbcli.turn import ParamChange, Turn
 
@@ -33,7 +35,8 @@ class Session:
     """One operator's conversation with the robot; all state is here, injected, none global."""
 
     def __init__(self, *, db, library, rng, robot_factory: Callable[[], Any], user: str,
-                 family: str | None = None, rules: str = "adaptive", lang: str = "auto", parser=None):
+                 family: str | None = None, rules: str = "adaptive", lang: str = "auto", parser=None,
+                 shared_priors: bool = True):
         self.db = db
         self.library = library
         self.rng = rng
@@ -42,6 +45,7 @@ class Session:
         self.user = user
         self.family = family
         self.rules = rules
+        self.shared_priors = shared_priors       # a new user's first model from the lab's (learning issue)
         self.lang_pref = lang
         self.parser = parser if parser is not None else Parser()
         self.run: planning.TaskRun | None = None
@@ -191,7 +195,8 @@ class Session:
             except RobotError as e:
                 return self._turn(text, lang, say("unreachable", lang, why=e.message(lang)), ok=False,
                                   intent=cmd, steps=tuple(prev_steps))
-        changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "sampled")
+        changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "sampled",
+                                    source=run.sources.get(n), use=run.uses.get(n))
                         for n in run.values)       # as sampled, before any correction in flight
         prev = self.run, self.last_command, self.last_correction
         self.run, self.last_command, self.last_correction = run, cmd, None   # in flight (realtime)
@@ -216,25 +221,64 @@ class Session:
 
     def _started_message(self, run: planning.TaskRun, lang: str, force: float | None) -> str:
         if run.task == "home":
-            return say("home", lang)
-        if run.task == "press":
-            return say("pressed", lang, force=force or 0.0)
-        if run.args.get("place"):
-            return say("started", lang, obj=run.args["object"], place=run.args["place"])
-        return say("picked", lang, obj=run.args["object"])
+            msg = say("home", lang)
+        elif run.task == "press":
+            msg = say("pressed", lang, force=force or 0.0)
+        elif run.args.get("place"):
+            msg = say("started", lang, obj=run.args["object"], place=run.args["place"])
+        else:
+            msg = say("picked", lang, obj=run.args["object"])
+        return " ".join([msg] + self._origin_notes(run, lang))
+
+    @staticmethod
+    def _origin_notes(run: planning.TaskRun, lang: str) -> list[str]:
+        """Say which values are what the operator taught, and which first models came from the lab."""
+        notes = []
+        taught = [n for n in run.values if run.uses.get(n) == TAUGHT and run.sources.get(n) == "learned"]
+        if taught:
+            notes.append(say("as_taught", lang, params=", ".join(param_name(n, lang) for n in taught)))
+        lab = [n for n in run.values if run.sources.get(n) == "lab"]
+        if lab:
+            n = run.lab_users
+            notes.append(say("from_lab", lang, n=n, s="" if n == 1 else "s",
+                             taught_es="enseñó otro operador" if n == 1 else f"enseñaron otros {n} operadores",
+                             params=", ".join(param_name(p, lang) for p in lab)))
+        return notes
 
     def _plan(self, task: str, tdef, args: dict[str, Any]) -> planning.TaskRun:
         key = planning.args_key(args)
         extent = self.robot.extent(args["place"]) if args.get("place") else None
-        specs, models, values = {}, {}, {}
+        specs, models, values, sources, uses, lab_users = {}, {}, {}, {}, {}, 0
         for name, pdef in tdef.params.items():
             specs[name] = planning.build_spec(name, pdef, extent)
             learned = self.db.learned(self.user, task, key, name)
-            models[name] = (model_from_dict(learned) if learned is not None
-                            else self._first_model(tdef, args, name, specs[name]))
-            values[name] = float(sample(models[name], self.rng))
+            if learned is not None:
+                models[name], sources[name] = model_from_dict(learned), "learned"
+            else:
+                models[name] = self._first_model(tdef, args, name, specs[name])
+                sources[name] = "default"
+                lab = self._lab_model(task, key, name, specs[name], models[name])
+                if lab is not None:
+                    (models[name], n), sources[name] = lab, "lab"
+                    lab_users = max(lab_users, n)
+            values[name], uses[name] = value_to_use(models[name], specs[name], self.rng, self.rules)
         program = Program.parse(tdef.program_text)
-        return planning.TaskRun(task, args, key, program, program.to_text(), specs, models, values)
+        return planning.TaskRun(task, args, key, program, program.to_text(), specs, models, values,
+                                sources=sources, uses=uses, lab_users=lab_users)
+
+    def _lab_model(self, task: str, key: str, name: str, spec, default):
+        """(pooled model, users pooled) from what other users of this database taught for this task key
+        (params/pool.py), or None: shared priors off, nobody taught it, or only unreadable models."""
+        if not self.shared_priors:
+            return None
+        found = []
+        for d in self.db.others_learned(self.user, task, key, name):
+            try:
+                found.append(model_from_dict(d))
+            except FbcliError:
+                continue                          # one damaged row must not stop the newcomer
+        family = "beta" if default.kind == "beta" else "fuzzy"
+        return pool(found, spec, family, default)
 
     def _first_model(self, tdef, args: dict[str, Any], name: str, spec):
         """The model a parameter starts from for this user: the destination's prior, else the library's."""

@@ -29,7 +29,13 @@ def resolve_options(args) -> dict:
         "gui": args.gui,
         "ascii": (cfg.plot == "ascii") or not can_encode(sys.stdout),
         "history_size": cfg.history_size,
+        "shared_priors": _first_set(getattr(args, "shared_priors", None), cfg.shared_priors, True),
     }
+
+
+def _first_set(*values):
+    """The first value that is not None (flag, then config, then default)."""
+    return next(v for v in values if v is not None)
 
 
 def make_session(opts: dict):
@@ -48,7 +54,8 @@ def make_session(opts: dict):
         return Robot(seed=seed or 0, gui=opts["gui"])
 
     return Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
-                   family=opts["family"], rules=opts["rules"], lang=opts["lang"])
+                   family=opts["family"], rules=opts["rules"], lang=opts["lang"],
+                   shared_priors=opts.get("shared_priors", True))
 
 
 def run(args) -> int:

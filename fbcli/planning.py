@@ -25,6 +25,9 @@ class TaskRun:
     models: dict[str, Any]               # name -> Model
     values: dict[str, float] = field(default_factory=dict)   # name -> normalised value in use
     phase: str = "window"                # "window" (feedback window) | "done"
+    sources: dict[str, str] = field(default_factory=dict)    # name -> "learned" | "lab" | "default"
+    uses: dict[str, str] = field(default_factory=dict)       # name -> "sampled" | "taught"
+    lab_users: int = 0                   # how many other users the lab priors pooled
 
     def world(self, name: str) -> float:
         return float(self.specs[name].to_world(self.values[name]))

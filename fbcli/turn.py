@@ -18,12 +18,22 @@ class ParamChange:
     value_before: float | None = None
     delta: float | None = None
     clipped: bool = False
+    source: str | None = None # where a run's model came from: "learned" | "lab" | "default"
+    use: str | None = None    # how its value was chosen: "sampled" (III.C) | "taught" (the centre)
 
     def to_json(self) -> dict[str, Any]:
-        return {"model": self.after.kind, "value": round(float(self.value), 6),
-                "center": round(float(self.after.center), 6),
-                "dispersion": round(float(self.after.dispersion), 6),
-                "world": round(float(self.spec.to_world(self.value)), 6), "unit": self.spec.unit}
+        out = {"model": self.after.kind, "value": round(float(self.value), 6),
+               "center": round(float(self.after.center), 6),
+               "dispersion": round(float(self.after.dispersion), 6),
+               "world": round(float(self.spec.to_world(self.value)), 6), "unit": self.spec.unit}
+        if self.source is not None:
+            out["source"] = self.source
+        if self.use is not None:
+            out["use"] = self.use
+        steps = getattr(self.after, "steps", None)
+        if steps is not None:                        # this user's learned c_1..c_5 (eq. 5)
+            out["steps"] = [round(float(c), 6) for c in steps]
+        return out
 
 
 @dataclass(frozen=True)

@@ -412,6 +412,25 @@ class TaskDB:
                 (uid, task, args_key, param)).fetchone()
         return None if row is None else json.loads(row[0])
 
+    def others_learned(self, user: User, task: str, args_key: str, param: str) -> list[dict[str, Any]]:
+        """What every other user of this database taught for `param` of (task, args_key): their current
+        model dicts, oldest user first (for the learning issue's pooled prior). Unreadable rows are left
+        out (a damaged row of someone else must not stop this user)."""
+        with self._guard():
+            uid = self._uid(user, create=False)
+            rows = self._conn.execute(
+                "SELECT model FROM learned WHERE task = ? AND args_key = ? AND param = ? AND user_id != ?"
+                " ORDER BY user_id", (task, args_key, param, -1 if uid is None else uid)).fetchall()
+        out = []
+        for (text,) in rows:
+            try:
+                d = json.loads(text)
+            except (TypeError, ValueError):
+                continue
+            if isinstance(d, dict):
+                out.append(d)
+        return out
+
     def parameters(self, user: User, task: str | None = None) -> dict[Key, dict[str, Any]]:
         """Every learned model of `user` (of one task if given), keyed (task, args_key, param)."""
         with self._guard():

@@ -20,11 +20,12 @@ def robot():
 def make_session(tmp_path, robot):
     dbs = []
 
-    def make(user="ana", seed=3, family=None, rules="adaptive", path=None):
+    def make(user="ana", seed=3, family=None, rules="adaptive", path=None, shared_priors=True):
         db = TaskDB.open(str(path or tmp_path / "taskdb.sqlite3"))
         dbs.append(db)
         return Session(db=db, library=load_library(), rng=np.random.default_rng(seed),
-                       robot_factory=lambda: robot, user=user, family=family, rules=rules)
+                       robot_factory=lambda: robot, user=user, family=family, rules=rules,
+                       shared_priors=shared_priors)
 
     yield make
     for db in dbs:
@@ -105,10 +106,42 @@ def test_what_a_user_taught_is_used_next_time_and_not_by_others(make_session):
     t = again.handle("put the cube in the middle of the table")
     assert again.run.models["place.x"].center == pytest.approx(s.run.models["place.x"].center)
     assert t.ok
-    other = make_session(user="bob")
+    # the approved value is used as taught, and the message says so
+    assert t.to_json()["parameters"]["place.x"]["use"] == "taught"
+    assert t.to_json()["parameters"]["place.x"]["value"] == pytest.approx(s.run.models["place.x"].center)
+    assert "as you taught me" in t.message
+    other = make_session(user="bob", shared_priors=False)     # the library's default, not ana's
     other.handle("put the cube in the middle of the table")
     assert other.run.models["place.x"].to_dict() != taught
     assert other.run.models["place.x"].center == pytest.approx(0.5, abs=1e-9)
+    assert other.run.sources["place.x"] == "default"
+
+
+def test_a_newcomer_starts_from_what_the_lab_taught_and_then_their_own_wins(make_session):
+    for user in ("ana", "bea", "carl"):          # three operators teach the same place, each on their own
+        s = make_session(user=user, shared_priors=False)
+        s.handle("put the cube in the middle of the table")
+        s.handle("much more to the right")
+        assert s.handle("OK").ok
+    taught = [make_session(user=u).db.learned(u, "store", s.run.args_key, "place.x") for u in ("ana", "bea", "carl")]
+    new = make_session(user="dan", seed=11)
+    t = new.handle("put the cube in the middle of the table")
+    j = t.to_json()["parameters"]["place.x"]
+    assert t.ok and j["source"] == "lab" and j["use"] == "taught"
+    assert j["center"] == pytest.approx(np.mean([m["center"] for m in taught]), abs=0.02)
+    assert "starting from what 3 other operators taught" in t.message
+    assert new.handle("a little more to the left").ok            # dan's own teaching from now on
+    new.handle("OK")
+    mine = new.db.learned("dan", "store", new.run.args_key, "place.x")
+    again = make_session(user="dan", seed=12)
+    t2 = again.handle("put the cube in the middle of the table")
+    assert t2.to_json()["parameters"]["place.x"]["source"] == "learned"
+    assert t2.to_json()["parameters"]["place.x"]["center"] == pytest.approx(mine["center"], abs=1e-6)
+    off = make_session(user="eve", shared_priors=False)
+    assert off.handle("put the cube in the middle of the table").to_json()["parameters"]["place.x"]["source"] \
+        == "default"
+    es = make_session(user="fer")
+    assert "enseñaron otros 4 operadores" in es.handle("coloca el cubo en el centro de la mesa").message
 
 
 def test_accuracy_feedback_changes_speed_not_the_place(make_session):
