@@ -7,7 +7,7 @@ from typing import Iterable
 from fbcli.params.convert import convert, family_of
 from fbcli.params.serialise import new_model
 from fbcli.params.shapes import Shape
-from fbcli.params.spec import ParamSpec
+from fbcli.params.spec import K, ParamSpec
 
 
 def pool(models: Iterable, spec: ParamSpec, family: str, default) -> tuple[object, int] | None:
@@ -15,8 +15,11 @@ def pool(models: Iterable, spec: ParamSpec, family: str, default) -> tuple[objec
 
     Each model is first put in `family` (convert). Centre: the mean of their centres weighted by how
     taught each is (1 + approvals). Dispersion: sqrt(weighted mean of their dispersions^2 + the
-    weighted variance of their centres, in the family's spread units) — their own spread plus their disagreement — never below the
-    spec's floor, never wider than `default` (the library's first model, which the pool replaces).
+    weighted variance of their centres, in the family's spread units) — their own spread plus their
+    disagreement — never narrower than half of `default`'s (the library's first model, which the pool
+    replaces: a few operators who agree say little about how far the next one's target lies, and a
+    taught start is used at its centre, so the spread sets only how far the newcomer's words move it),
+    nor than the floor, never wider than `default`'s.
     When every pooled model was taught (approved since its last correction) and they agree within
     that dispersion, the pooled model counts as taught: the newcomer starts at the lab's value.
     None when there is nothing to pool.
@@ -31,7 +34,7 @@ def pool(models: Iterable, spec: ParamSpec, family: str, default) -> tuple[objec
     disagree2 = sum(wi * (m.center - centre) ** 2 for wi, m in zip(w, ms)) / total
     per = 1.0 if family == "beta" else 1.0 / Shape.LINEAR.sigma_per_spread   # sigma -> a triangle's alpha
     top = default.dispersion
-    d = min(max(math.sqrt(spread2 + per * per * disagree2), spec.floor), top)
+    d = min(max(math.sqrt(spread2 + per * per * disagree2), top / K, spec.floor), top)
     centre = spec.clip(centre)[0]
     taught = all(m.approvals > 0 for m in ms) and per * math.sqrt(disagree2) <= d
     model = new_model(family, center=centre, dispersion=d,

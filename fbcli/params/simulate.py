@@ -67,3 +67,18 @@ def trial(model, spec: ParamSpec, target: float, moved: float, rng: np.random.Ge
         model = ep.model
     ep = run_once(model, spec, moved, rng, rules, approval)
     return Trial(first, right / later, ep.corrections)
+
+
+def newcomer(family: str, spec: ParamSpec, target: float, rng: np.random.Generator, rules: str,
+             teachers: int = 3, spread: float = 0.03, shared: bool = True) -> int:
+    """Corrections a new operator needs on the first run after `teachers` others taught nearby targets
+    (each within `spread` of `target`, as is the newcomer's): from the pooled prior when `shared`,
+    else from the library default."""
+    from fbcli.params.pool import pool
+    from fbcli.params.serialise import new_model
+    taught = [run_once(new_model(family), spec, target + float(rng.uniform(-spread, spread)), rng, rules).model
+              for _ in range(teachers)]
+    default = new_model(family)
+    pooled = pool(taught, spec, family, default) if shared else None
+    model = pooled[0] if pooled else default
+    return run_once(model, spec, target + float(rng.uniform(-spread, spread)), rng, rules).corrections
