@@ -18,6 +18,7 @@ from dataclasses import replace
 from typing import Any, Callable
 
 from fbcli import confirm, meta, planning
+from fbcli.domain import LENGTH_UNITS, POSITION_PARAM
 from fbcli.errors import DialogueError, FbcliError, ParseError, RobotError
 from fbcli.language import Parser
 from fbcli.language.intent import Command, Correction, Intent
@@ -25,16 +26,15 @@ from fbcli.messages import delta_text, param_name, say, world_text
 from fbcli.params import accuracy_feedback, approve, model_from_dict, position_feedback
 from fbcli.params.choose import TAUGHT, value_to_use
 from fbcli.params.pool import pool
+from fbcli.robot import layout
+from fbcli.robot.port import RobotPort
 from fbcli.robot.program import Program
 from fbcli.turn import ParamChange, Turn
-
-POSITION_PARAM = {"x": "place.x", "y": "place.y", "z": "place.z"}
-
 
 class Session:
     """One operator's conversation with the robot; all state is here, injected, none global."""
 
-    def __init__(self, *, db, library, rng, robot_factory: Callable[[], Any], user: str,
+    def __init__(self, *, db, library, rng, robot_factory: Callable[[], RobotPort], user: str,
                  family: str | None = None, rules: str = "adaptive", lang: str = "auto", parser=None,
                  shared_priors: bool = True):
         self.db = db
@@ -53,15 +53,26 @@ class Session:
         self.last_command: Command | None = None
         self.pending: confirm.Proposal | None = None     # asked "did you mean …?", not yet answered
         self._pending_lang = "en"
+        self._db_session: tuple[str, int] | None = None   # (user, its sessions row), made on first write
         self.db.user(user)
         self.user = self.db.user_name(user) or user        # as first typed, whatever the case now
 
     # ------------------------------------------------------------------ plumbing
     @property
-    def robot(self):
+    def robot(self) -> RobotPort:
+        """The robot, built on first use (planning alone needs none: extents come from the layout)."""
         if self._robot is None:
             self._robot = self._robot_factory()
         return self._robot
+
+    def log_session(self) -> int:
+        """The id of this conversation's row in the database's sessions (who, which rules), made when
+        it first writes for the current user: every event it logs carries it, so a report can tell
+        rules apart. Call it outside a transaction, so a rollback cannot take back a row in use."""
+        if self._db_session is None or self._db_session[0] != self.user:
+            sid = self.db.start_session(self.user, {"rules": self.rules, "family": self.family})
+            self._db_session = (self.user, sid)
+        return self._db_session[1]
 
     def close(self) -> None:
         if self._robot is not None:
@@ -125,7 +136,9 @@ class Session:
                           understood_as=keys.get("understood_as"), voice=keys.get("voice"))
 
     def act(self, intent: Intent, text: str) -> Turn:
-        """Do what `intent` (parsed from `text`) says; never raises for anything a user can type."""
+        """Do what `intent` (parsed from `text`) says; never raises for anything a user can type.
+        A proposal still pending is dropped: the user said something else."""
+        self.pending = None
         text = unicodedata.normalize("NFC", text)
         lang = self.language(intent.lang)
         try:
@@ -247,7 +260,7 @@ class Session:
 
     def _plan(self, task: str, tdef, args: dict[str, Any]) -> planning.TaskRun:
         key = planning.args_key(args)
-        extent = self.robot.extent(args["place"]) if args.get("place") else None
+        extent = layout.place(args["place"]).extent() if args.get("place") else None
         specs, models, values, sources, uses, lab_users = {}, {}, {}, {}, {}, 0
         for name, pdef in tdef.params.items():
             specs[name] = planning.build_spec(name, pdef, extent)
@@ -311,7 +324,7 @@ class Session:
         if c.amount is None:
             return None
         unit = c.amount.unit
-        is_length = unit in ("mm", "cm", "m")
+        is_length = unit in LENGTH_UNITS
         if (name.startswith("place.") and not is_length) or (not name.startswith("place.") and is_length):
             units = "mm, cm, m" if name.startswith("place.") else "%"
             raise DialogueError(*(say("amount_unit", x, unit=unit, param=name, units=units) for x in ("en", "es")))
@@ -328,7 +341,7 @@ class Session:
             self.robot.check_place(run.args["place"], trial.robot_values())
         except RobotError as e:
             return self._turn(text, lang, say("unreachable", lang, why=e.message(lang)), ok=False, intent=c)
-        steps = list(self.robot.replace(trial.robot_values()))
+        steps = list(self.robot.move_held(trial.robot_values()))
         failed = [s for s in steps if not s.ok]
         if failed:
             return self._turn(text, lang, say("robot_failed", lang, why=failed[0].error or failed[0].op),
@@ -370,6 +383,7 @@ class Session:
         at the same time loses nothing: the update applies to what is stored now.
         """
         run = self.run
+        session = self.log_session()
         with self.db.transaction():
             stored = self.db.learned(self.user, run.task, run.args_key, name)
             before = model_from_dict(stored) if stored is not None else run.models[name]
@@ -377,7 +391,7 @@ class Session:
             upd = provisional if (provisional is not None and same) else update(before)
             self.db.record(self.user, run.task, run.args_key, name, kind, text,
                            json.dumps(intent.to_json(), ensure_ascii=False) if intent is not None else None,
-                           value, upd.value, before.to_dict(), upd.model.to_dict())
+                           value, upd.value, before.to_dict(), upd.model.to_dict(), session=session)
         return upd
 
     # ------------------------------------------------------------------ approval
@@ -386,6 +400,7 @@ class Session:
         if run is None or run.phase != "window":
             return self._turn(text, lang, say("approved_nothing", lang), intent=intent)
         changes = []
+        self.log_session()                   # before the transaction: a rollback must not take its row
         with self.db.transaction():          # one feedback: one undo takes it all back
             for name in list(run.values):
                 spec, model, value = run.specs[name], run.models[name], run.values[name]

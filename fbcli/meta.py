@@ -12,7 +12,8 @@ from typing import Callable
 
 from fbcli.errors import DialogueError
 from fbcli.language.intent import Meta
-from fbcli.messages import FAMILY_ES, say
+from fbcli.domain import FAMILIES, FAMILY_ES
+from fbcli.messages import say
 from fbcli.params import Update, convert, model_from_dict
 from fbcli.turn import ParamChange, Turn
 
@@ -32,7 +33,6 @@ HELP_ES = (
     "También:     más / mucho más (otra vez la última corrección) · vale · deshaz · reinicia · "
     "muestra los parámetros|el programa|el historial · usa el modelo beta · soy Ana · repite · para · salir",
 )
-FAMILIES = ("fuzzy", "beta")
 
 
 def act(s, text: str, m: Meta, lang: str) -> Turn:
@@ -85,6 +85,7 @@ def use_model(s, text: str, m: Meta, lang: str) -> Turn:
     s.family = family
     changes = []
     if s.run is not None:
+        s.log_session()                    # before the transaction: a rollback must not take its row
         with s.db.transaction():
             changes = _convert_all(s, text, m, family)
     msg = say("use_model", lang, family=family, family_es=FAMILY_ES[family], n=len(changes))
@@ -109,7 +110,7 @@ def _convert_all(s, text: str, m: Meta, family: str) -> list[ParamChange]:
 def undo(s, text: str, m: Meta, lang: str) -> Turn:
     """Revert the user's last feedback on this task (all parameters it changed) from the log."""
     run = s.run
-    ev = s.db.undo(s.user, run.task, utterance=text)
+    ev = s.db.undo(s.user, run.task, utterance=text, session=s.log_session())
     if ev is None:
         return s._turn(text, lang, say("nothing_to_undo", lang), ok=False, intent=m)
     if ev.kind == "convert" and ev.model_before:    # "use the beta model" undone: the family too
@@ -122,7 +123,7 @@ def undo(s, text: str, m: Meta, lang: str) -> Turn:
     steps = []
     if s._robot is not None and run.values != old_values:
         if ev.param.startswith("place.") and run.phase == "window":
-            steps = list(s.robot.replace(run.robot_values()))
+            steps = list(s.robot.move_held(run.robot_values()))
         else:
             s.robot.set_values(run.robot_values())
     s.last_correction = None
@@ -157,7 +158,7 @@ def _undone_message(ev, run, lang: str) -> str:
 
 def reset(s, text: str, m: Meta, lang: str) -> Turn:
     run = s.run
-    n = s.db.reset(s.user, run.task)
+    n = s.db.reset(s.user, run.task, session=s.log_session())
     changes = []
     for name in run.models:
         before = run.models[name]
@@ -176,6 +177,10 @@ def show(s, text: str, m: Meta, lang: str) -> Turn:
         lines = tuple(event_line(e) for e in events) or (("(sin historial)" if lang == "es"
                                                            else "(no history)"),)
         head = "Historial:" if lang == "es" else "History:"
+        return s._turn(text, lang, head, intent=m, lines=lines)
+    if what == "progress":
+        from fbcli.report.progress import progress_lines
+        head, lines = progress_lines(s.db, s.user, run.task if run else None, run.args_key if run else None, lang)
         return s._turn(text, lang, head, intent=m, lines=lines)
     if run is None:
         return s._turn(text, lang, say("no_task", lang), ok=False, intent=m)

@@ -1,13 +1,13 @@
 """Switching a parameter between the families: centre = mean, spread from sigma."""
 from __future__ import annotations
 
+from fbcli.domain import FAMILIES
 from fbcli.errors import ParamError
 from fbcli.params.beta import Beta
 from fbcli.params.fuzzy import FuzzyLR
 from fbcli.params.serialise import ALPHA0, SIGMA0
 from fbcli.params.shapes import Shape
 
-FAMILIES = ("fuzzy", "beta")
 #: beta sigma per unit of the membership's sigma: the paper's two defaults map onto each other
 #: (alpha = 0.225, a triangle of sigma 0.092 <-> alpha = beta = 10, sigma 0.109), so a converted model
 #: keeps its place in its family's calibration and a hedge moves the same share of the default spread.
