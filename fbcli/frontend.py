@@ -31,7 +31,13 @@ def resolve_options(args) -> dict:
         "history_size": cfg.history_size,
         "plots": getattr(args, "plots", None) or getattr(cfg, "plots", None) or "changed",
         "verbose": bool(getattr(args, "verbose", False)),
+        "shared_priors": _first_set(getattr(args, "shared_priors", None), cfg.shared_priors, True),
     }
+
+
+def _first_set(*values):
+    """The first value that is not None (flag, then config, then default)."""
+    return next(v for v in values if v is not None)
 
 
 def make_session(opts: dict):
@@ -66,6 +72,9 @@ def output_style(opts: dict):
     from fbcli.render import Style
     return Style.from_env(sys.stdout, ascii=True if opts["ascii"] else None, plots=opts.get("plots"),
                           verbose=opts.get("verbose", False))
+    return Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
+                   family=opts["family"], rules=opts["rules"], lang=opts["lang"],
+                   shared_priors=opts.get("shared_priors", True))
 
 
 def run(args) -> int:
