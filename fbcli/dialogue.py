@@ -241,7 +241,7 @@ class Session:
             msg = say("started", lang, obj=run.args["object"], place=run.args["place"])
         else:
             msg = say("picked", lang, obj=run.args["object"])
-        return " ".join([msg] + self._origin_notes(run, lang))
+        return " ".join(self._origin_notes(run, lang) + [msg])     # what to do next stays last
 
     @staticmethod
     def _origin_notes(run: planning.TaskRun, lang: str) -> list[str]:
