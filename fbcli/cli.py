@@ -7,6 +7,7 @@ import sys
 
 from fbcli import __version__
 from fbcli.domain import FAMILIES
+from fbcli.errors import FbcliError
 
 DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, imprecise "
                "corrections ('a little more to the left', 'más despacio') and approvals, "
@@ -73,7 +74,7 @@ def main(argv: list[str] | None = None) -> int:
         sys.stdin.reconfigure(encoding="utf-8", errors="replace")     # scripts are UTF-8 whatever the locale
     if args.command == "export" and not args.user:
         parser.error("export needs --user NAME")
-    try:
+    try:   # lazy: each sub-command's modules load only when it runs (--help, parse: no pybullet/scipy.stats)
         if args.command == "parse":
             from fbcli import parse_cmd
             return parse_cmd.run(args.utterances, as_json=args.json)
@@ -97,7 +98,6 @@ def main(argv: list[str] | None = None) -> int:
             pass
         return 0
     except Exception as exc:  # the last net: never a traceback for a user
-        from fbcli.errors import FbcliError
         if isinstance(exc, FbcliError):
             print(f"fbcli: {exc.message_en}", file=sys.stderr)
             return 2

@@ -6,6 +6,8 @@ import tomllib
 from dataclasses import dataclass, fields
 from pathlib import Path
 
+from platformdirs import user_config_dir
+
 from fbcli.domain import FAMILIES
 
 CHOICES = {"model": FAMILIES, "rules": ("adaptive", "paper"), "lang": ("auto", "en", "es"),
@@ -28,7 +30,6 @@ def config_path(explicit: str | None = None) -> Path:
         return Path(explicit)
     if os.environ.get("FBCLI_CONFIG"):
         return Path(os.environ["FBCLI_CONFIG"])
-    from platformdirs import user_config_dir
     return Path(user_config_dir("fbcli")) / "config.toml"
 
 

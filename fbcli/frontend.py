@@ -5,6 +5,7 @@ import getpass
 import os
 import sys
 
+from fbcli import batch
 from fbcli import config as config_mod
 from fbcli.errors import FbcliError
 from fbcli.render import can_encode
@@ -34,6 +35,7 @@ def resolve_options(args) -> dict:
 
 def make_session(opts: dict):
     """The Session with its injected database, library, RNG and (lazy) robot."""
+    # lazy: the REPL builds the session in a background thread (repl.Deferred), the prompt already up
     import numpy as np
 
     from fbcli.dialogue import Session
@@ -44,7 +46,7 @@ def make_session(opts: dict):
     rng = np.random.default_rng(seed)
 
     def robot_factory():
-        from fbcli.robot import Robot
+        from fbcli.robot import Robot      # lazy: PyBullet loads when a command first needs the arm
         return Robot(seed=seed or 0, gui=opts["gui"])
 
     return Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
@@ -55,7 +57,7 @@ def run(args) -> int:
     opts = resolve_options(args)
     interactive = not (args.json or args.voice or args.realtime) and sys.stdin.isatty() and sys.stdout.isatty()
     if interactive:
-        from fbcli import repl
+        from fbcli import repl             # lazy: prompt_toolkit and rich, for a terminal only
         deferred = repl.Deferred(lambda: make_session(opts))
         try:
             return repl.run(deferred, opts)
@@ -76,15 +78,13 @@ def run(args) -> int:
         return 2
     try:
         if args.realtime:
-            from fbcli import realtime
+            from fbcli import realtime     # lazy: --realtime only
             return realtime.run(session, opts, args, sys.stdin, sys.stdout)
         if args.json:
-            from fbcli import batch
             return batch.run_json(session, sys.stdin, sys.stdout)
         if args.voice:
-            from fbcli.voice import session_voice
+            from fbcli.voice import session_voice   # lazy: the voice extra (pocketsphinx), --voice only
             return session_voice.run(session, opts)
-        from fbcli import batch
         return batch.run_text(session, sys.stdin, sys.stdout, strict=args.strict, ascii=opts["ascii"])
     finally:
         session.close()

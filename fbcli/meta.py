@@ -10,11 +10,12 @@ import time
 import unicodedata
 from typing import Callable
 
+from fbcli.domain import FAMILIES, FAMILY_ES
 from fbcli.errors import DialogueError
 from fbcli.language.intent import Meta
-from fbcli.domain import FAMILIES, FAMILY_ES
 from fbcli.messages import say
 from fbcli.params import Update, convert, model_from_dict
+from fbcli.report.progress import progress_lines
 from fbcli.turn import ParamChange, Turn
 
 HELP_EN = (
@@ -179,7 +180,6 @@ def show(s, text: str, m: Meta, lang: str) -> Turn:
         head = "Historial:" if lang == "es" else "History:"
         return s._turn(text, lang, head, intent=m, lines=lines)
     if what == "progress":
-        from fbcli.report.progress import progress_lines
         head, lines = progress_lines(s.db, s.user, run.task if run else None, run.args_key if run else None, lang)
         return s._turn(text, lang, head, intent=m, lines=lines)
     if run is None:

@@ -5,6 +5,9 @@ import json
 import sys
 from typing import Iterable, Iterator, TextIO
 
+from fbcli.language import ParseError, default_parser
+from fbcli.language.summary import summary
+
 
 def _utterances(args: list[str], stdin: TextIO) -> Iterator[str]:
     """The arguments, else stdin's lines; blank lines and `#` comments skipped."""
@@ -29,7 +32,6 @@ def result_json(text: str, parser) -> dict:
     A failed parse adds "understood_as": {"text","intent","distance"} when the fallback found the
     sentence it would ask about ("did you mean …?"); "ok" stays false.
     """
-    from fbcli.language import ParseError
     try:
         return {"input": text, "ok": True, "intent": parser.parse(text).to_json()}
     except ParseError as e:
@@ -41,9 +43,6 @@ def result_json(text: str, parser) -> dict:
 
 def run(utterances: list[str], as_json: bool, stdin: TextIO | None = None, stdout: TextIO | None = None) -> int:
     """Parse each utterance; exit status 0 if all parsed (text mode) / unless fbcli failed (--json)."""
-    from fbcli.language import ParseError, default_parser
-    from fbcli.language.summary import summary
-
     stdin = stdin if stdin is not None else sys.stdin
     out = stdout if stdout is not None else sys.stdout
     if not as_json and hasattr(out, "reconfigure"):

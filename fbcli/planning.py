@@ -7,6 +7,8 @@ from typing import Any
 from fbcli.domain import NEEDS_OBJECT  # noqa: F401  (re-exported)
 from fbcli.errors import DialogueError
 from fbcli.messages import MESSAGES
+from fbcli.params import ParamSpec, Trapezoidal, Triangular, convert, new_model
+from taskdb import args_key as key
 
 DEFAULT_PLACE = {"store": "shelf"}        # give's place ("operator") comes from the library
 DEFAULT_OBJECT = {"press": "button"}
@@ -43,7 +45,6 @@ class TaskRun:
 
 def args_key(args: dict[str, Any]) -> str:
     """The key of learned parameters for these task arguments (docs/interfaces.md)."""
-    from taskdb import args_key as key
     return key(args.get("object"), args.get("place"), args.get("region"))
 
 
@@ -60,7 +61,6 @@ def task_args(command, fixed_place: str | None = None) -> dict[str, Any]:
 
 def build_spec(name: str, pdef, extent: dict[str, tuple[float, float]] | None):
     """The ParamSpec of a library parameter; place.* take their world range from the destination."""
-    from fbcli.params import ParamSpec
     if pdef.world == "destination":
         lo, hi = extent[name.split(".", 1)[1]]
     else:
@@ -86,7 +86,6 @@ def prior_center(prior: dict[str, Any] | None, object_x: float | None) -> float 
 
 def shape_model(prior: dict[str, Any]):
     """A triangular or trapezoidal membership from a prior's points (the paper's Figs. 3 and 4)."""
-    from fbcli.params import Trapezoidal, Triangular
     pts = [float(v) for v in prior["points"]]
     if prior["shape"] == "triangular":
         a, b, c = pts
@@ -99,7 +98,6 @@ def shape_model(prior: dict[str, Any]):
 
 def default_model(pdef, family: str | None, prior: dict[str, Any] | None, object_x: float | None):
     """A parameter's model the first time a user runs the task: the prior, else the library default."""
-    from fbcli.params import convert, new_model
     family = family or pdef.family
     if prior and prior.get("shape"):
         model = shape_model(prior)

@@ -7,6 +7,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+
 UNICODE = {"after": "●", "before": "·", "axis_v": "│", "axis_h": "─", "corner": "└", "tick": "┤",
            "value": "▲", "value_before": "△"}
 ASCII = {"after": "*", "before": ".", "axis_v": "|", "axis_h": "-", "corner": "+", "tick": "+",
@@ -23,7 +25,6 @@ class Curve:
 
 
 def _column_heights(density, width: int, lo: float, hi: float):
-    import numpy as np
     n = width * SUBSAMPLES
     xs = lo + (np.arange(n) + 0.5) * (hi - lo) / n
     ys = np.nan_to_num(np.asarray(density(xs), dtype=float), nan=0.0, posinf=0.0, neginf=0.0)

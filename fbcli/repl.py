@@ -2,13 +2,19 @@
 from __future__ import annotations
 
 import os
+import threading
 from pathlib import Path
 
+from platformdirs import user_data_dir
 from prompt_toolkit import PromptSession
 from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
 from prompt_toolkit.completion import Completer, Completion
 from prompt_toolkit.history import FileHistory, InMemoryHistory
+from rich.console import Console
 
+from fbcli.batch import safe_handle
+from fbcli.errors import FbcliError
+from fbcli.render import Style, render_turn
 
 BANNER = ("fbcli — talk to the PA-10. Try: put the cube in the middle of the table · "
           "a little more to the left · OK · help · quit (Ctrl-D)")
@@ -18,7 +24,6 @@ class Deferred:
     """A value built in a background thread while the prompt is already up."""
 
     def __init__(self, factory):
-        import threading
         self._value = self._error = None
         self._thread = threading.Thread(target=self._build, args=(factory,), daemon=True)
         self._thread.start()
@@ -70,7 +75,6 @@ class GrammarCompleter(Completer):
 
 
 def history_file() -> Path | None:
-    from platformdirs import user_data_dir
     try:
         d = Path(user_data_dir("fbcli"))
         d.mkdir(parents=True, exist_ok=True)
@@ -112,11 +116,6 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
 
     `session` is a Session or a Deferred one (built in the background: the prompt appears at once).
     """
-    from rich.console import Console
-
-    from fbcli.batch import safe_handle
-    from fbcli.errors import FbcliError
-    from fbcli.render import Style, render_turn
     console = console or Console(highlight=False, markup=False, no_color=bool(os.environ.get("NO_COLOR")))
     deferred = session if isinstance(session, Deferred) else None
 

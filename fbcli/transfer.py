@@ -8,6 +8,8 @@ import tempfile
 from typing import Any
 
 from fbcli.errors import FbcliError, TaskDBError
+from taskdb import TaskDB, default_db_path
+from taskdb.exchange import load_export
 
 
 def _lang(args: Any) -> str:
@@ -52,7 +54,6 @@ def _read(path: str) -> str:
 
 def export(db_path: str, user: str, output: str) -> dict[str, Any]:
     """Write the export of `user` to `output` ("-": stdout); the document written."""
-    from taskdb import TaskDB
     writable = db_path == ":memory:" or (os.access(db_path, os.W_OK) and
                                          os.access(os.path.dirname(os.path.abspath(db_path)), os.W_OK))
     with TaskDB.open(db_path, readonly=not writable) as db:   # never creates a file; reads read-only media
@@ -68,8 +69,6 @@ def export(db_path: str, user: str, output: str) -> dict[str, Any]:
 
 def import_file(db_path: str, path: str):
     """Validate the export at `path` and import it into `db_path`; the ImportResult."""
-    from taskdb import TaskDB
-    from taskdb.exchange import load_export
     doc = load_export(_read(path), path)       # validated before the database is even opened
     with TaskDB.open(db_path) as db:
         return db.import_data(doc)
@@ -79,7 +78,6 @@ def run(args: Any) -> int:
     """Entry point of the `export` / `import` sub-commands; 0 on success, 2 with a message otherwise."""
     lang = _lang(args)
     try:
-        from taskdb import default_db_path
         db_path = args.db or default_db_path()
         if args.command == "export":
             doc = export(db_path, args.user, getattr(args, "output", "-") or "-")

@@ -9,6 +9,7 @@ import hashlib
 import marshal
 import os
 import sys
+import tempfile
 import zlib
 from importlib.util import find_spec
 
@@ -34,7 +35,7 @@ def key(text: str, use_regex: bool) -> bytes:
     lark_spec = find_spec("lark")                 # its __init__ holds __version__; not imported here
     h.update(b"\0lark\0" + _file_bytes(lark_spec.origin if lark_spec else None))
     if use_regex:
-        import regex
+        import regex      # lazy: only for the key, and only when the grammar uses it
         h.update(b"\0regex\0" + regex.__version__.encode())
     h.update(f"\0{sys.implementation.cache_tag}\0{sys.version}\0{use_regex}".encode())
     return h.digest()
@@ -65,8 +66,6 @@ def read(path: str, k: bytes) -> dict | None:
 
 def write(path: str, k: bytes, data: dict) -> bool:
     """Write `data` to `path` atomically (temp file + os.replace); False if the dir is not writable."""
-    import tempfile
-
     payload = marshal.dumps(data)
     head = MAGIC + k + zlib.crc32(payload).to_bytes(4, "big")
     tmp = None

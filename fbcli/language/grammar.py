@@ -37,7 +37,7 @@ def grammar_text() -> str:
                 return f.read()
         except OSError:
             pass
-    from importlib import resources
+    from importlib import resources      # lazy: a few ms of imports, only for a zipped install
     return resources.files(GRAMMAR_PACKAGE).joinpath(GRAMMAR_FILE).read_text(encoding="utf-8")
 
 
@@ -48,7 +48,7 @@ def default_cache_dir() -> str:
         return os.path.join(xdg, "fbcli")
     if sys.platform.startswith("linux"):
         return os.path.join(os.path.expanduser("~"), ".cache", "fbcli")
-    import platformdirs
+    import platformdirs                  # lazy: not needed on Linux (the fast path above)
     return platformdirs.user_cache_dir("fbcli")
 
 
@@ -87,7 +87,7 @@ def build(transformer, cache_dir: str | None = None, strict: bool = False, use_c
                 return Grammar(data, transformer)
             except Exception:       # a file that passed its checks but is not what this code reads
                 pass
-    from fbcli.language import tables
+    from fbcli.language import tables      # lazy: it imports Lark, on a cache miss only
     data = tables.from_lark(text, strict=strict, use_regex=HAVE_REGEX)
     if path is not None:
         cache.write(path, key, data)

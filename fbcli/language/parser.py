@@ -8,6 +8,7 @@ from dataclasses import replace
 from fbcli.language import grammar
 from fbcli.language.build import IntentBuilder
 from fbcli.language.errors import ParseError
+from fbcli.language.fallback import nearest
 from fbcli.language.intent import Intent
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
@@ -73,7 +74,6 @@ class Parser:
 
     def nearest(self, text: str, suggestion: str | None = None):
         """The in-grammar sentence nearest to `text` when close enough and unambiguous, else None."""
-        from fbcli.language.fallback import nearest
         return nearest(self, text, suggestion)
 
     def _parse(self, norm: str) -> Intent:

@@ -19,6 +19,7 @@ import pickle
 
 def from_lark(text: str, *, strict: bool, use_regex: bool) -> dict:
     """Build `text` with Lark (LALR, contextual lexer) and return its tables as plain data."""
+    # lazy: Lark's ~100 ms of imports only on a grammar-cache miss (docs/language.md)
     import lark
     from lark.lexer import UnlessCallback
     from lark.parse_tree_builder import ChildFilterLALR_NoPlaceholders, ExpandSingleChild

@@ -9,6 +9,7 @@ import sys
 from typing import IO
 
 from fbcli.errors import FbcliError
+from fbcli.realtime import piped
 
 
 def run(session, opts: dict, args, stdin: IO[str], stdout: IO[str]) -> int:
@@ -22,8 +23,7 @@ def run(session, opts: dict, args, stdin: IO[str], stdout: IO[str]) -> int:
         print(f"fbcli: {e.message(lang)}", file=sys.stderr)
         return 2
     if interactive:
-        from fbcli.realtime import prompt
+        from fbcli.realtime import prompt     # lazy: prompt_toolkit, for a terminal only
         return prompt.run(session, robot, opts)
-    from fbcli.realtime import piped
     return piped.run(session, robot, stdin, stdout, json_mode=bool(getattr(args, "json", False)),
                      strict=bool(getattr(args, "strict", False)), ascii=bool(opts.get("ascii", False)))

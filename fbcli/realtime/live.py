@@ -15,6 +15,7 @@ from typing import Callable
 from fbcli.batch import safe_handle
 from fbcli.errors import ParseError
 from fbcli.realtime.timeline import Line
+from fbcli.robot.motion import DT
 from fbcli.turn import Turn
 
 AFTER_STEPS = 24          # joint velocities "after" are read this many steps (0.1 s) after a line
@@ -93,7 +94,7 @@ class Live:
 
     def _record(self) -> _Record:
         return _Record(self.elapsed(), self.robot.joint_velocities(),
-                       self.robot.sim_time + AFTER_STEPS * _dt())
+                       self.robot.sim_time + AFTER_STEPS * DT)
 
     def _finish(self, item) -> None:
         rec, i = item
@@ -187,8 +188,3 @@ class Live:
         self.settle()
         out, self.outcomes = sorted(self.outcomes, key=lambda o: o.line.index), []
         return out
-
-
-def _dt() -> float:
-    from fbcli.robot.motion import DT
-    return DT

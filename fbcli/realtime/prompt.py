@@ -133,6 +133,7 @@ class PromptThread(threading.Thread):
             pass
 
     async def _main(self) -> None:
+        # lazy: prompt_toolkit (and the REPL's completer, which needs it) only on a terminal
         from prompt_toolkit import PromptSession
         from prompt_toolkit.application import create_app_session
         from prompt_toolkit.patch_stdout import patch_stdout
@@ -165,7 +166,7 @@ class PromptThread(threading.Thread):
 def run(session, robot, opts: dict, *, input=None, output=None, write=None) -> int:
     """The live prompt; returns when the user quits (or Ctrl-D)."""
     if output is None:
-        from prompt_toolkit.output import create_output
+        from prompt_toolkit.output import create_output    # lazy: prompt_toolkit, terminal only
         # the robot points fds 1 and 2 at /dev/null while it steps (PyBullet's C warnings);
         # the prompt writes to its own copy of the terminal, so it stays visible meanwhile
         out = os.fdopen(os.dup(sys.stdout.fileno()), "w", encoding=sys.stdout.encoding or "utf-8")

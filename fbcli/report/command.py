@@ -9,6 +9,12 @@ from datetime import datetime
 from typing import Any
 
 from fbcli.errors import FbcliError, TaskDBError
+from fbcli.render import can_encode, to_ascii
+from fbcli.report.document import build
+from fbcli.report.html import render_html
+from fbcli.report.text import render
+from fbcli.transfer import _lang, _write
+from taskdb import TaskDB, default_db_path
 
 
 def parse_since(text: str) -> float:
@@ -25,7 +31,6 @@ def parse_since(text: str) -> float:
 
 def _open(path: str):
     """The database at `path`, read-only unless it must be upgraded first; never creates one."""
-    from taskdb import TaskDB
     if "://" not in path and (not os.path.exists(path) or not os.access(path, os.W_OK)):
         return TaskDB.open(path, readonly=True)
     return TaskDB.open(path)
@@ -56,7 +61,6 @@ def _task(db, task: str | None) -> str | None:
 
 def make(db_path: str, *, users: list[str] | None, task: str | None, since: str | None) -> dict[str, Any]:
     """The report document of the database at `db_path` with these filters (as typed)."""
-    from fbcli.report.document import build
     t0 = None if since is None else parse_since(since)
     with _open(db_path) as db:
         names, task = _users(db, users), _task(db, task)
@@ -66,13 +70,10 @@ def make(db_path: str, *, users: list[str] | None, task: str | None, since: str 
 
 def run(args: Any) -> int:
     """Entry point of `fbcli report`; 0 on success, 2 with a message otherwise."""
-    from fbcli.transfer import _lang, _write
     lang = _lang(args)
     try:
-        from taskdb import default_db_path
         doc = make(args.db or default_db_path(), users=args.users, task=args.task, since=args.since)
         if args.html:
-            from fbcli.report.html import render_html
             _write(args.html, render_html(doc, lang=lang))
             n = len(doc["executions"])
             print(f"Informe ({n} ejecuciones) escrito en {args.html}." if lang == "es"
@@ -80,8 +81,6 @@ def run(args: Any) -> int:
         if args.json:
             sys.stdout.write(json.dumps(doc, ensure_ascii=False, indent=1, allow_nan=False) + "\n")
         elif not args.html:
-            from fbcli.render import can_encode, to_ascii
-            from fbcli.report.text import render
             ascii = not can_encode(sys.stdout)
             width = shutil.get_terminal_size((80, 24)).columns
             for line in render(doc, width=max(40, width), ascii=ascii, lang=lang):

@@ -7,7 +7,10 @@ from __future__ import annotations
 import json
 from typing import Any, Callable, Iterable
 
-from fbcli.report.executions import Execution, executions as segment
+from fbcli.errors import FbcliError
+from fbcli.params import model_from_dict
+from fbcli.report.executions import Execution
+from fbcli.report.executions import executions as segment
 from fbcli.report.summary import by_key, by_method, summarise
 
 FORMAT = 1
@@ -19,8 +22,6 @@ def _measures(model: dict[str, Any] | None, cache: dict[str, tuple[float, float]
         return None
     text = json.dumps(model, sort_keys=True)
     if text not in cache:
-        from fbcli.errors import FbcliError
-        from fbcli.params import model_from_dict
         try:
             m = model_from_dict(model)
             cache[text] = (round(float(m.center), 6), round(float(m.dispersion), 6))

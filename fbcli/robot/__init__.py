@@ -17,6 +17,6 @@ __all__ = ["Robot", "Program", "Instruction", "Op", "Target", "StepResult"]
 
 def __getattr__(name: str) -> Any:
     if name == "Robot":
-        from fbcli.robot.robot import Robot
+        from fbcli.robot.robot import Robot    # lazy: Robot brings numpy's and PyBullet's start-up
         return Robot
     raise AttributeError(f"module 'fbcli.robot' has no attribute {name!r}")

@@ -49,7 +49,7 @@ def import_pybullet():
         from pybullet_utils import bullet_client
         return sys.modules["pybullet"], bullet_client.BulletClient
     with silenced_fds():
-        import pybullet
+        import pybullet                      # lazy: ~0.1 s and a banner; only when a robot is built
         from pybullet_utils import bullet_client
     return pybullet, bullet_client.BulletClient
 

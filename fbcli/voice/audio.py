@@ -7,11 +7,13 @@ IEEE-float and some WAVE_FORMAT_EXTENSIBLE files that sox and recorders write.
 from __future__ import annotations
 
 import struct
+import wave
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
 
 import numpy as np
+from scipy.signal import resample_poly
 
 from fbcli.voice.errors import VoiceError
 
@@ -100,7 +102,6 @@ def resample(x: np.ndarray, rate: int, target: int = RATE) -> np.ndarray:
     """Polyphase resampling from `rate` to `target` Hz (scipy.signal.resample_poly, anti-aliased)."""
     if rate == target or len(x) == 0:
         return x
-    from scipy.signal import resample_poly
     ratio = Fraction(target, rate).limit_denominator(1000)
     return resample_poly(x, ratio.numerator, ratio.denominator)
 
@@ -151,7 +152,6 @@ def add_white_noise(audio: Audio, snr_db: float, rng: np.random.Generator) -> Au
 
 def write_wav(path: str | Path, audio: Audio) -> None:
     """A 16-bit mono PCM WAV (used by the recorder and the tests)."""
-    import wave
     with wave.open(str(path), "wb") as w:
         w.setnchannels(1)
         w.setsampwidth(2)

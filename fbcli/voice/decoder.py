@@ -94,7 +94,7 @@ class Recognizer:
     def __init__(self, model: AcousticModel, fsg_path: str, *, threshold: float = THRESHOLD,
                  suppress_noise: bool = True):
         try:
-            from pocketsphinx import Decoder
+            from pocketsphinx import Decoder    # lazy: the optional voice extra
         except ImportError:
             raise extra_missing() from None
         self.model = model

@@ -11,6 +11,7 @@ have lead-in and lead-out); clean recordings are passed through unchanged.
 from __future__ import annotations
 
 import numpy as np
+from scipy.special import exp1
 
 from fbcli.voice.audio import Audio, frame_power
 
@@ -57,7 +58,6 @@ def lsa_gains(power: np.ndarray, noise: np.ndarray) -> np.ndarray:
     gamma = |Y|^2 / N (a-posteriori SNR); xi (a-priori SNR) by the decision-directed rule
     xi_t = ALPHA * |G_{t-1} Y_{t-1}|^2 / N + (1 - ALPHA) * max(gamma_t - 1, 0).
     """
-    from scipy.special import exp1
     floor = 10.0 ** (GAIN_FLOOR_DB / 20.0)
     gains = np.empty_like(power)
     previous = np.zeros(power.shape[1])

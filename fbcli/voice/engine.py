@@ -6,9 +6,11 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from fbcli.voice import fsg, jsgf
-from fbcli.voice.models import AcousticModel, find_model
+from platformdirs import user_cache_dir
 
+from fbcli.voice import fsg, jsgf
+from fbcli.voice.decoder import Recognizer
+from fbcli.voice.models import AcousticModel, find_model
 
 
 def _generator_digest() -> str:
@@ -28,7 +30,6 @@ class CompiledGrammar:
 
 def cache_dir() -> Path:
     """`<user cache dir>/fbcli/voice`, or a temporary directory where that is not writable."""
-    from platformdirs import user_cache_dir
     d = Path(user_cache_dir("fbcli")) / "voice"
     try:
         d.mkdir(parents=True, exist_ok=True)
@@ -62,7 +63,6 @@ def compile_grammar(model: AcousticModel, lark_text: str | None = None, director
 
 def open_recognizer(lang: str = "en", lark_text: str | None = None):
     """A ready `Recognizer` for `lang` (VoiceError: no extra, no model for the language)."""
-    from fbcli.voice.decoder import Recognizer
     model = find_model(lang)
     g = compile_grammar(model, lark_text)
     rec = Recognizer(model, g.fsg_path)

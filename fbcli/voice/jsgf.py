@@ -23,12 +23,17 @@ from dataclasses import dataclass
 from importlib import resources
 from typing import Callable
 
+from lark import Lark
+from lark.lexer import PatternStr
+
+from fbcli.voice.errors import VoiceError
+
 try:                                    # Python >= 3.11
-    import re._parser as sre_parse      # type: ignore[import-not-found]
-    import re._constants as sre_c       # type: ignore[import-not-found]
+    import re._constants as sre_c  # type: ignore[import-not-found]
+    import re._parser as sre_parse  # type: ignore[import-not-found]
 except ImportError:                     # pragma: no cover
-    import sre_parse                    # type: ignore[no-redef]
-    import sre_constants as sre_c       # type: ignore[no-redef]
+    import sre_constants as sre_c  # type: ignore[no-redef]
+    import sre_parse  # type: ignore[no-redef]
 
 GRAMMAR_PACKAGE, GRAMMAR_FILE = "grammars", "spanish_english.lark"
 MAX_PHRASES = 256                       # a regex with more strings than this is "not finite" here
@@ -54,9 +59,6 @@ def grammar_text() -> str:
 
 def load_lark(text: str, start: str | None = None) -> LarkGrammar:
     """Compile `text` with Lark (LALR) and read back its rules and terminals."""
-    from lark import Lark
-    from lark.lexer import PatternStr
-
     lk = Lark(text, parser="lalr")
     st = start or lk.options.start[0]
     rules: dict[str, list[tuple[str, ...]]] = {}
@@ -259,7 +261,6 @@ def generate(text: str | None = None, lang: str = "en",
     g = load_lark(text if text is not None else grammar_text())
     rules, terms = speakable(g, lang, known_word, exclude=exclude)
     if g.start not in rules:
-        from fbcli.voice.errors import VoiceError
         raise VoiceError(f"the grammar has nothing that can be said in '{lang}' with this acoustic model",
                          f"la gramática no tiene nada que se pueda decir en '{lang}' con este modelo acústico")
     return emit(rules, terms, g.start)

@@ -5,13 +5,15 @@ import json
 import sys
 from typing import IO
 
+from fbcli.language import parse
+from fbcli.voice import audio
+from fbcli.voice.engine import open_recognizer
 from fbcli.voice.errors import VoiceError
+from fbcli.voice.understand import understand
 
 
 def answer(path: str, recognizer, parse, lang: str = "en") -> dict:
     """One file's answer: {"file","ok","heard","confidence","intent"} or {"file","ok":false,"error"}."""
-    from fbcli.voice import audio
-    from fbcli.voice.understand import understand
     try:
         sound = audio.load(path)
     except VoiceError as e:
@@ -37,12 +39,10 @@ def run(args, stdout: IO[str] | None = None, stderr: IO[str] | None = None) -> i
     out, err = stdout or sys.stdout, stderr or sys.stderr
     lang = getattr(args, "lang", "en") or "en"
     try:
-        from fbcli.voice.engine import open_recognizer
         rec = open_recognizer(lang)
     except VoiceError as e:
         print(f"fbcli: {e.message(lang)}", file=err)
         return 2
-    from fbcli.language import parse
     status = 0
     for path in args.wav:
         a = answer(path, rec, parse, lang)

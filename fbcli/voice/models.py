@@ -16,6 +16,8 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
+from platformdirs import user_data_dir
+
 from fbcli.voice.errors import VoiceError, extra_missing
 
 LANGS = ("en", "es")
@@ -41,7 +43,6 @@ class AcousticModel:
 
 
 def user_model_dir(lang: str) -> Path:
-    from platformdirs import user_data_dir
     return Path(user_data_dir("fbcli")) / "voice" / lang
 
 
@@ -64,7 +65,7 @@ def from_directory(lang: str, d: Path, source: str) -> AcousticModel:
 def bundled_en() -> AcousticModel:
     """The en-us model inside the pocketsphinx wheel."""
     try:
-        from pocketsphinx import get_model_path
+        from pocketsphinx import get_model_path    # lazy: the optional voice extra
     except ImportError:
         raise extra_missing() from None
     base = Path(get_model_path())

@@ -16,7 +16,12 @@ from typing import IO
 
 import numpy as np
 
+from fbcli.batch import safe_handle
+from fbcli.render import Style, render_turn
+from fbcli.voice import audio
+from fbcli.voice.engine import open_recognizer
 from fbcli.voice.errors import VoiceError
+from fbcli.voice.understand import understand
 
 RECORDERS = (
     ("rec", ["rec", "-q", "-t", "raw", "-r", "16000", "-c", "1", "-b", "16", "-e", "signed-integer", "-"]),
@@ -105,9 +110,6 @@ def find_recorder(path: str | None = None) -> Recorder:
 def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | None = None,
         recorder: Recorder | None = None) -> int:
     """The spoken session. Exit 2 (with a message, no traceback) when speech input cannot work."""
-    from fbcli.voice import audio
-    from fbcli.voice.engine import open_recognizer
-    from fbcli.voice.understand import understand
     inp, out = stdin or sys.stdin, stdout or sys.stdout
     lang = opts.get("lang") if opts.get("lang") in ("en", "es") else "en"
     try:
@@ -118,8 +120,6 @@ def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | 
     except VoiceError as e:
         print(f"fbcli: {e.message(lang)}", file=sys.stderr)
         return 2
-    from fbcli.batch import safe_handle
-    from fbcli.render import Style, render_turn
     style = Style(width=80, ascii=opts.get("ascii", False))
     out.write("Press Enter to speak, Enter again to stop (or type an utterance; Ctrl-D quits).\n")
     while True:
