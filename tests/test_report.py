@@ -129,13 +129,17 @@ def test_terminal_json_and_html_show_the_same_numbers(scripted):
     doc = build(scripted)
     text = render_text(doc, width=100)
     summary_rows = [line.split() for line in text if line.startswith(("Ana ", "bob "))]
-    # the summary rows: runs, corrections, first, later, first w/o corr, OK, undone, reset (last 8 cells)
+    joined = " ".join(text)                                  # sentences are wrapped to the width
+    # the summary rows: runs, corrections, first, later, first without correction (the last 5 cells);
+    # OK, undone and resets in each key's sentence
     for s in doc["summary"]:
         cells = [r for r in summary_rows if r[0] == s["user"] and s["object"] in r][0]
         want = [s["executions"], s["corrections"], s["median_first"], s["median_later"],
-                s["first_without_correction"], s["approved"], s["undone"], s["resets"]]
-        assert cells[-8:] == ["—" if v is None else str(int(v)) if float(v).is_integer() else f"{v:.1f}"
+                s["first_without_correction"]]
+        assert cells[-5:] == ["—" if v is None else str(int(v)) if float(v).is_integer() else f"{v:.1f}"
                               for v in want]
+        assert (f"{s['user']}: {s['executions']} execution(s), {s['corrections']} correction(s)" in joined and
+                f"{s['approved']} approved, {s['undone']} undone, {s['resets']} reset" in joined)
     # each execution row: user, number, corrections
     # the screwdriver's runs (two users: a user column), each row: user, number, corrections
     exec_rows = [r for r in summary_rows if len(r) >= 3 and r[1].isdigit() and r[2].isdigit()]
@@ -229,3 +233,50 @@ def test_show_progress_in_the_session_is_the_report_of_the_user_and_task(scripte
     bob = _session(scripted, robot, "carla")
     t = bob.handle("show progress")
     assert t.ok and "No progress yet for carla" in t.message
+
+
+def test_the_command_line_report_json_and_its_refusals(tmp_path, run_fbcli):
+    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
+    m = {"kind": "triangular", "center": 0.4, "left": 0.1, "right": 0.1, "streak": 0, "prior": None}
+    key = args_key("cube", "table", "middle")
+    db.record("Ana", "store", key, "place.x", "position", "more to the left", None, 0.5, 0.4, None, m)
+    db.record("Ana", "store", key, "place.x", "approval", "OK", None, 0.4, 0.4, None, m)
+    db.close()
+    p = run_fbcli("report", "--json")
+    assert p.returncode == 0, p.stderr
+    doc = json.loads(p.stdout)
+    assert [(r["user"], r["execution"], r["corrections"], r["approved"]) for r in doc["executions"]] == \
+        [("Ana", 1, 1, True)]
+    assert doc["executions"][0]["params"]["place.x"] == {"sampled": 0.5, "value": 0.4, "model": "triangular",
+                                                         "center": 0.4, "dispersion": 0.1}
+    p = run_fbcli("report", "--user", "ana", "--task", "store", "--since", "2000-01-01")
+    assert p.returncode == 0 and "Ana" in p.stdout and "corrections per execution" in p.stdout
+    for args, en, es in [(("--user", "zoe"), "There is no user 'zoe'", "No hay ningún usuario 'zoe'"),
+                         (("--task", "fly"), "There is no task 'fly'", "No hay ninguna tarea 'fly'"),
+                         (("--since", "yesterday"), "is not a date", "no es una fecha")]:
+        p = run_fbcli("report", *args)
+        assert p.returncode == 2 and en in p.stderr and "Traceback" not in p.stderr, p.stderr
+        p = run_fbcli("--lang", "es", "report", *args)
+        assert p.returncode == 2 and es in p.stderr, p.stderr
+    p = run_fbcli("report", "--db", str(tmp_path / "none.sqlite3"))
+    assert p.returncode == 2 and "There is no task database" in p.stderr
+    assert not (tmp_path / "none.sqlite3").exists()                   # a report never creates one
+
+
+def test_the_report_reads_either_backend(db_target):
+    """The same log through SQLite and PostgreSQL gives the same executions (TaskDB.events is portable SQL)."""
+    db = TaskDB.open(db_target)
+    m = {"kind": "triangular", "center": 0.4, "left": 0.1, "right": 0.1, "streak": 0, "prior": None}
+    key = args_key("cube", "table", "middle")
+    sid = db.start_session("ana", {"rules": "paper", "family": None})
+    db.record("ana", "store", key, "place.x", "position", "left", None, 0.5, 0.4, None, m, session=sid)
+    db.record("ana", "store", key, "place.x", "position", "left", None, 0.4, 0.3, None, m, session=sid)
+    db.undo("ana", "store", session=sid)
+    db.record("ana", "store", key, "place.x", "approval", "OK", None, 0.4, 0.4, None, m, session=sid)
+    db.record("ana", "store", key, "place.x", "position", "left", None, 0.8, 0.7, None, m, session=sid)
+    db.reset("ana", "store", session=sid)
+    doc = build(db, users=["ANA"])
+    db.close()
+    assert [(r["corrections"], r["approved"], r["undone"], r["reset"], r["rules"]) for r in doc["executions"]] == \
+        [(2, True, 1, False, "paper"), (1, False, 0, True, "paper")]
+    assert doc["executions"][0]["params"]["place.x"]["value"] == 0.4
