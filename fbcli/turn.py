@@ -38,7 +38,7 @@ class ParamChange:
 
 @dataclass(frozen=True)
 class Turn:
-    """The answer to one input line (ARCHITECTURE.md's Turn JSON is `to_json()`)."""
+    """The answer to one input line (docs/architecture.md's Turn JSON is `to_json()`)."""
 
     input: str
     ok: bool

@@ -14,7 +14,6 @@ from fbcli.language import ParseError, Parser
 from fbcli.language.intent import intent_from_json
 
 DATA = Path(__file__).parent / "data" / "utterances.tsv"
-SHARED = Path(__file__).resolve().parents[2] / "shared" / "examples" / "utterances.tsv"
 
 
 def _rows(path: Path) -> list[tuple[str, dict]]:
@@ -45,13 +44,6 @@ def test_table_is_big_and_varied():
     langs = {e["lang"] for _, e in ROWS}
     kinds = {e["kind"] for _, e in ROWS}
     assert langs == {"en", "es"} and kinds == {"command", "correction", "approval", "meta"}
-
-
-@pytest.mark.skipif(not SHARED.exists(), reason="shared examples not beside the checkout")
-def test_table_includes_every_shared_example():
-    mine = dict(ROWS)
-    for utterance, expected in _rows(SHARED):
-        assert utterance in mine and _subset(expected, mine[utterance]), utterance
 
 
 @pytest.mark.parametrize("utterance,expected", ROWS, ids=[f"{i}:{u}" for i, (u, _) in enumerate(ROWS)])

@@ -21,13 +21,13 @@ NUMBER_WORDS = {
     "ES_DIECISIETE": 17, "ES_DIECIOCHO": 18, "ES_DIECINUEVE": 19, "ES_VEINTE": 20,
     "ES_MEDIO": 0.5,
 }
-NO_HEDGE = 3   # ARCHITECTURE.md: level 3 = no hedge (also used when an amount is given)
+NO_HEDGE = 3   # docs/architecture.md: level 3 = no hedge (also used when an amount is given)
 NOT_SO = 2     # "not so X" / "no tan X": the opposite of X at level 2
 
 
 @dataclass(frozen=True)
 class Dir:
-    """A direction word's meaning: feedback kind, axis and sign (ARCHITECTURE.md, Axes)."""
+    """A direction word's meaning: feedback kind, axis and sign (docs/architecture.md, Axes)."""
     feedback: str
     axis: str
     sign: int

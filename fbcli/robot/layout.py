@@ -1,6 +1,6 @@
 """The scene's layout (pure data, world frame, metres).
 
-World frame (ARCHITECTURE.md): x = the operator's left -> right, y = near -> far from
+World frame (docs/architecture.md): x = the operator's left -> right, y = near -> far from
 the operator, z up; the floor is z = 0. The operator stands at y < -0.3 facing the
 table; the arm stands behind the table's middle, across from the operator.
 """
