@@ -7,6 +7,7 @@ import sys
 
 from fbcli import __version__
 from fbcli.domain import FAMILIES
+from fbcli.errors import FbcliError
 
 DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, imprecise "
                "corrections ('a little more to the left', 'más despacio') and approvals, "
@@ -125,7 +126,7 @@ def main(argv: list[str] | None = None) -> int:
     if sys.stdin is not None and not sys.stdin.isatty() and hasattr(sys.stdin, "reconfigure"):
         sys.stdin.reconfigure(encoding="utf-8", errors="replace")     # scripts are UTF-8 whatever the locale
     check_options(parser, args)
-    try:
+    try:   # lazy: each sub-command's modules load only when it runs (--help, parse: no pybullet/scipy.stats)
         if args.command == "parse":
             if not args.utterances and sys.stdin is not None and sys.stdin.isatty():
                 print("Type utterances, one a line; Ctrl-D ends.", file=sys.stderr)
@@ -151,7 +152,6 @@ def main(argv: list[str] | None = None) -> int:
             pass
         return 0
     except Exception as exc:  # the last net: never a traceback for a user
-        from fbcli.errors import FbcliError
         if isinstance(exc, FbcliError):
             print(f"fbcli: {exc.message_en}", file=sys.stderr)
             return 2

@@ -65,6 +65,11 @@ class Session:
             self._robot = self._robot_factory()
         return self._robot
 
+    @property
+    def robot_started(self) -> RobotPort | None:
+        """The robot if something has built it, else None (a view must not boot the simulator)."""
+        return self._robot
+
     def log_session(self) -> int:
         """The id of this conversation's row in the database's sessions (who, which rules), made when
         it first writes for the current user: every event it logs carries it, so a report can tell

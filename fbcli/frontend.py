@@ -42,6 +42,7 @@ def _first_set(*values):
 
 def make_session(opts: dict):
     """The Session with its injected database, library, RNG and (lazy) robot."""
+    # lazy: the REPL builds the session in a background thread (repl.Deferred), the prompt already up
     import numpy as np
 
     from fbcli.dialogue import Session
@@ -52,11 +53,12 @@ def make_session(opts: dict):
     rng = np.random.default_rng(seed)
 
     def robot_factory():
-        from fbcli.robot import Robot
+        from fbcli.robot import Robot      # lazy: PyBullet loads when a command first needs the arm
         return Robot(seed=seed or 0, gui=opts["gui"])
 
     session = Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
-                      family=opts["family"], rules=opts["rules"], lang=opts["lang"])
+                      family=opts["family"], rules=opts["rules"], lang=opts["lang"],
+                      shared_priors=opts.get("shared_priors", True))
     if opts["gui"]:                      # a GUI that cannot open fails now, not at the first command
         try:
             session.robot
@@ -72,9 +74,6 @@ def output_style(opts: dict):
     from fbcli.render import Style
     return Style.from_env(sys.stdout, ascii=True if opts["ascii"] else None, plots=opts.get("plots"),
                           verbose=opts.get("verbose", False))
-    return Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
-                   family=opts["family"], rules=opts["rules"], lang=opts["lang"],
-                   shared_priors=opts.get("shared_priors", True))
 
 
 def run(args) -> int:
@@ -83,7 +82,7 @@ def run(args) -> int:
     interactive = not (one_shot or args.json or args.voice or args.realtime) \
         and sys.stdin.isatty() and sys.stdout.isatty()
     if interactive:
-        from fbcli.modes import repl
+        from fbcli.modes import repl       # lazy: prompt_toolkit and rich, for a terminal only
         deferred = repl.Deferred(lambda: make_session(opts))
         try:
             return repl.run(deferred, opts)
@@ -106,13 +105,13 @@ def run(args) -> int:
     lines = given_lines(args.commands) if one_shot else script_lines(sys.stdin)
     try:
         if args.realtime:
-            from fbcli.modes import realtime
+            from fbcli.modes import realtime   # lazy: --realtime only
             return realtime.run(session, opts, args, sys.stdin, sys.stdout)
         if args.json:
             from fbcli.modes import json as json_mode
             return json_mode.run(session, lines, sys.stdout)
         if args.voice:
-            from fbcli.modes import voice
+            from fbcli.modes import voice      # lazy: the voice extra (pocketsphinx), --voice only
             return voice.run(session, opts)
         from fbcli.modes import text
         return text.run(session, lines, sys.stdout, output_style(opts), strict=args.strict)

@@ -117,7 +117,7 @@ def _label(grid, text: str, c0: int, c1: int, r: int) -> None:
 
 def scene_view(session) -> SceneView | None:
     """The SceneView of a session's robot now (None when the robot has not been started)."""
-    robot = getattr(session, "_robot", None)
+    robot = getattr(session, "robot_started", None)
     if robot is None:
         return None
     try:

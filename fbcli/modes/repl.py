@@ -166,7 +166,7 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
 
     def robot():
         s = current()
-        return getattr(s, "_robot", None) if s is not None else None
+        return s.robot_started if s is not None else None
 
     prompt = make_prompt(current, input=input, output=output)
     history = prompt.history if isinstance(prompt.history, UnderstoodHistory) else None
