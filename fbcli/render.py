@@ -57,6 +57,9 @@ def param_line(change, style: Style) -> str:
             f"{m.kind}  centre {m.center:.3f}  dispersion {m.dispersion:.3f}")
     if change.before is not None and change.event != "show":
         line += f"  (was centre {change.before.center:.3f}, dispersion {change.before.dispersion:.3f})"
+    steps = getattr(m, "steps", None)
+    if steps is not None and change.event == "show":       # this user's learned c_1..c_5 (eq. 5)
+        line += "  steps " + "/".join(f"{c:.3g}" for c in steps)
     return line
 
 

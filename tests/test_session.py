@@ -275,3 +275,45 @@ def test_spanish_messages_name_the_task_in_spanish(make_session):
     s.handle("pulsa el botón")
     t = s.handle("un poco más a la izquierda")
     assert not t.ok and "«pulsar»" in t.message and "press" not in t.message, t.message
+
+
+def test_the_lab_prior_works_the_same_on_both_backends(make_session, db_target):
+    """A newcomer's first model pooled from other users: SQLite and PostgreSQL alike."""
+    for user in ("ana", "bea", "carl"):
+        s = make_session(user=user, path=db_target, shared_priors=False)
+        s.handle("put the hammer on the shelf")
+        s.handle("a little more to the right")
+        assert s.handle("OK").ok
+    want = s.db.others_learned("dan", "store", s.run.args_key, "place.x")
+    assert len(want) == 3 and all(m["approvals"] == 1 for m in want)
+    new = make_session(user="dan", path=db_target, seed=8)
+    t = new.handle("put the hammer on the shelf")
+    j = t.to_json()["parameters"]["place.x"]
+    assert j["source"] == "lab" and j["use"] == "taught"
+    assert j["center"] == pytest.approx(np.mean([m["center"] for m in want]), abs=0.01)
+    assert new.db.others_learned("ana", "store", new.run.args_key, "place.x") and \
+        len(new.db.others_learned("ana", "store", new.run.args_key, "place.x")) == 2
+
+
+def test_learned_steps_are_shown_exported_imported_and_reset(make_session, tmp_path):
+    from fbcli.render import param_line, Style
+    s = make_session(user="ana")
+    s.handle("put the cube in the middle of the table")
+    for _ in range(3):                                   # the same word again: its step was too short
+        assert s.handle("a little more to the left").ok
+    t = s.handle("show parameters")
+    px = next(c for c in t.changes if c.name == "place.x")
+    assert px.after.steps is not None and px.after.steps[1] > 0.5
+    assert "steps " in param_line(px, Style()) and "steps" in t.to_json()["parameters"]["place.x"]
+    s.handle("OK")
+    doc = s.db.export_user("ana")
+    other = TaskDB.open(str(tmp_path / "other.sqlite3"))
+    try:
+        other.import_data(doc)
+        got = other.learned("ana", "store", s.run.args_key, "place.x")
+        assert got["steps"] == list(px.after.steps) or got["steps"] == pytest.approx(list(px.after.steps))
+    finally:
+        other.close()
+    s.handle("put the cube in the middle of the table")
+    assert s.handle("reset").ok
+    assert s.db.learned("ana", "store", s.run.args_key, "place.x") is None
