@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import math
-from functools import cached_property
+from functools import cached_property, lru_cache
 from dataclasses import dataclass, field, replace
 from typing import Any, Callable
 
@@ -50,6 +50,7 @@ def sigma_max(m: float) -> float:
     return math.sqrt(m * (1.0 - m) / (nu + 1.0))
 
 
+@lru_cache(maxsize=256)
 def mean_range(s: float) -> tuple[float, float]:
     """The means a beta with alpha, beta >= 1 can have with sigma s: [m, 1 - m], sigma_max(m) = s."""
     if s <= 0.0:
