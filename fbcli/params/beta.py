@@ -82,16 +82,8 @@ def _feasible(m: float, s: float) -> tuple[float, float]:
     s = max(s, s_floor)
     if s <= sigma_max(m):
         return m, s
-    # bisection for the m closest to the requested one with sigma_max(m) = s (sigma_max increases to 1/2)
-    near, far = (m, 0.5) if m < 0.5 else (1.0 - m, 0.5)
-    for _ in range(80):
-        mid = 0.5 * (near + far)
-        if sigma_max(mid) >= s:
-            far = mid
-        else:
-            near = mid
-    mm = far if m < 0.5 else 1.0 - far
-    return mm, s
+    lo, hi = mean_range(s)              # the m closest to the requested one with sigma_max(m) = s
+    return (lo if m < 0.5 else hi), s
 
 
 def solve_real(m: float, s: float) -> tuple[float, float]:
