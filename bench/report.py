@@ -20,6 +20,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
+from fbcli.params import Triangular  # noqa: E402
 from fbcli.report import build, render_html, render_text  # noqa: E402
 from taskdb import TaskDB, args_key  # noqa: E402
 
@@ -28,7 +29,7 @@ KEYS = [args_key("cube", "table", r) for r in ("middle", "left_end", "far_end")]
 
 
 def model(c: float, s: float) -> dict:
-    return {"kind": "triangular", "center": c, "left": s, "right": s, "streak": 0, "prior": None}
+    return Triangular(c, s, s).to_dict()
 
 
 def write_log(path: str, events: int) -> int:

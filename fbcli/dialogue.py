@@ -53,7 +53,8 @@ class Session:
         self.last_command: Command | None = None
         self.pending: confirm.Proposal | None = None     # asked "did you mean …?", not yet answered
         self._pending_lang = "en"
-        self._db_session: tuple[str, int] | None = None   # (user, its sessions row), made on first write
+        self._db_session: tuple[str, int] | None = None   # (user, the execution's sessions row), on first write
+        self._conversation: int | None = None             # the first such row of this Session
         self.db.user(user)
         self.user = self.db.user_name(user) or user        # as first typed, whatever the case now
 
@@ -66,11 +67,15 @@ class Session:
         return self._robot
 
     def log_session(self) -> int:
-        """The id of this conversation's row in the database's sessions (who, which rules), made when
-        it first writes for the current user: every event it logs carries it, so a report can tell
-        rules apart. Call it outside a transaction, so a rollback cannot take back a row in use."""
+        """The id of the current execution's row in the database's sessions, made when it first
+        writes: one row per command that got feedback, info {"rules", "family", "conversation": the
+        first row of this Session}. Every event logged carries it, so a report knows which
+        execution each feedback belonged to and under which rules. Call it outside a transaction,
+        so a rollback cannot take back a row in use."""
         if self._db_session is None or self._db_session[0] != self.user:
-            sid = self.db.start_session(self.user, {"rules": self.rules, "family": self.family})
+            sid = self.db.start_session(self.user, {"rules": self.rules, "family": self.family,
+                                                    "conversation": self._conversation})
+            self._conversation = self._conversation or sid
             self._db_session = (self.user, sid)
         return self._db_session[1]
 
@@ -211,12 +216,13 @@ class Session:
         changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "sampled",
                                     source=run.sources.get(n), use=run.uses.get(n))
                         for n in run.values)       # as sampled, before any correction in flight
-        prev = self.run, self.last_command, self.last_correction
+        prev = self.run, self.last_command, self.last_correction, self._db_session
         self.run, self.last_command, self.last_correction = run, cmd, None   # in flight (realtime)
+        self._db_session = None                  # a new execution: its feedback gets its own sessions row
         try:
             steps = list(self.robot.start(run.program, dict(args), values))
         except FbcliError:
-            self.run, self.last_command, self.last_correction = prev
+            self.run, self.last_command, self.last_correction, self._db_session = prev
             raise
         failed = [s for s in steps if not s.ok]
         force = max((s.force for s in steps if s.force is not None), default=None)

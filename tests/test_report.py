@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from fbcli.dialogue import Session
+from fbcli.params import Triangular
 from fbcli.report import build, render_html, render_text
 from fbcli.report.executions import executions
 from fbcli.robot import Robot
@@ -180,20 +181,27 @@ class _Ev:
         self.model_after = {"kind": "triangular", "center": va or 0.5, "left": 0.1, "right": 0.1}
 
 
-def test_a_new_session_or_a_new_sample_starts_a_new_execution():
-    a = _Ev("position", "p", 0.5, 0.4, "a")
-    b = _Ev("position", "p", 0.4, 0.3, "b")                # same run: it goes on from 0.4
-    c = _Ev("position", "p", 0.7, 0.6, "c")                # a new sample: 0.7 was never in use
-    d = _Ev("position", "p", 0.6, 0.5, "d", session=2)     # another session
-    runs = executions([a, b, c, d])
-    assert [r.corrections for r in runs] == [2, 1, 1]
-    assert [r.params["p"].sampled for r in runs] == [0.5, 0.7, 0.6]
+def test_executions_follow_the_session_rows_and_without_them_the_values():
+    a = _Ev("position", "p", 0.5, 0.4, "a", session=None)
+    b = _Ev("position", "p", 0.4, 0.3, "b", session=None)       # no session: same run, it goes on from 0.4
+    c = _Ev("position", "p", 0.7, 0.6, "c", session=None)       # a new sample: 0.7 was never in use
+    d = _Ev("position", "p", 0.6, 0.5, "d", session=2)          # the session says: another execution
+    e = _Ev("position", "p", 0.9, 0.8, "e", session=2)          # ... and this one is the same
+    f = _Ev("approval", "p", 0.8, 0.8, "f", session=2)
+    g = _Ev("position", "p", 0.8, 0.7, "g", session=2)          # after the OK, same execution: reopened
+    h = _Ev("position", "p", 0.7, 0.6, "h", session=3)          # the same value, but a new execution
+    i = _Ev("approval", "p", 0.6, 0.6, "i", session=3)
+    j = _Ev("position", "p", 0.6, 0.5, "j", session=None)       # no session, after an OK: a new one
+    runs = executions([a, b, c, d, e, f, g, h, i, j])
+    assert [r.corrections for r in runs] == [2, 1, 3, 1, 1]
+    assert [r.approved for r in runs] == [False, False, False, True, False]
+    assert [r.params["p"].sampled for r in runs] == [0.5, 0.7, 0.6, 0.7, 0.6]
 
 
 def test_a_large_log_is_reported_in_full():
     """100 000 events written through TaskDB.record: 20 000 runs of 4 corrections and an OK."""
     db = TaskDB.open(":memory:")             # the log in memory: no disk writes to wait for
-    model = {"kind": "triangular", "center": 0.5, "left": 0.2, "right": 0.2, "streak": 0, "prior": None}
+    model = Triangular(0.5, 0.2, 0.2).to_dict()
     keys = [args_key("cube", "table", r) for r in ("middle", "left_end", "right_end", "far_end")]
     runs = 20_000
     for i in range(runs):                 # each feedback its own transaction, as a session writes them
@@ -237,7 +245,7 @@ def test_show_progress_in_the_session_is_the_report_of_the_user_and_task(scripte
 
 def test_the_command_line_report_json_and_its_refusals(tmp_path, run_fbcli):
     db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
-    m = {"kind": "triangular", "center": 0.4, "left": 0.1, "right": 0.1, "streak": 0, "prior": None}
+    m = Triangular(0.4, 0.1, 0.1).to_dict()
     key = args_key("cube", "table", "middle")
     db.record("Ana", "store", key, "place.x", "position", "more to the left", None, 0.5, 0.4, None, m)
     db.record("Ana", "store", key, "place.x", "approval", "OK", None, 0.4, 0.4, None, m)
@@ -266,13 +274,14 @@ def test_the_command_line_report_json_and_its_refusals(tmp_path, run_fbcli):
 def test_the_report_reads_either_backend(db_target):
     """The same log through SQLite and PostgreSQL gives the same executions (TaskDB.events is portable SQL)."""
     db = TaskDB.open(db_target)
-    m = {"kind": "triangular", "center": 0.4, "left": 0.1, "right": 0.1, "streak": 0, "prior": None}
+    m = Triangular(0.4, 0.1, 0.1).to_dict()
     key = args_key("cube", "table", "middle")
-    sid = db.start_session("ana", {"rules": "paper", "family": None})
+    sid = db.start_session("ana", {"rules": "paper", "family": None})     # one row per execution, as
     db.record("ana", "store", key, "place.x", "position", "left", None, 0.5, 0.4, None, m, session=sid)
     db.record("ana", "store", key, "place.x", "position", "left", None, 0.4, 0.3, None, m, session=sid)
     db.undo("ana", "store", session=sid)
     db.record("ana", "store", key, "place.x", "approval", "OK", None, 0.4, 0.4, None, m, session=sid)
+    sid = db.start_session("ana", {"rules": "paper", "family": None})     # Session.log_session does
     db.record("ana", "store", key, "place.x", "position", "left", None, 0.8, 0.7, None, m, session=sid)
     db.reset("ana", "store", session=sid)
     doc = build(db, users=["ANA"])

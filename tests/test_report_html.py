@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pytest
 
+from fbcli.params import Triangular
 from fbcli.report.html import COLOURS
 from taskdb import TaskDB, args_key
 
@@ -19,7 +20,7 @@ CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 needs_chromium = pytest.mark.skipif(
     CHROMIUM is None, reason="chromium is not installed (make test installs the Debian package chromium "
                              "when it runs as root with apt-get; else: apt-get install chromium)")
-MODEL = {"kind": "triangular", "center": 0.5, "left": 0.2, "right": 0.2, "streak": 0, "prior": None}
+MODEL = Triangular(0.5, 0.2, 0.2).to_dict()
 
 
 def _teach(db, user, runs):

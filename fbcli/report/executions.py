@@ -1,18 +1,17 @@
 """Executions from the event log: which feedback belonged to which run of a task (pure).
 
-The log has no row for a command; an execution is recovered from its feedback. Per user and task
-key (task + object + place + region), in log order:
+A Session writes the feedback of each execution (a command and what followed it) under its own
+row of the sessions table, so per user and task key (task + object + place + region), in log
+order, an execution is the feedback of one session id; an OK (one batch of approval events)
+closes it, and feedback after it in the same session reopens it (the OK no longer stands). An
+undo marks the execution of the feedback it reverts (an undone OK reopens it); a reset marks the
+open execution (or the last one) of each key it cleared.
 
-- an execution ends with its approval ("OK": one batch of approval events);
-- a correction or approval whose `value_before` differs from the value the open execution last
-  had for that parameter was given to a new sample, so a new execution begins (a command
-  repeated without OK); so does feedback from another session;
-- an undo marks the execution of the feedback it reverts (an undone approval reopens it); a reset
-  marks the open execution (or the last one) of each key it cleared.
-
-An execution with no feedback at all leaves nothing in the log and is not counted; a repeated
-command whose first correction is of a parameter not yet touched in the open execution cannot be
-told from it (the value of that parameter was never logged) and is counted with it.
+Events without a session id (logged before sessions were, or imported) are split by what they
+hold: an OK ends an execution, and a correction whose `value_before` is not the value the open
+execution last had for that parameter was given to a new sample. There, a command repeated
+without OK whose value is the one in use (a taught value is used at its centre) cannot be told
+from the run before it. An execution with no feedback at all leaves nothing in the log.
 """
 from __future__ import annotations
 
@@ -103,9 +102,12 @@ class _Segmenter:
         self._open.pop(key, None)
 
     @staticmethod
-    def _continues(ex: Execution, ev) -> bool:
-        """Whether feedback `ev` was given to the run `ex` (same sample, same session)."""
-        if ex.session is not None and ev.session is not None and ex.session != ev.session:
+    def _continues(ex: Execution, ev, after_ok: bool = False) -> bool:
+        """Whether feedback `ev` was given to the run `ex`: the same session, else (no session
+        logged) not after its OK and the same value in use."""
+        if ex.session is not None or ev.session is not None:
+            return ex.session == ev.session
+        if after_ok:
             return False
         tr = ex.params.get(ev.param)
         if tr is None or tr.value is None or ev.value_before is None:
@@ -139,7 +141,7 @@ class _Segmenter:
         if ex is None:
             last = self._last.get(key)
             if ev.kind in CORRECTION_KINDS and last is not None and last.approved \
-                    and ev.param in last.params and self._continues(last, ev):
+                    and self._continues(last, ev, after_ok=True):
                 ex = last                          # OK, then more feedback on the same run
                 self._open[key] = ex
                 ex.approved, ex._approval_batch = False, None

@@ -6,9 +6,10 @@ import html
 import json
 from typing import Any
 
-from fbcli.report.document import key_label, rows_of, task_keys, users_of
+from fbcli.report.document import key_label, rows_of, task_keys
 from fbcli.report.labels import label
-from fbcli.report.text import _dispersions, _num, _params_of, summary_sentence
+from fbcli.report.tables import (execution_table, key_plots, key_sentences, measure_table, method_table, num,
+                                 summary_table)
 
 COLOURS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b")
 W, H, LEFT, RIGHT, TOP, BOTTOM = 640, 240, 48, 16, 28, 36
@@ -65,7 +66,7 @@ def svg_chart(series: list[tuple[str, list[float | None]]], title: str, *, integ
         if len(pts) <= 200:
             for px, py, v, i in pts:
                 out.append(f'<circle class="point" cx="{px:.1f}" cy="{py:.1f}" r="3" fill="{colour}">'
-                           f'<title>{_e(name)} #{i + 1}: {_num(v) if integer else f"{v:.3f}"}</title></circle>')
+                           f'<title>{_e(name)} #{i + 1}: {num(v) if integer else f"{v:.3f}"}</title></circle>')
         lx = LEFT + pw - 120
         ly = TOP + 4 + 14 * k
         out.append(f'<rect x="{lx}" y="{ly}" width="10" height="10" fill="{colour}"/>'
@@ -74,50 +75,14 @@ def svg_chart(series: list[tuple[str, list[float | None]]], title: str, *, integ
     return "".join(out)
 
 
-def _summary(doc: dict[str, Any], lang: str) -> str:
-    L = lambda k: label(k, lang)     # noqa: E731
-    head = [L("user"), L("key"), L("runs"), L("corr"), L("first"), L("later"), L("clean"), L("ok"),
-            L("undone"), L("reset")]
-    rows = [[s["user"], key_label(s), s["executions"], s["corrections"], _num(s["median_first"]),
-             _num(s["median_later"]), _num(s["first_without_correction"]), s["approved"], s["undone"], s["resets"]]
-            for s in doc["summary"]]
-    return _table(head, rows, "summary")
-
-
-def _methods(doc: dict[str, Any], lang: str) -> str:
-    L = lambda k: label(k, lang)     # noqa: E731
-    head = [L("family"), L("rules"), L("seqs"), L("runs"), L("corr"), L("first"), L("later"), L("clean")]
-    rows = [[m["family"], m["rules"], m["sequences"], m["executions"], m["corrections"], _num(m["median_first"]),
-             _num(m["median_later"]), _num(m["first_without_correction"])] for m in doc["methods"]]
-    return _table(head, rows, "methods")
-
-
 def _key(doc: dict[str, Any], task: str, akey: str, lang: str) -> str:
-    L = lambda k, **kw: label(k, lang, **kw)     # noqa: E731
     rows = rows_of(doc, task, akey)
-    users, params = users_of(rows), _params_of(rows)
-    head = [L("user"), L("n"), L("corr"), *params, L("ok"), L("undone"), L("reset")]
-
-    def measure(r, p):
-        m = r["params"].get(p)
-        return "" if not m or m["center"] is None else f"{m['center']:.3f} ± {m['dispersion']:.3f}"
-    table = [[r["user"], r["execution"], r["corrections"], *(r["corrections_by_param"].get(p, 0) for p in params),
-              "✓" if r["approved"] else "", r["undone"] or "", "✓" if r["reset"] else ""] for r in rows]
-    measures = [[r["user"], r["execution"], *(measure(r, p) for p in params)] for r in rows]
-    per_user = [(u, rows_of(doc, task, akey, u)) for u in users]
-    sentences = "".join(f'<p class="sentence">{_e(summary_sentence(s, lang))}</p>' for s in doc["summary"]
-                        if s["task"] == task and s["args_key"] == akey)
-    parts = [f"<h2>{_e(key_label(rows[0]))}</h2>", sentences, _table(head, table, "executions"),
-             f"<p>{_e(L('params'))}</p>", _table([L("user"), L("n"), *params], measures, "measures"),
-             svg_chart([(u, [r["corrections"] for r in rs]) for u, rs in per_user], L("curve"), integer=True,
-                       x_label=L("execution"))]
-    with_disp = [p for p in params if any(v is not None for v in _dispersions(rows, p))]
-    if len(users) == 1 and with_disp:
-        parts.append(svg_chart([(p, _dispersions(rows, p)) for p in with_disp], L("dispersion_all"),
-                               x_label=L("execution")))
-    else:
-        parts += [svg_chart([(u, _dispersions(rs, p)) for u, rs in per_user], L("dispersion", param=p),
-                            x_label=L("execution")) for p in with_disp]
+    parts = [f"<h2>{_e(key_label(rows[0]))}</h2>",
+             *(f'<p class="sentence">{_e(s)}</p>' for s in key_sentences(doc, task, akey, lang)),
+             _table(*execution_table(rows, lang, "✓"), "executions"),
+             f"<p>{_e(label('params', lang))}</p>", _table(*measure_table(rows, lang, " ± "), "measures")]
+    parts += [svg_chart(series, title, integer=integer, x_label=label("execution", lang))
+              for title, series, integer in key_plots(doc, task, akey, lang)]
     return "".join(parts)
 
 
@@ -132,10 +97,10 @@ def render_html(doc: dict[str, Any], *, lang: str = "en") -> str:
         body.append(f'<p class="empty">{_e(label("empty", lang, which=(" (" + ", ".join(users) + ")") if users else ""))}</p>')
     else:
         body.append(f"<p>{_e(label('overview', lang, users=len(doc['users']), keys=len(task_keys(doc)), runs=len(doc['executions']), events=doc.get('events', '?')))}</p>")
-        body += [f"<h2>{_e(label('summary', lang))}</h2>", _summary(doc, lang),
+        body += [f"<h2>{_e(label('summary', lang))}</h2>", _table(*summary_table(doc, lang), "summary"),
                  f'<p class="note">{_e(label("median_note", lang))}</p>']
         if len(doc["methods"]) > 1:
-            body += [f"<h2>{_e(label('methods', lang))}</h2>", _methods(doc, lang)]
+            body += [f"<h2>{_e(label('methods', lang))}</h2>", _table(*method_table(doc, lang), "methods")]
         body += [_key(doc, task, akey, lang) for task, akey in task_keys(doc)]
         body.append(f'<p class="note">{_e(label("segment_note", lang))}</p>')
     data = json.dumps(doc, ensure_ascii=True, allow_nan=False).replace("</", "<\\/")
