@@ -91,7 +91,7 @@ LABELS: dict[str, tuple[str, str]] = {
     "parameters": ("Parameters", "Parámetros"), "history": ("History", "Historial"),
     "no_history": ("(no history)", "(sin historial)"),
     "when": ("when", "cuándo"), "param": ("param", "parám."), "event": ("event", "evento"),
-    "value": ("value", "valor"), "said": ("said", "dicho"), "args": ("object/place", "objeto/lugar"),
+    "value": ("value", "valor"), "steps": ("steps", "pasos"), "said": ("said", "dicho"), "args": ("object/place", "objeto/lugar"),
 }
 
 # What each logged event is called in a history row.

@@ -96,6 +96,9 @@ def param_line(change, style: Style, lang: str = "en") -> str:
     core = f"{centre} {m.center:.3f}  {disp} {m.dispersion:.3f}"
     tails = [f"  ({was_w} {centre} {c.before.center:.3f}, {disp} {c.before.dispersion:.3f})",
              f"  ({was_w} {c.before.center:.3f}, {c.before.dispersion:.3f})"] if was else ["", ""]
+    steps = getattr(m, "steps", None)
+    if steps is not None and c.event == "show":            # this user's learned c_1..c_5 (eq. 5)
+        core += f"  {label('steps', lang)} " + "/".join(f"{x:.3g}" for x in steps)
     variants = [f"  {c.name:<8} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[0]}",
                 f"  {c.name:<8} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[1]}",
                 f"  {c.name:<8} = {c.value:.3f} ({world})  {core}{tails[1]}",
