@@ -87,8 +87,9 @@ def echo(text: str, style: Style) -> list[str]:
 
 
 # ---------------------------------------------------------------- parameter text
-def param_line(change, style: Style, lang: str = "en") -> str:
-    """One parameter row, shrunk (short 'was', no model kind, no normalised value) to fit."""
+def _param_variants(change, lang: str) -> tuple[list[str], str]:
+    """A parameter row from widest to narrowest (short 'was', no model kind, no normalised
+    value), and what follows it (this user's learned steps, on `show`)."""
     m, c = change.after, change
     was = c.before is not None and c.event != "show"
     centre, disp, was_w = label("centre", lang), label("dispersion", lang), label("was", lang)
@@ -97,13 +98,31 @@ def param_line(change, style: Style, lang: str = "en") -> str:
     tails = [f"  ({was_w} {centre} {c.before.center:.3f}, {disp} {c.before.dispersion:.3f})",
              f"  ({was_w} {c.before.center:.3f}, {c.before.dispersion:.3f})"] if was else ["", ""]
     steps = getattr(m, "steps", None)
+    extra = ""
     if steps is not None and c.event == "show":            # this user's learned c_1..c_5 (eq. 5)
-        core += f"  {label('steps', lang)} " + "/".join(f"{x:.3g}" for x in steps)
-    variants = [f"  {c.name:<8} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[0]}",
-                f"  {c.name:<8} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[1]}",
-                f"  {c.name:<8} = {c.value:.3f} ({world})  {core}{tails[1]}",
-                f"  {c.name:<8} {world}  {core}{tails[1]}"]
-    return next((v for v in variants if len(v) <= style.width), variants[-1])
+        extra = f"  {label('steps', lang)} " + "/".join(f"{x:.3g}" for x in steps)
+    return [f"  {c.name:<8} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[0]}",
+            f"  {c.name:<8} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[1]}",
+            f"  {c.name:<8} = {c.value:.3f} ({world})  {core}{tails[1]}",
+            f"  {c.name:<8} {world:>9}  {core}{tails[1]}"], extra
+
+
+def param_rows(changes, style: Style, lang: str = "en") -> list[str]:
+    """The parameter table: every row in the widest form that lets all rows fit (a table
+    shrinks before it wraps); the learned steps wrap under a row when they do not fit."""
+    rows = [_param_variants(c, lang) for c in changes]
+    if not rows:
+        return []
+    n = len(rows[0][0])
+    pick = next((i for i in range(n) if all(len(v[i] + x) <= style.width for v, x in rows)), None)
+    if pick is None:
+        pick = next((i for i in range(n) if all(len(v[i]) <= style.width for v, _ in rows)), n - 1)
+    return fit([v[pick] + x for v, x in rows], style.width)
+
+
+def param_line(change, style: Style, lang: str = "en") -> str:
+    """One parameter row in the widest form that fits."""
+    return param_rows([change], style, lang)[0]
 
 
 def values_line(changes) -> str:
@@ -288,7 +307,7 @@ def _changes(turn, changes, style: Style, scene, lang: str) -> list[str]:
     if sampled and not style.verbose:
         out += fit([values_line(changes)], width)
     else:
-        out += fit([param_line(c, style, lang) for c in changes], width)
+        out += param_rows(changes, style, lang)
     if style.plots == "none":
         return out
     show_all = style.plots == "all" or events == {"show"}
