@@ -1,12 +1,12 @@
 """Piped front ends: a script of utterances, one a line, answered as text or as Turn JSON."""
 from __future__ import annotations
 
-import json
 import os
 import traceback
 from typing import IO
 
 from fbcli.render import Style, can_encode, render_turn, to_ascii
+from fbcli.sanitise import finite_or_null, json_text, visible
 from fbcli.turn import Turn
 
 
@@ -36,7 +36,7 @@ def run_text(session, stdin: IO[str], stdout: IO[str], *, strict: bool = False, 
     marker = ">" if ascii else "›"
     for line in script_lines(stdin):
         turn = safe_handle(session, line)
-        lines = [f"{marker} {line}", *render_turn(turn, style)]
+        lines = [f"{marker} {visible(line)}", *render_turn(turn, style)]
         for out in lines:
             stdout.write((to_ascii(out) if ascii else out) + "\n")
         stdout.write("\n")
@@ -53,7 +53,7 @@ def run_json(session, stdin: IO[str], stdout: IO[str]) -> int:
     escape = not can_encode(stdout)          # \u escapes where the output cannot take UTF-8
     for line in script_lines(stdin):
         turn = safe_handle(session, line)
-        stdout.write(json.dumps(turn.to_json(), ensure_ascii=escape) + "\n")
+        stdout.write(json_text(finite_or_null(turn.to_json()), ensure_ascii=escape) + "\n")
         stdout.flush()
         if turn.quit:
             break

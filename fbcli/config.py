@@ -6,6 +6,11 @@ import tomllib
 from dataclasses import dataclass, fields
 from pathlib import Path
 
+from fbcli.inputs import Refused, read_limited
+from fbcli.sanitise import visible
+
+#: A config file is a few lines; anything larger is refused unread (so /dev/zero cannot fill memory).
+MAX_CONFIG_BYTES = 1024 * 1024
 CHOICES = {"model": ("fuzzy", "beta"), "rules": ("adaptive", "paper"), "lang": ("auto", "en", "es"),
            "plot": ("unicode", "ascii")}
 
@@ -33,31 +38,38 @@ def config_path(explicit: str | None = None) -> Path:
 def load(explicit: str | None = None) -> tuple[Config, list[str]]:
     """The config and the warnings about it; a bad file gives warnings and the defaults, never an error."""
     path = config_path(explicit)
+    shown = visible(str(path))
     try:
-        text = path.read_text(encoding="utf-8")
+        text = read_limited(path, MAX_CONFIG_BYTES)
     except FileNotFoundError:
-        return Config(), ([f"config file {path} not found; using the defaults"] if explicit else [])
-    except (OSError, UnicodeDecodeError) as e:
-        return Config(), [f"cannot read config file {path}: {e}; using the defaults"]
+        return Config(), ([f"config file {shown} not found; using the defaults"] if explicit else [])
+    except (OSError, UnicodeDecodeError, Refused) as e:
+        why = e.strerror if isinstance(e, OSError) and e.strerror else str(e)
+        return Config(), [f"cannot read config file {shown}: {visible(why)}; using the defaults"]
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
-        return Config(), [f"config file {path}: {e}; using the defaults"]
+        return Config(), [f"config file {shown}: {visible(e)}; using the defaults"]
+    except RecursionError:
+        return Config(), [f"config file {shown}: nested too deeply; using the defaults"]
     known = {f.name for f in fields(Config)}
     values, warnings = {}, []
     lines = text.splitlines()
     for key, val in data.items():
         where = next((f"line {i + 1}" for i, ln in enumerate(lines) if ln.strip().startswith(key)), "")
         if key not in known:
-            warnings.append(f"config file {path} {where}: unknown key '{key}' ignored")
+            warnings.append(f"config file {shown} {where}: unknown key '{visible(key)}' ignored")
         elif key == "history_size":
             if isinstance(val, int) and not isinstance(val, bool) and 0 < val <= 10**6:
                 values[key] = val
             else:
-                warnings.append(f"config file {path} {where}: 'history_size' must be a positive integer")
+                warnings.append(f"config file {shown} {where}: 'history_size' must be a positive integer")
+        elif key == "user" and (not isinstance(val, str) or not val.strip() or "\x00" in val or len(val) > 1000):
+            warnings.append(f"config file {shown} {where}: 'user' must be a non-empty name; "
+                            "the default user is used ($FBCLI_USER, else the OS user)")
         elif not isinstance(val, str) or (key in CHOICES and val not in CHOICES[key]):
             allowed = " | ".join(CHOICES.get(key, ("a string",)))
-            warnings.append(f"config file {path} {where}: '{key}' must be {allowed}; using the default")
+            warnings.append(f"config file {shown} {where}: '{key}' must be {allowed}; using the default")
         else:
             values[key] = val
     return Config(**values), warnings

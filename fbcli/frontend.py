@@ -8,6 +8,7 @@ import sys
 from fbcli import config as config_mod
 from fbcli.errors import FbcliError
 from fbcli.render import can_encode
+from fbcli.sanitise import visible
 
 
 def resolve_options(args) -> dict:
@@ -72,7 +73,7 @@ def run(args) -> int:
         session = make_session(opts)
     except FbcliError as e:
         lang = opts["lang"] if opts["lang"] in ("en", "es") else "en"
-        print(f"fbcli: {e.message(lang)}", file=sys.stderr)
+        print(f"fbcli: {visible(e.message(lang))}", file=sys.stderr)
         return 2
     try:
         if args.realtime:

@@ -1,9 +1,10 @@
 """`fbcli parse`: parse utterances only (no robot, no database); text summaries or Intent JSON lines."""
 from __future__ import annotations
 
-import json
 import sys
 from typing import Iterable, Iterator, TextIO
+
+from fbcli.sanitise import json_text, visible
 
 
 def _utterances(args: list[str], stdin: TextIO) -> Iterator[str]:
@@ -17,9 +18,9 @@ def _utterances(args: list[str], stdin: TextIO) -> Iterator[str]:
 
 def _write(out: TextIO, obj: dict) -> None:
     try:
-        out.write(json.dumps(obj, ensure_ascii=False) + "\n")
+        out.write(json_text(obj) + "\n")
     except UnicodeEncodeError:          # a terminal that cannot show it: escaped JSON is still JSON
-        out.write(json.dumps(obj, ensure_ascii=True) + "\n")
+        out.write(json_text(obj, ensure_ascii=True) + "\n")
     out.flush()
 
 
@@ -55,6 +56,6 @@ def run(utterances: list[str], as_json: bool, stdin: TextIO | None = None, stdou
         except ParseError as e:
             failed += 1
             line = f"not understood · {e.message(e.lang)}"
-        out.write(line + "\n")
+        out.write(visible(line) + "\n")
         out.flush()
     return 1 if failed and not as_json else 0

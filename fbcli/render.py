@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 from fbcli.messages import world_text
 from fbcli.plots import Curve, plot
+from fbcli.sanitise import visible
 
 EVENT_WORD = {"sampled": ("sampled", "muestreado"), "position": ("position feedback", "corrección de posición"),
               "accuracy": ("accuracy feedback", "corrección de magnitud"), "approval": ("approval", "aprobación"),
@@ -87,7 +88,12 @@ def _side_by_side(blocks: list[list[str]], width: int, gap: int = 2) -> list[str
 
 
 def render_turn(turn, style: Style = Style()) -> list[str]:
-    """The lines a person sees for one turn."""
+    """The lines a person sees for one turn, every control character in them made visible
+    (messages and history quote outside text: fbcli/sanitise.py)."""
+    return [visible(ln) for ln in _turn_lines(turn, style)]
+
+
+def _turn_lines(turn, style: Style) -> list[str]:
     es = turn.lang == "es"
     lines: list[str] = []
     if not turn.ok:

@@ -71,10 +71,10 @@ class GrammarCompleter(Completer):
 
 def history_file() -> Path | None:
     from platformdirs import user_data_dir
+
+    from fbcli.private import private_dir, private_file
     try:
-        d = Path(user_data_dir("fbcli"))
-        d.mkdir(parents=True, exist_ok=True)
-        return d / "history"
+        return private_file(private_dir(user_data_dir("fbcli")) / "history")     # 0700 dir, 0600 file
     except OSError:
         return None
 
@@ -117,6 +117,7 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
     from fbcli.batch import safe_handle
     from fbcli.errors import FbcliError
     from fbcli.render import Style, render_turn
+    from fbcli.sanitise import visible
     console = console or Console(highlight=False, markup=False, no_color=bool(os.environ.get("NO_COLOR")))
     deferred = session if isinstance(session, Deferred) else None
 
@@ -136,14 +137,14 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
         except EOFError:
             break
         except FbcliError as e:           # the deferred session could not start (bad database ...)
-            console.print(f"fbcli: {e.message_en}")
+            console.print(f"fbcli: {visible(e.message_en)}")
             return 2
         if not text.strip():
             continue
         try:
             s = deferred.get() if deferred is not None else session
         except FbcliError as e:
-            console.print(f"fbcli: {e.message_en}")
+            console.print(f"fbcli: {visible(e.message_en)}")
             return 2
         turn = safe_handle(s, text.strip())
         for line in render_turn(turn, style):

@@ -1,13 +1,15 @@
 """`fbcli export` and `fbcli import`: a user's learned parameters and events, as JSON."""
 from __future__ import annotations
 
-import json
 import os
+import stat
 import sys
 import tempfile
 from typing import Any
 
 from fbcli.errors import FbcliError, TaskDBError
+from fbcli.inputs import Refused, read_limited
+from fbcli.sanitise import NotFiniteError, json_text, visible
 
 
 def _lang(args: Any) -> str:
@@ -17,60 +19,109 @@ def _lang(args: Any) -> str:
     return "es" if os.environ.get("LANG", "").lower().startswith("es") else "en"
 
 
-def _write(path: str, text: str) -> None:
-    """Write `text` to `path` atomically: a failed write leaves any old file as it was."""
-    directory = os.path.dirname(os.path.abspath(path))
+#: An import file is read whole, so it is refused above this size (an export of ~50 000 events).
+MAX_IMPORT_BYTES = 64 * 1024 * 1024
+
+
+def _cannot_write(path: str, why: str) -> TaskDBError:
+    return TaskDBError(f"Cannot write {visible(path)}: {why}.", f"No se puede escribir {visible(path)}: {why}.")
+
+
+def _write(path: str, text: str) -> str:
+    """Write `text` to `path`; what was written to (the path, or the file a symlink names).
+
+    A new or regular file is replaced atomically (a failed write leaves the old one as it was, its
+    mode kept); a symlink is followed; a FIFO or character device (/dev/null, a terminal) is written
+    through, never replaced; anything else (a directory, a block device, a socket) is refused.
+    """
+    target = os.path.realpath(path) if os.path.islink(path) else path
+    try:
+        st = os.stat(target)
+    except FileNotFoundError:
+        st = None
+    except OSError as exc:
+        raise _cannot_write(path, exc.strerror) from None
+    if st is not None and (stat.S_ISFIFO(st.st_mode) or stat.S_ISCHR(st.st_mode)):
+        try:
+            fd = os.open(target, os.O_WRONLY | os.O_APPEND | getattr(os, "O_NOCTTY", 0))
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                f.write(text)
+        except OSError as exc:
+            raise _cannot_write(path, exc.strerror) from None
+        return target
+    if st is not None and not stat.S_ISREG(st.st_mode):
+        raise _cannot_write(path, "it is not a regular file (fbcli replaces only regular files)")
+    directory = os.path.dirname(os.path.abspath(target))
     try:
         fd, tmp = tempfile.mkstemp(prefix=".fbcli-export-", dir=directory)
     except OSError as exc:
-        raise TaskDBError(f"Cannot write {path}: {exc.strerror}.", f"No se puede escribir {path}: {exc.strerror}.") from None
+        raise _cannot_write(path, exc.strerror) from None
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
             f.flush()
             os.fsync(f.fileno())
-        os.replace(tmp, path)
+        if st is not None:
+            os.chmod(tmp, stat.S_IMODE(st.st_mode))
+        os.replace(tmp, target)
     except OSError as exc:
         try:
             os.unlink(tmp)
         except OSError:
             pass
-        raise TaskDBError(f"Cannot write {path}: {exc.strerror}.", f"No se puede escribir {path}: {exc.strerror}.") from None
+        raise _cannot_write(path, exc.strerror) from None
+    return target
 
 
 def _read(path: str) -> str:
+    """The text of an import file ("-": stdin): a regular file (or stdin) of at most MAX_IMPORT_BYTES."""
+    limit = MAX_IMPORT_BYTES
     try:
         if path == "-":
-            return sys.stdin.read()
-        with open(path, encoding="utf-8") as f:
-            return f.read()
+            text = sys.stdin.read(limit + 1)
+            if len(text) > limit:
+                raise Refused(f"it is larger than {limit // 2**20} MiB", f"ocupa más de {limit // 2**20} MiB")
+            return text
+        return read_limited(path, limit)
+    except Refused as exc:
+        raise _refused(path, exc.en, exc.es) from None
     except (OSError, UnicodeDecodeError) as exc:
         why = getattr(exc, "strerror", None) or str(exc)
-        raise TaskDBError(f"Cannot read {path}: {why}; nothing was changed.",
-                          f"No se puede leer {path}: {why}; no se ha cambiado nada.") from None
+        raise _refused(path, why, why) from None
 
 
-def export(db_path: str, user: str, output: str) -> dict[str, Any]:
-    """Write the export of `user` to `output` ("-": stdout); the document written."""
+def _refused(path: str, en: str, es: str) -> TaskDBError:
+    return TaskDBError(f"Cannot read {visible(path)}: {en}; nothing was changed.",
+                       f"No se puede leer {visible(path)}: {es}; no se ha cambiado nada.")
+
+
+def export(db_path: str, user: str, output: str) -> tuple[dict[str, Any], str]:
+    """Write the export of `user` to `output` ("-": stdout); the document and where it went."""
     from taskdb import TaskDB
     writable = db_path == ":memory:" or (os.access(db_path, os.W_OK) and
                                          os.access(os.path.dirname(os.path.abspath(db_path)), os.W_OK))
     with TaskDB.open(db_path, readonly=not writable) as db:   # never creates a file; reads read-only media
         doc = db.export_user(user)
-    text = json.dumps(doc, ensure_ascii=False, indent=1, allow_nan=False) + "\n"
+    try:
+        text = json_text(doc, indent=1) + "\n"
+    except NotFiniteError:
+        raise TaskDBError(f"The data of {visible(user)} holds a number that is not finite; nothing was exported.",
+                          f"Los datos de {visible(user)} contienen un número no finito; no se ha exportado nada.") \
+            from None
+    written = "-"
     if output in ("-", None):
         sys.stdout.write(text)
         sys.stdout.flush()
     else:
-        _write(output, text)
-    return doc
+        written = _write(output, text)
+    return doc, written
 
 
 def import_file(db_path: str, path: str):
     """Validate the export at `path` and import it into `db_path`; the ImportResult."""
     from taskdb import TaskDB
     from taskdb.exchange import load_export
-    doc = load_export(_read(path), path)       # validated before the database is even opened
+    doc = load_export(_read(path), visible(path))       # validated before the database is even opened
     with TaskDB.open(db_path) as db:
         return db.import_data(doc)
 
@@ -82,19 +133,20 @@ def run(args: Any) -> int:
         from taskdb import default_db_path
         db_path = args.db or default_db_path()
         if args.command == "export":
-            doc = export(db_path, args.user, getattr(args, "output", "-") or "-")
-            if getattr(args, "output", "-") not in ("-", None):
-                n_p, n_e = len(doc["parameters"]), len(doc["events"])
-                print(f"Exportados {n_p} parámetros y {n_e} eventos de {doc['user']} a {args.output}." if lang == "es"
-                      else f"Exported {n_p} parameters and {n_e} events of {doc['user']} to {args.output}.",
-                      file=sys.stderr)
+            doc, written = export(db_path, args.user, getattr(args, "output", "-") or "-")
+            if written != "-":
+                n_p, n_e, who = len(doc["parameters"]), len(doc["events"]), visible(doc["user"])
+                to = visible(args.output) + ("" if written == args.output else f" ({visible(written)})")
+                print(f"Exportados {n_p} parámetros y {n_e} eventos de {who} a {to}." if lang == "es"
+                      else f"Exported {n_p} parameters and {n_e} events of {who} to {to}.", file=sys.stderr)
             return 0
         res = import_file(db_path, args.file)
-        print(f"Importado para {res.user}: {res.events_added} eventos nuevos ({res.events_skipped} ya estaban), "
+        who = visible(res.user)
+        print(f"Importado para {who}: {res.events_added} eventos nuevos ({res.events_skipped} ya estaban), "
               f"{res.parameters_set} parámetros cambiados." if lang == "es" else
-              f"Imported for {res.user}: {res.events_added} new events ({res.events_skipped} already present), "
+              f"Imported for {who}: {res.events_added} new events ({res.events_skipped} already present), "
               f"{res.parameters_set} parameters changed.")
         return 0
     except FbcliError as exc:
-        print(f"fbcli: {exc.message(lang)}", file=sys.stderr)
+        print(f"fbcli: {visible(exc.message(lang))}", file=sys.stderr)
         return 2

@@ -5,6 +5,7 @@ import os
 from pathlib import Path
 
 from fbcli.errors import TaskDBError
+from fbcli.private import private_dir
 
 FILE_NAME = "taskdb.sqlite3"
 
@@ -33,7 +34,7 @@ def default_db_path(create: bool = True) -> str:
     d = user_data_dir()
     if create:
         try:
-            d.mkdir(parents=True, exist_ok=True, mode=0o700)
+            private_dir(d)
         except OSError as exc:
             raise TaskDBError(f"Cannot create the data directory {d}: {exc.strerror}. "
                               "Set FBCLI_DB or pass --db to use another file.",

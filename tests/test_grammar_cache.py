@@ -1,12 +1,11 @@
 """The grammar's own LALR runtime and table cache: same results as Lark, cold or cached; bad caches rebuilt."""
 from __future__ import annotations
 
+import hashlib
 import json
-import marshal
 import os
 import subprocess
 import sys
-import zlib
 from pathlib import Path
 
 import lark
@@ -188,10 +187,10 @@ def _damage(f: Path, how: str) -> None:
         f.write_bytes(blob[:i] + bytes([blob[i] ^ 0xFF]) + blob[i + 1:])
     elif how == "garbage":
         f.write_bytes(os.urandom(len(blob)))
-    elif how == "not-our-data":              # intact header and checksum around the wrong payload
-        payload = marshal.dumps({"states": 3})
-        key = blob[len(gcache.MAGIC):len(gcache.MAGIC) + 32]
-        f.write_bytes(gcache.MAGIC + key + zlib.crc32(payload).to_bytes(4, "big") + payload)
+    elif how == "not-our-data":              # intact header and hash around the wrong payload
+        payload = json.dumps({"states": 3}).encode()
+        key_line = blob[len(gcache.MAGIC):len(gcache.MAGIC) + 65]
+        f.write_bytes(gcache.MAGIC + key_line + hashlib.sha256(payload).hexdigest().encode() + b"\n" + payload)
 
 
 @pytest.mark.parametrize("how", ["truncated", "empty", "flipped", "garbage", "not-our-data"])
@@ -200,7 +199,7 @@ def test_damaged_cache_is_rebuilt_and_still_parses(tmp_path, how):
     f = _cache_file(tmp_path)
     key = gcache.key(grammar.grammar_text(), grammar.HAVE_REGEX)
     _damage(f, how)
-    assert gcache.read(str(f), key) is None or how == "not-our-data"     # that one fails in Grammar()
+    assert gcache.read(str(f), key) is None
     assert Parser(cache_dir=str(tmp_path)).parse("un poco más a la izquierda").axis == "x"
     assert gcache.read(str(f), key) is not None          # the cold build rewrote it
     assert [p.name for p in tmp_path.iterdir()] == [f.name]   # no temp file left behind

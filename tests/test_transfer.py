@@ -14,7 +14,7 @@ PRESS = args_key("button", None, None)
 
 
 def fz(a: float, s: float = 0.2) -> dict:
-    return {"kind": "fuzzy-lr", "a": a, "alpha_l": s, "alpha_r": s}
+    return {"kind": "fuzzy-lr", "center": a, "alpha_l": s, "alpha_r": s}
 
 
 def _teach(path: Path, user: str = "ana") -> None:
@@ -29,7 +29,7 @@ def _teach(path: Path, user: str = "ana") -> None:
             db.record(user, "store", KEY, "speed", "approval", "OK", None, 0.3, 0.3, None,
                       {"kind": "beta", "alpha": 12, "beta": 28})
         db.record(user, "press", PRESS, "force", "accuracy", "with more care", None, 0.3, 0.2, None,
-                  {"kind": "triangular", "a": 0.2, "left": 0.1, "right": 0.1})
+                  {"kind": "triangular", "center": 0.2, "left": 0.1, "right": 0.1})
         db.record("bob", "store", KEY, "place.x", "position", "more to the left", None, 0.15, 0.05, None, fz(0.05))
 
 
@@ -61,7 +61,7 @@ def test_export_then_import_into_another_database(run_fbcli, tmp_path):
         # the history came along intact: undo walks it as in the source
         assert b.undo("ana", "store").param in ("place.x", "speed")
         assert b.parameters("ana") == {("store", KEY, "place.x"): fz(0.25), ("press", PRESS, "force"):
-                                       {"kind": "triangular", "a": 0.2, "left": 0.1, "right": 0.1}}
+                                       {"kind": "triangular", "center": 0.2, "left": 0.1, "right": 0.1}}
     before = _snapshot(dst)
     r = run_fbcli("import", str(out), "--db", str(dst))                      # twice: nothing new
     assert r.returncode == 0 and "0 new events (6 already present)" in r.stdout

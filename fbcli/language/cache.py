@@ -1,20 +1,25 @@
-"""The grammar's table cache: one file per key, written atomically, checked before it is used.
+"""The grammar's table cache: one file per key, plain JSON (nothing in it can run code), checked before use.
 
-File layout: MAGIC, the 32-byte key, the payload's CRC-32 (4 bytes, big-endian), the payload
-(marshal of the tables.py data). Anything that does not check out reads as no cache.
+File layout: MAGIC (names the format and its version), the 64-hex-digit key, the payload's
+SHA-256 (64 hex digits), each on its own line, then the payload: the tables.py data as UTF-8
+JSON. A file whose magic, key or hash does not match, or whose payload is not shaped as
+tables.py makes it, reads as no cache (the caller rebuilds and rewrites it).
 """
 from __future__ import annotations
 
 import hashlib
-import marshal
+import json
 import os
+import re
 import sys
-import zlib
 from importlib.util import find_spec
 
-MAGIC = b"fbcli-grammar-1\n"
+from fbcli.private import private_dir
+
+MAGIC = b"fbcli-grammar-json-2\n"
 _CODE = ("grammar.py", "tables.py", "cache.py", "lalr.py", "lexer.py")   # what writes or reads the data
-_HEAD = len(MAGIC) + 32 + 4
+_HEAD = len(MAGIC) + 65 + 65
+_NAME = re.compile(r"[A-Za-z_$][A-Za-z0-9_$]*\Z")      # a terminal, rule or callback name
 
 
 def _file_bytes(path: str | None) -> bytes:
@@ -44,34 +49,79 @@ def path_for(cache_dir: str, k: bytes) -> str:
     return os.path.join(cache_dir, f"grammar-{k.hex()[:16]}.fbcache")
 
 
+def _is_int(v) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _names(v) -> bool:
+    return isinstance(v, list) and all(isinstance(x, str) and _NAME.match(x) for x in v)
+
+
+def _shaped(d) -> bool:
+    """Whether `d` has the shape tables.py gives its data (types only; the hash vouches for the rest)."""
+    if not isinstance(d, dict) or set(d) != {"terminals", "ignore", "start", "end", "states", "rules",
+                                             "state_scanner", "scanners"}:
+        return False
+    n, k = len(d["states"]) if isinstance(d["states"], list) else -1, \
+        len(d["scanners"]) if isinstance(d["scanners"], list) else -1
+    return (isinstance(d["terminals"], list)
+            and all(isinstance(t, list) and len(t) == 3 and isinstance(t[0], str) and t[1] in ("str", "re")
+                    and isinstance(t[2], str) for t in d["terminals"])
+            and _names(d["ignore"]) and _is_int(d["start"]) and _is_int(d["end"])
+            and 0 <= d["start"] < n and 0 <= d["end"] < n
+            and all(isinstance(x, str) for x in d["states"])
+            and isinstance(d["rules"], list)
+            and all(isinstance(r, list) and len(r) == 5 and isinstance(r[0], str) and _is_int(r[1]) and r[1] >= 0
+                    and isinstance(r[2], str) and _NAME.match(r[2]) and isinstance(r[3], bool)
+                    and (r[4] is None or (isinstance(r[4], list) and all(
+                        isinstance(i, list) and len(i) == 2 and _is_int(i[0]) and isinstance(i[1], bool)
+                        for i in r[4])))
+                    for r in d["rules"])
+            and isinstance(d["state_scanner"], list) and len(d["state_scanner"]) == n
+            and all(_is_int(i) and 0 <= i < k for i in d["state_scanner"])
+            and all(isinstance(x, str) for x in d["scanners"]))
+
+
+def _tuples(rule: list) -> tuple:
+    """A rule as tables.py made it (JSON has no tuples)."""
+    o, size, name, expand1, include = rule
+    return (o, size, name, expand1, None if include is None else tuple((i, b) for i, b in include))
+
+
 def read(path: str, k: bytes) -> dict | None:
-    """The data in `path` if it is complete, undamaged and made for key `k`; else None."""
+    """The data in `path` if it is complete, undamaged, of this format and made for key `k`; else None."""
     try:
         with open(path, "rb") as f:
             blob = f.read()
     except OSError:
         return None
-    if len(blob) < _HEAD or blob[:len(MAGIC)] != MAGIC or blob[len(MAGIC):len(MAGIC) + 32] != k:
+    head = MAGIC + k.hex().encode() + b"\n"
+    if len(blob) < _HEAD or not blob.startswith(head):
         return None
-    payload = memoryview(blob)[_HEAD:]
-    if zlib.crc32(payload) != int.from_bytes(blob[_HEAD - 4:_HEAD], "big"):
+    digest, payload = blob[len(head):_HEAD], memoryview(blob)[_HEAD:]
+    if digest != hashlib.sha256(payload).hexdigest().encode() + b"\n":
         return None
     try:
-        data = marshal.loads(payload)
-    except (EOFError, ValueError, TypeError):
+        data = json.loads(bytes(payload).decode("utf-8"))
+    except (ValueError, RecursionError):
         return None
-    return data if isinstance(data, dict) else None
+    if not _shaped(data):
+        return None
+    data["terminals"] = [tuple(t) for t in data["terminals"]]
+    data["rules"] = [_tuples(r) for r in data["rules"]]
+    return data
 
 
 def write(path: str, k: bytes, data: dict) -> bool:
-    """Write `data` to `path` atomically (temp file + os.replace); False if the dir is not writable."""
+    """Write `data` to `path` atomically (temp file + os.replace), private to the user (0600 in a 0700
+    dir); False if the dir is not writable."""
     import tempfile
 
-    payload = marshal.dumps(data)
-    head = MAGIC + k + zlib.crc32(payload).to_bytes(4, "big")
+    payload = json.dumps(data, separators=(",", ":"), ensure_ascii=False).encode("utf-8")
+    head = MAGIC + k.hex().encode() + b"\n" + hashlib.sha256(payload).hexdigest().encode() + b"\n"
     tmp = None
     try:
-        os.makedirs(os.path.dirname(path), exist_ok=True)
+        private_dir(os.path.dirname(path))
         fd, tmp = tempfile.mkstemp(dir=os.path.dirname(path), prefix=".grammar-", suffix=".tmp")
         with os.fdopen(fd, "wb") as f:
             f.write(head)

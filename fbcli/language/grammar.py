@@ -5,8 +5,8 @@ A cold build runs Lark once (tables.py) and keeps what the parser needs in the u
 """
 from __future__ import annotations
 
+import json
 import os
-import pickle
 import sys
 from importlib.util import find_spec
 
@@ -52,6 +52,17 @@ def default_cache_dir() -> str:
     return platformdirs.user_cache_dir("fbcli")
 
 
+def _scanner(spec: str) -> Scanner:
+    """A state's Scanner compiled from its cached JSON spec (see tables.py)."""
+    if HAVE_REGEX:
+        import regex as compiler
+    else:  # pragma: no cover
+        import re as compiler
+    mres, unless = json.loads(spec)
+    return Scanner([compiler.compile(p, f) for p, f in mres],
+                   {name: [compiler.compile(p, f) for p, f in alts] for name, alts in unless.items()})
+
+
 class Grammar:
     """The loaded grammar: `parse_interactive(text)`, and `terminals` as (name, kind, pattern)."""
 
@@ -59,7 +70,7 @@ class Grammar:
         self.terminals = [tuple(t) for t in data["terminals"]]
         self._parser = LalrParser(data["states"], data["rules"], data["start"], data["end"], transformer)
         blobs = data["scanners"]
-        self._lexer = ContextualLexer(data["state_scanner"], lambda i: Scanner(*pickle.loads(blobs[i])),
+        self._lexer = ContextualLexer(data["state_scanner"], lambda i: _scanner(blobs[i]),
                                       frozenset(data["ignore"]))
         self._lexer.scanner(self._parser.start)       # every parse needs it; a bad blob fails here
 

@@ -5,7 +5,7 @@ Rules are (origin, size, callback name, expand1, include) as Lark's tree builder
 """
 from __future__ import annotations
 
-import marshal
+import json
 from typing import Any, Iterator
 
 from fbcli.language.lexer import ContextualLexer, Token, UnexpectedToken
@@ -28,14 +28,14 @@ class Tree:
 
 
 class _States(dict):
-    """State -> actions, each state decoded from its marshal blob the first time it is visited."""
+    """State -> actions, each state decoded from its JSON text the first time it is visited."""
 
-    def __init__(self, blobs: list[bytes]):
+    def __init__(self, blobs: list[str]):
         super().__init__()
         self._blobs = blobs
 
     def __missing__(self, state: int) -> dict[str, int]:
-        actions = self[state] = marshal.loads(self._blobs[state])
+        actions = self[state] = json.loads(self._blobs[state])
         return actions
 
 
@@ -67,7 +67,7 @@ def _callback(transformer, name: str, expand1: bool, include):
 class LalrParser:
     """The tables plus one transformer whose methods are the rules' callbacks (made on first use)."""
 
-    def __init__(self, state_blobs: list[bytes], rules: list[tuple], start: int, end: int, transformer: Any):
+    def __init__(self, state_blobs: list[str], rules: list[tuple], start: int, end: int, transformer: Any):
         self.states = _States(state_blobs)
         self.rules = rules
         self.start = start

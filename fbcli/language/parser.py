@@ -49,6 +49,10 @@ class Parser:
             raise ParseError("An utterance must be text.", "Una frase debe ser texto.")
         if len(text) > MAX_CHARS:
             raise ParseError.too_long(len(text), MAX_CHARS, self._vocab.guess_lang(text[:MAX_CHARS]))
+        if "\x00" in text:          # refused here, once, for every front end (not blanked and stored later)
+            raise ParseError("That line holds a NUL character (^@); nothing was done.",
+                             "Esa línea contiene un carácter NUL (^@); no se ha hecho nada.",
+                             lang=self._vocab.guess_lang(text.replace("\x00", " ")))
         norm = normalise(text)
         if not norm.strip():
             raise ParseError.empty()

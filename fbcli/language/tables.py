@@ -1,20 +1,28 @@
 """A cold build: Lark makes the LALR tables and per-state scanners; keep them as plain data.
 
-The data (marshal-able; the blobs are decoded lazily by the runtime):
+The data (JSON-able, nothing in it can run code; the per-state texts are decoded lazily by the runtime):
   terminals      [(name, "str" | "re", pattern value)]
   ignore         [terminal names dropped by the lexer]
   start, end     the start state and the state where $END completes the parse
-  states         [marshal blob of {symbol: action}] per state (see lalr.py for actions)
+  states         [JSON text of {symbol: action}] per state (see lalr.py for actions)
   rules          [(origin, size, callback name, expand1, include)]
   state_scanner  [scanner index] per state
-  scanners       [pickle blob of (compiled alternations, {terminal: compiled 'unless' alternations})]
-A pickled `regex` pattern carries its compiled code, so loading one does not compile it again.
+  scanners       [JSON text of [alternations, {terminal: 'unless' alternations}]], each alternation
+                 a [pattern, flags] pair that grammar.py compiles when a parse first needs it
 """
 from __future__ import annotations
 
 import functools
-import marshal
-import pickle
+import json
+
+
+def _json(obj) -> str:
+    return json.dumps(obj, separators=(",", ":"), ensure_ascii=False)
+
+
+def _specs(compiled: list) -> list[list]:
+    """Compiled alternations as [pattern, flags] pairs (what re/regex.compile rebuilds them from)."""
+    return [[m.pattern, int(m.flags)] for m in compiled]
 
 
 def from_lark(text: str, *, strict: bool, use_regex: bool) -> dict:
@@ -47,8 +55,8 @@ def from_lark(text: str, *, strict: bool, use_regex: bool) -> dict:
 
     n = len(table.states)
     assert sorted(table.states) == list(range(n))
-    states = [marshal.dumps({str(sym): (arg if act is Shift else ~index[arg])
-                             for sym, (act, arg) in table.states[s].items()}) for s in range(n)]
+    states = [_json({str(sym): (arg if act is Shift else ~index[arg]) for sym, (act, arg) in table.states[s].items()})
+              for s in range(n)]
 
     lexer = lk.parser.lexer
     by_lexer: dict[int, int] = {}
@@ -62,8 +70,8 @@ def from_lark(text: str, *, strict: bool, use_regex: bool) -> dict:
             for name, cb in basic.callback.items():
                 if not isinstance(cb, UnlessCallback):
                     raise NotImplementedError(f"lexer callback {cb!r} for {name}")
-                unless[name] = list(cb.scanner._mres)
-            scanners.append(pickle.dumps((list(scanner._mres), unless), protocol=pickle.HIGHEST_PROTOCOL))
+                unless[name] = _specs(cb.scanner._mres)
+            scanners.append(_json([_specs(scanner._mres), unless]))
         state_scanner.append(by_lexer[id(basic)])
 
     return {

@@ -2,7 +2,6 @@
 the last untimed line started; output is one answer per input line, in input order."""
 from __future__ import annotations
 
-import json
 import os
 from collections import deque
 from typing import IO
@@ -10,6 +9,7 @@ from typing import IO
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line, groups, script
 from fbcli.render import Style, render_turn
+from fbcli.sanitise import finite_or_null, json_text, visible
 
 EPS = 1e-9
 
@@ -53,11 +53,11 @@ def _emit(o: Outcome, stdout: IO[str], json_mode: bool, style: Style) -> None:
         d = o.turn.to_json()
         if o.line.at is not None and o.timing is not None:
             d["realtime"] = o.timing.to_json()
-        stdout.write(json.dumps(d, ensure_ascii=False) + "\n")
+        stdout.write(json_text(finite_or_null(d)) + "\n")
     else:
         marker = ">" if style.ascii else "›"
         said = f"@{o.line.at:g} {o.line.text}" if o.line.at is not None else o.line.text
-        stdout.write(f"{marker} {said}\n")
+        stdout.write(f"{marker} {visible(said)}\n")
         for out in render_turn(o.turn, style):
             stdout.write(out + "\n")
         if o.line.at is not None and o.timing is not None:

@@ -18,6 +18,7 @@ from typing import Callable
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line
 from fbcli.render import Style, render_turn
+from fbcli.sanitise import visible
 
 BANNER = ("fbcli --realtime — the arm moves while you talk: 'more slowly', 'stop', "
           "'a little more to the left' act at once. quit (Ctrl-D) to leave, Ctrl-C stops the arm.")
@@ -92,7 +93,7 @@ class Worker:
 
     def _show(self, o: Outcome) -> None:
         self._shown.add(o.line.index)
-        lines = [f"› {o.line.text}"] + list(render_turn(o.turn, self.style))
+        lines = [f"› {visible(o.line.text)}"] + list(render_turn(o.turn, self.style))
         self.write("\n".join(lines))
 
 

@@ -6,6 +6,8 @@ IEEE-float and some WAVE_FORMAT_EXTENSIBLE files that sox and recorders write.
 """
 from __future__ import annotations
 
+import os
+import stat
 import struct
 from dataclasses import dataclass
 from fractions import Fraction
@@ -39,56 +41,123 @@ def _bad(path: str, en: str, es: str) -> VoiceError:
     return VoiceError(f"{path}: {en}", f"{path}: {es}")
 
 
-def read_wav(path: str | Path) -> tuple[np.ndarray, int]:
-    """Samples as float64 in [-1, 1], shape (frames, channels), and the sample rate."""
+#: What a WAV file may be (refused otherwise, before its samples are read): a spoken command lasts a
+#: few seconds; MAX_SECONDS bounds the decode time, and MAX_RATE and MAX_CHANNELS the header values.
+MAX_SECONDS = 60.0
+MAX_RATE = 192000
+MIN_RATE = 1000
+MAX_CHANNELS = 32
+_CHUNK_BYTES = 1 << 20           # samples are decoded this many bytes at a time (bounded memory)
+_MAX_CHUNKS = 1000               # RIFF chunks looked at before 'data' (recorders write 2-5)
+
+
+def _decoder(tag: int, bits: int):
+    """bytes -> float64 samples in [-1, 1] for one sample format; None if it is not supported."""
+    if tag == _FLOAT and bits in (32, 64):
+        return lambda b: np.frombuffer(b, dtype="<f4" if bits == 32 else "<f8").astype(np.float64)
+    if tag == _PCM and bits == 8:
+        return lambda b: (np.frombuffer(b, dtype=np.uint8).astype(np.float64) - 128.0) / 128.0
+    if tag == _PCM and bits == 16:
+        return lambda b: np.frombuffer(b, dtype="<i2").astype(np.float64) / 32768.0
+    if tag == _PCM and bits == 24:
+        def pcm24(b: bytes) -> np.ndarray:
+            u = np.frombuffer(b, dtype=np.uint8).reshape(-1, 3).astype(np.int32)
+            v = u[:, 0] | (u[:, 1] << 8) | (u[:, 2] << 16)
+            return np.where(v >= 1 << 23, v - (1 << 24), v).astype(np.float64) / float(1 << 23)
+        return pcm24
+    if tag == _PCM and bits == 32:
+        return lambda b: np.frombuffer(b, dtype="<i4").astype(np.float64) / float(1 << 31)
+    return None
+
+
+def _chunks(f, p: str):
+    """(id, size, offset of its data) of each RIFF chunk after the WAVE header, reading only headers."""
+    pos = 12
+    for _ in range(_MAX_CHUNKS):
+        f.seek(pos)
+        head = f.read(8)
+        if len(head) < 8:
+            return
+        cid, size = head[:4], struct.unpack("<I", head[4:])[0]
+        yield cid, size, pos + 8
+        pos += 8 + size + (size & 1)
+    raise _bad(p, f"more than {_MAX_CHUNKS} RIFF chunks before the samples",
+               f"más de {_MAX_CHUNKS} bloques RIFF antes de las muestras")
+
+
+def read_mono(path: str | Path) -> tuple[np.ndarray, int]:
+    """The mean of the channels as float64 in [-1, 1], and the sample rate; VoiceError for a bad file.
+
+    Streamed: only chunk headers and the 'fmt ' chunk are read whole; the samples are decoded
+    _CHUNK_BYTES at a time into the mono result, so memory is bounded by MAX_SECONDS * MAX_RATE
+    samples whatever the header claims. A missing, empty, unsupported or too long file is refused.
+    """
     p = str(path)
     try:
-        data = Path(p).read_bytes()
+        f = open(p, "rb")
     except FileNotFoundError:
         raise _bad(p, "no such file", "no existe el fichero") from None
     except OSError as e:
         raise _bad(p, f"cannot read it ({e.strerror})", f"no se puede leer ({e.strerror})") from None
-    if len(data) < 12 or data[:4] != b"RIFF" or data[8:12] != b"WAVE":
-        raise _bad(p, "not a WAV file (no RIFF/WAVE header)", "no es un fichero WAV (falta la cabecera RIFF/WAVE)")
-    fmt = None
-    body = None
-    pos = 12
-    while pos + 8 <= len(data):
-        cid, size = data[pos:pos + 4], struct.unpack("<I", data[pos + 4:pos + 8])[0]
-        chunk = data[pos + 8:pos + 8 + size]
-        if cid == b"fmt ":
-            fmt = chunk
-        elif cid == b"data":
-            body = chunk            # a truncated data chunk keeps what is there
-            break
-        pos += 8 + size + (size & 1)
-    if fmt is None or len(fmt) < 16 or body is None:
-        raise _bad(p, "a WAV file without its 'fmt ' or 'data' chunk", "un WAV sin bloque 'fmt ' o 'data'")
-    tag, channels, rate, _, align, bits = struct.unpack("<HHIIHH", fmt[:16])
-    if tag == _EXTENSIBLE and len(fmt) >= 26:
-        tag = struct.unpack("<H", fmt[24:26])[0]
-    if channels < 1 or rate < 1000 or bits not in (8, 16, 24, 32, 64):
-        raise _bad(p, f"unsupported WAV layout ({channels} channels, {rate} Hz, {bits} bits)",
-                   f"formato WAV no admitido ({channels} canales, {rate} Hz, {bits} bits)")
-    width = bits // 8
-    n = len(body) // (width * channels)
-    body = body[:n * width * channels]
-    if tag == _FLOAT and bits in (32, 64):
-        x = np.frombuffer(body, dtype="<f4" if bits == 32 else "<f8").astype(np.float64)
-    elif tag == _PCM and bits == 8:
-        x = (np.frombuffer(body, dtype=np.uint8).astype(np.float64) - 128.0) / 128.0
-    elif tag == _PCM and bits == 16:
-        x = np.frombuffer(body, dtype="<i2").astype(np.float64) / 32768.0
-    elif tag == _PCM and bits == 24:
-        b = np.frombuffer(body, dtype=np.uint8).reshape(-1, 3).astype(np.int32)
-        v = b[:, 0] | (b[:, 1] << 8) | (b[:, 2] << 16)
-        x = np.where(v >= 1 << 23, v - (1 << 24), v).astype(np.float64) / float(1 << 23)
-    elif tag == _PCM and bits == 32:
-        x = np.frombuffer(body, dtype="<i4").astype(np.float64) / float(1 << 31)
-    else:
-        raise _bad(p, f"unsupported WAV encoding (format tag {tag:#06x}, {bits} bits)",
-                   f"codificación WAV no admitida (formato {tag:#06x}, {bits} bits)")
-    return np.clip(x.reshape(-1, channels), -1.0, 1.0), rate
+    try:
+        with f:
+            st = os.fstat(f.fileno())
+            if not stat.S_ISREG(st.st_mode):
+                raise _bad(p, "not a regular file", "no es un fichero normal")
+            head = f.read(12)
+            if len(head) < 12 or head[:4] != b"RIFF" or head[8:12] != b"WAVE":
+                raise _bad(p, "not a WAV file (no RIFF/WAVE header)",
+                           "no es un fichero WAV (falta la cabecera RIFF/WAVE)")
+            fmt = data = None
+            for cid, size, at in _chunks(f, p):
+                if cid == b"fmt ":
+                    f.seek(at)
+                    fmt = f.read(min(size, 64))
+                elif cid == b"data":
+                    data = (at, max(0, min(size, st.st_size - at)))     # a truncated chunk keeps what is there
+                    break
+            if fmt is None or len(fmt) < 16 or data is None:
+                raise _bad(p, "a WAV file without its 'fmt ' or 'data' chunk", "un WAV sin bloque 'fmt ' o 'data'")
+            tag, channels, rate, _, _, bits = struct.unpack("<HHIIHH", fmt[:16])
+            if tag == _EXTENSIBLE and len(fmt) >= 26:
+                tag = struct.unpack("<H", fmt[24:26])[0]
+            if not (1 <= channels <= MAX_CHANNELS and MIN_RATE <= rate <= MAX_RATE) or bits not in (8, 16, 24, 32, 64):
+                raise _bad(p, f"unsupported WAV layout ({channels} channels, {rate} Hz, {bits} bits; at most "
+                              f"{MAX_CHANNELS} channels, {MIN_RATE}-{MAX_RATE} Hz)",
+                           f"formato WAV no admitido ({channels} canales, {rate} Hz, {bits} bits; como mucho "
+                           f"{MAX_CHANNELS} canales, {MIN_RATE}-{MAX_RATE} Hz)")
+            decode = _decoder(tag, bits)
+            if decode is None:
+                raise _bad(p, f"unsupported WAV encoding (format tag {tag:#06x}, {bits} bits)",
+                           f"codificación WAV no admitida (formato {tag:#06x}, {bits} bits)")
+            frame = bits // 8 * channels
+            frames = data[1] // frame
+            if frames == 0:
+                raise _bad(p, "the WAV file holds no audio samples", "el fichero WAV no contiene muestras de audio")
+            if frames > MAX_SECONDS * rate:
+                raise _bad(p, f"{frames / rate:.0f} s of audio; at most {MAX_SECONDS:.0f} s is read "
+                              "(one utterance a file)",
+                           f"{frames / rate:.0f} s de audio; se leen como mucho {MAX_SECONDS:.0f} s "
+                           "(una frase por fichero)")
+            mono = np.empty(frames, dtype=np.float64)
+            step = max(1, _CHUNK_BYTES // frame)
+            f.seek(data[0])
+            done = 0
+            while done < frames:
+                raw = f.read(min(step, frames - done) * frame)
+                n = len(raw) // frame
+                if n == 0:
+                    break
+                x = decode(raw[:n * frame]).reshape(n, channels)
+                mono[done:done + n] = x.mean(axis=1) if channels > 1 else x[:, 0]
+                done += n
+    except OSError as e:
+        raise _bad(p, f"cannot read it ({e.strerror})", f"no se puede leer ({e.strerror})") from None
+    if done == 0:
+        raise _bad(p, "the WAV file holds no audio samples", "el fichero WAV no contiene muestras de audio")
+    mono = mono[:done]
+    np.nan_to_num(mono, copy=False, nan=0.0, posinf=1.0, neginf=-1.0)      # float WAVs may hold NaN/inf
+    return np.clip(mono, -1.0, 1.0, out=mono), rate
 
 
 def to_mono(frames: np.ndarray) -> np.ndarray:
@@ -112,8 +181,8 @@ def to_int16(x: np.ndarray) -> np.ndarray:
 
 def load(path: str | Path, rate: int = RATE) -> Audio:
     """A WAV file as 16 kHz mono 16-bit `Audio` (other rates resampled, channels averaged)."""
-    frames, r = read_wav(path)
-    return Audio(to_int16(resample(to_mono(frames), r, rate)), rate)
+    x, r = read_mono(path)
+    return Audio(to_int16(resample(x, r, rate)), rate)
 
 
 def from_int16(samples: np.ndarray, rate: int) -> Audio:

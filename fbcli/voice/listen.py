@@ -1,10 +1,10 @@
 """`fbcli listen --wav FILE ... [--json] [--lang en|es]`: recognise and parse speech files."""
 from __future__ import annotations
 
-import json
 import sys
 from typing import IO
 
+from fbcli.sanitise import finite_or_null, json_text, visible
 from fbcli.voice.errors import VoiceError
 
 
@@ -26,10 +26,10 @@ def answer(path: str, recognizer, parse, lang: str = "en") -> dict:
 
 def _text(a: dict) -> str:
     if not a["ok"]:
-        return f"{a['file']}: {a['error']}"
+        return visible(f"{a['file']}: {a['error']}")
     it = a["intent"]
     what = " ".join(f"{k}={v}" for k, v in it.items() if k not in ("kind", "lang") and v is not None)
-    return f"{a['file']}: heard \"{a['heard']}\" (confidence {a['confidence']:.2f}) -> {it['kind']} {what}".rstrip()
+    return visible(f"{a['file']}: heard \"{a['heard']}\" (confidence {a['confidence']:.2f}) -> {it['kind']} {what}".rstrip())
 
 
 def run(args, stdout: IO[str] | None = None, stderr: IO[str] | None = None) -> int:
@@ -45,9 +45,12 @@ def run(args, stdout: IO[str] | None = None, stderr: IO[str] | None = None) -> i
     from fbcli.language import parse
     status = 0
     for path in args.wav:
-        a = answer(path, rec, parse, lang)
+        try:
+            a = answer(path, rec, parse, lang)
+        except Exception as exc:  # noqa: BLE001 - one file's failure is its own error line; the others go on
+            a = {"file": path, "ok": False, "error": f"internal error: {type(exc).__name__}: {exc}"}
         status = status or (0 if a["ok"] else 1)
-        out.write((json.dumps(a, ensure_ascii=False) if args.json else _text(a)) + "\n")
+        out.write((json_text(finite_or_null(a)) if args.json else _text(a)) + "\n")
         out.flush()
     rec.close()
     return status

@@ -120,6 +120,7 @@ def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | 
         return 2
     from fbcli.batch import safe_handle
     from fbcli.render import Style, render_turn
+    from fbcli.sanitise import visible
     style = Style(width=80, ascii=opts.get("ascii", False))
     out.write("Press Enter to speak, Enter again to stop (or type an utterance; Ctrl-D quits).\n")
     while True:
@@ -147,7 +148,7 @@ def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | 
             if not u.ok:
                 out.write(f"  {u.error(lang)}\n")
                 continue
-            out.write(f"  heard: \"{u.heard}\" (confidence {u.confidence:.2f})\n")
+            out.write(f"  heard: \"{visible(u.heard)}\" (confidence {u.confidence:.2f})\n")
             text = u.heard
         turn = safe_handle(session, text)
         for ln in render_turn(turn, style):
