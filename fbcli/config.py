@@ -6,12 +6,13 @@ import tomllib
 from dataclasses import dataclass, fields
 from pathlib import Path
 
+from fbcli.domain import FAMILIES
 from fbcli.inputs import Refused, read_limited
 from fbcli.sanitise import visible
 
 #: A config file is a few lines; anything larger is refused unread (so /dev/zero cannot fill memory).
 MAX_CONFIG_BYTES = 1024 * 1024
-CHOICES = {"model": ("fuzzy", "beta"), "rules": ("adaptive", "paper"), "lang": ("auto", "en", "es"),
+CHOICES = {"model": FAMILIES, "rules": ("adaptive", "paper"), "lang": ("auto", "en", "es"),
            "plot": ("unicode", "ascii")}
 
 

@@ -96,6 +96,8 @@ def render_turn(turn, style: Style = Style()) -> list[str]:
 def _turn_lines(turn, style: Style) -> list[str]:
     es = turn.lang == "es"
     lines: list[str] = []
+    if getattr(turn, "asks", False):             # "Did you mean '…'? (yes / no)": a question, not an error
+        return [f"? {turn.message}"]
     if not turn.ok:
         lines.append(f"{style.bad} {turn.message}")
         if turn.suggestion and turn.suggestion not in turn.message:
