@@ -89,13 +89,13 @@ def build_parser() -> argparse.ArgumentParser:
     ip.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("the database path"))
 
     rp = sub.add_parser("report", help="learning curves: corrections and dispersion per execution, per user and task")
-    rp.add_argument("--user", action="append", dest="users", metavar="U",
+    rp.add_argument("--user", action="append", dest="users", metavar="U", type=name_arg("the user name"),
                     help="only this user (repeat for several, side by side; default: everyone)")
     rp.add_argument("--task", default=None, metavar="T", help="only this task (store, pick, give, press, home)")
     rp.add_argument("--since", default=None, metavar="DATE", help="only events from DATE (YYYY-MM-DD[ HH:MM])")
     rp.add_argument("--json", action="store_true", dest="json", help="one JSON document (docs/interfaces.md)")
-    rp.add_argument("--html", default=None, metavar="FILE", help="write a self-contained HTML report to FILE")
-    rp.add_argument("--db", default=argparse.SUPPRESS)
+    rp.add_argument("--html", default=None, metavar="FILE", type=name_arg("the output path"), help="write a self-contained HTML report to FILE")
+    rp.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("the database path"))
     rp.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS)
 
     lp = sub.add_parser("listen", help="recognise and parse speech from WAV files (extra 'voice')")

@@ -4,7 +4,7 @@ from __future__ import annotations
 import sys
 from typing import Iterable, Iterator, TextIO
 
-from fbcli.sanitise import json_text, visible
+from fbcli.sanitise import finite_or_null, json_text, visible
 
 
 def _utterances(args: list[str], stdin: TextIO) -> Iterator[str]:
@@ -18,9 +18,9 @@ def _utterances(args: list[str], stdin: TextIO) -> Iterator[str]:
 
 def _write(out: TextIO, obj: dict) -> None:
     try:
-        out.write(json_text(obj) + "\n")
+        out.write(json_text(finite_or_null(obj)) + "\n")
     except UnicodeEncodeError:          # a terminal that cannot show it: escaped JSON is still JSON
-        out.write(json_text(obj, ensure_ascii=True) + "\n")
+        out.write(json_text(finite_or_null(obj), ensure_ascii=True) + "\n")
     out.flush()
 
 

@@ -1,7 +1,6 @@
 """`fbcli report`: read the task database (never writing to it) and print or write the report."""
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import sys
@@ -9,6 +8,7 @@ from datetime import datetime
 from typing import Any
 
 from fbcli.errors import FbcliError, TaskDBError
+from fbcli.sanitise import finite_or_null, json_text, visible
 
 
 def parse_since(text: str) -> float:
@@ -75,19 +75,19 @@ def run(args: Any) -> int:
             from fbcli.report.html import render_html
             _write(args.html, render_html(doc, lang=lang))
             n = len(doc["executions"])
-            print(f"Informe ({n} ejecuciones) escrito en {args.html}." if lang == "es"
-                  else f"Report ({n} executions) written to {args.html}.", file=sys.stderr)
+            print(f"Informe ({n} ejecuciones) escrito en {visible(args.html)}." if lang == "es"
+                  else f"Report ({n} executions) written to {visible(args.html)}.", file=sys.stderr)
         if args.json:
-            sys.stdout.write(json.dumps(doc, ensure_ascii=False, indent=1, allow_nan=False) + "\n")
+            sys.stdout.write(json_text(finite_or_null(doc), indent=1) + "\n")
         elif not args.html:
             from fbcli.render import can_encode, to_ascii
             from fbcli.report.text import render
             ascii = not can_encode(sys.stdout)
             width = shutil.get_terminal_size((80, 24)).columns
             for line in render(doc, width=max(40, width), ascii=ascii, lang=lang):
-                print(to_ascii(line) if ascii else line)
+                print(to_ascii(visible(line)) if ascii else visible(line))
         sys.stdout.flush()
         return 0
     except FbcliError as exc:
-        print(f"fbcli: {exc.message(lang)}", file=sys.stderr)
+        print(f"fbcli: {visible(exc.message(lang))}", file=sys.stderr)
         return 2
