@@ -7,6 +7,9 @@ import sys
 
 from fbcli import __version__
 from fbcli.domain import FAMILIES
+from fbcli.errors import FbcliError
+from fbcli.private import UMASK
+from fbcli.sanitise import visible
 
 DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, imprecise "
                "corrections ('a little more to the left', 'más despacio') and approvals, "
@@ -58,6 +61,9 @@ def _session_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--model", choices=FAMILIES, default=None, help="family for new parameters")
     p.add_argument("--rules", choices=("adaptive", "paper"), default=None,
                    help="update rules: adaptive (floor, re-widening) or the paper's, literally")
+    p.add_argument("--no-shared-priors", dest="shared_priors", action="store_false", default=None,
+                   help="a new user's first models come from the library only, not from what other "
+                        "users of the same database taught")
     p.add_argument("--seed", type=seed_arg, default=None, help="seed for sampling and simulation")
     p.add_argument("--json", action="store_true", help="one Turn JSON object per input line")
     p.add_argument("--lang", choices=("auto", "en", "es"), default=None, help="language of messages")
@@ -108,13 +114,12 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-    from fbcli.private import UMASK
     os.umask(UMASK)          # what fbcli creates (database, history, caches, exports) is the user's alone
     if sys.stdin is not None and not sys.stdin.isatty() and hasattr(sys.stdin, "reconfigure"):
         sys.stdin.reconfigure(encoding="utf-8", errors="replace")     # scripts are UTF-8 whatever the locale
     if args.command == "export" and not args.user:
         parser.error("export needs --user NAME")
-    try:
+    try:   # lazy: each sub-command's modules load only when it runs (--help, parse: no pybullet/scipy.stats)
         if args.command == "parse":
             from fbcli import parse_cmd
             return parse_cmd.run(args.utterances, as_json=args.json)
@@ -138,14 +143,11 @@ def main(argv: list[str] | None = None) -> int:
             pass
         return 0
     except Exception as exc:  # the last net: never a traceback for a user
-        from fbcli.errors import FbcliError
         if isinstance(exc, FbcliError):
-            from fbcli.sanitise import visible
             print(f"fbcli: {visible(exc.message_en)}", file=sys.stderr)
             return 2
         if os.environ.get("FBCLI_DEBUG"):
             raise
-        from fbcli.sanitise import visible
         print(f"fbcli: internal error: {type(exc).__name__}: {visible(exc)} (set FBCLI_DEBUG=1 for details)",
               file=sys.stderr)
         return 3

@@ -6,6 +6,8 @@ import tomllib
 from dataclasses import dataclass, fields
 from pathlib import Path
 
+from platformdirs import user_config_dir
+
 from fbcli.domain import FAMILIES
 from fbcli.inputs import Refused, read_limited
 from fbcli.sanitise import visible
@@ -24,6 +26,7 @@ class Config:
     lang: str | None = None
     plot: str | None = None
     history_size: int = 1000
+    shared_priors: bool | None = None
 
 
 def config_path(explicit: str | None = None) -> Path:
@@ -32,7 +35,6 @@ def config_path(explicit: str | None = None) -> Path:
         return Path(explicit)
     if os.environ.get("FBCLI_CONFIG"):
         return Path(os.environ["FBCLI_CONFIG"])
-    from platformdirs import user_config_dir
     return Path(user_config_dir("fbcli")) / "config.toml"
 
 
@@ -60,6 +62,11 @@ def load(explicit: str | None = None) -> tuple[Config, list[str]]:
         where = next((f"line {i + 1}" for i, ln in enumerate(lines) if ln.strip().startswith(key)), "")
         if key not in known:
             warnings.append(f"config file {shown} {where}: unknown key '{visible(key)}' ignored")
+        elif key == "shared_priors":
+            if isinstance(val, bool):
+                values[key] = val
+            else:
+                warnings.append(f"config file {shown} {where}: 'shared_priors' must be true or false")
         elif key == "history_size":
             if isinstance(val, int) and not isinstance(val, bool) and 0 < val <= 10**6:
                 values[key] = val

@@ -10,6 +10,8 @@ from typing import Any
 from fbcli.errors import FbcliError, TaskDBError
 from fbcli.inputs import Refused, read_limited
 from fbcli.sanitise import NotFiniteError, json_text, visible
+from taskdb import TaskDB, default_db_path
+from taskdb.exchange import load_export
 
 
 def _lang(args: Any) -> str:
@@ -97,7 +99,6 @@ def _refused(path: str, en: str, es: str) -> TaskDBError:
 
 def export(db_path: str, user: str, output: str) -> tuple[dict[str, Any], str]:
     """Write the export of `user` to `output` ("-": stdout); the document and where it went."""
-    from taskdb import TaskDB
     writable = db_path == ":memory:" or (os.access(db_path, os.W_OK) and
                                          os.access(os.path.dirname(os.path.abspath(db_path)), os.W_OK))
     with TaskDB.open(db_path, readonly=not writable) as db:   # never creates a file; reads read-only media
@@ -119,8 +120,6 @@ def export(db_path: str, user: str, output: str) -> tuple[dict[str, Any], str]:
 
 def import_file(db_path: str, path: str):
     """Validate the export at `path` and import it into `db_path`; the ImportResult."""
-    from taskdb import TaskDB
-    from taskdb.exchange import load_export
     doc = load_export(_read(path), visible(path))       # validated before the database is even opened
     with TaskDB.open(db_path) as db:
         return db.import_data(doc)
@@ -130,7 +129,6 @@ def run(args: Any) -> int:
     """Entry point of the `export` / `import` sub-commands; 0 on success, 2 with a message otherwise."""
     lang = _lang(args)
     try:
-        from taskdb import default_db_path
         db_path = args.db or default_db_path()
         if args.command == "export":
             doc, written = export(db_path, args.user, getattr(args, "output", "-") or "-")

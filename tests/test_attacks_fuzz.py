@@ -14,7 +14,8 @@ from hypothesis import strategies as st
 from fbcli.errors import TaskDBError
 from fbcli.params import model_from_dict, new_model
 from taskdb import args_key
-from taskdb.validate import MAX_SPREAD, validate_export
+from taskdb.exchange import validate_export
+from taskdb.validate import MAX_SPREAD
 
 FUZZ = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 KEY = args_key("cube", "table", "middle")

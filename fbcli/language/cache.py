@@ -12,6 +12,7 @@ import json
 import os
 import re
 import sys
+import tempfile
 from importlib.util import find_spec
 
 from fbcli.private import private_dir
@@ -39,7 +40,7 @@ def key(text: str, use_regex: bool) -> bytes:
     lark_spec = find_spec("lark")                 # its __init__ holds __version__; not imported here
     h.update(b"\0lark\0" + _file_bytes(lark_spec.origin if lark_spec else None))
     if use_regex:
-        import regex
+        import regex      # lazy: only for the key, and only when the grammar uses it
         h.update(b"\0regex\0" + regex.__version__.encode())
     h.update(f"\0{sys.implementation.cache_tag}\0{sys.version}\0{use_regex}".encode())
     return h.digest()
@@ -115,8 +116,6 @@ def read(path: str, k: bytes) -> dict | None:
 def write(path: str, k: bytes, data: dict) -> bool:
     """Write `data` to `path` atomically (temp file + os.replace), private to the user (0600 in a 0700
     dir); False if the dir is not writable."""
-    import tempfile
-
     payload = json.dumps(data, separators=(",", ":"), ensure_ascii=False).encode("utf-8")
     head = MAGIC + k.hex().encode() + b"\n" + hashlib.sha256(payload).hexdigest().encode() + b"\n"
     tmp = None
