@@ -7,7 +7,6 @@ saying where and why; the caller turns that into a `TaskDBError` worded for its 
 """
 from __future__ import annotations
 
-import dataclasses
 import json
 import math
 import re
@@ -117,16 +116,9 @@ def flag(where: str, v: Any) -> bool:
 # cannot use poisons the task it is stored for).
 MAX_ITEMS = 1_000_000            # parameters, events of one file
 MAX_DEPTH = 8                    # nesting of an intent
-MAX_NUMBER = 1e6                 # any number in a model (streaks and counts included)
 MAX_SPREAD = 10.0                # a spread, dispersion or prior, on a normalised parameter's 0-1 scale
 MAX_TIME = 1e11                  # an event's Unix time (year 5138)
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_.\-]*\Z")     # "store", "place.x", "position"
-# Learning-state keys a model may carry besides its class's fields; checked here while the
-# installed fbcli.params does not know them, passed on to it once it does.
-_STATE_KEYS = ("steps", "approvals", "last_level", "source")
-_TYPES = {"float": ("a number", "un número"), "int": ("an integer", "un entero"),
-          "bool": ("true or false", "true o false"), "Shape": ("a shape name", "un nombre de forma"),
-          "str": ("a text", "un texto")}
 
 
 def ident(where: str, v: Any, limit: int = 200) -> str:
@@ -176,79 +168,22 @@ def imported_intent(where: str, v: Any) -> str | None:
     return text
 
 
-def _num(v: Any) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool)
-
-
-def _field_ok(type_name: str, v: Any) -> bool:
-    if type_name == "float":
-        return _num(v)
-    if type_name == "int":
-        return _num(v) and float(v).is_integer()
-    if type_name == "bool":
-        return isinstance(v, bool)
-    if type_name in ("Shape", "str"):
-        return isinstance(v, str)
-    return True                      # a type not named here: model_from_dict decides
-
-
-def _state_ok(key: str, v: Any) -> bool:
-    if key == "steps":
-        return isinstance(v, list) and len(v) == 5 and all(_num(x) and 0 < x <= MAX_SPREAD for x in v)
-    if key == "approvals":
-        return _num(v) and float(v).is_integer() and 0 <= v <= MAX_NUMBER
-    if key == "last_level":
-        return v is None or (_num(v) and float(v).is_integer() and 1 <= v <= 5)
-    return isinstance(v, str) and len(v) <= 200 and "\x00" not in v          # source
-
-
 def params_model(where: str, d: Any) -> Any:
-    """The Model `d` describes, built by fbcli.params.model_from_dict; Invalid if any part is not a model's.
-
-    Beyond model_from_dict: only the fields of its kind (and _STATE_KEYS), each of its type; every
-    number finite and at most MAX_NUMBER; the centre in [0, 1]; spreads, dispersion and prior in
-    (0, MAX_SPREAD] (a prior of 0 means "not set").
-    """
+    """The Model `d` describes, built by fbcli.params.model_from_dict (which refuses other kinds,
+    fields and types, non-positive or absurd spreads, a negative prior, bad learning state); Invalid
+    otherwise, and also when the model is out of the ranges fbcli itself reaches: its centre outside
+    [0, 1], a spread, its dispersion or a prior above MAX_SPREAD (a prior of 0 means "not set")."""
     from fbcli.params import model_from_dict      # lazy: numpy, needed by an import only
-    from fbcli.params.serialise import KINDS
     if not isinstance(d, dict):
         raise Invalid(where, "a model must be a JSON object", "un modelo debe ser un objeto JSON")
-    kind = d.get("kind")
-    cls = KINDS.get(kind) if isinstance(kind, str) else None
-    if cls is None:
-        raise Invalid(where, f"kind {kind!r} is not one of {', '.join(KINDS)}",
-                      f"el tipo {kind!r} no es ninguno de {', '.join(KINDS)}")
-    known = {f.name: f for f in dataclasses.fields(cls) if f.init}
-    passed = {"kind": kind}
-    for k, x in d.items():
-        if k == "kind":
-            continue
-        if _num(x) and not (math.isfinite(x) and abs(x) <= MAX_NUMBER):
-            raise Invalid(f"{where}.{k}", f"{x} is not a finite number of at most {MAX_NUMBER:g}",
-                          f"{x} no es un número finito de como mucho {MAX_NUMBER:g}")
-        if k in known:
-            t = known[k].type if isinstance(known[k].type, str) else getattr(known[k].type, "__name__", "")
-            if not _field_ok(t, x):
-                en, es = _TYPES.get(t, (t, t))
-                raise Invalid(f"{where}.{k}", f"must be {en}", f"debe ser {es}")
-            passed[k] = x
-        elif k in _STATE_KEYS:
-            if not _state_ok(k, x):
-                raise Invalid(f"{where}.{k}", "is not a valid learning state", "no es un estado de aprendizaje válido")
-        else:
-            raise Invalid(f"{where}.{k}", f"is not a field of a {kind} model", f"no es un campo de un modelo {kind}")
-    missing = [n for n, f in known.items()
-               if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING and n not in d]
-    if missing:
-        raise Invalid(where, f"a {kind} model needs {', '.join(missing)}", f"un modelo {kind} necesita {', '.join(missing)}")
     try:
-        m = model_from_dict(passed)
+        m = model_from_dict(d)
         center, disp = float(m.center), float(m.dispersion)
         spreads = tuple(float(s) for s in (m.spreads() if hasattr(m, "spreads") else ()))
         prior = float(getattr(m, "prior", 0.0) or 0.0)
     except FbcliError as exc:
         raise Invalid(where, exc.message_en, exc.message_es) from None
-    except (TypeError, ValueError, ArithmeticError) as exc:     # a params check less strict than this one
+    except (TypeError, ValueError, ArithmeticError) as exc:     # in case a params check lets one through
         raise Invalid(where, f"not a valid model ({exc})", f"no es un modelo válido ({exc})") from None
     if not (math.isfinite(center) and 0.0 <= center <= 1.0):
         raise Invalid(where, f"its centre {center:g} is outside [0, 1]", f"su centro {center:g} está fuera de [0, 1]")
@@ -260,7 +195,8 @@ def params_model(where: str, d: Any) -> Any:
 
 
 def imported_model(where: str, d: Any, optional: bool) -> str | None:
-    """model(), for a model read from outside: it must also pass params_model."""
+    """model() (which names a non-finite number's key), then, for a model read from outside, params_model."""
+    text = model(where, d, optional)
     if d is not None:
         params_model(where, d)
-    return model(where, d, optional)
+    return text

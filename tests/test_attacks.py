@@ -221,7 +221,7 @@ def test_7_infinity_spelt_in_the_file_is_refused(tmp_path):
 
 def test_7_learning_state_keys_are_accepted(tmp_path):
     from fbcli.transfer import import_file
-    m = _fuzzy(steps=[0.05, 0.1, 0.15, 0.2, 0.3], approvals=3, last_level=2, source="shared")
+    m = _fuzzy(steps=[0.05, 0.1, 0.15, 0.2, 0.3], approvals=3, last_level=2)
     f = tmp_path / "x.json"
     f.write_text(json.dumps(_doc(model=m)), encoding="utf-8")
     assert import_file(str(tmp_path / "t.sqlite3"), str(f)).events_added == 1

@@ -63,8 +63,7 @@ def _set(doc: dict, path: tuple, value) -> None:
 def _accepted_models_are_sound(doc) -> None:
     for row in list(doc.parameters) + [e for e in doc.events if e.model_after]:
         text = row.model if hasattr(row, "model") else row.model_after
-        m = model_from_dict({k: v for k, v in json.loads(text).items()
-                             if k not in ("steps", "approvals", "last_level", "source")})
+        m = model_from_dict(json.loads(text))           # what the session will build from it
         assert 0.0 <= m.center <= 1.0 and 0.0 < m.dispersion <= MAX_SPREAD and math.isfinite(m.dispersion)
 
 
