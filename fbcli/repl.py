@@ -14,7 +14,9 @@ from rich.console import Console
 
 from fbcli.batch import safe_handle
 from fbcli.errors import FbcliError
+from fbcli.private import private_dir, private_file
 from fbcli.render import Style, render_turn
+from fbcli.sanitise import visible
 
 BANNER = ("fbcli — talk to the PA-10. Try: put the cube in the middle of the table · "
           "a little more to the left · OK · help · quit (Ctrl-D)")
@@ -76,9 +78,7 @@ class GrammarCompleter(Completer):
 
 def history_file() -> Path | None:
     try:
-        d = Path(user_data_dir("fbcli"))
-        d.mkdir(parents=True, exist_ok=True)
-        return d / "history"
+        return private_file(private_dir(user_data_dir("fbcli")) / "history")     # 0700 dir, 0600 file
     except OSError:
         return None
 
@@ -135,14 +135,14 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
         except EOFError:
             break
         except FbcliError as e:           # the deferred session could not start (bad database ...)
-            console.print(f"fbcli: {e.message_en}")
+            console.print(f"fbcli: {visible(e.message_en)}")
             return 2
         if not text.strip() and getattr(current(), "pending", None) is None:
             continue                      # Enter alone answers "did you mean …?" with yes; else nothing
         try:
             s = deferred.get() if deferred is not None else session
         except FbcliError as e:
-            console.print(f"fbcli: {e.message_en}")
+            console.print(f"fbcli: {visible(e.message_en)}")
             return 2
         turn = safe_handle(s, text.strip())
         for line in render_turn(turn, style):

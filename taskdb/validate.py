@@ -1,4 +1,6 @@
-"""The checks of every value taskdb stores: one set, used by `TaskDB.record()` and by an import.
+"""The checks of every value taskdb stores: one set, used by `TaskDB.record()` and by an import
+(which adds the stricter checks of a file from outside, at the end: names, ranges, sizes, and
+every model built by fbcli.params).
 
 Each check returns the value as it is stored (text, float, compact JSON) or raises `Invalid`
 saying where and why; the caller turns that into a `TaskDBError` worded for its context.
@@ -7,9 +9,10 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from typing import Any
 
-from fbcli.errors import TaskDBError
+from fbcli.errors import FbcliError, TaskDBError
 
 from taskdb.models import dump_model
 
@@ -104,3 +107,96 @@ def flag(where: str, v: Any) -> bool:
     if not isinstance(v, (bool, int)) or v not in (0, 1):
         raise Invalid(where, "must be true or false", "debe ser true o false")
     return bool(v)
+
+
+# ------------------------------------------------------------------------- what an import adds
+# An import file comes from outside, so beyond the checks above (which `record` shares) its names
+# must be names, its numbers in the ranges fbcli itself writes, its sizes bounded, and every model
+# one that fbcli.params builds: the code the session builds models with (issue 14: a model fbcli
+# cannot use poisons the task it is stored for).
+MAX_ITEMS = 1_000_000            # parameters, events of one file
+MAX_DEPTH = 8                    # nesting of an intent
+MAX_SPREAD = 10.0                # a spread, dispersion or prior, on a normalised parameter's 0-1 scale
+MAX_TIME = 1e11                  # an event's Unix time (year 5138)
+_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_.\-]*\Z")     # "store", "place.x", "position"
+
+
+def ident(where: str, v: Any, limit: int = 200) -> str:
+    """A task, parameter or event-kind name: letters, digits, '_', '.', '-', at most `limit`."""
+    if not isinstance(v, str) or len(v) > limit or not _IDENT.match(v):
+        raise Invalid(where, f"must be a name of letters, digits, '_', '.' or '-' (at most {limit})",
+                      f"debe ser un nombre de letras, dígitos, '_', '.' o '-' (como mucho {limit})")
+    return v
+
+
+def within(where: str, v: Any, lo: float, hi: float, optional: bool = True) -> float | None:
+    """number(), and in [lo, hi]."""
+    x = number(where, v, optional)
+    if x is not None and not lo <= x <= hi:
+        raise Invalid(where, f"must be in [{lo:g}, {hi:g}]", f"debe estar en [{lo:g}, {hi:g}]")
+    return x
+
+
+def items(where: str, v: Any) -> list:
+    """A list of at most MAX_ITEMS."""
+    if not isinstance(v, list):
+        raise Invalid(where, "must be a list", "debe ser una lista")
+    if len(v) > MAX_ITEMS:
+        raise Invalid(where, f"has more than {MAX_ITEMS} items", f"tiene más de {MAX_ITEMS} elementos")
+    return v
+
+
+def shallow(v: Any, limit: int = MAX_DEPTH) -> bool:
+    """Whether `v` nests at most `limit` lists/objects deep (iterative: no recursion to exhaust)."""
+    stack = [(v, 0)]
+    while stack:
+        x, d = stack.pop()
+        if isinstance(x, (list, dict)):
+            if d >= limit:
+                return False
+            stack.extend((y, d + 1) for y in (x.values() if isinstance(x, dict) else x))
+    return True
+
+
+def imported_intent(where: str, v: Any) -> str | None:
+    """intent(), nested at most MAX_DEPTH deep and at most MAX_TEXT characters."""
+    if not isinstance(v, str) and not shallow(v):
+        raise Invalid(where, "nested too deeply", "anidado demasiado")
+    text = intent(where, v)
+    if text is not None and len(text) > MAX_TEXT:
+        raise Invalid(where, f"is longer than {MAX_TEXT} characters", f"tiene más de {MAX_TEXT} caracteres")
+    return text
+
+
+def params_model(where: str, d: Any) -> Any:
+    """The Model `d` describes, built by fbcli.params.model_from_dict (which refuses other kinds,
+    fields and types, non-positive or absurd spreads, a negative prior, bad learning state); Invalid
+    otherwise, and also when the model is out of the ranges fbcli itself reaches: its centre outside
+    [0, 1], a spread, its dispersion or a prior above MAX_SPREAD (a prior of 0 means "not set")."""
+    from fbcli.params import model_from_dict      # lazy: numpy, needed by an import only
+    if not isinstance(d, dict):
+        raise Invalid(where, "a model must be a JSON object", "un modelo debe ser un objeto JSON")
+    try:
+        m = model_from_dict(d)
+        center, disp = float(m.center), float(m.dispersion)
+        spreads = tuple(float(s) for s in (m.spreads() if hasattr(m, "spreads") else ()))
+        prior = float(getattr(m, "prior", 0.0) or 0.0)
+    except FbcliError as exc:
+        raise Invalid(where, exc.message_en, exc.message_es) from None
+    except (TypeError, ValueError, ArithmeticError) as exc:     # in case a params check lets one through
+        raise Invalid(where, f"not a valid model ({exc})", f"no es un modelo válido ({exc})") from None
+    if not (math.isfinite(center) and 0.0 <= center <= 1.0):
+        raise Invalid(where, f"its centre {center:g} is outside [0, 1]", f"su centro {center:g} está fuera de [0, 1]")
+    for name, x in (("dispersion", disp), ("prior", prior)) + tuple(("spread", s) for s in spreads):
+        if not (math.isfinite(x) and 0.0 < x <= MAX_SPREAD) and not (name == "prior" and x == 0.0):
+            raise Invalid(where, f"its {name} {x:g} is not in (0, {MAX_SPREAD:g}]",
+                          f"su {name} {x:g} no está en (0, {MAX_SPREAD:g}]")
+    return m
+
+
+def imported_model(where: str, d: Any, optional: bool) -> str | None:
+    """model() (which names a non-finite number's key), then, for a model read from outside, params_model."""
+    text = model(where, d, optional)
+    if d is not None:
+        params_model(where, d)
+    return text
