@@ -14,6 +14,7 @@ from dataclasses import dataclass, replace
 
 from fbcli.messages import event_word, label, say, step_error, world_text
 from fbcli.plots import Curve, plot
+from fbcli.sanitise import visible
 from fbcli.wrap import fit, output_width
 
 PLOTS = ("all", "changed", "none")
@@ -83,7 +84,7 @@ def to_ascii(line: str) -> str:
 
 def echo(text: str, style: Style) -> list[str]:
     """The echo of an input line, as every front end shows it."""
-    return fit([f"{style.prompt_marker} {text}"], style.width)
+    return fit([f"{style.prompt_marker} {visible(text)}"], style.width)
 
 
 # ---------------------------------------------------------------- parameter text
@@ -265,7 +266,13 @@ def next_hint(turn, lang: str) -> str | None:
 
 
 def render_turn(turn, style: Style = Style(), scene=None) -> list[str]:
-    """The lines a person sees for one turn; `scene` (a table_map.SceneView) adds the map."""
+    """The lines a person sees for one turn — `scene` (a table_map.SceneView) adds the map —
+    every control character in them made visible (messages and history quote outside text:
+    fbcli/sanitise.py)."""
+    return [visible(ln) for ln in _turn_lines(turn, style, scene)]
+
+
+def _turn_lines(turn, style: Style, scene) -> list[str]:
     lang = "es" if turn.lang == "es" else "en"
     width = style.width
     out: list[str] = []

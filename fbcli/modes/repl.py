@@ -103,10 +103,10 @@ class UnderstoodHistory(History):
 
 def history_file() -> Path | None:
     from platformdirs import user_data_dir
+
+    from fbcli.private import private_dir, private_file
     try:
-        d = Path(user_data_dir("fbcli"))
-        d.mkdir(parents=True, exist_ok=True)
-        return d / "history"
+        return private_file(private_dir(user_data_dir("fbcli")) / "history")     # 0700 dir, 0600 file
     except OSError:
         return None
 
@@ -124,7 +124,8 @@ def toolbar_text(session) -> str:
         last = f"{name} {run.values[name]:.3f}"
     es = session.lang_pref == "es"
     words = ("usuario", "tarea", "modelo", "valor") if es else ("user", "task", "model", "value")
-    return " " + " · ".join(f"{w}: {v}" for w, v in zip(words, (session.user, task, model, last))) + " "
+    from fbcli.sanitise import visible
+    return " " + visible(" · ".join(f"{w}: {v}" for w, v in zip(words, (session.user, task, model, last)))) + " "
 
 
 def make_prompt(get_session, *, input=None, output=None, history=None) -> PromptSession:
@@ -156,6 +157,7 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
     from fbcli.modes.common import is_clear, safe_handle, turn_lines
     from fbcli.modes.interrupt import Interrupts
     from fbcli.render import Style, can_encode
+    from fbcli.sanitise import visible
     console = console or Console(highlight=False, markup=False, no_color=bool(os.environ.get("NO_COLOR")))
     deferred = session if isinstance(session, Deferred) else None
 
@@ -192,7 +194,7 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
         except EOFError:
             text = None
         except FbcliError as e:           # the deferred session could not start (bad database ...)
-            console.print(f"fbcli: {e.message(lang)}")
+            console.print(f"fbcli: {visible(e.message(lang))}")
             return 2
         if text is not None and not text.strip() and getattr(current(), "pending", None) is None:
             continue                      # Enter alone answers "did you mean …?" with yes; else nothing
@@ -202,7 +204,7 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
         try:
             s = deferred.get() if deferred is not None else session
         except FbcliError as e:
-            console.print(f"fbcli: {e.message(lang)}")
+            console.print(f"fbcli: {visible(e.message(lang))}")
             return 2
         line = text.strip() if text is not None else ("salir" if lang == "es" else "quit")   # Ctrl-D
         try:

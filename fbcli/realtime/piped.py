@@ -2,7 +2,6 @@
 the last untimed line started; output is one answer per input line, in input order."""
 from __future__ import annotations
 
-import json
 from collections import deque
 from typing import IO
 
@@ -10,6 +9,7 @@ from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line, groups, script
 from fbcli.modes.common import turn_lines, write_lines
 from fbcli.render import Style, echo
+from fbcli.sanitise import finite_or_null, json_text
 
 EPS = 1e-9
 
@@ -53,7 +53,7 @@ def _emit(o: Outcome, stdout: IO[str], json_mode: bool, style: Style, session=No
         d = o.turn.to_json()
         if o.line.at is not None and o.timing is not None:
             d["realtime"] = o.timing.to_json()
-        stdout.write(json.dumps(d, ensure_ascii=False) + "\n")
+        stdout.write(json_text(finite_or_null(d)) + "\n")
     else:
         said = f"@{o.line.at:g} {o.line.text}" if o.line.at is not None else o.line.text
         lines = [*echo(said, style), *turn_lines(session, o.turn, style)]

@@ -19,7 +19,7 @@ from typing import Callable
 
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line
-from fbcli.render import Style
+from fbcli.render import Style, echo
 
 BANNER = ("fbcli --realtime — the arm moves while you talk: 'more slowly', 'stop', "
           "'a little more to the left' act at once. quit (Ctrl-D) to leave, Ctrl-C stops the arm.")
@@ -101,7 +101,7 @@ class Worker:
     def _show(self, o: Outcome) -> None:
         """One answer; a line typed while the arm moved is named first (the prompt showed it earlier)."""
         from fbcli.modes.common import turn_lines
-        head = [f"{self.style.prompt_marker} {o.line.text}"] if o.line.index != self._head else []
+        head = echo(o.line.text, self.style) if o.line.index != self._head else []
         self.write("\n".join(head + turn_lines(self.session, o.turn, self.style) + [""]))
 
 
