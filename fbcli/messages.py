@@ -77,8 +77,12 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "steps_folded": ("{mark} {n} steps, {t:.1f} s simulated: {ops}", "{mark} {n} pasos, {t:.1f} s simulados: {ops}"),
     "clear_piped": ("('clear' clears the screen only at the interactive prompt; Ctrl-L there does it too.)",
                     "(«limpia» borra la pantalla solo en el indicador interactivo; allí también Ctrl-L.)"),
-    "history_more": ("({shown} of {total} events shown; the newest last)",
-                     "(se muestran {shown} de {total} eventos; el más reciente al final)"),
+    "history_more": ("(the last {shown} events, the newest last; all of them: fbcli export --user {user})",
+                     "(los últimos {shown} eventos, el más reciente al final; todos: fbcli export --user {user})"),
+    "nothing_to_show": ("There are no parameters to show yet — they come with a task. Ask me to do "
+                        "something first, for example 'put the cube in the middle of the table'.",
+                        "Todavía no hay parámetros que mostrar: llegan con una tarea. Pídeme algo primero, "
+                        "por ejemplo «coloca el cubo en el centro de la mesa»."),
 }
 
 # Words of the rendered screen (labels, table headings), English and Spanish.
@@ -91,6 +95,7 @@ LABELS: dict[str, tuple[str, str]] = {
     "parameters": ("Parameters", "Parámetros"), "history": ("History", "Historial"),
     "no_history": ("(no history)", "(sin historial)"),
     "when": ("when", "cuándo"), "param": ("param", "parám."), "event": ("event", "evento"),
+    "change": ("before→after", "antes→después"),
     "value": ("value", "valor"), "steps": ("steps", "pasos"), "said": ("said", "dicho"), "args": ("object/place", "objeto/lugar"),
 }
 

@@ -13,7 +13,7 @@ from typing import Callable
 from fbcli.domain import FAMILIES, FAMILY_ES
 from fbcli.errors import DialogueError
 from fbcli.language.intent import Meta
-from fbcli.messages import say
+from fbcli.messages import label, say
 from fbcli.params import Update, convert, model_from_dict
 from fbcli.report.progress import progress_lines
 from fbcli.turn import ParamChange, Turn
@@ -170,34 +170,66 @@ def reset(s, text: str, m: Meta, lang: str) -> Turn:
     return s._turn(text, lang, say("reset", lang, task=run.task, n=n), intent=m, changes=tuple(changes))
 
 
+HISTORY_ROWS = 20
+
+
 def show(s, text: str, m: Meta, lang: str) -> Turn:
     what = m.arg or "parameters"
     run = s.run
     if what == "history":
-        events = s.db.history(s.user, run.task if run else None, limit=20)
-        lines = tuple(event_line(e) for e in events) or (("(sin historial)" if lang == "es"
-                                                           else "(no history)"),)
-        head = "Historial:" if lang == "es" else "History:"
-        return s._turn(text, lang, head, intent=m, lines=lines)
-    if what == "progress":
-        head, lines = progress_lines(s.db, s.user, run.task if run else None, run.args_key if run else None, lang)
-        return s._turn(text, lang, head, intent=m, lines=lines)
+        return _history(s, text, m, lang)
     if run is None:
-        return s._turn(text, lang, say("no_task", lang), ok=False, intent=m)
+        key = "nothing_to_show" if what == "parameters" else "no_task"
+        return s._turn(text, lang, say(key, lang), ok=False, intent=m)
     if what == "program":
-        head = "Programa:" if lang == "es" else "Program:"
-        return s._turn(text, lang, head, intent=m, lines=tuple(run.program_text.splitlines()))
+        return s._turn(text, lang, label("program", lang) + ":", intent=m,
+                       lines=tuple(run.program_text.splitlines()))
     changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "show") for n in run.values)
-    head = "Parámetros:" if lang == "es" else "Parameters:"
-    return s._turn(text, lang, head, intent=m, changes=changes)
+    return s._turn(text, lang, label("parameters", lang) + ":", intent=m, changes=changes)
 
 
-def event_line(e) -> str:
-    """One line of `show history`: when, task, parameter, event, value before → after, utterance."""
+def _history(s, text: str, m: Meta, lang: str) -> Turn:
+    """The last HISTORY_ROWS events of the user (of the task in hand, if any), the newest last;
+    says so when older ones are left out."""
+    run = s.run
+    events = s.db.history(s.user, run.task if run else None, limit=HISTORY_ROWS + 1)
+    more = len(events) > HISTORY_ROWS
+    events = list(reversed(events[:HISTORY_ROWS]))
+    head = label("history", lang) + ":"
+    if not events:
+        return s._turn(text, lang, head, intent=m, lines=(label("no_history", lang),))
+    cols = ("when", "task", "args", "param", "event", "change", "said")
+    rows = [event_row(e, lang) for e in events]
+    keep = [i for i in range(len(cols)) if not (cols[i] == "task" and len({r[i] for r in rows}) == 1)]
+    table = tuple(tuple(row[i] for i in keep) for row in [tuple(label(c, lang).lower() for c in cols), *rows])
+    lines = (say("history_more", lang, shown=HISTORY_ROWS, user=s.user),) if more else ()
+    return s._turn(text, lang, head, intent=m, table=table, lines=lines)
+
+
+def event_row(e, lang: str = "en") -> tuple[str, ...]:
+    """One row of `show history`: when, task, object/place, parameter, event, value before → after,
+    what was said — in `lang`."""
+    import json
+
+    from fbcli.messages import OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word
     vb = "—" if e.value_before is None else f"{e.value_before:.3f}"
     va = "—" if e.value_after is None else f"{e.value_after:.3f}"
-    when = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(e.time)) if e.time else "—"
-    return f"{when}  {e.task:<6} {e.param or '':<8} {e.kind:<9} {vb} → {va}  {e.utterance or ''}"
+    when = time.strftime("%m-%d %H:%M", time.localtime(e.time)) if e.time else "—"
+    try:
+        args = json.loads(e.args_key) if e.args_key else {}
+    except (ValueError, TypeError):
+        args = {}
+    es = lang == "es"
+
+    def name(table, v):
+        return table.get(v, v).split(" ", 1)[-1] if es and v else (v or "")
+    where = name(OBJECTS_ES, args.get("object"))
+    if args.get("place"):
+        where += "→" + name(PLACES_ES, args["place"])
+    if args.get("region"):
+        where += " (" + (name(REGIONS_ES, args["region"]) if es else args["region"].replace("_", " ")) + ")"
+    task = TASKS_ES.get(e.task, e.task) if es else e.task
+    return (when, task, where or "—", e.param or "", event_word(e.kind, lang), f"{vb}→{va}", e.utterance or "")
 
 
 ACTIONS: dict[str, Callable[..., Turn]] = {

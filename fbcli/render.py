@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 from fbcli.messages import event_word, label, say, step_error, world_text
 from fbcli.plots import Curve, plot
 from fbcli.sanitise import visible
-from fbcli.wrap import fit, output_width
+from fbcli.wrap import fit, output_width, wrap
 
 PLOTS = ("all", "changed", "none")
 PLOT_DATA_MIN = 24                 # narrowest plot area worth drawing (columns)
@@ -273,6 +273,8 @@ def render_turn(turn, style: Style = Style(), scene=None) -> list[str]:
 
 
 def _turn_lines(turn, style: Style, scene) -> list[str]:
+    turn = replace(turn, message=visible(turn.message), lines=tuple(visible(x) for x in turn.lines),
+                   table=tuple(tuple(visible(c) for c in row) for row in getattr(turn, "table", ())))
     lang = "es" if turn.lang == "es" else "en"
     width = style.width
     out: list[str] = []
@@ -293,15 +295,47 @@ def _turn_lines(turn, style: Style, scene) -> list[str]:
             out.append(label("program", lang) + ":")
             out.extend("  " + ln for ln in turn.program_text.splitlines())
     out += step_lines(turn.steps, style, lang)
-    if listing:
+    if listing or turn.table:
         out += fit([turn.message], width)
+        out += table_lines(turn.table, width)
         out += fit(turn.lines, width)
     out += _changes(turn, changes, style, scene, lang)
-    if not listing:
+    if not (listing or turn.table):
         out += fit([turn.message], width)
         hint = next_hint(turn, lang)
         if hint:
             out += fit([hint], width)
+    return out
+
+
+def table_lines(rows, width: int, indent: int = 2, gap: int = 2) -> list[str]:
+    """A table (header row first) in `width` columns: the widest column but the last shrinks
+    first (cut with '…'), then the last column wraps under itself."""
+    if not rows:
+        return []
+    n = len(rows[0])
+    widths = [max(len(r[i]) for r in rows) for i in range(n)]
+    last_min = min(widths[-1], 16)
+    while indent + sum(widths[:-1]) + gap * (n - 1) + last_min > width:
+        i = max(range(n - 1), key=lambda k: widths[k])
+        floor = 5
+        if widths[i] <= floor:
+            break
+        widths[i] -= 1
+    start = indent + sum(widths[:-1]) + gap * (n - 1)
+    below = width - start < last_min             # no room beside: the last column under its row
+    room = width - indent - 2 if below else width - start
+    out = []
+    for r in rows:
+        cells = [c if len(c) <= w else c[:w - 1] + "…" for c, w in zip(r[:-1], widths[:-1])]
+        head = " " * indent + (" " * gap).join(c.ljust(w) for c, w in zip(cells, widths[:-1]))
+        tail = wrap(r[-1], room) if r[-1] else [""]
+        if below:
+            out.append(head.rstrip())
+            out.extend((" " * (indent + 2) + t.strip()).rstrip() for t in tail if t.strip())
+            continue
+        out.append((head + " " * gap + tail[0]).rstrip())
+        out.extend((" " * start + t.strip()).rstrip() for t in tail[1:])
     return out
 
 

@@ -53,6 +53,7 @@ class Turn:
     robot_state: dict[str, Any] | None = None   # {"object", "object_position", "force"}
     program_text: str | None = None             # printed with a new command
     lines: tuple[str, ...] = field(default=())  # extra text (help, show)
+    table: tuple[tuple[str, ...], ...] = ()     # a table to lay out to the width (header row first)
     quit: bool = False
     understood_as: dict[str, Any] | None = None  # {"text", "intent", "distance"}: a proposal pending
     voice: dict[str, Any] | None = None          # {"heard", "confidence", "outcome"} (voice front end)

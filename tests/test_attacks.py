@@ -74,7 +74,7 @@ def test_1_escapes_in_imported_utterances_are_shown_in_history(run_fbcli, tmp_pa
     f = tmp_path / "x.json"
     f.write_text(json.dumps(_doc(utterance="\x1b]0;pwned\x07undo \u202eright")), encoding="utf-8")
     assert run_fbcli("import", str(f)).returncode == 0
-    r = run_fbcli("--user", "ana", input="show history\n")
+    r = run_fbcli("--user", "ana", input="show history\n", env={"COLUMNS": "200"})   # wide: on one line
     assert _no_controls(r.stdout)
     assert "^[]0;pwned^Gundo <U+202E>right" in r.stdout
 

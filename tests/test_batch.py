@@ -104,3 +104,21 @@ def test_option_mistakes_are_refused_with_the_right_usage(run_fbcli):
 def test_gui_without_a_display_fails_before_the_first_line(run_fbcli):
     r = run_fbcli("--gui", input=f"{CMD}\n", env={"DISPLAY": ""})
     assert r.returncode == 2 and "display" in r.stderr and r.stdout == ""
+
+
+def test_show_history_is_a_table_that_fits_and_says_when_rows_are_left_out(run_fbcli):
+    lines = [CMD] + ["a little more to the left", "a little more to the right"] * 11 + ["show history"]
+    r = run_fbcli("--seed", "1", input="\n".join(lines) + "\n", env={"COLUMNS": "72"})
+    out = r.stdout.split("› show history\n")[1]
+    rows = out.strip().splitlines()
+    assert rows[0] == "History:" and rows[1].split()[0] == "when" and "param" in rows[1]
+    assert "cube→table" in out and "position" in out
+    assert all(len(x) <= 72 for x in rows)
+    assert "the last 20 events, the newest last" in rows[-1]
+    assert "a little more to the right" in rows[-2]          # the newest, right above the prompt
+
+
+def test_show_parameters_with_no_task_says_what_to_do(run_fbcli):
+    r = run_fbcli(input="show parameters\nmuestra los parámetros\n")
+    assert "no parameters to show yet" in r.stdout and "no hay parámetros que mostrar" in r.stdout
+    assert "no task to correct" not in r.stdout
