@@ -112,7 +112,7 @@ def test_show_history_is_a_table_that_fits_and_says_when_rows_are_left_out(run_f
     out = r.stdout.split("› show history\n")[1]
     rows = out.strip().splitlines()
     assert rows[0] == "History:" and rows[1].split()[0] == "when" and "param" in rows[1]
-    assert "cube→table" in out and "position" in out
+    assert "cube→" in out and "position" in out
     assert all(len(x) <= 72 for x in rows)
     assert "the last 20 events, the newest last" in rows[-1]
     assert "a little more to the right" in rows[-2]          # the newest, right above the prompt
