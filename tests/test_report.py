@@ -55,6 +55,8 @@ def scripted(tmp_path_factory, robot):
     bob = _session(db, robot, "bob", seed=9, rules="paper")
     _say(bob, SCREWDRIVER, "much more to the left", "OK")                                       # bob 1: 1
     _say(bob, SCREWDRIVER, "a little more to the left", "reset", "OK")                          # bob 2: 1, reset
+    carla = _session(db, robot, "carla", seed=11, family="beta")
+    _say(carla, SCREWDRIVER, "a little more to the right", "OK")                                 # carla 1: 1
     yield db
     db.close()
 
@@ -71,6 +73,7 @@ EXPECTED = [
     ("Ana", KEY, 1, {"place.x": 1}, True, 1, False),
     ("bob", KEY, 1, {"place.x": 1}, True, 0, False),
     ("bob", KEY, 1, {"place.x": 1}, True, 0, True),
+    ("carla", KEY, 1, {"place.x": 1}, True, 0, False),
 ]
 
 
@@ -103,6 +106,8 @@ def test_the_summary_has_medians_and_the_first_run_without_correction(scripted):
     methods = {(m["family"], m["rules"]): m for m in doc["methods"]}
     assert methods[("fuzzy", "paper")]["executions"] == 2
     assert methods[("fuzzy", "adaptive")]["sequences"] == 2          # Ana's screwdriver and cube
+    assert methods[("beta", "adaptive")]["executions"] == 1 and len(methods) == 3
+    assert [r["family"] for r in doc["executions"]][-1] == "beta"
 
 
 def test_centre_and_dispersion_after_each_run_are_the_models_the_session_left(scripted, robot):
@@ -123,13 +128,13 @@ def test_filters_by_user_task_and_date(scripted):
     assert build(scripted, task="pick")["executions"] == []
     assert build(scripted, since=4102444800.0)["executions"] == []           # 2100-01-01
     both = build(scripted, users=["Ana", "bob"])
-    assert len(both["executions"]) == len(EXPECTED)
+    assert len(both["executions"]) == len([e for e in EXPECTED if e[0] in ("Ana", "bob")])
 
 
 def test_terminal_json_and_html_show_the_same_numbers(scripted):
     doc = build(scripted)
     text = render_text(doc, width=100)
-    summary_rows = [line.split() for line in text if line.startswith(("Ana ", "bob "))]
+    summary_rows = [line.split() for line in text if line.startswith(("Ana ", "bob ", "carla "))]
     joined = " ".join(text)                                  # sentences are wrapped to the width
     # the summary rows: runs, corrections, first, later, first without correction (the last 5 cells);
     # OK, undone and resets in each key's sentence
@@ -154,6 +159,14 @@ def test_terminal_json_and_html_show_the_same_numbers(scripted):
     html_rows = [r for r in html_rows if r]
     assert sorted((r[0], r[1], r[2]) for r in html_rows) == \
         sorted((r["user"], str(r["execution"]), str(r["corrections"])) for r in doc["executions"])
+    # the families and rules compared, in both views
+    methods = [line.split() for line in text if line.startswith(("fuzzy ", "beta "))]
+    want = [[m["family"], m["rules"], str(m["sequences"]), str(m["executions"]), str(m["corrections"])]
+            for m in doc["methods"]]
+    assert [r[:5] for r in methods] == want
+    table = re.search(r'<table class="methods">.*?</table>', page, re.S).group(0)
+    assert [[htmllib.unescape(c) for c in re.findall(r"<td>(.*?)</td>", tr)][:5]
+            for tr in re.findall(r"<tr>(.*?)</tr>", table) if "<td>" in tr] == want
     embedded = re.search(r'<script type="application/json" id="report-data">(.*?)</script>', page, re.S)
     assert json.loads(embedded.group(1).replace("<\\/", "</")) == json.loads(json.dumps(doc))
 
@@ -238,9 +251,9 @@ def test_show_progress_in_the_session_is_the_report_of_the_user_and_task(scripte
     assert any("correcciones por ejecución" in line for line in t.lines)
     assert not any("screwdriver" in line for line in t.lines)
     assert max(len(line) for line in t.lines) <= 76
-    bob = _session(scripted, robot, "carla")
-    t = bob.handle("show progress")
-    assert t.ok and "No progress yet for carla" in t.message
+    dora = _session(scripted, robot, "dora")
+    t = dora.handle("show progress")
+    assert t.ok and "No progress yet for dora" in t.message
 
 
 def test_the_command_line_report_json_and_its_refusals(tmp_path, run_fbcli):
@@ -289,3 +302,15 @@ def test_the_report_reads_either_backend(db_target):
     assert [(r["corrections"], r["approved"], r["undone"], r["reset"], r["rules"]) for r in doc["executions"]] == \
         [(2, True, 1, False, "paper"), (1, False, 0, True, "paper")]
     assert doc["executions"][0]["params"]["place.x"]["value"] == 0.4
+
+
+def test_names_in_the_html_are_text_not_markup():
+    doc = {"report": 1, "database": "<db>", "filters": {}, "events": 1, "users": ["<b>eve</b>"], "methods": [],
+           "executions": [{"user": "<b>eve</b>", "task": "store", "object": "cube", "place": "table",
+                           "region": None, "args_key": "{}", "execution": 1, "corrections": 0,
+                           "corrections_by_param": {}, "approved": True, "undone": 0, "reset": False,
+                           "params": {}}],
+           "summary": []}
+    page = render_html(doc)
+    assert "<b>eve</b>" not in page.split('<script type="application/json"')[0]
+    assert "&lt;b&gt;eve&lt;/b&gt;" in page

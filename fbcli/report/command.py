@@ -72,7 +72,8 @@ def run(args: Any) -> int:
     """Entry point of `fbcli report`; 0 on success, 2 with a message otherwise."""
     lang = _lang(args)
     try:
-        doc = make(args.db or default_db_path(), users=args.users, task=args.task, since=args.since)
+        users = args.users or ([args.user] if getattr(args, "user", None) else None)   # `fbcli --user ana report`
+        doc = make(args.db or default_db_path(), users=users, task=args.task, since=args.since)
         if args.html:
             _write(args.html, render_html(doc, lang=lang))
             n = len(doc["executions"])
