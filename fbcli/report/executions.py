@@ -182,9 +182,8 @@ class _Segmenter:
         if undone_kind in CORRECTION_KINDS:
             tr.value = self._value_before.get(ev.undoes)   # the session goes back to the value before
         tr.model = ev.model_after
-        batch = f"{ev.batch}"                       # one undo command reverts one feedback (one batch)
-        if batch not in target._undone_batches:
-            target._undone_batches.add(batch)
+        if ev.batch not in target._undone_batches:   # one undo reverts one feedback: one batch of undo events
+            target._undone_batches.add(ev.batch)
             target.undone += 1
         target.end = ev.time
 
