@@ -15,7 +15,8 @@ DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, im
 
 def _session_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--user", default=None, help="who is teaching (default: $FBCLI_USER, else the OS user)")
-    p.add_argument("--db", default=None, help="task database file (default: $FBCLI_DB, else the user data dir)")
+    p.add_argument("--db", default=None, help="task database: a file or postgresql://user@host:port/dbname "
+                   "(default: $FBCLI_DB, else the config's db, else the user data dir)")
     p.add_argument("--model", choices=FAMILIES, default=None, help="family for new parameters")
     p.add_argument("--rules", choices=("adaptive", "paper"), default=None,
                    help="update rules: adaptive (floor, re-widening) or the paper's, literally")
@@ -34,7 +35,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="fbcli", description=DESCRIPTION)
     p.add_argument("--version", action="version", version=f"fbcli {__version__}")
     _session_options(p)
-    sub = p.add_subparsers(dest="command", metavar="{parse,export,import,listen,report}")
+    sub = p.add_subparsers(dest="command", metavar="{parse,export,import,listen,report,db}")
 
     sp = sub.add_parser("parse", help="parse utterances only (no robot, no database)")
     sp.add_argument("--json", action="store_true", dest="json", help="Intent JSON, one object per line")
@@ -59,6 +60,15 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--db", default=argparse.SUPPRESS)
     rp.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS)
 
+    dp = sub.add_parser("db", help="the task database: check its health, or create / upgrade its schema")
+    dsub = dp.add_subparsers(dest="action", metavar="{check,migrate}", required=True)
+    dc = dsub.add_parser("check", help="schema version, counts, integrity, learned == replay of the log")
+    dc.add_argument("--json", action="store_true", dest="json", help="one JSON object")
+    dm = dsub.add_parser("migrate", help="create the schema, or bring an older database to this fbcli's")
+    for d in (dc, dm):
+        d.add_argument("--db", default=argparse.SUPPRESS)
+        d.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS)
+
     lp = sub.add_parser("listen", help="recognise and parse speech from WAV files (extra 'voice')")
     lp.add_argument("--wav", nargs="+", required=True, metavar="FILE")
     lp.add_argument("--json", action="store_true", dest="json")
@@ -80,6 +90,9 @@ def main(argv: list[str] | None = None) -> int:
         if args.command in ("export", "import"):
             from fbcli import transfer
             return transfer.run(args)
+        if args.command == "db":
+            from fbcli import dbcmd
+            return dbcmd.run(args)
         if args.command == "report":
             from fbcli.report import command
             return command.run(args)

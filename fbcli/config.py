@@ -1,4 +1,4 @@
-"""The TOML config file: defaults for user, model, rules, language, plot style and history size."""
+"""The TOML config file: defaults for user, task database, model, rules, language, plot style and history size."""
 from __future__ import annotations
 
 import os
@@ -15,6 +15,7 @@ CHOICES = {"model": FAMILIES, "rules": ("adaptive", "paper"), "lang": ("auto", "
 @dataclass(frozen=True)
 class Config:
     user: str | None = None
+    db: str | None = None            # a task database file or a postgresql:// URL (docs/taskdb.md)
     model: str | None = None
     rules: str | None = None
     lang: str | None = None
@@ -63,3 +64,14 @@ def load(explicit: str | None = None) -> tuple[Config, list[str]]:
         else:
             values[key] = val
     return Config(**values), warnings
+
+
+def database(flag: str | None, explicit_config: str | None = None) -> str:
+    """Which task database: --db, else $FBCLI_DB, else the config's `db`, else the user data dir's file."""
+    from taskdb import default_db_path
+    if flag:
+        return flag
+    if os.environ.get("FBCLI_DB"):
+        return default_db_path()
+    cfg, _ = load(explicit_config)
+    return cfg.db or default_db_path()

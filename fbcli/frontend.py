@@ -21,7 +21,7 @@ def resolve_options(args) -> dict:
         os_user = "operator"
     return {
         "user": args.user or os.environ.get("FBCLI_USER") or cfg.user or os_user,
-        "db": args.db,
+        "db": args.db or (None if os.environ.get("FBCLI_DB") else cfg.db),
         "family": args.model or cfg.model,
         "rules": args.rules or cfg.rules or "adaptive",
         "lang": args.lang or cfg.lang or "auto",

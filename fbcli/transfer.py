@@ -53,8 +53,9 @@ def _read(path: str) -> str:
 def export(db_path: str, user: str, output: str) -> dict[str, Any]:
     """Write the export of `user` to `output` ("-": stdout); the document written."""
     from taskdb import TaskDB
-    writable = db_path == ":memory:" or (os.access(db_path, os.W_OK) and
-                                         os.access(os.path.dirname(os.path.abspath(db_path)), os.W_OK))
+    from taskdb.backends import is_server_url
+    writable = db_path == ":memory:" or (not is_server_url(db_path) and os.access(db_path, os.W_OK)
+                                         and os.access(os.path.dirname(os.path.abspath(db_path)), os.W_OK))
     with TaskDB.open(db_path, readonly=not writable) as db:   # never creates a file; reads read-only media
         doc = db.export_user(user)
     text = json.dumps(doc, ensure_ascii=False, indent=1, allow_nan=False) + "\n"
@@ -79,8 +80,8 @@ def run(args: Any) -> int:
     """Entry point of the `export` / `import` sub-commands; 0 on success, 2 with a message otherwise."""
     lang = _lang(args)
     try:
-        from taskdb import default_db_path
-        db_path = args.db or default_db_path()
+        from fbcli.config import database
+        db_path = database(args.db, getattr(args, "config", None))
         if args.command == "export":
             doc = export(db_path, args.user, getattr(args, "output", "-") or "-")
             if getattr(args, "output", "-") not in ("-", None):

@@ -14,6 +14,8 @@ from fbcli.errors import TaskDBError
 
 from taskdb import backends
 from taskdb import validate as v
+from taskdb.check import CheckReport
+from taskdb.check import check as check_database
 from taskdb.exchange import ExportDoc, ImportResult, export_document, validate_export
 from taskdb.library import Library, load_library
 from taskdb.models import dump_model, load_model
@@ -510,6 +512,16 @@ class TaskDB:
                     "SELECT task, args_key, param, model_after FROM events WHERE user_id = ? ORDER BY id", (uid,)):
                 last[(task, akey, param)] = ma
         return {k: json.loads(m) for k, m in last.items() if m is not None}
+
+    def check(self) -> "CheckReport":
+        """`fbcli db check`: the engine's check, version, counts, learned == replay, references."""
+        with self._guard():
+            return check_database(self._conn)
+
+    @property
+    def opened_version(self) -> int:
+        """The schema version the database had when opened (before a migration)."""
+        return self._conn.opened_version
 
     def integrity_check(self) -> str:
         """"ok", or the problems the engine finds (SQLite: integrity and foreign-key checks), one a line."""

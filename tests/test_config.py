@@ -50,3 +50,14 @@ def test_a_bad_config_file_still_runs(run_fbcli, tmp_path):
     r = run_fbcli("--json", "--config", str(f), input="help\n")
     assert r.returncode == 0 and json.loads(r.stdout)["ok"]
     assert "config file" in r.stderr and "line 1" in r.stderr
+
+
+def test_the_config_names_the_task_database_and_db_and_fbcli_db_win(tmp_path, monkeypatch):
+    from fbcli.config import database
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('db = "postgresql://ana@lab-server:5432/fbcli"\n')
+    monkeypatch.delenv("FBCLI_DB", raising=False)
+    assert database(None, str(cfg)) == "postgresql://ana@lab-server:5432/fbcli"
+    assert database("/tmp/mine.sqlite3", str(cfg)) == "/tmp/mine.sqlite3"
+    monkeypatch.setenv("FBCLI_DB", "/tmp/env.sqlite3")
+    assert database(None, str(cfg)) == "/tmp/env.sqlite3"

@@ -69,8 +69,8 @@ def run(args: Any) -> int:
     from fbcli.transfer import _lang, _write
     lang = _lang(args)
     try:
-        from taskdb import default_db_path
-        doc = make(args.db or default_db_path(), users=args.users, task=args.task, since=args.since)
+        from fbcli.config import database
+        doc = make(database(args.db, getattr(args, "config", None)), users=args.users, task=args.task, since=args.since)
         if args.html:
             from fbcli.report.html import render_html
             _write(args.html, render_html(doc, lang=lang))

@@ -26,6 +26,7 @@ class Connection(Protocol):
 
     dialect: str                 # "sqlite" | "postgres"
     where: str                   # the path or the URL without a password: for messages
+    opened_version: int          # the schema version found on opening, before any migration
 
     def execute(self, sql: str, params: Sequence[Any] = ()) -> Any: ...
     def executemany(self, sql: str, rows: Iterable[Sequence[Any]]) -> None: ...

@@ -188,19 +188,21 @@ def configure(raw: Any, readonly: bool, busy_timeout: float) -> None:
         raw.execute("SET default_transaction_read_only = on")
 
 
-def _ready(raw: Any, where: str, readonly: bool, busy_timeout: float) -> None:
+def _ready(raw: Any, where: str, readonly: bool, busy_timeout: float) -> int:
+    """Check, configure and (unless `readonly`) migrate; the version found."""
     version = check_database(raw, where)
     configure(raw, readonly, busy_timeout)
     if readonly:
         if version != SCHEMA_VERSION:
-            raise TaskDBError(f"There is no current task database at {where} (version {version}); open it once "
-                              "for writing.",
-                              f"No hay una base de datos de tareas actual en {where} (versión {version}); ábrala "
-                              "una vez con escritura.")
-        return
+            raise TaskDBError(f"There is no current task database at {where} (version {version}; this fbcli uses "
+                              f"{SCHEMA_VERSION}): create or upgrade it with `fbcli db migrate`.",
+                              f"No hay una base de datos de tareas actual en {where} (versión {version}; este fbcli "
+                              f"usa la {SCHEMA_VERSION}): créela o actualícela con `fbcli db migrate`.")
+        return version
     if version < SCHEMA_VERSION:
         migrate(raw)
     check_writable(raw, where)
+    return version
 
 
 def connect(url: str, *, readonly: bool = False, busy_timeout: float = 10.0) -> "PostgresConnection":
@@ -208,14 +210,16 @@ def connect(url: str, *, readonly: bool = False, busy_timeout: float = 10.0) -> 
     conninfo, where = parse_url(url)
     raw = open_server(conninfo, where)
     try:
-        _ready(raw, where, readonly, busy_timeout)
+        version = _ready(raw, where, readonly, busy_timeout)
     except BaseException as exc:
         raw.close()
         err = None if isinstance(exc, TaskDBError) else from_postgres(exc, where)
         if err is not None:
             raise err from None
         raise
-    return PostgresConnection(raw, conninfo, where, readonly, busy_timeout)
+    db = PostgresConnection(raw, conninfo, where, readonly, busy_timeout)
+    db.opened_version = version
+    return db
 
 
 # ---------------------------------------------------------------- the open connection
@@ -223,6 +227,7 @@ class PostgresConnection:
     """An open PostgreSQL task database (see backends.Connection)."""
 
     dialect = "postgres"
+    opened_version = 0               # the schema version found on opening (before any migration)
 
     def __init__(self, raw: Any, conninfo: str, where: str, readonly: bool, busy_timeout: float):
         self.raw, self._conninfo, self.where = raw, conninfo, where

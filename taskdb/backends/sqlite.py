@@ -54,8 +54,10 @@ def check_place(path: str, readonly: bool) -> None:
                           f"{path} es un directorio, no una base de datos de tareas.")
     exists = os.path.exists(path)
     if readonly and not exists:
-        raise TaskDBError(f"There is no task database at {path}.",
-                          f"No hay ninguna base de datos de tareas en {path}.")
+        raise TaskDBError(f"There is no task database at {path} (fbcli creates it on first use; "
+                          "`fbcli db migrate` creates it now).",
+                          f"No hay ninguna base de datos de tareas en {path} (fbcli la crea al usarla por primera "
+                          "vez; `fbcli db migrate` la crea ahora).")
     if not readonly and not (os.access(parent, os.W_OK) and (not exists or os.access(path, os.W_OK))):
         raise TaskDBError(f"{path if exists else parent} is read-only: fbcli needs to write its task "
                           "database there. Nothing was changed; choose another --db.",
@@ -112,9 +114,10 @@ def check_current(path: str, version: int) -> None:
         raise TaskDBError(f"There is no task database at {path} (the file is empty).",
                           f"No hay ninguna base de datos de tareas en {path} (el archivo está vacío).")
     if version != SCHEMA_VERSION:
-        raise TaskDBError(f"{path} is from an older fbcli and must be opened once for writing to be upgraded.",
-                          f"{path} es de un fbcli anterior y hay que abrirla una vez con escritura para "
-                          "actualizarla.")
+        raise TaskDBError(f"{path} is from an older fbcli (database version {version}; this fbcli uses "
+                          f"{SCHEMA_VERSION}): upgrade it with `fbcli db migrate` (or open it once for writing).",
+                          f"{path} es de un fbcli anterior (versión {version}; este fbcli usa la {SCHEMA_VERSION}):"
+                          " actualícela con `fbcli db migrate` (o ábrala una vez con escritura).")
 
 
 def configure(conn: sqlite3.Connection, path: str, busy_timeout: float) -> None:
@@ -151,7 +154,9 @@ def connect(path: str, *, readonly: bool = False, busy_timeout: float = 10.0) ->
             conn.execute("PRAGMA query_only = ON")
         else:
             configure(conn, path, busy_timeout)
-        return SQLiteConnection(conn, path, readonly, busy_timeout)
+        db = SQLiteConnection(conn, path, readonly, busy_timeout)
+        db.opened_version = version
+        return db
     except TaskDBError:
         conn.close()
         raise
@@ -165,6 +170,7 @@ class SQLiteConnection:
     """An open SQLite task database (see backends.Connection)."""
 
     dialect = "sqlite"
+    opened_version = 0               # the schema version found on opening (before any migration)
 
     def __init__(self, conn: sqlite3.Connection, path: str, readonly: bool, busy_timeout: float):
         self.raw = conn

@@ -1,0 +1,67 @@
+"""`fbcli db check` and `fbcli db migrate`: the task database's health and schema version, either backend."""
+from __future__ import annotations
+
+import json
+import sys
+from typing import Any
+
+from fbcli.errors import FbcliError
+
+
+def _check_text(r: Any, lang: str) -> list[str]:
+    es = lang == "es"
+    head = (f"{r.where} ({r.dialect}): versión del esquema {r.schema_version} (este fbcli: {r.current_version})" if es
+            else f"{r.where} ({r.dialect}): schema version {r.schema_version} (this fbcli: {r.current_version})")
+    counts = ", ".join(f"{n} {t}" for t, n in r.counts.items())
+    lines = [head, ("filas: " if es else "rows: ") + counts]
+    if r.ok:
+        lines.append("Todo en orden: el registro reproduce lo aprendido." if es
+                     else "All sound: the log replays to what is learned.")
+    else:
+        lines += [("PROBLEMA: " if es else "PROBLEM: ") + p for p in r.problems]
+    return lines
+
+
+def check(target: str, lang: str, as_json: bool) -> int:
+    """Print the check of `target`; 0 when sound, 1 when it found problems."""
+    from taskdb import TaskDB
+    with TaskDB.open(target, readonly=True) as db:      # reads only: never creates or migrates
+        report = db.check()
+    if as_json:
+        print(json.dumps(report.to_json(), ensure_ascii=False))
+    else:
+        print("\n".join(_check_text(report, lang)))
+    return 0 if report.ok else 1
+
+
+def migrate(target: str, lang: str) -> int:
+    """Create or upgrade `target` to this fbcli's schema; say from which version."""
+    from taskdb import TaskDB
+    with TaskDB.open(target) as db:
+        old, new = db.opened_version, db.schema_version
+    es = lang == "es"
+    if old == new:
+        print(f"{db.path}: ya está en la versión {new}; nada que hacer." if es
+              else f"{db.path}: already at schema version {new}; nothing to do.")
+    elif old == 0:
+        print(f"{db.path}: creada con la versión {new} del esquema." if es
+              else f"{db.path}: created at schema version {new}.")
+    else:
+        print(f"{db.path}: actualizada de la versión {old} a la {new}." if es
+              else f"{db.path}: migrated from schema version {old} to {new}.")
+    return 0
+
+
+def run(args: Any) -> int:
+    """Entry point of `fbcli db check|migrate`; 0 / 1 (check found problems) / 2 with a message."""
+    from fbcli.config import database
+    from fbcli.transfer import _lang
+    lang = _lang(args)
+    try:
+        target = database(args.db, getattr(args, "config", None))
+        if args.action == "check":
+            return check(target, lang, args.json)
+        return migrate(target, lang)
+    except FbcliError as exc:
+        print(f"fbcli: {exc.message(lang)}", file=sys.stderr)
+        return 2

@@ -1,0 +1,68 @@
+"""`fbcli db check`: is a task database sound? The engine's own check, the schema version, the counts,
+and what taskdb promises of its data: learned equals the replay of the log for every user, every
+undo names an earlier event of its user, every user key is the key of its name. Reads only."""
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+from taskdb.names import user_key
+from taskdb.schema import SCHEMA_VERSION
+
+TABLES = ("users", "tasks", "learned", "events", "sessions")
+
+
+@dataclass(frozen=True)
+class CheckReport:
+    where: str
+    dialect: str
+    schema_version: int
+    current_version: int
+    counts: dict[str, int]
+    problems: list[str] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not self.problems
+
+    def to_json(self) -> dict[str, Any]:
+        return dict(asdict(self), ok=self.ok)
+
+
+def _replay_problems(conn: Any) -> list[str]:
+    """Keys whose learned row is not the last model_after of their events (one pass over the log)."""
+    last: dict[tuple, str | None] = {}
+    for uid, task, akey, param, ma in conn.execute(
+            "SELECT user_id, task, args_key, param, model_after FROM events ORDER BY id"):
+        last[(uid, task, akey, param)] = ma
+    learned = {(uid, t, k, p): m for uid, t, k, p, m in conn.execute(
+        "SELECT user_id, task, args_key, param, model FROM learned")}
+    replayed = {k: m for k, m in last.items() if m is not None}
+    out = []
+    for key in sorted(set(learned) | set(replayed), key=repr):
+        a, b = learned.get(key), replayed.get(key)
+        if (None if a is None else json.loads(a)) != (None if b is None else json.loads(b)):
+            out.append(f"learned differs from the log's replay for user {key[0]}, task {key[1]}, "
+                       f"{key[2]}, {key[3]}")
+    return out
+
+
+def _reference_problems(conn: Any) -> list[str]:
+    out = []
+    bad_undo = conn.execute("SELECT count(*) FROM events e LEFT JOIN events t ON t.id = e.undoes"
+                            " WHERE e.undoes IS NOT NULL AND (t.id IS NULL OR t.user_id <> e.user_id"
+                            " OR t.id >= e.id)").fetchone()[0]
+    if bad_undo:
+        out.append(f"{bad_undo} undo events do not name an earlier event of their user")
+    for uid, name, key in conn.execute("SELECT id, name, key FROM users"):
+        if key is not None and key != user_key(name):
+            out.append(f"user {uid}: key {key!r} is not the key of {name!r}")
+    return out
+
+
+def check(conn: Any) -> CheckReport:
+    """The report on an open backends.Connection (read-only is enough); TaskDB.check() calls it."""
+    counts = {t: conn.execute(f"SELECT count(*) FROM {t}").fetchone()[0] for t in TABLES}
+    problems = conn.integrity() + _replay_problems(conn) + _reference_problems(conn)
+    return CheckReport(conn.where, conn.dialect, conn.schema_version(), SCHEMA_VERSION, counts, problems)
