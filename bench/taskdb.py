@@ -1,6 +1,11 @@
-"""Task database benchmark: one feedback transaction, opening, replaying 100,000 events, file size.
+"""Task database benchmark, on an SQLite file and on a PostgreSQL server over loopback: one feedback
+transaction, stations correcting at once (throughput with 1, 4 and 16), opening, replaying, export/import.
 
-    python bench/taskdb.py [--events 100000] [--feedbacks 2000]
+    python bench/taskdb.py [--backend both|sqlite|postgres] [--postgres URL] [--events 100000]
+                           [--feedbacks 2000] [--stations 1,4,16] [--per-station 200]
+
+Without --postgres a throw-away cluster is started (tests/pgcluster.py: initdb in a temporary
+directory, 127.0.0.1, a free port, default settings: fsync on, synchronous_commit on) and removed.
 """
 from __future__ import annotations
 
@@ -8,12 +13,16 @@ import argparse
 import json
 import os
 import statistics
+import subprocess
 import sys
 import tempfile
+import textwrap
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests"))
 
 from taskdb import TaskDB, args_key  # noqa: E402
 
@@ -31,17 +40,21 @@ def pct(xs: list[float], q: float) -> float:
 
 
 def row(name: str, xs: list[float], unit: str = "ms") -> str:
-    return (f"| {name} | {len(xs)} | {statistics.median(xs):.3f} | {pct(xs, 0.9):.3f} | {pct(xs, 0.99):.3f} "
+    return (f"| {name} | {len(xs)} | {statistics.median(xs):.3f} | {pct(xs, 0.95):.3f} | {pct(xs, 0.99):.3f} "
             f"| {unit} |")
 
 
-def feedback_transactions(path: str, n: int) -> tuple[list[float], list[float]]:
+def one(name: str, value: str, unit: str) -> str:
+    return f"| {name} | 1 | {value} | | | {unit} |"
+
+
+def feedback_transactions(target: str, n: int) -> tuple[list[float], list[float]]:
     """Read the learned model, compute, record: one transaction each (as the dialogue does)."""
     key = args_key("screwdriver", "shelf", "left")
     tx, rec = [], []
-    with TaskDB.open(path) as db:
+    with TaskDB.open(target) as db:
         db.user("bench")
-        for i in range(n):
+        for _ in range(n):
             t0 = time.perf_counter()
             with db.transaction():
                 m = db.learned("bench", "store", key, "place.x") or model(0.15, 0.3)
@@ -49,7 +62,7 @@ def feedback_transactions(path: str, n: int) -> tuple[list[float], list[float]]:
                 db.record("bench", "store", key, "place.x", "position", "a little more to the right", INTENT,
                           m["a"], new["a"], m, new)
             tx.append((time.perf_counter() - t0) * 1e3)
-        for i in range(n):
+        for _ in range(n):
             t0 = time.perf_counter()
             db.record("bench", "store", key, "speed", "accuracy", "más despacio", INTENT, 0.3, 0.29,
                       model(0.3, 0.2), model(0.29, 0.2))
@@ -57,83 +70,200 @@ def feedback_transactions(path: str, n: int) -> tuple[list[float], list[float]]:
     return tx, rec
 
 
-def opens(path: str, n: int) -> list[float]:
+STATION = textwrap.dedent("""
+    import json, sys, time
+    from pathlib import Path
+    sys.path.insert(0, sys.argv[5])
+    from taskdb import TaskDB, args_key
+    target, user, n, go = sys.argv[1], sys.argv[2], int(sys.argv[3]), Path(sys.argv[4])
+    db = TaskDB.open(target)
+    db.user(user)
+    key = args_key("screwdriver", "shelf", "left")
+    print("ready", flush=True)
+    while not go.exists():
+        time.sleep(0.0005)
+    lat = []
+    for i in range(n):
+        t0 = time.perf_counter()
+        with db.transaction():
+            m = db.learned(user, "store", key, "place.x") or {"kind": "fuzzy-lr", "a": 0.5, "alpha_l": 0.3,
+                                                              "alpha_r": 0.3, "n": 0}
+            new = dict(m, a=(m["a"] + 0.001) % 1.0, n=m["n"] + 1)
+            db.record(user, "store", key, "place.x", "position", "more to the right", None, m["a"], new["a"], m, new)
+        lat.append((time.perf_counter() - t0) * 1e3)
+    print(json.dumps({"end": time.time(), "lat": lat}), flush=True)
+""")
+
+
+def stations(target: str, k: int, per: int, tmp: str) -> tuple[float, list[float]]:
+    """k station processes, one operator each, `per` feedback transactions each, started together:
+    (feedbacks per second over the whole burst, every transaction's latency)."""
+    go = Path(tmp) / f"go-{k}-{time.time_ns()}"
+    procs = [subprocess.Popen([sys.executable, "-c", STATION, target, f"station{k}-{i}", str(per), str(go),
+                               str(ROOT)], stdout=subprocess.PIPE, text=True) for i in range(k)]
+    for p in procs:
+        assert p.stdout.readline().strip() == "ready"
+    start = time.time()
+    go.touch()
+    ends, lat = [], []
+    for p in procs:
+        out, _ = p.communicate(timeout=600)
+        assert p.returncode == 0
+        d = json.loads(out)
+        ends.append(d["end"])
+        lat += d["lat"]
+    with TaskDB.open(target) as db:          # nothing lost: every station's last model saw all its feedbacks
+        for i in range(k):
+            assert db.learned(f"station{k}-{i}", "store", args_key("screwdriver", "shelf", "left"),
+                              "place.x")["n"] == per
+    return k * per / (max(ends) - start), lat
+
+
+def opens(target: str, n: int) -> list[float]:
     out = []
     for _ in range(n):
         t0 = time.perf_counter()
-        db = TaskDB.open(path)
+        db = TaskDB.open(target)
         out.append((time.perf_counter() - t0) * 1e3)
         db.close()
     return out
 
 
-def fill(path: str, n: int) -> float:
+def fill(target: str, n: int) -> float:
     """n events for one user over 5 tasks x 4 arguments x 2 parameters, 1000 a transaction; seconds."""
     keys = [(t, args_key(o, "shelf", r), p) for t in ("store", "pick", "give", "press", "home")
             for o, r in (("screwdriver", "left"), ("wrench", None), ("hammer", "middle"), ("cube", "far_end"))
             for p in ("place.x", "speed")]
     t0 = time.perf_counter()
-    with TaskDB.open(path) as db:
+    with TaskDB.open(target) as db:
         i = 0
         while i < n:
             with db.transaction():
                 for _ in range(min(1000, n - i)):
                     t, k, p = keys[i % len(keys)]
                     a = (i % 997) / 997
-                    db.record("bench", t, k, p, "position", f"a little more to the right {i}", INTENT,
+                    db.record("big", t, k, p, "position", f"a little more to the right {i}", INTENT,
                               a, a, model(a, 0.2), model(a, 0.1))
                     i += 1
     return time.perf_counter() - t0
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--events", type=int, default=100_000)
-    ap.add_argument("--feedbacks", type=int, default=2000)
-    a = ap.parse_args()
-    with tempfile.TemporaryDirectory() as d:
-        path = os.path.join(d, "taskdb.sqlite3")
-        t0 = time.perf_counter()
-        TaskDB.open(path).close()
-        create_ms = (time.perf_counter() - t0) * 1e3
-        tx, rec = feedback_transactions(path, a.feedbacks)
-        op = opens(path, 50)
-
-        big = os.path.join(d, "big.sqlite3")
-        fill_s = fill(big, a.events)
-        size = sum(os.path.getsize(os.path.join(d, f)) for f in os.listdir(d) if f.startswith("big.sqlite3"))
-        with TaskDB.open(big) as db:
-            rep = []
-            for _ in range(5):
-                t0 = time.perf_counter()
-                state = db.replay("bench")
-                rep.append((time.perf_counter() - t0) * 1e3)
-            assert state == db.parameters("bench")
+def run_backend(label: str, target: str, big: str | None, a, tmp: str, size_of) -> list[str]:
+    lines = []
+    t0 = time.perf_counter()
+    TaskDB.open(target).close()
+    create_ms = (time.perf_counter() - t0) * 1e3
+    tx, rec = feedback_transactions(target, a.feedbacks)
+    lines.append(row(f"{label}: feedback transaction (learned + record + commit)", tx))
+    lines.append(row(f"{label}: record() alone (its own transaction)", rec))
+    for k in a.stations:
+        rate, lat = stations(target, k, a.per_station, tmp)
+        lines.append(row(f"{label}: {k} stations at once, one transaction's latency", lat))
+        lines.append(one(f"{label}: {k} stations at once, throughput", f"{rate:.0f}", "feedbacks/s"))
+    lines.append(row(f"{label}: TaskDB.open, existing database", opens(target, 50)))
+    lines.append(one(f"{label}: create a new database (first open)", f"{create_ms:.1f}", "ms"))
+    if big is None:
+        return lines
+    fill_s = fill(big, a.events)
+    lines.append(one(f"{label}: write {a.events:,} events (1000 a transaction)", f"{fill_s:.2f}", "s"))
+    with TaskDB.open(big) as db:
+        rep = []
+        for _ in range(5):
             t0 = time.perf_counter()
-            doc = db.export_user("bench")
-            export_ms = (time.perf_counter() - t0) * 1e3
-            export_bytes = len(json.dumps(doc, ensure_ascii=False, indent=1))
-        mem = TaskDB.open(":memory:")
+            state = db.replay("big")
+            rep.append((time.perf_counter() - t0) * 1e3)
+        assert state == db.parameters("big")
+        t0 = time.perf_counter()
+        doc = db.export_user("big")
+        export_ms = (time.perf_counter() - t0) * 1e3
+        size = size_of(db)
+    lines.append(row(f"{label}: replay of {a.events:,} events", rep))
+    lines.append(one(f"{label}: size after {a.events:,} events (+ the rest)", f"{size / 2**20:.1f}", "MiB"))
+    lines.append(one(f"{label}: export_user of {a.events:,} events", f"{export_ms:.0f}", "ms"))
+    with TaskDB.open(":memory:") as mem:
         t0 = time.perf_counter()
         mem.import_data(doc)
-        import_ms = (time.perf_counter() - t0) * 1e3
-        assert mem.parameters("bench") == state
-        mem.close()
+        lines.append(one(f"{label}: import_data of it into :memory:", f"{(time.perf_counter() - t0) * 1e3:.0f}", "ms"))
+    return lines
 
-    print(f"sqlite {__import__('sqlite3').sqlite_version}, Python {sys.version.split()[0]}, WAL, synchronous=NORMAL")
-    print("| measure | n | p50 | p90 | p99 | unit |")
-    print("|---|---|---|---|---|---|")
-    print(row("feedback transaction (learned + record, BEGIN IMMEDIATE)", tx))
-    print(row("record() alone (its own transaction)", rec))
-    print(row("TaskDB.open, existing file", op))
-    print(row(f"replay of {a.events:,} events", rep))
-    print(f"| create a new database (first open) | 1 | {create_ms:.3f} | | | ms |")
-    print(f"| write {a.events:,} events (1000 a transaction) | 1 | {fill_s:.2f} | | | s |")
-    print(f"| file size after {a.events:,} events (closed: WAL checkpointed) | 1 | {size / 2**20:.1f} | | | MiB |")
-    print(f"| ... per event | 1 | {size / a.events:.0f} | | | bytes |")
-    print(f"| export_user of {a.events:,} events | 1 | {export_ms:.0f} | | | ms |")
-    print(f"| ... JSON size | 1 | {export_bytes / 2**20:.1f} | | | MiB |")
-    print(f"| import_data of it into :memory: | 1 | {import_ms:.0f} | | | ms |")
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--backend", choices=("both", "sqlite", "postgres"), default="both")
+    ap.add_argument("--postgres", default=None, help="an admin URL of an existing server (PGPASSWORD set)")
+    ap.add_argument("--events", type=int, default=100_000)
+    ap.add_argument("--feedbacks", type=int, default=2000)
+    ap.add_argument("--stations", default="1,4,16")
+    ap.add_argument("--per-station", type=int, default=200)
+    a = ap.parse_args()
+    a.stations = [int(x) for x in a.stations.split(",")]
+    out = ["| measure | n | p50 | p95 | p99 | unit |", "|---|---|---|---|---|---|"]
+    notes = [f"Python {sys.version.split()[0]}, sqlite {__import__('sqlite3').sqlite_version} (WAL, synchronous=NORMAL)"]
+    with tempfile.TemporaryDirectory() as d:
+        if a.backend in ("both", "sqlite"):
+            def file_size(_db, d=d):
+                return sum(os.path.getsize(os.path.join(d, f)) for f in os.listdir(d) if f.startswith("big.sqlite3"))
+            out += run_backend("SQLite", os.path.join(d, "taskdb.sqlite3"), os.path.join(d, "big.sqlite3"), a, d,
+                               file_size)
+        if a.backend in ("both", "postgres"):
+            out += postgres(a, d, notes)
+    print("\n".join(notes))
+    print("\n".join(out))
+
+
+def postgres(a, d: str, notes: list[str]) -> list[str]:
+    import psycopg
+    from pgcluster import Cluster
+    cluster = None
+    admin = a.postgres
+    if admin is None:
+        cluster = Cluster.start()
+        os.environ.update(cluster.env())
+        admin = cluster.url()
+    base = admin.rsplit("/", 1)[0]
+    try:
+        with psycopg.connect(admin, autocommit=True) as c:
+            t = []
+            c.execute("CREATE TEMP TABLE IF NOT EXISTS fsync_probe (a int)")
+            for _ in range(200):                 # an empty-ish durable commit: the disk's WAL flush
+                t0 = time.perf_counter()
+                c.execute("INSERT INTO fsync_probe VALUES (1)")
+                t.append((time.perf_counter() - t0) * 1e3)
+            c.execute("CREATE TABLE IF NOT EXISTS public.fsync_probe2 (a int)")
+            t2 = []
+            for _ in range(200):
+                t0 = time.perf_counter()
+                c.execute("INSERT INTO public.fsync_probe2 VALUES (1)")
+                t2.append((time.perf_counter() - t0) * 1e3)
+            c.execute("DROP TABLE public.fsync_probe2")
+            notes.append(f"a one-row autocommit INSERT on this server (its WAL flush): p50 {statistics.median(t2):.2f} ms, "
+                         f"p95 {pct(t2, 0.95):.2f} ms (temp table, no WAL: p50 {statistics.median(t):.3f} ms)")
+            notes.append(f"PostgreSQL {c.info.server_version // 10000}.{c.info.server_version % 10000} over "
+                         f"127.0.0.1 (psycopg {psycopg.__version__}, {psycopg.pq.__impl__} libpq "
+                         f"{psycopg.pq.version()}); fsync={c.execute('SHOW fsync').fetchone()[0]}, "
+                         f"synchronous_commit={c.execute('SHOW synchronous_commit').fetchone()[0]}")
+            for name in ("bench_taskdb", "bench_big", "bench_async"):
+                c.execute(f"DROP DATABASE IF EXISTS {name}")
+            for name in ("bench_taskdb", "bench_big"):
+                c.execute(f"CREATE DATABASE {name}")
+
+            c.execute("CREATE DATABASE bench_async")
+
+        def db_size(db):
+            return db._conn.execute("SELECT pg_database_size(current_database())").fetchone()[0]
+        lines = run_backend("PostgreSQL", f"{base}/bench_taskdb", f"{base}/bench_big", a, d, db_size)
+        # the same with the commit not waiting for its WAL flush (a lab may choose it in the URL):
+        # what fbcli's statements cost over loopback, without the disk's fsync
+        async_url = f"{base}/bench_async?options=-c%20synchronous_commit%3Doff"
+        return lines + run_backend("PostgreSQL, synchronous_commit=off", async_url, None, a, d, db_size)
+    finally:
+        if cluster is not None:
+            cluster.stop()
+            cluster.remove()
+        else:
+            with psycopg.connect(admin, autocommit=True) as c:
+                for name in ("bench_taskdb", "bench_big", "bench_async"):
+                    c.execute(f"DROP DATABASE IF EXISTS {name} WITH (FORCE)")
 
 
 if __name__ == "__main__":

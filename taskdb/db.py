@@ -211,6 +211,17 @@ class TaskDB:
             self._depth = 0
             self._locked.clear()
 
+    @contextmanager
+    def _step(self) -> Iterator["TaskDB"]:
+        """One write that must be all or nothing: its own transaction, or a savepoint inside the
+        caller's -- except where any failed statement aborts the whole transaction anyway
+        (PostgreSQL): there the savepoint's two round trips buy nothing."""
+        if self._depth and self._conn.aborts_on_error:
+            yield self
+        else:
+            with self.transaction():
+                yield self
+
     def _savepoint(self) -> Iterator["TaskDB"]:
         conn, name = self._conn, f"taskdb_sp{self._depth}"
         with self._guard():
@@ -391,7 +402,7 @@ class TaskDB:
                               "record() necesita el modelo tras la corrección (use reset() para volver a los valores "
                               "por defecto).")
         key = (task, akey, param)
-        with self.transaction():
+        with self._step():
             uid = self._uid(user, create=True)
             cur = self._current(uid, key)
             if mb is None and cur is not None:

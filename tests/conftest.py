@@ -44,7 +44,9 @@ def pg_cluster():
         _PG["skip"] = "psycopg is not installed (pip install -e '.[postgres]'; make test does it)"
         pytest.skip(_PG["skip"])
     try:
-        cluster = Cluster.start()
+        # commits do not wait for the WAL flush (the shared disk's fsync takes 10-30 ms under load):
+        # what the tests check does not depend on it; bench/taskdb.py measures the server as shipped
+        cluster = Cluster.start({"synchronous_commit": "off"})
     except Unavailable as exc:
         _PG["skip"] = f"no PostgreSQL server could be started: {exc}"
         pytest.skip(_PG["skip"])

@@ -40,13 +40,16 @@ def _free_port() -> int:
 
 
 class Cluster:
-    def __init__(self, bin_dir: str, root: Path, port: int, password: str, user: str | None):
+    def __init__(self, bin_dir: str, root: Path, port: int, password: str, user: str | None,
+                 settings: dict[str, str] | None = None):
         self.bin, self.root, self.port, self.password, self._user = bin_dir, root, port, password, user
+        self.settings = dict(settings or {})
         self.data, self.log = root / "data", root / "server.log"
 
     # ------------------------------------------------------------ life
     @classmethod
-    def start(cls) -> "Cluster":
+    def start(cls, settings: dict[str, str] | None = None) -> "Cluster":
+        """initdb and start; `settings` are server options (-c name=value) on top of the defaults."""
         b = bindir()
         if b is None:
             raise Unavailable("initdb not found (install the Debian package postgresql: make test does it as root)")
@@ -59,7 +62,7 @@ class Cluster:
         (root / "pw").write_text(password + "\n")
         if user:
             os.chown(root / "pw", pw.pw_uid, pw.pw_gid)
-        c = cls(b, root, _free_port(), password, user)
+        c = cls(b, root, _free_port(), password, user, settings)
         try:
             c._run("initdb", "-D", str(c.data), "-U", ROLE, "-E", "UTF8", "--locale=C", "--auth-local=trust",
                    "--auth-host=scram-sha-256", f"--pwfile={root / 'pw'}")
@@ -81,6 +84,7 @@ class Cluster:
 
     def _pg_ctl(self, action: str, *extra: str) -> None:
         opts = f"-p {self.port} -c listen_addresses=127.0.0.1 -k {self.root} -c max_connections=60"
+        opts += "".join(f" -c {k}={v}" for k, v in self.settings.items())
         self._run("pg_ctl", action, "-D", str(self.data), "-l", str(self.log), "-w", "-t", "60", "-o", opts, *extra)
 
     def stop(self) -> None:

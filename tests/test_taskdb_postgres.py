@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 
 from fbcli.errors import TaskDBError
+from json_session import say, start
 from taskdb import SCHEMA_VERSION, TaskDB, args_key
 
 KEY = args_key("screwdriver", "shelf", None)
@@ -75,36 +76,21 @@ def test_a_dropped_connection_inside_a_transaction_stores_nothing_of_it(pg_clust
     db.close()
 
 
-def _session(tmp_path: Path, url: str) -> subprocess.Popen:
-    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
-    env.update({"XDG_DATA_HOME": str(tmp_path / "data"), "XDG_CONFIG_HOME": str(tmp_path / "config"),
-                "XDG_CACHE_HOME": str(tmp_path / "cache")})
-    return subprocess.Popen([sys.executable, "-m", "fbcli", "--db", url, "--json", "--seed", "3", "--user", "ana"],
-                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            env=env, cwd=tmp_path)
-
-
-def _say(p: subprocess.Popen, line: str) -> dict:
-    p.stdin.write(line + "\n")
-    p.stdin.flush()
-    return json.loads(p.stdout.readline())
-
-
 @pytest.mark.parametrize("cut", ["restart", "terminate"])
 def test_a_session_acknowledges_only_what_the_server_stored(pg_cluster, pg_url, tmp_path, cut):
-    p = _session(tmp_path, pg_url)
+    p = start(tmp_path, pg_url)
     try:
         acked = 0
-        assert _say(p, "put the cube in the middle of the table")["ok"]
-        assert _say(p, "a little more to the left")["ok"]
+        assert say(p, "put the cube in the middle of the table")["ok"]
+        assert say(p, "a little more to the left")["ok"]
         acked += 1
         pg_cluster.restart() if cut == "restart" else _terminate(pg_cluster, pg_url)
-        turn = _say(p, "a little more to the left")
+        turn = say(p, "a little more to the left")
         assert not turn["ok"] and "connection" in turn["message"] and "nothing was saved" in turn["message"]
-        turn = _say(p, "a little more to the left")           # the next turn: reconnected
+        turn = say(p, "a little more to the left")           # the next turn: reconnected
         assert turn["ok"], turn
         acked += 1
-        turn = _say(p, "OK")
+        turn = say(p, "OK")
         assert turn["ok"] and "remember" in turn["message"]
         p.stdin.close()
         assert p.wait(timeout=60) == 0 and "Traceback" not in p.stderr.read()
@@ -280,3 +266,22 @@ def test_one_session_reads_the_same_on_both_backends(pg_url, tmp_path):
         outs.append(re.sub(r"\d\d-\d\d \d\d:\d\d(:\d\d)?", "<time>", first.stdout + second.stdout))
     assert outs[0] == outs[1]
     assert "I will remember that" in outs[0]
+
+
+def test_a_newcomer_at_another_station_starts_from_what_the_lab_taught(pg_url, tmp_path):
+    """Two operators teach at two stations (processes) on the lab's server; a third, new, at a third."""
+    teach = "put the cube in the middle of the table\nmuch more to the left\nOK\n"
+    for user, seed in (("ana", "1"), ("bob", "2")):
+        r = _fbcli(tmp_path, "--db", pg_url, "--seed", seed, "--user", user, input=teach)
+        assert r.returncode == 0 and "I will remember that" in r.stdout, r.stderr
+    with TaskDB.open(pg_url) as db:
+        key = args_key("cube", "table", "middle")
+        taught = [db.learned(u, "store", key, "place.x") for u in ("ana", "bob")]
+    assert all(taught)
+    r = _fbcli(tmp_path, "--db", pg_url, "--seed", "3", "--user", "carla", "--json",
+               input="put the cube in the middle of the table\n")
+    turn = json.loads(r.stdout.splitlines()[0])
+    p = turn["parameters"]["place.x"]
+    assert turn["ok"] and p["source"] == "lab" and "2 other operators" in turn["message"], turn
+    assert p["center"] == pytest.approx(sum(m["center"] for m in taught) / 2, abs=0.02)
+    assert p["center"] < 0.45                                   # left of the library's middle (0.5)

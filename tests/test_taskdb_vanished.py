@@ -1,15 +1,13 @@
 """The database file deleted or replaced under a running fbcli: said at once, nothing acknowledged."""
 from __future__ import annotations
 
-import json
 import os
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
 from fbcli.errors import TaskDBError
+from json_session import say, start
 from taskdb import TaskDB, args_key
 
 KEY = args_key("cube", "table", "middle")
@@ -73,34 +71,19 @@ def test_a_replaced_database_says_so_once_then_uses_the_new_file(tmp_path):
         assert again.event_count("ana") == 1 and again.replay("ana") == again.parameters("ana")
 
 
-def _session(tmp_path: Path, lang_args: list[str]) -> subprocess.Popen:
-    env = {k: val for k, val in os.environ.items() if not k.startswith("FBCLI_")}
-    env.update({"FBCLI_DB": str(tmp_path / "taskdb.sqlite3"), "XDG_DATA_HOME": str(tmp_path / "data"),
-                "XDG_CONFIG_HOME": str(tmp_path / "config"), "XDG_CACHE_HOME": str(tmp_path / "cache")})
-    return subprocess.Popen([sys.executable, "-m", "fbcli", "--json", "--seed", "3", "--user", "ana", *lang_args],
-                            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            env=env, cwd=tmp_path)
-
-
-def _say(p: subprocess.Popen, line: str) -> dict:
-    p.stdin.write(line + "\n")
-    p.stdin.flush()
-    return json.loads(p.stdout.readline())
-
-
 @pytest.mark.parametrize("lines, word", [
     (("put the cube in the middle of the table", "a little more to the left", "OK"), "was deleted"),
     (("coloca el cubo en el centro de la mesa", "un poco más a la izquierda", "vale"), "se ha borrado"),
 ])
 def test_a_running_session_never_acknowledges_what_the_deleted_file_did_not_store(tmp_path, lines, word):
-    p = _session(tmp_path, [])
+    p = start(tmp_path, str(tmp_path / "taskdb.sqlite3"))
     try:
         command, correction, ok = lines
-        assert _say(p, command)["ok"]
-        assert _say(p, correction)["ok"]                   # stored: the file is there
+        assert say(p, command)["ok"]
+        assert say(p, correction)["ok"]                   # stored: the file is there
         _remove(tmp_path / "taskdb.sqlite3")
         for line in (correction, ok):
-            turn = _say(p, line)
+            turn = say(p, line)
             assert not turn["ok"] and word in turn["message"], turn
             assert "remember" not in turn["message"] and "recordaré" not in turn["message"]
         p.stdin.close()

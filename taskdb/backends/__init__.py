@@ -27,6 +27,7 @@ class Connection(Protocol):
     dialect: str                 # "sqlite" | "postgres"
     where: str                   # the path or the URL without a password: for messages
     opened_version: int          # the schema version found on opening, before any migration
+    aborts_on_error: bool        # a failed statement aborts the whole transaction (PostgreSQL)
 
     def execute(self, sql: str, params: Sequence[Any] = ()) -> Any: ...
     def executemany(self, sql: str, rows: Iterable[Sequence[Any]]) -> None: ...

@@ -227,6 +227,7 @@ class PostgresConnection:
     """An open PostgreSQL task database (see backends.Connection)."""
 
     dialect = "postgres"
+    aborts_on_error = True           # a failed statement aborts the transaction: COMMIT then refuses
     opened_version = 0               # the schema version found on opening (before any migration)
 
     def __init__(self, raw: Any, conninfo: str, where: str, readonly: bool, busy_timeout: float):

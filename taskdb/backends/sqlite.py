@@ -170,6 +170,7 @@ class SQLiteConnection:
     """An open SQLite task database (see backends.Connection)."""
 
     dialect = "sqlite"
+    aborts_on_error = False          # a failed statement leaves the transaction open (hence savepoints)
     opened_version = 0               # the schema version found on opening (before any migration)
 
     def __init__(self, conn: sqlite3.Connection, path: str, readonly: bool, busy_timeout: float):
