@@ -6,7 +6,10 @@ import tomllib
 from dataclasses import dataclass, fields
 from pathlib import Path
 
+from platformdirs import user_config_dir
+
 from fbcli.domain import FAMILIES
+from taskdb import default_db_path
 
 CHOICES = {"model": FAMILIES, "rules": ("adaptive", "paper"), "lang": ("auto", "en", "es"),
            "plot": ("unicode", "ascii")}
@@ -30,7 +33,6 @@ def config_path(explicit: str | None = None) -> Path:
         return Path(explicit)
     if os.environ.get("FBCLI_CONFIG"):
         return Path(os.environ["FBCLI_CONFIG"])
-    from platformdirs import user_config_dir
     return Path(user_config_dir("fbcli")) / "config.toml"
 
 
@@ -74,7 +76,6 @@ def load(explicit: str | None = None) -> tuple[Config, list[str]]:
 
 def database(flag: str | None, explicit_config: str | None = None) -> str:
     """Which task database: --db, else $FBCLI_DB, else the config's `db`, else the user data dir's file."""
-    from taskdb import default_db_path
     if flag:
         return flag
     if os.environ.get("FBCLI_DB"):

@@ -5,7 +5,10 @@ import json
 import sys
 from typing import Any
 
+from fbcli.config import database
 from fbcli.errors import FbcliError
+from fbcli.transfer import _lang
+from taskdb import TaskDB
 
 
 def _check_text(r: Any, lang: str) -> list[str]:
@@ -24,7 +27,6 @@ def _check_text(r: Any, lang: str) -> list[str]:
 
 def check(target: str, lang: str, as_json: bool) -> int:
     """Print the check of `target`; 0 when sound, 1 when it found problems."""
-    from taskdb import TaskDB
     with TaskDB.open(target, readonly=True) as db:      # reads only: never creates or migrates
         report = db.check()
     if as_json:
@@ -36,7 +38,6 @@ def check(target: str, lang: str, as_json: bool) -> int:
 
 def migrate(target: str, lang: str) -> int:
     """Create or upgrade `target` to this fbcli's schema; say from which version."""
-    from taskdb import TaskDB
     with TaskDB.open(target) as db:
         old, new = db.opened_version, db.schema_version
     es = lang == "es"
@@ -54,8 +55,6 @@ def migrate(target: str, lang: str) -> int:
 
 def run(args: Any) -> int:
     """Entry point of `fbcli db check|migrate`; 0 / 1 (check found problems) / 2 with a message."""
-    from fbcli.config import database
-    from fbcli.transfer import _lang
     lang = _lang(args)
     try:
         target = database(args.db, getattr(args, "config", None))

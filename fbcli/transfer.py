@@ -7,7 +7,11 @@ import sys
 import tempfile
 from typing import Any
 
+from fbcli.config import database
 from fbcli.errors import FbcliError, TaskDBError
+from taskdb import TaskDB
+from taskdb.backends import is_server_url
+from taskdb.exchange import load_export
 
 
 def _lang(args: Any) -> str:
@@ -52,8 +56,6 @@ def _read(path: str) -> str:
 
 def export(db_path: str, user: str, output: str) -> dict[str, Any]:
     """Write the export of `user` to `output` ("-": stdout); the document written."""
-    from taskdb import TaskDB
-    from taskdb.backends import is_server_url
     writable = db_path == ":memory:" or (not is_server_url(db_path) and os.access(db_path, os.W_OK)
                                          and os.access(os.path.dirname(os.path.abspath(db_path)), os.W_OK))
     with TaskDB.open(db_path, readonly=not writable) as db:   # never creates a file; reads read-only media
@@ -69,8 +71,6 @@ def export(db_path: str, user: str, output: str) -> dict[str, Any]:
 
 def import_file(db_path: str, path: str):
     """Validate the export at `path` and import it into `db_path`; the ImportResult."""
-    from taskdb import TaskDB
-    from taskdb.exchange import load_export
     doc = load_export(_read(path), path)       # validated before the database is even opened
     with TaskDB.open(db_path) as db:
         return db.import_data(doc)
@@ -80,7 +80,6 @@ def run(args: Any) -> int:
     """Entry point of the `export` / `import` sub-commands; 0 on success, 2 with a message otherwise."""
     lang = _lang(args)
     try:
-        from fbcli.config import database
         db_path = database(args.db, getattr(args, "config", None))
         if args.command == "export":
             doc = export(db_path, args.user, getattr(args, "output", "-") or "-")
