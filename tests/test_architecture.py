@@ -14,7 +14,7 @@ PURE = ("fbcli.language", "fbcli.params", "fbcli.program", "fbcli.robot", "taskd
 CORE = ("fbcli.dialogue", "fbcli.meta", "fbcli.planning", "fbcli.confirm", "fbcli.messages", "fbcli.turn")
 VIEWS = ("fbcli.render", "fbcli.plots", "fbcli.report")
 FRONT = ("fbcli.cli", "fbcli.__main__", "fbcli.frontend", "fbcli.repl", "fbcli.batch", "fbcli.parse_cmd",
-         "fbcli.transfer", "fbcli.config", "fbcli.realtime", "fbcli.voice", "fbcli.report.command")
+         "fbcli.transfer", "fbcli.dbcmd", "fbcli.config", "fbcli.realtime", "fbcli.voice", "fbcli.report.command")
 # What each pure part may import besides the base (and itself).
 PURE_MAY = {"fbcli.robot": ("fbcli.program",), "taskdb": ("fbcli.program", "fbcli.params")}
 EXCEPTIONS = {("fbcli.meta", "fbcli.report.progress")}    # `show progress`: the report's summary lines
