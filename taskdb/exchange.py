@@ -85,12 +85,20 @@ def export_document(user: str, parameters: Iterable[tuple], events: Iterable[tup
 
 
 # ------------------------------------------------------------------------- validation
+def _texts(args: Any) -> bool:
+    return isinstance(args, dict) and all(isinstance(x, str) and len(x) <= 200 or x is None for x in args.values())
+
+
 def _akey(where: str, d: dict[str, Any]) -> str:
     if "args_key" in d:
-        return v.args_key(f"{where}.args_key", d["args_key"])
-    if isinstance(d.get("args"), dict):
+        k = v.args_key(f"{where}.args_key", d["args_key"])
+        if not _texts(json.loads(k)):
+            raise v.Invalid(f"{where}.args_key", "must be a JSON object of texts", "debe ser un objeto JSON de textos")
+        return k
+    if _texts(d.get("args")):
         return json.dumps(d["args"], sort_keys=True)
-    raise v.Invalid(where, "needs args_key", "necesita args_key")
+    raise v.Invalid(where, "needs args_key (or args, an object of texts)",
+                    "necesita args_key (o args, un objeto de textos)")
 
 
 def _header(d: Any) -> None:
@@ -108,8 +116,7 @@ def _header(d: Any) -> None:
         if k not in d:
             raise v.Invalid(k, "is missing", "falta")
     for k in ("parameters", "events"):
-        if not isinstance(d[k], list):
-            raise v.Invalid(k, "must be a list", "debe ser una lista")
+        v.items(k, d[k])
 
 
 def _parameters(raw: list) -> tuple[ParamRow, ...]:
@@ -118,8 +125,9 @@ def _parameters(raw: list) -> tuple[ParamRow, ...]:
         w = f"parameters[{i}]"
         if not isinstance(p, dict):
             raise v.Invalid(w, "must be an object", "debe ser un objeto")
-        row = ParamRow(v.text(f"{w}.task", p.get("task"), 200), _akey(w, p), v.text(f"{w}.param", p.get("param"), 200),
-                       v.model(f"{w}.model", p.get("model"), optional=False), v.number(f"{w}.value", p.get("value")))
+        row = ParamRow(v.ident(f"{w}.task", p.get("task")), _akey(w, p), v.ident(f"{w}.param", p.get("param")),
+                       v.imported_model(f"{w}.model", p.get("model"), optional=False),
+                       v.within(f"{w}.value", p.get("value"), 0.0, 1.0))
         key = (row.task, row.args_key, row.param)
         if key in seen:
             raise v.Invalid(w, "repeats a parameter given before", "repite un parámetro ya dado")
@@ -134,7 +142,7 @@ def _event(w: str, e: Any, uids: set[str]) -> EventRow:
     uid = v.text(f"{w}.uid", e.get("uid"), v.MAX_ID)
     if uid in uids:
         raise v.Invalid(f"{w}.uid", "repeats an earlier event's uid", "repite el uid de un evento anterior")
-    kind = v.text(f"{w}.kind", e.get("kind"), 40)
+    kind = v.ident(f"{w}.kind", e.get("kind"), 40)
     undoes = v.text(f"{w}.undoes", e.get("undoes"), v.MAX_ID, optional=True)
     if undoes is not None and undoes not in uids:
         raise v.Invalid(f"{w}.undoes", "must name an earlier event of the file",
@@ -142,13 +150,14 @@ def _event(w: str, e: Any, uids: set[str]) -> EventRow:
     if (kind == "undo") != (undoes is not None):
         raise v.Invalid(w, "an undo event (and only one) names the event it undoes",
                         "un evento undo (y solo él) nombra el evento que deshace")
-    ev = EventRow(uid, v.number(f"{w}.time", e.get("time"), optional=False), v.text(f"{w}.task", e.get("task"), 200),
-                  _akey(w, e), v.text(f"{w}.param", e.get("param"), 200), kind,
+    ev = EventRow(uid, v.within(f"{w}.time", e.get("time"), 0.0, v.MAX_TIME, optional=False),
+                  v.ident(f"{w}.task", e.get("task")), _akey(w, e), v.ident(f"{w}.param", e.get("param")), kind,
                   v.text(f"{w}.utterance", e.get("utterance"), v.MAX_TEXT, optional=True),
-                  v.intent(f"{w}.intent", e.get("intent")),
-                  v.number(f"{w}.value_before", e.get("value_before")), v.number(f"{w}.value_after", e.get("value_after")),
-                  v.model(f"{w}.model_before", e.get("model_before"), optional=True),
-                  v.model(f"{w}.model_after", e.get("model_after"), optional=kind in ("undo", "reset")),
+                  v.imported_intent(f"{w}.intent", e.get("intent")),
+                  v.within(f"{w}.value_before", e.get("value_before"), 0.0, 1.0),
+                  v.within(f"{w}.value_after", e.get("value_after"), 0.0, 1.0),
+                  v.imported_model(f"{w}.model_before", e.get("model_before"), optional=True),
+                  v.imported_model(f"{w}.model_after", e.get("model_after"), optional=kind in ("undo", "reset")),
                   undoes, v.text(f"{w}.batch", e.get("batch"), v.MAX_ID, optional=True),
                   v.flag(f"{w}.had_before", e.get("had_before", False)))
     if kind == "reset" and ev.model_after is not None:
@@ -179,9 +188,13 @@ def validate_export(d: Any) -> ExportDoc:
 
 
 def load_export(text: str, source: str = "the file") -> ExportDoc:
-    """Parse and validate the JSON text of an export."""
+    """Parse and validate the JSON text of an export (nesting too deep for the parser is refused too)."""
     try:
         d = json.loads(text)
+    except RecursionError:
+        raise TaskDBError(f"{source} is not JSON fbcli can read (nested too deeply); nothing was changed.",
+                          f"{source} no es un JSON que fbcli pueda leer (anidado demasiado); no se ha cambiado nada.") \
+            from None
     except ValueError as exc:
         raise TaskDBError(f"{source} is not JSON ({exc}); nothing was changed.",
                           f"{source} no es JSON ({exc}); no se ha cambiado nada.") from None

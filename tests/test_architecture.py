@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-BASE = ("fbcli.domain", "fbcli.errors")
+BASE = ("fbcli.domain", "fbcli.errors", "fbcli.private")
 PURE = ("fbcli.language", "fbcli.params", "fbcli.program", "fbcli.robot", "taskdb")
 CORE = ("fbcli.dialogue", "fbcli.meta", "fbcli.planning", "fbcli.confirm", "fbcli.messages", "fbcli.turn")
 VIEWS = ("fbcli.render", "fbcli.plots", "fbcli.report")
