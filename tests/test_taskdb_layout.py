@@ -53,6 +53,8 @@ def test_exchange_is_pure_and_the_sqlite_road_never_imports_psycopg():
             assert not any(d.startswith("psycopg") for d in deps), m
 
 
-def test_taskdb_imports_nothing_of_the_robot_language_or_params():
+def test_taskdb_imports_nothing_of_the_robot_language_or_dialogue():
+    """(fbcli.params only in validate.py: an imported model is built by the code that builds models.)"""
     for m, deps in _modules().items():
-        assert not any(d.startswith(("fbcli.robot", "fbcli.language", "fbcli.params", "fbcli.dialogue")) for d in deps), m
+        assert not any(d.startswith(("fbcli.robot", "fbcli.language", "fbcli.dialogue")) for d in deps), m
+        assert m == "taskdb.validate" or not any(d.startswith("fbcli.params") for d in deps), m

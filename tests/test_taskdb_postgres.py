@@ -18,8 +18,9 @@ from taskdb import SCHEMA_VERSION, TaskDB, args_key
 KEY = args_key("screwdriver", "shelf", None)
 
 
-def fz(a: float, n: int = 0) -> dict:
-    return {"kind": "fuzzy-lr", "a": a, "alpha_l": 0.2, "alpha_r": 0.2, "n": n}
+def fz(a: float) -> dict:
+    """A fuzzy model as fbcli.params writes it (an import builds every model it reads)."""
+    return {"kind": "fuzzy-lr", "center": a, "alpha_l": 0.2, "alpha_r": 0.2, "left": "linear", "right": "linear"}
 
 
 def _rec(db, a: float, user: str = "ana") -> int:
@@ -69,7 +70,7 @@ def test_a_dropped_connection_inside_a_transaction_stores_nothing_of_it(pg_clust
         with db.transaction():
             m = db.learned("ana", "store", KEY, "place.x")
             assert _terminate(pg_cluster, pg_url) >= 1
-            db.record("ana", "store", KEY, "place.x", "position", "more", None, m["a"], 0.7, m, fz(0.7))
+            db.record("ana", "store", KEY, "place.x", "position", "more", None, m["center"], 0.7, m, fz(0.7))
     assert "nothing was saved" in e.value.message_en
     assert db.learned("ana", "store", KEY, "place.x") == fz(0.6)
     assert db.event_count("ana") == 1
