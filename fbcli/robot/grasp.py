@@ -1,5 +1,12 @@
-"""What the gripper holds and how: by friction, or — once friction has proved unstable —
-by a fixed constraint made where the object is, with both fingers touching it."""
+"""What the gripper holds and how.
+
+CLOSE grasps by friction (grasp.take). Once the arm carries the object, the verified grasp is
+held by a fixed constraint where the object is in the fingers (grasp.lock), limited to the force
+friction could carry (two contacts x mu x the squeeze), and the fingers stop colliding with it:
+the contact solver then has no finger-object contacts to solve (each cost ~10 solver rows a step,
+and PyBullet's friction let held tools creep). Before the lock, if friction proves unstable (the
+object shifts or turns in the fingers), a fixed constraint is made where the object is then.
+"""
 from __future__ import annotations
 
 import math
@@ -9,6 +16,7 @@ from fbcli.robot import arm, layout, scene
 GRIP_MAX = 15.0                       # N: the gripper's rated squeeze (above it small tools twist out)
 HOLD_SAFETY = 4.0                     # squeeze >= 4 x what friction needs to carry the object's weight
 SLIP_SHIFT, SLIP_TURN = 0.005, 0.12   # m, rad: a held object moving more in the fingers has slipped
+FALLBACK_FORCE = 200.0                # N: the constraint made when friction proved unstable
 
 
 def squeeze(obj: str | None, force: float) -> float:
@@ -29,6 +37,8 @@ class Grasp:
         self.held: str | None = None
         self.constraint: int | None = None
         self.friction_failures = 0
+        self.squeeze = 0.0                # N: the fingers' squeeze on the held object
+        self.locked = False               # held by the constraint of lock(), not by contacts
         self._rel0 = None
         # called every few steps by the monitor: bound once (see Motion.__init__)
         self._contacts = p.getContactPoints
@@ -55,9 +65,27 @@ class Grasp:
         pos, orn = self._base_pose(self.scene.objects[obj])
         return self._multiply(inv[0], inv[1], pos, orn)
 
-    def take(self, obj: str) -> None:
-        """The fingers have closed on `obj` (by friction)."""
-        self.held, self._rel0 = obj, self.relative(obj)
+    def take(self, obj: str, squeeze_n: float) -> None:
+        """The fingers have closed on `obj` (by friction), squeezing with `squeeze_n` newtons."""
+        self.held, self._rel0, self.squeeze = obj, self.relative(obj), squeeze_n
+
+    def lock(self) -> bool:
+        """Hold the verified grasp by a fixed constraint at the object's pose in the fingers now,
+        as strong as friction (2 contacts x mu x squeeze), and stop the fingers colliding with it.
+        The fingers must then be held where they are (Motion.hold_fingers). False when nothing
+        is held by friction (no object, or already constrained)."""
+        if self.held is None or self.constraint is not None:
+            return False
+        body, robot = self.scene.objects[self.held], self.scene.robot
+        pos, orn = self.relative(self.held)
+        self.constraint = self.p.createConstraint(robot, arm.TCP_LINK, body, -1, self.p.JOINT_FIXED,
+                                                  (0, 0, 0), pos, (0, 0, 0), orn)
+        mu = scene.FRICTION_FINGER * scene.FRICTION_OBJECT
+        self.p.changeConstraint(self.constraint, maxForce=2.0 * mu * self.squeeze)
+        for f in arm.FINGERS:
+            self.p.setCollisionFilterPair(robot, body, f, -1, 0)
+        self.locked = True
+        return True
 
     def watch(self) -> None:
         """Friction grasp monitor: if the held object shifts (> 5 mm) or turns (> 0.12 rad) in
@@ -72,13 +100,21 @@ class Grasp:
         self.constraint = self.p.createConstraint(
             self.scene.robot, arm.TCP_LINK, self.scene.objects[self.held], -1, self.p.JOINT_FIXED,
             (0, 0, 0), p1, (0, 0, 0), o1)
-        self.p.changeConstraint(self.constraint, maxForce=200.0)
+        self.p.changeConstraint(self.constraint, maxForce=FALLBACK_FORCE)
         self.friction_failures += 1
 
     def release(self) -> str | None:
-        """Let go (the fingers are about to open): drop the fallback constraint; returns what was held."""
+        """Let go (the fingers are about to open): drop the constraint; returns what was held. A locked
+        grasp's fingers stay out of contact with the object until `touch_again` (after they opened)."""
         if self.constraint is not None:
             self.p.removeConstraint(self.constraint)
             self.constraint = None
         held, self.held, self._rel0 = self.held, None, None
         return held
+
+    def touch_again(self, obj: str) -> None:
+        """After a locked grasp's release, once the fingers have opened: they collide with `obj` again."""
+        if self.locked:
+            for f in arm.FINGERS:
+                self.p.setCollisionFilterPair(self.scene.robot, self.scene.objects[obj], f, -1, 1)
+            self.locked = False

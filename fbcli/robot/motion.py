@@ -304,6 +304,13 @@ class Motion:
                 break
         return self.time - t0
 
+    def hold_fingers(self, force: float) -> None:
+        """Keep both fingers where they are now, each with up to `force` (the grasp is held by a
+        constraint: grasp.lock), instead of squeezing."""
+        self.mimic_force = 0.0
+        for f, q in zip(arm.FINGERS, self.finger_positions()):
+            self._motor(self.robot, f, self._POS, targetPosition=q, force=force, maxVelocity=0.1)
+
     def close(self, force: float, contact, max_s: float = 1.0) -> tuple[float, bool]:
         """Close the fingers until both touch (`contact()`) and stop moving. The left finger's
         motor pushes with `force`, saturated, which is the squeeze; the right finger follows its
@@ -371,10 +378,19 @@ class Motion:
         return self.time - t0, peak
 
     def settle_object(self, body: int, max_s: float = 1.5) -> None:
-        """Step until `body` rests (slow linear and angular velocity) or `max_s` passes."""
+        """Step until `body` rests (slow linear and angular velocity, or a pose that moved under
+        0.1 mm and 1e-3 rad over the last 12 steps: the same speeds, averaged) or `max_s` passes."""
+        pose = self.p.getBasePositionAndOrientation
+        before = pose(body)
         for i in range(int(max_s / DT)):
             self.step()
             if i > 12:
                 lin, ang = self.p.getBaseVelocity(body)
                 if math.hypot(*lin) < 2e-3 and math.hypot(*ang) < 2e-2:
                     return
+            if i % 12 == 11:
+                now = pose(body)
+                turn = 2.0 * math.acos(min(1.0, abs(sum(a * b for a, b in zip(now[1], before[1])))))
+                if i > 12 and math.dist(now[0], before[0]) < 1e-4 and turn < 1e-3:
+                    return
+                before = now

@@ -29,6 +29,8 @@ FORCE_RANGE = (0.5, 60.0)          # N
 ABOVE_CLEARANCE = 0.03             # fingertips this far above an item after MOVE above(item)
 _REGRASP = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE place(place.x, place.y, place.z) speed")
 
+_CARRIES = (Op.MOVE, Op.APPROACH, Op.DEPART, Op.HOME, Op.PRESS)   # what carries a held object
+
 
 def _err(en: str, es: str) -> RobotError:
     return RobotError(en, es)
@@ -244,6 +246,8 @@ class Robot:
         for s in steps:
             if s.op is Op.WAIT:
                 break
+            if s.op in _CARRIES and self.grasp.lock():      # the grasp is verified: hold it
+                self.motion.hold_fingers(self.grasp.squeeze)
             t0 = self.motion.time
             speed = self._values.get("speed", DEFAULTS["speed"])
             self.control.begin(s.to_text(), float(speed), s.op is Op.MOVE and s.target is Target.PLACE)
@@ -269,6 +273,7 @@ class Robot:
             held = self.grasp.release()
             dt = m.open()
             if held is not None:
+                self.grasp.touch_again(held)
                 t0 = m.time
                 m.settle_object(self.scene.objects[held])
                 dt += m.time - t0
@@ -282,7 +287,7 @@ class Robot:
                 return self._result(text, True, dt)
             if not touching:
                 return self._result(text, False, dt, error=f"the gripper closed without holding the {obj}")
-            self.grasp.take(obj)
+            self.grasp.take(obj, squeeze(obj, self._num(s.arg("force"))))
             tcp = np.array(m.tcp_pose()[:3])
             self._grip = tcp - self._bottom(obj)
             m.watch = self.grasp.watch
@@ -350,7 +355,7 @@ class Robot:
 
     def _after_move(self, text: str, dt: float) -> StepResult:
         if self.grasp.held is not None and not self.grasp.holding:
-            self.grasp.release()
+            self.grasp.touch_again(self.grasp.release())
             self.motion.watch = None
             return self._result(text, False, dt, error="the object slipped out of the gripper")
         return self._result(text, True, dt)
