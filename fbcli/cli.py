@@ -6,6 +6,8 @@ import os
 import sys
 
 from fbcli import __version__
+from fbcli.domain import FAMILIES
+from fbcli.errors import FbcliError
 
 DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, imprecise "
                "corrections ('a little more to the left', 'más despacio') and approvals, "
@@ -15,9 +17,12 @@ DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, im
 def _session_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--user", default=None, help="who is teaching (default: $FBCLI_USER, else the OS user)")
     p.add_argument("--db", default=None, help="task database file (default: $FBCLI_DB, else the user data dir)")
-    p.add_argument("--model", choices=("fuzzy", "beta"), default=None, help="family for new parameters")
+    p.add_argument("--model", choices=FAMILIES, default=None, help="family for new parameters")
     p.add_argument("--rules", choices=("adaptive", "paper"), default=None,
                    help="update rules: adaptive (floor, re-widening) or the paper's, literally")
+    p.add_argument("--no-shared-priors", dest="shared_priors", action="store_false", default=None,
+                   help="a new user's first models come from the library only, not from what other "
+                        "users of the same database taught")
     p.add_argument("--seed", type=int, default=None, help="seed for sampling and simulation")
     p.add_argument("--json", action="store_true", help="one Turn JSON object per input line")
     p.add_argument("--lang", choices=("auto", "en", "es"), default=None, help="language of messages")
@@ -33,7 +38,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="fbcli", description=DESCRIPTION)
     p.add_argument("--version", action="version", version=f"fbcli {__version__}")
     _session_options(p)
-    sub = p.add_subparsers(dest="command", metavar="{parse,export,import,listen}")
+    sub = p.add_subparsers(dest="command", metavar="{parse,export,import,listen,report}")
 
     sp = sub.add_parser("parse", help="parse utterances only (no robot, no database)")
     sp.add_argument("--json", action="store_true", dest="json", help="Intent JSON, one object per line")
@@ -47,6 +52,16 @@ def build_parser() -> argparse.ArgumentParser:
     ip = sub.add_parser("import", help="read back a file written by export")
     ip.add_argument("file")
     ip.add_argument("--db", default=argparse.SUPPRESS)
+
+    rp = sub.add_parser("report", help="learning curves: corrections and dispersion per execution, per user and task")
+    rp.add_argument("--user", action="append", dest="users", metavar="U",
+                    help="only this user (repeat for several, side by side; default: everyone)")
+    rp.add_argument("--task", default=None, metavar="T", help="only this task (store, pick, give, press, home)")
+    rp.add_argument("--since", default=None, metavar="DATE", help="only events from DATE (YYYY-MM-DD[ HH:MM])")
+    rp.add_argument("--json", action="store_true", dest="json", help="one JSON document (docs/interfaces.md)")
+    rp.add_argument("--html", default=None, metavar="FILE", help="write a self-contained HTML report to FILE")
+    rp.add_argument("--db", default=argparse.SUPPRESS)
+    rp.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS)
 
     lp = sub.add_parser("listen", help="recognise and parse speech from WAV files (extra 'voice')")
     lp.add_argument("--wav", nargs="+", required=True, metavar="FILE")
@@ -62,13 +77,16 @@ def main(argv: list[str] | None = None) -> int:
         sys.stdin.reconfigure(encoding="utf-8", errors="replace")     # scripts are UTF-8 whatever the locale
     if args.command == "export" and not args.user:
         parser.error("export needs --user NAME")
-    try:
+    try:   # lazy: each sub-command's modules load only when it runs (--help, parse: no pybullet/scipy.stats)
         if args.command == "parse":
             from fbcli import parse_cmd
             return parse_cmd.run(args.utterances, as_json=args.json)
         if args.command in ("export", "import"):
             from fbcli import transfer
             return transfer.run(args)
+        if args.command == "report":
+            from fbcli.report import command
+            return command.run(args)
         if args.command == "listen":
             from fbcli.voice import listen
             return listen.run(args)
@@ -83,7 +101,6 @@ def main(argv: list[str] | None = None) -> int:
             pass
         return 0
     except Exception as exc:  # the last net: never a traceback for a user
-        from fbcli.errors import FbcliError
         if isinstance(exc, FbcliError):
             print(f"fbcli: {exc.message_en}", file=sys.stderr)
             return 2

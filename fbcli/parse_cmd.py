@@ -5,6 +5,9 @@ import json
 import sys
 from typing import Iterable, Iterator, TextIO
 
+from fbcli.language import ParseError, default_parser
+from fbcli.language.summary import summary
+
 
 def _utterances(args: list[str], stdin: TextIO) -> Iterator[str]:
     """The arguments, else stdin's lines; blank lines and `#` comments skipped."""
@@ -24,19 +27,22 @@ def _write(out: TextIO, obj: dict) -> None:
 
 
 def result_json(text: str, parser) -> dict:
-    """{"input","ok","intent"} or {"input","ok":false,"error","suggestion"} for one utterance."""
-    from fbcli.language import ParseError
+    """{"input","ok","intent"} or {"input","ok":false,"error","suggestion"} for one utterance.
+
+    A failed parse adds "understood_as": {"text","intent","distance"} when the fallback found the
+    sentence it would ask about ("did you mean …?"); "ok" stays false.
+    """
     try:
         return {"input": text, "ok": True, "intent": parser.parse(text).to_json()}
     except ParseError as e:
-        return {"input": text, "ok": False, "error": e.message(e.lang), "suggestion": e.suggestion}
+        out = {"input": text, "ok": False, "error": e.message(e.lang), "suggestion": e.suggestion}
+        if e.candidate is not None:
+            out["understood_as"] = e.candidate.to_json()
+        return out
 
 
 def run(utterances: list[str], as_json: bool, stdin: TextIO | None = None, stdout: TextIO | None = None) -> int:
     """Parse each utterance; exit status 0 if all parsed (text mode) / unless fbcli failed (--json)."""
-    from fbcli.language import ParseError, default_parser
-    from fbcli.language.summary import summary
-
     stdin = stdin if stdin is not None else sys.stdin
     out = stdout if stdout is not None else sys.stdout
     if not as_json and hasattr(out, "reconfigure"):

@@ -18,17 +18,27 @@ class ParamChange:
     value_before: float | None = None
     delta: float | None = None
     clipped: bool = False
+    source: str | None = None # where a run's model came from: "learned" | "lab" | "default"
+    use: str | None = None    # how its value was chosen: "sampled" (III.C) | "taught" (the centre)
 
     def to_json(self) -> dict[str, Any]:
-        return {"model": self.after.kind, "value": round(float(self.value), 6),
-                "center": round(float(self.after.center), 6),
-                "dispersion": round(float(self.after.dispersion), 6),
-                "world": round(float(self.spec.to_world(self.value)), 6), "unit": self.spec.unit}
+        out = {"model": self.after.kind, "value": round(float(self.value), 6),
+               "center": round(float(self.after.center), 6),
+               "dispersion": round(float(self.after.dispersion), 6),
+               "world": round(float(self.spec.to_world(self.value)), 6), "unit": self.spec.unit}
+        if self.source is not None:
+            out["source"] = self.source
+        if self.use is not None:
+            out["use"] = self.use
+        steps = getattr(self.after, "steps", None)
+        if steps is not None:                        # this user's learned c_1..c_5 (eq. 5)
+            out["steps"] = [round(float(c), 6) for c in steps]
+        return out
 
 
 @dataclass(frozen=True)
 class Turn:
-    """The answer to one input line (ARCHITECTURE.md's Turn JSON is `to_json()`)."""
+    """The answer to one input line (docs/architecture.md's Turn JSON is `to_json()`)."""
 
     input: str
     ok: bool
@@ -44,6 +54,14 @@ class Turn:
     program_text: str | None = None             # printed with a new command
     lines: tuple[str, ...] = field(default=())  # extra text (help, show)
     quit: bool = False
+    understood_as: dict[str, Any] | None = None  # {"text", "intent", "distance"}: a proposal pending
+    voice: dict[str, Any] | None = None          # {"heard", "confidence", "outcome"} (voice front end)
+
+    @property
+    def asks(self) -> bool:
+        """Whether this turn asks the operator to confirm a proposal (fbcli.confirm)."""
+        return not self.ok and (self.understood_as is not None or
+                                (self.voice is not None and self.voice.get("outcome") == "confirm"))
 
     def to_json(self) -> dict[str, Any]:
         robot = None
@@ -51,8 +69,13 @@ class Turn:
             st = self.robot_state or {}
             robot = {"steps": [s.to_json() for s in self.steps], "object": st.get("object"),
                      "object_position": st.get("object_position"), "force": st.get("force")}
-        return {"input": self.input, "ok": self.ok, "error": self.error, "message": self.message,
-                "intent": self.intent.to_json() if self.intent is not None else None,
-                "task": self.task,
-                "parameters": {c.name: c.to_json() for c in self.changes},
-                "robot": robot}
+        out = {"input": self.input, "ok": self.ok, "error": self.error, "message": self.message,
+               "intent": self.intent.to_json() if self.intent is not None else None,
+               "task": self.task,
+               "parameters": {c.name: c.to_json() for c in self.changes},
+               "robot": robot}
+        if self.understood_as is not None:
+            out["understood_as"] = self.understood_as
+        if self.voice is not None:
+            out["voice"] = self.voice
+        return out

@@ -1,12 +1,14 @@
 """The scene's layout (pure data, world frame, metres).
 
-World frame (ARCHITECTURE.md): x = the operator's left -> right, y = near -> far from
+World frame (docs/architecture.md): x = the operator's left -> right, y = near -> far from
 the operator, z up; the floor is z = 0. The operator stands at y < -0.3 facing the
 table; the arm stands behind the table's middle, across from the operator.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
+
+from fbcli.errors import RobotError
 
 TABLE_TOP = 0.72                              # z of the work table's surface
 TABLE_X = (-0.50, 0.50)                       # 1.0 m along x
@@ -50,6 +52,15 @@ PLACES: dict[str, Place] = {
     # the hand-over zone for `give`: over the table's near edge, in the air
     "operator": Place("operator", TABLE_TOP, (-0.15, 0.15), (-0.24, -0.18), (0.10, 0.25), (TABLE_X, TABLE_Y)),
 }
+
+
+def place(name) -> Place:
+    """The destination called `name`; RobotError (both languages) for one the scene does not have."""
+    try:
+        return PLACES[name]
+    except KeyError:
+        raise RobotError(f"unknown place {name!r} (known: {', '.join(PLACES)})",
+                         f"lugar desconocido {name!r} (conocidos: {', '.join(PLACES)})") from None
 
 
 @dataclass(frozen=True)
