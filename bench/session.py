@@ -15,6 +15,9 @@ import time
 CORRECTIONS = ["a little more to the left", "a bit more to the right", "further", "a little closer",
                "slightly higher", "more slowly", "not so slowly", "a bit lower"]
 
+sys.path.append(os.path.dirname(os.path.abspath(__file__)))    # bench/turns.py (after the package)
+from turns import KINDS, script  # noqa: E402
+
 
 def _env(tmp: str) -> dict:
     env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
@@ -28,30 +31,51 @@ def pct(xs: list[float], q: float) -> float:
     return xs[min(len(xs) - 1, int(round(q * (len(xs) - 1))))]
 
 
-def turn_latency(n_commands: int = 10, per_command: int = 8) -> tuple[list[float], list[float]]:
-    """Wall time from writing a line to reading its Turn JSON, for corrections and for commands."""
+def turn_latency(n_cycles: int = 8) -> dict[str, list[float]]:
+    """Wall time from writing a line to `fbcli --json` to reading its Turn JSON, by kind of turn
+    (bench/turns.py: command, held position corrections, a speed correction, OK, a correction
+    after let go, OK); the first cycle warms up (it builds the scene) and is not counted."""
+    out: dict[str, list[float]] = {k: [] for k in KINDS}
     with tempfile.TemporaryDirectory() as tmp:
         p = subprocess.Popen([sys.executable, "-m", "fbcli", "--json", "--seed", "1", "--user", "bench"],
                              stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, env=_env(tmp), cwd=tmp)
-
-        def ask(line: str) -> float:
+        lines = script(n_cycles + 1)
+        per_cycle = len(lines) // (n_cycles + 1)
+        for i, (kind, line) in enumerate(lines):
             t = time.perf_counter()
             p.stdin.write(line + "\n")
             p.stdin.flush()
-            json.loads(p.stdout.readline())
-            return time.perf_counter() - t
-
-        ask("put the cube in the middle of the table")      # warm-up: builds the scene
-        ask("OK")
-        cmd, cor = [], []
-        for i in range(n_commands):
-            cmd.append(ask("put the cube in the middle of the table"))
-            for c in CORRECTIONS[:per_command]:
-                cor.append(ask(c))
-            ask("OK")
+            turn = json.loads(p.stdout.readline())
+            dt = time.perf_counter() - t
+            if not turn["ok"]:
+                raise SystemExit(f"turn failed: {line!r}: {turn['message']}")
+            if i >= per_cycle:
+                out[kind].append(dt)
         p.stdin.close()
         p.wait()
-    return cor, cmd
+    return out
+
+
+def first_command(wait: float = 1.5) -> tuple[float, float]:
+    """In the REPL (a pty): the first command right after the prompt appears, and after `wait` s
+    at the prompt (the robot warms in the background meanwhile). Seconds from Enter to the next
+    prompt, each in a fresh process."""
+    import pexpect
+    out = []
+    for pause in (0.0, wait):
+        with tempfile.TemporaryDirectory() as tmp:
+            child = pexpect.spawn(sys.executable, ["-m", "fbcli", "--seed", "1", "--user", "bench"], env=_env(tmp),
+                                  cwd=tmp, encoding="utf-8", timeout=120, dimensions=(50, 200))
+            child.expect("fbcli>")
+            time.sleep(pause)
+            t = time.perf_counter()
+            child.sendline("put the cube in the middle of the table")
+            child.expect("correct me")
+            child.expect("fbcli>")
+            out.append(time.perf_counter() - t)
+            child.sendcontrol("d")
+            child.expect(pexpect.EOF)
+    return out[0], out[1]
 
 
 def first_prompt() -> float:
@@ -88,17 +112,21 @@ def script_100() -> float:
 
 
 def main() -> None:
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     fp = [first_prompt() for _ in range(5)]
     ni = [naive_imports() for _ in range(5)]
     print(f"start to first prompt:      median {statistics.median(fp) * 1e3:.0f} ms "
           f"(naive import of numpy, scipy.stats, pybullet, lark, prompt_toolkit, rich: "
           f"{statistics.median(ni) * 1e3:.0f} ms)")
+    now, later = first_command()
+    print(f"first command in the REPL:  {now * 1e3:.0f} ms typed at once, {later * 1e3:.0f} ms typed 1.5 s "
+          f"after the prompt")
     print(f"100-line script end to end: {script_100():.2f} s")
-    cor, cmd = turn_latency()
-    print(f"correction turn via --json: n={len(cor)} p50 {statistics.median(cor) * 1e3:.1f} ms, "
-          f"p95 {pct(cor, 0.95) * 1e3:.1f} ms")
-    print(f"command turn via --json:    n={len(cmd)} p50 {statistics.median(cmd) * 1e3:.1f} ms, "
-          f"p95 {pct(cmd, 0.95) * 1e3:.1f} ms")
+    by_kind = turn_latency()
+    print(f"turns via --json (load average {os.getloadavg()[0]:.1f}):")
+    for k in KINDS:
+        xs = by_kind[k]
+        print(f"  {k:38s} n={len(xs):3d}  p50 {statistics.median(xs) * 1e3:7.1f} ms  p95 {pct(xs, 0.95) * 1e3:7.1f} ms")
 
 
 if __name__ == "__main__":

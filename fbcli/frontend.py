@@ -39,8 +39,10 @@ def _first_set(*values):
     return next(v for v in values if v is not None)
 
 
-def make_session(opts: dict):
-    """The Session with its injected database, library, RNG and (lazy) robot."""
+def make_session(opts: dict, warm: bool = False):
+    """The Session with its injected database, library, RNG and (lazy) robot; `warm`: the robot
+    starts building now, in the background (fbcli/robot/warm.py), so the first command does not
+    wait for PyBullet and the scene."""
     # lazy: the REPL builds the session in a background thread (repl.Deferred), the prompt already up
     import numpy as np
 
@@ -55,6 +57,9 @@ def make_session(opts: dict):
         from fbcli.robot import Robot      # lazy: PyBullet loads when a command first needs the arm
         return Robot(seed=seed or 0, gui=opts["gui"])
 
+    if warm and not opts["gui"]:         # (a GUI is opened by the thread that uses it)
+        from fbcli.robot.warm import Warm
+        robot_factory = Warm(robot_factory).start()
     return Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
                    family=opts["family"], rules=opts["rules"], lang=opts["lang"],
                    shared_priors=opts.get("shared_priors", True))
@@ -65,7 +70,7 @@ def run(args) -> int:
     interactive = not (args.json or args.voice or args.realtime) and sys.stdin.isatty() and sys.stdout.isatty()
     if interactive:
         from fbcli import repl             # lazy: prompt_toolkit and rich, for a terminal only
-        deferred = repl.Deferred(lambda: make_session(opts))
+        deferred = repl.Deferred(lambda: make_session(opts, warm=True))
         try:
             return repl.run(deferred, opts)
         finally:

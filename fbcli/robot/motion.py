@@ -25,6 +25,7 @@ TRACE_EVERY = 8           # steps between trace samples
 TRACE_MAX = 200_000        # samples kept (about 1.8 h of simulated time)
 CONTROL_EVERY = 2         # steps between joint-target updates along a trajectory
 PEAK_RATE = 1.5           # peak / mean rate of the cubic time scaling s = 3u^2 - 2u^3
+HOP_RANGE = 0.25          # m across: a re-grasp's moves stay low within it (plan_from_above)
 PRESS_SPEED = 0.10        # m/s descent during PRESS at speed 1.0
 DOWN = (1.0, 0.0, 0.0, 0.0)   # TCP z pointing down, fingers closing along world x
 
@@ -250,11 +251,19 @@ class Motion:
         self.orn = orn
         return self.run(qs, speed)
 
-    def plan_from_above(self, target, orn) -> Path:
+    def plan_from_above(self, target, orn, hop: bool = False) -> Path:
         """Segments up to travel height, across (around the arm's base when a straight line
-        would pass through the dead zone near it), and straight down onto `target` (unsolved yet)."""
+        would pass through the dead zone near it), and straight down onto `target` (unsolved yet).
+
+        `hop`: when the target is within HOP_RANGE across, "travel height" is only
+        APPROACH_CLEARANCE above the higher of the start and the target (a re-grasp and carry of
+        an object just let go, on the same surface: nothing else is between them)."""
         p0, orn0 = self.kin.fk(self.q_cmd)
         z_travel = max(layout.TRAVEL_Z, target[2] + layout.APPROACH_CLEARANCE)
+        if hop and math.dist(p0[:2], target[:2]) < HOP_RANGE:
+            z_travel = max(p0[2], target[2]) + layout.APPROACH_CLEARANCE
+            if p0[2] >= target[2] + layout.APPROACH_CLEARANCE:
+                z_travel = p0[2]        # already above it (after DEPART): across, then down
         z_across = max(z_travel, p0[2]) if p0[2] < z_travel + 0.05 else p0[2]
         pts = []
         if p0[2] < z_travel - 1e-3:
@@ -268,9 +277,9 @@ class Motion:
         pts.append((tuple(target), orn))
         return self.path(self.q_cmd, pts, p0, orn0)
 
-    def move_from_above(self, target, speed: float, orn=None) -> float:
+    def move_from_above(self, target, speed: float, orn=None, hop: bool = False) -> float:
         orn = self.orn if orn is None else orn
-        path = self.plan_from_above(target, orn)
+        path = self.plan_from_above(target, orn, hop=True) if hop else self.plan_from_above(target, orn)
         t = 0.0
         try:
             for i in range(path.count):

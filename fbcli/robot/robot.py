@@ -27,6 +27,7 @@ from fbcli.robot.result import StepResult
 DEFAULTS = {"speed": 0.5, "force": 10.0}
 SPEED_RANGE = (0.01, 1.0)          # fraction of the joints' velocity limits
 FORCE_RANGE = (0.5, 60.0)          # N
+WARM_DISTANCE = 0.10               # m: IK for a target this near the commanded TCP starts warm (plain IK)
 ABOVE_CLEARANCE = 0.03             # fingertips this far above an item after MOVE above(item)
 _REGRASP = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE place(place.x, place.y, place.z) speed")
 
@@ -75,6 +76,7 @@ class Robot:
         self.grasp = Grasp(p, self.scene)
         self._grip = np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])   # TCP - object's bottom centre
         self._force: float | None = None
+        self._reachable: tuple | None = None      # the last check_place that passed (place, TCP, orn, q)
 
     # -- queries ---------------------------------------------------------------
     @property
@@ -179,11 +181,21 @@ class Robot:
             raise _err(f"({x:.3f}, {y:.3f}) m is not over the {place}; the object would not rest there",
                        f"({x:.3f}, {y:.3f}) m no está sobre {PLACES_ES.get(place, place)}; el objeto no quedaría ahí")
         tcp = self._place_tcp(pl, x, y, z)
+        orn = self.motion.orn if self.grasp.held else DOWN
+        key = (place, tcp, orn, tuple(self.motion.q_cmd))
+        if key == self._reachable:
+            return                      # just checked (a correction is checked, then carried out)
         above = (tcp[0], tcp[1], max(layout.TRAVEL_Z, tcp[2] + layout.APPROACH_CLEARANCE))
+        seed, near = self.motion.q_cmd, math.dist(self.motion.commanded_tcp(), tcp) < WARM_DISTANCE
         for target in (tcp, above):
-            if self.kin.solve(target, self.motion.orn if self.grasp.held else DOWN, self.motion.q_cmd, self.rng) is None:
+            # warm (plain IK first) from a pose near the target: the arm's, for a correction's new
+            # place; the place's solution, for the point above it
+            sol = self.kin.solve(target, orn, seed, self.rng, warm=near)
+            seed, near = (sol.q, True) if sol is not None else (seed, near)
+            if sol is None:
                 raise _err(f"the arm cannot reach ({x:.3f}, {y:.3f}) m at {z:.3f} m above the {place}",
                            f"el brazo no alcanza ({x:.3f}, {y:.3f}) m a {z:.3f} m sobre {PLACES_ES.get(place, place)}")
+        self._reachable = key
 
     @quiet
     def move_held(self, values: Mapping[str, float]) -> list[StepResult]:
@@ -224,7 +236,7 @@ class Robot:
                 self.control.end()
             return results
         self._waiting = False
-        if self._run(_REGRASP.steps, results):
+        if self._run(_REGRASP.steps, results, hop=True):
             self._waiting = True
             results.append(self._result("WAIT", True, 0.0))
         return results
@@ -243,7 +255,9 @@ class Robot:
         self.close()
 
     # -- execution -------------------------------------------------------------
-    def _run(self, steps, results: list[StepResult]) -> bool:
+    def _run(self, steps, results: list[StepResult], hop: bool = False) -> bool:
+        """Execute `steps` until WAIT or a failure. `hop`: the moves stay low when their start and
+        target are near each other (Motion.plan_from_above): a re-grasp where the object lies."""
         for s in steps:
             if s.op is Op.WAIT:
                 break
@@ -253,7 +267,7 @@ class Robot:
             speed = self._values.get("speed", DEFAULTS["speed"])
             self.control.begin(s.to_text(), float(speed), s.op is Op.MOVE and s.target is Target.PLACE)
             try:
-                r = self._exec(s)
+                r = self._exec(s, hop)
             except Halted as e:
                 self._halted()
                 r = self._result(s.to_text(), False, self.motion.time - t0, error=e.message_en)
@@ -267,7 +281,7 @@ class Robot:
                 return False
         return True
 
-    def _exec(self, s: Instruction) -> StepResult:
+    def _exec(self, s: Instruction, hop: bool = False) -> StepResult:
         m, text = self.motion, s.to_text()
         if s.op is Op.OPEN:
             m.watch = None
@@ -298,7 +312,7 @@ class Robot:
             while True:
                 try:
                     pos, orn = self._target(s)
-                    dt = m.move_from_above(pos, self._num(s.arg("speed")), orn)
+                    dt = m.move_from_above(pos, self._num(s.arg("speed")), orn, hop=hop)
                     if s.target is Target.PLACE and self.grasp.held is not None:
                         dt += self._true_up(s)
                     if not self.control.retarget_requested:     # (one may come during the true-up)
@@ -345,7 +359,7 @@ class Robot:
         want = np.array([*self._place_values(pl, values)]) + np.array([0.0, 0.0, pl.surface])
         t0 = self.motion.time
         for _ in range(3):
-            self.motion.step(12)
+            self.motion.step(4 if self.grasp.locked else 12)    # locked: it follows the fingers at once
             err = self._bottom(self.grasp.held) - want
             if float(np.max(np.abs(err))) < 5e-4 or float(np.max(np.abs(err))) > 0.03:
                 break       # there, or not in the grip as grasped (then the step reports the slip)
