@@ -73,7 +73,8 @@ def run(args: Any) -> int:
     """Entry point of `fbcli report`; 0 on success, 2 with a message otherwise."""
     lang = _lang(args)
     try:
-        doc = make(database(args.db, getattr(args, "config", None)), users=args.users, task=args.task,
+        users = args.users or ([args.user] if getattr(args, "user", None) else None)   # `fbcli --user ana report`
+        doc = make(database(args.db, getattr(args, "config", None)), users=users, task=args.task,
                    since=args.since)
         if args.html:
             _write(args.html, render_html(doc, lang=lang))
