@@ -57,7 +57,8 @@ def _session_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--user", default=None, type=name_arg("the user name"),
                    help="who is teaching (default: $FBCLI_USER, else the OS user)")
     p.add_argument("--db", default=None, type=name_arg("the database path"),
-                   help="task database file (default: $FBCLI_DB, else the user data dir)")
+                   help="task database: a file or postgresql://user@host:port/dbname "
+                   "(default: $FBCLI_DB, else the config's db, else the user data dir)")
     p.add_argument("--model", choices=FAMILIES, default=None, help="family for new parameters")
     p.add_argument("--rules", choices=("adaptive", "paper"), default=None,
                    help="update rules: adaptive (floor, re-widening) or the paper's, literally")
@@ -98,7 +99,7 @@ def build_parser() -> argparse.ArgumentParser:
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--version", action="version", version=f"fbcli {__version__}")
     _session_options(p)
-    sub = p.add_subparsers(dest="command", metavar="{parse,do,export,import,listen,report}")
+    sub = p.add_subparsers(dest="command", metavar="{parse,do,export,import,listen,report,db}")
 
     sp = sub.add_parser("parse", help="parse utterances only (no robot, no database)",
                         description="Parse utterances and print what they mean; nothing moves, nothing is stored.")
@@ -129,6 +130,15 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--html", default=None, metavar="FILE", type=name_arg("the output path"), help="write a self-contained HTML report to FILE")
     rp.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("the database path"), help="task database file")
     rp.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS, help="language of the report")
+
+    dp = sub.add_parser("db", help="the task database: check its health, or create / upgrade its schema")
+    dsub = dp.add_subparsers(dest="action", metavar="{check,migrate}", required=True)
+    dc = dsub.add_parser("check", help="schema version, counts, integrity, learned == replay of the log")
+    dc.add_argument("--json", action="store_true", dest="json", help="one JSON object")
+    dm = dsub.add_parser("migrate", help="create the schema, or bring an older database to this fbcli's")
+    for d in (dc, dm):
+        d.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("the database path"), help="task database file")
+        d.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS, help="language of messages")
 
     lp = sub.add_parser("listen", help="recognise and parse speech from WAV files (extra 'voice')",
                         description="Recognise each WAV file (16 kHz mono is best) and print what was understood.")
@@ -177,6 +187,9 @@ def main(argv: list[str] | None = None) -> int:
         if args.command in ("export", "import"):
             from fbcli import transfer
             return transfer.run(args)
+        if args.command == "db":
+            from fbcli import dbcmd
+            return dbcmd.run(args)
         if args.command == "report":
             from fbcli.report import command
             return command.run(args)
