@@ -114,8 +114,9 @@ def test_show_history_is_a_table_that_fits_and_says_when_rows_are_left_out(run_f
     assert rows[0] == "History:" and rows[1].split()[0] == "when" and "param" in rows[1]
     assert "cube→" in out and "position" in out
     assert all(len(x) <= 72 for x in rows)
-    assert "the last 20 events, the newest last" in rows[-1]
-    assert "a little more to the right" in rows[-2]          # the newest, right above the prompt
+    assert "(the last 20 events, the newest last" in out
+    before_note = out[:out.index("(the last 20")].strip().splitlines()
+    assert before_note[-1].rstrip().endswith("the right")   # the newest row, right above the note
 
 
 def test_show_parameters_with_no_task_says_what_to_do(run_fbcli):
