@@ -1,10 +1,10 @@
-# make run | make test | make bench — each builds .venv on first use.
+# make run | make test | make test-fast | make bench — each builds .venv on first use.
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: run test bench clean browser
+.PHONY: run test test-fast bench clean browser
 
 $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -18,6 +18,11 @@ run: $(STAMP)
 test: $(STAMP) browser
 	@bash scripts/ensure-postgres.sh
 	$(BIN)/python -m pytest -q
+
+# the edit-test loop: no PyBullet, no speech recognition, nothing slow; no PostgreSQL server
+# started (its tests skip, saying so). Markers: pyproject.toml.
+test-fast: $(STAMP)
+	$(BIN)/python -m pytest -q -m "not physical and not audio and not slow"
 
 # Headless Chromium for the HTML report's test (tests/test_report_html.py): the Debian package,
 # installed only when missing and only where apt-get can run; else that test skips and says why.

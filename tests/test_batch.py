@@ -1,4 +1,7 @@
 """Piped scripts: echo, --strict, plain ASCII where the output cannot show Unicode."""
+import pytest
+
+pytestmark = pytest.mark.physical      # the PyBullet simulation is what these tests are about
 
 SCRIPT = "put the cube in the middle of the table\nsideways please\na little more to the left\nOK\n"
 

@@ -1,6 +1,8 @@
 """The config file: defaults from TOML, bad files named by line and key, flags beat env beat file."""
 import json
 
+import pytest
+
 from fbcli import config
 
 
@@ -27,6 +29,7 @@ def test_broken_toml_gives_the_defaults_and_a_message(tmp_path):
     assert cfg == config.Config() and len(warnings) == 1 and "line 1" in warnings[0]
 
 
+@pytest.mark.physical
 def test_flags_beat_environment_beat_file(run_fbcli, tmp_path):
     f = tmp_path / "c.toml"
     f.write_text('user = "from_file"\nmodel = "beta"\nlang = "es"\n', encoding="utf-8")
@@ -44,6 +47,7 @@ def test_flags_beat_environment_beat_file(run_fbcli, tmp_path):
     assert other.returncode != 0 or not json.loads(other.stdout)["parameters"]
 
 
+@pytest.mark.slow
 def test_a_bad_config_file_still_runs(run_fbcli, tmp_path):
     f = tmp_path / "c.toml"
     f.write_text("this is not toml\n", encoding="utf-8")

@@ -6,6 +6,7 @@ import os
 
 import numpy as np
 import pytest
+from fake_robot import FakeRobot
 from prompt_toolkit.application import create_app_session
 from prompt_toolkit.input import create_pipe_input
 from prompt_toolkit.output import DummyOutput
@@ -15,7 +16,6 @@ from fbcli import confirm, repl
 from fbcli.dialogue import Session
 from fbcli.language import Parser
 from fbcli.render import render_turn
-from fbcli.robot import Robot
 from taskdb import TaskDB, load_library
 
 MISSPELT = "a litle more to the left"            # one word off: the fallback proposes the sentence
@@ -30,7 +30,7 @@ def parser():
 @pytest.fixture
 def session(tmp_path, parser):
     db = TaskDB.open(str(tmp_path / "t.sqlite3"))
-    robot = Robot(seed=0)
+    robot = FakeRobot()                 # the dialogue is the point here, not the physics
     s = Session(db=db, library=load_library(), rng=np.random.default_rng(3), robot_factory=lambda: robot,
                 user="ana", parser=parser)
     yield s
@@ -124,6 +124,7 @@ def test_render_shows_a_question_not_an_error(session):
     assert lines == ["? Did you mean 'a little more to the left'? (yes / no)"]
 
 
+@pytest.mark.physical
 def test_piped_script_answers_yes(run_fbcli):
     r = run_fbcli("--seed", "1", input="put the cube in the middle of the table\n" + MISSPELT + "\nyes\nOK\n")
     assert r.returncode == 0 and "Traceback" not in r.stderr
@@ -132,6 +133,7 @@ def test_piped_script_answers_yes(run_fbcli):
     assert "Moved place x" in after and "I will remember that" in after
 
 
+@pytest.mark.physical
 def test_json_mode_carries_understood_as_while_pending(run_fbcli):
     r = run_fbcli("--json", "--seed", "1",
                   input="put the cube in the middle of the table\n" + MISSPELT + "\nsí\n" + MISSPELT + "\nno\n")
@@ -143,6 +145,7 @@ def test_json_mode_carries_understood_as_while_pending(run_fbcli):
     assert turns[4]["message"] == "Dropped." and turns[4]["parameters"] == {}
 
 
+@pytest.mark.slow
 def test_parse_json_adds_understood_as(run_fbcli):
     r = run_fbcli("parse", "--json", MISSPELT, "what is the weather")
     a, b = (json.loads(ln) for ln in r.stdout.splitlines())

@@ -106,12 +106,14 @@ def _own_run(g: grammar.Grammar, text: str):
     return tokens, ("ok", value), accepts
 
 
+@pytest.mark.slow
 def test_tokens_intents_errors_and_next_words_are_larks_for_every_utterance(cached, reference):
     texts = [normalise(u) for u in UTTERANCES + BROKEN]
     for text in texts + [t[:n] for t in texts for n in (3, len(t) // 2)]:
         assert _own_run(cached._grammar, text) == _lark_run(reference, text), text
 
 
+@pytest.mark.slow
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(st.lists(st.sampled_from(["más", "a", "la", "izquierda", "more", "to", "the", "left", "5", "cm",
                                  "store", "cube", "soy", "ana", "un", "poco", "ok", "ala", "please"]),
@@ -120,6 +122,7 @@ def test_word_salad_runs_like_lark(cached, reference, text):
     assert _own_run(cached._grammar, text) == _lark_run(reference, text)
 
 
+@pytest.mark.slow
 def test_cached_and_cold_parsers_give_identical_results_over_the_table(cached, cold):
     for text in UTTERANCES + BROKEN:
         assert _outcome(cached, text) == _outcome(cold, text), text
@@ -194,6 +197,7 @@ def _damage(f: Path, how: str) -> None:
         f.write_bytes(gcache.MAGIC + key + zlib.crc32(payload).to_bytes(4, "big") + payload)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("how", ["truncated", "empty", "flipped", "garbage", "not-our-data"])
 def test_damaged_cache_is_rebuilt_and_still_parses(tmp_path, how):
     Parser(cache_dir=str(tmp_path))
@@ -206,6 +210,7 @@ def test_damaged_cache_is_rebuilt_and_still_parses(tmp_path, how):
     assert [p.name for p in tmp_path.iterdir()] == [f.name]   # no temp file left behind
 
 
+@pytest.mark.slow
 def test_file_with_another_key_is_not_used(tmp_path):
     Parser(cache_dir=str(tmp_path))
     f = _cache_file(tmp_path)
@@ -218,6 +223,7 @@ def test_file_with_another_key_is_not_used(tmp_path):
     assert gcache.read(str(f), key) is not None
 
 
+@pytest.mark.slow
 def test_changed_grammar_gets_its_own_cache(tmp_path):
     text = grammar.grammar_text()
     old = grammar.build(IntentBuilder(), cache_dir=str(tmp_path), text=text)
@@ -246,6 +252,7 @@ def test_key_covers_the_grammar_and_the_code_that_makes_and_reads_the_tables():
     assert modules <= set(gcache._CODE) and all((here / m).is_file() for m in gcache._CODE)
 
 
+@pytest.mark.slow
 def test_unwritable_cache_dir_still_parses_and_writes_nothing(tmp_path):
     blocked = tmp_path / "file-not-dir"
     blocked.write_text("x")

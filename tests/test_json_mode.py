@@ -1,5 +1,8 @@
 """`fbcli --json` end to end in a subprocess: one Turn JSON object per line, consistent with the robot."""
+import pytest
 import json
+
+pytestmark = pytest.mark.physical      # the PyBullet simulation is what these tests are about
 
 SCRIPT = """put the screwdriver at the other end of the table
 # a comment gets no answer

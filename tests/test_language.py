@@ -197,11 +197,13 @@ def test_vocabulary_has_both_languages_and_all_spellings(parser):
     assert all(w == w.lower() for w in vocab)
 
 
+@pytest.mark.slow
 def test_strict_build_has_no_conflicts_or_collisions():
     strict = Parser(strict=True)          # Lark raises on any LALR conflict or terminal collision
     assert strict.parse("más a la izquierda").axis == "x"
 
 
+@pytest.mark.slow
 def test_cache_dir_unwritable_still_parses(tmp_path):
     blocked = tmp_path / "file-not-dir"
     blocked.write_text("x")
@@ -209,6 +211,7 @@ def test_cache_dir_unwritable_still_parses(tmp_path):
     assert p.parse("ok").kind == "approval"
 
 
+@pytest.mark.slow
 def test_cache_is_written_and_reused(tmp_path):
     d = tmp_path / "cache"
     Parser(cache_dir=str(d))

@@ -58,6 +58,7 @@ def test_accuracy_feedback_never_goes_the_wrong_way(c, v, d, level, spec):
         check_step(m, accuracy_feedback(m, spec, value, d, level), value, d, spec)
 
 
+@pytest.mark.slow
 @settings(max_examples=12, deadline=None)
 @given(st.integers(0, 2**32 - 1), st.sampled_from([0, 1, 4]), st.sampled_from([0.01, 0.3, 0.5, 0.99]))
 def test_a_thousand_accuracy_corrections_keep_every_promise(seed, which, c):

@@ -19,6 +19,7 @@ def cache_env(tmp_path_factory):
     return {"XDG_CACHE_HOME": str(tmp_path_factory.getbasetemp() / "xdg-cache")}
 
 
+@pytest.mark.slow
 def test_json_lines_one_per_utterance_from_stdin(run_fbcli, cache_env):
     r = run_fbcli("parse", "--json", env=cache_env,
                   input="un poco más a la izquierda\n\n# a comment\nmuch more to the sideways\nok\n")

@@ -16,6 +16,8 @@ from fbcli.robot import Robot
 from fbcli.robot.motion import DT
 from taskdb import TaskDB, load_library
 
+pytestmark = pytest.mark.physical      # the PyBullet simulation is what these tests are about
+
 COMMAND = "put the cube on the shelf"
 
 

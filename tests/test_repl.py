@@ -5,6 +5,7 @@ import sys
 import numpy as np
 import pexpect
 import pytest
+from fake_robot import FakeRobot
 from prompt_toolkit.application import create_app_session
 from prompt_toolkit.document import Document
 from prompt_toolkit.input import create_pipe_input
@@ -14,7 +15,6 @@ from rich.console import Console
 from fbcli import repl
 from fbcli.dialogue import Session
 from fbcli.language import Parser
-from fbcli.robot import Robot
 from taskdb import TaskDB, load_library
 
 
@@ -31,7 +31,7 @@ def test_completion_follows_the_grammar_in_both_languages():
 
 def test_interactive_session_through_pipe_input(tmp_path):
     db = TaskDB.open(str(tmp_path / "t.sqlite3"))
-    robot = Robot(seed=0)
+    robot = FakeRobot()                  # the front end is the point here, not the physics
     session = Session(db=db, library=load_library(), rng=np.random.default_rng(1),
                       robot_factory=lambda: robot, user="pipe")
     console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
@@ -52,6 +52,7 @@ def test_interactive_session_through_pipe_input(tmp_path):
         db.close()
 
 
+@pytest.mark.physical
 @pytest.mark.skipif(not sys.stdin, reason="needs a pty")
 def test_real_pseudo_terminal(tmp_path):
     env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}

@@ -78,6 +78,7 @@ def _row_tuple(r):
     return (r["user"], r["args_key"], r["corrections"], nonzero, r["approved"], r["undone"], r["reset"])
 
 
+@pytest.mark.physical
 def test_the_reports_counts_are_what_the_session_did(scripted):
     doc = build(scripted)
     assert [_row_tuple(r) for r in doc["executions"]] == EXPECTED
@@ -90,6 +91,7 @@ def test_the_reports_counts_are_what_the_session_did(scripted):
     assert {r["rules"] for r in doc["executions"] if r["user"] == "Ana"} == {"adaptive"}
 
 
+@pytest.mark.physical
 def test_the_summary_has_medians_and_the_first_run_without_correction(scripted):
     doc = build(scripted)
     s = {(r["user"], r["args_key"]): r for r in doc["summary"]}
@@ -104,6 +106,7 @@ def test_the_summary_has_medians_and_the_first_run_without_correction(scripted):
     assert methods[("fuzzy", "adaptive")]["sequences"] == 2          # Ana's screwdriver and cube
 
 
+@pytest.mark.physical
 def test_centre_and_dispersion_after_each_run_are_the_models_the_session_left(scripted, robot):
     doc = build(scripted, users=["Ana"])
     last = [r for r in doc["executions"] if r["args_key"] == KEY][-1]
@@ -117,6 +120,7 @@ def test_centre_and_dispersion_after_each_run_are_the_models_the_session_left(sc
     assert 0.0 <= first["sampled"] <= 1.0 and first["value"] < first["sampled"]   # moved left twice
 
 
+@pytest.mark.physical
 def test_filters_by_user_task_and_date(scripted):
     assert {r["user"] for r in build(scripted, users=["bob"])["executions"]} == {"bob"}
     assert build(scripted, task="pick")["executions"] == []
@@ -125,6 +129,7 @@ def test_filters_by_user_task_and_date(scripted):
     assert len(both["executions"]) == len(EXPECTED)
 
 
+@pytest.mark.physical
 def test_terminal_json_and_html_show_the_same_numbers(scripted):
     doc = build(scripted)
     text = render_text(doc, width=100)
@@ -190,6 +195,7 @@ def test_a_new_session_or_a_new_sample_starts_a_new_execution():
     assert [r.params["p"].sampled for r in runs] == [0.5, 0.7, 0.6]
 
 
+@pytest.mark.slow
 def test_a_large_log_is_reported_in_full():
     """100 000 events written through TaskDB.record: 20 000 runs of 4 corrections and an OK."""
     db = TaskDB.open(":memory:")             # the log in memory: no disk writes to wait for
@@ -215,6 +221,7 @@ def test_a_large_log_is_reported_in_full():
     assert max(len(line) for line in lines if "┤" in line or "│" in line) <= 80
 
 
+@pytest.mark.physical
 def test_show_progress_in_the_session_is_the_report_of_the_user_and_task(scripted, robot):
     ana = _session(scripted, robot, "ana")
     t = ana.handle("show progress")                     # no task yet: every key of Ana's
@@ -235,6 +242,7 @@ def test_show_progress_in_the_session_is_the_report_of_the_user_and_task(scripte
     assert t.ok and "No progress yet for carla" in t.message
 
 
+@pytest.mark.physical
 def test_the_command_line_report_json_and_its_refusals(tmp_path, run_fbcli):
     db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
     m = {"kind": "triangular", "center": 0.4, "left": 0.1, "right": 0.1, "streak": 0, "prior": None}

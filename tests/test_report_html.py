@@ -47,6 +47,7 @@ def report_file(tmp_path, run_fbcli):
     return out
 
 
+@pytest.mark.physical
 def test_the_html_needs_nothing_from_the_network(report_file):
     page = report_file.read_text(encoding="utf-8")
     assert page.startswith("<!DOCTYPE html>")
@@ -98,6 +99,7 @@ def _png_pixels(data: bytes) -> tuple[int, int, int, list[bytes]]:
     return w, h, bpp, rows
 
 
+@pytest.mark.physical
 @needs_chromium
 def test_chromium_draws_the_plots(report_file, tmp_path):
     dom = _chromium(tmp_path, "--dump-dom", report_file.as_uri())

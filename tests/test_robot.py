@@ -12,6 +12,8 @@ from fbcli.robot import arm, layout
 from fbcli.robot.motion import DOWN
 from test_robot_program import SEEDS
 
+pytestmark = pytest.mark.physical      # the PyBullet simulation is what these tests are about
+
 PLACE_TOL = 0.01
 
 

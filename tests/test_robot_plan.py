@@ -9,6 +9,8 @@ from fbcli.robot import Program, Robot, layout
 from fbcli.robot.motion import DOWN
 from fbcli.robot.plan import WAYPOINT, Path
 
+pytestmark = pytest.mark.physical      # the PyBullet simulation is what these tests are about
+
 
 @pytest.fixture
 def robot():

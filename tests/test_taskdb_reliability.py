@@ -58,6 +58,7 @@ db.close()
 """
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("stations, corrections, users", [(2, 200, 1), (16, 100, 4)])
 def test_stations_correcting_at_once_lose_nothing(db_target, tmp_path, stations, corrections, users):
     """N stations x M corrections; `users` operators, each at N/users stations teaching one key."""
@@ -287,6 +288,7 @@ TaskDB.open(path).close()
 """
 
 
+@pytest.mark.slow
 def test_processes_creating_the_same_new_database_at_once_all_succeed(tmp_path):
     """The race two first-time fbcli processes run into: both see an empty file, one creates it."""
     for i in range(30):                     # the race is narrow: ~2 % of opens hit it before the fix

@@ -88,6 +88,7 @@ def _say(p: subprocess.Popen, line: str) -> dict:
     return json.loads(p.stdout.readline())
 
 
+@pytest.mark.physical
 @pytest.mark.parametrize("lines, word", [
     (("put the cube in the middle of the table", "a little more to the left", "OK"), "was deleted"),
     (("coloca el cubo en el centro de la mesa", "un poco más a la izquierda", "vale"), "se ha borrado"),

@@ -12,6 +12,8 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.physical      # the PyBullet simulation is what these tests are about
+
 HERE = Path(__file__).resolve().parent / "transcripts"
 SCRIPTS = sorted(HERE.glob("*.fb"))
 SEPARATOR = "#--- new process"

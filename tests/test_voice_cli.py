@@ -11,6 +11,7 @@ import pytest
 DATA = Path(__file__).parent / "data" / "voice"
 
 
+@pytest.mark.audio
 def test_listen_json_one_answer_per_file(run_fbcli, tmp_path):
     pytest.importorskip("pocketsphinx")
     files = [str(DATA / "cmd_store_screwdriver_shelf.wav"), str(DATA / "oog_weather.wav"), str(tmp_path / "missing.wav")]
@@ -23,6 +24,7 @@ def test_listen_json_one_answer_per_file(run_fbcli, tmp_path):
     assert r.returncode == 1 and "Traceback" not in r.stderr
 
 
+@pytest.mark.audio
 def test_listen_text_output(run_fbcli):
     pytest.importorskip("pocketsphinx")
     r = run_fbcli("listen", "--wav", str(DATA / "cmd_store_screwdriver_shelf.wav"))
@@ -30,6 +32,7 @@ def test_listen_text_output(run_fbcli):
     assert 'heard "put the screwdriver on the shelf"' in r.stdout and "command" in r.stdout
 
 
+@pytest.mark.slow
 def test_listen_spanish_says_no_model_and_how_to_add_one(run_fbcli):
     r = run_fbcli("listen", "--wav", str(DATA / "ok_ok.wav"), "--lang", "es")
     assert r.returncode == 2 and "Traceback" not in r.stderr
@@ -51,6 +54,7 @@ def test_spanish_model_directory_plugs_in(tmp_path, monkeypatch):
     assert m.lang == "es" and m.hmm.endswith("acoustic") and m.words() == {"hola"}
 
 
+@pytest.mark.slow
 def test_spanish_side_of_the_grammar_for_a_spanish_model():
     from fbcli.voice import jsgf
     g = jsgf.generate(None, "es", known_word=lambda w: True)
@@ -58,6 +62,7 @@ def test_spanish_side_of_the_grammar_for_a_spanish_model():
     assert {"izquierda", "destornillador", "más"} <= vocab and "screwdriver" not in vocab
 
 
+@pytest.mark.audio
 def test_voice_session_without_a_device_says_so(tmp_path):
     pytest.importorskip("pocketsphinx")
     from fbcli.voice import session_voice
@@ -115,6 +120,7 @@ time.sleep(600)
 '''
 
 
+@pytest.mark.audio
 def test_push_to_talk_hears_a_whole_long_utterance(tmp_path):
     """`fbcli --voice` end to end with a recorder on PATH: Enter, speech longer than a pipe holds, Enter.
 

@@ -43,6 +43,7 @@ def test_packaged_grammar_is_the_checkout_file():
     assert jsgf.grammar_text() == LARK
 
 
+@pytest.mark.audio
 def test_a_word_added_to_the_lark_appears_in_the_jsgf(en_words):
     before = jsgf.generate(LARK, "en", known_word=en_words.__contains__)
     assert "zebra" not in jsgf.vocabulary(before)
@@ -53,6 +54,7 @@ def test_a_word_added_to_the_lark_appears_in_the_jsgf(en_words):
     assert fsg.accepts(fsg.compile_jsgf(after), "put the zebra on the shelf".split())
 
 
+@pytest.mark.audio
 def test_english_side_only(gram):
     vocab = jsgf.vocabulary(gram)
     g = jsgf.load_lark(LARK)
@@ -69,12 +71,14 @@ def test_regex_terminals_enumerated():
     assert jsgf.regex_strings(r"\d+") is None                      # infinite: not speakable
 
 
+@pytest.mark.audio
 def test_fixture_sentences_are_in_the_grammar_and_out_of_grammar_ones_are_not(dfa):
     for row in _manifest():
         words = row["utterance"].split()
         assert fsg.accepts(dfa, words) == (row["expected"] != "REJECT"), row["utterance"]
 
 
+@pytest.mark.audio
 def test_every_sentence_the_recogniser_can_say_parses(dfa):
     """Random walks through the FSG: each sentence must parse (the JSGF is a subset of the .lark)."""
     rng = np.random.default_rng(11)
@@ -105,6 +109,7 @@ def test_fixture_expectations_agree_with_the_parser():
         assert {k: got.get(k) for k in exp} == exp, row["utterance"]
 
 
+@pytest.mark.audio
 def test_fsg_is_small_and_deterministic(dfa):
     assert dfa.n < 1000
     text = fsg.to_fsg_text(dfa)
@@ -112,6 +117,7 @@ def test_fsg_is_small_and_deterministic(dfa):
     assert f"NUM_STATES {dfa.n + 1}" in text
 
 
+@pytest.mark.audio
 def test_grammar_cache_follows_the_lark(tmp_path):
     pytest.importorskip("pocketsphinx")
     from fbcli.voice.engine import compile_grammar

@@ -14,6 +14,8 @@ from fbcli.language import parse  # noqa: E402
 from fbcli.voice import audio  # noqa: E402
 from fbcli.voice.listen import answer  # noqa: E402
 
+pytestmark = pytest.mark.audio      # speech recognised by pocketsphinx
+
 DATA = Path(__file__).parent / "data" / "voice"
 REQUIRED, REQUIRED_NOISY = 0.95, 0.85
 
