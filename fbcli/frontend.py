@@ -9,6 +9,7 @@ from fbcli import batch
 from fbcli import config as config_mod
 from fbcli.errors import FbcliError
 from fbcli.render import can_encode
+from fbcli.sanitise import visible
 
 
 def resolve_options(args) -> dict:
@@ -22,7 +23,7 @@ def resolve_options(args) -> dict:
         os_user = "operator"
     return {
         "user": args.user or os.environ.get("FBCLI_USER") or cfg.user or os_user,
-        "db": args.db,
+        "db": args.db or (None if os.environ.get("FBCLI_DB") else cfg.db),
         "family": args.model or cfg.model,
         "rules": args.rules or cfg.rules or "adaptive",
         "lang": args.lang or cfg.lang or "auto",
@@ -39,8 +40,10 @@ def _first_set(*values):
     return next(v for v in values if v is not None)
 
 
-def make_session(opts: dict):
-    """The Session with its injected database, library, RNG and (lazy) robot."""
+def make_session(opts: dict, warm: bool = False):
+    """The Session with its injected database, library, RNG and (lazy) robot; `warm`: the robot
+    starts building now, in the background (fbcli/robot/warm.py), so the first command does not
+    wait for PyBullet and the scene."""
     # lazy: the REPL builds the session in a background thread (repl.Deferred), the prompt already up
     import numpy as np
 
@@ -55,6 +58,9 @@ def make_session(opts: dict):
         from fbcli.robot import Robot      # lazy: PyBullet loads when a command first needs the arm
         return Robot(seed=seed or 0, gui=opts["gui"])
 
+    if warm and not opts["gui"]:         # (a GUI is opened by the thread that uses it)
+        from fbcli.robot.warm import Warm
+        robot_factory = Warm(robot_factory).start()
     return Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
                    family=opts["family"], rules=opts["rules"], lang=opts["lang"],
                    shared_priors=opts.get("shared_priors", True))
@@ -65,7 +71,7 @@ def run(args) -> int:
     interactive = not (args.json or args.voice or args.realtime) and sys.stdin.isatty() and sys.stdout.isatty()
     if interactive:
         from fbcli import repl             # lazy: prompt_toolkit and rich, for a terminal only
-        deferred = repl.Deferred(lambda: make_session(opts))
+        deferred = repl.Deferred(lambda: make_session(opts, warm=True))
         try:
             return repl.run(deferred, opts)
         finally:
@@ -81,7 +87,7 @@ def run(args) -> int:
         session = make_session(opts)
     except FbcliError as e:
         lang = opts["lang"] if opts["lang"] in ("en", "es") else "en"
-        print(f"fbcli: {e.message(lang)}", file=sys.stderr)
+        print(f"fbcli: {visible(e.message(lang))}", file=sys.stderr)
         return 2
     try:
         if args.realtime:

@@ -1,20 +1,21 @@
 """`fbcli report`: read the task database (never writing to it) and print or write the report."""
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import sys
 from datetime import datetime
 from typing import Any
 
+from fbcli.config import database
 from fbcli.errors import FbcliError, TaskDBError
 from fbcli.render import can_encode, to_ascii
 from fbcli.report.document import build
 from fbcli.report.html import render_html
 from fbcli.report.text import render
+from fbcli.sanitise import finite_or_null, json_text, visible
 from fbcli.transfer import _lang, _write
-from taskdb import TaskDB, default_db_path
+from taskdb import TaskDB
 
 
 def parse_since(text: str) -> float:
@@ -72,21 +73,23 @@ def run(args: Any) -> int:
     """Entry point of `fbcli report`; 0 on success, 2 with a message otherwise."""
     lang = _lang(args)
     try:
-        doc = make(args.db or default_db_path(), users=args.users, task=args.task, since=args.since)
+        users = args.users or ([args.user] if getattr(args, "user", None) else None)   # `fbcli --user ana report`
+        doc = make(database(args.db, getattr(args, "config", None)), users=users, task=args.task,
+                   since=args.since)
         if args.html:
             _write(args.html, render_html(doc, lang=lang))
             n = len(doc["executions"])
-            print(f"Informe ({n} ejecuciones) escrito en {args.html}." if lang == "es"
-                  else f"Report ({n} executions) written to {args.html}.", file=sys.stderr)
+            print(f"Informe ({n} ejecuciones) escrito en {visible(args.html)}." if lang == "es"
+                  else f"Report ({n} executions) written to {visible(args.html)}.", file=sys.stderr)
         if args.json:
-            sys.stdout.write(json.dumps(doc, ensure_ascii=False, indent=1, allow_nan=False) + "\n")
+            sys.stdout.write(json_text(finite_or_null(doc), indent=1) + "\n")
         elif not args.html:
             ascii = not can_encode(sys.stdout)
             width = shutil.get_terminal_size((80, 24)).columns
             for line in render(doc, width=max(40, width), ascii=ascii, lang=lang):
-                print(to_ascii(line) if ascii else line)
+                print(to_ascii(visible(line)) if ascii else visible(line))
         sys.stdout.flush()
         return 0
     except FbcliError as exc:
-        print(f"fbcli: {exc.message(lang)}", file=sys.stderr)
+        print(f"fbcli: {visible(exc.message(lang))}", file=sys.stderr)
         return 2

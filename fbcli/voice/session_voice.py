@@ -18,6 +18,7 @@ import numpy as np
 
 from fbcli.batch import safe_handle
 from fbcli.render import Style, render_turn
+from fbcli.sanitise import visible
 from fbcli.voice import audio
 from fbcli.voice.engine import open_recognizer
 from fbcli.voice.errors import VoiceError
@@ -147,7 +148,7 @@ def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | 
             if not u.ok:
                 out.write(f"  {u.error(lang)}\n")
                 continue
-            out.write(f"  heard: \"{u.heard}\" (confidence {u.confidence:.2f})\n")
+            out.write(f"  heard: \"{visible(u.heard)}\" (confidence {u.confidence:.2f})\n")
             text, intent = u.heard, u.intent          # parsed once, by understand
         else:
             intent = None                             # typed: handle parses it
