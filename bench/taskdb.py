@@ -31,7 +31,8 @@ INTENT = {"kind": "correction", "feedback": "position", "axis": "x", "direction"
 
 
 def model(a: float, s: float) -> dict:
-    return {"kind": "fuzzy-lr", "a": a, "alpha_l": s, "alpha_r": s, "shape": "linear"}
+    """A fuzzy model as fbcli.params writes it (the import at the end builds every model it reads)."""
+    return {"kind": "fuzzy-lr", "center": a, "alpha_l": s, "alpha_r": s, "left": "linear", "right": "linear"}
 
 
 def pct(xs: list[float], q: float) -> float:
@@ -58,9 +59,9 @@ def feedback_transactions(target: str, n: int) -> tuple[list[float], list[float]
             t0 = time.perf_counter()
             with db.transaction():
                 m = db.learned("bench", "store", key, "place.x") or model(0.15, 0.3)
-                new = model(min(1.0, m["a"] + 0.001), max(0.01, m["alpha_l"] * 0.999))
+                new = model(min(1.0, m["center"] + 0.001), max(0.01, m["alpha_l"] * 0.999))
                 db.record("bench", "store", key, "place.x", "position", "a little more to the right", INTENT,
-                          m["a"], new["a"], m, new)
+                          m["center"], new["center"], m, new)
             tx.append((time.perf_counter() - t0) * 1e3)
         for _ in range(n):
             t0 = time.perf_counter()
