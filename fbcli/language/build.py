@@ -107,13 +107,15 @@ class IntentBuilder:
             return float(tok.value.replace(",", "."))
         return float(NUMBER_WORDS[tok.type])
 
+    couple = _const(2.0)       # "a couple of centimetres"
     mm = _const("mm")
     cm = _const("cm")
     m = _const("m")
     pct_unit = _const("%")
 
     def len_amount(self, children):
-        return Amount(children[0], children[1])
+        value, unit = [c for c in children if not isinstance(c, Token)]     # "about", "otros": no value
+        return Amount(value, unit)
 
     pct_amount = len_amount
 
@@ -134,6 +136,22 @@ class IntentBuilder:
 
     def correction(self, children):
         return _first(children, Correction)
+
+    def nudged(self, children):
+        """A verb of a small move ("nudge it left"): level 2 unless a hedge or an amount is given."""
+        c = _first(children, Correction)
+        small = c.level == NO_HEDGE and c.amount is None and not c.elliptical
+        return Correction(c.feedback, c.axis, c.direction, NOT_SO if small else c.level, c.amount,
+                          elliptical=c.elliptical)
+
+    def lifted(self, children):
+        """"levántalo un poco": higher (alone, "levántalo" picks the object up)."""
+        level = _first(children, Level)
+        return Correction("position", "z", 1, level.n if level else NO_HEDGE, _first(children, Amount))
+
+    too_hard = _const(Correction("accuracy", "force", -1, NOT_SO))      # "no aprietes tanto"
+    go_easy = _const(Correction("accuracy", "force", -1, NOT_SO))       # "go easy on it"
+    calm = _const(Correction("accuracy", "speed", -1, NOT_SO))          # "ve con calma", "ease off"
 
     def elliptical(self, children):
         level = _first(children, Level)
