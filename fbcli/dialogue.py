@@ -18,22 +18,25 @@ from dataclasses import replace
 from typing import Any, Callable
 
 from fbcli import confirm, meta, planning
+from fbcli.domain import LENGTH_UNITS, POSITION_PARAM
 from fbcli.errors import DialogueError, FbcliError, ParseError, RobotError
 from fbcli.language import Parser
 from fbcli.language.intent import Command, Correction, Intent
-from fbcli.messages import delta_text, say, world_text
-from fbcli.params import accuracy_feedback, approve, model_from_dict, position_feedback, sample
+from fbcli.messages import delta_text, param_name, say, world_text
+from fbcli.params import accuracy_feedback, approve, model_from_dict, position_feedback
+from fbcli.params.choose import TAUGHT, value_to_use
+from fbcli.params.pool import pool
+from fbcli.robot import layout
+from fbcli.robot.port import RobotPort
 from fbcli.robot.program import Program
 from fbcli.turn import ParamChange, Turn
-
-POSITION_PARAM = {"x": "place.x", "y": "place.y", "z": "place.z"}
-
 
 class Session:
     """One operator's conversation with the robot; all state is here, injected, none global."""
 
-    def __init__(self, *, db, library, rng, robot_factory: Callable[[], Any], user: str,
-                 family: str | None = None, rules: str = "adaptive", lang: str = "auto", parser=None):
+    def __init__(self, *, db, library, rng, robot_factory: Callable[[], RobotPort], user: str,
+                 family: str | None = None, rules: str = "adaptive", lang: str = "auto", parser=None,
+                 shared_priors: bool = True):
         self.db = db
         self.library = library
         self.rng = rng
@@ -42,6 +45,7 @@ class Session:
         self.user = user
         self.family = family
         self.rules = rules
+        self.shared_priors = shared_priors       # a new user's first model from the lab's (learning issue)
         self.lang_pref = lang
         self.parser = parser if parser is not None else Parser()
         self.run: planning.TaskRun | None = None
@@ -49,15 +53,26 @@ class Session:
         self.last_command: Command | None = None
         self.pending: confirm.Proposal | None = None     # asked "did you mean …?", not yet answered
         self._pending_lang = "en"
+        self._db_session: tuple[str, int] | None = None   # (user, its sessions row), made on first write
         self.db.user(user)
         self.user = self.db.user_name(user) or user        # as first typed, whatever the case now
 
     # ------------------------------------------------------------------ plumbing
     @property
-    def robot(self):
+    def robot(self) -> RobotPort:
+        """The robot, built on first use (planning alone needs none: extents come from the layout)."""
         if self._robot is None:
             self._robot = self._robot_factory()
         return self._robot
+
+    def log_session(self) -> int:
+        """The id of this conversation's row in the database's sessions (who, which rules), made when
+        it first writes for the current user: every event it logs carries it, so a report can tell
+        rules apart. Call it outside a transaction, so a rollback cannot take back a row in use."""
+        if self._db_session is None or self._db_session[0] != self.user:
+            sid = self.db.start_session(self.user, {"rules": self.rules, "family": self.family})
+            self._db_session = (self.user, sid)
+        return self._db_session[1]
 
     def close(self) -> None:
         if self._robot is not None:
@@ -121,7 +136,9 @@ class Session:
                           understood_as=keys.get("understood_as"), voice=keys.get("voice"))
 
     def act(self, intent: Intent, text: str) -> Turn:
-        """Do what `intent` (parsed from `text`) says; never raises for anything a user can type."""
+        """Do what `intent` (parsed from `text`) says; never raises for anything a user can type.
+        A proposal still pending is dropped: the user said something else."""
+        self.pending = None
         text = unicodedata.normalize("NFC", text)
         lang = self.language(intent.lang)
         try:
@@ -191,7 +208,8 @@ class Session:
             except RobotError as e:
                 return self._turn(text, lang, say("unreachable", lang, why=e.message(lang)), ok=False,
                                   intent=cmd, steps=tuple(prev_steps))
-        changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "sampled")
+        changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "sampled",
+                                    source=run.sources.get(n), use=run.uses.get(n))
                         for n in run.values)       # as sampled, before any correction in flight
         prev = self.run, self.last_command, self.last_correction
         self.run, self.last_command, self.last_correction = run, cmd, None   # in flight (realtime)
@@ -216,25 +234,64 @@ class Session:
 
     def _started_message(self, run: planning.TaskRun, lang: str, force: float | None) -> str:
         if run.task == "home":
-            return say("home", lang)
-        if run.task == "press":
-            return say("pressed", lang, force=force or 0.0)
-        if run.args.get("place"):
-            return say("started", lang, obj=run.args["object"], place=run.args["place"])
-        return say("picked", lang, obj=run.args["object"])
+            msg = say("home", lang)
+        elif run.task == "press":
+            msg = say("pressed", lang, force=force or 0.0)
+        elif run.args.get("place"):
+            msg = say("started", lang, obj=run.args["object"], place=run.args["place"])
+        else:
+            msg = say("picked", lang, obj=run.args["object"])
+        return " ".join([msg] + self._origin_notes(run, lang))
+
+    @staticmethod
+    def _origin_notes(run: planning.TaskRun, lang: str) -> list[str]:
+        """Say which values are what the operator taught, and which first models came from the lab."""
+        notes = []
+        taught = [n for n in run.values if run.uses.get(n) == TAUGHT and run.sources.get(n) == "learned"]
+        if taught:
+            notes.append(say("as_taught", lang, params=", ".join(param_name(n, lang) for n in taught)))
+        lab = [n for n in run.values if run.sources.get(n) == "lab"]
+        if lab:
+            n = run.lab_users
+            notes.append(say("from_lab", lang, n=n, s="" if n == 1 else "s",
+                             taught_es="enseñó otro operador" if n == 1 else f"enseñaron otros {n} operadores",
+                             params=", ".join(param_name(p, lang) for p in lab)))
+        return notes
 
     def _plan(self, task: str, tdef, args: dict[str, Any]) -> planning.TaskRun:
         key = planning.args_key(args)
-        extent = self.robot.extent(args["place"]) if args.get("place") else None
-        specs, models, values = {}, {}, {}
+        extent = layout.place(args["place"]).extent() if args.get("place") else None
+        specs, models, values, sources, uses, lab_users = {}, {}, {}, {}, {}, 0
         for name, pdef in tdef.params.items():
             specs[name] = planning.build_spec(name, pdef, extent)
             learned = self.db.learned(self.user, task, key, name)
-            models[name] = (model_from_dict(learned) if learned is not None
-                            else self._first_model(tdef, args, name, specs[name]))
-            values[name] = float(sample(models[name], self.rng))
+            if learned is not None:
+                models[name], sources[name] = model_from_dict(learned), "learned"
+            else:
+                models[name] = self._first_model(tdef, args, name, specs[name])
+                sources[name] = "default"
+                lab = self._lab_model(task, key, name, specs[name], models[name])
+                if lab is not None:
+                    (models[name], n), sources[name] = lab, "lab"
+                    lab_users = max(lab_users, n)
+            values[name], uses[name] = value_to_use(models[name], specs[name], self.rng, self.rules)
         program = Program.parse(tdef.program_text)
-        return planning.TaskRun(task, args, key, program, program.to_text(), specs, models, values)
+        return planning.TaskRun(task, args, key, program, program.to_text(), specs, models, values,
+                                sources=sources, uses=uses, lab_users=lab_users)
+
+    def _lab_model(self, task: str, key: str, name: str, spec, default):
+        """(pooled model, users pooled) from what other users of this database taught for this task key
+        (params/pool.py), or None: shared priors off, nobody taught it, or only unreadable models."""
+        if not self.shared_priors:
+            return None
+        found = []
+        for d in self.db.others_learned(self.user, task, key, name):
+            try:
+                found.append(model_from_dict(d))
+            except FbcliError:
+                continue                          # one damaged row must not stop the newcomer
+        family = "beta" if default.kind == "beta" else "fuzzy"
+        return pool(found, spec, family, default)
 
     def _first_model(self, tdef, args: dict[str, Any], name: str, spec):
         """The model a parameter starts from for this user: the destination's prior, else the library's."""
@@ -267,7 +324,7 @@ class Session:
         if c.amount is None:
             return None
         unit = c.amount.unit
-        is_length = unit in ("mm", "cm", "m")
+        is_length = unit in LENGTH_UNITS
         if (name.startswith("place.") and not is_length) or (not name.startswith("place.") and is_length):
             units = "mm, cm, m" if name.startswith("place.") else "%"
             raise DialogueError(*(say("amount_unit", x, unit=unit, param=name, units=units) for x in ("en", "es")))
@@ -284,7 +341,7 @@ class Session:
             self.robot.check_place(run.args["place"], trial.robot_values())
         except RobotError as e:
             return self._turn(text, lang, say("unreachable", lang, why=e.message(lang)), ok=False, intent=c)
-        steps = list(self.robot.replace(trial.robot_values()))
+        steps = list(self.robot.move_held(trial.robot_values()))
         failed = [s for s in steps if not s.ok]
         if failed:
             return self._turn(text, lang, say("robot_failed", lang, why=failed[0].error or failed[0].op),
@@ -326,6 +383,7 @@ class Session:
         at the same time loses nothing: the update applies to what is stored now.
         """
         run = self.run
+        session = self.log_session()
         with self.db.transaction():
             stored = self.db.learned(self.user, run.task, run.args_key, name)
             before = model_from_dict(stored) if stored is not None else run.models[name]
@@ -333,7 +391,7 @@ class Session:
             upd = provisional if (provisional is not None and same) else update(before)
             self.db.record(self.user, run.task, run.args_key, name, kind, text,
                            json.dumps(intent.to_json(), ensure_ascii=False) if intent is not None else None,
-                           value, upd.value, before.to_dict(), upd.model.to_dict())
+                           value, upd.value, before.to_dict(), upd.model.to_dict(), session=session)
         return upd
 
     # ------------------------------------------------------------------ approval
@@ -342,6 +400,7 @@ class Session:
         if run is None or run.phase != "window":
             return self._turn(text, lang, say("approved_nothing", lang), intent=intent)
         changes = []
+        self.log_session()                   # before the transaction: a rollback must not take its row
         with self.db.transaction():          # one feedback: one undo takes it all back
             for name in list(run.values):
                 spec, model, value = run.specs[name], run.models[name], run.values[name]

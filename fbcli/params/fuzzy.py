@@ -9,6 +9,7 @@ import numpy as np
 
 from fbcli.errors import ParamError
 from fbcli.params.shapes import Shape
+from fbcli.params.state import MAX_SPREAD, check_spread_bound, init_state, state_dict
 
 #: No spread goes below this (eqs. 8-9 applied forever would underflow to 0 and divide by it).
 MIN_SPREAD = 1e-12
@@ -19,14 +20,26 @@ def _bad(what: str, es: str) -> ParamError:
 
 
 def _check_spread(name: str, v: float) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float, np.floating, np.integer)):
+        raise _bad(f"fuzzy spread {name} must be a number, not {v!r}",
+                   f"la dispersión difusa {name} debe ser un número, no {v!r}")
     v = float(v)
     if not (math.isfinite(v) and v > 0):
         raise _bad(f"fuzzy spread {name} must be a positive number, not {v}",
                    f"la dispersión difusa {name} debe ser un número positivo, no {v}")
+    check_spread_bound(f"fuzzy spread {name}", v)
     return v
 
 
+def _bounded(s: float) -> float:
+    """A spread a refit may produce: at least MIN_SPREAD, at most MAX_SPREAD (eq. 10 read literally, as
+    --rules paper does, would otherwise grow it without bound)."""
+    return min(max(s, MIN_SPREAD), MAX_SPREAD)
+
+
 def _check_center(c: float) -> float:
+    if isinstance(c, bool) or not isinstance(c, (int, float, np.floating, np.integer)):
+        raise _bad(f"centre must be a number, not {c!r}", f"el centro debe ser un número, no {c!r}")
     c = float(c)
     if not math.isfinite(c):
         raise _bad(f"centre must be finite, not {c}", f"el centro debe ser finito, no {c}")
@@ -132,6 +145,9 @@ class FuzzyLR(_Fuzzy):
     right: Shape = Shape.LINEAR
     streak: int = 0
     prior: float = 0.0
+    approvals: int = 0
+    steps: tuple[float, ...] | None = None
+    last_level: int | None = None
     kind: str = field(default="fuzzy-lr", init=False)
 
     def __post_init__(self) -> None:
@@ -140,8 +156,7 @@ class FuzzyLR(_Fuzzy):
         object.__setattr__(self, "alpha_r", _check_spread("alpha_R", self.alpha_r))
         object.__setattr__(self, "left", Shape(self.left))
         object.__setattr__(self, "right", Shape(self.right))
-        object.__setattr__(self, "streak", int(self.streak))
-        object.__setattr__(self, "prior", float(self.prior) if self.prior else self.dispersion)
+        init_state(self, self.dispersion)
 
     def spreads(self) -> tuple[float, float]:
         return self.alpha_l, self.alpha_r
@@ -162,12 +177,12 @@ class FuzzyLR(_Fuzzy):
         return self.alpha_r * self.right.reach if side > 0 else self.alpha_l * self.left.reach
 
     def refit(self, center: float, spread: Callable[[float], float], **state: Any) -> "FuzzyLR":
-        return replace(self, center=center, alpha_l=max(spread(self.alpha_l), MIN_SPREAD),
-                       alpha_r=max(spread(self.alpha_r), MIN_SPREAD), **state)
+        return replace(self, center=center, alpha_l=_bounded(spread(self.alpha_l)),
+                       alpha_r=_bounded(spread(self.alpha_r)), **state)
 
     def to_dict(self) -> dict[str, Any]:
         return {"kind": self.kind, "center": self.center, "alpha_l": self.alpha_l, "alpha_r": self.alpha_r,
-                "left": self.left.value, "right": self.right.value, "streak": self.streak, "prior": self.prior}
+                "left": self.left.value, "right": self.right.value, **state_dict(self)}
 
 
 @dataclass(frozen=True)
@@ -179,14 +194,16 @@ class Triangular(_Fuzzy):
     right: float
     streak: int = 0
     prior: float = 0.0
+    approvals: int = 0
+    steps: tuple[float, ...] | None = None
+    last_level: int | None = None
     kind: str = field(default="triangular", init=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "center", _check_center(self.center))
         object.__setattr__(self, "left", _check_spread("left", self.left))
         object.__setattr__(self, "right", _check_spread("right", self.right))
-        object.__setattr__(self, "streak", int(self.streak))
-        object.__setattr__(self, "prior", float(self.prior) if self.prior else self.dispersion)
+        init_state(self, self.dispersion)
 
     def spreads(self) -> tuple[float, float]:
         return self.left, self.right
@@ -206,12 +223,12 @@ class Triangular(_Fuzzy):
         return self.right if side > 0 else self.left
 
     def refit(self, center: float, spread: Callable[[float], float], **state: Any) -> "Triangular":
-        return replace(self, center=center, left=max(spread(self.left), MIN_SPREAD),
-                       right=max(spread(self.right), MIN_SPREAD), **state)
+        return replace(self, center=center, left=_bounded(spread(self.left)),
+                       right=_bounded(spread(self.right)), **state)
 
     def to_dict(self) -> dict[str, Any]:
         return {"kind": self.kind, "center": self.center, "left": self.left, "right": self.right,
-                "streak": self.streak, "prior": self.prior}
+                **state_dict(self)}
 
 
 @dataclass(frozen=True)
@@ -226,6 +243,9 @@ class Trapezoidal(_Fuzzy):
     core_right: float
     streak: int = 0
     prior: float = 0.0
+    approvals: int = 0
+    steps: tuple[float, ...] | None = None
+    last_level: int | None = None
     kind: str = field(default="trapezoidal", init=False)
 
     def __post_init__(self) -> None:
@@ -239,8 +259,7 @@ class Trapezoidal(_Fuzzy):
                 raise _bad(f"trapezoid {name} must be in [0, spread), not {v}",
                            f"el {name} del trapecio debe estar en [0, dispersión), no {v}")
             object.__setattr__(self, name, v)
-        object.__setattr__(self, "streak", int(self.streak))
-        object.__setattr__(self, "prior", float(self.prior) if self.prior else self.dispersion)
+        init_state(self, self.dispersion)
 
     def spreads(self) -> tuple[float, float]:
         return self.left, self.right
@@ -274,11 +293,11 @@ class Trapezoidal(_Fuzzy):
         return self.right if side > 0 else self.left
 
     def refit(self, center: float, spread: Callable[[float], float], **state: Any) -> "Trapezoidal":
-        left, right = max(spread(self.left), MIN_SPREAD), max(spread(self.right), MIN_SPREAD)
+        left, right = _bounded(spread(self.left)), _bounded(spread(self.right))
         return replace(self, center=center, left=left, right=right, core_left=self.core_left * left / self.left,
                        core_right=self.core_right * right / self.right, **state)
 
     def to_dict(self) -> dict[str, Any]:
         return {"kind": self.kind, "center": self.center, "left": self.left, "right": self.right,
                 "core_left": self.core_left, "core_right": self.core_right,
-                "streak": self.streak, "prior": self.prior}
+                **state_dict(self)}

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from fbcli.params.feedback import approve, position_feedback
-from fbcli.params.sampling import sample
+from fbcli.params.choose import value_to_use
 from fbcli.params.spec import ParamSpec
 
 #: What the operator means by each hedge level 1..5 (normalised units): the initial beta's moves.
@@ -32,15 +32,16 @@ class Episode:
 
 
 def run_once(model, spec: ParamSpec, target: float, rng: np.random.Generator, rules: str,
-             approval: bool = True, tol: float = TOLERANCE) -> Episode:
-    """Sample a value; the operator corrects until within `tol`, then says OK (if `approval`)."""
-    x = sample(model, rng)
+             approval: bool = True, tol: float = TOLERANCE, nominal: tuple[float, ...] = NOMINAL) -> Episode:
+    """The run's value (sampled, or the taught centre); the operator corrects until within `tol`, then
+    says OK (if `approval`)."""
+    x = value_to_use(model, spec, rng, rules).value
     n = 0
     while abs(target - x) > tol:
         if n >= MAX_CORRECTIONS:
             return Episode(n, model, False)
         e = target - x
-        u = position_feedback(model, spec, x, 1 if e > 0 else -1, hedge(e), rules=rules)
+        u = position_feedback(model, spec, x, 1 if e > 0 else -1, hedge(e, nominal), rules=rules)
         model, x, n = u.model, u.value, n + 1
     if approval:
         model = approve(model, spec, x, rules=rules).model
@@ -66,3 +67,18 @@ def trial(model, spec: ParamSpec, target: float, moved: float, rng: np.random.Ge
         model = ep.model
     ep = run_once(model, spec, moved, rng, rules, approval)
     return Trial(first, right / later, ep.corrections)
+
+
+def newcomer(family: str, spec: ParamSpec, target: float, rng: np.random.Generator, rules: str,
+             teachers: int = 3, spread: float = 0.03, shared: bool = True) -> int:
+    """Corrections a new operator needs on the first run after `teachers` others taught nearby targets
+    (each within `spread` of `target`, as is the newcomer's): from the pooled prior when `shared`,
+    else from the library default."""
+    from fbcli.params.pool import pool
+    from fbcli.params.serialise import new_model
+    taught = [run_once(new_model(family), spec, target + float(rng.uniform(-spread, spread)), rng, rules).model
+              for _ in range(teachers)]
+    default = new_model(family)
+    pooled = pool(taught, spec, family, default) if shared else None
+    model = pooled[0] if pooled else default
+    return run_once(model, spec, target + float(rng.uniform(-spread, spread)), rng, rules).corrections
