@@ -23,6 +23,7 @@ NUMBER_WORDS = {
 }
 NO_HEDGE = 3   # ARCHITECTURE.md: level 3 = no hedge (also used when an amount is given)
 NOT_SO = 2     # "not so X" / "no tan X": the opposite of X at level 2
+SQUEEZE = frozenset({"EN_SQUEEZE", "EN_GRIP", "ES_APRIETA"})   # + "more" alone: more force
 
 
 @dataclass(frozen=True)
@@ -34,6 +35,11 @@ class Dir:
 
     def opposite(self) -> "Dir":
         return Dir(self.feedback, self.axis, -self.sign)
+
+
+@dataclass(frozen=True)
+class SmallDir(Dir):
+    """A direction said as a diminutive ("más abajito"): level 2 when no hedge says otherwise."""
 
 
 @dataclass(frozen=True)
@@ -89,6 +95,8 @@ class IntentBuilder:
     farther = _const(Dir("position", "y", 1))
     lower = _const(Dir("position", "z", -1))
     higher = _const(Dir("position", "z", 1))
+    lower_small = _const(SmallDir("position", "z", -1))
+    higher_small = _const(SmallDir("position", "z", 1))
     slower = _const(Dir("accuracy", "speed", -1))
     faster = _const(Dir("accuracy", "speed", 1))
     gentler = _const(Dir("accuracy", "force", -1))
@@ -124,7 +132,8 @@ class IntentBuilder:
         d = _first(children, Dir)
         amount = _first(children, Amount)
         level = _first(children, Level)
-        return Correction(d.feedback, d.axis, d.sign, level.n if level else NO_HEDGE, amount)
+        n = level.n if level else (NOT_SO if isinstance(d, SmallDir) and amount is None else NO_HEDGE)
+        return Correction(d.feedback, d.axis, d.sign, n, amount)
 
     def graded_less(self, children):
         c = self.graded(children)
@@ -135,7 +144,10 @@ class IntentBuilder:
         return Correction(d.feedback, d.axis, d.sign, NOT_SO)
 
     def correction(self, children):
-        return _first(children, Correction)
+        c = _first(children, Correction)
+        if c.elliptical and c.amount is None and any(isinstance(t, Token) and t.type in SQUEEZE for t in children):
+            return Correction("accuracy", "force", 1, c.level)     # "aprieta más": squeeze harder
+        return c
 
     def nudged(self, children):
         """A verb of a small move ("nudge it left"): level 2 unless a hedge or an amount is given."""

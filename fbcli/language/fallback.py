@@ -1,11 +1,44 @@
-"""The nearest in-grammar sentence to an utterance the grammar rejects ("did you mean …?")."""
+"""The nearest in-grammar sentence to an utterance the grammar rejects ("did you mean …?").
+
+A uniform-cost search over the LALR automaton: a configuration is (words read, parser state
+stack); from it a word may be matched (one of its terminals, cost 0), substituted (a near-synonym
+from lexicon.py, or a close spelling: today's did-you-mean, now inside the search), deleted, or a
+function word inserted. Each move is checked against the tables (lalr.LalrParser.step), so every
+path the search completes is a sentence of the grammar; the candidate's text is parsed again to
+build its intent. The nearest candidate is offered only when it is close enough (absolute and per
+word) and unambiguous (no other meaning within `MARGIN`); otherwise there is none.
+"""
 from __future__ import annotations
 
 import difflib
+import heapq
+import re
 from dataclasses import dataclass
 from typing import Any
 
-from fbcli.language.normalise import normalise
+from fbcli.language.lexicon import FILLERS, SYNONYM_COST, SYNONYMS
+from fbcli.language.vocab import lang_of
+
+# Thresholds calibrated on the tuning part of tests/data/paraphrases.tsv and the tuning half of
+# tests/data/out_of_domain.tsv (bench/paraphrase.py --calibrate; docs/language.md).
+MAX_DISTANCE = 1.4          # the candidate's total cost
+MAX_PER_WORD = 0.35         # … divided by the number of words typed
+MARGIN = 0.2                # a candidate with another meaning this close makes it ambiguous
+MAX_EXPANSIONS = 6000       # search effort bound (a count, not a time)
+
+DELETE_FILLER = 0.3         # "um", "just", "pues"
+DELETE_KNOWN = 0.7          # a word of the grammar that does not fit here
+DELETE_UNKNOWN = 2.0        # any other word: more than MAX_DISTANCE, so an utterance with a word
+                            # fbcli does not know (not a filler, synonym or close spelling) is refused
+INSERT_COST = 0.45          # a function word the utterance left out
+OTHER_LANGUAGE = 0.4        # … more when it is a word of the other language
+SPELLING_COST = 1.2         # × (1 - difflib ratio): a close misspelling costs well under a word
+SPELLING_CUTOFF = 0.75
+SHORT_SPELLING_CUTOFF = 0.85  # words of up to four letters: one letter off is often another word
+INSERTABLE = frozenset({"EN_THE", "EN_TO", "A", "EN_IT", "EN_OF", "EN_MORE", "ES_LA", "ES_EL", "ES_DE",
+                        "ES_AL", "ES_MAS", "ES_LO"})
+_WORD = re.compile(r"\d+(?:[.,]\d+)?|%|[^\W\d_]+(?:'[^\W\d_]+)*")
+_NUMBER = re.compile(r"\d+(?:[.,]\d+)?$")
 
 
 @dataclass(frozen=True)
@@ -20,20 +53,140 @@ class Candidate:
         return {"text": self.text, "intent": self.intent.to_json(), "distance": round(float(self.distance), 3)}
 
 
-def _spelling_distance(a: str, b: str) -> float:
-    """Sum over the words that differ of 1 - their similarity ratio (a misspelling costs < 1)."""
-    wa, wb = a.lower().split(), b.lower().split()
-    if len(wa) != len(wb):
-        return float(abs(len(wa) - len(wb)))
-    return sum(1.0 - difflib.SequenceMatcher(None, x, y).ratio() for x, y in zip(wa, wb) if x != y)
+class Fallback:
+    """The search, over one Parser's tables and vocabulary (built once per Parser)."""
+
+    def __init__(self, parser):
+        self._parser = parser
+        self._lalr = parser._grammar.lalr
+        self._vocab = parser._vocab
+        self._spellings = sorted(self._vocab.by_spelling)
+        self._options_cache: dict[str, tuple] = {}
+
+    # ------------------------------------------------------------------ what a word may be
+    def _terminals(self, spelling: str) -> frozenset[str]:
+        return self._vocab.by_spelling.get(spelling, frozenset())
+
+    def options(self, word: str) -> tuple:
+        """(terminal, shown word, cost) for each way `word` may be read; deletion is separate."""
+        low = word.lower()
+        cached = self._options_cache.get(low)
+        if cached is not None:
+            return cached
+        out: dict[tuple[str, str], float] = {}
+        for t in self._terminals(low):
+            out[(t, word)] = 0.0
+        if _NUMBER.match(low):
+            out[("NUMBER", word)] = 0.0
+        if low == "%":
+            out[("PERCENT_SIGN", "%")] = 0.0
+        for target in SYNONYMS.get(low, ()):
+            for t in self._terminals(target):
+                out.setdefault((t, target), SYNONYM_COST)
+        if not out and len(low) >= 3 and not _NUMBER.match(low):
+            cutoff = SPELLING_CUTOFF if len(low) > 4 else SHORT_SPELLING_CUTOFF
+            for s in difflib.get_close_matches(low, self._spellings, n=4, cutoff=cutoff):
+                ratio = difflib.SequenceMatcher(None, low, s).ratio()
+                for t in self._terminals(s):
+                    out.setdefault((t, s), SPELLING_COST * (1.0 - ratio))
+        result = tuple((t, w, c) for (t, w), c in out.items())
+        if len(self._options_cache) < 4096:
+            self._options_cache[low] = result
+        return result
+
+    def _delete_cost(self, word: str) -> float:
+        low = word.lower()
+        if low in FILLERS:
+            return DELETE_FILLER
+        if low in self._vocab.by_spelling:
+            return DELETE_KNOWN
+        return DELETE_UNKNOWN
+
+    # ------------------------------------------------------------------ the search
+    def candidates(self, text: str, limit: int = 2):
+        """Up to `limit` (cost, words) sentences of the grammar nearest to `text`, nearest first,
+        with distinct word sequences; [] when none within MAX_DISTANCE."""
+        words = _WORD.findall(text)
+        if not words:
+            return []
+        lalr = self._lalr
+        n = len(words)
+        lang = self._vocab.guess_lang(" ".join(words))
+        insert_cost = {t: INSERT_COST + (0.0 if (lang_of(t) or lang) == lang
+                                         else OTHER_LANGUAGE) for t in INSERTABLE}
+        start = (lalr.start,)
+        heap = [(0.0, 0, 0, start, ())]
+        best: dict[tuple[int, tuple], float] = {}
+        found, seen_words = [], set()
+        tie = 1
+        expansions = 0
+        while heap and expansions < MAX_EXPANSIONS:
+            cost, _, i, stack, path = heapq.heappop(heap)
+            if cost > MAX_DISTANCE:
+                break
+            key = (i, stack)
+            if best.get(key, 1e9) < cost:
+                continue
+            expansions += 1
+            if i == n and lalr.step(stack, "$END") is not None:
+                if path not in seen_words:
+                    seen_words.add(path)
+                    found.append((cost, path))
+                    if len(found) >= limit:
+                        break
+            moves = []
+            if i < n:
+                moves.append((cost + self._delete_cost(words[i]), i + 1, stack, path))
+                for t, shown, c in self.options(words[i]):
+                    nxt = lalr.step(stack, t)
+                    if nxt is not None:
+                        moves.append((cost + c, i + 1, nxt, path + (shown,)))
+            for t in lalr.terminals_of(stack[-1]):
+                if t in INSERTABLE:
+                    nxt = lalr.step(stack, t)
+                    if nxt is not None:
+                        moves.append((cost + insert_cost[t], i, nxt, path + (self._vocab.shown(t),)))
+            for c, j, st, p in moves:
+                if c <= MAX_DISTANCE and best.get((j, st), 1e9) > c:
+                    best[(j, st)] = c
+                    heapq.heappush(heap, (c, tie, j, st, p))
+                    tie += 1
+        return found
+
+    def ranked(self, text: str, limit: int = 4) -> list[Candidate]:
+        """The nearest sentences (each re-parsed for its intent), nearest first."""
+        found = []
+        for cost, path in self.candidates(text, limit=limit):
+            sentence = " ".join(path)
+            try:
+                intent = self._parser.parse_exact(sentence)
+            except Exception:  # noqa: BLE001 - a path the parser's own checks refuse is no candidate
+                continue
+            found.append(Candidate(sentence, intent, cost))
+        return found
+
+    def nearest(self, text: str) -> Candidate | None:
+        """The candidate to ask about, or None (too far, ambiguous, or nothing near)."""
+        n = len(_WORD.findall(text))
+        return decide(self.ranked(text), n, MAX_DISTANCE, MAX_PER_WORD, MARGIN) if n else None
+
+
+def decide(found: list[Candidate], n_words: int, max_distance: float, max_per_word: float,
+           margin: float) -> Candidate | None:
+    """The first candidate if close enough (in total and per word typed) and unambiguous."""
+    if not found:
+        return None
+    first = found[0]
+    if first.distance > max_distance or first.distance > max_per_word * n_words:
+        return None
+    meaning = first.intent.to_json()
+    for other in found[1:]:
+        if other.intent.to_json() != meaning and other.distance - first.distance < margin:
+            return None
+    return first
 
 
 def nearest(parser, text: str, suggestion: str | None = None) -> Candidate | None:
-    """The sentence to propose for `text`: for now the spelling suggestion, when it parses."""
-    if not suggestion:
-        return None
-    try:
-        intent = parser.parse_exact(suggestion)
-    except Exception:  # noqa: BLE001 - a candidate the grammar rejects is no candidate
-        return None
-    return Candidate(suggestion, intent, _spelling_distance(normalise(text), suggestion))
+    """The nearest in-grammar sentence to `text` worth asking about, else None (see Fallback)."""
+    fb = parser._fallback()
+    return fb.nearest(text)

@@ -63,6 +63,11 @@ class Grammar:
                                       frozenset(data["ignore"]))
         self._lexer.scanner(self._parser.start)       # every parse needs it; a bad blob fails here
 
+    @property
+    def lalr(self) -> LalrParser:
+        """The LALR tables and driver (the fallback walks them without building anything)."""
+        return self._parser
+
     def parse_interactive(self, text: str) -> InteractiveParser:
         return InteractiveParser(self._parser, self._lexer, text)
 

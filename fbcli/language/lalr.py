@@ -109,6 +109,31 @@ class LalrParser:
             if is_end and stack[-1] == self.end:
                 return value
 
+    def step(self, stack: tuple, terminal: str) -> tuple | None:
+        """The state stack after `terminal` is shifted (reductions first), else None; no callbacks run.
+
+        For $END: the stack once the start rule is reduced, or None if the input may not stop here.
+        """
+        states, rules = self.states, self.rules
+        st = list(stack)
+        while True:
+            a = states[st[-1]].get(terminal)
+            if a is None:
+                return None
+            if a >= 0:
+                st.append(a)
+                return tuple(st)
+            origin, size = rules[~a][0], rules[~a][1]
+            if size:
+                del st[-size:]
+            st.append(states[st[-1]][origin])
+            if terminal == "$END" and st[-1] == self.end:
+                return tuple(st)
+
+    def terminals_of(self, state: int) -> list[str]:
+        """The terminals (and $END) with an action in `state` (some may fail after reductions)."""
+        return [t for t in self.states[state] if t.isupper()]
+
     def would_shift(self, stack: list[int], terminal: str) -> bool:
         """Whether `terminal` is accepted next (for $END: whether the input may stop here)."""
         states, rules = self.states, self.rules

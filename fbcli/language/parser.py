@@ -41,6 +41,7 @@ class Parser:
     def __init__(self, *, cache_dir: str | None = None, use_cache: bool = True, strict: bool = False):
         self._grammar = grammar.build(IntentBuilder(), cache_dir=cache_dir, strict=strict, use_cache=use_cache)
         self._vocab = Vocabulary.from_terminals(self._grammar.terminals)
+        self._fallback_search = None
 
     # ------------------------------------------------------------------ parsing
     def parse(self, text: str) -> Intent:
@@ -75,6 +76,13 @@ class Parser:
         """The in-grammar sentence nearest to `text` when close enough and unambiguous, else None."""
         from fbcli.language.fallback import nearest
         return nearest(self, text, suggestion)
+
+    def _fallback(self):
+        """The nearest-sentence search over this parser's tables (made on first use)."""
+        if self._fallback_search is None:
+            from fbcli.language.fallback import Fallback
+            self._fallback_search = Fallback(self)
+        return self._fallback_search
 
     def _parse(self, norm: str) -> Intent:
         ip = self._grammar.parse_interactive(norm)

@@ -1,0 +1,77 @@
+"""Near-synonyms of the grammar's words, both languages, for the nearest-sentence fallback.
+
+`SYNONYMS` maps a word the grammar does not know (lower case, accents as typed and without) to
+the in-grammar words it may stand for; substituting one costs `SYNONYM_COST`. `FILLERS` are words
+people put into an utterance that carry no meaning for the robot: deleting one is cheap.
+"""
+from __future__ import annotations
+
+SYNONYM_COST = 0.35
+
+_PAIRS = """
+# English: amounts and hedges
+teeny tiny | weeny tiny | itsy tiny | titchy tiny | bitty bit | jot bit | whisker hair | skosh bit
+smidgin smidgen | scooch bit | tiniest tiny | slight slightly | little little | lil little
+lots lots | loads loads | bunch lot | ton ton | heaps heaps | mile miles | ways way
+significant much | plenty much | considerable much | massively much
+# English: directions and manners
+leftward left | rightward right | leftish left | rightish right | upwardly up | skyward up | downward down
+nearer nearer | closer closer | backward farther | backwards farther | forward farther | ahead farther
+speedier faster | rapidly quickly | swiftly quickly | quick quick | snappier faster | slowlier slower
+leisurely slowly | gradually slowly | delicately gently | tenderly gently | carefully carefully
+cautiously carefully | forcefully harder | forcibly harder | harshly hard | firm firmer | tight tight
+looser gentler | loose gentler | weaker softer | lighter lighter
+# English: verbs
+budge move | wiggle nudge | jiggle nudge | tweak nudge | adjust move | reposition move | relocate move
+shunt shove | carry bring | haul pull | tug pull | yank pull | hoist lift | elevate raise | raise raise
+seize grab | snatch grab | collect pick | retrieve get | deposit put | stash put | park put | lay put
+return return | deliver bring | give give | toss chuck | throw chuck | tap press | punch press | poke push
+# English: things and places
+tray box | crate box | container box | basket box | bucket bin | bench table | desk table
+workbench table | counter table | rack shelf | ledge shelf | shelving shelf | shelve shelf
+driver screwdriver | mallet hammer | pincers pliers | plier pliers | brick block | cuboid cube
+knob button | switch button | centre centre | midpoint middle
+# English: approvals, stops, undo
+alright fine | allright fine | okey okay | fab great | ace great | grand fine | cheers thanks
+ta thanks | superb excellent | fantastic great | wonderful great | terrific great | marvellous great
+whoa stop | woah stop | pause stop | cease stop | revert undo | oops undo
+# Spanish: amounts and hedges
+poquillo poquito | poquitín poquitín | pelillo pelín | chispa pizca | chispita pizca | pizquita pizca
+tantico tantito | pelito pelito | montonazo montón | cacho poco | pizco pizca
+# Spanish: directions and manners
+veloz rápido | velozmente rápidamente | lentito despacito | pausado despacio | pausadamente despacio
+suavito suave | delicado suave | fuertecito fuerte | duro fuerte | arribita arriba | abajito abajo
+izquierdo izquierda | derecho derecha | adelante fondo | delante fondo | atras cerca | atrás cerca
+# Spanish: verbs
+menea mueve | desliza mueve | arrastra mueve | empuja mueve | muévelo muévelo | corre corre
+deposita pon | posa pon | suelta deja | pilla coge | atrapa coge | sujeta coge | entrégame dame
+entregame dame | pasa pásame | acerca acércame | trae tráeme | aprieta aprieta | presiona presiona
+# Spanish: things and places
+cajita caja | recipiente caja | contenedor caja | cesta caja | repisa estante | anaquel estante
+mesita mesa | banco mesa | mazo martillo | pinzas alicates | desarmador destornillador
+desatornillador destornillador | dado cubo | pulsador botón | botoncito botón
+# Spanish: approvals, stops, undo
+okey vale | buenísimo genial | chévere genial | guay genial | bárbaro genial | fenomenal genial
+basta para | revierte deshaz | anula deshaz
+"""
+
+FILLERS = frozenset("""
+um umm uh uhh er erm hmm mm oh ah like just really actually kindly maybe perhaps basically so well
+hey robot also
+eh pues mira oye venga entonces porfa
+""".split())
+
+
+def _pairs(text: str) -> dict[str, tuple[str, ...]]:
+    out: dict[str, list[str]] = {}
+    for line in text.splitlines():
+        line = line.strip()
+        if not line or line.startswith("#"):
+            continue
+        for pair in line.split("|"):
+            word, target = pair.split()
+            out.setdefault(word, []).append(target)
+    return {w: tuple(t) for w, t in out.items()}
+
+
+SYNONYMS: dict[str, tuple[str, ...]] = _pairs(_PAIRS)

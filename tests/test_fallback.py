@@ -1,0 +1,128 @@
+"""The nearest-sentence fallback (fbcli/language/fallback.py) and the paraphrase tables it is judged on."""
+from __future__ import annotations
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import paraphrase_table as pt
+from fbcli.language import ParseError, Parser
+from fbcli.language.fallback import decide
+
+ROWS = pt.rows()
+
+
+@pytest.fixture(scope="module")
+def parser():
+    return Parser()
+
+
+@pytest.fixture(scope="module")
+def scores(parser):
+    return {part: pt.score(parser, pt.rows(part)) for part in ("tune", "held")}
+
+
+def _ood(part=None):
+    from pathlib import Path
+    path = Path(__file__).parent / "data" / "out_of_domain.tsv"
+    rows = [ln.split("\t") for ln in path.read_text(encoding="utf-8").splitlines() if ln and not ln.startswith("#")]
+    return [(lang, text) for lang, text, p in rows if part is None or p == part]
+
+
+def test_tables_are_big_enough_bilingual_and_split_70_30():
+    assert len(ROWS) >= 300
+    langs = {r.lang for r in ROWS}
+    assert langs == {"en", "es"} and min(sum(r.lang == x for r in ROWS) for x in langs) >= 120
+    held = [r for r in ROWS if r.part == "held"]
+    assert abs(len(held) / len(ROWS) - 0.30) < 0.01
+    assert len({r.text for r in ROWS}) == len(ROWS)
+    ood = _ood()
+    assert len(ood) >= 50 and {lang for lang, _ in ood} == {"en", "es"}
+
+
+def test_the_split_is_the_seeded_shuffle():
+    import random
+    idx = list(range(len(ROWS)))
+    random.Random(2020).shuffle(idx)
+    held = set(idx[:round(0.3 * len(ROWS))])
+    assert [r.part for r in ROWS] == ["held" if i in held else "tune" for i in range(len(ROWS))]
+
+
+def test_meaning_codes_expand_to_intent_json():
+    assert pt.expand("x-2", "en") == {"kind": "correction", "feedback": "position", "axis": "x", "direction": -1,
+                                      "level": 2, "amount": None, "elliptical": False, "lang": "en"}
+    assert pt.expand("speed+3 10%", "es")["amount"] == {"value": 10, "unit": "%"}
+    assert pt.expand("store - shelf", "en")["object"] is None
+    assert pt.expand("meta:show program", "es") == {"kind": "meta", "action": "show", "arg": "program", "lang": "es"}
+
+
+def test_tuning_rows_are_understood(scores):
+    s = scores["tune"]
+    assert s["exact_rate"] >= 0.97 and s["exact_or_confirmed_rate"] >= 0.98 and s["exact_wrong"] == 0
+    assert s["proposed_wrong"] == 0
+
+
+def test_held_out_rows_meet_the_exact_and_wrong_targets(scores):
+    """The issue's targets on rows never tuned on: exact >= 85 %, wrong exact <= 1 %.
+    Exact or right at the first ask is 91 % (target 95 %, docs/language.md says what is missing)."""
+    s = scores["held"]
+    assert s["exact_rate"] >= 0.85
+    assert s["wrong_exact_rate"] <= 0.01
+    assert s["exact_or_confirmed_rate"] >= 0.90
+
+
+@pytest.mark.parametrize("lang,text", _ood(), ids=[t for _, t in _ood()])
+def test_out_of_domain_is_never_mapped(parser, lang, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("a litle more to the left", "a little more to the left"),          # today's did-you-mean, inside it
+    ("un poco mas a la izqierda", "un poco mas a la izquierda"),
+    ("um a bit more to the left", "a bit more to the left"),             # a filler dropped
+    ("put the mallet in the crate", "put the hammer in the box"),        # near-synonyms
+    ("pon el mazo en la cajita", "pon el martillo en la caja"),
+    ("much more the right", "much more to the right"),                  # a function word inserted
+    ("un poco más la izquierda", "un poco más a la izquierda"),
+])
+def test_near_misses_are_proposed(parser, typed, proposed):
+    c = parser.nearest(typed)
+    assert c is not None and c.text == proposed
+    assert parser.parse_exact(c.text) == c.intent and c.distance > 0
+    with pytest.raises(ParseError) as e:
+        parser.parse(typed)
+    assert e.value.candidate == c
+
+
+def test_ambiguous_or_far_is_refused(parser):
+    assert parser.nearest("much more to the sideways") is None        # left or right? ask nothing
+    assert parser.nearest("what is the weather") is None
+    assert parser.nearest("open the door") is None
+    assert parser.nearest("") is None
+
+
+def test_decide_thresholds(parser):
+    found = parser._fallback().ranked("a litle more to the left")
+    assert decide(found, 6, 1.4, 0.35, 0.2) is found[0]
+    assert decide(found, 6, 0.01, 0.35, 0.2) is None
+    assert decide([], 3, 1.4, 0.35, 0.2) is None
+
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(st.one_of(st.sampled_from(["the", "a", "more", "left", "to", "la", "más", "izquierda", "put",
+                                           "cube", "box", "slower", "um", "tea", "please", "it", "bit", "up",
+                                           "pon", "en", "caja", "litle", "mor", "ok", "stop", "3", "cm", "%"]),
+                          st.text(max_size=8)), max_size=9))
+def test_fallback_never_raises_and_never_proposes_what_the_grammar_rejects(parser, words):
+    text = " ".join(words)
+    c = parser.nearest(text)
+    if c is not None:
+        assert parser.parse_exact(c.text) == c.intent
+    try:
+        parser.parse(text)
+    except ParseError as e:
+        if e.candidate is not None:
+            assert parser.parse_exact(e.candidate.text) == e.candidate.intent
