@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from fbcli.dialogue import Session
+from fbcli.params import Triangular
 from fbcli.report import build, render_html, render_text
 from fbcli.report.executions import executions
 from fbcli.robot import Robot
@@ -54,6 +55,8 @@ def scripted(tmp_path_factory, robot):
     bob = _session(db, robot, "bob", seed=9, rules="paper")
     _say(bob, SCREWDRIVER, "much more to the left", "OK")                                       # bob 1: 1
     _say(bob, SCREWDRIVER, "a little more to the left", "reset", "OK")                          # bob 2: 1, reset
+    carla = _session(db, robot, "carla", seed=11, family="beta")
+    _say(carla, SCREWDRIVER, "a little more to the right", "OK")                                 # carla 1: 1
     yield db
     db.close()
 
@@ -70,6 +73,7 @@ EXPECTED = [
     ("Ana", KEY, 1, {"place.x": 1}, True, 1, False),
     ("bob", KEY, 1, {"place.x": 1}, True, 0, False),
     ("bob", KEY, 1, {"place.x": 1}, True, 0, True),
+    ("carla", KEY, 1, {"place.x": 1}, True, 0, False),
 ]
 
 
@@ -102,6 +106,8 @@ def test_the_summary_has_medians_and_the_first_run_without_correction(scripted):
     methods = {(m["family"], m["rules"]): m for m in doc["methods"]}
     assert methods[("fuzzy", "paper")]["executions"] == 2
     assert methods[("fuzzy", "adaptive")]["sequences"] == 2          # Ana's screwdriver and cube
+    assert methods[("beta", "adaptive")]["executions"] == 1 and len(methods) == 3
+    assert [r["family"] for r in doc["executions"]][-1] == "beta"
 
 
 def test_centre_and_dispersion_after_each_run_are_the_models_the_session_left(scripted, robot):
@@ -122,13 +128,13 @@ def test_filters_by_user_task_and_date(scripted):
     assert build(scripted, task="pick")["executions"] == []
     assert build(scripted, since=4102444800.0)["executions"] == []           # 2100-01-01
     both = build(scripted, users=["Ana", "bob"])
-    assert len(both["executions"]) == len(EXPECTED)
+    assert len(both["executions"]) == len([e for e in EXPECTED if e[0] in ("Ana", "bob")])
 
 
 def test_terminal_json_and_html_show_the_same_numbers(scripted):
     doc = build(scripted)
     text = render_text(doc, width=100)
-    summary_rows = [line.split() for line in text if line.startswith(("Ana ", "bob "))]
+    summary_rows = [line.split() for line in text if line.startswith(("Ana ", "bob ", "carla "))]
     joined = " ".join(text)                                  # sentences are wrapped to the width
     # the summary rows: runs, corrections, first, later, first without correction (the last 5 cells);
     # OK, undone and resets in each key's sentence
@@ -153,6 +159,14 @@ def test_terminal_json_and_html_show_the_same_numbers(scripted):
     html_rows = [r for r in html_rows if r]
     assert sorted((r[0], r[1], r[2]) for r in html_rows) == \
         sorted((r["user"], str(r["execution"]), str(r["corrections"])) for r in doc["executions"])
+    # the families and rules compared, in both views
+    methods = [line.split() for line in text if line.startswith(("fuzzy ", "beta "))]
+    want = [[m["family"], m["rules"], str(m["sequences"]), str(m["executions"]), str(m["corrections"])]
+            for m in doc["methods"]]
+    assert [r[:5] for r in methods] == want
+    table = re.search(r'<table class="methods">.*?</table>', page, re.S).group(0)
+    assert [[htmllib.unescape(c) for c in re.findall(r"<td>(.*?)</td>", tr)][:5]
+            for tr in re.findall(r"<tr>(.*?)</tr>", table) if "<td>" in tr] == want
     embedded = re.search(r'<script type="application/json" id="report-data">(.*?)</script>', page, re.S)
     assert json.loads(embedded.group(1).replace("<\\/", "</")) == json.loads(json.dumps(doc))
 
@@ -180,20 +194,27 @@ class _Ev:
         self.model_after = {"kind": "triangular", "center": va or 0.5, "left": 0.1, "right": 0.1}
 
 
-def test_a_new_session_or_a_new_sample_starts_a_new_execution():
-    a = _Ev("position", "p", 0.5, 0.4, "a")
-    b = _Ev("position", "p", 0.4, 0.3, "b")                # same run: it goes on from 0.4
-    c = _Ev("position", "p", 0.7, 0.6, "c")                # a new sample: 0.7 was never in use
-    d = _Ev("position", "p", 0.6, 0.5, "d", session=2)     # another session
-    runs = executions([a, b, c, d])
-    assert [r.corrections for r in runs] == [2, 1, 1]
-    assert [r.params["p"].sampled for r in runs] == [0.5, 0.7, 0.6]
+def test_executions_follow_the_session_rows_and_without_them_the_values():
+    a = _Ev("position", "p", 0.5, 0.4, "a", session=None)
+    b = _Ev("position", "p", 0.4, 0.3, "b", session=None)       # no session: same run, it goes on from 0.4
+    c = _Ev("position", "p", 0.7, 0.6, "c", session=None)       # a new sample: 0.7 was never in use
+    d = _Ev("position", "p", 0.6, 0.5, "d", session=2)          # the session says: another execution
+    e = _Ev("position", "p", 0.9, 0.8, "e", session=2)          # ... and this one is the same
+    f = _Ev("approval", "p", 0.8, 0.8, "f", session=2)
+    g = _Ev("position", "p", 0.8, 0.7, "g", session=2)          # after the OK, same execution: reopened
+    h = _Ev("position", "p", 0.7, 0.6, "h", session=3)          # the same value, but a new execution
+    i = _Ev("approval", "p", 0.6, 0.6, "i", session=3)
+    j = _Ev("position", "p", 0.6, 0.5, "j", session=None)       # no session, after an OK: a new one
+    runs = executions([a, b, c, d, e, f, g, h, i, j])
+    assert [r.corrections for r in runs] == [2, 1, 3, 1, 1]
+    assert [r.approved for r in runs] == [False, False, False, True, False]
+    assert [r.params["p"].sampled for r in runs] == [0.5, 0.7, 0.6, 0.7, 0.6]
 
 
 def test_a_large_log_is_reported_in_full():
     """100 000 events written through TaskDB.record: 20 000 runs of 4 corrections and an OK."""
     db = TaskDB.open(":memory:")             # the log in memory: no disk writes to wait for
-    model = {"kind": "triangular", "center": 0.5, "left": 0.2, "right": 0.2, "streak": 0, "prior": None}
+    model = Triangular(0.5, 0.2, 0.2).to_dict()
     keys = [args_key("cube", "table", r) for r in ("middle", "left_end", "right_end", "far_end")]
     runs = 20_000
     for i in range(runs):                 # each feedback its own transaction, as a session writes them
@@ -230,14 +251,14 @@ def test_show_progress_in_the_session_is_the_report_of_the_user_and_task(scripte
     assert any("correcciones por ejecución" in line for line in t.lines)
     assert not any("screwdriver" in line for line in t.lines)
     assert max(len(line) for line in t.lines) <= 76
-    bob = _session(scripted, robot, "carla")
-    t = bob.handle("show progress")
-    assert t.ok and "No progress yet for carla" in t.message
+    dora = _session(scripted, robot, "dora")
+    t = dora.handle("show progress")
+    assert t.ok and "No progress yet for dora" in t.message
 
 
 def test_the_command_line_report_json_and_its_refusals(tmp_path, run_fbcli):
     db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
-    m = {"kind": "triangular", "center": 0.4, "left": 0.1, "right": 0.1, "streak": 0, "prior": None}
+    m = Triangular(0.4, 0.1, 0.1).to_dict()
     key = args_key("cube", "table", "middle")
     db.record("Ana", "store", key, "place.x", "position", "more to the left", None, 0.5, 0.4, None, m)
     db.record("Ana", "store", key, "place.x", "approval", "OK", None, 0.4, 0.4, None, m)
@@ -266,13 +287,14 @@ def test_the_command_line_report_json_and_its_refusals(tmp_path, run_fbcli):
 def test_the_report_reads_either_backend(db_target):
     """The same log through SQLite and PostgreSQL gives the same executions (TaskDB.events is portable SQL)."""
     db = TaskDB.open(db_target)
-    m = {"kind": "triangular", "center": 0.4, "left": 0.1, "right": 0.1, "streak": 0, "prior": None}
+    m = Triangular(0.4, 0.1, 0.1).to_dict()
     key = args_key("cube", "table", "middle")
-    sid = db.start_session("ana", {"rules": "paper", "family": None})
+    sid = db.start_session("ana", {"rules": "paper", "family": None})     # one row per execution, as
     db.record("ana", "store", key, "place.x", "position", "left", None, 0.5, 0.4, None, m, session=sid)
     db.record("ana", "store", key, "place.x", "position", "left", None, 0.4, 0.3, None, m, session=sid)
     db.undo("ana", "store", session=sid)
     db.record("ana", "store", key, "place.x", "approval", "OK", None, 0.4, 0.4, None, m, session=sid)
+    sid = db.start_session("ana", {"rules": "paper", "family": None})     # Session.log_session does
     db.record("ana", "store", key, "place.x", "position", "left", None, 0.8, 0.7, None, m, session=sid)
     db.reset("ana", "store", session=sid)
     doc = build(db, users=["ANA"])
@@ -280,3 +302,15 @@ def test_the_report_reads_either_backend(db_target):
     assert [(r["corrections"], r["approved"], r["undone"], r["reset"], r["rules"]) for r in doc["executions"]] == \
         [(2, True, 1, False, "paper"), (1, False, 0, True, "paper")]
     assert doc["executions"][0]["params"]["place.x"]["value"] == 0.4
+
+
+def test_names_in_the_html_are_text_not_markup():
+    doc = {"report": 1, "database": "<db>", "filters": {}, "events": 1, "users": ["<b>eve</b>"], "methods": [],
+           "executions": [{"user": "<b>eve</b>", "task": "store", "object": "cube", "place": "table",
+                           "region": None, "args_key": "{}", "execution": 1, "corrections": 0,
+                           "corrections_by_param": {}, "approved": True, "undone": 0, "reset": False,
+                           "params": {}}],
+           "summary": []}
+    page = render_html(doc)
+    assert "<b>eve</b>" not in page.split('<script type="application/json"')[0]
+    assert "&lt;b&gt;eve&lt;/b&gt;" in page

@@ -5,8 +5,8 @@ A cold build runs Lark once (tables.py) and keeps what the parser needs in the u
 """
 from __future__ import annotations
 
+import json
 import os
-import pickle
 import sys
 from importlib.util import find_spec
 
@@ -37,7 +37,7 @@ def grammar_text() -> str:
                 return f.read()
         except OSError:
             pass
-    from importlib import resources
+    from importlib import resources      # lazy: a few ms of imports, only for a zipped install
     return resources.files(GRAMMAR_PACKAGE).joinpath(GRAMMAR_FILE).read_text(encoding="utf-8")
 
 
@@ -48,8 +48,19 @@ def default_cache_dir() -> str:
         return os.path.join(xdg, "fbcli")
     if sys.platform.startswith("linux"):
         return os.path.join(os.path.expanduser("~"), ".cache", "fbcli")
-    import platformdirs
+    import platformdirs                  # lazy: not needed on Linux (the fast path above)
     return platformdirs.user_cache_dir("fbcli")
+
+
+def _scanner(spec: str) -> Scanner:
+    """A state's Scanner compiled from its cached JSON spec (see tables.py)."""
+    if HAVE_REGEX:
+        import regex as compiler
+    else:  # pragma: no cover
+        import re as compiler
+    mres, unless = json.loads(spec)
+    return Scanner([compiler.compile(p, f) for p, f in mres],
+                   {name: [compiler.compile(p, f) for p, f in alts] for name, alts in unless.items()})
 
 
 class Grammar:
@@ -59,7 +70,7 @@ class Grammar:
         self.terminals = [tuple(t) for t in data["terminals"]]
         self._parser = LalrParser(data["states"], data["rules"], data["start"], data["end"], transformer)
         blobs = data["scanners"]
-        self._lexer = ContextualLexer(data["state_scanner"], lambda i: Scanner(*pickle.loads(blobs[i])),
+        self._lexer = ContextualLexer(data["state_scanner"], lambda i: _scanner(blobs[i]),
                                       frozenset(data["ignore"]))
         self._lexer.scanner(self._parser.start)       # every parse needs it; a bad blob fails here
 
@@ -92,7 +103,7 @@ def build(transformer, cache_dir: str | None = None, strict: bool = False, use_c
                 return Grammar(data, transformer)
             except Exception:       # a file that passed its checks but is not what this code reads
                 pass
-    from fbcli.language import tables
+    from fbcli.language import tables      # lazy: it imports Lark, on a cache miss only
     data = tables.from_lark(text, strict=strict, use_regex=HAVE_REGEX)
     if path is not None:
         cache.write(path, key, data)

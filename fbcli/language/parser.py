@@ -8,6 +8,7 @@ from dataclasses import replace
 from fbcli.language import grammar
 from fbcli.language.build import IntentBuilder
 from fbcli.language.errors import ParseError
+from fbcli.language.fallback import nearest
 from fbcli.language.intent import Intent
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
@@ -61,6 +62,10 @@ class Parser:
             raise ParseError("An utterance must be text.", "Una frase debe ser texto.")
         if len(text) > MAX_CHARS:
             raise ParseError.too_long(len(text), MAX_CHARS, self._vocab.guess_lang(text[:MAX_CHARS]))
+        if "\x00" in text:          # refused here, once, for every front end (not blanked and stored later)
+            raise ParseError("That line holds a NUL character (^@); nothing was done.",
+                             "Esa línea contiene un carácter NUL (^@); no se ha hecho nada.",
+                             lang=self._vocab.guess_lang(text.replace("\x00", " ")))
         norm = normalise(text)
         if not norm.strip():
             raise ParseError.empty()
@@ -74,7 +79,6 @@ class Parser:
 
     def nearest(self, text: str, suggestion: str | None = None):
         """The in-grammar sentence nearest to `text` when close enough and unambiguous, else None."""
-        from fbcli.language.fallback import nearest
         return nearest(self, text, suggestion)
 
     def _fallback(self):
