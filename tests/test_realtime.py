@@ -120,7 +120,9 @@ def test_speed_correction_halfway_makes_the_rest_of_the_move_slower(make, base):
     log0, t0, mid = base["log"], base["t0"], base["mid"]
     robot, s = make("rt")
     log: list = []
-    turns = run_json(robot, s, f"{COMMAND}\n@{mid} much more slowly\n", log=log)
+    # level 5: under the default rules a fuzzy hedge moves c_i KAPPA alpha (the same distance as a
+    # beta's), so "much more slowly" (level 4) slows this sampled speed by ~20 %, under the 30 % below
+    turns = run_json(robot, s, f"{COMMAND}\n@{mid} very much more slowly\n", log=log)
     assert len(turns) == 2 and turns[1]["ok"], turns[1]["message"]
     rt = turns[1]["realtime"]
     assert mid <= rt["at"] < mid + DT + 1e-9
