@@ -59,7 +59,7 @@ def make_session(opts: dict, warm: bool = False):
         return Robot(seed=seed or 0, gui=opts["gui"])
 
     if warm and not opts["gui"]:         # (a GUI is opened by the thread that uses it)
-        from fbcli.robot.warm import Warm
+        from fbcli.robot.warm import Warm     # lazy: only where the robot is warmed in the background
         robot_factory = Warm(robot_factory).start()
     return Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
                    family=opts["family"], rules=opts["rules"], lang=opts["lang"],

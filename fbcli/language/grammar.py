@@ -54,7 +54,7 @@ def default_cache_dir() -> str:
 
 def _scanner(spec: str) -> Scanner:
     """A state's Scanner compiled from its cached JSON spec (see tables.py)."""
-    if HAVE_REGEX:
+    if HAVE_REGEX:               # the one available (grammar.py's top tried regex already)
         import regex as compiler
     else:  # pragma: no cover
         import re as compiler

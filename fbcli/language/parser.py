@@ -8,7 +8,7 @@ from dataclasses import replace
 from fbcli.language import grammar
 from fbcli.language.build import IntentBuilder
 from fbcli.language.errors import ParseError
-from fbcli.language.fallback import nearest
+from fbcli.language.fallback import Fallback, nearest
 from fbcli.language.intent import Intent
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
@@ -84,7 +84,6 @@ class Parser:
     def _fallback(self):
         """The nearest-sentence search over this parser's tables (made on first use)."""
         if self._fallback_search is None:
-            from fbcli.language.fallback import Fallback
             self._fallback_search = Fallback(self)
         return self._fallback_search
 

@@ -6,8 +6,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fbcli.params.feedback import approve, position_feedback
 from fbcli.params.choose import value_to_use
+from fbcli.params.feedback import approve, position_feedback
+from fbcli.params.pool import pool
+from fbcli.params.serialise import new_model
 from fbcli.params.spec import ParamSpec
 
 #: What the operator means by each hedge level 1..5 (normalised units): the initial beta's moves.
@@ -74,8 +76,6 @@ def newcomer(family: str, spec: ParamSpec, target: float, rng: np.random.Generat
     """Corrections a new operator needs on the first run after `teachers` others taught nearby targets
     (each within `spread` of `target`, as is the newcomer's): from the pooled prior when `shared`,
     else from the library default."""
-    from fbcli.params.pool import pool
-    from fbcli.params.serialise import new_model
     taught = [run_once(new_model(family), spec, target + float(rng.uniform(-spread, spread)), rng, rules).model
               for _ in range(teachers)]
     default = new_model(family)

@@ -18,7 +18,7 @@ from fbcli.errors import TaskDBError
 
 from taskdb.schema import APPLICATION_ID, SCHEMA_VERSION, migrations
 
-try:
+try:                         # the optional extra `postgres`: absent, SQLite still works
     import psycopg
     from psycopg import conninfo as _conninfo
     from psycopg.pq import TransactionStatus
