@@ -103,7 +103,7 @@ class FakeRobot:
 
     def check_place(self, place: str, values: Mapping[str, float]) -> None:
         pl = layout.place(place)
-        x, y, z = self._place_values(pl, {**self._values, **values})
+        x, y, z = pl.at({**self._values, **values})
         (sx0, sx1), (sy0, sy1) = pl.support
         if not (sx0 <= x <= sx1 and sy0 <= y <= sy1) or z < 0.0:
             raise RobotError(f"({x:.3f}, {y:.3f}) m is not over the {place}; the object would not rest there",
@@ -180,7 +180,7 @@ class FakeRobot:
         if s.target is Target.PLACE:
             pl = layout.place(self._args.get("place"))
             vals = {n: self._num(a) for n, a in zip(PLACE_PARAMS, s.target_args)}
-            x, y, z = self._place_values(pl, vals)
+            x, y, z = pl.at(vals)
             lift = layout.GRASP_TCP_HEIGHT if self._held is None else self._grip()
             return (x, y, pl.surface + z + lift)
         x, y, top = self.object_position("button")
@@ -213,11 +213,6 @@ class FakeRobot:
             if pl.name != "operator" and sx0 <= x <= sx1 and sy0 <= y <= sy1:
                 return pl.surface
         return layout.TABLE_TOP
-
-    def _place_values(self, pl: layout.Place, values: Mapping[str, float]) -> tuple[float, float, float]:
-        mid = {a: (lo + hi) / 2 for a, (lo, hi) in pl.extent().items()}
-        return (float(values.get("place.x", mid["x"])), float(values.get("place.y", mid["y"])),
-                float(values.get("place.z", pl.z[0])))
 
     def _num(self, a) -> float:
         if isinstance(a, float):

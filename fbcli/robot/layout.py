@@ -35,6 +35,12 @@ class Place:
     def extent(self) -> dict[str, tuple[float, float]]:
         return {"x": self.x, "y": self.y, "z": self.z}
 
+    def at(self, values) -> tuple[float, float, float]:
+        """World x, y and the height z above the surface that place.x/y/z in `values` give
+        (the middle of the extent, and the lowest height, for a value not given)."""
+        return (float(values.get("place.x", (self.x[0] + self.x[1]) / 2)),
+                float(values.get("place.y", (self.y[0] + self.y[1]) / 2)), float(values.get("place.z", self.z[0])))
+
 
 SHELF_TOP = TABLE_TOP + 0.20
 SHELF_X = (0.54, 0.82)

@@ -175,7 +175,7 @@ class Robot:
     def check_place(self, place: str, values: Mapping[str, float]) -> None:
         """Raise RobotError if the object could not be let go at these place values; moves nothing."""
         pl = self._place(place)
-        x, y, z = self._place_values(pl, {**self._values, **_floats(values)})
+        x, y, z = pl.at({**self._values, **_floats(values)})
         (sx0, sx1), (sy0, sy1) = pl.support
         if not (sx0 <= x <= sx1 and sy0 <= y <= sy1) or z < 0.0:
             raise _err(f"({x:.3f}, {y:.3f}) m is not over the {place}; the object would not rest there",
@@ -218,7 +218,7 @@ class Robot:
         results: list[StepResult] = []
         if self._waiting and self.holding:
             pl = self._place(self._args["place"])
-            tcp = self._place_tcp(pl, *self._place_values(pl, merged))
+            tcp = self._place_tcp(pl, *pl.at(merged))
             t0 = self.motion.time
             self.control.begin(place_step.to_text(), self._num("speed"), False)
             try:
@@ -356,7 +356,7 @@ class Robot:
         pl = self._place(self._args.get("place"))
         if values is None:
             values = {n: self._num(a) for n, a in zip(PLACE_PARAMS, s.target_args)}
-        want = np.array([*self._place_values(pl, values)]) + np.array([0.0, 0.0, pl.surface])
+        want = np.array([*pl.at(values)]) + np.array([0.0, 0.0, pl.surface])
         t0 = self.motion.time
         for _ in range(3):
             self.motion.step(4 if self.grasp.locked else 12)    # locked: it follows the fingers at once
@@ -394,7 +394,7 @@ class Robot:
         if s.target is Target.PLACE:
             pl = self._place(self._args.get("place"))
             vals = {name: self._num(a) for name, a in zip(PLACE_PARAMS, s.target_args)}
-            return self._place_tcp(pl, *self._place_values(pl, vals)), self.motion.orn
+            return self._place_tcp(pl, *pl.at(vals)), self.motion.orn
         item = self._name(s.target_args[0])
         if item != "button":
             raise _err(f"no scene item called {item!r}", f"no hay ningún elemento llamado {item!r}")
@@ -405,11 +405,6 @@ class Robot:
     def _place_tcp(self, pl: layout.Place, x: float, y: float, z: float) -> tuple[float, float, float]:
         g = self._grip if self.grasp.held else np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])
         return (x + float(g[0]), y + float(g[1]), pl.surface + z + float(g[2]))
-
-    def _place_values(self, pl: layout.Place, values: Mapping[str, float]) -> tuple[float, float, float]:
-        mid = {a: (lo + hi) / 2 for a, (lo, hi) in pl.extent().items()}
-        return (float(values.get("place.x", mid["x"])), float(values.get("place.y", mid["y"])),
-                float(values.get("place.z", pl.z[0])))
 
     def _place_step(self) -> Instruction | None:
         if self._program is None:
