@@ -71,6 +71,7 @@ def test_a_replaced_database_says_so_once_then_uses_the_new_file(tmp_path):
         assert again.event_count("ana") == 1 and again.replay("ana") == again.parameters("ana")
 
 
+@pytest.mark.physical
 @pytest.mark.parametrize("lines, word", [
     (("put the cube in the middle of the table", "a little more to the left", "OK"), "was deleted"),
     (("coloca el cubo en el centro de la mesa", "un poco más a la izquierda", "vale"), "se ha borrado"),
