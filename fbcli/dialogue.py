@@ -207,6 +207,7 @@ class Session:
         if cmd.object is None and cmd.task in planning.NEEDS_OBJECT and self.run is not None \
                 and self.run.args.get("object") not in (None, "button"):
             cmd = replace(cmd, object=self.run.args["object"])        # "put it on the shelf"
+        held = self.run.args.get("object") if self.run is not None and self.run.phase == "window" else None
         prev_steps = self._close_window()
         tdef = self.library.task(cmd.task)
         args = planning.task_args(cmd, tdef.place)
@@ -240,6 +241,8 @@ class Session:
         if not self.robot.waiting:
             run.phase = "done"
         msg = self._started_message(run, lang, force)
+        if prev_steps and held not in (None, "button"):       # the new command let go of it: say so
+            msg = say("finished_prev", lang, obj=held) + " " + msg
         return self._turn(text, lang, msg, intent=cmd, changes=changes, steps=tuple(prev_steps + steps),
                           program_text=run.program_text, robot_state=self._robot_state(force))
 

@@ -70,6 +70,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
                   "¿Y ahora? Dame una orden nueva o di «repite»."),
     "interrupted": ("Stopped (Ctrl-C); nothing was learned from this run. Give me a new command, or say 'repeat'.",
                     "Parado (Ctrl-C); no he aprendido nada de esta ejecución. Dame una orden nueva o di «repite»."),
+    "cancelled": ("Cancelled (Ctrl-C); nothing moved and nothing was learned.",
+                  "Cancelado (Ctrl-C); no se ha movido nada ni se ha aprendido nada."),
     "interrupt_again": ("Press Ctrl-C again within a second to quit.",
                         "Pulsa Ctrl-C otra vez antes de un segundo para salir."),
     "let_go_on_quit": ("(Let go of the {obj} before leaving.)", "(He soltado {obj_es} antes de salir.)"),

@@ -53,8 +53,12 @@ def help_(s, text: str, m: Meta, lang: str) -> Turn:
 
 
 def quit_(s, text: str, m: Meta, lang: str) -> Turn:
-    s._close_window()
-    return s._turn(text, lang, say("bye", lang), intent=m, quit=True)
+    held = s.run.args.get("object") if s.run is not None and s.run.phase == "window" else None
+    steps = s._close_window()
+    msg = say("bye", lang)
+    if steps and held not in (None, "button"):             # said, not done silently
+        msg = say("let_go_on_quit", lang, obj=held) + " " + msg
+    return s._turn(text, lang, msg, intent=m, quit=True, steps=tuple(steps))
 
 
 def repeat(s, text: str, m: Meta, lang: str) -> Turn:

@@ -74,3 +74,112 @@ def test_real_pseudo_terminal(tmp_path):
     finally:
         child.close()
     assert child.exitstatus == 0
+
+
+def _spawn(tmp_path, *args):
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
+    env.update(FBCLI_DB=str(tmp_path / "db.sqlite3"), XDG_DATA_HOME=str(tmp_path / "d"),
+               XDG_CONFIG_HOME=str(tmp_path / "c"), XDG_CACHE_HOME=str(tmp_path / "k"), NO_COLOR="1",
+               TERM="xterm")
+    return pexpect.spawn(sys.executable, ["-m", "fbcli", "--seed", "3", "--user", "tty", *args], env=env,
+                         cwd=str(tmp_path), encoding="utf-8", timeout=90, dimensions=(24, 80))
+
+
+LONG = "put the screwdriver at the other end of the table"
+ACCEPTED = r"\x1b\[\?2004l"                    # prompt-toolkit leaves bracketed paste: the line is taken
+
+
+@pytest.mark.physical
+def test_ctrl_c_during_a_command_stops_the_arm_and_nothing_is_learned(tmp_path):
+    """A real SIGINT 0.15 s into the motion (of a real simulation), as the REPL handles a line."""
+    import signal
+    import threading
+
+    from fbcli.modes.common import safe_handle
+    from fbcli.modes.interrupt import Interrupts
+    from fbcli.robot import Robot
+    db = TaskDB.open(str(tmp_path / "t.sqlite3"))
+    robot = Robot(seed=0)
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(1), robot_factory=lambda: robot,
+                user="int")
+    try:
+        assert safe_handle(s, "go home").ok
+        threading.Timer(0.15, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+        with Interrupts(lambda: s.robot_started) as guard:
+            turn = safe_handle(s, LONG)
+        assert guard.requested and not turn.ok
+        assert turn.steps[-1].error == "stopped by the operator"
+        assert robot.control.halted_at is not None and db.history("int") == []
+        assert safe_handle(s, "show parameters").ok            # the session goes on
+    finally:
+        robot.close()
+        db.close()
+
+
+@pytest.mark.physical
+@pytest.mark.skipif(not sys.stdin, reason="needs a pty")
+def test_ctrl_c_at_the_prompt_clears_the_line_and_ctrl_d_says_goodbye(tmp_path):
+    child = _spawn(tmp_path)
+    try:
+        child.expect("fbcli>")
+        child.send("put the cu")
+        child.sendintr()                     # the half-typed line is dropped
+        child.expect("fbcli>")
+        child.sendline("help")
+        child.expect("Corrections")
+        child.expect("fbcli>")
+        child.sendcontrol("d")
+        child.expect("Bye.")
+        child.expect(pexpect.EOF)
+    finally:
+        child.close()
+    assert child.exitstatus == 0
+
+
+def test_interrupts_halt_the_motion_once_and_quit_on_a_second_press():
+    import signal
+
+    from fbcli.modes.interrupt import Interrupts
+
+    class Ctl:
+        on_step = None
+
+    class Arm:
+        control = Ctl()
+        halts = 0
+
+        def halt(self):
+            self.halts += 1
+
+    arm, now = Arm(), [0.0]
+    guard = Interrupts(lambda: arm, clock=lambda: now[0])
+    with guard:
+        os.kill(os.getpid(), signal.SIGINT)
+        assert guard.requested and arm.halts == 1
+        arm.control.on_step()                # an instruction started after the Ctrl-C: halted too
+        assert arm.halts == 2
+        now[0] = 2.0
+        os.kill(os.getpid(), signal.SIGINT)  # a second later: still only a stop
+        now[0] = 2.5
+        with pytest.raises(KeyboardInterrupt):
+            os.kill(os.getpid(), signal.SIGINT)
+    assert arm.control.on_step is None and signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    from fbcli.modes.interrupt import Cancelled
+    with pytest.raises(Cancelled), Interrupts(lambda: None):     # no arm yet: the line is dropped
+        os.kill(os.getpid(), signal.SIGINT)
+
+
+def test_history_keeps_only_understood_lines_and_the_toolbar_labels_its_fields():
+    from prompt_toolkit.history import InMemoryHistory
+    h = repl.UnderstoodHistory(InMemoryHistory())
+    h.append_string("put the cube on the shelf")
+    h.keep()
+    h.append_string("pur the cube")
+    h.drop()
+    assert h.get_strings() == ["put the cube on the shelf"]
+    assert list(h.inner.load_history_strings()) == ["put the cube on the shelf"]
+    assert "starting" in repl.toolbar_text(None)
+
+    class S:
+        run, family, user, lang_pref = None, None, "ana", "auto"
+    assert repl.toolbar_text(S()).split("·")[0].strip() == "user: ana"

@@ -10,6 +10,11 @@ from typing import Callable
 DOUBLE_PRESS_S = 1.0
 
 
+class Cancelled(BaseException):
+    """Ctrl-C before the arm exists (the simulation still starting): the line is dropped, nothing
+    has moved. A BaseException, so no `except Exception` on the way turns it into an error turn."""
+
+
 class Interrupts:
     """A context manager around one `handle`: SIGINT halts `robot()`'s motion instead of
     raising, until it comes twice within DOUBLE_PRESS_S seconds (then KeyboardInterrupt).
@@ -27,7 +32,7 @@ class Interrupts:
         self._hooked = None
 
     def __enter__(self) -> "Interrupts":
-        self.requested, self._last = False, None
+        self.requested = False
         if threading.current_thread() is threading.main_thread():
             self._previous = signal.signal(signal.SIGINT, self._on_sigint)
         return self
@@ -38,12 +43,19 @@ class Interrupts:
             self._previous = None
         self._unhook()
 
+    def again(self) -> bool:
+        """Whether a Ctrl-C now is the second within DOUBLE_PRESS_S of one that stopped a line
+        (the first may have ended the line already: the second comes at the prompt)."""
+        return self._last is not None and self._clock() - self._last <= DOUBLE_PRESS_S
+
     def _on_sigint(self, signum, frame) -> None:
         now = self._clock()
-        if self._last is not None and now - self._last <= DOUBLE_PRESS_S:
+        if self.again():
             raise KeyboardInterrupt
         self._last = now
         self.requested = True
+        if self._robot() is None:
+            raise Cancelled
         self.halt()
         if self._on_first is not None:
             self._on_first()

@@ -155,7 +155,7 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
     from fbcli.errors import FbcliError
     from fbcli.messages import say
     from fbcli.modes.common import is_clear, safe_handle, turn_lines
-    from fbcli.modes.interrupt import Interrupts
+    from fbcli.modes.interrupt import Cancelled, Interrupts
     from fbcli.render import Style, can_encode
     from fbcli.sanitise import visible
     console = console or Console(highlight=False, markup=False, no_color=bool(os.environ.get("NO_COLOR")))
@@ -189,7 +189,10 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
     while True:
         try:
             text = prompt.prompt(PROMPT)
-        except KeyboardInterrupt:
+        except KeyboardInterrupt:         # clears the line; right after a stop, a second one quits
+            if interrupts.again():
+                console.print(say("bye", lang))
+                return 130
             continue
         except EOFError:
             text = None
@@ -210,6 +213,9 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
         try:
             with interrupts:
                 turn = safe_handle(s, line)
+        except Cancelled:                 # before the arm existed: nothing moved
+            console.print(say("cancelled", lang))
+            continue
         except KeyboardInterrupt:         # Ctrl-C twice within a second: leave
             console.print(say("bye", lang))
             return 130
