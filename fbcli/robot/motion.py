@@ -73,6 +73,7 @@ class Motion:
         self.orn = DOWN
         self.spring = False
         self.watch = None         # called every TRACE_EVERY steps (the grasp monitor)
+        self.guard = None         # called every TRACE_EVERY steps (freezing / thawing resting tools: rest.py)
         self.press_reached = False
         self.mimic_force = 0.0    # > 0: the right finger follows the left one (see close())
         self.rate: float | None = None     # run against the wall clock at `rate` x real time
@@ -132,6 +133,8 @@ class Motion:
                 self.trace.append((self.time, self.joints()))
                 if self.watch is not None:
                     self.watch()
+                if self.guard is not None:
+                    self.guard()
                 if self.rate:
                     self._pace()
             ctl = self.control

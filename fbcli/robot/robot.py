@@ -22,6 +22,7 @@ from fbcli.robot.ik import REST, Kinematics
 from fbcli.robot.motion import DOWN, DT, Motion, down_yaw
 from fbcli.robot.program import Instruction, Op, Program, Target
 from fbcli.robot.quiet import connect, import_pybullet, quiet
+from fbcli.robot.rest import Rest
 from fbcli.robot.result import StepResult
 
 DEFAULTS = {"speed": 0.5, "force": 10.0}
@@ -74,6 +75,8 @@ class Robot:
         self._after: tuple[Instruction, ...] = ()
         self._waiting = False
         self.grasp = Grasp(p, self.scene)
+        self.rest = Rest(p, self.scene)
+        self.motion.guard = lambda: self.rest.guard(self.grasp.held)
         self._grip = np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])   # TCP - object's bottom centre
         self._force: float | None = None
         self._reachable: tuple | None = None      # the last check_place that passed (place, TCP, orn, q)
@@ -386,6 +389,7 @@ class Robot:
         if s.target is Target.GRASP:
             obj = self._name(s.target_args[0])
             body = self._body(obj)
+            self.rest.thaw(obj)                     # the arm goes for it
             pos, q = self.p.getBasePositionAndOrientation(body)
             yaw = self.p.getEulerFromQuaternion(q)[2]
             yaw = (yaw + math.pi / 2) % math.pi - math.pi / 2       # a parallel gripper: yaw mod pi

@@ -1,0 +1,84 @@
+"""Tools lying untouched are frozen as static bodies, and thawed before anything can touch them.
+
+PyBullet keeps running the narrowphase of a sleeping tool against the table at every step
+(~10 000 instructions a tool, of an idle step's ~400 000); a static body pairs with nothing
+static. A frozen tool has mass 0 (PyBullet makes it a fixed base; its pose is kept); thawing
+gives back its mass (and so its inertia, computed again from its shape) and wakes it. Every
+few steps `guard` thaws a frozen tool within MARGIN of the gripper, of the held object or of a
+tool that moves, and freezes a tool that has been still on two checks running and is near none
+of them. The arm's own approach to grasp a tool thaws it too (`thaw`).
+"""
+from __future__ import annotations
+
+import math
+
+from fbcli.robot import arm, scene
+
+MARGIN = 0.04                  # m around the gripper / a moving object's box
+STILL_LINEAR, STILL_ANGULAR = 5e-3, 0.1   # m/s, rad/s: a resting box in PyBullet reads up to ~0.03 rad/s
+GRIPPER_LINKS = (arm.FLANGE_JOINT, *arm.FINGERS)   # the palm (on the flange link) and the fingers
+
+
+class Rest:
+    """Which tools are frozen (static), in one scene."""
+
+    def __init__(self, p, sc: scene.Scene):
+        self.p, self.scene = p, sc
+        self.mass = {n: p.getDynamicsInfo(b, -1)[0] for n, b in sc.objects.items()}
+        self.frozen: set[str] = set()
+        self._still: dict[str, int] = {}
+        self._names = {b: n for n, b in sc.objects.items()}
+        # called every few steps: bound once (see Motion.__init__)
+        self._aabb = p.getAABB
+        self._overlapping = p.getOverlappingObjects
+        self._velocity = p.getBaseVelocity
+        self._change = p.changeDynamics
+
+    def freeze(self, name: str) -> None:
+        if name not in self.frozen:
+            self._change(self.scene.objects[name], -1, mass=0.0)    # (asleep, too: else it still pairs)
+            self._change(self.scene.objects[name], -1, activationState=self.p.ACTIVATION_STATE_SLEEP)
+            self.frozen.add(name)
+
+    def thaw(self, name: str | None) -> None:
+        """Make `name` a dynamic body again (a no-op when it is not frozen)."""
+        if name in self.frozen:
+            self._change(self.scene.objects[name], -1, mass=self.mass[name],
+                         activationState=self.p.ACTIVATION_STATE_WAKE_UP)
+            self.frozen.discard(name)
+            self._still[name] = 0
+
+    def guard(self, held: str | None) -> None:
+        """Thaw what may be touched before the next check; freeze what is still and untouched."""
+        robot, objects, frozen = self.scene.robot, self.scene.objects, self.frozen
+        boxes = [self._aabb(robot, link) for link in GRIPPER_LINKS]
+        moving = []
+        for name, body in objects.items():
+            if name in frozen:
+                continue
+            lin, ang = self._velocity(body)
+            if name != held and math.hypot(*lin) < STILL_LINEAR and math.hypot(*ang) < STILL_ANGULAR:
+                self._still[name] = self._still.get(name, 0) + 1
+            else:
+                self._still[name] = 0
+                moving.append(name)
+                boxes.append(self._aabb(body))
+        near = set()
+        for lo, hi in _clusters(boxes):
+            found = self._overlapping([a - MARGIN for a in lo], [a + MARGIN for a in hi]) or ()
+            near.update(self._names[b] for b, _ in found if b in self._names)
+        for name in near & frozen:
+            self.thaw(name)
+        for name in objects:
+            if name not in frozen and name not in near and self._still.get(name, 0) >= 2:
+                self.freeze(name)
+
+
+def _clusters(boxes):
+    """The boxes merged into one bounding box when they lie within 0.3 m of each other (one
+    query for the gripper and what it holds), else as they are."""
+    lo = [min(b[0][i] for b in boxes) for i in range(3)]
+    hi = [max(b[1][i] for b in boxes) for i in range(3)]
+    if max(h - l for l, h in zip(lo, hi)) < 0.3:
+        return [(lo, hi)]
+    return boxes
