@@ -17,6 +17,7 @@ pytestmark = pytest.mark.physical      # the PyBullet simulation is what these t
 HERE = Path(__file__).resolve().parent / "transcripts"
 SCRIPTS = sorted(HERE.glob("*.fb"))
 SEPARATOR = "#--- new process"
+_RUNS: dict[str, str] = {}       # script name -> its output in this run (the same-seed test reuses one)
 
 
 def run_script(run_fbcli, script: Path, env: dict | None = None) -> str:
@@ -38,7 +39,7 @@ def run_script(run_fbcli, script: Path, env: dict | None = None) -> str:
 
 @pytest.mark.parametrize("script", SCRIPTS, ids=[s.stem for s in SCRIPTS])
 def test_transcript(run_fbcli, script):
-    got = run_script(run_fbcli, script)
+    got = _RUNS[script.name] = run_script(run_fbcli, script)
     expected_file = script.with_suffix(".out")
     if os.environ.get("FBCLI_UPDATE_SNAPSHOTS") or not expected_file.exists():
         expected_file.write_text(got, encoding="utf-8")
@@ -49,6 +50,6 @@ def test_transcript(run_fbcli, script):
 
 def test_the_same_seed_gives_the_same_transcript(run_fbcli, tmp_path):
     script = HERE / "table2_beta.fb"
-    first = run_script(run_fbcli, script, env={"FBCLI_DB": str(tmp_path / "a.sqlite3")})
+    first = _RUNS.get(script.name) or run_script(run_fbcli, script, env={"FBCLI_DB": str(tmp_path / "a.sqlite3")})
     second = run_script(run_fbcli, script, env={"FBCLI_DB": str(tmp_path / "b.sqlite3")})
     assert first == second
