@@ -66,6 +66,11 @@ class Session:
             self._robot = self._robot_factory()
         return self._robot
 
+    @property
+    def robot_started(self) -> RobotPort | None:
+        """The robot if something has built it, else None (a view must not boot the simulator)."""
+        return self._robot
+
     def log_session(self) -> int:
         """The id of the current execution's row in the database's sessions, made when it first
         writes: one row per command that got feedback, info {"rules", "family", "conversation": the
@@ -247,7 +252,7 @@ class Session:
             msg = say("started", lang, obj=run.args["object"], place=run.args["place"])
         else:
             msg = say("picked", lang, obj=run.args["object"])
-        return " ".join([msg] + self._origin_notes(run, lang))
+        return " ".join(self._origin_notes(run, lang) + [msg])     # what to do next stays last
 
     @staticmethod
     def _origin_notes(run: planning.TaskRun, lang: str) -> list[str]:
