@@ -105,3 +105,14 @@ def test_a_stale_wal_of_the_deleted_file_is_not_replayed_into_the_next_one(tmp_p
     db.close()
     with TaskDB.open(str(path)) as fresh:           # a new database at the name: empty and sound
         assert fresh.users() == [] and fresh.integrity_check() == "ok"
+
+
+def test_a_relative_path_stays_the_same_file_after_a_change_of_directory(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    db = TaskDB.open("t.sqlite3")
+    _rec(db, 0.6)
+    (tmp_path / "elsewhere").mkdir()
+    monkeypatch.chdir(tmp_path / "elsewhere")       # not a deleted file: the same one, found from here
+    _rec(db, 0.7)
+    assert db.learned("ana", "store", KEY, "place.x") == fz(0.7)
+    db.close()

@@ -176,6 +176,7 @@ class SQLiteConnection:
     def __init__(self, conn: sqlite3.Connection, path: str, readonly: bool, busy_timeout: float):
         self.raw = conn
         self.where = path
+        self._file = os.path.abspath(path)       # what the identity checks stat (whatever the cwd is later)
         self._readonly, self._busy_timeout = readonly, busy_timeout
         self._identity = None if path == MEMORY else _identity(path)
         self._lost = False                       # the file went away and the connection was let go
@@ -191,7 +192,7 @@ class SQLiteConnection:
 
     def commit(self) -> None:
         if self._moved():                        # deleted mid-transaction: roll back, do not acknowledge
-            raise self._lost_error(os.path.exists(self.where))
+            raise self._lost_error(os.path.exists(self._file))
         self.raw.execute("COMMIT")
 
     def rollback(self) -> None:
@@ -213,14 +214,14 @@ class SQLiteConnection:
             return
         if not self._lost:
             self._let_go()
-        if not os.path.exists(self.where):
+        if not os.path.exists(self._file):
             raise self._lost_error(False)
-        new = connect(self.where, readonly=self._readonly, busy_timeout=self._busy_timeout)
+        new = connect(self._file, readonly=self._readonly, busy_timeout=self._busy_timeout)
         self.raw, self._identity, self._lost = new.raw, new._identity, False
         raise self._lost_error(True)
 
     def _moved(self) -> bool:
-        return self._identity is not None and (self._lost or _identity(self.where) != self._identity)
+        return self._identity is not None and (self._lost or _identity(self._file) != self._identity)
 
     def _let_go(self) -> None:
         try:
@@ -229,7 +230,7 @@ class SQLiteConnection:
             pass
         for suffix in ("-wal", "-shm"):
             try:
-                os.unlink(self.where + suffix)
+                os.unlink(self._file + suffix)
             except OSError:
                 pass
         self._lost = True
