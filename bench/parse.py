@@ -1,6 +1,11 @@
-"""Parse latency per utterance (p50/p99 over tests/data/utterances.tsv) and grammar load time.
+"""Parse latency per utterance (p50/p99 over tests/data/utterances.tsv), grammar load time, and the
+latency of a failed parse with its nearest-sentence fallback (p50/p95).
 
     python bench/parse.py [--rounds N] [--load-runs N]
+
+The fallback set: the paraphrase rows (tests/data/paraphrases.tsv) that do not parse, seeded near
+misses of every paraphrase row (bench/paraphrase.py) that do not parse, and the out-of-domain list;
+each is timed through `Parser.parse` (explanation, did-you-mean and fallback included).
 
 Load times are measured in fresh interpreters: "cold" builds the tables with Lark (no cache),
 "cached" reads fbcli's table cache (fbcli/language/cache.py) from a temporary cache dir.
@@ -37,6 +42,24 @@ def _utterances() -> list[str]:
     rows = [line.split("\t")[0] for line in TABLE.read_text(encoding="utf-8").splitlines()
             if line.strip() and not line.startswith("#")]
     return rows
+
+
+def _failing(parser) -> list[str]:
+    """Utterances the grammar rejects: paraphrases, near misses of them, out-of-domain requests."""
+    sys.path[:0] = [str(ROOT / "bench"), str(ROOT / "tests")]
+    import paraphrase
+    import paraphrase_table
+    from fbcli.language import ParseError
+    rows = paraphrase_table.rows()
+    texts = [r.text for r in rows] + [t for t, _ in paraphrase.near_misses(rows)] + \
+        [t for _, t in paraphrase.out_of_domain()]
+    out = []
+    for t in texts:
+        try:
+            parser.parse_exact(t)
+        except ParseError:
+            out.append(t)
+    return out
 
 
 def _load_times(mode: str, cache_dir: str, runs: int) -> dict[str, float]:
@@ -86,6 +109,18 @@ def main() -> int:
     def pct(xs, q):
         return xs[min(len(xs) - 1, int(q * len(xs)))] / 1000
 
+    failing = _failing(parser)
+    fb = []
+    for u in failing:
+        for _ in range(max(1, args.rounds // 5)):
+            t = time.perf_counter_ns()
+            try:
+                parser.parse(u)
+            except ParseError:
+                pass
+            fb.append(time.perf_counter_ns() - t)
+    fb.sort()
+
     try:
         import interegular  # noqa: F401
         inter = "yes (Lark validates terminals on a cold build)"
@@ -95,8 +130,8 @@ def main() -> int:
     print(f"utterances: {len(utterances)}  rounds: {args.rounds}  python {sys.version.split()[0]}  "
           f"regex module: {'yes' if HAVE_REGEX else 'no'}  interegular: {inter}")
     print()
-    print(f"{'measure':44} {'value':>12}")
-    print(f"{'-' * 44} {'-' * 12}")
+    print(f"{'measure':52} {'value':>12}")
+    print(f"{'-' * 52} {'-' * 12}")
     rows = [
         ("parse p50 per utterance (µs)", pct(per_utterance, 0.50)),
         ("parse p99 per utterance (µs)", pct(per_utterance, 0.99)),
@@ -108,9 +143,11 @@ def main() -> int:
         ("first parse after a cached load (ms)", cached["first"] * 1000),
         ("import + cached load + first parse (ms)", (cached["import"] + cached["load"] + cached["first"]) * 1000),
         ("cache file (kB)", size / 1000),
+        (f"failed parse + fallback p50 ({len(failing)} utterances, ms)", pct(fb, 0.50) / 1000),
+        ("failed parse + fallback p95 (ms)", pct(fb, 0.95) / 1000),
     ]
     for name, value in rows:
-        print(f"{name:44} {value:12.1f}")
+        print(f"{name:52} {value:12.1f}")
     print(f"Lark imported by a cached load: {'yes' if cached['lark'] else 'no'}")
     return 0
 
