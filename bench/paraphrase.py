@@ -75,14 +75,8 @@ def near_misses(rows, seed: int = 7) -> list[tuple[str, object]]:
 
 
 def _judge(parser, text: str, expected: dict) -> str:
-    from fbcli.language import ParseError
-    try:
-        got = parser.parse(text).to_json()
-    except ParseError as e:
-        if e.candidate is None:
-            return "refused"
-        return "proposed" if e.candidate.intent.to_json() == expected else "proposed_wrong"
-    return "exact" if got == expected else "exact_wrong"
+    import paraphrase_table as pt
+    return pt.judge(parser, text, expected)
 
 
 def report(parser) -> None:

@@ -61,16 +61,20 @@ def rows(part: str | None = None) -> list[Row]:
     return out
 
 
-def outcome(parser, row: Row) -> str:
-    """exact | exact_wrong | proposed | proposed_wrong | refused for one row."""
+def judge(parser, text: str, expected: dict) -> str:
+    """exact | exact_wrong | proposed | proposed_wrong | refused: what `parser` makes of `text`."""
     from fbcli.language import ParseError
     try:
-        got = parser.parse(row.text).to_json()
+        got = parser.parse(text).to_json()
     except ParseError as e:
         if e.candidate is None:
             return "refused"
-        return "proposed" if e.candidate.intent.to_json() == row.expected else "proposed_wrong"
-    return "exact" if got == row.expected else "exact_wrong"
+        return "proposed" if e.candidate.intent.to_json() == expected else "proposed_wrong"
+    return "exact" if got == expected else "exact_wrong"
+
+
+def outcome(parser, row: Row) -> str:
+    return judge(parser, row.text, row.expected)
 
 
 def score(parser, table: list[Row]) -> dict:

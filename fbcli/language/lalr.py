@@ -136,20 +136,7 @@ class LalrParser:
 
     def would_shift(self, stack: list[int], terminal: str) -> bool:
         """Whether `terminal` is accepted next (for $END: whether the input may stop here)."""
-        states, rules = self.states, self.rules
-        stack = list(stack)
-        while True:
-            a = states[stack[-1]].get(terminal)
-            if a is None:
-                return False
-            if a >= 0:
-                return True
-            origin, size = rules[~a][0], rules[~a][1]
-            if size:
-                del stack[-size:]
-            stack.append(states[stack[-1]][origin])
-            if terminal == "$END" and stack[-1] == self.end:
-                return True
+        return self.step(tuple(stack), terminal) is not None
 
 
 class InteractiveParser:
