@@ -16,7 +16,7 @@ from taskdb import default_db_path
 #: A config file is a few lines; anything larger is refused unread (so /dev/zero cannot fill memory).
 MAX_CONFIG_BYTES = 1024 * 1024
 CHOICES = {"model": FAMILIES, "rules": ("adaptive", "paper"), "lang": ("auto", "en", "es"),
-           "plot": ("unicode", "ascii")}
+           "plot": ("unicode", "ascii"), "plots": ("all", "changed", "none")}
 
 
 @dataclass(frozen=True)
@@ -27,6 +27,7 @@ class Config:
     rules: str | None = None
     lang: str | None = None
     plot: str | None = None
+    plots: str | None = None          # which plots after a turn: all | changed | none
     history_size: int = 1000
     shared_priors: bool | None = None
 

@@ -5,7 +5,6 @@ import getpass
 import os
 import sys
 
-from fbcli import batch
 from fbcli import config as config_mod
 from fbcli.errors import FbcliError
 from fbcli.render import can_encode
@@ -31,6 +30,8 @@ def resolve_options(args) -> dict:
         "gui": args.gui,
         "ascii": (cfg.plot == "ascii") or not can_encode(sys.stdout),
         "history_size": cfg.history_size,
+        "plots": getattr(args, "plots", None) or getattr(cfg, "plots", None) or "changed",
+        "verbose": bool(getattr(args, "verbose", False)),
         "shared_priors": _first_set(getattr(args, "shared_priors", None), cfg.shared_priors, True),
     }
 
@@ -59,18 +60,38 @@ def make_session(opts: dict, warm: bool = False):
         return Robot(seed=seed or 0, gui=opts["gui"])
 
     if warm and not opts["gui"]:         # (a GUI is opened by the thread that uses it)
-        from fbcli.robot.warm import Warm
+        from fbcli.robot.warm import Warm     # lazy: only where the robot is warmed in the background
         robot_factory = Warm(robot_factory).start()
     return Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
                    family=opts["family"], rules=opts["rules"], lang=opts["lang"],
                    shared_priors=opts.get("shared_priors", True))
 
 
+def open_gui_now(session) -> None:
+    """--gui: open the window now, in this thread (the one that will use it), so a GUI that
+    cannot open fails before the first line, not at the first command."""
+    try:
+        session.robot
+    except BaseException:
+        session.close()
+        session.db.close()
+        raise
+
+
+def output_style(opts: dict):
+    """The one output style of the text front ends (render.Style.from_env)."""
+    from fbcli.render import Style
+    return Style.from_env(sys.stdout, ascii=True if opts["ascii"] else None, plots=opts.get("plots"),
+                          verbose=opts.get("verbose", False))
+
+
 def run(args) -> int:
     opts = resolve_options(args)
-    interactive = not (args.json or args.voice or args.realtime) and sys.stdin.isatty() and sys.stdout.isatty()
+    one_shot = bool(getattr(args, "commands", None))
+    interactive = not (one_shot or args.json or args.voice or args.realtime) \
+        and sys.stdin.isatty() and sys.stdout.isatty()
     if interactive:
-        from fbcli import repl             # lazy: prompt_toolkit and rich, for a terminal only
+        from fbcli.modes import repl       # lazy: prompt_toolkit and rich, for a terminal only
         deferred = repl.Deferred(lambda: make_session(opts, warm=True))
         try:
             return repl.run(deferred, opts)
@@ -85,20 +106,26 @@ def run(args) -> int:
                     s.db.close()
     try:
         session = make_session(opts)
+        if opts["gui"]:
+            open_gui_now(session)
     except FbcliError as e:
         lang = opts["lang"] if opts["lang"] in ("en", "es") else "en"
         print(f"fbcli: {visible(e.message(lang))}", file=sys.stderr)
         return 2
+    from fbcli.modes.common import given_lines, script_lines
+    lines = given_lines(args.commands) if one_shot else script_lines(sys.stdin)
     try:
         if args.realtime:
-            from fbcli import realtime     # lazy: --realtime only
+            from fbcli.modes import realtime   # lazy: --realtime only
             return realtime.run(session, opts, args, sys.stdin, sys.stdout)
         if args.json:
-            return batch.run_json(session, sys.stdin, sys.stdout)
+            from fbcli.modes import json as json_mode
+            return json_mode.run(session, lines, sys.stdout)
         if args.voice:
-            from fbcli.voice import session_voice   # lazy: the voice extra (pocketsphinx), --voice only
-            return session_voice.run(session, opts)
-        return batch.run_text(session, sys.stdin, sys.stdout, strict=args.strict, ascii=opts["ascii"])
+            from fbcli.modes import voice      # lazy: the voice extra (pocketsphinx), --voice only
+            return voice.run(session, opts)
+        from fbcli.modes import text
+        return text.run(session, lines, sys.stdout, output_style(opts), strict=args.strict)
     finally:
         session.close()
         session.db.close()

@@ -9,11 +9,12 @@ Everything runs in the thread that steps the simulation; nothing here is global.
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Callable
 
 from fbcli.batch import safe_handle
 from fbcli.errors import ParseError
+from fbcli.messages import say
 from fbcli.realtime.timeline import Line
 from fbcli.robot.motion import DT
 from fbcli.turn import Turn
@@ -128,7 +129,7 @@ class Live:
             return
         rec = self._record()
         if kind == "stop":
-            turn = self.session.stop(line.text, intent)
+            turn = self.stop_turn(line.text, intent)
         elif isinstance(intent, ParseError):    # answered (not understood) without moving
             turn = self.session.not_understood(line.text, intent)
         else:                       # "now": the session re-times or re-targets through the robot
@@ -157,6 +158,14 @@ class Live:
         if c.feedback == "position" and self.robot.control.retargetable:
             return "now", intent
         return "wait", intent
+
+    def stop_turn(self, text: str, intent) -> Turn:
+        """Session.stop, saying what was kept: corrections said during this run are saved already."""
+        turn = self.session.stop(text, intent)
+        kept = [o.line.text for o in self.outcomes if o.turn.ok and o.turn.changes]
+        if not kept:
+            return turn
+        return replace(turn, message=say("stopped_kept", turn.lang, what="; ".join(kept)))
 
     def error_turn(self, line: Line) -> Turn:
         return self.session.refuse(line.text, *line.error)
