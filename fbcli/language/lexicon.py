@@ -35,6 +35,10 @@ knob button | switch button | centre centre | midpoint middle
 alright fine | allright fine | okey okay | fab great | ace great | grand fine | cheers thanks
 ta thanks | superb excellent | fantastic great | wonderful great | terrific great | marvellous great
 whoa stop | woah stop | pause stop | cease stop | revert undo | oops undo
+# English: more spoken forms
+teensy tiny | plz please | pls please | plis please | thx thanks | ty thanks | thankyou thanks
+descend lower | sink lower | hasten hurry | nearby near | lefthand left | righthand right
+rather much | heaps heaps | oodles loads | shedloads loads | buttload loads
 # Spanish: amounts and hedges
 poquillo poquito | poquitín poquitín | pelillo pelín | chispa pizca | chispita pizca | pizquita pizca
 tantico tantito | pelito pelito | montonazo montón | cacho poco | pizco pizca
@@ -46,9 +50,15 @@ izquierdo izquierda | derecho derecha | adelante fondo | delante fondo | atras c
 menea mueve | desliza mueve | arrastra mueve | empuja mueve | muévelo muévelo | corre corre
 deposita pon | posa pon | suelta deja | pilla coge | atrapa coge | sujeta coge | entrégame dame
 entregame dame | pasa pásame | acerca acércame | trae tráeme | aprieta aprieta | presiona presiona
+# Spanish: diminutives and voseo
+cerquita cerca | lejitos lejos | despacico despacito | rapidito rápido | rapidillo rápido
+fuertito fuerte | bastantito bastante | poquitico poquito | poquillo poquito | porfi porfa | porfis porfa
+mové mueve | poné pon | dejá deja | agarrá agarra | bajá baja | subí sube | ponelo ponlo | movelo muévelo
+subilo súbelo | bajalo bájalo | acercalo acércalo | alejalo aléjalo | pasámelo pásamelo | dámelo dámelo
 # Spanish: things and places
 cajita caja | recipiente caja | contenedor caja | cesta caja | repisa estante | anaquel estante
 mesita mesa | banco mesa | mazo martillo | pinzas alicates | desarmador destornillador
+martillito martillo | cubito cubo | tenacillas tenazas | cajoncito cajón
 desatornillador destornillador | dado cubo | pulsador botón | botoncito botón
 # Spanish: approvals, stops, undo
 okey vale | buenísimo genial | chévere genial | guay genial | bárbaro genial | fenomenal genial
@@ -57,8 +67,8 @@ basta para | revierte deshaz | anula deshaz
 
 FILLERS = frozenset("""
 um umm uh uhh er erm hmm mm oh ah like just really actually kindly maybe perhaps basically so well
-hey robot also
-eh pues mira oye venga entonces porfa
+hey robot also sort kind pretty totally definitely simply gonna
+eh pues mira oye venga entonces porfa tío tía hombre vamos anda vaya
 """.split())
 
 
