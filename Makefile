@@ -22,7 +22,7 @@ test: $(STAMP) browser
 # the edit-test loop: no PyBullet, no speech recognition, nothing slow; no PostgreSQL server
 # started (its tests skip, saying so). Markers: pyproject.toml.
 test-fast: $(STAMP)
-	$(BIN)/python -m pytest -q -m "not physical and not audio and not slow"
+	FBCLI_TEST_POSTGRES=off $(BIN)/python -m pytest -q -m "not physical and not audio and not slow"
 
 # Headless Chromium for the HTML report's test (tests/test_report_html.py): the Debian package,
 # installed only when missing and only where apt-get can run; else that test skips and says why.

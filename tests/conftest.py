@@ -36,6 +36,8 @@ def pg_cluster():
     """A real PostgreSQL server (tests/pgcluster.py) for the whole run; the tests that need one are
     skipped, with the reason, only when none can be started here."""
     from pgcluster import Cluster, Unavailable
+    if os.environ.get("FBCLI_TEST_POSTGRES") == "off":
+        _PG["skip"] = "FBCLI_TEST_POSTGRES=off (make test-fast): no PostgreSQL server started"
     if "skip" in _PG:
         pytest.skip(_PG["skip"])
     try:
