@@ -84,3 +84,29 @@ def db_target(request, tmp_path):
     if request.param == "sqlite":
         return str(tmp_path / "taskdb.sqlite3")
     return request.getfixturevalue("pg_url")
+
+
+@pytest.fixture(scope="session")
+def pg_template(pg_cluster):
+    """A database fbcli has created its schema in, kept as the template of pg_fbcli_url's."""
+    from taskdb import TaskDB
+    TaskDB.open(pg_cluster.create_database("fbcli_template")).close()
+    return "fbcli_template"
+
+
+@pytest.fixture
+def pg_fbcli_url(pg_cluster, pg_template):
+    """A new database with fbcli's schema already in it (a copy of the template: no migration to wait for)."""
+    import secrets
+    name = "t_" + secrets.token_hex(6)
+    pg_cluster.admin(f'CREATE DATABASE "{name}" TEMPLATE "{pg_template}"')
+    yield pg_cluster.url(name)
+    pg_cluster.drop_database(name)
+
+
+@pytest.fixture(params=["sqlite", "postgres"])
+def fbcli_db_target(request, tmp_path):
+    """Like db_target, but the PostgreSQL database already holds fbcli's (current) schema."""
+    if request.param == "sqlite":
+        return str(tmp_path / "taskdb.sqlite3")
+    return request.getfixturevalue("pg_fbcli_url")

@@ -20,9 +20,9 @@ def fz(a: float, s: float = 0.2, n: int = 0) -> dict:
 
 
 @pytest.fixture
-def db(db_target):
+def db(fbcli_db_target):
     """The task database on each backend: an SQLite file, a PostgreSQL database."""
-    d = TaskDB.open(db_target)
+    d = TaskDB.open(fbcli_db_target)
     yield d
     d.close()
 
