@@ -78,6 +78,9 @@ def load(explicit: str | None = None) -> tuple[Config, list[str]]:
         elif key == "user" and (not isinstance(val, str) or not val.strip() or "\x00" in val or len(val) > 1000):
             warnings.append(f"config file {shown} {where}: 'user' must be a non-empty name; "
                             "the default user is used ($FBCLI_USER, else the OS user)")
+        elif key == "db" and (not isinstance(val, str) or not val.strip() or "\x00" in val or len(val) > 4096):
+            warnings.append(f"config file {shown} {where}: 'db' must be a file path or a postgresql:// URL; "
+                            "the default database is used ($FBCLI_DB, else the user data dir)")
         elif not isinstance(val, str) or (key in CHOICES and val not in CHOICES[key]):
             allowed = " | ".join(CHOICES.get(key, ("a string",)))
             warnings.append(f"config file {shown} {where}: '{key}' must be {allowed}; using the default")

@@ -65,3 +65,11 @@ def test_the_config_names_the_task_database_and_db_and_fbcli_db_win(tmp_path, mo
     assert database("/tmp/mine.sqlite3", str(cfg)) == "/tmp/mine.sqlite3"
     monkeypatch.setenv("FBCLI_DB", "/tmp/env.sqlite3")
     assert database(None, str(cfg)) == "/tmp/env.sqlite3"
+
+
+def test_an_empty_db_in_the_config_is_said_not_silently_taken(tmp_path):
+    from fbcli.config import load
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('db = "  "\n')
+    c, warnings = load(str(cfg))
+    assert c.db is None and any("'db' must be a file path or a postgresql:// URL" in w for w in warnings)
