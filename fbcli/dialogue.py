@@ -177,6 +177,16 @@ class Session:
         steps = self._close_window()
         return self._turn(text, lang, say("stopped", lang), intent=intent, steps=tuple(steps))
 
+    def status(self) -> dict[str, Any]:
+        """What a status line shows: user, task (or None), the model family in use, the first
+        parameter in use and its value (or None), and the answer language ("en" | "es" | None)."""
+        run = self.run
+        family = self.family or (next(iter(run.models.values())).kind if run and run.models else None)
+        param = next(iter(run.values), None) if run else None
+        return {"user": self.user, "task": run.task if run else None, "model": family, "param": param,
+                "value": run.values[param] if param else None,
+                "lang": self.lang_pref if self.lang_pref in ("en", "es") else None}
+
     def not_understood(self, text: str, e: ParseError) -> Turn:
         """The Turn of an utterance the grammar does not take: "did you mean …?" when the parser found
         a nearest sentence (a pending proposal), else the error (with a suggestion when there is one)."""

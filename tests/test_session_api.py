@@ -8,6 +8,7 @@ from fbcli import meta
 from fbcli.dialogue import Session
 from fbcli.errors import ParseError
 from fbcli.language.intent import META_ACTIONS, Correction, Meta
+from fbcli.modes.repl import toolbar_text
 from taskdb import TaskDB, load_library
 
 
@@ -79,3 +80,11 @@ def test_help_is_bilingual(session):
     en, es = session.handle("help"), session.handle("ayuda")
     assert en.message.startswith("Commands") and es.message.startswith("Órdenes")
     assert any(ln.startswith("Órdenes") for ln in en.lines)
+
+
+def test_status_is_what_the_toolbar_shows_without_reaching_into_the_session(session):
+    assert session.status() == {"user": "ana", "task": None, "model": None, "param": None, "value": None,
+                                "lang": None}
+    assert toolbar_text(session) == " user: ana · task: — · model: library · value: — "
+    session.lang_pref = "es"
+    assert toolbar_text(session).startswith(" usuario: ana")

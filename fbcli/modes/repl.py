@@ -15,6 +15,8 @@ from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
 from prompt_toolkit.completion import Completer, Completion
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
 
+from fbcli.sanitise import visible
+
 BANNER = ("fbcli — talk to the PA-10. Try: put the cube in the middle of the table · "
           "a little more to the left · OK · help (or ?) · quit (Ctrl-D). Ctrl-C stops the arm.")
 PROMPT = "fbcli> "
@@ -115,17 +117,11 @@ def toolbar_text(session) -> str:
     """Who, which task, which model family, and the last value in use, each labelled."""
     if session is None:
         return " starting the simulation… (you can type already) "
-    run = session.run
-    task = run.task if run else "—"
-    model = session.family or (next(iter(run.models.values())).kind if run and run.models else "library")
-    last = "—"
-    if run and run.values:
-        name = next(iter(run.values))
-        last = f"{name} {run.values[name]:.3f}"
-    es = session.lang_pref == "es"
-    words = ("usuario", "tarea", "modelo", "valor") if es else ("user", "task", "model", "value")
-    from fbcli.sanitise import visible
-    return " " + visible(" · ".join(f"{w}: {v}" for w, v in zip(words, (session.user, task, model, last)))) + " "
+    st = session.status()
+    task, model = st["task"] or "—", st["model"] or "library"
+    last = f"{st['param']} {st['value']:.3f}" if st["param"] else "—"
+    words = ("usuario", "tarea", "modelo", "valor") if st["lang"] == "es" else ("user", "task", "model", "value")
+    return " " + visible(" · ".join(f"{w}: {v}" for w, v in zip(words, (st["user"], task, model, last)))) + " "
 
 
 def make_prompt(get_session, *, input=None, output=None, history=None) -> PromptSession:
