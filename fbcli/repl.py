@@ -93,7 +93,7 @@ def toolbar_text(session) -> str:
     if run and run.values:
         name = next(iter(run.values))
         last = f"{name}={run.values[name]:.3f}"
-    return f" {session.user} · {task} · {model} · {last} "
+    return f" {visible(session.user)} · {task} · {model} · {last} "
 
 
 def make_prompt(get_session, *, input=None, output=None, history=None) -> PromptSession:
