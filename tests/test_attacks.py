@@ -126,6 +126,12 @@ def test_4_bad_seeds_are_usage_errors(run_fbcli, seed):
     assert r.returncode == 2 and "--seed" in r.stderr and "internal error" not in r.stderr
 
 
+@pytest.mark.parametrize("rate", ["nan", "0", "-1", "inf"])
+def test_4_bad_rates_are_usage_errors(run_fbcli, rate):
+    r = run_fbcli("--realtime", "--rate", rate, input="help\n")
+    assert r.returncode == 2 and "--rate" in r.stderr and "internal error" not in r.stderr
+
+
 # ------------------------------------------------------------------ 5. deep nesting
 def test_5_deeply_nested_config_gives_the_defaults(run_fbcli, tmp_path):
     cfg = tmp_path / "deep.toml"
