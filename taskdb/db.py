@@ -14,6 +14,8 @@ from fbcli.errors import TaskDBError
 
 from taskdb import backends
 from taskdb import validate as v
+from taskdb.check import CheckReport
+from taskdb.check import check as check_database
 from taskdb.exchange import ExportDoc, ImportResult, export_document, validate_export
 from taskdb.library import Library, load_library
 from taskdb.models import dump_model, load_model
@@ -209,6 +211,17 @@ class TaskDB:
             self._depth = 0
             self._locked.clear()
 
+    @contextmanager
+    def _step(self) -> Iterator["TaskDB"]:
+        """One write that must be all or nothing: its own transaction, or a savepoint inside the
+        caller's -- except where any failed statement aborts the whole transaction anyway
+        (PostgreSQL): there the savepoint's two round trips buy nothing."""
+        if self._depth and self._conn.aborts_on_error:
+            yield self
+        else:
+            with self.transaction():
+                yield self
+
     def _savepoint(self) -> Iterator["TaskDB"]:
         conn, name = self._conn, f"taskdb_sp{self._depth}"
         with self._guard():
@@ -389,7 +402,7 @@ class TaskDB:
                               "record() necesita el modelo tras la corrección (use reset() para volver a los valores "
                               "por defecto).")
         key = (task, akey, param)
-        with self.transaction():
+        with self._step():
             uid = self._uid(user, create=True)
             cur = self._current(uid, key)
             if mb is None and cur is not None:
@@ -529,6 +542,16 @@ class TaskDB:
                     "SELECT task, args_key, param, model_after FROM events WHERE user_id = ? ORDER BY id", (uid,)):
                 last[(task, akey, param)] = ma
         return {k: json.loads(m) for k, m in last.items() if m is not None}
+
+    def check(self) -> "CheckReport":
+        """`fbcli db check`: the engine's check, version, counts, learned == replay, references."""
+        with self._guard():
+            return check_database(self._conn)
+
+    @property
+    def opened_version(self) -> int:
+        """The schema version the database had when opened (before a migration)."""
+        return self._conn.opened_version
 
     def integrity_check(self) -> str:
         """"ok", or the problems the engine finds (SQLite: integrity and foreign-key checks), one a line."""

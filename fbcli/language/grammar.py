@@ -54,7 +54,7 @@ def default_cache_dir() -> str:
 
 def _scanner(spec: str) -> Scanner:
     """A state's Scanner compiled from its cached JSON spec (see tables.py)."""
-    if HAVE_REGEX:
+    if HAVE_REGEX:               # the one available (grammar.py's top tried regex already)
         import regex as compiler
     else:  # pragma: no cover
         import re as compiler
@@ -73,6 +73,11 @@ class Grammar:
         self._lexer = ContextualLexer(data["state_scanner"], lambda i: _scanner(blobs[i]),
                                       frozenset(data["ignore"]))
         self._lexer.scanner(self._parser.start)       # every parse needs it; a bad blob fails here
+
+    @property
+    def lalr(self) -> LalrParser:
+        """The LALR tables and driver (the fallback walks them without building anything)."""
+        return self._parser
 
     def parse_interactive(self, text: str) -> InteractiveParser:
         return InteractiveParser(self._parser, self._lexer, text)

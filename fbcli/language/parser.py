@@ -8,7 +8,7 @@ from dataclasses import replace
 from fbcli.language import grammar
 from fbcli.language.build import IntentBuilder
 from fbcli.language.errors import ParseError
-from fbcli.language.fallback import nearest
+from fbcli.language.fallback import Fallback, nearest
 from fbcli.language.intent import Intent
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
@@ -42,6 +42,7 @@ class Parser:
     def __init__(self, *, cache_dir: str | None = None, use_cache: bool = True, strict: bool = False):
         self._grammar = grammar.build(IntentBuilder(), cache_dir=cache_dir, strict=strict, use_cache=use_cache)
         self._vocab = Vocabulary.from_terminals(self._grammar.terminals)
+        self._fallback_search = None
 
     # ------------------------------------------------------------------ parsing
     def parse(self, text: str) -> Intent:
@@ -79,6 +80,12 @@ class Parser:
     def nearest(self, text: str, suggestion: str | None = None):
         """The in-grammar sentence nearest to `text` when close enough and unambiguous, else None."""
         return nearest(self, text, suggestion)
+
+    def _fallback(self):
+        """The nearest-sentence search over this parser's tables (made on first use)."""
+        if self._fallback_search is None:
+            self._fallback_search = Fallback(self)
+        return self._fallback_search
 
     def _parse(self, norm: str) -> Intent:
         ip = self._grammar.parse_interactive(norm)
