@@ -1,4 +1,4 @@
-"""The TOML config file: defaults for user, model, rules, language, plot style and history size."""
+"""The TOML config file: defaults for user, task database, model, rules, language, plot style and history size."""
 from __future__ import annotations
 
 import os
@@ -11,20 +11,23 @@ from platformdirs import user_config_dir
 from fbcli.domain import FAMILIES
 from fbcli.inputs import Refused, read_limited
 from fbcli.sanitise import visible
+from taskdb import default_db_path
 
 #: A config file is a few lines; anything larger is refused unread (so /dev/zero cannot fill memory).
 MAX_CONFIG_BYTES = 1024 * 1024
 CHOICES = {"model": FAMILIES, "rules": ("adaptive", "paper"), "lang": ("auto", "en", "es"),
-           "plot": ("unicode", "ascii")}
+           "plot": ("unicode", "ascii"), "plots": ("all", "changed", "none")}
 
 
 @dataclass(frozen=True)
 class Config:
     user: str | None = None
+    db: str | None = None            # a task database file or a postgresql:// URL (docs/taskdb.md)
     model: str | None = None
     rules: str | None = None
     lang: str | None = None
     plot: str | None = None
+    plots: str | None = None          # which plots after a turn: all | changed | none
     history_size: int = 1000
     shared_priors: bool | None = None
 
@@ -75,9 +78,22 @@ def load(explicit: str | None = None) -> tuple[Config, list[str]]:
         elif key == "user" and (not isinstance(val, str) or not val.strip() or "\x00" in val or len(val) > 1000):
             warnings.append(f"config file {shown} {where}: 'user' must be a non-empty name; "
                             "the default user is used ($FBCLI_USER, else the OS user)")
+        elif key == "db" and (not isinstance(val, str) or not val.strip() or "\x00" in val or len(val) > 4096):
+            warnings.append(f"config file {shown} {where}: 'db' must be a file path or a postgresql:// URL; "
+                            "the default database is used ($FBCLI_DB, else the user data dir)")
         elif not isinstance(val, str) or (key in CHOICES and val not in CHOICES[key]):
             allowed = " | ".join(CHOICES.get(key, ("a string",)))
             warnings.append(f"config file {shown} {where}: '{key}' must be {allowed}; using the default")
         else:
             values[key] = val
     return Config(**values), warnings
+
+
+def database(flag: str | None, explicit_config: str | None = None) -> str:
+    """Which task database: --db, else $FBCLI_DB, else the config's `db`, else the user data dir's file."""
+    if flag:
+        return flag
+    if os.environ.get("FBCLI_DB"):
+        return default_db_path()
+    cfg, _ = load(explicit_config)
+    return cfg.db or default_db_path()

@@ -7,10 +7,12 @@ import sys
 import tempfile
 from typing import Any
 
+from fbcli.config import database
 from fbcli.errors import FbcliError, TaskDBError
 from fbcli.inputs import Refused, read_limited
 from fbcli.sanitise import NotFiniteError, json_text, visible
-from taskdb import TaskDB, default_db_path
+from taskdb import TaskDB
+from taskdb.backends import is_server_url
 from taskdb.exchange import load_export
 
 
@@ -99,8 +101,8 @@ def _refused(path: str, en: str, es: str) -> TaskDBError:
 
 def export(db_path: str, user: str, output: str) -> tuple[dict[str, Any], str]:
     """Write the export of `user` to `output` ("-": stdout); the document and where it went."""
-    writable = db_path == ":memory:" or (os.access(db_path, os.W_OK) and
-                                         os.access(os.path.dirname(os.path.abspath(db_path)), os.W_OK))
+    writable = db_path == ":memory:" or (not is_server_url(db_path) and os.access(db_path, os.W_OK)
+                                         and os.access(os.path.dirname(os.path.abspath(db_path)), os.W_OK))
     with TaskDB.open(db_path, readonly=not writable) as db:   # never creates a file; reads read-only media
         doc = db.export_user(user)
     try:
@@ -129,7 +131,7 @@ def run(args: Any) -> int:
     """Entry point of the `export` / `import` sub-commands; 0 on success, 2 with a message otherwise."""
     lang = _lang(args)
     try:
-        db_path = args.db or default_db_path()
+        db_path = database(args.db, getattr(args, "config", None))
         if args.command == "export":
             doc, written = export(db_path, args.user, getattr(args, "output", "-") or "-")
             if written != "-":

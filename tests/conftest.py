@@ -36,6 +36,8 @@ def pg_cluster():
     """A real PostgreSQL server (tests/pgcluster.py) for the whole run; the tests that need one are
     skipped, with the reason, only when none can be started here."""
     from pgcluster import Cluster, Unavailable
+    if os.environ.get("FBCLI_TEST_POSTGRES") == "off":
+        _PG["skip"] = "FBCLI_TEST_POSTGRES=off (make test-fast): no PostgreSQL server started"
     if "skip" in _PG:
         pytest.skip(_PG["skip"])
     try:
@@ -44,7 +46,9 @@ def pg_cluster():
         _PG["skip"] = "psycopg is not installed (pip install -e '.[postgres]'; make test does it)"
         pytest.skip(_PG["skip"])
     try:
-        cluster = Cluster.start()
+        # commits do not wait for the WAL flush (the shared disk's fsync takes 10-30 ms under load):
+        # what the tests check does not depend on it; bench/taskdb.py measures the server as shipped
+        cluster = Cluster.start({"synchronous_commit": "off"})
     except Unavailable as exc:
         _PG["skip"] = f"no PostgreSQL server could be started: {exc}"
         pytest.skip(_PG["skip"])
@@ -80,3 +84,29 @@ def db_target(request, tmp_path):
     if request.param == "sqlite":
         return str(tmp_path / "taskdb.sqlite3")
     return request.getfixturevalue("pg_url")
+
+
+@pytest.fixture(scope="session")
+def pg_template(pg_cluster):
+    """A database fbcli has created its schema in, kept as the template of pg_fbcli_url's."""
+    from taskdb import TaskDB
+    TaskDB.open(pg_cluster.create_database("fbcli_template")).close()
+    return "fbcli_template"
+
+
+@pytest.fixture
+def pg_fbcli_url(pg_cluster, pg_template):
+    """A new database with fbcli's schema already in it (a copy of the template: no migration to wait for)."""
+    import secrets
+    name = "t_" + secrets.token_hex(6)
+    pg_cluster.admin(f'CREATE DATABASE "{name}" TEMPLATE "{pg_template}"')
+    yield pg_cluster.url(name)
+    pg_cluster.drop_database(name)
+
+
+@pytest.fixture(params=["sqlite", "postgres"])
+def fbcli_db_target(request, tmp_path):
+    """Like db_target, but the PostgreSQL database already holds fbcli's (current) schema."""
+    if request.param == "sqlite":
+        return str(tmp_path / "taskdb.sqlite3")
+    return request.getfixturevalue("pg_fbcli_url")

@@ -12,9 +12,9 @@ ROOT = Path(__file__).resolve().parent.parent
 BASE = ("fbcli.domain", "fbcli.errors", "fbcli.private")
 PURE = ("fbcli.language", "fbcli.params", "fbcli.program", "fbcli.robot", "taskdb")
 CORE = ("fbcli.dialogue", "fbcli.meta", "fbcli.planning", "fbcli.confirm", "fbcli.messages", "fbcli.turn")
-VIEWS = ("fbcli.render", "fbcli.plots", "fbcli.report")
-FRONT = ("fbcli.cli", "fbcli.__main__", "fbcli.frontend", "fbcli.repl", "fbcli.batch", "fbcli.parse_cmd",
-         "fbcli.transfer", "fbcli.config", "fbcli.realtime", "fbcli.voice", "fbcli.report.command")
+VIEWS = ("fbcli.render", "fbcli.plots", "fbcli.report", "fbcli.table_map", "fbcli.wrap")
+FRONT = ("fbcli.cli", "fbcli.__main__", "fbcli.frontend", "fbcli.repl", "fbcli.batch", "fbcli.modes", "fbcli.parse_cmd",
+         "fbcli.transfer", "fbcli.dbcmd", "fbcli.config", "fbcli.realtime", "fbcli.voice", "fbcli.report.command")
 # What each pure part may import besides the base (and itself).
 PURE_MAY = {"fbcli.robot": ("fbcli.program",), "taskdb": ("fbcli.program", "fbcli.params")}
 EXCEPTIONS = {("fbcli.meta", "fbcli.report.progress")}    # `show progress`: the report's summary lines
@@ -63,13 +63,15 @@ def test_imports_run_one_way():
     assert _violations() == []
 
 
-@pytest.mark.parametrize("front", ["fbcli/realtime/live.py", "fbcli/voice/session_voice.py"])
+@pytest.mark.parametrize("front", ["fbcli/realtime/live.py", "fbcli/voice/session_voice.py",
+                                   *sorted(str(p.relative_to(ROOT)) for p in ROOT.glob("fbcli/modes/*.py"))])
 def test_front_ends_use_only_the_sessions_public_api(front):
     text = (ROOT / front).read_text(encoding="utf-8")
     used = set(re.findall(r"\bsession\.([a-z_]+)|\bs\.([a-z_]+)", text))
     members = {a or b for a, b in used}
     assert members <= {"parse", "resolve", "act", "handle", "stop", "refuse", "not_understood", "language",
-                       "propose", "pending", "robot"}, members
+                       "propose", "pending", "robot", "robot_started", "run", "user", "lang_pref", "family",
+                       "parser"}, members
 
 
 def test_nothing_refers_outside_the_repository():

@@ -74,7 +74,7 @@ def test_1_escapes_in_imported_utterances_are_shown_in_history(run_fbcli, tmp_pa
     f = tmp_path / "x.json"
     f.write_text(json.dumps(_doc(utterance="\x1b]0;pwned\x07undo \u202eright")), encoding="utf-8")
     assert run_fbcli("import", str(f)).returncode == 0
-    r = run_fbcli("--user", "ana", input="show history\n")
+    r = run_fbcli("--user", "ana", input="show history\n", env={"COLUMNS": "200"})   # wide: on one line
     assert _no_controls(r.stdout)
     assert "^[]0;pwned^Gundo <U+202E>right" in r.stdout
 
@@ -124,6 +124,12 @@ def test_3_empty_user_in_the_config_is_reported(run_fbcli, tmp_path):
 def test_4_bad_seeds_are_usage_errors(run_fbcli, seed):
     r = run_fbcli("--seed", seed, input="help\n")
     assert r.returncode == 2 and "--seed" in r.stderr and "internal error" not in r.stderr
+
+
+@pytest.mark.parametrize("rate", ["nan", "0", "-1", "inf"])
+def test_4_bad_rates_are_usage_errors(run_fbcli, rate):
+    r = run_fbcli("--realtime", "--rate", rate, input="help\n")
+    assert r.returncode == 2 and "--rate" in r.stderr and "internal error" not in r.stderr
 
 
 # ------------------------------------------------------------------ 5. deep nesting

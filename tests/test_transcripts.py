@@ -12,9 +12,12 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.physical      # the PyBullet simulation is what these tests are about
+
 HERE = Path(__file__).resolve().parent / "transcripts"
 SCRIPTS = sorted(HERE.glob("*.fb"))
 SEPARATOR = "#--- new process"
+_RUNS: dict[str, str] = {}       # script name -> its output in this run (the same-seed test reuses one)
 
 
 def run_script(run_fbcli, script: Path, env: dict | None = None) -> str:
@@ -36,7 +39,7 @@ def run_script(run_fbcli, script: Path, env: dict | None = None) -> str:
 
 @pytest.mark.parametrize("script", SCRIPTS, ids=[s.stem for s in SCRIPTS])
 def test_transcript(run_fbcli, script):
-    got = run_script(run_fbcli, script)
+    got = _RUNS[script.name] = run_script(run_fbcli, script)
     expected_file = script.with_suffix(".out")
     if os.environ.get("FBCLI_UPDATE_SNAPSHOTS") or not expected_file.exists():
         expected_file.write_text(got, encoding="utf-8")
@@ -47,6 +50,42 @@ def test_transcript(run_fbcli, script):
 
 def test_the_same_seed_gives_the_same_transcript(run_fbcli, tmp_path):
     script = HERE / "table2_beta.fb"
-    first = run_script(run_fbcli, script, env={"FBCLI_DB": str(tmp_path / "a.sqlite3")})
+    first = _RUNS.get(script.name) or run_script(run_fbcli, script, env={"FBCLI_DB": str(tmp_path / "a.sqlite3")})
     second = run_script(run_fbcli, script, env={"FBCLI_DB": str(tmp_path / "b.sqlite3")})
     assert first == second
+
+
+def test_no_snapshot_line_is_wider_than_80_columns():
+    """The snapshots are piped at COLUMNS=80 (conftest): every line must fit."""
+    for out in sorted(HERE.glob("*.out")):
+        for n, line in enumerate(out.read_text(encoding="utf-8").splitlines(), 1):
+            assert len(line) <= 80, f"{out.name}:{n} is {len(line)} columns: {line!r}"
+
+
+def _blocks(text: str) -> list[list[str]]:
+    """The answers of a transcript: (echo line, the lines after it)."""
+    blocks, cur = [], None
+    for line in text.splitlines():
+        if line.startswith(("› ", "> ")):
+            cur = [line]
+            blocks.append(cur)
+        elif cur is not None and line.strip():
+            cur.append(line)
+    return blocks
+
+
+NEXT_WORDS = ("correct me", "say OK", "Say OK", "corrígeme", "di vale", "Di vale", "new command",
+              "orden nueva", "repeat", "repite")
+
+
+def test_the_last_line_after_a_command_or_a_correction_says_what_to_do_next():
+    checked = 0
+    for out in sorted(HERE.glob("*.out")):
+        for block in _blocks(out.read_text(encoding="utf-8")):
+            body = " ".join(block[1:])
+            moved = ("Holding" in body or "Sostengo" in body or "Moved " in body or "He movido" in body)
+            if not moved or "✗" in body:
+                continue
+            checked += 1
+            assert any(w in block[-1] for w in NEXT_WORDS), f"{out.name}: {block[0]!r} ends {block[-1]!r}"
+    assert checked >= 10

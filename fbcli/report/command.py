@@ -7,6 +7,7 @@ import sys
 from datetime import datetime
 from typing import Any
 
+from fbcli.config import database
 from fbcli.errors import FbcliError, TaskDBError
 from fbcli.render import can_encode, to_ascii
 from fbcli.report.document import build
@@ -14,7 +15,7 @@ from fbcli.report.html import render_html
 from fbcli.report.text import render
 from fbcli.sanitise import finite_or_null, json_text, visible
 from fbcli.transfer import _lang, _write
-from taskdb import TaskDB, default_db_path
+from taskdb import TaskDB
 
 
 def parse_since(text: str) -> float:
@@ -73,7 +74,8 @@ def run(args: Any) -> int:
     lang = _lang(args)
     try:
         users = args.users or ([args.user] if getattr(args, "user", None) else None)   # `fbcli --user ana report`
-        doc = make(args.db or default_db_path(), users=users, task=args.task, since=args.since)
+        doc = make(database(args.db, getattr(args, "config", None)), users=users, task=args.task,
+                   since=args.since)
         if args.html:
             _write(args.html, render_html(doc, lang=lang))
             n = len(doc["executions"])

@@ -54,8 +54,10 @@ def check_place(path: str, readonly: bool) -> None:
                           f"{path} es un directorio, no una base de datos de tareas.")
     exists = os.path.exists(path)
     if readonly and not exists:
-        raise TaskDBError(f"There is no task database at {path}.",
-                          f"No hay ninguna base de datos de tareas en {path}.")
+        raise TaskDBError(f"There is no task database at {path} (fbcli creates it on first use; "
+                          "`fbcli db migrate` creates it now).",
+                          f"No hay ninguna base de datos de tareas en {path} (fbcli la crea al usarla por primera "
+                          "vez; `fbcli db migrate` la crea ahora).")
     if not readonly and not (os.access(parent, os.W_OK) and (not exists or os.access(path, os.W_OK))):
         raise TaskDBError(f"{path if exists else parent} is read-only: fbcli needs to write its task "
                           "database there. Nothing was changed; choose another --db.",
@@ -112,9 +114,10 @@ def check_current(path: str, version: int) -> None:
         raise TaskDBError(f"There is no task database at {path} (the file is empty).",
                           f"No hay ninguna base de datos de tareas en {path} (el archivo está vacío).")
     if version != SCHEMA_VERSION:
-        raise TaskDBError(f"{path} is from an older fbcli and must be opened once for writing to be upgraded.",
-                          f"{path} es de un fbcli anterior y hay que abrirla una vez con escritura para "
-                          "actualizarla.")
+        raise TaskDBError(f"{path} is from an older fbcli (database version {version}; this fbcli uses "
+                          f"{SCHEMA_VERSION}): upgrade it with `fbcli db migrate` (or open it once for writing).",
+                          f"{path} es de un fbcli anterior (versión {version}; este fbcli usa la {SCHEMA_VERSION}):"
+                          " actualícela con `fbcli db migrate` (o ábrala una vez con escritura).")
 
 
 def configure(conn: sqlite3.Connection, path: str, busy_timeout: float) -> None:
@@ -151,7 +154,9 @@ def connect(path: str, *, readonly: bool = False, busy_timeout: float = 10.0) ->
             conn.execute("PRAGMA query_only = ON")
         else:
             configure(conn, path, busy_timeout)
-        return SQLiteConnection(conn, path, readonly, busy_timeout)
+        db = SQLiteConnection(conn, path, readonly, busy_timeout)
+        db.opened_version = version
+        return db
     except TaskDBError:
         conn.close()
         raise
@@ -165,10 +170,13 @@ class SQLiteConnection:
     """An open SQLite task database (see backends.Connection)."""
 
     dialect = "sqlite"
+    aborts_on_error = False          # a failed statement leaves the transaction open (hence savepoints)
+    opened_version = 0               # the schema version found on opening (before any migration)
 
     def __init__(self, conn: sqlite3.Connection, path: str, readonly: bool, busy_timeout: float):
         self.raw = conn
         self.where = path
+        self._file = os.path.abspath(path)       # what the identity checks stat (whatever the cwd is later)
         self._readonly, self._busy_timeout = readonly, busy_timeout
         self._identity = None if path == MEMORY else _identity(path)
         self._lost = False                       # the file went away and the connection was let go
@@ -184,7 +192,7 @@ class SQLiteConnection:
 
     def commit(self) -> None:
         if self._moved():                        # deleted mid-transaction: roll back, do not acknowledge
-            raise self._lost_error(os.path.exists(self.where))
+            raise self._lost_error(os.path.exists(self._file))
         self.raw.execute("COMMIT")
 
     def rollback(self) -> None:
@@ -206,14 +214,14 @@ class SQLiteConnection:
             return
         if not self._lost:
             self._let_go()
-        if not os.path.exists(self.where):
+        if not os.path.exists(self._file):
             raise self._lost_error(False)
-        new = connect(self.where, readonly=self._readonly, busy_timeout=self._busy_timeout)
+        new = connect(self._file, readonly=self._readonly, busy_timeout=self._busy_timeout)
         self.raw, self._identity, self._lost = new.raw, new._identity, False
         raise self._lost_error(True)
 
     def _moved(self) -> bool:
-        return self._identity is not None and (self._lost or _identity(self.where) != self._identity)
+        return self._identity is not None and (self._lost or _identity(self._file) != self._identity)
 
     def _let_go(self) -> None:
         try:
@@ -222,7 +230,7 @@ class SQLiteConnection:
             pass
         for suffix in ("-wal", "-shm"):
             try:
-                os.unlink(self.where + suffix)
+                os.unlink(self._file + suffix)
             except OSError:
                 pass
         self._lost = True
