@@ -68,7 +68,7 @@ def from_postgres(exc: BaseException, where: str) -> TaskDBError | None:
     if psycopg is None or not isinstance(exc, psycopg.Error):
         return None
     state = getattr(exc, "sqlstate", None) or ""
-    text = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+    text = (str(exc).strip().splitlines() or [type(exc).__name__])[0].strip()
     if state in ("55P03", "57014", "40001", "40P01"):
         return TaskDBError(f"{where} is busy (another station holds this user's data): nothing was saved. Try again.",
                            f"{where} está ocupada (otra estación tiene los datos de este usuario): no se ha "
@@ -95,7 +95,7 @@ def open_server(conninfo: str, where: str) -> "psycopg.Connection":
     try:
         return psycopg.connect(conninfo, autocommit=True)
     except psycopg.Error as exc:
-        reason = (str(exc).strip().splitlines() or ["?"])[-1]
+        reason = " ".join(line.strip() for line in str(exc).splitlines() if line.strip()) or type(exc).__name__
         raise TaskDBError(f"Cannot connect to the task database server {where}: {reason}",
                           f"No se puede conectar con el servidor de la base de datos de tareas {where}: "
                           f"{reason}") from None
