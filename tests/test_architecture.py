@@ -70,8 +70,7 @@ def test_front_ends_use_only_the_sessions_public_api(front):
     used = set(re.findall(r"\bsession\.([a-z_]+)|\bs\.([a-z_]+)", text))
     members = {a or b for a, b in used}
     assert members <= {"parse", "resolve", "act", "handle", "stop", "refuse", "not_understood", "language",
-                       "propose", "pending", "robot", "robot_started", "run", "user", "lang_pref", "family",
-                       "parser"}, members
+                       "propose", "pending", "robot", "robot_started", "status", "parser"}, members
 
 
 def test_nothing_refers_outside_the_repository():
