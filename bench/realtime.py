@@ -84,16 +84,16 @@ def main() -> None:
         say(text)
     worker.say = timed_say
 
-    real_handle = session.handle
+    real_act = session.act      # a line said while the arm moves is parsed by the worker, then acted on
 
-    def handle(text):
+    def act(intent, text):
         t = time.perf_counter()
         try:
-            return real_handle(text)
+            return real_act(intent, text)
         finally:
             if robot.control.in_flight and text in CORRECTIONS:
                 handling.append(time.perf_counter() - t)
-    session.handle = handle
+    session.act = act
 
     def notified(o):
         if o.line.index in arrivals and o.line.text in CORRECTIONS:

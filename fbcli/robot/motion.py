@@ -17,7 +17,7 @@ import numpy as np
 
 from fbcli.robot import arm, layout
 from fbcli.robot.control import Control, Halted, Retarget
-from fbcli.robot.ik import Kinematics
+from fbcli.robot.ik import Kinematics, orn_error
 from fbcli.robot.plan import Path, slerp
 
 DT = 1.0 / 240.0
@@ -402,7 +402,6 @@ class Motion:
                     return
             if i % 12 == 11:
                 now = pose(body)
-                turn = 2.0 * math.acos(min(1.0, abs(sum(a * b for a, b in zip(now[1], before[1])))))
-                if i > 12 and math.dist(now[0], before[0]) < 1e-4 and turn < 1e-3:
+                if i > 12 and math.dist(now[0], before[0]) < 1e-4 and orn_error(now[1], before[1]) < 1e-3:
                     return
                 before = now
