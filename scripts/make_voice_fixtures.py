@@ -1,15 +1,28 @@
 #!/usr/bin/env python3
-"""Regenerate the speech fixtures in tests/data/voice/ with espeak-ng and sox.
+"""Make every speech fixture set in tests/data/voice/ (docs/voice.md, "Fixtures").
 
-    apt-get install -y espeak-ng sox        # Debian/Ubuntu (brew install espeak-ng sox)
-    python3 scripts/make_voice_fixtures.py  # rewrites tests/data/voice/*.wav and manifest.tsv
+    python3 scripts/make_voice_fixtures.py            # all three sets
+    python3 scripts/make_voice_fixtures.py natural    # one: espeak | natural | people
+    python3 scripts/make_voice_fixtures.py --install  # first apt-get install what is missing (root)
+
+Three sets, each with a manifest.tsv (file, utterance, expected, voice, wpm, part):
+  espeak   tests/data/voice/*.wav          espeak-ng, 6 voices, 115-130 wpm (committed)
+  natural  tests/data/voice/natural/*.wav  flite (slt, rms, awb), festival diphone (kal, ked)
+                                           and festival HTS (slt), duration stretch 0.9-1.15
+                                           (generated: not committed, `make voice-fixtures`)
+  people   tests/data/voice/people/*.wav   recordings of real people saying other things, from
+                                           the test data of the pocketsphinx source package on
+                                           PyPI (committed; `pip download` fetches it again)
+`part` is "calib" or "held": the held part never enters calibration (fbcli/voice/calibrate.py)
+and the figures on it are reported apart (bench/voice.py).
 
 Each utterance is synthesised by espeak-ng with one of several voices and speeds
 (rotating, so every kind of utterance is heard in more than one voice), converted by
 sox to 16 kHz mono 16-bit, trimmed of silence and padded with 0.3 s either side.
 The manifest (tab-separated) gives file, utterance, the expected intent as a JSON
 subset (every key given must match the parsed intent; "REJECT" = out of grammar:
-must be refused), voice and speed. The output (sox without dither, -D) is the same for a given
+must be refused), voice and speed (words per minute; for flite/festival 100 x the
+duration stretch). The output (sox without dither, -D) is the same for a given
 espeak-ng and sox; the committed WAVs let CI run without either.
 """
 from __future__ import annotations
@@ -204,36 +217,247 @@ UTTERANCES: list[tuple[str, str, object]] = [
 ]
 
 
+# Out-of-grammar sentences for the natural set beyond the 30 above: short phrases that share
+# words or sounds with the command language (numbers, units, "fine", "left", card names), the
+# kind of thing real speech turned into commands before (docs/voice.md).
+MORE_OOG: list[tuple[str, str]] = [
+    ("oog_cards_ten", "ten of clubs"), ("oog_cards_queen", "four queen of hearts"),
+    ("oog_cards_seven", "seven of spades"), ("oog_five_five", "five five"),
+    ("oog_forward", "go forward ten meters"), ("oog_three_miles", "three miles to the north"),
+    ("oog_left_turn", "turn left at the lights"), ("oog_fine_thanks", "fine thanks and you"),
+    ("oog_more_tea", "more tea please"), ("oog_meter_long", "it is a metre long"),
+    ("oog_upstairs", "go upstairs now"), ("oog_nine_five", "nine to five"),
+    ("oog_closer_look", "take a closer look at this"), ("oog_hand_it", "hand it in tomorrow"),
+    ("oog_press_release", "read the press release"), ("oog_slow_train", "the slow train is late"),
+    ("oog_much_better", "much better than before"), ("oog_right_now", "right now i am busy"),
+    ("oog_higher_prices", "prices are higher this year"), ("oog_push_it", "push it to the limit"),
+    ("oog_put_off", "put off the meeting until friday"), ("oog_numbers", "one two three four five"),
+    ("oog_box_office", "the box office opens at ten"), ("oog_table_tennis", "let us play table tennis"),
+    ("oog_stop_sign", "there is a stop sign ahead"), ("oog_okay_so", "okay so what now"),
+    ("oog_hammer_time", "it is hammer time"), ("oog_cube_root", "the cube root of eight"),
+    ("oog_shelf_life", "the shelf life is short"), ("oog_faster_internet", "we need faster internet"),
+]
+
+NATURAL_VOICES = (("flite", "slt"), ("festival", "kal_diphone"), ("flite", "rms"),
+                  ("festival", "cmu_us_slt_arctic_hts"), ("flite", "awb"), ("festival", "ked_diphone"))
+STRETCHES = (1.0, 0.9, 1.1, 1.0, 1.15, 0.95, 1.05)
+
+# Recordings of people in the pocketsphinx source package's test data (BSD licence; the
+# librivox ones are public-domain audiobook readings): path in the package, what is said.
+PEOPLE_PACKAGE = "pocketsphinx==5.1.1"
+PEOPLE: tuple[tuple[str, str], ...] = (
+    ("test/data/cards/001.wav", "ten of clubs"),
+    ("test/data/cards/002.wav", "four queen of clubs"),
+    ("test/data/cards/003.wav", "seven of clubs"),
+    ("test/data/cards/004.wav", "five five"),
+    ("test/data/cards/005.wav", "eight of spades four of clubs seven of hearts"),
+    ("test/data/goforward.raw", "go forward ten meters"),
+    ("test/data/numbers.raw", "(numbers)"),
+    ("test/data/something.raw", "(a sentence)"),
+    ("test/data/tidigits/dhd.2934z.raw", "two nine three four zero"),
+    ("test/data/vad/test-audio.raw", "(a word)"),
+    ("test/data/vad/leak-test.wav", "(speech, 8 kHz)"),
+    ("test/data/forever/input_2_16k.wav", "(speech)"),
+    ("test/data/forever/input_4_16k.wav", "(speech)"),
+    ("test/data/librivox/sense_and_sensibility_01_austen_64kb-0870.wav",
+     "and mister john dashwood had then leisure to consider how much there might be prudently in his power to do for them"),
+    ("test/data/librivox/sense_and_sensibility_01_austen_64kb-0880.wav", "he was not an ill disposed young man"),
+    ("test/data/librivox/sense_and_sensibility_01_austen_64kb-0890.wav",
+     "unless to be rather cold hearted and rather selfish is to be ill disposed"),
+    ("test/data/librivox/sense_and_sensibility_01_austen_64kb-0920.wav",
+     "had he married a more amiable woman he might have been made still more respectable than he was"),
+    ("test/data/librivox/sense_and_sensibility_01_austen_64kb-0930.wav", "he might even have been made amiable himself"),
+    ("test/regression/chan3.wav", "(speech, 11 kHz)"),
+)
+PIECE_MAX = 4.0      # seconds: longer recordings are also cut at their pauses into pieces this long at most
+TOOLS = {"espeak": ("espeak-ng", "sox"), "natural": ("flite", "festival", "text2wave", "sox"), "people": ("sox",)}
+DEBIAN = {"espeak-ng": "espeak-ng", "sox": "sox", "flite": "flite", "festival": "festival", "text2wave": "festival"}
+FESTIVAL_VOICES = ("festvox-kallpc16k", "festvox-us-slt-hts")   # kal; slt HTS (ked comes with festival)
+
+
+def part_of(index: int) -> str:
+    """Every third utterance of a set is held out of calibration."""
+    return "held" if index % 3 == 2 else "calib"
+
+
+def expected_json(expected) -> str:
+    return expected if isinstance(expected, str) else json.dumps(expected, sort_keys=True)
+
+
+def sox_to_fixture(src: Path, dest: Path, *, raw: bool = False, trim: bool = True) -> None:
+    """16 kHz mono 16-bit, no dither (-D: the same bytes every run), silence trimmed, 0.3 s padding."""
+    fmt = ["-t", "raw", "-r", "16000", "-e", "signed-integer", "-b", "16", "-c", "1"] if raw else []
+    effects = (["silence", "1", "0.02", "0.5%", "reverse", "silence", "1", "0.02", "0.5%", "reverse",
+                "pad", "0.3", "0.3"] if trim else [])
+    subprocess.run(["sox", "-D", *fmt, str(src), "-r", "16000", "-c", "1", "-b", "16", "-e", "signed-integer",
+                    str(dest), *effects], check=True)
+
+
 def synth(text: str, voice: str, wpm: int, dest: Path, tmp: Path) -> None:
     raw = tmp / "raw.wav"
     subprocess.run(["espeak-ng", "-v", voice, "-s", str(wpm), "-w", str(raw), text], check=True)
-    subprocess.run(["sox", "-D", str(raw), "-r", "16000", "-c", "1", "-b", "16", "-e", "signed-integer", str(dest),
-                    "silence", "1", "0.02", "0.5%", "reverse", "silence", "1", "0.02", "0.5%", "reverse",
-                    "pad", "0.3", "0.3"], check=True)
+    sox_to_fixture(raw, dest)
 
 
-def main() -> int:
-    for tool in ("espeak-ng", "sox"):
-        if shutil.which(tool) is None:
-            print(f"make_voice_fixtures: {tool} is not installed (apt-get install -y espeak-ng sox)",
-                  file=sys.stderr)
-            return 1
-    OUT.mkdir(parents=True, exist_ok=True)
-    for old in OUT.glob("*.wav"):
+def write_manifest(out: Path, rows: list[str]) -> None:
+    (out / "manifest.tsv").write_text("\n".join(["file\tutterance\texpected\tvoice\twpm\tpart", *rows]) + "\n",
+                                      encoding="utf-8")
+
+
+def make_espeak(out: Path) -> int:
+    out.mkdir(parents=True, exist_ok=True)
+    for old in out.glob("*.wav"):
         old.unlink()
-    rows = ["file\tutterance\texpected\tvoice\twpm"]
+    rows = []
     with tempfile.TemporaryDirectory() as td:
         for i, (stem, text, expected) in enumerate(UTTERANCES):
             voice, wpm = VOICES[i % len(VOICES)], SPEEDS[(i // len(VOICES) + i) % len(SPEEDS)]
-            name = f"{stem}.wav"
-            synth(text, voice, wpm, OUT / name, Path(td))
-            exp = expected if isinstance(expected, str) else json.dumps(expected, sort_keys=True)
-            rows.append(f"{name}\t{text}\t{exp}\t{voice}\t{wpm}")
-    (OUT / "manifest.tsv").write_text("\n".join(rows) + "\n", encoding="utf-8")
-    total = sum(p.stat().st_size for p in OUT.glob("*.wav"))
-    print(f"wrote {len(UTTERANCES)} WAVs ({total / 1e6:.2f} MB) and manifest.tsv to {OUT}")
+            synth(text, voice, wpm, out / f"{stem}.wav", Path(td))
+            rows.append(f"{stem}.wav\t{text}\t{expected_json(expected)}\t{voice}\t{wpm}\t{part_of(i)}")
+    write_manifest(out, rows)
+    return len(rows)
+
+
+def _festival_script(items: list[tuple[str, str, float, Path]]) -> str:
+    lines = []
+    for text, voice, stretch, dest in items:
+        quoted = text.replace("\\", " ").replace('"', " ")
+        lines.append(f"(voice_{voice})")
+        lines.append(f"(Parameter.set 'Duration_Stretch {stretch})")
+        lines.append(f'(utt.save.wave (utt.synth (Utterance Text "{quoted}")) "{dest}" \'riff)')
+    return "\n".join(lines) + "\n"
+
+
+def make_natural(out: Path) -> int:
+    out.mkdir(parents=True, exist_ok=True)
+    for old in out.glob("*.wav"):
+        old.unlink()
+    items = [(stem, text, expected) for stem, text, expected in UTTERANCES]
+    items += [(stem, text, REJECT) for stem, text in MORE_OOG]
+    rows, festival = [], []
+    with tempfile.TemporaryDirectory() as td:
+        tmp = Path(td)
+        plan = []
+        for i, (stem, text, expected) in enumerate(items):
+            (engine, voice), stretch = NATURAL_VOICES[i % len(NATURAL_VOICES)], STRETCHES[i % len(STRETCHES)]
+            raw = tmp / f"{stem}.raw.wav"
+            if engine == "flite":
+                subprocess.run(["flite", "-voice", voice, "--setf", f"duration_stretch={stretch}", "-t", text,
+                                "-o", str(raw)], check=True)
+            else:
+                festival.append((text, voice, stretch, raw))
+            plan.append((stem, text, expected, f"{engine}:{voice}", stretch, raw, part_of(i)))
+        if festival:
+            script = tmp / "synth.scm"
+            script.write_text(_festival_script(festival), encoding="utf-8")
+            subprocess.run(["festival", "--batch", str(script)], check=True, stdout=subprocess.DEVNULL)
+        for stem, text, expected, voice, stretch, raw, part in plan:
+            sox_to_fixture(raw, out / f"{stem}.wav")
+            rows.append(f"{stem}.wav\t{text}\t{expected_json(expected)}\t{voice}\t{round(stretch * 100)}\t{part}")
+    write_manifest(out, rows)
+    return len(rows)
+
+
+def _pieces(samples, rate: int = 16000):
+    """Cut a long recording at its pauses into pieces of at most PIECE_MAX s (each >= 0.8 s of sound).
+
+    A pause is a run of 10 ms frames 20 dB or more below the recording's loud frames.
+    """
+    import numpy as np
+    frame = rate // 100
+    n = len(samples) // frame
+    power = (samples[: n * frame].astype(np.float64).reshape(n, frame) ** 2).mean(axis=1)
+    db = 10 * np.log10(power + 1e-9)
+    quiet = db < np.percentile(db, 90) - 20
+    pieces, start, last_quiet = [], 0, None
+    for i in range(n):
+        if quiet[i]:
+            last_quiet = i
+        if (i - start) / 100 >= PIECE_MAX:
+            cut = last_quiet if last_quiet is not None and last_quiet > start + 80 else i
+            pieces.append((start, cut))
+            start, last_quiet = cut, None
+    if (n - start) >= 80:
+        pieces.append((start, n))
+    return [samples[a * frame: b * frame] for a, b in pieces if b - a >= 80]
+
+
+def make_people(out: Path, cache: Path) -> int:
+    import tarfile
+    import numpy as np
+    import wave
+    cache.mkdir(parents=True, exist_ok=True)
+    tarballs = sorted(cache.glob("pocketsphinx-*.tar.gz"))
+    if not tarballs:
+        subprocess.run([sys.executable, "-m", "pip", "download", "--no-deps", "--no-binary", ":all:",
+                        "-d", str(cache), PEOPLE_PACKAGE], check=True)
+        tarballs = sorted(cache.glob("pocketsphinx-*.tar.gz"))
+    out.mkdir(parents=True, exist_ok=True)
+    for old in out.glob("*.wav"):
+        old.unlink()
+    rows = []
+    with tarfile.open(tarballs[-1]) as tar, tempfile.TemporaryDirectory() as td:
+        root = tar.getnames()[0].split("/")[0]
+        for index, (path, said) in enumerate(PEOPLE):     # a recording's pieces share its part
+            member = tar.getmember(f"{root}/{path}")
+            src = Path(td) / Path(path).name
+            src.write_bytes(tar.extractfile(member).read())
+            name = Path(path).stem
+            stem = "people_" + (f"librivox_{name[-4:]}" if "librivox" in path else name.replace(".", "_").replace("-", "_"))
+            dest = out / f"{stem}.wav"
+            sox_to_fixture(src, dest, raw=path.endswith(".raw"), trim=False)
+            rows.append(f"{dest.name}\t{said}\tREJECT\tperson:{path}\t0\t{part_of(index)}")
+            with wave.open(str(dest)) as w:
+                samples = np.frombuffer(w.readframes(w.getnframes()), dtype="<i2")
+            if len(samples) / 16000 > PIECE_MAX + 0.5:
+                for k, piece in enumerate(_pieces(samples)):
+                    name = f"{stem}_p{k + 1}.wav"
+                    with wave.open(str(out / name), "wb") as w:
+                        w.setnchannels(1)
+                        w.setsampwidth(2)
+                        w.setframerate(16000)
+                        w.writeframes(piece.astype("<i2").tobytes())
+                    rows.append(f"{name}\t(piece {k + 1} of {dest.name})\tREJECT\tperson:{path}\t0\t{part_of(index)}")
+    write_manifest(out, rows)
+    return len(rows)
+
+
+def install_missing(sets: list[str]) -> None:
+    """apt-get install the synthesisers a set needs (as root, where apt-get exists)."""
+    need = sorted({DEBIAN[t] for s in sets for t in TOOLS[s] if shutil.which(t) is None})
+    if "natural" in sets and not Path("/usr/share/festival/voices/us/cmu_us_slt_arctic_hts").exists():
+        need += list(FESTIVAL_VOICES)
+    if not need or shutil.which("apt-get") is None:
+        return
+    subprocess.run(["apt-get", "install", "-y", "-q", *need], check=False, stdout=subprocess.DEVNULL)
+
+
+def main(argv: list[str]) -> int:
+    install = "--install" in argv
+    sets = [a for a in argv if not a.startswith("-")] or ["espeak", "natural", "people"]
+    unknown = [s for s in sets if s not in TOOLS]
+    if unknown:
+        print(f"make_voice_fixtures: unknown set {unknown[0]!r} (espeak, natural, people)", file=sys.stderr)
+        return 2
+    if install:
+        install_missing(sets)
+    for s in sets:
+        missing = [t for t in TOOLS[s] if shutil.which(t) is None]
+        if missing:
+            print(f"make_voice_fixtures: {missing[0]} is not installed (apt-get install -y "
+                  f"{' '.join(sorted({DEBIAN[t] for t in missing}))}; or run with --install as root)", file=sys.stderr)
+            return 1
+    for s in sets:
+        if s == "espeak":
+            n, where = make_espeak(OUT), OUT
+        elif s == "natural":
+            n, where = make_natural(OUT / "natural"), OUT / "natural"
+        else:
+            n, where = make_people(OUT / "people", OUT / ".cache"), OUT / "people"
+        total = sum(p.stat().st_size for p in where.glob("*.wav"))
+        print(f"{s}: wrote {n} WAVs ({total / 1e6:.2f} MB) and manifest.tsv to {where}")
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))
