@@ -1,100 +1,134 @@
 #!/usr/bin/env python3
-"""Voice benchmark: grammar build, decoder start-up, real-time factor and latency per utterance.
+"""Voice benchmark: the issue's targets on the held-out part of every fixture set, and speed.
 
-    python bench/voice.py          # prints a results table (docs/benchmarks.md, Voice)
+    .venv/bin/python bench/voice.py [--jobs 2] [--part held|calib]
+
+Decodes what scripts/calibrate_voice.py decodes (cached in tests/data/voice/.cache/), then
+prints, per set and condition, the outcomes under the shipped calibration
+(fbcli/voice/calibration.py): act right / act wrong / confirm / refuse. Then a timing pass
+over the clean held-out recordings in this process: CPU and wall real-time factor, and the
+latency from the end of the recording to the answer (the whole decode runs after the
+recording stops: push-to-talk). Figures go to docs/benchmarks.md ("Voice") and docs/voice.md.
 """
 from __future__ import annotations
 
-import csv
+import resource
 import statistics
+import sys
 import tempfile
 import time
 from pathlib import Path
 
-DATA = Path(__file__).resolve().parent.parent / "tests" / "data" / "voice"
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "scripts"))
 
 
-def main() -> None:
-    import json
+def pct(a: int, n: int) -> str:
+    return f"{a}/{n} ({100.0 * a / n:.0f} %)" if n else "-"
 
-    import numpy as np
 
-    from fbcli.errors import ParseError
-    from fbcli.language import parse
-    from fbcli.voice import audio, jsgf
-    from fbcli.voice.understand import understand
-    from fbcli.voice.decoder import Recognizer
-    from fbcli.voice.engine import compile_grammar
+def outcome_table(rows, cal, parse, part: str) -> None:
+    from fbcli.voice import evaluate
+    print(f"### Outcomes on the {part} part (act right / act WRONG / confirm / refuse)\n")
+    print("| set | kind | " + " | ".join(evaluate.CONDITIONS) + " |")
+    print("|---|---|" + "---|" * len(evaluate.CONDITIONS))
+    for s in evaluate.SETS:
+        for ig in (True, False):
+            cells = []
+            for c in evaluate.CONDITIONS:
+                sel = [r for r in rows if r["set"] == s and r["part"] == part and r["condition"] == c
+                       and r["in_grammar"] == ig]
+                if not sel:
+                    cells.append("")
+                    continue
+                t = evaluate.tally(sel, cal, parse)
+                cells.append(f"{t['act_right']} / **{t['act_wrong']}** / {t['confirm']} / {t['refuse']} of {t['n']}")
+            if any(cells):
+                print(f"| {s} | {'in grammar' if ig else 'out of grammar'} | " + " | ".join(cells) + " |")
+    print()
+
+
+def targets(rows, cal, parse, part: str) -> None:
+    from fbcli.voice import evaluate
+    print(f"### Targets ({part} part)\n")
+    print("| target | measured |")
+    print("|---|---|")
+    oog = [r for r in rows if r["part"] == part and not r["in_grammar"]]
+    t = evaluate.tally(oog, cal, parse)
+    print(f"| 0 wrong acts, out-of-grammar, every set and condition | {t['act_wrong']} of {t['n']} acted on |")
+    ig10 = [r for r in rows if r["part"] == part and r["in_grammar"]
+            and r["condition"] in ("clean", "white20", "white10", "babble20", "babble10")]
+    t = evaluate.tally(ig10, cal, parse)
+    print(f"| 0 wrong acts, in grammar, SNR >= 10 dB (all sets) | {t['act_wrong']} of {t['n']} |")
+    for s, cond, label, need in (("natural", "clean", "natural voices clean: act or confirm >= 99 %, act >= 95 %", None),
+                                 ("natural", "white10", "natural voices, white 10 dB: act or confirm >= 90 %", None),
+                                 ("natural", "babble10", "natural voices, babble 10 dB: act or confirm >= 90 %", None),
+                                 ("espeak", "clean", "espeak-ng voices clean: act or confirm >= 90 %", None)):
+        sel = [r for r in rows if r["part"] == part and r["in_grammar"] and r["set"] == s and r["condition"] == cond]
+        t = evaluate.tally(sel, cal, parse)
+        ac = t["act_right"] + t["confirm_right"]
+        print(f"| {label} | act or confirm (right) {pct(ac, t['n'])}, act {pct(t['act_right'], t['n'])}, "
+              f"wrong acts {t['act_wrong']} |")
+    print()
+
+
+def timing(parse) -> None:
+    from fbcli.voice import evaluate
+    from fbcli.voice.engine import compile_grammar, open_recognizer
     from fbcli.voice.models import find_model
-
     model = find_model("en")
-    t = time.perf_counter()
-    words = model.words()
-    t_dict = time.perf_counter() - t
-    t = time.perf_counter()
-    text = jsgf.generate(None, "en", known_word=words.__contains__)
-    t_jsgf = time.perf_counter() - t
     with tempfile.TemporaryDirectory() as td:
         t = time.perf_counter()
         g = compile_grammar(model, directory=Path(td))
-        t_cold = time.perf_counter() - t
+        cold = time.perf_counter() - t
         t = time.perf_counter()
         compile_grammar(model, directory=Path(td))
-        t_warm = time.perf_counter() - t
-        rec = Recognizer(model, g.fsg_path)
-        rows = list(csv.DictReader(open(DATA / "manifest.tsv", encoding="utf-8"), delimiter="\t"))
-        lat, rtf, secs = [], [], 0.0
-        counts = {}
-        for noisy in (False, True):
-            rng = np.random.default_rng(2026)              # the seed of tests/test_voice_recognition.py
-            c = counts[noisy] = dict.fromkeys(("oog_refused", "oog", "right", "refused", "wrong", "first"), 0)
-            for row in rows:
-                a = audio.load(DATA / row["file"])
-                if noisy:
-                    a = audio.add_white_noise(a, 10.0, rng)
-                r = rec.recognise(a)
-                if not noisy:
-                    lat.append(r.decode_seconds)
-                    rtf.append(r.rtf)
-                    secs += a.seconds
-                u = understand(r.heard, r.confidence, rec.threshold, parse, truncated=r.truncated)
-                if row["expected"] == "REJECT":
-                    c["oog"] += 1
-                    c["oog_refused"] += not u.ok
-                    continue
-                exp = json.loads(row["expected"])
-                try:
-                    first = parse(r.heard).to_json() if r.heard else None
-                except ParseError:
-                    first = None
-                c["first"] += bool(first and all(first.get(k) == v for k, v in exp.items()))
-                if not u.ok:
-                    c["refused"] += 1
-                elif all(u.intent.to_json().get(k) == v for k, v in exp.items()):
-                    c["right"] += 1
-                else:
-                    c["wrong"] += 1
+        warm = time.perf_counter() - t
+    rec = open_recognizer("en")
+    from fbcli.voice import audio
+    lat, cpu, secs = [], 0.0, 0.0
+    for s in evaluate.SETS:
+        for fx in evaluate.fixtures(s):
+            if fx.part != "held":
+                continue
+            a = audio.load(fx.path)
+            c0 = resource.getrusage(resource.RUSAGE_SELF).ru_utime
+            t0 = time.perf_counter()
+            rec.recognise(a)
+            lat.append(time.perf_counter() - t0)
+            cpu += resource.getrusage(resource.RUSAGE_SELF).ru_utime - c0
+            secs += a.seconds
     q = statistics.quantiles(lat, n=20)
+    print("### Speed (clean held-out recordings, this process)\n")
     print("| measure | value |")
     print("|---|---|")
-    print(f"| dictionary load ({len(words)} words) | {t_dict * 1000:.0f} ms |")
-    print(f"| JSGF generation from the .lark ({len(text.splitlines())} lines) | {t_jsgf * 1000:.0f} ms |")
-    print(f"| grammar build, cold (JSGF + minimal FSG: {g.states} states, {g.arcs} arcs) | {t_cold * 1000:.0f} ms |")
-    print(f"| grammar build, cached | {t_warm * 1000:.0f} ms |")
+    print(f"| grammar build cold / cached ({g.states} states, {g.arcs} arcs) | {cold * 1000:.0f} / {warm * 1000:.0f} ms |")
     print(f"| decoder start-up (model + FSG + phone loop) | {rec.startup_seconds * 1000:.0f} ms |")
-    print(f"| utterances | {len(rows)} ({secs:.1f} s of audio) |")
-    print(f"| latency per utterance p50 / p95 | {statistics.median(lat) * 1000:.0f} / {q[18] * 1000:.0f} ms |")
-    print(f"| real-time factor mean / max | {statistics.mean(rtf):.3f} / {max(rtf):.3f} |")
+    print(f"| utterances | {len(lat)} ({secs:.1f} s of audio) |")
+    print(f"| real-time factor, CPU time / audio time | {cpu / secs:.3f} |")
+    print(f"| real-time factor, wall time / audio time | {sum(lat) / secs:.3f} |")
+    print(f"| end of recording -> answer, wall, p50 / p95 | {statistics.median(lat) * 1000:.0f} / {q[18] * 1000:.0f} ms |")
+    with open("/proc/loadavg") as f:
+        print(f"| load average during the run | {f.read().split()[0]} |")
     print()
-    n = counts[False]["right"] + counts[False]["refused"] + counts[False]["wrong"]
-    print("| fixtures | clean | white noise 10 dB SNR |")
-    print("|---|---|---|")
-    for key, label in (("oog_refused", "out-of-grammar refused"), ("right", "right intent, accepted"),
-                       ("refused", "in grammar, refused"), ("wrong", "wrong intent accepted"),
-                       ("first", "first hypothesis has the right intent")):
-        tot = counts[False]["oog"] if key == "oog_refused" else n
-        print(f"| {label} | {counts[False][key]}/{tot} | {counts[True][key]}/{tot} |")
+
+
+def main(argv: list[str]) -> int:
+    import calibrate_voice
+    from fbcli.language import parse
+    from fbcli.voice.decoder import default_calibration
+    jobs = int(argv[argv.index("--jobs") + 1]) if "--jobs" in argv else 2
+    rows = calibrate_voice.decoded(jobs)
+    cal = default_calibration()
+    parts = [argv[argv.index("--part") + 1]] if "--part" in argv else ["held", "calib"]
+    for part in parts:
+        targets(rows, cal, parse, part)
+        outcome_table(rows, cal, parse, part)
+    if "--no-timing" not in argv:
+        timing(parse)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main(sys.argv[1:]))

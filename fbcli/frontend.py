@@ -78,12 +78,12 @@ def run(args) -> int:
         if args.realtime:
             from fbcli import realtime
             return realtime.run(session, opts, args, sys.stdin, sys.stdout)
+        if args.voice:                                # --voice --json: Turn JSON lines
+            from fbcli.voice import session_voice
+            return session_voice.run(session, {**opts, "json": bool(args.json)})
         if args.json:
             from fbcli import batch
             return batch.run_json(session, sys.stdin, sys.stdout)
-        if args.voice:
-            from fbcli.voice import session_voice
-            return session_voice.run(session, opts)
         from fbcli import batch
         return batch.run_text(session, sys.stdin, sys.stdout, strict=args.strict, ascii=opts["ascii"])
     finally:

@@ -17,8 +17,9 @@ def test_listen_json_one_answer_per_file(run_fbcli, tmp_path):
     r = run_fbcli("listen", "--wav", *files, "--json")
     lines = [json.loads(x) for x in r.stdout.splitlines()]
     assert [a["file"] for a in lines] == files
-    assert lines[0]["ok"] and lines[0]["intent"]["task"] == "store"
-    assert lines[1] == {"file": files[1], "ok": False, "error": lines[1]["error"]}
+    assert lines[0]["ok"] and lines[0]["outcome"] == "act" and lines[0]["intent"]["task"] == "store"
+    assert set(lines[1]) == {"file", "ok", "outcome", "heard", "confidence", "error"}
+    assert lines[1]["ok"] is False and lines[1]["outcome"] == "refuse" and "not understood" in lines[1]["error"]
     assert lines[2]["ok"] is False and "no such file" in lines[2]["error"]
     assert r.returncode == 1 and "Traceback" not in r.stderr
 
@@ -168,3 +169,79 @@ def test_push_to_talk_hears_a_whole_long_utterance(tmp_path):
     text = "".join(out)
     assert proc.returncode == 0, proc.stderr.read()
     assert 'heard: "place the hammer at the near end of the table"' in text, text
+
+
+QUEUE_RECORDER = r'''#!{python}
+"""A stand-in for sox's `rec` that plays the next WAV of a queue each time it is started.
+
+FAKE_QUEUE names a text file of WAV paths, one a line ("-": nothing, e.g. for the start-up
+probe); each start takes the first line off. The samples are written at once, then it waits.
+"""
+import os, sys, time, wave
+q = os.environ["FAKE_QUEUE"]
+lines = open(q).read().splitlines()
+first, rest = (lines[0], lines[1:]) if lines else ("-", [])
+open(q, "w").write("".join(x + "\n" for x in rest))
+if first != "-":
+    with wave.open(first, "rb") as w:
+        os.write(1, w.readframes(w.getnframes()))
+open(os.environ["FAKE_QUEUE"] + ".played", "a").write(first + "\n")
+time.sleep(600)
+'''
+
+
+def _voice_session(tmp_path, wavs: list[str], script: list[str], *extra: str) -> tuple[str, int]:
+    """Run `fbcli --voice` with the queue recorder: `script` lines are typed in order; "<rec>" stands for
+    Enter (start recording), waiting for the recorder, Enter (stop)."""
+    import os
+    import subprocess
+    import threading
+    import time
+    bindir = tmp_path / "bin"
+    bindir.mkdir(exist_ok=True)
+    rec = bindir / "rec"
+    rec.write_text(QUEUE_RECORDER.replace("{python}", sys.executable))
+    rec.chmod(0o755)
+    queue = tmp_path / "queue.txt"
+    queue.write_text("".join(x + "\n" for x in ["-", *wavs]))
+    played = tmp_path / "queue.txt.played"
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
+    env.update({"PATH": f"{bindir}{os.pathsep}{env.get('PATH', '')}", "FAKE_QUEUE": str(queue),
+                "FBCLI_DB": str(tmp_path / "db.sqlite3"), "FBCLI_USER": "tester", "NO_COLOR": "1",
+                "XDG_CACHE_HOME": str(tmp_path / "cache"), "XDG_CONFIG_HOME": str(tmp_path / "config")})
+    proc = subprocess.Popen([sys.executable, "-m", "fbcli", "--voice", "--seed", "0", *extra], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=tmp_path)
+    out: list[str] = []
+    reader = threading.Thread(target=lambda: out.extend(iter(lambda: proc.stdout.read(1), "")), daemon=True)
+    reader.start()
+
+    def n_played() -> int:
+        return len(played.read_text().splitlines()) if played.exists() else 0
+
+    def wait_for(cond, what):
+        end = time.monotonic() + 300
+        while not cond():
+            assert proc.poll() is None, f"fbcli exited waiting for {what}: {''.join(out)} {proc.stderr.read()}"
+            assert time.monotonic() < end, f"timed out waiting for {what}: {''.join(out)}"
+            time.sleep(0.05)
+
+    try:
+        wait_for(lambda: n_played() >= 1, "the device probe")
+        for line in script:
+            if line == "<rec>":
+                before = n_played()
+                proc.stdin.write("\n")
+                proc.stdin.flush()
+                wait_for(lambda: n_played() > before, "the recording")
+                time.sleep(0.3)
+                proc.stdin.write("\n")
+            else:
+                proc.stdin.write(line + "\n")
+            proc.stdin.flush()
+        proc.stdin.close()
+        proc.wait(timeout=300)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    reader.join(timeout=10)
+    return "".join(out), proc.returncode

@@ -124,3 +124,37 @@ def test_grammar_cache_follows_the_lark(tmp_path):
     other = compile_grammar(model, changed, directory=tmp_path)
     assert not other.cached and other.fsg_path != first.fsg_path
     assert " zebra" in Path(other.fsg_path).read_text() and " zebra" not in Path(first.fsg_path).read_text()
+
+
+@pytest.fixture(scope="module")
+def wide_dfa(en_words):
+    """The spoken grammar without its narrowing (what typing tolerates)."""
+    return fsg.compile_jsgf(jsgf.generate(LARK, "en", known_word=en_words.__contains__, narrow=False))
+
+
+def _words(text: str) -> list[str]:
+    import re
+    return re.sub(r"[^\w'\s]", " ", text.lower()).split()
+
+
+def test_spoken_grammar_drops_the_paths_other_speech_was_heard_as(dfa, wide_dfa):
+    """Real speech saying other things was heard as these; the typed grammar keeps them, the spoken one not."""
+    for heard in ("then upwards", "fine fine", "okay so right now", "seven m closer", "robot robot more to the left",
+                  "so and then a little more to the left now", "four mm upwards"):
+        parse(heard)                                              # still typed
+        assert wide_dfa is not None and not fsg.accepts(dfa, _words(heard)), heard
+    for said in ("please a little more to the left", "could you put the cube on the shelf please",
+                 "four millimetres upwards", "thank you", "can you go home"):
+        assert fsg.accepts(dfa, _words(said)), said
+
+
+def test_each_spoken_form_dropped_is_rare_in_what_people_say(dfa, wide_dfa):
+    """Of the English utterances in tests/data/utterances.tsv (the paper's and users' examples) the
+    unnarrowed spoken grammar takes, the narrowed one still takes at least 95 %."""
+    rows = [ln.split("\t")[0] for ln in (ROOT / "tests" / "data" / "utterances.tsv").read_text(encoding="utf-8").splitlines()
+            if ln.strip() and not ln.startswith("#") and '"lang": "en"' in ln]
+    said = [_words(t) for t in rows]
+    wide = [w for w in said if fsg.accepts(wide_dfa, w)]
+    dropped = [" ".join(w) for w in wide if not fsg.accepts(dfa, w)]
+    assert len(wide) >= 150
+    assert len(dropped) <= 0.05 * len(wide), dropped

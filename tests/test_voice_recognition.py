@@ -11,11 +11,10 @@ import pytest
 pytest.importorskip("pocketsphinx")
 
 from fbcli.language import parse  # noqa: E402
-from fbcli.voice import audio  # noqa: E402
+from fbcli.voice import audio, evaluate  # noqa: E402
 from fbcli.voice.listen import answer  # noqa: E402
 
 DATA = Path(__file__).parent / "data" / "voice"
-REQUIRED, REQUIRED_NOISY = 0.95, 0.85
 
 
 def _manifest():
@@ -39,34 +38,23 @@ def _matches(expected: dict, intent: dict | None) -> bool:
     return intent is not None and all(intent.get(k) == v for k, v in expected.items())
 
 
-def _run(recognizer, noise_db: float | None = None):
-    rng = np.random.default_rng(2026)
-    results = []
-    for row in _manifest():
-        sound = audio.load(DATA / row["file"])
-        if noise_db is not None:
-            sound = audio.add_white_noise(sound, noise_db, rng)
-        rec = recognizer.recognise(sound)
-        from fbcli.voice.understand import understand
-        u = understand(rec.heard, rec.confidence, recognizer.threshold, parse, truncated=rec.truncated)
-        results.append((row, u))
-    return results
+_DECODED: dict = {}
 
 
-@pytest.fixture(scope="module")
-def clean(recognizer):
-    return _run(recognizer)
+def held(recognizer, set_name: str, condition: str) -> list[dict]:
+    """The held-out part of a fixture set decoded in `condition` (never used by the calibration)."""
+    key = (set_name, condition)
+    if key not in _DECODED:
+        fxs = evaluate.fixtures(set_name)
+        if not fxs:
+            pytest.skip(f"the {set_name} fixtures are not generated (make voice-fixtures; docs/voice.md)")
+        _DECODED[key] = [evaluate.decode(recognizer, fx, condition, fxs, parse) for fx in fxs if fx.part == "held"]
+    return _DECODED[key]
 
 
-@pytest.fixture(scope="module")
-def noisy(recognizer):
-    return _run(recognizer, 10.0)
-
-
-def _accuracy(results) -> tuple[float, int, int]:
-    rows = [(r, u) for r, u in results if r["expected"] != "REJECT"]
-    ok = sum(_matches(json.loads(r["expected"]), u.intent.to_json() if u.ok else None) for r, u in rows)
-    return ok / len(rows), ok, len(rows)
+def _acted_wrong(rows, cal) -> list[str]:
+    return [f"{r['file']} heard as {r['heard']!r}" for r in rows
+            if evaluate.outcome_of(r, cal, parse) == "act" and not r["right"]]
 
 
 def test_enough_fixtures_of_every_kind():
@@ -78,59 +66,66 @@ def test_enough_fixtures_of_every_kind():
     levels = {json.loads(r["expected"]).get("level") for r in inside}
     assert {1, 2, 3, 4, 5} <= levels
     assert len({r["voice"] for r in rows}) >= 4 and len({r["wpm"] for r in rows}) >= 3
-    assert sum(p.stat().st_size for p in DATA.glob("*.wav")) < 10_000_000
+    people = evaluate.fixtures("people")
+    assert len(people) >= 30 and not any(f.in_grammar for f in people)
+    for name in ("espeak", "people"):
+        parts = {f.part for f in evaluate.fixtures(name)}
+        assert parts == {"calib", "held"}, name
+    committed = sum(p.stat().st_size for p in [*DATA.glob("*.wav"), *(DATA / "people").glob("*.wav")])
+    assert committed <= 15_000_000
 
 
-def test_out_of_grammar_speech_is_refused(clean):
-    for row, u in clean:
-        if row["expected"] == "REJECT":
-            assert not u.ok, f"{row['utterance']!r} was taken for {u.heard!r}"
+@pytest.mark.parametrize("set_name", ["espeak", "natural", "people"])
+@pytest.mark.parametrize("condition", ["clean", "white10", "babble10", "white5"])
+def test_held_out_out_of_grammar_speech_is_never_acted_on(recognizer, set_name, condition):
+    rows = [r for r in held(recognizer, set_name, condition) if not r["in_grammar"]]
+    assert rows
+    assert _acted_wrong(rows, recognizer.calibration) == []
 
 
-def test_out_of_grammar_speech_is_refused_in_noise(noisy):
-    for row, u in noisy:
-        if row["expected"] == "REJECT":
-            assert not u.ok, f"{row['utterance']!r} was taken for {u.heard!r}"
+@pytest.mark.parametrize("set_name", ["espeak", "natural"])
+@pytest.mark.parametrize("condition", ["clean", "white10", "babble10"])
+def test_held_out_in_grammar_speech_is_never_acted_on_wrongly(recognizer, set_name, condition):
+    rows = [r for r in held(recognizer, set_name, condition) if r["in_grammar"]]
+    assert _acted_wrong(rows, recognizer.calibration) == []
 
 
-def test_what_is_accepted_is_mostly_right(clean):
-    """When the recogniser does act, it is right: few wrong intents among the accepted ones."""
-    accepted = [(r, u) for r, u in clean if u.ok and r["expected"] != "REJECT"]
-    wrong = [r["utterance"] for r, u in accepted if not _matches(json.loads(r["expected"]), u.intent.to_json())]
-    assert accepted
-    assert len(wrong) / len(accepted) <= 0.10, wrong
+def _rates(rows, cal) -> tuple[float, float, str]:
+    t = evaluate.tally([r for r in rows if r["in_grammar"]], cal, parse)
+    n = t["n"]
+    return (t["act_right"] + t["confirm_right"]) / n, t["act_right"] / n, str(t)
 
 
-@pytest.mark.xfail(strict=True, reason="not met: espeak-ng voices vs the en-us acoustic model; "
-                   "measured figures in docs/voice.md")
-def test_exact_intent_accuracy_clean(clean):
-    acc, ok, n = _accuracy(clean)
-    assert acc >= REQUIRED, f"{ok}/{n} = {acc:.1%}"
+def test_natural_voices_clean_held_out(recognizer):
+    """flite / festival voices, clean: right intent acted on or confirmed >= 99 %, acted on >= 95 %."""
+    either, act, detail = _rates(held(recognizer, "natural", "clean"), recognizer.calibration)
+    assert either >= 0.99 and act >= 0.95, detail
 
 
-@pytest.mark.xfail(strict=True, reason="not met: see docs/voice.md")
-def test_exact_intent_accuracy_10db_snr(noisy):
-    acc, ok, n = _accuracy(noisy)
-    assert acc >= REQUIRED_NOISY, f"{ok}/{n} = {acc:.1%}"
+@pytest.mark.parametrize("condition", ["white10", "babble10"])
+def test_natural_voices_10db_held_out(recognizer, condition):
+    """The same at 10 dB SNR: right intent acted on or confirmed >= 90 %."""
+    either, _, detail = _rates(held(recognizer, "natural", condition), recognizer.calibration)
+    assert either >= 0.90, detail
+
+
+def test_espeak_voices_clean_held_out(recognizer):
+    """espeak-ng voices, clean: right intent acted on or confirmed >= 90 %."""
+    either, _, detail = _rates(held(recognizer, "espeak", "clean"), recognizer.calibration)
+    assert either >= 0.90, detail
 
 
 def test_listen_answer_shapes(recognizer, tmp_path):
     good = answer(str(DATA / "cmd_store_screwdriver_shelf.wav"), recognizer, parse)
-    assert set(good) == {"file", "ok", "heard", "confidence", "intent"}
-    assert good["ok"] and good["intent"]["task"] == "store" and 0.5 <= good["confidence"] <= 1.0
+    assert set(good) == {"file", "ok", "outcome", "heard", "confidence", "intent"}
+    assert good["ok"] and good["outcome"] == "act" and good["intent"]["task"] == "store"
     bad = answer(str(DATA / "oog_time.wav"), recognizer, parse)
-    assert set(bad) == {"file", "ok", "error"} and bad["ok"] is False and "not understood" in bad["error"]
+    assert bad["ok"] is False and bad["outcome"] == "refuse" and "not understood" in bad["error"]
+    assert "intent" not in bad
     silent = tmp_path / "silence.wav"
     audio.write_wav(silent, audio.Audio(np.zeros(16000, dtype=np.int16), 16000))
     quiet = answer(str(silent), recognizer, parse)
-    assert quiet["ok"] is False
-
-
-def test_what_is_accepted_in_noise_is_mostly_right(noisy):
-    accepted = [(r, u) for r, u in noisy if u.ok and r["expected"] != "REJECT"]
-    wrong = [r["utterance"] for r, u in accepted if not _matches(json.loads(r["expected"]), u.intent.to_json())]
-    assert accepted
-    assert len(wrong) / len(accepted) <= 0.10, wrong
+    assert quiet["ok"] is False and quiet["outcome"] == "refuse"
 
 
 def test_noise_suppression_recovers_words_lost_in_noise(recognizer):

@@ -134,19 +134,48 @@ def frame_power(audio: Audio, frame: int = RATE // 100) -> np.ndarray:
     return np.mean(x[:n * frame].reshape(n, frame) ** 2, axis=1) if n else np.zeros(0)
 
 
-def add_white_noise(audio: Audio, snr_db: float, rng: np.random.Generator) -> Audio:
-    """The same audio plus Gaussian white noise at `snr_db` dB below the speech power.
-
-    Speech power is the mean square over the samples louder than -40 dB of the peak
-    (so leading/trailing silence does not lower it): SNR = 10 log10(P_speech / P_noise).
-    """
-    x = audio.samples.astype(np.float64)
+def speech_power(x: np.ndarray) -> float:
+    """Mean square over the samples louder than -40 dB of the peak (leading and trailing
+    silence do not lower it)."""
     peak = np.max(np.abs(x)) if len(x) else 0.0
     active = x[np.abs(x) > peak * 0.01] if peak > 0 else x
-    p_speech = float(np.mean(active ** 2)) if len(active) else 0.0
-    sigma = np.sqrt(p_speech / (10.0 ** (snr_db / 10.0)))
+    return float(np.mean(active ** 2)) if len(active) else 0.0
+
+
+def _with_noise(audio: Audio, noise: np.ndarray, snr_db: float) -> Audio:
+    """`audio` plus `noise` scaled to SNR = 10 log10(P_speech / P_noise) = `snr_db`."""
+    x = audio.samples.astype(np.float64)
+    p_noise = float(np.mean(noise ** 2)) if len(noise) else 0.0
+    gain = np.sqrt(speech_power(x) / (10.0 ** (snr_db / 10.0)) / p_noise) if p_noise > 0 else 0.0
+    noisy = x + gain * noise
+    return Audio(np.clip(np.round(noisy), -32768, 32767).astype(np.int16), audio.rate)
+
+
+def add_white_noise(audio: Audio, snr_db: float, rng: np.random.Generator) -> Audio:
+    """The same audio plus Gaussian white noise at `snr_db` dB below the speech power (speech_power)."""
+    x = audio.samples.astype(np.float64)
+    sigma = np.sqrt(speech_power(x) / (10.0 ** (snr_db / 10.0)))
     noisy = x + rng.normal(0.0, sigma, size=x.shape)
     return Audio(np.clip(np.round(noisy), -32768, 32767).astype(np.int16), audio.rate)
+
+
+def babble(others: list[Audio], length: int, rng: np.random.Generator, voices: int = 4) -> np.ndarray:
+    """Babble-like noise: `voices` of the `others` (drawn by `rng`), each looped from a random
+    offset to `length` samples and brought to one speech power, summed."""
+    out = np.zeros(length)
+    picks = rng.choice(len(others), size=min(voices, len(others)), replace=False)
+    for i in picks:
+        y = others[int(i)].samples.astype(np.float64)
+        if not len(y) or speech_power(y) == 0:
+            continue
+        y = np.roll(np.resize(y, length), int(rng.integers(0, max(len(y), 1))))
+        out += y / np.sqrt(speech_power(y))
+    return out
+
+
+def add_babble(audio: Audio, snr_db: float, others: list[Audio], rng: np.random.Generator) -> Audio:
+    """The same audio plus babble of other utterances (`babble`) at `snr_db` dB SNR."""
+    return _with_noise(audio, babble(others, len(audio.samples), rng), snr_db)
 
 
 def write_wav(path: str | Path, audio: Audio) -> None:

@@ -2,19 +2,10 @@
 
 A grammar search always finds *some* sentence of the grammar, even for "what time
 is it". So each utterance is decoded twice: once with the JSGF generated from the
-.lark, once with a free phone loop (the model's phone language model). Speech the
-grammar explains scores about as well per frame as the phone loop; speech outside
-it scores much worse. The ratio is taken per frame of speech (by energy), so that
-pauses and background noise, which both searches explain alike, do not dilute it. The per-frame log-likelihood ratio
-
-    r = (log_b S_grammar - log_b S_phones) / speech frames
-        (S: pocketsphinx path scores; b: its log base, 1.0001 — r is in its native units)
-
-is mapped to a confidence in [0, 1] by a logistic calibrated on the fixtures
-(docs/voice.md): c = 1 / (1 + exp(-(r - R0) / SCALE)), with R0 for clean recordings
-and a stricter R0_NOISY for noisy ones (estimated SNR under denoise.NOISY_BELOW_DB:
-those are cleaned first, and in noise out-of-grammar speech reaches higher ratios). All senones are scored in every frame, so both searches'
-path scores are normalised by the same per-frame best score and can be compared.
+.lark, once with a free phone loop (the model's phone language model). What the two
+searches say of the same audio — their per-frame score ratio, how far the phones they
+heard differ, the worst word, the speaking rate, the speech left uncovered — is the
+evidence (fbcli/voice/confidence.py) a calibrated logistic turns into the confidence.
 Without a phone LM (a model that ships none) the hypothesis posterior stands in.
 """
 from __future__ import annotations
@@ -25,15 +16,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fbcli.voice import confidence as conf_mod
 from fbcli.voice.audio import RATE, Audio, frame_power
 from fbcli.voice.denoise import NOISY_BELOW_DB, prepare
 from fbcli.voice.errors import VoiceError, extra_missing
 from fbcli.voice.models import AcousticModel
 
-R0 = -3.5           # ratio at confidence 0.5, clean recordings (calibrated on the fixtures, docs/voice.md)
-R0_NOISY = 2.0      # the same for noisy recordings (after noise suppression; docs/voice.md)
-SCALE = 1.5         # logistic width
-THRESHOLD = 0.5     # below it: not understood
 MAX_UNCOVERED = 0.25  # seconds of speech outside every recognised word: heard only in part
 GRAMMAR_SEARCH, PHONE_SEARCH = "fbcli_grammar", "fbcli_phones"
 
@@ -51,6 +39,7 @@ class Recognition:
     decode_seconds: float        # wall time of noise suppression and both searches
     snr_db: float = float("inf")  # estimated SNR of the recording (denoise.estimate_snr_db)
     denoised: bool = False       # cleaned by denoise.suppress_noise before decoding
+    evidence: conf_mod.Evidence | None = None   # what the confidence was computed from
 
     @property
     def truncated(self) -> bool:
@@ -61,14 +50,6 @@ class Recognition:
     def rtf(self) -> float:
         """Real-time factor: decode time over audio time."""
         return self.decode_seconds / self.audio_seconds if self.audio_seconds else 0.0
-
-
-def confidence_from_ratio(r: float, r0: float = R0, scale: float = SCALE) -> float:
-    """The logistic map from the per-frame ratio to [0, 1]."""
-    z = (r - r0) / scale
-    if z < -60:
-        return 0.0
-    return 1.0 / (1.0 + math.exp(-z))
 
 
 def speech_frames(audio: Audio) -> np.ndarray:
@@ -84,6 +65,12 @@ def speech_frames(audio: Audio) -> np.ndarray:
     return e > max(floor + 6.0, peak - 35.0)
 
 
+def default_calibration() -> conf_mod.Calibration:
+    """The calibration shipped with fbcli (fbcli/voice/calibration.py)."""
+    from fbcli.voice.calibration import CALIBRATION
+    return conf_mod.Calibration.from_json(CALIBRATION)
+
+
 def _ln(x: float) -> float:
     return math.log(x) if x > 0 else float("-inf")
 
@@ -91,27 +78,27 @@ def _ln(x: float) -> float:
 class Recognizer:
     """One pocketsphinx decoder, with the grammar search and the phone-loop search loaded."""
 
-    def __init__(self, model: AcousticModel, fsg_path: str, *, threshold: float = THRESHOLD,
-                 suppress_noise: bool = True):
+    def __init__(self, model: AcousticModel, fsg_path: str, *,
+                 calibration: conf_mod.Calibration | None = None, suppress_noise: bool = True):
         try:
             from pocketsphinx import Decoder
         except ImportError:
             raise extra_missing() from None
         self.model = model
         self.fsg_path = fsg_path
-        self.threshold = threshold
+        self.calibration = calibration or default_calibration()
         self.suppress_noise = suppress_noise   # clean noisy recordings first (denoise.prepare)
         self.grammar = None          # engine.CompiledGrammar, when built by engine.open_recognizer
         t0 = time.perf_counter()
         try:
             # bestpath off: its lattice rescoring preferred a path of silence over a final
-            # word (the grammar's final state then unreached); topn 16: more exact Gaussians;
-            # compallsen: every senone scored, so the two searches' scores share one scale;
-            # wide beams: at 10 dB SNR the default ones pruned the right sentence away
-            # (54 of 89 fixtures' first hypothesis right against 63; docs/voice.md).
+            # word (the grammar's final state then unreached). topn 4, senones computed only
+            # where the search needs them, beams 1e-60 / 1e-40: a CPU real-time factor of ~0.08
+            # against 0.31 with topn 16, every senone scored and 1e-80 beams (the first session's
+            # settings; the confidence's evidence was recalibrated for these, docs/voice.md).
             self._dec = Decoder(hmm=model.hmm, dict=model.dictionary, lm=None, samprate=RATE,
-                                logfn="/dev/null", bestpath=False, topn=16, compallsen=True,
-                                beam=1e-80, pbeam=1e-80, wbeam=1e-60, maxhmmpf=-1)
+                                logfn="/dev/null", bestpath=False, topn=4, compallsen=False,
+                                beam=1e-60, pbeam=1e-60, wbeam=1e-40)
             self._dec.add_fsg(GRAMMAR_SEARCH, self._dec.read_fsg(fsg_path))
             if model.phone_lm:
                 self._dec.add_allphone_file(PHONE_SEARCH, model.phone_lm)
@@ -121,7 +108,9 @@ class Recognizer:
         self._lnbase = math.log(float(self._dec.config["logbase"]))
         self.startup_seconds = time.perf_counter() - t0
 
-    def _decode(self, search: str, raw: bytes) -> tuple[str, float, float, int, list[tuple[int, int]]]:
+    def _decode(self, search: str, raw: bytes) -> tuple[str, float, float, int, list[tuple[str, int, int, float]]]:
+        """(hypothesis, ln path score, posterior, frames, [(word or phone, start, end, ln acoustic score)])
+        — segments without silence and fillers."""
         d = self._dec
         d.activate_search(search)
         d.start_utt()
@@ -131,9 +120,12 @@ class Recognizer:
         n = d.n_frames()
         if h is None:
             return "", float("-inf"), 0.0, n, []
-        spans = [(sg.start_frame, sg.end_frame) for sg in (d.seg() or [])
-                 if not sg.word.startswith(("<", "[", "+"))]
-        return h.hypstr.strip(), _ln(h.score), h.prob, n, spans
+        segs = [(sg.word, sg.start_frame, sg.end_frame, sg.ascore * self._lnbase) for sg in (d.seg() or [])
+                if not sg.word.startswith(("<", "[", "+")) and sg.word != "SIL"]
+        return h.hypstr.strip(), _ln(h.score), h.prob, n, segs
+
+    def _phones(self, word: str) -> list[str]:
+        return (self._dec.lookup_word(word) or "").split()
 
     def recognise(self, audio: Audio) -> Recognition:
         """Decode one utterance (16 kHz mono)."""
@@ -142,25 +134,34 @@ class Recognizer:
         t0 = time.perf_counter()
         audio, snr, denoised = prepare(audio, NOISY_BELOW_DB if self.suppress_noise else float("-inf"))
         raw = audio.raw()
-        heard, s_g, post, frames, spans = self._decode(GRAMMAR_SEARCH, raw)
+        heard, s_g, post, frames, words = self._decode(GRAMMAR_SEARCH, raw)
         speech = speech_frames(audio)
         covered = np.zeros(len(speech), dtype=bool)
-        for a, b in spans:
+        for _, a, b, _ in words:
             covered[a:b + 1] = True
         uncovered = float(np.count_nonzero(speech & ~covered)) / 100.0
-        ratio = None
+        ratio, evidence = None, None
         if not heard or frames == 0:
             conf = 0.0
         elif self.model.phone_lm:
-            _, s_p, _, _, _ = self._decode(PHONE_SEARCH, raw)
+            _, s_p, _, _, phones = self._decode(PHONE_SEARCH, raw)
             n_speech = max(int(np.count_nonzero(speech)), 1)
             ratio = (s_g - s_p) / (n_speech * self._lnbase) if math.isfinite(s_g) and math.isfinite(s_p) else float("-inf")
-            r0 = R0_NOISY if snr < NOISY_BELOW_DB else R0
-            conf = confidence_from_ratio(ratio, r0) if math.isfinite(ratio) else 0.0
+            hyp_phones = [p for w, *_ in words for p in self._phones(w)]
+            loop_phones = [p for p, *_ in phones]
+            wr = conf_mod.word_ratios([(a, b, sc / self._lnbase) for _, a, b, sc in words],
+                                      [(a, b, sc / self._lnbase) for _, a, b, sc in phones], frames)
+            evidence = conf_mod.Evidence(
+                ratio=ratio if math.isfinite(ratio) else -40.0,
+                phone_error=conf_mod.edit_distance(hyp_phones, loop_phones) / max(len(hyp_phones), 1),
+                word_ratio_min=min(wr) if wr else -40.0,
+                frames_per_phone=n_speech / max(len(hyp_phones), 1),
+                uncovered=uncovered, snr_db=snr)
+            conf = self.calibration.confidence(evidence) if math.isfinite(ratio) else 0.0
         else:
             conf = float(post)
         return Recognition(heard, round(conf, 4), ratio, frames, uncovered, audio.seconds,
-                           time.perf_counter() - t0, snr, denoised)
+                           time.perf_counter() - t0, snr, denoised, evidence)
 
     def close(self) -> None:
         self._dec = None

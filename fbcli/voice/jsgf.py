@@ -33,9 +33,21 @@ except ImportError:                     # pragma: no cover
 GRAMMAR_PACKAGE, GRAMMAR_FILE = "grammars", "spanish_english.lark"
 MAX_PHRASES = 256                       # a regex with more strings than this is "not finite" here
 Phrase = tuple[str, ...]                # words of one way to say a terminal
-# Rules of the .lark that could be left out of the recogniser (none: leaving out the
-# fillers "please", "now", "robot" ... changed nothing measurable on the fixtures).
+# Rules of the .lark that could be left out of the recogniser (none).
 SPOKEN_EXCLUDE: frozenset[str] = frozenset()
+# The spoken grammar is narrower than the typed one. What typing tolerates gives the recogniser
+# paths for noise and for speech fbcli does not know ("ten of clubs" was heard as "then upwards",
+# "five five" as "fine fine", "okay so what now" as "okay so right now"). Alternatives of these
+# rules that use one of these terminals are not offered to the recogniser: lead-in fillers other
+# than "please" / "can you" / "could you", trailing "now" / "robot", and the unit abbreviations
+# (said as letters: "three m"). tests/test_voice_grammar.py shows each is rare in what people say.
+SPOKEN_DROP: dict[str, frozenset[str]] = {
+    "_lead": frozenset({"ROBOT", "EN_NOW", "EN_SO", "EN_HEY", "EN_AND", "EN_THEN"}),
+    "_trail": frozenset({"ROBOT", "EN_NOW"}),
+    "len_unit": frozenset({"M", "MM", "CM"}),
+}
+# ... and these alternatives, as sequences: a doubled approval ("fine fine", "good perfect").
+SPOKEN_DROP_SEQ: dict[str, frozenset[tuple[str, ...]]] = {"approval": frozenset({("_ok", "_ok")})}
 
 
 @dataclass(frozen=True)
@@ -179,6 +191,22 @@ def lark_terminal_lang(name: str, phrase: Phrase) -> str | None:
 
 
 # --------------------------------------------------------------------------- pruning + emission
+def narrow_for_speech(g: LarkGrammar) -> LarkGrammar:
+    """`g` with the spoken grammar's narrowing (SPOKEN_DROP, SPOKEN_DROP_SEQ) and at most one
+    filler before and one after the utterance (the start rule's repetitions not recursed)."""
+    rules = dict(g.rules)
+    for name, drop in SPOKEN_DROP.items():
+        if name in rules:
+            rules[name] = tuple(a for a in rules[name] if not drop.intersection(a))
+    for name, seqs in SPOKEN_DROP_SEQ.items():
+        if name in rules:
+            rules[name] = tuple(a for a in rules[name] if a not in seqs)
+    repeats = {s for alt in rules.get(g.start, ()) for s in alt if s.startswith("__") and s in rules}
+    for name in repeats:                      # "__start_star_0: _lead | __start_star_0 _lead"
+        rules[name] = tuple(a for a in rules[name] if name not in a)
+    return LarkGrammar(g.start, rules, g.terminals)
+
+
 def speakable(g: LarkGrammar, lang: str, known_word: Callable[[str], bool] | None = None,
               terminal_lang: Callable[[str, Phrase], str | None] = lark_terminal_lang,
               exclude: frozenset[str] = frozenset(),
@@ -254,9 +282,12 @@ def emit(rules, terms, start: str, name: str = "fbcli") -> str:
 
 def generate(text: str | None = None, lang: str = "en",
              known_word: Callable[[str], bool] | None = None,
-             exclude: frozenset[str] = SPOKEN_EXCLUDE) -> str:
-    """The JSGF for `lang` from the .lark text (default: the packaged grammar)."""
+             exclude: frozenset[str] = SPOKEN_EXCLUDE, narrow: bool = True) -> str:
+    """The JSGF for `lang` from the .lark text (default: the packaged grammar); `narrow`: the
+    spoken grammar's narrowing (narrow_for_speech)."""
     g = load_lark(text if text is not None else grammar_text())
+    if narrow:
+        g = narrow_for_speech(g)
     rules, terms = speakable(g, lang, known_word, exclude=exclude)
     if g.start not in rules:
         from fbcli.voice.errors import VoiceError

@@ -9,31 +9,39 @@ from fbcli.voice.errors import VoiceError
 
 
 def answer(path: str, recognizer, parse, lang: str = "en") -> dict:
-    """One file's answer: {"file","ok","heard","confidence","intent"} or {"file","ok":false,"error"}."""
+    """One file's answer: {"file","ok","outcome","heard","confidence","intent"} — `ok` true only for
+    outcome "act"; "confirm" carries the intent that would be asked about; "refuse" an "error"
+    instead of the intent. A file that cannot be read: {"file","ok":false,"error"}."""
     from fbcli.voice import audio
-    from fbcli.voice.understand import understand
+    from fbcli.voice.understand import understand_recognition
     try:
         sound = audio.load(path)
     except VoiceError as e:
         return {"file": path, "ok": False, "error": e.message(lang)}
     rec = recognizer.recognise(sound)
-    u = understand(rec.heard, rec.confidence, recognizer.threshold, parse, truncated=rec.truncated)
-    if not u.ok:
-        return {"file": path, "ok": False, "error": u.error(lang)}
-    return {"file": path, "ok": True, "heard": u.heard, "confidence": u.confidence,
-            "intent": u.intent.to_json()}
+    u = understand_recognition(rec, recognizer.calibration, parse)
+    out = {"file": path, "ok": u.ok, "outcome": u.outcome, "heard": u.heard, "confidence": u.confidence}
+    if u.outcome == "refuse":
+        out["error"] = u.error(lang)
+    else:
+        out["intent"] = u.intent.to_json()
+    return out
 
 
-def _text(a: dict) -> str:
-    if not a["ok"]:
+def _text(a: dict, lang: str = "en") -> str:
+    if "intent" not in a:
         return f"{a['file']}: {a['error']}"
     it = a["intent"]
     what = " ".join(f"{k}={v}" for k, v in it.items() if k not in ("kind", "lang") and v is not None)
-    return f"{a['file']}: heard \"{a['heard']}\" (confidence {a['confidence']:.2f}) -> {it['kind']} {what}".rstrip()
+    line = f"{a['file']}: heard \"{a['heard']}\" (confidence {a['confidence']:.2f}) -> {it['kind']} {what}".rstrip()
+    if a["outcome"] == "confirm":
+        line += (" [se pediría confirmación]" if lang == "es" else " [would ask to confirm]")
+    return line
 
 
 def run(args, stdout: IO[str] | None = None, stderr: IO[str] | None = None) -> int:
-    """0 when every file was understood, 1 when some were not, 2 when speech input cannot run."""
+    """0 when every file would be acted on, 1 when some would not (confirm or refuse), 2 when
+    speech input cannot run."""
     out, err = stdout or sys.stdout, stderr or sys.stderr
     lang = getattr(args, "lang", "en") or "en"
     try:
@@ -47,7 +55,7 @@ def run(args, stdout: IO[str] | None = None, stderr: IO[str] | None = None) -> i
     for path in args.wav:
         a = answer(path, rec, parse, lang)
         status = status or (0 if a["ok"] else 1)
-        out.write((json.dumps(a, ensure_ascii=False) if args.json else _text(a)) + "\n")
+        out.write((json.dumps(a, ensure_ascii=False) if args.json else _text(a, lang)) + "\n")
         out.flush()
     rec.close()
     return status

@@ -102,14 +102,58 @@ def find_recorder(path: str | None = None) -> Recorder:
     raise no_recorder()
 
 
+def holding(session) -> bool:
+    """The robot holds the object of the task in progress (its feedback window is open)."""
+    run = getattr(session, "run", None)
+    return run is not None and getattr(run, "phase", None) == "window"
+
+
+def spoken_turn(session, u, lang: str):
+    """The Turn for one spoken utterance's verdict (understand.Understanding).
+
+    While a proposal is pending, what was heard answers it (a clear yes acts on it; anything
+    else — a no, an unsure or refused utterance — drops it, and an other confident utterance is
+    then handled as usual). Otherwise: act -> Session.act; confirm -> Session.propose (asks
+    "Did you say '…'? (yes / no)", nothing moves); refuse -> a refusal saying what was heard.
+    Every Turn carries "voice": {"heard", "confidence", "outcome"}."""
+    from dataclasses import replace
+    from fbcli.batch import safe_handle
+    from fbcli.confirm import Proposal, reply
+    voice = u.voice_json()
+    if session.pending is not None:
+        if u.outcome == "act" or (u.outcome == "confirm" and reply(u.heard) == "no"):
+            return replace(safe_handle(session, u.heard), voice=voice)
+        turn = session.handle("no")                   # not a clear answer: the proposal is dropped
+        if u.outcome != "refuse":
+            return replace(turn, input=u.heard, voice=voice)
+        return replace(session.refuse(u.heard, f"{u.error('en')}. {turn.message}", f"{u.error('es')}. {turn.message}"),
+                       voice=voice)
+    if u.outcome == "act":
+        return replace(safe_handle(session, u.heard, u.intent), voice=voice)
+    if u.outcome == "confirm":
+        return session.propose(u.heard, Proposal(u.heard, u.intent, "voice", heard=u.heard,
+                                                 confidence=u.confidence), lang)
+    return replace(session.refuse(u.heard, u.error("en"), u.error("es")), voice=voice)
+
+
+def silence_turn(session, lang: str):
+    """Nothing recorded: a pending proposal is dropped ("no or silence drops it"), else None."""
+    if session.pending is None:
+        return None
+    return session.handle("no")
+
+
 def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | None = None,
         recorder: Recorder | None = None) -> int:
-    """The spoken session. Exit 2 (with a message, no traceback) when speech input cannot work."""
+    """The spoken session (`--json`: one Turn JSON a line instead of the rendering). Exit 2
+    (with a message, no traceback) when speech input cannot work."""
+    import json
     from fbcli.voice import audio
     from fbcli.voice.engine import open_recognizer
-    from fbcli.voice.understand import understand
+    from fbcli.voice.understand import understand_recognition
     inp, out = stdin or sys.stdin, stdout or sys.stdout
     lang = opts.get("lang") if opts.get("lang") in ("en", "es") else "en"
+    as_json = bool(opts.get("json"))
     try:
         rec = open_recognizer("en")
         mic = recorder or find_recorder()
@@ -121,40 +165,52 @@ def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | 
     from fbcli.batch import safe_handle
     from fbcli.render import Style, render_turn
     style = Style(width=80, ascii=opts.get("ascii", False))
-    out.write("Press Enter to speak, Enter again to stop (or type an utterance; Ctrl-D quits).\n")
+
+    def say(line: str) -> None:
+        if not as_json:
+            out.write(line + "\n")
+
+    def show(turn) -> None:
+        if as_json:
+            out.write(json.dumps(turn.to_json(), ensure_ascii=False) + "\n")
+        else:
+            for ln in render_turn(turn, style):
+                out.write(ln + "\n")
+        out.flush()
+
+    say("Press Enter to speak, Enter again to stop (or type an utterance; Ctrl-D quits).")
     while True:
-        out.write("fbcli (voice)> ")
+        if not as_json:
+            out.write("fbcli (voice)> ")
         out.flush()
         line = inp.readline()
         if not line:
             break
         text = line.strip()
-        if not text:
+        if text:
+            turn = safe_handle(session, text)          # typed: handle parses it (and answers a question)
+        else:
             try:
                 mic.start()
             except VoiceError as e:
-                out.write(e.message(lang) + "\n")
+                say(e.message(lang))
                 continue
-            out.write("  … listening (Enter to stop)\n")
+            say("  … listening (Enter to stop)")
             out.flush()
             inp.readline()
             samples = mic.stop()
             if len(samples) < 1600:
-                out.write("  (nothing recorded)\n")
-                continue
-            r = rec.recognise(audio.from_int16(samples, audio.RATE))
-            u = understand(r.heard, r.confidence, rec.threshold, session.parse, truncated=r.truncated)
-            if not u.ok:
-                out.write(f"  {u.error(lang)}\n")
-                continue
-            out.write(f"  heard: \"{u.heard}\" (confidence {u.confidence:.2f})\n")
-            text, intent = u.heard, u.intent          # parsed once, by understand
-        else:
-            intent = None                             # typed: handle parses it
-        turn = safe_handle(session, text, intent)
-        for ln in render_turn(turn, style):
-            out.write(ln + "\n")
-        out.flush()
+                say("  (nothing recorded)")
+                turn = silence_turn(session, lang)
+                if turn is None:
+                    continue
+            else:
+                r = rec.recognise(audio.from_int16(samples, audio.RATE))
+                u = understand_recognition(r, rec.calibration, session.parse, holding(session))
+                if u.heard:
+                    say(f"  heard: \"{u.heard}\" (confidence {u.confidence:.2f})")
+                turn = spoken_turn(session, u, lang)
+        show(turn)
         if turn.quit:
             break
     rec.close()

@@ -1,0 +1,170 @@
+#!/usr/bin/env python3
+"""Fit the voice confidence on the calibration part of the fixtures; write fbcli/voice/calibration.py.
+
+    .venv/bin/python scripts/calibrate_voice.py [--jobs 2] [--decode-only]
+
+Decodes every fixture set (fbcli/voice/evaluate.py) in every condition (clean; white and
+babble noise at 20, 10, 5 dB SNR) — caching each decoded row in tests/data/voice/.cache/decoded.jsonl (keyed
+by the recogniser's source, the grammar and the file), then fits the logistic on rows of the
+calibration part only (label: the hypothesis has the right intent; out-of-grammar rows are 0),
+and sets per SNR band: act = just above every wrong or out-of-grammar row of that band in the
+calibration part (logit + ACT_MARGIN), act_risky = ACT_RISKY_MARGIN above that, confirm =
+the confidence below which the band's right rows are rare (CONFIRM_QUANTILE), capped at act.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from fbcli.voice import evaluate  # noqa: E402
+
+CACHE = evaluate.DATA / ".cache" / "decoded.jsonl"
+# bands of the estimated SNR (denoise.estimate_snr_db): 5 dB fixtures come out at ~6-9, 10 dB at ~11-14, 20 dB at ~20-24
+SNR_BANDS = (9.0, 17.0, 30.0, math.inf)
+ACT_MARGIN = 0.75          # logit units above the most confident wrong / out-of-grammar row
+ACT_RISKY_MARGIN = 1.5     # further, for far / fast / while-holding intents
+CONFIRM_QUANTILE = 0.01    # the band's right rows below the confirm threshold
+
+
+def code_key() -> str:
+    import fbcli.voice as pkg
+    h = hashlib.sha256()
+    for name in ("decoder.py", "denoise.py", "jsgf.py", "fsg.py"):
+        h.update((Path(pkg.__file__).parent / name).read_bytes())
+    from fbcli.voice.jsgf import grammar_text
+    h.update(grammar_text().encode())
+    return h.hexdigest()[:16]
+
+
+def _row_key(key: str, fx, condition: str) -> str:
+    return f"{key}/{fx.set}/{fx.file}/{condition}/{hashlib.sha1(fx.path.read_bytes()).hexdigest()[:12]}"
+
+
+_REC = None
+
+
+def _worker(args):
+    global _REC
+    set_name, file, condition = args
+    from fbcli.language import parse
+    if _REC is None:
+        from fbcli.voice.engine import open_recognizer
+        _REC = open_recognizer("en")
+    fxs = evaluate.fixtures(set_name)
+    fx = next(f for f in fxs if f.file == file)
+    return evaluate.decode(_REC, fx, condition, fxs, parse)
+
+
+def wanted() -> list[tuple[object, str]]:
+    out = []
+    for s in evaluate.SETS:
+        for fx in evaluate.fixtures(s):
+            out.extend((fx, c) for c in evaluate.CONDITIONS)
+    return out
+
+
+def decoded(jobs: int = 2, verbose: bool = True) -> list[dict]:
+    """Every wanted (fixture, condition) decoded, from the cache where it is there."""
+    key = code_key()
+    cache: dict[str, dict] = {}
+    if CACHE.exists():
+        for line in CACHE.read_text(encoding="utf-8").splitlines():
+            try:
+                d = json.loads(line)
+                cache[d["key"]] = d["row"]
+            except (ValueError, KeyError):
+                continue
+    todo = [(fx, c) for fx, c in wanted() if _row_key(key, fx, c) not in cache]
+    if todo:
+        if verbose:
+            print(f"decoding {len(todo)} (fixture, condition) pairs with {jobs} processes", file=sys.stderr)
+        CACHE.parent.mkdir(parents=True, exist_ok=True)
+        with ProcessPoolExecutor(max_workers=jobs) as pool, open(CACHE, "a", encoding="utf-8") as f:
+            args = [(fx.set, fx.file, c) for fx, c in todo]
+            for (fx, c), row in zip(todo, pool.map(_worker, args, chunksize=4)):
+                k = _row_key(key, fx, c)
+                cache[k] = row
+                f.write(json.dumps({"key": k, "row": row}) + "\n")
+                f.flush()
+    return [cache[_row_key(key, fx, c)] for fx, c in wanted()]
+
+
+def _logit(p: float) -> float:
+    p = min(max(p, 1e-12), 1 - 1e-12)
+    return math.log(p / (1 - p))
+
+
+def _sigmoid(z: float) -> float:
+    return 1.0 / (1.0 + math.exp(-max(min(z, 60.0), -60.0)))
+
+
+def fit(rows: list[dict]):
+    from fbcli.voice.confidence import Calibration, Evidence, fit_logistic
+    train = [r for r in rows if r["part"] == "calib" and r["evidence"] is not None and r["heard"]]
+    x = np.array([Evidence(*r["evidence"]).vector() for r in train])
+    y = np.array([1.0 if r["right"] else 0.0 for r in train])
+    mean, scale, w, b = fit_logistic(x, y)
+    provisional = Calibration(tuple(mean), tuple(scale), tuple(w), b, ((math.inf, 1.0, 1.0, 1.0),))
+    bands, lo = [], -math.inf
+    for below in SNR_BANDS:
+        in_band = [r for r in train if lo <= r["snr_db"] < below and not r["truncated"] and r["intent"] is not None]
+        conf = [(provisional.confidence(Evidence(*r["evidence"])), r["right"]) for r in in_band]
+        neg = [c for c, ok in conf if not ok]
+        pos = sorted(c for c, ok in conf if ok)
+        act = _sigmoid(_logit(max(neg)) + ACT_MARGIN) if neg else 0.5
+        risky = _sigmoid(_logit(act) + ACT_RISKY_MARGIN)
+        confirm = min(pos[int(len(pos) * CONFIRM_QUANTILE)] if pos else act, act)
+        bands.append((below, round(act, 6), round(risky, 6), round(confirm, 6)))
+        lo = below
+    return Calibration(tuple(float(v) for v in mean), tuple(float(v) for v in scale),
+                       tuple(float(v) for v in w), float(b), tuple(bands)), len(train)
+
+
+def write(cal, n_train: int) -> None:
+    d = cal.to_json()
+    bands = ",\n        ".join("[" + ", ".join("math.inf" if math.isinf(v) else repr(v) for v in b) + "]"
+                               for b in d["bands"])
+    text = f'''"""The confidence's fitted numbers (fbcli/voice/confidence.py), written by scripts/calibrate_voice.py.
+
+Fitted on {n_train} decoded rows of the calibration part of the fixtures (espeak-ng, flite /
+festival voices, people; clean, white and babble noise at 20, 10, 5 dB); bench/voice.py reports
+on the held part. bands: (estimated SNR below, act, act_risky, confirm).
+"""
+import math
+
+CALIBRATION = {{
+    "features": {d["features"]!r},
+    "mean": {[round(v, 6) for v in d["mean"]]!r},
+    "scale": {[round(v, 6) for v in d["scale"]]!r},
+    "weights": {[round(v, 6) for v in d["weights"]]!r},
+    "bias": {round(d["bias"], 6)!r},
+    "bands": [
+        {bands},
+    ],
+}}
+'''
+    (ROOT / "fbcli" / "voice" / "calibration.py").write_text(text, encoding="utf-8")
+
+
+def main(argv: list[str]) -> int:
+    jobs = int(argv[argv.index("--jobs") + 1]) if "--jobs" in argv else 2
+    rows = decoded(jobs)
+    if "--decode-only" in argv:
+        return 0
+    cal, n = fit(rows)
+    write(cal, n)
+    print(json.dumps(cal.to_json(), indent=1, default=str))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
