@@ -6,17 +6,24 @@ Recording goes through an external recorder on the default input device — sox'
 """
 from __future__ import annotations
 
+import json
 import shutil
 import subprocess
 import sys
 import threading
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import IO
 
 import numpy as np
 
+from fbcli.batch import safe_handle
+from fbcli.confirm import Proposal, reply
+from fbcli.render import Style, render_turn
+from fbcli.voice import audio
+from fbcli.voice.engine import open_recognizer
 from fbcli.voice.errors import VoiceError
+from fbcli.voice.understand import understand_recognition
 
 RECORDERS = (
     ("rec", ["rec", "-q", "-t", "raw", "-r", "16000", "-c", "1", "-b", "16", "-e", "signed-integer", "-"]),
@@ -116,9 +123,6 @@ def spoken_turn(session, u, lang: str):
     then handled as usual). Otherwise: act -> Session.act; confirm -> Session.propose (asks
     "Did you say '…'? (yes / no)", nothing moves); refuse -> a refusal saying what was heard.
     Every Turn carries "voice": {"heard", "confidence", "outcome"}."""
-    from dataclasses import replace
-    from fbcli.batch import safe_handle
-    from fbcli.confirm import Proposal, reply
     voice = u.voice_json()
     if session.pending is not None:
         if u.outcome == "act" or (u.outcome == "confirm" and reply(u.heard) == "no"):
@@ -147,10 +151,6 @@ def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | 
         recorder: Recorder | None = None) -> int:
     """The spoken session (`--json`: one Turn JSON a line instead of the rendering). Exit 2
     (with a message, no traceback) when speech input cannot work."""
-    import json
-    from fbcli.voice import audio
-    from fbcli.voice.engine import open_recognizer
-    from fbcli.voice.understand import understand_recognition
     inp, out = stdin or sys.stdin, stdout or sys.stdout
     lang = opts.get("lang") if opts.get("lang") in ("en", "es") else "en"
     as_json = bool(opts.get("json"))
@@ -162,8 +162,6 @@ def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | 
     except VoiceError as e:
         print(f"fbcli: {e.message(lang)}", file=sys.stderr)
         return 2
-    from fbcli.batch import safe_handle
-    from fbcli.render import Style, render_turn
     style = Style(width=80, ascii=opts.get("ascii", False))
 
     def say(line: str) -> None:
