@@ -4,7 +4,7 @@
     .venv/bin/python scripts/calibrate_voice.py [--jobs 2] [--decode-only]
 
 Decodes every fixture set (fbcli/voice/evaluate.py) in every condition (clean; white and
-babble noise at 20, 10, 5 dB SNR) — caching each decoded row in tests/data/voice/.cache/decoded.jsonl (keyed
+babble noise at 20, 10, 5 dB SNR; but see LIGHT_CALIB_SKIP) — caching each decoded row in tests/data/voice/.cache/decoded.jsonl (keyed
 by the recogniser's source, the grammar and the file), then fits the logistic on rows of the
 calibration part only (label: the hypothesis has the right intent; out-of-grammar rows are 0),
 and sets per SNR band: act = just above every wrong or out-of-grammar row of that band in the
@@ -30,18 +30,21 @@ from fbcli.voice import evaluate  # noqa: E402
 CACHE = evaluate.DATA / ".cache" / "decoded.jsonl"
 # bands of the estimated SNR (denoise.estimate_snr_db): 5 dB fixtures come out at ~6-9, 10 dB at ~11-14, 20 dB at ~20-24
 SNR_BANDS = (9.0, 17.0, 30.0, math.inf)
+# The calibration part of the natural and people sets is not decoded at 20 dB (CPU: the 17-30 dB
+# band is calibrated on espeak-ng at 20 dB and everything at babble 10 dB, which comes out there).
+LIGHT_CALIB_SKIP = ("white20", "babble20")
 ACT_MARGIN = 0.75          # logit units above the most confident wrong / out-of-grammar row
 ACT_RISKY_MARGIN = 1.5     # further, for far / fast / while-holding intents
 CONFIRM_QUANTILE = 0.01    # the band's right rows below the confirm threshold
 
 
 def code_key() -> str:
-    import fbcli.voice as pkg
-    h = hashlib.sha256()
-    for name in ("decoder.py", "denoise.py", "jsgf.py", "fsg.py"):
-        h.update((Path(pkg.__file__).parent / name).read_bytes())
-    from fbcli.voice.jsgf import grammar_text
-    h.update(grammar_text().encode())
+    """What decoding a fixture depends on: the decoder's settings and evidence version, and the FSG."""
+    from fbcli.voice import decoder
+    from fbcli.voice.engine import compile_grammar
+    from fbcli.voice.models import find_model
+    h = hashlib.sha256(json.dumps([decoder.DECODER_SETTINGS, decoder.EVIDENCE_VERSION], sort_keys=True).encode())
+    h.update(Path(compile_grammar(find_model("en")).fsg_path).read_bytes())
     return h.hexdigest()[:16]
 
 
@@ -68,7 +71,8 @@ def wanted() -> list[tuple[object, str]]:
     out = []
     for s in evaluate.SETS:
         for fx in evaluate.fixtures(s):
-            out.extend((fx, c) for c in evaluate.CONDITIONS)
+            out.extend((fx, c) for c in evaluate.CONDITIONS
+                       if fx.part == "held" or s == "espeak" or c not in LIGHT_CALIB_SKIP)
     return out
 
 

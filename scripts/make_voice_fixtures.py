@@ -28,6 +28,7 @@ espeak-ng and sox; the committed WAVs let CI run without either.
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -272,7 +273,7 @@ PEOPLE: tuple[tuple[str, str], ...] = (
 PIECE_MAX = 4.0      # seconds: longer recordings are also cut at their pauses into pieces this long at most
 TOOLS = {"espeak": ("espeak-ng", "sox"), "natural": ("flite", "festival", "text2wave", "sox"), "people": ("sox",)}
 DEBIAN = {"espeak-ng": "espeak-ng", "sox": "sox", "flite": "flite", "festival": "festival", "text2wave": "festival"}
-FESTIVAL_VOICES = ("festvox-kallpc16k", "festvox-us-slt-hts")   # kal; slt HTS (ked comes with festival)
+FESTIVAL_VOICES = ("festvox-kallpc16k", "festvox-kdlpc16k", "festvox-us-slt-hts")   # kal, ked; slt HTS
 
 
 def part_of(index: int) -> str:
@@ -425,11 +426,17 @@ def make_people(out: Path, cache: Path) -> int:
 def install_missing(sets: list[str]) -> None:
     """apt-get install the synthesisers a set needs (as root, where apt-get exists)."""
     need = sorted({DEBIAN[t] for s in sets for t in TOOLS[s] if shutil.which(t) is None})
-    if "natural" in sets and not Path("/usr/share/festival/voices/us/cmu_us_slt_arctic_hts").exists():
+    voices = Path("/usr/share/festival/voices")
+    if "natural" in sets and not all((voices / v).exists() for v in
+                                     ("english/kal_diphone", "english/ked_diphone", "us/cmu_us_slt_arctic_hts")):
         need += list(FESTIVAL_VOICES)
-    if not need or shutil.which("apt-get") is None:
+    if not need or shutil.which("apt-get") is None or os.geteuid() != 0:
         return
-    subprocess.run(["apt-get", "install", "-y", "-q", *need], check=False, stdout=subprocess.DEVNULL)
+    cmd = ["apt-get", "install", "-y", "-q", "--no-install-recommends", *need]
+    env = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
+    if subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL, env=env).returncode != 0:
+        subprocess.run(["apt-get", "update", "-q"], check=False, stdout=subprocess.DEVNULL, env=env)
+        subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL, env=env)
 
 
 def main(argv: list[str]) -> int:

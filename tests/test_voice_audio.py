@@ -84,3 +84,19 @@ def test_white_noise_at_10_db_snr():
     assert abs(snr - 10.0) < 0.3
     again = audio.add_white_noise(x, 10.0, np.random.default_rng(3))
     assert np.array_equal(noisy.samples, again.samples)          # seeded: reproducible
+
+
+def test_babble_is_other_speech_at_the_asked_snr_and_seeded():
+    from fbcli.voice.audio import Audio, add_babble, speech_power
+    rng = np.random.default_rng(1)
+    t = np.arange(16000) / 16000.0
+    speech = Audio((8000 * np.sin(2 * np.pi * 220 * t)).astype(np.int16), 16000)
+    others = [Audio((3000 * np.sin(2 * np.pi * f * t[: 8000 + 1000 * i])).astype(np.int16), 16000)
+              for i, f in enumerate((310.0, 450.0, 520.0, 700.0, 90.0))]
+    noisy = add_babble(speech, 10.0, others, np.random.default_rng(5))
+    noise = noisy.samples.astype(float) - speech.samples.astype(float)
+    snr = 10 * np.log10(speech_power(speech.samples.astype(float)) / np.mean(noise ** 2))
+    assert abs(snr - 10.0) < 0.3
+    again = add_babble(speech, 10.0, others, np.random.default_rng(5))
+    assert np.array_equal(noisy.samples, again.samples)
+    assert not np.array_equal(noisy.samples, add_babble(speech, 10.0, others, rng).samples)

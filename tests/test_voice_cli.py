@@ -116,6 +116,40 @@ time.sleep(600)
 '''
 
 
+def _spawn_voice(tmp_path, env_extra: dict, *args: str):
+    """`fbcli --voice` in a subprocess with tmp_path/bin first on PATH: (proc, output so far, wait_for)."""
+    import os
+    import subprocess
+    import threading
+    import time
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
+    env.update({"PATH": f"{tmp_path / 'bin'}{os.pathsep}{env.get('PATH', '')}",
+                "FBCLI_DB": str(tmp_path / "db.sqlite3"), "FBCLI_USER": "tester", "NO_COLOR": "1",
+                "XDG_CACHE_HOME": str(tmp_path / "cache"), "XDG_CONFIG_HOME": str(tmp_path / "config"), **env_extra})
+    proc = subprocess.Popen([sys.executable, "-m", "fbcli", "--voice", "--seed", "0", *args], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=tmp_path)
+    out: list[str] = []
+    reader = threading.Thread(target=lambda: out.extend(iter(lambda: proc.stdout.read(1), "")), daemon=True)
+    reader.start()
+
+    def wait_for(cond, what):
+        end = time.monotonic() + 300
+        while not cond():
+            assert proc.poll() is None or cond(), f"fbcli exited waiting for {what}: {''.join(out)}"
+            assert time.monotonic() < end, f"timed out waiting for {what}: {''.join(out)}"
+            time.sleep(0.05)
+
+    return proc, out, wait_for, reader
+
+
+def _install_recorder(tmp_path, source: str) -> None:
+    bindir = tmp_path / "bin"
+    bindir.mkdir(exist_ok=True)
+    rec = bindir / "rec"
+    rec.write_text(source.replace("{python}", sys.executable))
+    rec.chmod(0o755)
+
+
 def test_push_to_talk_hears_a_whole_long_utterance(tmp_path):
     """`fbcli --voice` end to end with a recorder on PATH: Enter, speech longer than a pipe holds, Enter.
 
@@ -123,34 +157,10 @@ def test_push_to_talk_hears_a_whole_long_utterance(tmp_path):
     records, the end of the sentence was lost.
     """
     pytest.importorskip("pocketsphinx")
-    import os
-    import subprocess
-    import threading
-    import time
     wav = DATA / "cmd_store_hammer_near.wav"
-    bindir = tmp_path / "bin"
-    bindir.mkdir()
-    rec = bindir / "rec"
-    rec.write_text(FAKE_RECORDER.replace("{python}", sys.executable))
-    rec.chmod(0o755)
+    _install_recorder(tmp_path, FAKE_RECORDER)
     done = tmp_path / "done"
-    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
-    env.update({"PATH": f"{bindir}{os.pathsep}{env.get('PATH', '')}", "FAKE_WAV": str(wav), "FAKE_DONE": str(done),
-                "FBCLI_DB": str(tmp_path / "db.sqlite3"), "FBCLI_USER": "tester", "NO_COLOR": "1",
-                "XDG_CACHE_HOME": str(tmp_path / "cache"), "XDG_CONFIG_HOME": str(tmp_path / "config")})
-    proc = subprocess.Popen([sys.executable, "-m", "fbcli", "--voice", "--seed", "0"], stdin=subprocess.PIPE,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=tmp_path)
-    out: list[str] = []
-    reader = threading.Thread(target=lambda: out.extend(iter(lambda: proc.stdout.read(1), "")), daemon=True)
-    reader.start()
-
-    def wait_for(cond, what):
-        end = time.monotonic() + 240
-        while not cond():
-            assert proc.poll() is None or cond(), f"fbcli exited waiting for {what}: {''.join(out)}"
-            assert time.monotonic() < end, f"timed out waiting for {what}: {''.join(out)}"
-            time.sleep(0.05)
-
+    proc, out, wait_for, reader = _spawn_voice(tmp_path, {"FAKE_WAV": str(wav), "FAKE_DONE": str(done)})
     try:
         wait_for(lambda: "Press Enter" in "".join(out), "the first prompt")
         proc.stdin.write("\n")
@@ -193,37 +203,15 @@ time.sleep(600)
 def _voice_session(tmp_path, wavs: list[str], script: list[str], *extra: str) -> tuple[str, int]:
     """Run `fbcli --voice` with the queue recorder: `script` lines are typed in order; "<rec>" stands for
     Enter (start recording), waiting for the recorder, Enter (stop)."""
-    import os
-    import subprocess
-    import threading
     import time
-    bindir = tmp_path / "bin"
-    bindir.mkdir(exist_ok=True)
-    rec = bindir / "rec"
-    rec.write_text(QUEUE_RECORDER.replace("{python}", sys.executable))
-    rec.chmod(0o755)
+    _install_recorder(tmp_path, QUEUE_RECORDER)
     queue = tmp_path / "queue.txt"
     queue.write_text("".join(x + "\n" for x in ["-", *wavs]))
     played = tmp_path / "queue.txt.played"
-    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
-    env.update({"PATH": f"{bindir}{os.pathsep}{env.get('PATH', '')}", "FAKE_QUEUE": str(queue),
-                "FBCLI_DB": str(tmp_path / "db.sqlite3"), "FBCLI_USER": "tester", "NO_COLOR": "1",
-                "XDG_CACHE_HOME": str(tmp_path / "cache"), "XDG_CONFIG_HOME": str(tmp_path / "config")})
-    proc = subprocess.Popen([sys.executable, "-m", "fbcli", "--voice", "--seed", "0", *extra], stdin=subprocess.PIPE,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=tmp_path)
-    out: list[str] = []
-    reader = threading.Thread(target=lambda: out.extend(iter(lambda: proc.stdout.read(1), "")), daemon=True)
-    reader.start()
+    proc, out, wait_for, reader = _spawn_voice(tmp_path, {"FAKE_QUEUE": str(queue)}, *extra)
 
     def n_played() -> int:
         return len(played.read_text().splitlines()) if played.exists() else 0
-
-    def wait_for(cond, what):
-        end = time.monotonic() + 300
-        while not cond():
-            assert proc.poll() is None, f"fbcli exited waiting for {what}: {''.join(out)} {proc.stderr.read()}"
-            assert time.monotonic() < end, f"timed out waiting for {what}: {''.join(out)}"
-            time.sleep(0.05)
 
     try:
         wait_for(lambda: n_played() >= 1, "the device probe")
@@ -245,3 +233,75 @@ def _voice_session(tmp_path, wavs: list[str], script: list[str], *extra: str) ->
             proc.kill()
     reader.join(timeout=10)
     return "".join(out), proc.returncode
+
+
+@pytest.fixture(scope="module")
+def outcomes():
+    """The outcome of each espeak-ng fixture of the given names, as --voice would see it while holding."""
+    pytest.importorskip("pocketsphinx")
+    from fbcli.language import parse
+    from fbcli.voice import audio
+    from fbcli.voice.engine import open_recognizer
+    from fbcli.voice.understand import understand_recognition
+    rec = open_recognizer("en")
+    memo: dict[str, str] = {}
+
+    def outcome(name: str) -> tuple[str, str]:
+        if name not in memo:
+            r = rec.recognise(audio.load(DATA / name))
+            u = understand_recognition(r, rec.calibration, parse, holding=True)
+            memo[name] = (u.outcome, u.heard)
+        return memo[name]
+
+    yield outcome
+    rec.close()
+
+
+CORRECTIONS = ["pos_x_l5.wav", "pos_y_farther5.wav", "pos_z_lower5.wav", "spd_very_much_slower.wav", "pos_x_r5.wav",
+               "pos_x_l4.wav", "pos_x_r4.wav", "pos_y_farther4.wav", "pos_z_higher4.wav", "spd_much_faster.wav",
+               "pos_x_l2.wav", "pos_x_r2.wav", "pos_y_closer2.wav", "pos_z_lower2.wav", "frc_little_harder.wav"]
+YESES = ["ok_yes.wav", "ok_exactly.wav", "ok_okay.wav", "ok_ok.wav"]
+
+
+def _pick(outcomes, names, wanted):
+    for n in names:
+        if outcomes(n)[0] == wanted:
+            return n
+    pytest.fail(f"none of {names} is heard with outcome {wanted!r}: {[outcomes(n) for n in names]}")
+
+
+def test_voice_json_confirm_then_typed_yes_acts_and_no_drops(tmp_path, outcomes):
+    """`fbcli --voice --json`: a correction heard unsure is asked about (nothing moves); a typed yes acts on
+    it; the next one, answered no, is dropped; out-of-grammar speech is refused, saying what was heard."""
+    unsure = _pick(outcomes, CORRECTIONS, "confirm")
+    other = _pick(outcomes, ["people/people_003.wav", "people/people_dhd_2934z.wav", "people/people_goforward.wav",
+                             "oog_weather.wav", "oog_time.wav", "oog_music.wav"], "refuse")
+    wavs = [str(DATA / unsure), str(DATA / unsure), str(DATA / other)]
+    text, rc = _voice_session(tmp_path, wavs, ["put the screwdriver on the shelf", "<rec>", "yes", "<rec>", "no", "<rec>"],
+                              "--json")
+    turns = [json.loads(x) for x in text.splitlines() if x.startswith("{")]
+    assert rc == 0 and len(turns) == 6, text
+    start, ask, yes, ask2, no, refused = turns
+    assert start["ok"] and start["intent"]["kind"] == "command"
+    assert ask["ok"] is False and ask["voice"]["outcome"] == "confirm" and ask["message"].startswith("Did you say '")
+    assert ask["understood_as"]["text"] == ask["voice"]["heard"] and not ask.get("steps")
+    assert (ask.get("robot") or start["robot"])["object_position"] == start["robot"]["object_position"]
+    assert yes["ok"] and yes["intent"] == ask["understood_as"]["intent"]
+    assert yes["robot"]["object_position"] != start["robot"]["object_position"]
+    assert ask2["voice"]["outcome"] == "confirm" and no["message"] == "Dropped." and not no.get("steps")
+    assert refused["ok"] is False and refused["voice"]["outcome"] == "refuse" and "not understood" in refused["message"]
+    assert not refused.get("steps")
+
+
+def test_voice_confirm_answered_by_voice(tmp_path, outcomes):
+    """`fbcli --voice` as a person sees it: the question, then a spoken yes acts on what was asked."""
+    unsure = _pick(outcomes, CORRECTIONS, "confirm")
+    yes = _pick(outcomes, YESES, "act")
+    text, rc = _voice_session(tmp_path, [str(DATA / unsure), str(DATA / yes)],
+                              ["put the screwdriver on the shelf", "<rec>", "<rec>"])
+    assert rc == 0, text
+    heard = outcomes(unsure)[1]
+    assert f"Did you say '{heard}'? (yes / no)" in text, text
+    after = text.split("Did you say", 1)[1]
+    assert f'heard: "{outcomes(yes)[1]}"' in after and "Dropped." not in after, text
+    assert "Traceback" not in text

@@ -18,12 +18,23 @@ import numpy as np
 
 from fbcli.voice import confidence as conf_mod
 from fbcli.voice.audio import RATE, Audio, frame_power
+from fbcli.voice.calibration import CALIBRATION
 from fbcli.voice.denoise import NOISY_BELOW_DB, prepare
 from fbcli.voice.errors import VoiceError, extra_missing
 from fbcli.voice.models import AcousticModel
 
 MAX_UNCOVERED = 0.25  # seconds of speech outside every recognised word: heard only in part
 GRAMMAR_SEARCH, PHONE_SEARCH = "fbcli_grammar", "fbcli_phones"
+# bestpath off: its lattice rescoring preferred a path of silence over a final word (the
+# grammar's final state then unreached). topn 4, senones computed only where the search needs
+# them, beams 1e-60 / 1e-40: a CPU real-time factor of ~0.08 against 0.31 with topn 16, every
+# senone scored and 1e-80 beams (the earlier settings; the confidence was recalibrated for
+# these, docs/voice.md).
+DECODER_SETTINGS = {"bestpath": False, "topn": 4, "compallsen": False, "beam": 1e-60, "pbeam": 1e-60,
+                    "wbeam": 1e-40}
+# Bump when what recognise() computes changes (evidence, noise suppression, coverage): the
+# calibration's cache of decoded fixtures (scripts/calibrate_voice.py) is keyed by it.
+EVIDENCE_VERSION = "2"
 
 
 @dataclass(frozen=True)
@@ -67,7 +78,6 @@ def speech_frames(audio: Audio) -> np.ndarray:
 
 def default_calibration() -> conf_mod.Calibration:
     """The calibration shipped with fbcli (fbcli/voice/calibration.py)."""
-    from fbcli.voice.calibration import CALIBRATION
     return conf_mod.Calibration.from_json(CALIBRATION)
 
 
@@ -91,14 +101,8 @@ class Recognizer:
         self.grammar = None          # engine.CompiledGrammar, when built by engine.open_recognizer
         t0 = time.perf_counter()
         try:
-            # bestpath off: its lattice rescoring preferred a path of silence over a final
-            # word (the grammar's final state then unreached). topn 4, senones computed only
-            # where the search needs them, beams 1e-60 / 1e-40: a CPU real-time factor of ~0.08
-            # against 0.31 with topn 16, every senone scored and 1e-80 beams (the first session's
-            # settings; the confidence's evidence was recalibrated for these, docs/voice.md).
             self._dec = Decoder(hmm=model.hmm, dict=model.dictionary, lm=None, samprate=RATE,
-                                logfn="/dev/null", bestpath=False, topn=4, compallsen=False,
-                                beam=1e-60, pbeam=1e-60, wbeam=1e-40)
+                                logfn="/dev/null", **DECODER_SETTINGS)
             self._dec.add_fsg(GRAMMAR_SEARCH, self._dec.read_fsg(fsg_path))
             if model.phone_lm:
                 self._dec.add_allphone_file(PHONE_SEARCH, model.phone_lm)

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from fbcli.errors import ParseError
+from fbcli.voice.confidence import is_risky
 
 
 @dataclass(frozen=True)
@@ -70,7 +71,6 @@ def understand(heard: str, confidence: float, parse: Callable[[str], Any], *,
 
 def understand_recognition(rec, calibration, parse: Callable[[str], Any], holding: bool = False) -> Understanding:
     """`understand` for a decoder.Recognition under `calibration` (its SNR picks the band)."""
-    from fbcli.voice.confidence import is_risky
     return understand(rec.heard, rec.confidence, parse, truncated=rec.truncated,
                       decide=lambda c, r: calibration.decide(c, rec.snr_db, r),
                       risky=lambda intent: is_risky(intent, holding))
