@@ -87,7 +87,7 @@ def timing(parse) -> None:
         warm = time.perf_counter() - t
     rec = open_recognizer("en")
     from fbcli.voice import audio
-    lat, cpu, secs = [], 0.0, 0.0
+    lat, cpus, cpu, secs = [], [], 0.0, 0.0
     for s in evaluate.SETS:
         for fx in evaluate.fixtures(s):
             if fx.part != "held":
@@ -97,7 +97,8 @@ def timing(parse) -> None:
             t0 = time.perf_counter()
             rec.recognise(a)
             lat.append(time.perf_counter() - t0)
-            cpu += resource.getrusage(resource.RUSAGE_SELF).ru_utime - c0
+            cpus.append(resource.getrusage(resource.RUSAGE_SELF).ru_utime - c0)
+            cpu += cpus[-1]
             secs += a.seconds
     q = statistics.quantiles(lat, n=20)
     print("### Speed (clean held-out recordings, this process)\n")
@@ -109,6 +110,9 @@ def timing(parse) -> None:
     print(f"| real-time factor, CPU time / audio time | {cpu / secs:.3f} |")
     print(f"| real-time factor, wall time / audio time | {sum(lat) / secs:.3f} |")
     print(f"| end of recording -> answer, wall, p50 / p95 | {statistics.median(lat) * 1000:.0f} / {q[18] * 1000:.0f} ms |")
+    qc = statistics.quantiles(cpus, n=20)
+    print(f"| end of recording -> answer, CPU time (a core of its own), p50 / p95 | "
+          f"{statistics.median(cpus) * 1000:.0f} / {qc[18] * 1000:.0f} ms |")
     with open("/proc/loadavg") as f:
         print(f"| load average during the run | {f.read().split()[0]} |")
     print()

@@ -6,7 +6,8 @@
 Decodes every fixture set (fbcli/voice/evaluate.py) in every condition (clean; white and
 babble noise at 20, 10, 5 dB SNR; but see LIGHT_CALIB_SKIP) — caching each decoded row in tests/data/voice/.cache/decoded.jsonl (keyed
 by the recogniser's source, the grammar and the file), then fits the logistic on rows of the
-calibration part only (label: the hypothesis has the right intent; out-of-grammar rows are 0),
+calibration part only, those that could be acted on (a complete hypothesis the parser takes;
+label: it has the right intent; out-of-grammar rows are 0),
 and sets per SNR band: act = just above every wrong or out-of-grammar row of that band in the
 calibration part (logit + ACT_MARGIN), act_risky = ACT_RISKY_MARGIN above that, confirm =
 the confidence below which the band's right rows are rare (CONFIRM_QUANTILE), capped at act.
@@ -113,14 +114,16 @@ def _sigmoid(z: float) -> float:
 
 def fit(rows: list[dict]):
     from fbcli.voice.confidence import Calibration, Evidence, fit_logistic
-    train = [r for r in rows if r["part"] == "calib" and r["evidence"] is not None and r["heard"]]
+    # only what could be acted on: an empty, partial or unparsed hypothesis is refused before the confidence
+    train = [r for r in rows if r["part"] == "calib" and r["evidence"] is not None and r["heard"]
+             and not r["truncated"] and r["intent"] is not None]
     x = np.array([Evidence(*r["evidence"]).vector() for r in train])
     y = np.array([1.0 if r["right"] else 0.0 for r in train])
     mean, scale, w, b = fit_logistic(x, y)
     provisional = Calibration(tuple(mean), tuple(scale), tuple(w), b, ((math.inf, 1.0, 1.0, 1.0),))
     bands, lo = [], -math.inf
     for below in SNR_BANDS:
-        in_band = [r for r in train if lo <= r["snr_db"] < below and not r["truncated"] and r["intent"] is not None]
+        in_band = [r for r in train if lo <= r["snr_db"] < below]
         conf = [(provisional.confidence(Evidence(*r["evidence"])), r["right"]) for r in in_band]
         neg = [c for c, ok in conf if not ok]
         pos = sorted(c for c, ok in conf if ok)
