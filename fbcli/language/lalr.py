@@ -5,7 +5,7 @@ Rules are (origin, size, callback name, expand1, include) as Lark's tree builder
 """
 from __future__ import annotations
 
-import marshal
+import json
 from typing import Any, Iterator
 
 from fbcli.language.lexer import ContextualLexer, Token, UnexpectedToken
@@ -28,14 +28,14 @@ class Tree:
 
 
 class _States(dict):
-    """State -> actions, each state decoded from its marshal blob the first time it is visited."""
+    """State -> actions, each state decoded from its JSON text the first time it is visited."""
 
-    def __init__(self, blobs: list[bytes]):
+    def __init__(self, blobs: list[str]):
         super().__init__()
         self._blobs = blobs
 
     def __missing__(self, state: int) -> dict[str, int]:
-        actions = self[state] = marshal.loads(self._blobs[state])
+        actions = self[state] = json.loads(self._blobs[state])
         return actions
 
 
@@ -67,7 +67,7 @@ def _callback(transformer, name: str, expand1: bool, include):
 class LalrParser:
     """The tables plus one transformer whose methods are the rules' callbacks (made on first use)."""
 
-    def __init__(self, state_blobs: list[bytes], rules: list[tuple], start: int, end: int, transformer: Any):
+    def __init__(self, state_blobs: list[str], rules: list[tuple], start: int, end: int, transformer: Any):
         self.states = _States(state_blobs)
         self.rules = rules
         self.start = start
@@ -108,6 +108,31 @@ class LalrParser:
             values.append(value)
             if is_end and stack[-1] == self.end:
                 return value
+
+    def step(self, stack: tuple, terminal: str) -> tuple | None:
+        """The state stack after `terminal` is shifted (reductions first), else None; no callbacks run.
+
+        For $END: the stack once the start rule is reduced, or None if the input may not stop here.
+        """
+        states, rules = self.states, self.rules
+        st = list(stack)
+        while True:
+            a = states[st[-1]].get(terminal)
+            if a is None:
+                return None
+            if a >= 0:
+                st.append(a)
+                return tuple(st)
+            origin, size = rules[~a][0], rules[~a][1]
+            if size:
+                del st[-size:]
+            st.append(states[st[-1]][origin])
+            if terminal == "$END" and st[-1] == self.end:
+                return tuple(st)
+
+    def terminals_of(self, state: int) -> list[str]:
+        """The terminals (and $END) with an action in `state` (some may fail after reductions)."""
+        return [t for t in self.states[state] if t.isupper()]
 
     def would_shift(self, stack: list[int], terminal: str) -> bool:
         """Whether `terminal` is accepted next (for $END: whether the input may stop here)."""

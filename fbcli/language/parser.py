@@ -42,6 +42,7 @@ class Parser:
     def __init__(self, *, cache_dir: str | None = None, use_cache: bool = True, strict: bool = False):
         self._grammar = grammar.build(IntentBuilder(), cache_dir=cache_dir, strict=strict, use_cache=use_cache)
         self._vocab = Vocabulary.from_terminals(self._grammar.terminals)
+        self._fallback_search = None
 
     # ------------------------------------------------------------------ parsing
     def parse(self, text: str) -> Intent:
@@ -61,6 +62,10 @@ class Parser:
             raise ParseError("An utterance must be text.", "Una frase debe ser texto.")
         if len(text) > MAX_CHARS:
             raise ParseError.too_long(len(text), MAX_CHARS, self._vocab.guess_lang(text[:MAX_CHARS]))
+        if "\x00" in text:          # refused here, once, for every front end (not blanked and stored later)
+            raise ParseError("That line holds a NUL character (^@); nothing was done.",
+                             "Esa línea contiene un carácter NUL (^@); no se ha hecho nada.",
+                             lang=self._vocab.guess_lang(text.replace("\x00", " ")))
         norm = normalise(text)
         if not norm.strip():
             raise ParseError.empty()
@@ -75,6 +80,13 @@ class Parser:
     def nearest(self, text: str, suggestion: str | None = None):
         """The in-grammar sentence nearest to `text` when close enough and unambiguous, else None."""
         return nearest(self, text, suggestion)
+
+    def _fallback(self):
+        """The nearest-sentence search over this parser's tables (made on first use)."""
+        if self._fallback_search is None:
+            from fbcli.language.fallback import Fallback
+            self._fallback_search = Fallback(self)
+        return self._fallback_search
 
     def _parse(self, norm: str) -> Intent:
         ip = self._grammar.parse_interactive(norm)

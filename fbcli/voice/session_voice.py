@@ -6,7 +6,6 @@ Recording goes through an external recorder on the default input device — sox'
 """
 from __future__ import annotations
 
-import json
 import shutil
 import subprocess
 import sys
@@ -20,6 +19,7 @@ import numpy as np
 from fbcli.batch import safe_handle
 from fbcli.confirm import Proposal, reply
 from fbcli.render import Style, render_turn
+from fbcli.sanitise import finite_or_null, json_text, visible
 from fbcli.voice import audio
 from fbcli.voice.engine import open_recognizer
 from fbcli.voice.errors import VoiceError
@@ -170,7 +170,7 @@ def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | 
 
     def show(turn) -> None:
         if as_json:
-            out.write(json.dumps(turn.to_json(), ensure_ascii=False) + "\n")
+            out.write(json_text(finite_or_null(turn.to_json())) + "\n")
         else:
             for ln in render_turn(turn, style):
                 out.write(ln + "\n")
@@ -206,7 +206,7 @@ def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | 
                 r = rec.recognise(audio.from_int16(samples, audio.RATE))
                 u = understand_recognition(r, rec.calibration, session.parse, holding(session))
                 if u.heard:
-                    say(f"  heard: \"{u.heard}\" (confidence {u.confidence:.2f})")
+                    say(f"  heard: \"{visible(u.heard)}\" (confidence {u.confidence:.2f})")
                 turn = spoken_turn(session, u, lang)
         show(turn)
         if turn.quit:
