@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """Fit the voice confidence on the calibration part of the fixtures; write fbcli/voice/calibration.py.
 
-    .venv/bin/python scripts/calibrate_voice.py [--jobs 2] [--decode-only]
+    .venv/bin/python scripts/calibrate_voice.py [--jobs 2] [--decode-only] [--all]
 
 Decodes every fixture set (fbcli/voice/evaluate.py) in every condition (clean; white and
-babble noise at 20, 10, 5 dB SNR; but see LIGHT_CALIB_SKIP) — caching each decoded row in tests/data/voice/.cache/decoded.jsonl (keyed
+babble noise at 20, 10, 5 dB SNR; see CONDITIONS) — caching each decoded row in tests/data/voice/.cache/decoded.jsonl (keyed
 by the recogniser's source, the grammar and the file), then fits the logistic on rows of the
 calibration part only, those that could be acted on (a complete hypothesis the parser takes;
 label: it has the right intent; out-of-grammar rows are 0),
@@ -31,9 +31,10 @@ from fbcli.voice import evaluate  # noqa: E402
 CACHE = evaluate.DATA / ".cache" / "decoded.jsonl"
 # bands of the estimated SNR (denoise.estimate_snr_db): 5 dB fixtures come out at ~6-9, 10 dB at ~11-14, 20 dB at ~20-24
 SNR_BANDS = (9.0, 17.0, 30.0, math.inf)
-# The calibration part of the natural and people sets is not decoded at 20 dB (CPU: the 17-30 dB
-# band is calibrated on espeak-ng at 20 dB and everything at babble 10 dB, which comes out there).
-LIGHT_CALIB_SKIP = ("white20", "babble20")
+# The conditions decoded (CPU: the 2 shared cores of this session allowed these four after the
+# grammar grew; `--all` decodes the seven of evaluate.CONDITIONS). The 17-30 dB band of estimated
+# SNR is then calibrated on babble at 10 dB, which comes out there.
+CONDITIONS = ("clean", "white10", "babble10", "white5")
 ACT_MARGIN = 0.75          # logit units above the most confident wrong / out-of-grammar row
 ACT_RISKY_MARGIN = 1.5     # further, for far / fast / while-holding intents
 CONFIRM_QUANTILE = 0.01    # the band's right rows below the confirm threshold
@@ -72,8 +73,7 @@ def wanted() -> list[tuple[object, str]]:
     out = []
     for s in evaluate.SETS:
         for fx in evaluate.fixtures(s):
-            out.extend((fx, c) for c in evaluate.CONDITIONS
-                       if fx.part == "held" or s == "espeak" or c not in LIGHT_CALIB_SKIP)
+            out.extend((fx, c) for c in CONDITIONS)
     return out
 
 
@@ -163,6 +163,9 @@ CALIBRATION = {{
 
 
 def main(argv: list[str]) -> int:
+    global CONDITIONS
+    if "--all" in argv:
+        CONDITIONS = evaluate.CONDITIONS
     jobs = int(argv[argv.index("--jobs") + 1]) if "--jobs" in argv else 2
     rows = decoded(jobs)
     if "--decode-only" in argv:

@@ -142,6 +142,18 @@ def _spawn_voice(tmp_path, env_extra: dict, *args: str):
     return proc, out, wait_for, reader
 
 
+def _finish(proc, reader) -> None:
+    """Close fbcli's input (Ctrl-D) and wait for it to end (killed if it does not)."""
+    try:
+        proc.stdin.close()
+        proc.wait(timeout=300)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        reader.join(timeout=10)
+
+
 def _install_recorder(tmp_path, source: str) -> None:
     bindir = tmp_path / "bin"
     bindir.mkdir(exist_ok=True)
@@ -170,12 +182,8 @@ def test_push_to_talk_hears_a_whole_long_utterance(tmp_path):
         proc.stdin.write("\n")
         proc.stdin.flush()
         wait_for(lambda: "heard" in "".join(out) or "not understood" in "".join(out), "the recognition")
-        proc.stdin.close()
-        proc.wait(timeout=240)
     finally:
-        if proc.poll() is None:
-            proc.kill()
-    reader.join(timeout=10)
+        _finish(proc, reader)
     text = "".join(out)
     assert proc.returncode == 0, proc.stderr.read()
     assert 'heard: "place the hammer at the near end of the table"' in text, text
@@ -226,12 +234,8 @@ def _voice_session(tmp_path, wavs: list[str], script: list[str], *extra: str) ->
             else:
                 proc.stdin.write(line + "\n")
             proc.stdin.flush()
-        proc.stdin.close()
-        proc.wait(timeout=300)
     finally:
-        if proc.poll() is None:
-            proc.kill()
-    reader.join(timeout=10)
+        _finish(proc, reader)
     return "".join(out), proc.returncode
 
 

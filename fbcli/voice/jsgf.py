@@ -44,11 +44,12 @@ SPOKEN_EXCLUDE: frozenset[str] = frozenset()
 # paths for noise and for speech fbcli does not know ("ten of clubs" was heard as "then upwards",
 # "five five" as "fine fine", "okay so what now" as "okay so right now"). Alternatives of these
 # rules that use one of these terminals are not offered to the recogniser: lead-in fillers other
-# than "please" / "can you" / "could you", trailing "now" / "robot", and the unit abbreviations
+# than "please" / "can you" / "could you", trailing "now" / "robot" / "for me", and the unit abbreviations
 # (said as letters: "three m"). tests/test_voice_grammar.py shows each is rare in what people say.
 SPOKEN_DROP: dict[str, frozenset[str]] = {
-    "_lead": frozenset({"ROBOT", "EN_NOW", "EN_SO", "EN_HEY", "EN_AND", "EN_THEN"}),
-    "_trail": frozenset({"ROBOT", "EN_NOW"}),
+    "_lead": frozenset({"ROBOT", "EN_NOW", "EN_SO", "EN_HEY", "EN_AND", "EN_THEN",
+                        "EN_LETS", "EN_TRY", "EN_MAYBE", "EN_ID", "EN_WOULD", "EN_WILL"}),
+    "_trail": frozenset({"ROBOT", "EN_NOW", "EN_FOR"}),
     "len_unit": frozenset({"M", "MM", "CM"}),
 }
 # ... and these alternatives, as sequences: a doubled approval ("fine fine", "good perfect").
