@@ -1,6 +1,6 @@
 """The confidence's fitted numbers (fbcli/voice/confidence.py), written by scripts/calibrate_voice.py.
 
-Fitted on 838 decoded rows of the calibration part of the fixtures (espeak-ng, flite /
+Fitted on 651 decoded rows of the calibration part of the fixtures (espeak-ng, flite /
 festival voices, people; clean, white and babble noise at 20, 10, 5 dB); bench/voice.py reports
 on the held part. bands: (estimated SNR below, act, act_risky, confirm).
 """
@@ -8,14 +8,14 @@ import math
 
 CALIBRATION = {
     "features": ['ratio', 'phone_error', 'word_ratio_min', 'frames_per_phone', 'uncovered'],
-    "mean": [-23.993386, 0.763157, -0.067811, 9.866567, 0.050632],
-    "scale": [11.115816, 0.190707, 0.025325, 3.535972, 0.068813],
-    "weights": [0.914299, -0.793167, 0.191645, 0.178312, -0.413365],
-    "bias": -0.783549,
+    "mean": [-25.716675, 0.75886, -0.067101, 9.494437, 0.043825],
+    "scale": [11.422825, 0.179204, 0.026144, 3.282828, 0.060826],
+    "weights": [1.009624, -0.753776, 0.28468, 0.077532, -0.462177],
+    "bias": -0.89193,
     "bands": [
-        [9.0, 0.872695, 0.968477, 0.023417],
-        [17.0, 0.878778, 0.97014, 0.037659],
-        [30.0, 0.963057, 0.991513, 0.039649],
-        [math.inf, 0.927089, 0.982755, 0.143091],
+        [9.0, 0.836062, 0.958082, 0.010991],
+        [17.0, 0.836752, 0.958284, 0.039874],
+        [30.0, 0.814841, 0.951744, 0.023452],
+        [math.inf, 0.958552, 0.990444, 0.084795],
     ],
 }
