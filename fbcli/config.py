@@ -16,7 +16,7 @@ from taskdb import default_db_path
 #: A config file is a few lines; anything larger is refused unread (so /dev/zero cannot fill memory).
 MAX_CONFIG_BYTES = 1024 * 1024
 CHOICES = {"model": FAMILIES, "rules": ("adaptive", "paper"), "lang": ("auto", "en", "es"),
-           "plot": ("unicode", "ascii")}
+           "plot": ("unicode", "ascii"), "plots": ("all", "changed", "none")}
 
 
 @dataclass(frozen=True)
@@ -27,6 +27,7 @@ class Config:
     rules: str | None = None
     lang: str | None = None
     plot: str | None = None
+    plots: str | None = None          # which plots after a turn: all | changed | none
     history_size: int = 1000
     shared_priors: bool | None = None
 
@@ -77,6 +78,9 @@ def load(explicit: str | None = None) -> tuple[Config, list[str]]:
         elif key == "user" and (not isinstance(val, str) or not val.strip() or "\x00" in val or len(val) > 1000):
             warnings.append(f"config file {shown} {where}: 'user' must be a non-empty name; "
                             "the default user is used ($FBCLI_USER, else the OS user)")
+        elif key == "db" and (not isinstance(val, str) or not val.strip() or "\x00" in val or len(val) > 4096):
+            warnings.append(f"config file {shown} {where}: 'db' must be a file path or a postgresql:// URL; "
+                            "the default database is used ($FBCLI_DB, else the user data dir)")
         elif not isinstance(val, str) or (key in CHOICES and val not in CHOICES[key]):
             allowed = " | ".join(CHOICES.get(key, ("a string",)))
             warnings.append(f"config file {shown} {where}: '{key}' must be {allowed}; using the default")

@@ -1,6 +1,8 @@
 """The config file: defaults from TOML, bad files named by line and key, flags beat env beat file."""
 import json
 
+import pytest
+
 from fbcli import config
 
 
@@ -27,6 +29,7 @@ def test_broken_toml_gives_the_defaults_and_a_message(tmp_path):
     assert cfg == config.Config() and len(warnings) == 1 and "line 1" in warnings[0]
 
 
+@pytest.mark.physical
 def test_flags_beat_environment_beat_file(run_fbcli, tmp_path):
     f = tmp_path / "c.toml"
     f.write_text('user = "from_file"\nmodel = "beta"\nlang = "es"\n', encoding="utf-8")
@@ -44,6 +47,7 @@ def test_flags_beat_environment_beat_file(run_fbcli, tmp_path):
     assert other.returncode != 0 or not json.loads(other.stdout)["parameters"]
 
 
+@pytest.mark.slow
 def test_a_bad_config_file_still_runs(run_fbcli, tmp_path):
     f = tmp_path / "c.toml"
     f.write_text("this is not toml\n", encoding="utf-8")
@@ -61,3 +65,11 @@ def test_the_config_names_the_task_database_and_db_and_fbcli_db_win(tmp_path, mo
     assert database("/tmp/mine.sqlite3", str(cfg)) == "/tmp/mine.sqlite3"
     monkeypatch.setenv("FBCLI_DB", "/tmp/env.sqlite3")
     assert database(None, str(cfg)) == "/tmp/env.sqlite3"
+
+
+def test_an_empty_db_in_the_config_is_said_not_silently_taken(tmp_path):
+    from fbcli.config import load
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('db = "  "\n')
+    c, warnings = load(str(cfg))
+    assert c.db is None and any("'db' must be a file path or a postgresql:// URL" in w for w in warnings)

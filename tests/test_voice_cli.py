@@ -11,6 +11,7 @@ import pytest
 DATA = Path(__file__).parent / "data" / "voice"
 
 
+@pytest.mark.audio
 def test_listen_json_one_answer_per_file(run_fbcli, tmp_path):
     pytest.importorskip("pocketsphinx")
     files = [str(DATA / "cmd_store_screwdriver_shelf.wav"), str(DATA / "oog_weather.wav"), str(tmp_path / "missing.wav")]
@@ -24,6 +25,7 @@ def test_listen_json_one_answer_per_file(run_fbcli, tmp_path):
     assert r.returncode == 1 and "Traceback" not in r.stderr
 
 
+@pytest.mark.audio
 def test_listen_text_output(run_fbcli):
     pytest.importorskip("pocketsphinx")
     r = run_fbcli("listen", "--wav", str(DATA / "cmd_store_screwdriver_shelf.wav"))
@@ -31,6 +33,7 @@ def test_listen_text_output(run_fbcli):
     assert 'heard "put the screwdriver on the shelf"' in r.stdout and "command" in r.stdout
 
 
+@pytest.mark.slow
 def test_listen_spanish_says_no_model_and_how_to_add_one(run_fbcli):
     r = run_fbcli("listen", "--wav", str(DATA / "ok_ok.wav"), "--lang", "es")
     assert r.returncode == 2 and "Traceback" not in r.stderr
@@ -52,6 +55,7 @@ def test_spanish_model_directory_plugs_in(tmp_path, monkeypatch):
     assert m.lang == "es" and m.hmm.endswith("acoustic") and m.words() == {"hola"}
 
 
+@pytest.mark.slow
 def test_spanish_side_of_the_grammar_for_a_spanish_model():
     from fbcli.voice import jsgf
     g = jsgf.generate(None, "es", known_word=lambda w: True)
@@ -59,6 +63,7 @@ def test_spanish_side_of_the_grammar_for_a_spanish_model():
     assert {"izquierda", "destornillador", "más"} <= vocab and "screwdriver" not in vocab
 
 
+@pytest.mark.audio
 def test_voice_session_without_a_device_says_so(tmp_path):
     pytest.importorskip("pocketsphinx")
     from fbcli.voice import session_voice
@@ -162,6 +167,7 @@ def _install_recorder(tmp_path, source: str) -> None:
     rec.chmod(0o755)
 
 
+@pytest.mark.audio
 def test_push_to_talk_hears_a_whole_long_utterance(tmp_path):
     """`fbcli --voice` end to end with a recorder on PATH: Enter, speech longer than a pipe holds, Enter.
 
@@ -274,6 +280,7 @@ def _pick(outcomes, names, wanted):
     pytest.fail(f"none of {names} is heard with outcome {wanted!r}: {[outcomes(n) for n in names]}")
 
 
+@pytest.mark.audio
 def test_voice_json_confirm_then_typed_yes_acts_and_no_drops(tmp_path, outcomes):
     """`fbcli --voice --json`: a correction heard unsure is asked about (nothing moves); a typed yes acts on
     it; the next one, answered no, is dropped; out-of-grammar speech is refused, saying what was heard."""
@@ -297,6 +304,7 @@ def test_voice_json_confirm_then_typed_yes_acts_and_no_drops(tmp_path, outcomes)
     assert not refused.get("steps")
 
 
+@pytest.mark.audio
 def test_voice_confirm_answered_by_voice(tmp_path, outcomes):
     """`fbcli --voice` as a person sees it: the question, then a spoken yes acts on what was asked."""
     unsure = _pick(outcomes, CORRECTIONS, "confirm")

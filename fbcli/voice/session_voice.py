@@ -110,9 +110,9 @@ def find_recorder(path: str | None = None) -> Recorder:
 
 
 def holding(session) -> bool:
-    """The robot holds the object of the task in progress (its feedback window is open)."""
-    run = getattr(session, "run", None)
-    return run is not None and getattr(run, "phase", None) == "window"
+    """A task is in progress (Session.status): a new command now would let go of what is held,
+    so it counts as risky (confidence.is_risky). After a task is done this errs to asking."""
+    return session.status().get("task") is not None
 
 
 def spoken_turn(session, u, lang: str):
