@@ -123,6 +123,7 @@ def main(argv: list[str]) -> int:
     from fbcli.language import parse
     from fbcli.voice.decoder import default_calibration
     jobs = int(argv[argv.index("--jobs") + 1]) if "--jobs" in argv else 2
+    calibrate_voice.HELD_ONLY = "--part" in argv and argv[argv.index("--part") + 1] == "held"
     rows = calibrate_voice.decoded(jobs)
     cal = default_calibration()
     parts = [argv[argv.index("--part") + 1]] if "--part" in argv else ["held", "calib"]

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fit the voice confidence on the calibration part of the fixtures; write fbcli/voice/calibration.py.
 
-    .venv/bin/python scripts/calibrate_voice.py [--jobs 2] [--decode-only] [--all]
+    .venv/bin/python scripts/calibrate_voice.py [--jobs 2] [--decode-only] [--all] [--held-only]
 
 Decodes every fixture set (fbcli/voice/evaluate.py) in every condition (clean; white and
 babble noise at 20, 10, 5 dB SNR; see CONDITIONS) — caching each decoded row in tests/data/voice/.cache/decoded.jsonl (keyed
@@ -69,10 +69,15 @@ def _worker(args):
     return evaluate.decode(_REC, fx, condition, fxs, parse)
 
 
+HELD_ONLY = False        # --held-only: decode the held part alone (to report; no refit)
+
+
 def wanted() -> list[tuple[object, str]]:
     out = []
     for s in evaluate.SETS:
         for fx in evaluate.fixtures(s):
+            if HELD_ONLY and fx.part != "held":
+                continue
             out.extend((fx, c) for c in CONDITIONS)
     return out
 
@@ -163,7 +168,8 @@ CALIBRATION = {{
 
 
 def main(argv: list[str]) -> int:
-    global CONDITIONS
+    global CONDITIONS, HELD_ONLY
+    HELD_ONLY = "--held-only" in argv
     if "--all" in argv:
         CONDITIONS = evaluate.CONDITIONS
     jobs = int(argv[argv.index("--jobs") + 1]) if "--jobs" in argv else 2

@@ -99,7 +99,7 @@ def _rates(rows, cal) -> tuple[float, float, str]:
 
 
 MISSED = "not met (held part: natural clean 26/29 acted on or confirmed, 6/29 acted on; white 10 dB 18/29, " \
-         "babble 10 dB 5/29; espeak-ng clean 23/29): the act band sits above the model's confident sibling " \
+         "babble 10 dB 4/29; espeak-ng clean 23/29): the act band sits above the model's confident sibling " \
          "errors; docs/voice.md, Figures"
 
 
@@ -126,9 +126,11 @@ def test_espeak_voices_clean_held_out(recognizer):
 
 
 def test_listen_answer_shapes(recognizer, tmp_path):
-    good = answer(str(DATA / "cmd_store_screwdriver_shelf.wav"), recognizer, parse)
+    good = answer(str(DATA / "ok_okay.wav"), recognizer, parse)
     assert set(good) == {"file", "ok", "outcome", "heard", "confidence", "intent"}
-    assert good["ok"] and good["outcome"] == "act" and good["intent"]["task"] == "store"
+    assert good["ok"] and good["outcome"] == "act" and good["intent"]["kind"] == "approval"
+    unsure = answer(str(DATA / "pos_x_l5.wav"), recognizer, parse)
+    assert unsure["ok"] is False and unsure["outcome"] == "confirm" and unsure["intent"]["level"] == 5
     bad = answer(str(DATA / "oog_time.wav"), recognizer, parse)
     assert bad["ok"] is False and bad["outcome"] == "refuse" and "not understood" in bad["error"]
     assert "intent" not in bad
