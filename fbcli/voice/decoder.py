@@ -35,6 +35,9 @@ DECODER_SETTINGS = {"bestpath": False, "topn": 4, "compallsen": False, "beam": 1
 # Bump when what recognise() computes changes (evidence, noise suppression, coverage): the
 # calibration's cache of decoded fixtures (scripts/calibrate_voice.py) is keyed by it.
 EVIDENCE_VERSION = "2"
+# A recording whose loudest sample is under -40 dBFS holds no speech: nothing is heard (the
+# grammar search would still return a sentence, and the confidence would not always refuse it).
+SILENCE_PEAK = 328
 
 
 @dataclass(frozen=True)
@@ -136,6 +139,8 @@ class Recognizer:
         if audio.rate != RATE:
             raise VoiceError(f"audio must be {RATE} Hz", f"el audio debe estar a {RATE} Hz")
         t0 = time.perf_counter()
+        if not len(audio.samples) or int(np.max(np.abs(audio.samples.astype(np.int32)))) < SILENCE_PEAK:
+            return Recognition("", 0.0, None, 0, 0.0, audio.seconds, time.perf_counter() - t0)
         audio, snr, denoised = prepare(audio, NOISY_BELOW_DB if self.suppress_noise else float("-inf"))
         raw = audio.raw()
         heard, s_g, post, frames, words = self._decode(GRAMMAR_SEARCH, raw)
