@@ -118,12 +118,12 @@ def run(args) -> int:
         if args.realtime:
             from fbcli.modes import realtime   # lazy: --realtime only
             return realtime.run(session, opts, args, sys.stdin, sys.stdout)
+        if args.voice:                         # --voice --json: Turn JSON lines
+            from fbcli.modes import voice      # lazy: the voice extra (pocketsphinx), --voice only
+            return voice.run(session, {**opts, "json": bool(args.json)})
         if args.json:
             from fbcli.modes import json as json_mode
             return json_mode.run(session, lines, sys.stdout)
-        if args.voice:
-            from fbcli.modes import voice      # lazy: the voice extra (pocketsphinx), --voice only
-            return voice.run(session, opts)
         from fbcli.modes import text
         return text.run(session, lines, sys.stdout, output_style(opts), strict=args.strict)
     finally:
