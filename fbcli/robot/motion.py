@@ -17,7 +17,7 @@ import numpy as np
 
 from fbcli.robot import arm, layout
 from fbcli.robot.control import Control, Halted, Retarget
-from fbcli.robot.ik import Kinematics
+from fbcli.robot.ik import Kinematics, orn_error
 from fbcli.robot.plan import Path, slerp
 
 DT = 1.0 / 240.0
@@ -73,6 +73,7 @@ class Motion:
         self.orn = DOWN
         self.spring = False
         self.watch = None         # called every TRACE_EVERY steps (the grasp monitor)
+        self.guard = None         # called every TRACE_EVERY steps (freezing / thawing resting tools: rest.py)
         self.press_reached = False
         self.mimic_force = 0.0    # > 0: the right finger follows the left one (see close())
         self.rate: float | None = None     # run against the wall clock at `rate` x real time
@@ -132,6 +133,8 @@ class Motion:
                 self.trace.append((self.time, self.joints()))
                 if self.watch is not None:
                     self.watch()
+                if self.guard is not None:
+                    self.guard()
                 if self.rate:
                     self._pace()
             ctl = self.control
@@ -399,7 +402,6 @@ class Motion:
                     return
             if i % 12 == 11:
                 now = pose(body)
-                turn = 2.0 * math.acos(min(1.0, abs(sum(a * b for a, b in zip(now[1], before[1])))))
-                if i > 12 and math.dist(now[0], before[0]) < 1e-4 and turn < 1e-3:
+                if i > 12 and math.dist(now[0], before[0]) < 1e-4 and orn_error(now[1], before[1]) < 1e-3:
                     return
                 before = now
