@@ -181,5 +181,7 @@ def test_history_keeps_only_understood_lines_and_the_toolbar_labels_its_fields()
     assert "starting" in repl.toolbar_text(None)
 
     class S:
-        run, family, user, lang_pref = None, None, "ana", "auto"
+        @staticmethod
+        def status():
+            return {"user": "ana", "task": None, "model": None, "param": None, "value": None, "lang": None}
     assert repl.toolbar_text(S()).split("·")[0].strip() == "user: ana"
