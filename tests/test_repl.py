@@ -52,30 +52,6 @@ def test_interactive_session_through_pipe_input(tmp_path):
         db.close()
 
 
-@pytest.mark.physical
-@pytest.mark.skipif(not sys.stdin, reason="needs a pty")
-def test_real_pseudo_terminal(tmp_path):
-    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
-    env.update(FBCLI_DB=str(tmp_path / "db.sqlite3"), XDG_DATA_HOME=str(tmp_path / "d"),
-               XDG_CONFIG_HOME=str(tmp_path / "c"), XDG_CACHE_HOME=str(tmp_path / "k"), NO_COLOR="1",
-               TERM="xterm")
-    child = pexpect.spawn(sys.executable, ["-m", "fbcli", "--seed", "3", "--user", "tty"], env=env,
-                          cwd=str(tmp_path), encoding="utf-8", timeout=60, dimensions=(40, 100))
-    try:
-        child.expect("fbcli>")
-        child.sendline("put the cube in the middle of the table")
-        child.expect("correct me")
-        child.expect("fbcli>")
-        child.sendline("help")
-        child.expect("Corrections")
-        child.expect("fbcli>")
-        child.sendcontrol("d")
-        child.expect(pexpect.EOF)
-    finally:
-        child.close()
-    assert child.exitstatus == 0
-
-
 def _spawn(tmp_path, *args):
     env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
     env.update(FBCLI_DB=str(tmp_path / "db.sqlite3"), XDG_DATA_HOME=str(tmp_path / "d"),
@@ -118,9 +94,13 @@ def test_ctrl_c_during_a_command_stops_the_arm_and_nothing_is_learned(tmp_path):
 
 @pytest.mark.physical
 @pytest.mark.skipif(not sys.stdin, reason="needs a pty")
-def test_ctrl_c_at_the_prompt_clears_the_line_and_ctrl_d_says_goodbye(tmp_path):
+def test_real_pseudo_terminal(tmp_path):
+    """A command, help, Ctrl-C at the prompt (clears the line), Ctrl-D (says goodbye)."""
     child = _spawn(tmp_path)
     try:
+        child.expect("fbcli>")
+        child.sendline("put the cube in the middle of the table")
+        child.expect("correct me")
         child.expect("fbcli>")
         child.send("put the cu")
         child.sendintr()                     # the half-typed line is dropped
