@@ -126,3 +126,8 @@ def test_show_parameters_with_no_task_says_what_to_do(run_fbcli):
     r = run_fbcli(input="show parameters\nmuestra los parámetros\n")
     assert "no parameters to show yet" in r.stdout and "no hay parámetros que mostrar" in r.stdout
     assert "no task to correct" not in r.stdout
+
+
+def test_listen_takes_files_as_arguments_and_names_a_missing_one_once(run_fbcli):
+    r = run_fbcli("listen", "nosuch.wav", input="")
+    assert r.returncode == 1 and r.stdout.strip() == "nosuch.wav: no such file"

@@ -32,9 +32,15 @@ def answer(path: str, recognizer, parse, lang: str = "en") -> dict:
 
 def _text(a: dict, lang: str = "en") -> str:
     if "intent" not in a:
-        return visible(f"{a['file']}: {a['error']}")
+        err = a["error"]           # a file error names the file already: "x.wav: no such file"
+        return visible(err if err.startswith(f"{a['file']}: ") else f"{a['file']}: {err}")
     it = a["intent"]
-    what = " ".join(f"{k}={v}" for k, v in it.items() if k not in ("kind", "lang") and v is not None)
+
+    def shown(v) -> str:           # a nested value (destination, amount) as words, not a Python repr
+        if isinstance(v, dict):
+            return "/".join(str(x) for x in v.values() if x is not None)
+        return str(v)
+    what = " ".join(f"{k}={shown(v)}" for k, v in it.items() if k not in ("kind", "lang") and v is not None)
     line = f"{a['file']}: heard \"{a['heard']}\" (confidence {a['confidence']:.2f}) -> {it['kind']} {what}".rstrip()
     if a["outcome"] == "confirm":
         line += (" [se pediría confirmación]" if lang == "es" else " [would ask to confirm]")
