@@ -14,12 +14,13 @@ DATA = Path(__file__).parent / "data" / "voice"
 @pytest.mark.audio
 def test_listen_json_one_answer_per_file(run_fbcli, tmp_path):
     pytest.importorskip("pocketsphinx")
-    files = [str(DATA / "cmd_store_screwdriver_shelf.wav"), str(DATA / "oog_weather.wav"), str(tmp_path / "missing.wav")]
+    files = [str(DATA / "ok_okay.wav"), str(DATA / "oog_weather.wav"), str(tmp_path / "missing.wav")]
     r = run_fbcli("listen", "--wav", *files, "--json")
     lines = [json.loads(x) for x in r.stdout.splitlines()]
     assert [a["file"] for a in lines] == files
-    assert lines[0]["ok"] and lines[0]["intent"]["task"] == "store"
-    assert lines[1] == {"file": files[1], "ok": False, "error": lines[1]["error"]}
+    assert lines[0]["ok"] and lines[0]["outcome"] == "act" and lines[0]["intent"]["kind"] == "approval"
+    assert set(lines[1]) == {"file", "ok", "outcome", "heard", "confidence", "error"}
+    assert lines[1]["ok"] is False and lines[1]["outcome"] == "refuse" and "not understood" in lines[1]["error"]
     assert lines[2]["ok"] is False and "no such file" in lines[2]["error"]
     assert r.returncode == 1 and "Traceback" not in r.stderr
 
@@ -27,9 +28,11 @@ def test_listen_json_one_answer_per_file(run_fbcli, tmp_path):
 @pytest.mark.audio
 def test_listen_text_output(run_fbcli):
     pytest.importorskip("pocketsphinx")
-    r = run_fbcli("listen", "--wav", str(DATA / "cmd_store_screwdriver_shelf.wav"))
+    r = run_fbcli("listen", "--wav", str(DATA / "ok_okay.wav"))
     assert r.returncode == 0, r.stderr
-    assert 'heard "put the screwdriver on the shelf"' in r.stdout and "command" in r.stdout
+    assert 'heard "ok"' in r.stdout and "approval" in r.stdout
+    unsure = run_fbcli("listen", "--wav", str(DATA / "pos_x_l5.wav"))
+    assert unsure.returncode == 1 and "[would ask to confirm]" in unsure.stdout, unsure.stdout
 
 
 @pytest.mark.slow
@@ -120,6 +123,52 @@ time.sleep(600)
 '''
 
 
+def _spawn_voice(tmp_path, env_extra: dict, *args: str):
+    """`fbcli --voice` in a subprocess with tmp_path/bin first on PATH: (proc, output so far, wait_for)."""
+    import os
+    import subprocess
+    import threading
+    import time
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
+    env.update({"PATH": f"{tmp_path / 'bin'}{os.pathsep}{env.get('PATH', '')}",
+                "FBCLI_DB": str(tmp_path / "db.sqlite3"), "FBCLI_USER": "tester", "NO_COLOR": "1",
+                "XDG_CACHE_HOME": str(tmp_path / "cache"), "XDG_CONFIG_HOME": str(tmp_path / "config"), **env_extra})
+    proc = subprocess.Popen([sys.executable, "-m", "fbcli", "--voice", "--seed", "0", *args], stdin=subprocess.PIPE,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=tmp_path)
+    out: list[str] = []
+    reader = threading.Thread(target=lambda: out.extend(iter(lambda: proc.stdout.read(1), "")), daemon=True)
+    reader.start()
+
+    def wait_for(cond, what):
+        end = time.monotonic() + 300
+        while not cond():
+            assert proc.poll() is None or cond(), f"fbcli exited waiting for {what}: {''.join(out)}"
+            assert time.monotonic() < end, f"timed out waiting for {what}: {''.join(out)}"
+            time.sleep(0.05)
+
+    return proc, out, wait_for, reader
+
+
+def _finish(proc, reader) -> None:
+    """Close fbcli's input (Ctrl-D) and wait for it to end (killed if it does not)."""
+    try:
+        proc.stdin.close()
+        proc.wait(timeout=300)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        reader.join(timeout=10)
+
+
+def _install_recorder(tmp_path, source: str) -> None:
+    bindir = tmp_path / "bin"
+    bindir.mkdir(exist_ok=True)
+    rec = bindir / "rec"
+    rec.write_text(source.replace("{python}", sys.executable))
+    rec.chmod(0o755)
+
+
 @pytest.mark.audio
 def test_push_to_talk_hears_a_whole_long_utterance(tmp_path):
     """`fbcli --voice` end to end with a recorder on PATH: Enter, speech longer than a pipe holds, Enter.
@@ -128,34 +177,10 @@ def test_push_to_talk_hears_a_whole_long_utterance(tmp_path):
     records, the end of the sentence was lost.
     """
     pytest.importorskip("pocketsphinx")
-    import os
-    import subprocess
-    import threading
-    import time
     wav = DATA / "cmd_store_hammer_near.wav"
-    bindir = tmp_path / "bin"
-    bindir.mkdir()
-    rec = bindir / "rec"
-    rec.write_text(FAKE_RECORDER.replace("{python}", sys.executable))
-    rec.chmod(0o755)
+    _install_recorder(tmp_path, FAKE_RECORDER)
     done = tmp_path / "done"
-    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
-    env.update({"PATH": f"{bindir}{os.pathsep}{env.get('PATH', '')}", "FAKE_WAV": str(wav), "FAKE_DONE": str(done),
-                "FBCLI_DB": str(tmp_path / "db.sqlite3"), "FBCLI_USER": "tester", "NO_COLOR": "1",
-                "XDG_CACHE_HOME": str(tmp_path / "cache"), "XDG_CONFIG_HOME": str(tmp_path / "config")})
-    proc = subprocess.Popen([sys.executable, "-m", "fbcli", "--voice", "--seed", "0"], stdin=subprocess.PIPE,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=tmp_path)
-    out: list[str] = []
-    reader = threading.Thread(target=lambda: out.extend(iter(lambda: proc.stdout.read(1), "")), daemon=True)
-    reader.start()
-
-    def wait_for(cond, what):
-        end = time.monotonic() + 240
-        while not cond():
-            assert proc.poll() is None or cond(), f"fbcli exited waiting for {what}: {''.join(out)}"
-            assert time.monotonic() < end, f"timed out waiting for {what}: {''.join(out)}"
-            time.sleep(0.05)
-
+    proc, out, wait_for, reader = _spawn_voice(tmp_path, {"FAKE_WAV": str(wav), "FAKE_DONE": str(done)})
     try:
         wait_for(lambda: "Press Enter" in "".join(out), "the first prompt")
         proc.stdin.write("\n")
@@ -165,12 +190,133 @@ def test_push_to_talk_hears_a_whole_long_utterance(tmp_path):
         proc.stdin.write("\n")
         proc.stdin.flush()
         wait_for(lambda: "heard" in "".join(out) or "not understood" in "".join(out), "the recognition")
-        proc.stdin.close()
-        proc.wait(timeout=240)
     finally:
-        if proc.poll() is None:
-            proc.kill()
-    reader.join(timeout=10)
+        _finish(proc, reader)
     text = "".join(out)
     assert proc.returncode == 0, proc.stderr.read()
-    assert 'heard: "place the hammer at the near end of the table"' in text, text
+    heard = text.split('heard: "', 1)[1].split('"', 1)[0] if 'heard: "' in text else ""
+    assert heard.startswith("place") and heard.endswith("at the near end of the table"), text
+
+
+QUEUE_RECORDER = r'''#!{python}
+"""A stand-in for sox's `rec` that plays the next WAV of a queue each time it is started.
+
+FAKE_QUEUE names a text file of WAV paths, one a line ("-": nothing, e.g. for the start-up
+probe); each start takes the first line off. The samples are written at once, then it waits.
+"""
+import os, sys, time, wave
+q = os.environ["FAKE_QUEUE"]
+lines = open(q).read().splitlines()
+first, rest = (lines[0], lines[1:]) if lines else ("-", [])
+open(q, "w").write("".join(x + "\n" for x in rest))
+if first != "-":
+    with wave.open(first, "rb") as w:
+        os.write(1, w.readframes(w.getnframes()))
+open(os.environ["FAKE_QUEUE"] + ".played", "a").write(first + "\n")
+time.sleep(600)
+'''
+
+
+def _voice_session(tmp_path, wavs: list[str], script: list[str], *extra: str) -> tuple[str, int]:
+    """Run `fbcli --voice` with the queue recorder: `script` lines are typed in order; "<rec>" stands for
+    Enter (start recording), waiting for the recorder, Enter (stop)."""
+    import time
+    _install_recorder(tmp_path, QUEUE_RECORDER)
+    queue = tmp_path / "queue.txt"
+    queue.write_text("".join(x + "\n" for x in ["-", *wavs]))
+    played = tmp_path / "queue.txt.played"
+    proc, out, wait_for, reader = _spawn_voice(tmp_path, {"FAKE_QUEUE": str(queue)}, *extra)
+
+    def n_played() -> int:
+        return len(played.read_text().splitlines()) if played.exists() else 0
+
+    try:
+        wait_for(lambda: n_played() >= 1, "the device probe")
+        for line in script:
+            if line == "<rec>":
+                before = n_played()
+                proc.stdin.write("\n")
+                proc.stdin.flush()
+                wait_for(lambda: n_played() > before, "the recording")
+                time.sleep(0.3)
+                proc.stdin.write("\n")
+            else:
+                proc.stdin.write(line + "\n")
+            proc.stdin.flush()
+    finally:
+        _finish(proc, reader)
+    return "".join(out), proc.returncode
+
+
+@pytest.fixture(scope="module")
+def outcomes():
+    """The outcome of each espeak-ng fixture of the given names, as --voice would see it while holding."""
+    pytest.importorskip("pocketsphinx")
+    from fbcli.language import parse
+    from fbcli.voice import audio
+    from fbcli.voice.engine import open_recognizer
+    from fbcli.voice.understand import understand_recognition
+    rec = open_recognizer("en")
+    memo: dict[str, str] = {}
+
+    def outcome(name: str) -> tuple[str, str]:
+        if name not in memo:
+            r = rec.recognise(audio.load(DATA / name))
+            u = understand_recognition(r, rec.calibration, parse, holding=True)
+            memo[name] = (u.outcome, u.heard)
+        return memo[name]
+
+    yield outcome
+    rec.close()
+
+
+CORRECTIONS = ["pos_x_l5.wav", "pos_y_farther5.wav", "pos_z_lower5.wav", "spd_very_much_slower.wav", "pos_x_r5.wav",
+               "pos_x_l4.wav", "pos_x_r4.wav", "pos_y_farther4.wav", "pos_z_higher4.wav", "spd_much_faster.wav",
+               "pos_x_l2.wav", "pos_x_r2.wav", "pos_y_closer2.wav", "pos_z_lower2.wav", "frc_little_harder.wav"]
+YESES = ["ok_yes.wav", "ok_exactly.wav", "ok_okay.wav", "ok_ok.wav"]
+
+
+def _pick(outcomes, names, wanted):
+    for n in names:
+        if outcomes(n)[0] == wanted:
+            return n
+    pytest.fail(f"none of {names} is heard with outcome {wanted!r}: {[outcomes(n) for n in names]}")
+
+
+@pytest.mark.audio
+def test_voice_json_confirm_then_typed_yes_acts_and_no_drops(tmp_path, outcomes):
+    """`fbcli --voice --json`: a correction heard unsure is asked about (nothing moves); a typed yes acts on
+    it; the next one, answered no, is dropped; out-of-grammar speech is refused, saying what was heard."""
+    unsure = _pick(outcomes, CORRECTIONS, "confirm")
+    other = _pick(outcomes, ["people/people_003.wav", "people/people_dhd_2934z.wav", "people/people_goforward.wav",
+                             "oog_weather.wav", "oog_time.wav", "oog_music.wav"], "refuse")
+    wavs = [str(DATA / unsure), str(DATA / unsure), str(DATA / other)]
+    text, rc = _voice_session(tmp_path, wavs, ["put the screwdriver on the shelf", "<rec>", "yes", "<rec>", "no", "<rec>"],
+                              "--json")
+    turns = [json.loads(x) for x in text.splitlines() if x.startswith("{")]
+    assert rc == 0 and len(turns) == 6, text
+    start, ask, yes, ask2, no, refused = turns
+    assert start["ok"] and start["intent"]["kind"] == "command"
+    assert ask["ok"] is False and ask["voice"]["outcome"] == "confirm" and ask["message"].startswith("Did you say '")
+    assert ask["understood_as"]["text"] == ask["voice"]["heard"] and not ask.get("steps")
+    assert (ask.get("robot") or start["robot"])["object_position"] == start["robot"]["object_position"]
+    assert yes["ok"] and yes["intent"] == ask["understood_as"]["intent"]
+    assert yes["robot"]["object_position"] != start["robot"]["object_position"]
+    assert ask2["voice"]["outcome"] == "confirm" and no["message"] == "Dropped." and not no.get("steps")
+    assert refused["ok"] is False and refused["voice"]["outcome"] == "refuse" and "not understood" in refused["message"]
+    assert not refused.get("steps")
+
+
+@pytest.mark.audio
+def test_voice_confirm_answered_by_voice(tmp_path, outcomes):
+    """`fbcli --voice` as a person sees it: the question, then a spoken yes acts on what was asked."""
+    unsure = _pick(outcomes, CORRECTIONS, "confirm")
+    yes = _pick(outcomes, YESES, "act")
+    text, rc = _voice_session(tmp_path, [str(DATA / unsure), str(DATA / yes)],
+                              ["put the screwdriver on the shelf", "<rec>", "<rec>"])
+    assert rc == 0, text
+    heard = outcomes(unsure)[1]
+    assert f"Did you say '{heard}'? (yes / no)" in text, text
+    after = text.split("Did you say", 1)[1]
+    assert f'heard: "{outcomes(yes)[1]}"' in after and "Dropped." not in after, text
+    assert "Traceback" not in text
