@@ -286,13 +286,16 @@ class Session:
         key = planning.args_key(args)
         extent = layout.place(args["place"]).extent() if args.get("place") else None
         specs, models, values, sources, uses, lab_users = {}, {}, {}, {}, {}, 0
+        object_x = None
         for name, pdef in tdef.params.items():
             specs[name] = planning.build_spec(name, pdef, extent)
+            if name == "place.x" and args.get("object") and args.get("place"):
+                object_x = float(specs[name].from_world(self.robot.object_position(args["object"])[0]))
             learned = self.db.learned(self.user, task, key, name)
             if learned is not None:
                 models[name], sources[name] = model_from_dict(learned), "learned"
             else:
-                models[name] = self._first_model(tdef, args, name, specs[name])
+                models[name] = self._first_model(tdef, args, name, specs[name], object_x)
                 sources[name] = "default"
                 lab = self._lab_model(task, key, name, specs[name], models[name])
                 if lab is not None:
@@ -301,7 +304,7 @@ class Session:
             values[name], uses[name] = value_to_use(models[name], specs[name], self.rng, self.rules)
         program = Program.parse(tdef.program_text)
         return planning.TaskRun(task, args, key, program, program.to_text(), specs, models, values,
-                                sources=sources, uses=uses, lab_users=lab_users)
+                                sources=sources, uses=uses, lab_users=lab_users, object_x=object_x)
 
     def _lab_model(self, task: str, key: str, name: str, spec, default):
         """(pooled model, users pooled) from what other users of this database taught for this task key
@@ -317,17 +320,22 @@ class Session:
         family = "beta" if default.kind == "beta" else "fuzzy"
         return pool(found, spec, family, default)
 
-    def _first_model(self, tdef, args: dict[str, Any], name: str, spec):
-        """The model a parameter starts from for this user: the destination's prior, else the library's."""
+    def _first_model(self, tdef, args: dict[str, Any], name: str, spec, object_x: float | None = None):
+        """The model a parameter starts from for this user: the destination's prior, else the library's.
+
+        `object_x` (normalised, place.x only): where the object lay when the run was planned, which
+        decides "the other end"; None: where it lies now."""
         prior = self.library.prior(args.get("place"), args.get("region"), name)
-        object_x = None          # where the object lies now decides "the other end"
-        if name == "place.x" and args.get("object") and args.get("place"):
+        if object_x is None and name == "place.x" and args.get("object") and args.get("place"):
             object_x = float(spec.from_world(self.robot.object_position(args["object"])[0]))
         return planning.default_model(tdef.params[name], self.family, prior, object_x)
 
     def _default_model(self, name: str):
+        """The first model of `name` for the current run, as it was when the run was planned (reset and
+        undo go back to it: the object the run has moved since does not turn "the other end" around)."""
         run = self.run
-        return self._first_model(self.library.task(run.task), run.args, name, run.specs[name])
+        x = run.object_x if name == "place.x" else None
+        return self._first_model(self.library.task(run.task), run.args, name, run.specs[name], x)
 
     # ------------------------------------------------------------------ corrections
     def _correction(self, text: str, c: Correction, lang: str) -> Turn:

@@ -163,7 +163,7 @@ def _undone_message(ev, run, lang: str) -> str:
 
 def reset(s, text: str, m: Meta, lang: str) -> Turn:
     run = s.run
-    n = s.db.reset(s.user, run.task, session=s.log_session())
+    n = s.db.reset(s.user, run.task, args_key=run.args_key, session=s.log_session())   # this key only
     changes = []
     for name in run.models:
         before = run.models[name]
@@ -182,6 +182,9 @@ def show(s, text: str, m: Meta, lang: str) -> Turn:
     run = s.run
     if what == "history":
         return _history(s, text, m, lang)
+    if what == "progress":            # the report of this user (and of the current task key, if any)
+        head, lines = progress_lines(s.db, s.user, run.task if run else None, run.args_key if run else None, lang)
+        return s._turn(text, lang, head, intent=m, lines=lines)
     if run is None:
         key = "nothing_to_show" if what == "parameters" else "no_task"
         return s._turn(text, lang, say(key, lang), ok=False, intent=m)

@@ -30,6 +30,7 @@ class TaskRun:
     sources: dict[str, str] = field(default_factory=dict)    # name -> "learned" | "lab" | "default"
     uses: dict[str, str] = field(default_factory=dict)       # name -> "sampled" | "taught"
     lab_users: int = 0                   # how many other users the lab priors pooled
+    object_x: float | None = None        # place.x of the object when planned (decides "the other end")
 
     def world(self, name: str) -> float:
         return float(self.specs[name].to_world(self.values[name]))

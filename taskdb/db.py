@@ -451,18 +451,24 @@ class TaskDB:
                 self._set_learned(uid, key, restored, vb, new)
             return self._event(rows[0][0])
 
-    def reset(self, user: User, task: str, *, utterance: str | None = None, session: int | None = None) -> int:
-        """Delete the user's learned parameters of `task` (back to defaults), one "reset" event each.
+    def reset(self, user: User, task: str, *, args_key: str | None = None, utterance: str | None = None,
+              session: int | None = None) -> int:
+        """Delete the user's learned parameters of `task` (of one task key if `args_key` is given:
+        object, place, region), back to defaults, one "reset" event each.
 
-        Returns how many were deleted; other users and tasks are untouched.
+        Returns how many were deleted; other users, tasks and keys are untouched.
         """
         _text("The utterance", utterance, MAX_TEXT, optional=True)
         with self.transaction():
             uid = self._uid(user, create=False)
             if uid is None:
                 return 0
-            rows = sorted(self._conn.execute("SELECT args_key, param, model, value FROM learned"
-                                             " WHERE user_id = ? AND task = ?", (uid, task)).fetchall())
+            sql = "SELECT args_key, param, model, value FROM learned WHERE user_id = ? AND task = ?"
+            args: tuple = (uid, task)
+            if args_key is not None:
+                akey = _check(v.args_key, "The task arguments", args_key, where_es=_LABELS_ES["The task arguments"])
+                sql, args = sql + " AND args_key = ?", (uid, task, akey)
+            rows = sorted(self._conn.execute(sql, args).fetchall())
             for akey, param, model, value in rows:
                 eid = self._insert_event(uid, task, akey, param, "reset", utterance, None, value, None, model, None,
                                          session=session, had_before=True)

@@ -278,7 +278,11 @@ def test_8_one_bad_file_does_not_stop_the_others(run_fbcli, tmp_path):
     r = run_fbcli("listen", "--wav", bad[0], good, bad[1], bad[2], "--json")
     answers = [json.loads(line) for line in r.stdout.splitlines()]
     assert [a["file"] for a in answers] == [bad[0], good, bad[1], bad[2]]
-    assert [a["ok"] for a in answers] == [False, True, False, False]
+    # the good file is decoded between the bad ones (heard right; act or confirm by its confidence:
+    # `ok` is true only for act), each bad one gets its own error
+    assert answers[1]["heard"] == "put the screwdriver on the shelf" and answers[1]["outcome"] in ("act", "confirm")
+    assert [a["ok"] for a in answers[::2]] == [False, False] and not answers[3]["ok"]
+    assert all(a.get("error") for a in (answers[0], answers[2], answers[3]))
     assert r.returncode == 1 and "internal error" not in r.stdout + r.stderr
 
 

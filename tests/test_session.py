@@ -317,3 +317,22 @@ def test_learned_steps_are_shown_exported_imported_and_reset(make_session, tmp_p
     s.handle("put the cube in the middle of the table")
     assert s.handle("reset").ok
     assert s.db.learned("ana", "store", s.run.args_key, "place.x") is None
+
+
+def test_reset_forgets_only_the_current_task_key_and_restores_that_regions_default(make_session):
+    """Issue 16 item 2: reset restored this end after the far end was taught (the object had been moved
+    there) and erased what was taught for other objects and places of the same task."""
+    s = make_session(user="ana", shared_priors=False)
+    s.handle("put the hammer on the shelf")
+    s.handle("a little more to the left")
+    assert s.handle("OK").ok
+    hammer_key = s.run.args_key
+    hammer = s.db.learned("ana", "store", hammer_key, "place.x")
+    t = s.handle("put the screwdriver at the other end of the table")
+    first = t.to_json()["parameters"]["place.x"]["center"]
+    s.handle("much more to the right")
+    t = s.handle("reset")
+    assert t.ok
+    assert s.run.models["place.x"].center == pytest.approx(first)            # that region's default
+    assert s.db.learned("ana", "store", hammer_key, "place.x") == hammer      # the hammer is kept
+    assert s.db.learned("ana", "store", s.run.args_key, "place.x") is None
