@@ -101,21 +101,27 @@ def open_server(conninfo: str, where: str) -> "psycopg.Connection":
                           f"{reason}") from None
 
 
-def _meta(raw: Any) -> dict[str, str] | None:
+def _tables(raw: Any) -> tuple[int, int]:
+    """(fbcli_meta present 0/1, tables in the schema), read in ONE statement, so one snapshot: two
+    statements could straddle another station's schema creation and see its tables but no meta."""
     # pg_tables through this statement's snapshot (to_regclass may answer from a stale catalog cache
     # right after another station's migration committed)
-    if not raw.execute("SELECT count(*) FROM pg_catalog.pg_tables WHERE schemaname = current_schema()"
-                       " AND tablename = 'fbcli_meta'").fetchone()[0]:
+    row = raw.execute("SELECT count(*) FILTER (WHERE tablename = 'fbcli_meta'), count(*)"
+                      " FROM pg_catalog.pg_tables WHERE schemaname = current_schema()").fetchone()
+    return int(row[0]), int(row[1])
+
+
+def _meta(raw: Any) -> dict[str, str] | None:
+    if not _tables(raw)[0]:
         return None
     return dict(raw.execute("SELECT key, value FROM fbcli_meta").fetchall())
 
 
 def check_database(raw: Any, where: str) -> int:
     """Refuse a database that is not ours or is newer than this fbcli, before writing; its version."""
-    meta = _meta(raw)
+    has_meta, tables = _tables(raw)
+    meta = dict(raw.execute("SELECT key, value FROM fbcli_meta").fetchall()) if has_meta else None
     if meta is None:
-        tables = raw.execute("SELECT count(*) FROM pg_catalog.pg_tables WHERE schemaname = current_schema()"
-                             ).fetchone()[0]
         if tables:
             raise TaskDBError(f"{where} is a PostgreSQL database but not an fbcli task database (its schema "
                               "holds other tables). Nothing was changed.",
