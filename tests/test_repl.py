@@ -104,7 +104,10 @@ def test_real_pseudo_terminal(tmp_path):
         child.expect("fbcli>")
         child.send("put the cu")
         child.sendintr()                     # the half-typed line is dropped
-        child.expect("fbcli>")
+        # every keystroke redraws the prompt, so a stale "fbcli>" may still be unread: let the
+        # interrupt be handled and drain what was drawn before typing on (else "help" can join
+        # the half-typed line when the machine is slow)
+        child.expect(pexpect.TIMEOUT, timeout=1.5)
         child.sendline("help")
         child.expect("Corrections")
         child.expect("fbcli>")
