@@ -276,10 +276,7 @@ class Session:
             notes.append(say("as_taught", lang, params=", ".join(param_name(n, lang) for n in taught)))
         lab = [n for n in run.values if run.sources.get(n) == "lab"]
         if lab:
-            n = run.lab_users
-            notes.append(say("from_lab", lang, n=n, s="" if n == 1 else "s",
-                             taught_es="enseñó otro operador" if n == 1 else f"enseñaron otros {n} operadores",
-                             params=", ".join(param_name(p, lang) for p in lab)))
+            notes.append(say("from_lab", lang, n=run.lab_users, params=", ".join(param_name(p, lang) for p in lab)))
         return notes
 
     def _plan(self, task: str, tdef, args: dict[str, Any]) -> planning.TaskRun:

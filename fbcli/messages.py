@@ -19,8 +19,10 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "accuracy": ("{Param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
                  "{Param} ahora {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
     "as_taught": ("(as you taught me: {params})", "(como me enseñaste: {params})"),
-    "from_lab": ("(starting from what {n} other operator{s} taught: {params})",
-                 "(empiezo por lo que {taught_es}: {params})"),
+    "from_lab.one": ("(starting from what 1 other operator taught: {params})",
+                     "(empiezo por lo que enseñó otro operador: {params})"),
+    "from_lab.many": ("(starting from what {n} other operators taught: {params})",
+                      "(empiezo por lo que enseñaron otros {n} operadores: {params})"),
     "approved": ("Good — I will remember that.", "Bien, lo recordaré."),
     "let_go": ("Let go and moved away.", "Lo he soltado y me he apartado."),
     "approved_nothing": ("Fine. There is nothing waiting for approval.",
@@ -46,9 +48,41 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "undone_all": ("Undid '{what}': the task's parameters are back to what they were before it.",
                    "He deshecho «{what}»: los parámetros de la tarea vuelven a como estaban antes."),
     "nothing_to_undo": ("There is nothing to undo for this task.", "No hay nada que deshacer en esta tarea."),
-    "reset": ("Forgot what you taught me for '{task}': its parameters are back to their defaults ({n} reset).",
-              "He olvidado lo que me enseñaste para «{task_es}»: sus parámetros vuelven a los valores iniciales "
-              "({n} reiniciados)."),
+    "nothing_to_undo_any": ("There is nothing left to undo.", "No queda nada que deshacer."),
+    "reset.one": ("Forgot what you taught me to {what}: {names} is back to its default.",
+                  "He olvidado lo que me enseñaste para {what}: {names} vuelve a su valor inicial."),
+    "reset.many": ("Forgot what you taught me to {what}: {names} are back to their defaults.",
+                   "He olvidado lo que me enseñaste para {what}: {names} vuelven a sus valores iniciales."),
+    "reset_nothing": ("Nothing to reset: you have not taught me anything to {what} yet, so it uses the "
+                      "defaults already.",
+                      "No hay nada que reiniciar: todavía no me has enseñado nada para {what}; ya usa los "
+                      "valores iniciales."),
+    "reset_all.one": ("Forgot everything you taught me, {user}: 1 learned parameter ({tasks}) is back to its "
+                      "default.",
+                      "He olvidado todo lo que me enseñaste, {user}: 1 parámetro aprendido ({tasks}) vuelve a su "
+                      "valor inicial."),
+    "reset_all.many": ("Forgot everything you taught me, {user}: {n} learned parameters of {k_tasks} ({tasks}) "
+                       "are back to their defaults.",
+                       "He olvidado todo lo que me enseñaste, {user}: {n} parámetros aprendidos de {k_tasks} "
+                       "({tasks}) vuelven a sus valores iniciales."),
+    "reset_all_nothing": ("There is nothing to reset, {user}: you have not taught me anything yet.",
+                          "No hay nada que reiniciar, {user}: todavía no me has enseñado nada."),
+    "reset_all_ask.one": ("Forget everything you taught me, {user} — 1 learned parameter ({tasks})? (yes / no)",
+                          "¿Olvido todo lo que me enseñaste, {user}: 1 parámetro aprendido ({tasks})? (sí / no)"),
+    "reset_all_ask.many": ("Forget everything you taught me, {user} — {n} learned parameters of {k_tasks} "
+                           "({tasks})? (yes / no)",
+                           "¿Olvido todo lo que me enseñaste, {user}: {n} parámetros aprendidos de {k_tasks} "
+                           "({tasks})? (sí / no)"),
+    "reset_all_kept": ("Kept everything; nothing was reset.", "Lo conservo todo; no he reiniciado nada."),
+    "undone_reset": ("Undid '{said}': what you taught me to {what} is back.",
+                     "He deshecho «{said}»: lo que me enseñaste para {what} ha vuelto."),
+    "undone_reset_all.one": ("Undid '{said}': what you taught me is back (1 learned parameter, {tasks}).",
+                             "He deshecho «{said}»: lo que me enseñaste ha vuelto (1 parámetro aprendido, "
+                             "{tasks})."),
+    "undone_reset_all.many": ("Undid '{said}': what you taught me is back ({n} learned parameters of {k_tasks}: "
+                              "{tasks}).",
+                              "He deshecho «{said}»: lo que me enseñaste ha vuelto ({n} parámetros aprendidos de "
+                              "{k_tasks}: {tasks})."),
     "use_model": ("New parameters use the {family} model now; converted {n} of this task's.",
                   "Los parámetros nuevos usan ahora el modelo {family_es}; he convertido {n} de esta tarea."),
     "set_user": ("Hello, {user}. I will use what you taught me.", "Hola, {user}. Usaré lo que me enseñaste."),
@@ -132,6 +166,58 @@ PARAM_NAMES = {"place.x": ("place x", "la x del lugar"), "place.y": ("place y", 
                "force": ("force", "la fuerza")}
 
 
+# Counted nouns: (English singular, plural), (Spanish singular, plural).
+NOUNS: dict[str, tuple[tuple[str, str], tuple[str, str]]] = {
+    "task": (("task", "tasks"), ("tarea", "tareas")),
+    "operator": (("operator", "operators"), ("operador", "operadores")),
+}
+
+# A task with its arguments as the object of "to …" / «para …»: "put the cube in the box".
+TASK_PHRASES = {"store": ("put the {obj} {where}", "colocar {obj_es} {where}"),
+                "pick": ("pick up the {obj}", "coger {obj_es}"), "give": ("give you the {obj}", "darte {obj_es}"),
+                "press": ("press the button", "pulsar el botón"), "home": ("go home", "volver a casa")}
+PLACE_AT = {"shelf": ("on the shelf", "en la estantería"), "box": ("in the box", "en la caja"),
+            "table": ("on the table", "en la mesa"), "operator": ("at the hand-over point", "en el punto de entrega")}
+REGION_AT = {"far_end": ("at the other end of the {place}", "en el otro extremo de {place_es}"),
+             "near_end": ("at this end of the {place}", "en este extremo de {place_es}"),
+             "middle": ("in the middle of the {place}", "en el centro de {place_es}"),
+             "left": ("on the left of the {place}", "a la izquierda de {place_es}"),
+             "right": ("on the right of the {place}", "a la derecha de {place_es}")}
+
+
+def count(n: int, noun: str, lang: str) -> str:
+    """"1 task" / "3 tasks", «1 tarea» / «3 tareas»."""
+    en, es = NOUNS[noun]
+    one, many = es if lang == "es" else en
+    return f"{n} {one if n == 1 else many}"
+
+
+def and_list(items, lang: str) -> str:
+    """"a", "a and b", "a, b and c" (Spanish: «y»)."""
+    items = list(items)
+    if len(items) <= 1:
+        return "".join(items)
+    return ", ".join(items[:-1]) + (" y " if lang == "es" else " and ") + items[-1]
+
+
+def task_phrase(task: str, args: dict, lang: str) -> str:
+    """What a task with its arguments is, after "to" / «para»: "put the screwdriver at the other end
+    of the table" / «colocar el destornillador en el otro extremo de la mesa»."""
+    en, es = TASK_PHRASES.get(task, (task, TASKS_ES.get(task, task)))
+    obj, place, region = args.get("object") or "", args.get("place") or "", args.get("region")
+    at = REGION_AT.get(region) if region else PLACE_AT.get(place)
+    where_en, where_es = at if at else ("", "")
+    fields = {"obj": obj, "obj_es": OBJECTS_ES.get(obj, obj), "place": PLACES_EN.get(place, place),
+              "place_es": PLACES_ES.get(place, place)}
+    where = (where_es if lang == "es" else where_en).format(**fields)
+    return " ".join((es if lang == "es" else en).format(where=where, **fields).split())
+
+
+def task_name(task: str, lang: str) -> str:
+    """A task's id as a sentence says it: "store" / «guardar»."""
+    return TASKS_ES.get(task, task) if lang == "es" else task
+
+
 def param_name(param: str, lang: str) -> str:
     """A parameter id as a sentence says it in `lang`: "place.x" -> "place x" / "la x del lugar"."""
     en, es = PARAM_NAMES.get(param, (param, param))
@@ -139,7 +225,10 @@ def param_name(param: str, lang: str) -> str:
 
 
 def say(key: str, lang: str, **fields) -> str:
-    """The message `key` in `lang` ("en" or "es"), formatted with `fields` (`param`: a parameter id)."""
+    """The message `key` in `lang` ("en" or "es"), formatted with `fields` (`param`: a parameter id).
+    A key written in two forms, "KEY.one" and "KEY.many", is chosen by the count `fields["n"]`."""
+    if key not in MESSAGES:
+        key += ".one" if fields.get("n") == 1 else ".many"
     en, es = MESSAGES[key]
     fields.setdefault("obj_es", OBJECTS_ES.get(fields.get("obj", ""), fields.get("obj", "")))
     fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))

@@ -6,14 +6,15 @@ Each takes (session, text, meta, lang) and returns the Turn. They are part of th
 """
 from __future__ import annotations
 
+import json
 import time
 import unicodedata
 from typing import Callable
 
-from fbcli.domain import FAMILIES, FAMILY_ES
+from fbcli.domain import FAMILIES, FAMILY_ES, TASKS
 from fbcli.errors import DialogueError
 from fbcli.language.intent import Meta
-from fbcli.messages import label, say
+from fbcli.messages import and_list, count, label, param_name, say, task_name, task_phrase
 from fbcli.params import Update, convert, model_from_dict
 from fbcli.report.progress import progress_lines
 from fbcli.turn import ParamChange, Turn
@@ -23,7 +24,7 @@ HELP_EN = (
     "give me the pliers · press the button · go home",
     "Corrections: a little more to the left · much more to the right · further · up a bit · "
     "3 cm to the left · more slowly · not so fast · with more care · harder",
-    "Also:        more / much more (the last correction again) · OK · undo · reset · "
+    "Also:        more / much more (the last correction again) · OK · undo · reset · reset all · "
     "show parameters|program|history · use the beta model · I am Ana · repeat · stop · quit",
 )
 HELP_ES = (
@@ -31,19 +32,18 @@ HELP_ES = (
     "pulsa el botón · vuelve a casa",
     "Correcciones: un poco más a la izquierda · mucho más a la derecha · más al fondo · "
     "3 cm a la izquierda · más despacio · no tan rápido · con más cuidado · más fuerte",
-    "También:     más / mucho más (otra vez la última corrección) · vale · deshaz · reinicia · "
+    "También:     más / mucho más (otra vez la última corrección) · vale · deshaz · reinicia · reinicia todo · "
     "muestra los parámetros|el programa|el historial · usa el modelo beta · soy Ana · repite · para · salir",
 )
 
 
 def act(s, text: str, m: Meta, lang: str) -> Turn:
-    """The Turn of a meta intent; undo and reset need a task in hand."""
+    """The Turn of a meta intent; a reset of one task needs a task in hand."""
     action = ACTIONS.get(m.action)
     if action is None:
         raise DialogueError(f"unknown action {m.action}", f"acción desconocida {m.action}")
-    if m.action in NEED_TASK and s.run is None:
-        key = "nothing_to_undo" if m.action == "undo" else "no_task"
-        return s._turn(text, lang, say(key, lang), ok=False, intent=m)
+    if m.action in NEED_TASK and s.run is None and m.arg != "all":
+        return s._turn(text, lang, say("no_task", lang), ok=False, intent=m)
     return action(s, text, m, lang)
 
 
@@ -55,9 +55,7 @@ def help_(s, text: str, m: Meta, lang: str) -> Turn:
 def quit_(s, text: str, m: Meta, lang: str) -> Turn:
     held = s.run.args.get("object") if s.run is not None and s.run.phase == "window" else None
     steps = s._close_window()
-    msg = say("bye", lang)
-    if steps and held not in (None, "button"):             # said, not done silently
-        msg = say("let_go_on_quit", lang, obj=held) + " " + msg
+    msg = _let_go_note(steps, held, "let_go_on_quit", lang) + say("bye", lang)     # said, not done silently
     return s._turn(text, lang, msg, intent=m, quit=True, steps=tuple(steps))
 
 
@@ -75,13 +73,19 @@ def set_user(s, text: str, m: Meta, lang: str) -> Turn:
     name = (m.arg or "").strip()
     if not (1 <= len(name) <= 64) or any(unicodedata.category(ch)[0] == "C" for ch in name):
         return s._turn(text, lang, say("bad_user", lang), ok=False, intent=m)
+    held = s.run.args.get("object") if s.run is not None and s.run.phase == "window" else None
     steps = s._close_window()
     s.db.user(name)
     s.user = name = s.db.user_name(name) or name      # "soy ana" is Ana, shown as first typed
     s.run, s.last_correction, s.last_command = None, None, None
     known = bool(s.db.parameters(name))
-    return s._turn(text, lang, say("set_user" if known else "new_user", lang, user=name), intent=m,
-                   steps=tuple(steps))
+    msg = say("set_user" if known else "new_user", lang, user=name)
+    return s._turn(text, lang, _let_go_note(steps, held, "finished_prev", lang) + msg, intent=m, steps=tuple(steps))
+
+
+def _let_go_note(steps, held: str | None, key: str, lang: str) -> str:
+    """"(Let go of the cube …) " when closing the window dropped a held object, else ""."""
+    return say(key, lang, obj=held) + " " if steps and held not in (None, "button") else ""
 
 
 def use_model(s, text: str, m: Meta, lang: str) -> Turn:
@@ -113,13 +117,20 @@ def _convert_all(s, text: str, m: Meta, family: str) -> list[ParamChange]:
 
 
 def undo(s, text: str, m: Meta, lang: str) -> Turn:
-    """Revert the user's last feedback on this task (all parameters it changed) from the log."""
+    """Revert the user's last feedback or reset on this task (all parameters it changed) from the
+    log; with no task in hand, or right after a `reset all`, the last one on any task."""
     run = s.run
-    ev = s.db.undo(s.user, run.task, utterance=text, session=s.log_session())
+    latest = s.db.undoable(s.user)                   # on any task: a `reset all` is undone from anywhere
+    every = latest is not None and latest.kind == "reset" and (latest.intent or {}).get("arg") == "all"
+    ev = s.db.undo(s.user, None if run is None or every else run.task, utterance=text, session=s.log_session())
     if ev is None:
-        return s._turn(text, lang, say("nothing_to_undo", lang), ok=False, intent=m)
+        return s._turn(text, lang, say("nothing_to_undo" if run else "nothing_to_undo_any", lang), ok=False,
+                       intent=m)
     if ev.kind == "convert" and ev.model_before:    # "use the beta model" undone: the family too
         s.family = "beta" if ev.model_before.get("kind") == "beta" else "fuzzy"
+    s.last_correction = None
+    if run is None:
+        return s._turn(text, lang, _undone_message(s, ev, None, lang), intent=m)
     old_values = dict(run.values)
     if ev.args_key == run.args_key and ev.param in run.values and ev.value_before is not None \
             and ev.kind in ("position", "accuracy"):
@@ -131,8 +142,7 @@ def undo(s, text: str, m: Meta, lang: str) -> Turn:
             steps = list(s.robot.move_held(run.robot_values()))
         else:
             s.robot.set_values(run.robot_values())
-    s.last_correction = None
-    return s._turn(text, lang, _undone_message(ev, run, lang), intent=m, changes=tuple(changes),
+    return s._turn(text, lang, _undone_message(s, ev, run, lang), intent=m, changes=tuple(changes),
                    steps=tuple(steps))
 
 
@@ -149,29 +159,84 @@ def _reload_models(s, old_values: dict[str, float]) -> list[ParamChange]:
     return changes
 
 
-def _undone_message(ev, run, lang: str) -> str:
-    shown = run.models.get(ev.param) if ev.args_key == run.args_key else None
+def _undone_message(s, ev, run, lang: str) -> str:
+    said = ev.utterance or ev.kind
+    if ev.kind == "reset":                           # what a reset forgot is back
+        if (ev.intent or {}).get("arg") == "all":
+            return say("undone_reset_all", lang, said=said, **_taught_counts(s, lang))
+        return say("undone_reset", lang, said=said, what=task_phrase(ev.task, _args(ev.args_key), lang))
+    shown = run.models.get(ev.param) if run is not None and ev.args_key == run.args_key else None
     if shown is None and ev.model_before:
         shown = model_from_dict(ev.model_before)        # feedback given to other arguments of the task
     if ev.kind in ("approval", "convert"):           # one feedback that changed every parameter
-        return say("undone_all", lang, what=ev.utterance or ev.kind)
+        return say("undone_all", lang, what=said)
     if shown is None:
-        return say("undone_plain", lang, what=ev.utterance or ev.kind, param=ev.param)
-    return say("undone", lang, what=ev.utterance or ev.kind, param=ev.param, center=shown.center,
-               dispersion=shown.dispersion)
+        return say("undone_plain", lang, what=said, param=ev.param)
+    return say("undone", lang, what=said, param=ev.param, center=shown.center, dispersion=shown.dispersion)
+
+
+def _args(args_key: str | None) -> dict:
+    """A task key's arguments (object, place, region) from its JSON; {} if unreadable."""
+    try:
+        args = json.loads(args_key) if args_key else {}
+    except (ValueError, TypeError):
+        return {}
+    return args if isinstance(args, dict) else {}
+
+
+def _taught_counts(s, lang: str) -> dict:
+    """What the user has learned now, for a sentence: n parameters, k_tasks ("2 tasks"), tasks (their names)."""
+    learned = s.db.parameters(s.user)
+    tasks = sorted({t for t, _, _ in learned}, key=lambda t: TASKS.index(t) if t in TASKS else len(TASKS))
+    return {"n": len(learned), "k_tasks": count(len(tasks), "task", lang),
+            "tasks": and_list([task_name(t, lang) for t in tasks], lang), "user": s.user}
 
 
 def reset(s, text: str, m: Meta, lang: str) -> Turn:
+    """`reset`: forget what the user taught for the task key in hand (task, object, place, region),
+    back to that region's first model; `reset all`: every task of the user (one undo takes either back)."""
+    if m.arg == "all":
+        return _reset_all(s, text, m, lang)
     run = s.run
-    n = s.db.reset(s.user, run.task, args_key=run.args_key, session=s.log_session())   # this key only
-    changes = []
+    what = task_phrase(run.task, run.args, lang)
+    taught = [p for (t, key, p) in s.db.parameters(s.user, run.task) if key == run.args_key]
+    n = s.db.reset(s.user, run.task, args_key=run.args_key, utterance=text, session=s.log_session(),
+                   intent_json=m.to_json())                  # this key only
+    changes = _defaults_again(s, "reset")
+    s.last_correction = None
+    if not n:
+        return s._turn(text, lang, say("reset_nothing", lang, what=what), intent=m, changes=tuple(changes))
+    names = and_list([param_name(p, lang) for p in run.models if p in taught], lang)
+    return s._turn(text, lang, say("reset", lang, n=n, what=what, names=names), intent=m, changes=tuple(changes))
+
+
+def reset_all_question(s, lang: str) -> str | None:
+    """What the REPL asks before `reset all` ("Forget everything you taught me, Ana — …? (yes / no)"),
+    or None when the user has taught nothing (there is nothing to confirm)."""
+    counts = _taught_counts(s, lang)
+    return say("reset_all_ask", lang, **counts) if counts["n"] else None
+
+
+def _reset_all(s, text: str, m: Meta, lang: str) -> Turn:
+    counts = _taught_counts(s, lang)
+    if not counts["n"]:
+        return s._turn(text, lang, say("reset_all_nothing", lang, user=s.user), intent=m)
+    s.db.reset(s.user, None, utterance=text, session=s.log_session(), intent_json=m.to_json())
+    changes = _defaults_again(s, "reset") if s.run is not None else []
+    s.last_correction = None
+    return s._turn(text, lang, say("reset_all", lang, **counts), intent=m, changes=tuple(changes))
+
+
+def _defaults_again(s, event: str) -> list[ParamChange]:
+    """The run's models back to their first models; the changes of those that were not there already."""
+    run, changes = s.run, []
     for name in run.models:
         before = run.models[name]
         run.models[name] = s._default_model(name)
-        changes.append(ParamChange(name, run.specs[name], run.models[name], run.values[name], "reset",
-                                   before=before))
-    s.last_correction = None
-    return s._turn(text, lang, say("reset", lang, task=run.task, n=n), intent=m, changes=tuple(changes))
+        if before.to_dict() != run.models[name].to_dict():
+            changes.append(ParamChange(name, run.specs[name], run.models[name], run.values[name], event,
+                                       before=before))
+    return changes
 
 
 HISTORY_ROWS = 20
@@ -216,16 +281,11 @@ def _history(s, text: str, m: Meta, lang: str) -> Turn:
 def event_row(e, lang: str = "en") -> tuple[str, ...]:
     """One row of `show history`: when, task, object/place, parameter, event, value before → after,
     what was said — in `lang`."""
-    import json
-
     from fbcli.messages import OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word
     vb = "—" if e.value_before is None else f"{e.value_before:.3f}"
     va = "—" if e.value_after is None else f"{e.value_after:.3f}"
     when = time.strftime("%m-%d %H:%M", time.localtime(e.time)) if e.time else "—"
-    try:
-        args = json.loads(e.args_key) if e.args_key else {}
-    except (ValueError, TypeError):
-        args = {}
+    args = _args(e.args_key)
     es = lang == "es"
 
     def name(table, v):
@@ -243,4 +303,4 @@ ACTIONS: dict[str, Callable[..., Turn]] = {
     "help": help_, "quit": quit_, "show": show, "repeat": repeat, "stop": stop,
     "set_user": set_user, "use_model": use_model, "undo": undo, "reset": reset,
 }
-NEED_TASK = ("undo", "reset")
+NEED_TASK = ("reset",)                   # `reset all` and undo need none

@@ -23,13 +23,16 @@ from taskdb.names import find_user, user_key
 
 BUSY_TIMEOUT_S = 10.0
 RESERVED_KINDS = ("undo", "reset", "import")   # written by TaskDB itself; record() refuses them
-BOUNDARY_KINDS = ("reset", "import")           # undo never walks back past these
+BOUNDARY_KIND = "import"                       # undo never walks back past an import
+NOT_UNDOABLE = ("undo", "import")              # what undo() never reverts (a reset it does)
 MAX_NAME = v.MAX_NAME
 MAX_TEXT = v.MAX_TEXT
 
 Key = tuple[str, str, str]                     # (task, args_key, param)
 User = int | str                               # a user id (from user()) or a name
 
+_UNDOABLE = ("FROM events e WHERE e.user_id = ? AND e.id > ? AND e.kind NOT IN (?, ?)"     # not undone yet
+             " AND NOT EXISTS (SELECT 1 FROM events u WHERE u.undoes = e.id)")
 _EVENT_COLS = ("e.id, e.time, u.name, e.task, e.args_key, e.param, e.kind, e.utterance, e.intent, "
                "e.value_before, e.value_after, e.model_before, e.model_after, e.undoes, e.batch, e.uid, "
                "e.session_id, e.had_before")
@@ -413,66 +416,89 @@ class TaskDB:
         return eid
 
     # ---------------------------------------------------------------- undo, reset
-    def undo(self, user: User, task: str, *, utterance: str | None = None,
+    def undo(self, user: User, task: str | None, *, utterance: str | None = None,
              session: int | None = None) -> Event | None:
-        """Revert the user's last not-yet-undone feedback on `task` (all events of its transaction).
+        """Revert the user's last not-yet-undone feedback or reset on `task` (on any task if None):
+        all events of its transaction, in one transaction.
 
         Each reverted event gets an "undo" event (model_before = the model undone, model_after =
-        the one restored, or None = back to defaults); repeated undo walks further back, never
-        past a reset or an import. Returns the feedback event reverted (the latest of its batch:
-        its param, utterance, and value_before = the value to go back to), or None when nothing is left.
+        the one restored, or None = back to defaults); repeated undo walks further back, through
+        resets (a reset undone restores what it forgot), never past an import. A `reset(user, None)`
+        is one feedback over every task: undone from any task it touched (or with task None), it
+        restores them all, except a key of another task taught again since (the newer teaching is
+        kept). Returns the event
+        reverted (the latest of its batch: its param, utterance, and value_before = the value to go
+        back to), or None when nothing is left.
         """
         _text("The utterance", utterance, MAX_TEXT, optional=True)
         with self.transaction():
             uid = self._uid(user, create=False)
-            if uid is None:
+            found = None if uid is None else self._last_batch(uid, task)
+            if found is None:
                 return None
-            c = self._conn
-            boundary = c.execute(
-                "SELECT coalesce(max(id), 0) FROM events WHERE user_id = ? AND task = ? AND kind IN (?, ?)",
-                (uid, task, *BOUNDARY_KINDS)).fetchone()[0]
-            undoable = ("FROM events e WHERE e.user_id = ? AND e.task = ? AND e.id > ? AND e.kind NOT IN (?, ?, ?)"
-                        " AND NOT EXISTS (SELECT 1 FROM events u WHERE u.undoes = e.id)")
-            last = c.execute(f"SELECT e.batch {undoable} ORDER BY e.id DESC LIMIT 1",
-                             (uid, task, boundary, *RESERVED_KINDS)).fetchone()
-            if last is None:
-                return None
-            rows = c.execute(
-                f"SELECT e.id, e.args_key, e.param, e.value_before, e.value_after, e.model_before, e.had_before"
-                f" {undoable} AND e.batch = ? ORDER BY e.id DESC",
-                (uid, task, boundary, *RESERVED_KINDS, last[0])).fetchall()
-            for eid, akey, param, vb, va, mb, had in rows:
-                key = (task, akey, param)
+            rows = self._conn.execute(
+                f"SELECT e.id, e.task, e.args_key, e.param, e.value_before, e.value_after, e.model_before,"
+                f" e.model_after, e.had_before, e.kind {_UNDOABLE} AND e.batch = ? ORDER BY e.id DESC",
+                (uid, found[1], *NOT_UNDOABLE, found[0])).fetchall()
+            first = None
+            for eid, etask, akey, param, vb, va, mb, ma, had, kind in rows:
+                key = (etask, akey, param)
                 cur = self._current(uid, key)
+                if task is not None and etask != task and (cur[0] if cur is not None else None) != \
+                        (None if kind == "reset" else ma):
+                    continue                      # another task's key taught again since: kept
                 restored = mb if had else None
                 new = self._insert_event(uid, *key, "undo", utterance, None, va, vb if had else None,
                                          None if cur is None else cur[0], restored, undoes=eid, session=session,
                                          had_before=cur is not None)
                 self._set_learned(uid, key, restored, vb, new)
-            return self._event(rows[0][0])
+                first = eid if first is None else first
+            return self._event(first)
 
-    def reset(self, user: User, task: str, *, args_key: str | None = None, utterance: str | None = None,
-              session: int | None = None) -> int:
+    def undoable(self, user: User, task: str | None = None) -> Event | None:
+        """The event `undo(user, task)` would revert now (the latest of its batch), or None; changes nothing."""
+        with self._guard():
+            uid = self._uid(user, create=False)
+            found = None if uid is None else self._last_batch(uid, task)
+        return None if found is None else self._event(found[2])
+
+    def _last_batch(self, uid: int, task: str | None) -> tuple[str, int, int] | None:
+        """(batch, boundary, latest event id) of the user's last not-yet-undone feedback or reset on
+        `task` (any task if None) after the last import of it, or None."""
+        c = self._conn
+        of_task, targs = ("e.task = ?", (task,)) if task is not None else ("1 = 1", ())
+        boundary = c.execute(
+            f"SELECT coalesce(max(id), 0) FROM events e WHERE e.user_id = ? AND {of_task} AND e.kind = ?",
+            (uid, *targs, BOUNDARY_KIND)).fetchone()[0]
+        last = c.execute(f"SELECT e.batch, e.id {_UNDOABLE} AND {of_task} ORDER BY e.id DESC LIMIT 1",
+                         (uid, boundary, *NOT_UNDOABLE, *targs)).fetchone()
+        return None if last is None else (last[0], boundary, last[1])
+
+    def reset(self, user: User, task: str | None, *, args_key: str | None = None, utterance: str | None = None,
+              session: int | None = None, intent_json: Any = None) -> int:
         """Delete the user's learned parameters of `task` (of one task key if `args_key` is given:
-        object, place, region), back to defaults, one "reset" event each.
+        object, place, region; of every task if `task` is None), back to defaults, one "reset"
+        event each, all in one transaction (one undo takes it back).
 
-        Returns how many were deleted; other users, tasks and keys are untouched.
+        Returns how many were deleted; other users (and tasks, keys) are untouched.
         """
         _text("The utterance", utterance, MAX_TEXT, optional=True)
+        intent = _check(v.intent, "The intent", intent_json, where_es="La intención")
         with self.transaction():
             uid = self._uid(user, create=False)
             if uid is None:
                 return 0
-            sql = "SELECT args_key, param, model, value FROM learned WHERE user_id = ? AND task = ?"
-            args: tuple = (uid, task)
+            sql, args = "SELECT task, args_key, param, model, value FROM learned WHERE user_id = ?", (uid,)
+            if task is not None:
+                sql, args = sql + " AND task = ?", (uid, task)
             if args_key is not None:
                 akey = _check(v.args_key, "The task arguments", args_key, where_es=_LABELS_ES["The task arguments"])
-                sql, args = sql + " AND args_key = ?", (uid, task, akey)
+                sql, args = sql + " AND args_key = ?", (*args, akey)
             rows = sorted(self._conn.execute(sql, args).fetchall())
-            for akey, param, model, value in rows:
-                eid = self._insert_event(uid, task, akey, param, "reset", utterance, None, value, None, model, None,
-                                         session=session, had_before=True)
-                self._set_learned(uid, (task, akey, param), None, None, eid)
+            for etask, akey, param, model, value in rows:
+                eid = self._insert_event(uid, etask, akey, param, "reset", utterance, intent, value, None, model,
+                                         None, session=session, had_before=True)
+                self._set_learned(uid, (etask, akey, param), None, None, eid)
             return len(rows)
 
     # ---------------------------------------------------------------- the log

@@ -168,3 +168,41 @@ def test_history_keeps_only_understood_lines_and_the_toolbar_labels_its_fields()
         def status():
             return {"user": "ana", "task": None, "model": None, "param": None, "value": None, "lang": None}
     assert repl.toolbar_text(S()).split("·")[0].strip() == "user: ana"
+
+
+def _pipe_session(tmp_path, user="pipe"):
+    db = TaskDB.open(str(tmp_path / "t.sqlite3"))
+    robot = FakeRobot()
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(1), robot_factory=lambda: robot,
+                user=user, shared_priors=False)
+    return s, db, robot
+
+
+def _run_piped_prompt(session, keys: str) -> str:
+    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
+    with create_pipe_input() as inp:
+        inp.send_text(keys)
+        with create_app_session(input=inp, output=DummyOutput()):
+            assert repl.run(session, {"ascii": False}, input=inp, output=DummyOutput(), console=console) == 0
+    return console.export_text()
+
+
+def test_reset_all_at_the_prompt_asks_first_and_only_a_yes_forgets(tmp_path):
+    s, db, robot = _pipe_session(tmp_path)
+    try:
+        for line in ("pick up the cube", "faster", "OK", "put the hammer on the shelf", "more to the left", "OK"):
+            assert s.handle(line).ok
+        learned = db.parameters("pipe")
+        text = _run_piped_prompt(s, "reset all\rno\r" "reset all\r\r" "reinicia todo\rsí\r" "\x04")
+        assert text.count("? Forget everything you taught me, pipe —") == 2
+        assert text.count("Kept everything; nothing was reset.") == 2          # "no", then Enter alone
+        assert "¿Olvido todo lo que me enseñaste, pipe:" in text
+        assert "He olvidado todo lo que me enseñaste, pipe:" in text
+        assert learned and db.parameters("pipe") == {}
+        text = _run_piped_prompt(s, "undo\r" "reset all\rshow history\r" "\x04")   # an answer that is a line
+        assert "Undid 'reinicia todo': what you taught me is back" in text
+        assert db.parameters("pipe") == learned
+        assert "Kept everything" in text and "History:" in text
+    finally:
+        robot.close()
+        db.close()

@@ -190,15 +190,44 @@ def test_undo_reverts_one_feedback_of_several_parameters(db):
     assert [e.kind for e in db.history("ana", limit=2)] == ["undo", "undo"]
 
 
-def test_undo_is_per_task_and_stops_at_a_reset(db):
+def test_undo_is_per_task_and_takes_back_a_reset(db):
     fb(db, "ana", 0.5, 0.6)
     fb(db, "ana", 0.3, 0.2, task="press", param="force", key=args_key("button", None, None), kind="accuracy")
     assert db.undo("ana", "store").task == "store"
     assert db.learned("ana", "press", args_key("button", None, None), "force") == fz(0.2)
     fb(db, "ana", 0.5, 0.6)
     assert db.reset("ana", "store") == 1
+    r = db.undo("ana", "store")                      # the reset taken back: what it forgot is back
+    assert r.kind == "reset" and db.learned("ana", "store", KEY, "place.x") == fz(0.6)
+    assert db.history("ana", limit=1)[0].undoes == r.id
+    assert db.undo("ana", "store").kind == "position"      # ... and undo walks on past it
+    assert db.learned("ana", "store", KEY, "place.x") is None
     assert db.undo("ana", "store") is None
     assert db.undo("nobody", "store") is None
+    assert db.replay("ana") == db.parameters("ana")
+
+
+def test_reset_of_every_task_is_one_batch_that_one_undo_takes_back(db):
+    cube = args_key("cube", None, None)
+    fb(db, "ana", 0.5, 0.6)
+    fb(db, "ana", 0.3, 0.4, task="pick", param="speed", key=cube)
+    fb(db, "bob", 0.5, 0.9)
+    before = db.parameters("ana")
+    assert db.reset("ana", None, utterance="reset all", intent_json={"action": "reset", "arg": "all"}) == 2
+    assert db.parameters("ana") == {} and db.learned("bob", "store", KEY, "place.x") == fz(0.9)
+    resets = db.history("ana", limit=2)
+    assert {e.task for e in resets} == {"store", "pick"} and len({e.batch for e in resets}) == 1
+    assert resets[0].intent == {"action": "reset", "arg": "all"}
+    assert db.undo("ana", "pick").kind == "reset"          # from either task: both come back
+    assert db.parameters("ana") == before
+    undos = db.history("ana", limit=2)
+    assert [e.kind for e in undos] == ["undo", "undo"] and len({e.batch for e in undos}) == 1
+    assert db.reset("ana", None) == 2
+    fb(db, "ana", 0.5, 0.3, task="pick", param="speed", key=cube)   # pick taught again after the reset
+    assert db.undo("ana", "store").kind == "reset"
+    assert db.learned("ana", "pick", cube, "speed") == fz(0.3)       # the newer teaching is kept
+    assert db.learned("ana", "store", KEY, "place.x") == fz(0.6)
+    assert db.replay("ana") == db.parameters("ana")
 
 
 def test_reset_deletes_that_users_task_and_is_logged(db):
@@ -313,12 +342,13 @@ def test_learned_always_equals_the_replay_and_a_reference_undo_stack(ops):
                         state[k] = before
                     else:
                         del state[k]
-            elif op == "reset":
-                gone = [k for k in state if k[:2] == (user, task)]
+            elif op == "reset":                    # one batch on the stack: undo brings it back
+                gone = sorted(k for k in state if k[:2] == (user, task))
                 assert m.reset(user, task) == len(gone)
+                if gone:
+                    stacks.setdefault((user, task), []).append([(k, True, state[k]) for k in gone])
                 for k in gone:
                     del state[k]
-                stacks[(user, task)] = []
             else:
                 try:
                     with m.transaction():
@@ -358,3 +388,14 @@ def test_users_differing_in_case_cannot_be_created_twice(db):
     with pytest.raises(Exception, match="(?i)unique"):            # the driver's integrity error
         db._conn.execute("INSERT INTO users (name, created, key) VALUES ('ANA', 0, 'ana')")
     assert db.users() == ["ana"]
+
+
+def test_undoable_names_what_undo_would_revert_and_changes_nothing(db):
+    assert db.undoable("ana") is None
+    fb(db, "ana", 0.5, 0.6)
+    fb(db, "ana", 0.3, 0.2, task="press", param="force", key=args_key("button", None, None), kind="accuracy")
+    assert db.undoable("ana").task == "press" and db.undoable("ana", "store").task == "store"
+    n = db.event_count("ana")
+    db.reset("ana", None)
+    assert db.undoable("ana").kind == "reset" and db.event_count("ana") == n + 2
+    assert db.undo("ana", None).kind == "reset" and db.undoable("ana").task == "press"

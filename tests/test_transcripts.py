@@ -89,3 +89,26 @@ def test_the_last_line_after_a_command_or_a_correction_says_what_to_do_next():
             checked += 1
             assert any(w in block[-1] for w in NEXT_WORDS), f"{out.name}: {block[0]!r} ends {block[-1]!r}"
     assert checked >= 10
+
+
+# What English answers say; none of it may appear in a Spanish session's answers.
+ENGLISH = ("Task:", "(was", "centre ", "dispersion ", "Top view", " steps", " step,", "simulated", "Holding",
+           "Moved ", "Say OK", "Nothing", "There is", "I understood", "I did not", "expect:", "Forgot", "Undid",
+           "Let go", "Hello", "Bye", "before", "after", "clears the screen", "(position)", "(accuracy)",
+           "(undone)", "(reset)", "approval", " held", "learned place", " arm ", "What next", "Good —",
+           "starting from", "as you taught", "other operator", "Kept everything", "Pressed")
+
+
+def test_a_whole_spanish_session_answers_in_spanish():
+    """Every answer of spanish_session (--lang es) but the bilingual help and the program listing
+    (the robot's own language): labels, steps, errors, parameter lines, plot legends, map, messages."""
+    text = (HERE / "spanish_session.out").read_text(encoding="utf-8")
+    checked = 0
+    for block in _blocks(text):
+        if block[0] in ("› ayuda", "› muestra el programa"):
+            continue
+        checked += 1
+        for line in block[1:]:
+            found = [w for w in ENGLISH if w in line]
+            assert not found, f"{block[0]!r}: {line!r} has {found}"
+    assert checked >= 20

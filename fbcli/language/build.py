@@ -68,6 +68,7 @@ class _ObjectId(str):
 
 
 _IT = object()   # "it", "lo": the object the session is working with
+_EVERY = frozenset({"EN_ALL", "EN_EVERYTHING", "EN_TASKS", "ES_TODO", "ES_TODAS", "ES_TAREAS"})   # reset all
 
 
 def _first(children, kind):
@@ -229,7 +230,10 @@ class IntentBuilder:
     approval = _const(Approval())
     help = _const(Meta("help"))
     undo = _const(Meta("undo"))
-    reset = _const(Meta("reset"))
+    def reset(self, children):
+        """"reset" (the task in hand), or "reset all" / «reinicia todo» (every task: arg "all")."""
+        every = any(isinstance(c, Token) and c.type in _EVERY for c in children)
+        return Meta("reset", "all" if every else None)
     repeat = _const(Meta("repeat"))
     stop = _const(Meta("stop"))
     quit = _const(Meta("quit"))

@@ -31,17 +31,20 @@ class ParseError(_BaseParseError):
 
     @classmethod
     def not_understood(cls, understood: str, word: str, expected: list[str], suggestion: str | None,
-                       lang: str) -> "ParseError":
-        shown = ", ".join(expected[:MAX_SHOWN]) + (", …" if len(expected) > MAX_SHOWN else "")
+                       lang: str, shown: dict[str, list[str]] | None = None) -> "ParseError":
+        """`shown`: the words each language's message lists (default: `expected` in both)."""
+        def listed(x: str) -> str:
+            words = (shown or {}).get(x) or expected
+            return ", ".join(words[:MAX_SHOWN]) + (", …" if len(words) > MAX_SHOWN else "")
         if not word:
-            en = f"I understood '{understood}' but it stops there; after it I expect: {shown}"
-            es = f"Entendí '{understood}' pero ahí se acaba; después espero: {shown}"
+            en = f"I understood '{understood}' but it stops there; after it I expect: {listed('en')}"
+            es = f"Entendí '{understood}' pero ahí se acaba; después espero: {listed('es')}"
         elif not understood:
-            en = f"I did not understand '{word}'; I expect one of: {shown}"
-            es = f"No entendí '{word}'; espero una de: {shown}"
+            en = f"I did not understand '{word}'; I expect one of: {listed('en')}"
+            es = f"No entendí '{word}'; espero una de: {listed('es')}"
         else:
-            en = f"I understood '{understood}' but not '{word}'; after it I expect: {shown}"
-            es = f"Entendí '{understood}' pero no '{word}'; después espero: {shown}"
+            en = f"I understood '{understood}' but not '{word}'; after it I expect: {listed('en')}"
+            es = f"Entendí '{understood}' pero no '{word}'; después espero: {listed('es')}"
         if suggestion:
             en += f". Did you mean '{suggestion}'?"
             es += f". ¿Quisiste decir '{suggestion}'?"

@@ -141,7 +141,8 @@ class Parser:
         terminals = self._accepts(norm[:pos])
         expected = self._shown(terminals, lang)
         suggestion = self._suggest(norm, pos, stop, word, terminals, depth) if word else None
-        return ParseError.not_understood(understood, word, expected, suggestion, lang)
+        shown = {x: self._shown(terminals, x) for x in ("en", "es")}     # each message lists its own words
+        return ParseError.not_understood(understood, word, expected, suggestion, lang, shown=shown)
 
     # ------------------------------------------------------------------ what may come next
     def _accepts(self, prefix: str) -> set[str]:

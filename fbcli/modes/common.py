@@ -10,7 +10,7 @@ from fbcli.turn import Turn
 
 # Words a newcomer types that are not in the grammar but have one obvious meaning here.
 ALIASES = {"?": "help", "h": "help", "exit()": "quit", "quit()": "quit"}
-CLEAR_WORDS = ("clear", "cls", "limpia", "borra la pantalla")
+CLEAR_WORDS = {"clear": "en", "cls": "en", "limpia": "es", "borra la pantalla": "es"}
 
 
 def script_lines(stream: IO[str]) -> Iterator[str]:
@@ -36,6 +36,11 @@ def alias(text: str) -> str:
 
 def is_clear(text: str) -> bool:
     return text.strip().lower() in CLEAR_WORDS
+
+
+def clear_lang(text: str) -> str | None:
+    """The language of a clear-the-screen word ("limpia": "es"), None if it is none."""
+    return CLEAR_WORDS.get(text.strip().lower())
 
 
 def safe_handle(session, line: str, intent=None) -> Turn:

@@ -20,6 +20,7 @@ from fbcli.sanitise import visible
 BANNER = ("fbcli — talk to the PA-10. Try: put the cube in the middle of the table · "
           "a little more to the left · OK · help (or ?) · quit (Ctrl-D). Ctrl-C stops the arm.")
 PROMPT = "fbcli> "
+CONFIRM_PROMPT = {"en": "(yes / no)> ", "es": "(sí / no)> "}
 
 
 class Deferred:
@@ -143,6 +144,24 @@ def make_prompt(get_session, *, input=None, output=None, history=None) -> Prompt
                          refresh_interval=0.5)
 
 
+def confirm_question(session, line: str) -> tuple[str, str] | None:
+    """What to ask before handling `line` at the prompt, and in which language: a `reset all` that
+    would forget something asks "Forget everything you taught me …? (yes / no)" (piped and --json
+    runs never ask); else None."""
+    from fbcli import meta
+    from fbcli.errors import FbcliError
+    from fbcli.modes.common import alias
+    try:
+        intent = session.parse(alias(line))
+    except FbcliError:
+        return None
+    if getattr(intent, "action", None) != "reset" or intent.arg != "all":
+        return None
+    lang = session.language(intent.lang)
+    question = meta.reset_all_question(session, lang)
+    return None if question is None else (question, lang)
+
+
 def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
     """The read-eval-print loop. `session` is a Session or a Deferred one (built in the
     background: the prompt appears at once)."""
@@ -152,8 +171,10 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
     from fbcli.messages import say
     from fbcli.modes.common import is_clear, safe_handle, turn_lines
     from fbcli.modes.interrupt import Cancelled, Interrupts
+    from fbcli.confirm import reply
     from fbcli.render import Style, can_encode
     from fbcli.sanitise import visible
+    from fbcli.wrap import fit
     console = console or Console(highlight=False, markup=False, no_color=bool(os.environ.get("NO_COLOR")))
     deferred = session if isinstance(session, Deferred) else None
 
@@ -206,6 +227,25 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
             console.print(f"fbcli: {visible(e.message(lang))}")
             return 2
         line = text.strip() if text is not None else ("salir" if lang == "es" else "quit")   # Ctrl-D
+        asked = confirm_question(s, line) if text is not None else None
+        if asked is not None:             # reset all: only a yes goes on; Enter, Ctrl-C, Ctrl-D are a no
+            question, qlang = asked
+            if history is not None:
+                history.keep()
+            show(fit([f"? {question}"], style().width))
+            try:
+                answer = prompt.prompt(CONFIRM_PROMPT[qlang])
+            except (KeyboardInterrupt, EOFError):
+                answer = ""
+            if history is not None:
+                history.drop()            # a yes or no is no line to recall
+            verdict = reply(answer) if answer.strip() else "no"
+            if verdict != "yes":
+                show([say("reset_all_kept", qlang)])
+                if verdict is None:       # something else: handled as a line of its own
+                    line = answer.strip()
+                else:
+                    continue
         try:
             with interrupts:
                 turn = safe_handle(s, line)

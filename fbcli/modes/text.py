@@ -3,8 +3,9 @@ from __future__ import annotations
 
 from typing import IO, Iterable
 
-from fbcli.modes.common import answer, echo, is_clear, write_lines
+from fbcli.modes.common import answer, clear_lang, echo, is_clear, write_lines
 from fbcli.render import Style
+from fbcli.wrap import fit
 
 
 def run(session, lines: Iterable[str], stdout: IO[str], style: Style, *, strict: bool = False) -> int:
@@ -12,7 +13,9 @@ def run(session, lines: Iterable[str], stdout: IO[str], style: Style, *, strict:
     from fbcli.messages import say
     for line in lines:
         if is_clear(line):                 # only a terminal has a screen to clear
-            write_lines(stdout, [*echo(line, style), "  " + say("clear_piped", "en"), ""], style)
+            lang = session.language("es" if clear_lang(line) == "es" else None)
+            write_lines(stdout, [*echo(line, style), *fit(["  " + say("clear_piped", lang)], style.width), ""],
+                        style)
             continue
         turn = answer(session, line, style, stdout)
         if turn.quit:
