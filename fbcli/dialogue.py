@@ -286,7 +286,7 @@ class Session:
         key = planning.args_key(args)
         extent = layout.place(args["place"]).extent() if args.get("place") else None
         specs, models, values, sources, uses, lab_users = {}, {}, {}, {}, {}, 0
-        object_x = None
+        object_x, others = None, None            # others: what the lab taught, every parameter in one read
         for name, pdef in tdef.params.items():
             specs[name] = planning.build_spec(name, pdef, extent)
             if name == "place.x" and args.get("object") and args.get("place"):
@@ -297,7 +297,9 @@ class Session:
             else:
                 models[name] = self._first_model(tdef, args, name, specs[name], object_x)
                 sources[name] = "default"
-                lab = self._lab_model(task, key, name, specs[name], models[name])
+                if others is None and self.shared_priors:
+                    others = self.db.others_learned_all(self.user, task, key)
+                lab = self._lab_model((others or {}).get(name, []), specs[name], models[name])
                 if lab is not None:
                     (models[name], n), sources[name] = lab, "lab"
                     lab_users = max(lab_users, n)
@@ -306,13 +308,14 @@ class Session:
         return planning.TaskRun(task, args, key, program, program.to_text(), specs, models, values,
                                 sources=sources, uses=uses, lab_users=lab_users, object_x=object_x)
 
-    def _lab_model(self, task: str, key: str, name: str, spec, default):
-        """(pooled model, users pooled) from what other users of this database taught for this task key
-        (params/pool.py), or None: shared priors off, nobody taught it, or only unreadable models."""
+    def _lab_model(self, taught: list, spec, default):
+        """(pooled model, users pooled) from what other users of this database taught for this parameter
+        of the task key (`taught`: their model dicts; params/pool.py), or None: shared priors off, nobody
+        taught it, or only unreadable models."""
         if not self.shared_priors:
             return None
         found = []
-        for d in self.db.others_learned(self.user, task, key, name):
+        for d in taught:
             try:
                 found.append(model_from_dict(d))
             except FbcliError:

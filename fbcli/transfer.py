@@ -127,6 +127,20 @@ def import_file(db_path: str, path: str):
         return db.import_data(doc)
 
 
+def import_summary(res, lang: str) -> str:
+    """What an import did, counted right in either language (1 event, 2 events; 1 parámetro, 2 parámetros)."""
+    who, e, n = visible(res.user), res.events_added, res.parameters_set
+    if lang == "es":
+        return (f"Importado para {who}: {e} evento{_s(e)} nuevo{_s(e)} ({res.events_skipped} ya estaban), "
+                f"{n} parámetro{_s(n)} cambiado{_s(n)}.")
+    return (f"Imported for {who}: {e} new event{_s(e)} ({res.events_skipped} already present), "
+            f"{n} parameter{_s(n)} changed.")
+
+
+def _s(n: int) -> str:
+    return "" if n == 1 else "s"
+
+
 def run(args: Any) -> int:
     """Entry point of the `export` / `import` sub-commands; 0 on success, 2 with a message otherwise."""
     lang = _lang(args)
@@ -141,11 +155,7 @@ def run(args: Any) -> int:
                       else f"Exported {n_p} parameters and {n_e} events of {who} to {to}.", file=sys.stderr)
             return 0
         res = import_file(db_path, args.file)
-        who = visible(res.user)
-        print(f"Importado para {who}: {res.events_added} eventos nuevos ({res.events_skipped} ya estaban), "
-              f"{res.parameters_set} parámetros cambiados." if lang == "es" else
-              f"Imported for {who}: {res.events_added} new events ({res.events_skipped} already present), "
-              f"{res.parameters_set} parameters changed.")
+        print(import_summary(res, lang))
         return 0
     except FbcliError as exc:
         print(f"fbcli: {visible(exc.message(lang))}", file=sys.stderr)

@@ -324,19 +324,29 @@ class TaskDB:
         """What every other user of this database taught for `param` of (task, args_key): their current
         model dicts, oldest user first (for the learning issue's pooled prior). Unreadable rows are left
         out (a damaged row of someone else must not stop this user)."""
+        return self._others(user, task, args_key, param).get(param, [])
+
+    def others_learned_all(self, user: User, task: str, args_key: str) -> dict[str, list[dict[str, Any]]]:
+        """others_learned() of every parameter of (task, args_key) in one read: {param: models}, each
+        list as others_learned(user, task, args_key, param) returns it; parameters nobody taught are absent."""
+        return self._others(user, task, args_key, None)
+
+    def _others(self, user: User, task: str, args_key: str, param: str | None) -> dict[str, list[dict[str, Any]]]:
         with self._guard():
             uid = self._uid(user, create=False)
-            rows = self._conn.execute(
-                "SELECT model FROM learned WHERE task = ? AND args_key = ? AND param = ? AND user_id != ?"
-                " ORDER BY user_id", (task, args_key, param, -1 if uid is None else uid)).fetchall()
-        out = []
-        for (text,) in rows:
+            sql = "SELECT param, model FROM learned WHERE task = ? AND args_key = ? AND user_id != ?"
+            args: tuple = (task, args_key, -1 if uid is None else uid)
+            if param is not None:
+                sql, args = sql + " AND param = ?", (*args, param)
+            rows = self._conn.execute(sql + " ORDER BY user_id", args).fetchall()
+        out: dict[str, list[dict[str, Any]]] = {}
+        for name, text in rows:
             try:
                 d = json.loads(text)
             except (TypeError, ValueError):
                 continue
             if isinstance(d, dict):
-                out.append(d)
+                out.setdefault(name, []).append(d)
         return out
 
     def parameters(self, user: User, task: str | None = None) -> dict[Key, dict[str, Any]]:
@@ -592,14 +602,23 @@ class TaskDB:
         doc = d if isinstance(d, ExportDoc) else validate_export(d)
         with self.transaction():
             uid = self._uid(doc.user, create=True)
+            before = self._learned_models(uid)
             added, skipped, touched = self._import_events(uid, doc)
             for key in sorted(touched):        # learned = the replay of the log for every key the file touched
                 last = self._conn.execute(
                     "SELECT id, model_after, value_after FROM events WHERE user_id = ? AND task = ?"
                     " AND args_key = ? AND param = ? ORDER BY id DESC LIMIT 1", (uid, *key)).fetchone()
                 self._set_learned(uid, key, last[1], last[2], last[0])
-            changed = self._import_parameters(uid, doc)
+            self._import_parameters(uid, doc)
+            after = self._learned_models(uid)
+        # what the import changed, by either road (the file's events replayed, or its parameters)
+        changed = sum(before.get(k) != after.get(k) for k in before.keys() | after.keys())
         return ImportResult(doc.user, added, skipped, changed)
+
+    def _learned_models(self, uid: int) -> dict[Key, Any]:
+        """Every learned model of user `uid`, parsed (so equal models compare equal whatever their text)."""
+        return {(t, a, p): json.loads(m) for t, a, p, m in self._conn.execute(
+            "SELECT task, args_key, param, model FROM learned WHERE user_id = ?", (uid,)).fetchall()}
 
     def _import_events(self, uid: int, doc: ExportDoc) -> tuple[int, int, set[Key]]:
         """Append the file's events this database lacks (by uid); (added, skipped, keys touched)."""
@@ -627,9 +646,8 @@ class TaskDB:
             added += 1
         return added, skipped, touched
 
-    def _import_parameters(self, uid: int, doc: ExportDoc) -> int:
-        """The file's parameters win; each change is an "import" event. How many changed."""
-        changed = 0
+    def _import_parameters(self, uid: int, doc: ExportDoc) -> None:
+        """The file's parameters win; each change is an "import" event."""
         for p in doc.parameters:
             key = (p.task, p.args_key, p.param)
             cur = self._current(uid, key)
@@ -638,5 +656,3 @@ class TaskDB:
             eid = self._insert_event(uid, *key, "import", None, None, None if cur is None else cur[1], p.value,
                                      None if cur is None else cur[0], p.model, had_before=cur is not None)
             self._set_learned(uid, key, p.model, p.value, eid)
-            changed += 1
-        return changed

@@ -59,7 +59,8 @@ class ImportResult:
     user: str
     events_added: int
     events_skipped: int              # already in the database (same uid)
-    parameters_set: int              # parameters the file changed (each an "import" event)
+    parameters_set: int              # learned parameters the import set or changed: by the file's events
+                                     # (replayed) or by its parameters (each an "import" event)
 
 
 def _json(text: str | None) -> Any:

@@ -3,6 +3,12 @@ run as an unprivileged user, listening on 127.0.0.1 only, on a free port; stoppe
 
     with Cluster.start() as c:                     # Unavailable(reason) if no server can be started
         url = c.create_database("t1")              # postgresql://fbcli@127.0.0.1:PORT/t1 (PGPASSWORD set)
+
+The server runs detached (pg_ctl gives it its own session), so it would outlive a test run killed by
+SIGTERM or SIGINT, or by SIGKILL, before its teardown. A guardian process (this file run with
+--guard, in a session of its own so the signal that ends the run does not reach it) waits for the
+process that started the cluster to end, however it ends, and then stops the server and removes its
+directory if they are still there.
 """
 from __future__ import annotations
 
@@ -10,14 +16,17 @@ import glob
 import os
 import pwd
 import secrets
+import select
 import shutil
 import socket
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
 ROLE = "fbcli"                      # the cluster's superuser (fbcli connects as it over TCP, with a password)
 UNPRIVILEGED = "nobody"             # who runs the server when the tests run as root
+GUARD_POLL_S = 0.5                  # how often the guardian looks whether its process is still there
 
 
 class Unavailable(Exception):
@@ -45,6 +54,7 @@ class Cluster:
         self.bin, self.root, self.port, self.password, self._user = bin_dir, root, port, password, user
         self.settings = dict(settings or {})
         self.data, self.log = root / "data", root / "server.log"
+        self._guardian: subprocess.Popen | None = None
 
     # ------------------------------------------------------------ life
     @classmethod
@@ -63,6 +73,7 @@ class Cluster:
         if user:
             os.chown(root / "pw", pw.pw_uid, pw.pw_gid)
         c = cls(b, root, _free_port(), password, user, settings)
+        c._guardian = c._start_guardian()
         try:
             c._run("initdb", "-D", str(c.data), "-U", ROLE, "-E", "UTF8", "--locale=C", "--auth-local=trust",
                    "--auth-host=scram-sha-256", f"--pwfile={root / 'pw'}")
@@ -96,6 +107,17 @@ class Cluster:
 
     def remove(self) -> None:
         shutil.rmtree(self.root, ignore_errors=True)
+        guardian, self._guardian = self._guardian, None
+        if guardian is not None:                 # nothing left to guard: let it go
+            guardian.stdin.close()
+            guardian.wait(timeout=60)
+
+    def _start_guardian(self) -> subprocess.Popen:
+        """The process that stops the server and removes `root` once this process has ended (see above)."""
+        return subprocess.Popen([sys.executable, os.path.abspath(__file__), "--guard", str(os.getpid()), self.bin,
+                                 str(self.root), self._user or ""],
+                                stdin=subprocess.PIPE, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                start_new_session=True)
 
     def __enter__(self) -> "Cluster":
         return self
@@ -126,3 +148,21 @@ class Cluster:
 
     def drop_database(self, name: str) -> None:
         self.admin(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)')
+
+
+def guard(parent: int, bin_dir: str, root: Path, user: str | None) -> None:
+    """Wait until process `parent` has ended (its end of stdin closes, or this process is re-parented),
+    then stop the server of the cluster at `root` if it still runs and remove `root`."""
+    while os.getppid() == parent:
+        ready, _, _ = select.select([sys.stdin], [], [], GUARD_POLL_S)
+        if ready and not os.read(sys.stdin.fileno(), 4096):
+            break                                # closed: remove() after a clean stop, or the run ended
+    if (root / "data" / "postmaster.pid").exists():
+        subprocess.run([os.path.join(bin_dir, "pg_ctl"), "stop", "-D", str(root / "data"), "-m", "immediate",
+                        "-w", "-t", "60"], user=user, cwd=root, stdout=subprocess.DEVNULL,
+                       stderr=subprocess.DEVNULL, timeout=120, check=False)
+    shutil.rmtree(root, ignore_errors=True)
+
+
+if __name__ == "__main__" and sys.argv[1:2] == ["--guard"]:
+    guard(int(sys.argv[2]), sys.argv[3], Path(sys.argv[4]), sys.argv[5] or None)

@@ -336,3 +336,19 @@ def test_reset_forgets_only_the_current_task_key_and_restores_that_regions_defau
     assert s.run.models["place.x"].center == pytest.approx(first)            # that region's default
     assert s.db.learned("ana", "store", hammer_key, "place.x") == hammer      # the hammer is kept
     assert s.db.learned("ana", "store", s.run.args_key, "place.x") is None
+
+
+def test_a_newcomers_plan_reads_the_labs_models_once_per_task_key(make_session, monkeypatch):
+    """Shared priors: one read for every parameter of the task (not one per parameter), same result."""
+    s = make_session(user="ana", shared_priors=False)
+    s.handle("put the cube in the middle of the table")
+    s.handle("much more to the right")
+    assert s.handle("OK").ok
+    new = make_session(user="bob")
+    calls = []
+    real = new.db.others_learned_all
+    monkeypatch.setattr(new.db, "others_learned_all", lambda *a: calls.append(a) or real(*a))
+    monkeypatch.setattr(new.db, "others_learned", lambda *a: pytest.fail("one read per parameter"))
+    t = new.handle("put the cube in the middle of the table")
+    assert t.ok and len(calls) == 1 and new.run.sources["place.x"] == "lab"
+    assert len(new.run.values) > 1                                # several parameters, one read

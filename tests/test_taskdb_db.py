@@ -358,3 +358,23 @@ def test_users_differing_in_case_cannot_be_created_twice(db):
     with pytest.raises(Exception, match="(?i)unique"):            # the driver's integrity error
         db._conn.execute("INSERT INTO users (name, created, key) VALUES ('ANA', 0, 'ana')")
     assert db.users() == ["ana"]
+
+
+def test_others_learned_all_is_others_learned_of_every_parameter_in_one_read(db):
+    """The shared priors' one read per task key: the same lists as one others_learned() per parameter
+    (oldest other user first, this user and other keys left out, a damaged row skipped)."""
+    pick = args_key("cube", None, None)
+    for user, a in (("bea", 0.3), ("ana", 0.5), ("carl", 0.7)):
+        fb(db, user, 0.2, a)
+        fb(db, user, 0.2, a / 2, param="speed")
+        fb(db, user, 0.2, a, task="pick", key=pick)               # another task key: not pooled
+    fb(db, "dan", 0.2, 0.9, param="force")
+    db._conn.execute("UPDATE learned SET model = 'not json' WHERE user_id = ? AND param = 'force'",
+                     (db.user("dan"),))
+    every = db.others_learned_all("ana", "store", KEY)
+    assert set(every) == {"place.x", "speed"}                       # force: only a damaged row
+    for param in ("place.x", "speed", "force", "place.y"):
+        assert every.get(param, []) == db.others_learned("ana", "store", KEY, param)
+    assert every["place.x"] == [fz(0.3), fz(0.7)] and every["speed"] == [fz(0.15), fz(0.35)]
+    assert db.others_learned_all("nobody yet", "store", KEY)["place.x"] == [fz(0.3), fz(0.5), fz(0.7)]
+    assert db.others_learned_all("ana", "home", KEY) == {}

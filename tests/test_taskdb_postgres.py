@@ -207,7 +207,7 @@ def test_export_from_a_file_import_into_the_server_and_back(pg_url, tmp_path):
         assert [e["uid"] for e in pg.export_user("ana")["events"]] == uids
         assert pg.undo("ana", "store").value_after == 0.6             # the log came over whole
     again = _fbcli(tmp_path, "--db", pg_url, "import", "-", input=out.stdout)   # its parameters win again
-    assert "0 new events (5 already present), 1 parameters changed" in again.stdout
+    assert "0 new events (5 already present), 1 parameter changed" in again.stdout
     back = _fbcli(tmp_path, "--db", pg_url, "export", "--user", "ana")
     r = _fbcli(tmp_path, "--db", str(tmp_path / "home.sqlite3"), "import", "-", input=back.stdout)
     assert r.returncode == 0, r.stderr

@@ -52,7 +52,7 @@ def test_export_then_import_into_another_database(run_fbcli, tmp_path):
     assert "un poco más a la derecha" in out.read_text(encoding="utf-8")      # UTF-8, not escaped
     r = run_fbcli("import", str(out), "--db", str(dst))
     assert r.returncode == 0, r.stderr
-    assert "6 new events" in r.stdout
+    assert "6 new events (0 already present), 3 parameters changed." in r.stdout   # carried over by the log
     with TaskDB.open(str(src)) as a, TaskDB.open(str(dst)) as b:
         assert b.parameters("ana") == a.parameters("ana") == b.replay("ana")
         assert [(e.kind, e.utterance, e.model_after) for e in b.history("ana")] == \
@@ -188,6 +188,23 @@ def test_import_from_stdin(run_fbcli, tmp_path):
     _teach(tmp_path / "taskdb.sqlite3")
     text = run_fbcli("export", "--user", "bob").stdout
     r = run_fbcli("import", "-", "--db", str(tmp_path / "b.sqlite3"), input=text)
-    assert r.returncode == 0 and "1 new events" in r.stdout, r.stderr
+    assert r.returncode == 0 and "1 new event (0 already present), 1 parameter changed." in r.stdout, r.stderr
     with TaskDB.open(str(tmp_path / "b.sqlite3")) as db:
         assert db.parameters("bob") == {("store", KEY, "place.x"): fz(0.05)}
+
+
+def test_import_counts_the_parameters_it_carried_over_in_both_languages(run_fbcli, tmp_path):
+    """A fresh database gets its parameters from the file's events (replayed), not from "import"
+    events: they count as changed all the same (it said "0 parameters changed" for 3)."""
+    _teach(tmp_path / "taskdb.sqlite3")
+    text = run_fbcli("export", "--user", "ana").stdout
+    r = run_fbcli("--lang", "es", "import", "-", "--db", str(tmp_path / "es.sqlite3"), input=text)
+    assert r.returncode == 0 and "6 eventos nuevos (0 ya estaban), 3 parámetros cambiados." in r.stdout, r.stderr
+    r = run_fbcli("--lang", "es", "import", "-", "--db", str(tmp_path / "es.sqlite3"), input=text)
+    assert "0 eventos nuevos (6 ya estaban), 0 parámetros cambiados." in r.stdout     # nothing new: none
+    with TaskDB.open(str(tmp_path / "es.sqlite3")) as db:                           # one changed here ...
+        db.record("ana", "press", PRESS, "force", "accuracy", "más fuerte", None, 0.2, 0.4, None, fz(0.4))
+    r = run_fbcli("--lang", "es", "import", "-", "--db", str(tmp_path / "es.sqlite3"), input=text)
+    assert "1 parámetro cambiado." in r.stdout                                      # ... the file's wins back
+    with TaskDB.open(str(tmp_path / "es.sqlite3")) as db:
+        assert db.parameters("ana")[("press", PRESS, "force")]["center"] == 0.2
