@@ -5,13 +5,15 @@ from __future__ import annotations
 
 import io
 import json
+from collections import deque
 
 import numpy as np
 import pytest
 
 from fbcli.dialogue import Session
 from fbcli.realtime import piped
-from fbcli.realtime.timeline import groups, parse_line, script
+from fbcli.realtime.live import Live
+from fbcli.realtime.timeline import Line, groups, parse_line, script
 from fbcli.robot import Robot
 from fbcli.robot.motion import DT
 from taskdb import TaskDB, load_library
@@ -180,6 +182,50 @@ def test_stop_halts_within_one_control_period_and_no_later_step_runs(make, base)
     # the robot is not corrupted: the next command runs the whole program
     again = run_json(robot, s, "put the cube on the table\n")[0]
     assert again["ok"] and [st["ok"] for st in again["robot"]["steps"]] == [True] * len(again["robot"]["steps"])
+
+
+def test_a_correction_during_motion_is_queued_by_the_listener_and_applied_between_two_steps(make, base):
+    """Ordering, not wall time: the listener of step N queues the line and returns; the session
+    acts on it after that, before step N+1 is taken, never from inside the listener."""
+    mid = base["mid"]
+    robot, s = make("rt")
+    events: list = []
+    listening = [False]
+    real_act = s.act
+
+    def act(intent, text):
+        events.append(("act", robot.motion.steps, listening[0], text))
+        return real_act(intent, text)
+    s.act = act
+    pending = deque([Line(1, "very much more slowly", at=mid)])
+    live = Live(s, robot, lambda elapsed: [pending.popleft()] if pending and elapsed >= mid - 1e-9 else [])
+    listener = robot.control.on_step
+
+    def listen():
+        events.append(("listen", robot.motion.steps))
+        listening[0] = True
+        try:
+            listener()
+        finally:
+            listening[0] = False
+        events.append(("listened", robot.motion.steps, len(live.queued)))
+    robot.control.on_step = listen
+    try:
+        live.restart()
+        live.handle(Line(0, COMMAND))
+        live.drain(deque())
+        cmd, corr = (o.turn for o in live.take())
+    finally:
+        live.close()
+    assert cmd.ok and corr.ok, (cmd.message, corr.message)
+    k = next(i for i, e in enumerate(events) if e[0] == "act" and e[3] == "very much more slowly")
+    _, n, inside, _ = events[k]
+    assert not inside                                   # not re-entered from the listener
+    assert events[k - 1] == ("listened", n, 1)          # step n's listener queued it and returned
+    assert events[k - 3] == ("listened", n - 1, 0)      # ... and it was not due one step before
+    assert events[k + 1] == ("listen", n + 1)           # applied before the next step was taken
+    assert robot.control.on_step is None and robot.control.apply_queued is None
+    assert [e.kind for e in s.db.history("ana")] == ["accuracy"]
 
 
 def test_position_correction_mid_move_ends_at_the_corrected_place(make, base):

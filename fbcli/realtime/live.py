@@ -1,8 +1,10 @@
-"""The live controller: lines said while the arm moves take effect at the next simulated step.
+"""The live controller: lines said while the arm moves take effect between two simulated steps.
 
-Installed as the robot's `control.on_step`, it is called after every simulated step (one
-control period, motion.DT). A line that is due is applied at once when it can change the
-motion in progress — a speed correction re-times it, "stop" halts it, a position correction
+Its listener, installed as the robot's `control.on_step`, runs after every simulated step (one
+control period, motion.DT): it takes the lines that are due into a queue and acts on nothing.
+Its applier, `control.apply_queued`, runs when the control loop gives it its turn between that
+step and the next (Control.between_steps): a queued line is applied at once when it can change
+the motion in progress — a speed correction re-times it, "stop" halts it, a position correction
 during the move to the place re-targets it — and otherwise waits for the motion to end.
 Everything runs in the thread that steps the simulation; nothing here is global.
 """
@@ -64,15 +66,17 @@ class Live:
     observe: Callable[[], None] | None = None        # called first at every tick (benchmarks, tests)
     notify: Callable[[Outcome], None] | None = None  # told at once of a line applied in flight
     t0: float = 0.0
+    queued: deque = field(default_factory=deque)     # due at the last step, for the applier
     waiting: deque = field(default_factory=deque)    # due while moving, applied after the motion
     outcomes: list[Outcome] = field(default_factory=list)
     _measuring: list = field(default_factory=list)   # [(_Record, index in outcomes)]
 
     def __post_init__(self) -> None:
         self.robot.control.on_step = self.tick
+        self.robot.control.apply_queued = self.apply_queued
 
     def close(self) -> None:
-        self.robot.control.on_step = None
+        self.robot.control.on_step = self.robot.control.apply_queued = None
 
     # ------------------------------------------------------------ the clock
     def elapsed(self) -> float:
@@ -83,15 +87,19 @@ class Live:
         self.t0 = self.robot.sim_time
 
     def tick(self) -> None:
-        """After every simulated step: read pending velocities, apply the lines due now."""
+        """The listener, after every simulated step: read pending velocities, queue the lines due now."""
         if self.observe is not None:
             self.observe()
         if self._measuring:
             now = self.robot.sim_time
             for item in [m for m in self._measuring if now >= m[0].due - 1e-9]:
                 self._finish(item)
-        for line in self.source(self.elapsed()):
-            self.apply(line)
+        self.queued.extend(self.source(self.elapsed()))
+
+    def apply_queued(self) -> None:
+        """The applier, between two simulated steps: the queued lines, in the order they came."""
+        while self.queued:
+            self.apply(self.queued.popleft())
 
     def _record(self) -> _Record:
         return _Record(self.elapsed(), self.robot.joint_velocities(),
@@ -185,6 +193,8 @@ class Live:
 
     def drain(self, pending: deque) -> None:
         """After a motion: the lines that waited, then the timed lines not yet due, in order."""
+        self.waiting.extend(self.queued)      # due at the motion's last step: none left in flight
+        self.queued.clear()
         while self.waiting or pending:
             line = self.waiting.popleft() if self.waiting else pending.popleft()
             self.handle(line)

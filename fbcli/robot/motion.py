@@ -138,10 +138,11 @@ class Motion:
                 if self.rate:
                     self._pace()
             ctl = self.control
-            if ctl.on_step is not None:       # live (control.py): pace every step, then listen
+            if ctl.on_step is not None:       # live (control.py): pace every step, listen, apply
                 if self.rate:
                     self._pace()
                 ctl.on_step()
+                ctl.between_steps()
                 if ctl.halt_requested:
                     self._halt()
 
