@@ -116,7 +116,7 @@ def main() -> None:
         prev_op[0] = robot.control.op
 
     with create_pipe_input() as inp:
-        ui = prompt.PromptThread(worker, robot, session.parser, inp, output)
+        ui = prompt.PromptThread(worker, robot, session, inp, output)
         ui.start()
         ui.ready.wait()
 

@@ -6,6 +6,7 @@ The public API, the only part front ends use (docs/architecture.md):
     act(intent, text) -> Turn    what the intent does; never raises for anything a user can type
     handle(text) -> Turn         act(parse(text), text), a parse error answered as a Turn
     stop(text) -> Turn           halt the motion in progress, else close the feedback window
+    expected_next(prefix) -> list[str]  the words the grammar takes after `prefix` (completion)
     language(lang) -> str        the language an answer is given in
     refuse(text, en, es) -> Turn an input the front end could not take (e.g. a bad timeline line)
 Meta actions live in fbcli/meta.py.
@@ -114,6 +115,11 @@ class Session:
     def parse(self, text: str) -> Intent:
         """What `text` means (NFC-normalised first); raises ParseError. Changes nothing."""
         return self.parser.parse(unicodedata.normalize("NFC", text))
+
+    def expected_next(self, prefix: str) -> list[str]:
+        """The words the grammar accepts after `prefix` (its last word, if unfinished, completed):
+        what a front end offers as completions. Changes nothing."""
+        return self.parser.expected_next(unicodedata.normalize("NFC", prefix))
 
     def resolve(self, intent: Intent) -> Intent:
         """An elliptical correction ("more", "much more") as the last correction again; anything

@@ -63,14 +63,20 @@ def test_imports_run_one_way():
     assert _violations() == []
 
 
-@pytest.mark.parametrize("front", ["fbcli/realtime/live.py", "fbcli/voice/session_voice.py",
-                                   *sorted(str(p.relative_to(ROOT)) for p in ROOT.glob("fbcli/modes/*.py"))])
+FRONT_FILES = sorted(str(p.relative_to(ROOT)) for pattern in ("fbcli/modes/*.py", "fbcli/realtime/*.py",
+                                                                "fbcli/voice/session_voice.py", "fbcli/repl.py",
+                                                                "fbcli/frontend.py", "fbcli/batch.py")
+                     for p in ROOT.glob(pattern))
+SESSION_API = {"parse", "resolve", "act", "handle", "stop", "refuse", "not_understood", "language", "propose",
+               "pending", "robot", "robot_started", "status", "expected_next", "close", "db"}
+
+
+@pytest.mark.parametrize("front", FRONT_FILES)
 def test_front_ends_use_only_the_sessions_public_api(front):
     text = (ROOT / front).read_text(encoding="utf-8")
-    used = set(re.findall(r"\bsession\.([a-z_]+)|\bs\.([a-z_]+)", text))
-    members = {a or b for a, b in used}
-    assert members <= {"parse", "resolve", "act", "handle", "stop", "refuse", "not_understood", "language",
-                       "propose", "pending", "robot", "robot_started", "status", "parser"}, members
+    used = set(re.findall(r"\b(?:self\.)?session\.([A-Za-z_]+)|\bs\.([A-Za-z_]+)", text))
+    members = {a or b for a, b in used} - {"strip", "lower", "split", "startswith", "endswith"}   # str s
+    assert members <= SESSION_API, members
 
 
 def test_nothing_refers_outside_the_repository():

@@ -3,12 +3,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from prompt_toolkit.document import Document
 
 from fbcli import meta
 from fbcli.dialogue import Session
 from fbcli.errors import ParseError
 from fbcli.language.intent import META_ACTIONS, Correction, Meta
-from fbcli.modes.repl import toolbar_text
+from fbcli.modes.repl import GrammarCompleter, toolbar_text
 from taskdb import TaskDB, load_library
 
 
@@ -88,3 +89,19 @@ def test_status_is_what_the_toolbar_shows_without_reaching_into_the_session(sess
     assert toolbar_text(session) == " user: ana · task: — · model: library · value: — "
     session.lang_pref = "es"
     assert toolbar_text(session).startswith(" usuario: ana")
+
+
+def test_expected_next_is_the_grammars_completion_through_the_session(tmp_path):
+    """What the completers offer: the Session's public read of the grammar, nothing moves."""
+    db = TaskDB.open(str(tmp_path / "c.sqlite3"))
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(0),
+                robot_factory=lambda: pytest.fail("completion must not build a robot"), user="ana")
+    try:
+        assert s.expected_next("much more to the ") == ["left", "right"]
+        assert "izquierda" in s.expected_next("más a la iz")
+        assert s.expected_next("sideways ") == []
+        offered = GrammarCompleter(lambda: s).get_completions(Document("a little more to the l"), None)
+        assert [c.text for c in offered] == ["left"]
+        assert s.robot_started is None and s.run is None
+    finally:
+        db.close()

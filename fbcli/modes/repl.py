@@ -50,7 +50,8 @@ class Deferred:
 class GrammarCompleter(Completer):
     """Completes the word being typed with what the grammar accepts after the words before it.
 
-    `parser` is a Parser, or a callable giving one (None while it is still being built).
+    `parser` has `expected_next(prefix)` (a Session, a Parser), or is a callable giving one
+    (None while it is still being built).
     """
 
     def __init__(self, parser):
@@ -131,13 +132,9 @@ def make_prompt(get_session, *, input=None, output=None, history=None) -> Prompt
         path = history_file()
         history = UnderstoodHistory(FileHistory(str(path)) if path else InMemoryHistory())
 
-    def parser():
-        s = get_session()
-        return s.parser if s is not None else None
-
     # with NO_COLOR the grey of a suggestion is gone: underline tells it from what was typed
     style = PTStyle.from_dict({"auto-suggestion": "underline"}) if os.environ.get("NO_COLOR") else None
-    return PromptSession(history=history, completer=GrammarCompleter(parser),
+    return PromptSession(history=history, completer=GrammarCompleter(get_session),
                          auto_suggest=AutoSuggestFromHistory(), bottom_toolbar=lambda: toolbar_text(get_session()),
                          complete_while_typing=True, input=input, output=output, style=style,
                          refresh_interval=0.5)

@@ -182,7 +182,7 @@ def run(session, robot, opts: dict, *, input=None, output=None, write=None) -> i
     worker = Worker(session, robot, write or (lambda text: print(text, flush=True)),
                     Style.from_env(sys.stdout, ascii=True if opts.get("ascii") else None,
                                    plots=opts.get("plots"), verbose=opts.get("verbose", False)))
-    ui = PromptThread(worker, robot, session.parser, input, output)
+    ui = PromptThread(worker, robot, session, input, output)
     ui.start()
     ui.ready.wait()
     worker.write(BANNER)
