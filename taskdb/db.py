@@ -30,6 +30,13 @@ MAX_TEXT = v.MAX_TEXT
 Key = tuple[str, str, str]                     # (task, args_key, param)
 User = int | str                               # a user id (from user()) or a name
 
+_INSERT_EVENT = ("INSERT INTO events (time, user_id, task, args_key, param, kind, utterance, intent, value_before,"
+                 " value_after, model_before, model_after, undoes, session_id, uid, batch, had_before)"
+                 " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, {model_before}, ?, ?, ?, ?, ?, {had_before}) RETURNING id")
+_UPSERT_LEARNED = ("INSERT INTO learned (user_id, task, args_key, param, model, value, updated, event_id) {source}"
+                   " ON CONFLICT (user_id, task, args_key, param) DO UPDATE SET model = excluded.model,"
+                   " value = excluded.value, updated = excluded.updated, event_id = excluded.event_id")
+_STORED = "FROM learned WHERE user_id = ? AND task = ? AND args_key = ? AND param = ?"   # one learned row
 _EVENT_COLS = ("e.id, e.time, u.name, e.task, e.args_key, e.param, e.kind, e.utterance, e.intent, "
                "e.value_before, e.value_after, e.model_before, e.model_after, e.undoes, e.batch, e.uid, "
                "e.session_id, e.had_before")
@@ -364,29 +371,21 @@ class TaskDB:
                       intent: str | None, vb: float | None, va: float | None, mb: str | None, ma: str | None,
                       *, undoes: int | None = None, session: int | None = None, had_before: bool = False,
                       when: float | None = None, uid_text: str | None = None, batch: str | None = None) -> int:
-        return int(self._conn.execute(
-            "INSERT INTO events (time, user_id, task, args_key, param, kind, utterance, intent, value_before,"
-            " value_after, model_before, model_after, undoes, session_id, uid, batch, had_before)"
-            " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id",
-            (time.time() if when is None else when, uid, task, akey, param, kind, utterance, intent, vb, va,
-             mb, ma, undoes, session, uid_text or secrets.token_hex(16), batch or self._batch,
-             int(had_before))).fetchone()[0])
+        return int(self._conn.execute(_INSERT_EVENT.format(model_before="?", had_before="?"), (
+            time.time() if when is None else when, uid, task, akey, param, kind, utterance, intent, vb, va,
+            mb, ma, undoes, session, uid_text or secrets.token_hex(16), batch or self._batch,
+            int(had_before))).fetchone()[0])
 
     def _set_learned(self, uid: int, key: Key, model: str | None, value: float | None, event_id: int) -> None:
         if model is None:
             self._conn.execute("DELETE FROM learned WHERE user_id = ? AND task = ? AND args_key = ? AND param = ?",
                                (uid, *key))
         else:
-            self._conn.execute(
-                "INSERT INTO learned (user_id, task, args_key, param, model, value, updated, event_id)"
-                " VALUES (?, ?, ?, ?, ?, ?, ?, ?) ON CONFLICT (user_id, task, args_key, param) DO UPDATE SET"
-                " model = excluded.model, value = excluded.value, updated = excluded.updated,"
-                " event_id = excluded.event_id", (uid, *key, model, value, time.time(), event_id))
+            self._conn.execute(_UPSERT_LEARNED.format(source="VALUES (?, ?, ?, ?, ?, ?, ?, ?)"),
+                               (uid, *key, model, value, time.time(), event_id))
 
     def _current(self, uid: int, key: Key) -> tuple[str, float | None] | None:
-        return self._conn.execute(
-            "SELECT model, value FROM learned WHERE user_id = ? AND task = ? AND args_key = ? AND param = ?",
-            (uid, *key)).fetchone()
+        return self._conn.execute(f"SELECT model, value {_STORED}", (uid, *key)).fetchone()
 
     def record(self, user: User, task: str, args_key: str, param: str, event_kind: str, utterance: str | None,
                intent_json: Any, value_before: float | None, value_after: float | None,
@@ -411,15 +410,19 @@ class TaskDB:
             raise TaskDBError("record() needs the model after the feedback (use reset() to go back to defaults).",
                               "record() necesita el modelo tras la corrección (use reset() para volver a los valores "
                               "por defecto).")
-        key = (task, akey, param)
+        key, event_uid, now = (task, akey, param), secrets.token_hex(16), time.time()
         with self._step():
             uid = self._uid(user, create=True)
-            cur = self._current(uid, key)
-            if mb is None and cur is not None:
-                mb = cur[0]
-            eid = self._insert_event(uid, *key, event_kind, utterance, intent, vb, va, mb, ma,
-                                     session=session, had_before=cur is not None)
-            self._set_learned(uid, key, ma, va, eid)
+            # one round trip (PostgreSQL): the event, whose INSERT reads the stored model for
+            # model_before (if not given) and had_before, and the learned row, which finds the event by uid
+            event, _ = self._conn.execute_together([
+                (_INSERT_EVENT.format(model_before=f"coalesce(?, (SELECT model {_STORED}))",
+                                      had_before=f"CASE WHEN EXISTS (SELECT 1 {_STORED}) THEN 1 ELSE 0 END"),
+                 (now, uid, *key, event_kind, utterance, intent, vb, va, mb, uid, *key, ma, None, session,
+                  event_uid, self._batch, uid, *key)),
+                (_UPSERT_LEARNED.format(source="SELECT ?, ?, ?, ?, ?, ?, ?, id FROM events WHERE uid = ?"),
+                 (uid, *key, ma, va, now, event_uid))])
+            eid = int(event.fetchone()[0])
         return eid
 
     # ---------------------------------------------------------------- undo, reset

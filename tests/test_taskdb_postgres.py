@@ -47,6 +47,66 @@ def _fbcli(tmp_path: Path, *args: str, input: str | None = None, env: dict | Non
                           env=e, cwd=tmp_path, timeout=300)
 
 
+# ------------------------------------------------------------------ round trips
+def _round_trips(db, action) -> int:
+    """How many times `action` waited for the server: its ReadyForQuery replies in libpq's trace."""
+    import tempfile
+
+    from psycopg import pq
+    pgconn = db._conn.raw.pgconn
+    with tempfile.TemporaryFile("w+") as trace:
+        pgconn.trace(trace.fileno())
+        pgconn.set_trace_flags(pq.Trace.SUPPRESS_TIMESTAMPS)
+        try:
+            action()
+        finally:
+            pgconn.untrace()
+        trace.seek(0)
+        return sum(line.split("\t")[:3:2] == ["B", "ReadyForQuery"] for line in trace)
+
+
+def test_one_feedback_is_three_round_trips_and_record_alone_two(pg_fbcli_url):
+    """BEGIN + the user's lock + the read; the event + the learned row; COMMIT (the WAL flush)."""
+    db = TaskDB.open(pg_fbcli_url)
+    _rec(db, 0.6)
+
+    def feedback():
+        with db.transaction():
+            m = db.learned("ana", "store", KEY, "place.x")
+            db.record("ana", "store", KEY, "place.x", "position", "more", None, m["center"], 0.7, m, fz(0.7))
+
+    assert _round_trips(db, feedback) == 3
+    assert _round_trips(db, lambda: _rec(db, 0.8)) == 2
+    assert db.learned("ana", "store", KEY, "place.x") == fz(0.8) and db.replay("ana") == db.parameters("ana")
+    first, second, third = (e for e in reversed(db.history("ana")))
+    assert (first.had_before, second.had_before, third.had_before) == (False, True, True)
+    assert third.model_before == fz(0.7) and second.model_before == fz(0.6)      # read by the INSERT itself
+    db.close()
+
+
+def test_a_lock_not_granted_in_time_is_busy_and_changes_nothing(pg_fbcli_url):
+    """A station waiting for another's hold on the same operator: "busy", nothing stored; then on."""
+    holder, waiter = TaskDB.open(pg_fbcli_url), TaskDB.open(pg_fbcli_url, busy_timeout=0.2)
+    _rec(holder, 0.6)
+    with holder.transaction():
+        m = holder.learned("ana", "store", KEY, "place.x")          # holds ana's row
+        with pytest.raises(TaskDBError) as e:
+            _rec(waiter, 0.9)
+        assert "busy" in e.value.message_en and "ocupada" in e.value.message_es
+        holder.record("ana", "store", KEY, "place.x", "position", "more", None, m["center"], 0.7, m, fz(0.7))
+    _rec(waiter, 0.8)                                                # the same connection goes on
+    assert waiter.learned("ana", "store", KEY, "place.x") == fz(0.8)
+    assert [e.value_after for e in reversed(waiter.history("ana"))] == [0.6, 0.7, 0.8]
+    with pytest.raises(TaskDBError):                                 # a failed statement of a pipeline
+        with waiter.transaction():
+            waiter.learned("ana", "store", KEY, "place.x")
+            waiter.record("ana", "store", KEY, "place.x", "position", "more", None, 0.8, 0.9, None, fz(0.9),
+                          session=10**9)                             # no such session: the INSERT fails
+    assert waiter.event_count("ana") == 3 and waiter.replay("ana") == waiter.parameters("ana")
+    holder.close()
+    waiter.close()
+
+
 # ------------------------------------------------------------------ connections that go away
 def test_a_server_restart_fails_the_turn_in_flight_clearly_and_the_next_one_reconnects(pg_cluster, pg_url):
     db = TaskDB.open(pg_url)

@@ -229,8 +229,19 @@ def connect(url: str, *, readonly: bool = False, busy_timeout: float = 10.0) -> 
 
 
 # ---------------------------------------------------------------- the open connection
+_BEGIN = ("BEGIN", ())
+_LOCK_USER = "SELECT 1 FROM users WHERE id = ? FOR NO KEY UPDATE"
+
+
 class PostgresConnection:
-    """An open PostgreSQL task database (see backends.Connection)."""
+    """An open PostgreSQL task database (see backends.Connection).
+
+    Round trips are what a feedback costs here besides the commit's WAL flush, so statements that
+    need no answer before the next one travel together: BEGIN and the user's lock wait (in
+    `_pending`) and go out with the transaction's first statement, and `execute_together` sends its
+    statements at once; each such group is one pipeline (psycopg pipeline mode), ended by a Sync, so
+    an error in it leaves the connection in plain mode with the transaction marked failed.
+    """
 
     dialect = "postgres"
     aborts_on_error = True           # a failed statement aborts the transaction: COMMIT then refuses
@@ -239,36 +250,77 @@ class PostgresConnection:
     def __init__(self, raw: Any, conninfo: str, where: str, readonly: bool, busy_timeout: float):
         self.raw, self._conninfo, self.where = raw, conninfo, where
         self._readonly, self._busy_timeout = readonly, busy_timeout
+        self._pending: list[tuple[str, Sequence[Any]]] = []   # sent with the next statement
+        self._pipelines = psycopg.Pipeline.is_supported()
 
     def execute(self, sql: str, params: Sequence[Any] = ()) -> Any:
-        return self.raw.execute(_pg(sql), params)
+        return self.execute_together([(sql, params)])[0]
+
+    def execute_together(self, statements: Sequence[tuple[str, Sequence[Any]]]) -> list[Any]:
+        """Run `statements` (and what is pending) in order in one round trip; their cursors."""
+        todo, self._pending = [*self._pending, *statements], []
+        if len(todo) == 1 or not self._pipelines:
+            cursors = [self.raw.execute(_pg(sql), params) for sql, params in todo]
+        else:
+            cursors = self._pipeline(todo)
+        return cursors[len(todo) - len(statements):]
+
+    def _pipeline(self, todo: list[tuple[str, Sequence[Any]]]) -> list[Any]:
+        """`todo` in one pipeline, one Sync at its end; the cursors, or the first error (raised after
+        the Sync: the server has skipped the rest, and the connection is back in plain mode)."""
+        cursors, errors = [], []
+        try:
+            with self.raw.pipeline():
+                try:
+                    for sql, params in todo:
+                        cursors.append(self.raw.execute(_pg(sql), params))
+                except psycopg.Error as exc:    # an earlier statement's error, seen while sending
+                    errors.append(exc)
+        except psycopg.Error as exc:            # the first error among the results, at the Sync
+            errors.append(exc)
+        if errors:
+            raise errors[0]
+        return cursors
 
     def executemany(self, sql: str, rows: Iterable[Sequence[Any]]) -> None:
+        if self._pending:
+            self.execute_together([])
         with self.raw.cursor() as cur:
             cur.executemany(_pg(sql), list(rows))
 
     def begin(self) -> None:
-        self.raw.execute("BEGIN")                # READ COMMITTED; users are locked as they are touched
+        """READ COMMITTED; users are locked as they are touched. Sent with the first statement."""
+        self._pending = [_BEGIN]
+
+    def _unstarted(self) -> bool:
+        """Whether the transaction begun has sent nothing yet (so there is nothing to end)."""
+        return bool(self._pending) and self._pending[0] is _BEGIN
 
     def commit(self) -> None:
+        if self._unstarted():
+            self._pending = []
+            return
         if self.raw.info.transaction_status == TransactionStatus.INERROR:
             raise TaskDBError(f"A statement failed inside the transaction on {self.where}: nothing was saved.",
                               f"Una sentencia falló dentro de la transacción en {self.where}: no se ha guardado nada.")
-        self.raw.execute("COMMIT")
+        self.execute("COMMIT")
 
     def rollback(self) -> None:
-        if not self.raw.closed and self.in_transaction:
+        started, self._pending = not self._unstarted(), []
+        if started and not self.raw.closed and self.in_transaction:
             self.raw.execute("ROLLBACK")
 
     @property
     def in_transaction(self) -> bool:
-        return self.raw.info.transaction_status in (TransactionStatus.INTRANS, TransactionStatus.INERROR,
-                                                    TransactionStatus.ACTIVE)
+        return self._unstarted() or self.raw.info.transaction_status in (
+            TransactionStatus.INTRANS, TransactionStatus.INERROR, TransactionStatus.ACTIVE)
 
     def lock_user(self, uid: int) -> None:
         """Hold the user's row until the transaction ends: a second station of that user waits here
-        and then reads what the first committed."""
-        self.raw.execute("SELECT 1 FROM users WHERE id = %s FOR NO KEY UPDATE", (uid,))
+        and then reads what the first committed (each statement at READ COMMITTED sees what was
+        committed before it began, so the read must be a statement after the lock). Sent with the
+        next statement."""
+        self._pending.append((_LOCK_USER, (uid,)))
 
     def ensure(self) -> None:
         """A connection broken by a server restart or a terminated backend is made again."""
@@ -278,6 +330,7 @@ class PostgresConnection:
             self.raw.close()
         except psycopg.Error:
             pass
+        self._pending = []
         raw = open_server(self._conninfo, self.where)
         try:
             version = check_database(raw, self.where)

@@ -184,6 +184,10 @@ class SQLiteConnection:
     def execute(self, sql: str, params: Sequence[Any] = ()) -> sqlite3.Cursor:
         return self.raw.execute(sql, params)
 
+    def execute_together(self, statements: Sequence[tuple[str, Sequence[Any]]]) -> list[sqlite3.Cursor]:
+        """Run `statements` in order (in process: no round trips to save); their cursors."""
+        return [self.raw.execute(sql, params) for sql, params in statements]
+
     def executemany(self, sql: str, rows: Iterable[Sequence[Any]]) -> None:
         self.raw.executemany(sql, rows)
 
