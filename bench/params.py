@@ -3,6 +3,10 @@ with a simulated operator (paper rules against adaptive rules, fuzzy and beta).
 
     python bench/params.py            # every table (a few minutes on 2 cores)
     python bench/params.py learning   # only the learning table (also: sampling, updates, steps)
+    python bench/params.py learning steps --seed 31337   # on operators drawn from another seed
+
+The constants of the default rules were chosen on the default seeds (learning 2024, steps 7):
+`--seed` draws other operators, the held-out check of those choices (docs/benchmarks.md).
 """
 from __future__ import annotations
 
@@ -80,7 +84,7 @@ def updates() -> None:
     print()
 
 
-def learning(trials: int = 200, later: int = 10) -> None:
+def learning(trials: int = 200, later: int = 10, seed: int = 2024) -> None:
     print(f"Learning with a simulated operator: {trials} hidden targets uniform on [0.1, 0.9]; hedge = the level whose")
     print(f"nominal size {NOMINAL} is nearest the error (log scale); 'right' = within {TOLERANCE};")
     print(f"an approval ('OK') after each run reaches the target (except where noted); {later} later runs;")
@@ -93,7 +97,7 @@ def learning(trials: int = 200, later: int = 10) -> None:
     spec = ParamSpec("place.x", 0.0, 0.8, "m", floor=0.005)
     for fam in ("fuzzy", "beta"):
         for rules, appr in (("paper", True), ("paper", False), ("adaptive", True)):
-            rng = np.random.default_rng(2024)
+            rng = np.random.default_rng(seed)
             res, new, alone = [], [], []
             for _ in range(trials):
                 t = float(rng.uniform(0.1, 0.9))
@@ -117,7 +121,7 @@ def learning(trials: int = 200, later: int = 10) -> None:
 def accuracy(sequences: int = 200, length: int = 200) -> None:
     """Accuracy feedback: wrong-way steps, flat fall-backs and non-finite numbers over random words."""
     import math
-    from fbcli.params import accuracy_feedback, approve
+    from fbcli.params import accuracy_feedback, approve, rules as R
     from fbcli.params.beta import sigma_max
     print(f"Accuracy feedback: {sequences} random sequences of {length} words each (faster / more slowly / harder /")
     print("with more care at random levels, runs of the same word, an OK now and then), from the library's")
@@ -146,7 +150,7 @@ def accuracy(sequences: int = 200, length: int = 200) -> None:
                         wc += d * (nm.center - m.center) < -1e-12
                         wv += d * (u.value - v) < 0
                         if fam == "beta":
-                            cap = min(2 * max(m.prior, spec.floor), sigma_max(nm.center))
+                            cap = min(R.spread_cap(m, spec), sigma_max(nm.center))
                             held = (d > 0 and nm.dispersion >= 0.97 * cap) or \
                                    (d < 0 and nm.dispersion <= 1.2 * spec.floor)
                             ws += d * (nm.dispersion - m.dispersion) < -1e-12 and (rules == "paper" or not held)
@@ -159,7 +163,7 @@ def accuracy(sequences: int = 200, length: int = 200) -> None:
     print()
 
 
-def steps(trials: int = 200, changes: int = 5) -> None:
+def steps(trials: int = 200, changes: int = 5, seed: int = 7) -> None:
     """Learned hedge steps: an operator whose words mean half, the same, or twice the nominal sizes."""
     from fbcli.params import rules as R
     from fbcli.params.simulate import run_once
@@ -177,7 +181,7 @@ def steps(trials: int = 200, changes: int = 5) -> None:
             for fam in ("fuzzy", "beta"):
                 for learn in (True, False):
                     R.STEP_GAIN = gain if learn else 1.0
-                    rng = np.random.default_rng(7)
+                    rng = np.random.default_rng(seed)
                     rows = []
                     for _ in range(trials):
                         t = float(rng.uniform(0.1, 0.9))
@@ -197,6 +201,17 @@ def steps(trials: int = 200, changes: int = 5) -> None:
 
 
 if __name__ == "__main__":
-    which = sys.argv[1:] or ["sampling", "updates", "accuracy", "learning", "steps"]
+    args = sys.argv[1:]
+    seed = None
+    if "--seed" in args:
+        i = args.index("--seed")
+        seed = int(args[i + 1])
+        del args[i:i + 2]
+    which = args or ["sampling", "updates", "accuracy", "learning", "steps"]
     for w in which:
-        {"sampling": sampling, "updates": updates, "accuracy": accuracy, "learning": learning, "steps": steps}[w]()
+        fn = {"sampling": sampling, "updates": updates, "accuracy": accuracy, "learning": learning, "steps": steps}[w]
+        if seed is not None and w in ("learning", "steps"):
+            print(f"(operators drawn from seed {seed})")
+            fn(seed=seed)
+        else:
+            fn()

@@ -55,16 +55,22 @@ def mean_range(s: float) -> tuple[float, float]:
     """The means a beta with alpha, beta >= 1 can have with sigma s: [m, 1 - m], sigma_max(m) = s."""
     if s <= 0.0:
         return 0.0, 1.0
-    near, far = 1e-12, 0.5
-    if sigma_max(far) < s:
+    if sigma_max(0.5) < s:
         return 0.5, 0.5
-    for _ in range(80):
-        mid = 0.5 * (near + far)
-        if sigma_max(mid) >= s:
-            far = mid
-        else:
-            near = mid
+    far, _ = bisect(lambda m: sigma_max(m) >= s, 0.5, 1e-12, 80)
     return far, 1.0 - far
+
+
+def bisect(holds: Callable[[float], bool], inside: float, outside: float, steps: int) -> tuple[float, float]:
+    """The boundary of where `holds` is true, between `inside` (true) and `outside` (false), after `steps`
+    halvings: the last (inside, outside) pair."""
+    for _ in range(steps):
+        mid = 0.5 * (inside + outside)
+        if holds(mid):
+            inside = mid
+        else:
+            outside = mid
+    return inside, outside
 
 
 def _feasible(m: float, s: float) -> tuple[float, float]:
@@ -293,12 +299,6 @@ def _support(a: float, b: float, mode: float, tail: float) -> tuple[float, float
     def edge(inside: float, outside: float) -> float:
         if logf(outside) >= top:
             return outside
-        for _ in range(60):
-            mid = 0.5 * (inside + outside)
-            if logf(mid) >= top:
-                inside = mid
-            else:
-                outside = mid
-        return outside
+        return bisect(lambda x: logf(x) >= top, inside, outside, 60)[1]
 
     return edge(mode, 0.0), edge(mode, 1.0)

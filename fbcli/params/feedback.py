@@ -119,8 +119,7 @@ def _accuracy_beta(model: Beta, spec: ParamSpec, centre: float, direction: int, 
     hi = min(hi, feasible)
     lo = min(lo, hi)
     s = min(max(R.eq10_beta_adaptive(direction, c, s0, model.alpha + model.beta), lo), hi)
-    st = {k: getattr(model, k) for k in ("prior",)}
-    st.update(state)
+    st = {"prior": model.prior, **state}
     if not model.integer:
         a, b = solve_real(centre, s)
         return Beta(a, b, False, **st)

@@ -161,10 +161,10 @@ def learned_steps(model, spec: ParamSpec, direction: int, rules: str) -> tuple[f
     the spec's constants, unchanged (None)."""
     if rules != "adaptive":
         return model.steps
-    steps = list(model.steps or spec.constants)
     level = model.last_level
     if level is None or model.streak == 0:
         return model.steps
+    steps = list(model.steps or spec.constants)
     i = level - 1
     factor = STEP_GAIN if model.streak * direction > 0 else 1.0 / STEP_GAIN
     lo, hi = step_bounds(spec.constants)[i]
