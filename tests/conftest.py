@@ -2,24 +2,46 @@
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from cache_home import shared_cache_home
+from fbcli.language import Parser, cache, grammar
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
+@pytest.fixture(scope="session")
+def cold_parser():
+    """The grammar built cold, in Lark's strict mode (it raises on any LALR conflict or terminal
+    collision; strict builds neither read nor write a cache): once per run, for the tests that
+    compare the cached tables with a cold build and the one that wants no conflicts."""
+    return Parser(strict=True)
+
+
+@pytest.fixture
+def cached_copy(tmp_path) -> Path:
+    """tmp_path holding a copy of the current grammar cache file (no build); the file's path. The
+    start of the tests that damage, replace or reuse a cache."""
+    key = cache.key(grammar.grammar_text(), grammar.HAVE_REGEX)
+    f = Path(cache.path_for(str(tmp_path), key))
+    shutil.copyfile(cache.path_for(os.path.join(shared_cache_home(), "fbcli"), key), f)
+    return f
+
+
 @pytest.fixture
 def run_fbcli(tmp_path):
-    """Run `python -m fbcli ARGS` with stdin `input`; the database and config live under tmp_path."""
+    """Run `python -m fbcli ARGS` with stdin `input`; the database and config live under tmp_path,
+    the grammar's tables in the run's shared cache home (tests/cache_home.py)."""
 
     def run(*args: str, input: str | None = None, env: dict | None = None, timeout: float = 300):
         e = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
         e.update({"FBCLI_DB": str(tmp_path / "taskdb.sqlite3"), "NO_COLOR": "1", "COLUMNS": "80",
                   "XDG_DATA_HOME": str(tmp_path / "data"), "XDG_CONFIG_HOME": str(tmp_path / "config"),
-                  "XDG_CACHE_HOME": str(tmp_path / "cache"), "FBCLI_USER": "tester"})
+                  "XDG_CACHE_HOME": shared_cache_home(), "FBCLI_USER": "tester"})
         e.update(env or {})
         return subprocess.run([sys.executable, "-m", "fbcli", *args], input=input, capture_output=True,
                               text=True, env=e, timeout=timeout, cwd=tmp_path)

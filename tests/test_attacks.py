@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from cache_home import shared_cache_home
 
 from fbcli.errors import TaskDBError
 from fbcli.params import new_model
@@ -49,7 +50,7 @@ def _run_limited(args: list[str], tmp_path: Path, input: str = "", timeout: floa
     """fbcli in a subprocess whose address space is capped at 4 GB (an endless read fails, not the machine)."""
     env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
     env.update({"FBCLI_DB": str(tmp_path / "taskdb.sqlite3"), "XDG_DATA_HOME": str(tmp_path / "data"),
-                "XDG_CONFIG_HOME": str(tmp_path / "config"), "XDG_CACHE_HOME": str(tmp_path / "cache"),
+                "XDG_CONFIG_HOME": str(tmp_path / "config"), "XDG_CACHE_HOME": shared_cache_home(),
                 "FBCLI_USER": "tester", "NO_COLOR": "1"})
 
     def cap():
@@ -267,6 +268,7 @@ def test_8_bad_wav_headers_are_voice_errors(tmp_path, name):
     assert str(p) in e.value.message("en") and str(p) in e.value.message("es")
 
 
+@pytest.mark.audio
 def test_8_one_bad_file_does_not_stop_the_others(run_fbcli, tmp_path):
     pytest.importorskip("pocketsphinx")
     bad = []
@@ -370,6 +372,7 @@ def test_11_export_refuses_a_directory(run_fbcli, tmp_path):
 
 
 # ------------------------------------------------------------------ 12. the grammar cache
+@pytest.mark.slow       # the refused file means a cold grammar build
 def test_12_a_planted_pickle_cache_does_not_run(tmp_path):
     """The cache of old was marshal + pickle: a file of that layout with a payload that makes a
     directory when unpickled. fbcli must parse without running it."""
@@ -399,9 +402,8 @@ def test_12_a_planted_pickle_cache_does_not_run(tmp_path):
 
 
 def test_12_the_cache_is_plain_json_behind_its_checks(tmp_path):
-    from fbcli.language import Parser, cache
-    Parser(cache_dir=str(tmp_path))
-    (f,) = tmp_path.glob("grammar-*.fbcache")
+    from fbcli.language import cache
+    (f,) = (Path(shared_cache_home()) / "fbcli").glob("grammar-*.fbcache")    # as Parser() wrote it
     blob = f.read_bytes()
     magic, key_line, digest, payload = blob.split(b"\n", 3)
     assert magic + b"\n" == cache.MAGIC and len(key_line) == len(digest) == 64
@@ -414,8 +416,10 @@ def _mode(p: Path) -> int:
     return stat.S_IMODE(os.stat(p).st_mode)
 
 
+@pytest.mark.slow       # a cold grammar build, whose cache file is checked
 def test_13_a_piped_start_keeps_data_private(run_fbcli, tmp_path):
-    r = run_fbcli("--user", "u", input="help\n", env={"FBCLI_DB": ""})
+    # a cache home of its own: this start builds the grammar's tables and writes them (privately)
+    r = run_fbcli("--user", "u", input="help\n", env={"FBCLI_DB": "", "XDG_CACHE_HOME": str(tmp_path / "cache")})
     assert r.returncode == 0, r.stderr
     data = tmp_path / "data" / "fbcli"
     assert _mode(data) == 0o700 and _mode(data / "taskdb.sqlite3") == 0o600

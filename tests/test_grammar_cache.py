@@ -13,6 +13,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from cache_home import shared_cache_home
 from fbcli.language import ParseError, Parser, grammar
 from fbcli.language import cache as gcache
 from fbcli.language.build import IntentBuilder
@@ -40,10 +41,9 @@ def _outcome(p: Parser, text: str):
 
 
 @pytest.fixture(scope="module")
-def cache_dir(tmp_path_factory):
-    d = tmp_path_factory.mktemp("gram-cache")
-    Parser(cache_dir=str(d))                 # a cold build that writes the cache
-    return d
+def cache_dir():
+    """The run's grammar cache (tests/cache_home.py: written by a cold build, once)."""
+    return Path(shared_cache_home()) / "fbcli"
 
 
 @pytest.fixture(scope="module")
@@ -52,8 +52,8 @@ def cached(cache_dir):
 
 
 @pytest.fixture(scope="module")
-def cold():
-    return Parser(use_cache=False)
+def cold(cold_parser):
+    return cold_parser                       # built without the cache (conftest.py: once per run)
 
 
 @pytest.fixture(scope="module")
@@ -196,44 +196,58 @@ def _damage(f: Path, how: str) -> None:
         f.write_bytes(gcache.MAGIC + key_line + hashlib.sha256(payload).hexdigest().encode() + b"\n" + payload)
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("how", ["truncated", "empty", "flipped", "garbage", "not-our-data"])
-def test_damaged_cache_is_rebuilt_and_still_parses(tmp_path, how):
-    Parser(cache_dir=str(tmp_path))
-    f = _cache_file(tmp_path)
+@pytest.mark.parametrize("how", ["truncated", "empty", "flipped", "garbage", "not-our-data", "another-key"])
+def test_a_damaged_or_stale_cache_file_is_not_read(cached_copy, how):
     key = gcache.key(grammar.grammar_text(), grammar.HAVE_REGEX)
-    _damage(f, how)
-    assert gcache.read(str(f), key) is None
-    assert Parser(cache_dir=str(tmp_path)).parse("un poco más a la izquierda").axis == "x"
-    assert gcache.read(str(f), key) is not None          # the cold build rewrote it
-    assert [p.name for p in tmp_path.iterdir()] == [f.name]   # no temp file left behind
+    assert gcache.read(str(cached_copy), key) is not None
+    if how == "another-key":                 # same name, stale key inside
+        blob = bytearray(cached_copy.read_bytes())
+        blob[len(gcache.MAGIC)] ^= 1
+        cached_copy.write_bytes(bytes(blob))
+    else:
+        _damage(cached_copy, how)
+    assert gcache.read(str(cached_copy), key) is None
 
 
-@pytest.mark.slow
-def test_file_with_another_key_is_not_used(tmp_path):
-    Parser(cache_dir=str(tmp_path))
-    f = _cache_file(tmp_path)
-    blob = bytearray(f.read_bytes())
-    blob[len(gcache.MAGIC)] ^= 1                        # same name, stale key inside
-    f.write_bytes(bytes(blob))
-    key = gcache.key(grammar.grammar_text(), grammar.HAVE_REGEX)
-    assert gcache.read(str(f), key) is None
-    assert Parser(cache_dir=str(tmp_path)).parse("ok").kind == "approval"
+# The cache's behaviour is the same for any grammar text (the file is named and keyed from it):
+# on SMALL a cold build takes milliseconds where the packaged grammar's takes seconds.
+def _small_parses(g: grammar.Grammar, text: str) -> bool:
+    ip = g.parse_interactive(text)
+    try:
+        for _ in ip.iter_parse():
+            pass
+        ip.feed_eof()
+    except UnexpectedInput:
+        return False
+    return True
+
+
+def test_a_damaged_cache_is_rebuilt_written_and_then_reused(tmp_path):
+    key = gcache.key(SMALL, grammar.HAVE_REGEX)
+    f = Path(gcache.path_for(str(tmp_path), key))
+    grammar.build(None, cache_dir=str(tmp_path), text=SMALL)            # cold: writes it
     assert gcache.read(str(f), key) is not None
+    _damage(f, "garbage")
+    assert gcache.read(str(f), key) is None
+    assert _small_parses(grammar.build(None, cache_dir=str(tmp_path), text=SMALL), "go (1, 2)")
+    assert gcache.read(str(f), key) is not None                      # the cold build rewrote it
+    assert [p.name for p in tmp_path.iterdir()] == [f.name]          # no temp file left behind
+    before = f.stat().st_mtime_ns
+    assert _small_parses(grammar.build(None, cache_dir=str(tmp_path), text=SMALL), "stop")
+    assert f.stat().st_mtime_ns == before                            # read, not rebuilt and rewritten
 
 
-@pytest.mark.slow
 def test_changed_grammar_gets_its_own_cache(tmp_path):
-    text = grammar.grammar_text()
-    old = grammar.build(IntentBuilder(), cache_dir=str(tmp_path), text=text)
-    changed = text.replace('EN_LEFT: "left"i', 'EN_LEFT: "left"i | "leftward"i')
-    assert changed != text
-    new = grammar.build(IntentBuilder(), cache_dir=str(tmp_path), text=changed)
+    changed = SMALL.replace('pair: "(" NUMBER "," NUMBER ")"', 'pair: "(" NUMBER "," NUMBER ")" | "[" NUMBER "]"')
+    assert changed != SMALL
+    old = grammar.build(None, cache_dir=str(tmp_path), text=SMALL)
+    new = grammar.build(None, cache_dir=str(tmp_path), text=changed)
     assert len(list(tmp_path.glob("grammar-*.fbcache"))) == 2
-    for g, leftward_parses in ((old, False), (new, True)):
-        assert (_own_run(g, "more to the leftward")[1][0] == "ok") is leftward_parses
-    again = grammar.build(IntentBuilder(), cache_dir=str(tmp_path), text=changed)   # from its cache
-    assert _own_run(again, "more to the leftward")[1][0] == "ok"
+    assert not _small_parses(old, "go [5]") and _small_parses(new, "go [5]")
+    again = grammar.build(None, cache_dir=str(tmp_path), text=changed)    # from its cache
+    assert _small_parses(again, "go [5]")
+    assert gcache.read(gcache.path_for(str(tmp_path), gcache.key(changed, grammar.HAVE_REGEX)),
+                       gcache.key(changed, grammar.HAVE_REGEX)) is not None
 
 
 def test_grammar_text_is_the_packaged_resource():
@@ -251,9 +265,9 @@ def test_key_covers_the_grammar_and_the_code_that_makes_and_reads_the_tables():
     assert modules <= set(gcache._CODE) and all((here / m).is_file() for m in gcache._CODE)
 
 
-@pytest.mark.slow
 def test_unwritable_cache_dir_still_parses_and_writes_nothing(tmp_path):
     blocked = tmp_path / "file-not-dir"
     blocked.write_text("x")
     assert not gcache.write(str(blocked / "c" / "g.fbcache"), b"k" * 32, {"a": 1})
-    assert Parser(cache_dir=str(blocked / "cache")).parse("vale").lang == "es"
+    assert _small_parses(grammar.build(None, cache_dir=str(blocked / "cache"), text=SMALL), "go")
+    assert [p.name for p in tmp_path.iterdir()] == ["file-not-dir"]

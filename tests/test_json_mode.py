@@ -2,6 +2,8 @@
 import pytest
 import json
 
+from cache_home import shared_cache_home
+
 pytestmark = pytest.mark.physical      # the PyBullet simulation is what these tests are about
 
 SCRIPT = """put the screwdriver at the other end of the table
@@ -44,7 +46,8 @@ def test_json_answers_are_flushed_line_by_line(tmp_path):
     import subprocess
     import sys
     env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
-    env.update(FBCLI_DB=str(tmp_path / "db.sqlite3"), XDG_DATA_HOME=str(tmp_path), XDG_CACHE_HOME=str(tmp_path))
+    env.update(FBCLI_DB=str(tmp_path / "db.sqlite3"), XDG_DATA_HOME=str(tmp_path),
+               XDG_CACHE_HOME=shared_cache_home())
     p = subprocess.Popen([sys.executable, "-m", "fbcli", "--json", "--seed", "2", "--user", "co"],
                          stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, env=env, cwd=tmp_path)
     try:

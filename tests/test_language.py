@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import os
 import unicodedata
 from pathlib import Path
 
@@ -9,6 +10,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from cache_home import shared_cache_home
 from fbcli.errors import FbcliError
 from fbcli.language import ParseError, Parser
 from fbcli.language.intent import intent_from_json
@@ -29,8 +31,8 @@ ROWS = _rows(DATA)
 
 
 @pytest.fixture(scope="session")
-def parser(tmp_path_factory) -> Parser:
-    return Parser(cache_dir=str(tmp_path_factory.getbasetemp() / "grammar-cache"))
+def parser() -> Parser:
+    return Parser(cache_dir=os.path.join(shared_cache_home(), "fbcli"))    # the run's tables, read
 
 
 def _subset(expected, actual) -> bool:
@@ -198,28 +200,10 @@ def test_vocabulary_has_both_languages_and_all_spellings(parser):
 
 
 @pytest.mark.slow
-def test_strict_build_has_no_conflicts_or_collisions():
-    strict = Parser(strict=True)          # Lark raises on any LALR conflict or terminal collision
-    assert strict.parse("más a la izquierda").axis == "x"
-
-
-@pytest.mark.slow
-def test_cache_dir_unwritable_still_parses(tmp_path):
-    blocked = tmp_path / "file-not-dir"
-    blocked.write_text("x")
-    p = Parser(cache_dir=str(blocked / "cache"))
-    assert p.parse("ok").kind == "approval"
-
-
-@pytest.mark.slow
-def test_cache_is_written_and_reused(tmp_path):
-    d = tmp_path / "cache"
-    Parser(cache_dir=str(d))
-    files = list(d.glob("grammar-*.fbcache"))
-    assert len(files) == 1 and files[0].stat().st_size > 0
-    before = files[0].stat().st_mtime_ns
-    assert Parser(cache_dir=str(d)).parse("vale").lang == "es"
-    assert files[0].stat().st_mtime_ns == before        # loaded from the cache, not rebuilt and rewritten
+def test_strict_build_has_no_conflicts_or_collisions(cold_parser):
+    # Lark raises on any LALR conflict or terminal collision (conftest.py: Parser(strict=True)).
+    # The cache's own behaviour (written, reused, rebuilt, unwritable): tests/test_grammar_cache.py
+    assert cold_parser.parse("más a la izquierda").axis == "x"
 
 
 # ------------------------------------------------------------------ fuzzing

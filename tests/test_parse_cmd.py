@@ -8,6 +8,7 @@ import sys
 
 import pytest
 
+from cache_home import shared_cache_home
 from fbcli import parse_cmd
 
 HEAVY = ("pybullet", "scipy.stats", "prompt_toolkit")
@@ -15,8 +16,8 @@ HEAVY = ("pybullet", "scipy.stats", "prompt_toolkit")
 
 @pytest.fixture(scope="module")
 def cache_env(tmp_path_factory):
-    """A Lark cache dir shared by this module's subprocesses (the first one builds it)."""
-    return {"XDG_CACHE_HOME": str(tmp_path_factory.getbasetemp() / "xdg-cache")}
+    """The run's cache home, the grammar's tables in it (tests/cache_home.py)."""
+    return {"XDG_CACHE_HOME": shared_cache_home()}
 
 
 @pytest.mark.slow

@@ -5,6 +5,7 @@ import sys
 import numpy as np
 import pexpect
 import pytest
+from cache_home import shared_cache_home
 from fake_robot import FakeRobot
 from prompt_toolkit.application import create_app_session
 from prompt_toolkit.document import Document
@@ -55,7 +56,7 @@ def test_interactive_session_through_pipe_input(tmp_path):
 def _spawn(tmp_path, *args):
     env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
     env.update(FBCLI_DB=str(tmp_path / "db.sqlite3"), XDG_DATA_HOME=str(tmp_path / "d"),
-               XDG_CONFIG_HOME=str(tmp_path / "c"), XDG_CACHE_HOME=str(tmp_path / "k"), NO_COLOR="1",
+               XDG_CONFIG_HOME=str(tmp_path / "c"), XDG_CACHE_HOME=shared_cache_home(), NO_COLOR="1",
                TERM="xterm")
     return pexpect.spawn(sys.executable, ["-m", "fbcli", "--seed", "3", "--user", "tty", *args], env=env,
                          cwd=str(tmp_path), encoding="utf-8", timeout=90, dimensions=(24, 80))

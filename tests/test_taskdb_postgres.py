@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from cache_home import shared_cache_home
 from fbcli.errors import TaskDBError
 from json_session import say, start
 from taskdb import SCHEMA_VERSION, TaskDB, args_key
@@ -41,7 +42,7 @@ def _terminate(cluster, url: str) -> int:
 def _fbcli(tmp_path: Path, *args: str, input: str | None = None, env: dict | None = None):
     e = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
     e.update({"XDG_DATA_HOME": str(tmp_path / "data"), "XDG_CONFIG_HOME": str(tmp_path / "config"),
-              "XDG_CACHE_HOME": str(tmp_path / "cache"), "NO_COLOR": "1", "COLUMNS": "80"})
+              "XDG_CACHE_HOME": shared_cache_home(), "NO_COLOR": "1", "COLUMNS": "80"})
     e.update(env or {})
     return subprocess.run([sys.executable, "-m", "fbcli", *args], input=input, capture_output=True, text=True,
                           env=e, cwd=tmp_path, timeout=300)
