@@ -33,6 +33,13 @@ User = int | str                               # a user id (from user()) or a na
 
 _UNDOABLE = ("FROM events e WHERE e.user_id = ? AND e.id > ? AND e.kind NOT IN (?, ?)"     # not undone yet
              " AND NOT EXISTS (SELECT 1 FROM events u WHERE u.undoes = e.id)")
+_INSERT_EVENT = ("INSERT INTO events (time, user_id, task, args_key, param, kind, utterance, intent, value_before,"
+                 " value_after, model_before, model_after, undoes, session_id, uid, batch, had_before)"
+                 " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, {model_before}, ?, ?, ?, ?, ?, {had_before}) RETURNING id")
+_UPSERT_LEARNED = ("INSERT INTO learned (user_id, task, args_key, param, model, value, updated, event_id) {source}"
+                   " ON CONFLICT (user_id, task, args_key, param) DO UPDATE SET model = excluded.model,"
+                   " value = excluded.value, updated = excluded.updated, event_id = excluded.event_id")
+_STORED = "FROM learned WHERE user_id = ? AND task = ? AND args_key = ? AND param = ?"   # one learned row
 _EVENT_COLS = ("e.id, e.time, u.name, e.task, e.args_key, e.param, e.kind, e.utterance, e.intent, "
                "e.value_before, e.value_after, e.model_before, e.model_after, e.undoes, e.batch, e.uid, "
                "e.session_id, e.had_before")
@@ -327,19 +334,29 @@ class TaskDB:
         """What every other user of this database taught for `param` of (task, args_key): their current
         model dicts, oldest user first (for the learning issue's pooled prior). Unreadable rows are left
         out (a damaged row of someone else must not stop this user)."""
+        return self._others(user, task, args_key, param).get(param, [])
+
+    def others_learned_all(self, user: User, task: str, args_key: str) -> dict[str, list[dict[str, Any]]]:
+        """others_learned() of every parameter of (task, args_key) in one read: {param: models}, each
+        list as others_learned(user, task, args_key, param) returns it; parameters nobody taught are absent."""
+        return self._others(user, task, args_key, None)
+
+    def _others(self, user: User, task: str, args_key: str, param: str | None) -> dict[str, list[dict[str, Any]]]:
         with self._guard():
             uid = self._uid(user, create=False)
-            rows = self._conn.execute(
-                "SELECT model FROM learned WHERE task = ? AND args_key = ? AND param = ? AND user_id != ?"
-                " ORDER BY user_id", (task, args_key, param, -1 if uid is None else uid)).fetchall()
-        out = []
-        for (text,) in rows:
+            sql = "SELECT param, model FROM learned WHERE task = ? AND args_key = ? AND user_id != ?"
+            args: tuple = (task, args_key, -1 if uid is None else uid)
+            if param is not None:
+                sql, args = sql + " AND param = ?", (*args, param)
+            rows = self._conn.execute(sql + " ORDER BY user_id", args).fetchall()
+        out: dict[str, list[dict[str, Any]]] = {}
+        for name, text in rows:
             try:
                 d = json.loads(text)
             except (TypeError, ValueError):
                 continue
             if isinstance(d, dict):
-                out.append(d)
+                out.setdefault(name, []).append(d)
         return out
 
     def parameters(self, user: User, task: str | None = None) -> dict[Key, dict[str, Any]]:
@@ -357,29 +374,21 @@ class TaskDB:
                       intent: str | None, vb: float | None, va: float | None, mb: str | None, ma: str | None,
                       *, undoes: int | None = None, session: int | None = None, had_before: bool = False,
                       when: float | None = None, uid_text: str | None = None, batch: str | None = None) -> int:
-        return int(self._conn.execute(
-            "INSERT INTO events (time, user_id, task, args_key, param, kind, utterance, intent, value_before,"
-            " value_after, model_before, model_after, undoes, session_id, uid, batch, had_before)"
-            " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id",
-            (time.time() if when is None else when, uid, task, akey, param, kind, utterance, intent, vb, va,
-             mb, ma, undoes, session, uid_text or secrets.token_hex(16), batch or self._batch,
-             int(had_before))).fetchone()[0])
+        return int(self._conn.execute(_INSERT_EVENT.format(model_before="?", had_before="?"), (
+            time.time() if when is None else when, uid, task, akey, param, kind, utterance, intent, vb, va,
+            mb, ma, undoes, session, uid_text or secrets.token_hex(16), batch or self._batch,
+            int(had_before))).fetchone()[0])
 
     def _set_learned(self, uid: int, key: Key, model: str | None, value: float | None, event_id: int) -> None:
         if model is None:
             self._conn.execute("DELETE FROM learned WHERE user_id = ? AND task = ? AND args_key = ? AND param = ?",
                                (uid, *key))
         else:
-            self._conn.execute(
-                "INSERT INTO learned (user_id, task, args_key, param, model, value, updated, event_id)"
-                " VALUES (?, ?, ?, ?, ?, ?, ?, ?) ON CONFLICT (user_id, task, args_key, param) DO UPDATE SET"
-                " model = excluded.model, value = excluded.value, updated = excluded.updated,"
-                " event_id = excluded.event_id", (uid, *key, model, value, time.time(), event_id))
+            self._conn.execute(_UPSERT_LEARNED.format(source="VALUES (?, ?, ?, ?, ?, ?, ?, ?)"),
+                               (uid, *key, model, value, time.time(), event_id))
 
     def _current(self, uid: int, key: Key) -> tuple[str, float | None] | None:
-        return self._conn.execute(
-            "SELECT model, value FROM learned WHERE user_id = ? AND task = ? AND args_key = ? AND param = ?",
-            (uid, *key)).fetchone()
+        return self._conn.execute(f"SELECT model, value {_STORED}", (uid, *key)).fetchone()
 
     def record(self, user: User, task: str, args_key: str, param: str, event_kind: str, utterance: str | None,
                intent_json: Any, value_before: float | None, value_after: float | None,
@@ -404,15 +413,19 @@ class TaskDB:
             raise TaskDBError("record() needs the model after the feedback (use reset() to go back to defaults).",
                               "record() necesita el modelo tras la corrección (use reset() para volver a los valores "
                               "por defecto).")
-        key = (task, akey, param)
+        key, event_uid, now = (task, akey, param), secrets.token_hex(16), time.time()
         with self._step():
             uid = self._uid(user, create=True)
-            cur = self._current(uid, key)
-            if mb is None and cur is not None:
-                mb = cur[0]
-            eid = self._insert_event(uid, *key, event_kind, utterance, intent, vb, va, mb, ma,
-                                     session=session, had_before=cur is not None)
-            self._set_learned(uid, key, ma, va, eid)
+            # one round trip (PostgreSQL): the event, whose INSERT reads the stored model for
+            # model_before (if not given) and had_before, and the learned row, which finds the event by uid
+            event, _ = self._conn.execute_together([
+                (_INSERT_EVENT.format(model_before=f"coalesce(?, (SELECT model {_STORED}))",
+                                      had_before=f"CASE WHEN EXISTS (SELECT 1 {_STORED}) THEN 1 ELSE 0 END"),
+                 (now, uid, *key, event_kind, utterance, intent, vb, va, mb, uid, *key, ma, None, session,
+                  event_uid, self._batch, uid, *key)),
+                (_UPSERT_LEARNED.format(source="SELECT ?, ?, ?, ?, ?, ?, ?, id FROM events WHERE uid = ?"),
+                 (uid, *key, ma, va, now, event_uid))])
+            eid = int(event.fetchone()[0])
         return eid
 
     # ---------------------------------------------------------------- undo, reset
@@ -426,9 +439,8 @@ class TaskDB:
         resets (a reset undone restores what it forgot), never past an import. A `reset(user, None)`
         is one feedback over every task: undone from any task it touched (or with task None), it
         restores them all, except a key of another task taught again since (the newer teaching is
-        kept). Returns the event
-        reverted (the latest of its batch: its param, utterance, and value_before = the value to go
-        back to), or None when nothing is left.
+        kept). Returns the event reverted (the latest of its batch: its kind, param, utterance, and
+        value_before = the value to go back to), or None when nothing is left.
         """
         _text("The utterance", utterance, MAX_TEXT, optional=True)
         with self.transaction():
@@ -618,14 +630,23 @@ class TaskDB:
         doc = d if isinstance(d, ExportDoc) else validate_export(d)
         with self.transaction():
             uid = self._uid(doc.user, create=True)
+            before = self._learned_models(uid)
             added, skipped, touched = self._import_events(uid, doc)
             for key in sorted(touched):        # learned = the replay of the log for every key the file touched
                 last = self._conn.execute(
                     "SELECT id, model_after, value_after FROM events WHERE user_id = ? AND task = ?"
                     " AND args_key = ? AND param = ? ORDER BY id DESC LIMIT 1", (uid, *key)).fetchone()
                 self._set_learned(uid, key, last[1], last[2], last[0])
-            changed = self._import_parameters(uid, doc)
+            self._import_parameters(uid, doc)
+            after = self._learned_models(uid)
+        # what the import changed, by either road (the file's events replayed, or its parameters)
+        changed = sum(before.get(k) != after.get(k) for k in before.keys() | after.keys())
         return ImportResult(doc.user, added, skipped, changed)
+
+    def _learned_models(self, uid: int) -> dict[Key, Any]:
+        """Every learned model of user `uid`, parsed (so equal models compare equal whatever their text)."""
+        return {(t, a, p): json.loads(m) for t, a, p, m in self._conn.execute(
+            "SELECT task, args_key, param, model FROM learned WHERE user_id = ?", (uid,)).fetchall()}
 
     def _import_events(self, uid: int, doc: ExportDoc) -> tuple[int, int, set[Key]]:
         """Append the file's events this database lacks (by uid); (added, skipped, keys touched)."""
@@ -653,9 +674,8 @@ class TaskDB:
             added += 1
         return added, skipped, touched
 
-    def _import_parameters(self, uid: int, doc: ExportDoc) -> int:
-        """The file's parameters win; each change is an "import" event. How many changed."""
-        changed = 0
+    def _import_parameters(self, uid: int, doc: ExportDoc) -> None:
+        """The file's parameters win; each change is an "import" event."""
         for p in doc.parameters:
             key = (p.task, p.args_key, p.param)
             cur = self._current(uid, key)
@@ -664,5 +684,3 @@ class TaskDB:
             eid = self._insert_event(uid, *key, "import", None, None, None if cur is None else cur[1], p.value,
                                      None if cur is None else cur[0], p.model, had_before=cur is not None)
             self._set_learned(uid, key, p.model, p.value, eid)
-            changed += 1
-        return changed
