@@ -23,7 +23,7 @@ from fbcli.domain import LENGTH_UNITS, POSITION_PARAM
 from fbcli.errors import DialogueError, FbcliError, ParseError, RobotError
 from fbcli.language import Parser
 from fbcli.language.intent import Command, Correction, Intent
-from fbcli.messages import delta_text, param_name, say, world_text
+from fbcli.messages import delta_text, param_name, robot_failed, say, world_text
 from fbcli.params import accuracy_feedback, approve, model_from_dict, position_feedback
 from fbcli.params.choose import TAUGHT, value_to_use
 from fbcli.params.pool import pool
@@ -250,7 +250,7 @@ class Session:
         force = max((s.force for s in steps if s.force is not None), default=None)
         if failed:
             run.phase = "done"
-            msg = say("robot_failed", lang, why=failed[0].error or failed[0].op)
+            msg = robot_failed(failed[0], lang)
             return self._turn(text, lang, msg, ok=False, intent=cmd, changes=changes,
                               steps=tuple(prev_steps + steps), program_text=run.program_text,
                               robot_state=self._robot_state(force))
@@ -382,7 +382,7 @@ class Session:
         steps = list(self.robot.move_held(trial.robot_values()))
         failed = [s for s in steps if not s.ok]
         if failed:
-            return self._turn(text, lang, say("robot_failed", lang, why=failed[0].error or failed[0].op),
+            return self._turn(text, lang, robot_failed(failed[0], lang),
                               ok=False, intent=c, steps=tuple(steps))
         upd = self._persist(name, "position", text, c, value, lambda m: position_feedback(
             m, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules), upd)

@@ -93,6 +93,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "stopped": ("Stopped; nothing was learned from this run.", "Parado; no he aprendido nada de esta ejecución."),
     "stopped_kept": ("Stopped. What you taught during this run is kept ({what}); nothing else was learned.",
                      "Parado. Lo que me enseñaste durante esta ejecución se queda ({what}); nada más se ha aprendido."),
+    "realtime_timing": ("at {at:.3f} s (simulated): fastest joint {before:.3f} {arrow} {after:.3f} rad/s",
+                        "a los {at:.3f} s (simulados): articulación más rápida {before:.3f} {arrow} {after:.3f} rad/s"),
     "stopped_nothing": ("Nothing is running.", "No hay nada en marcha."),
     "bye": ("Bye.", "Adiós."),
     "no_window": ("The task is finished; say a new command, or 'repeat'.",
@@ -266,6 +268,11 @@ def step_error(text: str | None, lang: str) -> str:
         place = PLACES_ES.get(names[-1], names[-1]) if names and names[-1] in PLACES_ES else ""
         return es.format(*m.groups(), obj=obj, place=place)
     return text
+
+
+def robot_failed(step, lang: str) -> str:
+    """"The robot could not do that: …" for a failed StepResult, its error in `lang`."""
+    return say("robot_failed", lang, why=step_error(step.error, lang) or step.op)
 
 
 def world_text(spec, x: float) -> str:

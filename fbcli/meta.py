@@ -55,7 +55,7 @@ def help_(s, text: str, m: Meta, lang: str) -> Turn:
 def quit_(s, text: str, m: Meta, lang: str) -> Turn:
     held = s.run.args.get("object") if s.run is not None and s.run.phase == "window" else None
     steps = s._close_window()
-    msg = _let_go_note(steps, held, "let_go_on_quit", lang) + say("bye", lang)     # said, not done silently
+    msg = _let_go_note(held, "let_go_on_quit", lang) + say("bye", lang)     # said, not done silently
     return s._turn(text, lang, msg, intent=m, quit=True, steps=tuple(steps))
 
 
@@ -80,12 +80,12 @@ def set_user(s, text: str, m: Meta, lang: str) -> Turn:
     s.run, s.last_correction, s.last_command = None, None, None
     known = bool(s.db.parameters(name))
     msg = say("set_user" if known else "new_user", lang, user=name)
-    return s._turn(text, lang, _let_go_note(steps, held, "finished_prev", lang) + msg, intent=m, steps=tuple(steps))
+    return s._turn(text, lang, _let_go_note(held, "finished_prev", lang) + msg, intent=m, steps=tuple(steps))
 
 
-def _let_go_note(steps, held: str | None, key: str, lang: str) -> str:
-    """"(Let go of the cube …) " when closing the window dropped a held object, else ""."""
-    return say(key, lang, obj=held) + " " if steps and held not in (None, "button") else ""
+def _let_go_note(held: str | None, key: str, lang: str) -> str:
+    """"(Let go of the cube …) " when the feedback window closed on a held object, else ""."""
+    return say(key, lang, obj=held) + " " if held not in (None, "button") else ""
 
 
 def use_model(s, text: str, m: Meta, lang: str) -> Turn:

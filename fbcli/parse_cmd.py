@@ -9,6 +9,16 @@ from fbcli.language.summary import summary
 from fbcli.sanitise import finite_or_null, json_text, visible
 
 
+TTY_HINT = "Type utterances, one a line, to see what they mean (Ctrl-D ends) — e.g. a little more to the left"
+
+
+def _is_terminal(stream) -> bool:
+    try:
+        return bool(stream.isatty())
+    except (AttributeError, ValueError, OSError):
+        return False
+
+
 def _utterances(args: list[str], stdin: TextIO) -> Iterator[str]:
     """The arguments, else stdin's lines; blank lines and `#` comments skipped."""
     source: Iterable[str] = args if args else stdin
@@ -50,6 +60,8 @@ def run(utterances: list[str], as_json: bool, stdin: TextIO | None = None, stdou
             out.reconfigure(errors="backslashreplace")
         except (ValueError, OSError):
             pass
+    if not utterances and _is_terminal(stdin):          # else it would wait in silence
+        print(TTY_HINT, file=sys.stderr, flush=True)
     parser = default_parser()
     failed = 0
     for text in _utterances(utterances, stdin):

@@ -286,7 +286,7 @@ def test_cli_realtime_json_and_text(run_fbcli):
     assert not objs[2]["ok"] and not objs[3]["ok"] and "@SECONDS" in objs[3]["message"]
     t = run_fbcli("--realtime", "--rate", "1000", "--seed", "1", input="go home\n@0 más despacio\n")
     assert t.returncode == 0, t.stderr
-    assert "› @0 más despacio" in t.stdout and "(simulated)" in t.stdout and "Traceback" not in t.stdout + t.stderr
+    assert "› @0 más despacio" in t.stdout and "(simulados)" in t.stdout and "Traceback" not in t.stdout + t.stderr
 
 
 def test_interactive_prompt_stops_the_arm_while_it_moves(make):

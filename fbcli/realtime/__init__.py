@@ -26,4 +26,5 @@ def run(session, opts: dict, args, stdin: IO[str], stdout: IO[str]) -> int:
         from fbcli.realtime import prompt     # lazy: prompt_toolkit, for a terminal only
         return prompt.run(session, robot, opts)
     return piped.run(session, robot, stdin, stdout, json_mode=bool(getattr(args, "json", False)),
-                     strict=bool(getattr(args, "strict", False)), ascii=bool(opts.get("ascii", False)))
+                     strict=bool(getattr(args, "strict", False)), ascii=bool(opts.get("ascii", False)),
+                     plots=opts.get("plots"), verbose=bool(opts.get("verbose", False)))

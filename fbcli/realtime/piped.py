@@ -8,14 +8,17 @@ from typing import IO
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line, groups, script
 from fbcli.modes.common import turn_lines, write_lines
+from fbcli.messages import say
 from fbcli.render import Style, echo
+from fbcli.wrap import fit
 from fbcli.sanitise import finite_or_null, json_text
 
 EPS = 1e-9
 
 
 def run(session, robot, stdin: IO[str], stdout: IO[str], *, json_mode: bool = False,
-        strict: bool = False, ascii: bool = False, observe=None) -> int:
+        strict: bool = False, ascii: bool = False, observe=None, plots: str | None = None,
+        verbose: bool = False) -> int:
     """Run the script on stdin against the simulation; returns the exit status.
     `observe()` is called after every simulated step, before due lines are applied."""
     pending: deque[Line] = deque()
@@ -27,7 +30,7 @@ def run(session, robot, stdin: IO[str], stdout: IO[str], *, json_mode: bool = Fa
         return out
 
     live = Live(session, robot, due, observe=observe)
-    style = Style.from_env(stdout, ascii=True if ascii else None)
+    style = Style.from_env(stdout, ascii=True if ascii else None, plots=plots, verbose=verbose)
     try:
         for head, timed in groups(script(stdin)):
             pending.extend(timed)
@@ -58,13 +61,13 @@ def _emit(o: Outcome, stdout: IO[str], json_mode: bool, style: Style, session=No
         said = f"@{o.line.at:g} {o.line.text}" if o.line.at is not None else o.line.text
         lines = [*echo(said, style), *turn_lines(session, o.turn, style)]
         if o.line.at is not None and o.timing is not None:
-            lines.append(timing_text(o.timing, style))
+            lines += fit([timing_text(o.timing, style, o.turn.lang)], style.width)
         write_lines(stdout, [*lines, ""], style)
     stdout.flush()
 
 
-def timing_text(t, style: Style) -> str:
-    """One line: when it took effect and the fastest joint's speed before and after."""
+def timing_text(t, style: Style, lang: str = "en") -> str:
+    """One line: when it took effect and the fastest joint's speed before and after (in `lang`)."""
     b = max((abs(v) for v in t.before), default=0.0)
     a = max((abs(v) for v in t.after), default=0.0)
-    return f"  at {t.at:.3f} s (simulated): fastest joint {b:.3f} {style.arrow} {a:.3f} rad/s"
+    return "  " + say("realtime_timing", lang, at=t.at, before=b, arrow=style.arrow, after=a)

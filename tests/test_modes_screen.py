@@ -1,0 +1,102 @@
+"""Small points of the screen (issue 16 item 8 and the Spanish audit), each shown on its own:
+the fuzzy plots' y axis, `fbcli parse` at a terminal, suggestions under NO_COLOR, a failed step
+and the piped real-time lines in Spanish, saying when a change of user lets go."""
+from __future__ import annotations
+
+import os
+import re
+import sys
+from types import SimpleNamespace
+
+import numpy as np
+import pexpect
+import pytest
+from fake_robot import FakeRobot
+
+from fbcli.dialogue import Session
+from fbcli.messages import robot_failed
+from fbcli.modes.common import turn_lines
+from fbcli.render import Style
+from taskdb import TaskDB, load_library
+
+
+@pytest.fixture
+def session(tmp_path):
+    db, robot = TaskDB.open(str(tmp_path / "t.sqlite3")), FakeRobot()
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(2), robot_factory=lambda: robot,
+                user="ana", shared_priors=False)
+    yield s
+    robot.close()
+    db.close()
+
+
+def test_every_fuzzy_plot_tops_at_one(session):
+    """A membership function peaks at 1: the y-axis top is 1.00 on every plot (it was 0.94/0.97/0.99)."""
+    tops = []
+    for line in ("put the cube in the middle of the table", "a little more to the left", "much more slowly",
+                 "harder", "OK", "pick up the hammer", "faster", "press the button", "not so hard",
+                 "show parameters"):
+        turn = session.handle(line)
+        assert turn.ok, turn.message
+        text = "\n".join(turn_lines(session, turn, Style(width=100, plots="all")))
+        tops += re.findall(r"(\d+\.\d\d) ┤", text)
+    assert len(tops) >= 15 and set(tops) == {"1.00"}
+
+
+def test_a_failed_step_is_said_in_the_operators_language():
+    step = SimpleNamespace(error="the gripper closed without holding the cube", op="CLOSE force")
+    assert robot_failed(step, "es") == "El robot no ha podido hacerlo: la pinza se cerró sin sujetar el cubo"
+    assert robot_failed(step, "en") == "The robot could not do that: the gripper closed without holding the cube"
+    assert robot_failed(SimpleNamespace(error=None, op="WAIT"), "es") == "El robot no ha podido hacerlo: WAIT"
+
+
+def test_a_new_user_says_it_let_go_of_what_was_held(session):
+    assert session.handle("pick up the cube").ok
+    t = session.handle("I am Bob")
+    assert t.message.startswith("(Let go of the cube without learning from it.) Hello, Bob.")
+    assert session.handle("coge el martillo").ok
+    assert session.handle("soy Ana").message.startswith("(He soltado el martillo sin aprender nada.) Hola, ana.")
+
+
+def test_suggestions_are_underlined_with_no_color(monkeypatch):
+    from prompt_toolkit.history import InMemoryHistory
+    from prompt_toolkit.output import DummyOutput
+
+    from fbcli.modes.repl import make_prompt
+    monkeypatch.setenv("NO_COLOR", "1")
+    p = make_prompt(lambda: None, output=DummyOutput(), history=InMemoryHistory())
+    assert p.style.get_attrs_for_style_str("class:auto-suggestion").underline
+    monkeypatch.delenv("NO_COLOR")
+    assert make_prompt(lambda: None, output=DummyOutput(), history=InMemoryHistory()).style is None
+
+
+def test_fbcli_parse_at_a_terminal_says_what_to_type(tmp_path):
+    """It waited for input without a word; now it says what to type first (on stderr)."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
+    env.update(XDG_CACHE_HOME=str(tmp_path / "k"), NO_COLOR="1", TERM="xterm")
+    child = pexpect.spawn(sys.executable, ["-m", "fbcli", "parse"], env=env, cwd=str(tmp_path),
+                          encoding="utf-8", timeout=120, dimensions=(24, 100))
+    try:
+        child.expect("one a line")
+        child.sendline("a little more to the left")
+        child.expect("correction · position")
+        child.sendeof()
+        child.expect(pexpect.EOF)
+    finally:
+        child.close()
+    assert child.exitstatus == 0
+
+
+@pytest.mark.physical
+def test_piped_realtime_speaks_spanish_and_keeps_what_was_taught(run_fbcli):
+    """Timed lines in Spanish: the failed step, the timing lines and the stop that keeps a
+    correction said during the run are all Spanish; --plots none is honoured there too."""
+    r = run_fbcli("--realtime", "--rate", "1000", "--seed", "1", "--plots", "none",
+                  input="coloca el cubo en la estantería\n@2 más despacio\n@4 para\n")
+    assert r.returncode == 0, r.stderr
+    out = r.stdout
+    assert "El robot no ha podido hacerlo: parado por el operador" in out
+    assert "a los 2.000 s (simulados): articulación más rápida" in out
+    assert "Lo que me enseñaste durante esta ejecución se queda (más despacio)" in out
+    assert "0.00 └" not in out and "stopped" not in out and " at " not in out
+    assert max(len(x) for x in out.splitlines()) <= 80
