@@ -7,7 +7,10 @@ import sys
 
 from fbcli import config as config_mod
 from fbcli.errors import FbcliError
-from fbcli.render import can_encode
+from fbcli.modes import json as json_mode
+from fbcli.modes import text
+from fbcli.modes.common import given_lines, script_lines
+from fbcli.render import Style, can_encode
 from fbcli.sanitise import visible
 
 
@@ -80,7 +83,6 @@ def open_gui_now(session) -> None:
 
 def output_style(opts: dict):
     """The one output style of the text front ends (render.Style.from_env)."""
-    from fbcli.render import Style
     return Style.from_env(sys.stdout, ascii=True if opts["ascii"] else None, plots=opts.get("plots"),
                           verbose=opts.get("verbose", False))
 
@@ -112,7 +114,6 @@ def run(args) -> int:
         lang = opts["lang"] if opts["lang"] in ("en", "es") else "en"
         print(f"fbcli: {visible(e.message(lang))}", file=sys.stderr)
         return 2
-    from fbcli.modes.common import given_lines, script_lines
     lines = given_lines(args.commands) if one_shot else script_lines(sys.stdin)
     try:
         if args.realtime:
@@ -122,9 +123,7 @@ def run(args) -> int:
             from fbcli.modes import voice      # lazy: the voice extra (pocketsphinx), --voice only
             return voice.run(session, {**opts, "json": bool(args.json)})
         if args.json:
-            from fbcli.modes import json as json_mode
             return json_mode.run(session, lines, sys.stdout)
-        from fbcli.modes import text
         return text.run(session, lines, sys.stdout, output_style(opts), strict=args.strict)
     finally:
         session.close()

@@ -1,6 +1,8 @@
 """Every sentence the session says, in English and Spanish."""
 from __future__ import annotations
 
+import re
+
 from fbcli.domain import FAMILY_ES, OBJECTS_ES, PLACES_EN, PLACES_ES, TASKS_ES  # noqa: F401  (FAMILY_ES: re-exported)
 
 MESSAGES: dict[str, tuple[str, str]] = {
@@ -165,7 +167,6 @@ def event_word(kind: str, lang: str) -> str:
 
 def step_error(text: str | None, lang: str) -> str:
     """A robot step's error (English in a StepResult) in `lang`; unknown ones stay as they are."""
-    import re
     if not text or lang != "es":
         return text or ""
     for pattern, es in STEP_ERRORS_ES:

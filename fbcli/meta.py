@@ -6,6 +6,7 @@ Each takes (session, text, meta, lang) and returns the Turn. They are part of th
 """
 from __future__ import annotations
 
+import json
 import time
 import unicodedata
 from typing import Callable
@@ -13,7 +14,7 @@ from typing import Callable
 from fbcli.domain import FAMILIES, FAMILY_ES
 from fbcli.errors import DialogueError
 from fbcli.language.intent import Meta
-from fbcli.messages import label, say
+from fbcli.messages import OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word, label, say
 from fbcli.params import Update, convert, model_from_dict
 from fbcli.report.progress import progress_lines
 from fbcli.turn import ParamChange, Turn
@@ -216,9 +217,6 @@ def _history(s, text: str, m: Meta, lang: str) -> Turn:
 def event_row(e, lang: str = "en") -> tuple[str, ...]:
     """One row of `show history`: when, task, object/place, parameter, event, value before → after,
     what was said — in `lang`."""
-    import json
-
-    from fbcli.messages import OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word
     vb = "—" if e.value_before is None else f"{e.value_before:.3f}"
     va = "—" if e.value_after is None else f"{e.value_after:.3f}"
     when = time.strftime("%m-%d %H:%M", time.localtime(e.time)) if e.time else "—"

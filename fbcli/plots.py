@@ -34,7 +34,6 @@ def _column_heights(density, width: int, lo: float, hi: float):
 
 def _peak(density, lo: float, hi: float) -> float:
     """The function's maximum on a fine grid (the y-axis top: 1.00 for a membership function)."""
-    import numpy as np
     xs = np.linspace(lo, hi, PEAK_POINTS)
     ys = np.nan_to_num(np.asarray(density(xs), dtype=float), nan=0.0, posinf=0.0, neginf=0.0)
     return float(ys.max()) if ys.size else 0.0

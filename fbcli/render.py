@@ -12,9 +12,10 @@ import os
 import unicodedata
 from dataclasses import dataclass, replace
 
-from fbcli.messages import event_word, label, say, step_error, world_text
+from fbcli.messages import OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word, label, say, step_error, world_text
 from fbcli.plots import Curve, plot
 from fbcli.sanitise import visible
+from fbcli.table_map import draw_map, legend
 from fbcli.wrap import fit, output_width, wrap
 
 PLOTS = ("all", "changed", "none")
@@ -174,7 +175,6 @@ def _grid(blocks: list[list[str]], style: Style, block_width: int) -> list[str]:
 
 def map_and_plot(scene, change, style: Style, lang: str, plot_height: int) -> list[str]:
     """The table map and one plot: side by side when both fit, else the map above the plot."""
-    from fbcli.table_map import draw_map, legend
     es = lang == "es"
     plot_min = PLOT_MARGIN + PLOT_DATA_MIN + 6
     if change is not None and style.width >= MAP_MIN + GAP + plot_min:
@@ -240,7 +240,6 @@ def step_lines(steps, style: Style, lang: str) -> list[str]:
 
 
 def task_line(turn, lang: str) -> str:
-    from fbcli.messages import OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES
     task = turn.task
     args = task.get("args", {})
     if lang == "es":

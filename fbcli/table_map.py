@@ -9,6 +9,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Callable
 
+import numpy as np
+
+from fbcli.messages import OBJECTS_ES
 from fbcli.robot import layout
 
 X_RANGE = (-0.90, 0.86)                    # metres shown along x (box .. shelf)
@@ -80,7 +83,6 @@ def draw_map(view: SceneView, width: int, *, ascii: bool = False, es: bool = Fal
 
 def legend(view: SceneView, *, ascii: bool = False, es: bool = False) -> str:
     """One line saying what the letters and the shading mean."""
-    from fbcli.messages import OBJECTS_ES
     sym = ASCII if ascii else UNICODE
     names = [f"{LETTERS.get(n, n[:1])} {OBJECTS_ES.get(n, n).split(' ', 1)[-1] if es else n}"
              for n in view.objects]
@@ -135,7 +137,6 @@ def scene_view(session) -> SceneView | None:
 
 def _place_shade(run):
     """Membership of world (x, y) in the run's place.x and place.y models, each scaled to peak 1."""
-    import numpy as np
     fx, fy = run.models["place.x"].density, run.models["place.y"].density
     sx, sy = run.specs["place.x"], run.specs["place.y"]
     grid = np.linspace(0.0, 1.0, 2001)

@@ -4,6 +4,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+import platformdirs
+
 from fbcli.errors import TaskDBError
 from fbcli.private import private_dir
 
@@ -15,11 +17,7 @@ def user_data_dir() -> Path:
     xdg = os.environ.get("XDG_DATA_HOME")
     if xdg:
         return Path(xdg) / "fbcli"
-    try:
-        import platformdirs
-        return Path(platformdirs.user_data_dir("fbcli", appauthor=False))
-    except ImportError:  # platformdirs is a dependency; this is only a fallback
-        return Path.home() / ".local" / "share" / "fbcli"
+    return Path(platformdirs.user_data_dir("fbcli", appauthor=False))
 
 
 def default_db_path(create: bool = True) -> str:

@@ -95,3 +95,90 @@ def test_nothing_refers_outside_the_repository():
         if "ARCHITECTURE.md" in text or "../shared" in text:
             bad.append(str(path.relative_to(ROOT)))
     assert bad == []
+
+
+def _lazy_imports_without_a_reason():
+    """Imports inside functions with no comment saying "lazy" on the line, in their block of imports
+    (or the line above it), or on the first line of a statement around them in that function."""
+    out = []
+    for path in [*ROOT.joinpath("fbcli").rglob("*.py"), *ROOT.joinpath("taskdb").rglob("*.py")]:
+        src = path.read_text(encoding="utf-8").splitlines()
+        tree = ast.parse("\n".join(src))
+        for fn in ast.walk(tree):
+            if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                continue
+            around: dict[int, list[int]] = {}      # import line -> first lines of statements around it
+
+            def visit(node, outer):
+                for child in ast.iter_child_nodes(node):
+                    if isinstance(child, (ast.Import, ast.ImportFrom)):
+                        around[child.lineno] = outer
+                    elif not isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+                        visit(child, outer + [child.lineno] if isinstance(child, ast.stmt) else outer)
+            visit(fn, [])
+            for line, outer in around.items():
+                first = line - 1
+                while first > 0 and (not src[first - 1].strip() or src[first - 1].lstrip().startswith(("import ", "from "))):
+                    first -= 1
+                said = [*src[max(first - 1, 0):line], *(src[i - 1] for i in outer)]
+                if not any("#" in s and "lazy" in s.split("#", 1)[1] for s in said):
+                    out.append(f"{path.relative_to(ROOT)}:{line}: {src[line - 1].strip()}")
+    return out
+
+
+def test_imports_inside_functions_are_lazy_start_up_and_say_so():
+    assert _lazy_imports_without_a_reason() == []
+
+
+def _module_graph() -> dict[str, set[str]]:
+    """fbcli's and taskdb's modules -> the modules of theirs each imports (lazy imports too)."""
+    trees = dict(_modules())
+    graph = {}
+    for name, tree in trees.items():
+        deps = set()
+        for n in ast.walk(tree):
+            if isinstance(n, ast.ImportFrom) and n.module and n.level == 0:
+                # `from fbcli.robot import layout` is fbcli.robot.layout; `from fbcli.robot import Robot`
+                # is fbcli.robot (its __init__)
+                deps |= {f"{n.module}.{a.name}" if f"{n.module}.{a.name}" in trees else n.module for a in n.names}
+            elif isinstance(n, ast.Import):
+                deps |= {a.name for a in n.names}
+        graph[name] = {d for d in deps if d in trees and d != name}
+    return graph
+
+
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components of more than one module (Tarjan)."""
+    index, low, stack, on, out = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in graph.get(v, ()):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_no_import_cycle():
+    assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]    # the check checks
+    graph = _module_graph()
+    assert graph["taskdb.db"] and graph["fbcli.dialogue"] >= {"fbcli.meta", "fbcli.planning"}
+    assert _cycles(graph) == []

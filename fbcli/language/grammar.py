@@ -18,9 +18,10 @@ GRAMMAR_PACKAGE = "grammars"
 GRAMMAR_FILE = "spanish_english.lark"
 
 try:  # the `regex` module matches the big per-state word alternations several times faster than `re`
-    import regex as _regex  # noqa: F401
+    import regex as _compiler
     HAVE_REGEX = True
 except ImportError:  # pragma: no cover - regex is a runtime dependency; stay correct without it
+    import re as _compiler
     HAVE_REGEX = False
 
 
@@ -54,13 +55,9 @@ def default_cache_dir() -> str:
 
 def _scanner(spec: str) -> Scanner:
     """A state's Scanner compiled from its cached JSON spec (see tables.py)."""
-    if HAVE_REGEX:               # the one available (grammar.py's top tried regex already)
-        import regex as compiler
-    else:  # pragma: no cover
-        import re as compiler
     mres, unless = json.loads(spec)
-    return Scanner([compiler.compile(p, f) for p, f in mres],
-                   {name: [compiler.compile(p, f) for p, f in alts] for name, alts in unless.items()})
+    return Scanner([_compiler.compile(p, f) for p, f in mres],
+                   {name: [_compiler.compile(p, f) for p, f in alts] for name, alts in unless.items()})
 
 
 class Grammar:

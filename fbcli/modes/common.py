@@ -6,6 +6,7 @@ import traceback
 from typing import IO, Iterable, Iterator
 
 from fbcli.render import Style, echo, render_turn, to_ascii
+from fbcli.table_map import scene_view
 from fbcli.turn import Turn
 
 # Words a newcomer types that are not in the grammar but have one obvious meaning here.
@@ -54,7 +55,6 @@ def scene_of(session, style: Style):
     """The table map's view of the session now, when plots are on (else None)."""
     if style.plots == "none":
         return None
-    from fbcli.table_map import scene_view
     return scene_view(session)
 
 

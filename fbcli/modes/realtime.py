@@ -3,7 +3,8 @@ from __future__ import annotations
 
 from typing import IO
 
+from fbcli import realtime
+
 
 def run(session, opts: dict, args, stdin: IO[str], stdout: IO[str]) -> int:
-    from fbcli import realtime
     return realtime.run(session, opts, args, stdin, stdout)

@@ -10,11 +10,20 @@ import threading
 from dataclasses import replace
 from pathlib import Path
 
+from platformdirs import user_data_dir
 from prompt_toolkit import PromptSession
 from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
 from prompt_toolkit.completion import Completer, Completion
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
+from prompt_toolkit.styles import Style as PTStyle
+from rich.console import Console
 
+from fbcli.errors import FbcliError
+from fbcli.messages import say
+from fbcli.modes.common import is_clear, safe_handle, turn_lines
+from fbcli.modes.interrupt import Cancelled, Interrupts
+from fbcli.private import private_dir, private_file
+from fbcli.render import Style, can_encode
 from fbcli.sanitise import visible
 
 BANNER = ("fbcli — talk to the PA-10. Try: put the cube in the middle of the table · "
@@ -105,9 +114,6 @@ class UnderstoodHistory(History):
 
 
 def history_file() -> Path | None:
-    from platformdirs import user_data_dir
-
-    from fbcli.private import private_dir, private_file
     try:
         return private_file(private_dir(user_data_dir("fbcli")) / "history")     # 0700 dir, 0600 file
     except OSError:
@@ -127,7 +133,6 @@ def toolbar_text(session) -> str:
 
 def make_prompt(get_session, *, input=None, output=None, history=None) -> PromptSession:
     """The prompt; `get_session()` gives the Session, or None while it is still being built."""
-    from prompt_toolkit.styles import Style as PTStyle
     if history is None:
         path = history_file()
         history = UnderstoodHistory(FileHistory(str(path)) if path else InMemoryHistory())
@@ -143,14 +148,6 @@ def make_prompt(get_session, *, input=None, output=None, history=None) -> Prompt
 def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
     """The read-eval-print loop. `session` is a Session or a Deferred one (built in the
     background: the prompt appears at once)."""
-    from rich.console import Console
-
-    from fbcli.errors import FbcliError
-    from fbcli.messages import say
-    from fbcli.modes.common import is_clear, safe_handle, turn_lines
-    from fbcli.modes.interrupt import Cancelled, Interrupts
-    from fbcli.render import Style, can_encode
-    from fbcli.sanitise import visible
     console = console or Console(highlight=False, markup=False, no_color=bool(os.environ.get("NO_COLOR")))
     deferred = session if isinstance(session, Deferred) else None
 

@@ -17,6 +17,7 @@ import threading
 from collections import deque
 from typing import Callable
 
+from fbcli.modes.common import turn_lines
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line
 from fbcli.render import Style, echo
@@ -100,7 +101,6 @@ class Worker:
 
     def _show(self, o: Outcome) -> None:
         """One answer; a line typed while the arm moved is named first (the prompt showed it earlier)."""
-        from fbcli.modes.common import turn_lines
         head = echo(o.line.text, self.style) if o.line.index != self._head else []
         self.write("\n".join(head + turn_lines(self.session, o.turn, self.style) + [""]))
 

@@ -46,7 +46,7 @@ def quiet(method):
 def import_pybullet():
     """Import pybullet and its BulletClient quietly; returns (pybullet module, BulletClient class)."""
     if "pybullet" in sys.modules and "pybullet_utils.bullet_client" in sys.modules:
-        from pybullet_utils import bullet_client
+        from pybullet_utils import bullet_client     # lazy: loaded already, a lookup
         return sys.modules["pybullet"], bullet_client.BulletClient
     with silenced_fds():
         import pybullet                      # lazy: ~0.1 s and a banner; only when a robot is built

@@ -16,6 +16,10 @@ from typing import Any, Iterable
 
 import numpy as np
 
+from fbcli.errors import ParseError
+from fbcli.voice import audio
+from fbcli.voice.confidence import Evidence, is_risky
+
 DATA = Path(__file__).resolve().parent.parent.parent / "tests" / "data" / "voice"
 SETS = ("espeak", "natural", "people")
 CONDITIONS = ("clean", "white20", "white10", "white5", "babble20", "babble10", "babble5")
@@ -56,7 +60,6 @@ def fixtures(name: str) -> list[Fixture]:
 
 def noisy(fx: Fixture, condition: str, others: list[Fixture]):
     """The fixture's audio in `condition` (an fbcli.voice.audio.Audio)."""
-    from fbcli.voice import audio
     a = audio.load(fx.path)
     if condition == "clean":
         return a
@@ -76,7 +79,6 @@ def matches(expected: Any, intent: dict | None) -> bool:
 
 def decode(recognizer, fx: Fixture, condition: str, others: list[Fixture], parse) -> dict:
     """One fixture through the recogniser: heard, its intent, the evidence, SNR, timings."""
-    from fbcli.errors import ParseError
     r = recognizer.recognise(noisy(fx, condition, others))
     try:
         intent = parse(r.heard).to_json() if r.heard else None
@@ -94,7 +96,6 @@ def decode(recognizer, fx: Fixture, condition: str, others: list[Fixture], parse
 
 def outcome_of(row: dict, calibration, parse, holding: bool = False) -> str:
     """act / confirm / refuse for a decoded row under `calibration` (fbcli.voice.understand's rules)."""
-    from fbcli.voice.confidence import Evidence, is_risky
     if not row["heard"] or row["evidence"] is None or row["intent"] is None or row["truncated"]:
         return "refuse"
     e = Evidence(*row["evidence"], snr_db=row["snr_db"])
