@@ -152,3 +152,73 @@ def test_parse_json_adds_understood_as(run_fbcli):
     assert a["ok"] is False and a["understood_as"]["text"] == PROPOSED
     assert a["understood_as"]["intent"]["level"] == 2 and a["understood_as"]["distance"] > 0
     assert b["ok"] is False and "understood_as" not in b
+
+
+# ------------------------------------------------------------------ the misspelling did-you-mean
+SPELT = "much slowr"                    # a misspelt word the search alone does not settle
+SPELT_FIXED = "much slower"
+
+
+def test_a_misspelling_suggestion_is_a_proposal_too(parser):
+    """Today's did-you-mean for an unknown word is offered through the same confirm state: the
+    error's candidate is the suggestion (when the nearest-sentence search found none)."""
+    from fbcli.language import ParseError
+    assert parser._fallback().nearest(SPELT) is None            # the spelling step alone decides here
+    with pytest.raises(ParseError) as e:
+        parser.parse(SPELT)
+    assert e.value.suggestion == SPELT_FIXED
+    c = e.value.candidate
+    assert c is not None and c.text == SPELT_FIXED and parser.parse_exact(SPELT_FIXED) == c.intent
+    assert 0 < c.distance < 0.5
+
+
+@pytest.mark.parametrize("answer", ["yes", "sí", "exactly", "Exacto."])
+def test_yes_after_a_misspelling_takes_the_suggestion(session, answer):
+    _start(session)
+    before = dict(session.run.values)
+    asked = session.handle(SPELT)
+    assert session.run.values == before                          # nothing changes before the answer
+    assert asked.asks and asked.message == f"Did you mean '{SPELT_FIXED}'? (yes / no)"
+    assert asked.to_json()["understood_as"]["text"] == SPELT_FIXED
+    done = session.handle(answer)
+    assert done.ok and done.intent.axis == "speed" and done.intent.direction == -1
+    assert "nothing waiting" not in done.message
+    changed = {k for k in before if session.run.values[k] != before[k]}
+    assert changed and all(k.startswith("speed") for k in changed), changed
+
+
+def test_enter_after_a_misspelling_in_the_repl_and_clear_is_not_closer(session, parser):
+    from fbcli.language import ParseError
+    with pytest.raises(ParseError) as e:
+        parser.parse("clear")
+    assert e.value.suggestion is None and e.value.candidate is None    # not "Did you mean 'closer'?"
+    _start(session)
+    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
+    with create_pipe_input() as inp:
+        inp.send_text("clear\r")
+        inp.send_text("lef\r")
+        inp.send_text("\r")                   # Enter: yes
+        inp.send_text("\x04")
+        with create_app_session(input=inp, output=DummyOutput()):
+            assert repl.run(session, {"ascii": False}, input=inp, output=DummyOutput(), console=console) == 0
+    text = console.export_text()
+    assert "closer" not in text and "nothing waiting" not in text
+    assert "? Did you mean 'left'? (yes / no)" in text and "Moved place x" in text
+
+
+@pytest.mark.physical
+def test_piped_and_json_yes_after_a_misspelling(run_fbcli):
+    script = "put the cube in the middle of the table\nlef\nyes\nclear\n" + SPELT + "\nsí\n"
+    r = run_fbcli("--seed", "1", input=script)
+    assert r.returncode == 0 and "Traceback" not in r.stderr
+    assert "nothing waiting" not in r.stdout and "closer" not in r.stdout
+    after = r.stdout.split("› lef", 1)[1]
+    assert "? Did you mean 'left'? (yes / no)" in after and "Moved place x" in after.split("› yes", 1)[1]
+    assert f"? Did you mean '{SPELT_FIXED}'? (yes / no)" in r.stdout
+    j = run_fbcli("--json", "--seed", "1", input=script)
+    turns = [json.loads(ln) for ln in j.stdout.splitlines()]
+    assert [t["input"] for t in turns] == script.split("\n")[:-1]
+    assert turns[1]["understood_as"]["text"] == "left" and turns[2]["ok"] and turns[2]["intent"]["axis"] == "x"
+    assert "understood_as" not in turns[3] and "closer" not in turns[3]["message"]
+    assert turns[4]["understood_as"]["text"] == SPELT_FIXED and turns[5]["ok"]
+    assert turns[5]["intent"]["axis"] == "speed" and "nothing waiting" not in turns[5]["message"]

@@ -126,3 +126,33 @@ def test_fallback_never_raises_and_never_proposes_what_the_grammar_rejects(parse
     except ParseError as e:
         if e.candidate is not None:
             assert parser.parse_exact(e.candidate.text) == e.candidate.intent
+
+
+def _misspelt(word: str, i: int, kind: int) -> str:
+    i %= len(word)
+    if kind == 0:
+        return word[:i] + word[i + 1:]                       # a letter dropped
+    if kind == 1 and i + 1 < len(word):
+        return word[:i] + word[i + 1] + word[i] + word[i + 2:]  # two letters swapped
+    return word[:i] + word[i] + word[i:]                      # a letter doubled
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.sampled_from([r.text for r in pt.rows("tune")]), st.data())
+def test_the_spelling_step_never_raises_and_never_proposes_what_the_grammar_rejects(parser, text, data):
+    """Tuning rows with one or two words misspelt (the did-you-mean's ground): whatever is offered,
+    by the search or by the spelling suggestion, is a sentence of the grammar with that intent."""
+    words = text.split()
+    for _ in range(data.draw(st.integers(1, 2))):
+        j = data.draw(st.integers(0, len(words) - 1))
+        if len(words[j]) >= 3:
+            words[j] = _misspelt(words[j], data.draw(st.integers(0, 20)), data.draw(st.integers(0, 2)))
+    typed = " ".join(words)
+    try:
+        parser.parse(typed)
+    except ParseError as e:
+        if e.suggestion is not None:
+            parser.parse_exact(e.suggestion)                  # a suggestion always parses
+        if e.candidate is not None:
+            assert parser.parse_exact(e.candidate.text) == e.candidate.intent
+            assert e.candidate.distance >= 0

@@ -10,12 +10,12 @@ word) and unambiguous (no other meaning within `MARGIN`); otherwise there is non
 """
 from __future__ import annotations
 
-import difflib
 import heapq
 import re
 from dataclasses import dataclass
 from typing import Any
 
+from fbcli.language import spelling
 from fbcli.language.lexicon import FILLERS, SYNONYM_COST, SYNONYMS
 from fbcli.language.vocab import lang_of
 
@@ -32,9 +32,6 @@ DELETE_UNKNOWN = 2.0        # any other word: more than MAX_DISTANCE, so an utte
                             # fbcli does not know (not a filler, synonym or close spelling) is refused
 INSERT_COST = 0.45          # a function word the utterance left out
 OTHER_LANGUAGE = 0.4        # … more when it is a word of the other language
-SPELLING_COST = 1.2         # × (1 - difflib ratio): a close misspelling costs well under a word
-SPELLING_CUTOFF = 0.75
-SHORT_SPELLING_CUTOFF = 0.85  # words of up to four letters: one letter off is often another word
 INSERTABLE = frozenset({"EN_THE", "EN_TO", "A", "EN_IT", "EN_OF", "EN_MORE", "ES_LA", "ES_EL", "ES_DE",
                         "ES_AL", "ES_MAS", "ES_LO"})
 _WORD = re.compile(r"\d+(?:[.,]\d+)?|%|[^\W\d_]+(?:'[^\W\d_]+)*")
@@ -83,12 +80,10 @@ class Fallback:
         for target in SYNONYMS.get(low, ()):
             for t in self._terminals(target):
                 out.setdefault((t, target), SYNONYM_COST)
-        if not out and len(low) >= 3 and not _NUMBER.match(low):
-            cutoff = SPELLING_CUTOFF if len(low) > 4 else SHORT_SPELLING_CUTOFF
-            for s in difflib.get_close_matches(low, self._spellings, n=4, cutoff=cutoff):
-                ratio = difflib.SequenceMatcher(None, low, s).ratio()
+        if not out:                     # a misspelling (spelling.py: the did-you-mean's rule)
+            for s, ratio in spelling.close(low, self._spellings):
                 for t in self._terminals(s):
-                    out.setdefault((t, s), SPELLING_COST * (1.0 - ratio))
+                    out.setdefault((t, s), spelling.cost(ratio))
         result = tuple((t, w, c) for (t, w), c in out.items())
         if len(self._options_cache) < 4096:
             self._options_cache[low] = result

@@ -60,7 +60,8 @@ def _scanner(spec: str) -> Scanner:
         import re as compiler
     mres, unless = json.loads(spec)
     return Scanner([compiler.compile(p, f) for p, f in mres],
-                   {name: [compiler.compile(p, f) for p, f in alts] for name, alts in unless.items()})
+                   {name: [compiler.compile(p, f) for p, f in alts] for name, alts in unless.items()},
+                   compiler.compile)
 
 
 class Grammar:

@@ -74,6 +74,7 @@ class LalrParser:
         self.end = end
         self._transformer = transformer
         self._callbacks: list = [None] * len(rules)
+        self._reductions = [(r[0], r[1]) for r in rules]      # (origin, size) per rule, for feed
 
     def callback(self, i: int):
         f = self._callbacks[i]
@@ -84,29 +85,28 @@ class LalrParser:
 
     def feed(self, stack: list[int], values: list, token: Token) -> Any:
         """Shift `token` after the reductions it calls for; at $END, the start rule's value."""
-        states, rules, t = self.states, self.rules, token.type
-        is_end = t == "$END"
+        states, reductions, callbacks, t = self.states, self._reductions, self._callbacks, token.type
         while True:
             actions = states[stack[-1]]
-            try:
-                a = actions[t]
-            except KeyError:
-                raise UnexpectedToken(token, {s for s in actions if s.isupper()}) from None
+            a = actions.get(t)
+            if a is None:
+                raise UnexpectedToken(token, {s for s in actions if s.isupper()})
             if a >= 0:
                 stack.append(a)
                 values.append(token)
                 return None
-            origin, size = rules[~a][0], rules[~a][1]
+            r = ~a
+            origin, size = reductions[r]
             if size:
                 children = values[-size:]
                 del stack[-size:]
                 del values[-size:]
             else:
                 children = []
-            value = self.callback(~a)(children)
+            value = (callbacks[r] or self.callback(r))(children)
             stack.append(states[stack[-1]][origin])
             values.append(value)
-            if is_end and stack[-1] == self.end:
+            if t == "$END" and stack[-1] == self.end:
                 return value
 
     def step(self, stack: tuple, terminal: str) -> tuple | None:

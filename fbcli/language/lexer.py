@@ -6,6 +6,8 @@ from __future__ import annotations
 
 from typing import Callable, Iterator
 
+from fbcli.language.dispatch import Dispatch
+
 
 class Token(str):
     """A matched word: the text, its terminal `type` and where it starts and ends in the input."""
@@ -49,21 +51,36 @@ class UnexpectedToken(UnexpectedInput):
 class Scanner:
     """One state's terminals: alternations of (?P<TERMINAL>...) groups, tried in turn.
 
-    `unless` maps a regex terminal to alternations of the plain words it also matches: a token
-    whose whole text is one of them takes that word's type (Lark's keyword embedding).
+    Each alternation is tried through its first-character dispatch (dispatch.py: only the
+    branches that may start with the character at `pos`; the same first match). `unless` maps a
+    regex terminal to alternations of the plain words it also matches: a token whose whole text
+    is one of them takes that word's type (Lark's keyword embedding).
     """
 
-    __slots__ = ("_mres", "_unless")
+    __slots__ = ("_mres", "_unless", "_dispatch")
 
-    def __init__(self, mres: list, unless: dict[str, list]):
+    def __init__(self, mres: list, unless: dict[str, list], compile_: Callable | None = None):
         self._mres = mres
         self._unless = unless
+        self._dispatch = [Dispatch(m, compile_) for m in mres] if compile_ is not None else None
 
     def match(self, text: str, pos: int) -> tuple[str, str] | None:
-        for mre in self._mres:
-            m = mre.match(text, pos)
-            if m:
-                return m.group(0), m.lastgroup
+        if self._dispatch is None:
+            for mre in self._mres:
+                m = mre.match(text, pos)
+                if m:
+                    return m.group(0), m.lastgroup
+            return None
+        ch = text[pos]
+        for d in self._dispatch:
+            try:
+                mre = d.by_char[ch]
+            except KeyError:
+                mre = d.pattern(ch)
+            if mre is not None:
+                m = mre.match(text, pos)
+                if m:
+                    return m.group(0), m.lastgroup
         return None
 
     def retype(self, type_: str, value: str) -> str:

@@ -1,14 +1,13 @@
 """Parser: text -> Intent with the one grammar; explains what it could not parse."""
 from __future__ import annotations
 
-import difflib
 import re
 from dataclasses import replace
 
-from fbcli.language import grammar
+from fbcli.language import grammar, spelling
 from fbcli.language.build import IntentBuilder
 from fbcli.language.errors import ParseError
-from fbcli.language.fallback import Fallback, nearest
+from fbcli.language.fallback import Candidate, Fallback, nearest
 from fbcli.language.intent import Intent
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
@@ -74,8 +73,18 @@ class Parser:
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(norm, e)
         if fallback:
-            err.candidate = self.nearest(norm, err.suggestion)
+            err.candidate = self.nearest(norm, err.suggestion) or self._spelled(norm, err.suggestion)
         raise err
+
+    def _spelled(self, norm: str, suggestion: str | None) -> Candidate | None:
+        """The misspelling did-you-mean as a candidate to confirm (when the search found none)."""
+        if not suggestion:
+            return None
+        try:
+            intent = self.parse_exact(suggestion)
+        except ParseError:
+            return None
+        return Candidate(suggestion, intent, spelling.distance(norm, suggestion))
 
     def nearest(self, text: str, suggestion: str | None = None):
         """The in-grammar sentence nearest to `text` when close enough and unambiguous, else None."""
@@ -191,13 +200,11 @@ class Parser:
     def _suggest(self, norm: str, pos: int, stop: int, word: str, terminals: set[str], depth: int) -> str | None:
         if depth >= _MAX_FIXES:
             return None
-        low = word.lower()
         here = [s for t in terminals for s in self._vocab.spellings.get(t, ())]
-        match = difflib.get_close_matches(low, here, n=1, cutoff=0.7) or \
-            difflib.get_close_matches(low, list(self._vocab.by_spelling), n=1, cutoff=0.8)
-        if not match or match[0] == low:
+        match = spelling.close(word, here, n=1) or spelling.close(word, list(self._vocab.by_spelling), n=1)
+        if not match:
             return None
-        fixed = norm[:pos] + match[0] + norm[stop:]
+        fixed = norm[:pos] + match[0][0] + norm[stop:]
         try:
             self._parse(fixed)
             return collapse(fixed)
