@@ -57,7 +57,8 @@ def _scanner(spec: str) -> Scanner:
     """A state's Scanner compiled from its cached JSON spec (see tables.py)."""
     mres, unless = json.loads(spec)
     return Scanner([_compiler.compile(p, f) for p, f in mres],
-                   {name: [_compiler.compile(p, f) for p, f in alts] for name, alts in unless.items()})
+                   {name: [_compiler.compile(p, f) for p, f in alts] for name, alts in unless.items()},
+                   _compiler.compile)
 
 
 class Grammar:
