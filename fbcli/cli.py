@@ -132,11 +132,16 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS, help="language of the report")
 
     dp = sub.add_parser("db", help="the task database: check its health, or create / upgrade its schema")
-    dsub = dp.add_subparsers(dest="action", metavar="{check,migrate}", required=True)
+    dsub = dp.add_subparsers(dest="action", metavar="{check,migrate,rename-user}", required=True)
     dc = dsub.add_parser("check", help="schema version, counts, integrity, learned == replay of the log")
     dc.add_argument("--json", action="store_true", dest="json", help="one JSON object")
     dm = dsub.add_parser("migrate", help="create the schema, or bring an older database to this fbcli's")
-    for d in (dc, dm):
+    dr = dsub.add_parser("rename-user", help="give a user another name (what it taught stays its own)",
+                         description="Give user NAME the name NEW_NAME: e.g. one of two users kept apart "
+                                     "because their names differ only in case or accents.")
+    dr.add_argument("name", metavar="NAME", help="the user's name now")
+    dr.add_argument("new_name", metavar="NEW_NAME", help="the name to give")
+    for d in (dc, dm, dr):
         d.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("the database path"), help="task database file")
         d.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS, help="language of messages")
 

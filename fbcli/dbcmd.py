@@ -1,4 +1,5 @@
-"""`fbcli db check` and `fbcli db migrate`: the task database's health and schema version, either backend."""
+"""`fbcli db check`, `migrate` and `rename-user`: the task database's health, schema version and user
+names, either backend."""
 from __future__ import annotations
 
 import json
@@ -9,6 +10,7 @@ from fbcli.config import database
 from fbcli.errors import FbcliError
 from fbcli.transfer import _lang
 from taskdb import TaskDB
+from taskdb.names import kept_apart_message
 
 
 def _check_text(r: Any, lang: str) -> list[str]:
@@ -22,7 +24,7 @@ def _check_text(r: Any, lang: str) -> list[str]:
                      else "All sound: the log replays to what is learned.")
     else:
         lines += [("PROBLEMA: " if es else "PROBLEM: ") + p for p in r.problems]
-    return lines
+    return lines + [("NOTA: " if es else "NOTE: ") + kept_apart_message(g, lang) for g in r.kept_apart]
 
 
 def check(target: str, lang: str, as_json: bool) -> int:
@@ -39,7 +41,7 @@ def check(target: str, lang: str, as_json: bool) -> int:
 def migrate(target: str, lang: str) -> int:
     """Create or upgrade `target` to this fbcli's schema; say from which version."""
     with TaskDB.open(target) as db:
-        old, new = db.opened_version, db.schema_version
+        old, new, apart = db.opened_version, db.schema_version, db.kept_apart()
     es = lang == "es"
     if old == new:
         print(f"{db.path}: ya está en la versión {new}; nada que hacer." if es
@@ -50,16 +52,29 @@ def migrate(target: str, lang: str) -> int:
     else:
         print(f"{db.path}: actualizada de la versión {old} a la {new}." if es
               else f"{db.path}: migrated from schema version {old} to {new}.")
+    for names in apart:               # the database is usable; the operator decides what they are
+        print(("NOTA: " if es else "NOTE: ") + kept_apart_message(names, lang))
+    return 0
+
+
+def rename_user(target: str, name: str, new_name: str, lang: str) -> int:
+    """`fbcli db rename-user NAME NEW_NAME`: what a namesake kept apart needs."""
+    with TaskDB.open(target) as db:
+        old = db.rename_user(name, new_name)
+    print(f"'{old}' se llama ahora '{new_name}'; lo que enseñó sigue siendo suyo." if lang == "es"
+          else f"'{old}' is now called '{new_name}'; what it taught stays its own.")
     return 0
 
 
 def run(args: Any) -> int:
-    """Entry point of `fbcli db check|migrate`; 0 / 1 (check found problems) / 2 with a message."""
+    """Entry point of `fbcli db check|migrate|rename-user`; 0 / 1 (check found problems) / 2 with a message."""
     lang = _lang(args)
     try:
         target = database(args.db, getattr(args, "config", None))
         if args.action == "check":
             return check(target, lang, args.json)
+        if args.action == "rename-user":
+            return rename_user(target, args.name, args.new_name, lang)
         return migrate(target, lang)
     except FbcliError as exc:
         print(f"fbcli: {exc.message(lang)}", file=sys.stderr)

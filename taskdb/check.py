@@ -1,13 +1,14 @@
 """`fbcli db check`: is a task database sound? The engine's own check, the schema version, the counts,
 and what taskdb promises of its data: learned equals the replay of the log for every user, every
-undo names an earlier event of its user, every user key is the key of its name. Reads only."""
+undo names an earlier event of its user, every user key is the key of its name; and (not a problem)
+the namesakes kept apart. Reads only."""
 from __future__ import annotations
 
 import json
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
-from taskdb.names import user_key
+from taskdb.names import kept_apart, user_key
 from taskdb.schema import SCHEMA_VERSION
 
 TABLES = ("users", "tasks", "learned", "events", "sessions")
@@ -21,6 +22,7 @@ class CheckReport:
     current_version: int
     counts: dict[str, int]
     problems: list[str] = field(default_factory=list)
+    kept_apart: list[list[str]] = field(default_factory=list)   # namesakes not merged (names.kept_apart)
 
     @property
     def ok(self) -> bool:
@@ -65,4 +67,5 @@ def check(conn: Any) -> CheckReport:
     """The report on an open backends.Connection (read-only is enough); TaskDB.check() calls it."""
     counts = {t: conn.execute(f"SELECT count(*) FROM {t}").fetchone()[0] for t in TABLES}
     problems = conn.integrity() + _replay_problems(conn) + _reference_problems(conn)
-    return CheckReport(conn.where, conn.dialect, conn.schema_version(), SCHEMA_VERSION, counts, problems)
+    return CheckReport(conn.where, conn.dialect, conn.schema_version(), SCHEMA_VERSION, counts, problems,
+                       kept_apart(conn))

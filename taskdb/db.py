@@ -19,7 +19,7 @@ from taskdb.check import check as check_database
 from taskdb.exchange import ExportDoc, ImportResult, export_document, validate_export
 from taskdb.library import Library, load_library
 from taskdb.models import dump_model, load_model
-from taskdb.names import find_user, user_key
+from taskdb.names import find_user, kept_apart, user_key
 
 BUSY_TIMEOUT_S = 10.0
 RESERVED_KINDS = ("undo", "reset", "import")   # written by TaskDB itself; record() refuses them
@@ -299,6 +299,43 @@ class TaskDB:
     def users(self) -> list[str]:
         with self._guard():
             return sorted(r[0] for r in self._conn.execute("SELECT name FROM users"))
+
+    def kept_apart(self) -> list[list[str]]:
+        """Users whose names share a key (case and accents aside) but were not merged, because each
+        taught something (migration 005; or an older database's): their names, each group oldest first."""
+        with self._guard():
+            return kept_apart(self._conn)
+
+    def rename_user(self, name: str, new_name: str) -> str:
+        """Give user `name` the name `new_name` (what it taught stays its own); the name it had.
+
+        Refuses, changing nothing, an unknown user and a new name that is another user's (case and
+        accents aside). A key the rename frees goes to the oldest namesake that was kept apart."""
+        _text("A user name", name)
+        _text("A user name", new_name)
+        with self.transaction():
+            row = self._find_user(name)
+            if row is None:
+                raise TaskDBError(f"There is no user {name!r} in this task database; nothing was changed.",
+                                  f"No hay ningún usuario {name!r} en esta base de datos de tareas; no se ha "
+                                  "cambiado nada.")
+            uid, old = row
+            self._uid(uid, create=False)                  # locked: no station teaches it meanwhile
+            other = self._conn.execute("SELECT id, name FROM users WHERE (name = ? OR key = ?) AND id != ?",
+                                       (new_name, user_key(new_name), uid)).fetchone()
+            if other is not None:
+                raise TaskDBError(f"There is already a user {other[1]!r} (the same name, case and accents aside); "
+                                  "nothing was changed. Choose another name.",
+                                  f"Ya hay un usuario {other[1]!r} (el mismo nombre, sin contar mayúsculas ni "
+                                  "acentos); no se ha cambiado nada. Elija otro nombre.")
+            self._conn.execute("UPDATE users SET name = ?, key = ? WHERE id = ?", (new_name, user_key(new_name), uid))
+            for other_id, other_name in self._conn.execute(
+                    "SELECT id, name FROM users WHERE key IS NULL ORDER BY id").fetchall():
+                self._conn.execute("UPDATE users SET key = ? WHERE id = ? AND NOT EXISTS"
+                                   " (SELECT 1 FROM users WHERE key = ?)",
+                                   (user_key(other_name), other_id, user_key(other_name)))
+        self._users.clear()
+        return old
 
     # ---------------------------------------------------------------- sessions
     def start_session(self, user: User, info: dict[str, Any] | None = None) -> int:

@@ -1,17 +1,27 @@
-"""A user's identity: the key one name is found by, whatever its case or Unicode composition."""
+"""A user's identity: the key one name is found by, whatever its case, accents or Unicode composition."""
 from __future__ import annotations
 
 import unicodedata
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, Callable
 
 SQL_FUNCTION = "fbcli_user_key"      # user_key() as an SQL function (migration 004 calls it)
 
 
 def user_key(name: str) -> str:
-    """NFC, case-folded, whitespace runs as one space: "Ana", "ANA" and " ana " share a key, and so do
-    "José" typed composed or decomposed. Accents stay: "José" and "Jose" are two users."""
-    folded = unicodedata.normalize("NFC", name).casefold()
-    return " ".join(unicodedata.normalize("NFC", folded).split())
+    """NFC, case-folded, the accents of Latin letters taken off, whitespace runs as one space: "María",
+    "maria", "MARIA" and " maría " share a key (as accents are optional everywhere else in fbcli), and
+    so do names typed composed or decomposed. Marks on other scripts' letters stay (they tell letters
+    apart there: Japanese "が" is not "か")."""
+    folded = unicodedata.normalize("NFD", unicodedata.normalize("NFC", name).casefold())
+    kept, on_latin = [], False
+    for ch in folded:
+        if not unicodedata.combining(ch):
+            on_latin = unicodedata.name(ch, "").startswith("LATIN ")
+        elif on_latin:
+            continue                 # an accent, tilde, cedilla, diaeresis ... of a Latin letter
+        kept.append(ch)
+    return " ".join(unicodedata.normalize("NFC", "".join(kept)).split())
 
 
 def find_user(conn: Any, name: str) -> tuple[int, str] | None:
@@ -20,3 +30,74 @@ def find_user(conn: Any, name: str) -> tuple[int, str] | None:
     `conn`: a backends.Connection (or anything with execute(sql, params) taking `?` placeholders)."""
     return conn.execute("SELECT id, name FROM users WHERE name = ? OR key = ? ORDER BY name = ? DESC LIMIT 1",
                         (name, user_key(name), name)).fetchone()
+
+
+@dataclass(frozen=True)
+class _User:
+    id: int
+    name: str
+    taught: bool                     # has events or learned rows: what a merge could not move
+
+
+_USERS = ("SELECT u.id, u.name, CASE WHEN EXISTS (SELECT 1 FROM events e WHERE e.user_id = u.id)"
+          " OR EXISTS (SELECT 1 FROM learned l WHERE l.user_id = u.id) THEN 1 ELSE 0 END FROM users u ORDER BY u.id")
+
+
+def _groups(execute: Callable[..., Any]) -> list[list[_User]]:
+    """The users by user_key(name), each group oldest first, groups in the order of their oldest user."""
+    groups: dict[str, list[_User]] = {}
+    for uid, name, taught in execute(_USERS).fetchall():
+        groups.setdefault(user_key(name), []).append(_User(uid, name, bool(taught)))
+    return list(groups.values())
+
+
+def rekey(execute: Callable[..., Any]) -> list[list[str]]:
+    """Give every user the key of its name (migration 005, inside its transaction; `execute(sql,
+    params)` with `?` placeholders), merging the users whose names now share a key where that is safe.
+
+    Safe: at most one of them taught anything (events or learned rows; the log is append-only, so
+    those cannot move to another user). The others (no more than sessions) are merged into it -- or,
+    if none taught, into the first created --, which keeps its id and its name as typed; their
+    sessions move to it. Where two or more taught, they are different people as far as this database
+    can tell: nothing of them is merged, the first created gets the key (any spelling finds it) and
+    the others are found by their exact name. Returns those groups' names, oldest first.
+    """
+    execute("UPDATE users SET key = NULL")
+    apart = []
+    for members in _groups(execute):
+        key = user_key(members[0].name)
+        teachers = [m for m in members if m.taught]
+        if len(teachers) > 1:
+            apart.append([m.name for m in members])
+            keeper = members[0]
+        else:
+            keeper = teachers[0] if teachers else members[0]
+            for m in members:
+                if m is not keeper:
+                    execute("UPDATE sessions SET user_id = ? WHERE user_id = ?", (keeper.id, m.id))
+                    execute("DELETE FROM users WHERE id = ?", (m.id,))
+        execute("UPDATE users SET key = ? WHERE id = ?", (key, keeper.id))
+    return apart
+
+
+def kept_apart(conn: Any) -> list[list[str]]:
+    """The names of users that share a key but were not merged (each group oldest first): what rekey()
+    refused, and any older database's users that differ only in case or accents."""
+    return [[m.name for m in g] for g in _groups(conn.execute) if len(g) > 1]
+
+
+def kept_apart_message(names: list[str], lang: str) -> str:
+    """What an operator reads about one group kept apart, and what to do about it."""
+    shown = ", ".join(f"'{n}'" for n in names)
+    first = names[0]
+    if lang == "es":
+        return (f"Los usuarios {shown} tienen ahora el mismo nombre (no se distinguen mayúsculas ni acentos), "
+                f"pero cada uno enseñó algo: no se han unido. Cada uno conserva lo suyo y se encuentra por su "
+                f"nombre exacto; cualquier otra grafía encuentra a '{first}'. Si son personas distintas, dé "
+                f"otro nombre a los demás: fbcli db rename-user NOMBRE NUEVO_NOMBRE. Si son la misma persona, "
+                f"lo enseñado no se puede mover (el registro no se reescribe): que use un solo nombre exacto.")
+    return (f"Users {shown} now have one name (case and accents are not told apart) but each taught "
+            f"something, so they were not merged. Each keeps what it taught and is found by its exact name; "
+            f"any other spelling finds '{first}'. If they are different people, give the others a name of "
+            f"their own: fbcli db rename-user NAME NEW_NAME. If they are one person, what each taught cannot be "
+            f"moved (the log is never rewritten): use one exact name from now on.")

@@ -6,10 +6,12 @@ import sqlite3
 from importlib import resources
 
 from fbcli.errors import TaskDBError
-from taskdb.names import SQL_FUNCTION, user_key
+from taskdb.names import SQL_FUNCTION, rekey, user_key
 
 APPLICATION_ID = 0x46424331          # "FBC1" in PRAGMA application_id
-SCHEMA_VERSION = 4                   # PRAGMA user_version of the current schema
+SCHEMA_VERSION = 5                   # PRAGMA user_version of the current schema
+# what a migration does in Python after its SQL, on either backend: step(execute) with `?` placeholders
+STEPS = {5: rekey}                   # 005: users.key without accents; merges where safe (taskdb/names.py)
 _MIGRATION = re.compile(r"^(\d{3})_[a-z0-9_]+\.sql$")
 
 
@@ -60,13 +62,15 @@ def migrate(conn: sqlite3.Connection, target: int = SCHEMA_VERSION) -> int:
         old = conn.execute("PRAGMA user_version").fetchone()[0]
         if old < target:
             if old == 0 and target == SCHEMA_VERSION:
-                scripts = [_read("schema.sql")]
+                scripts = [(0, _read("schema.sql"))]     # a new file: no rows for a step to change
             else:
                 every = migrations()
-                scripts = [every[v] for v in range(old + 1, target + 1)]
-            for script in scripts:
+                scripts = [(v, every[v]) for v in range(old + 1, target + 1)]
+            for version, script in scripts:
                 for stmt in statements(script):
                     conn.execute(stmt)
+                if version in STEPS:
+                    STEPS[version](conn.execute)
             conn.execute(f"PRAGMA user_version = {int(target)}")
         conn.execute("COMMIT")
         return old

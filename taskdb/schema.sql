@@ -1,4 +1,4 @@
--- The current schema (version 4) of an fbcli task database, applied to a new, empty file.
+-- The current schema (version 5) of an fbcli task database, applied to a new, empty file.
 -- Older files are brought here by migrations/NNN_*.sql; tests check both roads give the same tables.
 PRAGMA application_id = 1178747697;   -- 0x46424331, "FBC1": marks an fbcli task database
 
@@ -6,7 +6,7 @@ CREATE TABLE users (
     id      INTEGER PRIMARY KEY,
     name    TEXT NOT NULL UNIQUE,              -- as first typed
     created REAL NOT NULL,                 -- Unix time
-    key     TEXT                           -- taskdb/names.py user_key(name); NULL: a pre-004 duplicate
+    key     TEXT                           -- taskdb/names.py user_key(name); NULL: kept apart from a namesake
 );
 CREATE UNIQUE INDEX users_key ON users (key);
 

@@ -1,4 +1,5 @@
--- The current schema (version 4) of an fbcli task database on PostgreSQL, applied to an empty one.
+-- The schema of version 4 of an fbcli task database on PostgreSQL (where its history starts), applied
+-- to an empty one; the later migrations/NNN_*.sql then bring it to the current version.
 -- Same tables, columns, keys and guarantees as schema.sql; only the dialect differs: identity
 -- columns for AUTOINCREMENT, double precision for REAL, a trigger function for the append-only
 -- log, and the fbcli_meta table for SQLite's PRAGMA application_id / user_version.

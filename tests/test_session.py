@@ -262,6 +262,8 @@ def test_a_user_is_the_same_in_any_case_and_keeps_the_name_first_typed(make_sess
     t = other.handle("soy ana maría")
     assert t.ok and t.message == "Hola, Ana María. Usaré lo que me enseñaste."
     assert other.user == "Ana María" and other.db.users() == ["Ana María", "bob"]
+    t = other.handle("soy ana maria")                          # accents aside too (taskdb/names.py)
+    assert t.message == "Hola, Ana María. Usaré lo que me enseñaste." and other.db.users() == ["Ana María", "bob"]
     other.handle("put the cube in the middle of the table")
     assert other.run.models["place.x"].center == pytest.approx(centre)
     again = make_session(user="ANA MARÍA")

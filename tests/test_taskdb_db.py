@@ -348,8 +348,11 @@ def test_a_user_is_one_user_in_any_case_and_keeps_the_name_first_typed(db):
     assert db.learned("ana", "store", KEY, "place.x") == fz(0.6)
     assert db.export_user("ana")["user"] == "Ana"
     nfd = "Jose\u0301"                                   # José with a combining accent
-    assert db.user(nfd) == db.user("JOSÉ") != db.user("Jose")
-    assert db.user_name("josé") == nfd                   # shown as first typed
+    assert db.user(nfd) == db.user("JOSÉ") == db.user("Jose") == db.user(" jose ")   # accents too (v5)
+    assert db.user_name("josé") == db.user_name("JOSE") == nfd                        # shown as first typed
+    assert db.user("María Muñoz") == db.user("maria munoz") == db.user("MARÍA MUÑOZ")
+    assert db.user("が") != db.user("か")                 # other scripts' marks tell letters apart
+    assert db.users() == ["Ana", nfd, "María Muñoz", "か", "が"]
 
 
 def test_users_differing_in_case_cannot_be_created_twice(db):

@@ -6,6 +6,7 @@ import sqlite3
 
 import pytest
 
+from fbcli.errors import TaskDBError
 from taskdb import SCHEMA_VERSION, TaskDB, args_key
 from taskdb.schema import APPLICATION_ID, migrate, migrations, statements
 
@@ -123,9 +124,8 @@ def test_a_version_3_user_is_found_by_any_case(tmp_path):
         for name in ("Ana", "ana", "ANA", " ana "):
             assert db.learned(name, "store", KEY, "place.x")["a"] == pytest.approx(0.1), name
             assert db.user_name(name) == "Ana"
-        assert db.user("ANA") == 1 and db.user("josé") == db.user("JOSE\u0301") == 2
-        assert db.user("Jose") == 3                       # accents are not case
-        assert db.users() == ["Ana", "Jose", "José"]
+        assert db.user("ANA") == 1 and db.user("josé") == db.user("JOSE\u0301") == db.user("Jose") == 2
+        assert db.users() == ["Ana", "José"]              # accents aside too (version 5)
 
 
 def test_version_3_users_differing_only_in_case_are_kept_apart(tmp_path):
@@ -137,3 +137,115 @@ def test_version_3_users_differing_only_in_case_are_kept_apart(tmp_path):
         assert db.learned("ana", "store", KEY, "place.x")["a"] == pytest.approx(0.2)
         assert db.user("ANA") == 1                        # any other spelling: the first created
         assert db.user_name("aNa") == "Ana"
+
+
+# ------------------------------------------------------------------ version 5: keys without accents, both backends
+def _key4(name: str) -> str:
+    """The user key of version 4: NFC and case-folded, accents kept (taskdb/names.py before 005)."""
+    import unicodedata
+    return " ".join(unicodedata.normalize("NFC", unicodedata.normalize("NFC", name).casefold()).split())
+
+
+def _version_4(target: str):
+    """A database as fbcli of schema version 4 left it, on either backend: (execute, close)."""
+    if target.startswith("postgresql://"):
+        import psycopg
+
+        from taskdb.backends import postgres
+        raw = psycopg.connect(target, autocommit=True)
+        postgres.migrate(raw, target=4)
+        return (lambda sql, params=(): raw.execute(postgres._pg(sql), params)), raw.close
+    conn = sqlite3.connect(target, isolation_level=None)
+    migrate(conn, target=4)
+    return conn.execute, conn.close
+
+
+# name, taught (an event and its learned row), sessions
+V4_USERS = [("María", True, 0), ("maria", False, 1), ("José", True, 1), ("jose", True, 0),
+            ("Zoë", False, 0), ("zoe", False, 2), ("Ana", True, 0)]
+
+
+def _fill_version_4(target: str) -> dict[str, int]:
+    execute, close = _version_4(target)
+    ids = {}
+    for i, (name, taught, sessions) in enumerate(V4_USERS):
+        uid = ids[name] = execute("INSERT INTO users (name, created, key) VALUES (?, ?, ?) RETURNING id",
+                                  (name, float(i), _key4(name))).fetchone()[0]
+        for s in range(sessions):
+            execute("INSERT INTO sessions (user_id, started, info) VALUES (?, ?, '{}')", (uid, 10.0 + s))
+        if taught:
+            m = json.dumps({**M1, "a": 0.1 * (i + 1)})
+            eid = execute("INSERT INTO events (time, user_id, task, args_key, param, kind, utterance, value_before,"
+                          " value_after, model_after, uid, batch) VALUES (?, ?, 'store', ?, 'place.x', 'position',"
+                          " 'more', 0.5, 0.7, ?, ?, ?) RETURNING id", (2.0 + i, uid, KEY, m, f"{i:032x}",
+                                                                         f"b{i}")).fetchone()[0]
+            execute("INSERT INTO learned VALUES (?, 'store', ?, 'place.x', ?, 0.7, 2.0, ?)", (uid, KEY, m, eid))
+    close()
+    return ids
+
+
+@pytest.fixture(params=["sqlite", "postgres"])
+def old_target(request, tmp_path):
+    """Where a version-4 database is built: a new SQLite file, then a new (empty) PostgreSQL database."""
+    if request.param == "sqlite":
+        return str(tmp_path / "v4.sqlite3")
+    return request.getfixturevalue("pg_url")
+
+
+def test_version_4_users_differing_in_accents_are_merged_where_safe_and_kept_apart_otherwise(old_target):
+    ids = _fill_version_4(old_target)
+    with TaskDB.open(old_target) as db:
+        assert db.schema_version == SCHEMA_VERSION == 5 and db.opened_version == 4
+        # María taught, maria only ran a session: one user now, shown as María typed it, with both sessions
+        assert db.user("maria") == db.user("MARÍA") == ids["María"] and db.user_name("maria") == "María"
+        assert db._conn.execute("SELECT count(*) FROM sessions WHERE user_id = ?", (ids["María"],)).fetchone()[0] == 1
+        # neither Zoë nor zoe taught: merged into the first created
+        assert db.user("zoe") == ids["Zoë"] and db.user_name("ZOE") == "Zoë"
+        assert db._conn.execute("SELECT count(*) FROM sessions WHERE user_id = ?", (ids["Zoë"],)).fetchone()[0] == 2
+        # José and jose both taught: two people as far as the database can tell -- kept apart, said so
+        assert db.kept_apart() == [["José", "jose"]]
+        assert db.user("jose") == ids["jose"] and db.user("José") == ids["José"]     # each by its exact name
+        assert db.user("JOSE") == ids["José"]                                        # else the first created
+        assert db.learned("jose", "store", KEY, "place.x")["a"] == pytest.approx(0.4)
+        assert db.learned("José", "store", KEY, "place.x")["a"] == pytest.approx(0.3)
+        assert db.users() == ["Ana", "José", "María", "Zoë", "jose"]
+        assert db.event_count() == 4                                                # the log untouched
+        for name in ("María", "José", "jose", "Ana"):
+            assert db.replay(name) == db.parameters(name) and len(db.parameters(name)) == 1
+        report = db.check()
+        assert report.ok and report.kept_apart == [["José", "jose"]], report.problems
+        db.record("jose", "store", KEY, "speed", "accuracy", "slower", None, 0.5, 0.4, None, M0)  # usable
+        assert len(db.parameters("jose")) == 2 and len(db.parameters("José")) == 1
+    with TaskDB.open(old_target) as db:                   # opening again changes nothing more
+        assert db.opened_version == 5 and db.kept_apart() == [["José", "jose"]] and db.event_count() == 5
+
+
+def test_migrate_says_which_users_it_kept_apart_and_rename_user_settles_it(old_target, run_fbcli):
+    _fill_version_4(old_target)
+    r = run_fbcli("--db", old_target, "db", "migrate")
+    assert r.returncode == 0 and "migrated from schema version 4 to 5" in r.stdout, r.stderr
+    assert "NOTE: Users 'José', 'jose' now have one name" in r.stdout and "were not merged" in r.stdout
+    assert "fbcli db rename-user" in r.stdout
+    r = run_fbcli("--db", old_target, "--lang", "es", "db", "check")
+    assert r.returncode == 0 and "NOTA: Los usuarios 'José', 'jose'" in r.stdout and "no se han unido" in r.stdout
+    r = run_fbcli("--db", old_target, "db", "rename-user", "jose", "MARIA")          # another user's name
+    assert r.returncode == 2 and "already a user 'María'" in r.stderr and "nothing was changed" in r.stderr
+    r = run_fbcli("--db", old_target, "db", "rename-user", "jose", "Jose Luis")
+    assert r.returncode == 0 and "'jose' is now called 'Jose Luis'" in r.stdout, r.stderr
+    r = run_fbcli("--db", old_target, "db", "check", "--json")
+    rep = json.loads(r.stdout)
+    assert rep["ok"] and rep["kept_apart"] == []
+    with TaskDB.open(old_target) as db:
+        assert db.user_name("jose luis") == "Jose Luis" and db.user("JOSE") == db.user("José")
+        assert db.learned("JOSE LUIS", "store", KEY, "place.x")["a"] == pytest.approx(0.4)    # its own teaching
+
+
+def test_renaming_the_first_of_a_kept_apart_pair_gives_its_key_to_the_other(tmp_path):
+    path = str(tmp_path / "v4.sqlite3")
+    _fill_version_4(path)
+    with TaskDB.open(path) as db:
+        assert db.rename_user("José", "José García") == "José"
+        assert db.kept_apart() == [] and db.user_name("JOSÉ") == "jose"     # jose now found in any spelling
+        assert db.check().ok
+        with pytest.raises(TaskDBError, match="no user 'nadie'"):
+            db.rename_user("nadie", "x")

@@ -16,7 +16,7 @@ from typing import Any, Iterable, Sequence
 
 from fbcli.errors import TaskDBError
 
-from taskdb.schema import APPLICATION_ID, SCHEMA_VERSION, migrations
+from taskdb.schema import APPLICATION_ID, SCHEMA_VERSION, STEPS, migrations
 
 try:                         # the optional extra `postgres`: absent, SQLite still works
     import psycopg
@@ -140,17 +140,17 @@ def check_database(raw: Any, where: str) -> int:
     return version
 
 
-def scripts(old: int, target: int) -> list[str]:
-    """What takes a PostgreSQL task database from `old` to `target`: the baseline schema for a new
-    one (PostgreSQL support began at version 4), then migrations/postgres/NNN_*.sql where the
-    dialects differ, else the shared migrations/NNN_*.sql."""
+def scripts(old: int, target: int) -> list[tuple[int, str]]:
+    """What takes a PostgreSQL task database from `old` to `target`, as (version, SQL): the baseline
+    schema for a new one (PostgreSQL support began at version 4), then migrations/postgres/NNN_*.sql
+    where the dialects differ, else the shared migrations/NNN_*.sql."""
     files = resources.files("taskdb")
-    out = [files.joinpath("schema_postgres.sql").read_text(encoding="utf-8")] if old == 0 else []
+    out = [(4, files.joinpath("schema_postgres.sql").read_text(encoding="utf-8"))] if old == 0 else []
     shared = migrations() if target > 4 else {}
     for ver in range(max(old, 4) + 1, target + 1):
         own = [e for e in files.joinpath("migrations", "postgres").iterdir() if e.name.startswith(f"{ver:03d}_")] \
             if files.joinpath("migrations", "postgres").is_dir() else []
-        out.append(own[0].read_text(encoding="utf-8") if own else shared[ver])
+        out.append((ver, own[0].read_text(encoding="utf-8") if own else shared[ver]))
     return out
 
 
@@ -162,8 +162,10 @@ def migrate(raw: Any, target: int = SCHEMA_VERSION) -> int:
         meta = _meta(raw)
         old = int(meta["schema_version"]) if meta else 0
         if old < target:
-            for script in scripts(old, target):
+            for version, script in scripts(old, target):
                 raw.execute(script)
+                if version in STEPS:
+                    STEPS[version](lambda sql, params=(): raw.execute(_pg(sql), params))
             raw.execute("INSERT INTO fbcli_meta (key, value) VALUES ('application', %s), ('schema_version', %s)"
                         " ON CONFLICT (key) DO UPDATE SET value = excluded.value", (APPLICATION, str(target)))
         raw.execute("COMMIT")
