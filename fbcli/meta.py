@@ -14,7 +14,8 @@ from typing import Callable
 from fbcli.domain import FAMILIES, FAMILY_ES, TASKS
 from fbcli.errors import DialogueError
 from fbcli.language.intent import Meta
-from fbcli.messages import and_list, count, label, param_name, say, task_name, task_phrase
+from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, and_list, count, event_word, label,
+                            param_name, say, task_name, task_phrase)
 from fbcli.params import Update, convert, model_from_dict
 from fbcli.report.progress import progress_lines
 from fbcli.turn import ParamChange, Turn
@@ -281,7 +282,6 @@ def _history(s, text: str, m: Meta, lang: str) -> Turn:
 def event_row(e, lang: str = "en") -> tuple[str, ...]:
     """One row of `show history`: when, task, object/place, parameter, event, value before → after,
     what was said — in `lang`."""
-    from fbcli.messages import OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word
     vb = "—" if e.value_before is None else f"{e.value_before:.3f}"
     va = "—" if e.value_after is None else f"{e.value_after:.3f}"
     when = time.strftime("%m-%d %H:%M", time.localtime(e.time)) if e.time else "—"

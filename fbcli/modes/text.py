@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from typing import IO, Iterable
 
+from fbcli.messages import say
 from fbcli.modes.common import answer, clear_lang, echo, is_clear, write_lines
 from fbcli.render import Style
 from fbcli.wrap import fit
@@ -10,7 +11,6 @@ from fbcli.wrap import fit
 
 def run(session, lines: Iterable[str], stdout: IO[str], style: Style, *, strict: bool = False) -> int:
     """Echo each utterance after a prompt marker and print its rendering; 1 if --strict stopped it."""
-    from fbcli.messages import say
     for line in lines:
         if is_clear(line):                 # only a terminal has a screen to clear
             lang = session.language("es" if clear_lang(line) == "es" else None)
