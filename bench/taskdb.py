@@ -5,7 +5,9 @@ transaction, stations correcting at once (throughput with 1, 4 and 16), opening,
                            [--feedbacks 2000] [--stations 1,4,16] [--per-station 200]
 
 Without --postgres a throw-away cluster is started (tests/pgcluster.py: initdb in a temporary
-directory, 127.0.0.1, a free port, default settings: fsync on, synchronous_commit on) and removed.
+directory, 127.0.0.1, a free port, default settings: fsync on, synchronous_commit on) and removed;
+the disk it lives on is measured too (pg_test_fsync, and a timed loop of 8 kB writes + fdatasync,
+which is what a durable COMMIT waits for), so the figures split into the disk's and fbcli's.
 """
 from __future__ import annotations
 
@@ -149,12 +151,61 @@ def fill(target: str, n: int) -> float:
     return time.perf_counter() - t0
 
 
+def disk_flush(directory: str, n: int = 300) -> list[float]:
+    """ms of one 8 kB write + fdatasync into a preallocated 16 MiB file in `directory` (a WAL segment's
+    size and PostgreSQL's wal_sync_method on Linux): the disk's part of a durable commit."""
+    path = os.path.join(directory, "fsync-probe")
+    block, slots = os.urandom(8192), 2048
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT, 0o600)
+    try:
+        os.pwrite(fd, bytes(8192 * slots), 0)
+        os.fsync(fd)
+        out = []
+        for i in range(n):
+            t0 = time.perf_counter()
+            os.pwrite(fd, block, 8192 * (i % slots))
+            os.fdatasync(fd)
+            out.append((time.perf_counter() - t0) * 1e3)
+        return out
+    finally:
+        os.close(fd)
+        os.unlink(path)
+
+
+def pg_test_fsync(bin_dir: str | None, directory: str) -> str | None:
+    """pg_test_fsync's "one 8kB write" fdatasync line (its mean), or None without the tool."""
+    tool = bin_dir and os.path.join(bin_dir, "pg_test_fsync")
+    if not tool or not os.path.exists(tool):
+        return None
+    out = subprocess.run([tool, "-s", "1", "-f", os.path.join(directory, "pg_test_fsync.probe")],
+                         capture_output=True, text=True, timeout=300).stdout
+    first = out.split("Compare file sync methods using two")[0]
+    line = next((x for x in first.splitlines() if x.strip().startswith("fdatasync")), None)
+    return " ".join(line.split()) if line else None
+
+
+def feedback_round_trips(target: str) -> int:
+    """How many times one feedback transaction waits for the server."""
+    from pgcluster import round_trips
+    key = args_key("screwdriver", "shelf", "left")
+    with TaskDB.open(target) as db:
+        db.record("rt", "store", key, "place.x", "position", None, None, 0.5, 0.5, None, model(0.5, 0.2))
+
+        def feedback():
+            with db.transaction():
+                m = db.learned("rt", "store", key, "place.x")
+                db.record("rt", "store", key, "place.x", "position", None, None, 0.5, 0.6, m, model(0.6, 0.2))
+        return round_trips(db._conn.raw, feedback)
+
+
 def run_backend(label: str, target: str, big: str | None, a, tmp: str, size_of) -> list[str]:
     lines = []
     t0 = time.perf_counter()
     TaskDB.open(target).close()
     create_ms = (time.perf_counter() - t0) * 1e3
     tx, rec = feedback_transactions(target, a.feedbacks)
+    if target.startswith("postgresql://"):
+        lines.append(one(f"{label}: round trips of one feedback transaction", str(feedback_round_trips(target)), "waits"))
     lines.append(row(f"{label}: feedback transaction (learned + record + commit)", tx))
     lines.append(row(f"{label}: record() alone (its own transaction)", rec))
     for k in a.stations:
@@ -222,6 +273,13 @@ def postgres(a, d: str, notes: list[str]) -> list[str]:
         os.environ.update(cluster.env())
         admin = cluster.url()
     base = admin.rsplit("/", 1)[0]
+    disk: list[str] = []
+    if cluster is not None:                      # the disk the server writes its WAL to
+        flush = disk_flush(str(cluster.root))
+        disk.append(row("disk of the cluster: one 8 kB write + fdatasync (timed loop)", flush))
+        tool = pg_test_fsync(cluster.bin, str(cluster.root))
+        if tool:
+            notes.append(f"pg_test_fsync -s 1 on the cluster's disk, one 8kB write: {tool}")
     try:
         with psycopg.connect(admin, autocommit=True) as c:
             t = []
@@ -256,7 +314,7 @@ def postgres(a, d: str, notes: list[str]) -> list[str]:
         # the same with the commit not waiting for its WAL flush (a lab may choose it in the URL):
         # what fbcli's statements cost over loopback, without the disk's fsync
         async_url = f"{base}/bench_async?options=-c%20synchronous_commit%3Doff"
-        return lines + run_backend("PostgreSQL, synchronous_commit=off", async_url, None, a, d, db_size)
+        return disk + lines + run_backend("PostgreSQL, synchronous_commit=off", async_url, None, a, d, db_size)
     finally:
         if cluster is not None:
             cluster.stop()

@@ -150,6 +150,22 @@ class Cluster:
         self.admin(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)')
 
 
+def round_trips(connection, action) -> int:
+    """How many times `action` waits for the server on psycopg `connection`: the ReadyForQuery
+    replies in libpq's protocol trace (one per Sync or simple query, whatever was pipelined)."""
+    from psycopg import pq
+    pgconn = connection.pgconn
+    with tempfile.TemporaryFile("w+") as trace:
+        pgconn.trace(trace.fileno())
+        pgconn.set_trace_flags(pq.Trace.SUPPRESS_TIMESTAMPS)
+        try:
+            action()
+        finally:
+            pgconn.untrace()
+        trace.seek(0)
+        return sum(line.split("\t")[:3:2] == ["B", "ReadyForQuery"] for line in trace)
+
+
 def guard(parent: int, bin_dir: str, root: Path, user: str | None) -> None:
     """Wait until process `parent` has ended (its end of stdin closes, or this process is re-parented),
     then stop the server of the cluster at `root` if it still runs and remove `root`."""

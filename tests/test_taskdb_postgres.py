@@ -50,20 +50,8 @@ def _fbcli(tmp_path: Path, *args: str, input: str | None = None, env: dict | Non
 
 # ------------------------------------------------------------------ round trips
 def _round_trips(db, action) -> int:
-    """How many times `action` waited for the server: its ReadyForQuery replies in libpq's trace."""
-    import tempfile
-
-    from psycopg import pq
-    pgconn = db._conn.raw.pgconn
-    with tempfile.TemporaryFile("w+") as trace:
-        pgconn.trace(trace.fileno())
-        pgconn.set_trace_flags(pq.Trace.SUPPRESS_TIMESTAMPS)
-        try:
-            action()
-        finally:
-            pgconn.untrace()
-        trace.seek(0)
-        return sum(line.split("\t")[:3:2] == ["B", "ReadyForQuery"] for line in trace)
+    from pgcluster import round_trips
+    return round_trips(db._conn.raw, action)
 
 
 def test_one_feedback_is_three_round_trips_and_record_alone_two(pg_fbcli_url):
