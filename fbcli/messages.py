@@ -110,6 +110,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
                     "Parado (Ctrl-C); no he aprendido nada de esta ejecución. Dame una orden nueva o di «repite»."),
     "cancelled": ("Cancelled (Ctrl-C); nothing moved and nothing was learned.",
                   "Cancelado (Ctrl-C); no se ha movido nada ni se ha aprendido nada."),
+    "moving": ("… moving (Ctrl-C stops the arm)", "… en marcha (Ctrl-C para el brazo)"),
+    "starting_arm": ("… starting the simulation (Ctrl-C cancels)", "… arrancando la simulación (Ctrl-C cancela)"),
     "interrupt_again": ("Press Ctrl-C again within a second to quit.",
                         "Pulsa Ctrl-C otra vez antes de un segundo para salir."),
     "let_go_on_quit": ("(Let go of the {obj} before leaving.)", "(He soltado {obj_es} antes de salir.)"),

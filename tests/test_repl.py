@@ -207,3 +207,132 @@ def test_reset_all_at_the_prompt_asks_first_and_only_a_yes_forgets(tmp_path):
     finally:
         robot.close()
         db.close()
+
+
+# ------------------------------------------------------------------ real terminals, read as drawn
+# A bootstrap that runs fbcli with the simulated arm moving against the wall clock (at RATE x real
+# time), as a real arm would: a Ctrl-C sent while the arm moves then surely arrives mid-motion
+# (the simulation alone finishes a 20 s motion in a fraction of a second). The REPL, the signals
+# and the terminal are the real ones.
+SLOW_ARM = ("import sys\nfrom fbcli.robot import robot\nbuild = robot.Robot.__init__\n"
+            "def slow(self, *a, **k):\n    build(self, *a, **k)\n    self.set_realtime({rate})\n"
+            "robot.Robot.__init__ = slow\nfrom fbcli.cli import main\nsys.exit(main())\n")
+
+
+class Screen:
+    """What a terminal of `cols` x `rows` shows of a child's output (pyte's emulator); pexpect
+    feeds it as logfile_read."""
+
+    def __init__(self, cols: int, rows: int):
+        import pyte
+        self.screen = pyte.Screen(cols, rows)
+        self.stream = pyte.Stream(self.screen)
+
+    def write(self, text: str) -> None:
+        self.stream.feed(text)
+
+    def flush(self) -> None:
+        pass
+
+    def lines(self) -> list[str]:
+        return [line.rstrip() for line in self.screen.display]
+
+
+def _spawn_screen(tmp_path, *args, cols=80, rows=24, rate=None):
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
+    env.update(FBCLI_DB=str(tmp_path / "db.sqlite3"), XDG_DATA_HOME=str(tmp_path / "d"),
+               XDG_CONFIG_HOME=str(tmp_path / "c"), XDG_CACHE_HOME=shared_cache_home(), NO_COLOR="1",
+               TERM="xterm")
+    argv = ["-m", "fbcli"] if rate is None else ["-c", SLOW_ARM.format(rate=rate)]
+    child = pexpect.spawn(sys.executable, [*argv, "--seed", "3", "--user", "tty", *args], env=env,
+                          cwd=str(tmp_path), encoding="utf-8", timeout=180, dimensions=(rows, cols))
+    child.logfile_read = screen = Screen(cols, rows)
+    screen.screen.write_process_input = child.send        # answers "where is the cursor?" (the toolbar needs it)
+    return child, screen
+
+
+def _wait_for(child, screen: Screen, text: str, timeout: float = 180) -> list[str]:
+    """The screen once `text` is on it (prompt-toolkit redraws only the cells that change, so a
+    toolbar is read from the screen, not from the stream); fails after `timeout` seconds."""
+    import time
+    end = time.monotonic() + timeout
+    while not any(text in x for x in screen.lines()):
+        if time.monotonic() > end:
+            raise AssertionError(f"{text!r} was never shown: {screen.lines()}")
+        try:
+            child.read_nonblocking(100000, timeout=0.5)
+        except pexpect.TIMEOUT:
+            pass
+    return screen.lines()
+
+
+def _last_before_prompt(lines: list[str]) -> str:
+    """The last non-blank line above the last prompt on the screen."""
+    at = max(i for i, x in enumerate(lines) if x.startswith("fbcli>"))
+    return next(x for x in reversed(lines[:at]) if x.strip())
+
+
+@pytest.mark.physical
+def test_ctrl_c_during_a_command_in_a_real_terminal_stops_it_and_the_repl_goes_on(tmp_path):
+    """Issue 16 item 1: Ctrl-C while the arm moves stops it, says so, keeps the REPL (it quit with 130)."""
+    child, screen = _spawn_screen(tmp_path, rate=1.0)
+    try:
+        child.expect("fbcli>")
+        child.sendline("go home")
+        child.expect("Back at the rest pose")
+        child.expect("fbcli>")
+        child.sendline(LONG)
+        child.expect(r"moving \(Ctrl-C stops the arm\)")     # handled now, the arm in motion
+        child.sendintr()
+        child.expect(r"Press Ctrl-C again within a second to quit")
+        child.expect(r"Stopped \(Ctrl-C\); nothing was learned from this run")
+        child.expect("fbcli>")
+        assert "stopped by the operator" in "\n".join(screen.lines())
+        assert _last_before_prompt(screen.lines()).endswith("say 'repeat'.")
+        child.expect(pexpect.TIMEOUT, timeout=1.5)           # a second Ctrl-C now would quit: let it pass
+        child.sendline("help")
+        child.expect("Corrections")
+        child.expect("fbcli>")
+        child.sendcontrol("d")
+        child.expect("Bye.")
+        child.expect(pexpect.EOF)
+    finally:
+        child.close()
+    assert child.exitstatus == 0
+    db = TaskDB.open(str(tmp_path / "db.sqlite3"))
+    try:
+        assert db.history("tty") == []                      # nothing learned from the stopped run
+    finally:
+        db.close()
+
+
+@pytest.mark.physical
+def test_interactive_realtime_keeps_the_status_in_the_toolbar_and_the_answers_in_order(tmp_path):
+    """Issue 16 item 6 at 100 x 40: the step in progress only in the toolbar (the last row), the
+    prompt visible while the arm moves, a correction typed meanwhile answered after the command,
+    plots as wide as the terminal, what to do next right above the prompt."""
+    child, screen = _spawn_screen(tmp_path, "--realtime", "--rate", "2", cols=100, rows=40)
+    try:
+        child.expect("quit \\(Ctrl-D\\) to leave")
+        child.expect("fbcli>")
+        child.sendline("put the cube on the shelf")
+        shown = _wait_for(child, screen, "▶ MOVE")          # the toolbar shows the motion ...
+        assert shown[-1].lstrip().startswith("▶")            # ... in the last row only
+        assert not any("▶" in x for x in shown[:-1])
+        assert any(x.startswith("fbcli>") for x in shown[:-1])   # the prompt stays while it moves
+        child.sendline("more slowly")
+        _wait_for(child, screen, "heard: more slowly")
+        _wait_for(child, screen, "Speed now")
+        lines = _wait_for(child, screen, "idle — say a command")
+        text = "\n".join(lines)
+        assert text.index("Holding the cube at the shelf") < text.index("› more slowly") < text.index("Speed now")
+        assert not any("▶" in x for x in lines)              # no stale status line left in the output
+        assert _last_before_prompt(lines).startswith("Say OK to keep this")
+        axes = [x for x in lines if "└──" in x]
+        assert axes and max(len(x) for x in axes) > 60     # the plot uses the 100 columns
+        child.sendline("quit")
+        child.expect("Bye.")
+        child.expect(pexpect.EOF)
+    finally:
+        child.close()
+    assert child.exitstatus == 0

@@ -6,6 +6,7 @@ within a second quits); Ctrl-D says goodbye as `quit` does (and lets go of what 
 from __future__ import annotations
 
 import os
+import sys
 import threading
 from dataclasses import replace
 from pathlib import Path
@@ -32,6 +33,7 @@ BANNER = ("fbcli — talk to the PA-10. Try: put the cube in the middle of the t
           "a little more to the left · OK · help (or ?) · quit (Ctrl-D). Ctrl-C stops the arm.")
 PROMPT = "fbcli> "
 CONFIRM_PROMPT = {"en": "(yes / no)> ", "es": "(sí / no)> "}
+ERASE_LINE_ABOVE = "\x1b[1A\x1b[2K"          # cursor up one line, clear it
 
 
 class Deferred:
@@ -148,15 +150,30 @@ def make_prompt(get_session, *, input=None, output=None, history=None) -> Prompt
                          refresh_interval=0.5)
 
 
-def confirm_question(session, line: str) -> tuple[str, str] | None:
-    """What to ask before handling `line` at the prompt, and in which language: a `reset all` that
-    would forget something asks "Forget everything you taught me …? (yes / no)" (piped and --json
-    runs never ask); else None."""
-    from fbcli import meta          # lazy: the session's own module, loaded with the session
+def terminal_stream():
+    """The REPL's own handle on the terminal: a copy of fd 1, so that what it says while the arm
+    moves ("Press Ctrl-C again …") is seen although the simulator's calls silence fds 1 and 2
+    (fbcli/robot/quiet.py); sys.stdout if it has no file descriptor."""
     try:
-        intent = session.parse(alias(line))
+        fd = os.dup(sys.stdout.fileno())
+    except (AttributeError, ValueError, OSError):
+        return sys.stdout
+    return os.fdopen(fd, "w", encoding=sys.stdout.encoding or "utf-8", errors="replace", buffering=1)
+
+
+def _parsed(session, line: str):
+    """`line`'s intent, or None when the grammar does not take it (the session will say why)."""
+    try:
+        return session.parse(alias(line))
     except FbcliError:
         return None
+
+
+def confirm_question(session, intent) -> tuple[str, str] | None:
+    """What to ask before acting on `intent` at the prompt, and in which language: a `reset all`
+    that would forget something asks "Forget everything you taught me …? (yes / no)" (piped and
+    --json runs never ask); else None."""
+    from fbcli import meta          # lazy: the session's own module, loaded with the session
     if getattr(intent, "action", None) != "reset" or intent.arg != "all":
         return None
     lang = session.language(intent.lang)
@@ -164,10 +181,22 @@ def confirm_question(session, line: str) -> tuple[str, str] | None:
     return None if question is None else (question, lang)
 
 
+def moving_note(session, intent) -> str | None:
+    """The line shown while a line that moves the arm is handled ("… moving (Ctrl-C stops the
+    arm)"), erased when the answer comes; None for lines that do not move it."""
+    moves = getattr(intent, "kind", None) in ("command", "correction", "approval") or \
+        getattr(intent, "action", None) == "repeat"
+    if not moves:
+        return None
+    lang = session.language(intent.lang)
+    return say("moving" if session.robot_started is not None else "starting_arm", lang)
+
+
 def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
     """The read-eval-print loop. `session` is a Session or a Deferred one (built in the
     background: the prompt appears at once)."""
-    console = console or Console(highlight=False, markup=False, no_color=bool(os.environ.get("NO_COLOR")))
+    console = console or Console(file=terminal_stream(), highlight=False, markup=False,
+                                 no_color=bool(os.environ.get("NO_COLOR")))
     deferred = session if isinstance(session, Deferred) else None
 
     def current():
@@ -193,7 +222,29 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
         return Style(width=max(30, console.width), ascii=ascii_, plots=opts.get("plots") or "changed",
                      verbose=bool(opts.get("verbose")))
 
-    interrupts = Interrupts(robot, on_first=lambda: console.print(say("interrupt_again", lang)))
+    def confirm(s, line: str, question: str, qlang: str) -> str | None:
+        """Ask `question`; the line to handle (`line` on a yes, another line typed instead), or None."""
+        if history is not None:
+            history.keep()
+        show(fit([f"? {question}"], style().width))
+        try:
+            answer = prompt.prompt(CONFIRM_PROMPT[qlang])
+        except (KeyboardInterrupt, EOFError):
+            answer = ""
+        if history is not None:
+            history.drop()                # a yes or no is no line to recall
+        verdict = reply(answer) if answer.strip() else "no"
+        if verdict == "yes":
+            return line
+        show([say("reset_all_kept", qlang)])
+        return answer.strip() if verdict is None else None     # something else: a line of its own
+
+    def again_note() -> None:             # in the signal handler: over the terminal's "^C" echo
+        if console.is_terminal:
+            console.file.write("\r\x1b[K")
+        console.print(say("interrupt_again", lang))
+
+    interrupts = Interrupts(robot, on_first=again_note)
     console.print(BANNER)
     while True:
         try:
@@ -213,40 +264,38 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
         if text is not None and is_clear(text):
             console.clear()
             continue
-        try:
+        handling = False
+        try:                              # Ctrl-C from here on stops (or cancels) this line only
             s = deferred.get() if deferred is not None else session
-        except FbcliError as e:
+            line = text.strip() if text is not None else ("salir" if lang == "es" else "quit")   # Ctrl-D
+            intent = _parsed(s, line)
+            asked = confirm_question(s, intent) if text is not None else None
+            if asked is not None:         # reset all: only a yes goes on; Enter, Ctrl-C, Ctrl-D are a no
+                line = confirm(s, line, *asked)
+                if line is None:
+                    continue
+                intent = _parsed(s, line)
+            with interrupts:
+                handling = True
+                working = moving_note(s, intent) if console.is_terminal else None
+                if working:
+                    console.print(working, style="dim", soft_wrap=True)
+                turn = safe_handle(s, line)
+                if working and not interrupts.requested:
+                    console.file.write(ERASE_LINE_ABOVE)     # the note goes: the answer takes its place
+                    console.file.flush()
+        except FbcliError as e:           # the deferred session could not start (bad database ...)
             console.print(f"fbcli: {visible(e.message(lang))}")
             return 2
-        line = text.strip() if text is not None else ("salir" if lang == "es" else "quit")   # Ctrl-D
-        asked = confirm_question(s, line) if text is not None else None
-        if asked is not None:             # reset all: only a yes goes on; Enter, Ctrl-C, Ctrl-D are a no
-            question, qlang = asked
-            if history is not None:
-                history.keep()
-            show(fit([f"? {question}"], style().width))
-            try:
-                answer = prompt.prompt(CONFIRM_PROMPT[qlang])
-            except (KeyboardInterrupt, EOFError):
-                answer = ""
-            if history is not None:
-                history.drop()            # a yes or no is no line to recall
-            verdict = reply(answer) if answer.strip() else "no"
-            if verdict != "yes":
-                show([say("reset_all_kept", qlang)])
-                if verdict is None:       # something else: handled as a line of its own
-                    line = answer.strip()
-                else:
-                    continue
-        try:
-            with interrupts:
-                turn = safe_handle(s, line)
         except Cancelled:                 # before the arm existed: nothing moved
             console.print(say("cancelled", lang))
             continue
-        except KeyboardInterrupt:         # Ctrl-C twice within a second: leave
-            console.print(say("bye", lang))
-            return 130
+        except KeyboardInterrupt:
+            if handling:                  # Ctrl-C twice within a second: leave
+                console.print(say("bye", lang))
+                return 130
+            console.print(say("cancelled", lang))     # before the line was handled: nothing moved
+            continue
         lang = turn.lang if turn.lang in ("en", "es") else lang
         if history is not None:
             history.keep() if turn.ok else history.drop()

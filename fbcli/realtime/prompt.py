@@ -10,6 +10,7 @@ due at once ("now"), so the live controller applies it at the next simulated ste
 from __future__ import annotations
 
 import asyncio
+import contextvars
 import os
 import queue
 import sys
@@ -106,7 +107,8 @@ class Worker:
 
 
 class PromptThread(threading.Thread):
-    """prompt-toolkit's asyncio prompt (with patched stdout) in its own thread and event loop."""
+    """prompt-toolkit's asyncio prompt in its own thread and event loop; the worker's answers are
+    printed above it (print_above)."""
 
     def __init__(self, worker: Worker, robot, parser, input, output):
         super().__init__(name="fbcli-prompt", daemon=True)
@@ -115,6 +117,8 @@ class PromptThread(threading.Thread):
         self._loop: asyncio.AbstractEventLoop | None = None
         self._done: asyncio.Event | None = None
         self._ps = None
+        self._context: contextvars.Context | None = None
+        self._printing: list = []          # prints not done yet (in the loop's thread only)
         self.error: BaseException | None = None
 
     def run(self) -> None:
@@ -132,43 +136,67 @@ class PromptThread(threading.Thread):
         if loop is None or loop.is_closed():
             return
 
-        def stop() -> None:
+        async def stop() -> None:
+            await asyncio.gather(*self._printing, return_exceptions=True)   # "Bye." is seen first
             self._done.set()
             if self._ps is not None and self._ps.app.is_running:
                 self._ps.app.exit(exception=EOFError())
         try:
-            loop.call_soon_threadsafe(stop)
+            loop.call_soon_threadsafe(lambda: asyncio.ensure_future(stop()), context=self._context)
         except RuntimeError:       # the loop has just closed
             pass
+
+    def print_above(self, text: str) -> None:
+        """Print `text` above the prompt (called from the worker's thread): in the prompt's event
+        loop, in the order called, the prompt and its toolbar erased first and drawn again after,
+        so nothing is written over them. Scheduled in the prompt's own context: the flush thread of
+        prompt-toolkit's patch_stdout runs in an empty one, where no application is running, and
+        wrote at the cursor, after the prompt."""
+        loop = self._loop
+        if loop is None or loop.is_closed() or self._context is None:
+            self._write(text)
+            return
+        try:
+            loop.call_soon_threadsafe(self._print_in_loop, text, context=self._context)
+        except RuntimeError:       # the loop has just closed
+            self._write(text)
+
+    def _print_in_loop(self, text: str) -> None:
+        from prompt_toolkit.application import run_in_terminal   # lazy: prompt_toolkit, terminal only
+        done = run_in_terminal(lambda: self._write(text), in_executor=False)
+        self._printing = [f for f in self._printing if not f.done()] + [done]
+
+    def _write(self, text: str) -> None:
+        self.output.write_raw(text.replace("\r\n", "\n").replace("\n", "\r\n") + "\r\n")
+        self.output.flush()
 
     async def _main(self) -> None:
         # lazy: prompt_toolkit (and the REPL's completer, which needs it) only on a terminal
         from prompt_toolkit import PromptSession
         from prompt_toolkit.application import create_app_session
-        from prompt_toolkit.patch_stdout import patch_stdout
 
         from fbcli.repl import GrammarCompleter
 
         self._loop, self._done = asyncio.get_running_loop(), asyncio.Event()
         with create_app_session(input=self.input, output=self.output):
+            self._context = contextvars.copy_context()
             def toolbar() -> str:
                 return " " + (status_text(self.robot, self.worker.heard) or "idle — say a command")[:200] + " "
 
             self._ps = PromptSession(completer=GrammarCompleter(self.parser), refresh_interval=0.1,
                                      bottom_toolbar=toolbar)
-            with patch_stdout(raw=True):
-                self.ready.set()
-                while not self._done.is_set():
-                    try:
-                        text = await self._ps.prompt_async("fbcli> ")
-                    except KeyboardInterrupt:
-                        if self.robot.control.in_flight:
-                            self.worker.say("stop")
-                        continue
-                    except EOFError:
-                        break
-                    if text.strip():
-                        self.worker.say(text.strip())
+            self.ready.set()
+            while not self._done.is_set():
+                try:
+                    text = await self._ps.prompt_async("fbcli> ")
+                except KeyboardInterrupt:
+                    if self.robot.control.in_flight:
+                        self.worker.say("stop")
+                    continue
+                except EOFError:
+                    break
+                if text.strip():
+                    self.worker.say(text.strip())
 
 
 def run(session, robot, opts: dict, *, input=None, output=None, write=None) -> int:
@@ -179,13 +207,13 @@ def run(session, robot, opts: dict, *, input=None, output=None, write=None) -> i
         # the prompt writes to its own copy of the terminal, so it stays visible meanwhile
         out = os.fdopen(os.dup(sys.stdout.fileno()), "w", encoding=sys.stdout.encoding or "utf-8")
         output = create_output(stdout=out)
-    worker = Worker(session, robot, write or (lambda text: print(text, flush=True)),
+    worker = Worker(session, robot, write or (lambda text: ui.print_above(text)),
                     Style.from_env(sys.stdout, ascii=True if opts.get("ascii") else None,
                                    plots=opts.get("plots"), verbose=opts.get("verbose", False)))
     ui = PromptThread(worker, robot, session, input, output)
+    worker.write(BANNER)                  # before the prompt is drawn: no prompt line above it
     ui.start()
     ui.ready.wait()
-    worker.write(BANNER)
     try:
         worker.run()
     finally:
