@@ -95,11 +95,11 @@ def main() -> None:
                 handling.append(time.perf_counter() - t)
     session.act = act
 
-    def notified(o):
+    def notified(o):          # told at once of a line applied in flight (Live.notify)
         if o.line.index in arrivals and o.line.text in CORRECTIONS:
             latencies.append(time.perf_counter() - arrivals[o.line.index])
-        show(o)
-    show = worker._show
+        heard(o)
+    heard = worker._heard
 
     def observe():
         now = time.perf_counter()
@@ -139,7 +139,7 @@ def main() -> None:
         t0 = time.perf_counter()
         feed.start()
         try:
-            worker._show = notified
+            worker._heard = notified
             worker.run()
         finally:
             ui.quit()
