@@ -3,6 +3,7 @@ and the front ends' use of Session's public API only."""
 from __future__ import annotations
 
 import ast
+import functools
 import re
 from pathlib import Path
 
@@ -24,10 +25,20 @@ def _part(module: str, parts) -> str | None:
     return max((p for p in parts if module == p or module.startswith(p + ".")), key=len, default=None)
 
 
+def _sources():
+    return [*ROOT.joinpath("fbcli").rglob("*.py"), *ROOT.joinpath("taskdb").rglob("*.py")]
+
+
+@functools.lru_cache(maxsize=None)
+def _parsed(path: Path) -> tuple[list[str], ast.Module]:
+    text = path.read_text(encoding="utf-8")
+    return text.splitlines(), ast.parse(text)
+
+
 def _modules():
-    for path in [*ROOT.joinpath("fbcli").rglob("*.py"), *ROOT.joinpath("taskdb").rglob("*.py")]:
+    for path in _sources():
         name = ".".join(path.relative_to(ROOT).with_suffix("").parts).removesuffix(".__init__")
-        yield name, ast.parse(path.read_text(encoding="utf-8"))
+        yield name, _parsed(path)[1]
 
 
 def _imports(tree: ast.AST):
@@ -101,9 +112,8 @@ def _lazy_imports_without_a_reason():
     """Imports inside functions with no comment saying "lazy" on the line, in their block of imports
     (or the line above it), or on the first line of a statement around them in that function."""
     out = []
-    for path in [*ROOT.joinpath("fbcli").rglob("*.py"), *ROOT.joinpath("taskdb").rglob("*.py")]:
-        src = path.read_text(encoding="utf-8").splitlines()
-        tree = ast.parse("\n".join(src))
+    for path in _sources():
+        src, tree = _parsed(path)
         for fn in ast.walk(tree):
             if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
                 continue
