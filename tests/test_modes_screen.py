@@ -11,6 +11,7 @@ from types import SimpleNamespace
 import numpy as np
 import pexpect
 import pytest
+from cache_home import shared_cache_home
 from fake_robot import FakeRobot
 
 from fbcli.dialogue import Session
@@ -73,7 +74,7 @@ def test_suggestions_are_underlined_with_no_color(monkeypatch):
 def test_fbcli_parse_at_a_terminal_says_what_to_type(tmp_path):
     """It waited for input without a word; now it says what to type first (on stderr)."""
     env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
-    env.update(XDG_CACHE_HOME=str(tmp_path / "k"), NO_COLOR="1", TERM="xterm")
+    env.update(XDG_CACHE_HOME=shared_cache_home(), NO_COLOR="1", TERM="xterm")
     child = pexpect.spawn(sys.executable, ["-m", "fbcli", "parse"], env=env, cwd=str(tmp_path),
                           encoding="utf-8", timeout=120, dimensions=(24, 100))
     try:
