@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from importlib import resources
 from typing import Callable
 
-from lark import Lark
+from lark.load_grammar import load_grammar
 from lark.lexer import PatternStr
 
 from fbcli.voice.errors import VoiceError
@@ -71,14 +71,17 @@ def grammar_text() -> str:
 
 
 def load_lark(text: str, start: str | None = None) -> LarkGrammar:
-    """Compile `text` with Lark (LALR) and read back its rules and terminals."""
-    lk = Lark(text, parser="lalr")
-    st = start or lk.options.start[0]
+    """Compile `text` with Lark's own grammar loader (EBNF expanded to BNF, as `Lark(text)` does
+    before it builds a parser) and read back its rules and terminals. No parser is built: that
+    took 3 of the 3.5 s of a cold grammar build, and the typed parser builds its own."""
+    st = start or "start"
+    grammar, _ = load_grammar(text, "<string>", [], False)
+    terminals, compiled, _ = grammar.compile([st], set())
     rules: dict[str, list[tuple[str, ...]]] = {}
-    for r in lk.rules:
+    for r in compiled:
         rules.setdefault(r.origin.name, []).append(tuple(s.name for s in r.expansion))
     terms: dict[str, tuple[Phrase, ...] | None] = {}
-    for t in lk.terminals:
+    for t in terminals:
         if isinstance(t.pattern, PatternStr):
             terms[t.name] = (_words(t.pattern.value),)
         else:
