@@ -14,11 +14,11 @@ the confidence below which the band's right rows are rare (CONFIRM_QUANTILE), ca
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import math
 import sys
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -34,7 +34,8 @@ SNR_BANDS = (9.0, 17.0, 30.0, math.inf)
 # The conditions decoded (CPU: the 2 shared cores of this session allowed these four after the
 # grammar grew; `--all` decodes the seven of evaluate.CONDITIONS). The 17-30 dB band of estimated
 # SNR is then calibrated on babble at 10 dB, which comes out there.
-CONDITIONS = ("clean", "white10", "babble10", "white5")
+CONDITIONS = ("clean", "white10", "babble10")
+MIN_BAND_ROWS = 40         # a band with fewer calibration rows never acts (act 1.0): confirm at best
 ACT_MARGIN = 0.75          # logit units above the most confident wrong / out-of-grammar row
 ACT_RISKY_MARGIN = 1.5     # further, for far / fast / while-holding intents
 CONFIRM_QUANTILE = 0.01    # the band's right rows below the confirm threshold
@@ -54,31 +55,14 @@ def _row_key(key: str, fx, condition: str) -> str:
     return f"{key}/{fx.set}/{fx.file}/{condition}/{hashlib.sha1(fx.path.read_bytes()).hexdigest()[:12]}"
 
 
-_REC = None
-
-
-def _worker(args):
-    global _REC
-    set_name, file, condition = args
-    from fbcli.language import parse
-    if _REC is None:
-        from fbcli.voice.engine import open_recognizer
-        _REC = open_recognizer("en")
-    fxs = evaluate.fixtures(set_name)
-    fx = next(f for f in fxs if f.file == file)
-    return evaluate.decode(_REC, fx, condition, fxs, parse)
-
-
 HELD_ONLY = False        # --held-only: decode the held part alone (to report; no refit)
 
 
 def wanted() -> list[tuple[object, str]]:
     out = []
-    for s in evaluate.SETS:
-        for fx in evaluate.fixtures(s):
-            if HELD_ONLY and fx.part != "held":
-                continue
-            out.extend((fx, c) for c in CONDITIONS)
+    for c in CONDITIONS:                      # condition by condition: clean first
+        for s in evaluate.SETS:
+            out.extend((fx, c) for fx in evaluate.fixtures(s) if not HELD_ONLY or fx.part == "held")
     return out
 
 
@@ -98,14 +82,34 @@ def decoded(jobs: int = 2, verbose: bool = True) -> list[dict]:
         if verbose:
             print(f"decoding {len(todo)} (fixture, condition) pairs with {jobs} processes", file=sys.stderr)
         CACHE.parent.mkdir(parents=True, exist_ok=True)
-        with ProcessPoolExecutor(max_workers=jobs) as pool, open(CACHE, "a", encoding="utf-8") as f:
-            args = [(fx.set, fx.file, c) for fx, c in todo]
-            for (fx, c), row in zip(todo, pool.map(_worker, args, chunksize=4)):
+        with evaluate.decode_pool(jobs) as pool, open(CACHE, "a", encoding="utf-8") as f:
+            for (fx, c), row in zip(todo, evaluate.decode_many(todo, pool)):
                 k = _row_key(key, fx, c)
                 cache[k] = row
                 f.write(json.dumps({"key": k, "row": row}) + "\n")
                 f.flush()
-    return [cache[_row_key(key, fx, c)] for fx, c in wanted()]
+    return [relabel(cache[_row_key(key, fx, c)], fx) for fx, c in wanted()]
+
+
+def relabel(row: dict, fx) -> dict:
+    """The row with the labels of the manifest as it is now (a label is not part of decoding), and
+    the evidence's `log_phones` where it was decoded before there was one (it is the hypothesis'
+    phone count: the same from its text as the decoder computes it)."""
+    row = {**row, "in_grammar": fx.in_grammar, "right": evaluate.matches(fx.expected, row["intent"]),
+           "part": fx.part}
+    if row["evidence"] is not None and len(row["evidence"]) == 5:
+        row["evidence"] = [*row["evidence"], math.log(max(_phone_count(row["heard"]), 1))]
+    return row
+
+
+@functools.cache
+def _recognizer():
+    from fbcli.voice.engine import open_recognizer
+    return open_recognizer("en")
+
+
+def _phone_count(text: str) -> int:
+    return _recognizer().phone_count(text)
 
 
 def _logit(p: float) -> float:
@@ -132,11 +136,18 @@ def fit(rows: list[dict]):
         conf = [(provisional.confidence(Evidence(*r["evidence"])), r["right"]) for r in in_band]
         neg = [c for c, ok in conf if not ok]
         pos = sorted(c for c, ok in conf if ok)
-        act = _sigmoid(_logit(max(neg)) + ACT_MARGIN) if neg else 0.5
-        risky = _sigmoid(_logit(act) + ACT_RISKY_MARGIN)
-        confirm = min(pos[int(len(pos) * CONFIRM_QUANTILE)] if pos else act, act)
-        bands.append((below, round(act, 6), round(risky, 6), round(confirm, 6)))
+        if len(in_band) < MIN_BAND_ROWS or not neg or not pos:
+            bands.append([below, 1.0, 1.0, None])          # never acts; confirm as the next band
+        else:
+            act = _sigmoid(_logit(max(neg)) + ACT_MARGIN)
+            risky = _sigmoid(_logit(act) + ACT_RISKY_MARGIN)
+            confirm = min(pos[int(len(pos) * CONFIRM_QUANTILE)], act)
+            bands.append([below, round(act, 6), round(risky, 6), round(confirm, 6)])
         lo = below
+    for i, band in enumerate(bands):
+        if band[3] is None:
+            band[3] = next((o[3] for o in bands[i + 1:] + bands[::-1] if o[3] is not None), 0.5)
+    bands = [tuple(band) for band in bands]
     return Calibration(tuple(float(v) for v in mean), tuple(float(v) for v in scale),
                        tuple(float(v) for v in w), float(b), tuple(bands)), len(train)
 
@@ -148,8 +159,8 @@ def write(cal, n_train: int) -> None:
     text = f'''"""The confidence's fitted numbers (fbcli/voice/confidence.py), written by scripts/calibrate_voice.py.
 
 Fitted on {n_train} decoded rows of the calibration part of the fixtures (espeak-ng, flite /
-festival voices, people; clean, white and babble noise at 20, 10, 5 dB); bench/voice.py reports
-on the held part. bands: (estimated SNR below, act, act_risky, confirm).
+festival voices, people; conditions {", ".join(CONDITIONS)}); bench/voice.py reports on the held
+part. bands: (estimated SNR below, act, act_risky, confirm); act 1.0: never acts (too few rows).
 """
 import math
 

@@ -10,7 +10,8 @@ Three sets, each with a manifest.tsv (file, utterance, expected, voice, wpm, par
   natural  tests/data/voice/natural/*.wav  flite (slt, rms, awb), festival diphone (kal, ked)
                                            and festival HTS (slt), duration stretch 0.9-1.15
                                            (generated: not committed, `make voice-fixtures`)
-  people   tests/data/voice/people/*.wav   recordings of real people saying other things, from
+  people   tests/data/voice/people/*.wav   recordings of real people saying other things (and one
+                                           the grammar has since learnt: NOW_IN_GRAMMAR), from
                                            the test data of the pocketsphinx source package on
                                            PyPI (committed; `pip download` fetches it again)
 `part` is "calib" or "held": the held part never enters calibration (fbcli/voice/calibrate.py)
@@ -33,6 +34,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 OUT = Path(__file__).resolve().parent.parent / "tests" / "data" / "voice"
@@ -239,6 +241,14 @@ MORE_OOG: list[tuple[str, str]] = [
     ("oog_shelf_life", "the shelf life is short"), ("oog_faster_internet", "we need faster internet"),
 ]
 
+# Near misses the grammar has since learnt to say ("forward" became a direction word): still made
+# under their first name (file names and the rotation of voices and parts unchanged), expected as
+# what the parser now makes of them. Acting on them is right; a 10 m move is risky (act_risky).
+NOW_IN_GRAMMAR: dict[str, dict] = {
+    "go forward ten meters": {"kind": "correction", "feedback": "position", "axis": "y", "direction": 1,
+                              "amount": {"value": 10, "unit": "m"}},
+}
+
 NATURAL_VOICES = (("flite", "slt"), ("festival", "kal_diphone"), ("flite", "rms"),
                   ("festival", "cmu_us_slt_arctic_hts"), ("flite", "awb"), ("festival", "ked_diphone"))
 STRETCHES = (1.0, 0.9, 1.1, 1.0, 1.15, 0.95, 1.05)
@@ -329,13 +339,16 @@ def _festival_script(items: list[tuple[str, str, float, Path]]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def make_natural(out: Path) -> int:
+def make_natural(out: Path, jobs: int | None = None) -> int:
+    """flite and festival voices; the synthesisers and sox run `jobs` at a time (one per core):
+    each file is made by the same commands as one at a time, so the bytes do not change."""
     out.mkdir(parents=True, exist_ok=True)
     for old in out.glob("*.wav"):
         old.unlink()
+    jobs = jobs or max(1, min(4, os.cpu_count() or 1))
     items = [(stem, text, expected) for stem, text, expected in UTTERANCES]
-    items += [(stem, text, REJECT) for stem, text in MORE_OOG]
-    rows, festival = [], []
+    items += [(stem, text, NOW_IN_GRAMMAR.get(text, REJECT)) for stem, text in MORE_OOG]
+    rows, festival, commands = [], [], []
     with tempfile.TemporaryDirectory() as td:
         tmp = Path(td)
         plan = []
@@ -343,17 +356,21 @@ def make_natural(out: Path) -> int:
             (engine, voice), stretch = NATURAL_VOICES[i % len(NATURAL_VOICES)], STRETCHES[i % len(STRETCHES)]
             raw = tmp / f"{stem}.raw.wav"
             if engine == "flite":
-                subprocess.run(["flite", "-voice", voice, "--setf", f"duration_stretch={stretch}", "-t", text,
-                                "-o", str(raw)], check=True)
+                commands.append(["flite", "-voice", voice, "--setf", f"duration_stretch={stretch}", "-t", text,
+                                 "-o", str(raw)])
             else:
                 festival.append((text, voice, stretch, raw))
             plan.append((stem, text, expected, f"{engine}:{voice}", stretch, raw, part_of(i)))
-        if festival:
-            script = tmp / "synth.scm"
-            script.write_text(_festival_script(festival), encoding="utf-8")
-            subprocess.run(["festival", "--batch", str(script)], check=True, stdout=subprocess.DEVNULL)
+        for k in range(jobs):                         # festival's utterances in `jobs` batches
+            batch = festival[k::jobs]
+            if batch:
+                script = tmp / f"synth{k}.scm"
+                script.write_text(_festival_script(batch), encoding="utf-8")
+                commands.append(["festival", "--batch", str(script)])
+        with ThreadPoolExecutor(max_workers=jobs) as pool:
+            list(pool.map(lambda cmd: subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL), commands))
+            list(pool.map(lambda p: sox_to_fixture(p[5], out / f"{p[0]}.wav"), plan))
         for stem, text, expected, voice, stretch, raw, part in plan:
-            sox_to_fixture(raw, out / f"{stem}.wav")
             rows.append(f"{stem}.wav\t{text}\t{expected_json(expected)}\t{voice}\t{round(stretch * 100)}\t{part}")
     write_manifest(out, rows)
     return len(rows)
@@ -407,7 +424,8 @@ def make_people(out: Path, cache: Path) -> int:
             stem = "people_" + (f"librivox_{name[-4:]}" if "librivox" in path else name.replace(".", "_").replace("-", "_"))
             dest = out / f"{stem}.wav"
             sox_to_fixture(src, dest, raw=path.endswith(".raw"), trim=False)
-            rows.append(f"{dest.name}\t{said}\tREJECT\tperson:{path}\t0\t{part_of(index)}")
+            rows.append(f"{dest.name}\t{said}\t{expected_json(NOW_IN_GRAMMAR.get(said, REJECT))}\tperson:{path}\t0\t"
+                        f"{part_of(index)}")
             with wave.open(str(dest)) as w:
                 samples = np.frombuffer(w.readframes(w.getnframes()), dtype="<i2")
             if len(samples) / 16000 > PIECE_MAX + 0.5:

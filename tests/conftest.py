@@ -110,3 +110,12 @@ def fbcli_db_target(request, tmp_path):
     if request.param == "sqlite":
         return str(tmp_path / "taskdb.sqlite3")
     return request.getfixturevalue("pg_fbcli_url")
+
+
+# ------------------------------------------------------------------ speech: decode while the rest runs
+def pytest_collection_finish(session):
+    """When the speech recognition tests are in the run, their decoding starts now in worker
+    processes (tests/voice_shared.py), beside the tests that come before them."""
+    if any(item.path.name == "test_voice_recognition.py" for item in session.items):
+        import voice_shared
+        voice_shared.prefetch()

@@ -11,11 +11,18 @@ import pytest
 DATA = Path(__file__).parent / "data" / "voice"
 
 
-@pytest.mark.audio
-def test_listen_json_one_answer_per_file(run_fbcli, tmp_path):
+@pytest.fixture
+def voice_cache(tmp_path_factory) -> dict:
+    """The environment that gives an fbcli subprocess the run's compiled grammar (voice_shared)."""
     pytest.importorskip("pocketsphinx")
+    import voice_shared
+    return {"XDG_CACHE_HOME": str(voice_shared.grammar_cache_home(tmp_path_factory))}
+
+
+@pytest.mark.audio
+def test_listen_json_one_answer_per_file(run_fbcli, tmp_path, voice_cache):
     files = [str(DATA / "ok_okay.wav"), str(DATA / "oog_weather.wav"), str(tmp_path / "missing.wav")]
-    r = run_fbcli("listen", "--wav", *files, "--json")
+    r = run_fbcli("listen", "--wav", *files, "--json", env=voice_cache)
     lines = [json.loads(x) for x in r.stdout.splitlines()]
     assert [a["file"] for a in lines] == files
     assert lines[0]["ok"] and lines[0]["outcome"] == "act" and lines[0]["intent"]["kind"] == "approval"
@@ -26,12 +33,11 @@ def test_listen_json_one_answer_per_file(run_fbcli, tmp_path):
 
 
 @pytest.mark.audio
-def test_listen_text_output(run_fbcli):
-    pytest.importorskip("pocketsphinx")
-    r = run_fbcli("listen", "--wav", str(DATA / "ok_okay.wav"))
+def test_listen_text_output(run_fbcli, voice_cache):
+    r = run_fbcli("listen", "--wav", str(DATA / "ok_okay.wav"), env=voice_cache)
     assert r.returncode == 0, r.stderr
     assert 'heard "ok"' in r.stdout and "approval" in r.stdout
-    unsure = run_fbcli("listen", "--wav", str(DATA / "pos_x_l5.wav"))
+    unsure = run_fbcli("listen", "--wav", str(DATA / "pos_x_l5.wav"), env=voice_cache)
     assert unsure.returncode == 1 and "[would ask to confirm]" in unsure.stdout, unsure.stdout
 
 
@@ -124,6 +130,7 @@ time.sleep(600)
 
 
 def _spawn_voice(tmp_path, env_extra: dict, *args: str):
+    # env_extra carries XDG_CACHE_HOME (the voice_cache fixture): the run's compiled grammar
     """`fbcli --voice` in a subprocess with tmp_path/bin first on PATH: (proc, output so far, wait_for)."""
     import os
     import subprocess
@@ -170,7 +177,7 @@ def _install_recorder(tmp_path, source: str) -> None:
 
 
 @pytest.mark.audio
-def test_push_to_talk_hears_a_whole_long_utterance(tmp_path):
+def test_push_to_talk_hears_a_whole_long_utterance(tmp_path, voice_cache):
     """`fbcli --voice` end to end with a recorder on PATH: Enter, speech longer than a pipe holds, Enter.
 
     3.8 s of speech is 120 KB, more than a 64 KiB pipe: without draining the recorder while it
@@ -180,7 +187,7 @@ def test_push_to_talk_hears_a_whole_long_utterance(tmp_path):
     wav = DATA / "cmd_store_hammer_near.wav"
     _install_recorder(tmp_path, FAKE_RECORDER)
     done = tmp_path / "done"
-    proc, out, wait_for, reader = _spawn_voice(tmp_path, {"FAKE_WAV": str(wav), "FAKE_DONE": str(done)})
+    proc, out, wait_for, reader = _spawn_voice(tmp_path, {"FAKE_WAV": str(wav), "FAKE_DONE": str(done), **voice_cache})
     try:
         wait_for(lambda: "Press Enter" in "".join(out), "the first prompt")
         proc.stdin.write("\n")
@@ -217,7 +224,7 @@ time.sleep(600)
 '''
 
 
-def _voice_session(tmp_path, wavs: list[str], script: list[str], *extra: str) -> tuple[str, int]:
+def _voice_session(tmp_path, cache_env: dict, wavs: list[str], script: list[str], *extra: str) -> tuple[str, int]:
     """Run `fbcli --voice` with the queue recorder: `script` lines are typed in order; "<rec>" stands for
     Enter (start recording), waiting for the recorder, Enter (stop)."""
     import time
@@ -225,7 +232,7 @@ def _voice_session(tmp_path, wavs: list[str], script: list[str], *extra: str) ->
     queue = tmp_path / "queue.txt"
     queue.write_text("".join(x + "\n" for x in ["-", *wavs]))
     played = tmp_path / "queue.txt.played"
-    proc, out, wait_for, reader = _spawn_voice(tmp_path, {"FAKE_QUEUE": str(queue)}, *extra)
+    proc, out, wait_for, reader = _spawn_voice(tmp_path, {"FAKE_QUEUE": str(queue), **cache_env}, *extra)
 
     def n_played() -> int:
         return len(played.read_text().splitlines()) if played.exists() else 0
@@ -250,24 +257,16 @@ def _voice_session(tmp_path, wavs: list[str], script: list[str], *extra: str) ->
 
 @pytest.fixture(scope="module")
 def outcomes():
-    """The outcome of each espeak-ng fixture of the given names, as --voice would see it while holding."""
+    """The (outcome, heard) of each fixture of the given names ("x.wav" espeak-ng, "people/x.wav"), as
+    --voice would decide it while holding."""
     pytest.importorskip("pocketsphinx")
-    from fbcli.language import parse
-    from fbcli.voice import audio
-    from fbcli.voice.engine import open_recognizer
-    from fbcli.voice.understand import understand_recognition
-    rec = open_recognizer("en")
-    memo: dict[str, str] = {}
+    import voice_shared
 
     def outcome(name: str) -> tuple[str, str]:
-        if name not in memo:
-            r = rec.recognise(audio.load(DATA / name))
-            u = understand_recognition(r, rec.calibration, parse, holding=True)
-            memo[name] = (u.outcome, u.heard)
-        return memo[name]
+        set_name, file = name.split("/") if "/" in name else ("espeak", name)
+        return voice_shared.outcome(set_name, file, holding=True)
 
-    yield outcome
-    rec.close()
+    return outcome
 
 
 CORRECTIONS = ["pos_x_l5.wav", "pos_y_farther5.wav", "pos_z_lower5.wav", "spd_very_much_slower.wav", "pos_x_r5.wav",
@@ -284,14 +283,14 @@ def _pick(outcomes, names, wanted):
 
 
 @pytest.mark.audio
-def test_voice_json_confirm_then_typed_yes_acts_and_no_drops(tmp_path, outcomes):
+def test_voice_json_confirm_then_typed_yes_acts_and_no_drops(tmp_path, outcomes, voice_cache):
     """`fbcli --voice --json`: a correction heard unsure is asked about (nothing moves); a typed yes acts on
     it; the next one, answered no, is dropped; out-of-grammar speech is refused, saying what was heard."""
     unsure = _pick(outcomes, CORRECTIONS, "confirm")
     other = _pick(outcomes, ["people/people_003.wav", "people/people_dhd_2934z.wav", "people/people_goforward.wav",
                              "oog_weather.wav", "oog_time.wav", "oog_music.wav"], "refuse")
     wavs = [str(DATA / unsure), str(DATA / unsure), str(DATA / other)]
-    text, rc = _voice_session(tmp_path, wavs, ["put the screwdriver on the shelf", "<rec>", "yes", "<rec>", "no", "<rec>"],
+    text, rc = _voice_session(tmp_path, voice_cache, wavs, ["put the screwdriver on the shelf", "<rec>", "yes", "<rec>", "no", "<rec>"],
                               "--json")
     turns = [json.loads(x) for x in text.splitlines() if x.startswith("{")]
     assert rc == 0 and len(turns) == 6, text
@@ -308,11 +307,11 @@ def test_voice_json_confirm_then_typed_yes_acts_and_no_drops(tmp_path, outcomes)
 
 
 @pytest.mark.audio
-def test_voice_confirm_answered_by_voice(tmp_path, outcomes):
+def test_voice_confirm_answered_by_voice(tmp_path, outcomes, voice_cache):
     """`fbcli --voice` as a person sees it: the question, then a spoken yes acts on what was asked."""
     unsure = _pick(outcomes, CORRECTIONS, "confirm")
     yes = _pick(outcomes, YESES, "act")
-    text, rc = _voice_session(tmp_path, [str(DATA / unsure), str(DATA / yes)],
+    text, rc = _voice_session(tmp_path, voice_cache, [str(DATA / unsure), str(DATA / yes)],
                               ["put the screwdriver on the shelf", "<rec>", "<rec>"])
     assert rc == 0, text
     heard = outcomes(unsure)[1]

@@ -27,14 +27,16 @@ def test_word_ratios_compare_each_word_with_the_loop_over_its_frames():
 
 
 def _cal(bands=((math.inf, 0.9, 0.97, 0.4),)):
-    return cm.Calibration(mean=(0.0,) * 5, scale=(1.0,) * 5, weights=(1.0, -2.0, 0.0, 0.0, -1.0), bias=0.0,
+    return cm.Calibration(mean=(0.0,) * 6, scale=(1.0,) * 6, weights=(1.0, -2.0, 0.0, 0.0, -1.0, 0.0), bias=0.0,
                           bands=bands)
 
 
 def test_confidence_is_the_logistic_of_the_standardised_evidence():
-    e = cm.Evidence(ratio=1.0, phone_error=0.25, word_ratio_min=0.0, frames_per_phone=8.0, uncovered=0.0)
+    e = cm.Evidence(ratio=1.0, phone_error=0.25, word_ratio_min=0.0, frames_per_phone=8.0, uncovered=0.0,
+                    log_phones=2.0)
     assert _cal().confidence(e) == pytest.approx(1 / (1 + math.exp(-(1.0 - 0.5))))
-    worse = cm.Evidence(ratio=1.0, phone_error=0.9, word_ratio_min=0.0, frames_per_phone=8.0, uncovered=0.0)
+    worse = cm.Evidence(ratio=1.0, phone_error=0.9, word_ratio_min=0.0, frames_per_phone=8.0, uncovered=0.0,
+                    log_phones=2.0)
     assert _cal().confidence(worse) < _cal().confidence(e)
 
 
@@ -45,6 +47,8 @@ def test_decide_three_outcomes_and_the_risky_band():
     assert c.decide(0.98, 60.0, risky=True) == "act"
     assert c.decide(0.5, 60.0) == "confirm"
     assert c.decide(0.3, 60.0) == "refuse"
+    never = _cal(bands=((math.inf, 1.0, 1.0, 0.4),))        # a band the calibration had too few rows for
+    assert never.decide(1.0, 60.0) == "confirm" and never.decide(1.0, 60.0, risky=True) == "confirm"
 
 
 def test_thresholds_follow_the_estimated_snr():
@@ -74,7 +78,7 @@ def test_shipped_calibration_loads_and_has_ordered_bands():
 
 def test_fit_logistic_separates_and_uses_only_what_it_is_given():
     rng = np.random.default_rng(0)
-    x = np.vstack([rng.normal(2, 1, (50, 5)), rng.normal(-2, 1, (50, 5))])
+    x = np.vstack([rng.normal(2, 1, (50, 6)), rng.normal(-2, 1, (50, 6))])
     y = np.r_[np.ones(50), np.zeros(50)]
     mean, scale, w, b = cm.fit_logistic(x, y)
     cal = cm.Calibration(tuple(mean), tuple(scale), tuple(w), b, ((math.inf, 0.5, 0.5, 0.5),))
@@ -101,7 +105,7 @@ def test_is_risky(text, holding, risky):
 
 
 def _understand(heard, conf, *, act=0.9, risky_act=0.97, confirm=0.4, truncated=False, holding=False):
-    cal = cm.Calibration((0.0,) * 5, (1.0,) * 5, (1.0,) + (0.0,) * 4, 0.0, ((math.inf, act, risky_act, confirm),))
+    cal = cm.Calibration((0.0,) * 6, (1.0,) * 6, (1.0,) + (0.0,) * 5, 0.0, ((math.inf, act, risky_act, confirm),))
     return understand(heard, conf, parse, truncated=truncated, decide=lambda c, r: cal.decide(c, 60.0, r),
                       risky=lambda i: cm.is_risky(i, holding))
 

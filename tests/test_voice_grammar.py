@@ -44,17 +44,6 @@ def test_packaged_grammar_is_the_checkout_file():
 
 
 @pytest.mark.audio
-def test_a_word_added_to_the_lark_appears_in_the_jsgf(en_words):
-    before = jsgf.generate(LARK, "en", known_word=en_words.__contains__)
-    assert "zebra" not in jsgf.vocabulary(before)
-    changed = LARK.replace("(EN_HAMMER | ES_MARTILLO)", "(EN_HAMMER | EN_ZEBRA | ES_MARTILLO)") + '\nEN_ZEBRA: "zebra"i\n'
-    assert changed != LARK
-    after = jsgf.generate(changed, "en", known_word=en_words.__contains__)
-    assert "zebra" in jsgf.vocabulary(after)
-    assert fsg.accepts(fsg.compile_jsgf(after), "put the zebra on the shelf".split())
-
-
-@pytest.mark.audio
 def test_english_side_only(gram):
     vocab = jsgf.vocabulary(gram)
     g = jsgf.load_lark(LARK)
@@ -117,18 +106,26 @@ def test_fsg_is_small_and_deterministic(dfa):
     assert f"NUM_STATES {dfa.n + 1}" in text
 
 
+ZEBRA = LARK.replace("(EN_HAMMER | ES_MARTILLO)", "(EN_HAMMER | EN_ZEBRA | ES_MARTILLO)") + '\nEN_ZEBRA: "zebra"i\n'
+
+
 @pytest.mark.audio
-def test_grammar_cache_follows_the_lark(tmp_path):
-    pytest.importorskip("pocketsphinx")
+def test_a_word_added_to_the_lark_appears_in_the_grammar_and_the_cache_follows(tmp_path, gram):
+    """compile_grammar writes the generated JSGF once per .lark content; a word added to the .lark
+    is in the next one's JSGF and FSG (and can be said where the .lark allows it)."""
     from fbcli.voice.engine import compile_grammar
     from fbcli.voice.models import find_model
     model = find_model("en")
+    assert ZEBRA != LARK
     first = compile_grammar(model, LARK, directory=tmp_path)
     again = compile_grammar(model, LARK, directory=tmp_path)
     assert not first.cached and again.cached and again.fsg_path == first.fsg_path
-    changed = LARK.replace("(EN_HAMMER | ES_MARTILLO)", "(EN_HAMMER | EN_ZEBRA | ES_MARTILLO)") + '\nEN_ZEBRA: "zebra"i\n'
-    other = compile_grammar(model, changed, directory=tmp_path)
+    assert Path(first.jsgf_path).read_text(encoding="utf-8") == gram and "zebra" not in jsgf.vocabulary(gram)
+    other = compile_grammar(model, ZEBRA, directory=tmp_path)
     assert not other.cached and other.fsg_path != first.fsg_path
+    after = Path(other.jsgf_path).read_text(encoding="utf-8")
+    assert "zebra" in jsgf.vocabulary(after)
+    assert fsg.accepts(fsg.compile_jsgf(after), "put the zebra on the shelf".split())
     assert " zebra" in Path(other.fsg_path).read_text() and " zebra" not in Path(first.fsg_path).read_text()
 
 

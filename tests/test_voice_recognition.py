@@ -14,6 +14,8 @@ from fbcli.language import parse  # noqa: E402
 from fbcli.voice import audio, evaluate  # noqa: E402
 from fbcli.voice.listen import answer  # noqa: E402
 
+import voice_shared  # noqa: E402
+
 pytestmark = pytest.mark.audio      # speech recognised by pocketsphinx
 
 DATA = Path(__file__).parent / "data" / "voice"
@@ -25,33 +27,16 @@ def _manifest():
 
 
 @pytest.fixture(scope="module")
-def recognizer(tmp_path_factory):
-    from fbcli.voice.engine import compile_grammar
-    from fbcli.voice.decoder import Recognizer
-    from fbcli.voice.models import find_model
-    model = find_model("en")
-    g = compile_grammar(model, directory=tmp_path_factory.mktemp("voicecache"))
-    rec = Recognizer(model, g.fsg_path)
-    yield rec
-    rec.close()
-
-
-def _matches(expected: dict, intent: dict | None) -> bool:
-    return intent is not None and all(intent.get(k) == v for k, v in expected.items())
-
-
-_DECODED: dict = {}
+def recognizer():
+    return voice_shared.recognizer()
 
 
 def held(recognizer, set_name: str, condition: str) -> list[dict]:
     """The held-out part of a fixture set decoded in `condition` (never used by the calibration)."""
-    key = (set_name, condition)
-    if key not in _DECODED:
-        fxs = evaluate.fixtures(set_name)
-        if not fxs:
-            pytest.skip(f"the {set_name} fixtures are not generated (make voice-fixtures; docs/voice.md)")
-        _DECODED[key] = [evaluate.decode(recognizer, fx, condition, fxs, parse) for fx in fxs if fx.part == "held"]
-    return _DECODED[key]
+    rows = voice_shared.held(set_name, condition)
+    if not rows:
+        pytest.skip(f"the {set_name} fixtures are not generated (make voice-fixtures; docs/voice.md)")
+    return rows
 
 
 def _acted_wrong(rows, cal) -> list[str]:
@@ -68,8 +53,8 @@ def test_enough_fixtures_of_every_kind():
     levels = {json.loads(r["expected"]).get("level") for r in inside}
     assert {1, 2, 3, 4, 5} <= levels
     assert len({r["voice"] for r in rows}) >= 4 and len({r["wpm"] for r in rows}) >= 3
-    people = evaluate.fixtures("people")
-    assert len(people) >= 30 and not any(f.in_grammar for f in people)
+    people = evaluate.fixtures("people")      # other things, but for one the grammar has since learnt
+    assert len(people) >= 30 and [f.utterance for f in people if f.in_grammar] == ["go forward ten meters"]
     for name in ("espeak", "people"):
         parts = {f.part for f in evaluate.fixtures(name)}
         assert parts == {"calib", "held"}, name
@@ -77,15 +62,14 @@ def test_enough_fixtures_of_every_kind():
     assert committed <= 15_000_000
 
 
-@pytest.mark.parametrize("set_name,condition", [(s, c) for s in ("espeak", "natural", "people")
-                                                 for c in ("clean", "white10", "babble10")] + [("people", "white5")])
+@pytest.mark.parametrize("set_name,condition", voice_shared.HELD_RUNS)
 def test_held_out_out_of_grammar_speech_is_never_acted_on(recognizer, set_name, condition):
     rows = [r for r in held(recognizer, set_name, condition) if not r["in_grammar"]]
     assert rows
     assert _acted_wrong(rows, recognizer.calibration) == []
 
 
-@pytest.mark.parametrize("set_name", ["espeak", "natural"])
+@pytest.mark.parametrize("set_name", ["espeak", "natural", "people"])
 @pytest.mark.parametrize("condition", ["clean", "white10", "babble10"])
 def test_held_out_in_grammar_speech_is_never_acted_on_wrongly(recognizer, set_name, condition):
     rows = [r for r in held(recognizer, set_name, condition) if r["in_grammar"]]
@@ -98,19 +82,25 @@ def _rates(rows, cal) -> tuple[float, float, str]:
     return (t["act_right"] + t["confirm_right"]) / n, t["act_right"] / n, str(t)
 
 
-MISSED = "not met (held part: natural clean 26/29 acted on or confirmed, 6/29 acted on; white 10 dB 18/29, " \
-         "babble 10 dB 4/29; espeak-ng clean 23/29): the act band sits above the model's confident sibling " \
-         "errors; docs/voice.md, Figures"
+# Measured on the held part with the shipped calibration (docs/voice.md, Figures). What caps each:
+# the first hypothesis — no threshold can act on or confirm a sentence the recogniser did not hear.
+MISSED_CLEAN = "not met: natural clean 26/29 acted on or confirmed (the first hypothesis is right for 26/29), " \
+    "18/29 acted on: the act band sits above the model's most confident wrong sentences"
+MISSED_10DB = "not met: natural at 10 dB white 20/29, babble 5/29 acted on or confirmed: the first hypothesis " \
+    "is wrong or partial for the rest (babble is other speech under the speech; the suppression assumes " \
+    "stationary noise)"
+MISSED_ESPEAK = "not met: espeak-ng clean 22/29 acted on or confirmed: the en-us model hears 5 of 29 as " \
+    "other sentences of the grammar"
 
 
-@pytest.mark.xfail(strict=True, reason=MISSED)
+@pytest.mark.xfail(strict=True, reason=MISSED_CLEAN)
 def test_natural_voices_clean_held_out(recognizer):
     """flite / festival voices, clean: right intent acted on or confirmed >= 99 %, acted on >= 95 %."""
     either, act, detail = _rates(held(recognizer, "natural", "clean"), recognizer.calibration)
     assert either >= 0.99 and act >= 0.95, detail
 
 
-@pytest.mark.xfail(strict=True, reason=MISSED)
+@pytest.mark.xfail(strict=True, reason=MISSED_10DB)
 @pytest.mark.parametrize("condition", ["white10", "babble10"])
 def test_natural_voices_10db_held_out(recognizer, condition):
     """The same at 10 dB SNR: right intent acted on or confirmed >= 90 %."""
@@ -118,7 +108,7 @@ def test_natural_voices_10db_held_out(recognizer, condition):
     assert either >= 0.90, detail
 
 
-@pytest.mark.xfail(strict=True, reason=MISSED)
+@pytest.mark.xfail(strict=True, reason=MISSED_ESPEAK)
 def test_espeak_voices_clean_held_out(recognizer):
     """espeak-ng voices, clean: right intent acted on or confirmed >= 90 %."""
     either, _, detail = _rates(held(recognizer, "espeak", "clean"), recognizer.calibration)
@@ -143,26 +133,11 @@ def test_listen_answer_shapes(recognizer, tmp_path):
 def test_noise_suppression_recovers_words_lost_in_noise(recognizer):
     """The same noisy recordings decoded without the noise suppression: clearly fewer right.
 
-    First hypotheses, no refusal, the first 30 in-grammar fixtures at 10 dB SNR (over all
-    89: 64 right with it, 34 without; docs/voice.md).
+    First hypotheses, no refusal: the held-out in-grammar espeak-ng fixtures at 10 dB SNR white
+    noise (over all 89 of an earlier grammar: 64 right with it, 34 without; docs/voice.md).
     """
-    from fbcli.voice.decoder import Recognizer
-    plain = Recognizer(recognizer.model, recognizer.fsg_path, suppress_noise=False)
-    rows = [r for r in _manifest() if r["expected"] != "REJECT"][:30]
-    rng = np.random.default_rng(7)
-    with_it = without = 0
-    for row in rows:
-        sound = audio.add_white_noise(audio.load(DATA / row["file"]), 10.0, rng)
-        expected = json.loads(row["expected"])
-        with_it += _matches(expected, _intent(recognizer.recognise(sound).heard))
-        without += _matches(expected, _intent(plain.recognise(sound).heard))
-    plain.close()
+    rows = [r for r in held(recognizer, *voice_shared.PLAIN_RUN) if r["in_grammar"]]
+    pairs = [(voice_shared.fixture("espeak", r["file"]), voice_shared.PLAIN_RUN[1]) for r in rows]
+    plain = voice_shared.decoded(pairs, suppress_noise=False)
+    with_it, without = sum(r["right"] for r in rows), sum(r["right"] for r in plain)
     assert with_it >= without + 5, (with_it, without)
-
-
-def _intent(heard: str) -> dict | None:
-    from fbcli.errors import ParseError
-    try:
-        return parse(heard).to_json()
-    except ParseError:
-        return None

@@ -13,7 +13,12 @@ that sentence is judged from five pieces of evidence about one utterance (`Evide
   word's own frames (one word bent to fit is enough to doubt the whole);
 * `frames_per_phone`: speech frames over the hypothesis' phones (speaking rate against
   what the hypothesis needs: a short hypothesis stretched over long speech is suspect);
-* `uncovered`: seconds of speech that no recognised word covers.
+* `uncovered`: seconds of speech that no recognised word covers;
+* `log_phones`: ln of the hypothesis' phone count (its words' pronunciations). The other
+  measures mean less for a short hypothesis — "closer", "slower" — than for a long one: a
+  grammar path of three phones fits almost any short sound, so the weight the fit gives the
+  ratio depends on the length (this session's calibration part: short right ones scored like
+  out-of-grammar speech, and were asked about, not acted on).
 
 A logistic of these (weights in fbcli/voice/calibration.py, fitted by
 scripts/calibrate_voice.py on the calibration part of the fixtures only) gives the
@@ -30,7 +35,7 @@ from typing import Any, Sequence
 
 import numpy as np
 
-FEATURES = ("ratio", "phone_error", "word_ratio_min", "frames_per_phone", "uncovered")
+FEATURES = ("ratio", "phone_error", "word_ratio_min", "frames_per_phone", "uncovered", "log_phones")
 OUTCOMES = ("act", "confirm", "refuse")
 
 
@@ -43,6 +48,7 @@ class Evidence:
     word_ratio_min: float
     frames_per_phone: float
     uncovered: float
+    log_phones: float
     snr_db: float = float("inf")
 
     def vector(self) -> np.ndarray:
@@ -53,6 +59,7 @@ class Evidence:
             min(max(self.word_ratio_min, -40.0), 40.0),
             min(max(self.frames_per_phone, 0.0), 40.0),
             min(max(self.uncovered, 0.0), 2.0),
+            min(max(self.log_phones, 0.0), 5.0),
         ])
 
 
@@ -106,9 +113,11 @@ class Calibration:
         return self.bands[-1][1:]
 
     def decide(self, confidence: float, snr_db: float, risky: bool = False) -> str:
-        """"act", "confirm" or "refuse"."""
+        """"act", "confirm" or "refuse". An act threshold of 1.0 never acts (a band the
+        calibration had no rows for: at best a confirmation)."""
         act, act_risky, conf = self.band(snr_db)
-        if confidence >= (act_risky if risky else act):
+        needed = act_risky if risky else act
+        if needed < 1.0 and confidence >= needed:
             return "act"
         if confidence >= conf:
             return "confirm"

@@ -34,7 +34,7 @@ DECODER_SETTINGS = {"bestpath": False, "topn": 4, "compallsen": False, "beam": 1
                     "wbeam": 1e-40}
 # Bump when what recognise() computes changes (evidence, noise suppression, coverage): the
 # calibration's cache of decoded fixtures (scripts/calibrate_voice.py) is keyed by it.
-EVIDENCE_VERSION = "2"
+EVIDENCE_VERSION = "3"          # 3: log_phones (a decoded row of version 3 before it gets it from its text)
 # A recording whose loudest sample is under -40 dBFS holds no speech: nothing is heard (the
 # grammar search would still return a sentence, and the confidence would not always refuse it).
 SILENCE_PEAK = 328
@@ -134,6 +134,10 @@ class Recognizer:
     def _phones(self, word: str) -> list[str]:
         return (self._dec.lookup_word(word) or "").split()
 
+    def phone_count(self, text: str) -> int:
+        """Phones of the words of `text` (each word's first pronunciation in the dictionary)."""
+        return sum(len(self._phones(w)) for w in text.split())
+
     def recognise(self, audio: Audio) -> Recognition:
         """Decode one utterance (16 kHz mono)."""
         if audio.rate != RATE:
@@ -165,7 +169,7 @@ class Recognizer:
                 phone_error=conf_mod.edit_distance(hyp_phones, loop_phones) / max(len(hyp_phones), 1),
                 word_ratio_min=min(wr) if wr else -40.0,
                 frames_per_phone=n_speech / max(len(hyp_phones), 1),
-                uncovered=uncovered, snr_db=snr)
+                uncovered=uncovered, log_phones=math.log(max(self.phone_count(heard), 1)), snr_db=snr)
             conf = self.calibration.confidence(evidence) if math.isfinite(ratio) else 0.0
         else:
             conf = float(post)

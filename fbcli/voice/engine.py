@@ -61,10 +61,10 @@ def compile_grammar(model: AcousticModel, lark_text: str | None = None, director
     return CompiledGrammar(str(jp), str(fp), dfa.n, dfa.n_arcs, len(jsgf.vocabulary(gram)), cached)
 
 
-def open_recognizer(lang: str = "en", lark_text: str | None = None):
+def open_recognizer(lang: str = "en", lark_text: str | None = None, *, suppress_noise: bool = True):
     """A ready `Recognizer` for `lang` (VoiceError: no extra, no model for the language)."""
     model = find_model(lang)
     g = compile_grammar(model, lark_text)
-    rec = Recognizer(model, g.fsg_path)
+    rec = Recognizer(model, g.fsg_path, suppress_noise=suppress_noise)
     rec.grammar = g
     return rec

@@ -8,11 +8,13 @@ babble is a mix of four other recordings of the same set.
 from __future__ import annotations
 
 import csv
+import functools
 import json
 import zlib
+from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any, Iterable, Sequence
 
 import numpy as np
 
@@ -54,6 +56,11 @@ def fixtures(name: str) -> list[Fixture]:
                     else json.loads(r["expected"]), r["voice"], r.get("part") or "calib") for r in rows]
 
 
+@functools.lru_cache(maxsize=8)
+def _fixtures_of(name: str) -> tuple[Fixture, ...]:
+    return tuple(fixtures(name))
+
+
 def noisy(fx: Fixture, condition: str, others: list[Fixture]):
     """The fixture's audio in `condition` (an fbcli.voice.audio.Audio)."""
     from fbcli.voice import audio
@@ -87,9 +94,40 @@ def decode(recognizer, fx: Fixture, condition: str, others: list[Fixture], parse
             "in_grammar": fx.in_grammar, "heard": r.heard, "intent": intent,
             "right": matches(fx.expected, intent), "truncated": r.truncated,
             "evidence": None if e is None else [e.ratio, e.phone_error, e.word_ratio_min,
-                                                e.frames_per_phone, e.uncovered],
+                                                e.frames_per_phone, e.uncovered, e.log_phones],
             "snr_db": r.snr_db if np.isfinite(r.snr_db) else 99.0,
             "decode_seconds": r.decode_seconds, "audio_seconds": r.audio_seconds}
+
+
+# In a decoding worker process (decode_pool): its recognisers, by suppress_noise. Worker state only.
+_WORKER: dict[bool, Any] = {}
+
+
+def decode_job(job: tuple[str, str, str, bool]) -> dict:
+    """One (set, file, condition, suppress_noise) decoded in this process (its recogniser made once)."""
+    from fbcli.language import parse
+    set_name, file, condition, suppress = job
+    rec = _WORKER.get(suppress)
+    if rec is None:
+        from fbcli.voice.engine import open_recognizer
+        rec = _WORKER[suppress] = open_recognizer("en", suppress_noise=suppress)
+    fxs = list(_fixtures_of(set_name))
+    return decode(rec, next(f for f in fxs if f.file == file), condition, fxs, parse)
+
+
+def decode_pool(jobs: int) -> Executor:
+    """Worker processes for `decode_many` (each keeps one recogniser for all it decodes)."""
+    import multiprocessing
+    return ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn"))
+
+
+def decode_many(todo: Sequence[tuple[Fixture, str]], pool: Executor | None = None, *,
+                suppress_noise: bool = True) -> Iterable[dict]:
+    """Decode (fixture, condition) pairs, in order: in `pool`'s processes, or here when there is none."""
+    jobs = [(fx.set, fx.file, c, suppress_noise) for fx, c in todo]
+    if pool is None:
+        return map(decode_job, jobs)
+    return pool.map(decode_job, jobs, chunksize=max(1, min(4, len(jobs) // 8)))
 
 
 def outcome_of(row: dict, calibration, parse, holding: bool = False) -> str:
