@@ -19,17 +19,27 @@ from taskdb.check import check as check_database
 from taskdb.exchange import ExportDoc, ImportResult, export_document, validate_export
 from taskdb.library import Library, load_library
 from taskdb.models import dump_model, load_model
-from taskdb.names import find_user, user_key
+from taskdb.names import find_user, kept_apart, user_key
 
 BUSY_TIMEOUT_S = 10.0
 RESERVED_KINDS = ("undo", "reset", "import")   # written by TaskDB itself; record() refuses them
-BOUNDARY_KINDS = ("reset", "import")           # undo never walks back past these
+BOUNDARY_KIND = "import"                       # undo never walks back past an import
+NOT_UNDOABLE = ("undo", "import")              # what undo() never reverts (a reset it does)
 MAX_NAME = v.MAX_NAME
 MAX_TEXT = v.MAX_TEXT
 
 Key = tuple[str, str, str]                     # (task, args_key, param)
 User = int | str                               # a user id (from user()) or a name
 
+_UNDOABLE = ("FROM events e WHERE e.user_id = ? AND e.id > ? AND e.kind NOT IN (?, ?)"     # not undone yet
+             " AND NOT EXISTS (SELECT 1 FROM events u WHERE u.undoes = e.id)")
+_INSERT_EVENT = ("INSERT INTO events (time, user_id, task, args_key, param, kind, utterance, intent, value_before,"
+                 " value_after, model_before, model_after, undoes, session_id, uid, batch, had_before)"
+                 " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, {model_before}, ?, ?, ?, ?, ?, {had_before}) RETURNING id")
+_UPSERT_LEARNED = ("INSERT INTO learned (user_id, task, args_key, param, model, value, updated, event_id) {source}"
+                   " ON CONFLICT (user_id, task, args_key, param) DO UPDATE SET model = excluded.model,"
+                   " value = excluded.value, updated = excluded.updated, event_id = excluded.event_id")
+_STORED = "FROM learned WHERE user_id = ? AND task = ? AND args_key = ? AND param = ?"   # one learned row
 _EVENT_COLS = ("e.id, e.time, u.name, e.task, e.args_key, e.param, e.kind, e.utterance, e.intent, "
                "e.value_before, e.value_after, e.model_before, e.model_after, e.undoes, e.batch, e.uid, "
                "e.session_id, e.had_before")
@@ -293,6 +303,43 @@ class TaskDB:
         with self._guard():
             return sorted(r[0] for r in self._conn.execute("SELECT name FROM users"))
 
+    def kept_apart(self) -> list[list[str]]:
+        """Users whose names share a key (case and accents aside) but were not merged, because each
+        taught something (migration 005; or an older database's): their names, each group oldest first."""
+        with self._guard():
+            return kept_apart(self._conn)
+
+    def rename_user(self, name: str, new_name: str) -> str:
+        """Give user `name` the name `new_name` (what it taught stays its own); the name it had.
+
+        Refuses, changing nothing, an unknown user and a new name that is another user's (case and
+        accents aside). A key the rename frees goes to the oldest namesake that was kept apart."""
+        _text("A user name", name)
+        _text("A user name", new_name)
+        with self.transaction():
+            row = self._find_user(name)
+            if row is None:
+                raise TaskDBError(f"There is no user {name!r} in this task database; nothing was changed.",
+                                  f"No hay ningún usuario {name!r} en esta base de datos de tareas; no se ha "
+                                  "cambiado nada.")
+            uid, old = row
+            self._uid(uid, create=False)                  # locked: no station teaches it meanwhile
+            other = self._conn.execute("SELECT id, name FROM users WHERE (name = ? OR key = ?) AND id != ?",
+                                       (new_name, user_key(new_name), uid)).fetchone()
+            if other is not None:
+                raise TaskDBError(f"There is already a user {other[1]!r} (the same name, case and accents aside); "
+                                  "nothing was changed. Choose another name.",
+                                  f"Ya hay un usuario {other[1]!r} (el mismo nombre, sin contar mayúsculas ni "
+                                  "acentos); no se ha cambiado nada. Elija otro nombre.")
+            self._conn.execute("UPDATE users SET name = ?, key = ? WHERE id = ?", (new_name, user_key(new_name), uid))
+            for other_id, other_name in self._conn.execute(
+                    "SELECT id, name FROM users WHERE key IS NULL ORDER BY id").fetchall():
+                self._conn.execute("UPDATE users SET key = ? WHERE id = ? AND NOT EXISTS"
+                                   " (SELECT 1 FROM users WHERE key = ?)",
+                                   (user_key(other_name), other_id, user_key(other_name)))
+        self._users.clear()
+        return old
+
     # ---------------------------------------------------------------- sessions
     def start_session(self, user: User, info: dict[str, Any] | None = None) -> int:
         """A new session of `user` (info: model family, rules, seed, front end); its id for record()."""
@@ -324,19 +371,29 @@ class TaskDB:
         """What every other user of this database taught for `param` of (task, args_key): their current
         model dicts, oldest user first (for the learning issue's pooled prior). Unreadable rows are left
         out (a damaged row of someone else must not stop this user)."""
+        return self._others(user, task, args_key, param).get(param, [])
+
+    def others_learned_all(self, user: User, task: str, args_key: str) -> dict[str, list[dict[str, Any]]]:
+        """others_learned() of every parameter of (task, args_key) in one read: {param: models}, each
+        list as others_learned(user, task, args_key, param) returns it; parameters nobody taught are absent."""
+        return self._others(user, task, args_key, None)
+
+    def _others(self, user: User, task: str, args_key: str, param: str | None) -> dict[str, list[dict[str, Any]]]:
         with self._guard():
             uid = self._uid(user, create=False)
-            rows = self._conn.execute(
-                "SELECT model FROM learned WHERE task = ? AND args_key = ? AND param = ? AND user_id != ?"
-                " ORDER BY user_id", (task, args_key, param, -1 if uid is None else uid)).fetchall()
-        out = []
-        for (text,) in rows:
+            sql = "SELECT param, model FROM learned WHERE task = ? AND args_key = ? AND user_id != ?"
+            args: tuple = (task, args_key, -1 if uid is None else uid)
+            if param is not None:
+                sql, args = sql + " AND param = ?", (*args, param)
+            rows = self._conn.execute(sql + " ORDER BY user_id", args).fetchall()
+        out: dict[str, list[dict[str, Any]]] = {}
+        for name, text in rows:
             try:
                 d = json.loads(text)
             except (TypeError, ValueError):
                 continue
             if isinstance(d, dict):
-                out.append(d)
+                out.setdefault(name, []).append(d)
         return out
 
     def parameters(self, user: User, task: str | None = None) -> dict[Key, dict[str, Any]]:
@@ -354,29 +411,21 @@ class TaskDB:
                       intent: str | None, vb: float | None, va: float | None, mb: str | None, ma: str | None,
                       *, undoes: int | None = None, session: int | None = None, had_before: bool = False,
                       when: float | None = None, uid_text: str | None = None, batch: str | None = None) -> int:
-        return int(self._conn.execute(
-            "INSERT INTO events (time, user_id, task, args_key, param, kind, utterance, intent, value_before,"
-            " value_after, model_before, model_after, undoes, session_id, uid, batch, had_before)"
-            " VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id",
-            (time.time() if when is None else when, uid, task, akey, param, kind, utterance, intent, vb, va,
-             mb, ma, undoes, session, uid_text or secrets.token_hex(16), batch or self._batch,
-             int(had_before))).fetchone()[0])
+        return int(self._conn.execute(_INSERT_EVENT.format(model_before="?", had_before="?"), (
+            time.time() if when is None else when, uid, task, akey, param, kind, utterance, intent, vb, va,
+            mb, ma, undoes, session, uid_text or secrets.token_hex(16), batch or self._batch,
+            int(had_before))).fetchone()[0])
 
     def _set_learned(self, uid: int, key: Key, model: str | None, value: float | None, event_id: int) -> None:
         if model is None:
             self._conn.execute("DELETE FROM learned WHERE user_id = ? AND task = ? AND args_key = ? AND param = ?",
                                (uid, *key))
         else:
-            self._conn.execute(
-                "INSERT INTO learned (user_id, task, args_key, param, model, value, updated, event_id)"
-                " VALUES (?, ?, ?, ?, ?, ?, ?, ?) ON CONFLICT (user_id, task, args_key, param) DO UPDATE SET"
-                " model = excluded.model, value = excluded.value, updated = excluded.updated,"
-                " event_id = excluded.event_id", (uid, *key, model, value, time.time(), event_id))
+            self._conn.execute(_UPSERT_LEARNED.format(source="VALUES (?, ?, ?, ?, ?, ?, ?, ?)"),
+                               (uid, *key, model, value, time.time(), event_id))
 
     def _current(self, uid: int, key: Key) -> tuple[str, float | None] | None:
-        return self._conn.execute(
-            "SELECT model, value FROM learned WHERE user_id = ? AND task = ? AND args_key = ? AND param = ?",
-            (uid, *key)).fetchone()
+        return self._conn.execute(f"SELECT model, value {_STORED}", (uid, *key)).fetchone()
 
     def record(self, user: User, task: str, args_key: str, param: str, event_kind: str, utterance: str | None,
                intent_json: Any, value_before: float | None, value_after: float | None,
@@ -401,78 +450,104 @@ class TaskDB:
             raise TaskDBError("record() needs the model after the feedback (use reset() to go back to defaults).",
                               "record() necesita el modelo tras la corrección (use reset() para volver a los valores "
                               "por defecto).")
-        key = (task, akey, param)
+        key, event_uid, now = (task, akey, param), secrets.token_hex(16), time.time()
         with self._step():
             uid = self._uid(user, create=True)
-            cur = self._current(uid, key)
-            if mb is None and cur is not None:
-                mb = cur[0]
-            eid = self._insert_event(uid, *key, event_kind, utterance, intent, vb, va, mb, ma,
-                                     session=session, had_before=cur is not None)
-            self._set_learned(uid, key, ma, va, eid)
+            # one round trip (PostgreSQL): the event, whose INSERT reads the stored model for
+            # model_before (if not given) and had_before, and the learned row, which finds the event by uid
+            event, _ = self._conn.execute_together([
+                (_INSERT_EVENT.format(model_before=f"coalesce(?, (SELECT model {_STORED}))",
+                                      had_before=f"CASE WHEN EXISTS (SELECT 1 {_STORED}) THEN 1 ELSE 0 END"),
+                 (now, uid, *key, event_kind, utterance, intent, vb, va, mb, uid, *key, ma, None, session,
+                  event_uid, self._batch, uid, *key)),
+                (_UPSERT_LEARNED.format(source="SELECT ?, ?, ?, ?, ?, ?, ?, id FROM events WHERE uid = ?"),
+                 (uid, *key, ma, va, now, event_uid))])
+            eid = int(event.fetchone()[0])
         return eid
 
     # ---------------------------------------------------------------- undo, reset
-    def undo(self, user: User, task: str, *, utterance: str | None = None,
+    def undo(self, user: User, task: str | None, *, utterance: str | None = None,
              session: int | None = None) -> Event | None:
-        """Revert the user's last not-yet-undone feedback on `task` (all events of its transaction).
+        """Revert the user's last not-yet-undone feedback or reset on `task` (on any task if None):
+        all events of its transaction, in one transaction.
 
         Each reverted event gets an "undo" event (model_before = the model undone, model_after =
-        the one restored, or None = back to defaults); repeated undo walks further back, never
-        past a reset or an import. Returns the feedback event reverted (the latest of its batch:
-        its param, utterance, and value_before = the value to go back to), or None when nothing is left.
+        the one restored, or None = back to defaults); repeated undo walks further back, through
+        resets (a reset undone restores what it forgot), never past an import. A `reset(user, None)`
+        is one feedback over every task: undone from any task it touched (or with task None), it
+        restores them all, except a key of another task taught again since (the newer teaching is
+        kept). Returns the event reverted (the latest of its batch: its kind, param, utterance, and
+        value_before = the value to go back to), or None when nothing is left.
         """
         _text("The utterance", utterance, MAX_TEXT, optional=True)
         with self.transaction():
             uid = self._uid(user, create=False)
-            if uid is None:
+            found = None if uid is None else self._last_batch(uid, task)
+            if found is None:
                 return None
-            c = self._conn
-            boundary = c.execute(
-                "SELECT coalesce(max(id), 0) FROM events WHERE user_id = ? AND task = ? AND kind IN (?, ?)",
-                (uid, task, *BOUNDARY_KINDS)).fetchone()[0]
-            undoable = ("FROM events e WHERE e.user_id = ? AND e.task = ? AND e.id > ? AND e.kind NOT IN (?, ?, ?)"
-                        " AND NOT EXISTS (SELECT 1 FROM events u WHERE u.undoes = e.id)")
-            last = c.execute(f"SELECT e.batch {undoable} ORDER BY e.id DESC LIMIT 1",
-                             (uid, task, boundary, *RESERVED_KINDS)).fetchone()
-            if last is None:
-                return None
-            rows = c.execute(
-                f"SELECT e.id, e.args_key, e.param, e.value_before, e.value_after, e.model_before, e.had_before"
-                f" {undoable} AND e.batch = ? ORDER BY e.id DESC",
-                (uid, task, boundary, *RESERVED_KINDS, last[0])).fetchall()
-            for eid, akey, param, vb, va, mb, had in rows:
-                key = (task, akey, param)
+            rows = self._conn.execute(
+                f"SELECT e.id, e.task, e.args_key, e.param, e.value_before, e.value_after, e.model_before,"
+                f" e.model_after, e.had_before, e.kind {_UNDOABLE} AND e.batch = ? ORDER BY e.id DESC",
+                (uid, found[1], *NOT_UNDOABLE, found[0])).fetchall()
+            first = None
+            for eid, etask, akey, param, vb, va, mb, ma, had, kind in rows:
+                key = (etask, akey, param)
                 cur = self._current(uid, key)
+                if task is not None and etask != task and (cur[0] if cur is not None else None) != \
+                        (None if kind == "reset" else ma):
+                    continue                      # another task's key taught again since: kept
                 restored = mb if had else None
                 new = self._insert_event(uid, *key, "undo", utterance, None, va, vb if had else None,
                                          None if cur is None else cur[0], restored, undoes=eid, session=session,
                                          had_before=cur is not None)
                 self._set_learned(uid, key, restored, vb, new)
-            return self._event(rows[0][0])
+                first = eid if first is None else first
+            return self._event(first)
 
-    def reset(self, user: User, task: str, *, args_key: str | None = None, utterance: str | None = None,
-              session: int | None = None) -> int:
+    def undoable(self, user: User, task: str | None = None) -> Event | None:
+        """The event `undo(user, task)` would revert now (the latest of its batch), or None; changes nothing."""
+        with self._guard():
+            uid = self._uid(user, create=False)
+            found = None if uid is None else self._last_batch(uid, task)
+        return None if found is None else self._event(found[2])
+
+    def _last_batch(self, uid: int, task: str | None) -> tuple[str, int, int] | None:
+        """(batch, boundary, latest event id) of the user's last not-yet-undone feedback or reset on
+        `task` (any task if None) after the last import of it, or None."""
+        c = self._conn
+        of_task, targs = ("e.task = ?", (task,)) if task is not None else ("1 = 1", ())
+        boundary = c.execute(
+            f"SELECT coalesce(max(id), 0) FROM events e WHERE e.user_id = ? AND {of_task} AND e.kind = ?",
+            (uid, *targs, BOUNDARY_KIND)).fetchone()[0]
+        last = c.execute(f"SELECT e.batch, e.id {_UNDOABLE} AND {of_task} ORDER BY e.id DESC LIMIT 1",
+                         (uid, boundary, *NOT_UNDOABLE, *targs)).fetchone()
+        return None if last is None else (last[0], boundary, last[1])
+
+    def reset(self, user: User, task: str | None, *, args_key: str | None = None, utterance: str | None = None,
+              session: int | None = None, intent_json: Any = None) -> int:
         """Delete the user's learned parameters of `task` (of one task key if `args_key` is given:
-        object, place, region), back to defaults, one "reset" event each.
+        object, place, region; of every task if `task` is None), back to defaults, one "reset"
+        event each, all in one transaction (one undo takes it back).
 
-        Returns how many were deleted; other users, tasks and keys are untouched.
+        Returns how many were deleted; other users (and tasks, keys) are untouched.
         """
         _text("The utterance", utterance, MAX_TEXT, optional=True)
+        intent = _check(v.intent, "The intent", intent_json, where_es="La intención")
         with self.transaction():
             uid = self._uid(user, create=False)
             if uid is None:
                 return 0
-            sql = "SELECT args_key, param, model, value FROM learned WHERE user_id = ? AND task = ?"
-            args: tuple = (uid, task)
+            sql, args = "SELECT task, args_key, param, model, value FROM learned WHERE user_id = ?", (uid,)
+            if task is not None:
+                sql, args = sql + " AND task = ?", (uid, task)
             if args_key is not None:
                 akey = _check(v.args_key, "The task arguments", args_key, where_es=_LABELS_ES["The task arguments"])
-                sql, args = sql + " AND args_key = ?", (uid, task, akey)
+                sql, args = sql + " AND args_key = ?", (*args, akey)
             rows = sorted(self._conn.execute(sql, args).fetchall())
-            for akey, param, model, value in rows:
-                eid = self._insert_event(uid, task, akey, param, "reset", utterance, None, value, None, model, None,
-                                         session=session, had_before=True)
-                self._set_learned(uid, (task, akey, param), None, None, eid)
+            for etask, akey, param, model, value in rows:
+                eid = self._insert_event(uid, etask, akey, param, "reset", utterance, intent, value, None, model,
+                                         None, session=session, had_before=True)
+                self._set_learned(uid, (etask, akey, param), None, None, eid)
             return len(rows)
 
     # ---------------------------------------------------------------- the log
@@ -592,14 +667,23 @@ class TaskDB:
         doc = d if isinstance(d, ExportDoc) else validate_export(d)
         with self.transaction():
             uid = self._uid(doc.user, create=True)
+            before = self._learned_models(uid)
             added, skipped, touched = self._import_events(uid, doc)
             for key in sorted(touched):        # learned = the replay of the log for every key the file touched
                 last = self._conn.execute(
                     "SELECT id, model_after, value_after FROM events WHERE user_id = ? AND task = ?"
                     " AND args_key = ? AND param = ? ORDER BY id DESC LIMIT 1", (uid, *key)).fetchone()
                 self._set_learned(uid, key, last[1], last[2], last[0])
-            changed = self._import_parameters(uid, doc)
+            self._import_parameters(uid, doc)
+            after = self._learned_models(uid)
+        # what the import changed, by either road (the file's events replayed, or its parameters)
+        changed = sum(before.get(k) != after.get(k) for k in before.keys() | after.keys())
         return ImportResult(doc.user, added, skipped, changed)
+
+    def _learned_models(self, uid: int) -> dict[Key, Any]:
+        """Every learned model of user `uid`, parsed (so equal models compare equal whatever their text)."""
+        return {(t, a, p): json.loads(m) for t, a, p, m in self._conn.execute(
+            "SELECT task, args_key, param, model FROM learned WHERE user_id = ?", (uid,)).fetchall()}
 
     def _import_events(self, uid: int, doc: ExportDoc) -> tuple[int, int, set[Key]]:
         """Append the file's events this database lacks (by uid); (added, skipped, keys touched)."""
@@ -627,9 +711,8 @@ class TaskDB:
             added += 1
         return added, skipped, touched
 
-    def _import_parameters(self, uid: int, doc: ExportDoc) -> int:
-        """The file's parameters win; each change is an "import" event. How many changed."""
-        changed = 0
+    def _import_parameters(self, uid: int, doc: ExportDoc) -> None:
+        """The file's parameters win; each change is an "import" event."""
         for p in doc.parameters:
             key = (p.task, p.args_key, p.param)
             cur = self._current(uid, key)
@@ -638,5 +721,3 @@ class TaskDB:
             eid = self._insert_event(uid, *key, "import", None, None, None if cur is None else cur[1], p.value,
                                      None if cur is None else cur[0], p.model, had_before=cur is not None)
             self._set_learned(uid, key, p.model, p.value, eid)
-            changed += 1
-        return changed

@@ -5,6 +5,7 @@ import sys
 import numpy as np
 import pexpect
 import pytest
+from cache_home import shared_cache_home
 from fake_robot import FakeRobot
 from prompt_toolkit.application import create_app_session
 from prompt_toolkit.document import Document
@@ -55,7 +56,7 @@ def test_interactive_session_through_pipe_input(tmp_path):
 def _spawn(tmp_path, *args):
     env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
     env.update(FBCLI_DB=str(tmp_path / "db.sqlite3"), XDG_DATA_HOME=str(tmp_path / "d"),
-               XDG_CONFIG_HOME=str(tmp_path / "c"), XDG_CACHE_HOME=str(tmp_path / "k"), NO_COLOR="1",
+               XDG_CONFIG_HOME=str(tmp_path / "c"), XDG_CACHE_HOME=shared_cache_home(), NO_COLOR="1",
                TERM="xterm")
     return pexpect.spawn(sys.executable, ["-m", "fbcli", "--seed", "3", "--user", "tty", *args], env=env,
                          cwd=str(tmp_path), encoding="utf-8", timeout=90, dimensions=(24, 80))
@@ -168,3 +169,41 @@ def test_history_keeps_only_understood_lines_and_the_toolbar_labels_its_fields()
         def status():
             return {"user": "ana", "task": None, "model": None, "param": None, "value": None, "lang": None}
     assert repl.toolbar_text(S()).split("·")[0].strip() == "user: ana"
+
+
+def _pipe_session(tmp_path, user="pipe"):
+    db = TaskDB.open(str(tmp_path / "t.sqlite3"))
+    robot = FakeRobot()
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(1), robot_factory=lambda: robot,
+                user=user, shared_priors=False)
+    return s, db, robot
+
+
+def _run_piped_prompt(session, keys: str) -> str:
+    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
+    with create_pipe_input() as inp:
+        inp.send_text(keys)
+        with create_app_session(input=inp, output=DummyOutput()):
+            assert repl.run(session, {"ascii": False}, input=inp, output=DummyOutput(), console=console) == 0
+    return console.export_text()
+
+
+def test_reset_all_at_the_prompt_asks_first_and_only_a_yes_forgets(tmp_path):
+    s, db, robot = _pipe_session(tmp_path)
+    try:
+        for line in ("pick up the cube", "faster", "OK", "put the hammer on the shelf", "more to the left", "OK"):
+            assert s.handle(line).ok
+        learned = db.parameters("pipe")
+        text = _run_piped_prompt(s, "reset all\rno\r" "reset all\r\r" "reinicia todo\rsí\r" "\x04")
+        assert text.count("? Forget everything you taught me, pipe —") == 2
+        assert text.count("Kept everything; nothing was reset.") == 2          # "no", then Enter alone
+        assert "¿Olvido todo lo que me enseñaste, pipe:" in text
+        assert "He olvidado todo lo que me enseñaste, pipe:" in text
+        assert learned and db.parameters("pipe") == {}
+        text = _run_piped_prompt(s, "undo\r" "reset all\rshow history\r" "\x04")   # an answer that is a line
+        assert "Undid 'reinicia todo': what you taught me is back" in text
+        assert db.parameters("pipe") == learned
+        assert "Kept everything" in text and "History:" in text
+    finally:
+        robot.close()
+        db.close()

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from cache_home import shared_cache_home
 from fbcli.errors import TaskDBError
 from json_session import say, start
 from taskdb import SCHEMA_VERSION, TaskDB, args_key
@@ -41,10 +42,58 @@ def _terminate(cluster, url: str) -> int:
 def _fbcli(tmp_path: Path, *args: str, input: str | None = None, env: dict | None = None):
     e = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
     e.update({"XDG_DATA_HOME": str(tmp_path / "data"), "XDG_CONFIG_HOME": str(tmp_path / "config"),
-              "XDG_CACHE_HOME": str(tmp_path / "cache"), "NO_COLOR": "1", "COLUMNS": "80"})
+              "XDG_CACHE_HOME": shared_cache_home(), "NO_COLOR": "1", "COLUMNS": "80"})
     e.update(env or {})
     return subprocess.run([sys.executable, "-m", "fbcli", *args], input=input, capture_output=True, text=True,
                           env=e, cwd=tmp_path, timeout=300)
+
+
+# ------------------------------------------------------------------ round trips
+def _round_trips(db, action) -> int:
+    from pgcluster import round_trips
+    return round_trips(db._conn.raw, action)
+
+
+def test_one_feedback_is_three_round_trips_and_record_alone_two(pg_fbcli_url):
+    """BEGIN + the user's lock + the read; the event + the learned row; COMMIT (the WAL flush)."""
+    db = TaskDB.open(pg_fbcli_url)
+    _rec(db, 0.6)
+
+    def feedback():
+        with db.transaction():
+            m = db.learned("ana", "store", KEY, "place.x")
+            db.record("ana", "store", KEY, "place.x", "position", "more", None, m["center"], 0.7, m, fz(0.7))
+
+    assert _round_trips(db, feedback) == 3
+    assert _round_trips(db, lambda: _rec(db, 0.8)) == 2
+    assert db.learned("ana", "store", KEY, "place.x") == fz(0.8) and db.replay("ana") == db.parameters("ana")
+    first, second, third = (e for e in reversed(db.history("ana")))
+    assert (first.had_before, second.had_before, third.had_before) == (False, True, True)
+    assert third.model_before == fz(0.7) and second.model_before == fz(0.6)      # read by the INSERT itself
+    db.close()
+
+
+def test_a_lock_not_granted_in_time_is_busy_and_changes_nothing(pg_fbcli_url):
+    """A station waiting for another's hold on the same operator: "busy", nothing stored; then on."""
+    holder, waiter = TaskDB.open(pg_fbcli_url), TaskDB.open(pg_fbcli_url, busy_timeout=0.2)
+    _rec(holder, 0.6)
+    with holder.transaction():
+        m = holder.learned("ana", "store", KEY, "place.x")          # holds ana's row
+        with pytest.raises(TaskDBError) as e:
+            _rec(waiter, 0.9)
+        assert "busy" in e.value.message_en and "ocupada" in e.value.message_es
+        holder.record("ana", "store", KEY, "place.x", "position", "more", None, m["center"], 0.7, m, fz(0.7))
+    _rec(waiter, 0.8)                                                # the same connection goes on
+    assert waiter.learned("ana", "store", KEY, "place.x") == fz(0.8)
+    assert [e.value_after for e in reversed(waiter.history("ana"))] == [0.6, 0.7, 0.8]
+    with pytest.raises(TaskDBError):                                 # a failed statement of a pipeline
+        with waiter.transaction():
+            waiter.learned("ana", "store", KEY, "place.x")
+            waiter.record("ana", "store", KEY, "place.x", "position", "more", None, 0.8, 0.9, None, fz(0.9),
+                          session=10**9)                             # no such session: the INSERT fails
+    assert waiter.event_count("ana") == 3 and waiter.replay("ana") == waiter.parameters("ana")
+    holder.close()
+    waiter.close()
 
 
 # ------------------------------------------------------------------ connections that go away
@@ -207,7 +256,7 @@ def test_export_from_a_file_import_into_the_server_and_back(pg_url, tmp_path):
         assert [e["uid"] for e in pg.export_user("ana")["events"]] == uids
         assert pg.undo("ana", "store").value_after == 0.6             # the log came over whole
     again = _fbcli(tmp_path, "--db", pg_url, "import", "-", input=out.stdout)   # its parameters win again
-    assert "0 new events (5 already present), 1 parameters changed" in again.stdout
+    assert "0 new events (5 already present), 1 parameter changed" in again.stdout
     back = _fbcli(tmp_path, "--db", pg_url, "export", "--user", "ana")
     r = _fbcli(tmp_path, "--db", str(tmp_path / "home.sqlite3"), "import", "-", input=back.stdout)
     assert r.returncode == 0, r.stderr

@@ -6,11 +6,12 @@ import traceback
 from typing import IO, Iterable, Iterator
 
 from fbcli.render import Style, echo, render_turn, to_ascii
+from fbcli.table_map import scene_view
 from fbcli.turn import Turn
 
 # Words a newcomer types that are not in the grammar but have one obvious meaning here.
 ALIASES = {"?": "help", "h": "help", "exit()": "quit", "quit()": "quit"}
-CLEAR_WORDS = ("clear", "cls", "limpia", "borra la pantalla")
+CLEAR_WORDS = {"clear": "en", "cls": "en", "limpia": "es", "borra la pantalla": "es"}
 
 
 def script_lines(stream: IO[str]) -> Iterator[str]:
@@ -38,6 +39,11 @@ def is_clear(text: str) -> bool:
     return text.strip().lower() in CLEAR_WORDS
 
 
+def clear_lang(text: str) -> str | None:
+    """The language of a clear-the-screen word ("limpia": "es"), None if it is none."""
+    return CLEAR_WORDS.get(text.strip().lower())
+
+
 def safe_handle(session, line: str, intent=None) -> Turn:
     """session.handle(line) — or session.act(intent, line) when the front end has parsed `line`
     already — with a last net: an internal failure becomes an error turn, not a traceback."""
@@ -54,7 +60,6 @@ def scene_of(session, style: Style):
     """The table map's view of the session now, when plots are on (else None)."""
     if style.plots == "none":
         return None
-    from fbcli.table_map import scene_view
     return scene_view(session)
 
 

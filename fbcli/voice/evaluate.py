@@ -18,6 +18,10 @@ from typing import Any, Iterable, Sequence
 
 import numpy as np
 
+from fbcli.errors import ParseError
+from fbcli.voice import audio
+from fbcli.voice.confidence import Evidence, is_risky
+
 DATA = Path(__file__).resolve().parent.parent.parent / "tests" / "data" / "voice"
 SETS = ("espeak", "natural", "people")
 CONDITIONS = ("clean", "white20", "white10", "white5", "babble20", "babble10", "babble5")
@@ -63,7 +67,6 @@ def _fixtures_of(name: str) -> tuple[Fixture, ...]:
 
 def noisy(fx: Fixture, condition: str, others: list[Fixture]):
     """The fixture's audio in `condition` (an fbcli.voice.audio.Audio)."""
-    from fbcli.voice import audio
     a = audio.load(fx.path)
     if condition == "clean":
         return a
@@ -83,7 +86,6 @@ def matches(expected: Any, intent: dict | None) -> bool:
 
 def decode(recognizer, fx: Fixture, condition: str, others: list[Fixture], parse) -> dict:
     """One fixture through the recogniser: heard, its intent, the evidence, SNR, timings."""
-    from fbcli.errors import ParseError
     r = recognizer.recognise(noisy(fx, condition, others))
     try:
         intent = parse(r.heard).to_json() if r.heard else None
@@ -132,7 +134,6 @@ def decode_many(todo: Sequence[tuple[Fixture, str]], pool: Executor | None = Non
 
 def outcome_of(row: dict, calibration, parse, holding: bool = False) -> str:
     """act / confirm / refuse for a decoded row under `calibration` (fbcli.voice.understand's rules)."""
-    from fbcli.voice.confidence import Evidence, is_risky
     if not row["heard"] or row["evidence"] is None or row["intent"] is None or row["truncated"]:
         return "refuse"
     e = Evidence(*row["evidence"], snr_db=row["snr_db"])
