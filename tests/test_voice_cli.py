@@ -12,16 +12,17 @@ DATA = Path(__file__).parent / "data" / "voice"
 
 
 @pytest.fixture
-def voice_cache(tmp_path_factory) -> dict:
-    """The environment that gives an fbcli subprocess the run's compiled grammar (voice_shared)."""
+def voice_cache() -> dict:
+    """The environment that gives an fbcli subprocess the run's compiled grammars (voice_shared)."""
     pytest.importorskip("pocketsphinx")
     import voice_shared
-    return {"XDG_CACHE_HOME": str(voice_shared.grammar_cache_home(tmp_path_factory))}
+    return {"XDG_CACHE_HOME": voice_shared.grammar_cache_home()}
 
 
 @pytest.mark.audio
 def test_listen_json_one_answer_per_file(run_fbcli, tmp_path, voice_cache):
-    files = [str(DATA / "ok_okay.wav"), str(DATA / "oog_weather.wav"), str(tmp_path / "missing.wav")]
+    files = [str(DATA / "ok_okay.wav"), str(DATA / "oog_weather.wav"), str(tmp_path / "missing.wav"),
+             str(DATA / "pos_x_l5.wav")]
     r = run_fbcli("listen", "--wav", *files, "--json", env=voice_cache)
     lines = [json.loads(x) for x in r.stdout.splitlines()]
     assert [a["file"] for a in lines] == files
@@ -29,6 +30,8 @@ def test_listen_json_one_answer_per_file(run_fbcli, tmp_path, voice_cache):
     assert set(lines[1]) == {"file", "ok", "outcome", "heard", "confidence", "error"}
     assert lines[1]["ok"] is False and lines[1]["outcome"] == "refuse" and "not understood" in lines[1]["error"]
     assert lines[2]["ok"] is False and "no such file" in lines[2]["error"]
+    # "very much more to the left" (level 5: risky) is asked about, not acted on: ok is true only for act
+    assert lines[3]["outcome"] == "confirm" and lines[3]["ok"] is False and lines[3]["intent"]["level"] == 5
     assert r.returncode == 1 and "Traceback" not in r.stderr
 
 
@@ -129,17 +132,23 @@ time.sleep(600)
 '''
 
 
-def _spawn_voice(tmp_path, env_extra: dict, *args: str):
-    # env_extra carries XDG_CACHE_HOME (the voice_cache fixture): the run's compiled grammar
-    """`fbcli --voice` in a subprocess with tmp_path/bin first on PATH: (proc, output so far, wait_for)."""
+def _voice_env(tmp_path, env_extra: dict) -> dict:
+    """fbcli's environment: tmp_path/bin (the stand-in recorder) first on PATH, its own database and
+    config; env_extra carries XDG_CACHE_HOME (the voice_cache fixture: the run's compiled grammars)."""
     import os
-    import subprocess
-    import threading
-    import time
     env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
     env.update({"PATH": f"{tmp_path / 'bin'}{os.pathsep}{env.get('PATH', '')}",
                 "FBCLI_DB": str(tmp_path / "db.sqlite3"), "FBCLI_USER": "tester", "NO_COLOR": "1",
                 "XDG_CACHE_HOME": str(tmp_path / "cache"), "XDG_CONFIG_HOME": str(tmp_path / "config"), **env_extra})
+    return env
+
+
+def _spawn_voice(tmp_path, env_extra: dict, *args: str):
+    """`fbcli --voice` in a subprocess (_voice_env): (proc, output so far, wait_for, reader)."""
+    import subprocess
+    import threading
+    import time
+    env = _voice_env(tmp_path, env_extra)
     proc = subprocess.Popen([sys.executable, "-m", "fbcli", "--voice", "--seed", "0", *args], stdin=subprocess.PIPE,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=tmp_path)
     out: list[str] = []
@@ -319,3 +328,60 @@ def test_voice_confirm_answered_by_voice(tmp_path, outcomes, voice_cache):
     after = text.split("Did you say", 1)[1]
     assert f'heard: "{outcomes(yes)[1]}"' in after and "Dropped." not in after, text
     assert "Traceback" not in text
+
+
+@pytest.mark.audio
+def test_voice_repl_in_a_terminal_asks_and_a_typed_yes_or_no_answers(tmp_path, outcomes, voice_cache):
+    """`fbcli --voice` at a terminal (a pty), as a person uses it: the spoken correction heard unsure is
+    asked about and nothing moves; "yes" typed at the prompt acts on it; the next one, answered "no",
+    is dropped."""
+    import pexpect
+    unsure = _pick(outcomes, CORRECTIONS, "confirm")
+    heard = outcomes(unsure)[1]
+    _install_recorder(tmp_path, QUEUE_RECORDER)
+    queue = tmp_path / "queue.txt"
+    queue.write_text("".join(x + "\n" for x in ["-", str(DATA / unsure), str(DATA / unsure)]))
+    played = tmp_path / "queue.txt.played"
+    env = _voice_env(tmp_path, {"FAKE_QUEUE": str(queue), "COLUMNS": "100", "LINES": "40", **voice_cache})
+    child = pexpect.spawn(sys.executable, ["-m", "fbcli", "--voice", "--seed", "0"], env=env, cwd=str(tmp_path),
+                          encoding="utf-8", timeout=300, dimensions=(40, 100))
+    prompt = "fbcli (voice)> "
+
+    def speak() -> None:
+        import time
+        before = len(played.read_text().splitlines())
+        child.sendline("")
+        child.expect("listening")
+        while len(played.read_text().splitlines()) == before:
+            time.sleep(0.05)
+        time.sleep(0.3)
+        child.sendline("")
+
+    try:
+        child.expect("Press Enter to speak")
+        child.expect_exact(prompt)
+        child.sendline("put the screwdriver on the shelf")
+        child.expect_exact(prompt)
+        speak()
+        child.expect_exact(f"Did you say '{heard}'? (yes / no)")
+        asked = child.before
+        child.expect_exact(prompt)
+        asked += child.before
+        child.sendline("yes")
+        child.expect_exact(prompt)
+        acted = child.before
+        speak()
+        child.expect_exact(f"Did you say '{heard}'? (yes / no)")
+        child.expect_exact(prompt)
+        child.sendline("no")
+        child.expect_exact("Dropped.")
+        child.expect_exact(prompt)
+        child.sendeof()
+        child.expect(pexpect.EOF)
+    finally:
+        child.close(force=True)
+    assert f'heard: "{heard}"' in asked and "1 step" not in asked and "Moved" not in asked, asked  # no move
+    assert "1 step" in acted and "Moved place" in acted, acted             # the yes acted on it
+    assert "Dropped." not in acted and "Did you say" not in acted, acted
+    assert "Traceback" not in asked + acted
+    assert child.exitstatus == 0

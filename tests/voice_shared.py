@@ -110,21 +110,16 @@ def outcome(set_name: str, file: str, condition: str = "clean", holding: bool = 
     return evaluate.outcome_of(row, recognizer().calibration, parse, holding), row["heard"]
 
 
-def grammar_cache_home(tmp_path_factory) -> Path:
-    """An XDG_CACHE_HOME for fbcli subprocesses with the grammar already compiled (the cache is
-    keyed by the grammar's content, so a warm one answers exactly as a cold one)."""
-    return _cache_home(tmp_path_factory.getbasetemp())
-
-
 @functools.cache
-def _cache_home(base: Path) -> Path:
+def grammar_cache_home() -> str:
+    """The run's XDG_CACHE_HOME for fbcli subprocesses (tests/cache_home.py: the parser's tables)
+    with the speech grammar compiled into it too (keyed by the grammar's content, so a warm cache
+    answers exactly as a cold one)."""
+    from cache_home import shared_cache_home
     from fbcli.voice.engine import compile_grammar
     from fbcli.voice.models import find_model
-    home = base / "voice-xdg-cache"
-    compile_grammar(find_model("en"), directory=_mkdir(home / "fbcli" / "voice"))
+    home = shared_cache_home()
+    voice = Path(home) / "fbcli" / "voice"
+    voice.mkdir(parents=True, exist_ok=True)
+    compile_grammar(find_model("en"), directory=voice)
     return home
-
-
-def _mkdir(d: Path) -> Path:
-    d.mkdir(parents=True, exist_ok=True)
-    return d
