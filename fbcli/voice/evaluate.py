@@ -10,6 +10,7 @@ from __future__ import annotations
 import csv
 import functools
 import json
+import multiprocessing
 import zlib
 from concurrent.futures import Executor, ProcessPoolExecutor
 from dataclasses import dataclass
@@ -19,8 +20,10 @@ from typing import Any, Iterable, Sequence
 import numpy as np
 
 from fbcli.errors import ParseError
+from fbcli.language import parse
 from fbcli.voice import audio
 from fbcli.voice.confidence import Evidence, is_risky
+from fbcli.voice.engine import open_recognizer
 
 DATA = Path(__file__).resolve().parent.parent.parent / "tests" / "data" / "voice"
 SETS = ("espeak", "natural", "people")
@@ -107,11 +110,9 @@ _WORKER: dict[bool, Any] = {}
 
 def decode_job(job: tuple[str, str, str, bool]) -> dict:
     """One (set, file, condition, suppress_noise) decoded in this process (its recogniser made once)."""
-    from fbcli.language import parse
     set_name, file, condition, suppress = job
     rec = _WORKER.get(suppress)
     if rec is None:
-        from fbcli.voice.engine import open_recognizer
         rec = _WORKER[suppress] = open_recognizer("en", suppress_noise=suppress)
     fxs = list(_fixtures_of(set_name))
     return decode(rec, next(f for f in fxs if f.file == file), condition, fxs, parse)
@@ -119,7 +120,6 @@ def decode_job(job: tuple[str, str, str, bool]) -> dict:
 
 def decode_pool(jobs: int) -> Executor:
     """Worker processes for `decode_many` (each keeps one recogniser for all it decodes)."""
-    import multiprocessing
     return ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn"))
 
 
