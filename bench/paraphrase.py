@@ -3,9 +3,13 @@
     python bench/paraphrase.py               # the issue's rates on the tuning and held-out parts
     python bench/paraphrase.py --calibrate   # choose the fallback thresholds on the tuning parts only
 
-Rates per part of tests/data/paraphrases.tsv: exact (parsed, right intent), exact or right at the
-first "did you mean" (the proposal's intent is the row's), wrong exact; and how many
-out-of-domain utterances (tests/data/out_of_domain.tsv) were mapped to a proposal (target 0).
+Rates per part of the paraphrase tables (tests/paraphrase_table.py): "tune" (paraphrases.tsv's
+tuning rows and paraphrases_more.tsv), "held" (paraphrases.tsv's seeded 30 %), "held, clean"
+(the held rows whose text is not also a tuning row), "fresh" (paraphrases_fresh.tsv, never tuned
+on; when present): exact (parsed, right intent), exact or right at the first "did you mean" (the
+proposal's intent is the row's), wrong exact; and how many out-of-domain utterances
+(tests/data/out_of_domain.tsv, and the fresh list out_of_domain_fresh.tsv when present) were
+mapped to a proposal (target 0).
 Calibration uses near misses made from the tuning rows only (near_misses below: a misspelt word,
 a filler inserted, a function word dropped, a word replaced by a lexicon synonym, seeded), the
 tuning rows the grammar refuses, and the tuning half of the out-of-domain list.
@@ -25,9 +29,12 @@ FILLER_WORDS = {"en": ["um", "just", "like", "uh", "actually"], "es": ["eh", "pu
 FUNCTION_WORDS = {"the", "a", "to", "it", "la", "el", "de", "al", "lo"}
 
 
-def out_of_domain(part: str | None = None) -> list[tuple[str, str]]:
+def out_of_domain(part: str | None = None, name: str = "out_of_domain.tsv") -> list[tuple[str, str]]:
     rows = []
-    for line in (ROOT / "tests" / "data" / "out_of_domain.tsv").read_text(encoding="utf-8").splitlines():
+    path = ROOT / "tests" / "data" / name
+    if not path.exists():
+        return rows
+    for line in path.read_text(encoding="utf-8").splitlines():
         if line.strip() and not line.startswith("#"):
             lang, text, p = line.split("\t")
             if part is None or p == part:
@@ -81,20 +88,28 @@ def _judge(parser, text: str, expected: dict) -> str:
 
 def report(parser) -> None:
     import paraphrase_table as pt
-    print(f"{'part':6} {'n':>4} {'exact':>6} {'wrong':>6} {'asked ok':>9} {'asked bad':>10} {'refused':>8}"
+    print(f"{'part':11} {'n':>4} {'exact':>6} {'wrong':>6} {'asked ok':>9} {'asked bad':>10} {'refused':>8}"
           f" {'exact %':>8} {'exact+ask %':>12} {'wrong %':>8}")
-    for part in ("tune", "held"):
-        s = pt.score(parser, pt.rows(part))
-        print(f"{part:6} {s['n']:4} {s['exact']:6} {s['exact_wrong']:6} {s['proposed']:9} {s['proposed_wrong']:10}"
+    parts = [("tune", pt.rows("tune")), ("held", pt.rows("held")), ("held, clean", pt.held_clean()),
+             ("fresh", pt.rows("fresh"))]
+    for part, table in parts:
+        if not table:
+            continue
+        s = pt.score(parser, table)
+        print(f"{part:11} {s['n']:4} {s['exact']:6} {s['exact_wrong']:6} {s['proposed']:9} {s['proposed_wrong']:10}"
               f" {s['refused']:8} {100 * s['exact_rate']:8.1f} {100 * s['exact_or_confirmed_rate']:12.1f}"
               f" {100 * s['wrong_exact_rate']:8.1f}")
-    for part in ("tune", "held"):
-        ood = out_of_domain(part)
+    for name, part in (("out_of_domain.tsv", "tune"), ("out_of_domain.tsv", "held"),
+                       ("out_of_domain_fresh.tsv", "fresh")):
+        ood = out_of_domain(part, name)
+        if not ood:
+            continue
         mapped = [t for _, t in ood if _judge(parser, t, {}) in ("proposed", "proposed_wrong")]
         exact = [t for _, t in ood if _judge(parser, t, {}) in ("exact", "exact_wrong")]
-        shown = mapped + exact if part == "tune" else []           # held rows: counts only, never looked at
-        print(f"out-of-domain {part}: {len(ood)} utterances, {len(mapped)} mapped, {len(exact)} parsed"
-              + (f"  {shown}" if shown else ""))
+        shown = mapped + exact if part == "tune" else []           # held / fresh rows: counts only
+        langs = {x: sum(lang == x for lang, _ in ood) for x in ("en", "es")}
+        print(f"out-of-domain {part}: {len(ood)} utterances (en {langs['en']}, es {langs['es']}), "
+              f"{len(mapped)} mapped, {len(exact)} parsed" + (f"  {shown}" if shown else ""))
 
 
 def calibrate(parser) -> None:

@@ -1,4 +1,9 @@
-"""tests/data/paraphrases.tsv: read it, expand its meaning codes, score a parser on it."""
+"""The paraphrase tables (tests/data/paraphrases*.tsv): read them, expand meaning codes, score a parser.
+
+paraphrases.tsv (session 3): "tune" rows and a seeded 30 % "held" split; paraphrases_more.tsv
+(session 4): more "tune" rows; paraphrases_fresh.tsv: "fresh" rows by a writer who had not seen
+the grammar, added after tuning and never tuned on.
+"""
 from __future__ import annotations
 
 import re
@@ -6,7 +11,10 @@ from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
-TABLE = Path(__file__).resolve().parent / "data" / "paraphrases.tsv"
+DATA = Path(__file__).resolve().parent / "data"
+TABLE = DATA / "paraphrases.tsv"
+TABLES = (TABLE, DATA / "paraphrases_more.tsv", DATA / "paraphrases_fresh.tsv")
+PARTS = ("tune", "held", "fresh")
 _AXES = {"x": "position", "y": "position", "z": "position", "speed": "accuracy", "force": "accuracy"}
 _CORRECTION = re.compile(r"^(x|y|z|speed|force)([+-])([1-5])(?: (\d+(?:\.\d+)?)(mm|cm|m|%))?$")
 
@@ -50,15 +58,28 @@ def expand(code: str, lang: str) -> dict:
             "destination": dest, "lang": lang}
 
 
-def rows(part: str | None = None) -> list[Row]:
+def rows(part: str | None = None, table: Path | None = None) -> list[Row]:
+    """The rows of `part` ("tune" | "held" | "fresh", None: all) in `table` (None: every table)."""
     out = []
-    for line in TABLE.read_text(encoding="utf-8").splitlines():
-        if not line.strip() or line.startswith("#"):
+    for path in (table,) if table is not None else TABLES:
+        if not path.exists():
             continue
-        lang, text, code, p = line.split("\t")
-        if part is None or p == part:
-            out.append(Row(lang, text, code, p))
+        for line in path.read_text(encoding="utf-8").splitlines():
+            if not line.strip() or line.startswith("#"):
+                continue
+            lang, text, code, p = line.split("\t")
+            if p not in PARTS:
+                raise ValueError(f"{path.name}: part {p!r} is none of {PARTS}")
+            if part is None or p == part:
+                out.append(Row(lang, text, code, p))
     return out
+
+
+def held_clean() -> list[Row]:
+    """The held rows whose text is not also a tuning row (session 4's own tuning rows, written
+    without reading the held ones, repeat some of them: those were tuned on)."""
+    tuned = {r.text.lower() for r in rows("tune")}
+    return [r for r in rows("held") if r.text.lower() not in tuned]
 
 
 def judge(parser, text: str, expected: dict) -> str:

@@ -9,7 +9,7 @@ import paraphrase_table as pt
 from fbcli.language import ParseError, Parser
 from fbcli.language.fallback import decide
 
-ROWS = pt.rows()
+ROWS = pt.rows(table=pt.TABLE)          # session 3's table and its seeded held split
 
 
 @pytest.fixture(scope="module")
@@ -19,7 +19,8 @@ def parser():
 
 @pytest.fixture(scope="module")
 def scores(parser):
-    return {part: pt.score(parser, pt.rows(part)) for part in ("tune", "held")}
+    return {"tune": pt.score(parser, pt.rows("tune")), "held": pt.score(parser, pt.rows("held")),
+            "held_clean": pt.score(parser, pt.held_clean())}
 
 
 def _ood(part=None):
@@ -37,7 +38,10 @@ def test_tables_are_big_enough_bilingual_and_split_70_30():
     assert abs(len(held) / len(ROWS) - 0.30) < 0.01
     assert len({r.text for r in ROWS}) == len(ROWS)
     ood = _ood()
-    assert len(ood) >= 50 and {lang for lang, _ in ood} == {"en", "es"}
+    assert all(sum(lang == x for lang, _ in ood) >= 50 for x in ("en", "es"))
+    more = pt.rows(table=pt.DATA / "paraphrases_more.tsv")
+    assert len(more) >= 300 and {r.part for r in more} == {"tune"}
+    assert {r.text.lower() for r in more}.isdisjoint(r.text.lower() for r in ROWS if r.part == "tune")
 
 
 def test_the_split_is_the_seeded_shuffle():
@@ -62,13 +66,14 @@ def test_tuning_rows_are_understood(scores):
     assert s["proposed_wrong"] == 0
 
 
-def test_held_out_rows_meet_the_exact_and_wrong_targets(scores):
-    """The issue's targets on rows never tuned on: exact >= 85 %, wrong exact <= 1 %.
-    Exact or right at the first ask is 91 % (target 95 %, docs/language.md says what is missing)."""
-    s = scores["held"]
+@pytest.mark.parametrize("part", ["held", "held_clean"])
+def test_held_out_rows_meet_the_targets(scores, part):
+    """The issue's targets on rows held aside: exact >= 85 %, exact or right at the first ask >= 95 %,
+    wrong exact <= 1 % ("held_clean": without the held rows session 4's tuning rows repeat)."""
+    s = scores[part]
     assert s["exact_rate"] >= 0.85
     assert s["wrong_exact_rate"] <= 0.01
-    assert s["exact_or_confirmed_rate"] >= 0.90
+    assert s["exact_or_confirmed_rate"] >= 0.95
 
 
 @pytest.mark.parametrize("lang,text", _ood(), ids=[t for _, t in _ood()])

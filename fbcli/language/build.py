@@ -24,6 +24,7 @@ NUMBER_WORDS = {
 NO_HEDGE = 3   # docs/architecture.md: level 3 = no hedge (also used when an amount is given)
 NOT_SO = 2     # "not so X" / "no tan X": the opposite of X at level 2
 SQUEEZE = frozenset({"EN_SQUEEZE", "EN_GRIP", "ES_APRIETA"})   # + "more" alone: more force
+LIFT = frozenset({"EN_LIFT"})                                   # "lift it a little": a little higher
 
 
 @dataclass(frozen=True)
@@ -147,6 +148,8 @@ class IntentBuilder:
         c = _first(children, Correction)
         if c.elliptical and c.amount is None and any(isinstance(t, Token) and t.type in SQUEEZE for t in children):
             return Correction("accuracy", "force", 1, c.level)     # "aprieta más": squeeze harder
+        if c.elliptical and any(isinstance(t, Token) and t.type in LIFT for t in children):
+            return Correction("position", "z", 1, c.level, c.amount)   # "lift it a bit": higher
         return c
 
     def nudged(self, children):

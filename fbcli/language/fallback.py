@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from fbcli.language import spelling
-from fbcli.language.lexicon import FILLERS, SYNONYM_COST, SYNONYMS
+from fbcli.language.lexicon import FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS
 from fbcli.language.vocab import lang_of
 
 # Thresholds calibrated on the tuning part of tests/data/paraphrases.tsv and the tuning half of
@@ -93,6 +93,8 @@ class Fallback:
         low = word.lower()
         if low in FILLERS:
             return DELETE_FILLER
+        if low in MEANING_WORDS:
+            return DELETE_UNKNOWN
         if low in self._vocab.by_spelling:
             return DELETE_KNOWN
         return DELETE_UNKNOWN

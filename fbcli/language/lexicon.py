@@ -2,7 +2,8 @@
 
 `SYNONYMS` maps a word the grammar does not know (lower case, accents as typed and without) to
 the in-grammar words it may stand for; substituting one costs `SYNONYM_COST`. `FILLERS` are words
-people put into an utterance that carry no meaning for the robot: deleting one is cheap.
+people put into an utterance that carry no meaning for the robot: deleting one is cheap;
+`MEANING_WORDS` turn a meaning around: deleting one is never allowed.
 """
 from __future__ import annotations
 
@@ -64,6 +65,13 @@ desatornillador destornillador | dado cubo | pulsador botón | botoncito botón
 okey vale | buenísimo genial | chévere genial | guay genial | bárbaro genial | fenomenal genial
 basta para | revierte deshaz | anula deshaz
 """
+
+# Words that turn a meaning around ("not so fast", "aprieta menos", "too far left"): the search
+# never drops one (it would propose the opposite), it may only match or substitute it.
+MEANING_WORDS = frozenset("""
+not no don't dont never less too nor without
+menos demasiado nunca tan ni sin
+""".split())
 
 FILLERS = frozenset("""
 um umm uh uhh er erm hmm mm oh ah like just really actually kindly maybe perhaps basically so well

@@ -32,7 +32,7 @@ class _Glued(_Refused):
 
 
 class _WordInName(_Refused):
-    """A word of the grammar read as the second or third word of a name."""
+    """A word of the grammar read as a later word of a name, or typed in lower case as its first."""
 
 
 class Parser:
@@ -108,6 +108,8 @@ class Parser:
                 raise _WordInName(particle.start_pos)
             if t == "NAME" and prev == "NAME":
                 particle = self._name_word(tok)
+            elif t == "NAME" and tok.value.islower() and tok.value in self._vocab.by_spelling:
+                raise _WordInName(tok.start_pos)   # "this is good", "I'm finished": not names
             if t[:3] == "EN_":
                 en += 1
                 first = first or "en"
