@@ -86,7 +86,7 @@ def test_out_of_domain_is_never_mapped(parser, lang, text):
 @pytest.mark.parametrize("typed,proposed", [
     ("a litle more to the left", "a little more to the left"),          # today's did-you-mean, inside it
     ("un poco mas a la izqierda", "un poco mas a la izquierda"),
-    ("um a bit more to the left", "a bit more to the left"),             # a filler dropped
+    ("er a bit more to the left", "a bit more to the left"),             # a filler dropped
     ("put the mallet in the crate", "put the hammer in the box"),        # near-synonyms
     ("pon el mazo en la cajita", "pon el martillo en la caja"),
     ("much more the right", "much more to the right"),                  # a function word inserted

@@ -12,30 +12,33 @@ SYNONYM_COST = 0.35
 _PAIRS = """
 # English: amounts and hedges
 teeny tiny | weeny tiny | itsy tiny | titchy tiny | bitty bit | jot bit | whisker hair | skosh bit
-smidgin smidgen | scooch bit | tiniest tiny | slight slightly | little little | lil little
+smidgin smidgen | scooch scoot | shimmy scoot | tiniest tiny | slight slightly | little little | lil little
 lots lots | loads loads | bunch lot | ton ton | heaps heaps | mile miles | ways way
-significant much | plenty much | considerable much | massively much
+significant much | plenty much | considerable much | massively much | substantially much
+dramatically much | greatly much | enormously hugely | modestly slightly | subtly slightly | mildly slightly
 # English: directions and manners
 leftward left | rightward right | leftish left | rightish right | upwardly up | skyward up | downward down
-nearer nearer | closer closer | backward farther | backwards farther | forward farther | ahead farther
+nearer nearer | closer closer | forward farther | ahead farther | upward upwards
 speedier faster | rapidly quickly | swiftly quickly | quick quick | snappier faster | slowlier slower
 leisurely slowly | gradually slowly | delicately gently | tenderly gently | carefully carefully
 cautiously carefully | forcefully harder | forcibly harder | harshly hard | firm firmer | tight tight
 looser gentler | loose gentler | weaker softer | lighter lighter
 # English: verbs
-budge move | wiggle nudge | jiggle nudge | tweak nudge | adjust move | reposition move | relocate move
+budge move | transfer move | position put | drag pull | wiggle nudge | jiggle nudge | tweak nudge | adjust move | reposition move | relocate move
 shunt shove | carry bring | haul pull | tug pull | yank pull | hoist lift | elevate raise | raise raise
-seize grab | snatch grab | collect pick | retrieve get | deposit put | stash put | park put | lay put
+seize grab | grasp grab | clamp grip | clench squeeze | accelerate faster | decelerate slower
+rush hurry | hustle hurry | snatch grab | collect pick | retrieve get | deposit put | stash put | park put | lay put
 return return | deliver bring | give give | toss chuck | throw chuck | tap press | punch press | poke push
 # English: things and places
 tray box | crate box | container box | basket box | bucket bin | bench table | desk table
 workbench table | counter table | rack shelf | ledge shelf | shelving shelf | shelve shelf
-driver screwdriver | mallet hammer | pincers pliers | plier pliers | brick block | cuboid cube
+driver screwdriver | mallet hammer | pincers pliers | tongs pliers | shelves shelf | plier pliers | brick block | cuboid cube
 knob button | switch button | centre centre | midpoint middle
 # English: approvals, stops, undo
-alright fine | allright fine | okey okay | fab great | ace great | grand fine | cheers thanks
+alright fine | gorgeous great | splendid great | neat great | sorted fine | precisely exactly
+absolutely yes | indeed yes | affirmative yes | okie okay | allright fine | okey okay | fab great | ace great | grand fine | cheers thanks
 ta thanks | superb excellent | fantastic great | wonderful great | terrific great | marvellous great
-whoa stop | woah stop | pause stop | cease stop | revert undo | oops undo
+whoa stop | woah stop | reverse undo | rewind undo | pause stop | cease stop | revert undo | oops undo
 # English: more spoken forms
 teensy tiny | plz please | pls please | plis please | thx thanks | ty thanks | thankyou thanks
 descend lower | sink lower | hasten hurry | nearby near | lefthand left | righthand right
@@ -44,11 +47,13 @@ rather much | heaps heaps | oodles loads | shedloads loads | buttload loads
 poquillo poquito | poquitín poquitín | pelillo pelín | chispa pizca | chispita pizca | pizquita pizca
 tantico tantito | pelito pelito | montonazo montón | cacho poco | pizco pizca
 # Spanish: directions and manners
-veloz rápido | velozmente rápidamente | lentito despacito | pausado despacio | pausadamente despacio
+veloz rápido | apúrate acelera | apurate acelera | apura acelera | afloja suave | velozmente rápidamente | lentito despacito | pausado despacio | pausadamente despacio
 suavito suave | delicado suave | fuertecito fuerte | duro fuerte | arribita arriba | abajito abajo
-izquierdo izquierda | derecho derecha | adelante fondo | delante fondo | atras cerca | atrás cerca
+izquierdo izquierda | derecho derecha | adelante fondo | delante fondo
 # Spanish: verbs
-menea mueve | desliza mueve | arrastra mueve | empuja mueve | muévelo muévelo | corre corre
+menea mueve | acomoda coloca | ubica coloca | sitúa coloca | situa coloca | acomódalo colócalo
+acomodalo colócalo | ubícalo colócalo | ubicalo colócalo | sitúalo colócalo | alza sube | eleva sube
+álzalo súbelo | alzalo súbelo | elévalo súbelo | elevalo súbelo | desciende baja | desliza mueve | arrastra mueve | empuja mueve | muévelo muévelo | corre corre
 deposita pon | posa pon | suelta deja | pilla coge | atrapa coge | sujeta coge | entrégame dame
 entregame dame | pasa pásame | acerca acércame | trae tráeme | aprieta aprieta | presiona presiona
 # Spanish: diminutives and voseo
@@ -62,7 +67,7 @@ mesita mesa | banco mesa | mazo martillo | pinzas alicates | desarmador destorni
 martillito martillo | cubito cubo | tenacillas tenazas | cajoncito cajón
 desatornillador destornillador | dado cubo | pulsador botón | botoncito botón
 # Spanish: approvals, stops, undo
-okey vale | buenísimo genial | chévere genial | guay genial | bárbaro genial | fenomenal genial
+okey vale | chido genial | bacán genial | bacan genial | increíble genial | maravilloso genial | buenísimo genial | chévere genial | guay genial | bárbaro genial | fenomenal genial
 basta para | revierte deshaz | anula deshaz
 """
 
@@ -77,6 +82,8 @@ FILLERS = frozenset("""
 um umm uh uhh er erm hmm mm oh ah like just really actually kindly maybe perhaps basically so well
 hey robot also sort kind pretty totally definitely simply gonna
 eh pues mira oye venga entonces porfa tío tía hombre vamos anda vaya
+red blue green yellow black white grey gray orange purple pink big small metal wooden
+rojo roja azul verde amarillo amarilla negro negra blanco blanca gris naranja grande pequeño pequeña
 """.split())
 
 
