@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from fbcli.language import spelling
+from fbcli.language.build import NUMBER_WORDS
 from fbcli.language.lexicon import FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS
 from fbcli.language.vocab import lang_of
 
@@ -93,8 +94,8 @@ class Fallback:
         low = word.lower()
         if low in FILLERS:
             return DELETE_FILLER
-        if low in MEANING_WORDS:
-            return DELETE_UNKNOWN
+        if low in MEANING_WORDS or _NUMBER.match(low) or self._terminals(low) & NUMBER_WORDS.keys():
+            return DELETE_UNKNOWN        # dropping it would turn the meaning or the amount around
         if low in self._vocab.by_spelling:
             return DELETE_KNOWN
         return DELETE_UNKNOWN

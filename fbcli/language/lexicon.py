@@ -74,8 +74,8 @@ basta para | revierte deshaz | anula deshaz
 # Words that turn a meaning around ("not so fast", "aprieta menos", "too far left"): the search
 # never drops one (it would propose the opposite), it may only match or substitute it.
 MEANING_WORDS = frozenset("""
-not no don't dont never less too nor without
-menos demasiado nunca tan ni sin
+not no don't dont never less too nor without half
+menos demasiado nunca tan ni sin medio media
 """.split())
 
 FILLERS = frozenset("""

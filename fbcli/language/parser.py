@@ -138,7 +138,7 @@ class Parser:
     def _error_pos(self, norm: str, e: Exception) -> int:
         return e.pos              # _Refused, or UnexpectedInput (at $END: the end of the input)
 
-    def _explain(self, norm: str, e: Exception, depth: int = 0) -> ParseError:
+    def _explain(self, norm: str, e: Exception, depth: int = 0, fixed: tuple = ()) -> ParseError:
         pos = self._error_pos(norm, e)
         if pos >= len(norm.rstrip()):                     # it stops too early
             pos = len(norm)
@@ -151,7 +151,7 @@ class Parser:
         lang = self._vocab.guess_lang(norm)
         terminals = self._accepts(norm[:pos])
         expected = self._shown(terminals, lang)
-        suggestion = self._suggest(norm, pos, stop, word, terminals, depth) if word else None
+        suggestion = self._suggest(norm, pos, stop, word, terminals, depth, fixed) if word else None
         return ParseError.not_understood(understood, word, expected, suggestion, lang)
 
     # ------------------------------------------------------------------ what may come next
@@ -199,17 +199,18 @@ class Parser:
         return self._vocab.words()
 
     # ------------------------------------------------------------------ did you mean
-    def _suggest(self, norm: str, pos: int, stop: int, word: str, terminals: set[str], depth: int) -> str | None:
-        if depth >= _MAX_FIXES:
+    def _suggest(self, norm: str, pos: int, stop: int, word: str, terminals: set[str], depth: int,
+                 fixed: tuple = ()) -> str | None:
+        if depth >= _MAX_FIXES or pos in fixed:       # a word put right once is not put right again
             return None
         here = [s for t in terminals for s in self._vocab.spellings.get(t, ())]
         match = spelling.close(word, here, n=1) or spelling.close(word, list(self._vocab.by_spelling), n=1)
         if not match:
             return None
-        fixed = norm[:pos] + match[0][0] + norm[stop:]
+        text = norm[:pos] + match[0][0] + norm[stop:]
         try:
-            self._parse(fixed)
-            return collapse(fixed)
+            self._parse(text)
+            return collapse(text)
         except (UnexpectedInput, _Refused) as e:
-            err = self._explain(fixed, e, depth + 1)
+            err = self._explain(text, e, depth + 1, fixed + (pos,))
             return err.suggestion
