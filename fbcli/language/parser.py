@@ -32,7 +32,7 @@ class _Glued(_Refused):
 
 
 class _WordInName(_Refused):
-    """A word of the grammar read as the second or third word of a name."""
+    """A word of the grammar read as a later word of a name, or typed in lower case as its first."""
 
 
 class Parser:
@@ -108,6 +108,8 @@ class Parser:
                 raise _WordInName(particle.start_pos)
             if t == "NAME" and prev == "NAME":
                 particle = self._name_word(tok)
+            elif t == "NAME" and tok.value.islower() and tok.value in self._vocab.by_spelling:
+                raise _WordInName(tok.start_pos)   # "this is good", "I'm finished": not names
             if t[:3] == "EN_":
                 en += 1
                 first = first or "en"
@@ -136,7 +138,7 @@ class Parser:
     def _error_pos(self, norm: str, e: Exception) -> int:
         return e.pos              # _Refused, or UnexpectedInput (at $END: the end of the input)
 
-    def _explain(self, norm: str, e: Exception, depth: int = 0) -> ParseError:
+    def _explain(self, norm: str, e: Exception, depth: int = 0, fixed: tuple = ()) -> ParseError:
         pos = self._error_pos(norm, e)
         if pos >= len(norm.rstrip()):                     # it stops too early
             pos = len(norm)
@@ -149,7 +151,7 @@ class Parser:
         lang = self._vocab.guess_lang(norm)
         terminals = self._accepts(norm[:pos])
         expected = self._shown(terminals, lang)
-        suggestion = self._suggest(norm, pos, stop, word, terminals, depth) if word else None
+        suggestion = self._suggest(norm, pos, stop, word, terminals, depth, fixed) if word else None
         shown = {x: self._shown(terminals, x) for x in ("en", "es")}     # each message lists its own words
         return ParseError.not_understood(understood, word, expected, suggestion, lang, shown=shown)
 
@@ -198,17 +200,18 @@ class Parser:
         return self._vocab.words()
 
     # ------------------------------------------------------------------ did you mean
-    def _suggest(self, norm: str, pos: int, stop: int, word: str, terminals: set[str], depth: int) -> str | None:
-        if depth >= _MAX_FIXES:
+    def _suggest(self, norm: str, pos: int, stop: int, word: str, terminals: set[str], depth: int,
+                 fixed: tuple = ()) -> str | None:
+        if depth >= _MAX_FIXES or pos in fixed:       # a word put right once is not put right again
             return None
         here = [s for t in terminals for s in self._vocab.spellings.get(t, ())]
         match = spelling.close(word, here, n=1) or spelling.close(word, list(self._vocab.by_spelling), n=1)
         if not match:
             return None
-        fixed = norm[:pos] + match[0][0] + norm[stop:]
+        text = norm[:pos] + match[0][0] + norm[stop:]
         try:
-            self._parse(fixed)
-            return collapse(fixed)
+            self._parse(text)
+            return collapse(text)
         except (UnexpectedInput, _Refused) as e:
-            err = self._explain(fixed, e, depth + 1)
+            err = self._explain(text, e, depth + 1, fixed + (pos,))
             return err.suggestion
