@@ -97,6 +97,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
                      "Parado. Lo que me enseñaste durante esta ejecución se queda ({what}); nada más se ha aprendido."),
     "realtime_timing": ("at {at:.3f} s (simulated): fastest joint {before:.3f} {arrow} {after:.3f} rad/s",
                         "a los {at:.3f} s (simulados): articulación más rápida {before:.3f} {arrow} {after:.3f} rad/s"),
+    "rt_idle": ("idle — say a command", "en reposo: di una orden"),
+    "rt_heard": ("heard: {heard}", "oído: {heard}"),
     "stopped_nothing": ("Nothing is running.", "No hay nada en marcha."),
     "bye": ("Bye.", "Adiós."),
     "no_window": ("The task is finished; say a new command, or 'repeat'.",

@@ -131,3 +131,49 @@ def test_show_parameters_with_no_task_says_what_to_do(run_fbcli):
 def test_listen_takes_files_as_arguments_and_names_a_missing_one_once(run_fbcli):
     r = run_fbcli("listen", "nosuch.wav", input="")
     assert r.returncode == 1 and r.stdout.strip() == "nosuch.wav: no such file"
+
+
+WHOLE_SESSION = """help
+ayuda
+show parameters
+put the screwdriver at the other end of the table
+much more to the left
+3 cm to the right
+more slowly
+much harder
+sideways please
+put the banana on the table
+OK
+show parameters
+show program
+show history
+show progress
+pick up the hammer
+faster
+undo
+reset
+reset all
+undo
+coloca el cubo en la caja
+un poco más a la izquierda
+más a la izquerda
+muestra el historial
+muestra los parámetros
+vale
+limpia
+I am Somebody With A Very Long Name
+quit
+"""
+
+
+@pytest.mark.parametrize("columns", [80, 60])
+def test_a_whole_piped_session_fits_the_width(run_fbcli, columns):
+    """Every line of a session with help, listings, history, progress, errors, reset and Spanish fits COLUMNS."""
+    r = run_fbcli("--seed", "4", input=WHOLE_SESSION, env={"COLUMNS": str(columns)})
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    assert r.stdout.count("› ") == WHOLE_SESSION.count("\n")          # every line answered
+    for needle in ("Commands:", "Parameters:", "History:", "✗", "Tarea: guardar", "Historial:", "Bye."):
+        assert needle in r.stdout, needle
+    wide = [(n, len(x), x) for n, x in enumerate(lines, 1) if len(x) > columns]
+    assert not wide, wide[:3]

@@ -101,3 +101,11 @@ def test_piped_realtime_speaks_spanish_and_keeps_what_was_taught(run_fbcli):
     assert "Lo que me enseñaste durante esta ejecución se queda (más despacio)" in out
     assert "0.00 └" not in out and "stopped" not in out and " at " not in out
     assert max(len(x) for x in out.splitlines()) <= 80
+
+
+def test_the_realtime_toolbar_speaks_the_operators_language():
+    from fbcli.realtime.prompt import status_text
+    robot = SimpleNamespace(control=SimpleNamespace(op="MOVE place", progress=0.5), sim_time=3.0)
+    assert status_text(robot, "más despacio", "es").endswith("· oído: más despacio")
+    assert status_text(robot, "more slowly").endswith("· heard: more slowly")
+    assert "[##########..........]  50%" in status_text(robot)

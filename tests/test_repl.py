@@ -170,6 +170,15 @@ def test_history_keeps_only_understood_lines_and_the_toolbar_labels_its_fields()
             return {"user": "ana", "task": None, "model": None, "param": None, "value": None, "lang": None}
     assert repl.toolbar_text(S()).split("·")[0].strip() == "user: ana"
 
+    class Busy:
+        @staticmethod
+        def status():
+            return {"user": "ana", "task": "store", "model": "fuzzy-lr", "param": "place.x", "value": 0.925,
+                    "lang": None}
+    wide, narrow = repl.toolbar_text(Busy(), 100), repl.toolbar_text(Busy(), 50)
+    assert wide == " user: ana · task: store · model: fuzzy-lr · value: place.x 0.925 "
+    assert narrow == " ana · store · fuzzy-lr · place.x 0.925 " and len(narrow) <= 50     # the value is kept
+
 
 def _pipe_session(tmp_path, user="pipe"):
     db = TaskDB.open(str(tmp_path / "t.sqlite3"))

@@ -112,3 +112,18 @@ def test_a_whole_spanish_session_answers_in_spanish():
             found = [w for w in ENGLISH if w in line]
             assert not found, f"{block[0]!r}: {line!r} has {found}"
     assert checked >= 20
+
+
+def test_the_readme_tour_is_what_fbcli_prints_now(run_fbcli):
+    """README's tour is a capture of the interactive screen: the same lines piped must print the
+    same (each `fbcli> X` is the echo `› X`; the banner, blank lines and toolbar left aside)."""
+    readme = (HERE.parent.parent / "README.md").read_text(encoding="utf-8")
+    block = readme.split("$ fbcli --seed 1 --user ana\n", 1)[1].split("```", 1)[0].splitlines()
+    said = [x[len("fbcli> "):] for x in block if x.startswith("fbcli> ")]
+    first = next(i for i, x in enumerate(block) if x.startswith("fbcli> "))
+    last = max(i for i, x in enumerate(block) if x.startswith("fbcli>"))      # the prompt left waiting
+    shown = [("› " + x[len("fbcli> "):]) if x.startswith("fbcli> ") else x for x in block[first:last] if x.strip()]
+    assert len(said) >= 2 and len(shown) > 30
+    r = run_fbcli("--seed", "1", "--user", "ana", input="\n".join(said) + "\n")
+    assert r.returncode == 0, r.stderr
+    assert [x for x in r.stdout.splitlines() if x.strip()] == shown

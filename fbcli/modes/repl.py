@@ -125,15 +125,30 @@ def history_file() -> Path | None:
         return None
 
 
-def toolbar_text(session) -> str:
-    """Who, which task, which model family, and the last value in use, each labelled."""
+def toolbar_text(session, width: int | None = None) -> str:
+    """Who, which task, which model family, and the last value in use, each labelled; without the
+    labels when that does not fit `width` columns (a narrow terminal cut the value off)."""
     if session is None:
         return " starting the simulation… (you can type already) "
     st = session.status()
     task, model = st["task"] or "—", st["model"] or "library"
     last = f"{st['param']} {st['value']:.3f}" if st["param"] else "—"
     words = ("usuario", "tarea", "modelo", "valor") if st["lang"] == "es" else ("user", "task", "model", "value")
-    return " " + visible(" · ".join(f"{w}: {v}" for w, v in zip(words, (st["user"], task, model, last)))) + " "
+    values = (st["user"], task, model, last)
+    text = " " + visible(" · ".join(f"{w}: {v}" for w, v in zip(words, values))) + " "
+    if width is not None and len(text) > width:
+        text = " " + visible(" · ".join(values)) + " "
+    return text
+
+
+def _columns() -> int | None:
+    """The terminal's width as the running prompt sees it, or None."""
+    from prompt_toolkit.application import get_app_or_none
+    app = get_app_or_none()
+    try:
+        return app.output.get_size().columns if app is not None else None
+    except Exception:  # noqa: BLE001 - a toolbar must never break the prompt
+        return None
 
 
 def make_prompt(get_session, *, input=None, output=None, history=None) -> PromptSession:
@@ -145,7 +160,8 @@ def make_prompt(get_session, *, input=None, output=None, history=None) -> Prompt
     # with NO_COLOR the grey of a suggestion is gone: underline tells it from what was typed
     style = PTStyle.from_dict({"auto-suggestion": "underline"}) if os.environ.get("NO_COLOR") else None
     return PromptSession(history=history, completer=GrammarCompleter(get_session),
-                         auto_suggest=AutoSuggestFromHistory(), bottom_toolbar=lambda: toolbar_text(get_session()),
+                         auto_suggest=AutoSuggestFromHistory(),
+                         bottom_toolbar=lambda: toolbar_text(get_session(), _columns()),
                          complete_while_typing=True, input=input, output=output, style=style,
                          refresh_interval=0.5)
 

@@ -18,6 +18,7 @@ import threading
 from collections import deque
 from typing import Callable
 
+from fbcli.messages import say
 from fbcli.modes.common import turn_lines
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line
@@ -27,7 +28,7 @@ BANNER = ("fbcli --realtime — the arm moves while you talk: 'more slowly', 'st
           "'a little more to the left' act at once. quit (Ctrl-D) to leave, Ctrl-C stops the arm.")
 
 
-def status_text(robot, heard: str | None = None) -> str:
+def status_text(robot, heard: str | None = None, lang: str = "en") -> str:
     """The step in progress and its progress along the current segment, or '' when idle;
     `heard`: the last line taken while the arm moves."""
     ctl = robot.control
@@ -37,7 +38,7 @@ def status_text(robot, heard: str | None = None) -> str:
     n = 20
     done = int(round(max(0.0, min(1.0, ctl.progress)) * n))
     text = f"▶ {op}  [{'#' * done}{'.' * (n - done)}] {ctl.progress:4.0%}  t={robot.sim_time:7.2f} s"
-    return text + (f"  · heard: {heard}" if heard else "")
+    return text + ("  · " + say("rt_heard", lang, heard=heard) if heard else "")
 
 
 class Worker:
@@ -52,6 +53,7 @@ class Worker:
         self._head = -1
         self._n = 0
         self.heard: str | None = None      # the last line applied while the arm moved (the toolbar)
+        self.lang = session.language()     # the toolbar's language: the last answer's
 
     def say(self, text: str) -> None:
         """Queue a typed line (called from the prompt's thread)."""
@@ -103,6 +105,7 @@ class Worker:
     def _show(self, o: Outcome) -> None:
         """One answer; a line typed while the arm moved is named first (the prompt showed it earlier)."""
         head = echo(o.line.text, self.style) if o.line.index != self._head else []
+        self.lang = "es" if o.turn.lang == "es" else "en"
         self.write("\n".join(head + turn_lines(self.session, o.turn, self.style) + [""]))
 
 
@@ -181,7 +184,8 @@ class PromptThread(threading.Thread):
         with create_app_session(input=self.input, output=self.output):
             self._context = contextvars.copy_context()
             def toolbar() -> str:
-                return " " + (status_text(self.robot, self.worker.heard) or "idle — say a command")[:200] + " "
+                lang = self.worker.lang
+                return " " + (status_text(self.robot, self.worker.heard, lang) or say("rt_idle", lang))[:200] + " "
 
             self._ps = PromptSession(completer=GrammarCompleter(self.parser), refresh_interval=0.1,
                                      bottom_toolbar=toolbar)
