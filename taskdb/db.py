@@ -418,8 +418,7 @@ class TaskDB:
 
     def _set_learned(self, uid: int, key: Key, model: str | None, value: float | None, event_id: int) -> None:
         if model is None:
-            self._conn.execute("DELETE FROM learned WHERE user_id = ? AND task = ? AND args_key = ? AND param = ?",
-                               (uid, *key))
+            self._conn.execute(f"DELETE {_STORED}", (uid, *key))
         else:
             self._conn.execute(_UPSERT_LEARNED.format(source="VALUES (?, ?, ?, ?, ?, ?, ?, ?)"),
                                (uid, *key, model, value, time.time(), event_id))

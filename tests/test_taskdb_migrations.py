@@ -184,17 +184,9 @@ def _fill_version_4(target: str) -> dict[str, int]:
     return ids
 
 
-@pytest.fixture(params=["sqlite", "postgres"])
-def old_target(request, tmp_path):
-    """Where a version-4 database is built: a new SQLite file, then a new (empty) PostgreSQL database."""
-    if request.param == "sqlite":
-        return str(tmp_path / "v4.sqlite3")
-    return request.getfixturevalue("pg_url")
-
-
-def test_version_4_users_differing_in_accents_are_merged_where_safe_and_kept_apart_otherwise(old_target):
-    ids = _fill_version_4(old_target)
-    with TaskDB.open(old_target) as db:
+def test_version_4_users_differing_in_accents_are_merged_where_safe_and_kept_apart_otherwise(db_target):
+    ids = _fill_version_4(db_target)
+    with TaskDB.open(db_target) as db:
         assert db.schema_version == SCHEMA_VERSION == 5 and db.opened_version == 4
         # María taught, maria only ran a session: one user now, shown as María typed it, with both sessions
         assert db.user("maria") == db.user("MARÍA") == ids["María"] and db.user_name("maria") == "María"
@@ -216,26 +208,26 @@ def test_version_4_users_differing_in_accents_are_merged_where_safe_and_kept_apa
         assert report.ok and report.kept_apart == [["José", "jose"]], report.problems
         db.record("jose", "store", KEY, "speed", "accuracy", "slower", None, 0.5, 0.4, None, M0)  # usable
         assert len(db.parameters("jose")) == 2 and len(db.parameters("José")) == 1
-    with TaskDB.open(old_target) as db:                   # opening again changes nothing more
+    with TaskDB.open(db_target) as db:                   # opening again changes nothing more
         assert db.opened_version == 5 and db.kept_apart() == [["José", "jose"]] and db.event_count() == 5
 
 
-def test_migrate_says_which_users_it_kept_apart_and_rename_user_settles_it(old_target, run_fbcli):
-    _fill_version_4(old_target)
-    r = run_fbcli("--db", old_target, "db", "migrate")
+def test_migrate_says_which_users_it_kept_apart_and_rename_user_settles_it(db_target, run_fbcli):
+    _fill_version_4(db_target)
+    r = run_fbcli("--db", db_target, "db", "migrate")
     assert r.returncode == 0 and "migrated from schema version 4 to 5" in r.stdout, r.stderr
     assert "NOTE: Users 'José', 'jose' now have one name" in r.stdout and "were not merged" in r.stdout
     assert "fbcli db rename-user" in r.stdout
-    r = run_fbcli("--db", old_target, "--lang", "es", "db", "check")
+    r = run_fbcli("--db", db_target, "--lang", "es", "db", "check")
     assert r.returncode == 0 and "NOTA: Los usuarios 'José', 'jose'" in r.stdout and "no se han unido" in r.stdout
-    r = run_fbcli("--db", old_target, "db", "rename-user", "jose", "MARIA")          # another user's name
+    r = run_fbcli("--db", db_target, "db", "rename-user", "jose", "MARIA")          # another user's name
     assert r.returncode == 2 and "already a user 'María'" in r.stderr and "nothing was changed" in r.stderr
-    r = run_fbcli("--db", old_target, "db", "rename-user", "jose", "Jose Luis")
+    r = run_fbcli("--db", db_target, "db", "rename-user", "jose", "Jose Luis")
     assert r.returncode == 0 and "'jose' is now called 'Jose Luis'" in r.stdout, r.stderr
-    r = run_fbcli("--db", old_target, "db", "check", "--json")
+    r = run_fbcli("--db", db_target, "db", "check", "--json")
     rep = json.loads(r.stdout)
     assert rep["ok"] and rep["kept_apart"] == []
-    with TaskDB.open(old_target) as db:
+    with TaskDB.open(db_target) as db:
         assert db.user_name("jose luis") == "Jose Luis" and db.user("JOSE") == db.user("José")
         assert db.learned("JOSE LUIS", "store", KEY, "place.x")["a"] == pytest.approx(0.4)    # its own teaching
 
