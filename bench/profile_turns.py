@@ -1,7 +1,7 @@
 """Where a turn's time goes: cProfile of each kind of turn, split into parse, resolve, learning
 update, SQLite, IK, physics steps, the rest of the robot's Python, and JSON.
 
-Run: .venv/bin/python bench/profile_turns.py [--cycles 6]
+Run: .venv/bin/python bench/profile_turns.py [--cycles 6] [--warm-parser]
      valgrind --tool=callgrind --callgrind-out-file=/tmp/cg/turn.%p \
          .venv/bin/python bench/profile_turns.py --callgrind /tmp/cg --cycles 2
          (instruction counts per kind of turn, which the machine's load does not change:
@@ -138,6 +138,9 @@ def main() -> None:
     ap.add_argument("--callgrind", metavar="DIR", default=None,
                     help="run under callgrind writing dumps to DIR; count instructions per turn instead of timing")
     ap.add_argument("--totals", metavar="DIR", default=None, help="print the counts of an earlier --callgrind run")
+    ap.add_argument("--warm-parser", action="store_true",
+                    help="first warm the parser on fbcli/warmup.py's COMMON, as the REPL does in the background "
+                         "(else a sentence's first use of a lexer state compiles its scanner in that turn)")
     a = ap.parse_args()
     if a.totals:
         return _print_counts(callgrind_totals(a.totals))
@@ -146,6 +149,9 @@ def main() -> None:
     if a.callgrind:
         zero, dump = _callgrind_requests(tmp)
     s = _session(tmp)
+    if a.warm_parser:
+        from fbcli.warmup import COMMON
+        s.parser.warm(COMMON)
     lines = script(a.cycles + 1)
     per_cycle = len(lines) // (a.cycles + 1)
     profs = {k: cProfile.Profile() for k in KINDS}

@@ -1,6 +1,11 @@
-"""Session turns end to end: correction and command latency through --json, start-up, a 100-line script.
+"""Session turns end to end: each kind of turn through --json, the REPL's first command, start-up, a script.
 
 Run: .venv/bin/python bench/session.py   (prints a table; results go in docs/benchmarks.md)
+
+Each kind of turn (bench/turns.py: command, held position correction, speed correction, OK,
+correction after let go) is timed from writing its line to `fbcli --json` to reading its Turn
+JSON; the REPL's first command on a pseudo-terminal from Enter to the prompt after its answer
+(in a fresh process each time, with the grammar cache of an earlier run, as a user has it).
 """
 from __future__ import annotations
 
@@ -56,26 +61,47 @@ def turn_latency(n_cycles: int = 8) -> dict[str, list[float]]:
     return out
 
 
-def first_command(wait: float = 1.5) -> tuple[float, float]:
-    """In the REPL (a pty): the first command right after the prompt appears, and after `wait` s
-    at the prompt (the robot warms in the background meanwhile). Seconds from Enter to the next
-    prompt, each in a fresh process."""
+CPR_ASK, CPR_ANSWER = "\x1b[6n", "\x1b[1;1R"    # a terminal's cursor position report (ANSI DSR 6)
+
+
+def _expect(child, pattern: str) -> None:
+    """Wait for `pattern`, answering prompt-toolkit's cursor position requests as a terminal
+    does (unanswered, prompt-toolkit waits up to a second for them after each line)."""
+    while child.expect_exact([pattern, CPR_ASK]) == 1:
+        child.send(CPR_ANSWER)
+
+
+def grammar_cache() -> str:
+    """A user cache dir holding the grammar's tables, as after fbcli's first run on a machine."""
+    cache = tempfile.mkdtemp(prefix="fbcli-bench-cache-")
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(_env(tmp), XDG_CACHE_HOME=cache)
+        subprocess.run([sys.executable, "-m", "fbcli", "parse", "OK"], env=env, cwd=tmp, capture_output=True,
+                       check=True)
+    return cache
+
+
+def first_command(pause: float, cache: str | None) -> tuple[float, float]:
+    """In the REPL on a pty: (start -> prompt, Enter -> the answer's next prompt) of the first
+    command, typed `pause` s after the prompt appears, in a fresh process; `cache`: the grammar
+    cache dir (None: a cold one, as at the very first run after installing)."""
     import pexpect
-    out = []
-    for pause in (0.0, wait):
-        with tempfile.TemporaryDirectory() as tmp:
-            child = pexpect.spawn(sys.executable, ["-m", "fbcli", "--seed", "1", "--user", "bench"], env=_env(tmp),
-                                  cwd=tmp, encoding="utf-8", timeout=120, dimensions=(50, 200))
-            child.expect("fbcli>")
-            time.sleep(pause)
-            t = time.perf_counter()
-            child.sendline("put the cube in the middle of the table")
-            child.expect("correct me")
-            child.expect("fbcli>")
-            out.append(time.perf_counter() - t)
-            child.sendcontrol("d")
-            child.expect(pexpect.EOF)
-    return out[0], out[1]
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(_env(tmp), XDG_CACHE_HOME=cache or tmp)
+        t0 = time.perf_counter()
+        child = pexpect.spawn(sys.executable, ["-m", "fbcli", "--seed", "1", "--user", "bench"], env=env,
+                              cwd=tmp, encoding="utf-8", timeout=120, dimensions=(50, 200))
+        _expect(child, "fbcli>")
+        prompt = time.perf_counter() - t0
+        time.sleep(pause)
+        t = time.perf_counter()
+        child.sendline("put the cube in the middle of the table")
+        _expect(child, "correct me")
+        _expect(child, "fbcli>")
+        answer = time.perf_counter() - t
+        child.sendcontrol("d")
+        child.expect(pexpect.EOF)
+    return prompt, answer
 
 
 def first_prompt() -> float:
@@ -84,7 +110,7 @@ def first_prompt() -> float:
         t = time.perf_counter()
         child = pexpect.spawn(sys.executable, ["-m", "fbcli", "--user", "bench"], env=_env(tmp), cwd=tmp,
                               encoding="utf-8", timeout=60)
-        child.expect("fbcli>")
+        _expect(child, "fbcli>")
         dt = time.perf_counter() - t
         child.sendcontrol("d")
         child.expect(pexpect.EOF)
@@ -112,21 +138,27 @@ def script_100() -> float:
 
 
 def main() -> None:
-    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
+    load0 = os.getloadavg()[0]
+    by_kind = turn_latency()
+    rows = [(f"{k} (--json)", by_kind[k]) for k in KINDS]
+    cache = grammar_cache()
+    prompts = []
+    for label, pause, c, n in (("typed at once", 0.0, cache, 5), ("typed 1.5 s after the prompt", 1.5, cache, 5),
+                               ("typed at once, cold grammar cache (first run after installing)", 0.0, None, 1)):
+        runs = [first_command(pause, c) for _ in range(n)]
+        prompts += [p for p, _ in runs]
+        rows.append((f"first command in the REPL (pty), {label}: Enter -> answer", [a for _, a in runs]))
+    print(f"load average {load0:.1f} -> {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; ms")
+    print("| turn | n | p50 | p95 |")
+    print("|---|---|---|---|")
+    for label, xs in rows:
+        print(f"| {label} | {len(xs)} | {statistics.median(xs) * 1e3:.1f} | {pct(xs, 0.95) * 1e3:.1f} |")
     fp = [first_prompt() for _ in range(5)]
     ni = [naive_imports() for _ in range(5)]
-    print(f"start to first prompt:      median {statistics.median(fp) * 1e3:.0f} ms "
+    print(f"start to first prompt: median {statistics.median(fp + prompts) * 1e3:.0f} ms "
           f"(naive import of numpy, scipy.stats, pybullet, lark, prompt_toolkit, rich: "
           f"{statistics.median(ni) * 1e3:.0f} ms)")
-    now, later = first_command()
-    print(f"first command in the REPL:  {now * 1e3:.0f} ms typed at once, {later * 1e3:.0f} ms typed 1.5 s "
-          f"after the prompt")
     print(f"100-line script end to end: {script_100():.2f} s")
-    by_kind = turn_latency()
-    print(f"turns via --json (load average {os.getloadavg()[0]:.1f}):")
-    for k in KINDS:
-        xs = by_kind[k]
-        print(f"  {k:38s} n={len(xs):3d}  p50 {statistics.median(xs) * 1e3:7.1f} ms  p95 {pct(xs, 0.95) * 1e3:7.1f} ms")
 
 
 if __name__ == "__main__":

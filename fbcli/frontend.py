@@ -44,7 +44,7 @@ def _first_set(*values):
 def make_session(opts: dict, warm: bool = False):
     """The Session with its injected database, library, RNG and (lazy) robot; `warm`: the robot
     starts building now, in the background (fbcli/robot/warm.py), so the first command does not
-    wait for PyBullet and the scene."""
+    wait for PyBullet and the scene, and then the parser's commonest states are compiled."""
     # lazy: the REPL builds the session in a background thread (repl.Deferred), the prompt already up
     import numpy as np
 
@@ -62,9 +62,13 @@ def make_session(opts: dict, warm: bool = False):
     if warm and not opts["gui"]:         # (a GUI is opened by the thread that uses it)
         from fbcli.robot.warm import Warm     # lazy: only where the robot is warmed in the background
         robot_factory = Warm(robot_factory).start()
-    return Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
-                   family=opts["family"], rules=opts["rules"], lang=opts["lang"],
-                   shared_priors=opts.get("shared_priors", True))
+    session = Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
+                      family=opts["family"], rules=opts["rules"], lang=opts["lang"],
+                      shared_priors=opts.get("shared_priors", True))
+    if warm:                             # then the parser's commonest lexer states (fbcli/warmup.py)
+        from fbcli.warmup import warm_parser
+        warm_parser(session.parser, after=getattr(robot_factory, "wait", None))
+    return session
 
 
 def open_gui_now(session) -> None:

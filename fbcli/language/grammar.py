@@ -75,6 +75,11 @@ class Grammar:
         self._lexer.scanner(self._parser.start)       # every parse needs it; a bad blob fails here
 
     @property
+    def compiled_scanners(self) -> int:
+        """How many of the lexer states' scanners are compiled (each on first use, 5-25 ms)."""
+        return self._lexer.compiled
+
+    @property
     def lalr(self) -> LalrParser:
         """The LALR tables and driver (the fallback walks them without building anything)."""
         return self._parser

@@ -83,6 +83,11 @@ class ContextualLexer:
         self._scanners: dict[int, Scanner] = {}
         self._ignore = ignore
 
+    @property
+    def compiled(self) -> int:
+        """How many scanners have been compiled so far (each on its first use)."""
+        return len(self._scanners)
+
     def scanner(self, state: int) -> Scanner:
         i = self._state_scanner[state]
         s = self._scanners.get(i)

@@ -81,6 +81,19 @@ class Parser:
         """The in-grammar sentence nearest to `text` when close enough and unambiguous, else None."""
         return nearest(self, text, suggestion)
 
+    def warm(self, texts) -> int:
+        """Parse each of `texts` once and drop the results, so that the scanners of the lexer
+        states they reach are compiled now (each is compiled on its first use: 5-25 ms with the
+        `regex` module, which a user's first "not so slowly" would otherwise pay). Returns how
+        many scanners this compiled. Nothing else changes: `parse` stays pure."""
+        before = self._grammar.compiled_scanners
+        for text in texts:
+            try:
+                self.parse_exact(text)
+            except ParseError:
+                pass
+        return self._grammar.compiled_scanners - before
+
     def _fallback(self):
         """The nearest-sentence search over this parser's tables (made on first use)."""
         if self._fallback_search is None:

@@ -6,6 +6,13 @@ segments (plan.py: IK at waypoints 4 cm apart, warm-started from the previous on
 targets interpolated in time under a smooth (cubic) time scaling whose duration makes the
 fastest joint reach `speed` x its velocity limit. A move's first segment is planned before it
 starts; the later ones are planned a waypoint every control update while it runs.
+
+The control period is DT (1/240 s): time, the monitors and a live front end's `on_step` count in
+it. The physics steps once a period, except along a free trajectory (a `Motion.run` that cannot touch
+anything: nothing carried by friction alone, no other body near its sweep, no button pressed, and
+nothing listening every period): there one physics step
+covers COARSE periods, the period of its joint-target updates, which halves the cost of travel;
+the trajectory's end is settled period by period again, before anything can be touched.
 """
 from __future__ import annotations
 
@@ -24,6 +31,7 @@ DT = 1.0 / 240.0
 TRACE_EVERY = 8           # steps between trace samples
 TRACE_MAX = 200_000        # samples kept (about 1.8 h of simulated time)
 CONTROL_EVERY = 2         # steps between joint-target updates along a trajectory
+COARSE = 2                # control periods per physics step on a free trajectory (a multiple of CONTROL_EVERY)
 PEAK_RATE = 1.5           # peak / mean rate of the cubic time scaling s = 3u^2 - 2u^3
 HOP_RANGE = 0.25          # m across: a re-grasp's moves stay low within it (plan_from_above)
 PRESS_SPEED = 0.10        # m/s descent during PRESS at speed 1.0
@@ -37,7 +45,8 @@ def down_yaw(yaw: float) -> tuple[float, float, float, float]:
     return (c, s, 0.0, 0.0)
 
 
-_KP, _KD = [0.2] * 7, [1.0] * 7   # the arm's position-control gains
+_KP, _KD = [0.2] * 7, [1.0] * 7   # the arm's position-control gains (the part of the error corrected a step)
+_KP_COARSE = [1.0 - (1.0 - k) ** COARSE for k in _KP]   # the same part per second at COARSE periods a step
 R_CLEAR = 0.42             # m: keep the TCP this far from the base axis when travelling
 
 
@@ -80,6 +89,11 @@ class Motion:
         self._clock0: tuple[float, float] | None = None
         self.control = Control()          # in-flight re-timing, halt, re-target (control.py)
         self.planning: Path | None = None  # the path of the move in progress: a waypoint per update
+        self.coarse = None        # (waypoints) -> bool: may this move be simulated coarsely (Robot)
+        self.physics_steps = 0    # stepSimulation calls (one a control period, or one for COARSE)
+        self._coarse_now = False
+        self._ahead = 0           # control periods the physics is ahead of `time` (after a coarse step)
+        self._dt_now = DT
         # hot calls bound once (BulletClient builds a new partial at every attribute lookup)
         self._stepsim = p.stepSimulation
         self._control_array = p.setJointMotorControlArray
@@ -110,6 +124,8 @@ class Motion:
                                          force=force, maxVelocity=0.1)
 
     def step(self, n: int = 1) -> None:
+        """Advance `n` control periods (DT each): commands, the button's spring, the physics (one
+        step a period, or one step of COARSE periods on a coarse trajectory), then the monitors."""
         p = self.p
         stepsim, robot = self._stepsim, self.robot
         left, right = arm.FINGERS
@@ -124,7 +140,16 @@ class Motion:
                 if q < -layout.BUTTON_TRAVEL:
                     f += 1e5 * (-layout.BUTTON_TRAVEL - q)
                 p.setJointMotorControl2(self.button, 0, p.TORQUE_CONTROL, force=f)
-            stepsim()
+            if self._ahead:             # this period was simulated by the last (coarse) physics step
+                self._ahead -= 1
+            else:
+                dt = COARSE * DT if self._coarse_now else DT
+                if dt != self._dt_now:
+                    p.setTimeStep(dt)
+                    self._dt_now = dt
+                stepsim()
+                self.physics_steps += 1
+                self._ahead = COARSE - 1 if self._coarse_now else 0
             self.steps += 1
             self.time += DT
             if self.planning is not None and self.steps % CONTROL_EVERY == 0:
@@ -205,6 +230,24 @@ class Motion:
         """Follow joint waypoints at `speed` (fraction of the velocity limits); returns sim seconds."""
         t0 = self.time
         qs_a = np.array(qs)
+        # not live (a real-time front end or Ctrl-C listens every period), no button being pressed
+        self._physics(self.control.on_step is None and not self.spring and self.coarse is not None
+                      and len(qs_a) >= 2 and self.coarse(qs_a))
+        try:
+            self._follow(qs_a, speed)
+        finally:
+            self._physics(False)
+        return self.time - t0
+
+    def _physics(self, coarse: bool) -> None:
+        """Simulate the next periods coarsely (COARSE per physics step) or one by one. The arm's
+        position gain per step is raised so that it corrects the same part of its error per second."""
+        self._coarse_now = coarse
+        gains = _KP_COARSE if coarse else _KP
+        self._cmd_kw = {"forces": arm.EFFORT, "positionGains": gains, "velocityGains": _KD}
+
+    def _follow(self, qs_a, speed: float) -> None:
+        """Motion.run's trajectory, then the settle at its end (simulated period by period)."""
         if len(qs_a) >= 2:
             n = len(qs_a) - 1
             rate = np.max(np.abs(np.diff(qs_a, axis=0)) / (speed * np.array(arm.VELOCITY)))
@@ -214,9 +257,10 @@ class Motion:
             delta = qs_a[1:] - qs_a[:-1]
             step, command = self.step, self._command
             done = 0.0             # progress in steps at the planned speed (x ctl.factor when re-timed)
+            every = COARSE if self._coarse_now else CONTROL_EVERY
             while done < steps:
                 f = ctl.factor
-                ahead = done + CONTROL_EVERY * f
+                ahead = done + every * f
                 u = min(ahead / steps, 1.0)
                 s = 3 * u * u - 2 * u ** 3
                 x = s * n
@@ -224,19 +268,19 @@ class Motion:
                 q = qs_a[k] + delta[k] * (x - k)
                 command(q)
                 ctl.progress = u
-                for j in range(1, CONTROL_EVERY + 1):
+                for j in range(1, every + 1):
                     step()
                     if ctl.factor != f or ctl.retarget_requested:
                         break
-                done = ahead if j == CONTROL_EVERY else done + j * f
+                done = ahead if j == every else done + j * f
                 if ctl.retarget_requested:
                     ctl.retarget_requested = False
                     self.q_cmd = np.array(q)
                     raise Retarget()
             self.q_cmd = qs_a[-1].copy()
+        self._physics(False)           # the end is settled finely: what follows may touch something
         self._command(self.q_cmd)
         self.settle_arm()
-        return self.time - t0
 
     def settle_arm(self, tol: float = 5e-4, max_steps: int = 60) -> None:
         """Hold the commanded pose until the joints are within `tol` rad of it, or have stopped

@@ -15,6 +15,7 @@ import math
 from fbcli.robot import arm, scene
 
 MARGIN = 0.04                  # m around the gripper / a moving object's box
+CLEAR = 0.02                   # m: a move is clear when its sweep keeps this far from every other body
 STILL_LINEAR, STILL_ANGULAR = 5e-3, 0.1   # m/s, rad/s: a resting box in PyBullet reads up to ~0.03 rad/s
 GRIPPER_LINKS = (arm.FLANGE_JOINT, *arm.FINGERS)   # the palm (on the flange link) and the fingers
 
@@ -67,11 +68,39 @@ class Rest:
         for lo, hi in _clusters(boxes):
             found = self._overlapping([a - MARGIN for a in lo], [a + MARGIN for a in hi]) or ()
             near.update(self._names[b] for b, _ in found if b in self._names)
-        for name in near & frozen:
-            self.thaw(name)
+        for name in objects:            # in the scene's order, not a set's (which varies with the
+            if name in near and name in frozen:     # string hash seed, and so would the simulation)
+                self.thaw(name)
         for name in objects:
             if name not in frozen and name not in near and self._still.get(name, 0) >= 2:
                 self.freeze(name)
+
+
+    def clear_along(self, held: str | None, shifts) -> bool:
+        """True when the gripper and `held`, shifted by each of `shifts` (TCP displacements from
+        now, one per waypoint of a move), keep CLEAR from every other tool and every static body
+        (table, shelf, box, pedestal), and no other tool is moving: nothing can be touched along
+        the move, so it may be simulated coarsely (motion.py)."""
+        robot, objects = self.scene.robot, self.scene.objects
+        boxes = [self._aabb(robot, link) for link in GRIPPER_LINKS]
+        if held is not None:
+            boxes.append(self._aabb(objects[held]))
+        lo = [min(b[0][i] for b in boxes) + min(d[i] for d in shifts) - CLEAR for i in range(3)]
+        hi = [max(b[1][i] for b in boxes) + max(d[i] for d in shifts) + CLEAR for i in range(3)]
+        for name, body in objects.items():
+            if name == held:
+                continue
+            if name not in self.frozen:
+                lin, ang = self._velocity(body)
+                if math.hypot(*lin) >= STILL_LINEAR or math.hypot(*ang) >= STILL_ANGULAR:
+                    return False
+            if _overlap(self._aabb(body), lo, hi):
+                return False
+        return not any(_overlap(self._aabb(b), lo, hi) for b in self.scene.statics)
+
+
+def _overlap(box, lo, hi) -> bool:
+    return all(box[0][i] < hi[i] and box[1][i] > lo[i] for i in range(3))
 
 
 def _clusters(boxes):

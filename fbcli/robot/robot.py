@@ -77,6 +77,7 @@ class Robot:
         self.grasp = Grasp(p, self.scene)
         self.rest = Rest(p, self.scene)
         self.motion.guard = lambda: self.rest.guard(self.grasp.held)
+        self.motion.coarse = self._clear_move
         self._grip = np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])   # TCP - object's bottom centre
         self._force: float | None = None
         self._reachable: tuple | None = None      # the last check_place that passed (place, TCP, orn, q)
@@ -339,6 +340,15 @@ class Robot:
             dt = m.move_joints(self.home_q, self._num(s.arg("speed")))
             return self._after_move(text, dt)
         return self._result(text, True, 0.0)
+
+    def _clear_move(self, qs) -> bool:
+        """May the move through joint waypoints `qs` be simulated coarsely (motion.py)? Not while
+        carrying by friction alone, nor when it could touch anything (rest.py `clear_along`)."""
+        if self.grasp.held is not None and self.grasp.constraint is None:
+            return False
+        tcp = np.array(self.motion.tcp_pose()[:3])
+        shifts = [np.array(self.kin.fk(q)[0]) - tcp for q in qs]
+        return self.rest.clear_along(self.grasp.held, shifts)
 
     def _halted(self) -> None:
         """After a halt: nothing after it runs; the arm holds; the button's spring is let go."""

@@ -33,6 +33,11 @@ class Warm:
         except BaseException as e:      # raised to whoever asks for the robot (a RobotError: a message)
             self._error = e
 
+    def wait(self) -> None:
+        """Block until a build started ahead has ended (at once when none was started)."""
+        if self._thread is not None:
+            self._thread.join()
+
     def __call__(self) -> Any:
         """The robot: the one built ahead if there is one, else a new one."""
         if self._thread is None or self._taken:

@@ -1,0 +1,38 @@
+"""What the REPL warms in the background once the prompt is up, so the first turns cost what later ones do.
+
+The robot is built ahead by fbcli/robot/warm.py. The parser compiles each lexer state's scanner on
+its first use (5-25 ms each with the `regex` module: a first "not so slowly" cost ~17 ms, later ones
+~0.1 ms); `warm_parser` parses COMMON once in a daemon thread, after the robot's build, so the
+states the commonest sentences reach are ready. Nothing here imports pybullet.
+"""
+from __future__ import annotations
+
+import threading
+from typing import Callable
+
+# The commonest turns of both languages: commands, corrections of each kind, approval, control.
+COMMON = (
+    "put the cube in the middle of the table", "put the screwdriver on the shelf", "put the hammer in the box",
+    "give me the wrench", "pick up the pliers", "press the button", "go home",
+    "a little more to the left", "a bit more to the right", "much more to the left", "further", "a little closer",
+    "slightly higher", "a bit lower", "more slowly", "not so slowly", "a little faster", "much more slowly",
+    "harder", "more gently", "OK", "yes", "stop", "undo", "help", "show program",
+    "pon el cubo en el centro de la mesa", "dame la llave inglesa", "un poco más a la izquierda",
+    "más a la derecha", "más lejos", "más cerca", "más arriba", "más abajo", "más despacio", "no tan despacio",
+    "más rápido", "vale", "sí", "para",
+)
+
+
+def warm_parser(parser, after: Callable[[], object] | None = None) -> threading.Thread:
+    """Start a daemon thread that waits for `after()` (e.g. the robot's background build), then
+    warms `parser` on COMMON (Parser.warm). Returns the thread."""
+    def run() -> None:
+        try:
+            if after is not None:
+                after()
+            parser.warm(COMMON)
+        except Exception:       # a warm-up is an optimisation: a failure here changes nothing
+            pass
+    t = threading.Thread(target=run, name="fbcli-warm-parser", daemon=True)
+    t.start()
+    return t

@@ -1,0 +1,113 @@
+"""Issue 17's levers that change how the arm is simulated: coarse physics on free trajectories,
+and a simulation that does not depend on Python's string hash seed."""
+import hashlib
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from fbcli.robot import Program, Robot
+from fbcli.robot.motion import COARSE
+from test_robot_program import SEEDS
+
+pytestmark = pytest.mark.physical      # the PyBullet simulation is what these tests are about
+
+TRAVEL = Program.parse("MOVE above(button) speed / HOME speed")
+
+
+def _mid(r, place):
+    e = r.extent(place)
+    return {f"place.{a}": sum(e[a]) / 2 for a in "xyz"} | {"speed": 1.0, "force": 10.0}
+
+
+def _counted(r, run):
+    """(control periods, physics steps) that `run()` took."""
+    t, n = r.motion.steps, r.motion.physics_steps
+    run()
+    return r.motion.steps - t, r.motion.physics_steps - n
+
+
+def test_a_free_trajectory_takes_one_physics_step_per_joint_target_update():
+    r = Robot(seed=0)
+    try:
+        periods, physics = _counted(r, lambda: r.start(TRAVEL, {}, {"speed": 1.0}))
+        # the trajectories coarsely, only the settle at each end period by period
+        assert periods > 300 and periods / COARSE <= physics < 0.6 * periods
+        # a front end listening every period (real time, Ctrl-C) gets the physics of every period
+        r.control.on_step = lambda: None
+        periods, physics = _counted(r, lambda: r.start(TRAVEL, {}, {"speed": 1.0}))
+        assert physics == periods
+    finally:
+        r.close()
+
+
+def test_contact_is_simulated_period_by_period():
+    r = Robot(seed=0)
+    try:
+        seen = {}
+        for name in ("close", "open", "press"):
+            inner = getattr(r.motion, name)
+
+            def wrapped(*a, _inner=inner, _name=name, **k):
+                out = []
+                seen[_name] = _counted(r, lambda: out.append(_inner(*a, **k)))
+                return out[0]
+            setattr(r.motion, name, wrapped)
+        res = r.start(Program.parse(SEEDS["store"]), {"object": "cube", "place": "table"}, _mid(r, "table"))
+        res += r.finish()
+        res += r.start(Program.parse(SEEDS["press"]), {}, {"speed": 1.0, "force": 10.0})
+        assert all(s.ok for s in res), [s for s in res if not s.ok]
+        assert set(seen) == {"close", "open", "press"}
+        for name in ("close", "open"):
+            periods, physics = seen[name]
+            assert periods > 0 and physics == periods, name
+        periods, physics = seen["press"]        # the push and hold; its way back up is free travel
+        assert physics > 0.6 * periods
+    finally:
+        r.close()
+
+
+def test_coarse_travel_follows_the_same_path_as_period_by_period():
+    def travel(live: bool):
+        r = Robot(seed=2)
+        if live:
+            r.control.on_step = lambda: None
+        res = r.start(TRAVEL, {}, {"speed": 1.0})
+        out = np.array([q for _, q in r.trajectory()]), [s.pose[:3] for s in res], r.sim_time
+        r.close()
+        return out
+    (qa, pa, ta), (qb, pb, tb) = travel(False), travel(True)
+    n = min(len(qa), len(qb))
+    assert np.max(np.abs(qa[:n] - qb[:n])) < 0.01          # rad, all along the way
+    for a, b in zip(pa, pb):                                # and each move ends at the same place
+        assert np.linalg.norm(np.subtract(a, b)) < 1e-3
+    assert abs(ta - tb) < 0.05
+
+
+_RUN = """
+import hashlib, sys
+sys.path.insert(0, {tests!r})
+from fbcli.robot import Program, Robot
+from test_robot_program import SEEDS
+r = Robot(0)
+for task, args in (("pick", {{"object": "wrench"}}), ("give", {{"object": "cube", "place": "operator"}})):
+    e = r.extent("operator")
+    r.start(Program.parse(SEEDS[task]), args, {{**{{f"place.{{a}}": sum(e[a]) / 2 for a in "xyz"}},
+                                               "speed": 1.0, "force": 10.0}})
+    r.finish()
+print(hashlib.sha256(repr((r.trajectory(), r.object_position("wrench"))).encode()).hexdigest())
+"""
+
+
+def test_the_simulation_does_not_depend_on_the_string_hash_seed():
+    # which resting tools are thawed first once followed the order of a set of names (rest.py)
+    code = _RUN.format(tests=os.path.dirname(os.path.abspath(__file__)))
+    out = set()
+    for seed in ("1", "2", "3"):
+        p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           env=dict(os.environ, PYTHONHASHSEED=seed))
+        assert p.returncode == 0, p.stderr
+        out.add(p.stdout.strip())
+    assert len(out) == 1
