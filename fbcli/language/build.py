@@ -24,6 +24,7 @@ NUMBER_WORDS = {
 NO_HEDGE = 3   # docs/architecture.md: level 3 = no hedge (also used when an amount is given)
 NOT_SO = 2     # "not so X" / "no tan X": the opposite of X at level 2
 SQUEEZE = frozenset({"EN_SQUEEZE", "EN_GRIP", "ES_APRIETA"})   # + "more" alone: more force
+LIFT = frozenset({"EN_LIFT"})                                   # "lift it a little": a little higher
 
 
 @dataclass(frozen=True)
@@ -68,6 +69,7 @@ class _ObjectId(str):
 
 
 _IT = object()   # "it", "lo": the object the session is working with
+_EVERY = frozenset({"EN_ALL", "EN_EVERYTHING", "EN_TASKS", "ES_TODO", "ES_TODAS", "ES_TAREAS"})   # reset all
 
 
 def _first(children, kind):
@@ -147,6 +149,8 @@ class IntentBuilder:
         c = _first(children, Correction)
         if c.elliptical and c.amount is None and any(isinstance(t, Token) and t.type in SQUEEZE for t in children):
             return Correction("accuracy", "force", 1, c.level)     # "aprieta más": squeeze harder
+        if c.elliptical and any(isinstance(t, Token) and t.type in LIFT for t in children):
+            return Correction("position", "z", 1, c.level, c.amount)   # "lift it a bit": higher
         return c
 
     def nudged(self, children):
@@ -229,7 +233,10 @@ class IntentBuilder:
     approval = _const(Approval())
     help = _const(Meta("help"))
     undo = _const(Meta("undo"))
-    reset = _const(Meta("reset"))
+    def reset(self, children):
+        """"reset" (the task in hand), or "reset all" / «reinicia todo» (every task: arg "all")."""
+        every = any(isinstance(c, Token) and c.type in _EVERY for c in children)
+        return Meta("reset", "all" if every else None)
     repeat = _const(Meta("repeat"))
     stop = _const(Meta("stop"))
     quit = _const(Meta("quit"))

@@ -1,14 +1,13 @@
 """Parser: text -> Intent with the one grammar; explains what it could not parse."""
 from __future__ import annotations
 
-import difflib
 import re
 from dataclasses import replace
 
-from fbcli.language import grammar
+from fbcli.language import grammar, spelling
 from fbcli.language.build import IntentBuilder
 from fbcli.language.errors import ParseError
-from fbcli.language.fallback import Fallback, nearest
+from fbcli.language.fallback import Candidate, Fallback, nearest
 from fbcli.language.intent import Intent
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
@@ -33,7 +32,7 @@ class _Glued(_Refused):
 
 
 class _WordInName(_Refused):
-    """A word of the grammar read as the second or third word of a name."""
+    """A word of the grammar read as a later word of a name, or typed in lower case as its first."""
 
 
 class Parser:
@@ -74,8 +73,18 @@ class Parser:
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(norm, e)
         if fallback:
-            err.candidate = self.nearest(norm, err.suggestion)
+            err.candidate = self.nearest(norm, err.suggestion) or self._spelled(norm, err.suggestion)
         raise err
+
+    def _spelled(self, norm: str, suggestion: str | None) -> Candidate | None:
+        """The misspelling did-you-mean as a candidate to confirm (when the search found none)."""
+        if not suggestion:
+            return None
+        try:
+            intent = self.parse_exact(suggestion)
+        except ParseError:
+            return None
+        return Candidate(suggestion, intent, spelling.distance(norm, suggestion))
 
     def nearest(self, text: str, suggestion: str | None = None):
         """The in-grammar sentence nearest to `text` when close enough and unambiguous, else None."""
@@ -112,6 +121,8 @@ class Parser:
                 raise _WordInName(particle.start_pos)
             if t == "NAME" and prev == "NAME":
                 particle = self._name_word(tok)
+            elif t == "NAME" and tok.value.islower() and tok.value in self._vocab.by_spelling:
+                raise _WordInName(tok.start_pos)   # "this is good", "I'm finished": not names
             if t[:3] == "EN_":
                 en += 1
                 first = first or "en"
@@ -140,7 +151,7 @@ class Parser:
     def _error_pos(self, norm: str, e: Exception) -> int:
         return e.pos              # _Refused, or UnexpectedInput (at $END: the end of the input)
 
-    def _explain(self, norm: str, e: Exception, depth: int = 0) -> ParseError:
+    def _explain(self, norm: str, e: Exception, depth: int = 0, fixed: tuple = ()) -> ParseError:
         pos = self._error_pos(norm, e)
         if pos >= len(norm.rstrip()):                     # it stops too early
             pos = len(norm)
@@ -153,8 +164,9 @@ class Parser:
         lang = self._vocab.guess_lang(norm)
         terminals = self._accepts(norm[:pos])
         expected = self._shown(terminals, lang)
-        suggestion = self._suggest(norm, pos, stop, word, terminals, depth) if word else None
-        return ParseError.not_understood(understood, word, expected, suggestion, lang)
+        suggestion = self._suggest(norm, pos, stop, word, terminals, depth, fixed) if word else None
+        shown = {x: self._shown(terminals, x) for x in ("en", "es")}     # each message lists its own words
+        return ParseError.not_understood(understood, word, expected, suggestion, lang, shown=shown)
 
     # ------------------------------------------------------------------ what may come next
     def _accepts(self, prefix: str) -> set[str]:
@@ -201,19 +213,18 @@ class Parser:
         return self._vocab.words()
 
     # ------------------------------------------------------------------ did you mean
-    def _suggest(self, norm: str, pos: int, stop: int, word: str, terminals: set[str], depth: int) -> str | None:
-        if depth >= _MAX_FIXES:
+    def _suggest(self, norm: str, pos: int, stop: int, word: str, terminals: set[str], depth: int,
+                 fixed: tuple = ()) -> str | None:
+        if depth >= _MAX_FIXES or pos in fixed:       # a word put right once is not put right again
             return None
-        low = word.lower()
         here = [s for t in terminals for s in self._vocab.spellings.get(t, ())]
-        match = difflib.get_close_matches(low, here, n=1, cutoff=0.7) or \
-            difflib.get_close_matches(low, list(self._vocab.by_spelling), n=1, cutoff=0.8)
-        if not match or match[0] == low:
+        match = spelling.close(word, here, n=1) or spelling.close(word, list(self._vocab.by_spelling), n=1)
+        if not match:
             return None
-        fixed = norm[:pos] + match[0] + norm[stop:]
+        text = norm[:pos] + match[0][0] + norm[stop:]
         try:
-            self._parse(fixed)
-            return collapse(fixed)
+            self._parse(text)
+            return collapse(text)
         except (UnexpectedInput, _Refused) as e:
-            err = self._explain(fixed, e, depth + 1)
+            err = self._explain(text, e, depth + 1, fixed + (pos,))
             return err.suggestion
