@@ -111,3 +111,4 @@ def test_the_simulation_does_not_depend_on_the_string_hash_seed():
         assert p.returncode == 0, p.stderr
         out.add(p.stdout.strip())
     assert len(out) == 1
+

@@ -37,6 +37,7 @@ class Rest:
 
     def freeze(self, name: str) -> None:
         if name not in self.frozen:
+            self.p.resetBaseVelocity(self.scene.objects[name], (0, 0, 0), (0, 0, 0))   # (else it drifts on)
             self._change(self.scene.objects[name], -1, mass=0.0)    # (asleep, too: else it still pairs)
             self._change(self.scene.objects[name], -1, activationState=self.p.ACTIVATION_STATE_SLEEP)
             self.frozen.add(name)
