@@ -6,6 +6,7 @@ the grammar, added after tuning and never tuned on.
 """
 from __future__ import annotations
 
+import json
 import re
 from collections import Counter
 from dataclasses import dataclass
@@ -32,7 +33,10 @@ class Row:
 
 
 def expand(code: str, lang: str) -> dict:
-    """The Intent JSON (every key) a meaning code stands for."""
+    """The Intent JSON a meaning code stands for: every key; a code that is a JSON object (the
+    fresh table's) is the subset of keys to compare."""
+    if code.startswith("{"):
+        return json.loads(code)
     m = _CORRECTION.match(code)
     if m:
         axis, sign, level, value, unit = m.groups()
@@ -82,6 +86,12 @@ def held_clean() -> list[Row]:
     return [r for r in rows("held") if r.text.lower() not in tuned]
 
 
+def matches(got: dict, expected: dict) -> bool:
+    """Whether the Intent JSON `got` has every key of `expected` with its value (a full code gives
+    every key, so this is equality)."""
+    return all(k in got and got[k] == v for k, v in expected.items())
+
+
 def judge(parser, text: str, expected: dict) -> str:
     """exact | exact_wrong | proposed | proposed_wrong | refused: what `parser` makes of `text`."""
     from fbcli.language import ParseError
@@ -90,8 +100,8 @@ def judge(parser, text: str, expected: dict) -> str:
     except ParseError as e:
         if e.candidate is None:
             return "refused"
-        return "proposed" if e.candidate.intent.to_json() == expected else "proposed_wrong"
-    return "exact" if got == expected else "exact_wrong"
+        return "proposed" if expected and matches(e.candidate.intent.to_json(), expected) else "proposed_wrong"
+    return "exact" if expected and matches(got, expected) else "exact_wrong"
 
 
 def outcome(parser, row: Row) -> str:
