@@ -23,9 +23,9 @@ def scores(parser):
             "held_clean": pt.score(parser, pt.held_clean())}
 
 
-def _ood(part=None):
+def _ood(part=None, name="out_of_domain.tsv"):
     from pathlib import Path
-    path = Path(__file__).parent / "data" / "out_of_domain.tsv"
+    path = Path(__file__).parent / "data" / name
     rows = [ln.split("\t") for ln in path.read_text(encoding="utf-8").splitlines() if ln and not ln.startswith("#")]
     return [(lang, text) for lang, text, p in rows if part is None or p == part]
 
@@ -58,6 +58,33 @@ def test_meaning_codes_expand_to_intent_json():
     assert pt.expand("speed+3 10%", "es")["amount"] == {"value": 10, "unit": "%"}
     assert pt.expand("store - shelf", "en")["object"] is None
     assert pt.expand("meta:show program", "es") == {"kind": "meta", "action": "show", "arg": "program", "lang": "es"}
+
+
+FRESH_OOD_MAPPED = {"throw the hammer"}     # -> "chuck the hammer" (lexicon: throw ~ chuck); measured, left as is
+
+
+def test_fresh_split_is_as_measured_once():
+    """paraphrases_fresh.tsv was scored once after the tuning landed and nothing was tuned on it
+    afterwards (docs/language.md). Measured: exact 120/155, exact or right at the first ask
+    129/155 (83.2 %: under the 95 % target), wrong exact 18 (11.6 %: over the 1 % target; 16 of the
+    18 differ only in a hedge level convention, "too X" at 3 or "way" at 4, 2 read "again" as an
+    ellipsis). The floors below are those measured figures, not the targets: the test fails when
+    coverage on the fresh split falls, it does not claim the targets are met."""
+    parser = Parser()
+    fresh = pt.rows("fresh")
+    assert len(fresh) == 155 and {r.part for r in fresh} == {"fresh"}
+    s = pt.score(parser, fresh)
+    assert s["exact"] >= 120 and s["exact"] + s["proposed"] >= 129 and s["exact_wrong"] <= 18
+
+
+@pytest.mark.parametrize("lang,text", [
+    pytest.param(lang, text, marks=pytest.mark.xfail(strict=True, reason="measured on the fresh list: mapped"))
+    if text in FRESH_OOD_MAPPED else (lang, text)
+    for lang, text in _ood(name="out_of_domain_fresh.tsv")])
+def test_fresh_out_of_domain_is_never_mapped(parser, lang, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None
 
 
 def test_tuning_rows_are_understood(scores):
