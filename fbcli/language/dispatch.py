@@ -36,22 +36,26 @@ def _class_end(p: str, i: int) -> int:
     return -1
 
 
+def _skip(p: str, j: int) -> int | None:
+    """The index after the escape or character class at p[j] (-1 if unterminated); None otherwise."""
+    if p[j] == "\\":
+        return j + 2
+    if p[j] == "[":
+        return _class_end(p, j)
+    return None
+
+
 def _group_end(p: str, i: int) -> int:
     """The index after the group that opens at p[i] == "("; -1 if unbalanced."""
     depth, j = 0, i
-    while j < len(p):
-        c = p[j]
-        if c == "\\":
-            j += 2
+    while 0 <= j < len(p):
+        k = _skip(p, j)
+        if k is not None:
+            j = k
             continue
-        if c == "[":
-            j = _class_end(p, j)
-            if j < 0:
-                return -1
-            continue
-        if c == "(":
+        if p[j] == "(":
             depth += 1
-        elif c == ")":
+        elif p[j] == ")":
             depth -= 1
             if depth == 0:
                 return j + 1
@@ -63,25 +67,20 @@ def split_alternation(p: str) -> list[str] | None:
     """`p`'s top-level alternatives (None when `p` is not plainly balanced)."""
     out, start, j = [], 0, 0
     while j < len(p):
-        c = p[j]
-        if c == "\\":
-            j += 2
+        k = _skip(p, j)
+        if k is None and p[j] == "(":
+            k = _group_end(p, j)
+        if k is not None:
+            if k < 0:
+                return None
+            j = k
             continue
-        if c == "[":
-            j = _class_end(p, j)
-        elif c == "(":
-            j = _group_end(p, j)
-        elif c == ")":
+        if p[j] == ")":
             return None
-        elif c == "|":
+        if p[j] == "|":
             out.append(p[start:j])
-            start = j = j + 1
-            continue
-        else:
-            j += 1
-            continue
-        if j < 0:
-            return None
+            start = j + 1
+        j += 1
     out.append(p[start:])
     return out
 
