@@ -372,10 +372,10 @@ def test_11_export_refuses_a_directory(run_fbcli, tmp_path):
 
 
 # ------------------------------------------------------------------ 12. the grammar cache
-@pytest.mark.slow       # the refused file means a cold grammar build
 def test_12_a_planted_pickle_cache_does_not_run(tmp_path):
     """The cache of old was marshal + pickle: a file of that layout with a payload that makes a
-    directory when unpickled. fbcli must parse without running it."""
+    directory when unpickled. Reading it (what fbcli does with the file at every start, before any
+    cold build) must refuse it without running it."""
     import marshal
     import pickle
     import zlib
@@ -395,10 +395,7 @@ def test_12_a_planted_pickle_cache_does_not_run(tmp_path):
     payload = marshal.dumps(data)
     Path(cache.path_for(str(d), key)).write_bytes(b"fbcli-grammar-1\n" + key + zlib.crc32(payload).to_bytes(4, "big")
                                                   + payload)
-    env = dict(os.environ, XDG_CACHE_HOME=str(tmp_path / "cache"))
-    r = subprocess.run([sys.executable, "-m", "fbcli", "parse", "ok"], capture_output=True, text=True, env=env,
-                       cwd=tmp_path, timeout=300)
-    assert r.returncode == 0 and not marker.exists()
+    assert cache.read(cache.path_for(str(d), key), key) is None and not marker.exists()
 
 
 def test_12_the_cache_is_plain_json_behind_its_checks(tmp_path):
@@ -416,15 +413,16 @@ def _mode(p: Path) -> int:
     return stat.S_IMODE(os.stat(p).st_mode)
 
 
-@pytest.mark.slow       # a cold grammar build, whose cache file is checked
 def test_13_a_piped_start_keeps_data_private(run_fbcli, tmp_path):
-    # a cache home of its own: this start builds the grammar's tables and writes them (privately)
-    r = run_fbcli("--user", "u", input="help\n", env={"FBCLI_DB": "", "XDG_CACHE_HOME": str(tmp_path / "cache")})
+    from fbcli.language import grammar
+    r = run_fbcli("--user", "u", input="help\n", env={"FBCLI_DB": ""})
     assert r.returncode == 0, r.stderr
     data = tmp_path / "data" / "fbcli"
     assert _mode(data) == 0o700 and _mode(data / "taskdb.sqlite3") == 0o600
+    # the grammar cache a cold build writes (the same code for any grammar text: a small one here)
     cache = tmp_path / "cache" / "fbcli"
-    assert _mode(cache) == 0o700 and all(_mode(p) == 0o600 for p in cache.iterdir())
+    grammar.build(None, cache_dir=str(cache), text='start: "go"\n%ignore " "\n')
+    assert _mode(cache) == 0o700 and [_mode(p) for p in cache.iterdir()] == [0o600]
 
 
 def test_13_the_repl_history_is_private_and_loose_dirs_are_tightened(tmp_path, monkeypatch):
