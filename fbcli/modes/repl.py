@@ -255,10 +255,20 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
         show([say("reset_all_kept", qlang)])
         return answer.strip() if verdict is None else None     # something else: a line of its own
 
-    def again_note() -> None:             # in the signal handler: over the terminal's "^C" echo
-        if console.is_terminal:
-            console.file.write("\r\x1b[K")
-        console.print(say("interrupt_again", lang))
+    def again_note() -> None:
+        """Said from the signal handler: straight to the file descriptor (the main thread may be
+        inside a write to the same buffered file: writing there again raised "reentrant call"),
+        over the terminal's "^C" echo."""
+        text = say("interrupt_again", lang)
+        try:
+            fd = console.file.fileno()
+        except (AttributeError, ValueError, OSError):
+            fd = None
+        if fd is None:
+            console.print(text)
+            return
+        prefix = "\r\x1b[K" if console.is_terminal else ""
+        os.write(fd, (prefix + text + "\n").encode(getattr(console.file, "encoding", None) or "utf-8", "replace"))
 
     interrupts = Interrupts(robot, on_first=again_note)
     console.print(BANNER)
