@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Voice benchmark: the issue's targets on the held-out part of every fixture set, and speed.
 
-    .venv/bin/python bench/voice.py [--jobs 2] [--part held|calib]
+    .venv/bin/python bench/voice.py [--jobs 2] [--part held|calib] [--all] [--no-timing]
 
-Decodes what scripts/calibrate_voice.py decodes (cached in tests/data/voice/.cache/), then
+Decodes what scripts/calibrate_voice.py decodes (cached in tests/data/voice/.cache/; `--all`: in
+all seven conditions, not only the calibration's three), then
 prints, per set and condition, the outcomes under the shipped calibration
 (fbcli/voice/calibration.py): act right / act wrong / confirm / refuse. Then a timing pass
 over the clean held-out recordings in this process: CPU and wall real-time factor, and the
@@ -124,6 +125,8 @@ def main(argv: list[str]) -> int:
     from fbcli.voice.decoder import default_calibration
     jobs = int(argv[argv.index("--jobs") + 1]) if "--jobs" in argv else 2
     calibrate_voice.HELD_ONLY = "--part" in argv and argv[argv.index("--part") + 1] == "held"
+    if "--all" in argv:                      # every condition of evaluate.CONDITIONS (20, 10, 5 dB)
+        calibrate_voice.CONDITIONS = calibrate_voice.evaluate.CONDITIONS
     rows = calibrate_voice.decoded(jobs)
     cal = default_calibration()
     parts = [argv[argv.index("--part") + 1]] if "--part" in argv else ["held", "calib"]

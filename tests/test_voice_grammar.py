@@ -120,6 +120,7 @@ def test_a_word_added_to_the_lark_appears_in_the_grammar_and_the_cache_follows(t
     first = compile_grammar(model, LARK, directory=tmp_path)
     again = compile_grammar(model, LARK, directory=tmp_path)
     assert not first.cached and again.cached and again.fsg_path == first.fsg_path
+    assert (again.states, again.arcs, again.words) == (first.states, first.arcs, first.words)  # read back
     assert Path(first.jsgf_path).read_text(encoding="utf-8") == gram and "zebra" not in jsgf.vocabulary(gram)
     other = compile_grammar(model, ZEBRA, directory=tmp_path)
     assert not other.cached and other.fsg_path != first.fsg_path

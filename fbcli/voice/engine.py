@@ -47,18 +47,19 @@ def compile_grammar(model: AcousticModel, lark_text: str | None = None, director
     d = directory or cache_dir()
     jp, fp = d / f"fbcli-{model.lang}-{key}.jsgf", d / f"fbcli-{model.lang}-{key}.fsg"
     cached = jp.is_file() and fp.is_file()
-    if cached:
+    if cached:                     # the sizes are read back from the FSG: no automaton is rebuilt
         gram = jp.read_text(encoding="utf-8")
+        states, arcs = fsg.sizes_of_fsg_text(fp.read_text(encoding="utf-8"))
     else:
         words = model.words()
         gram = jsgf.generate(text, model.lang, known_word=words.__contains__)
-    dfa = fsg.compile_jsgf(gram)
-    if not cached:
+        dfa = fsg.compile_jsgf(gram)
+        states, arcs = dfa.n, dfa.n_arcs
         jp.write_text(gram, encoding="utf-8")
         tmp = fp.with_suffix(".tmp")
         tmp.write_text(fsg.to_fsg_text(dfa), encoding="utf-8")
         tmp.replace(fp)
-    return CompiledGrammar(str(jp), str(fp), dfa.n, dfa.n_arcs, len(jsgf.vocabulary(gram)), cached)
+    return CompiledGrammar(str(jp), str(fp), states, arcs, len(jsgf.vocabulary(gram)), cached)
 
 
 def open_recognizer(lang: str = "en", lark_text: str | None = None, *, suppress_noise: bool = True):

@@ -262,6 +262,20 @@ def to_fsg_text(d: DFA, name: str = "fbcli") -> str:
     return "\n".join(lines) + "\n"
 
 
+def sizes_of_fsg_text(text: str) -> tuple[int, int]:
+    """(states, arcs) of the automaton `to_fsg_text` wrote: its states but the added final one, and
+    its arcs — the distinct (state, word) transitions (an arc into an accepting state that goes on
+    was written twice, once to the final state)."""
+    states, arcs = 0, set()
+    for line in text.splitlines():
+        if line.startswith("NUM_STATES "):
+            states = int(line.split()[1]) - 1
+        elif line.startswith("TRANSITION "):
+            _, q, _, _, w = line.split(maxsplit=4)
+            arcs.add((q, w))
+    return states, len(arcs)
+
+
 def accepts(d: DFA, words: list[str] | tuple[str, ...]) -> bool:
     """Whether the word sequence is a sentence of the automaton."""
     q = 0
