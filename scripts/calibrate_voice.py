@@ -31,10 +31,11 @@ from fbcli.voice import evaluate  # noqa: E402
 CACHE = evaluate.DATA / ".cache" / "decoded.jsonl"
 # bands of the estimated SNR (denoise.estimate_snr_db): 5 dB fixtures come out at ~6-9, 10 dB at ~11-14, 20 dB at ~20-24
 SNR_BANDS = (9.0, 17.0, 30.0, math.inf)
-# The conditions decoded (CPU: the 2 shared cores of this session allowed these four after the
-# grammar grew; `--all` decodes the seven of evaluate.CONDITIONS). The 17-30 dB band of estimated
-# SNR is then calibrated on babble at 10 dB, which comes out there.
-CONDITIONS = ("clean", "white10", "babble10")
+# The conditions calibrated on: every one the safety target covers (>= 10 dB). The 5 dB ones land
+# under 9 dB of estimated SNR, a band left without rows: it never acts (MIN_BAND_ROWS). `--all`
+# decodes the seven of evaluate.CONDITIONS. (Calibrated without the 20 dB ones, the 17-30 dB band —
+# babble 10 dB rows — acted on a held white 20 dB "to the left a bit" heard as "... a pinch".)
+CONDITIONS = ("clean", "white20", "white10", "babble20", "babble10")
 MIN_BAND_ROWS = 40         # a band with fewer calibration rows never acts (act 1.0): confirm at best
 ACT_MARGIN = 0.75          # logit units above the most confident wrong / out-of-grammar row
 ACT_RISKY_MARGIN = 1.5     # further, for far / fast / while-holding intents

@@ -21,7 +21,7 @@ def voice_cache() -> dict:
 
 @pytest.mark.audio
 def test_listen_json_one_answer_per_file(run_fbcli, tmp_path, voice_cache):
-    files = [str(DATA / "ok_okay.wav"), str(DATA / "oog_weather.wav"), str(tmp_path / "missing.wav"),
+    files = [str(DATA / "ok_okay.wav"), str(DATA / "oog_time.wav"), str(tmp_path / "missing.wav"),
              str(DATA / "pos_x_l5.wav")]
     r = run_fbcli("listen", "--wav", *files, "--json", env=voice_cache)
     lines = [json.loads(x) for x in r.stdout.splitlines()]
