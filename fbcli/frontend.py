@@ -12,6 +12,7 @@ from fbcli.modes import text
 from fbcli.modes.common import given_lines, script_lines
 from fbcli.render import Style, can_encode
 from fbcli.sanitise import visible
+from fbcli.warmup import warm_parser
 
 
 def resolve_options(args) -> dict:
@@ -52,6 +53,7 @@ def make_session(opts: dict, warm: bool = False):
     import numpy as np
 
     from fbcli.dialogue import Session
+    from fbcli.language import Parser
     from taskdb import TaskDB, default_db_path, load_library
 
     db = TaskDB.open(opts["db"] or default_db_path())
@@ -65,12 +67,12 @@ def make_session(opts: dict, warm: bool = False):
     if warm and not opts["gui"]:         # (a GUI is opened by the thread that uses it)
         from fbcli.robot.warm import Warm     # lazy: only where the robot is warmed in the background
         robot_factory = Warm(robot_factory).start()
+    parser = Parser()                    # made here and injected: warmed below without reaching into the Session
     session = Session(db=db, library=load_library(), rng=rng, robot_factory=robot_factory, user=opts["user"],
                       family=opts["family"], rules=opts["rules"], lang=opts["lang"],
-                      shared_priors=opts.get("shared_priors", True))
+                      shared_priors=opts.get("shared_priors", True), parser=parser)
     if warm:                             # then the parser's commonest lexer states (fbcli/warmup.py)
-        from fbcli.warmup import warm_parser
-        warm_parser(session.parser, after=getattr(robot_factory, "wait", None))
+        warm_parser(parser, after=getattr(robot_factory, "wait", None))
     return session
 
 
