@@ -22,7 +22,8 @@ from conftest import pg_cluster  # noqa: F401 - the fixture under test
 
 
 def test_hold_the_server(pg_cluster):
-    Path({info!r} + ".tmp").write_text(str(pg_cluster.root))
+    pid = (pg_cluster.root / "data" / "postmaster.pid").read_text().split()[0]   # read while it surely runs
+    Path({info!r} + ".tmp").write_text(str(pg_cluster.root) + "\\n" + pid)
     Path({info!r} + ".tmp").rename({info!r})
     if {hold!r}:
         time.sleep(600)
@@ -61,10 +62,10 @@ def test_the_test_runs_server_stops_when_the_run_ends(end, pg_cluster, tmp_path)
     try:
         assert _wait(lambda: info.exists() or run.poll() is not None), "the child run never started its server"
         assert info.exists(), run.communicate()[0]
-        root = Path(info.read_text())
-        server = _server_pid(root)
-        assert _alive(server)
+        root_text, pid_text = info.read_text().split("\n")
+        root, server = Path(root_text), int(pid_text)     # a run that ends at once may be gone already
         if end != "exit":
+            assert _alive(server)
             run.send_signal(getattr(signal, end))
         run.communicate(timeout=WAIT_S)
     finally:
