@@ -1,7 +1,7 @@
 """How sure the recogniser is, from what the decoder offers and what the audio says (pure numpy).
 
 A grammar search always returns *some* sentence of the grammar. Whether the speech was
-that sentence is judged from five pieces of evidence about one utterance (`Evidence`):
+that sentence is judged from six pieces of evidence about one utterance (`Evidence`):
 
 * `ratio`: the per-speech-frame log-likelihood ratio of the grammar path against a free
   phone loop over the same audio (pocketsphinx path scores, log base 1.0001);
