@@ -398,14 +398,18 @@ def test_12_a_planted_pickle_cache_does_not_run(tmp_path):
     assert cache.read(cache.path_for(str(d), key), key) is None and not marker.exists()
 
 
-def test_12_the_cache_is_plain_json_behind_its_checks(tmp_path):
+def test_12_the_cache_is_plain_json_and_int_arrays_behind_its_checks(tmp_path):
+    from array import array
+
     from fbcli.language import cache
     (f,) = (Path(shared_cache_home()) / "fbcli").glob("grammar-*.fbcache")    # as Parser() wrote it
     blob = f.read_bytes()
-    magic, key_line, digest, payload = blob.split(b"\n", 3)
+    magic, key_line, digest, head, arrays = blob.split(b"\n", 4)
     assert magic + b"\n" == cache.MAGIC and len(key_line) == len(digest) == 64
-    data = json.loads(payload)                            # JSON all through: nothing that can run
-    assert all(isinstance(s, str) for s in data["scanners"]) and json.loads(data["scanners"][0])
+    head = json.loads(head)                               # JSON, then raw ints: nothing that can run
+    assert set(head) == {"data", "arrays"} and isinstance(head["data"]["scanners"][0], list)
+    assert all(t == "i" for _name, t, _n in head["arrays"])
+    assert len(arrays) == sum(n for _name, _t, n in head["arrays"]) * array("i").itemsize
 
 
 # ------------------------------------------------------------------ 13. permissions

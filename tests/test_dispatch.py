@@ -47,12 +47,12 @@ def test_split_and_first_character():
 
 
 def test_dispatch_keeps_the_order_and_only_what_may_start_here():
-    d = Dispatch(re.compile("(?P<LONG>(?i:ab)c)|(?P<A>(?i:a))|(?P<X>x)|(?P<ANY>.)"), re.compile)
+    d = Dispatch.of(re.compile("(?P<LONG>(?i:ab)c)|(?P<A>(?i:a))|(?P<X>x)|(?P<ANY>.)"), re.compile)
     assert d.pattern("A").pattern == "(?P<LONG>(?i:ab)c)|(?P<A>(?i:a))|(?P<ANY>.)"
     assert d.pattern("x").pattern == "(?P<X>x)|(?P<ANY>.)"
     assert d.pattern("q").pattern == "(?P<ANY>.)"
-    assert Dispatch(re.compile("(?P<A>a)"), re.compile).pattern("b") is None
-    assert Dispatch(re.compile("a|b"), re.compile).pattern("q").pattern == "a|b"    # not branches: the whole
+    assert Dispatch.of(re.compile("(?P<A>a)"), re.compile).pattern("b") is None
+    assert Dispatch.of(re.compile("a|b"), re.compile).pattern("q").pattern == "a|b"    # not branches: the whole
 
 
 def test_every_scanner_matches_every_word_as_the_whole_alternation(scanners):
@@ -62,7 +62,7 @@ def test_every_scanner_matches_every_word_as_the_whole_alternation(scanners):
     texts = words + [w.upper() + " x" for w in words[::7]] + [w.capitalize() + "s" for w in words[::5]] + ODD
     checked = 0
     for scanner in found:
-        assert scanner._dispatch is not None and all(d._branches is not None for d in scanner._dispatch)
+        assert all(len(d.branches) > 1 or d.branches[0].startswith("(?P<") for d in scanner._dispatch)
         for text in texts:
             assert scanner.match(text, 0) == _whole(scanner, text, 0), (text, scanner)
             checked += 1

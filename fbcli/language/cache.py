@@ -1,9 +1,13 @@
-"""The grammar's table cache: one file per key, plain JSON (nothing in it can run code), checked before use.
+"""The grammar's table cache: one file per key, JSON and raw int arrays (nothing in it can run code),
+checked before use.
 
 File layout: MAGIC (names the format and its version), the 64-hex-digit key, the payload's
-SHA-256 (64 hex digits), each on its own line, then the payload: the tables.py data as UTF-8
-JSON. A file whose magic, key or hash does not match, or whose payload is not shaped as
-tables.py makes it, reads as no cache (the caller rebuilds and rewrites it).
+SHA-256 (64 hex digits), each on its own line, then the payload: one line of UTF-8 JSON
+({"data": the tables.py data but its arrays, "arrays": [[name, typecode, length]]}) and the
+arrays' bytes, little-endian, one after another. A file whose magic, key or hash does not
+match, whose lengths do not add up, or whose data is not shaped as tables.py makes it, reads
+as no cache (the caller rebuilds and rewrites it). The arrays are read with
+`array.frombytes`: a copy of bytes, no parsing, so a load costs a few ms.
 """
 from __future__ import annotations
 
@@ -13,12 +17,13 @@ import os
 import re
 import sys
 import tempfile
+from array import array
 from importlib.util import find_spec
 
 from fbcli.private import private_dir
 
-MAGIC = b"fbcli-grammar-json-2\n"
-_CODE = ("grammar.py", "tables.py", "cache.py", "lalr.py", "lexer.py")   # what writes or reads the data
+MAGIC = b"fbcli-grammar-arrays-3\n"
+_CODE = ("grammar.py", "tables.py", "cache.py", "lalr.py", "lexer.py", "dispatch.py")   # what writes or reads the data
 _HEAD = len(MAGIC) + 65 + 65
 _NAME = re.compile(r"[A-Za-z_$][A-Za-z0-9_$]*\Z")      # a terminal, rule or callback name
 
@@ -58,35 +63,114 @@ def _names(v) -> bool:
     return isinstance(v, list) and all(isinstance(x, str) and _NAME.match(x) for x in v)
 
 
+_KEYS = {"terminals", "ignore", "start", "end", "symbols", "action_start", "action_symbol", "action_value",
+         "rules", "branches", "branch_test", "tests", "state_scanner", "scanners"}
+_ARRAYS = ("action_start", "action_symbol", "action_value")
+
+
+def _ints(v, lo: int, hi: int) -> bool:
+    """Whether `v` is a list of ints all in [lo, hi)."""
+    return isinstance(v, list) and (not v or (set(map(type, v)) == {int} and lo <= min(v) and max(v) < hi))
+
+
+def _alternations(v, n_branches: int) -> bool:
+    return isinstance(v, list) and all(
+        isinstance(a, list) and len(a) == 2 and _ints(a[0], 0, n_branches) and a[0] and _is_int(a[1]) for a in v)
+
+
+def _scanner_shaped(sc, n_branches: int) -> bool:
+    return (isinstance(sc, list) and len(sc) == 2 and _alternations(sc[0], n_branches) and isinstance(sc[1], dict)
+            and all(_NAME.match(k) and _alternations(v, n_branches) for k, v in sc[1].items()))
+
+
+def _rule_shaped(r) -> bool:
+    return (isinstance(r, list) and len(r) == 5 and isinstance(r[0], str) and _is_int(r[1]) and r[1] >= 0
+            and isinstance(r[2], str) and _NAME.match(r[2]) and isinstance(r[3], bool)
+            and (r[4] is None or (isinstance(r[4], list) and all(
+                isinstance(i, list) and len(i) == 2 and _is_int(i[0]) and isinstance(i[1], bool) for i in r[4]))))
+
+
 def _shaped(d) -> bool:
-    """Whether `d` has the shape tables.py gives its data (types only; the hash vouches for the rest)."""
-    if not isinstance(d, dict) or set(d) != {"terminals", "ignore", "start", "end", "states", "rules",
-                                             "state_scanner", "scanners"}:
+    """Whether `d` has the shape tables.py gives its data (types and index ranges; the hash vouches for the rest).
+
+    The action entries of a state are checked when lalr.py first decodes it (two arrays of
+    ~140,000 ints: checking them all here would double the load).
+    """
+    if not isinstance(d, dict) or set(d) != _KEYS or not all(isinstance(d[a], array) for a in _ARRAYS):
         return False
-    n, k = len(d["states"]) if isinstance(d["states"], list) else -1, \
-        len(d["scanners"]) if isinstance(d["scanners"], list) else -1
+    n = len(d["state_scanner"]) if isinstance(d["state_scanner"], list) else -1
+    starts, syms, values = (d[a] for a in _ARRAYS)
+    nb = len(d["branches"]) if isinstance(d["branches"], list) else -1
+    nt = len(d["tests"]) if isinstance(d["tests"], list) else -1
+    ns = len(d["scanners"]) if isinstance(d["scanners"], list) else -1
+    nr = len(d["rules"]) if isinstance(d["rules"], list) else -1
     return (isinstance(d["terminals"], list)
             and all(isinstance(t, list) and len(t) == 3 and isinstance(t[0], str) and t[1] in ("str", "re")
                     and isinstance(t[2], str) for t in d["terminals"])
             and _names(d["ignore"]) and _is_int(d["start"]) and _is_int(d["end"])
             and 0 <= d["start"] < n and 0 <= d["end"] < n
-            and all(isinstance(x, str) for x in d["states"])
-            and isinstance(d["rules"], list)
-            and all(isinstance(r, list) and len(r) == 5 and isinstance(r[0], str) and _is_int(r[1]) and r[1] >= 0
-                    and isinstance(r[2], str) and _NAME.match(r[2]) and isinstance(r[3], bool)
-                    and (r[4] is None or (isinstance(r[4], list) and all(
-                        isinstance(i, list) and len(i) == 2 and _is_int(i[0]) and isinstance(i[1], bool)
-                        for i in r[4])))
-                    for r in d["rules"])
-            and isinstance(d["state_scanner"], list) and len(d["state_scanner"]) == n
-            and all(_is_int(i) and 0 <= i < k for i in d["state_scanner"])
-            and all(isinstance(x, str) for x in d["scanners"]))
+            and isinstance(d["symbols"], list) and all(isinstance(x, str) for x in d["symbols"])
+            and len(starts) == n + 1 and starts[0] == 0 and starts[-1] == len(syms) == len(values)
+            and all(a <= b for a, b in zip(starts, starts[1:]))
+            and nr >= 0 and all(_rule_shaped(r) for r in d["rules"])
+            and nb >= 0 and all(isinstance(b, str) for b in d["branches"])
+            and _ints(d["branch_test"], -1, nt) and len(d["branch_test"]) == nb
+            and nt >= 0 and all(isinstance(t, list) and len(t) == 3 and isinstance(t[0], str) and _is_int(t[1])
+                                and isinstance(t[2], str) for t in d["tests"])
+            and _ints(d["state_scanner"], 0, ns)
+            and ns >= 0 and all(_scanner_shaped(sc, nb) for sc in d["scanners"]))
 
 
 def _tuples(rule: list) -> tuple:
     """A rule as tables.py made it (JSON has no tuples)."""
     o, size, name, expand1, include = rule
     return (o, size, name, expand1, None if include is None else tuple((i, b) for i, b in include))
+
+
+def _unpack(blob: bytes, start: int) -> dict | None:
+    """The data of the payload at blob[start:] (a JSON line, then the arrays' bytes); None if it
+    does not add up."""
+    nl = blob.find(b"\n", start)
+    if nl < 0:
+        return None
+    try:
+        head = json.loads(blob[start:nl].decode("utf-8"))
+    except (ValueError, RecursionError):
+        return None
+    if not (isinstance(head, dict) and set(head) == {"data", "arrays"} and isinstance(head["data"], dict)
+            and isinstance(head["arrays"], list)):
+        return None
+    data, pos = head["data"], nl + 1
+    for spec in head["arrays"]:
+        if not (isinstance(spec, list) and len(spec) == 3 and isinstance(spec[0], str) and spec[1] == "i"
+                and _is_int(spec[2]) and spec[2] >= 0 and spec[0] not in data):
+            return None
+        a = array("i")
+        end = pos + spec[2] * a.itemsize
+        if end > len(blob):
+            return None
+        a.frombytes(memoryview(blob)[pos:end])
+        if sys.byteorder != "little":
+            a.byteswap()
+        data[spec[0]], pos = a, end
+    return data if pos == len(blob) else None
+
+
+def _pack(data: dict) -> bytes:
+    """`data` as a payload: its int arrays as bytes after one line of JSON holding the rest."""
+    rest = {k: v for k, v in data.items() if not isinstance(v, array)}
+    arrays = [(k, v) for k, v in data.items() if isinstance(v, array)]
+    for k, v in arrays:
+        if v.typecode != "i":
+            raise ValueError(f"array {k} has typecode {v.typecode!r}, not 'i'")
+    head = {"data": rest, "arrays": [[k, "i", len(v)] for k, v in arrays]}
+    out = [json.dumps(head, separators=(",", ":"), ensure_ascii=False).encode("utf-8"), b"\n"]
+    for _k, v in arrays:
+        if sys.byteorder != "little":
+            v = array("i", v)
+            v.byteswap()
+        out.append(v.tobytes())
+    return b"".join(out)
 
 
 def read(path: str, k: bytes) -> dict | None:
@@ -102,11 +186,8 @@ def read(path: str, k: bytes) -> dict | None:
     digest, payload = blob[len(head):_HEAD], memoryview(blob)[_HEAD:]
     if digest != hashlib.sha256(payload).hexdigest().encode() + b"\n":
         return None
-    try:
-        data = json.loads(bytes(payload).decode("utf-8"))
-    except (ValueError, RecursionError):
-        return None
-    if not _shaped(data):
+    data = _unpack(blob, _HEAD)
+    if data is None or not _shaped(data):
         return None
     data["terminals"] = [tuple(t) for t in data["terminals"]]
     data["rules"] = [_tuples(r) for r in data["rules"]]
@@ -114,9 +195,9 @@ def read(path: str, k: bytes) -> dict | None:
 
 
 def write(path: str, k: bytes, data: dict) -> bool:
-    """Write `data` to `path` atomically (temp file + os.replace), private to the user (0600 in a 0700
-    dir); False if the dir is not writable."""
-    payload = json.dumps(data, separators=(",", ":"), ensure_ascii=False).encode("utf-8")
+    """Write `data` (JSON-able values and int arrays) to `path` atomically (temp file + os.replace),
+    private to the user (0600 in a 0700 dir); False if the dir is not writable."""
+    payload = _pack(data)
     head = MAGIC + k.hex().encode() + b"\n" + hashlib.sha256(payload).hexdigest().encode() + b"\n"
     tmp = None
     try:

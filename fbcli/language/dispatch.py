@@ -133,41 +133,121 @@ def first_char(branch: str, icase: bool = False) -> str | None:
     return f"(?i:{atom})" if icase else atom
 
 
-class Dispatch:
-    """One compiled alternation, and per first character the alternation of the branches that
-    may start with it (None: none may)."""
+class Pieces:
+    """The branches of every scanner's alternations and their first-character tests, shared.
 
-    __slots__ = ("whole", "by_char", "_branches", "_compile", "_flags")
+    A cold build `add`s each compiled alternation (its branches and tests are kept once however
+    many states use them); the cache keeps `branches`, `branch_test` and `tests`; a load makes
+    Pieces from them and compiles nothing until a parse asks. Each alternation of branches is
+    compiled once for every scanner that needs it; a test's answer for an ASCII character was
+    worked out at the build (other characters compile the test).
+    """
 
-    def __init__(self, compiled: Any, compile_: Any):
-        self.whole = compiled
+    def __init__(self, branches: list[str], branch_test: list[int], tests: list, compile_: Any):
+        self.branches = branches
+        self.branch_test = branch_test
+        self.tests = tests                     # [pattern, flags, the ASCII characters it matches]
         self._compile = compile_
-        self._flags = compiled.flags
+        self._ascii: list[frozenset | None] = [None] * len(tests)
+        self._test_re: dict[int, Any] = {}
+        self._alternations: dict[tuple, Any] = {}
+        self._branch: dict[tuple[str, int], int] = {}
+        self._test: dict[tuple[str, int], int] = {}
+
+    @property
+    def compiled(self) -> int:
+        """How many alternations have been compiled so far."""
+        return len(self._alternations)
+
+    # -- the build: split compiled alternations into shared branches
+    def _test_of(self, src: str | None, flags: int) -> int:
+        if src is None:
+            return -1
+        if (src, flags) not in self._test:
+            try:
+                test = self._compile(src, flags)
+            except Exception:  # noqa: BLE001 - a test the compiler refuses: keep the branch always
+                self._test[src, flags] = -1
+                return -1
+            self._test[src, flags] = len(self.tests)
+            self.tests.append([src, flags, "".join(c for c in map(chr, range(128)) if test.fullmatch(c))])
+        return self._test[src, flags]
+
+    def add(self, compiled: Any) -> list:
+        """`compiled` as [[branch index], flags]; one branch (the whole) when it does not split plainly."""
+        pattern, flags = compiled.pattern, int(compiled.flags)
+        parts = split_alternation(pattern)
+        if parts is None or "|".join(parts) != pattern or not all(b.startswith("(?P<") for b in parts):
+            parts, tests = [pattern], [-1]
+        else:
+            tests = [self._test_of(first_char(b), flags) for b in parts]
+        ids = []
+        for b, t in zip(parts, tests):
+            if (b, flags) not in self._branch:     # a test depends on the flags: other flags, another piece
+                self._branch[b, flags] = len(self.branches)
+                self.branches.append(b)
+                self.branch_test.append(t)
+            ids.append(self._branch[b, flags])
+        self._ascii = [None] * len(self.tests)
+        return [ids, flags]
+
+    # -- a parse
+    def may_start(self, branch: int, ch: str) -> bool:
+        """Whether branch `branch` may match text that starts with the character `ch`."""
+        t = self.branch_test[branch]
+        if t < 0:
+            return True
+        if ch < "\x80":
+            s = self._ascii[t]
+            if s is None:
+                s = self._ascii[t] = frozenset(self.tests[t][2])
+            return ch in s
+        r = self._test_re.get(t)
+        if r is None:
+            r = self._test_re[t] = self._compile(self.tests[t][0], self.tests[t][1])
+        return r.fullmatch(ch) is not None
+
+    def alternation(self, ids: tuple, flags: int) -> Any:
+        """The alternation of branches `ids`, in that order, compiled on first use."""
+        m = self._alternations.get((ids, flags))
+        if m is None:
+            m = self._alternations[ids, flags] = self._compile("|".join(self.branches[i] for i in ids), flags)
+        return m
+
+
+class Dispatch:
+    """One alternation (branch indices into shared Pieces), and per first character the
+    alternation of the branches that may start with it (None: none may), each made on first use."""
+
+    __slots__ = ("by_char", "_pieces", "_ids", "_flags")
+
+    def __init__(self, pieces: Pieces, ids: tuple, flags: int):
         self.by_char: dict[str, Any] = {}
-        branches = split_alternation(compiled.pattern)
-        if branches is None or "|".join(branches) != compiled.pattern or \
-                not all(b.startswith("(?P<") for b in branches):
-            self._branches = None
-            return
-        tests: dict[str, Any] = {}
-        self._branches = []
-        for b in branches:
-            src = first_char(b)
-            if src is not None and src not in tests:
-                try:
-                    tests[src] = compile_(src, self._flags)
-                except Exception:  # noqa: BLE001 - a test the compiler refuses: keep the branch always
-                    tests[src] = None
-            self._branches.append((b, tests.get(src) if src is not None else None))
+        self._pieces = pieces
+        self._ids = tuple(ids)
+        self._flags = flags
+
+    @classmethod
+    def of(cls, compiled: Any, compile_: Any) -> "Dispatch":
+        """A Dispatch of one compiled alternation with Pieces of its own."""
+        pieces = Pieces([], [], [], compile_)
+        ids, flags = pieces.add(compiled)
+        return cls(pieces, ids, flags)
+
+    @property
+    def whole(self) -> Any:
+        """The whole alternation, compiled."""
+        return self._pieces.alternation(self._ids, self._flags)
+
+    @property
+    def branches(self) -> list[str]:
+        return [self._pieces.branches[i] for i in self._ids]
 
     def pattern(self, ch: str):
         """The alternation to try at a position holding `ch` (None: no branch may match there)."""
-        if self._branches is None or len(self.by_char) >= MAX_CHARS:
+        if len(self.by_char) >= MAX_CHARS:
             return self.whole
-        kept = [b for b, test in self._branches if test is None or test.fullmatch(ch)]
-        if len(kept) == len(self._branches):
-            mre = self.whole
-        else:
-            mre = self._compile("|".join(kept), self._flags) if kept else None
-        self.by_char[ch] = mre
+        p = self._pieces
+        kept = tuple(i for i in self._ids if p.may_start(i, ch))
+        mre = self.by_char[ch] = p.alternation(kept, self._flags) if kept else None
         return mre

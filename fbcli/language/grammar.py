@@ -5,13 +5,13 @@ A cold build runs Lark once (tables.py) and keeps what the parser needs in the u
 """
 from __future__ import annotations
 
-import json
 import os
 import sys
 from importlib.util import find_spec
 
 from fbcli.language import cache
 from fbcli.language.lalr import InteractiveParser, LalrParser
+from fbcli.language.dispatch import Dispatch, Pieces
 from fbcli.language.lexer import ContextualLexer, Scanner
 
 GRAMMAR_PACKAGE = "grammars"
@@ -53,12 +53,11 @@ def default_cache_dir() -> str:
     return platformdirs.user_cache_dir("fbcli")
 
 
-def _scanner(spec: str) -> Scanner:
-    """A state's Scanner compiled from its cached JSON spec (see tables.py)."""
-    mres, unless = json.loads(spec)
-    return Scanner([_compiler.compile(p, f) for p, f in mres],
-                   {name: [_compiler.compile(p, f) for p, f in alts] for name, alts in unless.items()},
-                   _compiler.compile)
+def _scanner(spec: list, pieces: Pieces) -> Scanner:
+    """A state's Scanner from its cached spec (see tables.py); it compiles what a match needs, when it does."""
+    alternations, unless = spec
+    return Scanner([Dispatch(pieces, ids, flags) for ids, flags in alternations],
+                   {name: [Dispatch(pieces, ids, flags) for ids, flags in alts] for name, alts in unless.items()})
 
 
 class Grammar:
@@ -66,16 +65,18 @@ class Grammar:
 
     def __init__(self, data: dict, transformer):
         self.terminals = [tuple(t) for t in data["terminals"]]
-        self._parser = LalrParser(data["states"], data["rules"], data["start"], data["end"], transformer)
-        blobs = data["scanners"]
-        self._lexer = ContextualLexer(data["state_scanner"], lambda i: _scanner(blobs[i]),
+        actions = (data["symbols"], data["action_start"], data["action_symbol"], data["action_value"])
+        self._parser = LalrParser(actions, data["rules"], data["start"], data["end"], transformer)
+        self._pieces = Pieces(data["branches"], data["branch_test"], data["tests"], _compiler.compile)
+        specs = data["scanners"]
+        self._lexer = ContextualLexer(data["state_scanner"], lambda i: _scanner(specs[i], self._pieces),
                                       frozenset(data["ignore"]))
-        self._lexer.scanner(self._parser.start)       # every parse needs it; a bad blob fails here
+        self._lexer.scanner(self._parser.start)       # every parse needs it; a bad spec fails here
 
     @property
     def compiled_scanners(self) -> int:
-        """How many of the lexer states' scanners are compiled (each on first use, 5-25 ms)."""
-        return self._lexer.compiled
+        """How many of the lexer's alternations are compiled (each per first character, on first use)."""
+        return self._pieces.compiled
 
     @property
     def lalr(self) -> LalrParser:

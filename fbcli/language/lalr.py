@@ -5,7 +5,6 @@ Rules are (origin, size, callback name, expand1, include) as Lark's tree builder
 """
 from __future__ import annotations
 
-import json
 from typing import Any, Iterator
 
 from fbcli.language.lexer import ContextualLexer, Token, UnexpectedToken
@@ -28,14 +27,28 @@ class Tree:
 
 
 class _States(dict):
-    """State -> actions, each state decoded from its JSON text the first time it is visited."""
+    """State -> actions ({symbol: n}), each state's made from the int arrays the first time it is visited."""
 
-    def __init__(self, blobs: list[str]):
+    def __init__(self, symbols: list[str], starts, syms, values, n_rules: int):
         super().__init__()
-        self._blobs = blobs
+        self._n_rules = n_rules
+        self._symbols = symbols
+        self._starts = starts
+        self._syms = syms
+        self._values = values
 
     def __missing__(self, state: int) -> dict[str, int]:
-        actions = self[state] = json.loads(self._blobs[state])
+        n = len(self._starts) - 1
+        if not 0 <= state < n:
+            raise KeyError(state)
+        i, j = self._starts[state], self._starts[state + 1]
+        syms, values, names = self._syms[i:j], self._values[i:j], self._symbols
+        if syms and not (0 <= min(syms) and max(syms) < len(names) and -self._n_rules <= min(values)
+                         and max(values) < n):
+            actions = {}          # out of range (only a forged file gets here): a state with no way on
+        else:
+            actions = {names[s]: v for s, v in zip(syms, values)}
+        self[state] = actions
         return actions
 
 
@@ -67,8 +80,9 @@ def _callback(transformer, name: str, expand1: bool, include):
 class LalrParser:
     """The tables plus one transformer whose methods are the rules' callbacks (made on first use)."""
 
-    def __init__(self, state_blobs: list[str], rules: list[tuple], start: int, end: int, transformer: Any):
-        self.states = _States(state_blobs)
+    def __init__(self, actions: tuple, rules: list[tuple], start: int, end: int, transformer: Any):
+        """`actions`: (symbols, action_start, action_symbol, action_value) as tables.py made them."""
+        self.states = _States(*actions, len(rules))
         self.rules = rules
         self.start = start
         self.end = end

@@ -1,6 +1,7 @@
 """The contextual lexer: per parser state, the first of its terminals (in Lark's order) that matches.
 
-Each state's scanner is one compiled alternation, made on first use from its cached spec.
+Each state's scanner is made on first use from its cached spec; its alternations are compiled,
+per first character, from branches all scanners share (dispatch.py), when a match needs them.
 """
 from __future__ import annotations
 
@@ -54,23 +55,22 @@ class Scanner:
     Each alternation is tried through its first-character dispatch (dispatch.py: only the
     branches that may start with the character at `pos`; the same first match). `unless` maps a
     regex terminal to alternations of the plain words it also matches: a token whose whole text
-    is one of them takes that word's type (Lark's keyword embedding).
+    is one of them takes that word's type (Lark's keyword embedding). Nothing is compiled until
+    a match needs it.
     """
 
-    __slots__ = ("_mres", "_unless", "_dispatch")
+    __slots__ = ("_unless", "_dispatch")
 
-    def __init__(self, mres: list, unless: dict[str, list], compile_: Callable | None = None):
-        self._mres = mres
+    def __init__(self, dispatch: list[Dispatch], unless: dict[str, list[Dispatch]]):
+        self._dispatch = dispatch
         self._unless = unless
-        self._dispatch = [Dispatch(m, compile_) for m in mres] if compile_ is not None else None
+
+    @property
+    def _mres(self) -> list:
+        """The whole alternations, compiled (what the dispatch must agree with)."""
+        return [d.whole for d in self._dispatch]
 
     def match(self, text: str, pos: int) -> tuple[str, str] | None:
-        if self._dispatch is None:
-            for mre in self._mres:
-                m = mre.match(text, pos)
-                if m:
-                    return m.group(0), m.lastgroup
-            return None
         ch = text[pos]
         for d in self._dispatch:
             try:
@@ -84,8 +84,8 @@ class Scanner:
         return None
 
     def retype(self, type_: str, value: str) -> str:
-        for mre in self._unless.get(type_, ()):
-            m = mre.fullmatch(value)
+        for d in self._unless.get(type_, ()):
+            m = d.whole.fullmatch(value)
             if m:
                 return m.lastgroup
         return type_
@@ -99,11 +99,6 @@ class ContextualLexer:
         self._make = make_scanner
         self._scanners: dict[int, Scanner] = {}
         self._ignore = ignore
-
-    @property
-    def compiled(self) -> int:
-        """How many scanners have been compiled so far (each on its first use)."""
-        return len(self._scanners)
 
     def scanner(self, state: int) -> Scanner:
         i = self._state_scanner[state]

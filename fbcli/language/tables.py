@@ -1,28 +1,30 @@
 """A cold build: Lark makes the LALR tables and per-state scanners; keep them as plain data.
 
-The data (JSON-able, nothing in it can run code; the per-state texts are decoded lazily by the runtime):
+The data (ints, strings and lists of them; nothing in it can run code):
   terminals      [(name, "str" | "re", pattern value)]
   ignore         [terminal names dropped by the lexer]
   start, end     the start state and the state where $END completes the parse
-  states         [JSON text of {symbol: action}] per state (see lalr.py for actions)
+  symbols        [terminal and rule names], indexed by `action_symbol`
+  action_start   array('i'): state s's actions are entries action_start[s]:action_start[s + 1]
+  action_symbol  array('i'): per entry, the symbol (index into `symbols`)
+  action_value   array('i'): per entry, n >= 0 shifts (or goes) to state n, n < 0 reduces rule ~n
   rules          [(origin, size, callback name, expand1, include)]
+  branches       [pattern] every distinct (?P<TERMINAL>...) branch of the lexers' alternations
+  branch_test    [test index or -1] per branch: what its first character may be (-1: anything)
+  tests          [[pattern, flags, ascii]] a one-character pattern and the ASCII characters it matches
   state_scanner  [scanner index] per state
-  scanners       [JSON text of [alternations, {terminal: 'unless' alternations}]], each alternation
-                 a [pattern, flags] pair that grammar.py compiles when a parse first needs it
+  scanners       [[alternations, {terminal: 'unless' alternations}]], each alternation a
+                 [[branch index], flags] pair that the runtime compiles, per first character
+                 and when a parse first needs it (dispatch.py)
 """
 from __future__ import annotations
 
 import functools
-import json
+from array import array
 
+from fbcli.language.dispatch import Pieces
 
-def _json(obj) -> str:
-    return json.dumps(obj, separators=(",", ":"), ensure_ascii=False)
-
-
-def _specs(compiled: list) -> list[list]:
-    """Compiled alternations as [pattern, flags] pairs (what re/regex.compile rebuilds them from)."""
-    return [[m.pattern, int(m.flags)] for m in compiled]
+ARRAY_TYPE = "i"          # the int arrays' typecode (cache.py stores them little-endian)
 
 
 def from_lark(text: str, *, strict: bool, use_regex: bool) -> dict:
@@ -56,10 +58,21 @@ def from_lark(text: str, *, strict: bool, use_regex: bool) -> dict:
 
     n = len(table.states)
     assert sorted(table.states) == list(range(n))
-    states = [_json({str(sym): (arg if act is Shift else ~index[arg]) for sym, (act, arg) in table.states[s].items()})
-              for s in range(n)]
+    symbols: list[str] = []
+    symbol: dict[str, int] = {}
+    starts, syms, values = array(ARRAY_TYPE, [0]), array(ARRAY_TYPE), array(ARRAY_TYPE)
+    for s in range(n):
+        for sym, (act, arg) in table.states[s].items():
+            name = str(sym)
+            if name not in symbol:
+                symbol[name] = len(symbols)
+                symbols.append(name)
+            syms.append(symbol[name])
+            values.append(arg if act is Shift else ~index[arg])
+        starts.append(len(syms))
 
     lexer = lk.parser.lexer
+    pieces = Pieces([], [], [], lk.lexer_conf.re_module.compile)
     by_lexer: dict[int, int] = {}
     scanners, state_scanner = [], []
     for s in range(n):
@@ -71,13 +84,15 @@ def from_lark(text: str, *, strict: bool, use_regex: bool) -> dict:
             for name, cb in basic.callback.items():
                 if not isinstance(cb, UnlessCallback):
                     raise NotImplementedError(f"lexer callback {cb!r} for {name}")
-                unless[name] = _specs(cb.scanner._mres)
-            scanners.append(_json([_specs(scanner._mres), unless]))
+                unless[name] = [pieces.add(m) for m in cb.scanner._mres]
+            scanners.append([[pieces.add(m) for m in scanner._mres], unless])
         state_scanner.append(by_lexer[id(basic)])
 
     return {
         "terminals": [(t.name, t.pattern.type, t.pattern.value) for t in lk.terminals],
         "ignore": list(lk.lexer_conf.ignore),
-        "start": start, "end": end, "states": states, "rules": rules,
+        "start": start, "end": end, "symbols": symbols,
+        "action_start": starts, "action_symbol": syms, "action_value": values, "rules": rules,
+        "branches": pieces.branches, "branch_test": pieces.branch_test, "tests": pieces.tests,
         "state_scanner": state_scanner, "scanners": scanners,
     }
