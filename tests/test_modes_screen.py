@@ -109,3 +109,18 @@ def test_the_realtime_toolbar_speaks_the_operators_language():
     assert status_text(robot, "más despacio", "es").endswith("· oído: más despacio")
     assert status_text(robot, "more slowly").endswith("· heard: more slowly")
     assert "[##########..........]  50%" in status_text(robot)
+
+
+def test_show_history_rows_are_spanish_in_a_spanish_session(session):
+    for line in ("coloca el destornillador en el otro extremo de la mesa", "un poco más a la izquierda",
+                 "más despacio", "vale", "reinicia"):
+        assert session.handle(line).ok
+    t = session.handle("muestra el historial")
+    assert t.message == "Historial:"
+    head, *rows = t.table
+    assert head[:3] == ("cuándo", "objeto/lugar", "parám.")
+    words = " ".join(" ".join(r) for r in rows)
+    for es in ("destornillador→mesa (otro extremo)", "posición", "magnitud", "aprobación", "reiniciado"):
+        assert es in words, es
+    for en in ("screwdriver", "position", "accuracy", "approval", "reset ", "far end"):
+        assert en not in words, en

@@ -53,13 +53,44 @@ def test_interactive_session_through_pipe_input(tmp_path):
         db.close()
 
 
-def _spawn(tmp_path, *args):
+def _env(tmp_path) -> dict:
+    """A pty child's environment: its own database and XDG dirs, the shared grammar cache, no colour."""
     env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
     env.update(FBCLI_DB=str(tmp_path / "db.sqlite3"), XDG_DATA_HOME=str(tmp_path / "d"),
                XDG_CONFIG_HOME=str(tmp_path / "c"), XDG_CACHE_HOME=shared_cache_home(), NO_COLOR="1",
                TERM="xterm")
-    return pexpect.spawn(sys.executable, ["-m", "fbcli", "--seed", "3", "--user", "tty", *args], env=env,
-                         cwd=str(tmp_path), encoding="utf-8", timeout=90, dimensions=(24, 80))
+    return env
+
+
+def _spawn(tmp_path, *args):
+    return pexpect.spawn(sys.executable, ["-m", "fbcli", "--seed", "3", "--user", "tty", *args],
+                         env=_env(tmp_path), cwd=str(tmp_path), encoding="utf-8", timeout=90, dimensions=(24, 80))
+
+
+def _leave(child, quit_line: str | None = None) -> None:
+    """`quit_line` (else Ctrl-D) says goodbye and the child ends with status 0."""
+    try:
+        if quit_line:
+            child.sendline(quit_line)
+        else:
+            child.sendcontrol("d")
+        child.expect("Bye.")
+        child.expect(pexpect.EOF)
+    finally:
+        child.close()
+    assert child.exitstatus == 0
+
+
+def _help_then_goodbye(child) -> None:
+    """The REPL still answers (help), then Ctrl-D says goodbye."""
+    try:
+        child.sendline("help")
+        child.expect("Corrections")
+        child.expect("fbcli>")
+    except BaseException:
+        child.close()
+        raise
+    _leave(child)
 
 
 LONG = "put the screwdriver at the other end of the table"
@@ -109,15 +140,10 @@ def test_real_pseudo_terminal(tmp_path):
         # interrupt be handled and drain what was drawn before typing on (else "help" can join
         # the half-typed line when the machine is slow)
         child.expect(pexpect.TIMEOUT, timeout=1.5)
-        child.sendline("help")
-        child.expect("Corrections")
-        child.expect("fbcli>")
-        child.sendcontrol("d")
-        child.expect("Bye.")
-        child.expect(pexpect.EOF)
-    finally:
+    except BaseException:
         child.close()
-    assert child.exitstatus == 0
+        raise
+    _help_then_goodbye(child)
 
 
 def test_interrupts_halt_the_motion_once_and_quit_on_a_second_press():
@@ -248,12 +274,8 @@ class Screen:
 
 
 def _spawn_screen(tmp_path, *args, cols=80, rows=24, rate=None):
-    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
-    env.update(FBCLI_DB=str(tmp_path / "db.sqlite3"), XDG_DATA_HOME=str(tmp_path / "d"),
-               XDG_CONFIG_HOME=str(tmp_path / "c"), XDG_CACHE_HOME=shared_cache_home(), NO_COLOR="1",
-               TERM="xterm")
     argv = ["-m", "fbcli"] if rate is None else ["-c", SLOW_ARM.format(rate=rate)]
-    child = pexpect.spawn(sys.executable, [*argv, "--seed", "3", "--user", "tty", *args], env=env,
+    child = pexpect.spawn(sys.executable, [*argv, "--seed", "3", "--user", "tty", *args], env=_env(tmp_path),
                           cwd=str(tmp_path), encoding="utf-8", timeout=180, dimensions=(rows, cols))
     child.logfile_read = screen = Screen(cols, rows)
     screen.screen.write_process_input = child.send        # answers "where is the cursor?" (the toolbar needs it)
@@ -299,15 +321,10 @@ def test_ctrl_c_during_a_command_in_a_real_terminal_stops_it_and_the_repl_goes_o
         assert "stopped by the operator" in "\n".join(screen.lines())
         assert _last_before_prompt(screen.lines()).endswith("say 'repeat'.")
         child.expect(pexpect.TIMEOUT, timeout=1.5)           # a second Ctrl-C now would quit: let it pass
-        child.sendline("help")
-        child.expect("Corrections")
-        child.expect("fbcli>")
-        child.sendcontrol("d")
-        child.expect("Bye.")
-        child.expect(pexpect.EOF)
-    finally:
+    except BaseException:
         child.close()
-    assert child.exitstatus == 0
+        raise
+    _help_then_goodbye(child)
     db = TaskDB.open(str(tmp_path / "db.sqlite3"))
     try:
         assert db.history("tty") == []                      # nothing learned from the stopped run
@@ -339,9 +356,7 @@ def test_interactive_realtime_keeps_the_status_in_the_toolbar_and_the_answers_in
         assert _last_before_prompt(lines).startswith("Say OK to keep this")
         axes = [x for x in lines if "└──" in x]
         assert axes and max(len(x) for x in axes) > 60     # the plot uses the 100 columns
-        child.sendline("quit")
-        child.expect("Bye.")
-        child.expect(pexpect.EOF)
-    finally:
+    except BaseException:
         child.close()
-    assert child.exitstatus == 0
+        raise
+    _leave(child, "quit")
