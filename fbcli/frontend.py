@@ -70,7 +70,8 @@ def make_session(opts: dict, warm: bool = False):
                       shared_priors=opts.get("shared_priors", True))
     if warm:                             # then the parser's commonest lexer states (fbcli/warmup.py)
         from fbcli.warmup import warm_parser
-        warm_parser(session.parser, after=getattr(robot_factory, "wait", None))
+        warm_parser(session.parser, after=getattr(robot_factory, "wait", None),
+                    busy=lambda: session.robot_started is not None and session.robot_started.control.in_flight)
     return session
 
 

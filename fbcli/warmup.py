@@ -8,7 +8,10 @@ states the commonest sentences reach are ready. Nothing here imports pybullet.
 from __future__ import annotations
 
 import threading
+import time
 from typing import Callable
+
+BUSY_POLL = 0.05        # s between looks at whether the arm still moves
 
 # The commonest turns of both languages: commands, corrections of each kind, approval, control.
 COMMON = (
@@ -23,14 +26,20 @@ COMMON = (
 )
 
 
-def warm_parser(parser, after: Callable[[], object] | None = None) -> threading.Thread:
+def warm_parser(parser, after: Callable[[], object] | None = None,
+                busy: Callable[[], bool] | None = None) -> threading.Thread:
     """Start a daemon thread that waits for `after()` (e.g. the robot's background build), then
-    warms `parser` on COMMON (Parser.warm). Returns the thread."""
+    warms `parser` on COMMON (Parser.warm), one sentence at a time, pausing while `busy()` (the
+    arm moving: a first command typed at once would otherwise share the GIL with the warm-up,
+    1.2-1.5 s instead of 0.8-0.9 s at load 6-7). Returns the thread."""
     def run() -> None:
         try:
             if after is not None:
                 after()
-            parser.warm(COMMON)
+            for text in COMMON:
+                while busy is not None and busy():
+                    time.sleep(BUSY_POLL)
+                parser.warm([text])
         except Exception:       # a warm-up is an optimisation: a failure here changes nothing
             pass
     t = threading.Thread(target=run, name="fbcli-warm-parser", daemon=True)

@@ -37,3 +37,21 @@ def test_the_parser_warms_only_after_the_robot_is_built():
     t.join()
     assert p._grammar.compiled_scanners > before
     assert p.warm(COMMON) == 0                                   # all of COMMON is ready
+
+
+def test_the_warm_up_pauses_while_the_arm_moves():
+    p = Parser()
+    moving = threading.Event()
+    moving.set()
+    looked = threading.Event()
+
+    def busy():
+        looked.set()
+        return moving.is_set()
+    before = p._grammar.compiled_scanners
+    t = warm_parser(p, busy=busy)
+    looked.wait()
+    assert p._grammar.compiled_scanners == before               # nothing compiled while busy
+    moving.clear()
+    t.join()
+    assert p.warm(COMMON) == 0
