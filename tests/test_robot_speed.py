@@ -112,3 +112,27 @@ def test_the_simulation_does_not_depend_on_the_string_hash_seed():
         out.add(p.stdout.strip())
     assert len(out) == 1
 
+
+
+def test_paced_steps_wake_a_little_early_and_never_run_further_ahead(monkeypatch):
+    """The pacer sleeps until PACE_LEAD before each step's wall time (the OS's wake-up delay under
+    load made 0.3-0.6 % of steps late); simulated time is never more than PACE_LEAD ahead."""
+    from fbcli.robot import motion
+    clock = [100.0]
+    slept = []
+    monkeypatch.setattr(motion._time, "perf_counter", lambda: clock[0])
+    monkeypatch.setattr(motion._time, "sleep", lambda s: (slept.append(s), clock.__setitem__(0, clock[0] + s)))
+    r = Robot(seed=0)
+    try:
+        r.set_realtime(1.0)
+        r.control.on_step = lambda: None          # live: paced every period
+        t0 = r.sim_time
+        r.motion.step(1)                          # anchors the pacer
+        anchor = clock[0]
+        for _ in range(50):
+            r.motion.step(1)
+            ahead = (r.sim_time - t0 - motion.DT) - (clock[0] - anchor)
+            assert ahead == pytest.approx(motion.PACE_LEAD, abs=1e-9)
+        assert len(slept) >= 49 and motion.PACE_LEAD > 0
+    finally:
+        r.close()

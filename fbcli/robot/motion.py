@@ -35,6 +35,7 @@ COARSE = 2                # control periods per physics step on a free trajector
 PEAK_RATE = 1.5           # peak / mean rate of the cubic time scaling s = 3u^2 - 2u^3
 HOP_RANGE = 0.25          # m across: a re-grasp's moves stay low within it (plan_from_above)
 PRESS_SPEED = 0.10        # m/s descent during PRESS at speed 1.0
+PACE_LEAD = 0.002         # s: paced steps wake this much early (the OS's wake-up delay under load made steps late)
 DOWN = (1.0, 0.0, 0.0, 0.0)   # TCP z pointing down, fingers closing along world x
 
 
@@ -177,12 +178,12 @@ class Motion:
         self._clock0 = None
 
     def _pace(self) -> None:
-        """Sleep so that simulated time runs at most `rate` x the wall clock."""
+        """Sleep so that simulated time runs at most `rate` x the wall clock (at most PACE_LEAD ahead of it)."""
         now = _time.perf_counter()
         if self._clock0 is None or now - self._clock0[0] > 0.5 + (self.time - self._clock0[1]) / self.rate:
             self._clock0 = (now, self.time)      # (re)anchor after a pause between calls
             return
-        ahead = (self.time - self._clock0[1]) / self.rate - (now - self._clock0[0])
+        ahead = (self.time - self._clock0[1]) / self.rate - (now - self._clock0[0]) - PACE_LEAD
         if ahead > 0:
             _time.sleep(ahead)
 
