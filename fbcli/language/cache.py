@@ -16,7 +16,6 @@ import json
 import os
 import re
 import sys
-import tempfile
 from array import array
 from importlib.util import find_spec
 
@@ -199,6 +198,7 @@ def write(path: str, k: bytes, data: dict) -> bool:
     private to the user (0600 in a 0700 dir); False if the dir is not writable."""
     payload = _pack(data)
     head = MAGIC + k.hex().encode() + b"\n" + hashlib.sha256(payload).hexdigest().encode() + b"\n"
+    import tempfile      # lazy: ~8 ms of imports, only when a cold build writes the file
     tmp = None
     try:
         private_dir(os.path.dirname(path))

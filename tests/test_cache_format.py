@@ -1,0 +1,133 @@
+"""The grammar cache's format 3 (fbcli/language/cache.py, tables.py): a JSON line and raw int arrays,
+scanners as indices into shared branches (dispatch.Pieces), nothing compiled at load."""
+from __future__ import annotations
+
+import hashlib
+import json
+from array import array
+from pathlib import Path
+
+import pytest
+
+from fbcli.language import cache, grammar
+from fbcli.language.dispatch import Dispatch, Pieces
+from fbcli.language.lexer import UnexpectedInput
+
+SMALL = r"""
+start: cmd+
+cmd: "go" NAME? | "stop" | "Go" "home"i
+NAME: /[a-z]+/
+%import common.WS
+%ignore WS
+"""
+
+
+def _parses(g: grammar.Grammar, text: str) -> bool:
+    ip = g.parse_interactive(text)
+    try:
+        for _ in ip.iter_parse():
+            pass
+        ip.feed_eof()
+    except UnexpectedInput:
+        return False
+    return True
+
+
+@pytest.fixture()
+def small(tmp_path):
+    """(the cache file of SMALL after a cold build, its key)."""
+    k = cache.key(SMALL, grammar.HAVE_REGEX)
+    grammar.build(None, cache_dir=str(tmp_path), text=SMALL)
+    return Path(cache.path_for(str(tmp_path), k)), k
+
+
+def _rewrite(f: Path, k: bytes, change) -> None:
+    """Rewrite the file's data through `change(data)`, with a valid hash (a forged file)."""
+    data = cache.read(str(f), k)
+    change(data)
+    payload = cache._pack(data)
+    f.write_bytes(cache.MAGIC + k.hex().encode() + b"\n" + hashlib.sha256(payload).hexdigest().encode() + b"\n"
+                  + payload)
+
+
+def test_the_table_is_int_arrays_and_reads_back_as_written(small):
+    f, k = small
+    data = cache.read(str(f), k)
+    for name in ("action_start", "action_symbol", "action_value"):
+        assert isinstance(data[name], array) and data[name].typecode == "i"
+    assert len(data["action_start"]) == len(data["state_scanner"]) + 1
+    again = f.parent / "again.fbcache"
+    assert cache.write(str(again), k, data)
+    assert cache.read(str(again), k) == data
+
+
+def test_a_cached_load_compiles_nothing_until_a_parse(small, tmp_path):
+    f, _k = small
+    g = grammar.build(None, cache_dir=str(tmp_path), text=SMALL)
+    assert g.compiled_scanners == 0
+    assert _parses(g, "go home stop") and not _parses(g, "home")
+    n = g.compiled_scanners
+    assert n > 0
+    assert _parses(g, "go home stop") and g.compiled_scanners == n       # compiled once, kept
+
+
+@pytest.mark.parametrize("how", ["short-array", "long-array", "wrong-typecode", "array-in-data"])
+def test_arrays_that_do_not_add_up_are_not_read(small, how):
+    f, k = small
+    blob = f.read_bytes()
+    head_end = blob.index(b"\n", cache._HEAD)
+    head = json.loads(blob[cache._HEAD:head_end])
+    arrays = blob[head_end + 1:]
+    if how == "short-array":
+        arrays = arrays[:-4]
+    elif how == "long-array":
+        arrays += b"\0\0\0\0"
+    elif how == "wrong-typecode":
+        head["arrays"][0][1] = "d"
+    else:
+        head["data"][head["arrays"][0][0]] = [0]
+    payload = json.dumps(head).encode() + b"\n" + arrays
+    f.write_bytes(cache.MAGIC + k.hex().encode() + b"\n" + hashlib.sha256(payload).hexdigest().encode() + b"\n"
+                  + payload)
+    assert cache.read(str(f), k) is None
+
+
+def test_a_forged_table_out_of_range_stops_the_parse_cleanly(small, tmp_path):
+    """A file forged with a valid hash whose actions point nowhere: the state has no way on, the
+    parse fails as an utterance out of the grammar does (no IndexError, nothing run)."""
+    f, k = small
+
+    def point_nowhere(data):
+        first = data["action_start"][data["start"]]          # the start state's first entries
+        data["action_symbol"][first] = 10 ** 6
+        data["action_value"][first + 1] = 10 ** 6
+    _rewrite(f, k, point_nowhere)
+    g = grammar.build(None, cache_dir=str(tmp_path), text=SMALL)
+    assert not _parses(g, "go home")
+    assert g.lalr.terminals_of(g.lalr.start) == []
+
+
+def test_scanner_indices_out_of_range_are_not_read(small):
+    f, k = small
+    _rewrite(f, k, lambda data: data["scanners"][0][0][0][0].append(len(data["branches"])))
+    assert cache.read(str(f), k) is None
+
+
+def test_pieces_keep_a_branch_once_and_its_ascii_answers_are_the_tests():
+    import re
+    pieces = Pieces([], [], [], re.compile)
+    a = pieces.add(re.compile("(?P<GO>(?i:go))|(?P<NAME>[a-z]+)|(?P<N>\\d+)"))
+    b = pieces.add(re.compile("(?P<NAME>[a-z]+)|(?P<STOP>stop)"))
+    assert a[0][1] == b[0][0] and len(pieces.branches) == 4              # NAME is kept once
+    for pattern, flags, ascii_ in pieces.tests:
+        test = re.compile(pattern, flags)
+        assert ascii_ == "".join(c for c in map(chr, range(128)) if test.fullmatch(c))
+    d = Dispatch(pieces, *a)
+    assert pieces.compiled == 0                                          # nothing until asked
+    assert d.pattern("G").pattern == "(?P<GO>(?i:go))"
+    assert d.pattern("g").pattern == "(?P<GO>(?i:go))|(?P<NAME>[a-z]+)"
+    assert d.pattern("7").pattern == "(?P<N>\\d+)" and d.pattern("-") is None
+    assert d.pattern("é") is None and d.pattern("٣").pattern == "(?P<N>\\d+)"     # beyond ASCII: the test itself
+    assert Dispatch(pieces, *b).pattern("s").pattern == "(?P<NAME>[a-z]+)|(?P<STOP>stop)"
+    same = Dispatch(pieces, *a)
+    assert same.whole is d.whole                                         # one compile for both
