@@ -10,6 +10,10 @@ $(STAMP): pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip >/dev/null 2>&1 || true
 	$(BIN)/python -m pip install -q -e '.[test,voice,postgres]'
+	@# the grammar's table cache (docs/language.md, "Loading and caching"): its cold build takes
+	@# 6-18 s, paid here once instead of at the first prompt of `make run`
+	@$(BIN)/python -c "from fbcli.language import Parser; Parser()" >/dev/null 2>&1 || \
+	  echo "make: the grammar cache was not built now; the first fbcli start builds it"
 	@touch $(STAMP)
 
 run: $(STAMP)
