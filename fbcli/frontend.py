@@ -72,7 +72,8 @@ def make_session(opts: dict, warm: bool = False):
                       family=opts["family"], rules=opts["rules"], lang=opts["lang"],
                       shared_priors=opts.get("shared_priors", True), parser=parser)
     if warm:                             # then the parser's commonest lexer states (fbcli/warmup.py)
-        warm_parser(parser, after=getattr(robot_factory, "wait", None))
+        warm_parser(parser, after=getattr(robot_factory, "wait", None),
+                    busy=lambda: session.robot_started is not None and session.robot_started.control.in_flight)
     return session
 
 
