@@ -1,8 +1,8 @@
 """What the REPL warms in the background once the prompt is up, so the first turns cost what later ones do.
 
-The robot is built ahead by fbcli/robot/warm.py. The parser compiles each lexer state's scanner on
-its first use (5-25 ms each with the `regex` module: a first "not so slowly" cost ~17 ms, later ones
-~0.1 ms); `warm_parser` parses COMMON once in a daemon thread, after the robot's build, so the
+The robot is built ahead by fbcli/robot/warm.py. The parser compiles the lexer alternations a
+sentence needs on their first use (~1 ms each with the `regex` module: a first "not so slowly" costs
+~4 ms, later ones ~0.1 ms); `warm_parser` parses COMMON once in a daemon thread, after the robot's build, so the
 states the commonest sentences reach are ready. Nothing here imports pybullet.
 """
 from __future__ import annotations

@@ -11,7 +11,7 @@ import pytest
 
 from fbcli.language import cache, grammar
 from fbcli.language.dispatch import Dispatch, Pieces
-from fbcli.language.lexer import UnexpectedInput
+from test_grammar_cache import _small_parses as _parses     # one helper for both files
 
 SMALL = r"""
 start: cmd+
@@ -20,17 +20,6 @@ NAME: /[a-z]+/
 %import common.WS
 %ignore WS
 """
-
-
-def _parses(g: grammar.Grammar, text: str) -> bool:
-    ip = g.parse_interactive(text)
-    try:
-        for _ in ip.iter_parse():
-            pass
-        ip.feed_eof()
-    except UnexpectedInput:
-        return False
-    return True
 
 
 @pytest.fixture()

@@ -91,10 +91,10 @@ class Parser:
         return nearest(self, text, suggestion)
 
     def warm(self, texts) -> int:
-        """Parse each of `texts` once and drop the results, so that the scanners of the lexer
-        states they reach are compiled now (each is compiled on its first use: 5-25 ms with the
-        `regex` module, which a user's first "not so slowly" would otherwise pay). Returns how
-        many scanners this compiled. Nothing else changes: `parse` stays pure."""
+        """Parse each of `texts` once and drop the results, so that the lexer alternations they
+        need are compiled now (each on its first use, per first character: ~1 ms with the `regex`
+        module; a first "not so slowly" compiles 4, ~4 ms). Returns how many alternations this
+        compiled. Nothing else changes: `parse` stays pure."""
         before = self._grammar.compiled_scanners
         for text in texts:
             try:
