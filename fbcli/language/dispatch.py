@@ -175,7 +175,10 @@ class Pieces:
 
     def add(self, compiled: Any) -> list:
         """`compiled` as [[branch index], flags]; one branch (the whole) when it does not split plainly."""
-        pattern, flags = compiled.pattern, int(compiled.flags)
+        return self.add_pattern(compiled.pattern, int(compiled.flags))
+
+    def add_pattern(self, pattern: str, flags: int) -> list:
+        """An alternation given as its pattern text and flags (see `add`), compiled by nobody here."""
         parts = split_alternation(pattern)
         if parts is None or "|".join(parts) != pattern or not all(b.startswith("(?P<") for b in parts):
             parts, tests = [pattern], [-1]

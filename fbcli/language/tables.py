@@ -31,7 +31,7 @@ def from_lark(text: str, *, strict: bool, use_regex: bool) -> dict:
     """Build `text` with Lark (LALR, contextual lexer) and return its tables as plain data."""
     # lazy: Lark's ~100 ms of imports only on a grammar-cache miss (docs/language.md)
     import lark
-    from lark.lexer import UnlessCallback
+    from lark.lexer import UnlessCallback, _create_unless
     from lark.parse_tree_builder import ChildFilterLALR_NoPlaceholders, ExpandSingleChild
     from lark.parsers.lalr_analysis import Shift
 
@@ -72,20 +72,28 @@ def from_lark(text: str, *, strict: bool, use_regex: bool) -> dict:
         starts.append(len(syms))
 
     lexer = lk.parser.lexer
-    pieces = Pieces([], [], [], lk.lexer_conf.re_module.compile)
+    re_ = lk.lexer_conf.re_module
+    pieces = Pieces([], [], [], re_.compile)
+    flags_of = functools.lru_cache(None)(lambda g: int(re_.compile("", g).flags))   # as a compile sets them
     by_lexer: dict[int, int] = {}
     scanners, state_scanner = [], []
     for s in range(n):
         basic = lexer.lexers[s]
         if id(basic) not in by_lexer:
             by_lexer[id(basic)] = len(scanners)
-            scanner = basic.scanner                      # builds it: Lark's order and 'unless' checks
+            # Lark's BasicLexer._build_scanner without compiling the state's whole alternation
+            # (the runtime compiles only pieces of it; a third of the cold build): its 'unless'
+            # keyword checks, then its Scanner's one alternation of the terminals in Lark's order
+            if basic.use_bytes:
+                raise NotImplementedError("bytes lexers are not supported")
+            terminals, callback = _create_unless(basic.terminals, basic.g_regex_flags, basic.re, False)
             unless = {}
-            for name, cb in basic.callback.items():
+            for name, cb in callback.items():
                 if not isinstance(cb, UnlessCallback):
                     raise NotImplementedError(f"lexer callback {cb!r} for {name}")
                 unless[name] = [pieces.add(m) for m in cb.scanner._mres]
-            scanners.append([[pieces.add(m) for m in scanner._mres], unless])
+            pattern = "|".join(f"(?P<{t.name}>{t.pattern.to_regexp()})" for t in terminals)
+            scanners.append([[pieces.add_pattern(pattern, flags_of(basic.g_regex_flags))], unless])
         state_scanner.append(by_lexer[id(basic)])
 
     return {
