@@ -13,6 +13,7 @@ from pathlib import Path
 
 from platformdirs import user_data_dir
 from prompt_toolkit import PromptSession
+from prompt_toolkit.application import get_app_or_none
 from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
 from prompt_toolkit.completion import Completer, Completion
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
@@ -143,7 +144,6 @@ def toolbar_text(session, width: int | None = None) -> str:
 
 def _columns() -> int | None:
     """The terminal's width as the running prompt sees it, or None."""
-    from prompt_toolkit.application import get_app_or_none
     app = get_app_or_none()
     try:
         return app.output.get_size().columns if app is not None else None
