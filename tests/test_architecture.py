@@ -137,7 +137,9 @@ def _lazy_imports_without_a_reason():
 
 
 def test_imports_inside_functions_are_lazy_start_up_and_say_so():
-    assert _lazy_imports_without_a_reason() == []
+    bad = _lazy_imports_without_a_reason()
+    assert bad == [], ("import these at the top of the module, or, if waiting serves start-up (pybullet, "
+                       "scipy.stats, prompt_toolkit, pocketsphinx, a sub-command), say so: '# lazy: why'", bad)
 
 
 def _module_graph() -> dict[str, set[str]]:
