@@ -3,7 +3,8 @@ from __future__ import annotations
 
 import re
 
-from fbcli.domain import FAMILY_ES, OBJECTS_ES, PLACES_EN, PLACES_ES, TASKS_ES  # noqa: F401  (FAMILY_ES: re-exported)
+from fbcli.domain import (FAMILY_ES, OBJECTS_ES, PLACES_EN, PLACES_ES, REGIONS_ES,  # noqa: F401  (re-exported)
+                          TASKS_ES)
 
 MESSAGES: dict[str, tuple[str, str]] = {
     "started": ("Holding the {obj} at the {place_en} — correct me, or say OK.",
@@ -151,8 +152,6 @@ EVENTS: dict[str, tuple[str, str]] = {
     "import": ("imported", "importado"),
 }
 
-REGIONS_ES = {"far_end": "el otro extremo", "near_end": "este extremo", "middle": "el centro",
-              "left": "la izquierda", "right": "la derecha"}
 
 # The robot's step errors (English only in a StepResult) as Spanish sentences.
 STEP_ERRORS_ES: tuple[tuple[str, str], ...] = (

@@ -322,3 +322,11 @@ def test_names_in_the_html_are_text_not_markup():
     page = render_html(doc)
     assert "<b>eve</b>" not in page.split('<script type="application/json"')[0]
     assert "&lt;b&gt;eve&lt;/b&gt;" in page
+
+
+def test_a_task_key_is_named_in_the_readers_language():
+    from fbcli.report.document import key_label
+    row = {"task": "store", "object": "screwdriver", "place": "table", "region": "far_end"}
+    assert key_label(row) == "store screwdriver → table (far_end)"
+    assert key_label(row, "es") == "guardar destornillador → mesa (otro extremo)"
+    assert key_label({"task": "home"}, "es") == "volver a casa"

@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 from typing import Any, Callable, Iterable
 
+from fbcli.domain import OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES
 from fbcli.errors import FbcliError
 from fbcli.params import model_from_dict
 from fbcli.report.executions import Execution
@@ -106,13 +107,18 @@ def build(db, *, users: list[str] | None = None, task: str | None = None, since:
                     filters=filters, users=names, events=read)
 
 
-def key_label(row: dict[str, Any]) -> str:
-    """'store screwdriver → table (other_end)': a task key for people."""
-    parts = [row["task"]]
+def key_label(row: dict[str, Any], lang: str = "en") -> str:
+    """'store screwdriver → table (far_end)' / «guardar destornillador → mesa (otro extremo)»: a task
+    key for people, in `lang`."""
+    def es(table: dict[str, str], word: str) -> str:        # the Spanish name without its article
+        return table[word].split(" ", 1)[-1] if lang == "es" and word in table else word
+
+    parts = [TASKS_ES.get(row["task"], row["task"]) if lang == "es" else row["task"]]
     if row.get("object") and row.get("object") != "button":
-        parts.append(row["object"])
+        parts.append(es(OBJECTS_ES, row["object"]))
     if row.get("place"):
-        parts.append("→ " + row["place"] + (f" ({row['region']})" if row.get("region") else ""))
+        region = f" ({es(REGIONS_ES, row['region'])})" if row.get("region") else ""
+        parts.append("→ " + es(PLACES_ES, row["place"]) + region)
     return " ".join(parts)
 
 

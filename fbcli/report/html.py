@@ -77,7 +77,7 @@ def svg_chart(series: list[tuple[str, list[float | None]]], title: str, *, integ
 
 def _key(doc: dict[str, Any], task: str, akey: str, lang: str) -> str:
     rows = rows_of(doc, task, akey)
-    parts = [f"<h2>{_e(key_label(rows[0]))}</h2>",
+    parts = [f"<h2>{_e(key_label(rows[0], lang))}</h2>",
              *(f'<p class="sentence">{_e(s)}</p>' for s in key_sentences(doc, task, akey, lang)),
              _table(*execution_table(rows, lang, "✓"), "executions"),
              f"<p>{_e(label('params', lang))}</p>", _table(*measure_table(rows, lang, " ± "), "measures")]

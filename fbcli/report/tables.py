@@ -22,7 +22,7 @@ def summary_table(doc: dict[str, Any], lang: str, *, full: bool = True) -> Table
     """Per user and task key; `full` adds OK, undone and resets (the terminal has them in a sentence)."""
     L = lambda k: label(k, lang)     # noqa: E731
     head = [L("user"), L("key"), L("runs"), L("corr"), L("first"), L("later"), L("clean")]
-    rows = [[s["user"], key_label(s), str(s["executions"]), str(s["corrections"]), num(s["median_first"]),
+    rows = [[s["user"], key_label(s, lang), str(s["executions"]), str(s["corrections"]), num(s["median_first"]),
              num(s["median_later"]), num(s["first_without_correction"])] for s in doc["summary"]]
     if full:
         head += [L("ok"), L("undone"), L("reset")]

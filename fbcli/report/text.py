@@ -35,7 +35,7 @@ def key_lines(doc: dict[str, Any], task: str, akey: str, *, width: int, ascii: b
     """One task key: its summary, executions, centre and dispersion after each, and the plots."""
     rows = rows_of(doc, task, akey)
     ok, pm, rule = ("ok", "+-", "-") if ascii else ("✓", "±", "─")
-    title = key_label(rows[0])
+    title = key_label(rows[0], lang)
     lines = [rule * 2 + " " + title + " " + rule * max(2, width - len(title) - 4), ""]
     for sentence in key_sentences(doc, task, akey, lang):
         lines += textwrap.wrap(sentence, width)
