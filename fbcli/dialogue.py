@@ -292,8 +292,8 @@ class Session:
         object_x, others = None, None            # others: what the lab taught, every parameter in one read
         for name, pdef in tdef.params.items():
             specs[name] = planning.build_spec(name, pdef, extent)
-            if name == "place.x" and args.get("object") and args.get("place"):
-                object_x = float(specs[name].from_world(self.robot.object_position(args["object"])[0]))
+            if name == "place.x":
+                object_x = self._object_x(args, name, specs[name])
             learned = self.db.learned(self.user, task, key, name)
             if learned is not None:
                 models[name], sources[name] = model_from_dict(learned), "learned"
@@ -332,9 +332,16 @@ class Session:
         `object_x` (normalised, place.x only): where the object lay when the run was planned, which
         decides "the other end"; None: where it lies now."""
         prior = self.library.prior(args.get("place"), args.get("region"), name)
-        if object_x is None and name == "place.x" and args.get("object") and args.get("place"):
-            object_x = float(spec.from_world(self.robot.object_position(args["object"])[0]))
+        if object_x is None:
+            object_x = self._object_x(args, name, spec)
         return planning.default_model(tdef.params[name], self.family, prior, object_x)
+
+    def _object_x(self, args: dict[str, Any], name: str, spec) -> float | None:
+        """Where the object lies now along place.x (normalised), which decides "the other end"; None for
+        another parameter or a task without an object and a place."""
+        if name == "place.x" and args.get("object") and args.get("place"):
+            return float(spec.from_world(self.robot.object_position(args["object"])[0]))
+        return None
 
     def _default_model(self, name: str):
         """The first model of `name` for the current run, as it was when the run was planned (reset and

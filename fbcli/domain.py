@@ -32,3 +32,9 @@ TASKS_ES = {"store": "guardar", "pick": "coger", "give": "dar", "press": "pulsar
 FAMILY_ES = {"fuzzy": "difuso", "beta": "beta"}
 REGIONS_ES = {"far_end": "el otro extremo", "near_end": "este extremo", "middle": "el centro",
               "left": "la izquierda", "right": "la derecha"}
+
+
+def bare_es(table: dict[str, str], word: str) -> str:
+    """`word`'s Spanish name in `table` without its article («el destornillador» -> «destornillador»), as
+    labels and table cells show it; `word` itself when the table has none."""
+    return table[word].split(" ", 1)[-1] if word in table else word

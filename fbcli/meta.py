@@ -11,7 +11,7 @@ import time
 import unicodedata
 from typing import Callable
 
-from fbcli.domain import FAMILIES, FAMILY_ES, TASKS
+from fbcli.domain import FAMILIES, FAMILY_ES, TASKS, bare_es
 from fbcli.errors import DialogueError
 from fbcli.language.intent import Meta
 from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, and_list, count, event_word, label,
@@ -289,7 +289,7 @@ def event_row(e, lang: str = "en") -> tuple[str, ...]:
     es = lang == "es"
 
     def name(table, v):
-        return table.get(v, v).split(" ", 1)[-1] if es and v else (v or "")
+        return bare_es(table, v) if es and v else (v or "")
     where = name(OBJECTS_ES, args.get("object"))
     if args.get("place"):
         where += "→" + name(PLACES_ES, args["place"])

@@ -12,6 +12,7 @@ import os
 import unicodedata
 from dataclasses import dataclass, replace
 
+from fbcli.domain import bare_es
 from fbcli.messages import OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word, label, say, step_error, world_text
 from fbcli.plots import Curve, plot
 from fbcli.sanitise import visible
@@ -244,7 +245,7 @@ def task_line(turn, lang: str) -> str:
     args = task.get("args", {})
     if lang == "es":
         names = {"object": OBJECTS_ES, "place": PLACES_ES, "region": REGIONS_ES}
-        words = " ".join(f"{label(k, lang)}={names.get(k, {}).get(v, v).split(' ', 1)[-1]}"
+        words = " ".join(f"{label(k, lang)}={bare_es(names.get(k, {}), v)}"
                          for k, v in args.items() if v)
         return f"{label('task', lang)}: {TASKS_ES.get(task['name'], task['name'])}  {words}".rstrip()
     words = " ".join(f"{k}={v}" for k, v in args.items() if v)

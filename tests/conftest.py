@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import os
+import secrets
 import shutil
 import subprocess
 import sys
@@ -93,19 +94,27 @@ def pg_cluster():
 @pytest.fixture
 def pg_url(pg_cluster):
     """A new, empty database on the server for one test; dropped after it."""
-    import secrets
-    name = "t_" + secrets.token_hex(6)
+    name = _test_database_name()
     url = pg_cluster.create_database(name)
     yield url
     pg_cluster.drop_database(name)
 
 
+def _test_database_name() -> str:
+    return "t_" + secrets.token_hex(6)
+
+
+def _on_each_backend(request, tmp_path, pg_fixture: str) -> str:
+    """A new SQLite file (param "sqlite"), else the database of the fixture `pg_fixture`."""
+    if request.param == "sqlite":
+        return str(tmp_path / "taskdb.sqlite3")
+    return request.getfixturevalue(pg_fixture)
+
+
 @pytest.fixture(params=["sqlite", "postgres"])
 def db_target(request, tmp_path):
     """Where a test's task database lives: a new SQLite file, then a new PostgreSQL database."""
-    if request.param == "sqlite":
-        return str(tmp_path / "taskdb.sqlite3")
-    return request.getfixturevalue("pg_url")
+    return _on_each_backend(request, tmp_path, "pg_url")
 
 
 @pytest.fixture(scope="session")
@@ -119,8 +128,7 @@ def pg_template(pg_cluster):
 @pytest.fixture
 def pg_fbcli_url(pg_cluster, pg_template):
     """A new database with fbcli's schema already in it (a copy of the template: no migration to wait for)."""
-    import secrets
-    name = "t_" + secrets.token_hex(6)
+    name = _test_database_name()
     pg_cluster.admin(f'CREATE DATABASE "{name}" TEMPLATE "{pg_template}"')
     yield pg_cluster.url(name)
     pg_cluster.drop_database(name)
@@ -129,9 +137,7 @@ def pg_fbcli_url(pg_cluster, pg_template):
 @pytest.fixture(params=["sqlite", "postgres"])
 def fbcli_db_target(request, tmp_path):
     """Like db_target, but the PostgreSQL database already holds fbcli's (current) schema."""
-    if request.param == "sqlite":
-        return str(tmp_path / "taskdb.sqlite3")
-    return request.getfixturevalue("pg_fbcli_url")
+    return _on_each_backend(request, tmp_path, "pg_fbcli_url")
 
 
 # ------------------------------------------------------------------ speech: decode while the rest runs

@@ -7,7 +7,7 @@ from __future__ import annotations
 import json
 from typing import Any, Callable, Iterable
 
-from fbcli.domain import OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES
+from fbcli.domain import OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, bare_es
 from fbcli.errors import FbcliError
 from fbcli.params import model_from_dict
 from fbcli.report.executions import Execution
@@ -110,8 +110,8 @@ def build(db, *, users: list[str] | None = None, task: str | None = None, since:
 def key_label(row: dict[str, Any], lang: str = "en") -> str:
     """'store screwdriver → table (far_end)' / «guardar destornillador → mesa (otro extremo)»: a task
     key for people, in `lang`."""
-    def es(table: dict[str, str], word: str) -> str:        # the Spanish name without its article
-        return table[word].split(" ", 1)[-1] if lang == "es" and word in table else word
+    def es(table: dict[str, str], word: str) -> str:
+        return bare_es(table, word) if lang == "es" else word
 
     parts = [TASKS_ES.get(row["task"], row["task"]) if lang == "es" else row["task"]]
     if row.get("object") and row.get("object") != "button":
