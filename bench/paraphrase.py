@@ -1,18 +1,19 @@
 """Paraphrase coverage and the nearest-sentence fallback, on the paraphrase and out-of-domain tables.
 
-    python bench/paraphrase.py               # the issue's rates on the tuning and held-out parts
+    python bench/paraphrase.py               # the issue's rates, one line per part and per writer
     python bench/paraphrase.py --calibrate   # choose the fallback thresholds on the tuning parts only
 
 Rates per part of the paraphrase tables (tests/paraphrase_table.py): "tune" (paraphrases.tsv's
 tuning rows and paraphrases_more.tsv), "held" (paraphrases.tsv's seeded 30 %), "held, clean"
-(the held rows whose text is not also a tuning row), "fresh" (paraphrases_fresh.tsv, never tuned
-on; when present): exact (parsed, right intent), exact or right at the first "did you mean" (the
-proposal's intent is the row's), wrong exact; and how many out-of-domain utterances
-(tests/data/out_of_domain.tsv, and the fresh list out_of_domain_fresh.tsv when present) were
+(the held rows whose text is not also a row tuned on), then one line per writer's set: those
+tuned on (part "writer": paraphrases_fresh.tsv, session 4's writer, tuned on from session 5;
+paraphrases_w1.tsv, paraphrases_w2.tsv) and those held out (any paraphrases_fresh_*.tsv, part
+"fresh": never tuned on). Each line: exact (parsed, right intent), exact or right at the first
+"did you mean", wrong exact. Then how many utterances of each out-of-domain list (and part) were
 mapped to a proposal (target 0).
-Calibration uses near misses made from the tuning rows only (near_misses below: a misspelt word,
-a filler inserted, a function word dropped, a word replaced by a lexicon synonym, seeded), the
-tuning rows the grammar refuses, and the tuning half of the out-of-domain list.
+Calibration uses the tuned-on rows only ("tune" and "writer") and near misses made from them
+(near_misses below: a misspelt word, a filler inserted, a function word dropped, a word replaced
+by a lexicon synonym, seeded), against the tuned-on out-of-domain lists ("tune" and "writer").
 """
 from __future__ import annotations
 
@@ -29,17 +30,10 @@ FILLER_WORDS = {"en": ["um", "just", "like", "uh", "actually"], "es": ["eh", "pu
 FUNCTION_WORDS = {"the", "a", "to", "it", "la", "el", "de", "al", "lo"}
 
 
-def out_of_domain(part: str | None = None, name: str = "out_of_domain.tsv") -> list[tuple[str, str]]:
-    rows = []
-    path = ROOT / "tests" / "data" / name
-    if not path.exists():
-        return rows
-    for line in path.read_text(encoding="utf-8").splitlines():
-        if line.strip() and not line.startswith("#"):
-            lang, text, p = line.split("\t")
-            if part is None or p == part:
-                rows.append((lang, text))
-    return rows
+def out_of_domain(part: str | None = None, data: Path | None = None) -> list[tuple[str, str]]:
+    """(lang, utterance) of every out-of-domain list's rows of `part` (None: all)."""
+    import paraphrase_table as pt
+    return [(r.lang, r.text) for r in pt.ood(part, data=data or pt.DATA)]
 
 
 def _misspell(word: str, rng: random.Random) -> str:
@@ -81,41 +75,44 @@ def near_misses(rows, seed: int = 7) -> list[tuple[str, object]]:
     return out
 
 
-def _judge(parser, text: str, expected: dict) -> str:
-    import paraphrase_table as pt
-    return pt.judge(parser, text, expected)
+def _line(label: str, s: dict) -> str:
+    return (f"{label:40} {s['n']:4} {s['exact']:6} {s['exact_wrong']:6} {s['proposed']:9} {s['proposed_wrong']:10}"
+            f" {s['refused']:8} {100 * s['exact_rate']:8.1f} {100 * s['exact_or_confirmed_rate']:12.1f}"
+            f" {100 * s['wrong_exact_rate']:8.1f}")
 
 
-def report(parser) -> None:
+def report(parser, data: Path | None = None) -> None:
+    """Print the rates of every part and of every writer's set (tuned on, then held out) in `data`."""
     import paraphrase_table as pt
-    print(f"{'part':11} {'n':>4} {'exact':>6} {'wrong':>6} {'asked ok':>9} {'asked bad':>10} {'refused':>8}"
+    data = data or pt.DATA
+    print(f"{'part':40} {'n':>4} {'exact':>6} {'wrong':>6} {'asked ok':>9} {'asked bad':>10} {'refused':>8}"
           f" {'exact %':>8} {'exact+ask %':>12} {'wrong %':>8}")
-    parts = [("tune", pt.rows("tune")), ("held", pt.rows("held")), ("held, clean", pt.held_clean()),
-             ("fresh", pt.rows("fresh"))]
-    for part, table in parts:
-        if not table:
-            continue
-        s = pt.score(parser, table)
-        print(f"{part:11} {s['n']:4} {s['exact']:6} {s['exact_wrong']:6} {s['proposed']:9} {s['proposed_wrong']:10}"
-              f" {s['refused']:8} {100 * s['exact_rate']:8.1f} {100 * s['exact_or_confirmed_rate']:12.1f}"
-              f" {100 * s['wrong_exact_rate']:8.1f}")
-    for name, part in (("out_of_domain.tsv", "tune"), ("out_of_domain.tsv", "held"),
-                       ("out_of_domain_fresh.tsv", "fresh")):
-        ood = out_of_domain(part, name)
-        if not ood:
-            continue
-        mapped = [t for _, t in ood if _judge(parser, t, {}) in ("proposed", "proposed_wrong")]
-        exact = [t for _, t in ood if _judge(parser, t, {}) in ("exact", "exact_wrong")]
-        shown = mapped + exact if part == "tune" else []           # held / fresh rows: counts only
-        langs = {x: sum(lang == x for lang, _ in ood) for x in ("en", "es")}
-        print(f"out-of-domain {part}: {len(ood)} utterances (en {langs['en']}, es {langs['es']}), "
+    parts = [("tune", pt.rows("tune", data=data)), ("held", pt.rows("held", data=data))]
+    if data == pt.DATA:
+        parts.append(("held, clean", pt.held_clean()))
+    parts += [(f"{name} (writer, tuned on)", table) for name, table in pt.by_source("writer", data).items()]
+    parts += [(f"{name} (HELD OUT)", table) for name, table in pt.by_source("fresh", data).items()]
+    for label, table in parts:
+        if table:
+            print(_line(label, pt.score(parser, table)))
+    lists: dict[tuple[str, str], list] = {}
+    for r in pt.ood(data=data):
+        lists.setdefault((r.source, r.part), []).append(r)
+    for (name, part), ood in sorted(lists.items(), key=lambda kv: (kv[0][0], pt.PARTS.index(kv[0][1]))):
+        seen = [(r.text, pt.judge(parser, r.text, {})) for r in ood]
+        mapped = [t for t, j in seen if j in ("proposed", "proposed_wrong")]
+        exact = [t for t, j in seen if j in ("exact", "exact_wrong")]
+        shown = mapped + exact if part != "fresh" else []          # held lists: counts only
+        langs = {x: sum(r.lang == x for r in ood) for x in ("en", "es")}
+        label = "HELD OUT" if part == "fresh" else part
+        print(f"out-of-domain {name} ({label}): {len(ood)} utterances (en {langs['en']}, es {langs['es']}), "
               f"{len(mapped)} mapped, {len(exact)} parsed" + (f"  {shown}" if shown else ""))
 
 
 def calibrate(parser) -> None:
     import paraphrase_table as pt
     from fbcli.language import ParseError, fallback
-    tune = pt.rows("tune")
+    tune = pt.rows("tune") + pt.rows("writer")
     cases = [(r.text, r) for r in tune] + near_misses(tune)
     misses = []
     for text, row in cases:
@@ -123,8 +120,9 @@ def calibrate(parser) -> None:
             parser.parse_exact(text)
         except ParseError:
             misses.append((text, row.expected))
-    ood = [t for _, t in out_of_domain("tune")]
-    print(f"near misses from the tuning rows: {len(misses)}; out-of-domain (tune): {len(ood)}")
+    ood = [t for _, t in out_of_domain("tune") + out_of_domain("writer")]
+    print(f"tuned-on rows and their near misses the grammar refuses: {len(misses)}; "
+          f"out-of-domain (tune, writer): {len(ood)}")
     grid = list(itertools.product((1.0, 1.2, 1.4, 1.6, 1.8), (0.3, 0.35, 0.45, 0.6), (0.2, 0.3, 0.5)))
     fb = parser._fallback()
     saved = fallback.MAX_DISTANCE
@@ -155,13 +153,15 @@ def calibrate(parser) -> None:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--calibrate", action="store_true", help="grid-search the fallback thresholds (tuning parts)")
+    ap.add_argument("--data", type=Path, default=None,
+                    help="the tables' directory (default tests/data; the report only)")
     args = ap.parse_args()
     from fbcli.language import Parser
     parser = Parser()
     if args.calibrate:
         calibrate(parser)
     else:
-        report(parser)
+        report(parser, args.data)
     return 0
 
 

@@ -1,8 +1,18 @@
-"""The paraphrase tables (tests/data/paraphrases*.tsv): read them, expand meaning codes, score a parser.
+"""The paraphrase and out-of-domain tables (tests/data/): read them, expand meaning codes, score a parser.
 
-paraphrases.tsv (session 3): "tune" rows and a seeded 30 % "held" split; paraphrases_more.tsv
-(session 4): more "tune" rows; paraphrases_fresh.tsv: "fresh" rows by a writer who had not seen
-the grammar, added after tuning and never tuned on.
+Paraphrase tables (`paraphrases*.tsv`: lang, utterance, meaning code or JSON, part):
+- paraphrases.tsv (session 3): "tune" rows and a seeded 30 % "held" split;
+- paraphrases_more.tsv (session 4): more "tune" rows, by the engineer tuning the grammar;
+- writers' sets, by people who never saw the grammar, part "writer" (tuned on):
+  paraphrases_fresh.tsv (session 4's writer; scored once held out, tuned on from session 5),
+  paraphrases_w1.tsv, paraphrases_w2.tsv (session 5);
+- held-out writers' sets: any `paraphrases_fresh_*.tsv`; its rows of part "fresh" (or with no part
+  column: a writer's three columns dropped in as written) are held out, never tuned on, reported
+  per file.
+Out-of-domain lists (`out_of_domain*.tsv`: lang, utterance, part): out_of_domain.tsv ("tune" /
+"held"), writers' lists out_of_domain_fresh.tsv, out_of_domain_w1.tsv, out_of_domain_w2.tsv
+("writer"), and any `out_of_domain_fresh_*.tsv`: every row held out ("fresh"; the part column may
+be left out). The fallback must map none of any list.
 """
 from __future__ import annotations
 
@@ -14,8 +24,9 @@ from pathlib import Path
 
 DATA = Path(__file__).resolve().parent / "data"
 TABLE = DATA / "paraphrases.tsv"
-TABLES = (TABLE, DATA / "paraphrases_more.tsv", DATA / "paraphrases_fresh.tsv")
-PARTS = ("tune", "held", "fresh")
+PARTS = ("tune", "held", "writer", "fresh")
+HELD_GLOB = "paraphrases_fresh_*.tsv"
+HELD_OOD_GLOB = "out_of_domain_fresh_*.tsv"
 _AXES = {"x": "position", "y": "position", "z": "position", "speed": "accuracy", "force": "accuracy"}
 _CORRECTION = re.compile(r"^(x|y|z|speed|force)([+-])([1-5])(?: (\d+(?:\.\d+)?)(mm|cm|m|%))?$")
 
@@ -25,7 +36,8 @@ class Row:
     lang: str
     text: str
     code: str
-    part: str            # "tune" | "held"
+    part: str            # one of PARTS
+    source: str = ""     # the file's name
 
     @property
     def expected(self) -> dict:
@@ -34,7 +46,7 @@ class Row:
 
 def expand(code: str, lang: str) -> dict:
     """The Intent JSON a meaning code stands for: every key; a code that is a JSON object (the
-    fresh table's) is the subset of keys to compare."""
+    writers' tables) is the subset of keys to compare."""
     if code.startswith("{"):
         return json.loads(code)
     m = _CORRECTION.match(code)
@@ -62,28 +74,95 @@ def expand(code: str, lang: str) -> dict:
             "destination": dest, "lang": lang}
 
 
-def rows(part: str | None = None, table: Path | None = None) -> list[Row]:
-    """The rows of `part` ("tune" | "held" | "fresh", None: all) in `table` (None: every table)."""
+def _lines(path: Path):
+    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        if line.strip() and not line.startswith("#"):
+            yield n, line.rstrip("\r").split("\t")
+
+
+def is_held(path: Path) -> bool:
+    return path.match(HELD_GLOB) or path.match(HELD_OOD_GLOB)
+
+
+def tables(data: Path = DATA) -> list[Path]:
+    """Every paraphrase table in `data`: session 3's first, then the others by name."""
+    found = sorted(data.glob("paraphrases*.tsv"))
+    return sorted(found, key=lambda p: (p.name != TABLE.name, p.name))
+
+
+def held_tables(data: Path = DATA) -> list[Path]:
+    """The held-out writers' tables (paraphrases_fresh_*.tsv) present in `data`."""
+    return sorted(data.glob(HELD_GLOB))
+
+
+def read(path: Path) -> list[Row]:
+    """The rows of one table; a held table may leave out the part column (its rows are "fresh")."""
     out = []
-    for path in (table,) if table is not None else TABLES:
-        if not path.exists():
-            continue
-        for line in path.read_text(encoding="utf-8").splitlines():
-            if not line.strip() or line.startswith("#"):
-                continue
-            lang, text, code, p = line.split("\t")
-            if p not in PARTS:
-                raise ValueError(f"{path.name}: part {p!r} is none of {PARTS}")
-            if part is None or p == part:
-                out.append(Row(lang, text, code, p))
+    for n, cols in _lines(path):
+        if len(cols) == 3 and is_held(path):
+            cols = cols + ["fresh"]
+        if len(cols) != 4:
+            raise ValueError(f"{path.name}:{n}: {len(cols)} tab-separated columns, not 4 (lang, utterance, code, part)")
+        lang, text, code, p = (c.strip() for c in cols)
+        if p not in PARTS or lang not in ("en", "es"):
+            raise ValueError(f"{path.name}:{n}: part {p!r} is none of {PARTS}, or lang {lang!r} not en/es")
+        out.append(Row(lang, text, code, p, path.name))
+    return out
+
+
+def rows(part: str | None = None, table: Path | None = None, data: Path = DATA) -> list[Row]:
+    """The rows of `part` (one of PARTS, None: all) in `table` (None: every table in `data`)."""
+    out = []
+    for path in (table,) if table is not None else tables(data):
+        if path.exists():
+            out += [r for r in read(path) if part is None or r.part == part]
+    return out
+
+
+def by_source(part: str, data: Path = DATA) -> dict[str, list[Row]]:
+    """The rows of `part` per file, files in name order (the writers' sets, each on its own)."""
+    out: dict[str, list[Row]] = {}
+    for r in rows(part, data=data):
+        out.setdefault(r.source, []).append(r)
     return out
 
 
 def held_clean() -> list[Row]:
-    """The held rows whose text is not also a tuning row (session 4's own tuning rows, written
-    without reading the held ones, repeat some of them: those were tuned on)."""
-    tuned = {r.text.lower() for r in rows("tune")}
+    """The held rows whose text is not also a row tuned on (session 4's own tuning rows, written
+    without reading the held ones, repeat some of them; a writer's row may too)."""
+    tuned = {r.text.lower() for r in rows("tune") + rows("writer")}
     return [r for r in rows("held") if r.text.lower() not in tuned]
+
+
+@dataclass(frozen=True)
+class OodRow:
+    lang: str
+    text: str
+    part: str
+    source: str
+
+
+def ood_lists(data: Path = DATA) -> list[Path]:
+    return sorted(data.glob("out_of_domain*.tsv"))
+
+
+def ood(part: str | None = None, source: str | None = None, data: Path = DATA) -> list[OodRow]:
+    """Out-of-domain utterances of `part` (None: all) in the list named `source` (None: every list);
+    every row of a held list (out_of_domain_fresh_*.tsv) is "fresh", with or without a part column."""
+    out = []
+    for path in ood_lists(data):
+        if source is not None and path.name != source:
+            continue
+        for n, cols in _lines(path):
+            if len(cols) not in (2, 3) or (len(cols) == 2 and not is_held(path)):
+                raise ValueError(f"{path.name}:{n}: {len(cols)} tab-separated columns, not 3 (lang, utterance, part)")
+            lang, text = cols[0].strip(), cols[1].strip()
+            p = "fresh" if is_held(path) else cols[2].strip()
+            if p not in PARTS or lang not in ("en", "es"):
+                raise ValueError(f"{path.name}:{n}: part {p!r} is none of {PARTS}, or lang {lang!r} not en/es")
+            if part is None or p == part:
+                out.append(OodRow(lang, text, p, path.name))
+    return out
 
 
 def matches(got: dict, expected: dict) -> bool:

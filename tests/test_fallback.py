@@ -23,11 +23,8 @@ def scores(parser):
             "held_clean": pt.score(parser, pt.held_clean())}
 
 
-def _ood(part=None, name="out_of_domain.tsv"):
-    from pathlib import Path
-    path = Path(__file__).parent / "data" / name
-    rows = [ln.split("\t") for ln in path.read_text(encoding="utf-8").splitlines() if ln and not ln.startswith("#")]
-    return [(lang, text) for lang, text, p in rows if part is None or p == part]
+def _ood(part=None):
+    return [(r.lang, r.text) for r in pt.ood(part, source="out_of_domain.tsv")]
 
 
 def test_tables_are_big_enough_bilingual_and_split_70_30():
@@ -60,31 +57,64 @@ def test_meaning_codes_expand_to_intent_json():
     assert pt.expand("meta:show program", "es") == {"kind": "meta", "action": "show", "arg": "program", "lang": "es"}
 
 
-FRESH_OOD_MAPPED = {"throw the hammer"}     # -> "chuck the hammer" (lexicon: throw ~ chuck); measured, left as is
+# The writers' sets tuned on (part "writer"), as measured after session 5's tuning: exact, exact or
+# right at the first ask, wrong exact (docs/language.md). Floors, not targets: a change that loses
+# coverage on a writer's set fails here.
+WRITER_FLOORS = {
+    "paraphrases_fresh.tsv": (155, 138, 147, 0),
+    "paraphrases_w1.tsv": (150, 96, 124, 0),
+X
+}
 
 
-def test_fresh_split_is_as_measured_once():
-    """paraphrases_fresh.tsv was scored once after the tuning landed and nothing was tuned on it
-    afterwards (docs/language.md). Measured: exact 120/155, exact or right at the first ask
-    129/155 (83.2 %: under the 95 % target), wrong exact 18 (11.6 %: over the 1 % target; 16 of the
-    18 differ only in a hedge level convention, "too X" at 3 or "way" at 4, 2 read "again" as an
-    ellipsis). The floors below are those measured figures, not the targets: the test fails when
-    coverage on the fresh split falls, it does not claim the targets are met."""
-    parser = Parser()
-    fresh = pt.rows("fresh")
-    assert len(fresh) == 155 and {r.part for r in fresh} == {"fresh"}
-    s = pt.score(parser, fresh)
-    assert s["exact"] >= 120 and s["exact"] + s["proposed"] >= 129 and s["exact_wrong"] <= 18
+@pytest.mark.parametrize("name", sorted(WRITER_FLOORS))
+def test_writers_sets_keep_their_measured_rates(parser, name):
+    n, exact, first_ask, wrong = WRITER_FLOORS[name]
+    table = pt.rows("writer", table=pt.DATA / name)
+    assert len(table) == n and {r.lang for r in table} == {"en", "es"}
+    s = pt.score(parser, table)
+    assert s["exact"] >= exact and s["exact"] + s["proposed"] >= first_ask and s["exact_wrong"] <= wrong
 
 
-@pytest.mark.parametrize("lang,text", [
-    pytest.param(lang, text, marks=pytest.mark.xfail(strict=True, reason="measured on the fresh list: mapped"))
-    if text in FRESH_OOD_MAPPED else (lang, text)
-    for lang, text in _ood(name="out_of_domain_fresh.tsv")])
-def test_fresh_out_of_domain_is_never_mapped(parser, lang, text):
-    with pytest.raises(ParseError) as e:
-        parser.parse(text)
-    assert e.value.candidate is None
+def test_every_tuned_on_writers_set_has_its_floors():
+    assert set(pt.by_source("writer")) == set(WRITER_FLOORS)
+    assert not set(pt.by_source("writer")) & {p.name for p in pt.held_tables()}
+
+
+@pytest.mark.parametrize("path", pt.held_tables(), ids=[p.name for p in pt.held_tables()])
+def test_held_out_sets_are_well_formed(parser, path):
+    """A held-out writer's set dropped into tests/data (paraphrases_fresh_*.tsv): every row reads
+    (lang en/es; JSON object labels with known Intent keys), and it is scored (never tuned on: the
+    figures are reported by bench/paraphrase.py, not pinned)."""
+    keys = {"kind", "task", "object", "destination", "feedback", "axis", "direction", "level", "amount",
+            "elliptical", "action", "arg", "lang"}
+    table = pt.read(path)
+    assert table
+    for r in table:
+        exp = r.expected
+        assert isinstance(exp, dict) and set(exp) <= keys and exp.get("lang", r.lang) == r.lang, r
+    assert pt.score(parser, table)["n"] == len(table)
+
+
+def test_a_dropped_in_held_out_set_is_read_and_reported(tmp_path):
+    """The lead drops a writer's files in as written (three and two columns): the tables read them as
+    held out ("fresh") and bench/paraphrase.py reports each on its own line, with no code change."""
+    import subprocess
+    import sys
+    from pathlib import Path
+    (tmp_path / "paraphrases_fresh_zz.tsv").write_text(
+        "# a writer's notes\nen\tmore to the left\t{\"kind\": \"correction\", \"axis\": \"x\", \"direction\": -1}\n"
+        "es\tcoge el martillo\t{\"kind\": \"command\", \"task\": \"pick\", \"object\": \"hammer\"}\n",
+        encoding="utf-8")
+    (tmp_path / "out_of_domain_fresh_zz.tsv").write_text("en\topen the door\nes\tabre la puerta\n", encoding="utf-8")
+    assert [r.part for r in pt.rows(data=tmp_path)] == ["fresh", "fresh"]
+    assert [(r.text, r.part) for r in pt.ood(data=tmp_path)] == [("open the door", "fresh"), ("abre la puerta", "fresh")]
+    root = Path(__file__).resolve().parent.parent
+    out = subprocess.run([sys.executable, str(root / "bench" / "paraphrase.py"), "--data", str(tmp_path)],
+                         capture_output=True, text=True, check=True, cwd=root).stdout
+    line = next(ln for ln in out.splitlines() if ln.startswith("paraphrases_fresh_zz.tsv (HELD OUT)"))
+    assert line.split()[3:6] == ["2", "2", "0"]                      # n, exact, wrong
+    assert "out_of_domain_fresh_zz.tsv (HELD OUT): 2 utterances (en 1, es 1), 0 mapped, 0 parsed" in out
 
 
 def test_tuning_rows_are_understood(scores):
@@ -105,7 +135,10 @@ def test_held_out_rows_meet_the_targets(scores, part, first_ask):
     assert s["exact_or_confirmed_rate"] >= first_ask
 
 
-@pytest.mark.parametrize("lang,text", _ood(), ids=[t for _, t in _ood()])
+OOD = pt.ood()        # every list: tuning, held, the writers' (tuned on) and any held-out writer's
+
+
+@pytest.mark.parametrize("lang,text", [(r.lang, r.text) for r in OOD], ids=[f"{r.source}:{r.text}" for r in OOD])
 def test_out_of_domain_is_never_mapped(parser, lang, text):
     with pytest.raises(ParseError) as e:
         parser.parse(text)

@@ -16,7 +16,7 @@ NUMBER_WORDS = {
     "EN_FOURTEEN": 14, "EN_FIFTEEN": 15, "EN_SIXTEEN": 16, "EN_SEVENTEEN": 17, "EN_EIGHTEEN": 18,
     "EN_NINETEEN": 19, "EN_TWENTY": 20,
     "ES_UNO": 1, "ES_UN": 1, "A": 1, "ES_DOS": 2, "ES_TRES": 3, "ES_CUATRO": 4, "ES_CINCO": 5,
-    "ES_SEIS": 6, "ES_SIETE": 7, "ES_OCHO": 8, "ES_NUEVE": 9, "ES_DIEZ": 10, "ES_ONCE": 11,
+    "ES_SEIS": 6, "ES_SIETE": 7, "ES_OCHO": 8, "ES_NUEVE": 9, "ES_DIEZ": 10, "ONCE": 11,
     "ES_DOCE": 12, "ES_TRECE": 13, "ES_CATORCE": 14, "ES_QUINCE": 15, "ES_DIECISEIS": 16,
     "ES_DIECISIETE": 17, "ES_DIECIOCHO": 18, "ES_DIECINUEVE": 19, "ES_VEINTE": 20,
     "ES_MEDIO": 0.5,
@@ -142,8 +142,16 @@ class IntentBuilder:
         return Correction(c.feedback, c.axis, -c.direction, c.level, c.amount)
 
     def negated(self, children):
+        """"not so X", "less X", «no tan X»: the opposite of X at level 2."""
         d = _first(children, Dir).opposite()
         return Correction(d.feedback, d.axis, d.sign, NOT_SO)
+
+    def complaint(self, children):
+        """"too far left", «demasiado alto», «te has pasado a la derecha»: the opposite of X, at the
+        level of the hedge before "too" ("a bit too" 2, "way too" 4), else level 3 (no hedge)."""
+        d = _first(children, Dir).opposite()
+        level = _first(children, Level)
+        return Correction(d.feedback, d.axis, d.sign, level.n if level else NO_HEDGE)
 
     def correction(self, children):
         c = _first(children, Correction)
@@ -165,7 +173,8 @@ class IntentBuilder:
         level = _first(children, Level)
         return Correction("position", "z", 1, level.n if level else NO_HEDGE, _first(children, Amount))
 
-    too_hard = _const(Correction("accuracy", "force", -1, NOT_SO))      # "no aprietes tanto"
+    too_hard = _const(Correction("accuracy", "force", -1, NO_HEDGE))    # "estás apretando demasiado"
+    not_so_hard = _const(Correction("accuracy", "force", -1, NOT_SO))   # "no aprietes tanto"
     go_easy = _const(Correction("accuracy", "force", -1, NOT_SO))       # "go easy on it"
     calm = _const(Correction("accuracy", "speed", -1, NOT_SO))          # "ve con calma", "ease off"
 

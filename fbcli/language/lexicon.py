@@ -28,7 +28,7 @@ budge move | transfer move | position put | drag pull | wiggle nudge | jiggle nu
 shunt shove | carry bring | haul pull | tug pull | yank pull | hoist lift | elevate raise | raise raise
 seize grab | grasp grab | clamp grip | clench squeeze | accelerate faster | decelerate slower
 rush hurry | hustle hurry | snatch grab | collect pick | retrieve get | deposit put | stash put | park put | lay put
-return return | deliver bring | give give | toss chuck | throw chuck | tap press | punch press | poke push
+return return | deliver bring | give give | tap press | punch press | poke push
 # English: things and places
 tray box | crate box | container box | basket box | bucket bin | bench table | desk table
 workbench table | counter table | rack shelf | ledge shelf | shelving shelf | shelve shelf
@@ -64,7 +64,7 @@ subilo súbelo | bajalo bájalo | acercalo acércalo | alejalo aléjalo | pasám
 # Spanish: things and places
 cajita caja | recipiente caja | contenedor caja | cesta caja | repisa estante | anaquel estante
 mesita mesa | banco mesa | mazo martillo | pinzas alicates | desarmador destornillador
-martillito martillo | cubito cubo | tenacillas tenazas | cajoncito cajón
+martillito martillo | cubito cubo | tenacillas tenazas
 desatornillador destornillador | dado cubo | pulsador botón | botoncito botón
 # Spanish: approvals, stops, undo
 okey vale | chido genial | bacán genial | bacan genial | increíble genial | maravilloso genial | buenísimo genial | chévere genial | guay genial | bárbaro genial | fenomenal genial
