@@ -63,7 +63,7 @@ def test_meaning_codes_expand_to_intent_json():
 WRITER_FLOORS = {
     "paraphrases_fresh.tsv": (155, 138, 147, 0),
     "paraphrases_w1.tsv": (150, 96, 124, 0),
-X
+    "paraphrases_w2.tsv": (150, 109, 129, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
 }
 
 
