@@ -61,7 +61,7 @@ def rename_user(target: str, name: str, new_name: str, lang: str) -> int:
     """`fbcli db rename-user NAME NEW_NAME`: what a namesake kept apart needs."""
     with TaskDB.open(target) as db:
         old = db.rename_user(name, new_name)
-    print(f"'{old}' se llama ahora '{new_name}'; lo que enseñó sigue siendo suyo." if lang == "es"
+    print(f"«{old}» se llama ahora «{new_name}»; lo que enseñó sigue siendo suyo." if lang == "es"
           else f"'{old}' is now called '{new_name}'; what it taught stays its own.")
     return 0
 

@@ -134,7 +134,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
 LABELS: dict[str, tuple[str, str]] = {
     "task": ("Task", "Tarea"), "program": ("Program", "Programa"), "centre": ("centre", "centro"),
     "dispersion": ("dispersion", "dispersión"), "was": ("was", "antes"), "before": ("before", "antes"),
-    "after": ("after", "después"), "did_you_mean": ("Did you mean", "¿Quisiste decir"),
+    "after": ("after", "después"), "did_you_mean": ("Did you mean", "¿Querías decir"),
     "object": ("object", "objeto"), "place": ("place", "lugar"), "region": ("region", "región"),
     "object_at": ("object at", "objeto en"), "force": ("force", "fuerza"),
     "parameters": ("Parameters", "Parámetros"), "history": ("History", "Historial"),
@@ -190,6 +190,11 @@ REGION_AT = {"far_end": ("at the other end of the {place}", "en el otro extremo 
              "middle": ("in the middle of the {place}", "en el centro de {place_es}"),
              "left": ("on the left of the {place}", "a la izquierda de {place_es}"),
              "right": ("on the right of the {place}", "a la derecha de {place_es}")}
+
+
+def quote(text: str, lang: str) -> str:
+    """Words quoted as each language quotes them: 'a little more' / «un poco más»."""
+    return f"«{text}»" if lang == "es" else f"'{text}'"
 
 
 def count(n: int, noun: str, lang: str) -> str:

@@ -57,7 +57,7 @@ def _arg(token: str, line: str) -> Arg:
         pass
     if not _NAME.match(token):
         raise _err(f"bad argument {token!r} in program line {line!r}",
-                   f"argumento {token!r} no válido en la línea de programa {line!r}")
+                   f"argumento «{token}» no válido en la línea de programa «{line}»")
     return token
 
 
@@ -114,7 +114,7 @@ class Instruction:
             op = Op(word)
         except ValueError:
             raise _err(f"unknown instruction {word or line!r} (known: {', '.join(o.value for o in Op)})",
-                       f"instrucción desconocida {word or line!r} (conocidas: {', '.join(o.value for o in Op)})") from None
+                       f"instrucción desconocida «{word or line}» (conocidas: {', '.join(o.value for o in Op)})") from None
         target, targs = None, ()
         rest = text[len(word):].strip()
         if op is Op.MOVE:

@@ -13,7 +13,8 @@ import unicodedata
 from dataclasses import dataclass, replace
 
 from fbcli.domain import bare_es
-from fbcli.messages import OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word, label, say, step_error, world_text
+from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word, label, quote, say, step_error,
+                            world_text)
 from fbcli.plots import Curve, plot
 from fbcli.sanitise import visible
 from fbcli.table_map import draw_map, legend
@@ -284,7 +285,7 @@ def _turn_lines(turn, style: Style, scene) -> list[str]:
         out += step_lines(turn.steps, style, lang)
         out += fit([f"{style.bad} {turn.message}"], width)
         if turn.suggestion and turn.suggestion not in turn.message:
-            out += fit([f"  {label('did_you_mean', lang)}: {turn.suggestion}?"], width)
+            out += fit([f"  {label('did_you_mean', lang)} {quote(turn.suggestion, lang)}?"], width)
         return out
     changes = list(turn.changes)
     events = {c.event for c in changes}

@@ -219,7 +219,7 @@ class FakeRobot:
             return a
         if a in self._values:
             return float(self._values[a])
-        raise RobotError(f"no value for the parameter {a!r}", f"falta el valor del parámetro {a!r}")
+        raise RobotError(f"no value for the parameter {a!r}", f"falta el valor del parámetro «{a}»")
 
     def _position(self, obj: str) -> tuple[float, float, float]:
         try:

@@ -123,7 +123,7 @@ def test_error_says_how_far_and_what_may_follow_en(parser):
     assert err.understood == "much more to the" and err.word == "sideways" and err.lang == "en"
     assert err.expected == ["left", "right"]
     assert err.message("en") == "I understood 'much more to the' but not 'sideways'; after it I expect: left, right"
-    assert err.message("es").startswith("Entendí 'much more to the' pero no 'sideways'")
+    assert err.message("es").startswith("Entendí «much more to the» pero no «sideways»")
 
 
 def test_error_in_spanish_with_did_you_mean(parser):
@@ -133,8 +133,8 @@ def test_error_in_spanish_with_did_you_mean(parser):
     assert err.lang == "es" and err.word == "izquerda"
     assert "izquierda" in err.expected and "left" not in err.expected
     assert err.suggestion == "un poco más a la izquierda"
-    assert err.message("es").startswith("Entendí 'un poco más a la' pero no 'izquerda'; después espero: ")
-    assert err.message("es").endswith("¿Quisiste decir 'un poco más a la izquierda'?")
+    assert err.message("es").startswith("Entendí «un poco más a la» pero no «izquerda»; después espero: ")
+    assert err.message("es").endswith("¿Querías decir «un poco más a la izquierda»?")
     assert parser.parse(err.suggestion).axis == "x"
 
 

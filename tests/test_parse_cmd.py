@@ -43,7 +43,7 @@ def test_text_mode_summaries_and_exit_status(run_fbcli, cache_env):
                                      "command · store · screwdriver · → table (far_end) · en"]
     bad = run_fbcli("parse", "más a la izquerda", env=cache_env)
     assert bad.returncode == 1
-    assert "no 'izquerda'" in bad.stdout and "¿Quisiste decir 'más a la izquierda'?" in bad.stdout
+    assert "no «izquerda»" in bad.stdout and "¿Querías decir «más a la izquierda»?" in bad.stdout
     assert "Traceback" not in bad.stdout + bad.stderr
 
 

@@ -280,8 +280,8 @@ def test_the_command_line_report_json_and_its_refusals(tmp_path, run_fbcli):
                                                          "center": 0.4, "dispersion": 0.1}
     p = run_fbcli("report", "--user", "ana", "--task", "store", "--since", "2000-01-01")
     assert p.returncode == 0 and "Ana" in p.stdout and "corrections per execution" in p.stdout
-    for args, en, es in [(("--user", "zoe"), "There is no user 'zoe'", "No hay ningún usuario 'zoe'"),
-                         (("--task", "fly"), "There is no task 'fly'", "No hay ninguna tarea 'fly'"),
+    for args, en, es in [(("--user", "zoe"), "There is no user 'zoe'", "No hay ningún usuario «zoe»"),
+                         (("--task", "fly"), "There is no task 'fly'", "No hay ninguna tarea «fly»"),
                          (("--since", "yesterday"), "is not a date", "no es una fecha")]:
         p = run_fbcli("report", *args)
         assert p.returncode == 2 and en in p.stderr and "Traceback" not in p.stderr, p.stderr

@@ -38,16 +38,16 @@ class ParseError(_BaseParseError):
             return ", ".join(words[:MAX_SHOWN]) + (", …" if len(words) > MAX_SHOWN else "")
         if not word:
             en = f"I understood '{understood}' but it stops there; after it I expect: {listed('en')}"
-            es = f"Entendí '{understood}' pero ahí se acaba; después espero: {listed('es')}"
+            es = f"Entendí «{understood}» pero ahí se acaba; después espero: {listed('es')}"
         elif not understood:
             en = f"I did not understand '{word}'; I expect one of: {listed('en')}"
-            es = f"No entendí '{word}'; espero una de: {listed('es')}"
+            es = f"No entendí «{word}»; espero una de: {listed('es')}"
         else:
             en = f"I understood '{understood}' but not '{word}'; after it I expect: {listed('en')}"
-            es = f"Entendí '{understood}' pero no '{word}'; después espero: {listed('es')}"
+            es = f"Entendí «{understood}» pero no «{word}»; después espero: {listed('es')}"
         if suggestion:
             en += f". Did you mean '{suggestion}'?"
-            es += f". ¿Quisiste decir '{suggestion}'?"
+            es += f". ¿Querías decir «{suggestion}»?"
         return cls(en, es, understood=understood, word=word, expected=expected, suggestion=suggestion,
                    lang=lang)
 
@@ -59,4 +59,4 @@ class ParseError(_BaseParseError):
     @classmethod
     def empty(cls) -> "ParseError":
         return cls("There is nothing to parse: say a command, a correction or 'help'.",
-                   "No hay nada que analizar: di una orden, una corrección o 'ayuda'.")
+                   "No hay nada que analizar: di una orden, una corrección o «ayuda».")

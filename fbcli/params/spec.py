@@ -21,7 +21,7 @@ def check_rules(rules: str) -> str:
     """Validate a `rules` argument ("adaptive" | "paper")."""
     if rules not in RULES:
         raise ParamError(f"unknown update rules {rules!r} (use 'adaptive' or 'paper')",
-                         f"reglas de actualización desconocidas {rules!r} (use 'adaptive' o 'paper')")
+                         f"reglas de actualización desconocidas «{rules}» (use «adaptive» o «paper»)")
     return rules
 
 
@@ -56,12 +56,12 @@ class ParamSpec:
                              f"{self.name}: las constantes deben ser 5 números positivos c1 < ... < c5 (ec. 5)")
         if self.shrink not in SHRINKS:
             raise ParamError(f"{self.name}: shrink must be 'halve' or 'sqrt', not {self.shrink!r}",
-                             f"{self.name}: shrink debe ser 'halve' o 'sqrt', no {self.shrink!r}")
+                             f"{self.name}: shrink debe ser «halve» o «sqrt», no «{self.shrink}»")
         if self.shrink == "sqrt" and abs(hi - lo) <= 1.0:
             raise ParamError(f"{self.name}: 'sqrt' (eqs. 7-9) would widen any dispersion in {self.unit}; "
                              "use 'halve' or finer units",
-                             f"{self.name}: 'sqrt' (ecs. 7-9) ensancharía toda dispersión en {self.unit}; "
-                             "use 'halve' o unidades más finas")
+                             f"{self.name}: «sqrt» (ecs. 7-9) ensancharía toda dispersión en {self.unit}; "
+                             "use «halve» o unidades más finas")
         if not (0.0 <= self.floor < 0.5):
             raise ParamError(f"{self.name}: floor must be in [0, 0.5)", f"{self.name}: el suelo debe estar en [0, 0.5)")
         d0, d1 = self.domain

@@ -25,8 +25,8 @@ def parse_since(text: str) -> float:
         when = datetime.fromisoformat(text.strip())
     except ValueError:
         raise TaskDBError(f"--since {text!r} is not a date: write it as YYYY-MM-DD or 'YYYY-MM-DD HH:MM'.",
-                          f"--since {text!r} no es una fecha: escríbala como AAAA-MM-DD o "
-                          "'AAAA-MM-DD HH:MM'.") from None
+                          f"--since «{text}» no es una fecha: escríbala como AAAA-MM-DD o "
+                          "«AAAA-MM-DD HH:MM».") from None
     return when.timestamp()
 
 
@@ -46,7 +46,7 @@ def _users(db, names: list[str] | None) -> list[str] | None:
         if found is None:
             others = ", ".join(db.users()) or "—"
             raise TaskDBError(f"There is no user {name!r} in {db.path} (users: {others}).",
-                              f"No hay ningún usuario {name!r} en {db.path} (usuarios: {others}).")
+                              f"No hay ningún usuario «{name}» en {db.path} (usuarios: {others}).")
         if found not in known:
             known.append(found)
     return known
@@ -56,7 +56,7 @@ def _task(db, task: str | None) -> str | None:
     if task is not None and task not in db.library.tasks:
         names = ", ".join(sorted(db.library.tasks))
         raise TaskDBError(f"There is no task {task!r} (tasks: {names}).",
-                          f"No hay ninguna tarea {task!r} (tareas: {names}).")
+                          f"No hay ninguna tarea «{task}» (tareas: {names}).")
     return task
 
 

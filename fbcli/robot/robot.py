@@ -411,7 +411,7 @@ class Robot:
             return self._place_tcp(pl, *pl.at(vals)), self.motion.orn
         item = self._name(s.target_args[0])
         if item != "button":
-            raise _err(f"no scene item called {item!r}", f"no hay ningún elemento llamado {item!r}")
+            raise _err(f"no scene item called {item!r}", f"no hay ningún elemento llamado «{item}»")
         x, y = layout.BUTTON_XY
         top = layout.TABLE_TOP + layout.BUTTON_HOUSING[1] + layout.BUTTON_CAP[1]
         return (x, y, top + ABOVE_CLEARANCE + arm.FINGERTIP_BELOW_TCP), DOWN
@@ -433,7 +433,7 @@ class Robot:
             return a
         if a in self._values:
             return float(self._values[a])
-        raise _err(f"no value for the parameter {a!r}", f"falta el valor del parámetro {a!r}")
+        raise _err(f"no value for the parameter {a!r}", f"falta el valor del parámetro «{a}»")
 
     def _name(self, a) -> str:
         return str(self._args.get(a, a)) if isinstance(a, str) else str(a)
@@ -450,7 +450,7 @@ class Robot:
         for s in program.steps:
             for a in s.args:
                 if isinstance(a, str) and a not in values:
-                    raise _err(f"no value for the parameter {a!r}", f"falta el valor del parámetro {a!r}")
+                    raise _err(f"no value for the parameter {a!r}", f"falta el valor del parámetro «{a}»")
             if s.target is Target.GRASP:
                 self._body(str(args.get(s.target_args[0], s.target_args[0])))
             elif s.target is Target.PLACE:

@@ -119,7 +119,7 @@ def read_mono(path: str | Path) -> tuple[np.ndarray, int]:
                     data = (at, max(0, min(size, st.st_size - at)))     # a truncated chunk keeps what is there
                     break
             if fmt is None or len(fmt) < 16 or data is None:
-                raise _bad(p, "a WAV file without its 'fmt ' or 'data' chunk", "un WAV sin bloque 'fmt ' o 'data'")
+                raise _bad(p, "a WAV file without its 'fmt ' or 'data' chunk", "un WAV sin bloque «fmt » o «data»")
             tag, channels, rate, _, _, bits = struct.unpack("<HHIIHH", fmt[:16])
             if tag == _EXTENSIBLE and len(fmt) >= 26:
                 tag = struct.unpack("<H", fmt[24:26])[0]

@@ -13,6 +13,6 @@ def extra_missing() -> VoiceError:
     return VoiceError(
         "speech input needs the 'voice' extra (pocketsphinx), which is not installed: "
         "pip install 'fbcli[voice]'  (in a checkout, `make test` installs it into .venv)",
-        "la entrada de voz necesita el extra 'voice' (pocketsphinx), que no está instalado: "
+        "la entrada de voz necesita el extra «voice» (pocketsphinx), que no está instalado: "
         "pip install 'fbcli[voice]'  (en una copia del repositorio, `make test` lo instala en .venv)",
     )

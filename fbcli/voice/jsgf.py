@@ -297,7 +297,7 @@ def generate(text: str | None = None, lang: str = "en",
     rules, terms = speakable(g, lang, known_word, exclude=exclude)
     if g.start not in rules:
         raise VoiceError(f"the grammar has nothing that can be said in '{lang}' with this acoustic model",
-                         f"la gramática no tiene nada que se pueda decir en '{lang}' con este modelo acústico")
+                         f"la gramática no tiene nada que se pueda decir en «{lang}» con este modelo acústico")
     return emit(rules, terms, g.start)
 
 

@@ -89,7 +89,7 @@ def no_model(lang: str) -> VoiceError:
             f"en {where} o apunte {var} a él; fbcli genera entonces la gramática del reconocedor "
             "a partir de la parte española de grammars/spanish_english.lark.")
     return VoiceError(f"no acoustic model for language '{lang}' (put one in {where} or set {var})",
-                      f"no hay modelo acústico para el idioma '{lang}' (póngalo en {where} o defina {var})")
+                      f"no hay modelo acústico para el idioma «{lang}» (póngalo en {where} o defina {var})")
 
 
 def find_model(lang: str = "en") -> AcousticModel:

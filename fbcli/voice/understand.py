@@ -55,17 +55,17 @@ def understand(heard: str, confidence: float, parse: Callable[[str], Any], *,
         return _refuse(heard, confidence,
                        f"not understood: part of the speech matched nothing fbcli knows (best guess '{heard}')",
                        f"no entendido: parte de lo dicho no corresponde a nada que fbcli conozca "
-                       f"(lo más parecido: '{heard}')")
+                       f"(lo más parecido: «{heard}»)")
     try:
         intent = parse(heard)
     except ParseError:
         return _refuse(heard, confidence, f"not understood: heard '{heard}', which is not something fbcli can do",
-                       f"no entendido: se oyó '{heard}', que no es nada que fbcli sepa hacer")
+                       f"no entendido: se oyó «{heard}», que no es nada que fbcli sepa hacer")
     outcome = decide(confidence, bool(risky(intent)))
     if outcome == "refuse":
         return _refuse(heard, confidence,
                        f"not understood: '{heard}' was heard with too low a confidence ({confidence:.2f})",
-                       f"no entendido: se oyó '{heard}' con una confianza demasiado baja ({confidence:.2f})")
+                       f"no entendido: se oyó «{heard}» con una confianza demasiado baja ({confidence:.2f})")
     return Understanding(outcome, heard, confidence, intent)
 
 
