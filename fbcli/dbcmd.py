@@ -10,7 +10,7 @@ from fbcli.config import database
 from fbcli.errors import FbcliError
 from fbcli.transfer import _lang
 from taskdb import TaskDB
-from taskdb.names import kept_apart_message
+from taskdb.names import kept_apart_note
 
 
 def _check_text(r: Any, lang: str) -> list[str]:
@@ -24,7 +24,7 @@ def _check_text(r: Any, lang: str) -> list[str]:
                      else "All sound: the log replays to what is learned.")
     else:
         lines += [("PROBLEMA: " if es else "PROBLEM: ") + p for p in r.problems]
-    return lines + [("NOTA: " if es else "NOTE: ") + kept_apart_message(g, lang) for g in r.kept_apart]
+    return lines + [kept_apart_note(g, lang) for g in r.kept_apart]
 
 
 def check(target: str, lang: str, as_json: bool) -> int:
@@ -53,7 +53,7 @@ def migrate(target: str, lang: str) -> int:
         print(f"{db.path}: actualizada de la versión {old} a la {new}." if es
               else f"{db.path}: migrated from schema version {old} to {new}.")
     for names in apart:               # the database is usable; the operator decides what they are
-        print(("NOTA: " if es else "NOTE: ") + kept_apart_message(names, lang))
+        print(kept_apart_note(names, lang))
     return 0
 
 

@@ -9,7 +9,7 @@ from fbcli import config as config_mod
 from fbcli.errors import FbcliError
 from fbcli.modes import json as json_mode
 from fbcli.modes import text
-from fbcli.modes.common import given_lines, script_lines
+from fbcli.modes.common import given_lines, say_migration_notes, script_lines
 from fbcli.render import Style, can_encode
 from fbcli.sanitise import visible
 from fbcli.warmup import warm_parser
@@ -115,6 +115,7 @@ def run(args) -> int:
                     s.db.close()
     try:
         session = make_session(opts)
+        say_migration_notes(session.db, opts["lang"], sys.stderr)
         if opts["gui"]:
             open_gui_now(session)
     except FbcliError as e:

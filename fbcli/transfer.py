@@ -10,6 +10,7 @@ from typing import Any
 from fbcli.config import database
 from fbcli.errors import FbcliError, TaskDBError
 from fbcli.inputs import Refused, read_limited
+from fbcli.messages import operator_lang
 from fbcli.sanitise import NotFiniteError, json_text, visible
 from taskdb import TaskDB
 from taskdb.backends import is_server_url
@@ -17,10 +18,7 @@ from taskdb.exchange import load_export
 
 
 def _lang(args: Any) -> str:
-    lang = getattr(args, "lang", None)
-    if lang in ("en", "es"):
-        return lang
-    return "es" if os.environ.get("LANG", "").lower().startswith("es") else "en"
+    return operator_lang(getattr(args, "lang", None))
 
 
 #: An import file is read whole, so it is refused above this size (an export of ~50 000 events).

@@ -20,6 +20,7 @@ from taskdb.exchange import ExportDoc, ImportResult, export_document, validate_e
 from taskdb.library import Library, load_library
 from taskdb.models import dump_model, load_model
 from taskdb.names import find_user, kept_apart, user_key
+from taskdb.schema import ACCENT_FREE_KEYS
 
 BUSY_TIMEOUT_S = 10.0
 RESERVED_KINDS = ("undo", "reset", "import")   # written by TaskDB itself; record() refuses them
@@ -116,6 +117,9 @@ class TaskDB:
         self._batch = ""
         self._users: dict[str, int] = {}
         self._locked: set[int] = set()       # users locked by the current transaction
+        # the namesakes migration 005 kept apart while this open brought the database forward (else []):
+        # what the station that migrated must tell its operator once (fbcli/modes/common.py)
+        self.kept_apart_by_migration: list[list[str]] = []
 
     # ---------------------------------------------------------------- opening
     @classmethod
@@ -134,6 +138,8 @@ class TaskDB:
         if not readonly:
             try:
                 db._sync_library()
+                if 0 < conn.opened_version < ACCENT_FREE_KEYS:
+                    db.kept_apart_by_migration = db.kept_apart()
             except BaseException:
                 conn.close()
                 raise

@@ -88,16 +88,22 @@ def kept_apart(conn: Any) -> list[list[str]]:
 
 def kept_apart_message(names: list[str], lang: str) -> str:
     """What an operator reads about one group kept apart, and what to do about it."""
-    shown = ", ".join(f"'{n}'" for n in names)
     first = names[0]
     if lang == "es":
+        shown = ", ".join(f"«{n}»" for n in names)
         return (f"Los usuarios {shown} tienen ahora el mismo nombre (no se distinguen mayúsculas ni acentos), "
                 f"pero cada uno enseñó algo: no se han unido. Cada uno conserva lo suyo y se encuentra por su "
-                f"nombre exacto; cualquier otra grafía encuentra a '{first}'. Si son personas distintas, dé "
+                f"nombre exacto; cualquier otra grafía encuentra a «{first}». Si son personas distintas, dé "
                 f"otro nombre a los demás: fbcli db rename-user NOMBRE NUEVO_NOMBRE. Si son la misma persona, "
                 f"lo enseñado no se puede mover (el registro no se reescribe): que use un solo nombre exacto.")
+    shown = ", ".join(f"'{n}'" for n in names)
     return (f"Users {shown} now have one name (case and accents are not told apart) but each taught "
             f"something, so they were not merged. Each keeps what it taught and is found by its exact name; "
             f"any other spelling finds '{first}'. If they are different people, give the others a name of "
             f"their own: fbcli db rename-user NAME NEW_NAME. If they are one person, what each taught cannot be "
             f"moved (the log is never rewritten): use one exact name from now on.")
+
+
+def kept_apart_note(names: list[str], lang: str) -> str:
+    """The note's line: "NOTE: " / "NOTA: " and kept_apart_message()."""
+    return ("NOTA: " if lang == "es" else "NOTE: ") + kept_apart_message(names, lang)

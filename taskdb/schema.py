@@ -11,7 +11,8 @@ from taskdb.names import SQL_FUNCTION, rekey, user_key
 APPLICATION_ID = 0x46424331          # "FBC1" in PRAGMA application_id
 SCHEMA_VERSION = 5                   # PRAGMA user_version of the current schema
 # what a migration does in Python after its SQL, on either backend: step(execute) with `?` placeholders
-STEPS = {5: rekey}                   # 005: users.key without accents; merges where safe (taskdb/names.py)
+ACCENT_FREE_KEYS = 5                 # 005: users.key without accents; merges where safe, keeps apart the rest
+STEPS = {ACCENT_FREE_KEYS: rekey}    # (taskdb/names.py)
 _MIGRATION = re.compile(r"^(\d{3})_[a-z0-9_]+\.sql$")
 
 

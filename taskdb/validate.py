@@ -125,7 +125,7 @@ def ident(where: str, v: Any, limit: int = 200) -> str:
     """A task, parameter or event-kind name: letters, digits, '_', '.', '-', at most `limit`."""
     if not isinstance(v, str) or len(v) > limit or not _IDENT.match(v):
         raise Invalid(where, f"must be a name of letters, digits, '_', '.' or '-' (at most {limit})",
-                      f"debe ser un nombre de letras, dígitos, '_', '.' o '-' (como mucho {limit})")
+                      f"debe ser un nombre de letras, dígitos, «_», «.» o «-» (como mucho {limit})")
     return v
 
 

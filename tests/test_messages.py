@@ -9,6 +9,7 @@ import re
 import pytest
 
 import fbcli
+import taskdb
 from fbcli.language.errors import ParseError
 from fbcli.messages import LABELS, MESSAGES, quote
 from fbcli.render import render_turn
@@ -31,11 +32,11 @@ def _literal(node) -> str | None:
 
 
 def _spanish_halves():
-    """(file, line, text) of every Spanish half of an (English, Spanish) pair in fbcli's source:
+    """(file, line, text) of every Spanish half of an (English, Spanish) pair in fbcli's and taskdb's source:
     the second of two string arguments in a row (Error(en, es), MESSAGES' tuples) and the
     Spanish arm of `… if lang == "es" else …`."""
-    root = pathlib.Path(fbcli.__file__).parent
-    for path in sorted(root.rglob("*.py")):
+    roots = [pathlib.Path(m.__file__).parent for m in (fbcli, taskdb)]
+    for path in sorted(p for root in roots for p in root.rglob("*.py")):
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
             seq = node.args if isinstance(node, ast.Call) else node.elts if isinstance(node, ast.Tuple) else []
             for en, es in zip(seq, seq[1:]):

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import os
 import sqlite3
 
 import pytest
@@ -188,6 +189,7 @@ def test_version_4_users_differing_in_accents_are_merged_where_safe_and_kept_apa
     ids = _fill_version_4(db_target)
     with TaskDB.open(db_target) as db:
         assert db.schema_version == SCHEMA_VERSION == 5 and db.opened_version == 4
+        assert db.kept_apart_by_migration == [["José", "jose"]]          # what this open must say
         # María taught, maria only ran a session: one user now, shown as María typed it, with both sessions
         assert db.user("maria") == db.user("MARÍA") == ids["María"] and db.user_name("maria") == "María"
         assert db._conn.execute("SELECT count(*) FROM sessions WHERE user_id = ?", (ids["María"],)).fetchone()[0] == 1
@@ -210,6 +212,7 @@ def test_version_4_users_differing_in_accents_are_merged_where_safe_and_kept_apa
         assert len(db.parameters("jose")) == 2 and len(db.parameters("José")) == 1
     with TaskDB.open(db_target) as db:                   # opening again changes nothing more
         assert db.opened_version == 5 and db.kept_apart() == [["José", "jose"]] and db.event_count() == 5
+        assert db.kept_apart_by_migration == []                           # said once: by the open that migrated
 
 
 def test_migrate_says_which_users_it_kept_apart_and_rename_user_settles_it(db_target, run_fbcli):
@@ -219,7 +222,7 @@ def test_migrate_says_which_users_it_kept_apart_and_rename_user_settles_it(db_ta
     assert "NOTE: Users 'José', 'jose' now have one name" in r.stdout and "were not merged" in r.stdout
     assert "fbcli db rename-user" in r.stdout
     r = run_fbcli("--db", db_target, "--lang", "es", "db", "check")
-    assert r.returncode == 0 and "NOTA: Los usuarios 'José', 'jose'" in r.stdout and "no se han unido" in r.stdout
+    assert r.returncode == 0 and "NOTA: Los usuarios «José», «jose»" in r.stdout and "no se han unido" in r.stdout
     r = run_fbcli("--db", db_target, "db", "rename-user", "jose", "MARIA")          # another user's name
     assert r.returncode == 2 and "already a user 'María'" in r.stderr and "nothing was changed" in r.stderr
     r = run_fbcli("--db", db_target, "db", "rename-user", "jose", "Jose Luis")
@@ -230,6 +233,62 @@ def test_migrate_says_which_users_it_kept_apart_and_rename_user_settles_it(db_ta
     with TaskDB.open(db_target) as db:
         assert db.user_name("jose luis") == "Jose Luis" and db.user("JOSE") == db.user("José")
         assert db.learned("JOSE LUIS", "store", KEY, "place.x")["a"] == pytest.approx(0.4)    # its own teaching
+
+
+NOTE_EN = "fbcli: NOTE: Users 'José', 'jose' now have one name (case and accents are not told apart)"
+NOTE_ES = "fbcli: NOTA: Los usuarios «José», «jose» tienen ahora el mismo nombre"
+
+
+def test_a_station_migrating_at_start_says_once_on_stderr_what_it_kept_apart(db_target, run_fbcli):
+    _fill_version_4(db_target)
+    r = run_fbcli("--db", db_target, "--user", "Ana", input="help\n")
+    assert r.returncode == 0, r.stderr
+    notes = [x for x in r.stderr.splitlines() if "NOTE" in x]
+    assert len(notes) == 1 and notes[0].startswith(NOTE_EN) and "fbcli db rename-user" in notes[0], r.stderr
+    assert "NOTE" not in r.stdout and "Users 'José'" not in r.stdout
+    r = run_fbcli("--db", db_target, "--user", "Ana", input="help\n")      # migrated: nothing more to say
+    assert r.returncode == 0 and "NOTE" not in r.stderr, r.stderr
+
+
+def test_the_start_note_is_in_the_operators_language_and_never_among_the_json_lines(db_target, run_fbcli):
+    _fill_version_4(db_target)
+    r = run_fbcli("--db", db_target, "--json", input="help\nquit\n", env={"LANG": "es_ES.UTF-8", "LC_ALL": ""})
+    assert r.returncode == 0, r.stderr
+    assert [json.loads(x)["input"] for x in r.stdout.splitlines()] == ["help", "quit"]     # only Turn JSON
+    notes = [x for x in r.stderr.splitlines() if "NOTA" in x]
+    assert len(notes) == 1 and notes[0].startswith(NOTE_ES) and "no se han unido" in notes[0], r.stderr
+
+
+def test_the_repl_says_the_start_note_once(tmp_path, capsys):
+    from prompt_toolkit.application import create_app_session
+    from prompt_toolkit.input import create_pipe_input
+    from prompt_toolkit.output import DummyOutput
+    from rich.console import Console
+
+    from fbcli.modes import repl
+    path = str(tmp_path / "v4.sqlite3")
+    _fill_version_4(path)
+    session = repl.Deferred(lambda: _session(path))
+    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
+    with create_pipe_input() as inp:
+        inp.send_text("help\rayuda\r\x04")
+        with create_app_session(input=inp, output=DummyOutput()):
+            assert repl.run(session, {"lang": "en"}, input=inp, output=DummyOutput(), console=console) == 0
+    s = session.get()
+    s.close()
+    s.db.close()
+    err = capsys.readouterr().err
+    assert err.count("NOTE: ") == 1 and NOTE_EN in err, err
+    assert "NOTE" not in console.export_text()
+
+
+def _session(path: str):
+    import numpy as np
+
+    from fbcli.dialogue import Session
+    from taskdb import load_library
+    return Session(db=TaskDB.open(path), library=load_library(), rng=np.random.default_rng(0),
+                   robot_factory=lambda: None, user="Ana")
 
 
 def test_renaming_the_first_of_a_kept_apart_pair_gives_its_key_to_the_other(tmp_path):

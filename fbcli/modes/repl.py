@@ -23,7 +23,7 @@ from rich.console import Console
 from fbcli.confirm import reply
 from fbcli.errors import FbcliError
 from fbcli.messages import say
-from fbcli.modes.common import alias, is_clear, safe_handle, turn_lines
+from fbcli.modes.common import alias, is_clear, safe_handle, say_migration_notes, turn_lines
 from fbcli.modes.interrupt import Cancelled, Interrupts
 from fbcli.private import private_dir, private_file
 from fbcli.render import Style, can_encode
@@ -270,13 +270,28 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
         prefix = "\r\x1b[K" if console.is_terminal else ""
         os.write(fd, (prefix + text + "\n").encode(getattr(console.file, "encoding", None) or "utf-8", "replace"))
 
+    noted = []
+
+    def note_migration() -> None:
+        """Once, as soon as the session is at hand between prompts: what opening its database migrated."""
+        try:
+            s = current()
+        except Exception:                 # the session could not start: said where it is used
+            return
+        if s is not None and not noted:
+            noted.append(s)
+            console.file.flush()
+            say_migration_notes(s.db, opts.get("lang"), sys.stderr)
+
     interrupts = Interrupts(robot, on_first=again_note)
     console.print(BANNER)
     while True:
+        note_migration()
         try:
             text = prompt.prompt(PROMPT)
         except KeyboardInterrupt:         # clears the line; right after a stop, a second one quits
             if interrupts.again():
+                note_migration()
                 console.print(say("bye", lang))
                 return 130
             continue
@@ -293,6 +308,7 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
         handling = False
         try:                              # Ctrl-C from here on stops (or cancels) this line only
             s = deferred.get() if deferred is not None else session
+            note_migration()
             line = text.strip() if text is not None else ("salir" if lang == "es" else "quit")   # Ctrl-D
             intent = _parsed(s, line)
             asked = confirm_question(s, intent) if text is not None else None
