@@ -65,26 +65,27 @@ class Deferred:
 class GrammarCompleter(Completer):
     """Completes the word being typed with what the grammar accepts after the words before it.
 
-    `parser` has `expected_next(prefix)` (a Session, a Parser), or is a callable giving one
+    `source` has `expected_next(prefix)` (a Session, a Parser), or is a callable giving one
     (None while it is still being built).
     """
 
-    def __init__(self, parser):
-        self._parser = parser
+    def __init__(self, source):
+        self._source = source
 
     @property
-    def parser(self):
-        return self._parser() if callable(self._parser) else self._parser
+    def source(self):
+        """What `expected_next(prefix)` is asked of now (None while it is still being built)."""
+        return self._source() if callable(self._source) else self._source
 
     def get_completions(self, document, complete_event):
         text = document.text_before_cursor
         cut = max(text.rfind(" "), -1) + 1
         prefix, partial = text[:cut], text[cut:].lower()
-        parser = self.parser
-        if parser is None:
+        source = self.source
+        if source is None:
             return
         try:
-            words = parser.expected_next(prefix)
+            words = source.expected_next(prefix)
         except Exception:  # completion must never break typing
             return
         for w in sorted(set(words)):

@@ -111,11 +111,13 @@ class Worker:
 
 class PromptThread(threading.Thread):
     """prompt-toolkit's asyncio prompt in its own thread and event loop; the worker's answers are
-    printed above it (print_above)."""
+    printed above it (print_above). `completion_source`: what the prompt's completer asks for the
+    words that may follow what is typed, `expected_next(prefix)` (the Session)."""
 
-    def __init__(self, worker: Worker, robot, parser, input, output):
+    def __init__(self, worker: Worker, robot, completion_source, input, output):
         super().__init__(name="fbcli-prompt", daemon=True)
-        self.worker, self.robot, self.parser, self.input, self.output = worker, robot, parser, input, output
+        self.worker, self.robot, self.input, self.output = worker, robot, input, output
+        self.completion_source = completion_source
         self.ready = threading.Event()
         self._loop: asyncio.AbstractEventLoop | None = None
         self._done: asyncio.Event | None = None
@@ -187,7 +189,7 @@ class PromptThread(threading.Thread):
                 lang = self.worker.lang
                 return " " + (status_text(self.robot, self.worker.heard, lang) or say("rt_idle", lang))[:200] + " "
 
-            self._ps = PromptSession(completer=GrammarCompleter(self.parser), refresh_interval=0.1,
+            self._ps = PromptSession(completer=GrammarCompleter(self.completion_source), refresh_interval=0.1,
                                      bottom_toolbar=toolbar)
             self.ready.set()
             while not self._done.is_set():
