@@ -61,9 +61,9 @@ def test_meaning_codes_expand_to_intent_json():
 # right at the first ask, wrong exact (docs/language.md). Floors, not targets: a change that loses
 # coverage on a writer's set fails here.
 WRITER_FLOORS = {
-    "paraphrases_fresh.tsv": (155, 138, 147, 0),
-    "paraphrases_w1.tsv": (150, 96, 124, 0),
-    "paraphrases_w2.tsv": (150, 109, 129, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
+    "paraphrases_fresh.tsv": (155, 153, 155, 0),
+    "paraphrases_w1.tsv": (150, 133, 146, 0),
+    "paraphrases_w2.tsv": (150, 137, 141, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
 }
 
 

@@ -23,7 +23,7 @@ NUMBER_WORDS = {
 }
 NO_HEDGE = 3   # docs/architecture.md: level 3 = no hedge (also used when an amount is given)
 NOT_SO = 2     # "not so X" / "no tan X": the opposite of X at level 2
-SQUEEZE = frozenset({"EN_SQUEEZE", "EN_GRIP", "ES_APRIETA"})   # + "more" alone: more force
+SQUEEZE = frozenset({"EN_SQUEEZE", "EN_GRIP", "ES_APRIETA", "ES_APRIETALO", "ES_APRIETALE"})   # + "more" alone: more force
 LIFT = frozenset({"EN_LIFT"})                                   # "lift it a little": a little higher
 
 
@@ -172,6 +172,12 @@ class IntentBuilder:
         """"levántalo un poco": higher (alone, "levántalo" picks the object up)."""
         level = _first(children, Level)
         return Correction("position", "z", 1, level.n if level else NO_HEDGE, _first(children, Amount))
+
+    def squeezed_less(self, children):
+        """"aprieta menos", "squeeze it a bit less": less force, at the hedge's level, else 3 (like
+        "less force" / «con menos fuerza»)."""
+        level = _first(children, Level)
+        return Correction("accuracy", "force", -1, level.n if level else NO_HEDGE)
 
     too_hard = _const(Correction("accuracy", "force", -1, NO_HEDGE))    # "estás apretando demasiado"
     not_so_hard = _const(Correction("accuracy", "force", -1, NOT_SO))   # "no aprietes tanto"

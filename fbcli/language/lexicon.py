@@ -72,10 +72,11 @@ basta para | revierte deshaz | anula deshaz
 """
 
 # Words that turn a meaning around ("not so fast", "aprieta menos", "too far left"): the search
-# never drops one (it would propose the opposite), it may only match or substitute it.
+# never drops one (it would propose the opposite), it may only match or substitute it. "the other
+# way" / «al revés» is not "the way" (more of the same): "other", "otra", "revés" are never dropped.
 MEANING_WORDS = frozenset("""
-not no don't dont never less too nor without half
-menos demasiado nunca tan ni sin medio media
+not no don't dont never less too nor without half other opposite reverse
+menos demasiado nunca tan ni sin medio media otra otro contrario revés reves
 """.split())
 
 FILLERS = frozenset("""

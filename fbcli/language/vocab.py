@@ -10,7 +10,8 @@ PLACEHOLDERS = {"NUMBER": "<number>", "NAME": "<name>", "PERCENT_SIGN": "%"}
 # Courtesy words tolerated around an utterance: left out of "I expect" lists and completions.
 FILLERS = frozenset({"EN_PLEASE", "ROBOT", "EN_NOW", "ES_AHORA", "EN_THANKS", "EN_THANK", "ES_GRACIAS",
                      "EN_HEY", "ES_OYE", "EN_AND", "ES_Y", "EN_THEN", "ES_VENGA", "EN_CAN", "EN_COULD",
-                     "ES_PUEDES", "ES_FAVOR"})
+                     "ES_PUEDES", "ES_FAVOR", "EN_CHEERS", "EN_MATE", "EN_IF", "EN_WHEN", "EN_WOULD", "ES_TIO",
+                     "ES_ANDALE", "ES_EH", "ES_FA"})
 
 
 def lang_of(terminal: str) -> str | None:
