@@ -20,6 +20,7 @@ from fbcli.language.build import IntentBuilder
 from fbcli.language.lalr import Tree
 from fbcli.language.lexer import Token, UnexpectedInput
 from fbcli.language.normalise import normalise
+from fbcli.language.tables import keyword_checks
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "tests" / "data" / "utterances.tsv"
@@ -168,6 +169,28 @@ def test_small_grammar_trees_are_larks(text):
     for _ in ip.iter_parse():
         pass
     assert _own_tree(ip.feed_eof()) == _lark_tree(lk.parse(text))
+
+
+@pytest.mark.parametrize("which", ["packaged", "small"])
+def test_the_cold_builds_keyword_checks_are_what_larks_contextual_lexer_makes(which, reference):
+    """tables.keyword_checks (own code) against Lark's private _create_unless as the oracle, state by
+    state: the same terminals kept, in order, and the same keyword alternations (pattern and flags,
+    what the cache stores), so the tables are those the Lark-reading build wrote."""
+    unless = getattr(lark.lexer, "_create_unless", None)
+    if unless is None:
+        pytest.skip("this Lark has no _create_unless to compare with (the tests against Lark's parser still run)")
+    lk = reference if which == "packaged" else lark.Lark(SMALL, parser="lalr", lexer="contextual",
+                                                          regex=grammar.HAVE_REGEX, maybe_placeholders=False)
+    re_ = lk.lexer_conf.re_module
+    checked = 0
+    for basic in {id(b): b for b in lk.parser.lexer.lexers.values()}.values():
+        kept, checks = keyword_checks(basic.terminals, basic.g_regex_flags, re_)
+        their_kept, callbacks = unless(basic.terminals, basic.g_regex_flags, re_, False)
+        assert [t.name for t in kept] == [t.name for t in their_kept]
+        assert [(name, [(m.pattern, m.flags) for m in alts]) for name, alts in checks.items()] == \
+            [(name, [(m.pattern, m.flags) for m in cb.scanner._mres]) for name, cb in callbacks.items()]
+        checked += len(checks)
+    assert checked > 0                       # the grammar has keywords inside regexps to check
 
 
 # ------------------------------------------------------------------ the cache file

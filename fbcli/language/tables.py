@@ -27,11 +27,56 @@ from fbcli.language.dispatch import Pieces
 ARRAY_TYPE = "i"          # the int arrays' typecode (cache.py stores them little-endian)
 
 
+def keyword_checks(terminals: list, flags: int, re_) -> tuple[list, dict[str, list]]:
+    """A lexer state's keywords inside its regexps, as Lark's contextual lexer treats them (its
+    "unless" callbacks), from the terminals alone: (the terminals the state's alternation keeps,
+    {regexp terminal: [compiled alternations of its keywords]}).
+
+    A string terminal of the same priority that a regexp terminal matches whole (re_.match of the
+    regexp gives exactly the string) is a keyword of it: a token the regexp matches is re-typed
+    as the keyword when its text is one (the first alternation that matches it whole). A keyword
+    whose flags are among the regexp's is dropped from the state's own alternation (the regexp
+    finds it). The keywords' alternation is one `(?P<NAME>...)|...` pattern compiled with the
+    lexer's flags, split in halves while the regexp module refuses that many groups.
+    `terminals`: Lark TerminalDefs (name, priority, pattern with type, value, flags, to_regexp())."""
+    kinds = {t.pattern.type for t in terminals}
+    if not kinds <= {"str", "re"}:
+        raise NotImplementedError(f"terminal pattern types {sorted(kinds)}")
+    strings = [t for t in terminals if t.pattern.type == "str"]
+    embedded: set[str] = set()
+    checks: dict[str, list] = {}
+    for rt in (t for t in terminals if t.pattern.type == "re"):
+        regexp = rt.pattern.to_regexp()
+        keywords = []
+        for st in strings:
+            m = re_.match(regexp, st.pattern.value, flags) if st.priority == rt.priority else None
+            if m is not None and m.group(0) == st.pattern.value:
+                keywords.append(st)
+                if st.pattern.flags <= rt.pattern.flags:
+                    embedded.add(st.name)
+        if keywords:
+            checks[rt.name] = _alternations(keywords, flags, re_)
+    return [t for t in terminals if t.name not in embedded], checks
+
+
+def _alternations(terminals: list, flags: int, re_) -> list:
+    """`terminals` as compiled `(?P<NAME>pattern)|...` alternations: one, or fewer terminals each
+    while the regexp module refuses that many groups (it raises AssertionError)."""
+    size = len(terminals)
+    while True:
+        try:
+            return [re_.compile("|".join(f"(?P<{t.name}>{t.pattern.to_regexp()})" for t in terminals[i:i + size]),
+                                flags) for i in range(0, len(terminals), size)]
+        except AssertionError:
+            if size == 1:
+                raise
+            size //= 2
+
+
 def from_lark(text: str, *, strict: bool, use_regex: bool) -> dict:
     """Build `text` with Lark (LALR, contextual lexer) and return its tables as plain data."""
     # lazy: Lark's ~100 ms of imports only on a grammar-cache miss (docs/language.md)
     import lark
-    from lark.lexer import UnlessCallback, _create_unless
     from lark.parse_tree_builder import ChildFilterLALR_NoPlaceholders, ExpandSingleChild
     from lark.parsers.lalr_analysis import Shift
 
@@ -81,17 +126,14 @@ def from_lark(text: str, *, strict: bool, use_regex: bool) -> dict:
         basic = lexer.lexers[s]
         if id(basic) not in by_lexer:
             by_lexer[id(basic)] = len(scanners)
-            # Lark's BasicLexer._build_scanner without compiling the state's whole alternation
-            # (the runtime compiles only pieces of it; a third of the cold build): its 'unless'
-            # keyword checks, then its Scanner's one alternation of the terminals in Lark's order
+            # what Lark's BasicLexer builds for the state, without compiling its whole alternation
+            # (the runtime compiles only pieces of it; a third of the cold build): the 'unless'
+            # keyword checks (keyword_checks, below), then one alternation of the terminals left,
+            # in Lark's order
             if basic.use_bytes:
                 raise NotImplementedError("bytes lexers are not supported")
-            terminals, callback = _create_unless(basic.terminals, basic.g_regex_flags, basic.re, False)
-            unless = {}
-            for name, cb in callback.items():
-                if not isinstance(cb, UnlessCallback):
-                    raise NotImplementedError(f"lexer callback {cb!r} for {name}")
-                unless[name] = [pieces.add(m) for m in cb.scanner._mres]
+            terminals, checks = keyword_checks(basic.terminals, basic.g_regex_flags, re_)
+            unless = {name: [pieces.add(m) for m in alternations] for name, alternations in checks.items()}
             pattern = "|".join(f"(?P<{t.name}>{t.pattern.to_regexp()})" for t in terminals)
             scanners.append([[pieces.add_pattern(pattern, flags_of(basic.g_regex_flags))], unless])
         state_scanner.append(by_lexer[id(basic)])
