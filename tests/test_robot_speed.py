@@ -136,3 +136,30 @@ def test_paced_steps_wake_a_little_early_and_never_run_further_ahead(monkeypatch
         assert len(slept) >= 49 and motion.PACE_LEAD > 0
     finally:
         r.close()
+
+
+def test_a_descent_onto_the_table_is_coarse_high_up_and_period_by_period_near_it():
+    from fbcli.robot import arm, layout
+    from fbcli.robot.rest import CLEAR
+    r = Robot(seed=0)
+    try:
+        m = r.motion
+        x, y, _ = m.commanded_tcp()
+        m.move_line((x, y, layout.TABLE_TOP + 0.30), 1.0)
+        seen = []                              # (coarse, lowest point of the gripper) at each physics step
+        inner = m._stepsim
+
+        def stepsim():
+            low = min(r.p.getAABB(r.scene.robot, link)[0][2] for link in (arm.FLANGE_JOINT, *arm.FINGERS))
+            seen.append((m._coarse_now, low))
+            inner()
+        m._stepsim = stepsim
+        m.move_line((x, y, layout.TABLE_TOP + 0.02), 1.0)
+        coarse = [low for c, low in seen if c]
+        fine = [low for c, low in seen if not c]
+        assert len(coarse) > 0.3 * len(seen)             # most of the way down at one step per update
+        assert min(coarse) > layout.TABLE_TOP + CLEAR    # never within CLEAR of the table
+        assert min(fine) < layout.TABLE_TOP + CLEAR      # the last part period by period
+        assert all(not c for c, low in seen[seen.index((False, min(fine))):])   # and to the end
+    finally:
+        r.close()

@@ -71,6 +71,15 @@ def _around_base(a, b) -> list[tuple[float, float]]:
     return out
 
 
+def _unclear_before(flags) -> list[int]:
+    """From a clear flag per waypoint: how many of the intervals before each waypoint are not
+    clear (an interval is clear when both its ends are), so any run of them is checked at once."""
+    out = [0]
+    for a, b in zip(flags, flags[1:]):
+        out.append(out[-1] + (not (a and b)))
+    return out
+
+
 class Motion:
     """Owns the arm's joint commands and the simulated clock of one scene."""
 
@@ -90,7 +99,7 @@ class Motion:
         self._clock0: tuple[float, float] | None = None
         self.control = Control()          # in-flight re-timing, halt, re-target (control.py)
         self.planning: Path | None = None  # the path of the move in progress: a waypoint per update
-        self.coarse = None        # (waypoints) -> bool: may this move be simulated coarsely (Robot)
+        self.coarse = None        # (waypoints) -> a flag per waypoint: clear of everything there (Robot)
         self.physics_steps = 0    # stepSimulation calls (one a control period, or one for COARSE)
         self._coarse_now = False
         self._ahead = 0           # control periods the physics is ahead of `time` (after a coarse step)
@@ -232,11 +241,12 @@ class Motion:
         """Follow joint waypoints at `speed` (fraction of the velocity limits); returns sim seconds."""
         t0 = self.time
         qs_a = np.array(qs)
+        clear = None
         # not live (a real-time front end or Ctrl-C listens every period), no button being pressed
-        self._physics(self.control.on_step is None and not self.spring and self.coarse is not None
-                      and len(qs_a) >= 2 and self.coarse(qs_a))
+        if self.control.on_step is None and not self.spring and self.coarse is not None and len(qs_a) >= 2:
+            clear = _unclear_before(self.coarse(qs_a))
         try:
-            self._follow(qs_a, speed)
+            self._follow(qs_a, speed, clear)
         finally:
             self._physics(False)
         return self.time - t0
@@ -244,12 +254,18 @@ class Motion:
     def _physics(self, coarse: bool) -> None:
         """Simulate the next periods coarsely (COARSE per physics step) or one by one. The arm's
         position gain per step is raised so that it corrects the same part of its error per second."""
-        self._coarse_now = coarse
-        gains = _KP_COARSE if coarse else _KP
-        self._cmd_kw = {"forces": arm.EFFORT, "positionGains": gains, "velocityGains": _KD}
+        if coarse != self._coarse_now:
+            self._coarse_now = coarse
+            gains = _KP_COARSE if coarse else _KP
+            self._cmd_kw = {"forces": arm.EFFORT, "positionGains": gains, "velocityGains": _KD}
 
-    def _follow(self, qs_a, speed: float) -> None:
-        """Motion.run's trajectory, then the settle at its end (simulated period by period)."""
+    def _follow(self, qs_a, speed: float, unclear=None) -> None:
+        """Motion.run's trajectory, then the settle at its end (simulated period by period).
+
+        `unclear[i]`: how many of the waypoint intervals before i may touch something (None: all
+        may). A joint-target update is simulated coarsely when the intervals from the one before
+        the arm's (it lags the command) to the one the update aims into are all clear: the first
+        part of a lift-off and the last of a descent onto a surface are fine, the rest coarse."""
         if len(qs_a) >= 2:
             n = len(qs_a) - 1
             rate = np.max(np.abs(np.diff(qs_a, axis=0)) / (speed * np.array(arm.VELOCITY)))
@@ -259,9 +275,16 @@ class Motion:
             delta = qs_a[1:] - qs_a[:-1]
             step, command = self.step, self._command
             done = 0.0             # progress in steps at the planned speed (x ctl.factor when re-timed)
-            every = COARSE if self._coarse_now else CONTROL_EVERY
+            k_now = 0              # the waypoint interval commanded last (the arm is in it or before)
             while done < steps:
                 f = ctl.factor
+                every = CONTROL_EVERY
+                if unclear is not None:
+                    u = min((done + COARSE * f) / steps, 1.0)
+                    k = min(int((3 * u * u - 2 * u ** 3) * n), n - 1)
+                    coarse = unclear[k + 1] == unclear[max(k_now - 1, 0)]
+                    self._physics(coarse)
+                    every = COARSE if coarse else CONTROL_EVERY
                 ahead = done + every * f
                 u = min(ahead / steps, 1.0)
                 s = 3 * u * u - 2 * u ** 3
@@ -275,6 +298,7 @@ class Motion:
                     if ctl.factor != f or ctl.retarget_requested:
                         break
                 done = ahead if j == every else done + j * f
+                k_now = k
                 if ctl.retarget_requested:
                     ctl.retarget_requested = False
                     self.q_cmd = np.array(q)

@@ -77,27 +77,33 @@ class Rest:
                 self.freeze(name)
 
 
-    def clear_along(self, held: str | None, shifts) -> bool:
-        """True when the gripper and `held`, shifted by each of `shifts` (TCP displacements from
-        now, one per waypoint of a move), keep CLEAR from every other tool and every static body
-        (table, shelf, box, pedestal), and no other tool is moving: nothing can be touched along
-        the move, so it may be simulated coarsely (motion.py)."""
+    def clear_along(self, held: str | None, shifts) -> list[bool]:
+        """For each of `shifts` (TCP displacements from now, one per waypoint of a move): do the
+        gripper and `held`, shifted by it, keep CLEAR from every other tool and every static body
+        (table, shelf, box, pedestal)? All False while another tool is moving. Where the gripper
+        cannot touch anything it may be simulated coarsely (motion.py)."""
         robot, objects = self.scene.robot, self.scene.objects
         boxes = [self._aabb(robot, link) for link in GRIPPER_LINKS]
         if held is not None:
             boxes.append(self._aabb(objects[held]))
-        lo = [min(b[0][i] for b in boxes) + min(d[i] for d in shifts) - CLEAR for i in range(3)]
-        hi = [max(b[1][i] for b in boxes) + max(d[i] for d in shifts) + CLEAR for i in range(3)]
+        lo0 = [min(b[0][i] for b in boxes) - CLEAR for i in range(3)]
+        hi0 = [max(b[1][i] for b in boxes) + CLEAR for i in range(3)]
+        others = []
         for name, body in objects.items():
             if name == held:
                 continue
             if name not in self.frozen:
                 lin, ang = self._velocity(body)
                 if math.hypot(*lin) >= STILL_LINEAR or math.hypot(*ang) >= STILL_ANGULAR:
-                    return False
-            if _overlap(self._aabb(body), lo, hi):
-                return False
-        return not any(_overlap(self._aabb(b), lo, hi) for b in self.scene.statics)
+                    return [False] * len(shifts)
+            others.append(self._aabb(body))
+        others += [self._aabb(b) for b in self.scene.statics]
+        out = []
+        for d in shifts:
+            lo = [lo0[i] + d[i] for i in range(3)]
+            hi = [hi0[i] + d[i] for i in range(3)]
+            out.append(not any(_overlap(box, lo, hi) for box in others))
+        return out
 
 
 def _overlap(box, lo, hi) -> bool:

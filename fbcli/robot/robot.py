@@ -341,11 +341,12 @@ class Robot:
             return self._after_move(text, dt)
         return self._result(text, True, 0.0)
 
-    def _clear_move(self, qs) -> bool:
-        """May the move through joint waypoints `qs` be simulated coarsely (motion.py)? Not while
-        carrying by friction alone, nor when it could touch anything (rest.py `clear_along`)."""
+    def _clear_move(self, qs) -> list[bool] | None:
+        """Where along the move through joint waypoints `qs` nothing can be touched, so that it
+        may be simulated coarsely (motion.py): a flag per waypoint (rest.py `clear_along`), or
+        None while carrying by friction alone."""
         if self.grasp.held is not None and self.grasp.constraint is None:
-            return False
+            return None
         tcp = np.array(self.motion.tcp_pose()[:3])
         shifts = [np.array(self.kin.fk(q)[0]) - tcp for q in qs]
         return self.rest.clear_along(self.grasp.held, shifts)
