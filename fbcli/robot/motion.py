@@ -8,10 +8,10 @@ fastest joint reach `speed` x its velocity limit. A move's first segment is plan
 starts; the later ones are planned a waypoint every control update while it runs.
 
 The control period is DT (1/240 s): time, the monitors and a live front end's `on_step` count in
-it. The physics steps once a period, except along a free trajectory (a `Motion.run` that cannot touch
-anything: nothing carried by friction alone, no other body near its sweep, no button pressed, and
-nothing listening every period): there one physics step
-covers COARSE periods, the period of its joint-target updates, which halves the cost of travel;
+it. The physics steps once a period, except along the free part of a trajectory (where a
+`Motion.run` cannot touch anything: nothing carried by friction alone, no other body near its sweep
+there, no button pressed, and nothing listening every period): there one physics step covers
+COARSE periods, two joint-target updates, aimed so that the arm follows the period-by-period path;
 the trajectory's end is settled period by period again, before anything can be touched.
 """
 from __future__ import annotations
@@ -31,7 +31,7 @@ DT = 1.0 / 240.0
 TRACE_EVERY = 8           # steps between trace samples
 TRACE_MAX = 200_000        # samples kept (about 1.8 h of simulated time)
 CONTROL_EVERY = 2         # steps between joint-target updates along a trajectory
-COARSE = 2                # control periods per physics step on a free trajectory (a multiple of CONTROL_EVERY)
+COARSE = 4                # control periods per physics step on the free part of a trajectory (a multiple of CONTROL_EVERY)
 PEAK_RATE = 1.5           # peak / mean rate of the cubic time scaling s = 3u^2 - 2u^3
 HOP_RANGE = 0.25          # m across: a re-grasp's moves stay low within it (plan_from_above)
 PRESS_SPEED = 0.10        # m/s descent during PRESS at speed 1.0
@@ -48,6 +48,16 @@ def down_yaw(yaw: float) -> tuple[float, float, float, float]:
 
 _KP, _KD = [0.2] * 7, [1.0] * 7   # the arm's position-control gains (the part of the error corrected a step)
 _KP_COARSE = [1.0 - (1.0 - k) ** COARSE for k in _KP]   # the same part per second at COARSE periods a step
+# A coarse step's joint target: the trajectory's point LEAD periods ahead. Period by period, the
+# COARSE / CONTROL_EVERY updates of those periods aim j * CONTROL_EVERY periods ahead, and the
+# update j's target weighs a^(m - j) (1 - a) in where the arm ends (a = (1 - kp)^CONTROL_EVERY, the
+# error left after an update); on a steady motion their weighted mean is the point LEAD ahead.
+_A = (1.0 - _KP[0]) ** CONTROL_EVERY
+_W = [_A ** (COARSE // CONTROL_EVERY - j) * (1.0 - _A) for j in range(1, COARSE // CONTROL_EVERY + 1)]
+LEAD = sum(w * j * CONTROL_EVERY for j, w in enumerate(_W, 1)) / sum(_W)   # 3.22 periods at COARSE 4
+SOLVER_ITERATIONS = 20     # the contact solver's iterations a physics step (at most: it stops at its residual)
+COARSE_ITERATIONS = 40     # the same on a coarse step (its larger impulses converge slower near S1 || S3)
+FINE_TAIL = 8              # control periods at a trajectory's end always simulated period by period
 R_CLEAR = 0.42             # m: keep the TCP this far from the base axis when travelling
 
 
@@ -103,6 +113,7 @@ class Motion:
         self.physics_steps = 0    # stepSimulation calls (one a control period, or one for COARSE)
         self._coarse_now = False
         self._ahead = 0           # control periods the physics is ahead of `time` (after a coarse step)
+        self._q_before: tuple[float, ...] = ()   # the joints before that step, when a trace sample falls inside it
         self._dt_now = DT
         # hot calls bound once (BulletClient builds a new partial at every attribute lookup)
         self._stepsim = p.stepSimulation
@@ -155,8 +166,11 @@ class Motion:
             else:
                 dt = COARSE * DT if self._coarse_now else DT
                 if dt != self._dt_now:
-                    p.setTimeStep(dt)
+                    p.setPhysicsEngineParameter(fixedTimeStep=dt, numSolverIterations=(
+                        COARSE_ITERATIONS if self._coarse_now else SOLVER_ITERATIONS))
                     self._dt_now = dt
+                if self._coarse_now and (-self.steps) % TRACE_EVERY in range(1, COARSE):
+                    self._q_before = self.joints()      # a trace sample falls inside this step
                 stepsim()
                 self.physics_steps += 1
                 self._ahead = COARSE - 1 if self._coarse_now else 0
@@ -165,7 +179,7 @@ class Motion:
             if self.planning is not None and self.steps % CONTROL_EVERY == 0:
                 self.planning.advance()
             if self.steps % TRACE_EVERY == 0:
-                self.trace.append((self.time, self.joints()))
+                self.trace.append((self.time, self._joints_now()))
                 if self.watch is not None:
                     self.watch()
                 if self.guard is not None:
@@ -203,6 +217,15 @@ class Motion:
         self.q_cmd = np.array(self.joints())
         self._command(self.q_cmd, np.zeros(len(arm.ARM)))
         raise Halted()
+
+    def _joints_now(self) -> tuple[float, ...]:
+        """The joints at this period, also inside a coarse physics step (whose end the simulation
+        is at): its motion in between is linear (a step integrates at its end velocity)."""
+        q = self.joints()
+        if not self._ahead:
+            return q
+        w = self._ahead / COARSE
+        return tuple(a - (a - b) * w for a, b in zip(q, self._q_before))
 
     def joints(self) -> tuple[float, ...]:
         return tuple([s[0] for s in self._joint_states(self.robot, arm.ARM)])
@@ -282,11 +305,12 @@ class Motion:
                 if unclear is not None:
                     u = min((done + COARSE * f) / steps, 1.0)
                     k = min(int((3 * u * u - 2 * u ** 3) * n), n - 1)
-                    coarse = unclear[k + 1] == unclear[max(k_now - 1, 0)]
+                    # (and not past the end: the run takes as many periods as period by period)
+                    coarse = unclear[k + 1] == unclear[max(k_now - 1, 0)] and done + COARSE * f <= steps - FINE_TAIL
                     self._physics(coarse)
                     every = COARSE if coarse else CONTROL_EVERY
                 ahead = done + every * f
-                u = min(ahead / steps, 1.0)
+                u = min((done + LEAD * f if self._coarse_now else ahead) / steps, 1.0)
                 s = 3 * u * u - 2 * u ** 3
                 x = s * n
                 k = min(int(x), n - 1)

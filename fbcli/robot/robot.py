@@ -19,7 +19,7 @@ from fbcli.robot import arm, layout, scene
 from fbcli.robot.control import Control, Halted, Retarget
 from fbcli.robot.grasp import Grasp, squeeze
 from fbcli.robot.ik import REST, Kinematics
-from fbcli.robot.motion import DOWN, DT, Motion, down_yaw
+from fbcli.robot.motion import DOWN, DT, SOLVER_ITERATIONS, Motion, down_yaw
 from fbcli.robot.program import Instruction, Op, Program, Target
 from fbcli.robot.quiet import connect, import_pybullet, quiet
 from fbcli.robot.rest import Rest
@@ -54,7 +54,7 @@ class Robot:
                        f"no se puede abrir la simulación ({'GUI' if gui else 'DIRECT'}): {e}") from None
         p = self.p
         p.setPhysicsEngineParameter(fixedTimeStep=DT, deterministicOverlappingPairs=1,
-                                   numSolverIterations=20, solverResidualThreshold=1e-4,
+                                   numSolverIterations=SOLVER_ITERATIONS, solverResidualThreshold=1e-4,
                                    enableConeFriction=0)
         p.setGravity(0, 0, -9.81)
         if gui:
