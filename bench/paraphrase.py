@@ -138,7 +138,7 @@ def calibrate(parser) -> None:
         for found, n, expected in ranked_misses:
             c = fallback.decide(found, n, dist, per_word, margin)
             if c is not None:
-                if c.intent.to_json() == expected:
+                if pt.matches(c.intent.to_json(), expected):
                     right += 1
                 else:
                     wrong += 1

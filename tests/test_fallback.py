@@ -170,6 +170,19 @@ def test_ambiguous_or_far_is_refused(parser):
     assert parser.nearest("") is None
 
 
+@pytest.mark.parametrize("text,kept", [
+    ("the other way", "other"), ("al revés", "revés"), ("overshot, go back a little", "back"),
+    ("ease up on the pressure now", "ease"), ("you went past it", "past"), ("está un poco bajito", "está"),
+])
+def test_a_word_that_turns_the_meaning_is_never_dropped(parser, text, kept):
+    """Dropping "other", "revés", "back", "ease", "past" or a complaint's subject proposed the same
+    direction again ("the other way" as "the way": more of the same) or the opposite ("ease up on
+    the grip" as "up the grip", "está un poco bajo" as "un poco más bajo"): such an utterance is
+    refused, or proposed with that word kept."""
+    c = parser.nearest(text)
+    assert c is None or kept in c.text.split()
+
+
 def test_decide_thresholds(parser):
     found = parser._fallback().ranked("a litle more to the left")
     assert decide(found, 6, 1.4, 0.35, 0.2) is found[0]

@@ -73,10 +73,13 @@ basta para | revierte deshaz | anula deshaz
 
 # Words that turn a meaning around ("not so fast", "aprieta menos", "too far left"): the search
 # never drops one (it would propose the opposite), it may only match or substitute it. "the other
-# way" / «al revés» is not "the way" (more of the same): "other", "otra", "revés" are never dropped.
+# way" / «al revés» is not "the way" (more of the same): "other", "otra", "revés" are never dropped;
+# nor "back" / "overshot" ("overshot, go back a little" is not "go a little"), "ease" ("ease up on
+# the grip" is not "up the grip") or the subject of a complaint ("está un poco bajo" is not "un poco
+# más bajo": it's low, so higher).
 MEANING_WORDS = frozenset("""
-not no don't dont never less too nor without half other opposite reverse
-menos demasiado nunca tan ni sin medio media otra otro contrario revés reves
+not no don't dont never less too nor without half other opposite reverse back past overshot ease
+it's its menos demasiado nunca tan ni sin medio media otra otro contrario revés reves está esta
 """.split())
 
 FILLERS = frozenset("""
