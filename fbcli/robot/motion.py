@@ -57,6 +57,7 @@ _W = [_A ** (COARSE // CONTROL_EVERY - j) * (1.0 - _A) for j in range(1, COARSE 
 LEAD = sum(w * j * CONTROL_EVERY for j, w in enumerate(_W, 1)) / sum(_W)   # 3.22 periods at COARSE 4
 SOLVER_ITERATIONS = 20     # the contact solver's iterations a physics step (at most: it stops at its residual)
 COARSE_ITERATIONS = 40     # the same on a coarse step (its larger impulses converge slower near S1 || S3)
+BACK = 2                   # pieces (1 cm each) behind the command that must be clear, too: the arm lags it
 FINE_TAIL = 8              # control periods at a trajectory's end always simulated period by period
 R_CLEAR = 0.42             # m: keep the TCP this far from the base axis when travelling
 
@@ -81,13 +82,25 @@ def _around_base(a, b) -> list[tuple[float, float]]:
     return out
 
 
-def _unclear_before(flags) -> list[int]:
-    """From a clear flag per waypoint: how many of the intervals before each waypoint are not
-    clear (an interval is clear when both its ends are), so any run of them is checked at once."""
-    out = [0]
-    for a, b in zip(flags, flags[1:]):
-        out.append(out[-1] + (not (a and b)))
-    return out
+def _unclear_before(parts) -> tuple[list[int], list[int]]:
+    """From the clear flags of each waypoint interval's points (both ends included): where each
+    interval's pieces start in one numbering of them all, and how many of the pieces before each
+    piece boundary are not clear (a piece is clear when both its ends are), so that any run of
+    pieces is checked at once."""
+    start, unclear = [0], [0]
+    for flags in parts:
+        for a, b in zip(flags, flags[1:]):
+            unclear.append(unclear[-1] + (not (a and b)))
+        start.append(start[-1] + len(flags) - 1)
+    return start, unclear
+
+
+def _piece(start: list[int], x: float) -> int:
+    """The piece (see _unclear_before) that position x (in waypoint intervals) falls in."""
+    n = len(start) - 1
+    k = min(int(x), n - 1)
+    m = start[k + 1] - start[k]
+    return start[k] + min(int((x - k) * m), m - 1)
 
 
 class Motion:
@@ -109,7 +122,7 @@ class Motion:
         self._clock0: tuple[float, float] | None = None
         self.control = Control()          # in-flight re-timing, halt, re-target (control.py)
         self.planning: Path | None = None  # the path of the move in progress: a waypoint per update
-        self.coarse = None        # (waypoints) -> a flag per waypoint: clear of everything there (Robot)
+        self.coarse = None        # (waypoints) -> clear flags along each interval between them (Robot)
         self.physics_steps = 0    # stepSimulation calls (one a control period, or one for COARSE)
         self._coarse_now = False
         self._ahead = 0           # control periods the physics is ahead of `time` (after a coarse step)
@@ -267,7 +280,8 @@ class Motion:
         clear = None
         # not live (a real-time front end or Ctrl-C listens every period), no button being pressed
         if self.control.on_step is None and not self.spring and self.coarse is not None and len(qs_a) >= 2:
-            clear = _unclear_before(self.coarse(qs_a))
+            parts = self.coarse(qs_a)
+            clear = None if parts is None else _unclear_before(parts)
         try:
             self._follow(qs_a, speed, clear)
         finally:
@@ -282,13 +296,13 @@ class Motion:
             gains = _KP_COARSE if coarse else _KP
             self._cmd_kw = {"forces": arm.EFFORT, "positionGains": gains, "velocityGains": _KD}
 
-    def _follow(self, qs_a, speed: float, unclear=None) -> None:
+    def _follow(self, qs_a, speed: float, clear=None) -> None:
         """Motion.run's trajectory, then the settle at its end (simulated period by period).
 
-        `unclear[i]`: how many of the waypoint intervals before i may touch something (None: all
-        may). A joint-target update is simulated coarsely when the intervals from the one before
-        the arm's (it lags the command) to the one the update aims into are all clear: the first
-        part of a lift-off and the last of a descent onto a surface are fine, the rest coarse."""
+        `clear`: (start, unclear) of _unclear_before, or None (then all of it may touch something).
+        A joint-target update is simulated coarsely when the pieces from BACK before the arm's
+        command (the arm lags it) to the one the update aims into are all clear: the first part of
+        a lift-off and the last of a descent onto a surface are fine, the rest coarse."""
         if len(qs_a) >= 2:
             n = len(qs_a) - 1
             rate = np.max(np.abs(np.diff(qs_a, axis=0)) / (speed * np.array(arm.VELOCITY)))
@@ -298,15 +312,16 @@ class Motion:
             delta = qs_a[1:] - qs_a[:-1]
             step, command = self.step, self._command
             done = 0.0             # progress in steps at the planned speed (x ctl.factor when re-timed)
-            k_now = 0              # the waypoint interval commanded last (the arm is in it or before)
+            j_now = 0              # the piece commanded last (the arm is in it or before)
             while done < steps:
                 f = ctl.factor
                 every = CONTROL_EVERY
-                if unclear is not None:
+                if clear is not None:
+                    start, unclear = clear
                     u = min((done + COARSE * f) / steps, 1.0)
-                    k = min(int((3 * u * u - 2 * u ** 3) * n), n - 1)
+                    aim = _piece(start, (3 * u * u - 2 * u ** 3) * n)
                     # (and not past the end: the run takes as many periods as period by period)
-                    coarse = unclear[k + 1] == unclear[max(k_now - 1, 0)] and done + COARSE * f <= steps - FINE_TAIL
+                    coarse = unclear[aim + 1] == unclear[max(j_now - BACK, 0)] and done + COARSE * f <= steps - FINE_TAIL
                     self._physics(coarse)
                     every = COARSE if coarse else CONTROL_EVERY
                 ahead = done + every * f
@@ -322,7 +337,8 @@ class Motion:
                     if ctl.factor != f or ctl.retarget_requested:
                         break
                 done = ahead if j == every else done + j * f
-                k_now = k
+                if clear is not None:
+                    j_now = _piece(clear[0], x)
                 if ctl.retarget_requested:
                     ctl.retarget_requested = False
                     self.q_cmd = np.array(q)

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from fbcli.robot import arm, scene
 
 MARGIN = 0.04                  # m around the gripper / a moving object's box
@@ -78,7 +80,7 @@ class Rest:
 
 
     def clear_along(self, held: str | None, shifts) -> list[bool]:
-        """For each of `shifts` (TCP displacements from now, one per waypoint of a move): do the
+        """For each of `shifts` (TCP displacements from now, one per point of a move): do the
         gripper and `held`, shifted by it, keep CLEAR from every other tool and every static body
         (table, shelf, box, pedestal)? All False while another tool is moving. Where the gripper
         cannot touch anything it may be simulated coarsely (motion.py)."""
@@ -86,8 +88,6 @@ class Rest:
         boxes = [self._aabb(robot, link) for link in GRIPPER_LINKS]
         if held is not None:
             boxes.append(self._aabb(objects[held]))
-        lo0 = [min(b[0][i] for b in boxes) - CLEAR for i in range(3)]
-        hi0 = [max(b[1][i] for b in boxes) + CLEAR for i in range(3)]
         others = []
         for name, body in objects.items():
             if name == held:
@@ -98,16 +98,12 @@ class Rest:
                     return [False] * len(shifts)
             others.append(self._aabb(body))
         others += [self._aabb(b) for b in self.scene.statics]
-        out = []
-        for d in shifts:
-            lo = [lo0[i] + d[i] for i in range(3)]
-            hi = [hi0[i] + d[i] for i in range(3)]
-            out.append(not any(_overlap(box, lo, hi) for box in others))
-        return out
-
-
-def _overlap(box, lo, hi) -> bool:
-    return all(box[0][i] < hi[i] and box[1][i] > lo[i] for i in range(3))
+        lo = np.min([b[0] for b in boxes], axis=0) - CLEAR          # the gripper's box now, grown
+        hi = np.max([b[1] for b in boxes], axis=0) + CLEAR
+        o_lo, o_hi = np.array([b[0] for b in others]), np.array([b[1] for b in others])
+        d = np.asarray(shifts, float)[:, None, :]                   # (point, other body, axis)
+        touch = np.all((o_lo < hi + d) & (o_hi > lo + d), axis=2)
+        return (~touch.any(axis=1)).tolist()
 
 
 def _clusters(boxes):

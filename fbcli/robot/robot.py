@@ -29,6 +29,7 @@ DEFAULTS = {"speed": 0.5, "force": 10.0}
 SPEED_RANGE = (0.01, 1.0)          # fraction of the joints' velocity limits
 FORCE_RANGE = (0.5, 60.0)          # N
 WARM_DISTANCE = 0.10               # m: IK for a target this near the commanded TCP starts warm (plain IK)
+CLEAR_STEP = 0.01                  # m between the points of a move checked for clearance (coarse physics)
 ABOVE_CLEARANCE = 0.03             # fingertips this far above an item after MOVE above(item)
 _REGRASP = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE place(place.x, place.y, place.z) speed")
 
@@ -341,15 +342,24 @@ class Robot:
             return self._after_move(text, dt)
         return self._result(text, True, 0.0)
 
-    def _clear_move(self, qs) -> list[bool] | None:
+    def _clear_move(self, qs) -> list[list[bool]] | None:
         """Where along the move through joint waypoints `qs` nothing can be touched, so that it
-        may be simulated coarsely (motion.py): a flag per waypoint (rest.py `clear_along`), or
+        may be simulated coarsely (motion.py): for each interval between two waypoints, a flag
+        for each point CLEAR_STEP apart along it, both ends included (rest.py `clear_along`);
         None while carrying by friction alone."""
         if self.grasp.held is not None and self.grasp.constraint is None:
             return None
         tcp = np.array(self.motion.tcp_pose()[:3])
-        shifts = [np.array(self.kin.fk(q)[0]) - tcp for q in qs]
-        return self.rest.clear_along(self.grasp.held, shifts)
+        ends = [np.array(self.kin.fk(q)[0]) - tcp for q in qs]
+        counts = [max(1, math.ceil(float(np.linalg.norm(b - a)) / CLEAR_STEP)) for a, b in zip(ends, ends[1:])]
+        points = [ends[0]] + [a + (b - a) * (t / m) for a, b, m in zip(ends, ends[1:], counts)
+                              for t in range(1, m + 1)]
+        flags = self.rest.clear_along(self.grasp.held, points)
+        out, at = [], 0
+        for m in counts:
+            out.append(flags[at:at + m + 1])
+            at += m
+        return out
 
     def _halted(self) -> None:
         """After a halt: nothing after it runs; the arm holds; the button's spring is let go."""
