@@ -4,6 +4,7 @@ from __future__ import annotations
 import getpass
 import os
 import sys
+import threading
 
 from fbcli import config as config_mod
 from fbcli.errors import FbcliError
@@ -45,10 +46,11 @@ def _first_set(*values):
     return next(v for v in values if v is not None)
 
 
-def make_session(opts: dict, warm: bool = False):
+def make_session(opts: dict, warm: bool = False, at_prompt=None):
     """The Session with its injected database, library, RNG and (lazy) robot; `warm`: the robot
     starts building now, in the background (fbcli/robot/warm.py), so the first command does not
-    wait for PyBullet and the scene, and then the parser's commonest states are compiled."""
+    wait for PyBullet and the scene, and then the parser's commonest states are compiled, only
+    while `at_prompt` (a threading.Event the REPL sets while it waits for a line) is set."""
     # lazy: the REPL builds the session in a background thread (repl.Deferred), the prompt already up
     import numpy as np
 
@@ -73,7 +75,8 @@ def make_session(opts: dict, warm: bool = False):
                       shared_priors=opts.get("shared_priors", True), parser=parser)
     if warm:                             # then the parser's commonest lexer states (fbcli/warmup.py)
         warm_parser(parser, after=getattr(robot_factory, "wait", None),
-                    busy=lambda: session.robot_started is not None and session.robot_started.control.in_flight)
+                    busy=lambda: (at_prompt is not None and not at_prompt.is_set()) or
+                    (session.robot_started is not None and session.robot_started.control.in_flight))
     return session
 
 
@@ -101,9 +104,10 @@ def run(args) -> int:
         and sys.stdin.isatty() and sys.stdout.isatty()
     if interactive:
         from fbcli.modes import repl       # lazy: prompt_toolkit and rich, for a terminal only
-        deferred = repl.Deferred(lambda: make_session(opts, warm=True))
+        at_prompt = threading.Event()      # the parser warms only while the REPL waits for a line
+        deferred = repl.Deferred(lambda: make_session(opts, warm=True, at_prompt=at_prompt))
         try:
-            return repl.run(deferred, opts)
+            return repl.run(deferred, opts, at_prompt=at_prompt)
         finally:
             if deferred.ready:
                 try:

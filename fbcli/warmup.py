@@ -1,9 +1,13 @@
 """What the REPL warms in the background once the prompt is up, so the first turns cost what later ones do.
 
-The robot is built ahead by fbcli/robot/warm.py. The parser compiles the lexer alternations a
-sentence needs on their first use (~1 ms each with the `regex` module: a first "not so slowly" costs
-~4 ms, later ones ~0.1 ms); `warm_parser` parses COMMON once in a daemon thread, after the robot's build, so the
-states the commonest sentences reach are ready. Nothing here imports pybullet.
+The robot is built ahead by fbcli/robot/warm.py. The parser compiles a lexer state's alternations
+on their first use: with the grammar cache (format 3) a first parse of one of COMMON's sentences
+costs a median 0.8 ms (p95 5.5 ms, the slowest ~12 ms, ~60-100 ms for all of COMMON), once warmed
+0.03 ms (docs/benchmarks.md, bench/warmup.py). `warm_parser` parses COMMON once in a daemon thread,
+after the robot's build and only while the REPL waits at its prompt. Measured with and without,
+alternated: the first position correction answers ~10 ms sooner (of ~140 ms; in all 8 batch x
+pause comparisons), the first speed correction ~3 ms; the first command is the same within the noise.
+Nothing here imports pybullet.
 """
 from __future__ import annotations
 
@@ -30,8 +34,8 @@ def warm_parser(parser, after: Callable[[], object] | None = None,
                 busy: Callable[[], bool] | None = None) -> threading.Thread:
     """Start a daemon thread that waits for `after()` (e.g. the robot's background build), then
     warms `parser` on COMMON (Parser.warm), one sentence at a time, pausing while `busy()` (the
-    arm moving: a first command typed at once would otherwise share the GIL with the warm-up,
-    1.2-1.5 s instead of 0.8-0.9 s at load 6-7). Returns the thread."""
+    REPL handling a line or the arm moving: the line would otherwise share the GIL with the
+    warm-up). Returns the thread."""
     def run() -> None:
         try:
             if after is not None:

@@ -55,3 +55,59 @@ def test_the_warm_up_pauses_while_the_arm_moves():
     moving.clear()
     t.join()
     assert p.warm(COMMON) == 0
+
+
+def test_the_repl_says_when_it_waits_for_a_line_and_the_warm_up_waits_for_that(tmp_path):
+    """repl.run sets `at_prompt` only while it waits at the prompt; make_session's warm-up compiles
+    nothing while it is clear (a first command typed at once does not share the GIL with it)."""
+    import os
+    import time
+
+    import numpy as np
+    from fake_robot import FakeRobot
+    from prompt_toolkit.application import create_app_session
+    from prompt_toolkit.input import create_pipe_input
+    from prompt_toolkit.output import DummyOutput
+    from rich.console import Console
+
+    from fbcli.dialogue import Session
+    from fbcli.frontend import make_session
+    from fbcli.modes import repl
+    from taskdb import TaskDB, load_library
+
+    at_prompt = threading.Event()
+    db, robot = TaskDB.open(str(tmp_path / "t.sqlite3")), FakeRobot()
+    session = Session(db=db, library=load_library(), rng=np.random.default_rng(1), robot_factory=lambda: robot,
+                      user="pipe")
+    seen = []
+    handle = session.handle
+    session.handle = lambda text: (seen.append(at_prompt.is_set()), handle(text))[1]
+    console = Console(file=open(os.devnull, "w"), width=80, no_color=True)
+    try:
+        with create_pipe_input() as inp:
+            inp.send_text("help\rshow\r\x04")
+            with create_app_session(input=inp, output=DummyOutput()):
+                assert repl.run(session, {}, input=inp, output=DummyOutput(), console=console,
+                                at_prompt=at_prompt) == 0
+    finally:
+        robot.close()
+        db.close()
+    assert seen == [False, False, False] and not at_prompt.is_set()     # help, show, Ctrl-D's quit
+
+    waiting = threading.Event()
+    s = make_session({"db": str(tmp_path / "w.sqlite3"), "seed": 1, "gui": False, "user": "w", "family": None,
+                      "rules": "adaptive", "lang": "en"}, warm=True, at_prompt=waiting)
+    try:
+        s.robot                                         # the background build is done: the warm-up may start
+        before = s.parser._grammar.compiled_scanners
+        time.sleep(0.3)
+        assert s.parser._grammar.compiled_scanners == before      # not at the prompt: nothing compiled
+        waiting.set()
+        for _ in range(600):                            # the warm-up's own thread compiles now
+            if s.parser._grammar.compiled_scanners > before:
+                break
+            time.sleep(0.05)
+        assert s.parser._grammar.compiled_scanners > before
+    finally:
+        s.close()
+        s.db.close()

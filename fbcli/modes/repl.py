@@ -209,9 +209,11 @@ def moving_note(session, intent) -> str | None:
     return say("moving" if session.robot_started is not None else "starting_arm", lang)
 
 
-def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
+def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt=None) -> int:
     """The read-eval-print loop. `session` is a Session or a Deferred one (built in the
-    background: the prompt appears at once)."""
+    background: the prompt appears at once). `at_prompt` (a threading.Event), if given, is set
+    while the loop waits for a line and clear while it handles one (the parser's warm-up runs
+    only then: fbcli/warmup.py)."""
     console = console or Console(file=terminal_stream(), highlight=False, markup=False,
                                  no_color=bool(os.environ.get("NO_COLOR")))
     deferred = session if isinstance(session, Deferred) else None
@@ -245,7 +247,7 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
             history.keep()
         show(fit([f"? {question}"], style().width))
         try:
-            answer = prompt.prompt(CONFIRM_PROMPT[qlang])
+            answer = waiting(prompt.prompt, CONFIRM_PROMPT[qlang])
         except (KeyboardInterrupt, EOFError):
             answer = ""
         if history is not None:
@@ -273,6 +275,16 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
 
     noted = []
 
+    def waiting(ask, *args):
+        """`ask(*args)` (a prompt), `at_prompt` set meanwhile."""
+        if at_prompt is not None:
+            at_prompt.set()
+        try:
+            return ask(*args)
+        finally:
+            if at_prompt is not None:
+                at_prompt.clear()
+
     def note_migration() -> None:
         """Once, as soon as the session is at hand between prompts: what opening its database migrated."""
         try:
@@ -289,7 +301,7 @@ def run(session, opts: dict, *, input=None, output=None, console=None) -> int:
     while True:
         note_migration()
         try:
-            text = prompt.prompt(PROMPT)
+            text = waiting(prompt.prompt, PROMPT)
         except KeyboardInterrupt:         # clears the line; right after a stop, a second one quits
             if interrupts.again():
                 note_migration()
