@@ -2,7 +2,7 @@
 
 PyBullet's null-space IK (joint limits, ranges, rest pose) is called repeatedly — call,
 set the copy's joints to the answer, measure, repeat; within 1 cm, plain IK finishes
-(the rest-pose pull otherwise stalls it at ~1 mm) — until the TCP is within 1 mm
+(the rest-pose pull otherwise stalls it at ~1 mm), lightly damped — until the TCP is within 1 mm
 and 0.01 rad of the target; when stuck it restarts from random seeds of the injected
 Generator. Solutions are clipped to the joint limits.
 """
@@ -16,6 +16,9 @@ import numpy as np
 from fbcli.robot import arm
 
 POS_TOL = 1e-3          # m
+# The plain (near) IK's damping of every joint: PyBullet's default (0.1) moves a joint a fifth of
+# the way a step, so a waypoint 4 cm on took all 40 iterations to 0.05 mm; 0.01 takes ~5 to 0.001 mm.
+NEAR_DAMPING = [0.01] * 9
 ORN_TOL = 1e-2          # rad
 # A comfortable elbow-up pose, the arm leaning toward the operator, gripper down.
 REST = (0.0, 0.45, 0.0, 1.75, 0.0, 0.95, 0.0)
@@ -74,7 +77,8 @@ class Kinematics:
         for _ in range(iters):
             self.set(q)
             if near:    # close: plain damped least squares, which the rest pose no longer biases
-                sol = self._ik(self.body, arm.TCP_LINK, pos, orn, maxNumIterations=40, residualThreshold=1e-6)
+                sol = self._ik(self.body, arm.TCP_LINK, pos, orn, maxNumIterations=40, residualThreshold=1e-6,
+                               jointDamping=NEAR_DAMPING)
             else:       # far: null-space IK keeps the joints inside their limits, near the rest pose
                 sol = self._ik(self.body, arm.TCP_LINK, pos, orn, **self._null_kw)
             q = np.clip(np.array(sol[:7]), self._lo, self._hi)
