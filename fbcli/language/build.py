@@ -179,6 +179,7 @@ class IntentBuilder:
         level = _first(children, Level)
         return Correction("accuracy", "force", -1, level.n if level else NO_HEDGE)
 
+    firm_grip = _const(Correction("accuracy", "force", 1, NO_HEDGE))    # "sujétalo bien"
     too_hard = _const(Correction("accuracy", "force", -1, NO_HEDGE))    # "estás apretando demasiado"
     not_so_hard = _const(Correction("accuracy", "force", -1, NOT_SO))   # "no aprietes tanto"
     go_easy = _const(Correction("accuracy", "force", -1, NOT_SO))       # "go easy on it"

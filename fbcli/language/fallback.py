@@ -113,16 +113,16 @@ class Fallback:
         insert_cost = {t: INSERT_COST + (0.0 if (lang_of(t) or lang) == lang
                                          else OTHER_LANGUAGE) for t in INSERTABLE}
         start = (lalr.start,)
-        heap = [(0.0, 0, 0, start, ())]
-        best: dict[tuple[int, tuple], float] = {}
+        heap = [(0.0, 0, 0, start, (), False)]        # ... and whether the last move inserted a word
+        best: dict[tuple[int, tuple, bool], float] = {}
         found, seen_words = [], set()
         tie = 1
         expansions = 0
         while heap and expansions < MAX_EXPANSIONS:
-            cost, _, i, stack, path = heapq.heappop(heap)
+            cost, _, i, stack, path, inserted = heapq.heappop(heap)
             if cost > MAX_DISTANCE:
                 break
-            key = (i, stack)
+            key = (i, stack, inserted)
             if best.get(key, 1e9) < cost:
                 continue
             expansions += 1
@@ -134,20 +134,21 @@ class Fallback:
                         break
             moves = []
             if i < n:
-                moves.append((cost + self._delete_cost(words[i]), i + 1, stack, path))
+                moves.append((cost + self._delete_cost(words[i]), i + 1, stack, path, False))
                 for t, shown, c in self.options(words[i]):
                     nxt = lalr.step(stack, t)
                     if nxt is not None:
-                        moves.append((cost + c, i + 1, nxt, path + (shown,)))
-            for t in lalr.terminals_of(stack[-1]):
+                        moves.append((cost + c, i + 1, nxt, path + (shown,), False))
+            # never two inserted words in a row: "move the table" is not "move it to the table"
+            for t in () if inserted else lalr.terminals_of(stack[-1]):
                 if t in INSERTABLE:
                     nxt = lalr.step(stack, t)
                     if nxt is not None:
-                        moves.append((cost + insert_cost[t], i, nxt, path + (self._vocab.shown(t),)))
-            for c, j, st, p in moves:
-                if c <= MAX_DISTANCE and best.get((j, st), 1e9) > c:
-                    best[(j, st)] = c
-                    heapq.heappush(heap, (c, tie, j, st, p))
+                        moves.append((cost + insert_cost[t], i, nxt, path + (self._vocab.shown(t),), True))
+            for c, j, st, p, ins in moves:
+                if c <= MAX_DISTANCE and best.get((j, st, ins), 1e9) > c:
+                    best[(j, st, ins)] = c
+                    heapq.heappush(heap, (c, tie, j, st, p, ins))
                     tie += 1
         return found
 

@@ -76,16 +76,19 @@ basta para | revierte deshaz | anula deshaz
 # way" / «al revés» is not "the way" (more of the same): "other", "otra", "revés" are never dropped;
 # nor "back" / "overshot" ("overshot, go back a little" is not "go a little"), "ease" ("ease up on
 # the grip" is not "up the grip") or the subject of a complaint ("está un poco bajo" is not "un poco
-# más bajo": it's low, so higher).
+# más bajo": it's low, so higher), nor a stop ("stop, that's fine" is not an approval alone), an
+# object pronoun ("hit me" is not "hit") or a place word ("next to the box" is not "to the box").
 MEANING_WORDS = frozenset("""
 not no don't dont never less too nor without half other opposite reverse back past overshot ease
-it's its menos demasiado nunca tan ni sin medio media otra otro contrario revés reves está esta
+it's its stop wait halt me us next near behind under beside below above outside underneath
+menos demasiado nunca tan ni sin medio media otra otro contrario revés reves está esta espera detente
+quieto debajo detrás junto fuera lado
 """.split())
 
 FILLERS = frozenset("""
 um umm uh uhh er erm hmm mm oh ah like just really actually kindly maybe perhaps basically so well
 hey robot also sort kind pretty totally definitely simply gonna
-eh pues mira oye venga entonces porfa tío tía hombre vamos anda vaya
+eh pues mira oye venga entonces porfa tío tía hombre vamos anda vaya che güey wey oiga dude buddy pal
 red blue green yellow black white grey gray orange purple pink big small metal wooden
 rojo roja azul verde amarillo amarilla negro negra blanco blanca gris naranja grande pequeño pequeña
 """.split())
