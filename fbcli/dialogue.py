@@ -5,6 +5,8 @@ The public API, the only part front ends use (docs/architecture.md):
     resolve(intent) -> Intent    an elliptical correction ("much more") filled from the last one
     act(intent, text) -> Turn    what the intent does; never raises for anything a user can type
     handle(text) -> Turn         act(parse(text), text), a parse error answered as a Turn
+    begin(text) -> Motion        handle(text) as a motion the front end advances a step at a time
+                                 (--realtime; fbcli/stepwise.py): motion.turn once advance() is False
     stop(text) -> Turn           halt the motion in progress, else close the feedback window
     expected_next(prefix) -> list[str]  the words the grammar takes after `prefix` (completion)
     language(lang) -> str        the language an answer is given in
@@ -30,6 +32,7 @@ from fbcli.params.pool import pool
 from fbcli.robot import layout
 from fbcli.robot.port import RobotPort
 from fbcli.robot.program import Program
+from fbcli.stepwise import Motion, Move, Steps, drive
 from fbcli.turn import ParamChange, Turn
 
 class Session:
@@ -130,19 +133,27 @@ class Session:
 
     def handle(self, text: str) -> Turn:
         """Answer one utterance: act(parse(text), text); never raises for anything a user can type."""
+        return drive(self._handle(text))
+
+    def begin(self, text: str) -> Motion:
+        """handle(text) as a Motion: nothing has run yet; each motion.advance() runs one simulated
+        step (or the code up to the next), motion.turn is the Turn once advance() returns False."""
+        return Motion(self._handle(text))
+
+    def _handle(self, text: str) -> Steps:
         text = unicodedata.normalize("NFC", text)
         pending, self.pending = self.pending, None
         if pending is not None:                      # the answer to "did you mean …?"
             answer = confirm.reply(text)
             if answer == "yes":
-                return replace(self.act(pending.intent, pending.text), input=text)
+                return replace((yield from self._act(pending.intent, pending.text)), input=text)
             if answer == "no":
                 return self._turn(text, self._pending_lang, confirm.dropped(self._pending_lang))
         try:
             intent = self.parse(text)
         except ParseError as e:
             return self.not_understood(text, e)
-        return self.act(intent, text)
+        return (yield from self._act(intent, text))
 
     def propose(self, text: str, proposal: confirm.Proposal, lang: str) -> Turn:
         """Keep `proposal` pending and ask "Did you mean '…'? (yes / no)"; nothing moves."""
@@ -154,23 +165,29 @@ class Session:
     def act(self, intent: Intent, text: str) -> Turn:
         """Do what `intent` (parsed from `text`) says; never raises for anything a user can type.
         A proposal still pending is dropped: the user said something else."""
+        return drive(self._act(intent, text))
+
+    def _act(self, intent: Intent, text: str) -> Steps:
         self.pending = None
         text = unicodedata.normalize("NFC", text)
         lang = self.language(intent.lang)
         try:
             if intent.kind == "command":
-                return self._command(text, intent, lang)
+                return (yield from self._command(text, intent, lang))
             if intent.kind == "correction":
-                return self._correction(text, intent, lang)
+                return (yield from self._correction(text, intent, lang))
             if intent.kind == "approval":
-                return self._approval(text, intent, lang)
-            return meta.act(self, text, intent, lang)
+                return (yield from self._approval(text, intent, lang))
+            return (yield from meta.act(self, text, intent, lang))
         except FbcliError as e:
             return self._turn(text, lang, e.message(lang), ok=False, intent=intent)
 
     def stop(self, text: str = "stop", intent: Intent | None = None) -> Turn:
         """Halt the motion in progress (within one control period; the rest of the program is
         cancelled, nothing learned), else let go and move away from the feedback window."""
+        return drive(self._stop(text, intent))
+
+    def _stop(self, text: str, intent: Intent | None) -> Steps:
         lang = self.language(intent.lang if intent is not None else None)
         if self._robot is not None and self._robot.control.in_flight:
             self._robot.halt()
@@ -180,7 +197,7 @@ class Session:
                         task=self.run.task_json() if self.run is not None else None)
         if self.run is None or self.run.phase != "window":
             return self._turn(text, lang, say("stopped_nothing", lang), intent=intent)
-        steps = self._close_window()
+        steps = yield from self._close_window()
         return self._turn(text, lang, say("stopped", lang), intent=intent, steps=tuple(steps))
 
     def status(self) -> dict[str, Any]:
@@ -212,19 +229,19 @@ class Session:
         return Turn(input=text, ok=False, message=msg, error=msg, lang=lang)
 
     # ------------------------------------------------------------------ commands
-    def _close_window(self) -> list:
-        """A new command lets go of what is held and moves away without adapting anything."""
+    def _close_window(self) -> Steps:
+        """A new command lets go of what is held and moves away without adapting anything: the steps."""
         if self.run is None or self.run.phase != "window":
             return []
         self.run.phase = "done"
-        return list(self.robot.finish())
+        return (yield Move(self.robot, "finish"))
 
-    def _command(self, text: str, cmd: Command, lang: str) -> Turn:
+    def _command(self, text: str, cmd: Command, lang: str) -> Steps:
         if cmd.object is None and cmd.task in planning.NEEDS_OBJECT and self.run is not None \
                 and self.run.args.get("object") not in (None, "button"):
             cmd = replace(cmd, object=self.run.args["object"])        # "put it on the shelf"
         held = self.run.args.get("object") if self.run is not None and self.run.phase == "window" else None
-        prev_steps = self._close_window()
+        prev_steps = yield from self._close_window()
         tdef = self.library.task(cmd.task)
         args = planning.task_args(cmd, tdef.place)
         run = self._plan(cmd.task, tdef, args)
@@ -242,7 +259,7 @@ class Session:
         self.run, self.last_command, self.last_correction = run, cmd, None   # in flight (realtime)
         self._db_session = None                  # a new execution: its feedback gets its own sessions row
         try:
-            steps = list(self.robot.start(run.program, dict(args), values))
+            steps = yield Move(self.robot, "start", (run.program, dict(args), values))
         except FbcliError:
             self.run, self.last_command, self.last_correction, self._db_session = prev
             raise
@@ -351,7 +368,7 @@ class Session:
         return self._first_model(self.library.task(run.task), run.args, name, run.specs[name], x)
 
     # ------------------------------------------------------------------ corrections
-    def _correction(self, text: str, c: Correction, lang: str) -> Turn:
+    def _correction(self, text: str, c: Correction, lang: str) -> Steps:
         c = self.resolve(c)
         if c.elliptical:
             return self._turn(text, lang, say("ellipsis_alone", lang), ok=False, intent=c)
@@ -362,7 +379,7 @@ class Session:
             return self._turn(text, lang, say("no_param", lang, task=self.run.task, param=name),
                               ok=False, intent=c)
         if c.feedback == "position":
-            return self._position(text, c, name, lang)
+            return (yield from self._position(text, c, name, lang))
         return self._accuracy(text, c, name, lang)
 
     def _amount(self, c: Correction, name: str):
@@ -375,7 +392,7 @@ class Session:
             raise DialogueError(*(say("amount_unit", x, unit=unit, param=name, units=units) for x in ("en", "es")))
         return (float(c.amount.value), unit)
 
-    def _position(self, text: str, c: Correction, name: str, lang: str) -> Turn:
+    def _position(self, text: str, c: Correction, name: str, lang: str) -> Steps:
         run = self.run
         spec, model, value = run.specs[name], run.models[name], run.values[name]
         amount = self._amount(c, name)
@@ -386,7 +403,7 @@ class Session:
             self.robot.check_place(run.args["place"], trial.robot_values())
         except RobotError as e:
             return self._turn(text, lang, say("unreachable", lang, why=e.message(lang)), ok=False, intent=c)
-        steps = list(self.robot.move_held(trial.robot_values()))
+        steps = yield Move(self.robot, "move_held", (trial.robot_values(),))
         failed = [s for s in steps if not s.ok]
         if failed:
             return self._turn(text, lang, robot_failed(failed[0], lang),
@@ -440,7 +457,7 @@ class Session:
         return upd
 
     # ------------------------------------------------------------------ approval
-    def _approval(self, text: str, intent, lang: str) -> Turn:
+    def _approval(self, text: str, intent, lang: str) -> Steps:
         run = self.run
         if run is None or run.phase != "window":
             return self._turn(text, lang, say("approved_nothing", lang), intent=intent)
@@ -454,7 +471,7 @@ class Session:
                 run.models[name], run.values[name] = upd.model, upd.value
                 changes.append(ParamChange(name, spec, upd.model, upd.value, "approval", before=model,
                                            value_before=value, delta=upd.delta))
-        steps = list(self.robot.finish())
+        steps = yield Move(self.robot, "finish")
         run.phase = "done"
         self.last_correction = None
         msg = say("approved", lang) + (" " + say("let_go", lang) if run.args.get("place") else "")

@@ -1,7 +1,9 @@
 """Meta actions (help, quit, show, repeat, stop, set_user, use_model, undo, reset): one function
 each, found in ACTIONS by the intent's `action`.
 
-Each takes (session, text, meta, lang) and returns the Turn. They are part of the Session
+Each takes (session, text, meta, lang) and returns the Turn; those that move the arm (quit,
+repeat, stop, set_user, undo) are Session paths instead (fbcli/stepwise.py: generators that yield
+their robot calls and return the Turn). They are part of the Session
 (fbcli/dialogue.py) and use its underscore members; front ends never call them directly.
 """
 from __future__ import annotations
@@ -9,7 +11,7 @@ from __future__ import annotations
 import json
 import time
 import unicodedata
-from typing import Callable
+from typing import Callable, Generator
 
 from fbcli.domain import FAMILIES, FAMILY_ES, TASKS, bare_es
 from fbcli.errors import DialogueError
@@ -18,6 +20,7 @@ from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, and_lis
                             param_name, say, task_name, task_phrase)
 from fbcli.params import Update, convert, model_from_dict
 from fbcli.report.progress import progress_lines
+from fbcli.stepwise import Move, Steps
 from fbcli.turn import ParamChange, Turn
 
 HELP_EN = (
@@ -38,14 +41,16 @@ HELP_ES = (
 )
 
 
-def act(s, text: str, m: Meta, lang: str) -> Turn:
-    """The Turn of a meta intent; a reset of one task needs a task in hand."""
+def act(s, text: str, m: Meta, lang: str) -> Steps:
+    """The Turn of a meta intent (a Session path: fbcli/stepwise.py; the actions that move the
+    arm are paths themselves); a reset of one task needs a task in hand."""
     action = ACTIONS.get(m.action)
     if action is None:
         raise DialogueError(f"unknown action {m.action}", f"acción desconocida {m.action}")
     if m.action in NEED_TASK and s.run is None and m.arg != "all":
         return s._turn(text, lang, say("no_task", lang), ok=False, intent=m)
-    return action(s, text, m, lang)
+    out = action(s, text, m, lang)
+    return (yield from out) if isinstance(out, Generator) else out
 
 
 def help_(s, text: str, m: Meta, lang: str) -> Turn:
@@ -53,29 +58,29 @@ def help_(s, text: str, m: Meta, lang: str) -> Turn:
     return s._turn(text, lang, first[0], intent=m, lines=first[1:] + ("",) + second)
 
 
-def quit_(s, text: str, m: Meta, lang: str) -> Turn:
+def quit_(s, text: str, m: Meta, lang: str) -> Steps:
     held = s.run.args.get("object") if s.run is not None and s.run.phase == "window" else None
-    steps = s._close_window()
+    steps = yield from s._close_window()
     msg = _let_go_note(held, "let_go_on_quit", lang) + say("bye", lang)     # said, not done silently
     return s._turn(text, lang, msg, intent=m, quit=True, steps=tuple(steps))
 
 
-def repeat(s, text: str, m: Meta, lang: str) -> Turn:
+def repeat(s, text: str, m: Meta, lang: str) -> Steps:
     if s.last_command is None:
         return s._turn(text, lang, say("nothing_to_repeat", lang), ok=False, intent=m)
-    return s._command(text, s.last_command, lang)
+    return (yield from s._command(text, s.last_command, lang))
 
 
-def stop(s, text: str, m: Meta, lang: str) -> Turn:
-    return s.stop(text, m)
+def stop(s, text: str, m: Meta, lang: str) -> Steps:
+    return (yield from s._stop(text, m))
 
 
-def set_user(s, text: str, m: Meta, lang: str) -> Turn:
+def set_user(s, text: str, m: Meta, lang: str) -> Steps:
     name = (m.arg or "").strip()
     if not (1 <= len(name) <= 64) or any(unicodedata.category(ch)[0] == "C" for ch in name):
         return s._turn(text, lang, say("bad_user", lang), ok=False, intent=m)
     held = s.run.args.get("object") if s.run is not None and s.run.phase == "window" else None
-    steps = s._close_window()
+    steps = yield from s._close_window()
     s.db.user(name)
     s.user = name = s.db.user_name(name) or name      # "soy ana" is Ana, shown as first typed
     s.run, s.last_correction, s.last_command = None, None, None
@@ -117,7 +122,7 @@ def _convert_all(s, text: str, m: Meta, family: str) -> list[ParamChange]:
     return changes
 
 
-def undo(s, text: str, m: Meta, lang: str) -> Turn:
+def undo(s, text: str, m: Meta, lang: str) -> Steps:
     """Revert the user's last feedback or reset on this task (all parameters it changed) from the
     log; with no task in hand, or right after a `reset all`, the last one on any task."""
     run = s.run
@@ -140,7 +145,7 @@ def undo(s, text: str, m: Meta, lang: str) -> Turn:
     steps = []
     if s._robot is not None and run.values != old_values:
         if ev.param.startswith("place.") and run.phase == "window":
-            steps = list(s.robot.move_held(run.robot_values()))
+            steps = yield Move(s.robot, "move_held", (run.robot_values(),))
         else:
             s.robot.set_values(run.robot_values())
     return s._turn(text, lang, _undone_message(s, ev, run, lang), intent=m, changes=tuple(changes),
@@ -299,7 +304,7 @@ def event_row(e, lang: str = "en") -> tuple[str, ...]:
     return (when, task, where or "—", e.param or "", event_word(e.kind, lang), f"{vb}→{va}", e.utterance or "")
 
 
-ACTIONS: dict[str, Callable[..., Turn]] = {
+ACTIONS: dict[str, Callable[..., "Turn | Steps"]] = {
     "help": help_, "quit": quit_, "show": show, "repeat": repeat, "stop": stop,
     "set_user": set_user, "use_model": use_model, "undo": undo, "reset": reset,
 }

@@ -12,7 +12,8 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 BASE = ("fbcli.domain", "fbcli.errors", "fbcli.private")
 PURE = ("fbcli.language", "fbcli.params", "fbcli.program", "fbcli.robot", "taskdb")
-CORE = ("fbcli.dialogue", "fbcli.meta", "fbcli.planning", "fbcli.confirm", "fbcli.messages", "fbcli.turn")
+CORE = ("fbcli.dialogue", "fbcli.meta", "fbcli.planning", "fbcli.confirm", "fbcli.messages", "fbcli.turn",
+        "fbcli.stepwise")
 VIEWS = ("fbcli.render", "fbcli.plots", "fbcli.report", "fbcli.table_map", "fbcli.wrap")
 FRONT = ("fbcli.cli", "fbcli.__main__", "fbcli.frontend", "fbcli.repl", "fbcli.batch", "fbcli.modes", "fbcli.parse_cmd",
          "fbcli.transfer", "fbcli.dbcmd", "fbcli.config", "fbcli.realtime", "fbcli.voice", "fbcli.report.command")
@@ -78,7 +79,7 @@ FRONT_FILES = sorted(str(p.relative_to(ROOT)) for pattern in ("fbcli/modes/*.py"
                                                                 "fbcli/voice/session_voice.py", "fbcli/repl.py",
                                                                 "fbcli/frontend.py", "fbcli/batch.py")
                      for p in ROOT.glob(pattern))
-SESSION_API = {"parse", "resolve", "act", "handle", "stop", "refuse", "not_understood", "language", "propose",
+SESSION_API = {"parse", "resolve", "act", "handle", "begin", "stop", "refuse", "not_understood", "language", "propose",
                "pending", "robot", "robot_started", "status", "expected_next", "close", "db"}
 
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import os
 import traceback
-from typing import IO, Iterable, Iterator
+from typing import IO, Callable, Iterable, Iterator
 
 from fbcli.messages import operator_lang
 from fbcli.render import Style, echo, render_turn, to_ascii
@@ -50,8 +50,18 @@ def clear_lang(text: str) -> str | None:
 def safe_handle(session, line: str, intent=None) -> Turn:
     """session.handle(line) — or session.act(intent, line) when the front end has parsed `line`
     already — with a last net: an internal failure becomes an error turn, not a traceback."""
+    return _safely(line, lambda: session.handle(alias(line)) if intent is None else session.act(intent, line))
+
+
+def safe_advance(session, line: str, between: Callable[[], None]) -> Turn:
+    """safe_handle(session, line) with the front end driving the motion: session.begin(line)
+    advanced one simulated step at a time, `between()` called after each (fbcli/stepwise.py)."""
+    return _safely(line, lambda: session.begin(alias(line)).run(between))
+
+
+def _safely(line: str, answer: Callable[[], Turn]) -> Turn:
     try:
-        return session.handle(alias(line)) if intent is None else session.act(intent, line)
+        return answer()
     except Exception as exc:  # noqa: BLE001 - the front end's duty is to never show a traceback
         if os.environ.get("FBCLI_DEBUG"):
             traceback.print_exc()

@@ -1,12 +1,13 @@
 """The live controller: lines said while the arm moves take effect between two simulated steps.
 
-Its listener, installed as the robot's `control.on_step`, runs after every simulated step (one
-control period, motion.DT): it takes the lines that are due into a queue and acts on nothing.
-Its applier, `control.apply_queued`, runs when the control loop gives it its turn between that
-step and the next (Control.between_steps): a queued line is applied at once when it can change
-the motion in progress — a speed correction re-times it, "stop" halts it, a position correction
-during the move to the place re-targets it — and otherwise waits for the motion to end.
-Everything runs in the thread that steps the simulation; nothing here is global.
+The controller drives each line's motion itself: the Session answers a line as a Motion
+(Session.begin, fbcli/stepwise.py) that it advances one simulated step (one control period,
+motion.DT) at a time. Its listener, installed as the robot's `control.on_step`, runs after every
+simulated step: it takes the lines that are due into a queue and acts on nothing. Between two
+advances, with nothing of the Session's or the robot's on its stack, the controller applies what
+was queued (`apply_queued`): a line is applied at once when it can change the motion in progress
+— a speed correction re-times it, "stop" halts it, a position correction during the move to the
+place re-targets it — and otherwise waits for the motion to end. Nothing here is global.
 """
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ from dataclasses import dataclass, field, replace
 from typing import Callable
 
 from fbcli.batch import safe_handle
+from fbcli.modes.common import safe_advance
 from fbcli.errors import ParseError
 from fbcli.messages import say
 from fbcli.realtime.timeline import Line
@@ -73,7 +75,6 @@ class Live:
 
     def __post_init__(self) -> None:
         self.robot.control.on_step = self.tick
-        self.robot.control.apply_queued = self.apply_queued
 
     def close(self) -> None:
         self.robot.control.on_step = self.robot.control.apply_queued = None
@@ -97,7 +98,7 @@ class Live:
         self.queued.extend(self.source(self.elapsed()))
 
     def apply_queued(self) -> None:
-        """The applier, between two simulated steps: the queued lines, in the order they came."""
+        """The applier, between two advances of the motion: the queued lines, in the order they came."""
         while self.queued:
             self.apply(self.queued.popleft())
 
@@ -184,7 +185,7 @@ class Live:
         if line.error is not None:
             return self._done(line, self.error_turn(line), self._record())
         rec = self._record()
-        turn = safe_handle(self.session, line.text)
+        turn = safe_advance(self.session, line.text, between=self.apply_queued)
         return self._done(line, turn, rec)
 
     def _done(self, line: Line, turn: Turn, rec: _Record) -> Outcome:

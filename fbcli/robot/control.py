@@ -3,7 +3,8 @@
 A `Control` hangs off the robot's `Motion`. After every simulated step (one control period
 is motion.DT) `Motion.step` calls `on_step`, the listener (the real-time front end's clock: it
 queues the lines that are due and acts on nothing), then `between_steps`, the control loop's
-turn before the next step (the queued corrections take effect), then honours a halt at once;
+turn before the next step (`apply_queued`: under --realtime, fbcli/stepwise.py's hand-over to
+the front end, which applies the queued corrections), then honours a halt at once;
 `Motion.run` reads `factor` at every joint-target update and raises `Retarget` when the move
 to the place was given a new target.
 """
@@ -34,7 +35,7 @@ class Control:
     """Mutable in-flight state of one robot's motion (owned by its Motion; no global state)."""
 
     on_step: Callable[[], None] | None = None   # after every simulated step: the listener (queues only)
-    apply_queued: Callable[[], None] | None = None   # between two steps: what was queued takes effect
+    apply_queued: Callable[[], None] | None = None   # between two steps (a stepwise.Motion's hand-over)
     factor: float = 1.0        # speed of the move in progress / the speed it was started with
     op: str | None = None      # text of the instruction in progress (None: the arm is idle)
     base_speed: float = 0.5    # the speed value that instruction started with
