@@ -8,6 +8,7 @@ from typing import Any
 
 from fbcli.config import database
 from fbcli.errors import FbcliError
+from fbcli.modes.common import say_migration_notes
 from fbcli.transfer import _lang
 from taskdb import TaskDB
 from taskdb.names import kept_apart_note
@@ -60,6 +61,7 @@ def migrate(target: str, lang: str) -> int:
 def rename_user(target: str, name: str, new_name: str, lang: str) -> int:
     """`fbcli db rename-user NAME NEW_NAME`: what a namesake kept apart needs."""
     with TaskDB.open(target) as db:
+        say_migration_notes(db, lang, sys.stderr)      # the groups it then keeps apart: what to rename
         old = db.rename_user(name, new_name)
     print(f"«{old}» se llama ahora «{new_name}»; lo que enseñó sigue siendo suyo." if lang == "es"
           else f"'{old}' is now called '{new_name}'; what it taught stays its own.")

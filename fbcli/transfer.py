@@ -11,6 +11,7 @@ from fbcli.config import database
 from fbcli.errors import FbcliError, TaskDBError
 from fbcli.inputs import Refused, read_limited
 from fbcli.messages import operator_lang
+from fbcli.modes.common import say_migration_notes
 from fbcli.sanitise import NotFiniteError, json_text, visible
 from taskdb import TaskDB
 from taskdb.backends import is_server_url
@@ -97,11 +98,13 @@ def _refused(path: str, en: str, es: str) -> TaskDBError:
                        f"No se puede leer {visible(path)}: {es}; no se ha cambiado nada.")
 
 
-def export(db_path: str, user: str, output: str) -> tuple[dict[str, Any], str]:
-    """Write the export of `user` to `output` ("-": stdout); the document and where it went."""
+def export(db_path: str, user: str, output: str, lang: str = "en") -> tuple[dict[str, Any], str]:
+    """Write the export of `user` to `output` ("-": stdout); the document and where it went. What
+    opening the database migrated that the operator must know is said on stderr in `lang`."""
     writable = db_path == ":memory:" or (not is_server_url(db_path) and os.access(db_path, os.W_OK)
                                          and os.access(os.path.dirname(os.path.abspath(db_path)), os.W_OK))
     with TaskDB.open(db_path, readonly=not writable) as db:   # never creates a file; reads read-only media
+        say_migration_notes(db, lang, sys.stderr)
         doc = db.export_user(user)
     try:
         text = json_text(doc, indent=1) + "\n"
@@ -118,10 +121,12 @@ def export(db_path: str, user: str, output: str) -> tuple[dict[str, Any], str]:
     return doc, written
 
 
-def import_file(db_path: str, path: str):
-    """Validate the export at `path` and import it into `db_path`; the ImportResult."""
+def import_file(db_path: str, path: str, lang: str = "en"):
+    """Validate the export at `path` and import it into `db_path`; the ImportResult (migration
+    notes on stderr in `lang`, as for export)."""
     doc = load_export(_read(path), visible(path))       # validated before the database is even opened
     with TaskDB.open(db_path) as db:
+        say_migration_notes(db, lang, sys.stderr)
         return db.import_data(doc)
 
 
@@ -145,14 +150,14 @@ def run(args: Any) -> int:
     try:
         db_path = database(args.db, getattr(args, "config", None))
         if args.command == "export":
-            doc, written = export(db_path, args.user, getattr(args, "output", "-") or "-")
+            doc, written = export(db_path, args.user, getattr(args, "output", "-") or "-", lang)
             if written != "-":
                 n_p, n_e, who = len(doc["parameters"]), len(doc["events"]), visible(doc["user"])
                 to = visible(args.output) + ("" if written == args.output else f" ({visible(written)})")
                 print(f"Exportados {n_p} parámetros y {n_e} eventos de {who} a {to}." if lang == "es"
                       else f"Exported {n_p} parameters and {n_e} events of {who} to {to}.", file=sys.stderr)
             return 0
-        res = import_file(db_path, args.file)
+        res = import_file(db_path, args.file, lang)
         print(import_summary(res, lang))
         return 0
     except FbcliError as exc:

@@ -259,6 +259,18 @@ def test_the_start_note_is_in_the_operators_language_and_never_among_the_json_li
     assert len(notes) == 1 and notes[0].startswith(NOTE_ES) and "no se han unido" in notes[0], r.stderr
 
 
+@pytest.mark.parametrize("command", [("report", "--json"), ("export", "--user", "Ana"),
+                                     ("db", "rename-user", "jose", "Jose Luis")])
+def test_the_other_commands_that_migrate_an_old_database_say_the_note_too(tmp_path, run_fbcli, command):
+    db = str(tmp_path / "v4.sqlite3")
+    _fill_version_4(db)
+    r = run_fbcli("--db", db, "--lang", "es", *command)
+    assert r.returncode == 0, r.stderr
+    assert r.stderr.count("NOTA: ") == 1 and NOTE_ES in r.stderr and "NOTA" not in r.stdout, r.stderr
+    r = run_fbcli("--db", db, *command)                     # current now: nothing more to say
+    assert "NOTE" not in r.stderr
+
+
 def test_the_repl_says_the_start_note_once(tmp_path, capsys):
     from prompt_toolkit.application import create_app_session
     from prompt_toolkit.input import create_pipe_input

@@ -9,6 +9,7 @@ from typing import Any
 
 from fbcli.config import database
 from fbcli.errors import FbcliError, TaskDBError
+from fbcli.modes.common import say_migration_notes
 from fbcli.render import can_encode, to_ascii
 from fbcli.report.document import build
 from fbcli.report.html import render_html
@@ -60,10 +61,13 @@ def _task(db, task: str | None) -> str | None:
     return task
 
 
-def make(db_path: str, *, users: list[str] | None, task: str | None, since: str | None) -> dict[str, Any]:
-    """The report document of the database at `db_path` with these filters (as typed)."""
+def make(db_path: str, *, users: list[str] | None, task: str | None, since: str | None,
+         lang: str = "en") -> dict[str, Any]:
+    """The report document of the database at `db_path` with these filters (as typed); what opening
+    it migrated that the operator must know is said on stderr in `lang`."""
     t0 = None if since is None else parse_since(since)
     with _open(db_path) as db:
+        say_migration_notes(db, lang, sys.stderr)
         names, task = _users(db, users), _task(db, task)
         filters = {"users": names, "task": task, "since": since, "since_time": t0}
         return build(db, users=names, task=task, since=t0, filters=filters)
@@ -75,7 +79,7 @@ def run(args: Any) -> int:
     try:
         users = args.users or ([args.user] if getattr(args, "user", None) else None)   # `fbcli --user ana report`
         doc = make(database(args.db, getattr(args, "config", None)), users=users, task=args.task,
-                   since=args.since)
+                   since=args.since, lang=lang)
         if args.html:
             _write(args.html, render_html(doc, lang=lang))
             n = len(doc["executions"])
