@@ -144,21 +144,75 @@ def _words(text: str) -> list[str]:
 def test_spoken_grammar_drops_the_paths_other_speech_was_heard_as(dfa, wide_dfa):
     """Real speech saying other things was heard as these; the typed grammar keeps them, the spoken one not."""
     for heard in ("then upwards", "fine fine", "okay so right now", "seven m closer", "robot robot more to the left",
-                  "so and then a little more to the left now", "four mm upwards"):
+                  "so and then a little more to the left now", "four mm upwards",
+                  # heard in the fourth session's decodes, on the grammar before spoken_forms.py (no one says them)
+                  "four metre upwards", "massively more care", "to the left a pinch", "a hint nearer",
+                  "it needs to go hammer onto table", "fine by me", "yup that looks right well"):
         parse(heard)                                              # still typed
         assert wide_dfa is not None and not fsg.accepts(dfa, _words(heard)), heard
     for said in ("please a little more to the left", "could you put the cube on the shelf please",
-                 "four millimetres upwards", "thank you", "can you go home"):
+                 "four millimetres up", "thanks", "a little more to the left thank you", "can you go home"):
         assert fsg.accepts(dfa, _words(said)), said
 
 
-def test_each_spoken_form_dropped_is_rare_in_what_people_say(dfa, wide_dfa):
-    """Of the English utterances in tests/data/utterances.tsv (the paper's and users' examples) the
-    unnarrowed spoken grammar takes, the narrowed one still takes at least 95 %."""
-    rows = [ln.split("\t")[0] for ln in (ROOT / "tests" / "data" / "utterances.tsv").read_text(encoding="utf-8").splitlines()
-            if ln.strip() and not ln.startswith("#") and '"lang": "en"' in ln]
-    said = [_words(t) for t in rows]
+def _english(name: str, column: int) -> list[list[str]]:
+    lines = (ROOT / "tests" / "data" / name).read_text(encoding="utf-8").splitlines()
+    rows = [ln.split("\t") for ln in lines if ln.strip() and not ln.startswith("#")]
+    return [_words(r[column]) for r in rows if ('"lang": "en"' in "\t".join(r) if column == 0 else r[0] == "en")]
+
+
+def _lost(dfa, wide_dfa, said: list[list[str]]) -> tuple[list[list[str]], list[str]]:
     wide = [w for w in said if fsg.accepts(wide_dfa, w)]
-    dropped = [" ".join(w) for w in wide if not fsg.accepts(dfa, w)]
+    return wide, [" ".join(w) for w in wide if not fsg.accepts(dfa, w)]
+
+
+def test_each_spoken_form_dropped_is_rare_in_what_people_say(dfa, wide_dfa):
+    """The spoken grammar keeps what people say. The English utterances of tests/data/utterances.tsv
+    (the paper's and users' examples): of those the unnarrowed spoken grammar takes, the narrowed one
+    takes at least 95 % (the fillers' cost: spoken_forms.py keeps every form they use). The fresh
+    paraphrases, written by someone who never saw the grammar and never read by
+    scripts/spoken_forms.py: at least 85 % (measured: 67 of 74, docs/voice.md)."""
+    wide, dropped = _lost(dfa, wide_dfa, _english("utterances.tsv", 0))
     assert len(wide) >= 150
     assert len(dropped) <= 0.05 * len(wide), dropped
+    wide, dropped = _lost(dfa, wide_dfa, _english("paraphrases_fresh.tsv", 1))
+    assert len(wide) >= 60
+    assert len(dropped) <= 0.15 * len(wide), dropped
+
+
+TINY = """
+start: _lead? cmd
+_lead: EN_PLEASE | EN_HEY
+cmd: EN_GO _dir | EN_STOP
+_dir: EN_LEFT | EN_RIGHT | EN_LEFTWARDS
+EN_PLEASE: "please"i
+EN_HEY: "hey"i
+EN_GO: /go|move/i
+EN_STOP: "stop"i
+EN_LEFT: "left"i
+EN_RIGHT: "right"i
+EN_LEFTWARDS: "leftwards"i
+%ignore " "
+"""
+
+
+def test_spoken_forms_are_the_ones_people_use():
+    """scripts/spoken_forms.py records the alternatives and phrases the parses use; said_forms keeps
+    those and drops the rest (a filler, a synonym, a form of a rule nobody said)."""
+    import sys
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import spoken_forms as script
+    alts, phrases = script.forms_used(TINY, ["please go left", "go right", "hey", "stop"])
+    assert {("_lead", ("EN_PLEASE",)), ("cmd", ("EN_GO", "_dir")), ("_dir", ("EN_LEFT",)), ("_dir", ("EN_RIGHT",)),
+            ("start", ("_lead", "cmd")), ("start", ("cmd",))} <= alts
+    assert ("_lead", ("EN_HEY",)) not in alts and ("cmd", ("EN_STOP",)) in alts   # "hey" alone does not parse
+    assert ("EN_GO", ("go",)) in phrases and ("EN_GO", ("move",)) not in phrases
+    g = jsgf.load_lark(TINY)
+    narrowed = jsgf.said_forms(g, {r: tuple(" ".join(a) for n, a in alts if n == r) for r, _ in alts},
+                               {t: tuple(" ".join(p) for n, p in phrases if n == t) for t, _ in phrases})
+    rules, terms = jsgf.speakable(narrowed, "en")
+    dfa = fsg.compile_jsgf(jsgf.emit(rules, terms, g.start))
+    for said in ("please go left", "go right", "stop", "please stop"):
+        assert fsg.accepts(dfa, said.split()), said
+    for unsaid in ("hey go left", "move left", "go leftwards"):
+        assert not fsg.accepts(dfa, unsaid.split()), unsaid

@@ -8,14 +8,15 @@ from pathlib import Path
 
 from platformdirs import user_cache_dir
 
-from fbcli.voice import fsg, jsgf
+from fbcli.voice import fsg, jsgf, spoken_forms
 from fbcli.voice.decoder import Recognizer
 from fbcli.voice.models import AcousticModel, find_model
 
 
 def _generator_digest() -> str:
-    """The generator's own source, so a changed jsgf.py or fsg.py never reuses an old cache entry."""
-    return hashlib.sha256(Path(jsgf.__file__).read_bytes() + Path(fsg.__file__).read_bytes()).hexdigest()
+    """The generator's own source and the spoken forms, so a changed jsgf.py, fsg.py or
+    spoken_forms.py never reuses an old cache entry."""
+    return hashlib.sha256(b"".join(Path(m.__file__).read_bytes() for m in (jsgf, fsg, spoken_forms))).hexdigest()
 
 
 @dataclass(frozen=True)

@@ -14,6 +14,9 @@ rules), then each part is carried over:
   phrases whose every word the acoustic model's dictionary knows;
 * alternatives that lost a symbol are dropped, to a fixed point; what remains is
   pronounceable and — every phrase being a phrase of the .lark — parseable by it.
+
+The spoken grammar is narrower than the typed one (`narrow_for_speech`): only the forms people
+say (fbcli/voice/spoken_forms.py, derived from tables of what people say) and no fillers.
 """
 from __future__ import annotations
 
@@ -26,6 +29,7 @@ from typing import Callable
 from lark.load_grammar import load_grammar
 from lark.lexer import PatternStr
 
+from fbcli.voice import spoken_forms
 from fbcli.voice.errors import VoiceError
 
 try:                                    # Python >= 3.11
@@ -54,6 +58,9 @@ SPOKEN_DROP: dict[str, frozenset[str]] = {
 }
 # ... and these alternatives, as sequences: a doubled approval ("fine fine", "good perfect").
 SPOKEN_DROP_SEQ: dict[str, frozenset[tuple[str, ...]]] = {"approval": frozenset({("_ok", "_ok")})}
+# Closed word classes: every alternative is spoken, said or not in the tables of what people say
+# (spoken_forms.py lists the forms of the other rules that people use; the rest is not spoken).
+SPOKEN_CLOSED: frozenset[str] = frozenset({"number", "_number_word", "obj", "place", "len_unit", "pct_unit"})
 
 
 @dataclass(frozen=True)
@@ -197,9 +204,43 @@ def lark_terminal_lang(name: str, phrase: Phrase) -> str | None:
 
 
 # --------------------------------------------------------------------------- pruning + emission
-def narrow_for_speech(g: LarkGrammar) -> LarkGrammar:
-    """`g` with the spoken grammar's narrowing (SPOKEN_DROP, SPOKEN_DROP_SEQ) and at most one
-    filler before and one after the utterance (the start rule's repetitions not recursed)."""
+def closed_terminals(g: LarkGrammar) -> set[str]:
+    """The terminals of SPOKEN_CLOSED's rules (all their phrases are spoken)."""
+    return {s for name in SPOKEN_CLOSED for alt in g.rules.get(name, ()) for s in alt if s in g.terminals}
+
+
+def said_forms(g: LarkGrammar, alternatives: dict[str, tuple[str, ...]] | None = None,
+               phrases: dict[str, tuple[str, ...]] | None = None) -> LarkGrammar:
+    """`g` with only the rule alternatives and terminal phrases people say (default:
+    spoken_forms.ALTERNATIVES / PHRASES), every one of SPOKEN_CLOSED's and of Lark's
+    repetition helpers (`__rule_star_0`: made of symbols themselves narrowed)."""
+    alternatives = spoken_forms.ALTERNATIVES if alternatives is None else alternatives
+    phrases = spoken_forms.PHRASES if phrases is None else phrases
+    rules = {}
+    for name, alts in g.rules.items():
+        if name in SPOKEN_CLOSED or name.startswith("__"):
+            rules[name] = alts
+        else:
+            said = set(alternatives.get(name, ()))
+            rules[name] = tuple(a for a in alts if " ".join(a) in said)
+    closed = closed_terminals(g)
+    terms: dict[str, tuple[Phrase, ...] | None] = {}
+    for name, ph in g.terminals.items():
+        if ph is None or name in closed:
+            terms[name] = ph
+        else:
+            said = set(phrases.get(name, ()))
+            terms[name] = tuple(p for p in ph if " ".join(p) in said)
+    return LarkGrammar(g.start, rules, terms)
+
+
+def narrow_for_speech(g: LarkGrammar, lang: str = "en") -> LarkGrammar:
+    """`g` with the spoken grammar's narrowing: for English only the forms people say
+    (`said_forms`: spoken_forms.py is derived from English tables), without SPOKEN_DROP /
+    SPOKEN_DROP_SEQ, and at most one filler before and one after the utterance (the start rule's
+    repetitions not recursed)."""
+    if lang == "en":
+        g = said_forms(g)
     rules = dict(g.rules)
     for name, drop in SPOKEN_DROP.items():
         if name in rules:
@@ -293,7 +334,7 @@ def generate(text: str | None = None, lang: str = "en",
     spoken grammar's narrowing (narrow_for_speech)."""
     g = load_lark(text if text is not None else grammar_text())
     if narrow:
-        g = narrow_for_speech(g)
+        g = narrow_for_speech(g, lang)
     rules, terms = speakable(g, lang, known_word, exclude=exclude)
     if g.start not in rules:
         raise VoiceError(f"the grammar has nothing that can be said in '{lang}' with this acoustic model",
