@@ -25,7 +25,8 @@ from fbcli.voice import jsgf  # noqa: E402
 
 DATA = ROOT / "tests" / "data"
 # (file, column of the utterance); English rows only
-SOURCES = (("utterances.tsv", 0), ("paraphrases.tsv", 1), ("paraphrases_more.tsv", 1))
+SOURCES = (("utterances.tsv", 0), ("paraphrases.tsv", 1), ("paraphrases_more.tsv", 1), ("paraphrases_w1.tsv", 1),
+           ("paraphrases_w2.tsv", 1))
 OUT = ROOT / "fbcli" / "voice" / "spoken_forms.py"
 
 
@@ -91,9 +92,9 @@ def render(text: str) -> str:
     lines = [
         '"""The forms of grammars/spanish_english.lark that people say: the spoken grammar keeps only these.',
         "",
-        "Written by scripts/spoken_forms.py (do not edit) from the English rows of",
-        ", ".join(f"tests/data/{n}" for n, _ in SOURCES) + f" ({len(utterances)} utterances): every rule",
-        "alternative (Lark's compiled form) and terminal phrase a parse of one of them uses.",
+        f"Written by scripts/spoken_forms.py (do not edit) from the {len(utterances)} English rows of",
+        *(f"tests/data/{n}" for n, _ in SOURCES),
+        "— every rule alternative (Lark's compiled form) and terminal phrase a parse of one of them uses.",
         "jsgf.narrow_for_speech drops every other one, except in the closed classes of jsgf.SPOKEN_CLOSED.",
         '"""',
         "",

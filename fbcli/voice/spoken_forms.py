@@ -1,8 +1,12 @@
 """The forms of grammars/spanish_english.lark that people say: the spoken grammar keeps only these.
 
-Written by scripts/spoken_forms.py (do not edit) from the English rows of
-tests/data/utterances.tsv, tests/data/paraphrases.tsv, tests/data/paraphrases_more.tsv (974 utterances): every rule
-alternative (Lark's compiled form) and terminal phrase a parse of one of them uses.
+Written by scripts/spoken_forms.py (do not edit) from the 1168 English rows of
+tests/data/utterances.tsv
+tests/data/paraphrases.tsv
+tests/data/paraphrases_more.tsv
+tests/data/paraphrases_w1.tsv
+tests/data/paraphrases_w2.tsv
+— every rule alternative (Lark's compiled form) and terminal phrase a parse of one of them uses.
 jsgf.narrow_for_speech drops every other one, except in the closed classes of jsgf.SPOKEN_CLOSED.
 """
 
@@ -10,6 +14,12 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
     '_acc_tail': (
         'hedge',
         '_pct_tail',
+    ),
+    '_again': (
+        'EN_AGAIN',
+        'EN_SAME EN_AGAIN',
+        'ONCE EN_MORE',
+        'ONCE EN_AGAIN',
     ),
     '_approx': (
         'EN_ABOUT',
@@ -75,6 +85,7 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_WOULD EN_YOU EN_MIND',
         'EN_ACTUALLY',
         'EN_HMM',
+        'EN_ERM',
         'EN_I EN_THINK',
         'EN_CAREFUL',
         'EN_IT EN_NEEDS EN_TO EN_GO',
@@ -174,6 +185,7 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_THATS EN_LOVELY',
         'EN_THATS EN_BETTER',
         'EN_THATS EN_THE EN_ONE',
+        'EN_BANG EN_ON',
         'EN_MUCH EN_BETTER',
         'EN_THIS EN_IS EN_GOOD',
         'EN_THATS EN_WHERE EN_I EN_WANT EN_IT',
@@ -228,10 +240,6 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_SHOW ME',
         'EN_SHOW',
     ),
-    '_small_hedge': (
-        'A EN_BIT',
-        'A EN_LITTLE',
-    ),
     '_small_verb': (
         'EN_NUDGE',
         'EN_EDGE',
@@ -268,6 +276,7 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_THATS',
         'EN_ITS',
         'EN_THAT EN_WAS',
+        'EN_IT EN_IS',
         'EN_YOU EN_WENT',
         'EN_YOURE EN_GOING',
         'EN_YOURE EN_SQUEEZING',
@@ -275,10 +284,6 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_YOU EN_MOVED',
     ),
     '_too': (
-        'EN_TOO',
-        'EN_WAY EN_TOO',
-    ),
-    '_too_small': (
         'EN_TOO',
     ),
     '_trail': (
@@ -306,6 +311,7 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
     ),
     '_xto': (
         'EN_TO _det',
+        'EN_TO',
         'EN_TOWARDS _det',
     ),
     'acc_dir': (
@@ -363,12 +369,14 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'noun_np EN_GOES destination',
         'EN_MOVE noun_np EN_OVER destination',
         'EN_MOVE noun_np destination',
+        '_cverb noun_np EN_OVER destination',
         '_cverb noun_np destination',
         'EN_MOVE EN_IT move_dest',
         '_pick_verb EN_UP object_np',
         '_pick_verb object_np',
         '_pick_verb EN_HOLD EN_OF object_np',
         '_pick_verb noun_np destination',
+        '_give_verb noun_np move_dest',
         '_pick_verb ME object_np',
         'EN_PICK EN_UP object_np',
         'EN_PICK object_np EN_UP',
@@ -400,6 +408,7 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'hedge _more force_noun',
         '_with _more force_noun',
         '_more force_noun',
+        '_with hedge _less force_noun',
         'hedge _less force_noun',
         '_with _less force_noun',
         '_less force_noun',
@@ -419,6 +428,7 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'hedge _less speed_noun',
         '_less speed_noun',
         '_too neg_word',
+        'hedge _too neg_word',
         'EN_DONT EN_CRUSH EN_IT',
         'EN_GO EN_EASY EN_ON EN_IT',
         'EN_EASE EN_OFF EN_THE EN_SPEED',
@@ -436,6 +446,7 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         '_cprefix corr_body',
         'corr_body',
         'EN_MOVE EN_IT corr_body',
+        'EN_DO EN_IT corr_body',
         'EN_MOVE EN_IT EN_OVER corr_body',
         'EN_MOVE EN_IT EN_ALONG corr_body',
         '_cverb EN_IT EN_OVER corr_body',
@@ -452,10 +463,11 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         '_want EN_IT corr_body',
         'EN_KEEP EN_GOING corr_body',
         '_subj too_body',
-        '_subj _small_hedge _too_small neg_word',
+        '_subj hedge _too neg_word',
         'EN_MOVE noun_np corr_hedged',
         '_cverb noun_np corr_hedged',
         'EN_THE corr_body',
+        '_again',
         '_press_verb EN_IT back_dir _pos_tail',
         '_give_verb EN_IT EN_BACK corr_body',
     ),
@@ -472,6 +484,7 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
     'force_noun': (
         'EN_CARE',
         'EN_FORCE',
+        'EN_STRENGTH',
         'EN_PRESSURE',
     ),
     'hedge': (
@@ -511,12 +524,14 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'A EN_GOOD EN_BIT',
         'A EN_FAIR EN_BIT',
         'A EN_GOOD EN_DEAL',
+        'EN_WAY',
         'EN_VERY EN_MUCH',
         'EN_MUCH EN_MUCH',
         'A EN_GREAT EN_DEAL',
-        'EN_WAY',
         'EN_MILES',
         'A EN_WHOLE EN_LOT',
+        'EN_WAY EN_WAY',
+        'EN_LOADS EN_AND EN_LOADS',
     ),
     'home': (
         'EN_GO EN_HOME',
@@ -561,6 +576,7 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         '_pick_verb EN_THAT EN_BACK',
         'EN_SCRATCH EN_THAT',
         'EN_GO EN_BACK EN_ONE EN_STEP',
+        'EN_RESET EN_ALL',
         'EN_RESET EN_EVERYTHING',
         'EN_RESET EN_THE EN_TASK',
         'EN_RESET',
@@ -578,13 +594,14 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_THIS EN_IS _name',
         'EN_REPEAT EN_THAT',
         'EN_REPEAT',
-        'EN_AGAIN',
         'EN_DO EN_IT EN_AGAIN',
         'EN_ONE EN_MORE EN_TIME',
         'EN_DO EN_THAT EN_AGAIN',
         'EN_DO EN_THAT EN_ONE EN_MORE EN_TIME',
         'EN_REPEAT EN_THE EN_LAST EN_ONE',
         'EN_REPEAT EN_THE EN_LAST EN_MOVE',
+        'EN_DO EN_IT ONCE EN_MORE',
+        'EN_DO EN_THAT ONCE EN_AGAIN',
         '__meta_plus_2',
         'EN_QUIT',
         'EN_EXIT',
@@ -614,6 +631,7 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_LOW',
         'EN_FAR',
         'EN_FAR EN_AWAY',
+        'EN_FAR EN_AWAY EN_FROM ME',
         'EN_FAR EN_FROM ME',
         'EN_CLOSE EN_TO ME',
         'EN_CLOSE',
@@ -621,6 +639,7 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_FAR _xto EN_LEFT',
         'EN_FAR EN_LEFT',
         'EN_FAR _xto EN_RIGHT',
+        'EN_FAR EN_RIGHT',
         'EN_MUCH force_noun',
     ),
     'noun_np': (
@@ -728,6 +747,7 @@ PHRASES: dict[str, tuple[str, ...]] = {
     'EN_AWAY': ('away',),
     'EN_AWESOME': ('awesome',),
     'EN_BACK': ('back',),
+    'EN_BANG': ('bang',),
     'EN_BE': ('be',),
     'EN_BETTER': ('better',),
     'EN_BINGO': ('bingo',),
@@ -743,7 +763,7 @@ PHRASES: dict[str, tuple[str, ...]] = {
     'EN_CARE': ('care',),
     'EN_CAREFUL': ('careful',),
     'EN_CAREFULLY': ('carefully',),
-    'EN_CENTRE': ('centre',),
+    'EN_CENTRE': ('centre', 'center',),
     'EN_CHANGE': ('change',),
     'EN_CHUCK': ('chuck',),
     'EN_CLICK': ('click',),
@@ -771,6 +791,7 @@ PHRASES: dict[str, tuple[str, ...]] = {
     'EN_EMERGENCY': ('emergency',),
     'EN_END': ('end',),
     'EN_ENOUGH': ('enough',),
+    'EN_ERM': ('erm',),
     'EN_EVEN': ('even',),
     'EN_EVER': ('ever',),
     'EN_EVERYTHING': ('everything',),
@@ -926,6 +947,7 @@ PHRASES: dict[str, tuple[str, ...]] = {
     'EN_RETURN': ('return',),
     'EN_RIGHT': ('right',),
     'EN_ROUGHLY': ('roughly',),
+    'EN_SAME': ('same',),
     'EN_SAY': ('say',),
     'EN_SCOOT': ('scoot',),
     'EN_SCRATCH': ('scratch',),
@@ -961,6 +983,7 @@ PHRASES: dict[str, tuple[str, ...]] = {
     'EN_STILL': ('still',),
     'EN_STOP': ('stop',),
     'EN_STORE': ('store',),
+    'EN_STRENGTH': ('strength',),
     'EN_SWITCH': ('switch',),
     'EN_TAD': ('tad',),
     'EN_TAKE': ('take',),
