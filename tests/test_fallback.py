@@ -61,9 +61,9 @@ def test_meaning_codes_expand_to_intent_json():
 # right at the first ask, wrong exact (docs/language.md). Floors, not targets: a change that loses
 # coverage on a writer's set fails here.
 WRITER_FLOORS = {
-    "paraphrases_fresh.tsv": (155, 138, 147, 0),
-    "paraphrases_w1.tsv": (150, 96, 124, 0),
-    "paraphrases_w2.tsv": (150, 109, 129, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
+    "paraphrases_fresh.tsv": (155, 153, 155, 0),
+    "paraphrases_w1.tsv": (150, 133, 146, 0),
+    "paraphrases_w2.tsv": (150, 137, 141, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
 }
 
 
@@ -168,6 +168,19 @@ def test_ambiguous_or_far_is_refused(parser):
     assert parser.nearest("what is the weather") is None
     assert parser.nearest("open the door") is None
     assert parser.nearest("") is None
+
+
+@pytest.mark.parametrize("text,kept", [
+    ("the other way", "other"), ("al revés", "revés"), ("overshot, go back a little", "back"),
+    ("ease up on the pressure now", "ease"), ("you went past it", "past"), ("está un poco bajito", "está"),
+])
+def test_a_word_that_turns_the_meaning_is_never_dropped(parser, text, kept):
+    """Dropping "other", "revés", "back", "ease", "past" or a complaint's subject proposed the same
+    direction again ("the other way" as "the way": more of the same) or the opposite ("ease up on
+    the grip" as "up the grip", "está un poco bajo" as "un poco más bajo"): such an utterance is
+    refused, or proposed with that word kept."""
+    c = parser.nearest(text)
+    assert c is None or kept in c.text.split()
 
 
 def test_decide_thresholds(parser):
