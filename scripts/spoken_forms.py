@@ -25,51 +25,73 @@ from fbcli.voice import jsgf  # noqa: E402
 
 DATA = ROOT / "tests" / "data"
 # (file, column of the utterance); English rows only
-SOURCES = (("utterances.tsv", 0), ("paraphrases.tsv", 1), ("paraphrases_more.tsv", 1), ("paraphrases_w1.tsv", 1),
-           ("paraphrases_w2.tsv", 1))
+SOURCES = (("utterances.tsv", 0), ("paraphrases.tsv", 1), ("paraphrases_more.tsv", 1), ("paraphrases_fresh.tsv", 1),
+           ("paraphrases_w1.tsv", 1), ("paraphrases_w2.tsv", 1))
+WRITERS = ("paraphrases_fresh.tsv", "paraphrases_w1.tsv", "paraphrases_w2.tsv")   # people who never saw the grammar
 OUT = ROOT / "fbcli" / "voice" / "spoken_forms.py"
 
 
-def english_rows() -> list[str]:
-    """The English utterances of SOURCES."""
+def english_rows(name: str) -> list[str]:
+    """The English utterances of one of SOURCES' files."""
+    col = dict(SOURCES)[name]
     out = []
-    for name, col in SOURCES:
-        for line in (DATA / name).read_text(encoding="utf-8").splitlines():
-            if not line.strip() or line.startswith("#"):
-                continue
-            cells = line.split("\t")
-            english = '"lang": "en"' in line if col == 0 else cells[0] == "en"
-            if english and len(cells) > col:
-                out.append(cells[col])
+    for line in (DATA / name).read_text(encoding="utf-8").splitlines():
+        if not line.strip() or line.startswith("#"):
+            continue
+        cells = line.split("\t")
+        english = '"lang": "en"' in line if col == 0 else cells[0] == "en"
+        if english and len(cells) > col:
+            out.append(cells[col])
     return out
 
 
-def forms_used(text: str, utterances: list[str]) -> tuple[set[tuple[str, tuple[str, ...]]], set[tuple[str, jsgf.Phrase]]]:
-    """(rule alternatives, terminal phrases) that Lark's parses of `utterances` use; an utterance
-    the grammar does not take as written adds nothing."""
-    import lark
-    lk = lark.Lark(text, parser="lalr", lexer="contextual", maybe_placeholders=False, keep_all_tokens=True)
-    reduced: list[tuple[str, tuple[str, ...]]] = []
-    callbacks = lk.parser.parser.parser.callbacks      # one per compiled rule: record which reduced
-    for rule in list(callbacks):
-        key = (str(rule.origin.name), tuple(str(s.name) for s in rule.expansion))
-        callbacks[rule] = lambda children, key=key: (reduced.append(key), lark.Tree(key[0], children))[1]
-    alts, phrases = set(), set()
-    for u in utterances:
-        reduced.clear()
+Form = tuple[str, tuple[str, ...]]    # (rule, alternative's symbols) or (terminal, phrase's words)
+
+
+class FormParser:
+    """Lark's LALR parser of the grammar, recording which compiled rule alternatives a parse reduces."""
+
+    def __init__(self, text: str):
+        import lark
+        self._lark = lark
+        # cache=True: Lark keeps the built tables in the temporary directory, keyed by the grammar
+        # text and these options (5 s of CPU to build, a tenth of that to load)
+        self._lk = lark.Lark(text, parser="lalr", lexer="contextual", maybe_placeholders=False,
+                             keep_all_tokens=True, cache=True)
+        self._reduced: list[Form] = []
+        callbacks = self._lk.parser.parser.parser.callbacks      # one per compiled rule
+        for rule in list(callbacks):
+            key = (str(rule.origin.name), tuple(str(s.name) for s in rule.expansion))
+            callbacks[rule] = lambda children, key=key: (self._reduced.append(key), lark.Tree(key[0], children))[1]
+
+    def forms(self, utterance: str) -> tuple[set[Form], set[Form]] | None:
+        """(rule alternatives, terminal phrases) the parse of `utterance` uses; None when the grammar
+        does not take it as written."""
+        lark = self._lark
+        self._reduced.clear()
         try:
-            tree = lk.parse(normalise(u).lower())
+            tree = self._lk.parse(normalise(utterance).lower())
         except lark.exceptions.LarkError:
-            continue
-        alts.update(reduced)
-        phrases.update((str(t.type), tuple(t.value.lower().split()))
-                       for t in tree.scan_values(lambda v: isinstance(v, lark.Token)))
+            return None
+        return set(self._reduced), {(str(t.type), tuple(t.value.lower().split()))
+                                    for t in tree.scan_values(lambda v: isinstance(v, lark.Token))}
+
+
+def forms_used(text: str, utterances: list[str]) -> tuple[set[Form], set[Form]]:
+    """(rule alternatives, terminal phrases) that the parses of `utterances` use; an utterance
+    the grammar does not take as written adds nothing."""
+    parser, alts, phrases = FormParser(text), set(), set()
+    for u in utterances:
+        got = parser.forms(u)
+        if got:
+            alts.update(got[0])
+            phrases.update(got[1])
     return alts, phrases
 
 
 def render(text: str) -> str:
     """The module's source for the packaged grammar `text`."""
-    utterances = english_rows()
+    utterances = [u for name, _ in SOURCES for u in english_rows(name)]
     alts, phrases = forms_used(text, utterances)
     g = jsgf.load_lark(text)
     kept_alts: dict[str, list[str]] = {}

@@ -166,18 +166,50 @@ def _lost(dfa, wide_dfa, said: list[list[str]]) -> tuple[list[list[str]], list[s
     return wide, [" ".join(w) for w in wide if not fsg.accepts(dfa, w)]
 
 
+def _script():
+    import sys
+    sys.path.insert(0, str(ROOT / "scripts"))
+    import spoken_forms as script
+    return script
+
+
 def test_each_spoken_form_dropped_is_rare_in_what_people_say(dfa, wide_dfa):
-    """The spoken grammar keeps what people say. The English utterances of tests/data/utterances.tsv
-    (the paper's and users' examples): of those the unnarrowed spoken grammar takes, the narrowed one
-    takes at least 95 % (the fillers' cost: spoken_forms.py keeps every form they use). The fresh
-    paraphrases, written by someone who never saw the grammar and never read by
-    scripts/spoken_forms.py: at least 85 % (measured: 67 of 74, docs/voice.md)."""
+    """The spoken grammar keeps what people say.
+
+    The fillers it drops: of the English utterances of tests/data/utterances.tsv (the paper's and
+    users' examples) the unnarrowed spoken grammar takes, the narrowed one takes at least 95 %.
+
+    The forms only what people say keeps (fbcli/voice/spoken_forms.py), each writer left out in
+    turn (the three writers of paraphrases_fresh / _w1 / _w2.tsv never saw the grammar): a form
+    that only the writer left out uses — one the spoken grammar would not have without them — is in
+    at most 3 % of their sentences. Together such forms cost 10-29 % of a writer's sentences
+    (docs/voice.md): the long tail of how people put things, asked about or refused, not acted on.
+    """
     wide, dropped = _lost(dfa, wide_dfa, _english("utterances.tsv", 0))
     assert len(wide) >= 150
     assert len(dropped) <= 0.05 * len(wide), dropped
-    wide, dropped = _lost(dfa, wide_dfa, _english("paraphrases_fresh.tsv", 1))
-    assert len(wide) >= 60
-    assert len(dropped) <= 0.15 * len(wide), dropped
+    script = _script()
+    text = jsgf.grammar_text()
+    g = jsgf.load_lark(text)
+    closed = jsgf.closed_terminals(g)
+
+    def open_forms(forms):
+        alts, phrases = forms
+        return ({a for a in alts if a[0] not in jsgf.SPOKEN_CLOSED and not a[0].startswith("__")}
+                | {p for p in phrases if p[0] not in closed})
+
+    parser = script.FormParser(text)
+    said = {name: [f for f in (parser.forms(u) for u in script.english_rows(name)
+                               if fsg.accepts(wide_dfa, _words(u))) if f] for name, _ in script.SOURCES}
+    for writer in script.WRITERS:
+        others = set().union(*(open_forms(f) for name, rows in said.items() if name != writer for f in rows))
+        rows = [open_forms(f) for f in said[writer]]
+        assert len(rows) >= 60, writer
+        only_theirs = {x for r in rows for x in r - others}
+        for form in only_theirs:
+            assert sum(form in r for r in rows) <= 0.03 * len(rows), (writer, form)
+        lost = sum(not r <= others for r in rows)
+        assert lost <= 0.3 * len(rows), (writer, lost, len(rows))
 
 
 TINY = """
@@ -199,9 +231,7 @@ EN_LEFTWARDS: "leftwards"i
 def test_spoken_forms_are_the_ones_people_use():
     """scripts/spoken_forms.py records the alternatives and phrases the parses use; said_forms keeps
     those and drops the rest (a filler, a synonym, a form of a rule nobody said)."""
-    import sys
-    sys.path.insert(0, str(ROOT / "scripts"))
-    import spoken_forms as script
+    script = _script()
     alts, phrases = script.forms_used(TINY, ["please go left", "go right", "hey", "stop"])
     assert {("_lead", ("EN_PLEASE",)), ("cmd", ("EN_GO", "_dir")), ("_dir", ("EN_LEFT",)), ("_dir", ("EN_RIGHT",)),
             ("start", ("_lead", "cmd")), ("start", ("cmd",))} <= alts

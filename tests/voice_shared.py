@@ -10,6 +10,7 @@ from __future__ import annotations
 import atexit
 import functools
 import os
+import shutil
 from concurrent.futures import Future
 from pathlib import Path
 from typing import Any
@@ -113,13 +114,15 @@ def outcome(set_name: str, file: str, condition: str = "clean", holding: bool = 
 @functools.cache
 def grammar_cache_home() -> str:
     """The run's XDG_CACHE_HOME for fbcli subprocesses (tests/cache_home.py: the parser's tables)
-    with the speech grammar compiled into it too (keyed by the grammar's content, so a warm cache
-    answers exactly as a cold one)."""
+    with the speech grammar in it too (copied from this user's cache, built there once if need be;
+    keyed by the grammar's content, so a warm cache answers exactly as a cold one)."""
     from cache_home import shared_cache_home
     from fbcli.voice.engine import compile_grammar
     from fbcli.voice.models import find_model
     home = shared_cache_home()
     voice = Path(home) / "fbcli" / "voice"
     voice.mkdir(parents=True, exist_ok=True)
-    compile_grammar(find_model("en"), directory=voice)
+    mine = compile_grammar(find_model("en"))      # this user's cache, as the run's recogniser reads it
+    for f in (mine.jsgf_path, mine.fsg_path):      # copied: a cold build costs ~1 s of CPU
+        shutil.copyfile(f, voice / Path(f).name)
     return home
