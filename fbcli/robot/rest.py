@@ -68,9 +68,10 @@ class Rest:
                 moving.append(name)
                 boxes.append(self._aabb(body))
         near = set()
+        names = self._names
         for lo, hi in _clusters(boxes):
             found = self._overlapping([a - MARGIN for a in lo], [a + MARGIN for a in hi]) or ()
-            near.update(self._names[b] for b, _ in found if b in self._names)
+            near.update([names[b] for b, _ in found if b in names])
         for name in objects:            # in the scene's order, not a set's (which varies with the
             if name in near and name in frozen:     # string hash seed, and so would the simulation)
                 self.thaw(name)
@@ -109,8 +110,8 @@ class Rest:
 def _clusters(boxes):
     """The boxes merged into one bounding box when they lie within 0.3 m of each other (one
     query for the gripper and what it holds), else as they are."""
-    lo = [min(b[0][i] for b in boxes) for i in range(3)]
-    hi = [max(b[1][i] for b in boxes) for i in range(3)]
+    lo = [min(v) for v in zip(*(b[0] for b in boxes))]
+    hi = [max(v) for v in zip(*(b[1] for b in boxes))]
     if max(h - l for l, h in zip(lo, hi)) < 0.3:
         return [(lo, hi)]
     return boxes
