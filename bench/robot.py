@@ -4,6 +4,8 @@ Run: python bench/robot.py           (prints a results table; wall times on this
      python bench/robot.py --sweep   (the grasp sweep of docs/robot.md: 80 store/give runs)
      python bench/robot.py --tasks   (only the seed tasks at speed 1.0 and 0.5: a fixed workload
                                       to count instructions with, e.g. under valgrind's callgrind)
+     python bench/robot.py --phases  (the seed tasks, split by instruction and motion phase: control
+                                      periods, physics steps, and the wall time of the physics)
 """
 from __future__ import annotations
 
@@ -154,6 +156,55 @@ def tasks() -> None:
     print(f"seed tasks: {sim:.2f} s simulated (including 2 x 0.1 s of scene set-up)")
 
 
+def phases() -> None:
+    """The seed tasks of main(), each control period counted under (instruction, phase): the
+    Motion method that stepped it (a trajectory coarse or period by period, a settle, CLOSE...)."""
+    from collections import defaultdict
+    from fbcli.robot import Program, Robot
+    seen: dict[tuple[str, str], list] = defaultdict(lambda: [0, 0, 0.0])   # periods, physics steps, s
+
+    def counted(r):
+        m, step, stepsim = r.motion, r.motion.step, r.motion._stepsim
+        clock = [0.0]
+
+        def timed():
+            t = time.perf_counter()
+            stepsim()
+            clock[0] += time.perf_counter() - t
+
+        def step_counted(n: int = 1) -> None:
+            caller = sys._getframe(1).f_code.co_name
+            if caller == "_follow":
+                caller = "trajectory, " + ("coarse" if m._coarse_now else "period by period")
+            op = " ".join((m.control.op or "-").split("(")[0].split()[:2])
+            physics, spent = m.physics_steps, clock[0]
+            step(n)
+            row = seen[(op, caller)]
+            row[0] += n
+            row[1] += m.physics_steps - physics
+            row[2] += clock[0] - spent
+        m._stepsim, m.step = timed, step_counted
+
+    sim = 0.0
+    for speed in (1.0, 0.5):
+        r = Robot(0)
+        counted(r)
+        s0 = r.sim_time
+        for task, args, place in CASES:
+            v = _mid(r, place, speed) if place else {"speed": speed, "force": 10.0}
+            r.start(Program.parse(SEEDS[task]), args, v)
+            r.finish()
+        sim += r.sim_time - s0
+        r.close()
+    total = sum(row[2] for row in seen.values())
+    print(f"load average {os.getloadavg()[0]:.1f}; seed tasks {sim:.2f} s simulated; physics {1000 * total:.0f} ms wall")
+    print(f"{'instruction':14s} {'phase':34s} {'periods':>8s} {'physics':>8s} {'ms':>7s} {'us/step':>8s} {'share':>6s}")
+    for (op, phase), (periods, physics, spent) in sorted(seen.items(), key=lambda kv: -kv[1][2]):
+        print(f"{op:14s} {phase:34s} {periods:8d} {physics:8d} {1000 * spent:7.1f} "
+              f"{1e6 * spent / max(physics, 1):8.1f} {100 * spent / total:5.1f}%")
+
+
 if __name__ == "__main__":
     args = sys.argv[1:]
-    sweep() if "--sweep" in args else tasks() if "--tasks" in args else main()
+    (sweep() if "--sweep" in args else tasks() if "--tasks" in args else phases() if "--phases" in args
+     else main())
