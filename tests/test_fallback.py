@@ -183,6 +183,14 @@ def test_a_word_that_turns_the_meaning_is_never_dropped(parser, text, kept):
     assert c is None or kept in c.text.split()
 
 
+@pytest.mark.parametrize("text", ["milímetros a la izquierda", "unas centímetros más arriba", "centimetres higher"])
+def test_an_amount_is_never_invented(parser, text):
+    """An inserted "a" / «un» may read as the number 1 ("a milímetros a la izquierda": 1 mm); no
+    candidate has an amount whose number was not typed."""
+    for c in parser._fallback().ranked(text):
+        assert c.intent.amount is None, c
+
+
 def test_decide_thresholds(parser):
     found = parser._fallback().ranked("a litle more to the left")
     assert decide(found, 6, 1.4, 0.35, 0.2) is found[0]

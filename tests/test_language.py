@@ -206,6 +206,19 @@ def test_strict_build_has_no_conflicts_or_collisions(cold_parser):
     assert cold_parser.parse("más a la izquierda").axis == "x"
 
 
+
+def test_every_rule_that_makes_a_value_has_its_builder_method():
+    """An alternative left without its -> alias (`a | b -> alias` aliases b only) reduces to its rule's
+    name; build.py must have a method for every such name, or the parse fails with an AttributeError
+    at that sentence ("not so close" did, in session 5, until the alternatives were grouped)."""
+    from lark import Lark
+    from fbcli.language.build import IntentBuilder
+    from fbcli.language.grammar import grammar_text
+    rules = Lark(grammar_text(), parser="lalr").rules
+    names = {str(r.alias or r.origin.name) for r in rules if not r.options.expand1}
+    assert {n for n in names if not n.startswith("_") and not hasattr(IntentBuilder, n)} == set()
+
+
 # ------------------------------------------------------------------ fuzzing
 WORDS = sorted({"more", "to", "the", "left", "más", "a", "la", "izquierda", "un", "poco",
                                      "not", "so", "cm", "5", "2,5", "%", "store", "the", "cube", "soy", "I", "am"})

@@ -68,6 +68,7 @@ class _ObjectId(str):
     pass
 
 
+_AND_A_HALF = frozenset({"ES_MEDIO", "EN_HALF"})   # after the unit: "… and a half", «… y medio»
 _IT = object()   # "it", "lo": the object the session is working with
 _EVERY = frozenset({"EN_ALL", "EN_EVERYTHING", "EN_TASKS", "ES_TODO", "ES_TODAS", "ES_TAREAS"})   # reset all
 
@@ -125,9 +126,13 @@ class IntentBuilder:
 
     def len_amount(self, children):
         value, unit = [c for c in children if not isinstance(c, Token)]     # "about", "otros": no value
+        if any(isinstance(c, Token) and c.type in _AND_A_HALF for c in children):
+            value += 0.5                                                    # «un centímetro y medio»
         return Amount(value, unit)
 
-    pct_amount = len_amount
+    def pct_amount(self, children):
+        value, unit = [c for c in children if not isinstance(c, Token)]
+        return Amount(value, unit)
 
     # -- corrections
     def graded(self, children):

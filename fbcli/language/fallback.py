@@ -35,6 +35,7 @@ INSERT_COST = 0.45          # a function word the utterance left out
 OTHER_LANGUAGE = 0.4        # … more when it is a word of the other language
 INSERTABLE = frozenset({"EN_THE", "EN_TO", "A", "EN_IT", "EN_OF", "EN_MORE", "ES_LA", "ES_EL", "ES_DE",
                         "ES_AL", "ES_MAS", "ES_LO"})
+_AMOUNT_WORDS = frozenset(NUMBER_WORDS) | {"EN_HALF", "ES_MEDIO", "EN_COUPLE", "ES_PAR"}
 _WORD = re.compile(r"\d+(?:[.,]\d+)?|%|[^\W\d_]+(?:'[^\W\d_]+)*")
 _NUMBER = re.compile(r"\d+(?:[.,]\d+)?$")
 
@@ -153,16 +154,25 @@ class Fallback:
         return found
 
     def ranked(self, text: str, limit: int = 4) -> list[Candidate]:
-        """The nearest sentences (each re-parsed for its intent), nearest first."""
+        """The nearest sentences (each re-parsed for its intent), nearest first; none whose amount
+        needs a number the utterance did not have ("unos milímetros" is not "unos a milímetros": 1 mm)."""
         found = []
+        typed = sum(self._is_number(w) for w in _WORD.findall(text))
         for cost, path in self.candidates(text, limit=limit):
             sentence = " ".join(path)
             try:
                 intent = self._parser.parse_exact(sentence)
             except Exception:  # noqa: BLE001 - a path the parser's own checks refuse is no candidate
                 continue
+            if getattr(intent, "amount", None) is not None and sum(map(self._is_number, path)) > typed:
+                continue
             found.append(Candidate(sentence, intent, cost))
         return found
+
+    def _is_number(self, word: str) -> bool:
+        """A number, or a word that may be one ("two", «dos», "a", «un», "half", «medio», "couple")."""
+        low = word.lower()
+        return bool(_NUMBER.match(low)) or bool(self._terminals(low) & _AMOUNT_WORDS)
 
     def nearest(self, text: str) -> Candidate | None:
         """The candidate to ask about, or None (too far, ambiguous, or nothing near)."""
