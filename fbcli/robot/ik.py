@@ -16,10 +16,10 @@ import numpy as np
 from fbcli.robot import arm
 
 POS_TOL = 1e-3          # m
+ORN_TOL = 1e-2          # rad
 # The plain (near) IK's damping of every joint: PyBullet's default (0.1) moves a joint a fifth of
 # the way a step, so a waypoint 4 cm on took all 40 iterations to 0.05 mm; 0.01 takes ~5 to 0.001 mm.
 NEAR_DAMPING = [0.01] * 9
-ORN_TOL = 1e-2          # rad
 # A comfortable elbow-up pose, the arm leaning toward the operator, gripper down.
 REST = (0.0, 0.45, 0.0, 1.75, 0.0, 0.95, 0.0)
 
