@@ -27,7 +27,7 @@ def _rows(path: Path) -> list[tuple[str, dict]]:
     return rows
 
 
-ROWS = _rows(DATA)
+ROWS = _rows(DATA) + _rows(DATA.with_name("utterances_more.tsv"))   # the examples, then session 5's pins
 
 
 @pytest.fixture(scope="session")
