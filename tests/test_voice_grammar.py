@@ -155,6 +155,12 @@ def test_spoken_grammar_drops_the_paths_other_speech_was_heard_as(dfa, wide_dfa)
         assert fsg.accepts(dfa, _words(said)), said
 
 
+@pytest.fixture(scope="module")
+def fillers_dfa(en_words):
+    """The spoken grammar with only its narrowing of fillers (not the forms of spoken_forms.py)."""
+    return fsg.compile_jsgf(jsgf.generate(LARK, "en", known_word=en_words.__contains__, forms=False))
+
+
 def _english(name: str, column: int) -> list[list[str]]:
     lines = (ROOT / "tests" / "data" / name).read_text(encoding="utf-8").splitlines()
     rows = [ln.split("\t") for ln in lines if ln.strip() and not ln.startswith("#")]
@@ -173,11 +179,13 @@ def _script():
     return script
 
 
-def test_each_spoken_form_dropped_is_rare_in_what_people_say(dfa, wide_dfa):
+def test_each_spoken_form_dropped_is_rare_in_what_people_say(fillers_dfa, wide_dfa):
     """The spoken grammar keeps what people say.
 
     The fillers it drops: of the English utterances of tests/data/utterances.tsv (the paper's and
-    users' examples) the unnarrowed spoken grammar takes, the narrowed one takes at least 95 %.
+    users' examples) the unnarrowed spoken grammar takes, the one without fillers takes at least
+    95 %. (The forms are measured on the writers, below: spoken_forms.py is written for one state
+    of the grammar and of the tables, and the tables grow.)
 
     The forms only what people say keeps (fbcli/voice/spoken_forms.py), each writer left out in
     turn (the three writers of paraphrases_fresh / _w1 / _w2.tsv never saw the grammar): a form
@@ -185,7 +193,7 @@ def test_each_spoken_form_dropped_is_rare_in_what_people_say(dfa, wide_dfa):
     at most 3 % of their sentences. Together such forms cost 10-29 % of a writer's sentences
     (docs/voice.md): the long tail of how people put things, asked about or refused, not acted on.
     """
-    wide, dropped = _lost(dfa, wide_dfa, _english("utterances.tsv", 0))
+    wide, dropped = _lost(fillers_dfa, wide_dfa, _english("utterances.tsv", 0))
     assert len(wide) >= 150
     assert len(dropped) <= 0.05 * len(wide), dropped
     script = _script()

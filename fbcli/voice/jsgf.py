@@ -234,12 +234,12 @@ def said_forms(g: LarkGrammar, alternatives: dict[str, tuple[str, ...]] | None =
     return LarkGrammar(g.start, rules, terms)
 
 
-def narrow_for_speech(g: LarkGrammar, lang: str = "en") -> LarkGrammar:
+def narrow_for_speech(g: LarkGrammar, lang: str = "en", forms: bool = True) -> LarkGrammar:
     """`g` with the spoken grammar's narrowing: for English only the forms people say
-    (`said_forms`: spoken_forms.py is derived from English tables), without SPOKEN_DROP /
-    SPOKEN_DROP_SEQ, and at most one filler before and one after the utterance (the start rule's
-    repetitions not recursed)."""
-    if lang == "en":
+    (`said_forms`, unless `forms` is false: spoken_forms.py is derived from English tables),
+    without SPOKEN_DROP / SPOKEN_DROP_SEQ, and at most one filler before and one after the
+    utterance (the start rule's repetitions not recursed)."""
+    if lang == "en" and forms:
         g = said_forms(g)
     rules = dict(g.rules)
     for name, drop in SPOKEN_DROP.items():
@@ -329,12 +329,12 @@ def emit(rules, terms, start: str, name: str = "fbcli") -> str:
 
 def generate(text: str | None = None, lang: str = "en",
              known_word: Callable[[str], bool] | None = None,
-             exclude: frozenset[str] = SPOKEN_EXCLUDE, narrow: bool = True) -> str:
+             exclude: frozenset[str] = SPOKEN_EXCLUDE, narrow: bool = True, forms: bool = True) -> str:
     """The JSGF for `lang` from the .lark text (default: the packaged grammar); `narrow`: the
-    spoken grammar's narrowing (narrow_for_speech)."""
+    spoken grammar's narrowing (narrow_for_speech; `forms`: with only the forms people say)."""
     g = load_lark(text if text is not None else grammar_text())
     if narrow:
-        g = narrow_for_speech(g, lang)
+        g = narrow_for_speech(g, lang, forms)
     rules, terms = speakable(g, lang, known_word, exclude=exclude)
     if g.start not in rules:
         raise VoiceError(f"the grammar has nothing that can be said in '{lang}' with this acoustic model",
