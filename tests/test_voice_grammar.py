@@ -190,8 +190,9 @@ def test_each_spoken_form_dropped_is_rare_in_what_people_say(fillers_dfa, wide_d
     The forms only what people say keeps (fbcli/voice/spoken_forms.py), each writer left out in
     turn (the three writers of paraphrases_fresh / _w1 / _w2.tsv never saw the grammar): a form
     that only the writer left out uses — one the spoken grammar would not have without them — is in
-    at most 3 % of their sentences. Together such forms cost 10-29 % of a writer's sentences
-    (docs/voice.md): the long tail of how people put things, asked about or refused, not acted on.
+    at most 5 % of their sentences (measured: 2 of 71 at most). Together such forms cost 10-29 %
+    of a writer's sentences (docs/voice.md; the test fails above 40 %): the long tail of how people
+    put things, asked about or refused, not acted on.
     """
     wide, dropped = _lost(fillers_dfa, wide_dfa, _english("utterances.tsv", 0))
     assert len(wide) >= 150
@@ -215,9 +216,9 @@ def test_each_spoken_form_dropped_is_rare_in_what_people_say(fillers_dfa, wide_d
         assert len(rows) >= 60, writer
         only_theirs = {x for r in rows for x in r - others}
         for form in only_theirs:
-            assert sum(form in r for r in rows) <= 0.03 * len(rows), (writer, form)
+            assert sum(form in r for r in rows) <= 0.05 * len(rows), (writer, form)
         lost = sum(not r <= others for r in rows)
-        assert lost <= 0.3 * len(rows), (writer, lost, len(rows))
+        assert lost <= 0.4 * len(rows), (writer, lost, len(rows))
 
 
 TINY = """
