@@ -78,13 +78,15 @@ basta para | revierte deshaz | anula deshaz
 # the grip" is not "up the grip") or the subject of a complaint ("está un poco bajo" is not "un poco
 # más bajo": it's low, so higher), nor a stop ("stop, that's fine" is not an approval alone), an
 # object pronoun ("hit me" is not "hit"), a place word ("next to the box" is not "to the box") or
-# what a correction is about ("velocity up" is not "up", "a few cm" not "a cm").
+# what a correction is about ("velocity up" is not "up", "a few cm" not "a cm"), or where ("ponlo
+# ahí" is not "ponlo").
 MEANING_WORDS = frozenset("""
 not no don't dont never less too nor without half other opposite reverse back past overshot ease
 it's its stop wait halt me us next near behind under beside below above outside underneath
-few speed velocity force pressure grip
+few speed velocity force pressure grip here there
 menos demasiado nunca tan ni sin medio media otra otro contrario revés reves está esta espera detente
 quieto debajo detrás junto fuera lado velocidad fuerza presión presion
+ahí ahi aquí aqui allí alli
 """.split())
 
 FILLERS = frozenset("""
