@@ -123,12 +123,13 @@ def test_tuning_rows_are_understood(scores):
     assert s["proposed_wrong"] == 0
 
 
-@pytest.mark.parametrize("part,first_ask", [("held", 0.95), ("held_clean", 0.93)])
+@pytest.mark.parametrize("part,first_ask", [("held", 0.95), ("held_clean", 0.95)])
 def test_held_out_rows_meet_the_targets(scores, part, first_ask):
     """The issue's targets on rows held aside: exact >= 85 %, wrong exact <= 1 %, exact or right at
-    the first ask >= 95 %. "held_clean" leaves out the held rows session 4's tuning rows repeat; on
-    it the first-ask rate is 94.1 % (80/85), under the target: the floor here is what was measured,
-    not the target (docs/language.md; the fresh split is the check that counts)."""
+    the first ask >= 95 %. "held_clean" leaves out the held rows a row tuned on repeats (session 4's
+    tuning rows, the writers' sets); session 5 measured 97.6 % (held) and 97.5 % (held, clean, 79/81)
+    at the first ask. These rows were written by the engineer tuning the grammar: the held-out
+    writers' sets (paraphrases_fresh_*.tsv, bench/paraphrase.py) are the check that counts."""
     s = scores[part]
     assert s["exact_rate"] >= 0.85
     assert s["wrong_exact_rate"] <= 0.01
