@@ -184,6 +184,7 @@ class IntentBuilder:
         level = _first(children, Level)
         return Correction("accuracy", "force", -1, level.n if level else NO_HEDGE)
 
+    nearly = _const(Correction(None, None, None, 1, None, elliptical=True))   # "almost there": a tiny bit more
     firm_grip = _const(Correction("accuracy", "force", 1, NO_HEDGE))    # "sujétalo bien"
     too_hard = _const(Correction("accuracy", "force", -1, NO_HEDGE))    # "estás apretando demasiado"
     not_so_hard = _const(Correction("accuracy", "force", -1, NOT_SO))   # "no aprietes tanto"
