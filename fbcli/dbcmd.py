@@ -8,7 +8,7 @@ from typing import Any
 
 from fbcli.config import database
 from fbcli.errors import FbcliError
-from fbcli.modes.common import say_migration_notes
+from fbcli.migration_notes import say_migration_notes
 from fbcli.transfer import _lang
 from taskdb import TaskDB
 from taskdb.names import kept_apart_note

@@ -8,9 +8,10 @@ import threading
 
 from fbcli import config as config_mod
 from fbcli.errors import FbcliError
+from fbcli.migration_notes import say_migration_notes
 from fbcli.modes import json as json_mode
 from fbcli.modes import text
-from fbcli.modes.common import given_lines, say_migration_notes, script_lines
+from fbcli.modes.common import given_lines, script_lines
 from fbcli.render import Style, can_encode
 from fbcli.sanitise import visible
 from fbcli.warmup import warm_parser

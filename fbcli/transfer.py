@@ -11,7 +11,7 @@ from fbcli.config import database
 from fbcli.errors import FbcliError, TaskDBError
 from fbcli.inputs import Refused, read_limited
 from fbcli.messages import operator_lang
-from fbcli.modes.common import say_migration_notes
+from fbcli.migration_notes import say_migration_notes
 from fbcli.sanitise import NotFiniteError, json_text, visible
 from taskdb import TaskDB
 from taskdb.backends import is_server_url

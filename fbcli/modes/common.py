@@ -5,12 +5,9 @@ import os
 import traceback
 from typing import IO, Callable, Iterable, Iterator
 
-from fbcli.messages import operator_lang
 from fbcli.render import Style, echo, render_turn, to_ascii
-from fbcli.sanitise import visible
 from fbcli.table_map import scene_view
 from fbcli.turn import Turn
-from taskdb.names import kept_apart_note
 
 # Words a newcomer types that are not in the grammar but have one obvious meaning here.
 ALIASES = {"?": "help", "h": "help", "exit()": "quit", "quit()": "quit"}
@@ -95,11 +92,3 @@ def answer(session, line: str, style: Style, stream: IO[str]) -> Turn:
     return turn
 
 
-def say_migration_notes(db, lang_pref: str | None, stream: IO[str]) -> None:
-    """What opening `db` migrated that the operator must know (the namesakes migration 005 kept
-    apart), one `fbcli: NOTE: …` line each on `stream` (stderr: never among --json's Turn lines), in
-    the operator's language (`lang_pref`, else the locale's). Said by the front end that opened it."""
-    lang = operator_lang(lang_pref)
-    for names in db.kept_apart_by_migration:
-        stream.write(f"fbcli: {visible(kept_apart_note(names, lang))}\n")
-    stream.flush()

@@ -23,7 +23,8 @@ from rich.console import Console
 from fbcli.confirm import reply
 from fbcli.errors import FbcliError
 from fbcli.messages import say
-from fbcli.modes.common import alias, is_clear, safe_handle, say_migration_notes, turn_lines
+from fbcli.migration_notes import say_migration_notes
+from fbcli.modes.common import alias, is_clear, safe_handle, turn_lines
 from fbcli.modes.interrupt import Cancelled, Interrupts
 from fbcli.private import private_dir, private_file
 from fbcli.render import Style, can_encode

@@ -9,7 +9,7 @@ from typing import Any
 
 from fbcli.config import database
 from fbcli.errors import FbcliError, TaskDBError
-from fbcli.modes.common import say_migration_notes
+from fbcli.migration_notes import say_migration_notes
 from fbcli.render import can_encode, to_ascii
 from fbcli.report.document import build
 from fbcli.report.html import render_html
