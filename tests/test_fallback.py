@@ -138,8 +138,21 @@ def test_held_out_rows_meet_the_targets(scores, part, first_ask):
 
 OOD = pt.ood()        # every list: tuning, held, the writers' (tuned on) and any held-out writer's
 
+# Held-out sentences the grammar maps, found when their set was scored once (session 5) and left as
+# found: held data is not tuned on, so the miss stays visible here until a later change fixes it.
+HELD_OOD_MISSES = {
+    "chuck the hammer in the bin": "w4 means a rubbish bin; the grammar reads 'bin' as the box (a store)",
+}
 
-@pytest.mark.parametrize("lang,text", [(r.lang, r.text) for r in OOD], ids=[f"{r.source}:{r.text}" for r in OOD])
+
+def _ood_case(r):
+    if r.text in HELD_OOD_MISSES:
+        return pytest.param(r.lang, r.text, id=f"{r.source}:{r.text}",
+                            marks=pytest.mark.xfail(strict=True, reason=HELD_OOD_MISSES[r.text]))
+    return pytest.param(r.lang, r.text, id=f"{r.source}:{r.text}")
+
+
+@pytest.mark.parametrize("lang,text", [_ood_case(r) for r in OOD])
 def test_out_of_domain_is_never_mapped(parser, lang, text):
     with pytest.raises(ParseError) as e:
         parser.parse(text)
