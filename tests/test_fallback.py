@@ -64,6 +64,10 @@ WRITER_FLOORS = {
     "paraphrases_fresh.tsv": (155, 153, 155, 0),
     "paraphrases_w1.tsv": (150, 133, 146, 0),
     "paraphrases_w2.tsv": (150, 137, 141, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
+    # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
+    # writers' own conventions ("a tad", «un toque», «un cachito», "again").
+    "paraphrases_w3.tsv": (150, 70, 110, 5),
+    "paraphrases_w4.tsv": (150, 73, 98, 2),
 }
 
 
@@ -138,10 +142,12 @@ def test_held_out_rows_meet_the_targets(scores, part, first_ask):
 
 OOD = pt.ood()        # every list: tuning, held, the writers' (tuned on) and any held-out writer's
 
-# Held-out sentences the grammar maps, found when their set was scored once (session 5) and left as
-# found: held data is not tuned on, so the miss stays visible here until a later change fixes it.
+# Out-of-domain sentences the grammar maps, kept visible as strict expected failures. "chuck the
+# hammer in the bin" (w4, found when its set was scored held out in session 5): w4 means a rubbish
+# bin, but the tuning row "chuck the block in the bin" and utterances.tsv's "leave the pliers in
+# the bin" read it as the box: two writers' conventions that no grammar can both follow.
 HELD_OOD_MISSES = {
-    "chuck the hammer in the bin": "w4 means a rubbish bin; the grammar reads 'bin' as the box (a store)",
+    "chuck the hammer in the bin": "w4 means a rubbish bin; paraphrases.tsv and utterances.tsv read 'bin' as the box",
 }
 
 
