@@ -66,8 +66,8 @@ WRITER_FLOORS = {
     "paraphrases_w2.tsv": (150, 137, 141, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
     # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
-    "paraphrases_w3.tsv": (150, 70, 110, 5),
-    "paraphrases_w4.tsv": (150, 73, 98, 2),
+    "paraphrases_w3.tsv": (150, 70, 114, 5),
+    "paraphrases_w4.tsv": (150, 73, 108, 2),
 }
 
 
@@ -264,3 +264,35 @@ def test_the_spelling_step_never_raises_and_never_proposes_what_the_grammar_reje
         if e.candidate is not None:
             assert parser.parse_exact(e.candidate.text) == e.candidate.intent
             assert e.candidate.distance >= 0
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("would it be possible for you to perhaps shift the thing a wee bit more towards the left side",
+     "a little more to the left"),
+    ("ok now please move the thing downwards a bit", "a little lower"),
+    ("would you mind doing it a little faster, please", "a little faster"),
+    ("make the grip a little bit gentler please", "a little gentler"),
+    ("I'm so sorry, it needs to go very much further to the left", "very much more to the left"),
+    ("Maybe a little faster? Only if it's safe, of course", "a little faster"),     # an afterthought
+    ("quiero que lo muevas mucho más hacia la derecha", "mucho más a la derecha"),
+])
+def test_meaning_words_rebuild_a_correction_to_ask_about(parser, typed, proposed):
+    """When the search finds nothing, the direction and hedge words found are rebuilt into the
+    canonical sentence (slots.py): asked about, never acted on."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(typed)
+    c = e.value.candidate
+    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+
+
+@pytest.mark.parametrize("text", [
+    "move the chair a little to the left", "could you turn the music a bit lower", "drive a little faster",
+    "please speak a little slower", "lift the lid a bit higher", "la música un poco más fuerte por favor",
+    "go left a bit, sorry, I mean right", "a little less to the left", "make the speed a little lower",
+    "it's a little too far to the left now, sorry", "habla más despacio", "move it left then right",
+])
+def test_meaning_words_with_an_unknown_or_turning_word_are_refused(text):
+    """An unknown verb, object or place, two directions, or a word that turns the meaning: the rule
+    proposes nothing (the search alone decides)."""
+    from fbcli.language import slots
+    assert slots.propose(text, "en") is None and slots.propose(text, "es") is None

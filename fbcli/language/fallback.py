@@ -15,7 +15,7 @@ import re
 from dataclasses import dataclass
 from typing import Any
 
-from fbcli.language import spelling
+from fbcli.language import slots, spelling
 from fbcli.language.build import NUMBER_WORDS
 from fbcli.language.lexicon import FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS
 from fbcli.language.vocab import lang_of
@@ -25,6 +25,8 @@ from fbcli.language.vocab import lang_of
 MAX_DISTANCE = 1.4          # the candidate's total cost
 MAX_PER_WORD = 0.35         # … divided by the number of words typed
 MARGIN = 0.2                # a candidate with another meaning this close makes it ambiguous
+SLOTS_DISTANCE = MAX_DISTANCE  # a correction rebuilt from its meaning words (slots.py): as far as
+                               # the search reaches, the least sure kind of proposal
 MAX_EXPANSIONS = 6000       # search effort bound (a count, not a time)
 
 DELETE_FILLER = 0.3         # "um", "just", "pues"
@@ -174,10 +176,27 @@ class Fallback:
         low = word.lower()
         return bool(_NUMBER.match(low)) or bool(self._terminals(low) & _AMOUNT_WORDS)
 
-    def nearest(self, text: str) -> Candidate | None:
-        """The candidate to ask about, or None (too far, ambiguous, or nothing near)."""
+    def nearest(self, text: str, clauses: str | None = None) -> Candidate | None:
+        """The candidate to ask about, or None (too far, ambiguous, or nothing near). When the
+        search finds nothing, the correction its meaning-bearing words name (slots.py), at
+        distance `SLOTS_DISTANCE`, read from `clauses` (`text` with its punctuation) when given."""
         n = len(_WORD.findall(text))
-        return decide(self.ranked(text), n, MAX_DISTANCE, MAX_PER_WORD, MARGIN) if n else None
+        if not n:
+            return None
+        found = self.ranked(text)
+        chosen = decide(found, n, MAX_DISTANCE, MAX_PER_WORD, MARGIN)
+        if chosen is None:
+            chosen = self._from_slots(text if clauses is None else clauses)
+        return chosen
+
+    def _from_slots(self, text: str) -> Candidate | None:
+        sentence = slots.propose(text.replace("\u2019", "'"), self._vocab.guess_lang(text))
+        if sentence is None:
+            return None
+        try:
+            return Candidate(sentence, self._parser.parse_exact(sentence), SLOTS_DISTANCE)
+        except Exception:  # noqa: BLE001 - a sentence the grammar refuses is never proposed
+            return None
 
 
 def decide(found: list[Candidate], n_words: int, max_distance: float, max_per_word: float,
@@ -195,7 +214,7 @@ def decide(found: list[Candidate], n_words: int, max_distance: float, max_per_wo
     return first
 
 
-def nearest(parser, text: str, suggestion: str | None = None) -> Candidate | None:
+def nearest(parser, text: str, suggestion: str | None = None, clauses: str | None = None) -> Candidate | None:
     """The nearest in-grammar sentence to `text` worth asking about, else None (see Fallback)."""
     fb = parser._fallback()
-    return fb.nearest(text)
+    return fb.nearest(text, clauses)

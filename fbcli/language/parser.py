@@ -73,7 +73,8 @@ class Parser:
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(norm, e)
         if fallback:
-            err.candidate = self.nearest(norm, err.suggestion) or self._spelled(norm, err.suggestion)
+            err.candidate = (self.nearest(norm, err.suggestion, clauses=text)
+                             or self._spelled(norm, err.suggestion))
         raise err
 
     def _spelled(self, norm: str, suggestion: str | None) -> Candidate | None:
@@ -86,9 +87,10 @@ class Parser:
             return None
         return Candidate(suggestion, intent, spelling.distance(norm, suggestion))
 
-    def nearest(self, text: str, suggestion: str | None = None):
-        """The in-grammar sentence nearest to `text` when close enough and unambiguous, else None."""
-        return nearest(self, text, suggestion)
+    def nearest(self, text: str, suggestion: str | None = None, clauses: str | None = None):
+        """The in-grammar sentence nearest to `text` when close enough and unambiguous, else None;
+        `clauses` is the utterance with its punctuation (the clauses slots.py reads; default `text`)."""
+        return nearest(self, text, suggestion, clauses)
 
     def warm(self, texts) -> int:
         """Parse each of `texts` once and drop the results, so that the lexer alternations they

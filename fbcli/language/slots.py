@@ -1,0 +1,163 @@
+"""The last resort of the fallback: a correction rebuilt from the words that fix its meaning.
+
+When the nearest-sentence search (fallback.py) finds nothing, an utterance such as "would it be
+possible for you to perhaps shift the thing a wee bit more towards the left side" may still hold
+every word a correction needs: one direction ("left": axis and sign) and maybe a hedge ("a wee bit":
+the level). `propose` classifies every word: a direction word, a hedge word, or a framing word
+(courtesy, pronouns, modals, moving verbs) that carries nothing. The canonical in-grammar sentence
+("a little more to the left") is proposed, never acted on, only when
+
+* every word is one of those classes (an unknown verb, object, place or number: refused, so an
+  out-of-domain request is never mapped);
+* exactly one direction is named (two: ambiguous), and no hedge of the other size;
+* no word that turns or reframes the meaning is there ("too", "not", "less", "back", «tan», «muy»,
+  a complaint's "it's": "too far left" means go right, and the grammar reads those itself).
+"""
+from __future__ import annotations
+
+import re
+
+# (axis, direction) -> the canonical phrase, English / Spanish; the hedge goes in front.
+_PHRASE = {
+    "en": {("x", -1): "more to the left", ("x", 1): "more to the right", ("z", 1): "higher",
+           ("z", -1): "lower", ("y", -1): "closer", ("y", 1): "farther", ("speed", 1): "faster",
+           ("speed", -1): "slower", ("force", 1): "harder", ("force", -1): "gentler"},
+    "es": {("x", -1): "más a la izquierda", ("x", 1): "más a la derecha", ("z", 1): "más arriba",
+           ("z", -1): "más abajo", ("y", -1): "más cerca", ("y", 1): "más lejos",
+           ("speed", 1): "más rápido", ("speed", -1): "más despacio", ("force", 1): "más fuerte",
+           ("force", -1): "más suave"},
+}
+_HEDGE = {"en": {1: "a tiny bit ", 2: "a little ", 3: "", 4: "much ", 5: "very much "},
+          "es": {1: "un poquito ", 2: "un poco ", 3: "", 4: "mucho ", 5: "muchísimo "}}
+
+_X_L, _X_R, _UP, _DOWN = ("x", -1), ("x", 1), ("z", 1), ("z", -1)
+_NEAR, _FAR, _FAST, _SLOW = ("y", -1), ("y", 1), ("speed", 1), ("speed", -1)
+_HARD, _SOFT = ("force", 1), ("force", -1)
+
+# Phrases first (read before single words): a direction that needs two or more words.
+_PHRASES = [
+    (("speed", "up"), _FAST), (("slow", "down"), _SLOW), (("towards", "me"), _NEAR),
+    (("toward", "me"), _NEAR), (("direction", "of", "me"), _NEAR), (("away", "from", "me"), _FAR),
+    (("closer", "to", "me"), _NEAR), (("nearer", "to", "me"), _NEAR), (("hacia", "mí"), _NEAR),
+    (("hacia", "mi"), _NEAR),
+] + [(("more", adj), meaning) for adjs, meaning in (
+    (("far",), _FAR), (("near", "close"), _NEAR), (("fast", "quick"), _FAST), (("slow",), _SLOW),
+    (("high",), _UP), (("low",), _DOWN), (("strong", "hard", "firm", "tight"), _HARD),
+    (("soft", "gentle", "light", "loose"), _SOFT)) for adj in adjs]
+_DIRECTION = {
+    "left": _X_L, "leftwards": _X_L, "leftward": _X_L, "right": _X_R, "rightwards": _X_R,
+    "rightward": _X_R, "up": _UP, "higher": _UP, "upwards": _UP, "upward": _UP, "raise": _UP,
+    "down": _DOWN, "lower": _DOWN, "downwards": _DOWN, "downward": _DOWN, "closer": _NEAR,
+    "nearer": _NEAR, "further": _FAR, "farther": _FAR, "away": _FAR, "faster": _FAST,
+    "quicker": _FAST, "speedier": _FAST, "slower": _SLOW, "harder": _HARD, "firmer": _HARD,
+    "tighter": _HARD, "stronger": _HARD, "softer": _SOFT, "gentler": _SOFT, "looser": _SOFT,
+    "lighter": _SOFT, "weaker": _SOFT,
+    "izquierda": _X_L, "derecha": _X_R, "arriba": _UP, "abajo": _DOWN, "cerca": _NEAR,
+    "lejos": _FAR, "rápido": _FAST, "rapido": _FAST, "deprisa": _FAST, "despacio": _SLOW,
+    "lento": _SLOW, "fuerte": _HARD, "suave": _SOFT, "flojo": _SOFT, "súbelo": _UP, "subelo": _UP,
+    "sube": _UP, "bájalo": _DOWN, "bajalo": _DOWN, "baja": _DOWN, "fondo": _FAR, "acércalo": _NEAR,
+    "acercalo": _NEAR, "aléjalo": _FAR, "alejalo": _FAR, "subas": _UP, "bajes": _DOWN,
+}
+# What a correction is about: present, it must agree with the direction's axis ("the grip a little
+# gentler" is force; "the speed a bit lower" is not a move down, so it is refused).
+_ABOUT = {"grip": "force", "force": "force", "pressure": "force", "squeeze": "force", "fuerza": "force",
+          "presión": "force", "presion": "force", "speed": "speed", "pace": "speed", "velocity": "speed",
+          "velocidad": "speed"}
+_SMALL = {"little", "bit", "slightly", "wee", "touch", "smidge", "smidgen", "tad", "fraction",
+          "hair", "somewhat", "poco", "poquito", "pelín", "pelin", "pizca", "tantito"}
+_TINY = {"tiny", "minimal", "minimally", "teeny", "poquitín", "poquitin", "pelito"}
+_LARGE = {"much", "lot", "lots", "loads", "way", "heaps", "considerably", "mucho", "harto",
+          "bastante", "montón", "monton"}
+# Words that carry nothing for the robot: courtesy, pronouns, modals, moving verbs, articles.
+_FRAMING = frozenset("""
+a an the it this that thing one now then please kindly could would can will you your i i'm i'd we
+me my us be being been is possible for to of towards toward side more bit just perhaps maybe
+think should must need needs want wanted like move moving moved shift shifting go going bring
+bringing push pushing pull pulling put putting take get make nudge slide scoot shove edge set
+doing and okay ok so well um uh er oh hey sorry thanks thank mind if do try again again also only
+robot direction position in from with but then quite very
+por favor puedes podrías podrias quiero necesito lo la el un una más mas hacia al a de que se
+poner mover muévelo muevelo mueve córrelo correlo corre llévalo llevalo lleva pon ponlo ahora
+ya bueno oye mira gracias perdón perdon disculpa si porfa poquito correr va pa'l qué pena muevas pongas ponerlo moverlo eso esto mí
+""".split())
+# Any of these and the meaning may be turned, or the grammar has a reading the rule would miss.
+_TURNS = frozenset("""
+not no don't dont never less too nor without other opposite reverse back past overshot ease
+it's its was were went gone stop wait hold keep stay enough fine good
+menos demasiado tan ni sin otra otro contrario revés reves está esta estaba muy quedó quedo
+para pare espera detente quieto basta bien
+""".split())
+_SIDEWAYS = frozenset({"left", "right", "up", "down", "higher", "lower"})
+_WORD = re.compile(r"[^\W\d_]+(?:'[^\W\d_]+)*|\d+")
+
+
+def _direction_words(words: list[str]) -> tuple[list[tuple[str, int]], list[str]]:
+    """The directions named in `words` (phrases first) and the words left to classify."""
+    found, rest, i = [], [], 0
+    while i < len(words):
+        for phrase, meaning in _PHRASES:
+            if tuple(words[i:i + len(phrase)]) == phrase:
+                found.append(meaning)
+                i += len(phrase)
+                break
+        else:
+            w = words[i]
+            if w in _DIRECTION:
+                found.append(_DIRECTION[w])
+            else:
+                rest.append(w)
+            i += 1
+    return found, rest
+
+
+# Words that name a direction or a manner even outside the rule's phrases ("it's that fast"): a
+# clause holding one is never dropped.
+_MEANING = frozenset(_DIRECTION) | frozenset(
+    "close near far fast quick slow high low strong hard firm tight soft gentle light loose".split())
+_SUBJECTS = frozenset({"it's", "its"})     # a complaint's subject: it turns only a clause with a manner word
+_CLAUSE = re.compile(r"[.?!;¿¡]+")
+
+
+def _words(text: str) -> list[str] | None:
+    """The words of `text`'s clauses that may matter: a clause after the first that names no
+    direction, manner, number or turning word ("sorry, I'm being picky", "only if it's safe")
+    is an afterthought and is left out; None when nothing is left."""
+    kept = []
+    for n, clause in enumerate(c for c in _CLAUSE.split(text) if c.strip()):
+        words = [w.lower() for w in _WORD.findall(clause)]
+        if n and not any(w in _MEANING or (w in _TURNS and w not in _SUBJECTS) or w.isdigit() for w in words):
+            continue
+        kept += words
+    return kept or None
+
+
+def propose(text: str, lang: str) -> str | None:
+    """The canonical correction sentence `text` names, or None (see the module docstring)."""
+    words = _words(text)
+    if words is None or any(w in _TURNS or w.isdigit() for w in words):
+        return None
+    words = [("more" if w in ("further", "farther") and _SIDEWAYS & set(words[i + 1:i + 4]) else w)
+             for i, w in enumerate(words)]       # "further to the left": more to the left
+    directions, rest = _direction_words(words)
+    if len(set(directions)) != 1:
+        return None
+    sizes = set()
+    for w in rest:
+        if w in _ABOUT:
+            if _ABOUT[w] != directions[0][0]:
+                return None
+        elif w in _TINY:
+            sizes.add(1)
+        elif w in _LARGE:
+            sizes.add(4)
+        elif w in _SMALL:
+            sizes.add(2)
+        elif w not in _FRAMING:
+            return None              # a word the rule does not know: it may be anything
+    if len(sizes) > 1 and sizes != {1, 2}:
+        return None                  # "a little ... a lot": which?
+    level = min(sizes) if sizes else 3
+    if level == 4 and "very" in rest:
+        level = 5                    # "very much further"
+    lang = lang if lang in _PHRASE else "en"
+    return _HEDGE[lang][level] + _PHRASE[lang][directions[0]]
