@@ -66,8 +66,8 @@ WRITER_FLOORS = {
     "paraphrases_w2.tsv": (150, 137, 141, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
     # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
-    "paraphrases_w3.tsv": (150, 70, 114, 5),
-    "paraphrases_w4.tsv": (150, 73, 108, 2),
+    "paraphrases_w3.tsv": (150, 70, 116, 5),
+    "paraphrases_w4.tsv": (150, 73, 113, 2),
 }
 
 
@@ -296,3 +296,21 @@ def test_meaning_words_with_an_unknown_or_turning_word_are_refused(text):
     proposes nothing (the search alone decides)."""
     from fbcli.language import slots
     assert slots.propose(text, "en") is None and slots.propose(text, "es") is None
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("Hi! Um, could you move it a bit to the left? Thank you so much!", "could you move it a bit to the left"),
+    ("hola, ¿me pasas el martillo? gracias", "me pasas el martillo"),
+])
+def test_the_request_is_asked_about_without_its_courtesy_clauses(parser, typed, proposed):
+    with pytest.raises(ParseError) as e:
+        parser.parse(typed)
+    assert e.value.candidate is not None and e.value.candidate.text == proposed
+
+
+@pytest.mark.parametrize("text", ["Hi! could you open the door please? thanks", "put the hammer in the box. no, the shelf",
+                                  "hola, ¿me traes un café? gracias", "move it left, no, right"])
+def test_a_clause_that_is_not_courtesy_is_never_dropped(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None

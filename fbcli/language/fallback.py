@@ -17,6 +17,7 @@ from typing import Any
 
 from fbcli.language import slots, spelling
 from fbcli.language.build import NUMBER_WORDS
+from fbcli.language.normalise import collapse, normalise
 from fbcli.language.lexicon import FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS
 from fbcli.language.vocab import lang_of
 
@@ -187,7 +188,22 @@ class Fallback:
         chosen = decide(found, n, MAX_DISTANCE, MAX_PER_WORD, MARGIN)
         if chosen is None:
             chosen = self._from_slots(text if clauses is None else clauses)
+        if chosen is None:
+            chosen = self._from_main_clause(text if clauses is None else clauses)
         return chosen
+
+    def _from_main_clause(self, text: str) -> Candidate | None:
+        """The request in `text` without its courtesy clauses (slots.main_clause): the clause
+        itself when it parses, else its nearest sentence or its meaning words' correction."""
+        clause = slots.main_clause(text)
+        if clause is None:
+            return None
+        try:
+            sentence = collapse(normalise(clause))
+            return Candidate(sentence, self._parser.parse_exact(sentence), SLOTS_DISTANCE)
+        except Exception:  # noqa: BLE001 - not a sentence of the grammar: look near it
+            n = len(_WORD.findall(clause))
+            return decide(self.ranked(clause), n, MAX_DISTANCE, MAX_PER_WORD, MARGIN) or self._from_slots(clause)
 
     def _from_slots(self, text: str) -> Candidate | None:
         sentence = slots.propose(text.replace("\u2019", "'"), self._vocab.guess_lang(text))

@@ -161,3 +161,25 @@ def propose(text: str, lang: str) -> str | None:
         level = 5                    # "very much further"
     lang = lang if lang in _PHRASE else "en"
     return _HEDGE[lang][level] + _PHRASE[lang][directions[0]]
+
+
+# Courtesy and afterthought clauses around a request ("Hi!", "thank you so much", "sorry to bother
+# you", "if possible", «por favor», «qué pena»): none holds a direction, an object, a verb or a
+# word that turns the meaning.
+_COURTESY = frozenset("""
+hi hello hey um umm uh er erm oh ah well ok okay so and but sorry so much very thank thanks you
+i i'm am afraid being picky if possible that's alright with please of course for now just
+kindly sir mate dear please could would mind bother to me it is
+hola oye mira gracias muchas mil por favor porfa perdón perdon disculpa disculpe qué que pena
+loco parce che güey wey tío tía hombre señor
+""".split())
+_PIECES = re.compile(r"[.?!;¿¡,]+")
+
+
+def main_clause(text: str) -> str | None:
+    """The one clause of `text` (split at punctuation and commas) that is not courtesy, when there
+    are others that are: "Hi! Um, could you please put the screwdriver on the shelf? Thank you so
+    much!" -> "could you please put the screwdriver on the shelf". None otherwise."""
+    pieces = [p for p in _PIECES.split(text) if _WORD.search(p)]
+    rest = [p for p in pieces if not all(w.lower() in _COURTESY for w in _WORD.findall(p))]
+    return rest[0].strip() if len(rest) == 1 and len(pieces) > 1 else None
