@@ -66,8 +66,8 @@ WRITER_FLOORS = {
     "paraphrases_w2.tsv": (150, 137, 141, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
     # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
-    "paraphrases_w3.tsv": (150, 70, 116, 5),
-    "paraphrases_w4.tsv": (150, 73, 113, 2),
+    "paraphrases_w3.tsv": (150, 70, 118, 5),
+    "paraphrases_w4.tsv": (150, 73, 115, 2),
 }
 
 
@@ -311,6 +311,25 @@ def test_the_request_is_asked_about_without_its_courtesy_clauses(parser, typed, 
 @pytest.mark.parametrize("text", ["Hi! could you open the door please? thanks", "put the hammer in the box. no, the shelf",
                                   "hola, ¿me traes un café? gracias", "move it left, no, right"])
 def test_a_clause_that_is_not_courtesy_is_never_dropped(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("too much up, go down a little", "go down a little"),       # the instruction decides the level
+    ("too close, push it back", "push it back"),
+    ("too fast, slow down please", "slow down please"),          # the search alone joined them: "too slow down"
+    ("Faster, much faster", "much faster"),                      # people escalate: the last one
+])
+def test_a_complaint_and_an_instruction_that_agree_propose_the_instruction(parser, typed, proposed):
+    with pytest.raises(ParseError) as e:
+        parser.parse(typed)
+    assert e.value.candidate is not None and e.value.candidate.text == proposed
+
+
+@pytest.mark.parametrize("text", ["too fast, faster", "higher, lower", "more to the left, more to the right"])
+def test_clauses_that_disagree_propose_nothing(parser, text):
     with pytest.raises(ParseError) as e:
         parser.parse(text)
     assert e.value.candidate is None

@@ -72,7 +72,7 @@ class Fallback:
     def options(self, word: str) -> tuple:
         """(terminal, shown word, cost) for each way `word` may be read; deletion is separate."""
         low = word.lower()
-        cached = self._options_cache.get(low)
+        cached = self._options_cache.get(word)     # keyed as typed: a match is shown as typed
         if cached is not None:
             return cached
         out: dict[tuple[str, str], float] = {}
@@ -91,7 +91,7 @@ class Fallback:
                     out.setdefault((t, s), spelling.cost(ratio))
         result = tuple((t, w, c) for (t, w), c in out.items())
         if len(self._options_cache) < 4096:
-            self._options_cache[low] = result
+            self._options_cache[word] = result
         return result
 
     def _delete_cost(self, word: str) -> float:
@@ -184,13 +184,43 @@ class Fallback:
         n = len(_WORD.findall(text))
         if not n:
             return None
+        raw = text if clauses is None else clauses
+        agreed = self._from_agreeing_clauses(raw)
+        if agreed is not None:
+            return agreed or None
         found = self.ranked(text)
         chosen = decide(found, n, MAX_DISTANCE, MAX_PER_WORD, MARGIN)
         if chosen is None:
-            chosen = self._from_slots(text if clauses is None else clauses)
+            chosen = self._from_slots(raw)
         if chosen is None:
-            chosen = self._from_main_clause(text if clauses is None else clauses)
+            chosen = self._from_main_clause(raw)
         return chosen
+
+    def _from_agreeing_clauses(self, text: str):
+        """A complaint and an instruction that say the same correction ("too much up, go down a
+        little", "too close, push it back"): every clause that is not courtesy parses as a
+        correction of one feedback, axis and direction, and the instruction is proposed, before
+        the search (which would join the clauses into one sentence). Clauses that each parse
+        but disagree ("too fast, faster", "higher, lower"): False, nothing is proposed. None: the
+        rule does not apply (one clause, a clause the grammar does not read, or one that is no
+        correction with an axis)."""
+        parts = slots.pieces(text)
+        if len(parts) < 2:
+            return None
+        said = {}
+        for part in parts:
+            sentence = collapse(normalise(part))
+            try:
+                said[sentence] = self._parser.parse_exact(sentence).to_json()
+            except Exception:  # noqa: BLE001 - a clause the grammar does not read: nothing to propose
+                return None
+        kinds = {(j.get("kind"), j.get("feedback"), j.get("axis"), j.get("direction")) for j in said.values()}
+        if any(k[0] != "correction" or None in k for k in kinds):
+            return None                  # an approval, a command, an elliptical "more": not this rule
+        if len(kinds) != 1:
+            return False
+        chosen = slots.instruction(list(said))
+        return Candidate(chosen, self._parser.parse_exact(chosen), SLOTS_DISTANCE)
 
     def _from_main_clause(self, text: str) -> Candidate | None:
         """The request in `text` without its courtesy clauses (slots.main_clause): the clause

@@ -176,6 +176,24 @@ loco parce che güey wey tío tía hombre señor
 _PIECES = re.compile(r"[.?!;¿¡,]+")
 
 
+def pieces(text: str) -> list[str]:
+    """The clauses of `text` that are not courtesy (split at punctuation and commas)."""
+    return [p.strip() for p in _PIECES.split(text)
+            if _WORD.search(p) and not all(w.lower() in _COURTESY for w in _WORD.findall(p))]
+
+
+_COMPLAINT = frozenset({"too", "demasiado", "muy"})
+
+
+def instruction(clauses: list[str]) -> str | None:
+    """Of clauses that each say the same correction (checked by the caller), the instruction: the
+    last without a complaint's "too" / «demasiado» / «muy» ("too fast, slow down please" -> "slow
+    down please": the instruction decides the level; "faster, much faster": people escalate),
+    else the last."""
+    plain = [c for c in clauses if not _COMPLAINT & {w.lower() for w in _WORD.findall(c)}]
+    return (plain or clauses)[-1] if clauses else None
+
+
 def main_clause(text: str) -> str | None:
     """The one clause of `text` (split at punctuation and commas) that is not courtesy, when there
     are others that are: "Hi! Um, could you please put the screwdriver on the shelf? Thank you so
