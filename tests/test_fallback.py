@@ -66,8 +66,8 @@ WRITER_FLOORS = {
     "paraphrases_w2.tsv": (150, 137, 141, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
     # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
-    "paraphrases_w3.tsv": (150, 70, 118, 5),
-    "paraphrases_w4.tsv": (150, 73, 115, 2),
+    "paraphrases_w3.tsv": (150, 70, 121, 5),
+    "paraphrases_w4.tsv": (150, 73, 117, 2),
 }
 
 
@@ -173,6 +173,8 @@ def test_out_of_domain_is_never_mapped(parser, lang, text):
     ("pon el mazo en la cajita", "pon el martillo en la caja"),
     ("much more the right", "much more to the right"),                  # a function word inserted
     ("un poco más la izquierda", "un poco más a la izquierda"),
+    ("hágalo de nuevo", "hazlo de nuevo"),                              # usted / voseo imperatives
+    ("súbelo harto", "súbelo mucho"),                                    # a regional intensifier
 ])
 def test_near_misses_are_proposed(parser, typed, proposed):
     c = parser.nearest(typed)

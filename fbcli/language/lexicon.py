@@ -69,6 +69,8 @@ desatornillador destornillador | dado cubo | pulsador botón | botoncito botón
 # Spanish: approvals, stops, undo
 okey vale | chido genial | bacán genial | bacan genial | increíble genial | maravilloso genial | buenísimo genial | chévere genial | guay genial | bárbaro genial | fenomenal genial
 basta para | revierte deshaz | anula deshaz
+# Spanish: voseo and usted imperatives of the grammar's verbs, regional intensifiers
+pará para | pare para | hacelo hazlo | hágalo hazlo | salí sal | salga sal | harto mucho
 """
 
 # Words that turn a meaning around ("not so fast", "aprieta menos", "too far left"): the search
@@ -91,7 +93,7 @@ ahí ahi aquí aqui allí alli
 
 FILLERS = frozenset("""
 um umm uh uhh er erm hmm mm oh ah like just really actually kindly maybe perhaps basically so well
-hey robot also sort kind pretty totally definitely simply gonna
+hey robot also sort kind pretty totally definitely simply gonna immediately
 eh pues mira oye venga entonces porfa tío tía hombre vamos anda vaya che güey wey oiga dude buddy pal
 red blue green yellow black white grey gray orange purple pink big small metal wooden
 rojo roja azul verde amarillo amarilla negro negra blanco blanca gris naranja grande pequeño pequeña
