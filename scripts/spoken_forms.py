@@ -9,8 +9,9 @@ Lark's LALR parser built from grammars/spanish_english.lark, and records each ru
 (as Lark compiles it: EBNF expanded, the form fbcli/voice/jsgf.py reads) and each terminal phrase
 the parses use. The recogniser's grammar keeps only those (jsgf.narrow_for_speech); the closed
 word classes of jsgf.SPOKEN_CLOSED (numbers, objects, places, units) keep every alternative.
-tests/data/paraphrases_fresh.tsv is never read here: tests/test_voice_grammar.py measures on it
-what the narrowing loses. `--check`: exit 1 when the module differs from what the data gives.
+The writers' tables (WRITERS) are read like the rest; tests/test_voice_grammar.py leaves each writer
+out in turn to measure what the narrowing loses for a speaker it was not derived from. `--check`:
+exit 1 when the module differs from what the data gives.
 """
 from __future__ import annotations
 
