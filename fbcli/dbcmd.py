@@ -8,8 +8,8 @@ from typing import Any
 
 from fbcli.config import database
 from fbcli.errors import FbcliError
+from fbcli.messages import operator_lang, quote
 from fbcli.migration_notes import say_migration_notes
-from fbcli.transfer import _lang
 from taskdb import TaskDB
 from taskdb.names import kept_apart_note
 
@@ -63,14 +63,15 @@ def rename_user(target: str, name: str, new_name: str, lang: str) -> int:
     with TaskDB.open(target) as db:
         say_migration_notes(db, lang, sys.stderr)      # the groups it then keeps apart: what to rename
         old = db.rename_user(name, new_name)
-    print(f"«{old}» se llama ahora «{new_name}»; lo que enseñó sigue siendo suyo." if lang == "es"
-          else f"'{old}' is now called '{new_name}'; what it taught stays its own.")
+    old, new = quote(old, lang), quote(new_name, lang)
+    print(f"{old} se llama ahora {new}; lo que enseñó sigue siendo suyo." if lang == "es"
+          else f"{old} is now called {new}; what it taught stays its own.")
     return 0
 
 
 def run(args: Any) -> int:
     """Entry point of `fbcli db check|migrate|rename-user`; 0 / 1 (check found problems) / 2 with a message."""
-    lang = _lang(args)
+    lang = operator_lang(getattr(args, "lang", None))
     try:
         target = database(args.db, getattr(args, "config", None))
         if args.action == "check":

@@ -90,5 +90,3 @@ def answer(session, line: str, style: Style, stream: IO[str]) -> Turn:
     turn = safe_handle(session, line)
     write_lines(stream, [*echo(line, style), *turn_lines(session, turn, style), ""], style)
     return turn
-
-

@@ -242,7 +242,7 @@ def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt
         return Style(width=max(30, console.width), ascii=ascii_, plots=opts.get("plots") or "changed",
                      verbose=bool(opts.get("verbose")))
 
-    def confirm(s, line: str, question: str, qlang: str) -> str | None:
+    def confirm(line: str, question: str, qlang: str) -> str | None:
         """Ask `question`; the line to handle (`line` on a yes, another line typed instead), or None."""
         if history is not None:
             history.keep()
@@ -327,7 +327,7 @@ def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt
             intent = _parsed(s, line)
             asked = confirm_question(s, intent) if text is not None else None
             if asked is not None:         # reset all: only a yes goes on; Enter, Ctrl-C, Ctrl-D are a no
-                line = confirm(s, line, *asked)
+                line = confirm(line, *asked)
                 if line is None:
                     continue
                 intent = _parsed(s, line)

@@ -15,10 +15,9 @@ from collections import deque
 from dataclasses import dataclass, field, replace
 from typing import Callable
 
-from fbcli.batch import safe_handle
-from fbcli.modes.common import safe_advance
 from fbcli.errors import ParseError
 from fbcli.messages import say
+from fbcli.modes.common import safe_advance, safe_handle
 from fbcli.realtime.timeline import Line
 from fbcli.robot.motion import DT
 from fbcli.turn import Turn
