@@ -19,7 +19,7 @@ POS_TOL = 1e-3          # m
 ORN_TOL = 1e-2          # rad
 # The plain (near) IK's damping of every joint: PyBullet's default (0.1) moves a joint a fifth of
 # the way a step, so a waypoint 4 cm on took all 40 iterations to 0.05 mm; 0.01 takes ~5 to 0.001 mm.
-NEAR_DAMPING = [0.01] * 9
+NEAR_DAMPING = 0.01
 # A comfortable elbow-up pose, the arm leaning toward the operator, gripper down.
 REST = (0.0, 0.45, 0.0, 1.75, 0.0, 0.95, 0.0)
 
@@ -56,6 +56,8 @@ class Kinematics:
         self._ik = p.calculateInverseKinematics
         self._null_kw = {"lowerLimits": self.lower, "upperLimits": self.upper, "jointRanges": self.ranges,
                          "restPoses": self.rest, "maxNumIterations": 60, "residualThreshold": 1e-5}
+        self._near_kw = {"maxNumIterations": 40, "residualThreshold": 1e-6,
+                         "jointDamping": [NEAR_DAMPING] * len(self.lower)}
         self._at: list[float] | None = None            # the copy's joint angles now (None: unknown)
 
     def set(self, q) -> None:
@@ -77,8 +79,7 @@ class Kinematics:
         for _ in range(iters):
             self.set(q)
             if near:    # close: plain damped least squares, which the rest pose no longer biases
-                sol = self._ik(self.body, arm.TCP_LINK, pos, orn, maxNumIterations=40, residualThreshold=1e-6,
-                               jointDamping=NEAR_DAMPING)
+                sol = self._ik(self.body, arm.TCP_LINK, pos, orn, **self._near_kw)
             else:       # far: null-space IK keeps the joints inside their limits, near the rest pose
                 sol = self._ik(self.body, arm.TCP_LINK, pos, orn, **self._null_kw)
             q = np.clip(np.array(sol[:7]), self._lo, self._hi)

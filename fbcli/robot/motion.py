@@ -82,6 +82,11 @@ def _around_base(a, b) -> list[tuple[float, float]]:
     return out
 
 
+def _scaling(u: float) -> float:
+    """The cubic time scaling s = 3u^2 - 2u^3: the path's part done at the time's part u."""
+    return 3 * u * u - 2 * u ** 3
+
+
 def _unclear_before(parts) -> tuple[list[int], list[int]]:
     """From the clear flags of each waypoint interval's points (both ends included): where each
     interval's pieces start in one numbering of them all, and how many of the pieces before each
@@ -135,7 +140,10 @@ class Motion:
         self._joint_state = p.getJointState
         self._joint_states = p.getJointStates
         self._POS = p.POSITION_CONTROL
-        self._cmd_kw = {"forces": arm.EFFORT, "positionGains": _KP, "velocityGains": _KD}
+        # the arm's command gains: period by period (False) and coarse (True, see _physics)
+        self._cmd_kws = {c: {"forces": arm.EFFORT, "positionGains": _KP_COARSE if c else _KP, "velocityGains": _KD}
+                         for c in (False, True)}
+        self._cmd_kw = self._cmd_kws[False]
         for j, v in zip(arm.ARM, q0):
             p.resetJointState(robot, j, float(v))
         for f in arm.FINGERS:
@@ -293,8 +301,7 @@ class Motion:
         position gain per step is raised so that it corrects the same part of its error per second."""
         if coarse != self._coarse_now:
             self._coarse_now = coarse
-            gains = _KP_COARSE if coarse else _KP
-            self._cmd_kw = {"forces": arm.EFFORT, "positionGains": gains, "velocityGains": _KD}
+            self._cmd_kw = self._cmd_kws[coarse]
 
     def _follow(self, qs_a, speed: float, clear=None) -> None:
         """Motion.run's trajectory, then the settle at its end (simulated period by period).
@@ -313,21 +320,20 @@ class Motion:
             step, command = self.step, self._command
             done = 0.0             # progress in steps at the planned speed (x ctl.factor when re-timed)
             j_now = 0              # the piece commanded last (the arm is in it or before)
+            start, unclear = clear if clear is not None else ((), ())
             while done < steps:
                 f = ctl.factor
                 every = CONTROL_EVERY
                 if clear is not None:
-                    start, unclear = clear
                     u = min((done + COARSE * f) / steps, 1.0)
-                    aim = _piece(start, (3 * u * u - 2 * u ** 3) * n)
+                    aim = _piece(start, _scaling(u) * n)
                     # (and not past the end: the run takes as many periods as period by period)
                     coarse = unclear[aim + 1] == unclear[max(j_now - BACK, 0)] and done + COARSE * f <= steps - FINE_TAIL
                     self._physics(coarse)
                     every = COARSE if coarse else CONTROL_EVERY
                 ahead = done + every * f
                 u = min((done + LEAD * f if self._coarse_now else ahead) / steps, 1.0)
-                s = 3 * u * u - 2 * u ** 3
-                x = s * n
+                x = _scaling(u) * n
                 k = min(int(x), n - 1)
                 q = qs_a[k] + delta[k] * (x - k)
                 command(q)
@@ -338,7 +344,7 @@ class Motion:
                         break
                 done = ahead if j == every else done + j * f
                 if clear is not None:
-                    j_now = _piece(clear[0], x)
+                    j_now = _piece(start, x)
                 if ctl.retarget_requested:
                     ctl.retarget_requested = False
                     self.q_cmd = np.array(q)

@@ -52,6 +52,10 @@ class Rest:
             self.frozen.discard(name)
             self._still[name] = 0
 
+    def _is_still(self, body: int) -> bool:
+        lin, ang = self._velocity(body)
+        return math.hypot(*lin) < STILL_LINEAR and math.hypot(*ang) < STILL_ANGULAR
+
     def guard(self, held: str | None) -> None:
         """Thaw what may be touched before the next check; freeze what is still and untouched."""
         robot, objects, frozen = self.scene.robot, self.scene.objects, self.frozen
@@ -60,8 +64,7 @@ class Rest:
         for name, body in objects.items():
             if name in frozen:
                 continue
-            lin, ang = self._velocity(body)
-            if name != held and math.hypot(*lin) < STILL_LINEAR and math.hypot(*ang) < STILL_ANGULAR:
+            if name != held and self._is_still(body):
                 self._still[name] = self._still.get(name, 0) + 1
             else:
                 self._still[name] = 0
@@ -93,10 +96,8 @@ class Rest:
         for name, body in objects.items():
             if name == held:
                 continue
-            if name not in self.frozen:
-                lin, ang = self._velocity(body)
-                if math.hypot(*lin) >= STILL_LINEAR or math.hypot(*ang) >= STILL_ANGULAR:
-                    return [False] * len(shifts)
+            if name not in self.frozen and not self._is_still(body):
+                return [False] * len(shifts)
             others.append(self._aabb(body))
         others += [self._aabb(b) for b in self.scene.statics]
         lo = np.min([b[0] for b in boxes], axis=0) - CLEAR          # the gripper's box now, grown
