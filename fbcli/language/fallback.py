@@ -188,8 +188,7 @@ class Fallback:
         agreed = self._from_agreeing_clauses(raw)
         if agreed is not None:
             return agreed or None
-        found = self.ranked(text)
-        chosen = decide(found, n, MAX_DISTANCE, MAX_PER_WORD, MARGIN)
+        chosen = self._searched(text, n)
         if chosen is None:
             chosen = self._from_slots(raw)
         if chosen is None:
@@ -211,16 +210,21 @@ class Fallback:
         for part in parts:
             sentence = collapse(normalise(part))
             try:
-                said[sentence] = self._parser.parse_exact(sentence).to_json()
+                said[sentence] = self._parser.parse_exact(sentence)
             except Exception:  # noqa: BLE001 - a clause the grammar does not read: nothing to propose
                 return None
-        kinds = {(j.get("kind"), j.get("feedback"), j.get("axis"), j.get("direction")) for j in said.values()}
+        kinds = {(j.get("kind"), j.get("feedback"), j.get("axis"), j.get("direction"))
+                 for j in (intent.to_json() for intent in said.values())}
         if any(k[0] != "correction" or None in k for k in kinds):
             return None                  # an approval, a command, an elliptical "more": not this rule
         if len(kinds) != 1:
             return False
         chosen = slots.instruction(list(said))
-        return Candidate(chosen, self._parser.parse_exact(chosen), SLOTS_DISTANCE)
+        return Candidate(chosen, said[chosen], SLOTS_DISTANCE)
+
+    def _searched(self, text: str, n: int) -> Candidate | None:
+        """The nearest sentence to `text` (of `n` words) worth asking about, by the search alone."""
+        return decide(self.ranked(text), n, MAX_DISTANCE, MAX_PER_WORD, MARGIN)
 
     def _from_main_clause(self, text: str) -> Candidate | None:
         """The request in `text` without its courtesy clauses (slots.main_clause): the clause
@@ -232,8 +236,7 @@ class Fallback:
             sentence = collapse(normalise(clause))
             return Candidate(sentence, self._parser.parse_exact(sentence), SLOTS_DISTANCE)
         except Exception:  # noqa: BLE001 - not a sentence of the grammar: look near it
-            n = len(_WORD.findall(clause))
-            return decide(self.ranked(clause), n, MAX_DISTANCE, MAX_PER_WORD, MARGIN) or self._from_slots(clause)
+            return self._searched(clause, len(_WORD.findall(clause))) or self._from_slots(clause)
 
     def _from_slots(self, text: str) -> Candidate | None:
         sentence = slots.propose(text.replace("\u2019", "'"), self._vocab.guess_lang(text))

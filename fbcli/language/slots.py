@@ -198,6 +198,5 @@ def main_clause(text: str) -> str | None:
     """The one clause of `text` (split at punctuation and commas) that is not courtesy, when there
     are others that are: "Hi! Um, could you please put the screwdriver on the shelf? Thank you so
     much!" -> "could you please put the screwdriver on the shelf". None otherwise."""
-    pieces = [p for p in _PIECES.split(text) if _WORD.search(p)]
-    rest = [p for p in pieces if not all(w.lower() in _COURTESY for w in _WORD.findall(p))]
-    return rest[0].strip() if len(rest) == 1 and len(pieces) > 1 else None
+    rest = pieces(text)
+    return rest[0] if len(rest) == 1 and sum(1 for p in _PIECES.split(text) if _WORD.search(p)) > 1 else None
