@@ -115,6 +115,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "cancelled": ("Cancelled (Ctrl-C); nothing moved and nothing was learned.",
                   "Cancelado (Ctrl-C); no se ha movido nada ni se ha aprendido nada."),
     "moving": ("… moving (Ctrl-C stops the arm)", "… en marcha (Ctrl-C para el brazo)"),
+    "toolbar_starting": ("starting the simulation… (you can type already)",
+                         "arrancando la simulación… (ya puedes escribir)"),
     "starting_arm": ("… starting the simulation (Ctrl-C cancels)", "… arrancando la simulación (Ctrl-C cancela)"),
     "interrupt_again": ("Press Ctrl-C again within a second to quit.",
                         "Pulsa Ctrl-C otra vez antes de un segundo para salir."),

@@ -189,6 +189,7 @@ def test_history_keeps_only_understood_lines_and_the_toolbar_labels_its_fields()
     assert h.get_strings() == ["put the cube on the shelf"]
     assert list(h.inner.load_history_strings()) == ["put the cube on the shelf"]
     assert "starting" in repl.toolbar_text(None)
+    assert "arrancando" in repl.toolbar_text(None, lang="es")
 
     class S:
         @staticmethod

@@ -128,11 +128,12 @@ def history_file() -> Path | None:
         return None
 
 
-def toolbar_text(session, width: int | None = None) -> str:
+def toolbar_text(session, width: int | None = None, lang: str = "en") -> str:
     """Who, which task, which model family, and the last value in use, each labelled; without the
-    labels when that does not fit `width` columns (a narrow terminal cut the value off)."""
+    labels when that does not fit `width` columns (a narrow terminal cut the value off). While the
+    session is still being built, that it is starting, in `lang`."""
     if session is None:
-        return " starting the simulation… (you can type already) "
+        return f" {say('toolbar_starting', lang)} "
     st = session.status()
     task, model = st["task"] or "—", st["model"] or "library"
     last = f"{st['param']} {st['value']:.3f}" if st["param"] else "—"
@@ -153,8 +154,9 @@ def _columns() -> int | None:
         return None
 
 
-def make_prompt(get_session, *, input=None, output=None, history=None) -> PromptSession:
-    """The prompt; `get_session()` gives the Session, or None while it is still being built."""
+def make_prompt(get_session, *, input=None, output=None, history=None, lang: str = "en") -> PromptSession:
+    """The prompt; `get_session()` gives the Session, or None while it is still being built (the
+    toolbar then says so in `lang`)."""
     if history is None:
         path = history_file()
         history = UnderstoodHistory(FileHistory(str(path)) if path else InMemoryHistory())
@@ -163,7 +165,7 @@ def make_prompt(get_session, *, input=None, output=None, history=None) -> Prompt
     style = PTStyle.from_dict({"auto-suggestion": "underline"}) if os.environ.get("NO_COLOR") else None
     return PromptSession(history=history, completer=GrammarCompleter(get_session),
                          auto_suggest=AutoSuggestFromHistory(),
-                         bottom_toolbar=lambda: toolbar_text(get_session(), _columns()),
+                         bottom_toolbar=lambda: toolbar_text(get_session(), _columns(), lang),
                          complete_while_typing=True, input=input, output=output, style=style,
                          refresh_interval=0.5)
 
@@ -228,10 +230,10 @@ def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt
         s = current()
         return s.robot_started if s is not None else None
 
-    prompt = make_prompt(current, input=input, output=output)
+    lang = opts.get("lang") if opts.get("lang") in ("en", "es") else "en"
+    prompt = make_prompt(current, input=input, output=output, lang=lang)
     history = prompt.history if isinstance(prompt.history, UnderstoodHistory) else None
     ascii_ = opts.get("ascii", False) or not can_encode(console.file)
-    lang = opts.get("lang") if opts.get("lang") in ("en", "es") else "en"
 
     def show(lines, failed: bool = False) -> None:
         for line in lines:
