@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 from fbcli.language import grammar, spelling
 from fbcli.language.build import IntentBuilder
@@ -11,7 +12,11 @@ from fbcli.language.fallback import Candidate, Fallback, nearest
 from fbcli.language.intent import Intent
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
+from fbcli.language.tokens import fold, join, tokenise
 from fbcli.language.vocab import FILLERS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
+
+if TYPE_CHECKING:
+    from fbcli.language.readings import Reading, Readings
 
 _WORD_CHAR = re.compile(r"\w")
 _MAX_FIXES = 3
@@ -35,6 +40,18 @@ class _WordInName(_Refused):
     """A word of the grammar read as a later word of a name, or typed in lower case as its first."""
 
 
+# words a repair may replace one by another ("in the box, sorry, on the shelf")
+_SPLICE_KINDS = (frozenset("in on at into onto to inside en a sobre al dentro encima".split()),
+                 frozenset("the el la los las".split()))
+
+
+def _lower_name(intent: Intent) -> bool:
+    """A user name all in lower case ("och, I'm knackered" -> "I'm knackered"): a reading does not
+    log anyone in on a word that is likelier a state than a name (typed as is, it still does)."""
+    arg = getattr(intent, "arg", None)
+    return getattr(intent, "action", None) == "set_user" and isinstance(arg, str) and arg == arg.lower()
+
+
 class Parser:
     """The bilingual grammar, loaded once; `parse` is pure and safe to call again and again."""
 
@@ -42,6 +59,7 @@ class Parser:
         self._grammar = grammar.build(IntentBuilder(), cache_dir=cache_dir, strict=strict, use_cache=use_cache)
         self._vocab = Vocabulary.from_terminals(self._grammar.terminals)
         self._fallback_search = None
+        self._readings_made = None
 
     # ------------------------------------------------------------------ parsing
     def parse(self, text: str) -> Intent:
@@ -72,10 +90,97 @@ class Parser:
             return self._parse(norm)
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(norm, e)
+        readings = self._readings().read(text)
+        for reading in readings:
+            intent = self._parse_reading(reading)
+            if intent is not None:
+                return intent
         if fallback:
-            err.candidate = (self.nearest(norm, err.suggestion, clauses=text)
-                             or self._spelled(norm, err.suggestion))
+            # the fallback searches from the readings when there are some: the noise they dropped
+            # would only have let the search stretch an out-of-domain request ("oye, pásame la sal")
+            found = None
+            for reading in readings:
+                found = self._nearest_reading(reading)
+                if found is not None:
+                    break
+            if not readings:
+                found = self.nearest(norm, err.suggestion, clauses=text)
+            err.candidate = found or self._spelled(norm, err.suggestion)
         raise err
+
+    # ------------------------------------------------------------------ readings (readings.py)
+    def _readings(self) -> Readings:
+        """The readings of refused utterances over this grammar's words (made on first use)."""
+        if self._readings_made is None:
+            from fbcli.language.readings import Readings      # only once something is refused
+            self._readings_made = Readings(self._vocab, self._parses)
+        return self._readings_made
+
+    def _parses(self, text: str) -> bool:
+        """Whether the grammar parses `text` as typed (no readings, no fallback)."""
+        try:
+            self._parse(normalise(text))
+            return True
+        except (UnexpectedInput, _Refused):
+            return False
+
+    def _parse_reading(self, reading: Reading) -> Intent | None:
+        """The intent of `reading` (or of its alternatives, or of a repair spliced into its first
+        part) when one parses and may stand; None otherwise."""
+        texts = [reading.text]
+        if reading.repaired_from and self._repair_stands(reading, "correction"):
+            # spliced only into a first part about the robot's work: "in the fridge, no, on the
+            # left" may refine the fridge, not replace it
+            texts += self._spliced(reading.repaired_from, reading.text)
+        for t in texts:
+            norm = normalise(t)
+            if not norm.strip():
+                continue
+            try:
+                intent = self._parse(norm, reading.dropped)
+            except (UnexpectedInput, _Refused):
+                continue
+            if _lower_name(intent) or (reading.danger and getattr(intent, "elliptical", False)):
+                continue
+            if self._repair_stands(reading, intent.kind):
+                return intent
+        return None
+
+    def _repair_stands(self, reading: Reading, kind: str) -> bool:
+        """A repair's second part stands on its own when it is a whole command or meta request, or
+        when its first part was about the robot's work too (it parses, or would with its spelling put
+        right): "play some music, no, left" is not taken as "left"."""
+        x = reading.repaired_from
+        if x is None or kind in ("command", "meta") or not normalise(x).strip():
+            return True
+        try:
+            return not _lower_name(self.parse_exact(x))
+        except ParseError as e:
+            return e.suggestion is not None      # a misspelling of a sentence it knows ("to the lfet")
+
+    @staticmethod
+    def _spliced(before: str, after: str) -> list[str]:
+        """A repair that replaces the end of what was said ("put it in the box, sorry, on the
+        shelf" -> "put it on the shelf"): the first part up to its last word of the kind the repair
+        starts with (the same word, or both prepositions, or both determiners)."""
+        x, y = tokenise(before), tokenise(after)
+        if not y:
+            return []
+        first = fold(y[0])
+        kind = next((k for k in _SPLICE_KINDS if first in k), {first})
+        for k in range(len(x) - 1, 0, -1):
+            if fold(x[k]) in kind:
+                return [join(x[:k] + y)]
+        return []
+
+    def _nearest_reading(self, reading: Reading):
+        """The fallback's candidate for a reading (when a repair's second part may stand)."""
+        if not normalise(reading.text).strip():
+            return None
+        found = self.nearest(normalise(reading.text), None, clauses=reading.text)
+        if found is None or not self._repair_stands(reading, found.intent.kind):
+            return None
+        return found
 
     def _spelled(self, norm: str, suggestion: str | None) -> Candidate | None:
         """The misspelling did-you-mean as a candidate to confirm (when the search found none)."""
@@ -111,7 +216,9 @@ class Parser:
             self._fallback_search = Fallback(self)
         return self._fallback_search
 
-    def _parse(self, norm: str) -> Intent:
+    def _parse(self, norm: str, dropped: dict | None = None) -> Intent:
+        """Parse normalised text; `dropped` counts words per language a reading left out (they
+        weigh in the language decision like the words parsed)."""
         ip = self._grammar.parse_interactive(norm)
         en = es = 0
         first = None
@@ -138,6 +245,9 @@ class Parser:
         if particle is not None:
             raise _WordInName(particle.start_pos)
         intent = ip.feed_eof()
+        if dropped:
+            en, es = en + dropped["en"], es + dropped["es"]
+            first = first or ("es" if dropped["es"] > dropped["en"] else "en" if dropped["en"] else None)
         lang = decide_lang(en, es, first)
         return intent if lang == "en" else replace(intent, lang=lang)
 

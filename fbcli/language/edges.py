@@ -1,0 +1,236 @@
+"""Edge material: words at the start or end of an utterance (or a clause of their own) that carry
+no meaning for the robot — vocatives, interjections and discourse markers, hedges of the speaker's
+own certainty, greetings and courtesy, tags — in the varieties of English and Spanish people use.
+
+`Edges.strip(tokens)` drops them: whole clauses made only of them, then phrases at the start and at
+the end. A phrase with a word that means something to the grammar ("right", "ok", "bueno", "vale",
+"over") is dropped only where punctuation sets it apart ("right, put it …", "… a la izquierda,
+¿vale?"), so "right a bit" keeps its direction. Nothing else is ever dropped.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from fbcli.language.tokens import fold, is_word, match_at, match_before, phrase_index, tokenise
+
+# Each list: phrases separated by "|" (a phrase is matched whole, case and accents aside).
+VOCATIVES = {
+    "en": """mate|mates|matey|buddy|bud|buddy boy|pal|man|dude|dudes|bro|bruh|bruv|brah|fam|hoss|chief|boss|
+        champ|sport|mister|sir|ma'am|madam|miss|love|luv|dear|darling|hun|honey|sweetie|friend|my friend|son|
+        lad|lads|laddie|lassie|mucker|cobber|sunshine|big guy|fella|fellas|fellow|partner|pardner|cuz|dawg|
+        homie|robot|robot arm|little robot|machine|computer|little guy|old chap|chap|old boy|old bean|guv|
+        guvnor|gov|captain|cap|skipper|amigo|compadre|bestie|yaar|bhai|bhaiya|ji|sahib|buster|kiddo|pet|hen|
+        duck|ducky|me duck|flower|petal|my love|big man|boyo|butty|our kid|bossman|boss man|gaffer|squire|
+        chum|old friend|robo|bot|you guys|guys|folks""",
+    "es": """tío|tía|tíos|güey|guey|wey|we|pana|panita|panas|mae|maje|bro|brother|brody|illo|quillo|chaval|
+        chavala|chavalín|colega|compa|compadre|compañero|compañera|compi|amigo|amiga|amiguito|amigazo|
+        hermano|hermana|manito|carnal|cuate|parce|parcero|parcera|chamo|chama|mijo|mija|m'hijo|mijito|mijita|
+        cariño|corazón|cielo|mi amor|amor|guapo|guapa|jefe|jefa|jefecito|maestro|boludo|boluda|loco|loca|
+        flaco|flaca|chabón|nene|nena|weón|huevón|hueón|cumpa|socio|mi rey|mi reina|viejo|vieja|chico|chica|
+        chiquillo|robot|robotito|brazo|máquina|señor|señora|caballero|crack|fiera|campeón|chamaco|pibe|
+        piba|chamigo|ñaño|ñaña|causa|cuñao|cuñado|tronco|tron|nano|neno|mi pana|mi hermano|manín|primo|prima|
+        vato|papi|mami|chato|chata|majo|maja""",
+}
+# at the start: interjections, discourse markers, greetings, hedges of the speaker's own certainty
+LEADS = {
+    "en": """uh|uhh|uhm|um|umm|erm|er|ehm|hmm|hmmm|hm|mm|mmm|och|ach|oh|ooh|ah|aah|ahh|eh|well|so|and|and then|
+        then|but|now|now then|okay so|ok so|alright so|all right so|right so|right then|right okay|okay|ok|
+        alright|all right|right|righto|right o|yes|yeah|yep|yup|sure|cool|great|good|nice|fine|perfect|oi|oy|
+        yo|hey|hi|hello|hiya|howdy|g'day|gday|hey there|hi there|hello there|good morning|good afternoon|
+        good evening|morning|listen|look|see|say|whoa|woah|wow|oops|whoops|uh oh|oh dear|gosh|jeez|geez|damn|
+        blimey|crikey|strewth|golly|oh boy|come on|c'mon|hang on|hold on|wait|wait a sec|one sec|one second|
+        just a sec|let's see|let me see|you know|i guess|i think|i reckon|reckon|i suppose|i'd say|
+        i feel like|i believe|i figure|maybe|perhaps|probably|basically|honestly|like|just|kinda|sort of|
+        kind of|actually|anyway|anyways|alrighty|okey dokey|okie dokie|sorry|so sorry|i'm sorry|
+        i'm so sorry|excuse me|pardon me|pardon|my apologies|sorry to bother you|sorry to bother you but|
+        if you don't mind|if you please|please|pls|plz|ok then|okay then|alright then|and now|also|next|
+        first of all|oh and|and oh|oh yeah|oh right|well then|so then|so now|cheers|thanks""",
+    "es": """eh|ehm|em|emm|este|ah|ay|uy|oh|ohh|bueno|pues|pos|venga|vamos|vale|oye|oiga|oigan|mira|mire|fíjate|
+        a ver|haber|hola|holi|buenas|buenos días|buenas tardes|buenas noches|ojo|vaya|hombre|mujer|joder|
+        jo|ostras|hostia|caray|caramba|órale|ándale|ándele|híjole|chale|ey|epa|épale|upa|che|bo|ya|ok|okey|
+        bien|listo|entonces|y|y ahora|y luego|ahora|luego|después|bueno pues|pues nada|pues bueno|
+        vamos a ver|perdona|perdón|perdone|disculpa|disculpe|disculpá|perdoná|con permiso|si no es molestia|
+        por favor|porfa|porfis|porfi|creo que|yo creo que|me parece que|igual|quizás|quizá|tal vez|capaz|
+        de pronto|como que|tipo|o sea|sabes|no sé|hmm|mmm|ajá|sí|claro|claro que sí|dale|va|ea|hala|hale|
+        anda|qué pena|qué pena contigo|también|además|primero|gracias""",
+}
+# at the end: tags, thanks, please, urgency, radio procedure
+TAGS = {
+    "en": """please|pls|plz|thanks|thx|ty|tq|thank you|thank you so much|thank you very much|thanks a lot|
+        thanks so much|many thanks|cheers|ta|would you|would ya|would ye|will you|will ya|will ye|could you|
+        can you|won't you|
+        yeah|ok|okay|alright|right|eh|huh|yes|innit|lah|la|leh|lor|hor|ah|oh|for me|for us|if you can|
+        if you could|if possible|if you would|if you please|if you don't mind|if that's ok|if that's okay|
+        if that's alright|if that's alright with you|if that's all right|if that's fine|if that makes sense|
+        if it's not too much trouble|when you can|when you get a chance|when you're ready|
+        whenever you're ready|now|then|over|over and out|roger|sorry|you know|ya know|right now|right away|
+        asap|at once|straight away|immediately|real quick|much appreciated|appreciate it|there you go|sure|
+        for now|now please|thanks in advance""",
+    "es": """vale|sí|no|eh|ok|okey|ya|va|sale|bueno|verdad|de acuerdo|me oyes|me entiendes|sabes|listo|dale|
+        por favor|porfa|porfi|porfis|xfa|gracias|muchas gracias|mil gracias|te lo agradezco|
+        se lo agradezco|please|pues|po|ya po|nomás|no más|ahora|ya mismo|ahorita|cuando puedas|si puedes|
+        si no es molestia|si es posible|si te parece|si no te importa|o|o no|o qué|cambio|cambio y fuera|
+        de una|al tiro|enseguida|en seguida|rapidito|venga|ándale|órale|o sea|por fa|gracias de antemano""",
+}
+# words of an edge phrase that are also a direction, a sequence or a turn in the grammar: never a
+# clause dropped on its own ("move it left, right"), at the end only as a tag question ("…, right?"),
+# and at the start the reading is not taken when what is left has no direction of its own
+# ("right, a bit more": more to the right?)
+DANGER = frozenset(fold(w) for w in "right left then no so back up down more again o".split())
+# words that say something alone (thanks = an approval) but only courtesy or urgency at an edge
+COURTESY = frozenset(fold(w) for w in "please thanks cheers gracias now ahora porfa ya".split())
+
+
+def _split(block: str) -> list[str]:
+    return [p.strip() for p in block.split("|") if p.strip()]
+
+
+def _punct(tok: str | None) -> bool:
+    return tok is None or not is_word(tok)
+
+
+@dataclass
+class Stripped:
+    """The tokens left, and how many dropped words were of each language (for the lang decision)."""
+
+    tokens: list[str]
+    dropped: dict[str, int]
+    danger: bool = False      # a DANGER word was dropped at the start
+
+
+def words_of_lists() -> set[str]:
+    """Every word of the lists above (folded)."""
+    return {fold(w) for lst in (VOCATIVES, LEADS, TAGS) for block in lst.values()
+            for p in _split(block) for w in tokenise(p) if is_word(w)}
+
+
+class Edges:
+    """The lists above, indexed. `meaningful`: the folded words that mean something said alone
+    ("right", "ok", «vale», "stop": readings.py asks the grammar) and so need punctuation around them."""
+
+    def __init__(self, meaningful: frozenset[str]):
+        self._meaningful = (meaningful - COURTESY) | DANGER
+        self._lang: dict[tuple[str, ...], str] = {}
+        self._lists = {lang: (self._index(lang, LEADS, VOCATIVES), self._index(lang, TAGS, VOCATIVES),
+                              self._index(lang, LEADS, TAGS, VOCATIVES)) for lang in ("en", "es")}
+        self.lead, self.tail, self.any = self._lists["en"]
+
+    def _index(self, lang: str, *lists):
+        phrases = []
+        for lst in lists:
+            for p in _split(lst[lang]):
+                phrases.append(p)
+                key = tuple(fold(w) for w in tokenise(p) if is_word(w))
+                self._lang.setdefault(key, lang)
+        return phrase_index(phrases)
+
+    def _droppable_clause(self, phrases: list[list[str]], clause: list[str]) -> bool:
+        """A clause made of edge phrases is dropped whole when they are all free of meaning, or it
+        is one phrase of meaning that is no DANGER word ("ok", «vale», "thank you")."""
+        if all(not self._bound(p) for p in phrases):
+            return True
+        return len(phrases) == 1 and not any(fold(w) in DANGER for w in phrases[0])
+
+    def _bound(self, seg: list[str]) -> bool:
+        """Whether the phrase `seg` must be set apart by punctuation (it holds a meaningful word)."""
+        return any(fold(w) in self._meaningful for w in seg)
+
+    def _count(self, seg: list[str], dropped: dict[str, int]) -> None:
+        lang = self._lang.get(tuple(fold(w) for w in seg))
+        if lang:
+            dropped[lang] += 1
+
+    def edge_phrases(self, tokens: list[str], lang: str | None = None) -> list[list[str]] | None:
+        """The edge phrases `tokens` is made of (in `lang`'s lists; default: the last strip's), when
+        every word belongs to one (a clause to drop whole); None otherwise."""
+        if lang is not None:
+            self.lead, self.tail, self.any = self._lists[lang]
+        i, n, out = 0, len(tokens), []
+        while i < n:
+            if not is_word(tokens[i]):
+                i += 1
+                continue
+            k = match_at(tokens, i, self.any)
+            if not k:
+                return None
+            out.append(tokens[i:i + k])
+            i += k
+        return out
+
+    def strip(self, tokens: list[str], lang: str = "en") -> Stripped:
+        """`tokens` without the edge material of language `lang` (never all of it: then `tokens`
+        as they were). One language's lists at a time: the English vocative "pal" is the Spanish
+        «pa'l» (para el)."""
+        self.lead, self.tail, self.any = self._lists[lang]
+        dropped = {"en": 0, "es": 0}
+        kept = []
+        for c in _clauses(tokens):
+            phrases = self.edge_phrases(c)
+            if phrases is None or not self._droppable_clause(phrases, c):
+                kept.append(c)
+            else:
+                for seg in phrases:
+                    self._count(seg, dropped)
+        rest = [t for c in kept for t in c]
+        if not kept:
+            # every clause edge material ("mate, ok"): only the lead and tail rules below apply
+            rest, dropped = list(tokens), {"en": 0, "es": 0}
+        elif self.edge_phrases(rest) and any(fold(w) in DANGER for w in rest):
+            # a direction word left alone ("right, good morning"): no request
+            return Stripped(list(tokens), {"en": 0, "es": 0})
+        out = rest
+        out, danger = self._strip_lead(out, dropped)
+        out = self._strip_tail(out, dropped)
+        return Stripped(out, dropped, danger)
+
+    def _strip_lead(self, toks: list[str], dropped) -> tuple[list[str], bool]:
+        danger = False
+        while True:
+            while toks and not is_word(toks[0]):
+                toks = toks[1:]
+            k = match_at(toks, 0, self.lead)
+            if not k or not any(is_word(t) for t in toks[k:]):
+                return toks, danger
+            seg = toks[:k]
+            if self._bound(seg) and not _punct(toks[k]):
+                # a meaningful word: only when a mark follows it ("right, …")
+                k2 = 0
+                for n in sorted(self.lead, reverse=True):
+                    if n < k and tuple(fold(t) for t in toks[:n]) in self.lead[n] and _punct(toks[n]):
+                        k2 = n
+                        break
+                if not k2:
+                    return toks, danger
+                k, seg = k2, toks[:k2]
+            danger = danger or any(fold(w) in DANGER for w in seg)
+            self._count(seg, dropped)
+            toks = toks[k:]
+
+    def _strip_tail(self, toks: list[str], dropped) -> list[str]:
+        while True:
+            end = len(toks)
+            while end and not is_word(toks[end - 1]):
+                end -= 1
+            k = match_before(toks, end, self.tail)
+            if not k or not any(is_word(t) for t in toks[:end - k]):
+                return toks
+            seg = toks[end - k:end]
+            if self._bound(seg) and not _punct(toks[end - k - 1]):
+                return toks
+            if any(fold(w) in DANGER for w in seg) and "?" not in toks[end:]:
+                return toks
+            self._count(seg, dropped)
+            toks = toks[:end - k] + toks[end:]
+
+
+def _clauses(tokens: list[str]) -> list[list[str]]:
+    """`tokens` cut after each run of marks (the marks stay with the clause they end)."""
+    out, cur = [], []
+    for i, t in enumerate(tokens):
+        cur.append(t)
+        if not is_word(t) and (i + 1 == len(tokens) or is_word(tokens[i + 1])):
+            out.append(cur)
+            cur = []
+    if cur:
+        out.append(cur)
+    return out

@@ -1,0 +1,109 @@
+"""Readings of an utterance the grammar refused as typed: the same request without what carries no
+meaning, in the forms the grammar knows. Tried by `Parser` only after the utterance itself failed,
+so in-grammar text never pays for them.
+
+One reading, built in this order from the words and punctuation (tokens.py):
+1. a self-repair (repair.py): only the part after the last marker, "X, I mean Y" -> Y;
+2. edge material (edges.py): vocatives, interjections, discourse markers, tags, courtesy clauses;
+3. unknown words (morph.py): chat spellings (u, pls, gimme), drawn-out letters (waaay), Spanish
+   voseo / usted verb forms (poné, subilo, pare, póngalo) -> the grammar's own forms;
+4. request frames (frames.py): "I should like you to …", «¿me harías el favor de pasarme …?»;
+   and a request put as a tú present («¿me lo pasas?» -> «pásamelo»);
+5. edge material again (a frame may have hidden a "please").
+Each step only removes meaningless words or replaces a word by the grammar's word for the same
+form; what is left must still parse, so the meaning is always the grammar's.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from fbcli.language import repair
+from fbcli.language.edges import Edges, words_of_lists
+from fbcli.language.frames import Frames
+from fbcli.language.morph import CHAT_EN, CHAT_ES, Morphology, undrawn
+from fbcli.language.tokens import fold, is_word, join, tokenise
+
+
+@dataclass(frozen=True)
+class Reading:
+    """A reworked utterance: its text, the dropped edge words per language, and the repair's first
+    part (X, reworked the same way) when the reading is a repair's second part."""
+
+    text: str
+    dropped: dict = field(default_factory=lambda: {"en": 0, "es": 0})
+    repaired_from: str | None = None
+    danger: bool = False     # a word that may mean a direction was dropped at the start ("right, …")
+
+
+class Readings:
+    """The steps above over one grammar's vocabulary (a `Vocabulary`, vocab.py)."""
+
+    def __init__(self, vocab, parses):
+        """`parses(text)`: whether the grammar parses `text` as it is (no readings)."""
+        self._vocab = vocab
+        self._by_fold: dict[str, dict[str, str]] = {"en": {}, "es": {}, None: {}}
+        for spelling, terminals in vocab.by_spelling.items():
+            for t in terminals:
+                lang = "en" if t.startswith("EN_") else "es" if t.startswith("ES_") else None
+                self._by_fold[lang].setdefault(fold(spelling), spelling)
+        self._known = frozenset(vocab.by_spelling)
+        # the lists' words that are an utterance by themselves: set apart by punctuation only
+        meaningful = frozenset(w for w in words_of_lists() if w in self._by_fold_any() and parses(w))
+        self.edges = Edges(meaningful)
+        self.morph = Morphology(lambda w: self._by_fold["es"].get(fold(w)),
+                                lambda w: self._by_fold["en"].get(fold(w)))
+        self.frames = Frames(self.morph)
+
+    def _by_fold_any(self) -> set[str]:
+        return set().union(*self._by_fold.values())
+
+    def known(self, word: str) -> bool:
+        return word.lower() in self._known
+
+    def read(self, text: str) -> list[Reading]:
+        """The readings of `text` to try in turn: the self-repair's second part when there is a
+        repair marker; the whole utterance reworked when there is none, or when the marker is only
+        an apology after a sentence ("…? Sorry, I'm being picky" is no repair). None that would be
+        `text` itself."""
+        tokens = tokenise(text)
+        lang = self._vocab.guess_lang(" ".join(tokens), default=None)
+        out = []
+        rep = repair.split(tokens)
+        if rep is not None:
+            x = self._rework(rep.before, lang)
+            y = self._rework(rep.after, lang)
+            only_edges = self.edges.edge_phrases(rep.before, lang) is not None     # "oh, sorry, …"
+            out.append(Reading(join(y[0]), y[1], "" if only_edges else join(x[0]), y[2]))
+        if rep is not None and not rep.apology:
+            return out
+        whole, dropped, danger = self._rework(tokens, lang)
+        if [t for t in whole if is_word(t)] != [t for t in tokens if is_word(t)]:
+            out.append(Reading(join(whole), dropped, None, danger))
+        return out
+
+    def _rework(self, tokens: list[str], lang: str | None) -> tuple[list[str], dict, bool]:
+        s = self.edges.strip(tokens, lang or "en")
+        toks = [self._word(t, lang) for t in s.tokens]
+        toks = [w for t in toks for w in (t.split() if " " in t else [t])]
+        toks = self.frames.strip(toks)
+        if lang != "en":
+            toks = self.frames.present_request(toks) or toks
+        s2 = self.edges.strip(toks, lang or "en")
+        dropped = {k: s.dropped[k] + s2.dropped[k] for k in s.dropped}
+        return s2.tokens, dropped, s.danger or s2.danger
+
+    def _word(self, tok: str, lang: str | None) -> str:
+        """An unknown word as the grammar spells it (chat, drawn-out letters, verb forms), else itself."""
+        if not is_word(tok) or self.known(tok) or tok.isdigit():
+            return tok
+        low = tok.lower()
+        for table in (CHAT_EN, CHAT_ES):
+            rep = table.get(low)
+            if rep and all(self.known(w) for w in rep.split()):
+                return rep
+        for form in undrawn(low):
+            if self.known(form):
+                return form
+        if lang != "en" and len(tok) >= 4:
+            return self.morph.spanish(tok) or tok
+        return tok

@@ -1,0 +1,222 @@
+"""Readings of refused utterances (fbcli/language/readings.py): edge material, self-repairs, request
+frames, verb forms and chat spellings — each class understood exactly, and none of them ever turns an
+out-of-domain request into an act."""
+from __future__ import annotations
+
+import pytest
+
+import paraphrase_table as pt
+from fbcli.language import ParseError, Parser
+from fbcli.language.morph import attach, split_clitics
+from fbcli.language.readings import Readings
+
+
+@pytest.fixture(scope="module")
+def parser():
+    return Parser()
+
+
+def _same(parser, typed, meant):
+    """`typed` parses exactly, to what the in-grammar `meant` means (its lang included)."""
+    assert parser.parse(typed) == parser.parse_exact(meant), typed
+
+
+# ---------------------------------------------------------------- 1. edge material
+@pytest.mark.parametrize("typed,meant", [
+    ("mate, a bit more to the left", "a bit more to the left"),          # vocatives, both edges
+    ("a bit more to the left, buddy", "a bit more to the left"),
+    ("hoss, put the cube on the shelf", "put the cube on the shelf"),
+    ("pal, hand me the hammer", "hand me the hammer"),
+    ("put the cube on the shelf, bro", "put the cube on the shelf"),
+    ("och, a wee bit higher", "a wee bit higher"),                       # interjections and markers
+    ("okay so put the cube on the shelf", "put the cube on the shelf"),
+    ("uh, slower", "slower"),
+    ("hmm, much higher", "much higher"),
+    ("right, put the cube on the shelf", "put the cube on the shelf"),   # a meaningful word set apart
+    ("a bit lower, yeah?", "a bit lower"),                               # tags
+    ("faster, ok?", "faster"),
+    ("more to the left, right?", "more to the left"),
+    ("a bit higher lah", "a bit higher"),
+    ("a bit higher, over", "a bit higher"),
+    ("a bit higher would ye", "a bit higher"),
+    ("tío, un poco más a la izquierda", "un poco más a la izquierda"),
+    ("un poco más a la izquierda, güey", "un poco más a la izquierda"),
+    ("pana, guarda la llave inglesa en el estante", "guarda la llave inglesa en el estante"),
+    ("mae, más despacio", "más despacio"),
+    ("illo, más rápido", "más rápido"),
+    ("bueno, pon el cubo en la mesa", "pon el cubo en la mesa"),
+    ("ay, más despacio", "más despacio"),
+    ("un poco más arriba, ¿vale?", "un poco más arriba"),
+    ("un poco más arriba, ¿sí?", "un poco más arriba"),
+    ("pon el cubo en la mesa, porfa", "pon el cubo en la mesa"),
+    ("un poco más nomás", "un poco más"),
+    ("Sorry to bother you, but could you pass me the wrench?", "pass me the wrench"),   # courtesy clauses
+])
+def test_edge_material_is_left_out(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", [
+    "move it left, right",             # a direction is never dropped as a clause of its own
+    "move it left. then right",        # nor a sequence
+    "right, good morning",             # all of it edge material: nothing to act on
+    "mate",
+])
+def test_edge_words_that_mean_something_are_not_dropped(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None
+
+
+def test_meaningful_edge_words_keep_their_meaning_without_punctuation(parser):
+    """"right" is a marker only when punctuation sets it apart; else it is the direction it is."""
+    assert parser.parse("right a bit").to_json()["direction"] == 1
+    assert parser._readings().read("right a tad more towards me") == [] or all(
+        "right" in r.text for r in parser._readings().read("right a tad more towards me"))
+
+
+def test_the_dropped_words_weigh_in_the_language(parser):
+    assert parser.parse("ok, tío").lang == "es"
+    assert parser.parse("perfecto, pana").lang == "es"
+    assert parser.parse("mate, ok").lang == "en"
+
+
+def test_an_english_vocative_is_not_a_spanish_word():
+    """«pal» is «para el» in Spanish: one language's lists at a time."""
+    p = Parser()
+    r = p._readings().read("pal otro lado")
+    assert all("otro lado" != x.text for x in r)
+
+
+# ---------------------------------------------------------------- 2. self-repairs
+@pytest.mark.parametrize("typed,meant", [
+    ("a bit to the left, I mean to the right", "to the right"),
+    ("a bit to the left... sorry, a bit to the right", "a bit to the right"),
+    ("move it left, no, right", "right"),
+    ("higher, no no, lower", "lower"),
+    ("un poco a la izquierda, digo, a la derecha", "a la derecha"),
+    ("más rápido, perdón, más despacio", "más despacio"),
+    ("más arriba… no, mejor más abajo", "más abajo"),
+    ("I'm so sorry, I meant to say: move the wrench to the left end of the table, please",
+     "move the wrench to the left end of the table"),
+    ("put the hammer in the box, sorry, on the shelf", "put the hammer on the shelf"),     # spliced in
+    ("pon el cubo en la mesa, perdón, en el estante", "pon el cubo en el estante"),
+    ("posa-ho... digo, pon el cubo en la mesa", "pon el cubo en la mesa"),  # a junk first part, a whole command
+])
+def test_the_repair_is_what_counts(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", [
+    "play some music, no, left",                 # a fragment after something the robot has no words for
+    "turn right at the next corner, I mean left",
+    "what time is it, sorry, a bit more",
+    "¿qué hora es?, digo, más a la izquierda",
+    "pinta la mesa de azul… no, mejor más arriba",
+    "a bit more to the left, I mean, what's the weather",   # the repair is out of domain
+    "och, I'm knackered, no, left",              # "I'm knackered" is no user's name
+])
+def test_a_repair_never_turns_out_of_domain_into_an_act(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None, text
+
+
+def test_an_apology_after_a_sentence_is_no_repair(parser):
+    with pytest.raises(ParseError) as e:
+        parser.parse("Maybe two millimetres lower? Sorry, I'm being picky")
+    assert e.value.candidate.text == "two millimetres lower"
+
+
+# ---------------------------------------------------------------- 3. request frames
+@pytest.mark.parametrize("typed,meant", [
+    ("I should like you to put the cube on the shelf", "put the cube on the shelf"),
+    ("would you be so kind as to hand me the hammer", "hand me the hammer"),
+    ("could I ask you to move it a bit to the left", "move it a bit to the left"),
+    ("I need you to go home", "go home"),
+    ("go ahead and press the button", "press the button"),
+    ("would you mind moving it a little higher", "move it a little higher"),
+    ("would you mind putting the cube on the table", "put the cube on the table"),
+    ("¿me harías el favor de pasarme el martillo?", "pásame el martillo"),
+    ("¿serías tan amable de poner el cubo en la mesa?", "pon el cubo en la mesa"),
+    ("necesito que lo pongas en la mesa", "ponlo en la mesa"),
+    ("quiero que lo subas un poco", "súbelo un poco"),
+    ("hazme el favor y guarda el destornillador en el estante", "guarda el destornillador en el estante"),
+    ("hágame el favor y guarda el destornillador en el estante", "guarda el destornillador en el estante"),
+    ("¿podrías moverlo un poco a la izquierda?", "muévelo un poco a la izquierda"),
+    ("¿me lo puedes pasar?", "pásamelo"),
+    ("¿lo puedes correr un poco a la izquierda?", "córrelo un poco a la izquierda"),
+    ("¿me lo pasas?", "pásamelo"),
+])
+def test_request_frames_are_left_out(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+# ---------------------------------------------------------------- 4. verb forms and spellings
+@pytest.mark.parametrize("typed,meant", [
+    ("poné el destornillador en el estante", "pon el destornillador en el estante"),   # voseo
+    ("guardá la llave inglesa en el estante", "guarda la llave inglesa en el estante"),
+    ("subilo un montón", "súbelo un montón"),
+    ("bajalo un poco", "bájalo un poco"),
+    ("mové el cubo a la mesa", "mueve el cubo a la mesa"),
+    ("apretá el botón", "aprieta el botón"),
+    ("mostrame los parámetros", "muéstrame los parámetros"),
+    ("acercámelo un poquito", "acércamelo un poquito"),
+    ("¿me alcanzás el destornillador?", "¿me alcanzas el destornillador?"),
+    ("no lo apretés tanto", "no lo aprietes tanto"),
+    ("pare", "para"),                                                                  # usted
+    ("hágalo de nuevo", "hazlo de nuevo"),
+    ("póngalo en la mesa", "ponlo en la mesa"),
+    ("can u put the hammer in the middle of the table", "can you put the hammer in the middle of the table"),
+    ("gimme the hammer", "give me the hammer"),
+    ("pls move it left a lil", "move it left a little"),
+    ("waaay more right", "way more right"),
+])
+def test_verb_forms_and_spellings_the_grammar_does_not_list(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+def test_clitics_are_attached_with_the_written_accent():
+    assert attach("mueve", "lo") == "muévelo"
+    assert attach("da", "melo") == "dámelo"
+    assert attach("pon", "lo") == "ponlo"
+    assert attach("acerca", "melo") == "acércamelo"
+    assert attach("sigue", "lo") == "síguelo"
+    assert ("acercá", "melo") in split_clitics("acercámelo")
+
+
+# ---------------------------------------------------------------- what readings never do
+def test_in_grammar_text_never_builds_a_reading(monkeypatch):
+    p = Parser()
+    monkeypatch.setattr(Readings, "read", lambda self, text: pytest.fail("a reading for in-grammar text"))
+    assert p.parse("a little more to the left").to_json()["direction"] == -1
+
+
+_WRAPS = {"en": ["mate, {}", "{}, buddy", "och, {}", "okay so {}", "{}, yeah?", "could you {}",
+                 "I should like you to {}", "{}, no, left", "{}, sorry, a bit more", "left, I mean, {}"],
+          "es": ["tío, {}", "{}, güey", "oye, {}", "{}, ¿vale?", "¿me harías el favor de {}?",
+                 "{}, no, a la izquierda", "{}, perdón, un poco más", "más a la izquierda, digo, {}",
+                 "{}… no, mejor más arriba"]}
+
+
+def _decorated():
+    p = Parser()
+    edges = p._readings().edges
+    from fbcli.language.tokens import tokenise
+    out = []
+    for r in pt.ood():
+        if r.text == "chuck the hammer in the bin":        # the strict xfail of test_fallback (bin = box)
+            continue
+        if edges.edge_phrases(tokenise(r.text), r.lang) is not None:   # "good morning": no request at all
+            continue
+        out += [w.format(r.text.rstrip("?.!")) for w in _WRAPS[r.lang]]
+    return out
+
+
+def test_out_of_domain_with_vocatives_frames_or_repairs_is_never_mapped(parser):
+    """Every out-of-domain list, each sentence wrapped in a vocative, a marker, a tag, a frame or a
+    repair (before or after it): none parses, none is proposed."""
+    texts = _decorated()
+    assert len(texts) > 4000
+    mapped = [t for t in texts if pt.judge(parser, t, {}) != "refused"]
+    assert mapped == []
