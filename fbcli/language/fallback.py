@@ -15,10 +15,10 @@ import re
 from dataclasses import dataclass
 from typing import Any
 
-from fbcli.language import slots, spelling
+from fbcli.language import slots, spelling, strays
 from fbcli.language.build import NUMBER_WORDS
 from fbcli.language.normalise import collapse, normalise
-from fbcli.language.lexicon import FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS
+from fbcli.language.lexicon import FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS, is_verb
 from fbcli.language.vocab import lang_of
 
 # Thresholds calibrated on the tuning part of tests/data/paraphrases.tsv and the tuning half of
@@ -28,6 +28,7 @@ MAX_PER_WORD = 0.35         # … divided by the number of words typed
 MARGIN = 0.2                # a candidate with another meaning this close makes it ambiguous
 SLOTS_DISTANCE = MAX_DISTANCE  # a correction rebuilt from its meaning words (slots.py): as far as
                                # the search reaches, the least sure kind of proposal
+STRAY_COST = 0.5            # each unknown word left out where it asks nothing of the robot (strays.py)
 MAX_EXPANSIONS = 6000       # search effort bound (a count, not a time)
 
 DELETE_FILLER = 0.3         # "um", "just", "pues"
@@ -177,7 +178,7 @@ class Fallback:
         low = word.lower()
         return bool(_NUMBER.match(low)) or bool(self._terminals(low) & _AMOUNT_WORDS)
 
-    def nearest(self, text: str, clauses: str | None = None) -> Candidate | None:
+    def nearest(self, text: str, clauses: str | None = None, strays_too: bool = True) -> Candidate | None:
         """The candidate to ask about, or None (too far, ambiguous, or nothing near). When the
         search finds nothing, the correction its meaning-bearing words name (slots.py), at
         distance `SLOTS_DISTANCE`, read from `clauses` (`text` with its punctuation) when given."""
@@ -193,7 +194,35 @@ class Fallback:
             chosen = self._from_slots(raw)
         if chosen is None:
             chosen = self._from_main_clause(raw)
+        if chosen is None and strays_too:
+            chosen = self._without_strays(raw)
         return chosen
+
+    def known(self, word: str) -> bool:
+        """Whether fbcli knows `word` (lower case): a word of the grammar, the lexicon or slots.py,
+        a number, or a close spelling of a word of the grammar."""
+        if (word in self._vocab.by_spelling or word in SYNONYMS or word in FILLERS or slots.knows(word)
+                or _NUMBER.match(word) or word == "%"):
+            return True
+        return bool(spelling.close(word, self._spellings, n=1))
+
+    def _without_strays(self, text: str) -> Candidate | None:
+        """The utterance read without its unknown words that sit outside the request (strays.py):
+        the rest parsed, else its nearest sentence; each word left out adds `STRAY_COST`."""
+        spans = strays.find(text, self.known, is_verb, lambda w: w in FILLERS or slots.is_courtesy(w))
+        if not spans:
+            return None
+        rest = strays.without(text, spans)
+        sentence = collapse(normalise(rest))
+        if not sentence:
+            return None
+        extra = STRAY_COST * len(spans)
+        try:
+            return Candidate(sentence, self._parser.parse_exact(sentence), extra)
+        except Exception:  # noqa: BLE001 - not a sentence of the grammar: look near it
+            pass
+        found = self.nearest(sentence, rest, strays_too=False)
+        return None if found is None else Candidate(found.text, found.intent, found.distance + extra)
 
     def _from_agreeing_clauses(self, text: str):
         """A complaint and an instruction that say the same correction ("too much up, go down a

@@ -7,6 +7,8 @@ people put into an utterance that carry no meaning for the robot: deleting one i
 """
 from __future__ import annotations
 
+import unicodedata
+
 SYNONYM_COST = 0.35
 
 _PAIRS = """
@@ -91,11 +93,17 @@ quieto debajo detrás junto fuera lado velocidad fuerza presión presion
 ahí ahi aquí aqui allí alli
 """.split())
 
+# … and vocatives, interjections and expletives (a general class: "faster bro", «más rápido, pana»).
 FILLERS = frozenset("""
 um umm uh uhh er erm hmm mm oh ah like just really actually kindly maybe perhaps basically so well
 hey robot also sort kind pretty totally definitely simply gonna immediately
 eh pues mira oye venga entonces porfa tío tía hombre vamos anda vaya che güey wey oiga dude buddy pal
 red blue green yellow black white grey gray orange purple pink big small metal wooden
+bro man boss chief fam homie guys champ mister righto alrighty welp yikes oof gosh geez jeez golly
+huh uhm ahh oi blimey crikey damn dammit darn heck bloody freaking frickin flipping
+pana parcero compa manito weon huevón boludo chamo chama cuate mijo mija amigo amiga jefe jefa macho
+chaval guapo cariño hermano hermanito nomás nomas hala joder coño uf uy ay ey epa bah jo ostras caray
+caramba híjole hijole chuta pucha
 rojo roja azul verde amarillo amarilla negro negra blanco blanca gris naranja grande pequeño pequeña
 """.split())
 
@@ -113,3 +121,38 @@ def _pairs(text: str) -> dict[str, tuple[str, ...]]:
 
 
 SYNONYMS: dict[str, tuple[str, ...]] = _pairs(_PAIRS)
+
+# The grammar's verbs (imperatives, with their Spanish clitic forms) and the lexicon's verbs: the
+# word right after a verb fills its slot ("press play": an object), and a word right before one is
+# outside the request ("bro, put it …"; strays.py). Compared without accents.
+_VERB_WORDS = """
+move put go bring push pull shift slide nudge scoot shove drop draw lift raise lower pick grab take
+get give hand pass fetch place set store stick pop chuck press hit tap punch squeeze grip hold keep
+stay stop wait make do try come return leave show repeat undo use switch help quit exit reset list
+change call say start tighten loosen crush squash bump boost ease relax hurry cut halt freeze cancel
+abort increase decrease let let's speed slow edge
+mueve muevelo muevete mueva mové movelo pon ponlo ponla ponle ponme poner coloca colocalo colocala
+deja dejalo dejala dejame lleva llevalo llevate trae traelo traeme traemelo coge cogelo cogela cogeme
+agarra agarralo agarrala agarrá dame damelo damela pasa pasame pasamelo pasamela sube subelo subela
+subele baja bajalo bajala bajale acerca acercalo acercala acercame acercamelo aleja alejalo corre
+correlo recorrelo arrima arrimalo aprieta aprietalo aprietale afloja aflojale presiona pulsa oprime
+para parale parate espera vuelve repite repitelo deshaz deshazlo usa cambia ayuda ayudame sal
+muestra muestrame ensena ensename guarda guardalo guardala mete metelo metela levanta levantalo
+levantala recoge recogelo sujeta sujetalo toma tomalo tomala regalame alcanzame alcanzamelo devuelve
+devuelvelo desplaza desplazalo empuja empujalo echalo frena acelera reduce aumenta incrementa
+disminuye sigue haz hazlo empieza reinicia resetea olvida borra anula cancela apurate apurale
+picale dale quedate
+"""
+
+
+def _plain(word: str) -> str:
+    """`word` without its accents (the verbs are listed without them)."""
+    return "".join(c for c in unicodedata.normalize("NFD", word) if not unicodedata.combining(c))
+
+
+VERBS = frozenset(_VERB_WORDS.split())
+
+
+def is_verb(word: str) -> bool:
+    """Whether `word` (lower case) is a verb of the grammar or stands for one in `SYNONYMS`."""
+    return _plain(word) in VERBS or any(_plain(t) in VERBS for t in SYNONYMS.get(word, ()))

@@ -200,3 +200,17 @@ def main_clause(text: str) -> str | None:
     much!" -> "could you please put the screwdriver on the shelf". None otherwise."""
     rest = pieces(text)
     return rest[0] if len(rest) == 1 and sum(1 for p in _PIECES.split(text) if _WORD.search(p)) > 1 else None
+
+
+_KNOWN = (_FRAMING | _TURNS | frozenset(_DIRECTION) | frozenset(_ABOUT) | _SMALL | _TINY | _LARGE | _COURTESY
+          | frozenset(w for phrase, _ in _PHRASES for w in phrase))
+
+
+def knows(word: str) -> bool:
+    """Whether `word` (lower case) is one of the word classes this module reads."""
+    return word in _KNOWN
+
+
+def is_courtesy(word: str) -> bool:
+    """Whether `word` (lower case) is a greeting, thanks, apology or politeness word."""
+    return word in _COURTESY

@@ -1,0 +1,86 @@
+"""Unknown words outside the request (fbcli/language/strays.py): left out, then asked about; in a
+slot of the request: refused. "zorp" / "blicket" stand for any word fbcli does not know."""
+from __future__ import annotations
+
+import pytest
+
+from fbcli.language import ParseError, Parser, strays
+from fbcli.language.fallback import STRAY_COST
+
+
+@pytest.fixture(scope="module")
+def parser():
+    return Parser()
+
+
+def _candidate(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    return e.value.candidate
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("zorp, move it a little to the left", "move it a little to the left"),     # a clause of its own
+    ("a bit more to the left, blicket", "a bit more to the left"),
+    ("más a la izquierda, zorp", "más a la izquierda"),
+    ("zorp move it a little to the left", "move it a little to the left"),      # right before the verb
+    ("zorp ponlo a la izquierda", "ponlo a la izquierda"),
+    ("zorp could you move it a little to the left", "could you move it a little to the left"),
+    ("make it a lot faster zorp", "much faster"),                              # a tag after the request
+])
+def test_an_unknown_word_outside_the_request_is_left_out_and_asked_about(parser, typed, proposed):
+    c = _candidate(parser, typed)
+    assert c is not None and c.text == proposed
+    assert parser.parse_exact(c.text) == c.intent and c.distance >= STRAY_COST
+
+
+@pytest.mark.parametrize("text", [
+    "zorp it a little to the left",            # before a pronoun: the verb's own slot
+    "zorp to the left",                        # "dance to the left"
+    "zorp faster", "zorp más rápido",          # "spin faster", «baila más rápido»
+    "put the zorp on the shelf",               # after an article: the object
+    "put it on the left zorp",                 # the noun of "the left …" ("the left burner")
+    "move it to the right zorp",
+    "ponlo a la izquierda del zorp",           # after a preposition
+    "press zorp", "grab zorp",                 # after a verb: its object
+    "can you zorp", "please zorp",             # after a subject, a modal, "please": a verb
+    "move it a little zorp to the left",       # inside the request
+    "slower zorp",                             # one known word of two: too little known ("faster music")
+    "zorp, blicket, glorp, move it left",      # more than two
+    "more sugar zorp",                         # after "more": what there should be more of
+])
+def test_an_unknown_word_in_a_slot_of_the_request_is_refused(parser, text):
+    assert _candidate(parser, text) is None
+
+
+@pytest.mark.parametrize("text", [
+    "turn left at the lights", "press play", "can you dance", "dance to the left", "spin faster",
+    "put the kettle on", "pick up the red apple", "put it on the left burner", "walk slower",
+    "gira a la izquierda en la esquina", "baila más rápido", "slow down, you're talking too fast",
+    "the hammer is quite heavy, no?", "tell me a joke, mate", "cuéntame un chiste, pana",
+    "uf, hace calor hoy, ¿cierto?", "faster music", "ahorita vengo, no toques nada",
+])
+def test_out_of_domain_with_known_words_stays_refused(parser, text):
+    assert _candidate(parser, text) is None
+
+
+def test_find_returns_the_spans_of_the_strays_only():
+    def known(w):
+        return w != "zorp"
+
+    def verb(w):
+        return w == "move"
+
+    text = "zorp move it left"
+    assert strays.find(text, known, verb, lambda w: False) == [(0, 4)]
+    assert strays.without(text, strays.find(text, known, verb, lambda w: False)).split() == ["move", "it", "left"]
+    assert strays.find("move zorp left", known, verb, lambda w: False) == []
+    assert strays.find("move it left", known, verb, lambda w: False) == []
+
+
+def test_vocatives_and_interjections_are_fillers(parser):
+    """A general class in the lexicon, both languages: dropped anywhere at a filler's cost."""
+    for typed in ("bro a bit more to the left", "más a la izquierda pana", "oof slower please",
+                  "jeez, a bit higher"):
+        c = _candidate(parser, typed)
+        assert c is not None, typed
