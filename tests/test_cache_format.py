@@ -2,6 +2,7 @@
 scanners as indices into shared branches (dispatch.Pieces), nothing compiled at load."""
 from __future__ import annotations
 
+import ast
 import hashlib
 import json
 from array import array
@@ -9,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from fbcli.language import cache, grammar
+from fbcli.language import cache, grammar, tables
 from fbcli.language.dispatch import Dispatch, Pieces
 from test_grammar_cache import _small_parses as _parses     # one helper for both files
 
@@ -43,7 +44,7 @@ def test_the_table_is_int_arrays_and_reads_back_as_written(small):
     f, k = small
     data = cache.read(str(f), k)
     for name in ("action_start", "action_symbol", "action_value"):
-        assert isinstance(data[name], array) and data[name].typecode == "i"
+        assert isinstance(data[name], array) and data[name].typecode == tables.ARRAY_TYPE
     assert len(data["action_start"]) == len(data["state_scanner"]) + 1
     again = f.parent / "again.fbcache"
     assert cache.write(str(again), k, data)
@@ -58,6 +59,20 @@ def test_a_cached_load_compiles_nothing_until_a_parse(small, tmp_path):
     n = g.compiled_scanners
     assert n > 0
     assert _parses(g, "go home stop") and g.compiled_scanners == n       # compiled once, kept
+
+
+def test_the_cache_takes_the_arrays_typecode_from_tables_py_alone(small):
+    f, _k = small
+    blob = f.read_bytes()
+    head = json.loads(blob[cache._HEAD:blob.index(b"\n", cache._HEAD)])
+    assert {t for _name, t, _n in head["arrays"]} == {tables.ARRAY_TYPE}
+    assert cache.ARRAY_TYPE is tables.ARRAY_TYPE
+    # no typecode of its own: array(...) and the typecode checks name ARRAY_TYPE, never a literal
+    tree = ast.parse(Path(cache.__file__).read_text(encoding="utf-8"))
+    typecodes = set("bBuhHiIlLqQfd")
+    literals = [(n.lineno, n.value) for n in ast.walk(tree)
+                if isinstance(n, ast.Constant) and isinstance(n.value, str) and n.value in typecodes]
+    assert not literals, literals
 
 
 @pytest.mark.parametrize("how", ["short-array", "long-array", "wrong-typecode", "array-in-data"])

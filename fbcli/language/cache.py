@@ -1,13 +1,13 @@
 """The grammar's table cache: one file per key, JSON and raw int arrays (nothing in it can run code),
 checked before use.
 
-File layout: MAGIC (names the format and its version), the 64-hex-digit key, the payload's
-SHA-256 (64 hex digits), each on its own line, then the payload: one line of UTF-8 JSON
-({"data": the tables.py data but its arrays, "arrays": [[name, typecode, length]]}) and the
-arrays' bytes, little-endian, one after another. A file whose magic, key or hash does not
-match, whose lengths do not add up, or whose data is not shaped as tables.py makes it, reads
-as no cache (the caller rebuilds and rewrites it). The arrays are read with
-`array.frombytes`: a copy of bytes, no parsing, so a load costs a few ms.
+File layout: MAGIC (names the format and its version), the 64-hex-digit key, the payload's SHA-256
+(64 hex digits), each on its own line, then the payload: one line of UTF-8 JSON ({"data": the
+tables.py data but its arrays, "arrays": [[name, typecode, length]]}, the typecode
+tables.ARRAY_TYPE, the one definition) and the arrays' bytes, little-endian, one after another. A
+file whose magic, key or hash does not match, whose lengths do not add up, or whose data is not
+shaped as tables.py makes it, reads as no cache (the caller rebuilds and rewrites it). The arrays
+are read with `array.frombytes`: a copy of bytes, no parsing, so a load costs a few ms.
 """
 from __future__ import annotations
 
@@ -19,6 +19,7 @@ import sys
 from array import array
 from importlib.util import find_spec
 
+from fbcli.language.tables import ARRAY_TYPE
 from fbcli.private import private_dir
 
 MAGIC = b"fbcli-grammar-arrays-3\n"
@@ -141,10 +142,10 @@ def _unpack(blob: bytes, start: int) -> dict | None:
         return None
     data, pos = head["data"], nl + 1
     for spec in head["arrays"]:
-        if not (isinstance(spec, list) and len(spec) == 3 and isinstance(spec[0], str) and spec[1] == "i"
+        if not (isinstance(spec, list) and len(spec) == 3 and isinstance(spec[0], str) and spec[1] == ARRAY_TYPE
                 and _is_int(spec[2]) and spec[2] >= 0 and spec[0] not in data):
             return None
-        a = array("i")
+        a = array(ARRAY_TYPE)
         end = pos + spec[2] * a.itemsize
         if end > len(blob):
             return None
@@ -160,13 +161,13 @@ def _pack(data: dict) -> bytes:
     rest = {k: v for k, v in data.items() if not isinstance(v, array)}
     arrays = [(k, v) for k, v in data.items() if isinstance(v, array)]
     for k, v in arrays:
-        if v.typecode != "i":
-            raise ValueError(f"array {k} has typecode {v.typecode!r}, not 'i'")
-    head = {"data": rest, "arrays": [[k, "i", len(v)] for k, v in arrays]}
+        if v.typecode != ARRAY_TYPE:
+            raise ValueError(f"array {k} has typecode {v.typecode!r}, not {ARRAY_TYPE!r}")
+    head = {"data": rest, "arrays": [[k, ARRAY_TYPE, len(v)] for k, v in arrays]}
     out = [json.dumps(head, separators=(",", ":"), ensure_ascii=False).encode("utf-8"), b"\n"]
     for _k, v in arrays:
         if sys.byteorder != "little":
-            v = array("i", v)
+            v = array(ARRAY_TYPE, v)
             v.byteswap()
         out.append(v.tobytes())
     return b"".join(out)
