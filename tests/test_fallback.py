@@ -57,17 +57,17 @@ def test_meaning_codes_expand_to_intent_json():
     assert pt.expand("meta:show program", "es") == {"kind": "meta", "action": "show", "arg": "program", "lang": "es"}
 
 
-# The writers' sets tuned on (part "writer"), as measured after session 5's tuning: exact, exact or
+# The writers' sets tuned on (part "writer"), as measured after session 6's fallback rounds: exact, exact or
 # right at the first ask, wrong exact (docs/language.md). Floors, not targets: a change that loses
 # coverage on a writer's set fails here.
 WRITER_FLOORS = {
     "paraphrases_fresh.tsv": (155, 153, 155, 0),
     "paraphrases_w1.tsv": (150, 133, 146, 0),
-    "paraphrases_w2.tsv": (150, 137, 141, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
+    "paraphrases_w2.tsv": (150, 137, 142, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
     # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
-    "paraphrases_w3.tsv": (150, 70, 121, 5),
-    "paraphrases_w4.tsv": (150, 73, 117, 2),
+    "paraphrases_w3.tsv": (150, 70, 125, 5),
+    "paraphrases_w4.tsv": (150, 73, 118, 2),
 }
 
 
@@ -311,7 +311,7 @@ def test_the_request_is_asked_about_without_its_courtesy_clauses(parser, typed, 
 
 
 @pytest.mark.parametrize("text", ["Hi! could you open the door please? thanks", "put the hammer in the box. no, the shelf",
-                                  "hola, ¿me traes un café? gracias", "move it left, no, right"])
+                                  "hola, ¿me traes un café? gracias"])
 def test_a_clause_that_is_not_courtesy_is_never_dropped(parser, text):
     with pytest.raises(ParseError) as e:
         parser.parse(text)
@@ -323,6 +323,7 @@ def test_a_clause_that_is_not_courtesy_is_never_dropped(parser, text):
     ("too close, push it back", "push it back"),
     ("too fast, slow down please", "slow down please"),          # the search alone joined them: "too slow down"
     ("Faster, much faster", "much faster"),                      # people escalate: the last one
+    ("eso está muy rápido, más lento", "más lento"),              # a clause read by its nearest sentence
 ])
 def test_a_complaint_and_an_instruction_that_agree_propose_the_instruction(parser, typed, proposed):
     with pytest.raises(ParseError) as e:
@@ -335,3 +336,38 @@ def test_clauses_that_disagree_propose_nothing(parser, text):
     with pytest.raises(ParseError) as e:
         parser.parse(text)
     assert e.value.candidate is None
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("move it left, no, right", "right"),                      # a marker clause: "no", "no wait", "sorry"
+    ("more to the left, no wait, right", "right"),
+    ("no, further left", "further left"),                      # rejecting the last move, then the fix
+    ("sorry, left", "left"),
+    ("a bit higher, I mean lower", "lower"),                   # a marker phrase inside a clause
+    ("left I mean right", "right"),
+    ("más a la izquierda, digo, a la derecha", "a la derecha"),
+    ("perfect, but a tad slower", "a tad slower"),             # what follows "but" / «pero»
+    ("ok but slower", "slower"),
+    ("mas o menos ahí, pero un poco más a la derecha", "un poco más a la derecha"),
+])
+def test_a_self_repair_is_read_as_what_follows_it(parser, typed, proposed):
+    """Session 6: the last part after a self-repair marker is what the speaker means, asked about
+    (session 5 refused "move it left, no, right": the clauses disagree)."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(typed)
+    c = e.value.candidate
+    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+
+
+@pytest.mark.parametrize("text", [
+    "turn right at the lights, no wait, left",     # something fbcli does not know was repaired
+    "put the hammer in the box. no, the shelf",    # what follows is no request of its own
+    "slow down, no need to rush",                  # a "no" inside a clause is no marker
+    "the hammer is quite heavy, no?", "no, thanks",
+])
+def test_a_repair_of_something_unknown_or_of_nothing_is_refused(parser, text):
+    from fbcli.language import slots
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None
+    assert slots.repair("slow down, no need to rush") is None

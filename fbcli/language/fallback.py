@@ -29,6 +29,7 @@ MARGIN = 0.2                # a candidate with another meaning this close makes 
 SLOTS_DISTANCE = MAX_DISTANCE  # a correction rebuilt from its meaning words (slots.py): as far as
                                # the search reaches, the least sure kind of proposal
 STRAY_COST = 0.5            # each unknown word left out where it asks nothing of the robot (strays.py)
+REPAIR_COST = 0.5           # reading only what follows a self-repair ("left, no, right")
 MAX_EXPANSIONS = 6000       # search effort bound (a count, not a time)
 
 DELETE_FILLER = 0.3         # "um", "just", "pues"
@@ -178,14 +179,20 @@ class Fallback:
         low = word.lower()
         return bool(_NUMBER.match(low)) or bool(self._terminals(low) & _AMOUNT_WORDS)
 
-    def nearest(self, text: str, clauses: str | None = None, strays_too: bool = True) -> Candidate | None:
+    def nearest(self, text: str, clauses: str | None = None, whole: bool = True) -> Candidate | None:
         """The candidate to ask about, or None (too far, ambiguous, or nothing near). When the
         search finds nothing, the correction its meaning-bearing words name (slots.py), at
-        distance `SLOTS_DISTANCE`, read from `clauses` (`text` with its punctuation) when given."""
+        distance `SLOTS_DISTANCE`, read from `clauses` (`text` with its punctuation) when given.
+        A self-repair is read first, unknown words outside the request are left out last (both
+        only for the `whole` utterance, not for the part of it they leave)."""
         n = len(_WORD.findall(text))
         if not n:
             return None
         raw = text if clauses is None else clauses
+        if whole:
+            repaired = self._from_repair(raw)
+            if repaired is not None:
+                return repaired
         agreed = self._from_agreeing_clauses(raw)
         if agreed is not None:
             return agreed or None
@@ -194,9 +201,34 @@ class Fallback:
             chosen = self._from_slots(raw)
         if chosen is None:
             chosen = self._from_main_clause(raw)
-        if chosen is None and strays_too:
+        if chosen is None and whole:
             chosen = self._without_strays(raw)
         return chosen
+
+    def _part(self, text: str, extra: float) -> Candidate | None:
+        """A part of the utterance (with its punctuation) parsed, else its nearest sentence (not
+        looking for repairs or strays again); `extra` added to the distance."""
+        sentence = collapse(normalise(text))
+        if not sentence:
+            return None
+        try:
+            return Candidate(sentence, self._parser.parse_exact(sentence), extra)
+        except Exception:  # noqa: BLE001 - not a sentence of the grammar: look near it
+            pass
+        found = self.nearest(sentence, text, whole=False)
+        return None if found is None else Candidate(found.text, found.intent, found.distance + extra)
+
+    def _from_repair(self, text: str) -> Candidate | None:
+        """What follows the last self-repair marker (slots.repair: "move it left, no, right",
+        "no, further left", «más arriba, digo, más abajo»), when every word said before it is one
+        fbcli knows (a repaired request, not "turn right at the lights, no wait, left")."""
+        found = slots.repair(text)
+        if found is None:
+            return None
+        before, after = found
+        if not all(self.known(w.lower()) for w in _WORD.findall(before)):
+            return None
+        return self._part(after, REPAIR_COST)
 
     def known(self, word: str) -> bool:
         """Whether fbcli knows `word` (lower case): a word of the grammar, the lexicon or slots.py,
@@ -212,22 +244,13 @@ class Fallback:
         spans = strays.find(text, self.known, is_verb, lambda w: w in FILLERS or slots.is_courtesy(w))
         if not spans:
             return None
-        rest = strays.without(text, spans)
-        sentence = collapse(normalise(rest))
-        if not sentence:
-            return None
-        extra = STRAY_COST * len(spans)
-        try:
-            return Candidate(sentence, self._parser.parse_exact(sentence), extra)
-        except Exception:  # noqa: BLE001 - not a sentence of the grammar: look near it
-            pass
-        found = self.nearest(sentence, rest, strays_too=False)
-        return None if found is None else Candidate(found.text, found.intent, found.distance + extra)
+        return self._part(strays.without(text, spans), STRAY_COST * len(spans))
 
     def _from_agreeing_clauses(self, text: str):
         """A complaint and an instruction that say the same correction ("too much up, go down a
-        little", "too close, push it back"): every clause that is not courtesy parses as a
-        correction of one feedback, axis and direction, and the instruction is proposed, before
+        little", "too close, push it back"): every clause that is not courtesy parses (or has a
+        nearest sentence: "eso está muy rápido, más lento") as a correction of one feedback, axis
+        and direction, and the instruction is proposed, before
         the search (which would join the clauses into one sentence). Clauses that each parse
         but disagree ("too fast, faster", "higher, lower"): False, nothing is proposed. None: the
         rule does not apply (one clause, a clause the grammar does not read, or one that is no
@@ -240,8 +263,11 @@ class Fallback:
             sentence = collapse(normalise(part))
             try:
                 said[sentence] = self._parser.parse_exact(sentence)
-            except Exception:  # noqa: BLE001 - a clause the grammar does not read: nothing to propose
-                return None
+            except Exception:  # noqa: BLE001 - a clause the grammar does not read: its nearest sentence
+                near = self._searched(sentence, len(_WORD.findall(sentence)))
+                if near is None:
+                    return None
+                said[near.text] = near.intent
         kinds = {(j.get("kind"), j.get("feedback"), j.get("axis"), j.get("direction"))
                  for j in (intent.to_json() for intent in said.values())}
         if any(k[0] != "correction" or None in k for k in kinds):

@@ -79,6 +79,7 @@ robot direction position in from with but then quite very
 por favor puedes podrías podrias quiero necesito lo la el un una más mas hacia al a de que se
 poner mover muévelo muevelo mueve córrelo correlo corre llévalo llevalo lleva pon ponlo ahora
 ya bueno oye mira gracias perdón perdon disculpa si porfa poquito correr va pa'l qué pena muevas pongas ponerlo moverlo eso esto mí
+or o u
 """.split())
 # Any of these and the meaning may be turned, or the grammar has a reading the rule would miss.
 _TURNS = frozenset("""
@@ -214,3 +215,49 @@ def knows(word: str) -> bool:
 def is_courtesy(word: str) -> bool:
     """Whether `word` (lower case) is a greeting, thanks, apology or politeness word."""
     return word in _COURTESY
+
+
+# Self-repairs: what follows the last of these is what the speaker means ("move it left, no,
+# right", "a bit higher, I mean lower", «más a la izquierda, digo, a la derecha», "perfect, but a
+# tad slower"). A clause made only of words of `_REPAIR_ALONE` ("no", "no wait", "sorry", «perdón»)
+# is a marker; so are the leads of `_REPAIR_LEAD` at a clause's start, "but" / «pero» / «sino»
+# anywhere, and the phrases of `_REPAIR_PHRASE` anywhere. A lone "no" inside a clause is not one ("no need to rush").
+_REPAIR_ALONE = frozenset("""
+no nope nah wait sorry oops whoops actually mean i correction scratch that
+espera perdón perdon perdona digo ups uy no mejor dicho quiero decir o sea me equivoqué equivoque
+corrijo
+""".split())
+_HESITATION = frozenset("hmm hm um umm uh er erm ah oh eh".split())   # with a marker: "no, um, wait"
+_REPAIR_LEAD = ("but", "rather", "actually", "instead", "pero", "digo", "mejor", "sino")
+_CONTRAST = frozenset({"but", "pero", "sino"})      # … anywhere in a clause: "ok but slower"
+_REPAIR_PHRASE = (("i", "mean"), ("or", "rather"), ("no", "wait"), ("wait", "no"), ("quiero", "decir"),
+                  ("mejor", "dicho"), ("o", "sea"), ("más", "bien"), ("mas", "bien"), ("scratch", "that"))
+_CLAUSE_SPAN = re.compile(r"[^.?!;¿¡,]+")
+
+
+def repair(text: str) -> tuple[str, str] | None:
+    """(what was said before the last self-repair marker, what follows it) in `text`, or None when
+    there is no marker or nothing after it but courtesy."""
+    cut = None                        # (end of the marker, start of the marker)
+    for m in _CLAUSE_SPAN.finditer(text):
+        words = [(w.group().lower(), m.start() + w.start(), m.start() + w.end())
+                 for w in _WORD.finditer(m.group())]
+        if not words:
+            continue
+        if all(w in _REPAIR_ALONE or w in _HESITATION for w, _, _ in words) and any(
+                w in _REPAIR_ALONE for w, _, _ in words):
+            cut = (m.end(), m.start())
+            continue
+        if words[0][0] in _REPAIR_LEAD and len(words) > 1:
+            cut = (words[0][2], words[0][1])
+        for i in range(len(words) - 1):
+            if words[i][0] in _CONTRAST and i:
+                cut = (words[i][2], words[i][1])
+            if (words[i][0], words[i + 1][0]) in _REPAIR_PHRASE and i + 2 < len(words):
+                cut = (words[i + 1][2], words[i][1])
+    if cut is None:
+        return None
+    after = text[cut[0]:]
+    if not any(w.lower() not in _COURTESY for w in _WORD.findall(after)):
+        return None
+    return text[:cut[1]], after
