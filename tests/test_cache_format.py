@@ -135,3 +135,79 @@ def test_pieces_keep_a_branch_once_and_its_ascii_answers_are_the_tests():
     assert Dispatch(pieces, *b).pattern("s").pattern == "(?P<NAME>[a-z]+)|(?P<STOP>stop)"
     same = Dispatch(pieces, *a)
     assert same.whole is d.whole                                         # one compile for both
+
+
+def _renumbered(data: dict, rng) -> dict:
+    """`data` with its states, symbols, scanners, branches and tests numbered in a random order and
+    each state's actions shuffled: the tables Lark makes in another process (its sets iterate in
+    another order), as far as they differ."""
+    n, syms, vals, starts = len(data["state_scanner"]), data["action_symbol"], data["action_value"], data["action_start"]
+    state = dict(enumerate(rng.permutation(n).tolist()))
+    symbol = dict(enumerate(rng.permutation(len(data["symbols"])).tolist()))
+    scanner = dict(enumerate(rng.permutation(len(data["scanners"])).tolist()))
+    branch = dict(enumerate(rng.permutation(len(data["branches"])).tolist()))
+    test = dict(enumerate(rng.permutation(len(data["tests"])).tolist()))
+
+    def inverse(m: dict) -> list:
+        out = [0] * len(m)
+        for old, new in m.items():
+            out[new] = old
+        return out
+
+    new_starts, new_syms, new_vals = array(tables.ARRAY_TYPE, [0]), array(tables.ARRAY_TYPE), array(tables.ARRAY_TYPE)
+    for old in inverse(state):
+        entries = [(symbol[syms[j]], state[vals[j]] if vals[j] >= 0 else vals[j]) for j in range(starts[old], starts[old + 1])]
+        for i in rng.permutation(len(entries)).tolist():
+            new_syms.append(entries[i][0])
+            new_vals.append(entries[i][1])
+        new_starts.append(len(new_syms))
+
+    def alternations(alts):
+        return [[[branch[b] for b in ids], flags] for ids, flags in alts]
+    scanners = []
+    for old in inverse(scanner):
+        alts, unless = data["scanners"][old]
+        names = list(unless)
+        scanners.append([alternations(alts), {t: alternations(unless[t]) for t in rng.permutation(names).tolist()}])
+    return {**data, "start": state[data["start"]], "end": state[data["end"]],
+            "symbols": [data["symbols"][i] for i in inverse(symbol)],
+            "action_start": new_starts, "action_symbol": new_syms, "action_value": new_vals,
+            "state_scanner": [scanner[data["state_scanner"][old]] for old in inverse(state)], "scanners": scanners,
+            "branches": [data["branches"][b] for b in inverse(branch)],
+            "branch_test": [test[data["branch_test"][b]] if data["branch_test"][b] >= 0 else -1 for b in inverse(branch)],
+            "tests": [data["tests"][t] for t in inverse(test)]}
+
+
+def test_tables_numbered_in_any_order_are_written_as_the_same_file_and_parse_the_same(small, tmp_path):
+    import numpy as np
+    f, k = small
+    data = cache.read(str(f), k)
+    assert cache._pack(cache.canonical(data)) == cache._pack(data)          # written canonical: a fixed point
+    for seed in range(5):
+        other = _renumbered(data, np.random.default_rng(seed))
+        assert cache._pack(other) != cache._pack(data)                   # another numbering indeed
+        path = tmp_path / f"other{seed}.fbcache"
+        assert cache.write(str(path), k, cache.canonical(other))
+        assert path.read_bytes() == f.read_bytes()
+        g = grammar.Grammar(other, None)                                # the renumbered tables parse alike
+        for text in ("go home stop", "go x go", "Go HOME", "home", "go go go y", "stop stop"):
+            assert _parses(g, text) == _parses(grammar.build(None, cache_dir=str(tmp_path), text=SMALL), text)
+
+
+_COLD_BUILD = ("import sys\nfrom fbcli.language import grammar\n"
+               "grammar.build(None, cache_dir=sys.argv[1])\n")
+
+
+@pytest.mark.slow
+def test_cold_builds_under_different_hash_seeds_write_the_same_cache_file(tmp_path):
+    import os
+    import subprocess
+    import sys
+    files = []
+    for seed in ("1", "2"):
+        d = tmp_path / seed
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        subprocess.run([sys.executable, "-c", _COLD_BUILD, str(d)], env=env, check=True, timeout=600)
+        files.append(sorted(d.glob("grammar-*.fbcache")))
+    assert len(files[0]) == 1 and [p.name for p in files[0]] == [p.name for p in files[1]]     # one key
+    assert files[0][0].read_bytes() == files[1][0].read_bytes()

@@ -194,9 +194,69 @@ def read(path: str, k: bytes) -> dict | None:
     return data
 
 
+def canonical(data: dict) -> dict:
+    """`data` (as tables.py makes it) numbered in an order of its own, whatever order Lark's sets
+    came in: states breadth-first from the start state, each state's actions by symbol name;
+    symbols by name; scanners, branches and tests in the order those states first use them (a
+    scanner's 'unless' checks by terminal name). The same grammar gives the same tables, and the
+    same cache file, in every process (Lark numbers its LALR states, symbols and lexer states as
+    its sets iterate, which PYTHONHASHSEED changes). The parse is the same: only numbers change."""
+    symbols, starts = data["symbols"], data["action_start"]
+    syms, values = data["action_symbol"], data["action_value"]
+
+    def entries(s: int) -> list[tuple[str, int]]:
+        return sorted((symbols[syms[j]], values[j]) for j in range(starts[s], starts[s + 1]))
+
+    order, state = [data["start"]], {data["start"]: 0}
+    for s in order:                                  # breadth-first: `order` grows as states are found
+        for _name, v in entries(s):
+            if v >= 0 and v not in state:
+                state[v] = len(order)
+                order.append(v)
+    for s in range(len(starts) - 1):                 # none is unreachable in an LALR table; kept if one were
+        if s not in state:
+            state[s] = len(order)
+            order.append(s)
+    names = sorted(symbols)
+    symbol = {name: i for i, name in enumerate(names)}
+    new_starts, new_syms, new_values = array(ARRAY_TYPE, [0]), array(ARRAY_TYPE), array(ARRAY_TYPE)
+    for s in order:
+        for name, v in entries(s):
+            new_syms.append(symbol[name])
+            new_values.append(state[v] if v >= 0 else v)
+        new_starts.append(len(new_syms))
+
+    scanner, branch, test = {}, {}, {}               # old index -> new, in order of first use
+
+    def number(table: dict, old: int) -> int:
+        return table.setdefault(old, len(table))
+
+    def alternations(alts: list) -> list:
+        return [[[number(branch, b) for b in ids], flags] for ids, flags in alts]
+
+    state_scanner = [number(scanner, data["state_scanner"][s]) for s in order]
+    old_scanners = {new: data["scanners"][old] for old, new in scanner.items()}
+    scanners = []
+    for i in range(len(old_scanners)):
+        alts, unless = old_scanners[i]
+        scanners.append([alternations(alts), {t: alternations(unless[t]) for t in sorted(unless)}])
+    for b in range(len(data["branches"])):           # a branch no scanner uses (none does): kept, last
+        number(branch, b)
+    by_new = sorted(branch, key=branch.get)
+    branch_test = [-1 if data["branch_test"][b] < 0 else number(test, data["branch_test"][b]) for b in by_new]
+    for t in range(len(data["tests"])):
+        number(test, t)
+    return {**data, "start": state[data["start"]], "end": state[data["end"]], "symbols": names,
+            "action_start": new_starts, "action_symbol": new_syms, "action_value": new_values,
+            "state_scanner": state_scanner, "scanners": scanners,
+            "branches": [data["branches"][b] for b in by_new], "branch_test": branch_test,
+            "tests": [data["tests"][t] for t in sorted(test, key=test.get)]}
+
+
 def write(path: str, k: bytes, data: dict) -> bool:
     """Write `data` (JSON-able values and int arrays) to `path` atomically (temp file + os.replace),
-    private to the user (0600 in a 0700 dir); False if the dir is not writable."""
+    private to the user (0600 in a 0700 dir); False if the dir is not writable. The grammar's
+    tables are written as `canonical` numbers them (the same file from every process)."""
     payload = _pack(data)
     head = MAGIC + k.hex().encode() + b"\n" + hashlib.sha256(payload).hexdigest().encode() + b"\n"
     import tempfile      # lazy: ~8 ms of imports, only when a cold build writes the file

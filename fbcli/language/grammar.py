@@ -108,7 +108,7 @@ def build(transformer, cache_dir: str | None = None, strict: bool = False, use_c
             except Exception:       # a file that passed its checks but is not what this code reads
                 pass
     from fbcli.language import tables      # lazy: it imports Lark, on a cache miss only
-    data = tables.from_lark(text, strict=strict, use_regex=HAVE_REGEX)
+    data = cache.canonical(tables.from_lark(text, strict=strict, use_regex=HAVE_REGEX))   # alike in every process
     if path is not None:
         cache.write(path, key, data)
     return Grammar(data, transformer)
