@@ -290,7 +290,7 @@ def test_meaning_words_rebuild_a_correction_to_ask_about(parser, typed, proposed
 @pytest.mark.parametrize("text", [
     "move the chair a little to the left", "could you turn the music a bit lower", "drive a little faster",
     "please speak a little slower", "lift the lid a bit higher", "la música un poco más fuerte por favor",
-    "go left a bit, sorry, I mean right", "a little less to the left", "make the speed a little lower",
+    "go left a bit, sorry, I mean right", "a little less to the left", "make it higher than the box",
     "it's a little too far to the left now, sorry", "habla más despacio", "move it left then right",
 ])
 def test_meaning_words_with_an_unknown_or_turning_word_are_refused(text):
@@ -371,3 +371,24 @@ def test_a_repair_of_something_unknown_or_of_nothing_is_refused(parser, text):
         parser.parse(text)
     assert e.value.candidate is None
     assert slots.repair("slow down, no need to rush") is None
+
+
+@pytest.mark.parametrize("typed,lang,proposed", [
+    ("you need to grip it a little harder than that", "en", "a little harder"),   # a comparison's empty tail
+    ("I reckon it could go a little bit higher than where it is right now", "en", "a little higher"),
+    ("go a little further left than last time", "en", "a little more to the left"),
+    ("it would be better if it were a little lower", "en", "a little lower"),      # evaluative framing
+    ("could you try going a bit slower on the next one", "en", "a little slower"),  # a time adjunct
+    ("intenta ir un poco más despacio esta vez", "es", "un poco más despacio"),
+    ("me gustaría que lo pusieras un poco más a la derecha", "es", "un poco más a la derecha"),
+    ("can you make the movement a bit faster", "en", "a little faster"),          # what it is about
+    ("make the speed a little lower", "en", "a little slower"),     # a vertical word of an amount
+    ("baja un poco la velocidad", "es", "un poco más despacio"),
+    ("reduce the pressure a bit", "en", "a little gentler"),
+])
+def test_meaning_words_read_through_framing_comparisons_and_amount_verbs(typed, lang, proposed):
+    """Session 6: framing a person adds around a correction (evaluatives, "I reckon", a time
+    adjunct, an empty "than …" tail) carries nothing; a vertical word or an amount verb with what
+    the correction is about sets that axis's sign (session 5 refused "make the speed a little lower")."""
+    from fbcli.language import slots
+    assert slots.propose(typed, lang) == proposed

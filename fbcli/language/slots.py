@@ -62,7 +62,13 @@ _DIRECTION = {
 # gentler" is force; "the speed a bit lower" is not a move down, so it is refused).
 _ABOUT = {"grip": "force", "force": "force", "pressure": "force", "squeeze": "force", "fuerza": "force",
           "presión": "force", "presion": "force", "speed": "speed", "pace": "speed", "velocity": "speed",
-          "velocidad": "speed"}
+          "velocidad": "speed", "movement": "speed", "motion": "speed", "movimiento": "speed", "ritmo": "speed",
+          "tempo": "speed", "strength": "force", "fuerzas": "force"}
+# Verbs of an amount: with what a correction is about they set its sign ("reduce the speed a
+# little", «baja un poco la velocidad», "up the pressure"); so do the vertical words.
+_AMOUNT_SIGN = {"reduce": -1, "decrease": -1, "lessen": -1, "cut": -1, "increase": 1, "boost": 1,
+                "reducir": -1, "reduzca": -1, "disminuye": -1, "disminuir": -1, "aumenta": 1,
+                "aumentar": 1, "incrementa": 1, "incrementar": 1}
 _SMALL = {"little", "bit", "slightly", "wee", "touch", "smidge", "smidgen", "tad", "fraction",
           "hair", "somewhat", "poco", "poquito", "pelín", "pelin", "pizca", "tantito"}
 _TINY = {"tiny", "minimal", "minimally", "teeny", "poquitín", "poquitin", "pelito"}
@@ -76,10 +82,40 @@ think should must need needs want wanted like move moving moved shift shifting g
 bringing push pushing pull pulling put putting take get make nudge slide scoot shove edge set
 doing and okay ok so well um uh er oh hey sorry thanks thank mind if do try again again also only
 robot direction position in from with but then quite very
+better best great nice ideal ideally prefer preferred reckon guess suppose say honestly really
+definitely probably kind as were done we're finished time round next on once currently where
 por favor puedes podrías podrias quiero necesito lo la el un una más mas hacia al a de que se
 poner mover muévelo muevelo mueve córrelo correlo corre llévalo llevalo lleva pon ponlo ahora
 ya bueno oye mira gracias perdón perdon disculpa si porfa poquito correr va pa'l qué pena muevas pongas ponerlo moverlo eso esto mí
 or o u
+gustaría gustaria pusieras pusieses pusiera pongas tendría tendria debería deberia debe debes tiene
+tienes estar estuviera quede quedara quedar intenta intente prueba trata ir vaya vayas esta vez
+próxima proxima colocarlo dejarlo llevarlo creo parece pienso diría diria mejor ideal
+""".split())
+# Phrases that name nothing for the robot ("right now", "this time", "if it were", «esta vez»),
+# left out before the words are read: "right" is no direction there, "were" / «esta» no complaint.
+_NEUTRAL = [("right", "now"), ("right", "there"), ("right", "here"), ("right", "away"), ("this", "time"),
+            ("next", "time"), ("if", "it", "were"), ("esta", "vez"), ("la", "próxima", "vez"),
+            ("la", "proxima", "vez"), ("otra", "vez")]
+
+
+def _without_neutral(words: list[str]) -> list[str]:
+    out, i = [], 0
+    while i < len(words):
+        for phrase in _NEUTRAL:
+            if tuple(words[i:i + len(phrase)]) == phrase:
+                i += len(phrase)
+                break
+        else:
+            out.append(words[i])
+            i += 1
+    return out
+# A comparison's tail that names nothing ("higher than that", "slower than before", «más arriba que
+# antes»): left out.
+_THAN = frozenset({"than", "que"})
+_THAN_TAIL = frozenset("""
+that this it is was it's before now last time where right currently there here one previous
+eso esto antes ahora así asi la última ultima vez está esta estaba
 """.split())
 # Any of these and the meaning may be turned, or the grammar has a reading the rule would miss.
 _TURNS = frozenset("""
@@ -132,14 +168,32 @@ def _words(text: str) -> list[str] | None:
     return kept or None
 
 
+def _without_than_tail(words: list[str]) -> list[str]:
+    """`words` without a comparison's tail that names nothing ("… harder than that")."""
+    for i, w in enumerate(words):
+        if w in _THAN and i and words[i + 1:] and all(t in _THAN_TAIL or t in _FRAMING for t in words[i + 1:]):
+            if w == "que" and not _THAN_TAIL & set(words[i + 1:]) - _FRAMING:
+                continue                 # «quiero que lo muevas»: not a comparison
+            return words[:i]
+    return words
+
+
 def propose(text: str, lang: str) -> str | None:
     """The canonical correction sentence `text` names, or None (see the module docstring)."""
     words = _words(text)
-    if words is None or any(w in _TURNS or w.isdigit() for w in words):
+    words = words and _without_neutral(words)
+    if not words or any(w in _TURNS or w.isdigit() for w in words):
         return None
     words = [("more" if w in ("further", "farther") and _SIDEWAYS & set(words[i + 1:i + 4]) else w)
              for i, w in enumerate(words)]       # "further to the left": more to the left
+    words = _without_than_tail(words)
     directions, rest = _direction_words(words)
+    about = {_ABOUT[w] for w in rest if w in _ABOUT} - {"x", "y", "z"}
+    if len(about) == 1:                # "lower the speed", «sube la fuerza», "reduce the pressure"
+        (axis,) = about
+        directions = [(axis, d[1]) if d[0] == "z" else d for d in directions]
+        directions += [(axis, _AMOUNT_SIGN[w]) for w in rest if w in _AMOUNT_SIGN]
+        rest = [w for w in rest if w not in _AMOUNT_SIGN]
     if len(set(directions)) != 1:
         return None
     sizes = set()
