@@ -1,17 +1,18 @@
 """Meta actions (help, quit, show, repeat, stop, set_user, use_model, undo, reset): one function
 each, found in ACTIONS by the intent's `action`.
 
-Each takes (session, text, meta, lang) and returns the Turn; those that move the arm (quit,
-repeat, stop, set_user, undo) are Session paths instead (fbcli/stepwise.py: generators that yield
-their robot calls and return the Turn). They are part of the Session
-(fbcli/dialogue.py) and use its underscore members; front ends never call them directly.
+Each takes (session, text, meta, lang) and is declared by what it gives back: those in SAYS
+return the Turn at once; those in MOVES, the ones that may move the arm (quit, repeat, stop,
+set_user, undo), are Session paths (fbcli/stepwise.py: generators that yield their robot calls
+and return the Turn). They are part of the Session (fbcli/dialogue.py) and use its underscore
+members; front ends never call them directly.
 """
 from __future__ import annotations
 
 import json
 import time
 import unicodedata
-from typing import Callable, Generator
+from typing import Callable
 
 from fbcli.domain import FAMILIES, FAMILY_ES, TASKS, bare_es
 from fbcli.errors import DialogueError
@@ -42,15 +43,15 @@ HELP_ES = (
 
 
 def act(s, text: str, m: Meta, lang: str) -> Steps:
-    """The Turn of a meta intent (a Session path: fbcli/stepwise.py; the actions that move the
-    arm are paths themselves); a reset of one task needs a task in hand."""
-    action = ACTIONS.get(m.action)
-    if action is None:
+    """The Turn of a meta intent (a Session path: fbcli/stepwise.py): a MOVES action's path run
+    within it, a SAYS action's Turn as it is; a reset of one task needs a task in hand."""
+    if m.action not in ACTIONS:
         raise DialogueError(f"unknown action {m.action}", f"acción desconocida {m.action}")
     if m.action in NEED_TASK and s.run is None and m.arg != "all":
         return s._turn(text, lang, say("no_task", lang), ok=False, intent=m)
-    out = action(s, text, m, lang)
-    return (yield from out) if isinstance(out, Generator) else out
+    if m.action in MOVES:
+        return (yield from MOVES[m.action](s, text, m, lang))
+    return SAYS[m.action](s, text, m, lang)
 
 
 def help_(s, text: str, m: Meta, lang: str) -> Turn:
@@ -304,8 +305,12 @@ def event_row(e, lang: str = "en") -> tuple[str, ...]:
     return (when, task, where or "—", e.param or "", event_word(e.kind, lang), f"{vb}→{va}", e.utterance or "")
 
 
-ACTIONS: dict[str, Callable[..., "Turn | Steps"]] = {
-    "help": help_, "quit": quit_, "show": show, "repeat": repeat, "stop": stop,
-    "set_user": set_user, "use_model": use_model, "undo": undo, "reset": reset,
+# The handler protocol: every action is in exactly one of these, by what it returns.
+SAYS: dict[str, Callable[..., Turn]] = {               # the Turn, at once; never moves the arm
+    "help": help_, "show": show, "use_model": use_model, "reset": reset,
 }
+MOVES: dict[str, Callable[..., Steps]] = {             # a Session path: yields its Moves, returns the Turn
+    "quit": quit_, "repeat": repeat, "stop": stop, "set_user": set_user, "undo": undo,
+}
+ACTIONS: dict[str, Callable] = {**SAYS, **MOVES}       # every action by name
 NEED_TASK = ("reset",)                   # `reset all` and undo need none

@@ -1,6 +1,8 @@
 """Session's public API: parse, resolve, act, handle = act ∘ parse, stop; the meta dispatch table."""
 from __future__ import annotations
 
+import inspect
+
 import numpy as np
 import pytest
 from prompt_toolkit.document import Document
@@ -69,6 +71,23 @@ def test_stop_with_nothing_moving_or_held(session):
 
 def test_every_meta_action_has_an_entry_in_the_dispatch_table():
     assert set(meta.ACTIONS) == set(META_ACTIONS)
+
+
+def test_each_meta_action_is_declared_by_what_it_returns_and_is_run_as_declared(session):
+    """SAYS gives a Turn at once, MOVES a Session path: declared, not told apart at run time."""
+    assert not set(meta.SAYS) & set(meta.MOVES) and meta.ACTIONS == {**meta.SAYS, **meta.MOVES}
+    for name, f in meta.SAYS.items():
+        assert not inspect.isgeneratorfunction(f), name
+    for name, f in meta.MOVES.items():
+        assert inspect.isgeneratorfunction(f), name
+    said = meta.act(session, "help", Meta("help"), "en")              # a path however the action answers
+    with pytest.raises(StopIteration) as done:
+        next(said)
+    assert done.value.value.message.startswith("Commands")
+    quit_ = meta.act(session, "quit", Meta("quit"), "en")
+    with pytest.raises(StopIteration) as done:
+        next(quit_)
+    assert done.value.value.quit
 
 
 def test_undo_and_reset_without_a_task_change_nothing(session):
