@@ -124,10 +124,10 @@ def main(argv: list[str]) -> int:
     from fbcli.language import parse
     from fbcli.voice.decoder import default_calibration
     jobs = int(argv[argv.index("--jobs") + 1]) if "--jobs" in argv else 2
-    calibrate_voice.HELD_ONLY = "--part" in argv and argv[argv.index("--part") + 1] == "held"
-    if "--all" in argv:                      # every condition of evaluate.CONDITIONS (20, 10, 5 dB)
-        calibrate_voice.CONDITIONS = calibrate_voice.evaluate.CONDITIONS
-    rows = calibrate_voice.decoded(jobs)
+    held_only = "--part" in argv and argv[argv.index("--part") + 1] == "held"
+    # --all: every condition of evaluate.CONDITIONS (20, 10, 5 dB)
+    conditions = calibrate_voice.evaluate.CONDITIONS if "--all" in argv else calibrate_voice.CONDITIONS
+    rows = calibrate_voice.decoded(jobs, conditions=conditions, part="held" if held_only else None)
     cal = default_calibration()
     parts = [argv[argv.index("--part") + 1]] if "--part" in argv else ["held", "calib"]
     for part in parts:

@@ -2,6 +2,7 @@
 """Fit the voice confidence on the calibration part of the fixtures; write fbcli/voice/calibration.py.
 
     .venv/bin/python scripts/calibrate_voice.py [--jobs 2] [--decode-only] [--all] [--held-only]
+                                                [--set option=value ...]
 
 Decodes every fixture set (fbcli/voice/evaluate.py) in every condition (clean; white and
 babble noise at 20, 10, 5 dB SNR; see CONDITIONS) — caching each decoded row in tests/data/voice/.cache/decoded.jsonl (keyed
@@ -42,12 +43,14 @@ ACT_RISKY_MARGIN = 1.5     # further, for far / fast / while-holding intents
 CONFIRM_QUANTILE = 0.01    # the band's right rows below the confirm threshold
 
 
-def code_key() -> str:
-    """What decoding a fixture depends on: the decoder's settings and evidence version, and the FSG."""
+def code_key(settings: dict | None = None) -> str:
+    """What decoding a fixture depends on: the decoder's settings (`settings` over DECODER_SETTINGS)
+    and evidence version, and the FSG."""
     from fbcli.voice import decoder
     from fbcli.voice.engine import compile_grammar
     from fbcli.voice.models import find_model
-    h = hashlib.sha256(json.dumps([decoder.DECODER_SETTINGS, decoder.EVIDENCE_VERSION], sort_keys=True).encode())
+    h = hashlib.sha256(json.dumps([{**decoder.DECODER_SETTINGS, **(settings or {})}, decoder.EVIDENCE_VERSION],
+                                  sort_keys=True).encode())
     h.update(Path(compile_grammar(find_model("en")).fsg_path).read_bytes())
     return h.hexdigest()[:16]
 
@@ -56,20 +59,21 @@ def _row_key(key: str, fx, condition: str) -> str:
     return f"{key}/{fx.set}/{fx.file}/{condition}/{hashlib.sha1(fx.path.read_bytes()).hexdigest()[:12]}"
 
 
-HELD_ONLY = False        # --held-only: decode the held part alone (to report; no refit)
-
-
-def wanted() -> list[tuple[object, str]]:
+def wanted(conditions, part: str | None) -> list[tuple[object, str]]:
+    """(fixture, condition) pairs of `part` ("held", "calib"; None: both), condition by condition."""
     out = []
-    for c in CONDITIONS:                      # condition by condition: clean first
+    for c in conditions:                      # condition by condition: clean first
         for s in evaluate.SETS:
-            out.extend((fx, c) for fx in evaluate.fixtures(s) if not HELD_ONLY or fx.part == "held")
+            out.extend((fx, c) for fx in evaluate.fixtures(s) if part is None or fx.part == part)
     return out
 
 
-def decoded(jobs: int = 2, verbose: bool = True) -> list[dict]:
-    """Every wanted (fixture, condition) decoded, from the cache where it is there."""
-    key = code_key()
+def decoded(jobs: int = 2, verbose: bool = True, *, conditions=None, part: str | None = None,
+            settings: dict | None = None) -> list[dict]:
+    """Every wanted (fixture, condition) decoded (`conditions`: CONDITIONS unless given; `settings`:
+    pocketsphinx options over decoder.DECODER_SETTINGS), from the cache where it is there."""
+    key = code_key(settings)
+    pairs = wanted(conditions or CONDITIONS, part)
     cache: dict[str, dict] = {}
     if CACHE.exists():
         for line in CACHE.read_text(encoding="utf-8").splitlines():
@@ -78,18 +82,18 @@ def decoded(jobs: int = 2, verbose: bool = True) -> list[dict]:
                 cache[d["key"]] = d["row"]
             except (ValueError, KeyError):
                 continue
-    todo = [(fx, c) for fx, c in wanted() if _row_key(key, fx, c) not in cache]
+    todo = [(fx, c) for fx, c in pairs if _row_key(key, fx, c) not in cache]
     if todo:
         if verbose:
             print(f"decoding {len(todo)} (fixture, condition) pairs with {jobs} processes", file=sys.stderr)
         CACHE.parent.mkdir(parents=True, exist_ok=True)
         with evaluate.decode_pool(jobs) as pool, open(CACHE, "a", encoding="utf-8") as f:
-            for (fx, c), row in zip(todo, evaluate.decode_many(todo, pool)):
+            for (fx, c), row in zip(todo, evaluate.decode_many(todo, pool, settings=settings)):
                 k = _row_key(key, fx, c)
                 cache[k] = row
                 f.write(json.dumps({"key": k, "row": row}) + "\n")
                 f.flush()
-    return [relabel(cache[_row_key(key, fx, c)], fx) for fx, c in wanted()]
+    return [relabel(cache[_row_key(key, fx, c)], fx) for fx, c in pairs]
 
 
 def relabel(row: dict, fx) -> dict:
@@ -179,13 +183,25 @@ CALIBRATION = {{
     (ROOT / "fbcli" / "voice" / "calibration.py").write_text(text, encoding="utf-8")
 
 
+def settings_of(argv: list[str]) -> dict:
+    """`--set option=value` pairs (pocketsphinx options; numbers and yes/no read as such)."""
+    out = {}
+    for i, a in enumerate(argv[:-1]):
+        if a == "--set":
+            k, _, v = argv[i + 1].partition("=")
+            out[k] = {"yes": True, "no": False}.get(v, v)
+            try:
+                out[k] = float(v) if any(ch in v for ch in ".e") else int(v)
+            except ValueError:
+                pass
+    return out
+
+
 def main(argv: list[str]) -> int:
-    global CONDITIONS, HELD_ONLY
-    HELD_ONLY = "--held-only" in argv
-    if "--all" in argv:
-        CONDITIONS = evaluate.CONDITIONS
+    conditions = evaluate.CONDITIONS if "--all" in argv else CONDITIONS
     jobs = int(argv[argv.index("--jobs") + 1]) if "--jobs" in argv else 2
-    rows = decoded(jobs)
+    rows = decoded(jobs, conditions=conditions, part="held" if "--held-only" in argv else None,
+                   settings=settings_of(argv))
     if "--decode-only" in argv:
         return 0
     cal, n = fit(rows)

@@ -291,6 +291,16 @@ def part_of(index: int) -> str:
     return "held" if index % 3 == 2 else "calib"
 
 
+def held_utterances() -> dict[str, tuple[str, ...]]:
+    """What the held part of each set says (its `part` as the make_* functions give it), by set:
+    read from the plan here, so a set need not have been generated (scripts/spoken_forms.py
+    leaves these sentences out of what the spoken grammar is derived from)."""
+    natural = [text for _, text, _ in UTTERANCES] + [text for _, text in MORE_OOG]
+    return {"espeak": tuple(text for i, (_, text, _) in enumerate(UTTERANCES) if part_of(i) == "held"),
+            "natural": tuple(text for i, text in enumerate(natural) if part_of(i) == "held"),
+            "people": tuple(said for i, (_, said) in enumerate(PEOPLE) if part_of(i) == "held")}
+
+
 def expected_json(expected) -> str:
     return expected if isinstance(expected, str) else json.dumps(expected, sort_keys=True)
 

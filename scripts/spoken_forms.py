@@ -10,8 +10,10 @@ Lark's LALR parser built from grammars/spanish_english.lark, and records each ru
 the parses use. The recogniser's grammar keeps only those (jsgf.narrow_for_speech); the closed
 word classes of jsgf.SPOKEN_CLOSED (numbers, objects, places, units) keep every alternative.
 The writers' tables (WRITERS) are read like the rest; tests/test_voice_grammar.py leaves each writer
-out in turn to measure what the narrowing loses for a speaker it was not derived from. `--check`:
-exit 1 when the module differs from what the data gives.
+out in turn to measure what the narrowing loses for a speaker it was not derived from. A row that
+says what a held-out voice fixture says (by normalised text; make_voice_fixtures.held_utterances)
+is left out, so the held figures of bench/voice.py are on sentences the spoken grammar was not
+derived from. `--check`: exit 1 when the module differs from what the data gives.
 """
 from __future__ import annotations
 
@@ -20,9 +22,11 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "scripts"))
 
 from fbcli.language.normalise import normalise  # noqa: E402
 from fbcli.voice import jsgf  # noqa: E402
+from make_voice_fixtures import held_utterances  # noqa: E402
 
 DATA = ROOT / "tests" / "data"
 # (file, column of the utterance); English rows only
@@ -32,16 +36,28 @@ WRITERS = ("paraphrases_fresh.tsv", "paraphrases_w1.tsv", "paraphrases_w2.tsv") 
 OUT = ROOT / "fbcli" / "voice" / "spoken_forms.py"
 
 
-def english_rows(name: str) -> list[str]:
-    """The English utterances of one of SOURCES' files."""
+def text_key(text: str) -> str:
+    """An utterance as compared with the held fixtures: normalised, lower case, single-spaced."""
+    return " ".join(normalise(text).lower().split())
+
+
+def held_keys() -> frozenset[str]:
+    """What the held part of every voice fixture set says (text_key)."""
+    return frozenset(text_key(t) for texts in held_utterances().values() for t in texts)
+
+
+def english_rows(name: str, *, held: bool = False) -> list[str]:
+    """The English utterances of one of SOURCES' files; without those a held voice fixture says
+    unless `held`."""
     col = dict(SOURCES)[name]
+    skip = frozenset() if held else held_keys()
     out = []
     for line in (DATA / name).read_text(encoding="utf-8").splitlines():
         if not line.strip() or line.startswith("#"):
             continue
         cells = line.split("\t")
         english = '"lang": "en"' in line if col == 0 else cells[0] == "en"
-        if english and len(cells) > col:
+        if english and len(cells) > col and text_key(cells[col]) not in skip:
             out.append(cells[col])
     return out
 
@@ -93,6 +109,7 @@ def forms_used(text: str, utterances: list[str]) -> tuple[set[Form], set[Form]]:
 def render(text: str) -> str:
     """The module's source for the packaged grammar `text`."""
     utterances = [u for name, _ in SOURCES for u in english_rows(name)]
+    n_held = sum(len(english_rows(name, held=True)) for name, _ in SOURCES) - len(utterances)
     alts, phrases = forms_used(text, utterances)
     g = jsgf.load_lark(text)
     kept_alts: dict[str, list[str]] = {}
@@ -118,6 +135,8 @@ def render(text: str) -> str:
         f"Written by scripts/spoken_forms.py (do not edit) from the {len(utterances)} English rows of",
         *(f"tests/data/{n}" for n, _ in SOURCES),
         "— every rule alternative (Lark's compiled form) and terminal phrase a parse of one of them uses.",
+        f"Left out: {n_held} rows that say what a held-out voice fixture says (the held figures are on",
+        "sentences this was not derived from).",
         "jsgf.narrow_for_speech drops every other one, except in the closed classes of jsgf.SPOKEN_CLOSED.",
         '"""',
         "",

@@ -61,10 +61,48 @@ def test_regex_terminals_enumerated():
 
 
 @pytest.mark.audio
-def test_fixture_sentences_are_in_the_grammar_and_out_of_grammar_ones_are_not(dfa):
+def test_fixture_sentences_are_in_the_grammar_and_out_of_grammar_ones_are_not(dfa, wide_dfa):
+    """Out-of-grammar fixtures are in neither grammar; in-grammar ones are all typed, the calibration
+    part's all spoken, and the held part's — sentences the spoken forms were not derived from — at
+    least 90 % spoken (measured: 28 of 29; "undo" alone is not a form the tables' other rows use)."""
+    held, lost = 0, []
     for row in _manifest():
         words = row["utterance"].split()
-        assert fsg.accepts(dfa, words) == (row["expected"] != "REJECT"), row["utterance"]
+        if row["expected"] == "REJECT":
+            assert not fsg.accepts(wide_dfa, words), row["utterance"]
+            continue
+        assert fsg.accepts(wide_dfa, words), row["utterance"]
+        if row["part"] == "calib":
+            assert fsg.accepts(dfa, words), row["utterance"]
+        else:
+            held += 1
+            lost += [] if fsg.accepts(dfa, words) else [row["utterance"]]
+    assert held >= 25 and len(lost) <= 0.1 * held, lost
+
+
+def test_no_held_voice_fixture_is_a_row_the_spoken_forms_come_from():
+    """scripts/spoken_forms.py leaves out every row that says what a held-out fixture of any set
+    says (by normalised text), and the held sentences it knows are the manifests' held rows."""
+    script = _script()
+    held = script.held_keys()
+    for manifest in (DATA / "manifest.tsv", DATA / "people" / "manifest.tsv", DATA / "natural" / "manifest.tsv"):
+        if not manifest.exists():           # natural: generated (make voice-fixtures)
+            continue
+        with open(manifest, encoding="utf-8") as f:
+            rows = [r for r in csv.DictReader(f, delimiter="\t") if not r["utterance"].startswith("(piece")]
+        assert {script.text_key(r["utterance"]) for r in rows if r["part"] == "held"} <= held, manifest
+    sources = {script.text_key(u) for name, _ in script.SOURCES for u in script.english_rows(name)}
+    everything = {script.text_key(u) for name, _ in script.SOURCES for u in script.english_rows(name, held=True)}
+    assert len(everything & held) >= 10            # the tables do say some of them ("go home", "undo" ...)
+    assert not sources & held
+
+
+def test_spoken_forms_module_is_current():
+    """fbcli/voice/spoken_forms.py is what scripts/spoken_forms.py writes from the grammar and the
+    tables as they are (`scripts/spoken_forms.py --check`): run the script after either changes."""
+    script = _script()
+    assert script.OUT.read_text(encoding="utf-8") == script.render(jsgf.grammar_text()), \
+        "fbcli/voice/spoken_forms.py is out of date: run scripts/spoken_forms.py"
 
 
 @pytest.mark.audio

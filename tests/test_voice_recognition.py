@@ -85,11 +85,11 @@ def _rates(rows, cal) -> tuple[float, float, str]:
 # Measured on the held part with the shipped calibration (docs/voice.md, Figures). What caps each:
 # the first hypothesis — no threshold can act on or confirm a sentence the recogniser did not hear.
 MISSED_CLEAN = "not met: natural clean 25/29 acted on or confirmed (the first hypothesis is right for 26/29), " \
-    "17/29 acted on: the act band sits above the model's most confident out-of-grammar sentence"
-MISSED_10DB = "not met: natural at 10 dB white 18/29, babble 5/29 acted on or confirmed: the first hypothesis " \
-    "is right for 18 and 10 (6 of them complete: babble is other speech under the speech, and the " \
+    "16/29 acted on: the act band sits above the model's most confident out-of-grammar sentence"
+MISSED_10DB = "not met: natural at 10 dB white 17/29, babble 5/29 acted on or confirmed: the first hypothesis " \
+    "is right for 17 and 10 (6 of them complete: babble is other speech under the speech, and the " \
     "suppression assumes stationary noise)"
-MISSED_ESPEAK = "not met: espeak-ng clean 20/29 acted on or confirmed: the en-us model hears 4 of 29 as " \
+MISSED_ESPEAK = "not met: espeak-ng clean 19/29 acted on or confirmed: the en-us model hears 5 of 29 as " \
     "other sentences of the grammar, and 5 short right ones score under the confirm threshold"
 
 

@@ -62,7 +62,7 @@ def _submit(pairs, suppress_noise: bool) -> None:
         return
     for fx, c in todo:
         _ROWS[(fx.set, fx.file, c, suppress_noise)] = _pool().submit(
-            evaluate.decode_job, (fx.set, fx.file, c, suppress_noise))
+            evaluate.decode_job, (fx.set, fx.file, c, suppress_noise, ()))
 
 
 def decoded(pairs: list[tuple[evaluate.Fixture, str]], *, suppress_noise: bool = True) -> list[dict]:

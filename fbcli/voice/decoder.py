@@ -92,7 +92,8 @@ class Recognizer:
     """One pocketsphinx decoder, with the grammar search and the phone-loop search loaded."""
 
     def __init__(self, model: AcousticModel, fsg_path: str, *,
-                 calibration: conf_mod.Calibration | None = None, suppress_noise: bool = True):
+                 calibration: conf_mod.Calibration | None = None, suppress_noise: bool = True,
+                 settings: dict | None = None):
         try:
             from pocketsphinx import Decoder    # lazy: the optional voice extra
         except ImportError:
@@ -102,10 +103,12 @@ class Recognizer:
         self.calibration = calibration or default_calibration()
         self.suppress_noise = suppress_noise   # clean noisy recordings first (denoise.prepare)
         self.grammar = None          # engine.CompiledGrammar, when built by engine.open_recognizer
+        # pocketsphinx options over DECODER_SETTINGS (scripts/voice_levers.py measures them)
+        self.settings = {**DECODER_SETTINGS, **(settings or {})}
         t0 = time.perf_counter()
         try:
             self._dec = Decoder(hmm=model.hmm, dict=model.dictionary, lm=None, samprate=RATE,
-                                logfn="/dev/null", **DECODER_SETTINGS)
+                                logfn="/dev/null", **self.settings)
             self._dec.add_fsg(GRAMMAR_SEARCH, self._dec.read_fsg(fsg_path))
             if model.phone_lm:
                 self._dec.add_allphone_file(PHONE_SEARCH, model.phone_lm)

@@ -63,10 +63,12 @@ def compile_grammar(model: AcousticModel, lark_text: str | None = None, director
     return CompiledGrammar(str(jp), str(fp), states, arcs, len(jsgf.vocabulary(gram)), cached)
 
 
-def open_recognizer(lang: str = "en", lark_text: str | None = None, *, suppress_noise: bool = True):
-    """A ready `Recognizer` for `lang` (VoiceError: no extra, no model for the language)."""
+def open_recognizer(lang: str = "en", lark_text: str | None = None, *, suppress_noise: bool = True,
+                    settings: dict | None = None):
+    """A ready `Recognizer` for `lang` (VoiceError: no extra, no model for the language); `settings`:
+    pocketsphinx options over decoder.DECODER_SETTINGS."""
     model = find_model(lang)
     g = compile_grammar(model, lark_text)
-    rec = Recognizer(model, g.fsg_path, suppress_noise=suppress_noise)
+    rec = Recognizer(model, g.fsg_path, suppress_noise=suppress_noise, settings=settings)
     rec.grammar = g
     return rec

@@ -104,16 +104,17 @@ def decode(recognizer, fx: Fixture, condition: str, others: list[Fixture], parse
             "decode_seconds": r.decode_seconds, "audio_seconds": r.audio_seconds}
 
 
-# In a decoding worker process (decode_pool): its recognisers, by suppress_noise. Worker state only.
-_WORKER: dict[bool, Any] = {}
+# In a decoding worker process (decode_pool): its recognisers, by (suppress_noise, settings). Worker state only.
+_WORKER: dict[tuple, Any] = {}
 
 
-def decode_job(job: tuple[str, str, str, bool]) -> dict:
-    """One (set, file, condition, suppress_noise) decoded in this process (its recogniser made once)."""
-    set_name, file, condition, suppress = job
-    rec = _WORKER.get(suppress)
+def decode_job(job: tuple[str, str, str, bool, tuple]) -> dict:
+    """One (set, file, condition, suppress_noise, settings' items) decoded in this process (its
+    recogniser made once)."""
+    set_name, file, condition, suppress, settings = job
+    rec = _WORKER.get((suppress, settings))
     if rec is None:
-        rec = _WORKER[suppress] = open_recognizer("en", suppress_noise=suppress)
+        rec = _WORKER[suppress, settings] = open_recognizer("en", suppress_noise=suppress, settings=dict(settings))
     fxs = list(_fixtures_of(set_name))
     return decode(rec, next(f for f in fxs if f.file == file), condition, fxs, parse)
 
@@ -124,9 +125,11 @@ def decode_pool(jobs: int) -> Executor:
 
 
 def decode_many(todo: Sequence[tuple[Fixture, str]], pool: Executor | None = None, *,
-                suppress_noise: bool = True) -> Iterable[dict]:
-    """Decode (fixture, condition) pairs, in order: in `pool`'s processes, or here when there is none."""
-    jobs = [(fx.set, fx.file, c, suppress_noise) for fx, c in todo]
+                suppress_noise: bool = True, settings: dict | None = None) -> Iterable[dict]:
+    """Decode (fixture, condition) pairs, in order: in `pool`'s processes, or here when there is none;
+    `settings`: pocketsphinx options over decoder.DECODER_SETTINGS."""
+    items = tuple(sorted((settings or {}).items()))
+    jobs = [(fx.set, fx.file, c, suppress_noise, items) for fx, c in todo]
     if pool is None:
         return map(decode_job, jobs)
     return pool.map(decode_job, jobs, chunksize=max(1, min(4, len(jobs) // 8)))

@@ -1,6 +1,6 @@
 """The forms of grammars/spanish_english.lark that people say: the spoken grammar keeps only these.
 
-Written by scripts/spoken_forms.py (do not edit) from the 1286 English rows of
+Written by scripts/spoken_forms.py (do not edit) from the 1233 English rows of
 tests/data/utterances.tsv
 tests/data/paraphrases.tsv
 tests/data/paraphrases_more.tsv
@@ -8,6 +8,8 @@ tests/data/paraphrases_fresh.tsv
 tests/data/paraphrases_w1.tsv
 tests/data/paraphrases_w2.tsv
 — every rule alternative (Lark's compiled form) and terminal phrase a parse of one of them uses.
+Left out: 28 rows that say what a held-out voice fixture says (the held figures are on
+sentences this was not derived from).
 jsgf.narrow_for_speech drops every other one, except in the closed classes of jsgf.SPOKEN_CLOSED.
 """
 
@@ -182,7 +184,6 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_THAT EN_LOOKS _looks',
         'EN_LOOKS _looks EN_TO ME',
         'EN_LOOKS _looks',
-        'EN_SOUNDS _looks EN_TO ME',
         'EN_IS EN_GOOD',
         'EN_IS EN_PERFECT',
         'EN_SPOT EN_ON',
@@ -364,7 +365,6 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_GENTLE',
         'EN_LOOSELY',
         'EN_LOOSEN EN_YOUR EN_GRIP',
-        'EN_EASE EN_UP EN_ON EN_THE EN_GRIP',
         'EN_HARDER',
         'EN_FIRMER',
         'EN_FIRMLY',
@@ -476,7 +476,6 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_EVEN hedge _more',
         'hedge',
         'len_amount _more',
-        'len_amount',
     ),
     'corr_hedged': (
         'hedge pos_dir',
@@ -505,16 +504,11 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_KEEP EN_GOING corr_body',
         '_subj too_body',
         '_subj hedge _too neg_word',
-        '_subj hedge neg_word',
         '_store_verb EN_IT store_corr',
         'EN_MOVE noun_np corr_hedged',
         '_cverb noun_np corr_hedged',
         'EN_THE corr_body',
         '_again',
-        'EN_EASY EN_DOES EN_IT',
-        '_pick_verb EN_IT EN_EASY',
-        'EN_THATS EN_NOT EN_FAR EN_ENOUGH',
-        'EN_NOT EN_FAR EN_ENOUGH',
         '_press_verb EN_IT back_dir _pos_tail',
         '_give_verb EN_IT EN_BACK corr_body',
     ),
@@ -615,7 +609,6 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'show_what',
         'EN_UNDO EN_THAT',
         'EN_UNDO EN_IT',
-        'EN_UNDO',
         'NO EN_THATS EN_WRONG',
         'EN_THATS EN_WRONG',
         'EN_UNDO EN_THAT EN_LAST EN_ONE',
@@ -655,8 +648,8 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_DO EN_THAT ONCE EN_AGAIN',
         '__meta_plus_2',
         'EN_QUIT',
-        'EN_EXIT',
         'EN_EXIT EN_THE EN_PROGRAM',
+        'EN_EXIT',
         'EN_BYE',
         'EN_GOODBYE',
         'EN_IM EN_DONE',
@@ -1049,7 +1042,6 @@ PHRASES: dict[str, tuple[str, ...]] = {
     'EN_SO': ('so',),
     'EN_SOFTER': ('softer',),
     'EN_SOMEWHAT': ('somewhat',),
-    'EN_SOUNDS': ('sounds',),
     'EN_SPEAKING': ('speaking',),
     'EN_SPEED': ('speed',),
     'EN_SPOT': ('spot',),
