@@ -17,7 +17,7 @@ from typing import Any
 
 from fbcli.language import slots, spelling, strays
 from fbcli.language.build import NUMBER_WORDS
-from fbcli.language.normalise import collapse, normalise
+from fbcli.language.normalise import apostrophes, collapse, normalise
 from fbcli.language.lexicon import FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS, is_verb
 from fbcli.language.vocab import lang_of
 
@@ -188,7 +188,7 @@ class Fallback:
         n = len(_WORD.findall(text))
         if not n:
             return None
-        raw = text if clauses is None else clauses
+        raw = apostrophes(text if clauses is None else clauses)     # the one normaliser's quotes
         if whole:
             repaired = self._from_repair(raw)
             if repaired is not None:
@@ -294,7 +294,7 @@ class Fallback:
             return self._searched(clause, len(_WORD.findall(clause))) or self._from_slots(clause)
 
     def _from_slots(self, text: str) -> Candidate | None:
-        sentence = slots.propose(text.replace("\u2019", "'"), self._vocab.guess_lang(text))
+        sentence = slots.propose(apostrophes(text), self._vocab.guess_lang(text))
         if sentence is None:
             return None
         try:

@@ -73,6 +73,32 @@ okey vale | chido genial | bacán genial | bacan genial | increíble genial | ma
 basta para | revierte deshaz | anula deshaz
 # Spanish: voseo and usted imperatives of the grammar's verbs, regional intensifiers
 pará para | pare para | hacelo hazlo | hágalo hazlo | salí sal | salga sal | harto mucho
+# Session 6: near-synonyms from general knowledge (not from the tables' rows), both languages
+# English: verbs of moving and putting, of speed and force
+jog nudge | swing move | steer move | guide move | transport move | shuffle scoot | sidle scoot
+heave lift | hike raise | plonk put | plop put | bung put | slot put | tuck put | settle put
+clutch grip | squish squash | quicken faster | slacken loosen | soften gentler
+# English: directions, amounts, speed and force words
+lefter left | righter right | upper higher | taller higher | deeper lower | nearby near
+fractionally slightly | minutely slightly | hardly barely | moderately somewhat | minuscule tiny
+mini tiny | whit bit | iota bit | speck bit | sliver hair | alot lot | abit bit | alil little | lill little
+rapid quick | brisk quick | briskly quickly | hastily quickly | hurriedly quickly | zippy quick
+zippier faster | nippier faster | peppier faster | brisker faster | sluggish slow | sluggishly slowly
+lazily slowly | unhurried slow | forceful hard | powerful strong | powerfully strongly
+vigorously strongly | delicate gentle | softer softer | mils mm
+# English: hedges writers read at different levels (the grammar may ask rather than act on them)
+tad bit | touch bit | wee little | tiniest tiny
+# English: typed shorthand
+u you | ur your | k okay | kk okay | yea yeah | thnx thanks | thanx thanks | tysm thanks
+# Spanish: verbs of moving and putting, of force
+desplaza mueve | traslada mueve | trasládalo muévelo | trasladalo muévelo | jala mueve | jálalo muévelo
+jalalo muévelo | echa pon | estruja aprieta | recoloca coloca | recolócalo colócalo | menéalo muévelo
+# Spanish: amounts, directions, speed and force words, regional forms
+poquititito poquitito | chiquitito chiquito | gota pizca | gotita pizca | migaja pizca | trocito trozo
+re muy | requete muy | recio fuerte | calmado tranquilo | lentísimo lento | rapidísimo rápido
+parriba arriba | pabajo abajo | toque poco | cachito poquito | cachitito poquito | pelito pelito
+# Spanish: typed shorthand
+xfa porfa | xfavor porfa | porfavor porfa | grax gracias | oka vale | okis vale | sip sí
 """
 
 # Words that turn a meaning around ("not so fast", "aprieta menos", "too far left"): the search
@@ -96,7 +122,8 @@ ahí ahi aquí aqui allí alli
 # … and vocatives, interjections and expletives (a general class: "faster bro", «más rápido, pana»).
 FILLERS = frozenset("""
 um umm uh uhh er erm hmm mm oh ah like just really actually kindly maybe perhaps basically so well
-hey robot also sort kind pretty totally definitely simply gonna immediately
+hey robot also sort kind pretty totally definitely simply gonna immediately rlly rly realy
+honestly literally seriously
 eh pues mira oye venga entonces porfa tío tía hombre vamos anda vaya che güey wey oiga dude buddy pal
 red blue green yellow black white grey gray orange purple pink big small metal wooden
 bro man boss chief fam homie guys champ mister righto alrighty welp yikes oof gosh geez jeez golly

@@ -14,6 +14,11 @@ _LONE_MARKS = re.compile(r"(?<!\d)[.,]|[.,](?!\d)|(?<!\w)'|'(?!\w)")
 _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u200b-\u200f\u2028\u2029\ufeff]")
 
 
+def apostrophes(text: str) -> str:
+    """NFC-normalise `text` and make every apostrophe-like mark (’ ‘ ʼ ′) a plain "'", nothing else."""
+    return unicodedata.normalize("NFC", text).translate(_APOSTROPHES)
+
+
 def normalise(text: str) -> str:
     """NFC-normalise `text` and blank punctuation, fillers' commas and control characters.
 
@@ -21,8 +26,7 @@ def normalise(text: str) -> str:
     mark becomes one space, so token positions can be quoted back from it. Case is kept (the
     grammar is case-insensitive, and a user's name keeps its casing).
     """
-    s = unicodedata.normalize("NFC", text)
-    s = s.translate(_APOSTROPHES).translate(_BLANK)
+    s = apostrophes(text).translate(_BLANK)
     s = _CONTROL.sub(" ", s)
     return _LONE_MARKS.sub(" ", s)
 
