@@ -164,7 +164,7 @@ def phases() -> None:
     seen: dict[tuple[str, str], list] = defaultdict(lambda: [0, 0, 0.0])   # periods, physics steps, s
 
     def counted(r):
-        m, step, stepsim = r.motion, r.motion.step, r.motion._stepsim
+        m, period, stepsim = r.motion, r.motion._period, r.motion._stepsim
         clock = [0.0]
 
         def timed():
@@ -172,18 +172,21 @@ def phases() -> None:
             stepsim()
             clock[0] += time.perf_counter() - t
 
-        def step_counted(n: int = 1) -> None:
-            caller = sys._getframe(1).f_code.co_name
+        def period_counted() -> None:
+            frame = sys._getframe(1)
+            if frame.f_code.co_name == "periods":       # Motion.periods: the method that asked for them
+                frame = frame.f_back
+            caller = frame.f_code.co_name
             if caller == "_follow":
                 caller = "trajectory, " + ("coarse" if m._coarse_now else "period by period")
             op = " ".join((m.control.op or "-").split("(")[0].split()[:2])
             physics, spent = m.physics_steps, clock[0]
-            step(n)
+            period()
             row = seen[(op, caller)]
-            row[0] += n
+            row[0] += 1
             row[1] += m.physics_steps - physics
             row[2] += clock[0] - spent
-        m._stepsim, m.step = timed, step_counted
+        m._stepsim, m._period = timed, period_counted
 
     sim = 0.0
     for speed in (1.0, 0.5):

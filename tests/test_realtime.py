@@ -224,7 +224,7 @@ def test_a_correction_during_motion_is_queued_by_the_listener_and_applied_betwee
     assert events[k - 1] == ("listened", n, 1)          # step n's listener queued it and returned
     assert events[k - 3] == ("listened", n - 1, 0)      # ... and it was not due one step before
     assert events[k + 1] == ("listen", n + 1)           # applied before the next step was taken
-    assert robot.control.on_step is None and robot.control.apply_queued is None
+    assert robot.control.on_step is None
     assert [e.kind for e in s.db.history("ana")] == ["accuracy"]
 
 

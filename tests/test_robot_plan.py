@@ -8,6 +8,7 @@ from fbcli.errors import RobotError
 from fbcli.robot import Program, Robot, layout
 from fbcli.robot.motion import DOWN
 from fbcli.robot.plan import WAYPOINT, Path
+from fbcli.robot.steps import at_once
 
 pytestmark = pytest.mark.physical      # the PyBullet simulation is what these tests are about
 
@@ -75,7 +76,7 @@ def test_the_segments_after_the_first_are_planned_while_the_arm_moves(robot, mon
     path = m.plan_from_above(target, DOWN)
     assert path.count >= 3
     monkeypatch.setattr(m, "plan_from_above", lambda target, orn: path)
-    m.move_from_above(target, 1.0, DOWN)
+    at_once(m.move_from_above(target, 1.0, DOWN))
     first = len(path.segments[0]) - 1
     total = sum(len(s) - 1 for s in path.segments)
     assert count.on_demand == first                  # only the first segment held the arm up

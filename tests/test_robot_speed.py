@@ -10,6 +10,7 @@ import pytest
 
 from fbcli.robot import Program, Robot
 from fbcli.robot.motion import COARSE
+from fbcli.robot.steps import at_once
 from test_robot_program import SEEDS
 
 pytestmark = pytest.mark.physical      # the PyBullet simulation is what these tests are about
@@ -50,10 +51,11 @@ def test_contact_is_simulated_period_by_period():
         for name in ("close", "open", "press"):
             inner = getattr(r.motion, name)
 
-            def wrapped(*a, _inner=inner, _name=name, **k):
-                out = []
-                seen[_name] = _counted(r, lambda: out.append(_inner(*a, **k)))
-                return out[0]
+            def wrapped(*a, _inner=inner, _name=name, **k):      # (a generator over its periods)
+                t, n = r.motion.steps, r.motion.physics_steps
+                out = yield from _inner(*a, **k)
+                seen[_name] = (r.motion.steps - t, r.motion.physics_steps - n)
+                return out
             setattr(r.motion, name, wrapped)
         res = r.start(Program.parse(SEEDS["store"]), {"object": "cube", "place": "table"}, _mid(r, "table"))
         res += r.finish()
@@ -145,7 +147,7 @@ def test_a_descent_onto_the_table_is_coarse_high_up_and_period_by_period_near_it
     try:
         m = r.motion
         x, y, _ = m.commanded_tcp()
-        m.move_line((x, y, layout.TABLE_TOP + 0.30), 1.0)
+        at_once(m.move_line((x, y, layout.TABLE_TOP + 0.30), 1.0))
         seen = []                              # (coarse, lowest point of the gripper) at each physics step
         inner = m._stepsim
 
@@ -154,7 +156,7 @@ def test_a_descent_onto_the_table_is_coarse_high_up_and_period_by_period_near_it
             seen.append((m._coarse_now, low))
             inner()
         m._stepsim = stepsim
-        m.move_line((x, y, layout.TABLE_TOP + 0.02), 1.0)
+        at_once(m.move_line((x, y, layout.TABLE_TOP + 0.02), 1.0))
         coarse = [low for c, low in seen if c]
         fine = [low for c, low in seen if not c]
         assert len(coarse) > 0.3 * len(seen)             # most of the way down at one step per update

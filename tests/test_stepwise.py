@@ -14,8 +14,8 @@ from fbcli.stepwise import Motion, Move, drive
 
 
 class Walker:
-    """A robot without a simulator: `walk(n)` takes n steps, each ending as Motion.step ends
-    (the listener, then the control loop's turn between two steps)."""
+    """A robot without a simulator: `walk(n)` takes n steps at once; `walk_steps(n)` is the same
+    call pausing after each step, as a live robot call pauses (the listener, then a yield)."""
 
     def __init__(self):
         self.control = Control(on_step=lambda: None)
@@ -23,16 +23,21 @@ class Walker:
         self.unwound = []
         self.threads = set()
 
-    def walk(self, n: int) -> list[int]:
+    def walk_steps(self, n: int):
         try:
             for _ in range(n):
                 self.steps += 1
                 self.threads.add(threading.current_thread().name)
                 self.control.on_step()
-                self.control.between_steps()
+                yield
             return [self.steps]
         finally:
             self.unwound.append(self.steps)
+
+    def walk(self, n: int) -> list[int]:
+        for _ in self.walk_steps(n):
+            pass
+        return [self.steps]
 
     def fail(self) -> list:
         raise RobotError("the arm cannot reach that", "el brazo no llega ahí")
@@ -67,9 +72,9 @@ def test_a_motion_is_advanced_one_step_at_a_time_and_the_front_end_runs_between_
     # after each step, and once after the first call returned (the path then waits for its next one)
     assert seen == [(1, "MainThread", False), (2, "MainThread", False), (3, "MainThread", False),
                     (3, "MainThread", False), (4, "MainThread", False), (5, "MainThread", False)]
-    assert robot.threads == {"fbcli-motion"}                   # the steps: on the stepping thread ...
-    assert log == [("before", "MainThread"), ("between calls", [3], "MainThread")]   # ... the path: here
-    assert robot.control.apply_queued is None and not m.advance()
+    assert robot.threads == {"MainThread"}                     # the steps: in the front end's thread ...
+    assert log == [("before", "MainThread"), ("between calls", [3], "MainThread")]   # ... the path, too
+    assert not m.advance()
 
 
 def test_what_the_front_end_raises_between_steps_is_raised_in_the_robot_call_where_it_stands():
@@ -81,7 +86,7 @@ def test_what_the_front_end_raises_between_steps_is_raised_in_the_robot_call_whe
     with pytest.raises(ValueError, match="front end failed"):
         Motion(path(robot, log)).run(between)
     assert robot.unwound == [2]                                 # the robot's code unwound at step 2
-    assert log == [("before", "MainThread")] and robot.control.apply_queued is None
+    assert log == [("before", "MainThread")]
 
 
 def test_a_robot_error_goes_into_the_session_path_at_its_move():
@@ -119,19 +124,23 @@ def test_a_correction_said_during_a_command_is_applied_with_neither_the_robot_no
     robot = Robot(seed=0)
     s = Session(db=TaskDB.open(":memory:"), library=load_library(), rng=np.random.default_rng(0),
                 robot_factory=lambda: robot, user="ana")
-    stacks = []
-    real_apply = Live.apply
+    stacks, stepped_in = [], set()
+    real_apply, real_tick = Live.apply, Live.tick
 
     def apply(self, line):
         stacks.append((threading.current_thread().name, [(f.name, f.filename) for f in traceback.extract_stack()]))
         return real_apply(self, line)
+
+    def tick(self):
+        stepped_in.add(threading.current_thread().name)      # the listener runs where the step ran
+        return real_tick(self)
     out = io.StringIO()
     try:
-        Live.apply = apply
+        Live.apply, Live.tick = apply, tick
         assert piped.run(s, robot, io.StringIO("put the cube in the middle of the table\n@3 much more slowly\n"),
                          out, json_mode=True) == 0
     finally:
-        Live.apply = real_apply
+        Live.apply, Live.tick = real_apply, real_tick
         robot.close()
         s.db.close()
     cmd, corr = (json.loads(x) for x in out.getvalue().splitlines())
@@ -139,5 +148,6 @@ def test_a_correction_said_during_a_command_is_applied_with_neither_the_robot_no
     (thread, stack), = stacks
     names = {n for n, _ in stack}
     assert thread == threading.main_thread().name and "advance" not in names and "run" in names
-    assert not names & {"start", "_command", "_act", "_handle", "between_steps", "step"}, names
+    assert stepped_in == {threading.main_thread().name}         # every step, too: no stepping thread
+    assert not names & {"start", "start_steps", "_command", "_act", "_handle", "periods", "_pause", "step"}, names
     assert not any(f.endswith(("robot.py", "motion.py", "dialogue.py")) for _, f in stack)

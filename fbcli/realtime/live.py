@@ -76,7 +76,7 @@ class Live:
         self.robot.control.on_step = self.tick
 
     def close(self) -> None:
-        self.robot.control.on_step = self.robot.control.apply_queued = None
+        self.robot.control.on_step = None
 
     # ------------------------------------------------------------ the clock
     def elapsed(self) -> float:

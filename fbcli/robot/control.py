@@ -1,12 +1,12 @@
 """In-flight control of the motion in progress: re-time it, halt it, re-target it.
 
-A `Control` hangs off the robot's `Motion`. After every simulated step (one control period
-is motion.DT) `Motion.step` calls `on_step`, the listener (the real-time front end's clock: it
-queues the lines that are due and acts on nothing), then `between_steps`, the control loop's
-turn before the next step (`apply_queued`: under --realtime, fbcli/stepwise.py's hand-over to
-the front end, which applies the queued corrections), then honours a halt at once;
-`Motion.run` reads `factor` at every joint-target update and raises `Retarget` when the move
-to the place was given a new target.
+A `Control` hangs off the robot's `Motion`. While a front end listens (`on_step` is set: the
+real-time front end's clock, which queues the lines that are due and acts on nothing, or the
+REPL's Ctrl-C hook), every control period (motion.DT) ends with `on_step`, then a pause (the
+robot call, a generator over its periods, yields: fbcli/robot/steps.py), where the real-time
+front end applies the queued corrections through this object (fbcli/stepwise.py), then a halt
+is honoured at once; `Motion.run` reads `factor` at every joint-target update and raises
+`Retarget` when the move to the place was given a new target.
 """
 from __future__ import annotations
 
@@ -35,7 +35,6 @@ class Control:
     """Mutable in-flight state of one robot's motion (owned by its Motion; no global state)."""
 
     on_step: Callable[[], None] | None = None   # after every simulated step: the listener (queues only)
-    apply_queued: Callable[[], None] | None = None   # between two steps (a stepwise.Motion's hand-over)
     factor: float = 1.0        # speed of the move in progress / the speed it was started with
     op: str | None = None      # text of the instruction in progress (None: the arm is idle)
     base_speed: float = 0.5    # the speed value that instruction started with
@@ -44,18 +43,6 @@ class Control:
     halt_requested: bool = False
     retarget_requested: bool = False
     halted_at: float | None = None   # simulated time the last halt was applied
-    _applying: bool = False
-
-    def between_steps(self) -> None:
-        """The control loop's turn between two simulated steps: `apply_queued` runs now, never
-        re-entered (a step it takes itself only listens; what it queues waits for the next turn)."""
-        if self.apply_queued is None or self._applying:
-            return
-        self._applying = True
-        try:
-            self.apply_queued()
-        finally:
-            self._applying = False
 
     @property
     def in_flight(self) -> bool:

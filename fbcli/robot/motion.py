@@ -1,7 +1,12 @@
 """Physical motions of the simulated arm: Cartesian moves, gripper, press, settling.
 
-Every simulated step goes through `Motion.step`, so time, the trajectory trace, the button's
-spring and background planning are kept in one place. Moves follow straight Cartesian
+Every simulated step goes through `Motion._period`, so time, the trajectory trace, the button's
+spring and background planning are kept in one place. What steps is a generator over its control
+periods (fbcli/robot/steps.py): while a front end listens (`control.on_step` set: --realtime,
+Ctrl-C), each period ends with `_pause`: paced against the wall clock, heard, then a yield (the
+front end's turn: it re-times, halts or re-targets the motion through `control`, in its own
+thread, with nothing of the robot's running), then a halt is honoured. `Motion.step(n)` and
+Robot's start / finish / move_held run them at once. Moves follow straight Cartesian
 segments (plan.py: IK at waypoints 4 cm apart, warm-started from the previous one), joint
 targets interpolated in time under a smooth (cubic) time scaling whose duration makes the
 fastest joint reach `speed` x its velocity limit. A move's first segment is planned before it
@@ -26,6 +31,7 @@ from fbcli.robot import arm, layout
 from fbcli.robot.control import Control, Halted, Retarget
 from fbcli.robot.ik import Kinematics, orn_error
 from fbcli.robot.plan import Path, slerp
+from fbcli.robot.steps import Steps, at_once
 
 DT = 1.0 / 240.0
 TRACE_EVERY = 8           # steps between trace samples
@@ -166,55 +172,70 @@ class Motion:
                                          force=force, maxVelocity=0.1)
 
     def step(self, n: int = 1) -> None:
-        """Advance `n` control periods (DT each): commands, the button's spring, the physics (one
-        step a period, or one step of COARSE periods on a coarse trajectory), then the monitors."""
+        """`periods(n)` at once (its pauses are not waited for)."""
+        at_once(self.periods(n))
+
+    def periods(self, n: int = 1) -> Steps:
+        """Advance `n` control periods, each followed by a pause while a front end listens (see
+        the module doc)."""
+        ctl = self.control
+        for _ in range(n):
+            self._period()
+            if ctl.on_step is not None:
+                yield from self._pause()
+
+    def _pause(self) -> Steps:
+        """A live period's end (control.py): paced, heard by `on_step`, then the pause (a yield:
+        the front end's turn, where it may re-time, halt or re-target), then a halt is honoured."""
+        ctl = self.control
+        if self.rate:
+            self._pace()
+        ctl.on_step()
+        yield
+        if ctl.halt_requested:
+            self._halt()
+
+    def _period(self) -> None:
+        """One control period (DT): commands, the button's spring, the physics (one step a
+        period, or one step of COARSE periods on a coarse trajectory), then the monitors."""
         p = self.p
         stepsim, robot = self._stepsim, self.robot
         left, right = arm.FINGERS
-        for _ in range(n):
-            if self.mimic_force:
-                q_left = self._joint_state(robot, left)[0]
-                self._motor(robot, right, self._POS, targetPosition=q_left,
-                            force=self.mimic_force, maxVelocity=0.2, positionGain=1.0)
-            if self.spring:
-                q, qd = p.getJointState(self.button, 0)[:2]
-                f = -layout.BUTTON_STIFFNESS * q - 20.0 * qd + 0.05 * 9.81
-                if q < -layout.BUTTON_TRAVEL:
-                    f += 1e5 * (-layout.BUTTON_TRAVEL - q)
-                p.setJointMotorControl2(self.button, 0, p.TORQUE_CONTROL, force=f)
-            if self._ahead:             # this period was simulated by the last (coarse) physics step
-                self._ahead -= 1
-            else:
-                dt = COARSE * DT if self._coarse_now else DT
-                if dt != self._dt_now:
-                    p.setPhysicsEngineParameter(fixedTimeStep=dt, numSolverIterations=(
-                        COARSE_ITERATIONS if self._coarse_now else SOLVER_ITERATIONS))
-                    self._dt_now = dt
-                if self._coarse_now and (-self.steps) % TRACE_EVERY in range(1, COARSE):
-                    self._q_before = self.joints()      # a trace sample falls inside this step
-                stepsim()
-                self.physics_steps += 1
-                self._ahead = COARSE - 1 if self._coarse_now else 0
-            self.steps += 1
-            self.time += DT
-            if self.planning is not None and self.steps % CONTROL_EVERY == 0:
-                self.planning.advance()
-            if self.steps % TRACE_EVERY == 0:
-                self.trace.append((self.time, self._joints_now()))
-                if self.watch is not None:
-                    self.watch()
-                if self.guard is not None:
-                    self.guard()
-                if self.rate:
-                    self._pace()
-            ctl = self.control
-            if ctl.on_step is not None:       # live (control.py): pace every step, listen, apply
-                if self.rate:
-                    self._pace()
-                ctl.on_step()
-                ctl.between_steps()
-                if ctl.halt_requested:
-                    self._halt()
+        if self.mimic_force:
+            q_left = self._joint_state(robot, left)[0]
+            self._motor(robot, right, self._POS, targetPosition=q_left,
+                        force=self.mimic_force, maxVelocity=0.2, positionGain=1.0)
+        if self.spring:
+            q, qd = p.getJointState(self.button, 0)[:2]
+            f = -layout.BUTTON_STIFFNESS * q - 20.0 * qd + 0.05 * 9.81
+            if q < -layout.BUTTON_TRAVEL:
+                f += 1e5 * (-layout.BUTTON_TRAVEL - q)
+            p.setJointMotorControl2(self.button, 0, p.TORQUE_CONTROL, force=f)
+        if self._ahead:             # this period was simulated by the last (coarse) physics step
+            self._ahead -= 1
+        else:
+            dt = COARSE * DT if self._coarse_now else DT
+            if dt != self._dt_now:
+                p.setPhysicsEngineParameter(fixedTimeStep=dt, numSolverIterations=(
+                    COARSE_ITERATIONS if self._coarse_now else SOLVER_ITERATIONS))
+                self._dt_now = dt
+            if self._coarse_now and (-self.steps) % TRACE_EVERY in range(1, COARSE):
+                self._q_before = self.joints()      # a trace sample falls inside this step
+            stepsim()
+            self.physics_steps += 1
+            self._ahead = COARSE - 1 if self._coarse_now else 0
+        self.steps += 1
+        self.time += DT
+        if self.planning is not None and self.steps % CONTROL_EVERY == 0:
+            self.planning.advance()
+        if self.steps % TRACE_EVERY == 0:
+            self.trace.append((self.time, self._joints_now()))
+            if self.watch is not None:
+                self.watch()
+            if self.guard is not None:
+                self.guard()
+            if self.rate and self.control.on_step is None:
+                self._pace()          # (live: every period, in _pause)
 
     def resume(self) -> None:
         """The simulation resumes after standing still (the robot waited for a call): pace
@@ -281,7 +302,7 @@ class Motion:
         return self.path(q0, [(p1, orn1)], p0, orn0).segment(0)
 
     # -- execution -------------------------------------------------------------
-    def run(self, qs: list[np.ndarray], speed: float) -> float:
+    def run(self, qs: list[np.ndarray], speed: float) -> Steps:
         """Follow joint waypoints at `speed` (fraction of the velocity limits); returns sim seconds."""
         t0 = self.time
         qs_a = np.array(qs)
@@ -291,7 +312,7 @@ class Motion:
             parts = self.coarse(qs_a)
             clear = None if parts is None else _unclear_before(parts)
         try:
-            self._follow(qs_a, speed, clear)
+            yield from self._follow(qs_a, speed, clear)
         finally:
             self._physics(False)
         return self.time - t0
@@ -303,7 +324,7 @@ class Motion:
             self._coarse_now = coarse
             self._cmd_kw = self._cmd_kws[coarse]
 
-    def _follow(self, qs_a, speed: float, clear=None) -> None:
+    def _follow(self, qs_a, speed: float, clear=None) -> Steps:
         """Motion.run's trajectory, then the settle at its end (simulated period by period).
 
         `clear`: (start, unclear) of _unclear_before, or None (then all of it may touch something).
@@ -317,7 +338,7 @@ class Motion:
             steps = max(1, math.ceil(duration / DT))
             ctl = self.control
             delta = qs_a[1:] - qs_a[:-1]
-            step, command = self.step, self._command
+            period, command = self._period, self._command
             done = 0.0             # progress in steps at the planned speed (x ctl.factor when re-timed)
             j_now = 0              # the piece commanded last (the arm is in it or before)
             start, unclear = clear if clear is not None else ((), ())
@@ -339,7 +360,9 @@ class Motion:
                 command(q)
                 ctl.progress = u
                 for j in range(1, every + 1):
-                    step()
+                    period()
+                    if ctl.on_step is not None:
+                        yield from self._pause()
                     if ctl.factor != f or ctl.retarget_requested:
                         break
                 done = ahead if j == every else done + j * f
@@ -352,9 +375,9 @@ class Motion:
             self.q_cmd = qs_a[-1].copy()
         self._physics(False)           # the end is settled finely: what follows may touch something
         self._command(self.q_cmd)
-        self.settle_arm()
+        yield from self.settle_arm()
 
-    def settle_arm(self, tol: float = 5e-4, max_steps: int = 60) -> None:
+    def settle_arm(self, tol: float = 5e-4, max_steps: int = 60) -> Steps:
         """Hold the commanded pose until the joints are within `tol` rad of it, or have stopped
         (a steady-state error under gravity of a few 1e-4 rad, well under 0.1 mm at the TCP)."""
         for i in range(max_steps):
@@ -362,13 +385,14 @@ class Motion:
             err = max(abs(s[0] - c) for s, c in zip(states, self.q_cmd))
             if err < tol or (i >= 4 and max(abs(s[1]) for s in states) < 2e-3 and err < 4 * tol):
                 return
-            self.step()
+            yield from self.periods()
 
-    def move_line(self, p1, speed: float, orn=None) -> float:
+    def move_line(self, p1, speed: float, orn=None) -> Steps:
+        """Straight to TCP position `p1` (orientation `orn`, else the current one); sim seconds."""
         orn = self.orn if orn is None else orn
         qs = self.line(self.q_cmd, p1, orn)
         self.orn = orn
-        return self.run(qs, speed)
+        return (yield from self.run(qs, speed))
 
     def plan_from_above(self, target, orn, hop: bool = False) -> Path:
         """Segments up to travel height, across (around the arm's base when a straight line
@@ -396,7 +420,7 @@ class Motion:
         pts.append((tuple(target), orn))
         return self.path(self.q_cmd, pts, p0, orn0)
 
-    def move_from_above(self, target, speed: float, orn=None, hop: bool = False) -> float:
+    def move_from_above(self, target, speed: float, orn=None, hop: bool = False) -> Steps:
         orn = self.orn if orn is None else orn
         path = self.plan_from_above(target, orn, hop=True) if hop else self.plan_from_above(target, orn)
         t = 0.0
@@ -404,30 +428,30 @@ class Motion:
             for i in range(path.count):
                 seg = path.segment(i)          # the first one now; the later ones are mostly ready
                 self.planning = path           # plan ahead while this one runs
-                t += self.run(seg, speed)
+                t += yield from self.run(seg, speed)
         finally:
             self.planning = None
         self.orn = orn
         return t
 
-    def move_joints(self, q_goal, speed: float) -> float:
+    def move_joints(self, q_goal, speed: float) -> Steps:
         n = max(1, math.ceil(float(np.max(np.abs(np.array(q_goal) - self.q_cmd))) / 0.05))
         qs = [self.q_cmd + (np.array(q_goal) - self.q_cmd) * k / n for k in range(n + 1)]
-        t = self.run(qs, speed)
+        t = yield from self.run(qs, speed)
         self.orn = self.kin.fk(self.q_cmd)[1]
         return t
 
-    def open(self, max_s: float = 0.6) -> float:
+    def open(self, max_s: float = 0.6) -> Steps:
         """Open the fingers: first relax the squeeze where they are (no kick), then open."""
         t0 = self.time
         self.mimic_force = 0.0
         for f, q in zip(arm.FINGERS, self.finger_positions()):
             self.p.setJointMotorControl2(self.robot, f, self.p.POSITION_CONTROL, targetPosition=q,
                                          force=2.0, maxVelocity=0.05)
-        self.step(8)
+        yield from self.periods(8)
         self.fingers(0.0, 40.0)
         for _ in range(int(max_s / DT)):
-            self.step()
+            yield from self.periods()
             if max(self.finger_positions()) < 0.002:
                 break
         return self.time - t0
@@ -439,7 +463,7 @@ class Motion:
         for f, q in zip(arm.FINGERS, self.finger_positions()):
             self._motor(self.robot, f, self._POS, targetPosition=q, force=force, maxVelocity=0.1)
 
-    def close(self, force: float, contact, max_s: float = 1.0) -> tuple[float, bool]:
+    def close(self, force: float, contact, max_s: float = 1.0) -> Steps:
         """Close the fingers until both touch (`contact()`) and stop moving. The left finger's
         motor pushes with `force`, saturated, which is the squeeze; the right finger follows its
         position (a mimic joint, stiffer), so the pair closes centred and cannot drift."""
@@ -450,17 +474,17 @@ class Motion:
         still = 0
         prev = self.finger_positions()
         for _ in range(int(max_s / DT)):
-            self.step()
+            yield from self.periods()
             now = self.finger_positions()
             moving = max(abs(a - b) for a, b in zip(now, prev)) > 2e-5
             prev = now
             still = still + 1 if (not moving and contact()) else 0
             if still >= 6 or min(now) > arm.FINGER_STROKE - 1e-4:
                 break
-        self.step(24)      # let the squeeze build up
+        yield from self.periods(24)      # let the squeeze build up
         return self.time - t0, contact()
 
-    def press(self, force: float, speed: float, max_depth: float = 0.06) -> tuple[float, float]:
+    def press(self, force: float, speed: float, max_depth: float = 0.06) -> Steps:
         """Push straight down until the wrist sensor reads `force` more than at rest, hold, come back.
 
         Returns (sim seconds, peak force measured in N)."""
@@ -469,10 +493,10 @@ class Motion:
         p.changeDynamics(self.button, -1, activationState=p.ACTIVATION_STATE_WAKE_UP)
         p.setJointMotorControl2(self.button, 0, p.VELOCITY_CONTROL, force=0.0)
         self.spring = True
-        self.step(12)
+        yield from self.periods(12)
         samples = []
         for _ in range(6):
-            self.step()
+            yield from self.periods()
             samples.append(self.wrench()[:3])
         base = np.mean(samples, axis=0)
         p0, orn = self.kin.fk(self.q_cmd)
@@ -488,7 +512,7 @@ class Motion:
             k = min(int(x), n - 1)
             q = path[k] + (path[k + 1] - path[k]) * (x - k)
             self._command(q)
-            self.step()
+            yield from self.periods()
             f = float(np.linalg.norm(self.wrench()[:3] - base))
             peak = max(peak, f)
             if f >= force:
@@ -496,22 +520,22 @@ class Motion:
                 break
         self.q_cmd = np.array(q)
         for _ in range(24):
-            self.step()
+            yield from self.periods()
             peak = max(peak, float(np.linalg.norm(self.wrench()[:3] - base)))
-        self.run(self.line(self.q_cmd, p0, orn), speed)
+        yield from self.run(self.line(self.q_cmd, p0, orn), speed)
         self.spring = False
         p.setJointMotorControl2(self.button, 0, p.POSITION_CONTROL, targetPosition=0.0, force=500.0)
-        self.step(6)
+        yield from self.periods(6)
         self.press_reached = reached
         return self.time - t0, peak
 
-    def settle_object(self, body: int, max_s: float = 1.5) -> None:
+    def settle_object(self, body: int, max_s: float = 1.5) -> Steps:
         """Step until `body` rests (slow linear and angular velocity, or a pose that moved under
         0.1 mm and 1e-3 rad over the last 12 steps: the same speeds, averaged) or `max_s` passes."""
         pose = self.p.getBasePositionAndOrientation
         before = pose(body)
         for i in range(int(max_s / DT)):
-            self.step()
+            yield from self.periods()
             if i > 12:
                 lin, ang = self.p.getBaseVelocity(body)
                 if math.hypot(*lin) < 2e-3 and math.hypot(*ang) < 2e-2:

@@ -59,3 +59,26 @@ def connect(mode: int):
     _, BulletClient = import_pybullet()
     with silenced_fds():
         return BulletClient(connection_mode=mode)
+
+
+def quiet_steps(method):
+    """`quiet` for a generator method (fbcli/robot/steps.py): fds 1 and 2 are silenced while its
+    code runs, and given back at each of its pauses (the front end's turn may print)."""
+    @functools.wraps(method)
+    def wrapper(*args, **kwargs):
+        steps = method(*args, **kwargs)
+        resume = steps.send
+        arg = None
+        while True:
+            try:
+                with silenced_fds():
+                    resume(arg)
+            except StopIteration as done:
+                return done.value
+            try:
+                yield
+            except BaseException as exc:  # noqa: BLE001 - raised where the call paused, quietly too
+                resume, arg = steps.throw, exc
+            else:
+                resume, arg = steps.send, None
+    return wrapper

@@ -21,9 +21,10 @@ from fbcli.robot.grasp import Grasp, squeeze
 from fbcli.robot.ik import REST, Kinematics
 from fbcli.robot.motion import DOWN, DT, SOLVER_ITERATIONS, Motion, down_yaw
 from fbcli.robot.program import Instruction, Op, Program, Target
-from fbcli.robot.quiet import connect, import_pybullet, quiet
+from fbcli.robot.quiet import connect, import_pybullet, quiet_steps
 from fbcli.robot.rest import Rest
 from fbcli.robot.result import StepResult
+from fbcli.robot.steps import Steps, at_once
 
 DEFAULTS = {"speed": 0.5, "force": 10.0}
 SPEED_RANGE = (0.01, 1.0)          # fraction of the joints' velocity limits
@@ -139,34 +140,51 @@ class Robot:
         self.motion.rate, self.motion._clock0 = rate, None
 
     # -- the program API -------------------------------------------------------
-    @quiet
+    # start, finish and move_held run at once; their *_steps twins are the same calls as
+    # generators that pause between two control periods while a front end listens (steps.py)
     def start(self, program: Program, task_args: Mapping, values: Mapping[str, float]) -> list[StepResult]:
         """Run `program` until its WAIT (or its end). A pending feedback window is finished first."""
+        return at_once(self.start_steps(program, task_args, values))
+
+    def finish(self) -> list[StepResult]:
+        """The steps after WAIT (let go, move away); nothing when not waiting."""
+        return at_once(self.finish_steps())
+
+    def move_held(self, values: Mapping[str, float]) -> list[StepResult]:
+        """Carry the object to new place values: now if held, else grasp it again where it lies."""
+        return at_once(self.move_held_steps(values))
+
+    @quiet_steps
+    def start_steps(self, program: Program, task_args: Mapping, values: Mapping[str, float]) -> Steps:
+        """start(), pausing between control periods."""
         self.motion.resume()
         merged = {**DEFAULTS, **_floats(values)}
         self._check_values(merged)
         args = dict(task_args)
         self._precheck(program, args, merged)
-        results = self.finish() if self._waiting else []
+        results = (yield from self._finish()) if self._waiting else []
         self._program, self._args, self._values = program, args, merged
         self._force = None
         before, self._after = program.split()
         has_wait = any(s.op is Op.WAIT for s in program.steps)
-        ok = self._run(before, results)
+        ok = yield from self._run(before, results)
         if ok and has_wait:
             self._waiting = True
             results.append(self._result("WAIT", True, 0.0))
         return results
 
-    @quiet
-    def finish(self) -> list[StepResult]:
-        """The steps after WAIT (let go, move away); nothing when not waiting."""
+    @quiet_steps
+    def finish_steps(self) -> Steps:
+        """finish(), pausing between control periods."""
+        return (yield from self._finish())
+
+    def _finish(self) -> Steps:
         if not self._waiting:
             return []
         self.motion.resume()
         self._waiting = False
         results: list[StepResult] = []
-        self._run(self._after, results)
+        yield from self._run(self._after, results)
         return results
 
     def set_values(self, values: Mapping[str, float]) -> None:
@@ -202,9 +220,9 @@ class Robot:
                            f"el brazo no alcanza ({x:.3f}, {y:.3f}) m a {z:.3f} m sobre {PLACES_ES.get(place, place)}")
         self._reachable = key
 
-    @quiet
-    def move_held(self, values: Mapping[str, float]) -> list[StepResult]:
-        """Carry the object to new place values: now if held, else grasp it again where it lies."""
+    @quiet_steps
+    def move_held_steps(self, values: Mapping[str, float]) -> Steps:
+        """move_held(), pausing between control periods."""
         place_step = self._place_step()
         if place_step is None:
             raise _err("this task has no place to correct", "esta tarea no tiene un lugar que corregir")
@@ -227,13 +245,13 @@ class Robot:
             t0 = self.motion.time
             self.control.begin(place_step.to_text(), self._num("speed"), False)
             try:
-                dt = self.motion.move_line(tcp, self._num("speed"))
-                dt += self._true_up(values=merged)
+                dt = yield from self.motion.move_line(tcp, self._num("speed"))
+                dt += yield from self._true_up(values=merged)
                 ok = self.holding
                 results.append(self._result(place_step.to_text(), ok, dt,
                                             error=None if ok else "the object slipped out of the gripper"))
             except Halted as e:
-                self._halted()
+                yield from self._halted()
                 results.append(self._result(place_step.to_text(), False, self.motion.time - t0, error=e.message_en))
             except RobotError as e:
                 results.append(self._result(place_step.to_text(), False, 0.0, error=e.message_en))
@@ -241,7 +259,7 @@ class Robot:
                 self.control.end()
             return results
         self._waiting = False
-        if self._run(_REGRASP.steps, results, hop=True):
+        if (yield from self._run(_REGRASP.steps, results, hop=True)):
             self._waiting = True
             results.append(self._result("WAIT", True, 0.0))
         return results
@@ -260,7 +278,7 @@ class Robot:
         self.close()
 
     # -- execution -------------------------------------------------------------
-    def _run(self, steps, results: list[StepResult], hop: bool = False) -> bool:
+    def _run(self, steps, results: list[StepResult], hop: bool = False) -> Steps:
         """Execute `steps` until WAIT or a failure. `hop`: the moves stay low when their start and
         target are near each other (Motion.plan_from_above): a re-grasp where the object lies."""
         for s in steps:
@@ -272,9 +290,9 @@ class Robot:
             speed = self._values.get("speed", DEFAULTS["speed"])
             self.control.begin(s.to_text(), float(speed), s.op is Op.MOVE and s.target is Target.PLACE)
             try:
-                r = self._exec(s, hop)
+                r = yield from self._exec(s, hop)
             except Halted as e:
-                self._halted()
+                yield from self._halted()
                 r = self._result(s.to_text(), False, self.motion.time - t0, error=e.message_en)
             except RobotError as e:
                 r = self._result(s.to_text(), False, 0.0, error=e.message_en)
@@ -286,22 +304,22 @@ class Robot:
                 return False
         return True
 
-    def _exec(self, s: Instruction, hop: bool = False) -> StepResult:
+    def _exec(self, s: Instruction, hop: bool = False) -> Steps:
         m, text = self.motion, s.to_text()
         if s.op is Op.OPEN:
             m.watch = None
             held = self.grasp.release()
-            dt = m.open()
+            dt = yield from m.open()
             if held is not None:
                 self.grasp.touch_again(held)
                 t0 = m.time
-                m.settle_object(self.scene.objects[held])
+                yield from m.settle_object(self.scene.objects[held])
                 dt += m.time - t0
             return self._result(text, True, dt)
         if s.op is Op.CLOSE:
             obj = self._args.get("object")
             body = self.scene.objects.get(obj) if obj else None
-            dt, touching = m.close(squeeze(obj, self._num(s.arg("force"))),
+            dt, touching = yield from m.close(squeeze(obj, self._num(s.arg("force"))),
                                    (lambda: self.grasp.touching(obj)) if body is not None else (lambda: False))
             if body is None:
                 return self._result(text, True, dt)
@@ -317,9 +335,9 @@ class Robot:
             while True:
                 try:
                     pos, orn = self._target(s)
-                    dt = m.move_from_above(pos, self._num(s.arg("speed")), orn, hop=hop)
+                    dt = yield from m.move_from_above(pos, self._num(s.arg("speed")), orn, hop=hop)
                     if s.target is Target.PLACE and self.grasp.held is not None:
-                        dt += self._true_up(s)
+                        dt += yield from self._true_up(s)
                     if not self.control.retarget_requested:     # (one may come during the true-up)
                         break
                     self.control.retarget_requested, retargeted = False, True
@@ -329,16 +347,16 @@ class Robot:
         if s.op in (Op.APPROACH, Op.DEPART):
             d = self._num(s.arg("distance"))
             x, y, z = m.commanded_tcp()
-            dt = m.move_line((x, y, z + (d if s.op is Op.DEPART else -d)), self._num(s.arg("speed")))
+            dt = yield from m.move_line((x, y, z + (d if s.op is Op.DEPART else -d)), self._num(s.arg("speed")))
             return self._after_move(text, dt)
         if s.op is Op.PRESS:
             want = self._num(s.arg("force"))
-            dt, peak = m.press(want, self._num(s.arg("speed")))
+            dt, peak = yield from m.press(want, self._num(s.arg("speed")))
             self._force = peak
             err = None if m.press_reached else f"the wrist sensor never read {want:g} N (peak {peak:.1f} N)"
             return self._result(text, m.press_reached, dt, force=peak, error=err)
         if s.op is Op.HOME:
-            dt = m.move_joints(self.home_q, self._num(s.arg("speed")))
+            dt = yield from m.move_joints(self.home_q, self._num(s.arg("speed")))
             return self._after_move(text, dt)
         return self._result(text, True, 0.0)
 
@@ -361,20 +379,20 @@ class Robot:
             at += m
         return out
 
-    def _halted(self) -> None:
+    def _halted(self) -> Steps:
         """After a halt: nothing after it runs; the arm holds; the button's spring is let go."""
         self._after, self._waiting = (), False
         self.control.end()              # not in flight any more: what is said now waits
         for _ in range(120):            # the brake: hold the pose the arm had at the halt
             if max(abs(v) for v in self.joint_velocities()) < 2e-3:
                 break
-            self.motion.step()
+            yield from self.motion.periods()
         if self.motion.spring:
             self.motion.spring = False
             self.p.setJointMotorControl2(self.scene.button, 0, self.p.POSITION_CONTROL, targetPosition=0.0,
                                          force=500.0)
 
-    def _true_up(self, s: Instruction | None = None, values: Mapping[str, float] | None = None) -> float:
+    def _true_up(self, s: Instruction | None = None, values: Mapping[str, float] | None = None) -> Steps:
         """Closed-loop finish of a place move: shift the TCP by the held object's measured error
         (the paper's cameras would see it), so the object, not the TCP, is where the values say."""
         pl = self._place(self._args.get("place"))
@@ -383,12 +401,12 @@ class Robot:
         want = np.array([*pl.at(values)]) + np.array([0.0, 0.0, pl.surface])
         t0 = self.motion.time
         for _ in range(3):
-            self.motion.step(4 if self.grasp.locked else 12)    # locked: it follows the fingers at once
+            yield from self.motion.periods(4 if self.grasp.locked else 12)    # locked: it follows the fingers at once
             err = self._bottom(self.grasp.held) - want
             if float(np.max(np.abs(err))) < 5e-4 or float(np.max(np.abs(err))) > 0.03:
                 break       # there, or not in the grip as grasped (then the step reports the slip)
             tcp = np.array(self.motion.commanded_tcp()) - err
-            self.motion.move_line(tuple(tcp), 0.2)
+            yield from self.motion.move_line(tuple(tcp), 0.2)
         self._grip = np.array(self.motion.tcp_pose()[:3]) - self._bottom(self.grasp.held)
         return self.motion.time - t0
 
