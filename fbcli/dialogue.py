@@ -4,7 +4,8 @@ The public API, the only part front ends use (docs/architecture.md):
     parse(text) -> Intent        raises ParseError; pure (nothing changes)
     resolve(intent) -> Intent    an elliptical correction ("much more") filled from the last one
     act(intent, text) -> Turn    what the intent does; never raises for anything a user can type
-    handle(text) -> Turn         act(parse(text), text), a parse error answered as a Turn
+    handle(text, parsed=None) -> Turn  act(parse(text), text), a parse error answered as a Turn;
+                                 `parsed`: what parse(text) gave, when the front end has it already
     begin(text) -> Motion        handle(text) as a motion the front end advances a step at a time
                                  (--realtime; fbcli/stepwise.py): motion.turn once advance() is False
     stop(text) -> Turn           halt the motion in progress, else close the feedback window
@@ -131,16 +132,19 @@ class Session:
             return intent.resolved(self.last_correction)
         return intent
 
-    def handle(self, text: str) -> Turn:
-        """Answer one utterance: act(parse(text), text); never raises for anything a user can type."""
-        return drive(self._handle(text))
+    def handle(self, text: str, parsed: "Intent | ParseError | None" = None) -> Turn:
+        """Answer one utterance: act(parse(text), text); never raises for anything a user can type.
+        `parsed`: what parse(text) gave (the Intent, or the ParseError it raised) when the front
+        end has parsed `text` already (for its own use, e.g. the REPL's "moving" note): it is
+        not parsed again. A pending "did you mean …?" is answered first, as always."""
+        return drive(self._handle(text, parsed))
 
     def begin(self, text: str) -> Motion:
         """handle(text) as a Motion: nothing has run yet; each motion.advance() runs one simulated
         step (or the code up to the next), motion.turn is the Turn once advance() returns False."""
         return Motion(self._handle(text))
 
-    def _handle(self, text: str) -> Steps:
+    def _handle(self, text: str, parsed: "Intent | ParseError | None" = None) -> Steps:
         text = unicodedata.normalize("NFC", text)
         pending, self.pending = self.pending, None
         if pending is not None:                      # the answer to "did you mean …?"
@@ -149,11 +153,14 @@ class Session:
                 return replace((yield from self._act(pending.intent, pending.text)), input=text)
             if answer == "no":
                 return self._turn(text, self._pending_lang, confirm.dropped(self._pending_lang))
-        try:
-            intent = self.parse(text)
-        except ParseError as e:
-            return self.not_understood(text, e)
-        return (yield from self._act(intent, text))
+        if parsed is None:
+            try:
+                parsed = self.parse(text)
+            except ParseError as e:
+                parsed = e
+        if isinstance(parsed, ParseError):
+            return self.not_understood(text, parsed)
+        return (yield from self._act(parsed, text))
 
     def propose(self, text: str, proposal: confirm.Proposal, lang: str) -> Turn:
         """Keep `proposal` pending and ask "Did you mean '…'? (yes / no)"; nothing moves."""

@@ -245,6 +245,35 @@ def test_reset_all_at_the_prompt_asks_first_and_only_a_yes_forgets(tmp_path):
         db.close()
 
 
+class _CountingParser:
+    """The session's parser, counting the lines it is asked to parse."""
+
+    def __init__(self, inner):
+        self.inner, self.parsed = inner, []
+
+    def parse(self, text):
+        self.parsed.append(text)
+        return self.inner.parse(text)
+
+    def __getattr__(self, name):
+        return getattr(self.inner, name)
+
+
+def test_the_prompt_parses_each_line_once(tmp_path):
+    s, db, robot = _pipe_session(tmp_path)
+    s.parser = _CountingParser(s.parser)
+    try:
+        text = _run_piped_prompt(s, "pick up the cube\rfaster\rfly to the moon\r?\rOK\rreset all\rno\r\x04")
+        assert "Kept everything" in text and "Commands:" in text
+        # one parse per line typed (Ctrl-D is "quit"); the confirmation's "no" is no line to parse
+        assert s.parser.parsed == ["pick up the cube", "faster", "fly to the moon", "help", "OK", "reset all", "quit"]
+        kinds = [e.kind for e in db.history("pipe", limit=10)]
+        assert kinds.count("accuracy") == 1 and "approval" in kinds and "reset" not in kinds
+    finally:
+        robot.close()
+        db.close()
+
+
 # ------------------------------------------------------------------ real terminals, read as drawn
 # A bootstrap that runs fbcli with the simulated arm moving against the wall clock (at RATE x real
 # time), as a real arm would: a Ctrl-C sent while the arm moves then surely arrives mid-motion

@@ -63,6 +63,22 @@ def test_act_answers_an_ellipsis_with_nothing_before_it(session):
     assert not t.ok and t.lang == "es"
 
 
+def test_handle_takes_what_the_front_end_parsed_already_and_does_not_parse_again(session):
+    calls = []
+    parse = session.parser.parse
+    session.parser.parse = lambda text: calls.append(text) or parse(text)
+    help_ = session.parse("help")
+    try:
+        session.parse("fly to the moon")
+    except ParseError as e:
+        error = e
+    calls.clear()
+    assert session.handle("help", help_).message.startswith("Commands")
+    t = session.handle("fly to the moon", error)
+    assert not t.ok and t.message == session.handle("fly to the moon").message
+    assert calls == ["fly to the moon"]                      # only the handle without `parsed` parsed
+
+
 def test_stop_with_nothing_moving_or_held(session):
     t = session.stop("stop", Meta("stop"))
     assert t.ok and t.message == "Nothing is running." and t.steps == ()

@@ -44,10 +44,14 @@ def clear_lang(text: str) -> str | None:
     return CLEAR_WORDS.get(text.strip().lower())
 
 
-def safe_handle(session, line: str, intent=None) -> Turn:
-    """session.handle(line) — or session.act(intent, line) when the front end has parsed `line`
-    already — with a last net: an internal failure becomes an error turn, not a traceback."""
-    return _safely(line, lambda: session.handle(alias(line)) if intent is None else session.act(intent, line))
+def safe_handle(session, line: str, intent=None, *, parsed=None) -> Turn:
+    """session.handle(line) — session.act(intent, line) when the front end has decided to act on
+    `intent` (parsed from `line`); session.handle(line, parsed) when it has only parsed the line
+    (`parsed`: the Intent or the ParseError of parse(alias(line)), so it is not parsed twice) —
+    with a last net: an internal failure becomes an error turn, not a traceback."""
+    if intent is not None:
+        return _safely(line, lambda: session.act(intent, line))
+    return _safely(line, lambda: session.handle(alias(line), parsed))
 
 
 def safe_advance(session, line: str, between: Callable[[], None]) -> Turn:

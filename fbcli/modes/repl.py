@@ -21,7 +21,7 @@ from prompt_toolkit.styles import Style as PTStyle
 from rich.console import Console
 
 from fbcli.confirm import reply
-from fbcli.errors import FbcliError
+from fbcli.errors import FbcliError, ParseError
 from fbcli.messages import say
 from fbcli.migration_notes import say_migration_notes
 from fbcli.modes.common import alias, is_clear, safe_handle, turn_lines
@@ -182,11 +182,20 @@ def terminal_stream():
 
 
 def _parsed(session, line: str):
-    """`line`'s intent, or None when the grammar does not take it (the session will say why)."""
+    """What parsing `line` (its alias) gives: the Intent, or the ParseError the session answers
+    it with. Parsed once: the same result is handed to the session (safe_handle's `parsed`)."""
     try:
         return session.parse(alias(line))
-    except FbcliError:
-        return None
+    except ParseError as e:
+        return e
+
+
+def _to_act(session, line: str, parsed):
+    """What handling `line` will act on: the pending proposal's intent when the line answers
+    "did you mean …?" with yes, else what the line parsed to (an Intent or a ParseError)."""
+    if session.pending is not None and reply(line) == "yes":
+        return session.pending.intent
+    return parsed
 
 
 def confirm_question(session, intent) -> tuple[str, str] | None:
@@ -326,19 +335,20 @@ def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt
             s = deferred.get() if deferred is not None else session
             note_migration()
             line = text.strip() if text is not None else ("salir" if lang == "es" else "quit")   # Ctrl-D
-            intent = _parsed(s, line)
-            asked = confirm_question(s, intent) if text is not None else None
+            parsed = _parsed(s, line)
+            asked = confirm_question(s, parsed) if text is not None else None
             if asked is not None:         # reset all: only a yes goes on; Enter, Ctrl-C, Ctrl-D are a no
-                line = confirm(line, *asked)
-                if line is None:
+                answered = confirm(line, *asked)
+                if answered is None:
                     continue
-                intent = _parsed(s, line)
+                if answered != line:      # another line typed instead of yes / no
+                    line, parsed = answered, _parsed(s, answered)
             with interrupts:
                 handling = True
-                working = moving_note(s, intent) if console.is_terminal else None
+                working = moving_note(s, _to_act(s, line, parsed)) if console.is_terminal else None
                 if working:
                     console.print(working, style="dim", soft_wrap=True)
-                turn = safe_handle(s, line)
+                turn = safe_handle(s, line, parsed=parsed)
                 if working and not interrupts.requested:
                     console.file.write(ERASE_LINE_ABOVE)     # the note goes: the answer takes its place
                     console.file.flush()
