@@ -165,3 +165,29 @@ def test_a_descent_onto_the_table_is_coarse_high_up_and_period_by_period_near_it
         assert all(not c for c, low in seen[seen.index((False, min(fine))):])   # and to the end
     finally:
         r.close()
+
+
+def test_a_moves_clearance_is_one_row_of_points_whose_pieces_are_numbered_across_its_intervals():
+    from fbcli.robot.motion import _piece, _unclear_before
+    # two waypoint intervals of 2 and 3 pieces; the point between pieces 1 and 2 is not clear
+    start, unclear = _unclear_before([2, 3], [True, True, False, True, True, True])
+    assert start == [0, 2, 5]
+    assert unclear == [0, 0, 1, 2, 2, 2]         # pieces 1 and 2 (either side of it) are not
+    assert [_piece(start, x) for x in (0.0, 0.5, 1.0, 1.5, 2.0)] == [0, 1, 2, 3, 4]
+
+
+def test_the_robot_gives_the_clearance_as_the_motion_reads_it():
+    from fbcli.robot import layout
+    from fbcli.robot.motion import _unclear_before
+    r = Robot(seed=0)
+    try:
+        m = r.motion
+        x, y, _ = m.commanded_tcp()
+        qs = m.line(m.q_cmd, (x, y, layout.TABLE_TOP + 0.02), m.orn)
+        counts, flags = r._clear_move(qs)
+        assert len(counts) == len(qs) - 1 and len(flags) == sum(counts) + 1
+        assert flags[0] and not flags[-1]          # clear up here, not 2 cm over the table
+        start, unclear = _unclear_before(counts, flags)
+        assert start[-1] == sum(counts) and unclear[-1] == sum(not (a and b) for a, b in zip(flags, flags[1:]))
+    finally:
+        r.close()

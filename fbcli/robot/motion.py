@@ -24,6 +24,7 @@ from __future__ import annotations
 import math
 import time as _time
 from collections import deque
+from itertools import accumulate
 
 import numpy as np
 
@@ -93,16 +94,13 @@ def _scaling(u: float) -> float:
     return 3 * u * u - 2 * u ** 3
 
 
-def _unclear_before(parts) -> tuple[list[int], list[int]]:
-    """From the clear flags of each waypoint interval's points (both ends included): where each
-    interval's pieces start in one numbering of them all, and how many of the pieces before each
-    piece boundary are not clear (a piece is clear when both its ends are), so that any run of
-    pieces is checked at once."""
-    start, unclear = [0], [0]
-    for flags in parts:
-        for a, b in zip(flags, flags[1:]):
-            unclear.append(unclear[-1] + (not (a and b)))
-        start.append(start[-1] + len(flags) - 1)
+def _unclear_before(counts, flags) -> tuple[list[int], list[int]]:
+    """From a move's clearance (`Motion.coarse`: the pieces of each waypoint interval, and a clear
+    flag at each point along the whole move, both ends included): where each interval's pieces
+    start, and how many of the pieces before each piece boundary are not clear (a piece is clear
+    when both its ends are), so that any run of pieces is checked at once."""
+    start = [0, *accumulate(counts)]
+    unclear = [0, *accumulate(not (a and b) for a, b in zip(flags, flags[1:]))]
     return start, unclear
 
 
@@ -133,7 +131,7 @@ class Motion:
         self._clock0: tuple[float, float] | None = None
         self.control = Control()          # in-flight re-timing, halt, re-target (control.py)
         self.planning: Path | None = None  # the path of the move in progress: a waypoint per update
-        self.coarse = None        # (waypoints) -> clear flags along each interval between them (Robot)
+        self.coarse = None        # (waypoints) -> (pieces of each interval, clear flag at each point) (Robot)
         self.physics_steps = 0    # stepSimulation calls (one a control period, or one for COARSE)
         self._coarse_now = False
         self._ahead = 0           # control periods the physics is ahead of `time` (after a coarse step)
@@ -309,8 +307,8 @@ class Motion:
         clear = None
         # not live (a real-time front end or Ctrl-C listens every period), no button being pressed
         if self.control.on_step is None and not self.spring and self.coarse is not None and len(qs_a) >= 2:
-            parts = self.coarse(qs_a)
-            clear = None if parts is None else _unclear_before(parts)
+            clearance = self.coarse(qs_a)
+            clear = None if clearance is None else _unclear_before(*clearance)
         try:
             yield from self._follow(qs_a, speed, clear)
         finally:

@@ -360,11 +360,12 @@ class Robot:
             return self._after_move(text, dt)
         return self._result(text, True, 0.0)
 
-    def _clear_move(self, qs) -> list[list[bool]] | None:
+    def _clear_move(self, qs) -> tuple[list[int], list[bool]] | None:
         """Where along the move through joint waypoints `qs` nothing can be touched, so that it
-        may be simulated coarsely (motion.py): for each interval between two waypoints, a flag
-        for each point CLEAR_STEP apart along it, both ends included (rest.py `clear_along`);
-        None while carrying by friction alone."""
+        may be simulated coarsely (motion.py): the pieces (CLEAR_STEP long at most) of each
+        interval between two waypoints, and a clear flag at each point between the pieces along
+        the whole move, both ends included (rest.py `clear_along`); None while carrying by
+        friction alone."""
         if self.grasp.held is not None and self.grasp.constraint is None:
             return None
         tcp = np.array(self.motion.tcp_pose()[:3])
@@ -372,12 +373,7 @@ class Robot:
         counts = [max(1, math.ceil(float(np.linalg.norm(b - a)) / CLEAR_STEP)) for a, b in zip(ends, ends[1:])]
         points = [ends[0]] + [a + (b - a) * (t / m) for a, b, m in zip(ends, ends[1:], counts)
                               for t in range(1, m + 1)]
-        flags = self.rest.clear_along(self.grasp.held, points)
-        out, at = [], 0
-        for m in counts:
-            out.append(flags[at:at + m + 1])
-            at += m
-        return out
+        return counts, self.rest.clear_along(self.grasp.held, points)
 
     def _halted(self) -> Steps:
         """After a halt: nothing after it runs; the arm holds; the button's spring is let go."""
