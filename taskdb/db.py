@@ -336,7 +336,7 @@ class TaskDB:
                 raise TaskDBError(f"There is already a user {other[1]!r} (the same name, case and accents aside); "
                                   "nothing was changed. Choose another name.",
                                   f"Ya hay un usuario {other[1]!r} (el mismo nombre, sin contar mayúsculas ni "
-                                  "acentos); no se ha cambiado nada. Elija otro nombre.")
+                                  "acentos); no se ha cambiado nada. Elige otro nombre.")
             self._conn.execute("UPDATE users SET name = ?, key = ? WHERE id = ?", (new_name, user_key(new_name), uid))
             for other_id, other_name in self._conn.execute(
                     "SELECT id, name FROM users WHERE key IS NULL ORDER BY id").fetchall():
@@ -446,14 +446,14 @@ class TaskDB:
         _text("The event kind", event_kind, 40)
         if event_kind in RESERVED_KINDS:
             raise TaskDBError(f"The event kind {event_kind!r} is reserved (use undo() or reset()).",
-                              f"El tipo de evento {event_kind!r} está reservado (use undo() o reset()).")
+                              f"El tipo de evento {event_kind!r} está reservado (usa undo() o reset()).")
         _text("The utterance", utterance, MAX_TEXT, optional=True)
         intent = _check(v.intent, "The intent", intent_json, where_es="La intención")
         vb, va = _check(v.number, "value_before", value_before), _check(v.number, "value_after", value_after)
         mb, ma = dump_model(model_before, "model_before"), dump_model(model_after, "model_after")
         if ma is None:
             raise TaskDBError("record() needs the model after the feedback (use reset() to go back to defaults).",
-                              "record() necesita el modelo tras la corrección (use reset() para volver a los valores "
+                              "record() necesita el modelo tras la corrección (usa reset() para volver a los valores "
                               "por defecto).")
         key, event_uid, now = (task, akey, param), secrets.token_hex(16), time.time()
         with self._step():

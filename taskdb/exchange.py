@@ -112,7 +112,7 @@ def _header(d: Any) -> None:
         raise v.Invalid("version", "must be a positive integer", "debe ser un entero positivo")
     if ver > FORMAT_VERSION:
         raise v.Invalid("version", f"{ver} is newer than this fbcli reads ({FORMAT_VERSION}); upgrade fbcli",
-                        f"{ver} es más nueva de lo que lee este fbcli ({FORMAT_VERSION}); actualice fbcli")
+                        f"{ver} es más nueva de lo que lee este fbcli ({FORMAT_VERSION}); actualiza fbcli")
     for k in ("user", "parameters", "events"):
         if k not in d:
             raise v.Invalid(k, "is missing", "falta")

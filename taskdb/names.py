@@ -93,9 +93,10 @@ def kept_apart_message(names: list[str], lang: str) -> str:
         shown = ", ".join(f"«{n}»" for n in names)
         return (f"Los usuarios {shown} tienen ahora el mismo nombre (no se distinguen mayúsculas ni acentos), "
                 f"pero cada uno enseñó algo: no se han unido. Cada uno conserva lo suyo y se encuentra por su "
-                f"nombre exacto; cualquier otra grafía encuentra a «{first}». Si son personas distintas, dé "
+                f"nombre exacto; cualquier otra grafía encuentra a «{first}». Si son personas distintas, da "
                 f"otro nombre a los demás: fbcli db rename-user NOMBRE NUEVO_NOMBRE. Si son la misma persona, "
-                f"lo enseñado no se puede mover (el registro no se reescribe): que use un solo nombre exacto.")
+                f"lo enseñado no se puede mover (el registro no se reescribe): esa persona debe usar un solo "
+                f"nombre exacto.")
     shown = ", ".join(f"'{n}'" for n in names)
     return (f"Users {shown} now have one name (case and accents are not told apart) but each taught "
             f"something, so they were not merged. Each keeps what it taught and is found by its exact name; "

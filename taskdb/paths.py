@@ -37,5 +37,5 @@ def default_db_path(create: bool = True) -> str:
             raise TaskDBError(f"Cannot create the data directory {d}: {exc.strerror}. "
                               "Set FBCLI_DB or pass --db to use another file.",
                               f"No se puede crear el directorio de datos {d}: {exc.strerror}. "
-                              "Defina FBCLI_DB o use --db para usar otro archivo.") from None
+                              "Define FBCLI_DB o usa --db para usar otro archivo.") from None
     return str(d / FILE_NAME)

@@ -70,7 +70,7 @@ def args_key(where: str, v: Any, where_es: str | None = None) -> str:
         ok = False
     if not ok:
         raise Invalid(where, "must be a JSON object (see taskdb.args_key)",
-                      "debe ser un objeto JSON (véase taskdb.args_key)", where_es)
+                      "debe ser un objeto JSON (ver taskdb.args_key)", where_es)
     return v
 
 

@@ -1,5 +1,5 @@
-"""Spanish messages quote as Spanish does, «…», wherever they are written or formatted; English
-keeps '…'."""
+"""Spanish messages quote as Spanish does, «…», and speak to the operator as tú (never usted),
+wherever they are written or formatted; English keeps '…'."""
 from __future__ import annotations
 
 import ast
@@ -10,6 +10,7 @@ import pytest
 
 import fbcli
 import taskdb
+from fbcli import meta
 from fbcli.language.errors import ParseError
 from fbcli.messages import LABELS, MESSAGES, quote
 from fbcli.render import render_turn
@@ -33,19 +34,29 @@ def _literal(node) -> str | None:
 
 def _spanish_halves():
     """(file, line, text) of every Spanish half of an (English, Spanish) pair in fbcli's and taskdb's source:
-    the second of two string arguments in a row (Error(en, es), MESSAGES' tuples) and the
-    Spanish arm of `… if lang == "es" else …`."""
+    the second of two string arguments in a row (Error(en, es)), of a pair (MESSAGES' tuples), the
+    Spanish arm of `… if lang == "es" else …`, and what an `if lang == "es":` block returns."""
     roots = [pathlib.Path(m.__file__).parent for m in (fbcli, taskdb)]
     for path in sorted(p for root in roots for p in root.rglob("*.py")):
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-            seq = node.args if isinstance(node, ast.Call) else node.elts if isinstance(node, ast.Tuple) else []
+            seq = node.args if isinstance(node, ast.Call) else \
+                node.elts if isinstance(node, ast.Tuple) and len(node.elts) == 2 else []     # (en, es)
             for en, es in zip(seq, seq[1:]):
                 if _literal(en) is not None and _literal(es) is not None:
                     yield path.name, es.lineno, _literal(es)
-            if isinstance(node, ast.IfExp) and isinstance(node.test, ast.Compare) and \
-                    any(isinstance(x, ast.Constant) and x.value == "es" for x in node.test.comparators) and \
-                    _literal(node.body) is not None:
-                yield path.name, node.body.lineno, _literal(node.body)
+            if isinstance(node, (ast.IfExp, ast.If)) and _tests_spanish(node.test):
+                if isinstance(node, ast.IfExp) and _literal(node.body) is not None:
+                    yield path.name, node.body.lineno, _literal(node.body)
+                for stmt in node.body if isinstance(node, ast.If) else ():     # `if lang == "es": return …`
+                    for ret in ast.walk(stmt):
+                        if isinstance(ret, ast.Return) and ret.value is not None and _literal(ret.value) is not None:
+                            yield path.name, ret.lineno, _literal(ret.value)
+
+
+def _tests_spanish(test) -> bool:
+    """Whether `test` is a comparison with "es" (lang == "es")."""
+    return isinstance(test, ast.Compare) and any(isinstance(x, ast.Constant) and x.value == "es"
+                                                 for x in test.comparators)
 
 
 def test_no_spanish_message_in_the_source_quotes_with_ascii_quotes():
@@ -53,6 +64,26 @@ def test_no_spanish_message_in_the_source_quotes_with_ascii_quotes():
     assert len(halves) > 100                                  # the scan sees the messages at all
     bad = [(f, n, t) for f, n, t in halves if ASCII_QUOTED.search(SHELL.sub("", t))]
     assert not bad, bad
+
+
+# fbcli speaks to the operator as tú everywhere (the session: "corrígeme", "di una orden"): a
+# Spanish message must not switch to usted. Usted imperatives and pronouns a message would use.
+USTED = re.compile(r"\b(?:usted|ustedes|use|utilice|elija|dé|compruebe|actualice|actualícela|actualícelo|"
+                   r"ponga|póngalo|pongan|escriba|escríbala|escríbalo|pruebe|indique|ejecute|vuelva|intente|"
+                   r"inténtelo|revise|espere|pulse|diga|haga|tenga|libere|restaure|restáurela|reinicie|defina|"
+                   r"créela|créelo|ábrala|ábralo|repítalo|instale|conecte|descomprima|apunte|exporte|importe|"
+                   r"mire|consulte|añada|quite|asegúrese|lea|seleccione|cambie|borre|elimine|abra|cierre|"
+                   r"guarde|copie|renombre|véase|sírvase|disculpe|perdone)\b", re.IGNORECASE)
+
+
+def test_no_spanish_message_addresses_the_user_as_usted():
+    halves = list(_spanish_halves())
+    assert any(f == "names.py" for f, _n, _t in halves)        # `if lang == "es": return …` is seen too
+    halves += [("meta.py", 0, line) for line in meta.HELP_ES]
+    bad = [(f, n, t) for f, n, t in halves if USTED.search(t)]
+    assert not bad, bad
+    assert USTED.search("escríbala como AAAA-MM-DD") and USTED.search("Inténtelo de nuevo.")
+    assert not USTED.search("escríbela como AAAA-MM-DD; inténtalo de nuevo; usa «fuzzy»; elige otro --db")
 
 
 @pytest.mark.parametrize("table", [MESSAGES, LABELS])

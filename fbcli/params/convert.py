@@ -27,7 +27,7 @@ def convert(model, family: str, *, integer: bool = True, shape: Shape = Shape.LI
     converted the same way. A model already in `family` is returned as it is."""
     if family not in FAMILIES:
         raise ParamError(f"unknown model family {family!r} (use 'fuzzy' or 'beta')",
-                         f"familia de modelo desconocida «{family}» (use «fuzzy» o «beta»)")
+                         f"familia de modelo desconocida «{family}» (usa «fuzzy» o «beta»)")
     if family_of(model) == family:
         return model
     if family == "beta":

@@ -62,4 +62,4 @@ def new_model(family: str, center: float = 0.5, dispersion: float | None = None,
         a = sig / shape.sigma_per_spread if dispersion is None else float(dispersion)
         return FuzzyLR(float(center), a, a, shape, shape)
     raise ParamError(f"unknown model family {family!r} (use 'fuzzy' or 'beta')",
-                     f"familia de modelo desconocida «{family}» (use «fuzzy» o «beta»)")
+                     f"familia de modelo desconocida «{family}» (usa «fuzzy» o «beta»)")

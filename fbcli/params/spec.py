@@ -21,7 +21,7 @@ def check_rules(rules: str) -> str:
     """Validate a `rules` argument ("adaptive" | "paper")."""
     if rules not in RULES:
         raise ParamError(f"unknown update rules {rules!r} (use 'adaptive' or 'paper')",
-                         f"reglas de actualización desconocidas «{rules}» (use «adaptive» o «paper»)")
+                         f"reglas de actualización desconocidas «{rules}» (usa «adaptive» o «paper»)")
     return rules
 
 
@@ -61,7 +61,7 @@ class ParamSpec:
             raise ParamError(f"{self.name}: 'sqrt' (eqs. 7-9) would widen any dispersion in {self.unit}; "
                              "use 'halve' or finer units",
                              f"{self.name}: «sqrt» (ecs. 7-9) ensancharía toda dispersión en {self.unit}; "
-                             "use «halve» o unidades más finas")
+                             "usa «halve» o unidades más finas")
         if not (0.0 <= self.floor < 0.5):
             raise ParamError(f"{self.name}: floor must be in [0, 0.5)", f"{self.name}: el suelo debe estar en [0, 0.5)")
         d0, d1 = self.domain

@@ -25,7 +25,7 @@ def amount_to_delta(spec: ParamSpec, value: float, amount: tuple[float, str]) ->
         return abs(spec.to_world(value)) * size / 100.0 / abs(spec.span)
     if unit not in LENGTHS:
         raise ParamError(f"unknown unit {unit!r} (use mm, cm, m or %)",
-                         f"unidad desconocida {unit!r} (use mm, cm, m o %)")
+                         f"unidad desconocida {unit!r} (usa mm, cm, m o %)")
     if spec.unit not in LENGTHS:
         raise ParamError(f"{spec.name} is measured in {spec.unit}, not a length: cannot move it by {size:g} {unit}",
                          f"{spec.name} se mide en {spec.unit}, no es una longitud: no se puede mover {size:g} {unit}")

@@ -26,7 +26,7 @@ def parse_since(text: str) -> float:
         when = datetime.fromisoformat(text.strip())
     except ValueError:
         raise TaskDBError(f"--since {text!r} is not a date: write it as YYYY-MM-DD or 'YYYY-MM-DD HH:MM'.",
-                          f"--since «{text}» no es una fecha: escríbala como AAAA-MM-DD o "
+                          f"--since «{text}» no es una fecha: escríbela como AAAA-MM-DD o "
                           "«AAAA-MM-DD HH:MM».") from None
     return when.timestamp()
 

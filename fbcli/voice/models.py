@@ -84,12 +84,12 @@ def no_model(lang: str) -> VoiceError:
             f"{var} at it; fbcli then builds the recogniser's grammar from the Spanish side of "
             "grammars/spanish_english.lark.",
             "no hay ningún modelo acústico español instalado, así que aquí no se reconoce el habla "
-            "en español (el español escrito sí funciona). Para añadir uno: descomprima un modelo "
+            "en español (el español escrito sí funciona). Para añadir uno: descomprime un modelo "
             f"español de CMUSphinx (p. ej. cmusphinx-es-5.2: su directorio de modelo acústico y es.dict) "
-            f"en {where} o apunte {var} a él; fbcli genera entonces la gramática del reconocedor "
+            f"en {where} o apunta {var} a él; fbcli genera entonces la gramática del reconocedor "
             "a partir de la parte española de grammars/spanish_english.lark.")
     return VoiceError(f"no acoustic model for language '{lang}' (put one in {where} or set {var})",
-                      f"no hay modelo acústico para el idioma «{lang}» (póngalo en {where} o defina {var})")
+                      f"no hay modelo acústico para el idioma «{lang}» (ponlo en {where} o define {var})")
 
 
 def find_model(lang: str = "en") -> AcousticModel:

@@ -35,16 +35,16 @@ def no_recorder() -> VoiceError:
     return VoiceError(
         "push-to-talk needs a recorder for the default input device: install sox (`rec`) or "
         "alsa-utils (`arecord`), e.g. apt-get install sox. Without one, use `fbcli listen --wav FILE`.",
-        "pulsar para hablar necesita un grabador para el dispositivo de entrada: instale sox (`rec`) o "
-        "alsa-utils (`arecord`), p. ej. apt-get install sox. Sin él, use `fbcli listen --wav FICHERO`.")
+        "pulsar para hablar necesita un grabador para el dispositivo de entrada: instala sox (`rec`) o "
+        "alsa-utils (`arecord`), p. ej. apt-get install sox. Sin él, usa `fbcli listen --wav FICHERO`.")
 
 
 def no_device(detail: str) -> VoiceError:
     return VoiceError(
         f"no sound input device could be opened ({detail}). Connect a microphone (or check the ALSA/"
         "PulseAudio default source); meanwhile type, or use `fbcli listen --wav FILE`.",
-        f"no se pudo abrir ningún dispositivo de entrada de sonido ({detail}). Conecte un micrófono "
-        "(o revise la fuente por defecto de ALSA/PulseAudio); mientras tanto, escriba o use "
+        f"no se pudo abrir ningún dispositivo de entrada de sonido ({detail}). Conecta un micrófono "
+        "(o revisa la fuente por defecto de ALSA/PulseAudio); mientras tanto, escribe o usa "
         "`fbcli listen --wav FICHERO`.")
 
 

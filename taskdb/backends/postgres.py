@@ -56,8 +56,8 @@ def parse_url(url: str) -> tuple[str, str]:
     if "password" in params:
         raise TaskDBError("Do not put the password in the database URL (others can read command lines): "
                           "set PGPASSWORD or use ~/.pgpass.",
-                          "No ponga la contraseña en la URL de la base de datos (otros pueden leer la línea de "
-                          "órdenes): use PGPASSWORD o ~/.pgpass.")
+                          "No pongas la contraseña en la URL de la base de datos (otros pueden leer la línea de "
+                          "órdenes): usa PGPASSWORD o ~/.pgpass.")
     params.setdefault("application_name", "fbcli")
     params.setdefault("connect_timeout", str(CONNECT_TIMEOUT_S))
     return _conninfo.make_conninfo(**params), _where(params)
@@ -72,7 +72,7 @@ def from_postgres(exc: BaseException, where: str) -> TaskDBError | None:
     if state in ("55P03", "57014", "40001", "40P01"):
         return TaskDBError(f"{where} is busy (another station holds this user's data): nothing was saved. Try again.",
                            f"{where} está ocupada (otra estación tiene los datos de este usuario): no se ha "
-                           "guardado nada. Inténtelo de nuevo.")
+                           "guardado nada. Inténtalo de nuevo.")
     if state in ("42501", "25006"):
         return TaskDBError(f"{where} is read-only for this role ({text}): nothing was saved.",
                            f"{where} es de solo lectura para este rol ({text}): no se ha guardado nada.")
@@ -136,7 +136,7 @@ def check_database(raw: Any, where: str) -> int:
         raise TaskDBError(f"{where} was written by a newer fbcli (database version {version}; this fbcli "
                           f"reads up to {SCHEMA_VERSION}). Upgrade fbcli. Nothing was changed.",
                           f"{where} la escribió un fbcli más nuevo (versión {version}; este fbcli lee hasta la "
-                          f"{SCHEMA_VERSION}). Actualice fbcli. No se ha cambiado nada.")
+                          f"{SCHEMA_VERSION}). Actualiza fbcli. No se ha cambiado nada.")
     return version
 
 
@@ -186,7 +186,7 @@ def check_writable(raw: Any, where: str) -> None:
         raise TaskDBError(f"{where} is read-only for role {role}: fbcli needs to write its task database there. "
                           "Nothing was changed; use a role that may write, or export only.",
                           f"{where} es de solo lectura para el rol {role}: fbcli necesita escribir ahí su base de "
-                          "datos de tareas. No se ha cambiado nada; use un rol que pueda escribir, o solo exporte.")
+                          "datos de tareas. No se ha cambiado nada; usa un rol que pueda escribir, o solo exporta.")
 
 
 def configure(raw: Any, readonly: bool, busy_timeout: float) -> None:
@@ -205,7 +205,7 @@ def _ready(raw: Any, where: str, readonly: bool, busy_timeout: float) -> int:
             raise TaskDBError(f"There is no current task database at {where} (version {version}; this fbcli uses "
                               f"{SCHEMA_VERSION}): create or upgrade it with `fbcli db migrate`.",
                               f"No hay una base de datos de tareas actual en {where} (versión {version}; este fbcli "
-                              f"usa la {SCHEMA_VERSION}): créela o actualícela con `fbcli db migrate`.")
+                              f"usa la {SCHEMA_VERSION}): créala o actualízala con `fbcli db migrate`.")
         return version
     if version < SCHEMA_VERSION:
         migrate(raw)
@@ -340,7 +340,7 @@ class PostgresConnection:
                 raise TaskDBError(f"{self.where} changed while fbcli was running (database version {version}): "
                                   "restart fbcli.",
                                   f"{self.where} cambió mientras fbcli estaba en marcha (versión {version}): "
-                                  "reinicie fbcli.")
+                                  "reinicia fbcli.")
             configure(raw, self._readonly, self._busy_timeout)
         except BaseException:
             raw.close()

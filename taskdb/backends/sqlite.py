@@ -48,7 +48,7 @@ def check_place(path: str, readonly: bool) -> None:
     parent = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(parent):
         raise TaskDBError(f"The directory {parent} does not exist: create it or choose another --db.",
-                          f"El directorio {parent} no existe: créelo o elija otro --db.")
+                          f"El directorio {parent} no existe: créalo o elige otro --db.")
     if os.path.isdir(path):
         raise TaskDBError(f"{path} is a directory, not a task database.",
                           f"{path} es un directorio, no una base de datos de tareas.")
@@ -62,7 +62,7 @@ def check_place(path: str, readonly: bool) -> None:
         raise TaskDBError(f"{path if exists else parent} is read-only: fbcli needs to write its task "
                           "database there. Nothing was changed; choose another --db.",
                           f"{path if exists else parent} es de solo lectura: fbcli necesita escribir ahí su "
-                          "base de datos de tareas. No se ha cambiado nada; elija otro --db.")
+                          "base de datos de tareas. No se ha cambiado nada; elige otro --db.")
 
 
 def _connect_readonly(path: str, busy_timeout: float) -> sqlite3.Connection:
@@ -104,7 +104,7 @@ def check_file(conn: sqlite3.Connection, path: str) -> int:
         raise TaskDBError(f"{path} was written by a newer fbcli (database version {version}; this fbcli "
                           f"reads up to {SCHEMA_VERSION}). Upgrade fbcli. Nothing was changed.",
                           f"{path} la escribió un fbcli más nuevo (versión {version}; este fbcli lee hasta la "
-                          f"{SCHEMA_VERSION}). Actualice fbcli. No se ha cambiado nada.")
+                          f"{SCHEMA_VERSION}). Actualiza fbcli. No se ha cambiado nada.")
     return version
 
 
@@ -117,7 +117,7 @@ def check_current(path: str, version: int) -> None:
         raise TaskDBError(f"{path} is from an older fbcli (database version {version}; this fbcli uses "
                           f"{SCHEMA_VERSION}): upgrade it with `fbcli db migrate` (or open it once for writing).",
                           f"{path} es de un fbcli anterior (versión {version}; este fbcli usa la {SCHEMA_VERSION}):"
-                          " actualícela con `fbcli db migrate` (o ábrala una vez con escritura).")
+                          " actualízala con `fbcli db migrate` (o ábrela una vez con escritura).")
 
 
 def configure(conn: sqlite3.Connection, path: str, busy_timeout: float) -> None:
@@ -245,12 +245,12 @@ class SQLiteConnection:
                 f"The task database {self.where} was replaced by another file while fbcli was running: this was "
                 "not saved. fbcli now uses the new file; say it again.",
                 f"La base de datos de tareas {self.where} se ha sustituido por otro archivo mientras fbcli estaba "
-                "en marcha: esto no se ha guardado. fbcli usa ahora el archivo nuevo; repítalo.")
+                "en marcha: esto no se ha guardado. fbcli usa ahora el archivo nuevo; repítelo.")
         return TaskDBError(
             f"The task database {self.where} was deleted while fbcli was running: nothing was saved. "
             "Restore the file (or restart fbcli to begin a new one).",
             f"La base de datos de tareas {self.where} se ha borrado mientras fbcli estaba en marcha: no se ha "
-            "guardado nada. Restaure el archivo (o reinicie fbcli para empezar una nueva).")
+            "guardado nada. Restaura el archivo (o reinicia fbcli para empezar una nueva).")
 
     def translate(self, exc: BaseException) -> TaskDBError | None:
         return from_sqlite(exc, self.where) if isinstance(exc, sqlite3.Error) else None

@@ -9,7 +9,7 @@ from fbcli.errors import TaskDBError
 _MESSAGES = (
     ("SQLITE_FULL", "disk is full",
      "The disk holding {path} is full: nothing was saved. Free some space and try again.",
-     "El disco de {path} está lleno: no se ha guardado nada. Libere espacio e inténtelo de nuevo."),
+     "El disco de {path} está lleno: no se ha guardado nada. Libera espacio e inténtalo de nuevo."),
     ("SQLITE_IOERR", "disk I/O error",
      "Cannot write {path} (disk full, file size limit or I/O error): nothing was saved.",
      "No se puede escribir {path} (disco lleno, límite de tamaño o error de E/S): no se ha guardado nada."),
@@ -17,16 +17,16 @@ _MESSAGES = (
      "{path} is read-only: nothing was saved.", "{path} es de solo lectura: no se ha guardado nada."),
     ("SQLITE_BUSY", "locked",
      "{path} is busy (another fbcli is writing to it): nothing was saved. Try again.",
-     "{path} está ocupada (otro fbcli está escribiendo): no se ha guardado nada. Inténtelo de nuevo."),
+     "{path} está ocupada (otro fbcli está escribiendo): no se ha guardado nada. Inténtalo de nuevo."),
     ("SQLITE_NOTADB", "not a database",
      "{path} is not an fbcli task database (not an SQLite file). Nothing was changed.",
      "{path} no es una base de datos de tareas de fbcli (no es un archivo SQLite). No se ha cambiado nada."),
     ("SQLITE_CORRUPT", "malformed",
      "{path} is damaged ({text}). Restore it from a copy or an export.",
-     "{path} está dañada ({text}). Restáurela desde una copia o una exportación."),
+     "{path} está dañada ({text}). Restáurala desde una copia o una exportación."),
     ("SQLITE_CANTOPEN", "unable to open",
      "Cannot open {path}: check that its directory exists and is writable.",
-     "No se puede abrir {path}: compruebe que su directorio existe y se puede escribir."),
+     "No se puede abrir {path}: comprueba que su directorio existe y se puede escribir."),
 )
 
 
