@@ -62,12 +62,12 @@ def test_meaning_codes_expand_to_intent_json():
 # coverage on a writer's set fails here.
 WRITER_FLOORS = {
     "paraphrases_fresh.tsv": (155, 153, 155, 0),
-    "paraphrases_w1.tsv": (150, 133, 146, 0),
+    "paraphrases_w1.tsv": (150, 133, 147, 0),
     "paraphrases_w2.tsv": (150, 137, 142, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
     # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
-    "paraphrases_w3.tsv": (150, 70, 125, 5),
-    "paraphrases_w4.tsv": (150, 73, 118, 2),
+    "paraphrases_w3.tsv": (150, 70, 126, 5),
+    "paraphrases_w4.tsv": (150, 73, 120, 2),
 }
 
 
@@ -392,3 +392,32 @@ def test_meaning_words_read_through_framing_comparisons_and_amount_verbs(typed, 
     the correction is about sets that axis's sign (session 5 refused "make the speed a little lower")."""
     from fbcli.language import slots
     assert slots.propose(typed, lang) == proposed
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("would you be so kind as to put the hammer on the shelf for me", "put the hammer on the shelf for me"),
+    ("could you hand me the screwdriver when you get a chance", "could you hand me the screwdriver"),
+    ("let's put the cube in the box now shall we", "let's put the cube in the box now"),
+    ("tráeme el martillo cuando puedas", "tráeme el martillo"),
+    ("me haces el favor de poner el martillo en la estantería", "poner el martillo en la estantería"),
+])
+def test_a_sentence_of_the_grammar_inside_a_request_frame_is_asked_about(parser, typed, proposed):
+    """Session 6: the longest run of words the grammar reads, when every word around it only
+    frames the request (Fallback._from_span)."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(typed)
+    c = e.value.candidate
+    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+
+
+@pytest.mark.parametrize("text", [
+    "don't put the hammer on the shelf",                   # a word that turns it, outside the run
+    "I never said put the hammer on the shelf",
+    "put the hammer on the shelf then pick up the cube",   # a second request: a verb outside
+    "put the hammer on the shelf and then paint it",       # a word fbcli does not know
+    "put the hammer on the shelf twice",
+])
+def test_a_run_with_anything_but_framing_around_it_is_refused(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None

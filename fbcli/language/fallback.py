@@ -31,6 +31,9 @@ SLOTS_DISTANCE = MAX_DISTANCE  # a correction rebuilt from its meaning words (sl
 STRAY_COST = 0.5            # each unknown word left out where it asks nothing of the robot (strays.py)
 REPAIR_COST = 0.5           # reading only what follows a self-repair ("left, no, right")
 MAX_EXPANSIONS = 6000       # search effort bound (a count, not a time)
+MIN_SPAN = 2                # the sentence found inside a framed request: at least this many words …
+MIN_SPAN_SHARE = 0.4        # … and this share of the utterance's words
+MAX_SPAN_WORDS = 24         # utterances longer than this are not searched for one
 
 DELETE_FILLER = 0.3         # "um", "just", "pues"
 DELETE_KNOWN = 0.7          # a word of the grammar that does not fit here
@@ -66,6 +69,7 @@ class Fallback:
         self._vocab = parser._vocab
         self._spellings = sorted(self._vocab.by_spelling)
         self._options_cache: dict[str, tuple] = {}
+        self._known_cache: dict[str, bool] = {}
 
     # ------------------------------------------------------------------ what a word may be
     def _terminals(self, spelling: str) -> frozenset[str]:
@@ -166,7 +170,7 @@ class Fallback:
         for cost, path in self.candidates(text, limit=limit):
             sentence = " ".join(path)
             try:
-                intent = self._parser.parse_exact(sentence)
+                intent = self.exact(sentence)
             except Exception:  # noqa: BLE001 - a path the parser's own checks refuse is no candidate
                 continue
             if getattr(intent, "amount", None) is not None and sum(map(self._is_number, path)) > typed:
@@ -201,6 +205,8 @@ class Fallback:
             chosen = self._from_slots(raw)
         if chosen is None:
             chosen = self._from_main_clause(raw)
+        if chosen is None:
+            chosen = self._from_span(text)
         if chosen is None and whole:
             chosen = self._without_strays(raw)
         return chosen
@@ -212,7 +218,7 @@ class Fallback:
         if not sentence:
             return None
         try:
-            return Candidate(sentence, self._parser.parse_exact(sentence), extra)
+            return Candidate(sentence, self.exact(sentence), extra)
         except Exception:  # noqa: BLE001 - not a sentence of the grammar: look near it
             pass
         found = self.nearest(sentence, text, whole=False)
@@ -230,13 +236,24 @@ class Fallback:
             return None
         return self._part(after, REPAIR_COST)
 
+    def exact(self, sentence: str):
+        """The intent of `sentence` (an in-grammar candidate or a part of the utterance), as
+        `Parser.parse_exact` reads it, without building the explanation of a failure (the rules
+        below try many parts that fail); raises when the grammar does not read it."""
+        return self._parser._parse(normalise(sentence))
+
     def known(self, word: str) -> bool:
         """Whether fbcli knows `word` (lower case): a word of the grammar, the lexicon or slots.py,
         a number, or a close spelling of a word of the grammar."""
         if (word in self._vocab.by_spelling or word in SYNONYMS or word in FILLERS or slots.knows(word)
                 or _NUMBER.match(word) or word == "%"):
             return True
-        return bool(spelling.close(word, self._spellings, n=1))
+        cached = self._known_cache.get(word)
+        if cached is None:
+            cached = bool(spelling.close(word, self._spellings, n=1))
+            if len(self._known_cache) < 4096:
+                self._known_cache[word] = cached
+        return cached
 
     def _without_strays(self, text: str) -> Candidate | None:
         """The utterance read without its unknown words that sit outside the request (strays.py):
@@ -262,7 +279,7 @@ class Fallback:
         for part in parts:
             sentence = collapse(normalise(part))
             try:
-                said[sentence] = self._parser.parse_exact(sentence)
+                said[sentence] = self.exact(sentence)
             except Exception:  # noqa: BLE001 - a clause the grammar does not read: its nearest sentence
                 near = self._searched(sentence, len(_WORD.findall(sentence)))
                 if near is None:
@@ -277,6 +294,51 @@ class Fallback:
         chosen = slots.instruction(list(said))
         return Candidate(chosen, said[chosen], SLOTS_DISTANCE)
 
+    def _from_span(self, text: str) -> Candidate | None:
+        """The longest run of the utterance's words that is a sentence of the grammar, when every
+        word around it only frames the request (slots.is_frame: "would you be so kind as to [put
+        the hammer on the shelf] for me", "[tráeme el martillo] cuando puedas"); never a verb, a
+        word fbcli does not know, a number or a word that turns or names a meaning around it.
+        Runs are found on the tables (`_runs`, the words as they are spelt), then parsed."""
+        words = _WORD.findall(text)
+        n = len(words)
+        if n < MIN_SPAN + 1 or n > MAX_SPAN_WORDS:
+            return None
+        low = [w.lower() for w in words]
+        shortest = max(MIN_SPAN, int(MIN_SPAN_SHARE * n + 0.999))
+        runs = sorted(((j - i, i, j) for i, j in self._runs(words) if j - i >= shortest), reverse=True)
+        for _, i, j in runs:
+            outside = slots.frame_words(low[:i]) + slots.frame_words(low[j:])
+            if not all(slots.is_frame(w) and not is_verb(w) for w in outside):
+                continue
+            sentence = " ".join(words[i:j])
+            try:
+                return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
+            except Exception:  # noqa: BLE001 - the parser's own checks refuse it: a shorter run
+                continue
+        return None
+
+    def _runs(self, words: list[str]):
+        """(start, end) of every run of `words`, at least two long and shorter than all of them,
+        that the tables accept as a whole sentence, each word read as one of its own terminals."""
+        lalr = self._lalr
+        n = len(words)
+        for i in range(n):
+            stacks = {(lalr.start,)}
+            for j in range(i, n):
+                nxt = set()
+                for t, _, c in self.options(words[j]):
+                    if c == 0.0:
+                        for st in stacks:
+                            shifted = lalr.step(st, t)
+                            if shifted is not None:
+                                nxt.add(shifted)
+                stacks = nxt
+                if not stacks:
+                    break
+                if j > i and j - i + 1 < n and any(lalr.step(st, "$END") is not None for st in stacks):
+                    yield i, j + 1
+
     def _searched(self, text: str, n: int) -> Candidate | None:
         """The nearest sentence to `text` (of `n` words) worth asking about, by the search alone."""
         return decide(self.ranked(text), n, MAX_DISTANCE, MAX_PER_WORD, MARGIN)
@@ -289,7 +351,7 @@ class Fallback:
             return None
         try:
             sentence = collapse(normalise(clause))
-            return Candidate(sentence, self._parser.parse_exact(sentence), SLOTS_DISTANCE)
+            return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
         except Exception:  # noqa: BLE001 - not a sentence of the grammar: look near it
             return self._searched(clause, len(_WORD.findall(clause))) or self._from_slots(clause)
 
@@ -298,7 +360,7 @@ class Fallback:
         if sentence is None:
             return None
         try:
-            return Candidate(sentence, self._parser.parse_exact(sentence), SLOTS_DISTANCE)
+            return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
         except Exception:  # noqa: BLE001 - a sentence the grammar refuses is never proposed
             return None
 

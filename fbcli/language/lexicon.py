@@ -97,6 +97,16 @@ jalalo muévelo | echa pon | estruja aprieta | recoloca coloca | recolócalo col
 poquititito poquitito | chiquitito chiquito | gota pizca | gotita pizca | migaja pizca | trocito trozo
 re muy | requete muy | recio fuerte | calmado tranquilo | lentísimo lento | rapidísimo rápido
 parriba arriba | pabajo abajo | toque poco | cachito poquito | cachitito poquito | pelito pelito
+# English and Spanish approvals and stops, regional and colloquial (session 6, general knowledge)
+stellar great | brill brilliant | cracking great | peachy fine | champion great | beaut great
+beauty great | ripper great | righto okay | rightio okay | righty okay | dokey okay | okie okay
+impeccable perfect | flawless perfect | spotless perfect | ideal perfect
+joya genial | padre genial | impecable perfecto | espectacular genial | lujo genial | chulo genial
+buenisimo genial | perfectisimo perfecto | aguanta espera | espérate espera | esperate espera
+# Spanish regional amounts, speed words and directions
+mogollón montón | mogollon montón | bocha montón | burrada montón | barbaridad montón | volando rápido
+despacín despacio | despacín despacio | p'arriba arriba | pa'rriba arriba | p'abajo abajo | pa'bajo abajo
+palante adelante | pa'lante adelante
 # Spanish: typed shorthand
 xfa porfa | xfavor porfa | porfavor porfa | grax gracias | oka vale | okis vale | sip sí
 """

@@ -315,3 +315,42 @@ def repair(text: str) -> tuple[str, str] | None:
     if not any(w.lower() not in _COURTESY for w in _WORD.findall(after)):
         return None
     return text[:cut[1]], after
+
+
+# Request frames around a sentence the grammar reads ("would you be so kind as to …", "… for me",
+# "… when you get a chance", «me haces el favor de …», «… cuando puedas»): words that ask nothing
+# of the robot. `frame_words` leaves out the phrases first ("if you don't mind": the only "don't"
+# a frame may hold).
+_FRAME_PHRASES = [("if", "you", "don't", "mind"), ("if", "you", "dont", "mind"), ("don't", "mind"),
+                  ("when", "you", "get", "a", "chance"), ("when", "you", "get", "the", "chance"),
+                  ("when", "you", "can"), ("if", "you", "can"), ("shall", "we"), ("will", "you"),
+                  ("would", "you"), ("a", "ver"), ("cuando", "puedas"), ("si", "puedes"),
+                  ("me", "haces", "el", "favor", "de"), ("hazme", "el", "favor", "de"),
+                  ("haz", "el", "favor", "de"), ("por", "favor"), ("for", "me"), ("para", "mí"),
+                  ("para", "mi")]
+_FRAME = _FRAMING | _COURTESY | frozenset("""
+so kind as for what is need needs now next then first let's lets shall we alright all right
+really actually okay go ahead time chance please thanks
+ahora luego primero vale bueno venga oye mira
+""".split())
+
+
+def frame_words(words: list[str]) -> list[str] | None:
+    """The words of `words` (lower case) left when its request-frame phrases are taken out, or
+    None when one of them is no frame word (see `is_frame`)."""
+    rest, i = [], 0
+    while i < len(words):
+        for phrase in _FRAME_PHRASES:
+            if tuple(words[i:i + len(phrase)]) == phrase:
+                i += len(phrase)
+                break
+        else:
+            rest.append(words[i])
+            i += 1
+    return rest
+
+
+def is_frame(word: str) -> bool:
+    """Whether `word` (lower case) may frame a request and carry nothing: courtesy, modals,
+    pronouns, framing; never a word that turns or names a meaning."""
+    return word in _FRAME and word not in _TURNS and word not in _MEANING
