@@ -177,7 +177,7 @@ def phases() -> None:
             if frame.f_code.co_name == "periods":       # Motion.periods: the method that asked for them
                 frame = frame.f_back
             caller = frame.f_code.co_name
-            if caller == "_follow":
+            if caller == "_trajectory":
                 caller = "trajectory, " + ("coarse" if m._coarse_now else "period by period")
             op = " ".join((m.control.op or "-").split("(")[0].split()[:2])
             physics, spent = m.physics_steps, clock[0]

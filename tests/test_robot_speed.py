@@ -191,3 +191,35 @@ def test_the_robot_gives_the_clearance_as_the_motion_reads_it():
         assert start[-1] == sum(counts) and unclear[-1] == sum(not (a and b) for a, b in zip(flags, flags[1:]))
     finally:
         r.close()
+
+
+def test_the_physics_is_set_back_to_fine_once_a_move_also_when_a_halt_cuts_it_short():
+    from fbcli.robot.motion import DT
+    r = Robot(seed=0)
+    try:
+        m = r.motion
+        calls = {"run": 0, "reset": 0}
+        real_run, real_physics = m.run, m._physics
+
+        def run(qs, speed):
+            calls["run"] += 1
+            return (yield from real_run(qs, speed))
+
+        def physics(coarse):             # (the trajectory itself chooses per joint-target update)
+            if sys._getframe(1).f_code.co_name != "_trajectory":
+                calls["reset"] += 1
+            real_physics(coarse)
+        m.run, m._physics = run, physics
+        assert all(s.ok for s in r.start(TRAVEL, {}, {"speed": 1.0}))
+        assert calls["reset"] == calls["run"] > 0
+
+        def cut_short():                 # a Ctrl-C in the middle of a coarse stretch
+            if m._coarse_now and not r.control.halt_requested:
+                r.control.halt_requested = True
+                r.control.on_step = lambda: None
+        m.guard = cut_short
+        res = r.start(TRAVEL, {}, {"speed": 1.0})
+        assert not res[0].ok and "stopped" in res[0].error
+        assert not m._coarse_now and m._dt_now == DT        # the brake after the halt: at 240 Hz
+    finally:
+        r.close()

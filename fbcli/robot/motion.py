@@ -309,10 +309,7 @@ class Motion:
         if self.control.on_step is None and not self.spring and self.coarse is not None and len(qs_a) >= 2:
             clearance = self.coarse(qs_a)
             clear = None if clearance is None else _unclear_before(*clearance)
-        try:
-            yield from self._follow(qs_a, speed, clear)
-        finally:
-            self._physics(False)
+        yield from self._follow(qs_a, speed, clear)
         return self.time - t0
 
     def _physics(self, coarse: bool) -> None:
@@ -323,57 +320,65 @@ class Motion:
             self._cmd_kw = self._cmd_kws[coarse]
 
     def _follow(self, qs_a, speed: float, clear=None) -> Steps:
-        """Motion.run's trajectory, then the settle at its end (simulated period by period).
+        """Motion.run's trajectory (`_trajectory`), then the settle at its end, simulated period
+        by period: the physics is set back to fine once, when the trajectory ends, however it
+        ends (also by a halt or a re-target), since what follows may touch something."""
+        try:
+            if len(qs_a) >= 2:
+                yield from self._trajectory(qs_a, speed, clear)
+        finally:
+            self._physics(False)
+        self._command(self.q_cmd)
+        yield from self.settle_arm()
+
+    def _trajectory(self, qs_a, speed: float, clear) -> Steps:
+        """Follow the joint waypoints `qs_a` (at least two) under the cubic time scaling.
 
         `clear`: (start, unclear) of _unclear_before, or None (then all of it may touch something).
         A joint-target update is simulated coarsely when the pieces from BACK before the arm's
         command (the arm lags it) to the one the update aims into are all clear: the first part of
         a lift-off and the last of a descent onto a surface are fine, the rest coarse."""
-        if len(qs_a) >= 2:
-            n = len(qs_a) - 1
-            rate = np.max(np.abs(np.diff(qs_a, axis=0)) / (speed * np.array(arm.VELOCITY)))
-            duration = max(PEAK_RATE * n * float(rate), 4 * DT)
-            steps = max(1, math.ceil(duration / DT))
-            ctl = self.control
-            delta = qs_a[1:] - qs_a[:-1]
-            period, command = self._period, self._command
-            done = 0.0             # progress in steps at the planned speed (x ctl.factor when re-timed)
-            j_now = 0              # the piece commanded last (the arm is in it or before)
-            start, unclear = clear if clear is not None else ((), ())
-            while done < steps:
-                f = ctl.factor
-                every = CONTROL_EVERY
-                if clear is not None:
-                    u = min((done + COARSE * f) / steps, 1.0)
-                    aim = _piece(start, _scaling(u) * n)
-                    # (and not past the end: the run takes as many periods as period by period)
-                    coarse = unclear[aim + 1] == unclear[max(j_now - BACK, 0)] and done + COARSE * f <= steps - FINE_TAIL
-                    self._physics(coarse)
-                    every = COARSE if coarse else CONTROL_EVERY
-                ahead = done + every * f
-                u = min((done + LEAD * f if self._coarse_now else ahead) / steps, 1.0)
-                x = _scaling(u) * n
-                k = min(int(x), n - 1)
-                q = qs_a[k] + delta[k] * (x - k)
-                command(q)
-                ctl.progress = u
-                for j in range(1, every + 1):
-                    period()
-                    if ctl.on_step is not None:
-                        yield from self._pause()
-                    if ctl.factor != f or ctl.retarget_requested:
-                        break
-                done = ahead if j == every else done + j * f
-                if clear is not None:
-                    j_now = _piece(start, x)
-                if ctl.retarget_requested:
-                    ctl.retarget_requested = False
-                    self.q_cmd = np.array(q)
-                    raise Retarget()
-            self.q_cmd = qs_a[-1].copy()
-        self._physics(False)           # the end is settled finely: what follows may touch something
-        self._command(self.q_cmd)
-        yield from self.settle_arm()
+        n = len(qs_a) - 1
+        rate = np.max(np.abs(np.diff(qs_a, axis=0)) / (speed * np.array(arm.VELOCITY)))
+        duration = max(PEAK_RATE * n * float(rate), 4 * DT)
+        steps = max(1, math.ceil(duration / DT))
+        ctl = self.control
+        delta = qs_a[1:] - qs_a[:-1]
+        period, command = self._period, self._command
+        done = 0.0             # progress in steps at the planned speed (x ctl.factor when re-timed)
+        j_now = 0              # the piece commanded last (the arm is in it or before)
+        start, unclear = clear if clear is not None else ((), ())
+        while done < steps:
+            f = ctl.factor
+            every = CONTROL_EVERY
+            if clear is not None:
+                u = min((done + COARSE * f) / steps, 1.0)
+                aim = _piece(start, _scaling(u) * n)
+                # (and not past the end: the run takes as many periods as period by period)
+                coarse = unclear[aim + 1] == unclear[max(j_now - BACK, 0)] and done + COARSE * f <= steps - FINE_TAIL
+                self._physics(coarse)
+                every = COARSE if coarse else CONTROL_EVERY
+            ahead = done + every * f
+            u = min((done + LEAD * f if self._coarse_now else ahead) / steps, 1.0)
+            x = _scaling(u) * n
+            k = min(int(x), n - 1)
+            q = qs_a[k] + delta[k] * (x - k)
+            command(q)
+            ctl.progress = u
+            for j in range(1, every + 1):
+                period()
+                if ctl.on_step is not None:
+                    yield from self._pause()
+                if ctl.factor != f or ctl.retarget_requested:
+                    break
+            done = ahead if j == every else done + j * f
+            if clear is not None:
+                j_now = _piece(start, x)
+            if ctl.retarget_requested:
+                ctl.retarget_requested = False
+                self.q_cmd = np.array(q)
+                raise Retarget()
+        self.q_cmd = qs_a[-1].copy()
 
     def settle_arm(self, tol: float = 5e-4, max_steps: int = 60) -> Steps:
         """Hold the commanded pose until the joints are within `tol` rad of it, or have stopped
