@@ -175,6 +175,8 @@ def test_out_of_domain_is_never_mapped(parser, lang, text):
     ("un poco más la izquierda", "un poco más a la izquierda"),
     ("hágalo de nuevo", "hazlo de nuevo"),                              # usted / voseo imperatives
     ("súbelo harto", "súbelo mucho"),                                    # a regional intensifier
+    ("move it to teh left", "move it to the left"),                      # two letters swapped (session 6):
+    ("a bit dwon", "a bit down"),                                        # the ratio rule misses short words
 ])
 def test_near_misses_are_proposed(parser, typed, proposed):
     c = parser.nearest(typed)

@@ -30,6 +30,8 @@ SLOTS_DISTANCE = MAX_DISTANCE  # a correction rebuilt from its meaning words (sl
                                # the search reaches, the least sure kind of proposal
 STRAY_COST = 0.5            # each unknown word left out where it asks nothing of the robot (strays.py)
 REPAIR_COST = 0.5           # reading only what follows a self-repair ("left, no, right")
+SWAP_COST = 0.3             # a word with two neighbouring letters swapped ("teh"): spelling.py's ratio
+                            # rule misses them in short words ("dwon" / "down" is 0.75 < 0.85)
 MAX_EXPANSIONS = 6000       # search effort bound (a count, not a time)
 MIN_SPAN = 2                # the sentence found inside a framed request: at least this many words …
 MIN_SPAN_SHARE = 0.4        # … and this share of the utterance's words
@@ -91,6 +93,10 @@ class Fallback:
         for target in SYNONYMS.get(low, ()):
             for t in self._terminals(target):
                 out.setdefault((t, target), SYNONYM_COST)
+        if not out:                     # two letters typed the wrong way round ("teh", "dwon", "lfet")
+            for s in _swapped(low):
+                for t in self._terminals(s):
+                    out.setdefault((t, s), SWAP_COST)
         if not out:                     # a misspelling (spelling.py: the did-you-mean's rule)
             for s, ratio in spelling.close(low, self._spellings):
                 for t in self._terminals(s):
@@ -236,6 +242,9 @@ class Fallback:
             return None
         return self._part(after, REPAIR_COST)
 
+    def _swaps_to(self, word: str) -> list[str]:
+        return [s for s in _swapped(word) if s in self._vocab.by_spelling]
+
     def exact(self, sentence: str):
         """The intent of `sentence` (an in-grammar candidate or a part of the utterance), as
         `Parser.parse_exact` reads it, without building the explanation of a failure (the rules
@@ -250,7 +259,7 @@ class Fallback:
             return True
         cached = self._known_cache.get(word)
         if cached is None:
-            cached = bool(spelling.close(word, self._spellings, n=1))
+            cached = bool(self._swaps_to(word) or spelling.close(word, self._spellings, n=1))
             if len(self._known_cache) < 4096:
                 self._known_cache[word] = cached
         return cached
@@ -363,6 +372,14 @@ class Fallback:
             return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
         except Exception:  # noqa: BLE001 - a sentence the grammar refuses is never proposed
             return None
+
+
+def _swapped(word: str) -> list[str]:
+    """`word` (of at least three letters) with each pair of neighbouring letters swapped."""
+    if len(word) < 3 or not word.isalpha():
+        return []
+    return [word[:i] + word[i + 1] + word[i] + word[i + 2:] for i in range(len(word) - 1)
+            if word[i] != word[i + 1]]
 
 
 def decide(found: list[Candidate], n_words: int, max_distance: float, max_per_word: float,
