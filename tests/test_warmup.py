@@ -81,7 +81,7 @@ def test_the_repl_says_when_it_waits_for_a_line_and_the_warm_up_waits_for_that(t
                       user="pipe")
     seen = []
     handle = session.handle
-    session.handle = lambda text: (seen.append(at_prompt.is_set()), handle(text))[1]
+    session.handle = lambda text, *parsed: (seen.append(at_prompt.is_set()), handle(text, *parsed))[1]
     console = Console(file=open(os.devnull, "w"), width=80, no_color=True)
     try:
         with create_pipe_input() as inp:
