@@ -8,7 +8,7 @@ import threading
 
 from fbcli import config as config_mod
 from fbcli.errors import FbcliError
-from fbcli.migration_notes import say_migration_notes
+from fbcli.migration_notes import StartNotes, say_migration_notes
 from fbcli.modes import json as json_mode
 from fbcli.modes import text
 from fbcli.modes.common import given_lines, script_lines
@@ -47,19 +47,35 @@ def _first_set(*values):
     return next(v for v in values if v is not None)
 
 
-def make_session(opts: dict, warm: bool = False, at_prompt=None):
+def make_session(opts: dict, warm: bool = False, at_prompt=None, on_open=None):
     """The Session with its injected database, library, RNG and (lazy) robot; `warm`: the robot
     starts building now, in the background (fbcli/robot/warm.py), so the first command does not
     wait for PyBullet and the scene, and then the parser's commonest states are compiled, only
-    while `at_prompt` (a threading.Event the REPL sets while it waits for a line) is set."""
+    while `at_prompt` (a threading.Event the REPL sets while it waits for a line) is set.
+    `on_open(db)` is called as soon as the task database is open (what opening it migrated is
+    said then, even if the rest fails); if the rest fails, the database is closed again."""
     # lazy: the REPL builds the session in a background thread (repl.Deferred), the prompt already up
+    from taskdb import TaskDB, default_db_path
+
+    db = TaskDB.open(opts["db"] or default_db_path())
+    if on_open is not None:
+        on_open(db)
+    try:
+        return _session_on(db, opts, warm, at_prompt)
+    except BaseException:
+        db.close()
+        raise
+
+
+def _session_on(db, opts: dict, warm: bool, at_prompt):
+    """make_session's Session on the open database `db`."""
+    # lazy: built in the REPL's background thread (repl.Deferred), the prompt already up
     import numpy as np
 
     from fbcli.dialogue import Session
     from fbcli.language import Parser
-    from taskdb import TaskDB, default_db_path, load_library
+    from taskdb import load_library
 
-    db = TaskDB.open(opts["db"] or default_db_path())
     seed = opts["seed"]
     rng = np.random.default_rng(seed)
 
@@ -106,9 +122,16 @@ def run(args) -> int:
     if interactive:
         from fbcli.modes import repl       # lazy: prompt_toolkit and rich, for a terminal only
         at_prompt = threading.Event()      # the parser warms only while the REPL waits for a line
-        deferred = repl.Deferred(lambda: make_session(opts, warm=True, at_prompt=at_prompt))
+        notes = StartNotes(opts["lang"], sys.stderr)
+
+        def build():
+            try:
+                return make_session(opts, warm=True, at_prompt=at_prompt, on_open=notes.opened)
+            finally:
+                notes.ended()
+        deferred = repl.Deferred(build)
         try:
-            return repl.run(deferred, opts, at_prompt=at_prompt)
+            return repl.run(deferred, opts, at_prompt=at_prompt, notes=notes)
         finally:
             if deferred.ready:
                 try:
@@ -119,8 +142,7 @@ def run(args) -> int:
                     s.close()
                     s.db.close()
     try:
-        session = make_session(opts)
-        say_migration_notes(session.db, opts["lang"], sys.stderr)
+        session = make_session(opts, on_open=lambda db: say_migration_notes(db, opts["lang"], sys.stderr))
         if opts["gui"]:
             open_gui_now(session)
     except FbcliError as e:

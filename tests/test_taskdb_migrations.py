@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 import os
 import sqlite3
+import sys
 
 import pytest
 
@@ -292,6 +293,101 @@ def test_the_repl_says_the_start_note_once(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.count("NOTE: ") == 1 and NOTE_EN in err, err
     assert "NOTE" not in console.export_text()
+
+
+def _run_repl(deferred, keys: str, notes, at_prompt=None) -> tuple[int, str]:
+    """repl.run on `deferred` with `keys` typed at once: (its exit code, what it printed)."""
+    from prompt_toolkit.application import create_app_session
+    from prompt_toolkit.input import create_pipe_input
+    from prompt_toolkit.output import DummyOutput
+    from rich.console import Console
+
+    from fbcli.modes import repl
+    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
+    with create_pipe_input() as inp:
+        inp.send_text(keys)
+        with create_app_session(input=inp, output=DummyOutput()):
+            code = repl.run(deferred, {"lang": "en"}, input=inp, output=DummyOutput(), console=console,
+                            notes=notes, at_prompt=at_prompt)
+    return code, console.export_text()
+
+
+def test_a_repl_quit_before_its_session_is_built_still_says_the_start_note_once(tmp_path, capsys):
+    """Ctrl-D is read while the session is still being built (the build waits for it): the note
+    of the migration its start made is said anyway, once, before the goodbye."""
+    import threading
+
+    from fbcli.migration_notes import StartNotes
+    from fbcli.modes import repl
+    path = str(tmp_path / "v4.sqlite3")
+    _fill_version_4(path)
+    class Prompt(threading.Event):       # repl.run sets it while at the prompt, clears it once a line is read
+        def __init__(self):
+            super().__init__()
+            self.read = threading.Event()
+
+        def clear(self):
+            super().clear()
+            self.read.set()
+    notes, at_prompt = StartNotes("en", sys.stderr), Prompt()
+
+    def build():                     # as frontend.run's: the database told as soon as it is open
+        try:
+            db = TaskDB.open(path)
+            notes.opened(db)
+            at_prompt.read.wait()              # the prompt has read the Ctrl-D: only now the rest
+            db.close()
+            return _session(path)
+        finally:
+            notes.ended()
+    deferred = repl.Deferred(build)
+    code, shown = _run_repl(deferred, "\x04", notes, at_prompt)
+    s = deferred.get()
+    s.close()
+    s.db.close()
+    err = capsys.readouterr().err
+    assert code == 0 and "Bye." in shown
+    assert err.count("NOTE: ") == 1 and NOTE_EN in err, err
+
+
+def test_a_repl_whose_session_fails_after_the_migration_says_the_note_and_the_error(tmp_path, capsys):
+    from fbcli.migration_notes import StartNotes
+    from fbcli.modes import repl
+    path = str(tmp_path / "v4.sqlite3")
+    _fill_version_4(path)
+    notes = StartNotes("en", sys.stderr)
+
+    def build():
+        try:
+            db = TaskDB.open(path)
+            notes.opened(db)
+            db.close()
+            raise TaskDBError("The simulation could not start.", "La simulación no pudo arrancar.")
+        finally:
+            notes.ended()
+    code, shown = _run_repl(repl.Deferred(build), "help\r", notes)
+    err = capsys.readouterr().err
+    assert code == 2 and "fbcli: The simulation could not start." in shown
+    assert err.count("NOTE: ") == 1 and NOTE_EN in err, err
+
+
+def test_fbcli_on_a_terminal_quit_at_once_says_the_start_note_once(tmp_path):
+    import pexpect
+    from cache_home import shared_cache_home
+    path = str(tmp_path / "v4.sqlite3")
+    _fill_version_4(path)
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
+    env.update(XDG_DATA_HOME=str(tmp_path / "d"), XDG_CONFIG_HOME=str(tmp_path / "c"),
+               XDG_CACHE_HOME=shared_cache_home(), NO_COLOR="1", TERM="xterm")
+    child = pexpect.spawn(sys.executable, ["-m", "fbcli", "--db", path, "--user", "Ana"], env=env,
+                          cwd=str(tmp_path), encoding="utf-8", timeout=90, dimensions=(24, 200))
+    try:
+        child.sendline("quit")                  # typed before the prompt is even drawn
+        child.expect(pexpect.EOF)
+    finally:
+        child.close()
+    assert child.exitstatus == 0 and "Bye." in child.before
+    assert child.before.count("NOTE: ") == 1 and "Users 'José', 'jose' now have one name" in child.before
 
 
 def _session(path: str):

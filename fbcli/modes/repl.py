@@ -23,7 +23,7 @@ from rich.console import Console
 from fbcli.confirm import reply
 from fbcli.errors import FbcliError, ParseError
 from fbcli.messages import say
-from fbcli.migration_notes import say_migration_notes
+from fbcli.migration_notes import StartNotes
 from fbcli.modes.common import alias, is_clear, safe_handle, turn_lines
 from fbcli.modes.interrupt import Cancelled, Interrupts
 from fbcli.private import private_dir, private_file
@@ -221,11 +221,26 @@ def moving_note(session, intent) -> str | None:
     return say("moving" if session.robot_started is not None else "starting_arm", lang)
 
 
-def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt=None) -> int:
+def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt=None, notes=None) -> int:
     """The read-eval-print loop. `session` is a Session or a Deferred one (built in the
     background: the prompt appears at once). `at_prompt` (a threading.Event), if given, is set
     while the loop waits for a line and clear while it handles one (the parser's warm-up runs
-    only then: fbcli/warmup.py)."""
+    only then: fbcli/warmup.py). `notes` (migration_notes.StartNotes, told by the build when the
+    database is open) says what opening the database migrated, once: between prompts as soon as
+    it is open, else on the way out, however the loop ends (without it: the session's database's,
+    once the session is built)."""
+    if notes is None:
+        notes = StartNotes(opts.get("lang"), sys.stderr)
+        if not isinstance(session, Deferred):
+            notes.opened(session.db)
+    try:
+        return _loop(session, opts, input=input, output=output, console=console, at_prompt=at_prompt, notes=notes)
+    finally:
+        notes.say(wait=True)
+
+
+def _loop(session, opts: dict, *, input, output, console, at_prompt, notes) -> int:
+    """run's loop; what it prints before leaving, the migration notes are said first."""
     console = console or Console(file=terminal_stream(), highlight=False, markup=False,
                                  no_color=bool(os.environ.get("NO_COLOR")))
     deferred = session if isinstance(session, Deferred) else None
@@ -285,8 +300,6 @@ def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt
         prefix = "\r\x1b[K" if console.is_terminal else ""
         os.write(fd, (prefix + text + "\n").encode(getattr(console.file, "encoding", None) or "utf-8", "replace"))
 
-    noted = []
-
     def waiting(ask, *args):
         """`ask(*args)` (a prompt), `at_prompt` set meanwhile."""
         if at_prompt is not None:
@@ -297,16 +310,22 @@ def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt
             if at_prompt is not None:
                 at_prompt.clear()
 
-    def note_migration() -> None:
-        """Once, as soon as the session is at hand between prompts: what opening its database migrated."""
-        try:
-            s = current()
-        except Exception:                 # the session could not start: said where it is used
-            return
-        if s is not None and not noted:
-            noted.append(s)
-            console.file.flush()
-            say_migration_notes(s.db, opts.get("lang"), sys.stderr)
+    def note_migration(wait: bool = False) -> None:
+        """What opening the database migrated, once, as soon as it is open (`wait`: on the way
+        out, waiting for the open if it is still under way)."""
+        if deferred is not None and deferred.ready:
+            try:
+                notes.opened(deferred.get().db)     # a build that did not tell `notes` itself
+            except Exception:                 # the session could not start: said where it is used
+                notes.ended()
+        console.file.flush()
+        notes.say(wait)
+
+    def leave(code: int, message: str) -> int:
+        """Say the migration notes (once), then `message`; `code`."""
+        note_migration(wait=True)
+        console.print(message)
+        return code
 
     interrupts = Interrupts(robot, on_first=again_note)
     console.print(BANNER)
@@ -316,15 +335,12 @@ def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt
             text = waiting(prompt.prompt, PROMPT)
         except KeyboardInterrupt:         # clears the line; right after a stop, a second one quits
             if interrupts.again():
-                note_migration()
-                console.print(say("bye", lang))
-                return 130
+                return leave(130, say("bye", lang))
             continue
         except EOFError:
             text = None
         except FbcliError as e:           # the deferred session could not start (bad database ...)
-            console.print(f"fbcli: {visible(e.message(lang))}")
-            return 2
+            return leave(2, f"fbcli: {visible(e.message(lang))}")
         if text is not None and not text.strip() and getattr(current(), "pending", None) is None:
             continue                      # Enter alone answers "did you mean …?" with yes; else nothing
         if text is not None and is_clear(text):
@@ -353,15 +369,13 @@ def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt
                     console.file.write(ERASE_LINE_ABOVE)     # the note goes: the answer takes its place
                     console.file.flush()
         except FbcliError as e:           # the deferred session could not start (bad database ...)
-            console.print(f"fbcli: {visible(e.message(lang))}")
-            return 2
+            return leave(2, f"fbcli: {visible(e.message(lang))}")
         except Cancelled:                 # before the arm existed: nothing moved
             console.print(say("cancelled", lang))
             continue
         except KeyboardInterrupt:
             if handling:                  # Ctrl-C twice within a second: leave
-                console.print(say("bye", lang))
-                return 130
+                return leave(130, say("bye", lang))
             console.print(say("cancelled", lang))     # before the line was handled: nothing moved
             continue
         lang = turn.lang if turn.lang in ("en", "es") else lang
@@ -369,6 +383,8 @@ def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt
             history.keep() if turn.ok else history.drop()
         if interrupts.requested and not turn.ok:
             turn = replace(turn, message=say("interrupted", lang))
+        if turn.quit or text is None:
+            note_migration(wait=True)
         show(turn_lines(s, turn, style()), failed=not turn.ok)
         if turn.quit or text is None:
             break
