@@ -66,8 +66,8 @@ WRITER_FLOORS = {
     "paraphrases_w2.tsv": (150, 137, 142, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
     # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
-    "paraphrases_w3.tsv": (150, 70, 126, 5),
-    "paraphrases_w4.tsv": (150, 73, 120, 2),
+    "paraphrases_w3.tsv": (150, 70, 127, 5),
+    "paraphrases_w4.tsv": (150, 73, 122, 2),
 }
 
 
@@ -423,3 +423,37 @@ def test_a_run_with_anything_but_framing_around_it_is_refused(parser, text):
     with pytest.raises(ParseError) as e:
         parser.parse(text)
     assert e.value.candidate is None
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("Not so strong, the cube is not made of steel.", "Not so strong"),       # a statement
+    ("slower, because it's fragile", "slower"),                               # a reason word
+    ("más despacio, que se cae", "más despacio"),
+    ("put the hammer on the shelf, it is heavy", "put the hammer on the shelf"),
+])
+def test_a_request_followed_by_its_explanation_is_asked_about(parser, typed, proposed):
+    """Session 6: clauses after the request that only explain it (slots.explanation) are left out."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(typed)
+    c = e.value.candidate
+    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+
+
+@pytest.mark.parametrize("text", [
+    "put the hammer in the box. no, the shelf",      # a repair, not an explanation
+    "slower, because it is too fast",                # names a manner: not only an explanation
+    "open the window, it's hot in here",             # the request is none the grammar reads
+])
+def test_a_clause_that_does_more_than_explain_is_not_left_out(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None
+
+
+def test_an_order_or_a_manner_is_no_explanation():
+    from fbcli.language import slots
+    from fbcli.language.lexicon import is_verb
+    assert slots.explanation("because it's fragile", is_verb) and slots.explanation("the cube is heavy", is_verb)
+    assert not slots.explanation("then put it on the shelf", is_verb)      # no reason word, no statement
+    assert not slots.explanation("put it on the shelf, it is", is_verb)     # an order
+    assert not slots.explanation("it is too fast", is_verb) and not slots.explanation("it's on the left", is_verb)

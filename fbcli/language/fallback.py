@@ -213,6 +213,8 @@ class Fallback:
             chosen = self._from_main_clause(raw)
         if chosen is None:
             chosen = self._from_span(text)
+        if chosen is None:
+            chosen = self._explained(raw)
         if chosen is None and whole:
             chosen = self._without_strays(raw)
         return chosen
@@ -302,6 +304,21 @@ class Fallback:
             return False
         chosen = slots.instruction(list(said))
         return Candidate(chosen, said[chosen], SLOTS_DISTANCE)
+
+    def _explained(self, text: str) -> Candidate | None:
+        """A request followed by clauses that only explain it ("not so strong, the cube is not
+        made of steel", «más despacio, que se cae», "put it on the shelf, it's heavy":
+        slots.explanation): the first clause, when the grammar reads it and nothing repairs it."""
+        parts = slots.pieces(text)
+        if len(parts) < 2 or slots.repair(text) is not None:
+            return None
+        if not all(slots.explanation(p, is_verb) for p in parts[1:]):
+            return None
+        sentence = collapse(normalise(parts[0]))
+        try:
+            return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
+        except Exception:  # noqa: BLE001 - the request itself is not read: nothing to propose
+            return None
 
     def _from_span(self, text: str) -> Candidate | None:
         """The longest run of the utterance's words that is a sentence of the grammar, when every

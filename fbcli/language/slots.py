@@ -354,3 +354,19 @@ def is_frame(word: str) -> bool:
     """Whether `word` (lower case) may frame a request and carry nothing: courtesy, modals,
     pronouns, framing; never a word that turns or names a meaning."""
     return word in _FRAME and word not in _TURNS and word not in _MEANING
+
+
+# An explanation after a request ("not so strong, the cube is not made of steel", "slower,
+# because it's fragile", «más despacio, que se cae»): a clause that starts with a reason word or
+# states something (a copula), naming no direction, manner, amount or number and ordering nothing.
+_REASON = frozenset("because since cause cos cuz 'cause as porque que pues ya como".split())
+_COPULA = frozenset("is are was were it's that's isn't wasn't es está esta son están estan estaba era".split())
+_NO_REASON = frozenset("too less more other back demasiado menos más mas otro otra".split())
+
+
+def explanation(clause: str, verb) -> bool:
+    """Whether `clause` only explains (see above); `verb` tells a verb of the grammar."""
+    words = [w.lower() for w in _WORD.findall(clause)]
+    if not words or not (words[0] in _REASON or _COPULA & set(words)):
+        return False
+    return not any(w in _MEANING or w in _NO_REASON or w.isdigit() for w in words) and not verb(words[0])
