@@ -306,15 +306,17 @@ class Fallback:
         return Candidate(chosen, said[chosen], SLOTS_DISTANCE)
 
     def _explained(self, text: str) -> Candidate | None:
-        """A request followed by clauses that only explain it ("not so strong, the cube is not
-        made of steel", «más despacio, que se cae», "put it on the shelf, it's heavy":
-        slots.explanation): the first clause, when the grammar reads it and nothing repairs it."""
+        """A request with clauses that only explain it ("not so strong, the cube is not made of
+        steel", «más despacio, que se cae», "it's fragile, so gentler please": slots.explanation):
+        the one other clause (without a leading "so" / «así que»), when the grammar reads it and
+        nothing repairs it."""
         parts = slots.pieces(text)
         if len(parts) < 2 or slots.repair(text) is not None:
             return None
-        if not all(slots.explanation(p, is_verb) for p in parts[1:]):
+        requests = [p for p in parts if not slots.explanation(p, is_verb)]
+        if len(requests) != 1:
             return None
-        sentence = collapse(normalise(parts[0]))
+        sentence = collapse(normalise(slots.without_so(requests[0])))
         try:
             return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
         except Exception:  # noqa: BLE001 - the request itself is not read: nothing to propose

@@ -370,3 +370,17 @@ def explanation(clause: str, verb) -> bool:
     if not words or not (words[0] in _REASON or _COPULA & set(words)):
         return False
     return not any(w in _MEANING or w in _NO_REASON or w.isdigit() for w in words) and not verb(words[0])
+
+
+_SO = (("so",), ("and", "so"), ("therefore",), ("así", "que"), ("asi", "que"), ("entonces",), ("por", "eso"),
+       ("then",))
+
+
+def without_so(clause: str) -> str:
+    """`clause` without a leading "so" / «así que» / «entonces» (what follows an explanation)."""
+    words = list(_WORD.finditer(clause))
+    low = [w.group().lower() for w in words]
+    for lead in _SO:
+        if tuple(low[:len(lead)]) == lead and len(words) > len(lead):
+            return clause[words[len(lead)].start():]
+    return clause
