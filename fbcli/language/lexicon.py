@@ -107,6 +107,8 @@ buenisimo genial | perfectisimo perfecto | aguanta espera | espérate espera | e
 mogollón montón | mogollon montón | bocha montón | burrada montón | barbaridad montón | volando rápido
 despacín despacio | despacín despacio | p'arriba arriba | pa'rriba arriba | p'abajo abajo | pa'bajo abajo
 palante adelante | pa'lante adelante
+tris pizca | miaja pizca | miajita pizca | nadita pizca | tranqui tranquilo | cuidadito cuidado
+tick notch | squidge smidge | titch tiny | bitsy bit
 # Spanish: typed shorthand
 xfa porfa | xfavor porfa | porfavor porfa | grax gracias | oka vale | okis vale | sip sí
 """
