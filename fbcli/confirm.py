@@ -79,10 +79,14 @@ def dropped(lang: str) -> str:
 
 
 def reply(text: str) -> str | None:
-    """"yes", "no", or None when `text` is not an answer (it is then an utterance of its own)."""
+    """"yes", "no", or None when `text` is not an answer (it is then an utterance of its own).
+    Enter alone (a blank line) is yes; a line of nothing but punctuation or symbols ("...",
+    "?!", an undecodable byte's "�") is not: it says nothing, and it must not move the arm."""
     if not isinstance(text, str):
         return None
     key = " ".join(_PUNCT.sub(" ", text.lower()).split())
+    if not key and text.strip():
+        return None
     if key in YES:
         return "yes"
     if key in NO:

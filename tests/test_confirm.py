@@ -42,7 +42,8 @@ def session(tmp_path, parser):
     ("yes", "yes"), ("Yes!", "yes"), ("", "yes"), ("  ", "yes"), ("sí", "yes"), ("si", "yes"),
     ("exactly", "yes"), ("Exacto.", "yes"), ("ok", "yes"), ("vale", "yes"), ("eso es", "yes"),
     ("no", "no"), ("No thanks", "no"), ("no, gracias", "no"), ("nope", "no"),
-    ("right", None), ("more to the left", None), ("no tan rápido", None), ("yes more", None)])
+    ("right", None), ("more to the left", None), ("no tan rápido", None), ("yes more", None),
+    ("...", None), ("?!", None), ("\ufffd(", None), ("«»", None)])
 def test_reply_tells_answers_from_utterances(text, answer):
     assert confirm.reply(text) == answer
 
@@ -91,6 +92,14 @@ def test_no_drops_it_in_the_operators_language(session):
     assert t.ok and t.message == "Descartado." and session.pending is None
     assert session.run.values["place.x"] == x0
     assert session.handle("no").ok is False                         # no proposal now: "no" is just text
+
+
+def test_a_line_of_mere_symbols_does_not_confirm_and_nothing_moves(session):
+    _start(session)
+    assert session.handle(MISSPELT).asks
+    before = dict(session.run.values)
+    t = session.handle("\ufffd(")                   # invalid UTF-8, as the reader replaces it
+    assert not t.ok and session.pending is None and session.run.values == before
 
 
 def test_anything_else_drops_it_and_is_handled_as_usual(session):
