@@ -51,6 +51,8 @@ def safe_handle(session, line: str, intent=None, *, parsed=None) -> Turn:
     with a last net: an internal failure becomes an error turn, not a traceback."""
     if intent is not None:
         return _safely(line, lambda: session.act(intent, line))
+    if parsed is None:                  # handle(text) alone: what every session-like object takes
+        return _safely(line, lambda: session.handle(alias(line)))
     return _safely(line, lambda: session.handle(alias(line), parsed))
 
 
