@@ -31,15 +31,28 @@ def seed_arg(text: str) -> int:
     return n
 
 
-def name_arg(what: str):
-    """A --user / --db value: refused when empty or blank (it would silently mean the default)."""
+def name_arg(what: str, text_only: bool = False):
+    """A --user / --db value: refused when empty or blank (it would silently mean the default);
+    `text_only` (a user name): also when it is not valid UTF-8 (a path may be any bytes)."""
     def check(text: str) -> str:
         if not text.strip() or "\x00" in text:
             raise argparse.ArgumentTypeError(f"{what} must not be empty (leave the option out for the default)"
                                              if "\x00" not in text else f"{what} must not contain NUL")
+        if text_only and as_text(text) != text:
+            raise argparse.ArgumentTypeError(f"{what} is not valid UTF-8 text: {visible(as_text(text))!r}")
         return text
     check.__name__ = what          # argparse names the type in its messages
     return check
+
+
+def as_text(arg: str) -> str:
+    """A command-line argument as text: bytes that are not UTF-8 (which Python keeps as lone
+    surrogates) become U+FFFD, as in lines read from stdin; Turn and Intent JSON stay valid UTF-8."""
+    return arg.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
+
+
+#: the arguments that are text (said, matched or shown), not paths: made valid text by as_text
+TEXT_ARGS = ("utterances", "commands", "task", "since")
 
 
 def rate_arg(text: str) -> float:
@@ -54,7 +67,7 @@ def rate_arg(text: str) -> float:
 
 
 def _session_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--user", default=None, type=name_arg("the user name"),
+    p.add_argument("--user", default=None, type=name_arg("the user name", text_only=True),
                    help="who is teaching (default: $FBCLI_USER, else the OS user)")
     p.add_argument("--db", default=None, type=name_arg("the database path"),
                    help="task database: a file or postgresql://user@host:port/dbname "
@@ -112,7 +125,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     ep = sub.add_parser("export", help="JSON of a user's learned parameters and events",
                         description="Write a user's learned parameters and events as JSON (read back by import).")
-    ep.add_argument("--user", default=argparse.SUPPRESS, type=name_arg("the user name"), help="whose parameters (required)")
+    ep.add_argument("--user", default=argparse.SUPPRESS, type=name_arg("the user name", text_only=True),
+                    help="whose parameters (required)")
     ep.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("the database path"), help="task database file")
     ep.add_argument("-o", "--output", default="-", type=name_arg("the output path"), help="file to write (default: stdout)")
 
@@ -122,7 +136,7 @@ def build_parser() -> argparse.ArgumentParser:
     ip.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("the database path"), help="task database file")
 
     rp = sub.add_parser("report", help="learning curves: corrections and dispersion per execution, per user and task")
-    rp.add_argument("--user", action="append", dest="users", metavar="U", type=name_arg("the user name"),
+    rp.add_argument("--user", action="append", dest="users", metavar="U", type=name_arg("the user name", text_only=True),
                     help="only this user (repeat for several, side by side; default: everyone)")
     rp.add_argument("--task", default=None, metavar="T", help="only this task (store, pick, give, press, home)")
     rp.add_argument("--since", default=None, metavar="DATE", help="only events from DATE (YYYY-MM-DD[ HH:MM])")
@@ -139,8 +153,9 @@ def build_parser() -> argparse.ArgumentParser:
     dr = dsub.add_parser("rename-user", help="give a user another name (what it taught stays its own)",
                          description="Give user NAME the name NEW_NAME: e.g. one of two users kept apart "
                                      "because their names differ only in case or accents.")
-    dr.add_argument("name", metavar="NAME", help="the user's name now")
-    dr.add_argument("new_name", metavar="NEW_NAME", help="the name to give")
+    dr.add_argument("name", metavar="NAME", type=name_arg("the user name", text_only=True), help="the user's name now")
+    dr.add_argument("new_name", metavar="NEW_NAME", type=name_arg("the new name", text_only=True),
+                    help="the name to give")
     for d in (dc, dm, dr):
         d.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("the database path"), help="task database file")
         d.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS, help="language of messages")
@@ -179,6 +194,12 @@ def check_options(parser: argparse.ArgumentParser, args) -> None:
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    for name in TEXT_ARGS:
+        value = getattr(args, name, None)
+        if isinstance(value, str):
+            setattr(args, name, as_text(value))
+        elif isinstance(value, list):
+            setattr(args, name, [as_text(v) for v in value])
     os.umask(UMASK)          # what fbcli creates (database, history, caches, exports) is the user's alone
     if sys.stdin is not None and not sys.stdin.isatty() and hasattr(sys.stdin, "reconfigure"):
         sys.stdin.reconfigure(encoding="utf-8", errors="replace")     # scripts are UTF-8 whatever the locale

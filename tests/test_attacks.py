@@ -486,3 +486,31 @@ def test_14_an_export_never_holds_infinity(run_fbcli, tmp_path):
     c.close()
     r = run_fbcli("export", "--user", "ana", "-o", str(tmp_path / "out.json"))
     assert r.returncode == 2 and "not finite" in r.stderr and not (tmp_path / "out.json").exists()
+
+
+# ------------------------------------------------------------------ 15. bytes that are not UTF-8 on the command line
+def _run_bytes(tmp_path: Path, *args: str) -> subprocess.CompletedProcess:
+    """fbcli with `args` (lone surrogates stand for the bytes that are not UTF-8: subprocess sends
+    them as those bytes), its output as bytes."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
+    env.update(FBCLI_DB=str(tmp_path / "taskdb.sqlite3"), XDG_DATA_HOME=str(tmp_path / "data"),
+               XDG_CONFIG_HOME=str(tmp_path / "config"), XDG_CACHE_HOME=shared_cache_home(), FBCLI_USER="tester")
+    return subprocess.run([sys.executable, "-m", "fbcli", *args], capture_output=True, env=env, timeout=300,
+                          cwd=tmp_path)
+
+
+@pytest.mark.parametrize("args", [("parse", "--json", "put the cube \udcff on the shelf"),
+                                  ("--json", "-c", "\udcff\udcfehelp")])
+def test_15_json_of_an_argument_that_is_not_utf8_is_still_utf8(tmp_path, args):
+    r = _run_bytes(tmp_path, *args)
+    line = json.loads(r.stdout.decode("utf-8"))          # strict: the old output held the raw byte
+    assert "\ufffd" in line["input"] and not line["ok"] and b"Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("args", [("--user", "an\udcffa", "-c", "help"), ("export", "--user", "\udcff"),
+                                  ("report", "--user", "\udcff"), ("db", "rename-user", "tester", "x\udcff")])
+def test_15_a_user_name_that_is_not_utf8_is_a_usage_error_and_changes_nothing(tmp_path, args):
+    r = _run_bytes(tmp_path, *args)
+    err = r.stderr.decode("utf-8")
+    assert r.returncode == 2 and "is not valid UTF-8 text" in err and "internal error" not in err, err
+    assert not (tmp_path / "taskdb.sqlite3").exists()                   # refused before anything opened
