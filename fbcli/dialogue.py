@@ -17,6 +17,7 @@ Meta actions live in fbcli/meta.py.
 from __future__ import annotations
 
 import json
+import math
 import unicodedata
 from dataclasses import replace
 from typing import Any, Callable
@@ -397,7 +398,10 @@ class Session:
         if (name.startswith("place.") and not is_length) or (not name.startswith("place.") and is_length):
             units = "mm, cm, m" if name.startswith("place.") else "%"
             raise DialogueError(*(say("amount_unit", x, unit=unit, param=name, units=units) for x in ("en", "es")))
-        return (float(c.amount.value), unit)
+        size = float(c.amount.value)
+        if not math.isfinite(size):               # "10000…(400 digits) mm": no float holds it
+            raise DialogueError(say("amount_too_large", "en"), say("amount_too_large", "es"))
+        return (size, unit)
 
     def _position(self, text: str, c: Correction, name: str, lang: str) -> Steps:
         run = self.run

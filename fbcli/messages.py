@@ -106,6 +106,9 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "no_window": ("The task is finished; say a new command, or 'repeat'.",
                   "La tarea ha terminado; di una orden nueva, o «repite»."),
     "amount_unit": ("'{unit}' does not fit {param}; use {units}.", "«{unit}» no vale para {param}; usa {units}."),
+    "amount_too_large": ("That amount is too large to be a distance or a percentage; nothing was changed.",
+                         "Esa cantidad es demasiado grande para ser una distancia o un porcentaje; no se ha "
+                         "cambiado nada."),
     "next_correction": ("Say OK to keep this, correct me again, or undo.",
                         "Di vale para quedártelo, corrígeme otra vez o deshaz."),
     "next_done": ("What next? Give me a new command, or say 'repeat'.",

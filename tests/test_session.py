@@ -7,6 +7,7 @@ import pytest
 from fake_robot import FakeRobot
 
 from fbcli.dialogue import Session
+from fbcli.messages import say
 from fbcli.robot import Robot
 from fbcli.robot.port import RobotPort
 from taskdb import TaskDB, load_library
@@ -187,6 +188,18 @@ def test_an_amount_in_the_wrong_unit_changes_nothing(make_session):
     t = s.handle("20 % to the left")
     assert not t.ok
     assert {k: v.to_dict() for k, v in s.run.models.items()} == m0
+
+
+@pytest.mark.parametrize("line, lang", [("9" * 400 + " mm to the right", "en"), ("9" * 400 + " % faster", "en"),
+                                        ("9" * 400 + " cm a la izquierda", "es")])
+def test_an_amount_no_number_can_hold_is_refused_clearly_and_changes_nothing(make_session, line, lang):
+    s = make_session()
+    s.handle("put the cube in the middle of the table")
+    m0, v0 = {k: v.to_dict() for k, v in s.run.models.items()}, dict(s.run.values)
+    t = s.handle(line)
+    assert not t.ok and t.message == say("amount_too_large", lang) and "inf" not in t.message
+    assert {k: v.to_dict() for k, v in s.run.models.items()} == m0 and s.run.values == v0
+    assert s.db.history(s.user, limit=5) == []
 
 
 def test_spanish_session_answers_in_spanish(make_session):
