@@ -10,8 +10,15 @@ from fbcli.config import database
 from fbcli.errors import FbcliError
 from fbcli.messages import operator_lang, quote
 from fbcli.migration_notes import say_migration_notes
+from fbcli.sanitise import json_text, visible
 from taskdb import TaskDB
 from taskdb.names import kept_apart_note
+
+
+def _print(text: str, file=None) -> None:
+    """print(), what came from outside (paths, user names, SQLite's words) shown, never sent to the
+    terminal (fbcli/sanitise.py)."""
+    print(visible(text, lines=True), file=file)
 
 
 def _check_text(r: Any, lang: str) -> list[str]:
@@ -33,9 +40,9 @@ def check(target: str, lang: str, as_json: bool) -> int:
     with TaskDB.open(target, readonly=True) as db:      # reads only: never creates or migrates
         report = db.check()
     if as_json:
-        print(json.dumps(report.to_json(), ensure_ascii=False))
+        _print(json_text(report.to_json()))
     else:
-        print("\n".join(_check_text(report, lang)))
+        _print("\n".join(_check_text(report, lang)))
     return 0 if report.ok else 1
 
 
@@ -45,16 +52,16 @@ def migrate(target: str, lang: str) -> int:
         old, new, apart = db.opened_version, db.schema_version, db.kept_apart()
     es = lang == "es"
     if old == new:
-        print(f"{db.path}: ya está en la versión {new}; nada que hacer." if es
+        _print(f"{db.path}: ya está en la versión {new}; nada que hacer." if es
               else f"{db.path}: already at schema version {new}; nothing to do.")
     elif old == 0:
-        print(f"{db.path}: creada con la versión {new} del esquema." if es
+        _print(f"{db.path}: creada con la versión {new} del esquema." if es
               else f"{db.path}: created at schema version {new}.")
     else:
-        print(f"{db.path}: actualizada de la versión {old} a la {new}." if es
+        _print(f"{db.path}: actualizada de la versión {old} a la {new}." if es
               else f"{db.path}: migrated from schema version {old} to {new}.")
     for names in apart:               # the database is usable; the operator decides what they are
-        print(kept_apart_note(names, lang))
+        _print(kept_apart_note(names, lang))
     return 0
 
 
@@ -64,7 +71,7 @@ def rename_user(target: str, name: str, new_name: str, lang: str) -> int:
         say_migration_notes(db, lang, sys.stderr)      # the groups it then keeps apart: what to rename
         old = db.rename_user(name, new_name)
     old, new = quote(old, lang), quote(new_name, lang)
-    print(f"{old} se llama ahora {new}; lo que enseñó sigue siendo suyo." if lang == "es"
+    _print(f"{old} se llama ahora {new}; lo que enseñó sigue siendo suyo." if lang == "es"
           else f"{old} is now called {new}; what it taught stays its own.")
     return 0
 
@@ -80,5 +87,5 @@ def run(args: Any) -> int:
             return rename_user(target, args.name, args.new_name, lang)
         return migrate(target, lang)
     except FbcliError as exc:
-        print(f"fbcli: {exc.message(lang)}", file=sys.stderr)
+        _print(f"fbcli: {exc.message(lang)}", file=sys.stderr)
         return 2

@@ -21,7 +21,7 @@ def resolve_options(args) -> dict:
     """Flags beat the environment, which beats the config file, which beats the defaults."""
     cfg, warnings = config_mod.load(args.config)
     for w in warnings:
-        print(f"fbcli: {w}", file=sys.stderr)
+        print(f"fbcli: {visible(w)}", file=sys.stderr)
     try:
         os_user = getpass.getuser()
     except Exception:  # no passwd entry in some containers

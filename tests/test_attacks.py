@@ -90,6 +90,15 @@ def test_1_a_user_name_with_escapes_is_shown_by_export_and_import(run_fbcli, tmp
     assert r.returncode == 0 and _no_controls(r.stdout + r.stderr) and "^[]0;pwned^Gana" in r.stderr
 
 
+def test_1_db_commands_show_the_escapes_in_names_and_paths(run_fbcli, tmp_path):
+    evil = "\x1b]0;pwned\x07bob\u202e"
+    assert run_fbcli("--user", "ana", "-c", "help").returncode == 0
+    r = run_fbcli("db", "rename-user", "ana", evil)
+    assert r.returncode == 0 and _no_controls(r.stdout + r.stderr) and "^[]0;pwned^Gbob<U+202E>" in r.stdout
+    r = run_fbcli("db", "check", "--db", str(tmp_path / "\x1b[2Jnowhere" / "x.sqlite3"))
+    assert r.returncode == 2 and _no_controls(r.stdout + r.stderr) and "^[[2Jnowhere" in r.stderr
+
+
 def test_1_json_lines_escape_what_a_terminal_would_act_on(run_fbcli):
     r = run_fbcli("--user", "u", "--json", input="a\x9b2J \u202eb\n")
     assert _no_controls(r.stdout)

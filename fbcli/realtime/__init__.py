@@ -10,6 +10,7 @@ from typing import IO
 
 from fbcli.errors import FbcliError
 from fbcli.realtime import piped
+from fbcli.sanitise import visible
 
 
 def run(session, opts: dict, args, stdin: IO[str], stdout: IO[str]) -> int:
@@ -20,7 +21,7 @@ def run(session, opts: dict, args, stdin: IO[str], stdout: IO[str]) -> int:
         robot = session.robot            # built now: its clock drives everything that follows
         robot.set_realtime(getattr(args, "rate", 1.0))
     except FbcliError as e:
-        print(f"fbcli: {e.message(lang)}", file=sys.stderr)
+        print(f"fbcli: {visible(e.message(lang))}", file=sys.stderr)
         return 2
     if interactive:
         from fbcli.realtime import prompt     # lazy: prompt_toolkit, for a terminal only
