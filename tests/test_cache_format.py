@@ -2,6 +2,7 @@
 scanners as indices into shared branches (dispatch.Pieces), nothing compiled at load."""
 from __future__ import annotations
 
+import ast
 import hashlib
 import json
 from array import array
@@ -9,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from fbcli.language import cache, grammar
+from fbcli.language import cache, grammar, tables
 from fbcli.language.dispatch import Dispatch, Pieces
 from test_grammar_cache import _small_parses as _parses     # one helper for both files
 
@@ -43,7 +44,7 @@ def test_the_table_is_int_arrays_and_reads_back_as_written(small):
     f, k = small
     data = cache.read(str(f), k)
     for name in ("action_start", "action_symbol", "action_value"):
-        assert isinstance(data[name], array) and data[name].typecode == "i"
+        assert isinstance(data[name], array) and data[name].typecode == tables.ARRAY_TYPE
     assert len(data["action_start"]) == len(data["state_scanner"]) + 1
     again = f.parent / "again.fbcache"
     assert cache.write(str(again), k, data)
@@ -58,6 +59,20 @@ def test_a_cached_load_compiles_nothing_until_a_parse(small, tmp_path):
     n = g.compiled_scanners
     assert n > 0
     assert _parses(g, "go home stop") and g.compiled_scanners == n       # compiled once, kept
+
+
+def test_the_cache_takes_the_arrays_typecode_from_tables_py_alone(small):
+    f, _k = small
+    blob = f.read_bytes()
+    head = json.loads(blob[cache._HEAD:blob.index(b"\n", cache._HEAD)])
+    assert {t for _name, t, _n in head["arrays"]} == {tables.ARRAY_TYPE}
+    assert cache.ARRAY_TYPE is tables.ARRAY_TYPE
+    # no typecode of its own: array(...) and the typecode checks name ARRAY_TYPE, never a literal
+    tree = ast.parse(Path(cache.__file__).read_text(encoding="utf-8"))
+    typecodes = set("bBuhHiIlLqQfd")
+    literals = [(n.lineno, n.value) for n in ast.walk(tree)
+                if isinstance(n, ast.Constant) and isinstance(n.value, str) and n.value in typecodes]
+    assert not literals, literals
 
 
 @pytest.mark.parametrize("how", ["short-array", "long-array", "wrong-typecode", "array-in-data"])
@@ -120,3 +135,79 @@ def test_pieces_keep_a_branch_once_and_its_ascii_answers_are_the_tests():
     assert Dispatch(pieces, *b).pattern("s").pattern == "(?P<NAME>[a-z]+)|(?P<STOP>stop)"
     same = Dispatch(pieces, *a)
     assert same.whole is d.whole                                         # one compile for both
+
+
+def _renumbered(data: dict, rng) -> dict:
+    """`data` with its states, symbols, scanners, branches and tests numbered in a random order and
+    each state's actions shuffled: the tables Lark makes in another process (its sets iterate in
+    another order), as far as they differ."""
+    n, syms, vals, starts = len(data["state_scanner"]), data["action_symbol"], data["action_value"], data["action_start"]
+    state = dict(enumerate(rng.permutation(n).tolist()))
+    symbol = dict(enumerate(rng.permutation(len(data["symbols"])).tolist()))
+    scanner = dict(enumerate(rng.permutation(len(data["scanners"])).tolist()))
+    branch = dict(enumerate(rng.permutation(len(data["branches"])).tolist()))
+    test = dict(enumerate(rng.permutation(len(data["tests"])).tolist()))
+
+    def inverse(m: dict) -> list:
+        out = [0] * len(m)
+        for old, new in m.items():
+            out[new] = old
+        return out
+
+    new_starts, new_syms, new_vals = array(tables.ARRAY_TYPE, [0]), array(tables.ARRAY_TYPE), array(tables.ARRAY_TYPE)
+    for old in inverse(state):
+        entries = [(symbol[syms[j]], state[vals[j]] if vals[j] >= 0 else vals[j]) for j in range(starts[old], starts[old + 1])]
+        for i in rng.permutation(len(entries)).tolist():
+            new_syms.append(entries[i][0])
+            new_vals.append(entries[i][1])
+        new_starts.append(len(new_syms))
+
+    def alternations(alts):
+        return [[[branch[b] for b in ids], flags] for ids, flags in alts]
+    scanners = []
+    for old in inverse(scanner):
+        alts, unless = data["scanners"][old]
+        names = list(unless)
+        scanners.append([alternations(alts), {t: alternations(unless[t]) for t in rng.permutation(names).tolist()}])
+    return {**data, "start": state[data["start"]], "end": state[data["end"]],
+            "symbols": [data["symbols"][i] for i in inverse(symbol)],
+            "action_start": new_starts, "action_symbol": new_syms, "action_value": new_vals,
+            "state_scanner": [scanner[data["state_scanner"][old]] for old in inverse(state)], "scanners": scanners,
+            "branches": [data["branches"][b] for b in inverse(branch)],
+            "branch_test": [test[data["branch_test"][b]] if data["branch_test"][b] >= 0 else -1 for b in inverse(branch)],
+            "tests": [data["tests"][t] for t in inverse(test)]}
+
+
+def test_tables_numbered_in_any_order_are_written_as_the_same_file_and_parse_the_same(small, tmp_path):
+    import numpy as np
+    f, k = small
+    data = cache.read(str(f), k)
+    assert cache._pack(cache.canonical(data)) == cache._pack(data)          # written canonical: a fixed point
+    for seed in range(5):
+        other = _renumbered(data, np.random.default_rng(seed))
+        assert cache._pack(other) != cache._pack(data)                   # another numbering indeed
+        path = tmp_path / f"other{seed}.fbcache"
+        assert cache.write(str(path), k, cache.canonical(other))
+        assert path.read_bytes() == f.read_bytes()
+        g = grammar.Grammar(other, None)                                # the renumbered tables parse alike
+        for text in ("go home stop", "go x go", "Go HOME", "home", "go go go y", "stop stop"):
+            assert _parses(g, text) == _parses(grammar.build(None, cache_dir=str(tmp_path), text=SMALL), text)
+
+
+_COLD_BUILD = ("import sys\nfrom fbcli.language import grammar\n"
+               "grammar.build(None, cache_dir=sys.argv[1])\n")
+
+
+@pytest.mark.slow
+def test_cold_builds_under_different_hash_seeds_write_the_same_cache_file(tmp_path):
+    import os
+    import subprocess
+    import sys
+    files = []
+    for seed in ("1", "2"):
+        d = tmp_path / seed
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        subprocess.run([sys.executable, "-c", _COLD_BUILD, str(d)], env=env, check=True, timeout=600)
+        files.append(sorted(d.glob("grammar-*.fbcache")))
+    assert len(files[0]) == 1 and [p.name for p in files[0]] == [p.name for p in files[1]]     # one key
+    assert files[0][0].read_bytes() == files[1][0].read_bytes()

@@ -57,17 +57,17 @@ def test_meaning_codes_expand_to_intent_json():
     assert pt.expand("meta:show program", "es") == {"kind": "meta", "action": "show", "arg": "program", "lang": "es"}
 
 
-# The writers' sets tuned on (part "writer"), as measured after session 5's tuning: exact, exact or
+# The writers' sets tuned on (part "writer"), as measured after session 6's fallback rounds: exact, exact or
 # right at the first ask, wrong exact (docs/language.md). Floors, not targets: a change that loses
 # coverage on a writer's set fails here.
 WRITER_FLOORS = {
     "paraphrases_fresh.tsv": (155, 153, 155, 0),
-    "paraphrases_w1.tsv": (150, 133, 146, 0),
-    "paraphrases_w2.tsv": (150, 137, 141, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
+    "paraphrases_w1.tsv": (150, 133, 147, 0),
+    "paraphrases_w2.tsv": (150, 137, 142, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
     # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
-    "paraphrases_w3.tsv": (150, 70, 121, 5),
-    "paraphrases_w4.tsv": (150, 73, 117, 2),
+    "paraphrases_w3.tsv": (150, 70, 127, 5),
+    "paraphrases_w4.tsv": (150, 73, 122, 2),
 }
 
 
@@ -175,6 +175,8 @@ def test_out_of_domain_is_never_mapped(parser, lang, text):
     ("much more the right", "much more to the right"),                  # a function word inserted
     ("un poco más la izquierda", "un poco más a la izquierda"),
     ("súbelo harto", "súbelo mucho"),                                    # a regional intensifier
+    ("move it to teh left", "move it to the left"),                      # two letters swapped (session 6):
+    ("a bit dwon", "a bit down"),                                        # the ratio rule misses short words
 ])
 def test_near_misses_are_proposed(parser, typed, proposed):
     c = parser.nearest(typed)
@@ -287,7 +289,7 @@ def test_meaning_words_rebuild_a_correction_to_ask_about(parser, typed, proposed
 @pytest.mark.parametrize("text", [
     "move the chair a little to the left", "could you turn the music a bit lower", "drive a little faster",
     "please speak a little slower", "lift the lid a bit higher", "la música un poco más fuerte por favor",
-    "go left a bit, sorry, I mean right", "a little less to the left", "make the speed a little lower",
+    "go left a bit, sorry, I mean right", "a little less to the left", "make it higher than the box",
     "it's a little too far to the left now, sorry", "habla más despacio", "move it left then right",
 ])
 def test_meaning_words_with_an_unknown_or_turning_word_are_refused(text):
@@ -320,6 +322,7 @@ def test_a_clause_that_is_not_courtesy_is_never_dropped(parser, text):
     ("too close, push it back", "push it back"),
     ("too fast, slow down please", "slow down"),                 # the search alone joined them: "too slow down"
     ("Faster, much faster", "much faster"),                      # people escalate: the last one
+    ("eso está muy rápido, más lento", "más lento"),              # a clause read by its nearest sentence
 ])
 def test_a_complaint_and_an_instruction_that_agree_propose_the_instruction(parser, typed, proposed):
     with pytest.raises(ParseError) as e:
@@ -332,3 +335,124 @@ def test_clauses_that_disagree_propose_nothing(parser, text):
     with pytest.raises(ParseError) as e:
         parser.parse(text)
     assert e.value.candidate is None
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("move it left, no, right", "right"),                      # a marker clause: "no", "no wait", "sorry"
+    ("more to the left, no wait, right", "right"),
+    ("no, further left", "further left"),                      # rejecting the last move, then the fix
+    ("sorry, left", "left"),
+    ("a bit higher, I mean lower", "lower"),                   # a marker phrase inside a clause
+    ("left I mean right", "right"),
+    ("más a la izquierda, digo, a la derecha", "a la derecha"),
+    ("perfect, but a tad slower", "a tad slower"),             # what follows "but" / «pero»
+    ("ok but slower", "slower"),
+    ("mas o menos ahí, pero un poco más a la derecha", "un poco más a la derecha"),
+])
+def test_a_self_repair_is_read_as_what_follows_it(parser, typed, proposed):
+    """Session 6: the last part after a self-repair marker is what the speaker means, asked about
+    (session 5 refused "move it left, no, right": the clauses disagree)."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(typed)
+    c = e.value.candidate
+    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+
+
+@pytest.mark.parametrize("text", [
+    "turn right at the lights, no wait, left",     # something fbcli does not know was repaired
+    "put the hammer in the box. no, the shelf",    # what follows is no request of its own
+    "slow down, no need to rush",                  # a "no" inside a clause is no marker
+    "the hammer is quite heavy, no?", "no, thanks",
+])
+def test_a_repair_of_something_unknown_or_of_nothing_is_refused(parser, text):
+    from fbcli.language import slots
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None
+    assert slots.repair("slow down, no need to rush") is None
+
+
+@pytest.mark.parametrize("typed,lang,proposed", [
+    ("you need to grip it a little harder than that", "en", "a little harder"),   # a comparison's empty tail
+    ("I reckon it could go a little bit higher than where it is right now", "en", "a little higher"),
+    ("go a little further left than last time", "en", "a little more to the left"),
+    ("it would be better if it were a little lower", "en", "a little lower"),      # evaluative framing
+    ("could you try going a bit slower on the next one", "en", "a little slower"),  # a time adjunct
+    ("intenta ir un poco más despacio esta vez", "es", "un poco más despacio"),
+    ("me gustaría que lo pusieras un poco más a la derecha", "es", "un poco más a la derecha"),
+    ("can you make the movement a bit faster", "en", "a little faster"),          # what it is about
+    ("make the speed a little lower", "en", "a little slower"),     # a vertical word of an amount
+    ("baja un poco la velocidad", "es", "un poco más despacio"),
+    ("reduce the pressure a bit", "en", "a little gentler"),
+])
+def test_meaning_words_read_through_framing_comparisons_and_amount_verbs(typed, lang, proposed):
+    """Session 6: framing a person adds around a correction (evaluatives, "I reckon", a time
+    adjunct, an empty "than …" tail) carries nothing; a vertical word or an amount verb with what
+    the correction is about sets that axis's sign (session 5 refused "make the speed a little lower")."""
+    from fbcli.language import slots
+    assert slots.propose(typed, lang) == proposed
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("would you be so kind as to put the hammer on the shelf for me", "put the hammer on the shelf for me"),
+    ("could you hand me the screwdriver when you get a chance", "could you hand me the screwdriver"),
+    ("let's put the cube in the box now shall we", "let's put the cube in the box now"),
+    ("tráeme el martillo cuando puedas", "tráeme el martillo"),
+    ("me haces el favor de poner el martillo en la estantería", "poner el martillo en la estantería"),
+])
+def test_a_sentence_of_the_grammar_inside_a_request_frame_is_asked_about(parser, typed, proposed):
+    """Session 6: the longest run of words the grammar reads, when every word around it only
+    frames the request (Fallback._from_span)."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(typed)
+    c = e.value.candidate
+    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+
+
+@pytest.mark.parametrize("text", [
+    "don't put the hammer on the shelf",                   # a word that turns it, outside the run
+    "I never said put the hammer on the shelf",
+    "put the hammer on the shelf then pick up the cube",   # a second request: a verb outside
+    "put the hammer on the shelf and then paint it",       # a word fbcli does not know
+    "put the hammer on the shelf twice",
+])
+def test_a_run_with_anything_but_framing_around_it_is_refused(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("Not so strong, the cube is not made of steel.", "Not so strong"),       # a statement
+    ("slower, because it's fragile", "slower"),                               # a reason word
+    ("más despacio, que se cae", "más despacio"),
+    ("put the hammer on the shelf, it is heavy", "put the hammer on the shelf"),
+    ("the cube is fragile, so gentler please", "gentler please"),            # the explanation first
+    ("está caliente, así que más despacio", "más despacio"),
+])
+def test_a_request_followed_by_its_explanation_is_asked_about(parser, typed, proposed):
+    """Session 6: clauses after the request that only explain it (slots.explanation) are left out."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(typed)
+    c = e.value.candidate
+    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+
+
+@pytest.mark.parametrize("text", [
+    "put the hammer in the box. no, the shelf",      # a repair, not an explanation
+    "slower, because it is too fast",                # names a manner: not only an explanation
+    "open the window, it's hot in here",             # the request is none the grammar reads
+])
+def test_a_clause_that_does_more_than_explain_is_not_left_out(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None
+
+
+def test_an_order_or_a_manner_is_no_explanation():
+    from fbcli.language import slots
+    from fbcli.language.lexicon import is_verb
+    assert slots.explanation("because it's fragile", is_verb) and slots.explanation("the cube is heavy", is_verb)
+    assert not slots.explanation("then put it on the shelf", is_verb)      # no reason word, no statement
+    assert not slots.explanation("put it on the shelf, it is", is_verb)     # an order
+    assert not slots.explanation("it is too fast", is_verb) and not slots.explanation("it's on the left", is_verb)

@@ -15,10 +15,10 @@ import re
 from dataclasses import dataclass
 from typing import Any
 
-from fbcli.language import slots, spelling
+from fbcli.language import slots, spelling, strays
 from fbcli.language.build import NUMBER_WORDS
-from fbcli.language.normalise import collapse, normalise
-from fbcli.language.lexicon import FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS
+from fbcli.language.normalise import apostrophes, collapse, normalise
+from fbcli.language.lexicon import FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS, is_verb
 from fbcli.language.vocab import lang_of
 
 # Thresholds calibrated on the tuning part of tests/data/paraphrases.tsv and the tuning half of
@@ -28,7 +28,14 @@ MAX_PER_WORD = 0.35         # … divided by the number of words typed
 MARGIN = 0.2                # a candidate with another meaning this close makes it ambiguous
 SLOTS_DISTANCE = MAX_DISTANCE  # a correction rebuilt from its meaning words (slots.py): as far as
                                # the search reaches, the least sure kind of proposal
+STRAY_COST = 0.5            # each unknown word left out where it asks nothing of the robot (strays.py)
+REPAIR_COST = 0.5           # reading only what follows a self-repair ("left, no, right")
+SWAP_COST = 0.3             # a word with two neighbouring letters swapped ("teh"): spelling.py's ratio
+                            # rule misses them in short words ("dwon" / "down" is 0.75 < 0.85)
 MAX_EXPANSIONS = 6000       # search effort bound (a count, not a time)
+MIN_SPAN = 2                # the sentence found inside a framed request: at least this many words …
+MIN_SPAN_SHARE = 0.4        # … and this share of the utterance's words
+MAX_SPAN_WORDS = 24         # utterances longer than this are not searched for one
 
 DELETE_FILLER = 0.3         # "um", "just", "pues"
 DELETE_KNOWN = 0.7          # a word of the grammar that does not fit here
@@ -64,6 +71,7 @@ class Fallback:
         self._vocab = parser._vocab
         self._spellings = sorted(self._vocab.by_spelling)
         self._options_cache: dict[str, tuple] = {}
+        self._known_cache: dict[str, bool] = {}
 
     # ------------------------------------------------------------------ what a word may be
     def _terminals(self, spelling: str) -> frozenset[str]:
@@ -85,6 +93,10 @@ class Fallback:
         for target in SYNONYMS.get(low, ()):
             for t in self._terminals(target):
                 out.setdefault((t, target), SYNONYM_COST)
+        if not out:                     # two letters typed the wrong way round ("teh", "dwon", "lfet")
+            for s in _swapped(low):
+                for t in self._terminals(s):
+                    out.setdefault((t, s), SWAP_COST)
         if not out:                     # a misspelling (spelling.py: the did-you-mean's rule)
             for s, ratio in spelling.close(low, self._spellings):
                 for t in self._terminals(s):
@@ -164,7 +176,7 @@ class Fallback:
         for cost, path in self.candidates(text, limit=limit):
             sentence = " ".join(path)
             try:
-                intent = self._parser.parse_exact(sentence)
+                intent = self.exact(sentence)
             except Exception:  # noqa: BLE001 - a path the parser's own checks refuse is no candidate
                 continue
             if getattr(intent, "amount", None) is not None and sum(map(self._is_number, path)) > typed:
@@ -177,14 +189,20 @@ class Fallback:
         low = word.lower()
         return bool(_NUMBER.match(low)) or bool(self._terminals(low) & _AMOUNT_WORDS)
 
-    def nearest(self, text: str, clauses: str | None = None) -> Candidate | None:
+    def nearest(self, text: str, clauses: str | None = None, whole: bool = True) -> Candidate | None:
         """The candidate to ask about, or None (too far, ambiguous, or nothing near). When the
         search finds nothing, the correction its meaning-bearing words name (slots.py), at
-        distance `SLOTS_DISTANCE`, read from `clauses` (`text` with its punctuation) when given."""
+        distance `SLOTS_DISTANCE`, read from `clauses` (`text` with its punctuation) when given.
+        A self-repair is read first, unknown words outside the request are left out last (both
+        only for the `whole` utterance, not for the part of it they leave)."""
         n = len(_WORD.findall(text))
         if not n:
             return None
-        raw = text if clauses is None else clauses
+        raw = apostrophes(text if clauses is None else clauses)     # the one normaliser's quotes
+        if whole:
+            repaired = self._from_repair(raw)
+            if repaired is not None:
+                return repaired
         agreed = self._from_agreeing_clauses(raw)
         if agreed is not None:
             return agreed or None
@@ -193,12 +211,74 @@ class Fallback:
             chosen = self._from_slots(raw)
         if chosen is None:
             chosen = self._from_main_clause(raw)
+        if chosen is None:
+            chosen = self._from_span(text)
+        if chosen is None:
+            chosen = self._explained(raw)
+        if chosen is None and whole:
+            chosen = self._without_strays(raw)
         return chosen
+
+    def _part(self, text: str, extra: float) -> Candidate | None:
+        """A part of the utterance (with its punctuation) parsed, else its nearest sentence (not
+        looking for repairs or strays again); `extra` added to the distance."""
+        sentence = collapse(normalise(text))
+        if not sentence:
+            return None
+        try:
+            return Candidate(sentence, self.exact(sentence), extra)
+        except Exception:  # noqa: BLE001 - not a sentence of the grammar: look near it
+            pass
+        found = self.nearest(sentence, text, whole=False)
+        return None if found is None else Candidate(found.text, found.intent, found.distance + extra)
+
+    def _from_repair(self, text: str) -> Candidate | None:
+        """What follows the last self-repair marker (slots.repair: "move it left, no, right",
+        "no, further left", «más arriba, digo, más abajo»), when every word said before it is one
+        fbcli knows (a repaired request, not "turn right at the lights, no wait, left")."""
+        found = slots.repair(text)
+        if found is None:
+            return None
+        before, after = found
+        if not all(self.known(w.lower()) for w in _WORD.findall(before)):
+            return None
+        return self._part(after, REPAIR_COST)
+
+    def _swaps_to(self, word: str) -> list[str]:
+        return [s for s in _swapped(word) if s in self._vocab.by_spelling]
+
+    def exact(self, sentence: str):
+        """The intent of `sentence` (an in-grammar candidate or a part of the utterance), as
+        `Parser.parse_exact` reads it, without building the explanation of a failure (the rules
+        below try many parts that fail); raises when the grammar does not read it."""
+        return self._parser._parse(normalise(sentence))
+
+    def known(self, word: str) -> bool:
+        """Whether fbcli knows `word` (lower case): a word of the grammar, the lexicon or slots.py,
+        a number, or a close spelling of a word of the grammar."""
+        if (word in self._vocab.by_spelling or word in SYNONYMS or word in FILLERS or slots.knows(word)
+                or _NUMBER.match(word) or word == "%"):
+            return True
+        cached = self._known_cache.get(word)
+        if cached is None:
+            cached = bool(self._swaps_to(word) or spelling.close(word, self._spellings, n=1))
+            if len(self._known_cache) < 4096:
+                self._known_cache[word] = cached
+        return cached
+
+    def _without_strays(self, text: str) -> Candidate | None:
+        """The utterance read without its unknown words that sit outside the request (strays.py):
+        the rest parsed, else its nearest sentence; each word left out adds `STRAY_COST`."""
+        spans = strays.find(text, self.known, is_verb, lambda w: w in FILLERS or slots.is_courtesy(w))
+        if not spans:
+            return None
+        return self._part(strays.without(text, spans), STRAY_COST * len(spans))
 
     def _from_agreeing_clauses(self, text: str):
         """A complaint and an instruction that say the same correction ("too much up, go down a
-        little", "too close, push it back"): every clause that is not courtesy parses as a
-        correction of one feedback, axis and direction, and the instruction is proposed, before
+        little", "too close, push it back"): every clause that is not courtesy parses (or has a
+        nearest sentence: "eso está muy rápido, más lento") as a correction of one feedback, axis
+        and direction, and the instruction is proposed, before
         the search (which would join the clauses into one sentence). Clauses that each parse
         but disagree ("too fast, faster", "higher, lower"): False, nothing is proposed. None: the
         rule does not apply (one clause, a clause the grammar does not read, or one that is no
@@ -210,9 +290,12 @@ class Fallback:
         for part in parts:
             sentence = collapse(normalise(part))
             try:
-                said[sentence] = self._parser.parse_exact(sentence)
-            except Exception:  # noqa: BLE001 - a clause the grammar does not read: nothing to propose
-                return None
+                said[sentence] = self.exact(sentence)
+            except Exception:  # noqa: BLE001 - a clause the grammar does not read: its nearest sentence
+                near = self._searched(sentence, len(_WORD.findall(sentence)))
+                if near is None:
+                    return None
+                said[near.text] = near.intent
         kinds = {(j.get("kind"), j.get("feedback"), j.get("axis"), j.get("direction"))
                  for j in (intent.to_json() for intent in said.values())}
         if any(k[0] != "correction" or None in k for k in kinds):
@@ -221,6 +304,68 @@ class Fallback:
             return False
         chosen = slots.instruction(list(said))
         return Candidate(chosen, said[chosen], SLOTS_DISTANCE)
+
+    def _explained(self, text: str) -> Candidate | None:
+        """A request with clauses that only explain it ("not so strong, the cube is not made of
+        steel", «más despacio, que se cae», "it's fragile, so gentler please": slots.explanation):
+        the one other clause (without a leading "so" / «así que»), when the grammar reads it and
+        nothing repairs it."""
+        parts = slots.pieces(text)
+        if len(parts) < 2 or slots.repair(text) is not None:
+            return None
+        requests = [p for p in parts if not slots.explanation(p, is_verb)]
+        if len(requests) != 1:
+            return None
+        sentence = collapse(normalise(slots.without_so(requests[0])))
+        try:
+            return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
+        except Exception:  # noqa: BLE001 - the request itself is not read: nothing to propose
+            return None
+
+    def _from_span(self, text: str) -> Candidate | None:
+        """The longest run of the utterance's words that is a sentence of the grammar, when every
+        word around it only frames the request (slots.is_frame: "would you be so kind as to [put
+        the hammer on the shelf] for me", "[tráeme el martillo] cuando puedas"); never a verb, a
+        word fbcli does not know, a number or a word that turns or names a meaning around it.
+        Runs are found on the tables (`_runs`, the words as they are spelt), then parsed."""
+        words = _WORD.findall(text)
+        n = len(words)
+        if n < MIN_SPAN + 1 or n > MAX_SPAN_WORDS:
+            return None
+        low = [w.lower() for w in words]
+        shortest = max(MIN_SPAN, int(MIN_SPAN_SHARE * n + 0.999))
+        runs = sorted(((j - i, i, j) for i, j in self._runs(words) if j - i >= shortest), reverse=True)
+        for _, i, j in runs:
+            outside = slots.frame_words(low[:i]) + slots.frame_words(low[j:])
+            if not all(slots.is_frame(w) and not is_verb(w) for w in outside):
+                continue
+            sentence = " ".join(words[i:j])
+            try:
+                return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
+            except Exception:  # noqa: BLE001 - the parser's own checks refuse it: a shorter run
+                continue
+        return None
+
+    def _runs(self, words: list[str]):
+        """(start, end) of every run of `words`, at least two long and shorter than all of them,
+        that the tables accept as a whole sentence, each word read as one of its own terminals."""
+        lalr = self._lalr
+        n = len(words)
+        for i in range(n):
+            stacks = {(lalr.start,)}
+            for j in range(i, n):
+                nxt = set()
+                for t, _, c in self.options(words[j]):
+                    if c == 0.0:
+                        for st in stacks:
+                            shifted = lalr.step(st, t)
+                            if shifted is not None:
+                                nxt.add(shifted)
+                stacks = nxt
+                if not stacks:
+                    break
+                if j > i and j - i + 1 < n and any(lalr.step(st, "$END") is not None for st in stacks):
+                    yield i, j + 1
 
     def _searched(self, text: str, n: int) -> Candidate | None:
         """The nearest sentence to `text` (of `n` words) worth asking about, by the search alone."""
@@ -234,18 +379,26 @@ class Fallback:
             return None
         try:
             sentence = collapse(normalise(clause))
-            return Candidate(sentence, self._parser.parse_exact(sentence), SLOTS_DISTANCE)
+            return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
         except Exception:  # noqa: BLE001 - not a sentence of the grammar: look near it
             return self._searched(clause, len(_WORD.findall(clause))) or self._from_slots(clause)
 
     def _from_slots(self, text: str) -> Candidate | None:
-        sentence = slots.propose(text.replace("\u2019", "'"), self._vocab.guess_lang(text))
+        sentence = slots.propose(apostrophes(text), self._vocab.guess_lang(text))
         if sentence is None:
             return None
         try:
-            return Candidate(sentence, self._parser.parse_exact(sentence), SLOTS_DISTANCE)
+            return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
         except Exception:  # noqa: BLE001 - a sentence the grammar refuses is never proposed
             return None
+
+
+def _swapped(word: str) -> list[str]:
+    """`word` (of at least three letters) with each pair of neighbouring letters swapped."""
+    if len(word) < 3 or not word.isalpha():
+        return []
+    return [word[:i] + word[i + 1] + word[i] + word[i + 2:] for i in range(len(word) - 1)
+            if word[i] != word[i + 1]]
 
 
 def decide(found: list[Candidate], n_words: int, max_distance: float, max_per_word: float,
