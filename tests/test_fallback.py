@@ -337,6 +337,19 @@ def test_clauses_that_disagree_propose_nothing(parser, text):
     assert e.value.candidate is None
 
 
+def _asked_or_understood(parser, typed, proposed):
+    """The meaning of `proposed`: asked about, or (session 6) understood exactly by a reading of
+    `typed` (fbcli/language/readings.py: repairs, frames, edge material; tests/test_readings.py)."""
+    want = parser.parse_exact(proposed)
+    try:
+        got = parser.parse(typed)
+    except ParseError as e:
+        c = e.candidate
+        assert c is not None and c.intent == want and parser.parse_exact(c.text) == c.intent
+        return
+    assert got == want
+
+
 @pytest.mark.parametrize("typed,proposed", [
     ("move it left, no, right", "right"),                      # a marker clause: "no", "no wait", "sorry"
     ("more to the left, no wait, right", "right"),
@@ -352,15 +365,13 @@ def test_clauses_that_disagree_propose_nothing(parser, text):
 def test_a_self_repair_is_read_as_what_follows_it(parser, typed, proposed):
     """Session 6: the last part after a self-repair marker is what the speaker means, asked about
     (session 5 refused "move it left, no, right": the clauses disagree)."""
-    with pytest.raises(ParseError) as e:
-        parser.parse(typed)
-    c = e.value.candidate
-    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+    _asked_or_understood(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", [
     "turn right at the lights, no wait, left",     # something fbcli does not know was repaired
-    "put the hammer in the box. no, the shelf",    # what follows is no request of its own
+    "put the hammer in the box. no, the fridge",   # what follows is no request of its own (the
+                                                   # shelf would be spliced in: tests/test_readings.py)
     "slow down, no need to rush",                  # a "no" inside a clause is no marker
     "the hammer is quite heavy, no?", "no, thanks",
 ])
@@ -403,10 +414,7 @@ def test_meaning_words_read_through_framing_comparisons_and_amount_verbs(typed, 
 def test_a_sentence_of_the_grammar_inside_a_request_frame_is_asked_about(parser, typed, proposed):
     """Session 6: the longest run of words the grammar reads, when every word around it only
     frames the request (Fallback._from_span)."""
-    with pytest.raises(ParseError) as e:
-        parser.parse(typed)
-    c = e.value.candidate
-    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+    _asked_or_understood(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", [
@@ -432,14 +440,11 @@ def test_a_run_with_anything_but_framing_around_it_is_refused(parser, text):
 ])
 def test_a_request_followed_by_its_explanation_is_asked_about(parser, typed, proposed):
     """Session 6: clauses after the request that only explain it (slots.explanation) are left out."""
-    with pytest.raises(ParseError) as e:
-        parser.parse(typed)
-    c = e.value.candidate
-    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+    _asked_or_understood(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", [
-    "put the hammer in the box. no, the shelf",      # a repair, not an explanation
+    "put the hammer in the box. no, the fridge",     # a repair, not an explanation
     "slower, because it is too fast",                # names a manner: not only an explanation
     "open the window, it's hot in here",             # the request is none the grammar reads
 ])

@@ -10,6 +10,7 @@ the end. A phrase with a word that means something to the grammar ("right", "ok"
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 from fbcli.language.tokens import fold, is_word, match_at, match_before, phrase_index, tokenise
 
@@ -76,9 +77,9 @@ TAGS = {
 # clause dropped on its own ("move it left, right"), at the end only as a tag question ("…, right?"),
 # and at the start the reading is not taken when what is left has no direction of its own
 # ("right, a bit more": more to the right?)
-DANGER = frozenset(fold(w) for w in "right left then no so back up down more again o".split())
+DANGER = frozenset(fold(w) for w in "right left then no back up down more again o".split())
 # words that say something alone (thanks = an approval) but only courtesy or urgency at an edge
-COURTESY = frozenset(fold(w) for w in "please thanks cheers gracias now ahora porfa ya".split())
+COURTESY = frozenset(fold(w) for w in "please thanks thank cheers gracias now ahora porfa ya favor".split())
 
 
 def _split(block: str) -> list[str]:
@@ -98,18 +99,14 @@ class Stripped:
     danger: bool = False      # a DANGER word was dropped at the start
 
 
-def words_of_lists() -> set[str]:
-    """Every word of the lists above (folded)."""
-    return {fold(w) for lst in (VOCATIVES, LEADS, TAGS) for block in lst.values()
-            for p in _split(block) for w in tokenise(p) if is_word(w)}
-
-
 class Edges:
-    """The lists above, indexed. `meaningful`: the folded words that mean something said alone
-    ("right", "ok", «vale», "stop": readings.py asks the grammar) and so need punctuation around them."""
+    """The lists above, indexed. `means(phrase)`: whether a phrase (folded, one space between words)
+    means something said alone ("right", "ok", «vale», "wait": readings.py asks the grammar), so that
+    it needs punctuation around it; so does any phrase with a DANGER word. Courtesy never does."""
 
-    def __init__(self, meaningful: frozenset[str]):
-        self._meaningful = (meaningful - COURTESY) | DANGER
+    def __init__(self, means: Callable[[str], bool]):
+        self._means = means
+        self._meaningful: dict[str, bool] = {}
         self._lang: dict[tuple[str, ...], str] = {}
         self._lists = {lang: (self._index(lang, LEADS, VOCATIVES), self._index(lang, TAGS, VOCATIVES),
                               self._index(lang, LEADS, TAGS, VOCATIVES)) for lang in ("en", "es")}
@@ -132,8 +129,16 @@ class Edges:
         return len(phrases) == 1 and not any(fold(w) in DANGER for w in phrases[0])
 
     def _bound(self, seg: list[str]) -> bool:
-        """Whether the phrase `seg` must be set apart by punctuation (it holds a meaningful word)."""
-        return any(fold(w) in self._meaningful for w in seg)
+        """Whether the phrase `seg` must be set apart by punctuation (it means something alone)."""
+        words = [fold(w) for w in seg]
+        if any(w in DANGER for w in words):
+            return True
+        if set(words) & COURTESY:
+            return False
+        key = " ".join(words)
+        if key not in self._meaningful:
+            self._meaningful[key] = self._means(key)
+        return self._meaningful[key]
 
     def _count(self, seg: list[str], dropped: dict[str, int]) -> None:
         lang = self._lang.get(tuple(fold(w) for w in seg))

@@ -210,7 +210,8 @@ class Morphology:
                 hit = self._first(attach(b, clitics) for b in _tu_from_theme(v[:-1], v[-1]))
                 if hit:
                     return hit
-            if v[-1] in "ae":
+            # usted: an unaccented ending (pare, póngalo); «dejé» is a preterite, not «deje»
+            if v[-1] in "ae" and (clitics or not accented_end):
                 hit = self._first(attach(b, clitics) for b in _usted_to_tu(v))
                 if hit:
                     return hit

@@ -18,7 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from fbcli.language import repair
-from fbcli.language.edges import Edges, words_of_lists
+from fbcli.language.edges import Edges
 from fbcli.language.frames import Frames
 from fbcli.language.morph import CHAT_EN, CHAT_ES, Morphology, undrawn
 from fbcli.language.tokens import fold, is_word, join, tokenise
@@ -47,15 +47,12 @@ class Readings:
                 lang = "en" if t.startswith("EN_") else "es" if t.startswith("ES_") else None
                 self._by_fold[lang].setdefault(fold(spelling), spelling)
         self._known = frozenset(vocab.by_spelling)
-        # the lists' words that are an utterance by themselves: set apart by punctuation only
-        meaningful = frozenset(w for w in words_of_lists() if w in self._by_fold_any() and parses(w))
-        self.edges = Edges(meaningful)
+        # a list's phrase that is an utterance by itself is set apart by punctuation only
+        known = set().union(*self._by_fold.values())
+        self.edges = Edges(lambda p: any(w in known for w in p.split()) and parses(p))
         self.morph = Morphology(lambda w: self._by_fold["es"].get(fold(w)),
                                 lambda w: self._by_fold["en"].get(fold(w)))
         self.frames = Frames(self.morph)
-
-    def _by_fold_any(self) -> set[str]:
-        return set().union(*self._by_fold.values())
 
     def known(self, word: str) -> bool:
         return word.lower() in self._known
