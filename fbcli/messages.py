@@ -118,6 +118,15 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "cancelled": ("Cancelled (Ctrl-C); nothing moved and nothing was learned.",
                   "Cancelado (Ctrl-C); no se ha movido nada ni se ha aprendido nada."),
     "moving": ("… moving (Ctrl-C stops the arm)", "… en marcha (Ctrl-C para el brazo)"),
+    "banner": ("fbcli — talk to the PA-10. Try: put the cube in the middle of the table · "
+               "a little more to the left · OK · help (or ?) · quit (Ctrl-D). Ctrl-C stops the arm.",
+               "fbcli — habla con el PA-10. Prueba: pon el cubo en el centro de la mesa · "
+               "un poco más a la izquierda · vale · ayuda (o ?) · salir (Ctrl-D). Ctrl-C para el brazo."),
+    "banner_realtime": ("fbcli --realtime — the arm moves while you talk: 'more slowly', 'stop', "
+                        "'a little more to the left' act at once. quit (Ctrl-D) to leave, Ctrl-C stops the arm.",
+                        "fbcli --realtime — el brazo se mueve mientras hablas: «más despacio», «para», "
+                        "«un poco más a la izquierda» actúan al momento. salir (Ctrl-D) para terminar, "
+                        "Ctrl-C para el brazo."),
     "toolbar_starting": ("starting the simulation… (you can type already)",
                          "arrancando la simulación… (ya puedes escribir)"),
     "starting_arm": ("… starting the simulation (Ctrl-C cancels)", "… arrancando la simulación (Ctrl-C cancela)"),

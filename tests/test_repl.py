@@ -245,6 +245,28 @@ def test_reset_all_at_the_prompt_asks_first_and_only_a_yes_forgets(tmp_path):
         db.close()
 
 
+@pytest.mark.parametrize("lang, env, first", [
+    ("es", {}, "fbcli — habla con el PA-10. Prueba: pon el cubo"),
+    ("auto", {"LC_ALL": "", "LC_MESSAGES": "", "LANG": "es_ES.UTF-8"}, "fbcli — habla con el PA-10"),
+    ("auto", {"LC_ALL": "", "LC_MESSAGES": "", "LANG": "C.UTF-8"}, "fbcli — talk to the PA-10. Try:"),
+    ("en", {"LANG": "es_ES.UTF-8"}, "fbcli — talk to the PA-10")])
+def test_the_banner_and_the_goodbye_are_in_the_operators_language(tmp_path, monkeypatch, lang, env, first):
+    for k, v in env.items():
+        monkeypatch.setenv(k, v)
+    s, db, robot = _pipe_session(tmp_path)
+    console = Console(file=open(os.devnull, "w"), width=200, no_color=True, record=True)
+    try:
+        with create_pipe_input() as inp:
+            inp.send_text("\x04")
+            with create_app_session(input=inp, output=DummyOutput()):
+                assert repl.run(s, {"lang": lang}, input=inp, output=DummyOutput(), console=console) == 0
+    finally:
+        robot.close()
+        db.close()
+    text = console.export_text()
+    assert text.startswith(first) and text.rstrip().endswith("Adiós." if "habla" in first else "Bye.")
+
+
 class _CountingParser:
     """The session's parser, counting the lines it is asked to parse."""
 

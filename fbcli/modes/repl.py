@@ -22,7 +22,7 @@ from rich.console import Console
 
 from fbcli.confirm import reply
 from fbcli.errors import FbcliError, ParseError
-from fbcli.messages import say
+from fbcli.messages import operator_lang, say
 from fbcli.migration_notes import StartNotes
 from fbcli.modes.common import alias, is_clear, safe_handle, turn_lines
 from fbcli.modes.interrupt import Cancelled, Interrupts
@@ -31,8 +31,7 @@ from fbcli.render import Style, can_encode
 from fbcli.sanitise import visible
 from fbcli.wrap import fit
 
-BANNER = ("fbcli — talk to the PA-10. Try: put the cube in the middle of the table · "
-          "a little more to the left · OK · help (or ?) · quit (Ctrl-D). Ctrl-C stops the arm.")
+BANNER = say("banner", "en")         # what the REPL says first (in Spanish: say("banner", "es"))
 PROMPT = "fbcli> "
 CONFIRM_PROMPT = {"en": "(yes / no)> ", "es": "(sí / no)> "}
 ERASE_LINE_ABOVE = "\x1b[1A\x1b[2K"          # cursor up one line, clear it
@@ -254,7 +253,7 @@ def _loop(session, opts: dict, *, input, output, console, at_prompt, notes) -> i
         s = current()
         return s.robot_started if s is not None else None
 
-    lang = opts.get("lang") if opts.get("lang") in ("en", "es") else "en"
+    lang = operator_lang(opts.get("lang"))     # its own words, before any answer: --lang, else the locale's
     prompt = make_prompt(current, input=input, output=output, lang=lang)
     history = prompt.history if isinstance(prompt.history, UnderstoodHistory) else None
     ascii_ = opts.get("ascii", False) or not can_encode(console.file)
@@ -328,7 +327,7 @@ def _loop(session, opts: dict, *, input, output, console, at_prompt, notes) -> i
         return code
 
     interrupts = Interrupts(robot, on_first=again_note)
-    console.print(BANNER)
+    console.print(say("banner", lang))
     while True:
         note_migration()
         try:

@@ -20,14 +20,13 @@ import threading
 from collections import deque
 from typing import Callable
 
-from fbcli.messages import say
+from fbcli.messages import operator_lang, say
 from fbcli.modes.common import turn_lines
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line
 from fbcli.render import Style, echo
 
-BANNER = ("fbcli --realtime — the arm moves while you talk: 'more slowly', 'stop', "
-          "'a little more to the left' act at once. quit (Ctrl-D) to leave, Ctrl-C stops the arm.")
+BANNER = say("banner_realtime", "en")     # what it says first (in Spanish: say("banner_realtime", "es"))
 
 
 def status_text(robot, heard: str | None = None, lang: str = "en") -> str:
@@ -219,7 +218,7 @@ def run(session, robot, opts: dict, *, input=None, output=None, write=None) -> i
                     Style.from_env(sys.stdout, ascii=True if opts.get("ascii") else None,
                                    plots=opts.get("plots"), verbose=opts.get("verbose", False)))
     ui = PromptThread(worker, robot, session, input, output)
-    worker.write(BANNER)                  # before the prompt is drawn: no prompt line above it
+    worker.write(say("banner_realtime", operator_lang(opts.get("lang"))))   # before the prompt is drawn
     ui.start()
     ui.ready.wait()
     try:
