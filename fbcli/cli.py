@@ -8,38 +8,63 @@ import sys
 from fbcli import __version__
 from fbcli.domain import FAMILIES
 from fbcli.errors import FbcliError
+from fbcli.lang import command_line_lang
 from fbcli.private import UMASK
 from fbcli.sanitise import visible
+from fbcli.usage import Parser
 
 DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, imprecise "
                "corrections ('a little more to the left', 'más despacio') and approvals, "
                "in English and Spanish.")
+DESCRIPTION_ES = ("Enseña a un brazo robot PA-10 simulado hablándole: órdenes, correcciones imprecisas "
+                  "(«un poco más a la izquierda», 'a little more to the left') y aprobaciones, "
+                  "en español y en inglés.")
 
 
 #: --seed takes what numpy's generator takes: a whole number 0 <= seed < 2**63.
 MAX_SEED = 2**63 - 1
 
 
-def seed_arg(text: str) -> int:
-    """--seed's value: a non-negative whole number (argparse turns the ValueError into a usage error)."""
-    try:
-        n = int(text.strip(), 10)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a whole number from 0 to {MAX_SEED}, not {text!r}") from None
-    if not 0 <= n <= MAX_SEED:
-        raise argparse.ArgumentTypeError(f"must be a whole number from 0 to {MAX_SEED}, not {text!r}")
-    return n
+def _bad(lang: str, en: str, es: str) -> argparse.ArgumentTypeError:
+    return argparse.ArgumentTypeError(es if lang == "es" else en)
 
 
-def name_arg(what: str, text_only: bool = False):
-    """A --user / --db value: refused when empty or blank (it would silently mean the default);
-    `text_only` (a user name): also when it is not valid UTF-8 (a path may be any bytes)."""
+def seed_arg(lang: str = "en"):
+    """--seed's check: a non-negative whole number (argparse turns the error into a usage error)."""
+    def check(text: str) -> int:
+        try:
+            n = int(text.strip(), 10)
+        except ValueError:
+            n = -1
+        if not 0 <= n <= MAX_SEED:
+            raise _bad(lang, f"must be a whole number from 0 to {MAX_SEED}, not {visible(text)!r}",
+                       f"debe ser un número entero de 0 a {MAX_SEED}, no «{visible(text)}»")
+        return n
+    check.__name__ = "seed"
+    return check
+
+
+#: what each name_arg checks, as its messages call it
+NAMES = {"user": ("the user name", "el nombre de usuario"), "new_name": ("the new name", "el nombre nuevo"),
+         "db": ("the database path", "la ruta de la base de datos"), "config": ("the config path", "la ruta de la configuración"),
+         "output": ("the output path", "la ruta de salida"), "file": ("the file name", "el nombre del archivo")}
+
+
+def name_arg(what: str, lang: str = "en", text_only: bool = False):
+    """A --user / --db value (`what`: a key of NAMES): refused when empty or blank (it would
+    silently mean the default); `text_only` (a user name): also when it is not valid UTF-8 (a path
+    may be any bytes)."""
+    en, es = NAMES[what]
+
     def check(text: str) -> str:
-        if not text.strip() or "\x00" in text:
-            raise argparse.ArgumentTypeError(f"{what} must not be empty (leave the option out for the default)"
-                                             if "\x00" not in text else f"{what} must not contain NUL")
+        if "\x00" in text:
+            raise _bad(lang, f"{en} must not contain NUL", f"{es} no puede contener NUL")
+        if not text.strip():
+            raise _bad(lang, f"{en} must not be empty (leave the option out for the default)",
+                       f"{es} no puede estar vacío (omite la opción para el valor por defecto)")
         if text_only and as_text(text) != text:
-            raise argparse.ArgumentTypeError(f"{what} is not valid UTF-8 text: {visible(as_text(text))!r}")
+            shown = visible(as_text(text))
+            raise _bad(lang, f"{en} is not valid UTF-8 text: {shown!r}", f"{es} no es texto UTF-8 válido: «{shown}»")
         return text
     check.__name__ = what          # argparse names the type in its messages
     return check
@@ -55,43 +80,74 @@ def as_text(arg: str) -> str:
 TEXT_ARGS = ("utterances", "commands", "task", "since")
 
 
-def rate_arg(text: str) -> float:
-    """--rate: a finite positive factor of real time, at most 1000."""
-    try:
-        r = float(text)
-    except ValueError:
-        r = float("nan")
-    if not 0 < r <= 1000:
-        raise argparse.ArgumentTypeError(f"must be a number above 0 and at most 1000, not {text!r}")
-    return r
+def rate_arg(lang: str = "en"):
+    """--rate's check: a finite positive factor of real time, at most 1000."""
+    def check(text: str) -> float:
+        try:
+            r = float(text)
+        except ValueError:
+            r = float("nan")
+        if not 0 < r <= 1000:
+            raise _bad(lang, f"must be a number above 0 and at most 1000, not {visible(text)!r}",
+                       f"debe ser un número mayor que 0 y como mucho 1000, no «{visible(text)}»")
+        return r
+    check.__name__ = "rate"
+    return check
 
 
-def _session_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--user", default=None, type=name_arg("the user name", text_only=True),
-                   help="who is teaching (default: $FBCLI_USER, else the OS user)")
-    p.add_argument("--db", default=None, type=name_arg("the database path"),
-                   help="task database: a file or postgresql://user@host:port/dbname "
-                   "(default: $FBCLI_DB, else the config's db, else the user data dir)")
-    p.add_argument("--model", choices=FAMILIES, default=None, help="family for new parameters")
+def _session_options(p: Parser) -> None:
+    t, lang = p.t, p.lang
+    p.add_argument("--user", default=None, type=name_arg("user", lang, text_only=True), metavar=t("USER", "USUARIO"),
+                   help=t("who is teaching (default: $FBCLI_USER, else the OS user)",
+                          "quién enseña (por defecto: $FBCLI_USER, si no el usuario del sistema)"))
+    p.add_argument("--db", default=None, type=name_arg("db", lang),
+                   help=t("task database: a file or postgresql://user@host:port/dbname "
+                          "(default: $FBCLI_DB, else the config's db, else the user data dir)",
+                          "base de datos de tareas: un archivo o postgresql://usuario@host:puerto/base "
+                          "(por defecto: $FBCLI_DB, si no la db de la configuración, si no el directorio "
+                          "de datos del usuario)"))
+    p.add_argument("--model", choices=FAMILIES, default=None,
+                   help=t("family for new parameters", "familia de los parámetros nuevos"))
     p.add_argument("--rules", choices=("adaptive", "paper"), default=None,
-                   help="update rules: adaptive (floor, re-widening) or the paper's, literally")
+                   help=t("update rules: adaptive (floor, re-widening) or the paper's, literally",
+                          "reglas de actualización: adaptive (suelo, re-ensanchado) o las del artículo, al pie de la letra"))
     p.add_argument("--no-shared-priors", dest="shared_priors", action="store_false", default=None,
-                   help="a new user's first models come from the library only, not from what other "
-                        "users of the same database taught")
-    p.add_argument("--seed", type=seed_arg, default=None, help="seed for sampling and simulation")
-    p.add_argument("--json", action="store_true", help="one Turn JSON object per input line")
-    p.add_argument("--lang", choices=("auto", "en", "es"), default=None, help="language of messages")
-    p.add_argument("--gui", action="store_true", help="open PyBullet's GUI (needs a display)")
-    p.add_argument("--strict", action="store_true", help="piped input: stop at the first line not understood")
-    p.add_argument("--config", default=None, type=name_arg("the config path"), help="config file (default: $FBCLI_CONFIG, else the user config dir)")
-    p.add_argument("--voice", action="store_true", help="push-to-talk speech input (extra 'voice')")
-    p.add_argument("--realtime", action="store_true", help="run the simulation against the wall clock")
-    p.add_argument("--rate", type=rate_arg, default=None, help="with --realtime: times real time (default 1)")
+                   help=t("a new user's first models come from the library only, not from what other "
+                          "users of the same database taught",
+                          "los primeros modelos de un usuario nuevo salen solo de la biblioteca, no de lo que "
+                          "enseñaron otros usuarios de la misma base de datos"))
+    p.add_argument("--seed", type=seed_arg(lang), default=None, metavar=t("SEED", "SEMILLA"),
+                   help=t("seed for sampling and simulation", "semilla del muestreo y de la simulación"))
+    p.add_argument("--json", action="store_true",
+                   help=t("one Turn JSON object per input line", "un objeto JSON Turn por línea de entrada"))
+    p.add_argument("--lang", choices=("auto", "en", "es"), default=None,
+                   help=t("language of messages (auto: each utterance's; this help: the locale's)",
+                          "idioma de los mensajes (auto: el de cada frase; esta ayuda: el del entorno)"))
+    p.add_argument("--gui", action="store_true",
+                   help=t("open PyBullet's GUI (needs a display)", "abre la ventana de PyBullet (necesita pantalla)"))
+    p.add_argument("--strict", action="store_true",
+                   help=t("piped input: stop at the first line not understood",
+                          "entrada por tubería: para en la primera línea que no se entienda"))
+    p.add_argument("--config", default=None, type=name_arg("config", lang),
+                   help=t("config file (default: $FBCLI_CONFIG, else the user config dir)",
+                          "archivo de configuración (por defecto: $FBCLI_CONFIG, si no el directorio de "
+                          "configuración del usuario)"))
+    p.add_argument("--voice", action="store_true",
+                   help=t("push-to-talk speech input (extra 'voice')", "entrada de voz pulsando para hablar (extra «voice»)"))
+    p.add_argument("--realtime", action="store_true",
+                   help=t("run the simulation against the wall clock", "la simulación corre al ritmo del reloj"))
+    p.add_argument("--rate", type=rate_arg(lang), default=None, metavar=t("RATE", "RITMO"),
+                   help=t("with --realtime: times real time (default 1)",
+                          "con --realtime: veces el tiempo real (por defecto 1)"))
     p.add_argument("--plots", choices=("all", "changed", "none"), default=None,
-                   help="plots after a turn: every parameter, the one that matters (default), or none")
-    p.add_argument("--verbose", action="store_true", help="show the program and every step in full")
-    p.add_argument("-c", "--command", dest="commands", action="append", default=None, metavar="TEXT",
-                   help="say TEXT and exit (repeatable: -c 'put the cube on the shelf' -c OK)")
+                   help=t("plots after a turn: every parameter, the one that matters (default), or none",
+                          "gráficos tras cada turno: todos los parámetros, el que importa (por defecto) o ninguno"))
+    p.add_argument("--verbose", action="store_true",
+                   help=t("show the program and every step in full", "muestra el programa y cada paso completos"))
+    p.add_argument("-c", "--command", dest="commands", action="append", default=None,
+                   metavar=t("TEXT", "TEXTO"),
+                   help=t("say TEXT and exit (repeatable: -c 'put the cube on the shelf' -c OK)",
+                          "di TEXTO y termina (repetible: -c \"pon el cubo en la estantería\" -c vale)"))
 
 
 EXAMPLES = """examples:
@@ -105,94 +161,150 @@ EXAMPLES = """examples:
   fbcli export --user ana -o ana.json     then: fbcli import ana.json
   fbcli listen a.wav b.wav                recognise speech files (extra 'voice')
 """
+EXAMPLES_ES = """ejemplos:
+  fbcli --lang es                         habla con el brazo en un prompt (ayuda o ? dice lo que entiende)
+  fbcli --user ana --seed 1 < guion.fb    un guion por tubería, una frase por línea
+  fbcli -c "pon el cubo en la estantería" -c vale
+                                          de una vez: di estas líneas, muestra las respuestas, termina
+  fbcli --json < guion.fb                 un objeto JSON Turn por línea, para otros programas
+  fbcli --realtime                        corrige el brazo mientras se mueve
+  fbcli parse "un poco más a la izquierda"
+  fbcli export --user ana -o ana.json     y luego: fbcli import ana.json
+  fbcli listen a.wav b.wav                reconoce archivos de voz (extra «voice»)
+"""
 
 
-def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="fbcli", description=DESCRIPTION, epilog=EXAMPLES,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--version", action="version", version=f"fbcli {__version__}")
+def build_parser(lang: str = "en") -> Parser:
+    """The command line's parser, its help and usage errors in `lang` ("en" | "es")."""
+    p = Parser(prog="fbcli", lang=lang, description=DESCRIPTION_ES if lang == "es" else DESCRIPTION,
+               epilog=EXAMPLES_ES if lang == "es" else EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    t = p.t
+    p.add_argument("--version", action="version", version=f"fbcli {__version__}",
+                   help=t("show fbcli's version and exit", "muestra la versión de fbcli y termina"))
     _session_options(p)
     sub = p.add_subparsers(dest="command", metavar="{parse,do,export,import,listen,report,db}")
+    db_help = t("task database file", "archivo de la base de datos de tareas")
 
-    sp = sub.add_parser("parse", help="parse utterances only (no robot, no database)",
-                        description="Parse utterances and print what they mean; nothing moves, nothing is stored.")
-    sp.add_argument("--json", action="store_true", dest="json", help="Intent JSON, one object per line")
-    sp.add_argument("utterances", nargs="*", help="utterances (default: one a line from stdin)")
+    sp = sub.add_parser("parse", help=t("parse utterances only (no robot, no database)",
+                                        "solo analiza frases (sin robot ni base de datos)"),
+                        description=t("Parse utterances and print what they mean; nothing moves, nothing is stored.",
+                                      "Analiza frases y muestra lo que significan; nada se mueve, nada se guarda."))
+    sp.add_argument("--json", action="store_true", dest="json",
+                    help=t("Intent JSON, one object per line", "JSON Intent, un objeto por línea"))
+    sp.add_argument("utterances", nargs="*", help=t("utterances (default: one a line from stdin)",
+                                                    "frases (por defecto: una por línea de la entrada)"))
 
-    dp = sub.add_parser("do", help="say the utterances given and exit (like -c)",
-                        description="Say each utterance in turn, print the answers as a piped script would, exit.")
-    dp.add_argument("utterances", nargs="+", help="utterances, e.g. 'put the cube on the shelf' OK")
+    dp = sub.add_parser("do", help=t("say the utterances given and exit (like -c)",
+                                     "di las frases dadas y termina (como -c)"),
+                        description=t("Say each utterance in turn, print the answers as a piped script would, exit.",
+                                      "Di cada frase por turno, muestra las respuestas como un guion por tubería, "
+                                      "termina."))
+    dp.add_argument("utterances", nargs="+", help=t("utterances, e.g. 'put the cube on the shelf' OK",
+                                                    "frases, p. ej. \"pon el cubo en la estantería\" vale"))
 
-    ep = sub.add_parser("export", help="JSON of a user's learned parameters and events",
-                        description="Write a user's learned parameters and events as JSON (read back by import).")
-    ep.add_argument("--user", default=argparse.SUPPRESS, type=name_arg("the user name", text_only=True),
-                    help="whose parameters (required)")
-    ep.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("the database path"), help="task database file")
-    ep.add_argument("-o", "--output", default="-", type=name_arg("the output path"), help="file to write (default: stdout)")
+    ep = sub.add_parser("export", help=t("JSON of a user's learned parameters and events",
+                                         "JSON de los parámetros aprendidos y los eventos de un usuario"),
+                        description=t("Write a user's learned parameters and events as JSON (read back by import).",
+                                      "Escribe en JSON los parámetros aprendidos y los eventos de un usuario "
+                                      "(import los lee)."))
+    ep.add_argument("--user", default=argparse.SUPPRESS, type=name_arg("user", lang, text_only=True),
+                    metavar=t("USER", "USUARIO"),
+                    help=t("whose parameters (required)", "de quién son los parámetros (obligatorio)"))
+    ep.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
+    ep.add_argument("-o", "--output", default="-", type=name_arg("output", lang), metavar=t("OUTPUT", "SALIDA"),
+                    help=t("file to write (default: stdout)", "archivo que escribir (por defecto: la salida)"))
 
-    ip = sub.add_parser("import", help="read back a file written by export",
-                        description="Merge a file written by `fbcli export` into the task database.")
-    ip.add_argument("file", type=name_arg("the file name"), help="the JSON file written by export")
-    ip.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("the database path"), help="task database file")
+    ip = sub.add_parser("import", help=t("read back a file written by export", "lee un archivo escrito por export"),
+                        description=t("Merge a file written by `fbcli export` into the task database.",
+                                      "Une a la base de datos de tareas un archivo escrito por `fbcli export`."))
+    ip.add_argument("file", type=name_arg("file", lang),
+                    help=t("the JSON file written by export", "el archivo JSON escrito por export"))
+    ip.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
 
-    rp = sub.add_parser("report", help="learning curves: corrections and dispersion per execution, per user and task")
-    rp.add_argument("--user", action="append", dest="users", metavar="U", type=name_arg("the user name", text_only=True),
-                    help="only this user (repeat for several, side by side; default: everyone)")
-    rp.add_argument("--task", default=None, metavar="T", help="only this task (store, pick, give, press, home)")
-    rp.add_argument("--since", default=None, metavar="DATE", help="only events from DATE (YYYY-MM-DD[ HH:MM])")
-    rp.add_argument("--json", action="store_true", dest="json", help="one JSON document (docs/interfaces.md)")
-    rp.add_argument("--html", default=None, metavar="FILE", type=name_arg("the output path"), help="write a self-contained HTML report to FILE")
-    rp.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("the database path"), help="task database file")
-    rp.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS, help="language of the report")
+    rp = sub.add_parser("report", help=t("learning curves: corrections and dispersion per execution, per user and task",
+                                         "curvas de aprendizaje: correcciones y dispersión por ejecución, por "
+                                         "usuario y tarea"))
+    rp.add_argument("--user", action="append", dest="users", metavar="U", type=name_arg("user", lang, text_only=True),
+                    help=t("only this user (repeat for several, side by side; default: everyone)",
+                           "solo este usuario (repite para varios, uno al lado de otro; por defecto: todos)"))
+    rp.add_argument("--task", default=None, metavar="T",
+                    help=t("only this task (store, pick, give, press, home)", "solo esta tarea (store, pick, give, press, home)"))
+    rp.add_argument("--since", default=None, metavar=t("DATE", "FECHA"),
+                    help=t("only events from DATE (YYYY-MM-DD[ HH:MM])", "solo eventos desde FECHA (AAAA-MM-DD[ HH:MM])"))
+    rp.add_argument("--json", action="store_true", dest="json",
+                    help=t("one JSON document (docs/interfaces.md)", "un documento JSON (docs/interfaces.md)"))
+    rp.add_argument("--html", default=None, metavar=t("FILE", "ARCHIVO"), type=name_arg("output", lang),
+                    help=t("write a self-contained HTML report to FILE", "escribe en ARCHIVO un informe HTML autónomo"))
+    rp.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
+    rp.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
+                    help=t("language of the report", "idioma del informe"))
 
-    dp = sub.add_parser("db", help="the task database: check its health, or create / upgrade its schema")
+    dp = sub.add_parser("db", help=t("the task database: check its health, or create / upgrade its schema",
+                                     "la base de datos de tareas: comprueba su salud, o crea / actualiza su esquema"))
     dsub = dp.add_subparsers(dest="action", metavar="{check,migrate,rename-user}", required=True)
-    dc = dsub.add_parser("check", help="schema version, counts, integrity, learned == replay of the log")
-    dc.add_argument("--json", action="store_true", dest="json", help="one JSON object")
-    dm = dsub.add_parser("migrate", help="create the schema, or bring an older database to this fbcli's")
-    dr = dsub.add_parser("rename-user", help="give a user another name (what it taught stays its own)",
-                         description="Give user NAME the name NEW_NAME: e.g. one of two users kept apart "
-                                     "because their names differ only in case or accents.")
-    dr.add_argument("name", metavar="NAME", type=name_arg("the user name", text_only=True), help="the user's name now")
-    dr.add_argument("new_name", metavar="NEW_NAME", type=name_arg("the new name", text_only=True),
-                    help="the name to give")
+    dc = dsub.add_parser("check", help=t("schema version, counts, integrity, learned == replay of the log",
+                                         "versión del esquema, recuentos, integridad, lo aprendido == el registro "
+                                         "reproducido"))
+    dc.add_argument("--json", action="store_true", dest="json", help=t("one JSON object", "un objeto JSON"))
+    dm = dsub.add_parser("migrate", help=t("create the schema, or bring an older database to this fbcli's",
+                                           "crea el esquema, o lleva una base de datos anterior al de este fbcli"))
+    dr = dsub.add_parser("rename-user", help=t("give a user another name (what it taught stays its own)",
+                                               "da otro nombre a un usuario (lo que enseñó sigue siendo suyo)"),
+                         description=t("Give user NAME the name NEW_NAME: e.g. one of two users kept apart "
+                                       "because their names differ only in case or accents.",
+                                       "Da al usuario NOMBRE el nombre NUEVO_NOMBRE: p. ej. a uno de dos usuarios "
+                                       "separados porque sus nombres solo difieren en mayúsculas o acentos."))
+    dr.add_argument("name", metavar=t("NAME", "NOMBRE"), type=name_arg("user", lang, text_only=True),
+                    help=t("the user's name now", "el nombre del usuario ahora"))
+    dr.add_argument("new_name", metavar=t("NEW_NAME", "NUEVO_NOMBRE"), type=name_arg("new_name", lang, text_only=True),
+                    help=t("the name to give", "el nombre que darle"))
     for d in (dc, dm, dr):
-        d.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("the database path"), help="task database file")
-        d.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS, help="language of messages")
+        d.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
+        d.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
+                       help=t("language of messages", "idioma de los mensajes"))
 
-    lp = sub.add_parser("listen", help="recognise and parse speech from WAV files (extra 'voice')",
-                        description="Recognise each WAV file (16 kHz mono is best) and print what was understood.")
-    lp.add_argument("files", nargs="*", metavar="FILE", help="WAV files")
-    lp.add_argument("--wav", nargs="+", default=[], metavar="FILE", help="WAV files (the same as FILE ...)")
-    lp.add_argument("--json", action="store_true", dest="json", help="one JSON object per file")
-    lp.add_argument("--lang", choices=("en", "es"), default="en", help="the language spoken")
+    lp = sub.add_parser("listen", help=t("recognise and parse speech from WAV files (extra 'voice')",
+                                         "reconoce y analiza voz de archivos WAV (extra «voice»)"),
+                        description=t("Recognise each WAV file (16 kHz mono is best) and print what was understood.",
+                                      "Reconoce cada archivo WAV (mejor 16 kHz mono) y muestra lo que se entendió."))
+    wav = t("FILE", "ARCHIVO")
+    lp.add_argument("files", nargs="*", metavar=wav, help=t("WAV files", "archivos WAV"))
+    lp.add_argument("--wav", nargs="+", default=[], metavar=wav,
+                    help=t("WAV files (the same as FILE ...)", "archivos WAV (lo mismo que ARCHIVO ...)"))
+    lp.add_argument("--json", action="store_true", dest="json",
+                    help=t("one JSON object per file", "un objeto JSON por archivo"))
+    lp.add_argument("--lang", choices=("en", "es"), default="en", help=t("the language spoken", "el idioma hablado"))
     p._fbcli_sub = {"export": ep, "listen": lp}
     return p
 
 
-def check_options(parser: argparse.ArgumentParser, args) -> None:
+def check_options(parser: Parser, args) -> None:
     """Option combinations that cannot work are refused before anything starts."""
-    subs = getattr(parser, "_fbcli_sub", {})
+    subs, t = getattr(parser, "_fbcli_sub", {}), parser.t
     if args.command == "export" and not args.user:
-        subs["export"].error("export needs --user NAME")
+        subs["export"].error(t("export needs --user NAME", "export necesita --user NOMBRE"))
     if args.command == "listen":
         args.wav = list(args.files) + list(args.wav)
         if not args.wav:
-            subs["listen"].error("listen needs one or more WAV files: fbcli listen a.wav b.wav")
+            subs["listen"].error(t("listen needs one or more WAV files: fbcli listen a.wav b.wav",
+                                   "listen necesita uno o más archivos WAV: fbcli listen a.wav b.wav"))
     if args.rate is not None and not args.realtime:
-        parser.error("--rate only applies with --realtime")
+        parser.error(t("--rate only applies with --realtime", "--rate solo vale con --realtime"))
     if args.rate is None:
         args.rate = 1.0
     if args.commands and args.command is not None:
-        parser.error("-c cannot be combined with a subcommand")
+        parser.error(t("-c cannot be combined with a subcommand", "-c no se puede combinar con una suborden"))
     if args.command == "do":
         args.commands = list(args.utterances)
     if args.commands and (args.realtime or args.voice):
-        parser.error("-c and do take typed lines; --realtime and --voice read their own input")
+        parser.error(t("-c and do take typed lines; --realtime and --voice read their own input",
+                       "-c y do toman líneas escritas; --realtime y --voice leen su propia entrada"))
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else argv
+    lang = command_line_lang(argv)
+    parser = build_parser(lang)
     args = parser.parse_args(argv)
     for name in TEXT_ARGS:
         value = getattr(args, name, None)
@@ -207,7 +319,8 @@ def main(argv: list[str] | None = None) -> int:
     try:   # lazy: each sub-command's modules load only when it runs (--help, parse: no pybullet/scipy.stats)
         if args.command == "parse":
             if not args.utterances and sys.stdin is not None and sys.stdin.isatty():
-                print("Type utterances, one a line; Ctrl-D ends.", file=sys.stderr)
+                print(parser.t("Type utterances, one a line; Ctrl-D ends.",
+                               "Escribe frases, una por línea; Ctrl-D termina."), file=sys.stderr)
             from fbcli import parse_cmd
             return parse_cmd.run(args.utterances, as_json=args.json)
         if args.command in ("export", "import"):
@@ -234,10 +347,10 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     except Exception as exc:  # the last net: never a traceback for a user
         if isinstance(exc, FbcliError):
-            print(f"fbcli: {visible(exc.message_en)}", file=sys.stderr)
+            print(f"fbcli: {visible(exc.message(lang))}", file=sys.stderr)
             return 2
         if os.environ.get("FBCLI_DEBUG"):
             raise
-        print(f"fbcli: internal error: {type(exc).__name__}: {visible(exc)} (set FBCLI_DEBUG=1 for details)",
-              file=sys.stderr)
+        print("fbcli: " + parser.t("internal error", "error interno") + f": {type(exc).__name__}: {visible(exc)} "
+              + parser.t("(set FBCLI_DEBUG=1 for details)", "(FBCLI_DEBUG=1 da los detalles)"), file=sys.stderr)
         return 3

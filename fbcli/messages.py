@@ -1,11 +1,11 @@
 """Every sentence the session says, in English and Spanish."""
 from __future__ import annotations
 
-import os
 import re
 
 from fbcli.domain import (FAMILY_ES, OBJECTS_ES, PLACES_EN, PLACES_ES, REGIONS_ES,  # noqa: F401  (re-exported)
                           TASKS_ES)
+from fbcli.lang import operator_lang  # noqa: F401  (re-exported: messages.operator_lang)
 
 MESSAGES: dict[str, tuple[str, str]] = {
     "started": ("Holding the {obj} at the {place_en} — correct me, or say OK.",
@@ -205,15 +205,6 @@ REGION_AT = {"far_end": ("at the other end of the {place}", "en el otro extremo 
              "middle": ("in the middle of the {place}", "en el centro de {place_es}"),
              "left": ("on the left of the {place}", "a la izquierda de {place_es}"),
              "right": ("on the right of the {place}", "a la derecha de {place_es}")}
-
-
-def operator_lang(pref: str | None, environ=os.environ) -> str:
-    """The language of what is said before (or without) an utterance: `pref` ("en" | "es", from
-    --lang or the config), else the locale's (LC_ALL, LC_MESSAGES, LANG: "es…" is Spanish), else English."""
-    if pref in ("en", "es"):
-        return pref
-    locale = next((environ[k] for k in ("LC_ALL", "LC_MESSAGES", "LANG") if environ.get(k)), "")
-    return "es" if locale.lower().startswith("es") else "en"
 
 
 def quote(text: str, lang: str) -> str:

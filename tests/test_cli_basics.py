@@ -1,5 +1,6 @@
 """The command line's fast paths: --version, --help, and what they must not import."""
 import json
+import re
 import subprocess
 import sys
 
@@ -33,3 +34,45 @@ def test_version_and_help_import_nothing_heavy():
     for args in (["--version"], ["--help"]):
         mods = _modules_after(args)
         assert not [m for m in HEAVY if m in mods], args
+
+
+ES = {"LANG": "es_ES.UTF-8", "LC_ALL": "", "LC_MESSAGES": ""}
+
+
+def test_help_is_in_the_operators_language(run_fbcli):
+    es = run_fbcli("--lang", "es", "--help")
+    assert es.returncode == 0 and es.stdout.startswith("uso: fbcli")
+    for words in ("Enseña a un brazo robot PA-10", "opciones:", "muestra esta ayuda y termina",
+                  "quién enseña", "ejemplos:", "semilla del muestreo"):
+        assert words in es.stdout, words
+    assert "usage:" not in es.stdout and "show this help" not in es.stdout
+    by_locale = run_fbcli("report", "--help", env=ES)
+    assert by_locale.stdout.startswith("uso: fbcli report") and "solo este usuario" in by_locale.stdout
+    assert run_fbcli("--lang", "en", "db", "rename-user", "--help", env=ES).stdout.startswith("usage: fbcli db")
+    en = run_fbcli("--help", env={"LANG": "C.UTF-8", "LC_ALL": "", "LC_MESSAGES": ""})
+    assert en.stdout.startswith("usage: fbcli") and "who is teaching" in en.stdout
+
+
+def test_usage_errors_are_in_the_operators_language(run_fbcli):
+    cases = [(("--seed", "abc", "-c", "hola"), "argumento --seed: debe ser un número entero de 0 a"),
+             (("--model", "xx"), "argumento --model: valor no válido: 'xx' (elige entre"),
+             (("report", "--tsk", "x"), "argumentos desconocidos: --tsk x"),
+             (("db", "rename-user"), "faltan estos argumentos: NOMBRE, NUEVO_NOMBRE"),
+             (("export",), "export necesita --user NOMBRE"),
+             (("--rate", "3", "-c", "x"), "--rate solo vale con --realtime"),
+             (("--user", " ", "-c", "x"), "el nombre de usuario no puede estar vacío")]
+    for args, words in cases:
+        r = run_fbcli("--lang", "es", *args)
+        assert r.returncode == 2 and words in r.stderr and "uso: fbcli" in r.stderr, (args, r.stderr)
+        assert not re.search(r"\bargument\b|usage:", r.stderr) and "Traceback" not in r.stderr
+    r = run_fbcli("--seed", "abc", "-c", "hi")
+    assert r.returncode == 2 and "argument --seed: must be a whole number from 0 to" in r.stderr
+
+
+def test_the_spanish_error_table_covers_argparses_messages():
+    from fbcli.usage import spanish_error
+    assert spanish_error("argument --x: expected one argument") == "argumento --x: necesita un valor"
+    assert spanish_error("the following arguments are required: A, B") == "faltan estos argumentos: A, B"
+    assert spanish_error("argument --x: invalid choice: 'q' (choose from 'a', 'b')") == \
+        "argumento --x: valor no válido: 'q' (elige entre 'a', 'b')"
+    assert spanish_error("something fbcli said itself") == "something fbcli said itself"
