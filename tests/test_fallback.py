@@ -197,6 +197,7 @@ def test_ambiguous_or_far_is_refused(parser):
 @pytest.mark.parametrize("text,kept", [
     ("the other way", "other"), ("al revés", "revés"), ("overshot, go back a little", "back"),
     ("ease up on the pressure now", "ease"), ("you went past it", "past"), ("está un poco bajito", "está"),
+    ("un poco hacia atrás", "atrás"),        # session 6: had been asked as «un poco» (more of the same)
 ])
 def test_a_word_that_turns_the_meaning_is_never_dropped(parser, text, kept):
     """Dropping "other", "revés", "back", "ease", "past" or a complaint's subject proposed the same

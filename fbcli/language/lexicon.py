@@ -129,6 +129,7 @@ few speed velocity force pressure grip here there
 menos demasiado nunca tan ni sin medio media otra otro contrario revés reves está esta espera detente
 quieto debajo detrás junto fuera lado velocidad fuerza presión presion
 ahí ahi aquí aqui allí alli
+atrás atras backwards backward
 """.split())
 
 # … and vocatives, interjections and expletives (a general class: "faster bro", «más rápido, pana»).
