@@ -84,3 +84,25 @@ def test_vocatives_and_interjections_are_fillers(parser):
                   "jeez, a bit higher"):
         c = _candidate(parser, typed)
         assert c is not None, typed
+
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+_PIECES = ["zorp", "blicket", ",", ".", "no", "wait", "but", "pero", "digo", "I mean", "because", "it's", "is",
+           "so", "the", "a", "more", "left", "to", "slower", "please", "would you be so kind as to", "for me",
+           "put", "hammer", "shelf", "on", "pon", "el", "martillo", "en", "la", "estantería", "más", "izquierda",
+           "que", "se", "cae", "than", "that", "right now", "un", "poco", "mate", "pana", "too", "fast"]
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.lists(st.one_of(st.sampled_from(_PIECES), st.text(max_size=6)), max_size=12))
+def test_the_structural_rules_never_raise_nor_propose_what_the_grammar_rejects(parser, pieces):
+    """Repairs, strays, request frames, explanations: whatever they offer is a sentence of the
+    grammar with that intent (the hypothesis test of tests/test_fallback.py, with clauses)."""
+    text = " ".join(pieces)
+    try:
+        parser.parse(text)
+    except ParseError as e:
+        if e.candidate is not None:
+            assert parser.parse_exact(e.candidate.text) == e.candidate.intent
