@@ -298,6 +298,26 @@ def test_close_grasps_by_friction_squeezing_with_the_force(fresh):
     assert all(n == pytest.approx(8.0, rel=0.3) for n in normal)
 
 
+@pytest.mark.parametrize("obj", ["screwdriver", "wrench", "cube"])
+def test_close_touches_slowly_so_a_square_tool_does_not_roll_and_the_grasp_is_seen_in_time(obj):
+    """Fingers meeting a tool at full closing speed (0.1 m/s) rolled the screwdriver about its long
+    axis under a 15 N squeeze (0.35 rad; the wrench 0.18, the cube 0.2), pushing the fingers apart,
+    so they never stood still and CLOSE ran to its 1 s limit (20 of the sweep's 80 runs)."""
+    r = Robot(seed=1)
+    try:
+        res = r.start(Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force"), {"object": obj, "place": "table"},
+                      {"speed": 1.0, "force": 40.0})
+        close = res[-1]
+        assert close.ok and r.holding, close
+        assert close.sim_time < 0.6                     # contact seen: well before the 1 s limit
+        _, orn = r.p.getBasePositionAndOrientation(r.scene.objects[obj])
+        assert abs(r.p.getEulerFromQuaternion(orn)[1]) < 0.05      # not rolled about its long axis
+        gap = arm.OPEN_GAP - sum(r.motion.finger_positions())
+        assert abs(gap - layout.OBJECTS[obj].width) < 1e-3          # the fingers on its faces
+    finally:
+        r.close()
+
+
 def test_realtime_pacing_does_not_change_the_simulation():
     prog = Program.parse("MOVE above(button) speed / HOME speed")
     runs = []

@@ -54,6 +54,7 @@ FINGER_SIZE = (0.01, 0.02, 0.07)
 FINGER_MASS = 0.05
 FINGER_STROKE = 0.03           # m each; 0 = open (gap 0.06), STROKE = closed (gap 0)
 FINGER_X0 = 0.035              # finger centre's |x| when open
+OPEN_GAP = 2 * (FINGER_X0 - FINGER_SIZE[0] / 2)      # between the fingers' inner faces when open: 0.06 m
 TCP_OFFSET = PALM_SIZE[2] + FINGER_SIZE[2] - 0.015   # flange -> TCP = 0.085 m
 FINGERTIP_BELOW_TCP = 0.015
 

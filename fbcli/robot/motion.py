@@ -67,6 +67,9 @@ COARSE_ITERATIONS = 40     # the same on a coarse step (its larger impulses conv
 BACK = 2                   # pieces (1 cm each) behind the command that must be clear, too: the arm lags it
 FINE_TAIL = 8              # control periods at a trajectory's end always simulated period by period
 R_CLEAR = 0.42             # m: keep the TCP this far from the base axis when travelling
+CLOSE_SPEED = 0.10         # m/s: the fingers closing in free space
+TOUCH_SPEED = 0.03         # m/s: the fingers' last TOUCH_GAP to a known object's faces (CLOSE)
+TOUCH_GAP = 0.002          # m
 
 
 def _around_base(a, b) -> list[tuple[float, float]]:
@@ -466,19 +469,31 @@ class Motion:
         for f, q in zip(arm.FINGERS, self.finger_positions()):
             self._motor(self.robot, f, self._POS, targetPosition=q, force=force, maxVelocity=0.1)
 
-    def close(self, force: float, contact, max_s: float = 1.0) -> Steps:
+    def close(self, force: float, contact, max_s: float = 1.0, width: float | None = None) -> Steps:
         """Close the fingers until both touch (`contact()`) and stop moving. The left finger's
         motor pushes with `force`, saturated, which is the squeeze; the right finger follows its
-        position (a mimic joint, stiffer), so the pair closes centred and cannot drift."""
+        position (a mimic joint, stiffer), so the pair closes centred and cannot drift.
+
+        `width`: the object's across the fingers (m), when known. The fingers then close at
+        CLOSE_SPEED to TOUCH_GAP short of its faces and touch at TOUCH_SPEED: met at 0.1 m/s, a
+        square tool (the screwdriver) rolled about its long axis between them under 15 N, so the
+        fingers never stood still and CLOSE ran to `max_s`."""
         t0 = self.time
-        self.p.setJointMotorControl2(self.robot, arm.FINGERS[0], self.p.POSITION_CONTROL,
-                                     targetPosition=arm.FINGER_STROKE, force=force, maxVelocity=0.1)
+        near = None if width is None else max((arm.OPEN_GAP - width) / 2 - TOUCH_GAP, 0.0)
+        if near:
+            self._close_to(near, force, CLOSE_SPEED)
+        else:           # nothing known to touch (in free space all the way), or touching at once
+            self._close_to(arm.FINGER_STROKE, force, CLOSE_SPEED if width is None else TOUCH_SPEED)
+            near = None
         self.mimic_force = 3.0 * force
         still = 0
         prev = self.finger_positions()
         for _ in range(int(max_s / DT)):
             yield from self.periods()
             now = self.finger_positions()
+            if near is not None and now[0] >= near - 5e-4:      # just short of its faces: touch
+                near = None
+                self._close_to(arm.FINGER_STROKE, force, TOUCH_SPEED)
             moving = max(abs(a - b) for a, b in zip(now, prev)) > 2e-5
             prev = now
             still = still + 1 if (not moving and contact()) else 0
@@ -486,6 +501,10 @@ class Motion:
                 break
         yield from self.periods(24)      # let the squeeze build up
         return self.time - t0, contact()
+
+    def _close_to(self, q: float, force: float, speed: float) -> None:
+        """The left finger's motor: to position `q`, pushing with up to `force`, at up to `speed`."""
+        self._motor(self.robot, arm.FINGERS[0], self._POS, targetPosition=q, force=force, maxVelocity=speed)
 
     def press(self, force: float, speed: float, max_depth: float = 0.06) -> Steps:
         """Push straight down until the wrist sensor reads `force` more than at rest, hold, come back.

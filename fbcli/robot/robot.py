@@ -320,7 +320,8 @@ class Robot:
             obj = self._args.get("object")
             body = self.scene.objects.get(obj) if obj else None
             dt, touching = yield from m.close(squeeze(obj, self._num(s.arg("force"))),
-                                   (lambda: self.grasp.touching(obj)) if body is not None else (lambda: False))
+                                              (lambda: self.grasp.touching(obj)) if body is not None else (lambda: False),
+                                              width=layout.OBJECTS[obj].width if body is not None else None)
             if body is None:
                 return self._result(text, True, dt)
             if not touching:
