@@ -220,13 +220,17 @@ class Session:
 
     def not_understood(self, text: str, e: ParseError) -> Turn:
         """The Turn of an utterance the grammar does not take: "did you mean …?" when the parser found
-        a nearest sentence (a pending proposal), else the error (with a suggestion when there is one)."""
+        a nearest sentence (a pending proposal), else the error (with a suggestion when there is one;
+        pointing to help when not even its first word was taken)."""
         lang = self.language(getattr(e, "lang", None))
         candidate = getattr(e, "candidate", None)
         if candidate is not None:
             return self.propose(text, confirm.Proposal(candidate.text, candidate.intent, "paraphrase",
                                                        distance=candidate.distance), lang)
-        return Turn(input=text, ok=False, message=e.message(lang), error=e.message(lang), lang=lang,
+        message = e.message(lang)
+        if getattr(e, "word", "") and not getattr(e, "understood", "") and not getattr(e, "suggestion", None):
+            message += " " + say("try_help", lang)         # not one word taken: where to start
+        return Turn(input=text, ok=False, message=message, error=message, lang=lang,
                     suggestion=getattr(e, "suggestion", None),
                     task=self.run.task_json() if self.run else None)
 

@@ -79,6 +79,15 @@ def test_handle_takes_what_the_front_end_parsed_already_and_does_not_parse_again
     assert calls == ["fly to the moon"]                      # only the handle without `parsed` parsed
 
 
+def test_a_line_of_which_not_one_word_is_taken_points_to_help(session):
+    t = session.handle("xyzzy")
+    assert not t.ok and t.message.endswith("Say help (or ?) to see what I understand.")
+    session.lang_pref = "es"
+    assert session.handle("xyzzy").message.endswith("Di «ayuda» (o ?) para ver lo que entiendo.")
+    session.lang_pref = "auto"
+    assert "help (or ?)" not in session.handle("put the cube xyzzy").message      # its start was taken
+
+
 def test_stop_with_nothing_moving_or_held(session):
     t = session.stop("stop", Meta("stop"))
     assert t.ok and t.message == "Nothing is running." and t.steps == ()
