@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 import paraphrase_table as pt
 from fbcli.language import ParseError, Parser
 from fbcli.language.fallback import decide
+from fallback_shared import assert_asks
 
 ROWS = pt.rows(table=pt.TABLE)          # session 3's table and its seeded held split
 
@@ -284,10 +285,7 @@ def test_the_spelling_step_never_raises_and_never_proposes_what_the_grammar_reje
 def test_meaning_words_rebuild_a_correction_to_ask_about(parser, typed, proposed):
     """When the search finds nothing, the direction and hedge words found are rebuilt into the
     canonical sentence (slots.py): asked about, never acted on."""
-    with pytest.raises(ParseError) as e:
-        parser.parse(typed)
-    c = e.value.candidate
-    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+    assert_asks(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", [
@@ -356,10 +354,7 @@ def test_clauses_that_disagree_propose_nothing(parser, text):
 def test_a_self_repair_is_read_as_what_follows_it(parser, typed, proposed):
     """Session 6: the last part after a self-repair marker is what the speaker means, asked about
     (session 5 refused "move it left, no, right": the clauses disagree)."""
-    with pytest.raises(ParseError) as e:
-        parser.parse(typed)
-    c = e.value.candidate
-    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+    assert_asks(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", [
@@ -407,10 +402,7 @@ def test_meaning_words_read_through_framing_comparisons_and_amount_verbs(typed, 
 def test_a_sentence_of_the_grammar_inside_a_request_frame_is_asked_about(parser, typed, proposed):
     """Session 6: the longest run of words the grammar reads, when every word around it only
     frames the request (Fallback._from_span)."""
-    with pytest.raises(ParseError) as e:
-        parser.parse(typed)
-    c = e.value.candidate
-    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+    assert_asks(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", [
@@ -436,10 +428,7 @@ def test_a_run_with_anything_but_framing_around_it_is_refused(parser, text):
 ])
 def test_a_request_followed_by_its_explanation_is_asked_about(parser, typed, proposed):
     """Session 6: clauses after the request that only explain it (slots.explanation) are left out."""
-    with pytest.raises(ParseError) as e:
-        parser.parse(typed)
-    c = e.value.candidate
-    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+    assert_asks(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", [

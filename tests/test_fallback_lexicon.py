@@ -5,6 +5,7 @@ import pytest
 
 from fbcli.language import ParseError, Parser
 from fbcli.language.lexicon import FILLERS, SYNONYMS, is_verb
+from fallback_shared import assert_asks
 
 
 @pytest.fixture(scope="module")
@@ -29,10 +30,7 @@ def test_every_synonym_stands_for_a_word_of_the_grammar(parser):
     ("5 mils to the left", "5 mm to the left"),
 ])
 def test_general_near_synonyms_are_proposed(parser, typed, proposed):
-    with pytest.raises(ParseError) as e:
-        parser.parse(typed)
-    c = e.value.candidate
-    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+    assert_asks(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", ["plonk the kettle on the table", "steer the car left", "guide me to the station",

@@ -6,6 +6,7 @@ import pytest
 
 from fbcli.language import ParseError, Parser, strays
 from fbcli.language.fallback import STRAY_COST
+from fallback_shared import offered
 
 
 @pytest.fixture(scope="module")
@@ -13,10 +14,7 @@ def parser():
     return Parser()
 
 
-def _candidate(parser, text):
-    with pytest.raises(ParseError) as e:
-        parser.parse(text)
-    return e.value.candidate
+_candidate = offered
 
 
 @pytest.mark.parametrize("typed,proposed", [

@@ -99,10 +99,11 @@ _NEUTRAL = [("right", "now"), ("right", "there"), ("right", "here"), ("right", "
             ("la", "proxima", "vez"), ("otra", "vez")]
 
 
-def _without_neutral(words: list[str]) -> list[str]:
+def _without_phrases(words: list[str], phrases) -> list[str]:
+    """`words` with every occurrence of one of `phrases` (tuples of words) left out."""
     out, i = [], 0
     while i < len(words):
-        for phrase in _NEUTRAL:
+        for phrase in phrases:
             if tuple(words[i:i + len(phrase)]) == phrase:
                 i += len(phrase)
                 break
@@ -110,6 +111,10 @@ def _without_neutral(words: list[str]) -> list[str]:
             out.append(words[i])
             i += 1
     return out
+
+
+def _without_neutral(words: list[str]) -> list[str]:
+    return _without_phrases(words, _NEUTRAL)
 # A comparison's tail that names nothing ("higher than that", "slower than before", «más arriba que
 # antes»): left out.
 _THAN = frozenset({"than", "que"})
@@ -335,19 +340,10 @@ ahora luego primero vale bueno venga oye mira
 """.split())
 
 
-def frame_words(words: list[str]) -> list[str] | None:
-    """The words of `words` (lower case) left when its request-frame phrases are taken out, or
-    None when one of them is no frame word (see `is_frame`)."""
-    rest, i = [], 0
-    while i < len(words):
-        for phrase in _FRAME_PHRASES:
-            if tuple(words[i:i + len(phrase)]) == phrase:
-                i += len(phrase)
-                break
-        else:
-            rest.append(words[i])
-            i += 1
-    return rest
+def frame_words(words: list[str]) -> list[str]:
+    """The words of `words` (lower case) left when its request-frame phrases are taken out (each
+    then checked with `is_frame`)."""
+    return _without_phrases(words, _FRAME_PHRASES)
 
 
 def is_frame(word: str) -> bool:

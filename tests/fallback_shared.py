@@ -1,0 +1,20 @@
+"""What the fallback tests share: the candidate a failed parse offers."""
+from __future__ import annotations
+
+import pytest
+
+from fbcli.language import ParseError
+
+
+def offered(parser, text):
+    """The candidate `parser.parse(text)` offers (None: refused); the parse must fail."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    return e.value.candidate
+
+
+def assert_asks(parser, typed, proposed):
+    """`typed` fails and is asked about as `proposed`, a sentence of the grammar with that intent."""
+    c = offered(parser, typed)
+    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+    return c
