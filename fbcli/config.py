@@ -10,6 +10,7 @@ from platformdirs import user_config_dir
 
 from fbcli.domain import FAMILIES
 from fbcli.inputs import Refused, read_limited
+from fbcli.lang import operator_lang
 from fbcli.sanitise import visible
 from taskdb import default_db_path
 
@@ -41,49 +42,77 @@ def config_path(explicit: str | None = None) -> Path:
     return Path(user_config_dir("fbcli")) / "config.toml"
 
 
-def load(explicit: str | None = None) -> tuple[Config, list[str]]:
-    """The config and the warnings about it; a bad file gives warnings and the defaults, never an error."""
+def load(explicit: str | None = None, lang: str | None = None) -> tuple[Config, list[str]]:
+    """The config and the warnings about it; a bad file gives warnings and the defaults, never an
+    error. The warnings are in `lang` ("en" | "es"), else the config's own lang, else the locale's."""
+    cfg, warnings = _load(explicit)
+    lang = operator_lang(lang if lang in ("en", "es") else cfg.lang)
+    return cfg, [es if lang == "es" else en for en, es in warnings]
+
+
+def _load(explicit: str | None) -> tuple[Config, list[tuple[str, str]]]:
+    """load's config and its warnings, each as (English, Spanish)."""
     path = config_path(explicit)
     shown = visible(str(path))
     try:
         text = read_limited(path, MAX_CONFIG_BYTES)
     except FileNotFoundError:
-        return Config(), ([f"config file {shown} not found; using the defaults"] if explicit else [])
+        return Config(), ([(f"config file {shown} not found; using the defaults",
+                            f"no existe el archivo de configuración {shown}; uso los valores por defecto")]
+                          if explicit else [])
     except (OSError, UnicodeDecodeError, Refused) as e:
-        why = e.strerror if isinstance(e, OSError) and e.strerror else str(e)
-        return Config(), [f"cannot read config file {shown}: {visible(why)}; using the defaults"]
+        if isinstance(e, Refused):
+            why = (e.en, e.es)
+        elif isinstance(e, UnicodeDecodeError):
+            why = (f"not UTF-8 (byte {e.start}: {e.reason})", f"no es UTF-8 (el byte {e.start} no vale)")
+        else:
+            why = (e.strerror or str(e),) * 2
+        return Config(), [(f"cannot read config file {shown}: {visible(why[0])}; using the defaults",
+                           f"no se puede leer el archivo de configuración {shown}: {visible(why[1])}; "
+                           "uso los valores por defecto")]
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
-        return Config(), [f"config file {shown}: {visible(e)}; using the defaults"]
+        return Config(), [(f"config file {shown}: {visible(e)}; using the defaults",
+                           f"archivo de configuración {shown}: TOML no válido ({visible(e)}); uso los valores "
+                           "por defecto")]
     except RecursionError:
-        return Config(), [f"config file {shown}: nested too deeply; using the defaults"]
+        return Config(), [(f"config file {shown}: nested too deeply; using the defaults",
+                           f"archivo de configuración {shown}: anidado demasiado; uso los valores por defecto")]
     known = {f.name for f in fields(Config)}
     values, warnings = {}, []
     lines = text.splitlines()
     for key, val in data.items():
-        where = next((f"line {i + 1}" for i, ln in enumerate(lines) if ln.strip().startswith(key)), "")
+        n = next((i + 1 for i, ln in enumerate(lines) if ln.strip().startswith(key)), None)
+        at = (f"config file {shown}" + (f" line {n}" if n else ""),
+              f"archivo de configuración {shown}" + (f", línea {n}" if n else ""))
+
+        def warn(en: str, es: str) -> None:
+            warnings.append((f"{at[0]}: {en}", f"{at[1]}: {es}"))
         if key not in known:
-            warnings.append(f"config file {shown} {where}: unknown key '{visible(key)}' ignored")
+            warn(f"unknown key '{visible(key)}' ignored", f"clave desconocida «{visible(key)}», no se tiene en cuenta")
         elif key == "shared_priors":
             if isinstance(val, bool):
                 values[key] = val
             else:
-                warnings.append(f"config file {shown} {where}: 'shared_priors' must be true or false")
+                warn("'shared_priors' must be true or false", "«shared_priors» debe ser true o false")
         elif key == "history_size":
             if isinstance(val, int) and not isinstance(val, bool) and 0 < val <= 10**6:
                 values[key] = val
             else:
-                warnings.append(f"config file {shown} {where}: 'history_size' must be a positive integer")
+                warn("'history_size' must be a positive integer", "«history_size» debe ser un entero positivo")
         elif key == "user" and (not isinstance(val, str) or not val.strip() or "\x00" in val or len(val) > 1000):
-            warnings.append(f"config file {shown} {where}: 'user' must be a non-empty name; "
-                            "the default user is used ($FBCLI_USER, else the OS user)")
+            warn("'user' must be a non-empty name; the default user is used ($FBCLI_USER, else the OS user)",
+                 "«user» debe ser un nombre no vacío; uso el usuario por defecto ($FBCLI_USER, si no el del sistema)")
         elif key == "db" and (not isinstance(val, str) or not val.strip() or "\x00" in val or len(val) > 4096):
-            warnings.append(f"config file {shown} {where}: 'db' must be a file path or a postgresql:// URL; "
-                            "the default database is used ($FBCLI_DB, else the user data dir)")
+            warn("'db' must be a file path or a postgresql:// URL; the default database is used "
+                 "($FBCLI_DB, else the user data dir)",
+                 "«db» debe ser la ruta de un archivo o una URL postgresql://; uso la base de datos por defecto "
+                 "($FBCLI_DB, si no el directorio de datos del usuario)")
         elif not isinstance(val, str) or (key in CHOICES and val not in CHOICES[key]):
             allowed = " | ".join(CHOICES.get(key, ("a string",)))
-            warnings.append(f"config file {shown} {where}: '{key}' must be {allowed}; using the default")
+            allowed_es = " | ".join(CHOICES.get(key, ("un texto",)))
+            warn(f"'{key}' must be {allowed}; using the default", f"«{key}» debe ser {allowed_es}; uso el valor por defecto")
         else:
             values[key] = val
     return Config(**values), warnings

@@ -19,7 +19,7 @@ from fbcli.warmup import warm_parser
 
 def resolve_options(args) -> dict:
     """Flags beat the environment, which beats the config file, which beats the defaults."""
-    cfg, warnings = config_mod.load(args.config)
+    cfg, warnings = config_mod.load(args.config, args.lang)
     for w in warnings:
         print(f"fbcli: {visible(w)}", file=sys.stderr)
     try:

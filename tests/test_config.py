@@ -73,3 +73,25 @@ def test_an_empty_db_in_the_config_is_said_not_silently_taken(tmp_path):
     cfg.write_text('db = "  "\n')
     c, warnings = load(str(cfg))
     assert c.db is None and any("'db' must be a file path or a postgresql:// URL" in w for w in warnings)
+
+
+def test_warnings_are_in_the_operators_language(tmp_path):
+    f = tmp_path / "c.toml"
+    f.write_text('model = "nope"\ncolour = "red"\n', encoding="utf-8")
+    _, en = config.load(str(f), "en")
+    _, es = config.load(str(f), "es")
+    assert any("line 1" in w and "'model' must be" in w for w in en)
+    assert any("línea 1" in w and "«model» debe ser" in w for w in es)
+    assert any("clave desconocida «colour»" in w for w in es)
+    f.write_bytes(b'user = "\xff"\n')
+    assert config.load(str(f), "es")[1] == [f"no se puede leer el archivo de configuración {f}: no es UTF-8 "
+                                            "(el byte 8 no vale); uso los valores por defecto"]
+    f.write_text('lang = "es"\ncolour = 1\n', encoding="utf-8")       # the file's own lang, without --lang
+    assert "clave desconocida" in config.load(str(f))[1][0]
+
+
+def test_the_config_warning_goes_out_in_spanish_with_lang_es(run_fbcli, tmp_path):
+    f = tmp_path / "c.toml"
+    f.write_text('plots = "loud"\n', encoding="utf-8")
+    r = run_fbcli("--lang", "es", "--config", str(f), "-c", "ayuda")
+    assert r.returncode == 0 and "fbcli: archivo de configuración" in r.stderr and "«plots» debe ser" in r.stderr
