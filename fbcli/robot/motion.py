@@ -67,29 +67,51 @@ COARSE_ITERATIONS = 40     # the same on a coarse step (its larger impulses conv
 BACK = 2                   # pieces (1 cm each) behind the command that must be clear, too: the arm lags it
 FINE_TAIL = 8              # control periods at a trajectory's end always simulated period by period
 R_CLEAR = 0.42             # m: keep the TCP this far from the base axis when travelling
+ARC_STEP = 0.25            # rad between the via points of a route round the base
+SIDE_EPS = 0.05            # m: a line passing this near the base axis goes round its front
+_FRONT = np.array((0.0, -1.0))   # from the base towards the table (the world's -y)
 CLOSE_SPEED = 0.10         # m/s: the fingers closing in free space
 TOUCH_SPEED = 0.03         # m/s: the fingers' last TOUCH_GAP to a known object's faces (CLOSE)
 TOUCH_GAP = 0.002          # m
 
 
 def _around_base(a, b) -> list[tuple[float, float]]:
-    """Via points (x, y) from a to b that keep R_CLEAR from the arm's base axis: an arc in
-    polar coordinates about the base when the straight line would come closer; else none."""
-    bx, by = layout.ROBOT_BASE[:2]
-    a, b, c = np.array(a, float), np.array(b, float), np.array((bx, by))
+    """Via points (x, y) from a to b that keep R_CLEAR from the arm's base axis. Where the straight
+    line would come closer, the route follows the circle of radius R_CLEAR about the base instead,
+    from where the line enters it to where it leaves (from / to a start or target inside it:
+    radially); elsewhere none. The route moves with a and b continuously (a few mm at the start
+    move it a few mm): the arc shrinks to nothing as the line's distance from the axis nears
+    R_CLEAR, and it goes round on the side the line passes, or round the front (the table's side)
+    when the line passes within SIDE_EPS of the axis (either side would do there)."""
+    c = np.array(layout.ROBOT_BASE[:2], float)
+    a, b = np.array(a, float) - c, np.array(b, float) - c        # about the base axis
     d = b - a
-    u = float(np.clip(np.dot(c - a, d) / max(float(d @ d), 1e-12), 0.0, 1.0))
-    if float(np.linalg.norm(a + u * d - c)) >= R_CLEAR:
+    dd = float(d @ d)
+    if dd < 1e-12 or float(np.linalg.norm(a + np.clip(-(a @ d) / dd, 0.0, 1.0) * d)) >= R_CLEAR:
         return []
-    ra, rb = max(float(np.linalg.norm(a - c)), R_CLEAR), max(float(np.linalg.norm(b - c)), R_CLEAR)
-    ta, tb = math.atan2(*(a - c)[::-1]), math.atan2(*(b - c)[::-1])
-    dt = (tb - ta + math.pi) % (2 * math.pi) - math.pi
-    n = max(2, math.ceil(abs(dt) / 0.25))
-    out = []
-    for k in range(1, n):
-        t, r = ta + dt * k / n, max(ra + (rb - ra) * k / n, R_CLEAR)
-        out.append((bx + r * math.cos(t), by + r * math.sin(t)))
-    return out
+    # where the line meets the circle: |a + t d| = R_CLEAR
+    half = float(a @ d) / dd
+    root = math.sqrt(max(half * half - (float(a @ a) - R_CLEAR ** 2) / dd, 0.0))
+    t0, t1 = -half - root, -half + root
+    enter = a + t0 * d if t0 >= 0 else _on_circle(a)
+    leave = b - (1 - t1) * d if t1 <= 1 else _on_circle(b)
+    t_in, t_out = math.atan2(enter[1], enter[0]), math.atan2(leave[1], leave[0])
+    span = (t_out - t_in + math.pi) % (2 * math.pi) - math.pi     # the short way: the way the line goes
+    offset = abs(float(a[0] * d[1] - a[1] * d[0])) / math.sqrt(dd)   # how near the axis the line passes
+    if offset < SIDE_EPS and t0 >= 0 and t1 <= 1:    # right across it: either way is half round;
+        ccw = (math.atan2(_FRONT[1], _FRONT[0]) - t_in) % (2 * math.pi) < span % (2 * math.pi)
+        span = span % (2 * math.pi) if ccw else span % (2 * math.pi) - 2 * math.pi   # round the front
+    n = max(1, math.ceil(abs(span) / ARC_STEP))
+    arc = [np.array((math.cos(t_in + span * k / n), math.sin(t_in + span * k / n))) * R_CLEAR
+           for k in range(1, n)]
+    return [(float(x + c[0]), float(y + c[1])) for x, y in (enter, *arc, leave)]
+
+
+def _on_circle(p) -> np.ndarray:
+    """`p` (about the base axis, inside the R_CLEAR circle) pushed out radially onto it (at the
+    axis itself: to the front)."""
+    r = float(np.linalg.norm(p))
+    return p * (R_CLEAR / r) if r > 1e-9 else _FRONT * R_CLEAR
 
 
 def _scaling(u: float) -> float:
