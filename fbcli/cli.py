@@ -191,6 +191,9 @@ def build_parser(lang: str = "en") -> Parser:
                                       "Analiza frases y muestra lo que significan; nada se mueve, nada se guarda."))
     sp.add_argument("--json", action="store_true", dest="json",
                     help=t("Intent JSON, one object per line", "JSON Intent, un objeto por línea"))
+    sp.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
+                    help=t("language of what is not understood (default: each utterance's)",
+                           "idioma de lo que no se entiende (por defecto: el de cada frase)"))
     sp.add_argument("utterances", nargs="*", help=t("utterances (default: one a line from stdin)",
                                                     "frases (por defecto: una por línea de la entrada)"))
 
@@ -317,12 +320,9 @@ def main(argv: list[str] | None = None) -> int:
         sys.stdin.reconfigure(encoding="utf-8", errors="replace")     # scripts are UTF-8 whatever the locale
     check_options(parser, args)
     try:   # lazy: each sub-command's modules load only when it runs (--help, parse: no pybullet/scipy.stats)
-        if args.command == "parse":
-            if not args.utterances and sys.stdin is not None and sys.stdin.isatty():
-                print(parser.t("Type utterances, one a line; Ctrl-D ends.",
-                               "Escribe frases, una por línea; Ctrl-D termina."), file=sys.stderr)
+        if args.command == "parse":             # (it says what to type when stdin is a terminal)
             from fbcli import parse_cmd
-            return parse_cmd.run(args.utterances, as_json=args.json)
+            return parse_cmd.run(args.utterances, as_json=args.json, lang=args.lang)
         if args.command in ("export", "import"):
             from fbcli import transfer
             return transfer.run(args)

@@ -94,3 +94,14 @@ def test_fbcli_parse_imports_nothing_heavy(cache_env):
     mods = _modules_after(["parse", "--json", "un poco más a la izquierda"], cache_env)
     assert "fbcli.language.parser" in mods           # it really parsed
     assert not [m for m in HEAVY if m in mods]
+
+
+def test_what_is_not_understood_is_said_in_lang_else_in_the_utterances_language(run_fbcli):
+    r = run_fbcli("parse", "--lang", "es", "xyzzy", "more slowly")
+    assert r.returncode == 1 and r.stdout.startswith("no entendido · No entendí «xyzzy»")
+    assert "correction · accuracy · speed slower" in r.stdout            # the summary: one format
+    r = run_fbcli("--lang", "es", "parse", "--json", "xyzzy")
+    assert json.loads(r.stdout)["error"].startswith("No entendí «xyzzy»")
+    r = run_fbcli("parse", "xyzzy", "deprisa xx")
+    assert r.stdout.splitlines()[0].startswith("not understood · I did not understand 'xyzzy'")
+    assert r.stdout.splitlines()[1].startswith("no entendido · Entendí «deprisa»")
