@@ -1,11 +1,11 @@
 """Every sentence the session says, in English and Spanish."""
 from __future__ import annotations
 
-import os
 import re
 
 from fbcli.domain import (FAMILY_ES, OBJECTS_ES, PLACES_EN, PLACES_ES, REGIONS_ES,  # noqa: F401  (re-exported)
                           TASKS_ES)
+from fbcli.lang import operator_lang  # noqa: F401  (re-exported: messages.operator_lang)
 
 MESSAGES: dict[str, tuple[str, str]] = {
     "started": ("Holding the {obj} at the {place_en} — correct me, or say OK.",
@@ -118,6 +118,16 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "cancelled": ("Cancelled (Ctrl-C); nothing moved and nothing was learned.",
                   "Cancelado (Ctrl-C); no se ha movido nada ni se ha aprendido nada."),
     "moving": ("… moving (Ctrl-C stops the arm)", "… en marcha (Ctrl-C para el brazo)"),
+    "try_help": ("Say help (or ?) to see what I understand.", "Di «ayuda» (o ?) para ver lo que entiendo."),
+    "banner": ("fbcli — talk to the PA-10. Try: put the cube in the middle of the table · "
+               "a little more to the left · OK · help (or ?) · quit (Ctrl-D). Ctrl-C stops the arm.",
+               "fbcli — habla con el PA-10. Prueba: pon el cubo en el centro de la mesa · "
+               "un poco más a la izquierda · vale · ayuda (o ?) · salir (Ctrl-D). Ctrl-C para el brazo."),
+    "banner_realtime": ("fbcli --realtime — the arm moves while you talk: 'more slowly', 'stop', "
+                        "'a little more to the left' act at once. quit (Ctrl-D) to leave, Ctrl-C stops the arm.",
+                        "fbcli --realtime — el brazo se mueve mientras hablas: «más despacio», «para», "
+                        "«un poco más a la izquierda» actúan al momento. salir (Ctrl-D) para terminar, "
+                        "Ctrl-C para el brazo."),
     "toolbar_starting": ("starting the simulation… (you can type already)",
                          "arrancando la simulación… (ya puedes escribir)"),
     "starting_arm": ("… starting the simulation (Ctrl-C cancels)", "… arrancando la simulación (Ctrl-C cancela)"),
@@ -196,15 +206,6 @@ REGION_AT = {"far_end": ("at the other end of the {place}", "en el otro extremo 
              "middle": ("in the middle of the {place}", "en el centro de {place_es}"),
              "left": ("on the left of the {place}", "a la izquierda de {place_es}"),
              "right": ("on the right of the {place}", "a la derecha de {place_es}")}
-
-
-def operator_lang(pref: str | None, environ=os.environ) -> str:
-    """The language of what is said before (or without) an utterance: `pref` ("en" | "es", from
-    --lang or the config), else the locale's (LC_ALL, LC_MESSAGES, LANG: "es…" is Spanish), else English."""
-    if pref in ("en", "es"):
-        return pref
-    locale = next((environ[k] for k in ("LC_ALL", "LC_MESSAGES", "LANG") if environ.get(k)), "")
-    return "es" if locale.lower().startswith("es") else "en"
 
 
 def quote(text: str, lang: str) -> str:

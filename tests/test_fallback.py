@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 import paraphrase_table as pt
 from fbcli.language import ParseError, Parser
 from fbcli.language.fallback import decide
+from fallback_shared import assert_asks, assert_asks_or_understands
 
 ROWS = pt.rows(table=pt.TABLE)          # session 3's table and its seeded held split
 
@@ -197,6 +198,7 @@ def test_ambiguous_or_far_is_refused(parser):
 @pytest.mark.parametrize("text,kept", [
     ("the other way", "other"), ("al revés", "revés"), ("overshot, go back a little", "back"),
     ("ease up on the pressure now", "ease"), ("you went past it", "past"), ("está un poco bajito", "está"),
+    ("un poco hacia atrás", "atrás"),        # session 6: had been asked as «un poco» (more of the same)
 ])
 def test_a_word_that_turns_the_meaning_is_never_dropped(parser, text, kept):
     """Dropping "other", "revés", "back", "ease", "past" or a complaint's subject proposed the same
@@ -280,10 +282,7 @@ def test_the_spelling_step_never_raises_and_never_proposes_what_the_grammar_reje
 def test_meaning_words_rebuild_a_correction_to_ask_about(parser, typed, proposed):
     """When the search finds nothing, the direction and hedge words found are rebuilt into the
     canonical sentence (slots.py): asked about, never acted on."""
-    with pytest.raises(ParseError) as e:
-        parser.parse(typed)
-    c = e.value.candidate
-    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+    assert_asks(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", [
@@ -337,19 +336,6 @@ def test_clauses_that_disagree_propose_nothing(parser, text):
     assert e.value.candidate is None
 
 
-def _asked_or_understood(parser, typed, proposed):
-    """The meaning of `proposed`: asked about, or (session 6) understood exactly by a reading of
-    `typed` (fbcli/language/readings.py: repairs, frames, edge material; tests/test_readings.py)."""
-    want = parser.parse_exact(proposed)
-    try:
-        got = parser.parse(typed)
-    except ParseError as e:
-        c = e.candidate
-        assert c is not None and c.intent == want and parser.parse_exact(c.text) == c.intent
-        return
-    assert got == want
-
-
 @pytest.mark.parametrize("typed,proposed", [
     ("move it left, no, right", "right"),                      # a marker clause: "no", "no wait", "sorry"
     ("more to the left, no wait, right", "right"),
@@ -365,7 +351,7 @@ def _asked_or_understood(parser, typed, proposed):
 def test_a_self_repair_is_read_as_what_follows_it(parser, typed, proposed):
     """Session 6: the last part after a self-repair marker is what the speaker means, asked about
     (session 5 refused "move it left, no, right": the clauses disagree)."""
-    _asked_or_understood(parser, typed, proposed)
+    assert_asks_or_understands(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", [
@@ -414,7 +400,7 @@ def test_meaning_words_read_through_framing_comparisons_and_amount_verbs(typed, 
 def test_a_sentence_of_the_grammar_inside_a_request_frame_is_asked_about(parser, typed, proposed):
     """Session 6: the longest run of words the grammar reads, when every word around it only
     frames the request (Fallback._from_span)."""
-    _asked_or_understood(parser, typed, proposed)
+    assert_asks_or_understands(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", [
@@ -440,7 +426,7 @@ def test_a_run_with_anything_but_framing_around_it_is_refused(parser, text):
 ])
 def test_a_request_followed_by_its_explanation_is_asked_about(parser, typed, proposed):
     """Session 6: clauses after the request that only explain it (slots.explanation) are left out."""
-    _asked_or_understood(parser, typed, proposed)
+    assert_asks_or_understands(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", [
