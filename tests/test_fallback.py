@@ -398,6 +398,9 @@ def test_meaning_words_read_through_framing_comparisons_and_amount_verbs(typed, 
     ("let's put the cube in the box now shall we", "let's put the cube in the box now"),
     ("tráeme el martillo cuando puedas", "tráeme el martillo"),
     ("me haces el favor de poner el martillo en la estantería", "poner el martillo en la estantería"),
+    ("way faster if you don't mind", "way faster"),     # the share is of the words beyond the frame
+    ("too hard, that would be great", "too hard"),
+    ("a ver, bájalo", "bájalo"),                        # a run of one word
 ])
 def test_a_sentence_of_the_grammar_inside_a_request_frame_is_asked_about(parser, typed, proposed):
     """Session 6: the longest run of words the grammar reads, when every word around it only
@@ -411,6 +414,7 @@ def test_a_sentence_of_the_grammar_inside_a_request_frame_is_asked_about(parser,
     "put the hammer on the shelf then pick up the cube",   # a second request: a verb outside
     "put the hammer on the shelf and then paint it",       # a word fbcli does not know
     "put the hammer on the shelf twice",
+    "hit me", "hit us",                                    # an object pronoun is no frame
 ])
 def test_a_run_with_anything_but_framing_around_it_is_refused(parser, text):
     with pytest.raises(ParseError) as e:
@@ -449,3 +453,16 @@ def test_an_order_or_a_manner_is_no_explanation():
     assert not slots.explanation("then put it on the shelf", is_verb)      # no reason word, no statement
     assert not slots.explanation("put it on the shelf, it is", is_verb)     # an order
     assert not slots.explanation("it is too fast", is_verb) and not slots.explanation("it's on the left", is_verb)
+
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("más cerca otra vez", "más cerca"),           # had been asked as «otra vez» (a repeat)
+])
+def test_a_dropped_direction_is_the_candidates_own(parser, typed, proposed):
+    """Session 6: the search may leave out a direction word only when the candidate is that very
+    correction ("move it up higher" -> "higher"); otherwise the candidate is dropped."""
+    from fbcli.language import slots
+    assert_asks(parser, typed, proposed)
+    assert not slots.keeps_directions(["más", "cerca", "otra", "vez"], ["otra", "vez"], {"kind": "meta"})
+    assert slots.keeps_directions(["up", "higher"], ["higher"], {"kind": "correction", "axis": "z", "direction": 1})

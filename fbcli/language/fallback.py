@@ -33,8 +33,8 @@ REPAIR_COST = 0.5           # reading only what follows a self-repair ("left, no
 SWAP_COST = 0.3             # a word with two neighbouring letters swapped ("teh"): spelling.py's ratio
                             # rule misses them in short words ("dwon" / "down" is 0.75 < 0.85)
 MAX_EXPANSIONS = 6000       # search effort bound (a count, not a time)
-MIN_SPAN = 2                # the sentence found inside a framed request: at least this many words …
-MIN_SPAN_SHARE = 0.4        # … and this share of the utterance's words
+MIN_SPAN = 1                # the sentence found inside a framed request: at least this many words …
+MIN_SPAN_SHARE = 0.4        # … and this share of the utterance's words that are not its frame
 MAX_SPAN_WORDS = 24         # utterances longer than this are not searched for one
 
 DELETE_FILLER = 0.3         # "um", "just", "pues"
@@ -170,7 +170,8 @@ class Fallback:
 
     def ranked(self, text: str, limit: int = 4) -> list[Candidate]:
         """The nearest sentences (each re-parsed for its intent), nearest first; none whose amount
-        needs a number the utterance did not have ("unos milímetros" is not "unos a milímetros": 1 mm)."""
+        needs a number the utterance did not have ("unos milímetros" is not "unos a milímetros": 1 mm),
+        none that left out a direction it does not itself say ("más cerca otra vez" is not "otra vez")."""
         found = []
         typed = sum(self._is_number(w) for w in _WORD.findall(text))
         for cost, path in self.candidates(text, limit=limit):
@@ -180,6 +181,8 @@ class Fallback:
             except Exception:  # noqa: BLE001 - a path the parser's own checks refuse is no candidate
                 continue
             if getattr(intent, "amount", None) is not None and sum(map(self._is_number, path)) > typed:
+                continue
+            if not slots.keeps_directions(_WORD.findall(text), path, intent.to_json()):
                 continue
             found.append(Candidate(sentence, intent, cost))
         return found
@@ -326,14 +329,16 @@ class Fallback:
         """The longest run of the utterance's words that is a sentence of the grammar, when every
         word around it only frames the request (slots.is_frame: "would you be so kind as to [put
         the hammer on the shelf] for me", "[tráeme el martillo] cuando puedas"); never a verb, a
-        word fbcli does not know, a number or a word that turns or names a meaning around it.
+        word fbcli does not know, a number, an object pronoun ("hit me" is not "hit") or a word
+        that turns or names a meaning around it.
         Runs are found on the tables (`_runs`, the words as they are spelt), then parsed."""
         words = _WORD.findall(text)
         n = len(words)
-        if n < MIN_SPAN + 1 or n > MAX_SPAN_WORDS:
+        if n < 2 or n > MAX_SPAN_WORDS:
             return None
         low = [w.lower() for w in words]
-        shortest = max(MIN_SPAN, int(MIN_SPAN_SHARE * n + 0.999))
+        said = sum(1 for w in slots.frame_words(low) if not slots.is_frame(w))   # words beyond the frame
+        shortest = max(MIN_SPAN, int(MIN_SPAN_SHARE * said + 0.999))
         runs = sorted(((j - i, i, j) for i, j in self._runs(words) if j - i >= shortest), reverse=True)
         for _, i, j in runs:
             outside = slots.frame_words(low[:i]) + slots.frame_words(low[j:])
@@ -347,7 +352,7 @@ class Fallback:
         return None
 
     def _runs(self, words: list[str]):
-        """(start, end) of every run of `words`, at least two long and shorter than all of them,
+        """(start, end) of every run of `words`, at least `MIN_SPAN` long and shorter than all of them,
         that the tables accept as a whole sentence, each word read as one of its own terminals."""
         lalr = self._lalr
         n = len(words)
@@ -364,7 +369,8 @@ class Fallback:
                 stacks = nxt
                 if not stacks:
                     break
-                if j > i and j - i + 1 < n and any(lalr.step(st, "$END") is not None for st in stacks):
+                if j - i + 1 >= MIN_SPAN and j - i + 1 < n and any(
+                        lalr.step(st, "$END") is not None for st in stacks):
                     yield i, j + 1
 
     def _searched(self, text: str, n: int) -> Candidate | None:

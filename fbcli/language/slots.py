@@ -332,7 +332,11 @@ _FRAME_PHRASES = [("if", "you", "don't", "mind"), ("if", "you", "dont", "mind"),
                   ("would", "you"), ("a", "ver"), ("cuando", "puedas"), ("si", "puedes"),
                   ("me", "haces", "el", "favor", "de"), ("hazme", "el", "favor", "de"),
                   ("haz", "el", "favor", "de"), ("por", "favor"), ("for", "me"), ("para", "mí"),
-                  ("para", "mi")]
+                  ("para", "mi"), ("that", "would", "be", "great"), ("that'd", "be", "great"),
+                  ("that", "would", "be", "nice"), ("that'd", "be", "nice"), ("would", "be", "great"),
+                  ("if", "possible"), ("if", "you", "could"), ("te", "lo", "agradecería"),
+                  ("te", "lo", "agradeceria"), ("si", "no", "es", "molestia"), ("si", "es", "posible"),
+                  ("si", "se", "puede"), ("to", "me"), ("a", "mí"), ("a", "mi")]
 _FRAME = _FRAMING | _COURTESY | frozenset("""
 so kind as for what is need needs now next then first let's lets shall we alright all right
 really actually okay go ahead time chance please thanks
@@ -348,8 +352,11 @@ def frame_words(words: list[str]) -> list[str]:
 
 def is_frame(word: str) -> bool:
     """Whether `word` (lower case) may frame a request and carry nothing: courtesy, modals,
-    pronouns, framing; never a word that turns or names a meaning."""
-    return word in _FRAME and word not in _TURNS and word not in _MEANING
+    subject pronouns, framing; never a word that turns or names a meaning, nor an object pronoun."""
+    return word in _FRAME and word not in _TURNS and word not in _MEANING and word not in _PRONOUNS
+
+
+_PRONOUNS = frozenset({"me", "us", "him", "her", "them", "mí", "nos"})   # outside only in "for me", "to me"
 
 
 # An explanation after a request ("not so strong, the cube is not made of steel", "slower,
@@ -380,3 +387,22 @@ def without_so(clause: str) -> str:
         if tuple(low[:len(lead)]) == lead and len(words) > len(lead):
             return clause[words[len(lead)].start():]
     return clause
+
+
+_ALSO_NO_DIRECTION = frozenset({"right"})      # "right, pop the wrench on the shelf": "okay"
+
+
+def keeps_directions(typed: list[str], kept, meaning: dict) -> bool:
+    """Whether a candidate whose words are `kept` and whose Intent JSON is `meaning` says every
+    direction `typed` names but it left out: a direction word dropped must be the candidate's own
+    correction ("move it up higher" -> "higher"), never turn it into something else ("más cerca
+    otra vez" -> «otra vez», a repeat)."""
+    kept = {w.lower() for w in kept}
+    for w in typed:
+        low = w.lower()
+        if low in kept or low not in _DIRECTION or low in _ALSO_NO_DIRECTION:
+            continue
+        axis, sign = _DIRECTION[low]
+        if meaning.get("kind") != "correction" or (meaning.get("axis"), meaning.get("direction")) != (axis, sign):
+            return False
+    return True
