@@ -429,6 +429,8 @@ def test_a_run_with_anything_but_framing_around_it_is_refused(parser, text):
     ("put the hammer on the shelf, it is heavy", "put the hammer on the shelf"),
     ("the cube is fragile, so gentler please", "gentler please"),            # the explanation first
     ("está caliente, así que más despacio", "más despacio"),
+    ("that's great, it's a bit fragile", "that's great"),       # an approval states too: it is read
+    ("listo, así, que se puede caer", "así"),                   # several that say the same: the last
 ])
 def test_a_request_followed_by_its_explanation_is_asked_about(parser, typed, proposed):
     """Session 6: clauses after the request that only explain it (slots.explanation) are left out."""

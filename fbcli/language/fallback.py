@@ -11,6 +11,7 @@ word) and unambiguous (no other meaning within `MARGIN`); otherwise there is non
 from __future__ import annotations
 
 import heapq
+import json
 import re
 from dataclasses import dataclass
 from typing import Any
@@ -310,20 +311,25 @@ class Fallback:
 
     def _explained(self, text: str) -> Candidate | None:
         """A request with clauses that only explain it ("not so strong, the cube is not made of
-        steel", «más despacio, que se cae», "it's fragile, so gentler please": slots.explanation):
-        the one other clause (without a leading "so" / «así que»), when the grammar reads it and
-        nothing repairs it."""
+        steel", «más despacio, que se cae», "it's fragile, so gentler please", "that's great, it's
+        a bit fragile": slots.explanation, and not read by the grammar): the other clause (without
+        a leading "so" / «así que»), when the grammar reads it, or the last of several that say
+        the same («listo, así, que se puede caer»); never when a self-repair is there."""
         parts = slots.pieces(text)
         if len(parts) < 2 or slots.repair(text) is not None:
             return None
-        requests = [p for p in parts if not slots.explanation(p, is_verb)]
-        if len(requests) != 1:
+        said = []
+        for part in parts:
+            sentence = collapse(normalise(slots.without_so(part)))
+            try:
+                said.append((sentence, self.exact(sentence)))
+            except Exception:  # noqa: BLE001 - not read: an explanation, or nothing to propose
+                if not slots.explanation(part, is_verb):
+                    return None
+        if not said or len(said) == len(parts) or len({json.dumps(i.to_json(), sort_keys=True) for _, i in said}) != 1:
             return None
-        sentence = collapse(normalise(slots.without_so(requests[0])))
-        try:
-            return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
-        except Exception:  # noqa: BLE001 - the request itself is not read: nothing to propose
-            return None
+        sentence, intent = said[-1]
+        return Candidate(sentence, intent, SLOTS_DISTANCE)
 
     def _from_span(self, text: str) -> Candidate | None:
         """The longest run of the utterance's words that is a sentence of the grammar, when every
