@@ -276,7 +276,7 @@ def test_the_spelling_step_never_raises_and_never_proposes_what_the_grammar_reje
     ("would it be possible for you to perhaps shift the thing a wee bit more towards the left side",
      "a little more to the left"),
     ("ok now please move the thing downwards a bit", "a little lower"),
-    ("make the grip a little bit gentler please", "a little gentler"),
+    ("make the grip a little bit gentler please", "grip a little bit gentler"),   # "make" a grammar word (session 6)
     ("Maybe a little faster? Only if it's safe, of course", "a little faster"),     # an afterthought
 ])
 def test_meaning_words_rebuild_a_correction_to_ask_about(parser, typed, proposed):

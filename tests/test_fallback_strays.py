@@ -24,7 +24,8 @@ _candidate = offered
     ("zorp move it a little to the left", "move it a little to the left"),      # right before the verb
     ("zorp ponlo a la izquierda", "ponlo a la izquierda"),
     ("zorp could you move it a little to the left", "could you move it a little to the left"),
-    ("make it a lot faster zorp", "much faster"),                              # a tag after the request
+    ("make it a lot faster zorp", "make it a lot faster"),                     # a tag after the request
+                                                                                # ("make it" + a correction: session 6)
 ])
 def test_an_unknown_word_outside_the_request_is_left_out_and_asked_about(parser, typed, proposed):
     c = _candidate(parser, typed)

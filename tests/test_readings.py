@@ -220,3 +220,24 @@ def test_out_of_domain_with_vocatives_frames_or_repairs_is_never_mapped(parser):
     assert len(texts) > 4000
     mapped = [t for t in texts if pt.judge(parser, t, {}) != "refused"]
     assert mapped == []
+
+
+@pytest.mark.parametrize("typed,meant", [
+    ("un poquitico más cerca", "un poquito más cerca"),            # diminutives of other regions
+    ("un poquillo más arriba", "un poquito más arriba"),
+    ("slightly up only", "slightly up"),                           # Indian English "only" as a tag
+    ("no, more to the right", "more to the right"),                # a rejection before the fix
+    ("chau, salí del programa", "sal del programa"),
+])
+def test_diminutives_tags_and_rejections(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+def test_a_dropped_no_needs_a_request_of_its_own(parser):
+    """After a leading "no," only a command, a meta request or a correction with its own direction
+    is taken exactly: "no, thanks" is no approval, "no, a bit more" at most asked about."""
+    with pytest.raises(ParseError) as e:
+        parser.parse("no, thanks")
+    assert e.value.candidate is None
+    with pytest.raises(ParseError):
+        parser.parse("no, a bit more")

@@ -45,6 +45,7 @@ LEADS = {
         kind of|actually|anyway|anyways|alrighty|okey dokey|okie dokie|sorry|so sorry|i'm sorry|
         i'm so sorry|excuse me|pardon me|pardon|my apologies|sorry to bother you|sorry to bother you but|
         if you don't mind|if you please|please|pls|plz|ok then|okay then|alright then|and now|also|next|
+        no|nope|nah|no no|bye|goodbye|
         first of all|oh and|and oh|oh yeah|oh right|well then|so then|so now|cheers|thanks""",
     "es": """eh|ehm|em|emm|este|ah|ay|uy|oh|ohh|bueno|pues|pos|venga|vamos|vale|oye|oiga|oigan|mira|mire|fíjate|
         a ver|haber|hola|holi|buenas|buenos días|buenas tardes|buenas noches|ojo|vaya|hombre|mujer|joder|
@@ -53,7 +54,7 @@ LEADS = {
         vamos a ver|perdona|perdón|perdone|disculpa|disculpe|disculpá|perdoná|con permiso|si no es molestia|
         por favor|porfa|porfis|porfi|creo que|yo creo que|me parece que|igual|quizás|quizá|tal vez|capaz|
         de pronto|como que|tipo|o sea|sabes|no sé|hmm|mmm|ajá|sí|claro|claro que sí|dale|va|ea|hala|hale|
-        anda|qué pena|qué pena contigo|también|además|primero|gracias""",
+        anda|qué pena|qué pena contigo|también|además|primero|gracias|no|no no|chau|chao|adiós""",
 }
 # at the end: tags, thanks, please, urgency, radio procedure
 TAGS = {
@@ -66,7 +67,7 @@ TAGS = {
         if it's not too much trouble|when you can|when you get a chance|when you're ready|
         whenever you're ready|now|then|over|over and out|roger|sorry|you know|ya know|right now|right away|
         asap|at once|straight away|immediately|real quick|much appreciated|appreciate it|there you go|sure|
-        for now|now please|thanks in advance""",
+        for now|now please|thanks in advance|only|just|that's all|is all""",
     "es": """vale|sí|no|eh|ok|okey|ya|va|sale|bueno|verdad|de acuerdo|me oyes|me entiendes|sabes|listo|dale|
         por favor|porfa|porfi|porfis|xfa|gracias|muchas gracias|mil gracias|te lo agradezco|
         se lo agradezco|please|pues|po|ya po|nomás|no más|ahora|ya mismo|ahorita|cuando puedas|si puedes|
@@ -75,9 +76,9 @@ TAGS = {
 }
 # words of an edge phrase that are also a direction, a sequence or a turn in the grammar: never a
 # clause dropped on its own ("move it left, right"), at the end only as a tag question ("…, right?"),
-# and at the start the reading is not taken when what is left has no direction of its own
-# ("right, a bit more": more to the right?)
-DANGER = frozenset(fold(w) for w in "right left then no back up down more again o".split())
+# and at the start the reading is taken only when what is left is a command or a correction with a
+# direction of its own ("right, a bit more": more to the right?; "no, thanks" is no approval)
+DANGER = frozenset(fold(w) for w in "right left then no nope nah back up down more again o".split())
 # words that say something alone (thanks = an approval) but only courtesy or urgency at an edge
 COURTESY = frozenset(fold(w) for w in "please thanks thank cheers gracias now ahora porfa ya favor".split())
 

@@ -266,6 +266,16 @@ CHAT_ES = {"xfa": "por favor", "xfavor": "por favor", "porfis": "porfa", "porfi"
            "q": "que", "k": "que", "ke": "que", "d": "de", "x": "por", "pal": "para el", "pa'l": "para el",
            "tb": "también", "tmb": "también", "ta": "está", "tá": "está", "toy": "estoy"}
 _DRAWN = re.compile(r"(\w)\1{2,}")
+# Spanish diminutives of other regions, the same size: poquitico, poquillo -> the grammar's poquito
+# (a doubled one, poquititito or cachitito, is smaller: left to the fallback's lexicon)
+_DIMINUTIVE = [(re.compile(p + r"$"), r) for p, r in (
+    (r"itic(o|a|os|as)", r"it\1"), (r"ic(o|a|os|as)", r"it\1"), (r"ill(o|a|os|as)", r"it\1"))]
+
+
+def diminutive_bases(word: str) -> list[str]:
+    """The forms a Spanish diminutive may stand for, most alike first (poquitico -> poquito)."""
+    w = word.lower()
+    return [rx.sub(r, w) for rx, r in _DIMINUTIVE if rx.search(w) and len(w) > 5]
 
 
 def undrawn(word: str) -> list[str]:

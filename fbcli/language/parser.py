@@ -45,6 +45,14 @@ _SPLICE_KINDS = (frozenset("in on at into onto to inside en a sobre al dentro en
                  frozenset("the el la los las".split()))
 
 
+def _self_standing(intent: Intent) -> bool:
+    """A command, a meta request, or a correction that names its own direction: what may follow a
+    dropped "right," / "no," at the start (not "a bit more", nor "thanks" after "no,")."""
+    if intent.kind in ("command", "meta"):
+        return True
+    return intent.kind == "correction" and not intent.elliptical and intent.direction is not None
+
+
 def _lower_name(intent: Intent) -> bool:
     """A user name all in lower case ("och, I'm knackered" -> "I'm knackered"): a reading does not
     log anyone in on a word that is likelier a state than a name (typed as is, it still does)."""
@@ -140,7 +148,7 @@ class Parser:
                 intent = self._parse(norm, reading.dropped)
             except (UnexpectedInput, _Refused):
                 continue
-            if _lower_name(intent) or (reading.danger and getattr(intent, "elliptical", False)):
+            if _lower_name(intent) or (reading.danger and not _self_standing(intent)):
                 continue
             if self._repair_stands(reading, intent.kind):
                 return intent

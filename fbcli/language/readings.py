@@ -6,7 +6,8 @@ One reading, built in this order from the words and punctuation (tokens.py):
 1. a self-repair (repair.py): only the part after the last marker, "X, I mean Y" -> Y;
 2. edge material (edges.py): vocatives, interjections, discourse markers, tags, courtesy clauses;
 3. unknown words (morph.py): chat spellings (u, pls, gimme), drawn-out letters (waaay), Spanish
-   voseo / usted verb forms (poné, subilo, pare, póngalo) -> the grammar's own forms;
+   diminutives (poquitico, toquecito), voseo / usted verb forms (poné, subilo, pare, póngalo) -> the
+   grammar's own forms;
 4. request frames (frames.py): "I should like you to …", «¿me harías el favor de pasarme …?»;
    and a request put as a tú present («¿me lo pasas?» -> «pásamelo»);
 5. edge material again (a frame may have hidden a "please").
@@ -20,7 +21,7 @@ from dataclasses import dataclass, field
 from fbcli.language import repair
 from fbcli.language.edges import Edges
 from fbcli.language.frames import Frames
-from fbcli.language.morph import CHAT_EN, CHAT_ES, Morphology, undrawn
+from fbcli.language.morph import CHAT_EN, CHAT_ES, Morphology, diminutive_bases, undrawn
 from fbcli.language.tokens import fold, is_word, join, tokenise
 
 
@@ -102,5 +103,8 @@ class Readings:
             if self.known(form):
                 return form
         if lang != "en" and len(tok) >= 4:
+            for form in diminutive_bases(tok):
+                if self._by_fold["es"].get(fold(form)):
+                    return self._by_fold["es"][fold(form)]
             return self.morph.spanish(tok) or tok
         return tok
