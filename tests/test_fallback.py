@@ -468,3 +468,25 @@ def test_a_dropped_direction_is_the_candidates_own(parser, typed, proposed):
     assert_asks(parser, typed, proposed)
     assert not slots.keeps_directions(["más", "cerca", "otra", "vez"], ["otra", "vez"], {"kind": "meta"})
     assert slots.keeps_directions(["up", "higher"], ["higher"], {"kind": "correction", "axis": "z", "direction": 1})
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("way faster, right?", "way faster"),                       # a question tag asks nothing
+    ("un pelín a la derecha, ¿me entiendes?", "un pelín a la derecha"),
+    ("put the hammer here, put the hammer here", "put the hammer here"),   # said twice
+    ("way faster when you're ready", "way faster"),             # a time frame
+    ("más cerca cuando quieras", "más cerca"),
+    ("solo más cerca", "más cerca"),                            # «solo»: "just"
+])
+def test_tags_repetitions_and_time_frames_are_asked_about(parser, typed, proposed):
+    assert_asks(parser, typed, proposed)
+
+
+def test_right_without_a_question_mark_is_no_tag(parser):
+    """ "more to the left, right" may be a self-correction: only "…, right?" is a tag."""
+    from fbcli.language import slots
+    assert slots.without_tag("more to the left, right") == "more to the left, right"
+    assert slots.without_tag("more to the left, right?") == "more to the left"
+    with pytest.raises(ParseError) as e:
+        parser.parse("more to the left, right")
+    assert e.value.candidate is None or e.value.candidate.intent.direction != -1

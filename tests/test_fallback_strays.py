@@ -25,6 +25,7 @@ _candidate = offered
     ("zorp ponlo a la izquierda", "ponlo a la izquierda"),
     ("zorp could you move it a little to the left", "could you move it a little to the left"),
     ("make it a lot faster zorp", "much faster"),                              # a tag after the request
+    ("scoot it left a bit zorp", "scoot it left a bit"),                       # after a hedge's amount
 ])
 def test_an_unknown_word_outside_the_request_is_left_out_and_asked_about(parser, typed, proposed):
     c = _candidate(parser, typed)

@@ -31,6 +31,7 @@ SLOTS_DISTANCE = MAX_DISTANCE  # a correction rebuilt from its meaning words (sl
                                # the search reaches, the least sure kind of proposal
 STRAY_COST = 0.5            # each unknown word left out where it asks nothing of the robot (strays.py)
 REPAIR_COST = 0.5           # reading only what follows a self-repair ("left, no, right")
+TAG_COST = 0.3              # a question tag left out ("…, right?", «…, ¿vale?»)
 SWAP_COST = 0.3             # a word with two neighbouring letters swapped ("teh"): spelling.py's ratio
                             # rule misses them in short words ("dwon" / "down" is 0.75 < 0.85)
 MAX_EXPANSIONS = 6000       # search effort bound (a count, not a time)
@@ -204,6 +205,11 @@ class Fallback:
             return None
         raw = apostrophes(text if clauses is None else clauses)     # the one normaliser's quotes
         if whole:
+            untagged = slots.without_tag(raw)
+            if untagged != raw:                  # "way faster, right?": the tag asks nothing
+                found = self._part(untagged, 0.0)
+                return None if found is None else Candidate(found.text, found.intent,
+                                                            max(found.distance, TAG_COST))
             repaired = self._from_repair(raw)
             if repaired is not None:
                 return repaired
@@ -300,6 +306,9 @@ class Fallback:
                 if near is None:
                     return None
                 said[near.text] = near.intent
+        if len({json.dumps(i.to_json(), sort_keys=True) for i in said.values()}) == 1:
+            chosen = list(said)[-1]              # the same said twice: "put it here, put it here"
+            return Candidate(chosen, said[chosen], SLOTS_DISTANCE)
         kinds = {(j.get("kind"), j.get("feedback"), j.get("axis"), j.get("direction"))
                  for j in (intent.to_json() for intent in said.values())}
         if any(k[0] != "correction" or None in k for k in kinds):

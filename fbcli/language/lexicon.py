@@ -135,7 +135,7 @@ atrás atras backwards backward
 # … and vocatives, interjections and expletives (a general class: "faster bro", «más rápido, pana»).
 FILLERS = frozenset("""
 um umm uh uhh er erm hmm mm oh ah like just really actually kindly maybe perhaps basically so well
-hey robot also sort kind pretty totally definitely simply gonna immediately rlly rly realy
+hey robot also sort kind pretty totally definitely simply gonna immediately asap solo sólo rlly rly realy
 honestly literally seriously
 eh pues mira oye venga entonces porfa tío tía hombre vamos anda vaya che güey wey oiga dude buddy pal
 red blue green yellow black white grey gray orange purple pink big small metal wooden

@@ -336,7 +336,10 @@ _FRAME_PHRASES = [("if", "you", "don't", "mind"), ("if", "you", "dont", "mind"),
                   ("that", "would", "be", "nice"), ("that'd", "be", "nice"), ("would", "be", "great"),
                   ("if", "possible"), ("if", "you", "could"), ("te", "lo", "agradecería"),
                   ("te", "lo", "agradeceria"), ("si", "no", "es", "molestia"), ("si", "es", "posible"),
-                  ("si", "se", "puede"), ("to", "me"), ("a", "mí"), ("a", "mi")]
+                  ("si", "se", "puede"), ("to", "me"), ("a", "mí"), ("a", "mi"),
+                  ("when", "you're", "ready"), ("when", "you", "are", "ready"), ("in", "your", "own", "time"),
+                  ("whenever", "you're", "ready"), ("whenever", "you", "can"), ("whenever",),
+                  ("cuando", "quieras"), ("cuando", "estés", "listo"), ("cuando", "puedas")]
 _FRAME = _FRAMING | _COURTESY | frozenset("""
 so kind as for what is need needs now next then first let's lets shall we alright all right
 really actually okay go ahead time chance please thanks
@@ -406,3 +409,21 @@ def keeps_directions(typed: list[str], kept, meaning: dict) -> bool:
         if meaning.get("kind") != "correction" or (meaning.get("axis"), meaning.get("direction")) != (axis, sign):
             return False
     return True
+
+
+# Question tags that ask nothing of the robot: the last clause, with a question mark ("way faster,
+# right?", "…, yeah?", «…, ¿vale?», «…, ¿me entiendes?»).
+_TAGS = frozenset({
+    ("right",), ("yeah",), ("ok",), ("okay",), ("yes",), ("innit",), ("you", "know"), ("you", "see"), ("got", "it"),
+    ("ok", "then"), ("alright",), ("eh",), ("no",),
+    ("vale",), ("sí",), ("si",), ("ok",), ("no",), ("me", "entiendes"), ("entiendes",), ("sabes",), ("ves",),
+    ("de", "acuerdo"), ("verdad",), ("cierto",), ("ya",), ("dale",), ("listo",)})
+_TAG = re.compile(r"[,;]\s*[¿]?\s*([^\W\d_]+(?:['’][^\W\d_]+)*(?:\s+[^\W\d_]+)?)\s*\?+\s*$")
+
+
+def without_tag(text: str) -> str:
+    """`text` without a question tag as its last clause (see `_TAGS`), else `text`."""
+    m = _TAG.search(text)
+    if m and tuple(m.group(1).lower().split()) in _TAGS and _WORD.search(text[:m.start()]):
+        return text[:m.start()]
+    return text

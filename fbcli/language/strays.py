@@ -45,6 +45,9 @@ esos esas aquel aquella otro otra del al de en a con para por sobre bajo tras ha
 más menos muy tan es está son te se nos me
 """.split())
 
+# Amount words that end a hedge ("a bit yaar", "a little mate"): no noun follows them.
+_AMOUNTS = frozenset("bit little lot touch tad smidge notch hair fraction poco poquito pelín pelin pizca".split())
+
 # Courtesy and modal words a stray may come right before ("mate, could you …", "bro please …").
 _BEFORE = frozenset("""
 please kindly could would can will you just now then ok okay so and
@@ -87,7 +90,7 @@ def find(text: str, known: Callable[[str], bool], verb: Callable[[str], bool],
                 pass
             elif (after is None and before is not None and known(before) and not verb(before)
                   and before not in SLOT_OPENERS and not before[0].isdigit()
-                  and (k < 2 or words[k - 2] not in SLOT_OPENERS)):
+                  and (k < 2 or words[k - 2] not in SLOT_OPENERS or before in _AMOUNTS)):
                 pass
             else:
                 return []
