@@ -18,3 +18,16 @@ def assert_asks(parser, typed, proposed):
     c = offered(parser, typed)
     assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
     return c
+
+
+def assert_asks_or_understands(parser, typed, proposed):
+    """The meaning of `proposed`: asked about, or (session 6) understood exactly by a reading of
+    `typed` (fbcli/language/readings.py: repairs, frames, edge material; tests/test_readings.py)."""
+    want = parser.parse_exact(proposed)
+    try:
+        got = parser.parse(typed)
+    except ParseError as e:
+        c = e.candidate
+        assert c is not None and c.intent == want and parser.parse_exact(c.text) == c.intent
+        return
+    assert got == want
