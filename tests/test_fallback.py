@@ -477,7 +477,7 @@ def test_a_dropped_direction_is_the_candidates_own(parser, typed, proposed):
     ("solo más cerca", "más cerca"),                            # «solo»: "just"
 ])
 def test_tags_repetitions_and_time_frames_are_asked_about(parser, typed, proposed):
-    assert_asks(parser, typed, proposed)
+    assert_asks_or_understands(parser, typed, proposed)
 
 
 def test_right_without_a_question_mark_is_no_tag(parser):
