@@ -429,6 +429,7 @@ def test_a_run_with_anything_but_framing_around_it_is_refused(parser, text):
     ("está caliente, así que más despacio", "más despacio"),
     ("that's great, it's a bit fragile", "that's great"),       # an approval states too: it is read
     ("listo, así, que se puede caer", "así"),                   # several that say the same: the last
+    ("move it 1.5 cm to the left, it's a bit fragile", "move it 1.5 cm to the left"),   # no clause at "1.5"
 ])
 def test_a_request_followed_by_its_explanation_is_asked_about(parser, typed, proposed):
     """Session 6: clauses after the request that only explain it (slots.explanation) are left out."""

@@ -217,12 +217,12 @@ class Fallback:
         if agreed is not None:
             return agreed or None
         chosen = self._searched(text, n)
+        if chosen is None:                   # the user's own words first, then a rebuilt sentence
+            chosen = self._from_span(text)
         if chosen is None:
             chosen = self._from_slots(raw)
         if chosen is None:
             chosen = self._from_main_clause(raw)
-        if chosen is None:
-            chosen = self._from_span(text)
         if chosen is None:
             chosen = self._explained(raw)
         if chosen is None and whole:

@@ -157,7 +157,8 @@ def _direction_words(words: list[str]) -> tuple[list[tuple[str, int]], list[str]
 _MEANING = frozenset(_DIRECTION) | frozenset(
     "close near far fast quick slow high low strong hard firm tight soft gentle light loose".split())
 _SUBJECTS = frozenset({"it's", "its"})     # a complaint's subject: it turns only a clause with a manner word
-_CLAUSE = re.compile(r"[.?!;¿¡]+")
+_MARK = r"(?:(?<!\d)\.|\.(?!\d)|[?!;¿¡])"             # a full stop, not a decimal point
+_CLAUSE = re.compile(_MARK + "+")
 
 
 def _words(text: str) -> list[str] | None:
@@ -233,7 +234,7 @@ kindly sir mate dear please could would mind bother to me it is
 hola oye mira gracias muchas mil por favor porfa perdón perdon disculpa disculpe qué que pena
 loco parce che güey wey tío tía hombre señor
 """.split())
-_PIECES = re.compile(r"[.?!;¿¡,]+")
+_PIECES = re.compile(r"(?:(?<!\d),|,(?!\d)|" + _MARK + ")+")       # … and commas, not decimal ones
 
 
 def pieces(text: str) -> list[str]:
@@ -291,7 +292,7 @@ _REPAIR_LEAD = ("but", "rather", "actually", "instead", "pero", "digo", "mejor",
 _CONTRAST = frozenset({"but", "pero", "sino"})      # … anywhere in a clause: "ok but slower"
 _REPAIR_PHRASE = (("i", "mean"), ("or", "rather"), ("no", "wait"), ("wait", "no"), ("quiero", "decir"),
                   ("mejor", "dicho"), ("o", "sea"), ("más", "bien"), ("mas", "bien"), ("scratch", "that"))
-_CLAUSE_SPAN = re.compile(r"[^.?!;¿¡,]+")
+_CLAUSE_SPAN = re.compile(r"(?:\d[.,]\d|[^.?!;¿¡,])+")
 
 
 def repair(text: str) -> tuple[str, str] | None:

@@ -30,7 +30,7 @@ MAX_STRAYS = 2
 MAX_CLAUSE = 2
 MAX_SHARE = 1 / 3       # of the utterance's words: the words fbcli knows must say most of it
 
-_CLAUSE = re.compile(r"[.,;:!?¿¡…()\"«»“”]+|\s-\s")
+_CLAUSE = re.compile(r"(?:(?<!\d)[.,]|[.,](?!\d)|[;:!?¿¡…()\"«»“”])+|\s-\s")   # not a decimal point
 _WORD = re.compile(r"\d+(?:[.,]\d+)?|[^\W\d_]+(?:['’][^\W\d_]+)*")
 
 # Words after which the next word fills a slot (an object, a place, an amount): never a stray.
