@@ -228,13 +228,19 @@ def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt
     database is open) says what opening the database migrated, once: between prompts as soon as
     it is open, else on the way out, however the loop ends (without it: the session's database's,
     once the session is built)."""
-    if notes is None:
+    own = notes is None
+    if own:
         notes = StartNotes(opts.get("lang"), sys.stderr)
         if not isinstance(session, Deferred):
             notes.opened(session.db)
     try:
         return _loop(session, opts, input=input, output=output, console=console, at_prompt=at_prompt, notes=notes)
     finally:
+        if own and isinstance(session, Deferred):    # nobody else tells these notes: the build's end does
+            try:
+                notes.opened(session.get().db)
+            except BaseException:  # noqa: BLE001 - a session that could not start has said why
+                notes.ended()
         notes.say(wait=True)
 
 
