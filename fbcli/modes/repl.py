@@ -236,9 +236,10 @@ def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt
     try:
         return _loop(session, opts, input=input, output=output, console=console, at_prompt=at_prompt, notes=notes)
     finally:
-        if own and isinstance(session, Deferred):    # nobody else tells these notes: the build's end does
+        deferred = session if isinstance(session, Deferred) else None
+        if own and deferred is not None:             # nobody else tells these notes: the build's end does
             try:
-                notes.opened(session.get().db)
+                notes.opened(deferred.get().db)
             except BaseException:  # noqa: BLE001 - a session that could not start has said why
                 notes.ended()
         notes.say(wait=True)
