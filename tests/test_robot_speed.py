@@ -18,6 +18,13 @@ pytestmark = pytest.mark.physical      # the PyBullet simulation is what these t
 TRAVEL = Program.parse("MOVE above(button) speed / HOME speed")
 
 
+@pytest.fixture
+def fresh():
+    r = Robot(seed=0)
+    yield r
+    r.close()
+
+
 def _mid(r, place):
     e = r.extent(place)
     return {f"place.{a}": sum(e[a]) / 2 for a in "xyz"} | {"speed": 1.0, "force": 10.0}
@@ -176,50 +183,44 @@ def test_a_moves_clearance_is_one_row_of_points_whose_pieces_are_numbered_across
     assert [_piece(start, x) for x in (0.0, 0.5, 1.0, 1.5, 2.0)] == [0, 1, 2, 3, 4]
 
 
-def test_the_robot_gives_the_clearance_as_the_motion_reads_it():
+def test_the_robot_gives_the_clearance_as_the_motion_reads_it(fresh):
     from fbcli.robot import layout
     from fbcli.robot.motion import _unclear_before
-    r = Robot(seed=0)
-    try:
-        m = r.motion
-        x, y, _ = m.commanded_tcp()
-        qs = m.line(m.q_cmd, (x, y, layout.TABLE_TOP + 0.02), m.orn)
-        counts, flags = r._clear_move(qs)
-        assert len(counts) == len(qs) - 1 and len(flags) == sum(counts) + 1
-        assert flags[0] and not flags[-1]          # clear up here, not 2 cm over the table
-        start, unclear = _unclear_before(counts, flags)
-        assert start[-1] == sum(counts) and unclear[-1] == sum(not (a and b) for a, b in zip(flags, flags[1:]))
-    finally:
-        r.close()
+    r = fresh
+    m = r.motion
+    x, y, _ = m.commanded_tcp()
+    qs = m.line(m.q_cmd, (x, y, layout.TABLE_TOP + 0.02), m.orn)
+    counts, flags = r._clear_move(qs)
+    assert len(counts) == len(qs) - 1 and len(flags) == sum(counts) + 1
+    assert flags[0] and not flags[-1]          # clear up here, not 2 cm over the table
+    start, unclear = _unclear_before(counts, flags)
+    assert start[-1] == sum(counts) and unclear[-1] == sum(not (a and b) for a, b in zip(flags, flags[1:]))
 
 
-def test_the_physics_is_set_back_to_fine_once_a_move_also_when_a_halt_cuts_it_short():
+def test_the_physics_is_set_back_to_fine_once_a_move_also_when_a_halt_cuts_it_short(fresh):
     from fbcli.robot.motion import DT
-    r = Robot(seed=0)
-    try:
-        m = r.motion
-        calls = {"run": 0, "reset": 0}
-        real_run, real_physics = m.run, m._physics
+    r = fresh
+    m = r.motion
+    calls = {"run": 0, "reset": 0}
+    real_run, real_physics = m.run, m._physics
 
-        def run(qs, speed):
-            calls["run"] += 1
-            return (yield from real_run(qs, speed))
+    def run(qs, speed):
+        calls["run"] += 1
+        return (yield from real_run(qs, speed))
 
-        def physics(coarse):             # (the trajectory itself chooses per joint-target update)
-            if sys._getframe(1).f_code.co_name != "_trajectory":
-                calls["reset"] += 1
-            real_physics(coarse)
-        m.run, m._physics = run, physics
-        assert all(s.ok for s in r.start(TRAVEL, {}, {"speed": 1.0}))
-        assert calls["reset"] == calls["run"] > 0
+    def physics(coarse):             # (the trajectory itself chooses per joint-target update)
+        if sys._getframe(1).f_code.co_name != "_trajectory":
+            calls["reset"] += 1
+        real_physics(coarse)
+    m.run, m._physics = run, physics
+    assert all(s.ok for s in r.start(TRAVEL, {}, {"speed": 1.0}))
+    assert calls["reset"] == calls["run"] > 0
 
-        def cut_short():                 # a Ctrl-C in the middle of a coarse stretch
-            if m._coarse_now and not r.control.halt_requested:
-                r.control.halt_requested = True
-                r.control.on_step = lambda: None
-        m.guard = cut_short
-        res = r.start(TRAVEL, {}, {"speed": 1.0})
-        assert not res[0].ok and "stopped" in res[0].error
-        assert not m._coarse_now and m._dt_now == DT        # the brake after the halt: at 240 Hz
-    finally:
-        r.close()
+    def cut_short():                 # a Ctrl-C in the middle of a coarse stretch
+        if m._coarse_now and not r.control.halt_requested:
+            r.control.halt_requested = True
+            r.control.on_step = lambda: None
+    m.guard = cut_short
+    res = r.start(TRAVEL, {}, {"speed": 1.0})
+    assert not res[0].ok and "stopped" in res[0].error
+    assert not m._coarse_now and m._dt_now == DT        # the brake after the halt: at 240 Hz
