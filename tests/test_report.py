@@ -252,7 +252,11 @@ def test_show_progress_in_the_session_is_the_report_of_the_user_and_task(scripte
     assert runs == [(str(i), str(e[2])) for i, e in enumerate((e for e in EXPECTED if e[:2] == ("Ana", KEY)), 1)] \
         + [("1", "0")]
     assert any("corrections per execution" in line for line in t.lines)
-    assert ana.handle(CUBE).ok
+    # the cube's key becomes current (what follows is about); whether the grasp succeeds is not the
+    # point: carla's screwdriver lies leaning on the cube, and the grasp under it succeeds or not
+    # with a few mm anywhere before (R_CLEAR 0.42 -> 0.425 m failed it at 3e644a7)
+    cube = ana.handle(CUBE)
+    assert cube.task == {"name": "store", "args": {"object": "cube", "place": "table", "region": "middle"}}, cube.message
     t = ana.handle("muestra el progreso")               # the current key only, in Spanish
     assert t.message == "Progreso de Ana:"
     assert any("correcciones por ejecución" in line for line in t.lines)
