@@ -6,7 +6,7 @@ import pytest
 
 from fbcli.language import ParseError, Parser, strays
 from fbcli.language.fallback import STRAY_COST
-from fallback_shared import offered
+from fallback_shared import assert_asks_or_understands, offered
 
 
 @pytest.fixture(scope="module")
@@ -25,6 +25,7 @@ _candidate = offered
     ("zorp ponlo a la izquierda", "ponlo a la izquierda"),
     ("zorp could you move it a little to the left", "could you move it a little to the left"),
     ("make it a lot faster zorp", "much faster"),                              # a tag after the request
+    ("scoot it left a bit zorp", "scoot it left a bit"),                       # after a hedge's amount
 ])
 def test_an_unknown_word_outside_the_request_is_left_out_and_asked_about(parser, typed, proposed):
     c = _candidate(parser, typed)
@@ -78,10 +79,10 @@ def test_find_returns_the_spans_of_the_strays_only():
 
 def test_vocatives_and_interjections_are_fillers(parser):
     """A general class in the lexicon, both languages: dropped anywhere at a filler's cost."""
-    for typed in ("bro a bit more to the left", "más a la izquierda pana", "oof slower please",
-                  "jeez, a bit higher"):
-        c = _candidate(parser, typed)
-        assert c is not None, typed
+    for typed, meant in (("bro a bit more to the left", "a bit more to the left"),
+                         ("más a la izquierda pana", "más a la izquierda"), ("oof slower please", "slower please"),
+                         ("jeez, a bit higher", "a bit higher")):
+        assert_asks_or_understands(parser, typed, meant)    # at an edge they are now a reading: exact
 
 
 from hypothesis import HealthCheck, given, settings  # noqa: E402
