@@ -112,7 +112,7 @@ class Parser:
     def _readings(self) -> Readings:
         """The readings of refused utterances over this grammar's words (made on first use)."""
         if self._readings_made is None:
-            from fbcli.language.readings import Readings      # only once something is refused
+            from fbcli.language.readings import Readings      # lazy: only once something is refused
             self._readings_made = Readings(self._vocab, self._parses)
         return self._readings_made
 
