@@ -429,6 +429,7 @@ def test_a_run_with_anything_but_framing_around_it_is_refused(parser, text):
     ("está caliente, así que más despacio", "más despacio"),
     ("that's great, it's a bit fragile", "that's great"),       # an approval states too: it is read
     ("listo, así, que se puede caer", "así"),                   # several that say the same: the last
+    ("move it 1.5 cm to the left, it's a bit fragile", "move it 1.5 cm to the left"),   # no clause at "1.5"
 ])
 def test_a_request_followed_by_its_explanation_is_asked_about(parser, typed, proposed):
     """Session 6: clauses after the request that only explain it (slots.explanation) are left out."""
@@ -466,3 +467,25 @@ def test_a_dropped_direction_is_the_candidates_own(parser, typed, proposed):
     assert_asks(parser, typed, proposed)
     assert not slots.keeps_directions(["más", "cerca", "otra", "vez"], ["otra", "vez"], {"kind": "meta"})
     assert slots.keeps_directions(["up", "higher"], ["higher"], {"kind": "correction", "axis": "z", "direction": 1})
+
+
+@pytest.mark.parametrize("typed,proposed", [
+    ("way faster, right?", "way faster"),                       # a question tag asks nothing
+    ("un pelín a la derecha, ¿me entiendes?", "un pelín a la derecha"),
+    ("put the hammer here, put the hammer here", "put the hammer here"),   # said twice
+    ("way faster when you're ready", "way faster"),             # a time frame
+    ("más cerca cuando quieras", "más cerca"),
+    ("solo más cerca", "más cerca"),                            # «solo»: "just"
+])
+def test_tags_repetitions_and_time_frames_are_asked_about(parser, typed, proposed):
+    assert_asks_or_understands(parser, typed, proposed)
+
+
+def test_right_without_a_question_mark_is_no_tag(parser):
+    """ "more to the left, right" may be a self-correction: only "…, right?" is a tag."""
+    from fbcli.language import slots
+    assert slots.without_tag("more to the left, right") == "more to the left, right"
+    assert slots.without_tag("more to the left, right?") == "more to the left"
+    with pytest.raises(ParseError) as e:
+        parser.parse("more to the left, right")
+    assert e.value.candidate is None or e.value.candidate.intent.direction != -1

@@ -157,7 +157,8 @@ def _direction_words(words: list[str]) -> tuple[list[tuple[str, int]], list[str]
 _MEANING = frozenset(_DIRECTION) | frozenset(
     "close near far fast quick slow high low strong hard firm tight soft gentle light loose".split())
 _SUBJECTS = frozenset({"it's", "its"})     # a complaint's subject: it turns only a clause with a manner word
-_CLAUSE = re.compile(r"[.?!;¿¡]+")
+_MARK = r"(?:(?<!\d)\.|\.(?!\d)|[?!;¿¡])"             # a full stop, not a decimal point
+_CLAUSE = re.compile(_MARK + "+")
 
 
 def _words(text: str) -> list[str] | None:
@@ -233,7 +234,7 @@ kindly sir mate dear please could would mind bother to me it is
 hola oye mira gracias muchas mil por favor porfa perdón perdon disculpa disculpe qué que pena
 loco parce che güey wey tío tía hombre señor
 """.split())
-_PIECES = re.compile(r"[.?!;¿¡,]+")
+_PIECES = re.compile(r"(?:(?<!\d),|,(?!\d)|" + _MARK + ")+")       # … and commas, not decimal ones
 
 
 def pieces(text: str) -> list[str]:
@@ -291,7 +292,7 @@ _REPAIR_LEAD = ("but", "rather", "actually", "instead", "pero", "digo", "mejor",
 _CONTRAST = frozenset({"but", "pero", "sino"})      # … anywhere in a clause: "ok but slower"
 _REPAIR_PHRASE = (("i", "mean"), ("or", "rather"), ("no", "wait"), ("wait", "no"), ("quiero", "decir"),
                   ("mejor", "dicho"), ("o", "sea"), ("más", "bien"), ("mas", "bien"), ("scratch", "that"))
-_CLAUSE_SPAN = re.compile(r"[^.?!;¿¡,]+")
+_CLAUSE_SPAN = re.compile(r"(?:\d[.,]\d|[^.?!;¿¡,])+")
 
 
 def repair(text: str) -> tuple[str, str] | None:
@@ -336,7 +337,10 @@ _FRAME_PHRASES = [("if", "you", "don't", "mind"), ("if", "you", "dont", "mind"),
                   ("that", "would", "be", "nice"), ("that'd", "be", "nice"), ("would", "be", "great"),
                   ("if", "possible"), ("if", "you", "could"), ("te", "lo", "agradecería"),
                   ("te", "lo", "agradeceria"), ("si", "no", "es", "molestia"), ("si", "es", "posible"),
-                  ("si", "se", "puede"), ("to", "me"), ("a", "mí"), ("a", "mi")]
+                  ("si", "se", "puede"), ("to", "me"), ("a", "mí"), ("a", "mi"),
+                  ("when", "you're", "ready"), ("when", "you", "are", "ready"), ("in", "your", "own", "time"),
+                  ("whenever", "you're", "ready"), ("whenever", "you", "can"), ("whenever",),
+                  ("cuando", "quieras"), ("cuando", "estés", "listo"), ("cuando", "puedas")]
 _FRAME = _FRAMING | _COURTESY | frozenset("""
 so kind as for what is need needs now next then first let's lets shall we alright all right
 really actually okay go ahead time chance please thanks
@@ -406,3 +410,21 @@ def keeps_directions(typed: list[str], kept, meaning: dict) -> bool:
         if meaning.get("kind") != "correction" or (meaning.get("axis"), meaning.get("direction")) != (axis, sign):
             return False
     return True
+
+
+# Question tags that ask nothing of the robot: the last clause, with a question mark ("way faster,
+# right?", "…, yeah?", «…, ¿vale?», «…, ¿me entiendes?»).
+_TAGS = frozenset({
+    ("right",), ("yeah",), ("ok",), ("okay",), ("yes",), ("innit",), ("you", "know"), ("you", "see"), ("got", "it"),
+    ("ok", "then"), ("alright",), ("eh",), ("no",),
+    ("vale",), ("sí",), ("si",), ("ok",), ("no",), ("me", "entiendes"), ("entiendes",), ("sabes",), ("ves",),
+    ("de", "acuerdo"), ("verdad",), ("cierto",), ("ya",), ("dale",), ("listo",)})
+_TAG = re.compile(r"[,;]\s*[¿]?\s*([^\W\d_]+(?:['’][^\W\d_]+)*(?:\s+[^\W\d_]+)?)\s*\?+\s*$")
+
+
+def without_tag(text: str) -> str:
+    """`text` without a question tag as its last clause (see `_TAGS`), else `text`."""
+    m = _TAG.search(text)
+    if m and tuple(m.group(1).lower().split()) in _TAGS and _WORD.search(text[:m.start()]):
+        return text[:m.start()]
+    return text

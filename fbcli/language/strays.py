@@ -30,7 +30,7 @@ MAX_STRAYS = 2
 MAX_CLAUSE = 2
 MAX_SHARE = 1 / 3       # of the utterance's words: the words fbcli knows must say most of it
 
-_CLAUSE = re.compile(r"[.,;:!?¿¡…()\"«»“”]+|\s-\s")
+_CLAUSE = re.compile(r"(?:(?<!\d)[.,]|[.,](?!\d)|[;:!?¿¡…()\"«»“”])+|\s-\s")   # not a decimal point
 _WORD = re.compile(r"\d+(?:[.,]\d+)?|[^\W\d_]+(?:['’][^\W\d_]+)*")
 
 # Words after which the next word fills a slot (an object, a place, an amount): never a stray.
@@ -44,6 +44,9 @@ la el los las un una unos unas lo le les mi mis tu tus su sus nuestro este esta 
 esos esas aquel aquella otro otra del al de en a con para por sobre bajo tras hacia hasta entre
 más menos muy tan es está son te se nos me
 """.split())
+
+# Amount words that end a hedge ("a bit yaar", "a little mate"): no noun follows them.
+_AMOUNTS = frozenset("bit little lot touch tad smidge notch hair fraction poco poquito pelín pelin pizca".split())
 
 # Courtesy and modal words a stray may come right before ("mate, could you …", "bro please …").
 _BEFORE = frozenset("""
@@ -87,7 +90,7 @@ def find(text: str, known: Callable[[str], bool], verb: Callable[[str], bool],
                 pass
             elif (after is None and before is not None and known(before) and not verb(before)
                   and before not in SLOT_OPENERS and not before[0].isdigit()
-                  and (k < 2 or words[k - 2] not in SLOT_OPENERS)):
+                  and (k < 2 or words[k - 2] not in SLOT_OPENERS or before in _AMOUNTS)):
                 pass
             else:
                 return []
