@@ -476,6 +476,7 @@ def test_a_dropped_direction_is_the_candidates_own(parser, typed, proposed):
     ("way faster when you're ready", "way faster"),             # a time frame
     ("más cerca cuando quieras", "más cerca"),
     ("solo más cerca", "más cerca"),                            # «solo»: "just"
+    ("a bit higher, that's all", "a bit higher"),               # "that's all" / «nada más»: "just that"
 ])
 def test_tags_repetitions_and_time_frames_are_asked_about(parser, typed, proposed):
     assert_asks_or_understands(parser, typed, proposed)

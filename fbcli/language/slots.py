@@ -340,7 +340,8 @@ _FRAME_PHRASES = [("if", "you", "don't", "mind"), ("if", "you", "dont", "mind"),
                   ("si", "se", "puede"), ("to", "me"), ("a", "mí"), ("a", "mi"),
                   ("when", "you're", "ready"), ("when", "you", "are", "ready"), ("in", "your", "own", "time"),
                   ("whenever", "you're", "ready"), ("whenever", "you", "can"), ("whenever",),
-                  ("cuando", "quieras"), ("cuando", "estés", "listo"), ("cuando", "puedas")]
+                  ("cuando", "quieras"), ("cuando", "estés", "listo"), ("cuando", "puedas"),
+                  ("that's", "all"), ("nada", "más"), ("nada", "mas"), ("eso", "es", "todo")]
 _FRAME = _FRAMING | _COURTESY | frozenset("""
 so kind as for what is need needs now next then first let's lets shall we alright all right
 really actually okay go ahead time chance please thanks
