@@ -228,6 +228,11 @@ def test_out_of_domain_with_vocatives_frames_or_repairs_is_never_mapped(parser):
     ("slightly up only", "slightly up"),                           # Indian English "only" as a tag
     ("no, more to the right", "more to the right"),                # a rejection before the fix
     ("chau, salí del programa", "sal del programa"),
+    ("súbelo un poquito no más", "súbelo un poquito"),           # «no más» = just
+    ("usá el modelo beta", "usa el modelo beta"),                 # a short verb's voseo
+    ("help me take the wrench", "take the wrench"),
+    ("Perhaps a tiny bit lower, if that's not too much trouble", "a tiny bit lower"),
+    ("I think you might have gone a bit too far left, sorry!", "you have gone a bit too far left"),
 ])
 def test_diminutives_tags_and_rejections(parser, typed, meant):
     _same(parser, typed, meant)

@@ -67,18 +67,25 @@ TAGS = {
         if it's not too much trouble|when you can|when you get a chance|when you're ready|
         whenever you're ready|now|then|over|over and out|roger|sorry|you know|ya know|right now|right away|
         asap|at once|straight away|immediately|real quick|much appreciated|appreciate it|there you go|sure|
-        for now|now please|thanks in advance|only|just|that's all|is all""",
+        for now|now please|thanks in advance|only|just|that's all|is all|if that's not too much trouble|
+        if it's no trouble|if it isn't too much trouble|if you have a moment|if that's possible|
+        if that's ok with you|if that's okay with you|when you have a moment|whenever you can|
+        in your own time|no rush|no hurry|when you get a sec|if you get a chance""",
     "es": """vale|sí|no|eh|ok|okey|ya|va|sale|bueno|verdad|de acuerdo|me oyes|me entiendes|sabes|listo|dale|
         por favor|porfa|porfi|porfis|xfa|gracias|muchas gracias|mil gracias|te lo agradezco|
         se lo agradezco|please|pues|po|ya po|nomás|no más|ahora|ya mismo|ahorita|cuando puedas|si puedes|
         si no es molestia|si es posible|si te parece|si no te importa|o|o no|o qué|cambio|cambio y fuera|
-        de una|al tiro|enseguida|en seguida|rapidito|venga|ándale|órale|o sea|por fa|gracias de antemano""",
+        de una|al tiro|enseguida|en seguida|rapidito|venga|ándale|órale|o sea|por fa|gracias de antemano|
+        sin prisa|con calma no|cuando tengas un momento|si no es mucha molestia|si se puede|si es que se puede|
+        si me haces el favor|si eres tan amable|si fueras tan amable""",
 }
 # words of an edge phrase that are also a direction, a sequence or a turn in the grammar: never a
 # clause dropped on its own ("move it left, right"), at the end only as a tag question ("…, right?"),
 # and at the start the reading is taken only when what is left is a command or a correction with a
 # direction of its own ("right, a bit more": more to the right?; "no, thanks" is no approval)
 DANGER = frozenset(fold(w) for w in "right left then no nope nah back up down more again o".split())
+# phrases with a DANGER word that turn nothing: Latin-American «no más» = "just"
+_JUST = frozenset({"no mas"})
 # words that say something alone (thanks = an approval) but only courtesy or urgency at an edge
 COURTESY = frozenset(fold(w) for w in "please thanks thank cheers gracias now ahora porfa ya favor".split())
 
@@ -132,7 +139,7 @@ class Edges:
     def _bound(self, seg: list[str]) -> bool:
         """Whether the phrase `seg` must be set apart by punctuation (it means something alone)."""
         words = [fold(w) for w in seg]
-        if any(w in DANGER for w in words):
+        if any(w in DANGER for w in words) and " ".join(words) not in _JUST:
             return True
         if set(words) & COURTESY:
             return False
@@ -223,7 +230,8 @@ class Edges:
             seg = toks[end - k:end]
             if self._bound(seg) and not _punct(toks[end - k - 1]):
                 return toks
-            if any(fold(w) in DANGER for w in seg) and "?" not in toks[end:]:
+            words = [fold(w) for w in seg]
+            if any(w in DANGER for w in words) and " ".join(words) not in _JUST and "?" not in toks[end:]:
                 return toks
             self._count(seg, dropped)
             toks = toks[:end - k] + toks[end:]

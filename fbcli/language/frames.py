@@ -38,7 +38,8 @@ EN_BASE = [" ".join(p) for p in product(_MODAL, _YOU)] + [
     would you kindly|could you kindly|would you please|could you please|can you please|will you please|
     i'd be grateful if you could|i'd be grateful if you would|would you care to|care to|
     why don't you|how about you|maybe you could|perhaps you could|you may|feel free to|
-    i need ya to|need you to|want you to|gonna need you to""".replace("\n", " ").split("|")
+    i need ya to|need you to|want you to|gonna need you to|help me|help me to|can you help me|
+    could you help me""".replace("\n", " ").split("|")
 EN_ING = """would you mind|do you mind|would you mind terribly|would ya mind|mind|how about|what about|
     try|could you try|would you consider|how's about""".replace("\n", " ").split("|")
 # Spanish: an infinitive follows (clitics may stand before the frame: «¿me puedes pasar…?»)

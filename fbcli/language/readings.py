@@ -9,7 +9,8 @@ One reading, built in this order from the words and punctuation (tokens.py):
    diminutives (poquitico, toquecito), voseo / usted verb forms (poné, subilo, pare, póngalo) -> the
    grammar's own forms;
 4. request frames (frames.py): "I should like you to …", «¿me harías el favor de pasarme …?»;
-   and a request put as a tú present («¿me lo pasas?» -> «pásamelo»);
+   a modal before a perfect ("you might have gone" -> "you have gone"); and a request put as a tú
+   present («¿me lo pasas?» -> «pásamelo»);
 5. edge material again (a frame may have hidden a "please").
 Each step only removes meaningless words or replaces a word by the grammar's word for the same
 form; what is left must still parse, so the meaning is always the grammar's.
@@ -22,7 +23,13 @@ from fbcli.language import repair
 from fbcli.language.edges import Edges
 from fbcli.language.frames import Frames
 from fbcli.language.morph import CHAT_EN, CHAT_ES, Morphology, diminutive_bases, undrawn
-from fbcli.language.tokens import fold, is_word, join, tokenise
+from fbcli.language.tokens import fold, is_word, join, match_at, phrase_index, tokenise
+
+
+# epistemic modals before a perfect the grammar has without them ("you might have gone too far" =
+# "you have gone too far"; not "must be": "must be nice" would become the approval "should be nice")
+_SWAPS = {"might have": "have", "may have": "have", "must have": "have", "could have": "have",
+          "probably have": "have", "might've": "have", "must've": "have", "could've": "have"}
 
 
 @dataclass(frozen=True)
@@ -84,6 +91,7 @@ class Readings:
         toks = [self._word(t, lang) for t in s.tokens]
         toks = [w for t in toks for w in (t.split() if " " in t else [t])]
         toks = self.frames.strip(toks)
+        toks = _swapped(toks)
         if lang != "en":
             toks = self.frames.present_request(toks) or toks
         s2 = self.edges.strip(toks, lang or "en")
@@ -102,9 +110,26 @@ class Readings:
         for form in undrawn(low):
             if self.known(form):
                 return form
-        if lang != "en" and len(tok) >= 4:
+        if lang != "en" and (len(tok) >= 4 or tok[-1:] in "áéí"):      # usá, da: voseo of short verbs
             for form in diminutive_bases(tok):
                 if self._by_fold["es"].get(fold(form)):
                     return self._by_fold["es"][fold(form)]
             return self.morph.spanish(tok) or tok
         return tok
+
+
+_SWAP_INDEX = phrase_index(_SWAPS)
+
+
+def _swapped(tokens: list[str]) -> list[str]:
+    """`tokens` with each modal phrase of _SWAPS in the form the grammar has."""
+    out, i = [], 0
+    while i < len(tokens):
+        k = match_at(tokens, i, _SWAP_INDEX)
+        if k:
+            out += _SWAPS[" ".join(fold(t) for t in tokens[i:i + k])].split()
+            i += k
+        else:
+            out.append(tokens[i])
+            i += 1
+    return out
