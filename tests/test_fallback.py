@@ -178,6 +178,8 @@ def test_out_of_domain_is_never_mapped(parser, lang, text):
     ("súbelo harto", "súbelo mucho"),                                    # a regional intensifier
     ("move it to teh left", "move it to the left"),                      # two letters swapped (session 6):
     ("a bit dwon", "a bit down"),                                        # the ratio rule misses short words
+    ("pon el aubo en la caja", "pon el cubo en la caja"),                # one letter off a four-letter word
+    ("that's goor", "that's good"),
 ])
 def test_near_misses_are_proposed(parser, typed, proposed):
     c = parser.nearest(typed)
@@ -186,6 +188,13 @@ def test_near_misses_are_proposed(parser, typed, proposed):
     with pytest.raises(ParseError) as e:
         parser.parse(typed)
     assert e.value.candidate == c
+
+
+@pytest.mark.parametrize("text", ["jump higher", "gira a la izquierda", "fold the towel"])
+def test_an_unknown_verb_one_letter_off_a_verb_of_the_grammar_is_refused(parser, text):
+    """ "jump" is not "bump", «gira» not «mira» (a filler): the one-letter reading never gives a
+    verb or a filler."""
+    assert parser.nearest(text) is None
 
 
 def test_ambiguous_or_far_is_refused(parser):

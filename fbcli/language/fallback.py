@@ -32,6 +32,7 @@ SLOTS_DISTANCE = MAX_DISTANCE  # a correction rebuilt from its meaning words (sl
 STRAY_COST = 0.5            # each unknown word left out where it asks nothing of the robot (strays.py)
 REPAIR_COST = 0.5           # reading only what follows a self-repair ("left, no, right")
 TAG_COST = 0.3              # a question tag left out ("…, right?", «…, ¿vale?»)
+SHORT_TYPO = 4              # words this long get a one-letter-off reading (at SWAP_COST)
 SWAP_COST = 0.3             # a word with two neighbouring letters swapped ("teh"): spelling.py's ratio
                             # rule misses them in short words ("dwon" / "down" is 0.75 < 0.85)
 MAX_EXPANSIONS = 6000       # search effort bound (a count, not a time)
@@ -74,6 +75,7 @@ class Fallback:
         self._spellings = sorted(self._vocab.by_spelling)
         self._options_cache: dict[str, tuple] = {}
         self._known_cache: dict[str, bool] = {}
+        self._by_gap: dict[str, list[str]] | None = None   # four-letter spellings by a letter left blank
 
     # ------------------------------------------------------------------ what a word may be
     def _terminals(self, spelling: str) -> frozenset[str]:
@@ -103,6 +105,10 @@ class Fallback:
             for s, ratio in spelling.close(low, self._spellings):
                 for t in self._terminals(s):
                     out.setdefault((t, s), spelling.cost(ratio))
+        if not out:                     # one letter wrong in a short word ("goor", "thaa", «aubo»)
+            for s in self._one_letter_off(low):
+                for t in self._terminals(s):
+                    out.setdefault((t, s), SWAP_COST)
         result = tuple((t, w, c) for (t, w), c in out.items())
         if len(self._options_cache) < 4096:
             self._options_cache[word] = result
@@ -255,7 +261,25 @@ class Fallback:
         return self._part(after, REPAIR_COST)
 
     def _swaps_to(self, word: str) -> list[str]:
-        return [s for s in _swapped(word) if s in self._vocab.by_spelling]
+        return [s for s in _swapped(word) if s in self._vocab.by_spelling] or self._one_letter_off(word)
+
+    def _one_letter_off(self, word: str) -> list[str]:
+        """The grammar's spellings of four letters that `word` (four letters, not one of them)
+        differs from in one letter: spelling.py's ratio rule misses them (0.75 < 0.85). Never a
+        verb or a filler: an unknown verb one letter off one of the grammar's is another verb
+        ("jump higher" is not "bump higher", «gira a la izquierda» not «mira …»)."""
+        if len(word) != SHORT_TYPO or not word.isalpha():
+            return []
+        if self._by_gap is None:
+            self._by_gap = {}
+            for s in self._vocab.by_spelling:
+                if len(s) == SHORT_TYPO and s.isalpha() and not is_verb(s) and s not in FILLERS:
+                    for i in range(SHORT_TYPO):
+                        self._by_gap.setdefault(s[:i] + "_" + s[i + 1:], []).append(s)
+        found = []
+        for i in range(SHORT_TYPO):
+            found += [s for s in self._by_gap.get(word[:i] + "_" + word[i + 1:], ()) if s not in found]
+        return found
 
     def exact(self, sentence: str):
         """The intent of `sentence` (an in-grammar candidate or a part of the utterance), as
