@@ -194,7 +194,7 @@ def build_parser(lang: str = "en") -> Parser:
     sp.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
                     help=t("language of what is not understood (default: each utterance's)",
                            "idioma de lo que no se entiende (por defecto: el de cada frase)"))
-    sp.add_argument("utterances", nargs="*", help=t("utterances (default: one a line from stdin)",
+    sp.add_argument("utterances", nargs="*", metavar=t("utterances", "frases"), help=t("utterances (default: one a line from stdin)",
                                                     "frases (por defecto: una por línea de la entrada)"))
 
     dp = sub.add_parser("do", help=t("say the utterances given and exit (like -c)",
@@ -202,7 +202,7 @@ def build_parser(lang: str = "en") -> Parser:
                         description=t("Say each utterance in turn, print the answers as a piped script would, exit.",
                                       "Di cada frase por turno, muestra las respuestas como un guion por tubería, "
                                       "termina."))
-    dp.add_argument("utterances", nargs="+", help=t("utterances, e.g. 'put the cube on the shelf' OK",
+    dp.add_argument("utterances", nargs="+", metavar=t("utterances", "frases"), help=t("utterances, e.g. 'put the cube on the shelf' OK",
                                                     "frases, p. ej. \"pon el cubo en la estantería\" vale"))
 
     ep = sub.add_parser("export", help=t("JSON of a user's learned parameters and events",
@@ -220,7 +220,7 @@ def build_parser(lang: str = "en") -> Parser:
     ip = sub.add_parser("import", help=t("read back a file written by export", "lee un archivo escrito por export"),
                         description=t("Merge a file written by `fbcli export` into the task database.",
                                       "Une a la base de datos de tareas un archivo escrito por `fbcli export`."))
-    ip.add_argument("file", type=name_arg("file", lang),
+    ip.add_argument("file", type=name_arg("file", lang), metavar=t("file", "archivo"),
                     help=t("the JSON file written by export", "el archivo JSON escrito por export"))
     ip.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
 
