@@ -4,8 +4,8 @@ toolbar under it (never over the output), and the answers print in the order the
 were typed, once the motion they arrived in is over.
 
 Everything that touches the session runs in the worker, which drives each line's motion a
-simulated step at a time (the steps themselves run on the Motion's stepping thread, in
-lockstep with it: fbcli/stepwise.py): the prompt only queues what is typed. A line typed while
+simulated step at a time (the steps themselves too: the robot call is a generator it
+resumes, fbcli/stepwise.py): the prompt only queues what is typed. A line typed while
 the arm moves is due at once ("now"), so the live controller applies it after the next
 simulated step, before the one after.
 """
