@@ -276,7 +276,7 @@ def test_the_spelling_step_never_raises_and_never_proposes_what_the_grammar_reje
     ("would it be possible for you to perhaps shift the thing a wee bit more towards the left side",
      "a little more to the left"),
     ("ok now please move the thing downwards a bit", "a little lower"),
-    ("make the grip a little bit gentler please", "a little gentler"),
+    ("make the grip a little bit gentler please", "grip a little bit gentler"),   # "make" a grammar word (session 6)
     ("Maybe a little faster? Only if it's safe, of course", "a little faster"),     # an afterthought
 ])
 def test_meaning_words_rebuild_a_correction_to_ask_about(parser, typed, proposed):
@@ -429,6 +429,7 @@ def test_a_run_with_anything_but_framing_around_it_is_refused(parser, text):
     ("está caliente, así que más despacio", "más despacio"),
     ("that's great, it's a bit fragile", "that's great"),       # an approval states too: it is read
     ("listo, así, que se puede caer", "así"),                   # several that say the same: the last
+    ("move it 1.5 cm to the left, it's a bit fragile", "move it 1.5 cm to the left"),   # no clause at "1.5"
 ])
 def test_a_request_followed_by_its_explanation_is_asked_about(parser, typed, proposed):
     """Session 6: clauses after the request that only explain it (slots.explanation) are left out."""
@@ -475,6 +476,7 @@ def test_a_dropped_direction_is_the_candidates_own(parser, typed, proposed):
     ("way faster when you're ready", "way faster"),             # a time frame
     ("más cerca cuando quieras", "más cerca"),
     ("solo más cerca", "más cerca"),                            # «solo»: "just"
+    ("a bit higher, that's all", "a bit higher"),               # "that's all" / «nada más»: "just that"
 ])
 def test_tags_repetitions_and_time_frames_are_asked_about(parser, typed, proposed):
     assert_asks_or_understands(parser, typed, proposed)

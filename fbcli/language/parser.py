@@ -45,6 +45,14 @@ _SPLICE_KINDS = (frozenset("in on at into onto to inside en a sobre al dentro en
                  frozenset("the el la los las".split()))
 
 
+def _self_standing(intent: Intent) -> bool:
+    """A command, a meta request, or a correction that names its own direction: what may follow a
+    dropped "right," / "no," at the start (not "a bit more", nor "thanks" after "no,")."""
+    if intent.kind in ("command", "meta"):
+        return True
+    return intent.kind == "correction" and not intent.elliptical and intent.direction is not None
+
+
 def _lower_name(intent: Intent) -> bool:
     """A user name all in lower case ("och, I'm knackered" -> "I'm knackered"): a reading does not
     log anyone in on a word that is likelier a state than a name (typed as is, it still does)."""
@@ -112,7 +120,7 @@ class Parser:
     def _readings(self) -> Readings:
         """The readings of refused utterances over this grammar's words (made on first use)."""
         if self._readings_made is None:
-            from fbcli.language.readings import Readings      # only once something is refused
+            from fbcli.language.readings import Readings      # lazy: only once something is refused
             self._readings_made = Readings(self._vocab, self._parses)
         return self._readings_made
 
@@ -140,7 +148,7 @@ class Parser:
                 intent = self._parse(norm, reading.dropped)
             except (UnexpectedInput, _Refused):
                 continue
-            if _lower_name(intent) or (reading.danger and getattr(intent, "elliptical", False)):
+            if _lower_name(intent) or (reading.danger and not _self_standing(intent)):
                 continue
             if self._repair_stands(reading, intent.kind):
                 return intent
