@@ -168,6 +168,7 @@ def _event(w: str, e: Any, uids: set[str]) -> EventRow:
 
 
 def _validate(d: Any) -> ExportDoc:
+    v.unicode_only("the file", d, "el archivo")
     _header(d)
     user = v.text("user", d["user"])
     params = _parameters(d["parameters"])

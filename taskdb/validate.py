@@ -48,7 +48,31 @@ def text(where: str, v: Any, limit: int = MAX_NAME, optional: bool = False, wher
                       "without NUL",
                       f"debe ser un texto{'' if optional else ' no vacío'} de como mucho {limit} caracteres, sin NUL",
                       where_es)
+    if _SURROGATE.search(v):
+        raise Invalid(where, "is not valid text (it holds a lone surrogate, such as \\ud800)",
+                      "no es texto válido (contiene un sustituto suelto, como \\ud800)", where_es)
     return v
+
+
+_SURROGATE = re.compile("[\ud800-\udfff]")     # a str that cannot be UTF-8: JSON's lone "\ud800", bad argv bytes
+
+
+def unicode_only(where: str, doc: Any, where_es: str | None = None) -> None:
+    """Every key and string anywhere in the JSON value `doc` is valid Unicode (no lone surrogate,
+    which JSON's \\uXXXX escapes can spell and no database can store); Invalid otherwise.
+    Iterative: a deep document cannot exhaust the stack here."""
+    stack = [doc]
+    while stack:
+        x = stack.pop()
+        if isinstance(x, str):
+            if _SURROGATE.search(x):
+                raise Invalid(where, "holds text that is not valid Unicode (a lone surrogate, such as \\ud800)",
+                              "contiene texto que no es Unicode válido (un sustituto suelto, como \\ud800)", where_es)
+        elif isinstance(x, dict):
+            stack.extend(x.keys())
+            stack.extend(x.values())
+        elif isinstance(x, list):
+            stack.extend(x)
 
 
 def number(where: str, v: Any, optional: bool = True) -> float | None:

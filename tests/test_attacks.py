@@ -235,6 +235,22 @@ def test_7_infinity_spelt_in_the_file_is_refused(tmp_path):
         import_file(str(tmp_path / "t.sqlite3"), str(f))
 
 
+@pytest.mark.parametrize("where", ["user", "utterance", "intent key"])
+def test_7_a_lone_surrogate_anywhere_in_the_file_is_refused_whole(run_fbcli, tmp_path, where):
+    doc = _doc(user="\ud800ana" if where == "user" else "ana",
+               utterance="left \udcff" if where == "utterance" else "a little more to the left")
+    if where == "intent key":
+        doc["events"][0]["intent"] = {"kind": "meta", "\udfff": 1}
+    f = tmp_path / "x.json"
+    f.write_text(json.dumps(doc), encoding="utf-8")                      # json.dumps writes them as \uXXXX
+    r = run_fbcli("import", str(f))
+    assert r.returncode == 2 and "not valid Unicode" in r.stderr and "internal error" not in r.stderr, r.stderr
+    r = run_fbcli("--lang", "es", "import", str(f))
+    assert "el archivo: contiene texto que no es Unicode válido" in r.stderr
+    with TaskDB.open(str(tmp_path / "taskdb.sqlite3")) as db:
+        assert db.event_count() == 0 and db.users() == []
+
+
 def test_7_learning_state_keys_are_accepted(tmp_path):
     from fbcli.transfer import import_file
     m = _fuzzy(steps=[0.05, 0.1, 0.15, 0.2, 0.3], approvals=3, last_level=2)
