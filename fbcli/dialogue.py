@@ -4,7 +4,8 @@ The public API, the only part front ends use (docs/architecture.md):
     parse(text) -> Intent        raises ParseError; pure (nothing changes)
     resolve(intent) -> Intent    an elliptical correction ("much more") filled from the last one
     act(intent, text) -> Turn    what the intent does; never raises for anything a user can type
-    handle(text) -> Turn         act(parse(text), text), a parse error answered as a Turn
+    handle(text, parsed=None) -> Turn  act(parse(text), text), a parse error answered as a Turn;
+                                 `parsed`: what parse(text) gave, when the front end has it already
     begin(text) -> Motion        handle(text) as a motion the front end advances a step at a time
                                  (--realtime; fbcli/stepwise.py): motion.turn once advance() is False
     stop(text) -> Turn           halt the motion in progress, else close the feedback window
@@ -16,6 +17,7 @@ Meta actions live in fbcli/meta.py.
 from __future__ import annotations
 
 import json
+import math
 import unicodedata
 from dataclasses import replace
 from typing import Any, Callable
@@ -131,16 +133,19 @@ class Session:
             return intent.resolved(self.last_correction)
         return intent
 
-    def handle(self, text: str) -> Turn:
-        """Answer one utterance: act(parse(text), text); never raises for anything a user can type."""
-        return drive(self._handle(text))
+    def handle(self, text: str, parsed: "Intent | ParseError | None" = None) -> Turn:
+        """Answer one utterance: act(parse(text), text); never raises for anything a user can type.
+        `parsed`: what parse(text) gave (the Intent, or the ParseError it raised) when the front
+        end has parsed `text` already (for its own use, e.g. the REPL's "moving" note): it is
+        not parsed again. A pending "did you mean …?" is answered first, as always."""
+        return drive(self._handle(text, parsed))
 
     def begin(self, text: str) -> Motion:
         """handle(text) as a Motion: nothing has run yet; each motion.advance() runs one simulated
         step (or the code up to the next), motion.turn is the Turn once advance() returns False."""
         return Motion(self._handle(text))
 
-    def _handle(self, text: str) -> Steps:
+    def _handle(self, text: str, parsed: "Intent | ParseError | None" = None) -> Steps:
         text = unicodedata.normalize("NFC", text)
         pending, self.pending = self.pending, None
         if pending is not None:                      # the answer to "did you mean …?"
@@ -149,11 +154,14 @@ class Session:
                 return replace((yield from self._act(pending.intent, pending.text)), input=text)
             if answer == "no":
                 return self._turn(text, self._pending_lang, confirm.dropped(self._pending_lang))
-        try:
-            intent = self.parse(text)
-        except ParseError as e:
-            return self.not_understood(text, e)
-        return (yield from self._act(intent, text))
+        if parsed is None:
+            try:
+                parsed = self.parse(text)
+            except ParseError as e:
+                parsed = e
+        if isinstance(parsed, ParseError):
+            return self.not_understood(text, parsed)
+        return (yield from self._act(parsed, text))
 
     def propose(self, text: str, proposal: confirm.Proposal, lang: str) -> Turn:
         """Keep `proposal` pending and ask "Did you mean '…'? (yes / no)"; nothing moves."""
@@ -212,13 +220,17 @@ class Session:
 
     def not_understood(self, text: str, e: ParseError) -> Turn:
         """The Turn of an utterance the grammar does not take: "did you mean …?" when the parser found
-        a nearest sentence (a pending proposal), else the error (with a suggestion when there is one)."""
+        a nearest sentence (a pending proposal), else the error (with a suggestion when there is one;
+        pointing to help when not even its first word was taken)."""
         lang = self.language(getattr(e, "lang", None))
         candidate = getattr(e, "candidate", None)
         if candidate is not None:
             return self.propose(text, confirm.Proposal(candidate.text, candidate.intent, "paraphrase",
                                                        distance=candidate.distance), lang)
-        return Turn(input=text, ok=False, message=e.message(lang), error=e.message(lang), lang=lang,
+        message = e.message(lang)
+        if getattr(e, "word", "") and not getattr(e, "understood", "") and not getattr(e, "suggestion", None):
+            message += " " + say("try_help", lang)         # not one word taken: where to start
+        return Turn(input=text, ok=False, message=message, error=message, lang=lang,
                     suggestion=getattr(e, "suggestion", None),
                     task=self.run.task_json() if self.run else None)
 
@@ -390,7 +402,10 @@ class Session:
         if (name.startswith("place.") and not is_length) or (not name.startswith("place.") and is_length):
             units = "mm, cm, m" if name.startswith("place.") else "%"
             raise DialogueError(*(say("amount_unit", x, unit=unit, param=name, units=units) for x in ("en", "es")))
-        return (float(c.amount.value), unit)
+        size = float(c.amount.value)
+        if not math.isfinite(size):               # "10000…(400 digits) mm": no float holds it
+            raise DialogueError(say("amount_too_large", "en"), say("amount_too_large", "es"))
+        return (size, unit)
 
     def _position(self, text: str, c: Correction, name: str, lang: str) -> Steps:
         run = self.run

@@ -90,6 +90,15 @@ def test_1_a_user_name_with_escapes_is_shown_by_export_and_import(run_fbcli, tmp
     assert r.returncode == 0 and _no_controls(r.stdout + r.stderr) and "^[]0;pwned^Gana" in r.stderr
 
 
+def test_1_db_commands_show_the_escapes_in_names_and_paths(run_fbcli, tmp_path):
+    evil = "\x1b]0;pwned\x07bob\u202e"
+    assert run_fbcli("--user", "ana", "-c", "help").returncode == 0
+    r = run_fbcli("db", "rename-user", "ana", evil)
+    assert r.returncode == 0 and _no_controls(r.stdout + r.stderr) and "^[]0;pwned^Gbob<U+202E>" in r.stdout
+    r = run_fbcli("db", "check", "--db", str(tmp_path / "\x1b[2Jnowhere" / "x.sqlite3"))
+    assert r.returncode == 2 and _no_controls(r.stdout + r.stderr) and "^[[2Jnowhere" in r.stderr
+
+
 def test_1_json_lines_escape_what_a_terminal_would_act_on(run_fbcli):
     r = run_fbcli("--user", "u", "--json", input="a\x9b2J \u202eb\n")
     assert _no_controls(r.stdout)
@@ -486,3 +495,31 @@ def test_14_an_export_never_holds_infinity(run_fbcli, tmp_path):
     c.close()
     r = run_fbcli("export", "--user", "ana", "-o", str(tmp_path / "out.json"))
     assert r.returncode == 2 and "not finite" in r.stderr and not (tmp_path / "out.json").exists()
+
+
+# ------------------------------------------------------------------ 15. bytes that are not UTF-8 on the command line
+def _run_bytes(tmp_path: Path, *args: str) -> subprocess.CompletedProcess:
+    """fbcli with `args` (lone surrogates stand for the bytes that are not UTF-8: subprocess sends
+    them as those bytes), its output as bytes."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith("FBCLI_")}
+    env.update(FBCLI_DB=str(tmp_path / "taskdb.sqlite3"), XDG_DATA_HOME=str(tmp_path / "data"),
+               XDG_CONFIG_HOME=str(tmp_path / "config"), XDG_CACHE_HOME=shared_cache_home(), FBCLI_USER="tester")
+    return subprocess.run([sys.executable, "-m", "fbcli", *args], capture_output=True, env=env, timeout=300,
+                          cwd=tmp_path)
+
+
+@pytest.mark.parametrize("args", [("parse", "--json", "put the cube \udcff on the shelf"),
+                                  ("--json", "-c", "\udcff\udcfehelp")])
+def test_15_json_of_an_argument_that_is_not_utf8_is_still_utf8(tmp_path, args):
+    r = _run_bytes(tmp_path, *args)
+    line = json.loads(r.stdout.decode("utf-8"))          # strict: the old output held the raw byte
+    assert "\ufffd" in line["input"] and not line["ok"] and b"Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("args", [("--user", "an\udcffa", "-c", "help"), ("export", "--user", "\udcff"),
+                                  ("report", "--user", "\udcff"), ("db", "rename-user", "tester", "x\udcff")])
+def test_15_a_user_name_that_is_not_utf8_is_a_usage_error_and_changes_nothing(tmp_path, args):
+    r = _run_bytes(tmp_path, *args)
+    err = r.stderr.decode("utf-8")
+    assert r.returncode == 2 and "is not valid UTF-8 text" in err and "internal error" not in err, err
+    assert not (tmp_path / "taskdb.sqlite3").exists()                   # refused before anything opened

@@ -245,6 +245,57 @@ def test_reset_all_at_the_prompt_asks_first_and_only_a_yes_forgets(tmp_path):
         db.close()
 
 
+@pytest.mark.parametrize("lang, env, first", [
+    ("es", {}, "fbcli — habla con el PA-10. Prueba: pon el cubo"),
+    ("auto", {"LC_ALL": "", "LC_MESSAGES": "", "LANG": "es_ES.UTF-8"}, "fbcli — habla con el PA-10"),
+    ("auto", {"LC_ALL": "", "LC_MESSAGES": "", "LANG": "C.UTF-8"}, "fbcli — talk to the PA-10. Try:"),
+    ("en", {"LANG": "es_ES.UTF-8"}, "fbcli — talk to the PA-10")])
+def test_the_banner_and_the_goodbye_are_in_the_operators_language(tmp_path, monkeypatch, lang, env, first):
+    for k, v in env.items():
+        monkeypatch.setenv(k, v)
+    s, db, robot = _pipe_session(tmp_path)
+    console = Console(file=open(os.devnull, "w"), width=200, no_color=True, record=True)
+    try:
+        with create_pipe_input() as inp:
+            inp.send_text("\x04")
+            with create_app_session(input=inp, output=DummyOutput()):
+                assert repl.run(s, {"lang": lang}, input=inp, output=DummyOutput(), console=console) == 0
+    finally:
+        robot.close()
+        db.close()
+    text = console.export_text()
+    assert text.startswith(first) and text.rstrip().endswith("Adiós." if "habla" in first else "Bye.")
+
+
+class _CountingParser:
+    """The session's parser, counting the lines it is asked to parse."""
+
+    def __init__(self, inner):
+        self.inner, self.parsed = inner, []
+
+    def parse(self, text):
+        self.parsed.append(text)
+        return self.inner.parse(text)
+
+    def __getattr__(self, name):
+        return getattr(self.inner, name)
+
+
+def test_the_prompt_parses_each_line_once(tmp_path):
+    s, db, robot = _pipe_session(tmp_path)
+    s.parser = _CountingParser(s.parser)
+    try:
+        text = _run_piped_prompt(s, "pick up the cube\rfaster\rfly to the moon\r?\rOK\rreset all\rno\r\x04")
+        assert "Kept everything" in text and "Commands:" in text
+        # one parse per line typed (Ctrl-D is "quit"); the confirmation's "no" is no line to parse
+        assert s.parser.parsed == ["pick up the cube", "faster", "fly to the moon", "help", "OK", "reset all", "quit"]
+        kinds = [e.kind for e in db.history("pipe", limit=10)]
+        assert kinds.count("accuracy") == 1 and "approval" in kinds and "reset" not in kinds
+    finally:
+        robot.close()
+        db.close()
+
+
 # ------------------------------------------------------------------ real terminals, read as drawn
 # A bootstrap that runs fbcli with the simulated arm moving against the wall clock (at RATE x real
 # time), as a real arm would: a Ctrl-C sent while the arm moves then surely arrives mid-motion

@@ -10,11 +10,19 @@ import pytest
 
 from fbcli.robot import Program, Robot
 from fbcli.robot.motion import COARSE
+from fbcli.robot.steps import at_once
 from test_robot_program import SEEDS
 
 pytestmark = pytest.mark.physical      # the PyBullet simulation is what these tests are about
 
 TRAVEL = Program.parse("MOVE above(button) speed / HOME speed")
+
+
+@pytest.fixture
+def fresh():
+    r = Robot(seed=0)
+    yield r
+    r.close()
 
 
 def _mid(r, place):
@@ -50,10 +58,11 @@ def test_contact_is_simulated_period_by_period():
         for name in ("close", "open", "press"):
             inner = getattr(r.motion, name)
 
-            def wrapped(*a, _inner=inner, _name=name, **k):
-                out = []
-                seen[_name] = _counted(r, lambda: out.append(_inner(*a, **k)))
-                return out[0]
+            def wrapped(*a, _inner=inner, _name=name, **k):      # (a generator over its periods)
+                t, n = r.motion.steps, r.motion.physics_steps
+                out = yield from _inner(*a, **k)
+                seen[_name] = (r.motion.steps - t, r.motion.physics_steps - n)
+                return out
             setattr(r.motion, name, wrapped)
         res = r.start(Program.parse(SEEDS["store"]), {"object": "cube", "place": "table"}, _mid(r, "table"))
         res += r.finish()
@@ -145,7 +154,7 @@ def test_a_descent_onto_the_table_is_coarse_high_up_and_period_by_period_near_it
     try:
         m = r.motion
         x, y, _ = m.commanded_tcp()
-        m.move_line((x, y, layout.TABLE_TOP + 0.30), 1.0)
+        at_once(m.move_line((x, y, layout.TABLE_TOP + 0.30), 1.0))
         seen = []                              # (coarse, lowest point of the gripper) at each physics step
         inner = m._stepsim
 
@@ -154,7 +163,7 @@ def test_a_descent_onto_the_table_is_coarse_high_up_and_period_by_period_near_it
             seen.append((m._coarse_now, low))
             inner()
         m._stepsim = stepsim
-        m.move_line((x, y, layout.TABLE_TOP + 0.02), 1.0)
+        at_once(m.move_line((x, y, layout.TABLE_TOP + 0.02), 1.0))
         coarse = [low for c, low in seen if c]
         fine = [low for c, low in seen if not c]
         assert len(coarse) > 0.3 * len(seen)             # most of the way down at one step per update
@@ -163,3 +172,55 @@ def test_a_descent_onto_the_table_is_coarse_high_up_and_period_by_period_near_it
         assert all(not c for c, low in seen[seen.index((False, min(fine))):])   # and to the end
     finally:
         r.close()
+
+
+def test_a_moves_clearance_is_one_row_of_points_whose_pieces_are_numbered_across_its_intervals():
+    from fbcli.robot.motion import _piece, _unclear_before
+    # two waypoint intervals of 2 and 3 pieces; the point between pieces 1 and 2 is not clear
+    start, unclear = _unclear_before([2, 3], [True, True, False, True, True, True])
+    assert start == [0, 2, 5]
+    assert unclear == [0, 0, 1, 2, 2, 2]         # pieces 1 and 2 (either side of it) are not
+    assert [_piece(start, x) for x in (0.0, 0.5, 1.0, 1.5, 2.0)] == [0, 1, 2, 3, 4]
+
+
+def test_the_robot_gives_the_clearance_as_the_motion_reads_it(fresh):
+    from fbcli.robot import layout
+    from fbcli.robot.motion import _unclear_before
+    r = fresh
+    m = r.motion
+    x, y, _ = m.commanded_tcp()
+    qs = m.line(m.q_cmd, (x, y, layout.TABLE_TOP + 0.02), m.orn)
+    counts, flags = r._clear_move(qs)
+    assert len(counts) == len(qs) - 1 and len(flags) == sum(counts) + 1
+    assert flags[0] and not flags[-1]          # clear up here, not 2 cm over the table
+    start, unclear = _unclear_before(counts, flags)
+    assert start[-1] == sum(counts) and unclear[-1] == sum(not (a and b) for a, b in zip(flags, flags[1:]))
+
+
+def test_the_physics_is_set_back_to_fine_once_a_move_also_when_a_halt_cuts_it_short(fresh):
+    from fbcli.robot.motion import DT
+    r = fresh
+    m = r.motion
+    calls = {"run": 0, "reset": 0}
+    real_run, real_physics = m.run, m._physics
+
+    def run(qs, speed):
+        calls["run"] += 1
+        return (yield from real_run(qs, speed))
+
+    def physics(coarse):             # (the trajectory itself chooses per joint-target update)
+        if sys._getframe(1).f_code.co_name != "_trajectory":
+            calls["reset"] += 1
+        real_physics(coarse)
+    m.run, m._physics = run, physics
+    assert all(s.ok for s in r.start(TRAVEL, {}, {"speed": 1.0}))
+    assert calls["reset"] == calls["run"] > 0
+
+    def cut_short():                 # a Ctrl-C in the middle of a coarse stretch
+        if m._coarse_now and not r.control.halt_requested:
+            r.control.halt_requested = True
+            r.control.on_step = lambda: None
+    m.guard = cut_short
+    res = r.start(TRAVEL, {}, {"speed": 1.0})
+    assert not res[0].ok and "stopped" in res[0].error
+    assert not m._coarse_now and m._dt_now == DT        # the brake after the halt: at 240 Hz

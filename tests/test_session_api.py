@@ -1,6 +1,8 @@
 """Session's public API: parse, resolve, act, handle = act ∘ parse, stop; the meta dispatch table."""
 from __future__ import annotations
 
+import inspect
+
 import numpy as np
 import pytest
 from prompt_toolkit.document import Document
@@ -61,6 +63,31 @@ def test_act_answers_an_ellipsis_with_nothing_before_it(session):
     assert not t.ok and t.lang == "es"
 
 
+def test_handle_takes_what_the_front_end_parsed_already_and_does_not_parse_again(session):
+    calls = []
+    parse = session.parser.parse
+    session.parser.parse = lambda text: calls.append(text) or parse(text)
+    help_ = session.parse("help")
+    try:
+        session.parse("fly to the moon")
+    except ParseError as e:
+        error = e
+    calls.clear()
+    assert session.handle("help", help_).message.startswith("Commands")
+    t = session.handle("fly to the moon", error)
+    assert not t.ok and t.message == session.handle("fly to the moon").message
+    assert calls == ["fly to the moon"]                      # only the handle without `parsed` parsed
+
+
+def test_a_line_of_which_not_one_word_is_taken_points_to_help(session):
+    t = session.handle("xyzzy")
+    assert not t.ok and t.message.endswith("Say help (or ?) to see what I understand.")
+    session.lang_pref = "es"
+    assert session.handle("xyzzy").message.endswith("Di «ayuda» (o ?) para ver lo que entiendo.")
+    session.lang_pref = "auto"
+    assert "help (or ?)" not in session.handle("put the cube xyzzy").message      # its start was taken
+
+
 def test_stop_with_nothing_moving_or_held(session):
     t = session.stop("stop", Meta("stop"))
     assert t.ok and t.message == "Nothing is running." and t.steps == ()
@@ -69,6 +96,23 @@ def test_stop_with_nothing_moving_or_held(session):
 
 def test_every_meta_action_has_an_entry_in_the_dispatch_table():
     assert set(meta.ACTIONS) == set(META_ACTIONS)
+
+
+def test_each_meta_action_is_declared_by_what_it_returns_and_is_run_as_declared(session):
+    """SAYS gives a Turn at once, MOVES a Session path: declared, not told apart at run time."""
+    assert not set(meta.SAYS) & set(meta.MOVES) and meta.ACTIONS == {**meta.SAYS, **meta.MOVES}
+    for name, f in meta.SAYS.items():
+        assert not inspect.isgeneratorfunction(f), name
+    for name, f in meta.MOVES.items():
+        assert inspect.isgeneratorfunction(f), name
+    said = meta.act(session, "help", Meta("help"), "en")              # a path however the action answers
+    with pytest.raises(StopIteration) as done:
+        next(said)
+    assert done.value.value.message.startswith("Commands")
+    quit_ = meta.act(session, "quit", Meta("quit"), "en")
+    with pytest.raises(StopIteration) as done:
+        next(quit_)
+    assert done.value.value.quit
 
 
 def test_undo_and_reset_without_a_task_change_nothing(session):

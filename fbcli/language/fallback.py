@@ -11,13 +11,14 @@ word) and unambiguous (no other meaning within `MARGIN`); otherwise there is non
 from __future__ import annotations
 
 import heapq
+import json
 import re
 from dataclasses import dataclass
 from typing import Any
 
 from fbcli.language import slots, spelling, strays
 from fbcli.language.build import NUMBER_WORDS
-from fbcli.language.normalise import collapse, normalise
+from fbcli.language.normalise import apostrophes, collapse, normalise
 from fbcli.language.lexicon import FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS, is_verb
 from fbcli.language.vocab import lang_of
 
@@ -30,7 +31,13 @@ SLOTS_DISTANCE = MAX_DISTANCE  # a correction rebuilt from its meaning words (sl
                                # the search reaches, the least sure kind of proposal
 STRAY_COST = 0.5            # each unknown word left out where it asks nothing of the robot (strays.py)
 REPAIR_COST = 0.5           # reading only what follows a self-repair ("left, no, right")
+TAG_COST = 0.3              # a question tag left out ("…, right?", «…, ¿vale?»)
+SWAP_COST = 0.3             # a word with two neighbouring letters swapped ("teh"): spelling.py's ratio
+                            # rule misses them in short words ("dwon" / "down" is 0.75 < 0.85)
 MAX_EXPANSIONS = 6000       # search effort bound (a count, not a time)
+MIN_SPAN = 1                # the sentence found inside a framed request: at least this many words …
+MIN_SPAN_SHARE = 0.4        # … and this share of the utterance's words that are not its frame
+MAX_SPAN_WORDS = 24         # utterances longer than this are not searched for one
 
 DELETE_FILLER = 0.3         # "um", "just", "pues"
 DELETE_KNOWN = 0.7          # a word of the grammar that does not fit here
@@ -66,6 +73,7 @@ class Fallback:
         self._vocab = parser._vocab
         self._spellings = sorted(self._vocab.by_spelling)
         self._options_cache: dict[str, tuple] = {}
+        self._known_cache: dict[str, bool] = {}
 
     # ------------------------------------------------------------------ what a word may be
     def _terminals(self, spelling: str) -> frozenset[str]:
@@ -87,6 +95,10 @@ class Fallback:
         for target in SYNONYMS.get(low, ()):
             for t in self._terminals(target):
                 out.setdefault((t, target), SYNONYM_COST)
+        if not out:                     # two letters typed the wrong way round ("teh", "dwon", "lfet")
+            for s in _swapped(low):
+                for t in self._terminals(s):
+                    out.setdefault((t, s), SWAP_COST)
         if not out:                     # a misspelling (spelling.py: the did-you-mean's rule)
             for s, ratio in spelling.close(low, self._spellings):
                 for t in self._terminals(s):
@@ -160,16 +172,19 @@ class Fallback:
 
     def ranked(self, text: str, limit: int = 4) -> list[Candidate]:
         """The nearest sentences (each re-parsed for its intent), nearest first; none whose amount
-        needs a number the utterance did not have ("unos milímetros" is not "unos a milímetros": 1 mm)."""
+        needs a number the utterance did not have ("unos milímetros" is not "unos a milímetros": 1 mm),
+        none that left out a direction it does not itself say ("más cerca otra vez" is not "otra vez")."""
         found = []
         typed = sum(self._is_number(w) for w in _WORD.findall(text))
         for cost, path in self.candidates(text, limit=limit):
             sentence = " ".join(path)
             try:
-                intent = self._parser.parse_exact(sentence)
+                intent = self.exact(sentence)
             except Exception:  # noqa: BLE001 - a path the parser's own checks refuse is no candidate
                 continue
             if getattr(intent, "amount", None) is not None and sum(map(self._is_number, path)) > typed:
+                continue
+            if not slots.keeps_directions(_WORD.findall(text), path, intent.to_json()):
                 continue
             found.append(Candidate(sentence, intent, cost))
         return found
@@ -188,8 +203,13 @@ class Fallback:
         n = len(_WORD.findall(text))
         if not n:
             return None
-        raw = text if clauses is None else clauses
+        raw = apostrophes(text if clauses is None else clauses)     # the one normaliser's quotes
         if whole:
+            untagged = slots.without_tag(raw)
+            if untagged != raw:                  # "way faster, right?": the tag asks nothing
+                found = self._part(untagged, 0.0)
+                return None if found is None else Candidate(found.text, found.intent,
+                                                            max(found.distance, TAG_COST))
             repaired = self._from_repair(raw)
             if repaired is not None:
                 return repaired
@@ -197,10 +217,14 @@ class Fallback:
         if agreed is not None:
             return agreed or None
         chosen = self._searched(text, n)
+        if chosen is None:                   # the user's own words first, then a rebuilt sentence
+            chosen = self._from_span(text)
         if chosen is None:
             chosen = self._from_slots(raw)
         if chosen is None:
             chosen = self._from_main_clause(raw)
+        if chosen is None:
+            chosen = self._explained(raw)
         if chosen is None and whole:
             chosen = self._without_strays(raw)
         return chosen
@@ -212,7 +236,7 @@ class Fallback:
         if not sentence:
             return None
         try:
-            return Candidate(sentence, self._parser.parse_exact(sentence), extra)
+            return Candidate(sentence, self.exact(sentence), extra)
         except Exception:  # noqa: BLE001 - not a sentence of the grammar: look near it
             pass
         found = self.nearest(sentence, text, whole=False)
@@ -230,13 +254,27 @@ class Fallback:
             return None
         return self._part(after, REPAIR_COST)
 
+    def _swaps_to(self, word: str) -> list[str]:
+        return [s for s in _swapped(word) if s in self._vocab.by_spelling]
+
+    def exact(self, sentence: str):
+        """The intent of `sentence` (an in-grammar candidate or a part of the utterance), as
+        `Parser.parse_exact` reads it, without building the explanation of a failure (the rules
+        below try many parts that fail); raises when the grammar does not read it."""
+        return self._parser._parse(normalise(sentence))
+
     def known(self, word: str) -> bool:
         """Whether fbcli knows `word` (lower case): a word of the grammar, the lexicon or slots.py,
         a number, or a close spelling of a word of the grammar."""
         if (word in self._vocab.by_spelling or word in SYNONYMS or word in FILLERS or slots.knows(word)
                 or _NUMBER.match(word) or word == "%"):
             return True
-        return bool(spelling.close(word, self._spellings, n=1))
+        cached = self._known_cache.get(word)
+        if cached is None:
+            cached = bool(self._swaps_to(word) or spelling.close(word, self._spellings, n=1))
+            if len(self._known_cache) < 4096:
+                self._known_cache[word] = cached
+        return cached
 
     def _without_strays(self, text: str) -> Candidate | None:
         """The utterance read without its unknown words that sit outside the request (strays.py):
@@ -262,12 +300,15 @@ class Fallback:
         for part in parts:
             sentence = collapse(normalise(part))
             try:
-                said[sentence] = self._parser.parse_exact(sentence)
+                said[sentence] = self.exact(sentence)
             except Exception:  # noqa: BLE001 - a clause the grammar does not read: its nearest sentence
                 near = self._searched(sentence, len(_WORD.findall(sentence)))
                 if near is None:
                     return None
                 said[near.text] = near.intent
+        if len({json.dumps(i.to_json(), sort_keys=True) for i in said.values()}) == 1:
+            chosen = list(said)[-1]              # the same said twice: "put it here, put it here"
+            return Candidate(chosen, said[chosen], SLOTS_DISTANCE)
         kinds = {(j.get("kind"), j.get("feedback"), j.get("axis"), j.get("direction"))
                  for j in (intent.to_json() for intent in said.values())}
         if any(k[0] != "correction" or None in k for k in kinds):
@@ -276,6 +317,76 @@ class Fallback:
             return False
         chosen = slots.instruction(list(said))
         return Candidate(chosen, said[chosen], SLOTS_DISTANCE)
+
+    def _explained(self, text: str) -> Candidate | None:
+        """A request with clauses that only explain it ("not so strong, the cube is not made of
+        steel", «más despacio, que se cae», "it's fragile, so gentler please", "that's great, it's
+        a bit fragile": slots.explanation, and not read by the grammar): the other clause (without
+        a leading "so" / «así que»), when the grammar reads it, or the last of several that say
+        the same («listo, así, que se puede caer»); never when a self-repair is there."""
+        parts = slots.pieces(text)
+        if len(parts) < 2 or slots.repair(text) is not None:
+            return None
+        said = []
+        for part in parts:
+            sentence = collapse(normalise(slots.without_so(part)))
+            try:
+                said.append((sentence, self.exact(sentence)))
+            except Exception:  # noqa: BLE001 - not read: an explanation, or nothing to propose
+                if not slots.explanation(part, is_verb):
+                    return None
+        if not said or len(said) == len(parts) or len({json.dumps(i.to_json(), sort_keys=True) for _, i in said}) != 1:
+            return None
+        sentence, intent = said[-1]
+        return Candidate(sentence, intent, SLOTS_DISTANCE)
+
+    def _from_span(self, text: str) -> Candidate | None:
+        """The longest run of the utterance's words that is a sentence of the grammar, when every
+        word around it only frames the request (slots.is_frame: "would you be so kind as to [put
+        the hammer on the shelf] for me", "[tráeme el martillo] cuando puedas"); never a verb, a
+        word fbcli does not know, a number, an object pronoun ("hit me" is not "hit") or a word
+        that turns or names a meaning around it.
+        Runs are found on the tables (`_runs`, the words as they are spelt), then parsed."""
+        words = _WORD.findall(text)
+        n = len(words)
+        if n < 2 or n > MAX_SPAN_WORDS:
+            return None
+        low = [w.lower() for w in words]
+        said = sum(1 for w in slots.frame_words(low) if not slots.is_frame(w))   # words beyond the frame
+        shortest = max(MIN_SPAN, int(MIN_SPAN_SHARE * said + 0.999))
+        runs = sorted(((j - i, i, j) for i, j in self._runs(words) if j - i >= shortest), reverse=True)
+        for _, i, j in runs:
+            outside = slots.frame_words(low[:i]) + slots.frame_words(low[j:])
+            if not all(slots.is_frame(w) and not is_verb(w) for w in outside):
+                continue
+            sentence = " ".join(words[i:j])
+            try:
+                return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
+            except Exception:  # noqa: BLE001 - the parser's own checks refuse it: a shorter run
+                continue
+        return None
+
+    def _runs(self, words: list[str]):
+        """(start, end) of every run of `words`, at least `MIN_SPAN` long and shorter than all of them,
+        that the tables accept as a whole sentence, each word read as one of its own terminals."""
+        lalr = self._lalr
+        n = len(words)
+        for i in range(n):
+            stacks = {(lalr.start,)}
+            for j in range(i, n):
+                nxt = set()
+                for t, _, c in self.options(words[j]):
+                    if c == 0.0:
+                        for st in stacks:
+                            shifted = lalr.step(st, t)
+                            if shifted is not None:
+                                nxt.add(shifted)
+                stacks = nxt
+                if not stacks:
+                    break
+                if j - i + 1 >= MIN_SPAN and j - i + 1 < n and any(
+                        lalr.step(st, "$END") is not None for st in stacks):
+                    yield i, j + 1
 
     def _searched(self, text: str, n: int) -> Candidate | None:
         """The nearest sentence to `text` (of `n` words) worth asking about, by the search alone."""
@@ -289,18 +400,26 @@ class Fallback:
             return None
         try:
             sentence = collapse(normalise(clause))
-            return Candidate(sentence, self._parser.parse_exact(sentence), SLOTS_DISTANCE)
+            return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
         except Exception:  # noqa: BLE001 - not a sentence of the grammar: look near it
             return self._searched(clause, len(_WORD.findall(clause))) or self._from_slots(clause)
 
     def _from_slots(self, text: str) -> Candidate | None:
-        sentence = slots.propose(text.replace("\u2019", "'"), self._vocab.guess_lang(text))
+        sentence = slots.propose(apostrophes(text), self._vocab.guess_lang(text))
         if sentence is None:
             return None
         try:
-            return Candidate(sentence, self._parser.parse_exact(sentence), SLOTS_DISTANCE)
+            return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
         except Exception:  # noqa: BLE001 - a sentence the grammar refuses is never proposed
             return None
+
+
+def _swapped(word: str) -> list[str]:
+    """`word` (of at least three letters) with each pair of neighbouring letters swapped."""
+    if len(word) < 3 or not word.isalpha():
+        return []
+    return [word[:i] + word[i + 1] + word[i] + word[i + 2:] for i in range(len(word) - 1)
+            if word[i] != word[i + 1]]
 
 
 def decide(found: list[Candidate], n_words: int, max_distance: float, max_per_word: float,

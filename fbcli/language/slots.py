@@ -62,7 +62,13 @@ _DIRECTION = {
 # gentler" is force; "the speed a bit lower" is not a move down, so it is refused).
 _ABOUT = {"grip": "force", "force": "force", "pressure": "force", "squeeze": "force", "fuerza": "force",
           "presión": "force", "presion": "force", "speed": "speed", "pace": "speed", "velocity": "speed",
-          "velocidad": "speed"}
+          "velocidad": "speed", "movement": "speed", "motion": "speed", "movimiento": "speed", "ritmo": "speed",
+          "tempo": "speed", "strength": "force", "fuerzas": "force"}
+# Verbs of an amount: with what a correction is about they set its sign ("reduce the speed a
+# little", «baja un poco la velocidad», "up the pressure"); so do the vertical words.
+_AMOUNT_SIGN = {"reduce": -1, "decrease": -1, "lessen": -1, "cut": -1, "increase": 1, "boost": 1,
+                "reducir": -1, "reduzca": -1, "disminuye": -1, "disminuir": -1, "aumenta": 1,
+                "aumentar": 1, "incrementa": 1, "incrementar": 1}
 _SMALL = {"little", "bit", "slightly", "wee", "touch", "smidge", "smidgen", "tad", "fraction",
           "hair", "somewhat", "poco", "poquito", "pelín", "pelin", "pizca", "tantito"}
 _TINY = {"tiny", "minimal", "minimally", "teeny", "poquitín", "poquitin", "pelito"}
@@ -76,10 +82,45 @@ think should must need needs want wanted like move moving moved shift shifting g
 bringing push pushing pull pulling put putting take get make nudge slide scoot shove edge set
 doing and okay ok so well um uh er oh hey sorry thanks thank mind if do try again again also only
 robot direction position in from with but then quite very
+better best great nice ideal ideally prefer preferred reckon guess suppose say honestly really
+definitely probably kind as were done we're finished time round next on once currently where
 por favor puedes podrías podrias quiero necesito lo la el un una más mas hacia al a de que se
 poner mover muévelo muevelo mueve córrelo correlo corre llévalo llevalo lleva pon ponlo ahora
 ya bueno oye mira gracias perdón perdon disculpa si porfa poquito correr va pa'l qué pena muevas pongas ponerlo moverlo eso esto mí
 or o u
+gustaría gustaria pusieras pusieses pusiera pongas tendría tendria debería deberia debe debes tiene
+tienes estar estuviera quede quedara quedar intenta intente prueba trata ir vaya vayas esta vez
+próxima proxima colocarlo dejarlo llevarlo creo parece pienso diría diria mejor ideal
+""".split())
+# Phrases that name nothing for the robot ("right now", "this time", "if it were", «esta vez»),
+# left out before the words are read: "right" is no direction there, "were" / «esta» no complaint.
+_NEUTRAL = [("right", "now"), ("right", "there"), ("right", "here"), ("right", "away"), ("this", "time"),
+            ("next", "time"), ("if", "it", "were"), ("esta", "vez"), ("la", "próxima", "vez"),
+            ("la", "proxima", "vez"), ("otra", "vez")]
+
+
+def _without_phrases(words: list[str], phrases) -> list[str]:
+    """`words` with every occurrence of one of `phrases` (tuples of words) left out."""
+    out, i = [], 0
+    while i < len(words):
+        for phrase in phrases:
+            if tuple(words[i:i + len(phrase)]) == phrase:
+                i += len(phrase)
+                break
+        else:
+            out.append(words[i])
+            i += 1
+    return out
+
+
+def _without_neutral(words: list[str]) -> list[str]:
+    return _without_phrases(words, _NEUTRAL)
+# A comparison's tail that names nothing ("higher than that", "slower than before", «más arriba que
+# antes»): left out.
+_THAN = frozenset({"than", "que"})
+_THAN_TAIL = frozenset("""
+that this it is was it's before now last time where right currently there here one previous
+eso esto antes ahora así asi la última ultima vez está esta estaba
 """.split())
 # Any of these and the meaning may be turned, or the grammar has a reading the rule would miss.
 _TURNS = frozenset("""
@@ -116,7 +157,8 @@ def _direction_words(words: list[str]) -> tuple[list[tuple[str, int]], list[str]
 _MEANING = frozenset(_DIRECTION) | frozenset(
     "close near far fast quick slow high low strong hard firm tight soft gentle light loose".split())
 _SUBJECTS = frozenset({"it's", "its"})     # a complaint's subject: it turns only a clause with a manner word
-_CLAUSE = re.compile(r"[.?!;¿¡]+")
+_MARK = r"(?:(?<!\d)\.|\.(?!\d)|[?!;¿¡])"             # a full stop, not a decimal point
+_CLAUSE = re.compile(_MARK + "+")
 
 
 def _words(text: str) -> list[str] | None:
@@ -132,14 +174,32 @@ def _words(text: str) -> list[str] | None:
     return kept or None
 
 
+def _without_than_tail(words: list[str]) -> list[str]:
+    """`words` without a comparison's tail that names nothing ("… harder than that")."""
+    for i, w in enumerate(words):
+        if w in _THAN and i and words[i + 1:] and all(t in _THAN_TAIL or t in _FRAMING for t in words[i + 1:]):
+            if w == "que" and not _THAN_TAIL & set(words[i + 1:]) - _FRAMING:
+                continue                 # «quiero que lo muevas»: not a comparison
+            return words[:i]
+    return words
+
+
 def propose(text: str, lang: str) -> str | None:
     """The canonical correction sentence `text` names, or None (see the module docstring)."""
     words = _words(text)
-    if words is None or any(w in _TURNS or w.isdigit() for w in words):
+    words = words and _without_neutral(words)
+    if not words or any(w in _TURNS or w.isdigit() for w in words):
         return None
     words = [("more" if w in ("further", "farther") and _SIDEWAYS & set(words[i + 1:i + 4]) else w)
              for i, w in enumerate(words)]       # "further to the left": more to the left
+    words = _without_than_tail(words)
     directions, rest = _direction_words(words)
+    about = {_ABOUT[w] for w in rest if w in _ABOUT} - {"x", "y", "z"}
+    if len(about) == 1:                # "lower the speed", «sube la fuerza», "reduce the pressure"
+        (axis,) = about
+        directions = [(axis, d[1]) if d[0] == "z" else d for d in directions]
+        directions += [(axis, _AMOUNT_SIGN[w]) for w in rest if w in _AMOUNT_SIGN]
+        rest = [w for w in rest if w not in _AMOUNT_SIGN]
     if len(set(directions)) != 1:
         return None
     sizes = set()
@@ -174,7 +234,7 @@ kindly sir mate dear please could would mind bother to me it is
 hola oye mira gracias muchas mil por favor porfa perdón perdon disculpa disculpe qué que pena
 loco parce che güey wey tío tía hombre señor
 """.split())
-_PIECES = re.compile(r"[.?!;¿¡,]+")
+_PIECES = re.compile(r"(?:(?<!\d),|,(?!\d)|" + _MARK + ")+")       # … and commas, not decimal ones
 
 
 def pieces(text: str) -> list[str]:
@@ -232,7 +292,7 @@ _REPAIR_LEAD = ("but", "rather", "actually", "instead", "pero", "digo", "mejor",
 _CONTRAST = frozenset({"but", "pero", "sino"})      # … anywhere in a clause: "ok but slower"
 _REPAIR_PHRASE = (("i", "mean"), ("or", "rather"), ("no", "wait"), ("wait", "no"), ("quiero", "decir"),
                   ("mejor", "dicho"), ("o", "sea"), ("más", "bien"), ("mas", "bien"), ("scratch", "that"))
-_CLAUSE_SPAN = re.compile(r"[^.?!;¿¡,]+")
+_CLAUSE_SPAN = re.compile(r"(?:\d[.,]\d|[^.?!;¿¡,])+")
 
 
 def repair(text: str) -> tuple[str, str] | None:
@@ -261,3 +321,111 @@ def repair(text: str) -> tuple[str, str] | None:
     if not any(w.lower() not in _COURTESY for w in _WORD.findall(after)):
         return None
     return text[:cut[1]], after
+
+
+# Request frames around a sentence the grammar reads ("would you be so kind as to …", "… for me",
+# "… when you get a chance", «me haces el favor de …», «… cuando puedas»): words that ask nothing
+# of the robot. `frame_words` leaves out the phrases first ("if you don't mind": the only "don't"
+# a frame may hold).
+_FRAME_PHRASES = [("if", "you", "don't", "mind"), ("if", "you", "dont", "mind"), ("don't", "mind"),
+                  ("when", "you", "get", "a", "chance"), ("when", "you", "get", "the", "chance"),
+                  ("when", "you", "can"), ("if", "you", "can"), ("shall", "we"), ("will", "you"),
+                  ("would", "you"), ("a", "ver"), ("cuando", "puedas"), ("si", "puedes"),
+                  ("me", "haces", "el", "favor", "de"), ("hazme", "el", "favor", "de"),
+                  ("haz", "el", "favor", "de"), ("por", "favor"), ("for", "me"), ("para", "mí"),
+                  ("para", "mi"), ("that", "would", "be", "great"), ("that'd", "be", "great"),
+                  ("that", "would", "be", "nice"), ("that'd", "be", "nice"), ("would", "be", "great"),
+                  ("if", "possible"), ("if", "you", "could"), ("te", "lo", "agradecería"),
+                  ("te", "lo", "agradeceria"), ("si", "no", "es", "molestia"), ("si", "es", "posible"),
+                  ("si", "se", "puede"), ("to", "me"), ("a", "mí"), ("a", "mi"),
+                  ("when", "you're", "ready"), ("when", "you", "are", "ready"), ("in", "your", "own", "time"),
+                  ("whenever", "you're", "ready"), ("whenever", "you", "can"), ("whenever",),
+                  ("cuando", "quieras"), ("cuando", "estés", "listo"), ("cuando", "puedas"),
+                  ("that's", "all"), ("nada", "más"), ("nada", "mas"), ("eso", "es", "todo")]
+_FRAME = _FRAMING | _COURTESY | frozenset("""
+so kind as for what is need needs now next then first let's lets shall we alright all right
+really actually okay go ahead time chance please thanks
+ahora luego primero vale bueno venga oye mira
+""".split())
+
+
+def frame_words(words: list[str]) -> list[str]:
+    """The words of `words` (lower case) left when its request-frame phrases are taken out (each
+    then checked with `is_frame`)."""
+    return _without_phrases(words, _FRAME_PHRASES)
+
+
+def is_frame(word: str) -> bool:
+    """Whether `word` (lower case) may frame a request and carry nothing: courtesy, modals,
+    subject pronouns, framing; never a word that turns or names a meaning, nor an object pronoun."""
+    return word in _FRAME and word not in _TURNS and word not in _MEANING and word not in _PRONOUNS
+
+
+_PRONOUNS = frozenset({"me", "us", "him", "her", "them", "mí", "nos"})   # outside only in "for me", "to me"
+
+
+# An explanation after a request ("not so strong, the cube is not made of steel", "slower,
+# because it's fragile", «más despacio, que se cae»): a clause that starts with a reason word or
+# states something (a copula), naming no direction, manner, amount or number and ordering nothing.
+_REASON = frozenset("because since cause cos cuz 'cause as porque que pues ya como".split())
+_COPULA = frozenset("is are was were it's that's isn't wasn't es está esta son están estan estaba era".split())
+_NO_REASON = frozenset("too less more other back demasiado menos más mas otro otra".split())
+
+
+def explanation(clause: str, verb) -> bool:
+    """Whether `clause` only explains (see above); `verb` tells a verb of the grammar."""
+    words = [w.lower() for w in _WORD.findall(clause)]
+    if not words or not (words[0] in _REASON or _COPULA & set(words)):
+        return False
+    return not any(w in _MEANING or w in _NO_REASON or w.isdigit() for w in words) and not verb(words[0])
+
+
+_SO = (("so",), ("and", "so"), ("therefore",), ("así", "que"), ("asi", "que"), ("entonces",), ("por", "eso"),
+       ("then",))
+
+
+def without_so(clause: str) -> str:
+    """`clause` without a leading "so" / «así que» / «entonces» (what follows an explanation)."""
+    words = list(_WORD.finditer(clause))
+    low = [w.group().lower() for w in words]
+    for lead in _SO:
+        if tuple(low[:len(lead)]) == lead and len(words) > len(lead):
+            return clause[words[len(lead)].start():]
+    return clause
+
+
+_ALSO_NO_DIRECTION = frozenset({"right"})      # "right, pop the wrench on the shelf": "okay"
+
+
+def keeps_directions(typed: list[str], kept, meaning: dict) -> bool:
+    """Whether a candidate whose words are `kept` and whose Intent JSON is `meaning` says every
+    direction `typed` names but it left out: a direction word dropped must be the candidate's own
+    correction ("move it up higher" -> "higher"), never turn it into something else ("más cerca
+    otra vez" -> «otra vez», a repeat)."""
+    kept = {w.lower() for w in kept}
+    for w in typed:
+        low = w.lower()
+        if low in kept or low not in _DIRECTION or low in _ALSO_NO_DIRECTION:
+            continue
+        axis, sign = _DIRECTION[low]
+        if meaning.get("kind") != "correction" or (meaning.get("axis"), meaning.get("direction")) != (axis, sign):
+            return False
+    return True
+
+
+# Question tags that ask nothing of the robot: the last clause, with a question mark ("way faster,
+# right?", "…, yeah?", «…, ¿vale?», «…, ¿me entiendes?»).
+_TAGS = frozenset({
+    ("right",), ("yeah",), ("ok",), ("okay",), ("yes",), ("innit",), ("you", "know"), ("you", "see"), ("got", "it"),
+    ("ok", "then"), ("alright",), ("eh",), ("no",),
+    ("vale",), ("sí",), ("si",), ("ok",), ("no",), ("me", "entiendes"), ("entiendes",), ("sabes",), ("ves",),
+    ("de", "acuerdo"), ("verdad",), ("cierto",), ("ya",), ("dale",), ("listo",)})
+_TAG = re.compile(r"[,;]\s*[¿]?\s*([^\W\d_]+(?:['’][^\W\d_]+)*(?:\s+[^\W\d_]+)?)\s*\?+\s*$")
+
+
+def without_tag(text: str) -> str:
+    """`text` without a question tag as its last clause (see `_TAGS`), else `text`."""
+    m = _TAG.search(text)
+    if m and tuple(m.group(1).lower().split()) in _TAGS and _WORD.search(text[:m.start()]):
+        return text[:m.start()]
+    return text

@@ -1,7 +1,12 @@
 """Physical motions of the simulated arm: Cartesian moves, gripper, press, settling.
 
-Every simulated step goes through `Motion.step`, so time, the trajectory trace, the button's
-spring and background planning are kept in one place. Moves follow straight Cartesian
+Every simulated step goes through `Motion._period`, so time, the trajectory trace, the button's
+spring and background planning are kept in one place. What steps is a generator over its control
+periods (fbcli/robot/steps.py): while a front end listens (`control.on_step` set: --realtime,
+Ctrl-C), each period ends with `_pause`: paced against the wall clock, heard, then a yield (the
+front end's turn: it re-times, halts or re-targets the motion through `control`, in its own
+thread, with nothing of the robot's running), then a halt is honoured. `Motion.step(n)` and
+Robot's start / finish / move_held run them at once. Moves follow straight Cartesian
 segments (plan.py: IK at waypoints 4 cm apart, warm-started from the previous one), joint
 targets interpolated in time under a smooth (cubic) time scaling whose duration makes the
 fastest joint reach `speed` x its velocity limit. A move's first segment is planned before it
@@ -19,6 +24,7 @@ from __future__ import annotations
 import math
 import time as _time
 from collections import deque
+from itertools import accumulate
 
 import numpy as np
 
@@ -26,6 +32,7 @@ from fbcli.robot import arm, layout
 from fbcli.robot.control import Control, Halted, Retarget
 from fbcli.robot.ik import Kinematics, orn_error
 from fbcli.robot.plan import Path, slerp
+from fbcli.robot.steps import Steps, at_once
 
 DT = 1.0 / 240.0
 TRACE_EVERY = 8           # steps between trace samples
@@ -60,26 +67,51 @@ COARSE_ITERATIONS = 40     # the same on a coarse step (its larger impulses conv
 BACK = 2                   # pieces (1 cm each) behind the command that must be clear, too: the arm lags it
 FINE_TAIL = 8              # control periods at a trajectory's end always simulated period by period
 R_CLEAR = 0.42             # m: keep the TCP this far from the base axis when travelling
+ARC_STEP = 0.25            # rad between the via points of a route round the base
+SIDE_EPS = 0.05            # m: a line passing this near the base axis goes round its front
+_FRONT = np.array((0.0, -1.0))   # from the base towards the table (the world's -y)
+CLOSE_SPEED = 0.10         # m/s: the fingers closing in free space
+TOUCH_SPEED = 0.03         # m/s: the fingers' last TOUCH_GAP to a known object's faces (CLOSE)
+TOUCH_GAP = 0.002          # m
 
 
 def _around_base(a, b) -> list[tuple[float, float]]:
-    """Via points (x, y) from a to b that keep R_CLEAR from the arm's base axis: an arc in
-    polar coordinates about the base when the straight line would come closer; else none."""
-    bx, by = layout.ROBOT_BASE[:2]
-    a, b, c = np.array(a, float), np.array(b, float), np.array((bx, by))
+    """Via points (x, y) from a to b that keep R_CLEAR from the arm's base axis. Where the straight
+    line would come closer, the route follows the circle of radius R_CLEAR about the base instead,
+    from where the line enters it to where it leaves (from / to a start or target inside it:
+    radially); elsewhere none. The route moves with a and b continuously (a few mm at the start
+    move it a few mm): the arc shrinks to nothing as the line's distance from the axis nears
+    R_CLEAR, and it goes round on the side the line passes, or round the front (the table's side)
+    when the line passes within SIDE_EPS of the axis (either side would do there)."""
+    c = np.array(layout.ROBOT_BASE[:2], float)
+    a, b = np.array(a, float) - c, np.array(b, float) - c        # about the base axis
     d = b - a
-    u = float(np.clip(np.dot(c - a, d) / max(float(d @ d), 1e-12), 0.0, 1.0))
-    if float(np.linalg.norm(a + u * d - c)) >= R_CLEAR:
+    dd = float(d @ d)
+    if dd < 1e-12 or float(np.linalg.norm(a + np.clip(-(a @ d) / dd, 0.0, 1.0) * d)) >= R_CLEAR:
         return []
-    ra, rb = max(float(np.linalg.norm(a - c)), R_CLEAR), max(float(np.linalg.norm(b - c)), R_CLEAR)
-    ta, tb = math.atan2(*(a - c)[::-1]), math.atan2(*(b - c)[::-1])
-    dt = (tb - ta + math.pi) % (2 * math.pi) - math.pi
-    n = max(2, math.ceil(abs(dt) / 0.25))
-    out = []
-    for k in range(1, n):
-        t, r = ta + dt * k / n, max(ra + (rb - ra) * k / n, R_CLEAR)
-        out.append((bx + r * math.cos(t), by + r * math.sin(t)))
-    return out
+    # where the line meets the circle: |a + t d| = R_CLEAR
+    half = float(a @ d) / dd
+    root = math.sqrt(max(half * half - (float(a @ a) - R_CLEAR ** 2) / dd, 0.0))
+    t0, t1 = -half - root, -half + root
+    enter = a + t0 * d if t0 >= 0 else _on_circle(a)
+    leave = b - (1 - t1) * d if t1 <= 1 else _on_circle(b)
+    t_in, t_out = math.atan2(enter[1], enter[0]), math.atan2(leave[1], leave[0])
+    span = (t_out - t_in + math.pi) % (2 * math.pi) - math.pi     # the short way: the way the line goes
+    offset = abs(float(a[0] * d[1] - a[1] * d[0])) / math.sqrt(dd)   # how near the axis the line passes
+    if offset < SIDE_EPS and t0 >= 0 and t1 <= 1:    # right across it: either way is half round;
+        ccw = (math.atan2(_FRONT[1], _FRONT[0]) - t_in) % (2 * math.pi) < span % (2 * math.pi)
+        span = span % (2 * math.pi) if ccw else span % (2 * math.pi) - 2 * math.pi   # round the front
+    n = max(1, math.ceil(abs(span) / ARC_STEP))
+    arc = [np.array((math.cos(t_in + span * k / n), math.sin(t_in + span * k / n))) * R_CLEAR
+           for k in range(1, n)]
+    return [(float(x + c[0]), float(y + c[1])) for x, y in (enter, *arc, leave)]
+
+
+def _on_circle(p) -> np.ndarray:
+    """`p` (about the base axis, inside the R_CLEAR circle) pushed out radially onto it (at the
+    axis itself: to the front)."""
+    r = float(np.linalg.norm(p))
+    return p * (R_CLEAR / r) if r > 1e-9 else _FRONT * R_CLEAR
 
 
 def _scaling(u: float) -> float:
@@ -87,16 +119,13 @@ def _scaling(u: float) -> float:
     return 3 * u * u - 2 * u ** 3
 
 
-def _unclear_before(parts) -> tuple[list[int], list[int]]:
-    """From the clear flags of each waypoint interval's points (both ends included): where each
-    interval's pieces start in one numbering of them all, and how many of the pieces before each
-    piece boundary are not clear (a piece is clear when both its ends are), so that any run of
-    pieces is checked at once."""
-    start, unclear = [0], [0]
-    for flags in parts:
-        for a, b in zip(flags, flags[1:]):
-            unclear.append(unclear[-1] + (not (a and b)))
-        start.append(start[-1] + len(flags) - 1)
+def _unclear_before(counts, flags) -> tuple[list[int], list[int]]:
+    """From a move's clearance (`Motion.coarse`: the pieces of each waypoint interval, and a clear
+    flag at each point along the whole move, both ends included): where each interval's pieces
+    start, and how many of the pieces before each piece boundary are not clear (a piece is clear
+    when both its ends are), so that any run of pieces is checked at once."""
+    start = [0, *accumulate(counts)]
+    unclear = [0, *accumulate(not (a and b) for a, b in zip(flags, flags[1:]))]
     return start, unclear
 
 
@@ -127,7 +156,7 @@ class Motion:
         self._clock0: tuple[float, float] | None = None
         self.control = Control()          # in-flight re-timing, halt, re-target (control.py)
         self.planning: Path | None = None  # the path of the move in progress: a waypoint per update
-        self.coarse = None        # (waypoints) -> clear flags along each interval between them (Robot)
+        self.coarse = None        # (waypoints) -> (pieces of each interval, clear flag at each point) (Robot)
         self.physics_steps = 0    # stepSimulation calls (one a control period, or one for COARSE)
         self._coarse_now = False
         self._ahead = 0           # control periods the physics is ahead of `time` (after a coarse step)
@@ -166,55 +195,70 @@ class Motion:
                                          force=force, maxVelocity=0.1)
 
     def step(self, n: int = 1) -> None:
-        """Advance `n` control periods (DT each): commands, the button's spring, the physics (one
-        step a period, or one step of COARSE periods on a coarse trajectory), then the monitors."""
+        """`periods(n)` at once (its pauses are not waited for)."""
+        at_once(self.periods(n))
+
+    def periods(self, n: int = 1) -> Steps:
+        """Advance `n` control periods, each followed by a pause while a front end listens (see
+        the module doc)."""
+        ctl = self.control
+        for _ in range(n):
+            self._period()
+            if ctl.on_step is not None:
+                yield from self._pause()
+
+    def _pause(self) -> Steps:
+        """A live period's end (control.py): paced, heard by `on_step`, then the pause (a yield:
+        the front end's turn, where it may re-time, halt or re-target), then a halt is honoured."""
+        ctl = self.control
+        if self.rate:
+            self._pace()
+        ctl.on_step()
+        yield
+        if ctl.halt_requested:
+            self._halt()
+
+    def _period(self) -> None:
+        """One control period (DT): commands, the button's spring, the physics (one step a
+        period, or one step of COARSE periods on a coarse trajectory), then the monitors."""
         p = self.p
         stepsim, robot = self._stepsim, self.robot
         left, right = arm.FINGERS
-        for _ in range(n):
-            if self.mimic_force:
-                q_left = self._joint_state(robot, left)[0]
-                self._motor(robot, right, self._POS, targetPosition=q_left,
-                            force=self.mimic_force, maxVelocity=0.2, positionGain=1.0)
-            if self.spring:
-                q, qd = p.getJointState(self.button, 0)[:2]
-                f = -layout.BUTTON_STIFFNESS * q - 20.0 * qd + 0.05 * 9.81
-                if q < -layout.BUTTON_TRAVEL:
-                    f += 1e5 * (-layout.BUTTON_TRAVEL - q)
-                p.setJointMotorControl2(self.button, 0, p.TORQUE_CONTROL, force=f)
-            if self._ahead:             # this period was simulated by the last (coarse) physics step
-                self._ahead -= 1
-            else:
-                dt = COARSE * DT if self._coarse_now else DT
-                if dt != self._dt_now:
-                    p.setPhysicsEngineParameter(fixedTimeStep=dt, numSolverIterations=(
-                        COARSE_ITERATIONS if self._coarse_now else SOLVER_ITERATIONS))
-                    self._dt_now = dt
-                if self._coarse_now and (-self.steps) % TRACE_EVERY in range(1, COARSE):
-                    self._q_before = self.joints()      # a trace sample falls inside this step
-                stepsim()
-                self.physics_steps += 1
-                self._ahead = COARSE - 1 if self._coarse_now else 0
-            self.steps += 1
-            self.time += DT
-            if self.planning is not None and self.steps % CONTROL_EVERY == 0:
-                self.planning.advance()
-            if self.steps % TRACE_EVERY == 0:
-                self.trace.append((self.time, self._joints_now()))
-                if self.watch is not None:
-                    self.watch()
-                if self.guard is not None:
-                    self.guard()
-                if self.rate:
-                    self._pace()
-            ctl = self.control
-            if ctl.on_step is not None:       # live (control.py): pace every step, listen, apply
-                if self.rate:
-                    self._pace()
-                ctl.on_step()
-                ctl.between_steps()
-                if ctl.halt_requested:
-                    self._halt()
+        if self.mimic_force:
+            q_left = self._joint_state(robot, left)[0]
+            self._motor(robot, right, self._POS, targetPosition=q_left,
+                        force=self.mimic_force, maxVelocity=0.2, positionGain=1.0)
+        if self.spring:
+            q, qd = p.getJointState(self.button, 0)[:2]
+            f = -layout.BUTTON_STIFFNESS * q - 20.0 * qd + 0.05 * 9.81
+            if q < -layout.BUTTON_TRAVEL:
+                f += 1e5 * (-layout.BUTTON_TRAVEL - q)
+            p.setJointMotorControl2(self.button, 0, p.TORQUE_CONTROL, force=f)
+        if self._ahead:             # this period was simulated by the last (coarse) physics step
+            self._ahead -= 1
+        else:
+            dt = COARSE * DT if self._coarse_now else DT
+            if dt != self._dt_now:
+                p.setPhysicsEngineParameter(fixedTimeStep=dt, numSolverIterations=(
+                    COARSE_ITERATIONS if self._coarse_now else SOLVER_ITERATIONS))
+                self._dt_now = dt
+            if self._coarse_now and (-self.steps) % TRACE_EVERY in range(1, COARSE):
+                self._q_before = self.joints()      # a trace sample falls inside this step
+            stepsim()
+            self.physics_steps += 1
+            self._ahead = COARSE - 1 if self._coarse_now else 0
+        self.steps += 1
+        self.time += DT
+        if self.planning is not None and self.steps % CONTROL_EVERY == 0:
+            self.planning.advance()
+        if self.steps % TRACE_EVERY == 0:
+            self.trace.append((self.time, self._joints_now()))
+            if self.watch is not None:
+                self.watch()
+            if self.guard is not None:
+                self.guard()
+            if self.rate and self.control.on_step is None:
+                self._pace()          # (live: every period, in _pause)
 
     def resume(self) -> None:
         """The simulation resumes after standing still (the robot waited for a call): pace
@@ -281,19 +325,16 @@ class Motion:
         return self.path(q0, [(p1, orn1)], p0, orn0).segment(0)
 
     # -- execution -------------------------------------------------------------
-    def run(self, qs: list[np.ndarray], speed: float) -> float:
+    def run(self, qs: list[np.ndarray], speed: float) -> Steps:
         """Follow joint waypoints at `speed` (fraction of the velocity limits); returns sim seconds."""
         t0 = self.time
         qs_a = np.array(qs)
         clear = None
         # not live (a real-time front end or Ctrl-C listens every period), no button being pressed
         if self.control.on_step is None and not self.spring and self.coarse is not None and len(qs_a) >= 2:
-            parts = self.coarse(qs_a)
-            clear = None if parts is None else _unclear_before(parts)
-        try:
-            self._follow(qs_a, speed, clear)
-        finally:
-            self._physics(False)
+            clearance = self.coarse(qs_a)
+            clear = None if clearance is None else _unclear_before(*clearance)
+        yield from self._follow(qs_a, speed, clear)
         return self.time - t0
 
     def _physics(self, coarse: bool) -> None:
@@ -303,58 +344,68 @@ class Motion:
             self._coarse_now = coarse
             self._cmd_kw = self._cmd_kws[coarse]
 
-    def _follow(self, qs_a, speed: float, clear=None) -> None:
-        """Motion.run's trajectory, then the settle at its end (simulated period by period).
+    def _follow(self, qs_a, speed: float, clear=None) -> Steps:
+        """Motion.run's trajectory (`_trajectory`), then the settle at its end, simulated period
+        by period: the physics is set back to fine once, when the trajectory ends, however it
+        ends (also by a halt or a re-target), since what follows may touch something."""
+        try:
+            if len(qs_a) >= 2:
+                yield from self._trajectory(qs_a, speed, clear)
+        finally:
+            self._physics(False)
+        self._command(self.q_cmd)
+        yield from self.settle_arm()
+
+    def _trajectory(self, qs_a, speed: float, clear) -> Steps:
+        """Follow the joint waypoints `qs_a` (at least two) under the cubic time scaling.
 
         `clear`: (start, unclear) of _unclear_before, or None (then all of it may touch something).
         A joint-target update is simulated coarsely when the pieces from BACK before the arm's
         command (the arm lags it) to the one the update aims into are all clear: the first part of
         a lift-off and the last of a descent onto a surface are fine, the rest coarse."""
-        if len(qs_a) >= 2:
-            n = len(qs_a) - 1
-            rate = np.max(np.abs(np.diff(qs_a, axis=0)) / (speed * np.array(arm.VELOCITY)))
-            duration = max(PEAK_RATE * n * float(rate), 4 * DT)
-            steps = max(1, math.ceil(duration / DT))
-            ctl = self.control
-            delta = qs_a[1:] - qs_a[:-1]
-            step, command = self.step, self._command
-            done = 0.0             # progress in steps at the planned speed (x ctl.factor when re-timed)
-            j_now = 0              # the piece commanded last (the arm is in it or before)
-            start, unclear = clear if clear is not None else ((), ())
-            while done < steps:
-                f = ctl.factor
-                every = CONTROL_EVERY
-                if clear is not None:
-                    u = min((done + COARSE * f) / steps, 1.0)
-                    aim = _piece(start, _scaling(u) * n)
-                    # (and not past the end: the run takes as many periods as period by period)
-                    coarse = unclear[aim + 1] == unclear[max(j_now - BACK, 0)] and done + COARSE * f <= steps - FINE_TAIL
-                    self._physics(coarse)
-                    every = COARSE if coarse else CONTROL_EVERY
-                ahead = done + every * f
-                u = min((done + LEAD * f if self._coarse_now else ahead) / steps, 1.0)
-                x = _scaling(u) * n
-                k = min(int(x), n - 1)
-                q = qs_a[k] + delta[k] * (x - k)
-                command(q)
-                ctl.progress = u
-                for j in range(1, every + 1):
-                    step()
-                    if ctl.factor != f or ctl.retarget_requested:
-                        break
-                done = ahead if j == every else done + j * f
-                if clear is not None:
-                    j_now = _piece(start, x)
-                if ctl.retarget_requested:
-                    ctl.retarget_requested = False
-                    self.q_cmd = np.array(q)
-                    raise Retarget()
-            self.q_cmd = qs_a[-1].copy()
-        self._physics(False)           # the end is settled finely: what follows may touch something
-        self._command(self.q_cmd)
-        self.settle_arm()
+        n = len(qs_a) - 1
+        rate = np.max(np.abs(np.diff(qs_a, axis=0)) / (speed * np.array(arm.VELOCITY)))
+        duration = max(PEAK_RATE * n * float(rate), 4 * DT)
+        steps = max(1, math.ceil(duration / DT))
+        ctl = self.control
+        delta = qs_a[1:] - qs_a[:-1]
+        period, command = self._period, self._command
+        done = 0.0             # progress in steps at the planned speed (x ctl.factor when re-timed)
+        j_now = 0              # the piece commanded last (the arm is in it or before)
+        start, unclear = clear if clear is not None else ((), ())
+        while done < steps:
+            f = ctl.factor
+            every = CONTROL_EVERY
+            if clear is not None:
+                u = min((done + COARSE * f) / steps, 1.0)
+                aim = _piece(start, _scaling(u) * n)
+                # (and not past the end: the run takes as many periods as period by period)
+                coarse = unclear[aim + 1] == unclear[max(j_now - BACK, 0)] and done + COARSE * f <= steps - FINE_TAIL
+                self._physics(coarse)
+                every = COARSE if coarse else CONTROL_EVERY
+            ahead = done + every * f
+            u = min((done + LEAD * f if self._coarse_now else ahead) / steps, 1.0)
+            x = _scaling(u) * n
+            k = min(int(x), n - 1)
+            q = qs_a[k] + delta[k] * (x - k)
+            command(q)
+            ctl.progress = u
+            for j in range(1, every + 1):
+                period()
+                if ctl.on_step is not None:
+                    yield from self._pause()
+                if ctl.factor != f or ctl.retarget_requested:
+                    break
+            done = ahead if j == every else done + j * f
+            if clear is not None:
+                j_now = _piece(start, x)
+            if ctl.retarget_requested:
+                ctl.retarget_requested = False
+                self.q_cmd = np.array(q)
+                raise Retarget()
+        self.q_cmd = qs_a[-1].copy()
 
-    def settle_arm(self, tol: float = 5e-4, max_steps: int = 60) -> None:
+    def settle_arm(self, tol: float = 5e-4, max_steps: int = 60) -> Steps:
         """Hold the commanded pose until the joints are within `tol` rad of it, or have stopped
         (a steady-state error under gravity of a few 1e-4 rad, well under 0.1 mm at the TCP)."""
         for i in range(max_steps):
@@ -362,13 +413,14 @@ class Motion:
             err = max(abs(s[0] - c) for s, c in zip(states, self.q_cmd))
             if err < tol or (i >= 4 and max(abs(s[1]) for s in states) < 2e-3 and err < 4 * tol):
                 return
-            self.step()
+            yield from self.periods()
 
-    def move_line(self, p1, speed: float, orn=None) -> float:
+    def move_line(self, p1, speed: float, orn=None) -> Steps:
+        """Straight to TCP position `p1` (orientation `orn`, else the current one); sim seconds."""
         orn = self.orn if orn is None else orn
         qs = self.line(self.q_cmd, p1, orn)
         self.orn = orn
-        return self.run(qs, speed)
+        return (yield from self.run(qs, speed))
 
     def plan_from_above(self, target, orn, hop: bool = False) -> Path:
         """Segments up to travel height, across (around the arm's base when a straight line
@@ -396,7 +448,7 @@ class Motion:
         pts.append((tuple(target), orn))
         return self.path(self.q_cmd, pts, p0, orn0)
 
-    def move_from_above(self, target, speed: float, orn=None, hop: bool = False) -> float:
+    def move_from_above(self, target, speed: float, orn=None, hop: bool = False) -> Steps:
         orn = self.orn if orn is None else orn
         path = self.plan_from_above(target, orn, hop=True) if hop else self.plan_from_above(target, orn)
         t = 0.0
@@ -404,30 +456,30 @@ class Motion:
             for i in range(path.count):
                 seg = path.segment(i)          # the first one now; the later ones are mostly ready
                 self.planning = path           # plan ahead while this one runs
-                t += self.run(seg, speed)
+                t += yield from self.run(seg, speed)
         finally:
             self.planning = None
         self.orn = orn
         return t
 
-    def move_joints(self, q_goal, speed: float) -> float:
+    def move_joints(self, q_goal, speed: float) -> Steps:
         n = max(1, math.ceil(float(np.max(np.abs(np.array(q_goal) - self.q_cmd))) / 0.05))
         qs = [self.q_cmd + (np.array(q_goal) - self.q_cmd) * k / n for k in range(n + 1)]
-        t = self.run(qs, speed)
+        t = yield from self.run(qs, speed)
         self.orn = self.kin.fk(self.q_cmd)[1]
         return t
 
-    def open(self, max_s: float = 0.6) -> float:
+    def open(self, max_s: float = 0.6) -> Steps:
         """Open the fingers: first relax the squeeze where they are (no kick), then open."""
         t0 = self.time
         self.mimic_force = 0.0
         for f, q in zip(arm.FINGERS, self.finger_positions()):
             self.p.setJointMotorControl2(self.robot, f, self.p.POSITION_CONTROL, targetPosition=q,
                                          force=2.0, maxVelocity=0.05)
-        self.step(8)
+        yield from self.periods(8)
         self.fingers(0.0, 40.0)
         for _ in range(int(max_s / DT)):
-            self.step()
+            yield from self.periods()
             if max(self.finger_positions()) < 0.002:
                 break
         return self.time - t0
@@ -439,28 +491,44 @@ class Motion:
         for f, q in zip(arm.FINGERS, self.finger_positions()):
             self._motor(self.robot, f, self._POS, targetPosition=q, force=force, maxVelocity=0.1)
 
-    def close(self, force: float, contact, max_s: float = 1.0) -> tuple[float, bool]:
+    def close(self, force: float, contact, max_s: float = 1.0, width: float | None = None) -> Steps:
         """Close the fingers until both touch (`contact()`) and stop moving. The left finger's
         motor pushes with `force`, saturated, which is the squeeze; the right finger follows its
-        position (a mimic joint, stiffer), so the pair closes centred and cannot drift."""
+        position (a mimic joint, stiffer), so the pair closes centred and cannot drift.
+
+        `width`: the object's across the fingers (m), when known. The fingers then close at
+        CLOSE_SPEED to TOUCH_GAP short of its faces and touch at TOUCH_SPEED: met at 0.1 m/s, a
+        square tool (the screwdriver) rolled about its long axis between them under 15 N, so the
+        fingers never stood still and CLOSE ran to `max_s`."""
         t0 = self.time
-        self.p.setJointMotorControl2(self.robot, arm.FINGERS[0], self.p.POSITION_CONTROL,
-                                     targetPosition=arm.FINGER_STROKE, force=force, maxVelocity=0.1)
+        near = None if width is None else max((arm.OPEN_GAP - width) / 2 - TOUCH_GAP, 0.0)
+        if near:
+            self._close_to(near, force, CLOSE_SPEED)
+        else:           # nothing known to touch (in free space all the way), or touching at once
+            self._close_to(arm.FINGER_STROKE, force, CLOSE_SPEED if width is None else TOUCH_SPEED)
+            near = None
         self.mimic_force = 3.0 * force
         still = 0
         prev = self.finger_positions()
         for _ in range(int(max_s / DT)):
-            self.step()
+            yield from self.periods()
             now = self.finger_positions()
+            if near is not None and now[0] >= near - 5e-4:      # just short of its faces: touch
+                near = None
+                self._close_to(arm.FINGER_STROKE, force, TOUCH_SPEED)
             moving = max(abs(a - b) for a, b in zip(now, prev)) > 2e-5
             prev = now
             still = still + 1 if (not moving and contact()) else 0
             if still >= 6 or min(now) > arm.FINGER_STROKE - 1e-4:
                 break
-        self.step(24)      # let the squeeze build up
+        yield from self.periods(24)      # let the squeeze build up
         return self.time - t0, contact()
 
-    def press(self, force: float, speed: float, max_depth: float = 0.06) -> tuple[float, float]:
+    def _close_to(self, q: float, force: float, speed: float) -> None:
+        """The left finger's motor: to position `q`, pushing with up to `force`, at up to `speed`."""
+        self._motor(self.robot, arm.FINGERS[0], self._POS, targetPosition=q, force=force, maxVelocity=speed)
+
+    def press(self, force: float, speed: float, max_depth: float = 0.06) -> Steps:
         """Push straight down until the wrist sensor reads `force` more than at rest, hold, come back.
 
         Returns (sim seconds, peak force measured in N)."""
@@ -469,10 +537,10 @@ class Motion:
         p.changeDynamics(self.button, -1, activationState=p.ACTIVATION_STATE_WAKE_UP)
         p.setJointMotorControl2(self.button, 0, p.VELOCITY_CONTROL, force=0.0)
         self.spring = True
-        self.step(12)
+        yield from self.periods(12)
         samples = []
         for _ in range(6):
-            self.step()
+            yield from self.periods()
             samples.append(self.wrench()[:3])
         base = np.mean(samples, axis=0)
         p0, orn = self.kin.fk(self.q_cmd)
@@ -488,7 +556,7 @@ class Motion:
             k = min(int(x), n - 1)
             q = path[k] + (path[k + 1] - path[k]) * (x - k)
             self._command(q)
-            self.step()
+            yield from self.periods()
             f = float(np.linalg.norm(self.wrench()[:3] - base))
             peak = max(peak, f)
             if f >= force:
@@ -496,22 +564,22 @@ class Motion:
                 break
         self.q_cmd = np.array(q)
         for _ in range(24):
-            self.step()
+            yield from self.periods()
             peak = max(peak, float(np.linalg.norm(self.wrench()[:3] - base)))
-        self.run(self.line(self.q_cmd, p0, orn), speed)
+        yield from self.run(self.line(self.q_cmd, p0, orn), speed)
         self.spring = False
         p.setJointMotorControl2(self.button, 0, p.POSITION_CONTROL, targetPosition=0.0, force=500.0)
-        self.step(6)
+        yield from self.periods(6)
         self.press_reached = reached
         return self.time - t0, peak
 
-    def settle_object(self, body: int, max_s: float = 1.5) -> None:
+    def settle_object(self, body: int, max_s: float = 1.5) -> Steps:
         """Step until `body` rests (slow linear and angular velocity, or a pose that moved under
         0.1 mm and 1e-3 rad over the last 12 steps: the same speeds, averaged) or `max_s` passes."""
         pose = self.p.getBasePositionAndOrientation
         before = pose(body)
         for i in range(int(max_s / DT)):
-            self.step()
+            yield from self.periods()
             if i > 12:
                 lin, ang = self.p.getBaseVelocity(body)
                 if math.hypot(*lin) < 2e-3 and math.hypot(*ang) < 2e-2:
