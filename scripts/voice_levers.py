@@ -64,14 +64,16 @@ def cross_validate(rows: list[dict]) -> dict[tuple[str, str, bool], dict[str, in
     return out
 
 
-def warp_search(by_warp: dict[float, list[dict]]) -> list[dict]:
-    """Per (fixture, condition), the row of the warp whose hypothesis has the best ratio evidence."""
+def warp_search(by_warp: dict[float, list[dict]]) -> tuple[list[dict], dict[float, int]]:
+    """Per (fixture, condition), the row of the warp whose hypothesis has the best ratio evidence;
+    and how often each warp was chosen."""
     warps = sorted(by_warp)
-    out = []
+    out, chosen = [], dict.fromkeys(warps, 0)
     for i in range(len(by_warp[warps[0]])):
-        cands = [by_warp[w][i] for w in warps]
-        out.append(max(cands, key=lambda r: r["evidence"][0] if r["evidence"] else float("-inf")))
-    return out
+        best = max(warps, key=lambda w: by_warp[w][i]["evidence"][0] if by_warp[w][i]["evidence"] else float("-inf"))
+        chosen[best] += 1
+        out.append(by_warp[best][i])
+    return out, chosen
 
 
 def rtf(rows: list[dict]) -> float:
@@ -90,14 +92,8 @@ def main(argv: list[str]) -> int:
             extra = {} if w == 1.0 else {"warp_type": "inverse_linear", "warp_params": w}
             by_warp[w] = calibrate_voice.decoded(jobs, conditions=conditions, part="calib",
                                                  settings={**settings, **extra})
-        rows = warp_search(by_warp)
-        chosen = defaultdict(int)
-        for r, *_ in zip(rows):
-            for w, rs in by_warp.items():
-                if rs[rows.index(r)] is r:
-                    chosen[w] += 1
-                    break
-        print("warp chosen:", dict(sorted(chosen.items())), "; decode time summed over the warps, "
+        rows, chosen = warp_search(by_warp)
+        print("warp chosen:", chosen, "; decode time summed over the warps, "
               f"RTF {sum(rtf(rs) for rs in by_warp.values()):.3f}")
     else:
         rows = calibrate_voice.decoded(jobs, conditions=conditions, part="calib", settings=settings)
