@@ -67,8 +67,8 @@ WRITER_FLOORS = {
     "paraphrases_w2.tsv": (150, 137, 142, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
     # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
-    "paraphrases_w3.tsv": (150, 70, 127, 5),
-    "paraphrases_w4.tsv": (150, 73, 122, 2),
+    "paraphrases_w3.tsv": (150, 70, 132, 5),
+    "paraphrases_w4.tsv": (150, 73, 126, 2),
 }
 
 

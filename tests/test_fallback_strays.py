@@ -27,6 +27,9 @@ _candidate = offered
     ("make it a lot faster zorp", "make it a lot faster"),                     # a tag after the request
                                                                                 # ("make it" + a correction: session 6)
     ("scoot it left a bit zorp", "scoot it left a bit"),                       # after a hedge's amount
+    ("a bit more gently zorp", "a bit more gently"),                           # after an adverb
+    ("zorp, wonderful", "wonderful"),            # set apart by a comma: counts for no share of the words
+    ("zorp that's lovely", "that's lovely"),     # before a copula's contraction
 ])
 def test_an_unknown_word_outside_the_request_is_left_out_and_asked_about(parser, typed, proposed):
     c = _candidate(parser, typed)
@@ -48,6 +51,8 @@ def test_an_unknown_word_outside_the_request_is_left_out_and_asked_about(parser,
     "slower zorp",                             # one known word of two: too little known ("faster music")
     "zorp, blicket, glorp, move it left",      # more than two
     "more sugar zorp",                         # after "more": what there should be more of
+    "put it on the table zorp",                # after a noun that follows an article ("the table lamp")
+    "put the cube on the shelf zorp",
 ])
 def test_an_unknown_word_in_a_slot_of_the_request_is_refused(parser, text):
     assert _candidate(parser, text) is None

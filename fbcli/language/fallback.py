@@ -75,6 +75,7 @@ class Fallback:
         self._spellings = sorted(self._vocab.by_spelling)
         self._options_cache: dict[str, tuple] = {}
         self._known_cache: dict[str, bool] = {}
+        self._noun_cache: dict[str, bool] = {}
         self._by_gap: dict[str, list[str]] | None = None   # four-letter spellings by a letter left blank
 
     # ------------------------------------------------------------------ what a word may be
@@ -260,6 +261,25 @@ class Fallback:
             return None
         return self._part(after, REPAIR_COST)
 
+    def _noun_like(self, word: str) -> bool:
+        """Whether `word` may head or modify a noun phrase: an object, a place or a region word of
+        the grammar, a direction, a colour or a size (lexicon FILLERS' adjectives), or unknown."""
+        if word in _NOUN_MODIFIERS or word in FILLERS or not self.known(word):
+            return True
+        cached = self._noun_cache.get(word)
+        if cached is None:
+            cached = False
+            for frame in ("pick up the {}", "put it on the {}", "coge el {}", "coge la {}", "ponlo en la {}",
+                          "ponlo en el {}"):
+                try:
+                    if self.exact(frame.format(word)).to_json().get("kind") == "command":
+                        cached = True
+                        break
+                except Exception:  # noqa: BLE001 - not a noun of the grammar in that frame
+                    continue
+            self._noun_cache[word] = cached
+        return cached
+
     def _swaps_to(self, word: str) -> list[str]:
         return [s for s in _swapped(word) if s in self._vocab.by_spelling] or self._one_letter_off(word)
 
@@ -303,7 +323,8 @@ class Fallback:
     def _without_strays(self, text: str) -> Candidate | None:
         """The utterance read without its unknown words that sit outside the request (strays.py):
         the rest parsed, else its nearest sentence; each word left out adds `STRAY_COST`."""
-        spans = strays.find(text, self.known, is_verb, lambda w: w in FILLERS or slots.is_courtesy(w))
+        spans = strays.find(text, self.known, is_verb, lambda w: w in FILLERS or slots.is_courtesy(w),
+                            self._noun_like)
         if not spans:
             return None
         return self._part(strays.without(text, spans), STRAY_COST * len(spans))
@@ -436,6 +457,13 @@ class Fallback:
             return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
         except Exception:  # noqa: BLE001 - a sentence the grammar refuses is never proposed
             return None
+
+
+# Words that modify a noun in a place phrase ("the left burner", "the far drawer", «la mesa grande»).
+_NOUN_MODIFIERS = frozenset("""
+left right far near top bottom middle centre center front back other end side corner edge upper lower
+izquierda derecha izquierdo derecho fondo centro medio lado borde esquina otro otra
+""".split())
 
 
 def _swapped(word: str) -> list[str]:

@@ -13,8 +13,9 @@ words of an utterance sit only in such places, judged by structure, not by the w
   on the shelf"), never before anything else ("dance to the left": the verb's own slot);
 * the last word of a clause, after a word that does not open a slot: not after a verb ("press
   play"), a subject or a modal ("can you dance"), an article, a possessive, a preposition or a
-  number ("turn left at the lights"), nor after a word that follows one ("put it on the left
-  burner": the noun of that phrase).
+  number ("turn left at the lights"), nor after a noun or a noun's modifier that follows one ("put
+  it on the left burner", "… on the table lamp": the noun of that phrase; "a bit more gently zorp"
+  is a tag).
 
 Every unknown word must be one of those, at most `MAX_STRAYS` of them and at most `MAX_SHARE` of
 the words ("slower dude" may be "faster music": too little is known), or there are none (an
@@ -45,12 +46,10 @@ esos esas aquel aquella otro otra del al de en a con para por sobre bajo tras ha
 más menos muy tan es está son te se nos me
 """.split())
 
-# Amount words that end a hedge ("a bit yaar", "a little mate"): no noun follows them.
-_AMOUNTS = frozenset("bit little lot touch tad smidge notch hair fraction poco poquito pelín pelin pizca".split())
-
 # Courtesy and modal words a stray may come right before ("mate, could you …", "bro please …").
 _BEFORE = frozenset("""
-please kindly could would can will you just now then ok okay so and
+please kindly could would can will you just now then ok okay so and that's it's you're i'm we're
+there's let's
 por porfa puedes podrías podrias me ahora ya bueno y
 """.split())
 
@@ -69,12 +68,36 @@ def _clauses(text: str) -> list[list[tuple[str, int, int]]]:
     return out
 
 
+# Words that open a noun phrase: after one, the words up to the noun are its modifiers.
+NP_OPENERS = frozenset("""
+the a an this that these those my your his her our their its some any every each another
+of to in on at into onto from with for by under over near behind beside inside
+la el los las un una unos unas mi mis tu tus su sus este esta estos estas ese esa esos esas aquel
+del al de en con para por sobre bajo tras hacia hasta entre
+""".split())
+# Amount words that end a hedge ("a bit yaar", "a little mate"): no noun follows them.
+_AMOUNTS = frozenset("bit little lot touch tad smidge notch hair fraction poco poquito pelín pelin pizca".split())
+
+
+def _in_a_noun_phrase(words: list[str], k: int, noun) -> bool:
+    """Whether the last word `words[k]` ends a noun phrase opened two words before ("the brisk
+    walk", "on the table lamp"; not "a bit zorp"), or follows a noun-like word after another
+    opener ("more sugar zorp"; not "more gently zorp", "that's lovely zorp")."""
+    if k < 2 or words[k - 2] not in SLOT_OPENERS:
+        return False
+    if words[k - 2] in NP_OPENERS:
+        return words[k - 1] not in _AMOUNTS
+    return noun(words[k - 1])
+
+
 def find(text: str, known: Callable[[str], bool], verb: Callable[[str], bool],
-         filler: Callable[[str], bool]) -> list[tuple[int, int]]:
+         filler: Callable[[str], bool], noun: Callable[[str], bool] = lambda w: True) -> list[tuple[int, int]]:
     """The (start, end) spans in `text` of its unknown words when every one is a stray (see the
-    module docstring); [] when there is none, or any unknown word is in a slot, or too many."""
+    module docstring); [] when there is none, or any unknown word is in a slot, or too many.
+    `noun` tells a word that may head or modify a noun phrase ("table", "left", "red"): after one
+    that follows an article, an unknown word is that phrase's noun."""
     clauses = _clauses(text)
-    found = []
+    found, apart = [], 0
     for n, clause in enumerate(clauses):
         words = [w for w, _, _ in clause]
         alone = (len(words) <= MAX_CLAUSE and all(not known(w) or filler(w) for w in words)
@@ -85,18 +108,19 @@ def find(text: str, known: Callable[[str], bool], verb: Callable[[str], bool],
             before = words[k - 1] if k else None
             after = words[k + 1] if k + 1 < len(words) else None
             if alone:
-                pass
+                apart += 1
             elif k == 0 and after is not None and known(after) and (verb(after) or after in _BEFORE):
                 pass
             elif (after is None and before is not None and known(before) and not verb(before)
                   and before not in SLOT_OPENERS and not before[0].isdigit()
-                  and (k < 2 or words[k - 2] not in SLOT_OPENERS or before in _AMOUNTS)):
+                  and not _in_a_noun_phrase(words, k, noun)):
                 pass
             else:
                 return []
             found.append((s, e))
     total = sum(len(c) for c in clauses)
-    return found if len(found) <= MAX_STRAYS and len(found) <= MAX_SHARE * total else []
+    # a word set apart by commas counts for no share: "wug, wonderful" is "wonderful"
+    return found if len(found) <= MAX_STRAYS and len(found) - apart <= MAX_SHARE * total else []
 
 
 def without(text: str, spans: list[tuple[int, int]]) -> str:
