@@ -51,6 +51,13 @@ def _same(parser, typed, meant):
     ("pon el cubo en la mesa, porfa", "pon el cubo en la mesa"),
     ("un poco más nomás", "un poco más"),
     ("Sorry to bother you, but could you pass me the wrench?", "pass me the wrench"),   # courtesy clauses
+    ("abeg, put the hammer on the shelf", "put the hammer on the shelf"),   # Nigerian, Singaporean, Indian …
+    ("move it left o", "move it left"),
+    ("slower na", "slower"),
+    ("y'all, a bit more to the left", "a bit more to the left"),
+    ("asere, pon el cubo en la mesa", "pon el cubo en la mesa"),           # Cuban, Peruvian, Chilean …
+    ("un poco más arriba, ya pe", "un poco más arriba"),
+    ("la verdad es que un poco más abajo", "un poco más abajo"),
 ])
 def test_edge_material_is_left_out(parser, typed, meant):
     _same(parser, typed, meant)
@@ -61,6 +68,7 @@ def test_edge_material_is_left_out(parser, typed, meant):
     "move it left. then right",        # nor a sequence
     "right, good morning",             # all of it edge material: nothing to act on
     "mate",
+    "a la izquierda o a la derecha",   # «o» = or: never a tag in Spanish
 ])
 def test_edge_words_that_mean_something_are_not_dropped(parser, text):
     with pytest.raises(ParseError) as e:

@@ -22,7 +22,8 @@ VOCATIVES = {
         homie|robot|robot arm|little robot|machine|computer|little guy|old chap|chap|old boy|old bean|guv|
         guvnor|gov|captain|cap|skipper|amigo|compadre|bestie|yaar|bhai|bhaiya|ji|sahib|buster|kiddo|pet|hen|
         duck|ducky|me duck|flower|petal|my love|big man|boyo|butty|our kid|bossman|boss man|gaffer|squire|
-        chum|old friend|robo|bot|you guys|guys|folks""",
+        chum|old friend|robo|bot|you guys|guys|folks|y'all|yall|boet|bru|bra|china|oga|my guy|my man|
+        dear robot|good robot|young man|big fella|bredren|padre""",
     "es": """tío|tía|tíos|güey|guey|wey|we|pana|panita|panas|mae|maje|bro|brother|brody|illo|quillo|chaval|
         chavala|chavalín|colega|compa|compadre|compañero|compañera|compi|amigo|amiga|amiguito|amigazo|
         hermano|hermana|manito|carnal|cuate|parce|parcero|parcera|chamo|chama|mijo|mija|m'hijo|mijito|mijita|
@@ -30,7 +31,9 @@ VOCATIVES = {
         flaco|flaca|chabón|nene|nena|weón|huevón|hueón|cumpa|socio|mi rey|mi reina|viejo|vieja|chico|chica|
         chiquillo|robot|robotito|brazo|máquina|señor|señora|caballero|crack|fiera|campeón|chamaco|pibe|
         piba|chamigo|ñaño|ñaña|causa|cuñao|cuñado|tronco|tron|nano|neno|mi pana|mi hermano|manín|primo|prima|
-        vato|papi|mami|chato|chata|majo|maja""",
+        vato|papi|mami|chato|chata|majo|maja|asere|acere|consorte|mano|compai|compay|chamaquito|cuñis|
+        hija|hijo|mijín|bróder|broder|reina|rey|tesoro|hermanito|mi vida|querido|querida|jovencito|joven|
+        don robot|robotcito""",
 }
 # at the start: interjections, discourse markers, greetings, hedges of the speaker's own certainty
 LEADS = {
@@ -46,7 +49,10 @@ LEADS = {
         i'm so sorry|excuse me|pardon me|pardon|my apologies|sorry to bother you|sorry to bother you but|
         if you don't mind|if you please|please|pls|plz|ok then|okay then|alright then|and now|also|next|
         no|nope|nah|no no|bye|goodbye|
-        first of all|oh and|and oh|oh yeah|oh right|well then|so then|so now|cheers|thanks""",
+        first of all|oh and|and oh|oh yeah|oh right|well then|so then|so now|cheers|thanks|abeg|biko|aiyo|
+        aiyah|alamak|wah|arre|acha|achha|haan|ji|c'mere|listen here|look here|i say|ey|ja|sure look|ach|
+        och aye|well now|now now|okay um|ok um|um so|uh so|so um|okay okay|ok ok|i was thinking|
+        i'm thinking|i feel|in my opinion|if you ask me|to be honest|tbh|quick question|one more thing""",
     "es": """eh|ehm|em|emm|este|ah|ay|uy|oh|ohh|bueno|pues|pos|venga|vamos|vale|oye|oiga|oigan|mira|mire|fíjate|
         a ver|haber|hola|holi|buenas|buenos días|buenas tardes|buenas noches|ojo|vaya|hombre|mujer|joder|
         jo|ostras|hostia|caray|caramba|órale|ándale|ándele|híjole|chale|ey|epa|épale|upa|che|bo|ya|ok|okey|
@@ -54,7 +60,10 @@ LEADS = {
         vamos a ver|perdona|perdón|perdone|disculpa|disculpe|disculpá|perdoná|con permiso|si no es molestia|
         por favor|porfa|porfis|porfi|creo que|yo creo que|me parece que|igual|quizás|quizá|tal vez|capaz|
         de pronto|como que|tipo|o sea|sabes|no sé|hmm|mmm|ajá|sí|claro|claro que sí|dale|va|ea|hala|hale|
-        anda|qué pena|qué pena contigo|también|además|primero|gracias|no|no no|chau|chao|adiós""",
+        anda|qué pena|qué pena contigo|también|además|primero|gracias|no|no no|chau|chao|adiós|fíjese|
+        óyeme|escucha|escúchame|dígame|a ver a ver|bueno bueno|vale vale|venga venga|ehh|emmm|mmmm|aver|
+        ahora bien|pues bien|o sea que|digamos|la verdad|la verdad es que|yo diría que|diría que|me da que|
+        pienso que|supongo que|parece que|ya sabes""",
 }
 # at the end: tags, thanks, please, urgency, radio procedure
 TAGS = {
@@ -67,7 +76,9 @@ TAGS = {
         if it's not too much trouble|when you can|when you get a chance|when you're ready|
         whenever you're ready|now|then|over|over and out|roger|sorry|you know|ya know|right now|right away|
         asap|at once|straight away|immediately|real quick|much appreciated|appreciate it|there you go|sure|
-        for now|now please|thanks in advance|only|just|that's all|is all|if that's not too much trouble|
+        for now|now please|thanks in advance|only|just|that's all|is all|innit|init|isn't it|ain't it|
+        you know what i mean|ya feel me|k|kay|m'kay|mkay|itself|na|sha|jare|o|ja|so|yeah no|
+        if that's not too much trouble|
         if it's no trouble|if it isn't too much trouble|if you have a moment|if that's possible|
         if that's ok with you|if that's okay with you|when you have a moment|whenever you can|
         in your own time|no rush|no hurry|when you get a sec|if you get a chance""",
@@ -77,13 +88,16 @@ TAGS = {
         si no es molestia|si es posible|si te parece|si no te importa|o|o no|o qué|cambio|cambio y fuera|
         de una|al tiro|enseguida|en seguida|rapidito|venga|ándale|órale|o sea|por fa|gracias de antemano|
         sin prisa|con calma no|cuando tengas un momento|si no es mucha molestia|si se puede|si es que se puede|
-        si me haces el favor|si eres tan amable|si fueras tan amable""",
+        si me haces el favor|si eres tan amable|si fueras tan amable|pe|ya pe|pues pe|oye|hombre|mujer|
+        me explico|estamos|de una vez|ahorita mismo|porfiss|plis|che|boludo|loco|cachai|no crees|
+        verdad que sí|vos|tú""",
 }
 # words of an edge phrase that are also a direction, a sequence or a turn in the grammar: never a
 # clause dropped on its own ("move it left, right"), at the end only as a tag question ("…, right?"),
 # and at the start the reading is taken only when what is left is a command or a correction with a
 # direction of its own ("right, a bit more": more to the right?; "no, thanks" is no approval)
-DANGER = frozenset(fold(w) for w in "right left then no nope nah back up down more again o".split())
+DANGER = frozenset(fold(w) for w in "right left then no nope nah back up down more again".split())
+DANGER_ES = DANGER | {"o"}          # «o» = or; the English tag "o" (Nigerian "move it left o") is none
 # phrases with a DANGER word that turn nothing: Latin-American «no más» = "just"
 _JUST = frozenset({"no mas"})
 # words that say something alone (thanks = an approval) but only courtesy or urgency at an edge
@@ -115,6 +129,7 @@ class Edges:
     def __init__(self, means: Callable[[str], bool]):
         self._means = means
         self._meaningful: dict[str, bool] = {}
+        self._danger = DANGER
         self._lang: dict[tuple[str, ...], str] = {}
         self._lists = {lang: (self._index(lang, LEADS, VOCATIVES), self._index(lang, TAGS, VOCATIVES),
                               self._index(lang, LEADS, TAGS, VOCATIVES)) for lang in ("en", "es")}
@@ -134,12 +149,12 @@ class Edges:
         is one phrase of meaning that is no DANGER word ("ok", «vale», "thank you")."""
         if all(not self._bound(p) for p in phrases):
             return True
-        return len(phrases) == 1 and not any(fold(w) in DANGER for w in phrases[0])
+        return len(phrases) == 1 and not any(fold(w) in self._danger for w in phrases[0])
 
     def _bound(self, seg: list[str]) -> bool:
         """Whether the phrase `seg` must be set apart by punctuation (it means something alone)."""
         words = [fold(w) for w in seg]
-        if any(w in DANGER for w in words) and " ".join(words) not in _JUST:
+        if any(w in self._danger for w in words) and " ".join(words) not in _JUST:
             return True
         if set(words) & COURTESY:
             return False
@@ -175,6 +190,7 @@ class Edges:
         as they were). One language's lists at a time: the English vocative "pal" is the Spanish
         «pa'l» (para el)."""
         self.lead, self.tail, self.any = self._lists[lang]
+        self._danger = DANGER_ES if lang == "es" else DANGER
         dropped = {"en": 0, "es": 0}
         kept = []
         for c in _clauses(tokens):
@@ -188,7 +204,7 @@ class Edges:
         if not kept:
             # every clause edge material ("mate, ok"): only the lead and tail rules below apply
             rest, dropped = list(tokens), {"en": 0, "es": 0}
-        elif self.edge_phrases(rest) and any(fold(w) in DANGER for w in rest):
+        elif self.edge_phrases(rest) and any(fold(w) in self._danger for w in rest):
             # a direction word left alone ("right, good morning"): no request
             return Stripped(list(tokens), {"en": 0, "es": 0})
         out = rest
@@ -215,7 +231,7 @@ class Edges:
                 if not k2:
                     return toks, danger
                 k, seg = k2, toks[:k2]
-            danger = danger or any(fold(w) in DANGER for w in seg)
+            danger = danger or any(fold(w) in self._danger for w in seg)
             self._count(seg, dropped)
             toks = toks[k:]
 
@@ -231,7 +247,7 @@ class Edges:
             if self._bound(seg) and not _punct(toks[end - k - 1]):
                 return toks
             words = [fold(w) for w in seg]
-            if any(w in DANGER for w in words) and " ".join(words) not in _JUST and "?" not in toks[end:]:
+            if any(w in self._danger for w in words) and " ".join(words) not in _JUST and "?" not in toks[end:]:
                 return toks
             self._count(seg, dropped)
             toks = toks[:end - k] + toks[end:]
