@@ -371,11 +371,11 @@ def test_a_self_repair_is_read_as_what_follows_it(parser, typed, proposed):
     "the hammer is quite heavy, no?", "no, thanks",
 ])
 def test_a_repair_of_something_unknown_or_of_nothing_is_refused(parser, text):
-    from fbcli.language import slots
+    from fbcli.language import clauses
     with pytest.raises(ParseError) as e:
         parser.parse(text)
     assert e.value.candidate is None
-    assert slots.repair("slow down, no need to rush") is None
+    assert clauses.repair("slow down, no need to rush") is None
 
 
 @pytest.mark.parametrize("typed,lang,proposed", [
@@ -441,7 +441,7 @@ def test_a_run_with_anything_but_framing_around_it_is_refused(parser, text):
     ("move it 1.5 cm to the left, it's a bit fragile", "move it 1.5 cm to the left"),   # no clause at "1.5"
 ])
 def test_a_request_followed_by_its_explanation_is_asked_about(parser, typed, proposed):
-    """Session 6: clauses after the request that only explain it (slots.explanation) are left out."""
+    """Session 6: clauses after the request that only explain it (clauses.explanation) are left out."""
     assert_asks_or_understands(parser, typed, proposed)
 
 
@@ -457,12 +457,12 @@ def test_a_clause_that_does_more_than_explain_is_not_left_out(parser, text):
 
 
 def test_an_order_or_a_manner_is_no_explanation():
-    from fbcli.language import slots
+    from fbcli.language import clauses
     from fbcli.language.lexicon import is_verb
-    assert slots.explanation("because it's fragile", is_verb) and slots.explanation("the cube is heavy", is_verb)
-    assert not slots.explanation("then put it on the shelf", is_verb)      # no reason word, no statement
-    assert not slots.explanation("put it on the shelf, it is", is_verb)     # an order
-    assert not slots.explanation("it is too fast", is_verb) and not slots.explanation("it's on the left", is_verb)
+    assert clauses.explanation("because it's fragile", is_verb) and clauses.explanation("the cube is heavy", is_verb)
+    assert not clauses.explanation("then put it on the shelf", is_verb)      # no reason word, no statement
+    assert not clauses.explanation("put it on the shelf, it is", is_verb)     # an order
+    assert not clauses.explanation("it is too fast", is_verb) and not clauses.explanation("it's on the left", is_verb)
 
 
 
@@ -493,9 +493,9 @@ def test_tags_repetitions_and_time_frames_are_asked_about(parser, typed, propose
 
 def test_right_without_a_question_mark_is_no_tag(parser):
     """ "more to the left, right" may be a self-correction: only "…, right?" is a tag."""
-    from fbcli.language import slots
-    assert slots.without_tag("more to the left, right") == "more to the left, right"
-    assert slots.without_tag("more to the left, right?") == "more to the left"
+    from fbcli.language import clauses
+    assert clauses.without_tag("more to the left, right") == "more to the left, right"
+    assert clauses.without_tag("more to the left, right?") == "more to the left"
     with pytest.raises(ParseError) as e:
         parser.parse("more to the left, right")
     assert e.value.candidate is None or e.value.candidate.intent.direction != -1

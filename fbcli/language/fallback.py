@@ -7,6 +7,12 @@ function word inserted. Each move is checked against the tables (lalr.LalrParser
 path the search completes is a sentence of the grammar; the candidate's text is parsed again to
 build its intent. The nearest candidate is offered only when it is close enough (absolute and per
 word) and unambiguous (no other meaning within `MARGIN`); otherwise there is none.
+
+`Fallback.nearest` tries, in order: a question tag left out (clauses.py), a self-repair's last
+part, clauses that agree (a complaint and its instruction, the same said twice), the search, a
+sentence of the grammar inside a request frame (`_from_span`), the correction the meaning words
+name (slots.py), the one clause that is not courtesy, a request and its explanation, and last the
+utterance without its unknown words that ask nothing of the robot (strays.py).
 """
 from __future__ import annotations
 
@@ -16,6 +22,7 @@ import re
 from dataclasses import dataclass
 from typing import Any
 
+from fbcli.language import clauses as clause_rules
 from fbcli.language import slots, spelling, strays
 from fbcli.language.build import NUMBER_WORDS
 from fbcli.language.normalise import apostrophes, collapse, normalise
@@ -212,7 +219,7 @@ class Fallback:
             return None
         raw = apostrophes(text if clauses is None else clauses)     # the one normaliser's quotes
         if whole:
-            untagged = slots.without_tag(raw)
+            untagged = clause_rules.without_tag(raw)
             if untagged != raw:                  # "way faster, right?": the tag asks nothing
                 found = self._part(untagged, 0.0)
                 return None if found is None else Candidate(found.text, found.intent,
@@ -250,10 +257,10 @@ class Fallback:
         return None if found is None else Candidate(found.text, found.intent, found.distance + extra)
 
     def _from_repair(self, text: str) -> Candidate | None:
-        """What follows the last self-repair marker (slots.repair: "move it left, no, right",
+        """What follows the last self-repair marker (clauses.repair: "move it left, no, right",
         "no, further left", «más arriba, digo, más abajo»), when every word said before it is one
         fbcli knows (a repaired request, not "turn right at the lights, no wait, left")."""
-        found = slots.repair(text)
+        found = clause_rules.repair(text)
         if found is None:
             return None
         before, after = found
@@ -366,19 +373,19 @@ class Fallback:
     def _explained(self, text: str) -> Candidate | None:
         """A request with clauses that only explain it ("not so strong, the cube is not made of
         steel", «más despacio, que se cae», "it's fragile, so gentler please", "that's great, it's
-        a bit fragile": slots.explanation, and not read by the grammar): the other clause (without
+        a bit fragile": clauses.explanation, and not read by the grammar): the other clause (without
         a leading "so" / «así que»), when the grammar reads it, or the last of several that say
         the same («listo, así, que se puede caer»); never when a self-repair is there."""
         parts = slots.pieces(text)
-        if len(parts) < 2 or slots.repair(text) is not None:
+        if len(parts) < 2 or clause_rules.repair(text) is not None:
             return None
         said = []
         for part in parts:
-            sentence = collapse(normalise(slots.without_so(part)))
+            sentence = collapse(normalise(clause_rules.without_so(part)))
             try:
                 said.append((sentence, self.exact(sentence)))
             except Exception:  # noqa: BLE001 - not read: an explanation, or nothing to propose
-                if not slots.explanation(part, is_verb):
+                if not clause_rules.explanation(part, is_verb):
                     return None
         if not said or len(said) == len(parts) or len({json.dumps(i.to_json(), sort_keys=True) for _, i in said}) != 1:
             return None
@@ -387,7 +394,7 @@ class Fallback:
 
     def _from_span(self, text: str) -> Candidate | None:
         """The longest run of the utterance's words that is a sentence of the grammar, when every
-        word around it only frames the request (slots.is_frame: "would you be so kind as to [put
+        word around it only frames the request (clauses.is_frame: "would you be so kind as to [put
         the hammer on the shelf] for me", "[tráeme el martillo] cuando puedas"); never a verb, a
         word fbcli does not know, a number, an object pronoun ("hit me" is not "hit") or a word
         that turns or names a meaning around it.
@@ -397,12 +404,12 @@ class Fallback:
         if n < 2 or n > MAX_SPAN_WORDS:
             return None
         low = [w.lower() for w in words]
-        said = sum(1 for w in slots.frame_words(low) if not slots.is_frame(w))   # words beyond the frame
+        said = sum(1 for w in clause_rules.frame_words(low) if not clause_rules.is_frame(w))   # words beyond the frame
         shortest = max(MIN_SPAN, int(MIN_SPAN_SHARE * said + 0.999))
         runs = sorted(((j - i, i, j) for i, j in self._runs(words) if j - i >= shortest), reverse=True)
         for _, i, j in runs:
-            outside = slots.frame_words(low[:i]) + slots.frame_words(low[j:])
-            if not all(slots.is_frame(w) and not is_verb(w) for w in outside):
+            outside = clause_rules.frame_words(low[:i]) + clause_rules.frame_words(low[j:])
+            if not all(clause_rules.is_frame(w) and not is_verb(w) for w in outside):
                 continue
             sentence = " ".join(words[i:j])
             try:

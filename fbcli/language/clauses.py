@@ -1,0 +1,148 @@
+"""How the clauses of an utterance relate, for the fallback (fallback.py): which one the speaker means.
+
+A self-repair ("move it left, no, right": `repair`), a request frame around a sentence of the
+grammar ("would you be so kind as to … for me": `frame_words`, `is_frame`), an explanation after or
+before the request ("…, it's fragile": `explanation`, `without_so`), a question tag ("…, right?":
+`without_tag`). Word classes, not sentences; the classes of slots.py (framing, courtesy, words that
+turn or name a meaning) are the ground they are built on.
+"""
+from __future__ import annotations
+
+import re
+
+from fbcli.language.slots import COURTESY, FRAMING, MEANING, TURNS, WORD, without_phrases
+
+
+# Self-repairs: what follows the last of these is what the speaker means ("move it left, no,
+# right", "a bit higher, I mean lower", «más a la izquierda, digo, a la derecha», "perfect, but a
+# tad slower"). A clause made only of words of `_REPAIR_ALONE` ("no", "no wait", "sorry", «perdón»)
+# is a marker; so are the leads of `_REPAIR_LEAD` at a clause's start, "but" / «pero» / «sino»
+# anywhere, and the phrases of `_REPAIR_PHRASE` anywhere. A lone "no" inside a clause is not one ("no need to rush").
+_REPAIR_ALONE = frozenset("""
+no nope nah wait sorry oops whoops actually mean i correction scratch that
+espera perdón perdon perdona digo ups uy no mejor dicho quiero decir o sea me equivoqué equivoque
+corrijo
+""".split())
+_HESITATION = frozenset("hmm hm um umm uh er erm ah oh eh".split())   # with a marker: "no, um, wait"
+_REPAIR_LEAD = ("but", "rather", "actually", "instead", "pero", "digo", "mejor", "sino")
+_CONTRAST = frozenset({"but", "pero", "sino"})      # … anywhere in a clause: "ok but slower"
+_REPAIR_PHRASE = (("i", "mean"), ("or", "rather"), ("no", "wait"), ("wait", "no"), ("quiero", "decir"),
+                  ("mejor", "dicho"), ("o", "sea"), ("más", "bien"), ("mas", "bien"), ("scratch", "that"))
+_CLAUSE_SPAN = re.compile(r"(?:\d[.,]\d|[^.?!;¿¡,])+")
+
+
+def repair(text: str) -> tuple[str, str] | None:
+    """(what was said before the last self-repair marker, what follows it) in `text`, or None when
+    there is no marker or nothing after it but courtesy."""
+    cut = None                        # (end of the marker, start of the marker)
+    for m in _CLAUSE_SPAN.finditer(text):
+        words = [(w.group().lower(), m.start() + w.start(), m.start() + w.end())
+                 for w in WORD.finditer(m.group())]
+        if not words:
+            continue
+        if all(w in _REPAIR_ALONE or w in _HESITATION for w, _, _ in words) and any(
+                w in _REPAIR_ALONE for w, _, _ in words):
+            cut = (m.end(), m.start())
+            continue
+        if words[0][0] in _REPAIR_LEAD and len(words) > 1:
+            cut = (words[0][2], words[0][1])
+        for i in range(len(words) - 1):
+            if words[i][0] in _CONTRAST and i:
+                cut = (words[i][2], words[i][1])
+            if (words[i][0], words[i + 1][0]) in _REPAIR_PHRASE and i + 2 < len(words):
+                cut = (words[i + 1][2], words[i][1])
+    if cut is None:
+        return None
+    after = text[cut[0]:]
+    if not any(w.lower() not in COURTESY for w in WORD.findall(after)):
+        return None
+    return text[:cut[1]], after
+
+
+# Request frames around a sentence the grammar reads ("would you be so kind as to …", "… for me",
+# "… when you get a chance", «me haces el favor de …», «… cuando puedas»): words that ask nothing
+# of the robot. `frame_words` leaves out the phrases first ("if you don't mind": the only "don't"
+# a frame may hold).
+_FRAME_PHRASES = [("if", "you", "don't", "mind"), ("if", "you", "dont", "mind"), ("don't", "mind"),
+                  ("when", "you", "get", "a", "chance"), ("when", "you", "get", "the", "chance"),
+                  ("when", "you", "can"), ("if", "you", "can"), ("shall", "we"), ("will", "you"),
+                  ("would", "you"), ("a", "ver"), ("cuando", "puedas"), ("si", "puedes"),
+                  ("me", "haces", "el", "favor", "de"), ("hazme", "el", "favor", "de"),
+                  ("haz", "el", "favor", "de"), ("por", "favor"), ("for", "me"), ("para", "mí"),
+                  ("para", "mi"), ("that", "would", "be", "great"), ("that'd", "be", "great"),
+                  ("that", "would", "be", "nice"), ("that'd", "be", "nice"), ("would", "be", "great"),
+                  ("if", "possible"), ("if", "you", "could"), ("te", "lo", "agradecería"),
+                  ("te", "lo", "agradeceria"), ("si", "no", "es", "molestia"), ("si", "es", "posible"),
+                  ("si", "se", "puede"), ("to", "me"), ("a", "mí"), ("a", "mi"),
+                  ("when", "you're", "ready"), ("when", "you", "are", "ready"), ("in", "your", "own", "time"),
+                  ("whenever", "you're", "ready"), ("whenever", "you", "can"), ("whenever",),
+                  ("cuando", "quieras"), ("cuando", "estés", "listo"), ("cuando", "puedas"),
+                  ("that's", "all"), ("nada", "más"), ("nada", "mas"), ("eso", "es", "todo")]
+_FRAME = FRAMING | COURTESY | frozenset("""
+so kind as for what is need needs now next then first let's lets shall we alright all right
+really actually okay go ahead time chance please thanks
+ahora luego primero vale bueno venga oye mira
+""".split())
+
+
+def frame_words(words: list[str]) -> list[str]:
+    """The words of `words` (lower case) left when its request-frame phrases are taken out (each
+    then checked with `is_frame`)."""
+    return without_phrases(words, _FRAME_PHRASES)
+
+
+def is_frame(word: str) -> bool:
+    """Whether `word` (lower case) may frame a request and carry nothing: courtesy, modals,
+    subject pronouns, framing; never a word that turns or names a meaning, nor an object pronoun."""
+    return word in _FRAME and word not in TURNS and word not in MEANING and word not in _PRONOUNS
+
+
+_PRONOUNS = frozenset({"me", "us", "him", "her", "them", "mí", "nos"})   # outside only in "for me", "to me"
+
+
+# An explanation after a request ("not so strong, the cube is not made of steel", "slower,
+# because it's fragile", «más despacio, que se cae»): a clause that starts with a reason word or
+# states something (a copula), naming no direction, manner, amount or number and ordering nothing.
+_REASON = frozenset("because since cause cos cuz 'cause as porque que pues ya como".split())
+_COPULA = frozenset("is are was were it's that's isn't wasn't es está esta son están estan estaba era".split())
+_NO_REASON = frozenset("too less more other back demasiado menos más mas otro otra".split())
+
+
+def explanation(clause: str, verb) -> bool:
+    """Whether `clause` only explains (see above); `verb` tells a verb of the grammar."""
+    words = [w.lower() for w in WORD.findall(clause)]
+    if not words or not (words[0] in _REASON or _COPULA & set(words)):
+        return False
+    return not any(w in MEANING or w in _NO_REASON or w.isdigit() for w in words) and not verb(words[0])
+
+
+_SO = (("so",), ("and", "so"), ("therefore",), ("así", "que"), ("asi", "que"), ("entonces",), ("por", "eso"),
+       ("then",))
+
+
+def without_so(clause: str) -> str:
+    """`clause` without a leading "so" / «así que» / «entonces» (what follows an explanation)."""
+    words = list(WORD.finditer(clause))
+    low = [w.group().lower() for w in words]
+    for lead in _SO:
+        if tuple(low[:len(lead)]) == lead and len(words) > len(lead):
+            return clause[words[len(lead)].start():]
+    return clause
+
+
+# Question tags that ask nothing of the robot: the last clause, with a question mark ("way faster,
+# right?", "…, yeah?", «…, ¿vale?», «…, ¿me entiendes?»).
+_TAGS = frozenset({
+    ("right",), ("yeah",), ("ok",), ("okay",), ("yes",), ("innit",), ("you", "know"), ("you", "see"), ("got", "it"),
+    ("ok", "then"), ("alright",), ("eh",), ("no",),
+    ("vale",), ("sí",), ("si",), ("ok",), ("no",), ("me", "entiendes"), ("entiendes",), ("sabes",), ("ves",),
+    ("de", "acuerdo"), ("verdad",), ("cierto",), ("ya",), ("dale",), ("listo",)})
+_TAG = re.compile(r"[,;]\s*[¿]?\s*([^\W\d_]+(?:['’][^\W\d_]+)*(?:\s+[^\W\d_]+)?)\s*\?+\s*$")
+
+
+def without_tag(text: str) -> str:
+    """`text` without a question tag as its last clause (see `_TAGS`), else `text`."""
+    m = _TAG.search(text)
+    if m and tuple(m.group(1).lower().split()) in _TAGS and WORD.search(text[:m.start()]):
+        return text[:m.start()]
+    return text
