@@ -254,3 +254,16 @@ def test_a_dropped_no_needs_a_request_of_its_own(parser):
     assert e.value.candidate is None
     with pytest.raises(ParseError):
         parser.parse("no, a bit more")
+
+
+# exact rows of each tuned-on writer's set with the readings (bench/paraphrase.py, session 6); before
+# them: 133 / 137 / 70 / 73
+EXACT_FLOORS = {"paraphrases_w1.tsv": 134, "paraphrases_w2.tsv": 138, "paraphrases_w3.tsv": 102,
+                "paraphrases_w4.tsv": 100}
+
+
+@pytest.mark.parametrize("name", sorted(EXACT_FLOORS))
+def test_the_writers_sets_keep_their_exact_rows(parser, name):
+    table = pt.rows("writer", table=pt.DATA / name)
+    s = pt.score(parser, table)
+    assert s["exact"] >= EXACT_FLOORS[name]
