@@ -155,6 +155,12 @@ def test_an_apology_after_a_sentence_is_no_repair(parser):
     ("¿me lo puedes pasar?", "pásamelo"),
     ("¿lo puedes correr un poco a la izquierda?", "córrelo un poco a la izquierda"),
     ("¿me lo pasas?", "pásamelo"),
+    ("vamos a poner el cubo en la mesa", "pon el cubo en la mesa"),
+    ("we need to move it a bit to the left", "move it a bit to the left"),
+    ("I'd like the cube placed in the centre of the table", "place the cube in the centre of the table"),
+    ("I want the hammer put on the shelf", "put the hammer on the shelf"),
+    ("move it please to the left", "move it to the left"),                # courtesy inside
+    ("pon por favor el cubo en la mesa", "pon el cubo en la mesa"),
 ])
 def test_request_frames_are_left_out(parser, typed, meant):
     _same(parser, typed, meant)
@@ -179,6 +185,8 @@ def test_request_frames_are_left_out(parser, typed, meant):
     ("gimme the hammer", "give me the hammer"),
     ("pls move it left a lil", "move it left a little"),
     ("waaay more right", "way more right"),
+    ("thats perfect", "that's perfect"),                                              # an apostrophe left out
+    ("dont go so fast", "don't go so fast"),
 ])
 def test_verb_forms_and_spellings_the_grammar_does_not_list(parser, typed, meant):
     _same(parser, typed, meant)

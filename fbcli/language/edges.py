@@ -53,7 +53,7 @@ LEADS = {
         aiyah|alamak|wah|arre|acha|achha|haan|ji|c'mere|listen here|look here|i say|ey|ja|sure look|ach|
         och aye|well now|now now|okay um|ok um|um so|uh so|so um|okay okay|ok ok|i was thinking|
         i'm thinking|i feel|in my opinion|if you ask me|to be honest|tbh|quick question|one more thing""",
-    "es": """eh|ehm|em|emm|este|ah|ay|uy|oh|ohh|bueno|pues|pos|venga|vamos|vale|oye|oiga|oigan|mira|mire|fíjate|
+    "es": """eh|ehm|em|emm|este|ah|ay|uy|oh|ohh|bueno|pues|pos|venga|vale|oye|oiga|oigan|mira|mire|fíjate|
         a ver|haber|hola|holi|buenas|buenos días|buenas tardes|buenas noches|ojo|vaya|hombre|mujer|joder|
         jo|ostras|hostia|caray|caramba|órale|ándale|ándele|híjole|chale|ey|epa|épale|upa|che|bo|ya|ok|okey|
         bien|listo|entonces|y|y ahora|y luego|ahora|luego|después|bueno pues|pues nada|pues bueno|

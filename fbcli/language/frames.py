@@ -39,13 +39,15 @@ EN_BASE = [" ".join(p) for p in product(_MODAL, _YOU)] + [
     i'd be grateful if you could|i'd be grateful if you would|would you care to|care to|
     why don't you|how about you|maybe you could|perhaps you could|you may|feel free to|
     i need ya to|need you to|want you to|gonna need you to|help me|help me to|can you help me|
-    could you help me""".replace("\n", " ").split("|")
+    could you help me|we need to|we should|we have to|we're going to|we gotta|we must|let us|
+    now we need to|next we need to|then we need to|we can|we could""".replace("\n", " ").split("|")
 EN_ING = """would you mind|do you mind|would you mind terribly|would ya mind|mind|how about|what about|
     try|could you try|would you consider|how's about""".replace("\n", " ").split("|")
 # Spanish: an infinitive follows (clitics may stand before the frame: «¿me puedes pasar…?»)
 ES_MODAL = """puedes|podrías|podés|puede|podría|pudieras|pudiera|podrías por favor|puedes por favor|
     te importaría|le importaría|intenta|trata de|tienes que|tenés que|tiene que|hay que|debes|deberías|
-    vas a|a ver si puedes|serías capaz de|me ayudas a|ayúdame a|quieres|querés|te animas a|
+    vas a|a ver si puedes|serías capaz de|me ayudas a|ayúdame a|quieres|querés|te animas a|vamos a|
+    tenemos que|podemos|debemos|hay que|ahora hay que|ahora vamos a|
     te molestaría|le molestaría|podrías tú|puedes tú|sería posible|es posible|se puede""".replace("\n", " ").split("|")
 ES_FIXED = """me harías el favor de|me haces el favor de|hazme el favor de|hágame el favor de|haz el favor de|
     haga el favor de|me hace el favor de|me haría el favor de|serías tan amable de|sería tan amable de|
@@ -59,6 +61,14 @@ ES_QUE = """quiero que|necesito que|te pido que|le pido que|quisiera que|me gust
 # an imperative follows
 ES_IMP = """hágame el favor y|hazme el favor y|haz el favor y|hazme un favor y|haceme el favor y|
     ve y|vete y|anda y|ándale y|venga y|oye y""".replace("\n", " ").split("|")
+# "I'd like / I want / I need + object + participle + place": the participle as the imperative
+EN_WANT = """i'd like|i would like|i want|i need|i'd want|i'd prefer|i would prefer|i'd love|can i have|
+    could i have|can we have|could we have|let's have|let's get|i'd like to have|i want to have""".replace("\n", " ").split("|")
+_PARTICIPLES = {"placed": "place", "put": "put", "moved": "move", "set": "set", "stored": "store",
+                "left": None, "brought": "bring", "dropped": "drop", "returned": "return", "stuck": "stick",
+                "popped": "pop", "taken": "take", "handed": "hand", "given": "give", "shifted": "shift",
+                "slid": "slide", "pushed": "push", "pressed": "press", "lifted": "lift", "picked": "pick"}
+_PARTICIPLES = {k: v for k, v in _PARTICIPLES.items() if v}     # "left" is a direction, not "leave"
 _SOFT = phrase_index(["please", "just", "kindly", "por favor", "porfa", "tú", "usted"])
 
 
@@ -74,6 +84,7 @@ class Frames:
         self._es_fixed = phrase_index(ES_FIXED)
         self._es_que = phrase_index(ES_QUE)
         self._es_imp = phrase_index(ES_IMP)
+        self._en_want = phrase_index(EN_WANT)
 
     def strip(self, tokens: list[str]) -> list[str]:
         """`tokens` with the request frames at their start taken away (the verb rewritten)."""
@@ -127,6 +138,13 @@ class Frames:
                 new = verb and self._morph.imperative_of_infinitive(verb, pro)
             if new:
                 return head + [new] + toks[j + 1:]
+        # "I'd like the cube placed in the centre": the participle's verb first
+        k = match_at(toks, i, self._en_want)
+        if k:
+            for j in range(i + k + 1, min(len(toks), i + k + 5)):
+                base = _PARTICIPLES.get(fold(toks[j]))
+                if base:
+                    return head + [base] + toks[i + k:j] + toks[j + 1:]
         # English frames before a base form
         k = match_at(toks, i, self._en_base)
         if k:

@@ -87,6 +87,7 @@ class Readings:
         return out
 
     def _rework(self, tokens: list[str], lang: str | None) -> tuple[list[str], dict, bool]:
+        tokens = _without_courtesy(tokens)
         s = self.edges.strip(tokens, lang or "en")
         toks = [self._word(t, lang) for t in s.tokens]
         toks = [w for t in toks for w in (t.split() if " " in t else [t])]
@@ -110,6 +111,11 @@ class Readings:
         for form in undrawn(low):
             if self.known(form):
                 return form
+        if lang != "es":                  # an apostrophe left out: thats, dont, youre, im, whats
+            for k in (1, 2):
+                form = low[:-k] + "'" + low[-k:]
+                if len(low) > k and self._by_fold["en"].get(form):
+                    return form
         if lang != "en" and (len(tok) >= 4 or tok[-1:] in "áéí"):      # usá, da: voseo of short verbs
             for form in diminutive_bases(tok):
                 if self._by_fold["es"].get(fold(form)):
@@ -132,4 +138,21 @@ def _swapped(tokens: list[str]) -> list[str]:
         else:
             out.append(tokens[i])
             i += 1
+    return out
+
+
+# courtesy that means nothing wherever it stands ("move it please to the left", «pon por favor el cubo …»)
+_COURTESY_INDEX = phrase_index(["please", "pls", "plz", "kindly", "por favor", "porfa", "porfi", "porfis", "xfa"])
+
+
+def _without_courtesy(tokens: list[str]) -> list[str]:
+    """`tokens` without courtesy words inside them (the first and last words are the edges' to judge)."""
+    out, i = [], 0
+    while i < len(tokens):
+        k = match_at(tokens, i, _COURTESY_INDEX) if 0 < i else 0
+        if k and i + k < len(tokens) and any(is_word(t) for t in tokens[i + k:]):
+            i += k
+            continue
+        out.append(tokens[i])
+        i += 1
     return out
