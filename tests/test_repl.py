@@ -224,6 +224,43 @@ def _run_piped_prompt(session, keys: str) -> str:
     return console.export_text()
 
 
+def test_a_repl_run_leaves_the_sigint_handler_as_it_found_it(tmp_path, monkeypatch):
+    """However the prompt and what it calls leave SIGINT (a prompt nested in a failed one left
+    asyncio's no-op handler: the next Ctrl-C was lost), the run puts back the handler it found."""
+    import signal
+
+    def mine(signum, frame):
+        raise KeyboardInterrupt
+    s, db, robot = _pipe_session(tmp_path)
+    parse = s.parse
+
+    def leaky_parse(text):        # something the run calls installs a handler and never removes it
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        return parse(text)
+    previous = signal.signal(signal.SIGINT, mine)
+    try:
+        _run_piped_prompt(s, "show parameters\r\x04")
+        assert signal.getsignal(signal.SIGINT) is mine                 # a run that ends well
+        monkeypatch.setattr(s, "parse", leaky_parse)
+        _run_piped_prompt(s, "show parameters\r\x04")
+        assert signal.getsignal(signal.SIGINT) is mine                 # and one whose callee leaked
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        robot.close()
+        db.close()
+
+
+def test_completion_of_a_session_that_failed_to_start_offers_nothing_and_raises_nothing():
+    """The build's error raised in the completer reached prompt-toolkit's event loop: a traceback
+    on the terminal, a "Press ENTER" prompt nested in the REPL's (which left SIGINT ignored)."""
+    from fbcli.errors import TaskDBError
+
+    def failed():
+        raise TaskDBError("The simulation could not start.", "La simulación no pudo arrancar.")
+    c = repl.GrammarCompleter(failed)
+    assert list(c.get_completions(Document("put the scr"), None)) == []
+
+
 def test_reset_all_at_the_prompt_asks_first_and_only_a_yes_forgets(tmp_path):
     s, db, robot = _pipe_session(tmp_path)
     try:

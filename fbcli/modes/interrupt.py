@@ -5,7 +5,8 @@ from __future__ import annotations
 import signal
 import threading
 import time
-from typing import Callable
+from contextlib import contextmanager
+from typing import Callable, Iterator
 
 DOUBLE_PRESS_S = 1.0
 
@@ -13,6 +14,31 @@ DOUBLE_PRESS_S = 1.0
 class Cancelled(BaseException):
     """Ctrl-C before the arm exists (the simulation still starting): the line is dropped, nothing
     has moved. A BaseException, so no `except Exception` on the way turns it into an error turn."""
+
+
+@contextmanager
+def sigint_kept() -> Iterator[None]:
+    """The SIGINT handler (and the signal wakeup fd) as found, put back however the block ends.
+
+    A front end's guarantee: prompt-toolkit installs asyncio's handler for each prompt and one
+    nested in it (its "Press ENTER" after an error in the event loop) put back the outer one's,
+    so a REPL run could leave SIGINT ignored. Only in the main thread (elsewhere there is
+    nothing to keep: signals are set from the main thread only)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    handler = signal.getsignal(signal.SIGINT)
+    wakeup = signal.set_wakeup_fd(-1)
+    signal.set_wakeup_fd(wakeup)
+    try:
+        yield
+    finally:
+        if handler is not None:       # None: set outside Python, nothing this could restore
+            signal.signal(signal.SIGINT, handler)
+        try:
+            signal.set_wakeup_fd(wakeup)
+        except (ValueError, OSError):  # that fd is gone meanwhile: none rather than a stale one
+            signal.set_wakeup_fd(-1)
 
 
 class Interrupts:

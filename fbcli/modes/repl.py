@@ -25,7 +25,7 @@ from fbcli.errors import FbcliError, ParseError
 from fbcli.messages import operator_lang, say
 from fbcli.migration_notes import StartNotes
 from fbcli.modes.common import alias, is_clear, safe_handle, turn_lines
-from fbcli.modes.interrupt import Cancelled, Interrupts
+from fbcli.modes.interrupt import Cancelled, Interrupts, sigint_kept
 from fbcli.private import private_dir, private_file
 from fbcli.render import Style, can_encode
 from fbcli.sanitise import visible
@@ -81,11 +81,9 @@ class GrammarCompleter(Completer):
         text = document.text_before_cursor
         cut = max(text.rfind(" "), -1) + 1
         prefix, partial = text[:cut], text[cut:].lower()
-        source = self.source
-        if source is None:
-            return
-        try:
-            words = source.expected_next(prefix)
+        try:                # a session that failed to build raises here: said at the next line, not in the loop
+            source = self.source
+            words = source.expected_next(prefix) if source is not None else ()
         except Exception:  # completion must never break typing
             return
         for w in sorted(set(words)):
@@ -234,7 +232,9 @@ def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt
         if not isinstance(session, Deferred):
             notes.opened(session.db)
     try:
-        return _loop(session, opts, input=input, output=output, console=console, at_prompt=at_prompt, notes=notes)
+        with sigint_kept():      # prompt-toolkit's SIGINT handler outlived a failed prompt (a nested one)
+            return _loop(session, opts, input=input, output=output, console=console, at_prompt=at_prompt,
+                         notes=notes)
     finally:
         deferred = session if isinstance(session, Deferred) else None
         if own and deferred is not None:             # nobody else tells these notes: the build's end does
