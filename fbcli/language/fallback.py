@@ -7,6 +7,12 @@ function word inserted. Each move is checked against the tables (lalr.LalrParser
 path the search completes is a sentence of the grammar; the candidate's text is parsed again to
 build its intent. The nearest candidate is offered only when it is close enough (absolute and per
 word) and unambiguous (no other meaning within `MARGIN`); otherwise there is none.
+
+`Fallback.nearest` tries, in order: a question tag left out (clauses.py), a self-repair's last
+part, clauses that agree (a complaint and its instruction, the same said twice), the search, a
+sentence of the grammar inside a request frame (`_from_span`), the correction the meaning words
+name (slots.py), the one clause that is not courtesy, a request and its explanation, and last the
+utterance without its unknown words that ask nothing of the robot (strays.py).
 """
 from __future__ import annotations
 
@@ -16,6 +22,7 @@ import re
 from dataclasses import dataclass
 from typing import Any
 
+from fbcli.language import clauses as clause_rules
 from fbcli.language import slots, spelling, strays
 from fbcli.language.build import NUMBER_WORDS
 from fbcli.language.normalise import apostrophes, collapse, normalise
@@ -75,6 +82,7 @@ class Fallback:
         self._spellings = sorted(self._vocab.by_spelling)
         self._options_cache: dict[str, tuple] = {}
         self._known_cache: dict[str, bool] = {}
+        self._noun_cache: dict[str, bool] = {}
         self._by_gap: dict[str, list[str]] | None = None   # four-letter spellings by a letter left blank
 
     # ------------------------------------------------------------------ what a word may be
@@ -211,7 +219,7 @@ class Fallback:
             return None
         raw = apostrophes(text if clauses is None else clauses)     # the one normaliser's quotes
         if whole:
-            untagged = slots.without_tag(raw)
+            untagged = clause_rules.without_tag(raw)
             if untagged != raw:                  # "way faster, right?": the tag asks nothing
                 found = self._part(untagged, 0.0)
                 return None if found is None else Candidate(found.text, found.intent,
@@ -249,16 +257,35 @@ class Fallback:
         return None if found is None else Candidate(found.text, found.intent, found.distance + extra)
 
     def _from_repair(self, text: str) -> Candidate | None:
-        """What follows the last self-repair marker (slots.repair: "move it left, no, right",
+        """What follows the last self-repair marker (clauses.repair: "move it left, no, right",
         "no, further left", «más arriba, digo, más abajo»), when every word said before it is one
         fbcli knows (a repaired request, not "turn right at the lights, no wait, left")."""
-        found = slots.repair(text)
+        found = clause_rules.repair(text)
         if found is None:
             return None
         before, after = found
         if not all(self.known(w.lower()) for w in _WORD.findall(before)):
             return None
         return self._part(after, REPAIR_COST)
+
+    def _noun_like(self, word: str) -> bool:
+        """Whether `word` may head or modify a noun phrase: an object, a place or a region word of
+        the grammar, a direction, a colour or a size (lexicon FILLERS' adjectives), or unknown."""
+        if word in _NOUN_MODIFIERS or word in FILLERS or not self.known(word):
+            return True
+        cached = self._noun_cache.get(word)
+        if cached is None:
+            cached = False
+            for frame in ("pick up the {}", "put it on the {}", "coge el {}", "coge la {}", "ponlo en la {}",
+                          "ponlo en el {}"):
+                try:
+                    if self.exact(frame.format(word)).to_json().get("kind") == "command":
+                        cached = True
+                        break
+                except Exception:  # noqa: BLE001 - not a noun of the grammar in that frame
+                    continue
+            self._noun_cache[word] = cached
+        return cached
 
     def _swaps_to(self, word: str) -> list[str]:
         return [s for s in _swapped(word) if s in self._vocab.by_spelling] or self._one_letter_off(word)
@@ -303,7 +330,8 @@ class Fallback:
     def _without_strays(self, text: str) -> Candidate | None:
         """The utterance read without its unknown words that sit outside the request (strays.py):
         the rest parsed, else its nearest sentence; each word left out adds `STRAY_COST`."""
-        spans = strays.find(text, self.known, is_verb, lambda w: w in FILLERS or slots.is_courtesy(w))
+        spans = strays.find(text, self.known, is_verb, lambda w: w in FILLERS or slots.is_courtesy(w),
+                            self._noun_like)
         if not spans:
             return None
         return self._part(strays.without(text, spans), STRAY_COST * len(spans))
@@ -345,19 +373,19 @@ class Fallback:
     def _explained(self, text: str) -> Candidate | None:
         """A request with clauses that only explain it ("not so strong, the cube is not made of
         steel", «más despacio, que se cae», "it's fragile, so gentler please", "that's great, it's
-        a bit fragile": slots.explanation, and not read by the grammar): the other clause (without
+        a bit fragile": clauses.explanation, and not read by the grammar): the other clause (without
         a leading "so" / «así que»), when the grammar reads it, or the last of several that say
         the same («listo, así, que se puede caer»); never when a self-repair is there."""
         parts = slots.pieces(text)
-        if len(parts) < 2 or slots.repair(text) is not None:
+        if len(parts) < 2 or clause_rules.repair(text) is not None:
             return None
         said = []
         for part in parts:
-            sentence = collapse(normalise(slots.without_so(part)))
+            sentence = collapse(normalise(clause_rules.without_so(part)))
             try:
                 said.append((sentence, self.exact(sentence)))
             except Exception:  # noqa: BLE001 - not read: an explanation, or nothing to propose
-                if not slots.explanation(part, is_verb):
+                if not clause_rules.explanation(part, is_verb):
                     return None
         if not said or len(said) == len(parts) or len({json.dumps(i.to_json(), sort_keys=True) for _, i in said}) != 1:
             return None
@@ -366,7 +394,7 @@ class Fallback:
 
     def _from_span(self, text: str) -> Candidate | None:
         """The longest run of the utterance's words that is a sentence of the grammar, when every
-        word around it only frames the request (slots.is_frame: "would you be so kind as to [put
+        word around it only frames the request (clauses.is_frame: "would you be so kind as to [put
         the hammer on the shelf] for me", "[tráeme el martillo] cuando puedas"); never a verb, a
         word fbcli does not know, a number, an object pronoun ("hit me" is not "hit") or a word
         that turns or names a meaning around it.
@@ -376,12 +404,12 @@ class Fallback:
         if n < 2 or n > MAX_SPAN_WORDS:
             return None
         low = [w.lower() for w in words]
-        said = sum(1 for w in slots.frame_words(low) if not slots.is_frame(w))   # words beyond the frame
+        said = sum(1 for w in clause_rules.frame_words(low) if not clause_rules.is_frame(w))   # words beyond the frame
         shortest = max(MIN_SPAN, int(MIN_SPAN_SHARE * said + 0.999))
         runs = sorted(((j - i, i, j) for i, j in self._runs(words) if j - i >= shortest), reverse=True)
         for _, i, j in runs:
-            outside = slots.frame_words(low[:i]) + slots.frame_words(low[j:])
-            if not all(slots.is_frame(w) and not is_verb(w) for w in outside):
+            outside = clause_rules.frame_words(low[:i]) + clause_rules.frame_words(low[j:])
+            if not all(clause_rules.is_frame(w) and not is_verb(w) for w in outside):
                 continue
             sentence = " ".join(words[i:j])
             try:
@@ -436,6 +464,13 @@ class Fallback:
             return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
         except Exception:  # noqa: BLE001 - a sentence the grammar refuses is never proposed
             return None
+
+
+# Words that modify a noun in a place phrase ("the left burner", "the far drawer", «la mesa grande»).
+_NOUN_MODIFIERS = frozenset("""
+left right far near top bottom middle centre center front back other end side corner edge upper lower
+izquierda derecha izquierdo derecho fondo centro medio lado borde esquina otro otra
+""".split())
 
 
 def _swapped(word: str) -> list[str]:
