@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 import paraphrase_table as pt
 from fbcli.language import ParseError, Parser
 from fbcli.language.fallback import decide
-from fallback_shared import assert_asks, assert_asks_or_understands
+from fallback_shared import assert_asks, assert_asks_or_understands, offered
 
 ROWS = pt.rows(table=pt.TABLE)          # session 3's table and its seeded held split
 
@@ -499,3 +499,19 @@ def test_right_without_a_question_mark_is_no_tag(parser):
     with pytest.raises(ParseError) as e:
         parser.parse("more to the left, right")
     assert e.value.candidate is None or e.value.candidate.intent.direction != -1
+
+
+@pytest.mark.parametrize("text", [
+    "what time is it, that would be great",        # a frame is no request of its own
+    "good morning, that would be great",
+    "zorp, can you hear me",                       # "hear" is no typo of "near": a meaning word
+    "och, I'm knackered, och, I'm knackered",      # no user called "knackered"
+    "can you dance, that would be great",
+    "open the door, right?", "mate, open the door", "would you be so kind as to open the door for me",
+    "abre la puerta, que se puede caer", "me haces el favor de abrir la puerta",
+])
+def test_out_of_domain_wrapped_in_frames_tags_and_repeats_is_never_mapped(parser, text):
+    """Session 6: the out-of-domain lists wrapped in the frames, tags, vocatives, reasons and
+    repetitions the new rules read (5718 such variants of the 541 sentences: 4 mapped, all of the
+    strict expected failure "chuck the hammer in the bin")."""
+    assert offered(parser, text) is None

@@ -105,7 +105,8 @@ _PRONOUNS = frozenset({"me", "us", "him", "her", "them", "mí", "nos"})   # outs
 # states something (a copula), naming no direction, manner, amount or number and ordering nothing.
 _REASON = frozenset("because since cause cos cuz 'cause as porque que pues ya como".split())
 _COPULA = frozenset("is are was were it's that's isn't wasn't es está esta son están estan estaba era".split())
-_NO_REASON = frozenset("too less more other back demasiado menos más mas otro otra".split())
+_NO_REASON = frozenset("too less more other back demasiado menos más mas otro otra "
+                       "what how where who why which when qué cómo dónde quién por qué cuál cuándo".split())   # nor a question
 
 
 def explanation(clause: str, verb) -> bool:

@@ -213,11 +213,17 @@ class Fallback:
         search finds nothing, the correction its meaning-bearing words name (slots.py), at
         distance `SLOTS_DISTANCE`, read from `clauses` (`text` with its punctuation) when given.
         A self-repair is read first, unknown words outside the request are left out last (both
-        only for the `whole` utterance, not for the part of it they leave)."""
+        only for the `whole` utterance, not for the part of it they leave). Never a user name in
+        lower case ("och, I'm knackered" logs no one in as "knackered")."""
         n = len(_WORD.findall(text))
         if not n:
             return None
-        raw = apostrophes(text if clauses is None else clauses)     # the one normaliser's quotes
+        chosen = self._chosen(text, apostrophes(text if clauses is None else clauses), n, whole)
+        return None if chosen is None or _lower_case_name(chosen.intent) else chosen
+
+    def _chosen(self, text: str, raw: str, n: int, whole: bool) -> Candidate | None:
+        """`nearest`'s rules in their order (the module docstring); `raw` has the punctuation and
+        the normaliser's one apostrophe."""
         if whole:
             untagged = clause_rules.without_tag(raw)
             if untagged != raw:                  # "way faster, right?": the tag asks nothing
@@ -294,13 +300,15 @@ class Fallback:
         """The grammar's spellings of four letters that `word` (four letters, not one of them)
         differs from in one letter: spelling.py's ratio rule misses them (0.75 < 0.85). Never a
         verb or a filler: an unknown verb one letter off one of the grammar's is another verb
-        ("jump higher" is not "bump higher", «gira a la izquierda» not «mira …»)."""
+        ("jump higher" is not "bump higher", «gira a la izquierda» not «mira …»); nor a word that
+        names or turns a meaning ("can you hear me" is not "… near me")."""
         if len(word) != SHORT_TYPO or not word.isalpha():
             return []
         if self._by_gap is None:
             self._by_gap = {}
             for s in self._vocab.by_spelling:
-                if len(s) == SHORT_TYPO and s.isalpha() and not is_verb(s) and s not in FILLERS:
+                if (len(s) == SHORT_TYPO and s.isalpha() and not is_verb(s) and s not in FILLERS
+                        and s not in MEANING_WORDS and not slots.names_direction(s)):
                     for i in range(SHORT_TYPO):
                         self._by_gap.setdefault(s[:i] + "_" + s[i + 1:], []).append(s)
         found = []
@@ -390,6 +398,8 @@ class Fallback:
         if not said or len(said) == len(parts) or len({json.dumps(i.to_json(), sort_keys=True) for _, i in said}) != 1:
             return None
         sentence, intent = said[-1]
+        if not clause_rules.frame_words(sentence.lower().split()):
+            return None                          # "what time is it, that would be great": a frame only
         return Candidate(sentence, intent, SLOTS_DISTANCE)
 
     def _from_span(self, text: str) -> Candidate | None:
@@ -405,6 +415,8 @@ class Fallback:
             return None
         low = [w.lower() for w in words]
         said = sum(1 for w in clause_rules.frame_words(low) if not clause_rules.is_frame(w))   # words beyond the frame
+        if not said:
+            return None                          # nothing but a frame: "that would be great"
         shortest = max(MIN_SPAN, int(MIN_SPAN_SHARE * said + 0.999))
         runs = sorted(((j - i, i, j) for i, j in self._runs(words) if j - i >= shortest), reverse=True)
         for _, i, j in runs:
@@ -471,6 +483,13 @@ _NOUN_MODIFIERS = frozenset("""
 left right far near top bottom middle centre center front back other end side corner edge upper lower
 izquierda derecha izquierdo derecho fondo centro medio lado borde esquina otro otra
 """.split())
+
+
+def _lower_case_name(intent) -> bool:
+    """A user name all in lower case: likelier a state than a name (the parser's readings refuse
+    it the same way)."""
+    arg = getattr(intent, "arg", None)
+    return getattr(intent, "action", None) == "set_user" and isinstance(arg, str) and arg == arg.lower()
 
 
 def _swapped(word: str) -> list[str]:

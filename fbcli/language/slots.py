@@ -299,3 +299,8 @@ def keeps_directions(typed: list[str], kept, meaning: dict) -> bool:
 # What clauses.py reads of these classes (the clause rules built on them).
 WORD, COURTESY, FRAMING, TURNS, MEANING = _WORD, _COURTESY, _FRAMING, _TURNS, _MEANING
 without_phrases = _without_phrases
+
+
+def names_direction(word: str) -> bool:
+    """Whether `word` (lower case) names a direction or a manner ("left", "near", "slower")."""
+    return word in _MEANING
