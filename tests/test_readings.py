@@ -69,6 +69,7 @@ def test_edge_material_is_left_out(parser, typed, meant):
     "right, good morning",             # all of it edge material: nothing to act on
     "mate",
     "a la izquierda o a la derecha",   # «o» = or: never a tag in Spanish
+    "what's the weather 👍", "😀",
 ])
 def test_edge_words_that_mean_something_are_not_dropped(parser, text):
     with pytest.raises(ParseError) as e:
@@ -187,6 +188,11 @@ def test_request_frames_are_left_out(parser, typed, meant):
     ("waaay more right", "way more right"),
     ("thats perfect", "that's perfect"),                                              # an apostrophe left out
     ("dont go so fast", "don't go so fast"),
+    ("left left", "left"),                                                            # said twice over
+    ("a bit more, a bit more", "a bit more"),
+    ("más, más", "más"),
+    ("👍", "ok"),                                                                     # chat symbols
+    ("move it left 🙏", "move it left"),
 ])
 def test_verb_forms_and_spellings_the_grammar_does_not_list(parser, typed, meant):
     _same(parser, typed, meant)

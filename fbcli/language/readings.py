@@ -17,6 +17,7 @@ form; what is left must still parse, so the meaning is always the grammar's.
 """
 from __future__ import annotations
 
+import unicodedata
 from dataclasses import dataclass, field
 
 from fbcli.language import repair
@@ -82,12 +83,12 @@ class Readings:
         if rep is not None and not rep.apology:
             return out
         whole, dropped, danger = self._rework(tokens, lang)
-        if [t for t in whole if is_word(t)] != [t for t in tokens if is_word(t)]:
+        if _content(whole) != _content(tokens):
             out.append(Reading(join(whole), dropped, None, danger))
         return out
 
     def _rework(self, tokens: list[str], lang: str | None) -> tuple[list[str], dict, bool]:
-        tokens = _without_courtesy(tokens)
+        tokens = _once(_without_courtesy(_without_symbols(tokens)))
         s = self.edges.strip(tokens, lang or "en")
         toks = [self._word(t, lang) for t in s.tokens]
         toks = [w for t in toks for w in (t.split() if " " in t else [t])]
@@ -156,3 +157,37 @@ def _without_courtesy(tokens: list[str]) -> list[str]:
         out.append(tokens[i])
         i += 1
     return out
+
+
+# chat symbols: a thumbs-up alone is an approval; any other pictograph means nothing here
+_OK_SYMBOLS = frozenset("👍👌✅✔☑🆗")
+
+
+def _without_symbols(tokens: list[str]) -> list[str]:
+    """`tokens` without emoji and other symbols ("move it left 🙏"); one that approves, alone, is "ok"."""
+    def symbol(t: str) -> bool:
+        return t != "%" and all(unicodedata.category(c) in ("So", "Sk", "Sm", "Mn", "Cf") for c in t)
+    kept = [t for t in tokens if not symbol(t)]
+    if not any(is_word(t) for t in kept) and any(c in _OK_SYMBOLS for t in tokens for c in t):
+        return ["ok"]
+    return kept
+
+
+def _once(tokens: list[str]) -> list[str]:
+    """An utterance said twice or three times over ("left left", "slower, slower", "a bit more, a bit
+    more") as said once; anything else as it is."""
+    words = [t for t in tokens if is_word(t)]
+    n = len(words)
+    folded = [fold(w) for w in words]
+    for size in range(1, n // 2 + 1):
+        if n % size == 0 and n // size in (2, 3) and folded == folded[:size] * (n // size):
+            return words[:size]
+    return tokens
+
+
+_MARKS = frozenset("¡¿!?;:\"“”„«»()[]{}…*/\\|_~^`´<>=+#@&$€£·•–—.,'-") | {"..."}
+
+
+def _content(tokens: list[str]) -> list[str]:
+    """The tokens the parser sees (words, numbers, %, symbols), not the marks it blanks."""
+    return [t for t in tokens if t not in _MARKS and not set(t) <= _MARKS]
