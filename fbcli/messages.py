@@ -118,6 +118,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "cancelled": ("Cancelled (Ctrl-C); nothing moved and nothing was learned.",
                   "Cancelado (Ctrl-C); no se ha movido nada ni se ha aprendido nada."),
     "moving": ("… moving (Ctrl-C stops the arm)", "… en marcha (Ctrl-C para el brazo)"),
+    "expect.NUMBER": ("a number", "un número"),      # the grammar's placeholders in "I expect: …"
+    "expect.NAME": ("a name", "un nombre"),
     "try_help": ("Say help (or ?) to see what I understand.", "Di «ayuda» (o ?) para ver lo que entiendo."),
     "banner": ("fbcli — talk to the PA-10. Try: put the cube in the middle of the table · "
                "a little more to the left · OK · help (or ?) · quit (Ctrl-D). Ctrl-C stops the arm.",

@@ -108,3 +108,25 @@ def test_a_suggestion_shown_under_the_error_is_quoted_in_the_turns_language(lang
 
 def test_quote():
     assert quote("un poco más", "es") == "«un poco más»" and quote("a little more", "en") == "'a little more'"
+
+
+PLACEHOLDER = re.compile(r"<[a-z_]+>", re.IGNORECASE)       # the grammar's <number>, <name> …
+
+
+@pytest.mark.parametrize("text, lang, word", [
+    ("more to the left by", "en", "a number"), ("mueve", "es", "un número"), ("más rápido en", "es", "un número"),
+    ("I am Ana go", "en", "a name"), ("soy Ana ve", "es", "un nombre")])
+def test_an_expected_number_or_name_is_said_in_the_users_language(text, lang, word):
+    """The list after a half sentence said the grammar's placeholder ("<number>") in both languages."""
+    from fbcli.language import Parser
+    with pytest.raises(ParseError) as e:
+        Parser().parse(text)
+    said = e.value.message(lang)
+    assert (f"espero: {word}," if lang == "es" else f"I expect: {word},") in said, said
+    assert not PLACEHOLDER.search(e.value.message("en") + e.value.message("es"))
+
+
+def test_no_transcript_shows_a_user_a_placeholder_in_angle_brackets():
+    shown = {p.name: PLACEHOLDER.findall(p.read_text(encoding="utf-8"))
+             for p in (pathlib.Path(__file__).parent / "transcripts").glob("*.out")}
+    assert shown and not {k: v for k, v in shown.items() if v}

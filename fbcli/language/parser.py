@@ -13,7 +13,7 @@ from fbcli.language.intent import Intent
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
 from fbcli.language.tokens import fold, join, tokenise
-from fbcli.language.vocab import FILLERS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
+from fbcli.language.vocab import FILLERS, PLACEHOLDER_WORDS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
 
 if TYPE_CHECKING:
     from fbcli.language.readings import Reading, Readings
@@ -304,7 +304,9 @@ class Parser:
         if lang:
             mine = [t for t in names if lang_of(t) in (lang, None)]
             names = mine or names
-        return sorted({w for w in (self._vocab.shown(t) for t in names) if w})
+        said = lang if lang in ("en", "es") else "en"
+        first = [self._vocab.shown(t, said) for t in sorted(names) if t in PLACEHOLDER_WORDS]   # "a number" …
+        return first + sorted({w for w in (self._vocab.shown(t) for t in names if t not in PLACEHOLDER_WORDS) if w})
 
     def expected_next(self, prefix: str) -> list[str]:
         """Words that may follow `prefix`.

@@ -7,6 +7,8 @@ from dataclasses import dataclass
 _SPELLING = re.compile(r'\(\?i:((?:[^()\\]|\\.)*)\)')
 # Terminals that are not words of a language: shown as placeholders, never completed.
 PLACEHOLDERS = {"NUMBER": "<number>", "NAME": "<name>", "PERCENT_SIGN": "%"}
+# What a user is told a placeholder stands for, in an "I expect" list (fbcli/messages.py keys).
+PLACEHOLDER_WORDS = {"NUMBER": "expect.NUMBER", "NAME": "expect.NAME"}
 # Courtesy words tolerated around an utterance: left out of "I expect" lists and completions.
 FILLERS = frozenset({"EN_PLEASE", "ROBOT", "EN_NOW", "ES_AHORA", "EN_THANKS", "EN_THANK", "ES_GRACIAS",
                      "EN_HEY", "ES_OYE", "EN_AND", "ES_Y", "EN_THEN", "ES_VENGA", "EN_CAN", "EN_COULD",
@@ -48,9 +50,13 @@ class Vocabulary:
                 index.setdefault(w, set()).add(name)
         return cls(spellings, {w: frozenset(n) for w, n in index.items()})
 
-    def shown(self, terminal: str) -> str | None:
-        """The form a user is shown for `terminal` ("más"), a placeholder, or None."""
+    def shown(self, terminal: str, lang: str | None = None) -> str | None:
+        """The form a user is shown for `terminal` ("más"), a placeholder, or None; with `lang`,
+        a placeholder says what it stands for in that language ("a number", «un número»)."""
         if terminal in PLACEHOLDERS:
+            if lang is not None and terminal in PLACEHOLDER_WORDS:
+                from fbcli.messages import say
+                return say(PLACEHOLDER_WORDS[terminal], lang)
             return PLACEHOLDERS[terminal]
         words = self.spellings.get(terminal)
         return words[0] if words else None
