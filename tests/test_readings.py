@@ -77,6 +77,14 @@ def test_edge_words_that_mean_something_are_not_dropped(parser, text):
     assert e.value.candidate is None
 
 
+@pytest.mark.parametrize("text", ["put the cube \ufffd on the shelf", "\ufffd\ufffdhelp"])
+def test_a_byte_that_could_not_be_decoded_is_never_read_around(parser, text):
+    """U+FFFD (what stdin or argv could not decode) is no emoji to skip: no reading, never exact."""
+    assert parser._readings().read(text) == []
+    with pytest.raises(ParseError):
+        parser.parse(text)
+
+
 def test_meaningful_edge_words_keep_their_meaning_without_punctuation(parser):
     """"right" is a marker only when punctuation sets it apart; else it is the direction it is."""
     assert parser.parse("right a bit").to_json()["direction"] == 1
@@ -162,6 +170,9 @@ def test_an_apology_after_a_sentence_is_no_repair(parser):
     ("I want the hammer put on the shelf", "put the hammer on the shelf"),
     ("move it please to the left", "move it to the left"),                # courtesy inside
     ("pon por favor el cubo en la mesa", "pon el cubo en la mesa"),
+    ("¿me pasa el martillo?", "pásame el martillo"),                       # usted present in a request
+    ("¿lo sube un poco?", "súbelo un poco"),
+    ("súbelo un poquito, ¿quieres?", "súbelo un poquito"),
 ])
 def test_request_frames_are_left_out(parser, typed, meant):
     _same(parser, typed, meant)

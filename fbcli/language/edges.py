@@ -77,7 +77,7 @@ TAGS = {
         whenever you're ready|now|then|over|over and out|roger|sorry|you know|ya know|right now|right away|
         asap|at once|straight away|immediately|real quick|much appreciated|appreciate it|there you go|sure|
         for now|now please|thanks in advance|only|just|that's all|is all|innit|init|isn't it|ain't it|
-        you know what i mean|ya feel me|k|kay|m'kay|mkay|itself|na|sha|jare|o|ja|so|yeah no|
+        you know what i mean|ya feel me|k|kay|m'kay|mkay|itself|na|sha|jare|o|ja|so|yeah no|pretty please|
         if that's not too much trouble|
         if it's no trouble|if it isn't too much trouble|if you have a moment|if that's possible|
         if that's ok with you|if that's okay with you|when you have a moment|whenever you can|
@@ -90,7 +90,7 @@ TAGS = {
         sin prisa|con calma no|cuando tengas un momento|si no es mucha molestia|si se puede|si es que se puede|
         si me haces el favor|si eres tan amable|si fueras tan amable|pe|ya pe|pues pe|oye|hombre|mujer|
         me explico|estamos|de una vez|ahorita mismo|porfiss|plis|che|boludo|loco|cachai|no crees|
-        verdad que sí|vos|tú""",
+        verdad que sí|vos|tú|quieres|puedes|podrías|quiere|puede|podría|sí porfa""",
 }
 # words of an edge phrase that are also a direction, a sequence or a turn in the grammar: never a
 # clause dropped on its own ("move it left, right"), at the end only as a tag question ("…, right?"),

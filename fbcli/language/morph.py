@@ -181,11 +181,15 @@ class Morphology:
         return self._first(attach(b, proclitics) for b in _usted_to_tu(v[:-1]))
 
     def imperative_of_present(self, word: str, proclitics: str = "") -> str | None:
-        """A tú present in a request («¿lo pones …?», «¿me pasas …?») -> «ponlo», «pásame»."""
+        """A tú present in a request («¿lo pones …?», «¿me pasas …?») -> «ponlo», «pásame»; with a
+        clitic, an usted present too («¿me pasa …?» -> «pásame»)."""
         v = fold(word)
-        if not v.endswith(("as", "es")) or len(v) < 4:
+        if v.endswith(("as", "es")) and len(v) >= 4:
+            base = v[:-1]
+        elif proclitics and v.endswith(("a", "e")) and len(v) >= 2:
+            base = v                # usted: «¿me pasa el martillo?», «¿lo sube un poco?»
+        else:
             return None
-        base = v[:-1]
         return self._first([attach(_SHORT.get(base, base), proclitics)])
 
     def spanish(self, word: str) -> str | None:

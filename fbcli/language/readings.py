@@ -71,6 +71,8 @@ class Readings:
         repair marker; the whole utterance reworked when there is none, or when the marker is only
         an apology after a sentence ("…? Sorry, I'm being picky" is no repair). None that would be
         `text` itself."""
+        if "\ufffd" in text:       # a byte that could not be decoded: never read around it
+            return []
         tokens = tokenise(text)
         lang = self._vocab.guess_lang(" ".join(tokens), default=None)
         out = []
