@@ -189,6 +189,10 @@ STEP_ERRORS_ES: tuple[tuple[str, str], ...] = (
 PARAM_NAMES = {"place.x": ("place x", "la x del lugar"), "place.y": ("place y", "la y del lugar"),
                "place.z": ("place z", "la z del lugar"), "speed": ("speed", "la velocidad"),
                "force": ("force", "la fuerza")}
+# A parameter as a table row, a values line or a plot title names it: the id in English, in
+# Spanish its word (the ids themselves stay as they are in JSON and the database).
+PARAM_LABELS = {"place.x": ("place.x", "lugar.x"), "place.y": ("place.y", "lugar.y"),
+                "place.z": ("place.z", "lugar.z"), "speed": ("speed", "velocidad"), "force": ("force", "fuerza")}
 
 
 # Counted nouns: (English singular, plural), (Spanish singular, plural).
@@ -251,6 +255,12 @@ def task_name(task: str, lang: str) -> str:
 def param_name(param: str, lang: str) -> str:
     """A parameter id as a sentence says it in `lang`: "place.x" -> "place x" / "la x del lugar"."""
     en, es = PARAM_NAMES.get(param, (param, param))
+    return es if lang == "es" else en
+
+
+def param_label(param: str, lang: str) -> str:
+    """A parameter id as a row or a title shows it in `lang`: "speed" -> «velocidad»."""
+    en, es = PARAM_LABELS.get(param, (param, param))
     return es if lang == "es" else en
 
 

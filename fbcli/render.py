@@ -13,8 +13,8 @@ import unicodedata
 from dataclasses import dataclass, replace
 
 from fbcli.domain import bare_es
-from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word, label, quote, say, step_error,
-                            world_text)
+from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word, label, param_label, quote, say,
+                            step_error, world_text)
 from fbcli.plots import Curve, plot
 from fbcli.sanitise import visible
 from fbcli.table_map import draw_map, legend
@@ -91,10 +91,11 @@ def echo(text: str, style: Style) -> list[str]:
 
 
 # ---------------------------------------------------------------- parameter text
-def _param_variants(change, lang: str) -> tuple[list[str], str]:
+def _param_variants(change, lang: str, pad: int = 8) -> tuple[list[str], str]:
     """A parameter row from widest to narrowest (short 'was', no model kind, no normalised
-    value), and what follows it (this user's learned steps, on `show`)."""
+    value), and what follows it (this user's learned steps, on `show`); its name `pad` wide."""
     m, c = change.after, change
+    name = param_label(c.name, lang).ljust(pad)
     was = c.before is not None and c.event != "show"
     centre, disp, was_w = label("centre", lang), label("dispersion", lang), label("was", lang)
     world = world_text(c.spec, c.value)
@@ -105,16 +106,17 @@ def _param_variants(change, lang: str) -> tuple[list[str], str]:
     extra = ""
     if steps is not None and c.event == "show":            # this user's learned c_1..c_5 (eq. 5)
         extra = f"  {label('steps', lang)} " + "/".join(f"{x:.3g}" for x in steps)
-    return [f"  {c.name:<8} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[0]}",
-            f"  {c.name:<8} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[1]}",
-            f"  {c.name:<8} = {c.value:.3f} ({world})  {core}{tails[1]}",
-            f"  {c.name:<8} {world:>9}  {core}{tails[1]}"], extra
+    return [f"  {name} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[0]}",
+            f"  {name} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[1]}",
+            f"  {name} = {c.value:.3f} ({world})  {core}{tails[1]}",
+            f"  {name} {world:>9}  {core}{tails[1]}"], extra
 
 
 def param_rows(changes, style: Style, lang: str = "en") -> list[str]:
     """The parameter table: every row in the widest form that lets all rows fit (a table
     shrinks before it wraps); the learned steps wrap under a row when they do not fit."""
-    rows = [_param_variants(c, lang) for c in changes]
+    pad = max([8] + [len(param_label(c.name, lang)) for c in changes])     # the names in one column
+    rows = [_param_variants(c, lang, pad) for c in changes]
     if not rows:
         return []
     n = len(rows[0][0])
@@ -129,9 +131,9 @@ def param_line(change, style: Style, lang: str = "en") -> str:
     return param_rows([change], style, lang)[0]
 
 
-def values_line(changes) -> str:
-    """The values in use, one line: "place.x +0.363 m · speed 28.9 % · …"."""
-    return "  " + " · ".join(f"{c.name} {world_text(c.spec, c.value)}" for c in changes)
+def values_line(changes, lang: str = "en") -> str:
+    """The values in use, one line: "place.x +0.363 m · speed 28.9 % · …" (in Spanish «velocidad» …)."""
+    return "  " + " · ".join(f"{param_label(c.name, lang)} {world_text(c.spec, c.value)}" for c in changes)
 
 
 # ---------------------------------------------------------------- pictures
@@ -150,7 +152,7 @@ def _plot_change(change, style: Style, width: int, height: int) -> list[str]:
 def plot_block(change, style: Style, width: int, height: int, lang: str) -> list[str]:
     """A titled plot `width` columns wide in all (axis labels included)."""
     data = max(PLOT_DATA_MIN, width - PLOT_MARGIN)
-    title = change.name
+    title = param_label(change.name, lang)
     if change.before is not None and change.event not in ("sampled", "show"):
         b, a = (".", "*") if style.ascii else ("·", "●")
         title += f" ({event_word(change.event, lang)}): {label('before', lang)} {b}  {label('after', lang)} {a}"
@@ -347,7 +349,7 @@ def _changes(turn, changes, style: Style, scene, lang: str) -> list[str]:
     events = {c.event for c in changes}
     sampled = events == {"sampled"}
     if sampled and not style.verbose:
-        out += fit([values_line(changes)], width)
+        out += fit([values_line(changes, lang)], width)
     else:
         out += param_rows(changes, style, lang)
     if style.plots == "none":

@@ -130,3 +130,37 @@ def test_no_transcript_shows_a_user_a_placeholder_in_angle_brackets():
     shown = {p.name: PLACEHOLDER.findall(p.read_text(encoding="utf-8"))
              for p in (pathlib.Path(__file__).parent / "transcripts").glob("*.out")}
     assert shown and not {k: v for k, v in shown.items() if v}
+
+
+def test_spanish_change_lines_name_the_parameter_in_spanish_and_json_keeps_the_ids(tmp_path):
+    """«velocidad» / «fuerza» / «lugar.x» in the rows, values line and plot titles of a Spanish
+    turn (English keeps the ids); the Turn JSON's keys are the ids, unchanged."""
+    import numpy as np
+    from fake_robot import FakeRobot
+
+    from fbcli.dialogue import Session
+    from fbcli.modes.common import turn_lines
+    from fbcli.render import Style
+    from taskdb import TaskDB, load_library
+    db, robot = TaskDB.open(str(tmp_path / "t.sqlite3")), FakeRobot()
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(1), robot_factory=lambda: robot,
+                user="ana", shared_priors=False)
+    try:
+        shown, turns = {}, {}
+        for line in ("pon el cubo en el centro de la mesa", "un poco más a la izquierda", "más despacio",
+                     "más fuerte", "vale", "push the button", "harder"):
+            turn = s.handle(line)
+            assert turn.ok, turn.message
+            shown[line], turns[line] = "\n".join(turn_lines(s, turn, Style(width=80, plots="all"))), turn
+        for line, word in (("más fuerte", "fuerza"), ("más despacio", "velocidad")):
+            assert re.search(rf"^  {word} ", shown[line], re.M), shown[line]
+            assert not re.search(r"\b(speed|force|place\.[xyz])\b", shown[line]), shown[line]
+        for line in ("pon el cubo en el centro de la mesa", "un poco más a la izquierda"):
+            assert "lugar.x" in shown[line] and not re.search(r"\b(speed|force|place\.[xyz])\b", shown[line])
+        assert re.search(r"^  force ", shown["harder"], re.M) and "fuerza" not in shown["harder"]
+        assert list(turns["más despacio"].to_json()["parameters"]) == ["speed"]
+        assert list(turns["más fuerte"].to_json()["parameters"]) == ["force"]
+        assert {"place.x", "speed", "force"} <= set(turns["pon el cubo en el centro de la mesa"].to_json()["parameters"])
+    finally:
+        robot.close()
+        db.close()
