@@ -7,8 +7,9 @@ from dataclasses import dataclass
 _SPELLING = re.compile(r'\(\?i:((?:[^()\\]|\\.)*)\)')
 # Terminals that are not words of a language: shown as placeholders, never completed.
 PLACEHOLDERS = {"NUMBER": "<number>", "NAME": "<name>", "PERCENT_SIGN": "%"}
-# What a user is told a placeholder stands for, in an "I expect" list (fbcli/messages.py keys).
-PLACEHOLDER_WORDS = {"NUMBER": "expect.NUMBER", "NAME": "expect.NAME"}
+# What a user is told a placeholder stands for, in an "I expect" list (en, es). Kept here, not read
+# from fbcli/messages.py: the language package is pure and imports only the base (test_architecture).
+PLACEHOLDER_WORDS = {"NUMBER": ("a number", "un número"), "NAME": ("a name", "un nombre")}
 # Courtesy words tolerated around an utterance: left out of "I expect" lists and completions.
 FILLERS = frozenset({"EN_PLEASE", "ROBOT", "EN_NOW", "ES_AHORA", "EN_THANKS", "EN_THANK", "ES_GRACIAS",
                      "EN_HEY", "ES_OYE", "EN_AND", "ES_Y", "EN_THEN", "ES_VENGA", "EN_CAN", "EN_COULD",
@@ -55,8 +56,7 @@ class Vocabulary:
         a placeholder says what it stands for in that language ("a number", «un número»)."""
         if terminal in PLACEHOLDERS:
             if lang is not None and terminal in PLACEHOLDER_WORDS:
-                from fbcli.messages import say
-                return say(PLACEHOLDER_WORDS[terminal], lang)
+                return PLACEHOLDER_WORDS[terminal][lang == "es"]
             return PLACEHOLDERS[terminal]
         words = self.spellings.get(terminal)
         return words[0] if words else None
