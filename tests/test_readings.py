@@ -199,6 +199,9 @@ def test_request_frames_are_left_out(parser, typed, meant):
     ("waaay more right", "way more right"),
     ("thats perfect", "that's perfect"),                                              # an apostrophe left out
     ("dont go so fast", "don't go so fast"),
+    ("it's still to far right", "it's still too far right"),                          # "to" for "too"
+    ("way to high", "way too high"),
+    ("alot more to the left", "a lot more to the left"),
     ("left left", "left"),                                                            # said twice over
     ("a bit more, a bit more", "a bit more"),
     ("más, más", "más"),

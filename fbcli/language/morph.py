@@ -262,7 +262,7 @@ def _order(proclitics: str, enclitics: str) -> str | None:
 CHAT_EN = {"u": "you", "ya": "you", "yu": "you", "ur": "your", "pls": "please", "plz": "please", "plox": "please",
            "pleez": "please", "pleeze": "please", "plse": "please", "thx": "thanks", "thnx": "thanks",
            "tnx": "thanks", "thanx": "thanks", "ty": "thanks", "tq": "thanks", "lil": "little", "abit": "a bit",
-           "alil": "a little", "gimme": "give me", "lemme": "let me", "wanna": "want to", "gonna": "going to",
+           "alil": "a little", "alot": "a lot", "abt": "about", "cm's": "cm", "mins": "minutes", "gimme": "give me", "lemme": "let me", "wanna": "want to", "gonna": "going to",
            "gotta": "got to", "im": "i'm", "thats": "that's", "dont": "don't", "youre": "you're",
            "k": "ok", "kk": "ok", "okie": "ok", "okey": "okay", "yea": "yeah", "yah": "yeah", "r": "are",
            "n": "and", "rite": "right", "rlly": "really", "rly": "really", "tho": "though", "b": "be"}

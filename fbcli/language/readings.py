@@ -95,7 +95,7 @@ class Readings:
         toks = [self._word(t, lang) for t in s.tokens]
         toks = [w for t in toks for w in (t.split() if " " in t else [t])]
         toks = self.frames.strip(toks)
-        toks = _swapped(toks)
+        toks = _too(_swapped(toks))
         if lang != "en":
             toks = self.frames.present_request(toks) or toks
         s2 = self.edges.strip(toks, lang or "en")
@@ -193,3 +193,19 @@ _MARKS = frozenset("¡¿!?;:\"“”„«»()[]{}…*/\\|_~^`´<>=+#@&$€£·�
 def _content(tokens: list[str]) -> list[str]:
     """The tokens the parser sees (words, numbers, %, symbols), not the marks it blanks."""
     return [t for t in tokens if t not in _MARKS and not set(t) <= _MARKS]
+
+
+# "to" written for "too" before a word of manner that no preposition takes ("to fast", "it's still to
+# far right"): "far" only after a word that makes it a complaint ("to far left" may be "to the far left")
+_TOO_BEFORE = frozenset("fast slow slowly high low much hard strong quick quickly tight soft rough big".split())
+_TOO_FAR_AFTER = frozenset("still it's is was way bit much went gone that's you're".split())
+
+
+def _too(tokens: list[str]) -> list[str]:
+    out = list(tokens)
+    for i in range(len(out) - 1):
+        if fold(out[i]) == "to":
+            nxt = fold(out[i + 1])
+            if nxt in _TOO_BEFORE or (nxt == "far" and i and fold(out[i - 1]) in _TOO_FAR_AFTER):
+                out[i] = "too"
+    return out
