@@ -286,7 +286,7 @@ def test_a_dropped_no_needs_a_request_of_its_own(parser):
 
 # exact rows of each tuned-on writer's set with the readings (bench/paraphrase.py, session 6); before
 # them: 133 / 137 / 70 / 73
-EXACT_FLOORS = {"paraphrases_w1.tsv": 134, "paraphrases_w2.tsv": 138, "paraphrases_w3.tsv": 102,
+EXACT_FLOORS = {"paraphrases_w1.tsv": 134, "paraphrases_w2.tsv": 138, "paraphrases_w3.tsv": 103,
                 "paraphrases_w4.tsv": 101}
 
 
