@@ -248,3 +248,16 @@ def test_fuzz_word_salad_raises_only_parse_error(parser, text):
 def test_fuzz_expected_next_never_raises(parser, prefix):
     words = parser.expected_next(prefix)
     assert isinstance(words, list) and all(isinstance(w, str) and w for w in words)
+
+
+def test_a_spelling_a_syllable_away_is_not_a_misspelling():
+    """A typing slip adds or drops a letter or two: «almorzaste» is not "almost" (difflib's ratio is
+    0.75, the cutoff), so «¿ya almorzaste?» after a vocative is refused, not asked as "almost"."""
+    from fbcli.language import ParseError, Parser, spelling
+    assert spelling.close("almorzaste", ["almost"]) == []
+    assert [s for s, _ in spelling.close("lefft", ["left"])] == ["left"]
+    p = Parser()
+    for text in ("almorzaste", "tío, ¿ya almorzaste?"):
+        with pytest.raises(ParseError) as e:
+            p.parse(text)
+        assert getattr(e.value, "proposal", None) is None and "almost" not in str(e.value.suggestion or "")

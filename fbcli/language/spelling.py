@@ -3,6 +3,9 @@
 A word is close to a spelling of the grammar when difflib's ratio reaches `CUTOFF`, or
 `SHORT_CUTOFF` for words of up to four letters (one letter off a short word is often another
 word: "clear" is not "closer", "lef" is "left"). Words under three letters and numbers have none.
+A typing slip adds or drops a letter or two, not a syllable: a spelling whose length differs from
+the word's by more than `MAX_LENGTH_GAP` (or a quarter of the word, if more) is not close
+(«almorzaste» is not "almost", though difflib's ratio is 0.75).
 """
 from __future__ import annotations
 
@@ -13,6 +16,7 @@ CUTOFF = 0.75
 SHORT_CUTOFF = 0.85
 SHORT = 4
 MIN_LETTERS = 3
+MAX_LENGTH_GAP = 2
 COST = 1.2              # × (1 - ratio): what a close misspelling costs in the fallback's search
 _NUMBER = re.compile(r"\d+(?:[.,]\d+)?$")
 
@@ -24,8 +28,9 @@ def close(word: str, spellings, n: int = 4) -> list[tuple[str, float]]:
         return []
     cutoff = CUTOFF if len(low) > SHORT else SHORT_CUTOFF
     out = []
+    gap = max(MAX_LENGTH_GAP, len(low) // 4)
     for s in difflib.get_close_matches(low, spellings, n=n, cutoff=cutoff):
-        if s != low:
+        if s != low and abs(len(s) - len(low)) <= gap:
             out.append((s, difflib.SequenceMatcher(None, low, s).ratio()))
     return out
 
