@@ -2,7 +2,7 @@
 know (and in how many writers' sets each occurs) and where a known word is not allowed.
 
     python bench/refusals.py                      # every tuned-on table (tune, held, writer)
-    python bench/refusals.py --skip paraphrases_fresh_w6.tsv --rows   # keep one set back; list rows
+    python bench/refusals.py --skip paraphrases_w6.tsv --rows   # keep one set back; list rows
 
 A word earns a rule only if it is a general class or occurs in at least two writers' sets: the
 "writers" column says in how many it does. Held-out sets (paraphrases_fresh_*.tsv) are left out

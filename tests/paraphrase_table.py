@@ -6,12 +6,13 @@ Paraphrase tables (`paraphrases*.tsv`: lang, utterance, meaning code or JSON, pa
 - writers' sets, by people who never saw the grammar, part "writer" (tuned on):
   paraphrases_fresh.tsv (session 4's writer; scored once held out, tuned on from session 5),
   paraphrases_w1.tsv, paraphrases_w2.tsv (session 5), paraphrases_w3.tsv, paraphrases_w4.tsv (held out and
-  scored once in session 5, then tuned on);
+  scored once in session 5, then tuned on), paraphrases_w5.tsv, paraphrases_w6.tsv (held out and scored
+  once in session 5, tuned on in session 6);
 - held-out writers' sets: any `paraphrases_fresh_*.tsv`; its rows of part "fresh" (or with no part
   column: a writer's three columns dropped in as written) are held out, never tuned on, reported
   per file.
 Out-of-domain lists (`out_of_domain*.tsv`: lang, utterance, part): out_of_domain.tsv ("tune" /
-"held"), writers' lists out_of_domain_fresh.tsv, out_of_domain_w1.tsv … _w4.tsv
+"held"), writers' lists out_of_domain_fresh.tsv, out_of_domain_w1.tsv … _w6.tsv
 ("writer"), and any `out_of_domain_fresh_*.tsv`: every row held out ("fresh"; the part column may
 be left out). The fallback must map none of any list.
 """

@@ -69,6 +69,9 @@ WRITER_FLOORS = {
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
     "paraphrases_w3.tsv": (150, 70, 132, 5),
     "paraphrases_w4.tsv": (150, 73, 126, 2),
+    # w5 / w6: held out, scored once in session 5 (39d41e2), tuned on in session 6 (floors at c2d772b)
+    "paraphrases_w5.tsv": (150, 115, 134, 2),
+    "paraphrases_w6.tsv": (150, 90, 121, 5),
 }
 
 
@@ -149,6 +152,10 @@ OOD = pt.ood()        # every list: tuning, held, the writers' (tuned on) and an
 # the bin" read it as the box: two writers' conventions that no grammar can both follow.
 HELD_OOD_MISSES = {
     "chuck the hammer in the bin": "w4 means a rubbish bin; paraphrases.tsv and utterances.tsv read 'bin' as the box",
+    # session 6's held-out writers, scored once at c2d772b: proposed (asked about, never acted on); kept as found
+    "put the pliers for the shelf": "w7 (held out): the unknown 'pliers' is left out as a stray and the rest proposed",
+    "stack the hammer on the crate": "w7 (held out): 'stack' / 'crate' read through as a store on a place",
+    "tráeme un cafecito, porfa": "w9 (held out): «tráeme» read as a give with the unknown object left out",
 }
 
 

@@ -239,9 +239,10 @@ def _decorated():
     p = Parser()
     edges = p._readings().edges
     from fbcli.language.tokens import tokenise
+    from test_fallback import HELD_OOD_MISSES           # strict xfails there (e.g. bin = box): known misses
     out = []
     for r in pt.ood():
-        if r.text == "chuck the hammer in the bin":        # the strict xfail of test_fallback (bin = box)
+        if r.text in HELD_OOD_MISSES:
             continue
         if edges.edge_phrases(tokenise(r.text), r.lang) is not None:   # "good morning": no request at all
             continue
