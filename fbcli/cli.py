@@ -17,7 +17,7 @@ DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, im
                "corrections ('a little more to the left', 'más despacio') and approvals, "
                "in English and Spanish.")
 DESCRIPTION_ES = ("Enseña a un brazo robot PA-10 simulado hablándole: órdenes, correcciones imprecisas "
-                  "(«un poco más a la izquierda», 'a little more to the left') y aprobaciones, "
+                  "(«un poco más a la izquierda», «a little more to the left») y aprobaciones, "
                   "en español y en inglés.")
 
 
@@ -137,8 +137,8 @@ def _session_options(p: Parser) -> None:
     p.add_argument("--realtime", action="store_true",
                    help=t("run the simulation against the wall clock", "la simulación corre al ritmo del reloj"))
     p.add_argument("--rate", type=rate_arg(lang), default=None, metavar=t("RATE", "RITMO"),
-                   help=t("with --realtime: times real time (default 1)",
-                          "con --realtime: veces el tiempo real (por defecto 1)"))
+                   help=t("with --realtime: speed as a multiple of real time (default 1)",
+                          "con --realtime: velocidad en múltiplos del tiempo real (por defecto 1)"))
     p.add_argument("--plots", choices=("all", "changed", "none"), default=None,
                    help=t("plots after a turn: every parameter, the one that matters (default), or none",
                           "gráficos tras cada turno: todos los parámetros, el que importa (por defecto) o ninguno"))
@@ -296,7 +296,7 @@ def check_options(parser: Parser, args) -> None:
     if args.rate is None:
         args.rate = 1.0
     if args.commands and args.command is not None:
-        parser.error(t("-c cannot be combined with a subcommand", "-c no se puede combinar con una suborden"))
+        parser.error(t("-c cannot be combined with a subcommand", "-c no se puede combinar con un subcomando"))
     if args.command == "do":
         args.commands = list(args.utterances)
     if args.commands and (args.realtime or args.voice):

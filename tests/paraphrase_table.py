@@ -29,6 +29,18 @@ TABLE = DATA / "paraphrases.tsv"
 PARTS = ("tune", "held", "writer", "fresh")
 HELD_GLOB = "paraphrases_fresh_*.tsv"
 HELD_OOD_GLOB = "out_of_domain_fresh_*.tsv"
+
+# Out-of-domain sentences the grammar maps, kept visible as strict expected failures. "chuck the
+# hammer in the bin" (w4, found when its set was scored held out in session 5): w4 means a rubbish
+# bin, but the tuning row "chuck the block in the bin" and utterances.tsv's "leave the pliers in
+# the bin" read it as the box: two writers' conventions that no grammar can both follow.
+HELD_OOD_MISSES = {
+    "chuck the hammer in the bin": "w4 means a rubbish bin; paraphrases.tsv and utterances.tsv read 'bin' as the box",
+    # session 6's held-out writers, scored once at c2d772b: proposed (asked about, never acted on); kept as found
+    "put the pliers for the shelf": "w7 (held out): the unknown 'pliers' is left out as a stray and the rest proposed",
+    "stack the hammer on the crate": "w7 (held out): 'stack' / 'crate' read through as a store on a place",
+    "tráeme un cafecito, porfa": "w9 (held out): «tráeme» read as a give with the unknown object left out",
+}
 _AXES = {"x": "position", "y": "position", "z": "position", "speed": "accuracy", "force": "accuracy"}
 _CORRECTION = re.compile(r"^(x|y|z|speed|force)([+-])([1-5])(?: (\d+(?:\.\d+)?)(mm|cm|m|%))?$")
 

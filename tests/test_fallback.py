@@ -146,23 +146,12 @@ def test_held_out_rows_meet_the_targets(scores, part, first_ask):
 
 OOD = pt.ood()        # every list: tuning, held, the writers' (tuned on) and any held-out writer's
 
-# Out-of-domain sentences the grammar maps, kept visible as strict expected failures. "chuck the
-# hammer in the bin" (w4, found when its set was scored held out in session 5): w4 means a rubbish
-# bin, but the tuning row "chuck the block in the bin" and utterances.tsv's "leave the pliers in
-# the bin" read it as the box: two writers' conventions that no grammar can both follow.
-HELD_OOD_MISSES = {
-    "chuck the hammer in the bin": "w4 means a rubbish bin; paraphrases.tsv and utterances.tsv read 'bin' as the box",
-    # session 6's held-out writers, scored once at c2d772b: proposed (asked about, never acted on); kept as found
-    "put the pliers for the shelf": "w7 (held out): the unknown 'pliers' is left out as a stray and the rest proposed",
-    "stack the hammer on the crate": "w7 (held out): 'stack' / 'crate' read through as a store on a place",
-    "tráeme un cafecito, porfa": "w9 (held out): «tráeme» read as a give with the unknown object left out",
-}
 
 
 def _ood_case(r):
-    if r.text in HELD_OOD_MISSES:
+    if r.text in pt.HELD_OOD_MISSES:
         return pytest.param(r.lang, r.text, id=f"{r.source}:{r.text}",
-                            marks=pytest.mark.xfail(strict=True, reason=HELD_OOD_MISSES[r.text]))
+                            marks=pytest.mark.xfail(strict=True, reason=pt.HELD_OOD_MISSES[r.text]))
     return pytest.param(r.lang, r.text, id=f"{r.source}:{r.text}")
 
 

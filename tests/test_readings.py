@@ -239,10 +239,9 @@ def _decorated():
     p = Parser()
     edges = p._readings().edges
     from fbcli.language.tokens import tokenise
-    from test_fallback import HELD_OOD_MISSES           # strict xfails there (e.g. bin = box): known misses
     out = []
     for r in pt.ood():
-        if r.text in HELD_OOD_MISSES:
+        if r.text in pt.HELD_OOD_MISSES:         # test_fallback's strict xfails (e.g. bin = box)
             continue
         if edges.edge_phrases(tokenise(r.text), r.lang) is not None:   # "good morning": no request at all
             continue

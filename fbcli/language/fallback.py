@@ -27,6 +27,7 @@ from fbcli.language import slots, spelling, strays
 from fbcli.language.build import NUMBER_WORDS
 from fbcli.language.normalise import apostrophes, collapse, normalise
 from fbcli.language.lexicon import FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS, is_verb
+from fbcli.language.intent import lower_case_name
 from fbcli.language.vocab import lang_of
 
 # Thresholds calibrated on the tuning part of tests/data/paraphrases.tsv and the tuning half of
@@ -189,7 +190,8 @@ class Fallback:
         needs a number the utterance did not have ("unos milímetros" is not "unos a milímetros": 1 mm),
         none that left out a direction it does not itself say ("más cerca otra vez" is not "otra vez")."""
         found = []
-        typed = sum(self._is_number(w) for w in _WORD.findall(text))
+        words = _WORD.findall(text)
+        typed = sum(self._is_number(w) for w in words)
         for cost, path in self.candidates(text, limit=limit):
             sentence = " ".join(path)
             try:
@@ -198,7 +200,7 @@ class Fallback:
                 continue
             if getattr(intent, "amount", None) is not None and sum(map(self._is_number, path)) > typed:
                 continue
-            if not slots.keeps_directions(_WORD.findall(text), path, intent.to_json()):
+            if not slots.keeps_directions(words, path, intent.to_json()):
                 continue
             found.append(Candidate(sentence, intent, cost))
         return found
@@ -219,7 +221,7 @@ class Fallback:
         if not n:
             return None
         chosen = self._chosen(text, apostrophes(text if clauses is None else clauses), n, whole)
-        return None if chosen is None or _lower_case_name(chosen.intent) else chosen
+        return None if chosen is None or lower_case_name(chosen.intent) else chosen
 
     def _chosen(self, text: str, raw: str, n: int, whole: bool) -> Candidate | None:
         """`nearest`'s rules in their order (the module docstring); `raw` has the punctuation and
@@ -483,13 +485,6 @@ _NOUN_MODIFIERS = frozenset("""
 left right far near top bottom middle centre center front back other end side corner edge upper lower
 izquierda derecha izquierdo derecho fondo centro medio lado borde esquina otro otra
 """.split())
-
-
-def _lower_case_name(intent) -> bool:
-    """A user name all in lower case: likelier a state than a name (the parser's readings refuse
-    it the same way)."""
-    arg = getattr(intent, "arg", None)
-    return getattr(intent, "action", None) == "set_user" and isinstance(arg, str) and arg == arg.lower()
 
 
 def _swapped(word: str) -> list[str]:

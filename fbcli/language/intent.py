@@ -110,3 +110,10 @@ def intent_from_json(d: dict[str, Any]) -> Intent:
     if kind == "meta":
         return Meta(d["action"], d.get("arg"), d.get("lang", "en"))
     raise ValueError(f"not an intent: {d!r}")
+
+
+def lower_case_name(intent) -> bool:
+    """A user name all in lower case ("och, I'm knackered" -> "I'm knackered"): likelier a state than
+    a name, so neither a reading nor the fallback logs anyone in on it (typed as is, it still does)."""
+    arg = getattr(intent, "arg", None)
+    return getattr(intent, "action", None) == "set_user" and isinstance(arg, str) and arg == arg.lower()

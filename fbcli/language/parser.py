@@ -9,7 +9,7 @@ from fbcli.language import grammar, spelling
 from fbcli.language.build import IntentBuilder
 from fbcli.language.errors import ParseError
 from fbcli.language.fallback import Candidate, Fallback, nearest
-from fbcli.language.intent import Intent
+from fbcli.language.intent import Intent, lower_case_name
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
 from fbcli.language.tokens import fold, join, tokenise
@@ -51,13 +51,6 @@ def _self_standing(intent: Intent) -> bool:
     if intent.kind in ("command", "meta"):
         return True
     return intent.kind == "correction" and not intent.elliptical and intent.direction is not None
-
-
-def _lower_name(intent: Intent) -> bool:
-    """A user name all in lower case ("och, I'm knackered" -> "I'm knackered"): a reading does not
-    log anyone in on a word that is likelier a state than a name (typed as is, it still does)."""
-    arg = getattr(intent, "arg", None)
-    return getattr(intent, "action", None) == "set_user" and isinstance(arg, str) and arg == arg.lower()
 
 
 class Parser:
@@ -136,7 +129,8 @@ class Parser:
         """The intent of `reading` (or of its alternatives, or of a repair spliced into its first
         part) when one parses and may stand; None otherwise."""
         texts = [reading.text]
-        if reading.repaired_from and self._repair_stands(reading, "correction"):
+        first_part_ok = self._repair_stands(reading, "correction")    # what a non-command needs
+        if reading.repaired_from and first_part_ok:
             # spliced only into a first part about the robot's work: "in the fridge, no, on the
             # left" may refine the fridge, not replace it
             texts += self._spliced(reading.repaired_from, reading.text)
@@ -148,9 +142,9 @@ class Parser:
                 intent = self._parse(norm, reading.dropped)
             except (UnexpectedInput, _Refused):
                 continue
-            if _lower_name(intent) or (reading.danger and not _self_standing(intent)):
+            if lower_case_name(intent) or (reading.danger and not _self_standing(intent)):
                 continue
-            if self._repair_stands(reading, intent.kind):
+            if intent.kind in ("command", "meta") or first_part_ok:
                 return intent
         return None
 
@@ -162,7 +156,7 @@ class Parser:
         if x is None or kind in ("command", "meta") or not normalise(x).strip():
             return True
         try:
-            return not _lower_name(self.parse_exact(x))
+            return not lower_case_name(self.parse_exact(x))
         except ParseError as e:
             return e.suggestion is not None      # a misspelling of a sentence it knows ("to the lfet")
 

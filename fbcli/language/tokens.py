@@ -4,14 +4,15 @@ from __future__ import annotations
 import re
 import unicodedata
 
-_APOSTROPHES = str.maketrans({c: "'" for c in "’‘ʼ′"})
+from fbcli.language.normalise import apostrophes
+
 # a number with its decimals (2,5 / 2.5), a word (apostrophes inside: that's, pa'l), else one mark
 _TOKEN = re.compile(r"\d+(?:[.,]\d+)+|\w+(?:'\w+)*|\.\.+|\S")
 
 
 def tokenise(text: str) -> list[str]:
     """`text` (NFC, apostrophes made plain) as words and single punctuation marks ("..." is one)."""
-    return _TOKEN.findall(unicodedata.normalize("NFC", text).translate(_APOSTROPHES))
+    return _TOKEN.findall(apostrophes(text))
 
 
 def is_word(tok: str) -> bool:
