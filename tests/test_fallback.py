@@ -494,7 +494,7 @@ def test_right_without_a_question_mark_is_no_tag(parser):
     assert clauses.without_tag("more to the left, right?") == "more to the left"
     with pytest.raises(ParseError) as e:
         parser.parse("more to the left, right")
-    assert e.value.candidate is None or e.value.candidate.intent.direction != -1
+    assert e.value.candidate is None or e.value.candidate.intent == parser.parse_exact("more to the right")
 
 
 @pytest.mark.parametrize("text", [

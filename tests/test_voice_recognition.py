@@ -115,6 +115,20 @@ def test_espeak_voices_clean_held_out(recognizer):
     assert either >= 0.90, detail
 
 
+# Floors under the missed targets above, a row below session 6's held figures (docs/voice.md): the
+# strict xfails say the targets are not met; these fail when recognition drops below today's.
+HELD_FLOORS = {("natural", "clean"): (24, 15), ("natural", "white10"): (16, 0), ("natural", "babble10"): (4, 0),
+               ("espeak", "clean"): (18, 0)}
+
+
+@pytest.mark.parametrize("set_name,condition", sorted(HELD_FLOORS))
+def test_held_out_recognition_keeps_its_floor(recognizer, set_name, condition):
+    rows = [r for r in held(recognizer, set_name, condition) if r["in_grammar"]]
+    either, act, detail = _rates(rows, recognizer.calibration)
+    least_either, least_act = HELD_FLOORS[(set_name, condition)]
+    assert round(either * len(rows)) >= least_either and round(act * len(rows)) >= least_act, detail
+
+
 def test_listen_answer_shapes(recognizer, tmp_path):
     good = answer(str(DATA / "ok_okay.wav"), recognizer, parse)
     assert set(good) == {"file", "ok", "outcome", "heard", "confidence", "intent"}
