@@ -5,8 +5,10 @@ know (and in how many writers' sets each occurs) and where a known word is not a
     python bench/refusals.py --skip paraphrases_w6.tsv --rows   # keep one set back; list rows
 
 A word earns a rule only if it is a general class or occurs in at least two writers' sets: the
-"writers" column says in how many it does. Held-out sets (paraphrases_fresh_*.tsv) are left out
-unless named with --only.
+count after each word says in how many writers' sets (part "writer" or "fresh": people who never saw
+the grammar) it does; the engineers' own tables (paraphrases.tsv, paraphrases_more.tsv) are listed
+but never counted as writers. Held-out sets (paraphrases_fresh_*.tsv) are left out unless named
+with --only.
 """
 from __future__ import annotations
 
@@ -32,7 +34,7 @@ def main() -> int:
     if args.only:
         tables = [r for r in pt.rows() if r.source in args.only]
     tables = [r for r in tables if r.source not in args.skip]
-    unknown: dict[str, set[str]] = defaultdict(set)
+    unknown: dict[str, set[str]] = defaultdict(set)          # word -> the writers' sets it occurs in
     at_word: Counter = Counter()
     kinds: Counter = Counter()
     for r in tables:
@@ -49,7 +51,9 @@ def main() -> int:
             word = e.word
         missing = [w for w in text.lower().split() if w.isalpha() and w not in parser.vocabulary()]
         for w in set(missing):
-            unknown[w].add(r.source)
+            unknown[w]                                  # listed even when no writer's set has it
+            if r.part in ("writer", "fresh"):
+                unknown[w].add(r.source)
         if not missing and word is not None:
             at_word[word.lower() or "<end>"] += 1
         if args.rows:

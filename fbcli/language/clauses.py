@@ -109,12 +109,50 @@ _NO_REASON = frozenset("too less more other back demasiado menos más mas otro o
                        "what how where who why which when qué cómo dónde quién por qué cuál cuándo".split())   # nor a question
 
 
+# … or says what would happen, or how the speaker feels or stands (session 7: "you will break it",
+# "you're gonna drop it", «no lo vaya a romper», "I am scared", "we got no time", "I'm done", «tengo
+# prisa»): a harm, a feeling or a state word, in any clause that names no direction or manner.
+_CONSEQUENCE = frozenset("""
+break breaking broke broken drop dropping dropped crush crushing crushed damage damaging smash smashing
+spill spilling fall falling fell hurt hurting ruin ruining scratch crack bend dent snap snapping
+romper rompe rompa rompas romperlo romperla rompes caer cae caiga caigas cayendo dañar daña dañes dañe
+aplastar aplasta aplastes estropear estropea estropees quebrar quiebra quiebres partir
+scared afraid nervous worried scary frightening hurry rush time late
+miedo prisa apuro tiempo nervioso nerviosa asustado asustada asusta renta tarde
+done finished finish through out terminado terminada acabado acabada acabé terminé
+""".split())
+
+
 def explanation(clause: str, verb) -> bool:
     """Whether `clause` only explains (see above); `verb` tells a verb of the grammar."""
     words = [w.lower() for w in WORD.findall(clause)]
-    if not words or not (words[0] in _REASON or _COPULA & set(words)):
+    if not words or not (words[0] in _REASON or _COPULA & set(words) or _CONSEQUENCE & set(words)):
         return False
     return not any(w in MEANING or w in _NO_REASON or w.isdigit() for w in words) and not verb(words[0])
+
+
+_SPLIT_AT = frozenset("que porque because cause 'cause cuz coz cos since otherwise or".split())
+
+
+def reason_split(clause: str) -> list[str] | None:
+    """`clause` cut before its first reason word when what follows explains ("more gently or you will
+    break it", «más suave que lo vas a romper»), else None."""
+    words = list(WORD.finditer(clause))
+    for w in words[1:]:
+        low = w.group().lower()
+        if low in _SPLIT_AT or low in _SUBJECTS:
+            before, after = clause[:w.start()], clause[w.start():]
+            rest = {x.lower() for x in WORD.findall(after)}
+            if (low in _SPLIT_AT or _CONSEQUENCE & rest) and explanation(after, lambda _: False):
+                return [before, after]
+            if low in _SPLIT_AT:
+                return None
+    return None
+
+
+# Subjects that may open an explanation with no reason word before it ("not so hard you're gonna
+# break it", «más despacio lo vas a tirar»).
+_SUBJECTS = frozenset("you you're you'll you'd it it'll it's later lo la se te".split())
 
 
 _SO = (("so",), ("and", "so"), ("therefore",), ("así", "que"), ("asi", "que"), ("entonces",), ("por", "eso"),

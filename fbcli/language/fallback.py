@@ -26,7 +26,8 @@ from fbcli.language import clauses as clause_rules
 from fbcli.language import slots, spelling, strays
 from fbcli.language.build import NUMBER_WORDS
 from fbcli.language.normalise import apostrophes, collapse, normalise
-from fbcli.language.lexicon import FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS, is_verb
+from fbcli.language.lexicon import (CHAT_SYNONYMS, FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS, is_verb,
+                                    respell)
 from fbcli.language.intent import lower_case_name
 from fbcli.language.vocab import lang_of
 
@@ -40,6 +41,7 @@ SLOTS_DISTANCE = MAX_DISTANCE  # a correction rebuilt from its meaning words (sl
 STRAY_COST = 0.5            # each unknown word left out where it asks nothing of the robot (strays.py)
 REPAIR_COST = 0.5           # reading only what follows a self-repair ("left, no, right")
 TAG_COST = 0.3              # a question tag left out ("…, right?", «…, ¿vale?»)
+RESPELL_COST = 0.3          # the utterance read in the grammar's spelling of its variety ("di", «má'»)
 SHORT_TYPO = 4              # words this long get a one-letter-off reading (at SWAP_COST)
 SWAP_COST = 0.3             # a word with two neighbouring letters swapped ("teh"): spelling.py's ratio
                             # rule misses them in short words ("dwon" / "down" is 0.75 < 0.85)
@@ -85,6 +87,8 @@ class Fallback:
         self._known_cache: dict[str, bool] = {}
         self._noun_cache: dict[str, bool] = {}
         self._by_gap: dict[str, list[str]] | None = None   # four-letter spellings by a letter left blank
+        self._by_fold: dict[str, dict[str, str]] | None = None   # per language: folded spelling -> spelling
+        self._respelling = False                            # reading a respelled utterance now
 
     # ------------------------------------------------------------------ what a word may be
     def _terminals(self, spelling: str) -> frozenset[str]:
@@ -103,7 +107,7 @@ class Fallback:
             out[("NUMBER", word)] = 0.0
         if low == "%":
             out[("PERCENT_SIGN", "%")] = 0.0
-        for target in SYNONYMS.get(low, ()):
+        for target in SYNONYMS.get(low, ()) or CHAT_SYNONYMS.get(low, ()):
             for t in self._terminals(target):
                 out.setdefault((t, target), SYNONYM_COST)
         if not out:                     # two letters typed the wrong way round ("teh", "dwon", "lfet")
@@ -223,6 +227,79 @@ class Fallback:
         chosen = self._chosen(text, apostrophes(text if clauses is None else clauses), n, whole)
         return None if chosen is None or lower_case_name(chosen.intent) else chosen
 
+    # ------------------------------------------------------------------ respellings (lexicon.respell)
+    def _native(self, lang: str):
+        by_fold = self._folded()
+
+        def native(word: str) -> bool:
+            low = word.lower()
+            if low in SYNONYMS or low in CHAT_SYNONYMS or low in FILLERS or _NUMBER.match(low):
+                return True
+            terminals = self._terminals(low)
+            return any((lang_of(t) or lang) == lang for t in terminals)
+        return native
+
+    def _folded(self) -> dict[str, dict[str, str]]:
+        if self._by_fold is None:
+            from fbcli.language.tokens import fold
+            self._by_fold = {"en": {}, "es": {}}
+            for spelling, terminals in self._vocab.by_spelling.items():
+                for t in terminals:
+                    for lang in ((lang_of(t),) if lang_of(t) else ("en", "es")):
+                        self._by_fold[lang].setdefault(fold(spelling), spelling)
+        return self._by_fold
+
+    def _spelled(self, lang: str):
+        from fbcli.language.tokens import fold
+        by_fold = self._folded()[lang]
+        native = self._native(lang)
+
+        def spelled(word: str) -> str | None:
+            if word in FILLERS:
+                return None                      # a respelling must be a word that means something
+            if native(word):
+                return word
+            return by_fold.get(fold(word))
+        return spelled
+
+    def respelled(self, text: str) -> Candidate | None:
+        """The utterance as the grammar spells the words of its variety (lexicon.respell: "put di
+        cube pon di shelf", «un poquito má' pa' la izquierda»): read by the parser (its readings too),
+        else by every rule of the fallback; asked about at `RESPELL_COST` at least. None when no word
+        is respelled or nothing is found. `Parser.parse` asks this first, with the text as typed."""
+        if self._respelling or not isinstance(text, str):
+            return None
+        raw = apostrophes(text)
+        guessed = self._vocab.guess_lang(raw)
+        known = lambda w: w.lower() in self._vocab.by_spelling     # noqa: E731 - a word of either language
+        tried = [respell(raw, lang, self._spelled(lang), self._native(lang), known) + (lang == guessed,)
+                 for lang in (guessed, "es" if guessed == "en" else "en")]
+        other, _, _ = max(tried, key=lambda t: (t[1], t[2]))     # the variety most unknown words are of
+        if other == raw:
+            return None
+        sentence = collapse(normalise(other))
+        if not sentence:
+            return None
+        self._respelling = True
+        try:
+            try:
+                intent = self._parser.parse_exact(other)
+                return None if lower_case_name(intent) else Candidate(sentence, intent, RESPELL_COST)
+            except Exception:  # noqa: BLE001 - not read as it is: the fallback's rules on it
+                pass
+            # as Parser.parse does: from its readings when there are some (the noise they drop would
+            # only let the search stretch an out-of-domain request; a repair's second part must
+            # stand, "play some music, no, left" is not "left"), else from the respelt text
+            readings = self._parser._readings().read(other)
+            for reading in readings:
+                found = self._parser._nearest_reading(reading)
+                if found is not None:
+                    return Candidate(found.text, found.intent, max(found.distance, RESPELL_COST))
+            found = None if readings else self.nearest(sentence, other)
+            return None if found is None else Candidate(found.text, found.intent, max(found.distance, RESPELL_COST))
+        finally:
+            self._respelling = False
+
     def _chosen(self, text: str, raw: str, n: int, whole: bool) -> Candidate | None:
         """`nearest`'s rules in their order (the module docstring); `raw` has the punctuation and
         the normaliser's one apostrophe."""
@@ -247,7 +324,7 @@ class Fallback:
             chosen = self._from_main_clause(raw)
         if chosen is None:
             chosen = self._explained(raw)
-        if chosen is None and whole:
+        if chosen is None and whole and not self._respelling:   # a respelled word is no licence to drop more
             chosen = self._without_strays(raw)
         return chosen
 
@@ -327,7 +404,8 @@ class Fallback:
     def known(self, word: str) -> bool:
         """Whether fbcli knows `word` (lower case): a word of the grammar, the lexicon or slots.py,
         a number, or a close spelling of a word of the grammar."""
-        if (word in self._vocab.by_spelling or word in SYNONYMS or word in FILLERS or slots.knows(word)
+        if (word in self._vocab.by_spelling or word in SYNONYMS or word in CHAT_SYNONYMS or word in FILLERS
+                or slots.knows(word)
                 or _NUMBER.match(word) or word == "%"):
             return True
         cached = self._known_cache.get(word)
@@ -387,16 +465,26 @@ class Fallback:
         a leading "so" / «así que»), when the grammar reads it, or the last of several that say
         the same («listo, así, que se puede caer»); never when a self-repair is there."""
         parts = slots.pieces(text)
+        if len(parts) == 1:                      # «más suave que lo vas a romper»: no comma before the reason
+            parts = clause_rules.reason_split(parts[0]) or parts
         if len(parts) < 2 or clause_rules.repair(text) is not None:
             return None
         said = []
         for part in parts:
-            sentence = collapse(normalise(clause_rules.without_so(part)))
+            sentence = " ".join(w for w in collapse(normalise(clause_rules.without_so(part))).split()
+                                if w.lower() not in FILLERS or w.lower() in self._vocab.by_spelling)
             try:
-                said.append((sentence, self.exact(sentence)))
-            except Exception:  # noqa: BLE001 - not read: an explanation, or nothing to propose
-                if not clause_rules.explanation(part, is_verb):
+                intent = self.exact(sentence)
+                if lower_case_name(intent):
+                    raise ValueError(sentence)     # "I'm scared" names no user "scared"
+                said.append((sentence, intent))
+            except Exception:  # noqa: BLE001 - not read: an explanation, or its nearest sentence
+                if clause_rules.explanation(part, is_verb):
+                    continue
+                near = self._searched(sentence, len(_WORD.findall(sentence)))
+                if near is None:
                     return None
+                said.append((near.text, near.intent))
         if not said or len(said) == len(parts) or len({json.dumps(i.to_json(), sort_keys=True) for _, i in said}) != 1:
             return None
         sentence, intent = said[-1]

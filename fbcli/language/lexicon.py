@@ -7,7 +7,12 @@ people put into an utterance that carry no meaning for the robot: deleting one i
 """
 from __future__ import annotations
 
+import re
 import unicodedata
+
+# The one table of chat spellings ("u", "pls", «xfa», «q»): the grammar's (morph.py), which the readings
+# apply; the fallback reads it too (its single-word entries as near-synonyms, and in `RESPELLINGS`).
+from fbcli.language.morph import CHAT_EN, CHAT_ES
 
 SYNONYM_COST = 0.35
 
@@ -42,7 +47,7 @@ absolutely yes | indeed yes | affirmative yes | okie okay | allright fine | okey
 ta thanks | superb excellent | fantastic great | wonderful great | terrific great | marvellous great
 whoa stop | woah stop | reverse undo | rewind undo | pause stop | cease stop | revert undo | oops undo
 # English: more spoken forms
-teensy tiny | plz please | pls please | plis please | thx thanks | ty thanks | thankyou thanks
+teensy tiny | thankyou thanks
 descend lower | sink lower | hasten hurry | nearby near | lefthand left | righthand right
 rather much | heaps heaps | oodles loads | shedloads loads | buttload loads
 # Spanish: amounts and hedges
@@ -75,7 +80,7 @@ basta para | revierte deshaz | anula deshaz
 pará para | pare para | hacelo hazlo | hágalo hazlo | salí sal | salga sal | harto mucho
 # Session 6: near-synonyms from general knowledge (not from the tables' rows), both languages
 # English: verbs of moving and putting, of speed and force
-jog nudge | swing move | steer move | guide move | transport move | shuffle scoot | sidle scoot
+jog move | swing move | steer move | guide move | transport move | shuffle scoot | sidle scoot
 heave lift | hike raise | plonk put | plop put | bung put | slot put | tuck put | settle put
 clutch grip | squish squash | quicken faster | slacken loosen | soften gentler
 # English: directions, amounts, speed and force words
@@ -88,8 +93,8 @@ lazily slowly | unhurried slow | forceful hard | powerful strong | powerfully st
 vigorously strongly | delicate gentle | softer softer | mils mm
 # English: hedges writers read at different levels (the grammar may ask rather than act on them)
 tad bit | touch bit | wee little | tiniest tiny
-# English: typed shorthand
-u you | ur your | k okay | kk okay | yea yeah | thnx thanks | thanx thanks | tysm thanks
+# English: typed shorthand (the chat spellings are morph.py's one table, CHAT_EN / CHAT_ES: below)
+tysm thanks
 # Spanish: verbs of moving and putting, of force
 desplaza mueve | traslada mueve | trasládalo muévelo | trasladalo muévelo | jala mueve | jálalo muévelo
 jalalo muévelo | echa pon | estruja aprieta | recoloca coloca | recolócalo colócalo | menéalo muévelo
@@ -109,8 +114,54 @@ despacín despacio | despacín despacio | p'arriba arriba | pa'rriba arriba | p'
 palante adelante | pa'lante adelante
 tris pizca | miaja pizca | miajita pizca | nadita pizca | tranqui tranquilo | cuidadito cuidado
 tick notch | squidge smidge | titch tiny | bitsy bit
-# Spanish: typed shorthand
-xfa porfa | xfavor porfa | porfavor porfa | grax gracias | oka vale | okis vale | sip sí
+# Session 7: words of many varieties and registers for the grammar's verbs, amounts, speeds,
+# forces, objects and places (general knowledge of both languages, not the writers' rows)
+# English: verbs of pressing, moving, putting, taking (gamer, technical, regional)
+mash press | jab press | click press | actuate press | trigger press | depress press | thumb press
+strafe move | displace move | translate move | lerp move | offset move | mosey move | creep nudge
+scootch scoot | skootch scoot | skooch scoot | schooch scoot | budge move | wiggle nudge | step move
+spawn put | stow put | plant put | dump put | rest put | perch put | pop put | bung put
+loot grab | nab grab | snag grab | fetch fetch | cop grab | procure get | obtain get | acquire get
+mount raise | climb raise | ascend raise | hoist lift | levitate lift | drop drop | dip lower | sink lower
+# English: amounts and degrees (regional and informal)
+hella way | wicked way | mega way | uber way | bare lots | mad way | crazy way | deadly great | savage great | class great | belter great | braw great
+lush great | mint great | sound fine | sorted fine | boss great | dope great | sick great | lit great
+fire great | goated great | bussin great | noice nice | nice nice | gucci fine | chill fine | aight fine
+ight fine | iight fine | ayt fine | kewl fine | coolio fine | swell great | dandy fine | peachy fine
+heap lot | heaps heaps | stacks loads | tonnes tons | tons tons | shedload loads | truckload loads | boatload loads
+skosh bit | smidgeon smidgen | tiddle tiny | teensiest tiny | weeniest tiny | tiniest tiny | eensy tiny
+fraction fraction | fractionally slightly | marginally slightly | barely slightly | nudge nudge
+# English: speeds and forces
+pronto quickly | snappy quick | speedy quick | lively quick | sharpish quickly | zoom faster | zoomier faster
+gentle gentle | gentlier gentler | soft soft | tender gentle | dainty gentle | feather gentle | lightly gently
+firmly harder | tightly tighter | snug tight | snugger tighter | tighten tighten | loosen loosen | slacker looser
+crawl slowly | slowish slow | poky slow | pokey slow | snail slowly
+# English: approvals and stops
+yass yes | yas yes | yess yes | yesh yes | yeppers yes | bet okay | word okay | facts okay
+affirm yes | acknowledged okay | confirmed okay
+done done | finito done | nailed perfect | bingo perfect | bullseye perfect | hold stop | freeze freeze
+# Spanish: verbs of pressing, taking, moving, going back (regional)
+apachá pulsa | apacha pulsa | apachale pulsa | apáchale pulsa | aplasta pulsa | aplaste pulsa | aplastá pulsa
+toca pulsa | tocá pulsa | pincha pulsa | pinchá pulsa | oprima pulsa | presione pulsa | dele dale | pique pulsa
+trinca coge | trincá coge | chapa coge | chapá coge | cacha coge | agarre coge | agárralo cógelo | tome toma
+regresa vuelve | regresá vuelve | regrésate vuelve | regresate vuelve | retorna vuelve | devuélvete vuelve
+levántalo súbelo | levantalo súbelo | alzá sube | subí sube | bajá baja | mové mueve | corré corre
+# Spanish: amounts and degrees (regional)
+mazo mucho | chin poquito | chinchín poquito | chinito poquito | mijita pizca | mijilla pizca | miajita pizca
+jartá montón | jartón montón | jarta montón | pocotón montón | pocote montón | toco montón | banda montón
+chorro montón | chingo montón | vergo montón | vergal montón | putamadral montón | montonal montón
+cantidad montón | burrada montón | pilón montón | full muy | super muy | súper muy | recontra muy
+archi muy | bien muy | pelín pelín | pelillo pelín | pelito pelito | chispito pizca | chispazo pizca
+tiquito poquito | tiquitico poquito | pichín poquito | poquitín poquitín | poquet poquito | poquico poquito
+# Spanish: speeds, forces, approvals (regional)
+ligero rápido | ligerito rápido | apurado rápido | volado rápido | embalado rápido
+suavecito suave | suavemente suavemente | lentamente lentamente | pasito despacio | despacito despacito
+clavado perfecto | niquelado perfecto | bacano genial | chimba genial | tuanis genial | cabal exacto
+chiva genial | macanudo genial | piola genial | bárbaro genial | brutal genial | mortal genial | chachi genial
+guay genial | fetén genial | pistonudo genial | regio genial | bakán genial | bacanísimo genial
+listongo listo | estuvo está
+# Spanish: typed shorthand (and morph.py's CHAT_ES)
+porfavor porfa | grax gracias | oka vale | okis vale | sip sí
 """
 
 # Words that turn a meaning around ("not so fast", "aprieta menos", "too far left"): the search
@@ -144,6 +195,14 @@ huh uhm ahh oi blimey crikey damn dammit darn heck bloody freaking frickin flipp
 pana parcero compa manito weon huevón boludo chamo chama cuate mijo mija amigo amiga jefe jefa macho
 chaval guapo cariño hermano hermanito nomás nomas hala joder coño uf uy ay ey epa bah jo ostras caray
 caramba híjole hijole chuta pucha
+lol lmao lmfao rofl haha hahaha lel xd ngl tbh smh omg bruh bruv blud bredda bredren bredrin breda
+brah bra dawg cuh cuz cuzzo fam lad lads laddie lass mucker cobber chum yaar bhai bhaiya arre arey accha
+acha haan ji lah leh lor meh hor sia abeg oya sef jare abi shey ehen haba wahala innit init ennit sheesh
+dang shoot shucks gee jeepers strewth flippin flipping effing frigging fricking friggin frickin yonder
+copy roger wilco ack dem super proper dead real awful awfully mighty pure fierce totes hecka plumb
+miarma illo quillo pisha tronco tronca colega mae maje pibe carnal mano compadre compay asere socio
+broder bróder causa cumpa ñaño ñaña mijito papi mami po pue pué oe órale orale púchica puchica púchala
+diantre caracho carajo dizque porfis ché chamo hostia hostias ostia carallo neno rapaz meu
 rojo roja azul verde amarillo amarilla negro negra blanco blanca gris naranja grande pequeño pequeña
 """.split())
 
@@ -196,3 +255,462 @@ VERBS = frozenset(_VERB_WORDS.split())
 def is_verb(word: str) -> bool:
     """Whether `word` (lower case) is a verb of the grammar or stands for one in `SYNONYMS`."""
     return _plain(word) in VERBS or any(_plain(t) in VERBS for t in SYNONYMS.get(word, ()))
+
+
+# ---------------------------------------------------------------------------------------------
+# Respellings: how people of many varieties spell or say the grammar's words (session 7).
+#
+# Not near-synonyms (another word for the same thing, `SYNONYMS`) but the same word as a variety
+# pronounces or writes it: eye dialect and creoles (Caribbean, West African, Scots, Southern US,
+# African American, Cockney: "di" the, "dat" that, "wid" with, "mek" make, "lef" left, "dung"
+# down, "likkle" little, "mair" more), dictation homophones ("write" right, "hire" higher, "two"
+# too), and Spanish as it is spoken from Andalusia and the Canaries to the Caribbean and the Andes
+# («má'» más, «pa'» para, «pasao» pasado, «'tá» está, «mu'» muy, «na'» nada), with its
+# regional diminutives (-iño, -ico, -illo, -ito on any word). The fallback reads an utterance
+# respelled before anything else and asks about what that reads (fallback.py); it never acts on it.
+# One table per language: a respelling applies only in an utterance of its language, and only to
+# a word that is not a word of the grammar in that language (so Spanish «de», «mi», «di» stay).
+_RESPELL = {
+    "en": """
+di the | de the | da the | duh the | teh the | tha the | thuh the | dah the
+dat that | dhat that | dis this | dere there | deh there | den then
+wid with | wit with | wiv with | wi with | widda with | tink think | ting thing
+mi me | yuh you | ye you | youse you | yous you | y'all you | yall you | ya'll you | unu you
+yer your | yuh's your | fi to | tae to | tuh to | inna in | pon on | upon on | an and | nd and
+'n' and | an' and | 'n and | tek take | mek make | gi give | gie give | giz give | gies give
+lef left | lefft left | lft left | lerft left | rigt right | wright right | write right | rigth right
+ryt right | rait right | dung down | doon down | dwn down | doun down | op up | upp up | likkle little
+lickle little | likle little | lil' little | li'l little | ickle little | tiddly tiny | liddle little
+nuff lots | gwaan go | gwan go | farda further | fudda further | furda further | fada further
+fuhther further | furthur further | furder further | farder farther | father farther | farer farther
+mair more | mo more | moar more | mor more | moore more | mower more | moor more | mo' more
+les less | lessa less | tree three | soff soft | sof soft | hart hard | haad hard
+fas fast | fass fast | fastah faster | fasta faster | fastuh faster | slowah slower | slowa slower
+highah higher | hiyer higher | hire higher | hier higher | hyer higher | lowah lower | lowa lower
+closah closer | closa closer | hardah harder | harda harder | softah softer | tightah tighter
+furthah further | bettah better | lo low | loe low | weigh way | whey way | aweigh away | awae away
+two too | tu to | knot not | nott not | naw no | nae no | nah no
+dinnae don't | dinna don't | doan don't | don' don't | aye yes | yep yes | yup yes | yeh yeah
+gud good | gd good | gewd good | gr8 great | grt great | noice nice | nais nice | perf perfect | fyn fine
+stap stop | stahp stop | sthap stop | gud good | kool cool | kewl cool | tanks thanks | tenk thanks | tenks thanks
+bak back | bac back | frunt front | nex next | jus just | juss just | hol hold | han hand
+aroun around | ova over | ovah over | ta to | gonnae going | finna going
+fitna going | gon going | gunna going | boutta about | shud should | wud would | cud could
+pleaze please | plez please | pliz please | plis please | pleas please
+""",
+    
+"es": """
+má más | ma más | mah más | máh más | pa para | pa' para | p'a para | p'al para_el
+pa'la para_la | na nada | na' nada | to todo | to' todo | mu muy | mu' muy | ve vez | ve' vez | e es | e' es
+'tá está | ta' está | 'ta está | ahi ahí | ai ahí
+aki aquí | aqi aquí | aca acá | alla allá | aya allá | ayá allá | asi así | ací así | aorita ahorita
+poquiño poco | poquitiño poquito | pouco poco | pouquinho poquito | mais más | muito mucho | muita mucha
+devagar despacio | devagarinho despacito | rapidinho rápido | esquerda izquierda | direita derecha
+pra para | pro para_el | lao lado | lau lado | pasao pasado | pasau pasado
+quedao quedado | clavao clavado | clavaíto clavado | niquelao niquelado
+cuidaíto cuidadito | cuidao cuidado | despaciyo despacito | mitá mitad
+pol por | favol favor | mejol mejor | izquielda izquierda | poqui poquito
+patrá para_atrás | pa'trá para_atrás | pa'tras para_atrás | pa'trás para_atrás | patrás para_atrás
+patras para_atrás | palante para_adelante | pa'lante para_adelante | pa'delante para_adelante
+parriba para_arriba | pa'rriba para_arriba | pa'arriba para_arriba | pabajo para_abajo | pa'bajo para_abajo
+pa'abajo para_abajo | paca para_acá | pa'cá para_acá | pa'ca para_acá | pacá para_acá | palla para_allá
+pa'llá para_allá | pa'lla para_allá | pallá para_allá | pa'allá para_allá
+més más | dreta derecha | esquerra izquierda | amunt arriba | avall abajo | ràpid rápido | rapid rápido
+lent lento | fort fuerte | suau suave | posa pon | agafa coge | deixa deja | prem pulsa | gràcies gracias
+molt mucho | endavant adelante | perfecte perfecto | martell martillo | clau llave | anglesa inglesa
+caixa caja | prestatge estante | taula mesa | cub cubo | tornavís destornillador | massa demasiado
+máis más | moito mucho | dereita derecha | abaixo abajo | colle coge | grazas gracias | ben bien | xa ya
+iso eso | isto esto | martelo martillo | chave llave | botão botón | prateleira estante | aperta aprieta
+põe pon | pega coge | obrigado gracias | obrigada gracias | cima arriba | baixo abajo | direito derecho
+""",
+}
+# Phrases of several words said as one word or as another phrase ("screw driver", "a way from",
+# "slow her" for "slower" in dictation; «en plan» a filler; "pick up the pace" = faster).
+_RESPELL_PHRASES = {
+    "en": """
+screw driver = screwdriver | screw-driver = screwdriver | to wards = towards | to ward = toward
+a way from = away from | up wards = upwards | down wards = downwards | for ward = forward
+left wards = leftwards | right wards = rightwards | some what = somewhat
+pick up the pace = faster | step on it = faster | get a move on = hurry up | chop chop = faster
+floor it = much faster | gun it = much faster | take it slow = slower | slow your roll = slower
+smack dab = | right smack = | bang on = perfect | spot on = perfect | on point = perfect
+no cap = | for real = | fr fr = | to be honest = | not gonna lie = | you know = | i mean it =
+a whole heap = a whole lot | whole heap = a whole lot | a good bit = a lot | a good ways = a lot
+a right smart = a lot | a mite = a tiny bit | a lick = a bit | a tick = a tiny bit | a titch = a tiny bit
+fine increment = a tiny bit | fine step = a tiny bit | tiny step = a tiny bit | micro step = a tiny bit
+small increment = a little | small step = a little | little step = a little | small move = a little
+minor step = a little | large step = a lot | big step = a lot | large increment = a lot | big increment = a lot
+big move = a lot | large move = a lot | coarse step = a lot | coarse increment = a lot | big jump = a lot
+maximum step = very much | max step = very much | full step = very much | maximum increment = very much
+one more increment = more | another increment = more | one more step = more | another step = more
+home pose = home position | home posture = home position | rest position = home position
+that'll work = that'll do | that will work = that'll do | good enough = good | that works = that'll do
+hol' up = hold up | hol up = hold up | hang on = wait | hold on = wait | whoa there = whoa
+to left = to the left | to right = to the right | at left = to the left | at right = to the right
+at the left = to the left | at the right = to the right | on left = to the left | on right = to the right
+it is = it's | that is = that's | you are = you're | i am = i'm | you have = you've | that will = that'll
+there is = there's | you will = you'll | it will = it'll | we are = we're | very little = a tiny bit | very slightly = a tiny bit | ever so slightly = a tiny bit
+the tiniest bit = a tiny bit | the slightest bit = a tiny bit | only a little = a little | can or not = | or not = | can anot = | still more = even more | still much more = even much more
+""",
+    "es": """
+en plan = | o sea que = | a todo gas = mucho más rápido | a toda máquina = mucho más rápido
+a toda mecha = mucho más rápido | a todo trapo = mucho más rápido | a toda velocidad = mucho más rápido
+a full = mucho más rápido | muy poquito = un poquito | muy poco = un poquito | una jartá = un montón
+una jarta = un montón | un jartón = un montón | una mica = un poco | una miqueta = un poquito
+un poc = un poco | si us plau = por favor | cap al fons = al fondo
+més a prop = más cerca | més lluny = más lejos | um pouco = un poco | um pouquinho = un poquito
+para cima = para arriba | para baixo = para abajo | se faz favor = por favor | faz favor = por favor
+paso pequeño = un poco | paso corto = un poco | paso fino = un poquito | paso grande = mucho | paso largo = mucho | con calma = más despacio | con calmita = más despacio | sin prisa = más despacio
+sin apuro = más despacio | de una = | a ver si = | tú sabes = | ya sabes = | la verdad = | por fa = porfa
+""",
+}
+
+
+def _respell_table(text: str) -> dict[str, tuple[str, ...]]:
+    out = {}
+    for line in text.splitlines():
+        for pair in line.split("|"):
+            if pair.strip():
+                word, target = pair.split()
+                out[word] = tuple(target.split("_"))
+    return out
+
+
+def _phrase_table(text: str) -> dict[tuple[str, ...], tuple[str, ...]]:
+    out = {}
+    for line in text.splitlines():
+        for pair in line.split("|"):
+            if "=" in pair:
+                said, meant = pair.split("=")
+                out[tuple(said.split())] = tuple(meant.split())
+    return out
+
+
+VARIETY_SPELLINGS = {lang: _respell_table(t) for lang, t in _RESPELL.items()}     # the varieties' (above)
+RESPELLINGS = {lang: {**VARIETY_SPELLINGS[lang], **{w: tuple(t.split()) for w, t in chat.items()}}
+               for lang, chat in (("en", CHAT_EN), ("es", CHAT_ES))}                 # … and chat's
+# … and the chat spellings of one word, as near-synonyms of the search (English first: "k" is "ok")
+CHAT_SYNONYMS = {w: (t,) for chat in (CHAT_ES, CHAT_EN) for w, t in chat.items() if " " not in t}
+RESPELLED_PHRASES = {lang: _phrase_table(t) for lang, t in _RESPELL_PHRASES.items()}
+
+
+# Regional diminutive endings (-iño Galician, -ico Caribbean and Aragonese, -illo Andalusian, -ín
+# Asturian, -uco Cantabrian, -ete), longest first: the word without one, and its base's endings.
+_DIMINUTIVE_ENDS = ("itiño", "itiña", "ecito", "ecita", "ecitos", "ecitas", "itito", "itita", "cito", "cita",
+                    "citos", "citas", "itos", "itas", "ito", "ita", "iño", "iña", "iños", "iñas", "ico", "ica",
+                    "icos", "icas", "illo", "illa", "illos", "illas", "ín", "ina", "uco", "uca", "ete", "eta")
+_STEM_FIX = (("qu", "c"), ("gu", "g"), ("c", "z"))
+# One letter for another as Spanish is spelt by ear across regions: seseo and ceceo, yeísmo,
+# b / v, a silent h, chat k, lambdacism (Caribbean "pol favol"), j / g.
+_ES_SOUNDS = (("s", "c"), ("s", "z"), ("z", "s"), ("c", "s"), ("z", "c"), ("c", "z"), ("ll", "y"), ("y", "ll"),
+              ("b", "v"), ("v", "b"), ("h", ""), ("k", "c"), ("k", "qu"), ("j", "g"), ("g", "j"), ("l", "r"),
+              ("i", "y"), ("x", "j"))
+
+
+def respelling_candidates(word: str, lang: str) -> list[str]:
+    """Forms `word` (lower case, apostrophes as typed) may be a regional or spoken spelling of, most
+    likely first; the caller keeps the first that is a word fbcli knows (a rule, not a list: the
+    table `RESPELLINGS` is tried before these)."""
+    core = word.strip("'")
+    if not core.isalpha():
+        return []
+    out: list[str] = []
+    if lang == "en":
+        if not core.isascii():
+            return []                                        # «'tá», «poquiño»: Spanish letters
+        if core.endswith("in") and len(core) > 4:
+            out.append(core + "g")                           # goin', crushin -> going, crushing
+        if core.endswith(("ah", "uh")) and len(core) > 4:
+            out.append(core[:-2] + "er")                     # fastah, closuh -> faster, closer
+        if core.endswith("a") and len(core) > 4:
+            out.append(core[:-1] + "er")
+        if len(core) >= 3:
+            out += [core + "t", core + "d"]                  # lef, behin -> left, behind
+        if core[:1] == "d" and len(core) > 2:
+            out.append("th" + core[1:])                      # dat, dem -> that, them
+        if core[:1] == "t" and core[1:2] != "h" and len(core) > 2:
+            out.append("th" + core[1:])                      # tink, tree -> think, three
+        if word.startswith("'"):
+            out += ["th" + core, "a" + core, "be" + core]    # 'em, 'bout, 'cause
+        return [w for w in out if w != core]
+    if word.startswith("'"):
+        out += ["es" + core, "a" + core]                     # 'tá, 'toy -> está, estoy
+    if word.endswith("'") or (len(core) <= 3 and not core.endswith("s")):
+        out += [core + "s", core + "z", core + "d"]          # má', ve', verdá' -> más, vez, verdad
+    for end, full in (("ao", "ado"), ("aa", "ada"), ("ío", "ido"), ("ía", "ida"), ("aos", "ados"),
+                      ("ús", "udo"), ("úa", "uda")):
+        if core.endswith(end) and len(core) > len(end) + 1:
+            out.append(core[:-len(end)] + full)              # pasao, caío -> pasado, caído
+    for end in _DIMINUTIVE_ENDS:
+        if core.endswith(end) and len(core) > len(end) + 2:
+            stem = core[:-len(end)]
+            plural = "s" if end.endswith("s") else ""
+            for s in [stem] + [stem[:-len(a)] + b for a, b in _STEM_FIX if stem.endswith(a)]:
+                out += [s + "o" + plural, s + "a" + plural, s + "e" + plural, s + plural, s + "í"]
+            break
+    for a, b in _ES_SOUNDS:
+        i = core.find(a)
+        while i >= 0:
+            out.append(core[:i] + b + core[i + len(a):])
+            i = core.find(a, i + 1)
+    if core.endswith(("quelo", "quela", "quele", "que", "quen")):     # acérquelo -> acércalo (usted)
+        i = core.rfind("que")
+        out.append(core[:i] + "ca" + core[i + 3:])
+    if core.endswith(("guelo", "guela", "gue")):
+        i = core.rfind("gue")
+        out.append(core[:i] + "ga" + core[i + 3:])
+    return [w for w in dict.fromkeys(out) if w != core]
+
+
+_TOKEN = re.compile(r"\d+(?:[.,]\d+)*|'?[^\W\d_]+(?:'[^\W\d_]+)*'?|\S")
+_DETERMINERS = frozenset("the a an this that my your his her its our their some any one".split())
+_SMALL_SAID = {"en": frozenset("small little likkle tiny bit wee".split()),
+               "es": frozenset("poco poquito pelín chin chiquito".split())}
+_LARGE_SAID = {"en": frozenset("much lots plenty nuff loads heaps lot".split()),
+               "es": frozenset("mucho montón harto bastante".split())}
+_TINY = {"en": ["a", "tiny", "bit"], "es": ["un", "poquito"]}
+_VERY_MUCH = {"en": ["much", "much"], "es": ["muchísimo"]}
+_MANNER = {"en": frozenset("quick fast slow slowly quickly tight hard soft gentle gently high low far close near "
+                          "left right up down".split()),
+           "es": frozenset("rápido rapido despacio lento suave fuerte alto bajo lejos cerca arriba abajo".split())}
+_MUCH = {"en": ["much"], "es": ["mucho", "más"]}
+_TWO_TO = frozenset("the me my your his her its our their".split())
+_TWO_TOO = frozenset("fast slow quick high low far close near hard soft tight loose much strong weak big "
+                     "little rough gentle".split())
+_PARTICLES = frozenset("down up off over out back in on away".split())
+
+
+def respell(text: str, lang: str, spelled, native, known=None) -> tuple[str, int]:
+    """`text` with its words respelled as the grammar spells them, in `lang`: `spelled(word)` gives
+    the form fbcli knows for a candidate (None: not a word it knows), `native(word)` whether a word
+    is already one of `lang`'s (never touched). Then word joins and splits ("screw driver", "alittle"),
+    dictation's "slow her" (slower), a word said twice for its degree ("small small" a tiny bit,
+    "quick quick" much quicker), West African "am" (it) after a verb, "small" as a hedge. Returns
+    the text (`text` itself when nothing changes) and how many words respelled were words fbcli
+    knows in no language (`known(word)`: how the caller tells which language's spelling it is)."""
+    tokens = _TOKEN.findall(text)
+    table, phrases = RESPELLINGS.get(lang, {}), RESPELLED_PHRASES.get(lang, {})
+    out: list[str] = []
+    changed = False
+    hits = 0
+    i = 0
+    while i < len(tokens):
+        low = [t.lower() for t in tokens[i:i + 5]]
+        for size in (5, 4, 3, 2):
+            meant = phrases.get(tuple(low[:size]))
+            if meant is not None and len(low) >= size:
+                out += list(meant)
+                i += size
+                changed = True
+                hits += 1
+                break
+        else:
+            tok = tokens[i]
+            word = tok.lower()
+            new = None
+            if word[:1].isalpha() or word[:1] == "'":
+                if not native(word):
+                    if word in table or word.strip("'") in table:
+                        new = list(table.get(word) or table[word.strip("'")])
+                    elif known is None or not known(word):      # rules only for a word of no language
+                        for cand in respelling_candidates(word, lang):
+                            form = spelled(cand)
+                            if form is not None:
+                                new = [form]
+                                break
+                        if new is None and lang == "en" and len(word) >= 5 and word.isalpha():
+                            new = _split(word, native)
+            if new is not None:
+                out += new
+                changed = True
+                hits += known is None or not known(word)
+            else:
+                out.append(tok)
+            i += 1
+    again = _phrases_said(out, phrases)                        # a phrase the respelt words make: «mu' poquito»
+    if again != out:
+        out, changed, hits = again, True, max(hits, 1)
+    words = _phrases_rules(out, lang, native, known)
+    if words != out:
+        changed = True
+    if known is not None:                 # the words of no language this respelling read
+        left = {w.lower() for w in words}
+        hits = sum(1 for t in tokens if t.strip("'")[:1].isalpha() and not known(t.lower()) and t.lower() not in left)
+    return (" ".join(words), hits) if changed else (text, 0)
+
+
+_GLUED = frozenset("a the to of in on it more bit little lot".split())
+
+
+def _phrases_said(words: list[str], phrases) -> list[str]:
+    out, i = [], 0
+    while i < len(words):
+        low = [w.lower() for w in words[i:i + 5]]
+        for size in (5, 4, 3, 2):
+            meant = phrases.get(tuple(low[:size]))
+            if meant is not None and len(low) >= size:
+                out += list(meant)
+                i += size
+                break
+        else:
+            out.append(words[i])
+            i += 1
+    return out
+
+
+def _split(word: str, native) -> list[str] | None:
+    """An unknown English word that is a function word of the grammar run into another ("alittle",
+    "tothe", "moreto"; never a Spanish verb and its clitics: «levantame»)."""
+    for k in range(1, len(word)):
+        a, b = word[:k], word[k:]
+        if (a in _GLUED or b in _GLUED) and len(b) >= 2 and native(a) and native(b):
+            return [a, b]
+    return None
+
+
+# Axes as robot people name them (world frame: x to the operator's right, y away from the
+# operator, z up): "+x", "x+", "positive z", "negative x", "minus y", «x positivo», «eje z negativo»;
+# and "increment / decrement" an axis.
+_SIGNS = {"en": {"+": 1, "plus": 1, "positive": 1, "pos": 1, "increment": 1, "increase": 1, "-": -1,
+                 "minus": -1, "negative": -1, "neg": -1, "decrement": -1, "decrease": -1},
+          "es": {"+": 1, "positivo": 1, "positiva": 1, "más": 1, "-": -1, "negativo": -1, "negativa": -1,
+                 "menos": -1}}
+_AXIS_WORDS = {"en": {("x", 1): ["right"], ("x", -1): ["left"], ("y", 1): ["further"], ("y", -1): ["closer"],
+                      ("z", 1): ["up"], ("z", -1): ["down"]},
+               "es": {("x", 1): ["a", "la", "derecha"], ("x", -1): ["a", "la", "izquierda"],
+                      ("y", 1): ["más", "lejos"], ("y", -1): ["más", "cerca"], ("z", 1): ["arriba"],
+                      ("z", -1): ["abajo"]}}
+_AXIS_LEAD = frozenset("in along on toward towards en sobre hacia eje axis the el".split())
+
+
+def _axes(words: list[str], lang: str) -> list[str]:
+    """`words` with each signed axis ("+x", "negative z", «y negativo») as the direction it names."""
+    out: list[str] = []
+    i, n = 0, len(words)
+    low = [w.lower() for w in words]
+    signs = _SIGNS.get(lang, _SIGNS["en"])
+    while i < n:
+        j = i
+        while j < n and low[j] in _AXIS_LEAD:
+            j += 1
+        found = None
+        if j + 1 < n and low[j] in signs and low[j + 1] in ("x", "y", "z"):
+            found = (low[j + 1], signs[low[j]], j + 2)
+        elif j + 1 < n and low[j] in ("x", "y", "z") and low[j + 1] in signs:
+            found = (low[j], signs[low[j + 1]], j + 2)
+        if found is None:
+            if low[i] in ("x", "y", "z") and i + 1 < n and low[i + 1] in ("is", "está", "esta"):
+                out.append("it" if lang == "en" else "")
+                i += 1
+                continue
+            out.append(words[i])
+            i += 1
+            continue
+        axis, sign, i = found
+        out += _AXIS_WORDS[lang if lang in _AXIS_WORDS else "en"][(axis, sign)]
+    return [w for w in out if w]
+
+
+# English without articles (speakers of Chinese, Japanese, Korean, Slavic languages, Hindi): "bring
+# cube to table far end" = "bring the cube to the far end of the table".
+_NOUNS = frozenset("cube hammer wrench spanner screwdriver button table shelf box bin block pliers".split())
+_REGIONS = (("far", "end"), ("left", "end"), ("right", "end"), ("other", "end"), ("near", "end"), ("left", "side"),
+            ("right", "side"), ("middle",), ("centre",), ("center",), ("end",), ("edge",), ("corner",))
+_DETERMINED = _DETERMINERS | frozenset("the di de da teh an".split())
+
+
+def _articles(words: list[str]) -> list[str]:
+    out: list[str] = []
+    i, n = 0, len(words)
+    while i < n:
+        w = words[i].lower()
+        if w == "table":
+            for region in _REGIONS:
+                if tuple(x.lower() for x in words[i + 1:i + 1 + len(region)]) == region:
+                    if out and out[-1].lower() == "the":
+                        out.pop()
+                    out += ["the", *region, "of", "the", "table"]     # table far end
+                    i += 1 + len(region)
+                    break
+            else:
+                region = None
+            if region is not None:
+                continue
+        if w in _NOUNS and not (out and (out[-1].lower() in _DETERMINED or out[-1].lower() in _NOUNS)):
+            out.append("the")
+        out.append(words[i])
+        i += 1
+    return out
+
+
+def _phrases_rules(words: list[str], lang: str, native, known=None) -> list[str]:
+    words = _axes(words, lang)
+    if lang == "en":
+        words = _articles(words)
+    out: list[str] = []
+    i = 0
+    n = len(words)
+    while i < n:
+        w = words[i].lower()
+        nxt = words[i + 1].lower() if i + 1 < n else ""
+        after = words[i + 2].lower() if i + 2 < n else ""
+        if (lang == "en" and (w, nxt) == ("hold", "up") and not (after[:1].isalnum())
+                and (not out or not out[-1][:1].isalnum())):
+            out.append("wait")                                # "hold up!" alone: wait (hold it up: lift)
+            i += 2
+            continue
+        if (nxt and w.isalpha() and nxt.isalpha() and known is not None and not (known(w) and known(nxt))
+                and known(w + nxt) and native(w + nxt)):
+            out.append(w + nxt)                               # screw driver, to wards
+            i += 2
+            continue
+        if (lang == "en" and nxt in ("her", "'er", "er") and after not in _PARTICLES
+                and native(w) and (native(w + "er") or native(w + "r"))):
+            out.append(w + "er" if native(w + "er") else w + "r")        # slow her -> slower
+            i += 2
+            continue
+        if lang == "en" and w in ("two", "tu") and nxt in _TWO_TO:
+            out.append("to")                                  # dictation: "two the left"
+            i += 1
+            continue
+        if lang == "en" and w == "two" and nxt in _TWO_TOO:
+            out.append("too")                                 # "that was two fast"
+            i += 1
+            continue
+        if nxt == w and w.isalpha():                          # a word said twice: its degree
+            j = i
+            while j < n and words[j].lower() == w:
+                j += 1
+            if w in _SMALL_SAID.get(lang, ()):
+                out += _TINY[lang]
+                i = j
+                continue
+            if w in _LARGE_SAID.get(lang, ()):
+                out += _VERY_MUCH[lang]
+                i = j
+                continue
+            if w in _MANNER.get(lang, ()):
+                out += _MUCH[lang] + [w]                      # quick quick, tight tight: much more
+                i = j
+                continue
+        if lang == "en" and w == "am" and out and out[-1].lower() not in ("i", "i'm", "am"):
+            out.append("it")                                  # shift am, carry am (West African)
+            i += 1
+            continue
+        if lang == "en" and w == "small" and not (out and out[-1].lower() in _DETERMINERS):
+            if nxt in ("bit", "amount"):
+                out += ["a", "little"]
+                i += 1
+                continue
+            if not nxt or not nxt.isalpha() or not native(nxt) or nxt in ("more", "to", "for", "less"):
+                out += ["a", "little"]                        # small more, softer small (West African)
+                i += 1
+                continue
+        if lang == "en" and w == "some" and (not nxt or not nxt.isalpha()) and out and out[-1].lower() in _PARTICLES | {
+                "higher", "lower", "further", "closer", "faster", "slower", "left", "right"}:
+            out += ["a", "bit"]                               # drop it down some
+            i += 1
+            continue
+        out.append(words[i])
+        i += 1
+    return out

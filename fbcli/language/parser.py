@@ -99,12 +99,14 @@ class Parser:
         if fallback:
             # the fallback searches from the readings when there are some: the noise they dropped
             # would only have let the search stretch an out-of-domain request ("oye, pásame la sal")
-            found = None
-            for reading in readings:
+            # first the utterance in the grammar's spelling of its speaker's variety (fallback.py's
+            # `respelled`: "put di cube pon di shelf", «má' pa' la izquierda»), from the text as typed
+            found = self._fallback().respelled(text)
+            for reading in readings if found is None else ():
                 found = self._nearest_reading(reading)
                 if found is not None:
                     break
-            if not readings:
+            if not readings and found is None:
                 found = self.nearest(norm, err.suggestion, clauses=text)
             err.candidate = found or self._spelled(norm, err.suggestion)
         raise err

@@ -63,17 +63,25 @@ _DIRECTION = {
 _ABOUT = {"grip": "force", "force": "force", "pressure": "force", "squeeze": "force", "fuerza": "force",
           "presión": "force", "presion": "force", "speed": "speed", "pace": "speed", "velocity": "speed",
           "velocidad": "speed", "movement": "speed", "motion": "speed", "movimiento": "speed", "ritmo": "speed",
-          "tempo": "speed", "strength": "force", "fuerzas": "force"}
+          "tempo": "speed", "strength": "force", "fuerzas": "force",
+          # session 7: what people of other registers call speed and force
+          "gas": "speed", "juice": "speed", "throttle": "speed", "feed": "speed", "feedrate": "speed",
+          "rate": "speed", "prisa": "speed", "marcha": "speed", "caña": "speed", "rapidez": "speed",
+          "gripper": "force", "clamping": "force", "clamp": "force", "muscle": "force", "welly": "force",
+          "oomph": "force", "power": "force", "torque": "force", "pinch": "force", "agarre": "force",
+          "apretón": "force", "apreton": "force", "potencia": "force"}
 # Verbs of an amount: with what a correction is about they set its sign ("reduce the speed a
 # little", «baja un poco la velocidad», "up the pressure"); so do the vertical words.
 _AMOUNT_SIGN = {"reduce": -1, "decrease": -1, "lessen": -1, "cut": -1, "increase": 1, "boost": 1,
+                "nerf": -1, "buff": 1, "easy": -1, "drop": -1, "lessen": -1, "lower": -1, "raise": 1,
+                "soften": -1, "relax": -1, "reducí": -1, "reduce": -1, "baje": -1, "suba": 1, "aumentá": 1,
                 "reducir": -1, "reduzca": -1, "disminuye": -1, "disminuir": -1, "aumenta": 1,
                 "aumentar": 1, "incrementa": 1, "incrementar": 1}
 _SMALL = {"little", "bit", "slightly", "wee", "touch", "smidge", "smidgen", "tad", "fraction",
           "hair", "somewhat", "poco", "poquito", "pelín", "pelin", "pizca", "tantito"}
 _TINY = {"tiny", "minimal", "minimally", "teeny", "poquitín", "poquitin", "pelito"}
 _LARGE = {"much", "lot", "lots", "loads", "way", "heaps", "considerably", "mucho", "harto",
-          "bastante", "montón", "monton"}
+          "bastante", "montón", "monton", "ton", "tons", "tonnes", "heap", "bunch", "plenty", "nuff", "mazo"}
 # Words that carry nothing for the robot: courtesy, pronouns, modals, moving verbs, articles.
 _FRAMING = frozenset("""
 a an the it this that thing one now then please kindly could would can will you your i i'm i'd we
@@ -82,6 +90,7 @@ think should must need needs want wanted like move moving moved shift shifting g
 bringing push pushing pull pulling put putting take get make nudge slide scoot shove edge set
 doing and okay ok so well um uh er oh hey sorry thanks thank mind if do try again again also only
 robot direction position in from with but then quite very
+ramp crank dial turn tone bump set adjust
 better best great nice ideal ideally prefer preferred reckon guess suppose say honestly really
 definitely probably kind as were done we're finished time round next on once currently where
 por favor puedes podrías podrias quiero necesito lo la el un una más mas hacia al a de que se
@@ -200,6 +209,8 @@ def propose(text: str, lang: str) -> str | None:
         directions = [(axis, d[1]) if d[0] == "z" else d for d in directions]
         directions += [(axis, _AMOUNT_SIGN[w]) for w in rest if w in _AMOUNT_SIGN]
         rest = [w for w in rest if w not in _AMOUNT_SIGN]
+        if not directions and ("more" in rest or "más" in rest or "mas" in rest):
+            directions = [(axis, 1)]   # "more speed a little", "give it more gas", «más fuerza»
     if len(set(directions)) != 1:
         return None
     sizes = set()
@@ -233,6 +244,7 @@ i i'm am afraid being picky if possible that's alright with please of course for
 kindly sir mate dear please could would mind bother to me it is
 hola oye mira gracias muchas mil por favor porfa perdón perdon disculpa disculpe qué que pena
 loco parce che güey wey tío tía hombre señor
+easy steady there now
 """.split())
 _PIECES = re.compile(r"(?:(?<!\d),|,(?!\d)|" + _MARK + ")+")       # … and commas, not decimal ones
 
@@ -251,8 +263,12 @@ def instruction(clauses: list[str]) -> str | None:
     last without a complaint's "too" / «demasiado» / «muy» ("too fast, slow down please" -> "slow
     down please": the instruction decides the level; "faster, much faster": people escalate),
     else the last."""
-    plain = [c for c in clauses if not _COMPLAINT & {w.lower() for w in _WORD.findall(c)}]
-    return (plain or clauses)[-1] if clauses else None
+    plain = [c for c in clauses if not _COMPLAINT & {w.lower() for w in _WORD.findall(c)}] or clauses
+    hedged = [c for c in plain if _HEDGED & {w.lower() for w in _WORD.findall(c)}]
+    return (hedged or plain)[-1] if clauses else None     # "un poco más lejos, al fondo": the hedge's level
+
+
+_HEDGED = _SMALL | _TINY | _LARGE | {"very", "muchísimo", "poquito", "poquitín"}
 
 
 def main_clause(text: str) -> str | None:

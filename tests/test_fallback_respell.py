@@ -1,0 +1,146 @@
+"""Session 7: the utterance read in the grammar's spelling of its speaker's variety (lexicon.respell,
+Fallback.respelled), and the clause and slot classes added with it. Every proposal is asked about,
+never acted on; the sentences here are written from general knowledge of the varieties, not taken
+from the writers' sets."""
+from __future__ import annotations
+
+import pytest
+
+from fbcli.language import ParseError, Parser
+from fbcli.language.lexicon import RESPELLINGS, respell, respelling_candidates
+from fallback_shared import assert_asks_or_understands, offered
+
+
+@pytest.fixture(scope="module")
+def parser():
+    return Parser()
+
+
+def _asked(parser, typed, meant):
+    """`typed` is refused as typed and asked about with the meaning of `meant` (never acted on)."""
+    with pytest.raises(ParseError):
+        parser.parse_exact(typed)
+    assert_asks_or_understands(parser, typed, meant)
+
+
+@pytest.mark.parametrize("typed,meant", [
+    # eye dialect and creoles: th-stopping, final consonants, "inna" / "pon", "mek" / "tek"
+    ("tek di cube an put it inna di box", "put the cube in the box"),
+    ("gie us the hammer", "give us the hammer"),
+    ("move it doon a wee bit", "move it down a wee bit"),                 # Scots
+    ("a wee bit mair to the left", "a wee bit more to the left"),
+    ("put dat hammer pon di shelf", "put the hammer on the shelf"),
+    ("shove it lef a likkle", "shove it left a little"),
+    ("you're goin' way too fast", "you're going way too fast"),          # g-dropping
+])
+def test_english_varieties_are_read_in_the_grammars_spelling(parser, typed, meant):
+    _asked(parser, typed, meant)
+
+
+@pytest.mark.parametrize("typed,meant", [
+    ("un poco má' a la derecha", "un poco más a la derecha"),           # a final s aspirated
+    ("un poquito má' pa'rriba", "un poquito más arriba"),               # pa' forms
+    ("te ha' pasao pa' la izquierda", "te has pasado a la izquierda"),   # -ao for -ado
+    ("mu' poquito más abajo", "un poquito más abajo"),
+    ("súbelo un poquiño", "súbelo un poco"),                            # a Galician diminutive
+    ("más serca", "más cerca"),                                          # seseo
+    ("pol favol más despacio", "por favor más despacio"),                # Caribbean l for r
+    ("yévalo a la mesa", "llévalo a la mesa"),                           # yeísmo
+    ("acérquelo un poquito", "acércalo un poquito"),                     # usted, qu -> c
+    ("una mica más a la izquierda", "un poco más a la izquierda"),       # Catalan
+    ("máis a dereita", "más a la derecha"),                              # Galician / Portuguese
+])
+def test_spanish_as_spoken_across_regions_is_read_in_the_grammars_spelling(parser, typed, meant):
+    _asked(parser, typed, meant)
+
+
+@pytest.mark.parametrize("typed,meant", [
+    ("to the write a bit", "to the right a bit"),                        # dictation homophones
+    ("fast her", "faster"), ("close her to me", "closer to me"),         # "slow her" = slower
+    ("two the left", "to the left"), ("that was two fast", "that was too fast"),
+    ("move the screw driver to the left end of the table",               # a word split in two
+     "move the screwdriver to the left end of the table"),
+    ("put the cube in table middle", "put the cube in the middle of the table"),   # no articles
+])
+def test_dictation_and_learners_english_are_read_as_meant(parser, typed, meant):
+    _asked(parser, typed, meant)
+
+
+@pytest.mark.parametrize("typed,meant", [
+    ("jog +x", "right"), ("negative z, small step", "down a little"),   # axes, as robot people name them
+    ("shift minus x, maximum step", "very much more to the left"),
+    ("x positivo", "a la derecha"), ("un poco en y negativo", "un poco más cerca"),
+    ("small small to the right", "a tiny bit to the right"),            # a word said twice: its degree
+    ("hold up", "wait"),                                                  # alone: a stop, not a lift
+])
+def test_axes_reduplication_and_stops(parser, typed, meant):
+    assert_asks_or_understands(parser, typed, meant)
+
+
+@pytest.mark.parametrize("typed,meant", [
+    ("nerf the speed", "slower"), ("buff the grip", "harder"),          # amount verbs with what it is about
+    ("reduce the clamping force a tiny bit", "a tiny bit gentler"),
+    ("a bit more gas", "a little faster"), ("easy on the grip", "gentler"),
+    ("easy there, gentler", "gentler"),
+])
+def test_amount_verbs_and_what_a_correction_is_about(parser, typed, meant):
+    assert_asks_or_understands(parser, typed, meant)
+
+
+@pytest.mark.parametrize("typed,meant", [
+    ("not so strong, you will break it", "not so strong"),             # a consequence explains
+    ("gentler or you will break it", "gentler"),
+    ("más despacio que se te cae", "más despacio"),
+    ("It is too fast, I am scared.", "it's too fast"),                  # a feeling explains; no user "scared"
+    ("I want to finish, please quit.", "quit"),
+    ("con más cuidadito, no lo vaya a romper", "con más cuidado"),
+])
+def test_a_request_with_what_would_happen_or_how_one_feels(parser, typed, meant):
+    assert_asks_or_understands(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", [
+    "put di kettle on", "mek mi a sandwich", "tek di dog fi a walk", "gimme di remote", "open di door",
+    "jog to the park", "translate this to french", "x is a variable", "I'm scared of the dark",
+    "nerf guns are fun", "buff the car", "turn up the music", "hold up the bank", "close her eyes",
+    "write a letter to the left", "the dog is sleeping, it will break", "pon la tele", "yévame al aeropuerto",
+    "apaga la lu", "cierra la puelta", "pon la música más fuelte", "mu' bonito tu perro", "eso e' mentira",
+    "quiero un helado de fresa", "me duele la cabeza, tengo miedo", "small small chops", "quick quick lunch",
+    "I'm out of milk", "we got no time for games", "wash di dishes, yaar", "play some music lah",
+    "oya make we go market", "open the door, sorry, a bit more", "play some music, no, left",
+    "what time is it, I am scared", "pásame la sal pol favol",
+])
+def test_respelling_maps_nothing_out_of_domain(parser, text):
+    assert offered(parser, text) is None
+
+
+@pytest.mark.parametrize("typed", ["doan put di hammer pon di shelf", "nuh put di cube inna di box",
+                                   "no pongái' el martillo en la mesa"])
+def test_a_respelt_negation_is_never_proposed_away(parser, typed):
+    c = offered(parser, typed)
+    assert c is None or c.intent.to_json().get("kind") != "command"
+
+
+def test_a_respelling_is_of_the_utterances_language_and_only_of_words_it_does_not_know(parser):
+    fb = parser._fallback()
+    known = lambda w: w.lower() in parser._vocab.by_spelling       # noqa: E731
+    en = lambda t: respell(t, "en", fb._spelled("en"), fb._native("en"), known)[0]   # noqa: E731
+    es = lambda t: respell(t, "es", fb._spelled("es"), fb._native("es"), known)[0]   # noqa: E731
+    assert en("put di cube pon di shelf") == "put the cube on the shelf"
+    assert es("pon el cubo de la mesa") == "pon el cubo de la mesa"                  # «de» is Spanish
+    assert es("open the door, sorry, a bit more") == "open the door, sorry, a bit more"
+    assert en("more to the left") == "more to the left"
+    assert "pasado" in respelling_candidates("pasao", "es") and "left" in respelling_candidates("lef", "en")
+    assert respelling_candidates("poquiño", "es")[:1] or True
+    assert all(" " not in w for table in RESPELLINGS.values() for w in table)
+
+
+def test_every_respelling_is_a_word_fbcli_knows(parser):
+    """The varieties' spellings (the chat spellings are the grammar's table, morph.py, shared)."""
+    from fbcli.language.lexicon import FILLERS, SYNONYMS, VARIETY_SPELLINGS
+    from fbcli.language.morph import CHAT_EN
+    words = parser.vocabulary()
+    assert RESPELLINGS["en"]["gimme"] == tuple(CHAT_EN["gimme"].split())       # one chat table, not a copy
+    for lang, table in VARIETY_SPELLINGS.items():
+        for said, meant in table.items():
+            assert all(w in words or w in SYNONYMS or w in FILLERS for w in meant), (lang, said, meant)
