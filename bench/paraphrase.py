@@ -7,8 +7,9 @@ Rates per part of the paraphrase tables (tests/paraphrase_table.py): "tune" (par
 tuning rows and paraphrases_more.tsv), "held" (paraphrases.tsv's seeded 30 %), "held, clean"
 (the held rows whose text is not also a row tuned on), then one line per writer's set: those
 tuned on (part "writer": paraphrases_fresh.tsv, session 4's writer, tuned on from session 5;
-paraphrases_w1.tsv … paraphrases_w4.tsv) and those held out (any paraphrases_fresh_*.tsv, part
-"fresh": never tuned on). Each line: exact (parsed, right intent), exact or right at the first
+paraphrases_w1.tsv … paraphrases_w11.tsv, each held out and scored once before it was tuned on),
+then the writers' sets pooled, and those held out (any paraphrases_fresh_*.tsv, part "fresh":
+never tuned on; none are in the repository between two sessions' final scores). Each line: exact (parsed, right intent), exact or right at the first
 "did you mean", wrong exact. Then how many utterances of each out-of-domain list (and part) were
 mapped to a proposal (target 0).
 Calibration uses the tuned-on rows only ("tune" and "writer") and near misses made from them
@@ -91,6 +92,9 @@ def report(parser, data: Path | None = None) -> None:
     if data == pt.DATA:
         parts.append(("held, clean", pt.held_clean()))
     parts += [(f"{name} (writer, tuned on)", table) for name, table in pt.by_source("writer", data).items()]
+    writers = pt.by_source("writer", data)
+    if len(writers) > 1:
+        parts.append((f"writers' sets pooled ({len(writers)})", [r for t in writers.values() for r in t]))
     parts += [(f"{name} (HELD OUT)", table) for name, table in pt.by_source("fresh", data).items()]
     for label, table in parts:
         if table:
@@ -98,7 +102,7 @@ def report(parser, data: Path | None = None) -> None:
     lists: dict[tuple[str, str], list] = {}
     for r in pt.ood(data=data):
         lists.setdefault((r.source, r.part), []).append(r)
-    for (name, part), ood in sorted(lists.items(), key=lambda kv: (kv[0][0], pt.PARTS.index(kv[0][1]))):
+    for (name, part), ood in sorted(lists.items(), key=lambda kv: (pt._name_order(kv[0][0]), pt.PARTS.index(kv[0][1]))):
         seen = [(r.text, pt.judge(parser, r.text, {})) for r in ood]
         mapped = [t for t, j in seen if j in ("proposed", "proposed_wrong")]
         exact = [t for t, j in seen if j in ("exact", "exact_wrong")]

@@ -7,12 +7,13 @@ Paraphrase tables (`paraphrases*.tsv`: lang, utterance, meaning code or JSON, pa
   paraphrases_fresh.tsv (session 4's writer; scored once held out, tuned on from session 5),
   paraphrases_w1.tsv, paraphrases_w2.tsv (session 5), paraphrases_w3.tsv, paraphrases_w4.tsv (held out and
   scored once in session 5, then tuned on), paraphrases_w5.tsv, paraphrases_w6.tsv (held out and scored
-  once in session 5, tuned on in session 6);
+  once in session 5, tuned on in session 6), paraphrases_w7.tsv … paraphrases_w11.tsv (held out and
+  scored once in session 6 as paraphrases_fresh_w7.tsv …, tuned on from session 7);
 - held-out writers' sets: any `paraphrases_fresh_*.tsv`; its rows of part "fresh" (or with no part
   column: a writer's three columns dropped in as written) are held out, never tuned on, reported
   per file.
 Out-of-domain lists (`out_of_domain*.tsv`: lang, utterance, part): out_of_domain.tsv ("tune" /
-"held"), writers' lists out_of_domain_fresh.tsv, out_of_domain_w1.tsv … _w6.tsv
+"held"), writers' lists out_of_domain_fresh.tsv, out_of_domain_w1.tsv … _w11.tsv
 ("writer"), and any `out_of_domain_fresh_*.tsv`: every row held out ("fresh"; the part column may
 be left out). The fallback must map none of any list.
 """
@@ -36,10 +37,11 @@ HELD_OOD_GLOB = "out_of_domain_fresh_*.tsv"
 # the bin" read it as the box: two writers' conventions that no grammar can both follow.
 HELD_OOD_MISSES = {
     "chuck the hammer in the bin": "w4 means a rubbish bin; paraphrases.tsv and utterances.tsv read 'bin' as the box",
-    # session 6's held-out writers, scored once at c2d772b: proposed (asked about, never acted on); kept as found
-    "put the pliers for the shelf": "w7 (held out): the unknown 'pliers' is left out as a stray and the rest proposed",
-    "stack the hammer on the crate": "w7 (held out): 'stack' / 'crate' read through as a store on a place",
-    "tráeme un cafecito, porfa": "w9 (held out): «tráeme» read as a give with the unknown object left out",
+    # session 6's held-out writers, scored once at c2d772b (tuned on from session 7): proposed (asked about,
+    # never acted on)
+    "put the pliers for the shelf": "w7: the unknown 'pliers' is left out as a stray and the rest proposed",
+    "stack the hammer on the crate": "w7: 'stack' / 'crate' read through as a store on a place",
+    "tráeme un cafecito, porfa": "w9: «tráeme» read as a give with the unknown object left out",
 }
 _AXES = {"x": "position", "y": "position", "z": "position", "speed": "accuracy", "force": "accuracy"}
 _CORRECTION = re.compile(r"^(x|y|z|speed|force)([+-])([1-5])(?: (\d+(?:\.\d+)?)(mm|cm|m|%))?$")
@@ -98,10 +100,15 @@ def is_held(path: Path) -> bool:
     return path.match(HELD_GLOB) or path.match(HELD_OOD_GLOB)
 
 
+def _name_order(name: str) -> list:
+    """A file name's sort key with its numbers compared as numbers (w2 before w10)."""
+    return [int(t) if t.isdigit() else t for t in re.split(r"(\d+)", name)]
+
+
 def tables(data: Path = DATA) -> list[Path]:
-    """Every paraphrase table in `data`: session 3's first, then the others by name."""
-    found = sorted(data.glob("paraphrases*.tsv"))
-    return sorted(found, key=lambda p: (p.name != TABLE.name, p.name))
+    """Every paraphrase table in `data`: session 3's first, then the others by name (w2 before w10)."""
+    found = data.glob("paraphrases*.tsv")
+    return sorted(found, key=lambda p: (p.name != TABLE.name, _name_order(p.name)))
 
 
 def held_tables(data: Path = DATA) -> list[Path]:
@@ -157,7 +164,7 @@ class OodRow:
 
 
 def ood_lists(data: Path = DATA) -> list[Path]:
-    return sorted(data.glob("out_of_domain*.tsv"))
+    return sorted(data.glob("out_of_domain*.tsv"), key=lambda p: _name_order(p.name))
 
 
 def ood(part: str | None = None, source: str | None = None, data: Path = DATA) -> list[OodRow]:

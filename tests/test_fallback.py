@@ -72,6 +72,13 @@ WRITER_FLOORS = {
     # w5 / w6: held out, scored once in session 5 (39d41e2), tuned on in session 6 (floors at c2d772b)
     "paraphrases_w5.tsv": (150, 115, 134, 2),
     "paraphrases_w6.tsv": (150, 90, 121, 5),
+    # w7 … w11: held out in session 6 (paraphrases_fresh_w7.tsv …), scored once at c2d772b, tuned on from
+    # session 7; floors at 014906e, one row under its exact and first-ask counts
+    "paraphrases_w7.tsv": (150, 49, 74, 1),
+    "paraphrases_w8.tsv": (150, 69, 115, 2),
+    "paraphrases_w9.tsv": (150, 77, 106, 2),
+    "paraphrases_w10.tsv": (150, 42, 73, 0),
+    "paraphrases_w11.tsv": (150, 105, 116, 1),
 }
 
 
