@@ -17,10 +17,9 @@ def parser():
 _candidate = offered
 
 
+# (set apart by a comma at an edge, "zorp, move it a little to the left" is understood exactly since
+# session 7: readings.py, tests/test_paraphrase_classes.py)
 @pytest.mark.parametrize("typed,proposed", [
-    ("zorp, move it a little to the left", "move it a little to the left"),     # a clause of its own
-    ("a bit more to the left, blicket", "a bit more to the left"),
-    ("más a la izquierda, zorp", "más a la izquierda"),
     ("zorp move it a little to the left", "move it a little to the left"),      # right before the verb
     ("zorp ponlo a la izquierda", "ponlo a la izquierda"),
     ("zorp could you move it a little to the left", "could you move it a little to the left"),
@@ -28,7 +27,6 @@ _candidate = offered
                                                                                 # ("make it" + a correction: session 6)
     ("scoot it left a bit zorp", "scoot it left a bit"),                       # after a hedge's amount
     ("a bit more gently zorp", "a bit more gently"),                           # after an adverb
-    ("zorp, wonderful", "wonderful"),            # set apart by a comma: counts for no share of the words
     ("zorp that's lovely", "that's lovely"),     # before a copula's contraction
 ])
 def test_an_unknown_word_outside_the_request_is_left_out_and_asked_about(parser, typed, proposed):

@@ -85,11 +85,19 @@ def test_a_byte_that_could_not_be_decoded_is_never_read_around(parser, text):
         parser.parse(text)
 
 
-def test_meaningful_edge_words_keep_their_meaning_without_punctuation(parser):
-    """"right" is a marker only when punctuation sets it apart; else it is the direction it is."""
+@pytest.mark.parametrize("text,word", [
+    ("right a tad more towards me", "right"), ("right slower please", "right"), ("ok a bit more", "ok"),
+    ("vale un poco más", "vale"),
+])
+def test_meaningful_edge_words_keep_their_meaning_without_punctuation(parser, text, word):
+    """"right", "ok", «vale» are markers only when punctuation sets them apart before a request that
+    stands on its own; else every reading keeps the word where it was, and nothing is acted on
+    without it ("right a tad more towards me" is no move towards me)."""
     assert parser.parse("right a bit").to_json()["direction"] == 1
-    assert parser._readings().read("right a tad more towards me") == [] or all(
-        "right" in r.text for r in parser._readings().read("right a tad more towards me"))
+    readings = parser._readings().read(text)
+    assert all(r.text.split()[0].lower() == word for r in readings if not r.danger), readings
+    with pytest.raises(ParseError):
+        parser.parse(text)
 
 
 def test_the_dropped_words_weigh_in_the_language(parser):
@@ -229,10 +237,11 @@ def test_in_grammar_text_never_builds_a_reading(monkeypatch):
 
 
 _WRAPS = {"en": ["mate, {}", "{}, buddy", "och, {}", "okay so {}", "{}, yeah?", "could you {}",
-                 "I should like you to {}", "{}, no, left", "{}, sorry, a bit more", "left, I mean, {}"],
+                 "I should like you to {}", "{}, no, left", "{}, sorry, a bit more", "left, I mean, {}",
+                 "Robbie, {}", "{}, Kwame"],
           "es": ["tío, {}", "{}, güey", "oye, {}", "{}, ¿vale?", "¿me harías el favor de {}?",
                  "{}, no, a la izquierda", "{}, perdón, un poco más", "más a la izquierda, digo, {}",
-                 "{}… no, mejor más arriba"]}
+                 "{}… no, mejor más arriba", "Pepito, {}", "{}, miarma"]}
 
 
 def _decorated():

@@ -191,6 +191,8 @@ class IntentBuilder:
     go_easy = _const(Correction("accuracy", "force", -1, NOT_SO))       # "go easy on it"
     calm = _const(Correction("accuracy", "speed", -1, NOT_SO))          # "ve con calma", "ease off"
 
+    reversed = _const(Correction(None, None, None, None, None, elliptical=True, reverse=True))  # "the other way"
+
     def elliptical(self, children):
         level = _first(children, Level)
         return Correction(None, None, None, level.n if level else NO_HEDGE, _first(children, Amount),

@@ -264,3 +264,49 @@ def _clauses(tokens: list[str]) -> list[list[str]]:
     if cur:
         out.append(cur)
     return out
+
+
+# Words fbcli does not know that still say something when they stand alone at an edge: a negation or
+# refusal in any variety ("never, …", «nunca, …», Jamaican "nuh", Mexican «nel», Scots "nae"), a
+# time that is not now ("tomorrow, put …"), a question, a manner or direction the grammar has no word
+# for ("…, sideways", "…, clockwise"). Such a word is never left out as a name or a vocative.
+SAYS_SOMETHING = frozenset(fold(w) for w in """
+never nunca jamás jamas tampoco nope nah naw nae nay nuh nuhn nel nop nopes nones negative negativo
+nein non nee niet nay-nay incorrect incorrecto wrong equivocado mal cancel cancela abort undo
+tomorrow tonight yesterday afterwards afterward eventually someday sometime soon later tmrw tmr
+ayer anoche después despues luego antes mañana manana pronto
+why whoever whatever porqué porque qué que quién quien cuándo cuando cómo como dónde donde
+except unless instead otherwise sino salvo excepto aunque although though however but pero
+twice thrice again twice-over dos veces
+sideways sidewise clockwise anticlockwise counterclockwise widdershins diagonal diagonally upside upright
+vertical vertically horizontal horizontally parallel perpendicular rotate rotated turn turned flip flipped
+diagonalmente vertical horizontal girado gira voltea volteado boca abajo arriba abajo
+upstairs downstairs outside inside underneath beneath behind beyond
+fuera dentro debajo detrás encima
+""".split())
+MAX_UNKNOWN_EDGE = 2      # words in a clause of unknown words at an edge ("pura vida, …", "…, miarma")
+
+
+def unknown_edge_clauses(tokens: list[str], meaningless: Callable[[str], bool]) -> list[str]:
+    """`tokens` without a clause at the start or the end made of one or two words that fbcli does
+    not know and that say nothing by themselves (`meaningless(word)`, and none of SAYS_SOMETHING):
+    a name, a vocative or an interjection of a variety no list has ("Robbie, a bit more to the left",
+    "…, miarma", «púchica, …»). Only a clause set apart by punctuation (a comma, "!", "…"), and only
+    when another clause with words is left; the caller still has to parse what is left."""
+    cl = _clauses(tokens)
+    if len(cl) < 2:
+        return tokens
+
+    def loose(clause: list[str]) -> bool:
+        words = [t for t in clause if is_word(t)]
+        return (0 < len(words) <= MAX_UNKNOWN_EDGE and all(
+            w.isalpha() and fold(w) not in SAYS_SOMETHING and not fold(w).endswith(("ly", "mente"))
+            and meaningless(w) for w in words))
+
+    first, last = 0, len(cl)
+    if loose(cl[0]) and not is_word(cl[0][-1]):
+        first = 1
+    if last - first >= 2 and loose(cl[-1]) and not is_word(cl[-2][-1]):
+        last -= 1
+    kept = [t for c in cl[first:last] for t in c]
+    return kept if any(is_word(t) for t in kept) else tokens

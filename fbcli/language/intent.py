@@ -55,19 +55,26 @@ class Correction:
     elliptical: bool = False
     lang: str = "en"
     kind: str = "correction"
+    reverse: bool = False         # "the other way", «al revés»: the last correction's direction turned round
 
     def to_json(self) -> dict[str, Any]:
-        return {"kind": "correction", "feedback": self.feedback, "axis": self.axis,
-                "direction": self.direction, "level": self.level,
-                "amount": self.amount.to_json() if self.amount else None,
-                "elliptical": self.elliptical, "lang": self.lang}
+        out = {"kind": "correction", "feedback": self.feedback, "axis": self.axis,
+               "direction": self.direction, "level": self.level,
+               "amount": self.amount.to_json() if self.amount else None,
+               "elliptical": self.elliptical, "lang": self.lang}
+        if self.reverse:                  # an added key, present only when true (docs/interfaces.md)
+            out["reverse"] = True
+        return out
 
     def resolved(self, previous: "Correction") -> "Correction":
-        """Fill an elliptical correction's feedback, axis and direction from the previous one."""
-        return replace(self, feedback=previous.feedback, axis=previous.axis,
-                       direction=previous.direction,
+        """Fill an elliptical correction's feedback, axis and direction from the previous one (the
+        direction turned round when it says "the other way"), its level too when it has none."""
+        direction = previous.direction
+        if self.reverse and direction is not None:
+            direction = -direction
+        return replace(self, feedback=previous.feedback, axis=previous.axis, direction=direction,
                        level=self.level if self.level is not None else previous.level,
-                       amount=self.amount or None, elliptical=False)
+                       amount=self.amount or None, elliptical=False, reverse=False)
 
 
 @dataclass(frozen=True)
@@ -104,7 +111,8 @@ def intent_from_json(d: dict[str, Any]) -> Intent:
         am = d.get("amount")
         return Correction(d.get("feedback"), d.get("axis"), d.get("direction"), d.get("level"),
                           Amount(float(am["value"]), am["unit"]) if am else None,
-                          bool(d.get("elliptical", False)), d.get("lang", "en"))
+                          bool(d.get("elliptical", False)), d.get("lang", "en"),
+                          reverse=bool(d.get("reverse", False)))
     if kind == "approval":
         return Approval(d.get("lang", "en"))
     if kind == "meta":

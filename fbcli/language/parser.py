@@ -45,10 +45,27 @@ _SPLICE_KINDS = (frozenset("in on at into onto to inside en a sobre al dentro en
                  frozenset("the el la los las".split()))
 
 
+# A question tag after the request asks for agreement, never a direction: "a touch more, right?",
+# "more to the left, no?", «un poco más, ¿verdad?». Only set apart by a comma and with its question
+# mark ("more to the left, right" may be a self-correction; "right?" alone is a question).
+_TAG_QUESTION = re.compile(r"[,;]\s*¿?\s*(?:right|correct|yeah|yes|ok|okay|alright|all right|no|eh|innit|yeah\s+no"
+                           r"|vale|s[ií]|verdad|cierto|no\s+es\s+cierto|de\s+acuerdo|ok\s+then)\s*\?+\s*$", re.I)
+
+
+def without_tag_question(text: str) -> str:
+    """`text` without a question tag at its end (above), when something is left before it."""
+    m = _TAG_QUESTION.search(text)
+    if m and _WORD_CHAR.search(text, 0, m.start()):
+        return text[:m.start()]
+    return text
+
+
 def _self_standing(intent: Intent) -> bool:
     """A command, a meta request, or a correction that names its own direction: what may follow a
     dropped "right," / "no," at the start (not "a bit more", nor "thanks" after "no,")."""
     if intent.kind in ("command", "meta"):
+        return True
+    if intent.kind == "correction" and intent.reverse:       # "no, the other way": it names its own turn
         return True
     return intent.kind == "correction" and not intent.elliptical and intent.direction is not None
 
@@ -84,6 +101,8 @@ class Parser:
             raise ParseError("That line holds a NUL character (^@); nothing was done.",
                              "Esa línea contiene un carácter NUL (^@); no se ha hecho nada.",
                              lang=self._vocab.guess_lang(text.replace("\x00", " ")))
+        if "?" in text:
+            text = without_tag_question(text)
         norm = normalise(text)
         if not norm.strip():
             raise ParseError.empty()
@@ -101,10 +120,12 @@ class Parser:
             # would only have let the search stretch an out-of-domain request ("oye, pásame la sal")
             found = None
             for reading in readings:
+                if reading.exact_only:
+                    continue
                 found = self._nearest_reading(reading)
                 if found is not None:
                     break
-            if not readings:
+            if not any(not r.exact_only for r in readings):
                 found = self.nearest(norm, err.suggestion, clauses=text)
             err.candidate = found or self._spelled(norm, err.suggestion)
         raise err

@@ -21,7 +21,8 @@ import unicodedata
 from dataclasses import dataclass, field
 
 from fbcli.language import repair
-from fbcli.language.edges import Edges
+from fbcli.language import lexicon, spelling
+from fbcli.language.edges import Edges, unknown_edge_clauses
 from fbcli.language.frames import Frames
 from fbcli.language.morph import CHAT_EN, CHAT_ES, Morphology, diminutive_bases, undrawn
 from fbcli.language.tokens import fold, is_word, join, match_at, phrase_index, tokenise
@@ -42,6 +43,8 @@ class Reading:
     dropped: dict = field(default_factory=lambda: {"en": 0, "es": 0})
     repaired_from: str | None = None
     danger: bool = False     # a word that may mean a direction was dropped at the start ("right, …")
+    exact_only: bool = False  # taken only if it parses: the fallback never searches from it (an
+                              # unknown word it left out is the fallback's own stray to judge)
 
 
 class Readings:
@@ -56,6 +59,7 @@ class Readings:
                 lang = "en" if t.startswith("EN_") else "es" if t.startswith("ES_") else None
                 self._by_fold[lang].setdefault(fold(spelling), spelling)
         self._known = frozenset(vocab.by_spelling)
+        self._spellings = sorted(self._known)
         # a list's phrase that is an utterance by itself is set apart by punctuation only
         known = set().union(*self._by_fold.values())
         self.edges = Edges(lambda p: any(w in known for w in p.split()) and parses(p))
@@ -87,6 +91,9 @@ class Readings:
         whole, dropped, danger = self._rework(tokens, lang)
         if _content(whole) != _content(tokens):
             out.append(Reading(join(whole), dropped, None, danger))
+        bare = unknown_edge_clauses(whole, self._says_nothing)
+        if bare != whole:              # "Robbie, …", "…, miarma": for an exact parse only
+            out.append(Reading(join(bare), dropped, None, danger, exact_only=True))
         return out
 
     def _rework(self, tokens: list[str], lang: str | None) -> tuple[list[str], dict, bool]:
@@ -101,6 +108,19 @@ class Readings:
         s2 = self.edges.strip(toks, lang or "en")
         dropped = {k: s.dropped[k] + s2.dropped[k] for k in s.dropped}
         return s2.tokens, dropped, s.danger or s2.danger
+
+    def _says_nothing(self, word: str) -> bool:
+        """Whether `word` is no word of the grammar nor of the lexicon (a synonym, a verb, a word
+        that turns a meaning), nor a misspelling of a word of the grammar: a name or a vocative."""
+        low = word.lower()
+        if self.known(low) or fold(low) in self._by_fold[None] or fold(low) in self._by_fold["en"] \
+                or fold(low) in self._by_fold["es"]:
+            return False
+        if low in lexicon.SYNONYMS or lexicon.is_verb(low) or low in lexicon.MEANING_WORDS:
+            return False
+        if low in CHAT_EN or low in CHAT_ES or any(self.known(f) for f in undrawn(low)):
+            return False
+        return not spelling.close(low, self._spellings, n=1)
 
     def _word(self, tok: str, lang: str | None) -> str:
         """An unknown word as the grammar spells it (chat, drawn-out letters, verb forms), else itself."""

@@ -6,7 +6,9 @@ after an X the robot has no words for is not taken).
 Strong markers ("I mean", "quiero decir", "digo", "mejor dicho", "o sea", "scratch that") repair
 wherever they stand; weak ones ("no", "sorry", "wait", "actually", «perdón», «mejor», «espera») only
 right after punctuation ("left, no, right"), so "no tan rápido" or "sorry, could you …" are not
-repairs. A run of markers ("no, no, I mean", «no, mejor») counts as one.
+repairs. A run of markers ("no, no, I mean", «no, mejor», "no, um, wait") counts as one; a hesitation
+("um", «este») is a marker only in such a run. `markers()` is the one marker list: the fallback's
+clause reading (clauses.py) takes its words from it too.
 """
 from __future__ import annotations
 
@@ -14,15 +16,67 @@ from dataclasses import dataclass
 
 from fbcli.language.tokens import is_word, match_at, phrase_index
 
-STRONG = phrase_index("""i mean|i meant|i meant to say|i mean to say|what i meant was|what i mean is|
+# The one list of self-repair markers, for the readings (here) and the fallback (clauses.py, through
+# `markers()`): phrases separated by "|".
+_STRONG = """i mean|i meant|i meant to say|i mean to say|what i meant was|what i mean is|
     i should say|i should have said|let me rephrase|scratch that|make that|or rather|correction|
     quiero decir|quise decir|mejor dicho|o sea|digo|rectifico|corrijo|me equivoqué|me confundí|
-    qué digo|miento|perdón quise decir""".replace("\n", " ").split("|"))
-WEAK = phrase_index("""no|no no|no no no|nope|nah|sorry|so sorry|i'm sorry|oops|whoops|my bad|wait|no wait|
-    wait no|hang on|actually|actually no|no actually|rather|sorry no|no sorry|uh no|er|erm|um|uh|
+    qué digo|miento|perdón quise decir"""
+_WEAK = """no|no no|no no no|nope|nah|sorry|so sorry|i'm sorry|oops|whoops|my bad|wait|no wait|
+    wait no|hang on|actually|actually no|no actually|rather|sorry no|no sorry|uh no|
     perdón|perdona|perdone|disculpa|disculpe|espera|espérate|mejor|no mejor|más bien|bueno no|ay no|
-    uy|uy no|ay|no espera|eh|este|no perdón|perdón no|mmm no|ups""".replace("\n", " ").split("|"))
-OPENING = phrase_index(["mejor", "más bien", "rather", "actually", "better"])
+    uy|uy no|ay|no espera|no perdón|perdón no|mmm no|ups|instead"""
+_HESITATIONS = "er|erm|um|umm|uh|uhm|eh|este|hmm|hm|mmm|ah|oh"   # markers only beside another one
+_OPENINGS = "mejor|más bien|rather|actually|better|instead|digo"
+_CONTRASTS = "but|pero|sino"
+
+
+def _phrases(block: str) -> frozenset[tuple[str, ...]]:
+    return frozenset(tuple(p.split()) for p in (x.strip() for x in block.replace("\n", " ").split("|")) if p)
+
+
+@dataclass(frozen=True)
+class Markers:
+    """Self-repair markers (lower case word tuples). `strong` repair wherever they stand ("I mean",
+    «o sea»); `weak` only set apart by punctuation ("left, no, right": not "no tan rápido");
+    `hesitations` ("um", «este») only in a run with another marker ("no, um, wait"); `openings` lead
+    the repair right after another marker or at a clause's start («no, mejor Y», "rather Y");
+    `contrasts` ("but", «pero», «sino») put what follows them first (the fallback reads them)."""
+
+    strong: frozenset
+    weak: frozenset
+    hesitations: frozenset
+    openings: frozenset
+    contrasts: frozenset
+
+    @property
+    def words(self) -> frozenset[str]:
+        """Every word of a strong or weak marker: a clause made only of them is a marker."""
+        return frozenset(w for p in self.strong | self.weak for w in p)
+
+    @property
+    def pairs(self) -> frozenset[tuple[str, str]]:
+        """The two-word strong and weak markers ("i mean", "no wait", «o sea», «más bien»)."""
+        return frozenset(p for p in self.strong | self.weak if len(p) == 2)
+
+
+_MARKERS = Markers(_phrases(_STRONG), _phrases(_WEAK), _phrases(_HESITATIONS), _phrases(_OPENINGS),
+                   _phrases(_CONTRASTS))
+
+
+def markers() -> Markers:
+    """The one list of self-repair markers (both languages), shared by readings.py and clauses.py."""
+    return _MARKERS
+
+
+def _index(phrases) -> dict[int, set[tuple[str, ...]]]:
+    return phrase_index(" ".join(p) for p in phrases)
+
+
+STRONG = _index(_MARKERS.strong)
+WEAK = _index(_MARKERS.weak)
+HESITATION = _index(_MARKERS.hesitations)
+OPENING = _index(_MARKERS.openings)
 
 
 @dataclass(frozen=True)
@@ -68,7 +122,7 @@ def _markers(tokens: list[str], i: int, after_mark: bool) -> int:
             break
         k = match_at(tokens, m, STRONG)
         if not k and (after_mark or count):
-            k = match_at(tokens, m, WEAK)
+            k = match_at(tokens, m, WEAK) or (match_at(tokens, m, HESITATION) if count else 0)
             if k and m + k < n and is_word(tokens[m + k]) and not (count and match_at(tokens, m, OPENING) == k):
                 k = 0
         if not k:

@@ -511,6 +511,7 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         '_again',
         '_press_verb EN_IT back_dir _pos_tail',
         '_give_verb EN_IT EN_BACK corr_body',
+        'reverse_the',
     ),
     'couple': (
         'A EN_COUPLE EN_OF',
@@ -765,6 +766,10 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         '_det EN_NEAR _part',
         '_det EN_FRONT',
     ),
+    'reverse_the': (
+        'EN_THE EN_OTHER EN_WAY',
+        'EN_THE EN_OTHER EN_DIRECTION',
+    ),
     'show_what': (
         'EN_PARAMETERS',
         'EN_WHAT EN_YOUVE EN_LEARNED',
@@ -845,6 +850,7 @@ PHRASES: dict[str, tuple[str, ...]] = {
     'EN_CRUSH': ('crush',),
     'EN_DEAL': ('deal',),
     'EN_DECREASE': ('decrease',),
+    'EN_DIRECTION': ('direction',),
     'EN_DO': ('do',),
     'EN_DOES': ('does',),
     'EN_DONE': ('done',),

@@ -1,0 +1,132 @@
+"""Session 7's general classes of how people talk (docs/language.md, "Session 7: classes"): each one
+understood exactly in both languages, each guarded where it could turn a meaning around, and none
+of them ever turns an out-of-domain request into an act. A test here fails when its class breaks."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from fake_robot import FakeRobot
+
+from fbcli.language import ParseError, Parser
+from fbcli.language.intent import Correction, intent_from_json
+
+
+@pytest.fixture(scope="module")
+def parser():
+    return Parser()
+
+
+def _same(parser, typed, meant):
+    """`typed` parses exactly, to what the in-grammar `meant` means (its lang included)."""
+    assert parser.parse(typed) == parser.parse_exact(meant), typed
+
+
+def _refused_or_asked(parser, text):
+    """`text` is never acted on (no exact intent)."""
+    with pytest.raises(ParseError):
+        parser.parse(text)
+
+
+# ---------------------------------------------------------------- "the other way", «al revés»
+@pytest.mark.parametrize("text", [
+    "the other way", "other way", "the other way now", "no, the other way", "nope, other way", "go the other way",
+    "go back the other way", "the opposite way", "in the opposite direction", "the other direction",
+    "reverse direction", "the other way round", "you're going the wrong way", "try the other way",
+    "al revés", "no, al revés", "para el otro lado", "pa'l otro lado", "no, pa'l otro lado", "hacia el otro lado",
+    "en sentido contrario", "en la otra dirección", "muévelo al revés", "vas al revés", "al contrario",
+])
+def test_the_other_way_is_an_ellipsis_turned_round(parser, text):
+    c = parser.parse(text)
+    assert isinstance(c, Correction) and c.elliptical and c.reverse and c.direction is None
+    assert c.to_json()["reverse"] is True
+
+
+def test_reverse_is_an_added_key_present_only_when_true(parser):
+    assert "reverse" not in parser.parse("a bit more to the left").to_json()
+    assert "reverse" not in parser.parse("much more").to_json()
+    j = parser.parse("al revés").to_json()
+    assert intent_from_json(j) == parser.parse("al revés")
+
+
+def test_the_other_way_turns_the_last_corrections_direction():
+    last = Correction("position", "x", -1, 2)
+    got = Correction(None, None, None, None, elliptical=True, reverse=True).resolved(last)
+    assert (got.axis, got.direction, got.level, got.elliptical, got.reverse) == ("x", 1, 2, False, False)
+    assert Correction(None, None, None, 4, elliptical=True).resolved(last).direction == -1   # "much more": same way
+
+
+def test_the_session_moves_the_other_way(tmp_path):
+    from fbcli.dialogue import Session
+    from taskdb import TaskDB, load_library
+    robot = FakeRobot()
+    db = TaskDB.open(str(tmp_path / "t.sqlite3"))
+    try:
+        s = Session(db=db, library=load_library(), rng=np.random.default_rng(3), robot_factory=lambda: robot,
+                    user="ana")
+        s.handle("put the cube in the middle of the table")
+        left = s.handle("a little more to the left")
+        x0 = left.to_json()["robot"]["object_position"][0]
+        t = s.handle("no, the other way")
+        assert t.ok, t.message
+        assert (t.intent.axis, t.intent.direction, t.intent.level) == ("x", 1, 2)
+        assert t.to_json()["robot"]["object_position"][0] > x0
+        assert s.handle("al revés").intent.direction == -1          # and back again
+    finally:
+        robot.close()
+        db.close()
+
+
+# ---------------------------------------------------------------- a question tag is no direction
+@pytest.mark.parametrize("typed,meant", [
+    ("a touch more, right?", "a touch more"),               # not "a touch more to the right"
+    ("a bit more, right?", "a bit more"),
+    ("more to the left, right?", "more to the left"),
+    ("faster, no?", "faster"),
+    ("un poco más, ¿verdad?", "un poco más"),
+    ("más a la izquierda, ¿no?", "más a la izquierda"),
+    ("put the cube on the shelf, ok?", "put the cube on the shelf"),
+])
+def test_a_question_tag_after_a_request_is_left_out(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+def test_a_direction_said_as_a_question_or_without_its_mark_stays_one(parser):
+    assert parser.parse("right?").direction == 1                 # alone: the direction asked about
+    with pytest.raises(ParseError) as e:
+        parser.parse("more to the left, right")                  # no question mark: perhaps a repair
+    assert e.value.candidate is None or e.value.candidate.intent.direction in (None, 1)
+
+
+# ---------------------------------------------------------------- unknown names and vocatives at an edge
+@pytest.mark.parametrize("typed,meant", [
+    ("Robbie, a bit more to the left", "a bit more to the left"),        # a name
+    ("a bit more to the left, Robbie.", "a bit more to the left"),
+    ("put the cube on the shelf, Kwame", "put the cube on the shelf"),
+    ("Zorblat! much slower", "much slower"),
+    ("más a la derecha, ho", "más a la derecha"),                        # a vocative no list has
+    ("pon el martillo en la estantería, carallo", "pon el martillo en la estantería"),
+    ("púchica, muchísimo más a la derecha", "muchísimo más a la derecha"),  # an interjection no list has
+    ("pura vida, así está bien", "así está bien"),                       # two unknown words
+    ("zorp, move it a little to the left", "move it a little to the left"),   # once asked about (strays.py)
+    ("a bit more to the left, blicket", "a bit more to the left"),
+    ("más a la izquierda, zorp", "más a la izquierda"),
+    ("zorp, wonderful", "wonderful"),
+])
+def test_an_unknown_word_set_apart_at_an_edge_is_left_out(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", [
+    "never, put the cube on the shelf",        # a negation or refusal no list has is never left out
+    "nunca, pon el cubo en la mesa",
+    "nuh, faster",                             # Jamaican "not"
+    "nel, más rápido",                         # Mexican «no»
+    "put the cube on the shelf, tomorrow",     # a time that is not now
+    "put the cube on the shelf, sideways",     # a manner the grammar has no word for
+    "move it left, diagonally",
+    "more to the left, lfet",                  # a misspelt word of the grammar: not a name
+    "Robbie more to the left",                 # not set apart by punctuation
+    "Robbie, Zorblat",                         # nothing left
+])
+def test_an_edge_word_that_says_something_is_never_left_out(parser, text):
+    _refused_or_asked(parser, text)
