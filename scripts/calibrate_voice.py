@@ -44,12 +44,17 @@ CONFIRM_QUANTILE = 0.01    # the band's right rows below the confirm threshold
 
 
 def code_key(settings: dict | None = None) -> str:
-    """What decoding a fixture depends on: the decoder's settings (`settings` over DECODER_SETTINGS)
-    and evidence version, and the FSG."""
+    """What decoding a fixture depends on: the decoder's settings (`settings` over DECODER_SETTINGS),
+    the front end (denoise.FrontEnd with the `settings` named after its fields), the evidence
+    version, and the FSG."""
+    from dataclasses import asdict
+
     from fbcli.voice import decoder
+    from fbcli.voice.denoise import FrontEnd
     from fbcli.voice.engine import compile_grammar
     from fbcli.voice.models import find_model
-    h = hashlib.sha256(json.dumps([{**decoder.DECODER_SETTINGS, **(settings or {})}, decoder.EVIDENCE_VERSION],
+    front, options = FrontEnd.split(settings)
+    h = hashlib.sha256(json.dumps([{**decoder.DECODER_SETTINGS, **options}, decoder.EVIDENCE_VERSION, asdict(front)],
                                   sort_keys=True).encode())
     h.update(Path(compile_grammar(find_model("en")).fsg_path).read_bytes())
     return h.hexdigest()[:16]

@@ -5,7 +5,8 @@
                                              [--set option=value ...] [--warps 0.94,1.0,1.06]
 
 Decodes the calib part of every fixture set with the options given over decoder.DECODER_SETTINGS
-(cached with scripts/calibrate_voice.py's rows, keyed by the settings) and prints, per set and
+or, named after a field of denoise.FrontEnd, over the shipped front end (`--set noise=minstats`,
+`--set trim_s=0.15`; cached with scripts/calibrate_voice.py's rows, keyed by both) and prints, per set and
 condition, how many in-grammar first hypotheses are right and complete, and the decode time over
 the audio time in the worker processes. `--cv`: a 3-fold cross-validation by file of the whole
 calibration (scripts/calibrate_voice.fit: the logistic, then the bands) — each fold fitted on the

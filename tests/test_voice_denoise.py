@@ -63,3 +63,35 @@ def test_dither_is_repeatable_and_fills_digital_silence():
     a, b = denoise.dither(silence), denoise.dither(silence)
     assert np.array_equal(a.samples, b.samples)
     assert set(np.unique(a.samples)) <= {-1, 0, 1} and np.count_nonzero(a.samples) > 4000
+
+
+def test_front_end_options_are_split_from_the_decoder_options():
+    front, rest = denoise.FrontEnd.split({"gain_floor_db": -20.0, "noise": "minstats", "topn": 8})
+    assert front.gain_floor_db == -20.0 and front.noise == "minstats" and rest == {"topn": 8}
+    assert denoise.FrontEnd.split(None) == (denoise.FrontEnd(), {})
+
+
+def test_tracked_noise_follows_a_noise_that_changes_level():
+    rng = np.random.default_rng(4)
+    power = rng.exponential(1.0, size=(400, 8))
+    power[200:] *= 100.0                                  # the noise 20 dB louder half way
+    est = denoise.tracked_noise(power, window=60, bias=1.5)
+    assert 0.3 < est[100].mean() < 3.0 and 30.0 < est[300].mean() < 300.0
+
+
+def test_trim_cuts_the_noise_around_the_speech_and_the_gate_quietens_it():
+    speech = _speech()
+    pause = np.zeros(16000, dtype=np.int16)
+    padded = audio.Audio(np.concatenate([pause, speech.samples, pause]), 16000)
+    noisy = audio.add_white_noise(padded, 10.0, np.random.default_rng(5))
+    trimmed = denoise.suppress_noise(noisy, denoise.FrontEnd(trim_s=0.1))
+    loud = np.flatnonzero(np.abs(speech.samples.astype(np.int32)) > 0.01 * np.abs(speech.samples).max())
+    extent = int(loud[-1] - loud[0])                      # the speech itself, without its own pauses
+    assert extent < len(trimmed.samples) < extent + 2 * 0.1 * 16000 + 4000, (extent, len(trimmed.samples))
+    plain = denoise.suppress_noise(noisy)
+    gated = denoise.suppress_noise(noisy, denoise.FrontEnd(gate_db=20.0))
+    lead = slice(0, 12000)                                # the pause before the speech
+
+    def power(a):
+        return float(np.mean(a.samples[lead].astype(np.float64) ** 2))
+    assert power(gated) < power(plain) / 10.0

@@ -19,7 +19,7 @@ import numpy as np
 from fbcli.voice import confidence as conf_mod
 from fbcli.voice.audio import RATE, Audio, frame_power
 from fbcli.voice.calibration import CALIBRATION
-from fbcli.voice.denoise import NOISY_BELOW_DB, prepare
+from fbcli.voice.denoise import FrontEnd, prepare
 from fbcli.voice.errors import VoiceError, extra_missing
 from fbcli.voice.models import AcousticModel
 
@@ -103,8 +103,10 @@ class Recognizer:
         self.calibration = calibration or default_calibration()
         self.suppress_noise = suppress_noise   # clean noisy recordings first (denoise.prepare)
         self.grammar = None          # engine.CompiledGrammar, when built by engine.open_recognizer
-        # pocketsphinx options over DECODER_SETTINGS (scripts/voice_levers.py measures them)
-        self.settings = {**DECODER_SETTINGS, **(settings or {})}
+        # `settings`: front-end options (denoise.FrontEnd's fields) and pocketsphinx options over
+        # DECODER_SETTINGS (scripts/voice_levers.py measures them)
+        self.front, options = FrontEnd.split(settings)
+        self.settings = {**DECODER_SETTINGS, **options}
         t0 = time.perf_counter()
         try:
             self._dec = Decoder(hmm=model.hmm, dict=model.dictionary, lm=None, samprate=RATE,
@@ -148,7 +150,7 @@ class Recognizer:
         t0 = time.perf_counter()
         if not len(audio.samples) or int(np.max(np.abs(audio.samples.astype(np.int32)))) < SILENCE_PEAK:
             return Recognition("", 0.0, None, 0, 0.0, audio.seconds, time.perf_counter() - t0)
-        audio, snr, denoised = prepare(audio, NOISY_BELOW_DB if self.suppress_noise else float("-inf"))
+        audio, snr, denoised = prepare(audio, None if self.suppress_noise else float("-inf"), self.front)
         raw = audio.raw()
         heard, s_g, post, frames, words = self._decode(GRAMMAR_SEARCH, raw)
         speech = speech_frames(audio)

@@ -4,22 +4,57 @@ The en-us acoustic model was trained on clean read speech; stationary background
 (fans, white noise) fills the upper filterbank channels and the recogniser loses the
 words. When the estimated SNR of a recording is low, its short-time spectrum is
 cleaned first, by the MMSE log-spectral amplitude estimator of Ephraim and Malah (1985)
-with the decision-directed a-priori SNR. The noise spectrum is the mean power of the
-quietest frames, so it needs some pause in the recording (push-to-talk and the fixtures
-have lead-in and lead-out); clean recordings are passed through unchanged.
+with the decision-directed a-priori SNR. `FrontEnd` holds how: the noise spectrum (the mean
+power of the quietest frames, which needs some pause in the recording — push-to-talk and the
+fixtures have lead-in and lead-out — or a tracked minimum), the gain floor, speech-presence
+weighting, band limits, and a gate on the frames that hold no speech. Clean recordings are
+passed through unchanged.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass, fields, replace
+
 import numpy as np
+from scipy.ndimage import binary_dilation, minimum_filter1d
 from scipy.special import exp1
 
-from fbcli.voice.audio import Audio, frame_power
+from fbcli.voice.audio import RATE, Audio, frame_power
 
 NOISY_BELOW_DB = 30.0   # estimated SNR under which a recording is cleaned (docs/voice.md)
 FFT, HOP = 512, 128     # 32 ms windows, 8 ms hop at 16 kHz (square-root Hann: perfect reconstruction)
 QUIET_FRACTION = 0.15   # the quietest 15 % of the frames estimate the noise spectrum
 ALPHA = 0.98            # decision-directed smoothing of the a-priori SNR
 GAIN_FLOOR_DB = -25.0   # never attenuate more than this (less musical noise)
+
+
+@dataclass(frozen=True)
+class FrontEnd:
+    """How a recording is cleaned before decoding; the defaults are what fbcli ships (docs/voice.md,
+    "Noise"). scripts/voice_levers.py measures other values (`--set field=value`)."""
+
+    noisy_below_db: float = NOISY_BELOW_DB   # clean only recordings whose estimated SNR is under this
+    noise: str = "quiet"           # noise spectrum: "quiet" (mean of the quietest frames), "minstats"
+    quiet_fraction: float = QUIET_FRACTION
+    minstats_window_s: float = 1.0  # minimum statistics: the window the smoothed power's minimum is over
+    minstats_bias: float = 1.5     # ... and its bias compensation (the minimum underestimates the mean)
+    over: float = 1.0              # noise over-estimation factor
+    alpha: float = ALPHA
+    gain_floor_db: float = GAIN_FLOOR_DB
+    absence: float = 0.0           # a-priori speech absence probability q (OM-LSA, Cohen 2001); 0: plain LSA
+    band_low_hz: float = 0.0       # bins outside [low, high] get the floor gain
+    band_high_hz: float = RATE / 2
+    gate_db: float = 0.0           # frames with no speech attenuated by this much more (0: no gate)
+    gate_over_db: float = 6.0      # a frame holds speech: its cleaned power this far over the noise's
+    gate_peak_db: float = 0.0      # ... and no more than this under the loud frames' (0: no such limit)
+    trim_s: float = -1.0           # cut to the speech found +- this many seconds (negative: no cut)
+
+    @classmethod
+    def split(cls, options: dict | None) -> tuple["FrontEnd", dict]:
+        """(the front end with the options named after its fields, the other options)."""
+        names = {f.name for f in fields(cls)}
+        options = options or {}
+        mine = {k: v for k, v in options.items() if k in names}
+        return replace(cls(), **mine), {k: v for k, v in options.items() if k not in names}
 
 
 def estimate_snr_db(audio: Audio) -> float:
@@ -52,37 +87,94 @@ def _overlap_add(spec: np.ndarray, window: np.ndarray, length: int) -> np.ndarra
     return (out / np.maximum(norm, 1e-12))[FFT:FFT + length]
 
 
-def lsa_gains(power: np.ndarray, noise: np.ndarray) -> np.ndarray:
+def lsa_gains(power: np.ndarray, noise: np.ndarray, *, alpha: float = ALPHA,
+              floor_db: float = GAIN_FLOOR_DB, absence: float = 0.0) -> np.ndarray:
     """Per-frame, per-bin MMSE-LSA gains: G = xi/(1+xi) * exp(E1(v)/2), v = xi/(1+xi) * gamma.
 
     gamma = |Y|^2 / N (a-posteriori SNR); xi (a-priori SNR) by the decision-directed rule
-    xi_t = ALPHA * |G_{t-1} Y_{t-1}|^2 / N + (1 - ALPHA) * max(gamma_t - 1, 0).
+    xi_t = alpha * |G_{t-1} Y_{t-1}|^2 / N + (1 - alpha) * max(gamma_t - 1, 0). `noise`: one
+    spectrum, or one a frame. With a speech absence probability q > 0, the OM-LSA gain
+    G^p * G_min^(1-p), p = 1 / (1 + q/(1-q) (1+xi) exp(-v)) the speech presence probability.
     """
-    floor = 10.0 ** (GAIN_FLOOR_DB / 20.0)
+    floor = 10.0 ** (floor_db / 20.0)
     gains = np.empty_like(power)
     previous = np.zeros(power.shape[1])
+    odds = absence / (1.0 - absence) if absence > 0 else 0.0
     for t in range(power.shape[0]):
-        gamma = power[t] / noise
-        xi = np.maximum(ALPHA * previous / noise + (1.0 - ALPHA) * np.maximum(gamma - 1.0, 0.0), 1e-3)
+        n = noise[t] if noise.ndim == 2 else noise
+        gamma = power[t] / n
+        xi = np.maximum(alpha * previous / n + (1.0 - alpha) * np.maximum(gamma - 1.0, 0.0), 1e-3)
         ratio = xi / (1.0 + xi)
-        g = np.clip(ratio * np.exp(0.5 * exp1(np.maximum(ratio * gamma, 1e-8))), floor, 1.0)
+        v = np.maximum(ratio * gamma, 1e-8)
+        g = np.clip(ratio * np.exp(0.5 * exp1(v)), floor, 1.0)
+        if odds:
+            p = 1.0 / (1.0 + odds * (1.0 + xi) * np.exp(-np.minimum(v, 500.0)))
+            g = g ** p * floor ** (1.0 - p)
         gains[t] = g
         previous = g * g * power[t]
     return gains
 
 
-def suppress_noise(audio: Audio) -> Audio:
-    """The recording with its stationary noise attenuated (same length and rate)."""
+def tracked_noise(power: np.ndarray, window: int, bias: float, smooth: float = 0.85) -> np.ndarray:
+    """Minimum statistics (after Martin 2001, offline): each bin's recursively smoothed power, its
+    minimum over `window` frames centred on the frame, times `bias`; one spectrum a frame."""
+    p = np.empty_like(power)
+    p[0] = power[:max(window // 8, 1)].mean(axis=0)
+    for t in range(1, len(power)):
+        p[t] = smooth * p[t - 1] + (1.0 - smooth) * power[t]
+    return minimum_filter1d(p, size=max(window, 1), axis=0, mode="nearest") * bias
+
+
+def _speech_frames(clean_power: np.ndarray, noise: np.ndarray, over_db: float, peak_db: float = 0.0
+                   ) -> np.ndarray:
+    """Frames whose cleaned power over the speech band is `over_db` over the noise's (and, with
+    `peak_db`, no more than that under the loudest tenth of the frames'), widened by 120 ms."""
+    band = slice(int(300 * FFT / RATE), int(4000 * FFT / RATE))
+    n = noise[:, band].sum(axis=1) if noise.ndim == 2 else noise[band].sum()
+    e = clean_power[:, band].sum(axis=1)
+    speech = e > n * 10.0 ** (over_db / 10.0)
+    if peak_db:
+        speech &= e > np.percentile(e, 90) * 10.0 ** (-abs(peak_db) / 10.0)
+    return binary_dilation(speech, iterations=15) if speech.any() else speech
+
+
+def suppress_noise(audio: Audio, front: FrontEnd | None = None) -> Audio:
+    """The recording with its noise attenuated (the same rate; shorter only with `front.trim_s`)."""
+    front = front or FrontEnd()
     x = audio.samples.astype(np.float64)
     if len(x) < 2 * FFT:
         return audio
     window = np.sqrt(np.hanning(FFT + 1)[:-1])
     spec = _frames(x, window)
     power = np.abs(spec) ** 2
-    inner = power[FFT // HOP:len(x) // HOP + 1]          # frames wholly inside the recording
-    quiet = np.argsort(inner.sum(axis=1))[:max(int(len(inner) * QUIET_FRACTION), 1)]
-    noise = inner[quiet].mean(axis=0) + 1e-10
-    y = _overlap_add(spec * lsa_gains(power, noise), window, len(x))
+    lo, hi = FFT // HOP, len(x) // HOP + 1               # frames wholly inside the recording
+    inner = power[lo:hi]
+    if front.noise == "minstats":
+        noise = tracked_noise(power, int(front.minstats_window_s * RATE / HOP), front.minstats_bias)
+        noise[:lo], noise[hi:] = noise[lo], noise[hi - 1]
+    elif front.noise == "quiet":
+        quiet = np.argsort(inner.sum(axis=1))[:max(int(len(inner) * front.quiet_fraction), 1)]
+        noise = inner[quiet].mean(axis=0)
+    else:
+        raise ValueError(f"unknown noise estimate {front.noise!r}")
+    noise = noise * front.over + 1e-10
+    gains = lsa_gains(power, noise, alpha=front.alpha, floor_db=front.gain_floor_db, absence=front.absence)
+    floor = 10.0 ** (front.gain_floor_db / 20.0)
+    freqs = np.arange(FFT // 2 + 1) * RATE / FFT
+    gains[:, (freqs < front.band_low_hz) | (freqs > front.band_high_hz)] = floor
+    speech = None
+    if front.gate_db or front.trim_s >= 0:
+        speech = _speech_frames(gains ** 2 * power, noise, front.gate_over_db, front.gate_peak_db)
+        speech[:lo] = speech[hi:] = False
+    if front.gate_db and speech is not None and speech.any():
+        gains[~speech] *= 10.0 ** (-abs(front.gate_db) / 20.0)
+    y = _overlap_add(spec * gains, window, len(x))
+    if front.trim_s >= 0 and speech is not None and speech.any():
+        idx = np.flatnonzero(speech)
+        pad = int(front.trim_s * RATE)
+        a = max((int(idx[0]) - lo) * HOP - pad, 0)
+        b = min((int(idx[-1]) - lo) * HOP + FFT + pad, len(y))
+        y = y[a:b]
     return Audio(np.clip(np.round(y), -32768, 32767).astype(np.int16), audio.rate)
 
 
@@ -100,9 +192,12 @@ def dither(audio: Audio, seed: int = 0) -> Audio:
     return Audio(np.clip(y, -32768, 32767).astype(np.int16), audio.rate)
 
 
-def prepare(audio: Audio, below_db: float = NOISY_BELOW_DB) -> tuple[Audio, float, bool]:
-    """(audio to decode, estimated SNR in dB, whether it was cleaned), dithered either way."""
+def prepare(audio: Audio, below_db: float | None = None, front: FrontEnd | None = None
+            ) -> tuple[Audio, float, bool]:
+    """(audio to decode, estimated SNR in dB, whether it was cleaned), dithered either way.
+    `below_db`: clean under this estimated SNR (default: the front end's `noisy_below_db`)."""
+    front = front or FrontEnd()
     snr = estimate_snr_db(audio)
-    if snr < below_db:
-        return dither(suppress_noise(audio)), snr, True
+    if snr < (front.noisy_below_db if below_db is None else below_db):
+        return dither(suppress_noise(audio, front)), snr, True
     return dither(audio), snr, False

@@ -66,7 +66,7 @@ def compile_grammar(model: AcousticModel, lark_text: str | None = None, director
 def open_recognizer(lang: str = "en", lark_text: str | None = None, *, suppress_noise: bool = True,
                     settings: dict | None = None):
     """A ready `Recognizer` for `lang` (VoiceError: no extra, no model for the language); `settings`:
-    pocketsphinx options over decoder.DECODER_SETTINGS."""
+    pocketsphinx options over decoder.DECODER_SETTINGS and front-end options (denoise.FrontEnd)."""
     model = find_model(lang)
     g = compile_grammar(model, lark_text)
     rec = Recognizer(model, g.fsg_path, suppress_noise=suppress_noise, settings=settings)

@@ -127,7 +127,8 @@ def decode_pool(jobs: int) -> Executor:
 def decode_many(todo: Sequence[tuple[Fixture, str]], pool: Executor | None = None, *,
                 suppress_noise: bool = True, settings: dict | None = None) -> Iterable[dict]:
     """Decode (fixture, condition) pairs, in order: in `pool`'s processes, or here when there is none;
-    `settings`: pocketsphinx options over decoder.DECODER_SETTINGS."""
+    `settings`: pocketsphinx options over decoder.DECODER_SETTINGS and front-end options
+    (denoise.FrontEnd's fields)."""
     items = tuple(sorted((settings or {}).items()))
     jobs = [(fx.set, fx.file, c, suppress_noise, items) for fx, c in todo]
     if pool is None:
