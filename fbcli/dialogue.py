@@ -9,6 +9,7 @@ The public API, the only part front ends use (docs/architecture.md):
     begin(text) -> Motion        handle(text) as a motion the front end advances a step at a time
                                  (--realtime; fbcli/stepwise.py): motion.turn once advance() is False
     stop(text) -> Turn           halt the motion in progress, else close the feedback window
+    confirms(text) -> Proposal|None  the pending "did you mean …?" when `text` says yes to it
     expected_next(prefix) -> list[str]  the words the grammar takes after `prefix` (completion)
     language(lang) -> str        the language an answer is given in
     refuse(text, en, es) -> Turn an input the front end could not take (e.g. a bad timeline line)
@@ -147,13 +148,12 @@ class Session:
 
     def _handle(self, text: str, parsed: "Intent | ParseError | None" = None) -> Steps:
         text = unicodedata.normalize("NFC", text)
-        pending, self.pending = self.pending, None
-        if pending is not None:                      # the answer to "did you mean …?"
-            answer = confirm.reply(text)
-            if answer == "yes":
-                return replace((yield from self._act(pending.intent, pending.text)), input=text)
-            if answer == "no":
-                return self._turn(text, self._pending_lang, confirm.dropped(self._pending_lang))
+        pending, confirmed = self.pending, self.confirms(text)
+        self.pending = None
+        if confirmed is not None:                    # "did you mean …?" answered yes
+            return replace((yield from self._act(confirmed.intent, confirmed.text)), input=text)
+        if pending is not None and confirm.reply(text) == "no":
+            return self._turn(text, self._pending_lang, confirm.dropped(self._pending_lang))
         if parsed is None:
             try:
                 parsed = self.parse(text)
@@ -162,6 +162,13 @@ class Session:
         if isinstance(parsed, ParseError):
             return self.not_understood(text, parsed)
         return (yield from self._act(parsed, text))
+
+    def confirms(self, text: str) -> confirm.Proposal | None:
+        """The pending proposal when `text` answers its "did you mean …?" with yes (handling `text`
+        then acts on its intent), else None. Changes nothing."""
+        if self.pending is not None and confirm.reply(unicodedata.normalize("NFC", text)) == "yes":
+            return self.pending
+        return None
 
     def propose(self, text: str, proposal: confirm.Proposal, lang: str) -> Turn:
         """Keep `proposal` pending and ask "Did you mean '…'? (yes / no)"; nothing moves."""

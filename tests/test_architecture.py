@@ -80,7 +80,7 @@ FRONT_FILES = sorted(str(p.relative_to(ROOT)) for pattern in ("fbcli/modes/*.py"
                                                                 "fbcli/frontend.py", "fbcli/batch.py")
                      for p in ROOT.glob(pattern))
 SESSION_API = {"parse", "resolve", "act", "handle", "begin", "stop", "refuse", "not_understood", "language", "propose",
-               "pending", "robot", "robot_started", "status", "expected_next", "close", "db"}
+               "pending", "confirms", "robot", "robot_started", "status", "expected_next", "close", "db"}
 
 
 @pytest.mark.parametrize("front", FRONT_FILES)

@@ -449,3 +449,67 @@ def test_interactive_realtime_keeps_the_status_in_the_toolbar_and_the_answers_in
         child.close()
         raise
     _leave(child, "quit")
+
+
+def test_a_repl_left_before_its_deferred_session_is_built_does_not_wait_for_ever(tmp_path, monkeypatch):
+    """repl.run on a Deferred session without `notes`: the loop leaves (the prompt fails) while
+    the session is still being built. Its last word waits for the migration notes, which nobody
+    told before run's finally: it hung. Now the build's end tells them, so it ends once built."""
+    import threading
+
+    from fbcli.errors import FbcliError
+    from fbcli.modes import repl as repl_mode
+    failed = threading.Event()
+
+    class FailingPrompt:
+        history = None
+
+        def prompt(self, *args):
+            failed.set()
+            raise FbcliError("The prompt broke.", "El prompt se rompió.")
+    monkeypatch.setattr(repl_mode, "make_prompt", lambda *a, **k: FailingPrompt())
+    made = []
+
+    def build():                 # finishes only once the loop is on its way out
+        failed.wait()
+        made.append(_pipe_session(tmp_path))
+        return made[0][0]
+    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
+    codes = []
+    runner = threading.Thread(target=lambda: codes.append(repl.run(repl.Deferred(build), {"lang": "en"},
+                                                                   console=console)), daemon=True)
+    runner.start()
+    runner.join(timeout=120)                    # the harness's guard: a hang fails, it does not block
+    try:
+        assert not runner.is_alive(), "repl.run still waits for its migration notes"
+        assert codes == [2] and "fbcli: The prompt broke." in console.export_text()
+    finally:
+        for s, db, robot in made:
+            robot.close()
+            db.close()
+
+
+def test_interrupts_and_sigint_kept_put_back_a_sigint_handler_set_outside_python(tmp_path):
+    """A SIGINT handler Python did not set (an embedding program's, a C library's: here SIG_IGN set
+    through the C API behind Python's back) is put back by Interrupts and by sigint_kept, as the
+    system's handler: restoring only what signal.getsignal names put Python's in its place."""
+    import signal
+    from ctypes import c_int, c_void_p, pythonapi
+
+    from fbcli.modes.interrupt import Interrupts, sigint_kept
+    get, put = pythonapi.PyOS_getsig, pythonapi.PyOS_setsig
+    get.restype, get.argtypes = c_void_p, (c_int,)
+    put.restype, put.argtypes = c_void_p, (c_int, c_void_p)
+    ignore = int(signal.SIG_IGN)
+    python_side, native = signal.getsignal(signal.SIGINT), get(signal.SIGINT)
+    try:
+        put(signal.SIGINT, ignore)                       # Python's table still names its own handler
+        with Interrupts(lambda: None):
+            assert signal.getsignal(signal.SIGINT) not in (python_side, signal.SIG_IGN)   # the line's own
+        assert get(signal.SIGINT) == ignore
+        with sigint_kept():
+            signal.signal(signal.SIGINT, signal.default_int_handler)
+        assert get(signal.SIGINT) == ignore
+    finally:
+        signal.signal(signal.SIGINT, python_side)
+        put(signal.SIGINT, native)

@@ -149,3 +149,24 @@ def test_expected_next_is_the_grammars_completion_through_the_session(tmp_path):
         assert s.robot_started is None and s.run is None
     finally:
         db.close()
+
+
+def test_a_yes_to_a_pending_question_is_one_session_method_the_repl_and_handle_both_follow(session, monkeypatch):
+    """Session.confirms(text) is the one rule for "yes to 'did you mean …?'": handle acts on what it
+    gives, and the REPL's note of what a line will act on (repl._to_act) asks it too."""
+    from fbcli.confirm import Proposal
+    from fbcli.modes import repl
+    history = Proposal("show history", session.parse("show history"), "paraphrase", distance=0.1)
+    assert session.confirms("yes") is None                    # nothing pending
+    session.propose("show histroy", history, "en")
+    assert session.confirms("exacto") is history and session.confirms("") is history
+    assert session.confirms("no") is None and session.confirms("show parameters") is None
+    assert session.pending is history                         # asking changes nothing
+    parsed = session.parse("show parameters")
+    assert repl._to_act(session, "sí", parsed) is history.intent
+    assert repl._to_act(session, "show parameters", parsed) is parsed
+    help_ = Proposal("help", session.parse("help"), "paraphrase", distance=0.1)
+    monkeypatch.setattr(session, "confirms", lambda text: help_)     # the rule changes: both follow it
+    assert repl._to_act(session, "anything", parsed) is help_.intent
+    t = session.handle("anything")
+    assert t.ok and t.intent.action == "help" and session.pending is None

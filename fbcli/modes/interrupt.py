@@ -16,6 +16,40 @@ class Cancelled(BaseException):
     has moved. A BaseException, so no `except Exception` on the way turns it into an error turn."""
 
 
+class SigintHandler:
+    """SIGINT's handler as found, to be put back whatever it was: Python's own (a function,
+    SIG_DFL, SIG_IGN) and the operating system's. They differ when the handler was set outside
+    Python (an embedding program's, a C library's): signal.getsignal then says None, or still
+    names the Python handler that one replaced, and signal.signal alone could not put it back.
+    The system's is read and set with PyOS_getsig / PyOS_setsig (CPython's stable C API)."""
+
+    def __init__(self):
+        self.python = signal.getsignal(signal.SIGINT)
+        self.native = _native_sigint()
+
+    def restore(self) -> None:
+        if self.python is not None:          # None: none of Python's; the system's below is the one
+            signal.signal(signal.SIGINT, self.python)
+        if self.native is not None:
+            _native_sigint(self.native)
+
+
+def _native_sigint(handler: int | None = None) -> int | None:
+    """The operating system's SIGINT handler (its address, 0 for SIG_DFL); with `handler`: set to
+    that. None where CPython's C API is not at hand (PyPy)."""
+    try:    # lazy: loaded with the REPL's first line (prompt_toolkit loads it at its first prompt)
+        from ctypes import c_int, c_void_p, pythonapi
+    except ImportError:
+        return None
+    get, put = pythonapi.PyOS_getsig, pythonapi.PyOS_setsig
+    get.restype, get.argtypes = c_void_p, (c_int,)
+    put.restype, put.argtypes = c_void_p, (c_int, c_void_p)
+    if handler is None:
+        return get(signal.SIGINT) or 0
+    put(signal.SIGINT, handler)
+    return handler
+
+
 @contextmanager
 def sigint_kept() -> Iterator[None]:
     """The SIGINT handler (and the signal wakeup fd) as found, put back however the block ends.
@@ -27,14 +61,13 @@ def sigint_kept() -> Iterator[None]:
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-    handler = signal.getsignal(signal.SIGINT)
+    handler = SigintHandler()
     wakeup = signal.set_wakeup_fd(-1)
     signal.set_wakeup_fd(wakeup)
     try:
         yield
     finally:
-        if handler is not None:       # None: set outside Python, nothing this could restore
-            signal.signal(signal.SIGINT, handler)
+        handler.restore()
         try:
             signal.set_wakeup_fd(wakeup)
         except (ValueError, OSError):  # that fd is gone meanwhile: none rather than a stale one
@@ -54,18 +87,19 @@ class Interrupts:
         self._robot, self._clock, self._on_first = robot, clock, on_first
         self.requested = False
         self._last: float | None = None
-        self._previous = None
+        self._previous: SigintHandler | None = None
         self._hooked = None
 
     def __enter__(self) -> "Interrupts":
         self.requested = False
         if threading.current_thread() is threading.main_thread():
-            self._previous = signal.signal(signal.SIGINT, self._on_sigint)
+            self._previous = SigintHandler()
+            signal.signal(signal.SIGINT, self._on_sigint)
         return self
 
     def __exit__(self, *exc) -> None:
-        if self._previous is not None:
-            signal.signal(signal.SIGINT, self._previous)
+        if self._previous is not None:       # whatever was there, None (set outside Python) too
+            self._previous.restore()
             self._previous = None
         self._unhook()
 

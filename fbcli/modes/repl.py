@@ -42,6 +42,9 @@ class Deferred:
 
     def __init__(self, factory):
         self._value = self._error = None
+        self._lock = threading.Lock()
+        self._over = False
+        self._then: list = []
         self._thread = threading.Thread(target=self._build, args=(factory,), daemon=True)
         self._thread.start()
 
@@ -50,6 +53,19 @@ class Deferred:
             self._value = factory()
         except BaseException as e:  # handed to the caller of get()
             self._error = e
+        with self._lock:
+            self._over, then = True, self._then
+        for callback in then:
+            callback(self._value, self._error)
+
+    def when_built(self, callback) -> None:
+        """Call `callback(value, error)` once the build is over (`error`: what it raised, else
+        None): from the building thread, or at once if it is over already."""
+        with self._lock:
+            if not self._over:
+                self._then.append(callback)
+                return
+        callback(self._value, self._error)
 
     @property
     def ready(self) -> bool:
@@ -189,10 +205,10 @@ def _parsed(session, line: str):
 
 def _to_act(session, line: str, parsed):
     """What handling `line` will act on: the pending proposal's intent when the line answers
-    "did you mean …?" with yes, else what the line parsed to (an Intent or a ParseError)."""
-    if session.pending is not None and reply(line) == "yes":
-        return session.pending.intent
-    return parsed
+    "did you mean …?" with yes (Session.confirms), else what the line parsed to (an Intent or a
+    ParseError)."""
+    confirmed = session.confirms(line)
+    return confirmed.intent if confirmed is not None else parsed
 
 
 def confirm_question(session, intent) -> tuple[str, str] | None:
@@ -229,20 +245,26 @@ def run(session, opts: dict, *, input=None, output=None, console=None, at_prompt
     own = notes is None
     if own:
         notes = StartNotes(opts.get("lang"), sys.stderr)
-        if not isinstance(session, Deferred):
-            notes.opened(session.db)
+    deferred = session if isinstance(session, Deferred) else None
+    if deferred is not None:              # told by the build's end at the latest (or only: own notes)
+        deferred.when_built(lambda value, error: _tell_built(value, error, notes))
+    elif own:
+        notes.opened(session.db)
     try:
         with sigint_kept():      # prompt-toolkit's SIGINT handler outlived a failed prompt (a nested one)
             return _loop(session, opts, input=input, output=output, console=console, at_prompt=at_prompt,
                          notes=notes)
     finally:
-        deferred = session if isinstance(session, Deferred) else None
-        if own and deferred is not None:             # nobody else tells these notes: the build's end does
-            try:
-                notes.opened(deferred.get().db)
-            except BaseException:  # noqa: BLE001 - a session that could not start has said why
-                notes.ended()
         notes.say(wait=True)
+
+
+def _tell_built(session, error: BaseException | None, notes: StartNotes) -> None:
+    """Tell `notes` the database of the `session` a build made, or (`error`: it failed, and says
+    why where the session is used) that there is none. A database told already stays the one."""
+    if error is None:
+        notes.opened(session.db)
+    else:
+        notes.ended()
 
 
 def _loop(session, opts: dict, *, input, output, console, at_prompt, notes) -> int:
@@ -318,12 +340,8 @@ def _loop(session, opts: dict, *, input, output, console, at_prompt, notes) -> i
 
     def note_migration(wait: bool = False) -> None:
         """What opening the database migrated, once, as soon as it is open (`wait`: on the way
-        out, waiting for the open if it is still under way)."""
-        if deferred is not None and deferred.ready:
-            try:
-                notes.opened(deferred.get().db)     # a build that did not tell `notes` itself
-            except Exception:                 # the session could not start: said where it is used
-                notes.ended()
+        out, waiting for the open if it is still under way; `notes` are told by whoever opens
+        it: the build, or run when it made them)."""
         console.file.flush()
         notes.say(wait)
 
