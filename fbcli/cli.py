@@ -72,12 +72,9 @@ def name_arg(what: str, lang: str = "en", text_only: bool = False):
 
 def as_text(arg: str) -> str:
     """A command-line argument as text: bytes that are not UTF-8 (which Python keeps as lone
-    surrogates) become U+FFFD, as in lines read from stdin; Turn and Intent JSON stay valid UTF-8."""
+    surrogates) become U+FFFD, as in lines read from stdin; Turn and Intent JSON stay valid UTF-8.
+    The `type` of every argument that is text (said, matched or shown), not a path."""
     return arg.encode("utf-8", "surrogateescape").decode("utf-8", "replace")
-
-
-#: the arguments that are text (said, matched or shown), not paths: made valid text by as_text
-TEXT_ARGS = ("utterances", "commands", "task", "since")
 
 
 def rate_arg(lang: str = "en"):
@@ -144,7 +141,7 @@ def _session_options(p: Parser) -> None:
                           "gráficos tras cada turno: todos los parámetros, el que importa (por defecto) o ninguno"))
     p.add_argument("--verbose", action="store_true",
                    help=t("show the program and every step in full", "muestra el programa y cada paso completos"))
-    p.add_argument("-c", "--command", dest="commands", action="append", default=None,
+    p.add_argument("-c", "--command", dest="commands", action="append", default=None, type=as_text,
                    metavar=t("TEXT", "TEXTO"),
                    help=t("say TEXT and exit (repeatable: -c 'put the cube on the shelf' -c OK)",
                           "di TEXTO y termina (repetible: -c \"pon el cubo en la estantería\" -c vale)"))
@@ -194,7 +191,7 @@ def build_parser(lang: str = "en") -> Parser:
     sp.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
                     help=t("language of what is not understood (default: each utterance's)",
                            "idioma de lo que no se entiende (por defecto: el de cada frase)"))
-    sp.add_argument("utterances", nargs="*", metavar=t("utterances", "frases"), help=t("utterances (default: one a line from stdin)",
+    sp.add_argument("utterances", nargs="*", type=as_text, metavar=t("utterances", "frases"), help=t("utterances (default: one a line from stdin)",
                                                     "frases (por defecto: una por línea de la entrada)"))
 
     dp = sub.add_parser("do", help=t("say the utterances given and exit (like -c)",
@@ -202,7 +199,7 @@ def build_parser(lang: str = "en") -> Parser:
                         description=t("Say each utterance in turn, print the answers as a piped script would, exit.",
                                       "Di cada frase por turno, muestra las respuestas como un guion por tubería, "
                                       "termina."))
-    dp.add_argument("utterances", nargs="+", metavar=t("utterances", "frases"), help=t("utterances, e.g. 'put the cube on the shelf' OK",
+    dp.add_argument("utterances", nargs="+", type=as_text, metavar=t("utterances", "frases"), help=t("utterances, e.g. 'put the cube on the shelf' OK",
                                                     "frases, p. ej. \"pon el cubo en la estantería\" vale"))
 
     ep = sub.add_parser("export", help=t("JSON of a user's learned parameters and events",
@@ -230,9 +227,9 @@ def build_parser(lang: str = "en") -> Parser:
     rp.add_argument("--user", action="append", dest="users", metavar="U", type=name_arg("user", lang, text_only=True),
                     help=t("only this user (repeat for several, side by side; default: everyone)",
                            "solo este usuario (repite para varios, uno al lado de otro; por defecto: todos)"))
-    rp.add_argument("--task", default=None, metavar="T",
+    rp.add_argument("--task", default=None, type=as_text, metavar="T",
                     help=t("only this task (store, pick, give, press, home)", "solo esta tarea (store, pick, give, press, home)"))
-    rp.add_argument("--since", default=None, metavar=t("DATE", "FECHA"),
+    rp.add_argument("--since", default=None, type=as_text, metavar=t("DATE", "FECHA"),
                     help=t("only events from DATE (YYYY-MM-DD[ HH:MM])", "solo eventos desde FECHA (AAAA-MM-DD[ HH:MM])"))
     rp.add_argument("--json", action="store_true", dest="json",
                     help=t("one JSON document (docs/interfaces.md)", "un documento JSON (docs/interfaces.md)"))
@@ -309,12 +306,6 @@ def main(argv: list[str] | None = None) -> int:
     lang = command_line_lang(argv)
     parser = build_parser(lang)
     args = parser.parse_args(argv)
-    for name in TEXT_ARGS:
-        value = getattr(args, name, None)
-        if isinstance(value, str):
-            setattr(args, name, as_text(value))
-        elif isinstance(value, list):
-            setattr(args, name, [as_text(v) for v in value])
     os.umask(UMASK)          # what fbcli creates (database, history, caches, exports) is the user's alone
     if sys.stdin is not None and not sys.stdin.isatty() and hasattr(sys.stdin, "reconfigure"):
         sys.stdin.reconfigure(encoding="utf-8", errors="replace")     # scripts are UTF-8 whatever the locale

@@ -3,6 +3,7 @@ own error messages in English or Spanish (fbcli/cli.py gives every help text in 
 from __future__ import annotations
 
 import argparse
+import functools
 import re
 import sys
 
@@ -24,12 +25,17 @@ _ES = (
     (r"one of the arguments (?P<a>.*) is required", "hace falta uno de estos argumentos: {a}"),
     (r"unexpected option string: (?P<a>.*)", "opción inesperada: {a}"),
 )
-_ES_RULES = [(re.compile(p + r"\Z", re.DOTALL), r) for p, r in _ES]
+
+
+@functools.cache
+def _spanish_rules() -> tuple:
+    """_ES compiled, on the first Spanish usage error only (--help, --version and parse compile none)."""
+    return tuple((re.compile(p + r"\Z", re.DOTALL), r) for p, r in _ES)
 
 
 def spanish_error(message: str) -> str:
     """An argparse error message in Spanish (as it is when it is none of argparse's)."""
-    for pattern, spanish in _ES_RULES:
+    for pattern, spanish in _spanish_rules():
         m = pattern.match(message)
         if m:
             parts = m.groupdict()

@@ -1,12 +1,7 @@
-"""The command line's fast paths: --version, --help, and what they must not import."""
-import json
+"""The command line's fast paths: --version, --help, usage errors (what they import: test_imports.py)."""
 import re
-import subprocess
-import sys
 
 from fbcli import __version__
-
-HEAVY = ("pybullet", "scipy.stats", "prompt_toolkit")
 
 
 def test_version(run_fbcli):
@@ -20,20 +15,6 @@ def test_help_lists_subcommands(run_fbcli):
     assert r.returncode == 0
     for word in ("parse", "export", "import", "listen", "--seed", "--json", "--model"):
         assert word in r.stdout
-
-
-def _modules_after(args: list[str]) -> set[str]:
-    code = ("import sys, json\nfrom fbcli.cli import main\n"
-            "try:\n    main(%r)\nexcept SystemExit:\n    pass\n"
-            "sys.stderr.write('\\nMODULES' + json.dumps(sorted(sys.modules)))\n") % (args,)
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, input="")
-    return set(json.loads(r.stderr.rsplit("MODULES", 1)[1]))
-
-
-def test_version_and_help_import_nothing_heavy():
-    for args in (["--version"], ["--help"]):
-        mods = _modules_after(args)
-        assert not [m for m in HEAVY if m in mods], args
 
 
 ES = {"LANG": "es_ES.UTF-8", "LC_ALL": "", "LC_MESSAGES": ""}
@@ -76,3 +57,17 @@ def test_the_spanish_error_table_covers_argparses_messages():
     assert spanish_error("argument --x: invalid choice: 'q' (choose from 'a', 'b')") == \
         "argumento --x: valor no válido: 'q' (elige entre 'a', 'b')"
     assert spanish_error("something fbcli said itself") == "something fbcli said itself"
+
+
+def test_every_text_argument_is_made_valid_text_by_its_type():
+    """Bytes that are not UTF-8 (lone surrogates in argv) become U+FFFD in every argument that is
+    text, by argparse's `type=as_text` alone (no second pass after parse_args)."""
+    from fbcli.cli import build_parser
+    p = build_parser()
+    bad = "a\udcffb"
+    assert p.parse_args(["parse", bad, "x"]).utterances == ["a\ufffdb", "x"]
+    assert p.parse_args(["do", bad]).utterances == ["a\ufffdb"]
+    assert p.parse_args(["-c", bad, "-c", "OK"]).commands == ["a\ufffdb", "OK"]
+    r = p.parse_args(["report", "--task", bad, "--since", bad])
+    assert (r.task, r.since) == ("a\ufffdb", "a\ufffdb")
+    assert p.parse_args(["--db", bad]).db == bad                       # a path may be any bytes

@@ -1,17 +1,14 @@
-"""`fbcli parse` end to end (a real subprocess, the real grammar) and what it must not import."""
+"""`fbcli parse` end to end (a real subprocess, the real grammar); what it imports: test_imports.py."""
 from __future__ import annotations
 
 import io
 import json
-import subprocess
-import sys
 
 import pytest
 
 from cache_home import shared_cache_home
 from fbcli import parse_cmd
 
-HEAVY = ("pybullet", "scipy.stats", "prompt_toolkit")
 
 
 @pytest.fixture(scope="module")
@@ -78,22 +75,6 @@ def test_unencodable_output_still_valid_json():
     parse_cmd.run(["más rápido"], as_json=True, stdout=out)
     line = raw.getvalue().decode("ascii").strip()
     assert json.loads(line)["input"] == "más rápido"
-
-
-def _modules_after(args: list[str], env: dict) -> set[str]:
-    code = ("import sys, json\nfrom fbcli.cli import main\n"
-            "try:\n    main(%r)\nexcept SystemExit:\n    pass\n"
-            "sys.stderr.write('\\nMODULES' + json.dumps(sorted(sys.modules)))\n") % (args,)
-    import os
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, input="",
-                       env={**os.environ, **env})
-    return set(json.loads(r.stderr.rsplit("MODULES", 1)[1]))
-
-
-def test_fbcli_parse_imports_nothing_heavy(cache_env):
-    mods = _modules_after(["parse", "--json", "un poco más a la izquierda"], cache_env)
-    assert "fbcli.language.parser" in mods           # it really parsed
-    assert not [m for m in HEAVY if m in mods]
 
 
 def test_what_is_not_understood_is_said_in_lang_else_in_the_utterances_language(run_fbcli):
