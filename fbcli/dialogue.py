@@ -37,6 +37,9 @@ from fbcli.robot.program import Program
 from fbcli.stepwise import Motion, Move, Steps, drive
 from fbcli.turn import ParamChange, Turn
 
+MIN_MOVE = 0.001       # m: a position correction with less room than this on its way moves nothing
+
+
 class Session:
     """One operator's conversation with the robot; all state is here, injected, none global."""
 
@@ -257,6 +260,10 @@ class Session:
         tdef = self.library.task(cmd.task)
         args = planning.task_args(cmd, tdef.place)
         run = self._plan(cmd.task, tdef, args)
+        placement = self._free_place(run)
+        if placement is not None and placement.outcome == "no_room":
+            return self._turn(text, lang, say("no_room", lang, obj=args["object"], place=args["place"]), ok=False,
+                              intent=cmd, steps=tuple(prev_steps), room=placement.to_json())
         values = run.robot_values()
         if args.get("place"):
             try:
@@ -286,10 +293,24 @@ class Session:
         if not self.robot.waiting:
             run.phase = "done"
         msg = self._started_message(run, lang, force)
+        if placement is not None:                             # what lay where the place was drawn
+            msg = say("room_" + placement.outcome, lang, other=placement.in_the_way) + " " + msg
         if prev_steps and held not in (None, "button"):       # the new command let go of it: say so
             msg = say("finished_prev", lang, obj=held) + " " + msg
         return self._turn(text, lang, msg, intent=cmd, changes=changes, steps=tuple(prev_steps + steps),
-                          program_text=run.program_text, robot_state=self._robot_state(force))
+                          program_text=run.program_text, robot_state=self._robot_state(force),
+                          room=placement.to_json() if placement is not None else None)
+
+    def _room(self, run: planning.TaskRun):
+        """The room at the run's place for its object (fbcli/robot/room.py), or None: no tool to let go."""
+        if not run.args.get("place") or run.args.get("object") not in layout.OBJECTS:
+            return None
+        return self.robot.room(run.args["place"], run.args["object"])
+
+    def _free_place(self, run: planning.TaskRun) -> planning.Placement | None:
+        """The run's place kept clear of what already lies there (planning.free_place), or None."""
+        room = self._room(run)
+        return None if room is None else planning.free_place(run, room, self.rng, self.rules)
 
     def _started_message(self, run: planning.TaskRun, lang: str, force: float | None) -> str:
         if run.task == "home":
@@ -412,6 +433,16 @@ class Session:
         spec, model, value = run.specs[name], run.models[name], run.values[name]
         amount = self._amount(c, name)
         upd = position_feedback(model, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules)
+        room = self._room(run)
+        in_the_way = None if room is None else planning.room_to_move(run, room, name, upd.value)
+        if in_the_way is not None:       # stop beside it: what is learned is the move made
+            stop, thing = in_the_way
+            moved = abs(stop - value) * abs(spec.span)
+            if moved < MIN_MOVE:
+                return self._turn(text, lang, say("room_blocked", lang, obj=run.args["object"], other=thing),
+                                  ok=False, intent=c, room={"in_the_way": thing, "outcome": "blocked"})
+            amount = (moved, spec.unit)
+            upd = position_feedback(model, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules)
         new_values = dict(run.values, **{name: upd.value})
         trial = replace(run, values=new_values)
         try:
@@ -435,7 +466,10 @@ class Session:
                   world=world_text(spec, upd.value), center=upd.model.center, dispersion=upd.model.dispersion)
         if upd.clipped:
             msg += " " + say("clipped", lang, place=run.args.get("place"))
-        return self._turn(text, lang, msg, intent=c, changes=(change,), steps=tuple(steps))
+        if in_the_way is not None:
+            msg += " " + say("room_stopped_beside", lang, other=in_the_way[1])
+        return self._turn(text, lang, msg, intent=c, changes=(change,), steps=tuple(steps),
+                          room={"in_the_way": in_the_way[1], "outcome": "stopped_beside"} if in_the_way else None)
 
     def _accuracy(self, text: str, c: Correction, name: str, lang: str) -> Turn:
         run = self.run

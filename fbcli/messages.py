@@ -44,6 +44,20 @@ MESSAGES: dict[str, tuple[str, str]] = {
                     "¿Qué objeto? Por ejemplo «coge el martillo»."),
     "unreachable": ("I cannot reach that: {why} Nothing moved and nothing was learned.",
                     "No llego ahí: {why} No se ha movido nada ni se ha aprendido nada."),
+    "no_room": ("There is no free room for the {obj} at the {place_en}. Nothing moved and nothing was learned.",
+                "No queda sitio libre para {obj_es} en {place_es}. No se ha movido nada ni se ha aprendido nada."),
+    "room_redrawn": ("(The {other} lay where I first drew the place, so I drew it again.)",
+                     "(Donde saqué el lugar la primera vez estaba {other_es}, así que lo he sacado otra vez.)"),
+    "room_nearest": ("(The {other} lay where I drew the place, and every draw met something, so I took the "
+                     "nearest free spot.)",
+                     "(Donde saqué el lugar estaba {other_es} y cada vez que lo saqué había algo, así que he "
+                     "tomado el sitio libre más cercano.)"),
+    "room_stopped_beside": ("The {other} is in the way: I stopped beside it.",
+                            "Está en medio {other_es}: me he detenido a su lado."),
+    "room_blocked": ("There is no room to move the {obj} that way: the {other} is in the way. Nothing moved "
+                     "and nothing was learned.",
+                     "No hay sitio para mover {obj_es} hacia ahí: {other_es} está en medio. No se ha movido "
+                     "nada ni se ha aprendido nada."),
     "robot_failed": ("The robot could not do that: {why}", "El robot no ha podido hacerlo: {why}"),
     "undone": ("Undid '{what}': {param} is back to centre {center:.3f}, dispersion {dispersion:.3f}.",
                "He deshecho «{what}»: {param} vuelve al centro {center:.3f}, dispersión {dispersion:.3f}."),
@@ -271,6 +285,7 @@ def say(key: str, lang: str, **fields) -> str:
         key += ".one" if fields.get("n") == 1 else ".many"
     en, es = MESSAGES[key]
     fields.setdefault("obj_es", OBJECTS_ES.get(fields.get("obj", ""), fields.get("obj", "")))
+    fields.setdefault("other_es", OBJECTS_ES.get(fields.get("other", ""), fields.get("other", "")))
     fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("place_en", PLACES_EN.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("task_es", TASKS_ES.get(fields.get("task", ""), fields.get("task", "")))

@@ -8,10 +8,13 @@ from fbcli.domain import NEEDS_OBJECT  # noqa: F401  (re-exported)
 from fbcli.errors import DialogueError
 from fbcli.messages import MESSAGES
 from fbcli.params import ParamSpec, Trapezoidal, Triangular, convert, new_model
+from fbcli.params.choose import TAUGHT, value_to_use
 from taskdb import args_key as key
 
 DEFAULT_PLACE = {"store": "shelf"}        # give's place ("operator") comes from the library
 DEFAULT_OBJECT = {"press": "button"}
+PLACE_XY = ("place.x", "place.y")
+REDRAWS = 20                  # draws of a place after the first before the nearest free point is taken
 
 
 @dataclass
@@ -113,3 +116,68 @@ def default_model(pdef, family: str | None, prior: dict[str, Any] | None, object
     if family == "beta" and dispersion is not None:
         dispersion = dispersion / 6 ** 0.5      # a triangle's half-width -> its sigma
     return new_model(family, center=center, dispersion=dispersion)
+
+
+@dataclass(frozen=True)
+class Placement:
+    """How a run's place was made free of what already lay there (Turn JSON "room")."""
+
+    in_the_way: str                  # what lay at the first place drawn
+    outcome: str                     # "redrawn" | "nearest" | "no_room"
+    draws: int                       # places drawn, the first included
+
+    def to_json(self) -> dict[str, Any]:
+        return {"in_the_way": self.in_the_way, "outcome": self.outcome, "draws": self.draws}
+
+
+def _xy(run: TaskRun) -> tuple[float, float]:
+    return run.world("place.x"), run.world("place.y")
+
+
+def free_place(run: TaskRun, room, rng, rules: str, redraws: int = REDRAWS) -> Placement | None:
+    """Keep the run's place clear of what already lies there (`room`: fbcli/robot/room.py).
+
+    None when the place drawn is free (nothing changes). Else the sampled ones of place.x / place.y
+    are drawn again from their models (III.C, the injected `rng`), up to `redraws` times: the first
+    free one is a draw conditioned on free room. A taught coordinate (used at its centre) is never
+    drawn again; when nothing can be drawn, or every draw met something, the place becomes the free
+    point of the parameters' domains nearest to the first one drawn; when there is none, the values
+    are left as first drawn and the outcome is "no_room" (the caller moves nothing). `run.values`
+    then holds the values the robot will use, which are the ones any later update sees."""
+    if not all(n in run.values for n in PLACE_XY):
+        return None
+    first = _xy(run)
+    in_the_way = room.occupant(*first)
+    if in_the_way is None:
+        return None
+    drawn = dict(run.values)
+    again = [n for n in PLACE_XY if run.uses.get(n) != TAUGHT]
+    for k in range(redraws if again else 0):
+        for n in again:
+            run.values[n] = value_to_use(run.models[n], run.specs[n], rng, rules).value
+        if room.occupant(*_xy(run)) is None:
+            return Placement(in_the_way, "redrawn", k + 2)
+    draws = 1 + (redraws if again else 0)
+    spans = [sorted(run.specs[n].to_world(d) for d in run.specs[n].domain) for n in PLACE_XY]
+    near = room.nearest_free(*first, *spans)
+    if near is None:
+        run.values.update(drawn)
+        return Placement(in_the_way, "no_room", draws)
+    for n, w in zip(PLACE_XY, near):
+        run.values[n] = run.specs[n].clip(run.specs[n].from_world(w))[0]
+    return Placement(in_the_way, "nearest", draws)
+
+
+def room_to_move(run: TaskRun, room, name: str, value: float) -> tuple[float, str] | None:
+    """A position correction of `name` to `value` (normalised) through what lies at the place: None
+    when its way is free (or `name` is not place.x / place.y), else (the farthest value it can take
+    on its way, beside the first thing in the way, and that thing)."""
+    if name not in PLACE_XY or not all(n in run.values for n in PLACE_XY):
+        return None
+    start = _xy(run)
+    end = tuple(run.specs[n].to_world(value) if n == name else w for n, w in zip(PLACE_XY, start))
+    hit = room.in_the_way(start, end)
+    if hit is None:
+        return None
+    point, thing = hit
+    return run.specs[name].from_world(point[PLACE_XY.index(name)]), thing

@@ -57,6 +57,7 @@ class Turn:
     quit: bool = False
     understood_as: dict[str, Any] | None = None  # {"text", "intent", "distance"}: a proposal pending
     voice: dict[str, Any] | None = None          # {"heard", "confidence", "outcome"} (voice front end)
+    room: dict[str, Any] | None = None           # {"in_the_way", "outcome"[, "draws"]}: something lay at the place
 
     @property
     def asks(self) -> bool:
@@ -79,4 +80,6 @@ class Turn:
             out["understood_as"] = self.understood_as
         if self.voice is not None:
             out["voice"] = self.voice
+        if self.room is not None:
+            out["room"] = self.room
         return out

@@ -16,6 +16,7 @@ from fbcli.robot import layout
 from fbcli.robot.control import Control
 from fbcli.robot.program import Instruction, Op, Program, Target
 from fbcli.robot.result import StepResult
+from fbcli.robot.room import Room, footprint, moved, spec_box
 from fbcli.robot.robot import DEFAULTS, FORCE_RANGE, SPEED_RANGE     # (imports no pybullet)
 
 TCP_SPEED = 1.0                   # m/s of the TCP at speed 1 (the whole velocity limit)
@@ -112,6 +113,18 @@ class FakeRobot:
         if math.hypot(x - bx, y - by) > REACH:
             raise RobotError(f"the arm cannot reach ({x:.3f}, {y:.3f}) m at {z:.3f} m above the {place}",
                              f"el brazo no alcanza ({x:.3f}, {y:.3f}) m a {z:.3f} m sobre {place}")
+
+    def room(self, place: str, obj: str) -> Room:
+        """The room of fbcli/robot/room.py from the kinematic positions: every tool as it lies in its
+        rack (long side along y), the button as its housing's square."""
+        self._position(obj)
+        if layout.place(place).hand_over:
+            return Room(place)
+        things = [(name, moved(spec_box(layout.OBJECTS[name]), x, y))
+                  for name, (x, y, _) in self._objects.items() if name != obj]
+        (bx, by), r = layout.BUTTON_XY, layout.BUTTON_HOUSING[0]
+        things.append(("button", ((bx - r, bx + r), (by - r, by + r))))
+        return Room.around(place, footprint(spec_box(layout.OBJECTS[obj]), 0.0), things)
 
     def object_position(self, obj: str) -> tuple[float, float, float]:
         if obj == "button":

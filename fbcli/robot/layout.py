@@ -23,6 +23,8 @@ class Place:
 
     x, y: world metres; z: the let-go height above `surface` (metres).
     `support` is the footprint (x, y) the object can rest on (for the reachability check).
+    `hand_over`: the object is handed over in the air there, not let go onto the surface among
+    other things (so no room is looked for: fbcli/robot/room.py).
     """
 
     name: str
@@ -31,6 +33,7 @@ class Place:
     y: tuple[float, float]
     z: tuple[float, float]
     support: tuple[tuple[float, float], tuple[float, float]]
+    hand_over: bool = False
 
     def extent(self) -> dict[str, tuple[float, float]]:
         return {"x": self.x, "y": self.y, "z": self.z}
@@ -56,7 +59,8 @@ PLACES: dict[str, Place] = {
     "shelf": Place("shelf", SHELF_TOP, (0.60, 0.76), (0.24, 0.36), (0.005, 0.10), (SHELF_X, SHELF_Y)),
     "box": Place("box", BOX_FLOOR, (-0.77, -0.63), (0.26, 0.34), (0.005, 0.10), (BOX_X, BOX_Y)),
     # the hand-over zone for `give`: over the table's near edge, in the air
-    "operator": Place("operator", TABLE_TOP, (-0.15, 0.15), (-0.24, -0.18), (0.10, 0.25), (TABLE_X, TABLE_Y)),
+    "operator": Place("operator", TABLE_TOP, (-0.15, 0.15), (-0.24, -0.18), (0.10, 0.25), (TABLE_X, TABLE_Y),
+                      hand_over=True),
 }
 
 

@@ -8,6 +8,7 @@ from typing import Mapping, Protocol, runtime_checkable
 from fbcli.robot.control import Control
 from fbcli.robot.program import Program
 from fbcli.robot.result import StepResult
+from fbcli.robot.room import Room
 
 
 @runtime_checkable
@@ -36,6 +37,9 @@ class RobotPort(Protocol):
 
     def check_place(self, place: str, values: Mapping[str, float]) -> None:
         """Raise RobotError if the object could not be let go at these place values; moves nothing."""
+
+    def room(self, place: str, obj: str) -> Room:
+        """Where at `place` `obj` could be let go without touching what lies there (room.py); moves nothing."""
 
     def object_position(self, obj: str) -> tuple[float, float, float]:
         """Where `obj`'s frame is now (world metres)."""

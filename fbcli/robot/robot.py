@@ -24,6 +24,7 @@ from fbcli.robot.program import Instruction, Op, Program, Target
 from fbcli.robot.quiet import connect, import_pybullet, quiet_steps
 from fbcli.robot.rest import Rest
 from fbcli.robot.result import StepResult
+from fbcli.robot.room import Room, footprint
 from fbcli.robot.steps import Steps, at_once
 
 DEFAULTS = {"speed": 0.5, "force": 10.0}
@@ -32,6 +33,7 @@ FORCE_RANGE = (0.5, 60.0)          # N
 WARM_DISTANCE = 0.10               # m: IK for a target this near the commanded TCP starts warm (plain IK)
 CLEAR_STEP = 0.01                  # m between the points of a move checked for clearance (coarse physics)
 ABOVE_CLEARANCE = 0.03             # fingertips this far above an item after MOVE above(item)
+ROOM_HEIGHT = 0.30                 # m above a place's surface: what lies this low there takes its room
 _REGRASP = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE place(place.x, place.y, place.z) speed")
 
 _CARRIES = (Op.MOVE, Op.APPROACH, Op.DEPART, Op.HOME, Op.PRESS)   # what carries a held object
@@ -110,6 +112,26 @@ class Robot:
             x, y, z = self.p.getLinkState(self.scene.button, 0, computeForwardKinematics=True)[4]
             return (x, y, z + layout.BUTTON_CAP[1] / 2)
         return tuple(self.p.getBasePositionAndOrientation(self._body(obj))[0])
+
+    def room(self, place: str, obj: str) -> Room:
+        """Where at `place` the object `obj` could be let go (fbcli/robot/room.py), read back from
+        the simulation: `obj`'s box about its frame now (it keeps its yaw when carried) with the
+        open fingers, among the boxes of the other tools and the button lying there (from the
+        surface up to ROOM_HEIGHT). A hand-over place has no room to look for."""
+        pl = self._place(place)
+        body = self._body(obj)
+        if pl.hand_over:
+            return Room(place)
+        (x, y, _), orn = self.p.getBasePositionAndOrientation(body)
+        (x0, y0, _), (x1, y1, _) = self.p.getAABB(body)
+        yaw = self.p.getEulerFromQuaternion(orn)[2]
+        things = [(name, self.p.getAABB(b)) for name, b in self.scene.objects.items() if name != obj]
+        button = [self.p.getAABB(self.scene.button, link) for link in (-1, 0)]
+        things.append(("button", (tuple(map(min, *(b[0] for b in button))), tuple(map(max, *(b[1] for b in button))))))
+        low, high = pl.surface - 0.01, pl.surface + ROOM_HEIGHT
+        return Room.around(place, footprint(((x0 - x, x1 - x), (y0 - y, y1 - y)), yaw),
+                           [(name, ((lo[0], hi[0]), (lo[1], hi[1]))) for name, (lo, hi) in things
+                            if lo[2] < high and hi[2] > low])
 
     def trajectory(self) -> tuple[tuple[float, tuple[float, ...]], ...]:
         """(sim time, joint angles) sampled every few steps since the robot was made."""

@@ -1,0 +1,234 @@
+"""A tool is never let go on top of another: the room at a place (fbcli/robot/room.py), the redraw
+of a place drawn where something lies (planning.free_place), a correction stopped beside what is in
+its way (planning.room_to_move), on the real PyBullet scene and on the kinematic robot."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from fake_robot import FakeRobot
+
+from fbcli import planning
+from fbcli.dialogue import Session
+from fbcli.params import model_from_dict, new_model
+from fbcli.robot import Robot, layout
+from fbcli.robot.room import CLEARANCE, Room, footprint, spec_box
+from taskdb import TaskDB, load_library
+
+BOTH = pytest.mark.parametrize("session", ["fake", pytest.param("pybullet", marks=pytest.mark.physical)],
+                               indirect=True)
+SHELF = layout.PLACES["shelf"]
+FOOT = ((-0.04, 0.04), (-0.1, 0.1))         # a screwdriver's footprint with the open fingers
+
+
+@pytest.fixture
+def session(tmp_path, request):
+    """A Session on the kinematic robot, or on the PyBullet one (param "pybullet"): `session.robot`."""
+    robot = Robot(seed=0) if getattr(request, "param", "fake") == "pybullet" else FakeRobot()
+    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
+    yield Session(db=db, library=load_library(), rng=np.random.default_rng(5), robot_factory=lambda: robot,
+                  user="ana")
+    db.close()
+    robot.close()
+
+
+# -- the geometry (pure) ---------------------------------------------------------------------
+def test_a_thing_blocks_the_points_where_the_footprint_would_come_within_the_clearance():
+    room = Room.around("shelf", FOOT, [("cube", ((0.66, 0.70), (0.28, 0.32)))])
+    ((x0, x1), (y0, y1)), = [box for _, box in room.blocked]
+    assert (x0, x1) == pytest.approx((0.66 - 0.04 - CLEARANCE, 0.70 + 0.04 + CLEARANCE))
+    assert (y0, y1) == pytest.approx((0.28 - 0.1 - CLEARANCE, 0.32 + 0.1 + CLEARANCE))
+    assert room.occupant(0.68, 0.30) == "cube"
+    assert room.occupant(x1 + 1e-4, 0.30) is None and room.occupant(x0 - 1e-4, 0.30) is None
+    near = room.nearest_free(0.69, 0.30, SHELF.x, SHELF.y)
+    assert near == pytest.approx((x1, 0.30), abs=1e-5) and room.occupant(*near) is None
+
+
+def test_the_nearest_free_point_is_exact_and_none_when_everything_is_taken():
+    things = [("a", ((0.60, 0.605), (0.2, 0.4))), ("b", ((0.72, 0.725), (0.2, 0.4)))]   # free: 0.655..0.67
+    room = Room.around("shelf", FOOT, things)
+    grid = [(x, y) for x in np.linspace(*SHELF.x, 161) for y in np.linspace(*SHELF.y, 13)]
+    free = [p for p in grid if room.occupant(*p) is None]
+    best = room.nearest_free(0.61, 0.30, SHELF.x, SHELF.y)
+    assert best is not None and room.occupant(*best) is None
+    assert math.dist(best, (0.61, 0.30)) <= min(math.dist(p, (0.61, 0.30)) for p in free) + 1e-5
+    assert 0.655 <= best[0] <= 0.67
+    full = Room.around("shelf", FOOT, things + [("c", ((0.66, 0.665), (0.2, 0.4)))])
+    assert full.nearest_free(0.61, 0.30, SHELF.x, SHELF.y) is None
+
+
+def test_a_move_stops_beside_the_first_thing_in_its_way():
+    room = Room.around("shelf", FOOT, [("cube", ((0.66, 0.70), (0.28, 0.32))), ("wrench", ((0.62, 0.63), (0.2, 0.4)))])
+    (x, y), thing = room.in_the_way((0.76, 0.30), (0.55, 0.30))
+    assert thing == "cube" and y == pytest.approx(0.30) and x == pytest.approx(0.70 + 0.04 + CLEARANCE, abs=1e-5)
+    assert room.occupant(x, y) is None
+    assert room.in_the_way((0.76, 0.30), (0.755, 0.30)) is None           # the way is free
+    assert room.in_the_way((0.68, 0.30), (0.69, 0.30)) is None            # moving off what it touches
+
+
+def test_the_footprint_holds_the_open_fingers_turned_with_the_grasp():
+    screwdriver = spec_box(layout.OBJECTS["screwdriver"])
+    assert sum(screwdriver, ()) == pytest.approx((-0.013, 0.013, -0.1, 0.1))
+    assert sum(footprint(screwdriver, 0.0), ()) == pytest.approx((-0.04, 0.04, -0.1, 0.1))
+    (x0, x1), (y0, y1) = footprint(((-0.013, 0.013), (-0.013, 0.013)), math.pi / 2)
+    assert (x1, y1) == pytest.approx((0.013, 0.04))          # the fingers now close along y
+
+
+# -- the redraw (planning) --------------------------------------------------------------------
+def _shelf_run(center: float, dispersion: float, approvals: int = 0, seed: int = 0) -> planning.TaskRun:
+    lib = load_library()
+    tdef = lib.task("store")
+    specs, models, values, uses = {}, {}, {}, {}
+    rng = np.random.default_rng(seed)
+    for name, pdef in tdef.params.items():
+        specs[name] = planning.build_spec(name, pdef, SHELF.extent())
+        d = new_model("fuzzy", center=center if name.startswith("place.") else 0.5, dispersion=dispersion).to_dict()
+        models[name] = model_from_dict({**d, "approvals": approvals})
+        values[name], uses[name] = planning.value_to_use(models[name], specs[name], rng)
+    return planning.TaskRun("store", {"object": "screwdriver", "place": "shelf", "region": None}, "k", None, "",
+                            specs, models, values, uses=uses)
+
+
+def test_a_place_drawn_where_something_lies_is_drawn_again_from_the_same_function():
+    room = Room.around("shelf", FOOT, [("cube", ((0.675, 0.685), (0.2, 0.4)))])    # free: x < 0.625 m
+    outcomes = {}
+    for seed in range(40):
+        run = _shelf_run(0.3, 0.3, seed=seed)
+        first = dict(run.values)
+        placement = planning.free_place(run, room, np.random.default_rng(seed), "adaptive")
+        xy = (run.world("place.x"), run.world("place.y"))
+        assert room.occupant(*xy) is None
+        if placement is None:
+            assert run.values == first
+            continue
+        outcomes[placement.outcome] = outcomes.get(placement.outcome, 0) + 1
+        assert placement.in_the_way == "cube" and placement.outcome in ("redrawn", "nearest")
+        if placement.outcome == "redrawn":                 # a draw of the same function, in its support
+            assert 2 <= placement.draws <= 1 + planning.REDRAWS
+            assert abs(run.values["place.x"] - 0.3) < 0.3 and run.values["place.x"] < 0.16
+        again = _shelf_run(0.3, 0.3, seed=seed)             # the same seed, the same draws
+        planning.free_place(again, room, np.random.default_rng(seed), "adaptive")
+        assert again.values == run.values
+    assert outcomes.get("redrawn", 0) > 20
+
+
+def test_a_taught_or_narrow_place_that_is_taken_goes_to_the_nearest_free_point():
+    room = Room.around("shelf", FOOT, [("cube", ((0.66, 0.70), (0.2, 0.4)))])
+    for approvals, draws in ((1, 1), (0, 1 + planning.REDRAWS)):
+        run = _shelf_run(0.5, 0.002, approvals)
+        first = (run.world("place.x"), run.world("place.y"))
+        placement = planning.free_place(run, room, np.random.default_rng(1), "adaptive")
+        assert (placement.outcome, placement.draws) == ("nearest", draws)
+        xy = (run.world("place.x"), run.world("place.y"))
+        assert room.occupant(*xy) is None
+        assert xy == pytest.approx(room.nearest_free(*first, SHELF.x, SHELF.y), abs=1e-9)
+
+
+# -- the dialogue, on both robots ----------------------------------------------------------------
+def _teach(s: Session, obj: str, x: float, y: float = 0.5) -> None:
+    """Store as `s`'s operator taught it: the place of `obj` on the shelf at (x, y), normalised."""
+    key = planning.args_key({"object": obj, "place": "shelf", "region": None})
+    for name, c in (("place.x", x), ("place.y", y), ("place.z", 0.05)):
+        model = {**new_model("fuzzy", center=c, dispersion=0.005).to_dict(), "approvals": 1}
+        s.db.record(s.user, "store", key, name, "approval", None, None, c, c, None, model)
+
+
+def _boxes_apart(robot, a: str, b: str) -> float:
+    """How far apart the boxes (x, y) of `a` and `b` are, read from the robot (< 0: they overlap)."""
+    if isinstance(robot, FakeRobot):
+        (ax, ay, _), (bx, by, _) = robot.object_position(a), robot.object_position(b)
+        (a0, a1), (ay0, ay1) = spec_box(layout.OBJECTS[a])
+        (b0, b1), (by0, by1) = spec_box(layout.OBJECTS[b])
+        return max(bx + b0 - (ax + a1), ax + a0 - (bx + b1), by + by0 - (ay + ay1), ay + ay0 - (by + by1))
+    (alo, ahi), (blo, bhi) = robot.p.getAABB(robot.scene.objects[a]), robot.p.getAABB(robot.scene.objects[b])
+    return max(blo[0] - ahi[0], alo[0] - bhi[0], blo[1] - ahi[1], alo[1] - bhi[1])
+
+
+@BOTH
+def test_a_tool_is_never_let_go_on_top_of_another(session):
+    robot = session.robot
+    assert session.handle("put the screwdriver on the shelf").ok
+    assert session.handle("OK").ok
+    sx = session.run.values["place.x"]
+    _teach(session, "wrench", sx, session.run.values["place.y"])          # right where the screwdriver lies
+    t = session.handle("put the wrench on the shelf")
+    assert t.ok, t.message
+    j = t.to_json()
+    assert j["room"] == {"in_the_way": "screwdriver", "outcome": "nearest", "draws": 1}
+    assert "screwdriver lay where I drew the place" in t.message
+    used = j["parameters"]["place.x"]
+    assert used["value"] != pytest.approx(sx, abs=1e-3)
+    ok = session.handle("OK")
+    assert ok.ok
+    # what is learned is the value the robot used, and the tool lies there, beside the other
+    assert ok.to_json()["parameters"]["place.x"]["value"] == pytest.approx(used["value"])
+    assert robot.object_position("wrench")[0] == pytest.approx(used["world"], abs=0.01)
+    assert _boxes_apart(robot, "wrench", "screwdriver") > 0.0
+    assert robot.object_position("wrench")[2] == pytest.approx(
+        SHELF.surface + layout.OBJECTS["wrench"].height / 2, abs=0.004)     # on the shelf, not on the screwdriver
+
+
+def _lay(robot, obj: str, x: float, y: float, surface: float) -> None:
+    """Put `obj` at rest at (x, y) on `surface`, in the robot's own scene."""
+    z = surface + layout.OBJECTS[obj].height / 2
+    if isinstance(robot, FakeRobot):
+        robot._objects[obj] = (x, y, z)
+        return
+    robot.p.resetBasePositionAndOrientation(robot.scene.objects[obj], (x, y, z), (0, 0, 0, 1))
+    robot.motion.step(24)
+
+
+@BOTH
+def test_no_free_room_is_said_and_changes_nothing(session):
+    robot = session.robot
+    for obj, x in (("wrench", 0.60), ("pliers", 0.68), ("cube", 0.76)):
+        _lay(robot, obj, x, 0.30, SHELF.surface)
+    before = robot.object_position("screwdriver")
+    t = session.handle("put the screwdriver on the shelf")
+    assert not t.ok
+    assert t.message.startswith("There is no free room for the screwdriver at the shelf.")
+    assert t.to_json()["room"]["outcome"] == "no_room" and t.to_json()["robot"] is None
+    assert robot.object_position("screwdriver") == pytest.approx(before, abs=1e-4) and not robot.waiting
+    assert session.db.history("ana", None, limit=100) == []
+    es = session.handle("pon el destornillador en la estantería")
+    assert not es.ok and es.message.startswith("No queda sitio libre para el destornillador en la estantería.")
+
+
+@BOTH
+def test_a_correction_into_another_tool_stops_beside_it(session):
+    robot = session.robot
+    _teach(session, "screwdriver", 0.0)                  # the shelf's left end
+    _teach(session, "wrench", 1.0)                       # its right end
+    assert session.handle("put the screwdriver on the shelf").ok and session.handle("OK").ok
+    assert session.handle("put the wrench on the shelf").ok
+    t = session.handle("10 cm more to the left")         # to 0.66 m: into the screwdriver
+    assert t.ok, t.message
+    j = t.to_json()
+    assert j["room"] == {"in_the_way": "screwdriver", "outcome": "stopped_beside"}
+    assert t.message.endswith("The screwdriver is in the way: I stopped beside it.")
+    x = j["parameters"]["place.x"]
+    assert 0.66 < x["world"] < 0.70
+    assert x["center"] == pytest.approx(x["value"])      # the function moved to where the wrench went
+    assert robot.object_position("wrench")[0] == pytest.approx(x["world"], abs=0.005)
+    assert _boxes_apart(robot, "wrench", "screwdriver") > 0.0
+    events = len(session.db.history("ana", None, limit=100))
+    t = session.handle("a little more to the left")      # no room left that way
+    assert not t.ok and t.to_json()["room"]["outcome"] == "blocked"
+    assert "no room to move the wrench that way" in t.message
+    assert len(session.db.history("ana", None, limit=100)) == events
+    es = session.handle("un poco más a la izquierda")
+    assert not es.ok and "el destornillador está en medio" in es.message
+
+
+def test_the_room_is_told_in_spanish(session):
+    _teach(session, "screwdriver", 0.0)
+    _teach(session, "wrench", 1.0)
+    assert session.handle("pon el destornillador en la estantería").ok and session.handle("vale").ok
+    assert session.handle("pon la llave inglesa en la estantería").ok
+    t = session.handle("10 cm más a la izquierda")
+    assert t.ok and t.message.endswith("Está en medio el destornillador: me he detenido a su lado.")
+    _teach(session, "pliers", 0.3)                       # where the screwdriver and the wrench lie
+    t = session.handle("pon los alicates en la estantería")
+    assert t.ok and t.message.startswith("(He soltado la llave inglesa sin aprender nada.) (Donde saqué el lugar "
+                                         "estaba el destornillador y cada vez")
