@@ -21,11 +21,16 @@ def _print(text: str, file=None) -> None:
     print(visible(text, lines=True), file=file)
 
 
+#: the database's tables as `db check` counts their rows in Spanish (its --json keeps the names)
+TABLES_ES = {"users": "usuarios", "tasks": "tareas", "learned": "aprendidos", "events": "eventos",
+             "sessions": "sesiones"}
+
+
 def _check_text(r: Any, lang: str) -> list[str]:
     es = lang == "es"
     head = (f"{r.where} ({r.dialect}): versión del esquema {r.schema_version} (este fbcli: {r.current_version})" if es
             else f"{r.where} ({r.dialect}): schema version {r.schema_version} (this fbcli: {r.current_version})")
-    counts = ", ".join(f"{n} {t}" for t, n in r.counts.items())
+    counts = ", ".join(f"{n} {TABLES_ES.get(t, t) if es else t}" for t, n in r.counts.items())
     lines = [head, ("filas: " if es else "rows: ") + counts]
     if r.ok:
         lines.append("Todo en orden: el registro reproduce lo aprendido." if es

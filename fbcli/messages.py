@@ -5,7 +5,9 @@ import re
 
 from fbcli.domain import (FAMILY_ES, OBJECTS_ES, PLACES_EN, PLACES_ES, REGIONS_ES,  # noqa: F401  (re-exported)
                           TASKS_ES)
+from fbcli.errors import RobotError
 from fbcli.lang import operator_lang  # noqa: F401  (re-exported: messages.operator_lang)
+from fbcli.program import Instruction, Op, Target
 
 MESSAGES: dict[str, tuple[str, str]] = {
     "started": ("Holding the {obj} at the {place_en} — correct me, or say OK.",
@@ -208,6 +210,17 @@ PARAM_NAMES = {"place.x": ("place x", "la x del lugar"), "place.y": ("place y", 
 PARAM_LABELS = {"place.x": ("place.x", "lugar.x"), "place.y": ("place.y", "lugar.y"),
                 "place.z": ("place.z", "lugar.z"), "speed": ("speed", "velocidad"), "force": ("force", "fuerza")}
 
+# A model kind as a parameter line shows it (Turn JSON keeps the id).
+MODEL_LABELS = {"fuzzy-lr": ("fuzzy-lr", "difuso-LR")}
+
+# A robot step as a step line names it: English keeps the program's own words ("MOVE grasp"),
+# Spanish says what the step does; the program's text form itself is code in both.
+STEP_WORDS_ES = {Op.OPEN: "abrir", Op.CLOSE: "cerrar", Op.APPROACH: "acercarse", Op.DEPART: "apartarse",
+                 Op.PRESS: "pulsar", Op.WAIT: "esperar", Op.HOME: "volver a casa"}
+MOVE_WORDS_ES = {Target.GRASP: "ir al agarre", Target.PLACE: "ir al lugar", Target.ABOVE: "ir encima"}
+# What a program line does (the comment after it in Spanish), before its arguments.
+STEP_GLOSSES_ES = {Op.OPEN: "abrir la pinza", Op.CLOSE: "cerrar la pinza", Op.WAIT: "esperar tu corrección o tu vale"}
+
 
 # Counted nouns: (English singular, plural), (Spanish singular, plural).
 NOUNS: dict[str, tuple[tuple[str, str], tuple[str, str]]] = {
@@ -278,6 +291,76 @@ def param_label(param: str, lang: str) -> str:
     return es if lang == "es" else en
 
 
+def model_label(kind: str, lang: str) -> str:
+    """A model kind as a parameter line shows it in `lang`: "fuzzy-lr" / «difuso-LR»."""
+    en, es = MODEL_LABELS.get(kind, (kind, kind))
+    return es if lang == "es" else en
+
+
+def _instruction(op_text: str) -> Instruction | None:
+    try:
+        return Instruction.parse(op_text)
+    except RobotError:
+        return None
+
+
+def step_name(op_text: str, lang: str) -> str:
+    """A step (its program line) as a step line names it: "MOVE grasp(object) speed" -> "MOVE grasp"
+    / «ir al agarre»; "CLOSE force" -> "CLOSE" / «cerrar»."""
+    step = _instruction(op_text) if lang == "es" else None
+    if step is not None:
+        return MOVE_WORDS_ES[step.target] if step.op is Op.MOVE else STEP_WORDS_ES[step.op]
+    words = op_text.split()
+    if not words:
+        return op_text
+    if words[0].upper() == "MOVE" and len(words) > 1:
+        return f"MOVE {words[1].split('(')[0]}"
+    return words[0]
+
+
+def _arg_es(arg) -> str:
+    """A program argument in Spanish: a parameter by its label, the task's object, a scene item, metres."""
+    if not isinstance(arg, str):
+        return f"{arg:g} m"
+    if arg == "object":
+        return "el objeto"
+    return OBJECTS_ES.get(arg, param_label(arg, "es"))
+
+
+def _of_es(name: str) -> str:
+    """«de» + a name, «del» for «el …»."""
+    return "del " + name[3:] if name.startswith("el ") else "de " + name
+
+
+def step_gloss(op_text: str, lang: str) -> str | None:
+    """What a program line does, said in `lang` (Spanish only: English reads the program's own
+    words): "MOVE place(place.x, place.y, place.z) speed" -> «ir al lugar (lugar.x, lugar.y,
+    lugar.z); velocidad»; None in English or for a line that is no instruction."""
+    step = _instruction(op_text) if lang == "es" else None
+    if step is None:
+        return None
+    if step.target is Target.PLACE:
+        head = f"{MOVE_WORDS_ES[step.target]} ({', '.join(_arg_es(a) for a in step.target_args)})"
+    elif step.target is not None:
+        head = f"{MOVE_WORDS_ES[step.target]} {_of_es(_arg_es(step.target_args[0]))}"
+    else:
+        head = STEP_GLOSSES_ES.get(step.op, STEP_WORDS_ES[step.op])
+    numbers = [_arg_es(a) for a in step.args if not isinstance(a, str)]
+    named = [_arg_es(a) for a in step.args if isinstance(a, str)]
+    return " ".join([head, *numbers]) + (f"; {', '.join(named)}" if named else "")
+
+
+def program_lines(text: str, lang: str) -> list[str]:
+    """A program's text form as shown: its lines (code in both languages); in Spanish each with
+    what it does as the program's own comment («# ir al lugar …»), so it stays valid program text."""
+    lines = text.splitlines()
+    glosses = [step_gloss(ln, lang) for ln in lines]
+    if not any(glosses):
+        return lines
+    wide = max(len(ln) for ln in lines)
+    return [f"{ln:<{wide}}  # {g}" if g else ln for ln, g in zip(lines, glosses)]
+
+
 def say(key: str, lang: str, **fields) -> str:
     """The message `key` in `lang` ("en" or "es"), formatted with `fields` (`param`: a parameter id).
     A key written in two forms, "KEY.one" and "KEY.many", is chosen by the count `fields["n"]`."""
@@ -324,7 +407,8 @@ def step_error(text: str | None, lang: str) -> str:
 
 def robot_failed(step, lang: str) -> str:
     """"The robot could not do that: …" for a failed StepResult, its error in `lang`."""
-    return say("robot_failed", lang, why=step_error(step.error, lang) or step.op)
+    why = step_error(step.error, lang) or (step_name(step.op, lang) if lang == "es" else step.op)
+    return say("robot_failed", lang, why=why)
 
 
 def world_text(spec, x: float) -> str:

@@ -18,7 +18,8 @@ from fbcli.domain import FAMILIES, FAMILY_ES, TASKS, bare_es
 from fbcli.errors import DialogueError
 from fbcli.language.intent import Meta
 from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, and_list, count, event_word, label,
-                            param_name, say, task_name, task_phrase)
+                            param_label, param_name, program_lines, say, task_name,
+                            task_phrase)
 from fbcli.params import Update, convert, model_from_dict
 from fbcli.report.progress import progress_lines
 from fbcli.stepwise import Move, Steps
@@ -262,7 +263,7 @@ def show(s, text: str, m: Meta, lang: str) -> Turn:
         return s._turn(text, lang, say(key, lang), ok=False, intent=m)
     if what == "program":
         return s._turn(text, lang, label("program", lang) + ":", intent=m,
-                       lines=tuple(run.program_text.splitlines()))
+                       lines=tuple(program_lines(run.program_text, lang)))
     changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "show") for n in run.values)
     return s._turn(text, lang, label("parameters", lang) + ":", intent=m, changes=changes)
 
@@ -302,7 +303,8 @@ def event_row(e, lang: str = "en") -> tuple[str, ...]:
     if args.get("region"):
         where += " (" + (name(REGIONS_ES, args["region"]) if es else args["region"].replace("_", " ")) + ")"
     task = TASKS_ES.get(e.task, e.task) if es else e.task
-    return (when, task, where or "—", e.param or "", event_word(e.kind, lang), f"{vb}→{va}", e.utterance or "")
+    return (when, task, where or "—", param_label(e.param, lang) if e.param else "", event_word(e.kind, lang),
+            f"{vb}→{va}", e.utterance or "")
 
 
 # The handler protocol: every action is in exactly one of these, by what it returns.

@@ -13,8 +13,8 @@ import unicodedata
 from dataclasses import dataclass, replace
 
 from fbcli.domain import bare_es
-from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word, label, param_label, quote, say,
-                            step_error, world_text)
+from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word, label, model_label, param_label,
+                            program_lines, quote, say, step_error, step_gloss, step_name, world_text)
 from fbcli.plots import Curve, plot
 from fbcli.sanitise import visible
 from fbcli.table_map import draw_map, legend
@@ -106,8 +106,9 @@ def _param_variants(change, lang: str, pad: int = 8) -> tuple[list[str], str]:
     extra = ""
     if steps is not None and c.event == "show":            # this user's learned c_1..c_5 (eq. 5)
         extra = f"  {label('steps', lang)} " + "/".join(f"{x:.3g}" for x in steps)
-    return [f"  {name} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[0]}",
-            f"  {name} = {c.value:.3f} ({world})  {m.kind}  {core}{tails[1]}",
+    kind = model_label(m.kind, lang)
+    return [f"  {name} = {c.value:.3f} ({world})  {kind}  {core}{tails[0]}",
+            f"  {name} = {c.value:.3f} ({world})  {kind}  {core}{tails[1]}",
             f"  {name} = {c.value:.3f} ({world})  {core}{tails[1]}",
             f"  {name} {world:>9}  {core}{tails[1]}"], extra
 
@@ -206,31 +207,23 @@ def main_param(turn) -> str | None:
 
 
 # ---------------------------------------------------------------- steps
-def _op_short(op: str) -> str:
-    """"MOVE grasp(object) speed" -> "MOVE grasp"; "CLOSE force" -> "CLOSE"."""
-    words = op.split()
-    if not words:
-        return op
-    if words[0].upper() == "MOVE" and len(words) > 1:
-        return f"MOVE {words[1].split('(')[0]}"
-    return words[0]
-
-
 def step_lines(steps, style: Style, lang: str) -> list[str]:
     """The steps: one line when all succeeded (unless verbose), else one line each."""
     if not steps:
         return []
     if all(s.ok for s in steps) and not style.verbose:
         total = sum(s.sim_time for s in steps)
-        ops = " · ".join(_op_short(s.op) for s in steps)
+        ops = " · ".join(step_name(s.op, lang) for s in steps)
         key = "steps_folded" if len(steps) > 1 else "step_folded"
         return fit(["  " + say(key, lang, mark=style.ok, n=len(steps), t=total, ops=ops)],
                    style.width)
-    wide = max(len(s.op) for s in steps) if style.verbose else max(len(_op_short(s.op)) for s in steps)
+    def shown(op: str) -> str:       # verbose: the whole program line (in Spanish what it does)
+        return (step_gloss(op, lang) or op) if style.verbose else step_name(op, lang)
+    wide = max(len(shown(s.op)) for s in steps)
     out = []
     for s in steps:
         mark = style.ok if s.ok else style.bad
-        op = s.op if style.verbose else _op_short(s.op)
+        op = shown(s.op)
         line = f"  {mark} {op:<{wide}} {s.sim_time:6.2f} s"
         if style.verbose and getattr(s, "object_position", None) is not None \
                 and s.op.upper().startswith(("OPEN", "MOVE")):
@@ -296,7 +289,7 @@ def _turn_lines(turn, style: Style, scene) -> list[str]:
         out.append(task_line(turn, lang))
         if style.verbose:
             out.append(label("program", lang) + ":")
-            out.extend("  " + ln for ln in turn.program_text.splitlines())
+            out.extend("  " + ln for ln in program_lines(turn.program_text, lang))
     out += step_lines(turn.steps, style, lang)
     if listing or turn.table:
         out += fit([turn.message], width)

@@ -48,7 +48,8 @@ def test_a_failed_step_is_said_in_the_operators_language():
     step = SimpleNamespace(error="the gripper closed without holding the cube", op="CLOSE force")
     assert robot_failed(step, "es") == "El robot no ha podido hacerlo: la pinza se cerró sin sujetar el cubo"
     assert robot_failed(step, "en") == "The robot could not do that: the gripper closed without holding the cube"
-    assert robot_failed(SimpleNamespace(error=None, op="WAIT"), "es") == "El robot no ha podido hacerlo: WAIT"
+    assert robot_failed(SimpleNamespace(error=None, op="WAIT"), "es") == "El robot no ha podido hacerlo: esperar"
+    assert robot_failed(SimpleNamespace(error=None, op="WAIT"), "en") == "The robot could not do that: WAIT"
 
 
 def test_a_new_user_says_it_let_go_of_what_was_held(session):

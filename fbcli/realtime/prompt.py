@@ -20,7 +20,7 @@ import threading
 from collections import deque
 from typing import Callable
 
-from fbcli.messages import operator_lang, say
+from fbcli.messages import operator_lang, say, step_gloss
 from fbcli.modes.common import turn_lines
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line
@@ -38,7 +38,7 @@ def status_text(robot, heard: str | None = None, lang: str = "en") -> str:
         return ""
     n = 20
     done = int(round(max(0.0, min(1.0, ctl.progress)) * n))
-    text = f"▶ {op}  [{'#' * done}{'.' * (n - done)}] {ctl.progress:4.0%}  t={robot.sim_time:7.2f} s"
+    text = f"▶ {step_gloss(op, lang) or op}  [{'#' * done}{'.' * (n - done)}] {ctl.progress:4.0%}  t={robot.sim_time:7.2f} s"
     return text + ("  · " + say("rt_heard", lang, heard=heard) if heard else "")
 
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
+from fbcli.domain import FAMILY_ES
+from fbcli.messages import param_label
 from fbcli.report.document import key_label, rows_of, users_of
 from fbcli.report.labels import label
 
@@ -46,7 +48,7 @@ def key_sentences(doc: dict[str, Any], task: str, akey: str, lang: str) -> list[
 def method_table(doc: dict[str, Any], lang: str) -> Table:
     L = lambda k: label(k, lang)     # noqa: E731
     head = [L("family"), L("rules"), L("seqs"), L("runs"), L("corr"), L("first"), L("later"), L("clean")]
-    rows = [[m["family"], m["rules"], str(m["sequences"]), str(m["executions"]), str(m["corrections"]),
+    rows = [[FAMILY_ES.get(m["family"], m["family"]) if lang == "es" else m["family"], m["rules"], str(m["sequences"]), str(m["executions"]), str(m["corrections"]),
              num(m["median_first"]), num(m["median_later"]), num(m["first_without_correction"])]
             for m in doc["methods"]]
     return head, rows
@@ -64,7 +66,7 @@ def params_of(rows: list[dict[str, Any]]) -> list[str]:
 def execution_table(rows: list[dict[str, Any]], lang: str, ok: str) -> Table:
     L = lambda k: label(k, lang)     # noqa: E731
     params = params_of(rows)
-    head = [L("user"), L("n"), L("corr"), *params, L("ok"), L("undone"), L("reset")]
+    head = [L("user"), L("n"), L("corr"), *(param_label(p, lang) for p in params), L("ok"), L("undone"), L("reset")]
     cells = [[r["user"], str(r["execution"]), str(r["corrections"]),
               *(str(r["corrections_by_param"].get(p, 0)) for p in params),
               ok if r["approved"] else "", str(r["undone"]) if r["undone"] else "", ok if r["reset"] else ""]
@@ -79,7 +81,7 @@ def measure_table(rows: list[dict[str, Any]], lang: str, pm: str) -> Table:
     def cell(r, p):
         m = r["params"].get(p)
         return "" if not m or m["center"] is None else f"{m['center']:.3f}{pm}{m['dispersion']:.3f}"
-    return ([label("user", lang), label("n", lang), *params],
+    return ([label("user", lang), label("n", lang), *(param_label(p, lang) for p in params)],
             [[r["user"], str(r["execution"]), *(cell(r, p) for p in params)] for r in rows])
 
 
@@ -100,8 +102,10 @@ def key_plots(doc: dict[str, Any], task: str, akey: str, lang: str) -> list[tupl
     plots = [(label("curve", lang), [(u, [r["corrections"] for r in rs]) for u, rs in per_user], True)]
     with_disp = [p for p in params if any(v is not None for v in dispersions(rows, p))]
     if len(users) == 1 and with_disp:
-        plots.append((label("dispersion_all", lang), [(p, dispersions(rows, p)) for p in with_disp], False))
+        plots.append((label("dispersion_all", lang), [(param_label(p, lang), dispersions(rows, p)) for p in with_disp],
+                      False))
     else:
-        plots += [(label("dispersion", lang, param=p), [(u, dispersions(rs, p)) for u, rs in per_user], False)
+        plots += [(label("dispersion", lang, param=param_label(p, lang)), [(u, dispersions(rs, p)) for u, rs in per_user],
+                   False)
                   for p in with_disp]
     return plots
