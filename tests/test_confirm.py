@@ -2,17 +2,13 @@
 from __future__ import annotations
 
 import json
-import os
 
 import numpy as np
 import pytest
 from fake_robot import FakeRobot
-from prompt_toolkit.application import create_app_session
-from prompt_toolkit.input import create_pipe_input
-from prompt_toolkit.output import DummyOutput
-from rich.console import Console
+from repl_driver import run_repl
 
-from fbcli import confirm, repl
+from fbcli import confirm
 from fbcli.dialogue import Session
 from fbcli.language import Parser
 from fbcli.render import render_turn
@@ -113,15 +109,11 @@ def test_anything_else_drops_it_and_is_handled_as_usual(session):
 
 def test_enter_confirms_in_the_repl(session):
     x0 = _start(session)
-    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
-    with create_pipe_input() as inp:
-        inp.send_text(MISSPELT + "\r")
-        inp.send_text("\r")                   # Enter alone: yes
-        inp.send_text("\r")                   # nothing pending: an empty line does nothing
-        inp.send_text("\x04")
-        with create_app_session(input=inp, output=DummyOutput()):
-            assert repl.run(session, {"ascii": False}, input=inp, output=DummyOutput(), console=console) == 0
-    text = console.export_text()
+    code, text = run_repl(session, MISSPELT + "\r"
+                          "\r"                  # Enter alone: yes
+                          "\r"                  # nothing pending: an empty line does nothing
+                          "\x04")
+    assert code == 0
     assert "? Did you mean 'a little more to the left'? (yes / no)" in text
     assert "Moved place x" in text
     assert session.run.values["place.x"] < x0
@@ -202,15 +194,10 @@ def test_enter_after_a_misspelling_in_the_repl_and_clear_is_not_closer(session, 
         parser.parse("clear")
     assert e.value.suggestion is None and e.value.candidate is None    # not "Did you mean 'closer'?"
     _start(session)
-    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
-    with create_pipe_input() as inp:
-        inp.send_text("clear\r")
-        inp.send_text("lef\r")
-        inp.send_text("\r")                   # Enter: yes
-        inp.send_text("\x04")
-        with create_app_session(input=inp, output=DummyOutput()):
-            assert repl.run(session, {"ascii": False}, input=inp, output=DummyOutput(), console=console) == 0
-    text = console.export_text()
+    code, text = run_repl(session, "clear\r" "lef\r"
+                          "\r"                  # Enter: yes
+                          "\x04")
+    assert code == 0
     assert "closer" not in text and "nothing waiting" not in text
     assert "? Did you mean 'left'? (yes / no)" in text and "Moved place x" in text
 

@@ -7,11 +7,8 @@ import pexpect
 import pytest
 from cache_home import shared_cache_home
 from fake_robot import FakeRobot
-from prompt_toolkit.application import create_app_session
+from repl_driver import run_repl
 from prompt_toolkit.document import Document
-from prompt_toolkit.input import create_pipe_input
-from prompt_toolkit.output import DummyOutput
-from rich.console import Console
 
 from fbcli import repl
 from fbcli.dialogue import Session
@@ -35,17 +32,10 @@ def test_interactive_session_through_pipe_input(tmp_path):
     robot = FakeRobot()                  # the front end is the point here, not the physics
     session = Session(db=db, library=load_library(), rng=np.random.default_rng(1),
                       robot_factory=lambda: robot, user="pipe")
-    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
     try:
-        with create_pipe_input() as inp:
-            inp.send_text("put the cube in the middle of the table\r")
-            inp.send_text("a little more to the left\r")
-            inp.send_text("OK\r")
-            inp.send_text("\x04")      # Ctrl-D
-            with create_app_session(input=inp, output=DummyOutput()):
-                assert repl.run(session, {"ascii": False}, input=inp, output=DummyOutput(),
-                                console=console) == 0
-        text = console.export_text()
+        code, text = run_repl(session, "put the cube in the middle of the table\r"
+                                       "a little more to the left\r" "OK\r" "\x04")     # Ctrl-D
+        assert code == 0
         assert "Task: store" in text and "place.x" in text and "I will remember that" in text
         assert [e.kind for e in db.history("pipe", "store", limit=50)].count("position") == 1
     finally:
@@ -216,12 +206,10 @@ def _pipe_session(tmp_path, user="pipe"):
 
 
 def _run_piped_prompt(session, keys: str) -> str:
-    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
-    with create_pipe_input() as inp:
-        inp.send_text(keys)
-        with create_app_session(input=inp, output=DummyOutput()):
-            assert repl.run(session, {"ascii": False}, input=inp, output=DummyOutput(), console=console) == 0
-    return console.export_text()
+    """What the REPL printed for `keys`; it ended with status 0."""
+    code, text = run_repl(session, keys)
+    assert code == 0
+    return text
 
 
 def test_a_repl_run_leaves_the_sigint_handler_as_it_found_it(tmp_path, monkeypatch):
@@ -291,16 +279,12 @@ def test_the_banner_and_the_goodbye_are_in_the_operators_language(tmp_path, monk
     for k, v in env.items():
         monkeypatch.setenv(k, v)
     s, db, robot = _pipe_session(tmp_path)
-    console = Console(file=open(os.devnull, "w"), width=200, no_color=True, record=True)
     try:
-        with create_pipe_input() as inp:
-            inp.send_text("\x04")
-            with create_app_session(input=inp, output=DummyOutput()):
-                assert repl.run(s, {"lang": lang}, input=inp, output=DummyOutput(), console=console) == 0
+        code, text = run_repl(s, "\x04", {"lang": lang}, width=200)
+        assert code == 0
     finally:
         robot.close()
         db.close()
-    text = console.export_text()
     assert text.startswith(first) and text.rstrip().endswith("Adiós." if "habla" in first else "Bye.")
 
 
@@ -474,15 +458,15 @@ def test_a_repl_left_before_its_deferred_session_is_built_does_not_wait_for_ever
         failed.wait()
         made.append(_pipe_session(tmp_path))
         return made[0][0]
-    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
-    codes = []
-    runner = threading.Thread(target=lambda: codes.append(repl.run(repl.Deferred(build), {"lang": "en"},
-                                                                   console=console)), daemon=True)
+    ran = []
+    runner = threading.Thread(target=lambda: ran.append(run_repl(repl.Deferred(build), "", {"lang": "en"})),
+                              daemon=True)
     runner.start()
     runner.join(timeout=120)                    # the harness's guard: a hang fails, it does not block
     try:
         assert not runner.is_alive(), "repl.run still waits for its migration notes"
-        assert codes == [2] and "fbcli: The prompt broke." in console.export_text()
+        [(code, shown)] = ran
+        assert code == 2 and "fbcli: The prompt broke." in shown
     finally:
         for s, db, robot in made:
             robot.close()

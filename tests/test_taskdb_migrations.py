@@ -7,6 +7,7 @@ import sqlite3
 import sys
 
 import pytest
+from repl_driver import run_repl
 
 from fbcli.errors import TaskDBError
 from taskdb import SCHEMA_VERSION, TaskDB, args_key
@@ -273,43 +274,18 @@ def test_the_other_commands_that_migrate_an_old_database_say_the_note_too(tmp_pa
 
 
 def test_the_repl_says_the_start_note_once(tmp_path, capsys):
-    from prompt_toolkit.application import create_app_session
-    from prompt_toolkit.input import create_pipe_input
-    from prompt_toolkit.output import DummyOutput
-    from rich.console import Console
-
     from fbcli.modes import repl
     path = str(tmp_path / "v4.sqlite3")
     _fill_version_4(path)
     session = repl.Deferred(lambda: _session(path))
-    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
-    with create_pipe_input() as inp:
-        inp.send_text("help\rayuda\r\x04")
-        with create_app_session(input=inp, output=DummyOutput()):
-            assert repl.run(session, {"lang": "en"}, input=inp, output=DummyOutput(), console=console) == 0
+    code, shown = run_repl(session, "help\rayuda\r\x04", {"lang": "en"})
+    assert code == 0
     s = session.get()
     s.close()
     s.db.close()
     err = capsys.readouterr().err
     assert err.count("NOTE: ") == 1 and NOTE_EN in err, err
-    assert "NOTE" not in console.export_text()
-
-
-def _run_repl(deferred, keys: str, notes, at_prompt=None) -> tuple[int, str]:
-    """repl.run on `deferred` with `keys` typed at once: (its exit code, what it printed)."""
-    from prompt_toolkit.application import create_app_session
-    from prompt_toolkit.input import create_pipe_input
-    from prompt_toolkit.output import DummyOutput
-    from rich.console import Console
-
-    from fbcli.modes import repl
-    console = Console(file=open(os.devnull, "w"), width=80, no_color=True, record=True)
-    with create_pipe_input() as inp:
-        inp.send_text(keys)
-        with create_app_session(input=inp, output=DummyOutput()):
-            code = repl.run(deferred, {"lang": "en"}, input=inp, output=DummyOutput(), console=console,
-                            notes=notes, at_prompt=at_prompt)
-    return code, console.export_text()
+    assert "NOTE" not in shown
 
 
 def test_a_repl_quit_before_its_session_is_built_still_says_the_start_note_once(tmp_path, capsys):
@@ -341,7 +317,7 @@ def test_a_repl_quit_before_its_session_is_built_still_says_the_start_note_once(
         finally:
             notes.ended()
     deferred = repl.Deferred(build)
-    code, shown = _run_repl(deferred, "\x04", notes, at_prompt)
+    code, shown = run_repl(deferred, "\x04", {"lang": "en"}, notes=notes, at_prompt=at_prompt)
     s = deferred.get()
     s.close()
     s.db.close()
@@ -365,7 +341,7 @@ def test_a_repl_whose_session_fails_after_the_migration_says_the_note_and_the_er
             raise TaskDBError("The simulation could not start.", "La simulación no pudo arrancar.")
         finally:
             notes.ended()
-    code, shown = _run_repl(repl.Deferred(build), "help\r", notes)
+    code, shown = run_repl(repl.Deferred(build), "help\r", {"lang": "en"}, notes=notes)
     err = capsys.readouterr().err
     assert code == 2 and "fbcli: The simulation could not start." in shown
     assert err.count("NOTE: ") == 1 and NOTE_EN in err, err

@@ -60,19 +60,14 @@ def test_the_warm_up_pauses_while_the_arm_moves():
 def test_the_repl_says_when_it_waits_for_a_line_and_the_warm_up_waits_for_that(tmp_path):
     """repl.run sets `at_prompt` only while it waits at the prompt; make_session's warm-up compiles
     nothing while it is clear (a first command typed at once does not share the GIL with it)."""
-    import os
     import time
 
     import numpy as np
     from fake_robot import FakeRobot
-    from prompt_toolkit.application import create_app_session
-    from prompt_toolkit.input import create_pipe_input
-    from prompt_toolkit.output import DummyOutput
-    from rich.console import Console
+    from repl_driver import run_repl
 
     from fbcli.dialogue import Session
     from fbcli.frontend import make_session
-    from fbcli.modes import repl
     from taskdb import TaskDB, load_library
 
     at_prompt = threading.Event()
@@ -82,13 +77,8 @@ def test_the_repl_says_when_it_waits_for_a_line_and_the_warm_up_waits_for_that(t
     seen = []
     handle = session.handle
     session.handle = lambda text, *parsed: (seen.append(at_prompt.is_set()), handle(text, *parsed))[1]
-    console = Console(file=open(os.devnull, "w"), width=80, no_color=True)
     try:
-        with create_pipe_input() as inp:
-            inp.send_text("help\rshow\r\x04")
-            with create_app_session(input=inp, output=DummyOutput()):
-                assert repl.run(session, {}, input=inp, output=DummyOutput(), console=console,
-                                at_prompt=at_prompt) == 0
+        assert run_repl(session, "help\rshow\r\x04", {}, at_prompt=at_prompt)[0] == 0
     finally:
         robot.close()
         db.close()
