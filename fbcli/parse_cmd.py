@@ -7,6 +7,7 @@ from typing import Iterable, Iterator, TextIO
 from fbcli.language import ParseError, default_parser
 from fbcli.lang import operator_lang
 from fbcli.language.summary import summary
+from fbcli.messages import label, quote
 from fbcli.sanitise import finite_or_null, json_text, visible
 
 
@@ -59,6 +60,16 @@ def result_json(text: str, parser, lang: str | None = None) -> dict:
         return out
 
 
+def not_understood_line(e: ParseError, lang: str) -> str:
+    """The text line of an utterance not understood, in `lang`: the error, and the fallback's
+    sentence when it found one ("Did you mean '…'?", as a session would ask; the error says it
+    already when it is the suggestion) — what --json carries as "understood_as"."""
+    line = ("no entendido" if lang == "es" else "not understood") + f" · {e.message(lang)}"
+    if e.candidate is not None and e.candidate.text != e.suggestion:
+        line += f". {label('did_you_mean', lang)} {quote(e.candidate.text, lang)}?"
+    return line
+
+
 def run(utterances: list[str], as_json: bool, stdin: TextIO | None = None, stdout: TextIO | None = None,
         lang: str | None = None) -> int:
     """Parse each utterance; exit status 0 if all parsed (text mode) / unless fbcli failed (--json).
@@ -83,8 +94,7 @@ def run(utterances: list[str], as_json: bool, stdin: TextIO | None = None, stdou
             line = summary(parser.parse(text))
         except ParseError as e:
             failed += 1
-            said = _lang(e, lang)
-            line = ("no entendido" if said == "es" else "not understood") + f" · {e.message(said)}"
+            line = not_understood_line(e, _lang(e, lang))
         out.write(visible(line) + "\n")
         out.flush()
     return 1 if failed and not as_json else 0

@@ -86,3 +86,24 @@ def test_what_is_not_understood_is_said_in_lang_else_in_the_utterances_language(
     r = run_fbcli("parse", "xyzzy", "deprisa xx")
     assert r.stdout.splitlines()[0].startswith("not understood · I did not understand 'xyzzy'")
     assert r.stdout.splitlines()[1].startswith("no entendido · Entendí «deprisa»")
+
+
+def test_plain_text_says_the_fallbacks_did_you_mean_in_the_users_language():
+    """--json carries the fallback's sentence as "understood_as"; the text line says it too ("Did
+    you mean '…'?", once: not again when the error's own suggestion is that sentence); the exit
+    status and the JSON are as before."""
+    from fbcli.language import default_parser
+    utterances = ["no wait, more to the right", "put the cube on the shelf, it's fragile", "a litle more to the left"]
+    parser = default_parser()
+    found = {u: parse_cmd.result_json(u, parser) for u in utterances}
+    asked = {u: j["understood_as"]["text"] for u, j in found.items() if "understood_as" in j}
+    assert any(found[u]["suggestion"] != text for u, text in asked.items())     # one the error does not say
+    for lang, question in (("en", "Did you mean '{}'?"), ("es", "¿Querías decir «{}»?")):
+        out = io.StringIO()
+        assert parse_cmd.run(utterances, as_json=False, stdout=out, lang=lang) == 1
+        lines = dict(zip(utterances, out.getvalue().splitlines()))
+        for u, text in asked.items():
+            assert lines[u].endswith(question.format(text)) and lines[u].count(question.split(" ")[0]) == 1, lines[u]
+    out = io.StringIO()
+    assert parse_cmd.run(utterances, as_json=True, stdout=out) == 0
+    assert [json.loads(x) for x in out.getvalue().splitlines()] == list(found.values())
