@@ -136,12 +136,14 @@ def main() -> None:
                     time.sleep(0.05)
             timed_say("quit")
         feed = threading.Thread(target=feeder, daemon=True)
-        t0 = time.perf_counter()
+        t0, cpu0, periods0 = time.perf_counter(), time.thread_time(), robot.motion.steps
         feed.start()
         try:
             worker._heard = notified
             worker.run()
         finally:
+            cpu = time.thread_time() - cpu0        # the worker's thread: the robot, the Session, the applier
+            periods = robot.motion.steps - periods0
             ui.quit()
             ui.join(timeout=5)
         wall = time.perf_counter() - t0
@@ -164,6 +166,8 @@ def main() -> None:
             at_start += gaps[j] > 0.010 and starts[j]
     print(f"rate {a.rate:g}: {moving_sim[0]:.1f} s simulated motion in {wall:.1f} s wall, "
           f"{len(lags)} steps observed, prompt live (status redrawn every 0.1 s)")
+    print(f"the worker's thread: {cpu:.2f} s CPU for {periods} control periods = {1e6 * cpu / max(periods, 1):.1f} us "
+          f"a period (load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores at the end)")
     print()
     print(f"| measure | n | median | p95 | max |")
     print(f"|---|---|---|---|---|")

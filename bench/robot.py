@@ -6,6 +6,9 @@ Run: python bench/robot.py           (prints a results table; wall times on this
                                       to count instructions with, e.g. under valgrind's callgrind)
      python bench/robot.py --phases  (the seed tasks, split by instruction and motion phase: control
                                       periods, physics steps, and the wall time of the physics)
+     python bench/robot.py --live    (the seed tasks as --realtime runs them, unpaced: a listener on
+                                      every control period, each robot call advanced a pause at a
+                                      time by stepwise.Motion; CPU per control period)
 """
 from __future__ import annotations
 
@@ -174,7 +177,9 @@ def phases() -> None:
 
         def period_counted() -> None:
             frame = sys._getframe(1)
-            if frame.f_code.co_name == "periods":       # Motion.periods: the method that asked for them
+            if frame.f_code.co_name == "tick":          # Motion.tick, then maybe Motion.periods:
+                frame = frame.f_back
+            if frame.f_code.co_name == "periods":       # the method that asked for them
                 frame = frame.f_back
             caller = frame.f_code.co_name
             if caller == "_trajectory":
@@ -207,7 +212,38 @@ def phases() -> None:
               f"{1e6 * spent / max(physics, 1):8.1f} {100 * spent / total:5.1f}%")
 
 
+def live() -> None:
+    """The seed tasks of main() as a live front end runs them, without pacing: `control.on_step` set
+    (every period ends in a pause), each robot call advanced one pause at a time by stepwise.Motion,
+    as fbcli/realtime does. The CPU a control period costs there, the physics included."""
+    from fbcli.robot import Program, Robot
+    from fbcli.stepwise import Motion, Move
+
+    def path(r, program, args, v):
+        yield Move(r, "start", (program, args, v))
+        yield Move(r, "finish")
+
+    periods = advances = 0
+    cpu = wall = sim = 0.0
+    for speed in (1.0, 0.5):
+        r = Robot(0)
+        r.control.on_step = lambda: None
+        for task, args, place in CASES:
+            v = _mid(r, place, speed) if place else {"speed": speed, "force": 10.0}
+            motion = Motion(path(r, Program.parse(SEEDS[task]), args, v))
+            n0, s0, t, c = r.motion.steps, r.sim_time, time.perf_counter(), time.process_time()
+            while motion.advance():
+                advances += 1
+            cpu, wall = cpu + time.process_time() - c, wall + time.perf_counter() - t
+            periods, sim = periods + r.motion.steps - n0, sim + r.sim_time - s0
+        r.close()
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; live seed tasks, unpaced: "
+          f"{periods} control periods ({advances} advances), {sim:.2f} s simulated, "
+          f"wall {1000 * wall:.0f} ms, CPU {1000 * cpu:.0f} ms: {1e6 * cpu / periods:.1f} us CPU a period, "
+          f"sim/CPU {sim / cpu:.0f}x")
+
+
 if __name__ == "__main__":
     args = sys.argv[1:]
     (sweep() if "--sweep" in args else tasks() if "--tasks" in args else phases() if "--phases" in args
-     else main())
+     else live() if "--live" in args else main())

@@ -70,6 +70,7 @@ class Motion:
         self.turn = None
         self._move: Move | None = None                     # the next robot call, not started yet
         self._call: Generator[None, None, list] | None = None   # the robot call in progress, paused
+        self._send: Callable[[None], None] | None = None   # its send, bound once (advance runs a period)
 
     def advance(self) -> bool:
         """Run to the end of the next simulated step (between robot calls: the Session's code up
@@ -82,7 +83,8 @@ class Motion:
                 if self._steps is None:
                     return False
             self._call, self._move = self._move.steps(), None
-        self._resume(lambda: next(self._call))
+            self._send = self._call.send
+        self._resume(self._send, None)
         return self._steps is not None
 
     def run(self, between: Callable[[], None]):
@@ -96,21 +98,21 @@ class Motion:
                 self._fail(exc)
         return self.turn
 
-    def _resume(self, resume) -> None:
-        """Resume the robot call to its next pause; when it returns (or raises), its StepResults
-        (or its error) go into the Session's path."""
+    def _resume(self, resume, arg) -> None:
+        """Resume the robot call to its next pause (`resume(arg)`: its send or throw); when it
+        returns (or raises), its StepResults (or its error) go into the Session's path."""
         try:
-            resume()
+            resume(arg)
         except StopIteration as done:
-            self._call = None
+            self._call = self._send = None
             self._go_on(lambda: self._steps.send(done.value))
         except BaseException as exc:  # noqa: BLE001 - raised into the Session's path, which catches what it handles
-            self._call = None
+            self._call = self._send = None
             self._go_on(lambda: self._steps.throw(exc))
 
     def _fail(self, exc: BaseException) -> None:
         if self._call is not None:
-            self._resume(lambda: self._call.throw(exc))      # raised in the robot call, at its pause
+            self._resume(self._call.throw, exc)              # raised in the robot call, at its pause
         elif self._steps is not None:
             self._go_on(lambda: self._steps.throw(exc))
         else:

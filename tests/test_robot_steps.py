@@ -60,3 +60,43 @@ def test_what_is_thrown_in_at_a_pause_is_raised_in_the_call_where_it_paused():
     with pytest.raises(StopIteration) as done:
         steps.throw(KeyError("halt"))
     assert done.value.value == "caught" and unwound == [True]
+
+
+def test_a_pause_opens_and_closes_no_file_descriptors(monkeypatch):
+    """quiet_steps copies fds 1 and 2 (and opens /dev/null) once a call, not at every resume: a call
+    of 200 pauses dups as often as one of 2 (the switches at its pauses are dup2s only)."""
+    opened = []
+    real_dup, real_open = os.dup, os.open
+    monkeypatch.setattr(os, "dup", lambda fd: opened.append(fd) or real_dup(fd))
+    monkeypatch.setattr(os, "open", lambda *a, **k: opened.append(a[0]) or real_open(*a, **k))
+
+    def pauses(n):
+        @quiet_steps
+        def call():
+            for _ in range(n):
+                yield
+            return n
+        opened.clear()
+        for _ in call():
+            pass
+        return len(opened)
+    assert pauses(200) == pauses(2) <= 3
+
+
+@pytest.mark.physical
+def test_a_live_call_makes_no_generator_a_period():
+    """While a front end listens, the loops that go a control period at a time pause in place
+    (Motion.tick) instead of making a `periods()` generator each period."""
+    from fbcli.robot import Program, Robot
+    from fbcli.robot.motion import Motion
+    made = []
+    with Robot(0) as r:
+        r.control.on_step = lambda: None
+        periods = Motion.periods
+        r.motion.periods = lambda n=1: made.append(n) or periods(r.motion, n)
+        n0 = r.motion.steps
+        for _ in r.start_steps(Program.parse("OPEN\nMOVE grasp(object) 1.0\nCLOSE 10\nHOME 1.0"),
+                               {"object": "cube"}, {}):
+            pass
+        stepped = r.motion.steps - n0
+    assert stepped > 500 and len(made) < 20

@@ -3,9 +3,9 @@
 Every simulated step goes through `Motion._period`, so time, the trajectory trace, the button's
 spring and background planning are kept in one place. What steps is a generator over its control
 periods (fbcli/robot/steps.py): while a front end listens (`control.on_step` set: --realtime,
-Ctrl-C), each period ends with `_pause`: paced against the wall clock, heard, then a yield (the
-front end's turn: it re-times, halts or re-targets the motion through `control`, in its own
-thread, with nothing of the robot's running), then a halt is honoured. `Motion.step(n)` and
+Ctrl-C), each period ends with a pause (`tick`: paced against the wall clock, heard; then a yield,
+the front end's turn: it re-times, halts or re-targets the motion through `control`, in its own
+thread, with nothing of the robot's running; then `after_pause`: a halt is honoured). `Motion.step(n)` and
 Robot's start / finish / move_held run them at once. Moves follow straight Cartesian
 segments (plan.py: IK at waypoints 4 cm apart, warm-started from the previous one), joint
 targets interpolated in time under a smooth (cubic) time scaling whose duration makes the
@@ -201,21 +201,29 @@ class Motion:
     def periods(self, n: int = 1) -> Steps:
         """Advance `n` control periods, each followed by a pause while a front end listens (see
         the module doc)."""
-        ctl = self.control
         for _ in range(n):
-            self._period()
-            if ctl.on_step is not None:
-                yield from self._pause()
+            if self.tick():
+                yield
+                self.after_pause()
 
-    def _pause(self) -> Steps:
-        """A live period's end (control.py): paced, heard by `on_step`, then the pause (a yield:
-        the front end's turn, where it may re-time, halt or re-target), then a halt is honoured."""
+    def tick(self) -> bool:
+        """One control period (`_period`), and while a front end listens the start of its pause
+        (control.py): paced against the wall clock, heard by `on_step`. True when the caller must
+        pause now — `yield` (the front end's turn, where it may re-time, halt or re-target), then
+        `after_pause()`. A loop that goes one period at a time writes that itself instead of
+        `yield from periods()`, so that no generator is made a period."""
+        self._period()
         ctl = self.control
+        if ctl.on_step is None:
+            return False
         if self.rate:
             self._pace()
         ctl.on_step()
-        yield
-        if ctl.halt_requested:
+        return True
+
+    def after_pause(self) -> None:
+        """The end of a pause: a halt asked for in it is honoured now (Halted is raised)."""
+        if self.control.halt_requested:
             self._halt()
 
     def _period(self) -> None:
@@ -258,7 +266,7 @@ class Motion:
             if self.guard is not None:
                 self.guard()
             if self.rate and self.control.on_step is None:
-                self._pace()          # (live: every period, in _pause)
+                self._pace()          # (live: every period, in tick)
 
     def resume(self) -> None:
         """The simulation resumes after standing still (the robot waited for a call): pace
@@ -369,7 +377,7 @@ class Motion:
         steps = max(1, math.ceil(duration / DT))
         ctl = self.control
         delta = qs_a[1:] - qs_a[:-1]
-        period, command = self._period, self._command
+        tick, command = self.tick, self._command
         done = 0.0             # progress in steps at the planned speed (x ctl.factor when re-timed)
         j_now = 0              # the piece commanded last (the arm is in it or before)
         start, unclear = clear if clear is not None else ((), ())
@@ -391,9 +399,9 @@ class Motion:
             command(q)
             ctl.progress = u
             for j in range(1, every + 1):
-                period()
-                if ctl.on_step is not None:
-                    yield from self._pause()
+                if tick():
+                    yield
+                    self.after_pause()
                 if ctl.factor != f or ctl.retarget_requested:
                     break
             done = ahead if j == every else done + j * f
@@ -413,7 +421,9 @@ class Motion:
             err = max(abs(s[0] - c) for s, c in zip(states, self.q_cmd))
             if err < tol or (i >= 4 and max(abs(s[1]) for s in states) < 2e-3 and err < 4 * tol):
                 return
-            yield from self.periods()
+            if self.tick():
+                yield
+                self.after_pause()
 
     def move_line(self, p1, speed: float, orn=None) -> Steps:
         """Straight to TCP position `p1` (orientation `orn`, else the current one); sim seconds."""
@@ -479,7 +489,9 @@ class Motion:
         yield from self.periods(8)
         self.fingers(0.0, 40.0)
         for _ in range(int(max_s / DT)):
-            yield from self.periods()
+            if self.tick():
+                yield
+                self.after_pause()
             if max(self.finger_positions()) < 0.002:
                 break
         return self.time - t0
@@ -511,7 +523,9 @@ class Motion:
         still = 0
         prev = self.finger_positions()
         for _ in range(int(max_s / DT)):
-            yield from self.periods()
+            if self.tick():
+                yield
+                self.after_pause()
             now = self.finger_positions()
             if near is not None and now[0] >= near - 5e-4:      # just short of its faces: touch
                 near = None
@@ -540,7 +554,9 @@ class Motion:
         yield from self.periods(12)
         samples = []
         for _ in range(6):
-            yield from self.periods()
+            if self.tick():
+                yield
+                self.after_pause()
             samples.append(self.wrench()[:3])
         base = np.mean(samples, axis=0)
         p0, orn = self.kin.fk(self.q_cmd)
@@ -556,7 +572,9 @@ class Motion:
             k = min(int(x), n - 1)
             q = path[k] + (path[k + 1] - path[k]) * (x - k)
             self._command(q)
-            yield from self.periods()
+            if self.tick():
+                yield
+                self.after_pause()
             f = float(np.linalg.norm(self.wrench()[:3] - base))
             peak = max(peak, f)
             if f >= force:
@@ -564,7 +582,9 @@ class Motion:
                 break
         self.q_cmd = np.array(q)
         for _ in range(24):
-            yield from self.periods()
+            if self.tick():
+                yield
+                self.after_pause()
             peak = max(peak, float(np.linalg.norm(self.wrench()[:3] - base)))
         yield from self.run(self.line(self.q_cmd, p0, orn), speed)
         self.spring = False
@@ -579,7 +599,9 @@ class Motion:
         pose = self.p.getBasePositionAndOrientation
         before = pose(body)
         for i in range(int(max_s / DT)):
-            yield from self.periods()
+            if self.tick():
+                yield
+                self.after_pause()
             if i > 12:
                 lin, ang = self.p.getBaseVelocity(body)
                 if math.hypot(*lin) < 2e-3 and math.hypot(*ang) < 2e-2:

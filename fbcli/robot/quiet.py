@@ -8,29 +8,56 @@ import sys
 from typing import Iterator
 
 
+class Silencer:
+    """Points file descriptors 1 and 2 at /dev/null (`on`) and back (`off`), as often as asked:
+    /dev/null and the copies of the real fds are opened once, here, so each switch is two dup2
+    calls; `close` gives the fds back and closes the copies."""
+
+    def __init__(self) -> None:
+        self._devnull = os.open(os.devnull, os.O_WRONLY)
+        self._saved: list[tuple[int, int]] = []
+        for fd in (1, 2):
+            try:
+                self._saved.append((fd, os.dup(fd)))
+            except OSError:
+                continue
+        self._silenced = False
+
+    def on(self) -> None:
+        """Silence fds 1 and 2 (what Python buffered for them is written out first)."""
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (AttributeError, ValueError, OSError):
+                pass
+        for fd, _ in self._saved:
+            os.dup2(self._devnull, fd)
+        self._silenced = True
+
+    def off(self) -> None:
+        """Give fds 1 and 2 back."""
+        if self._silenced:
+            for fd, copy in self._saved:
+                os.dup2(copy, fd)
+            self._silenced = False
+
+    def close(self) -> None:
+        self.off()
+        for _, copy in self._saved:
+            os.close(copy)
+        self._saved = []
+        os.close(self._devnull)
+
+
 @contextlib.contextmanager
 def silenced_fds() -> Iterator[None]:
     """Point file descriptors 1 and 2 at /dev/null for the duration of the block."""
-    for stream in (sys.stdout, sys.stderr):
-        try:
-            stream.flush()
-        except (AttributeError, ValueError, OSError):
-            pass
-    saved: list[tuple[int, int]] = []
-    devnull = os.open(os.devnull, os.O_WRONLY)
+    fds = Silencer()
     try:
-        for fd in (1, 2):
-            try:
-                saved.append((fd, os.dup(fd)))
-            except OSError:
-                continue
-            os.dup2(devnull, fd)
+        fds.on()
         yield
     finally:
-        for fd, copy in saved:
-            os.dup2(copy, fd)
-            os.close(copy)
-        os.close(devnull)
+        fds.close()
 
 
 def quiet(method):
@@ -63,22 +90,29 @@ def connect(mode: int):
 
 def quiet_steps(method):
     """`quiet` for a generator method (fbcli/robot/steps.py): fds 1 and 2 are silenced while its
-    code runs, and given back at each of its pauses (the front end's turn may print)."""
+    code runs, and given back at each of its pauses (the front end's turn may print). One Silencer
+    for the whole call: a pause and its resume cost four dup2 calls, nothing opened or closed."""
     @functools.wraps(method)
     def wrapper(*args, **kwargs):
         steps = method(*args, **kwargs)
         resume = steps.send
         arg = None
-        while True:
-            try:
-                with silenced_fds():
+        fds = Silencer()
+        try:
+            while True:
+                fds.on()
+                try:
                     resume(arg)
-            except StopIteration as done:
-                return done.value
-            try:
-                yield
-            except BaseException as exc:  # noqa: BLE001 - raised where the call paused, quietly too
-                resume, arg = steps.throw, exc
-            else:
-                resume, arg = steps.send, None
+                except StopIteration as done:
+                    return done.value
+                finally:
+                    fds.off()
+                try:
+                    yield
+                except BaseException as exc:  # noqa: BLE001 - raised where the call paused, quietly too
+                    resume, arg = steps.throw, exc
+                else:
+                    resume, arg = steps.send, None
+        finally:
+            fds.close()
     return wrapper

@@ -405,7 +405,9 @@ class Robot:
         for _ in range(120):            # the brake: hold the pose the arm had at the halt
             if max(abs(v) for v in self.joint_velocities()) < 2e-3:
                 break
-            yield from self.motion.periods()
+            if self.motion.tick():
+                yield
+                self.motion.after_pause()
         if self.motion.spring:
             self.motion.spring = False
             self.p.setJointMotorControl2(self.scene.button, 0, self.p.POSITION_CONTROL, targetPosition=0.0,
