@@ -75,7 +75,7 @@ def test_the_segments_after_the_first_are_planned_while_the_arm_moves(robot, mon
     target = (-0.30, 0.22, layout.TABLE_TOP + 0.05)
     path = m.plan_from_above(target, DOWN)
     assert path.count >= 3
-    monkeypatch.setattr(m, "plan_from_above", lambda target, orn: path)
+    monkeypatch.setattr(m, "plan_from_above", lambda target, orn, hop=False: path)
     at_once(m.move_from_above(target, 1.0, DOWN))
     first = len(path.segments[0]) - 1
     total = sum(len(s) - 1 for s in path.segments)
@@ -93,8 +93,8 @@ def test_planning_ahead_leaves_the_trajectory_as_planning_up_front(monkeypatch):
         if not ahead:     # everything solved before the arm moves, as before planning ahead existed
             real = r.motion.plan_from_above
 
-            def upfront(target, orn, real=real):
-                path = real(target, orn)
+            def upfront(target, orn, hop=False, real=real):
+                path = real(target, orn, hop=hop)
                 for i in range(path.count):
                     path.segment(i)
                 return path

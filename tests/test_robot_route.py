@@ -1,17 +1,17 @@
-"""motion._around_base: the route round the arm's base, without a simulator."""
+"""route.around_base: the route round the arm's base, without a simulator."""
 import math
 
 import numpy as np
 
 from fbcli.robot import layout
-from fbcli.robot.motion import ARC_STEP, R_CLEAR, _around_base
+from fbcli.robot.route import ARC_STEP, R_CLEAR, around_base
 
 BASE = np.array(layout.ROBOT_BASE[:2])
 TARGETS = [(0.68, 0.30), (-0.70, 0.30), (0.15, -0.05), (-0.45, 0.02), (0.0, -0.21)]   # shelf, box, table, rack, operator
 
 
 def _route(a, b):
-    return [tuple(a), *_around_base(a, b), tuple(b)]
+    return [tuple(a), *around_base(a, b), tuple(b)]
 
 
 def _points(route, step=0.005):
@@ -52,14 +52,14 @@ def test_the_route_keeps_clear_of_the_base_and_is_straight_where_the_line_is():
             route = _points(_route(a, b))
             sag = R_CLEAR * (1 - math.cos(ARC_STEP / 2))         # a chord between two via points
             assert np.linalg.norm(route - BASE, axis=1).min() >= R_CLEAR - sag - 1e-9, (a, b)
-    assert _around_base((0.15, -0.05), (0.0, -0.21)) == []          # the line keeps away: straight
+    assert around_base((0.15, -0.05), (0.0, -0.21)) == []          # the line keeps away: straight
     # box to shelf: round the front of the base (the table's side), never behind it
-    via = np.array(_around_base((-0.70, 0.30), (0.68, 0.30)))
+    via = np.array(around_base((-0.70, 0.30), (0.68, 0.30)))
     assert len(via) >= 3 and (via[:, 1] < BASE[1]).all()
     assert np.allclose(np.linalg.norm(via - BASE, axis=1), R_CLEAR)
 
 
 def test_a_line_right_across_the_base_axis_goes_round_the_front_whichever_side_it_passes():
     for dy in (-0.01, 0.01):                 # passing 1 cm in front of the axis, or 1 cm behind it
-        via = np.array(_around_base((-0.7, BASE[1] + dy), (0.7, BASE[1] + dy)))
+        via = np.array(around_base((-0.7, BASE[1] + dy), (0.7, BASE[1] + dy)))
         assert via[len(via) // 2][1] < BASE[1] - 0.9 * R_CLEAR

@@ -32,6 +32,7 @@ from fbcli.robot import arm, layout
 from fbcli.robot.control import Control, Halted, Retarget
 from fbcli.robot.ik import Kinematics, orn_error
 from fbcli.robot.plan import Path, slerp
+from fbcli.robot.route import around_base
 from fbcli.robot.steps import Steps, at_once
 
 DT = 1.0 / 240.0
@@ -66,52 +67,9 @@ SOLVER_ITERATIONS = 20     # the contact solver's iterations a physics step (at 
 COARSE_ITERATIONS = 40     # the same on a coarse step (its larger impulses converge slower near S1 || S3)
 BACK = 2                   # pieces (1 cm each) behind the command that must be clear, too: the arm lags it
 FINE_TAIL = 8              # control periods at a trajectory's end always simulated period by period
-R_CLEAR = 0.42             # m: keep the TCP this far from the base axis when travelling
-ARC_STEP = 0.25            # rad between the via points of a route round the base
-SIDE_EPS = 0.05            # m: a line passing this near the base axis goes round its front
-_FRONT = np.array((0.0, -1.0))   # from the base towards the table (the world's -y)
 CLOSE_SPEED = 0.10         # m/s: the fingers closing in free space
 TOUCH_SPEED = 0.03         # m/s: the fingers' last TOUCH_GAP to a known object's faces (CLOSE)
 TOUCH_GAP = 0.002          # m
-
-
-def _around_base(a, b) -> list[tuple[float, float]]:
-    """Via points (x, y) from a to b that keep R_CLEAR from the arm's base axis. Where the straight
-    line would come closer, the route follows the circle of radius R_CLEAR about the base instead,
-    from where the line enters it to where it leaves (from / to a start or target inside it:
-    radially); elsewhere none. The route moves with a and b continuously (a few mm at the start
-    move it a few mm): the arc shrinks to nothing as the line's distance from the axis nears
-    R_CLEAR, and it goes round on the side the line passes, or round the front (the table's side)
-    when the line passes within SIDE_EPS of the axis (either side would do there)."""
-    c = np.array(layout.ROBOT_BASE[:2], float)
-    a, b = np.array(a, float) - c, np.array(b, float) - c        # about the base axis
-    d = b - a
-    dd = float(d @ d)
-    if dd < 1e-12 or float(np.linalg.norm(a + np.clip(-(a @ d) / dd, 0.0, 1.0) * d)) >= R_CLEAR:
-        return []
-    # where the line meets the circle: |a + t d| = R_CLEAR
-    half = float(a @ d) / dd
-    root = math.sqrt(max(half * half - (float(a @ a) - R_CLEAR ** 2) / dd, 0.0))
-    t0, t1 = -half - root, -half + root
-    enter = a + t0 * d if t0 >= 0 else _on_circle(a)
-    leave = b - (1 - t1) * d if t1 <= 1 else _on_circle(b)
-    t_in, t_out = math.atan2(enter[1], enter[0]), math.atan2(leave[1], leave[0])
-    span = (t_out - t_in + math.pi) % (2 * math.pi) - math.pi     # the short way: the way the line goes
-    offset = abs(float(a[0] * d[1] - a[1] * d[0])) / math.sqrt(dd)   # how near the axis the line passes
-    if offset < SIDE_EPS and t0 >= 0 and t1 <= 1:    # right across it: either way is half round;
-        ccw = (math.atan2(_FRONT[1], _FRONT[0]) - t_in) % (2 * math.pi) < span % (2 * math.pi)
-        span = span % (2 * math.pi) if ccw else span % (2 * math.pi) - 2 * math.pi   # round the front
-    n = max(1, math.ceil(abs(span) / ARC_STEP))
-    arc = [np.array((math.cos(t_in + span * k / n), math.sin(t_in + span * k / n))) * R_CLEAR
-           for k in range(1, n)]
-    return [(float(x + c[0]), float(y + c[1])) for x, y in (enter, *arc, leave)]
-
-
-def _on_circle(p) -> np.ndarray:
-    """`p` (about the base axis, inside the R_CLEAR circle) pushed out radially onto it (at the
-    axis itself: to the front)."""
-    r = float(np.linalg.norm(p))
-    return p * (R_CLEAR / r) if r > 1e-9 else _FRONT * R_CLEAR
 
 
 def _scaling(u: float) -> float:
@@ -190,6 +148,7 @@ class Motion:
                                 targetVelocities=list(qd), **self._cmd_kw)
 
     def fingers(self, target: float, force: float) -> None:
+        """Both fingers' motors to position `target` (0 open .. FINGER_STROKE closed), up to `force`."""
         for f in arm.FINGERS:
             self.p.setJointMotorControl2(self.robot, f, self.p.POSITION_CONTROL, targetPosition=target,
                                          force=force, maxVelocity=0.1)
@@ -301,24 +260,30 @@ class Motion:
         return tuple(a - (a - b) * w for a, b in zip(q, self._q_before))
 
     def joints(self) -> tuple[float, ...]:
+        """The arm's seven joint angles now, read back from the simulation."""
         return tuple([s[0] for s in self._joint_states(self.robot, arm.ARM)])
 
     def finger_positions(self) -> tuple[float, float]:
+        """How far each finger has closed (0 open .. FINGER_STROKE closed)."""
         a, b = self._joint_states(self.robot, arm.FINGERS)
         return a[0], b[0]
 
     def tcp_pose(self) -> tuple[float, ...]:
+        """The TCP's pose now, read back: (x, y, z, qx, qy, qz, qw)."""
         s = self.p.getLinkState(self.robot, arm.TCP_LINK, computeForwardKinematics=True)
         return tuple(s[4]) + tuple(s[5])
 
     def commanded_tcp(self) -> tuple[float, float, float]:
+        """Where the TCP is commanded to be (FK of the joint command), not where it is."""
         return self.kin.fk(self.q_cmd)[0]
 
     def wrench(self) -> np.ndarray:
+        """The wrist sensor's reading now: (Fx, Fy, Fz, Mx, My, Mz)."""
         return np.array(self.p.getJointState(self.robot, arm.FLANGE_JOINT)[2])
 
     # -- planning --------------------------------------------------------------
     def solve(self, pos, orn, seed, warm: bool = False) -> np.ndarray | None:
+        """Joint angles for the TCP at (pos, orn) near `seed` (ik.py), or None when unreachable."""
         sol = self.kin.solve(pos, orn, seed, self.rng, warm=warm)
         return None if sol is None else np.array(sol.q)
 
@@ -450,7 +415,7 @@ class Motion:
         if p0[2] < z_travel - 1e-3:
             pts.append(((p0[0], p0[1], z_travel), orn0))
         start = pts[-1][0] if pts else p0
-        via = _around_base(start[:2], target[:2])
+        via = around_base(start[:2], target[:2])
         for k, (x, y) in enumerate(via, 1):
             u = k / (len(via) + 1)
             pts.append(((x, y, start[2] + (z_across - start[2]) * u), slerp(orn0, orn, u)))
@@ -459,8 +424,10 @@ class Motion:
         return self.path(self.q_cmd, pts, p0, orn0)
 
     def move_from_above(self, target, speed: float, orn=None, hop: bool = False) -> Steps:
+        """The path of `plan_from_above` at `speed`, a segment at a time, the later ones planned
+        while the earlier run; sim seconds."""
         orn = self.orn if orn is None else orn
-        path = self.plan_from_above(target, orn, hop=True) if hop else self.plan_from_above(target, orn)
+        path = self.plan_from_above(target, orn, hop=hop)
         t = 0.0
         try:
             for i in range(path.count):
@@ -473,6 +440,7 @@ class Motion:
         return t
 
     def move_joints(self, q_goal, speed: float) -> Steps:
+        """Straight in joint space to `q_goal` (HOME), at `speed`; sim seconds."""
         n = max(1, math.ceil(float(np.max(np.abs(np.array(q_goal) - self.q_cmd))) / 0.05))
         qs = [self.q_cmd + (np.array(q_goal) - self.q_cmd) * k / n for k in range(n + 1)]
         t = yield from self.run(qs, speed)

@@ -38,6 +38,7 @@ class Rest:
         self._change = p.changeDynamics
 
     def freeze(self, name: str) -> None:
+        """Make `name` a static body where it lies (a no-op when it is frozen already)."""
         if name not in self.frozen:
             self.p.resetBaseVelocity(self.scene.objects[name], (0, 0, 0), (0, 0, 0))   # (else it drifts on)
             self._change(self.scene.objects[name], -1, mass=0.0)    # (asleep, too: else it still pairs)
@@ -81,7 +82,6 @@ class Rest:
         for name in objects:
             if name not in frozen and name not in near and self._still.get(name, 0) >= 2:
                 self.freeze(name)
-
 
     def clear_along(self, held: str | None, shifts) -> list[bool]:
         """For each of `shifts` (TCP displacements from now, one per point of a move): do the

@@ -3,6 +3,13 @@
 A program runs until its WAIT (the feedback window: the object held at the place);
 `move_held` moves the held object now (or grasps it again where it lies and carries it),
 `set_values` changes speed / force for later steps, `finish` runs the steps after WAIT.
+`room` tells what lies at a place (room.py), `check_place` whether it can be reached.
+
+The rest of the package: arm.py / urdf.py the arm's numbers and URDF, layout.py the scene's
+(pure data), scene.py builds it in PyBullet, ik.py the inverse kinematics, plan.py and route.py
+the paths, motion.py the motions and the simulated clock, control.py in-flight control,
+grasp.py what the gripper holds, rest.py resting tools frozen, steps.py / quiet.py a call as a
+generator over control periods with fds 1 and 2 silenced, port.py what the Session asks of a robot.
 """
 from __future__ import annotations
 
@@ -39,22 +46,18 @@ _REGRASP = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE plac
 _CARRIES = (Op.MOVE, Op.APPROACH, Op.DEPART, Op.HOME, Op.PRESS)   # what carries a held object
 
 
-def _err(en: str, es: str) -> RobotError:
-    return RobotError(en, es)
-
-
 class Robot:
     """The PA-10, its gripper and wrist sensor, and the work scene, in one BulletClient."""
 
     def __init__(self, seed: int = 0, gui: bool = False):
         pb, _ = import_pybullet()
         if gui and sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
-            raise _err("--gui needs a display (DISPLAY is not set); run without it for headless",
+            raise RobotError("--gui needs a display (DISPLAY is not set); run without it for headless",
                        "--gui necesita una pantalla (DISPLAY no está definida); sin --gui funciona sin pantalla")
         try:
             self.p = connect(pb.GUI if gui else pb.DIRECT)
         except Exception as e:  # PyBullet raises a bare error when no display is there
-            raise _err(f"cannot open the simulation ({'GUI' if gui else 'DIRECT'}): {e}",
+            raise RobotError(f"cannot open the simulation ({'GUI' if gui else 'DIRECT'}): {e}",
                        f"no se puede abrir la simulación ({'GUI' if gui else 'DIRECT'}): {e}") from None
         p = self.p
         p.setPhysicsEngineParameter(fixedTimeStep=DT, deterministicOverlappingPairs=1,
@@ -66,25 +69,24 @@ class Robot:
             p.resetDebugVisualizerCamera(cameraDistance=1.9, cameraYaw=0.0, cameraPitch=-35.0,
                                          cameraTargetPosition=(0.0, 0.1, 0.75))
         self.scene = scene.build(p)
-        self._kp = connect(pb.DIRECT)
-        self.kin = Kinematics(self._kp, scene.load_arm(self._kp))
+        self._ik_client = connect(pb.DIRECT)
+        self.kin = Kinematics(self._ik_client, scene.load_arm(self._ik_client))
         self.rng = np.random.default_rng(seed)
         home = self.kin.solve(layout.HOME_TCP, DOWN, REST, self.rng)
         self.home_q = np.array(home.q)
         self.motion = Motion(p, self.scene.robot, self.scene.button, self.kin, self.rng, self.home_q)
         self.motion.step(24)
-        self._program: Program | None = None
-        self._args: dict = {}
-        self._values: dict[str, float] = dict(DEFAULTS)
-        self._after: tuple[Instruction, ...] = ()
-        self._waiting = False
+        self._program: Program | None = None         # the program started last
+        self._args: dict = {}                         # its task arguments: object, place, region
+        self._values: dict[str, float] = dict(DEFAULTS)   # its parameter values (world units)
+        self._after_wait: tuple[Instruction, ...] = ()    # its steps after WAIT, for finish()
+        self._waiting = False                         # in its feedback window
         self.grasp = Grasp(p, self.scene)
         self.rest = Rest(p, self.scene)
         self.motion.guard = lambda: self.rest.guard(self.grasp.held)
         self.motion.coarse = self._clear_move
-        self._grip = np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])   # TCP - object's bottom centre
-        self._force: float | None = None
-        self._reachable: tuple | None = None      # the last check_place that passed (place, TCP, orn, q)
+        self._grip_offset = np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])   # TCP - held object's underside centre
+        self._last_reachable: tuple | None = None  # the last check_place that passed (place, TCP, orn, q)
 
     # -- queries ---------------------------------------------------------------
     @property
@@ -104,7 +106,7 @@ class Robot:
 
     def extent(self, place: str) -> dict[str, tuple[float, float]]:
         """World extents (m) that place.x / place.y / place.z (height above the surface) map onto."""
-        return self._place(place).extent()
+        return layout.place(place).extent()
 
     def object_position(self, obj: str) -> tuple[float, float, float]:
         """Position of `obj`'s frame (its centre of mass; for "button" the cap's top), read back."""
@@ -118,7 +120,7 @@ class Robot:
         the simulation: `obj`'s box about its frame now (it keeps its yaw when carried) with the
         open fingers, among the boxes of the other tools and the button lying there (from the
         surface up to ROOM_HEIGHT). A hand-over place has no room to look for."""
-        pl = self._place(place)
+        pl = layout.place(place)
         body = self._body(obj)
         if pl.hand_over:
             return Room(place)
@@ -158,7 +160,7 @@ class Robot:
     def set_realtime(self, rate: float | None) -> None:
         """Run the simulation against the wall clock at `rate` x real time (None: as fast as it goes)."""
         if rate is not None and not rate > 0:
-            raise _err(f"rate must be positive, not {rate!r}", f"la velocidad de reproducción debe ser positiva, no {rate!r}")
+            raise RobotError(f"rate must be positive, not {rate!r}", f"la velocidad de reproducción debe ser positiva, no {rate!r}")
         self.motion.rate, self.motion._clock0 = rate, None
 
     # -- the program API -------------------------------------------------------
@@ -186,8 +188,7 @@ class Robot:
         self._precheck(program, args, merged)
         results = (yield from self._finish()) if self._waiting else []
         self._program, self._args, self._values = program, args, merged
-        self._force = None
-        before, self._after = program.split()
+        before, self._after_wait = program.split()
         has_wait = any(s.op is Op.WAIT for s in program.steps)
         ok = yield from self._run(before, results)
         if ok and has_wait:
@@ -206,7 +207,7 @@ class Robot:
         self.motion.resume()
         self._waiting = False
         results: list[StepResult] = []
-        yield from self._run(self._after, results)
+        yield from self._run(self._after_wait, results)
         return results
 
     def set_values(self, values: Mapping[str, float]) -> None:
@@ -219,16 +220,16 @@ class Robot:
 
     def check_place(self, place: str, values: Mapping[str, float]) -> None:
         """Raise RobotError if the object could not be let go at these place values; moves nothing."""
-        pl = self._place(place)
+        pl = layout.place(place)
         x, y, z = pl.at({**self._values, **_floats(values)})
         (sx0, sx1), (sy0, sy1) = pl.support
         if not (sx0 <= x <= sx1 and sy0 <= y <= sy1) or z < 0.0:
-            raise _err(f"({x:.3f}, {y:.3f}) m is not over the {place}; the object would not rest there",
+            raise RobotError(f"({x:.3f}, {y:.3f}) m is not over the {place}; the object would not rest there",
                        f"({x:.3f}, {y:.3f}) m no está sobre {PLACES_ES.get(place, place)}; el objeto no quedaría ahí")
         tcp = self._place_tcp(pl, x, y, z)
         orn = self.motion.orn if self.grasp.held else DOWN
         key = (place, tcp, orn, tuple(self.motion.q_cmd))
-        if key == self._reachable:
+        if key == self._last_reachable:
             return                      # just checked (a correction is checked, then carried out)
         above = (tcp[0], tcp[1], max(layout.TRAVEL_Z, tcp[2] + layout.APPROACH_CLEARANCE))
         seed, near = self.motion.q_cmd, math.dist(self.motion.commanded_tcp(), tcp) < WARM_DISTANCE
@@ -238,22 +239,22 @@ class Robot:
             sol = self.kin.solve(target, orn, seed, self.rng, warm=near)
             seed, near = (sol.q, True) if sol is not None else (seed, near)
             if sol is None:
-                raise _err(f"the arm cannot reach ({x:.3f}, {y:.3f}) m at {z:.3f} m above the {place}",
+                raise RobotError(f"the arm cannot reach ({x:.3f}, {y:.3f}) m at {z:.3f} m above the {place}",
                            f"el brazo no alcanza ({x:.3f}, {y:.3f}) m a {z:.3f} m sobre {PLACES_ES.get(place, place)}")
-        self._reachable = key
+        self._last_reachable = key
 
     @quiet_steps
     def move_held_steps(self, values: Mapping[str, float]) -> Steps:
         """move_held(), pausing between control periods."""
         place_step = self._place_step()
         if place_step is None:
-            raise _err("this task has no place to correct", "esta tarea no tiene un lugar que corregir")
+            raise RobotError("this task has no place to correct", "esta tarea no tiene un lugar que corregir")
         merged = {**self._values, **_floats(values)}
         self._check_values(merged)
         self.check_place(self._args["place"], merged)
         if self.control.in_flight:
             if not self.control.retargetable:
-                raise _err("only the move to the place can be corrected while the arm moves",
+                raise RobotError("only the move to the place can be corrected while the arm moves",
                            "mientras el brazo se mueve solo se puede corregir el movimiento hacia el lugar")
             self._values = merged
             self.control.retarget()          # the move in flight goes to the new place
@@ -262,12 +263,12 @@ class Robot:
         self.motion.resume()
         results: list[StepResult] = []
         if self._waiting and self.holding:
-            pl = self._place(self._args["place"])
+            pl = layout.place(self._args["place"])
             tcp = self._place_tcp(pl, *pl.at(merged))
             t0 = self.motion.time
-            self.control.begin(place_step.to_text(), self._num("speed"), False)
+            self.control.begin(place_step.to_text(), self._value("speed"), False)
             try:
-                dt = yield from self.motion.move_line(tcp, self._num("speed"))
+                dt = yield from self.motion.move_line(tcp, self._value("speed"))
                 dt += yield from self._true_up(values=merged)
                 ok = self.holding
                 results.append(self._result(place_step.to_text(), ok, dt,
@@ -287,7 +288,8 @@ class Robot:
         return results
 
     def close(self) -> None:
-        for c in (self.p, self._kp):
+        """Disconnect both BulletClients (the scene's and the IK's copy)."""
+        for c in (self.p, self._ik_client):
             try:
                 c.disconnect()
             except Exception:
@@ -327,6 +329,7 @@ class Robot:
         return True
 
     def _exec(self, s: Instruction, hop: bool = False) -> Steps:
+        """One instruction (docs/robot.md "Programs and execution"); returns its StepResult."""
         m, text = self.motion, s.to_text()
         if s.op is Op.OPEN:
             m.watch = None
@@ -341,16 +344,16 @@ class Robot:
         if s.op is Op.CLOSE:
             obj = self._args.get("object")
             body = self.scene.objects.get(obj) if obj else None
-            dt, touching = yield from m.close(squeeze(obj, self._num(s.arg("force"))),
+            dt, touching = yield from m.close(squeeze(obj, self._value(s.arg("force"))),
                                               (lambda: self.grasp.touching(obj)) if body is not None else (lambda: False),
                                               width=layout.OBJECTS[obj].width if body is not None else None)
             if body is None:
                 return self._result(text, True, dt)
             if not touching:
                 return self._result(text, False, dt, error=f"the gripper closed without holding the {obj}")
-            self.grasp.take(obj, squeeze(obj, self._num(s.arg("force"))))
+            self.grasp.take(obj, squeeze(obj, self._value(s.arg("force"))))
             tcp = np.array(m.tcp_pose()[:3])
-            self._grip = tcp - self._bottom(obj)
+            self._grip_offset = tcp - self._bottom(obj)
             m.watch = self.grasp.watch
             return self._result(text, True, dt)
         if s.op is Op.MOVE:
@@ -358,7 +361,7 @@ class Robot:
             while True:
                 try:
                     pos, orn = self._target(s)
-                    dt = yield from m.move_from_above(pos, self._num(s.arg("speed")), orn, hop=hop)
+                    dt = yield from m.move_from_above(pos, self._value(s.arg("speed")), orn, hop=hop)
                     if s.target is Target.PLACE and self.grasp.held is not None:
                         dt += yield from self._true_up(s)
                     if not self.control.retarget_requested:     # (one may come during the true-up)
@@ -368,18 +371,17 @@ class Robot:
                     retargeted = True
             return self._after_move(text, m.time - t0 if retargeted else dt)
         if s.op in (Op.APPROACH, Op.DEPART):
-            d = self._num(s.arg("distance"))
+            d = self._value(s.arg("distance"))
             x, y, z = m.commanded_tcp()
-            dt = yield from m.move_line((x, y, z + (d if s.op is Op.DEPART else -d)), self._num(s.arg("speed")))
+            dt = yield from m.move_line((x, y, z + (d if s.op is Op.DEPART else -d)), self._value(s.arg("speed")))
             return self._after_move(text, dt)
         if s.op is Op.PRESS:
-            want = self._num(s.arg("force"))
-            dt, peak = yield from m.press(want, self._num(s.arg("speed")))
-            self._force = peak
+            want = self._value(s.arg("force"))
+            dt, peak = yield from m.press(want, self._value(s.arg("speed")))
             err = None if m.press_reached else f"the wrist sensor never read {want:g} N (peak {peak:.1f} N)"
             return self._result(text, m.press_reached, dt, force=peak, error=err)
         if s.op is Op.HOME:
-            dt = yield from m.move_joints(self.home_q, self._num(s.arg("speed")))
+            dt = yield from m.move_joints(self.home_q, self._value(s.arg("speed")))
             return self._after_move(text, dt)
         return self._result(text, True, 0.0)
 
@@ -400,7 +402,7 @@ class Robot:
 
     def _halted(self) -> Steps:
         """After a halt: nothing after it runs; the arm holds; the button's spring is let go."""
-        self._after, self._waiting = (), False
+        self._after_wait, self._waiting = (), False
         self.control.end()              # not in flight any more: what is said now waits
         for _ in range(120):            # the brake: hold the pose the arm had at the halt
             if max(abs(v) for v in self.joint_velocities()) < 2e-3:
@@ -416,9 +418,9 @@ class Robot:
     def _true_up(self, s: Instruction | None = None, values: Mapping[str, float] | None = None) -> Steps:
         """Closed-loop finish of a place move: shift the TCP by the held object's measured error
         (the paper's cameras would see it), so the object, not the TCP, is where the values say."""
-        pl = self._place(self._args.get("place"))
+        pl = layout.place(self._args.get("place"))
         if values is None:
-            values = {n: self._num(a) for n, a in zip(PLACE_PARAMS, s.target_args)}
+            values = {n: self._value(a) for n, a in zip(PLACE_PARAMS, s.target_args)}
         want = np.array([*pl.at(values)]) + np.array([0.0, 0.0, pl.surface])
         t0 = self.motion.time
         for _ in range(3):
@@ -428,10 +430,11 @@ class Robot:
                 break       # there, or not in the grip as grasped (then the step reports the slip)
             tcp = np.array(self.motion.commanded_tcp()) - err
             yield from self.motion.move_line(tuple(tcp), 0.2)
-        self._grip = np.array(self.motion.tcp_pose()[:3]) - self._bottom(self.grasp.held)
+        self._grip_offset = np.array(self.motion.tcp_pose()[:3]) - self._bottom(self.grasp.held)
         return self.motion.time - t0
 
     def _after_move(self, text: str, dt: float) -> StepResult:
+        """A move's result: not ok when the object it carried slipped out of the gripper on the way."""
         if self.grasp.held is not None and not self.grasp.holding:
             self.grasp.touch_again(self.grasp.release())
             self.motion.watch = None
@@ -440,14 +443,17 @@ class Robot:
 
     def _result(self, op: str, ok: bool, dt: float, force: float | None = None,
                 error: str | None = None) -> StepResult:
+        """A StepResult with the TCP pose and the task object's position read back now."""
         obj = self._args.get("object")
         pos = self.object_position(obj) if obj in self.scene.objects else None
         return StepResult(op, ok, dt, self.motion.tcp_pose(), pos, force, error)
 
     # -- targets and values ----------------------------------------------------
     def _target(self, s: Instruction):
+        """A MOVE's TCP position and orientation: over the object to grasp it, at the place values
+        (the held object's underside there), or above the button."""
         if s.target is Target.GRASP:
-            obj = self._name(s.target_args[0])
+            obj = self._arg(s.target_args[0])
             body = self._body(obj)
             self.rest.thaw(obj)                     # the arm goes for it
             pos, q = self.p.getBasePositionAndOrientation(body)
@@ -456,21 +462,23 @@ class Robot:
             bottom = self._bottom(obj)
             return (pos[0], pos[1], bottom[2] + layout.GRASP_TCP_HEIGHT), down_yaw(yaw)
         if s.target is Target.PLACE:
-            pl = self._place(self._args.get("place"))
-            vals = {name: self._num(a) for name, a in zip(PLACE_PARAMS, s.target_args)}
+            pl = layout.place(self._args.get("place"))
+            vals = {name: self._value(a) for name, a in zip(PLACE_PARAMS, s.target_args)}
             return self._place_tcp(pl, *pl.at(vals)), self.motion.orn
-        item = self._name(s.target_args[0])
+        item = self._arg(s.target_args[0])
         if item != "button":
-            raise _err(f"no scene item called {item!r}", f"no hay ningún elemento llamado «{item}»")
+            raise RobotError(f"no scene item called {item!r}", f"no hay ningún elemento llamado «{item}»")
         x, y = layout.BUTTON_XY
         top = layout.TABLE_TOP + layout.BUTTON_HOUSING[1] + layout.BUTTON_CAP[1]
         return (x, y, top + ABOVE_CLEARANCE + arm.FINGERTIP_BELOW_TCP), DOWN
 
     def _place_tcp(self, pl: layout.Place, x: float, y: float, z: float) -> tuple[float, float, float]:
-        g = self._grip if self.grasp.held else np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])
+        """The TCP that puts the held object's underside centre at (x, y) and z above `pl`'s surface."""
+        g = self._grip_offset if self.grasp.held else np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])
         return (x + float(g[0]), y + float(g[1]), pl.surface + z + float(g[2]))
 
     def _place_step(self) -> Instruction | None:
+        """The program's move to the place (what a correction re-targets), or None."""
         if self._program is None:
             return None
         for s in self._program.steps:
@@ -478,35 +486,40 @@ class Robot:
                 return s
         return None
 
-    def _num(self, a) -> float:
+    def _value(self, a) -> float:
+        """An instruction's argument as a number: a literal, or the value of the parameter it names."""
         if isinstance(a, float):
             return a
         if a in self._values:
             return float(self._values[a])
-        raise _err(f"no value for the parameter {a!r}", f"falta el valor del parámetro «{a}»")
+        raise RobotError(f"no value for the parameter {a!r}", f"falta el valor del parámetro «{a}»")
 
-    def _name(self, a) -> str:
+    def _arg(self, a) -> str:
+        """A target's argument as a name: the task argument it names ("object" -> "cube"), or itself."""
         return str(self._args.get(a, a)) if isinstance(a, str) else str(a)
 
     def _check_values(self, v: Mapping[str, float]) -> None:
+        """RobotError (both languages) for a speed or force outside what the arm can do."""
         s, f = v.get("speed", DEFAULTS["speed"]), v.get("force", DEFAULTS["force"])
         if not (SPEED_RANGE[0] <= s <= SPEED_RANGE[1]):
-            raise _err(f"speed {s:g} is not a fraction of the velocity limits in [0.01, 1]",
+            raise RobotError(f"speed {s:g} is not a fraction of the velocity limits in [0.01, 1]",
                        f"la velocidad {s:g} no es una fracción de los límites de velocidad en [0.01, 1]")
         if not (FORCE_RANGE[0] <= f <= FORCE_RANGE[1]):
-            raise _err(f"force {f:g} N is outside [0.5, 60] N", f"la fuerza {f:g} N está fuera de [0.5, 60] N")
+            raise RobotError(f"force {f:g} N is outside [0.5, 60] N", f"la fuerza {f:g} N está fuera de [0.5, 60] N")
 
     def _precheck(self, program: Program, args: dict, values: dict) -> None:
+        """Before anything moves: every parameter has a value, every object exists, and the place
+        can be reached with a fresh grasp (RobotError otherwise)."""
         for s in program.steps:
             for a in s.args:
                 if isinstance(a, str) and a not in values:
-                    raise _err(f"no value for the parameter {a!r}", f"falta el valor del parámetro «{a}»")
+                    raise RobotError(f"no value for the parameter {a!r}", f"falta el valor del parámetro «{a}»")
             if s.target is Target.GRASP:
                 self._body(str(args.get(s.target_args[0], s.target_args[0])))
             elif s.target is Target.PLACE:
                 place = args.get("place")
                 if place is None:
-                    raise _err("the task has no place to go to", "la tarea no tiene lugar de destino")
+                    raise RobotError("the task has no place to go to", "la tarea no tiene lugar de destino")
                 vals = {n: (a if isinstance(a, float) else values.get(a))
                         for n, a in zip(PLACE_PARAMS, s.target_args)}
                 held, self.grasp.held = self.grasp.held, None      # the check assumes a fresh, nominal grasp
@@ -515,17 +528,16 @@ class Robot:
                 finally:
                     self.grasp.held = held
 
-    def _place(self, place) -> layout.Place:
-        return layout.place(place)
-
     def _body(self, obj) -> int:
+        """`obj`'s body id in the scene; RobotError (both languages) for an unknown object."""
         try:
             return self.scene.objects[obj]
         except KeyError:
-            raise _err(f"unknown object {obj!r} (known: {', '.join(self.scene.objects)})",
+            raise RobotError(f"unknown object {obj!r} (known: {', '.join(self.scene.objects)})",
                        f"objeto desconocido {obj!r} (conocidos: {', '.join(self.scene.objects)})") from None
 
     def _bottom(self, obj: str) -> np.ndarray:
+        """The centre of `obj`'s underside now (world m)."""
         x, y, z = self.object_position(obj)
         return np.array([x, y, z - layout.OBJECTS[obj].height / 2])
 
@@ -534,6 +546,6 @@ def _floats(values: Mapping) -> dict[str, float]:
     try:
         return {str(k): float(v) for k, v in values.items()}
     except (TypeError, ValueError, AttributeError):
-        raise _err(f"values must be numbers: {values!r}", f"los valores deben ser números: {values!r}") from None
+        raise RobotError(f"values must be numbers: {values!r}", f"los valores deben ser números: {values!r}") from None
 
 
