@@ -1,17 +1,14 @@
-"""`fbcli parse` end to end (a real subprocess, the real grammar) and what it must not import."""
+"""`fbcli parse` end to end (a real subprocess, the real grammar); what it imports: test_imports.py."""
 from __future__ import annotations
 
 import io
 import json
-import subprocess
-import sys
 
 import pytest
 
 from cache_home import shared_cache_home
 from fbcli import parse_cmd
 
-HEAVY = ("pybullet", "scipy.stats", "prompt_toolkit")
 
 
 @pytest.fixture(scope="module")
@@ -80,22 +77,6 @@ def test_unencodable_output_still_valid_json():
     assert json.loads(line)["input"] == "más rápido"
 
 
-def _modules_after(args: list[str], env: dict) -> set[str]:
-    code = ("import sys, json\nfrom fbcli.cli import main\n"
-            "try:\n    main(%r)\nexcept SystemExit:\n    pass\n"
-            "sys.stderr.write('\\nMODULES' + json.dumps(sorted(sys.modules)))\n") % (args,)
-    import os
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, input="",
-                       env={**os.environ, **env})
-    return set(json.loads(r.stderr.rsplit("MODULES", 1)[1]))
-
-
-def test_fbcli_parse_imports_nothing_heavy(cache_env):
-    mods = _modules_after(["parse", "--json", "un poco más a la izquierda"], cache_env)
-    assert "fbcli.language.parser" in mods           # it really parsed
-    assert not [m for m in HEAVY if m in mods]
-
-
 def test_what_is_not_understood_is_said_in_lang_else_in_the_utterances_language(run_fbcli):
     r = run_fbcli("parse", "--lang", "es", "xyzzy", "more slowly")
     assert r.returncode == 1 and r.stdout.startswith("no entendido · No entendí «xyzzy»")
@@ -105,3 +86,24 @@ def test_what_is_not_understood_is_said_in_lang_else_in_the_utterances_language(
     r = run_fbcli("parse", "xyzzy", "deprisa xx")
     assert r.stdout.splitlines()[0].startswith("not understood · I did not understand 'xyzzy'")
     assert r.stdout.splitlines()[1].startswith("no entendido · Entendí «deprisa»")
+
+
+def test_plain_text_says_the_fallbacks_did_you_mean_in_the_users_language():
+    """--json carries the fallback's sentence as "understood_as"; the text line says it too ("Did
+    you mean '…'?", once: not again when the error's own suggestion is that sentence); the exit
+    status and the JSON are as before."""
+    from fbcli.language import default_parser
+    utterances = ["no wait, more to the right", "put the cube on the shelf, it's fragile", "a litle more to the left"]
+    parser = default_parser()
+    found = {u: parse_cmd.result_json(u, parser) for u in utterances}
+    asked = {u: j["understood_as"]["text"] for u, j in found.items() if "understood_as" in j}
+    assert any(found[u]["suggestion"] != text for u, text in asked.items())     # one the error does not say
+    for lang, question in (("en", "Did you mean '{}'?"), ("es", "¿Querías decir «{}»?")):
+        out = io.StringIO()
+        assert parse_cmd.run(utterances, as_json=False, stdout=out, lang=lang) == 1
+        lines = dict(zip(utterances, out.getvalue().splitlines()))
+        for u, text in asked.items():
+            assert lines[u].endswith(question.format(text)) and lines[u].count(question.split(" ")[0]) == 1, lines[u]
+    out = io.StringIO()
+    assert parse_cmd.run(utterances, as_json=True, stdout=out) == 0
+    assert [json.loads(x) for x in out.getvalue().splitlines()] == list(found.values())

@@ -290,7 +290,7 @@ class Fallback:
             # as Parser.parse does: from its readings when there are some (the noise they drop would
             # only let the search stretch an out-of-domain request; a repair's second part must
             # stand, "play some music, no, left" is not "left"), else from the respelt text
-            readings = self._parser._readings().read(other)
+            readings = [r for r in self._parser._readings().read(other) if not r.exact_only]
             for reading in readings:
                 found = self._parser._nearest_reading(reading)
                 if found is not None:
