@@ -156,8 +156,8 @@ tiquito poquito | tiquitico poquito | pichín poquito | poquitín poquitín | po
 # Spanish: speeds, forces, approvals (regional)
 ligero rápido | ligerito rápido | apurado rápido | volado rápido | embalado rápido
 suavecito suave | suavemente suavemente | lentamente lentamente | pasito despacio | despacito despacito
-clavado perfecto | niquelado perfecto | bacano genial | chimba genial | tuanis genial | cabal exacto
-chiva genial | macanudo genial | piola genial | bárbaro genial | brutal genial | mortal genial | chachi genial
+clavado perfecto | niquelado perfecto | bacano genial | chimba genial | tuanis genial
+macanudo genial | piola genial | bárbaro genial | brutal genial | mortal genial | chachi genial
 guay genial | fetén genial | pistonudo genial | regio genial | bakán genial | bacanísimo genial
 listongo listo | estuvo está
 # Spanish: typed shorthand (and morph.py's CHAT_ES)
