@@ -67,18 +67,20 @@ WRITER_FLOORS = {
     "paraphrases_w2.tsv": (150, 137, 142, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
     # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
-    "paraphrases_w3.tsv": (150, 70, 132, 5),
-    "paraphrases_w4.tsv": (150, 73, 126, 2),
+    "paraphrases_w3.tsv": (150, 70, 140, 5),
+    "paraphrases_w4.tsv": (150, 73, 137, 2),
     # w5 / w6: held out, scored once in session 5 (39d41e2), tuned on in session 6 (floors at c2d772b)
-    "paraphrases_w5.tsv": (150, 115, 134, 2),
-    "paraphrases_w6.tsv": (150, 90, 121, 5),
+    "paraphrases_w5.tsv": (150, 115, 140, 2),
+    "paraphrases_w6.tsv": (150, 90, 138, 5),
     # w7 … w11: held out in session 6 (paraphrases_fresh_w7.tsv …), scored once at c2d772b, tuned on from
-    # session 7; floors at 014906e, one row under its exact and first-ask counts
-    "paraphrases_w7.tsv": (150, 49, 74, 1),
-    "paraphrases_w8.tsv": (150, 69, 115, 2),
-    "paraphrases_w9.tsv": (150, 77, 106, 2),
-    "paraphrases_w10.tsv": (150, 42, 73, 0),
-    "paraphrases_w11.tsv": (150, 105, 116, 1),
+    # session 7; floors at 014906e, one row under its exact and first-ask counts. Session 7's fallback
+    # (respellings and the clause classes, tests/test_fallback_respell.py) raised every first-ask floor
+    # to one row under what it measured (w3-w11)
+    "paraphrases_w7.tsv": (150, 49, 121, 1),
+    "paraphrases_w8.tsv": (150, 69, 133, 2),
+    "paraphrases_w9.tsv": (150, 77, 138, 2),
+    "paraphrases_w10.tsv": (150, 42, 138, 0),
+    "paraphrases_w11.tsv": (150, 105, 144, 1),
 }
 
 

@@ -137,10 +137,36 @@ def test_a_respelling_is_of_the_utterances_language_and_only_of_words_it_does_no
 
 def test_every_respelling_is_a_word_fbcli_knows(parser):
     """The varieties' spellings (the chat spellings are the grammar's table, morph.py, shared)."""
+    from fbcli.language import slots
     from fbcli.language.lexicon import FILLERS, SYNONYMS, VARIETY_SPELLINGS
     from fbcli.language.morph import CHAT_EN
     words = parser.vocabulary()
     assert RESPELLINGS["en"]["gimme"] == tuple(CHAT_EN["gimme"].split())       # one chat table, not a copy
     for lang, table in VARIETY_SPELLINGS.items():
         for said, meant in table.items():
-            assert all(w in words or w in SYNONYMS or w in FILLERS for w in meant), (lang, said, meant)
+            assert all(w in words or w in SYNONYMS or w in FILLERS or slots.knows(w) for w in meant), (lang, said, meant)
+
+
+@pytest.mark.parametrize("typed,meant", [
+    ("ahí, perfecto", "perfecto"),                                        # an approval beside an aside
+    ("irie, dat right deh so", "that's right"),
+    ("e too high, bring am down", "bring it down"),                       # West African "e", "am"
+    ("e too far to the left o", "it's too far to the left"),
+    ("it too high", "it's too high"),                                     # a copula left out
+    ("se pasó a la derecha", "te pasaste a la derecha"),                  # usted complaints
+    ("lo has dejado demasiado lejos", "está demasiado lejos"),
+    ("I believe it ought to go a great deal further to the left.", "very much further to the left"),
+    ("Could you proceed a little more slowly, please?", "a little more slowly"),
+    ("raise the end effector slightly", "raise it slightly"),             # the operator's register
+    ("translate toward the operator", "towards me"),
+    ("set user to Priya", "switch user to Priya"),
+    ("thoda more right", "a little more to the right"),                   # Indian English
+])
+def test_approvals_creole_grammar_usted_complaints_and_registers(parser, typed, meant):
+    assert_asks_or_understands(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", ["nice, dinner time now", "good, now play music", "perfect, turn left at the lights",
+                                  "bless up, open the door", "irie, dat music nice", "ahí, pon la tele"])
+def test_an_aside_that_asks_something_keeps_the_approval_unread(parser, text):
+    assert offered(parser, text) is None

@@ -120,6 +120,7 @@ aplastar aplasta aplastes estropear estropea estropees quebrar quiebra quiebres 
 scared afraid nervous worried scary frightening hurry rush time late
 miedo prisa apuro tiempo nervioso nerviosa asustado asustada asusta renta tarde
 done finished finish through out terminado terminada acabado acabada acabé terminé
+mistake error wrong oops equivocado equivocada equivoqué error
 """.split())
 
 
@@ -175,7 +176,8 @@ _TAGS = frozenset({
     ("right",), ("yeah",), ("ok",), ("okay",), ("yes",), ("innit",), ("you", "know"), ("you", "see"), ("got", "it"),
     ("ok", "then"), ("alright",), ("eh",), ("no",),
     ("vale",), ("sí",), ("si",), ("ok",), ("no",), ("me", "entiendes"), ("entiendes",), ("sabes",), ("ves",),
-    ("de", "acuerdo"), ("verdad",), ("cierto",), ("ya",), ("dale",), ("listo",)})
+    ("de", "acuerdo"), ("verdad",), ("cierto",), ("ya",), ("dale",), ("listo",),
+    ("can",), ("can", "or"), ("or", "not"), ("lah",), ("ah",), ("leh",), ("abi",), ("shey",), ("nuh",)})
 _TAG = re.compile(r"[,;]\s*[¿]?\s*([^\W\d_]+(?:['’][^\W\d_]+)*(?:\s+[^\W\d_]+)?)\s*\?+\s*$")
 
 

@@ -49,6 +49,7 @@ MAX_EXPANSIONS = 6000       # search effort bound (a count, not a time)
 MIN_SPAN = 1                # the sentence found inside a framed request: at least this many words …
 MIN_SPAN_SHARE = 0.4        # … and this share of the utterance's words that are not its frame
 MAX_SPAN_WORDS = 24         # utterances longer than this are not searched for one
+MAX_ASIDE = 3               # an aside beside an approval ("ahí, perfecto", "irie, dat right deh so"): at most
 
 DELETE_FILLER = 0.3         # "um", "just", "pues"
 DELETE_KNOWN = 0.7          # a word of the grammar that does not fit here
@@ -324,6 +325,8 @@ class Fallback:
             chosen = self._from_main_clause(raw)
         if chosen is None:
             chosen = self._explained(raw)
+        if chosen is None:
+            chosen = self._approved(raw)
         if chosen is None and whole and not self._respelling:   # a respelled word is no licence to drop more
             chosen = self._without_strays(raw)
         return chosen
@@ -492,6 +495,37 @@ class Fallback:
             return None                          # "what time is it, that would be great": a frame only
         return Candidate(sentence, intent, SLOTS_DISTANCE)
 
+    def _approved(self, text: str) -> Candidate | None:
+        """An approval beside clauses of interjections and pointing words only ("ahí, perfecto",
+        "voilà, perfect", "irie, dat right deh so", «flipa, ha quedado perfecto»): the approval, when
+        every other clause is at most `MAX_ASIDE` words, none a verb, a direction, a number or a word
+        that turns a meaning (unknown words may be there: an interjection fbcli does not know)."""
+        parts = slots.pieces(text)
+        if len(parts) < 2:
+            return None
+        approvals = []
+        for part in parts:
+            sentence = collapse(normalise(part))
+            try:
+                intent = self.exact(sentence)
+            except Exception:  # noqa: BLE001 - not read: it may be an aside
+                intent = None
+            if intent is not None and intent.kind == "approval":
+                approvals.append((sentence, intent))
+                continue
+            words = [w.lower() for w in _WORD.findall(part)]
+            if intent is not None or len(words) > MAX_ASIDE or any(self._orders(w) for w in words):
+                return None
+        return Candidate(*approvals[-1], SLOTS_DISTANCE) if approvals else None
+
+    def _orders(self, word: str) -> bool:
+        """Whether `word` asks or turns something (a verb, a direction or manner, a number, a word that
+        turns a meaning); pointing words ("ahí", "there", "that") do not."""
+        if word in _POINTING:
+            return False
+        return (is_verb(word) or word in MEANING_WORDS or slots.names_direction(word) or bool(_NUMBER.match(word))
+                or word in slots.TURNS or bool(self._terminals(word) & NUMBER_WORDS.keys()))
+
     def _from_span(self, text: str) -> Candidate | None:
         """The longest run of the utterance's words that is a sentence of the grammar, when every
         word around it only frames the request (clauses.is_frame: "would you be so kind as to [put
@@ -567,6 +601,9 @@ class Fallback:
         except Exception:  # noqa: BLE001 - a sentence the grammar refuses is never proposed
             return None
 
+
+# Pointing words an aside beside an approval may hold ("ahí, perfecto", "that one, fine").
+_POINTING = frozenset("ahí ahi así asi there that dat this it one so e eso esto".split())
 
 # Words that modify a noun in a place phrase ("the left burner", "the far drawer", «la mesa grande»).
 _NOUN_MODIFIERS = frozenset("""

@@ -160,6 +160,7 @@ clavado perfecto | niquelado perfecto | bacano genial | chimba genial | tuanis g
 macanudo genial | piola genial | bárbaro genial | brutal genial | mortal genial | chachi genial
 guay genial | fetén genial | pistonudo genial | regio genial | bakán genial | bacanísimo genial
 listongo listo | estuvo está
+proceed go | distally farther | proximally closer | rather slightly | scrap reset | wipe reset
 # Spanish: typed shorthand (and morph.py's CHAT_ES)
 porfavor porfa | grax gracias | oka vale | okis vale | sip sí
 """
@@ -199,7 +200,7 @@ lol lmao lmfao rofl haha hahaha lel xd ngl tbh smh omg bruh bruv blud bredda bre
 brah bra dawg cuh cuz cuzzo fam lad lads laddie lass mucker cobber chum yaar bhai bhaiya arre arey accha
 acha haan ji lah leh lor meh hor sia abeg oya sef jare abi shey ehen haba wahala innit init ennit sheesh
 dang shoot shucks gee jeepers strewth flippin flipping effing frigging fricking friggin frickin yonder
-copy roger wilco ack dem super proper dead real awful awfully mighty pure fierce totes hecka plumb
+copy roger wilco ack dem across gg irie voilà voila ehen wahala dey deh soh super proper dead real awful awfully mighty pure fierce totes hecka plumb
 miarma illo quillo pisha tronco tronca colega mae maje pibe carnal mano compadre compay asere socio
 broder bróder causa cumpa ñaño ñaña mijito papi mami po pue pué oe órale orale púchica puchica púchala
 diantre caracho carajo dizque porfis ché chamo hostia hostias ostia carallo neno rapaz meu
@@ -296,7 +297,8 @@ stap stop | stahp stop | sthap stop | gud good | kool cool | kewl cool | tanks t
 bak back | bac back | frunt front | nex next | jus just | juss just | hol hold | han hand
 aroun around | ova over | ovah over | ta to | gonnae going | finna going
 fitna going | gon going | gunna going | boutta about | shud should | wud would | cud could
-pleaze please | plez please | pliz please | plis please | pleas please
+ye've you've | ye're you're | dan than | thoda little | thora little | bahut much
+jaldi quickly | pleaze please | plez please | pliz please | plis please | pleas please
 """,
     
 "es": """
@@ -349,14 +351,22 @@ hol' up = hold up | hol up = hold up | hang on = wait | hold on = wait | whoa th
 to left = to the left | to right = to the right | at left = to the left | at right = to the right
 at the left = to the left | at the right = to the right | on left = to the left | on right = to the right
 it is = it's | that is = that's | you are = you're | i am = i'm | you have = you've | that will = that'll
-there is = there's | you will = you'll | it will = it'll | we are = we're | very little = a tiny bit | very slightly = a tiny bit | ever so slightly = a tiny bit
+there is = there's | you will = you'll | it will = it'll | we are = we're | a great deal = very much | a good deal = a lot | ought to = should | lil' ol' = tiny | lil ol = tiny
+do the needful and = | aaram se = slowly | aram se = slowly
+toward the operator = towards me | towards the operator = towards me | away from the operator = away from me
+to the operator = to me | the end effector = it | the effector = it | the robot arm = it | the arm = it
+set user to = switch user to | set the user to = switch the user to | make you = | mek yuh = | mek you =
+bless up = | fi mi = for me | fi me = for me | can help me = help me | dan dat = than that | nuh so = not so
+a di = at the | a the = at the | very little = a tiny bit | very slightly = a tiny bit | ever so slightly = a tiny bit
 the tiniest bit = a tiny bit | the slightest bit = a tiny bit | only a little = a little | can or not = | or not = | can anot = | still more = even more | still much more = even much more
 """,
     "es": """
 en plan = | o sea que = | a todo gas = mucho más rápido | a toda máquina = mucho más rápido
 a toda mecha = mucho más rápido | a todo trapo = mucho más rápido | a toda velocidad = mucho más rápido
 a full = mucho más rápido | muy poquito = un poquito | muy poco = un poquito | una jartá = un montón
-una jarta = un montón | un jartón = un montón | una mica = un poco | una miqueta = un poquito
+una jarta = un montón | se pasó = te pasaste | se paso = te pasaste | se ha pasado = te has pasado
+se fue = te fuiste | lo has dejado = está | la has dejado = está | lo dejaste = está | la dejaste = está
+ha quedado = está | lo dejó = está | a home = a casa | al home = a casa | un jartón = un montón | una mica = un poco | una miqueta = un poquito
 un poc = un poco | si us plau = por favor | cap al fons = al fondo
 més a prop = más cerca | més lluny = más lejos | um pouco = un poco | um pouquinho = un poquito
 para cima = para arriba | para baixo = para abajo | se faz favor = por favor | faz favor = por favor
@@ -474,6 +484,10 @@ _MANNER = {"en": frozenset("quick fast slow slowly quickly tight hard soft gentl
                           "left right up down".split()),
            "es": frozenset("rápido rapido despacio lento suave fuerte alto bajo lejos cerca arriba abajo".split())}
 _MUCH = {"en": ["much"], "es": ["mucho", "más"]}
+_COPULA_NEXT = frozenset("nice good great fine perfect right ok okay too so very way much fast slow high low far "
+                         "close hard soft tight better lovely spot".split())
+_COMPLAINT_NEXT = frozenset("too so very don dey be good fine never remain reach".split())
+_PRONOUN_SUBJECTS = frozenset("you we i e it they".split())
 _TWO_TO = frozenset("the me my your his her its our their".split())
 _TWO_TOO = frozenset("fast slow quick high low far close near hard soft tight loose much strong weak big "
                      "little rough gentle".split())
@@ -575,7 +589,7 @@ _SIGNS = {"en": {"+": 1, "plus": 1, "positive": 1, "pos": 1, "increment": 1, "in
                  "minus": -1, "negative": -1, "neg": -1, "decrement": -1, "decrease": -1},
           "es": {"+": 1, "positivo": 1, "positiva": 1, "más": 1, "-": -1, "negativo": -1, "negativa": -1,
                  "menos": -1}}
-_AXIS_WORDS = {"en": {("x", 1): ["right"], ("x", -1): ["left"], ("y", 1): ["further"], ("y", -1): ["closer"],
+_AXIS_WORDS = {"en": {("x", 1): ["to", "the", "right"], ("x", -1): ["to", "the", "left"], ("y", 1): ["further"], ("y", -1): ["closer"],
                       ("z", 1): ["up"], ("z", -1): ["down"]},
                "es": {("x", 1): ["a", "la", "derecha"], ("x", -1): ["a", "la", "izquierda"],
                       ("y", 1): ["más", "lejos"], ("y", -1): ["más", "cerca"], ("z", 1): ["arriba"],
@@ -693,6 +707,29 @@ def _phrases_rules(words: list[str], lang: str, native, known=None) -> list[str]
                 out += _MUCH[lang] + [w]                      # quick quick, tight tight: much more
                 i = j
                 continue
+        if lang == "en" and w == "e" and (not out or not out[-1][:1].isalnum()) and nxt.isalpha():
+            out.append("it's" if nxt in _COMPLAINT_NEXT else "it")     # e too high (West African: it)
+            i += 1
+            continue
+        if (lang == "en" and w in ("that", "it", "this") and nxt in _COPULA_NEXT
+                and (not out or not out[-1][:1].isalnum())):
+            out.append(w + "'s")                              # a copula left out: "that nice", "it too high"
+            i += 1
+            continue
+        if lang == "en" and w == "nuh":                        # Caribbean: "don't" before a verb, a tag at the end
+            if not nxt or not nxt[:1].isalnum():
+                i += 1
+                continue
+            out.append("don't")
+            i += 1
+            continue
+        if lang == "en" and w == "o" and (not nxt or not nxt[:1].isalnum()) and out:
+            i += 1                                            # a final "o" (West African): a tag
+            continue
+        if lang == "en" and w in ("dey", "don") and out and out[-1].lower() in _PRONOUN_SUBJECTS:
+            out.append("have" if w == "don" else "are")       # you dey go, you don pass (West African)
+            i += 1
+            continue
         if lang == "en" and w == "am" and out and out[-1].lower() not in ("i", "i'm", "am"):
             out.append("it")                                  # shift am, carry am (West African)
             i += 1

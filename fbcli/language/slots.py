@@ -90,7 +90,7 @@ think should must need needs want wanted like move moving moved shift shifting g
 bringing push pushing pull pulling put putting take get make nudge slide scoot shove edge set
 doing and okay ok so well um uh er oh hey sorry thanks thank mind if do try again again also only
 robot direction position in from with but then quite very
-ramp crank dial turn tone bump set adjust
+ramp crank dial turn tone bump set adjust believe feel ought might may
 better best great nice ideal ideally prefer preferred reckon guess suppose say honestly really
 definitely probably kind as were done we're finished time round next on once currently where
 por favor puedes podrías podrias quiero necesito lo la el un una más mas hacia al a de que se
@@ -279,7 +279,7 @@ def main_clause(text: str) -> str | None:
     return rest[0] if len(rest) == 1 and sum(1 for p in _PIECES.split(text) if _WORD.search(p)) > 1 else None
 
 
-_KNOWN = (_FRAMING | _TURNS | frozenset(_DIRECTION) | frozenset(_ABOUT) | _SMALL | _TINY | _LARGE | _COURTESY
+_KNOWN = (_FRAMING | _TURNS | frozenset(_DIRECTION) | frozenset(_ABOUT) | _SMALL | _TINY | _LARGE | _COURTESY | _THAN
           | frozenset(w for phrase, _ in _PHRASES for w in phrase))
 
 
