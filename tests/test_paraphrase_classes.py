@@ -130,3 +130,107 @@ def test_an_unknown_word_set_apart_at_an_edge_is_left_out(parser, typed, meant):
 ])
 def test_an_edge_word_that_says_something_is_never_left_out(parser, text):
     _refused_or_asked(parser, text)
+
+
+# ---------------------------------------------------------------- «quedó muy …»: a complaint, «quedó muy bien»: an approval
+@pytest.mark.parametrize("typed,meant", [
+    ("quedó muy a la izquierda", "demasiado a la izquierda"),
+    ("quedó demasiado lejos", "demasiado lejos"),
+    ("ha quedado muy alto", "demasiado alto"),
+    ("quedó un poco bajo", "está un poco bajo"),
+])
+def test_quedo_with_a_direction_is_a_complaint(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", ["quedó", "ya quedó", "así quedó", "quedó muy bien", "perfecto, ya quedó",
+                                  "ya quedó, gracias"])
+def test_quedo_alone_or_well_is_still_an_approval(parser, text):
+    assert parser.parse(text).kind == "approval"
+
+
+# ---------------------------------------------------------------- spoken and written variants (variants.py)
+@pytest.mark.parametrize("typed,meant", [
+    # Spanish elisions: a final s or d, the -ado participle, «pa'», «'tá», «mu'»
+    ("má' a la derecha", "más a la derecha"),
+    ("mucho má' abajo", "mucho más abajo"),
+    ("un poco má' pa'l fondo", "un poco más al fondo"),
+    ("má' pa'rriba", "más arriba"),
+    ("te ha' pasao pa' la izquierda", "te has pasado a la izquierda"),
+    ("'tá demasiao alto", "está demasiado alto"),
+    ("otra ve'", "otra vez"),
+    ("ya 'tá", "ya está"),
+    # dictation homophones and word boundaries
+    ("to the write a little", "to the right a little"),
+    ("a tiny bit more two the left", "a tiny bit more to the left"),
+    ("that was two fast", "that was too fast"),
+    ("a little hire", "a little higher"),
+    ("little slow her", "a little slower"),
+    ("close her to me", "closer to me"),
+    ("move the screw driver to the left end of the table", "move the screwdriver to the left end of the table"),
+    ("abit lower", "a bit lower"),
+    ("alot faster", "a lot faster"),
+    # English g-dropping and the machine as "her"
+    ("you're goin' too fast", "you're going too fast"),
+    ("slow 'er down", "slow it down"),
+    # a dropped copula, at a clause's start only
+    ("it too high", "it's too high"),
+    ("you going too fast", "you're going too fast"),
+    ("it way too close to me", "it's way too close to me"),
+    # a learner's comparatives and prepositions
+    ("more at left", "more to the left"),
+    ("a little more at right please", "a little more to the right"),
+    ("More right side please.", "more right"),
+    ("more near of me", "nearer to me"),
+    ("more slow", "slower"),
+    # everyday and regional amount words, one level each (docs/language.md)
+    ("bring it up some", "bring it up a bit"),
+    ("mazo más a la izquierda", "mucho más a la izquierda"),
+    ("súbelo mazo", "súbelo mucho"),
+    ("burda más rápido", "mucho más rápido"),
+    ("una jartá pa' la izquierda", "muchísimo a la izquierda"),
+    ("push it to the right plenty", "push it to the right a lot"),
+    # expletives as intensifiers
+    ("you're going too dang fast", "you're going too fast"),
+    ("press the bloody button", "press the button"),
+    ("pulsa el pinche botón", "pulsa el botón"),
+])
+def test_spoken_and_written_variants_are_the_grammars_words(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", [
+    "nudge it a teeny bit",              # "it a" inside a request is no dropped copula
+    "give it a wee shove to the right",
+    "bring it up some more sugar",       # "some" only as the last word
+    "two more centimetres to the left",  # "two" the number stays a number
+])
+def test_variants_leave_requests_that_do_not_need_them(parser, text):
+    from fbcli.language.tokens import tokenise
+    r = parser._readings()
+    toks = tokenise(text)
+    got = r.variants.rework(toks, "en")
+    assert "it's" not in got and "too" not in got and ("some" in got) == ("some" in toks)
+
+
+@pytest.mark.parametrize("text", ["no, más a la derecha", "don't go so fast", "never two fast", "nuh so fast"])
+def test_variants_never_touch_a_negation(parser, text):
+    from fbcli.language.tokens import fold, tokenise
+    r = parser._readings()
+    toks = tokenise(text)
+    negs = {"no", "don't", "never", "nuh"}
+    assert [t for t in toks if fold(t) in negs] == [t for t in r.variants.rework(toks, None) if fold(t) in negs]
+
+
+def test_an_amount_word_after_a_determiner_is_a_noun(parser):
+    """«el mazo» is a mallet (Spain), not «mucho»: no amount word is read after a determiner."""
+    from fbcli.language.tokens import tokenise
+    assert "mazo" in parser._readings().variants.rework(tokenise("pon el mazo en la cajita"), "es")
+    assert "mucho" in parser._readings().variants.rework(tokenise("súbelo mazo"), "es")
+
+
+def test_a_name_that_starts_in_lower_case_is_no_name(parser):
+    """"och, I'm knackered, Kwame": the comma blanked would make the user "knackered Kwame"."""
+    with pytest.raises(ParseError) as e:
+        parser.parse("och, I'm knackered, Kwame")
+    assert e.value.candidate is None or e.value.candidate.intent.kind != "meta"

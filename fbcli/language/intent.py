@@ -121,7 +121,10 @@ def intent_from_json(d: dict[str, Any]) -> Intent:
 
 
 def lower_case_name(intent) -> bool:
-    """A user name all in lower case ("och, I'm knackered" -> "I'm knackered"): likelier a state than
+    """A user name that starts in lower case ("och, I'm knackered" -> "I'm knackered"): likelier a state than
     a name, so neither a reading nor the fallback logs anyone in on it (typed as is, it still does)."""
     arg = getattr(intent, "arg", None)
-    return getattr(intent, "action", None) == "set_user" and isinstance(arg, str) and arg == arg.lower()
+    if getattr(intent, "action", None) != "set_user" or not isinstance(arg, str) or not arg.split():
+        return False
+    first = arg.split()[0]          # "knackered Kwame" (a comma blanked between them): no name either
+    return first == first.lower()

@@ -26,6 +26,7 @@ from fbcli.language.edges import Edges, unknown_edge_clauses
 from fbcli.language.frames import Frames
 from fbcli.language.morph import CHAT_EN, CHAT_ES, Morphology, diminutive_bases, undrawn
 from fbcli.language.tokens import fold, is_word, join, match_at, phrase_index, tokenise
+from fbcli.language.variants import Variants
 
 
 # epistemic modals before a perfect the grammar has without them ("you might have gone too far" =
@@ -66,6 +67,8 @@ class Readings:
         self.morph = Morphology(lambda w: self._by_fold["es"].get(fold(w)),
                                 lambda w: self._by_fold["en"].get(fold(w)))
         self.frames = Frames(self.morph)
+        self.variants = Variants(lambda w: self._by_fold["es"].get(fold(w)) or self._by_fold[None].get(fold(w)),
+                                 lambda w: self._by_fold["en"].get(fold(w)) or self._by_fold[None].get(fold(w)))
 
     def known(self, word: str) -> bool:
         return word.lower() in self._known
@@ -97,7 +100,7 @@ class Readings:
         return out
 
     def _rework(self, tokens: list[str], lang: str | None) -> tuple[list[str], dict, bool]:
-        tokens = _once(_without_courtesy(_without_symbols(tokens)))
+        tokens = self.variants.rework(_once(_without_courtesy(_without_symbols(tokens))), lang)
         s = self.edges.strip(tokens, lang or "en")
         toks = [self._word(t, lang) for t in s.tokens]
         toks = [w for t in toks for w in (t.split() if " " in t else [t])]

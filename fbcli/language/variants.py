@@ -1,0 +1,338 @@
+"""Spoken and written variants of the grammar's words, for the readings (readings.py): what people
+type or dictate for a word the grammar has, in classes that hold across varieties, not sentences.
+
+* Elisions written with an apostrophe or left out — Spanish as spoken in Andalusia, the Canaries,
+  the Caribbean, Chile, Argentina …: a final s or d dropped («má'» más, «ve'» vez, «verdá»
+  verdad), the -ado participle («pasao» pasado, «demasiao» demasiado), «pa'» / «pa» para, «pa'l»
+  al, «pa'cá» acá, «pa'trás» atrás, «'tá» está, «mu'» muy, «na'» nada; English g-dropping
+  ("goin'" going, "slippin" slipping).
+* Homophones and word boundaries of dictation and fast typing: "write" right, "two" to / too,
+  "hire" higher, "a weigh" away, "slow her" slower (a comparative split in two), "screw driver"
+  screwdriver, "abit" a bit, "alot" a lot.
+* A dropped copula (Caribbean, West African, Singaporean, African-American English, learners):
+  "it too high" it's too high, "you going too fast" you're going too fast.
+* A learner's comparative and prepositions: "more far" farther, "more slow" slower, "at left" to
+  the left, "more right side" more to the right, "near of me" near to me.
+* Expletives as intensifiers ("too dang fast", «el pinche botón»): left out.
+* Everyday and regional amount words as the grammar's hedges: "… some" (US: a bit), "plenty" / "a
+  bunch" (a lot), «mazo» (Madrid), «burda» (Venezuela), «un huevo», «un
+  chingo», «una pila», «un resto», «cantidad» (much), «una jartá» (Andalusia, very much).
+
+Each step only replaces a word by the grammar's word for the same thing, and only when every word
+it puts in is a word of the grammar: what is left must still parse (readings.py), so the meaning
+is always the grammar's. A negation is never touched.
+"""
+from __future__ import annotations
+
+from typing import Callable
+
+from fbcli.language.tokens import fold, is_word
+
+# Spanish words whose final consonant speakers drop, written with or without an apostrophe
+_ES_CUT = {"pa": "para", "na": "nada", "mu": "muy", "to": "todo", "toa": "toda", "pue": "pues", "ta": "está",
+           "toy": "estoy", "tamos": "estamos", "tá": "está", "tas": "estás", "onde": "donde", "nomá": "nomás"}
+# «pa'X»: para + a direction adverb or an article, as the grammar says it
+_PA = {"l": "al", "cá": "acá", "ca": "acá", "llá": "allá", "lla": "allá", "lante": "adelante", "delante": "adelante",
+       "trás": "atrás", "tras": "atrás", "trá": "atrás", "tra": "atrás", "rriba": "arriba", "arriba": "arriba",
+       "bajo": "abajo", "abajo": "abajo", "dentro": "adentro", "fuera": "afuera", "lado": "al lado",
+       "quí": "aquí", "ahí": "ahí", "llí": "allí", "rrib": "arriba"}
+# dictation homophones (never "no" / "know": a negation is never touched)
+_HOMOPHONES = {"write": "right", "rite": "right", "wright": "right", "hire": "higher", "hyer": "higher",
+               "lefft": "left", "weigh": "away", "hear": "here", "their": "there", "they're": "there",
+               "fore": "forward", "frontwards": "forward", "closeup": "closer"}
+_GLUED_FIRST = ("a", "to", "the", "more", "too")     # "abit", "alot", "tothe", "moreleft"
+_MANNER = frozenset("fast slow slowly high low far close much hard strong soft tight quick quickly rough big "
+                    "little loose gentle near heavy long".split())
+_TO_BEFORE = frozenset("the left right me you it my your a".split())
+# "slow her" -> slower: a comparative heard as a word and "her" (or "er")
+_HER = frozenset({"her", "er", "a"})
+# the machine as "her" / "him" / "'em" after a verb ("slow 'er down", "bring her up")
+_PRONOUN_IT = frozenset({"her", "him", "them", "em", "'em", "'er", "er"})
+_PARTICLES = frozenset("down up over back out in a to toward towards left right forward forwards".split())
+# a copula dropped before what a complaint or an approval says of it
+_AFTER_IT = frozenset("too way still much so a bit kinda pretty very not good fine perfect great right".split())
+_SUBJECT_BEFORE = frozenset({None, "and", "but", "so", "now", "oh", "well", "because", "cause", "cos", "cuz",
+                             "coz", "since", "still", "ok", "okay", "e", "man", "yeah", "no", "nope", "and", "then"})
+_AFTER_YOU = frozenset("too way still going goin moving movin pushing squeezing pressing holding gripping".split())
+# a learner's "more X": the grammar's comparative
+_COMPARATIVE = {"far": "farther", "near": "nearer", "close": "closer", "high": "higher", "low": "lower",
+                "fast": "faster", "slow": "slower", "quick": "quicker", "strong": "stronger", "soft": "softer",
+                "hard": "harder", "tight": "tighter", "light": "lighter", "gentle": "gentler", "loose": "looser",
+                "firm": "firmer", "rapid": "faster"}
+# amount words: the grammar's hedge of the same size (docs/language.md, "Hedge words: one level each")
+_AMOUNT_EN = {("plenty",): "a lot", ("a", "bunch"): "a lot",
+              ("a", "heap"): "a lot", ("a", "fair", "bit"): "a lot",
+              ("a", "good", "deal"): "a lot", ("a", "great", "deal"): "a lot", ("a", "ways"): "a lot",
+              ("a", "tick"): "a tiny bit", ("a", "titch"): "a tiny bit", ("a", "scooch"): "a tiny bit",
+              ("a", "speck"): "a tiny bit", ("a", "whisker"): "a tiny bit", ("a", "smidgeon"): "a smidgen",
+              ("a", "wee", "tad"): "a tiny bit", ("a", "lil", "bit"): "a little bit", ("a", "lil"): "a little",
+              ("a", "lil'", "bit"): "a little bit", ("lil", "bit"): "a little bit", ("a", "teensy", "bit"): "a tiny bit",
+              ("a", "teeny", "tiny", "bit"): "a tiny bit", ("a", "little", "ol", "bit"): "a tiny bit",
+              ("a", "lil", "ol", "bit"): "a tiny bit", ("a", "tiny", "tiny", "bit"): "a tiny bit",
+              ("loads", "and", "loads"): "a whole lot", ("tons",): "a lot", ("a", "mile"): "a lot"}
+_AMOUNT_ES = {("mazo",): "mucho", ("burda",): "mucho", ("un", "huevo"): "mucho",
+              ("un", "chingo"): "mucho", ("un", "chingo", "de"): "mucho", ("una", "pila"): "mucho",
+              ("un", "resto"): "mucho", ("cantidad",): "mucho", ("un", "mundo"): "mucho",
+              ("una", "jartá"): "muchísimo", ("una", "jarta"): "muchísimo", ("un", "montonazo"): "muchísimo",
+              ("un", "pelín", "de", "nada"): "un poquitito", ("un", "chiquitín"): "un poquitito",
+              ("un", "chispito"): "un poquitito", ("una", "chispita"): "un poquitito", ("un", "chispa"): "un poquitito",
+              ("una", "chispa"): "un poquitito", ("una", "mijita"): "un poquitito", ("una", "miaja"): "un poquitito",
+              ("una", "migaja"): "un poquitito", ("un", "pelo", "de", "rana"): "un poquitito",
+              ("un", "tris"): "un poquitito", ("una", "nadita"): "un poquitito", ("un", "pellizco"): "un poquitito"}
+# expletives used as intensifiers inside a request ("too dang fast", "the bloody button", «el pinche
+# botón», «más puto rápido»): they add feeling, not an amount, and are left out
+_EXPLETIVES = frozenset(fold(w) for w in """dang darn damn damned danged dern durn bloody blooming flipping
+    freaking freakin frickin fricking frigging friggin fucking fuckin effing f'ing goddamn goddamned gosh-darn
+    bleeding sodding ruddy heckin hecking stupid dumb silly blasted confounded
+    pinche puto puta puñetero puñetera jodido jodida maldito maldita condenado condenada dichoso dichosa
+    mugroso mugrosa cochino cochina chingado chingada""".split())
+_SOME = frozenset({"some"})           # "bring it up some": US, a small amount, at the end only
+_SOME_AFTER = frozenset("up down left right over back forward forwards further farther closer higher lower "
+                        "faster slower harder softer out in away".split())
+
+
+def _index(table: dict) -> dict[int, dict[tuple[str, ...], str]]:
+    out: dict[int, dict[tuple[str, ...], str]] = {}
+    for k, v in table.items():
+        out.setdefault(len(k), {})[tuple(fold(w) for w in k)] = v
+    return out
+
+
+_AMOUNT_INDEX = {"en": _index(_AMOUNT_EN), "es": _index(_AMOUNT_ES)}
+
+
+class Variants:
+    """The steps above over one grammar's words: `spanish(w)` / `english(w)` give the grammar's
+    spelling of a word (folded look-up) or None."""
+
+    def __init__(self, spanish: Callable[[str], str | None], english: Callable[[str], str | None]):
+        self._es = spanish
+        self._en = english
+
+    def _known(self, word: str, lang: str | None) -> str | None:
+        if lang == "es":
+            return self._es(word)
+        if lang == "en":
+            return self._en(word)
+        return self._en(word) or self._es(word)
+
+    def rework(self, tokens: list[str], lang: str | None) -> list[str]:
+        """`tokens` with the variants of the classes above in the grammar's words."""
+        tokens = [t for t in tokens if fold(t) not in _EXPLETIVES or self._known(t, None)]
+        if lang != "en":
+            tokens = self._spanish(tokens)
+        if lang != "es":
+            tokens = self._english(tokens)
+        for lg in ("en", "es"):
+            if lang in (lg, None):
+                tokens = _amounts(tokens, _AMOUNT_INDEX[lg])
+        return tokens
+
+    # ---------------------------------------------------------------- Spanish elisions
+    def _spanish(self, tokens: list[str]) -> list[str]:
+        out: list[str] = []
+        i = 0
+        while i < len(tokens):
+            t = tokens[i]
+            nxt = tokens[i + 1] if i + 1 < len(tokens) else None
+            if t == "'" and nxt is not None and is_word(nxt) and not self._es(nxt):     # «'tá» está
+                rep = _ES_CUT.get(fold(nxt)) or self._es("es" + nxt)
+                if rep:
+                    out.append(rep)
+                    i += 2
+                    continue
+            if fold(t) == "na" and nxt == "'" and i + 2 < len(tokens) and fold(tokens[i + 2]) == "mas":
+                out.append("nomás")                      # «na' más» = nada más = nomás: "just"
+                i += 3
+                continue
+            if is_word(t) and (not self._es(t) or nxt == "'" or "'" in t):
+                rep = self._spanish_word(t, nxt == "'")
+                if rep:
+                    out += rep.split()
+                    i += 2 if nxt == "'" else 1
+                    continue
+            out.append(t)
+            i += 1
+        return out
+
+    def _spanish_word(self, word: str, apostrophe: bool) -> str | None:
+        low = word.lower()
+        if "'" in low:
+            head, _, tail = low.partition("'")
+            if head in ("pa", "p") and tail:
+                return _PA.get(tail) or _PA.get(fold(tail)) or (self._es("a" + tail) and "a" + tail) or None
+            return None
+        if low in _ES_CUT and (apostrophe or not self._es(low)):
+            return _ES_CUT[low] if low not in ("to", "ta") or apostrophe else None
+        cands = []
+        if apostrophe:
+            cands += [low + "s", low + "z", low + "d"]
+        if low.endswith("ao"):
+            cands.append(low[:-2] + "ado")
+        if low.endswith("ío"):
+            cands.append(low[:-2] + "ido")
+        if low[-1:] in "áéí" and len(low) > 2:
+            cands += [low + "d", low + "s"]
+        for c in cands:
+            if c and self._es(c):
+                return self._es(c)
+        return None
+
+    # ---------------------------------------------------------------- English
+    def _english(self, tokens: list[str]) -> list[str]:
+        toks = list(tokens)
+        out: list[str] = []
+        i = 0
+        while i < len(toks):
+            t = toks[i]
+            low = fold(t) if is_word(t) else t
+            nxt = fold(toks[i + 1]) if i + 1 < len(toks) and is_word(toks[i + 1]) else None
+            prev = fold(out[-1]) if out and is_word(out[-1]) else None
+            if not is_word(t):
+                if t == "'" and nxt in ("em", "er") and prev is not None:        # "slow 'er down"
+                    out.append("it")
+                    i += 2
+                    continue
+                out.append(t)
+                i += 1
+                continue
+            known = self._en(t)
+            # g-dropping: goin' / goin -> going
+            if not known and low.endswith("in") and self._en(low + "g"):
+                out.append(self._en(low + "g"))
+                i += 2 if i + 1 < len(toks) and toks[i + 1] == "'" else 1
+                continue
+            # a comparative in two words ("slow her" slower) or the machine as "her" after a verb
+            if low in _HER and prev is not None and (nxt is None or nxt == "to" or nxt not in _PARTICLES):
+                comp = self._en(prev + "er") or self._en(prev + "r")
+                if comp and low != "a":
+                    out[-1] = comp
+                    i += 1
+                    continue
+            if low in _PRONOUN_IT and not known and prev is not None and (nxt is None or nxt in _PARTICLES):
+                out.append("it")
+                i += 1
+                continue
+            if low == "two" and nxt is not None and not _number_follows(toks, i):
+                if nxt in _MANNER:
+                    out.append("too")
+                    i += 1
+                    continue
+                if nxt in _TO_BEFORE:
+                    out.append("to")
+                    i += 1
+                    continue
+            if low == "a" and nxt == "weigh":                                   # "a weigh" away
+                out.append("away")
+                i += 2
+                continue
+            if not known and low in _HOMOPHONES:
+                out.append(_HOMOPHONES[low])
+                i += 1
+                continue
+            # word boundaries: "screw driver" -> screwdriver, "abit" -> a bit
+            if nxt is not None and (not known or not self._en(toks[i + 1])) and self._en(low + nxt):
+                out.append(self._en(low + nxt))
+                i += 2
+                continue
+            if not known and len(low) >= 4:
+                split = self._split(low)
+                if split:
+                    out += split
+                    i += 1
+                    continue
+            # a dropped copula: "it too high", "you going too fast"
+            if low in ("it", "that", "this") and nxt in _AFTER_IT and prev in _SUBJECT_BEFORE:
+                out.append({"it": "it's", "that": "that's", "this": "this"}[low])
+                if low == "this":
+                    out.append("is")
+                i += 1
+                continue
+            if low in ("you", "u") and nxt in _AFTER_YOU and prev in _SUBJECT_BEFORE:
+                out.append("you're")
+                i += 1
+                continue
+            # a learner's comparative: "more far" farther (not "more to the …")
+            if low == "more" and nxt in _COMPARATIVE and self._en(_COMPARATIVE[nxt]):
+                out.append(_COMPARATIVE[nxt])
+                i += 2
+                if i + 1 < len(toks) and fold(toks[i]) == "of" and fold(toks[i + 1]) == "me":   # "more near of me"
+                    out.append("to")
+                    i += 1
+                continue
+            # "at left", "at the right" -> to the left (not a region: "at the left end of")
+            if low in ("at", "on", "to", "towards", "toward") and nxt is not None:
+                j = i + 1
+                if fold(toks[j]) == "the":
+                    j += 1
+                if low == "at" and j < len(toks) and fold(toks[j]) in ("left", "right") \
+                        and not _region_follows(toks, j + 1):
+                    out += ["to", "the", toks[j]]
+                    i = j + 1
+                    continue
+            if low == "side" and prev in ("left", "right") and nxt != "of" \
+                    and (len(out) < 3 or fold(out[-2]) != "the" or fold(out[-3]) == "to"):  # "more right side"
+                i += 1
+                continue
+            if low in ("near", "close") and nxt == "of":                          # "near of me"
+                out += [t, "to"]
+                i += 2
+                continue
+            out.append(t)
+            i += 1
+        return _some(out)
+
+    def _split(self, low: str) -> list[str] | None:
+        """An unknown word that is two words of the grammar run together ("abit", "alot", "tothe")."""
+        for a in _GLUED_FIRST:
+            b = low[len(a):]
+            if low.startswith(a) and len(b) >= 3 and self._en(b):
+                return [a, self._en(b)]
+        return None
+
+
+def _number_follows(toks: list[str], i: int) -> bool:
+    """"two" as the number: a unit or a number word after it ("two centimetres", "two more cm")."""
+    nxt = [fold(t) for t in toks[i + 1:i + 3] if is_word(t)]
+    return bool(nxt) and (nxt[0][:2] in ("cm", "mm", "mi", "ce", "me", "in") or nxt[0] in ("more", "of", "percent"))
+
+
+def _region_follows(toks: list[str], j: int) -> bool:
+    """A part word of a region next ("at the left end of the table", "the left corner")."""
+    return j < len(toks) and fold(toks[j]) in ("end", "part", "half", "edge", "corner", "hand")
+
+
+# after one of these an amount word is a noun («el mazo»: a mallet, "the plenty")
+_DETERMINERS = frozenset(fold(w) for w in "the this that my your el la los las un una ese esa este esta mi tu su".split())
+
+
+def _amounts(tokens: list[str], index: dict[int, dict[tuple[str, ...], str]]) -> list[str]:
+    out: list[str] = []
+    i = 0
+    while i < len(tokens):
+        if out and fold(out[-1]) in _DETERMINERS:
+            out.append(tokens[i])
+            i += 1
+            continue
+        for n in sorted(index, reverse=True):
+            seg = tokens[i:i + n]
+            if len(seg) == n and all(is_word(t) for t in seg):
+                rep = index[n].get(tuple(fold(t) for t in seg))
+                if rep:
+                    out += rep.split()
+                    i += n
+                    break
+        else:
+            out.append(tokens[i])
+            i += 1
+    return out
+
+
+def _some(tokens: list[str]) -> list[str]:
+    """"bring it up some", "drop it down some" (US): a small amount, as the last word after a
+    direction or a particle."""
+    words = [k for k, t in enumerate(tokens) if is_word(t)]
+    if len(words) >= 2 and fold(tokens[words[-1]]) in _SOME and fold(tokens[words[-2]]) in _SOME_AFTER:
+        k = words[-1]
+        return tokens[:k] + ["a", "bit"] + tokens[k + 1:]
+    return tokens
