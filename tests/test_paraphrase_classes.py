@@ -234,3 +234,39 @@ def test_a_name_that_starts_in_lower_case_is_no_name(parser):
     with pytest.raises(ParseError) as e:
         parser.parse("och, I'm knackered, Kwame")
     assert e.value.candidate is None or e.value.candidate.intent.kind != "meta"
+
+
+# ---------------------------------------------------------------- regional, trade and jargon verbs; stops; meta words
+@pytest.mark.parametrize("typed,meant", [
+    ("stow the hammer on the shelf", "put the hammer on the shelf"),
+    ("park the cube at the far end of the table", "put the cube at the far end of the table"),
+    ("keep the screwdriver on the shelf", "put the screwdriver on the shelf"),   # Indian, West African English
+    ("ubícalo en la mesa", "ponlo en la mesa"),
+    ("acomoda el cubo en la caja", "pon el cubo en la caja"),
+    ("pilla la llave inglesa", "coge la llave inglesa"),                       # Spain
+    ("trinca el destornillador", "coge el destornillador"),                    # Andalusia
+    ("snag the wrench", "grab the wrench"),
+    ("actuate the button", "press the button"),                                # a roboticist's words
+    ("mash that button", "press the button"),                                  # Southern US
+    ("apachá el botón", "pulsa el botón"),                                     # Central America, voseo
+    ("aplasta el botón", "pulsa el botón"),
+    ("jog it left", "move it left"),
+    ("translate it toward me", "move it toward me"),
+    ("strafe left a bit", "left a bit"),
+    ("hold up", "stop"), ("whoa", "stop"), ("hold your horses", "stop"),       # stops (never "hold it up")
+    ("cancel the last thing", "undo"), ("revert the last correction", "undo"), ("cancela lo último", "deshaz"),
+    ("set user to Priya", "I am Priya"),
+    ("run that job again", "repeat"),
+    ("return to the home pose", "go home"),
+    ("that'll work", "ok"), ("that will work", "ok"),
+    ("pulsa el botón ese", "pulsa el botón"),                                  # a demonstrative after the noun
+    ("press this button", "press the button"),
+    ("bring cube to the table", "bring the cube to the table"),               # a learner's bare noun
+])
+def test_more_verbs_stops_and_meta_words(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+def test_hold_up_stops_and_hold_it_up_lifts(parser):
+    assert parser.parse("hold up").to_json()["action"] == "stop"
+    assert parser.parse("hold it up").to_json()["axis"] == "z"

@@ -13,6 +13,8 @@ type or dictate for a word the grammar has, in classes that hold across varietie
   "it too high" it's too high, "you going too fast" you're going too fast.
 * A learner's comparative and prepositions: "more far" farther, "more slow" slower, "at left" to
   the left, "more right side" more to the right, "near of me" near to me.
+* Demonstratives and a learner's bare nouns: "mash that button", «pulsa ese botón», «el botón ese», "bring
+  cube to table" (the article the grammar has).
 * Expletives as intensifiers ("too dang fast", «el pinche botón»): left out.
 * Everyday and regional amount words as the grammar's hedges: "… some" (US: a bit), "plenty" / "a
   bunch" (a lot), «mazo» (Madrid), «burda» (Venezuela), «un huevo», «un
@@ -119,6 +121,7 @@ class Variants:
     def rework(self, tokens: list[str], lang: str | None) -> list[str]:
         """`tokens` with the variants of the classes above in the grammar's words."""
         tokens = [t for t in tokens if fold(t) not in _EXPLETIVES or self._known(t, None)]
+        tokens = _determiners(tokens, lang)
         if lang != "en":
             tokens = self._spanish(tokens)
         if lang != "es":
@@ -304,6 +307,45 @@ def _region_follows(toks: list[str], j: int) -> bool:
 
 # after one of these an amount word is a noun («el mazo»: a mallet, "the plenty")
 _DETERMINERS = frozenset(fold(w) for w in "the this that my your el la los las un una ese esa este esta mi tu su".split())
+
+
+# the scene's things: a demonstrative before one is the grammar's article ("mash that button", «pulsa
+# ese botón», «el botón ese»), and a learner's bare noun gets one ("bring cube to table")
+_NOUNS_EN = frozenset("cube block hammer screwdriver wrench spanner pliers shelf table box bin button".split())
+_NOUNS_ES = frozenset(fold(w) for w in "cubo bloque martillo destornillador llave alicates tenazas estante "
+                      "estantería repisa balda mesa caja botón".split())
+_DEMONSTRATIVE_EN = frozenset("that this those these yonder dat dis".split())
+_DEMONSTRATIVE_ES = {"ese": "el", "este": "el", "aquel": "el", "esa": "la", "esta": "la", "aquella": "la",
+                     "esos": "los", "estos": "los", "esas": "las", "estas": "las"}
+_BARE_BEFORE = frozenset("to on in at into onto from of near by with under over onto inside".split())
+
+
+def _determiners(tokens: list[str], lang: str | None) -> list[str]:
+    out: list[str] = []
+    for i, t in enumerate(tokens):
+        low = fold(t)
+        nxt = fold(tokens[i + 1]) if i + 1 < len(tokens) else ""
+        prev = fold(out[-1]) if out else ""
+        if lang != "es" and low in _DEMONSTRATIVE_EN and nxt in _NOUNS_EN:
+            out.append("the")
+            continue
+        if lang != "en" and low in _DEMONSTRATIVE_ES and nxt in _NOUNS_ES:
+            out.append(_DEMONSTRATIVE_ES[low])
+            continue
+        if lang != "en" and low in _DEMONSTRATIVE_ES and prev in _NOUNS_ES and len(out) >= 2 \
+                and fold(out[-2]) in ("el", "la", "los", "las"):
+            continue                                              # «el botón ese»
+        if lang != "es" and low in _NOUNS_EN and (not prev or prev in _BARE_BEFORE or _is_verb(prev)) \
+                and prev not in ("the", "a", "my", "your"):
+            out += ["the", t]                                     # "bring cube to table"
+            continue
+        out.append(t)
+    return out
+
+
+def _is_verb(word: str) -> bool:
+    from fbcli.language import lexicon
+    return lexicon.is_verb(word)
 
 
 def _amounts(tokens: list[str], index: dict[int, dict[tuple[str, ...], str]]) -> list[str]:
