@@ -172,13 +172,16 @@ class Motion:
         `after_pause()`. A loop that goes one period at a time writes that itself instead of
         `yield from periods()`, so that no generator is made a period."""
         self._period()
-        ctl = self.control
-        if ctl.on_step is None:
+        if self.control.on_step is None:
             return False
+        self._heard()
+        return True
+
+    def _heard(self) -> None:
+        """A listened period's end, before its pause: paced against the wall clock, heard by `on_step`."""
         if self.rate:
             self._pace()
-        ctl.on_step()
-        return True
+        self.control.on_step()
 
     def after_pause(self) -> None:
         """The end of a pause: a halt asked for in it is honoured now (Halted is raised)."""
@@ -342,7 +345,7 @@ class Motion:
         steps = max(1, math.ceil(duration / DT))
         ctl = self.control
         delta = qs_a[1:] - qs_a[:-1]
-        tick, command = self.tick, self._command
+        period, command = self._period, self._command
         done = 0.0             # progress in steps at the planned speed (x ctl.factor when re-timed)
         j_now = 0              # the piece commanded last (the arm is in it or before)
         start, unclear = clear if clear is not None else ((), ())
@@ -364,7 +367,9 @@ class Motion:
             command(q)
             ctl.progress = u
             for j in range(1, every + 1):
-                if tick():
+                period()               # (tick() inlined: this loop runs most periods)
+                if ctl.on_step is not None:
+                    self._heard()
                     yield
                     self.after_pause()
                 if ctl.factor != f or ctl.retarget_requested:

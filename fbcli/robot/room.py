@@ -13,7 +13,6 @@ axis-aligned boxes in the world's x, y (metres), so it is pure and exact:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import Iterable
 
 from fbcli.robot import arm, layout
@@ -51,12 +50,25 @@ def moved(box: Box, x: float, y: float) -> Box:
     return (x0 + x, x1 + x), (y0 + y, y1 + y)
 
 
-@dataclass(frozen=True)
 class Room:
-    """One place's occupancy for one object: the frame points each thing resting there blocks."""
+    """One place's occupancy for one object: the frame points each thing resting there blocks.
 
-    place: str
-    blocked: tuple[tuple[str, Box], ...] = ()    # (what rests there, the open rectangle it blocks)
+    `blocked`: (what rests there, the open rectangle of frame points it blocks), in the scene's
+    order. (A plain class, not a dataclass: the Session imports it at start-up, and a dataclass's
+    generated methods cost ~8 M instructions to build.)"""
+
+    __slots__ = ("place", "blocked")
+
+    def __init__(self, place: str, blocked: tuple[tuple[str, Box], ...] = ()):
+        self.place, self.blocked = place, tuple(blocked)
+
+    def __repr__(self) -> str:
+        return f"Room({self.place!r}, {self.blocked!r})"
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, Room) and (self.place, self.blocked) == (other.place, other.blocked)
+
+    __hash__ = None
 
     @classmethod
     def around(cls, place: str, footprint: Box, things: Iterable[tuple[str, Box]],
