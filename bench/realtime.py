@@ -101,8 +101,15 @@ def main() -> None:
         heard(o)
     heard = worker._heard
 
+    cpu_seen = [None, 0.0, 0]          # the worker thread's CPU at the first and the last step observed, steps
+
     def observe():
         now = time.perf_counter()
+        cpu_seen[1] = time.thread_time()
+        if cpu_seen[0] is None:
+            cpu_seen[0] = cpu_seen[1]
+        else:
+            cpu_seen[2] += 1
         s = robot.sim_time
         if robot.control.in_flight:
             moving_sim[0] += s - last_sim[0]
@@ -136,14 +143,12 @@ def main() -> None:
                     time.sleep(0.05)
             timed_say("quit")
         feed = threading.Thread(target=feeder, daemon=True)
-        t0, cpu0, periods0 = time.perf_counter(), time.thread_time(), robot.motion.steps
+        t0 = time.perf_counter()
         feed.start()
         try:
             worker._heard = notified
             worker.run()
         finally:
-            cpu = time.thread_time() - cpu0        # the worker's thread: the robot, the Session, the applier
-            periods = robot.motion.steps - periods0
             ui.quit()
             ui.join(timeout=5)
         wall = time.perf_counter() - t0
@@ -166,8 +171,10 @@ def main() -> None:
             at_start += gaps[j] > 0.010 and starts[j]
     print(f"rate {a.rate:g}: {moving_sim[0]:.1f} s simulated motion in {wall:.1f} s wall, "
           f"{len(lags)} steps observed, prompt live (status redrawn every 0.1 s)")
-    print(f"the worker's thread: {cpu:.2f} s CPU for {periods} control periods = {1e6 * cpu / max(periods, 1):.1f} us "
-          f"a period (load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores at the end)")
+    cpu = cpu_seen[1] - (cpu_seen[0] or 0.0)
+    print(f"the worker's thread (the robot, the Session, the applier), from the first step observed to the "
+          f"last: {cpu:.2f} s CPU, {1e6 * cpu / max(cpu_seen[2], 1):.1f} us a control period "
+          f"(load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores at the end)")
     print()
     print(f"| measure | n | median | p95 | max |")
     print(f"|---|---|---|---|---|")
