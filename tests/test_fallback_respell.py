@@ -169,3 +169,15 @@ def test_approvals_creole_grammar_usted_complaints_and_registers(parser, typed, 
                                   "bless up, open the door", "irie, dat music nice", "ahí, pon la tele"])
 def test_an_aside_that_asks_something_keeps_the_approval_unread(parser, text):
     assert offered(parser, text) is None
+
+
+def test_one_word_pattern_and_one_repair_marker_list():
+    """Session 6's review: the fallback's rules read words with one pattern (lexicon.WORD) and
+    self-repairs with the readings' marker list (repair.markers())."""
+    from fbcli.language import clauses, fallback, repair, slots, strays
+    from fbcli.language.lexicon import WORD
+    assert fallback._WORD is WORD and slots.WORD is WORD and strays._WORD is WORD
+    assert WORD.findall("move it 1.5 cm, 10% faster, that's it") == ["move", "it", "1.5", "cm", "10", "%", "faster",
+                                                                    "that's", "it"]
+    assert clauses._REPAIR_ALONE == repair.markers().words
+    assert clauses.repair("más a la izquierda, quise decir, a la derecha")[1].strip(" ,") == "a la derecha"

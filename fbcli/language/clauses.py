@@ -10,24 +10,23 @@ from __future__ import annotations
 
 import re
 
+from fbcli.language.repair import markers
 from fbcli.language.slots import COURTESY, FRAMING, MEANING, TURNS, WORD, without_phrases
 
 
-# Self-repairs: what follows the last of these is what the speaker means ("move it left, no,
-# right", "a bit higher, I mean lower", «más a la izquierda, digo, a la derecha», "perfect, but a
-# tad slower"). A clause made only of words of `_REPAIR_ALONE` ("no", "no wait", "sorry", «perdón»)
-# is a marker; so are the leads of `_REPAIR_LEAD` at a clause's start, "but" / «pero» / «sino»
-# anywhere, and the phrases of `_REPAIR_PHRASE` anywhere. A lone "no" inside a clause is not one ("no need to rush").
-_REPAIR_ALONE = frozenset("""
-no nope nah wait sorry oops whoops actually mean i correction scratch that
-espera perdón perdon perdona digo ups uy no mejor dicho quiero decir o sea me equivoqué equivoque
-corrijo
-""".split())
-_HESITATION = frozenset("hmm hm um umm uh er erm ah oh eh".split())   # with a marker: "no, um, wait"
-_REPAIR_LEAD = ("but", "rather", "actually", "instead", "pero", "digo", "mejor", "sino")
-_CONTRAST = frozenset({"but", "pero", "sino"})      # … anywhere in a clause: "ok but slower"
-_REPAIR_PHRASE = (("i", "mean"), ("or", "rather"), ("no", "wait"), ("wait", "no"), ("quiero", "decir"),
-                  ("mejor", "dicho"), ("o", "sea"), ("más", "bien"), ("mas", "bien"), ("scratch", "that"))
+# Self-repairs: what follows the last marker is what the speaker means ("move it left, no, right", "a
+# bit higher, I mean lower", «más a la izquierda, digo, a la derecha», "perfect, but a tad slower").
+# The markers are repair.py's one list (`markers()`, shared with the readings): a clause made only of
+# marker words ("no", "no wait", "sorry", «perdón») is a marker; so are the openings at a clause's
+# start ("rather", «mejor», «digo»), a contrast ("but", «pero», «sino») anywhere but first in a clause,
+# and the two-word markers ("I mean", «o sea») anywhere. A lone "no" inside a clause is not one ("no
+# need to rush"); a hesitation ("um", «este») counts only beside a marker word.
+_MARKERS = markers()
+_REPAIR_ALONE = _MARKERS.words
+_HESITATION = frozenset(w for p in _MARKERS.hesitations for w in p)
+_CONTRAST = frozenset(w for p in _MARKERS.contrasts for w in p)
+_REPAIR_LEAD = tuple(p[0] for p in _MARKERS.openings if len(p) == 1) + tuple(sorted(_CONTRAST))
+_REPAIR_PHRASE = tuple(sorted(_MARKERS.pairs))
 _CLAUSE_SPAN = re.compile(r"(?:\d[.,]\d|[^.?!;¿¡,])+")
 
 
@@ -129,7 +128,7 @@ def explanation(clause: str, verb) -> bool:
     words = [w.lower() for w in WORD.findall(clause)]
     if not words or not (words[0] in _REASON or _COPULA & set(words) or _CONSEQUENCE & set(words)):
         return False
-    return not any(w in MEANING or w in _NO_REASON or w.isdigit() for w in words) and not verb(words[0])
+    return not any(w in MEANING or w in _NO_REASON or w[:1].isdigit() for w in words) and not verb(words[0])
 
 
 _SPLIT_AT = frozenset("que porque because cause 'cause cuz coz cos since otherwise or".split())

@@ -26,8 +26,8 @@ from fbcli.language import clauses as clause_rules
 from fbcli.language import slots, spelling, strays
 from fbcli.language.build import NUMBER_WORDS
 from fbcli.language.normalise import apostrophes, collapse, normalise
-from fbcli.language.lexicon import (CHAT_SYNONYMS, FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS, is_verb,
-                                    respell)
+from fbcli.language.lexicon import (CHAT_SYNONYMS, FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS, WORD,
+                                    is_verb, respell)
 from fbcli.language.intent import lower_case_name
 from fbcli.language.vocab import lang_of
 
@@ -60,7 +60,7 @@ OTHER_LANGUAGE = 0.4        # … more when it is a word of the other language
 INSERTABLE = frozenset({"EN_THE", "EN_TO", "A", "EN_IT", "EN_OF", "EN_MORE", "ES_LA", "ES_EL", "ES_DE",
                         "ES_AL", "ES_MAS", "ES_LO"})
 _AMOUNT_WORDS = frozenset(NUMBER_WORDS) | {"EN_HALF", "ES_MEDIO", "EN_COUPLE", "ES_PAR"}
-_WORD = re.compile(r"\d+(?:[.,]\d+)?|%|[^\W\d_]+(?:'[^\W\d_]+)*")
+_WORD = WORD                # lexicon.py's one word pattern
 _NUMBER = re.compile(r"\d+(?:[.,]\d+)?$")
 
 

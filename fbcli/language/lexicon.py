@@ -16,6 +16,11 @@ from fbcli.language.morph import CHAT_EN, CHAT_ES
 
 SYNONYM_COST = 0.35
 
+# The one word pattern of the fallback's rules (fallback.py, slots.py, strays.py, clauses.py): a number
+# with its decimals ("1.5", "2,5"), a percent sign, a word with apostrophes inside ("that's", «pa'l»).
+# The text is the normaliser's (one apostrophe, normalise.apostrophes) before any rule reads it.
+WORD = re.compile(r"\d+(?:[.,]\d+)?|%|[^\W\d_]+(?:'[^\W\d_]+)*")
+
 _PAIRS = """
 # English: amounts and hedges
 teeny tiny | weeny tiny | itsy tiny | titchy tiny | bitty bit | jot bit | whisker hair | skosh bit
@@ -160,6 +165,8 @@ clavado perfecto | niquelado perfecto | bacano genial | chimba genial | tuanis g
 macanudo genial | piola genial | bárbaro genial | brutal genial | mortal genial | chachi genial
 guay genial | fetén genial | pistonudo genial | regio genial | bakán genial | bacanísimo genial
 listongo listo | estuvo está
+aparta aléjalo | apártalo aléjalo | apartalo aléjalo | retíralo aléjalo | retiralo aléjalo | fino genial
+filete genial | cojonudo genial | mola genial | wepa genial | substantially much | massively much
 proceed go | distally farther | proximally closer | rather slightly | scrap reset | wipe reset
 # Spanish: typed shorthand (and morph.py's CHAT_ES)
 porfavor porfa | grax gracias | oka vale | okis vale | sip sí
@@ -200,7 +207,7 @@ lol lmao lmfao rofl haha hahaha lel xd ngl tbh smh omg bruh bruv blud bredda bre
 brah bra dawg cuh cuz cuzzo fam lad lads laddie lass mucker cobber chum yaar bhai bhaiya arre arey accha
 acha haan ji lah leh lor meh hor sia abeg oya sef jare abi shey ehen haba wahala innit init ennit sheesh
 dang shoot shucks gee jeepers strewth flippin flipping effing frigging fricking friggin frickin yonder
-copy roger wilco ack dem across gg irie voilà voila ehen wahala dey deh soh super proper dead real awful awfully mighty pure fierce totes hecka plumb
+copy roger wilco ack dem cachai acere hágale hagale across gg irie voilà voila ehen wahala dey deh soh super proper dead real awful awfully mighty pure fierce totes hecka plumb
 miarma illo quillo pisha tronco tronca colega mae maje pibe carnal mano compadre compay asere socio
 broder bróder causa cumpa ñaño ñaña mijito papi mami po pue pué oe órale orale púchica puchica púchala
 diantre caracho carajo dizque porfis ché chamo hostia hostias ostia carallo neno rapaz meu
@@ -350,7 +357,9 @@ that'll work = that'll do | that will work = that'll do | good enough = good | t
 hol' up = hold up | hol up = hold up | hang on = wait | hold on = wait | whoa there = whoa
 to left = to the left | to right = to the right | at left = to the left | at right = to the right
 at the left = to the left | at the right = to the right | on left = to the left | on right = to the right
-it is = it's | that is = that's | you are = you're | i am = i'm | you have = you've | that will = that'll
+get a wiggle on = faster | put your foot down = faster | pump the brakes = slower | rein it in = slower
+lighten up = gentler | clamp down = harder | bear down = harder | a fair bit = a lot | quite a bit = a lot
+a whisker = a hair | a click = a notch | get cracking = faster | it is = it's | that is = that's | you are = you're | i am = i'm | you have = you've | that will = that'll
 there is = there's | you will = you'll | it will = it'll | we are = we're | a great deal = very much | a good deal = a lot | ought to = should | lil' ol' = tiny | lil ol = tiny
 do the needful and = | aaram se = slowly | aram se = slowly
 toward the operator = towards me | towards the operator = towards me | away from the operator = away from me
@@ -364,7 +373,8 @@ the tiniest bit = a tiny bit | the slightest bit = a tiny bit | only a little = 
 en plan = | o sea que = | a todo gas = mucho más rápido | a toda máquina = mucho más rápido
 a toda mecha = mucho más rápido | a todo trapo = mucho más rápido | a toda velocidad = mucho más rápido
 a full = mucho más rápido | muy poquito = un poquito | muy poco = un poquito | una jartá = un montón
-una jarta = un montón | se pasó = te pasaste | se paso = te pasaste | se ha pasado = te has pasado
+pura vida = genial | de puta madre = genial | ya po = ya | vaya pues = vale | al tiro = | no manches = |
+ya pues = ya | de ley = | qué bolá = | una jarta = un montón | se pasó = te pasaste | se paso = te pasaste | se ha pasado = te has pasado
 se fue = te fuiste | lo has dejado = está | la has dejado = está | lo dejaste = está | la dejaste = está
 ha quedado = está | lo dejó = está | a home = a casa | al home = a casa | un jartón = un montón | una mica = un poco | una miqueta = un poquito
 un poc = un poco | si us plau = por favor | cap al fons = al fondo

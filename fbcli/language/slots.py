@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import re
 
+from fbcli.language.lexicon import WORD
+
 # (axis, direction) -> the canonical phrase, English / Spanish; the hedge goes in front.
 _PHRASE = {
     "en": {("x", -1): "more to the left", ("x", 1): "more to the right", ("z", 1): "higher",
@@ -139,7 +141,7 @@ menos demasiado tan ni sin otra otro contrario revés reves está esta estaba mu
 para pare espera detente quieto basta bien
 """.split())
 _SIDEWAYS = frozenset({"left", "right", "up", "down", "higher", "lower"})
-_WORD = re.compile(r"[^\W\d_]+(?:'[^\W\d_]+)*|\d+")
+_WORD = WORD                # lexicon.py's one word pattern (numbers with their decimals, "%")
 
 
 def _direction_words(words: list[str]) -> tuple[list[tuple[str, int]], list[str]]:
@@ -177,7 +179,7 @@ def _words(text: str) -> list[str] | None:
     kept = []
     for n, clause in enumerate(c for c in _CLAUSE.split(text) if c.strip()):
         words = [w.lower() for w in _WORD.findall(clause)]
-        if n and not any(w in _MEANING or (w in _TURNS and w not in _SUBJECTS) or w.isdigit() for w in words):
+        if n and not any(w in _MEANING or (w in _TURNS and w not in _SUBJECTS) or w[:1].isdigit() for w in words):
             continue
         kept += words
     return kept or None
@@ -197,7 +199,7 @@ def propose(text: str, lang: str) -> str | None:
     """The canonical correction sentence `text` names, or None (see the module docstring)."""
     words = _words(text)
     words = words and _without_neutral(words)
-    if not words or any(w in _TURNS or w.isdigit() for w in words):
+    if not words or any(w in _TURNS or w[:1].isdigit() for w in words):
         return None
     words = [("more" if w in ("further", "farther") and _SIDEWAYS & set(words[i + 1:i + 4]) else w)
              for i, w in enumerate(words)]       # "further to the left": more to the left

@@ -27,12 +27,14 @@ from __future__ import annotations
 import re
 from typing import Callable
 
+from fbcli.language.lexicon import WORD
+
 MAX_STRAYS = 2
 MAX_CLAUSE = 2
 MAX_SHARE = 1 / 3       # of the utterance's words: the words fbcli knows must say most of it
 
 _CLAUSE = re.compile(r"(?:(?<!\d)[.,]|[.,](?!\d)|[;:!?¿¡…()\"«»“”])+|\s-\s")   # not a decimal point
-_WORD = re.compile(r"\d+(?:[.,]\d+)?|[^\W\d_]+(?:['’][^\W\d_]+)*")
+_WORD = WORD                # lexicon.py's one word pattern
 
 # Words after which the next word fills a slot (an object, a place, an amount): never a stray.
 SLOT_OPENERS = frozenset("""
