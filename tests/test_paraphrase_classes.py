@@ -270,3 +270,20 @@ def test_more_verbs_stops_and_meta_words(parser, typed, meant):
 def test_hold_up_stops_and_hold_it_up_lifts(parser):
     assert parser.parse("hold up").to_json()["action"] == "stop"
     assert parser.parse("hold it up").to_json()["axis"] == "z"
+
+
+# ---------------------------------------------------------------- contractions spelt out; "but" after an approval
+@pytest.mark.parametrize("typed,meant", [
+    ("it is good", "it's good"), ("OK, it is fine.", "it's fine"), ("do not squeeze it so hard", "don't squeeze it so hard"),
+    ("it is too fast", "it's too fast"),
+    ("perfect, but a tad slower", "a tad slower"),       # after an approval, what follows "but" is asked
+    ("ok but slower", "slower"),
+    ("bien, pero más despacio", "más despacio"),
+])
+def test_contractions_and_but_after_an_approval(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+def test_but_after_a_command_is_never_read_as_the_request_alone(parser):
+    """"put it on the shelf, but slowly": "but" adds to the command; the readings never act on "slowly"."""
+    assert all(r.text.split()[0] != "slowly" for r in parser._readings().read("put it on the shelf, but slowly"))

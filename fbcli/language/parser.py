@@ -135,8 +135,15 @@ class Parser:
         """The readings of refused utterances over this grammar's words (made on first use)."""
         if self._readings_made is None:
             from fbcli.language.readings import Readings      # lazy: only once something is refused
-            self._readings_made = Readings(self._vocab, self._parses)
+            self._readings_made = Readings(self._vocab, self._parses, self._kind_of)
         return self._readings_made
+
+    def _kind_of(self, text: str) -> str | None:
+        """The kind of what the grammar parses `text` as (no readings), else None."""
+        try:
+            return self._parse(normalise(text)).kind
+        except (UnexpectedInput, _Refused):
+            return None
 
     def _parses(self, text: str) -> bool:
         """Whether the grammar parses `text` as typed (no readings, no fallback)."""

@@ -26,7 +26,7 @@ from fbcli.language.edges import Edges, unknown_edge_clauses
 from fbcli.language.frames import Frames
 from fbcli.language.morph import CHAT_EN, CHAT_ES, Morphology, diminutive_bases, undrawn
 from fbcli.language.tokens import fold, is_word, join, match_at, phrase_index, tokenise
-from fbcli.language.variants import Variants
+from fbcli.language.variants import Variants, contracted
 
 
 # epistemic modals before a perfect the grammar has without them ("you might have gone too far" =
@@ -51,8 +51,10 @@ class Reading:
 class Readings:
     """The steps above over one grammar's vocabulary (a `Vocabulary`, vocab.py)."""
 
-    def __init__(self, vocab, parses):
-        """`parses(text)`: whether the grammar parses `text` as it is (no readings)."""
+    def __init__(self, vocab, parses, kind=None):
+        """`parses(text)`: whether the grammar parses `text` as it is (no readings); `kind(text)`:
+        the kind of its intent ("approval" …) or None."""
+        self._kind = kind
         self._vocab = vocab
         self._by_fold: dict[str, dict[str, str]] = {"en": {}, "es": {}, None: {}}
         for spelling, terminals in vocab.by_spelling.items():
@@ -94,10 +96,31 @@ class Readings:
         whole, dropped, danger = self._rework(tokens, lang)
         if _content(whole) != _content(tokens):
             out.append(Reading(join(whole), dropped, None, danger))
+        # for an exact parse only (the fallback's search keeps the words as typed): "Robbie, …",
+        # "…, miarma"; "it is good", "do not squeeze it so hard" as the grammar's contractions
         bare = unknown_edge_clauses(whole, self._says_nothing)
-        if bare != whole:              # "Robbie, …", "…, miarma": for an exact parse only
-            out.append(Reading(join(bare), dropped, None, danger, exact_only=True))
+        for alt in (bare, contracted(bare, self.variants.english) if lang != "es" else bare):
+            if alt != whole and all(alt != r.text.split() for r in out):
+                out.append(Reading(join(alt), dropped, None, danger, exact_only=True))
+        out += self._contrast(tokens, lang)
         return out
+
+    def _contrast(self, tokens: list[str], lang: str | None) -> list[Reading]:
+        """"perfect, but a tad slower", «bien, pero más despacio»: after an approval (or only edge
+        material) the request after the last "but" / «pero» / «sino» is what is asked; exact only.
+        After a command or a correction "but" adds to it ("put it on the shelf, but slowly"), so
+        nothing is read."""
+        cut = max((k for k, t in enumerate(tokens) if (fold(t),) in repair.markers().contrasts), default=None)
+        if cut is None or self._kind is None:
+            return []
+        before, after = tokens[:cut], tokens[cut + 1:]
+        if not any(is_word(t) for t in before) or not any(is_word(t) for t in after):
+            return []
+        x = self._rework(before, lang)[0]
+        if self.edges.edge_phrases(x, lang) is None and self._kind(join(x)) != "approval":
+            return []
+        y, dropped, danger = self._rework(after, lang)
+        return [Reading(join(y), dropped, None, danger, exact_only=True)]
 
     def _rework(self, tokens: list[str], lang: str | None) -> tuple[list[str], dict, bool]:
         tokens = self.variants.rework(_once(_without_courtesy(_without_symbols(tokens))), lang)

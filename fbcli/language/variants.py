@@ -9,6 +9,7 @@ type or dictate for a word the grammar has, in classes that hold across varietie
 * Homophones and word boundaries of dictation and fast typing: "write" right, "two" to / too,
   "hire" higher, "a weigh" away, "slow her" slower (a comparative split in two), "screw driver"
   screwdriver, "abit" a bit, "alot" a lot.
+* Contractions spelt out ("it is good", "do not squeeze it so hard"): the grammar's "it's", "don't".
 * A dropped copula (Caribbean, West African, Singaporean, African-American English, learners):
   "it too high" it's too high, "you going too fast" you're going too fast.
 * A learner's comparative and prepositions: "more far" farther, "more slow" slower, "at left" to
@@ -110,6 +111,10 @@ class Variants:
     def __init__(self, spanish: Callable[[str], str | None], english: Callable[[str], str | None]):
         self._es = spanish
         self._en = english
+
+    def english(self, word: str) -> str | None:
+        """The grammar's English spelling of `word`, or None."""
+        return self._en(word)
 
     def _known(self, word: str, lang: str | None) -> str | None:
         if lang == "es":
@@ -318,6 +323,29 @@ _DEMONSTRATIVE_EN = frozenset("that this those these yonder dat dis".split())
 _DEMONSTRATIVE_ES = {"ese": "el", "este": "el", "aquel": "el", "esa": "la", "esta": "la", "aquella": "la",
                      "esos": "los", "estos": "los", "esas": "las", "estas": "las"}
 _BARE_BEFORE = frozenset("to on in at into onto from of near by with under over onto inside".split())
+
+
+# what dictation, learners and formal writers spell out: the grammar's contraction when it has it
+_CONTRACTIONS = {("it", "is"): "it's", ("that", "is"): "that's", ("you", "are"): "you're", ("i", "am"): "i'm",
+                 ("do", "not"): "don't", ("that", "will"): "that'll", ("you", "have"): "you've", ("it", "has"): "it's",
+                 ("what", "is"): "what's", ("let", "us"): "let's", ("i", "would"): "i'd", ("that", "has"): "that's",
+                 ("we", "are"): "we're", ("it", "will"): "it'll", ("there", "is"): "there's", ("you", "will"): "you'll"}
+
+
+def contracted(tokens: list[str], english: Callable[[str], str | None]) -> list[str]:
+    """`tokens` with "it is", "do not" … as the grammar's "it's", "don't" (when it has the word)."""
+    out: list[str] = []
+    i = 0
+    while i < len(tokens):
+        pair = (fold(tokens[i]), fold(tokens[i + 1])) if i + 1 < len(tokens) else None
+        rep = _CONTRACTIONS.get(pair) if pair else None
+        if rep and english(rep):
+            out.append(english(rep))
+            i += 2
+            continue
+        out.append(tokens[i])
+        i += 1
+    return out
 
 
 def _determiners(tokens: list[str], lang: str | None) -> list[str]:
