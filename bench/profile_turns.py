@@ -44,7 +44,7 @@ PARTS = [
     ("physics steps", [("cum", "bench/profile_turns.py", "physics_step")]),
     ("JSON", [("cum", "fbcli/turn.py", "to_json"), ("cum", "json/__init__.py", "dumps")]),
 ]
-ROBOT = [("fbcli/robot/robot.py", n) for n in ("start", "finish", "replace", "check_place", "set_values")]
+ROBOT = [("fbcli/robot/robot.py", n) for n in ("start", "finish", "move_held", "check_place", "set_values", "room")]
 
 
 def _session(tmp: str):

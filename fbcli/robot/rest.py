@@ -22,8 +22,9 @@ STILL_LINEAR, STILL_ANGULAR = 5e-3, 0.1   # m/s, rad/s: a resting box in PyBulle
 GRIPPER_LINKS = (arm.FLANGE_JOINT, *arm.FINGERS)   # the palm (on the flange link) and the fingers
 
 
-class Rest:
-    """Which tools are frozen (static), in one scene."""
+class RestingTools:
+    """Which of one scene's tools are frozen (static) while they rest, and the clearance of a move
+    from them and the static bodies (`clear_along`, for the coarse physics)."""
 
     def __init__(self, p, sc: scene.Scene):
         self.p, self.scene = p, sc

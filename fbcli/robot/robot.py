@@ -29,7 +29,7 @@ from fbcli.robot.ik import REST, Kinematics
 from fbcli.robot.motion import DOWN, DT, SOLVER_ITERATIONS, Motion, down_yaw
 from fbcli.robot.program import Instruction, Op, Program, Target
 from fbcli.robot.quiet import connect, import_pybullet, quiet_steps
-from fbcli.robot.rest import Rest
+from fbcli.robot.rest import RestingTools
 from fbcli.robot.result import StepResult
 from fbcli.robot.room import Room, footprint
 from fbcli.robot.steps import Steps, at_once
@@ -82,8 +82,8 @@ class Robot:
         self._after_wait: tuple[Instruction, ...] = ()    # its steps after WAIT, for finish()
         self._waiting = False                         # in its feedback window
         self.grasp = Grasp(p, self.scene)
-        self.rest = Rest(p, self.scene)
-        self.motion.guard = lambda: self.rest.guard(self.grasp.held)
+        self.resting = RestingTools(p, self.scene)   # untouched tools frozen (not ik.REST, the rest pose)
+        self.motion.guard = lambda: self.resting.guard(self.grasp.held)
         self.motion.coarse = self._clear_move
         self._grip_offset = np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])   # TCP - held object's underside centre
         self._last_reachable: tuple | None = None  # the last check_place that passed (place, TCP, orn, q)
@@ -398,7 +398,7 @@ class Robot:
         counts = [max(1, math.ceil(float(np.linalg.norm(b - a)) / CLEAR_STEP)) for a, b in zip(ends, ends[1:])]
         points = [ends[0]] + [a + (b - a) * (t / m) for a, b, m in zip(ends, ends[1:], counts)
                               for t in range(1, m + 1)]
-        return counts, self.rest.clear_along(self.grasp.held, points)
+        return counts, self.resting.clear_along(self.grasp.held, points)
 
     def _halted(self) -> Steps:
         """After a halt: nothing after it runs; the arm holds; the button's spring is let go."""
@@ -455,7 +455,7 @@ class Robot:
         if s.target is Target.GRASP:
             obj = self._arg(s.target_args[0])
             body = self._body(obj)
-            self.rest.thaw(obj)                     # the arm goes for it
+            self.resting.thaw(obj)                     # the arm goes for it
             pos, q = self.p.getBasePositionAndOrientation(body)
             yaw = self.p.getEulerFromQuaternion(q)[2]
             yaw = (yaw + math.pi / 2) % math.pi - math.pi / 2       # a parallel gripper: yaw mod pi

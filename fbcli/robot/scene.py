@@ -27,6 +27,7 @@ def urdf_path() -> str:
 
 
 def _box(p, half, pos, rgba, mass=0.0) -> int:
+    """A box body of half extents `half` centred at `pos` (static when `mass` is 0)."""
     col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half)
     vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=rgba)
     body = p.createMultiBody(baseMass=mass, baseCollisionShapeIndex=col, baseVisualShapeIndex=vis,
@@ -36,6 +37,7 @@ def _box(p, half, pos, rgba, mass=0.0) -> int:
 
 
 def _span(lo_hi_x, lo_hi_y, z0, z1):
+    """The half extents and the centre of the box spanning x, y and z0..z1 (for `_box`)."""
     (x0, x1), (y0, y1) = lo_hi_x, lo_hi_y
     return [(x1 - x0) / 2, (y1 - y0) / 2, (z1 - z0) / 2], [(x0 + x1) / 2, (y0 + y1) / 2, (z0 + z1) / 2]
 
@@ -78,6 +80,7 @@ def build(p) -> Scene:
 
 
 def _object(p, spec: layout.ObjectSpec) -> int:
+    """A tool's body (its boxes, one compound shape) at its rack position, asleep."""
     halves = [[s / 2 for s in part.size] for part in spec.parts]
     offsets = [list(part.offset) for part in spec.parts]
     if len(spec.parts) == 1:
@@ -99,6 +102,7 @@ def _object(p, spec: layout.ObjectSpec) -> int:
 
 
 def _button(p) -> int:
+    """The button: a static housing and a cap on a prismatic joint (its spring: Motion.press)."""
     (hr, hh), (cr, ch) = layout.BUTTON_HOUSING, layout.BUTTON_CAP
     x, y = layout.BUTTON_XY
     base_col = p.createCollisionShape(p.GEOM_CYLINDER, radius=hr, height=hh)
