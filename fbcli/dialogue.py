@@ -299,9 +299,7 @@ class Session:
                               robot_state=self._robot_state(force))
         if not self.robot.waiting:
             run.phase = "done"
-        msg = self._started_message(run, lang, force)
-        if placement is not None:                             # what lay where the place was drawn
-            msg = say("room_" + placement.outcome, lang, other=placement.in_the_way) + " " + msg
+        msg = self._started_message(run, lang, force, placement)
         if prev_steps and held not in (None, "button"):       # the new command let go of it: say so
             msg = say("finished_prev", lang, obj=held) + " " + msg
         return self._turn(text, lang, msg, intent=cmd, changes=changes, steps=tuple(prev_steps + steps),
@@ -319,7 +317,8 @@ class Session:
         room = self._room(run)
         return None if room is None else planning.free_place(run, room, self.rng, self.rules)
 
-    def _started_message(self, run: planning.TaskRun, lang: str, force: float | None) -> str:
+    def _started_message(self, run: planning.TaskRun, lang: str, force: float | None,
+                         placement: planning.Placement | None = None) -> str:
         if run.task == "home":
             msg = say("home", lang)
         elif run.task == "press":
@@ -328,7 +327,12 @@ class Session:
             msg = say("started", lang, obj=run.args["object"], place=run.args["place"])
         else:
             msg = say("picked", lang, obj=run.args["object"])
-        return " ".join(self._origin_notes(run, lang) + [msg])     # what to do next stays last
+        notes = self._origin_notes(run, lang)
+        if placement is not None:                 # what lay where the place was drawn (or taught)
+            taught = placement.outcome == "nearest" and placement.draws == 1    # nothing could be drawn
+            notes.append(say("room_taught" if taught else "room_" + placement.outcome, lang,
+                             other=placement.in_the_way))
+        return " ".join(notes + [msg])     # what to do next stays last
 
     @staticmethod
     def _origin_notes(run: planning.TaskRun, lang: str) -> list[str]:

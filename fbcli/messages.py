@@ -54,6 +54,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
                      "nearest free spot.)",
                      "(Donde saqué el lugar estaba {other_es} y cada vez que lo saqué había algo, así que he "
                      "tomado el sitio libre más cercano.)"),
+    "room_taught": ("(But the {other} lies there, so I took the nearest free spot.)",
+                    "(Pero ahí está {other_es}, así que he tomado el sitio libre más cercano.)"),
     "room_stopped_beside": ("The {other} is in the way: I stopped beside it.",
                             "Está en medio {other_es}: me he detenido a su lado."),
     "room_blocked": ("There is no room to move the {obj} that way: the {other} is in the way. Nothing moved "

@@ -156,7 +156,8 @@ def test_a_tool_is_never_let_go_on_top_of_another(session):
     assert t.ok, t.message
     j = t.to_json()
     assert j["room"] == {"in_the_way": "screwdriver", "outcome": "nearest", "draws": 1}
-    assert "screwdriver lay where I drew the place" in t.message
+    assert "(as you taught me: place x, place y, place z) (But the screwdriver lies there, so I took the " \
+           "nearest free spot.) Holding the wrench" in t.message
     used = j["parameters"]["place.x"]
     assert used["value"] != pytest.approx(sx, abs=1e-3)
     ok = session.handle("OK")
@@ -230,5 +231,5 @@ def test_the_room_is_told_in_spanish(session):
     assert t.ok and t.message.endswith("Está en medio el destornillador: me he detenido a su lado.")
     _teach(session, "pliers", 0.3)                       # where the screwdriver and the wrench lie
     t = session.handle("pon los alicates en la estantería")
-    assert t.ok and t.message.startswith("(He soltado la llave inglesa sin aprender nada.) (Donde saqué el lugar "
-                                         "estaba el destornillador y cada vez")
+    assert t.ok and t.message.startswith("(He soltado la llave inglesa sin aprender nada.) (como me enseñaste: ")
+    assert "(Pero ahí está el destornillador, así que he tomado el sitio libre más cercano.)" in t.message

@@ -105,7 +105,8 @@ class Room:
         _, px, py = min(free)
         return px, py
 
-    def in_the_way(self, start: tuple[float, float], end: tuple[float, float]) -> tuple[tuple[float, float], str] | None:
+    def in_the_way(self, start: tuple[float, float],
+                   end: tuple[float, float]) -> tuple[tuple[float, float], str] | None:
         """Going straight from `start` to `end`: the last free point before the first thing the
         object would touch, and that thing; None when the way is free. What the object touches at
         `start` already is not in its way (it can only move off it)."""
