@@ -218,8 +218,8 @@ def test_variants_never_touch_a_negation(parser, text):
     from fbcli.language.tokens import fold, tokenise
     r = parser._readings()
     toks = tokenise(text)
-    negs = {"no", "don't", "never", "nuh"}
-    assert [t for t in toks if fold(t) in negs] == [t for t in r.variants.rework(toks, None) if fold(t) in negs]
+    negs = {"no", "don't", "never", "nuh", "not"}          # "nuh so" becomes "not so": still a negation
+    assert len([t for t in toks if fold(t) in negs]) == len([t for t in r.variants.rework(toks, None) if fold(t) in negs])
 
 
 def test_an_amount_word_after_a_determiner_is_a_noun(parser):
@@ -287,3 +287,16 @@ def test_contractions_and_but_after_an_approval(parser, typed, meant):
 def test_but_after_a_command_is_never_read_as_the_request_alone(parser):
     """"put it on the shelf, but slowly": "but" adds to the command; the readings never act on "slowly"."""
     assert all(r.text.split()[0] != "slowly" for r in parser._readings().read("put it on the shelf, but slowly"))
+
+
+@pytest.mark.parametrize("typed,meant", [
+    ("nuh so fast", "not so fast"),          # a variety's negation stays a negation
+    ("a tiny tiny bit to the left", "a tiny bit to the left"),   # a small word said twice stays small
+    ("un poquito poquito más", "un poquito más"),
+])
+def test_dialect_negations_and_words_said_twice(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+def test_no_tan_stays_spanish(parser):
+    assert parser.parse("no tan rápido").lang == "es"

@@ -16,6 +16,8 @@ type or dictate for a word the grammar has, in classes that hold across varietie
   the left, "more right side" more to the right, "near of me" near to me.
 * Demonstratives and a learner's bare nouns: "mash that button", «pulsa ese botón», «el botón ese», "bring
   cube to table" (the article the grammar has).
+* A word said twice for more of it ("quick quick", «poquito poquito»), US "real slow" (very), and
+  "not so fast" with a variety's negation ("nuh so fast", "nae sae fast" stays a negation: "not so").
 * Expletives as intensifiers ("too dang fast", «el pinche botón»): left out.
 * Everyday and regional amount words as the grammar's hedges: "… some" (US: a bit), "plenty" / "a
   bunch" (a lot), «mazo» (Madrid), «burda» (Venezuela), «un huevo», «un
@@ -57,6 +59,8 @@ _AFTER_IT = frozenset("too way still much so a bit kinda pretty very not good fi
 _SUBJECT_BEFORE = frozenset({None, "and", "but", "so", "now", "oh", "well", "because", "cause", "cos", "cuz",
                              "coz", "since", "still", "ok", "okay", "e", "man", "yeah", "no", "nope", "and", "then"})
 _AFTER_YOU = frozenset("too way still going goin moving movin pushing squeezing pressing holding gripping".split())
+# US "real slow", "real quick": very
+_REAL_BEFORE = frozenset("slow slowly quick quickly fast gentle gently hard soft softly careful carefully easy light".split())
 # a learner's "more X": the grammar's comparative
 _COMPARATIVE = {"far": "farther", "near": "nearer", "close": "closer", "high": "higher", "low": "lower",
                 "fast": "faster", "slow": "slower", "quick": "quicker", "strong": "stronger", "soft": "softer",
@@ -126,7 +130,7 @@ class Variants:
     def rework(self, tokens: list[str], lang: str | None) -> list[str]:
         """`tokens` with the variants of the classes above in the grammar's words."""
         tokens = [t for t in tokens if fold(t) not in _EXPLETIVES or self._known(t, None)]
-        tokens = _determiners(tokens, lang)
+        tokens = _reduplicated(_dialect_not_so(_determiners(tokens, lang)), lang)
         if lang != "en":
             tokens = self._spanish(tokens)
         if lang != "es":
@@ -230,6 +234,10 @@ class Variants:
                     out.append("to")
                     i += 1
                     continue
+            if low in ("real", "mighty", "awful", "awfully") and nxt in _REAL_BEFORE:   # "real slow" very slow
+                out.append("very")
+                i += 1
+                continue
             if low == "a" and nxt == "weigh":                                   # "a weigh" away
                 out.append("away")
                 i += 2
@@ -345,6 +353,46 @@ def contracted(tokens: list[str], english: Callable[[str], str | None]) -> list[
             continue
         out.append(tokens[i])
         i += 1
+    return out
+
+
+# "not so fast" with the negation of a variety (Jamaican "nuh", Scots "nae", "nah", a learner's "no"):
+# the negation is kept, in the grammar's word
+_DIALECT_NOT = frozenset("nuh nae nah naw no".split())
+_NOT_SO_NEXT = frozenset("so too as that".split())
+
+
+def _dialect_not_so(tokens: list[str]) -> list[str]:
+    out = list(tokens)
+    for i in range(len(out) - 2):
+        if fold(out[i]) in _DIALECT_NOT and fold(out[i + 1]) in _NOT_SO_NEXT and is_word(out[i + 2]) \
+                and not fold(out[i + 2]).startswith(("tan", "rap", "lent")):     # «no tan rápido» is Spanish
+            out[i] = "not"
+    return out
+
+
+# a word said twice for more of it (West African, Caribbean, South and Southeast Asian English, Spanish
+# «poquito poquito»): a small word stays as small (said once), a manner word is "very" / «muy» it
+_SMALL_TWICE = frozenset(fold(w) for w in "tiny little small wee bit touch poquito poquitito poco tantito chin pelín".split())
+_MANNER_TWICE = {"en": frozenset("quick quickly slow slowly fast hard soft softly gently tight tightly strong".split()),
+                 "es": frozenset(fold(w) for w in "rápido lento despacio fuerte suave suavecito despacito".split())}
+
+
+def _reduplicated(tokens: list[str], lang: str | None) -> list[str]:
+    out: list[str] = []
+    for t in tokens:
+        if out and is_word(t) and fold(out[-1]) == fold(t):
+            w = fold(t)
+            if w in _SMALL_TWICE:
+                continue
+            for lg, very in (("en", "very"), ("es", "muy")):
+                if lang in (lg, None) and w in _MANNER_TWICE[lg]:
+                    out[-1:] = [very, t]
+                    break
+            else:
+                out.append(t)
+            continue
+        out.append(t)
     return out
 
 
