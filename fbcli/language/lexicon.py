@@ -515,52 +515,25 @@ def respell(text: str, lang: str, spelled, native, known=None) -> tuple[str, int
     tokens = _TOKEN.findall(text)
     table, phrases = RESPELLINGS.get(lang, {}), RESPELLED_PHRASES.get(lang, {})
     out: list[str] = []
-    changed = False
-    hits = 0
-    i = 0
-    while i < len(tokens):
-        low = [t.lower() for t in tokens[i:i + 5]]
-        for size in (5, 4, 3, 2):
-            meant = phrases.get(tuple(low[:size]))
-            if meant is not None and len(low) >= size:
-                out += list(meant)
-                i += size
-                changed = True
-                hits += 1
-                break
-        else:
-            tok = tokens[i]
-            word = tok.lower()
-            new = None
-            if word[:1].isalpha() or word[:1] == "'":
-                if not native(word):
-                    if word in table or word.strip("'") in table:
-                        new = list(table.get(word) or table[word.strip("'")])
-                    elif known is None or not known(word):      # rules only for a word of no language
-                        for cand in respelling_candidates(word, lang):
-                            form = spelled(cand)
-                            if form is not None:
-                                new = [form]
-                                break
-                        if new is None and lang == "en" and len(word) >= 5 and word.isalpha():
-                            new = _split(word, native)
-            if new is not None:
-                out += new
-                changed = True
-                hits += known is None or not known(word)
-            else:
-                out.append(tok)
-            i += 1
-    again = _phrases_said(out, phrases)                        # a phrase the respelt words make: «mu' poquito»
-    if again != out:
-        out, changed, hits = again, True, max(hits, 1)
+    for tok in _phrases_said(tokens, phrases):
+        word = tok.lower()
+        new = None
+        if (word[:1].isalpha() or word[:1] == "'") and not native(word):
+            if word in table or word.strip("'") in table:
+                new = list(table.get(word) or table[word.strip("'")])
+            elif known is None or not known(word):          # rules only for a word of no language
+                new = next(([form] for form in map(spelled, respelling_candidates(word, lang)) if form), None)
+                if new is None and lang == "en" and len(word) >= 5 and word.isalpha():
+                    new = _split(word, native)
+        out += [tok] if new is None else new
+    out = _phrases_said(out, phrases)                        # a phrase the respelt words make: «mu' poquito»
     words = _phrases_rules(out, lang, native, known)
-    if words != out:
-        changed = True
-    if known is not None:                 # the words of no language this respelling read
-        left = {w.lower() for w in words}
-        hits = sum(1 for t in tokens if t.strip("'")[:1].isalpha() and not known(t.lower()) and t.lower() not in left)
-    return (" ".join(words), hits) if changed else (text, 0)
+    if words == tokens:
+        return text, 0
+    left = {w.lower() for w in words}                        # the words of no language this respelling read
+    hits = sum(1 for t in tokens if t.strip("'")[:1].isalpha() and t.lower() not in left
+               and (known is None or not known(t.lower())))
+    return " ".join(words), hits
 
 
 _GLUED = frozenset("a the to of in on it more bit little lot".split())
