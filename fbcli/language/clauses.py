@@ -102,7 +102,7 @@ _PRONOUNS = frozenset({"me", "us", "him", "her", "them", "mí", "nos"})   # outs
 # An explanation after a request ("not so strong, the cube is not made of steel", "slower,
 # because it's fragile", «más despacio, que se cae»): a clause that starts with a reason word or
 # states something (a copula), naming no direction, manner, amount or number and ordering nothing.
-_REASON = frozenset("because since cause cos cuz 'cause as porque que pues ya como".split())
+_REASON = frozenset("because since cause cos cuz coz bc bcs 'cause as porque que pues ya como".split())
 _COPULA = frozenset("is are was were it's that's isn't wasn't es está esta son están estan estaba era".split())
 _NO_REASON = frozenset("too less more other back demasiado menos más mas otro otra "
                        "what how where who why which when qué cómo dónde quién por qué cuál cuándo".split())   # nor a question

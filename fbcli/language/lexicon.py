@@ -167,6 +167,7 @@ guay genial | fetén genial | pistonudo genial | regio genial | bakán genial | 
 listongo listo | estuvo está
 aparta aléjalo | apártalo aléjalo | apartalo aléjalo | retíralo aléjalo | retiralo aléjalo | fino genial
 filete genial | cojonudo genial | mola genial | wepa genial | substantially much | massively much
+pan move | tilt move | swing move | chilero genial | chivo genial | bacano genial
 proceed go | distally farther | proximally closer | rather slightly | scrap reset | wipe reset
 # Spanish: typed shorthand (and morph.py's CHAT_ES)
 porfavor porfa | grax gracias | oka vale | okis vale | sip sí
@@ -207,7 +208,7 @@ lol lmao lmfao rofl haha hahaha lel xd ngl tbh smh omg bruh bruv blud bredda bre
 brah bra dawg cuh cuz cuzzo fam lad lads laddie lass mucker cobber chum yaar bhai bhaiya arre arey accha
 acha haan ji lah leh lor meh hor sia abeg oya sef jare abi shey ehen haba wahala innit init ennit sheesh
 dang shoot shucks gee jeepers strewth flippin flipping effing frigging fricking friggin frickin yonder
-copy roger wilco ack dem cachai acere hágale hagale across gg irie voilà voila ehen wahala dey deh soh super proper dead real awful awfully mighty pure fierce totes hecka plumb
+copy roger wilco ack dem eish chur howay acho aupa diay xopá cachai acere hágale hagale across gg irie voilà voila ehen wahala dey deh soh super proper dead real awful awfully mighty pure fierce totes hecka plumb
 miarma illo quillo pisha tronco tronca colega mae maje pibe carnal mano compadre compay asere socio
 broder bróder causa cumpa ñaño ñaña mijito papi mami po pue pué oe órale orale púchica puchica púchala
 diantre caracho carajo dizque porfis ché chamo hostia hostias ostia carallo neno rapaz meu
@@ -306,6 +307,8 @@ aroun around | ova over | ovah over | ta to | gonnae going | finna going
 fitna going | gon going | gunna going | boutta about | shud should | wud would | cud could
 ye've you've | ye're you're | dan than | thoda little | thora little | bahut much
 jaldi quickly | pleaze please | plez please | pliz please | plis please | pleas please
+izquierda left | derecha right | arriba up | abajo down | despacio slowly | rápido quickly | rapido quickly
+starboard right | mv move | rt right | lekker great | canny really
 """,
     
 "es": """
@@ -324,6 +327,9 @@ patras para_atrás | palante para_adelante | pa'lante para_adelante | pa'delante
 parriba para_arriba | pa'rriba para_arriba | pa'arriba para_arriba | pabajo para_abajo | pa'bajo para_abajo
 pa'abajo para_abajo | paca para_acá | pa'cá para_acá | pa'ca para_acá | pacá para_acá | palla para_allá
 pa'llá para_allá | pa'lla para_allá | pallá para_allá | pa'allá para_allá
+left izquierda | right derecha | up arriba | down abajo | slow despacio | fast rápido | slower despacio
+faster rápido | please porfa | puchar pulsa | puchá pulsa | púchale pulsa | puchale pulsa | puchalo pulsa
+muvea mueve | muvéalo muévelo | muvealo muévelo | parquéalo ponlo | parquealo ponlo | chequea mira
 més más | dreta derecha | esquerra izquierda | amunt arriba | avall abajo | ràpid rápido | rapid rápido
 lent lento | fort fuerte | suau suave | posa pon | agafa coge | deixa deja | prem pulsa | gràcies gracias
 molt mucho | endavant adelante | perfecte perfecto | martell martillo | clau llave | anglesa inglesa
@@ -357,7 +363,9 @@ that'll work = that'll do | that will work = that'll do | good enough = good | t
 hol' up = hold up | hol up = hold up | hang on = wait | hold on = wait | whoa there = whoa
 to left = to the left | to right = to the right | at left = to the left | at right = to the right
 at the left = to the left | at the right = to the right | on left = to the left | on right = to the right
-get a wiggle on = faster | put your foot down = faster | pump the brakes = slower | rein it in = slower
+to port = to the left | to starboard = to the right | port side = left side | starboard side = right side
+boom up = up | boom down = down | hoist up = up | lower away = down | dolly in = closer | dolly out = further
+sweet as = great | super duper = | easy does it = gently | get a wiggle on = faster | put your foot down = faster | pump the brakes = slower | rein it in = slower
 lighten up = gentler | clamp down = harder | bear down = harder | a fair bit = a lot | quite a bit = a lot
 a whisker = a hair | a click = a notch | get cracking = faster | it is = it's | that is = that's | you are = you're | i am = i'm | you have = you've | that will = that'll
 there is = there's | you will = you'll | it will = it'll | we are = we're | a great deal = very much | a good deal = a lot | ought to = should | lil' ol' = tiny | lil ol = tiny
@@ -373,6 +381,7 @@ the tiniest bit = a tiny bit | the slightest bit = a tiny bit | only a little = 
 en plan = | o sea que = | a todo gas = mucho más rápido | a toda máquina = mucho más rápido
 a toda mecha = mucho más rápido | a todo trapo = mucho más rápido | a toda velocidad = mucho más rápido
 a full = mucho más rápido | muy poquito = un poquito | muy poco = un poquito | una jartá = un montón
+a la left = a la izquierda | a la right = a la derecha | pa' la left = a la izquierda | pa' la right = a la derecha
 pura vida = genial | de puta madre = genial | ya po = ya | vaya pues = vale | al tiro = | no manches = |
 ya pues = ya | de ley = | qué bolá = | una jarta = un montón | se pasó = te pasaste | se paso = te pasaste | se ha pasado = te has pasado
 se fue = te fuiste | lo has dejado = está | la has dejado = está | lo dejaste = está | la dejaste = está
