@@ -365,7 +365,7 @@ to left = to the left | to right = to the right | at left = to the left | at rig
 at the left = to the left | at the right = to the right | on left = to the left | on right = to the right
 to port = to the left | to starboard = to the right | port side = left side | starboard side = right side
 boom up = up | boom down = down | hoist up = up | lower away = down | dolly in = closer | dolly out = further
-sweet as = great | super duper = | easy does it = gently | get a wiggle on = faster | put your foot down = faster | pump the brakes = slower | rein it in = slower
+super duper = | easy does it = gently | get a wiggle on = faster | put your foot down = faster | pump the brakes = slower | rein it in = slower
 lighten up = gentler | clamp down = harder | bear down = harder | a fair bit = a lot | quite a bit = a lot
 a whisker = a hair | a click = a notch | get cracking = faster | it is = it's | that is = that's | you are = you're | i am = i'm | you have = you've | that will = that'll
 there is = there's | you will = you'll | it will = it'll | we are = we're | a great deal = very much | a good deal = a lot | ought to = should | lil' ol' = tiny | lil ol = tiny
