@@ -26,6 +26,7 @@ from fbcli.language import clauses as clause_rules
 from fbcli.language import slots, spelling, strays
 from fbcli.language.build import NUMBER_WORDS
 from fbcli.language.normalise import apostrophes, collapse, normalise
+from fbcli.language.tokens import fold
 from fbcli.language.lexicon import (CHAT_SYNONYMS, FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS, WORD,
                                     is_verb, respell)
 from fbcli.language.intent import lower_case_name
@@ -242,7 +243,6 @@ class Fallback:
 
     def _folded(self) -> dict[str, dict[str, str]]:
         if self._by_fold is None:
-            from fbcli.language.tokens import fold
             self._by_fold = {"en": {}, "es": {}}
             for spelling, terminals in self._vocab.by_spelling.items():
                 for t in terminals:
@@ -251,7 +251,6 @@ class Fallback:
         return self._by_fold
 
     def _spelled(self, lang: str):
-        from fbcli.language.tokens import fold
         by_fold = self._folded()[lang]
         native = self._native(lang)
 

@@ -359,7 +359,7 @@ to left = to the left | to right = to the right | at left = to the left | at rig
 at the left = to the left | at the right = to the right | on left = to the left | on right = to the right
 get a wiggle on = faster | put your foot down = faster | pump the brakes = slower | rein it in = slower
 lighten up = gentler | clamp down = harder | bear down = harder | a fair bit = a lot | quite a bit = a lot
-a whisker = a hair | a click = a notch | get cracking = faster | it is = it's | that is = that's | you are = you're | i am = i'm | you have = you've | that will = that'll
+a whisker = a hair | a click = a notch | get cracking = faster | it is = it's | that is = that's | you are = you're | you have = you've | that will = that'll
 there is = there's | you will = you'll | it will = it'll | we are = we're | a great deal = very much | a good deal = a lot | ought to = should | lil' ol' = tiny | lil ol = tiny
 do the needful and = | aaram se = slowly | aram se = slowly
 toward the operator = towards me | towards the operator = towards me | away from the operator = away from me

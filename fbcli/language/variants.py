@@ -31,6 +31,7 @@ from __future__ import annotations
 
 from typing import Callable
 
+from fbcli.language import lexicon
 from fbcli.language.tokens import fold, is_word
 
 # Spanish words whose final consonant speakers drop, written with or without an apostrophe
@@ -420,7 +421,6 @@ def _determiners(tokens: list[str], lang: str | None) -> list[str]:
 
 
 def _is_verb(word: str) -> bool:
-    from fbcli.language import lexicon
     return lexicon.is_verb(word)
 
 
