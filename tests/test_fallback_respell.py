@@ -181,3 +181,20 @@ def test_one_word_pattern_and_one_repair_marker_list():
                                                                     "that's", "it"]
     assert clauses._REPAIR_ALONE == repair.markers().words
     assert clauses.repair("más a la izquierda, quise decir, a la derecha")[1].strip(" ,") == "a la derecha"
+
+
+@pytest.mark.parametrize("typed,meant", [
+    ("the hammer please give me", "give me the hammer"),                  # the object before its verb
+    ("now please the cube to put on the shelf", "put the cube on the shelf"),
+    ("the button press", "press the button"),
+    ("move it 2 the left", "move it to the left"),                        # a digit typed for "to"
+])
+def test_an_object_said_before_its_verb_and_digits_for_words(parser, typed, meant):
+    assert_asks_or_understands(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", ["the cube is heavy", "the hammer please is broken", "the dog give me",
+                                  "2 the beach", "the cube give me a break"])
+def test_a_fronted_object_that_is_no_request_is_refused(parser, text):
+    c = offered(parser, text)
+    assert c is None or c.intent.to_json().get("task") not in ("give", "store", "press")

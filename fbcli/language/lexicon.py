@@ -208,7 +208,7 @@ lol lmao lmfao rofl haha hahaha lel xd ngl tbh smh omg bruh bruv blud bredda bre
 brah bra dawg cuh cuz cuzzo fam lad lads laddie lass mucker cobber chum yaar bhai bhaiya arre arey accha
 acha haan ji lah leh lor meh hor sia abeg oya sef jare abi shey ehen haba wahala innit init ennit sheesh
 dang shoot shucks gee jeepers strewth flippin flipping effing frigging fricking friggin frickin yonder
-copy roger wilco ack dem eish chur howay acho aupa diay xopá cachai acere hágale hagale across gg irie voilà voila ehen wahala dey deh soh super proper dead real awful awfully mighty pure fierce totes hecka plumb
+copy roger wilco ack dem lang naman talaga nga eish chur howay acho aupa diay xopá cachai acere hágale hagale across gg irie voilà voila ehen wahala dey deh soh super proper dead real awful awfully mighty pure fierce totes hecka plumb
 miarma illo quillo pisha tronco tronca colega mae maje pibe carnal mano compadre compay asere socio
 broder bróder causa cumpa ñaño ñaña mijito papi mami po pue pué oe órale orale púchica puchica púchala
 diantre caracho carajo dizque porfis ché chamo hostia hostias ostia carallo neno rapaz meu
@@ -649,10 +649,40 @@ def _articles(words: list[str]) -> list[str]:
     return out
 
 
+_COURTEOUS = frozenset("please pls now ok okay so then and kindly you can could would".split())
+_GIVE_TO = frozenset("me us".split())
+
+
+def _object_first(words: list[str]) -> list[str]:
+    """An object said before its verb (learners whose languages put it first: "the hammer please
+    give me", "the cube to put on the shelf"): the verb first, then the object, as English says it."""
+    low = [w.lower() for w in words]
+    i = 0
+    while i < len(low) and low[i] in _COURTEOUS:
+        i += 1
+    k = i + (i < len(low) and low[i] in _DETERMINED)
+    if k >= len(low) or low[k] not in _NOUNS:
+        return words
+    v = k + 1
+    between = []
+    while v < len(low) and (low[v] in _COURTEOUS or low[v] == "to"):
+        between.append(v)
+        v += 1
+    if v >= len(low) or not is_verb(low[v]) or (v + 1 < len(low) and low[v + 1] in _DETERMINED | _NOUNS | {"it"}
+                                                 and low[v + 1] not in _GIVE_TO):
+        return words
+    np = words[i:k + 1] if k > i else ["the", words[k]]
+    lead = words[:i] + [words[j] for j in between if low[j] != "to"]
+    verb, rest = words[v], words[v + 1:]
+    if rest and rest[0].lower() in _GIVE_TO:
+        return lead + [verb, rest[0]] + np + rest[1:]
+    return lead + [verb] + np + rest
+
+
 def _phrases_rules(words: list[str], lang: str, native, known=None) -> list[str]:
     words = _axes(words, lang)
     if lang == "en":
-        words = _articles(words)
+        words = _articles(_object_first(words))
     out: list[str] = []
     i = 0
     n = len(words)
@@ -675,11 +705,11 @@ def _phrases_rules(words: list[str], lang: str, native, known=None) -> list[str]
             out.append(w + "er" if native(w + "er") else w + "r")        # slow her -> slower
             i += 2
             continue
-        if lang == "en" and w in ("two", "tu") and nxt in _TWO_TO:
+        if lang == "en" and w in ("two", "tu", "2") and nxt in _TWO_TO:
             out.append("to")                                  # dictation: "two the left"
             i += 1
             continue
-        if lang == "en" and w == "two" and nxt in _TWO_TOO:
+        if lang == "en" and w in ("two", "2") and nxt in _TWO_TOO:
             out.append("too")                                 # "that was two fast"
             i += 1
             continue
