@@ -31,7 +31,7 @@ from __future__ import annotations
 
 from typing import Callable
 
-from fbcli.language.tokens import fold, is_word
+from fbcli.language.tokens import fold, is_word, match_at, phrase_index
 
 # Spanish words whose final consonant speakers drop, written with or without an apostrophe
 _ES_CUT = {"pa": "para", "na": "nada", "mu": "muy", "to": "todo", "toa": "toda", "pue": "pues", "ta": "está",
@@ -73,7 +73,7 @@ _AMOUNT_EN = {("plenty",): "a lot", ("a", "bunch"): "a lot",
               ("a", "tick"): "a tiny bit", ("a", "titch"): "a tiny bit", ("a", "scooch"): "a tiny bit",
               ("a", "speck"): "a tiny bit", ("a", "whisker"): "a tiny bit", ("a", "smidgeon"): "a smidgen",
               ("a", "wee", "tad"): "a tiny bit", ("a", "lil", "bit"): "a little bit", ("a", "lil"): "a little",
-              ("a", "lil'", "bit"): "a little bit", ("lil", "bit"): "a little bit", ("a", "teensy", "bit"): "a tiny bit",
+              ("lil", "bit"): "a little bit", ("a", "teensy", "bit"): "a tiny bit",
               ("a", "teeny", "tiny", "bit"): "a tiny bit", ("a", "little", "ol", "bit"): "a tiny bit",
               ("a", "lil", "ol", "bit"): "a tiny bit", ("a", "tiny", "tiny", "bit"): "a tiny bit",
               ("loads", "and", "loads"): "a whole lot", ("tons",): "a lot", ("a", "mile"): "a lot"}
@@ -98,14 +98,9 @@ _SOME_AFTER = frozenset("up down left right over back forward forwards further f
                         "faster slower harder softer out in away".split())
 
 
-def _index(table: dict) -> dict[int, dict[tuple[str, ...], str]]:
-    out: dict[int, dict[tuple[str, ...], str]] = {}
-    for k, v in table.items():
-        out.setdefault(len(k), {})[tuple(fold(w) for w in k)] = v
-    return out
-
-
-_AMOUNT_INDEX = {"en": _index(_AMOUNT_EN), "es": _index(_AMOUNT_ES)}
+_AMOUNTS = {lg: {tuple(fold(w) for w in k): v for k, v in table.items()}
+            for lg, table in (("en", _AMOUNT_EN), ("es", _AMOUNT_ES))}
+_AMOUNT_INDEX = {lg: phrase_index(" ".join(k) for k in table) for lg, table in _AMOUNTS.items()}
 
 
 class Variants:
@@ -137,7 +132,7 @@ class Variants:
             tokens = self._english(tokens)
         for lg in ("en", "es"):
             if lang in (lg, None):
-                tokens = _amounts(tokens, _AMOUNT_INDEX[lg])
+                tokens = _amounts(tokens, lg)
         return tokens
 
     # ---------------------------------------------------------------- Spanish elisions
@@ -424,22 +419,15 @@ def _is_verb(word: str) -> bool:
     return lexicon.is_verb(word)
 
 
-def _amounts(tokens: list[str], index: dict[int, dict[tuple[str, ...], str]]) -> list[str]:
+def _amounts(tokens: list[str], lang: str) -> list[str]:
+    """`tokens` with each amount word of `lang` (not after a determiner) as the grammar's hedge."""
     out: list[str] = []
     i = 0
     while i < len(tokens):
-        if out and fold(out[-1]) in _DETERMINERS:
-            out.append(tokens[i])
-            i += 1
-            continue
-        for n in sorted(index, reverse=True):
-            seg = tokens[i:i + n]
-            if len(seg) == n and all(is_word(t) for t in seg):
-                rep = index[n].get(tuple(fold(t) for t in seg))
-                if rep:
-                    out += rep.split()
-                    i += n
-                    break
+        k = 0 if out and fold(out[-1]) in _DETERMINERS else match_at(tokens, i, _AMOUNT_INDEX[lang])
+        if k:
+            out += _AMOUNTS[lang][tuple(fold(t) for t in tokens[i:i + k])].split()
+            i += k
         else:
             out.append(tokens[i])
             i += 1
