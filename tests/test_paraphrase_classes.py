@@ -300,3 +300,12 @@ def test_dialect_negations_and_words_said_twice(parser, typed, meant):
 
 def test_no_tan_stays_spanish(parser):
     assert parser.parse("no tan rápido").lang == "es"
+
+
+@pytest.mark.parametrize("typed,meant", [
+    ("lo has dejado demasiado lejos", "está demasiado lejos"),       # the complaint's subject: what you did with it
+    ("lo dejaste muy a la izquierda", "está muy a la izquierda"),
+    ("lo has puesto un poco alto", "está un poco alto"),
+])
+def test_a_complaint_about_where_you_left_it(parser, typed, meant):
+    _same(parser, typed, meant)
