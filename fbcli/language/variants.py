@@ -31,6 +31,7 @@ from __future__ import annotations
 
 from typing import Callable
 
+from fbcli.language import lexicon
 from fbcli.language.tokens import fold, is_word, match_at, phrase_index
 
 # Spanish words whose final consonant speakers drop, written with or without an apostrophe
@@ -406,17 +407,12 @@ def _determiners(tokens: list[str], lang: str | None) -> list[str]:
         if lang != "en" and low in _DEMONSTRATIVE_ES and prev in _NOUNS_ES and len(out) >= 2 \
                 and fold(out[-2]) in ("el", "la", "los", "las"):
             continue                                              # «el botón ese»
-        if lang != "es" and low in _NOUNS_EN and (not prev or prev in _BARE_BEFORE or _is_verb(prev)) \
+        if lang != "es" and low in _NOUNS_EN and (not prev or prev in _BARE_BEFORE or lexicon.is_verb(prev)) \
                 and prev not in ("the", "a", "my", "your"):
             out += ["the", t]                                     # "bring cube to table"
             continue
         out.append(t)
     return out
-
-
-def _is_verb(word: str) -> bool:
-    from fbcli.language import lexicon
-    return lexicon.is_verb(word)
 
 
 def _amounts(tokens: list[str], lang: str) -> list[str]:
