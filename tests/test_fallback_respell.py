@@ -198,3 +198,11 @@ def test_an_object_said_before_its_verb_and_digits_for_words(parser, typed, mean
 def test_a_fronted_object_that_is_no_request_is_refused(parser, text):
     c = offered(parser, text)
     assert c is None or c.intent.to_json().get("task") not in ("give", "store", "press")
+
+
+@pytest.mark.parametrize("text", ["mor \x1bS", "lef \x07x", "dat nice\x1bS"])
+def test_a_respelt_candidate_reads_as_its_own_text(parser, text):
+    """A respelt text the readings read (a control character left out) is asked about only as a
+    sentence that itself reads the same (hypothesis found 'mor \\x1bS' asked as 'more S')."""
+    c = offered(parser, text)
+    assert c is None or parser.parse_exact(c.text) == c.intent

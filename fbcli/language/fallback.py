@@ -284,7 +284,10 @@ class Fallback:
         try:
             try:
                 intent = self._parser.parse_exact(other)
-                return None if lower_case_name(intent) else Candidate(sentence, intent, RESPELL_COST)
+                if lower_case_name(intent):
+                    return None
+                if self._parser.parse_exact(sentence) == intent:   # the sentence asked about reads the same
+                    return Candidate(sentence, intent, RESPELL_COST)
             except Exception:  # noqa: BLE001 - not read as it is: the fallback's rules on it
                 pass
             # as Parser.parse does: from its readings when there are some (the noise they drop would
