@@ -32,6 +32,7 @@ from fbcli.messages import delta_text, param_name, robot_failed, say, world_text
 from fbcli.params import accuracy_feedback, approve, model_from_dict, position_feedback
 from fbcli.params.choose import TAUGHT, value_to_use
 from fbcli.params.pool import pool
+from fbcli.params.units import LENGTHS
 from fbcli.robot import layout
 from fbcli.robot.port import RobotPort
 from fbcli.robot.program import Program
@@ -264,19 +265,21 @@ class Session:
             cmd = replace(cmd, object=self.run.args["object"])        # "put it on the shelf"
         held = self.run.args.get("object") if self.run is not None and self.run.phase == "window" else None
         prev_steps = yield from self._close_window()
+        # the new command let go of what was held: every answer says so, a refusal too
+        let_go = say("finished_prev", lang, obj=held) + " " if prev_steps and held not in (None, "button") else ""
         tdef = self.library.task(cmd.task)
         args = planning.task_args(cmd, tdef.place)
         run = self._plan(cmd.task, tdef, args)
         placement = self._free_place(run)
         if placement is not None and placement.outcome == "no_room":
-            return self._turn(text, lang, say("no_room", lang, obj=args["object"], place=args["place"]), ok=False,
+            return self._turn(text, lang, let_go + say("no_room", lang, obj=args["object"], place=args["place"]), ok=False,
                               intent=cmd, steps=tuple(prev_steps), room=placement.to_json())
         values = run.robot_values()
         if args.get("place"):
             try:
                 self.robot.check_place(args["place"], values)
             except RobotError as e:
-                return self._turn(text, lang, say("unreachable", lang, why=e.message(lang)), ok=False,
+                return self._turn(text, lang, let_go + say("unreachable", lang, why=e.message(lang)), ok=False,
                                   intent=cmd, steps=tuple(prev_steps))
         changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "sampled",
                                     source=run.sources.get(n), use=run.uses.get(n))
@@ -293,15 +296,13 @@ class Session:
         force = max((s.force for s in steps if s.force is not None), default=None)
         if failed:
             run.phase = "done"
-            msg = robot_failed(failed[0], lang)
+            msg = let_go + robot_failed(failed[0], lang)
             return self._turn(text, lang, msg, ok=False, intent=cmd, changes=changes,
                               steps=tuple(prev_steps + steps), program_text=run.program_text,
                               robot_state=self._robot_state(force))
         if not self.robot.waiting:
             run.phase = "done"
-        msg = self._started_message(run, lang, force, placement)
-        if prev_steps and held not in (None, "button"):       # the new command let go of it: say so
-            msg = say("finished_prev", lang, obj=held) + " " + msg
+        msg = let_go + self._started_message(run, lang, force, placement)
         return self._turn(text, lang, msg, intent=cmd, changes=changes, steps=tuple(prev_steps + steps),
                           program_text=run.program_text, robot_state=self._robot_state(force),
                           room=placement.to_json() if placement is not None else None)
@@ -449,7 +450,7 @@ class Session:
         if in_the_way is not None:       # stop beside it: what is learned is the move made
             stop, thing = in_the_way
             moved = abs(stop - value) * abs(spec.span)
-            if moved < MIN_MOVE:
+            if moved * LENGTHS.get(spec.unit, 1.0) < MIN_MOVE:      # the parameter's unit, in metres
                 return self._turn(text, lang, say("room_blocked", lang, obj=run.args["object"], other=thing),
                                   ok=False, intent=c, room={"in_the_way": thing, "outcome": "blocked"})
             amount = (moved, spec.unit)

@@ -30,6 +30,7 @@ PLACES_ES = {"shelf": "la estantería", "table": "la mesa", "box": "la caja", "o
 PLACES_EN = {"operator": "hand-over point"}
 TASKS_ES = {"store": "guardar", "pick": "coger", "give": "dar", "press": "pulsar", "home": "volver a casa"}
 FAMILY_ES = {"fuzzy": "difuso", "beta": "beta"}
+RULES_ES = {"adaptive": "adaptativas", "paper": "del artículo", "unknown": "desconocidas"}   # the feedback rules
 REGIONS_ES = {"far_end": "el otro extremo", "near_end": "este extremo", "middle": "el centro",
               "left": "la izquierda", "right": "la derecha"}
 

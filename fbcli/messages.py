@@ -320,10 +320,15 @@ def step_name(op_text: str, lang: str) -> str:
     return words[0]
 
 
-def _arg_es(arg) -> str:
-    """A program argument in Spanish: a parameter by its label, the task's object, a scene item, metres."""
+# the SI unit of a number given for each named argument of an op (fbcli/program.py)
+_ARG_UNITS = {"distance": "m", "speed": "m/s", "force": "N"}
+
+
+def _arg_es(arg, name: str = "distance") -> str:
+    """A program argument in Spanish: a parameter by its label, the task's object, a scene item, a
+    number in the SI unit of the argument it is (`name`: metres for a target's coordinates)."""
     if not isinstance(arg, str):
-        return f"{arg:g} m"
+        return f"{arg:g} {_ARG_UNITS.get(name, '')}".rstrip()
     if arg == "object":
         return "el objeto"
     return OBJECTS_ES.get(arg, param_label(arg, "es"))
@@ -347,7 +352,7 @@ def step_gloss(op_text: str, lang: str) -> str | None:
         head = f"{MOVE_WORDS_ES[step.target]} {_of_es(_arg_es(step.target_args[0]))}"
     else:
         head = STEP_GLOSSES_ES.get(step.op, STEP_WORDS_ES[step.op])
-    numbers = [_arg_es(a) for a in step.args if not isinstance(a, str)]
+    numbers = [_arg_es(a, name) for name, a in step.named_args() if not isinstance(a, str)]
     named = [_arg_es(a) for a in step.args if isinstance(a, str)]
     return " ".join([head, *numbers]) + (f"; {', '.join(named)}" if named else "")
 

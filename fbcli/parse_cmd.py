@@ -66,7 +66,8 @@ def not_understood_line(e: ParseError, lang: str) -> str:
     already when it is the suggestion) — what --json carries as "understood_as"."""
     line = ("no entendido" if lang == "es" else "not understood") + f" · {e.message(lang)}"
     if e.candidate is not None and e.candidate.text != e.suggestion:
-        line += f". {label('did_you_mean', lang)} {quote(e.candidate.text, lang)}?"
+        sep = " " if line.endswith(("…", ".", "?", "!")) else ". "     # "…, great, …" takes no second stop
+        line += f"{sep}{label('did_you_mean', lang)} {quote(e.candidate.text, lang)}?"
     return line
 
 

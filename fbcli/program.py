@@ -77,6 +77,10 @@ class Instruction:
     def arg(self, name: str) -> Arg:
         return self.args[_SIGNATURE[self.op].index(name)]
 
+    def named_args(self) -> tuple[tuple[str, Arg], ...]:
+        """The op's scalar arguments with their names, in order: (("distance", 0.1), ("speed", "speed"))."""
+        return tuple(zip(_SIGNATURE[self.op], self.args))
+
     def to_text(self) -> str:
         head = self.op.value
         if self.target is not None:

@@ -164,3 +164,11 @@ def test_spanish_change_lines_name_the_parameter_in_spanish_and_json_keeps_the_i
     finally:
         robot.close()
         db.close()
+
+
+def test_a_program_lines_numbers_carry_their_arguments_units_in_spanish():
+    """«cerrar la pinza 12 N», not «12 m»: each number of a step in the SI unit of its argument."""
+    from fbcli.messages import step_gloss
+    assert step_gloss("CLOSE 12", "es") == "cerrar la pinza 12 N"
+    assert step_gloss("PRESS 15 0.4", "es") == "pulsar 15 N 0.4 m/s"
+    assert step_gloss("DEPART 0.1 speed", "es") == "apartarse 0.1 m; velocidad"

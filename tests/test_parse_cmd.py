@@ -107,3 +107,22 @@ def test_plain_text_says_the_fallbacks_did_you_mean_in_the_users_language():
     out = io.StringIO()
     assert parse_cmd.run(utterances, as_json=True, stdout=out) == 0
     assert [json.loads(x) for x in out.getvalue().splitlines()] == list(found.values())
+
+
+def test_the_did_you_mean_after_an_error_ending_in_an_ellipsis_takes_no_second_stop():
+    """"…, great, …" then the question: one space, not "…. Did you mean"."""
+    from fbcli.language import default_parser
+    e = next(err for err in _errors(default_parser(), ["no wait, more to the right", "a litle more to the left",
+                                                       "put the cube on the shelf, it's fragile"])
+             if err.candidate is not None)
+    e.message = lambda lang, _m=e.message: "I expect: a, great, …"          # an error whose list runs on
+    line = parse_cmd.not_understood_line(e, "en")
+    assert "…. " not in line and line.startswith("not understood · I expect: a, great, … Did you mean '")
+
+
+def _errors(parser, utterances):
+    for u in utterances:
+        try:
+            parser.parse(u)
+        except Exception as err:  # noqa: BLE001 - the parse errors only
+            yield err

@@ -197,6 +197,20 @@ def test_no_free_room_is_said_and_changes_nothing(session):
 
 
 @BOTH
+def test_a_refusal_after_letting_go_of_a_held_tool_says_it_let_go(session):
+    """The new command lets go of the tool held from the last one before it finds no room: the
+    refusal must say so, not only "nothing moved"."""
+    robot = session.robot
+    assert session.handle("put the hammer in the box").ok and robot.waiting     # holding the hammer
+    for obj, x in (("wrench", 0.60), ("pliers", 0.68), ("cube", 0.76)):
+        _lay(robot, obj, x, 0.30, SHELF.surface)
+    t = session.handle("put the screwdriver on the shelf")
+    assert not t.ok and t.to_json()["room"]["outcome"] == "no_room"
+    assert t.message.startswith("(Let go of the hammer without learning from it.) There is no free room")
+    assert not robot.waiting
+
+
+@BOTH
 def test_a_correction_into_another_tool_stops_beside_it(session):
     robot = session.robot
     _teach(session, "screwdriver", 0.0)                  # the shelf's left end

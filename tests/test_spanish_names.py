@@ -10,14 +10,15 @@ import re
 
 import pytest
 
-from fbcli.domain import OBJECTS, PARAM_IDS, PLACES, REGIONS, SCENE_PLACES, TASKS
+from fbcli.domain import OBJECTS, PARAM_IDS, PLACES, REGIONS, RULES_ES, SCENE_PLACES, TASKS
 from fbcli.errors import RobotError
 from fbcli.messages import EVENTS
 from fbcli.program import Instruction, Op, Target
 from taskdb.check import TABLES
 
 INTERNAL = sorted({*TASKS, *OBJECTS, *PLACES, *SCENE_PLACES, *REGIONS, *PARAM_IDS, *EVENTS,
-                   *(o.value for o in Op), *(t.value for t in Target), "fuzzy", "fuzzy-lr", *TABLES} - {""},
+                   *(o.value for o in Op), *(t.value for t in Target), "fuzzy", "fuzzy-lr", *TABLES,
+                   *RULES_ES} - {""},
                   key=len, reverse=True)
 NAME = re.compile(r"(?<![\w.-])(" + "|".join(re.escape(n) for n in INTERNAL) + r")(?![\w-]|\.\w)")
 
@@ -83,6 +84,7 @@ def untranslated(text: str, skip: tuple[str, ...] = ()) -> list[str]:
 
 def test_the_scan_finds_what_it_looks_for():
     assert untranslated("  ✓ 5 pasos: OPEN · MOVE place · WAIT") != []
+    assert untranslated("  difuso   adaptive   1   2") != []               # the report's feedback rules
     assert untranslated("  place.x   = 0.451  fuzzy-lr  centro") != []
     assert untranslated("filas: 2 users, 5 tasks") != []
     assert untranslated("  cuándo  parám.\n  12-17  cubo→mesa  speed  posición") != []

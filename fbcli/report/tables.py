@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from fbcli.domain import FAMILY_ES
+from fbcli.domain import FAMILY_ES, RULES_ES
 from fbcli.messages import param_label
 from fbcli.report.document import key_label, rows_of, users_of
 from fbcli.report.labels import label
@@ -48,7 +48,9 @@ def key_sentences(doc: dict[str, Any], task: str, akey: str, lang: str) -> list[
 def method_table(doc: dict[str, Any], lang: str) -> Table:
     L = lambda k: label(k, lang)     # noqa: E731
     head = [L("family"), L("rules"), L("seqs"), L("runs"), L("corr"), L("first"), L("later"), L("clean")]
-    rows = [[FAMILY_ES.get(m["family"], m["family"]) if lang == "es" else m["family"], m["rules"], str(m["sequences"]), str(m["executions"]), str(m["corrections"]),
+    es = lang == "es"
+    rows = [[FAMILY_ES.get(m["family"], m["family"]) if es else m["family"],
+             RULES_ES.get(m["rules"], m["rules"]) if es else m["rules"], str(m["sequences"]), str(m["executions"]), str(m["corrections"]),
              num(m["median_first"]), num(m["median_later"]), num(m["first_without_correction"])]
             for m in doc["methods"]]
     return head, rows
