@@ -309,3 +309,23 @@ def test_no_tan_stays_spanish(parser):
 ])
 def test_a_complaint_about_where_you_left_it(parser, typed, meant):
     _same(parser, typed, meant)
+
+
+# ---------------------------------------------------------------- an overshoot with no direction: back the other way
+@pytest.mark.parametrize("text,level", [
+    ("you overshot", 3), ("overshot it", 3), ("you've overshot it", 3),    # like a complaint: level 3
+    ("te pasaste", 3), ("te pasaste, mae", 3), ("te has pasado", 3), ("te pasaste de largo", 3),
+    ("te pasaste un poco", 2), ("te has pasado mucho", 4),               # the hedge's level
+    ("not so much", 2), ("not that much", 2), ("no tanto", 2),            # like "not so X": level 2
+])
+def test_an_overshoot_without_a_direction_turns_the_last_correction_round(parser, text, level):
+    c = parser.parse(text)
+    assert isinstance(c, Correction) and c.elliptical and c.reverse and c.level == level
+    got = c.resolved(Correction("position", "x", -1, 4))
+    assert (got.axis, got.direction, got.level) == ("x", 1, level)
+
+
+def test_an_overshoot_with_a_direction_keeps_it(parser):
+    assert parser.parse("you overshot it to the left").direction == 1
+    assert parser.parse("te pasaste a la izquierda").direction == 1
+    assert parser.parse("not so much force").axis == "force"

@@ -192,6 +192,13 @@ class IntentBuilder:
     calm = _const(Correction("accuracy", "speed", -1, NOT_SO))          # "ve con calma", "ease off"
 
     reversed = _const(Correction(None, None, None, None, None, elliptical=True, reverse=True))  # "the other way"
+    # "you overshot (it)", «te pasaste»: back the other way, like a complaint (level 3); "not so much",
+    # «no tanto»: back a little, like "not so X" (level 2)
+    def overshot_back(self, children):
+        level = _first(children, Level)
+        return Correction(None, None, None, level.n if level else NO_HEDGE, None, elliptical=True, reverse=True)
+
+    not_so_much = _const(Correction(None, None, None, NOT_SO, None, elliptical=True, reverse=True))
 
     def elliptical(self, children):
         level = _first(children, Level)

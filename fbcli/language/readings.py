@@ -26,7 +26,7 @@ from fbcli.language.edges import Edges, unknown_edge_clauses
 from fbcli.language.frames import Frames
 from fbcli.language.morph import CHAT_EN, CHAT_ES, Morphology, diminutive_bases, undrawn
 from fbcli.language.tokens import fold, is_word, join, match_at, phrase_index, tokenise
-from fbcli.language.variants import Variants, contracted
+from fbcli.language.variants import Variants, contracted, overshoot_alone
 
 
 # epistemic modals before a perfect the grammar has without them ("you might have gone too far" =
@@ -132,6 +132,8 @@ class Readings:
         if lang != "en":
             toks = self.frames.present_request(toks) or toks
         s2 = self.edges.strip(toks, lang or "en")
+        if lang != "en":
+            s2.tokens = overshoot_alone(s2.tokens)        # «te pasaste, mae»: its vocative gone now
         dropped = {k: s.dropped[k] + s2.dropped[k] for k in s.dropped}
         return s2.tokens, dropped, s.danger or s2.danger
 

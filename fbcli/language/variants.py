@@ -128,7 +128,7 @@ class Variants:
         tokens = [t for t in tokens if fold(t) not in _EXPLETIVES or self._known(t, None)]
         tokens = _reduplicated(_dialect_not_so(_determiners(tokens, lang)), lang)
         if lang != "en":
-            tokens = self._spanish(tokens)
+            tokens = overshoot_alone(self._spanish(tokens))
         if lang != "es":
             tokens = self._english(tokens)
         for lg in ("en", "es"):
@@ -350,6 +350,29 @@ def contracted(tokens: list[str], english: Callable[[str], str | None]) -> list[
         out.append(tokens[i])
         i += 1
     return out
+
+
+# «te pasaste» with nothing after it: «te pasaste de largo», the grammar's overshoot with no direction
+# (LALR cannot tell «te pasaste» + «por favor» from «te pasaste por la izquierda» by one word)
+_OVERSHOOT = frozenset({("te", "pasaste"), ("te", "has", "pasado"), ("te", "fuiste"), ("te", "has", "ido"),
+                        ("se", "te", "fue"), ("te", "pasastes")})
+
+
+_OVERSHOOT_HEDGES = frozenset({(), ("un", "poco"), ("un", "poquito"), ("un", "pelin"), ("un", "pelito"), ("tantito",),
+                               ("un", "tantito"), ("un", "toque"), ("algo",), ("mucho",), ("bastante",),
+                               ("un", "monton")})
+
+
+def overshoot_alone(tokens: list[str]) -> list[str]:
+    """`tokens` with «de largo» after an overshoot (and its hedge) that ends the utterance."""
+    words = [fold(t) for t in tokens if is_word(t)]
+    for n in (2, 3):
+        for h in range(0, 3):
+            if len(words) >= n + h and tuple(words[len(words) - n - h:len(words) - h]) in _OVERSHOOT \
+                    and tuple(words[len(words) - h:]) in _OVERSHOOT_HEDGES:
+                k = max(i for i, t in enumerate(tokens) if is_word(t))
+                return tokens[:k + 1] + ["de", "largo"] + tokens[k + 1:]
+    return tokens
 
 
 # "not so fast" with the negation of a variety (Jamaican "nuh", Scots "nae", "nah", a learner's "no"):

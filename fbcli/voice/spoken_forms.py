@@ -512,6 +512,7 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         '_press_verb EN_IT back_dir _pos_tail',
         '_give_verb EN_IT EN_BACK corr_body',
         'reverse_the',
+        'EN_YOU EN_OVERSHOT EN_IT',
     ),
     'couple': (
         'A EN_COUPLE EN_OF',
