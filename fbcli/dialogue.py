@@ -416,7 +416,8 @@ class Session:
     def _correction(self, text: str, c: Correction, lang: str) -> Steps:
         c = self.resolve(c)
         if c.elliptical:
-            return self._turn(text, lang, say("ellipsis_alone", lang), ok=False, intent=c)
+            alone = "reverse_alone" if c.reverse else "ellipsis_alone"      # "the other way" first
+            return self._turn(text, lang, say(alone, lang), ok=False, intent=c)
         if self.run is None:
             return self._turn(text, lang, say("no_task", lang), ok=False, intent=c)
         name = POSITION_PARAM.get(c.axis, c.axis)

@@ -39,6 +39,10 @@ MESSAGES: dict[str, tuple[str, str]] = {
                 "for example 'put the cube in the middle of the table'.",
                 "Todavía no hay ninguna tarea que corregir: pídeme algo primero, "
                 "por ejemplo «coloca el cubo en el centro de la mesa»."),
+    "reverse_alone": ("The other way from what? No correction to turn round yet: tell me the direction, "
+                      "for example 'a little more to the left'.",
+                      "¿Al revés de qué? Aún no hay ninguna corrección que invertir: dime la dirección, "
+                      "por ejemplo «un poco más a la izquierda»."),
     "ellipsis_alone": ("More of what? Tell me the direction first, for example 'a little more to the left'.",
                        "¿Más de qué? Dime primero la dirección, por ejemplo «un poco más a la izquierda»."),
     "no_param": ("The task '{task}' has no {param} to correct.", "La tarea «{task_es}» no tiene {param} que corregir."),

@@ -98,19 +98,12 @@ def test_a_direction_said_as_a_question_or_without_its_mark_stays_one(parser):
 
 
 # ---------------------------------------------------------------- unknown names and vocatives at an edge
+# Only one capitalised word at the start, before a rest that does not say "it" / «lo» (review of
+# issue 20: a clause at the end may retract or change the request: tests/test_readings_safety.py)
 @pytest.mark.parametrize("typed,meant", [
     ("Robbie, a bit more to the left", "a bit more to the left"),        # a name
-    ("a bit more to the left, Robbie.", "a bit more to the left"),
-    ("put the cube on the shelf, Kwame", "put the cube on the shelf"),
     ("Zorblat! much slower", "much slower"),
-    ("más a la derecha, ho", "más a la derecha"),                        # a vocative no list has
-    ("pon el martillo en la estantería, carallo", "pon el martillo en la estantería"),
-    ("púchica, muchísimo más a la derecha", "muchísimo más a la derecha"),  # an interjection no list has
-    ("pura vida, así está bien", "así está bien"),                       # two unknown words
-    ("zorp, move it a little to the left", "move it a little to the left"),   # once asked about (strays.py)
-    ("a bit more to the left, blicket", "a bit more to the left"),
-    ("más a la izquierda, zorp", "más a la izquierda"),
-    ("zorp, wonderful", "wonderful"),
+    ("Kwame, put the cube on the shelf", "put the cube on the shelf"),
 ])
 def test_an_unknown_word_set_apart_at_an_edge_is_left_out(parser, typed, meant):
     _same(parser, typed, meant)
@@ -127,6 +120,11 @@ def test_an_unknown_word_set_apart_at_an_edge_is_left_out(parser, typed, meant):
     "more to the left, lfet",                  # a misspelt word of the grammar: not a name
     "Robbie more to the left",                 # not set apart by punctuation
     "Robbie, Zorblat",                         # nothing left
+    # no longer left out (review of issue 20): at the end, in lower case, two words, or before "it"
+    "a bit more to the left, Robbie.", "put the cube on the shelf, Kwame", "más a la derecha, ho",
+    "pon el martillo en la estantería, carallo", "púchica, muchísimo más a la derecha",
+    "pura vida, así está bien", "zorp, move it a little to the left", "a bit more to the left, blicket",
+    "más a la izquierda, zorp", "zorp, wonderful",
 ])
 def test_an_edge_word_that_says_something_is_never_left_out(parser, text):
     _refused_or_asked(parser, text)

@@ -266,6 +266,16 @@ def _clauses(tokens: list[str]) -> list[list[str]]:
     return out
 
 
+# Retractions: a clause of these takes back what it stands beside ("move it left, jk", «…, es broma»);
+# no reading acts on an utterance with one (`retracts`), and their words are never dropped as names.
+RETRACTIONS = """jk|j k|just kidding|only kidding|kidding|jking|nvm|nm|never mind|nevermind|nevermind that|
+    sike|psych|disregard|disregard that|ignore that|ignore me|scratch that|forget it|forget that|cancel|
+    cancel that|mentira|mentiras|es broma|era broma|broma|de broma|es coña|
+    nanai|naranjas|olvídalo|olvidalo|olvida eso|déjalo|dejalo|déjalo así|cancela|cancélalo|
+    ni caso|ignóralo|ignoralo|no me hagas caso"""
+_RETRACTION_INDEX = phrase_index(p.strip() for p in RETRACTIONS.replace("\n", " ").split("|") if p.strip())
+
+
 # Words fbcli does not know that still say something when they stand alone at an edge: a negation or
 # refusal in any variety ("never, …", «nunca, …», Jamaican "nuh", Mexican «nel», Scots "nae"), a
 # time that is not now ("tomorrow, put …"), a question, a manner or direction the grammar has no word
@@ -283,30 +293,51 @@ vertical vertically horizontal horizontally parallel perpendicular rotate rotate
 diagonalmente vertical horizontal girado gira voltea volteado boca abajo arriba abajo
 upstairs downstairs outside inside underneath beneath behind beyond
 fuera dentro debajo detrás encima
-""".split())
-MAX_UNKNOWN_EDGE = 2      # words in a clause of unknown words at an edge ("pura vida, …", "…, miarma")
+""".split()) | frozenset(fold(w) for w in RETRACTIONS.replace("|", " ").split())
+
+
+def retracts(tokens: list[str]) -> bool:
+    """Whether a clause of `tokens` (set apart by punctuation) is only a retraction ("…, jk")."""
+    for clause in _clauses(tokens):
+        words = [t for t in clause if is_word(t)]
+        i = 0
+        while words and i < len(words):
+            k = match_at(words, i, _RETRACTION_INDEX)
+            if not k:
+                break
+            i += k
+        if words and i == len(words):
+            return True
+    return False
+
+
+# words that refer back to a thing already named: "Red, put it on the shelf" may name the thing ("the
+# red one"), not the robot, so an unknown first word before one is not dropped
+_BACK = frozenset("it them lo los la las le les".split())
+_CLITIC_ENDS = ("lo", "los", "la", "las", "le", "les")
+
+
+def _refers_back(words: list[str]) -> bool:
+    return any(fold(w) in _BACK or (len(w) > 4 and fold(w).endswith(_CLITIC_ENDS) and w.islower())
+               for w in words)
 
 
 def unknown_edge_clauses(tokens: list[str], meaningless: Callable[[str], bool]) -> list[str]:
-    """`tokens` without a clause at the start or the end made of one or two words that fbcli does
-    not know and that say nothing by themselves (`meaningless(word)`, and none of SAYS_SOMETHING):
-    a name, a vocative or an interjection of a variety no list has ("Robbie, a bit more to the left",
-    "…, miarma", «púchica, …»). Only a clause set apart by punctuation (a comma, "!", "…"), and only
-    when another clause with words is left; the caller still has to parse what is left."""
+    """`tokens` without a first clause that is one capitalised word fbcli does not know and that says
+    nothing by itself (`meaningless(word)`, none of SAYS_SOMETHING): a name or a vocative ("Robbie, a
+    bit more to the left"), only set apart by punctuation, only when the rest does not refer back
+    ("it", «lo»: "Red, put it on the shelf" may name the thing). A clause at the end is never dropped
+    ("…, jk", "…, halfway", «…, mentira» may take back or change the request). For an exact parse
+    only; the caller still has to parse what is left."""
     cl = _clauses(tokens)
     if len(cl) < 2:
         return tokens
-
-    def loose(clause: list[str]) -> bool:
-        words = [t for t in clause if is_word(t)]
-        return (0 < len(words) <= MAX_UNKNOWN_EDGE and all(
-            w.isalpha() and fold(w) not in SAYS_SOMETHING and not fold(w).endswith(("ly", "mente"))
-            and meaningless(w) for w in words))
-
-    first, last = 0, len(cl)
-    if loose(cl[0]) and not is_word(cl[0][-1]):
-        first = 1
-    if last - first >= 2 and loose(cl[-1]) and not is_word(cl[-2][-1]):
-        last -= 1
-    kept = [t for c in cl[first:last] for t in c]
-    return kept if any(is_word(t) for t in kept) else tokens
+    words = [t for t in cl[0] if is_word(t)]
+    rest = [t for c in cl[1:] for t in c if is_word(t)]
+    if len(words) != 1 or is_word(cl[0][-1]) or not rest:
+        return tokens
+    w = words[0]
+    if not (w.isalpha() and w[:1].isupper() and fold(w) not in SAYS_SOMETHING
+            and not fold(w).endswith(("ly", "mente")) and meaningless(w)) or _refers_back(rest):
+        return tokens
+    return [t for c in cl[1:] for t in c]

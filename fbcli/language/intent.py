@@ -68,13 +68,18 @@ class Correction:
 
     def resolved(self, previous: "Correction") -> "Correction":
         """Fill an elliptical correction's feedback, axis and direction from the previous one (the
-        direction turned round when it says "the other way"), its level too when it has none."""
+        direction turned round when it says "the other way"), its level too when it has none; "the
+        other way" with no level or amount of its own also keeps the previous amount (after "2 cm to
+        the left", the same 2 cm back)."""
         direction = previous.direction
+        amount = self.amount or None
         if self.reverse and direction is not None:
             direction = -direction
+            if amount is None and self.level is None:
+                amount = previous.amount
         return replace(self, feedback=previous.feedback, axis=previous.axis, direction=direction,
                        level=self.level if self.level is not None else previous.level,
-                       amount=self.amount or None, elliptical=False, reverse=False)
+                       amount=amount, elliptical=False, reverse=False)
 
 
 @dataclass(frozen=True)

@@ -5,14 +5,14 @@ import re
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
-from fbcli.language import grammar, spelling
+from fbcli.language import grammar, repair, spelling
 from fbcli.language.build import IntentBuilder
 from fbcli.language.errors import ParseError
 from fbcli.language.fallback import Candidate, Fallback, nearest
 from fbcli.language.intent import Intent, lower_case_name
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
-from fbcli.language.tokens import fold, join, tokenise
+from fbcli.language.tokens import fold, join, match_before, phrase_index, tokenise
 from fbcli.language.vocab import FILLERS, PLACEHOLDER_WORDS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
 
 if TYPE_CHECKING:
@@ -52,12 +52,32 @@ _TAG_QUESTION = re.compile(r"[,;]\s*¿?\s*(?:right|correct|yeah|yes|ok|okay|alri
                            r"|vale|s[ií]|verdad|cierto|no\s+es\s+cierto|de\s+acuerdo|ok\s+then)\s*\?+\s*$", re.I)
 
 
+# what may end the words before a question tag when the tag is a self-correction's target instead
+_REPAIR_ENDS = phrase_index(" ".join(p) for p in (lambda m: m.strong | m.weak | m.hesitations)(repair.markers()))
+_HESITATION_ENDS = phrase_index(" ".join(p) for p in repair.markers().hesitations)
+
+
 def without_tag_question(text: str) -> str:
-    """`text` without a question tag at its end (above), when something is left before it."""
+    """`text` without a question tag at its end (above), when something is left before it and
+    that does not end in a repair marker or a hesitation ("left, sorry, right?", "go left, er,
+    right?": the "right" is the repair's target, left to the repair step, repair.py)."""
     m = _TAG_QUESTION.search(text)
     if m and _WORD_CHAR.search(text, 0, m.start()):
+        before = tokenise(text[:m.start()])
+        if match_before(before, len(before), _REPAIR_ENDS):
+            return text
         return text[:m.start()]
     return text
+
+
+def hesitant_tag(text: str) -> bool:
+    """Whether `text` ends in a question tag right after a hesitation ("left, um, right?"): the tag
+    may be the target of a self-correction the hesitation begins, or a check; no reading acts on it."""
+    m = _TAG_QUESTION.search(text)
+    if not m:
+        return False
+    before = tokenise(text[:m.start()])
+    return bool(match_before(before, len(before), _HESITATION_ENDS))
 
 
 def _self_standing(intent: Intent) -> bool:
@@ -110,7 +130,7 @@ class Parser:
             return self._parse(norm)
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(norm, e)
-        readings = self._readings().read(text)
+        readings = [] if "?" in text and hesitant_tag(text) else self._readings().read(text)
         for reading in readings:
             intent = self._parse_reading(reading)
             if intent is not None:

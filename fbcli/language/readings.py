@@ -1,19 +1,28 @@
 """Readings of an utterance the grammar refused as typed: the same request without what carries no
 meaning, in the forms the grammar knows. Tried by `Parser` only after the utterance itself failed,
-so in-grammar text never pays for them.
+so in-grammar text never pays for them; none at all when a clause retracts it ("…, jk", edges.py).
 
 One reading, built in this order from the words and punctuation (tokens.py):
 1. a self-repair (repair.py): only the part after the last marker, "X, I mean Y" -> Y;
-2. edge material (edges.py): vocatives, interjections, discourse markers, tags, courtesy clauses;
-3. unknown words (morph.py): chat spellings (u, pls, gimme), drawn-out letters (waaay), Spanish
+2. emoji left out (one that approves, alone: "ok"), courtesy inside the request left out, an
+   utterance said two or three times over as said once;
+3. spoken and written variants (variants.py): elisions, homophones, word boundaries, a dropped
+   copula, a learner's comparative, demonstratives, words said twice, expletives left out, amount
+   words beside a request word as the grammar's hedges;
+4. edge material (edges.py): vocatives, interjections, discourse markers, tags, courtesy clauses;
+5. unknown words (morph.py): chat spellings (u, pls, gimme), drawn-out letters (waaay), Spanish
    diminutives (poquitico, toquecito), voseo / usted verb forms (poné, subilo, pare, póngalo) -> the
    grammar's own forms;
-4. request frames (frames.py): "I should like you to …", «¿me harías el favor de pasarme …?»;
-   a modal before a perfect ("you might have gone" -> "you have gone"); and a request put as a tú
-   present («¿me lo pasas?» -> «pásamelo»);
-5. edge material again (a frame may have hidden a "please").
-Each step only removes meaningless words or replaces a word by the grammar's word for the same
-form; what is left must still parse, so the meaning is always the grammar's.
+6. request frames (frames.py): "I should like you to …", «¿me harías el favor de pasarme …?»;
+   a modal before a perfect ("you might have gone" -> "you have gone"), "to" for "too" before a
+   word of manner; and a request put as a tú present («¿me lo pasas?» -> «pásamelo»);
+7. edge material again (a frame may have hidden a "please"), «te pasaste» alone with «de largo».
+Then, for an exact parse only (`Reading.exact_only`): the same without a first clause that is one
+unknown capitalised name (edges.unknown_edge_clauses: "Robbie, …"), and with "it is", "do not" as
+the grammar's contractions; and after an approval or edge material, the request after the last
+"but" / «pero» / «sino» (`_contrast`). Each step only removes words that carry no meaning here or
+replaces words by the grammar's words for the same thing; what is left must still parse, so the
+meaning is always the grammar's.
 """
 from __future__ import annotations
 
@@ -22,7 +31,7 @@ from dataclasses import dataclass, field
 
 from fbcli.language import repair
 from fbcli.language import lexicon, spelling
-from fbcli.language.edges import Edges, unknown_edge_clauses
+from fbcli.language.edges import Edges, retracts, unknown_edge_clauses
 from fbcli.language.frames import Frames
 from fbcli.language.morph import CHAT_EN, CHAT_ES, Morphology, diminutive_bases, undrawn
 from fbcli.language.tokens import fold, is_word, join, match_at, phrase_index, tokenise
@@ -83,6 +92,8 @@ class Readings:
         if "\ufffd" in text:       # a byte that could not be decoded: never read around it
             return []
         tokens = tokenise(text)
+        if retracts(tokens):       # "move it left, jk", «…, es broma»: taken back, or not; never read
+            return []
         lang = self._vocab.guess_lang(" ".join(tokens), default=None)
         out = []
         rep = repair.split(tokens)
@@ -96,8 +107,8 @@ class Readings:
         whole, dropped, danger = self._rework(tokens, lang)
         if _content(whole) != _content(tokens):
             out.append(Reading(join(whole), dropped, None, danger))
-        # for an exact parse only (the fallback's search keeps the words as typed): "Robbie, …",
-        # "…, miarma"; "it is good", "do not squeeze it so hard" as the grammar's contractions
+        # for an exact parse only (the fallback's search keeps the words as typed): "Robbie, …";
+        # "it is good", "do not squeeze it so hard" as the grammar's contractions
         bare = unknown_edge_clauses(whole, self._says_nothing)
         for alt in (bare, contracted(bare, self.variants.english) if lang != "es" else bare):
             if alt != whole and all(alt != r.text.split() for r in out):

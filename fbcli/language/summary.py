@@ -16,7 +16,10 @@ def _level(level: int | None) -> str | None:
 def summary(intent: Intent) -> str:
     """A short, stable, one-line description of `intent` for people (not for programs)."""
     if isinstance(intent, Correction):
-        if intent.elliptical:
+        if intent.reverse:
+            turned = "la última corrección al revés" if intent.lang == "es" else "the last correction reversed"
+            parts = ["correction", turned, _level(intent.level)]
+        elif intent.elliptical:
             parts = ["correction", "elliptical (as the last one)", _level(intent.level)]
         else:
             parts = ["correction", intent.feedback, _DIRECTION.get((intent.axis, intent.direction)),

@@ -21,11 +21,14 @@ type or dictate for a word the grammar has, in classes that hold across varietie
 * Expletives as intensifiers ("too dang fast", «el pinche botón»): left out.
 * Everyday and regional amount words as the grammar's hedges: "… some" (US: a bit), "plenty" / "a
   bunch" (a lot), «mazo» (Madrid), «burda» (Venezuela), «un huevo», «un
-  chingo», «una pila», «un resto», «cantidad» (much), «una jartá» (Andalusia, very much).
+  chingo», «una pila», «un resto», «cantidad» (much), «una jartá» (Andalusia, very much) — only
+  beside a word of the request, never alone or with only courtesy ("thanks a bunch", «¿mazo?»),
+  never after a determiner («el mazo»: a mallet).
 
-Each step only replaces a word by the grammar's word for the same thing, and only when every word
-it puts in is a word of the grammar: what is left must still parse (readings.py), so the meaning
-is always the grammar's. A negation is never touched.
+Each step replaces words by the grammar's words for the same thing, drops words that add only
+feeling (expletives, a side word after "left side"), or adds what the grammar's form needs (an
+article before a bare noun, "to" after "near of", «de largo» after «te pasaste»); what is left must
+still parse (readings.py), so the meaning is always the grammar's. A negation is never touched.
 """
 from __future__ import annotations
 
@@ -71,7 +74,7 @@ _COMPARATIVE = {"far": "farther", "near": "nearer", "close": "closer", "high": "
 _AMOUNT_EN = {("plenty",): "a lot", ("a", "bunch"): "a lot",
               ("a", "heap"): "a lot", ("a", "fair", "bit"): "a lot",
               ("a", "good", "deal"): "a lot", ("a", "great", "deal"): "a lot", ("a", "ways"): "a lot",
-              ("a", "tick"): "a tiny bit", ("a", "titch"): "a tiny bit", ("a", "scooch"): "a tiny bit",
+              ("a", "titch"): "a tiny bit", ("a", "scooch"): "a tiny bit",
               ("a", "speck"): "a tiny bit", ("a", "whisker"): "a tiny bit", ("a", "smidgeon"): "a smidgen",
               ("a", "wee", "tad"): "a tiny bit", ("a", "lil", "bit"): "a little bit", ("a", "lil"): "a little",
               ("lil", "bit"): "a little bit", ("a", "teensy", "bit"): "a tiny bit",
@@ -222,6 +225,10 @@ class Variants:
                 i += 1
                 continue
             if low == "two" and nxt is not None and not _number_follows(toks, i):
+                if nxt == "far":           # "two far left": "too far left" or "to (the) far left"; not read
+                    out.append(t)
+                    i += 1
+                    continue
                 if nxt in _MANNER:
                     out.append("too")
                     i += 1
@@ -355,7 +362,7 @@ def contracted(tokens: list[str], english: Callable[[str], str | None]) -> list[
 # «te pasaste» with nothing after it: «te pasaste de largo», the grammar's overshoot with no direction
 # (LALR cannot tell «te pasaste» + «por favor» from «te pasaste por la izquierda» by one word)
 _OVERSHOOT = frozenset({("te", "pasaste"), ("te", "has", "pasado"), ("te", "fuiste"), ("te", "has", "ido"),
-                        ("se", "te", "fue"), ("te", "pasastes")})
+                        ("te", "pasastes")})     # not «se te fue» ("it slipped": of the grip, or a slip?)
 
 
 _OVERSHOOT_HEDGES = frozenset({(), ("un", "poco"), ("un", "poquito"), ("un", "pelin"), ("un", "pelito"), ("tantito",),
@@ -438,12 +445,26 @@ def _determiners(tokens: list[str], lang: str | None) -> list[str]:
     return out
 
 
+# what an amount word needs beside it to be a hedge: a word of the request before or after it (a verb,
+# a direction, a comparative: "move it left a bunch", «más a la izquierda, mazo», "a bunch more",
+# «una jartá pa' la izquierda»), not only courtesy or a filler ("thanks a bunch", «mazo, por favor»)
+_NOT_BESIDE_AMOUNT = frozenset(fold(w) for w in """thanks thank thx ta cheers please pls plz just only oh ah um
+    er uh well ok okay yeah yes no so and mate gracias por favor porfa vale sí si bueno pues oye ya y o""".split())
+
+
 def _amounts(tokens: list[str], lang: str) -> list[str]:
-    """`tokens` with each amount word of `lang` (not after a determiner) as the grammar's hedge."""
+    """`tokens` with each amount word of `lang` as the grammar's hedge, where it hedges a request:
+    not after a determiner, and beside a word of the request (not only courtesy or a filler); an
+    amount word alone ("plenty", «¿mazo?», "thanks a bunch") is left as it is (no reading acts on it)."""
     out: list[str] = []
     i = 0
     while i < len(tokens):
         k = 0 if out and fold(out[-1]) in _DETERMINERS else match_at(tokens, i, _AMOUNT_INDEX[lang])
+        if k:
+            prev = next((fold(t) for t in reversed(out) if is_word(t)), None)
+            nxt = next((fold(t) for t in tokens[i + k:] if is_word(t)), None)
+            if (prev is None or prev in _NOT_BESIDE_AMOUNT) and (nxt is None or nxt in _NOT_BESIDE_AMOUNT):
+                k = 0
         if k:
             out += _AMOUNTS[lang][tuple(fold(t) for t in tokens[i:i + k])].split()
             i += k

@@ -1,0 +1,151 @@
+"""Safety of the readings layer (issue 20, review): a reading acts without asking, so where a reading
+could be wrong it must not act; the fallback may ask "did you mean …?" instead. Each test here
+failed before its mend."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from fake_robot import FakeRobot
+
+from fbcli.language import ParseError, Parser
+from fbcli.language.intent import Amount, Correction
+from fbcli.language.summary import summary
+
+
+@pytest.fixture(scope="module")
+def parser():
+    return Parser()
+
+
+def _never_acts(parser, text):
+    with pytest.raises(ParseError):
+        parser.parse(text)
+
+
+# 1. a question tag after a repair marker is the repair's target, not a tag
+@pytest.mark.parametrize("text", ["left, sorry, right?", "left, wait, right?", "left, oops, right?",
+                                  "more to the left, sorry, right?", "left, I mean, right?"])
+def test_a_tag_after_a_repair_marker_is_the_repair(parser, text):
+    assert parser.parse(text).direction == 1
+
+
+@pytest.mark.parametrize("text", ["left, um, right?", "go left, er, right?"])
+def test_a_tag_after_a_hesitation_does_not_act(parser, text):
+    _never_acts(parser, text)
+
+
+def test_a_tag_after_a_request_is_still_left_out(parser):
+    assert parser.parse("more to the left, right?").direction == -1
+
+
+# 2. an amount word hedges a request; alone or with courtesy it says nothing to act on
+@pytest.mark.parametrize("text", ["thanks a bunch", "plenty", "plenty, thanks", "mazo, por favor", "¿mazo?", "mazo",
+                                  "un huevo", "una pila", "cantidad", "un mundo", "a heap", "just a tick", "a tick",
+                                  "el mazo"])
+def test_an_amount_word_alone_does_not_act(parser, text):
+    _never_acts(parser, text)
+
+
+@pytest.mark.parametrize("typed,meant", [("move it left a bunch", "move it left a lot"), ("a bunch more", "a lot more"),
+                                         ("súbelo mazo", "súbelo mucho"), ("mazo más", "mucho más")])
+def test_an_amount_word_after_a_request_word_is_its_hedge(parser, typed, meant):
+    assert parser.parse(typed) == parser.parse_exact(meant)
+
+
+# 3. an unknown clause at an edge may retract or change the request
+@pytest.mark.parametrize("text", [
+    "move it left, jk", "move it left, nvm", "move it left, nevermind", "move it left, kidding", "move it left, sike",
+    "move it left, psych", "move it left, disregard", "move it left, just kidding", "jk, move it left",
+    "put it on the shelf, jk", "muévelo a la izquierda, mentira", "muévelo a la izquierda, mentiras",
+    "muévelo a la izquierda, nanai", "muévelo a la izquierda, naranjas", "pon el cubo en la mesa, broma",
+    "pon el cubo en la mesa, es broma", "Sponge, put it in the box", "Red, put it on the shelf",
+    "put it on the shelf, halfway", "put the cube on the shelf, Kwame", "zorp, move it a little to the left",
+])
+def test_an_unknown_or_retracting_clause_does_not_act(parser, text):
+    _never_acts(parser, text)
+
+
+@pytest.mark.parametrize("typed,meant", [("Robbie, a bit more to the left", "a bit more to the left"),
+                                         ("Kwame, put the cube on the shelf", "put the cube on the shelf")])
+def test_a_capitalised_name_first_is_still_left_out(parser, typed, meant):
+    assert parser.parse(typed) == parser.parse_exact(meant)
+
+
+# 4. ambiguous turns round
+@pytest.mark.parametrize("text", ["reverse it", "reverse", "se te fue", "two far left", "move it two far left",
+                                  "to far left"])
+def test_ambiguous_turns_do_not_act(parser, text):
+    _never_acts(parser, text)
+
+
+def test_reverse_the_direction_still_turns_round(parser):
+    assert parser.parse("reverse the direction").reverse
+
+
+# 5. the summary of "the other way"
+def test_the_summary_of_the_other_way_says_reversed(parser):
+    assert "the last correction reversed" in summary(parser.parse("the other way"))
+    assert "la última corrección al revés" in summary(parser.parse("al revés"))
+    assert "as the last one" not in summary(parser.parse("the other way"))
+
+
+# 6. the same distance back
+def test_the_other_way_keeps_the_previous_amount():
+    last = Correction("position", "x", -1, None, Amount(2.0, "cm"))
+    got = Correction(None, None, None, None, elliptical=True, reverse=True).resolved(last)
+    assert (got.direction, got.amount) == (1, Amount(2.0, "cm"))
+
+
+def _session(tmp_path):
+    from fbcli.dialogue import Session
+    from taskdb import TaskDB, load_library
+    robot = FakeRobot()
+    db = TaskDB.open(str(tmp_path / "t.sqlite3"))
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(3), robot_factory=lambda: robot, user="ana")
+    return s, robot, db
+
+
+def test_the_session_moves_the_same_distance_back(tmp_path):
+    s, robot, db = _session(tmp_path)
+    try:
+        x_start = s.handle("put the cube in the middle of the table").to_json()["robot"]["object_position"][0]
+        x_left = s.handle("2 cm to the left").to_json()["robot"]["object_position"][0]
+        t = s.handle("the other way")
+        assert t.ok, t.message
+        x_back = t.to_json()["robot"]["object_position"][0]
+        assert abs((x_back - x_left) - (x_start - x_left)) < 0.003
+    finally:
+        robot.close()
+        db.close()
+
+
+def test_corrections_in_context_on_the_fake_robot(tmp_path):
+    s, robot, db = _session(tmp_path)
+    try:
+        s.handle("put the cube in the middle of the table")
+        x0 = s.handle("a little more to the left").to_json()["robot"]["object_position"][0]
+        t = s.handle("left, sorry, right?")
+        assert t.ok and t.intent.direction == 1 and t.to_json()["robot"]["object_position"][0] > x0
+        x1 = t.to_json()["robot"]["object_position"][0]
+        for text in ("plenty", "move it left, jk", "se te fue", "reverse it"):
+            t = s.handle(text)
+            moved = t.to_json()["robot"]
+            assert moved is None or moved["object_position"][0] == x1, text
+            if s.pending is not None:
+                s.handle("no")
+    finally:
+        robot.close()
+        db.close()
+
+
+# 7. "the other way" with nothing to turn round
+@pytest.mark.parametrize("text,lang,words", [("the other way", "en", "other way from what"),
+                                             ("al revés", "es", "al revés de qué")])
+def test_the_other_way_first_has_its_own_message(tmp_path, text, lang, words):
+    s, robot, db = _session(tmp_path)
+    try:
+        t = s.handle(text)
+        assert not t.ok and words in t.message.lower() and "more of what" not in t.message.lower()
+    finally:
+        robot.close()
+        db.close()
