@@ -206,3 +206,14 @@ def test_a_respelt_candidate_reads_as_its_own_text(parser, text):
     sentence that itself reads the same (hypothesis found 'mor \\x1bS' asked as 'more S')."""
     c = offered(parser, text)
     assert c is None or parser.parse_exact(c.text) == c.intent
+
+
+@pytest.mark.parametrize("typed", ["what are the controls? help", "how to use ah? help", "¿qué puedo decir? ayuda"])
+def test_help_beside_a_question_about_what_to_say(parser, typed):
+    c = offered(parser, typed)
+    assert c is not None and c.intent.to_json()["action"] == "help"
+
+
+@pytest.mark.parametrize("text", ["what are the controls of the tv? open the door", "how do I use it? turn on the tv"])
+def test_a_question_beside_anything_but_help_is_not_read_so(parser, text):
+    assert offered(parser, text) is None

@@ -329,6 +329,8 @@ class Fallback:
             chosen = self._explained(raw)
         if chosen is None:
             chosen = self._approved(raw)
+        if chosen is None:
+            chosen = self._help_asked(raw)
         if chosen is None and whole and not self._respelling:   # a respelled word is no licence to drop more
             chosen = self._without_strays(raw)
         return chosen
@@ -520,6 +522,28 @@ class Fallback:
                 return None
         return Candidate(*approvals[-1], SLOTS_DISTANCE) if approvals else None
 
+    def _help_asked(self, text: str) -> Candidate | None:
+        """A request for help beside a question about what one may say or do ("what are the controls?
+        help", "how to use ah? help", «¿qué puedo decir? ayuda»): the help, when every other clause is a
+        question about using fbcli (a question word and a word of use: say, talk, use, controls …)."""
+        parts = slots.pieces(text)
+        if len(parts) < 2:
+            return None
+        helps = []
+        for part in parts:
+            sentence = collapse(normalise(part))
+            try:
+                intent = self.exact(sentence)
+            except Exception:  # noqa: BLE001 - not read: it may be the question
+                intent = None
+            if intent is not None and intent.to_json().get("action") == "help":
+                helps.append((sentence, intent))
+                continue
+            words = {w.lower() for w in _WORD.findall(part)}
+            if intent is not None or not (words & _QUESTION_WORDS and words & _USE_WORDS):
+                return None
+        return Candidate(*helps[-1], SLOTS_DISTANCE) if helps else None
+
     def _orders(self, word: str) -> bool:
         """Whether `word` asks or turns something (a verb, a direction or manner, a number, a word that
         turns a meaning); pointing words ("ahí", "there", "that") do not."""
@@ -603,6 +627,12 @@ class Fallback:
         except Exception:  # noqa: BLE001 - a sentence the grammar refuses is never proposed
             return None
 
+
+# A question about using fbcli, beside a request for help ("what are the controls? help").
+_QUESTION_WORDS = frozenset("what how which wetin wah wat qué que cómo como cuál cuáles".split())
+_USE_WORDS = frozenset("""say talk tell use used using controls commands command words options allowed do type
+speak work works decir digo hablar usar uso usa comandos órdenes ordenes opciones palabras puedo funciona
+escribir hacer""".split())
 
 # Pointing words an aside beside an approval may hold ("ahí, perfecto", "that one, fine").
 _POINTING = frozenset("ahí ahi así asi there that dat this it one so e eso esto".split())
