@@ -251,16 +251,10 @@ class Fallback:
         return self._by_fold
 
     def _spelled(self, lang: str):
+        """The grammar's own spelling of a word in `lang` (a respelling rule's candidate must be one:
+        "plan" is not "plant", a near-synonym of the lexicon), else None."""
         by_fold = self._folded()[lang]
-        native = self._native(lang)
-
-        def spelled(word: str) -> str | None:
-            if word in FILLERS:
-                return None                      # a respelling must be a word that means something
-            if native(word):
-                return word
-            return by_fold.get(fold(word))
-        return spelled
+        return lambda word: by_fold.get(fold(word))
 
     def respelled(self, text: str) -> Candidate | None:
         """The utterance as the grammar spells the words of its variety (lexicon.respell: "put di
@@ -286,8 +280,12 @@ class Fallback:
                 intent = self._parser.parse_exact(other)
                 if lower_case_name(intent):
                     return None
-                if self._parser.parse_exact(sentence) == intent:   # the sentence asked about reads the same
-                    return Candidate(sentence, intent, RESPELL_COST)
+                for shown in (sentence, _tidy(other)):     # the sentence asked about must read the same
+                    try:
+                        if self._parser.parse_exact(shown) == intent:
+                            return Candidate(shown, intent, RESPELL_COST)
+                    except Exception:  # noqa: BLE001 - this form does not read: the next
+                        continue
             except Exception:  # noqa: BLE001 - not read as it is: the fallback's rules on it
                 pass
             # as Parser.parse does: from its readings when there are some (the noise they drop would
@@ -642,6 +640,14 @@ _NOUN_MODIFIERS = frozenset("""
 left right far near top bottom middle centre center front back other end side corner edge upper lower
 izquierda derecha izquierdo derecho fondo centro medio lado borde esquina otro otra
 """.split())
+
+
+def _tidy(text: str) -> str:
+    """A respelt text as it may be shown: no control characters, one space, none before a mark."""
+    return re.sub(r"\s+([,.;:!?…])", r"\1", collapse(_CONTROL_CHARS.sub(" ", text)))
+
+
+_CONTROL_CHARS = re.compile(r"[\x00-\x1f\x7f-\x9f]")
 
 
 def _swapped(word: str) -> list[str]:

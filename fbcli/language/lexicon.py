@@ -95,7 +95,7 @@ mini tiny | whit bit | iota bit | speck bit | sliver hair | alot lot | abit bit 
 rapid quick | brisk quick | briskly quickly | hastily quickly | hurriedly quickly | zippy quick
 zippier faster | nippier faster | peppier faster | brisker faster | sluggish slow | sluggishly slowly
 lazily slowly | unhurried slow | forceful hard | powerful strong | powerfully strongly
-vigorously strongly | delicate gentle | softer softer | mils mm
+vigorously strongly | delicate gentle | softer softer | mils mm | mil mm
 # English: hedges writers read at different levels (the grammar may ask rather than act on them)
 tad bit | touch bit | wee little | tiniest tiny
 # English: typed shorthand (the chat spellings are morph.py's one table, CHAT_EN / CHAT_ES: below)
