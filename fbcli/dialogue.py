@@ -28,7 +28,7 @@ from fbcli.domain import LENGTH_UNITS, POSITION_PARAM
 from fbcli.errors import DialogueError, FbcliError, ParseError, RobotError
 from fbcli.language import Parser
 from fbcli.language.intent import Command, Correction, Intent
-from fbcli.messages import delta_text, param_name, robot_failed, say, world_text
+from fbcli.messages import delta_text, param_name, quote, robot_failed, say, world_text
 from fbcli.params import accuracy_feedback, approve, model_from_dict, position_feedback
 from fbcli.params.choose import TAUGHT, value_to_use
 from fbcli.params.pool import pool
@@ -239,7 +239,8 @@ class Session:
                                                        distance=candidate.distance), lang)
         message = e.message(lang)
         if getattr(e, "word", "") and not getattr(e, "understood", "") and not getattr(e, "suggestion", None):
-            message += " " + say("try_help", lang)         # not one word taken: where to start
+            # not one word taken: where to start, not the grammar's every first word (fbcli parse lists them)
+            message = say("not_one_word", lang, word=quote(e.word, lang)) + " " + say("try_help", lang)
         return Turn(input=text, ok=False, message=message, error=message, lang=lang,
                     suggestion=getattr(e, "suggestion", None),
                     task=self.run.task_json() if self.run else None)

@@ -137,6 +137,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "expect.NUMBER": ("a number", "un número"),      # the grammar's placeholders in "I expect: …"
     "expect.NAME": ("a name", "un nombre"),
     "try_help": ("Say help (or ?) to see what I understand.", "Di «ayuda» (o ?) para ver lo que entiendo."),
+    "not_one_word": ("I did not understand {word}.", "No entendí {word}."),
     "banner": ("fbcli — talk to the PA-10. Try: put the cube in the middle of the table · "
                "a little more to the left · OK · help (or ?) · quit (Ctrl-D). Ctrl-C stops the arm.",
                "fbcli — habla con el PA-10. Prueba: pon el cubo en el centro de la mesa · "

@@ -85,9 +85,15 @@ def to_ascii(line: str) -> str:
     return "".join(ch for ch in line if not unicodedata.combining(ch)).encode("ascii", "replace").decode()
 
 
+#: the longest input line echoed whole (the parser takes 500 characters); a longer one is cut with " …"
+ECHO_MAX = 600
+
+
 def echo(text: str, style: Style) -> list[str]:
-    """The echo of an input line, as every front end shows it."""
-    return fit([f"{style.prompt_marker} {visible(text)}"], style.width)
+    """The echo of an input line, as every front end shows it (a line longer than ECHO_MAX cut:
+    its answer says how long it was)."""
+    shown = text if len(text) <= ECHO_MAX else text[:ECHO_MAX] + " …"
+    return fit([f"{style.prompt_marker} {visible(shown)}"], style.width)
 
 
 # ---------------------------------------------------------------- parameter text

@@ -3,6 +3,7 @@ prompt_toolkit's pipe input, no terminal, what it printed recorded."""
 from __future__ import annotations
 
 import os
+import threading
 
 from prompt_toolkit.application import create_app_session
 from prompt_toolkit.input import create_pipe_input
@@ -23,3 +24,14 @@ def run_repl(session, keys: str, opts: dict | None = None, *, width: int = 80, *
             code = repl.run(session, {"ascii": False} if opts is None else opts, input=inp, output=DummyOutput(),
                             console=console, **kw)
     return code, console.export_text()
+
+
+def run_repl_guarded(*args, timeout: float = 120, **kw) -> tuple[int, str]:
+    """run_repl(*args, **kw) in a thread of its own, failing (not blocking the run) when it has
+    not ended after `timeout` seconds: for the tests of what used to hang."""
+    ran: list = []
+    runner = threading.Thread(target=lambda: ran.append(run_repl(*args, **kw)), daemon=True)
+    runner.start()
+    runner.join(timeout)
+    assert not runner.is_alive(), f"the REPL has not ended after {timeout} s"
+    return ran[0]

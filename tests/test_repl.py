@@ -7,7 +7,7 @@ import pexpect
 import pytest
 from cache_home import shared_cache_home
 from fake_robot import FakeRobot
-from repl_driver import run_repl
+from repl_driver import run_repl, run_repl_guarded
 from prompt_toolkit.document import Document
 
 from fbcli import repl
@@ -458,14 +458,8 @@ def test_a_repl_left_before_its_deferred_session_is_built_does_not_wait_for_ever
         failed.wait()
         made.append(_pipe_session(tmp_path))
         return made[0][0]
-    ran = []
-    runner = threading.Thread(target=lambda: ran.append(run_repl(repl.Deferred(build), "", {"lang": "en"})),
-                              daemon=True)
-    runner.start()
-    runner.join(timeout=120)                    # the harness's guard: a hang fails, it does not block
-    try:
-        assert not runner.is_alive(), "repl.run still waits for its migration notes"
-        [(code, shown)] = ran
+    try:                                        # the harness's guard: a hang fails, it does not block
+        code, shown = run_repl_guarded(repl.Deferred(build), "", {"lang": "en"})
         assert code == 2 and "fbcli: The prompt broke." in shown
     finally:
         for s, db, robot in made:
@@ -497,3 +491,20 @@ def test_interrupts_and_sigint_kept_put_back_a_sigint_handler_set_outside_python
     finally:
         signal.signal(signal.SIGINT, python_side)
         put(signal.SIGINT, native)
+
+
+def test_an_escape_code_typed_at_the_prompt_is_no_traceback(tmp_path, capsys):
+    """ESC [ 31 m (a colour code, pasted) looks like a mouse report to prompt-toolkit, whose
+    handler raised: "Unhandled exception in event loop", a traceback, "Press ENTER to continue"
+    (which then ate the next line). Now it is nothing; the line goes on as typed."""
+    s, db, robot = _pipe_session(tmp_path)
+    try:
+        code, text = run_repl_guarded(s, "\x1b[31mred\r" "\x1b[<1;2Mhelp\r" "\x1b[9;9;9;9Mshow history\r" "\x04",
+                                      timeout=60)       # before: it waited at "Press ENTER" for ever
+    finally:
+        robot.close()
+        db.close()
+    out = capsys.readouterr()
+    assert code == 0 and "Traceback" not in out.out + out.err + text and "Press ENTER" not in out.out + out.err
+    assert "I did not understand 'red'" in text and "Commands:" in text and "History:" in text
+

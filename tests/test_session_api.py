@@ -82,8 +82,10 @@ def test_handle_takes_what_the_front_end_parsed_already_and_does_not_parse_again
 def test_a_line_of_which_not_one_word_is_taken_points_to_help(session):
     t = session.handle("xyzzy")
     assert not t.ok and t.message.endswith("Say help (or ?) to see what I understand.")
+    assert t.message == "I did not understand 'xyzzy'. Say help (or ?) to see what I understand."  # no word list
     session.lang_pref = "es"
     assert session.handle("xyzzy").message.endswith("Di «ayuda» (o ?) para ver lo que entiendo.")
+    assert session.handle("hola xyzzy").message == "No entendí «hola». Di «ayuda» (o ?) para ver lo que entiendo."
     session.lang_pref = "auto"
     assert "help (or ?)" not in session.handle("put the cube xyzzy").message      # its start was taken
 

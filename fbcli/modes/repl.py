@@ -17,6 +17,9 @@ from prompt_toolkit.application import get_app_or_none
 from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
 from prompt_toolkit.completion import Completer, Completion
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
+from prompt_toolkit.key_binding import KeyBindings
+from prompt_toolkit.key_binding.bindings.mouse import load_mouse_bindings
+from prompt_toolkit.keys import Keys
 from prompt_toolkit.styles import Style as PTStyle
 from rich.console import Console
 
@@ -167,6 +170,22 @@ def _columns() -> int | None:
         return None
 
 
+def mouse_reports() -> KeyBindings:
+    """prompt-toolkit's handling of a terminal's mouse reports, with what only looks like one (an
+    escape code typed or pasted, e.g. a colour's "\x1b[31m") ignored: its own handler raised on
+    that, a traceback and a "Press ENTER to continue" on the operator's terminal."""
+    handle = load_mouse_bindings().get_bindings_for_keys((Keys.Vt100MouseEvent,))[0].handler
+    bindings = KeyBindings()
+
+    @bindings.add(Keys.Vt100MouseEvent)
+    def _(event):
+        try:
+            return handle(event)
+        except (ValueError, KeyError, IndexError):    # not a mouse report it can read: nothing happened
+            return None
+    return bindings
+
+
 def make_prompt(get_session, *, input=None, output=None, history=None, lang: str = "en") -> PromptSession:
     """The prompt; `get_session()` gives the Session, or None while it is still being built (the
     toolbar then says so in `lang`)."""
@@ -176,11 +195,12 @@ def make_prompt(get_session, *, input=None, output=None, history=None, lang: str
 
     # with NO_COLOR the grey of a suggestion is gone: underline tells it from what was typed
     style = PTStyle.from_dict({"auto-suggestion": "underline"}) if os.environ.get("NO_COLOR") else None
-    return PromptSession(history=history, completer=GrammarCompleter(get_session),
-                         auto_suggest=AutoSuggestFromHistory(),
-                         bottom_toolbar=lambda: toolbar_text(get_session(), _columns(), lang),
-                         complete_while_typing=True, input=input, output=output, style=style,
-                         refresh_interval=0.5)
+    prompt = PromptSession(history=history, completer=GrammarCompleter(get_session),
+                           auto_suggest=AutoSuggestFromHistory(), key_bindings=mouse_reports(),
+                           bottom_toolbar=lambda: toolbar_text(get_session(), _columns(), lang),
+                           complete_while_typing=True, input=input, output=output, style=style,
+                           refresh_interval=0.5)
+    return prompt
 
 
 def terminal_stream():
