@@ -124,12 +124,12 @@ def main(argv: list[str]) -> int:
     from fbcli.language import parse
     from fbcli.voice.decoder import default_calibration
     jobs = int(argv[argv.index("--jobs") + 1]) if "--jobs" in argv else 2
-    held_only = "--part" in argv and argv[argv.index("--part") + 1] == "held"
+    part = argv[argv.index("--part") + 1] if "--part" in argv else None     # None: both
     # --all: every condition of evaluate.CONDITIONS (20, 10, 5 dB)
     conditions = calibrate_voice.evaluate.CONDITIONS if "--all" in argv else calibrate_voice.CONDITIONS
-    rows = calibrate_voice.decoded(jobs, conditions=conditions, part="held" if held_only else None)
+    rows = calibrate_voice.decoded(jobs, conditions=conditions, part=part)   # only the part asked for
     cal = default_calibration()
-    parts = [argv[argv.index("--part") + 1]] if "--part" in argv else ["held", "calib"]
+    parts = [part] if part else ["held", "calib"]
     for part in parts:
         targets(rows, cal, parse, part)
         outcome_table(rows, cal, parse, part)

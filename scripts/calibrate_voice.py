@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Fit the voice confidence on the calibration part of the fixtures; write fbcli/voice/calibration.py.
 
-    .venv/bin/python scripts/calibrate_voice.py [--jobs 2] [--decode-only] [--all] [--held-only]
+    .venv/bin/python scripts/calibrate_voice.py [--jobs 2] [--decode-only] [--all] [--held-only | --calib-only]
                                                 [--set option=value ...]
 
 Decodes every fixture set (fbcli/voice/evaluate.py) in every condition (clean; white and
-babble noise at 20, 10, 5 dB SNR; see CONDITIONS) — caching each decoded row in tests/data/voice/.cache/decoded.jsonl (keyed
+babble noise at 20, 10, 5 dB SNR; see CONDITIONS; `--calib-only`: the calibration part only, so the
+held part is not decoded until it is reported on) — caching each decoded row in tests/data/voice/.cache/decoded.jsonl (keyed
 by the recogniser's source, the grammar and the file), then fits the logistic on rows of the
 calibration part only, those that could be acted on (a complete hypothesis the parser takes;
 label: it has the right intent; out-of-grammar rows are 0),
@@ -64,21 +65,21 @@ def _row_key(key: str, fx, condition: str) -> str:
     return f"{key}/{fx.set}/{fx.file}/{condition}/{hashlib.sha1(fx.path.read_bytes()).hexdigest()[:12]}"
 
 
-def wanted(conditions, part: str | None) -> list[tuple[object, str]]:
-    """(fixture, condition) pairs of `part` ("held", "calib"; None: both), condition by condition."""
+def wanted(conditions, part: str | None, sets=evaluate.SETS) -> list[tuple[object, str]]:
+    """(fixture, condition) pairs of `part` ("held", "calib"; None: both) of `sets`, condition by condition."""
     out = []
     for c in conditions:                      # condition by condition: clean first
-        for s in evaluate.SETS:
+        for s in sets:
             out.extend((fx, c) for fx in evaluate.fixtures(s) if part is None or fx.part == part)
     return out
 
 
 def decoded(jobs: int = 2, verbose: bool = True, *, conditions=None, part: str | None = None,
-            settings: dict | None = None) -> list[dict]:
+            settings: dict | None = None, sets=evaluate.SETS) -> list[dict]:
     """Every wanted (fixture, condition) decoded (`conditions`: CONDITIONS unless given; `settings`:
     pocketsphinx options over decoder.DECODER_SETTINGS), from the cache where it is there."""
     key = code_key(settings)
-    pairs = wanted(conditions or CONDITIONS, part)
+    pairs = wanted(conditions or CONDITIONS, part, sets)
     cache: dict[str, dict] = {}
     if CACHE.exists():
         for line in CACHE.read_text(encoding="utf-8").splitlines():
@@ -205,8 +206,8 @@ def settings_of(argv: list[str]) -> dict:
 def main(argv: list[str]) -> int:
     conditions = evaluate.CONDITIONS if "--all" in argv else CONDITIONS
     jobs = int(argv[argv.index("--jobs") + 1]) if "--jobs" in argv else 2
-    rows = decoded(jobs, conditions=conditions, part="held" if "--held-only" in argv else None,
-                   settings=settings_of(argv))
+    part = "held" if "--held-only" in argv else "calib" if "--calib-only" in argv else None
+    rows = decoded(jobs, conditions=conditions, part=part, settings=settings_of(argv))
     if "--decode-only" in argv:
         return 0
     cal, n = fit(rows)

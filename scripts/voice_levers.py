@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Measure pocketsphinx settings on the calibration part only (docs/voice.md, "Acoustic settings").
 
-    .venv/bin/python scripts/voice_levers.py [--jobs 2] [--conditions clean,white10] [--cv]
+    .venv/bin/python scripts/voice_levers.py [--jobs 2] [--conditions clean,white10] [--sets natural] [--cv]
                                              [--set option=value ...] [--warps 0.94,1.0,1.06]
 
 Decodes the calib part of every fixture set with the options given over decoder.DECODER_SETTINGS
@@ -87,17 +87,18 @@ def main(argv: list[str]) -> int:
     conditions = tuple(argv[argv.index("--conditions") + 1].split(",")) if "--conditions" in argv \
         else calibrate_voice.CONDITIONS
     settings = calibrate_voice.settings_of(argv)
+    sets = tuple(argv[argv.index("--sets") + 1].split(",")) if "--sets" in argv else evaluate.SETS
     if "--warps" in argv:
         by_warp = {}
         for w in (float(x) for x in argv[argv.index("--warps") + 1].split(",")):
             extra = {} if w == 1.0 else {"warp_type": "inverse_linear", "warp_params": w}
             by_warp[w] = calibrate_voice.decoded(jobs, conditions=conditions, part="calib",
-                                                 settings={**settings, **extra})
+                                                 settings={**settings, **extra}, sets=sets)
         rows, chosen = warp_search(by_warp)
         print("warp chosen:", chosen, "; decode time summed over the warps, "
               f"RTF {sum(rtf(rs) for rs in by_warp.values()):.3f}")
     else:
-        rows = calibrate_voice.decoded(jobs, conditions=conditions, part="calib", settings=settings)
+        rows = calibrate_voice.decoded(jobs, conditions=conditions, part="calib", settings=settings, sets=sets)
     print(f"settings {settings or 'as shipped'}, conditions {', '.join(conditions)}; calib part")
     fr = first_right(rows)
     print("first hypothesis right and complete: " + "; ".join(

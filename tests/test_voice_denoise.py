@@ -95,3 +95,16 @@ def test_trim_cuts_the_noise_around_the_speech_and_the_gate_quietens_it():
     def power(a):
         return float(np.mean(a.samples[lead].astype(np.float64) ** 2))
     assert power(gated) < power(plain) / 10.0
+
+
+def test_the_shipped_front_end_tracks_the_noise_and_adds_a_faint_floor():
+    front = denoise.FrontEnd()
+    assert front.noise == "minstats" and front.comfort_db > 0
+    speech = _speech()
+    noisy = audio.add_white_noise(speech, 10.0, np.random.default_rng(6))
+    bare = denoise.suppress_noise(noisy, denoise.FrontEnd(comfort_db=0.0))
+    shipped = denoise.suppress_noise(noisy)
+    added = shipped.samples.astype(np.float64) - bare.samples.astype(np.float64)
+    level = 10 * np.log10(audio.speech_power(noisy.samples.astype(np.float64)) / np.mean(added ** 2))
+    assert abs(level - front.comfort_db) < 1.0, level
+    assert np.array_equal(shipped.samples, denoise.suppress_noise(noisy).samples)     # seeded

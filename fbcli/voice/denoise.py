@@ -1,24 +1,25 @@
 """Noise suppression before recognition: an SNR estimate, and an MMSE log-spectral amplitude filter.
 
-The en-us acoustic model was trained on clean read speech; stationary background noise
-(fans, white noise) fills the upper filterbank channels and the recogniser loses the
-words. When the estimated SNR of a recording is low, its short-time spectrum is
-cleaned first, by the MMSE log-spectral amplitude estimator of Ephraim and Malah (1985)
-with the decision-directed a-priori SNR. `FrontEnd` holds how: the noise spectrum (the mean
-power of the quietest frames, which needs some pause in the recording — push-to-talk and the
-fixtures have lead-in and lead-out — or a tracked minimum), the gain floor, speech-presence
-weighting, band limits, and a gate on the frames that hold no speech. Clean recordings are
-passed through unchanged.
+The en-us acoustic model was trained on clean read speech; background noise fills the
+filterbank channels and the recogniser loses the words. When the estimated SNR of a recording
+is low, its short-time spectrum is cleaned first, by the MMSE log-spectral amplitude estimator
+of Ephraim and Malah (1985) with the decision-directed a-priori SNR, the noise spectrum tracked
+by minimum statistics (Martin 2001), and a faint white "comfort" noise is added after: the
+residue the suppressor leaves (isolated bins of noise or of other voices) is masked by a
+stationary floor, which the acoustic model's own noise removal takes out. `FrontEnd` holds how
+(and the other ways measured: the mean of the quietest frames as the noise, speech-presence
+weighting, band limits, gates and a trim around the speech; docs/voice.md, "Noise"). Clean
+recordings are passed through unchanged.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
-from scipy.ndimage import binary_dilation, minimum_filter1d
+from scipy.ndimage import binary_dilation, median_filter, minimum_filter1d
 from scipy.special import exp1
 
-from fbcli.voice.audio import RATE, Audio, frame_power
+from fbcli.voice.audio import RATE, Audio, frame_power, speech_power
 
 NOISY_BELOW_DB = 30.0   # estimated SNR under which a recording is cleaned (docs/voice.md)
 FFT, HOP = 512, 128     # 32 ms windows, 8 ms hop at 16 kHz (square-root Hann: perfect reconstruction)
@@ -33,7 +34,7 @@ class FrontEnd:
     "Noise"). scripts/voice_levers.py measures other values (`--set field=value`)."""
 
     noisy_below_db: float = NOISY_BELOW_DB   # clean only recordings whose estimated SNR is under this
-    noise: str = "quiet"           # noise spectrum: "quiet" (mean of the quietest frames), "minstats"
+    noise: str = "minstats"        # noise spectrum: "minstats" (tracked minimum), "quiet" (mean of the quietest frames)
     quiet_fraction: float = QUIET_FRACTION
     minstats_window_s: float = 1.0  # minimum statistics: the window the smoothed power's minimum is over
     minstats_bias: float = 1.5     # ... and its bias compensation (the minimum underestimates the mean)
@@ -47,14 +48,18 @@ class FrontEnd:
     gate_over_db: float = 6.0      # a frame holds speech: its cleaned power this far over the noise's
     gate_peak_db: float = 0.0      # ... and no more than this under the loud frames' (0: no such limit)
     trim_s: float = -1.0           # cut to the speech found +- this many seconds (negative: no cut)
+    pitch_gate_db: float = 0.0    # frames away from the dominant voice's pitch track attenuated by this (0: none)
+    gain_smooth: int = 0           # median filter of the gains over this many frames x bins (0: none)
+    comfort_db: float = 35.0       # white noise this far under the speech power added after (0: none)
 
     @classmethod
     def split(cls, options: dict | None) -> tuple["FrontEnd", dict]:
         """(the front end with the options named after its fields, the other options)."""
+        default = cls()
         names = {f.name for f in fields(cls)}
         options = options or {}
-        mine = {k: v for k, v in options.items() if k in names}
-        return replace(cls(), **mine), {k: v for k, v in options.items() if k not in names}
+        mine = {k: type(getattr(default, k))(v) for k, v in options.items() if k in names}   # 35 -> 35.0
+        return replace(default, **mine), {k: v for k, v in options.items() if k not in names}
 
 
 def estimate_snr_db(audio: Audio) -> float:
@@ -138,6 +143,36 @@ def _speech_frames(clean_power: np.ndarray, noise: np.ndarray, over_db: float, p
     return binary_dilation(speech, iterations=15) if speech.any() else speech
 
 
+PITCH_WINDOW = 640            # 40 ms: two periods at 50 Hz
+
+
+def pitch_track(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(F0 in Hz, voicing strength, energy) of each 40 ms frame every HOP samples: the peak of the
+    normalised autocorrelation between lags of 400 and 50 Hz."""
+    n = 1 + max(len(x) - PITCH_WINDOW, 0) // HOP
+    idx = np.arange(PITCH_WINDOW)[None, :] + HOP * np.arange(n)[:, None]
+    f = x[np.minimum(idx, len(x) - 1)]
+    f = f - f.mean(axis=1, keepdims=True)
+    ac = np.fft.irfft(np.abs(np.fft.rfft(f, 2 * PITCH_WINDOW, axis=1)) ** 2, axis=1)
+    energy = ac[:, 0].copy()
+    ac = ac / np.maximum(ac[:, :1], 1e-9)
+    lo, hi = RATE // 400, RATE // 50
+    k = lo + np.argmax(ac[:, lo:hi + 1], axis=1)
+    return RATE / k, ac[np.arange(n), k], energy
+
+
+def dominant_voice_frames(x: np.ndarray) -> np.ndarray:
+    """Pitch frames of the dominant voice: voiced (strength > 0.45) within half an octave of the
+    median F0 of the loud, strongly voiced frames, widened by 160 ms (its unvoiced sounds)."""
+    f0, strength, energy = pitch_track(x)
+    strong = (strength > 0.6) & (energy > np.percentile(energy, 50))
+    if not strong.any():
+        return np.ones(len(f0), dtype=bool)
+    centre = np.median(np.log2(f0[strong]))
+    voice = (strength > 0.45) & (np.abs(np.log2(f0) - centre) < 0.5) & (energy > np.percentile(energy, 30))
+    return binary_dilation(voice, iterations=20) if voice.any() else np.ones(len(f0), dtype=bool)
+
+
 def suppress_noise(audio: Audio, front: FrontEnd | None = None) -> Audio:
     """The recording with its noise attenuated (the same rate; shorter only with `front.trim_s`)."""
     front = front or FrontEnd()
@@ -160,6 +195,8 @@ def suppress_noise(audio: Audio, front: FrontEnd | None = None) -> Audio:
     noise = noise * front.over + 1e-10
     gains = lsa_gains(power, noise, alpha=front.alpha, floor_db=front.gain_floor_db, absence=front.absence)
     floor = 10.0 ** (front.gain_floor_db / 20.0)
+    if front.gain_smooth > 1:            # fewer isolated bins left standing: less musical noise
+        gains = median_filter(gains, size=(front.gain_smooth, front.gain_smooth), mode="nearest")
     freqs = np.arange(FFT // 2 + 1) * RATE / FFT
     gains[:, (freqs < front.band_low_hz) | (freqs > front.band_high_hz)] = floor
     speech = None
@@ -168,6 +205,11 @@ def suppress_noise(audio: Audio, front: FrontEnd | None = None) -> Audio:
         speech[:lo] = speech[hi:] = False
     if front.gate_db and speech is not None and speech.any():
         gains[~speech] *= 10.0 ** (-abs(front.gate_db) / 20.0)
+    if front.pitch_gate_db:
+        voice = dominant_voice_frames(_overlap_add(spec * gains, window, len(x)))
+        # STFT frame i is centred on sample i*HOP - FFT/2, pitch frame j on j*HOP + PITCH_WINDOW/2
+        j = np.clip(np.arange(len(gains)) - (FFT // 2 + PITCH_WINDOW // 2) // HOP, 0, len(voice) - 1)
+        gains[~voice[j]] *= 10.0 ** (-abs(front.pitch_gate_db) / 20.0)
     y = _overlap_add(spec * gains, window, len(x))
     if front.trim_s >= 0 and speech is not None and speech.any():
         idx = np.flatnonzero(speech)
@@ -175,6 +217,9 @@ def suppress_noise(audio: Audio, front: FrontEnd | None = None) -> Audio:
         a = max((int(idx[0]) - lo) * HOP - pad, 0)
         b = min((int(idx[-1]) - lo) * HOP + FFT + pad, len(y))
         y = y[a:b]
+    if front.comfort_db:
+        level = np.sqrt(speech_power(x) / 10.0 ** (abs(front.comfort_db) / 10.0))
+        y = y + np.random.default_rng(len(y)).normal(0.0, level, size=len(y))
     return Audio(np.clip(np.round(y), -32768, 32767).astype(np.int16), audio.rate)
 
 
