@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Voice benchmark: the issue's targets on the held-out part of every fixture set, and speed.
 
-    .venv/bin/python bench/voice.py [--jobs 2] [--part held|calib] [--all] [--no-timing]
+    .venv/bin/python bench/voice.py [--jobs 2] [--part held|calib] [--all] [--no-timing] [--noisy-timing]
 
 Decodes what scripts/calibrate_voice.py decodes (cached in tests/data/voice/.cache/; `--all`: in
 all seven conditions, not only the calibration's three), then
@@ -9,7 +9,8 @@ prints, per set and condition, the outcomes under the shipped calibration
 (fbcli/voice/calibration.py): act right / act wrong / confirm / refuse. Then a timing pass
 over the clean held-out recordings in this process: CPU and wall real-time factor, and the
 latency from the end of the recording to the answer (the whole decode runs after the
-recording stops: push-to-talk). Figures go to docs/benchmarks.md ("Voice") and docs/voice.md.
+recording stops: push-to-talk); `--noisy-timing`: the same CPU figure for the held natural
+recordings at 10 dB, and the front end's share. Figures go to docs/benchmarks.md ("Voice") and docs/voice.md.
 """
 from __future__ import annotations
 
@@ -119,6 +120,31 @@ def timing(parse) -> None:
     print()
 
 
+def noisy_timing() -> None:
+    """CPU real-time factor of the held natural recordings at white and babble 10 dB, and of the
+    front end alone (denoise.prepare) on them: what noise costs."""
+    from fbcli.voice import denoise, evaluate
+    from fbcli.voice.engine import open_recognizer
+    rec = open_recognizer("en")
+    fxs = evaluate.fixtures("natural")
+    print("### Speed, noisy held-out recordings (natural, this process)\n")
+    print("| condition | utterances | CPU RTF, all | CPU RTF, the front end |")
+    print("|---|---|---|---|")
+    for condition in ("white10", "babble10"):
+        audios = [evaluate.noisy(fx, condition, fxs) for fx in fxs if fx.part == "held"]
+        secs = sum(a.seconds for a in audios)
+        c0 = resource.getrusage(resource.RUSAGE_SELF).ru_utime
+        for a in audios:
+            rec.recognise(a)
+        c1 = resource.getrusage(resource.RUSAGE_SELF).ru_utime
+        for a in audios:
+            denoise.prepare(a, None, rec.front)
+        c2 = resource.getrusage(resource.RUSAGE_SELF).ru_utime
+        print(f"| {condition} | {len(audios)} | {(c1 - c0) / secs:.3f} | {(c2 - c1) / secs:.3f} |")
+    with open("/proc/loadavg") as f:
+        print(f"\nload average: {f.read().split()[0]}\n")
+
+
 def main(argv: list[str]) -> int:
     import calibrate_voice
     from fbcli.language import parse
@@ -135,6 +161,8 @@ def main(argv: list[str]) -> int:
         outcome_table(rows, cal, parse, part)
     if "--no-timing" not in argv:
         timing(parse)
+    if "--noisy-timing" in argv:
+        noisy_timing()
     return 0
 
 

@@ -84,13 +84,13 @@ def _rates(rows, cal) -> tuple[float, float, str]:
 
 # Measured on the held part with the shipped calibration (docs/voice.md, Figures). What caps each:
 # the first hypothesis — no threshold can act on or confirm a sentence the recogniser did not hear.
-MISSED_CLEAN = "not met: natural clean 25/29 acted on or confirmed (the first hypothesis is right for 26/29), " \
+MISSED_CLEAN = "not met: natural clean 26/29 acted on or confirmed (the first hypothesis is right for 26/29), " \
     "16/29 acted on: the act band sits above the model's most confident out-of-grammar sentence"
-MISSED_10DB = "not met: natural at 10 dB white 17/29, babble 5/29 acted on or confirmed: the first hypothesis " \
-    "is right for 17 and 10 (6 of them complete: babble is other speech under the speech, and the " \
-    "suppression assumes stationary noise)"
-MISSED_ESPEAK = "not met: espeak-ng clean 19/29 acted on or confirmed: the en-us model hears 5 of 29 as " \
-    "other sentences of the grammar, and 5 short right ones score under the confirm threshold"
+MISSED_10DB = "not met: natural at 10 dB white 17/29, babble 10/29 acted on or confirmed: the first hypothesis " \
+    "is right and complete for no more (babble is other speech under the speech; the suppression " \
+    "takes out what is stationary)"
+MISSED_ESPEAK = "not met: espeak-ng clean 24/29 acted on or confirmed: the en-us model hears the rest as " \
+    "other sentences of the grammar, or they score under the confirm threshold"
 
 
 @pytest.mark.xfail(strict=True, reason=MISSED_CLEAN)
@@ -115,10 +115,10 @@ def test_espeak_voices_clean_held_out(recognizer):
     assert either >= 0.90, detail
 
 
-# Floors under the missed targets above, a row below session 6's held figures (docs/voice.md): the
+# Floors under the missed targets above, a row below session 7's held figures (docs/voice.md): the
 # strict xfails say the targets are not met; these fail when recognition drops below today's.
-HELD_FLOORS = {("natural", "clean"): (24, 15), ("natural", "white10"): (16, 0), ("natural", "babble10"): (4, 0),
-               ("espeak", "clean"): (18, 0)}
+HELD_FLOORS = {("natural", "clean"): (25, 15), ("natural", "white10"): (16, 0), ("natural", "babble10"): (9, 0),
+               ("espeak", "clean"): (23, 1)}
 
 
 @pytest.mark.parametrize("set_name,condition", sorted(HELD_FLOORS))
