@@ -21,10 +21,12 @@ import unicodedata
 from dataclasses import dataclass, field
 
 from fbcli.language import repair
-from fbcli.language.edges import Edges
+from fbcli.language import lexicon, spelling
+from fbcli.language.edges import Edges, unknown_edge_clauses
 from fbcli.language.frames import Frames
 from fbcli.language.morph import CHAT_EN, CHAT_ES, Morphology, diminutive_bases, undrawn
 from fbcli.language.tokens import fold, is_word, join, match_at, phrase_index, tokenise
+from fbcli.language.variants import Variants, contracted
 
 
 # epistemic modals before a perfect the grammar has without them ("you might have gone too far" =
@@ -42,13 +44,17 @@ class Reading:
     dropped: dict = field(default_factory=lambda: {"en": 0, "es": 0})
     repaired_from: str | None = None
     danger: bool = False     # a word that may mean a direction was dropped at the start ("right, …")
+    exact_only: bool = False  # taken only if it parses: the fallback never searches from it (an
+                              # unknown word it left out is the fallback's own stray to judge)
 
 
 class Readings:
     """The steps above over one grammar's vocabulary (a `Vocabulary`, vocab.py)."""
 
-    def __init__(self, vocab, parses):
-        """`parses(text)`: whether the grammar parses `text` as it is (no readings)."""
+    def __init__(self, vocab, parses, kind=None):
+        """`parses(text)`: whether the grammar parses `text` as it is (no readings); `kind(text)`:
+        the kind of its intent ("approval" …) or None."""
+        self._kind = kind
         self._vocab = vocab
         self._by_fold: dict[str, dict[str, str]] = {"en": {}, "es": {}, None: {}}
         for spelling, terminals in vocab.by_spelling.items():
@@ -56,12 +62,15 @@ class Readings:
                 lang = "en" if t.startswith("EN_") else "es" if t.startswith("ES_") else None
                 self._by_fold[lang].setdefault(fold(spelling), spelling)
         self._known = frozenset(vocab.by_spelling)
+        self._spellings = sorted(self._known)
         # a list's phrase that is an utterance by itself is set apart by punctuation only
         known = set().union(*self._by_fold.values())
         self.edges = Edges(lambda p: any(w in known for w in p.split()) and parses(p))
         self.morph = Morphology(lambda w: self._by_fold["es"].get(fold(w)),
                                 lambda w: self._by_fold["en"].get(fold(w)))
         self.frames = Frames(self.morph)
+        self.variants = Variants(lambda w: self._by_fold["es"].get(fold(w)) or self._by_fold[None].get(fold(w)),
+                                 lambda w: self._by_fold["en"].get(fold(w)) or self._by_fold[None].get(fold(w)))
 
     def known(self, word: str) -> bool:
         return word.lower() in self._known
@@ -87,10 +96,34 @@ class Readings:
         whole, dropped, danger = self._rework(tokens, lang)
         if _content(whole) != _content(tokens):
             out.append(Reading(join(whole), dropped, None, danger))
+        # for an exact parse only (the fallback's search keeps the words as typed): "Robbie, …",
+        # "…, miarma"; "it is good", "do not squeeze it so hard" as the grammar's contractions
+        bare = unknown_edge_clauses(whole, self._says_nothing)
+        for alt in (bare, contracted(bare, self.variants.english) if lang != "es" else bare):
+            if alt != whole and all(alt != r.text.split() for r in out):
+                out.append(Reading(join(alt), dropped, None, danger, exact_only=True))
+        out += self._contrast(tokens, lang)
         return out
 
+    def _contrast(self, tokens: list[str], lang: str | None) -> list[Reading]:
+        """"perfect, but a tad slower", «bien, pero más despacio»: after an approval (or only edge
+        material) the request after the last "but" / «pero» / «sino» is what is asked; exact only.
+        After a command or a correction "but" adds to it ("put it on the shelf, but slowly"), so
+        nothing is read."""
+        cut = max((k for k, t in enumerate(tokens) if (fold(t),) in repair.markers().contrasts), default=None)
+        if cut is None or self._kind is None:
+            return []
+        before, after = tokens[:cut], tokens[cut + 1:]
+        if not any(is_word(t) for t in before) or not any(is_word(t) for t in after):
+            return []
+        x = self._rework(before, lang)[0]
+        if self.edges.edge_phrases(x, lang) is None and self._kind(join(x)) != "approval":
+            return []
+        y, dropped, danger = self._rework(after, lang)
+        return [Reading(join(y), dropped, None, danger, exact_only=True)]
+
     def _rework(self, tokens: list[str], lang: str | None) -> tuple[list[str], dict, bool]:
-        tokens = _once(_without_courtesy(_without_symbols(tokens)))
+        tokens = self.variants.rework(_once(_without_courtesy(_without_symbols(tokens))), lang)
         s = self.edges.strip(tokens, lang or "en")
         toks = [self._word(t, lang) for t in s.tokens]
         toks = [w for t in toks for w in (t.split() if " " in t else [t])]
@@ -101,6 +134,19 @@ class Readings:
         s2 = self.edges.strip(toks, lang or "en")
         dropped = {k: s.dropped[k] + s2.dropped[k] for k in s.dropped}
         return s2.tokens, dropped, s.danger or s2.danger
+
+    def _says_nothing(self, word: str) -> bool:
+        """Whether `word` is no word of the grammar nor of the lexicon (a synonym, a verb, a word
+        that turns a meaning), nor a misspelling of a word of the grammar: a name or a vocative."""
+        low = word.lower()
+        if self.known(low) or fold(low) in self._by_fold[None] or fold(low) in self._by_fold["en"] \
+                or fold(low) in self._by_fold["es"]:
+            return False
+        if low in lexicon.SYNONYMS or lexicon.is_verb(low) or low in lexicon.MEANING_WORDS:
+            return False
+        if low in CHAT_EN or low in CHAT_ES or any(self.known(f) for f in undrawn(low)):
+            return False
+        return not spelling.close(low, self._spellings, n=1)
 
     def _word(self, tok: str, lang: str | None) -> str:
         """An unknown word as the grammar spells it (chat, drawn-out letters, verb forms), else itself."""

@@ -22,8 +22,9 @@ STILL_LINEAR, STILL_ANGULAR = 5e-3, 0.1   # m/s, rad/s: a resting box in PyBulle
 GRIPPER_LINKS = (arm.FLANGE_JOINT, *arm.FINGERS)   # the palm (on the flange link) and the fingers
 
 
-class Rest:
-    """Which tools are frozen (static), in one scene."""
+class RestingTools:
+    """Which of one scene's tools are frozen (static) while they rest, and the clearance of a move
+    from them and the static bodies (`clear_along`, for the coarse physics)."""
 
     def __init__(self, p, sc: scene.Scene):
         self.p, self.scene = p, sc
@@ -38,6 +39,7 @@ class Rest:
         self._change = p.changeDynamics
 
     def freeze(self, name: str) -> None:
+        """Make `name` a static body where it lies (a no-op when it is frozen already)."""
         if name not in self.frozen:
             self.p.resetBaseVelocity(self.scene.objects[name], (0, 0, 0), (0, 0, 0))   # (else it drifts on)
             self._change(self.scene.objects[name], -1, mass=0.0)    # (asleep, too: else it still pairs)
@@ -81,7 +83,6 @@ class Rest:
         for name in objects:
             if name not in frozen and name not in near and self._still.get(name, 0) >= 2:
                 self.freeze(name)
-
 
     def clear_along(self, held: str | None, shifts) -> list[bool]:
         """For each of `shifts` (TCP displacements from now, one per point of a move): do the
