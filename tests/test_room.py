@@ -156,7 +156,8 @@ def test_a_tool_is_never_let_go_on_top_of_another(session):
     assert t.ok, t.message
     j = t.to_json()
     assert j["room"] == {"in_the_way": "screwdriver", "outcome": "nearest", "draws": 1}
-    assert "screwdriver lay where I drew the place" in t.message
+    assert "(as you taught me: place x, place y, place z) (But the screwdriver lies there, so I took the " \
+           "nearest free spot.) Holding the wrench" in t.message
     used = j["parameters"]["place.x"]
     assert used["value"] != pytest.approx(sx, abs=1e-3)
     ok = session.handle("OK")
@@ -196,6 +197,20 @@ def test_no_free_room_is_said_and_changes_nothing(session):
 
 
 @BOTH
+def test_a_refusal_after_letting_go_of_a_held_tool_says_it_let_go(session):
+    """The new command lets go of the tool held from the last one before it finds no room: the
+    refusal must say so, not only "nothing moved"."""
+    robot = session.robot
+    assert session.handle("put the hammer in the box").ok and robot.waiting     # holding the hammer
+    for obj, x in (("wrench", 0.60), ("pliers", 0.68), ("cube", 0.76)):
+        _lay(robot, obj, x, 0.30, SHELF.surface)
+    t = session.handle("put the screwdriver on the shelf")
+    assert not t.ok and t.to_json()["room"]["outcome"] == "no_room"
+    assert t.message.startswith("(Let go of the hammer without learning from it.) There is no free room")
+    assert not robot.waiting
+
+
+@BOTH
 def test_a_correction_into_another_tool_stops_beside_it(session):
     robot = session.robot
     _teach(session, "screwdriver", 0.0)                  # the shelf's left end
@@ -230,5 +245,5 @@ def test_the_room_is_told_in_spanish(session):
     assert t.ok and t.message.endswith("Está en medio el destornillador: me he detenido a su lado.")
     _teach(session, "pliers", 0.3)                       # where the screwdriver and the wrench lie
     t = session.handle("pon los alicates en la estantería")
-    assert t.ok and t.message.startswith("(He soltado la llave inglesa sin aprender nada.) (Donde saqué el lugar "
-                                         "estaba el destornillador y cada vez")
+    assert t.ok and t.message.startswith("(He soltado la llave inglesa sin aprender nada.) (como me enseñaste: ")
+    assert "(Pero ahí está el destornillador, así que he tomado el sitio libre más cercano.)" in t.message

@@ -10,24 +10,23 @@ from __future__ import annotations
 
 import re
 
+from fbcli.language.repair import markers
 from fbcli.language.slots import COURTESY, FRAMING, MEANING, TURNS, WORD, without_phrases
 
 
-# Self-repairs: what follows the last of these is what the speaker means ("move it left, no,
-# right", "a bit higher, I mean lower", «más a la izquierda, digo, a la derecha», "perfect, but a
-# tad slower"). A clause made only of words of `_REPAIR_ALONE` ("no", "no wait", "sorry", «perdón»)
-# is a marker; so are the leads of `_REPAIR_LEAD` at a clause's start, "but" / «pero» / «sino»
-# anywhere, and the phrases of `_REPAIR_PHRASE` anywhere. A lone "no" inside a clause is not one ("no need to rush").
-_REPAIR_ALONE = frozenset("""
-no nope nah wait sorry oops whoops actually mean i correction scratch that
-espera perdón perdon perdona digo ups uy no mejor dicho quiero decir o sea me equivoqué equivoque
-corrijo
-""".split())
-_HESITATION = frozenset("hmm hm um umm uh er erm ah oh eh".split())   # with a marker: "no, um, wait"
-_REPAIR_LEAD = ("but", "rather", "actually", "instead", "pero", "digo", "mejor", "sino")
-_CONTRAST = frozenset({"but", "pero", "sino"})      # … anywhere in a clause: "ok but slower"
-_REPAIR_PHRASE = (("i", "mean"), ("or", "rather"), ("no", "wait"), ("wait", "no"), ("quiero", "decir"),
-                  ("mejor", "dicho"), ("o", "sea"), ("más", "bien"), ("mas", "bien"), ("scratch", "that"))
+# Self-repairs: what follows the last marker is what the speaker means ("move it left, no, right", "a
+# bit higher, I mean lower", «más a la izquierda, digo, a la derecha», "perfect, but a tad slower").
+# The markers are repair.py's one list (`markers()`, shared with the readings): a clause made only of
+# marker words ("no", "no wait", "sorry", «perdón») is a marker; so are the openings at a clause's
+# start ("rather", «mejor», «digo»), a contrast ("but", «pero», «sino») anywhere but first in a clause,
+# and the two-word markers ("I mean", «o sea») anywhere. A lone "no" inside a clause is not one ("no
+# need to rush"); a hesitation ("um", «este») counts only beside a marker word.
+_MARKERS = markers()
+_REPAIR_ALONE = _MARKERS.words
+_HESITATION = frozenset(w for p in _MARKERS.hesitations for w in p)
+_CONTRAST = frozenset(w for p in _MARKERS.contrasts for w in p)
+_REPAIR_LEAD = tuple(p[0] for p in _MARKERS.openings if len(p) == 1) + tuple(sorted(_CONTRAST))
+_REPAIR_PHRASE = tuple(sorted(_MARKERS.pairs))
 _CLAUSE_SPAN = re.compile(r"(?:\d[.,]\d|[^.?!;¿¡,])+")
 
 
@@ -103,18 +102,57 @@ _PRONOUNS = frozenset({"me", "us", "him", "her", "them", "mí", "nos"})   # outs
 # An explanation after a request ("not so strong, the cube is not made of steel", "slower,
 # because it's fragile", «más despacio, que se cae»): a clause that starts with a reason word or
 # states something (a copula), naming no direction, manner, amount or number and ordering nothing.
-_REASON = frozenset("because since cause cos cuz 'cause as porque que pues ya como".split())
+_REASON = frozenset("because since cause cos cuz coz bc bcs 'cause as porque que pues ya como".split())
 _COPULA = frozenset("is are was were it's that's isn't wasn't es está esta son están estan estaba era".split())
 _NO_REASON = frozenset("too less more other back demasiado menos más mas otro otra "
                        "what how where who why which when qué cómo dónde quién por qué cuál cuándo".split())   # nor a question
 
 
+# … or says what would happen, or how the speaker feels or stands (session 7: "you will break it",
+# "you're gonna drop it", «no lo vaya a romper», "I am scared", "we got no time", "I'm done", «tengo
+# prisa»): a harm, a feeling or a state word, in any clause that names no direction or manner.
+_CONSEQUENCE = frozenset("""
+break breaking broke broken drop dropping dropped crush crushing crushed damage damaging smash smashing
+spill spilling fall falling fell hurt hurting ruin ruining scratch crack bend dent snap snapping
+romper rompe rompa rompas romperlo romperla rompes caer cae caiga caigas cayendo dañar daña dañes dañe
+aplastar aplasta aplastes estropear estropea estropees quebrar quiebra quiebres partir
+scared afraid nervous worried scary frightening hurry rush time late
+miedo prisa apuro tiempo nervioso nerviosa asustado asustada asusta renta tarde
+done finished finish through out terminado terminada acabado acabada acabé terminé
+mistake error wrong oops equivocado equivocada equivoqué error
+""".split())
+
+
 def explanation(clause: str, verb) -> bool:
     """Whether `clause` only explains (see above); `verb` tells a verb of the grammar."""
     words = [w.lower() for w in WORD.findall(clause)]
-    if not words or not (words[0] in _REASON or _COPULA & set(words)):
+    if not words or not (words[0] in _REASON or _COPULA & set(words) or _CONSEQUENCE & set(words)):
         return False
-    return not any(w in MEANING or w in _NO_REASON or w.isdigit() for w in words) and not verb(words[0])
+    return not any(w in MEANING or w in _NO_REASON or w[:1].isdigit() for w in words) and not verb(words[0])
+
+
+_SPLIT_AT = frozenset("que porque because cause 'cause cuz coz cos since otherwise or".split())
+
+
+def reason_split(clause: str) -> list[str] | None:
+    """`clause` cut before its first reason word when what follows explains ("more gently or you will
+    break it", «más suave que lo vas a romper»), else None."""
+    words = list(WORD.finditer(clause))
+    for w in words[1:]:
+        low = w.group().lower()
+        if low in _SPLIT_AT or low in _SUBJECTS:
+            before, after = clause[:w.start()], clause[w.start():]
+            rest = {x.lower() for x in WORD.findall(after)}
+            if (low in _SPLIT_AT or _CONSEQUENCE & rest) and explanation(after, lambda _: False):
+                return [before, after]
+            if low in _SPLIT_AT:
+                return None
+    return None
+
+
+# Subjects that may open an explanation with no reason word before it ("not so hard you're gonna
+# break it", «más despacio lo vas a tirar»).
+_SUBJECTS = frozenset("you you're you'll you'd it it'll it's later lo la se te".split())
 
 
 _SO = (("so",), ("and", "so"), ("therefore",), ("así", "que"), ("asi", "que"), ("entonces",), ("por", "eso"),
@@ -137,7 +175,8 @@ _TAGS = frozenset({
     ("right",), ("yeah",), ("ok",), ("okay",), ("yes",), ("innit",), ("you", "know"), ("you", "see"), ("got", "it"),
     ("ok", "then"), ("alright",), ("eh",), ("no",),
     ("vale",), ("sí",), ("si",), ("ok",), ("no",), ("me", "entiendes"), ("entiendes",), ("sabes",), ("ves",),
-    ("de", "acuerdo"), ("verdad",), ("cierto",), ("ya",), ("dale",), ("listo",)})
+    ("de", "acuerdo"), ("verdad",), ("cierto",), ("ya",), ("dale",), ("listo",),
+    ("can",), ("can", "or"), ("or", "not"), ("lah",), ("ah",), ("leh",), ("abi",), ("shey",), ("nuh",)})
 _TAG = re.compile(r"[,;]\s*[¿]?\s*([^\W\d_]+(?:['’][^\W\d_]+)*(?:\s+[^\W\d_]+)?)\s*\?+\s*$")
 
 

@@ -45,10 +45,27 @@ _SPLICE_KINDS = (frozenset("in on at into onto to inside en a sobre al dentro en
                  frozenset("the el la los las".split()))
 
 
+# A question tag after the request asks for agreement, never a direction: "a touch more, right?",
+# "more to the left, no?", «un poco más, ¿verdad?». Only set apart by a comma and with its question
+# mark ("more to the left, right" may be a self-correction; "right?" alone is a question).
+_TAG_QUESTION = re.compile(r"[,;]\s*¿?\s*(?:right|correct|yeah|yes|ok|okay|alright|all right|no|eh|innit|yeah\s+no"
+                           r"|vale|s[ií]|verdad|cierto|no\s+es\s+cierto|de\s+acuerdo|ok\s+then)\s*\?+\s*$", re.I)
+
+
+def without_tag_question(text: str) -> str:
+    """`text` without a question tag at its end (above), when something is left before it."""
+    m = _TAG_QUESTION.search(text)
+    if m and _WORD_CHAR.search(text, 0, m.start()):
+        return text[:m.start()]
+    return text
+
+
 def _self_standing(intent: Intent) -> bool:
     """A command, a meta request, or a correction that names its own direction: what may follow a
     dropped "right," / "no," at the start (not "a bit more", nor "thanks" after "no,")."""
     if intent.kind in ("command", "meta"):
+        return True
+    if intent.kind == "correction" and intent.reverse:       # "no, the other way": it names its own turn
         return True
     return intent.kind == "correction" and not intent.elliptical and intent.direction is not None
 
@@ -84,6 +101,8 @@ class Parser:
             raise ParseError("That line holds a NUL character (^@); nothing was done.",
                              "Esa línea contiene un carácter NUL (^@); no se ha hecho nada.",
                              lang=self._vocab.guess_lang(text.replace("\x00", " ")))
+        if "?" in text:
+            text = without_tag_question(text)
         norm = normalise(text)
         if not norm.strip():
             raise ParseError.empty()
@@ -99,12 +118,16 @@ class Parser:
         if fallback:
             # the fallback searches from the readings when there are some: the noise they dropped
             # would only have let the search stretch an out-of-domain request ("oye, pásame la sal")
-            found = None
-            for reading in readings:
+            # first the utterance in the grammar's spelling of its speaker's variety (fallback.py's
+            # `respelled`: "put di cube pon di shelf", «má' pa' la izquierda»), from the text as typed
+            found = self._fallback().respelled(text)
+            for reading in readings if found is None else ():
+                if reading.exact_only:
+                    continue
                 found = self._nearest_reading(reading)
                 if found is not None:
                     break
-            if not readings:
+            if found is None and not any(not r.exact_only for r in readings):
                 found = self.nearest(norm, err.suggestion, clauses=text)
             err.candidate = found or self._spelled(norm, err.suggestion)
         raise err
@@ -114,8 +137,15 @@ class Parser:
         """The readings of refused utterances over this grammar's words (made on first use)."""
         if self._readings_made is None:
             from fbcli.language.readings import Readings      # lazy: only once something is refused
-            self._readings_made = Readings(self._vocab, self._parses)
+            self._readings_made = Readings(self._vocab, self._parses, self._kind_of)
         return self._readings_made
+
+    def _kind_of(self, text: str) -> str | None:
+        """The kind of what the grammar parses `text` as (no readings), else None."""
+        try:
+            return self._parse(normalise(text)).kind
+        except (UnexpectedInput, _Refused):
+            return None
 
     def _parses(self, text: str) -> bool:
         """Whether the grammar parses `text` as typed (no readings, no fallback)."""
