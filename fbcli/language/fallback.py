@@ -502,45 +502,35 @@ class Fallback:
         "voilà, perfect", "irie, dat right deh so", «flipa, ha quedado perfecto»): the approval, when
         every other clause is at most `MAX_ASIDE` words, none a verb, a direction, a number or a word
         that turns a meaning (unknown words may be there: an interjection fbcli does not know)."""
-        parts = slots.pieces(text)
-        if len(parts) < 2:
-            return None
-        approvals = []
-        for part in parts:
-            sentence = collapse(normalise(part))
-            try:
-                intent = self.exact(sentence)
-            except Exception:  # noqa: BLE001 - not read: it may be an aside
-                intent = None
-            if intent is not None and intent.kind == "approval":
-                approvals.append((sentence, intent))
-                continue
-            words = [w.lower() for w in _WORD.findall(part)]
-            if intent is not None or len(words) > MAX_ASIDE or any(self._orders(w) for w in words):
-                return None
-        return Candidate(*approvals[-1], SLOTS_DISTANCE) if approvals else None
+        return self._beside(text, lambda j: j["kind"] == "approval",
+                            lambda words: len(words) <= MAX_ASIDE and not any(self._orders(w) for w in words))
 
     def _help_asked(self, text: str) -> Candidate | None:
         """A request for help beside a question about what one may say or do ("what are the controls?
         help", "how to use ah? help", «¿qué puedo decir? ayuda»): the help, when every other clause is a
         question about using fbcli (a question word and a word of use: say, talk, use, controls …)."""
+        return self._beside(text, lambda j: j.get("action") == "help",
+                            lambda words: bool(set(words) & _QUESTION_WORDS and set(words) & _USE_WORDS))
+
+    def _beside(self, text: str, wanted, aside) -> Candidate | None:
+        """The last clause (slots.pieces) the grammar reads with an Intent JSON `wanted` accepts, when
+        there are others and every other clause is one the grammar does not read and whose words
+        (lower case) `aside` accepts; else None."""
         parts = slots.pieces(text)
         if len(parts) < 2:
             return None
-        helps = []
+        found = []
         for part in parts:
             sentence = collapse(normalise(part))
             try:
                 intent = self.exact(sentence)
-            except Exception:  # noqa: BLE001 - not read: it may be the question
+            except Exception:  # noqa: BLE001 - not read: it may be the aside
                 intent = None
-            if intent is not None and intent.to_json().get("action") == "help":
-                helps.append((sentence, intent))
-                continue
-            words = {w.lower() for w in _WORD.findall(part)}
-            if intent is not None or not (words & _QUESTION_WORDS and words & _USE_WORDS):
+            if intent is not None and wanted(intent.to_json()):
+                found.append((sentence, intent))
+            elif intent is not None or not aside([w.lower() for w in _WORD.findall(part)]):
                 return None
-        return Candidate(*helps[-1], SLOTS_DISTANCE) if helps else None
+        return Candidate(*found[-1], SLOTS_DISTANCE) if found else None
 
     def _orders(self, word: str) -> bool:
         """Whether `word` asks or turns something (a verb, a direction or manner, a number, a word that
