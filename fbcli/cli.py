@@ -13,12 +13,13 @@ from fbcli.private import UMASK
 from fbcli.sanitise import visible
 from fbcli.usage import Parser
 
-DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, imprecise "
-               "corrections ('a little more to the left', 'más despacio') and approvals, "
-               "in English and Spanish.")
-DESCRIPTION_ES = ("Enseña a un brazo robot PA-10 simulado hablándole: órdenes, correcciones imprecisas "
-                  "(«un poco más a la izquierda», «a little more to the left») y aprobaciones, "
-                  "en español y en inglés.")
+DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, imprecise corrections\n"
+               "('a little more to the left', 'más despacio') and approvals, in English and Spanish.\n"
+               "With no subcommand: the prompt on a terminal (fbcli repl --help), else a piped script.")
+DESCRIPTION_ES = ("Enseña a un brazo robot PA-10 simulado hablándole: órdenes, correcciones imprecisas\n"
+                  "(«un poco más a la izquierda», «a little more to the left») y aprobaciones, en español\n"
+                  "y en inglés. Sin subcomando: el indicador en un terminal (fbcli repl --help), si no un\n"
+                  "guion por tubería.")
 
 
 #: --seed takes what numpy's generator takes: a whole number 0 <= seed < 2**63.
@@ -92,56 +93,66 @@ def rate_arg(lang: str = "en"):
     return check
 
 
-def _session_options(p: Parser) -> None:
+def _session_options(p: Parser, *, on_a_subcommand: bool = False) -> None:
+    """The options of a session. `on_a_subcommand` (fbcli repl): only those of the interactive
+    prompt, and none set unless given there (what was given before the subcommand stays)."""
     t, lang = p.t, p.lang
-    p.add_argument("--user", default=None, type=name_arg("user", lang, text_only=True), metavar=t("USER", "USUARIO"),
+    not_interactive = ("--json", "--strict", "--voice", "--realtime", "--rate", "--command")
+
+    def add(*names, **kw):
+        if on_a_subcommand:
+            if any(n in not_interactive for n in names):
+                return
+            kw["default"] = argparse.SUPPRESS
+        p.add_argument(*names, **kw)
+    add("--user", default=None, type=name_arg("user", lang, text_only=True), metavar=t("USER", "USUARIO"),
                    help=t("who is teaching (default: $FBCLI_USER, else the OS user)",
                           "quién enseña (por defecto: $FBCLI_USER, si no el usuario del sistema)"))
-    p.add_argument("--db", default=None, type=name_arg("db", lang),
+    add("--db", default=None, type=name_arg("db", lang),
                    help=t("task database: a file or postgresql://user@host:port/dbname "
                           "(default: $FBCLI_DB, else the config's db, else the user data dir)",
                           "base de datos de tareas: un archivo o postgresql://usuario@host:puerto/base "
                           "(por defecto: $FBCLI_DB, si no la db de la configuración, si no el directorio "
                           "de datos del usuario)"))
-    p.add_argument("--model", choices=FAMILIES, default=None,
+    add("--model", choices=FAMILIES, default=None,
                    help=t("family for new parameters", "familia de los parámetros nuevos"))
-    p.add_argument("--rules", choices=("adaptive", "paper"), default=None,
+    add("--rules", choices=("adaptive", "paper"), default=None,
                    help=t("update rules: adaptive (floor, re-widening) or the paper's, literally",
                           "reglas de actualización: adaptive (suelo, re-ensanchado) o las del artículo, al pie de la letra"))
-    p.add_argument("--no-shared-priors", dest="shared_priors", action="store_false", default=None,
+    add("--no-shared-priors", dest="shared_priors", action="store_false", default=None,
                    help=t("a new user's first models come from the library only, not from what other "
                           "users of the same database taught",
                           "los primeros modelos de un usuario nuevo salen solo de la biblioteca, no de lo que "
                           "enseñaron otros usuarios de la misma base de datos"))
-    p.add_argument("--seed", type=seed_arg(lang), default=None, metavar=t("SEED", "SEMILLA"),
+    add("--seed", type=seed_arg(lang), default=None, metavar=t("SEED", "SEMILLA"),
                    help=t("seed for sampling and simulation", "semilla del muestreo y de la simulación"))
-    p.add_argument("--json", action="store_true",
+    add("--json", action="store_true",
                    help=t("one Turn JSON object per input line", "un objeto JSON Turn por línea de entrada"))
-    p.add_argument("--lang", choices=("auto", "en", "es"), default=None,
+    add("--lang", choices=("auto", "en", "es"), default=None,
                    help=t("language of messages (auto: each utterance's; this help: the locale's)",
                           "idioma de los mensajes (auto: el de cada frase; esta ayuda: el del entorno)"))
-    p.add_argument("--gui", action="store_true",
+    add("--gui", action="store_true",
                    help=t("open PyBullet's GUI (needs a display)", "abre la ventana de PyBullet (necesita pantalla)"))
-    p.add_argument("--strict", action="store_true",
+    add("--strict", action="store_true",
                    help=t("piped input: stop at the first line not understood",
                           "entrada por tubería: para en la primera línea que no se entienda"))
-    p.add_argument("--config", default=None, type=name_arg("config", lang),
+    add("--config", default=None, type=name_arg("config", lang),
                    help=t("config file (default: $FBCLI_CONFIG, else the user config dir)",
                           "archivo de configuración (por defecto: $FBCLI_CONFIG, si no el directorio de "
                           "configuración del usuario)"))
-    p.add_argument("--voice", action="store_true",
+    add("--voice", action="store_true",
                    help=t("push-to-talk speech input (extra 'voice')", "entrada de voz pulsando para hablar (extra «voice»)"))
-    p.add_argument("--realtime", action="store_true",
+    add("--realtime", action="store_true",
                    help=t("run the simulation against the wall clock", "la simulación corre al ritmo del reloj"))
-    p.add_argument("--rate", type=rate_arg(lang), default=None, metavar=t("RATE", "RITMO"),
+    add("--rate", type=rate_arg(lang), default=None, metavar=t("RATE", "RITMO"),
                    help=t("with --realtime: speed as a multiple of real time (default 1)",
                           "con --realtime: velocidad en múltiplos del tiempo real (por defecto 1)"))
-    p.add_argument("--plots", choices=("all", "changed", "none"), default=None,
+    add("--plots", choices=("all", "changed", "none"), default=None,
                    help=t("plots after a turn: every parameter, the one that matters (default), or none",
                           "gráficos tras cada turno: todos los parámetros, el que importa (por defecto) o ninguno"))
-    p.add_argument("--verbose", action="store_true",
+    add("--verbose", action="store_true",
                    help=t("show the program and every step in full", "muestra el programa y cada paso completos"))
-    p.add_argument("-c", "--command", dest="commands", action="append", default=None, type=as_text,
+    add("-c", "--command", dest="commands", action="append", default=None, type=as_text,
                    metavar=t("TEXT", "TEXTO"),
                    help=t("say TEXT and exit (repeatable: -c 'put the cube on the shelf' -c OK)",
                           "di TEXTO y termina (repetible: -c \"pon el cubo en la estantería\" -c vale)"))
@@ -171,6 +182,22 @@ EXAMPLES_ES = """ejemplos:
 """
 
 
+REPL_HELP = """Talk to the arm at a prompt: a command ("put the cube on the shelf"), then corrections
+("a little more to the left", "more slowly") until you say OK. Plain `fbcli` does the same; with
+its input piped it reads a script, one utterance a line.
+
+At the prompt: Tab completes what the grammar takes next, Up recalls what was understood,
+"help" or ? lists what it understands, "show program|parameters|history|progress" shows them,
+Ctrl-C stops the arm (twice within a second quits), Ctrl-D or "quit" says goodbye."""
+REPL_HELP_ES = """Habla con el brazo en un indicador: una orden («pon el cubo en la estantería») y luego
+correcciones («un poco más a la izquierda», «más despacio») hasta que digas vale. `fbcli` a secas
+hace lo mismo; con la entrada por tubería lee un guion, una frase por línea.
+
+En el indicador: Tab completa lo que la gramática acepta después, Arriba recupera lo entendido,
+«ayuda» o ? dice lo que entiende, «muestra el programa|los parámetros|el historial|el progreso»
+los muestra, Ctrl-C para el brazo (dos veces en un segundo, sale), Ctrl-D o «salir» se despide."""
+
+
 def build_parser(lang: str = "en") -> Parser:
     """The command line's parser, its help and usage errors in `lang` ("en" | "es")."""
     p = Parser(prog="fbcli", lang=lang, description=DESCRIPTION_ES if lang == "es" else DESCRIPTION,
@@ -179,7 +206,7 @@ def build_parser(lang: str = "en") -> Parser:
     p.add_argument("--version", action="version", version=f"fbcli {__version__}",
                    help=t("show fbcli's version and exit", "muestra la versión de fbcli y termina"))
     _session_options(p)
-    sub = p.add_subparsers(dest="command", metavar="{parse,do,export,import,listen,report,db}")
+    sub = p.add_subparsers(dest="command", metavar="{repl,parse,do,export,import,listen,report,db}")
     db_help = t("task database file", "archivo de la base de datos de tareas")
 
     sp = sub.add_parser("parse", help=t("parse utterances only (no robot, no database)",
@@ -193,6 +220,11 @@ def build_parser(lang: str = "en") -> Parser:
                            "idioma de lo que no se entiende (por defecto: el de cada frase)"))
     sp.add_argument("utterances", nargs="*", type=as_text, metavar=t("utterances", "frases"), help=t("utterances (default: one a line from stdin)",
                                                     "frases (por defecto: una por línea de la entrada)"))
+
+    rq = sub.add_parser("repl", help=t("talk to the arm at a prompt (what fbcli does with no subcommand)",
+                                       "habla con el brazo en un indicador (lo que hace fbcli sin subcomando)"),
+                        description=t(REPL_HELP, REPL_HELP_ES), formatter_class=argparse.RawDescriptionHelpFormatter)
+    _session_options(rq, on_a_subcommand=True)
 
     dp = sub.add_parser("do", help=t("say the utterances given and exit (like -c)",
                                      "di las frases dadas y termina (como -c)"),

@@ -71,3 +71,22 @@ def test_every_text_argument_is_made_valid_text_by_its_type():
     r = p.parse_args(["report", "--task", bad, "--since", bad])
     assert (r.task, r.since) == ("a\ufffdb", "a\ufffdb")
     assert p.parse_args(["--db", bad]).db == bad                       # a path may be any bytes
+
+
+def test_fbcli_repl_is_the_prompt_with_its_own_help_and_the_session_options(run_fbcli):
+    """A newcomer types `fbcli repl --help`: it explains the prompt (it was an invalid choice);
+    `fbcli repl` is what plain `fbcli` does, options before or after the subcommand."""
+    from fbcli.cli import build_parser
+    p = build_parser()
+    a = p.parse_args(["--user", "ana", "--seed", "2", "repl", "--seed", "3", "--lang", "es"])
+    assert (a.command, a.user, a.seed, a.lang) == ("repl", "ana", 3, "es")
+    b = p.parse_args(["--user", "ana", "repl"])
+    assert (b.user, b.seed, b.lang, b.json) == ("ana", None, None, False)       # not reset by the subcommand
+    r = run_fbcli("repl", "--help")
+    assert r.returncode == 0 and r.stdout.startswith("usage: fbcli repl") and "Ctrl-D" in r.stdout
+    assert "--json" not in r.stdout and "Tab completes" in r.stdout
+    es = run_fbcli("--lang", "es", "repl", "--help")
+    assert es.returncode == 0 and es.stdout.startswith("uso: fbcli repl") and "se despide" in es.stdout
+    piped = run_fbcli("--user", "ana", "repl", "--seed", "1", input="show history\n")
+    assert piped.returncode == 0 and "› show history" in piped.stdout and "History:" in piped.stdout
+    assert "fbcli repl --help" in run_fbcli("--help").stdout
