@@ -251,16 +251,10 @@ class Fallback:
         return self._by_fold
 
     def _spelled(self, lang: str):
+        """The grammar's own spelling of a word in `lang` (a respelling rule's candidate must be one:
+        "plan" is not "plant", a near-synonym of the lexicon), else None."""
         by_fold = self._folded()[lang]
-        native = self._native(lang)
-
-        def spelled(word: str) -> str | None:
-            if word in FILLERS:
-                return None                      # a respelling must be a word that means something
-            if native(word):
-                return word
-            return by_fold.get(fold(word))
-        return spelled
+        return lambda word: by_fold.get(fold(word))
 
     def respelled(self, text: str) -> Candidate | None:
         """The utterance as the grammar spells the words of its variety (lexicon.respell: "put di
@@ -286,8 +280,12 @@ class Fallback:
                 intent = self._parser.parse_exact(other)
                 if lower_case_name(intent):
                     return None
-                if self._parser.parse_exact(sentence) == intent:   # the sentence asked about reads the same
-                    return Candidate(sentence, intent, RESPELL_COST)
+                for shown in (sentence, _tidy(other)):     # the sentence asked about must read the same
+                    try:
+                        if self._parser.parse_exact(shown) == intent:
+                            return Candidate(shown, intent, RESPELL_COST)
+                    except Exception:  # noqa: BLE001 - this form does not read: the next
+                        continue
             except Exception:  # noqa: BLE001 - not read as it is: the fallback's rules on it
                 pass
             # as Parser.parse does: from its readings when there are some (the noise they drop would
@@ -329,6 +327,8 @@ class Fallback:
             chosen = self._explained(raw)
         if chosen is None:
             chosen = self._approved(raw)
+        if chosen is None:
+            chosen = self._help_asked(raw)
         if chosen is None and whole and not self._respelling:   # a respelled word is no licence to drop more
             chosen = self._without_strays(raw)
         return chosen
@@ -520,6 +520,28 @@ class Fallback:
                 return None
         return Candidate(*approvals[-1], SLOTS_DISTANCE) if approvals else None
 
+    def _help_asked(self, text: str) -> Candidate | None:
+        """A request for help beside a question about what one may say or do ("what are the controls?
+        help", "how to use ah? help", «¿qué puedo decir? ayuda»): the help, when every other clause is a
+        question about using fbcli (a question word and a word of use: say, talk, use, controls …)."""
+        parts = slots.pieces(text)
+        if len(parts) < 2:
+            return None
+        helps = []
+        for part in parts:
+            sentence = collapse(normalise(part))
+            try:
+                intent = self.exact(sentence)
+            except Exception:  # noqa: BLE001 - not read: it may be the question
+                intent = None
+            if intent is not None and intent.to_json().get("action") == "help":
+                helps.append((sentence, intent))
+                continue
+            words = {w.lower() for w in _WORD.findall(part)}
+            if intent is not None or not (words & _QUESTION_WORDS and words & _USE_WORDS):
+                return None
+        return Candidate(*helps[-1], SLOTS_DISTANCE) if helps else None
+
     def _orders(self, word: str) -> bool:
         """Whether `word` asks or turns something (a verb, a direction or manner, a number, a word that
         turns a meaning); pointing words ("ahí", "there", "that") do not."""
@@ -604,6 +626,12 @@ class Fallback:
             return None
 
 
+# A question about using fbcli, beside a request for help ("what are the controls? help").
+_QUESTION_WORDS = frozenset("what how which wetin wah wat qué que cómo como cuál cuáles".split())
+_USE_WORDS = frozenset("""say talk tell use used using controls commands command words options allowed do type
+speak work works decir digo hablar usar uso usa comandos órdenes ordenes opciones palabras puedo funciona
+escribir hacer""".split())
+
 # Pointing words an aside beside an approval may hold ("ahí, perfecto", "that one, fine").
 _POINTING = frozenset("ahí ahi así asi there that dat this it one so e eso esto".split())
 
@@ -612,6 +640,14 @@ _NOUN_MODIFIERS = frozenset("""
 left right far near top bottom middle centre center front back other end side corner edge upper lower
 izquierda derecha izquierdo derecho fondo centro medio lado borde esquina otro otra
 """.split())
+
+
+def _tidy(text: str) -> str:
+    """A respelt text as it may be shown: no control characters, one space, none before a mark."""
+    return re.sub(r"\s+([,.;:!?…])", r"\1", collapse(_CONTROL_CHARS.sub(" ", text)))
+
+
+_CONTROL_CHARS = re.compile(r"[\x00-\x1f\x7f-\x9f]")
 
 
 def _swapped(word: str) -> list[str]:
