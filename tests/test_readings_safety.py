@@ -31,7 +31,9 @@ def test_a_tag_after_a_repair_marker_is_the_repair(parser, text):
 
 @pytest.mark.parametrize("text", ["left, um, right?", "go left, er, right?"])
 def test_a_tag_after_a_hesitation_does_not_act(parser, text):
-    _never_acts(parser, text)
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is not None and e.value.candidate.intent.direction == 1    # "right?" asked
 
 
 def test_a_tag_after_a_request_is_still_left_out(parser):
@@ -126,6 +128,11 @@ def test_corrections_in_context_on_the_fake_robot(tmp_path):
         x0 = s.handle("a little more to the left").to_json()["robot"]["object_position"][0]
         t = s.handle("left, sorry, right?")
         assert t.ok and t.intent.direction == 1 and t.to_json()["robot"]["object_position"][0] > x0
+        x1 = t.to_json()["robot"]["object_position"][0]
+        t = s.handle("left, um, right?")                          # asked, not acted
+        assert s.pending is not None and s.pending.intent.direction == 1 and t.to_json()["robot"] is None
+        t = s.handle("yes")
+        assert t.ok and t.to_json()["robot"]["object_position"][0] > x1
         x1 = t.to_json()["robot"]["object_position"][0]
         for text in ("plenty", "move it left, jk", "se te fue", "reverse it"):
             t = s.handle(text)

@@ -130,7 +130,8 @@ class Parser:
             return self._parse(norm)
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(norm, e)
-        readings = [] if "?" in text and hesitant_tag(text) else self._readings().read(text)
+        hesitant = "?" in text and hesitant_tag(text)
+        readings = [] if hesitant else self._readings().read(text)
         for reading in readings:
             intent = self._parse_reading(reading)
             if intent is not None:
@@ -140,7 +141,8 @@ class Parser:
             # would only have let the search stretch an out-of-domain request ("oye, pásame la sal")
             # first the utterance in the grammar's spelling of its speaker's variety (fallback.py's
             # `respelled`: "put di cube pon di shelf", «má' pa' la izquierda»), from the text as typed
-            found = self._fallback().respelled(text)
+            found = self._hesitant_target(text, norm) if hesitant else None
+            found = found or self._fallback().respelled(text)
             for reading in readings if found is None else ():
                 if reading.exact_only:
                     continue
@@ -151,6 +153,18 @@ class Parser:
                 found = self.nearest(norm, err.suggestion, clauses=text)
             err.candidate = found or self._spelled(norm, err.suggestion)
         raise err
+
+    def _hesitant_target(self, text: str, norm: str) -> Candidate | None:
+        """"left, um, right?": the direction after the hesitation, to ask about (a self-correction's
+        likelier target; never acted on unasked), when the tag alone is a correction with one."""
+        tag = re.sub(r"[^\w\s]", " ", _TAG_QUESTION.search(text).group()).strip()
+        try:
+            intent = self.parse_exact(tag)
+        except ParseError:
+            return None
+        if intent.kind != "correction" or intent.direction is None:
+            return None
+        return Candidate(tag, intent, spelling.distance(norm, tag))
 
     # ------------------------------------------------------------------ readings (readings.py)
     def _readings(self) -> Readings:
