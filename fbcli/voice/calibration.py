@@ -1,6 +1,6 @@
 """The confidence's fitted numbers (fbcli/voice/confidence.py), written by scripts/calibrate_voice.py.
 
-Fitted on 899 decoded rows of the calibration part of the fixtures (espeak-ng, flite /
+Fitted on 900 decoded rows of the calibration part of the fixtures (espeak-ng, flite /
 festival voices, people; conditions clean, white20, white10, babble20, babble10); bench/voice.py reports on the held
 part. bands: (estimated SNR below, act, act_risky, confirm); act 1.0: never acts (too few rows).
 """
@@ -8,14 +8,14 @@ import math
 
 CALIBRATION = {
     "features": ['ratio', 'phone_error', 'word_ratio_min', 'frames_per_phone', 'uncovered', 'log_phones'],
-    "mean": [-23.716138, 0.73208, -0.071833, 9.408197, 0.04683, 2.530857],
-    "scale": [11.571201, 0.168166, 0.022105, 2.988001, 0.063411, 0.520374],
-    "weights": [1.477633, -0.621878, -0.105132, -0.254417, -0.200223, -1.053317],
-    "bias": -0.316378,
+    "mean": [-23.749215, 0.732368, -0.071907, 9.40893, 0.046711, 2.53195],
+    "scale": [11.588424, 0.168098, 0.022094, 2.987788, 0.063395, 0.521234],
+    "weights": [1.489792, -0.622157, -0.094285, -0.269111, -0.19289, -1.061248],
+    "bias": -0.320277,
     "bands": [
-        [9.0, 1.0, 1.0, 0.066013],
-        [17.0, 0.952253, 0.988936, 0.066013],
-        [30.0, 0.964967, 0.991964, 0.070602],
-        [math.inf, 0.964115, 0.991763, 0.267804],
+        [9.0, 1.0, 1.0, 0.066175],
+        [17.0, 0.952328, 0.988954, 0.066175],
+        [30.0, 0.964415, 0.991834, 0.070804],
+        [math.inf, 0.965425, 0.992072, 0.273641],
     ],
 }
