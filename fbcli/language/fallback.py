@@ -354,8 +354,12 @@ class Fallback:
         if found is None:
             return None
         before, after = found
-        if not all(self.known(w.lower()) for w in _WORD.findall(before)):
+        said = _WORD.findall(before)
+        if not all(self.known(w.lower()) for w in said):
             return None
+        asked = before.rsplit("?", 1)[0] if "?" in before else ""
+        if _WORD.search(asked) and self._part(asked, 0.0) is None:
+            return None      # a question of its own before the repair, not a request ("is it safe here? sorry, no, left")
         return self._part(after, REPAIR_COST)
 
     def _noun_like(self, word: str) -> bool:
