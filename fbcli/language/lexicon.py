@@ -299,7 +299,7 @@ highah higher | hiyer higher | hire higher | hier higher | hyer higher | lowah l
 closah closer | closa closer | hardah harder | harda harder | softah softer | tightah tighter
 furthah further | bettah better | lo low | loe low | weigh way | whey way | aweigh away | awae away
 two too | tu to | knot not | nott not | naw no | nae no | nah no
-dinnae don't | dinna don't | doan don't | don' don't | aye yes | yep yes | yup yes | yeh yeah
+dinnae don't | dinna don't | doan don't | dun don't | neva never | nevah never | don' don't | aye yes | yep yes | yup yes | yeh yeah
 gud good | gd good | gewd good | gr8 great | grt great | noice nice | nais nice | perf perfect | fyn fine
 stap stop | stahp stop | sthap stop | gud good | kool cool | kewl cool | tanks thanks | tenk thanks | tenks thanks
 bak back | bac back | frunt front | nex next | jus just | juss just | hol hold | han hand

@@ -7,9 +7,11 @@ from typing import TYPE_CHECKING
 
 from fbcli.language import grammar, repair, spelling
 from fbcli.language.build import IntentBuilder
+from fbcli.language.edges import retracts
 from fbcli.language.errors import ParseError
 from fbcli.language.fallback import Candidate, Fallback, nearest
 from fbcli.language.intent import Intent, lower_case_name
+from fbcli.language.lexicon import RESPELLINGS
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
 from fbcli.language.tokens import fold, join, match_before, phrase_index, tokenise
@@ -19,6 +21,10 @@ if TYPE_CHECKING:
     from fbcli.language.readings import Reading, Readings
 
 _WORD_CHAR = re.compile(r"\w")
+# "thanks a lot", «muchas gracias»: a courtesy whose amount word the grammar would read as a bare
+# elliptical correction (repeat the last one by a lot); only a comparative makes it one
+_COURTESY = frozenset("thanks thank thx ty cheers gracias".split())
+_COMPARATIVES = frozenset("more less again mas menos otra".split())
 _MAX_FIXES = 3
 # Words of the grammar that may stand inside a name of several words ("María del Carmen"),
 # though not at its end; any other word of the grammar there ends the name ("I am Ana go home").
@@ -90,6 +96,23 @@ def _self_standing(intent: Intent) -> bool:
     return intent.kind == "correction" and not intent.elliptical and intent.direction is not None
 
 
+_NEGATIONS = frozenset({"don't", "never", "nunca"})
+
+
+def _negated(tokens: list[str]) -> bool:
+    """Whether a word fbcli does not know is a variety's spelling of a negation ("doan", "dinnae",
+    "neva": lexicon.RESPELLINGS), which the nearest-sentence search would otherwise drop."""
+    return any(RESPELLINGS[lang].get(t.lower(), ("",))[0] in _NEGATIONS
+               for t in tokens for lang in ("en", "es") if t.lower() in RESPELLINGS[lang])
+
+
+def _thanks_only(norm: str) -> bool:
+    """Whether a bare elliptical correction was read from a courtesy ("thanks a lot", «muchas
+    gracias», "thank you very much"): a thanks word and no comparative."""
+    words = {fold(w) for w in norm.lower().split()}
+    return bool(words & _COURTESY) and not words & _COMPARATIVES
+
+
 class Parser:
     """The bilingual grammar, loaded once; `parse` is pure and safe to call again and again."""
 
@@ -113,6 +136,17 @@ class Parser:
         return self._parse_text(text, fallback=False)
 
     def _parse_text(self, text: str, fallback: bool) -> Intent:
+        intent = self._read_text(text, fallback)
+        if getattr(intent, "elliptical", False) and _thanks_only(normalise(text)):
+            shown = collapse(normalise(text))
+            raise ParseError(
+                f"'{shown}' is a thanks, not a correction: say 'a lot more' to repeat the last "
+                "correction by a lot. Nothing was done.",
+                f"«{shown}» es un agradecimiento, no una corrección: di «mucho más» para repetir "
+                "la última corrección mucho. No se ha hecho nada.", lang=intent.lang)
+        return intent
+
+    def _read_text(self, text: str, fallback: bool) -> Intent:
         if not isinstance(text, str):
             raise ParseError("An utterance must be text.", "Una frase debe ser texto.")
         if len(text) > MAX_CHARS:
@@ -136,6 +170,9 @@ class Parser:
             intent = self._parse_reading(reading)
             if intent is not None:
                 return intent
+        if fallback and (retracts(tokenise(text)) or _negated(tokenise(text))):
+            fallback = False     # "move it left, jk": taken back; "doan move it left": a negation the
+            #                      search would drop as an unknown word; nothing to ask about either
         if fallback:
             # the fallback searches from the readings when there are some: the noise they dropped
             # would only have let the search stretch an out-of-domain request ("oye, pásame la sal")
