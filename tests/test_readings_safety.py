@@ -160,39 +160,32 @@ def test_the_other_way_first_has_its_own_message(tmp_path, text, lang, words):
 
 @pytest.mark.parametrize("said", ["thanks a lot", "a lot, thanks", "thanks a ton", "thanks so much", "thanks very much",
                                   "muchas gracias", "gracias, mucho", "mil gracias"])
-def test_a_thanks_is_never_a_bare_correction(said):
+def test_a_thanks_is_never_a_bare_correction(parser, said):
     """"thanks a lot" / «muchas gracias» hold an amount word the grammar reads as a bare elliptical
     correction (repeat the last one by a lot): refused, with what to say instead; nothing acts."""
-    from fbcli.language import Parser
-    from fbcli.language.errors import ParseError
     with pytest.raises(ParseError) as e:
-        Parser().parse(said)
+        parser.parse(said)
     assert e.value.candidate is None or not getattr(e.value.candidate.intent, "elliptical", False)
 
 
 @pytest.mark.parametrize("said", ["a bit more, thanks", "thanks, a lot more", "gracias, mucho más", "a lot"])
-def test_a_correction_said_with_thanks_still_is_one(said):
-    from fbcli.language import Parser
-    assert Parser().parse(said).kind == "correction"
+def test_a_correction_said_with_thanks_still_is_one(parser, said):
+    assert parser.parse(said).kind == "correction"
 
 
 @pytest.mark.parametrize("said", ["move it left, jk", "put it on the shelf, just kidding", "pon el cubo en la mesa, es broma"])
-def test_a_retraction_is_not_asked_about_either(said):
+def test_a_retraction_is_not_asked_about_either(parser, said):
     """Taken back: nothing acts, and no "did you mean" invites a yes to what was taken back."""
-    from fbcli.language import Parser
-    from fbcli.language.errors import ParseError
     with pytest.raises(ParseError) as e:
-        Parser().parse(said)
+        parser.parse(said)
     assert e.value.candidate is None
 
 
 @pytest.mark.parametrize("said", ["doan move it lef", "doan move it left", "dinnae move it left", "neva go left",
                                   "dun push so hard"])
-def test_a_varietys_negation_is_never_dropped_into_a_proposal(said):
+def test_a_varietys_negation_is_never_dropped_into_a_proposal(parser, said):
     """The search would drop "doan" as an unknown word and ask "move it left?", the opposite of what
     was said: a variety's spelling of a negation (lexicon.RESPELLINGS) stops the proposal."""
-    from fbcli.language import Parser
-    from fbcli.language.errors import ParseError
     with pytest.raises(ParseError) as e:
-        Parser().parse(said)
+        parser.parse(said)
     assert e.value.candidate is None

@@ -102,8 +102,7 @@ _NEGATIONS = frozenset({"don't", "never", "nunca"})
 def _negated(tokens: list[str]) -> bool:
     """Whether a word fbcli does not know is a variety's spelling of a negation ("doan", "dinnae",
     "neva": lexicon.RESPELLINGS), which the nearest-sentence search would otherwise drop."""
-    return any(RESPELLINGS[lang].get(t.lower(), ("",))[0] in _NEGATIONS
-               for t in tokens for lang in ("en", "es") if t.lower() in RESPELLINGS[lang])
+    return any(RESPELLINGS[lang].get(t.lower(), ("",))[0] in _NEGATIONS for t in tokens for lang in ("en", "es"))
 
 
 def _thanks_only(norm: str) -> bool:
@@ -170,7 +169,7 @@ class Parser:
             intent = self._parse_reading(reading)
             if intent is not None:
                 return intent
-        if fallback and (retracts(tokenise(text)) or _negated(tokenise(text))):
+        if fallback and (retracts(tokens := tokenise(text)) or _negated(tokens)):
             fallback = False     # "move it left, jk": taken back; "doan move it left": a negation the
             #                      search would drop as an unknown word; nothing to ask about either
         if fallback:
