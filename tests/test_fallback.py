@@ -81,6 +81,13 @@ WRITER_FLOORS = {
     "paraphrases_w9.tsv": (150, 77, 138, 2),
     "paraphrases_w10.tsv": (150, 42, 138, 0),
     "paraphrases_w11.tsv": (150, 105, 144, 1),
+    # w12 … w16: held out in session 7 (paraphrases_fresh_w12.tsv …), scored once at a16f8fe, tuned on from
+    # session 8; floors at e70af71, one row under its exact and first-ask counts
+    "paraphrases_w12.tsv": (150, 100, 135, 4),
+    "paraphrases_w13.tsv": (150, 70, 118, 5),
+    "paraphrases_w14.tsv": (150, 87, 125, 0),
+    "paraphrases_w15.tsv": (150, 105, 134, 2),
+    "paraphrases_w16.tsv": (150, 88, 124, 3),
 }
 
 
