@@ -173,6 +173,31 @@ def test_a_correction_said_with_thanks_still_is_one(parser, said):
     assert parser.parse(said).kind == "correction"
 
 
+@pytest.mark.parametrize("said", ["a lot thanks", "very much thank you", "mucho gracias", "a lot cheers"])
+def test_the_grammar_takes_no_thanks_after_a_bare_amount(parser, said):
+    """The grammar's own rule (bare_amount: no courtesy trailer after it), with no reading at all."""
+    with pytest.raises(ParseError):
+        parser.parse_exact(said)
+    assert parser.parse_exact(said.replace("thank you", "please").replace("cheers", "please")
+                              .replace("thanks", "please").replace("gracias", "por favor")).elliptical
+
+
+@pytest.mark.parametrize("said", ["a lot, much appreciated", "much appreciated, a lot", "un poco, te lo agradezco"])
+def test_any_thanks_left_out_is_judged_as_the_grammar_s_trailer(parser, said):
+    """A thanks phrase the readings leave out at an edge comes back as the grammar's trailer, so a
+    bare amount beside it is no correction ('much appreciated' was read as 'a lot' and acted)."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    assert e.value.candidate is None or not getattr(e.value.candidate.intent, "elliptical", False)
+
+
+@pytest.mark.parametrize("said", ["not far enough, thanks", "keep going, thanks", "almost there, thanks", "2 cm, thanks",
+                                  "again, thanks", "otra vez, gracias", "thanks, keep going"])
+def test_an_elliptical_correction_that_says_more_keeps_its_thanks(parser, said):
+    """Only a bare amount word is refused beside a thanks: these say what to do (more of the same)."""
+    assert parser.parse(said).elliptical
+
+
 @pytest.mark.parametrize("said", ["move it left, jk", "put it on the shelf, just kidding", "pon el cubo en la mesa, es broma"])
 def test_a_retraction_is_not_asked_about_either(parser, said):
     """Taken back: nothing acts, and no "did you mean" invites a yes to what was taken back."""

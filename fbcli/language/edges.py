@@ -102,6 +102,9 @@ DANGER_ES = DANGER | {"o"}          # «o» = or; the English tag "o" (Nigerian 
 _JUST = frozenset({"no mas"})
 # words that say something alone (thanks = an approval) but only courtesy or urgency at an edge
 COURTESY = frozenset(fold(w) for w in "please thanks thank cheers gracias now ahora porfa ya favor".split())
+# words of a thanks: a phrase with one, dropped at an edge, comes back as the grammar's courtesy
+# trailer (Stripped.thanks), which may not follow a bare amount ("thanks a lot" is no correction)
+THANKS = frozenset(fold(w) for w in "thanks thank thx ty tq ta cheers appreciated appreciate gracias agradezco".split())
 
 
 def _split(block: str) -> list[str]:
@@ -119,6 +122,7 @@ class Stripped:
     tokens: list[str]
     dropped: dict[str, int]
     danger: bool = False      # a DANGER word was dropped at the start
+    thanks: str | None = None  # the language of a thanks phrase dropped ("en" / "es"), if any
 
 
 class Edges:
@@ -163,10 +167,14 @@ class Edges:
             self._meaningful[key] = self._means(key)
         return self._meaningful[key]
 
-    def _count(self, seg: list[str], dropped: dict[str, int]) -> None:
-        lang = self._lang.get(tuple(fold(w) for w in seg))
+    def _count(self, seg: list[str], acc: Stripped) -> None:
+        """Count the dropped phrase `seg` in `acc` (its language, and whether it thanks)."""
+        words = tuple(fold(w) for w in seg)
+        lang = self._lang.get(words)
         if lang:
-            dropped[lang] += 1
+            acc.dropped[lang] += 1
+        if acc.thanks is None and set(words) & THANKS:
+            acc.thanks = lang or "en"
 
     def edge_phrases(self, tokens: list[str], lang: str | None = None) -> list[list[str]] | None:
         """The edge phrases `tokens` is made of (in `lang`'s lists; default: the last strip's), when
@@ -191,7 +199,7 @@ class Edges:
         «pa'l» (para el)."""
         self.lead, self.tail, self.any = self._lists[lang]
         self._danger = DANGER_ES if lang == "es" else DANGER
-        dropped = {"en": 0, "es": 0}
+        acc = Stripped([], {"en": 0, "es": 0})
         kept = []
         for c in _clauses(tokens):
             phrases = self.edge_phrases(c)
@@ -199,20 +207,20 @@ class Edges:
                 kept.append(c)
             else:
                 for seg in phrases:
-                    self._count(seg, dropped)
+                    self._count(seg, acc)
         rest = [t for c in kept for t in c]
         if not kept:
             # every clause edge material ("mate, ok"): only the lead and tail rules below apply
-            rest, dropped = list(tokens), {"en": 0, "es": 0}
+            rest, acc = list(tokens), Stripped([], {"en": 0, "es": 0})
         elif self.edge_phrases(rest) and any(fold(w) in self._danger for w in rest):
             # a direction word left alone ("right, good morning"): no request
             return Stripped(list(tokens), {"en": 0, "es": 0})
         out = rest
-        out, danger = self._strip_lead(out, dropped)
-        out = self._strip_tail(out, dropped)
-        return Stripped(out, dropped, danger)
+        out, acc.danger = self._strip_lead(out, acc)
+        acc.tokens = self._strip_tail(out, acc)
+        return acc
 
-    def _strip_lead(self, toks: list[str], dropped) -> tuple[list[str], bool]:
+    def _strip_lead(self, toks: list[str], acc: Stripped) -> tuple[list[str], bool]:
         danger = False
         while True:
             while toks and not is_word(toks[0]):
@@ -232,10 +240,10 @@ class Edges:
                     return toks, danger
                 k, seg = k2, toks[:k2]
             danger = danger or any(fold(w) in self._danger for w in seg)
-            self._count(seg, dropped)
+            self._count(seg, acc)
             toks = toks[k:]
 
-    def _strip_tail(self, toks: list[str], dropped) -> list[str]:
+    def _strip_tail(self, toks: list[str], acc: Stripped) -> list[str]:
         while True:
             end = len(toks)
             while end and not is_word(toks[end - 1]):
@@ -249,7 +257,7 @@ class Edges:
             words = [fold(w) for w in seg]
             if any(w in self._danger for w in words) and " ".join(words) not in _JUST and "?" not in toks[end:]:
                 return toks
-            self._count(seg, dropped)
+            self._count(seg, acc)
             toks = toks[:end - k] + toks[end:]
 
 

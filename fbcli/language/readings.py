@@ -55,6 +55,9 @@ class Reading:
     danger: bool = False     # a word that may mean a direction was dropped at the start ("right, …")
     exact_only: bool = False  # taken only if it parses: the fallback never searches from it (an
                               # unknown word it left out is the fallback's own stray to judge)
+    thanks: str | None = None  # a thanks left out at an edge, as the grammar's courtesy trailer
+                               # ("thanks" / "gracias"): parsed back after the text (Parser), so that
+                               # the grammar judges it ("thanks a lot" is no bare amount)
 
 
 class Readings:
@@ -101,18 +104,18 @@ class Readings:
             x = self._rework(rep.before, lang)
             y = self._rework(rep.after, lang)
             only_edges = self.edges.edge_phrases(rep.before, lang) is not None     # "oh, sorry, …"
-            out.append(Reading(join(y[0]), y[1], "" if only_edges else join(x[0]), y[2]))
+            out.append(Reading(join(y[0]), y[1], "" if only_edges else join(x[0]), y[2], thanks=y[3]))
         if rep is not None and not rep.apology:
             return out
-        whole, dropped, danger = self._rework(tokens, lang)
+        whole, dropped, danger, thanks = self._rework(tokens, lang)
         if _content(whole) != _content(tokens):
-            out.append(Reading(join(whole), dropped, None, danger))
+            out.append(Reading(join(whole), dropped, None, danger, thanks=thanks))
         # for an exact parse only (the fallback's search keeps the words as typed): "Robbie, …";
         # "it is good", "do not squeeze it so hard" as the grammar's contractions
         bare = unknown_edge_clauses(whole, self._says_nothing)
         for alt in (bare, contracted(bare, self.variants.english) if lang != "es" else bare):
             if alt != whole and all(alt != r.text.split() for r in out):
-                out.append(Reading(join(alt), dropped, None, danger, exact_only=True))
+                out.append(Reading(join(alt), dropped, None, danger, exact_only=True, thanks=thanks))
         out += self._contrast(tokens, lang)
         return out
 
@@ -130,10 +133,12 @@ class Readings:
         x = self._rework(before, lang)[0]
         if self.edges.edge_phrases(x, lang) is None and self._kind(join(x)) != "approval":
             return []
-        y, dropped, danger = self._rework(after, lang)
-        return [Reading(join(y), dropped, None, danger, exact_only=True)]
+        y, dropped, danger, thanks = self._rework(after, lang)
+        return [Reading(join(y), dropped, None, danger, exact_only=True, thanks=thanks)]
 
-    def _rework(self, tokens: list[str], lang: str | None) -> tuple[list[str], dict, bool]:
+    def _rework(self, tokens: list[str], lang: str | None) -> tuple[list[str], dict, bool, str | None]:
+        """The reworked tokens, the dropped edge words per language, whether a DANGER word was
+        dropped at the start, and the courtesy trailer for a thanks dropped at an edge (or None)."""
         tokens = self.variants.rework(_once(_without_courtesy(_without_symbols(tokens))), lang)
         s = self.edges.strip(tokens, lang or "en")
         toks = [self._word(t, lang) for t in s.tokens]
@@ -146,7 +151,8 @@ class Readings:
         if lang != "en":
             s2.tokens = overshoot_alone(s2.tokens)        # «te pasaste, mae»: its vocative gone now
         dropped = {k: s.dropped[k] + s2.dropped[k] for k in s.dropped}
-        return s2.tokens, dropped, s.danger or s2.danger
+        thanked = s.thanks or s2.thanks
+        return s2.tokens, dropped, s.danger or s2.danger, _TRAILER.get(thanked)
 
     def _says_nothing(self, word: str) -> bool:
         """Whether `word` is no word of the grammar nor of the lexicon (a synonym, a verb, a word
@@ -187,6 +193,8 @@ class Readings:
 
 
 _SWAP_INDEX = phrase_index(_SWAPS)
+# the grammar's courtesy trailer per language of a thanks dropped at an edge (grammar: _thanks)
+_TRAILER = {"en": "thanks", "es": "gracias"}
 
 
 def _swapped(tokens: list[str]) -> list[str]:
