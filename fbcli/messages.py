@@ -66,6 +66,16 @@ MESSAGES: dict[str, tuple[str, str]] = {
                      "and nothing was learned.",
                      "No hay sitio para mover {obj_es} hacia ahí: {other_es} está en medio. No se ha movido "
                      "nada ni se ha aprendido nada."),
+    "undo_room_nearest": ("(The {other} lies where the {obj} was, so I took the nearest free spot.)",
+                          "(Donde estaba {obj_es} ahora está {other_es}, así que he tomado el sitio libre más cercano.)"),
+    "undo_no_room": ("The {other} lies where the {obj} was, and there is no free room near it. Nothing moved and "
+                     "nothing was undone.",
+                     "Donde estaba {obj_es} ahora está {other_es}, y no queda sitio libre cerca. No se ha movido "
+                     "nada ni se ha deshecho nada."),
+    "undo_blocked": ("There is no room to move the {obj} back: the {other} is in the way. Nothing moved and "
+                     "nothing was undone.",
+                     "No hay sitio para devolver {obj_es}: {other_es} está en medio. No se ha movido nada ni se "
+                     "ha deshecho nada."),
     "robot_failed": ("The robot could not do that: {why}", "El robot no ha podido hacerlo: {why}"),
     "undone": ("Undid '{what}': {param} is back to centre {center:.3f}, dispersion {dispersion:.3f}.",
                "He deshecho «{what}»: {param} vuelve al centro {center:.3f}, dispersión {dispersion:.3f}."),

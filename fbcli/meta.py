@@ -14,6 +14,7 @@ import time
 import unicodedata
 from typing import Callable
 
+from fbcli import planning
 from fbcli.domain import FAMILIES, FAMILY_ES, TASKS, bare_es
 from fbcli.errors import DialogueError
 from fbcli.language.intent import Meta
@@ -128,9 +129,16 @@ def undo(s, text: str, m: Meta, lang: str) -> Steps:
     """Revert the user's last feedback or reset on this task (all parameters it changed) from the
     log; with no task in hand, or right after a `reset all`, the last one on any task."""
     run = s.run
-    latest = s.db.undoable(s.user)                   # on any task: a `reset all` is undone from anywhere
-    every = latest is not None and latest.kind == "reset" and (latest.intent or {}).get("arg") == "all"
-    ev = s.db.undo(s.user, None if run is None or every else run.task, utterance=text, session=s.log_session())
+    session = s.log_session()                        # before the transaction: a rollback must not take its row
+    with s.db.transaction():                         # what is undone is the event whose way back was checked
+        latest = s.db.undoable(s.user)               # on any task: a `reset all` is undone from anywhere
+        every = latest is not None and latest.kind == "reset" and (latest.intent or {}).get("arg") == "all"
+        task = None if run is None or every else run.task
+        back = _way_back(s, run, s.db.undoable(s.user, task))
+        if back is not None and back.refused:        # no room to take the object back: nothing changes
+            return s._turn(text, lang, say("undo_" + back.outcome, lang, obj=run.args["object"], other=back.in_the_way),
+                           ok=False, intent=m, room=back.to_json())
+        ev = s.db.undo(s.user, task, utterance=text, session=session)
     if ev is None:
         return s._turn(text, lang, say("nothing_to_undo" if run else "nothing_to_undo_any", lang), ok=False,
                        intent=m)
@@ -140,9 +148,9 @@ def undo(s, text: str, m: Meta, lang: str) -> Steps:
     if run is None:
         return s._turn(text, lang, _undone_message(s, ev, None, lang), intent=m)
     old_values = dict(run.values)
-    if ev.args_key == run.args_key and ev.param in run.values and ev.value_before is not None \
-            and ev.kind in ("position", "accuracy"):
+    if _reverts_value(run, ev):
         run.values[ev.param] = float(ev.value_before)
+        run.values.update(back.values if back is not None else {})     # beside what lies at the old spot
     changes = _reload_models(s, old_values)
     steps = []
     if s._robot is not None and run.values != old_values:
@@ -150,8 +158,27 @@ def undo(s, text: str, m: Meta, lang: str) -> Steps:
             steps = yield Move(s.robot, "move_held", (run.robot_values(),))
         else:
             s.robot.set_values(run.robot_values())
-    return s._turn(text, lang, _undone_message(s, ev, run, lang), intent=m, changes=tuple(changes),
-                   steps=tuple(steps))
+    msg = _undone_message(s, ev, run, lang)
+    if back is not None:
+        msg += " " + say("undo_room_nearest" if back.outcome == "nearest" else "room_stopped_beside", lang,
+                         obj=run.args["object"], other=back.in_the_way)
+    return s._turn(text, lang, msg, intent=m, changes=tuple(changes), steps=tuple(steps),
+                   room=back.to_json() if back is not None else None)
+
+
+def _reverts_value(run, ev) -> bool:
+    """Undoing `ev` puts one of the run's values back (a position or accuracy feedback on its key)."""
+    return ev is not None and ev.args_key == run.args_key and ev.param in run.values \
+        and ev.value_before is not None and ev.kind in ("position", "accuracy")
+
+
+def _way_back(s, run, ev):
+    """How undoing `ev` takes the held object back past what lies at the place now (planning.way_back),
+    or None: it moves no held object, or its old spot and the way there are free."""
+    if run is None or s._robot is None or run.phase != "window" or not _reverts_value(run, ev):
+        return None
+    room = s._room(run)
+    return None if room is None else planning.way_back(run, room, ev.param, float(ev.value_before))
 
 
 def _reload_models(s, old_values: dict[str, float]) -> list[ParamChange]:

@@ -1,6 +1,7 @@
 """Planning: a command becomes a TaskRun — the task's program and this user's parameter models."""
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -15,6 +16,7 @@ DEFAULT_PLACE = {"store": "shelf"}        # give's place ("operator") comes from
 DEFAULT_OBJECT = {"press": "button"}
 PLACE_XY = ("place.x", "place.y")
 REDRAWS = 20                  # draws of a place after the first before the nearest free point is taken
+MIN_MOVE = 0.001              # m: with less room than this on its way, a move of the held object moves nothing
 
 
 @dataclass
@@ -181,3 +183,49 @@ def room_to_move(run: TaskRun, room, name: str, value: float) -> tuple[float, st
         return None
     point, thing = hit
     return run.specs[name].from_world(point[PLACE_XY.index(name)]), thing
+
+
+@dataclass(frozen=True)
+class WayBack:
+    """Where an undo takes the object back to, when something lies at its old spot or on the way
+    there (Turn JSON "room"): `values` the place values to use (normalised), empty when refused."""
+
+    in_the_way: str                  # what lies at the old spot, or on the way there
+    outcome: str                     # "nearest" | "stopped_beside" (moved) | "no_room" | "blocked" (refused)
+    values: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def refused(self) -> bool:
+        return not self.values
+
+    def to_json(self) -> dict[str, Any]:
+        return {"in_the_way": self.in_the_way, "outcome": self.outcome}
+
+
+def way_back(run: TaskRun, room, name: str, value: float) -> WayBack | None:
+    """An undo that moves the held object back to `name` = `value` (normalised), checked as a
+    placement and a correction are: None when the old spot and the straight way to it are free (or
+    `name` is not place.x / place.y). An old spot where something lies now becomes the free point of
+    the parameters' domains nearest to it (as a taught place: free_place), or "no_room" when there is
+    none; a way that meets something stops beside it (as room_to_move), or is "blocked" with less
+    than MIN_MOVE of room."""
+    if name not in PLACE_XY or not all(n in run.values for n in PLACE_XY):
+        return None
+    start = _xy(run)
+    end = tuple(run.specs[n].to_world(value) if n == name else w for n, w in zip(PLACE_XY, start))
+    there = room.occupant(*end)
+    outcome = "nearest" if there is not None else None
+    if there is not None:
+        spans = [sorted(run.specs[n].to_world(d) for d in run.specs[n].domain) for n in PLACE_XY]
+        end = room.nearest_free(*end, *spans)
+        if end is None:
+            return WayBack(there, "no_room")
+    hit = room.in_the_way(start, end)
+    if hit is not None:
+        end, there = hit
+        if math.dist(start, end) < MIN_MOVE:
+            return WayBack(there, "blocked")
+        outcome = "stopped_beside"
+    if outcome is None:
+        return None
+    return WayBack(there, outcome, {n: run.specs[n].clip(run.specs[n].from_world(w))[0] for n, w in zip(PLACE_XY, end)})

@@ -247,3 +247,81 @@ def test_the_room_is_told_in_spanish(session):
     t = session.handle("pon los alicates en la estantería")
     assert t.ok and t.message.startswith("(He soltado la llave inglesa sin aprender nada.) (como me enseñaste: ")
     assert "(Pero ahí está el destornillador, así que he tomado el sitio libre más cercano.)" in t.message
+
+
+# -- undo takes a tool back only where there is room --------------------------------------------
+@BOTH
+def test_undo_never_puts_a_tool_back_on_another(session):
+    """Undo moved the held tool back to its old spot without looking: onto a tool laid there since.
+    Now the old spot is checked as a placement is: taken, the tool goes to the nearest free spot."""
+    robot = session.robot
+    _teach(session, "screwdriver", 0.8)                   # held at x = 0.728 m
+    assert session.handle("put the screwdriver on the shelf").ok
+    old = robot.object_position("screwdriver")
+    assert session.handle("5 cm more to the left").ok     # to 0.678 m
+    _lay(robot, "wrench", old[0] + 0.02, old[1], SHELF.surface)   # 2 cm beside the old spot: on it
+    wrench = robot.object_position("wrench")
+    assert session.robot.room("shelf", "screwdriver").occupant(old[0], old[1]) == "wrench"
+    t = session.handle("undo")
+    assert t.ok, t.message
+    j = t.to_json()
+    assert j["room"] == {"in_the_way": "wrench", "outcome": "nearest"}
+    assert t.message.endswith("(The wrench lies where the screwdriver was, so I took the nearest free spot.)")
+    x = j["parameters"]["place.x"]
+    assert x["center"] == pytest.approx(0.8)              # the correction is undone
+    assert 0.678 < x["world"] < old[0] - 0.04             # the free spot nearest the old one, this side
+    assert robot.room("shelf", "screwdriver").occupant(x["world"], old[1]) is None
+    assert robot.object_position("screwdriver")[0] == pytest.approx(x["world"], abs=0.005)
+    assert session.handle("OK").ok                        # let go there, beside the wrench
+    assert _boxes_apart(robot, "screwdriver", "wrench") > 0.0             # without the room: touching it,
+    assert robot.object_position("wrench") == pytest.approx(wrench, abs=1e-3)   # pushed 7 mm away
+    assert robot.object_position("screwdriver")[2] == pytest.approx(
+        SHELF.surface + layout.OBJECTS["screwdriver"].height / 2, abs=0.004)
+
+
+def test_undo_with_no_room_to_go_back_says_so_and_changes_nothing(session):
+    """On the kinematic robot (tools may be laid anywhere there): the wrench on the old spot, the
+    pliers round the one the screwdriver is held at, so no point of the shelf is free."""
+    robot = session.robot
+    _teach(session, "screwdriver", 0.8)
+    assert session.handle("put the screwdriver on the shelf").ok
+    old = robot.object_position("screwdriver")
+    assert session.handle("5 cm more to the left").ok
+    here = robot.object_position("screwdriver")
+    _lay(robot, "wrench", old[0], old[1], SHELF.surface)
+    _lay(robot, "pliers", here[0] - 0.04, here[1], SHELF.surface)
+    assert robot.room("shelf", "screwdriver").nearest_free(old[0], old[1], SHELF.x, SHELF.y) is None
+    before = (session.db.undoable("ana", "store"), dict(session.run.values), dict(session.run.models))
+    t = session.handle("undo")
+    assert not t.ok and t.to_json()["room"] == {"in_the_way": "wrench", "outcome": "no_room"}
+    assert t.message == ("The wrench lies where the screwdriver was, and there is no free room near it. "
+                         "Nothing moved and nothing was undone.")
+    assert (session.db.undoable("ana", "store"), dict(session.run.values), dict(session.run.models)) == before
+    assert robot.object_position("screwdriver") == pytest.approx(here)
+    es = session.handle("deshaz")
+    assert not es.ok and es.message == ("Donde estaba el destornillador ahora está la llave inglesa, y no queda "
+                                        "sitio libre cerca. No se ha movido nada ni se ha deshecho nada.")
+    _lay(robot, "pliers", 0.60, 0.10, SHELF.surface)      # taken away: the undo goes through
+    assert session.handle("undo").ok and session.db.undoable("ana", "store") != before[0]
+
+
+def test_the_way_back_is_checked_as_a_placement_and_a_correction_are():
+    """planning.way_back: free (None), the old spot taken (the nearest free point), the way there
+    meeting something (stopped beside it), no free point or no room that way (refused)."""
+    run = _shelf_run(0.5, 0.002)
+    run.values["place.x"] = run.specs["place.x"].from_world(0.62)
+    y = run.world("place.y")
+    back = lambda things, x: planning.way_back(run, Room.around("shelf", FOOT, things), "place.x",  # noqa: E731
+                                               run.specs["place.x"].from_world(x))
+    assert back([], 0.72) is None
+    assert planning.way_back(run, Room("shelf"), "place.z", 0.9) is None
+    taken = back([("wrench", ((0.735, 0.765), (y - 0.1, y + 0.1)))], 0.72)     # blocks x > 0.685
+    assert (taken.in_the_way, taken.outcome) == ("wrench", "nearest") and not taken.refused
+    assert run.specs["place.x"].to_world(taken.values["place.x"]) == pytest.approx(0.685, abs=1e-5)
+    way = back([("cube", ((0.675, 0.685), (y - 0.02, y + 0.02)))], 0.74)       # blocks 0.625 .. 0.735
+    assert (way.in_the_way, way.outcome) == ("cube", "stopped_beside")
+    assert run.specs["place.x"].to_world(way.values["place.x"]) == pytest.approx(0.625, abs=1e-5)
+    side = back([("cube", ((0.6705, 0.6805), (y - 0.02, y + 0.02)))], 0.74)    # blocks 0.6205 .. 0.7305
+    assert (side.in_the_way, side.outcome, side.refused) == ("cube", "blocked", True)
+    full = back([("wrench", ((0.60, 0.63), (0.2, 0.4))), ("pliers", ((0.70, 0.73), (0.2, 0.4)))], 0.72)
+    assert (full.in_the_way, full.outcome, full.values) == ("pliers", "no_room", {})
