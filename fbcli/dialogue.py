@@ -28,7 +28,7 @@ from fbcli.domain import LENGTH_UNITS, POSITION_PARAM
 from fbcli.errors import DialogueError, FbcliError, ParseError, RobotError
 from fbcli.language import Parser
 from fbcli.language.intent import Command, Correction, Intent
-from fbcli.messages import delta_text, param_name, quote, robot_failed, say, world_text
+from fbcli.messages import delta_text, param_name, quote, robot_failed, say, shift_text, world_text
 from fbcli.params import accuracy_feedback, approve, model_from_dict, position_feedback
 from fbcli.params.choose import TAUGHT, value_to_use
 from fbcli.params.pool import pool
@@ -330,10 +330,11 @@ class Session:
         else:
             msg = say("picked", lang, obj=run.args["object"])
         notes = self._origin_notes(run, lang)
-        if placement is not None:                 # what lay where the place was drawn (or taught)
-            taught = placement.outcome == "nearest" and placement.draws == 1    # nothing could be drawn
-            notes.append(say("room_taught" if taught else "room_" + placement.outcome, lang,
-                             other=placement.in_the_way))
+        if placement is not None and placement.taught:      # the taught place was taken: where it went
+            notes.append(say("room_taught", lang, obj=run.args["object"], other=placement.in_the_way,
+                             how=shift_text(placement.first, placement.to, lang)))
+        elif placement is not None:               # what lay where the place was drawn
+            notes.append(say("room_" + placement.outcome, lang, other=placement.in_the_way))
         return " ".join(notes + [msg])     # what to do next stays last
 
     @staticmethod

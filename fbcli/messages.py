@@ -58,8 +58,14 @@ MESSAGES: dict[str, tuple[str, str]] = {
                      "nearest free spot.)",
                      "(Donde saqué el lugar estaba {other_es} y cada vez que lo saqué había algo, así que he "
                      "tomado el sitio libre más cercano.)"),
-    "room_taught": ("(But the {other} lies there, so I took the nearest free spot.)",
-                    "(Pero ahí está {other_es}, así que he tomado el sitio libre más cercano.)"),
+    "room_taught": ("(The place you taught me for the {obj} is taken: the {other} lies there. I took the "
+                    "nearest free spot instead, {how}.)",
+                    "(El sitio que me enseñaste para {obj_es} está ocupado: ahí está {other_es}. En su lugar "
+                    "he tomado el sitio libre más cercano, {how}.)"),
+    "room_taught_show": ("Not as you taught: {params}. The {other} lies at the place you taught me for the {obj}, "
+                         "so I took the nearest free spot, {how}.",
+                         "No como me enseñaste: {params}. En el sitio que me enseñaste para {obj_es} está "
+                         "{other_es}, así que he tomado el sitio libre más cercano, {how}."),
     "room_stopped_beside": ("The {other} is in the way: I stopped beside it.",
                             "Está en medio {other_es}: me he detenido a su lado."),
     "room_blocked": ("There is no room to move the {obj} that way: the {other} is in the way. Nothing moved "
@@ -421,6 +427,30 @@ def robot_failed(step, lang: str) -> str:
     """"The robot could not do that: …" for a failed StepResult, its error in `lang`."""
     why = step_error(step.error, lang) or (step_name(step.op, lang) if lang == "es" else step.op)
     return say("robot_failed", lang, why=why)
+
+
+# A move on the table along x and y, as words: (English +, English -), (Spanish +, Spanish -).
+SHIFT_WORDS = {"place.x": (("to the right", "to the left"), ("a la derecha", "a la izquierda")),
+               "place.y": (("farther", "closer"), ("más lejos", "más cerca"))}
+SHIFT_MIN = 0.0005      # m: a coordinate that moved less than this is not said to have moved
+
+
+def shift_text(first, to, lang: str) -> str:
+    """How far and which way a place moved on the table, from world (x, y) `first` to `to`, with
+    where it is now: "3.3 cm to the right (place x +0.721 m)" / «3.3 cm a la derecha (la x del
+    lugar en +0.721 m)»."""
+    parts, where = [], []
+    for name, a, b in zip(SHIFT_WORDS, first, to):
+        d = float(b) - float(a)
+        if abs(d) < SHIFT_MIN:
+            continue
+        en, es = SHIFT_WORDS[name]
+        words = es if lang == "es" else en
+        parts.append(f"{abs(d) * 100:.1f} cm {words[0] if d > 0 else words[1]}")
+        where.append(f"{param_name(name, lang)} {'en ' if lang == 'es' else ''}{float(b):+.3f} m")
+    if not parts:
+        return "a menos de 1 mm" if lang == "es" else "less than 1 mm away"
+    return f"{and_list(parts, lang)} ({', '.join(where)})"
 
 
 def world_text(spec, x: float) -> str:

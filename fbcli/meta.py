@@ -18,7 +18,7 @@ from fbcli.domain import FAMILIES, FAMILY_ES, TASKS, bare_es
 from fbcli.errors import DialogueError
 from fbcli.language.intent import Meta
 from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, and_list, count, event_word, label,
-                            param_label, param_name, program_lines, say, task_name,
+                            param_label, param_name, program_lines, say, shift_text, task_name,
                             task_phrase)
 from fbcli.params import Update, convert, model_from_dict
 from fbcli.report.progress import progress_lines
@@ -264,8 +264,21 @@ def show(s, text: str, m: Meta, lang: str) -> Turn:
     if what == "program":
         return s._turn(text, lang, label("program", lang) + ":", intent=m,
                        lines=tuple(program_lines(run.program_text, lang)))
-    changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "show") for n in run.values)
-    return s._turn(text, lang, label("parameters", lang) + ":", intent=m, changes=changes)
+    changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "show", source=run.sources.get(n),
+                                use=run.uses.get(n)) for n in run.values)
+    return s._turn(text, lang, label("parameters", lang) + ":", intent=m, changes=changes,
+                   lines=_not_as_taught(run, lang))
+
+
+def _not_as_taught(run, lang: str) -> tuple[str, ...]:
+    """The line under `show parameters` while the run's place is the nearest free spot to a taught
+    place that was taken (the note the command said: fbcli/messages.py "room_taught"), else none."""
+    placed = run.placement
+    if placed is None or not placed.taught or not placed.still_used(run):
+        return ()
+    return (say("room_taught_show", lang, obj=run.args["object"], other=placed.in_the_way,
+                params=and_list([param_name(n, lang) for n in placed.taught], lang),
+                how=shift_text(placed.first, placed.to, lang)),)
 
 
 def _history(s, text: str, m: Meta, lang: str) -> Turn:

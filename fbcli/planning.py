@@ -15,6 +15,7 @@ DEFAULT_PLACE = {"store": "shelf"}        # give's place ("operator") comes from
 DEFAULT_OBJECT = {"press": "button"}
 PLACE_XY = ("place.x", "place.y")
 REDRAWS = 20                  # draws of a place after the first before the nearest free point is taken
+MOVED = "moved"               # a place coordinate's use once moved off what lay there (free_place, "nearest")
 
 
 @dataclass
@@ -31,9 +32,10 @@ class TaskRun:
     values: dict[str, float] = field(default_factory=dict)   # name -> normalised value in use
     phase: str = "window"                # "window" (feedback window) | "done"
     sources: dict[str, str] = field(default_factory=dict)    # name -> "learned" | "lab" | "default"
-    uses: dict[str, str] = field(default_factory=dict)       # name -> "sampled" | "taught"
+    uses: dict[str, str] = field(default_factory=dict)       # name -> "sampled" | "taught" | "moved"
     lab_users: int = 0                   # how many other users the lab priors pooled
     object_x: float | None = None        # place.x of the object when planned (decides "the other end")
+    placement: "Placement | None" = None # how the place was kept clear of what lay there (free_place)
 
     def world(self, name: str) -> float:
         return float(self.specs[name].to_world(self.values[name]))
@@ -125,9 +127,24 @@ class Placement:
     in_the_way: str                  # what lay at the first place drawn
     outcome: str                     # "redrawn" | "nearest" | "no_room"
     draws: int                       # places drawn, the first included
+    first: tuple[float, float] | None = None   # world (x, y), m: the first place drawn (or taught)
+    to: tuple[float, float] | None = None      # world (x, y), m: the free place used (None: no_room)
+    taught: tuple[str, ...] = ()     # the taught coordinates moved to the nearest free point
 
     def to_json(self) -> dict[str, Any]:
-        return {"in_the_way": self.in_the_way, "outcome": self.outcome, "draws": self.draws}
+        out = {"in_the_way": self.in_the_way, "outcome": self.outcome, "draws": self.draws}
+        if self.first is not None:
+            out["from"] = [round(w, 6) for w in self.first]
+        if self.to is not None:
+            out["to"] = [round(w, 6) for w in self.to]
+        if self.taught:
+            out["taught"] = list(self.taught)
+        return out
+
+    def still_used(self, run: "TaskRun") -> bool:
+        """Whether `run`'s place is still the free place this Placement chose: in its feedback window,
+        with no correction since (an OK teaches it)."""
+        return self.to is not None and run.phase == "window" and all(abs(run.world(n) - w) < 1e-9 for n, w in zip(PLACE_XY, self.to))
 
 
 def _xy(run: TaskRun) -> tuple[float, float]:
@@ -141,9 +158,11 @@ def free_place(run: TaskRun, room, rng, rules: str, redraws: int = REDRAWS) -> P
     are drawn again from their models (III.C, the injected `rng`), up to `redraws` times: the first
     free one is a draw conditioned on free room. A taught coordinate (used at its centre) is never
     drawn again; when nothing can be drawn, or every draw met something, the place becomes the free
-    point of the parameters' domains nearest to the first one drawn; when there is none, the values
+    point of the parameters' domains nearest to the first one drawn, and each coordinate it changed
+    is used as MOVED (`run.uses`; the Placement names the taught ones); when there is none, the values
     are left as first drawn and the outcome is "no_room" (the caller moves nothing). `run.values`
-    then holds the values the robot will use, which are the ones any later update sees."""
+    then holds the values the robot will use, which are the ones any later update sees, and
+    `run.placement` the Placement returned."""
     if not all(n in run.values for n in PLACE_XY):
         return None
     first = _xy(run)
@@ -156,16 +175,26 @@ def free_place(run: TaskRun, room, rng, rules: str, redraws: int = REDRAWS) -> P
         for n in again:
             run.values[n] = value_to_use(run.models[n], run.specs[n], rng, rules).value
         if room.occupant(*_xy(run)) is None:
-            return Placement(in_the_way, "redrawn", k + 2)
+            run.placement = Placement(in_the_way, "redrawn", k + 2, first, _xy(run))
+            return run.placement
     draws = 1 + (redraws if again else 0)
     spans = [sorted(run.specs[n].to_world(d) for d in run.specs[n].domain) for n in PLACE_XY]
     near = room.nearest_free(*first, *spans)
     if near is None:
         run.values.update(drawn)
-        return Placement(in_the_way, "no_room", draws)
+        run.placement = Placement(in_the_way, "no_room", draws, first)
+        return run.placement
+    taught = []
     for n, w in zip(PLACE_XY, near):
+        if abs(w - first[PLACE_XY.index(n)]) < 1e-6:     # this coordinate was free: kept as drawn
+            run.values[n] = drawn[n]
+            continue
         run.values[n] = run.specs[n].clip(run.specs[n].from_world(w))[0]
-    return Placement(in_the_way, "nearest", draws)
+        if run.values[n] != drawn[n]:
+            taught += [n] if run.uses.get(n) == TAUGHT else []
+            run.uses[n] = MOVED
+    run.placement = Placement(in_the_way, "nearest", draws, first, _xy(run), tuple(taught))
+    return run.placement
 
 
 def room_to_move(run: TaskRun, room, name: str, value: float) -> tuple[float, str] | None:

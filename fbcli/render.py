@@ -300,7 +300,8 @@ def _turn_lines(turn, style: Style, scene) -> list[str]:
     if listing or turn.table:
         out += fit([turn.message], width)
         out += table_lines(turn.table, width)
-        out += fit(turn.lines, width)
+        if events != {"show"}:                  # under `show parameters` its note follows the rows
+            out += fit(turn.lines, width)
     out += _changes(turn, changes, style, scene, lang)
     if not (listing or turn.table):
         out += fit([turn.message], width)
@@ -351,6 +352,8 @@ def _changes(turn, changes, style: Style, scene, lang: str) -> list[str]:
         out += fit([values_line(changes, lang)], width)
     else:
         out += param_rows(changes, style, lang)
+    if events == {"show"}:                      # `show parameters`: what the rows' values are
+        out += fit(list(turn.lines), width)
     if style.plots == "none":
         return out
     show_all = style.plots == "all" or events == {"show"}

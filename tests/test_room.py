@@ -11,7 +11,9 @@ from fake_robot import FakeRobot
 
 from fbcli import planning
 from fbcli.dialogue import Session
+from fbcli.messages import shift_text
 from fbcli.params import model_from_dict, new_model
+from fbcli.render import Style, render_turn
 from fbcli.robot import Robot, layout
 from fbcli.robot.room import CLEARANCE, Room, footprint, spec_box
 from taskdb import TaskDB, load_library
@@ -155,9 +157,27 @@ def test_a_tool_is_never_let_go_on_top_of_another(session):
     t = session.handle("put the wrench on the shelf")
     assert t.ok, t.message
     j = t.to_json()
-    assert j["room"] == {"in_the_way": "screwdriver", "outcome": "nearest", "draws": 1}
-    assert "(as you taught me: place x, place y, place z) (But the screwdriver lies there, so I took the " \
-           "nearest free spot.) Holding the wrench" in t.message
+    room = j["room"]
+    assert {k: room[k] for k in ("in_the_way", "outcome", "draws", "taught")} == \
+        {"in_the_way": "screwdriver", "outcome": "nearest", "draws": 1, "taught": ["place.x"]}
+    assert room["from"][0] == pytest.approx(session.run.specs["place.x"].to_world(sx), abs=1e-6)
+    assert room["to"] == pytest.approx([j["parameters"]["place.x"]["world"], j["parameters"]["place.y"]["world"]])
+    assert room["from"][1] == room["to"][1]                    # only x had to move
+    # what is said: the taught place was taken, and where the tool went instead; place x is not "as taught"
+    shift = (room["to"][0] - room["from"][0]) * 100
+    assert shift > 0
+    assert f"(as you taught me: place y, place z) (The place you taught me for the wrench is taken: the " \
+           f"screwdriver lies there. I took the nearest free spot instead, {shift:.1f} cm to the right " \
+           f"(place x {room['to'][0]:+.3f} m).) Holding the wrench" in t.message
+    assert [j["parameters"][n]["use"] for n in ("place.x", "place.y", "place.z")] == ["moved", "taught", "taught"]
+    shown = session.handle("show parameters")                 # show says the same, and its JSON too
+    assert shown.lines == (f"Not as you taught: place x. The screwdriver lies at the place you taught me for "
+                           f"the wrench, so I took the nearest free spot, {shift:.1f} cm to the right "
+                           f"(place x {room['to'][0]:+.3f} m).",)
+    assert shown.to_json()["parameters"]["place.x"]["use"] == "moved"
+    rows = render_turn(shown, Style(plots="none"))
+    note = next(i for i, row in enumerate(rows) if row.startswith("Not as you taught: place x."))
+    assert rows[note - 1].startswith("  force")                # under the rows
     used = j["parameters"]["place.x"]
     assert used["value"] != pytest.approx(sx, abs=1e-3)
     ok = session.handle("OK")
@@ -168,6 +188,34 @@ def test_a_tool_is_never_let_go_on_top_of_another(session):
     assert _boxes_apart(robot, "wrench", "screwdriver") > 0.0
     assert robot.object_position("wrench")[2] == pytest.approx(
         SHELF.surface + layout.OBJECTS["wrench"].height / 2, abs=0.004)     # on the shelf, not on the screwdriver
+    assert session.handle("show parameters").lines == ()      # approved: that spot is what is taught now
+
+
+def test_a_taken_taught_place_is_said_in_spanish_and_show_says_it_until_the_place_moves(session):
+    assert session.handle("pon el destornillador en la estantería").ok
+    assert session.handle("vale").ok
+    _teach(session, "wrench", session.run.values["place.x"], session.run.values["place.y"])
+    t = session.handle("pon la llave inglesa en la estantería")
+    room = t.to_json()["room"]
+    shift = (room["to"][0] - room["from"][0]) * 100
+    assert "(como me enseñaste: la y del lugar, la z del lugar) (El sitio que me enseñaste para la llave " \
+           "inglesa está ocupado: ahí está el destornillador. En su lugar he tomado el sitio libre más " \
+           f"cercano, {shift:.1f} cm a la derecha (la x del lugar en {room['to'][0]:+.3f} m).) Sostengo" in t.message
+    assert "enseñaste: la x" not in t.message
+    shown = session.handle("muestra los parámetros")
+    assert shown.lines == ("No como me enseñaste: la x del lugar. En el sitio que me enseñaste para la llave "
+                           "inglesa está el destornillador, así que he tomado el sitio libre más cercano, "
+                           f"{shift:.1f} cm a la derecha (la x del lugar en {room['to'][0]:+.3f} m).",)
+    assert session.handle("un poco más a la derecha").ok
+    assert session.handle("muestra los parámetros").lines == ()    # corrected: no longer that spot
+
+
+def test_a_shift_is_said_along_both_axes_and_never_as_nothing():
+    assert shift_text((0.60, 0.30), (0.62, 0.285), "en") == \
+        "2.0 cm to the right and 1.5 cm closer (place x +0.620 m, place y +0.285 m)"
+    assert shift_text((0.60, 0.30), (0.59, 0.32), "es") == \
+        "1.0 cm a la izquierda y 2.0 cm más lejos (la x del lugar en +0.590 m, la y del lugar en +0.320 m)"
+    assert shift_text((0.60, 0.30), (0.6001, 0.30), "en") == "less than 1 mm away"
 
 
 def _lay(robot, obj: str, x: float, y: float, surface: float) -> None:
@@ -246,4 +294,5 @@ def test_the_room_is_told_in_spanish(session):
     _teach(session, "pliers", 0.3)                       # where the screwdriver and the wrench lie
     t = session.handle("pon los alicates en la estantería")
     assert t.ok and t.message.startswith("(He soltado la llave inglesa sin aprender nada.) (como me enseñaste: ")
-    assert "(Pero ahí está el destornillador, así que he tomado el sitio libre más cercano.)" in t.message
+    assert "(El sitio que me enseñaste para los alicates está ocupado: ahí está el destornillador. En su lugar " \
+           "he tomado el sitio libre más cercano, " in t.message
