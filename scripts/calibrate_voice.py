@@ -103,14 +103,23 @@ def decoded(jobs: int = 2, verbose: bool = True, *, conditions=None, part: str |
 
 
 def relabel(row: dict, fx) -> dict:
-    """The row with the labels of the manifest as it is now (a label is not part of decoding), and
-    the evidence's `log_phones` where it was decoded before there was one (it is the hypothesis'
-    phone count: the same from its text as the decoder computes it)."""
-    row = {**row, "in_grammar": fx.in_grammar, "right": evaluate.matches(fx.expected, row["intent"]),
+    """The row with the labels of the manifest as it is now and the intent today's parser makes of
+    what was heard (neither is part of decoding: a relabelled fixture or a grammar change that
+    leaves the spoken FSG as it was needs no new decoding), and the evidence's `log_phones` where it
+    was decoded before there was one (it is the hypothesis' phone count: the same from its text as
+    the decoder computes it)."""
+    intent = evaluate.intent_of(row["heard"], _parse)
+    row = {**row, "intent": intent, "in_grammar": fx.in_grammar, "right": evaluate.matches(fx.expected, intent),
            "part": fx.part}
     if row["evidence"] is not None and len(row["evidence"]) == 5:
         row["evidence"] = [*row["evidence"], math.log(max(_phone_count(row["heard"]), 1))]
     return row
+
+
+@functools.lru_cache(maxsize=None)
+def _parse(text: str):
+    from fbcli.language import parse
+    return parse(text)
 
 
 @functools.cache

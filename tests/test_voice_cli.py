@@ -3,10 +3,12 @@ from __future__ import annotations
 
 import io
 import json
+import os
 import sys
 from pathlib import Path
 
 import pytest
+from subprocess_budget import Budget, wait_until
 
 DATA = Path(__file__).parent / "data" / "voice"
 
@@ -23,7 +25,7 @@ def voice_cache() -> dict:
 def test_listen_json_one_answer_per_file(run_fbcli, tmp_path, voice_cache):
     files = [str(DATA / "ok_okay.wav"), str(DATA / "oog_time.wav"), str(tmp_path / "missing.wav"),
              str(DATA / "pos_x_l5.wav")]
-    r = run_fbcli("listen", "--wav", *files, "--json", env=voice_cache)
+    r = run_fbcli("listen", "--wav", *files, "--json", env=voice_cache, timeout=None)
     lines = [json.loads(x) for x in r.stdout.splitlines()]
     assert [a["file"] for a in lines] == files
     assert lines[0]["ok"] and lines[0]["outcome"] == "act" and lines[0]["intent"]["kind"] == "approval"
@@ -37,16 +39,16 @@ def test_listen_json_one_answer_per_file(run_fbcli, tmp_path, voice_cache):
 
 @pytest.mark.audio
 def test_listen_text_output(run_fbcli, voice_cache):
-    r = run_fbcli("listen", "--wav", str(DATA / "ok_okay.wav"), env=voice_cache)
+    r = run_fbcli("listen", "--wav", str(DATA / "ok_okay.wav"), env=voice_cache, timeout=None)
     assert r.returncode == 0, r.stderr
     assert 'heard "ok"' in r.stdout and "approval" in r.stdout
-    unsure = run_fbcli("listen", "--wav", str(DATA / "pos_x_l5.wav"), env=voice_cache)
+    unsure = run_fbcli("listen", "--wav", str(DATA / "pos_x_l5.wav"), env=voice_cache, timeout=None)
     assert unsure.returncode == 1 and "[would ask to confirm]" in unsure.stdout, unsure.stdout
 
 
 @pytest.mark.slow
 def test_listen_spanish_says_no_model_and_how_to_add_one(run_fbcli):
-    r = run_fbcli("listen", "--wav", str(DATA / "ok_ok.wav"), "--lang", "es")
+    r = run_fbcli("listen", "--wav", str(DATA / "ok_ok.wav"), "--lang", "es", timeout=None)
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert "modelo acústico" in r.stderr and "FBCLI_VOICE_MODEL_ES" in r.stderr
 
@@ -80,9 +82,7 @@ def test_voice_session_without_a_device_says_so(tmp_path):
     from fbcli.voice import session_voice
     from fbcli.voice.errors import VoiceError
     try:
-        rec = session_voice.find_recorder()
-        rec.start()
-        rec.stop()
+        session_voice.find_recorder().probe()
         pytest.skip("this machine has a sound input device")
     except VoiceError:
         pass
@@ -147,7 +147,6 @@ def _spawn_voice(tmp_path, env_extra: dict, *args: str):
     """`fbcli --voice` in a subprocess (_voice_env): (proc, output so far, wait_for, reader)."""
     import subprocess
     import threading
-    import time
     env = _voice_env(tmp_path, env_extra)
     proc = subprocess.Popen([sys.executable, "-m", "fbcli", "--voice", "--seed", "0", *args], stdin=subprocess.PIPE,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env, cwd=tmp_path)
@@ -156,20 +155,16 @@ def _spawn_voice(tmp_path, env_extra: dict, *args: str):
     reader.start()
 
     def wait_for(cond, what):
-        end = time.monotonic() + 300
-        while not cond():
-            assert proc.poll() is None or cond(), f"fbcli exited waiting for {what}: {''.join(out)}"
-            assert time.monotonic() < end, f"timed out waiting for {what}: {''.join(out)}"
-            time.sleep(0.05)
+        wait_until(cond, proc.pid, what, alive=lambda: proc.poll() is None, output=lambda: "".join(out))
 
     return proc, out, wait_for, reader
 
 
 def _finish(proc, reader) -> None:
-    """Close fbcli's input (Ctrl-D) and wait for it to end (killed if it does not)."""
+    """Close fbcli's input (Ctrl-D) and wait for it to end (killed if it does not, within its budget)."""
     try:
         proc.stdin.close()
-        proc.wait(timeout=300)
+        wait_until(lambda: proc.poll() is not None, proc.pid, "fbcli to end")
     finally:
         if proc.poll() is None:
             proc.kill()
@@ -217,8 +212,9 @@ def test_push_to_talk_hears_a_whole_long_utterance(tmp_path, voice_cache):
 QUEUE_RECORDER = r'''#!{python}
 """A stand-in for sox's `rec` that plays the next WAV of a queue each time it is started.
 
-FAKE_QUEUE names a text file of WAV paths, one a line ("-": nothing, e.g. for the start-up
-probe); each start takes the first line off. The samples are written at once, then it waits.
+FAKE_QUEUE names a text file of WAV paths, one a line ("-": 20 ms of silence, e.g. for the
+start-up probe: a device streams at once); each start takes the first line off. The samples are
+written at once, then it waits.
 """
 import os, sys, time, wave
 q = os.environ["FAKE_QUEUE"]
@@ -228,6 +224,8 @@ open(q, "w").write("".join(x + "\n" for x in rest))
 if first != "-":
     with wave.open(first, "rb") as w:
         os.write(1, w.readframes(w.getnframes()))
+else:
+    os.write(1, bytes(640))
 open(os.environ["FAKE_QUEUE"] + ".played", "a").write(first + "\n")
 time.sleep(600)
 '''
@@ -344,40 +342,51 @@ def test_voice_repl_in_a_terminal_asks_and_a_typed_yes_or_no_answers(tmp_path, o
     played = tmp_path / "queue.txt.played"
     env = _voice_env(tmp_path, {"FAKE_QUEUE": str(queue), "COLUMNS": "100", "LINES": "40", **voice_cache})
     child = pexpect.spawn(sys.executable, ["-m", "fbcli", "--voice", "--seed", "0"], env=env, cwd=str(tmp_path),
-                          encoding="utf-8", timeout=300, dimensions=(40, 100))
+                          encoding="utf-8", timeout=None, dimensions=(40, 100))
     prompt = "fbcli (voice)> "
+
+    def expect(pattern, exact: bool = True) -> None:
+        """child.expect within fbcli's CPU budget (subprocess_budget), not a wall-clock timeout."""
+        budget = Budget(child.pid)
+        while True:
+            try:
+                (child.expect_exact if exact else child.expect)(pattern, timeout=0.5)
+                return
+            except pexpect.TIMEOUT:
+                why = budget.exceeded()
+                assert why is None, f"gave up waiting for {pattern!r}: fbcli {why}: {child.before}"
 
     def speak() -> None:
         import time
         before = len(played.read_text().splitlines())
         child.sendline("")
-        child.expect("listening")
-        while len(played.read_text().splitlines()) == before:
-            time.sleep(0.05)
+        expect("listening")
+        wait_until(lambda: len(played.read_text().splitlines()) > before, child.pid, "the recording",
+                   alive=child.isalive)
         time.sleep(0.3)
         child.sendline("")
 
     try:
-        child.expect("Press Enter to speak")
-        child.expect_exact(prompt)
+        expect("Press Enter to speak")
+        expect(prompt)
         child.sendline("put the screwdriver on the shelf")
-        child.expect_exact(prompt)
+        expect(prompt)
         speak()
-        child.expect_exact(f"Did you say '{heard}'? (yes / no)")
+        expect(f"Did you say '{heard}'? (yes / no)")
         asked = child.before
-        child.expect_exact(prompt)
+        expect(prompt)
         asked += child.before
         child.sendline("yes")
-        child.expect_exact(prompt)
+        expect(prompt)
         acted = child.before
         speak()
-        child.expect_exact(f"Did you say '{heard}'? (yes / no)")
-        child.expect_exact(prompt)
+        expect(f"Did you say '{heard}'? (yes / no)")
+        expect(prompt)
         child.sendline("no")
-        child.expect_exact("Dropped.")
-        child.expect_exact(prompt)
+        expect("Dropped.")
+        expect(prompt)
         child.sendeof()
-        child.expect(pexpect.EOF)
+        expect(pexpect.EOF, exact=False)
     finally:
         child.close(force=True)
     assert f'heard: "{heard}"' in asked and "1 step" not in asked and "Moved" not in asked, asked  # no move
@@ -385,3 +394,37 @@ def test_voice_repl_in_a_terminal_asks_and_a_typed_yes_or_no_answers(tmp_path, o
     assert "Dropped." not in acted and "Did you say" not in acted, acted
     assert "Traceback" not in asked + acted
     assert child.exitstatus == 0
+
+
+SLOW_RECORDER = r'''#!{python}
+"""A recorder that takes a while to start (a loaded machine), then streams and marks that it did."""
+import os, sys, time
+time.sleep(1.0)
+os.write(1, bytes(640))
+open(os.environ["FAKE_STREAMED"], "w").close()
+time.sleep(600)
+'''
+
+
+def test_device_probe_waits_for_a_slow_recorder_to_stream(tmp_path, monkeypatch):
+    """The start-up probe waits until the recorder streams (or exits): a recorder slow to start is
+    not stopped before it runs (the probe used to stop it after a fixed 0.2 s, and a queue of
+    recordings in tests/test_voice_cli.py lost its first entry on a loaded machine)."""
+    from fbcli.voice import session_voice
+    _install_recorder(tmp_path, SLOW_RECORDER)
+    monkeypatch.setenv("FAKE_STREAMED", str(tmp_path / "streamed"))
+    monkeypatch.setenv("PATH", f"{tmp_path / 'bin'}:{os.environ['PATH']}")
+    session_voice.find_recorder().probe()
+    assert (tmp_path / "streamed").exists()
+
+
+def test_device_probe_refuses_a_recorder_that_exits_or_never_streams(tmp_path, monkeypatch):
+    from fbcli.voice import session_voice
+    from fbcli.voice.errors import VoiceError
+    monkeypatch.setenv("PATH", f"{tmp_path / 'bin'}:{os.environ['PATH']}")
+    _install_recorder(tmp_path, '#!{python}\nimport sys\nsys.stderr.write("no such device\\n")\nsys.exit(1)\n')
+    with pytest.raises(VoiceError, match="no such device"):
+        session_voice.find_recorder().probe()
+    _install_recorder(tmp_path, "#!{python}\nimport time\ntime.sleep(600)\n")
+    with pytest.raises(VoiceError, match="gave no sound"):
+        session_voice.find_recorder().probe(wait_s=0.5)

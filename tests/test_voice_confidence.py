@@ -134,3 +134,16 @@ def test_understand_refuses_what_cannot_be_acted_on_whatever_the_confidence():
         assert u.outcome == "refuse" and u.intent is None and u.error("en").startswith("not understood")
     with pytest.raises(ParseError):
         parse("what time is it")
+
+
+def test_a_decoded_row_today_s_parser_refuses_is_refused_in_the_figures():
+    """evaluate.outcome_of (bench/voice.py, the calibration) refuses, as understand does, a row whose
+    heard text the parser no longer takes (decoded rows are cached across grammar changes)."""
+    from fbcli.voice import evaluate
+    from fbcli.voice.decoder import default_calibration
+    cal = default_calibration()
+    row = {"heard": "what time is it", "evidence": [0.0, 0.0, 0.0, 8.0, 0.0, 2.0], "intent": {"kind": "approval"},
+           "truncated": False, "snr_db": 99.0}
+    assert evaluate.outcome_of(row, cal, parse) == "refuse"
+    assert evaluate.intent_of("what time is it", parse) is None
+    assert evaluate.intent_of("a little more to the left", parse)["axis"] == "x"

@@ -87,13 +87,18 @@ def matches(expected: Any, intent: dict | None) -> bool:
     return isinstance(expected, dict) and intent is not None and all(intent.get(k) == v for k, v in expected.items())
 
 
+def intent_of(heard: str, parse) -> dict | None:
+    """The JSON of what `parse` makes of a hypothesis (None: empty or refused)."""
+    try:
+        return parse(heard).to_json() if heard else None
+    except ParseError:
+        return None
+
+
 def decode(recognizer, fx: Fixture, condition: str, others: list[Fixture], parse) -> dict:
     """One fixture through the recogniser: heard, its intent, the evidence, SNR, timings."""
     r = recognizer.recognise(noisy(fx, condition, others))
-    try:
-        intent = parse(r.heard).to_json() if r.heard else None
-    except ParseError:
-        intent = None
+    intent = intent_of(r.heard, parse)
     e = r.evidence
     return {"set": fx.set, "file": fx.file, "condition": condition, "part": fx.part,
             "in_grammar": fx.in_grammar, "heard": r.heard, "intent": intent,
@@ -140,10 +145,12 @@ def outcome_of(row: dict, calibration, parse, holding: bool = False) -> str:
     """act / confirm / refuse for a decoded row under `calibration` (fbcli.voice.understand's rules)."""
     if not row["heard"] or row["evidence"] is None or row["intent"] is None or row["truncated"]:
         return "refuse"
+    try:
+        intent = parse(row["heard"])
+    except ParseError:              # the parser of today refuses what an older one took: refused, as understand does
+        return "refuse"
     e = Evidence(*row["evidence"], snr_db=row["snr_db"])
-    c = calibration.confidence(e)
-    risky = is_risky(parse(row["heard"]), holding)
-    return calibration.decide(c, row["snr_db"], risky)
+    return calibration.decide(calibration.confidence(e), row["snr_db"], is_risky(intent, holding))
 
 
 def tally(rows: Iterable[dict], calibration, parse) -> dict[str, int]:

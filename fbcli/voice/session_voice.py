@@ -29,6 +29,7 @@ RECORDERS = (
     ("rec", ["rec", "-q", "-t", "raw", "-r", "16000", "-c", "1", "-b", "16", "-e", "signed-integer", "-"]),
     ("arecord", ["arecord", "-q", "-t", "raw", "-f", "S16_LE", "-r", "16000", "-c", "1"]),
 )
+PROBE_WAIT_S = 10.0   # a recorder that neither streams nor exits in this long counts as no device
 
 
 def no_recorder() -> VoiceError:
@@ -68,10 +69,29 @@ class Recorder:
         self._reader.start()
         time.sleep(0.2)
         if self.proc.poll() is not None:             # died at once: no device
-            detail = (self.proc.stderr.read() or b"").decode(errors="replace").strip().splitlines()
-            self._finish(self.proc)
-            self.proc = None
-            raise no_device(detail[-1] if detail else f"{self.argv[0]} exited")
+            self._died()
+
+    def _died(self) -> None:
+        detail = (self.proc.stderr.read() or b"").decode(errors="replace").strip().splitlines()
+        self._finish(self.proc)
+        self.proc = None
+        raise no_device(detail[-1] if detail else f"{self.argv[0]} exited")
+
+    def probe(self, wait_s: float = PROBE_WAIT_S) -> None:
+        """Check the device once: start the recorder and wait until it delivers sound or exits (no
+        device), then stop it. A fixed pause was not enough: on a loaded machine a recorder that
+        had not yet started was stopped before it could do either. `wait_s`: how long a recorder
+        that neither streams nor exits is given before it counts as no device."""
+        self.start()
+        end = time.monotonic() + wait_s
+        while not self._chunks and self.proc.poll() is None and time.monotonic() < end:
+            time.sleep(0.01)
+        if not self._chunks:
+            if self.proc.poll() is not None:
+                self._died()
+            self.stop()
+            raise no_device(f"{self.argv[0]} gave no sound for {wait_s:g} s")
+        self.stop()
 
     @staticmethod
     def _drain(pipe, chunks: list[bytes]) -> None:
@@ -157,8 +177,7 @@ def run(session, opts: dict, *, stdin: IO[str] | None = None, stdout: IO[str] | 
     try:
         rec = open_recognizer("en")
         mic = recorder or find_recorder()
-        mic.start()                                   # probe the device once, before the first turn
-        mic.stop()
+        mic.probe()                                   # the device once, before the first turn
     except VoiceError as e:
         print(f"fbcli: {e.message(lang)}", file=sys.stderr)
         return 2
