@@ -11,7 +11,9 @@ from fake_robot import FakeRobot
 
 from fbcli import planning
 from fbcli.dialogue import Session
+from fbcli.messages import shift_text
 from fbcli.params import model_from_dict, new_model
+from fbcli.render import Style, render_turn
 from fbcli.robot import Robot, layout
 from fbcli.robot.room import CLEARANCE, Room, footprint, spec_box
 from taskdb import TaskDB, load_library
@@ -155,9 +157,27 @@ def test_a_tool_is_never_let_go_on_top_of_another(session):
     t = session.handle("put the wrench on the shelf")
     assert t.ok, t.message
     j = t.to_json()
-    assert j["room"] == {"in_the_way": "screwdriver", "outcome": "nearest", "draws": 1}
-    assert "(as you taught me: place x, place y, place z) (But the screwdriver lies there, so I took the " \
-           "nearest free spot.) Holding the wrench" in t.message
+    room = j["room"]
+    assert {k: room[k] for k in ("in_the_way", "outcome", "draws", "taught")} == \
+        {"in_the_way": "screwdriver", "outcome": "nearest", "draws": 1, "taught": ["place.x"]}
+    assert room["from"][0] == pytest.approx(session.run.specs["place.x"].to_world(sx), abs=1e-6)
+    assert room["to"] == pytest.approx([j["parameters"]["place.x"]["world"], j["parameters"]["place.y"]["world"]])
+    assert room["from"][1] == room["to"][1]                    # only x had to move
+    # what is said: the taught place was taken, and where the tool went instead; place x is not "as taught"
+    shift = (room["to"][0] - room["from"][0]) * 100
+    assert shift > 0
+    assert f"(as you taught me: place y, place z) (The place you taught me for the wrench is taken: the " \
+           f"screwdriver lies there. I took the nearest free spot instead, {shift:.1f} cm to the right " \
+           f"(place x {room['to'][0]:+.3f} m).) Holding the wrench" in t.message
+    assert [j["parameters"][n]["use"] for n in ("place.x", "place.y", "place.z")] == ["moved", "taught", "taught"]
+    shown = session.handle("show parameters")                 # show says the same, and its JSON too
+    assert shown.lines == (f"Not as you taught: place x. The screwdriver lies at the place you taught me for "
+                           f"the wrench, so I took the nearest free spot, {shift:.1f} cm to the right "
+                           f"(place x {room['to'][0]:+.3f} m).",)
+    assert shown.to_json()["parameters"]["place.x"]["use"] == "moved"
+    rows = render_turn(shown, Style(plots="none"))
+    note = next(i for i, row in enumerate(rows) if row.startswith("Not as you taught: place x."))
+    assert rows[note - 1].startswith("  force")                # under the rows
     used = j["parameters"]["place.x"]
     assert used["value"] != pytest.approx(sx, abs=1e-3)
     ok = session.handle("OK")
@@ -168,6 +188,34 @@ def test_a_tool_is_never_let_go_on_top_of_another(session):
     assert _boxes_apart(robot, "wrench", "screwdriver") > 0.0
     assert robot.object_position("wrench")[2] == pytest.approx(
         SHELF.surface + layout.OBJECTS["wrench"].height / 2, abs=0.004)     # on the shelf, not on the screwdriver
+    assert session.handle("show parameters").lines == ()      # approved: that spot is what is taught now
+
+
+def test_a_taken_taught_place_is_said_in_spanish_and_show_says_it_until_the_place_moves(session):
+    assert session.handle("pon el destornillador en la estantería").ok
+    assert session.handle("vale").ok
+    _teach(session, "wrench", session.run.values["place.x"], session.run.values["place.y"])
+    t = session.handle("pon la llave inglesa en la estantería")
+    room = t.to_json()["room"]
+    shift = (room["to"][0] - room["from"][0]) * 100
+    assert "(como me enseñaste: la y del lugar, la z del lugar) (El sitio que me enseñaste para la llave " \
+           "inglesa está ocupado: ahí está el destornillador. En su lugar he tomado el sitio libre más " \
+           f"cercano, {shift:.1f} cm a la derecha (la x del lugar en {room['to'][0]:+.3f} m).) Sostengo" in t.message
+    assert "enseñaste: la x" not in t.message
+    shown = session.handle("muestra los parámetros")
+    assert shown.lines == ("No como me enseñaste: la x del lugar. En el sitio que me enseñaste para la llave "
+                           "inglesa está el destornillador, así que he tomado el sitio libre más cercano, "
+                           f"{shift:.1f} cm a la derecha (la x del lugar en {room['to'][0]:+.3f} m).",)
+    assert session.handle("un poco más a la derecha").ok
+    assert session.handle("muestra los parámetros").lines == ()    # corrected: no longer that spot
+
+
+def test_a_shift_is_said_along_both_axes_and_never_as_nothing():
+    assert shift_text((0.60, 0.30), (0.62, 0.285), "en") == \
+        "2.0 cm to the right and 1.5 cm closer (place x +0.620 m, place y +0.285 m)"
+    assert shift_text((0.60, 0.30), (0.59, 0.32), "es") == \
+        "1.0 cm a la izquierda y 2.0 cm más lejos (la x del lugar en +0.590 m, la y del lugar en +0.320 m)"
+    assert shift_text((0.60, 0.30), (0.6001, 0.30), "en") == "less than 1 mm away"
 
 
 def _lay(robot, obj: str, x: float, y: float, surface: float) -> None:
@@ -246,4 +294,87 @@ def test_the_room_is_told_in_spanish(session):
     _teach(session, "pliers", 0.3)                       # where the screwdriver and the wrench lie
     t = session.handle("pon los alicates en la estantería")
     assert t.ok and t.message.startswith("(He soltado la llave inglesa sin aprender nada.) (como me enseñaste: ")
-    assert "(Pero ahí está el destornillador, así que he tomado el sitio libre más cercano.)" in t.message
+    assert "(El sitio que me enseñaste para los alicates está ocupado: ahí está el destornillador. En su lugar " \
+           "he tomado el sitio libre más cercano, " in t.message
+
+
+# -- undo takes a tool back only where there is room --------------------------------------------
+@BOTH
+def test_undo_never_puts_a_tool_back_on_another(session):
+    """Undo moved the held tool back to its old spot without looking: onto a tool laid there since.
+    Now the old spot is checked as a placement is: taken, the tool goes to the nearest free spot."""
+    robot = session.robot
+    _teach(session, "screwdriver", 0.8)                   # held at x = 0.728 m
+    assert session.handle("put the screwdriver on the shelf").ok
+    old = robot.object_position("screwdriver")
+    assert session.handle("5 cm more to the left").ok     # to 0.678 m
+    _lay(robot, "wrench", old[0] + 0.02, old[1], SHELF.surface)   # 2 cm beside the old spot: on it
+    wrench = robot.object_position("wrench")
+    assert session.robot.room("shelf", "screwdriver").occupant(old[0], old[1]) == "wrench"
+    t = session.handle("undo")
+    assert t.ok, t.message
+    j = t.to_json()
+    x = j["parameters"]["place.x"]
+    assert j["room"] == {"in_the_way": "wrench", "outcome": "nearest", "from": pytest.approx([old[0], old[1]], abs=2e-3),
+                         "to": pytest.approx([x["world"], session.run.world("place.y")])}
+    assert t.message.endswith("(The wrench lies where the screwdriver was, so I took the nearest free spot instead, "
+                              f"{shift_text(j['room']['from'], j['room']['to'], 'en')}.)")
+    assert "cm to the left (place x +0.6" in t.message
+    assert x["center"] == pytest.approx(0.8)              # the correction is undone
+    assert 0.678 < x["world"] < old[0] - 0.04             # the free spot nearest the old one, this side
+    assert robot.room("shelf", "screwdriver").occupant(x["world"], old[1]) is None
+    assert robot.object_position("screwdriver")[0] == pytest.approx(x["world"], abs=0.005)
+    assert session.handle("OK").ok                        # let go there, beside the wrench
+    assert _boxes_apart(robot, "screwdriver", "wrench") > 0.0             # without the room: touching it,
+    assert robot.object_position("wrench") == pytest.approx(wrench, abs=1e-3)   # pushed 7 mm away
+    assert robot.object_position("screwdriver")[2] == pytest.approx(
+        SHELF.surface + layout.OBJECTS["screwdriver"].height / 2, abs=0.004)
+
+
+def test_undo_with_no_room_to_go_back_says_so_and_changes_nothing(session):
+    """On the kinematic robot (tools may be laid anywhere there): the wrench on the old spot, the
+    pliers round the one the screwdriver is held at, so no point of the shelf is free."""
+    robot = session.robot
+    _teach(session, "screwdriver", 0.8)
+    assert session.handle("put the screwdriver on the shelf").ok
+    old = robot.object_position("screwdriver")
+    assert session.handle("5 cm more to the left").ok
+    here = robot.object_position("screwdriver")
+    _lay(robot, "wrench", old[0], old[1], SHELF.surface)
+    _lay(robot, "pliers", here[0] - 0.04, here[1], SHELF.surface)
+    assert robot.room("shelf", "screwdriver").nearest_free(old[0], old[1], SHELF.x, SHELF.y) is None
+    before = (session.db.undoable("ana", "store"), dict(session.run.values), dict(session.run.models))
+    t = session.handle("undo")
+    assert not t.ok and {k: v for k, v in t.to_json()["room"].items() if k != "from"} == \
+        {"in_the_way": "wrench", "outcome": "no_room"}
+    assert t.message == ("The wrench lies where the screwdriver was, and there is no free room near it. "
+                         "Nothing moved and nothing was undone.")
+    assert (session.db.undoable("ana", "store"), dict(session.run.values), dict(session.run.models)) == before
+    assert robot.object_position("screwdriver") == pytest.approx(here)
+    es = session.handle("deshaz")
+    assert not es.ok and es.message == ("Donde estaba el destornillador ahora está la llave inglesa, y no queda "
+                                        "sitio libre cerca. No se ha movido nada ni se ha deshecho nada.")
+    _lay(robot, "pliers", 0.60, 0.10, SHELF.surface)      # taken away: the undo goes through
+    assert session.handle("undo").ok and session.db.undoable("ana", "store") != before[0]
+
+
+def test_the_way_back_is_checked_as_a_placement_and_a_correction_are():
+    """planning.way_back: free (None), the old spot taken (the nearest free point), the way there
+    meeting something (stopped beside it), no free point or no room that way (refused)."""
+    run = _shelf_run(0.5, 0.002)
+    run.values["place.x"] = run.specs["place.x"].from_world(0.62)
+    y = run.world("place.y")
+    back = lambda things, x: planning.way_back(run, Room.around("shelf", FOOT, things), "place.x",  # noqa: E731
+                                               run.specs["place.x"].from_world(x))
+    assert back([], 0.72) is None
+    assert planning.way_back(run, Room("shelf"), "place.z", 0.9) is None
+    taken = back([("wrench", ((0.735, 0.765), (y - 0.1, y + 0.1)))], 0.72)     # blocks x > 0.685
+    assert (taken.in_the_way, taken.outcome) == ("wrench", "nearest") and not taken.refused
+    assert run.specs["place.x"].to_world(taken.values["place.x"]) == pytest.approx(0.685, abs=1e-5)
+    way = back([("cube", ((0.675, 0.685), (y - 0.02, y + 0.02)))], 0.74)       # blocks 0.625 .. 0.735
+    assert (way.in_the_way, way.outcome) == ("cube", "stopped_beside")
+    assert run.specs["place.x"].to_world(way.values["place.x"]) == pytest.approx(0.625, abs=1e-5)
+    side = back([("cube", ((0.6705, 0.6805), (y - 0.02, y + 0.02)))], 0.74)    # blocks 0.6205 .. 0.7305
+    assert (side.in_the_way, side.outcome, side.refused) == ("cube", "blocked", True)
+    full = back([("wrench", ((0.60, 0.63), (0.2, 0.4))), ("pliers", ((0.70, 0.73), (0.2, 0.4)))], 0.72)
+    assert (full.in_the_way, full.outcome, full.values, full.to) == ("pliers", "no_room", {}, None)
