@@ -63,31 +63,33 @@ def test_meaning_codes_expand_to_intent_json():
 # coverage on a writer's set fails here.
 WRITER_FLOORS = {
     "paraphrases_fresh.tsv": (155, 153, 155, 0),
-    "paraphrases_w1.tsv": (150, 133, 147, 0),
-    "paraphrases_w2.tsv": (150, 137, 142, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
+    "paraphrases_w1.tsv": (150, 139, 149, 0),
+    "paraphrases_w2.tsv": (150, 138, 142, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
     # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
-    "paraphrases_w3.tsv": (150, 70, 140, 5),
-    "paraphrases_w4.tsv": (150, 73, 137, 2),
+    "paraphrases_w3.tsv": (150, 114, 141, 5),
+    "paraphrases_w4.tsv": (150, 109, 138, 2),
     # w5 / w6: held out, scored once in session 5 (39d41e2), tuned on in session 6 (floors at c2d772b)
-    "paraphrases_w5.tsv": (150, 115, 140, 2),
-    "paraphrases_w6.tsv": (150, 90, 138, 5),
+    "paraphrases_w5.tsv": (150, 120, 140, 2),
+    "paraphrases_w6.tsv": (150, 95, 138, 5),
     # w7 … w11: held out in session 6 (paraphrases_fresh_w7.tsv …), scored once at c2d772b, tuned on from
     # session 7; floors at 014906e, one row under its exact and first-ask counts. Session 7's fallback
     # (respellings and the clause classes, tests/test_fallback_respell.py) raised every first-ask floor
     # to one row under what it measured (w3-w11)
-    "paraphrases_w7.tsv": (150, 49, 121, 1),
-    "paraphrases_w8.tsv": (150, 69, 133, 2),
-    "paraphrases_w9.tsv": (150, 77, 138, 2),
-    "paraphrases_w10.tsv": (150, 42, 138, 0),
-    "paraphrases_w11.tsv": (150, 105, 144, 1),
+    "paraphrases_w7.tsv": (150, 79, 125, 2),     # its second wrong row: «pa'trá'» toward the operator (w7 alone;
+    #                                             «atrás» / "back" away for the others, docs/language.md session 8)
+    "paraphrases_w8.tsv": (150, 92, 136, 2),
+    "paraphrases_w9.tsv": (150, 93, 140, 2),
+    "paraphrases_w10.tsv": (150, 51, 140, 0),
+    "paraphrases_w11.tsv": (150, 127, 144, 1),
     # w12 … w16: held out in session 7 (paraphrases_fresh_w12.tsv …), scored once at a16f8fe, tuned on from
-    # session 8; floors at e70af71, one row under its exact and first-ask counts
-    "paraphrases_w12.tsv": (150, 100, 135, 4),
-    "paraphrases_w13.tsv": (150, 70, 118, 5),
-    "paraphrases_w14.tsv": (150, 87, 125, 0),
-    "paraphrases_w15.tsv": (150, 105, 134, 2),
-    "paraphrases_w16.tsv": (150, 88, 124, 3),
+    # session 8; floors at e70af71, one row under its exact and first-ask counts. Session 8's classes
+    # (docs/language.md) raised every floor to one row under what they measured (wrong: as measured)
+    "paraphrases_w12.tsv": (150, 124, 141, 3),
+    "paraphrases_w13.tsv": (150, 103, 128, 5),
+    "paraphrases_w14.tsv": (150, 106, 130, 0),
+    "paraphrases_w15.tsv": (150, 110, 135, 2),
+    "paraphrases_w16.tsv": (150, 92, 124, 3),
 }
 
 
@@ -345,9 +347,8 @@ def test_a_clause_that_is_not_courtesy_is_never_dropped(parser, text):
     ("eso está muy rápido, más lento", "más lento"),              # a clause read by its nearest sentence
 ])
 def test_a_complaint_and_an_instruction_that_agree_propose_the_instruction(parser, typed, proposed):
-    with pytest.raises(ParseError) as e:
-        parser.parse(typed)
-    assert e.value.candidate is not None and e.value.candidate.text == proposed
+    # session 8: when both clauses parse exactly they are read as one correction (agreement.py)
+    assert_asks_or_understands(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", ["too fast, faster", "higher, lower", "more to the left, more to the right"])

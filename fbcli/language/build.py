@@ -25,6 +25,7 @@ NO_HEDGE = 3   # docs/architecture.md: level 3 = no hedge (also used when an amo
 NOT_SO = 2     # "not so X" / "no tan X": the opposite of X at level 2
 SQUEEZE = frozenset({"EN_SQUEEZE", "EN_GRIP", "ES_APRIETA", "ES_APRIETALO", "ES_APRIETALE"})   # + "more" alone: more force
 LIFT = frozenset({"EN_LIFT"})                                   # "lift it a little": a little higher
+NEAR = frozenset({"ES_ARRIMALO"})     # «arrímalo (un poco / más)»: arrimar is acercar, closer to the operator
 
 
 @dataclass(frozen=True)
@@ -164,6 +165,8 @@ class IntentBuilder:
             return Correction("accuracy", "force", 1, c.level)     # "aprieta más": squeeze harder
         if c.elliptical and any(isinstance(t, Token) and t.type in LIFT for t in children):
             return Correction("position", "z", 1, c.level, c.amount)   # "lift it a bit": higher
+        if c.elliptical and not c.reverse and any(isinstance(t, Token) and t.type in NEAR for t in children):
+            return Correction("position", "y", -1, c.level, c.amount)  # «arrímalo un poco»: closer
         return c
 
     def nudged(self, children):

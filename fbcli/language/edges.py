@@ -52,7 +52,10 @@ LEADS = {
         first of all|oh and|and oh|oh yeah|oh right|well then|so then|so now|cheers|thanks|abeg|biko|aiyo|
         aiyah|alamak|wah|arre|acha|achha|haan|ji|c'mere|listen here|look here|i say|ey|ja|sure look|ach|
         och aye|well now|now now|okay um|ok um|um so|uh so|so um|okay okay|ok ok|i was thinking|
-        i'm thinking|i feel|in my opinion|if you ask me|to be honest|tbh|quick question|one more thing""",
+        i'm thinking|i feel|in my opinion|if you ask me|to be honest|tbh|quick question|one more thing|
+        eish|ag|ag man|nobbut|ag no man|ja|jo|yoh|haibo|hayi|yeah nah|nah yeah|yeah no|eh up|ey up|now then then|
+        ayan|ayan na|sige|sige na|hay naku|naku|ay|aray|yalla|yallah|wallah|habibi|davai|nu|nu ok|
+        hang about|half a mo|bless|oh my days|bruh moment|dude|well well""",
     "es": """eh|ehm|em|emm|este|ah|ay|uy|oh|ohh|bueno|pues|pos|venga|vale|oye|oiga|oigan|mira|mire|fíjate|
         a ver|haber|hola|holi|buenas|buenos días|buenas tardes|buenas noches|ojo|vaya|hombre|mujer|joder|
         jo|ostras|hostia|caray|caramba|órale|ándale|ándele|híjole|chale|ey|epa|épale|upa|che|bo|ya|ok|okey|
@@ -63,7 +66,8 @@ LEADS = {
         anda|qué pena|qué pena contigo|también|además|primero|gracias|no|no no|chau|chao|adiós|fíjese|
         óyeme|escucha|escúchame|dígame|a ver a ver|bueno bueno|vale vale|venga venga|ehh|emmm|mmmm|aver|
         ahora bien|pues bien|o sea que|digamos|la verdad|la verdad es que|yo diría que|diría que|me da que|
-        pienso que|supongo que|parece que|ya sabes""",
+        pienso que|supongo que|parece que|ya sabes|acho|pijo|chacho|ta|uay|ombe|wepa|ea|jolín|jolines|
+        ño|ñó|mano|oye mano|mira mano|ay bendito|bendito|diantre|caracho|epale|ps|pos sí""",
 }
 # at the end: tags, thanks, please, urgency, radio procedure
 TAGS = {
@@ -81,7 +85,11 @@ TAGS = {
         if that's not too much trouble|
         if it's no trouble|if it isn't too much trouble|if you have a moment|if that's possible|
         if that's ok with you|if that's okay with you|when you have a moment|whenever you can|
-        in your own time|no rush|no hurry|when you get a sec|if you get a chance""",
+        in your own time|no rush|no hurry|when you get a sec|if you get a chance|
+        pa|lang|na|naman|muna|ha|nga|talaga|ar|leh|meh|wor|ga|ge|mun|butt|is it|that is|so it is|
+        so it does|go on|go on then|duw|duw duw|there's a good boy|there's a good girl|there's a good lad|
+        there's a good lass|there's a good robot|good lad|good boy|good girl|shame|hey|now now|just now|
+        inshallah|yalla|yallah|habibi|first|first of all|if you will|for once|will ya now""",
     "es": """vale|sí|no|eh|ok|okey|ya|va|sale|bueno|verdad|de acuerdo|me oyes|me entiendes|sabes|listo|dale|
         por favor|porfa|porfi|porfis|xfa|gracias|muchas gracias|mil gracias|te lo agradezco|
         se lo agradezco|please|pues|po|ya po|nomás|no más|ahora|ya mismo|ahorita|cuando puedas|si puedes|
@@ -90,7 +98,9 @@ TAGS = {
         sin prisa|con calma no|cuando tengas un momento|si no es mucha molestia|si se puede|si es que se puede|
         si me haces el favor|si eres tan amable|si fueras tan amable|pe|ya pe|pues pe|oye|hombre|mujer|
         me explico|estamos|de una vez|ahorita mismo|porfiss|plis|che|boludo|loco|cachai|no crees|
-        verdad que sí|vos|tú|quieres|puedes|podrías|quiere|puede|podría|sí porfa""",
+        verdad que sí|vos|tú|quieres|puedes|podrías|quiere|puede|podría|sí porfa|
+        acho|pijo|mano|manito|chico|ps|pue|oíste|me oíste|mi niño|mi niña|niño|niña|mijo|ve pues|pues sí|
+        primero|de primero|si me hace el favor|si es tan amable|por favor se lo pido|se lo pido|te lo pido""",
 }
 # words of an edge phrase that are also a direction, a sequence or a turn in the grammar: never a
 # clause dropped on its own ("move it left, right"), at the end only as a tag question ("…, right?"),

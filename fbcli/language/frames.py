@@ -53,11 +53,16 @@ ES_FIXED = """me harías el favor de|me haces el favor de|hazme el favor de|hág
     haga el favor de|me hace el favor de|me haría el favor de|serías tan amable de|sería tan amable de|
     sería usted tan amable de|serías tan amable que|me haces un favor y|hazme un favor y|
     me puedes hacer el favor de|me podrías hacer el favor de|me hacés el favor de|haceme el favor de|
+    tenga la bondad de|ten la bondad de|tendría la bondad de|tendrías la bondad de|sea tan amable de|
+    sé tan amable de|si fuera tan amable de|si fueras tan amable de|si es tan amable de|
+    le importaría|haga usted el favor de|procure|procura|
     por favor""".replace("\n", " ").split("|")
 # a subjunctive follows
 ES_QUE = """quiero que|necesito que|te pido que|le pido que|quisiera que|me gustaría que|me encantaría que|
     te agradecería que|le agradecería que|prefiero que|haz que|quería que|querría que|
-    necesitaría que|ocupo que|por favor que""".replace("\n", " ").split("|")
+    necesitaría que|ocupo que|por favor que|le ruego que|te ruego que|le rogaría que|le suplico que|
+    le solicito que|le encarezco que|quisiera pedirle que|quiero pedirle que|le voy a pedir que|
+    te voy a pedir que|me gustaría pedirle que""".replace("\n", " ").split("|")
 # an imperative follows
 ES_IMP = """hágame el favor y|hazme el favor y|haz el favor y|hazme un favor y|haceme el favor y|
     ve y|vete y|anda y|ándale y|venga y|oye y""".replace("\n", " ").split("|")

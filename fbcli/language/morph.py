@@ -122,10 +122,13 @@ def _usted_to_tu(form: str) -> list[str]:
     if form in _USTED_SHORT:
         return [_USTED_SHORT[form]]
     if form.endswith("e"):                          # -ar verb: pare -> para, coloque -> coloca
-        stem = form[:-1]
-        stem = re.sub(r"qu$", "c", stem)
-        stem = re.sub(r"gu$", "g", stem)
-        stem = re.sub(r"c$", "z", stem)
+        stem = form[:-1]              # one spelling change only: coloque -> coloca (not «coloza»), empiece -> empieza
+        if stem.endswith("qu"):
+            stem = stem[:-2] + "c"
+        elif stem.endswith("gu"):
+            stem = stem[:-2] + "g"
+        elif stem.endswith("c"):
+            stem = stem[:-1] + "z"
         return [stem + "a"]
     if form.endswith("a"):                          # -er / -ir: mueva -> mueve, coja -> coge
         stem = form[:-1]
@@ -216,7 +219,9 @@ class Morphology:
                     return hit
             # usted: an unaccented ending (pare, póngalo); «dejé» is a preterite, not «deje»
             if v[-1] in "ae" and (clitics or not accented_end):
-                hit = self._first(attach(b, clitics) for b in _usted_to_tu(v))
+                # the usted reflexive «se» is the tú «te»: deténgase -> detente, acérquese -> acércate
+                own = "te" + clitics[2:] if clitics.startswith("se") else clitics
+                hit = self._first(attach(b, c) for c in dict.fromkeys((clitics, own)) for b in _usted_to_tu(v))
                 if hit:
                     return hit
         return None

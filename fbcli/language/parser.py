@@ -6,6 +6,7 @@ from dataclasses import replace
 from typing import TYPE_CHECKING
 
 from fbcli.language import grammar, repair, spelling
+from fbcli.language.agreement import agreed
 from fbcli.language.build import IntentBuilder
 from fbcli.language.edges import retracts
 from fbcli.language.errors import ParseError
@@ -173,6 +174,10 @@ class Parser:
             intent = self._parse_reading(reading)
             if intent is not None:
                 return intent
+        if not hesitant and not retracts(tokenise(text)):
+            same = agreed(text, self._clause_intent)     # "too fast, slower": one correction said twice
+            if same is not None:
+                return same
         thanked = next((r for r in readings if self._bare_thanks(r)), None)
         if thanked is not None:       # "thanks a lot": the grammar takes no thanks after a bare amount
             raise _thanks_error(text, thanked.thanks == "gracias" and "es" or "en")
@@ -258,6 +263,13 @@ class Parser:
             if intent.kind in ("command", "meta") or first_part_ok:
                 return intent
         return None
+
+    def _clause_intent(self, clause: str) -> Intent | None:
+        """The exact intent of one clause of a refused utterance (agreement.py), or None."""
+        try:
+            return self.parse_exact(clause)
+        except ParseError:
+            return None
 
     def _bare_thanks(self, reading: Reading) -> bool:
         """Whether `reading` left a thanks out and its text is what the grammar takes with no thanks

@@ -45,6 +45,10 @@ _PA = {"l": "al", "cá": "acá", "ca": "acá", "llá": "allá", "lla": "allá", 
        "trás": "atrás", "tras": "atrás", "trá": "atrás", "tra": "atrás", "rriba": "arriba", "arriba": "arriba",
        "bajo": "abajo", "abajo": "abajo", "dentro": "adentro", "fuera": "afuera", "lado": "al lado",
        "quí": "aquí", "ahí": "ahí", "llí": "allí", "rrib": "arriba"}
+_USTED = frozenset({"usted", "ustedes"})
+_EN_NUMBERS = frozenset("one two three four five six seven eight nine ten eleven twelve fifteen twenty half couple".split())
+# English words written cut with an apostrophe after them ("o' the table", "wi' it", "an' then")
+_EN_CUT = {"o": "of", "wi": "with", "an": "and", "fo": "for", "ta": "to", "ov": "of"}
 # dictation homophones (never "no" / "know": a negation is never touched)
 _HOMOPHONES = {"write": "right", "rite": "right", "wright": "right", "hire": "higher", "hyer": "higher",
                "lefft": "left", "weigh": "away", "hear": "here", "their": "there", "they're": "there",
@@ -73,16 +77,18 @@ _COMPARATIVE = {"far": "farther", "near": "nearer", "close": "closer", "high": "
 # amount words: the grammar's hedge of the same size (docs/language.md, "Hedge words: one level each")
 _AMOUNT_EN = {("plenty",): "a lot", ("a", "bunch"): "a lot",
               ("a", "heap"): "a lot", ("a", "fair", "bit"): "a lot",
-              ("a", "good", "deal"): "a lot", ("a", "great", "deal"): "a lot", ("a", "ways"): "a lot",
+              ("a", "good", "deal"): "a lot", ("a", "ways"): "a lot",
               ("a", "titch"): "a tiny bit", ("a", "scooch"): "a tiny bit",
               ("a", "speck"): "a tiny bit", ("a", "whisker"): "a tiny bit", ("a", "smidgeon"): "a smidgen",
+              ("a", "gnat's", "whisker"): "a tiny bit", ("a", "cat's", "whisker"): "a tiny bit",
+              ("a", "red", "cent"): "a tiny bit", ("a", "nudge"): "a bit", ("a", "skoosh"): "a tiny bit",
               ("a", "wee", "tad"): "a tiny bit", ("a", "lil", "bit"): "a little bit", ("a", "lil"): "a little",
               ("lil", "bit"): "a little bit", ("a", "teensy", "bit"): "a tiny bit",
               ("a", "teeny", "tiny", "bit"): "a tiny bit", ("a", "little", "ol", "bit"): "a tiny bit",
               ("a", "lil", "ol", "bit"): "a tiny bit", ("a", "tiny", "tiny", "bit"): "a tiny bit",
               ("loads", "and", "loads"): "a whole lot", ("tons",): "a lot", ("a", "mile"): "a lot"}
 _AMOUNT_ES = {("mazo",): "mucho", ("burda",): "mucho", ("un", "huevo"): "mucho",
-              ("un", "chingo"): "mucho", ("un", "chingo", "de"): "mucho", ("una", "pila"): "mucho",
+              ("un", "chingo"): "mucho", ("un", "chingo", "de"): "mucho", ("una", "pila"): "mucho", ("pila",): "mucho",
               ("un", "resto"): "mucho", ("cantidad",): "mucho", ("un", "mundo"): "mucho",
               ("una", "jartá"): "muchísimo", ("una", "jarta"): "muchísimo", ("un", "montonazo"): "muchísimo",
               ("un", "pelín", "de", "nada"): "un poquitito", ("un", "chiquitín"): "un poquitito",
@@ -129,9 +135,10 @@ class Variants:
     def rework(self, tokens: list[str], lang: str | None) -> list[str]:
         """`tokens` with the variants of the classes above in the grammar's words."""
         tokens = [t for t in tokens if fold(t) not in _EXPLETIVES or self._known(t, None)]
+        tokens = _without_than(tokens)
         tokens = _reduplicated(_dialect_not_so(_determiners(tokens, lang)), lang)
-        if lang != "en":
-            tokens = overshoot_alone(self._spanish(tokens))
+        if lang != "en":                 # «vaya usted más despacio»: the courteous subject says nothing more
+            tokens = overshoot_alone(self._spanish([t for t in tokens if fold(t) not in _USTED]))
         if lang != "es":
             tokens = self._english(tokens)
         for lg in ("en", "es"):
@@ -152,6 +159,10 @@ class Variants:
                     out.append(rep)
                     i += 2
                     continue
+            if fold(t) == "na" and i and is_word(tokens[i - 1]) and nxt != "'" and _verb_like(tokens[i - 1]) \
+                    and (nxt is None or fold(nxt) not in ("mas", "de", "que")):
+                i += 1                     # Paraguayan «poné na el martillo», «mové na un poco»: a softener
+                continue
             if fold(t) == "na" and nxt == "'" and i + 2 < len(tokens) and fold(tokens[i + 2]) == "mas":
                 out.append("nomás")                      # «na' más» = nada más = nomás: "just"
                 i += 3
@@ -190,6 +201,25 @@ class Variants:
         return None
 
     # ---------------------------------------------------------------- English
+    def _elided(self, t: str, prev: str | None, nxt: str | None, nxt_tok: str | None) -> tuple[str, int] | None:
+        """Northern English and other eye dialect (the words, and how many tokens they stand for):
+        the article reduced to t' ("put t'hammer on t'shelf" the), o' of, wi' with, an' and; a
+        dropped h after an apostrophe ("bit 'igher", "'elp"), "tha" (Yorkshire you)."""
+        low = fold(t)
+        if low[:2] in ("t'", "th") and "'" in low[:3]:
+            rest = t[low.index("'") + 1:]
+            if rest and self._en(rest):
+                return f"the {self._en(rest)}", 1
+        if nxt_tok == "'" and low in _EN_CUT:
+            return _EN_CUT[low], 2
+        if t == "'" and nxt is not None and not self._en(nxt) and self._en("h" + nxt):
+            return self._en("h" + nxt), 2
+        if low == "tha" and nxt is not None:
+            return "you", 1
+        if low in ("mil", "mils", "mill", "mills") and prev is not None and (prev.isdigit() or prev in _EN_NUMBERS):
+            return "mm", 1                       # "5 mil", "three mils" (British, Southern hemisphere): millimetres
+        return None
+
     def _english(self, tokens: list[str]) -> list[str]:
         toks = list(tokens)
         out: list[str] = []
@@ -204,10 +234,20 @@ class Variants:
                     out.append("it")
                     i += 2
                     continue
+                elided = self._elided(t, prev, nxt, toks[i + 1] if i + 1 < len(toks) else None)
+                if elided:                                                      # "bit 'igher"
+                    out += elided[0].split()
+                    i += elided[1]
+                    continue
                 out.append(t)
                 i += 1
                 continue
             known = self._en(t)
+            elided = None if known else self._elided(t, prev, nxt, toks[i + 1] if i + 1 < len(toks) else None)
+            if elided:
+                out += elided[0].split()
+                i += elided[1]
+                continue
             # g-dropping: goin' / goin -> going
             if not known and low.endswith("in") and self._en(low + "g"):
                 out.append(self._en(low + "g"))
@@ -308,6 +348,12 @@ class Variants:
             if low.startswith(a) and len(b) >= 3 and self._en(b):
                 return [a, self._en(b)]
         return None
+
+
+def _verb_like(word: str) -> bool:
+    """A Spanish imperative as people write it: a verb of the lexicon, or a voseo form (an accented
+    last vowel: «deshacé», «apretá»)."""
+    return lexicon.is_verb(word.lower()) or (len(word) > 3 and word[-1] in "áéí")
 
 
 def _number_follows(toks: list[str], i: int) -> bool:
@@ -450,6 +496,29 @@ def _determiners(tokens: list[str], lang: str | None) -> list[str]:
 # «una jartá pa' la izquierda»), not only courtesy or a filler ("thanks a bunch", «mazo, por favor»)
 _NOT_BESIDE_AMOUNT = frozenset(fold(w) for w in """thanks thank thx ta cheers please pls plz just only oh ah um
     er uh well ok okay yeah yes no so and mate gracias por favor porfa vale sí si bueno pues oye ya y o""".split())
+
+
+# the standard a comparative is measured against, said after it ("much more to the left than that",
+# "quicker than before", «más rápido que antes»): what the comparative already means
+_THAN = phrase_index("""than that|than this|than before|than now|than last time|than you did|than it is|than it was|
+    than you are|than you're going|than that one|than the last one|than the last time|que eso|que antes|que ahora|
+    que la última vez|que la otra vez|que así""".replace("\n", " ").split("|"))
+_COMPARED = frozenset(fold(w) for w in """more less further farther closer nearer higher lower faster slower quicker
+    harder softer gentler firmer tighter looser lighter stronger weaker left right up down back away
+    más menos izquierda derecha arriba abajo lejos cerca rápido despacio lento suave fuerte alto bajo""".split())
+
+
+def _without_than(tokens: list[str]) -> list[str]:
+    """`tokens` without a "than that" / «que antes» at a clause's end after a comparative or a direction."""
+    out, i = [], 0
+    while i < len(tokens):
+        k = match_at(tokens, i, _THAN) if out and fold(out[-1]) in _COMPARED else 0
+        if k and (i + k == len(tokens) or not is_word(tokens[i + k])):
+            i += k
+            continue
+        out.append(tokens[i])
+        i += 1
+    return out
 
 
 def _amounts(tokens: list[str], lang: str) -> list[str]:
