@@ -85,7 +85,7 @@ def _switched_off(name: str):
             saved.append((obj, attr, getattr(obj, attr)))
             setattr(obj, attr, value)
         if name == "respelling (all of it)":
-            put(fallback.Fallback, "respelled", lambda self, text: None)
+            put(fallback.Fallback, "respelt", lambda self, readings: None)
         elif name == "variety word tables":
             put(lexicon, "RESPELLINGS", {lang: {w: tuple(t.split()) for w, t in chat.items()}
                                          for lang, chat in (("en", lexicon.CHAT_EN), ("es", lexicon.CHAT_ES))})

@@ -1,4 +1,5 @@
-"""What the fallback tests share: the candidate a failed parse offers."""
+"""What the language tests share (fallback, readings, paraphrase classes): the candidate a failed
+parse offers, and the checks that an utterance is read as a sentence of the grammar or never acted on."""
 from __future__ import annotations
 
 import pytest
@@ -31,3 +32,14 @@ def assert_asks_or_understands(parser, typed, proposed):
         assert c is not None and c.intent == want and parser.parse_exact(c.text) == c.intent
         return
     assert got == want
+
+
+def assert_same(parser, typed, meant):
+    """`typed` parses exactly, to what the in-grammar `meant` means (its lang included)."""
+    assert parser.parse(typed) == parser.parse_exact(meant), typed
+
+
+def assert_never_acts(parser, said):
+    """`said` is never acted on: no exact intent (it may be asked about)."""
+    with pytest.raises(ParseError):
+        parser.parse(said)

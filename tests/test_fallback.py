@@ -529,3 +529,60 @@ def test_out_of_domain_wrapped_in_frames_tags_and_repeats_is_never_mapped(parser
     repetitions the new rules read (5718 such variants of the 541 sentences: 4 mapped, all of the
     strict expected failure "chuck the hammer in the bin")."""
     assert offered(parser, text) is None
+
+
+@pytest.mark.parametrize("typed,lang", [("a litle more to the left", "en"), ("fastr", "en"),
+                                        ("un poco más a la izquerda", "es")])
+def test_the_misspelling_did_you_mean_takes_one_full_stop(parser, typed, lang):
+    """The error's did-you-mean after a list of words cut short ("…, gentler, …"): one stop, not
+    "…. Did you mean"; after a list that ends in a word, its full stop."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(typed)
+    assert e.value.suggestion
+    for x in ("en", "es"):
+        message = e.value.message(x)
+        assert "…." not in message and ".." not in message, message
+        head, _, _ = message.partition(" Did you mean" if x == "en" else " ¿Querías decir")
+        assert head.endswith(("…", ".")), message
+    with pytest.raises(ParseError) as e:
+        parser.parse("put the hamer on the shelf")                    # a short list: a full stop before
+    assert e.value.message("en").endswith("wrench. Did you mean 'put the hammer on the shelf'?")
+
+
+@pytest.mark.parametrize("typed", ["thanks a bunch", "thanks a ton", "thanks a heap", "cheers, a bunch", "thx a bunch",
+                                   "gracias mazo", "muchas gracias", "thanks a lot"])
+def test_a_thanks_is_never_asked_about_as_a_correction(parser, typed):
+    """A thanks with an amount word ("thanks a bunch") was asked as "a lot": a yes then repeated the
+    last correction. It is refused, with what to say to repeat it."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(typed)
+    assert e.value.candidate is None
+    assert "'a lot more'" in e.value.message("en") and "«mucho más»" in e.value.message("es")
+
+
+@pytest.mark.parametrize("typed", ["thanks, a bit more", "thanks a bunch, a bit more to the left"])
+def test_a_correction_beside_a_thanks_still_reads(parser, typed):
+    assert parser.parse(typed).kind == "correction"
+
+
+def test_yes_after_a_thanks_does_not_repeat_the_last_correction(tmp_path):
+    import numpy as np
+    from fake_robot import FakeRobot
+    from taskdb import TaskDB, load_library
+
+    from fbcli.dialogue import Session
+    robot = FakeRobot()
+    db = TaskDB.open(str(tmp_path / "t.sqlite3"))
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(3), robot_factory=lambda: robot, user="ana")
+    try:
+        s.handle("put the cube in the middle of the table")
+        x0 = s.handle("a little more to the left").to_json()["robot"]["object_position"][0]
+        t = s.handle("thanks a bunch")
+        assert s.pending is None and not t.ok and t.to_json()["robot"] is None
+        assert "a lot more" in t.message
+        t = s.handle("yes")
+        moved = t.to_json()["robot"]
+        assert moved is None or moved["object_position"][0] == x0
+    finally:
+        robot.close()
+        db.close()

@@ -1,5 +1,5 @@
 """Session 7: the utterance read in the grammar's spelling of its speaker's variety (lexicon.respell,
-Fallback.respelled), and the clause and slot classes added with it. Every proposal is asked about,
+Fallback.respelt), and the clause and slot classes added with it. Every proposal is asked about,
 never acted on; the sentences here are written from general knowledge of the varieties, not taken
 from the writers' sets."""
 from __future__ import annotations
@@ -121,10 +121,10 @@ def test_a_respelt_negation_is_never_proposed_away(parser, typed):
 
 
 def test_a_respelling_is_of_the_utterances_language_and_only_of_words_it_does_not_know(parser):
-    fb = parser._fallback()
+    rs = parser._readings().respell
     known = lambda w: w.lower() in parser._vocab.by_spelling       # noqa: E731
-    en = lambda t: respell(t, "en", fb._spelled("en"), fb._native("en"), known)[0]   # noqa: E731
-    es = lambda t: respell(t, "es", fb._spelled("es"), fb._native("es"), known)[0]   # noqa: E731
+    en = lambda t: respell(t, "en", rs.spelled("en"), rs.native("en"), known)[0]   # noqa: E731
+    es = lambda t: respell(t, "es", rs.spelled("es"), rs.native("es"), known)[0]   # noqa: E731
     assert en("put di cube pon di shelf") == "put the cube on the shelf"
     assert es("pon el cubo de la mesa") == "pon el cubo de la mesa"                  # «de» is Spanish
     assert es("open the door, sorry, a bit more") == "open the door, sorry, a bit more"

@@ -9,22 +9,12 @@ from fake_robot import FakeRobot
 
 from fbcli.language import ParseError, Parser
 from fbcli.language.intent import Correction, intent_from_json
+from fallback_shared import assert_never_acts, assert_same
 
 
 @pytest.fixture(scope="module")
 def parser():
     return Parser()
-
-
-def _same(parser, typed, meant):
-    """`typed` parses exactly, to what the in-grammar `meant` means (its lang included)."""
-    assert parser.parse(typed) == parser.parse_exact(meant), typed
-
-
-def _refused_or_asked(parser, text):
-    """`text` is never acted on (no exact intent)."""
-    with pytest.raises(ParseError):
-        parser.parse(text)
 
 
 # ---------------------------------------------------------------- "the other way", «al revés»
@@ -87,7 +77,7 @@ def test_the_session_moves_the_other_way(tmp_path):
     ("put the cube on the shelf, ok?", "put the cube on the shelf"),
 ])
 def test_a_question_tag_after_a_request_is_left_out(parser, typed, meant):
-    _same(parser, typed, meant)
+    assert_same(parser, typed, meant)
 
 
 def test_a_direction_said_as_a_question_or_without_its_mark_stays_one(parser):
@@ -106,7 +96,7 @@ def test_a_direction_said_as_a_question_or_without_its_mark_stays_one(parser):
     ("Kwame, put the cube on the shelf", "put the cube on the shelf"),
 ])
 def test_an_unknown_word_set_apart_at_an_edge_is_left_out(parser, typed, meant):
-    _same(parser, typed, meant)
+    assert_same(parser, typed, meant)
 
 
 @pytest.mark.parametrize("text", [
@@ -127,7 +117,7 @@ def test_an_unknown_word_set_apart_at_an_edge_is_left_out(parser, typed, meant):
     "más a la izquierda, zorp", "zorp, wonderful",
 ])
 def test_an_edge_word_that_says_something_is_never_left_out(parser, text):
-    _refused_or_asked(parser, text)
+    assert_never_acts(parser, text)
 
 
 # ---------------------------------------------------------------- «quedó muy …»: a complaint, «quedó muy bien»: an approval
@@ -138,7 +128,7 @@ def test_an_edge_word_that_says_something_is_never_left_out(parser, text):
     ("quedó un poco bajo", "está un poco bajo"),
 ])
 def test_quedo_with_a_direction_is_a_complaint(parser, typed, meant):
-    _same(parser, typed, meant)
+    assert_same(parser, typed, meant)
 
 
 @pytest.mark.parametrize("text", ["quedó", "ya quedó", "así quedó", "quedó muy bien", "perfecto, ya quedó",
@@ -194,7 +184,7 @@ def test_quedo_alone_or_well_is_still_an_approval(parser, text):
     ("pulsa el pinche botón", "pulsa el botón"),
 ])
 def test_spoken_and_written_variants_are_the_grammars_words(parser, typed, meant):
-    _same(parser, typed, meant)
+    assert_same(parser, typed, meant)
 
 
 @pytest.mark.parametrize("text", [
@@ -262,7 +252,7 @@ def test_a_name_that_starts_in_lower_case_is_no_name(parser):
     ("bring cube to the table", "bring the cube to the table"),               # a learner's bare noun
 ])
 def test_more_verbs_stops_and_meta_words(parser, typed, meant):
-    _same(parser, typed, meant)
+    assert_same(parser, typed, meant)
 
 
 def test_hold_up_stops_and_hold_it_up_lifts(parser):
@@ -279,7 +269,7 @@ def test_hold_up_stops_and_hold_it_up_lifts(parser):
     ("bien, pero más despacio", "más despacio"),
 ])
 def test_contractions_and_but_after_an_approval(parser, typed, meant):
-    _same(parser, typed, meant)
+    assert_same(parser, typed, meant)
 
 
 def test_but_after_a_command_is_never_read_as_the_request_alone(parser):
@@ -293,7 +283,7 @@ def test_but_after_a_command_is_never_read_as_the_request_alone(parser):
     ("un poquito poquito más", "un poquito más"),
 ])
 def test_dialect_negations_and_words_said_twice(parser, typed, meant):
-    _same(parser, typed, meant)
+    assert_same(parser, typed, meant)
 
 
 def test_no_tan_stays_spanish(parser):
@@ -306,7 +296,7 @@ def test_no_tan_stays_spanish(parser):
     ("lo has puesto un poco alto", "está un poco alto"),
 ])
 def test_a_complaint_about_where_you_left_it(parser, typed, meant):
-    _same(parser, typed, meant)
+    assert_same(parser, typed, meant)
 
 
 # ---------------------------------------------------------------- an overshoot with no direction: back the other way

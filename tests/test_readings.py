@@ -9,16 +9,12 @@ import paraphrase_table as pt
 from fbcli.language import ParseError, Parser
 from fbcli.language.morph import attach, split_clitics
 from fbcli.language.readings import Readings
+from fallback_shared import assert_same
 
 
 @pytest.fixture(scope="module")
 def parser():
     return Parser()
-
-
-def _same(parser, typed, meant):
-    """`typed` parses exactly, to what the in-grammar `meant` means (its lang included)."""
-    assert parser.parse(typed) == parser.parse_exact(meant), typed
 
 
 # ---------------------------------------------------------------- 1. edge material
@@ -60,7 +56,7 @@ def _same(parser, typed, meant):
     ("la verdad es que un poco más abajo", "un poco más abajo"),
 ])
 def test_edge_material_is_left_out(parser, typed, meant):
-    _same(parser, typed, meant)
+    assert_same(parser, typed, meant)
 
 
 @pytest.mark.parametrize("text", [
@@ -129,7 +125,7 @@ def test_an_english_vocative_is_not_a_spanish_word():
     ("posa-ho... digo, pon el cubo en la mesa", "pon el cubo en la mesa"),  # a junk first part, a whole command
 ])
 def test_the_repair_is_what_counts(parser, typed, meant):
-    _same(parser, typed, meant)
+    assert_same(parser, typed, meant)
 
 
 @pytest.mark.parametrize("text", [
@@ -183,7 +179,7 @@ def test_an_apology_after_a_sentence_is_no_repair(parser):
     ("súbelo un poquito, ¿quieres?", "súbelo un poquito"),
 ])
 def test_request_frames_are_left_out(parser, typed, meant):
-    _same(parser, typed, meant)
+    assert_same(parser, typed, meant)
 
 
 # ---------------------------------------------------------------- 4. verb forms and spellings
@@ -217,7 +213,7 @@ def test_request_frames_are_left_out(parser, typed, meant):
     ("move it left 🙏", "move it left"),
 ])
 def test_verb_forms_and_spellings_the_grammar_does_not_list(parser, typed, meant):
-    _same(parser, typed, meant)
+    assert_same(parser, typed, meant)
 
 
 def test_clitics_are_attached_with_the_written_accent():
@@ -288,7 +284,7 @@ WRAPPED_HELD_MISSES = {
     ("I think you might have gone a bit too far left, sorry!", "you have gone a bit too far left"),
 ])
 def test_diminutives_tags_and_rejections(parser, typed, meant):
-    _same(parser, typed, meant)
+    assert_same(parser, typed, meant)
 
 
 def test_a_dropped_no_needs_a_request_of_its_own(parser):

@@ -10,16 +10,12 @@ from fake_robot import FakeRobot
 from fbcli.language import ParseError, Parser
 from fbcli.language.intent import Amount, Correction
 from fbcli.language.summary import summary
+from fallback_shared import assert_never_acts, assert_same
 
 
 @pytest.fixture(scope="module")
 def parser():
     return Parser()
-
-
-def _never_acts(parser, text):
-    with pytest.raises(ParseError):
-        parser.parse(text)
 
 
 # 1. a question tag after a repair marker is the repair's target, not a tag
@@ -45,13 +41,13 @@ def test_a_tag_after_a_request_is_still_left_out(parser):
                                   "un huevo", "una pila", "cantidad", "un mundo", "a heap", "just a tick", "a tick",
                                   "el mazo"])
 def test_an_amount_word_alone_does_not_act(parser, text):
-    _never_acts(parser, text)
+    assert_never_acts(parser, text)
 
 
 @pytest.mark.parametrize("typed,meant", [("move it left a bunch", "move it left a lot"), ("a bunch more", "a lot more"),
                                          ("súbelo mazo", "súbelo mucho"), ("mazo más", "mucho más")])
 def test_an_amount_word_after_a_request_word_is_its_hedge(parser, typed, meant):
-    assert parser.parse(typed) == parser.parse_exact(meant)
+    assert_same(parser, typed, meant)
 
 
 # 3. an unknown clause at an edge may retract or change the request
@@ -64,20 +60,20 @@ def test_an_amount_word_after_a_request_word_is_its_hedge(parser, typed, meant):
     "put it on the shelf, halfway", "put the cube on the shelf, Kwame", "zorp, move it a little to the left",
 ])
 def test_an_unknown_or_retracting_clause_does_not_act(parser, text):
-    _never_acts(parser, text)
+    assert_never_acts(parser, text)
 
 
 @pytest.mark.parametrize("typed,meant", [("Robbie, a bit more to the left", "a bit more to the left"),
                                          ("Kwame, put the cube on the shelf", "put the cube on the shelf")])
 def test_a_capitalised_name_first_is_still_left_out(parser, typed, meant):
-    assert parser.parse(typed) == parser.parse_exact(meant)
+    assert_same(parser, typed, meant)
 
 
 # 4. ambiguous turns round
 @pytest.mark.parametrize("text", ["reverse it", "reverse", "se te fue", "two far left", "move it two far left",
                                   "to far left"])
 def test_ambiguous_turns_do_not_act(parser, text):
-    _never_acts(parser, text)
+    assert_never_acts(parser, text)
 
 
 def test_reverse_the_direction_still_turns_round(parser):

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
+from fbcli.language.repair import markers
 from fbcli.language.tokens import fold, is_word, match_at, match_before, phrase_index, tokenise
 
 # Each list: phrases separated by "|" (a phrase is matched whole, case and accents aside).
@@ -269,11 +270,14 @@ def _clauses(tokens: list[str]) -> list[list[str]]:
 # Retractions: a clause of these takes back what it stands beside ("move it left, jk", «…, es broma»);
 # no reading acts on an utterance with one (`retracts`), and their words are never dropped as names.
 RETRACTIONS = """jk|j k|just kidding|only kidding|kidding|jking|nvm|nm|never mind|nevermind|nevermind that|
-    sike|psych|disregard|disregard that|ignore that|ignore me|scratch that|forget it|forget that|cancel|
+    sike|psych|disregard|disregard that|ignore that|ignore me|forget it|forget that|cancel|
     cancel that|mentira|mentiras|es broma|era broma|broma|de broma|es coña|
     nanai|naranjas|olvídalo|olvidalo|olvida eso|déjalo|dejalo|déjalo así|cancela|cancélalo|
     ni caso|ignóralo|ignoralo|no me hagas caso"""
-_RETRACTION_INDEX = phrase_index(p.strip() for p in RETRACTIONS.replace("\n", " ").split("|") if p.strip())
+# … and the self-repair markers that take back what was said with nothing after them ("…, scratch that")
+_RETRACTION_PHRASES = [p.strip() for p in RETRACTIONS.replace("\n", " ").split("|") if p.strip()] + [
+    " ".join(p) for p in markers().take_back]
+_RETRACTION_INDEX = phrase_index(_RETRACTION_PHRASES)
 
 
 # Words fbcli does not know that still say something when they stand alone at an edge: a negation or
@@ -293,7 +297,7 @@ vertical vertically horizontal horizontally parallel perpendicular rotate rotate
 diagonalmente vertical horizontal girado gira voltea volteado boca abajo arriba abajo
 upstairs downstairs outside inside underneath beneath behind beyond
 fuera dentro debajo detrás encima
-""".split()) | frozenset(fold(w) for w in RETRACTIONS.replace("|", " ").split())
+""".split()) | frozenset(fold(w) for p in _RETRACTION_PHRASES for w in p.split())
 
 
 def retracts(tokens: list[str]) -> bool:

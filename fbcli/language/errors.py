@@ -45,9 +45,9 @@ class ParseError(_BaseParseError):
         else:
             en = f"I understood '{understood}' but not '{word}'; after it I expect: {listed('en')}"
             es = f"Entendí «{understood}» pero no «{word}»; después espero: {listed('es')}"
-        if suggestion:
-            en += f". Did you mean '{suggestion}'?"
-            es += f". ¿Querías decir «{suggestion}»?"
+        if suggestion:              # one full stop: none after a list that ends in "…"
+            en += ("" if en.endswith("…") else ".") + f" Did you mean '{suggestion}'?"
+            es += ("" if es.endswith("…") else ".") + f" ¿Querías decir «{suggestion}»?"
         return cls(en, es, understood=understood, word=word, expected=expected, suggestion=suggestion,
                    lang=lang)
 

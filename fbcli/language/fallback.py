@@ -26,9 +26,8 @@ from fbcli.language import clauses as clause_rules
 from fbcli.language import slots, spelling, strays
 from fbcli.language.build import NUMBER_WORDS
 from fbcli.language.normalise import apostrophes, collapse, normalise
-from fbcli.language.tokens import fold
 from fbcli.language.lexicon import (CHAT_SYNONYMS, FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS, WORD,
-                                    is_verb, respell)
+                                    is_verb)
 from fbcli.language.intent import lower_case_name
 from fbcli.language.vocab import lang_of
 
@@ -89,7 +88,6 @@ class Fallback:
         self._known_cache: dict[str, bool] = {}
         self._noun_cache: dict[str, bool] = {}
         self._by_gap: dict[str, list[str]] | None = None   # four-letter spellings by a letter left blank
-        self._by_fold: dict[str, dict[str, str]] | None = None   # per language: folded spelling -> spelling
         self._respelling = False                            # reading a respelled utterance now
 
     # ------------------------------------------------------------------ what a word may be
@@ -229,51 +227,19 @@ class Fallback:
         chosen = self._chosen(text, apostrophes(text if clauses is None else clauses), n, whole)
         return None if chosen is None or lower_case_name(chosen.intent) else chosen
 
-    # ------------------------------------------------------------------ respellings (lexicon.respell)
-    def _native(self, lang: str):
-        by_fold = self._folded()
-
-        def native(word: str) -> bool:
-            low = word.lower()
-            if low in SYNONYMS or low in CHAT_SYNONYMS or low in FILLERS or _NUMBER.match(low):
-                return True
-            terminals = self._terminals(low)
-            return any((lang_of(t) or lang) == lang for t in terminals)
-        return native
-
-    def _folded(self) -> dict[str, dict[str, str]]:
-        if self._by_fold is None:
-            self._by_fold = {"en": {}, "es": {}}
-            for spelling, terminals in self._vocab.by_spelling.items():
-                for t in terminals:
-                    for lang in ((lang_of(t),) if lang_of(t) else ("en", "es")):
-                        self._by_fold[lang].setdefault(fold(spelling), spelling)
-        return self._by_fold
-
-    def _spelled(self, lang: str):
-        """The grammar's own spelling of a word in `lang` (a respelling rule's candidate must be one:
-        "plan" is not "plant", a near-synonym of the lexicon), else None."""
-        by_fold = self._folded()[lang]
-        return lambda word: by_fold.get(fold(word))
-
-    def respelled(self, text: str) -> Candidate | None:
-        """The utterance as the grammar spells the words of its variety (lexicon.respell: "put di
-        cube pon di shelf", «un poquito má' pa' la izquierda»): read by the parser (its readings too),
-        else by every rule of the fallback; asked about at `RESPELL_COST` at least. None when no word
-        is respelled or nothing is found. `Parser.parse` asks this first, with the text as typed."""
-        if self._respelling or not isinstance(text, str):
+    # ------------------------------------------------------------------ respellings (readings.py)
+    def respelt(self, readings) -> Candidate | None:
+        """What the readings' respelling step found (`Reading.respelt`: the utterance as the grammar
+        spells the words of its variety, lexicon.respell: "put di cube pon di shelf", «un poquito má'
+        pa' la izquierda», then that text's own readings): the respelt text parsed, else the nearest
+        sentence of its readings (a repair's second part must stand), else of the respelt text itself;
+        asked about at `RESPELL_COST` at least, never acted on. None when there is no respelling or
+        nothing is found. `Parser.parse` asks this first, before the other readings' nearest."""
+        respelt = [r for r in readings if r.respelt]
+        if not respelt:
             return None
-        raw = apostrophes(text)
-        guessed = self._vocab.guess_lang(raw)
-        known = lambda w: w.lower() in self._vocab.by_spelling     # noqa: E731 - a word of either language
-        tried = [respell(raw, lang, self._spelled(lang), self._native(lang), known) + (lang == guessed,)
-                 for lang in (guessed, "es" if guessed == "en" else "en")]
-        other, _, _ = max(tried, key=lambda t: (t[1], t[2]))     # the variety most unknown words are of
-        if other == raw:
-            return None
+        other = respelt[0].text
         sentence = collapse(normalise(other))
-        if not sentence:
-            return None
         self._respelling = True
         try:
             try:
@@ -291,12 +257,11 @@ class Fallback:
             # as Parser.parse does: from its readings when there are some (the noise they drop would
             # only let the search stretch an out-of-domain request; a repair's second part must
             # stand, "play some music, no, left" is not "left"), else from the respelt text
-            readings = [r for r in self._parser._readings().read(other) if not r.exact_only]
-            for reading in readings:
+            for reading in respelt[1:]:
                 found = self._parser._nearest_reading(reading)
                 if found is not None:
                     return Candidate(found.text, found.intent, max(found.distance, RESPELL_COST))
-            found = None if readings else self.nearest(sentence, other)
+            found = None if respelt[1:] else self.nearest(sentence, other)
             return None if found is None else Candidate(found.text, found.intent, max(found.distance, RESPELL_COST))
         finally:
             self._respelling = False

@@ -13,6 +13,8 @@ import unicodedata
 # The one table of chat spellings ("u", "pls", «xfa», «q»): the grammar's (morph.py), which the readings
 # apply; the fallback reads it too (its single-word entries as near-synonyms, and in `RESPELLINGS`).
 from fbcli.language.morph import CHAT_EN, CHAT_ES
+from fbcli.language.tokens import fold
+from fbcli.language.vocab import lang_of
 
 SYNONYM_COST = 0.35
 
@@ -287,7 +289,7 @@ wid with | wit with | wiv with | wi with | widda with | tink think | ting thing
 mi me | yuh you | ye you | youse you | yous you | y'all you | yall you | ya'll you | unu you
 yer your | yuh's your | fi to | tae to | tuh to | inna in | pon on | upon on | an and | nd and
 'n' and | an' and | 'n and | tek take | mek make | gi give | gie give | giz give | gies give
-lef left | lefft left | lft left | lerft left | rigt right | wright right | write right | rigth right
+lef left | lft left | lerft left | rigt right | rigth right
 ryt right | rait right | dung down | doon down | dwn down | doun down | op up | upp up | likkle little
 lickle little | likle little | lil' little | li'l little | ickle little | tiddly tiny | liddle little
 nuff lots | gwaan go | gwan go | farda further | fudda further | furda further | fada further
@@ -295,9 +297,9 @@ fuhther further | furthur further | furder further | farder farther | father far
 mair more | mo more | moar more | mor more | moore more | mower more | moor more | mo' more
 les less | lessa less | tree three | soff soft | sof soft | hart hard | haad hard
 fas fast | fass fast | fastah faster | fasta faster | fastuh faster | slowah slower | slowa slower
-highah higher | hiyer higher | hire higher | hier higher | hyer higher | lowah lower | lowa lower
+highah higher | hiyer higher | hier higher | lowah lower | lowa lower
 closah closer | closa closer | hardah harder | harda harder | softah softer | tightah tighter
-furthah further | bettah better | lo low | loe low | weigh way | whey way | aweigh away | awae away
+furthah further | bettah better | lo low | loe low | whey way | aweigh away | awae away
 two too | tu to | knot not | nott not | naw no | nae no | nah no
 dinnae don't | dinna don't | doan don't | dun don't | neva never | nevah never | don' don't | aye yes | yep yes | yup yes | yeh yeah
 gud good | gd good | gewd good | gr8 great | grt great | noice nice | nais nice | perf perfect | fyn fine
@@ -310,10 +312,10 @@ jaldi quickly | pleaze please | plez please | pliz please | plis please | pleas 
 izquierda left | derecha right | arriba up | abajo down | despacio slowly | rápido quickly | rapido quickly
 starboard right | mv move | rt right | lekker great | canny really
 """,
-    
+
 "es": """
-má más | ma más | mah más | máh más | pa para | pa' para | p'a para | p'al para_el
-pa'la para_la | na nada | na' nada | to todo | to' todo | mu muy | mu' muy | ve vez | ve' vez | e es | e' es
+má más | ma más | mah más | máh más | pa' para | p'a para | p'al para_el
+pa'la para_la | na' nada | to' todo | mu' muy | ve vez | ve' vez | e es | e' es
 'tá está | ta' está | 'ta está | ahi ahí | ai ahí
 aki aquí | aqi aquí | aca acá | alla allá | aya allá | ayá allá | asi así | ací así | aorita ahorita
 poquiño poco | poquitiño poquito | pouco poco | pouquinho poquito | mais más | muito mucho | muita mucha
@@ -351,7 +353,7 @@ floor it = much faster | gun it = much faster | take it slow = slower | slow you
 smack dab = | right smack = | bang on = perfect | spot on = perfect | on point = perfect
 no cap = | for real = | fr fr = | to be honest = | not gonna lie = | you know = | i mean it =
 a whole heap = a whole lot | whole heap = a whole lot | a good bit = a lot | a good ways = a lot
-a right smart = a lot | a mite = a tiny bit | a lick = a bit | a tick = a tiny bit | a titch = a tiny bit
+a right smart = a lot | a mite = a tiny bit | a lick = a bit | a tick = a tiny bit
 fine increment = a tiny bit | fine step = a tiny bit | tiny step = a tiny bit | micro step = a tiny bit
 small increment = a little | small step = a little | little step = a little | small move = a little
 minor step = a little | large step = a lot | big step = a lot | large increment = a lot | big increment = a lot
@@ -366,9 +368,9 @@ at the left = to the left | at the right = to the right | on left = to the left 
 to port = to the left | to starboard = to the right | port side = left side | starboard side = right side
 boom up = up | boom down = down | hoist up = up | lower away = down | dolly in = closer | dolly out = further
 super duper = | easy does it = gently | get a wiggle on = faster | put your foot down = faster | pump the brakes = slower | rein it in = slower
-lighten up = gentler | clamp down = harder | bear down = harder | a fair bit = a lot | quite a bit = a lot
-a whisker = a hair | a click = a notch | get cracking = faster | it is = it's | that is = that's | you are = you're | you have = you've | that will = that'll
-there is = there's | you will = you'll | it will = it'll | we are = we're | a great deal = very much | a good deal = a lot | ought to = should | lil' ol' = tiny | lil ol = tiny
+lighten up = gentler | clamp down = harder | bear down = harder | quite a bit = a lot
+a click = a notch | get cracking = faster | it is = it's | that is = that's | you are = you're | you have = you've | that will = that'll
+there is = there's | you will = you'll | it will = it'll | we are = we're | ought to = should | lil' ol' = tiny | lil ol = tiny
 do the needful and = | aaram se = slowly | aram se = slowly
 toward the operator = towards me | towards the operator = towards me | away from the operator = away from me
 to the operator = to me | the end effector = it | the effector = it | the robot arm = it | the arm = it
@@ -380,10 +382,10 @@ the tiniest bit = a tiny bit | the slightest bit = a tiny bit | only a little = 
     "es": """
 en plan = | o sea que = | a todo gas = mucho más rápido | a toda máquina = mucho más rápido
 a toda mecha = mucho más rápido | a todo trapo = mucho más rápido | a toda velocidad = mucho más rápido
-a full = mucho más rápido | muy poquito = un poquito | muy poco = un poquito | una jartá = un montón
+a full = mucho más rápido | muy poquito = un poquito | muy poco = un poquito
 a la left = a la izquierda | a la right = a la derecha | pa' la left = a la izquierda | pa' la right = a la derecha
 pura vida = genial | de puta madre = genial | ya po = ya | vaya pues = vale | al tiro = | no manches = |
-ya pues = ya | de ley = | qué bolá = | una jarta = un montón | se pasó = te pasaste | se paso = te pasaste | se ha pasado = te has pasado
+ya pues = ya | de ley = | qué bolá = | se pasó = te pasaste | se paso = te pasaste | se ha pasado = te has pasado
 se fue = te fuiste | lo has dejado = está | la has dejado = está | lo dejaste = está | la dejaste = está
 ha quedado = está | lo dejó = está | a home = a casa | al home = a casa | un jartón = un montón | una mica = un poco | una miqueta = un poquito
 un poc = un poco | si us plau = por favor | cap al fons = al fondo
@@ -393,6 +395,46 @@ paso pequeño = un poco | paso corto = un poco | paso fino = un poquito | paso g
 sin apuro = más despacio | de una = | a ver si = | tú sabes = | ya sabes = | la verdad = | por fa = porfa
 """,
 }
+
+
+# ---------------------------------------------------------------------------------------------
+# The one table of each class of spoken variant the readings act on (variants.py) and the fallback's
+# respelling asks about (above, `respell`): owned here, imported there.
+
+# dictation homophones (never "no" / "know": a negation is never touched)
+HOMOPHONES = {"write": "right", "rite": "right", "wright": "right", "hire": "higher", "hyer": "higher",
+              "lefft": "left", "weigh": "away", "hear": "here", "their": "there", "they're": "there",
+              "fore": "forward", "frontwards": "forward", "closeup": "closer"}
+# Spanish words whose final consonant speakers drop, written with or without an apostrophe
+SPANISH_CUTS = {"pa": "para", "na": "nada", "mu": "muy", "to": "todo", "toa": "toda", "pue": "pues", "ta": "está",
+                "toy": "estoy", "tamos": "estamos", "tá": "está", "tas": "estás", "onde": "donde", "nomá": "nomás"}
+# Everyday and regional amount words (words separated by spaces) and the grammar's hedge of the
+# same size (docs/language.md, "Hedge words: one level each"): the readings take one as its hedge
+# beside a word of the request (variants.py), the respelling reads the phrases, slots.py's sizes the
+# single words.
+AMOUNT_HEDGES = {
+    "en": {"plenty": "a lot", "a bunch": "a lot", "a heap": "a lot", "a fair bit": "a lot", "a good deal": "a lot",
+           "a great deal": "very much", "a ways": "a lot", "a titch": "a tiny bit", "a scooch": "a tiny bit",
+           "a speck": "a tiny bit", "a whisker": "a tiny bit", "a smidgeon": "a smidgen", "a wee tad": "a tiny bit",
+           "a lil bit": "a little bit", "a lil": "a little", "lil bit": "a little bit", "a teensy bit": "a tiny bit",
+           "a teeny tiny bit": "a tiny bit", "a little ol bit": "a tiny bit", "a lil ol bit": "a tiny bit",
+           "a tiny tiny bit": "a tiny bit", "loads and loads": "a whole lot", "tons": "a lot", "a mile": "a lot"},
+    "es": {"mazo": "mucho", "burda": "mucho", "un huevo": "mucho", "un chingo": "mucho", "un chingo de": "mucho",
+           "una pila": "mucho", "un resto": "mucho", "cantidad": "mucho", "un mundo": "mucho",
+           "una jartá": "muchísimo", "una jarta": "muchísimo", "un montonazo": "muchísimo",
+           "un pelín de nada": "un poquitito", "un chiquitín": "un poquitito", "un chispito": "un poquitito",
+           "una chispita": "un poquitito", "un chispa": "un poquitito", "una chispa": "un poquitito",
+           "una mijita": "un poquitito", "una miaja": "un poquitito", "una migaja": "un poquitito",
+           "un pelo de rana": "un poquitito", "un tris": "un poquitito", "una nadita": "un poquitito",
+           "un pellizco": "un poquitito"},
+}
+_LARGE_HEDGES = frozenset({"a lot", "a whole lot", "mucho", "muchísimo"})
+
+
+def amount_words(large: bool) -> frozenset[str]:
+    """The single amount words of `AMOUNT_HEDGES` whose hedge is large (`large`) or not."""
+    return frozenset(w for table in AMOUNT_HEDGES.values() for w, hedge in table.items()
+                     if " " not in w and (hedge in _LARGE_HEDGES) == large)
 
 
 def _respell_table(text: str) -> dict[str, tuple[str, ...]]:
@@ -415,12 +457,18 @@ def _phrase_table(text: str) -> dict[tuple[str, ...], tuple[str, ...]]:
     return out
 
 
-VARIETY_SPELLINGS = {lang: _respell_table(t) for lang, t in _RESPELL.items()}     # the varieties' (above)
+# the cuts whose full word is none of the grammar's («toy» estoy, «onde» donde): only the readings'
+# later steps read those (an edge tag «¿estamos?», a word that says something), never a respelling
+_CUTS_READ_LATER = frozenset({"toa", "toy", "tamos", "onde"})
+VARIETY_SPELLINGS = {lang: {**{w: tuple(t.split()) for w, t in shared.items() if w not in _CUTS_READ_LATER},
+                            **_respell_table(_RESPELL[lang])}
+                     for lang, shared in (("en", HOMOPHONES), ("es", SPANISH_CUTS))}     # the varieties' (above)
 RESPELLINGS = {lang: {**VARIETY_SPELLINGS[lang], **{w: tuple(t.split()) for w, t in chat.items()}}
                for lang, chat in (("en", CHAT_EN), ("es", CHAT_ES))}                 # … and chat's
 # … and the chat spellings of one word, as near-synonyms of the search (English first: "k" is "ok")
 CHAT_SYNONYMS = {w: (t,) for chat in (CHAT_ES, CHAT_EN) for w, t in chat.items() if " " not in t}
-RESPELLED_PHRASES = {lang: _phrase_table(t) for lang, t in _RESPELL_PHRASES.items()}
+RESPELLED_PHRASES = {lang: {**{tuple(said.split()): tuple(meant.split()) for said, meant in AMOUNT_HEDGES[lang].items()
+                              if " " in said}, **_phrase_table(t)} for lang, t in _RESPELL_PHRASES.items()}
 
 
 # Regional diminutive endings (-iño Galician, -ico Caribbean and Aragonese, -illo Andalusian, -ín
@@ -773,3 +821,47 @@ def _phrases_rules(words: list[str], lang: str, native, known=None) -> list[str]
         out.append(words[i])
         i += 1
     return out
+
+
+_NUMBER = re.compile(r"\d+(?:[.,]\d+)?$")
+
+
+class Respeller:
+    """`respell` over one grammar's vocabulary (a `Vocabulary`, vocab.py), both languages: the
+    readings' respelling step (readings.py) asks it for the utterance in the grammar's spelling of
+    its speaker's variety; what that reads is only ever asked about (fallback.py)."""
+
+    def __init__(self, vocab):
+        self._vocab = vocab
+        self._by_fold: dict[str, dict[str, str]] = {"en": {}, "es": {}}
+        for spelt, terminals in vocab.by_spelling.items():
+            for t in terminals:
+                for lang in ((lang_of(t),) if lang_of(t) else ("en", "es")):
+                    self._by_fold[lang].setdefault(fold(spelt), spelt)
+
+    def spelled(self, lang: str):
+        """The grammar's own spelling of a word in `lang` (a respelling rule's candidate must be one:
+        "plan" is not "plant", a near-synonym of the lexicon), else None."""
+        by_fold = self._by_fold[lang]
+        return lambda word: by_fold.get(fold(word))
+
+    def native(self, lang: str):
+        """Whether a word is already one of `lang`'s (the grammar's, the lexicon's, a number)."""
+        by_spelling = self._vocab.by_spelling
+
+        def native(word: str) -> bool:
+            low = word.lower()
+            if low in SYNONYMS or low in CHAT_SYNONYMS or low in FILLERS or _NUMBER.match(low):
+                return True
+            return any((lang_of(t) or lang) == lang for t in by_spelling.get(low, ()))
+        return native
+
+    def __call__(self, text: str) -> str | None:
+        """`text` (the normaliser's apostrophes) respelt in the variety most of its unknown words are
+        of (ties: the language its known words say), or None when no word is respelt."""
+        guessed = self._vocab.guess_lang(text)
+        known = lambda w: w.lower() in self._vocab.by_spelling     # noqa: E731 - a word of either language
+        tried = [respell(text, lang, self.spelled(lang), self.native(lang), known) + (lang == guessed,)
+                 for lang in (guessed, "es" if guessed == "en" else "en")]
+        other, _, _ = max(tried, key=lambda t: (t[1], t[2]))
+        return None if other == text else other

@@ -112,6 +112,16 @@ def _thanks_only(norm: str) -> bool:
     return bool(words & _COURTESY) and not words & _COMPARATIVES
 
 
+def _thanks(text: str, lang: str) -> ParseError:
+    """The refusal of a thanks read as a bare elliptical correction, with what to say instead."""
+    shown = collapse(normalise(text))
+    return ParseError(
+        f"'{shown}' is a thanks, not a correction: say 'a lot more' to repeat the last "
+        "correction by a lot. Nothing was done.",
+        f"«{shown}» es un agradecimiento, no una corrección: di «mucho más» para repetir "
+        "la última corrección mucho. No se ha hecho nada.", lang=lang)
+
+
 class Parser:
     """The bilingual grammar, loaded once; `parse` is pure and safe to call again and again."""
 
@@ -135,14 +145,15 @@ class Parser:
         return self._parse_text(text, fallback=False)
 
     def _parse_text(self, text: str, fallback: bool) -> Intent:
-        intent = self._read_text(text, fallback)
+        try:
+            intent = self._read_text(text, fallback)
+        except ParseError as e:
+            asked = e.candidate.intent if e.candidate is not None else None
+            if getattr(asked, "elliptical", False) and _thanks_only(normalise(text)):
+                raise _thanks(text, asked.lang) from None     # "thanks a bunch" is not asked as "a lot"
+            raise
         if getattr(intent, "elliptical", False) and _thanks_only(normalise(text)):
-            shown = collapse(normalise(text))
-            raise ParseError(
-                f"'{shown}' is a thanks, not a correction: say 'a lot more' to repeat the last "
-                "correction by a lot. Nothing was done.",
-                f"«{shown}» es un agradecimiento, no una corrección: di «mucho más» para repetir "
-                "la última corrección mucho. No se ha hecho nada.", lang=intent.lang)
+            raise _thanks(text, intent.lang)
         return intent
 
     def _read_text(self, text: str, fallback: bool) -> Intent:
@@ -164,9 +175,10 @@ class Parser:
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(norm, e)
         hesitant = "?" in text and hesitant_tag(text)
-        readings = [] if hesitant else self._readings().read(text)
+        # the respelt readings (its variety's spelling) only for the fallback: never acted on
+        readings = self._readings().read(text, respelt=fallback, plain=not hesitant)
         for reading in readings:
-            intent = self._parse_reading(reading)
+            intent = None if reading.respelt else self._parse_reading(reading)
             if intent is not None:
                 return intent
         if fallback and (retracts(tokens := tokenise(text)) or _negated(tokens)):
@@ -175,10 +187,11 @@ class Parser:
         if fallback:
             # the fallback searches from the readings when there are some: the noise they dropped
             # would only have let the search stretch an out-of-domain request ("oye, pásame la sal")
-            # first the utterance in the grammar's spelling of its speaker's variety (fallback.py's
-            # `respelled`: "put di cube pon di shelf", «má' pa' la izquierda»), from the text as typed
+            # first the utterance in the grammar's spelling of its speaker's variety (the respelt
+            # readings, fallback.py's `respelt`: "put di cube pon di shelf", «má' pa' la izquierda»)
             found = self._hesitant_target(text, norm) if hesitant else None
-            found = found or self._fallback().respelled(text)
+            found = found or self._fallback().respelt(readings)
+            readings = [r for r in readings if not r.respelt]
             for reading in readings if found is None else ():
                 if reading.exact_only:
                     continue

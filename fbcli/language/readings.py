@@ -27,12 +27,13 @@ meaning is always the grammar's.
 from __future__ import annotations
 
 import unicodedata
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from fbcli.language import repair
 from fbcli.language import lexicon, spelling
 from fbcli.language.edges import Edges, retracts, unknown_edge_clauses
 from fbcli.language.frames import Frames
+from fbcli.language.normalise import apostrophes, normalise
 from fbcli.language.morph import CHAT_EN, CHAT_ES, Morphology, diminutive_bases, undrawn
 from fbcli.language.tokens import fold, is_word, join, match_at, phrase_index, tokenise
 from fbcli.language.variants import Variants, contracted, overshoot_alone
@@ -55,6 +56,8 @@ class Reading:
     danger: bool = False     # a word that may mean a direction was dropped at the start ("right, …")
     exact_only: bool = False  # taken only if it parses: the fallback never searches from it (an
                               # unknown word it left out is the fallback's own stray to judge)
+    respelt: bool = False     # the utterance in its variety's spelling (lexicon.respell), or a
+                              # reading of that: never acted on, only asked about (Fallback.respelt)
 
 
 class Readings:
@@ -78,17 +81,35 @@ class Readings:
         self.morph = Morphology(lambda w: self._by_fold["es"].get(fold(w)),
                                 lambda w: self._by_fold["en"].get(fold(w)))
         self.frames = Frames(self.morph)
+        self.respell = lexicon.Respeller(vocab)
         self.variants = Variants(lambda w: self._by_fold["es"].get(fold(w)) or self._by_fold[None].get(fold(w)),
                                  lambda w: self._by_fold["en"].get(fold(w)) or self._by_fold[None].get(fold(w)))
 
     def known(self, word: str) -> bool:
         return word.lower() in self._known
 
-    def read(self, text: str) -> list[Reading]:
+    def read(self, text: str, respelt: bool = True, plain: bool = True) -> list[Reading]:
         """The readings of `text` to try in turn: the self-repair's second part when there is a
         repair marker; the whole utterance reworked when there is none, or when the marker is only
         an apology after a sentence ("…? Sorry, I'm being picky" is no repair). None that would be
-        `text` itself."""
+        `text` itself. Last (`respelt`), the utterance in the grammar's spelling of its speaker's
+        variety and that text's own readings (`Reading.respelt`: asked about, never acted on);
+        `plain=False`: those only."""
+        out = self._read(text) if plain else []
+        if respelt:
+            out += self._respelt(text)
+        return out
+
+    def _respelt(self, text: str) -> list[Reading]:
+        """The respelt utterance (lexicon.respell), then its readings that the fallback may search
+        from; [] when no word is respelt."""
+        other = self.respell(apostrophes(text))
+        if other is None or not normalise(other).strip():
+            return []
+        return [Reading(other, respelt=True)] + [replace(r, respelt=True) for r in self._read(other)
+                                                  if not r.exact_only]
+
+    def _read(self, text: str) -> list[Reading]:
         if "\ufffd" in text:       # a byte that could not be decoded: never read around it
             return []
         tokens = tokenise(text)

@@ -19,7 +19,7 @@ from fbcli.language.tokens import is_word, match_at, phrase_index
 # The one list of self-repair markers, for the readings (here) and the fallback (clauses.py, through
 # `markers()`): phrases separated by "|".
 _STRONG = """i mean|i meant|i meant to say|i mean to say|what i meant was|what i mean is|
-    i should say|i should have said|let me rephrase|scratch that|make that|or rather|correction|
+    i should say|i should have said|let me rephrase|make that|or rather|correction|
     quiero decir|quise decir|mejor dicho|o sea|digo|rectifico|corrijo|me equivoqué|me confundí|
     qué digo|miento|perdón quise decir"""
 _WEAK = """no|no no|no no no|nope|nah|sorry|so sorry|i'm sorry|oops|whoops|my bad|wait|no wait|
@@ -29,6 +29,9 @@ _WEAK = """no|no no|no no no|nope|nah|sorry|so sorry|i'm sorry|oops|whoops|my ba
 _HESITATIONS = "er|erm|um|umm|uh|uhm|eh|este|hmm|hm|mmm|ah|oh"   # markers only beside another one
 _OPENINGS = "mejor|más bien|rather|actually|better|instead|digo"
 _CONTRASTS = "but|pero|sino"
+# strong markers that take back what was said when nothing follows them ("move it left, scratch
+# that"): a retraction too (edges.py's retractions are its own list and these)
+_TAKE_BACK = "scratch that"
 
 
 def _phrases(block: str) -> frozenset[tuple[str, ...]]:
@@ -41,13 +44,15 @@ class Markers:
     «o sea»); `weak` only set apart by punctuation ("left, no, right": not "no tan rápido");
     `hesitations` ("um", «este») only in a run with another marker ("no, um, wait"); `openings` lead
     the repair right after another marker or at a clause's start («no, mejor Y», "rather Y");
-    `contrasts` ("but", «pero», «sino») put what follows them first (the fallback reads them)."""
+    `contrasts` ("but", «pero», «sino») put what follows them first (the fallback reads them);
+    `take_back`, strong markers too, are retractions when nothing follows them (edges.py)."""
 
     strong: frozenset
     weak: frozenset
     hesitations: frozenset
     openings: frozenset
     contrasts: frozenset
+    take_back: frozenset
 
     @property
     def words(self) -> frozenset[str]:
@@ -60,8 +65,8 @@ class Markers:
         return frozenset(p for p in self.strong | self.weak if len(p) == 2)
 
 
-_MARKERS = Markers(_phrases(_STRONG), _phrases(_WEAK), _phrases(_HESITATIONS), _phrases(_OPENINGS),
-                   _phrases(_CONTRASTS))
+_MARKERS = Markers(_phrases(_STRONG) | _phrases(_TAKE_BACK), _phrases(_WEAK), _phrases(_HESITATIONS),
+                   _phrases(_OPENINGS), _phrases(_CONTRASTS), _phrases(_TAKE_BACK))
 
 
 def markers() -> Markers:

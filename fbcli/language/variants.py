@@ -37,18 +37,11 @@ from typing import Callable
 from fbcli.language import lexicon
 from fbcli.language.tokens import fold, is_word, match_at, phrase_index
 
-# Spanish words whose final consonant speakers drop, written with or without an apostrophe
-_ES_CUT = {"pa": "para", "na": "nada", "mu": "muy", "to": "todo", "toa": "toda", "pue": "pues", "ta": "está",
-           "toy": "estoy", "tamos": "estamos", "tá": "está", "tas": "estás", "onde": "donde", "nomá": "nomás"}
 # «pa'X»: para + a direction adverb or an article, as the grammar says it
 _PA = {"l": "al", "cá": "acá", "ca": "acá", "llá": "allá", "lla": "allá", "lante": "adelante", "delante": "adelante",
        "trás": "atrás", "tras": "atrás", "trá": "atrás", "tra": "atrás", "rriba": "arriba", "arriba": "arriba",
        "bajo": "abajo", "abajo": "abajo", "dentro": "adentro", "fuera": "afuera", "lado": "al lado",
        "quí": "aquí", "ahí": "ahí", "llí": "allí", "rrib": "arriba"}
-# dictation homophones (never "no" / "know": a negation is never touched)
-_HOMOPHONES = {"write": "right", "rite": "right", "wright": "right", "hire": "higher", "hyer": "higher",
-               "lefft": "left", "weigh": "away", "hear": "here", "their": "there", "they're": "there",
-               "fore": "forward", "frontwards": "forward", "closeup": "closer"}
 _GLUED_FIRST = ("a", "to", "the", "more", "too")     # "abit", "alot", "tothe", "moreleft"
 _MANNER = frozenset("fast slow slowly high low far close much hard strong soft tight quick quickly rough big "
                     "little loose gentle near heavy long".split())
@@ -70,26 +63,6 @@ _COMPARATIVE = {"far": "farther", "near": "nearer", "close": "closer", "high": "
                 "fast": "faster", "slow": "slower", "quick": "quicker", "strong": "stronger", "soft": "softer",
                 "hard": "harder", "tight": "tighter", "light": "lighter", "gentle": "gentler", "loose": "looser",
                 "firm": "firmer", "rapid": "faster"}
-# amount words: the grammar's hedge of the same size (docs/language.md, "Hedge words: one level each")
-_AMOUNT_EN = {("plenty",): "a lot", ("a", "bunch"): "a lot",
-              ("a", "heap"): "a lot", ("a", "fair", "bit"): "a lot",
-              ("a", "good", "deal"): "a lot", ("a", "great", "deal"): "a lot", ("a", "ways"): "a lot",
-              ("a", "titch"): "a tiny bit", ("a", "scooch"): "a tiny bit",
-              ("a", "speck"): "a tiny bit", ("a", "whisker"): "a tiny bit", ("a", "smidgeon"): "a smidgen",
-              ("a", "wee", "tad"): "a tiny bit", ("a", "lil", "bit"): "a little bit", ("a", "lil"): "a little",
-              ("lil", "bit"): "a little bit", ("a", "teensy", "bit"): "a tiny bit",
-              ("a", "teeny", "tiny", "bit"): "a tiny bit", ("a", "little", "ol", "bit"): "a tiny bit",
-              ("a", "lil", "ol", "bit"): "a tiny bit", ("a", "tiny", "tiny", "bit"): "a tiny bit",
-              ("loads", "and", "loads"): "a whole lot", ("tons",): "a lot", ("a", "mile"): "a lot"}
-_AMOUNT_ES = {("mazo",): "mucho", ("burda",): "mucho", ("un", "huevo"): "mucho",
-              ("un", "chingo"): "mucho", ("un", "chingo", "de"): "mucho", ("una", "pila"): "mucho",
-              ("un", "resto"): "mucho", ("cantidad",): "mucho", ("un", "mundo"): "mucho",
-              ("una", "jartá"): "muchísimo", ("una", "jarta"): "muchísimo", ("un", "montonazo"): "muchísimo",
-              ("un", "pelín", "de", "nada"): "un poquitito", ("un", "chiquitín"): "un poquitito",
-              ("un", "chispito"): "un poquitito", ("una", "chispita"): "un poquitito", ("un", "chispa"): "un poquitito",
-              ("una", "chispa"): "un poquitito", ("una", "mijita"): "un poquitito", ("una", "miaja"): "un poquitito",
-              ("una", "migaja"): "un poquitito", ("un", "pelo", "de", "rana"): "un poquitito",
-              ("un", "tris"): "un poquitito", ("una", "nadita"): "un poquitito", ("un", "pellizco"): "un poquitito"}
 # expletives used as intensifiers inside a request ("too dang fast", "the bloody button", «el pinche
 # botón», «más puto rápido»): they add feeling, not an amount, and are left out
 _EXPLETIVES = frozenset(fold(w) for w in """dang darn damn damned danged dern durn bloody blooming flipping
@@ -102,8 +75,9 @@ _SOME_AFTER = frozenset("up down left right over back forward forwards further f
                         "faster slower harder softer out in away".split())
 
 
-_AMOUNTS = {lg: {tuple(fold(w) for w in k): v for k, v in table.items()}
-            for lg, table in (("en", _AMOUNT_EN), ("es", _AMOUNT_ES))}
+# the one table of amount words and their hedges, each word tuple folded (lexicon.AMOUNT_HEDGES)
+_AMOUNTS = {lg: {tuple(fold(w) for w in k.split()): v for k, v in table.items()}
+            for lg, table in lexicon.AMOUNT_HEDGES.items()}
 _AMOUNT_INDEX = {lg: phrase_index(" ".join(k) for k in table) for lg, table in _AMOUNTS.items()}
 
 
@@ -147,7 +121,7 @@ class Variants:
             t = tokens[i]
             nxt = tokens[i + 1] if i + 1 < len(tokens) else None
             if t == "'" and nxt is not None and is_word(nxt) and not self._es(nxt):     # «'tá» está
-                rep = _ES_CUT.get(fold(nxt)) or self._es("es" + nxt)
+                rep = lexicon.SPANISH_CUTS.get(fold(nxt)) or self._es("es" + nxt)
                 if rep:
                     out.append(rep)
                     i += 2
@@ -173,8 +147,8 @@ class Variants:
             if head in ("pa", "p") and tail:
                 return _PA.get(tail) or _PA.get(fold(tail)) or (self._es("a" + tail) and "a" + tail) or None
             return None
-        if low in _ES_CUT and (apostrophe or not self._es(low)):
-            return _ES_CUT[low] if low not in ("to", "ta") or apostrophe else None
+        if low in lexicon.SPANISH_CUTS and (apostrophe or not self._es(low)):
+            return lexicon.SPANISH_CUTS[low] if low not in ("to", "ta") or apostrophe else None
         cands = []
         if apostrophe:
             cands += [low + "s", low + "z", low + "d"]
@@ -245,8 +219,8 @@ class Variants:
                 out.append("away")
                 i += 2
                 continue
-            if not known and low in _HOMOPHONES:
-                out.append(_HOMOPHONES[low])
+            if not known and low in lexicon.HOMOPHONES:
+                out.append(lexicon.HOMOPHONES[low])
                 i += 1
                 continue
             # word boundaries: "screw driver" -> screwdriver, "abit" -> a bit
