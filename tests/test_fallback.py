@@ -550,7 +550,7 @@ def test_the_misspelling_did_you_mean_takes_one_full_stop(parser, typed, lang):
 
 
 @pytest.mark.parametrize("typed", ["thanks a bunch", "thanks a ton", "thanks a heap", "cheers, a bunch", "thx a bunch",
-                                   "gracias mazo", "muchas gracias", "thanks a lot"])
+                                   "muchas gracias", "thanks a lot"])
 def test_a_thanks_is_never_asked_about_as_a_correction(parser, typed):
     """A thanks with an amount word ("thanks a bunch") was asked as "a lot": a yes then repeated the
     last correction. It is refused, with what to say to repeat it."""

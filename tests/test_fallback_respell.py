@@ -217,3 +217,32 @@ def test_help_beside_a_question_about_what_to_say(parser, typed):
 @pytest.mark.parametrize("text", ["what are the controls of the tv? open the door", "how do I use it? turn on the tv"])
 def test_a_question_beside_anything_but_help_is_not_read_so(parser, text):
     assert offered(parser, text) is None
+
+
+# ---------------------------------------------------------------- session 8: classes from w12-w14's refusals
+@pytest.mark.parametrize("typed,meant", [
+    ("put t'hammer on t'shelf", "put the hammer on the shelf"),           # Yorkshire "t'": the
+    ("nobbut a smidge to t'right", "a smidge to the right"),
+    ("put the cube at the left end o' the table", "put the cube at the left end of the table"),
+    ("tha's overshot it to the left", "you've overshot it to the left"),
+    ("t'as pasao a la derecha", "te has pasado a la derecha"),            # «t'» te, an h put back
+    ("coloca o martillo en la estantería", "coloca el martillo en la estantería"),   # portuñol articles
+    ("pone el destornillador no centro de la mesa", "pon el destornillador en el centro de la mesa"),
+    ("más longe", "más lejos"), ("un poquito más perto de mí", "un poquito más cerca de mí"),
+    ("desfaz isso", "deshaz eso"), ("bem mais para la izquierda", "mucho más a la izquierda"),
+    ("utilice el modelo beta", "usa el modelo beta"),                     # usted's irregular imperatives
+    ("deténgase, por favor", "detente"), ("no apriete tanto, por favor", "no aprietes tanto"),
+    ("vaya usted más despacio", "ve más despacio"),
+    ("now you've put it too far away", "it's too far away"),              # a complaint said as a deed
+    ("drop it down a right lot", "drop it more down a lot"), ("a gnat's whisker to the right", "a tiny bit to the right"),
+    ("too slow, get on wi' it", "hurry up"),
+    ("put the screwdriver on the shelf, there's a good boy", "put the screwdriver on the shelf"),
+])
+def test_elisions_portunol_usted_forms_and_idioms(parser, typed, meant):
+    assert_asks_or_understands(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", ["put t'kettle on", "pon o café en la mesa", "utilice el microondas",
+                                  "no café", "eh up, how are you", "you've put it in the fridge, there's a good boy"])
+def test_those_classes_never_map_what_fbcli_cannot_do(parser, text):
+    assert offered(parser, text) is None

@@ -109,3 +109,27 @@ def test_the_structural_rules_never_raise_nor_propose_what_the_grammar_rejects(p
     except ParseError as e:
         if e.candidate is not None:
             assert parser.parse_exact(e.candidate.text) == e.candidate.intent
+
+
+# session 8: a clause of its own made of words fbcli does not know as such, even when one is a close
+# spelling of a word of the grammar that names nothing ("shame" ~ "same", "eish", "ang" ~ "and"), and the
+# discourse particles of Philippine, Hong Kong and South African English as fillers
+@pytest.mark.parametrize("typed,proposed", [
+    ("That's too rough, shame", "That's too rough"),
+    ("faster naman, ang bagal", "faster"),
+    ("stick the cube on the right end of the table, tidy", "stick the cube on the right end of the table"),
+    ("Eish, it must go a lot further back", "go a lot further back"),
+    ("wait stop muna", "wait stop"),
+    ("Too much left already", "Too much left"),
+    ("a bit too far to the right ar", "a bit too far to the right"),
+])
+def test_an_aside_of_unknown_words_or_particles_is_left_out(parser, typed, proposed):
+    c = _candidate(parser, typed)
+    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+
+
+@pytest.mark.parametrize("text", ["play some music, shame", "more to the left, lfet", "tell me a joke, shame",
+                                  "open the window, ang bagal"])
+def test_an_aside_beside_no_request_or_a_misspelt_direction_is_no_licence(parser, text):
+    c = _candidate(parser, text)
+    assert c is None or c.intent.to_json().get("direction") in (None, -1)

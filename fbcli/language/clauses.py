@@ -76,7 +76,9 @@ _FRAME_PHRASES = [("if", "you", "don't", "mind"), ("if", "you", "dont", "mind"),
                   ("when", "you're", "ready"), ("when", "you", "are", "ready"), ("in", "your", "own", "time"),
                   ("whenever", "you're", "ready"), ("whenever", "you", "can"), ("whenever",),
                   ("cuando", "quieras"), ("cuando", "estés", "listo"), ("cuando", "puedas"),
-                  ("that's", "all"), ("nada", "más"), ("nada", "mas"), ("eso", "es", "todo")]
+                  ("that's", "all"), ("nada", "más"), ("nada", "mas"), ("eso", "es", "todo"),
+                  ("in", "a", "minute"), ("in", "a", "moment"), ("in", "a", "sec"), ("in", "a", "second"),
+                  ("in", "a", "jiffy"), ("en", "un", "momento"), ("en", "un", "minuto"), ("en", "un", "rato")]
 _FRAME = FRAMING | COURTESY | frozenset("""
 so kind as for what is need needs now next then first let's lets shall we alright all right
 really actually okay go ahead time chance please thanks
@@ -120,6 +122,7 @@ scared afraid nervous worried scary frightening hurry rush time late
 miedo prisa apuro tiempo nervioso nerviosa asustado asustada asusta renta tarde
 done finished finish through out terminado terminada acabado acabada acabé terminé
 mistake error wrong oops equivocado equivocada equivoqué error
+day days forever ages waiting mess messed
 """.split())
 
 

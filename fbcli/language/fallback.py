@@ -393,10 +393,23 @@ class Fallback:
         """The utterance read without its unknown words that sit outside the request (strays.py):
         the rest parsed, else its nearest sentence; each word left out adds `STRAY_COST`."""
         spans = strays.find(text, self.known, is_verb, lambda w: w in FILLERS or slots.is_courtesy(w),
-                            self._noun_like)
+                            self._noun_like, self._aside)
         if not spans:
             return None
         return self._part(strays.without(text, spans), STRAY_COST * len(spans))
+
+    def _aside(self, word: str) -> bool:
+        """Whether `word` (lower case) is no word fbcli knows as it is typed (the grammar's, the
+        lexicon's, slots.py's, a number), at most a close spelling of one that names, turns or
+        orders nothing ("eish" is not a misspelt direction): what a clause beside the request may
+        be made of (strays.py)."""
+        if (word in self._vocab.by_spelling or word in SYNONYMS or word in CHAT_SYNONYMS or word in MEANING_WORDS
+                or slots.knows(word) or _NUMBER.match(word) or is_verb(word)):
+            return False
+        if not self.known(word):
+            return True
+        near = set(self._swaps_to(word)) | {s for s, _ in spelling.close(word, self._spellings, n=3)}
+        return not any(self._orders(s) for s in near)
 
     def _from_agreeing_clauses(self, text: str):
         """A complaint and an instruction that say the same correction ("too much up, go down a
@@ -603,7 +616,7 @@ izquierda derecha izquierdo derecho fondo centro medio lado borde esquina otro o
 
 def _tidy(text: str) -> str:
     """A respelt text as it may be shown: no control characters, one space, none before a mark."""
-    return re.sub(r"\s+([,.;:!?…])", r"\1", collapse(_CONTROL_CHARS.sub(" ", text)))
+    return re.sub(r"\s+([,.;:!?…])", r"\1", collapse(_CONTROL_CHARS.sub(" ", text))).rstrip(" ,;:")
 
 
 _CONTROL_CHARS = re.compile(r"[\x00-\x1f\x7f-\x9f]")

@@ -173,6 +173,8 @@ pan move | tilt move | swing move | chilero genial | chivo genial | bacano genia
 proceed go | distally farther | proximally closer | rather slightly | scrap reset | wipe reset
 # Spanish: typed shorthand (and morph.py's CHAT_ES)
 porfavor porfa | grax gracias | oka vale | okis vale | sip sí
+# Session 8: Tagalog "medyo" (somewhat) in Philippine English
+medyo slightly
 """
 
 # Words that turn a meaning around ("not so fast", "aprieta menos", "too far left"): the search
@@ -215,6 +217,7 @@ miarma illo quillo pisha tronco tronca colega mae maje pibe carnal mano compadre
 broder bróder causa cumpa ñaño ñaña mijito papi mami po pue pué oe órale orale púchica puchica púchala
 diantre caracho carajo dizque porfis ché chamo hostia hostias ostia carallo neno rapaz meu
 rojo roja azul verde amarillo amarilla negro negra blanco blanca gris naranja grande pequeño pequeña
+muna yan ayan ayun sige diba ba kasi yata ar wor already ag howzit nè tidy nobbut usted ustedes
 """.split())
 
 
@@ -311,6 +314,7 @@ ye've you've | ye're you're | dan than | thoda little | thora little | bahut muc
 jaldi quickly | pleaze please | plez please | pliz please | plis please | pleas please
 izquierda left | derecha right | arriba up | abajo down | despacio slowly | rápido quickly | rapido quickly
 starboard right | mv move | rt right | lekker great | canny really
+o' of | 'ave have | 'av have | tha you | tha's you've | thi your | reyt right
 """,
 
 "es": """
@@ -339,6 +343,10 @@ caixa caja | prestatge estante | taula mesa | cub cubo | tornavís destornillado
 máis más | moito mucho | dereita derecha | abaixo abajo | colle coge | grazas gracias | ben bien | xa ya
 iso eso | isto esto | martelo martillo | chave llave | botão botón | prateleira estante | aperta aprieta
 põe pon | pega coge | obrigado gracias | obrigada gracias | cima arriba | baixo abajo | direito derecho
+isso eso | fin extremo | longe lejos | perto cerca | bom bien | perfeito perfecto | desfaz deshaz | desfaça deshaz | passou te_pasaste
+devagarzinho despacito | pouquinho poquito | esquerdo izquierda
+haga haz | deshaga deshaz | ponga pon | tenga ten | salga sal | vaya ve | detenga para
+deténgase detente | detengase detente | utilice usa | use usa | suelte suelta | traiga trae
 """,
 }
 # Phrases of several words said as one word or as another phrase ("screw driver", "a way from",
@@ -377,6 +385,12 @@ to the operator = to me | the end effector = it | the effector = it | the robot 
 set user to = switch user to | set the user to = switch the user to | make you = | mek yuh = | mek you =
 bless up = | fi mi = for me | fi me = for me | can help me = help me | dan dat = than that | nuh so = not so
 a di = at the | a the = at the | very little = a tiny bit | very slightly = a tiny bit | ever so slightly = a tiny bit
+you've put it too = it's too | you put it too = it's too | you've moved it too = it's too
+you've left it too = it's too | you have put it too = it's too | you moved it too = it's too
+a right lot = a lot | a reyt lot = a lot | hard out = very much | nobbut a = a
+eh up = | ey up = | ag no man = | ag man = | there's lovely = | there's tidy = | a gnat's whisker = a tiny bit
+a gnat's = a tiny bit | get on with it = hurry up | get on wi it = hurry up | there's a good boy = | there's a good girl =
+there's a good lad = | there's a good lass = | there's a good robot = | that's a good boy =
 the tiniest bit = a tiny bit | the slightest bit = a tiny bit | only a little = a little | can or not = | or not = | can anot = | still more = even more | still much more = even much more
 """,
     "es": """
@@ -391,7 +405,8 @@ ha quedado = está | lo dejó = está | a home = a casa | al home = a casa | un 
 un poc = un poco | si us plau = por favor | cap al fons = al fondo
 més a prop = más cerca | més lluny = más lejos | um pouco = un poco | um pouquinho = un poquito
 para cima = para arriba | para baixo = para abajo | se faz favor = por favor | faz favor = por favor
-paso pequeño = un poco | paso corto = un poco | paso fino = un poquito | paso grande = mucho | paso largo = mucho | con calma = más despacio | con calmita = más despacio | sin prisa = más despacio
+bem mais = mucho más | muito mais = mucho más | um pouco mais = un poco más | tá bom = está bien
+está bom = está bien | mais para = más hacia | paso pequeño = un poco | paso corto = un poco | paso fino = un poquito | paso grande = mucho | paso largo = mucho | con calma = más despacio | con calmita = más despacio | sin prisa = más despacio
 sin apuro = más despacio | de una = | a ver si = | tú sabes = | ya sabes = | la verdad = | por fa = porfa
 """,
 }
@@ -575,8 +590,11 @@ def respell(text: str, lang: str, spelled, native, known=None) -> tuple[str, int
     for tok in _phrases_said(tokens, phrases):
         word = tok.lower()
         new = None
+        head, cut, rest = word.partition("'")
         if (word[:1].isalpha() or word[:1] == "'") and not native(word):
-            if word in table or word.strip("'") in table:
+            if cut and rest and head in _ELIDED.get(lang, {}) and (native(rest) or native("h" + rest)):
+                new = [_ELIDED[lang][head], rest if native(rest) else "h" + rest]     # t'shelf, d'aquí, t'as
+            elif word in table or word.strip("'") in table:
                 new = list(table.get(word) or table[word.strip("'")])
             elif known is None or not known(word):          # rules only for a word of no language
                 new = next(([form] for form in map(spelled, respelling_candidates(word, lang)) if form), None)
@@ -594,6 +612,16 @@ def respell(text: str, lang: str, spelled, native, known=None) -> tuple[str, int
 
 
 _GLUED = frozenset("a the to of in on it more bit little lot".split())
+# A function word cut to its first letter and glued to the next word with an apostrophe: Yorkshire
+# and Lancashire "t'" (the: "put t'hammer on t'shelf"), Spanish «d'» (de: «sal d'aquí»), «t'» (te:
+# «t'as pasao», te has; an h the speaker drops is put back).
+_ELIDED = {"en": {"t": "the"}, "es": {"d": "de", "t": "te"}}
+# Portuguese articles and contractions before a noun, as a Brazilian's portuñol says them («coloca o
+# martillo», «pone el destornillador no centro de la mesa»): Spanish's, only right before a noun.
+_PT_ARTICLES = {"o": ["el"], "os": ["los"], "no": ["en", "el"], "na": ["en", "la"], "nos": ["en", "los"],
+                "nas": ["en", "las"], "do": ["del"], "da": ["de", "la"], "ao": ["al"]}
+_NOUNS_ES = frozenset("""cubo bloque martillo destornillador llave alicates tenazas estante estantería repisa balda
+mesa caja botón centro medio fondo borde lado esquina extremo""".split())
 
 
 def _phrases_said(words: list[str], phrases) -> list[str]:
@@ -813,6 +841,16 @@ def _phrases_rules(words: list[str], lang: str, native, known=None) -> list[str]
                 out += ["a", "little"]                        # small more, softer small (West African)
                 i += 1
                 continue
+        if (lang == "es" and w == "no" and nxt.isalpha() and not native(nxt) and nxt[-1:] in "ae"
+                and native(nxt + "s")):
+            out += [words[i], nxt + "s"]                      # usted's «no apriete»: tú's «no aprietes»
+            i += 2
+            continue
+        if (lang == "es" and w in _PT_ARTICLES and nxt in _NOUNS_ES and out and out[-1][:1].isalpha()
+                and (w != "no" or out[-1].lower() in _NOUNS_ES or is_verb(out[-1].lower()))):
+            out += _PT_ARTICLES[w]                            # coloca o martillo, no centro de la mesa
+            i += 1
+            continue
         if lang == "en" and w == "some" and (not nxt or not nxt.isalpha()) and out and out[-1].lower() in _PARTICLES | {
                 "higher", "lower", "further", "closer", "faster", "slower", "left", "right"}:
             out += ["a", "bit"]                               # drop it down some

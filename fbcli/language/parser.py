@@ -196,14 +196,12 @@ class Parser:
             # readings, fallback.py's `respelt`: "put di cube pon di shelf", «má' pa' la izquierda»)
             found = self._hesitant_target(text, norm) if hesitant else None
             found = found or self._fallback().respelt(readings)
-            readings = [r for r in readings if not r.respelt]
+            readings = [r for r in readings if not r.respelt and not r.exact_only]
             for reading in readings if found is None else ():
-                if reading.exact_only:
-                    continue
                 found = self._nearest_reading(reading)
                 if found is not None:
                     break
-            if found is None and not any(not r.exact_only for r in readings):
+            if found is None and not readings:
                 found = self.nearest(norm, err.suggestion, clauses=text)
             err.candidate = found or self._spelled(norm, err.suggestion)
             if err.candidate is not None and _thanked_amount(norm, err.candidate):

@@ -93,19 +93,23 @@ def _in_a_noun_phrase(words: list[str], k: int, noun) -> bool:
 
 
 def find(text: str, known: Callable[[str], bool], verb: Callable[[str], bool],
-         filler: Callable[[str], bool], noun: Callable[[str], bool] = lambda w: True) -> list[tuple[int, int]]:
+         filler: Callable[[str], bool], noun: Callable[[str], bool] = lambda w: True,
+         aside: Callable[[str], bool] | None = None) -> list[tuple[int, int]]:
     """The (start, end) spans in `text` of its unknown words when every one is a stray (see the
     module docstring); [] when there is none, or any unknown word is in a slot, or too many.
     `noun` tells a word that may head or modify a noun phrase ("table", "left", "red"): after one
-    that follows an article, an unknown word is that phrase's noun."""
+    that follows an article, an unknown word is that phrase's noun. `aside` tells a word that is
+    no word fbcli knows as such, though it may be a close spelling of one that names nothing
+    ("eish", "ang"): in a clause of its own such words are strays too (default: unknown words)."""
     clauses = _clauses(text)
     found, apart = [], 0
+    aside = aside or (lambda w: not known(w))
     for n, clause in enumerate(clauses):
         words = [w for w, _, _ in clause]
-        alone = (len(words) <= MAX_CLAUSE and all(not known(w) or filler(w) for w in words)
+        alone = (len(words) <= MAX_CLAUSE and all(aside(w) or filler(w) for w in words)
                  and any(known(w) and not filler(w) for i, c in enumerate(clauses) if i != n for w, _, _ in c))
         for k, (w, s, e) in enumerate(clause):
-            if known(w):
+            if known(w) and not (alone and (aside(w) or filler(w))):
                 continue
             before = words[k - 1] if k else None
             after = words[k + 1] if k + 1 < len(words) else None
