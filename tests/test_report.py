@@ -149,8 +149,9 @@ def test_terminal_json_and_html_show_the_same_numbers(scripted):
                 s["first_without_correction"]]
         assert cells[-5:] == ["—" if v is None else str(int(v)) if float(v).is_integer() else f"{v:.1f}"
                               for v in want]
-        assert (f"{s['user']}: {s['executions']} execution(s), {s['corrections']} correction(s)" in joined and
-                f"{s['approved']} approved, {s['undone']} undone, {s['resets']} reset" in joined)
+        runs, corr = s["executions"], s["corrections"]
+        assert (f"{s['user']}: {runs} execution{'s' * (runs != 1)}, {corr} correction{'s' * (corr != 1)}" in joined
+                and f"{s['approved']} approved, {s['undone']} undone, {s['resets']} reset" in joined)
     # each execution row: user, number, corrections
     # the screwdriver's runs (two users: a user column), each row: user, number, corrections
     exec_rows = [r for r in summary_rows if len(r) >= 3 and r[1].isdigit() and r[2].isdigit()]
@@ -331,6 +332,24 @@ def test_names_in_the_html_are_text_not_markup():
 def test_a_task_key_is_named_in_the_readers_language():
     from fbcli.report.document import key_label
     row = {"task": "store", "object": "screwdriver", "place": "table", "region": "far_end"}
-    assert key_label(row) == "store screwdriver → table (far_end)"
+    assert key_label(row) == "store screwdriver → table (far end)"        # for people: no id
     assert key_label(row, "es") == "guardar destornillador → mesa (otro extremo)"
     assert key_label({"task": "home"}, "es") == "volver a casa"
+
+
+def test_counts_are_said_in_the_number_they_take_not_as_word_s():
+    one = {"report": 1, "database": "db", "filters": {}, "events": 1, "users": ["eve"], "methods": [],
+           "executions": [{"user": "eve", "task": "store", "object": "cube", "place": "table", "region": None,
+                           "args_key": "{}", "execution": 1, "corrections": 1, "corrections_by_param": {},
+                           "approved": True, "undone": 0, "reset": False, "params": {}}],
+           "summary": [{"user": "eve", "task": "store", "args_key": "{}", "object": "cube", "place": "table",
+                        "region": None, "executions": 1, "corrections": 1, "median_first": 1, "median_later": None,
+                        "first_without_correction": None, "approved": 1, "undone": 0, "resets": 2}]}
+    en, es = render_text(one), render_text(one, lang="es")
+    assert "1 user, 1 task key, 1 execution from 1 event" in en
+    assert "1 usuario, 1 tarea, 1 ejecución de 1 evento" in es
+    assert not any("(s)" in line or "(es)" in line for line in en + es)
+    from fbcli.report.tables import summary_sentence
+    assert summary_sentence(one["summary"][0], "es").startswith("eve: 1 ejecución, 1 corrección; ")
+    assert summary_sentence(one["summary"][0], "es").endswith("1 aprobada, 0 deshechas, 2 reinicios")
+    assert summary_sentence(one["summary"][0], "en").endswith("1 approved, 0 undone, 2 resets")

@@ -108,10 +108,10 @@ def build(db, *, users: list[str] | None = None, task: str | None = None, since:
 
 
 def key_label(row: dict[str, Any], lang: str = "en") -> str:
-    """'store screwdriver → table (far_end)' / «guardar destornillador → mesa (otro extremo)»: a task
-    key for people, in `lang`."""
+    """'store screwdriver → table (far end)' / «guardar destornillador → mesa (otro extremo)»: a task
+    key for people, in `lang` (a region's id as words: "far_end" -> "far end")."""
     def es(table: dict[str, str], word: str) -> str:
-        return bare_es(table, word) if lang == "es" else word
+        return bare_es(table, word) if lang == "es" else word.replace("_", " ")
 
     parts = [TASKS_ES.get(row["task"], row["task"]) if lang == "es" else row["task"]]
     if row.get("object") and row.get("object") != "button":

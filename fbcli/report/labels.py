@@ -3,8 +3,7 @@ from __future__ import annotations
 
 LABELS = {
     "title": ("fbcli report", "informe de fbcli"),
-    "overview": ("{users} user(s), {keys} task key(s), {runs} execution(s) from {events} event(s)",
-                 "{users} usuario(s), {keys} tarea(s), {runs} ejecución(es) de {events} evento(s)"),
+    "overview": ("{users}, {keys}, {runs} from {events}", "{users}, {keys}, {runs} de {events}"),
     "empty": ("No executions in the log{which}: nothing has been corrected or approved yet.",
               "No hay ejecuciones en el registro{which}: aún no se ha corregido ni aprobado nada."),
     "summary": ("Summary (per user and task key)", "Resumen (por usuario y tarea)"),
@@ -30,15 +29,35 @@ LABELS = {
     "no_progress": ("No progress yet for {who}: correct or approve a run first.",
                     "Aún no hay progreso de {who}: corrige o aprueba una ejecución antes."),
     "progress": ("Progress of {user}:", "Progreso de {user}:"),
-    "sentence": ("{user}: {runs} execution(s), {corr} correction(s); first run {first}, later runs "
-                 "{later} (median); first run with none: {clean}; {ok} approved, {undone} undone, {resets} reset",
-                 "{user}: {runs} ejecución(es), {corr} corrección(es); primera {first}, siguientes {later} "
-                 "(mediana); primera sin ninguna: {clean}; {ok} aprobada(s), {undone} deshecha(s), "
-                 "{resets} reinicio(s)"),
+    "sentence": ("{user}: {runs}, {corr}; first run {first}, later runs "
+                 "{later} (median); first run with none: {clean}; {ok}, {undone}, {resets}",
+                 "{user}: {runs}, {corr}; primera {first}, siguientes {later} "
+                 "(mediana); primera sin ninguna: {clean}; {ok}, {undone}, {resets}"),
+}
+
+# Counted words: (English one, many), (Spanish one, many) -- "1 execution", "3 ejecuciones".
+COUNTED = {
+    "user": (("user", "users"), ("usuario", "usuarios")),
+    "key": (("task key", "task keys"), ("tarea", "tareas")),
+    "execution": (("execution", "executions"), ("ejecución", "ejecuciones")),
+    "event": (("event", "events"), ("evento", "eventos")),
+    "correction": (("correction", "corrections"), ("corrección", "correcciones")),
+    "approved": (("approved", "approved"), ("aprobada", "aprobadas")),
+    "undone": (("undone", "undone"), ("deshecha", "deshechas")),
+    "reset": (("reset", "resets"), ("reinicio", "reinicios")),
 }
 
 
+def counted(n, word: str, lang: str) -> str:
+    """`n` and `word` (a key of COUNTED) in the number it takes: "1 execution", "0 ejecuciones"; a
+    count that is no number ("?") takes the plural."""
+    en, es = COUNTED[word]
+    one, many = es if lang == "es" else en
+    return f"{n} {one if n == 1 else many}"
+
+
 def label(key: str, lang: str, **kw) -> str:
+    """The report's word or sentence `key` in `lang`, formatted with `kw`."""
     en, es = LABELS[key]
     text = es if lang == "es" else en
     return text.format(**kw) if kw else text
