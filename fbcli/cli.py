@@ -18,8 +18,8 @@ DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, im
                "With no subcommand: the prompt on a terminal (fbcli repl --help), else a piped script.")
 DESCRIPTION_ES = ("Enseña a un brazo robot PA-10 simulado hablándole: órdenes, correcciones imprecisas\n"
                   "(«un poco más a la izquierda», «a little more to the left») y aprobaciones, en español\n"
-                  "y en inglés. Sin subcomando: el indicador en un terminal (fbcli repl --help), si no un\n"
-                  "guion por tubería.")
+                  "y en inglés. Sin subcomando: el modo interactivo en un terminal (fbcli repl --help); si\n"
+                  "no, un guion por tubería.")
 
 
 #: --seed takes what numpy's generator takes: a whole number 0 <= seed < 2**63.
@@ -155,7 +155,7 @@ def _session_options(p: Parser, *, on_a_subcommand: bool = False) -> None:
     add("-c", "--command", dest="commands", action="append", default=None, type=as_text,
                    metavar=t("TEXT", "TEXTO"),
                    help=t("say TEXT and exit (repeatable: -c 'put the cube on the shelf' -c OK)",
-                          "di TEXTO y termina (repetible: -c \"pon el cubo en la estantería\" -c vale)"))
+                          "dice TEXTO y termina (repetible: -c \"pon el cubo en la estantería\" -c vale)"))
 
 
 EXAMPLES = """examples:
@@ -170,10 +170,10 @@ EXAMPLES = """examples:
   fbcli listen a.wav b.wav                recognise speech files (extra 'voice')
 """
 EXAMPLES_ES = """ejemplos:
-  fbcli --lang es                         habla con el brazo en un prompt (ayuda o ? dice lo que entiende)
+  fbcli --lang es                         habla con el brazo en el modo interactivo (ayuda o ? dice lo que entiende)
   fbcli --user ana --seed 1 < guion.fb    un guion por tubería, una frase por línea
   fbcli -c "pon el cubo en la estantería" -c vale
-                                          de una vez: di estas líneas, muestra las respuestas, termina
+                                          de una vez: dice estas líneas, muestra las respuestas y termina
   fbcli --json < guion.fb                 un objeto JSON Turn por línea, para otros programas
   fbcli --realtime                        corrige el brazo mientras se mueve
   fbcli parse "un poco más a la izquierda"
@@ -189,11 +189,11 @@ its input piped it reads a script, one utterance a line.
 At the prompt: Tab completes what the grammar takes next, Up recalls what was understood,
 "help" or ? lists what it understands, "show program|parameters|history|progress" shows them,
 Ctrl-C stops the arm (twice within a second quits), Ctrl-D or "quit" says goodbye."""
-REPL_HELP_ES = """Habla con el brazo en un indicador: una orden («pon el cubo en la estantería») y luego
+REPL_HELP_ES = """Habla con el brazo en el modo interactivo: una orden («pon el cubo en la estantería») y luego
 correcciones («un poco más a la izquierda», «más despacio») hasta que digas vale. `fbcli` a secas
 hace lo mismo; con la entrada por tubería lee un guion, una frase por línea.
 
-En el indicador: Tab completa lo que la gramática acepta después, Arriba recupera lo entendido,
+En el modo interactivo: Tab completa lo que la gramática acepta después, Arriba recupera lo entendido,
 «ayuda» o ? dice lo que entiende, «muestra el programa|los parámetros|el historial|el progreso»
 los muestra, Ctrl-C para el brazo (dos veces en un segundo, sale), Ctrl-D o «salir» se despide."""
 
@@ -201,7 +201,7 @@ los muestra, Ctrl-C para el brazo (dos veces en un segundo, sale), Ctrl-D o «sa
 def build_parser(lang: str = "en") -> Parser:
     """The command line's parser, its help and usage errors in `lang` ("en" | "es")."""
     p = Parser(prog="fbcli", lang=lang, description=DESCRIPTION_ES if lang == "es" else DESCRIPTION,
-               epilog=EXAMPLES_ES if lang == "es" else EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+               epilog=EXAMPLES_ES if lang == "es" else EXAMPLES)
     t = p.t
     p.add_argument("--version", action="version", version=f"fbcli {__version__}",
                    help=t("show fbcli's version and exit", "muestra la versión de fbcli y termina"))
@@ -222,15 +222,15 @@ def build_parser(lang: str = "en") -> Parser:
                                                     "frases (por defecto: una por línea de la entrada)"))
 
     rq = sub.add_parser("repl", help=t("talk to the arm at a prompt (what fbcli does with no subcommand)",
-                                       "habla con el brazo en un indicador (lo que hace fbcli sin subcomando)"),
-                        description=t(REPL_HELP, REPL_HELP_ES), formatter_class=argparse.RawDescriptionHelpFormatter)
+                                       "habla con el brazo en el modo interactivo (lo que hace fbcli sin subcomando)"),
+                        description=t(REPL_HELP, REPL_HELP_ES))
     _session_options(rq, on_a_subcommand=True)
 
     dp = sub.add_parser("do", help=t("say the utterances given and exit (like -c)",
-                                     "di las frases dadas y termina (como -c)"),
+                                     "dice las frases dadas y termina (como -c)"),
                         description=t("Say each utterance in turn, print the answers as a piped script would, exit.",
-                                      "Di cada frase por turno, muestra las respuestas como un guion por tubería, "
-                                      "termina."))
+                                      "Dice cada frase por turno, muestra las respuestas como un guion por tubería "
+                                      "y termina."))
     dp.add_argument("utterances", nargs="+", type=as_text, metavar=t("utterances", "frases"), help=t("utterances, e.g. 'put the cube on the shelf' OK",
                                                     "frases, p. ej. \"pon el cubo en la estantería\" vale"))
 

@@ -168,7 +168,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "step_folded": ("{mark} 1 step, {t:.1f} s simulated: {ops}", "{mark} 1 paso, {t:.1f} s simulados: {ops}"),
     "steps_folded": ("{mark} {n} steps, {t:.1f} s simulated: {ops}", "{mark} {n} pasos, {t:.1f} s simulados: {ops}"),
     "clear_piped": ("('clear' clears the screen only at the interactive prompt; Ctrl-L there does it too.)",
-                    "(«limpia» borra la pantalla solo en el indicador interactivo; allí también Ctrl-L.)"),
+                    "(«limpia» borra la pantalla solo en el modo interactivo; allí también Ctrl-L.)"),
     "history_more": ("(the last {shown} events, the newest last; all of them: fbcli export --user {user})",
                      "(los últimos {shown} eventos, el más reciente al final; todos: fbcli export --user {user})"),
     "nothing_to_show": ("There are no parameters to show yet — they come with a task. Ask me to do "

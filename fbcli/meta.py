@@ -31,15 +31,16 @@ HELP_EN = (
     "Corrections: a little more to the left · much more to the right · further · up a bit · "
     "3 cm to the left · more slowly · not so fast · with more care · harder",
     "Also:        more / much more (the last correction again) · OK · undo · reset · reset all · "
-    "show parameters|program|history · use the beta model · I am Ana · repeat · stop · quit",
+    "show parameters|program|history|progress · use the beta model · I am Ana · repeat · stop · clear · quit",
 )
 HELP_ES = (
-    "Órdenes:     coloca el cubo en el centro de la mesa · coge el martillo · dame los alicates · "
+    "Órdenes:      coloca el cubo en el centro de la mesa · coge el martillo · dame los alicates · "
     "pulsa el botón · vuelve a casa",
     "Correcciones: un poco más a la izquierda · mucho más a la derecha · más al fondo · "
     "3 cm a la izquierda · más despacio · no tan rápido · con más cuidado · más fuerte",
-    "También:     más / mucho más (otra vez la última corrección) · vale · deshaz · reinicia · reinicia todo · "
-    "muestra los parámetros|el programa|el historial · usa el modelo beta · soy Ana · repite · para · salir",
+    "También:      más / mucho más (otra vez la última corrección) · vale · deshaz · reinicia · reinicia todo · "
+    "muestra los parámetros|el programa|el historial|el progreso · usa el modelo beta · soy Ana · repite · "
+    "para · limpia · salir",
 )
 
 

@@ -6,6 +6,7 @@ import argparse
 import functools
 import re
 import sys
+import textwrap
 
 # argparse's messages (Python 3.9-3.13) and their Spanish; an argument's own message (fbcli's
 # type checks) comes already in the operator's language and is left as it is.
@@ -45,6 +46,53 @@ def spanish_error(message: str) -> str:
     return message
 
 
+#: an example line: indent, what to type, a gap of 2+ spaces, what it does
+_EXAMPLE = re.compile(r"(?P<lead>\s*)(?P<cmd>\S.*?)(?P<gap>\s{2,})(?P<what>\S.*)")
+_EXPLAIN_MIN = 24          # narrowest column worth putting an example's explanation beside it
+#: the spaces prose is not broken at: inside a command ("fbcli repl --help")
+_KEEP_TOGETHER = re.compile(r"(?<=\bfbcli) (?=[a-z])| (?=--?[a-z])")
+
+
+class FittedHelpFormatter(argparse.HelpFormatter):
+    """argparse's help whose descriptions and epilogs fit the width too: a paragraph of prose is
+    filled to it; a block of indented lines (examples: what to type, then what it does) keeps its
+    lines, each explanation wrapped under its own column (or, when that column is too narrow,
+    under the line, indented)."""
+
+    def _fill_text(self, text: str, width: int, indent: str) -> str:
+        out = []
+        for para in re.split(r"\n\s*\n", text.strip("\n")):
+            lines = para.splitlines()
+            body = lines[1:] if len(lines) > 1 and lines[0].rstrip().endswith(":") else lines
+            if body and all(ln[:1].isspace() for ln in body):
+                out.append("\n".join([indent + ln for ln in lines[:len(lines) - len(body)]] +
+                                     [row for ln in body for row in _example_rows(indent + ln, width + len(indent))]))
+            else:
+                prose = _KEEP_TOGETHER.sub("\u00a0", " ".join(para.split()))
+                out.append(textwrap.fill(prose, width, initial_indent=indent, subsequent_indent=indent,
+                                         break_on_hyphens=False).replace("\u00a0", " "))
+        return "\n\n".join(out)
+
+
+def _example_rows(line: str, width: int) -> list[str]:
+    """One example line in `width` columns (fbcli's --help epilog)."""
+    if len(line) <= width:
+        return [line]
+    m = _EXAMPLE.fullmatch(line)
+    if m is None:                                      # an explanation alone on its line, or one long word
+        lead = len(line) - len(line.lstrip())
+        lead = lead if width - lead >= _EXPLAIN_MIN else 6       # too far right: under the line, indented
+        return textwrap.wrap(line.strip(), width, initial_indent=" " * lead,
+                             subsequent_indent=" " * lead, break_on_hyphens=False) or [line]
+    col = len(m["lead"]) + len(m["cmd"]) + len(m["gap"])
+    if width - col < _EXPLAIN_MIN:                     # under the line, indented
+        under = " " * 6
+        return [m["lead"] + m["cmd"]] + textwrap.wrap(m["what"], width, initial_indent=under,
+                                                       subsequent_indent=under, break_on_hyphens=False)
+    rows = textwrap.wrap(m["what"], width - col, break_on_hyphens=False)
+    return [m["lead"] + m["cmd"] + m["gap"] + rows[0]] + [" " * col + r for r in rows[1:]]
+
+
 class Parser(argparse.ArgumentParser):
     """An ArgumentParser whose own words are in `lang` ("en" | "es"): "usage:" / "uso:", the
     headings, -h's help and argparse's error messages. Its sub-command parsers speak it too."""
@@ -52,6 +100,7 @@ class Parser(argparse.ArgumentParser):
     def __init__(self, *args, lang: str = "en", **kw):
         self.lang = "es" if lang == "es" else "en"
         kw["add_help"] = False
+        kw.setdefault("formatter_class", FittedHelpFormatter)
         super().__init__(*args, **kw)
         self.add_argument("-h", "--help", action="help", default=argparse.SUPPRESS,
                           help=self.t("show this help and exit", "muestra esta ayuda y termina"))

@@ -90,3 +90,60 @@ def test_fbcli_repl_is_the_prompt_with_its_own_help_and_the_session_options(run_
     piped = run_fbcli("--user", "ana", "repl", "--seed", "1", input="show history\n")
     assert piped.returncode == 0 and "› show history" in piped.stdout and "History:" in piped.stdout
     assert "fbcli repl --help" in run_fbcli("--help").stdout
+
+
+HELP_SCREENS = (("--help",), ("repl", "--help"), ("parse", "--help"), ("do", "--help"), ("export", "--help"),
+                ("import", "--help"), ("report", "--help"), ("db", "--help"), ("db", "check", "--help"),
+                ("db", "rename-user", "--help"), ("listen", "--help"))
+
+
+def test_every_help_screen_fits_the_terminal_in_both_languages():
+    """A newcomer's first read: the descriptions and examples wrap to the width like the options
+    do (they ran to 107 columns at 80), prose never breaks inside a command, and an example's
+    explanation stays under its own column."""
+    import contextlib
+    import io
+    import os
+
+    from fbcli.cli import build_parser
+    for columns in (80, 60):
+        for lang in ("en", "es"):
+            for args in HELP_SCREENS:
+                out = io.StringIO()
+                with contextlib.redirect_stdout(out), contextlib.suppress(SystemExit):
+                    old = os.environ.get("COLUMNS")
+                    os.environ["COLUMNS"] = str(columns)
+                    try:
+                        build_parser(lang).parse_args(list(args))
+                    finally:
+                        os.environ.pop("COLUMNS") if old is None else os.environ.__setitem__("COLUMNS", old)
+                text = out.getvalue()
+                assert text.startswith(("usage:", "uso:")), (args, lang)
+                wide = [ln for ln in text.splitlines() if len(ln) > columns]
+                assert wide == [], (columns, lang, args, wide)
+                if args == ("--help",):
+                    assert "(fbcli repl --help)" in text, (columns, lang)       # one piece on one line
+    from fbcli.usage import _example_rows
+    assert _example_rows("  fbcli --json < script.fb                one Turn JSON object per line, for other programs",
+                         80) == ["  fbcli --json < script.fb                one Turn JSON object per line, for",
+                                 "                                          other programs"]
+
+
+def test_spanish_help_names_the_prompt_as_the_messages_do():
+    """One word for the prompt in Spanish, in the help and the messages («modo interactivo»), not
+    «prompt» in one place and «indicador» in another; the help describes what fbcli does (dice),
+    it does not tell the reader to say it (di)."""
+    import contextlib
+    import io
+
+    from fbcli.cli import build_parser
+    from fbcli.messages import MESSAGES
+    text = ""
+    for args in (("--help",), ("repl", "--help"), ("do", "--help")):
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out), contextlib.suppress(SystemExit):
+            build_parser("es").parse_args(list(args))
+        text += out.getvalue()
+    assert "modo interactivo" in text and "modo interactivo" in MESSAGES["clear_piped"][1]
+    assert not re.search(r"\b(prompt|indicador)\b", text + MESSAGES["clear_piped"][1])
+    assert not re.search(r"\bdi (TEXTO|las frases|estas)", " ".join(text.split()))

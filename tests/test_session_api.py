@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import inspect
+import re
 
 import numpy as np
 import pytest
@@ -172,3 +173,33 @@ def test_a_yes_to_a_pending_question_is_one_session_method_the_repl_and_handle_b
     assert repl._to_act(session, "anything", parsed) is help_.intent
     t = session.handle("anything")
     assert t.ok and t.intent.action == "help" and session.pending is None
+
+
+def _help_items(lines):
+    """The sayable items of the help's lines: 'show parameters|program' -> 'show parameters',
+    'show program'; 'more / much more (…)' -> 'more', 'much more'."""
+    for line in lines:
+        for item in line.split(":", 1)[1].split(" · "):
+            item = re.sub(r"\([^)]*\)", "", item).strip()
+            for said in item.split(" / "):
+                first, *others = said.split("|")
+                yield first.strip()
+                yield from (f"{first.split()[0]} {o.strip()}" for o in others)
+
+
+def test_the_help_lists_what_the_prompts_help_lists_and_every_item_is_understood(session):
+    """`help` is where a newcomer looks: everything `fbcli repl --help` says one can show is in it
+    (progress was missing), and each item it lists is taken as it is written."""
+    from fbcli.cli import REPL_HELP, REPL_HELP_ES
+    from fbcli.meta import HELP_EN, HELP_ES
+    from fbcli.modes.common import is_clear
+    for lines, prompt_help, verb in ((HELP_EN, REPL_HELP, "show"), (HELP_ES, REPL_HELP_ES, "muestra")):
+        items = list(_help_items(lines))
+        shown = re.search(rf"{verb} ([^\"»]+)[\"»]", prompt_help).group(1).split("|")
+        assert {f"{verb} {w}" for w in shown} <= {i for i in items if i.startswith(verb)}, (verb, items)
+        assert any(is_clear(i) for i in items)
+        for item in items:
+            if not is_clear(item):
+                session.parse(item)                 # raises ParseError if the grammar does not take it
+    for lines in (HELP_EN, HELP_ES):          # each language's items start in one column
+        assert len({len(line) - len(line.split(":", 1)[1].lstrip()) for line in lines}) == 1, lines
