@@ -273,7 +273,8 @@ class Session:
         run = self._plan(cmd.task, tdef, args)
         placement = self._free_place(run)
         if placement is not None and placement.outcome == "no_room":
-            return self._turn(text, lang, let_go + say("no_room", lang, obj=args["object"], place=args["place"]), ok=False,
+            full = say("no_room", lang, obj=args["object"], place=args["place"], region=args.get("region"))
+            return self._turn(text, lang, let_go + full, ok=False,
                               intent=cmd, steps=tuple(prev_steps), room=placement.to_json())
         values = run.robot_values()
         if args.get("place"):
@@ -326,7 +327,8 @@ class Session:
         elif run.task == "press":
             msg = say("pressed", lang, force=force or 0.0)
         elif run.args.get("place"):
-            msg = say("started", lang, obj=run.args["object"], place=run.args["place"])
+            msg = say("started", lang, obj=run.args["object"], place=run.args["place"],
+                      region=run.args.get("region"))
         else:
             msg = say("picked", lang, obj=run.args["object"])
         notes = self._origin_notes(run, lang)

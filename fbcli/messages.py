@@ -10,8 +10,8 @@ from fbcli.lang import operator_lang  # noqa: F401  (re-exported: messages.opera
 from fbcli.program import Instruction, Op, Target
 
 MESSAGES: dict[str, tuple[str, str]] = {
-    "started": ("Holding the {obj} at the {place_en} — correct me, or say OK.",
-                "Sostengo {obj_es} en {place_es}; corrígeme o di vale."),
+    "started": ("Holding the {obj} {at} — correct me, or say OK.",
+                "Sostengo {obj_es} {at}; corrígeme o di vale."),
     "picked": ("Holding up the {obj} — correct me, or say OK.", "Sostengo {obj_es} en alto; corrígeme o di vale."),
     "pressed": ("Pressed the button with {force:.1f} N — correct me, or say OK.",
                 "He pulsado el botón con {force:.1f} N; corrígeme o di vale."),
@@ -50,8 +50,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
                     "¿Qué objeto? Por ejemplo «coge el martillo»."),
     "unreachable": ("I cannot reach that: {why} Nothing moved and nothing was learned.",
                     "No llego ahí: {why} No se ha movido nada ni se ha aprendido nada."),
-    "no_room": ("There is no free room for the {obj} at the {place_en}. Nothing moved and nothing was learned.",
-                "No queda sitio libre para {obj_es} en {place_es}. No se ha movido nada ni se ha aprendido nada."),
+    "no_room": ("There is no free room for the {obj} {at}. Nothing moved and nothing was learned.",
+                "No queda sitio libre para {obj_es} {at}. No se ha movido nada ni se ha aprendido nada."),
     "room_redrawn": ("(The {other} lay where I first drew the place, so I drew it again.)",
                      "(Donde saqué el lugar la primera vez estaba {other_es}, así que lo he sacado otra vez.)"),
     "room_nearest": ("(The {other} lay where I drew the place, and every draw met something, so I took the "
@@ -274,17 +274,23 @@ def and_list(items, lang: str) -> str:
     return ", ".join(items[:-1]) + (" y " if lang == "es" else " and ") + items[-1]
 
 
+def place_at(place: str | None, region: str | None, lang: str) -> str:
+    """Where something is, as a sentence says it: "on the shelf", "in the box", "at the other end of
+    the table" / «en la estantería», «en el otro extremo de la mesa»; "" for no place."""
+    if not place:
+        return ""
+    at = (REGION_AT.get(region) if region else None) or PLACE_AT.get(place) or ("at the {place}", "en {place_es}")
+    return (at[1] if lang == "es" else at[0]).format(place=PLACES_EN.get(place, place),
+                                                     place_es=PLACES_ES.get(place, place))
+
+
 def task_phrase(task: str, args: dict, lang: str) -> str:
     """What a task with its arguments is, after "to" / «para»: "put the screwdriver at the other end
     of the table" / «colocar el destornillador en el otro extremo de la mesa»."""
     en, es = TASK_PHRASES.get(task, (task, TASKS_ES.get(task, task)))
-    obj, place, region = args.get("object") or "", args.get("place") or "", args.get("region")
-    at = REGION_AT.get(region) if region else PLACE_AT.get(place)
-    where_en, where_es = at if at else ("", "")
-    fields = {"obj": obj, "obj_es": OBJECTS_ES.get(obj, obj), "place": PLACES_EN.get(place, place),
-              "place_es": PLACES_ES.get(place, place)}
-    where = (where_es if lang == "es" else where_en).format(**fields)
-    return " ".join((es if lang == "es" else en).format(where=where, **fields).split())
+    obj = args.get("object") or ""
+    where = place_at(args.get("place"), args.get("region"), lang)
+    return " ".join((es if lang == "es" else en).format(where=where, obj=obj, obj_es=OBJECTS_ES.get(obj, obj)).split())
 
 
 def task_name(task: str, lang: str) -> str:
@@ -390,6 +396,7 @@ def say(key: str, lang: str, **fields) -> str:
     fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("place_en", PLACES_EN.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("task_es", TASKS_ES.get(fields.get("task", ""), fields.get("task", "")))
+    fields.setdefault("at", place_at(fields.get("place"), fields.get("region"), lang))
     if "param" in fields:                                     # an id ("place.x") -> its name here
         fields["param"] = param_name(fields["param"], lang)
         fields["Param"] = fields["param"][:1].upper() + fields["param"][1:]

@@ -172,3 +172,22 @@ def test_a_program_lines_numbers_carry_their_arguments_units_in_spanish():
     assert step_gloss("CLOSE 12", "es") == "cerrar la pinza 12 N"
     assert step_gloss("PRESS 15 0.4", "es") == "pulsar 15 N 0.4 m/s"
     assert step_gloss("DEPART 0.1 speed", "es") == "apartarse 0.1 m; velocidad"
+
+
+def test_where_something_is_held_is_said_with_the_places_own_preposition():
+    """"Holding the cube in the box", "on the shelf", "at the other end of the table" — not "at the
+    box" — and the region the operator named, in both languages (it said "at the table" for the
+    other end of it)."""
+    from fbcli.messages import say
+    cases = {("box", None): ("Holding the cube in the box", "Sostengo el cubo en la caja"),
+             ("shelf", None): ("Holding the cube on the shelf", "Sostengo el cubo en la estantería"),
+             ("table", "far_end"): ("Holding the cube at the other end of the table",
+                                    "Sostengo el cubo en el otro extremo de la mesa"),
+             ("table", "left"): ("Holding the cube on the left of the table",
+                                 "Sostengo el cubo a la izquierda de la mesa"),
+             ("operator", None): ("Holding the cube at the hand-over point",
+                                  "Sostengo el cubo en el punto de entrega")}
+    for (place, region), (en, es) in cases.items():
+        assert say("started", "en", obj="cube", place=place, region=region).startswith(en + " — ")
+        assert say("started", "es", obj="cube", place=place, region=region).startswith(es + "; ")
+    assert say("no_room", "en", obj="cube", place="shelf").startswith("There is no free room for the cube on the shelf.")

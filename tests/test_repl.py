@@ -424,7 +424,7 @@ def test_interactive_realtime_keeps_the_status_in_the_toolbar_and_the_answers_in
         _wait_for(child, screen, "Speed now")
         lines = _wait_for(child, screen, "idle — say a command")
         text = "\n".join(lines)
-        assert text.index("Holding the cube at the shelf") < text.index("› more slowly") < text.index("Speed now")
+        assert text.index("Holding the cube on the shelf") < text.index("› more slowly") < text.index("Speed now")
         assert not any("▶" in x for x in lines)              # no stale status line left in the output
         assert _last_before_prompt(lines).startswith("Say OK to keep this")
         axes = [x for x in lines if "└──" in x]

@@ -236,7 +236,7 @@ def test_no_free_room_is_said_and_changes_nothing(session):
     before = robot.object_position("screwdriver")
     t = session.handle("put the screwdriver on the shelf")
     assert not t.ok
-    assert t.message.startswith("There is no free room for the screwdriver at the shelf.")
+    assert t.message.startswith("There is no free room for the screwdriver on the shelf.")
     assert t.to_json()["room"]["outcome"] == "no_room" and t.to_json()["robot"] is None
     assert robot.object_position("screwdriver") == pytest.approx(before, abs=1e-4) and not robot.waiting
     assert session.db.history("ana", None, limit=100) == []
