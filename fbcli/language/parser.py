@@ -113,6 +113,15 @@ def _thanks_only(norm: str) -> bool:
     return bool(words & _COURTESY) and not words & _COMPARATIVES
 
 
+def _thanked_amount(norm: str, candidate: Candidate) -> bool:
+    """Whether the fallback's candidate is a bare amount ("a lot", «mucho»: elliptical, no
+    comparative) for an utterance with a thanks in it ("thanks a bunch", «gracias mazo»): a yes would
+    repeat the last correction, and a thanks is never a correction."""
+    said = {fold(w) for w in norm.lower().split()}
+    return (getattr(candidate.intent, "elliptical", False) and bool(said & _COURTESY)
+            and not {fold(w) for w in candidate.text.lower().split()} & _COMPARATIVES)
+
+
 def _thanks_error(text: str, lang: str) -> ParseError:
     """A thanks the grammar refuses after a bare amount ("thanks a lot", «muchas gracias»): no
     correction, with what to say for one."""
@@ -168,12 +177,13 @@ class Parser:
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(norm, e)
         hesitant = "?" in text and hesitant_tag(text)
-        readings = [] if hesitant else self._readings().read(text)
+        # the respelt readings (its variety's spelling) only for the fallback: never acted on
+        readings = self._readings().read(text, respelt=fallback, plain=not hesitant)
         for reading in readings:
-            intent = self._parse_reading(reading)
+            intent = None if reading.respelt else self._parse_reading(reading)
             if intent is not None:
                 return intent
-        thanked = next((r for r in readings if self._bare_thanks(r)), None)
+        thanked = next((r for r in readings if not r.respelt and self._bare_thanks(r)), None)
         if thanked is not None:       # "thanks a lot": the grammar takes no thanks after a bare amount
             raise _thanks_error(text, thanked.thanks == "gracias" and "es" or "en")
         if fallback and (retracts(tokens := tokenise(text)) or _negated(tokens)):
@@ -182,10 +192,11 @@ class Parser:
         if fallback:
             # the fallback searches from the readings when there are some: the noise they dropped
             # would only have let the search stretch an out-of-domain request ("oye, pásame la sal")
-            # first the utterance in the grammar's spelling of its speaker's variety (fallback.py's
-            # `respelled`: "put di cube pon di shelf", «má' pa' la izquierda»), from the text as typed
+            # first the utterance in the grammar's spelling of its speaker's variety (the respelt
+            # readings, fallback.py's `respelt`: "put di cube pon di shelf", «má' pa' la izquierda»)
             found = self._hesitant_target(text, norm) if hesitant else None
-            found = found or self._fallback().respelled(text)
+            found = found or self._fallback().respelt(readings)
+            readings = [r for r in readings if not r.respelt]
             for reading in readings if found is None else ():
                 if reading.exact_only:
                     continue
@@ -195,6 +206,8 @@ class Parser:
             if found is None and not any(not r.exact_only for r in readings):
                 found = self.nearest(norm, err.suggestion, clauses=text)
             err.candidate = found or self._spelled(norm, err.suggestion)
+            if err.candidate is not None and _thanked_amount(norm, err.candidate):
+                raise _thanks_error(text, err.candidate.intent.lang)   # "thanks a bunch" is not asked as "a lot"
         raise err
 
     def _hesitant_target(self, text: str, norm: str) -> Candidate | None:
