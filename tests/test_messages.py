@@ -191,3 +191,15 @@ def test_where_something_is_held_is_said_with_the_places_own_preposition():
         assert say("started", "en", obj="cube", place=place, region=region).startswith(en + " — ")
         assert say("started", "es", obj="cube", place=place, region=region).startswith(es + "; ")
     assert say("no_room", "en", obj="cube", place="shelf").startswith("There is no free room for the cube on the shelf.")
+
+
+def test_spanish_sentences_a_newcomer_read_as_telegraphese_say_it_naturally():
+    """«La velocidad ahora 19.9 %» had no verb, «antes de un segundo» reads as "before one second",
+    «vuelven a como estaban» and «nada más se ha aprendido» are not how one says it."""
+    from fbcli.messages import say
+    assert say("accuracy", "es", param="speed", world="19.9 %", center=0.157, dispersion=0.197) == \
+        "La velocidad queda en 19.9 % para lo que sigue (centro 0.157, dispersión 0.197)."
+    assert say("interrupt_again", "es") == "Pulsa Ctrl-C otra vez en menos de un segundo para salir."
+    assert say("undone_all", "es", what="vale") == \
+        "He deshecho «vale»: los parámetros de la tarea vuelven a estar como antes."
+    assert say("stopped_kept", "es", what="la velocidad").endswith("(la velocidad); no he aprendido nada más.")
