@@ -145,6 +145,25 @@ def test_a_file_that_is_not_a_database(tmp_path):
     _expect_refusal(p, "not an fbcli task database")
 
 
+def test_a_damaged_database_is_said_in_the_operators_language_with_sqlites_words_marked(tmp_path, run_fbcli):
+    """A half-copied database: `fbcli db check` says it is damaged and what to do, in Spanish too,
+    SQLite's own English words marked as such (they stood bare inside the Spanish sentence)."""
+    p = tmp_path / "half.sqlite3"
+    with TaskDB.open(str(p)) as db:
+        for i in range(300):
+            db.record("ana", "store", args_key({"object": "cube", "place": "shelf", "region": None}), "speed",
+                      "accuracy", f"faster {i}", None, 0.3, 0.31, None,
+                      {"kind": "fuzzy-lr", "center": 0.31, "dispersion": 0.2})
+    with open(p, "r+b") as f:
+        f.truncate(p.stat().st_size // 2)
+    es = run_fbcli("--lang", "es", "db", "check", "--db", str(p))
+    en = run_fbcli("--lang", "en", "db", "check", "--db", str(p))
+    assert es.returncode == en.returncode == 2 and "Traceback" not in es.stderr + en.stderr
+    assert f"La base de datos {p} está dañada (SQLite dice, en inglés: " in es.stderr, es.stderr
+    assert "Restáurala desde una copia o una exportación." in es.stderr
+    assert f"{p} is damaged (SQLite says: " in en.stderr, en.stderr
+
+
 def test_an_sqlite_database_of_another_program(tmp_path):
     p = tmp_path / "other.sqlite3"
     c = sqlite3.connect(p)

@@ -17,13 +17,15 @@ _MESSAGES = (
      "{path} is read-only: nothing was saved.", "{path} es de solo lectura: no se ha guardado nada."),
     ("SQLITE_BUSY", "locked",
      "{path} is busy (another fbcli is writing to it): nothing was saved. Try again.",
-     "{path} está ocupada (otro fbcli está escribiendo): no se ha guardado nada. Inténtalo de nuevo."),
+     "La base de datos {path} está ocupada (otro fbcli está escribiendo en ella): no se ha guardado nada. "
+     "Inténtalo de nuevo."),
     ("SQLITE_NOTADB", "not a database",
      "{path} is not an fbcli task database (not an SQLite file). Nothing was changed.",
      "{path} no es una base de datos de tareas de fbcli (no es un archivo SQLite). No se ha cambiado nada."),
     ("SQLITE_CORRUPT", "malformed",
-     "{path} is damaged ({text}). Restore it from a copy or an export.",
-     "{path} está dañada ({text}). Restáurala desde una copia o una exportación."),
+     "{path} is damaged (SQLite says: {text}). Restore it from a copy or an export.",
+     "La base de datos {path} está dañada (SQLite dice, en inglés: {text}). Restáurala desde una copia "
+     "o una exportación."),
     ("SQLITE_CANTOPEN", "unable to open",
      "Cannot open {path}: check that its directory exists and is writable.",
      "No se puede abrir {path}: comprueba que su directorio existe y se puede escribir."),
@@ -38,5 +40,5 @@ def from_sqlite(exc: sqlite3.Error, path: str) -> TaskDBError:
     for prefix, words, en, es in _MESSAGES:
         if name.startswith(prefix) or words in text:
             return TaskDBError(en.format(path=path, text=text), es.format(path=path, text=text))
-    return TaskDBError(f"Task database error on {path}: {text}.",
-                       f"Error de la base de datos de tareas en {path}: {text}.")
+    return TaskDBError(f"Task database error on {path} (SQLite says: {text}).",
+                       f"Error de la base de datos de tareas en {path} (SQLite dice, en inglés: {text}).")
