@@ -177,3 +177,30 @@ def test_a_whole_piped_session_fits_the_width(run_fbcli, columns):
         assert needle in r.stdout, needle
     wide = [(n, len(x), x) for n, x in enumerate(lines, 1) if len(x) > columns]
     assert not wide, wide[:3]
+
+
+def test_an_internal_failure_is_one_line_in_the_operators_language_never_a_traceback(monkeypatch, capsys):
+    """The front ends' last net (modes/common.safe_handle, the --realtime prompt): what fbcli itself
+    failed at is said in the session's language (it was English only), control characters in the
+    exception's text made visible, and a traceback only with FBCLI_DEBUG=1."""
+    from fbcli.modes.common import safe_handle
+
+    class Failing:
+        def __init__(self, lang):
+            self.lang = lang
+
+        def language(self, intent_lang=None):
+            return self.lang
+
+        def handle(self, text, parsed=None):
+            raise RuntimeError("boom\x1b[2J")
+
+    monkeypatch.delenv("FBCLI_DEBUG", raising=False)
+    es, en = safe_handle(Failing("es"), "hola"), safe_handle(Failing("en"), "hi")
+    assert es.message == ("Error interno (RuntimeError: boom^[[2J): esa línea no se ha terminado. "
+                          "FBCLI_DEBUG=1 muestra los detalles.") and not es.ok and es.lang == "es"
+    assert en.message.startswith("Internal error (RuntimeError: boom^[[2J): that line was not finished.")
+    assert "Traceback" not in capsys.readouterr().err
+    monkeypatch.setenv("FBCLI_DEBUG", "1")
+    safe_handle(Failing("en"), "hi")
+    assert "Traceback" in capsys.readouterr().err

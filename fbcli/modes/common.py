@@ -5,7 +5,9 @@ import os
 import traceback
 from typing import IO, Callable, Iterable, Iterator
 
+from fbcli.messages import say
 from fbcli.render import Style, echo, render_turn, to_ascii
+from fbcli.sanitise import visible
 from fbcli.table_map import scene_view
 from fbcli.turn import Turn
 
@@ -49,27 +51,41 @@ def safe_handle(session, line: str, intent=None, *, parsed=None) -> Turn:
     `intent` (parsed from `line`); session.handle(line, parsed) when it has only parsed the line
     (`parsed`: the Intent or the ParseError of parse(alias(line)), so it is not parsed twice) —
     with a last net: an internal failure becomes an error turn, not a traceback."""
+    lang = _lang(session)
     if intent is not None:
-        return _safely(line, lambda: session.act(intent, line))
+        return _safely(line, lambda: session.act(intent, line), lang)
     if parsed is None:                  # handle(text) alone: what every session-like object takes
-        return _safely(line, lambda: session.handle(alias(line)))
-    return _safely(line, lambda: session.handle(alias(line), parsed))
+        return _safely(line, lambda: session.handle(alias(line)), lang)
+    return _safely(line, lambda: session.handle(alias(line), parsed), lang)
 
 
 def safe_advance(session, line: str, between: Callable[[], None]) -> Turn:
     """safe_handle(session, line) with the front end driving the motion: session.begin(line)
     advanced one simulated step at a time, `between()` called after each (fbcli/stepwise.py)."""
-    return _safely(line, lambda: session.begin(alias(line)).run(between))
+    return _safely(line, lambda: session.begin(alias(line)).run(between), _lang(session))
 
 
-def _safely(line: str, answer: Callable[[], Turn]) -> Turn:
+def _lang(session) -> str:
+    """The language the session answers in before it has read the line (a session-like object
+    without one: English)."""
+    language = getattr(session, "language", None)
+    return language() if callable(language) else "en"
+
+
+def internal_error(exc: BaseException, lang: str, key: str = "internal_error") -> str:
+    """What a user reads when fbcli itself failed: in `lang`, the failure named once, no traceback
+    (FBCLI_DEBUG=1 prints one)."""
+    if os.environ.get("FBCLI_DEBUG"):
+        traceback.print_exception(exc)
+    return say(key, lang, what=visible(f"{type(exc).__name__}: {exc}"))
+
+
+def _safely(line: str, answer: Callable[[], Turn], lang: str = "en") -> Turn:
     try:
         return answer()
     except Exception as exc:  # noqa: BLE001 - the front end's duty is to never show a traceback
-        if os.environ.get("FBCLI_DEBUG"):
-            traceback.print_exc()
-        msg = f"internal error: {type(exc).__name__}: {exc}"
-        return Turn(input=line, ok=False, message=msg, error=msg)
+        msg = internal_error(exc, lang)
+        return Turn(input=line, ok=False, message=msg, error=msg, lang=lang)
 
 
 def scene_of(session, style: Style):

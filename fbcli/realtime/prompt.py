@@ -21,7 +21,7 @@ from collections import deque
 from typing import Callable
 
 from fbcli.messages import operator_lang, say, step_gloss
-from fbcli.modes.common import turn_lines
+from fbcli.modes.common import internal_error, turn_lines
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line
 from fbcli.render import Style, echo
@@ -96,7 +96,7 @@ class Worker:
                 if quit_:
                     break
         except Exception as exc:  # noqa: BLE001 - never a traceback at the prompt
-            self.write(f"internal error: {type(exc).__name__}: {exc}")
+            self.write(internal_error(exc, self.session.language()))
         finally:
             live.close()
 
@@ -227,6 +227,6 @@ def run(session, robot, opts: dict, *, input=None, output=None, write=None) -> i
         ui.quit()
         ui.join(timeout=5)
     if ui.error is not None and not isinstance(ui.error, (EOFError, KeyboardInterrupt)):
-        print(f"fbcli: the prompt failed: {type(ui.error).__name__}: {ui.error}", file=sys.stderr)
+        print("fbcli: " + internal_error(ui.error, session.language(), "prompt_failed"), file=sys.stderr)
         return 1
     return 0
