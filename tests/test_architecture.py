@@ -10,13 +10,14 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-BASE = ("fbcli.domain", "fbcli.errors", "fbcli.private")
+BASE = ("fbcli.domain", "fbcli.errors", "fbcli.private", "fbcli.sanitise", "fbcli.inputs", "fbcli.lang")
 PURE = ("fbcli.language", "fbcli.params", "fbcli.program", "fbcli.robot", "taskdb")
 CORE = ("fbcli.dialogue", "fbcli.meta", "fbcli.planning", "fbcli.confirm", "fbcli.messages", "fbcli.turn",
-        "fbcli.stepwise")
+        "fbcli.stepwise", "fbcli.migration_notes")
 VIEWS = ("fbcli.render", "fbcli.plots", "fbcli.report", "fbcli.table_map", "fbcli.wrap")
-FRONT = ("fbcli.cli", "fbcli.__main__", "fbcli.frontend", "fbcli.repl", "fbcli.batch", "fbcli.modes", "fbcli.parse_cmd",
-         "fbcli.transfer", "fbcli.dbcmd", "fbcli.config", "fbcli.realtime", "fbcli.voice", "fbcli.report.command")
+FRONT = ("fbcli.cli", "fbcli.__main__", "fbcli.usage", "fbcli.frontend", "fbcli.warmup", "fbcli.repl", "fbcli.batch",
+         "fbcli.modes", "fbcli.parse_cmd", "fbcli.transfer", "fbcli.dbcmd", "fbcli.config", "fbcli.realtime", "fbcli.voice",
+         "fbcli.report.command")
 # What each pure part may import besides the base (and itself).
 PURE_MAY = {"fbcli.robot": ("fbcli.program",), "taskdb": ("fbcli.program", "fbcli.params")}
 EXCEPTIONS = {("fbcli.meta", "fbcli.report.progress")}    # `show progress`: the report's summary lines
@@ -91,20 +92,23 @@ def test_front_ends_use_only_the_sessions_public_api(front):
     assert members <= SESSION_API, members
 
 
+OUTSIDE = ("ARCHITECTURE.md", "../shared", "/work/shared")     # the first plan and the session's files: not in a clone
+
+
 def test_nothing_refers_outside_the_repository():
+    """No file of the repository (any text file, whatever its suffix) names what a clone lacks."""
     bad = []
     for path in ROOT.rglob("*"):
-        if path.is_dir() or any(p in (".git", ".venv", "build", "dist") or p.endswith(".egg-info")
-                                for p in path.relative_to(ROOT).parts):
+        if path.is_dir() or any(p in (".git", ".venv", "build", "dist", "__pycache__", ".pytest_cache")
+                                or p.endswith(".egg-info") for p in path.relative_to(ROOT).parts):
             continue
-        if path.suffix not in (".py", ".md", ".lark", ".toml", ".tsv", ".json", ".txt", ".sql", ".fb", ".sh", "") \
-                or path.name == "test_architecture.py":
+        if path.name == "test_architecture.py" or path.stat().st_size > 5_000_000:
             continue
         try:
             text = path.read_text(encoding="utf-8")
         except (UnicodeDecodeError, OSError):
             continue
-        if "ARCHITECTURE.md" in text or "../shared" in text:
+        if any(word in text for word in OUTSIDE):
             bad.append(str(path.relative_to(ROOT)))
     assert bad == []
 
@@ -195,3 +199,48 @@ def test_no_import_cycle():
     graph = _module_graph()
     assert graph["taskdb.db"] and graph["fbcli.dialogue"] >= {"fbcli.meta", "fbcli.planning"}
     assert _cycles(graph) == []
+
+
+ARCHITECTURE = ROOT / "docs" / "architecture.md"
+
+
+def _section(title: str) -> str:
+    text = ARCHITECTURE.read_text(encoding="utf-8")
+    return text.split(f"## {title}\n", 1)[1].split("\n## ", 1)[0]
+
+
+def _source_files() -> set[str]:
+    return {str(p.relative_to(ROOT)) for p in _sources()}
+
+
+def test_the_architecture_lists_every_module_once_with_one_line_each():
+    listed = re.findall(r"^((?:fbcli|taskdb)/\S+\.py) +(\S.*)$", _section("Modules, one line each"), re.M)
+    names = [path for path, _ in listed]
+    assert len(names) == len(set(names)), [n for n in names if names.count(n) > 1]
+    assert set(names) == _source_files(), {"listed, not in the tree": sorted(set(names) - _source_files()),
+                                            "in the tree, not listed": sorted(_source_files() - set(names))}
+
+
+def test_every_file_and_module_the_architecture_names_exists():
+    text = ARCHITECTURE.read_text(encoding="utf-8")
+    missing = [p for p in set(re.findall(r"\b((?:fbcli|taskdb|tests|bench|scripts|docs|grammars)/[\w/.-]*\w)", text))
+               if not (ROOT / p).exists() and not (ROOT / p).with_suffix(".py").exists()]
+    modules = {".".join(Path(f).with_suffix("").parts).removesuffix(".__init__") for f in _source_files()}
+    dotted = [m for m in set(re.findall(r"\b((?:fbcli|taskdb)\.[a-z_]+(?:\.[a-z_]+)*)", text))
+              if not any(m == x or m.startswith(x + ".") for x in modules)]   # a module, or a name in one
+    basenames = {p.name for d in ("fbcli", "taskdb", "tests", "bench", "scripts") for p in (ROOT / d).rglob("*.py")}
+    bare = [b for b in set(re.findall(r"(?<![/\w.])([a-z_]+\.py)\b", text)) if b not in basenames]
+    assert (missing, dotted, bare) == ([], [], [])
+
+
+def test_the_import_table_of_the_architecture_names_every_part_the_test_checks():
+    block = _section("Allowed imports")
+    for part in (*BASE, *PURE, *CORE, *VIEWS, *FRONT):
+        short = part.removeprefix("fbcli.").replace(".", "/")
+        assert re.search(rf"(?<![\w/]){re.escape(part)}\b|(?<![\w/.]){re.escape(short)}\b", block), part
+
+
+def test_every_module_has_its_place_in_the_import_table():
+    unplaced = [name for name, _ in _modules() if name != "fbcli"
+                and not any(_part(name, parts) for parts in (BASE, PURE, CORE, VIEWS, FRONT))]
+    assert unplaced == []
