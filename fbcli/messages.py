@@ -10,8 +10,8 @@ from fbcli.lang import operator_lang  # noqa: F401  (re-exported: messages.opera
 from fbcli.program import Instruction, Op, Target
 
 MESSAGES: dict[str, tuple[str, str]] = {
-    "started": ("Holding the {obj} at the {place_en} — correct me, or say OK.",
-                "Sostengo {obj_es} en {place_es}; corrígeme o di vale."),
+    "started": ("Holding the {obj} {at} — correct me, or say OK.",
+                "Sostengo {obj_es} {at}; corrígeme o di vale."),
     "picked": ("Holding up the {obj} — correct me, or say OK.", "Sostengo {obj_es} en alto; corrígeme o di vale."),
     "pressed": ("Pressed the button with {force:.1f} N — correct me, or say OK.",
                 "He pulsado el botón con {force:.1f} N; corrígeme o di vale."),
@@ -23,7 +23,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "clipped": ("That is the edge of the {place}: I stopped there.",
                 "Ese es el borde de {place_es}: me he detenido ahí."),
     "accuracy": ("{Param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
-                 "{Param} ahora {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
+                 "{Param} queda en {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
     "as_taught": ("(as you taught me: {params})", "(como me enseñaste: {params})"),
     "from_lab.one": ("(starting from what 1 other operator taught: {params})",
                      "(empiezo por lo que enseñó otro operador: {params})"),
@@ -50,8 +50,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
                     "¿Qué objeto? Por ejemplo «coge el martillo»."),
     "unreachable": ("I cannot reach that: {why} Nothing moved and nothing was learned.",
                     "No llego ahí: {why} No se ha movido nada ni se ha aprendido nada."),
-    "no_room": ("There is no free room for the {obj} at the {place_en}. Nothing moved and nothing was learned.",
-                "No queda sitio libre para {obj_es} en {place_es}. No se ha movido nada ni se ha aprendido nada."),
+    "no_room": ("There is no free room for the {obj} {at}. Nothing moved and nothing was learned.",
+                "No queda sitio libre para {obj_es} {at}. No se ha movido nada ni se ha aprendido nada."),
     "room_redrawn": ("(The {other} lay where I first drew the place, so I drew it again.)",
                      "(Donde saqué el lugar la primera vez estaba {other_es}, así que lo he sacado otra vez.)"),
     "room_nearest": ("(The {other} lay where I drew the place, and every draw met something, so I took the "
@@ -89,7 +89,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "undone_plain": ("Undid '{what}': {param} is back to its defaults.",
                      "He deshecho «{what}»: {param} vuelve a sus valores iniciales."),
     "undone_all": ("Undid '{what}': the task's parameters are back to what they were before it.",
-                   "He deshecho «{what}»: los parámetros de la tarea vuelven a como estaban antes."),
+                   "He deshecho «{what}»: los parámetros de la tarea vuelven a estar como antes."),
     "nothing_to_undo": ("There is nothing to undo for this task.", "No hay nada que deshacer en esta tarea."),
     "nothing_to_undo_any": ("There is nothing left to undo.", "No queda nada que deshacer."),
     "reset.one": ("Forgot what you taught me to {what}: {names} is back to its default.",
@@ -135,13 +135,17 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "nothing_to_repeat": ("There is nothing to repeat yet.", "Todavía no hay nada que repetir."),
     "stopped": ("Stopped; nothing was learned from this run.", "Parado; no he aprendido nada de esta ejecución."),
     "stopped_kept": ("Stopped. What you taught during this run is kept ({what}); nothing else was learned.",
-                     "Parado. Lo que me enseñaste durante esta ejecución se queda ({what}); nada más se ha aprendido."),
+                     "Parado. Me quedo con lo que me enseñaste durante esta ejecución ({what}); no he aprendido nada más."),
     "realtime_timing": ("at {at:.3f} s (simulated): fastest joint {before:.3f} {arrow} {after:.3f} rad/s",
                         "a los {at:.3f} s (simulados): articulación más rápida {before:.3f} {arrow} {after:.3f} rad/s"),
     "rt_idle": ("idle — say a command", "en reposo: di una orden"),
     "rt_heard": ("heard: {heard}", "oído: {heard}"),
     "stopped_nothing": ("Nothing is running.", "No hay nada en marcha."),
     "bye": ("Bye.", "Adiós."),
+    "internal_error": ("Internal error ({what}): that line was not finished. FBCLI_DEBUG=1 shows the details.",
+                       "Error interno ({what}): esa línea no se ha terminado. FBCLI_DEBUG=1 muestra los detalles."),
+    "prompt_failed": ("The prompt failed ({what}). FBCLI_DEBUG=1 shows the details.",
+                      "El modo interactivo ha fallado ({what}). FBCLI_DEBUG=1 muestra los detalles."),
     "no_window": ("The task is finished; say a new command, or 'repeat'.",
                   "La tarea ha terminado; di una orden nueva, o «repite»."),
     "amount_unit": ("'{unit}' does not fit {param}; use {units}.", "«{unit}» no vale para {param}; usa {units}."),
@@ -174,12 +178,12 @@ MESSAGES: dict[str, tuple[str, str]] = {
                          "arrancando la simulación… (ya puedes escribir)"),
     "starting_arm": ("… starting the simulation (Ctrl-C cancels)", "… arrancando la simulación (Ctrl-C cancela)"),
     "interrupt_again": ("Press Ctrl-C again within a second to quit.",
-                        "Pulsa Ctrl-C otra vez antes de un segundo para salir."),
+                        "Pulsa Ctrl-C otra vez en menos de un segundo para salir."),
     "let_go_on_quit": ("(Let go of the {obj} before leaving.)", "(He soltado {obj_es} antes de salir.)"),
     "step_folded": ("{mark} 1 step, {t:.1f} s simulated: {ops}", "{mark} 1 paso, {t:.1f} s simulados: {ops}"),
     "steps_folded": ("{mark} {n} steps, {t:.1f} s simulated: {ops}", "{mark} {n} pasos, {t:.1f} s simulados: {ops}"),
     "clear_piped": ("('clear' clears the screen only at the interactive prompt; Ctrl-L there does it too.)",
-                    "(«limpia» borra la pantalla solo en el indicador interactivo; allí también Ctrl-L.)"),
+                    "(«limpia» borra la pantalla solo en el modo interactivo; allí también Ctrl-L.)"),
     "history_more": ("(the last {shown} events, the newest last; all of them: fbcli export --user {user})",
                      "(los últimos {shown} eventos, el más reciente al final; todos: fbcli export --user {user})"),
     "nothing_to_show": ("There are no parameters to show yet — they come with a task. Ask me to do "
@@ -285,17 +289,23 @@ def and_list(items, lang: str) -> str:
     return ", ".join(items[:-1]) + (" y " if lang == "es" else " and ") + items[-1]
 
 
+def place_at(place: str | None, region: str | None, lang: str) -> str:
+    """Where something is, as a sentence says it: "on the shelf", "in the box", "at the other end of
+    the table" / «en la estantería», «en el otro extremo de la mesa»; "" for no place."""
+    if not place:
+        return ""
+    at = (REGION_AT.get(region) if region else None) or PLACE_AT.get(place) or ("at the {place}", "en {place_es}")
+    return (at[1] if lang == "es" else at[0]).format(place=PLACES_EN.get(place, place),
+                                                     place_es=PLACES_ES.get(place, place))
+
+
 def task_phrase(task: str, args: dict, lang: str) -> str:
     """What a task with its arguments is, after "to" / «para»: "put the screwdriver at the other end
     of the table" / «colocar el destornillador en el otro extremo de la mesa»."""
     en, es = TASK_PHRASES.get(task, (task, TASKS_ES.get(task, task)))
-    obj, place, region = args.get("object") or "", args.get("place") or "", args.get("region")
-    at = REGION_AT.get(region) if region else PLACE_AT.get(place)
-    where_en, where_es = at if at else ("", "")
-    fields = {"obj": obj, "obj_es": OBJECTS_ES.get(obj, obj), "place": PLACES_EN.get(place, place),
-              "place_es": PLACES_ES.get(place, place)}
-    where = (where_es if lang == "es" else where_en).format(**fields)
-    return " ".join((es if lang == "es" else en).format(where=where, **fields).split())
+    obj = args.get("object") or ""
+    where = place_at(args.get("place"), args.get("region"), lang)
+    return " ".join((es if lang == "es" else en).format(where=where, obj=obj, obj_es=OBJECTS_ES.get(obj, obj)).split())
 
 
 def task_name(task: str, lang: str) -> str:
@@ -401,6 +411,7 @@ def say(key: str, lang: str, **fields) -> str:
     fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("place_en", PLACES_EN.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("task_es", TASKS_ES.get(fields.get("task", ""), fields.get("task", "")))
+    fields.setdefault("at", place_at(fields.get("place"), fields.get("region"), lang))
     if "param" in fields:                                     # an id ("place.x") -> its name here
         fields["param"] = param_name(fields["param"], lang)
         fields["Param"] = fields["param"][:1].upper() + fields["param"][1:]
