@@ -22,6 +22,13 @@ DESCRIPTION_ES = ("Enseña a un brazo robot PA-10 simulado hablándole: órdenes
                   "no, un guion por tubería.")
 
 
+#: --db's help, the same on every sub-command that takes it (each opens the database the same way)
+DB_HELP = ("task database: a file or postgresql://user@host:port/dbname "
+           "(default: $FBCLI_DB, else the config's db, else the user data dir)",
+           "base de datos de tareas: un archivo o postgresql://usuario@host:puerto/base "
+           "(por defecto: $FBCLI_DB, si no la db de la configuración, si no el directorio "
+           "de datos del usuario)")
+
 #: --seed takes what numpy's generator takes: a whole number 0 <= seed < 2**63.
 MAX_SEED = 2**63 - 1
 
@@ -108,12 +115,7 @@ def _session_options(p: Parser, *, on_a_subcommand: bool = False) -> None:
     add("--user", default=None, type=name_arg("user", lang, text_only=True), metavar=t("USER", "USUARIO"),
                    help=t("who is teaching (default: $FBCLI_USER, else the OS user)",
                           "quién enseña (por defecto: $FBCLI_USER, si no el usuario del sistema)"))
-    add("--db", default=None, type=name_arg("db", lang),
-                   help=t("task database: a file or postgresql://user@host:port/dbname "
-                          "(default: $FBCLI_DB, else the config's db, else the user data dir)",
-                          "base de datos de tareas: un archivo o postgresql://usuario@host:puerto/base "
-                          "(por defecto: $FBCLI_DB, si no la db de la configuración, si no el directorio "
-                          "de datos del usuario)"))
+    add("--db", default=None, type=name_arg("db", lang), help=t(*DB_HELP))
     add("--model", choices=FAMILIES, default=None,
                    help=t("family for new parameters", "familia de los parámetros nuevos"))
     add("--rules", choices=("adaptive", "paper"), default=None,
@@ -207,7 +209,7 @@ def build_parser(lang: str = "en") -> Parser:
                    help=t("show fbcli's version and exit", "muestra la versión de fbcli y termina"))
     _session_options(p)
     sub = p.add_subparsers(dest="command", metavar="{repl,parse,do,export,import,listen,report,db}")
-    db_help = t("task database file", "archivo de la base de datos de tareas")
+    db_help = t(*DB_HELP)
 
     sp = sub.add_parser("parse", help=t("parse utterances only (no robot, no database)",
                                         "solo analiza frases (sin robot ni base de datos)"),
@@ -255,7 +257,15 @@ def build_parser(lang: str = "en") -> Parser:
 
     rp = sub.add_parser("report", help=t("learning curves: corrections and dispersion per execution, per user and task",
                                          "curvas de aprendizaje: correcciones y dispersión por ejecución, por "
-                                         "usuario y tarea"))
+                                         "usuario y tarea"),
+                        description=t("How fast each operator taught each task, from the event log (the database "
+                                      "is only read): per user and task key, the corrections of each execution and "
+                                      "the dispersion of each parameter after it, as tables and plots; --json and "
+                                      "--html for other programs and a browser.",
+                                      "Lo rápido que cada operador enseñó cada tarea, a partir del registro de "
+                                      "eventos (la base de datos solo se lee): por usuario y tarea, las correcciones "
+                                      "de cada ejecución y la dispersión de cada parámetro después, en tablas y "
+                                      "gráficas; --json y --html para otros programas y un navegador."))
     rp.add_argument("--user", action="append", dest="users", metavar="U", type=name_arg("user", lang, text_only=True),
                     help=t("only this user (repeat for several, side by side; default: everyone)",
                            "solo este usuario (repite para varios, uno al lado de otro; por defecto: todos)"))
@@ -276,10 +286,25 @@ def build_parser(lang: str = "en") -> Parser:
     dsub = dp.add_subparsers(dest="action", metavar="{check,migrate,rename-user}", required=True)
     dc = dsub.add_parser("check", help=t("schema version, counts, integrity, learned == replay of the log",
                                          "versión del esquema, recuentos, integridad, lo aprendido == el registro "
-                                         "reproducido"))
+                                         "reproducido"),
+                         description=t("Check the task database without changing it: the engine's own integrity "
+                                       "check, the schema version, the rows of each table, and that what is learned "
+                                       "is what replaying the event log gives. Exit status 0: sound; 1: a problem "
+                                       "found; 2: not readable as a task database.",
+                                       "Comprueba la base de datos de tareas sin cambiarla: la comprobación de "
+                                       "integridad del propio motor, la versión del esquema, las filas de cada tabla "
+                                       "y que lo aprendido sea lo que da reproducir el registro de eventos. Estado de "
+                                       "salida 0: sana; 1: hay un problema; 2: no se puede leer como base de datos "
+                                       "de tareas."))
     dc.add_argument("--json", action="store_true", dest="json", help=t("one JSON object", "un objeto JSON"))
     dm = dsub.add_parser("migrate", help=t("create the schema, or bring an older database to this fbcli's",
-                                           "crea el esquema, o lleva una base de datos anterior al de este fbcli"))
+                                           "crea el esquema, o lleva una base de datos anterior al de este fbcli"),
+                         description=t("Create the task database's schema, or bring an older database to this "
+                                       "fbcli's version, in one transaction (a session, export or import does "
+                                       "the same when it opens the database).",
+                                       "Crea el esquema de la base de datos de tareas, o lleva una base de datos "
+                                       "anterior a la versión de este fbcli, en una transacción (una sesión, una "
+                                       "exportación o una importación hacen lo mismo al abrirla)."))
     dr = dsub.add_parser("rename-user", help=t("give a user another name (what it taught stays its own)",
                                                "da otro nombre a un usuario (lo que enseñó sigue siendo suyo)"),
                          description=t("Give user NAME the name NEW_NAME: e.g. one of two users kept apart "

@@ -147,3 +147,27 @@ def test_spanish_help_names_the_prompt_as_the_messages_do():
     assert "modo interactivo" in text and "modo interactivo" in MESSAGES["clear_piped"][1]
     assert not re.search(r"\b(prompt|indicador)\b", text + MESSAGES["clear_piped"][1])
     assert not re.search(r"\bdi (TEXTO|las frases|estas)", " ".join(text.split()))
+
+
+def test_every_subcommand_says_what_it_does_and_names_the_database_as_fbcli_does():
+    """`fbcli db check --help` had no description at all, and the sub-commands called --db a
+    "task database file" while each takes a postgresql:// URL and the same defaults as fbcli."""
+    import argparse
+
+    from fbcli.cli import DB_HELP, build_parser
+
+    def parsers(p, path=()):
+        for action in p._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                for name, sub in action.choices.items():
+                    yield (*path, name), sub
+                    yield from parsers(sub, (*path, name))
+
+    for lang in ("en", "es"):
+        top = build_parser(lang)
+        for path, sub in parsers(top):
+            if not any(isinstance(a, argparse._SubParsersAction) for a in sub._actions):
+                assert sub.description, (lang, path)
+            for action in sub._actions:
+                if "--db" in action.option_strings:
+                    assert action.help == DB_HELP[lang == "es"], (lang, path, action.help)

@@ -156,6 +156,10 @@ def test_an_unreachable_server_is_a_clear_error(tmp_path):
     with pytest.raises(TaskDBError) as e:
         TaskDB.open("postgresql://fbcli@127.0.0.1:1/nothing")
     assert "Cannot connect" in e.value.message_en and "No se puede conectar" in e.value.message_es
+    # the driver's lines read as one sentence each ("… refused; Is the server …?"), not run together,
+    # and in Spanish they are marked as the driver's English
+    assert not re.search(r"[a-z] [A-Z][a-z]+ the server", e.value.message_en), e.value.message_en
+    assert "(en inglés: " in e.value.message_es and e.value.message_en.endswith(".")
 
 
 # ------------------------------------------------------------------ roles, foreign and newer databases

@@ -95,10 +95,16 @@ def open_server(conninfo: str, where: str) -> "psycopg.Connection":
     try:
         return psycopg.connect(conninfo, autocommit=True)
     except psycopg.Error as exc:
-        reason = " ".join(line.strip() for line in str(exc).splitlines() if line.strip()) or type(exc).__name__
-        raise TaskDBError(f"Cannot connect to the task database server {where}: {reason}",
-                          f"No se puede conectar con el servidor de la base de datos de tareas {where}: "
-                          f"{reason}") from None
+        raise TaskDBError(f"Cannot connect to the task database server {where}: {_reason(exc)}.",
+                          f"No se puede conectar con el servidor de la base de datos de tareas {where} (en inglés: "
+                          f"{_reason(exc)}).") from None
+
+
+def _reason(exc: Exception) -> str:
+    """A driver's message on one line: its lines as sentences ("… Connection refused; Is the server
+    running …?"), the exception's name when it says nothing."""
+    lines = [line.strip().rstrip(".") for line in str(exc).splitlines() if line.strip()]
+    return "; ".join(lines) or type(exc).__name__
 
 
 def _tables(raw: Any) -> tuple[int, int]:
