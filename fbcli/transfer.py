@@ -1,6 +1,7 @@
 """`fbcli export` and `fbcli import`: a user's learned parameters and events, as JSON."""
 from __future__ import annotations
 
+import errno
 import os
 import stat
 import sys
@@ -88,9 +89,23 @@ def _read(path: str) -> str:
         return read_limited(path, limit)
     except Refused as exc:
         raise _refused(path, exc.en, exc.es) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        why = getattr(exc, "strerror", None) or str(exc)
-        raise _refused(path, why, why) from None
+    except UnicodeDecodeError:
+        raise _refused(path, "it is not text (an export is UTF-8 JSON)",
+                       "no es texto (una exportación es JSON en UTF-8)") from None
+    except OSError as exc:
+        raise _refused(path, *_os_reason(exc)) from None
+
+
+#: what the usual reasons a file cannot be read are called in Spanish (the OS says them in English)
+_OS_REASONS_ES = {errno.ENOENT: "no existe", errno.EACCES: "no hay permiso para leerlo",
+                  errno.EISDIR: "es un directorio", errno.ENOTDIR: "una parte de la ruta no es un directorio",
+                  errno.ELOOP: "demasiados enlaces simbólicos", errno.ENAMETOOLONG: "el nombre es demasiado largo"}
+
+
+def _os_reason(exc: OSError) -> tuple[str, str]:
+    """Why `exc` could not read a file, in English and Spanish (the OS's words, marked, when unknown)."""
+    en = exc.strerror or str(exc)
+    return en, _OS_REASONS_ES.get(exc.errno, f"{en} (en inglés)")
 
 
 def _refused(path: str, en: str, es: str) -> TaskDBError:

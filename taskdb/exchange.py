@@ -113,9 +113,12 @@ def _header(d: Any) -> None:
     if ver > FORMAT_VERSION:
         raise v.Invalid("version", f"{ver} is newer than this fbcli reads ({FORMAT_VERSION}); upgrade fbcli",
                         f"{ver} es más nueva de lo que lee este fbcli ({FORMAT_VERSION}); actualiza fbcli")
-    for k in ("user", "parameters", "events"):
-        if k not in d:
-            raise v.Invalid(k, "is missing", "falta")
+    missing = [k for k in ("user", "parameters", "events") if k not in d]
+    if missing and "format" not in d:              # some other JSON: say what it is not
+        raise v.Invalid("", f'it has no "format": "{FORMAT}" (fbcli export writes one)',
+                        f'no tiene "format": "{FORMAT}" (fbcli export escribe una)')
+    if missing:
+        raise v.Invalid("", f"the key {missing[0]!r} is missing", f"falta la clave «{missing[0]}»")
     for k in ("parameters", "events"):
         v.items(k, d[k])
 

@@ -127,7 +127,9 @@ def _set(path: list, value):
 BAD = [
     ("not json", lambda d: "{ this is not json", "not JSON"),
     ("a list", lambda d: [d], "must hold a JSON object"),
-    ("no events", lambda d: {k: v for k, v in d.items() if k != "events"}, "events: is missing"),
+    ("no events", lambda d: {k: v for k, v in d.items() if k != "events"}, "the key 'events' is missing"),
+    ("other JSON", lambda d: {"x": 1}, 'it has no "format": "fbcli-export" (fbcli export writes one)'),
+    ("not text", lambda d: b"\xfe\xff{}", "it is not text (an export is UTF-8 JSON)"),
     ("empty user", _set(["user"], ""), "user"),
     ("unknown kind", _set(["parameters", 1, "model", "kind"], "gaussian"), "gaussian"),
     ("NaN", _set(["events", 4, "model_after", "a"], float("nan")), "events[4].model_after.a"),
@@ -150,7 +152,10 @@ def test_a_bad_file_changes_nothing_and_says_why(run_fbcli, tmp_path, name, edit
     res = edit(doc)
     bad = doc if res is None else res
     f = tmp_path / "bad.json"
-    f.write_text(bad if isinstance(bad, str) else json.dumps(bad), encoding="utf-8")
+    if isinstance(bad, bytes):
+        f.write_bytes(bad)
+    else:
+        f.write_text(bad if isinstance(bad, str) else json.dumps(bad), encoding="utf-8")
     r = run_fbcli("import", str(f), "--db", str(dst))
     assert r.returncode == 2
     assert why in r.stderr and "nothing was changed" in r.stderr, r.stderr
@@ -208,3 +213,13 @@ def test_import_counts_the_parameters_it_carried_over_in_both_languages(run_fbcl
     assert "1 parámetro cambiado." in r.stdout                                      # ... the file's wins back
     with TaskDB.open(str(tmp_path / "es.sqlite3")) as db:
         assert db.parameters("ana")[("press", PRESS, "force")]["center"] == 0.2
+
+
+def test_a_file_that_cannot_be_read_is_said_in_spanish_too(run_fbcli, tmp_path):
+    """The OS says why in English ("No such file or directory"): the usual reasons are Spanish in a
+    Spanish answer, and the rest are marked as English."""
+    r = run_fbcli("--lang", "es", "import", str(tmp_path / "nowhere.json"))
+    assert r.returncode == 2 and "no existe; no se ha cambiado nada." in r.stderr, r.stderr
+    assert "No such file" not in r.stderr and "Traceback" not in r.stderr
+    from fbcli.transfer import _os_reason
+    assert _os_reason(OSError(5, "Input/output error")) == ("Input/output error", "Input/output error (en inglés)")
