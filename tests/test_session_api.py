@@ -8,6 +8,8 @@ import numpy as np
 import pytest
 from prompt_toolkit.document import Document
 
+from fake_robot import FakeRobot
+
 from fbcli import meta
 from fbcli.dialogue import Session
 from fbcli.errors import ParseError
@@ -133,9 +135,17 @@ def test_help_is_bilingual(session):
 def test_status_is_what_the_toolbar_shows_without_reaching_into_the_session(session):
     assert session.status() == {"user": "ana", "task": None, "model": None, "param": None, "value": None,
                                 "lang": None}
-    assert toolbar_text(session) == " user: ana · task: — · model: library · value: — "
+    assert toolbar_text(session) == " user: ana · task: — · model: per task · value: — "
     session.lang_pref = "es"
-    assert toolbar_text(session).startswith(" usuario: ana")
+    assert toolbar_text(session) == " usuario: ana · tarea: — · modelo: según la tarea · valor: — "
+    session = Session(db=session.db, library=load_library(), rng=np.random.default_rng(0), robot_factory=FakeRobot,
+                      user="ana", lang="es")
+    assert session.handle("pon el cubo en la estantería").ok       # named as the messages name them
+    assert toolbar_text(session) == f" usuario: ana · tarea: guardar · modelo: trapezoidal · valor: " \
+                                    f"lugar.x {session.run.values['place.x']:.3f} "
+    assert session.handle("usa el modelo difuso").ok
+    assert "modelo: difuso ·" in toolbar_text(session)
+    assert "lugar.x" in toolbar_text(session, lang="en")          # the session's language first
 
 
 def test_expected_next_is_the_grammars_completion_through_the_session(tmp_path):

@@ -25,7 +25,7 @@ from rich.console import Console
 
 from fbcli.confirm import reply
 from fbcli.errors import FbcliError, ParseError
-from fbcli.messages import operator_lang, say
+from fbcli.messages import FAMILY_ES, model_label, operator_lang, param_label, say, task_name
 from fbcli.migration_notes import StartNotes
 from fbcli.modes.common import alias, is_clear, safe_handle, turn_lines
 from fbcli.modes.interrupt import Cancelled, Interrupts, sigint_kept
@@ -145,15 +145,19 @@ def history_file() -> Path | None:
 
 
 def toolbar_text(session, width: int | None = None, lang: str = "en") -> str:
-    """Who, which task, which model family, and the last value in use, each labelled; without the
-    labels when that does not fit `width` columns (a narrow terminal cut the value off). While the
-    session is still being built, that it is starting, in `lang`."""
+    """Who, which task, which model family, and the last value in use, each labelled, in the
+    session's language (else `lang`), named as its messages name them (no internal id in Spanish);
+    without the labels when that does not fit `width` columns (a narrow terminal cut the value
+    off). While the session is still being built, that it is starting, in `lang`."""
     if session is None:
         return f" {say('toolbar_starting', lang)} "
     st = session.status()
-    task, model = st["task"] or "—", st["model"] or "library"
-    last = f"{st['param']} {st['value']:.3f}" if st["param"] else "—"
-    words = ("usuario", "tarea", "modelo", "valor") if st["lang"] == "es" else ("user", "task", "model", "value")
+    lang = st["lang"] or lang
+    task = task_name(st["task"], lang) if st["task"] else "—"
+    model = st["model"] and (FAMILY_ES.get(st["model"], model_label(st["model"], lang)) if lang == "es" else st["model"])
+    model = model or ("según la tarea" if lang == "es" else "per task")
+    last = f"{param_label(st['param'], lang)} {st['value']:.3f}" if st["param"] else "—"
+    words = ("usuario", "tarea", "modelo", "valor") if lang == "es" else ("user", "task", "model", "value")
     values = (st["user"], task, model, last)
     text = " " + visible(" · ".join(f"{w}: {v}" for w, v in zip(words, values))) + " "
     if width is not None and len(text) > width:
