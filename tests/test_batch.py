@@ -101,7 +101,7 @@ def test_option_mistakes_are_refused_with_the_right_usage(run_fbcli):
     r = run_fbcli("--help", input="")
     assert "examples:" in r.stdout and "-c TEXT" in r.stdout
     r = run_fbcli("export", "--help", input="")
-    assert "task database file" in r.stdout
+    assert "task database: a file or postgresql://" in " ".join(r.stdout.split())
 
 
 def test_gui_without_a_display_fails_before_the_first_line(run_fbcli):
