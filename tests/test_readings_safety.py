@@ -210,3 +210,60 @@ def test_a_varietys_negation_is_never_dropped_into_a_proposal(parser, said):
     with pytest.raises(ParseError) as e:
         parser.parse(said)
     assert e.value.candidate is None
+
+
+# Review of session 8's first landings: a thanks in the other language, a thanks word the tables
+# disagreed on, and the "is a thanks" refusal on a reading turned down for another reason.
+@pytest.mark.parametrize("said", ["a lot, gracias", "mucho, thanks", "un montón, thanks", "un huevo, thanks",
+                                  "much obliged, a lot", "a lot, much obliged", "gracias, a lot", "thanks, mucho"])
+def test_a_thanks_in_either_language_is_never_offered_as_a_correction(parser, said):
+    """The fallback added the "more" itself ("a lot more gracias"), and its check looked for a
+    comparative in that text: a yes repeated the last correction. A thanks is never a correction."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    assert e.value.candidate is None
+    assert "is a thanks" in e.value.message("en") and "es un agradecimiento" in e.value.message("es")
+
+
+@pytest.mark.parametrize("said", ["a lot more, gracias", "mucho más, thanks", "un poco más, thanks", "a bit more, gracias"])
+def test_a_comparative_of_the_users_own_keeps_its_thanks_in_either_language(parser, said):
+    assert parser.parse(said).elliptical
+
+
+def test_a_mixed_language_thanks_then_yes_moves_nothing(tmp_path):
+    s, robot, db = _session(tmp_path)
+    try:
+        s.handle("put the cube on the shelf")
+        x = s.handle("a bit to the left").to_json()["robot"]["object_position"][0]
+        t = s.handle("a lot, gracias")
+        assert not t.ok and s.pending is None and "is a thanks" in t.message
+        t = s.handle("yes")
+        moved = t.to_json()["robot"]
+        assert moved is None or moved["object_position"][0] == x
+    finally:
+        robot.close()
+        db.close()
+
+
+@pytest.mark.parametrize("said", ["pon la música, no, a la izquierda, gracias", "play some music, no, left, thanks"])
+def test_a_reading_refused_for_another_reason_is_no_thanks(parser, said):
+    """Only a text that without its thanks is a bare amount is refused as a thanks."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    assert "is a thanks" not in e.value.message("en") and "agradecimiento" not in e.value.message("es")
+
+
+def test_one_thanks_table():
+    """edges.THANKS owns the thanks words: the parser's checks use it, and every spelling of the
+    grammar's thanks terminals (`_thanks`) is in it."""
+    from fbcli.language import edges, parser as parser_module
+    from fbcli.language.tokens import fold
+    assert not hasattr(parser_module, "_COURTESY")
+    assert parser_module.THANKS is edges.THANKS
+    assert {"obliged", "appreciated", "ta", "agradezco"} <= edges.THANKS
+    grammar = open("grammars/spanish_english.lark", encoding="utf-8").read()
+    rule = next(line for line in grammar.splitlines() if line.startswith("_thanks:"))
+    for terminal in rule.split(":", 1)[1].replace("|", " ").split():
+        spelling = next(line for line in grammar.splitlines() if line.startswith(terminal + ":"))
+        word = spelling.split('"')[1]
+        assert fold(word) in edges.THANKS or word == "you", terminal

@@ -103,13 +103,23 @@ DANGER_ES = DANGER | {"o"}          # «o» = or; the English tag "o" (Nigerian 
 _JUST = frozenset({"no mas"})
 # words that say something alone (thanks = an approval) but only courtesy or urgency at an edge
 COURTESY = frozenset(fold(w) for w in "please thanks thank cheers gracias now ahora porfa ya favor".split())
-# words of a thanks: a phrase with one, dropped at an edge, comes back as the grammar's courtesy
-# trailer (Stripped.thanks), which may not follow a bare amount ("thanks a lot" is no correction)
-THANKS = frozenset(fold(w) for w in "thanks thank thx ty tq ta cheers appreciated appreciate gracias agradezco".split())
+# words of a thanks, in either language (the one table: parser.py and the tests import it, and the
+# grammar's `_thanks` terminals are all in it, tests/test_readings_safety.py): a phrase with one,
+# dropped at an edge, comes back as the grammar's courtesy trailer (Stripped.thanks), which may not
+# follow a bare amount ("thanks a lot" is no correction); a thanks is never a correction
+THANKS = frozenset(fold(w) for w in """thanks thank thx ty tq ta cheers appreciated appreciate obliged
+    gracias agradezco""".split())
 
 
 def _split(block: str) -> list[str]:
     return [p.strip() for p in block.split("|") if p.strip()]
+
+
+# each language's thanks phrases (its TAGS with a THANKS word), also dropped at an edge of the other
+# language's utterance: "a lot, gracias", «mucho, thanks» are a thanks as much as "a lot, thanks"
+THANKS_PHRASES = {lang: [p for p in _split(TAGS[lang]) if {fold(w) for w in p.split()} & THANKS]
+                  for lang in ("en", "es")}
+_ACROSS = {"en": "|".join(THANKS_PHRASES["es"]), "es": "|".join(THANKS_PHRASES["en"])}
 
 
 def _punct(tok: str | None) -> bool:
@@ -136,8 +146,11 @@ class Edges:
         self._meaningful: dict[str, bool] = {}
         self._danger = DANGER
         self._lang: dict[tuple[str, ...], str] = {}
-        self._lists = {lang: (self._index(lang, LEADS, VOCATIVES), self._index(lang, TAGS, VOCATIVES),
-                              self._index(lang, LEADS, TAGS, VOCATIVES)) for lang in ("en", "es")}
+        for lang, phrases in THANKS_PHRASES.items():      # a thanks counts in its own language
+            for p in phrases:
+                self._lang[tuple(fold(w) for w in tokenise(p) if is_word(w))] = lang
+        self._lists = {lang: (self._index(lang, LEADS, VOCATIVES, _ACROSS), self._index(lang, TAGS, VOCATIVES, _ACROSS),
+                              self._index(lang, LEADS, TAGS, VOCATIVES, _ACROSS)) for lang in ("en", "es")}
         self.lead, self.tail, self.any = self._lists["en"]
 
     def _index(self, lang: str, *lists):
