@@ -217,11 +217,11 @@ def test_messages_name_parameters_in_the_users_language_and_the_json_keeps_the_i
     assert t.message.startswith("He movido la x del lugar ") and "place.x" not in t.message
     assert list(t.to_json()["parameters"]) == ["place.x"]
     t = s.handle("más despacio")
-    assert t.message.startswith("La velocidad ahora ") and list(t.to_json()["parameters"]) == ["speed"]
+    assert t.message.startswith("La velocidad queda en ") and list(t.to_json()["parameters"]) == ["speed"]
     t = s.handle("2 cm más")                             # elliptical: more slowly, by 2 cm
     assert not t.ok and "«cm» no vale para la velocidad" in t.message
     t = s.handle("con más fuerza")
-    assert t.message.startswith("La fuerza ahora ") and list(t.to_json()["parameters"]) == ["force"]
+    assert t.message.startswith("La fuerza queda en ") and list(t.to_json()["parameters"]) == ["force"]
     t = s.handle("deshaz")
     assert "fuerza" in t.message and "force" not in t.message
     t = s.handle("2 cm higher")
