@@ -9,6 +9,8 @@ Run: python bench/robot.py           (prints a results table; wall times on this
      python bench/robot.py --live    (the seed tasks as --realtime runs them, unpaced: a listener on
                                       every control period, each robot call advanced a pause at a
                                       time by stepwise.Motion; CPU per control period)
+     python bench/robot.py --live --rate 1   (the same against the wall clock, as --realtime paces it:
+                                      CPU per period, periods late, the trajectories' digest)
 """
 from __future__ import annotations
 
@@ -212,11 +214,17 @@ def phases() -> None:
               f"{1e6 * spent / max(physics, 1):8.1f} {100 * spent / total:5.1f}%")
 
 
-def live() -> None:
-    """The seed tasks of main() as a live front end runs them, without pacing: `control.on_step` set
-    (every period ends in a pause), each robot call advanced one pause at a time by stepwise.Motion,
-    as fbcli/realtime does. The CPU a control period costs there, the physics included."""
+def live(rate: float | None = None) -> None:
+    """The seed tasks of main() as a live front end runs them: `control.on_step` set (every period
+    ends in a pause), each robot call advanced one pause at a time by stepwise.Motion, as
+    fbcli/realtime does; unpaced, or at `rate` x the wall clock (`--rate R`: then the periods more
+    than one control period behind the pacer's schedule are counted, as bench/realtime.py does).
+    The CPU a control period costs there, the physics included, and a digest of the trajectories
+    (Robot.trajectory(), every 8th period's joints), which pacing must not change."""
+    import hashlib
+
     from fbcli.robot import Program, Robot
+    from fbcli.robot.motion import DT
     from fbcli.stepwise import Motion, Move
 
     def path(r, program, args, v):
@@ -225,25 +233,39 @@ def live() -> None:
 
     periods = advances = 0
     cpu = wall = sim = 0.0
+    lags: list[float] = []
+    digest = hashlib.sha256()
     for speed in (1.0, 0.5):
         r = Robot(0)
-        r.control.on_step = lambda: None
+        r.set_realtime(rate)
+
+        def heard(m=r.motion):
+            if rate and m._clock0 is not None:
+                lags.append(time.perf_counter() - m._clock0[0] - (m.time - m._clock0[1]) / rate)
+        r.control.on_step = heard
         for task, args, place in CASES:
             v = _mid(r, place, speed) if place else {"speed": speed, "force": 10.0}
             motion = Motion(path(r, Program.parse(SEEDS[task]), args, v))
-            n0, s0, t, c = r.motion.steps, r.sim_time, time.perf_counter(), time.process_time()
+            n0, s0, t, c = r.motion.steps, r.sim_time, time.perf_counter(), time.thread_time()
             while motion.advance():
                 advances += 1
-            cpu, wall = cpu + time.process_time() - c, wall + time.perf_counter() - t
+            cpu, wall = cpu + time.thread_time() - c, wall + time.perf_counter() - t
             periods, sim = periods + r.motion.steps - n0, sim + r.sim_time - s0
+        digest.update(repr(r.trajectory()).encode())
         r.close()
-    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; live seed tasks, unpaced: "
+    paced = f"at rate {rate:g}" if rate else "unpaced"
+    late = sum(1 for x in lags if x > DT)
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; live seed tasks, {paced}: "
           f"{periods} control periods ({advances} advances), {sim:.2f} s simulated, "
           f"wall {1000 * wall:.0f} ms, CPU {1000 * cpu:.0f} ms: {1e6 * cpu / periods:.1f} us CPU a period, "
-          f"sim/CPU {sim / cpu:.0f}x")
+          f"sim/CPU {sim / cpu:.0f}x; trajectories {digest.hexdigest()[:16]}")
+    if rate:
+        print(f"periods late (> 1/240 s behind the pacer's schedule): {late} of {len(lags)} "
+              f"({100 * late / max(len(lags), 1):.2f} %), max lag {1000 * max(lags, default=0.0):.1f} ms")
 
 
 if __name__ == "__main__":
     args = sys.argv[1:]
     (sweep() if "--sweep" in args else tasks() if "--tasks" in args else phases() if "--phases" in args
-     else live() if "--live" in args else main())
+     else live(float(args[args.index("--rate") + 1]) if "--rate" in args else None) if "--live" in args
+     else main())

@@ -123,28 +123,49 @@ def test_the_simulation_does_not_depend_on_the_string_hash_seed():
 
 
 
-def test_paced_steps_wake_a_little_early_and_never_run_further_ahead(monkeypatch):
-    """The pacer sleeps until PACE_LEAD before each step's wall time (the OS's wake-up delay under
-    load made 0.3-0.6 % of steps late); simulated time is never more than PACE_LEAD ahead."""
+def test_paced_periods_run_a_little_ahead_and_sleep_back_to_the_lead(monkeypatch):
+    """The pacer lets periods run back to back until simulated time is PACE_AHEAD ahead of the wall
+    clock, then sleeps until it is PACE_LEAD ahead (a wake-up late by less than PACE_LEAD + 2 DT
+    makes no period late; fewer, longer sleeps): never further ahead than PACE_AHEAD plus a period,
+    never behind, and a few periods a sleep."""
     from fbcli.robot import motion
     clock = [100.0]
     slept = []
     monkeypatch.setattr(motion._time, "perf_counter", lambda: clock[0])
-    monkeypatch.setattr(motion._time, "sleep", lambda s: (slept.append(s), clock.__setitem__(0, clock[0] + s)))
     r = Robot(seed=0)
     try:
         r.set_realtime(1.0)
+        monkeypatch.setattr(r.control, "sleep", lambda s: (slept.append(s), clock.__setitem__(0, clock[0] + s)))
         r.control.on_step = lambda: None          # live: paced every period
-        t0 = r.sim_time
         r.motion.step(1)                          # anchors the pacer
-        anchor = clock[0]
-        for _ in range(50):
+        anchor, t0 = clock[0], r.sim_time
+        ahead = []
+        for _ in range(60):
+            clock[0] += 1e-4                      # each period's work
             r.motion.step(1)
-            ahead = (r.sim_time - t0 - motion.DT) - (clock[0] - anchor)
-            assert ahead == pytest.approx(motion.PACE_LEAD, abs=1e-9)
-        assert len(slept) >= 49 and motion.PACE_LEAD > 0
+            ahead.append((r.sim_time - t0) - (clock[0] - anchor))
+        after_sleep = [b for a, b in zip(ahead, ahead[1:]) if b < a]      # the periods that slept
+        assert max(ahead) <= motion.PACE_AHEAD + motion.DT and min(ahead) > 0
+        assert all(a == pytest.approx(motion.PACE_LEAD, abs=1e-9) for a in after_sleep) and after_sleep
+        assert 60 / 4 <= len(slept) <= 60 / 2     # ~3 periods a sleep at rate 1 (20 - 8 ms of 4.2 ms each)
+        assert motion.PACE_AHEAD > motion.PACE_LEAD > 0
     finally:
         r.close()
+
+
+def test_a_wake_cuts_the_pacers_sleep_short():
+    """A line typed while the pacer sleeps is heard at the end of the next period, not after the sleep."""
+    import threading
+    import time
+    from fbcli.robot.control import Control
+    c = Control()
+    threading.Timer(0.05, c.wake).start()
+    t = time.perf_counter()
+    c.sleep(30.0)
+    assert time.perf_counter() - t < 29.0          # woken, not slept out
+    c.wake()
+    c.wake()                                       # twice with nobody asleep: one sleep cut short
+    c.sleep(30.0)
 
 
 def test_a_descent_onto_the_table_is_coarse_high_up_and_period_by_period_near_it():

@@ -57,9 +57,11 @@ class Worker:
         self.lang = session.language()     # the toolbar's language: the last answer's
 
     def say(self, text: str) -> None:
-        """Queue a typed line (called from the prompt's thread)."""
+        """Queue a typed line (called from the prompt's thread); the pacer's sleep is cut short, so
+        the line is heard at the end of the next control period."""
         self.inbox.put(Line(self._n, text))
         self._n += 1
+        self.robot.control.wake()
 
     def finish(self) -> None:
         self.inbox.put(None)

@@ -10,7 +10,8 @@ is honoured at once; `Motion.run` reads `factor` at every joint-target update an
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+import threading
+from dataclasses import dataclass, field
 from typing import Callable
 
 from fbcli.errors import RobotError
@@ -43,6 +44,10 @@ class Control:
     halt_requested: bool = False
     retarget_requested: bool = False
     halted_at: float | None = None   # simulated time the last halt was applied
+    _wake: threading.Lock = field(default_factory=threading.Lock, repr=False)   # held: nothing to wake for
+
+    def __post_init__(self) -> None:
+        self._wake.acquire()
 
     @property
     def in_flight(self) -> bool:
@@ -72,3 +77,16 @@ class Control:
         """Plan the move to the place anew from where it is (the place values changed)."""
         if self.retargetable:
             self.retarget_requested = True
+
+    def sleep(self, seconds: float) -> None:
+        """The pacer's sleep (Motion._pace): `seconds`, or less when `wake()` is called meanwhile."""
+        self._wake.acquire(timeout=seconds)
+
+    def wake(self) -> None:
+        """Cut the pacer's sleep short (from any thread: a line was typed while the arm moves, so the
+        front end hears it at the end of the next period, not after the sleep). A wake with nobody
+        asleep cuts the next sleep short instead."""
+        try:
+            self._wake.release()
+        except RuntimeError:          # woken already, not slept since
+            pass

@@ -43,7 +43,8 @@ COARSE = 4                # control periods per physics step on the free part of
 PEAK_RATE = 1.5           # peak / mean rate of the cubic time scaling s = 3u^2 - 2u^3
 HOP_RANGE = 0.25          # m across: a re-grasp's moves stay low within it (plan_from_above)
 PRESS_SPEED = 0.10        # m/s descent during PRESS at speed 1.0
-PACE_LEAD = 0.002         # s: paced steps wake this much early (the OS's wake-up delay under load made steps late)
+PACE_AHEAD = 0.020        # s: paced periods run back to back until simulated time is this far ahead of the wall clock,
+PACE_LEAD = 0.008         # s: then the pacer sleeps until it is this far ahead (the OS's wake-up delay under load)
 DOWN = (1.0, 0.0, 0.0, 0.0)   # TCP z pointing down, fingers closing along world x
 
 
@@ -236,14 +237,20 @@ class Motion:
         self._clock0 = None
 
     def _pace(self) -> None:
-        """Sleep so that simulated time runs at most `rate` x the wall clock (at most PACE_LEAD ahead of it)."""
+        """Keep simulated time at most `rate` x the wall clock, at most PACE_AHEAD ahead of it: once
+        it is further ahead, sleep until it is PACE_LEAD ahead (or until the front end wakes the
+        sleep: `control.wake`). So a few periods run back to back between two sleeps (a sleep costs
+        ~30 us of CPU here, and the first period after one runs on cold caches at about twice its
+        CPU), and a wake-up up to PACE_LEAD + 2 DT late (16 ms, less a period's work) makes no period
+        late (more than DT behind its wall time)."""
         now = _time.perf_counter()
-        if self._clock0 is None or now - self._clock0[0] > 0.5 + (self.time - self._clock0[1]) / self.rate:
+        anchor = self._clock0
+        if anchor is None or now - anchor[0] > 0.5 + (self.time - anchor[1]) / self.rate:
             self._clock0 = (now, self.time)      # (re)anchor after a pause between calls
             return
-        ahead = (self.time - self._clock0[1]) / self.rate - (now - self._clock0[0]) - PACE_LEAD
-        if ahead > 0:
-            _time.sleep(ahead)
+        ahead = (self.time - anchor[1]) / self.rate - (now - anchor[0])
+        if ahead > PACE_AHEAD:
+            self.control.sleep(ahead - PACE_LEAD)
 
     def _halt(self) -> None:
         """Hold the joints where they are now, at zero velocity, from the next step on."""
