@@ -118,8 +118,6 @@ class FakeRobot:
         """The room of fbcli/robot/room.py from the kinematic positions: every tool as it lies in its
         rack (long side along y), the button as its housing's square."""
         self._position(obj)
-        if layout.place(place).hand_over:
-            return Room(place)
         things = [(name, moved(spec_box(layout.OBJECTS[name]), x, y))
                   for name, (x, y, _) in self._objects.items() if name != obj]
         (bx, by), r = layout.BUTTON_XY, layout.BUTTON_HOUSING[0]

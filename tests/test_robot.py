@@ -230,6 +230,39 @@ def test_unreachable_place_is_refused_before_anything_moves():
     r.close()
 
 
+def test_an_object_out_of_reach_is_refused_before_anything_moves():
+    """A tool knocked off the table onto the floor: the arm went for it, moved part of the way and
+    stopped with "no arm pose reaches (-0.000, -0.412, 1.120) m". Now the grasp is checked with the
+    place, before anything moves, and the answer says where the tool lies."""
+    import numpy as np
+    from fbcli.dialogue import Session
+    from taskdb import TaskDB, load_library
+    r = Robot(seed=5)
+    r.p.resetBasePositionAndOrientation(r.scene.objects["cube"], (0.0, -0.45, 0.02), (0, 0, 0, 1))
+    r.motion.step(48)
+    rng = r.rng.bit_generator.state
+    t0, q0, before = r.sim_time, r.motion.joints(), {o: r.object_position(o) for o in layout.OBJECTS}
+    for task, args in (("store", {"object": "cube", "place": "shelf"}), ("give", {"object": "cube", "place": "operator"}),
+                       ("pick", {"object": "cube"})):
+        v = _mid(r, args.get("place") or "table")
+        with pytest.raises(RobotError) as e:
+            r.start(Program.parse(SEEDS[task]), args, v)
+        assert e.value.message("en").startswith("The cube lies where the arm cannot reach it, at (0.000, -0.450) m, ")
+        assert e.value.message("es").startswith("El cubo está donde el brazo no llega, en (0.000, -0.450) m, ")
+    assert r.sim_time == t0 and r.motion.joints() == q0 and not r.waiting
+    assert {o: r.object_position(o) for o in layout.OBJECTS} == before
+    assert r.rng.bit_generator.state == rng          # the check draws from a generator of its own
+    db = TaskDB.open(":memory:")
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=lambda: r, user="ana")
+    t = s.handle("put the cube on the shelf")
+    assert not t.ok and t.message.endswith("above the floor. Nothing moved and nothing was learned.")
+    assert not s.handle("pon el cubo en la estantería").ok
+    assert r.motion.joints() == q0 and db.history("ana", None, limit=10) == []
+    assert s.handle("put the wrench on the shelf").ok     # the others are still in reach
+    db.close()
+    r.close()
+
+
 def test_bad_values_and_names_are_robot_errors(robot):
     with pytest.raises(RobotError):
         robot.start(Program.parse(SEEDS["home"]), {}, {"speed": 50})      # percent, not a fraction

@@ -378,3 +378,18 @@ def test_the_way_back_is_checked_as_a_placement_and_a_correction_are():
     assert (side.in_the_way, side.outcome, side.refused) == ("cube", "blocked", True)
     full = back([("wrench", ((0.60, 0.63), (0.2, 0.4))), ("pliers", ((0.70, 0.73), (0.2, 0.4)))], 0.72)
     assert (full.in_the_way, full.outcome, full.values, full.to) == ("pliers", "no_room", {}, None)
+
+
+@BOTH
+def test_a_tool_handed_over_is_never_dropped_onto_one_lying_below(session):
+    """Let go at the hand-over point, a tool drops onto the table below: the second of two 'give me'
+    fell onto the first (the pliers 1.2 cm up, 3.1 cm over the wrench). The table below is the room now."""
+    robot = session.robot
+    _lay(robot, "wrench", 0.0, -0.21, layout.TABLE_TOP)            # under the hand-over point
+    t = session.handle("give me the pliers")
+    assert t.ok, t.message
+    assert t.to_json()["room"]["in_the_way"] == "wrench" and t.to_json()["room"]["outcome"] in ("redrawn", "nearest")
+    assert session.handle("OK").ok                                 # let go: it drops beside the wrench
+    assert _boxes_apart(robot, "pliers", "wrench") > 0.0
+    assert robot.object_position("pliers")[2] == pytest.approx(
+        layout.TABLE_TOP + layout.OBJECTS["pliers"].height / 2, abs=0.004)

@@ -23,8 +23,8 @@ class Place:
 
     x, y: world metres; z: the let-go height above `surface` (metres).
     `support` is the footprint (x, y) the object can rest on (for the reachability check).
-    `hand_over`: the object is handed over in the air there, not let go onto the surface among
-    other things (so no room is looked for: fbcli/robot/room.py).
+    `hand_over`: the object is held out in the air there; let go, it drops onto `surface` below
+    (the table), so the room looked for is that surface's (fbcli/robot/room.py).
     """
 
     name: str

@@ -20,7 +20,7 @@ from typing import Mapping
 
 import numpy as np
 
-from fbcli.domain import PLACE_PARAMS, PLACES_ES
+from fbcli.domain import OBJECTS_ES, PLACE_PARAMS, PLACES_ES
 from fbcli.errors import RobotError
 from fbcli.robot import arm, layout, scene
 from fbcli.robot.control import Control, Halted, Retarget
@@ -119,11 +119,10 @@ class Robot:
         """Where at `place` the object `obj` could be let go (fbcli/robot/room.py), read back from
         the simulation: `obj`'s box about its frame now (it keeps its yaw when carried) with the
         open fingers, among the boxes of the other tools and the button lying there (from the
-        surface up to ROOM_HEIGHT). A hand-over place has no room to look for."""
+        surface up to ROOM_HEIGHT). At a hand-over place that surface is the table below it, which
+        the object drops onto when it is let go there."""
         pl = layout.place(place)
         body = self._body(obj)
-        if pl.hand_over:
-            return Room(place)
         (x, y, _), orn = self.p.getBasePositionAndOrientation(body)
         (x0, y0, _), (x1, y1, _) = self.p.getAABB(body)
         yaw = self.p.getEulerFromQuaternion(orn)[2]
@@ -454,13 +453,8 @@ class Robot:
         (the held object's underside there), or above the button."""
         if s.target is Target.GRASP:
             obj = self._arg(s.target_args[0])
-            body = self._body(obj)
             self.resting.thaw(obj)                     # the arm goes for it
-            pos, q = self.p.getBasePositionAndOrientation(body)
-            yaw = self.p.getEulerFromQuaternion(q)[2]
-            yaw = (yaw + math.pi / 2) % math.pi - math.pi / 2       # a parallel gripper: yaw mod pi
-            bottom = self._bottom(obj)
-            return (pos[0], pos[1], bottom[2] + layout.GRASP_TCP_HEIGHT), down_yaw(yaw)
+            return self._grasp_pose(obj)
         if s.target is Target.PLACE:
             pl = layout.place(self._args.get("place"))
             vals = {name: self._value(a) for name, a in zip(PLACE_PARAMS, s.target_args)}
@@ -471,6 +465,35 @@ class Robot:
         x, y = layout.BUTTON_XY
         top = layout.TABLE_TOP + layout.BUTTON_HOUSING[1] + layout.BUTTON_CAP[1]
         return (x, y, top + ABOVE_CLEARANCE + arm.FINGERTIP_BELOW_TCP), DOWN
+
+    def _grasp_pose(self, obj: str):
+        """The TCP's position and orientation that grasp `obj` where it lies: over its centre,
+        fingertips just above its underside, turned to its yaw."""
+        pos, q = self.p.getBasePositionAndOrientation(self._body(obj))
+        yaw = self.p.getEulerFromQuaternion(q)[2]
+        yaw = (yaw + math.pi / 2) % math.pi - math.pi / 2       # a parallel gripper: yaw mod pi
+        bottom = self._bottom(obj)
+        return (pos[0], pos[1], bottom[2] + layout.GRASP_TCP_HEIGHT), down_yaw(yaw)
+
+    def _check_grasp(self, obj: str) -> None:
+        """RobotError (both languages), before anything moves, when the arm cannot reach `obj`
+        where it lies (knocked off the table, say): the point above it at travel height and the
+        grasp pose, as MOVE grasp goes there. Its IK restarts draw from a generator of its own,
+        so the robot's draws, and so every motion after it, stay what they were."""
+        pos, orn = self._grasp_pose(obj)
+        above = (pos[0], pos[1], max(layout.TRAVEL_Z, pos[2] + layout.APPROACH_CLEARANCE))
+        seed, rng = self.motion.q_cmd, np.random.default_rng(0)
+        for target in (above, pos):
+            sol = self.kin.solve(target, orn, seed, rng)
+            if sol is None:
+                x, y, z = self._bottom(obj)
+                obj_es = OBJECTS_ES.get(obj, obj)
+                raise RobotError(
+                    f"The {obj} lies where the arm cannot reach it, at ({x:.3f}, {y:.3f}) m, {z:.3f} m above "
+                    f"the floor. Nothing moved and nothing was learned.",
+                    f"{obj_es[:1].upper() + obj_es[1:]} está donde el brazo no llega, en ({x:.3f}, {y:.3f}) m, "
+                    f"a {z:.3f} m del suelo. No se ha movido nada ni se ha aprendido nada.")
+            seed = sol.q
 
     def _place_tcp(self, pl: layout.Place, x: float, y: float, z: float) -> tuple[float, float, float]:
         """The TCP that puts the held object's underside centre at (x, y) and z above `pl`'s surface."""
@@ -515,7 +538,7 @@ class Robot:
                 if isinstance(a, str) and a not in values:
                     raise RobotError(f"no value for the parameter {a!r}", f"falta el valor del parámetro «{a}»")
             if s.target is Target.GRASP:
-                self._body(str(args.get(s.target_args[0], s.target_args[0])))
+                self._check_grasp(str(args.get(s.target_args[0], s.target_args[0])))
             elif s.target is Target.PLACE:
                 place = args.get("place")
                 if place is None:
