@@ -18,9 +18,16 @@ DESCRIPTION = ("Teach a simulated PA-10 robot arm by talking to it: commands, im
                "With no subcommand: the prompt on a terminal (fbcli repl --help), else a piped script.")
 DESCRIPTION_ES = ("Enseña a un brazo robot PA-10 simulado hablándole: órdenes, correcciones imprecisas\n"
                   "(«un poco más a la izquierda», «a little more to the left») y aprobaciones, en español\n"
-                  "y en inglés. Sin subcomando: el indicador en un terminal (fbcli repl --help), si no un\n"
-                  "guion por tubería.")
+                  "y en inglés. Sin subcomando: el modo interactivo en un terminal (fbcli repl --help); si\n"
+                  "no, un guion por tubería.")
 
+
+#: --db's help, the same on every sub-command that takes it (each opens the database the same way)
+DB_HELP = ("task database: a file or postgresql://user@host:port/dbname "
+           "(default: $FBCLI_DB, else the config's db, else the user data dir)",
+           "base de datos de tareas: un archivo o postgresql://usuario@host:puerto/base "
+           "(por defecto: $FBCLI_DB, si no la db de la configuración, si no el directorio "
+           "de datos del usuario)")
 
 #: --seed takes what numpy's generator takes: a whole number 0 <= seed < 2**63.
 MAX_SEED = 2**63 - 1
@@ -108,12 +115,7 @@ def _session_options(p: Parser, *, on_a_subcommand: bool = False) -> None:
     add("--user", default=None, type=name_arg("user", lang, text_only=True), metavar=t("USER", "USUARIO"),
                    help=t("who is teaching (default: $FBCLI_USER, else the OS user)",
                           "quién enseña (por defecto: $FBCLI_USER, si no el usuario del sistema)"))
-    add("--db", default=None, type=name_arg("db", lang),
-                   help=t("task database: a file or postgresql://user@host:port/dbname "
-                          "(default: $FBCLI_DB, else the config's db, else the user data dir)",
-                          "base de datos de tareas: un archivo o postgresql://usuario@host:puerto/base "
-                          "(por defecto: $FBCLI_DB, si no la db de la configuración, si no el directorio "
-                          "de datos del usuario)"))
+    add("--db", default=None, type=name_arg("db", lang), help=t(*DB_HELP))
     add("--model", choices=FAMILIES, default=None,
                    help=t("family for new parameters", "familia de los parámetros nuevos"))
     add("--rules", choices=("adaptive", "paper"), default=None,
@@ -155,7 +157,7 @@ def _session_options(p: Parser, *, on_a_subcommand: bool = False) -> None:
     add("-c", "--command", dest="commands", action="append", default=None, type=as_text,
                    metavar=t("TEXT", "TEXTO"),
                    help=t("say TEXT and exit (repeatable: -c 'put the cube on the shelf' -c OK)",
-                          "di TEXTO y termina (repetible: -c \"pon el cubo en la estantería\" -c vale)"))
+                          "dice TEXTO y termina (repetible: -c \"pon el cubo en la estantería\" -c vale)"))
 
 
 EXAMPLES = """examples:
@@ -170,10 +172,10 @@ EXAMPLES = """examples:
   fbcli listen a.wav b.wav                recognise speech files (extra 'voice')
 """
 EXAMPLES_ES = """ejemplos:
-  fbcli --lang es                         habla con el brazo en un prompt (ayuda o ? dice lo que entiende)
+  fbcli --lang es                         habla con el brazo en el modo interactivo (ayuda o ? dice lo que entiende)
   fbcli --user ana --seed 1 < guion.fb    un guion por tubería, una frase por línea
   fbcli -c "pon el cubo en la estantería" -c vale
-                                          de una vez: di estas líneas, muestra las respuestas, termina
+                                          de una vez: dice estas líneas, muestra las respuestas y termina
   fbcli --json < guion.fb                 un objeto JSON Turn por línea, para otros programas
   fbcli --realtime                        corrige el brazo mientras se mueve
   fbcli parse "un poco más a la izquierda"
@@ -189,11 +191,11 @@ its input piped it reads a script, one utterance a line.
 At the prompt: Tab completes what the grammar takes next, Up recalls what was understood,
 "help" or ? lists what it understands, "show program|parameters|history|progress" shows them,
 Ctrl-C stops the arm (twice within a second quits), Ctrl-D or "quit" says goodbye."""
-REPL_HELP_ES = """Habla con el brazo en un indicador: una orden («pon el cubo en la estantería») y luego
+REPL_HELP_ES = """Habla con el brazo en el modo interactivo: una orden («pon el cubo en la estantería») y luego
 correcciones («un poco más a la izquierda», «más despacio») hasta que digas vale. `fbcli` a secas
 hace lo mismo; con la entrada por tubería lee un guion, una frase por línea.
 
-En el indicador: Tab completa lo que la gramática acepta después, Arriba recupera lo entendido,
+En el modo interactivo: Tab completa lo que la gramática acepta después, Arriba recupera lo entendido,
 «ayuda» o ? dice lo que entiende, «muestra el programa|los parámetros|el historial|el progreso»
 los muestra, Ctrl-C para el brazo (dos veces en un segundo, sale), Ctrl-D o «salir» se despide."""
 
@@ -201,13 +203,13 @@ los muestra, Ctrl-C para el brazo (dos veces en un segundo, sale), Ctrl-D o «sa
 def build_parser(lang: str = "en") -> Parser:
     """The command line's parser, its help and usage errors in `lang` ("en" | "es")."""
     p = Parser(prog="fbcli", lang=lang, description=DESCRIPTION_ES if lang == "es" else DESCRIPTION,
-               epilog=EXAMPLES_ES if lang == "es" else EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+               epilog=EXAMPLES_ES if lang == "es" else EXAMPLES)
     t = p.t
     p.add_argument("--version", action="version", version=f"fbcli {__version__}",
                    help=t("show fbcli's version and exit", "muestra la versión de fbcli y termina"))
     _session_options(p)
     sub = p.add_subparsers(dest="command", metavar="{repl,parse,do,export,import,listen,report,db}")
-    db_help = t("task database file", "archivo de la base de datos de tareas")
+    db_help = t(*DB_HELP)
 
     sp = sub.add_parser("parse", help=t("parse utterances only (no robot, no database)",
                                         "solo analiza frases (sin robot ni base de datos)"),
@@ -222,15 +224,15 @@ def build_parser(lang: str = "en") -> Parser:
                                                     "frases (por defecto: una por línea de la entrada)"))
 
     rq = sub.add_parser("repl", help=t("talk to the arm at a prompt (what fbcli does with no subcommand)",
-                                       "habla con el brazo en un indicador (lo que hace fbcli sin subcomando)"),
-                        description=t(REPL_HELP, REPL_HELP_ES), formatter_class=argparse.RawDescriptionHelpFormatter)
+                                       "habla con el brazo en el modo interactivo (lo que hace fbcli sin subcomando)"),
+                        description=t(REPL_HELP, REPL_HELP_ES))
     _session_options(rq, on_a_subcommand=True)
 
     dp = sub.add_parser("do", help=t("say the utterances given and exit (like -c)",
-                                     "di las frases dadas y termina (como -c)"),
+                                     "dice las frases dadas y termina (como -c)"),
                         description=t("Say each utterance in turn, print the answers as a piped script would, exit.",
-                                      "Di cada frase por turno, muestra las respuestas como un guion por tubería, "
-                                      "termina."))
+                                      "Dice cada frase por turno, muestra las respuestas como un guion por tubería "
+                                      "y termina."))
     dp.add_argument("utterances", nargs="+", type=as_text, metavar=t("utterances", "frases"), help=t("utterances, e.g. 'put the cube on the shelf' OK",
                                                     "frases, p. ej. \"pon el cubo en la estantería\" vale"))
 
@@ -255,7 +257,15 @@ def build_parser(lang: str = "en") -> Parser:
 
     rp = sub.add_parser("report", help=t("learning curves: corrections and dispersion per execution, per user and task",
                                          "curvas de aprendizaje: correcciones y dispersión por ejecución, por "
-                                         "usuario y tarea"))
+                                         "usuario y tarea"),
+                        description=t("How fast each operator taught each task, from the event log (the database "
+                                      "is only read): per user and task key, the corrections of each execution and "
+                                      "the dispersion of each parameter after it, as tables and plots; --json and "
+                                      "--html for other programs and a browser.",
+                                      "Lo rápido que cada operador enseñó cada tarea, a partir del registro de "
+                                      "eventos (la base de datos solo se lee): por usuario y tarea, las correcciones "
+                                      "de cada ejecución y la dispersión de cada parámetro después, en tablas y "
+                                      "gráficas; --json y --html para otros programas y un navegador."))
     rp.add_argument("--user", action="append", dest="users", metavar="U", type=name_arg("user", lang, text_only=True),
                     help=t("only this user (repeat for several, side by side; default: everyone)",
                            "solo este usuario (repite para varios, uno al lado de otro; por defecto: todos)"))
@@ -276,10 +286,25 @@ def build_parser(lang: str = "en") -> Parser:
     dsub = dp.add_subparsers(dest="action", metavar="{check,migrate,rename-user}", required=True)
     dc = dsub.add_parser("check", help=t("schema version, counts, integrity, learned == replay of the log",
                                          "versión del esquema, recuentos, integridad, lo aprendido == el registro "
-                                         "reproducido"))
+                                         "reproducido"),
+                         description=t("Check the task database without changing it: the engine's own integrity "
+                                       "check, the schema version, the rows of each table, and that what is learned "
+                                       "is what replaying the event log gives. Exit status 0: sound; 1: a problem "
+                                       "found; 2: not readable as a task database.",
+                                       "Comprueba la base de datos de tareas sin cambiarla: la comprobación de "
+                                       "integridad del propio motor, la versión del esquema, las filas de cada tabla "
+                                       "y que lo aprendido sea lo que da reproducir el registro de eventos. Estado de "
+                                       "salida 0: sana; 1: hay un problema; 2: no se puede leer como base de datos "
+                                       "de tareas."))
     dc.add_argument("--json", action="store_true", dest="json", help=t("one JSON object", "un objeto JSON"))
     dm = dsub.add_parser("migrate", help=t("create the schema, or bring an older database to this fbcli's",
-                                           "crea el esquema, o lleva una base de datos anterior al de este fbcli"))
+                                           "crea el esquema, o lleva una base de datos anterior al de este fbcli"),
+                         description=t("Create the task database's schema, or bring an older database to this "
+                                       "fbcli's version, in one transaction (a session, export or import does "
+                                       "the same when it opens the database).",
+                                       "Crea el esquema de la base de datos de tareas, o lleva una base de datos "
+                                       "anterior a la versión de este fbcli, en una transacción (una sesión, una "
+                                       "exportación o una importación hacen lo mismo al abrirla)."))
     dr = dsub.add_parser("rename-user", help=t("give a user another name (what it taught stays its own)",
                                                "da otro nombre a un usuario (lo que enseñó sigue siendo suyo)"),
                          description=t("Give user NAME the name NEW_NAME: e.g. one of two users kept apart "

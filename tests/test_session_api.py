@@ -2,10 +2,13 @@
 from __future__ import annotations
 
 import inspect
+import re
 
 import numpy as np
 import pytest
 from prompt_toolkit.document import Document
+
+from fake_robot import FakeRobot
 
 from fbcli import meta
 from fbcli.dialogue import Session
@@ -132,9 +135,17 @@ def test_help_is_bilingual(session):
 def test_status_is_what_the_toolbar_shows_without_reaching_into_the_session(session):
     assert session.status() == {"user": "ana", "task": None, "model": None, "param": None, "value": None,
                                 "lang": None}
-    assert toolbar_text(session) == " user: ana · task: — · model: library · value: — "
+    assert toolbar_text(session) == " user: ana · task: — · model: per task · value: — "
     session.lang_pref = "es"
-    assert toolbar_text(session).startswith(" usuario: ana")
+    assert toolbar_text(session) == " usuario: ana · tarea: — · modelo: según la tarea · valor: — "
+    session = Session(db=session.db, library=load_library(), rng=np.random.default_rng(0), robot_factory=FakeRobot,
+                      user="ana", lang="es")
+    assert session.handle("pon el cubo en la estantería").ok       # named as the messages name them
+    assert toolbar_text(session) == f" usuario: ana · tarea: guardar · modelo: trapezoidal · valor: " \
+                                    f"lugar.x {session.run.values['place.x']:.3f} "
+    assert session.handle("usa el modelo difuso").ok
+    assert "modelo: difuso ·" in toolbar_text(session)
+    assert "lugar.x" in toolbar_text(session, lang="en")          # the session's language first
 
 
 def test_expected_next_is_the_grammars_completion_through_the_session(tmp_path):
@@ -172,3 +183,33 @@ def test_a_yes_to_a_pending_question_is_one_session_method_the_repl_and_handle_b
     assert repl._to_act(session, "anything", parsed) is help_.intent
     t = session.handle("anything")
     assert t.ok and t.intent.action == "help" and session.pending is None
+
+
+def _help_items(lines):
+    """The sayable items of the help's lines: 'show parameters|program' -> 'show parameters',
+    'show program'; 'more / much more (…)' -> 'more', 'much more'."""
+    for line in lines:
+        for item in line.split(":", 1)[1].split(" · "):
+            item = re.sub(r"\([^)]*\)", "", item).strip()
+            for said in item.split(" / "):
+                first, *others = said.split("|")
+                yield first.strip()
+                yield from (f"{first.split()[0]} {o.strip()}" for o in others)
+
+
+def test_the_help_lists_what_the_prompts_help_lists_and_every_item_is_understood(session):
+    """`help` is where a newcomer looks: everything `fbcli repl --help` says one can show is in it
+    (progress was missing), and each item it lists is taken as it is written."""
+    from fbcli.cli import REPL_HELP, REPL_HELP_ES
+    from fbcli.meta import HELP_EN, HELP_ES
+    from fbcli.modes.common import is_clear
+    for lines, prompt_help, verb in ((HELP_EN, REPL_HELP, "show"), (HELP_ES, REPL_HELP_ES, "muestra")):
+        items = list(_help_items(lines))
+        shown = re.search(rf"{verb} ([^\"»]+)[\"»]", prompt_help).group(1).split("|")
+        assert {f"{verb} {w}" for w in shown} <= {i for i in items if i.startswith(verb)}, (verb, items)
+        assert any(is_clear(i) for i in items)
+        for item in items:
+            if not is_clear(item):
+                session.parse(item)                 # raises ParseError if the grammar does not take it
+    for lines in (HELP_EN, HELP_ES):          # each language's items start in one column
+        assert len({len(line) - len(line.split(":", 1)[1].lstrip()) for line in lines}) == 1, lines

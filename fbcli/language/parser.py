@@ -7,24 +7,20 @@ from typing import TYPE_CHECKING
 
 from fbcli.language import grammar, repair, spelling
 from fbcli.language.build import IntentBuilder
-from fbcli.language.edges import retracts
+from fbcli.language.edges import THANKS, retracts
 from fbcli.language.errors import ParseError
 from fbcli.language.fallback import Candidate, Fallback, nearest
 from fbcli.language.intent import Intent, lower_case_name
 from fbcli.language.lexicon import RESPELLINGS
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
-from fbcli.language.tokens import fold, join, match_before, phrase_index, tokenise
+from fbcli.language.tokens import fold, is_word, join, match_before, phrase_index, tokenise
 from fbcli.language.vocab import FILLERS, PLACEHOLDER_WORDS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
 
 if TYPE_CHECKING:
     from fbcli.language.readings import Reading, Readings
 
 _WORD_CHAR = re.compile(r"\w")
-# "thanks a lot", «muchas gracias»: a courtesy whose amount word the grammar would read as a bare
-# elliptical correction (repeat the last one by a lot); only a comparative makes it one
-_COURTESY = frozenset("thanks thank thx ty cheers gracias".split())
-_COMPARATIVES = frozenset("more less again mas menos otra".split())
 _MAX_FIXES = 3
 # Words of the grammar that may stand inside a name of several words ("María del Carmen"),
 # though not at its end; any other word of the grammar there ends the name ("I am Ana go home").
@@ -105,11 +101,40 @@ def _negated(tokens: list[str]) -> bool:
     return any(RESPELLINGS[lang].get(t.lower(), ("",))[0] in _NEGATIONS for t in tokens for lang in ("en", "es"))
 
 
+# the words that make an amount a comparative one ("a lot more", «mucho más»: a correction, even
+# with a thanks after it); the thanks words are edges.THANKS
+_COMPARATIVES = frozenset("more less again mas menos otra".split())
+
+
 def _thanks_only(norm: str) -> bool:
-    """Whether a bare elliptical correction was read from a courtesy ("thanks a lot", «muchas
-    gracias», "thank you very much"): a thanks word and no comparative."""
+    """Whether `norm` holds a thanks word and no comparative. The parser does not use it (the
+    grammar's bare_amount does); tests/test_voice_grammar.py's random walk does, until the voice
+    engineer regenerates the recogniser's spoken forms for this grammar."""
     words = {fold(w) for w in norm.lower().split()}
-    return bool(words & _COURTESY) and not words & _COMPARATIVES
+    return bool(words & THANKS) and not words & _COMPARATIVES
+
+
+def _thanked_amount(norm: str, candidate: Candidate) -> bool:
+    """Whether the fallback's candidate is an amount alone ("a lot", «mucho»: elliptical, no
+    direction) for an utterance with a thanks in it ("thanks a bunch", «gracias mazo», "much
+    obliged, a lot") and no comparative of the user's own ("a lot more, gracias" is a correction;
+    the "more" the fallback adds to "a lot, gracias" is not the user's): a yes would repeat the last
+    correction, and a thanks is never a correction."""
+    said = {fold(w) for w in tokenise(norm.lower()) if is_word(w)}
+    intent = candidate.intent
+    return (getattr(intent, "elliptical", False) and getattr(intent, "direction", None) is None
+            and not getattr(intent, "reverse", False) and bool(said & THANKS) and not said & _COMPARATIVES)
+
+
+def _thanks_error(text: str, lang: str) -> ParseError:
+    """A thanks the grammar refuses after a bare amount ("thanks a lot", «muchas gracias»): no
+    correction, with what to say for one."""
+    shown = collapse(normalise(text))
+    return ParseError(
+        f"'{shown}' is a thanks, not a correction: say 'a lot more' to repeat the last "
+        "correction by a lot. Nothing was done.",
+        f"«{shown}» es un agradecimiento, no una corrección: di «mucho más» para repetir "
+        "la última corrección mucho. No se ha hecho nada.", lang=lang)
 
 
 class Parser:
@@ -135,15 +160,7 @@ class Parser:
         return self._parse_text(text, fallback=False)
 
     def _parse_text(self, text: str, fallback: bool) -> Intent:
-        intent = self._read_text(text, fallback)
-        if getattr(intent, "elliptical", False) and _thanks_only(normalise(text)):
-            shown = collapse(normalise(text))
-            raise ParseError(
-                f"'{shown}' is a thanks, not a correction: say 'a lot more' to repeat the last "
-                "correction by a lot. Nothing was done.",
-                f"«{shown}» es un agradecimiento, no una corrección: di «mucho más» para repetir "
-                "la última corrección mucho. No se ha hecho nada.", lang=intent.lang)
-        return intent
+        return self._read_text(text, fallback)
 
     def _read_text(self, text: str, fallback: bool) -> Intent:
         if not isinstance(text, str):
@@ -164,30 +181,35 @@ class Parser:
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(norm, e)
         hesitant = "?" in text and hesitant_tag(text)
-        readings = [] if hesitant else self._readings().read(text)
+        # the respelt readings (its variety's spelling) only for the fallback: never acted on
+        readings = self._readings().read(text, respelt=fallback, plain=not hesitant)
         for reading in readings:
-            intent = self._parse_reading(reading)
+            intent = None if reading.respelt else self._parse_reading(reading)
             if intent is not None:
                 return intent
+        thanked = next((a for r in readings if not r.respelt and (a := self._bare_thanks(r))), None)
+        if thanked is not None:       # "thanks a lot": the grammar takes no thanks after a bare amount
+            raise _thanks_error(text, thanked.lang)
         if fallback and (retracts(tokens := tokenise(text)) or _negated(tokens)):
             fallback = False     # "move it left, jk": taken back; "doan move it left": a negation the
             #                      search would drop as an unknown word; nothing to ask about either
         if fallback:
             # the fallback searches from the readings when there are some: the noise they dropped
             # would only have let the search stretch an out-of-domain request ("oye, pásame la sal")
-            # first the utterance in the grammar's spelling of its speaker's variety (fallback.py's
-            # `respelled`: "put di cube pon di shelf", «má' pa' la izquierda»), from the text as typed
+            # first the utterance in the grammar's spelling of its speaker's variety (the respelt
+            # readings, fallback.py's `respelt`: "put di cube pon di shelf", «má' pa' la izquierda»)
             found = self._hesitant_target(text, norm) if hesitant else None
-            found = found or self._fallback().respelled(text)
+            found = found or self._fallback().respelt(readings)
+            readings = [r for r in readings if not r.respelt and not r.exact_only]
             for reading in readings if found is None else ():
-                if reading.exact_only:
-                    continue
                 found = self._nearest_reading(reading)
                 if found is not None:
                     break
-            if found is None and not any(not r.exact_only for r in readings):
+            if found is None and not readings:
                 found = self.nearest(norm, err.suggestion, clauses=text)
             err.candidate = found or self._spelled(norm, err.suggestion)
+            if err.candidate is not None and _thanked_amount(norm, err.candidate):
+                raise _thanks_error(text, err.candidate.intent.lang)   # "thanks a bunch" is not asked as "a lot"
         raise err
 
     def _hesitant_target(self, text: str, norm: str) -> Candidate | None:
@@ -234,18 +256,46 @@ class Parser:
             # spliced only into a first part about the robot's work: "in the fridge, no, on the
             # left" may refine the fridge, not replace it
             texts += self._spliced(reading.repaired_from, reading.text)
+        dropped = reading.dropped
+        if reading.thanks:        # the thanks left out goes back as the grammar's trailer (one word fewer dropped)
+            lang = "es" if reading.thanks == "gracias" else "en"
+            dropped = {**dropped, lang: max(0, dropped[lang] - 1)}
         for t in texts:
             norm = normalise(t)
             if not norm.strip():
                 continue
             try:
-                intent = self._parse(norm, reading.dropped)
+                intent = self._parse(norm + (" " + reading.thanks if reading.thanks else ""), dropped)
             except (UnexpectedInput, _Refused):
                 continue
             if lower_case_name(intent) or (reading.danger and not _self_standing(intent)):
                 continue
             if intent.kind in ("command", "meta") or first_part_ok:
                 return intent
+        return None
+
+    def _bare_thanks(self, reading: Reading) -> Intent | None:
+        """The bare amount `reading` is, when it left a thanks out and its text alone is what the
+        grammar takes with no thanks after it only (bare_amount in the grammar: "a lot, thanks");
+        None when it is anything else, or was refused for another reason ("play some music, no,
+        left, thanks": a repair whose first part is no work of the robot's)."""
+        if not reading.thanks or not normalise(reading.text).strip():
+            return None
+        return self._bare_amount(normalise(reading.text))
+
+    def _bare_amount(self, norm: str) -> Intent | None:
+        """The intent of `norm` when the grammar reads it as an amount alone (bare_amount: an
+        elliptical correction that takes no thanks after it, "a lot", «mucho»), else None."""
+        try:
+            intent = self._parse(norm)
+        except (UnexpectedInput, _Refused):
+            return None
+        if intent.kind != "correction" or not intent.elliptical or intent.direction is not None:
+            return None
+        try:
+            self._parse(norm + " thanks")
+        except (UnexpectedInput, _Refused):
+            return intent
         return None
 
     def _repair_stands(self, reading: Reading, kind: str) -> bool:
