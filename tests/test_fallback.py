@@ -63,33 +63,33 @@ def test_meaning_codes_expand_to_intent_json():
 # coverage on a writer's set fails here.
 WRITER_FLOORS = {
     "paraphrases_fresh.tsv": (155, 153, 155, 0),
-    "paraphrases_w1.tsv": (150, 139, 149, 0),
+    "paraphrases_w1.tsv": (150, 139, 149, 1),    # its wrong row: "a wee bit" 1 (w6, w12: 2; session 8)
     "paraphrases_w2.tsv": (150, 138, 142, 3),    # w2's minority conventions: "again", «otra vez», "a touch" 2
     # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
-    "paraphrases_w3.tsv": (150, 114, 141, 5),
-    "paraphrases_w4.tsv": (150, 109, 138, 2),
+    "paraphrases_w3.tsv": (150, 118, 144, 1),
+    "paraphrases_w4.tsv": (150, 110, 138, 2),
     # w5 / w6: held out, scored once in session 5 (39d41e2), tuned on in session 6 (floors at c2d772b)
     "paraphrases_w5.tsv": (150, 120, 140, 2),
-    "paraphrases_w6.tsv": (150, 95, 139, 5),
+    "paraphrases_w6.tsv": (150, 103, 146, 0),
     # w7 … w11: held out in session 6 (paraphrases_fresh_w7.tsv …), scored once at c2d772b, tuned on from
     # session 7; floors at 014906e, one row under its exact and first-ask counts. Session 7's fallback
     # (respellings and the clause classes, tests/test_fallback_respell.py) raised every first-ask floor
     # to one row under what it measured (w3-w11)
     "paraphrases_w7.tsv": (150, 79, 127, 2),     # its second wrong row: «pa'trá'» toward the operator (w7 alone;
     #                                             «atrás» / "back" away for the others, docs/language.md session 8)
-    "paraphrases_w8.tsv": (150, 92, 136, 2),
-    "paraphrases_w9.tsv": (150, 93, 141, 2),
-    "paraphrases_w10.tsv": (150, 51, 140, 0),
+    "paraphrases_w8.tsv": (150, 96, 136, 2),
+    "paraphrases_w9.tsv": (150, 99, 141, 2),
+    "paraphrases_w10.tsv": (150, 53, 140, 0),
     "paraphrases_w11.tsv": (150, 127, 144, 1),
     # w12 … w16: held out in session 7 (paraphrases_fresh_w12.tsv …), scored once at a16f8fe, tuned on from
     # session 8; floors at e70af71, one row under its exact and first-ask counts. Session 8's classes
     # (docs/language.md) raised every floor to one row under what they measured (wrong: as measured)
-    "paraphrases_w12.tsv": (150, 124, 142, 3),
-    "paraphrases_w13.tsv": (150, 103, 140, 5),
-    "paraphrases_w14.tsv": (150, 106, 143, 0),
-    "paraphrases_w15.tsv": (150, 110, 137, 2),
-    "paraphrases_w16.tsv": (150, 92, 125, 3),
+    "paraphrases_w12.tsv": (150, 130, 146, 0),
+    "paraphrases_w13.tsv": (150, 107, 141, 4),
+    "paraphrases_w14.tsv": (150, 108, 144, 0),
+    "paraphrases_w15.tsv": (150, 113, 138, 1),
+    "paraphrases_w16.tsv": (150, 103, 127, 3),
 }
 
 

@@ -140,3 +140,65 @@ def test_usted_forms_and_frames(parser, typed, meant):
                                   "bárbaro", "chévere", "bacán", "impecable", "guay", "de lujo", "quedó bárbaro"])
 def test_approvals_of_varieties(parser, text):
     assert parser.parse(text).kind == "approval"
+
+
+# ---------------------------------------------------------------- one request, echoed or explained
+@pytest.mark.parametrize("typed,meant", [
+    ("pick up the cube. the CUBE.", "pick up the cube"), ("slightly to the right. slightly.", "slightly to the right"),
+    ("stop. just stop.", "stop"), ("um, press the button? the button", "press the button"),
+    ("put the hammer on the left side of the table. the LEFT side", "put the hammer on the left side of the table"),
+    ("grip it harder, it's slipping", "grip it harder"), ("más rápido, que no tenemos todo el día", "más rápido"),
+    ("mucho más, hijo, mucho más", "mucho más"),
+])
+def test_a_request_echoed_or_explained_is_that_request(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", ["put it on the shelf. the table.", "more to the left. not left",
+                                  "ease off, you're gonna crush it",     # the reason says what to ease: asked
+                                  "och, I'm knackered", "move it left. right"])
+def test_an_echo_or_a_reason_that_says_more_is_not_acted_on(parser, text):
+    _not_acted(parser, text)
+
+
+# ---------------------------------------------------------------- two requests: refused, with what to say
+@pytest.mark.parametrize("text,first,second", [
+    ("put it on the shelf, but slowly", "put it on the shelf", "slowly"),
+    ("move it left and up", "move it left", "up"),
+    ("pon el cubo en la mesa, pero despacio", "pon el cubo en la mesa", "despacio"),
+])
+def test_two_requests_are_refused_saying_how_to_ask(parser, text, first, second):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None                  # a yes would do half of it
+    assert f"'{first}'" in e.value.message_en and f"'{second}'" in e.value.message_en
+    assert f"«{first}»" in e.value.message_es
+
+
+def test_one_request_joined_to_itself_is_not_two(parser):
+    with pytest.raises(ParseError) as e:
+        parser.parse("más y más a la izquierda")
+    assert "dos cosas" not in e.value.message_es
+
+
+# ---------------------------------------------------------------- signed axes, read exactly
+@pytest.mark.parametrize("typed,meant", [
+    ("+x 2 cm", "to the right 2 cm"), ("x minus", "to the left"), ("jog +x", "jog to the right"),
+    ("nudge +y", "nudge further"), ("minus y, just a touch", "closer just a touch"), ("x+ a bit", "to the right a bit"),
+    ("eje z positivo", "arriba"), ("en el eje x negativo", "a la izquierda"), ("z negativo un poquito", "abajo un poquito"),
+])
+def test_signed_axes_are_read_in_the_world_frame(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", ["move along the x-axis", "x is a variable", "z is way too high"])
+def test_an_axis_without_a_sign_is_not_read(parser, text):
+    _not_acted(parser, text)
+
+
+# ---------------------------------------------------------------- conventions: the writers' majority
+@pytest.mark.parametrize("text,level", [("a wee bit more", 2), ("un toque más", 2), ("un cachito más", 1),
+                                        ("una miaja más", 2), ("a touch more", 1), ("a tad more", 1),
+                                        ("slightly more", 2), ("te pasaste un toque", 2)])
+def test_hedge_levels_follow_the_writers_majority(parser, text, level):
+    assert parser.parse(text).level == level

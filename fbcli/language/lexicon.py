@@ -441,7 +441,7 @@ AMOUNT_HEDGES = {
            "una jartá": "muchísimo", "una jarta": "muchísimo", "un montonazo": "muchísimo",
            "un pelín de nada": "un poquitito", "un chiquitín": "un poquitito", "un chispito": "un poquitito",
            "una chispita": "un poquitito", "un chispa": "un poquitito", "una chispa": "un poquitito",
-           "una mijita": "un poquitito", "una miaja": "un poquitito", "una migaja": "un poquitito",
+           "una mijita": "un poquitito", "una miaja": "un poco", "una migaja": "un poquitito",
            "un pelo de rana": "un poquitito", "un tris": "un poquitito", "una nadita": "un poquitito",
            "un pellizco": "un poquitito"},
 }
@@ -654,17 +654,18 @@ def _split(word: str, native) -> list[str] | None:
 
 # Axes as robot people name them (world frame: x to the operator's right, y away from the
 # operator, z up): "+x", "x+", "positive z", "negative x", "minus y", «x positivo», «eje z negativo»;
-# and "increment / decrement" an axis.
-_SIGNS = {"en": {"+": 1, "plus": 1, "positive": 1, "pos": 1, "increment": 1, "increase": 1, "-": -1,
+# and "increment / decrement" an axis. Public: the readings read a signed axis exactly from them
+# (variants.py), the respelling asks about the rest.
+AXIS_SIGNS = {"en": {"+": 1, "plus": 1, "positive": 1, "pos": 1, "increment": 1, "increase": 1, "-": -1,
                  "minus": -1, "negative": -1, "neg": -1, "decrement": -1, "decrease": -1},
           "es": {"+": 1, "positivo": 1, "positiva": 1, "más": 1, "-": -1, "negativo": -1, "negativa": -1,
                  "menos": -1}}
-_AXIS_WORDS = {"en": {("x", 1): ["to", "the", "right"], ("x", -1): ["to", "the", "left"], ("y", 1): ["further"], ("y", -1): ["closer"],
+AXIS_WORDS = {"en": {("x", 1): ["to", "the", "right"], ("x", -1): ["to", "the", "left"], ("y", 1): ["further"], ("y", -1): ["closer"],
                       ("z", 1): ["up"], ("z", -1): ["down"]},
                "es": {("x", 1): ["a", "la", "derecha"], ("x", -1): ["a", "la", "izquierda"],
                       ("y", 1): ["más", "lejos"], ("y", -1): ["más", "cerca"], ("z", 1): ["arriba"],
                       ("z", -1): ["abajo"]}}
-_AXIS_LEAD = frozenset("in along on toward towards en sobre hacia eje axis the el".split())
+AXIS_LEAD = frozenset("in along on toward towards en sobre hacia eje axis the el".split())
 
 
 def _axes(words: list[str], lang: str) -> list[str]:
@@ -672,10 +673,10 @@ def _axes(words: list[str], lang: str) -> list[str]:
     out: list[str] = []
     i, n = 0, len(words)
     low = [w.lower() for w in words]
-    signs = _SIGNS.get(lang, _SIGNS["en"])
+    signs = AXIS_SIGNS.get(lang, AXIS_SIGNS["en"])
     while i < n:
         j = i
-        while j < n and low[j] in _AXIS_LEAD:
+        while j < n and low[j] in AXIS_LEAD:
             j += 1
         found = None
         if j + 1 < n and low[j] in signs and low[j + 1] in ("x", "y", "z"):
@@ -691,7 +692,7 @@ def _axes(words: list[str], lang: str) -> list[str]:
             i += 1
             continue
         axis, sign, i = found
-        out += _AXIS_WORDS[lang if lang in _AXIS_WORDS else "en"][(axis, sign)]
+        out += AXIS_WORDS[lang if lang in AXIS_WORDS else "en"][(axis, sign)]
     return [w for w in out if w]
 
 

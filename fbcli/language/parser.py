@@ -6,9 +6,9 @@ from dataclasses import replace
 from typing import TYPE_CHECKING
 
 from fbcli.language import grammar, repair, spelling
-from fbcli.language.agreement import agreed
+from fbcli.language.agreement import agreed, one_request, two_requests
 from fbcli.language.build import IntentBuilder
-from fbcli.language.edges import THANKS, retracts
+from fbcli.language.edges import DANGER_ES, SAYS_SOMETHING, THANKS, retracts
 from fbcli.language.errors import ParseError
 from fbcli.language.fallback import Candidate, Fallback, nearest
 from fbcli.language.intent import Intent, lower_case_name
@@ -127,6 +127,25 @@ def _thanked_amount(norm: str, candidate: Candidate) -> bool:
             and not getattr(intent, "reverse", False) and bool(said & THANKS) and not said & _COMPARATIVES)
 
 
+_NOT = frozenset("not don't dont no never nunca ni tampoco".split())
+# the words of the grammar an explanation may hold (it says something about the thing or the
+# speaker, never about the robot's work: "it's slipping", «que no tenemos todo el día»)
+_EXPLAINING = frozenset(fold(w) for w in """it it's its is was you you're you'll you've we we're i i'm me my
+    the a an that that's this so because cause as since and or of to in on be are will gonna going get got
+    que lo la el los las le se te me no es está esta estás un una y o de del en al porque pues ya va vas
+    tenemos todo mí mi""".split())
+
+
+def _two_requests_error(text: str, first: str, second: str, lang: str) -> ParseError:
+    """Two requests in one utterance: nothing done, and how to ask for both."""
+    shown = collapse(normalise(text))
+    return ParseError(
+        f"'{shown}' asks for two things: '{first}' and '{second}'. I take one request at a time: "
+        f"say '{first}', then '{second}'. Nothing was done.",
+        f"«{shown}» pide dos cosas: «{first}» y «{second}». Atiendo una petición cada vez: di "
+        f"«{first}» y luego «{second}». No se ha hecho nada.", lang=lang)
+
+
 def _thanks_error(text: str, lang: str) -> ParseError:
     """A thanks the grammar refuses after a bare amount ("thanks a lot", «muchas gracias»): no
     correction, with what to say for one."""
@@ -163,7 +182,9 @@ class Parser:
     def _parse_text(self, text: str, fallback: bool) -> Intent:
         return self._read_text(text, fallback)
 
-    def _read_text(self, text: str, fallback: bool) -> Intent:
+    def _read_text(self, text: str, fallback: bool, whole: bool = True) -> Intent:
+        """`parse` / `parse_exact`; `whole=False` for one clause of a refused utterance (the clause
+        stage below is not run again inside it)."""
         if not isinstance(text, str):
             raise ParseError("An utterance must be text.", "Una frase debe ser texto.")
         if len(text) > MAX_CHARS:
@@ -188,8 +209,8 @@ class Parser:
             intent = None if reading.respelt else self._parse_reading(reading)
             if intent is not None:
                 return intent
-        if not hesitant and not retracts(tokenise(text)):
-            same = agreed(text, self._clause_intent)     # "too fast, slower": one correction said twice
+        if whole and not hesitant and not retracts(tokenise(text)):
+            same = self._by_clauses(text)
             if same is not None:
                 return same
         thanked = next((a for r in readings if not r.respelt and (a := self._bare_thanks(r))), None)
@@ -279,12 +300,64 @@ class Parser:
                 return intent
         return None
 
+    def _clause_words(self, clause: str, lang: str) -> list[str]:
+        """The words of one clause without its edge material in the utterance's language `lang`
+        (folded; [] when it is all edge material: "um", «hijo», "sorry"), its words of a direction or a
+        turn always ("left, right": "right" is no tag here)."""
+        tokens = tokenise(clause)
+        edges = self._readings().edges
+        danger = [fold(t) for t in tokens if fold(t) in DANGER_ES]   # "right", "no", "back": never edge here
+        if edges.edge_phrases(tokens, lang) is not None:
+            return danger
+        return [fold(t) for t in edges.strip(tokens, lang).tokens if _WORD_CHAR.match(t)] + danger
+
+    def _by_clauses(self, text: str) -> Intent | None:
+        """What the clauses of a refused `text` say together (agreement.py), each clause parsed once:
+        one correction said twice ("too fast, slower"), one request echoed or explained ("pick up
+        the cube. the CUBE."); raises for two requests ("put it on the shelf, but slowly"); else None."""
+        said: dict[str, Intent | None] = {}
+
+        def intent(clause: str) -> Intent | None:
+            if clause not in said:
+                said[clause] = self._clause_intent(clause)
+            return said[clause]
+
+        def amount(clause: str) -> bool:
+            return self._bare_amount(normalise(clause)) is not None
+
+        def request(clause: str) -> Intent | None:    # an amount alone stands for no request
+            return None if amount(clause) else intent(clause)  # ("un poco, te lo agradezco")
+
+        lang = self._vocab.guess_lang(text)
+        same = agreed(text, intent) or one_request(text, request, lambda c: self._clause_words(c, lang),
+                                                   self._explains, amount)
+        if same is not None:
+            return same
+        both = two_requests(text, intent)
+        if both is not None:
+            raise _two_requests_error(text, *both, intent(both[0]).lang)
+        return None
+
     def _clause_intent(self, clause: str) -> Intent | None:
-        """The exact intent of one clause of a refused utterance (agreement.py), or None."""
+        """The exact intent of one clause of a refused utterance (agreement.py), or None (also for
+        a name in lower case: "och, I'm knackered" names nobody)."""
         try:
-            return self.parse_exact(clause)
+            intent = self._read_text(clause, False, whole=False)
         except ParseError:
             return None
+        return None if lower_case_name(intent) else intent
+
+    def _explains(self, clause: str) -> bool:
+        """Whether `clause` only explains the request beside it: clauses.explanation (a reason or a
+        statement that names nothing of the robot's work), not opening with a negation ("not the
+        box"), and no word of the grammar but those an explanation needs ("you're gonna crush it"
+        says what to do: less force)."""
+        from fbcli.language.clauses import explanation
+        from fbcli.language.lexicon import is_verb
+        words = [fold(w) for w in tokenise(clause) if _WORD_CHAR.match(w)]
+        known = self._vocab.by_spelling
+        return (explanation(clause, is_verb) and bool(words) and words[0] not in _NOT
+                and not any((w in known or w in SAYS_SOMETHING) and w not in _EXPLAINING for w in words))
 
     def _bare_thanks(self, reading: Reading) -> Intent | None:
         """The bare amount `reading` is, when it left a thanks out and its text alone is what the

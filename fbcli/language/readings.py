@@ -36,7 +36,7 @@ from fbcli.language.frames import Frames
 from fbcli.language.normalise import apostrophes, normalise
 from fbcli.language.morph import CHAT_EN, CHAT_ES, Morphology, diminutive_bases, undrawn
 from fbcli.language.tokens import fold, is_word, join, match_at, phrase_index, tokenise
-from fbcli.language.variants import Variants, contracted, overshoot_alone
+from fbcli.language.variants import Variants, contracted, overshoot_alone, signed_axes
 
 
 # epistemic modals before a perfect the grammar has without them ("you might have gone too far" =
@@ -160,7 +160,7 @@ class Readings:
     def _rework(self, tokens: list[str], lang: str | None) -> tuple[list[str], dict, bool, str | None]:
         """The reworked tokens, the dropped edge words per language, whether a DANGER word was
         dropped at the start, and the courtesy trailer for a thanks dropped at an edge (or None)."""
-        tokens = self.variants.rework(_once(_without_courtesy(_without_symbols(tokens))), lang)
+        tokens = self.variants.rework(_once(_without_courtesy(_without_symbols(signed_axes(tokens, lang)))), lang)
         s = self.edges.strip(tokens, lang or "en")
         toks = [self._word(t, lang) for t in s.tokens]
         toks = [w for t in toks for w in (t.split() if " " in t else [t])]

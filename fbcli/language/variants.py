@@ -480,6 +480,50 @@ _COMPARED = frozenset(fold(w) for w in """more less further farther closer neare
     más menos izquierda derecha arriba abajo lejos cerca rápido despacio lento suave fuerte alto bajo""".split())
 
 
+# a sign that names a direction only where it cannot be a word of the request ("y más" is «and more»,
+# "increase the speed" no axis): the signs of lexicon.AXIS_SIGNS but these
+_LOOSE_SIGNS = frozenset({"más", "menos", "increment", "increase", "decrement", "decrease"})
+_SIGNS = {lg: {fold(w): s for w, s in signs.items() if w not in _LOOSE_SIGNS} for lg, signs in lexicon.AXIS_SIGNS.items()}
+_AXES = frozenset("xyz")
+_AXIS_NOUNS = frozenset(fold(w) for w in "axis direction eje dirección".split())
+
+
+def signed_axes(tokens: list[str], lang: str | None) -> list[str]:
+    """Each signed axis as the direction it names in the world frame (docs/architecture.md: x to the
+    operator's right, y away, z up): "+x 2 cm" to the right 2 cm, "x minus", "jog in negative z",
+    «eje z positivo», «en el eje y negativo» (lexicon.AXIS_WORDS); the axis words before it ("along",
+    «en el eje») and after it ("direction") go with it. Not "x-axis" nor a Spanish «y» (and) beside
+    «más» / «menos»."""
+    low = [fold(t) for t in tokens]
+    if lang is None:               # no language said yet: the sign's own («z positivo», "positive z")
+        lang = "es" if any(w in _SIGNS["es"] and w not in _SIGNS["en"] or w == "eje" for w in low) else "en"
+    signs = _SIGNS[lang if lang in _SIGNS else "en"]
+    words = lexicon.AXIS_WORDS[lang if lang in lexicon.AXIS_WORDS else "en"]
+    out: list[str] = []
+    i, n = 0, len(tokens)
+    while i < n:
+        j = i
+        while j < n and low[j] in lexicon.AXIS_LEAD:
+            j += 1
+        found = None
+        if j + 1 < n and low[j] in signs and low[j + 1] in _AXES:
+            found = (low[j + 1], signs[low[j]], j + 2)
+        elif j + 1 < n and low[j] in _AXES and low[j + 1] in signs and \
+                not (low[j + 1] == "-" and j + 2 < n and is_word(tokens[j + 2]) and not tokens[j + 2].isdigit()):
+            found = (low[j], signs[low[j + 1]], j + 2)          # "x-axis", "x-ray": a hyphen, no sign
+        if found is None or (found[0] == "y" and lang == "es" and "eje" not in low[i:j]
+                             and low[j] in ("+", "-") and low[j + 1] == "y"):
+            out.append(tokens[i])
+            i += 1
+            continue
+        axis, sign, k = found
+        while k < n and low[k] in _AXIS_NOUNS:
+            k += 1
+        out += words[(axis, sign)]
+        i = k
+    return out
+
+
 def _without_than(tokens: list[str]) -> list[str]:
     """`tokens` without a "than that" / «que antes» at a clause's end after a comparative or a direction."""
     out, i = [], 0
