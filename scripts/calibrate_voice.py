@@ -44,6 +44,11 @@ ACT_RISKY_MARGIN = 1.5     # further, for far / fast / while-holding intents
 CONFIRM_QUANTILE = 0.01    # the band's right rows below the confirm threshold
 
 
+# Front-end fields added after rows were cached, with the value that decodes as before: left out of the
+# key at that value, so the rows decoded before the field existed stay valid.
+KEYED_FROM_DEFAULT = {"comfort_ref": "input"}
+
+
 def code_key(settings: dict | None = None) -> str:
     """What decoding a fixture depends on: the decoder's settings (`settings` over DECODER_SETTINGS),
     the front end (denoise.FrontEnd with the `settings` named after its fields), the evidence
@@ -55,7 +60,8 @@ def code_key(settings: dict | None = None) -> str:
     from fbcli.voice.engine import compile_grammar
     from fbcli.voice.models import find_model
     front, options = FrontEnd.split(settings)
-    h = hashlib.sha256(json.dumps([{**decoder.DECODER_SETTINGS, **options}, decoder.EVIDENCE_VERSION, asdict(front)],
+    fields = {k: v for k, v in asdict(front).items() if k not in KEYED_FROM_DEFAULT or KEYED_FROM_DEFAULT[k] != v}
+    h = hashlib.sha256(json.dumps([{**decoder.DECODER_SETTINGS, **options}, decoder.EVIDENCE_VERSION, fields],
                                   sort_keys=True).encode())
     h.update(Path(compile_grammar(find_model("en")).fsg_path).read_bytes())
     return h.hexdigest()[:16]

@@ -2,7 +2,7 @@
 """Measure pocketsphinx settings on the calibration part only (docs/voice.md, "Acoustic settings").
 
     .venv/bin/python scripts/voice_levers.py [--jobs 2] [--conditions clean,white10] [--sets natural] [--cv]
-                                             [--set option=value ...] [--warps 0.94,1.0,1.06]
+                                             [--set option=value ...] [--warps 0.94,1.0,1.06] [--mllr-cv PATTERN]
 
 Decodes the calib part of every fixture set with the options given over decoder.DECODER_SETTINGS
 or, named after a field of denoise.FrontEnd, over the shipped front end (`--set noise=minstats`,
@@ -13,7 +13,9 @@ calibration (scripts/calibrate_voice.fit: the logistic, then the bands) — each
 other two and scored on itself; printed as act right / act WRONG / confirm right / refuse of the
 in-grammar rows and wrong acts of the out-of-grammar ones. `--warps`: the utterance decoded at each
 vocal-tract warp (`warp_type inverse_linear`), the one whose grammar path fits best against the phone
-loop kept (the ratio evidence), as a per-utterance warp search would. The held part is never read.
+loop kept (the ratio evidence), as a per-utterance warp search would. `--mllr-cv PATTERN`: each fold's
+files decoded with the MLLR transform PATTERN.format(fold), estimated without them
+(scripts/adapt_voice.py --exclude-fold K). The held part is never read.
 """
 from __future__ import annotations
 
@@ -97,6 +99,13 @@ def main(argv: list[str]) -> int:
         rows, chosen = warp_search(by_warp)
         print("warp chosen:", chosen, "; decode time summed over the warps, "
               f"RTF {sum(rtf(rs) for rs in by_warp.values()):.3f}")
+    elif "--mllr-cv" in argv:            # fold k decoded with the transform estimated without it
+        pattern = argv[argv.index("--mllr-cv") + 1]
+        rows = []
+        for k in range(FOLDS):
+            decoded = calibrate_voice.decoded(jobs, conditions=conditions, part="calib",
+                                              settings={**settings, "mllr": pattern.format(k)}, sets=sets)
+            rows.extend(r for r in decoded if fold_of(r) == k)
     else:
         rows = calibrate_voice.decoded(jobs, conditions=conditions, part="calib", settings=settings, sets=sets)
     print(f"settings {settings or 'as shipped'}, conditions {', '.join(conditions)}; calib part")

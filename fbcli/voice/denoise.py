@@ -51,6 +51,7 @@ class FrontEnd:
     pitch_gate_db: float = 0.0    # frames away from the dominant voice's pitch track attenuated by this (0: none)
     gain_smooth: int = 0           # median filter of the gains over this many frames x bins (0: none)
     comfort_db: float = 35.0       # white noise this far under the speech power added after (0: none)
+    comfort_ref: str = "input"     # ... the speech power of: "input" (the noisy recording), "cleaned" (the suppressor's output)
 
     @classmethod
     def split(cls, options: dict | None) -> tuple["FrontEnd", dict]:
@@ -218,7 +219,8 @@ def suppress_noise(audio: Audio, front: FrontEnd | None = None) -> Audio:
         b = min((int(idx[-1]) - lo) * HOP + FFT + pad, len(y))
         y = y[a:b]
     if front.comfort_db:
-        level = np.sqrt(speech_power(x) / 10.0 ** (abs(front.comfort_db) / 10.0))
+        ref = speech_power(y if front.comfort_ref == "cleaned" else x)
+        level = np.sqrt(ref / 10.0 ** (abs(front.comfort_db) / 10.0))
         y = y + np.random.default_rng(len(y)).normal(0.0, level, size=len(y))
     return Audio(np.clip(np.round(y), -32768, 32767).astype(np.int16), audio.rate)
 
