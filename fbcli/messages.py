@@ -10,8 +10,8 @@ from fbcli.lang import operator_lang  # noqa: F401  (re-exported: messages.opera
 from fbcli.program import Instruction, Op, Target
 
 MESSAGES: dict[str, tuple[str, str]] = {
-    "started": ("Holding the {obj} at the {place_en} — correct me, or say OK.",
-                "Sostengo {obj_es} en {place_es}; corrígeme o di vale."),
+    "started": ("Holding the {obj} {at} — correct me, or say OK.",
+                "Sostengo {obj_es} {at}; corrígeme o di vale."),
     "picked": ("Holding up the {obj} — correct me, or say OK.", "Sostengo {obj_es} en alto; corrígeme o di vale."),
     "pressed": ("Pressed the button with {force:.1f} N — correct me, or say OK.",
                 "He pulsado el botón con {force:.1f} N; corrígeme o di vale."),
@@ -50,22 +50,39 @@ MESSAGES: dict[str, tuple[str, str]] = {
                     "¿Qué objeto? Por ejemplo «coge el martillo»."),
     "unreachable": ("I cannot reach that: {why} Nothing moved and nothing was learned.",
                     "No llego ahí: {why} No se ha movido nada ni se ha aprendido nada."),
-    "no_room": ("There is no free room for the {obj} at the {place_en}. Nothing moved and nothing was learned.",
-                "No queda sitio libre para {obj_es} en {place_es}. No se ha movido nada ni se ha aprendido nada."),
+    "no_room": ("There is no free room for the {obj} {at}. Nothing moved and nothing was learned.",
+                "No queda sitio libre para {obj_es} {at}. No se ha movido nada ni se ha aprendido nada."),
     "room_redrawn": ("(The {other} lay where I first drew the place, so I drew it again.)",
                      "(Donde saqué el lugar la primera vez estaba {other_es}, así que lo he sacado otra vez.)"),
     "room_nearest": ("(The {other} lay where I drew the place, and every draw met something, so I took the "
                      "nearest free spot.)",
                      "(Donde saqué el lugar estaba {other_es} y cada vez que lo saqué había algo, así que he "
                      "tomado el sitio libre más cercano.)"),
-    "room_taught": ("(But the {other} lies there, so I took the nearest free spot.)",
-                    "(Pero ahí está {other_es}, así que he tomado el sitio libre más cercano.)"),
+    "room_taught": ("(The place you taught me for the {obj} is taken: the {other} lies there. I took the "
+                    "nearest free spot instead, {how}.)",
+                    "(El sitio que me enseñaste para {obj_es} está ocupado: ahí está {other_es}. En su lugar "
+                    "he tomado el sitio libre más cercano, {how}.)"),
+    "room_taught_show": ("Not as you taught: {params}. The {other} lies at the place you taught me for the {obj}, "
+                         "so I took the nearest free spot, {how}.",
+                         "No como me enseñaste: {params}. En el sitio que me enseñaste para {obj_es} está "
+                         "{other_es}, así que he tomado el sitio libre más cercano, {how}."),
     "room_stopped_beside": ("The {other} is in the way: I stopped beside it.",
                             "Está en medio {other_es}: me he detenido a su lado."),
     "room_blocked": ("There is no room to move the {obj} that way: the {other} is in the way. Nothing moved "
                      "and nothing was learned.",
                      "No hay sitio para mover {obj_es} hacia ahí: {other_es} está en medio. No se ha movido "
                      "nada ni se ha aprendido nada."),
+    "undo_room_nearest": ("(The {other} lies where the {obj} was, so I took the nearest free spot instead, {how}.)",
+                          "(Donde estaba {obj_es} ahora está {other_es}, así que en su lugar he tomado el sitio "
+                          "libre más cercano, {how}.)"),
+    "undo_no_room": ("The {other} lies where the {obj} was, and there is no free room near it. Nothing moved and "
+                     "nothing was undone.",
+                     "Donde estaba {obj_es} ahora está {other_es}, y no queda sitio libre cerca. No se ha movido "
+                     "nada ni se ha deshecho nada."),
+    "undo_blocked": ("There is no room to move the {obj} back: the {other} is in the way. Nothing moved and "
+                     "nothing was undone.",
+                     "No hay sitio para devolver {obj_es}: {other_es} está en medio. No se ha movido nada ni se "
+                     "ha deshecho nada."),
     "robot_failed": ("The robot could not do that: {why}", "El robot no ha podido hacerlo: {why}"),
     "undone": ("Undid '{what}': {param} is back to centre {center:.3f}, dispersion {dispersion:.3f}.",
                "He deshecho «{what}»: {param} vuelve al centro {center:.3f}, dispersión {dispersion:.3f}."),
@@ -162,7 +179,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "step_folded": ("{mark} 1 step, {t:.1f} s simulated: {ops}", "{mark} 1 paso, {t:.1f} s simulados: {ops}"),
     "steps_folded": ("{mark} {n} steps, {t:.1f} s simulated: {ops}", "{mark} {n} pasos, {t:.1f} s simulados: {ops}"),
     "clear_piped": ("('clear' clears the screen only at the interactive prompt; Ctrl-L there does it too.)",
-                    "(«limpia» borra la pantalla solo en el indicador interactivo; allí también Ctrl-L.)"),
+                    "(«limpia» borra la pantalla solo en el modo interactivo; allí también Ctrl-L.)"),
     "history_more": ("(the last {shown} events, the newest last; all of them: fbcli export --user {user})",
                      "(los últimos {shown} eventos, el más reciente al final; todos: fbcli export --user {user})"),
     "nothing_to_show": ("There are no parameters to show yet — they come with a task. Ask me to do "
@@ -268,17 +285,23 @@ def and_list(items, lang: str) -> str:
     return ", ".join(items[:-1]) + (" y " if lang == "es" else " and ") + items[-1]
 
 
+def place_at(place: str | None, region: str | None, lang: str) -> str:
+    """Where something is, as a sentence says it: "on the shelf", "in the box", "at the other end of
+    the table" / «en la estantería», «en el otro extremo de la mesa»; "" for no place."""
+    if not place:
+        return ""
+    at = (REGION_AT.get(region) if region else None) or PLACE_AT.get(place) or ("at the {place}", "en {place_es}")
+    return (at[1] if lang == "es" else at[0]).format(place=PLACES_EN.get(place, place),
+                                                     place_es=PLACES_ES.get(place, place))
+
+
 def task_phrase(task: str, args: dict, lang: str) -> str:
     """What a task with its arguments is, after "to" / «para»: "put the screwdriver at the other end
     of the table" / «colocar el destornillador en el otro extremo de la mesa»."""
     en, es = TASK_PHRASES.get(task, (task, TASKS_ES.get(task, task)))
-    obj, place, region = args.get("object") or "", args.get("place") or "", args.get("region")
-    at = REGION_AT.get(region) if region else PLACE_AT.get(place)
-    where_en, where_es = at if at else ("", "")
-    fields = {"obj": obj, "obj_es": OBJECTS_ES.get(obj, obj), "place": PLACES_EN.get(place, place),
-              "place_es": PLACES_ES.get(place, place)}
-    where = (where_es if lang == "es" else where_en).format(**fields)
-    return " ".join((es if lang == "es" else en).format(where=where, **fields).split())
+    obj = args.get("object") or ""
+    where = place_at(args.get("place"), args.get("region"), lang)
+    return " ".join((es if lang == "es" else en).format(where=where, obj=obj, obj_es=OBJECTS_ES.get(obj, obj)).split())
 
 
 def task_name(task: str, lang: str) -> str:
@@ -384,6 +407,7 @@ def say(key: str, lang: str, **fields) -> str:
     fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("place_en", PLACES_EN.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("task_es", TASKS_ES.get(fields.get("task", ""), fields.get("task", "")))
+    fields.setdefault("at", place_at(fields.get("place"), fields.get("region"), lang))
     if "param" in fields:                                     # an id ("place.x") -> its name here
         fields["param"] = param_name(fields["param"], lang)
         fields["Param"] = fields["param"][:1].upper() + fields["param"][1:]
@@ -421,6 +445,30 @@ def robot_failed(step, lang: str) -> str:
     """"The robot could not do that: …" for a failed StepResult, its error in `lang`."""
     why = step_error(step.error, lang) or (step_name(step.op, lang) if lang == "es" else step.op)
     return say("robot_failed", lang, why=why)
+
+
+# A move on the table along x and y, as words: (English +, English -), (Spanish +, Spanish -).
+SHIFT_WORDS = {"place.x": (("to the right", "to the left"), ("a la derecha", "a la izquierda")),
+               "place.y": (("farther", "closer"), ("más lejos", "más cerca"))}
+SHIFT_MIN = 0.0005      # m: a coordinate that moved less than this is not said to have moved
+
+
+def shift_text(first, to, lang: str) -> str:
+    """How far and which way a place moved on the table, from world (x, y) `first` to `to`, with
+    where it is now: "3.3 cm to the right (place x +0.721 m)" / «3.3 cm a la derecha (la x del
+    lugar en +0.721 m)»."""
+    parts, where = [], []
+    for name, a, b in zip(SHIFT_WORDS, first, to):
+        d = float(b) - float(a)
+        if abs(d) < SHIFT_MIN:
+            continue
+        en, es = SHIFT_WORDS[name]
+        words = es if lang == "es" else en
+        parts.append(f"{abs(d) * 100:.1f} cm {words[0] if d > 0 else words[1]}")
+        where.append(f"{param_name(name, lang)} {'en ' if lang == 'es' else ''}{float(b):+.3f} m")
+    if not parts:
+        return "a menos de 1 mm" if lang == "es" else "less than 1 mm away"
+    return f"{and_list(parts, lang)} ({', '.join(where)})"
 
 
 def world_text(spec, x: float) -> str:

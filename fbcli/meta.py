@@ -14,11 +14,12 @@ import time
 import unicodedata
 from typing import Callable
 
+from fbcli import planning
 from fbcli.domain import FAMILIES, FAMILY_ES, TASKS, bare_es
 from fbcli.errors import DialogueError
 from fbcli.language.intent import Meta
 from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, and_list, count, event_word, label,
-                            param_label, param_name, program_lines, say, task_name,
+                            param_label, param_name, program_lines, say, shift_text, task_name,
                             task_phrase)
 from fbcli.params import Update, convert, model_from_dict
 from fbcli.report.progress import progress_lines
@@ -31,15 +32,16 @@ HELP_EN = (
     "Corrections: a little more to the left · much more to the right · further · up a bit · "
     "3 cm to the left · more slowly · not so fast · with more care · harder",
     "Also:        more / much more (the last correction again) · OK · undo · reset · reset all · "
-    "show parameters|program|history · use the beta model · I am Ana · repeat · stop · quit",
+    "show parameters|program|history|progress · use the beta model · I am Ana · repeat · stop · clear · quit",
 )
 HELP_ES = (
-    "Órdenes:     coloca el cubo en el centro de la mesa · coge el martillo · dame los alicates · "
+    "Órdenes:      coloca el cubo en el centro de la mesa · coge el martillo · dame los alicates · "
     "pulsa el botón · vuelve a casa",
     "Correcciones: un poco más a la izquierda · mucho más a la derecha · más al fondo · "
     "3 cm a la izquierda · más despacio · no tan rápido · con más cuidado · más fuerte",
-    "También:     más / mucho más (otra vez la última corrección) · vale · deshaz · reinicia · reinicia todo · "
-    "muestra los parámetros|el programa|el historial · usa el modelo beta · soy Ana · repite · para · salir",
+    "También:      más / mucho más (otra vez la última corrección) · vale · deshaz · reinicia · reinicia todo · "
+    "muestra los parámetros|el programa|el historial|el progreso · usa el modelo beta · soy Ana · repite · "
+    "para · limpia · salir",
 )
 
 
@@ -128,9 +130,16 @@ def undo(s, text: str, m: Meta, lang: str) -> Steps:
     """Revert the user's last feedback or reset on this task (all parameters it changed) from the
     log; with no task in hand, or right after a `reset all`, the last one on any task."""
     run = s.run
-    latest = s.db.undoable(s.user)                   # on any task: a `reset all` is undone from anywhere
-    every = latest is not None and latest.kind == "reset" and (latest.intent or {}).get("arg") == "all"
-    ev = s.db.undo(s.user, None if run is None or every else run.task, utterance=text, session=s.log_session())
+    session = s.log_session()                        # before the transaction: a rollback must not take its row
+    with s.db.transaction():                         # what is undone is the event whose way back was checked
+        latest = s.db.undoable(s.user)               # on any task: a `reset all` is undone from anywhere
+        every = latest is not None and latest.kind == "reset" and (latest.intent or {}).get("arg") == "all"
+        task = None if run is None or every else run.task
+        back = _way_back(s, run, s.db.undoable(s.user, task))
+        if back is not None and back.refused:        # no room to take the object back: nothing changes
+            return s._turn(text, lang, say("undo_" + back.outcome, lang, obj=run.args["object"], other=back.in_the_way),
+                           ok=False, intent=m, room=back.to_json())
+        ev = s.db.undo(s.user, task, utterance=text, session=session)
     if ev is None:
         return s._turn(text, lang, say("nothing_to_undo" if run else "nothing_to_undo_any", lang), ok=False,
                        intent=m)
@@ -140,9 +149,9 @@ def undo(s, text: str, m: Meta, lang: str) -> Steps:
     if run is None:
         return s._turn(text, lang, _undone_message(s, ev, None, lang), intent=m)
     old_values = dict(run.values)
-    if ev.args_key == run.args_key and ev.param in run.values and ev.value_before is not None \
-            and ev.kind in ("position", "accuracy"):
+    if _reverts_value(run, ev):
         run.values[ev.param] = float(ev.value_before)
+        run.values.update(back.values if back is not None else {})     # beside what lies at the old spot
     changes = _reload_models(s, old_values)
     steps = []
     if s._robot is not None and run.values != old_values:
@@ -150,8 +159,27 @@ def undo(s, text: str, m: Meta, lang: str) -> Steps:
             steps = yield Move(s.robot, "move_held", (run.robot_values(),))
         else:
             s.robot.set_values(run.robot_values())
-    return s._turn(text, lang, _undone_message(s, ev, run, lang), intent=m, changes=tuple(changes),
-                   steps=tuple(steps))
+    msg = _undone_message(s, ev, run, lang)
+    if back is not None:
+        msg += " " + say("undo_room_nearest" if back.outcome == "nearest" else "room_stopped_beside", lang,
+                         obj=run.args["object"], other=back.in_the_way, how=shift_text(back.first, back.to, lang))
+    return s._turn(text, lang, msg, intent=m, changes=tuple(changes), steps=tuple(steps),
+                   room=back.to_json() if back is not None else None)
+
+
+def _reverts_value(run, ev) -> bool:
+    """Undoing `ev` puts one of the run's values back (a position or accuracy feedback on its key)."""
+    return ev is not None and ev.args_key == run.args_key and ev.param in run.values \
+        and ev.value_before is not None and ev.kind in ("position", "accuracy")
+
+
+def _way_back(s, run, ev):
+    """How undoing `ev` takes the held object back past what lies at the place now (planning.way_back),
+    or None: it moves no held object, or its old spot and the way there are free."""
+    if run is None or s._robot is None or run.phase != "window" or not _reverts_value(run, ev):
+        return None
+    room = s._room(run)
+    return None if room is None else planning.way_back(run, room, ev.param, float(ev.value_before))
 
 
 def _reload_models(s, old_values: dict[str, float]) -> list[ParamChange]:
@@ -264,8 +292,21 @@ def show(s, text: str, m: Meta, lang: str) -> Turn:
     if what == "program":
         return s._turn(text, lang, label("program", lang) + ":", intent=m,
                        lines=tuple(program_lines(run.program_text, lang)))
-    changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "show") for n in run.values)
-    return s._turn(text, lang, label("parameters", lang) + ":", intent=m, changes=changes)
+    changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "show", source=run.sources.get(n),
+                                use=run.uses.get(n)) for n in run.values)
+    return s._turn(text, lang, label("parameters", lang) + ":", intent=m, changes=changes,
+                   lines=_not_as_taught(run, lang))
+
+
+def _not_as_taught(run, lang: str) -> tuple[str, ...]:
+    """The line under `show parameters` while the run's place is the nearest free spot to a taught
+    place that was taken (the note the command said: fbcli/messages.py "room_taught"), else none."""
+    placed = run.placement
+    if placed is None or not placed.taught or not placed.still_used(run):
+        return ()
+    return (say("room_taught_show", lang, obj=run.args["object"], other=placed.in_the_way,
+                params=and_list([param_name(n, lang) for n in placed.taught], lang),
+                how=shift_text(placed.first, placed.to, lang)),)
 
 
 def _history(s, text: str, m: Meta, lang: str) -> Turn:

@@ -10,16 +10,12 @@ from fake_robot import FakeRobot
 from fbcli.language import ParseError, Parser
 from fbcli.language.intent import Amount, Correction
 from fbcli.language.summary import summary
+from fallback_shared import assert_never_acts, assert_same
 
 
 @pytest.fixture(scope="module")
 def parser():
     return Parser()
-
-
-def _never_acts(parser, text):
-    with pytest.raises(ParseError):
-        parser.parse(text)
 
 
 # 1. a question tag after a repair marker is the repair's target, not a tag
@@ -45,13 +41,13 @@ def test_a_tag_after_a_request_is_still_left_out(parser):
                                   "un huevo", "una pila", "cantidad", "un mundo", "a heap", "just a tick", "a tick",
                                   "el mazo"])
 def test_an_amount_word_alone_does_not_act(parser, text):
-    _never_acts(parser, text)
+    assert_never_acts(parser, text)
 
 
 @pytest.mark.parametrize("typed,meant", [("move it left a bunch", "move it left a lot"), ("a bunch more", "a lot more"),
                                          ("súbelo mazo", "súbelo mucho"), ("mazo más", "mucho más")])
 def test_an_amount_word_after_a_request_word_is_its_hedge(parser, typed, meant):
-    assert parser.parse(typed) == parser.parse_exact(meant)
+    assert_same(parser, typed, meant)
 
 
 # 3. an unknown clause at an edge may retract or change the request
@@ -64,20 +60,20 @@ def test_an_amount_word_after_a_request_word_is_its_hedge(parser, typed, meant):
     "put it on the shelf, halfway", "put the cube on the shelf, Kwame", "zorp, move it a little to the left",
 ])
 def test_an_unknown_or_retracting_clause_does_not_act(parser, text):
-    _never_acts(parser, text)
+    assert_never_acts(parser, text)
 
 
 @pytest.mark.parametrize("typed,meant", [("Robbie, a bit more to the left", "a bit more to the left"),
                                          ("Kwame, put the cube on the shelf", "put the cube on the shelf")])
 def test_a_capitalised_name_first_is_still_left_out(parser, typed, meant):
-    assert parser.parse(typed) == parser.parse_exact(meant)
+    assert_same(parser, typed, meant)
 
 
 # 4. ambiguous turns round
 @pytest.mark.parametrize("text", ["reverse it", "reverse", "se te fue", "two far left", "move it two far left",
                                   "to far left"])
 def test_ambiguous_turns_do_not_act(parser, text):
-    _never_acts(parser, text)
+    assert_never_acts(parser, text)
 
 
 def test_reverse_the_direction_still_turns_round(parser):
@@ -171,6 +167,31 @@ def test_a_thanks_is_never_a_bare_correction(parser, said):
 @pytest.mark.parametrize("said", ["a bit more, thanks", "thanks, a lot more", "gracias, mucho más", "a lot"])
 def test_a_correction_said_with_thanks_still_is_one(parser, said):
     assert parser.parse(said).kind == "correction"
+
+
+@pytest.mark.parametrize("said", ["a lot thanks", "very much thank you", "mucho gracias", "a lot cheers"])
+def test_the_grammar_takes_no_thanks_after_a_bare_amount(parser, said):
+    """The grammar's own rule (bare_amount: no courtesy trailer after it), with no reading at all."""
+    with pytest.raises(ParseError):
+        parser.parse_exact(said)
+    assert parser.parse_exact(said.replace("thank you", "please").replace("cheers", "please")
+                              .replace("thanks", "please").replace("gracias", "por favor")).elliptical
+
+
+@pytest.mark.parametrize("said", ["a lot, much appreciated", "much appreciated, a lot", "un poco, te lo agradezco"])
+def test_any_thanks_left_out_is_judged_as_the_grammar_s_trailer(parser, said):
+    """A thanks phrase the readings leave out at an edge comes back as the grammar's trailer, so a
+    bare amount beside it is no correction ('much appreciated' was read as 'a lot' and acted)."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    assert e.value.candidate is None or not getattr(e.value.candidate.intent, "elliptical", False)
+
+
+@pytest.mark.parametrize("said", ["not far enough, thanks", "keep going, thanks", "almost there, thanks", "2 cm, thanks",
+                                  "again, thanks", "otra vez, gracias", "thanks, keep going"])
+def test_an_elliptical_correction_that_says_more_keeps_its_thanks(parser, said):
+    """Only a bare amount word is refused beside a thanks: these say what to do (more of the same)."""
+    assert parser.parse(said).elliptical
 
 
 @pytest.mark.parametrize("said", ["move it left, jk", "put it on the shelf, just kidding", "pon el cubo en la mesa, es broma"])

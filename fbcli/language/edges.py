@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Callable
 
+from fbcli.language.repair import markers
 from fbcli.language.tokens import fold, is_word, match_at, match_before, phrase_index, tokenise
 
 # Each list: phrases separated by "|" (a phrase is matched whole, case and accents aside).
@@ -102,6 +103,9 @@ DANGER_ES = DANGER | {"o"}          # «o» = or; the English tag "o" (Nigerian 
 _JUST = frozenset({"no mas"})
 # words that say something alone (thanks = an approval) but only courtesy or urgency at an edge
 COURTESY = frozenset(fold(w) for w in "please thanks thank cheers gracias now ahora porfa ya favor".split())
+# words of a thanks: a phrase with one, dropped at an edge, comes back as the grammar's courtesy
+# trailer (Stripped.thanks), which may not follow a bare amount ("thanks a lot" is no correction)
+THANKS = frozenset(fold(w) for w in "thanks thank thx ty tq ta cheers appreciated appreciate gracias agradezco".split())
 
 
 def _split(block: str) -> list[str]:
@@ -119,6 +123,7 @@ class Stripped:
     tokens: list[str]
     dropped: dict[str, int]
     danger: bool = False      # a DANGER word was dropped at the start
+    thanks: str | None = None  # the language of a thanks phrase dropped ("en" / "es"), if any
 
 
 class Edges:
@@ -163,10 +168,14 @@ class Edges:
             self._meaningful[key] = self._means(key)
         return self._meaningful[key]
 
-    def _count(self, seg: list[str], dropped: dict[str, int]) -> None:
-        lang = self._lang.get(tuple(fold(w) for w in seg))
+    def _count(self, seg: list[str], acc: Stripped) -> None:
+        """Count the dropped phrase `seg` in `acc` (its language, and whether it thanks)."""
+        words = tuple(fold(w) for w in seg)
+        lang = self._lang.get(words)
         if lang:
-            dropped[lang] += 1
+            acc.dropped[lang] += 1
+        if acc.thanks is None and set(words) & THANKS:
+            acc.thanks = lang or "en"
 
     def edge_phrases(self, tokens: list[str], lang: str | None = None) -> list[list[str]] | None:
         """The edge phrases `tokens` is made of (in `lang`'s lists; default: the last strip's), when
@@ -191,7 +200,7 @@ class Edges:
         «pa'l» (para el)."""
         self.lead, self.tail, self.any = self._lists[lang]
         self._danger = DANGER_ES if lang == "es" else DANGER
-        dropped = {"en": 0, "es": 0}
+        acc = Stripped([], {"en": 0, "es": 0})
         kept = []
         for c in _clauses(tokens):
             phrases = self.edge_phrases(c)
@@ -199,20 +208,20 @@ class Edges:
                 kept.append(c)
             else:
                 for seg in phrases:
-                    self._count(seg, dropped)
+                    self._count(seg, acc)
         rest = [t for c in kept for t in c]
         if not kept:
             # every clause edge material ("mate, ok"): only the lead and tail rules below apply
-            rest, dropped = list(tokens), {"en": 0, "es": 0}
+            rest, acc = list(tokens), Stripped([], {"en": 0, "es": 0})
         elif self.edge_phrases(rest) and any(fold(w) in self._danger for w in rest):
             # a direction word left alone ("right, good morning"): no request
             return Stripped(list(tokens), {"en": 0, "es": 0})
         out = rest
-        out, danger = self._strip_lead(out, dropped)
-        out = self._strip_tail(out, dropped)
-        return Stripped(out, dropped, danger)
+        out, acc.danger = self._strip_lead(out, acc)
+        acc.tokens = self._strip_tail(out, acc)
+        return acc
 
-    def _strip_lead(self, toks: list[str], dropped) -> tuple[list[str], bool]:
+    def _strip_lead(self, toks: list[str], acc: Stripped) -> tuple[list[str], bool]:
         danger = False
         while True:
             while toks and not is_word(toks[0]):
@@ -232,10 +241,10 @@ class Edges:
                     return toks, danger
                 k, seg = k2, toks[:k2]
             danger = danger or any(fold(w) in self._danger for w in seg)
-            self._count(seg, dropped)
+            self._count(seg, acc)
             toks = toks[k:]
 
-    def _strip_tail(self, toks: list[str], dropped) -> list[str]:
+    def _strip_tail(self, toks: list[str], acc: Stripped) -> list[str]:
         while True:
             end = len(toks)
             while end and not is_word(toks[end - 1]):
@@ -249,7 +258,7 @@ class Edges:
             words = [fold(w) for w in seg]
             if any(w in self._danger for w in words) and " ".join(words) not in _JUST and "?" not in toks[end:]:
                 return toks
-            self._count(seg, dropped)
+            self._count(seg, acc)
             toks = toks[:end - k] + toks[end:]
 
 
@@ -269,11 +278,14 @@ def _clauses(tokens: list[str]) -> list[list[str]]:
 # Retractions: a clause of these takes back what it stands beside ("move it left, jk", «…, es broma»);
 # no reading acts on an utterance with one (`retracts`), and their words are never dropped as names.
 RETRACTIONS = """jk|j k|just kidding|only kidding|kidding|jking|nvm|nm|never mind|nevermind|nevermind that|
-    sike|psych|disregard|disregard that|ignore that|ignore me|scratch that|forget it|forget that|cancel|
+    sike|psych|disregard|disregard that|ignore that|ignore me|forget it|forget that|cancel|
     cancel that|mentira|mentiras|es broma|era broma|broma|de broma|es coña|
     nanai|naranjas|olvídalo|olvidalo|olvida eso|déjalo|dejalo|déjalo así|cancela|cancélalo|
     ni caso|ignóralo|ignoralo|no me hagas caso"""
-_RETRACTION_INDEX = phrase_index(p.strip() for p in RETRACTIONS.replace("\n", " ").split("|") if p.strip())
+# … and the self-repair markers that take back what was said with nothing after them ("…, scratch that")
+_RETRACTION_PHRASES = [p.strip() for p in RETRACTIONS.replace("\n", " ").split("|") if p.strip()] + [
+    " ".join(p) for p in markers().take_back]
+_RETRACTION_INDEX = phrase_index(_RETRACTION_PHRASES)
 
 
 # Words fbcli does not know that still say something when they stand alone at an edge: a negation or
@@ -293,7 +305,7 @@ vertical vertically horizontal horizontally parallel perpendicular rotate rotate
 diagonalmente vertical horizontal girado gira voltea volteado boca abajo arriba abajo
 upstairs downstairs outside inside underneath beneath behind beyond
 fuera dentro debajo detrás encima
-""".split()) | frozenset(fold(w) for w in RETRACTIONS.replace("|", " ").split())
+""".split()) | frozenset(fold(w) for p in _RETRACTION_PHRASES for w in p.split())
 
 
 def retracts(tokens: list[str]) -> bool:
