@@ -2,6 +2,7 @@
 """Voice benchmark: the issue's targets on the held-out part of every fixture set, and speed.
 
     .venv/bin/python bench/voice.py [--jobs 2] [--part held|calib] [--all] [--no-timing] [--noisy-timing]
+                                    [--set option=value ...]
 
 Decodes what scripts/calibrate_voice.py decodes (cached in tests/data/voice/.cache/; `--all`: in
 all seven conditions, not only the calibration's three), then
@@ -153,7 +154,8 @@ def main(argv: list[str]) -> int:
     part = argv[argv.index("--part") + 1] if "--part" in argv else None     # None: both
     # --all: every condition of evaluate.CONDITIONS (20, 10, 5 dB)
     conditions = calibrate_voice.evaluate.CONDITIONS if "--all" in argv else calibrate_voice.CONDITIONS
-    rows = calibrate_voice.decoded(jobs, conditions=conditions, part=part)   # only the part asked for
+    # only the part asked for; `--set option=value` as scripts/calibrate_voice.py takes it (e.g. mllr=none)
+    rows = calibrate_voice.decoded(jobs, conditions=conditions, part=part, settings=calibrate_voice.settings_of(argv))
     cal = default_calibration()
     parts = [part] if part else ["held", "calib"]
     for part in parts:

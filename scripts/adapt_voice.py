@@ -8,8 +8,9 @@ sphinxtrain (bw, mllr_solve) is not installed here and not packaged, so this doe
 with numpy, from pocketsphinx's own pieces:
 
 * the features: pocketsphinx's front end (its C `fe_*` functions, through ctypes, configured from
-  the model's feat.params; `--check` shows that decoding these cepstra gives the same hypothesis and
-  score as decoding the audio), then batch CMN and the 1s_c_d_dd deltas as pocketsphinx computes them;
+  the model's feat.params; tests/test_voice_adapt.py checks that decoding these cepstra gives the
+  same hypothesis and score as decoding the audio), then batch CMN and the 1s_c_d_dd deltas as
+  pocketsphinx computes them;
 * the alignment: the decoder forced to the calib sentence's words (`set_align_text`, then
   `set_alignment`): each frame's phone, whose codebook it is (the model is phonetically tied: one
   codebook of 128 Gaussians per base phone and per stream);

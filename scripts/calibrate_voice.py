@@ -61,9 +61,15 @@ def code_key(settings: dict | None = None) -> str:
     from fbcli.voice.models import find_model
     front, options = FrontEnd.split(settings)
     fields = {k: v for k, v in asdict(front).items() if k not in KEYED_FROM_DEFAULT or KEYED_FROM_DEFAULT[k] != v}
+    model = find_model("en")
+    mllr = options.pop("mllr", model.mllr)            # keyed by its content, not its path
+    if not mllr:
+        options.pop("mllr_noisy", None)
     h = hashlib.sha256(json.dumps([{**decoder.DECODER_SETTINGS, **options}, decoder.EVIDENCE_VERSION, fields],
                                   sort_keys=True).encode())
-    h.update(Path(compile_grammar(find_model("en")).fsg_path).read_bytes())
+    h.update(Path(compile_grammar(model).fsg_path).read_bytes())
+    if mllr:
+        h.update(b"mllr" + Path(mllr).read_bytes())
     return h.hexdigest()[:16]
 
 
@@ -210,7 +216,7 @@ def settings_of(argv: list[str]) -> dict:
     for i, a in enumerate(argv[:-1]):
         if a == "--set":
             k, _, v = argv[i + 1].partition("=")
-            out[k] = {"yes": True, "no": False}.get(v, v)
+            out[k] = {"yes": True, "no": False, "none": None}.get(v, v)
             try:
                 out[k] = float(v) if any(ch in v for ch in ".e") else int(v)
             except ValueError:

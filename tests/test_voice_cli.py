@@ -23,7 +23,7 @@ def voice_cache() -> dict:
 
 @pytest.mark.audio
 def test_listen_json_one_answer_per_file(run_fbcli, tmp_path, voice_cache):
-    files = [str(DATA / "ok_okay.wav"), str(DATA / "oog_time.wav"), str(tmp_path / "missing.wav"),
+    files = [str(DATA / "ok_ok.wav"), str(DATA / "oog_weather.wav"), str(tmp_path / "missing.wav"),
              str(DATA / "pos_x_l5.wav")]
     r = run_fbcli("listen", "--wav", *files, "--json", env=voice_cache, timeout=None)
     lines = [json.loads(x) for x in r.stdout.splitlines()]
@@ -39,9 +39,9 @@ def test_listen_json_one_answer_per_file(run_fbcli, tmp_path, voice_cache):
 
 @pytest.mark.audio
 def test_listen_text_output(run_fbcli, voice_cache):
-    r = run_fbcli("listen", "--wav", str(DATA / "ok_okay.wav"), env=voice_cache, timeout=None)
+    r = run_fbcli("listen", "--wav", str(DATA / "ok_ok.wav"), env=voice_cache, timeout=None)
     assert r.returncode == 0, r.stderr
-    assert 'heard "ok"' in r.stdout and "approval" in r.stdout
+    assert 'heard "okay"' in r.stdout and "approval" in r.stdout
     unsure = run_fbcli("listen", "--wav", str(DATA / "pos_x_l5.wav"), env=voice_cache, timeout=None)
     assert unsure.returncode == 1 and "[would ask to confirm]" in unsure.stdout, unsure.stdout
 

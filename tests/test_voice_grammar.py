@@ -10,7 +10,6 @@ import pytest
 
 from fbcli.errors import ParseError
 from fbcli.language import parse
-from fbcli.language.parser import _thanks_only
 from fbcli.voice import fsg, jsgf
 
 DATA = Path(__file__).parent / "data" / "voice"
@@ -124,9 +123,15 @@ def test_every_sentence_the_recogniser_can_say_parses(dfa):
         try:
             parse(" ".join(words))
         except ParseError as e:
-            if _thanks_only(" ".join(words)):
-                continue   # "much thanks": the parser refuses a thanks on purpose (never a bare correction)
             pytest.fail(f"recogniser sentence not parseable: {' '.join(words)!r}: {e}")
+
+
+def test_the_recogniser_cannot_hear_a_thanks_after_a_bare_amount(dfa):
+    """The parser refuses a thanks after a bare amount (it is never a bare correction), so the spoken
+    grammar, derived from it, has no such path; with a comparative or a unit the thanks stays."""
+    for heard in ("much thanks", "a lot thanks", "a lot thank you", "very much cheers", "a bit thanks"):
+        assert not fsg.accepts(dfa, heard.split()), heard
+    assert fsg.accepts(dfa, "a little more to the left thank you".split())
 
 
 def test_fixture_expectations_agree_with_the_parser():

@@ -24,6 +24,7 @@ def test_wheel_installs_and_parses_outside_the_checkout(tmp_path):
                            str(wheel)], capture_output=True, text=True, cwd=tmp_path)
     assert inst.returncode == 0, inst.stderr[-2000:]
     assert (target / "grammars" / "spanish_english.lark").is_file()
+    assert (target / "fbcli" / "voice" / "data" / "en-us.mllr").is_file()   # the en-us model's MLLR transform
 
     work = tmp_path / "elsewhere"
     work.mkdir()

@@ -106,24 +106,37 @@ class Recognizer:
         # `settings`: front-end options (denoise.FrontEnd's fields) and pocketsphinx options over
         # DECODER_SETTINGS (scripts/voice_levers.py measures them)
         self.front, options = FrontEnd.split(settings)
+        # The model's MLLR transform (unless `settings` name another; "mllr": None: none) adapts it to
+        # clean recordings: those the front end cleans are decoded by the model as it is, unless
+        # "mllr_noisy" (the transform was estimated on clean speech and lost natural voices at white
+        # 10 dB on the calib part: docs/voice.md, "Adaptation").
+        self.mllr = options.pop("mllr", model.mllr)
+        self.mllr_noisy = bool(options.pop("mllr_noisy", False))
         self.settings = {**DECODER_SETTINGS, **options}
         t0 = time.perf_counter()
-        try:
-            self._dec = Decoder(hmm=model.hmm, dict=model.dictionary, lm=None, samprate=RATE,
-                                logfn="/dev/null", **self.settings)
-            self._dec.add_fsg(GRAMMAR_SEARCH, self._dec.read_fsg(fsg_path))
-            if model.phone_lm:
-                self._dec.add_allphone_file(PHONE_SEARCH, model.phone_lm)
-        except (RuntimeError, ValueError) as e:
-            raise VoiceError(f"the speech recogniser cannot start with the model from {model.source}: {e}",
-                             f"el reconocedor de voz no arranca con el modelo de {model.source}: {e}") from None
+        self._dec = self._open(Decoder, model, fsg_path, None)               # the model as it is
+        self._adapted = self._open(Decoder, model, fsg_path, self.mllr) if self.mllr else self._dec
         self._lnbase = math.log(float(self._dec.config["logbase"]))
         self.startup_seconds = time.perf_counter() - t0
 
-    def _decode(self, search: str, raw: bytes) -> tuple[str, float, float, int, list[tuple[str, int, int, float]]]:
+    def _open(self, Decoder, model: AcousticModel, fsg_path: str, mllr: str | None):
+        """A pocketsphinx decoder with the grammar search and the phone loop (and `mllr` applied)."""
+        try:
+            dec = Decoder(hmm=model.hmm, dict=model.dictionary, lm=None, samprate=RATE, logfn="/dev/null",
+                          **self.settings, **({"mllr": mllr} if mllr else {}))
+            dec.add_fsg(GRAMMAR_SEARCH, dec.read_fsg(fsg_path))
+            if model.phone_lm:
+                dec.add_allphone_file(PHONE_SEARCH, model.phone_lm)
+        except (RuntimeError, ValueError) as e:
+            raise VoiceError(f"the speech recogniser cannot start with the model from {model.source}: {e}",
+                             f"el reconocedor de voz no arranca con el modelo de {model.source}: {e}") from None
+        return dec
+
+    def _decode(self, search: str, raw: bytes, adapted: bool = False
+                ) -> tuple[str, float, float, int, list[tuple[str, int, int, float]]]:
         """(hypothesis, ln path score, posterior, frames, [(word or phone, start, end, ln acoustic score)])
-        — segments without silence and fillers."""
-        d = self._dec
+        — segments without silence and fillers; `adapted`: by the decoder with the MLLR transform."""
+        d = self._adapted if adapted else self._dec
         d.activate_search(search)
         d.start_utt()
         d.process_raw(raw, full_utt=True)
@@ -152,7 +165,8 @@ class Recognizer:
             return Recognition("", 0.0, None, 0, 0.0, audio.seconds, time.perf_counter() - t0)
         audio, snr, denoised = prepare(audio, None if self.suppress_noise else float("-inf"), self.front)
         raw = audio.raw()
-        heard, s_g, post, frames, words = self._decode(GRAMMAR_SEARCH, raw)
+        adapted = self.mllr_noisy or not denoised
+        heard, s_g, post, frames, words = self._decode(GRAMMAR_SEARCH, raw, adapted)
         speech = speech_frames(audio)
         covered = np.zeros(len(speech), dtype=bool)
         for _, a, b, _ in words:
@@ -162,7 +176,7 @@ class Recognizer:
         if not heard or frames == 0:
             conf = 0.0
         elif self.model.phone_lm:
-            _, s_p, _, _, phones = self._decode(PHONE_SEARCH, raw)
+            _, s_p, _, _, phones = self._decode(PHONE_SEARCH, raw, adapted)
             n_speech = max(int(np.count_nonzero(speech)), 1)
             ratio = (s_g - s_p) / (n_speech * self._lnbase) if math.isfinite(s_g) and math.isfinite(s_p) else float("-inf")
             hyp_phones = [p for w, *_ in words for p in self._phones(w)]
@@ -181,5 +195,15 @@ class Recognizer:
         return Recognition(heard, round(conf, 4), ratio, frames, uncovered, audio.seconds,
                            time.perf_counter() - t0, snr, denoised, evidence)
 
+    def new_stream(self) -> None:
+        """Forget the noise statistics pocketsphinx's front end carries from one utterance to the next
+        (`remove_noise`): what follows decodes as in a fresh recogniser. Without it a recording's
+        evidence depends a little on what was decoded before it (docs/voice.md, "Figures")."""
+        import warnings
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", DeprecationWarning)     # "unnecessary", says pocketsphinx 5
+            for d in {id(self._dec): self._dec, id(self._adapted): self._adapted}.values():
+                d.start_stream()
+
     def close(self) -> None:
-        self._dec = None
+        self._dec = self._adapted = None

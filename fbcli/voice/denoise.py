@@ -4,7 +4,8 @@ The en-us acoustic model was trained on clean read speech; background noise fill
 filterbank channels and the recogniser loses the words. When the estimated SNR of a recording
 is low, its short-time spectrum is cleaned first, by the MMSE log-spectral amplitude estimator
 of Ephraim and Malah (1985) with the decision-directed a-priori SNR, the noise spectrum tracked
-by minimum statistics (Martin 2001), and a faint white "comfort" noise is added after: the
+by minimum statistics (Martin 2001), and a faint white "comfort" noise (35 dB under the noisy
+input's power: speech and noise together, `FrontEnd.comfort_ref`) is added after: the
 residue the suppressor leaves (isolated bins of noise or of other voices) is masked by a
 stationary floor, which the acoustic model's own noise removal takes out. `FrontEnd` holds how
 (and the other ways measured: the mean of the quietest frames as the noise, speech-presence
@@ -50,8 +51,9 @@ class FrontEnd:
     trim_s: float = -1.0           # cut to the speech found +- this many seconds (negative: no cut)
     pitch_gate_db: float = 0.0    # frames away from the dominant voice's pitch track attenuated by this (0: none)
     gain_smooth: int = 0           # median filter of the gains over this many frames x bins (0: none)
-    comfort_db: float = 35.0       # white noise this far under the speech power added after (0: none)
-    comfort_ref: str = "input"     # ... the speech power of: "input" (the noisy recording), "cleaned" (the suppressor's output)
+    comfort_db: float = 35.0       # white noise this far under the reference power added after (0: none)
+    comfort_ref: str = "input"     # the reference: "input" (audio.speech_power of the noisy recording: speech
+                                   # and noise, so it rises with the noise) or "cleaned" (of the suppressor's output)
 
     @classmethod
     def split(cls, options: dict | None) -> tuple["FrontEnd", dict]:

@@ -21,6 +21,9 @@ from platformdirs import user_data_dir
 from fbcli.voice.errors import VoiceError, extra_missing
 
 LANGS = ("en", "es")
+# fbcli's MLLR mean transform of the bundled en-us model, estimated on the calib part of the voice
+# fixtures (scripts/adapt_voice.py; docs/voice.md, "Adaptation")
+BUNDLED_MLLR = Path(__file__).resolve().parent / "data" / "en-us.mllr"
 
 
 @dataclass(frozen=True)
@@ -30,6 +33,7 @@ class AcousticModel:
     dictionary: str              # pronunciation dictionary file
     phone_lm: str | None         # phone language model (None: confidence from the posterior only)
     source: str                  # where it was found, for messages
+    mllr: str | None = None      # an MLLR mean transform pocketsphinx applies to the model (`-mllr`), or None
 
     def words(self) -> set[str]:
         """Every word the dictionary can pronounce (alternates `word(2)` folded in)."""
@@ -59,7 +63,9 @@ def from_directory(lang: str, d: Path, source: str) -> AcousticModel:
             f"{d} no es un modelo acústico completo: necesita un directorio de modelo CMUSphinx "
             f"(con mdef) y un diccionario de pronunciación (*.dict)")
     phone = next(iter(sorted(d.rglob("*phone*.lm.bin"))), None)
-    return AcousticModel(lang, str(hmm), str(dicts[0]), str(phone) if phone else None, source)
+    mllr = next(iter(sorted([*d.rglob("*.mllr"), *d.rglob("mllr_matrix")])), None)
+    return AcousticModel(lang, str(hmm), str(dicts[0]), str(phone) if phone else None, source,
+                         str(mllr) if mllr else None)
 
 
 def bundled_en() -> AcousticModel:
@@ -69,8 +75,10 @@ def bundled_en() -> AcousticModel:
     except ImportError:
         raise extra_missing() from None
     base = Path(get_model_path())
+    mllr = BUNDLED_MLLR if BUNDLED_MLLR.is_file() else None
     return AcousticModel("en", str(base / "en-us" / "en-us"), str(base / "en-us" / "cmudict-en-us.dict"),
-                         str(base / "en-us" / "en-us-phone.lm.bin"), "pocketsphinx en-us")
+                         str(base / "en-us" / "en-us-phone.lm.bin"), "pocketsphinx en-us",
+                         str(mllr) if mllr else None)
 
 
 def no_model(lang: str) -> VoiceError:

@@ -29,7 +29,7 @@ RECORDERS = (
     ("rec", ["rec", "-q", "-t", "raw", "-r", "16000", "-c", "1", "-b", "16", "-e", "signed-integer", "-"]),
     ("arecord", ["arecord", "-q", "-t", "raw", "-f", "S16_LE", "-r", "16000", "-c", "1"]),
 )
-PROBE_WAIT_S = 10.0   # a recorder that neither streams nor exits in this long counts as no device
+PROBE_WAIT_S = 30.0   # a recorder that neither streams nor exits in this long counts as no device (a loaded machine starts one slowly)
 
 
 def no_recorder() -> VoiceError:
