@@ -246,3 +246,48 @@ def test_elisions_portunol_usted_forms_and_idioms(parser, typed, meant):
                                   "no café", "eh up, how are you", "you've put it in the fridge, there's a good boy"])
 def test_those_classes_never_map_what_fbcli_cannot_do(parser, text):
     assert offered(parser, text) is None
+
+
+# session 8, from general knowledge (no writer's row): sounds a first language or a child swaps, a
+# learner's word order, a grandmother's frames, camba «-ingo»
+@pytest.mark.parametrize("typed,meant", [
+    ("bick ub the cube", "pick up the cube"), ("blease stop", "please stop"),          # b for p (Arabic)
+    ("wery good", "very good"),                                                        # v / w (Russian, Hindi)
+    ("a wittle bit more to the weft", "a little bit more to the left"),                # a child's w
+    ("put ze hammer on ze shelf", "put the hammer on the shelf"),                      # z for th
+    ("more little to the left", "a little more to the left"),
+    ("would you be a dear and put the hammer on the shelf", "put the hammer on the shelf"),
+    ("un poquitingo más a la izquierda", "un poquito más a la izquierda"),
+])
+def test_sound_swaps_word_order_and_frames(parser, typed, meant):
+    assert_asks_or_understands(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", ["bake a cake", "wash the bowl", "is it raining", "ze weather is nice",
+                                  "be a dear and make some tea"])
+def test_sound_swaps_map_nothing_fbcli_cannot_do(parser, text):
+    assert offered(parser, text) is None
+
+
+# session 8, from w15 / w16's rows (tuned on): clauses that only stress the request, clauses of
+# fillers beside it, regional words
+@pytest.mark.parametrize("typed,meant", [
+    ("put the hammer on the left side of the table. the LEFT side", "put the hammer on the left side of the table"),
+    ("could you move the wrench to the other end of the table? the other end",
+     "move the wrench to the other end of the table"),
+    ("more to the right, not left", "more to the right"), ("más arriba, no abajo", "más arriba"),
+    ("ugh, faster, we don't have all day", "faster"), ("faster please, yalla", "faster"),
+    ("con más cuidado, coño, que lo rompes", "con más cuidado"), ("yay perfect!!!", "perfect"),
+    ("hartísimo más a la izquierda", "muchísimo más a la izquierda"),
+    ("guarda el destornillador en el tablillero", "guarda el destornillador en el estante"),
+    ("uy, que se te va muy a la derecha", "está muy a la derecha"),
+])
+def test_stress_fillers_and_regional_words(parser, typed, meant):
+    assert_asks_or_understands(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", ["more to the right, not right", "more to the right, not up",
+                                  "put the cube on the shelf, the box", "a bit more, not left",
+                                  "put the hammer on the shelf. the kettle", "ugh, play some music"])
+def test_a_clause_that_says_more_is_no_stress(parser, text):
+    assert offered(parser, text) is None

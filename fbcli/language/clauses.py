@@ -78,7 +78,10 @@ _FRAME_PHRASES = [("if", "you", "don't", "mind"), ("if", "you", "dont", "mind"),
                   ("cuando", "quieras"), ("cuando", "estés", "listo"), ("cuando", "puedas"),
                   ("that's", "all"), ("nada", "más"), ("nada", "mas"), ("eso", "es", "todo"),
                   ("in", "a", "minute"), ("in", "a", "moment"), ("in", "a", "sec"), ("in", "a", "second"),
-                  ("in", "a", "jiffy"), ("en", "un", "momento"), ("en", "un", "minuto"), ("en", "un", "rato")]
+                  ("in", "a", "jiffy"), ("today", "would", "be", "nice"), ("today", "would", "be", "great"),
+                  ("sometime", "today"), ("hoy", "mismo"), ("be", "a", "dear", "and"), ("be", "a", "love", "and"),
+                  ("be", "a", "darling", "and"), ("be", "a", "sweetheart", "and"), ("be", "a", "pet", "and"),
+                  ("be", "a", "good", "boy", "and"), ("be", "a", "good", "robot", "and"), ("en", "un", "momento"), ("en", "un", "minuto"), ("en", "un", "rato")]
 _FRAME = FRAMING | COURTESY | frozenset("""
 so kind as for what is need needs now next then first let's lets shall we alright all right
 really actually okay go ahead time chance please thanks
@@ -122,7 +125,7 @@ scared afraid nervous worried scary frightening hurry rush time late
 miedo prisa apuro tiempo nervioso nerviosa asustado asustada asusta renta tarde
 done finished finish through out terminado terminada acabado acabada acabé terminé
 mistake error wrong oops equivocado equivocada equivoqué error
-day days forever ages waiting mess messed
+day days forever ages waiting mess messed escachar escacharlo escacharla chafar chafarlo espachurrar
 """.split())
 
 

@@ -281,6 +281,9 @@ class Fallback:
         agreed = self._from_agreeing_clauses(raw)
         if agreed is not None:
             return agreed or None
+        emphasised = self._emphasised(raw)
+        if emphasised is not None:
+            return emphasised
         chosen = self._searched(text, n)
         if chosen is None:                   # the user's own words first, then a rebuilt sentence
             chosen = self._from_span(text)
@@ -445,6 +448,34 @@ class Fallback:
         chosen = slots.instruction(list(said))
         return Candidate(chosen, said[chosen], SLOTS_DISTANCE)
 
+    def _emphasised(self, text: str) -> Candidate | None:
+        """A request and clauses after it that only stress it: a part of it said again ("put the
+        hammer on the left side of the table. the LEFT side", "…? the other end") or the opposite
+        direction denied ("more to the right, not left", «más arriba, no abajo»). The request as the
+        grammar reads it (or its nearest sentence), else None."""
+        parts = slots.pieces(text)
+        if len(parts) < 2:
+            return None
+        first = collapse(normalise(parts[0]))
+        said = {w.lower() for w in _WORD.findall(first)}
+        try:
+            found = Candidate(first, self.exact(first), SLOTS_DISTANCE)
+        except Exception:  # noqa: BLE001 - not read as it is: its nearest sentence
+            found = self._searched(first, len(said))
+        if found is None:
+            return None
+        meaning = found.intent.to_json()
+        for part in parts[1:]:
+            words = {w.lower() for w in _WORD.findall(part)}
+            denied = slots.denied_direction(part)
+            if denied is not None:
+                turn = meaning.get("direction") if meaning.get("kind") == "correction" else None
+                if turn is None or (meaning.get("axis"), -turn) != denied:
+                    return None
+            elif not words <= said:
+                return None
+        return Candidate(found.text, found.intent, max(found.distance, SLOTS_DISTANCE))
+
     def _explained(self, text: str) -> Candidate | None:
         """A request with clauses that only explain it ("not so strong, the cube is not made of
         steel", «más despacio, que se cae», "it's fragile, so gentler please", "that's great, it's
@@ -602,7 +633,7 @@ class Fallback:
 _QUESTION_WORDS = frozenset("what how which wetin wah wat qué que cómo como cuál cuáles".split())
 _USE_WORDS = frozenset("""say talk tell use used using controls commands command words options allowed do type
 speak work works decir digo hablar usar uso usa comandos órdenes ordenes opciones palabras puedo funciona
-escribir hacer""".split())
+escribir hacer va""".split())
 
 # Pointing words an aside beside an approval may hold ("ahí, perfecto", "that one, fine").
 _POINTING = frozenset("ahí ahi así asi there that dat this it one so e eso esto".split())

@@ -175,6 +175,8 @@ proceed go | distally farther | proximally closer | rather slightly | scrap rese
 porfavor porfa | grax gracias | oka vale | okis vale | sip sí
 # Session 8: Tagalog "medyo" (somewhat) in Philippine English
 medyo slightly
+# Spanish: superlatives of the amount words, regional names for a shelf (Puerto Rico)
+hartísimo muchísimo | hartisimo muchísimo | bastantísimo muchísimo | tablillero estante | tablilla estante
 """
 
 # Words that turn a meaning around ("not so fast", "aprieta menos", "too far left"): the search
@@ -218,6 +220,7 @@ broder bróder causa cumpa ñaño ñaña mijito papi mami po pue pué oe órale 
 diantre caracho carajo dizque porfis ché chamo hostia hostias ostia carallo neno rapaz meu
 rojo roja azul verde amarillo amarilla negro negra blanco blanca gris naranja grande pequeño pequeña
 muna yan ayan ayun sige diba ba kasi yata ar wor already ag howzit nè tidy nobbut usted ustedes
+yay yey woohoo yippee hooray yalla ugh urgh argh chango
 """.split())
 
 
@@ -389,7 +392,8 @@ you've put it too = it's too | you put it too = it's too | you've moved it too =
 you've left it too = it's too | you have put it too = it's too | you moved it too = it's too
 a right lot = a lot | a reyt lot = a lot | hard out = very much | nobbut a = a
 eh up = | ey up = | ag no man = | ag man = | there's lovely = | there's tidy = | a gnat's whisker = a tiny bit
-a gnat's = a tiny bit | get on with it = hurry up | get on wi it = hurry up | there's a good boy = | there's a good girl =
+a gnat's = a tiny bit | more little = a little more | more a little = a little more | more small = a little more |
+get on with it = hurry up | get on wi it = hurry up | there's a good boy = | there's a good girl =
 there's a good lad = | there's a good lass = | there's a good robot = | that's a good boy =
 the tiniest bit = a tiny bit | the slightest bit = a tiny bit | only a little = a little | can or not = | or not = | can anot = | still more = even more | still much more = even much more
 """,
@@ -405,7 +409,7 @@ ha quedado = está | lo dejó = está | a home = a casa | al home = a casa | un 
 un poc = un poco | si us plau = por favor | cap al fons = al fondo
 més a prop = más cerca | més lluny = más lejos | um pouco = un poco | um pouquinho = un poquito
 para cima = para arriba | para baixo = para abajo | se faz favor = por favor | faz favor = por favor
-bem mais = mucho más | muito mais = mucho más | um pouco mais = un poco más | tá bom = está bien
+se te va = está | se te está yendo = está | se te esta yendo = está | bem mais = mucho más | muito mais = mucho más | um pouco mais = un poco más | tá bom = está bien
 está bom = está bien | mais para = más hacia | paso pequeño = un poco | paso corto = un poco | paso fino = un poquito | paso grande = mucho | paso largo = mucho | con calma = más despacio | con calmita = más despacio | sin prisa = más despacio
 sin apuro = más despacio | de una = | a ver si = | tú sabes = | ya sabes = | la verdad = | por fa = porfa
 """,
@@ -488,7 +492,11 @@ RESPELLED_PHRASES = {lang: {**{tuple(said.split()): tuple(meant.split()) for sai
 
 # Regional diminutive endings (-iño Galician, -ico Caribbean and Aragonese, -illo Andalusian, -ín
 # Asturian, -uco Cantabrian, -ete), longest first: the word without one, and its base's endings.
-_DIMINUTIVE_ENDS = ("itiño", "itiña", "ecito", "ecita", "ecitos", "ecitas", "itito", "itita", "cito", "cita",
+# English sounds a speaker's first language or age swaps: b for p (Arabic has no /p/: "bick ub",
+# "blease"), v and w (Russian, Hindi: "wery", "vait"), w for r and l (a child's "wight", "weft",
+# "pwease").
+_EN_SOUNDS = (("b", "p"), ("v", "w"), ("w", "v"), ("w", "r"), ("w", "l"))
+_DIMINUTIVE_ENDS = ("itiño", "itiña", "inguito", "inguita", "ingo", "inga", "ingos", "ingas", "ecito", "ecita", "ecitos", "ecitas", "itito", "itita", "cito", "cita",
                     "citos", "citas", "itos", "itas", "ito", "ita", "iño", "iña", "iños", "iñas", "ico", "ica",
                     "icos", "icas", "illo", "illa", "illos", "illas", "ín", "ina", "uco", "uca", "ete", "eta")
 _STEM_FIX = (("qu", "c"), ("gu", "g"), ("c", "z"))
@@ -524,6 +532,13 @@ def respelling_candidates(word: str, lang: str) -> list[str]:
             out.append("th" + core[1:])                      # tink, tree -> think, three
         if word.startswith("'"):
             out += ["th" + core, "a" + core, "be" + core]    # 'em, 'bout, 'cause
+        if core[:1] == "z" and len(core) >= 2:
+            out.append("th" + core[1:])                      # ze, zat, zis (Russian, German, French speakers)
+        for a, b in _EN_SOUNDS:                              # one sound for another, as learners and children say it
+            i = core.find(a)
+            while i >= 0:
+                out.append(core[:i] + b + core[i + len(a):])
+                i = core.find(a, i + 1)
         return [w for w in out if w != core]
     if word.startswith("'"):
         out += ["es" + core, "a" + core]                     # 'tá, 'toy -> está, estoy

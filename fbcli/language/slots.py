@@ -253,9 +253,11 @@ _PIECES = re.compile(r"(?:(?<!\d),|,(?!\d)|" + _MARK + ")+")       # … and com
 
 
 def pieces(text: str) -> list[str]:
-    """The clauses of `text` that are not courtesy (split at punctuation and commas)."""
+    """The clauses of `text` that are not courtesy nor only fillers ("ugh", "yalla", «coño»: lexicon.py),
+    split at punctuation and commas."""
     return [p.strip() for p in _PIECES.split(text)
-            if _WORD.search(p) and not all(w.lower() in _COURTESY for w in _WORD.findall(p))]
+            if _WORD.search(p) and not all(w.lower() in _COURTESY or w.lower() in lexicon.FILLERS
+                                           for w in _WORD.findall(p))]
 
 
 _COMPLAINT = frozenset({"too", "demasiado", "muy"})
@@ -323,3 +325,19 @@ without_phrases = _without_phrases
 def names_direction(word: str) -> bool:
     """Whether `word` (lower case) names a direction or a manner ("left", "near", "slower")."""
     return word in _MEANING
+
+
+_NOT = frozenset({"not", "no", "never", "nunca"})
+
+
+def denied_direction(clause: str):
+    """(axis, sign) of the one direction a clause denies ("not left", «no a la izquierda», "not
+    down"), else None: what a correction beside it may be the opposite of ("more to the right, not
+    left")."""
+    words = [w.lower() for w in _WORD.findall(clause)]
+    if not words or words[0] not in _NOT:
+        return None
+    found, rest = _direction_words(words[1:])
+    if len(set(found)) != 1 or any(w not in _FRAMING for w in rest):
+        return None
+    return found[0]
