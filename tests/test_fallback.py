@@ -88,8 +88,8 @@ WRITER_FLOORS = {
     "paraphrases_w12.tsv": (150, 124, 142, 3),
     "paraphrases_w13.tsv": (150, 103, 140, 5),
     "paraphrases_w14.tsv": (150, 106, 143, 0),
-    "paraphrases_w15.tsv": (150, 110, 137, 2),
-    "paraphrases_w16.tsv": (150, 92, 125, 3),
+    "paraphrases_w15.tsv": (150, 110, 139, 2),
+    "paraphrases_w16.tsv": (150, 92, 135, 3),
 }
 
 
