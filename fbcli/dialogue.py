@@ -460,6 +460,11 @@ class Session:
                                   ok=False, intent=c, room={"in_the_way": thing, "outcome": "blocked"})
             amount = (moved, spec.unit)
             upd = position_feedback(model, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules)
+        moves = abs(upd.value - value) * abs(spec.span) * LENGTHS.get(spec.unit, 1.0)      # metres
+        if upd.clipped and moves < MIN_MOVE:    # at the place's edge already: nothing moves, nothing is learned
+            return self._turn(text, lang, say(planning.limit_key("at_limit", spec, upd.value), lang, obj=run.args["object"],
+                                              place=run.args["place"], world=world_text(spec, value)),
+                              ok=False, intent=c)
         new_values = dict(run.values, **{name: upd.value})
         trial = replace(run, values=new_values)
         try:
@@ -482,7 +487,8 @@ class Session:
         msg = say("moved", lang, param=name, delta_world=delta_text(spec, upd.delta),
                   world=world_text(spec, upd.value), center=upd.model.center, dispersion=upd.model.dispersion)
         if upd.clipped:
-            msg += " " + say("clipped", lang, place=run.args.get("place"))
+            msg += " " + say(planning.limit_key("clipped", spec, upd.value), lang, obj=run.args.get("object"),
+                             place=run.args.get("place"))
         if in_the_way is not None:
             msg += " " + say("room_stopped_beside", lang, other=in_the_way[1])
         return self._turn(text, lang, msg, intent=c, changes=(change,), steps=tuple(steps),

@@ -20,8 +20,24 @@ MESSAGES: dict[str, tuple[str, str]] = {
               "dispersion {dispersion:.3f}.",
               "He movido {param} {delta_world} hasta {world}; la función queda centrada en {center:.3f}, "
               "dispersión {dispersion:.3f}."),
-    "clipped": ("That is the edge of the {place}: I stopped there.",
-                "Ese es el borde de {place_es}: me he detenido ahí."),
+    "clipped": ("That is the edge of the {place_en}: I stopped there.",
+                "Ese es el borde {de_place_es}: me he detenido ahí."),
+    "clipped.low": ("That is as low as the {obj} goes above the {place_en}: I stopped there.",
+                    "Eso es lo más bajo que va {obj_es} sobre {place_es}: me he detenido ahí."),
+    "clipped.high": ("That is as high as I hold the {obj} above the {place_en}: I stopped there.",
+                     "Eso es lo más alto que sostengo {obj_es} sobre {place_es}: me he detenido ahí."),
+    "at_limit": ("The {obj} is at the edge of the {place_en} already: it cannot go further that way. Nothing "
+                 "moved and nothing was learned.",
+                 "Ya está {obj_es} en el borde {de_place_es}: no puede ir más allá. No se ha movido nada ni se "
+                 "ha aprendido nada."),
+    "at_limit.low": ("The {obj} is as low as it goes above the {place_en} already ({world}). Nothing moved and "
+                     "nothing was learned.",
+                     "Ya está {obj_es} lo más bajo posible sobre {place_es} ({world}). No se ha movido nada ni se "
+                     "ha aprendido nada."),
+    "at_limit.high": ("The {obj} is as high as I hold it above the {place_en} already ({world}). Nothing moved "
+                      "and nothing was learned.",
+                      "Ya está {obj_es} lo más alto que lo sostengo sobre {place_es} ({world}). No se ha movido "
+                      "nada ni se ha aprendido nada."),
     "accuracy": ("{Param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
                  "{Param} queda en {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
     "as_taught": ("(as you taught me: {params})", "(como me enseñaste: {params})"),
@@ -410,12 +426,18 @@ def say(key: str, lang: str, **fields) -> str:
     fields.setdefault("other_es", OBJECTS_ES.get(fields.get("other", ""), fields.get("other", "")))
     fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("place_en", PLACES_EN.get(fields.get("place", ""), fields.get("place", "")))
+    fields.setdefault("de_place_es", _de(fields["place_es"]))
     fields.setdefault("task_es", TASKS_ES.get(fields.get("task", ""), fields.get("task", "")))
     fields.setdefault("at", place_at(fields.get("place"), fields.get("region"), lang))
     if "param" in fields:                                     # an id ("place.x") -> its name here
         fields["param"] = param_name(fields["param"], lang)
         fields["Param"] = fields["param"][:1].upper() + fields["param"][1:]
     return (es if lang == "es" else en).format(**fields)
+
+
+def _de(name_es: str) -> str:
+    """«de» before a Spanish name with its article: «de la mesa», «del punto de entrega»."""
+    return "del " + name_es[3:] if name_es.startswith("el ") else "de " + name_es
 
 
 def label(key: str, lang: str) -> str:

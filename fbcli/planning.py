@@ -199,6 +199,15 @@ def free_place(run: TaskRun, room, rng, rules: str, redraws: int = REDRAWS) -> P
     return run.placement
 
 
+def limit_key(key: str, spec, value: float) -> str:
+    """The message for a position value at its domain's edge: `key` for place.x / place.y (the place's
+    edge), "KEY.low" / "KEY.high" for the height place.z (as low / as high as it goes)."""
+    if spec.name != "place.z":
+        return key
+    lo, hi = sorted(spec.domain)
+    return key + (".low" if value - lo <= hi - value else ".high")
+
+
 def room_to_move(run: TaskRun, room, name: str, value: float) -> tuple[float, str] | None:
     """A position correction of `name` to `value` (normalised) through what lies at the place: None
     when its way is free (or `name` is not place.x / place.y), else (the farthest value it can take
