@@ -130,8 +130,10 @@ MESSAGES: dict[str, tuple[str, str]] = {
                   "Los parámetros nuevos usan ahora el modelo {family_es}; he convertido {n} de esta tarea."),
     "set_user": ("Hello, {user}. I will use what you taught me.", "Hola, {user}. Usaré lo que me enseñaste."),
     "new_user": ("Hello, {user}. You have not taught me anything yet.", "Hola, {user}. Todavía no me has enseñado nada."),
-    "bad_user": ("A name must be 1 to 64 letters, digits, spaces, '.', '_' or '-'.",
-                 "Un nombre debe tener de 1 a 64 letras, cifras, espacios, «.», «_» o «-»."),
+    "bad_user": ("A name is at most 64 characters: up to three words, each beginning with a letter "
+                 "(for example 'I am Ana María', 'I am O'Brien'). Nothing changed.",
+                 "Un nombre tiene como mucho 64 caracteres: hasta tres palabras, cada una empezando por una "
+                 "letra (por ejemplo «soy Ana María», «soy O'Brien»). No ha cambiado nada."),
     "nothing_to_repeat": ("There is nothing to repeat yet.", "Todavía no hay nada que repetir."),
     "stopped": ("Stopped; nothing was learned from this run.", "Parado; no he aprendido nada de esta ejecución."),
     "stopped_kept": ("Stopped. What you taught during this run is kept ({what}); nothing else was learned.",

@@ -213,3 +213,16 @@ def test_the_help_lists_what_the_prompts_help_lists_and_every_item_is_understood
                 session.parse(item)                 # raises ParseError if the grammar does not take it
     for lines in (HELP_EN, HELP_ES):          # each language's items start in one column
         assert len({len(line) - len(line.split(":", 1)[1].lstrip()) for line in lines}) == 1, lines
+
+
+def test_a_refused_name_is_told_the_rule_the_grammar_keeps(session):
+    """'I am <70 letters>' was told names may hold '.' and '_' and digits anywhere, which the
+    grammar does not take: the message says the rule that holds, and the user stays who they were."""
+    for text, lang in (("I am " + "a" * 70, "en"), ("soy " + "b" * 65, "es")):
+        t = session.handle(text)
+        assert not t.ok and session.user == "ana"
+        assert ("up to three words, each beginning with a letter" if lang == "en"
+                else "hasta tres palabras, cada una empezando por una letra") in t.message
+        assert "'.'" not in t.message and "«.»" not in t.message
+    for name in ("Ana María", "O'Brien-Smith"):                  # what the message offers is taken
+        assert session.handle(f"I am {name}").ok and session.user == name
