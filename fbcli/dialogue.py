@@ -479,9 +479,11 @@ class Session:
         self.last_correction = c
         change = ParamChange(name, spec, upd.model, upd.value, "position", before=model, value_before=value,
                              delta=upd.delta, clipped=upd.clipped)
-        msg = say("moved", lang, param=name, delta_world=delta_text(spec, upd.delta),
-                  world=world_text(spec, upd.value), center=upd.model.center, dispersion=upd.model.dispersion)
-        if upd.clipped:
+        still = upd.clipped and abs((upd.delta or 0.0) * (spec.world_hi - spec.world_lo)) < MIN_MOVE / 2
+        msg = say("at_edge" if still else "moved", lang, param=name, delta_world=delta_text(spec, upd.delta),
+                  world=world_text(spec, upd.value), center=upd.model.center, dispersion=upd.model.dispersion,
+                  place=run.args.get("place"))
+        if upd.clipped and not still:       # at the edge already: said once, nothing "moved by +0.0 cm"
             msg += " " + say("clipped", lang, place=run.args.get("place"))
         if in_the_way is not None:
             msg += " " + say("room_stopped_beside", lang, other=in_the_way[1])

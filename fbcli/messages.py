@@ -20,8 +20,12 @@ MESSAGES: dict[str, tuple[str, str]] = {
               "dispersion {dispersion:.3f}.",
               "He movido {param} {delta_world} hasta {world}; la función queda centrada en {center:.3f}, "
               "dispersión {dispersion:.3f}."),
-    "clipped": ("That is the edge of the {place}: I stopped there.",
+    "clipped": ("That is the edge of the {place_en}: I stopped there.",
                 "Ese es el borde de {place_es}: me he detenido ahí."),
+    "at_edge": ("I am at the edge of the {place_en} already: {param} stays at {world}; the function is now "
+                "centred at {center:.3f}, dispersion {dispersion:.3f}.",
+                "Ya estoy en el borde de {place_es}: {param} se queda en {world}; la función queda centrada en "
+                "{center:.3f}, dispersión {dispersion:.3f}."),
     "accuracy": ("{Param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
                  "{Param} queda en {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
     "as_taught": ("(as you taught me: {params})", "(como me enseñaste: {params})"),

@@ -367,3 +367,18 @@ def test_a_newcomers_plan_reads_the_labs_models_once_per_task_key(make_session, 
     t = new.handle("put the cube in the middle of the table")
     assert t.ok and len(calls) == 1 and new.run.sources["place.x"] == "lab"
     assert len(new.run.values) > 1                                # several parameters, one read
+
+
+def test_a_correction_at_the_edge_already_says_so_and_not_moved_by_zero(make_session):
+    """At the shelf's edge, '50 cm to the left' moved nothing, and the answer read 'Moved place x by
+    +0.0 cm … That is the edge'; now it says the arm is at the edge already (and where it stays)."""
+    s = make_session()
+    assert s.handle("put the screwdriver on the shelf").ok
+    first = s.handle("10 m to the left")
+    assert first.ok and first.message.startswith("Moved place x by -") and "That is the edge of the shelf" in first.message
+    again = s.handle("50 cm to the left")
+    assert again.ok and again.message.startswith(
+        "I am at the edge of the shelf already: place x stays at +0.600 m; the function is now centred at")
+    assert "+0.0 cm" not in again.message and "That is the edge" not in again.message
+    es = s.handle("mucho más a la izquierda")
+    assert es.message.startswith("Ya estoy en el borde de la estantería: la x del lugar se queda en +0.600 m;")
