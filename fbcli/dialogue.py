@@ -463,7 +463,7 @@ class Session:
         moves = abs(upd.value - value) * abs(spec.span) * LENGTHS.get(spec.unit, 1.0)      # metres
         if upd.clipped and moves < MIN_MOVE:    # at the place's edge already: nothing moves, nothing is learned
             return self._turn(text, lang, say(planning.limit_key("at_limit", spec, upd.value), lang, obj=run.args["object"],
-                                              place=run.args["place"], world=world_text(spec, value)),
+                                              place=run.args["place"], param=name, world=world_text(spec, value)),
                               ok=False, intent=c)
         new_values = dict(run.values, **{name: upd.value})
         trial = replace(run, values=new_values)

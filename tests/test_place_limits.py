@@ -57,11 +57,11 @@ def test_a_correction_past_the_places_edge_stops_there_and_then_is_refused(sessi
     t = session.handle("1 m to the right")
     assert t.ok and t.message.endswith("That is the edge of the hand-over point: I stopped there.")
     assert _refused_and_unchanged(session, "a little more to the right") == (
-        "The cube is at the edge of the hand-over point already: it cannot go further that way. Nothing moved "
-        "and nothing was learned.")
+        "The cube is at the edge of the hand-over point already (place x +0.150 m): it cannot go further that "
+        "way. Nothing moved and nothing was learned.")
     assert _refused_and_unchanged(session, "1 m más a la derecha") == (
-        "Ya está el cubo en el borde del punto de entrega: no puede ir más allá. No se ha movido nada ni se ha "
-        "aprendido nada.")
+        "Ya está el cubo en el borde del punto de entrega (la x del lugar en +0.150 m): no puede ir más allá. "
+        "No se ha movido nada ni se ha aprendido nada.")
     t = session.handle("1 m higher")
     assert t.ok and t.message.endswith("That is as high as I hold the cube above the hand-over point: I stopped there.")
     assert session.handle("much lower").ok              # the other way is free
