@@ -245,3 +245,23 @@ def test_the_physics_is_set_back_to_fine_once_a_move_also_when_a_halt_cuts_it_sh
     res = r.start(TRAVEL, {}, {"speed": 1.0})
     assert not res[0].ok and "stopped" in res[0].error
     assert not m._coarse_now and m._dt_now == DT        # the brake after the halt: at 240 Hz
+
+
+def test_a_line_typed_at_the_prompt_wakes_the_pacer():
+    """The --realtime prompt's worker: a typed line cuts the pacer's sleep short (else it waited for
+    the sleep, up to 12 ms, before being heard)."""
+    import threading
+    import time
+    from fbcli.realtime.prompt import Worker
+    from fbcli.render import Style
+    from fake_robot import FakeRobot
+
+    class Session:            # only what Worker asks of it here
+        def language(self):
+            return "en"
+    robot = FakeRobot()
+    worker = Worker(Session(), robot, lambda text: None, Style())
+    threading.Timer(0.05, worker.say, ("a little more slowly",)).start()
+    t = time.perf_counter()
+    robot.control.sleep(30.0)
+    assert time.perf_counter() - t < 29.0 and worker.inbox.get_nowait().text == "a little more slowly"
