@@ -122,7 +122,8 @@ class FakeRobot:
                   for name, (x, y, _) in self._objects.items() if name != obj]
         (bx, by), r = layout.BUTTON_XY, layout.BUTTON_HOUSING[0]
         things.append(("button", ((bx - r, bx + r), (by - r, by + r))))
-        return Room.around(place, footprint(spec_box(layout.OBJECTS[obj]), 0.0), things)
+        box, aloft = spec_box(layout.OBJECTS[obj]), layout.place(place).hand_over     # as Robot.room
+        return Room.around(place, box if aloft else footprint(box, 0.0), things, aloft=aloft)
 
     def object_position(self, obj: str) -> tuple[float, float, float]:
         if obj == "button":

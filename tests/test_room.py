@@ -393,3 +393,22 @@ def test_a_tool_handed_over_is_never_dropped_onto_one_lying_below(session):
     assert _boxes_apart(robot, "pliers", "wrench") > 0.0
     assert robot.object_position("pliers")[2] == pytest.approx(
         layout.TABLE_TOP + layout.OBJECTS["pliers"].height / 2, abs=0.004)
+
+
+@BOTH
+def test_a_tool_held_out_passes_over_one_lying_below_and_is_dropped_beside_it(session):
+    """At the hand-over the tool is held high over the table: a correction's way over a tool lying
+    below is free; only where it ends, where it will drop, must be (its own box, not the fingers)."""
+    robot = session.robot
+    key = planning.args_key({"object": "pliers", "place": "operator", "region": None})
+    for name, c in (("place.x", 0.3), ("place.y", 0.5), ("place.z", 0.5)):      # taught: x = -0.06 m
+        model = {**new_model("fuzzy", center=c, dispersion=0.005).to_dict(), "approvals": 1}
+        session.db.record(session.user, "give", key, name, "approval", None, None, c, c, None, model)
+    assert session.handle("give me the pliers").ok
+    x = robot.object_position("pliers")[0]
+    _lay(robot, "wrench", x + 0.10, -0.21, layout.TABLE_TOP)              # below the way to the right
+    t = session.handle("15 cm to the right")
+    assert t.ok and "room" not in t.to_json(), t.message                   # not stopped beside the wrench
+    assert robot.object_position("pliers")[0] == pytest.approx(x + 0.15, abs=0.005)
+    assert session.handle("OK").ok
+    assert _boxes_apart(robot, "pliers", "wrench") > 0.0

@@ -120,7 +120,8 @@ class Robot:
         the simulation: `obj`'s box about its frame now (it keeps its yaw when carried) with the
         open fingers, among the boxes of the other tools and the button lying there (from the
         surface up to ROOM_HEIGHT). At a hand-over place that surface is the table below it, which
-        the object drops onto when it is let go there."""
+        the object drops onto when it is let go there: its own box counts there (the fingers open
+        high above), and only where it ends (Room `aloft`)."""
         pl = layout.place(place)
         body = self._body(obj)
         (x, y, _), orn = self.p.getBasePositionAndOrientation(body)
@@ -130,9 +131,10 @@ class Robot:
         button = [self.p.getAABB(self.scene.button, link) for link in (-1, 0)]
         things.append(("button", (tuple(map(min, *(b[0] for b in button))), tuple(map(max, *(b[1] for b in button))))))
         low, high = pl.surface - 0.01, pl.surface + ROOM_HEIGHT
-        return Room.around(place, footprint(((x0 - x, x1 - x), (y0 - y, y1 - y)), yaw),
+        box = ((x0 - x, x1 - x), (y0 - y, y1 - y))
+        return Room.around(place, box if pl.hand_over else footprint(box, yaw),
                            [(name, ((lo[0], hi[0]), (lo[1], hi[1]))) for name, (lo, hi) in things
-                            if lo[2] < high and hi[2] > low])
+                            if lo[2] < high and hi[2] > low], aloft=pl.hand_over)
 
     def trajectory(self) -> tuple[tuple[float, tuple[float, ...]], ...]:
         """(sim time, joint angles) sampled every few steps since the robot was made."""

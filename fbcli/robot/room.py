@@ -57,27 +57,30 @@ class Room:
     order. (A plain class, not a dataclass: the Session imports it at start-up, and a dataclass's
     generated methods cost ~8 M instructions to build.)"""
 
-    __slots__ = ("place", "blocked")
+    __slots__ = ("place", "blocked", "aloft")
 
-    def __init__(self, place: str, blocked: tuple[tuple[str, Box], ...] = ()):
-        self.place, self.blocked = place, tuple(blocked)
+    def __init__(self, place: str, blocked: tuple[tuple[str, Box], ...] = (), aloft: bool = False):
+        self.place, self.blocked, self.aloft = place, tuple(blocked), aloft
 
     def __repr__(self) -> str:
-        return f"Room({self.place!r}, {self.blocked!r})"
+        return f"Room({self.place!r}, {self.blocked!r}{', aloft=True' if self.aloft else ''})"
 
     def __eq__(self, other) -> bool:
-        return isinstance(other, Room) and (self.place, self.blocked) == (other.place, other.blocked)
+        return isinstance(other, Room) and (self.place, self.blocked, self.aloft) == \
+            (other.place, other.blocked, other.aloft)
 
     __hash__ = None
 
     @classmethod
     def around(cls, place: str, footprint: Box, things: Iterable[tuple[str, Box]],
-               clearance: float = CLEARANCE) -> "Room":
-        """The room for an object of `footprint` (about its frame) among `things` (name, world box)."""
+               clearance: float = CLEARANCE, aloft: bool = False) -> "Room":
+        """The room for an object of `footprint` (about its frame) among `things` (name, world box).
+        `aloft`: the object is held high above them and dropped (a hand-over): only where it ends
+        matters, not the way there (`in_the_way`)."""
         (fx0, fx1), (fy0, fy1) = footprint
         return cls(place, tuple((name, ((x0 - fx1 - clearance, x1 - fx0 + clearance),
                                         (y0 - fy1 - clearance, y1 - fy0 + clearance)))
-                                for name, ((x0, x1), (y0, y1)) in things))
+                                for name, ((x0, x1), (y0, y1)) in things), aloft)
 
     def occupant(self, x: float, y: float) -> str | None:
         """What the object let go with its frame at (x, y) would touch (the first such), or None."""
@@ -109,7 +112,10 @@ class Room:
                    end: tuple[float, float]) -> tuple[tuple[float, float], str] | None:
         """Going straight from `start` to `end`: the last free point before the first thing the
         object would touch, and that thing; None when the way is free. What the object touches at
-        `start` already is not in its way (it can only move off it)."""
+        `start` already is not in its way (it can only move off it). Aloft, the way is free when
+        its end is (the object passes high above what lies below)."""
+        if self.aloft and self.occupant(*end) is None:
+            return None
         (sx, sy), (ex, ey) = start, end
         dx, dy = ex - sx, ey - sy
         length = math.hypot(dx, dy)
