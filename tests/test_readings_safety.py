@@ -267,3 +267,63 @@ def test_one_thanks_table():
         spelling = next(line for line in grammar.splitlines() if line.startswith(terminal + ":"))
         word = spelling.split('"')[1]
         assert fold(word) in edges.THANKS or word == "you", terminal
+
+
+# Negations and questions that acted (review): "no undo" is no undo, "a lot?" is asked back, and an
+# approval set apart before a thanks approves as it does without the comma.
+@pytest.mark.parametrize("said", ["no undo", "no undo that", "No undo please"])
+def test_no_undo_with_no_mark_is_not_an_undo(parser, said):
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    assert e.value.candidate is None and "do not undo" in e.value.message("en")
+    assert "deshaz" in e.value.message("es")
+
+
+@pytest.mark.parametrize("said", ["no, undo", "undo", "undo?", "no deshaz", "¿deshacer?"])
+def test_an_undo_set_apart_or_asked_still_undoes(parser, said):
+    """Chosen: "undo?" undoes (someone who types it means it; the undo is itself a step to correct)."""
+    intent = parser.parse(said)
+    assert intent.kind == "meta" and intent.action == "undo"
+
+
+@pytest.mark.parametrize("said,asked", [("a lot?", "a lot more"), ("mucho?", "mucho más"), ("¿mucho?", "mucho más"),
+                                        ("a bit?", "a bit more"), ("a lot, right?", "a lot more"),
+                                        ("un montón?", "un montón más")])
+def test_an_amount_alone_asked_as_a_question_is_asked_back(parser, said, asked):
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    c = e.value.candidate
+    assert c is not None and c.text == asked and c.intent == parser.parse_exact(said.strip("¿?").split(",")[0])
+
+
+@pytest.mark.parametrize("said", ["a bit more?", "more?", "2 cm?", "left?", "the other way?", "a lot"])
+def test_a_request_asked_as_a_question_still_acts(parser, said):
+    assert parser.parse(said).kind == "correction"
+
+
+def test_an_asked_amount_moves_only_after_a_yes(tmp_path):
+    s, robot, db = _session(tmp_path)
+    try:
+        s.handle("put the cube in the middle of the table")
+        x0 = s.handle("a bit to the left").to_json()["robot"]["object_position"][0]
+        t = s.handle("a lot?")
+        assert s.pending is not None and s.pending.text == "a lot more" and t.to_json()["robot"] is None
+        t = s.handle("yes")
+        assert t.ok and t.to_json()["robot"]["object_position"][0] < x0
+    finally:
+        robot.close()
+        db.close()
+
+
+@pytest.mark.parametrize("said,lang", [("ok, thanks a lot", "en"), ("okay thanks a lot", "en"),
+                                       ("perfect, thanks a lot", "en"), ("vale, muchas gracias", "es")])
+def test_an_approval_with_thanks_approves_with_or_without_a_comma(parser, said, lang):
+    intent = parser.parse(said)
+    assert intent.kind == "approval" and intent.lang == lang
+
+
+@pytest.mark.parametrize("said", ["thanks a lot", "ok, a lot, thanks"])
+def test_a_thanks_with_no_approval_before_it_is_still_refused(parser, said):
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    assert "is a thanks" in e.value.message("en")

@@ -126,6 +126,30 @@ def _thanked_amount(norm: str, candidate: Candidate) -> bool:
             and not getattr(intent, "reverse", False) and bool(said & THANKS) and not said & _COMPARATIVES)
 
 
+def _amount_alone(text: str, intent: Intent) -> bool:
+    """Whether `intent` is an amount alone ("a lot", «mucho»: elliptical, no direction, unit or
+    turn) and `text` holds no comparative ("a bit more?" asks for more: it acts)."""
+    if intent.kind != "correction" or not intent.elliptical or intent.direction is not None:
+        return False
+    if intent.amount is not None or getattr(intent, "reverse", False) or intent.level is None:
+        return False
+    return not {fold(w) for w in tokenise(text.lower()) if is_word(w)} & _COMPARATIVES
+
+
+# "no undo" with no mark after the "no" may be "do not undo" (as "no smoking"): never acted on;
+# "no, undo" (an interjection set apart) and «no deshaz» (Spanish says «no deshagas» for "do not") are
+_NO_UNDO = re.compile(r"\bno\s+undo\b", re.I)
+
+
+def _no_undo_error(text: str) -> ParseError:
+    shown = collapse(normalise(text))
+    return ParseError(
+        f"'{shown}' may mean 'do not undo', so nothing was done: to undo the last correction say "
+        "'undo' (or 'no, undo').",
+        f"«{shown}» puede querer decir «no deshagas», así que no se ha hecho nada: para deshacer la "
+        "última corrección di «deshaz».", lang="en")
+
+
 def _thanks_error(text: str, lang: str) -> ParseError:
     """A thanks the grammar refuses after a bare amount ("thanks a lot", «muchas gracias»): no
     correction, with what to say for one."""
@@ -160,7 +184,31 @@ class Parser:
         return self._parse_text(text, fallback=False)
 
     def _parse_text(self, text: str, fallback: bool) -> Intent:
-        return self._read_text(text, fallback)
+        intent = self._read_text(text, fallback)
+        if intent.kind == "meta" and intent.action == "undo" and isinstance(text, str) and _NO_UNDO.search(text):
+            raise _no_undo_error(text)
+        if isinstance(text, str) and text.rstrip().endswith("?") and _amount_alone(text, intent):
+            raise self._asked_amount(text, intent)
+        return intent
+
+    def _asked_amount(self, text: str, intent: Intent) -> ParseError:
+        """"a lot?", «¿mucho?»: an amount alone asked as a question is asked back (the amount with
+        its comparative, "a lot more", as the candidate), never acted on."""
+        said = collapse(normalise(without_tag_question(text)))
+        shown = f"¿{said}?" if intent.lang == "es" else f"{said}?"
+        more = f"{said} {'más' if intent.lang == 'es' else 'more'}"
+        err = ParseError(
+            f"'{shown}' is asked as a question, so nothing was done: say '{more}' to repeat the last "
+            "correction by that much.",
+            f"«{shown}» es una pregunta, así que no se ha hecho nada: di «{more}» para repetir la "
+            "última corrección en esa medida.", lang=intent.lang)
+        try:
+            meant = self.parse_exact(more)
+        except ParseError:
+            return err
+        if meant == intent:
+            err.candidate = Candidate(more, meant, spelling.distance(normalise(text), more))
+        return err
 
     def _read_text(self, text: str, fallback: bool) -> Intent:
         if not isinstance(text, str):
@@ -189,6 +237,9 @@ class Parser:
                 return intent
         thanked = next((a for r in readings if not r.respelt and (a := self._bare_thanks(r))), None)
         if thanked is not None:       # "thanks a lot": the grammar takes no thanks after a bare amount
+            approved = self._approval_before_thanks(text)
+            if approved is not None:
+                return approved
             raise _thanks_error(text, thanked.lang)
         if fallback and (retracts(tokens := tokenise(text)) or _negated(tokens)):
             fallback = False     # "move it left, jk": taken back; "doan move it left": a negation the
@@ -209,6 +260,9 @@ class Parser:
                 found = self.nearest(norm, err.suggestion, clauses=text)
             err.candidate = found or self._spelled(norm, err.suggestion)
             if err.candidate is not None and _thanked_amount(norm, err.candidate):
+                approved = self._approval_before_thanks(text)
+                if approved is not None:
+                    return approved
                 raise _thanks_error(text, err.candidate.intent.lang)   # "thanks a bunch" is not asked as "a lot"
         raise err
 
@@ -273,6 +327,21 @@ class Parser:
             if intent.kind in ("command", "meta") or first_part_ok:
                 return intent
         return None
+
+    def _approval_before_thanks(self, text: str) -> Intent | None:
+        """"ok, thanks a lot", «vale, muchas gracias»: the approval set apart before the thanks (as
+        "okay thanks a lot" already approves), when the words before the last mark ahead of the
+        first thanks word parse as one; else None."""
+        tokens = tokenise(text)
+        first = next((i for i, t in enumerate(tokens) if is_word(t) and fold(t.lower()) in THANKS), None)
+        cut = max((i for i in range(first or 0) if not is_word(tokens[i])), default=None)
+        if cut is None or not any(is_word(t) for t in tokens[:cut]):
+            return None
+        try:
+            intent = self._parse(normalise(join(tokens[:cut])))
+        except (UnexpectedInput, _Refused):
+            return None
+        return intent if intent.kind == "approval" else None
 
     def _bare_thanks(self, reading: Reading) -> Intent | None:
         """The bare amount `reading` is, when it left a thanks out and its text alone is what the
