@@ -254,6 +254,15 @@ STEP_GLOSSES_ES = {Op.OPEN: "abrir la pinza", Op.CLOSE: "cerrar la pinza", Op.WA
 NOUNS: dict[str, tuple[tuple[str, str], tuple[str, str]]] = {
     "task": (("task", "tasks"), ("tarea", "tareas")),
     "operator": (("operator", "operators"), ("operador", "operadores")),
+    # the report's counts (fbcli/report)
+    "user": (("user", "users"), ("usuario", "usuarios")),
+    "key": (("task key", "task keys"), ("tarea", "tareas")),
+    "execution": (("execution", "executions"), ("ejecución", "ejecuciones")),
+    "event": (("event", "events"), ("evento", "eventos")),
+    "correction": (("correction", "corrections"), ("corrección", "correcciones")),
+    "approved": (("approved", "approved"), ("aprobada", "aprobadas")),
+    "undone": (("undone", "undone"), ("deshecha", "deshechas")),
+    "reset": (("reset", "resets"), ("reinicio", "reinicios")),
 }
 
 # A task with its arguments as the object of "to …" / «para …»: "put the cube in the box".
@@ -274,8 +283,8 @@ def quote(text: str, lang: str) -> str:
     return f"«{text}»" if lang == "es" else f"'{text}'"
 
 
-def count(n: int, noun: str, lang: str) -> str:
-    """"1 task" / "3 tasks", «1 tarea» / «3 tareas»."""
+def count(n: int | str, noun: str, lang: str) -> str:
+    """"1 task" / "3 tasks", «1 tarea» / «3 tareas»; a count that is no number ("?") takes the plural."""
     en, es = NOUNS[noun]
     one, many = es if lang == "es" else en
     return f"{n} {one if n == 1 else many}"

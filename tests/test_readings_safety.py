@@ -10,7 +10,7 @@ from fake_robot import FakeRobot
 from fbcli.language import ParseError, Parser
 from fbcli.language.intent import Amount, Correction
 from fbcli.language.summary import summary
-from fallback_shared import assert_never_acts, assert_same
+from fallback_shared import assert_asks, assert_never_acts, assert_same
 
 
 @pytest.fixture(scope="module")
@@ -327,3 +327,26 @@ def test_a_thanks_with_no_approval_before_it_is_still_refused(parser, said):
     with pytest.raises(ParseError) as e:
         parser.parse(said)
     assert "is a thanks" in e.value.message("en")
+
+
+# The word-table fold (session 8) changed three asked-about candidates; each kept on purpose
+# (docs/language.md, "one owner per word table"): pinned here.
+@pytest.mark.parametrize("typed,asked", [
+    # «una jartá» is «muchísimo» (level 5) in the readings and the writers' sets; the search's own copy
+    # had said «un montón» (4): the two now agree
+    ("mué velo una jarta a la izquierda", "muévelo muchísimo a la izquierda"),
+    # Jamaican "weh" (typed "weigh") is "away": refused before, now asked as what it means
+    ("move di ting weigh from me", "move away from me"),
+    # the same intent (level 4) asked in the grammar's own words, not the hedge word "bunch"
+    ("move it a bunch lef", "move it a lot left"),
+])
+def test_the_folds_changed_candidates_are_pinned(parser, typed, asked):
+    assert_asks(parser, typed, asked)
+
+
+def test_the_large_amount_words_take_no_parameter():
+    """lexicon.amount_words had a `large` flag never passed as False (which gave an empty set)."""
+    import inspect
+    from fbcli.language import lexicon
+    assert not inspect.signature(lexicon.amount_words).parameters
+    assert {"mazo", "plenty"} <= lexicon.amount_words()

@@ -353,3 +353,11 @@ def test_counts_are_said_in_the_number_they_take_not_as_word_s():
     assert summary_sentence(one["summary"][0], "es").startswith("eve: 1 ejecución, 1 corrección; ")
     assert summary_sentence(one["summary"][0], "es").endswith("1 aprobada, 0 deshechas, 2 reinicios")
     assert summary_sentence(one["summary"][0], "en").endswith("1 approved, 0 undone, 2 resets")
+
+
+def test_the_reports_counts_are_the_messages_counts():
+    """One counting function and one noun table (fbcli.messages): the report had its own copy."""
+    from fbcli import messages
+    from fbcli.report import labels
+    assert not hasattr(labels, "counted") and not hasattr(labels, "COUNTED")
+    assert messages.count(3, "execution", "es") == "3 ejecuciones" and messages.count("?", "event", "en") == "? events"

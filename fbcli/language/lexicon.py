@@ -446,10 +446,11 @@ AMOUNT_HEDGES = {
 _LARGE_HEDGES = frozenset({"a lot", "a whole lot", "mucho", "muchísimo"})
 
 
-def amount_words(large: bool) -> frozenset[str]:
-    """The single amount words of `AMOUNT_HEDGES` whose hedge is large (`large`) or not."""
+def amount_words() -> frozenset[str]:
+    """The single amount words of `AMOUNT_HEDGES` whose hedge is large ("bunch", «mazo»; slots.py's
+    large sizes: every single word there is one)."""
     return frozenset(w for table in AMOUNT_HEDGES.values() for w, hedge in table.items()
-                     if " " not in w and (hedge in _LARGE_HEDGES) == large)
+                     if " " not in w and hedge in _LARGE_HEDGES)
 
 
 def _respell_table(text: str) -> dict[str, tuple[str, ...]]:

@@ -84,7 +84,7 @@ _SMALL = {"little", "bit", "slightly", "wee", "touch", "smidge", "smidgen", "tad
           "hair", "somewhat", "poco", "poquito", "pelín", "pelin", "pizca", "tantito"}
 _TINY = {"tiny", "minimal", "minimally", "teeny", "poquitín", "poquitin", "pelito"}
 _LARGE = {"much", "lot", "lots", "loads", "way", "heaps", "considerably", "mucho", "harto",
-          "bastante", "montón", "monton", "ton", "tonnes", "heap", "bunch", "nuff"} | lexicon.amount_words(True)
+          "bastante", "montón", "monton", "ton", "tonnes", "heap", "bunch", "nuff"} | lexicon.amount_words()
 # Words that carry nothing for the robot: courtesy, pronouns, modals, moving verbs, articles.
 _FRAMING = frozenset("""
 a an the it this that thing one now then please kindly could would can will you your i i'm i'd we

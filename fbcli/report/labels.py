@@ -35,27 +35,6 @@ LABELS = {
                  "(mediana); primera sin ninguna: {clean}; {ok}, {undone}, {resets}"),
 }
 
-# Counted words: (English one, many), (Spanish one, many) -- "1 execution", "3 ejecuciones".
-COUNTED = {
-    "user": (("user", "users"), ("usuario", "usuarios")),
-    "key": (("task key", "task keys"), ("tarea", "tareas")),
-    "execution": (("execution", "executions"), ("ejecución", "ejecuciones")),
-    "event": (("event", "events"), ("evento", "eventos")),
-    "correction": (("correction", "corrections"), ("corrección", "correcciones")),
-    "approved": (("approved", "approved"), ("aprobada", "aprobadas")),
-    "undone": (("undone", "undone"), ("deshecha", "deshechas")),
-    "reset": (("reset", "resets"), ("reinicio", "reinicios")),
-}
-
-
-def counted(n, word: str, lang: str) -> str:
-    """`n` and `word` (a key of COUNTED) in the number it takes: "1 execution", "0 ejecuciones"; a
-    count that is no number ("?") takes the plural."""
-    en, es = COUNTED[word]
-    one, many = es if lang == "es" else en
-    return f"{n} {one if n == 1 else many}"
-
-
 def label(key: str, lang: str, **kw) -> str:
     """The report's word or sentence `key` in `lang`, formatted with `kw`."""
     en, es = LABELS[key]

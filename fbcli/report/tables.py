@@ -5,9 +5,9 @@ from __future__ import annotations
 from typing import Any
 
 from fbcli.domain import FAMILY_ES, RULES_ES
-from fbcli.messages import param_label
+from fbcli.messages import count, param_label
 from fbcli.report.document import key_label, rows_of, users_of
-from fbcli.report.labels import counted, label
+from fbcli.report.labels import label
 
 Table = tuple[list[str], list[list[str]]]
 Series = list[tuple[str, list[float | None]]]
@@ -35,11 +35,11 @@ def summary_table(doc: dict[str, Any], lang: str, *, full: bool = True) -> Table
 
 def summary_sentence(s: dict[str, Any], lang: str) -> str:
     """One summary row in words."""
-    return label("sentence", lang, user=s["user"], runs=counted(s["executions"], "execution", lang),
-                 corr=counted(s["corrections"], "correction", lang),
+    return label("sentence", lang, user=s["user"], runs=count(s["executions"], "execution", lang),
+                 corr=count(s["corrections"], "correction", lang),
                  first=num(s["median_first"]), later=num(s["median_later"]),
-                 clean=num(s["first_without_correction"]), ok=counted(s["approved"], "approved", lang),
-                 undone=counted(s["undone"], "undone", lang), resets=counted(s["resets"], "reset", lang))
+                 clean=num(s["first_without_correction"]), ok=count(s["approved"], "approved", lang),
+                 undone=count(s["undone"], "undone", lang), resets=count(s["resets"], "reset", lang))
 
 
 def key_sentences(doc: dict[str, Any], task: str, akey: str, lang: str) -> list[str]:

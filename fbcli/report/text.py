@@ -5,9 +5,10 @@ from __future__ import annotations
 import textwrap
 from typing import Any
 
+from fbcli.messages import count
 from fbcli.plots import series_plot
 from fbcli.report.document import key_label, rows_of, task_keys
-from fbcli.report.labels import counted, label
+from fbcli.report.labels import label
 from fbcli.report.tables import (Table, execution_table, key_plots, key_sentences, measure_table,
                                  method_table, summary_table)
 
@@ -54,9 +55,9 @@ def render(doc: dict[str, Any], *, width: int = 80, ascii: bool = False, lang: s
     if not doc["executions"]:
         users = doc["filters"].get("users") or []
         return lines + [label("empty", lang, which=(" (" + ", ".join(users) + ")") if users else "")]
-    lines.append(label("overview", lang, users=counted(len(doc["users"]), "user", lang),
-                       keys=counted(len(keys), "key", lang), runs=counted(len(doc["executions"]), "execution", lang),
-                       events=counted(doc.get("events", "?"), "event", lang)))
+    lines.append(label("overview", lang, users=count(len(doc["users"]), "user", lang),
+                       keys=count(len(keys), "key", lang), runs=count(len(doc["executions"]), "execution", lang),
+                       events=count(doc.get("events", "?"), "event", lang)))
     lines += ["", label("summary", lang)] + lines_of(summary_table(doc, lang, full=False))
     lines += [""] + textwrap.wrap(label("median_note", lang), width)
     if len(doc["methods"]) > 1:

@@ -40,11 +40,13 @@ def no_recorder() -> VoiceError:
         "alsa-utils (`arecord`), p. ej. apt-get install sox. Sin él, usa `fbcli listen --wav FICHERO`.")
 
 
-def no_device(detail: str) -> VoiceError:
+def no_device(detail: str, detail_es: str | None = None) -> VoiceError:
+    """`detail`: what went wrong, in English; `detail_es` in Spanish (default: `detail`, the
+    recorder's own words)."""
     return VoiceError(
         f"no sound input device could be opened ({detail}). Connect a microphone (or check the ALSA/"
         "PulseAudio default source); meanwhile type, or use `fbcli listen --wav FILE`.",
-        f"no se pudo abrir ningún dispositivo de entrada de sonido ({detail}). Conecta un micrófono "
+        f"no se pudo abrir ningún dispositivo de entrada de sonido ({detail_es or detail}). Conecta un micrófono "
         "(o revisa la fuente por defecto de ALSA/PulseAudio); mientras tanto, escribe o usa "
         "`fbcli listen --wav FICHERO`.")
 
@@ -75,7 +77,8 @@ class Recorder:
         detail = (self.proc.stderr.read() or b"").decode(errors="replace").strip().splitlines()
         self._finish(self.proc)
         self.proc = None
-        raise no_device(detail[-1] if detail else f"{self.argv[0]} exited")
+        raise no_device(detail[-1] if detail else f"{self.argv[0]} exited",
+                        detail[-1] if detail else f"{self.argv[0]} terminó")
 
     def probe(self, wait_s: float = PROBE_WAIT_S) -> None:
         """Check the device once: start the recorder and wait until it delivers sound or exits (no
@@ -90,7 +93,8 @@ class Recorder:
             if self.proc.poll() is not None:
                 self._died()
             self.stop()
-            raise no_device(f"{self.argv[0]} gave no sound for {wait_s:g} s")
+            raise no_device(f"{self.argv[0]} gave no sound for {wait_s:g} s",
+                            f"{self.argv[0]} no dio sonido en {wait_s:g} s")
         self.stop()
 
     @staticmethod
