@@ -230,19 +230,25 @@ def test_a_comparative_of_the_users_own_keeps_its_thanks_in_either_language(pars
     assert parser.parse(said).elliptical
 
 
-def test_a_mixed_language_thanks_then_yes_moves_nothing(tmp_path):
+@pytest.fixture
+def session(tmp_path):
+    """A session on the fake robot after "a bit to the left", and the cube's x then."""
     s, robot, db = _session(tmp_path)
     try:
-        s.handle("put the cube on the shelf")
-        x = s.handle("a bit to the left").to_json()["robot"]["object_position"][0]
-        t = s.handle("a lot, gracias")
-        assert not t.ok and s.pending is None and "is a thanks" in t.message
-        t = s.handle("yes")
-        moved = t.to_json()["robot"]
-        assert moved is None or moved["object_position"][0] == x
+        s.handle("put the cube in the middle of the table")
+        yield s, s.handle("a bit to the left").to_json()["robot"]["object_position"][0]
     finally:
         robot.close()
         db.close()
+
+
+@pytest.mark.parametrize("said", ["a lot, gracias", "mucho, thanks"])
+def test_a_mixed_language_thanks_then_yes_moves_nothing(session, said):
+    s, x = session
+    t = s.handle(said)
+    assert not t.ok and s.pending is None and ("is a thanks" in t.message or "agradecimiento" in t.message)
+    moved = s.handle("yes").to_json()["robot"]
+    assert moved is None or moved["object_position"][0] == x
 
 
 @pytest.mark.parametrize("said", ["pon la música, no, a la izquierda, gracias", "play some music, no, left, thanks"])
@@ -301,18 +307,12 @@ def test_a_request_asked_as_a_question_still_acts(parser, said):
     assert parser.parse(said).kind == "correction"
 
 
-def test_an_asked_amount_moves_only_after_a_yes(tmp_path):
-    s, robot, db = _session(tmp_path)
-    try:
-        s.handle("put the cube in the middle of the table")
-        x0 = s.handle("a bit to the left").to_json()["robot"]["object_position"][0]
-        t = s.handle("a lot?")
-        assert s.pending is not None and s.pending.text == "a lot more" and t.to_json()["robot"] is None
-        t = s.handle("yes")
-        assert t.ok and t.to_json()["robot"]["object_position"][0] < x0
-    finally:
-        robot.close()
-        db.close()
+def test_an_asked_amount_moves_only_after_a_yes(session):
+    s, x = session
+    t = s.handle("a lot?")
+    assert s.pending is not None and s.pending.text == "a lot more" and t.to_json()["robot"] is None
+    t = s.handle("yes")
+    assert t.ok and t.to_json()["robot"]["object_position"][0] < x
 
 
 @pytest.mark.parametrize("said,lang", [("ok, thanks a lot", "en"), ("okay thanks a lot", "en"),
