@@ -124,8 +124,8 @@ def test_the_structural_rules_never_raise_nor_propose_what_the_grammar_rejects(p
     ("a bit too far to the right ar", "a bit too far to the right"),
 ])
 def test_an_aside_of_unknown_words_or_particles_is_left_out(parser, typed, proposed):
-    c = _candidate(parser, typed)
-    assert c is not None and c.text == proposed and parser.parse_exact(c.text) == c.intent
+    # asked about, or (the grammar's session-8 classes: particles, obligation, "already") read exactly
+    assert_asks_or_understands(parser, typed, proposed)
 
 
 @pytest.mark.parametrize("text", ["play some music, shame", "more to the left, lfet", "tell me a joke, shame",
