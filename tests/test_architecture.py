@@ -217,8 +217,11 @@ def test_the_architecture_lists_every_module_once_with_one_line_each():
     listed = re.findall(r"^((?:fbcli|taskdb)/\S+\.py) +(\S.*)$", _section("Modules, one line each"), re.M)
     names = [path for path, _ in listed]
     assert len(names) == len(set(names)), [n for n in names if names.count(n) > 1]
-    assert set(names) == _source_files(), {"listed, not in the tree": sorted(set(names) - _source_files()),
-                                            "in the tree, not listed": sorted(_source_files() - set(names))}
+    assert set(names) == _source_files(), (
+        "docs/architecture.md, 'Modules, one line each': give each new module its line (path, then what it "
+        "holds), drop the lines of modules that went",
+        {"listed, not in the tree": sorted(set(names) - _source_files()),
+         "in the tree, not listed": sorted(_source_files() - set(names))})
 
 
 def test_every_file_and_module_the_architecture_names_exists():
