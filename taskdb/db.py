@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from typing import Any, Iterator
 
 from fbcli.errors import TaskDBError
+from fbcli.sanitise import visible
 
 from taskdb import backends
 from taskdb import validate as v
@@ -325,9 +326,9 @@ class TaskDB:
         with self.transaction():
             row = self._find_user(name)
             if row is None:
-                raise TaskDBError(f"There is no user {name!r} in this task database; nothing was changed.",
-                                  f"No hay ningún usuario {name!r} en esta base de datos de tareas; no se ha "
-                                  "cambiado nada.")
+                raise TaskDBError(f"There is no user '{visible(name)}' in this task database; nothing was changed.",
+                                  f"No hay ningún usuario «{visible(name)}» en esta base de datos de tareas; no se "
+                                  "ha cambiado nada.")
             uid, old = row
             self._uid(uid, create=False)                  # locked: no station teaches it meanwhile
             other = self._conn.execute("SELECT id, name FROM users WHERE (name = ? OR key = ?) AND id != ?",
@@ -651,8 +652,8 @@ class TaskDB:
         with self._guard():
             row = self._find_user(user)
             if row is None:
-                raise TaskDBError(f"There is no user {user!r} in this task database.",
-                                  f"No hay ningún usuario {user!r} en esta base de datos de tareas.")
+                raise TaskDBError(f"There is no user '{visible(user)}' in this task database.",
+                                  f"No hay ningún usuario «{visible(user)}» en esta base de datos de tareas.")
             uid, name = row
             params = self._conn.execute("SELECT task, args_key, param, model, value, updated FROM learned"
                                         " WHERE user_id = ?", (uid,)).fetchall()

@@ -287,7 +287,11 @@ def test_the_command_line_report_json_and_its_refusals(tmp_path, run_fbcli):
     assert p.returncode == 0 and "Ana" in p.stdout and "corrections per execution" in p.stdout
     for args, en, es in [(("--user", "zoe"), "There is no user 'zoe'", "No hay ningún usuario «zoe»"),
                          (("--task", "fly"), "There is no task 'fly'", "No hay ninguna tarea «fly»"),
-                         (("--since", "yesterday"), "is not a date", "no es una fecha")]:
+                         (("--since", "yesterday"), "is not a date", "no es una fecha"),
+                         # hostile names are spelt as everywhere else ('<U+202E>', '^['), not as Python's repr
+                         (("--user", "O'Brien\u202e"), "There is no user 'O'Brien<U+202E>'",
+                          "No hay ningún usuario «O'Brien<U+202E>»"),
+                         (("--task", "a\x1b[2J"), "There is no task 'a^[[2J'", "No hay ninguna tarea «a^[[2J»")]:
         p = run_fbcli("report", *args)
         assert p.returncode == 2 and en in p.stderr and "Traceback" not in p.stderr, p.stderr
         p = run_fbcli("--lang", "es", "report", *args)

@@ -223,3 +223,13 @@ def test_a_file_that_cannot_be_read_is_said_in_spanish_too(run_fbcli, tmp_path):
     assert "No such file" not in r.stderr and "Traceback" not in r.stderr
     from fbcli.transfer import _os_reason
     assert _os_reason(OSError(5, "Input/output error")) == ("Input/output error", "Input/output error (en inglés)")
+
+
+def test_an_unknown_user_is_named_as_fbcli_names_outside_text(run_fbcli):
+    """export and rename-user named a missing user with Python's repr ('\\u202eevil', "O'Brien" in
+    double quotes, Spanish with ASCII quotes): now as every other message spells it."""
+    assert run_fbcli("db", "migrate").returncode == 0
+    r = run_fbcli("export", "--user", "O'Brien\u202e")
+    assert r.returncode == 2 and "There is no user 'O'Brien<U+202E>' in this task database." in r.stderr, r.stderr
+    r = run_fbcli("--lang", "es", "db", "rename-user", "a\x1b[2Jb", "c")
+    assert r.returncode == 2 and "No hay ningún usuario «a^[[2Jb»" in r.stderr, r.stderr

@@ -11,6 +11,7 @@ from fbcli.config import database
 from fbcli.errors import FbcliError, TaskDBError
 from fbcli.migration_notes import say_migration_notes
 from fbcli.render import can_encode, to_ascii
+from fbcli.sanitise import visible
 from fbcli.report.document import build
 from fbcli.report.html import render_html
 from fbcli.report.text import render
@@ -25,8 +26,8 @@ def parse_since(text: str) -> float:
     try:
         when = datetime.fromisoformat(text.strip())
     except ValueError:
-        raise TaskDBError(f"--since {text!r} is not a date: write it as YYYY-MM-DD or 'YYYY-MM-DD HH:MM'.",
-                          f"--since «{text}» no es una fecha: escríbela como AAAA-MM-DD o "
+        raise TaskDBError(f"--since '{visible(text)}' is not a date: write it as YYYY-MM-DD or 'YYYY-MM-DD HH:MM'.",
+                          f"--since «{visible(text)}» no es una fecha: escríbela como AAAA-MM-DD o "
                           "«AAAA-MM-DD HH:MM».") from None
     return when.timestamp()
 
@@ -45,9 +46,9 @@ def _users(db, names: list[str] | None) -> list[str] | None:
     for name in names:
         found = db.user_name(name)
         if found is None:
-            others = ", ".join(db.users()) or "—"
-            raise TaskDBError(f"There is no user {name!r} in {db.path} (users: {others}).",
-                              f"No hay ningún usuario «{name}» en {db.path} (usuarios: {others}).")
+            others = visible(", ".join(db.users()) or "—")
+            raise TaskDBError(f"There is no user '{visible(name)}' in {visible(db.path)} (users: {others}).",
+                              f"No hay ningún usuario «{visible(name)}» en {visible(db.path)} (usuarios: {others}).")
         if found not in known:
             known.append(found)
     return known
@@ -56,8 +57,8 @@ def _users(db, names: list[str] | None) -> list[str] | None:
 def _task(db, task: str | None) -> str | None:
     if task is not None and task not in db.library.tasks:
         names = ", ".join(sorted(db.library.tasks))
-        raise TaskDBError(f"There is no task {task!r} (tasks: {names}).",
-                          f"No hay ninguna tarea «{task}» (tareas: {names}).")
+        raise TaskDBError(f"There is no task '{visible(task)}' (tasks: {names}).",
+                          f"No hay ninguna tarea «{visible(task)}» (tareas: {names}).")
     return task
 
 
