@@ -376,9 +376,10 @@ def test_a_correction_at_the_edge_already_says_so_and_not_moved_by_zero(make_ses
     assert s.handle("put the screwdriver on the shelf").ok
     first = s.handle("10 m to the left")
     assert first.ok and first.message.startswith("Moved place x by -") and "That is the edge of the shelf" in first.message
-    again = s.handle("50 cm to the left")
-    assert again.ok and again.message.startswith(
-        "I am at the edge of the shelf already: place x stays at +0.600 m; the function is now centred at")
+    again = s.handle("50 cm to the left")        # nothing to move: refused, nothing learned (tests/test_place_limits.py)
+    assert not again.ok and again.message == (
+        "The screwdriver is at the edge of the shelf already (place x +0.600 m): it cannot go further that way. "
+        "Nothing moved and nothing was learned.")
     assert "+0.0 cm" not in again.message and "That is the edge" not in again.message
     es = s.handle("mucho más a la izquierda")
-    assert es.message.startswith("Ya estoy en el borde de la estantería: la x del lugar se queda en +0.600 m;")
+    assert es.message.startswith("Ya está el destornillador en el borde de la estantería (la x del lugar en +0.600 m):")
