@@ -498,6 +498,9 @@ class Session:
         run = self.run
         spec, model, value = run.specs[name], run.models[name], run.values[name]
         amount = self._amount(c, name)
+        if spec.at_edge(value, c.direction):     # at its limit already: nothing changes, nothing is learned
+            return self._turn(text, lang, say("accuracy_at_limit." + ("high" if c.direction > 0 else "low"), lang,
+                                              param=name, world=world_text(spec, value)), ok=False, intent=c)
         upd = self._persist(name, "accuracy", text, c, value, lambda m: accuracy_feedback(
             m, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules))
         run.values[name], run.models[name] = upd.value, upd.model

@@ -40,6 +40,11 @@ MESSAGES: dict[str, tuple[str, str]] = {
                       "nada ni se ha aprendido nada."),
     "accuracy": ("{Param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
                  "{Param} queda en {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
+    "accuracy_at_limit.high": ("{Param} is at its highest already ({world}): nothing changed and nothing was "
+                               "learned.",
+                               "{Param} ya está al máximo ({world}): no ha cambiado nada ni se ha aprendido nada."),
+    "accuracy_at_limit.low": ("{Param} is at its lowest already ({world}): nothing changed and nothing was learned.",
+                              "{Param} ya está al mínimo ({world}): no ha cambiado nada ni se ha aprendido nada."),
     "as_taught": ("(as you taught me: {params})", "(como me enseñaste: {params})"),
     "from_lab.one": ("(starting from what 1 other operator taught: {params})",
                      "(empiezo por lo que enseñó otro operador: {params})"),

@@ -97,6 +97,12 @@ class ParamSpec:
             return hi, True
         return float(x), False
 
+    def at_edge(self, x: float, direction: int, tol: float = 1e-4) -> bool:
+        """True when x is at the domain's edge on the side `direction` points to (within `tol`,
+        normalised): a correction that way can change nothing."""
+        lo, hi = self.domain
+        return x >= hi - tol if direction > 0 else x <= lo + tol
+
     def to_dict(self) -> dict[str, Any]:
         return {"name": self.name, "world_lo": self.world_lo, "world_hi": self.world_hi, "unit": self.unit,
                 "constants": list(self.constants), "shrink": self.shrink, "floor": self.floor,
