@@ -10,7 +10,7 @@ from fake_robot import FakeRobot
 from fbcli.language import ParseError, Parser
 from fbcli.language.intent import Amount, Correction
 from fbcli.language.summary import summary
-from fallback_shared import assert_never_acts, assert_same
+from fallback_shared import assert_asks, assert_never_acts, assert_same
 
 
 @pytest.fixture(scope="module")
@@ -230,19 +230,25 @@ def test_a_comparative_of_the_users_own_keeps_its_thanks_in_either_language(pars
     assert parser.parse(said).elliptical
 
 
-def test_a_mixed_language_thanks_then_yes_moves_nothing(tmp_path):
+@pytest.fixture
+def session(tmp_path):
+    """A session on the fake robot after "a bit to the left", and the cube's x then."""
     s, robot, db = _session(tmp_path)
     try:
-        s.handle("put the cube on the shelf")
-        x = s.handle("a bit to the left").to_json()["robot"]["object_position"][0]
-        t = s.handle("a lot, gracias")
-        assert not t.ok and s.pending is None and "is a thanks" in t.message
-        t = s.handle("yes")
-        moved = t.to_json()["robot"]
-        assert moved is None or moved["object_position"][0] == x
+        s.handle("put the cube in the middle of the table")
+        yield s, s.handle("a bit to the left").to_json()["robot"]["object_position"][0]
     finally:
         robot.close()
         db.close()
+
+
+@pytest.mark.parametrize("said", ["a lot, gracias", "mucho, thanks"])
+def test_a_mixed_language_thanks_then_yes_moves_nothing(session, said):
+    s, x = session
+    t = s.handle(said)
+    assert not t.ok and s.pending is None and ("is a thanks" in t.message or "agradecimiento" in t.message)
+    moved = s.handle("yes").to_json()["robot"]
+    assert moved is None or moved["object_position"][0] == x
 
 
 @pytest.mark.parametrize("said", ["pon la música, no, a la izquierda, gracias", "play some music, no, left, thanks"])
@@ -267,3 +273,80 @@ def test_one_thanks_table():
         spelling = next(line for line in grammar.splitlines() if line.startswith(terminal + ":"))
         word = spelling.split('"')[1]
         assert fold(word) in edges.THANKS or word == "you", terminal
+
+
+# Negations and questions that acted (review): "no undo" is no undo, "a lot?" is asked back, and an
+# approval set apart before a thanks approves as it does without the comma.
+@pytest.mark.parametrize("said", ["no undo", "no undo that", "No undo please"])
+def test_no_undo_with_no_mark_is_not_an_undo(parser, said):
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    assert e.value.candidate is None and "do not undo" in e.value.message("en")
+    assert "deshaz" in e.value.message("es")
+
+
+@pytest.mark.parametrize("said", ["no, undo", "undo", "undo?", "no deshaz", "¿deshacer?"])
+def test_an_undo_set_apart_or_asked_still_undoes(parser, said):
+    """Chosen: "undo?" undoes (someone who types it means it; the undo is itself a step to correct)."""
+    intent = parser.parse(said)
+    assert intent.kind == "meta" and intent.action == "undo"
+
+
+@pytest.mark.parametrize("said,asked", [("a lot?", "a lot more"), ("mucho?", "mucho más"), ("¿mucho?", "mucho más"),
+                                        ("a bit?", "a bit more"), ("a lot, right?", "a lot more"),
+                                        ("un montón?", "un montón más")])
+def test_an_amount_alone_asked_as_a_question_is_asked_back(parser, said, asked):
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    c = e.value.candidate
+    assert c is not None and c.text == asked and c.intent == parser.parse_exact(said.strip("¿?").split(",")[0])
+
+
+@pytest.mark.parametrize("said", ["a bit more?", "more?", "2 cm?", "left?", "the other way?", "a lot"])
+def test_a_request_asked_as_a_question_still_acts(parser, said):
+    assert parser.parse(said).kind == "correction"
+
+
+def test_an_asked_amount_moves_only_after_a_yes(session):
+    s, x = session
+    t = s.handle("a lot?")
+    assert s.pending is not None and s.pending.text == "a lot more" and t.to_json()["robot"] is None
+    t = s.handle("yes")
+    assert t.ok and t.to_json()["robot"]["object_position"][0] < x
+
+
+@pytest.mark.parametrize("said,lang", [("ok, thanks a lot", "en"), ("okay thanks a lot", "en"),
+                                       ("perfect, thanks a lot", "en"), ("vale, muchas gracias", "es")])
+def test_an_approval_with_thanks_approves_with_or_without_a_comma(parser, said, lang):
+    intent = parser.parse(said)
+    assert intent.kind == "approval" and intent.lang == lang
+
+
+@pytest.mark.parametrize("said", ["thanks a lot", "ok, a lot, thanks"])
+def test_a_thanks_with_no_approval_before_it_is_still_refused(parser, said):
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    assert "is a thanks" in e.value.message("en")
+
+
+# The word-table fold (session 8) changed three asked-about candidates; each kept on purpose
+# (docs/language.md, "one owner per word table"): pinned here.
+@pytest.mark.parametrize("typed,asked", [
+    # «una jartá» is «muchísimo» (level 5) in the readings and the writers' sets; the search's own copy
+    # had said «un montón» (4): the two now agree
+    ("mué velo una jarta a la izquierda", "muévelo muchísimo a la izquierda"),
+    # Jamaican "weh" (typed "weigh") is "away": refused before, now asked as what it means
+    ("move di ting weigh from me", "move away from me"),
+    # the same intent (level 4) asked in the grammar's own words, not the hedge word "bunch"
+    ("move it a bunch lef", "move it a lot left"),
+])
+def test_the_folds_changed_candidates_are_pinned(parser, typed, asked):
+    assert_asks(parser, typed, asked)
+
+
+def test_the_large_amount_words_take_no_parameter():
+    """lexicon.amount_words had a `large` flag never passed as False (which gave an empty set)."""
+    import inspect
+    from fbcli.language import lexicon
+    assert not inspect.signature(lexicon.amount_words).parameters
+    assert {"mazo", "plenty"} <= lexicon.amount_words()
