@@ -31,21 +31,12 @@ def main() -> int:
     import fbcli.language as language
     if not language.__file__.startswith(root):
         raise SystemExit(f"fbcli imported from {language.__file__}, not {root}")
-    sys.path[1:1] = [str(HERE / "bench"), str(HERE / "tests")]
-    import paraphrase
-    import paraphrase_table
-    from fbcli.language import ParseError, Parser
+    sys.path[1:1] = [str(HERE / "bench")]
+    from parse import _failing                  # bench/parse.py's set, from this checkout's tables
 
+    from fbcli.language import ParseError, Parser
     parser = Parser()
-    rows = paraphrase_table.rows()
-    texts = [r.text for r in rows] + [t for t, _ in paraphrase.near_misses(rows)] + \
-        [t for _, t in paraphrase.out_of_domain()]
-    failing = []
-    for t in texts:
-        try:
-            parser.parse_exact(t)
-        except ParseError:
-            failing.append(t)
+    failing = _failing(parser)
     wall, cpu = [], []
     for u in failing:
         t0, c0 = time.perf_counter_ns(), time.thread_time_ns()

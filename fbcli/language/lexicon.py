@@ -294,7 +294,7 @@ dat that | dhat that | dis this | dere there | deh there | den then
 wid with | wit with | wiv with | wi with | widda with | tink think | ting thing
 mi me | yuh you | ye you | youse you | yous you | y'all you | yall you | ya'll you | unu you
 yer your | yuh's your | fi to | tae to | tuh to | inna in | pon on | upon on | an and | nd and
-'n' and | an' and | 'n and | tek take | mek make | gi give | gie give | giz give | gies give
+'n' and | 'n and | tek take | mek make | gi give | gie give | giz give | gies give
 lef left | lft left | lerft left | rigt right | rigth right
 ryt right | rait right | dung down | doon down | dwn down | doun down | op up | upp up | likkle little
 lickle little | likle little | lil' little | li'l little | ickle little | tiddly tiny | liddle little
@@ -317,7 +317,7 @@ ye've you've | ye're you're | dan than | thoda little | thora little | bahut muc
 jaldi quickly | pleaze please | plez please | pliz please | plis please | pleas please
 izquierda left | derecha right | arriba up | abajo down | despacio slowly | rápido quickly | rapido quickly
 starboard right | mv move | rt right | lekker great | canny really
-o' of | 'ave have | 'av have | tha you | tha's you've | thi your | reyt right
+'ave have | 'av have | tha you | tha's you've | thi your | reyt right
 """,
 
 "es": """
@@ -424,6 +424,8 @@ sin apuro = más despacio | de una = | a ver si = | tú sabes = | ya sabes = | l
 HOMOPHONES = {"write": "right", "rite": "right", "wright": "right", "hire": "higher", "hyer": "higher",
               "lefft": "left", "weigh": "away", "hear": "here", "their": "there", "they're": "there",
               "fore": "forward", "frontwards": "forward", "closeup": "closer"}
+# English words written cut with an apostrophe after them ("o' the table", "wi' it", "an' then")
+ENGLISH_CUTS = {"o": "of", "wi": "with", "an": "and", "fo": "for", "ta": "to", "ov": "of"}
 # Spanish words whose final consonant speakers drop, written with or without an apostrophe
 SPANISH_CUTS = {"pa": "para", "na": "nada", "mu": "muy", "to": "todo", "toa": "toda", "pue": "pues", "ta": "está",
                 "toy": "estoy", "tamos": "estamos", "tá": "está", "tas": "estás", "onde": "donde", "nomá": "nomás"}
@@ -484,7 +486,8 @@ def _phrase_table(text: str) -> dict[tuple[str, ...], tuple[str, ...]]:
 _CUTS_READ_LATER = frozenset({"toa", "toy", "tamos", "onde"})
 VARIETY_SPELLINGS = {lang: {**{w: tuple(t.split()) for w, t in shared.items() if w not in _CUTS_READ_LATER},
                             **_respell_table(_RESPELL[lang])}
-                     for lang, shared in (("en", HOMOPHONES), ("es", SPANISH_CUTS))}     # the varieties' (above)
+                     for lang, shared in (("en", {**HOMOPHONES, **{w + "'": t for w, t in ENGLISH_CUTS.items()}}),
+                                          ("es", SPANISH_CUTS))}     # the varieties' (above)
 RESPELLINGS = {lang: {**VARIETY_SPELLINGS[lang], **{w: tuple(t.split()) for w, t in chat.items()}}
                for lang, chat in (("en", CHAT_EN), ("es", CHAT_ES))}                 # … and chat's
 # … and the chat spellings of one word, as near-synonyms of the search (English first: "k" is "ok")

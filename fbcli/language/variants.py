@@ -45,7 +45,7 @@ _PA = {"l": "al", "cá": "acá", "ca": "acá", "llá": "allá", "lla": "allá", 
 _USTED = frozenset({"usted", "ustedes"})
 _EN_NUMBERS = frozenset("one two three four five six seven eight nine ten eleven twelve fifteen twenty half couple".split())
 # English words written cut with an apostrophe after them ("o' the table", "wi' it", "an' then")
-_EN_CUT = {"o": "of", "wi": "with", "an": "and", "fo": "for", "ta": "to", "ov": "of"}
+_EN_CUT = lexicon.ENGLISH_CUTS
 _GLUED_FIRST = ("a", "to", "the", "more", "too")     # "abit", "alot", "tothe", "moreleft"
 _MANNER = frozenset("fast slow slowly high low far close much hard strong soft tight quick quickly rough big "
                     "little loose gentle near heavy long".split())
