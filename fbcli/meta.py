@@ -163,8 +163,9 @@ def undo(s, text: str, m: Meta, lang: str) -> Steps:
     if back is not None:
         msg += " " + say("undo_room_nearest" if back.outcome == "nearest" else "room_stopped_beside", lang,
                          obj=run.args["object"], other=back.in_the_way, how=shift_text(back.first, back.to, lang))
+    after = say("next_correction" if run.phase == "window" else "next_done", lang)    # what to do now
     return s._turn(text, lang, msg, intent=m, changes=tuple(changes), steps=tuple(steps),
-                   room=back.to_json() if back is not None else None)
+                   room=back.to_json() if back is not None else None, next=after if changes else None)
 
 
 def _reverts_value(run, ev) -> bool:

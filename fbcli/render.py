@@ -260,6 +260,8 @@ def next_hint(turn, lang: str) -> str | None:
     kind = getattr(turn.intent, "kind", None)
     if not turn.ok:
         return None
+    if getattr(turn, "next", None):
+        return turn.next
     if kind == "correction" and turn.changes:
         return say("next_correction", lang)
     if kind == "approval" and turn.changes:

@@ -58,6 +58,7 @@ class Turn:
     understood_as: dict[str, Any] | None = None  # {"text", "intent", "distance"}: a proposal pending
     voice: dict[str, Any] | None = None          # {"heard", "confidence", "outcome"} (voice front end)
     room: dict[str, Any] | None = None           # {"in_the_way", "outcome"[, "draws"]}: something lay at the place
+    next: str | None = None                      # what the operator can do next, when the Session knows it
 
     @property
     def asks(self) -> bool:

@@ -383,3 +383,16 @@ def test_a_correction_at_the_edge_already_says_so_and_not_moved_by_zero(make_ses
     assert "+0.0 cm" not in again.message and "That is the edge" not in again.message
     es = s.handle("mucho más a la izquierda")
     assert es.message.startswith("Ya está el destornillador en el borde de la estantería (la x del lugar en +0.600 m):")
+
+
+def test_after_undo_the_screen_says_what_to_do_next(make_session):
+    """After 'undo' nothing said what one could do next (a correction and OK both end with it):
+    in the feedback window it is to keep, correct or undo again; after the run, a new command."""
+    from fbcli.render import Style, render_turn
+    s = make_session()
+    assert s.handle("put the cube on the shelf").ok and s.handle("more to the left").ok
+    in_window = render_turn(s.handle("undo"), Style(plots="none"))
+    assert in_window[-1] == "Say OK to keep this, correct me again, or undo."
+    assert s.handle("OK").ok
+    done = render_turn(s.handle("undo"), Style(plots="none"))
+    assert done[-1] == "What next? Give me a new command, or say 'repeat'."
