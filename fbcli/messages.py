@@ -20,10 +20,31 @@ MESSAGES: dict[str, tuple[str, str]] = {
               "dispersion {dispersion:.3f}.",
               "He movido {param} {delta_world} hasta {world}; la función queda centrada en {center:.3f}, "
               "dispersión {dispersion:.3f}."),
-    "clipped": ("That is the edge of the {place}: I stopped there.",
-                "Ese es el borde de {place_es}: me he detenido ahí."),
+    "clipped": ("That is the edge of the {place_en}: I stopped there.",
+                "Ese es el borde {de_place_es}: me he detenido ahí."),
+    "clipped.low": ("That is as low as the {obj} goes above the {place_en}: I stopped there.",
+                    "Eso es lo más bajo que va {obj_es} sobre {place_es}: me he detenido ahí."),
+    "clipped.high": ("That is as high as I hold the {obj} above the {place_en}: I stopped there.",
+                     "Eso es lo más alto que sostengo {obj_es} sobre {place_es}: me he detenido ahí."),
+    "at_limit": ("The {obj} is at the edge of the {place_en} already ({param} {world}): it cannot go further that "
+                 "way. Nothing moved and nothing was learned.",
+                 "Ya está {obj_es} en el borde {de_place_es} ({param} en {world}): no puede ir más allá. No se ha "
+                 "movido nada ni se ha aprendido nada."),
+    "at_limit.low": ("The {obj} is as low as it goes above the {place_en} already ({world}). Nothing moved and "
+                     "nothing was learned.",
+                     "Ya está {obj_es} lo más bajo posible sobre {place_es} ({world}). No se ha movido nada ni se "
+                     "ha aprendido nada."),
+    "at_limit.high": ("The {obj} is as high as I hold it above the {place_en} already ({world}). Nothing moved "
+                      "and nothing was learned.",
+                      "Ya está {obj_es} lo más alto que lo sostengo sobre {place_es} ({world}). No se ha movido "
+                      "nada ni se ha aprendido nada."),
     "accuracy": ("{Param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
-                 "{Param} ahora {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
+                 "{Param} queda en {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
+    "accuracy_at_limit.high": ("{Param} is at its highest already ({world}): nothing changed and nothing was "
+                               "learned.",
+                               "{Param} ya está al máximo ({world}): no ha cambiado nada ni se ha aprendido nada."),
+    "accuracy_at_limit.low": ("{Param} is at its lowest already ({world}): nothing changed and nothing was learned.",
+                              "{Param} ya está al mínimo ({world}): no ha cambiado nada ni se ha aprendido nada."),
     "as_taught": ("(as you taught me: {params})", "(como me enseñaste: {params})"),
     "from_lab.one": ("(starting from what 1 other operator taught: {params})",
                      "(empiezo por lo que enseñó otro operador: {params})"),
@@ -89,7 +110,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "undone_plain": ("Undid '{what}': {param} is back to its defaults.",
                      "He deshecho «{what}»: {param} vuelve a sus valores iniciales."),
     "undone_all": ("Undid '{what}': the task's parameters are back to what they were before it.",
-                   "He deshecho «{what}»: los parámetros de la tarea vuelven a como estaban antes."),
+                   "He deshecho «{what}»: los parámetros de la tarea vuelven a estar como antes."),
     "nothing_to_undo": ("There is nothing to undo for this task.", "No hay nada que deshacer en esta tarea."),
     "nothing_to_undo_any": ("There is nothing left to undo.", "No queda nada que deshacer."),
     "reset.one": ("Forgot what you taught me to {what}: {names} is back to its default.",
@@ -130,18 +151,24 @@ MESSAGES: dict[str, tuple[str, str]] = {
                   "Los parámetros nuevos usan ahora el modelo {family_es}; he convertido {n} de esta tarea."),
     "set_user": ("Hello, {user}. I will use what you taught me.", "Hola, {user}. Usaré lo que me enseñaste."),
     "new_user": ("Hello, {user}. You have not taught me anything yet.", "Hola, {user}. Todavía no me has enseñado nada."),
-    "bad_user": ("A name must be 1 to 64 letters, digits, spaces, '.', '_' or '-'.",
-                 "Un nombre debe tener de 1 a 64 letras, cifras, espacios, «.», «_» o «-»."),
+    "bad_user": ("A name is at most 64 characters: up to three words, each beginning with a letter "
+                 "(for example 'I am Ana María', 'I am O'Brien'). Nothing changed.",
+                 "Un nombre tiene como mucho 64 caracteres: hasta tres palabras, cada una empezando por una "
+                 "letra (por ejemplo «soy Ana María», «soy O'Brien»). No ha cambiado nada."),
     "nothing_to_repeat": ("There is nothing to repeat yet.", "Todavía no hay nada que repetir."),
     "stopped": ("Stopped; nothing was learned from this run.", "Parado; no he aprendido nada de esta ejecución."),
     "stopped_kept": ("Stopped. What you taught during this run is kept ({what}); nothing else was learned.",
-                     "Parado. Lo que me enseñaste durante esta ejecución se queda ({what}); nada más se ha aprendido."),
+                     "Parado. Me quedo con lo que me enseñaste durante esta ejecución ({what}); no he aprendido nada más."),
     "realtime_timing": ("at {at:.3f} s (simulated): fastest joint {before:.3f} {arrow} {after:.3f} rad/s",
                         "a los {at:.3f} s (simulados): articulación más rápida {before:.3f} {arrow} {after:.3f} rad/s"),
     "rt_idle": ("idle — say a command", "en reposo: di una orden"),
     "rt_heard": ("heard: {heard}", "oído: {heard}"),
     "stopped_nothing": ("Nothing is running.", "No hay nada en marcha."),
     "bye": ("Bye.", "Adiós."),
+    "internal_error": ("Internal error ({what}): that line was not finished. FBCLI_DEBUG=1 shows the details.",
+                       "Error interno ({what}): esa línea no se ha terminado. FBCLI_DEBUG=1 muestra los detalles."),
+    "prompt_failed": ("The prompt failed ({what}). FBCLI_DEBUG=1 shows the details.",
+                      "El modo interactivo ha fallado ({what}). FBCLI_DEBUG=1 muestra los detalles."),
     "no_window": ("The task is finished; say a new command, or 'repeat'.",
                   "La tarea ha terminado; di una orden nueva, o «repite»."),
     "amount_unit": ("'{unit}' does not fit {param}; use {units}.", "«{unit}» no vale para {param}; usa {units}."),
@@ -174,7 +201,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
                          "arrancando la simulación… (ya puedes escribir)"),
     "starting_arm": ("… starting the simulation (Ctrl-C cancels)", "… arrancando la simulación (Ctrl-C cancela)"),
     "interrupt_again": ("Press Ctrl-C again within a second to quit.",
-                        "Pulsa Ctrl-C otra vez antes de un segundo para salir."),
+                        "Pulsa Ctrl-C otra vez en menos de un segundo para salir."),
     "let_go_on_quit": ("(Let go of the {obj} before leaving.)", "(He soltado {obj_es} antes de salir.)"),
     "step_folded": ("{mark} 1 step, {t:.1f} s simulated: {ops}", "{mark} 1 paso, {t:.1f} s simulados: {ops}"),
     "steps_folded": ("{mark} {n} steps, {t:.1f} s simulated: {ops}", "{mark} {n} pasos, {t:.1f} s simulados: {ops}"),
@@ -250,6 +277,15 @@ STEP_GLOSSES_ES = {Op.OPEN: "abrir la pinza", Op.CLOSE: "cerrar la pinza", Op.WA
 NOUNS: dict[str, tuple[tuple[str, str], tuple[str, str]]] = {
     "task": (("task", "tasks"), ("tarea", "tareas")),
     "operator": (("operator", "operators"), ("operador", "operadores")),
+    # the report's counts (fbcli/report)
+    "user": (("user", "users"), ("usuario", "usuarios")),
+    "key": (("task key", "task keys"), ("tarea", "tareas")),
+    "execution": (("execution", "executions"), ("ejecución", "ejecuciones")),
+    "event": (("event", "events"), ("evento", "eventos")),
+    "correction": (("correction", "corrections"), ("corrección", "correcciones")),
+    "approved": (("approved", "approved"), ("aprobada", "aprobadas")),
+    "undone": (("undone", "undone"), ("deshecha", "deshechas")),
+    "reset": (("reset", "resets"), ("reinicio", "reinicios")),
 }
 
 # A task with its arguments as the object of "to …" / «para …»: "put the cube in the box".
@@ -270,8 +306,8 @@ def quote(text: str, lang: str) -> str:
     return f"«{text}»" if lang == "es" else f"'{text}'"
 
 
-def count(n: int, noun: str, lang: str) -> str:
-    """"1 task" / "3 tasks", «1 tarea» / «3 tareas»."""
+def count(n: int | str, noun: str, lang: str) -> str:
+    """"1 task" / "3 tasks", «1 tarea» / «3 tareas»; a count that is no number ("?") takes the plural."""
     en, es = NOUNS[noun]
     one, many = es if lang == "es" else en
     return f"{n} {one if n == 1 else many}"
@@ -406,12 +442,18 @@ def say(key: str, lang: str, **fields) -> str:
     fields.setdefault("other_es", OBJECTS_ES.get(fields.get("other", ""), fields.get("other", "")))
     fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("place_en", PLACES_EN.get(fields.get("place", ""), fields.get("place", "")))
+    fields.setdefault("de_place_es", _de(fields["place_es"]))
     fields.setdefault("task_es", TASKS_ES.get(fields.get("task", ""), fields.get("task", "")))
     fields.setdefault("at", place_at(fields.get("place"), fields.get("region"), lang))
     if "param" in fields:                                     # an id ("place.x") -> its name here
         fields["param"] = param_name(fields["param"], lang)
         fields["Param"] = fields["param"][:1].upper() + fields["param"][1:]
     return (es if lang == "es" else en).format(**fields)
+
+
+def _de(name_es: str) -> str:
+    """«de» before a Spanish name with its article: «de la mesa», «del punto de entrega»."""
+    return "del " + name_es[3:] if name_es.startswith("el ") else "de " + name_es
 
 
 def label(key: str, lang: str) -> str:

@@ -10,7 +10,7 @@ from fake_robot import FakeRobot
 from fbcli.language import ParseError, Parser
 from fbcli.language.intent import Amount, Correction
 from fbcli.language.summary import summary
-from fallback_shared import assert_never_acts, assert_same
+from fallback_shared import assert_asks, assert_never_acts, assert_same
 
 
 @pytest.fixture(scope="module")
@@ -210,3 +210,143 @@ def test_a_varietys_negation_is_never_dropped_into_a_proposal(parser, said):
     with pytest.raises(ParseError) as e:
         parser.parse(said)
     assert e.value.candidate is None
+
+
+# Review of session 8's first landings: a thanks in the other language, a thanks word the tables
+# disagreed on, and the "is a thanks" refusal on a reading turned down for another reason.
+@pytest.mark.parametrize("said", ["a lot, gracias", "mucho, thanks", "un montón, thanks", "un huevo, thanks",
+                                  "much obliged, a lot", "a lot, much obliged", "gracias, a lot", "thanks, mucho"])
+def test_a_thanks_in_either_language_is_never_offered_as_a_correction(parser, said):
+    """The fallback added the "more" itself ("a lot more gracias"), and its check looked for a
+    comparative in that text: a yes repeated the last correction. A thanks is never a correction."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    assert e.value.candidate is None
+    assert "is a thanks" in e.value.message("en") and "es un agradecimiento" in e.value.message("es")
+
+
+@pytest.mark.parametrize("said", ["a lot more, gracias", "mucho más, thanks", "un poco más, thanks", "a bit more, gracias"])
+def test_a_comparative_of_the_users_own_keeps_its_thanks_in_either_language(parser, said):
+    assert parser.parse(said).elliptical
+
+
+@pytest.fixture
+def session(tmp_path):
+    """A session on the fake robot after "a bit to the left", and the cube's x then."""
+    s, robot, db = _session(tmp_path)
+    try:
+        s.handle("put the cube in the middle of the table")
+        yield s, s.handle("a bit to the left").to_json()["robot"]["object_position"][0]
+    finally:
+        robot.close()
+        db.close()
+
+
+@pytest.mark.parametrize("said", ["a lot, gracias", "mucho, thanks"])
+def test_a_mixed_language_thanks_then_yes_moves_nothing(session, said):
+    s, x = session
+    t = s.handle(said)
+    assert not t.ok and s.pending is None and ("is a thanks" in t.message or "agradecimiento" in t.message)
+    moved = s.handle("yes").to_json()["robot"]
+    assert moved is None or moved["object_position"][0] == x
+
+
+@pytest.mark.parametrize("said", ["pon la música, no, a la izquierda, gracias", "play some music, no, left, thanks"])
+def test_a_reading_refused_for_another_reason_is_no_thanks(parser, said):
+    """Only a text that without its thanks is a bare amount is refused as a thanks."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    assert "is a thanks" not in e.value.message("en") and "agradecimiento" not in e.value.message("es")
+
+
+def test_one_thanks_table():
+    """edges.THANKS owns the thanks words: the parser's checks use it, and every spelling of the
+    grammar's thanks terminals (`_thanks`) is in it."""
+    from fbcli.language import edges, parser as parser_module
+    from fbcli.language.tokens import fold
+    assert not hasattr(parser_module, "_COURTESY")
+    assert parser_module.THANKS is edges.THANKS
+    assert {"obliged", "appreciated", "ta", "agradezco"} <= edges.THANKS
+    grammar = open("grammars/spanish_english.lark", encoding="utf-8").read()
+    rule = next(line for line in grammar.splitlines() if line.startswith("_thanks:"))
+    for terminal in rule.split(":", 1)[1].replace("|", " ").split():
+        spelling = next(line for line in grammar.splitlines() if line.startswith(terminal + ":"))
+        word = spelling.split('"')[1]
+        assert fold(word) in edges.THANKS or word == "you", terminal
+
+
+# Negations and questions that acted (review): "no undo" is no undo, "a lot?" is asked back, and an
+# approval set apart before a thanks approves as it does without the comma.
+@pytest.mark.parametrize("said", ["no undo", "no undo that", "No undo please"])
+def test_no_undo_with_no_mark_is_not_an_undo(parser, said):
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    assert e.value.candidate is None and "do not undo" in e.value.message("en")
+    assert "deshaz" in e.value.message("es")
+
+
+@pytest.mark.parametrize("said", ["no, undo", "undo", "undo?", "no deshaz", "¿deshacer?"])
+def test_an_undo_set_apart_or_asked_still_undoes(parser, said):
+    """Chosen: "undo?" undoes (someone who types it means it; the undo is itself a step to correct)."""
+    intent = parser.parse(said)
+    assert intent.kind == "meta" and intent.action == "undo"
+
+
+@pytest.mark.parametrize("said,asked", [("a lot?", "a lot more"), ("mucho?", "mucho más"), ("¿mucho?", "mucho más"),
+                                        ("a bit?", "a bit more"), ("a lot, right?", "a lot more"),
+                                        ("un montón?", "un montón más")])
+def test_an_amount_alone_asked_as_a_question_is_asked_back(parser, said, asked):
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    c = e.value.candidate
+    assert c is not None and c.text == asked and c.intent == parser.parse_exact(said.strip("¿?").split(",")[0])
+
+
+@pytest.mark.parametrize("said", ["a bit more?", "more?", "2 cm?", "left?", "the other way?", "a lot"])
+def test_a_request_asked_as_a_question_still_acts(parser, said):
+    assert parser.parse(said).kind == "correction"
+
+
+def test_an_asked_amount_moves_only_after_a_yes(session):
+    s, x = session
+    t = s.handle("a lot?")
+    assert s.pending is not None and s.pending.text == "a lot more" and t.to_json()["robot"] is None
+    t = s.handle("yes")
+    assert t.ok and t.to_json()["robot"]["object_position"][0] < x
+
+
+@pytest.mark.parametrize("said,lang", [("ok, thanks a lot", "en"), ("okay thanks a lot", "en"),
+                                       ("perfect, thanks a lot", "en"), ("vale, muchas gracias", "es")])
+def test_an_approval_with_thanks_approves_with_or_without_a_comma(parser, said, lang):
+    intent = parser.parse(said)
+    assert intent.kind == "approval" and intent.lang == lang
+
+
+@pytest.mark.parametrize("said", ["thanks a lot", "ok, a lot, thanks"])
+def test_a_thanks_with_no_approval_before_it_is_still_refused(parser, said):
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    assert "is a thanks" in e.value.message("en")
+
+
+# The word-table fold (session 8) changed three asked-about candidates; each kept on purpose
+# (docs/language.md, "one owner per word table"): pinned here.
+@pytest.mark.parametrize("typed,asked", [
+    # «una jartá» is «muchísimo» (level 5) in the readings and the writers' sets; the search's own copy
+    # had said «un montón» (4): the two now agree
+    ("mué velo una jarta a la izquierda", "muévelo muchísimo a la izquierda"),
+    # Jamaican "weh" (typed "weigh") is "away": refused before, now asked as what it means
+    ("move di ting weigh from me", "move away from me"),
+    # the same intent (level 4) asked in the grammar's own words, not the hedge word "bunch"
+    ("move it a bunch lef", "move it a lot left"),
+])
+def test_the_folds_changed_candidates_are_pinned(parser, typed, asked):
+    assert_asks(parser, typed, asked)
+
+
+def test_the_large_amount_words_take_no_parameter():
+    """lexicon.amount_words had a `large` flag never passed as False (which gave an empty set)."""
+    import inspect
+    from fbcli.language import lexicon
+    assert not inspect.signature(lexicon.amount_words).parameters
+    assert {"mazo", "plenty"} <= lexicon.amount_words()

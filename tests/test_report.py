@@ -287,7 +287,11 @@ def test_the_command_line_report_json_and_its_refusals(tmp_path, run_fbcli):
     assert p.returncode == 0 and "Ana" in p.stdout and "corrections per execution" in p.stdout
     for args, en, es in [(("--user", "zoe"), "There is no user 'zoe'", "No hay ningún usuario «zoe»"),
                          (("--task", "fly"), "There is no task 'fly'", "No hay ninguna tarea «fly»"),
-                         (("--since", "yesterday"), "is not a date", "no es una fecha")]:
+                         (("--since", "yesterday"), "is not a date", "no es una fecha"),
+                         # hostile names are spelt as everywhere else ('<U+202E>', '^['), not as Python's repr
+                         (("--user", "O'Brien\u202e"), "There is no user 'O'Brien<U+202E>'",
+                          "No hay ningún usuario «O'Brien<U+202E>»"),
+                         (("--task", "a\x1b[2J"), "There is no task 'a^[[2J'", "No hay ninguna tarea «a^[[2J»")]:
         p = run_fbcli("report", *args)
         assert p.returncode == 2 and en in p.stderr and "Traceback" not in p.stderr, p.stderr
         p = run_fbcli("--lang", "es", "report", *args)
@@ -353,3 +357,11 @@ def test_counts_are_said_in_the_number_they_take_not_as_word_s():
     assert summary_sentence(one["summary"][0], "es").startswith("eve: 1 ejecución, 1 corrección; ")
     assert summary_sentence(one["summary"][0], "es").endswith("1 aprobada, 0 deshechas, 2 reinicios")
     assert summary_sentence(one["summary"][0], "en").endswith("1 approved, 0 undone, 2 resets")
+
+
+def test_the_reports_counts_are_the_messages_counts():
+    """One counting function and one noun table (fbcli.messages): the report had its own copy."""
+    from fbcli import messages
+    from fbcli.report import labels
+    assert not hasattr(labels, "counted") and not hasattr(labels, "COUNTED")
+    assert messages.count(3, "execution", "es") == "3 ejecuciones" and messages.count("?", "event", "en") == "? events"

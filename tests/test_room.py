@@ -378,3 +378,37 @@ def test_the_way_back_is_checked_as_a_placement_and_a_correction_are():
     assert (side.in_the_way, side.outcome, side.refused) == ("cube", "blocked", True)
     full = back([("wrench", ((0.60, 0.63), (0.2, 0.4))), ("pliers", ((0.70, 0.73), (0.2, 0.4)))], 0.72)
     assert (full.in_the_way, full.outcome, full.values, full.to) == ("pliers", "no_room", {}, None)
+
+
+@BOTH
+def test_a_tool_handed_over_is_never_dropped_onto_one_lying_below(session):
+    """Let go at the hand-over point, a tool drops onto the table below: the second of two 'give me'
+    fell onto the first (the pliers 1.2 cm up, 3.1 cm over the wrench). The table below is the room now."""
+    robot = session.robot
+    _lay(robot, "wrench", 0.0, -0.21, layout.TABLE_TOP)            # under the hand-over point
+    t = session.handle("give me the pliers")
+    assert t.ok, t.message
+    assert t.to_json()["room"]["in_the_way"] == "wrench" and t.to_json()["room"]["outcome"] in ("redrawn", "nearest")
+    assert session.handle("OK").ok                                 # let go: it drops beside the wrench
+    assert _boxes_apart(robot, "pliers", "wrench") > 0.0
+    assert robot.object_position("pliers")[2] == pytest.approx(
+        layout.TABLE_TOP + layout.OBJECTS["pliers"].height / 2, abs=0.004)
+
+
+@BOTH
+def test_a_tool_held_out_passes_over_one_lying_below_and_is_dropped_beside_it(session):
+    """At the hand-over the tool is held high over the table: a correction's way over a tool lying
+    below is free; only where it ends, where it will drop, must be (its own box, not the fingers)."""
+    robot = session.robot
+    key = planning.args_key({"object": "pliers", "place": "operator", "region": None})
+    for name, c in (("place.x", 0.3), ("place.y", 0.5), ("place.z", 0.5)):      # taught: x = -0.06 m
+        model = {**new_model("fuzzy", center=c, dispersion=0.005).to_dict(), "approvals": 1}
+        session.db.record(session.user, "give", key, name, "approval", None, None, c, c, None, model)
+    assert session.handle("give me the pliers").ok
+    x = robot.object_position("pliers")[0]
+    _lay(robot, "wrench", x + 0.10, -0.21, layout.TABLE_TOP)              # below the way to the right
+    t = session.handle("15 cm to the right")
+    assert t.ok and "room" not in t.to_json(), t.message                   # not stopped beside the wrench
+    assert robot.object_position("pliers")[0] == pytest.approx(x + 0.15, abs=0.005)
+    assert session.handle("OK").ok
+    assert _boxes_apart(robot, "pliers", "wrench") > 0.0

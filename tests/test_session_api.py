@@ -8,6 +8,8 @@ import numpy as np
 import pytest
 from prompt_toolkit.document import Document
 
+from fake_robot import FakeRobot
+
 from fbcli import meta
 from fbcli.dialogue import Session
 from fbcli.errors import ParseError
@@ -133,9 +135,17 @@ def test_help_is_bilingual(session):
 def test_status_is_what_the_toolbar_shows_without_reaching_into_the_session(session):
     assert session.status() == {"user": "ana", "task": None, "model": None, "param": None, "value": None,
                                 "lang": None}
-    assert toolbar_text(session) == " user: ana · task: — · model: library · value: — "
+    assert toolbar_text(session) == " user: ana · task: — · model: per task · value: — "
     session.lang_pref = "es"
-    assert toolbar_text(session).startswith(" usuario: ana")
+    assert toolbar_text(session) == " usuario: ana · tarea: — · modelo: según la tarea · valor: — "
+    session = Session(db=session.db, library=load_library(), rng=np.random.default_rng(0), robot_factory=FakeRobot,
+                      user="ana", lang="es")
+    assert session.handle("pon el cubo en la estantería").ok       # named as the messages name them
+    assert toolbar_text(session) == f" usuario: ana · tarea: guardar · modelo: trapezoidal · valor: " \
+                                    f"lugar.x {session.run.values['place.x']:.3f} "
+    assert session.handle("usa el modelo difuso").ok
+    assert "modelo: difuso ·" in toolbar_text(session)
+    assert "lugar.x" in toolbar_text(session, lang="en")          # the session's language first
 
 
 def test_expected_next_is_the_grammars_completion_through_the_session(tmp_path):
@@ -203,3 +213,16 @@ def test_the_help_lists_what_the_prompts_help_lists_and_every_item_is_understood
                 session.parse(item)                 # raises ParseError if the grammar does not take it
     for lines in (HELP_EN, HELP_ES):          # each language's items start in one column
         assert len({len(line) - len(line.split(":", 1)[1].lstrip()) for line in lines}) == 1, lines
+
+
+def test_a_refused_name_is_told_the_rule_the_grammar_keeps(session):
+    """'I am <70 letters>' was told names may hold '.' and '_' and digits anywhere, which the
+    grammar does not take: the message says the rule that holds, and the user stays who they were."""
+    for text, lang in (("I am " + "a" * 70, "en"), ("soy " + "b" * 65, "es")):
+        t = session.handle(text)
+        assert not t.ok and session.user == "ana"
+        assert ("up to three words, each beginning with a letter" if lang == "en"
+                else "hasta tres palabras, cada una empezando por una letra") in t.message
+        assert "'.'" not in t.message and "«.»" not in t.message
+    for name in ("Ana María", "O'Brien-Smith"):                  # what the message offers is taken
+        assert session.handle(f"I am {name}").ok and session.user == name

@@ -281,6 +281,9 @@ class Fallback:
         agreed = self._from_agreeing_clauses(raw)
         if agreed is not None:
             return agreed or None
+        emphasised = self._emphasised(raw)
+        if emphasised is not None:
+            return emphasised
         chosen = self._searched(text, n)
         if chosen is None:                   # the user's own words first, then a rebuilt sentence
             chosen = self._from_span(text)
@@ -393,10 +396,23 @@ class Fallback:
         """The utterance read without its unknown words that sit outside the request (strays.py):
         the rest parsed, else its nearest sentence; each word left out adds `STRAY_COST`."""
         spans = strays.find(text, self.known, is_verb, lambda w: w in FILLERS or slots.is_courtesy(w),
-                            self._noun_like)
+                            self._noun_like, self._aside)
         if not spans:
             return None
         return self._part(strays.without(text, spans), STRAY_COST * len(spans))
+
+    def _aside(self, word: str) -> bool:
+        """Whether `word` (lower case) is no word fbcli knows as it is typed (the grammar's, the
+        lexicon's, slots.py's, a number), at most a close spelling of one that names, turns or
+        orders nothing ("eish" is not a misspelt direction): what a clause beside the request may
+        be made of (strays.py)."""
+        if (word in self._vocab.by_spelling or word in SYNONYMS or word in CHAT_SYNONYMS or word in MEANING_WORDS
+                or slots.knows(word) or _NUMBER.match(word) or is_verb(word)):
+            return False
+        if not self.known(word):
+            return True
+        near = set(self._swaps_to(word)) | {s for s, _ in spelling.close(word, self._spellings, n=3)}
+        return not any(self._orders(s) for s in near)
 
     def _from_agreeing_clauses(self, text: str):
         """A complaint and an instruction that say the same correction ("too much up, go down a
@@ -431,6 +447,34 @@ class Fallback:
             return False
         chosen = slots.instruction(list(said))
         return Candidate(chosen, said[chosen], SLOTS_DISTANCE)
+
+    def _emphasised(self, text: str) -> Candidate | None:
+        """A request and clauses after it that only stress it: a part of it said again ("put the
+        hammer on the left side of the table. the LEFT side", "…? the other end") or the opposite
+        direction denied ("more to the right, not left", «más arriba, no abajo»). The request as the
+        grammar reads it (or its nearest sentence), else None."""
+        parts = slots.pieces(text)
+        if len(parts) < 2:
+            return None
+        first = collapse(normalise(parts[0]))
+        said = {w.lower() for w in _WORD.findall(first)}
+        try:
+            found = Candidate(first, self.exact(first), SLOTS_DISTANCE)
+        except Exception:  # noqa: BLE001 - not read as it is: its nearest sentence
+            found = self._searched(first, len(said))
+        if found is None:
+            return None
+        meaning = found.intent.to_json()
+        for part in parts[1:]:
+            words = {w.lower() for w in _WORD.findall(part)}
+            denied = slots.denied_direction(part)
+            if denied is not None:
+                turn = meaning.get("direction") if meaning.get("kind") == "correction" else None
+                if turn is None or (meaning.get("axis"), -turn) != denied:
+                    return None
+            elif not words <= said:
+                return None
+        return Candidate(found.text, found.intent, max(found.distance, SLOTS_DISTANCE))
 
     def _explained(self, text: str) -> Candidate | None:
         """A request with clauses that only explain it ("not so strong, the cube is not made of
@@ -589,7 +633,7 @@ class Fallback:
 _QUESTION_WORDS = frozenset("what how which wetin wah wat qué que cómo como cuál cuáles".split())
 _USE_WORDS = frozenset("""say talk tell use used using controls commands command words options allowed do type
 speak work works decir digo hablar usar uso usa comandos órdenes ordenes opciones palabras puedo funciona
-escribir hacer""".split())
+escribir hacer va""".split())
 
 # Pointing words an aside beside an approval may hold ("ahí, perfecto", "that one, fine").
 _POINTING = frozenset("ahí ahi así asi there that dat this it one so e eso esto".split())
@@ -603,7 +647,7 @@ izquierda derecha izquierdo derecho fondo centro medio lado borde esquina otro o
 
 def _tidy(text: str) -> str:
     """A respelt text as it may be shown: no control characters, one space, none before a mark."""
-    return re.sub(r"\s+([,.;:!?…])", r"\1", collapse(_CONTROL_CHARS.sub(" ", text)))
+    return re.sub(r"\s+([,.;:!?…])", r"\1", collapse(_CONTROL_CHARS.sub(" ", text))).rstrip(" ,;:")
 
 
 _CONTROL_CHARS = re.compile(r"[\x00-\x1f\x7f-\x9f]")

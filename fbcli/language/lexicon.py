@@ -173,6 +173,10 @@ pan move | tilt move | swing move | chilero genial | chivo genial | bacano genia
 proceed go | distally farther | proximally closer | rather slightly | scrap reset | wipe reset
 # Spanish: typed shorthand (and morph.py's CHAT_ES)
 porfavor porfa | grax gracias | oka vale | okis vale | sip sí
+# Session 8: Tagalog "medyo" (somewhat) in Philippine English
+medyo slightly
+# Spanish: superlatives of the amount words, regional names for a shelf (Puerto Rico)
+hartísimo muchísimo | hartisimo muchísimo | bastantísimo muchísimo | tablillero estante | tablilla estante
 """
 
 # Words that turn a meaning around ("not so fast", "aprieta menos", "too far left"): the search
@@ -215,6 +219,8 @@ miarma illo quillo pisha tronco tronca colega mae maje pibe carnal mano compadre
 broder bróder causa cumpa ñaño ñaña mijito papi mami po pue pué oe órale orale púchica puchica púchala
 diantre caracho carajo dizque porfis ché chamo hostia hostias ostia carallo neno rapaz meu
 rojo roja azul verde amarillo amarilla negro negra blanco blanca gris naranja grande pequeño pequeña
+muna yan ayan ayun sige diba ba kasi yata ar wor already ag howzit nè tidy nobbut usted ustedes
+yay yey woohoo yippee hooray yalla ugh urgh argh chango
 """.split())
 
 
@@ -288,7 +294,7 @@ dat that | dhat that | dis this | dere there | deh there | den then
 wid with | wit with | wiv with | wi with | widda with | tink think | ting thing
 mi me | yuh you | ye you | youse you | yous you | y'all you | yall you | ya'll you | unu you
 yer your | yuh's your | fi to | tae to | tuh to | inna in | pon on | upon on | an and | nd and
-'n' and | an' and | 'n and | tek take | mek make | gi give | gie give | giz give | gies give
+'n' and | 'n and | tek take | mek make | gi give | gie give | giz give | gies give
 lef left | lft left | lerft left | rigt right | rigth right
 ryt right | rait right | dung down | doon down | dwn down | doun down | op up | upp up | likkle little
 lickle little | likle little | lil' little | li'l little | ickle little | tiddly tiny | liddle little
@@ -311,6 +317,7 @@ ye've you've | ye're you're | dan than | thoda little | thora little | bahut muc
 jaldi quickly | pleaze please | plez please | pliz please | plis please | pleas please
 izquierda left | derecha right | arriba up | abajo down | despacio slowly | rápido quickly | rapido quickly
 starboard right | mv move | rt right | lekker great | canny really
+'ave have | 'av have | tha you | tha's you've | thi your | reyt right
 """,
 
 "es": """
@@ -339,6 +346,10 @@ caixa caja | prestatge estante | taula mesa | cub cubo | tornavís destornillado
 máis más | moito mucho | dereita derecha | abaixo abajo | colle coge | grazas gracias | ben bien | xa ya
 iso eso | isto esto | martelo martillo | chave llave | botão botón | prateleira estante | aperta aprieta
 põe pon | pega coge | obrigado gracias | obrigada gracias | cima arriba | baixo abajo | direito derecho
+isso eso | fin extremo | longe lejos | perto cerca | bom bien | perfeito perfecto | desfaz deshaz | desfaça deshaz | passou te_pasaste
+devagarzinho despacito | pouquinho poquito | esquerdo izquierda
+haga haz | deshaga deshaz | ponga pon | tenga ten | salga sal | vaya ve | detenga para
+deténgase detente | detengase detente | utilice usa | use usa | suelte suelta | traiga trae
 """,
 }
 # Phrases of several words said as one word or as another phrase ("screw driver", "a way from",
@@ -377,6 +388,13 @@ to the operator = to me | the end effector = it | the effector = it | the robot 
 set user to = switch user to | set the user to = switch the user to | make you = | mek yuh = | mek you =
 bless up = | fi mi = for me | fi me = for me | can help me = help me | dan dat = than that | nuh so = not so
 a di = at the | a the = at the | very little = a tiny bit | very slightly = a tiny bit | ever so slightly = a tiny bit
+you've put it too = it's too | you put it too = it's too | you've moved it too = it's too
+you've left it too = it's too | you have put it too = it's too | you moved it too = it's too
+a right lot = a lot | a reyt lot = a lot | hard out = very much | nobbut a = a
+eh up = | ey up = | ag no man = | ag man = | there's lovely = | there's tidy = | a gnat's whisker = a tiny bit
+a gnat's = a tiny bit | more little = a little more | more a little = a little more | more small = a little more |
+get on with it = hurry up | get on wi it = hurry up | there's a good boy = | there's a good girl =
+there's a good lad = | there's a good lass = | there's a good robot = | that's a good boy =
 the tiniest bit = a tiny bit | the slightest bit = a tiny bit | only a little = a little | can or not = | or not = | can anot = | still more = even more | still much more = even much more
 """,
     "es": """
@@ -391,7 +409,8 @@ ha quedado = está | lo dejó = está | a home = a casa | al home = a casa | un 
 un poc = un poco | si us plau = por favor | cap al fons = al fondo
 més a prop = más cerca | més lluny = más lejos | um pouco = un poco | um pouquinho = un poquito
 para cima = para arriba | para baixo = para abajo | se faz favor = por favor | faz favor = por favor
-paso pequeño = un poco | paso corto = un poco | paso fino = un poquito | paso grande = mucho | paso largo = mucho | con calma = más despacio | con calmita = más despacio | sin prisa = más despacio
+se te va = está | se te está yendo = está | se te esta yendo = está | bem mais = mucho más | muito mais = mucho más | um pouco mais = un poco más | tá bom = está bien
+está bom = está bien | mais para = más hacia | paso pequeño = un poco | paso corto = un poco | paso fino = un poquito | paso grande = mucho | paso largo = mucho | con calma = más despacio | con calmita = más despacio | sin prisa = más despacio
 sin apuro = más despacio | de una = | a ver si = | tú sabes = | ya sabes = | la verdad = | por fa = porfa
 """,
 }
@@ -405,6 +424,8 @@ sin apuro = más despacio | de una = | a ver si = | tú sabes = | ya sabes = | l
 HOMOPHONES = {"write": "right", "rite": "right", "wright": "right", "hire": "higher", "hyer": "higher",
               "lefft": "left", "weigh": "away", "hear": "here", "their": "there", "they're": "there",
               "fore": "forward", "frontwards": "forward", "closeup": "closer"}
+# English words written cut with an apostrophe after them ("o' the table", "wi' it", "an' then")
+ENGLISH_CUTS = {"o": "of", "wi": "with", "an": "and", "fo": "for", "ta": "to", "ov": "of"}
 # Spanish words whose final consonant speakers drop, written with or without an apostrophe
 SPANISH_CUTS = {"pa": "para", "na": "nada", "mu": "muy", "to": "todo", "toa": "toda", "pue": "pues", "ta": "está",
                 "toy": "estoy", "tamos": "estamos", "tá": "está", "tas": "estás", "onde": "donde", "nomá": "nomás"}
@@ -418,9 +439,11 @@ AMOUNT_HEDGES = {
            "a speck": "a tiny bit", "a whisker": "a tiny bit", "a smidgeon": "a smidgen", "a wee tad": "a tiny bit",
            "a lil bit": "a little bit", "a lil": "a little", "lil bit": "a little bit", "a teensy bit": "a tiny bit",
            "a teeny tiny bit": "a tiny bit", "a little ol bit": "a tiny bit", "a lil ol bit": "a tiny bit",
-           "a tiny tiny bit": "a tiny bit", "loads and loads": "a whole lot", "tons": "a lot", "a mile": "a lot"},
+           "a tiny tiny bit": "a tiny bit", "loads and loads": "a whole lot", "tons": "a lot", "a mile": "a lot",
+           "a gnat's whisker": "a tiny bit", "a cat's whisker": "a tiny bit", "a skoosh": "a tiny bit",
+           "a nudge": "a bit"},
     "es": {"mazo": "mucho", "burda": "mucho", "un huevo": "mucho", "un chingo": "mucho", "un chingo de": "mucho",
-           "una pila": "mucho", "un resto": "mucho", "cantidad": "mucho", "un mundo": "mucho",
+           "una pila": "mucho", "pila": "mucho", "un resto": "mucho", "cantidad": "mucho", "un mundo": "mucho",
            "una jartá": "muchísimo", "una jarta": "muchísimo", "un montonazo": "muchísimo",
            "un pelín de nada": "un poquitito", "un chiquitín": "un poquitito", "un chispito": "un poquitito",
            "una chispita": "un poquitito", "un chispa": "un poquitito", "una chispa": "un poquitito",
@@ -431,10 +454,11 @@ AMOUNT_HEDGES = {
 _LARGE_HEDGES = frozenset({"a lot", "a whole lot", "mucho", "muchísimo"})
 
 
-def amount_words(large: bool) -> frozenset[str]:
-    """The single amount words of `AMOUNT_HEDGES` whose hedge is large (`large`) or not."""
+def amount_words() -> frozenset[str]:
+    """The single amount words of `AMOUNT_HEDGES` whose hedge is large ("bunch", «mazo»; slots.py's
+    large sizes: every single word there is one)."""
     return frozenset(w for table in AMOUNT_HEDGES.values() for w, hedge in table.items()
-                     if " " not in w and (hedge in _LARGE_HEDGES) == large)
+                     if " " not in w and hedge in _LARGE_HEDGES)
 
 
 def _respell_table(text: str) -> dict[str, tuple[str, ...]]:
@@ -462,7 +486,8 @@ def _phrase_table(text: str) -> dict[tuple[str, ...], tuple[str, ...]]:
 _CUTS_READ_LATER = frozenset({"toa", "toy", "tamos", "onde"})
 VARIETY_SPELLINGS = {lang: {**{w: tuple(t.split()) for w, t in shared.items() if w not in _CUTS_READ_LATER},
                             **_respell_table(_RESPELL[lang])}
-                     for lang, shared in (("en", HOMOPHONES), ("es", SPANISH_CUTS))}     # the varieties' (above)
+                     for lang, shared in (("en", {**HOMOPHONES, **{w + "'": t for w, t in ENGLISH_CUTS.items()}}),
+                                          ("es", SPANISH_CUTS))}     # the varieties' (above)
 RESPELLINGS = {lang: {**VARIETY_SPELLINGS[lang], **{w: tuple(t.split()) for w, t in chat.items()}}
                for lang, chat in (("en", CHAT_EN), ("es", CHAT_ES))}                 # … and chat's
 # … and the chat spellings of one word, as near-synonyms of the search (English first: "k" is "ok")
@@ -473,7 +498,11 @@ RESPELLED_PHRASES = {lang: {**{tuple(said.split()): tuple(meant.split()) for sai
 
 # Regional diminutive endings (-iño Galician, -ico Caribbean and Aragonese, -illo Andalusian, -ín
 # Asturian, -uco Cantabrian, -ete), longest first: the word without one, and its base's endings.
-_DIMINUTIVE_ENDS = ("itiño", "itiña", "ecito", "ecita", "ecitos", "ecitas", "itito", "itita", "cito", "cita",
+# English sounds a speaker's first language or age swaps: b for p (Arabic has no /p/: "bick ub",
+# "blease"), v and w (Russian, Hindi: "wery", "vait"), w for r and l (a child's "wight", "weft",
+# "pwease").
+_EN_SOUNDS = (("b", "p"), ("v", "w"), ("w", "v"), ("w", "r"), ("w", "l"))
+_DIMINUTIVE_ENDS = ("itiño", "itiña", "inguito", "inguita", "ingo", "inga", "ingos", "ingas", "ecito", "ecita", "ecitos", "ecitas", "itito", "itita", "cito", "cita",
                     "citos", "citas", "itos", "itas", "ito", "ita", "iño", "iña", "iños", "iñas", "ico", "ica",
                     "icos", "icas", "illo", "illa", "illos", "illas", "ín", "ina", "uco", "uca", "ete", "eta")
 _STEM_FIX = (("qu", "c"), ("gu", "g"), ("c", "z"))
@@ -509,6 +538,13 @@ def respelling_candidates(word: str, lang: str) -> list[str]:
             out.append("th" + core[1:])                      # tink, tree -> think, three
         if word.startswith("'"):
             out += ["th" + core, "a" + core, "be" + core]    # 'em, 'bout, 'cause
+        if core[:1] == "z" and len(core) >= 2:
+            out.append("th" + core[1:])                      # ze, zat, zis (Russian, German, French speakers)
+        for a, b in _EN_SOUNDS:                              # one sound for another, as learners and children say it
+            i = core.find(a)
+            while i >= 0:
+                out.append(core[:i] + b + core[i + len(a):])
+                i = core.find(a, i + 1)
         return [w for w in out if w != core]
     if word.startswith("'"):
         out += ["es" + core, "a" + core]                     # 'tá, 'toy -> está, estoy
@@ -575,8 +611,11 @@ def respell(text: str, lang: str, spelled, native, known=None) -> tuple[str, int
     for tok in _phrases_said(tokens, phrases):
         word = tok.lower()
         new = None
+        head, cut, rest = word.partition("'")
         if (word[:1].isalpha() or word[:1] == "'") and not native(word):
-            if word in table or word.strip("'") in table:
+            if cut and rest and head in _ELIDED.get(lang, {}) and (native(rest) or native("h" + rest)):
+                new = [_ELIDED[lang][head], rest if native(rest) else "h" + rest]     # t'shelf, d'aquí, t'as
+            elif word in table or word.strip("'") in table:
                 new = list(table.get(word) or table[word.strip("'")])
             elif known is None or not known(word):          # rules only for a word of no language
                 new = next(([form] for form in map(spelled, respelling_candidates(word, lang)) if form), None)
@@ -594,6 +633,16 @@ def respell(text: str, lang: str, spelled, native, known=None) -> tuple[str, int
 
 
 _GLUED = frozenset("a the to of in on it more bit little lot".split())
+# A function word cut to its first letter and glued to the next word with an apostrophe: Yorkshire
+# and Lancashire "t'" (the: "put t'hammer on t'shelf"), Spanish «d'» (de: «sal d'aquí»), «t'» (te:
+# «t'as pasao», te has; an h the speaker drops is put back).
+_ELIDED = {"en": {"t": "the"}, "es": {"d": "de", "t": "te"}}
+# Portuguese articles and contractions before a noun, as a Brazilian's portuñol says them («coloca o
+# martillo», «pone el destornillador no centro de la mesa»): Spanish's, only right before a noun.
+_PT_ARTICLES = {"o": ["el"], "os": ["los"], "no": ["en", "el"], "na": ["en", "la"], "nos": ["en", "los"],
+                "nas": ["en", "las"], "do": ["del"], "da": ["de", "la"], "ao": ["al"]}
+_NOUNS_ES = frozenset("""cubo bloque martillo destornillador llave alicates tenazas estante estantería repisa balda
+mesa caja botón centro medio fondo borde lado esquina extremo""".split())
 
 
 def _phrases_said(words: list[str], phrases) -> list[str]:
@@ -813,6 +862,16 @@ def _phrases_rules(words: list[str], lang: str, native, known=None) -> list[str]
                 out += ["a", "little"]                        # small more, softer small (West African)
                 i += 1
                 continue
+        if (lang == "es" and w == "no" and nxt.isalpha() and not native(nxt) and nxt[-1:] in "ae"
+                and native(nxt + "s")):
+            out += [words[i], nxt + "s"]                      # usted's «no apriete»: tú's «no aprietes»
+            i += 2
+            continue
+        if (lang == "es" and w in _PT_ARTICLES and nxt in _NOUNS_ES and out and out[-1][:1].isalpha()
+                and (w != "no" or out[-1].lower() in _NOUNS_ES or is_verb(out[-1].lower()))):
+            out += _PT_ARTICLES[w]                            # coloca o martillo, no centro de la mesa
+            i += 1
+            continue
         if lang == "en" and w == "some" and (not nxt or not nxt.isalpha()) and out and out[-1].lower() in _PARTICLES | {
                 "higher", "lower", "further", "closer", "faster", "slower", "left", "right"}:
             out += ["a", "bit"]                               # drop it down some
