@@ -93,9 +93,8 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_ERM',
         'EN_I EN_THINK',
         'EN_CAREFUL',
-        'EN_IT EN_NEEDS EN_TO EN_GO',
-        'EN_IT EN_NEEDS EN_TO EN_BE',
-        'EN_IT EN_SHOULD EN_BE',
+        'EN_IT _must EN_GO',
+        'EN_IT _must EN_BE',
         'EN_NOPE',
         'EN_NAH',
         'EN_STEADY',
@@ -124,6 +123,10 @@ ALTERNATIVES: dict[str, tuple[str, ...]] = {
         'EN_MORE',
         'EN_EVEN EN_MORE',
         'EN_STILL EN_MORE',
+    ),
+    '_must': (
+        'EN_NEEDS EN_TO',
+        'EN_SHOULD',
     ),
     '_name': (
         'NAME NAME NAME',
