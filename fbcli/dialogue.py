@@ -265,11 +265,13 @@ class Session:
                 and self.run.args.get("object") not in (None, "button"):
             cmd = replace(cmd, object=self.run.args["object"])        # "put it on the shelf"
         held = self.run.args.get("object") if self.run is not None and self.run.phase == "window" else None
+        tdef = self.library.task(cmd.task)
+        args = planning.task_args(cmd, tdef.place)
+        for obj in Program.parse(tdef.program_text).grasped(args):
+            self.robot.check_grasp(obj)         # refused before what is held is let go (RobotError)
         prev_steps = yield from self._close_window()
         # the new command let go of what was held: every answer says so, a refusal too
         let_go = say("finished_prev", lang, obj=held) + " " if prev_steps and held not in (None, "button") else ""
-        tdef = self.library.task(cmd.task)
-        args = planning.task_args(cmd, tdef.place)
         run = self._plan(cmd.task, tdef, args)
         placement = self._free_place(run)
         if placement is not None and placement.outcome == "no_room":
@@ -291,9 +293,11 @@ class Session:
         self._db_session = None                  # a new execution: its feedback gets its own sessions row
         try:
             steps = yield Move(self.robot, "start", (run.program, dict(args), values))
-        except FbcliError:
+        except FbcliError as e:
             self.run, self.last_command, self.last_correction, self._db_session = prev
-            raise
+            if not let_go:
+                raise
+            return self._turn(text, lang, let_go + e.message(lang), ok=False, intent=cmd, steps=tuple(prev_steps))
         failed = [s for s in steps if not s.ok]
         force = max((s.force for s in steps if s.force is not None), default=None)
         if failed:

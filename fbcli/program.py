@@ -181,6 +181,11 @@ class Program:
             raise _err("a program's data form is a list of steps", "la forma de datos de un programa es una lista de pasos")
         return Program(tuple(Instruction.from_data(d) for d in data))
 
+    def grasped(self, task_args: Mapping[str, Any]) -> tuple[str, ...]:
+        """The objects the program's MOVE grasp steps go for, their arguments read from `task_args`."""
+        return tuple(str(task_args.get(s.target_args[0], s.target_args[0]))
+                     for s in self.steps if s.target is Target.GRASP)
+
     def split(self) -> tuple[tuple[Instruction, ...], tuple[Instruction, ...]]:
         """The steps before WAIT and those after it (empty when there is no WAIT)."""
         for i, s in enumerate(self.steps):

@@ -114,6 +114,9 @@ class FakeRobot:
             raise RobotError(f"the arm cannot reach ({x:.3f}, {y:.3f}) m at {z:.3f} m above the {place}",
                              f"el brazo no alcanza ({x:.3f}, {y:.3f}) m a {z:.3f} m sobre {place}")
 
+    def check_grasp(self, obj: str) -> None:
+        self._position(obj)
+
     def room(self, place: str, obj: str) -> Room:
         """The room of fbcli/robot/room.py from the kinematic positions: every tool as it lies in its
         rack (long side along y), the button as its housing's square."""

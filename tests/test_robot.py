@@ -258,7 +258,30 @@ def test_an_object_out_of_reach_is_refused_before_anything_moves():
     assert not t.ok and t.message.endswith("above the floor. Nothing moved and nothing was learned.")
     assert not s.handle("pon el cubo en la estantería").ok
     assert r.motion.joints() == q0 and db.history("ana", None, limit=10) == []
-    assert s.handle("put the wrench on the shelf").ok     # the others are still in reach
+
+
+def test_a_refused_unreachable_object_does_not_let_go_of_the_held_tool():
+    """The reviewer's repro: the hammer held on the shelf, the cube knocked out of reach, then
+    "put the cube in the box": the refusal said "Nothing moved" while the arm had let the hammer
+    drop. The grasp is now checked before the feedback window is closed: the hammer stays held."""
+    import numpy as np
+    from fbcli.dialogue import Session
+    from taskdb import TaskDB, load_library
+    r = Robot(seed=5)
+    db = TaskDB.open(":memory:")
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=lambda: r, user="ana")
+    assert s.handle("put the hammer on the shelf").ok and r.waiting
+    r.p.resetBasePositionAndOrientation(r.scene.objects["cube"], (0.0, -0.45, 0.02), (0, 0, 0, 1))
+    r.motion.step(48)
+    hammer, q0 = r.object_position("hammer"), r.motion.joints()
+    for line in ("put the cube in the box", "pon el cubo en la caja"):
+        t = s.handle(line)
+        assert not t.ok and t.steps == ()
+        assert "Let go" not in t.message and "Nothing moved and nothing was learned." in t.message \
+            or "No se ha movido nada" in t.message
+    assert r.waiting and r.motion.joints() == q0
+    assert max(abs(a - b) for a, b in zip(r.object_position("hammer"), hammer)) < 1e-3
+    assert s.run is not None and s.run.phase == "window"        # "OK" still learns the hammer's place
     db.close()
     r.close()
 

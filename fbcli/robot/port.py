@@ -38,6 +38,9 @@ class RobotPort(Protocol):
     def check_place(self, place: str, values: Mapping[str, float]) -> None:
         """Raise RobotError if the object could not be let go at these place values; moves nothing."""
 
+    def check_grasp(self, obj: str) -> None:
+        """Raise RobotError if the arm could not reach `obj` where it lies to grasp it; moves nothing."""
+
     def room(self, place: str, obj: str) -> Room:
         """Where at `place` `obj` could be let go without touching what lies there (room.py); moves nothing."""
 

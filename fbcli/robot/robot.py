@@ -477,7 +477,7 @@ class Robot:
         bottom = self._bottom(obj)
         return (pos[0], pos[1], bottom[2] + layout.GRASP_TCP_HEIGHT), down_yaw(yaw)
 
-    def _check_grasp(self, obj: str) -> None:
+    def check_grasp(self, obj: str) -> None:
         """RobotError (both languages), before anything moves, when the arm cannot reach `obj`
         where it lies (knocked off the table, say): the point above it at travel height and the
         grasp pose, as MOVE grasp goes there. Its IK restarts draw from a generator of its own,
@@ -540,7 +540,7 @@ class Robot:
                 if isinstance(a, str) and a not in values:
                     raise RobotError(f"no value for the parameter {a!r}", f"falta el valor del parámetro «{a}»")
             if s.target is Target.GRASP:
-                self._check_grasp(str(args.get(s.target_args[0], s.target_args[0])))
+                self.check_grasp(str(args.get(s.target_args[0], s.target_args[0])))
             elif s.target is Target.PLACE:
                 place = args.get("place")
                 if place is None:
