@@ -412,3 +412,19 @@ def test_a_tool_held_out_passes_over_one_lying_below_and_is_dropped_beside_it(se
     assert robot.object_position("pliers")[0] == pytest.approx(x + 0.15, abs=0.005)
     assert session.handle("OK").ok
     assert _boxes_apart(robot, "pliers", "wrench") > 0.0
+
+
+def test_aloft_a_taken_end_is_walked_back_from_past_what_lies_below():
+    """The reviewer's repro: held out above a wrench towards a spot the cube takes, the way stopped
+    before the wrench (8.5 cm short, naming what it passes over); aloft only the end matters: the
+    last free point walking back from it, beside the cube, which is named."""
+    things = [("wrench", ((0.04, 0.06), (-0.25, -0.17))), ("cube", ((0.13, 0.15), (-0.23, -0.19)))]
+    foot = ((-0.02, 0.02), (-0.01, 0.01))
+    (x, y), thing = Room.around("operator", foot, things, aloft=True).in_the_way((-0.05, -0.21), (0.14, -0.21))
+    assert thing == "cube" and x == pytest.approx(0.13 - 0.02 - CLEARANCE, abs=1e-5) and y == pytest.approx(-0.21)
+    (x, _), thing = Room.around("operator", foot, things).in_the_way((-0.05, -0.21), (0.14, -0.21))
+    assert thing == "wrench" and x == pytest.approx(0.04 - 0.02 - CLEARANCE, abs=1e-5)     # on the table: stops first
+    touching = [("wrench", ((0.04, 0.105), (-0.25, -0.17)))] + things[1:]    # the wrench's box runs on into the cube's
+    (x, _), thing = Room.around("operator", foot, touching, aloft=True).in_the_way((-0.05, -0.21), (0.14, -0.21))
+    assert thing == "cube" and x == pytest.approx(0.04 - 0.02 - CLEARANCE, abs=1e-5)
+    assert Room.around("operator", foot, things, aloft=True).in_the_way((-0.05, -0.21), (0.09, -0.21)) is None

@@ -112,28 +112,53 @@ class Room:
                    end: tuple[float, float]) -> tuple[tuple[float, float], str] | None:
         """Going straight from `start` to `end`: the last free point before the first thing the
         object would touch, and that thing; None when the way is free. What the object touches at
-        `start` already is not in its way (it can only move off it). Aloft, the way is free when
-        its end is (the object passes high above what lies below)."""
-        if self.aloft and self.occupant(*end) is None:
-            return None
+        `start` already is not in its way (it can only move off it). Aloft, only the end matters
+        (the object passes high above what lies below): when it is taken, the last free point
+        walking back from it, and what lies there."""
         (sx, sy), (ex, ey) = start, end
         dx, dy = ex - sx, ey - sy
         length = math.hypot(dx, dy)
+        edge = EDGE / length if length > 0 else 0.0
+        ahead = [(name, box) for name, box in self.blocked if not _inside(box, sx, sy)]
+        if self.aloft:
+            at_end = [name for name, box in ahead if _inside(box, ex, ey)]
+            if not at_end:
+                return None
+            t = 1.0
+            while t > 0.0:                  # back from the end out of every box the point is in
+                entries = [_along(box, start, end)[0] for _, box in ahead if _inside(box, sx + t * dx, sy + t * dy)]
+                if not entries:
+                    break
+                t = min(entries) - edge
+            t = max(t, 0.0)
+            return (sx + t * dx, sy + t * dy), at_end[0]
         first: tuple[float, str] | None = None
-        for name, ((x0, x1), (y0, y1)) in self.blocked:
-            if x0 < sx < x1 and y0 < sy < y1:
-                continue
-            enter, leave = 0.0, 1.0          # the part of the way inside this rectangle (slabs)
-            for s, d, lo, hi in ((sx, dx, x0, x1), (sy, dy, y0, y1)):
-                if abs(d) < 1e-15:
-                    if not lo < s < hi:
-                        enter, leave = 1.0, 0.0
-                    continue
-                a, b = sorted(((lo - s) / d, (hi - s) / d))
-                enter, leave = max(enter, a), min(leave, b)
+        for name, box in ahead:
+            enter, leave = _along(box, start, end)
             if enter < leave and (first is None or enter < first[0]):
                 first = (enter, name)
         if first is None:
             return None
-        t = max(first[0] - (EDGE / length if length > 0 else 0.0), 0.0)
+        t = max(first[0] - edge, 0.0)
         return (sx + t * dx, sy + t * dy), first[1]
+
+
+def _inside(box: Box, x: float, y: float) -> bool:
+    """(x, y) is inside the open rectangle `box`."""
+    (x0, x1), (y0, y1) = box
+    return x0 < x < x1 and y0 < y < y1
+
+
+def _along(box: Box, start: tuple[float, float], end: tuple[float, float]) -> tuple[float, float]:
+    """(enter, leave): the part of the segment start-end (0 to 1) inside `box` (slabs); enter >=
+    leave when the segment misses it."""
+    (sx, sy), (ex, ey) = start, end
+    enter, leave = 0.0, 1.0
+    for s, d, (lo, hi) in ((sx, ex - sx, box[0]), (sy, ey - sy, box[1])):
+        if abs(d) < 1e-15:
+            if not lo < s < hi:
+                enter, leave = 1.0, 0.0
+            continue
+        a, b = sorted(((lo - s) / d, (hi - s) / d))
+        enter, leave = max(enter, a), min(leave, b)
+    return enter, leave
