@@ -26,6 +26,7 @@ META_ACTIONS = ("help", "show", "undo", "reset", "use_model", "set_user", "repea
 # How messages name them in Spanish (English uses the id, except where PLACES_EN says).
 OBJECTS_ES = {"screwdriver": "el destornillador", "wrench": "la llave inglesa", "hammer": "el martillo",
               "pliers": "los alicates", "cube": "el cubo", "button": "el botón"}
+PLURAL_OBJECTS = frozenset({"pliers"})   # named as plurals in both languages ("the pliers are", «los alicates están»)
 PLACES_ES = {"shelf": "la estantería", "table": "la mesa", "box": "la caja", "operator": "el punto de entrega"}
 PLACES_EN = {"operator": "hand-over point"}
 TASKS_ES = {"store": "guardar", "pick": "coger", "give": "dar", "press": "pulsar", "home": "volver a casa"}

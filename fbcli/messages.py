@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import re
 
-from fbcli.domain import (FAMILY_ES, OBJECTS_ES, PLACES_EN, PLACES_ES, REGIONS_ES,  # noqa: F401  (re-exported)
-                          TASKS_ES)
+from fbcli.domain import (FAMILY_ES, OBJECTS_ES, PLACES_EN, PLACES_ES, PLURAL_OBJECTS,  # noqa: F401  (re-exported)
+                          REGIONS_ES, TASKS_ES)
 from fbcli.errors import RobotError
 from fbcli.lang import operator_lang  # noqa: F401  (re-exported: messages.operator_lang)
 from fbcli.program import Instruction, Op, Target
@@ -22,21 +22,21 @@ MESSAGES: dict[str, tuple[str, str]] = {
               "dispersión {dispersion:.3f}."),
     "clipped": ("That is the edge of the {place_en}: I stopped there.",
                 "Ese es el borde {de_place_es}: me he detenido ahí."),
-    "clipped.low": ("That is as low as the {obj} goes above the {place_en}: I stopped there.",
-                    "Eso es lo más bajo que va {obj_es} sobre {place_es}: me he detenido ahí."),
+    "clipped.low": ("That is as low as the {obj} {obj_goes} above the {place_en}: I stopped there.",
+                    "{Obj_es} no {obj_puede} bajar más sobre {place_es}: me he detenido ahí."),
     "clipped.high": ("That is as high as I hold the {obj} above the {place_en}: I stopped there.",
                      "Eso es lo más alto que sostengo {obj_es} sobre {place_es}: me he detenido ahí."),
-    "at_limit": ("The {obj} is at the edge of the {place_en} already ({param} {world}): it cannot go further that "
+    "at_limit": ("The {obj} {obj_is} at the edge of the {place_en} already ({param} {world}): {obj_they} cannot go further that "
                  "way. Nothing moved and nothing was learned.",
-                 "Ya está {obj_es} en el borde {de_place_es} ({param} en {world}): no puede ir más allá. No se ha "
+                 "Ya {obj_esta} {obj_es} en el borde {de_place_es} ({param} en {world}): no {obj_puede} ir más allá. No se ha "
                  "movido nada ni se ha aprendido nada."),
-    "at_limit.low": ("The {obj} is as low as it goes above the {place_en} already ({world}). Nothing moved and "
+    "at_limit.low": ("The {obj} {obj_is} as low as {obj_they} {obj_goes} above the {place_en} already ({world}). Nothing moved and "
                      "nothing was learned.",
-                     "Ya está {obj_es} lo más bajo posible sobre {place_es} ({world}). No se ha movido nada ni se "
+                     "Ya {obj_esta} {obj_es} lo más bajo posible sobre {place_es} ({world}). No se ha movido nada ni se "
                      "ha aprendido nada."),
-    "at_limit.high": ("The {obj} is as high as I hold it above the {place_en} already ({world}). Nothing moved "
+    "at_limit.high": ("The {obj} {obj_is} as high as I hold {obj_it} above the {place_en} already ({world}). Nothing moved "
                       "and nothing was learned.",
-                      "Ya está {obj_es} lo más alto que lo sostengo sobre {place_es} ({world}). No se ha movido "
+                      "Ya {obj_esta} {obj_es} lo más alto que {obj_lo} sostengo sobre {place_es} ({world}). No se ha movido "
                       "nada ni se ha aprendido nada."),
     "accuracy": ("{Param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
                  "{Param} queda en {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
@@ -74,35 +74,35 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "no_room": ("There is no free room for the {obj} {at}. Nothing moved and nothing was learned.",
                 "No queda sitio libre para {obj_es} {at}. No se ha movido nada ni se ha aprendido nada."),
     "room_redrawn": ("(The {other} lay where I first drew the place, so I drew it again.)",
-                     "(Donde saqué el lugar la primera vez estaba {other_es}, así que lo he sacado otra vez.)"),
+                     "(Donde saqué el lugar la primera vez {other_estaba} {other_es}, así que lo he sacado otra vez.)"),
     "room_nearest": ("(The {other} lay where I drew the place, and every draw met something, so I took the "
                      "nearest free spot.)",
-                     "(Donde saqué el lugar estaba {other_es} y cada vez que lo saqué había algo, así que he "
+                     "(Donde saqué el lugar {other_estaba} {other_es} y cada vez que lo saqué había algo, así que he "
                      "tomado el sitio libre más cercano.)"),
-    "room_taught": ("(The place you taught me for the {obj} is taken: the {other} lies there. I took the "
+    "room_taught": ("(The place you taught me for the {obj} is taken: the {other} {other_lies} there. I took the "
                     "nearest free spot instead, {how}.)",
-                    "(El sitio que me enseñaste para {obj_es} está ocupado: ahí está {other_es}. En su lugar "
+                    "(El sitio que me enseñaste para {obj_es} está ocupado: ahí {other_esta} {other_es}. En su lugar "
                     "he tomado el sitio libre más cercano, {how}.)"),
-    "room_taught_show": ("Not as you taught: {params}. The {other} lies at the place you taught me for the {obj}, "
+    "room_taught_show": ("Not as you taught: {params}. The {other} {other_lies} at the place you taught me for the {obj}, "
                          "so I took the nearest free spot, {how}.",
-                         "No como me enseñaste: {params}. En el sitio que me enseñaste para {obj_es} está "
+                         "No como me enseñaste: {params}. En el sitio que me enseñaste para {obj_es} {other_esta} "
                          "{other_es}, así que he tomado el sitio libre más cercano, {how}."),
-    "room_stopped_beside": ("The {other} is in the way: I stopped beside it.",
-                            "Está en medio {other_es}: me he detenido a su lado."),
-    "room_blocked": ("There is no room to move the {obj} that way: the {other} is in the way. Nothing moved "
+    "room_stopped_beside": ("The {other} {other_is} in the way: I stopped beside {other_it}.",
+                            "{Other_esta} en medio {other_es}: me he detenido a su lado."),
+    "room_blocked": ("There is no room to move the {obj} that way: the {other} {other_is} in the way. Nothing moved "
                      "and nothing was learned.",
-                     "No hay sitio para mover {obj_es} hacia ahí: {other_es} está en medio. No se ha movido "
+                     "No hay sitio para mover {obj_es} hacia ahí: {other_es} {other_esta} en medio. No se ha movido "
                      "nada ni se ha aprendido nada."),
-    "undo_room_nearest": ("(The {other} lies where the {obj} was, so I took the nearest free spot instead, {how}.)",
-                          "(Donde estaba {obj_es} ahora está {other_es}, así que en su lugar he tomado el sitio "
+    "undo_room_nearest": ("(The {other} {other_lies} where the {obj} {obj_was}, so I took the nearest free spot instead, {how}.)",
+                          "(Donde {obj_estaba} {obj_es} ahora {other_esta} {other_es}, así que en su lugar he tomado el sitio "
                           "libre más cercano, {how}.)"),
-    "undo_no_room": ("The {other} lies where the {obj} was, and there is no free room near it. Nothing moved and "
+    "undo_no_room": ("The {other} {other_lies} where the {obj} {obj_was}, and there is no free room near it. Nothing moved and "
                      "nothing was undone.",
-                     "Donde estaba {obj_es} ahora está {other_es}, y no queda sitio libre cerca. No se ha movido "
+                     "Donde {obj_estaba} {obj_es} ahora {other_esta} {other_es}, y no queda sitio libre cerca. No se ha movido "
                      "nada ni se ha deshecho nada."),
-    "undo_blocked": ("There is no room to move the {obj} back: the {other} is in the way. Nothing moved and "
+    "undo_blocked": ("There is no room to move the {obj} back: the {other} {other_is} in the way. Nothing moved and "
                      "nothing was undone.",
-                     "No hay sitio para devolver {obj_es}: {other_es} está en medio. No se ha movido nada ni se "
+                     "No hay sitio para devolver {obj_es}: {other_es} {other_esta} en medio. No se ha movido nada ni se "
                      "ha deshecho nada."),
     "robot_failed": ("The robot could not do that: {why}", "El robot no ha podido hacerlo: {why}"),
     "undone": ("Undid '{what}': {param} is back to centre {center:.3f}, dispersion {dispersion:.3f}.",
@@ -440,6 +440,9 @@ def say(key: str, lang: str, **fields) -> str:
     en, es = MESSAGES[key]
     fields.setdefault("obj_es", OBJECTS_ES.get(fields.get("obj", ""), fields.get("obj", "")))
     fields.setdefault("other_es", OBJECTS_ES.get(fields.get("other", ""), fields.get("other", "")))
+    for role in ("obj", "other"):
+        for k, v in agreement(fields.get(role, ""), role).items():
+            fields.setdefault(k, v)
     fields.setdefault("place_es", PLACES_ES.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("place_en", PLACES_EN.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("de_place_es", _de(fields["place_es"]))
@@ -449,6 +452,22 @@ def say(key: str, lang: str, **fields) -> str:
         fields["param"] = param_name(fields["param"], lang)
         fields["Param"] = fields["param"][:1].upper() + fields["param"][1:]
     return (es if lang == "es" else en).format(**fields)
+
+
+def agreement(name: str, role: str = "obj") -> dict[str, str]:
+    """The words that agree in number with the object `name` (PLURAL_OBJECTS), as say() fields of `role`
+    ("obj" | "other"): {obj_is} is / are, {obj_lies}, {obj_goes}, {obj_was}, {obj_it} it / them, {obj_they}
+    it / they; «{obj_esta}» está / están, «{obj_estaba}», «{obj_puede}», «{obj_lo}» lo / los; and the
+    Spanish name and verb capitalised to open a sentence ({Obj_es}, {Obj_esta})."""
+    many = name in PLURAL_OBJECTS
+    words = dict(zip(("is", "lies", "goes", "was", "it", "they", "esta", "estaba", "puede", "lo"),
+                     ("are", "lie", "go", "were", "them", "they", "están", "estaban", "pueden", "los") if many else
+                     ("is", "lies", "goes", "was", "it", "it", "está", "estaba", "puede", "lo")))
+    out = {f"{role}_{k}": v for k, v in words.items()}
+    es = OBJECTS_ES.get(name, name)
+    out[role[:1].upper() + role[1:] + "_es"] = es[:1].upper() + es[1:]
+    out[role[:1].upper() + role[1:] + "_esta"] = words["esta"][:1].upper() + words["esta"][1:]
+    return out
 
 
 def _de(name_es: str) -> str:

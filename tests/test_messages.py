@@ -203,3 +203,54 @@ def test_spanish_sentences_a_newcomer_read_as_telegraphese_say_it_naturally():
     assert say("undone_all", "es", what="vale") == \
         "He deshecho «vale»: los parámetros de la tarea vuelven a estar como antes."
     assert say("stopped_kept", "es", what="la velocidad").endswith("(la velocidad); no he aprendido nada más.")
+
+
+PLIERS = {   # every message that names a tool with a verb or pronoun agreeing with it: the pliers are plural
+    # key: (the pliers' role there: obj, the tool moved, or other, what lies in its way; English; Spanish)
+    "clipped.low": ("obj", "as low as the pliers go above", "Los alicates no pueden bajar más sobre la estantería"),
+    "at_limit": ("obj", "The pliers are at the edge of the shelf already (place x 0.3 m): they cannot go",
+                 "Ya están los alicates en el borde de la estantería (la x del lugar en 0.3 m): no pueden ir"),
+    "at_limit.low": ("obj", "The pliers are as low as they go above", "Ya están los alicates lo más bajo posible"),
+    "at_limit.high": ("obj", "The pliers are as high as I hold them above",
+                      "Ya están los alicates lo más alto que los sostengo sobre"),
+    "room_redrawn": ("other", "The pliers lay where I first drew", "la primera vez estaban los alicates,"),
+    "room_nearest": ("other", "The pliers lay where I drew", "Donde saqué el lugar estaban los alicates y"),
+    "room_taught": ("other", "the pliers lie there.", "ahí están los alicates."),
+    "room_taught_show": ("other", "The pliers lie at the place", "para el cubo están los alicates,"),
+    "room_stopped_beside": ("other", "The pliers are in the way: I stopped beside them.",
+                            "Están en medio los alicates: me he detenido a su lado."),
+    "room_blocked": ("other", "the pliers are in the way.", "los alicates están en medio."),
+    "undo_room_nearest": ("other", "(The pliers lie where the cube was,", "(Donde estaba el cubo ahora están los alicates,"),
+    "undo_no_room": ("other", "The pliers lie where the cube was,", "Donde estaba el cubo ahora están los alicates,"),
+    "undo_blocked": ("other", "the pliers are in the way.", "los alicates están en medio."),
+    "undo_no_room.obj": ("obj", "The cube lies where the pliers were,", "Donde estaban los alicates ahora está el cubo,"),
+}
+
+
+@pytest.mark.parametrize("key", sorted(PLIERS))
+def test_a_plural_tool_is_said_in_the_plural_in_both_languages(key):
+    """«Ya está los alicates …», "The pliers is at the edge …": the pliers agree (domain.PLURAL_OBJECTS),
+    as the tool moved (obj) and as what lies in its way (other); the cube stays singular."""
+    from fbcli.messages import say
+    role, en, es = PLIERS[key]
+    key = key.removesuffix(".obj")
+    fields = dict(place="shelf", param="place.x", world="0.3 m", how="2 cm to the left", params="x",
+                  obj="pliers" if role == "obj" else "cube", other="pliers" if role == "other" else "cube")
+    assert en in say(key, "en", **fields) and es in say(key, "es", **fields)
+    cube = say(key, "es", **{**fields, "obj": "cube", "other": "cube"}) + say(key, "en", **{**fields, "obj": "cube", "other": "cube"})
+    assert not {"están", "estaban", "pueden", "los", "are", "lie", "them", "they", "were"} & set(re.findall(r"\w+", cube))
+
+
+def test_a_plural_tool_out_of_reach_is_said_in_the_plural():
+    """The grasp check's refusal (fbcli/robot/robot.py) agrees with the pliers too."""
+    from fbcli.errors import RobotError
+    from fbcli.robot import Robot
+    r = Robot(seed=0)
+    try:
+        r.p.resetBasePositionAndOrientation(r.scene.objects["pliers"], (0.0, -0.45, 0.02), (0, 0, 0, 1))
+        with pytest.raises(RobotError) as e:
+            r.check_grasp("pliers")
+        assert e.value.message("en").startswith("The pliers lie where the arm cannot reach them, at (0.000, -0.450) m")
+        assert e.value.message("es").startswith("Los alicates están donde el brazo no llega, en (0.000, -0.450) m")
+    finally:
+        r.close()

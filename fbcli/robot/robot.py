@@ -20,7 +20,7 @@ from typing import Mapping
 
 import numpy as np
 
-from fbcli.domain import OBJECTS_ES, PLACE_PARAMS, PLACES_ES
+from fbcli.domain import OBJECTS_ES, PLACE_PARAMS, PLACES_ES, PLURAL_OBJECTS
 from fbcli.errors import RobotError
 from fbcli.robot import arm, layout, scene
 from fbcli.robot.control import Control, Halted, Retarget
@@ -489,11 +489,12 @@ class Robot:
             sol = self.kin.solve(target, orn, seed, rng)
             if sol is None:
                 x, y, z = self._bottom(obj)
-                obj_es = OBJECTS_ES.get(obj, obj)
+                obj_es, many = OBJECTS_ES.get(obj, obj), obj in PLURAL_OBJECTS
                 raise RobotError(
-                    f"The {obj} lies where the arm cannot reach it, at ({x:.3f}, {y:.3f}) m, {z:.3f} m above "
-                    f"the floor. Nothing moved and nothing was learned.",
-                    f"{obj_es[:1].upper() + obj_es[1:]} está donde el brazo no llega, en ({x:.3f}, {y:.3f}) m, "
+                    f"The {obj} {'lie' if many else 'lies'} where the arm cannot reach {'them' if many else 'it'}, "
+                    f"at ({x:.3f}, {y:.3f}) m, {z:.3f} m above the floor. Nothing moved and nothing was learned.",
+                    f"{obj_es[:1].upper() + obj_es[1:]} {'están' if many else 'está'} donde el brazo no llega, "
+                    f"en ({x:.3f}, {y:.3f}) m, "
                     f"a {z:.3f} m del suelo. No se ha movido nada ni se ha aprendido nada.")
             seed = sol.q
 
