@@ -286,7 +286,7 @@ class Session:
                 return self._turn(text, lang, let_go + say("unreachable", lang, why=e.message(lang)), ok=False,
                                   intent=cmd, steps=tuple(prev_steps))
         changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "sampled",
-                                    source=run.sources.get(n), use=run.uses.get(n))
+                                    source=run.sources.get(n), use=run.uses.get(n), moved=n in run.moved)
                         for n in run.values)       # as sampled, before any correction in flight
         prev = self.run, self.last_command, self.last_correction, self._db_session
         self.run, self.last_command, self.last_correction = run, cmd, None   # in flight (realtime)
@@ -347,7 +347,8 @@ class Session:
     def _origin_notes(run: planning.TaskRun, lang: str) -> list[str]:
         """Say which values are what the operator taught, and which first models came from the lab."""
         notes = []
-        taught = [n for n in run.values if run.uses.get(n) == TAUGHT and run.sources.get(n) == "learned"]
+        taught = [n for n in run.values if run.uses.get(n) == TAUGHT and run.sources.get(n) == "learned"
+                  and n not in run.moved]
         if taught:
             notes.append(say("as_taught", lang, params=", ".join(param_name(n, lang) for n in taught)))
         lab = [n for n in run.values if run.sources.get(n) == "lab"]

@@ -294,7 +294,7 @@ def show(s, text: str, m: Meta, lang: str) -> Turn:
         return s._turn(text, lang, label("program", lang) + ":", intent=m,
                        lines=tuple(program_lines(run.program_text, lang)))
     changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "show", source=run.sources.get(n),
-                                use=run.uses.get(n)) for n in run.values)
+                                use=run.uses.get(n), moved=n in run.moved) for n in run.values)
     return s._turn(text, lang, label("parameters", lang) + ":", intent=m, changes=changes,
                    lines=_not_as_taught(run, lang))
 

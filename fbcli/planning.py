@@ -17,7 +17,6 @@ DEFAULT_OBJECT = {"press": "button"}
 PLACE_XY = ("place.x", "place.y")
 REDRAWS = 20                  # draws of a place after the first before the nearest free point is taken
 MIN_MOVE = 0.001              # m: with less room than this on its way, a move of the held object moves nothing
-MOVED = "moved"               # a place coordinate's use once moved off what lay there (free_place, "nearest")
 
 
 @dataclass
@@ -34,7 +33,8 @@ class TaskRun:
     values: dict[str, float] = field(default_factory=dict)   # name -> normalised value in use
     phase: str = "window"                # "window" (feedback window) | "done"
     sources: dict[str, str] = field(default_factory=dict)    # name -> "learned" | "lab" | "default"
-    uses: dict[str, str] = field(default_factory=dict)       # name -> "sampled" | "taught" | "moved"
+    uses: dict[str, str] = field(default_factory=dict)       # name -> "sampled" | "taught": how first chosen
+    moved: set[str] = field(default_factory=set)             # place coordinates moved off what lay there
     lab_users: int = 0                   # how many other users the lab priors pooled
     object_x: float | None = None        # place.x of the object when planned (decides "the other end")
     placement: "Placement | None" = None # how the place was kept clear of what lay there (free_place)
@@ -161,7 +161,7 @@ def free_place(run: TaskRun, room, rng, rules: str, redraws: int = REDRAWS) -> P
     free one is a draw conditioned on free room. A taught coordinate (used at its centre) is never
     drawn again; when nothing can be drawn, or every draw met something, the place becomes the free
     point of the parameters' domains nearest to the first one drawn, and each coordinate it changed
-    is used as MOVED (`run.uses`; the Placement names the taught ones); when there is none, the values
+    is in `run.moved` (its `run.uses` stays how it was chosen; the Placement names the taught ones); when there is none, the values
     are left as first drawn and the outcome is "no_room" (the caller moves nothing). `run.values`
     then holds the values the robot will use, which are the ones any later update sees, and
     `run.placement` the Placement returned."""
@@ -194,7 +194,7 @@ def free_place(run: TaskRun, room, rng, rules: str, redraws: int = REDRAWS) -> P
         run.values[n] = run.specs[n].clip(run.specs[n].from_world(w))[0]
         if run.values[n] != drawn[n]:
             taught += [n] if run.uses.get(n) == TAUGHT else []
-            run.uses[n] = MOVED
+            run.moved.add(n)
     run.placement = Placement(in_the_way, "nearest", draws, first, _xy(run), tuple(taught))
     return run.placement
 

@@ -20,6 +20,7 @@ class ParamChange:
     clipped: bool = False
     source: str | None = None # where a run's model came from: "learned" | "lab" | "default"
     use: str | None = None    # how its value was chosen: "sampled" (III.C) | "taught" (the centre)
+    moved: bool = False       # then moved to the nearest free spot, off what lay there (planning.free_place)
 
     def to_json(self) -> dict[str, Any]:
         out = {"model": self.after.kind, "value": round(float(self.value), 6),
@@ -30,6 +31,8 @@ class ParamChange:
             out["source"] = self.source
         if self.use is not None:
             out["use"] = self.use
+        if self.moved:
+            out["moved"] = True
         steps = getattr(self.after, "steps", None)
         if steps is not None:                        # this user's learned c_1..c_5 (eq. 5)
             out["steps"] = [round(float(c), 6) for c in steps]

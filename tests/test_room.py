@@ -169,12 +169,15 @@ def test_a_tool_is_never_let_go_on_top_of_another(session):
     assert f"(as you taught me: place y, place z) (The place you taught me for the wrench is taken: the " \
            f"screwdriver lies there. I took the nearest free spot instead, {shift:.1f} cm to the right " \
            f"(place x {room['to'][0]:+.3f} m).) Holding the wrench" in t.message
-    assert [j["parameters"][n]["use"] for n in ("place.x", "place.y", "place.z")] == ["moved", "taught", "taught"]
+    # "use" keeps how each value was first chosen (a consumer checking "taught" still sees it); "moved" is added
+    assert [j["parameters"][n]["use"] for n in ("place.x", "place.y", "place.z")] == ["taught", "taught", "taught"]
+    assert [j["parameters"][n].get("moved") for n in ("place.x", "place.y", "place.z")] == [True, None, None]
     shown = session.handle("show parameters")                 # show says the same, and its JSON too
     assert shown.lines == (f"Not as you taught: place x. The screwdriver lies at the place you taught me for "
                            f"the wrench, so I took the nearest free spot, {shift:.1f} cm to the right "
                            f"(place x {room['to'][0]:+.3f} m).",)
-    assert shown.to_json()["parameters"]["place.x"]["use"] == "moved"
+    assert shown.to_json()["parameters"]["place.x"]["use"] == "taught"
+    assert shown.to_json()["parameters"]["place.x"]["moved"] is True
     rows = render_turn(shown, Style(plots="none"))
     note = next(i for i, row in enumerate(rows) if row.startswith("Not as you taught: place x."))
     assert rows[note - 1].startswith("  force")                # under the rows
