@@ -39,8 +39,6 @@ from fbcli.robot.program import Program
 from fbcli.stepwise import Motion, Move, Steps, drive
 from fbcli.turn import ParamChange, Turn
 
-MIN_MOVE = 0.001       # m: a position correction with less room than this on its way moves nothing
-
 
 class Session:
     """One operator's conversation with the robot; all state is here, injected, none global."""
@@ -460,13 +458,13 @@ class Session:
         if in_the_way is not None:       # stop beside it: what is learned is the move made
             stop, thing = in_the_way
             moved = abs(stop - value) * abs(spec.span)
-            if moved * LENGTHS.get(spec.unit, 1.0) < MIN_MOVE:      # the parameter's unit, in metres
+            if moved * LENGTHS.get(spec.unit, 1.0) < planning.MIN_MOVE:      # the parameter's unit, in metres
                 return self._turn(text, lang, say("room_blocked", lang, obj=run.args["object"], other=thing),
                                   ok=False, intent=c, room={"in_the_way": thing, "outcome": "blocked"})
             amount = (moved, spec.unit)
             upd = position_feedback(model, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules)
         moves = abs(upd.value - value) * abs(spec.span) * LENGTHS.get(spec.unit, 1.0)      # metres
-        if upd.clipped and moves < MIN_MOVE:    # at the place's edge already: nothing moves, nothing is learned
+        if upd.clipped and moves < planning.MIN_MOVE:    # at the place's edge already: nothing moves, nothing is learned
             return self._turn(text, lang, say(planning.limit_key("at_limit", spec, upd.value), lang, obj=run.args["object"],
                                               place=run.args["place"], param=name, world=world_text(spec, value)),
                               ok=False, intent=c)

@@ -16,7 +16,8 @@ DEFAULT_PLACE = {"store": "shelf"}        # give's place ("operator") comes from
 DEFAULT_OBJECT = {"press": "button"}
 PLACE_XY = ("place.x", "place.y")
 REDRAWS = 20                  # draws of a place after the first before the nearest free point is taken
-MIN_MOVE = 0.001              # m: with less room than this on its way, a move of the held object moves nothing
+MIN_MOVE = 0.001              # m: a position correction (or a move of the held object) with less room than
+                              #   this on its way moves nothing
 
 
 @dataclass
@@ -153,6 +154,17 @@ def _xy(run: TaskRun) -> tuple[float, float]:
     return run.world("place.x"), run.world("place.y")
 
 
+def _spans(run: TaskRun) -> list[list[float]]:
+    """The world (lo, hi) of place.x's and place.y's domains: where a free spot may be looked for."""
+    return [sorted(run.specs[n].to_world(d) for d in run.specs[n].domain) for n in PLACE_XY]
+
+
+def _way(run: TaskRun, name: str, value: float) -> tuple[tuple[float, float], tuple[float, float]]:
+    """World (x, y) now and with `name` (place.x or place.y) set to `value` (normalised): a move's ends."""
+    start = _xy(run)
+    return start, tuple(run.specs[n].to_world(value) if n == name else w for n, w in zip(PLACE_XY, start))
+
+
 def free_place(run: TaskRun, room, rng, rules: str, redraws: int = REDRAWS) -> Placement | None:
     """Keep the run's place clear of what already lies there (`room`: fbcli/robot/room.py).
 
@@ -180,8 +192,7 @@ def free_place(run: TaskRun, room, rng, rules: str, redraws: int = REDRAWS) -> P
             run.placement = Placement(in_the_way, "redrawn", k + 2, first, _xy(run))
             return run.placement
     draws = 1 + (redraws if again else 0)
-    spans = [sorted(run.specs[n].to_world(d) for d in run.specs[n].domain) for n in PLACE_XY]
-    near = room.nearest_free(*first, *spans)
+    near = room.nearest_free(*first, *_spans(run))
     if near is None:
         run.values.update(drawn)
         run.placement = Placement(in_the_way, "no_room", draws, first)
@@ -214,8 +225,7 @@ def room_to_move(run: TaskRun, room, name: str, value: float) -> tuple[float, st
     on its way, beside the first thing in the way, and that thing)."""
     if name not in PLACE_XY or not all(n in run.values for n in PLACE_XY):
         return None
-    start = _xy(run)
-    end = tuple(run.specs[n].to_world(value) if n == name else w for n, w in zip(PLACE_XY, start))
+    start, end = _way(run, name, value)
     hit = room.in_the_way(start, end)
     if hit is None:
         return None
@@ -254,13 +264,12 @@ def way_back(run: TaskRun, room, name: str, value: float) -> WayBack | None:
     than MIN_MOVE of room."""
     if name not in PLACE_XY or not all(n in run.values for n in PLACE_XY):
         return None
-    start = _xy(run)
-    first = end = tuple(run.specs[n].to_world(value) if n == name else w for n, w in zip(PLACE_XY, start))
+    start, end = _way(run, name, value)
+    first = end
     there = room.occupant(*end)
     outcome = "nearest" if there is not None else None
     if there is not None:
-        spans = [sorted(run.specs[n].to_world(d) for d in run.specs[n].domain) for n in PLACE_XY]
-        end = room.nearest_free(*end, *spans)
+        end = room.nearest_free(*end, *_spans(run))
         if end is None:
             return WayBack(there, "no_room", first)
     hit = room.in_the_way(start, end)

@@ -431,3 +431,12 @@ def test_aloft_a_taken_end_is_walked_back_from_past_what_lies_below():
     (x, _), thing = Room.around("operator", foot, touching, aloft=True).in_the_way((-0.05, -0.21), (0.14, -0.21))
     assert thing == "cube" and x == pytest.approx(0.04 - 0.02 - CLEARANCE, abs=1e-5)
     assert Room.around("operator", foot, things, aloft=True).in_the_way((-0.05, -0.21), (0.09, -0.21)) is None
+
+
+def test_the_least_move_is_defined_once():
+    """MIN_MOVE was defined in dialogue.py and planning.py alike (a change to one would leave a
+    correction and an undo disagreeing on what is too small to move): planning holds it alone."""
+    import pathlib
+    import fbcli
+    defined = [p.name for p in pathlib.Path(fbcli.__file__).parent.rglob("*.py") if "\nMIN_MOVE = " in p.read_text()]
+    assert defined == ["planning.py"]
