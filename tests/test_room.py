@@ -261,6 +261,23 @@ def test_a_refusal_after_letting_go_of_a_held_tool_says_it_let_go(session):
     assert not robot.waiting
 
 
+def test_a_robot_refusal_after_letting_go_says_it_let_go(session, monkeypatch):
+    """When the robot refuses the new command only after the held tool was let go (here its start is
+    made to), the answer says it let go and carries those steps, as the no-room refusals do."""
+    from fbcli.errors import RobotError
+    robot = session.robot
+    assert session.handle("put the hammer in the box").ok and robot.waiting
+
+    def refuse(program, args, values):
+        raise RobotError("the arm cannot reach that", "el brazo no llega ahí")
+    monkeypatch.setattr(robot, "start", refuse)
+    t = session.handle("put the cube on the shelf")
+    assert not t.ok and t.message == "(Let go of the hammer without learning from it.) the arm cannot reach that"
+    assert t.steps and not robot.waiting and session.run.phase == "done"
+    es = session.handle("pon el cubo en la estantería")      # nothing held now: the refusal alone
+    assert not es.ok and es.message == "el brazo no llega ahí" and es.steps == ()
+
+
 @BOTH
 def test_a_correction_into_another_tool_stops_beside_it(session):
     robot = session.robot
