@@ -39,8 +39,6 @@ from fbcli.robot.program import Program
 from fbcli.stepwise import Motion, Move, Steps, drive
 from fbcli.turn import ParamChange, Turn
 
-MIN_MOVE = 0.001       # m: a position correction with less room than this on its way moves nothing
-
 
 class Session:
     """One operator's conversation with the robot; all state is here, injected, none global."""
@@ -286,7 +284,7 @@ class Session:
                 return self._turn(text, lang, let_go + say("unreachable", lang, why=e.message(lang)), ok=False,
                                   intent=cmd, steps=tuple(prev_steps))
         changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "sampled",
-                                    source=run.sources.get(n), use=run.uses.get(n))
+                                    source=run.sources.get(n), use=run.uses.get(n), moved=n in run.moved)
                         for n in run.values)       # as sampled, before any correction in flight
         prev = self.run, self.last_command, self.last_correction, self._db_session
         self.run, self.last_command, self.last_correction = run, cmd, None   # in flight (realtime)
@@ -347,7 +345,8 @@ class Session:
     def _origin_notes(run: planning.TaskRun, lang: str) -> list[str]:
         """Say which values are what the operator taught, and which first models came from the lab."""
         notes = []
-        taught = [n for n in run.values if run.uses.get(n) == TAUGHT and run.sources.get(n) == "learned"]
+        taught = [n for n in run.values if run.uses.get(n) == TAUGHT and run.sources.get(n) == "learned"
+                  and n not in run.moved]
         if taught:
             notes.append(say("as_taught", lang, params=", ".join(param_name(n, lang) for n in taught)))
         lab = [n for n in run.values if run.sources.get(n) == "lab"]
@@ -459,13 +458,13 @@ class Session:
         if in_the_way is not None:       # stop beside it: what is learned is the move made
             stop, thing = in_the_way
             moved = abs(stop - value) * abs(spec.span)
-            if moved * LENGTHS.get(spec.unit, 1.0) < MIN_MOVE:      # the parameter's unit, in metres
+            if moved * LENGTHS.get(spec.unit, 1.0) < planning.MIN_MOVE:      # the parameter's unit, in metres
                 return self._turn(text, lang, say("room_blocked", lang, obj=run.args["object"], other=thing),
                                   ok=False, intent=c, room={"in_the_way": thing, "outcome": "blocked"})
             amount = (moved, spec.unit)
             upd = position_feedback(model, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules)
         moves = abs(upd.value - value) * abs(spec.span) * LENGTHS.get(spec.unit, 1.0)      # metres
-        if upd.clipped and moves < MIN_MOVE:    # at the place's edge already: nothing moves, nothing is learned
+        if upd.clipped and moves < planning.MIN_MOVE:    # at the place's edge already: nothing moves, nothing is learned
             return self._turn(text, lang, say(planning.limit_key("at_limit", spec, upd.value), lang, obj=run.args["object"],
                                               place=run.args["place"], param=name, world=world_text(spec, value)),
                               ok=False, intent=c)

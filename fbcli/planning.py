@@ -16,8 +16,8 @@ DEFAULT_PLACE = {"store": "shelf"}        # give's place ("operator") comes from
 DEFAULT_OBJECT = {"press": "button"}
 PLACE_XY = ("place.x", "place.y")
 REDRAWS = 20                  # draws of a place after the first before the nearest free point is taken
-MIN_MOVE = 0.001              # m: with less room than this on its way, a move of the held object moves nothing
-MOVED = "moved"               # a place coordinate's use once moved off what lay there (free_place, "nearest")
+MIN_MOVE = 0.001              # m: a position correction (or a move of the held object) with less room than
+                              #   this on its way moves nothing
 
 
 @dataclass
@@ -34,7 +34,8 @@ class TaskRun:
     values: dict[str, float] = field(default_factory=dict)   # name -> normalised value in use
     phase: str = "window"                # "window" (feedback window) | "done"
     sources: dict[str, str] = field(default_factory=dict)    # name -> "learned" | "lab" | "default"
-    uses: dict[str, str] = field(default_factory=dict)       # name -> "sampled" | "taught" | "moved"
+    uses: dict[str, str] = field(default_factory=dict)       # name -> "sampled" | "taught": how first chosen
+    moved: set[str] = field(default_factory=set)             # place coordinates moved off what lay there
     lab_users: int = 0                   # how many other users the lab priors pooled
     object_x: float | None = None        # place.x of the object when planned (decides "the other end")
     placement: "Placement | None" = None # how the place was kept clear of what lay there (free_place)
@@ -153,6 +154,17 @@ def _xy(run: TaskRun) -> tuple[float, float]:
     return run.world("place.x"), run.world("place.y")
 
 
+def _spans(run: TaskRun) -> list[list[float]]:
+    """The world (lo, hi) of place.x's and place.y's domains: where a free spot may be looked for."""
+    return [sorted(run.specs[n].to_world(d) for d in run.specs[n].domain) for n in PLACE_XY]
+
+
+def _way(run: TaskRun, name: str, value: float) -> tuple[tuple[float, float], tuple[float, float]]:
+    """World (x, y) now and with `name` (place.x or place.y) set to `value` (normalised): a move's ends."""
+    start = _xy(run)
+    return start, tuple(run.specs[n].to_world(value) if n == name else w for n, w in zip(PLACE_XY, start))
+
+
 def free_place(run: TaskRun, room, rng, rules: str, redraws: int = REDRAWS) -> Placement | None:
     """Keep the run's place clear of what already lies there (`room`: fbcli/robot/room.py).
 
@@ -161,7 +173,7 @@ def free_place(run: TaskRun, room, rng, rules: str, redraws: int = REDRAWS) -> P
     free one is a draw conditioned on free room. A taught coordinate (used at its centre) is never
     drawn again; when nothing can be drawn, or every draw met something, the place becomes the free
     point of the parameters' domains nearest to the first one drawn, and each coordinate it changed
-    is used as MOVED (`run.uses`; the Placement names the taught ones); when there is none, the values
+    is in `run.moved` (its `run.uses` stays how it was chosen; the Placement names the taught ones); when there is none, the values
     are left as first drawn and the outcome is "no_room" (the caller moves nothing). `run.values`
     then holds the values the robot will use, which are the ones any later update sees, and
     `run.placement` the Placement returned."""
@@ -180,8 +192,7 @@ def free_place(run: TaskRun, room, rng, rules: str, redraws: int = REDRAWS) -> P
             run.placement = Placement(in_the_way, "redrawn", k + 2, first, _xy(run))
             return run.placement
     draws = 1 + (redraws if again else 0)
-    spans = [sorted(run.specs[n].to_world(d) for d in run.specs[n].domain) for n in PLACE_XY]
-    near = room.nearest_free(*first, *spans)
+    near = room.nearest_free(*first, *_spans(run))
     if near is None:
         run.values.update(drawn)
         run.placement = Placement(in_the_way, "no_room", draws, first)
@@ -194,7 +205,7 @@ def free_place(run: TaskRun, room, rng, rules: str, redraws: int = REDRAWS) -> P
         run.values[n] = run.specs[n].clip(run.specs[n].from_world(w))[0]
         if run.values[n] != drawn[n]:
             taught += [n] if run.uses.get(n) == TAUGHT else []
-            run.uses[n] = MOVED
+            run.moved.add(n)
     run.placement = Placement(in_the_way, "nearest", draws, first, _xy(run), tuple(taught))
     return run.placement
 
@@ -214,8 +225,7 @@ def room_to_move(run: TaskRun, room, name: str, value: float) -> tuple[float, st
     on its way, beside the first thing in the way, and that thing)."""
     if name not in PLACE_XY or not all(n in run.values for n in PLACE_XY):
         return None
-    start = _xy(run)
-    end = tuple(run.specs[n].to_world(value) if n == name else w for n, w in zip(PLACE_XY, start))
+    start, end = _way(run, name, value)
     hit = room.in_the_way(start, end)
     if hit is None:
         return None
@@ -254,13 +264,12 @@ def way_back(run: TaskRun, room, name: str, value: float) -> WayBack | None:
     than MIN_MOVE of room."""
     if name not in PLACE_XY or not all(n in run.values for n in PLACE_XY):
         return None
-    start = _xy(run)
-    first = end = tuple(run.specs[n].to_world(value) if n == name else w for n, w in zip(PLACE_XY, start))
+    start, end = _way(run, name, value)
+    first = end
     there = room.occupant(*end)
     outcome = "nearest" if there is not None else None
     if there is not None:
-        spans = [sorted(run.specs[n].to_world(d) for d in run.specs[n].domain) for n in PLACE_XY]
-        end = room.nearest_free(*end, *spans)
+        end = room.nearest_free(*end, *_spans(run))
         if end is None:
             return WayBack(there, "no_room", first)
     hit = room.in_the_way(start, end)

@@ -169,12 +169,15 @@ def test_a_tool_is_never_let_go_on_top_of_another(session):
     assert f"(as you taught me: place y, place z) (The place you taught me for the wrench is taken: the " \
            f"screwdriver lies there. I took the nearest free spot instead, {shift:.1f} cm to the right " \
            f"(place x {room['to'][0]:+.3f} m).) Holding the wrench" in t.message
-    assert [j["parameters"][n]["use"] for n in ("place.x", "place.y", "place.z")] == ["moved", "taught", "taught"]
+    # "use" keeps how each value was first chosen (a consumer checking "taught" still sees it); "moved" is added
+    assert [j["parameters"][n]["use"] for n in ("place.x", "place.y", "place.z")] == ["taught", "taught", "taught"]
+    assert [j["parameters"][n].get("moved") for n in ("place.x", "place.y", "place.z")] == [True, None, None]
     shown = session.handle("show parameters")                 # show says the same, and its JSON too
     assert shown.lines == (f"Not as you taught: place x. The screwdriver lies at the place you taught me for "
                            f"the wrench, so I took the nearest free spot, {shift:.1f} cm to the right "
                            f"(place x {room['to'][0]:+.3f} m).",)
-    assert shown.to_json()["parameters"]["place.x"]["use"] == "moved"
+    assert shown.to_json()["parameters"]["place.x"]["use"] == "taught"
+    assert shown.to_json()["parameters"]["place.x"]["moved"] is True
     rows = render_turn(shown, Style(plots="none"))
     note = next(i for i, row in enumerate(rows) if row.startswith("Not as you taught: place x."))
     assert rows[note - 1].startswith("  force")                # under the rows
@@ -256,6 +259,23 @@ def test_a_refusal_after_letting_go_of_a_held_tool_says_it_let_go(session):
     assert not t.ok and t.to_json()["room"]["outcome"] == "no_room"
     assert t.message.startswith("(Let go of the hammer without learning from it.) There is no free room")
     assert not robot.waiting
+
+
+def test_a_robot_refusal_after_letting_go_says_it_let_go(session, monkeypatch):
+    """When the robot refuses the new command only after the held tool was let go (here its start is
+    made to), the answer says it let go and carries those steps, as the no-room refusals do."""
+    from fbcli.errors import RobotError
+    robot = session.robot
+    assert session.handle("put the hammer in the box").ok and robot.waiting
+
+    def refuse(program, args, values):
+        raise RobotError("the arm cannot reach that", "el brazo no llega ahí")
+    monkeypatch.setattr(robot, "start", refuse)
+    t = session.handle("put the cube on the shelf")
+    assert not t.ok and t.message == "(Let go of the hammer without learning from it.) the arm cannot reach that"
+    assert t.steps and not robot.waiting and session.run.phase == "done"
+    es = session.handle("pon el cubo en la estantería")      # nothing held now: the refusal alone
+    assert not es.ok and es.message == "el brazo no llega ahí" and es.steps == ()
 
 
 @BOTH
@@ -428,3 +448,12 @@ def test_aloft_a_taken_end_is_walked_back_from_past_what_lies_below():
     (x, _), thing = Room.around("operator", foot, touching, aloft=True).in_the_way((-0.05, -0.21), (0.14, -0.21))
     assert thing == "cube" and x == pytest.approx(0.04 - 0.02 - CLEARANCE, abs=1e-5)
     assert Room.around("operator", foot, things, aloft=True).in_the_way((-0.05, -0.21), (0.09, -0.21)) is None
+
+
+def test_the_least_move_is_defined_once():
+    """MIN_MOVE was defined in dialogue.py and planning.py alike (a change to one would leave a
+    correction and an undo disagreeing on what is too small to move): planning holds it alone."""
+    import pathlib
+    import fbcli
+    defined = [p.name for p in pathlib.Path(fbcli.__file__).parent.rglob("*.py") if "\nMIN_MOVE = " in p.read_text()]
+    assert defined == ["planning.py"]
