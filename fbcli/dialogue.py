@@ -39,8 +39,6 @@ from fbcli.robot.program import Program
 from fbcli.stepwise import Motion, Move, Steps, drive
 from fbcli.turn import ParamChange, Turn
 
-MIN_MOVE = 0.001       # m: a position correction with less room than this on its way moves nothing
-
 
 class Session:
     """One operator's conversation with the robot; all state is here, injected, none global."""
@@ -265,11 +263,13 @@ class Session:
                 and self.run.args.get("object") not in (None, "button"):
             cmd = replace(cmd, object=self.run.args["object"])        # "put it on the shelf"
         held = self.run.args.get("object") if self.run is not None and self.run.phase == "window" else None
+        tdef = self.library.task(cmd.task)
+        args = planning.task_args(cmd, tdef.place)
+        for obj in Program.parse(tdef.program_text).grasped(args):
+            self.robot.check_grasp(obj)         # refused before what is held is let go (RobotError)
         prev_steps = yield from self._close_window()
         # the new command let go of what was held: every answer says so, a refusal too
         let_go = say("finished_prev", lang, obj=held) + " " if prev_steps and held not in (None, "button") else ""
-        tdef = self.library.task(cmd.task)
-        args = planning.task_args(cmd, tdef.place)
         run = self._plan(cmd.task, tdef, args)
         placement = self._free_place(run)
         if placement is not None and placement.outcome == "no_room":
@@ -284,16 +284,18 @@ class Session:
                 return self._turn(text, lang, let_go + say("unreachable", lang, why=e.message(lang)), ok=False,
                                   intent=cmd, steps=tuple(prev_steps))
         changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "sampled",
-                                    source=run.sources.get(n), use=run.uses.get(n))
+                                    source=run.sources.get(n), use=run.uses.get(n), moved=n in run.moved)
                         for n in run.values)       # as sampled, before any correction in flight
         prev = self.run, self.last_command, self.last_correction, self._db_session
         self.run, self.last_command, self.last_correction = run, cmd, None   # in flight (realtime)
         self._db_session = None                  # a new execution: its feedback gets its own sessions row
         try:
             steps = yield Move(self.robot, "start", (run.program, dict(args), values))
-        except FbcliError:
+        except FbcliError as e:
             self.run, self.last_command, self.last_correction, self._db_session = prev
-            raise
+            if not let_go:
+                raise
+            return self._turn(text, lang, let_go + e.message(lang), ok=False, intent=cmd, steps=tuple(prev_steps))
         failed = [s for s in steps if not s.ok]
         force = max((s.force for s in steps if s.force is not None), default=None)
         if failed:
@@ -343,7 +345,8 @@ class Session:
     def _origin_notes(run: planning.TaskRun, lang: str) -> list[str]:
         """Say which values are what the operator taught, and which first models came from the lab."""
         notes = []
-        taught = [n for n in run.values if run.uses.get(n) == TAUGHT and run.sources.get(n) == "learned"]
+        taught = [n for n in run.values if run.uses.get(n) == TAUGHT and run.sources.get(n) == "learned"
+                  and n not in run.moved]
         if taught:
             notes.append(say("as_taught", lang, params=", ".join(param_name(n, lang) for n in taught)))
         lab = [n for n in run.values if run.sources.get(n) == "lab"]
@@ -455,11 +458,16 @@ class Session:
         if in_the_way is not None:       # stop beside it: what is learned is the move made
             stop, thing = in_the_way
             moved = abs(stop - value) * abs(spec.span)
-            if moved * LENGTHS.get(spec.unit, 1.0) < MIN_MOVE:      # the parameter's unit, in metres
+            if moved * LENGTHS.get(spec.unit, 1.0) < planning.MIN_MOVE:      # the parameter's unit, in metres
                 return self._turn(text, lang, say("room_blocked", lang, obj=run.args["object"], other=thing),
                                   ok=False, intent=c, room={"in_the_way": thing, "outcome": "blocked"})
             amount = (moved, spec.unit)
             upd = position_feedback(model, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules)
+        moves = abs(upd.value - value) * abs(spec.span) * LENGTHS.get(spec.unit, 1.0)      # metres
+        if upd.clipped and moves < planning.MIN_MOVE:    # at the place's edge already: nothing moves, nothing is learned
+            return self._turn(text, lang, say(planning.limit_key("at_limit", spec, upd.value), lang, obj=run.args["object"],
+                                              place=run.args["place"], param=name, world=world_text(spec, value)),
+                              ok=False, intent=c)
         new_values = dict(run.values, **{name: upd.value})
         trial = replace(run, values=new_values)
         try:
@@ -482,7 +490,8 @@ class Session:
         msg = say("moved", lang, param=name, delta_world=delta_text(spec, upd.delta),
                   world=world_text(spec, upd.value), center=upd.model.center, dispersion=upd.model.dispersion)
         if upd.clipped:
-            msg += " " + say("clipped", lang, place=run.args.get("place"))
+            msg += " " + say(planning.limit_key("clipped", spec, upd.value), lang, obj=run.args.get("object"),
+                             place=run.args.get("place"))
         if in_the_way is not None:
             msg += " " + say("room_stopped_beside", lang, other=in_the_way[1])
         return self._turn(text, lang, msg, intent=c, changes=(change,), steps=tuple(steps),
@@ -492,6 +501,9 @@ class Session:
         run = self.run
         spec, model, value = run.specs[name], run.models[name], run.values[name]
         amount = self._amount(c, name)
+        if spec.at_edge(value, c.direction):     # at its limit already: nothing changes, nothing is learned
+            return self._turn(text, lang, say("accuracy_at_limit." + ("high" if c.direction > 0 else "low"), lang,
+                                              param=name, world=world_text(spec, value)), ok=False, intent=c)
         upd = self._persist(name, "accuracy", text, c, value, lambda m: accuracy_feedback(
             m, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules))
         run.values[name], run.models[name] = upd.value, upd.model

@@ -163,8 +163,9 @@ def undo(s, text: str, m: Meta, lang: str) -> Steps:
     if back is not None:
         msg += " " + say("undo_room_nearest" if back.outcome == "nearest" else "room_stopped_beside", lang,
                          obj=run.args["object"], other=back.in_the_way, how=shift_text(back.first, back.to, lang))
+    after = say("next_correction" if run.phase == "window" else "next_done", lang)    # what to do now
     return s._turn(text, lang, msg, intent=m, changes=tuple(changes), steps=tuple(steps),
-                   room=back.to_json() if back is not None else None)
+                   room=back.to_json() if back is not None else None, next=after if changes else None)
 
 
 def _reverts_value(run, ev) -> bool:
@@ -293,7 +294,7 @@ def show(s, text: str, m: Meta, lang: str) -> Turn:
         return s._turn(text, lang, label("program", lang) + ":", intent=m,
                        lines=tuple(program_lines(run.program_text, lang)))
     changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "show", source=run.sources.get(n),
-                                use=run.uses.get(n)) for n in run.values)
+                                use=run.uses.get(n), moved=n in run.moved) for n in run.values)
     return s._turn(text, lang, label("parameters", lang) + ":", intent=m, changes=changes,
                    lines=_not_as_taught(run, lang))
 

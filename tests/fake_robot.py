@@ -114,6 +114,9 @@ class FakeRobot:
             raise RobotError(f"the arm cannot reach ({x:.3f}, {y:.3f}) m at {z:.3f} m above the {place}",
                              f"el brazo no alcanza ({x:.3f}, {y:.3f}) m a {z:.3f} m sobre {place}")
 
+    def check_grasp(self, obj: str) -> None:
+        self._position(obj)
+
     def room(self, place: str, obj: str) -> Room:
         """The room of fbcli/robot/room.py from the kinematic positions: every tool as it lies in its
         rack (long side along y), the button as its housing's square."""
@@ -122,7 +125,8 @@ class FakeRobot:
                   for name, (x, y, _) in self._objects.items() if name != obj]
         (bx, by), r = layout.BUTTON_XY, layout.BUTTON_HOUSING[0]
         things.append(("button", ((bx - r, bx + r), (by - r, by + r))))
-        return Room.around(place, footprint(spec_box(layout.OBJECTS[obj]), 0.0), things)
+        box, aloft = spec_box(layout.OBJECTS[obj]), layout.place(place).hand_over     # as Robot.room
+        return Room.around(place, box if aloft else footprint(box, 0.0), things, aloft=aloft)
 
     def object_position(self, obj: str) -> tuple[float, float, float]:
         if obj == "button":

@@ -88,8 +88,8 @@ WRITER_FLOORS = {
     "paraphrases_w12.tsv": (150, 130, 146, 0),
     "paraphrases_w13.tsv": (150, 107, 141, 4),
     "paraphrases_w14.tsv": (150, 108, 144, 0),
-    "paraphrases_w15.tsv": (150, 113, 138, 1),
-    "paraphrases_w16.tsv": (150, 103, 127, 3),
+    "paraphrases_w15.tsv": (150, 113, 139, 1),
+    "paraphrases_w16.tsv": (150, 103, 135, 3),
 }
 
 

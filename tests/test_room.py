@@ -169,12 +169,15 @@ def test_a_tool_is_never_let_go_on_top_of_another(session):
     assert f"(as you taught me: place y, place z) (The place you taught me for the wrench is taken: the " \
            f"screwdriver lies there. I took the nearest free spot instead, {shift:.1f} cm to the right " \
            f"(place x {room['to'][0]:+.3f} m).) Holding the wrench" in t.message
-    assert [j["parameters"][n]["use"] for n in ("place.x", "place.y", "place.z")] == ["moved", "taught", "taught"]
+    # "use" keeps how each value was first chosen (a consumer checking "taught" still sees it); "moved" is added
+    assert [j["parameters"][n]["use"] for n in ("place.x", "place.y", "place.z")] == ["taught", "taught", "taught"]
+    assert [j["parameters"][n].get("moved") for n in ("place.x", "place.y", "place.z")] == [True, None, None]
     shown = session.handle("show parameters")                 # show says the same, and its JSON too
     assert shown.lines == (f"Not as you taught: place x. The screwdriver lies at the place you taught me for "
                            f"the wrench, so I took the nearest free spot, {shift:.1f} cm to the right "
                            f"(place x {room['to'][0]:+.3f} m).",)
-    assert shown.to_json()["parameters"]["place.x"]["use"] == "moved"
+    assert shown.to_json()["parameters"]["place.x"]["use"] == "taught"
+    assert shown.to_json()["parameters"]["place.x"]["moved"] is True
     rows = render_turn(shown, Style(plots="none"))
     note = next(i for i, row in enumerate(rows) if row.startswith("Not as you taught: place x."))
     assert rows[note - 1].startswith("  force")                # under the rows
@@ -256,6 +259,23 @@ def test_a_refusal_after_letting_go_of_a_held_tool_says_it_let_go(session):
     assert not t.ok and t.to_json()["room"]["outcome"] == "no_room"
     assert t.message.startswith("(Let go of the hammer without learning from it.) There is no free room")
     assert not robot.waiting
+
+
+def test_a_robot_refusal_after_letting_go_says_it_let_go(session, monkeypatch):
+    """When the robot refuses the new command only after the held tool was let go (here its start is
+    made to), the answer says it let go and carries those steps, as the no-room refusals do."""
+    from fbcli.errors import RobotError
+    robot = session.robot
+    assert session.handle("put the hammer in the box").ok and robot.waiting
+
+    def refuse(program, args, values):
+        raise RobotError("the arm cannot reach that", "el brazo no llega ahí")
+    monkeypatch.setattr(robot, "start", refuse)
+    t = session.handle("put the cube on the shelf")
+    assert not t.ok and t.message == "(Let go of the hammer without learning from it.) the arm cannot reach that"
+    assert t.steps and not robot.waiting and session.run.phase == "done"
+    es = session.handle("pon el cubo en la estantería")      # nothing held now: the refusal alone
+    assert not es.ok and es.message == "el brazo no llega ahí" and es.steps == ()
 
 
 @BOTH
@@ -393,3 +413,47 @@ def test_a_tool_handed_over_is_never_dropped_onto_one_lying_below(session):
     assert _boxes_apart(robot, "pliers", "wrench") > 0.0
     assert robot.object_position("pliers")[2] == pytest.approx(
         layout.TABLE_TOP + layout.OBJECTS["pliers"].height / 2, abs=0.004)
+
+
+@BOTH
+def test_a_tool_held_out_passes_over_one_lying_below_and_is_dropped_beside_it(session):
+    """At the hand-over the tool is held high over the table: a correction's way over a tool lying
+    below is free; only where it ends, where it will drop, must be (its own box, not the fingers)."""
+    robot = session.robot
+    key = planning.args_key({"object": "pliers", "place": "operator", "region": None})
+    for name, c in (("place.x", 0.3), ("place.y", 0.5), ("place.z", 0.5)):      # taught: x = -0.06 m
+        model = {**new_model("fuzzy", center=c, dispersion=0.005).to_dict(), "approvals": 1}
+        session.db.record(session.user, "give", key, name, "approval", None, None, c, c, None, model)
+    assert session.handle("give me the pliers").ok
+    x = robot.object_position("pliers")[0]
+    _lay(robot, "wrench", x + 0.10, -0.21, layout.TABLE_TOP)              # below the way to the right
+    t = session.handle("15 cm to the right")
+    assert t.ok and "room" not in t.to_json(), t.message                   # not stopped beside the wrench
+    assert robot.object_position("pliers")[0] == pytest.approx(x + 0.15, abs=0.005)
+    assert session.handle("OK").ok
+    assert _boxes_apart(robot, "pliers", "wrench") > 0.0
+
+
+def test_aloft_a_taken_end_is_walked_back_from_past_what_lies_below():
+    """The reviewer's repro: held out above a wrench towards a spot the cube takes, the way stopped
+    before the wrench (8.5 cm short, naming what it passes over); aloft only the end matters: the
+    last free point walking back from it, beside the cube, which is named."""
+    things = [("wrench", ((0.04, 0.06), (-0.25, -0.17))), ("cube", ((0.13, 0.15), (-0.23, -0.19)))]
+    foot = ((-0.02, 0.02), (-0.01, 0.01))
+    (x, y), thing = Room.around("operator", foot, things, aloft=True).in_the_way((-0.05, -0.21), (0.14, -0.21))
+    assert thing == "cube" and x == pytest.approx(0.13 - 0.02 - CLEARANCE, abs=1e-5) and y == pytest.approx(-0.21)
+    (x, _), thing = Room.around("operator", foot, things).in_the_way((-0.05, -0.21), (0.14, -0.21))
+    assert thing == "wrench" and x == pytest.approx(0.04 - 0.02 - CLEARANCE, abs=1e-5)     # on the table: stops first
+    touching = [("wrench", ((0.04, 0.105), (-0.25, -0.17)))] + things[1:]    # the wrench's box runs on into the cube's
+    (x, _), thing = Room.around("operator", foot, touching, aloft=True).in_the_way((-0.05, -0.21), (0.14, -0.21))
+    assert thing == "cube" and x == pytest.approx(0.04 - 0.02 - CLEARANCE, abs=1e-5)
+    assert Room.around("operator", foot, things, aloft=True).in_the_way((-0.05, -0.21), (0.09, -0.21)) is None
+
+
+def test_the_least_move_is_defined_once():
+    """MIN_MOVE was defined in dialogue.py and planning.py alike (a change to one would leave a
+    correction and an undo disagreeing on what is too small to move): planning holds it alone."""
+    import pathlib
+    import fbcli
+    defined = [p.name for p in pathlib.Path(fbcli.__file__).parent.rglob("*.py") if "\nMIN_MOVE = " in p.read_text()]
+    assert defined == ["planning.py"]

@@ -20,7 +20,7 @@ from typing import Mapping
 
 import numpy as np
 
-from fbcli.domain import OBJECTS_ES, PLACE_PARAMS, PLACES_ES
+from fbcli.domain import OBJECTS_ES, PLACE_PARAMS, PLACES_ES, PLURAL_OBJECTS
 from fbcli.errors import RobotError
 from fbcli.robot import arm, layout, scene
 from fbcli.robot.control import Control, Halted, Retarget
@@ -120,7 +120,8 @@ class Robot:
         the simulation: `obj`'s box about its frame now (it keeps its yaw when carried) with the
         open fingers, among the boxes of the other tools and the button lying there (from the
         surface up to ROOM_HEIGHT). At a hand-over place that surface is the table below it, which
-        the object drops onto when it is let go there."""
+        the object drops onto when it is let go there: its own box counts there (the fingers open
+        high above), and only where it ends (Room `aloft`)."""
         pl = layout.place(place)
         body = self._body(obj)
         (x, y, _), orn = self.p.getBasePositionAndOrientation(body)
@@ -130,9 +131,10 @@ class Robot:
         button = [self.p.getAABB(self.scene.button, link) for link in (-1, 0)]
         things.append(("button", (tuple(map(min, *(b[0] for b in button))), tuple(map(max, *(b[1] for b in button))))))
         low, high = pl.surface - 0.01, pl.surface + ROOM_HEIGHT
-        return Room.around(place, footprint(((x0 - x, x1 - x), (y0 - y, y1 - y)), yaw),
+        box = ((x0 - x, x1 - x), (y0 - y, y1 - y))
+        return Room.around(place, box if pl.hand_over else footprint(box, yaw),
                            [(name, ((lo[0], hi[0]), (lo[1], hi[1]))) for name, (lo, hi) in things
-                            if lo[2] < high and hi[2] > low])
+                            if lo[2] < high and hi[2] > low], aloft=pl.hand_over)
 
     def trajectory(self) -> tuple[tuple[float, tuple[float, ...]], ...]:
         """(sim time, joint angles) sampled every few steps since the robot was made."""
@@ -475,7 +477,7 @@ class Robot:
         bottom = self._bottom(obj)
         return (pos[0], pos[1], bottom[2] + layout.GRASP_TCP_HEIGHT), down_yaw(yaw)
 
-    def _check_grasp(self, obj: str) -> None:
+    def check_grasp(self, obj: str) -> None:
         """RobotError (both languages), before anything moves, when the arm cannot reach `obj`
         where it lies (knocked off the table, say): the point above it at travel height and the
         grasp pose, as MOVE grasp goes there. Its IK restarts draw from a generator of its own,
@@ -487,11 +489,12 @@ class Robot:
             sol = self.kin.solve(target, orn, seed, rng)
             if sol is None:
                 x, y, z = self._bottom(obj)
-                obj_es = OBJECTS_ES.get(obj, obj)
+                obj_es, many = OBJECTS_ES.get(obj, obj), obj in PLURAL_OBJECTS
                 raise RobotError(
-                    f"The {obj} lies where the arm cannot reach it, at ({x:.3f}, {y:.3f}) m, {z:.3f} m above "
-                    f"the floor. Nothing moved and nothing was learned.",
-                    f"{obj_es[:1].upper() + obj_es[1:]} está donde el brazo no llega, en ({x:.3f}, {y:.3f}) m, "
+                    f"The {obj} {'lie' if many else 'lies'} where the arm cannot reach {'them' if many else 'it'}, "
+                    f"at ({x:.3f}, {y:.3f}) m, {z:.3f} m above the floor. Nothing moved and nothing was learned.",
+                    f"{obj_es[:1].upper() + obj_es[1:]} {'están' if many else 'está'} donde el brazo no llega, "
+                    f"en ({x:.3f}, {y:.3f}) m, "
                     f"a {z:.3f} m del suelo. No se ha movido nada ni se ha aprendido nada.")
             seed = sol.q
 
@@ -538,7 +541,7 @@ class Robot:
                 if isinstance(a, str) and a not in values:
                     raise RobotError(f"no value for the parameter {a!r}", f"falta el valor del parámetro «{a}»")
             if s.target is Target.GRASP:
-                self._check_grasp(str(args.get(s.target_args[0], s.target_args[0])))
+                self.check_grasp(str(args.get(s.target_args[0], s.target_args[0])))
             elif s.target is Target.PLACE:
                 place = args.get("place")
                 if place is None:
