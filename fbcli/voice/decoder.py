@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -199,7 +200,6 @@ class Recognizer:
         """Forget the noise statistics pocketsphinx's front end carries from one utterance to the next
         (`remove_noise`): what follows decodes as in a fresh recogniser. Without it a recording's
         evidence depends a little on what was decoded before it (docs/voice.md, "Figures")."""
-        import warnings
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", DeprecationWarning)     # "unnecessary", says pocketsphinx 5
             for d in {id(self._dec): self._dec, id(self._adapted): self._adapted}.values():
