@@ -8,11 +8,12 @@ from typing import TYPE_CHECKING
 from fbcli.language import grammar, repair, spelling
 from fbcli.language.agreement import agreed, one_request, two_requests
 from fbcli.language.build import IntentBuilder
+from fbcli.language.clauses import explanation
 from fbcli.language.edges import DANGER_ES, SAYS_SOMETHING, THANKS, retracts
 from fbcli.language.errors import ParseError
 from fbcli.language.fallback import Candidate, Fallback, nearest
 from fbcli.language.intent import Intent, lower_case_name
-from fbcli.language.lexicon import RESPELLINGS
+from fbcli.language.lexicon import RESPELLINGS, is_verb
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
 from fbcli.language.tokens import fold, is_word, join, match_before, phrase_index, tokenise
@@ -421,8 +422,6 @@ class Parser:
         statement that names nothing of the robot's work), not opening with a negation ("not the
         box"), and no word of the grammar but those an explanation needs ("you're gonna crush it"
         says what to do: less force)."""
-        from fbcli.language.clauses import explanation
-        from fbcli.language.lexicon import is_verb
         words = [fold(w) for w in tokenise(clause) if _WORD_CHAR.match(w)]
         known = self._vocab.by_spelling
         return (explanation(clause, is_verb) and bool(words) and words[0] not in _NOT
