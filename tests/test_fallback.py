@@ -113,7 +113,7 @@ def test_held_out_sets_are_well_formed(parser, path):
     (lang en/es; JSON object labels with known Intent keys), and it is scored (never tuned on: the
     figures are reported by bench/paraphrase.py, not pinned)."""
     keys = {"kind", "task", "object", "destination", "feedback", "axis", "direction", "level", "amount",
-            "elliptical", "action", "arg", "lang"}
+            "elliptical", "action", "arg", "lang", "reverse"}
     table = pt.read(path)
     assert table
     for r in table:
