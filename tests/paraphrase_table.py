@@ -44,11 +44,6 @@ HELD_OOD_MISSES = {
     "put the pliers for the shelf": "w7: the unknown 'pliers' is left out as a stray and the rest proposed",
     "stack the hammer on the crate": "w7: 'stack' / 'crate' read through as a store on a place",
     "tráeme un cafecito, porfa": "w9: «tráeme» read as a give with the unknown object left out",
-    # session 8's held-out writers, scored once at 3957ebe: a question about where a tool is read as a store
-    # (parsed in Spanish: it acts; asked in English), and a move of the table read as a correction (asked)
-    "Is the hammer on the shelf?": "w17 (held out): the question is asked about as 'the hammer on the shelf'",
-    "¿El martillo está en el estante?": "w17 (held out): «está» dropped as a copula, the rest parsed as a store: acts",
-    "Mueve la mesa para allá": "w18 (held out): the place «mesa» as an object left out, «mueve para allá» asked",
 }
 _AXES = {"x": "position", "y": "position", "z": "position", "speed": "accuracy", "force": "accuracy"}
 _CORRECTION = re.compile(r"^(x|y|z|speed|force)([+-])([1-5])(?: (\d+(?:\.\d+)?)(mm|cm|m|%))?$")

@@ -350,3 +350,44 @@ def test_the_large_amount_words_take_no_parameter():
     from fbcli.language import lexicon
     assert not inspect.signature(lexicon.amount_words).parameters
     assert {"mazo", "plenty"} <= lexicon.amount_words()
+
+
+# session 8's held-out writers (mended after the score): a question, a place as the object, a state as a name
+@pytest.mark.parametrize("text", ["¿El martillo está en el estante?", "Is the hammer on the shelf?",
+                                  "is the cube in the box?", "¿está el cubo en la caja?", "are the pliers on the table?",
+                                  "the hammer is on the shelf?", "¿los alicates están en la mesa?", "is it too fast?"])
+def test_a_question_about_where_something_is_is_neither_done_nor_asked(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None and "question" in e.value.message("en")
+
+
+@pytest.mark.parametrize("text,task", [("can you put the hammer on the shelf?", "store"),
+                                       ("¿puedes poner el cubo en la caja?", "store"),
+                                       ("could you move it left?", None), ("¿me pasas el destornillador?", "give")])
+def test_a_polite_request_question_still_works(parser, text, task):
+    assert getattr(parser.parse(text), "task", None) == task
+
+
+@pytest.mark.parametrize("text,place", [("Mueve la mesa para allá", "mesa"), ("move the table to the left", "table"),
+                                        ("push the shelf away", "shelf"), ("mueve la caja a la izquierda", "caja"),
+                                        ("move the box left", "box")])
+def test_a_place_as_the_object_is_refused_not_asked(parser, text, place):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None and f"'{place}' is a place" in e.value.message("en")
+
+
+@pytest.mark.parametrize("text", ["I'm knackered", "I'm tired", "I am hungry", "I'm exhausted", "soy cansada",
+                                  "I am Tired", "soy cansado", "I'm starving"])
+def test_a_state_is_no_name(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None and "I am Ana" in e.value.message("en")
+
+
+@pytest.mark.parametrize("text,name", [("I am Ana", "Ana"), ("I'm O'Brien", "O'Brien"), ("I am Ana María", "Ana María"),
+                                       ("soy Pedro", "Pedro"), ("I am eve", "eve"), ("soy ana maría", "ana maría"),
+                                       ("I'm Ted", "Ted"), ("I am ted", "ted")])
+def test_a_name_is_still_a_name(parser, text, name):
+    assert parser.parse(text).arg == name

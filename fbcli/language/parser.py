@@ -16,6 +16,7 @@ from fbcli.language.intent import Intent, lower_case_name
 from fbcli.language.lexicon import RESPELLINGS, is_verb
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
+from fbcli.language.safety import copula_question, moved_place, state_not_name
 from fbcli.language.tokens import fold, is_word, join, match_before, phrase_index, tokenise
 from fbcli.language.vocab import FILLERS, PLACEHOLDER_WORDS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
 
@@ -182,6 +183,34 @@ def _thanks_error(text: str, lang: str) -> ParseError:
         "la última corrección mucho. No se ha hecho nada.", lang=lang)
 
 
+def _question_error(text: str, lang: str | None) -> ParseError:
+    """"is the hammer on the shelf?", «¿el martillo está en el estante?»: a question, no request."""
+    return ParseError(
+        "That is a question about where or how something is; I cannot answer it, and nothing was done. "
+        "To ask for a move, say it as a request: 'put the hammer on the shelf'.",
+        "Eso es una pregunta sobre dónde o cómo está algo; no sé responderla y no se ha hecho nada. "
+        "Para pedir un movimiento, dilo como una petición: «pon el martillo en la estantería».", lang=lang or "en")
+
+
+def _place_error(place: str, lang: str) -> ParseError:
+    """"move the table to the left": the object named is a place; only the tools can be moved."""
+    return ParseError(
+        f"'{place}' is a place, not something I can move; nothing was done. I can move the screwdriver, "
+        "wrench, hammer, pliers and cube ('move the cube to the left'), or the tool I hold ('move it left').",
+        f"«{place}» es un lugar, no algo que pueda mover; no se ha hecho nada. Puedo mover el destornillador, "
+        "la llave, el martillo, los alicates y el cubo («mueve el cubo a la izquierda»), o lo que tengo "
+        "(«muévelo a la izquierda»).", lang=lang)
+
+
+def _state_error(name: str, lang: str) -> ParseError:
+    """"I'm knackered", «estoy cansado»: a state, not a name; the user stays who it was."""
+    return ParseError(
+        f"'{name}' does not look like a name, so the user is unchanged. To set the user, say the name "
+        "with a capital: 'I am Ana' or 'set user to Ana'.",
+        f"«{name}» no parece un nombre, así que el usuario no cambia. Para fijar el usuario, di el nombre "
+        "con mayúscula: «soy Ana» o «usuario Ana».", lang=lang)
+
+
 class Parser:
     """The bilingual grammar, loaded once; `parse` is pure and safe to call again and again."""
 
@@ -206,6 +235,8 @@ class Parser:
 
     def _parse_text(self, text: str, fallback: bool) -> Intent:
         intent = self._read_text(text, fallback)
+        if intent.kind == "meta" and intent.action == "set_user" and state_not_name(intent.arg or ""):
+            raise _state_error(intent.arg, intent.lang)
         if intent.kind == "meta" and intent.action == "undo" and isinstance(text, str) and _NO_UNDO.search(text):
             raise _no_undo_error(text)
         if isinstance(text, str) and text.rstrip().endswith("?") and _amount_alone(text, intent):
@@ -242,6 +273,8 @@ class Parser:
             raise ParseError("That line holds a NUL character (^@); nothing was done.",
                              "Esa línea contiene un carácter NUL (^@); no se ha hecho nada.",
                              lang=self._vocab.guess_lang(text.replace("\x00", " ")))
+        if "?" in text and copula_question(text):
+            raise _question_error(text, self._vocab.guess_lang(text))
         if "?" in text:
             text = without_tag_question(text)
         norm = normalise(text)
@@ -251,6 +284,9 @@ class Parser:
             return self._parse(norm)
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(norm, e)
+        place = moved_place(text)
+        if place is not None:        # "move the table to the left": never asked as "move to the left"
+            raise _place_error(place, err.lang)
         hesitant = "?" in text and hesitant_tag(text)
         # the respelt readings (its variety's spelling) only for the fallback: never acted on
         readings = self._readings().read(text, respelt=fallback, plain=not hesitant)

@@ -1,0 +1,107 @@
+"""Shapes that must never act (issue 20, session 8's held-out writers): a yes/no question about
+where or how something is ("is the hammer on the shelf?", «¿el martillo está en el estante?»), a
+request whose object is a place ("move the table to the left", «mueve la mesa para allá»), and a
+user "name" that is a state ("I'm knackered", «estoy cansado»). Pure word checks over the typed text."""
+from __future__ import annotations
+
+import re
+
+from fbcli.language.lexicon import is_verb
+from fbcli.language.morph import fold
+
+_WORD = re.compile(r"[\w'’]+", re.UNICODE)
+_SEGMENT_END = re.compile(r"[.!?;:…]|\.\.\.")
+_CLAUSE = re.compile(r"[,;…]|\.\.\.|—|-{2,}")
+
+# a yes/no question's copula ("is it …", «¿está …»), its location/state words, and the modals or
+# request verbs that make a question a polite request ("could it go …", «¿puedes poner …?»)
+_EN_COPULA = frozenset("is are isn't aren't was were 's".split())
+_EN_AFTER = frozenset("on in at under inside near by beside behind over above below".split())
+_ES_ESTAR = frozenset("esta estan estaba estaban estara estaran".split())
+_ES_SER = frozenset("es son".split())
+_ES_AFTER = frozenset("el la los las un una en sobre dentro encima debajo bien mal listo lista".split())
+_MODALS = frozenset(("can could would will may might should shall mind please "
+                     "puedes puede podrias podria podes pueden podrian puedo podemos quieres quiere "
+                     "querrias importa favor me").split())
+
+
+def _words(text: str) -> list[str]:
+    return [fold(w.lower().replace("’", "'")) for w in _WORD.findall(text)]
+
+
+def _questions(text: str) -> list[str]:
+    """The segments of `text` asked as questions: from «¿» (or the previous sentence end) to «?»."""
+    out, start = [], 0
+    for i, ch in enumerate(text):
+        if ch in ".!;:…" or ch == "¿":
+            start = i + 1
+        elif ch == "?":
+            out.append(text[start:i])
+            start = i + 1
+    return out
+
+
+def copula_question(text: str) -> bool:
+    """Whether `text` asks a yes/no question about where or how something is, with a copula and no
+    modal or request word: "is the cube in the box?", "the pliers are on the table?", «¿está el cubo
+    en la caja?», «¿el martillo está en el estante?» (not "can you put …?", «¿puedes poner …?»)."""
+    for segment in _questions(text):
+        words = _words(segment)
+        if not words or any(w in _MODALS for w in words):
+            continue
+        clauses = [_words(c) for c in _CLAUSE.split(segment)]
+        if any(c and c[0] in _EN_COPULA for c in clauses):
+            return True
+        for i, w in enumerate(words):
+            nxt = words[i + 1] if i + 1 < len(words) else ""
+            if w in _EN_COPULA and nxt in _EN_AFTER:          # "the hammer is on the shelf?"
+                return True
+            if w in _ES_ESTAR and (nxt in _ES_AFTER or i > 0 or nxt == ""):
+                return True
+            if w in _ES_SER and i == 0:                       # «¿es el cubo rojo?»
+                return True
+    return False
+
+
+# places and furniture a request may name as its object by mistake (fbcli moves only the tools)
+PLACE_WORDS = frozenset(("table tables shelf shelves box boxes bin crate desk bench workbench floor wall tray "
+                         "cupboard drawer counter rack mesa mesas estante estantes estanteria repisa caja cajas "
+                         "banco suelo pared bandeja cajon armario mueble").split())
+_DETERMINERS = frozenset("the this that a an my your these those el la los las este esta ese esa un una mi tu".split())
+
+
+def moved_place(text: str) -> str | None:
+    """The place a request names as its object ("move the table to the left" -> "table", «mueve la
+    mesa para allá» -> "mesa"), else None: a verb, a determiner, then a place word."""
+    raw = _WORD.findall(text)
+    words = _words(text)
+    for i in range(len(words) - 2):
+        if is_verb(words[i]) and words[i + 1] in _DETERMINERS and words[i + 2] in PLACE_WORDS:
+            return raw[i + 2]
+    return None
+
+
+# states and feelings said with "I'm" / «estoy» / «soy», never a name (a name is anything else)
+STATE_WORDS = frozenset((
+    "tired knackered exhausted hungry thirsty sleepy bored busy done ready fine ok okay good great well sick ill "
+    "sorry happy sad angry mad cold hot lost confused new here back late early sure afraid scared nervous "
+    "finished stuck annoyed frustrated cool right wrong home away off out not so very really just "
+    "kinda starving shattered wiped pooped crackered gutted chuffed "
+    "cansado cansada agotado agotada hambriento hambrienta sediento sedienta aburrido aburrida ocupado ocupada "
+    "listo lista bien mal enfermo enferma contento contenta triste enfadado enfadada nuevo nueva aqui alli "
+    "perdido perdida confundido confundida seguro segura nervioso nerviosa harto harta muy "
+    "frio caliente malo mala bueno buena reventado reventada molido molida muerto muerta").split())
+_STATE_ENDINGS = ("ed", "ing", "ado", "ada", "ido", "ida", "ados", "adas", "idos", "idas", "oso", "osa")
+
+
+def state_not_name(name: str) -> bool:
+    """Whether a user "name" is a state or feeling ("knackered", "tired", «cansado», «nuevo aquí»):
+    one of STATE_WORDS, or a lower-case word of 7 letters or more with a participle's or
+    adjective's ending ("eve", "ted", «ana maría» stay names; capitalised, any word but those)."""
+    words = name.split()
+    if not words:
+        return False
+    folded = [fold(w.lower()) for w in words]
+    if any(w in STATE_WORDS for w in folded):
+        return True
+    return words[0] == words[0].lower() and len(folded[0]) >= 7 and folded[0].endswith(_STATE_ENDINGS)
