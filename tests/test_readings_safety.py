@@ -391,3 +391,23 @@ def test_a_state_is_no_name(parser, text):
                                        ("I'm Ted", "Ted"), ("I am ted", "ted")])
 def test_a_name_is_still_a_name(parser, text, name):
     assert parser.parse(text).arg == name
+
+
+@pytest.mark.parametrize("text", ["¿está bien así?", "¿así está bien?"])
+def test_an_approval_asked_is_still_an_approval(parser, text):
+    assert parser.parse(text).kind == "approval"
+
+
+def test_a_state_is_not_offered_as_a_name(parser):
+    with pytest.raises(ParseError) as e:
+        parser.parse("estoy cansado")
+    assert e.value.suggestion is None and "soy cansado" not in e.value.message("en")
+
+
+@pytest.mark.parametrize("text", ["mate, Is the hammer on the shelf", "could you Is the hammer on the shelf",
+                                  "Is the hammer on the shelf, Kwame", "tío, ¿El martillo está en el estante",
+                                  "¿El martillo está en el estante, ¿vale?", "Pepito, ¿El martillo está en el estante"])
+def test_a_question_wrapped_or_unmarked_is_still_no_request(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None

@@ -273,7 +273,7 @@ class Parser:
             raise ParseError("That line holds a NUL character (^@); nothing was done.",
                              "Esa línea contiene un carácter NUL (^@); no se ha hecho nada.",
                              lang=self._vocab.guess_lang(text.replace("\x00", " ")))
-        if "?" in text and copula_question(text):
+        if copula_question(text):
             raise _question_error(text, self._vocab.guess_lang(text))
         if "?" in text:
             text = without_tag_question(text)
@@ -678,7 +678,9 @@ class Parser:
             return None
         text = norm[:pos] + match[0][0] + norm[stop:]
         try:
-            self._parse(text)
+            intent = self._parse(text)
+            if intent.kind == "meta" and intent.action == "set_user" and state_not_name(intent.arg or ""):
+                return None          # «estoy cansado» is not put right as «soy cansado»
             return collapse(text)
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(text, e, depth + 1, fixed + (pos,))

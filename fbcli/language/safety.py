@@ -25,42 +25,73 @@ _MODALS = frozenset(("can could would will may might should shall mind please "
                      "querrias importa favor me").split())
 
 
+# an approval asked ("is that ok?", «¿está bien así?»): left to the grammar and the fallback, as before
+_APPROVING = frozenset(("is it that this that's it's ok okay fine good right correct alright better now so "
+                        "like esta es bien asi eso esto ya vale correcto perfecto").split())
+
+
 def _words(text: str) -> list[str]:
     return [fold(w.lower().replace("’", "'")) for w in _WORD.findall(text)]
 
 
 def _questions(text: str) -> list[str]:
-    """The segments of `text` asked as questions: from «¿» (or the previous sentence end) to «?»."""
-    out, start = [], 0
+    """The segments of `text` asked as questions: from «¿» (or the previous sentence end) to «?»,
+    or from «¿» to the end when no «?» closes it."""
+    out, start, opened = [], 0, False
     for i, ch in enumerate(text):
-        if ch in ".!;:…" or ch == "¿":
+        if ch == "¿":
+            if opened:
+                out.append(text[start:i])
+            start, opened = i + 1, True
+        elif ch in ".!;:…" and not opened:
             start = i + 1
         elif ch == "?":
             out.append(text[start:i])
-            start = i + 1
+            start, opened = i + 1, False
+    if opened:
+        out.append(text[start:])
     return out
+
+
+_WH = frozenset("what where how which who why when whats where's que donde como cual quien cuando cuanto".split())
+_EN_DETERMINERS = frozenset("the my your these those a an".split())
+
+
+def _inverted(words: list[str]) -> bool:
+    """An English copula before its subject or a location ("is the cube …", "the pliers are on …"),
+    with no modal after it ("is it… could it go higher" asks for a move) and no wh-word first."""
+    if not words or words[0] in _WH:
+        return False
+    for i, w in enumerate(words[:-1]):
+        if w in _EN_COPULA and (words[i + 1] in _EN_DETERMINERS or words[i + 1] in _EN_AFTER) and \
+                not any(m in _MODALS for m in words[i + 1:]):
+            return True
+    return False
 
 
 def copula_question(text: str) -> bool:
     """Whether `text` asks a yes/no question about where or how something is, with a copula and no
     modal or request word: "is the cube in the box?", "the pliers are on the table?", «¿está el cubo
-    en la caja?», «¿el martillo está en el estante?» (not "can you put …?", «¿puedes poner …?»)."""
+    en la caja?», «¿el martillo está en el estante?» (not "can you put …?", «¿puedes poner …?»);
+    in English also unmarked ("mate, is the hammer on the shelf"), as a «¿» alone marks Spanish."""
     for segment in _questions(text):
         words = _words(segment)
-        if not words or any(w in _MODALS for w in words):
+        if not words or set(words) <= _APPROVING:
+            continue
+        if _inverted(words):
+            return True
+        if any(w in _MODALS for w in words):
             continue
         clauses = [_words(c) for c in _CLAUSE.split(segment)]
         if any(c and c[0] in _EN_COPULA for c in clauses):
             return True
         for i, w in enumerate(words):
             nxt = words[i + 1] if i + 1 < len(words) else ""
-            if w in _EN_COPULA and nxt in _EN_AFTER:          # "the hammer is on the shelf?"
-                return True
             if w in _ES_ESTAR and (nxt in _ES_AFTER or i > 0 or nxt == ""):
                 return True
             if w in _ES_SER and i == 0:                       # «¿es el cubo rojo?»
                 return True
-    return False
+    return any(_inverted(_words(s)) for s in re.split(r"[.!?;:…]", text))
 
 
 # places and furniture a request may name as its object by mistake (fbcli moves only the tools)
