@@ -265,9 +265,9 @@ def test_out_of_domain_with_vocatives_frames_or_repairs_is_never_mapped(parser):
 
 # Found when session 7's held-out writers were scored once (their sentences wrapped as above); left
 # for the next session, asked about and never acted on. Strict: when one is mended, take it out.
-WRAPPED_HELD_MISSES = {
-    "is it safe to stand here? sorry, sorry, a bit more":
-        "w16's question, then a doubled apology read as a repair: its second part is asked about",
+WRAPPED_HELD_MISSES: dict[str, str] = {
+    # "is it safe to stand here? sorry, sorry, a bit more" (w16's question): mended in session 8, the
+    # question refused whole (fbcli/language/safety.py)
 }
 
 
