@@ -93,11 +93,20 @@ def test_arrimalo_alone_is_closer(parser):
     ("más rápido que antes", "más rápido"), ("put t'hammer on t'shelf", "put the hammer on the shelf"),
     ("put the cube at the left end o' the table", "put the cube at the left end of the table"),
     ("bit 'igher", "bit higher"), ("'elp", "help"), ("can tha put the cube on the shelf", "put the cube on the shelf"),
-    ("about 5 mil further away", "about 5 mm further away"), ("three mil to the right", "three mm to the right"),
     ("a gnat's whisker to the right", "a tiny bit to the right"),
 ])
 def test_standards_and_elisions(parser, typed, meant):
     _same(parser, typed, meant)
+
+
+@pytest.mark.parametrize("typed,asked", [
+    ("about 5 mil further away", "about 5 mm further away"), ("three mil to the right", "three mm to the right"),
+    ("move it left 5 mil", "move it left 5 mm")])
+def test_a_mil_is_only_asked_about(parser, typed, asked):
+    """A US machinist's mil is a thousandth of an inch: "mil" for mm is asked, never acted on."""
+    with pytest.raises(ParseError) as e:
+        parser.parse(typed)
+    assert e.value.candidate is not None and e.value.candidate.text == asked
 
 
 @pytest.mark.parametrize("text", ["mil gracias", "than that", "dos mil"])
@@ -147,7 +156,7 @@ def test_approvals_of_varieties(parser, text):
     ("pick up the cube. the CUBE.", "pick up the cube"), ("slightly to the right. slightly.", "slightly to the right"),
     ("stop. just stop.", "stop"), ("um, press the button? the button", "press the button"),
     ("put the hammer on the left side of the table. the LEFT side", "put the hammer on the left side of the table"),
-    ("grip it harder, it's slipping", "grip it harder"), ("más rápido, que no tenemos todo el día", "más rápido"),
+    ("más rápido, que no tenemos todo el día", "más rápido"),
     ("mucho más, hijo, mucho más", "mucho más"),
 ])
 def test_a_request_echoed_or_explained_is_that_request(parser, typed, meant):
@@ -156,7 +165,14 @@ def test_a_request_echoed_or_explained_is_that_request(parser, typed, meant):
 
 @pytest.mark.parametrize("text", ["put it on the shelf. the table.", "more to the left. not left",
                                   "ease off, you're gonna crush it",     # the reason says what to ease: asked
-                                  "och, I'm knackered", "move it left. right"])
+                                  "och, I'm knackered", "move it left. right",
+                                  # session 8 review: a negation, a take-back or a harm is no explanation
+                                  "coge el cubo, que no lo cojas", "muévelo a la izquierda, ya no",
+                                  "muévelo a la izquierda, que no", "muévelo a la izquierda, que no es necesario",
+                                  "move it left, my mistake", "move it left, it was a prank",
+                                  "move it left, it's unnecessary", "muévelo a la izquierda, me equivoqué",
+                                  "grip it harder, it's crushing", "grip it less, it's slipping",
+                                  "grip it harder, it's slipping"])   # a harm word: at most asked
 def test_an_echo_or_a_reason_that_says_more_is_not_acted_on(parser, text):
     _not_acted(parser, text)
 

@@ -350,3 +350,14 @@ def test_the_large_amount_words_take_no_parameter():
     from fbcli.language import lexicon
     assert not inspect.signature(lexicon.amount_words).parameters
     assert {"mazo", "plenty"} <= lexicon.amount_words()
+
+
+# Session 8 review: a doubting tag ("meh?", "is it?") or a tag after a complaint is no tag to drop
+@pytest.mark.parametrize("said", ["it's too far left meh?", "it's too far left, is it?", "move it left meh?",
+                                  "it's too far left, is it"])
+def test_a_doubting_tag_is_not_left_out(parser, said):
+    assert_never_acts(parser, said)
+
+
+def test_a_meh_after_a_request_is_still_left_out(parser):
+    assert parser.parse("move it left, meh").direction == -1

@@ -109,6 +109,32 @@ TAGS = {
 # direction of its own ("right, a bit more": more to the right?; "no, thanks" is no approval)
 DANGER = frozenset(fold(w) for w in "right left then no nope nah back up down more again".split())
 DANGER_ES = DANGER | {"o"}          # «o» = or; the English tag "o" (Nigerian "move it left o") is none
+# tags that doubt what precedes them ("it's too far left, is it?", "move it left meh?"): dropped
+# only when no "?" follows and the utterance is no statement (a complaint: "it's too far left, is it")
+_DOUBT = frozenset({"meh", "is it"})
+_STATEMENT = frozenset(fold(w) for w in "it's its it that's thats that this you're youre".split())
+
+
+def doubted(text: str) -> bool:
+    """Whether `text` ends in a tag that doubts the rest (see _DOUBT)."""
+    toks = tokenise(text)
+    words = [fold(t) for t in toks if is_word(t)]
+    for tag in _DOUBT:
+        n = len(tag.split())
+        if len(words) > n and " ".join(words[-n:]) == tag:
+            end = max(i for i, t in enumerate(toks) if is_word(t))
+            return _doubts(tag.split(), toks, toks[end + 1:])
+    return False
+
+
+def _doubts(seg: list[str], tokens: list[str], after: list[str]) -> bool:
+    """Whether the tag `seg` of `tokens` (marks `after` it) doubts them and must stay."""
+    if " ".join(fold(w) for w in seg) not in _DOUBT:
+        return False
+    first = next((fold(t) for t in tokens if is_word(t)), "")
+    return "?" in "".join(after) or first in _STATEMENT
+
+
 # phrases with a DANGER word that turn nothing: Latin-American «no más» = "just"
 _JUST = frozenset({"no mas"})
 # words that say something alone (thanks = an approval) but only courtesy or urgency at an edge
@@ -227,7 +253,8 @@ class Edges:
         kept = []
         for c in _clauses(tokens):
             phrases = self.edge_phrases(c)
-            if phrases is None or not self._droppable_clause(phrases, c):
+            if (phrases is None or not self._droppable_clause(phrases, c)
+                    or any(_doubts(seg, tokens, c) for seg in phrases)):
                 kept.append(c)
             else:
                 for seg in phrases:
@@ -280,6 +307,8 @@ class Edges:
                 return toks
             words = [fold(w) for w in seg]
             if any(w in self._danger for w in words) and " ".join(words) not in _JUST and "?" not in toks[end:]:
+                return toks
+            if _doubts(seg, toks, toks[end:]):
                 return toks
             self._count(seg, acc)
             toks = toks[:end - k] + toks[end:]

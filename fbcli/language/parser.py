@@ -9,7 +9,7 @@ from fbcli.language import grammar, repair, spelling
 from fbcli.language.agreement import agreed, one_request, two_requests
 from fbcli.language.build import IntentBuilder
 from fbcli.language.clauses import explanation
-from fbcli.language.edges import DANGER_ES, SAYS_SOMETHING, THANKS, retracts
+from fbcli.language.edges import DANGER_ES, SAYS_SOMETHING, THANKS, doubted, retracts
 from fbcli.language.errors import ParseError
 from fbcli.language.fallback import Candidate, Fallback, nearest
 from fbcli.language.intent import Intent, lower_case_name
@@ -129,6 +129,17 @@ def _thanked_amount(norm: str, candidate: Candidate) -> bool:
 
 
 _NOT = frozenset("not don't dont no never nunca ni tampoco".split())
+# a clause that takes the request back or calls it needless ("my mistake", "it was a prank", «no
+# es necesario»), or names a harm the request may cause or cure ("it's crushing", «se resbala»):
+# no explanation that lets the request act (at most the fallback asks)
+_CANCELLING = frozenset(fold(w) for w in """mistake mistakes error wrong oops prank joke joking kidding
+    unnecessary necessary needed need needless pointless equivocado equivocada equivoqué equivoque error
+    broma bromeando necesario necesaria innecesario innecesaria hace falta""".split())
+_HARM = frozenset(fold(w) for w in """crush crushes crushing crushed slip slips slipping slipped break breaks
+    breaking aplasta aplastando aplastas resbala resbalando resbalas rompe rompiendo""".split())
+# a negated statement of the speaker's time is a reason for haste, not a cancel («que no tenemos
+# todo el día», "we got no time")
+_TIME = frozenset(fold(w) for w in "time día dia prisa tiempo all day".split())
 # the words of the grammar an explanation may hold (it says something about the thing or the
 # speaker, never about the robot's work: "it's slipping", «que no tenemos todo el día»)
 _EXPLAINING = frozenset(fold(w) for w in """it it's its is was you you're you'll you've we we're i i'm me my
@@ -384,7 +395,7 @@ class Parser:
             return None if amount(clause) else intent(clause)  # ("un poco, te lo agradezco")
 
         lang = self._vocab.guess_lang(text)
-        same = agreed(text, intent) or one_request(text, request, lambda c: self._clause_words(c, lang),
+        same = None if doubted(text) else agreed(text, intent) or one_request(text, request, lambda c: self._clause_words(c, lang),
                                                    self._explains, amount)
         if same is not None:
             return same
@@ -424,7 +435,9 @@ class Parser:
         says what to do: less force)."""
         words = [fold(w) for w in tokenise(clause) if _WORD_CHAR.match(w)]
         known = self._vocab.by_spelling
-        return (explanation(clause, is_verb) and bool(words) and words[0] not in _NOT
+        negated = any(w in _NOT or w.endswith("n't") for w in words) and not _TIME & set(words)
+        return (explanation(clause, is_verb) and bool(words) and not negated
+                and not (_CANCELLING | _HARM) & set(words)
                 and not any((w in known or w in SAYS_SOMETHING) and w not in _EXPLAINING for w in words))
 
     def _bare_thanks(self, reading: Reading) -> Intent | None:

@@ -188,8 +188,6 @@ class Variants:
             return self._en("h" + nxt), 2
         if low == "tha" and nxt is not None:
             return "you", 1
-        if low in ("mil", "mils", "mill", "mills") and prev is not None and (prev.isdigit() or prev in _EN_NUMBERS):
-            return "mm", 1                       # "5 mil", "three mils" (British, Southern hemisphere): millimetres
         return None
 
     def _english(self, tokens: list[str]) -> list[str]:
