@@ -361,3 +361,13 @@ def test_a_doubting_tag_is_not_left_out(parser, said):
 
 def test_a_meh_after_a_request_is_still_left_out(parser):
     assert parser.parse("move it left, meh").direction == -1
+
+
+# Session 8 review: a signed axis and a number of the other sign disagree: no direction is read
+@pytest.mark.parametrize("said", ["move it +x -2 cm", "move it -x +2 cm", "mueve en el eje x positivo -2 cm"])
+def test_conflicting_signs_are_not_acted_on(parser, said):
+    assert_never_acts(parser, said)
+
+
+def test_agreeing_signs_still_act(parser):
+    assert parser.parse("move it -x -2 cm").direction == -1 and parser.parse("move it +x 2 cm").direction == 1

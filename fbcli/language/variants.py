@@ -515,6 +515,9 @@ def signed_axes(tokens: list[str], lang: str | None) -> list[str]:
             i += 1
             continue
         axis, sign, k = found
+        if any(low[m] in ("+", "-") and tokens[m + 1][:1].isdigit() and signs[low[m]] != sign
+               for m in range(n - 1)):
+            return list(tokens)                  # "+x -2 cm": the signs disagree, no direction read
         while k < n and low[k] in _AXIS_NOUNS:
             k += 1
         out += words[(axis, sign)]
