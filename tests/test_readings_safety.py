@@ -371,3 +371,13 @@ def test_conflicting_signs_are_not_acted_on(parser, said):
 
 def test_agreeing_signs_still_act(parser):
     assert parser.parse("move it -x -2 cm").direction == -1 and parser.parse("move it +x 2 cm").direction == 1
+
+
+# Session 8 review: "X but not too X" limits X; saying the second half alone would do the opposite
+@pytest.mark.parametrize("said", ["faster but not too fast", "move it left but not so far",
+                                  "más rápido pero no tan rápido"])
+def test_a_limit_after_a_request_gets_no_say_x_then_y_advice(parser, said):
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    msg = e.value.message("en") + e.value.message("es")
+    assert "then" not in msg and "luego" not in msg and ("how much" in msg or "cuánto" in msg)

@@ -148,9 +148,21 @@ _EXPLAINING = frozenset(fold(w) for w in """it it's its is was you you're you'll
     tenemos todo mí mi""".split())
 
 
+# a second half that limits the first ("faster but not too fast", "left but not so far"): no request
+# of its own to say after the first (alone, "not too fast" slows down)
+_LIMIT = ("not so", "not too", "not that", "no tan", "no demasiado", "pero no tan", "no muy")
+
+
 def _two_requests_error(text: str, first: str, second: str, lang: str) -> ParseError:
-    """Two requests in one utterance: nothing done, and how to ask for both."""
+    """Two requests in one utterance: nothing done, and how to ask for both (or, when the second
+    only limits the first, to say the amount)."""
     shown = collapse(normalise(text))
+    if " ".join(fold(w) for w in tokenise(second.lower()) if is_word(w)).startswith(_LIMIT):
+        return ParseError(
+            f"'{shown}' asks for '{first}' and limits it with '{second}'. Say how much instead, "
+            f"e.g. 'a little faster' or 'a bit to the left'. Nothing was done.",
+            f"«{shown}» pide «{first}» y lo limita con «{second}». Di cuánto, por ejemplo «un poco "
+            f"más rápido» o «un poco a la izquierda». No se ha hecho nada.", lang=lang)
     return ParseError(
         f"'{shown}' asks for two things: '{first}' and '{second}'. I take one request at a time: "
         f"say '{first}', then '{second}'. Nothing was done.",
