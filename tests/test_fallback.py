@@ -85,7 +85,7 @@ WRITER_FLOORS = {
     # w12 … w16: held out in session 7 (paraphrases_fresh_w12.tsv …), scored once at a16f8fe, tuned on from
     # session 8; floors at e70af71, one row under its exact and first-ask counts. Session 8's classes
     # (docs/language.md) raised every floor to one row under what they measured (wrong: as measured)
-    "paraphrases_w12.tsv": (150, 130, 146, 0),
+    "paraphrases_w12.tsv": (150, 128, 146, 0),   # session 8 review: its two "N mil" rows asked, not acted (a US mil is 1/1000 in)
     "paraphrases_w13.tsv": (150, 107, 141, 4),
     "paraphrases_w14.tsv": (150, 108, 144, 0),
     "paraphrases_w15.tsv": (150, 113, 139, 1),

@@ -421,3 +421,18 @@ def test_a_state_is_no_name(parser, text):
                                        ("I'm Ted", "Ted"), ("I am ted", "ted")])
 def test_a_name_is_still_a_name(parser, text, name):
     assert parser.parse(text).arg == name
+
+
+# Session 8 review: the fallback's hedge words take the grammar's level (one table, not two)
+@pytest.mark.parametrize("word", ["touch", "tad", "smidge", "smidgen", "fraction", "hair", "little", "bit"])
+def test_the_fallback_hedges_at_the_grammars_level(parser, word):
+    from fbcli.language import slots
+    grammar = parser.parse_exact(f"a {word} to the left").level
+    assert grammar == (1 if word in slots._TINY else 2 if word in slots._SMALL else None)
+
+
+@pytest.mark.parametrize("word", ["poquito", "pelín", "pizca", "poco", "tantito"])
+def test_the_fallback_hedges_at_the_grammars_level_es(parser, word):
+    from fbcli.language import slots
+    grammar = parser.parse_exact(f"{'una' if word == 'pizca' else 'un'} {word} a la izquierda").level
+    assert grammar == (1 if word in slots._TINY else 2 if word in slots._SMALL else None)

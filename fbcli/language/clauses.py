@@ -124,6 +124,7 @@ aplastar aplasta aplastes estropear estropea estropees quebrar quiebra quiebres 
 scared afraid nervous worried scary frightening hurry rush time late
 miedo prisa apuro tiempo nervioso nerviosa asustado asustada asusta renta tarde
 done finished finish through out terminado terminada acabado acabada acabé terminé
+mistake error wrong oops equivocado equivocada equivoqué error
 day days forever ages waiting mess messed escachar escacharlo escacharla chafar chafarlo espachurrar
 """.split())
 

@@ -109,14 +109,6 @@ def _negated(tokens: list[str]) -> bool:
 _COMPARATIVES = frozenset("more less again mas menos otra".split())
 
 
-def _thanks_only(norm: str) -> bool:
-    """Whether `norm` holds a thanks word and no comparative. The parser does not use it (the
-    grammar's bare_amount does); tests/test_voice_grammar.py's random walk does, until the voice
-    engineer regenerates the recogniser's spoken forms for this grammar."""
-    words = {fold(w) for w in norm.lower().split()}
-    return bool(words & THANKS) and not words & _COMPARATIVES
-
-
 def _thanked_amount(norm: str, candidate: Candidate) -> bool:
     """Whether the fallback's candidate is an amount alone ("a lot", «mucho»: elliptical, no
     direction) for an utterance with a thanks in it ("thanks a bunch", «gracias mazo», "much
@@ -132,12 +124,13 @@ def _thanked_amount(norm: str, candidate: Candidate) -> bool:
 _NOT = frozenset("not don't dont no never nunca ni tampoco".split())
 # a clause that takes the request back or calls it needless ("my mistake", "it was a prank", «no
 # es necesario»), or names a harm the request may cause or cure ("it's crushing", «se resbala»):
-# no explanation that lets the request act (at most the fallback asks)
+# no explanation that lets the request act (the fallback, which only asks, still counts a mistake
+# as one: clauses._CONSEQUENCE)
 _CANCELLING = frozenset(fold(w) for w in """mistake mistakes error wrong oops prank joke joking kidding
     unnecessary necessary needed need needless pointless equivocado equivocada equivoqué equivoque error
-    broma bromeando necesario necesaria innecesario innecesaria hace falta""".split())
+    broma bromeando necesario necesaria innecesario innecesaria""".split())
 _HARM = frozenset(fold(w) for w in """crush crushes crushing crushed slip slips slipping slipped break breaks
-    breaking aplasta aplastando aplastas resbala resbalando resbalas rompe rompiendo""".split())
+    breaking aplasta aplastando aplastas resbala resbalando resbalas""".split())
 # a negated statement of the speaker's time is a reason for haste, not a cancel («que no tenemos
 # todo el día», "we got no time")
 _TIME = frozenset(fold(w) for w in "time día dia prisa tiempo all day".split())

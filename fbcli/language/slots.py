@@ -80,9 +80,12 @@ _AMOUNT_SIGN = {"reduce": -1, "decrease": -1, "lessen": -1, "cut": -1, "increase
                 "soften": -1, "relax": -1, "reducí": -1, "reduce": -1, "baje": -1, "suba": 1, "aumentá": 1,
                 "reducir": -1, "reduzca": -1, "disminuye": -1, "disminuir": -1, "aumenta": 1,
                 "aumentar": 1, "incrementa": 1, "incrementar": 1}
-_SMALL = {"little", "bit", "slightly", "wee", "touch", "smidge", "smidgen", "tad", "fraction",
-          "hair", "somewhat", "poco", "poquito", "pelín", "pelin", "pizca", "tantito"}
-_TINY = {"tiny", "minimal", "minimally", "teeny", "poquitín", "poquitin", "pelito"}
+# the hedge levels of the grammar's `hedge` rule (level 2 / level 1), kept equal to it by
+# tests/test_readings_safety.py ("a touch", "a tad", «un poquito» are level 1 there); "wee" stays 2
+# ("a wee bit" is level 2 in the grammar, "wee bit" 1)
+_SMALL = {"little", "bit", "slightly", "wee", "somewhat", "poco"}
+_TINY = {"tiny", "minimal", "minimally", "teeny", "poquitín", "poquitin", "pelito", "touch", "smidge",
+         "smidgen", "tad", "fraction", "hair", "poquito", "pelín", "pelin", "pizca", "tantito"}
 _LARGE = {"much", "lot", "lots", "loads", "way", "heaps", "considerably", "mucho", "harto",
           "bastante", "montón", "monton", "ton", "tonnes", "heap", "bunch", "nuff"} | lexicon.amount_words()
 # Words that carry nothing for the robot: courtesy, pronouns, modals, moving verbs, articles.
