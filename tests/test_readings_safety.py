@@ -352,6 +352,36 @@ def test_the_large_amount_words_take_no_parameter():
     assert {"mazo", "plenty"} <= lexicon.amount_words()
 
 
+# Session 8 review: a doubting tag ("meh?", "is it?") or a tag after a complaint is no tag to drop
+@pytest.mark.parametrize("said", ["it's too far left meh?", "it's too far left, is it?", "move it left meh?",
+                                  "it's too far left, is it"])
+def test_a_doubting_tag_is_not_left_out(parser, said):
+    assert_never_acts(parser, said)
+
+
+def test_a_meh_after_a_request_is_still_left_out(parser):
+    assert parser.parse("move it left, meh").direction == -1
+
+
+# Session 8 review: a signed axis and a number of the other sign disagree: no direction is read
+@pytest.mark.parametrize("said", ["move it +x -2 cm", "move it -x +2 cm", "mueve en el eje x positivo -2 cm"])
+def test_conflicting_signs_are_not_acted_on(parser, said):
+    assert_never_acts(parser, said)
+
+
+def test_agreeing_signs_still_act(parser):
+    assert parser.parse("move it -x -2 cm").direction == -1 and parser.parse("move it +x 2 cm").direction == 1
+
+
+# Session 8 review: "X but not too X" limits X; saying the second half alone would do the opposite
+@pytest.mark.parametrize("said", ["faster but not too fast", "move it left but not so far",
+                                  "más rápido pero no tan rápido"])
+def test_a_limit_after_a_request_gets_no_say_x_then_y_advice(parser, said):
+    with pytest.raises(ParseError) as e:
+        parser.parse(said)
+    msg = e.value.message("en") + e.value.message("es")
+    assert "then" not in msg and "luego" not in msg and ("how much" in msg or "cuánto" in msg)
+
 # session 8's held-out writers (mended after the score): a question, a place as the object, a state as a name
 @pytest.mark.parametrize("text", ["¿El martillo está en el estante?", "Is the hammer on the shelf?",
                                   "is the cube in the box?", "¿está el cubo en la caja?", "are the pliers on the table?",
@@ -411,3 +441,17 @@ def test_a_question_wrapped_or_unmarked_is_still_no_request(parser, text):
     with pytest.raises(ParseError) as e:
         parser.parse(text)
     assert e.value.candidate is None
+
+# Session 8 review: the fallback's hedge words take the grammar's level (one table, not two)
+@pytest.mark.parametrize("word", ["touch", "tad", "smidge", "smidgen", "fraction", "hair", "little", "bit"])
+def test_the_fallback_hedges_at_the_grammars_level(parser, word):
+    from fbcli.language import slots
+    grammar = parser.parse_exact(f"a {word} to the left").level
+    assert grammar == (1 if word in slots._TINY else 2 if word in slots._SMALL else None)
+
+
+@pytest.mark.parametrize("word", ["poquito", "pelín", "pizca", "poco", "tantito"])
+def test_the_fallback_hedges_at_the_grammars_level_es(parser, word):
+    from fbcli.language import slots
+    grammar = parser.parse_exact(f"{'una' if word == 'pizca' else 'un'} {word} a la izquierda").level
+    assert grammar == (1 if word in slots._TINY else 2 if word in slots._SMALL else None)

@@ -9,7 +9,7 @@ from fbcli.language import grammar, repair, spelling
 from fbcli.language.agreement import agreed, one_request, two_requests
 from fbcli.language.build import IntentBuilder
 from fbcli.language.clauses import explanation
-from fbcli.language.edges import DANGER_ES, SAYS_SOMETHING, THANKS, retracts
+from fbcli.language.edges import DANGER_ES, SAYS_SOMETHING, THANKS, doubted, retracts
 from fbcli.language.errors import ParseError
 from fbcli.language.fallback import Candidate, Fallback, nearest
 from fbcli.language.intent import Intent, lower_case_name
@@ -109,14 +109,6 @@ def _negated(tokens: list[str]) -> bool:
 _COMPARATIVES = frozenset("more less again mas menos otra".split())
 
 
-def _thanks_only(norm: str) -> bool:
-    """Whether `norm` holds a thanks word and no comparative. The parser does not use it (the
-    grammar's bare_amount does); tests/test_voice_grammar.py's random walk does, until the voice
-    engineer regenerates the recogniser's spoken forms for this grammar."""
-    words = {fold(w) for w in norm.lower().split()}
-    return bool(words & THANKS) and not words & _COMPARATIVES
-
-
 def _thanked_amount(norm: str, candidate: Candidate) -> bool:
     """Whether the fallback's candidate is an amount alone ("a lot", «mucho»: elliptical, no
     direction) for an utterance with a thanks in it ("thanks a bunch", «gracias mazo», "much
@@ -130,6 +122,18 @@ def _thanked_amount(norm: str, candidate: Candidate) -> bool:
 
 
 _NOT = frozenset("not don't dont no never nunca ni tampoco".split())
+# a clause that takes the request back or calls it needless ("my mistake", "it was a prank", «no
+# es necesario»), or names a harm the request may cause or cure ("it's crushing", «se resbala»):
+# no explanation that lets the request act (the fallback, which only asks, still counts a mistake
+# as one: clauses._CONSEQUENCE)
+_CANCELLING = frozenset(fold(w) for w in """mistake mistakes error wrong oops prank joke joking kidding
+    unnecessary necessary needed need needless pointless equivocado equivocada equivoqué equivoque error
+    broma bromeando necesario necesaria innecesario innecesaria""".split())
+_HARM = frozenset(fold(w) for w in """crush crushes crushing crushed slip slips slipping slipped break breaks
+    breaking aplasta aplastando aplastas resbala resbalando resbalas""".split())
+# a negated statement of the speaker's time is a reason for haste, not a cancel («que no tenemos
+# todo el día», "we got no time")
+_TIME = frozenset(fold(w) for w in "time día dia prisa tiempo all day".split())
 # the words of the grammar an explanation may hold (it says something about the thing or the
 # speaker, never about the robot's work: "it's slipping", «que no tenemos todo el día»)
 _EXPLAINING = frozenset(fold(w) for w in """it it's its is was you you're you'll you've we we're i i'm me my
@@ -138,9 +142,21 @@ _EXPLAINING = frozenset(fold(w) for w in """it it's its is was you you're you'll
     tenemos todo mí mi""".split())
 
 
+# a second half that limits the first ("faster but not too fast", "left but not so far"): no request
+# of its own to say after the first (alone, "not too fast" slows down)
+_LIMIT = ("not so", "not too", "not that", "no tan", "no demasiado", "pero no tan", "no muy")
+
+
 def _two_requests_error(text: str, first: str, second: str, lang: str) -> ParseError:
-    """Two requests in one utterance: nothing done, and how to ask for both."""
+    """Two requests in one utterance: nothing done, and how to ask for both (or, when the second
+    only limits the first, to say the amount)."""
     shown = collapse(normalise(text))
+    if " ".join(fold(w) for w in tokenise(second.lower()) if is_word(w)).startswith(_LIMIT):
+        return ParseError(
+            f"'{shown}' asks for '{first}' and limits it with '{second}'. Say how much instead, "
+            f"e.g. 'a little faster' or 'a bit to the left'. Nothing was done.",
+            f"«{shown}» pide «{first}» y lo limita con «{second}». Di cuánto, por ejemplo «un poco "
+            f"más rápido» o «un poco a la izquierda». No se ha hecho nada.", lang=lang)
     return ParseError(
         f"'{shown}' asks for two things: '{first}' and '{second}'. I take one request at a time: "
         f"say '{first}', then '{second}'. Nothing was done.",
@@ -420,7 +436,7 @@ class Parser:
             return None if amount(clause) else intent(clause)  # ("un poco, te lo agradezco")
 
         lang = self._vocab.guess_lang(text)
-        same = agreed(text, intent) or one_request(text, request, lambda c: self._clause_words(c, lang),
+        same = None if doubted(text) else agreed(text, intent) or one_request(text, request, lambda c: self._clause_words(c, lang),
                                                    self._explains, amount)
         if same is not None:
             return same
@@ -460,7 +476,9 @@ class Parser:
         says what to do: less force)."""
         words = [fold(w) for w in tokenise(clause) if _WORD_CHAR.match(w)]
         known = self._vocab.by_spelling
-        return (explanation(clause, is_verb) and bool(words) and words[0] not in _NOT
+        negated = any(w in _NOT or w.endswith("n't") for w in words) and not _TIME & set(words)
+        return (explanation(clause, is_verb) and bool(words) and not negated
+                and not (_CANCELLING | _HARM) & set(words)
                 and not any((w in known or w in SAYS_SOMETHING) and w not in _EXPLAINING for w in words))
 
     def _bare_thanks(self, reading: Reading) -> Intent | None:

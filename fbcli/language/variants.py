@@ -188,8 +188,6 @@ class Variants:
             return self._en("h" + nxt), 2
         if low == "tha" and nxt is not None:
             return "you", 1
-        if low in ("mil", "mils", "mill", "mills") and prev is not None and (prev.isdigit() or prev in _EN_NUMBERS):
-            return "mm", 1                       # "5 mil", "three mils" (British, Southern hemisphere): millimetres
         return None
 
     def _english(self, tokens: list[str]) -> list[str]:
@@ -517,6 +515,9 @@ def signed_axes(tokens: list[str], lang: str | None) -> list[str]:
             i += 1
             continue
         axis, sign, k = found
+        if any(low[m] in ("+", "-") and tokens[m + 1][:1].isdigit() and signs[low[m]] != sign
+               for m in range(n - 1)):
+            return list(tokens)                  # "+x -2 cm": the signs disagree, no direction read
         while k < n and low[k] in _AXIS_NOUNS:
             k += 1
         out += words[(axis, sign)]
