@@ -7,7 +7,7 @@ Rates per part of the paraphrase tables (tests/paraphrase_table.py): "tune" (par
 tuning rows and paraphrases_more.tsv), "held" (paraphrases.tsv's seeded 30 %), "held, clean"
 (the held rows whose text is not also a row tuned on), then one line per writer's set: those
 tuned on (part "writer": paraphrases_fresh.tsv, session 4's writer, tuned on from session 5;
-paraphrases_w1.tsv … paraphrases_w16.tsv, each held out and scored once before it was tuned on),
+paraphrases_w1.tsv … paraphrases_w21.tsv, each held out and scored once before it was tuned on),
 then the writers' sets pooled, and those held out (any paraphrases_fresh_*.tsv, part "fresh":
 never tuned on; none are in the repository between two sessions' final scores). Each line: exact (parsed, right intent), exact or right at the first
 "did you mean", wrong exact. Then how many utterances of each out-of-domain list (and part) were

@@ -10,12 +10,13 @@ Paraphrase tables (`paraphrases*.tsv`: lang, utterance, meaning code or JSON, pa
   once in session 5, tuned on in session 6), paraphrases_w7.tsv … paraphrases_w11.tsv (held out and
   scored once in session 6 as paraphrases_fresh_w7.tsv …, tuned on from session 7), paraphrases_w12.tsv …
   paraphrases_w16.tsv (held out and scored once in session 7 as paraphrases_fresh_w12.tsv …, tuned on from
-  session 8);
+  session 8), paraphrases_w17.tsv … paraphrases_w21.tsv (held out and scored once in session 8 as
+  paraphrases_fresh_w17.tsv …, tuned on from session 9);
 - held-out writers' sets: any `paraphrases_fresh_*.tsv`; its rows of part "fresh" (or with no part
   column: a writer's three columns dropped in as written) are held out, never tuned on, reported
   per file.
 Out-of-domain lists (`out_of_domain*.tsv`: lang, utterance, part): out_of_domain.tsv ("tune" /
-"held"), writers' lists out_of_domain_fresh.tsv, out_of_domain_w1.tsv … _w16.tsv
+"held"), writers' lists out_of_domain_fresh.tsv, out_of_domain_w1.tsv … _w21.tsv
 ("writer"), and any `out_of_domain_fresh_*.tsv`: every row held out ("fresh"; the part column may
 be left out). The fallback must map none of any list.
 """

@@ -90,6 +90,14 @@ WRITER_FLOORS = {
     "paraphrases_w14.tsv": (150, 108, 144, 0),
     "paraphrases_w15.tsv": (150, 113, 139, 1),
     "paraphrases_w16.tsv": (150, 103, 135, 3),
+    # w17 … w21: held out in session 8 (paraphrases_fresh_w17.tsv …), scored once at 3957ebe, tuned on from
+    # session 9; floors at 6e7d7a7, one row under its exact and first-ask counts (wrong: as measured, all
+    # convention disagreements: hedge levels one step off, "again" as the meta repeat)
+    "paraphrases_w17.tsv": (150, 93, 128, 0),
+    "paraphrases_w18.tsv": (150, 118, 138, 0),
+    "paraphrases_w19.tsv": (150, 116, 139, 3),
+    "paraphrases_w20.tsv": (150, 109, 133, 7),
+    "paraphrases_w21.tsv": (150, 107, 130, 4),
 }
 
 
