@@ -19,12 +19,13 @@ from fbcli.language import repair
 from fbcli.language.build import NO_HEDGE
 from fbcli.language.edges import DANGER_ES
 from fbcli.language.intent import Correction, Intent
+from fbcli.language.lexicon import EASING, NEGATIONS
 from fbcli.language.tokens import fold, is_word, join, tokenise
 
 
 # a clause that turns its request round ("not so hard", "don't squeeze so hard", «no tan rápido», "go
 # easy on it", "take it easy") has its form's level (2, build.NOT_SO), not a size the speaker gave
-_TURNING = frozenset(fold(w) for w in "not don't dont no never nunca easy ease calma tranquilo".split())
+_TURNING = frozenset(fold(w) for w in NEGATIONS | EASING)
 
 
 def _turned(clause: str) -> bool:

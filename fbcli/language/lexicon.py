@@ -198,6 +198,25 @@ ahí ahi aquí aqui allí alli
 atrás atras backwards backward
 """.split())
 
+# The one negation table (session 9): the words that negate what follows them, both languages
+# ("not so fast", "don't put …", «nunca», «ni», «tampoco»), read by the parser (a negated clause is no
+# explanation), agreement.py (a clause that turns its request round), slots.py (a denied direction,
+# "more to the right, not left") and the parser's respelt negations; and the negations of varieties and
+# learners before "so" / "too" ("nuh so fast", "nae so hard", "no so fast"), read as "not" (variants.py).
+NEGATIONS = frozenset("not don't dont no never nunca ni tampoco".split())
+# … those that forbid the request before its verb ("don't put …", "never do that", «nunca lo pongas»):
+# what a variety's respelling of a word fbcli does not know may stand for ("doan", "dinnae", "neva")
+PROHIBITIONS = frozenset({"don't", "never", "nunca"})
+
+
+def negates(word: str) -> bool:
+    """Whether `word` (folded) is a negation: one of NEGATIONS or an English "…n't" ("isn't", "won't")."""
+    return word in NEGATIONS or word.endswith("n't")
+
+VARIETY_NOT = frozenset("nuh nae nah naw no".split())
+# … words that turn a request round without a negation ("go easy on it", «con calma», «tranquilo»)
+EASING = frozenset("easy ease calma tranquilo".split())
+
 # … and vocatives, interjections and expletives (a general class: "faster bro", «más rápido, pana»).
 FILLERS = frozenset("""
 um umm uh uhh er erm hmm mm oh ah like just really actually kindly maybe perhaps basically so well

@@ -13,7 +13,7 @@ from fbcli.language.edges import DANGER_ES, SAYS_SOMETHING, THANKS, doubted, ret
 from fbcli.language.errors import ParseError
 from fbcli.language.fallback import Candidate, Fallback, nearest
 from fbcli.language.intent import Intent, lower_case_name
-from fbcli.language.lexicon import RESPELLINGS, is_verb
+from fbcli.language.lexicon import PROHIBITIONS, RESPELLINGS, is_verb, negates
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
 from fbcli.language.safety import copula_question, moved_place, state_not_name
@@ -95,13 +95,10 @@ def _self_standing(intent: Intent) -> bool:
     return intent.kind == "correction" and not intent.elliptical and intent.direction is not None
 
 
-_NEGATIONS = frozenset({"don't", "never", "nunca"})
-
-
 def _negated(tokens: list[str]) -> bool:
     """Whether a word fbcli does not know is a variety's spelling of a negation ("doan", "dinnae",
     "neva": lexicon.RESPELLINGS), which the nearest-sentence search would otherwise drop."""
-    return any(RESPELLINGS[lang].get(t.lower(), ("",))[0] in _NEGATIONS for t in tokens for lang in ("en", "es"))
+    return any(RESPELLINGS[lang].get(t.lower(), ("",))[0] in PROHIBITIONS for t in tokens for lang in ("en", "es"))
 
 
 # the words that make an amount a comparative one ("a lot more", «mucho más»: a correction, even
@@ -121,7 +118,6 @@ def _thanked_amount(norm: str, candidate: Candidate) -> bool:
             and not getattr(intent, "reverse", False) and bool(said & THANKS) and not said & _COMPARATIVES)
 
 
-_NOT = frozenset("not don't dont no never nunca ni tampoco".split())
 # a clause that takes the request back or calls it needless ("my mistake", "it was a prank", «no
 # es necesario»), or names a harm the request may cause or cure ("it's crushing", «se resbala»):
 # no explanation that lets the request act (the fallback, which only asks, still counts a mistake
@@ -476,7 +472,7 @@ class Parser:
         says what to do: less force)."""
         words = [fold(w) for w in tokenise(clause) if _WORD_CHAR.match(w)]
         known = self._vocab.by_spelling
-        negated = any(w in _NOT or w.endswith("n't") for w in words) and not _TIME & set(words)
+        negated = any(map(negates, words)) and not _TIME & set(words)
         return (explanation(clause, is_verb) and bool(words) and not negated
                 and not (_CANCELLING | _HARM) & set(words)
                 and not any((w in known or w in SAYS_SOMETHING) and w not in _EXPLAINING for w in words))

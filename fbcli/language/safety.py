@@ -7,9 +7,8 @@ from __future__ import annotations
 import re
 
 from fbcli.language.lexicon import is_verb
-from fbcli.language.morph import fold
+from fbcli.language.tokens import fold, is_word, tokenise
 
-_WORD = re.compile(r"[\w'’]+", re.UNICODE)
 _SEGMENT_END = re.compile(r"[.!?;:…]|\.\.\.")
 _CLAUSE = re.compile(r"[,;…]|\.\.\.|—|-{2,}")
 
@@ -30,8 +29,14 @@ _APPROVING = frozenset(("is it that this that's it's ok okay fine good right cor
                         "like esta es bien asi eso esto ya vale correcto perfecto").split())
 
 
+def _raw(text: str) -> list[str]:
+    """The words of `text` as typed (tokens.tokenise: one apostrophe, no marks)."""
+    return [t for t in tokenise(text) if is_word(t)]
+
+
 def _words(text: str) -> list[str]:
-    return [fold(w.lower().replace("’", "'")) for w in _WORD.findall(text)]
+    """The words of `text` in the shared fold (lower case, no accents)."""
+    return [fold(w) for w in _raw(text)]
 
 
 def _questions(text: str) -> list[str]:
@@ -104,8 +109,8 @@ _DETERMINERS = frozenset("the this that a an my your these those el la los las e
 def moved_place(text: str) -> str | None:
     """The place a request names as its object ("move the table to the left" -> "table", «mueve la
     mesa para allá» -> "mesa"), else None: a verb, a determiner, then a place word."""
-    raw = _WORD.findall(text)
-    words = _words(text)
+    raw = _raw(text)
+    words = [fold(w) for w in raw]
     for i in range(len(words) - 2):
         if is_verb(words[i]) and words[i + 1] in _DETERMINERS and words[i + 2] in PLACE_WORDS:
             return raw[i + 2]

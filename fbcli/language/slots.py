@@ -330,15 +330,12 @@ def names_direction(word: str) -> bool:
     return word in _MEANING
 
 
-_NOT = frozenset({"not", "no", "never", "nunca"})
-
-
 def denied_direction(clause: str):
     """(axis, sign) of the one direction a clause denies ("not left", «no a la izquierda», "not
     down"), else None: what a correction beside it may be the opposite of ("more to the right, not
     left")."""
     words = [w.lower() for w in _WORD.findall(clause)]
-    if not words or words[0] not in _NOT:
+    if not words or words[0] not in lexicon.NEGATIONS:
         return None
     found, rest = _direction_words(words[1:])
     if len(set(found)) != 1 or any(w not in _FRAMING for w in rest):

@@ -400,14 +400,13 @@ def overshoot_alone(tokens: list[str]) -> list[str]:
 
 # "not so fast" with the negation of a variety (Jamaican "nuh", Scots "nae", "nah", a learner's "no"):
 # the negation is kept, in the grammar's word
-_DIALECT_NOT = frozenset("nuh nae nah naw no".split())
 _NOT_SO_NEXT = frozenset("so too as that".split())
 
 
 def _dialect_not_so(tokens: list[str]) -> list[str]:
     out = list(tokens)
     for i in range(len(out) - 2):
-        if fold(out[i]) in _DIALECT_NOT and fold(out[i + 1]) in _NOT_SO_NEXT and is_word(out[i + 2]) \
+        if fold(out[i]) in lexicon.VARIETY_NOT and fold(out[i + 1]) in _NOT_SO_NEXT and is_word(out[i + 2]) \
                 and not fold(out[i + 2]).startswith(("tan", "rap", "lent")):     # «no tan rápido» is Spanish
             out[i] = "not"
     return out
