@@ -40,6 +40,18 @@ from fbcli.stepwise import Motion, Move, Steps, drive
 from fbcli.turn import ParamChange, Turn
 
 
+def at_limit(spec, value: float, direction: int) -> bool:
+    """Whether `value` (normalised) is at its parameter's limit on the side `direction` points to, so a
+    correction that way moves nothing and teaches nothing (both feedbacks refuse it): a length (place.x,
+    y, z) with less than planning.MIN_MOVE of room left to its domain's edge, any other parameter at the
+    edge itself (ParamSpec.at_edge)."""
+    if spec.unit not in LENGTHS:
+        return spec.at_edge(value, direction)
+    lo, hi = spec.domain
+    room = (hi - value) if direction > 0 else (value - lo)
+    return room * abs(spec.span) * LENGTHS[spec.unit] < planning.MIN_MOVE
+
+
 class Session:
     """One operator's conversation with the robot; all state is here, injected, none global."""
 
@@ -452,6 +464,10 @@ class Session:
         run = self.run
         spec, model, value = run.specs[name], run.models[name], run.values[name]
         amount = self._amount(c, name)
+        if at_limit(spec, value, c.direction):    # at the place's edge already: nothing moves, nothing is learned
+            return self._turn(text, lang, say(planning.limit_key("at_limit", spec, value), lang, obj=run.args["object"],
+                                              place=run.args["place"], param=name, world=world_text(spec, value)),
+                              ok=False, intent=c)
         upd = position_feedback(model, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules)
         room = self._room(run)
         in_the_way = None if room is None else planning.room_to_move(run, room, name, upd.value)
@@ -463,11 +479,6 @@ class Session:
                                   ok=False, intent=c, room={"in_the_way": thing, "outcome": "blocked"})
             amount = (moved, spec.unit)
             upd = position_feedback(model, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules)
-        moves = abs(upd.value - value) * abs(spec.span) * LENGTHS.get(spec.unit, 1.0)      # metres
-        if upd.clipped and moves < planning.MIN_MOVE:    # at the place's edge already: nothing moves, nothing is learned
-            return self._turn(text, lang, say(planning.limit_key("at_limit", spec, upd.value), lang, obj=run.args["object"],
-                                              place=run.args["place"], param=name, world=world_text(spec, value)),
-                              ok=False, intent=c)
         new_values = dict(run.values, **{name: upd.value})
         trial = replace(run, values=new_values)
         try:
@@ -501,7 +512,7 @@ class Session:
         run = self.run
         spec, model, value = run.specs[name], run.models[name], run.values[name]
         amount = self._amount(c, name)
-        if spec.at_edge(value, c.direction):     # at its limit already: nothing changes, nothing is learned
+        if at_limit(spec, value, c.direction):   # at its limit already: nothing changes, nothing is learned
             return self._turn(text, lang, say("accuracy_at_limit." + ("high" if c.direction > 0 else "low"), lang,
                                               param=name, world=world_text(spec, value)), ok=False, intent=c)
         upd = self._persist(name, "accuracy", text, c, value, lambda m: accuracy_feedback(

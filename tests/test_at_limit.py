@@ -1,0 +1,51 @@
+"""One test of "at the limit" for both feedbacks (dialogue.at_limit): a position within
+planning.MIN_MOVE of its place's edge and a speed or force at its range's edge are refused the
+same way — nothing moves, nothing is learned — with the messages each has always said."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from fake_robot import FakeRobot
+
+from fbcli import planning
+from fbcli.dialogue import Session, at_limit
+from fbcli.params import ParamSpec
+from taskdb import TaskDB, load_library
+
+
+@pytest.fixture
+def session(tmp_path):
+    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
+    yield Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=FakeRobot, user="ana")
+    db.close()
+
+
+def test_a_length_is_at_its_limit_with_less_than_min_move_of_room():
+    spec = ParamSpec("place.x", -0.1, 0.4, "m")                 # 0.5 m: 1 mm is 0.002 normalised
+    room = planning.MIN_MOVE / 0.5
+    assert at_limit(spec, 1.0, +1) and at_limit(spec, 1.0 - room * 0.9, +1)
+    assert not at_limit(spec, 1.0 - room * 1.1, +1) and not at_limit(spec, 1.0, -1)
+    assert at_limit(spec, room * 0.5, -1) and not at_limit(spec, room * 0.5, +1)
+
+
+def test_any_other_parameter_is_at_its_limit_at_the_edge_itself():
+    spec = ParamSpec("force", 2.0, 40.0, "N")
+    assert at_limit(spec, 1.0, +1) and at_limit(spec, 0.0, -1)
+    assert not at_limit(spec, 0.999, +1) and not at_limit(spec, 1.0, -1)
+
+
+def test_a_position_less_than_a_millimetre_from_the_edge_is_refused_like_one_at_it(session):
+    """It moved 0.3 mm and logged it: only a correction that had to stop at the edge was refused."""
+    assert session.handle("give me the cube").ok
+    assert session.handle("1 m to the right").ok
+    assert session.handle("0.4 mm to the left").ok              # 0.4 mm of room now
+    events = len(session.db.history("ana", None, limit=100))
+    values = dict(session.run.values)
+    for text, said in (("0.3 mm to the right", "The cube is at the edge of the hand-over point already "
+                        "(place x +0.150 m): it cannot go further that way. Nothing moved and nothing was learned."),
+                       ("0,3 mm más a la derecha", "Ya está el cubo en el borde del punto de entrega (la x del "
+                        "lugar en +0.150 m): no puede ir más allá. No se ha movido nada ni se ha aprendido nada.")):
+        t = session.handle(text)
+        assert not t.ok and t.message == said and t.to_json()["parameters"] == {}
+    assert len(session.db.history("ana", None, limit=100)) == events and session.run.values == values
+    assert session.handle("a little more to the left").ok       # the other way is free
