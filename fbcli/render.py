@@ -12,9 +12,8 @@ import os
 import unicodedata
 from dataclasses import dataclass, replace
 
-from fbcli.domain import bare_es
-from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, event_word, label, model_label, param_label,
-                            program_lines, quote, say, step_error, step_gloss, step_name, world_text)
+from fbcli.messages import (event_word, label, model_label, param_label, program_lines, quote, say, step_error,
+                            step_gloss, step_name, task_phrase, world_text)
 from fbcli.plots import Curve, plot
 from fbcli.sanitise import visible
 from fbcli.table_map import draw_map, legend
@@ -242,16 +241,16 @@ def step_lines(steps, style: Style, lang: str) -> list[str]:
     return fit(out, style.width)
 
 
-def task_line(turn, lang: str) -> str:
+def task_line(turn, lang: str, verbose: bool = False) -> str:
+    """The task in hand, in words: "Task: put the hammer at the other end of the table" / «Tarea:
+    colocar el martillo en el otro extremo de la mesa»; verbose adds its ids, as the Turn JSON and
+    the program name them ("(store object=hammer place=table region=far_end)")."""
     task = turn.task
     args = task.get("args", {})
-    if lang == "es":
-        names = {"object": OBJECTS_ES, "place": PLACES_ES, "region": REGIONS_ES}
-        words = " ".join(f"{label(k, lang)}={bare_es(names.get(k, {}), v)}"
-                         for k, v in args.items() if v)
-        return f"{label('task', lang)}: {TASKS_ES.get(task['name'], task['name'])}  {words}".rstrip()
-    words = " ".join(f"{k}={v}" for k, v in args.items() if v)
-    return f"{label('task', lang)}: {task['name']}  {words}".rstrip()
+    line = f"{label('task', lang)}: {task_phrase(task['name'], args, lang)}"
+    if verbose:
+        line += "  (" + " ".join([task["name"]] + [f"{k}={v}" for k, v in args.items() if v]) + ")"
+    return line
 
 
 # ---------------------------------------------------------------- the turn
@@ -294,7 +293,7 @@ def _turn_lines(turn, style: Style, scene) -> list[str]:
     events = {c.event for c in changes}
     listing = bool(turn.lines) or events == {"show"}          # help, show …: the heading first
     if turn.program_text and turn.task:
-        out.append(task_line(turn, lang))
+        out.extend(fit([task_line(turn, lang, style.verbose)], width))
         if style.verbose:
             out.append(label("program", lang) + ":")
             out.extend("  " + ln for ln in program_lines(turn.program_text, lang))

@@ -30,7 +30,7 @@ def test_plain_ascii_when_the_output_cannot_show_unicode(run_fbcli):
 def test_quit_ends_the_script(run_fbcli):
     r = run_fbcli("--seed", "1", input="help\nquit\nput the cube in the middle of the table\n")
     assert r.returncode == 0
-    assert "Bye." in r.stdout and "Task: store" not in r.stdout
+    assert "Bye." in r.stdout and "Task:" not in r.stdout
 
 
 CMD = "put the cube in the middle of the table"
@@ -85,7 +85,7 @@ def test_question_mark_is_help_and_clear_explains_itself(run_fbcli):
 def test_spanish_screen_labels_are_spanish(run_fbcli):
     r = run_fbcli("--seed", "1", input="coloca el cubo en el centro de la mesa\nmás despacio\n")
     out = r.stdout
-    assert "Tarea: guardar" in out and "pasos" in out and "Vista desde arriba" in out
+    assert "Tarea: colocar el cubo en el centro de la mesa" in out and "pasos" in out and "Vista desde arriba" in out
     assert "(antes" in out and "centro" in out and "dispersión" in out
     for english in ("Task:", "(was", "centre ", "dispersion ", "before", "Top view"):
         assert english not in out
@@ -173,7 +173,7 @@ def test_a_whole_piped_session_fits_the_width(run_fbcli, columns):
     assert r.returncode == 0, r.stderr
     lines = r.stdout.splitlines()
     assert r.stdout.count("› ") == WHOLE_SESSION.count("\n")          # every line answered
-    for needle in ("Commands:", "Parameters:", "History:", "✗", "Tarea: guardar", "Historial:", "Bye."):
+    for needle in ("Commands:", "Parameters:", "History:", "✗", "Tarea: colocar", "Historial:", "Bye."):
         assert needle in r.stdout, needle
     wide = [(n, len(x), x) for n, x in enumerate(lines, 1) if len(x) > columns]
     assert not wide, wide[:3]

@@ -125,3 +125,22 @@ def test_show_history_rows_are_spanish_in_a_spanish_session(session):
         assert es in words, es
     for en in ("screwdriver", "position", "accuracy", "approval", "reset ", "far end"):
         assert en not in words, en
+
+
+@pytest.mark.parametrize("lang,line,said", [
+    ("en", "put the hammer at the other end of the table", "Task: put the hammer at the other end of the table"),
+    ("es", "coloca el martillo en el otro extremo de la mesa",
+     "Tarea: colocar el martillo en el otro extremo de la mesa"),
+    ("en", "give me the pliers", "Task: give you the pliers"),
+    ("es", "pulsa el botón", "Tarea: pulsar el botón"),
+])
+def test_the_task_line_says_the_task_in_words_and_only_verbose_adds_its_ids(session, lang, line, said):
+    """It said "Task: store  object=hammer place=table region=far_end": ids a newcomer has to decode."""
+    t = session.handle(line)
+    assert t.ok
+    shown = turn_lines(session, t, Style(width=100, plots="none"))
+    assert said in shown and not any("=" in x or "far_end" in x for x in shown)
+    verbose = turn_lines(session, t, Style(width=160, plots="none", verbose=True))
+    ids = " ".join(f"{k}={v}" for k, v in t.task["args"].items() if v)
+    assert f"{said}  ({t.task['name']} {ids})" in verbose
+    assert t.to_json()["task"]["name"] in ("store", "give", "press")        # the JSON keeps the ids

@@ -36,7 +36,7 @@ def test_interactive_session_through_pipe_input(tmp_path):
         code, text = run_repl(session, "put the cube in the middle of the table\r"
                                        "a little more to the left\r" "OK\r" "\x04")     # Ctrl-D
         assert code == 0
-        assert "Task: store" in text and "place.x" in text and "I will remember that" in text
+        assert "Task: put the cube in the middle of the table" in text and "place.x" in text and "I will remember that" in text
         assert [e.kind for e in db.history("pipe", "store", limit=50)].count("position") == 1
     finally:
         robot.close()
