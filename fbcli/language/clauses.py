@@ -67,6 +67,11 @@ _FRAME_PHRASES = [("if", "you", "don't", "mind"), ("if", "you", "dont", "mind"),
                   ("when", "you", "can"), ("if", "you", "can"), ("shall", "we"), ("will", "you"),
                   ("would", "you"), ("a", "ver"), ("cuando", "puedas"), ("si", "puedes"),
                   ("me", "haces", "el", "favor", "de"), ("hazme", "el", "favor", "de"),
+                  ("assist", "me", "to"), ("assist", "me", "in"), ("assist", "me", "with"), ("help", "me", "to"),
+                  ("help", "me"), ("ayúdame", "a"), ("ayudame", "a"), ("ayúdeme", "a"), ("ayudeme", "a"),
+                  ("me", "ayudas", "a"), ("me", "ayuda", "a"), ("me", "hace", "el", "favor", "de"),
+                  ("hágame", "el", "favor", "de"), ("hagame", "el", "favor", "de"), ("tenga", "la", "bondad", "de"),
+                  ("ten", "la", "bondad", "de"), ("sería", "tan", "amable", "de"), ("seria", "tan", "amable", "de"),
                   ("haz", "el", "favor", "de"), ("por", "favor"), ("for", "me"), ("para", "mí"),
                   ("para", "mi"), ("that", "would", "be", "great"), ("that'd", "be", "great"),
                   ("that", "would", "be", "nice"), ("that'd", "be", "nice"), ("would", "be", "great"),
@@ -129,9 +134,26 @@ day days forever ages waiting mess messed escachar escacharlo escacharla chafar 
 """.split())
 
 
+# … or says what the speaker wants the thing for (session 9: a purpose, "so I can see it", "I want to
+# use it", West African "make I see am", «que lo necesito», «para que lo vea»)
+_PURPOSE = [("so", "i"), ("so", "that"), ("so", "we"), ("make", "i"), ("make", "we"), ("mek", "i"), ("mek", "mi"),
+            ("in", "order", "to"), ("i", "want", "to"), ("i", "wanna"), ("i", "need", "to"), ("i", "need", "it"),
+            ("i", "want", "it"), ("i", "need", "that"), ("i'm", "going", "to"), ("i'm", "gonna"), ("i", "go"),
+            ("para", "que"), ("que", "lo", "necesito"), ("que", "la", "necesito"), ("lo", "necesito"),
+            ("la", "necesito"), ("lo", "quiero"), ("la", "quiero"), ("que", "lo", "quiero"), ("que", "la", "quiero"),
+            ("quiero", "usarlo"), ("quiero", "usarla"), ("voy", "a")]
+
+
+def purpose(words: list[str]) -> bool:
+    """Whether `words` (lower case) open with a purpose lead (`_PURPOSE`)."""
+    return any(tuple(words[:len(p)]) == p for p in _PURPOSE)
+
+
 def explanation(clause: str, verb) -> bool:
     """Whether `clause` only explains (see above); `verb` tells a verb of the grammar."""
     words = [w.lower() for w in WORD.findall(clause)]
+    if words and purpose(words):
+        return not any(w in MEANING or w in _NO_REASON or w[:1].isdigit() for w in words)
     if not words or not (words[0] in _REASON or _COPULA & set(words) or _CONSEQUENCE & set(words)):
         return False
     return not any(w in MEANING or w in _NO_REASON or w[:1].isdigit() for w in words) and not verb(words[0])
@@ -144,8 +166,10 @@ def reason_split(clause: str) -> list[str] | None:
     """`clause` cut before its first reason word when what follows explains ("more gently or you will
     break it", «más suave que lo vas a romper»), else None."""
     words = list(WORD.finditer(clause))
-    for w in words[1:]:
+    for k, w in enumerate(words[1:], 1):
         low = w.group().lower()
+        if purpose([x.group().lower() for x in words[k:]]) and explanation(clause[w.start():], lambda _: False):
+            return [clause[:w.start()], clause[w.start():]]
         if low in _SPLIT_AT or low in _SUBJECTS:
             before, after = clause[:w.start()], clause[w.start():]
             rest = {x.lower() for x in WORD.findall(after)}

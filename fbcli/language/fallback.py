@@ -225,7 +225,87 @@ class Fallback:
         if not n:
             return None
         chosen = self._chosen(text, apostrophes(text if clauses is None else clauses), n, whole)
+        if chosen is not None and whole:
+            chosen = self._with_typed_hedge(text, chosen)
         return None if chosen is None or lower_case_name(chosen.intent) else chosen
+
+    def _reversed_with_hedge(self, text: str):
+        """"The other way" and a hedge said apart ("a bit the other way", «para el otro lado, un poco»,
+        «te pasaste, pa'l otro lao un chin»): every clause (or its two halves) the grammar reads as a
+        reverse or as a bare hedge, one hedge level: the grammar's reverse at that level («te pasaste
+        un poco»); False when the grammar has none in that language (nothing is asked), None when the
+        rule does not apply."""
+        said = [w.lower() for w in _WORD.findall(text)]
+        if not _REVERSE_MARKS & set(said):
+            return None                          # no "other" / «pasaste»: not this rule
+        kinds: list[tuple[str, Any]] = []
+        for part in slots.pieces(text):
+            words = _WORD.findall(collapse(normalise(part)))
+            read = self._reverse_or_hedge(" ".join(words))
+            if read is None:
+                read = next((pair for k in range(1, len(words))
+                             if (pair := self._halves(words[:k], words[k:])) is not None), None)
+                if read is None:
+                    return None
+                kinds += read
+            else:
+                kinds.append(read)
+        levels = {i.level for kind, i in kinds if kind == "hedge"}
+        reverse = [i for kind, i in kinds if kind == "reverse"]
+        if not reverse or len(levels) != 1:
+            return None
+        (level,) = levels
+        found = self._hedged_reverse(reverse[0].lang, level)
+        return False if found is None else Candidate(found.text, found.intent, SLOTS_DISTANCE)
+
+    def _hedged_reverse(self, lang: str, level: int) -> Candidate | None:
+        """The reverse correction of `lang` at hedge `level` as the parser reads it («te pasaste un
+        poco»: the readings' hedge after a reverse), else None (English has none)."""
+        for sentence in _REVERSED.get(lang, ()):
+            hedged = slots.hedged_sentence(sentence, level, lang)
+            try:
+                found = self._parser.parse_exact(hedged)
+            except Exception:  # noqa: BLE001 - not a sentence fbcli reads: the next
+                continue
+            if getattr(found, "reverse", False) and found.level == level:
+                return Candidate(hedged, found, SLOTS_DISTANCE)
+        return None
+
+    def _halves(self, left: list[str], right: list[str]):
+        """[(kind, intent)] of a clause's two halves when each is a reverse or a bare hedge, else None."""
+        a, b = self._reverse_or_hedge(" ".join(left)), self._reverse_or_hedge(" ".join(right))
+        return None if a is None or b is None else [a, b]
+
+    def _reverse_or_hedge(self, sentence: str):
+        """("reverse", intent) for "the other way" / «te pasaste», ("hedge", intent) for an amount
+        alone ("a bit", «un chin»), else None."""
+        if not sentence:
+            return None
+        try:
+            intent = self._parser.parse_exact(sentence)      # with the readings: «pa'l otro lado»
+        except Exception:  # noqa: BLE001 - not read: neither
+            return None
+        if intent.kind != "correction" or not intent.elliptical:
+            return None
+        if getattr(intent, "reverse", False):
+            return "reverse", intent
+        if intent.direction is None and intent.feedback is None and intent.level is not None:
+            return "hedge", intent
+        return None
+
+    def _with_typed_hedge(self, text: str, chosen: Candidate) -> Candidate | None:
+        """A "the other way" candidate at the level the user's hedge names ("a bit the other way",
+        «para el otro lado, un poco», «te pasaste, pa'l otro lao un chin»): the grammar's reverse with
+        that hedge («te pasaste un poco»), None when the grammar has no such sentence (English: asked
+        at another level it would move by another amount than the user said)."""
+        intent = chosen.intent
+        if not getattr(intent, "reverse", False) or not getattr(intent, "elliptical", False):
+            return chosen
+        level = slots.hedge_level([w.lower() for w in _WORD.findall(text)])
+        if level is None or level == intent.level:
+            return chosen
+        found = self._hedged_reverse(intent.lang, level)
+        return None if found is None else Candidate(found.text, found.intent, max(chosen.distance, SLOTS_DISTANCE))
 
     # ------------------------------------------------------------------ respellings (readings.py)
     def respelt(self, readings) -> Candidate | None:
@@ -284,6 +364,9 @@ class Fallback:
         emphasised = self._emphasised(raw)
         if emphasised is not None:
             return emphasised
+        reversed_ = self._reversed_with_hedge(raw)
+        if reversed_ is not None:
+            return reversed_ or None
         chosen = self._searched(text, n)
         if chosen is None:                   # the user's own words first, then a rebuilt sentence
             chosen = self._from_span(text)
@@ -297,6 +380,8 @@ class Fallback:
             chosen = self._approved(raw)
         if chosen is None:
             chosen = self._help_asked(raw)
+        if chosen is None:
+            chosen = self._object_asked(raw)
         if chosen is None and whole and not self._respelling:   # a respelled word is no licence to drop more
             chosen = self._without_strays(raw)
         return chosen
@@ -545,6 +630,36 @@ class Fallback:
                 return None
         return Candidate(*found[-1], SLOTS_DISTANCE) if found else None
 
+    def _object_asked(self, text: str) -> Candidate | None:
+        """A tool named alone, with or without a courtesy word ("Screwdriver, please.", "the hammer",
+        «el martillo, por favor», «martillo, porfa»; the readings have often left the courtesy out
+        already): a request to be handed it, as a surgeon asks ("give me the screwdriver", «dame el
+        martillo»), when the grammar reads that as a give of that tool; never for a word that is no
+        tool of the grammar ("coffee, please")."""
+        words = [w.lower() for w in _WORD.findall(text)]
+        said = [w for w in clause_rules.frame_words(words) if not (slots.is_courtesy(w) or w in FILLERS)]
+        if not 1 <= len(said) <= 3:
+            return None                          # more than a tool's name
+        article = said[0] if said[0] in _ARTICLES else None
+        said = said[1:] if article else said
+        if not said or any(self._orders(w) or not self.known(w) for w in said):
+            return None
+        lang = self._vocab.guess_lang(" ".join(words))
+        if lang == "en":
+            frames = ("give me the {}",)
+        else:                                    # the article typed, else the noun's («dame las tenazas»)
+            frames = (f"dame {article if article in _ES_DEFINITE else _es_article(said[0])} {{}}",)
+        for frame in frames:
+            sentence = frame.format(" ".join(said))
+            try:
+                intent = self.exact(sentence)
+            except Exception:  # noqa: BLE001 - not a tool of the grammar in this frame
+                continue
+            j = intent.to_json()
+            if j.get("kind") == "command" and j.get("task") == "give" and j.get("object"):
+                return Candidate(sentence, intent, SLOTS_DISTANCE)
+        return None
+
     def _orders(self, word: str) -> bool:
         """Whether `word` asks or turns something (a verb, a direction or manner, a number, a word that
         turns a meaning); pointing words ("ahí", "there", "that") do not."""
@@ -572,13 +687,17 @@ class Fallback:
         runs = sorted(((j - i, i, j) for i, j in self._runs(words) if j - i >= shortest), reverse=True)
         for _, i, j in runs:
             outside = clause_rules.frame_words(low[:i]) + clause_rules.frame_words(low[j:])
-            if not all(clause_rules.is_frame(w) and not is_verb(w) for w in outside):
+            framed = all(clause_rules.is_frame(w) and not is_verb(w) for w in outside)
+            if not framed and not all(clause_rules.is_frame(w) or w in _HERE for w in outside):
                 continue
             sentence = " ".join(words[i:j])
             try:
-                return Candidate(sentence, self.exact(sentence), SLOTS_DISTANCE)
+                intent = self.exact(sentence)
             except Exception:  # noqa: BLE001 - the parser's own checks refuse it: a shorter run
                 continue
+            j_ = intent.to_json()
+            if framed or (j_.get("task") == "give" and low[j:] and all(w in _HERE for w in low[j:])):
+                return Candidate(sentence, intent, SLOTS_DISTANCE)   # «dame la llave ahí»: where to hand it
         return None
 
     def _runs(self, words: list[str]):
@@ -635,6 +754,19 @@ _USE_WORDS = frozenset("""say talk tell use used using controls commands command
 speak work works decir digo hablar usar uso usa comandos órdenes ordenes opciones palabras puedo funciona
 escribir hacer va""".split())
 
+# Where a tool is handed, said after a give («dame la llave inglesa ahí», "give me the hammer here").
+_HERE = frozenset("here there ahí ahi aquí aqui acá aca allí alli".split())
+
+# Words of a reverse ("the other way", «te pasaste», «al revés»): `_reversed_with_hedge` looks no further without one.
+_REVERSE_MARKS = frozenset("""other opposite overshot overshoot reverse otro otra pasaste pasado pasó paso revés reves
+contrario""".split())
+
+# The grammar's reverse corrections that take a hedge after them, by language (`_with_typed_hedge`).
+_REVERSED = {"es": ("te pasaste",), "en": ("you overshot it",)}
+
+# Articles before a tool named alone ("the hammer, please", «el martillo, porfa»).
+_ARTICLES = frozenset("the a an that this el la los las un una ese esa este esta".split())
+
 # Pointing words an aside beside an approval may hold ("ahí, perfecto", "that one, fine").
 _POINTING = frozenset("ahí ahi así asi there that dat this it one so e eso esto".split())
 
@@ -643,6 +775,18 @@ _NOUN_MODIFIERS = frozenset("""
 left right far near top bottom middle centre center front back other end side corner edge upper lower
 izquierda derecha izquierdo derecho fondo centro medio lado borde esquina otro otra
 """.split())
+
+
+_ES_DEFINITE = frozenset("el la los las".split())
+_FEMININE_E = frozenset("llave llaves base bases".split())     # feminine nouns not in -a
+
+
+def _es_article(noun: str) -> str:
+    """The Spanish definite article of `noun` by its ending («la llave», «las tenazas», «los alicates»)."""
+    plural = noun.endswith("s") and len(noun) > 3
+    stem = noun[:-1] if plural else noun
+    feminine = stem.endswith(("a", "ción", "dad")) or noun in _FEMININE_E
+    return ("las" if feminine else "los") if plural else ("la" if feminine else "el")
 
 
 def _tidy(text: str) -> str:

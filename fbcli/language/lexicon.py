@@ -76,7 +76,7 @@ fuertito fuerte | bastantito bastante | poquitico poquito | poquillo poquito | p
 mové mueve | poné pon | dejá deja | agarrá agarra | bajá baja | subí sube | ponelo ponlo | movelo muévelo
 subilo súbelo | bajalo bájalo | acercalo acércalo | alejalo aléjalo | pasámelo pásamelo | dámelo dámelo
 # Spanish: things and places
-cajita caja | recipiente caja | contenedor caja | cesta caja | repisa estante | anaquel estante
+cajita caja | recipiente caja | contenedor caja | cesta caja | repisa estante | anaquel estante | tramo estante | entrepaño estante | entrepano estante
 mesita mesa | banco mesa | mazo martillo | pinzas alicates | desarmador destornillador
 martillito martillo | cubito cubo | tenacillas tenazas
 desatornillador destornillador | dado cubo | pulsador botón | botoncito botón
@@ -319,6 +319,8 @@ ryt right | rait right | dung down | doon down | dwn down | doun down | op up | 
 lickle little | likle little | lil' little | li'l little | ickle little | tiddly tiny | liddle little
 nuff lots | gwaan go | gwan go | farda further | fudda further | furda further | fada further
 fuhther further | furthur further | furder further | farder farther | father farther | farer farther
+kidogo a_little | polepole slowly | haraka faster | upesi faster | tafadhali please | asante thanks
+zyada much | dheere slowly | konti a_little | bilis faster | dahan-dahan slowly
 mair more | mo more | moar more | mor more | moore more | mower more | moor more | mo' more
 les less | lessa less | tree three | soff soft | sof soft | hart hard | haad hard
 fas fast | fass fast | fastah faster | fasta faster | fastuh faster | slowah slower | slowa slower
@@ -368,6 +370,9 @@ põe pon | pega coge | obrigado gracias | obrigada gracias | cima arriba | baixo
 isso eso | fin extremo | longe lejos | perto cerca | bom bien | perfeito perfecto | desfaz deshaz | desfaça deshaz | passou te_pasaste
 devagarzinho despacito | pouquinho poquito | esquerdo izquierda
 haga haz | deshaga deshaz | ponga pon | tenga ten | salga sal | vaya ve | detenga para
+déjelo déjalo | dejelo déjalo | póngalo ponlo | pongalo ponlo | muévalo muévelo | muevalo muévelo
+súbalo súbelo | subalo súbelo | bájelo bájalo | bajelo bájalo | tráigalo tráelo | traigalo tráelo
+ala a_la | alas a_las | enla en_la | dela de_la | pala para_la | porla por_la | enel en_el | delo de_lo
 deténgase detente | detengase detente | utilice usa | use usa | suelte suelta | traiga trae
 """,
 }
@@ -414,6 +419,40 @@ eh up = | ey up = | ag no man = | ag man = | there's lovely = | there's tidy = |
 a gnat's = a tiny bit | more little = a little more | more a little = a little more | more small = a little more |
 get on with it = hurry up | get on wi it = hurry up | there's a good boy = | there's a good girl =
 there's a good lad = | there's a good lass = | there's a good robot = | that's a good boy =
+# session 9 (from w17-w19's refused rows, each a class of general knowledge): Swahili words of East
+# African English; Nigerian and Ghanaian Pidgin's perfect ("e don do" that'll do) and "add small";
+# a posture or progressive verb inside a complaint ("it's sitting too low", "you're being too rough");
+# "in" as toward the speaker after a verb that brings; a very small amount; a shot's mark as an approval;
+# sending the arm home; "from the top" as again
+kidogo tu = a tiny bit | kidogo sana = a tiny bit | kidogo kidogo = a tiny bit
+pole pole = slowly | haraka haraka = much faster | sawa sawa = perfect | asante sana = thanks
+well well = a lot | well well well = very much
+e don do = that'll do | e don reach = that'll do | it don do = that'll do | dat one don do = that'll do
+e do like dat = that'll do | add small = a little more | add am small = a little more | add small small = a tiny bit more
+you don overshoot = you overshot | you don pass = you overshot | e don pass = you overshot
+you have passed it = you overshot it | you've passed it = you overshot it | you passed it = you overshot it
+you went past it = you overshot it | you've gone past it = you overshot it | you have gone past it = you overshot it
+you've gone past = you overshot | you went past = you overshot | you passed = you overshot | gone past it = overshot it
+it's sitting = it's | it's sittin = it's | it's sat = it's | it is sitting = it's | it's looking = it's
+it's lookin = it's | it looks = it's | it's standing = it's | it's hanging = it's | it's resting = it's
+it's lying = it's | it's riding = it's | it's ended up = it's | it's ending up = it's | it sits = it's
+it's set = it's | it's positioned = it's | it's placed = it's | that's sitting = that's | that's looking = that's
+you're being = you're | you are being = you're | you've been = you're | you're getting = you're
+bring it in = bring it closer | pull it in = bring it closer | draw it in = bring it closer
+reel it in = bring it closer | bring it in closer = bring it closer | more inside = further | further inside = further
+farther inside = further | further in = further | deeper in = further | push it in more = push it further
+a very small bit = a tiny bit | a very little bit = a tiny bit | a very tiny bit = a tiny bit
+a really small bit = a tiny bit | a super small bit = a tiny bit | a teeny bit = a tiny bit | the smallest bit = a tiny bit
+that's your mark = that's the spot | that's the mark = that's the spot | there's your mark = that's the spot
+you hit your mark = that's the spot | you've hit your mark = that's the spot | that's your spot = that's the spot
+send the arm home = go home | send it home = go home | send it back home = go home | take it home = go home
+again from the top = again | again from the beginning = again | again from scratch = again
+from the top again = again | it from the top = it again | that from the top = that again | over from the top = over
+it from the beginning = it again | that from the beginning = that again
+# … and other Englishes' loan words of amount and manner (Hindi / Urdu, Tagalog), as the Swahili above
+thoda sa = a little | thoda thoda = a tiny bit | thodi si = a little | zyada zyada = very much | dheere dheere = much slower
+jaldi jaldi = much faster | konti pa = a little more | konti lang = a tiny bit | dahan dahan = slowly | bilis bilis = much faster
+ease off the grip = loosen the grip | ease off the pressure = loosen the grip | ease off the force = loosen the grip | ease off the squeeze = loosen the grip | ease off your grip = loosen the grip | ease up on the grip = loosen the grip | ease up on the pressure = loosen the grip | ease up on the force = loosen the grip | ease up on the squeeze = loosen the grip | ease up on your grip = loosen the grip | ease off on the grip = loosen the grip | ease off on the pressure = loosen the grip | ease off on the force = loosen the grip | ease off on the squeeze = loosen the grip | ease off on your grip = loosen the grip | back off the grip = loosen the grip | back off the pressure = loosen the grip | back off the force = loosen the grip | back off the squeeze = loosen the grip | back off your grip = loosen the grip | back off on the grip = loosen the grip | back off on the pressure = loosen the grip | back off on the force = loosen the grip | back off on the squeeze = loosen the grip | back off on your grip = loosen the grip | let up on the grip = loosen the grip | let up on the pressure = loosen the grip | let up on the force = loosen the grip | let up on the squeeze = loosen the grip | let up on your grip = loosen the grip | lay off the grip = loosen the grip | lay off the pressure = loosen the grip | lay off the force = loosen the grip | lay off the squeeze = loosen the grip | lay off your grip = loosen the grip | go easy on the grip = loosen the grip | go easy on the pressure = loosen the grip | go easy on the force = loosen the grip | go easy on the squeeze = loosen the grip | go easy on your grip = loosen the grip | ease the grip = loosen the grip | ease the pressure = loosen the grip | ease the force = loosen the grip | ease the squeeze = loosen the grip | ease your grip = loosen the grip
 the tiniest bit = a tiny bit | the slightest bit = a tiny bit | only a little = a little | can or not = | or not = | can anot = | still more = even more | still much more = even much more
 """,
     "es": """
@@ -430,6 +469,37 @@ més a prop = más cerca | més lluny = más lejos | um pouco = un poco | um pou
 para cima = para arriba | para baixo = para abajo | se faz favor = por favor | faz favor = por favor
 se te va = está | se te está yendo = está | se te esta yendo = está | bem mais = mucho más | muito mais = mucho más | um pouco mais = un poco más | tá bom = está bien
 está bom = está bien | mais para = más hacia | paso pequeño = un poco | paso corto = un poco | paso fino = un poquito | paso grande = mucho | paso largo = mucho | con calma = más despacio | con calmita = más despacio | sin prisa = más despacio
+# session 9 (from w17-w19's refused rows, each a class): usted's forms of the request frames («me hace
+# el favor de», «tenga la bondad de»), a conditional said as a request («si lo pondrías …, mejor»), the
+# Andean «dame + gerundio» («dame pasando» = pásame), a pointing word said before its verb («ahí
+# déjalo»), the words of Spanish written glued («ala» a la)
+me hace el favor de = me haces el favor de | hágame el favor de = me haces el favor de
+hagame el favor de = me haces el favor de | tenga la bondad de = me haces el favor de
+sería tan amable de = me haces el favor de | seria tan amable de = me haces el favor de
+si lo pondrías = ponlo | si lo pondrias = ponlo | si lo pusieras = ponlo | si lo pones = ponlo
+si la pondrías = ponla | si la pusieras = ponla | si lo movieras = muévelo | si lo moverías = muévelo
+si lo subieras = súbelo | si lo bajaras = bájalo | si lo acercaras = acércalo | si lo alejaras = aléjalo
+dame pasando = dame | deme pasando = dame | dame trayendo = dame | dame alcanzando = dame
+pásame trayendo = dame | pasame trayendo = dame | me das pasando = dame
+ahí déjalo = déjalo ahí | ahi déjalo = déjalo ahí | ahí dejalo = déjalo ahí | allí déjalo = déjalo allí
+ahí déjelo = déjalo ahí | ahi dejelo = déjalo ahí | ahí déjelo así = déjalo ahí | aquí déjalo = déjalo aquí
+ahí ponlo = ponlo ahí | aquí ponlo = ponlo aquí | ahí lo dejas = déjalo ahí | ahí lo deja = déjalo ahí
+mogollón más = mucho más | mogollon más = mucho más | mogollón mas = mucho más | burrada más = mucho más
+bocha más = mucho más | pila más = mucho más | full más = mucho más | full mas = mucho más | harto más = mucho más
+una miajica = un poquito | una miajita = un poquito | una mijilla = un poquito | una chispilla = un poquito
+# … a complaint said with a verb of seeming or of gripping («se ve muy alto», «lo tienes muy apretado»), "in"
+# as away («más adentro»), sending the arm home, again «desde el principio»
+se ve muy = está muy | se ve demasiado = está demasiado | lo veo muy = está muy | lo veo demasiado = está demasiado
+queda muy = está muy | queda demasiado = está demasiado | se ve un poco = está un poco | lo veo un poco = está un poco
+está muy apretado = aprietas demasiado | lo tienes muy apretado = aprietas demasiado | lo aprietas demasiado = aprietas demasiado
+lo aprietas mucho = aprietas demasiado | lo estás apretando = estás apretando | la estás apretando = estás apretando
+lo estás agarrando = estás agarrando | lo tienes demasiado apretado = aprietas demasiado
+más adentro = más al fondo | más para adentro = más al fondo | más hacia dentro = más al fondo | más dentro = más al fondo
+mándalo a casa = vuelve a casa | llévalo a casa = vuelve a casa | manda el brazo a casa = vuelve a casa
+lleva el brazo a casa = vuelve a casa | mándalo a su sitio = vuelve a casa | regrésalo a casa = vuelve a casa
+otra vez desde el principio = otra vez | desde el principio otra vez = otra vez | de nuevo desde el principio = de nuevo
+repite desde el principio = repite | hazlo desde el principio = hazlo otra vez | repítelo desde el principio = repítelo
+desde cero otra vez = otra vez | otra vez desde cero = otra vez
 sin apuro = más despacio | de una = | a ver si = | tú sabes = | ya sabes = | la verdad = | por fa = porfa
 """,
 }
@@ -511,8 +581,13 @@ RESPELLINGS = {lang: {**VARIETY_SPELLINGS[lang], **{w: tuple(t.split()) for w, t
                for lang, chat in (("en", CHAT_EN), ("es", CHAT_ES))}                 # … and chat's
 # … and the chat spellings of one word, as near-synonyms of the search (English first: "k" is "ok")
 CHAT_SYNONYMS = {w: (t,) for chat in (CHAT_ES, CHAT_EN) for w, t in chat.items() if " " not in t}
+# a verb of gripping with "too much" after it grips too hard ("you dey squeeze am too much", "you're
+# holding it too much"; session 9): its object ("it", West African "am") is left out as the grammar does
+_GRIP_VERBS = "squeeze squeezing grip gripping press pressing hold holding clamp clamping pinch pinching".split()
+_GRIP_TOO_MUCH = {(v, *o, "too", "much"): (v, "too", "hard") for v in _GRIP_VERBS for o in ((), ("it",), ("am",))}
 RESPELLED_PHRASES = {lang: {**{tuple(said.split()): tuple(meant.split()) for said, meant in AMOUNT_HEDGES[lang].items()
-                              if " " in said}, **_phrase_table(t)} for lang, t in _RESPELL_PHRASES.items()}
+                              if " " in said}, **(_GRIP_TOO_MUCH if lang == "en" else {}), **_phrase_table(t)}
+                     for lang, t in _RESPELL_PHRASES.items()}
 
 
 # Regional diminutive endings (-iño Galician, -ico Caribbean and Aragonese, -illo Andalusian, -ín
@@ -796,10 +871,37 @@ def _object_first(words: list[str]) -> list[str]:
     return lead + [verb] + np + rest
 
 
+_TAKING = frozenset("carry take bring pick grab get fetch hold tek carri".split())
+_SERIAL = frozenset({"go", "come", "kam", "com"})
+
+
+def _serial(words: list[str]) -> list[str]:
+    """West African and Caribbean serial verbs (session 9): a verb of taking, its object, "go" /
+    "come" and the verb of what to do with it ("carry the hammer go put am on the shelf" = "put the
+    hammer on the shelf"); "come" after the object at the end of a clause is toward the speaker
+    ("bring the hammer come" = "bring the hammer")."""
+    low = [w.lower() for w in words]
+    for g, w in enumerate(low):
+        if w not in _SERIAL or g < 2 or low[g - 1] not in _NOUNS:
+            continue
+        v = next((i for i in range(g - 2, -1, -1) if low[i] in _TAKING), None)
+        if v is None or any(not x.isalpha() for x in low[v:g]):
+            continue
+        nxt = low[g + 1] if g + 1 < len(low) else ""
+        if nxt and is_verb(nxt) and g + 2 < len(low) and low[g + 2] in ("am", "it", "them", "dem"):
+            np = words[v + 1:g]
+            if np and np[0].lower() == "up":
+                np = np[1:]
+            return words[:v] + [words[g + 1]] + np + words[g + 3:]
+        if w != "go" and (not nxt or not nxt[:1].isalnum()):
+            return words[:g] + words[g + 1:]
+    return words
+
+
 def _phrases_rules(words: list[str], lang: str, native, known=None) -> list[str]:
     words = _axes(words, lang)
     if lang == "en":
-        words = _articles(_object_first(words))
+        words = _articles(_object_first(_serial(words)))
     out: list[str] = []
     i = 0
     n = len(words)
@@ -867,6 +969,10 @@ def _phrases_rules(words: list[str], lang: str, native, known=None) -> list[str]
             continue
         if lang == "en" and w in ("dey", "don") and out and out[-1].lower() in _PRONOUN_SUBJECTS:
             out.append("have" if w == "don" else "are")       # you dey go, you don pass (West African)
+            ing = _ing(nxt) if w == "dey" else None
+            if ing and native(ing):
+                out.append(ing)                               # you dey squeeze: you are squeezing
+                i += 1
             i += 1
             continue
         if lang == "en" and w == "am" and out and out[-1].lower() not in ("i", "i'm", "am"):
@@ -900,6 +1006,19 @@ def _phrases_rules(words: list[str], lang: str, native, known=None) -> list[str]
         out.append(words[i])
         i += 1
     return out
+
+
+def _ing(verb: str) -> str | None:
+    """The -ing form of an English verb ("squeeze" squeezing, "grip" gripping, "go" going), None
+    for a word that is no plain verb form."""
+    if not verb.isalpha() or len(verb) < 2 or verb.endswith("ing"):
+        return None
+    if verb.endswith("e") and not verb.endswith(("ee", "ye", "oe")):
+        return verb[:-1] + "ing"
+    if (len(verb) >= 3 and verb[-1] not in "aeiouwxy" and verb[-2] in "aeiou" and verb[-3] not in "aeiou"
+            and len(verb) <= 4):
+        return verb + verb[-1] + "ing"
+    return verb + "ing"
 
 
 _NUMBER = re.compile(r"\d+(?:[.,]\d+)?$")

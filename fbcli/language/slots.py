@@ -241,6 +241,26 @@ def propose(text: str, lang: str) -> str | None:
     return _HEDGE[lang][level] + _PHRASE[lang][directions[0]]
 
 
+_WAY_BEFORE = frozenset("the other opposite this that wrong right same".split())
+
+
+def hedge_level(words: list[str]) -> int | None:
+    """The level the hedge words among `words` (lower case) name ("a bit" 2, "a tiny bit" 1, «un chin»
+    1, "a lot" 4, "very much" 5), None when there are none or they disagree ("a little … a lot")."""
+    hedges = [w for i, w in enumerate(words) if w in _TINY | _LARGE | _SMALL
+              and not (w == "way" and i and words[i - 1] in _WAY_BEFORE)]       # "the other way" names no amount
+    sizes = {1 if w in _TINY else 4 if w in _LARGE else 2 for w in hedges}
+    if not sizes or (len(sizes) > 1 and sizes != {1, 2}):
+        return None
+    level = min(sizes)
+    return 5 if level == 4 and ("very" in words or "muchísimo" in words) else level
+
+
+def hedged_sentence(sentence: str, level: int, lang: str) -> str:
+    """`sentence` with the grammar's hedge of `level` after it («te pasaste» 2 -> «te pasaste un poco»)."""
+    return f"{sentence} {_HEDGE[lang if lang in _HEDGE else 'en'][level].strip()}".strip()
+
+
 # Courtesy and afterthought clauses around a request ("Hi!", "thank you so much", "sorry to bother
 # you", "if possible", «por favor», «qué pena»): none holds a direction, an object, a verb or a
 # word that turns the meaning.
