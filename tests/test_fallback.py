@@ -190,7 +190,7 @@ def test_out_of_domain_is_never_mapped(parser, lang, text):
 
 @pytest.mark.parametrize("typed,proposed", [
     ("a litle more to the left", "a little more to the left"),          # today's did-you-mean, inside it
-    ("un poco mas a la izqierda", "un poco mas a la izquierda"),
+    ("un poco mas a la izqierda", "un poco más a la izquierda"),     # asked in well-spelt Spanish (session 9)
     ("a bit er more to the left", "a bit more to the left"),             # a filler dropped (at an edge
                                                                          # it is a reading: test_readings.py)
     ("put the mallet in the crate", "put the hammer in the box"),        # near-synonyms

@@ -129,7 +129,7 @@ aplastar aplasta aplastes estropear estropea estropees quebrar quiebra quiebres 
 scared afraid nervous worried scary frightening hurry rush time late
 miedo prisa apuro tiempo nervioso nerviosa asustado asustada asusta renta tarde
 done finished finish through out terminado terminada acabado acabada acabé terminé
-mistake error wrong oops equivocado equivocada equivoqué error
+wrong oops
 day days forever ages waiting mess messed escachar escacharlo escacharla chafar chafarlo espachurrar
 """.split())
 
@@ -147,6 +147,22 @@ _PURPOSE = [("so", "i"), ("so", "that"), ("so", "we"), ("make", "i"), ("make", "
 def purpose(words: list[str]) -> bool:
     """Whether `words` (lower case) open with a purpose lead (`_PURPOSE`)."""
     return any(tuple(words[:len(p)]) == p for p in _PURPOSE)
+
+
+# The speaker's own mistake (session 9): "my mistake", "I made a mistake", "my bad", «me equivoqué», «error
+# mío». After a request it takes the request back (nothing is asked: "move it left, my mistake"); beside
+# an undo it is the undo's reason ("undo, I made a mistake": the parser acts on the undo).
+_MISTAKE_WORDS = frozenset("mistake mistakes misspoke equivoqué equivoque equivocado equivocada confundí confundi".split())
+_MISTAKE_PHRASES = [("my", "bad"), ("my", "fault"), ("my", "error"), ("error", "mío"), ("error", "mio"),
+                    ("culpa", "mía"), ("culpa", "mia"), ("i", "messed", "up"), ("i", "goofed"), ("i", "screwed", "up")]
+
+
+def owns_mistake(clause: str) -> bool:
+    """Whether `clause` says the speaker made a mistake, and names no direction, manner or number."""
+    words = [w.lower() for w in WORD.findall(clause)]
+    said = bool(_MISTAKE_WORDS & set(words)) or any(
+        tuple(words[i:i + len(p)]) == p for p in _MISTAKE_PHRASES for i in range(len(words)))
+    return said and not any(w in MEANING or w[:1].isdigit() for w in words)
 
 
 def explanation(clause: str, verb) -> bool:

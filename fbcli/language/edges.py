@@ -360,10 +360,18 @@ fuera dentro debajo detrás encima
 """.split()) | frozenset(fold(w) for p in _RETRACTION_PHRASES for w in p.split())
 
 
+_TAKE_BACK_INDEX = phrase_index(" ".join(p) for p in markers().take_back)
+
+
 def retracts(tokens: list[str]) -> bool:
-    """Whether a clause of `tokens` (set apart by punctuation) is only a retraction ("…, jk")."""
-    for clause in _clauses(tokens):
+    """Whether a clause of `tokens` (set apart by punctuation) is only a retraction ("…, jk"); a
+    self-repair's take-back with words after it is not ("X, scratch that, Y" means Y: repair.py)."""
+    clauses = _clauses(tokens)
+    for n, clause in enumerate(clauses):
         words = [t for t in clause if is_word(t)]
+        if (words and match_at(words, 0, _TAKE_BACK_INDEX) == len(words)
+                and any(is_word(t) for c in clauses[n + 1:] for t in c)):
+            continue
         i = 0
         while words and i < len(words):
             k = match_at(words, i, _RETRACTION_INDEX)

@@ -32,19 +32,24 @@ class ParseError(_BaseParseError):
     @classmethod
     def not_understood(cls, understood: str, word: str, expected: list[str], suggestion: str | None,
                        lang: str, shown: dict[str, list[str]] | None = None) -> "ParseError":
-        """`shown`: the words each language's message lists (default: `expected` in both)."""
+        """`shown`: the words each language's message lists (default: `expected` in both); a language
+        with none of its own words to list says what it understood without a list (a Spanish message
+        never lists English words)."""
         def listed(x: str) -> str:
-            words = (shown or {}).get(x) or expected
+            words = shown[x] if shown and x in shown else expected
             return ", ".join(words[:MAX_SHOWN]) + (", …" if len(words) > MAX_SHOWN else "")
+
+        def then(lead: str, x: str) -> str:
+            return f"{lead}: {listed(x)}" if listed(x) else ""
         if not word:
-            en = f"I understood '{understood}' but it stops there; after it I expect: {listed('en')}"
-            es = f"Entendí «{understood}» pero ahí se acaba; después espero: {listed('es')}"
+            en = f"I understood '{understood}' but it stops there" + then("; after it I expect", "en")
+            es = f"Entendí «{understood}» pero ahí se acaba" + then("; después espero", "es")
         elif not understood:
-            en = f"I did not understand '{word}'; I expect one of: {listed('en')}"
-            es = f"No entendí «{word}»; espero una de: {listed('es')}"
+            en = f"I did not understand '{word}'" + then("; I expect one of", "en")
+            es = f"No entendí «{word}»" + then("; espero una de", "es")
         else:
-            en = f"I understood '{understood}' but not '{word}'; after it I expect: {listed('en')}"
-            es = f"Entendí «{understood}» pero no «{word}»; después espero: {listed('es')}"
+            en = f"I understood '{understood}' but not '{word}'" + then("; after it I expect", "en")
+            es = f"Entendí «{understood}» pero no «{word}»" + then("; después espero", "es")
         if suggestion:              # one full stop: none after a list that ends in "…"
             en += ("" if en.endswith("…") else ".") + f" Did you mean '{suggestion}'?"
             es += ("" if es.endswith("…") else ".") + f" ¿Querías decir «{suggestion}»?"

@@ -26,9 +26,10 @@ from fbcli.language import clauses as clause_rules
 from fbcli.language import slots, spelling, strays
 from fbcli.language.build import NUMBER_WORDS
 from fbcli.language.normalise import apostrophes, collapse, normalise
-from fbcli.language.lexicon import (CHAT_SYNONYMS, FILLERS, MEANING_WORDS, SYNONYM_COST, SYNONYMS, WORD,
-                                    is_verb)
+from fbcli.language.lexicon import (CHAT_SYNONYMS, FILLERS, MEANING_WORDS, RESPELLINGS, SYNONYM_COST, SYNONYMS,
+                                    WORD, is_verb)
 from fbcli.language.intent import lower_case_name
+from fbcli.language.tokens import fold
 from fbcli.language.vocab import lang_of
 
 # Thresholds calibrated on the tuning part of tests/data/paraphrases.tsv and the tuning half of
@@ -89,6 +90,7 @@ class Fallback:
         self._noun_cache: dict[str, bool] = {}
         self._by_gap: dict[str, list[str]] | None = None   # four-letter spellings by a letter left blank
         self._respelling = False                            # reading a respelled utterance now
+        self._accents: dict[str, set[str]] | None = None     # folded spelling -> its accented spellings
 
     # ------------------------------------------------------------------ what a word may be
     def _terminals(self, spelling: str) -> frozenset[str]:
@@ -224,7 +226,10 @@ class Fallback:
         n = len(_WORD.findall(text))
         if not n:
             return None
-        chosen = self._chosen(text, apostrophes(text if clauses is None else clauses), n, whole)
+        raw = apostrophes(text if clauses is None else clauses)
+        if whole and self._taken_back(raw):
+            return None                          # "move it left, my mistake": nothing to ask about
+        chosen = self._chosen(text, raw, n, whole)
         if chosen is not None and whole:
             chosen = self._with_typed_hedge(text, chosen)
         return None if chosen is None or lower_case_name(chosen.intent) else chosen
@@ -293,6 +298,67 @@ class Fallback:
             return "hedge", intent
         return None
 
+    def well_spelt(self, candidate: Candidate | None) -> Candidate | None:
+        """A Spanish candidate in well-spelt Spanish: each word typed without its accent as the
+        grammar's accented spelling of the same word («mas a la izquierda» -> «más a la izquierda»,
+        «rapido» -> «rápido»), never a word whose two spellings are two words («si» / «sí», «esta vez»);
+        the candidate itself when nothing changes or the respelt text would read otherwise."""
+        if candidate is None or getattr(candidate.intent, "lang", None) != "es":
+            return candidate
+        words = [self._spanish(w) for w in candidate.text.split(" ")]
+        text = " ".join("está" if w.lower() == "esta" and _copula_next(words[k + 1:]) else self._accented(w)
+                        for k, w in enumerate(words))          # «esta muy alto», not «esta vez»
+        if text == candidate.text:
+            return candidate
+        try:
+            intent = self._parser.parse_exact(text)
+        except Exception:  # noqa: BLE001 - the accented text does not read: keep the candidate
+            return candidate
+        return Candidate(text, intent, candidate.distance) if intent == candidate.intent else candidate
+
+    def _spanish(self, word: str) -> str:
+        """An English word of the grammar in a Spanish candidate as its Spanish word ("too" demasiado,
+        "left" izquierda: lexicon.RESPELLINGS' Spanish table, `_ES_FOR_EN`), else `word`."""
+        low = word.lower()
+        ts = self._terminals(low)
+        if not ts or any(lang_of(t) != "en" for t in ts):
+            return word
+        said = _ES_FOR_EN.get(low) or " ".join(RESPELLINGS["es"].get(low, ())) or word
+        return said
+
+    def _accented(self, word: str) -> str:
+        low = word.lower()
+        if low in _DIACRITIC_PAIRS or not low.isalpha() or fold(low) != low:
+            return word
+        if self._accents is None:
+            self._accents = {}
+            for s in self._vocab.by_spelling:
+                if fold(s) != s and s.isalpha() and any(lang_of(t) in ("es", None) for t in self._terminals(s)):
+                    self._accents.setdefault(fold(s), set()).add(s)
+        found = self._accents.get(low, set())
+        if len(found) != 1:
+            return word
+        (accented,) = found
+        if low in self._vocab.by_spelling and self._terminals(low) != self._terminals(accented):
+            return word                          # two words of the grammar, not one spelt two ways
+        return accented[:1].upper() + accented[1:] if word[:1].isupper() else accented
+
+    def _taken_back(self, text: str) -> bool:
+        """Whether a clause after the request owns a mistake (clauses.owns_mistake: "move it left, my
+        mistake", «más a la izquierda, me equivoqué»), with nothing but courtesy after it: the request
+        is taken back. An undo is never taken back by one ("undo, I made a mistake": its reason)."""
+        parts = slots.pieces(text)
+        last = next((k for k in range(len(parts) - 1, 0, -1) if clause_rules.owns_mistake(parts[k])), None)
+        if last is None or last != len(parts) - 1:
+            return False
+        for part in parts[:last]:
+            try:
+                if getattr(self.exact(collapse(normalise(part))), "action", None) == "undo":
+                    return False
+            except Exception:  # noqa: BLE001 - not read: no undo
+                continue
+        return True
+
     def _with_typed_hedge(self, text: str, chosen: Candidate) -> Candidate | None:
         """A "the other way" candidate at the level the user's hedge names ("a bit the other way",
         «para el otro lado, un poco», «te pasaste, pa'l otro lao un chin»): the grammar's reverse with
@@ -326,7 +392,9 @@ class Fallback:
                 intent = self._parser.parse_exact(other)
                 if lower_case_name(intent):
                     return None
-                for shown in (sentence, _tidy(other)):     # the sentence asked about must read the same
+                repaired = clause_rules.repair(other)     # "X, scratch that, Y": Y is shown, not X
+                shown_forms = (() if repaired is None else (collapse(normalise(repaired[1])), _tidy(repaired[1])))
+                for shown in shown_forms + (sentence, _tidy(other)):     # it must read the same
                     try:
                         if self._parser.parse_exact(shown) == intent:
                             return Candidate(shown, intent, RESPELL_COST)
@@ -433,6 +501,10 @@ class Fallback:
                     continue
             self._noun_cache[word] = cached
         return cached
+
+    def is_object(self, word: str) -> bool:
+        """Whether `word` (lower case) names a thing the robot handles ("hammer", «martillo»)."""
+        return word not in _NOUN_MODIFIERS and self.known(word) and self._noun_like(word)
 
     def _swaps_to(self, word: str) -> list[str]:
         return [s for s in _swapped(word) if s in self._vocab.by_spelling] or self._one_letter_off(word)
@@ -764,6 +836,23 @@ contrario""".split())
 # The grammar's reverse corrections that take a hedge after them, by language (`_with_typed_hedge`).
 _REVERSED = {"es": ("te pasaste",), "en": ("you overshot it",)}
 
+# English words of the grammar a code-switched Spanish candidate may hold, in Spanish (`_spanish`).
+_ES_FOR_EN = {"too": "demasiado", "far": "lejos", "near": "cerca", "close": "cerca", "more": "más", "less": "menos",
+              "much": "mucho", "little": "poco", "higher": "más arriba", "lower": "más abajo"}
+
+# Spanish words whose spelling with and without an accent are two words (`well_spelt` leaves them).
+_DIACRITIC_PAIRS = frozenset("""si el tu mi se de te que como donde cuando cual cuales quien quienes cuanto
+cuanta cuantos cuantas esta este ese esa esto eso estas estos aun solo porque porques""".split())
+
+def _copula_next(rest: list[str]) -> bool:
+    """Whether the word after «esta» makes it the verb «está» (a manner, an amount, a place word)."""
+    return bool(rest) and rest[0].lower() in _AFTER_ESTA
+
+
+_AFTER_ESTA = frozenset("""muy bien mal demasiado demasiada un una algo bastante lejos cerca alto alta bajo baja
+perfecto perfecta genial listo lista ahí ahi aquí aqui así asi apretado flojo suave fuerte rápido lento
+torcido torcida""".split())
+
 # Articles before a tool named alone ("the hammer, please", «el martillo, porfa»).
 _ARTICLES = frozenset("the a an that this el la los las un una ese esa este esta".split())
 
@@ -820,7 +909,42 @@ def decide(found: list[Candidate], n_words: int, max_distance: float, max_per_wo
     return first
 
 
+# Letting go of what the gripper holds (session 9): the domain has no open-the-gripper task (fbcli lets go
+# when it puts a thing down: the store task), so a release said alone ("let go", "release it", "open the
+# gripper", «suéltalo», «abre la pinza») is answered with what to say, never asked about as another
+# request («suelta» had been asked as «súbela», up). With a place it is a store ("release it on the
+# table"), which the grammar and the search read as they do.
+_RELEASE = [("let", "go"), ("let", "it", "go"), ("let", "go", "of"), ("release",), ("open", "the", "gripper"),
+            ("open", "your", "gripper"), ("open", "the", "claw"), ("open", "your", "hand"), ("open", "the", "hand"),
+            ("open", "the", "grip"), ("open", "up"), ("ungrip",), ("unclamp",), ("unclench",), ("drop", "it", "now"),
+            ("suéltalo",), ("suéltala",), ("sueltalo",), ("sueltala",), ("suelta",), ("suéltelo",), ("sueltelo",),
+            ("libéralo",), ("liberalo",), ("libéralo",), ("libera",), ("abre", "la", "pinza"), ("abre", "la", "mano"),
+            ("abre", "la", "garra"), ("abre", "las", "pinzas"), ("déjalo", "caer"), ("dejalo", "caer")]
+_RELEASE_REST = frozenset("""it of the a that this my your him her them thing one now please already go
+lo la el eso esto ya ahora porfa favor por""".split())
+RELEASE_MESSAGE = (
+    "fbcli has no command to open the gripper on its own: it lets go when it puts a thing down. Say where to "
+    "put it ('put it on the table', 'put it on the shelf'), or 'stop' to stop the arm.",
+    "fbcli no tiene una orden para abrir la pinza sola: suelta el objeto al dejarlo. Di dónde dejarlo "
+    "(«ponlo en la mesa», «ponlo en el estante»), o «para» para detener el brazo.")
+
+
+def release_asked(text: str, is_object) -> str | None:
+    """The language ("en" / "es") of `text` when it asks only to let go of what is held (`_RELEASE`,
+    then at most "it", "of it", the name of a tool (`is_object(word)`) and courtesy), with no place:
+    "let go", "let go of the hammer", "release it", «suéltalo», «abre la pinza por favor»; else None."""
+    words = [w.lower() for w in _WORD.findall(apostrophes(text))]
+    words = [w for w in words if not slots.is_courtesy(w) and w not in FILLERS] or words
+    for lead in _RELEASE:
+        if tuple(words[:len(lead)]) == lead and all(w in _RELEASE_REST or is_object(w) for w in words[len(lead):]):
+            return "en" if lead[0] in _RELEASE_EN else "es"
+    return None
+
+
+_RELEASE_EN = frozenset("let release open ungrip unclamp unclench drop".split())
+
+
 def nearest(parser, text: str, suggestion: str | None = None, clauses: str | None = None) -> Candidate | None:
     """The nearest in-grammar sentence to `text` worth asking about, else None (see Fallback)."""
     fb = parser._fallback()
-    return fb.nearest(text, clauses)
+    return fb.well_spelt(fb.nearest(text, clauses))

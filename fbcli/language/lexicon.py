@@ -217,6 +217,33 @@ VARIETY_NOT = frozenset("nuh nae nah naw no".split())
 # … words that turn a request round without a negation ("go easy on it", «con calma», «tranquilo»)
 EASING = frozenset("easy ease calma tranquilo".split())
 
+# Words common in one language only (session 9): the language of an utterance none of whose words is
+# the grammar's («estoy cansado», "I'm knackered"), so that its refusal is in the speaker's language.
+_COMMON = {"en": frozenset(fold(w) for w in """i i'm i've i'd you you're we we're they the an is are am was were
+it it's this that what what's how please thanks thank my your be do does don't can could would will with of
+and or to for yes hello hi hey sorry are there here today tomorrow tired want need have has had""".split()),
+           "es": frozenset(fold(w) for w in """yo tú usted ustedes estoy estás está estamos están soy eres es
+somos son el los las unos unas y del que qué por para con sin mis muy pero porque cómo dónde cuando cuándo
+hola gracias sí bueno quiero tengo tienes hay eso esto esta este ese esa nada algo también ya hoy mañana
+cansado cansada necesito puedo puedes vamos conmigo contigo""".split())}
+_SPANISH_MARKS = re.compile(r"[ñ¿¡áéíóú]", re.IGNORECASE)
+
+
+_ES_ENDINGS = ("cion", "sion", "ito", "ita", "itos", "itas", "ando", "iendo", "amos", "emos", "imos", "migo", "tigo")
+_EN_SHAPES = re.compile(r"th|w|k|ing$|ed$|'s$|n't$|ly$|ght")
+
+
+def common_lang(text: str) -> str | None:
+    """The language most of `text`'s common words (`_COMMON`), word shapes (Spanish -ción, -ito, -ando,
+    -amos; English th, w, k, -ing, -ed, -ly) and Spanish marks (ñ ¿ ¡ accents) say, None when they
+    say none or tie."""
+    words = [fold(w) for w in WORD.findall(text.lower())]
+    en = sum(w in _COMMON["en"] or (w not in _COMMON["es"] and bool(_EN_SHAPES.search(w))) for w in words)
+    es = sum(w in _COMMON["es"] or (w not in _COMMON["en"] and len(w) > 4 and w.endswith(_ES_ENDINGS))
+             for w in words) + len(_SPANISH_MARKS.findall(text))
+    return "es" if es > en else "en" if en > es else None
+
+
 # … and vocatives, interjections and expletives (a general class: "faster bro", «más rápido, pana»).
 FILLERS = frozenset("""
 um umm uh uhh er erm hmm mm oh ah like just really actually kindly maybe perhaps basically so well

@@ -7,13 +7,14 @@ from typing import TYPE_CHECKING
 
 from fbcli.language import grammar, repair, spelling
 from fbcli.language.agreement import agreed, one_request, two_requests
+from fbcli.language.agreement import clauses as agreement_clauses
 from fbcli.language.build import IntentBuilder
-from fbcli.language.clauses import explanation
+from fbcli.language.clauses import explanation, owns_mistake
 from fbcli.language.edges import DANGER_ES, SAYS_SOMETHING, THANKS, doubted, retracts
 from fbcli.language.errors import ParseError
-from fbcli.language.fallback import Candidate, Fallback, nearest
+from fbcli.language.fallback import RELEASE_MESSAGE, Candidate, Fallback, nearest, release_asked
 from fbcli.language.intent import Intent, lower_case_name
-from fbcli.language.lexicon import PROHIBITIONS, RESPELLINGS, is_verb, negates
+from fbcli.language.lexicon import PROHIBITIONS, RESPELLINGS, common_lang, is_verb, negates
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
 from fbcli.language.safety import copula_question, moved_place, state_not_name
@@ -280,13 +281,13 @@ class Parser:
         if not isinstance(text, str):
             raise ParseError("An utterance must be text.", "Una frase debe ser texto.")
         if len(text) > MAX_CHARS:
-            raise ParseError.too_long(len(text), MAX_CHARS, self._vocab.guess_lang(text[:MAX_CHARS]))
+            raise ParseError.too_long(len(text), MAX_CHARS, self._refusal_lang(text[:MAX_CHARS]))
         if "\x00" in text:          # refused here, once, for every front end (not blanked and stored later)
             raise ParseError("That line holds a NUL character (^@); nothing was done.",
                              "Esa línea contiene un carácter NUL (^@); no se ha hecho nada.",
-                             lang=self._vocab.guess_lang(text.replace("\x00", " ")))
+                             lang=self._refusal_lang(text.replace("\x00", " ")))
         if copula_question(text):
-            raise _question_error(text, self._vocab.guess_lang(text))
+            raise _question_error(text, self._refusal_lang(text))
         if "?" in text:
             text = without_tag_question(text)
         norm = normalise(text)
@@ -296,6 +297,7 @@ class Parser:
             return self._parse(norm)
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(norm, e)
+            err.lang = self._vocab.guess_lang(norm, default=None) or common_lang(text) or "en"   # «¿hablas …?»
         place = moved_place(text)
         if place is not None:        # "move the table to the left": never asked as "move to the left"
             raise _place_error(place, err.lang)
@@ -316,6 +318,9 @@ class Parser:
             if approved is not None:
                 return approved
             raise _thanks_error(text, thanked.lang)
+        released = release_asked(text, self._fallback().is_object)
+        if released is not None:
+            raise ParseError(*RELEASE_MESSAGE, lang=released)     # "let go": no such task; what to say
         if fallback and (retracts(tokens := tokenise(text)) or _negated(tokens)):
             fallback = False     # "move it left, jk": taken back; "doan move it left": a negation the
             #                      search would drop as an unknown word; nothing to ask about either
@@ -333,7 +338,9 @@ class Parser:
                     break
             if found is None and not readings:
                 found = self.nearest(norm, err.suggestion, clauses=text)
-            err.candidate = found or self._spelled(norm, err.suggestion)
+            err.candidate = self._fallback().well_spelt(found or self._spelled(norm, err.suggestion))
+            if err.candidate is not None:
+                err.lang = err.candidate.intent.lang      # asked in the language of what is proposed
             if err.candidate is not None and _thanked_amount(norm, err.candidate):
                 approved = self._approval_before_thanks(text)
                 if approved is not None:
@@ -431,9 +438,13 @@ class Parser:
         def request(clause: str) -> Intent | None:    # an amount alone stands for no request
             return None if amount(clause) else intent(clause)  # ("un poco, te lo agradezco")
 
+        def explains(clause: str) -> bool:     # a mistake is an undo's reason ("undo, I made a mistake")
+            return self._explains(clause) or (owns_mistake(clause) and any(
+                getattr(i, "action", None) == "undo" for i in map(intent, agreement_clauses(text))))
+
         lang = self._vocab.guess_lang(text)
         same = None if doubted(text) else agreed(text, intent) or one_request(text, request, lambda c: self._clause_words(c, lang),
-                                                   self._explains, amount)
+                                                   explains, amount)
         if same is not None:
             return same
         both = two_requests(text, intent)
@@ -533,6 +544,11 @@ class Parser:
         if not normalise(reading.text).strip():
             return None
         found = self.nearest(normalise(reading.text), None, clauses=reading.text)
+        if found is None and reading.repaired_from is not None:
+            try:                 # the repair's second part asked about as it would be on its own
+                self._read_text(reading.text, True, whole=False)     # ("left, scratch that, rigt")
+            except ParseError as e:
+                found = e.candidate
         if found is None or not self._repair_stands(reading, found.intent.kind):
             return None
         return found
@@ -618,6 +634,11 @@ class Parser:
     def _error_pos(self, norm: str, e: Exception) -> int:
         return e.pos              # _Refused, or UnexpectedInput (at $END: the end of the input)
 
+    def _refusal_lang(self, text: str) -> str:
+        """The language a refusal answers in: the grammar's words', else the common words' of either
+        language («estoy cansado» is Spanish: lexicon.common_lang), else English."""
+        return self._vocab.guess_lang(text, default=None) or common_lang(text) or "en"
+
     def _explain(self, norm: str, e: Exception, depth: int = 0, fixed: tuple = ()) -> ParseError:
         pos = self._error_pos(norm, e)
         if pos >= len(norm.rstrip()):                     # it stops too early
@@ -628,11 +649,12 @@ class Parser:
         while stop < len(norm) and not norm[stop].isspace():
             stop += 1
         understood, word = collapse(norm[:pos]), norm[pos:stop]
-        lang = self._vocab.guess_lang(norm)
+        lang = self._refusal_lang(norm)
         terminals = self._accepts(norm[:pos])
         expected = self._shown(terminals, lang)
         suggestion = self._suggest(norm, pos, stop, word, terminals, depth, fixed) if word else None
-        shown = {x: self._shown(terminals, x) for x in ("en", "es")}     # each message lists its own words
+        shown = {x: self._shown({t for t in terminals if lang_of(t) in (x, None)}, x) if terminals else []
+                 for x in ("en", "es")}     # each message lists its own language's words only
         return ParseError.not_understood(understood, word, expected, suggestion, lang, shown=shown)
 
     # ------------------------------------------------------------------ what may come next

@@ -31,7 +31,7 @@ _OPENINGS = "mejor|más bien|rather|actually|better|instead|digo"
 _CONTRASTS = "but|pero|sino"
 # strong markers that take back what was said when nothing follows them ("move it left, scratch
 # that"): a retraction too (edges.py's retractions are its own list and these)
-_TAKE_BACK = "scratch that"
+_TAKE_BACK = "scratch that|strike that|scrap that|borra eso|tacha eso|olvida eso"
 
 
 def _phrases(block: str) -> frozenset[tuple[str, ...]]:
