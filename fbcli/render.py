@@ -243,12 +243,13 @@ def step_lines(steps, style: Style, lang: str) -> list[str]:
 
 def task_line(turn, lang: str, verbose: bool = False) -> str:
     """The task in hand, in words: "Task: put the hammer at the other end of the table" / «Tarea:
-    colocar el martillo en el otro extremo de la mesa»; verbose adds its ids, as the Turn JSON and
-    the program name them ("(store object=hammer place=table region=far_end)")."""
+    colocar el martillo en el otro extremo de la mesa»; verbose adds its ids in English, as the Turn
+    JSON and the program name them ("(store object=hammer place=table region=far_end)"); a Spanish
+    screen shows no internal name (its verbose steps say what they do, too)."""
     task = turn.task
     args = task.get("args", {})
     line = f"{label('task', lang)}: {task_phrase(task['name'], args, lang)}"
-    if verbose:
+    if verbose and lang != "es":
         line += "  (" + " ".join([task["name"]] + [f"{k}={v}" for k, v in args.items() if v]) + ")"
     return line
 

@@ -142,5 +142,8 @@ def test_the_task_line_says_the_task_in_words_and_only_verbose_adds_its_ids(sess
     assert said in shown and not any("=" in x or "far_end" in x for x in shown)
     verbose = turn_lines(session, t, Style(width=160, plots="none", verbose=True))
     ids = " ".join(f"{k}={v}" for k, v in t.task["args"].items() if v)
-    assert f"{said}  ({t.task['name']} {ids})" in verbose
+    if lang == "en":
+        assert f"{said}  ({t.task['name']} {ids})" in verbose
+    else:                                       # a Spanish screen shows no internal name (test_spanish_names)
+        assert said in verbose and ids not in " ".join(verbose)
     assert t.to_json()["task"]["name"] in ("store", "give", "press")        # the JSON keeps the ids
