@@ -74,6 +74,7 @@ class Session:
         self.last_command: Command | None = None
         self.pending: confirm.Proposal | None = None     # asked "did you mean …?", not yet answered
         self._pending_lang = "en"
+        self._said_lang: str | None = None              # the last understood utterance's own language
         self._db_session: tuple[str, int] | None = None   # (user, the execution's sessions row), on first write
         self._conversation: int | None = None             # the first such row of this Session
         self.db.user(user)
@@ -111,8 +112,14 @@ class Session:
             self._robot = None
 
     def language(self, intent_lang: str | None = None) -> str:
-        """The answer's language: the --lang preference, else the utterance's, else English."""
-        return self.lang_pref if self.lang_pref in ("en", "es") else (intent_lang or "en")
+        """The answer's language: the --lang preference, else the utterance's, else the conversation's
+        (the last understood utterance's: "no" after «pon el cubo en la caja»), else English."""
+        return self.lang_pref if self.lang_pref in ("en", "es") else (intent_lang or self._said_lang or "en")
+
+    def _own_lang(self, text: str, lang: str | None) -> str | None:
+        """`lang` when the words of `text` mark a language (Parser.language_of), else None."""
+        marks = getattr(self.parser, "language_of", None)
+        return lang if marks is None or marks(text) else None
 
     def _robot_state(self, force: float | None = None) -> dict[str, Any] | None:
         if self._robot is None or self.run is None:
@@ -199,7 +206,11 @@ class Session:
     def _act(self, intent: Intent, text: str) -> Steps:
         self.pending = None
         text = unicodedata.normalize("NFC", text)
-        lang = self.language(intent.lang)
+        if self.run is not None and self.run.phase == "window" and hasattr(self.parser, "while_correcting"):
+            intent = self.parser.while_correcting(text, intent)     # a bare "back": further back, not home
+        own = self._own_lang(text, intent.lang)
+        self._said_lang = own or self._said_lang
+        lang = self.language(own)
         try:
             if intent.kind == "command":
                 return (yield from self._command(text, intent, lang))
@@ -243,7 +254,7 @@ class Session:
         """The Turn of an utterance the grammar does not take: "did you mean …?" when the parser found
         a nearest sentence (a pending proposal), else the error (with a suggestion when there is one;
         pointing to help when not even its first word was taken)."""
-        lang = self.language(getattr(e, "lang", None))
+        lang = self.language(self._own_lang(text, getattr(e, "lang", None)))
         candidate = getattr(e, "candidate", None)
         if candidate is not None:
             return self.propose(text, confirm.Proposal(candidate.text, candidate.intent, "paraphrase",
@@ -458,6 +469,8 @@ class Session:
         size = float(c.amount.value)
         if not math.isfinite(size):               # "10000…(400 digits) mm": no float holds it
             raise DialogueError(say("amount_too_large", "en"), say("amount_too_large", "es"))
+        if size == 0:                             # "0 cm to the left", "-0 cm": a move of nothing teaches nothing
+            raise DialogueError(say("amount_zero", "en"), say("amount_zero", "es"))
         return (size, unit)
 
     def _position(self, text: str, c: Correction, name: str, lang: str) -> Steps:

@@ -175,6 +175,10 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "amount_too_large": ("That amount is too large to be a distance or a percentage; nothing was changed.",
                          "Esa cantidad es demasiado grande para ser una distancia o un porcentaje; no se ha "
                          "cambiado nada."),
+    "amount_zero": ("An amount of 0 asks for no change, so nothing moved and nothing was learned: say how much, "
+                    "e.g. '2 cm to the left' or '20 % faster'.",
+                    "Una cantidad de 0 no pide ningún cambio, así que no se ha movido ni aprendido nada: di "
+                    "cuánto, por ejemplo «2 cm a la izquierda» o «20 % más rápido»."),
     "next_correction": ("Say OK to keep this, correct me again, or undo.",
                         "Di vale para quedártelo, corrígeme otra vez o deshaz."),
     "next_done": ("What next? Give me a new command, or say 'repeat'.",

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from fbcli.language import numbers
 from fbcli.language.intent import Amount, Approval, Command, Correction, Destination, Meta
 from fbcli.language.lexer import Token
 
@@ -116,7 +117,7 @@ class IntentBuilder:
             return 0.5
         tok = tokens[0]
         if tok.type == "NUMBER":
-            return float(tok.value.replace(",", "."))
+            return numbers.provisional(tok.value)        # read in its language: Parser._figured
         return float(NUMBER_WORDS[tok.type])
 
     couple = _const(2.0)       # "a couple of centimetres"

@@ -1,4 +1,4 @@
-"""Normalise an utterance for the grammar: NFC, blank punctuation, keep every character's position."""
+"""Normalise an utterance for the grammar: NFKC and NFC, blank punctuation, keep every character's position."""
 from __future__ import annotations
 
 import re
@@ -14,15 +14,21 @@ _LONE_MARKS = re.compile(r"(?<!\d)[.,]|[.,](?!\d)|(?<!\w)'|'(?!\w)")
 _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u200b-\u200f\u2028\u2029\ufeff]")
 
 
+def folded(text: str) -> str:
+    """`text` NFKC- then NFC-normalised: full-width and other compatibility forms folded ("ＯＫ" is
+    "OK", "２ｃｍ" is "2cm", "ﬁ" is "fi"), accents composed."""
+    return unicodedata.normalize("NFC", unicodedata.normalize("NFKC", text))
+
+
 def apostrophes(text: str) -> str:
-    """NFC-normalise `text` and make every apostrophe-like mark (’ ‘ ʼ ′) a plain "'", nothing else."""
-    return unicodedata.normalize("NFC", text).translate(_APOSTROPHES)
+    """`text` folded (above) with every apostrophe-like mark (’ ‘ ʼ ′) a plain "'", nothing else."""
+    return folded(text).translate(_APOSTROPHES)
 
 
 def normalise(text: str) -> str:
-    """NFC-normalise `text` and blank punctuation, fillers' commas and control characters.
+    """Fold `text` (NFKC, NFC) and blank punctuation, fillers' commas and control characters.
 
-    The result has exactly the length of ``unicodedata.normalize("NFC", text)``: each removed
+    The result has exactly the length of ``folded(text)``: each removed
     mark becomes one space, so token positions can be quoted back from it. Case is kept (the
     grammar is case-insensitive, and a user's name keeps its casing).
     """

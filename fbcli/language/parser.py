@@ -5,7 +5,7 @@ import re
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
-from fbcli.language import grammar, repair, spelling
+from fbcli.language import grammar, numbers, repair, spelling
 from fbcli.language.agreement import agreed, one_request, two_requests
 from fbcli.language.build import IntentBuilder
 from fbcli.language.clauses import explanation
@@ -15,7 +15,7 @@ from fbcli.language.fallback import Candidate, Fallback, nearest
 from fbcli.language.intent import Intent, lower_case_name
 from fbcli.language.lexicon import PROHIBITIONS, RESPELLINGS, is_verb, negates
 from fbcli.language.lexer import UnexpectedInput
-from fbcli.language.normalise import MAX_CHARS, collapse, normalise
+from fbcli.language.normalise import MAX_CHARS, collapse, folded, normalise
 from fbcli.language.safety import copula_question, moved_place, state_not_name
 from fbcli.language.tokens import fold, is_word, join, match_before, phrase_index, tokenise
 from fbcli.language.vocab import FILLERS, PLACEHOLDER_WORDS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
@@ -279,12 +279,15 @@ class Parser:
         stage below is not run again inside it)."""
         if not isinstance(text, str):
             raise ParseError("An utterance must be text.", "Una frase debe ser texto.")
+        if len(text) <= MAX_CHARS:      # "ＯＫ" is "OK" for every check below (a folded form may be longer)
+            text = folded(text)
         if len(text) > MAX_CHARS:
             raise ParseError.too_long(len(text), MAX_CHARS, self._vocab.guess_lang(text[:MAX_CHARS]))
         if "\x00" in text:          # refused here, once, for every front end (not blanked and stored later)
             raise ParseError("That line holds a NUL character (^@); nothing was done.",
                              "Esa línea contiene un carácter NUL (^@); no se ha hecho nada.",
                              lang=self._vocab.guess_lang(text.replace("\x00", " ")))
+        numbers.checked(text, self._vocab.guess_lang)       # "-2 cm to the left", "NaN cm": refused
         if copula_question(text):
             raise _question_error(text, self._vocab.guess_lang(text))
         if "?" in text:
@@ -579,8 +582,11 @@ class Parser:
         first = None
         end = len(norm)
         prev = particle = None
+        figures = []                         # NUMBER tokens with a mark: read once the language is known
         for tok in ip.iter_parse():
             t = tok.type
+            if t == "NUMBER" and not tok.value.isdigit():
+                figures.append(tok)
             if particle is not None and t != "NAME":
                 raise _WordInName(particle.start_pos)
             if t == "NAME" and prev == "NAME":
@@ -604,7 +610,26 @@ class Parser:
             en, es = en + dropped["en"], es + dropped["es"]
             first = first or ("es" if dropped["es"] > dropped["en"] else "en" if dropped["en"] else None)
         lang = decide_lang(en, es, first)
-        return intent if lang == "en" else replace(intent, lang=lang)
+        intent = intent if lang == "en" else replace(intent, lang=lang)
+        return self._figured(norm, intent, figures, lang if en or es else None) if figures else intent
+
+    @staticmethod
+    def _figured(norm: str, intent: Intent, figures: list, lang: str | None) -> Intent:
+        """`intent` with its amount read in `lang` (numbers.py: "1,000" in English, «1.000» in Spanish
+        is a thousand); raises numbers.Unclear, with the one reading as a candidate when there is one."""
+        amount = getattr(intent, "amount", None)
+        for tok in figures:
+            try:
+                value = numbers.read(tok.value, lang)
+            except numbers.Unclear as err:
+                if err.meant is not None and amount is not None and len(figures) == 1:
+                    said = collapse(norm[:tok.start_pos] + numbers.shown(err.meant, lang) + norm[tok.end_pos:])
+                    meant = replace(amount, value=amount.value - numbers.provisional(tok.value) + err.meant)
+                    err.candidate = Candidate(said, replace(intent, amount=meant), spelling.distance(norm, said))
+                raise
+            if amount is not None and len(figures) == 1:
+                intent = replace(intent, amount=replace(amount, value=amount.value - numbers.provisional(tok.value) + value))
+        return intent
 
     def _name_word(self, tok):
         """Check a later word of a name: None if a plain name, `tok` if a particle; else refuse it."""
@@ -676,6 +701,21 @@ class Parser:
             if any(s.startswith(low) for s in spellings):
                 out.add(spellings[0])
         return sorted(out)
+
+    def while_correcting(self, text: str, intent: Intent) -> Intent:
+        """`intent` as said while a task's correction window is open: a bare "back" (no "go", no
+        "home"; courtesies aside) is then the direction, away from the operator like "further back"
+        and «atrás»; elsewhere it stays the grammar's "go home" (docs/language.md)."""
+        if intent.kind != "command" or intent.task != "home" or not isinstance(text, str):
+            return intent
+        words = [fold(w) for w in tokenise(text) if is_word(w)]
+        said = [w for w in words if not FILLERS.issuperset(self._vocab.by_spelling.get(w, ()) or {w})]
+        return replace(self._parse(normalise("further back")), lang=intent.lang) if said == ["back"] else intent
+
+    def language_of(self, text: str) -> str | None:
+        """The language the words of `text` mark (the grammar's, and vocab.MARKED_WORDS: "hola"),
+        None when none does ("no", "OK", "2 cm"): such an utterance is answered in the conversation's."""
+        return self._vocab.guess_lang(normalise(text), default=None) if isinstance(text, str) else None
 
     def vocabulary(self) -> set[str]:
         """Every word of the grammar, in every spelling it accepts (lower case)."""

@@ -4,6 +4,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from fbcli.language.tokens import fold
+
 _SPELLING = re.compile(r'\(\?i:((?:[^()\\]|\\.)*)\)')
 # Terminals that are not words of a language: shown as placeholders, never completed.
 PLACEHOLDERS = {"NUMBER": "<number>", "NAME": "<name>", "PERCENT_SIGN": "%"}
@@ -15,6 +17,13 @@ FILLERS = frozenset({"EN_PLEASE", "ROBOT", "EN_NOW", "ES_AHORA", "EN_THANKS", "E
                      "EN_HEY", "ES_OYE", "EN_AND", "ES_Y", "EN_THEN", "ES_VENGA", "EN_CAN", "EN_COULD",
                      "ES_PUEDES", "ES_FAVOR", "EN_CHEERS", "EN_MATE", "EN_IF", "EN_WHEN", "EN_WOULD", "ES_TIO",
                      "ES_ANDALE", "ES_EH", "ES_FA"})
+
+
+# Words of one language the grammar does not hold, folded (tokens.fold): they mark an utterance's
+# language as its own words do ("hola", "perdón", "olvídalo" are answered in Spanish).
+MARKED_WORDS = {w: "es" for w in """hola holi buenas buenos dias tardes noches perdon perdona perdone disculpa
+    disculpe disculpas olvidalo olvidala olvidate claro tambien""".split()} | {
+    w: "en" for w in "hello hiya sorry nevermind never nothing something".split()}
 
 
 def lang_of(terminal: str) -> str | None:
@@ -71,6 +80,8 @@ class Vocabulary:
         first = None
         for w in text.lower().split():
             langs = {lang_of(n) for n in self.by_spelling.get(w, ())} - {None}
+            if not langs and fold(w) in MARKED_WORDS:
+                langs = {MARKED_WORDS[fold(w)]}
             if len(langs) == 1:
                 (lang,) = langs
                 counts[lang] += 1

@@ -1,0 +1,66 @@
+"""The answer's language in auto mode (Session.language): an utterance with no language of its own
+("no", "OK", "2 cm") is answered in the conversation's (the last understood utterance's); words of
+one language the grammar does not hold ("hola", "perdón", "olvídalo") mark it as the grammar's do;
+"I understood X but it stops there" lists the words expected in the answer's language."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from fake_robot import FakeRobot
+
+from fbcli.dialogue import Session
+from fbcli.language import Parser
+from taskdb import TaskDB, load_library
+
+
+@pytest.fixture(scope="module")
+def parser():
+    return Parser()
+
+
+@pytest.fixture
+def session(tmp_path, parser):
+    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
+    yield Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=FakeRobot,
+                  user="ana", parser=parser)
+    db.close()
+
+
+@pytest.mark.parametrize("text", ["hola", "olvídalo", "perdón", "Perdona", "buenos días"])
+def test_spanish_only_words_are_answered_in_spanish_even_after_english(session, text):
+    assert session.handle("give me the cube").lang == "en"
+    t = session.handle(text)
+    assert not t.ok and t.lang == "es" and t.message.startswith("No entendí")
+
+
+@pytest.mark.parametrize("text", ["hello", "sorry"])
+def test_english_only_words_are_answered_in_english_even_after_spanish(session, text):
+    assert session.handle("dame el cubo").lang == "es"
+    t = session.handle(text)
+    assert not t.ok and t.lang == "en" and t.message.startswith("I did not understand")
+
+
+def test_an_utterance_of_no_language_is_answered_in_the_conversations(session):
+    assert session.handle("pon el cubo en la caja").lang == "es"
+    t = session.handle("no")
+    assert t.lang == "es" and t.message.startswith("Entendí «no» pero ahí se acaba; después espero: ")
+    expected = t.message.split("espero: ")[1].split(", ")
+    assert "deshaz" in expected and not {"not", "that's", "undo"} & set(expected)
+    assert session.handle("2 cm").lang == "es"                      # the last correction again (none: said so)
+    assert session.handle("OK").lang == "es"
+    assert session.handle("dame el cubo").ok
+    assert session.handle("2 cm to the left").lang == "en"          # English now: the conversation follows
+    assert session.handle("no").message.startswith("I understood 'no' but it stops there; after it I expect: ")
+
+
+def test_with_no_conversation_yet_an_utterance_of_no_language_is_answered_in_english(session):
+    t = session.handle("no")
+    assert t.lang == "en" and t.message.startswith("I understood 'no'")
+
+
+def test_the_lang_preference_still_wins(tmp_path, parser):
+    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=FakeRobot,
+                user="ana", parser=parser, lang="en")
+    assert s.handle("pon el cubo en la caja").lang == "en" and s.handle("hola").lang == "en"
+    db.close()

@@ -1,0 +1,69 @@
+"""A bare "back" (Parser.while_correcting): while a task's correction window is open it is the
+direction, away from the operator like "further back" and «atrás» (docs/language.md); "go back",
+"back home" and a bare "back" with no window open go home. "back a bit", "back 2 cm", «atrás» alone
+and «atrás un poco» are corrections in the grammar."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from fake_robot import FakeRobot
+
+from fbcli.dialogue import Session
+from fbcli.language import Parser
+from taskdb import TaskDB, load_library
+
+FARTHER = {"kind": "correction", "feedback": "position", "axis": "y", "direction": 1}
+
+
+@pytest.fixture(scope="module")
+def parser():
+    return Parser()
+
+
+@pytest.fixture
+def session(tmp_path, parser):
+    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
+    yield Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=FakeRobot,
+                  user="ana", parser=parser)
+    db.close()
+
+
+def _is_farther(intent_json, level=None):
+    return all(intent_json[k] == v for k, v in FARTHER.items()) and (level is None or intent_json["level"] == level)
+
+
+@pytest.mark.parametrize("text, level, lang", [("back a bit", 2, "en"), ("back 2 cm", 3, "en"), ("back a lot", 4, "en"),
+                                               ("atrás", 3, "es"), ("atrás un poco", 2, "es"),
+                                               ("un poco atrás", 2, "es"), ("más atrás", 3, "es"),
+                                               ("further back", 3, "en"), ("move it back", 3, "en")])
+def test_back_with_a_hedge_or_amount_and_atras_alone_are_corrections(parser, text, level, lang):
+    intent = parser.parse(text)
+    assert _is_farther(intent.to_json(), level) and intent.lang == lang
+
+
+@pytest.mark.parametrize("text", ["back", "go back", "back home", "go back home"])
+def test_back_alone_still_parses_as_going_home(parser, text):
+    assert parser.parse(text).to_json()["task"] == "home"
+
+
+@pytest.mark.parametrize("text", ["back", "back please", "Back!", "atrás", "back a bit"])
+def test_while_a_task_is_corrected_a_bare_back_moves_it_away(session, text):
+    assert session.handle("put the pliers in the middle of the table").ok
+    y = session.run.values["place.y"]
+    t = session.handle(text)
+    assert t.ok and _is_farther(t.intent.to_json()) and session.run.task == "store"
+    assert session.run.values["place.y"] > y and session.run.phase == "window"
+
+
+@pytest.mark.parametrize("text", ["go back", "back home"])
+def test_go_back_and_back_home_go_home_even_while_correcting(session, text):
+    assert session.handle("put the pliers in the middle of the table").ok
+    t = session.handle(text)
+    assert t.ok and session.run.task == "home"
+
+
+def test_a_bare_back_with_no_window_open_goes_home(session):
+    assert session.handle("put the pliers in the middle of the table").ok
+    assert session.handle("OK").ok
+    t = session.handle("back")
+    assert t.ok and session.run.task == "home" and t.message == "Back at the rest pose."
