@@ -466,7 +466,7 @@ class Session:
         amount = self._amount(c, name)
         if at_limit(spec, value, c.direction):    # at the place's edge already: nothing moves, nothing is learned
             return self._turn(text, lang, say(planning.limit_key("at_limit", spec, value), lang, obj=run.args["object"],
-                                              place=run.args["place"], param=name, world=world_text(spec, value)),
+                                              place=run.args["place"], param=name, world=world_text(spec, value, lang)),
                               ok=False, intent=c)
         upd = position_feedback(model, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules)
         room = self._room(run)
@@ -498,8 +498,8 @@ class Session:
         self.last_correction = c
         change = ParamChange(name, spec, upd.model, upd.value, "position", before=model, value_before=value,
                              delta=upd.delta, clipped=upd.clipped)
-        msg = say("moved", lang, param=name, delta_world=delta_text(spec, upd.delta),
-                  world=world_text(spec, upd.value), center=upd.model.center, dispersion=upd.model.dispersion)
+        msg = say("moved", lang, param=name, delta_world=delta_text(spec, upd.delta, lang),
+                  world=world_text(spec, upd.value, lang), center=upd.model.center, dispersion=upd.model.dispersion)
         if upd.clipped:
             msg += " " + say(planning.limit_key("clipped", spec, upd.value), lang, obj=run.args.get("object"),
                              place=run.args.get("place"))
@@ -514,7 +514,7 @@ class Session:
         amount = self._amount(c, name)
         if at_limit(spec, value, c.direction):   # at its limit already: nothing changes, nothing is learned
             return self._turn(text, lang, say("accuracy_at_limit." + ("high" if c.direction > 0 else "low"), lang,
-                                              param=name, world=world_text(spec, value)), ok=False, intent=c)
+                                              param=name, world=world_text(spec, value, lang)), ok=False, intent=c)
         upd = self._persist(name, "accuracy", text, c, value, lambda m: accuracy_feedback(
             m, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules))
         run.values[name], run.models[name] = upd.value, upd.model
@@ -523,7 +523,7 @@ class Session:
         self.last_correction = c
         change = ParamChange(name, spec, upd.model, upd.value, "accuracy", before=model, value_before=value,
                              delta=upd.delta, clipped=upd.clipped)
-        msg = say("accuracy", lang, param=name, world=world_text(spec, upd.value),
+        msg = say("accuracy", lang, param=name, world=world_text(spec, upd.value, lang),
                   center=upd.model.center, dispersion=upd.model.dispersion)
         return self._turn(text, lang, msg, intent=c, changes=(change,), robot_state=self._robot_state())
 

@@ -7,6 +7,7 @@ from fbcli.domain import (FAMILY_ES, OBJECTS_ES, PLACES_EN, PLACES_ES, PLURAL_OB
                           REGIONS_ES, TASKS_ES)
 from fbcli.errors import RobotError
 from fbcli.lang import operator_lang  # noqa: F401  (re-exported: messages.operator_lang)
+from fbcli.numerals import in_words, localised, number
 from fbcli.program import Instruction, Op, Target
 
 MESSAGES: dict[str, tuple[str, str]] = {
@@ -18,8 +19,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "home": ("Back at the rest pose.", "De vuelta en la posición inicial."),
     "moved": ("Moved {param} by {delta_world} to {world}; the function is now centred at {center:.3f}, "
               "dispersion {dispersion:.3f}.",
-              "He movido {param} {delta_world} hasta {world}; la función queda centrada en {center:.3f}, "
-              "dispersión {dispersion:.3f}."),
+              "He movido {param} {delta_world} hasta {world}; la función queda centrada en {center:.3f} "
+              "con dispersión {dispersion:.3f}."),
     "clipped": ("That is the edge of the {place_en}: I stopped there.",
                 "Ese es el borde {de_place_es}: me he detenido ahí."),
     "clipped.low": ("That is as low as the {obj} {obj_goes} above the {place_en}: I stopped there.",
@@ -39,7 +40,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
                       "Ya {obj_esta} {obj_es} lo más alto que {obj_lo} sostengo sobre {place_es} ({world}). No se ha movido "
                       "nada ni se ha aprendido nada."),
     "accuracy": ("{Param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
-                 "{Param} queda en {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
+                 "{Param} queda en {world} para lo que sigue (centro {center:.3f}; dispersión {dispersion:.3f})."),
     "accuracy_at_limit.high": ("{Param} is at its highest already ({world}): nothing changed and nothing was "
                                "learned.",
                                "{Param} ya está al máximo ({world}): no ha cambiado nada ni se ha aprendido nada."),
@@ -106,7 +107,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
                      "ha deshecho nada."),
     "robot_failed": ("The robot could not do that: {why}", "El robot no ha podido hacerlo: {why}"),
     "undone": ("Undid '{what}': {param} is back to centre {center:.3f}, dispersion {dispersion:.3f}.",
-               "He deshecho «{what}»: {param} vuelve al centro {center:.3f}, dispersión {dispersion:.3f}."),
+               "He deshecho «{what}»: {param} vuelve al centro {center:.3f} con dispersión {dispersion:.3f}."),
     "undone_plain": ("Undid '{what}': {param} is back to its defaults.",
                      "He deshecho «{what}»: {param} vuelve a sus valores iniciales."),
     "undone_all": ("Undid '{what}': the task's parameters are back to what they were before it.",
@@ -392,7 +393,7 @@ def _arg_es(arg, name: str = "distance") -> str:
     """A program argument in Spanish: a parameter by its label, the task's object, a scene item, a
     number in the SI unit of the argument it is (`name`: metres for a target's coordinates)."""
     if not isinstance(arg, str):
-        return f"{arg:g} {_ARG_UNITS.get(name, '')}".rstrip()
+        return f"{number(arg, 'g', 'es')} {_ARG_UNITS.get(name, '')}".rstrip()
     if arg == "object":
         return "el objeto"
     return OBJECTS_ES.get(arg, param_label(arg, "es"))
@@ -433,8 +434,9 @@ def program_lines(text: str, lang: str) -> list[str]:
 
 
 def say(key: str, lang: str, **fields) -> str:
-    """The message `key` in `lang` ("en" or "es"), formatted with `fields` (`param`: a parameter id).
-    A key written in two forms, "KEY.one" and "KEY.many", is chosen by the count `fields["n"]`."""
+    """The message `key` in `lang` ("en" or "es"), formatted with `fields` (`param`: a parameter id;
+    a number with `lang`'s decimal sign, fbcli/numerals.py). A key written in two forms, "KEY.one"
+    and "KEY.many", is chosen by the count `fields["n"]`."""
     if key not in MESSAGES:
         key += ".one" if fields.get("n") == 1 else ".many"
     en, es = MESSAGES[key]
@@ -451,7 +453,7 @@ def say(key: str, lang: str, **fields) -> str:
     if "param" in fields:                                     # an id ("place.x") -> its name here
         fields["param"] = param_name(fields["param"], lang)
         fields["Param"] = fields["param"][:1].upper() + fields["param"][1:]
-    return (es if lang == "es" else en).format(**fields)
+    return (es if lang == "es" else en).format(**localised(fields, lang))
 
 
 def agreement(name: str, role: str = "obj") -> dict[str, str]:
@@ -498,7 +500,7 @@ def step_error(text: str | None, lang: str) -> str:
         names = [g for g in m.groups() if g in OBJECTS_ES or g in PLACES_ES]
         obj = OBJECTS_ES.get(names[0], names[0]) if names and names[0] in OBJECTS_ES else ""
         place = PLACES_ES.get(names[-1], names[-1]) if names and names[-1] in PLACES_ES else ""
-        return es.format(*m.groups(), obj=obj, place=place)
+        return in_words(es.format(*m.groups(), obj=obj, place=place), lang)
     return text
 
 
@@ -525,20 +527,20 @@ def shift_text(first, to, lang: str) -> str:
             continue
         en, es = SHIFT_WORDS[name]
         words = es if lang == "es" else en
-        parts.append(f"{abs(d) * 100:.1f} cm {words[0] if d > 0 else words[1]}")
-        where.append(f"{param_name(name, lang)} {'en ' if lang == 'es' else ''}{float(b):+.3f} m")
+        parts.append(f"{number(abs(d) * 100, '.1f', lang)} cm {words[0] if d > 0 else words[1]}")
+        where.append(f"{param_name(name, lang)} {'en ' if lang == 'es' else ''}{number(float(b), '+.3f', lang)} m")
     if not parts:
         return "a menos de 1 mm" if lang == "es" else "less than 1 mm away"
     return f"{and_list(parts, lang)} ({', '.join(where)})"
 
 
-def world_text(spec, x: float) -> str:
-    """A normalised value in its parameter's world units: "+0.215 m", "26.2 %", "10.9 N"."""
+def world_text(spec, x: float, lang: str) -> str:
+    """A normalised value in its parameter's world units: "+0.215 m", "26.2 %", "10.9 N" («+0,215 m»)."""
     w = float(spec.to_world(x))
-    return f"{w:+.3f} m" if spec.unit == "m" else f"{w:.1f} {spec.unit}"
+    return f"{number(w, '+.3f', lang)} m" if spec.unit == "m" else f"{number(w, '.1f', lang)} {spec.unit}"
 
 
-def delta_text(spec, delta: float | None) -> str:
-    """A normalised displacement in world units: "-5.6 cm", "+4.0 %"."""
+def delta_text(spec, delta: float | None, lang: str) -> str:
+    """A normalised displacement in world units: "-5.6 cm", "+4.0 %" («-5,6 cm»)."""
     d = float(delta or 0.0) * (spec.world_hi - spec.world_lo)
-    return f"{d * 100:+.1f} cm" if spec.unit == "m" else f"{d:+.1f} {spec.unit}"
+    return f"{number(d * 100, '+.1f', lang)} cm" if spec.unit == "m" else f"{number(d, '+.1f', lang)} {spec.unit}"

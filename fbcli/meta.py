@@ -21,6 +21,7 @@ from fbcli.language.intent import Meta
 from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, and_list, count, event_word, label,
                             param_label, param_name, program_lines, say, shift_text, task_name,
                             task_phrase)
+from fbcli.numerals import number
 from fbcli.params import Update, convert, model_from_dict
 from fbcli.report.progress import progress_lines
 from fbcli.stepwise import Move, Steps
@@ -331,8 +332,8 @@ def _history(s, text: str, m: Meta, lang: str) -> Turn:
 def event_row(e, lang: str = "en") -> tuple[str, ...]:
     """One row of `show history`: when, task, object/place, parameter, event, value before → after,
     what was said — in `lang`."""
-    vb = "—" if e.value_before is None else f"{e.value_before:.3f}"
-    va = "—" if e.value_after is None else f"{e.value_after:.3f}"
+    vb = "—" if e.value_before is None else number(e.value_before, ".3f", lang)
+    va = "—" if e.value_after is None else number(e.value_after, ".3f", lang)
     when = time.strftime("%m-%d %H:%M", time.localtime(e.time)) if e.time else "—"
     args = _args(e.args_key)
     es = lang == "es"

@@ -9,6 +9,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fbcli.numerals import number
+
 UNICODE = {"after": "●", "before": "·", "axis_v": "│", "axis_h": "─", "corner": "└", "tick": "┤",
            "value": "▲", "value_before": "△"}
 ASCII = {"after": "*", "before": ".", "axis_v": "|", "axis_h": "-", "corner": "+", "tick": "+",
@@ -41,8 +43,9 @@ def _peak(density, lo: float, hi: float) -> float:
 
 def plot(curves: list[Curve], *, value: float | None = None, value_before: float | None = None,
          width: int = 60, height: int = 12, ascii: bool = False, lo: float = 0.0, hi: float = 1.0,
-         left_label: str = "", right_label: str = "") -> list[str]:
-    """Lines of a plot of `curves` over [lo, hi] with markers at `value` (and `value_before`)."""
+         left_label: str = "", right_label: str = "", lang: str = "en") -> list[str]:
+    """Lines of a plot of `curves` over [lo, hi] with markers at `value` (and `value_before`); the
+    axis numbers with `lang`'s decimal sign."""
     sym = ASCII if ascii else UNICODE
     cols = [(_column_heights(c.density, width, lo, hi), c.role) for c in curves]
     top = max((_peak(c.density, lo, hi) for c in curves), default=0.0) or 1.0
@@ -61,9 +64,9 @@ def plot(curves: list[Curve], *, value: float | None = None, value_before: float
                 grid[r][i] = sym[role]
     lines = []
     for r, row in enumerate(grid):
-        label = f"{top:7.2f} {sym['tick']}" if r == 0 else f"{'':7} {sym['axis_v']}"
+        label = f"{number(top, '7.2f', lang)} {sym['tick']}" if r == 0 else f"{'':7} {sym['axis_v']}"
         lines.append(label + "".join(row).rstrip())
-    lines.append(f"{0.0:7.2f} {sym['corner']}" + sym["axis_h"] * width)
+    lines.append(f"{number(0.0, '7.2f', lang)} {sym['corner']}" + sym["axis_h"] * width)
     marks = [" "] * width
     for v, key in ((value_before, "value_before"), (value, "value")):
         if v is not None:
@@ -81,7 +84,7 @@ SERIES_MARKS_ASCII = ("*", "^", "#", "@", "+", "o")
 
 
 def series_plot(series: list[tuple[str, list[float | None]]], *, width: int = 60, height: int = 8,
-                ascii: bool = False, integer: bool = False) -> list[str]:
+                ascii: bool = False, integer: bool = False, lang: str = "en") -> list[str]:
     """Lines of a plot of y against run number 1..n, one mark per series (None: no point), with
     the same axes as `plot`; a legend line names each series' mark when there are several. More
     runs than columns: each column shows the mean of its runs."""
@@ -104,11 +107,12 @@ def series_plot(series: list[tuple[str, list[float | None]]], *, width: int = 60
         for i, y in enumerate(ys):
             if y is not None:
                 grid[height - 1 - int(round(max(0.0, y) / top * (height - 1)))][col(i)] = marks[k % len(marks)]
-    fmt = "{:7d} " if integer else "{:7.2f} "
+    fmt = "7d" if integer else "7.2f"
     lines = []
     for r, row in enumerate(grid):                  # the bottom row is y = 0, the top one y = top
-        label = (fmt.format(int(top) if integer else top) + sym["tick"] if r == 0 else
-                 fmt.format(0 if integer else 0.0) + sym["tick"] if r == height - 1 else f"{'':7} {sym['axis_v']}")
+        label = (number(int(top) if integer else top, fmt, lang) + " " + sym["tick"] if r == 0 else
+                 number(0 if integer else 0.0, fmt, lang) + " " + sym["tick"] if r == height - 1 else
+                 f"{'':7} {sym['axis_v']}")
         lines.append(label + "".join(row).rstrip())
     lines.append(f"{'':7} {sym['corner']}" + sym["axis_h"] * width)
     ticks = f"1{'':>{max(0, width - 1 - len(str(n_shown)))}}{n_shown}" if n_shown > 1 else "1"

@@ -14,6 +14,7 @@ from dataclasses import dataclass, replace
 
 from fbcli.messages import (event_word, label, model_label, param_label, program_lines, quote, say, step_error,
                             step_gloss, step_name, task_phrase, world_text)
+from fbcli.numerals import number, number_list, separator
 from fbcli.plots import Curve, plot
 from fbcli.sanitise import visible
 from fbcli.table_map import draw_map, legend
@@ -103,18 +104,21 @@ def _param_variants(change, lang: str, pad: int = 8) -> tuple[list[str], str]:
     name = param_label(c.name, lang).ljust(pad)
     was = c.before is not None and c.event != "show"
     centre, disp, was_w = label("centre", lang), label("dispersion", lang), label("was", lang)
-    world = world_text(c.spec, c.value)
-    core = f"{centre} {m.center:.3f}  {disp} {m.dispersion:.3f}"
-    tails = [f"  ({was_w} {centre} {c.before.center:.3f}, {disp} {c.before.dispersion:.3f})",
-             f"  ({was_w} {c.before.center:.3f}, {c.before.dispersion:.3f})"] if was else ["", ""]
+    world = world_text(c.spec, c.value, lang)
+
+    def n(x) -> str:
+        return number(x, ".3f", lang)
+    core = f"{centre} {n(m.center)}  {disp} {n(m.dispersion)}"
+    tails = [f"  ({was_w} {centre} {n(c.before.center)}{separator(lang)}{disp} {n(c.before.dispersion)})",
+             f"  ({was_w} {number_list((c.before.center, c.before.dispersion), '.3f', lang)})"] if was else ["", ""]
     steps = getattr(m, "steps", None)
     extra = ""
     if steps is not None and c.event == "show":            # this user's learned c_1..c_5 (eq. 5)
-        extra = f"  {label('steps', lang)} " + "/".join(f"{x:.3g}" for x in steps)
+        extra = f"  {label('steps', lang)} " + "/".join(number(x, ".3g", lang) for x in steps)
     kind = model_label(m.kind, lang)
-    return [f"  {name} = {c.value:.3f} ({world})  {kind}  {core}{tails[0]}",
-            f"  {name} = {c.value:.3f} ({world})  {kind}  {core}{tails[1]}",
-            f"  {name} = {c.value:.3f} ({world})  {core}{tails[1]}",
+    return [f"  {name} = {n(c.value)} ({world})  {kind}  {core}{tails[0]}",
+            f"  {name} = {n(c.value)} ({world})  {kind}  {core}{tails[1]}",
+            f"  {name} = {n(c.value)} ({world})  {core}{tails[1]}",
             f"  {name} {world:>9}  {core}{tails[1]}"], extra
 
 
@@ -139,11 +143,11 @@ def param_line(change, style: Style, lang: str = "en") -> str:
 
 def values_line(changes, lang: str = "en") -> str:
     """The values in use, one line: "place.x +0.363 m · speed 28.9 % · …" (in Spanish «velocidad» …)."""
-    return "  " + " · ".join(f"{param_label(c.name, lang)} {world_text(c.spec, c.value)}" for c in changes)
+    return "  " + " · ".join(f"{param_label(c.name, lang)} {world_text(c.spec, c.value, lang)}" for c in changes)
 
 
 # ---------------------------------------------------------------- pictures
-def _plot_change(change, style: Style, width: int, height: int) -> list[str]:
+def _plot_change(change, style: Style, width: int, height: int, lang: str) -> list[str]:
     curves = [Curve(change.after.density, "after")]
     if change.before is not None and change.event not in ("sampled", "show"):
         curves.insert(0, Curve(change.before.density, "before"))
@@ -152,7 +156,7 @@ def _plot_change(change, style: Style, width: int, height: int) -> list[str]:
         and abs(change.value_before - change.value) > 1e-12
     return plot(curves, value=change.value, value_before=change.value_before if moved else None,
                 width=width, height=height, ascii=style.ascii,
-                left_label=world_text(spec, 0.0), right_label=world_text(spec, 1.0))
+                left_label=world_text(spec, 0.0, lang), right_label=world_text(spec, 1.0, lang), lang=lang)
 
 
 def plot_block(change, style: Style, width: int, height: int, lang: str) -> list[str]:
@@ -162,7 +166,7 @@ def plot_block(change, style: Style, width: int, height: int, lang: str) -> list
     if change.before is not None and change.event not in ("sampled", "show"):
         b, a = (".", "*") if style.ascii else ("·", "●")
         title += f" ({event_word(change.event, lang)}): {label('before', lang)} {b}  {label('after', lang)} {a}"
-    return [title] + _plot_change(change, style, data, height)
+    return [title] + _plot_change(change, style, data, height, lang)
 
 
 def side_by_side(a: list[str], b: list[str], width_a: int, gap: int = GAP) -> list[str]:
@@ -229,12 +233,12 @@ def step_lines(steps, style: Style, lang: str) -> list[str]:
     for s in steps:
         mark = style.ok if s.ok else style.bad
         op = shown(s.op)
-        line = f"  {mark} {op:<{wide}} {s.sim_time:6.2f} s"
+        line = f"  {mark} {op:<{wide}} {number(s.sim_time, '6.2f', lang)} s"
         if style.verbose and getattr(s, "object_position", None) is not None \
                 and s.op.upper().startswith(("OPEN", "MOVE")):
-            line += f"  {label('object_at', lang)} (" + ", ".join(f"{v:+.3f}" for v in s.object_position) + ")"
+            line += f"  {label('object_at', lang)} (" + number_list(s.object_position, "+.3f", lang) + ")"
         if getattr(s, "force", None) is not None:
-            line += f"  {label('force', lang)} {s.force:.1f} N"
+            line += f"  {label('force', lang)} {number(s.force, '.1f', lang)} N"
         if not s.ok and s.error:
             line += f": {step_error(s.error, lang)}"
         out.append(line)

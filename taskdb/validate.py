@@ -13,6 +13,7 @@ import re
 from typing import Any
 
 from fbcli.errors import FbcliError, TaskDBError
+from fbcli.numerals import number, number_list
 
 from taskdb.models import dump_model
 
@@ -157,7 +158,7 @@ def within(where: str, v: Any, lo: float, hi: float, optional: bool = True) -> f
     """number(), and in [lo, hi]."""
     x = number(where, v, optional)
     if x is not None and not lo <= x <= hi:
-        raise Invalid(where, f"must be in [{lo:g}, {hi:g}]", f"debe estar en [{lo:g}, {hi:g}]")
+        raise Invalid(where, f"must be in [{lo:g}, {hi:g}]", f"debe estar en [{number_list((lo, hi), 'g', 'es')}]")
     return x
 
 
@@ -210,11 +211,12 @@ def params_model(where: str, d: Any) -> Any:
     except (TypeError, ValueError, ArithmeticError) as exc:     # in case a params check lets one through
         raise Invalid(where, f"not a valid model ({exc})", f"no es un modelo válido ({exc})") from None
     if not (math.isfinite(center) and 0.0 <= center <= 1.0):
-        raise Invalid(where, f"its centre {center:g} is outside [0, 1]", f"su centro {center:g} está fuera de [0, 1]")
+        raise Invalid(where, f"its centre {center:g} is outside [0, 1]",
+                      f"su centro {number(center, 'g', 'es')} está fuera de [0; 1]")
     for name, x in (("dispersion", disp), ("prior", prior)) + tuple(("spread", s) for s in spreads):
         if not (math.isfinite(x) and 0.0 < x <= MAX_SPREAD) and not (name == "prior" and x == 0.0):
             raise Invalid(where, f"its {name} {x:g} is not in (0, {MAX_SPREAD:g}]",
-                          f"su {name} {x:g} no está en (0, {MAX_SPREAD:g}]")
+                          f"su {name} {number(x, 'g', 'es')} no está en (0; {number(MAX_SPREAD, 'g', 'es')}]")
     return m
 
 

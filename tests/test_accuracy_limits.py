@@ -41,7 +41,7 @@ def test_much_harder_at_the_highest_force_changes_nothing(session):
     assert not t.ok and t.to_json()["parameters"] == {}
     assert t.message == "Force is at its highest already (40.0 N): nothing changed and nothing was learned."
     t = session.handle("un poco más fuerte")
-    assert t.message == "La fuerza ya está al máximo (40.0 N): no ha cambiado nada ni se ha aprendido nada."
+    assert t.message == "La fuerza ya está al máximo (40,0 N): no ha cambiado nada ni se ha aprendido nada."
     assert _state(session) == before
     assert session.handle("undo").message.startswith("Undid 'much harder'")    # a real change, not a no-op
     assert session.run.world("force") < 40.0

@@ -10,7 +10,8 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-BASE = ("fbcli.domain", "fbcli.errors", "fbcli.private", "fbcli.sanitise", "fbcli.inputs", "fbcli.lang")
+BASE = ("fbcli.domain", "fbcli.errors", "fbcli.private", "fbcli.sanitise", "fbcli.inputs", "fbcli.lang",
+        "fbcli.numerals")
 PURE = ("fbcli.language", "fbcli.params", "fbcli.program", "fbcli.robot", "taskdb")
 CORE = ("fbcli.dialogue", "fbcli.meta", "fbcli.planning", "fbcli.confirm", "fbcli.messages", "fbcli.turn",
         "fbcli.stepwise", "fbcli.migration_notes")

@@ -44,7 +44,7 @@ def test_a_position_less_than_a_millimetre_from_the_edge_is_refused_like_one_at_
     for text, said in (("0.3 mm to the right", "The cube is at the edge of the hand-over point already "
                         "(place x +0.150 m): it cannot go further that way. Nothing moved and nothing was learned."),
                        ("0,3 mm más a la derecha", "Ya está el cubo en el borde del punto de entrega (la x del "
-                        "lugar en +0.150 m): no puede ir más allá. No se ha movido nada ni se ha aprendido nada.")):
+                        "lugar en +0,150 m): no puede ir más allá. No se ha movido nada ni se ha aprendido nada.")):
         t = session.handle(text)
         assert not t.ok and t.message == said and t.to_json()["parameters"] == {}
     assert len(session.db.history("ana", None, limit=100)) == events and session.run.values == values

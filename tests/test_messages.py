@@ -170,8 +170,8 @@ def test_a_program_lines_numbers_carry_their_arguments_units_in_spanish():
     """«cerrar la pinza 12 N», not «12 m»: each number of a step in the SI unit of its argument."""
     from fbcli.messages import step_gloss
     assert step_gloss("CLOSE 12", "es") == "cerrar la pinza 12 N"
-    assert step_gloss("PRESS 15 0.4", "es") == "pulsar 15 N 0.4 m/s"
-    assert step_gloss("DEPART 0.1 speed", "es") == "apartarse 0.1 m; velocidad"
+    assert step_gloss("PRESS 15 0.4", "es") == "pulsar 15 N 0,4 m/s"
+    assert step_gloss("DEPART 0.1 speed", "es") == "apartarse 0,1 m; velocidad"
 
 
 def test_where_something_is_held_is_said_with_the_places_own_preposition():
@@ -197,8 +197,8 @@ def test_spanish_sentences_a_newcomer_read_as_telegraphese_say_it_naturally():
     """«La velocidad ahora 19.9 %» had no verb, «antes de un segundo» reads as "before one second",
     «vuelven a como estaban» and «nada más se ha aprendido» are not how one says it."""
     from fbcli.messages import say
-    assert say("accuracy", "es", param="speed", world="19.9 %", center=0.157, dispersion=0.197) == \
-        "La velocidad queda en 19.9 % para lo que sigue (centro 0.157, dispersión 0.197)."
+    assert say("accuracy", "es", param="speed", world="19,9 %", center=0.157, dispersion=0.197) == \
+        "La velocidad queda en 19,9 % para lo que sigue (centro 0,157; dispersión 0,197)."
     assert say("interrupt_again", "es") == "Pulsa Ctrl-C otra vez en menos de un segundo para salir."
     assert say("undone_all", "es", what="vale") == \
         "He deshecho «vale»: los parámetros de la tarea vuelven a estar como antes."

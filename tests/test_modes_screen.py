@@ -98,7 +98,7 @@ def test_piped_realtime_speaks_spanish_and_keeps_what_was_taught(run_fbcli):
     assert r.returncode == 0, r.stderr
     out = r.stdout
     assert "El robot no ha podido hacerlo: parado por el operador" in out
-    assert "a los 2.000 s (simulados): articulación más rápida" in out
+    assert "a los 2,000 s (simulados): articulación más rápida" in out
     assert "Me quedo con lo que me enseñaste durante esta ejecución (más despacio)" in out
     assert "0.00 └" not in out and "stopped" not in out and " at " not in out
     assert max(len(x) for x in out.splitlines()) <= 80

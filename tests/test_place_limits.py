@@ -47,7 +47,7 @@ def test_a_correction_into_the_table_stops_at_it_and_then_is_refused(session):
     assert _refused_and_unchanged(session, "much lower") == (
         "The cube is as low as it goes above the table already (+0.005 m). Nothing moved and nothing was learned.")
     assert _refused_and_unchanged(session, "un poco más abajo") == (
-        "Ya está el cubo lo más bajo posible sobre la mesa (+0.005 m). No se ha movido nada ni se ha aprendido nada.")
+        "Ya está el cubo lo más bajo posible sobre la mesa (+0,005 m). No se ha movido nada ni se ha aprendido nada.")
     assert session.handle("undo").message.startswith("Undid '10 cm lower'")     # not a no-op after it
 
 
@@ -60,7 +60,7 @@ def test_a_correction_past_the_places_edge_stops_there_and_then_is_refused(sessi
         "The cube is at the edge of the hand-over point already (place x +0.150 m): it cannot go further that "
         "way. Nothing moved and nothing was learned.")
     assert _refused_and_unchanged(session, "1 m más a la derecha") == (
-        "Ya está el cubo en el borde del punto de entrega (la x del lugar en +0.150 m): no puede ir más allá. "
+        "Ya está el cubo en el borde del punto de entrega (la x del lugar en +0,150 m): no puede ir más allá. "
         "No se ha movido nada ni se ha aprendido nada.")
     t = session.handle("1 m higher")
     assert t.ok and t.message.endswith("That is as high as I hold the cube above the hand-over point: I stopped there.")

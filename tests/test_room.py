@@ -12,6 +12,7 @@ from fake_robot import FakeRobot
 from fbcli import planning
 from fbcli.dialogue import Session
 from fbcli.messages import shift_text
+from fbcli.numerals import number
 from fbcli.params import model_from_dict, new_model
 from fbcli.render import Style, render_turn
 from fbcli.robot import Robot, layout
@@ -195,6 +196,9 @@ def test_a_tool_is_never_let_go_on_top_of_another(session):
 
 
 def test_a_taken_taught_place_is_said_in_spanish_and_show_says_it_until_the_place_moves(session):
+    def es(x, fmt):                               # a Spanish sentence's numbers: decimal commas
+        return number(x, fmt, "es")
+
     assert session.handle("pon el destornillador en la estantería").ok
     assert session.handle("vale").ok
     _teach(session, "wrench", session.run.values["place.x"], session.run.values["place.y"])
@@ -203,12 +207,13 @@ def test_a_taken_taught_place_is_said_in_spanish_and_show_says_it_until_the_plac
     shift = (room["to"][0] - room["from"][0]) * 100
     assert "(como me enseñaste: la y del lugar, la z del lugar) (El sitio que me enseñaste para la llave " \
            "inglesa está ocupado: ahí está el destornillador. En su lugar he tomado el sitio libre más " \
-           f"cercano, {shift:.1f} cm a la derecha (la x del lugar en {room['to'][0]:+.3f} m).) Sostengo" in t.message
+           f"cercano, {es(shift, '.1f')} cm a la derecha (la x del lugar en {es(room['to'][0], '+.3f')} m).) Sostengo" \
+        in t.message
     assert "enseñaste: la x" not in t.message
     shown = session.handle("muestra los parámetros")
     assert shown.lines == ("No como me enseñaste: la x del lugar. En el sitio que me enseñaste para la llave "
                            "inglesa está el destornillador, así que he tomado el sitio libre más cercano, "
-                           f"{shift:.1f} cm a la derecha (la x del lugar en {room['to'][0]:+.3f} m).",)
+                           f"{es(shift, '.1f')} cm a la derecha (la x del lugar en {es(room['to'][0], '+.3f')} m).",)
     assert session.handle("un poco más a la derecha").ok
     assert session.handle("muestra los parámetros").lines == ()    # corrected: no longer that spot
 
@@ -217,7 +222,7 @@ def test_a_shift_is_said_along_both_axes_and_never_as_nothing():
     assert shift_text((0.60, 0.30), (0.62, 0.285), "en") == \
         "2.0 cm to the right and 1.5 cm closer (place x +0.620 m, place y +0.285 m)"
     assert shift_text((0.60, 0.30), (0.59, 0.32), "es") == \
-        "1.0 cm a la izquierda y 2.0 cm más lejos (la x del lugar en +0.590 m, la y del lugar en +0.320 m)"
+        "1,0 cm a la izquierda y 2,0 cm más lejos (la x del lugar en +0,590 m, la y del lugar en +0,320 m)"
     assert shift_text((0.60, 0.30), (0.6001, 0.30), "en") == "less than 1 mm away"
 
 

@@ -382,7 +382,7 @@ def test_a_correction_at_the_edge_already_says_so_and_not_moved_by_zero(make_ses
         "Nothing moved and nothing was learned.")
     assert "+0.0 cm" not in again.message and "That is the edge" not in again.message
     es = s.handle("mucho más a la izquierda")
-    assert es.message.startswith("Ya está el destornillador en el borde de la estantería (la x del lugar en +0.600 m):")
+    assert es.message.startswith("Ya está el destornillador en el borde de la estantería (la x del lugar en +0,600 m):")
 
 
 def test_after_undo_the_screen_says_what_to_do_next(make_session):

@@ -142,7 +142,7 @@ def test_status_is_what_the_toolbar_shows_without_reaching_into_the_session(sess
                       user="ana", lang="es")
     assert session.handle("pon el cubo en la estantería").ok       # named as the messages name them
     assert toolbar_text(session) == f" usuario: ana · tarea: guardar · modelo: trapezoidal · valor: " \
-                                    f"lugar.x {session.run.values['place.x']:.3f} "
+                                    f"lugar.x {format(session.run.values['place.x'], '.3f').replace('.', ',')} "
     assert session.handle("usa el modelo difuso").ok
     assert "modelo: difuso ·" in toolbar_text(session)
     assert "lugar.x" in toolbar_text(session, lang="en")          # the session's language first

@@ -29,6 +29,7 @@ from fbcli.messages import FAMILY_ES, model_label, operator_lang, param_label, s
 from fbcli.migration_notes import StartNotes
 from fbcli.modes.common import alias, is_clear, safe_handle, turn_lines
 from fbcli.modes.interrupt import Cancelled, Interrupts, sigint_kept
+from fbcli.numerals import number
 from fbcli.private import private_dir, private_file
 from fbcli.render import Style, can_encode
 from fbcli.sanitise import visible
@@ -156,7 +157,7 @@ def toolbar_text(session, width: int | None = None, lang: str = "en") -> str:
     task = task_name(st["task"], lang) if st["task"] else "—"
     model = st["model"] and (FAMILY_ES.get(st["model"], model_label(st["model"], lang)) if lang == "es" else st["model"])
     model = model or ("según la tarea" if lang == "es" else "per task")
-    last = f"{param_label(st['param'], lang)} {st['value']:.3f}" if st["param"] else "—"
+    last = f"{param_label(st['param'], lang)} {number(st['value'], '.3f', lang)}" if st["param"] else "—"
     words = ("usuario", "tarea", "modelo", "valor") if lang == "es" else ("user", "task", "model", "value")
     values = (st["user"], task, model, last)
     text = " " + visible(" · ".join(f"{w}: {v}" for w, v in zip(words, values))) + " "

@@ -22,6 +22,7 @@ from typing import Callable
 
 from fbcli.messages import operator_lang, say, step_gloss
 from fbcli.modes.common import internal_error, turn_lines
+from fbcli.numerals import number
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line
 from fbcli.render import Style, echo
@@ -38,7 +39,7 @@ def status_text(robot, heard: str | None = None, lang: str = "en") -> str:
         return ""
     n = 20
     done = int(round(max(0.0, min(1.0, ctl.progress)) * n))
-    text = f"▶ {step_gloss(op, lang) or op}  [{'#' * done}{'.' * (n - done)}] {ctl.progress:4.0%}  t={robot.sim_time:7.2f} s"
+    text = f"▶ {step_gloss(op, lang) or op}  [{'#' * done}{'.' * (n - done)}] {ctl.progress:4.0%}  t={number(robot.sim_time, '7.2f', lang)} s"
     return text + ("  · " + say("rt_heard", lang, heard=heard) if heard else "")
 
 

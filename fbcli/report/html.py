@@ -6,6 +6,7 @@ import html
 import json
 from typing import Any
 
+from fbcli.numerals import number
 from fbcli.report.document import key_label, rows_of, task_keys
 from fbcli.report.labels import label
 from fbcli.report.tables import (execution_table, key_plots, key_sentences, measure_table, method_table, num,
@@ -32,8 +33,9 @@ def _table(header: list[str], rows: list[list[Any]], cls: str) -> str:
 
 
 def svg_chart(series: list[tuple[str, list[float | None]]], title: str, *, integer: bool = False,
-              x_label: str = "execution") -> str:
-    """A line chart of y against run number 1..n: one polyline and its points per series."""
+              x_label: str = "execution", lang: str = "en") -> str:
+    """A line chart of y against run number 1..n: one polyline and its points per series (the
+    numbers a reader sees with `lang`'s decimal sign; the drawing's coordinates are SVG's)."""
     n = max((len(ys) for _, ys in series), default=0)
     top = max((y for _, ys in series for y in ys if y is not None), default=0.0) or 1.0
     if integer:
@@ -52,7 +54,7 @@ def svg_chart(series: list[tuple[str, list[float | None]]], title: str, *, integ
             continue
         out.append(f'<line x1="{LEFT - 4}" y1="{y(v):.1f}" x2="{LEFT + pw}" y2="{y(v):.1f}" stroke="#eee"/>'
                    f'<text x="{LEFT - 6}" y="{y(v) + 4:.1f}" text-anchor="end">'
-                   f'{int(v) if integer else f"{v:.2f}"}</text>')
+                   f'{int(v) if integer else number(v, ".2f", lang)}</text>')
     step = max(1, n // 10)
     for i in range(0, n, step):
         out.append(f'<text x="{x(i):.1f}" y="{TOP + ph + 14}" text-anchor="middle">{i + 1}</text>')
@@ -66,7 +68,7 @@ def svg_chart(series: list[tuple[str, list[float | None]]], title: str, *, integ
         if len(pts) <= 200:
             for px, py, v, i in pts:
                 out.append(f'<circle class="point" cx="{px:.1f}" cy="{py:.1f}" r="3" fill="{colour}">'
-                           f'<title>{_e(name)} #{i + 1}: {num(v) if integer else f"{v:.3f}"}</title></circle>')
+                           f'<title>{_e(name)} #{i + 1}: {num(v, lang) if integer else number(v, ".3f", lang)}</title></circle>')
         lx = LEFT + pw - 120
         ly = TOP + 4 + 14 * k
         out.append(f'<rect x="{lx}" y="{ly}" width="10" height="10" fill="{colour}"/>'
@@ -81,7 +83,7 @@ def _key(doc: dict[str, Any], task: str, akey: str, lang: str) -> str:
              *(f'<p class="sentence">{_e(s)}</p>' for s in key_sentences(doc, task, akey, lang)),
              _table(*execution_table(rows, lang, "✓"), "executions"),
              f"<p>{_e(label('params', lang))}</p>", _table(*measure_table(rows, lang, " ± "), "measures")]
-    parts += [svg_chart(series, title, integer=integer, x_label=label("execution", lang))
+    parts += [svg_chart(series, title, integer=integer, x_label=label("execution", lang), lang=lang)
               for title, series, integer in key_plots(doc, task, akey, lang)]
     return "".join(parts)
 

@@ -6,6 +6,7 @@ from typing import Any
 
 from fbcli.domain import FAMILY_ES, RULES_ES
 from fbcli.messages import count, param_label
+from fbcli.numerals import number
 from fbcli.report.document import key_label, rows_of, users_of
 from fbcli.report.labels import label
 
@@ -13,19 +14,19 @@ Table = tuple[list[str], list[list[str]]]
 Series = list[tuple[str, list[float | None]]]
 
 
-def num(v: float | int | None) -> str:
-    """A count or a median: '3', '0.5', or '—' for none."""
+def num(v: float | int | None, lang: str) -> str:
+    """A count or a median: '3', '0.5' («0,5»), or '—' for none."""
     if v is None:
         return "—"
-    return str(int(v)) if float(v).is_integer() else f"{v:.1f}"
+    return str(int(v)) if float(v).is_integer() else number(v, ".1f", lang)
 
 
 def summary_table(doc: dict[str, Any], lang: str, *, full: bool = True) -> Table:
     """Per user and task key; `full` adds OK, undone and resets (the terminal has them in a sentence)."""
     L = lambda k: label(k, lang)     # noqa: E731
     head = [L("user"), L("key"), L("runs"), L("corr"), L("first"), L("later"), L("clean")]
-    rows = [[s["user"], key_label(s, lang), str(s["executions"]), str(s["corrections"]), num(s["median_first"]),
-             num(s["median_later"]), num(s["first_without_correction"])] for s in doc["summary"]]
+    rows = [[s["user"], key_label(s, lang), str(s["executions"]), str(s["corrections"]), num(s["median_first"], lang),
+             num(s["median_later"], lang), num(s["first_without_correction"], lang)] for s in doc["summary"]]
     if full:
         head += [L("ok"), L("undone"), L("reset")]
         for r, s in zip(rows, doc["summary"]):
@@ -37,8 +38,8 @@ def summary_sentence(s: dict[str, Any], lang: str) -> str:
     """One summary row in words."""
     return label("sentence", lang, user=s["user"], runs=count(s["executions"], "execution", lang),
                  corr=count(s["corrections"], "correction", lang),
-                 first=num(s["median_first"]), later=num(s["median_later"]),
-                 clean=num(s["first_without_correction"]), ok=count(s["approved"], "approved", lang),
+                 first=num(s["median_first"], lang), later=num(s["median_later"], lang),
+                 clean=num(s["first_without_correction"], lang), ok=count(s["approved"], "approved", lang),
                  undone=count(s["undone"], "undone", lang), resets=count(s["resets"], "reset", lang))
 
 
@@ -52,7 +53,7 @@ def method_table(doc: dict[str, Any], lang: str) -> Table:
     es = lang == "es"
     rows = [[FAMILY_ES.get(m["family"], m["family"]) if es else m["family"],
              RULES_ES.get(m["rules"], m["rules"]) if es else m["rules"], str(m["sequences"]), str(m["executions"]), str(m["corrections"]),
-             num(m["median_first"]), num(m["median_later"]), num(m["first_without_correction"])]
+             num(m["median_first"], lang), num(m["median_later"], lang), num(m["first_without_correction"], lang)]
             for m in doc["methods"]]
     return head, rows
 
@@ -83,7 +84,8 @@ def measure_table(rows: list[dict[str, Any]], lang: str, pm: str) -> Table:
 
     def cell(r, p):
         m = r["params"].get(p)
-        return "" if not m or m["center"] is None else f"{m['center']:.3f}{pm}{m['dispersion']:.3f}"
+        return "" if not m or m["center"] is None else \
+            f"{number(m['center'], '.3f', lang)}{pm}{number(m['dispersion'], '.3f', lang)}"
     return ([label("user", lang), label("n", lang), *(param_label(p, lang) for p in params)],
             [[r["user"], str(r["execution"]), *(cell(r, p) for p in params)] for r in rows])
 

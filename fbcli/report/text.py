@@ -44,7 +44,7 @@ def key_lines(doc: dict[str, Any], task: str, akey: str, *, width: int, ascii: b
     lines += [label("params", lang)] + _one_user(measure_table(rows, lang, pm))
     for title, series, integer in key_plots(doc, task, akey, lang):
         lines += ["", title] + series_plot(series, width=max(10, width - 12), height=PLOT_HEIGHT, ascii=ascii,
-                                           integer=integer)
+                                           integer=integer, lang=lang)
     return lines + [""]
 
 
