@@ -112,6 +112,9 @@ MESSAGES: dict[str, tuple[str, str]] = {
                      "He deshecho «{what}»: {param} vuelve a sus valores iniciales."),
     "undone_all": ("Undid '{what}': the task's parameters are back to what they were before it.",
                    "He deshecho «{what}»: los parámetros de la tarea vuelven a estar como antes."),
+    "undone_world_stays": ("The arm did not move back: the {obj} {obj_stays} where {obj_they} {obj_is}.",
+                           "El brazo no ha vuelto atrás: {obj_es} se {obj_queda} donde {obj_esta}."),
+    "undone_arm_stays": ("The arm did not move back.", "El brazo no ha vuelto atrás."),
     "nothing_to_undo": ("There is nothing to undo for this task.", "No hay nada que deshacer en esta tarea."),
     "nothing_to_undo_any": ("There is nothing left to undo.", "No queda nada que deshacer."),
     "reset.one": ("Forgot what you taught me to {what}: {names} is back to its default.",
@@ -458,13 +461,15 @@ def say(key: str, lang: str, **fields) -> str:
 
 def agreement(name: str, role: str = "obj") -> dict[str, str]:
     """The words that agree in number with the object `name` (PLURAL_OBJECTS), as say() fields of `role`
-    ("obj" | "other"): {obj_is} is / are, {obj_lies}, {obj_goes}, {obj_was}, {obj_it} it / them, {obj_they}
-    it / they; «{obj_esta}» está / están, «{obj_estaba}», «{obj_puede}», «{obj_lo}» lo / los; and the
+    ("obj" | "other"): {obj_is} is / are, {obj_lies}, {obj_goes}, {obj_was}, {obj_stays}, {obj_it} it / them,
+    {obj_they} it / they; «{obj_esta}» está / están, «{obj_estaba}», «{obj_puede}», «{obj_queda}», «{obj_lo}»
+    lo / los; and the
     Spanish name and verb capitalised to open a sentence ({Obj_es}, {Obj_esta})."""
     many = name in PLURAL_OBJECTS
-    words = dict(zip(("is", "lies", "goes", "was", "it", "they", "esta", "estaba", "puede", "lo"),
-                     ("are", "lie", "go", "were", "them", "they", "están", "estaban", "pueden", "los") if many else
-                     ("is", "lies", "goes", "was", "it", "it", "está", "estaba", "puede", "lo")))
+    words = dict(zip(("is", "lies", "goes", "was", "it", "they", "stays", "esta", "estaba", "puede", "lo", "queda"),
+                     ("are", "lie", "go", "were", "them", "they", "stay", "están", "estaban", "pueden", "los",
+                      "quedan") if many else
+                     ("is", "lies", "goes", "was", "it", "it", "stays", "está", "estaba", "puede", "lo", "queda")))
     out = {f"{role}_{k}": v for k, v in words.items()}
     es = OBJECTS_ES.get(name, name)
     out[role[:1].upper() + role[1:] + "_es"] = es[:1].upper() + es[1:]

@@ -161,12 +161,24 @@ def undo(s, text: str, m: Meta, lang: str) -> Steps:
         else:
             s.robot.set_values(run.robot_values())
     msg = _undone_message(s, ev, run, lang)
+    if changes and _world_stays(run, ev):           # said plainly: nothing moved back
+        obj = run.args.get("object")
+        msg += " " + (say("undone_arm_stays", lang) if obj in (None, "button") else
+                      say("undone_world_stays", lang, obj=obj))
     if back is not None:
         msg += " " + say("undo_room_nearest" if back.outcome == "nearest" else "room_stopped_beside", lang,
                          obj=run.args["object"], other=back.in_the_way, how=shift_text(back.first, back.to, lang))
     after = say("next_correction" if run.phase == "window" else "next_done", lang)    # what to do now
     return s._turn(text, lang, msg, intent=m, changes=tuple(changes), steps=tuple(steps),
                    room=back.to_json() if back is not None else None, next=after if changes else None)
+
+
+def _world_stays(run, ev) -> bool:
+    """Undoing `ev` takes back what was learned from a motion the window no longer holds: an OK (the
+    object let go, the arm moved away) or a move of the held object, after the window closed. Undo
+    never moves the arm then — it may be reaching for nothing, or for what the operator took (give):
+    the message says so, and `repeat` runs the task again with what is restored."""
+    return run.phase != "window" and ev.args_key == run.args_key and ev.kind in ("approval", "position")
 
 
 def _reverts_value(run, ev) -> bool:
