@@ -25,7 +25,7 @@ from fbcli.numerals import number
 from fbcli.params import Update, convert, model_from_dict
 from fbcli.report.progress import progress_lines
 from fbcli.stepwise import Move, Steps
-from fbcli.turn import ParamChange, Turn
+from fbcli.turn import TABLE_KEEP, ParamChange, Turn
 
 HELP_EN = (
     "Commands:    put the screwdriver at the other end of the table · pick up the hammer · "
@@ -341,12 +341,24 @@ def _history(s, text: str, m: Meta, lang: str) -> Turn:
     return s._turn(text, lang, head, intent=m, table=table, lines=lines)
 
 
-def event_row(e, lang: str = "en") -> tuple[str, ...]:
-    """One row of `show history`: when, task, object/place, parameter, event, value before → after,
-    what was said — in `lang`."""
+def _when(t: float | None, now: float) -> str:
+    """When an event was, for a history row: its time of day today ("07:36"), else with its date
+    ("12-16 18:02", one unit in the table: TABLE_KEEP)."""
+    if not t:
+        return "—"
+    at = time.localtime(t)
+    if time.strftime("%Y-%m-%d", at) == time.strftime("%Y-%m-%d", time.localtime(now)):
+        return time.strftime("%H:%M", at)
+    return time.strftime("%m-%d" + TABLE_KEEP + "%H:%M", at)
+
+
+def event_row(e, lang: str = "en", now: float | None = None) -> tuple[str, ...]:
+    """One row of `show history`: when (`now`: the time it is, for "today"), task, object/place,
+    parameter, event, value before → after, what was said — in `lang`."""
+    now = time.time() if now is None else now
     vb = "—" if e.value_before is None else number(e.value_before, ".3f", lang)
     va = "—" if e.value_after is None else number(e.value_after, ".3f", lang)
-    when = time.strftime("%m-%d %H:%M", time.localtime(e.time)) if e.time else "—"
+    when = _when(e.time, now)
     args = _args(e.args_key)
     es = lang == "es"
 
@@ -355,8 +367,9 @@ def event_row(e, lang: str = "en") -> tuple[str, ...]:
     where = name(OBJECTS_ES, args.get("object"))
     if args.get("place"):
         where += "→" + name(PLACES_ES, args["place"])
-    if args.get("region"):
-        where += " (" + (name(REGIONS_ES, args["region"]) if es else args["region"].replace("_", " ")) + ")"
+    if args.get("region"):              # the region wraps as one (TABLE_KEEP): "(far end)", not "(far" "end)"
+        region = name(REGIONS_ES, args["region"]) if es else args["region"].replace("_", " ")
+        where += " (" + region.replace(" ", TABLE_KEEP) + ")"
     task = TASKS_ES.get(e.task, e.task) if es else e.task
     return (when, task, where or "—", param_label(e.param, lang) if e.param else "", event_word(e.kind, lang),
             f"{vb}→{va}", e.utterance or "")

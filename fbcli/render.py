@@ -9,6 +9,7 @@ how much, then what to do next. `show parameters` lists and plots every paramete
 from __future__ import annotations
 
 import os
+import textwrap
 import unicodedata
 from dataclasses import dataclass, replace
 
@@ -18,6 +19,7 @@ from fbcli.numerals import number, number_list, separator
 from fbcli.plots import Curve, plot
 from fbcli.sanitise import visible
 from fbcli.table_map import draw_map, legend
+from fbcli.turn import TABLE_KEEP
 from fbcli.wrap import fit, output_width, wrap
 
 PLOTS = ("all", "changed", "none")
@@ -305,7 +307,9 @@ def _turn_lines(turn, style: Style, scene) -> list[str]:
     out += step_lines(turn.steps, style, lang)
     if listing or turn.table:
         out += fit([turn.message], width)
-        out += table_lines(turn.table, width)
+        table = turn.table if not style.ascii else \
+            tuple(tuple(KEEP.join(to_ascii(p) for p in c.split(KEEP)) for c in r) for r in turn.table)
+        out += table_lines(table, width)          # laid out as shown: "->" is two columns
         if events != {"show"}:                  # under `show parameters` its note follows the rows
             out += fit(turn.lines, width)
     out += _changes(turn, changes, style, scene, lang)
@@ -317,35 +321,53 @@ def _turn_lines(turn, style: Style, scene) -> list[str]:
     return out
 
 
+KEEP = TABLE_KEEP    # a table cell's unbreakable space (fbcli/turn.py)
+SAID_MIN = 16        # the last column (free text: what was said) narrows first, to this many columns
+
+
 def table_lines(rows, width: int, indent: int = 2, gap: int = 2) -> list[str]:
-    """A table (header row first) in `width` columns: the widest column but the last shrinks
-    first (cut with '…'), then the last column wraps under itself."""
+    """A table (header row first) in `width` columns, no cell cut: the last column narrows first
+    (to SAID_MIN), then the column with the most room above its longest word, and the cells of a
+    narrowed column wrap inside it (between words; KEEP joins words that wrap as one); when even
+    that does not fit, each row becomes one record (table_records)."""
     if not rows:
         return []
     n = len(rows[0])
     widths = [max(len(r[i]) for r in rows) for i in range(n)]
-    last_min = min(widths[-1], 16)
-    while indent + sum(widths[:-1]) + gap * (n - 1) + last_min > width:
-        i = max(range(n - 1), key=lambda k: widths[k])
-        floor = 5
-        if widths[i] <= floor:
-            break
-        widths[i] -= 1
-    start = indent + sum(widths[:-1]) + gap * (n - 1)
-    below = width - start < last_min             # no room beside: the last column under its row
-    room = width - indent - 2 if below else width - start
+    floor = [max([len(w) for r in rows for w in r[i].split(" ")] + [1]) for i in range(n)]
+
+    def total() -> int:
+        return indent + sum(widths) + gap * (n - 1)
+    while total() > width and widths[-1] > max(floor[-1], SAID_MIN):
+        widths[-1] -= 1
+    while total() > width:
+        free = [i for i in range(n) if widths[i] > floor[i]]
+        if not free:
+            return table_records(rows, width, indent)
+        others = [i for i in free if i < n - 1]          # the last column's SAID_MIN kept while others can give
+        widths[max(others or free, key=lambda k: (widths[k] - floor[k], k))] -= 1
+    for i in range(n - 1):                             # a wrapped column as wide as its lines; the room
+        widths[i] = max(len(x) for r in rows for x in wrap_cell(r[i], widths[i]))     # left to the last
+    widths[-1] = max(widths[-1], min(max(len(r[-1]) for r in rows), width - total() + widths[-1]))
     out = []
     for r in rows:
-        cells = [c if len(c) <= w else c[:w - 1] + "…" for c, w in zip(r[:-1], widths[:-1])]
-        head = " " * indent + (" " * gap).join(c.ljust(w) for c, w in zip(cells, widths[:-1]))
-        tail = wrap(r[-1], room) if r[-1] else [""]
-        if below:
-            out.append(head.rstrip())
-            out.extend((" " * (indent + 2) + t.strip()).rstrip() for t in tail if t.strip())
-            continue
-        out.append((head + " " * gap + tail[0]).rstrip())
-        out.extend((" " * start + t.strip()).rstrip() for t in tail[1:])
+        cells = [wrap_cell(c, w) for c, w in zip(r, widths)]
+        for k in range(max(len(c) for c in cells)):
+            line = (" " * gap).join((c[k] if k < len(c) else "").ljust(w) for c, w in zip(cells, widths))
+            out.append((" " * indent + line).rstrip())
     return out
+
+
+def wrap_cell(text: str, width: int) -> list[str]:
+    """A table cell as lines of at most `width` characters, broken between words (not at KEEP)."""
+    lines = textwrap.wrap(text, width, break_long_words=True, break_on_hyphens=False) or [""]
+    return [ln.replace(KEEP, " ") for ln in lines]
+
+
+def table_records(rows, width: int, indent: int = 2) -> list[str]:
+    """A table too wide for `width` even with its cells wrapped: one record a row (the header first),
+    its non-empty cells joined by " · ", wrapped under itself."""
+    return fit([" " * indent + " · ".join(c for c in r if c).replace(KEEP, " ") for r in rows], width)
 
 
 def _changes(turn, changes, style: Style, scene, lang: str) -> list[str]:

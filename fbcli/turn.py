@@ -4,6 +4,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+#: in a Turn.table cell, a space its words wrap across as one ("(far end)"); laid out as a space
+TABLE_KEEP = "\xa0"
+
 
 @dataclass(frozen=True)
 class ParamChange:
@@ -56,7 +59,8 @@ class Turn:
     robot_state: dict[str, Any] | None = None   # {"object", "object_position", "force"}
     program_text: str | None = None             # printed with a new command
     lines: tuple[str, ...] = field(default=())  # extra text (help, show)
-    table: tuple[tuple[str, ...], ...] = ()     # a table to lay out to the width (header row first)
+    table: tuple[tuple[str, ...], ...] = ()     # a table to lay out to the width (header row first;
+                                                #   TABLE_KEEP: a space no line breaks at)
     quit: bool = False
     understood_as: dict[str, Any] | None = None  # {"text", "intent", "distance"}: a proposal pending
     voice: dict[str, Any] | None = None          # {"heard", "confidence", "outcome"} (voice front end)

@@ -120,7 +120,7 @@ def test_show_history_rows_are_spanish_in_a_spanish_session(session):
     assert t.message == "Historial:"
     head, *rows = t.table
     assert head[:3] == ("cuándo", "objeto/lugar", "parám.")
-    words = " ".join(" ".join(r) for r in rows)
+    words = " ".join(" ".join(r) for r in rows).replace("\xa0", " ")       # turn.TABLE_KEEP: one unit
     for es in ("destornillador→mesa (otro extremo)", "posición", "magnitud", "aprobación", "reiniciado"):
         assert es in words, es
     for en in ("screwdriver", "position", "accuracy", "approval", "reset ", "far end"):
