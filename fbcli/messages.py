@@ -159,6 +159,9 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "stopped": ("Stopped; nothing was learned from this run.", "Parado; no he aprendido nada de esta ejecución."),
     "stopped_kept": ("Stopped. What you taught during this run is kept ({what}); nothing else was learned.",
                      "Parado. Me quedo con lo que me enseñaste durante esta ejecución ({what}); no he aprendido nada más."),
+    "cancelled_by_stop": ("Cancelled by the stop that came after it: nothing moved, nothing was learned.",
+                          "Cancelado por la orden de parar que vino después: no se ha movido nada ni se ha "
+                          "aprendido nada."),
     "realtime_timing": ("at {at:.3f} s (simulated): fastest joint {before:.3f} {arrow} {after:.3f} rad/s",
                         "a los {at:.3f} s (simulados): articulación más rápida {before:.3f} {arrow} {after:.3f} rad/s"),
     "rt_idle": ("idle — say a command", "en reposo: di una orden"),

@@ -346,3 +346,33 @@ def test_the_piped_path_imports_no_prompt_toolkit():
     code = "import sys, fbcli.realtime, fbcli.realtime.piped; print('prompt_toolkit' in sys.modules)"
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert r.stdout.strip() == "False", r.stderr
+
+
+def test_stop_cancels_a_correction_that_waited_for_the_motion(make, base):
+    """A position correction said during the move to grasp waits for the motion to end; a stop
+    after it cancels it: the task is not run again, nothing is learned, the answers say so in order."""
+    starts = [t - base["t0"] for t, op, _, _ in base["log"] if op and op.startswith("MOVE grasp")]
+    a, b = starts[0], starts[-1]
+    corr_at, stop_at = round(a + (b - a) / 3, 3), round(a + 2 * (b - a) / 3, 3)
+    robot, s = make("cancel")
+    turns = run_json(robot, s, f"{COMMAND}\n@{corr_at} a little more to the left\n@{stop_at} stop\n")
+    cmd, corr, stop = turns
+    assert cmd["robot"]["steps"][-1]["op"].startswith("MOVE grasp")
+    assert cmd["robot"]["steps"][-1]["error"] == "stopped by the operator"
+    assert not corr["ok"] and corr["message"].startswith("Cancelled by the stop")
+    assert corr["robot"] is None and corr["parameters"] == {}
+    assert corr["realtime"]["at"] == stop["realtime"]["at"]
+    assert stop["ok"] and stop["message"].startswith("Stopped; nothing was learned")
+    assert s.db.history("ana") == [] and not robot.holding
+
+
+def test_stop_keeps_a_question_that_waited_and_lines_said_after_it(make, base):
+    robot, s = make("keep")
+    mid = base["mid"]
+    turns = run_json(robot, s, f"{COMMAND}\n@{mid} show parameters\n@{mid + 0.1} para\n"
+                               f"@{mid + 0.2} más despacio\n")
+    cmd, show, stop, slow = turns
+    assert show["ok"] and show["realtime"]["at"] > stop["realtime"]["at"]
+    assert stop["ok"] and stop["message"].startswith("Parado")
+    # said after the stop: not cancelled, handled as usual once the arm is still
+    assert not slow["message"].startswith("Cancelado") and slow["realtime"]["at"] >= stop["realtime"]["at"]

@@ -22,6 +22,7 @@ from fbcli.realtime.timeline import Line
 from fbcli.robot.motion import DT
 from fbcli.turn import Turn
 
+KEPT_AFTER_STOP = ("help", "show", "quit")   # meta actions a stop does not cancel (Live.cancel_waiting)
 AFTER_STEPS = 24          # joint velocities "after" are read this many steps (0.1 s) after a line
 
 
@@ -138,6 +139,7 @@ class Live:
         rec = self._record()
         if kind == "stop":
             turn = self.stop_turn(line.text, intent)
+            self.cancel_waiting(turn.lang, rec)
         elif isinstance(intent, ParseError):    # answered (not understood) without moving
             turn = self.session.not_understood(line.text, intent)
         else:                       # "now": the session re-times or re-targets through the robot
@@ -174,6 +176,26 @@ class Live:
         if not kept:
             return turn
         return replace(turn, message=say("stopped_kept", turn.lang, what="; ".join(kept)))
+
+    def cancel_waiting(self, lang: str, rec: _Record) -> None:
+        """A stop cancels what was said before it and waited for the motion to end: each such line
+        is answered "not done" (nothing moves, nothing is learned). Only a question (help, show)
+        and quit still wait: they neither move the arm nor teach it."""
+        keep: deque = deque()
+        for line in self.waiting:
+            try:
+                intent = self.session.parse(line.text)
+            except ParseError:
+                intent = None
+            if intent is not None and intent.kind == "meta" and intent.action in KEPT_AFTER_STOP:
+                keep.append(line)
+                continue
+            msg = say("cancelled_by_stop", lang)
+            run = getattr(self.session, "run", None)
+            turn = Turn(input=line.text, ok=False, message=msg, error=msg, lang=lang, intent=intent,
+                        task=run.task_json() if run is not None else None)
+            self._add(line, turn, _Record(rec.at, rec.before, rec.due))
+        self.waiting = keep
 
     def error_turn(self, line: Line) -> Turn:
         return self.session.refuse(line.text, *line.error)
