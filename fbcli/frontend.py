@@ -158,7 +158,7 @@ def run(args) -> int:
             from fbcli.modes import voice      # lazy: the voice extra (pocketsphinx), --voice only
             return voice.run(session, {**opts, "json": bool(args.json)})
         if args.json:
-            return json_mode.run(session, lines, sys.stdout)
+            return json_mode.run(session, lines, sys.stdout, strict=args.strict)
         return text.run(session, lines, sys.stdout, output_style(opts), strict=args.strict)
     finally:
         session.close()

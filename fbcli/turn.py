@@ -62,6 +62,7 @@ class Turn:
     voice: dict[str, Any] | None = None          # {"heard", "confidence", "outcome"} (voice front end)
     room: dict[str, Any] | None = None           # {"in_the_way", "outcome"[, "draws"]}: something lay at the place
     next: str | None = None                      # what the operator can do next, when the Session knows it
+    expanded: str | None = None                  # what an alias typed as `input` stood for ("?" -> "help")
 
     @property
     def asks(self) -> bool:
@@ -86,4 +87,6 @@ class Turn:
             out["voice"] = self.voice
         if self.room is not None:
             out["room"] = self.room
+        if self.expanded is not None:
+            out["expanded"] = self.expanded
         return out

@@ -204,3 +204,26 @@ def test_an_internal_failure_is_one_line_in_the_operators_language_never_a_trace
     monkeypatch.setenv("FBCLI_DEBUG", "1")
     safe_handle(Failing("en"), "hi")
     assert "Traceback" in capsys.readouterr().err
+
+
+def test_json_strict_stops_where_text_strict_stops(run_fbcli):
+    import json
+    for mode in ((), ("--json",)):
+        r = run_fbcli("--strict", *mode, input="blah\ngo home\n")
+        assert r.returncode == 1, (mode, r.stdout)
+        assert "go home" not in r.stdout and "rest pose" not in r.stdout
+    r = run_fbcli("--strict", "--json", input="blah\ngo home\n")
+    turns = [json.loads(line) for line in r.stdout.splitlines()]
+    assert [t["input"] for t in turns] == ["blah"] and not turns[0]["ok"]
+
+
+def test_json_input_is_as_typed_and_clear_is_answered_in_its_language(run_fbcli):
+    import json
+    r = run_fbcli("--json", "--strict", input="?\nclear\nlimpia\nhelp\n")
+    assert r.returncode == 0, r.stdout
+    q, clear, limpia, help_ = [json.loads(line) for line in r.stdout.splitlines()]
+    assert q["input"] == "?" and q["expanded"] == "help" and q["ok"] and q["intent"]["action"] == "help"
+    assert q["message"] == help_["message"] and "expanded" not in help_
+    assert clear["ok"] and clear["input"] == "clear" and "interactive prompt" in clear["message"]
+    assert limpia["ok"] and limpia["input"] == "limpia"
+    assert "interactivo" in limpia["message"] and "understand" not in limpia["message"]

@@ -376,3 +376,18 @@ def test_stop_keeps_a_question_that_waited_and_lines_said_after_it(make, base):
     assert stop["ok"] and stop["message"].startswith("Parado")
     # said after the stop: not cancelled, handled as usual once the arm is still
     assert not slow["message"].startswith("Cancelado") and slow["realtime"]["at"] >= stop["realtime"]["at"]
+
+
+def test_interactive_realtime_prompt_clears_the_screen_and_says_nothing(make):
+    from prompt_toolkit.input import create_pipe_input
+    from prompt_toolkit.output import DummyOutput
+
+    from fbcli.realtime import prompt
+
+    robot, s = make("clear")
+    shown: list[str] = []
+    with create_pipe_input() as inp:
+        inp.send_text("clear\nquit\n")
+        assert prompt.run(s, robot, {}, input=inp, output=DummyOutput(), write=shown.append) == 0
+    text = "\n".join(shown[1:])          # after the banner
+    assert "clear" not in text and "understand" not in text and text.strip() == "Bye."

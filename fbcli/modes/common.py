@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import os
 import traceback
+from dataclasses import replace
 from typing import IO, Callable, Iterable, Iterator
 
 from fbcli.messages import say
@@ -46,6 +47,25 @@ def clear_lang(text: str) -> str | None:
     return CLEAR_WORDS.get(text.strip().lower())
 
 
+def clear_turn(session, line: str) -> Turn | None:
+    """The answer to a clear-the-screen word off the interactive prompt, where there is no screen
+    to clear: ok, saying so in the word's language (or --lang); None for any other line."""
+    if not is_clear(line):
+        return None
+    language = getattr(session, "language", None)
+    lang = language("es" if clear_lang(line) == "es" else None) if callable(language) else "en"
+    return Turn(input=line, ok=True, message=say("clear_piped", lang), lang=lang)
+
+
+def as_typed(turn: Turn, line: str) -> Turn:
+    """`turn` with `input` as the user typed `line`; an alias ("?") keeps what it stood for in
+    `expanded` ("help")."""
+    expanded = alias(line)
+    if turn.input == line and expanded == line:
+        return turn
+    return replace(turn, input=line, expanded=expanded if expanded != line else turn.expanded)
+
+
 def safe_handle(session, line: str, intent=None, *, parsed=None) -> Turn:
     """session.handle(line) — session.act(intent, line) when the front end has decided to act on
     `intent` (parsed from `line`); session.handle(line, parsed) when it has only parsed the line
@@ -53,16 +73,16 @@ def safe_handle(session, line: str, intent=None, *, parsed=None) -> Turn:
     with a last net: an internal failure becomes an error turn, not a traceback."""
     lang = _lang(session)
     if intent is not None:
-        return _safely(line, lambda: session.act(intent, line), lang)
+        return as_typed(_safely(line, lambda: session.act(intent, line), lang), line)
     if parsed is None:                  # handle(text) alone: what every session-like object takes
-        return _safely(line, lambda: session.handle(alias(line)), lang)
-    return _safely(line, lambda: session.handle(alias(line), parsed), lang)
+        return as_typed(_safely(line, lambda: session.handle(alias(line)), lang), line)
+    return as_typed(_safely(line, lambda: session.handle(alias(line), parsed), lang), line)
 
 
 def safe_advance(session, line: str, between: Callable[[], None]) -> Turn:
     """safe_handle(session, line) with the front end driving the motion: session.begin(line)
     advanced one simulated step at a time, `between()` called after each (fbcli/stepwise.py)."""
-    return _safely(line, lambda: session.begin(alias(line)).run(between), _lang(session))
+    return as_typed(_safely(line, lambda: session.begin(alias(line)).run(between), _lang(session)), line)
 
 
 def _lang(session) -> str:

@@ -17,7 +17,7 @@ from typing import Callable
 
 from fbcli.errors import ParseError
 from fbcli.messages import say
-from fbcli.modes.common import safe_advance, safe_handle
+from fbcli.modes.common import clear_turn, safe_advance, safe_handle
 from fbcli.realtime.timeline import Line
 from fbcli.robot.motion import DT
 from fbcli.turn import Turn
@@ -129,8 +129,9 @@ class Live:
         if not ctl.in_flight or ctl.halt_requested:
             self.waiting.append(line)
             return
-        if line.error is not None:
-            self._add(line, self.error_turn(line), self._record())
+        if line.error is not None or clear_turn(self.session, line.text) is not None:
+            self._add(line, self.error_turn(line) if line.error else clear_turn(self.session, line.text),
+                      self._record())
             return
         kind, intent = self.classify(line.text)
         if kind == "wait":
@@ -205,6 +206,9 @@ class Live:
         """A line handled as usual (the arm is idle): its Turn, timed if the line was."""
         if line.error is not None:
             return self._done(line, self.error_turn(line), self._record())
+        cleared = clear_turn(self.session, line.text)
+        if cleared is not None:
+            return self._done(line, cleared, self._record())
         rec = self._record()
         turn = safe_advance(self.session, line.text, between=self.apply_queued)
         return self._done(line, turn, rec)

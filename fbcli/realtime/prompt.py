@@ -21,7 +21,7 @@ from collections import deque
 from typing import Callable
 
 from fbcli.messages import operator_lang, say, step_gloss
-from fbcli.modes.common import internal_error, turn_lines
+from fbcli.modes.common import internal_error, is_clear, turn_lines
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line
 from fbcli.render import Style, echo
@@ -182,6 +182,7 @@ class PromptThread(threading.Thread):
         # lazy: prompt_toolkit (and the REPL's completer, which needs it) only on a terminal
         from prompt_toolkit import PromptSession
         from prompt_toolkit.application import create_app_session
+        from prompt_toolkit.shortcuts import clear as clear_screen
 
         from fbcli.repl import GrammarCompleter
 
@@ -204,7 +205,9 @@ class PromptThread(threading.Thread):
                     continue
                 except EOFError:
                     break
-                if text.strip():
+                if is_clear(text):                  # a terminal: the screen is cleared, nothing said
+                    clear_screen()
+                elif text.strip():
                     self.worker.say(text.strip())
 
 
