@@ -1,7 +1,7 @@
 """A bare "back" (Parser.while_correcting): while a task's correction window is open it is the
 direction, away from the operator like "further back" and «atrás» (docs/language.md); "go back",
-"back home" and a bare "back" with no window open go home. "back a bit", "back 2 cm", «atrás» alone
-and «atrás un poco» are corrections in the grammar."""
+"back home" and a bare "back" with no window open go home. "back a bit", "back 2 cm" and «atrás»
+alone are corrections in the grammar."""
 from __future__ import annotations
 
 import numpy as np
@@ -33,12 +33,21 @@ def _is_farther(intent_json, level=None):
 
 
 @pytest.mark.parametrize("text, level, lang", [("back a bit", 2, "en"), ("back 2 cm", 3, "en"), ("back a lot", 4, "en"),
-                                               ("atrás", 3, "es"), ("atrás un poco", 2, "es"),
-                                               ("un poco atrás", 2, "es"), ("más atrás", 3, "es"),
+                                               ("atrás", 3, "es"), ("más atrás", 3, "es"), ("2 cm atrás", 3, "es"),
                                                ("further back", 3, "en"), ("move it back", 3, "en")])
 def test_back_with_a_hedge_or_amount_and_atras_alone_are_corrections(parser, text, level, lang):
     intent = parser.parse(text)
     assert _is_farther(intent.to_json(), level) and intent.lang == lang
+
+
+@pytest.mark.parametrize("text", ["atrás un poco", "un poco atrás"])
+def test_atras_with_a_hedge_is_asked_as_the_grammars_sentence(parser, text):
+    """Not read exactly: «pa'trá' un poco» (a variety's «atrás un poco») is toward the operator for
+    one writer of fourteen (docs/language.md), so the hedged forms stay asked, farther."""
+    with pytest.raises(Exception) as e:
+        parser.parse(text)
+    assert e.value.candidate.text == "un poco más atrás" or e.value.candidate.text == "más atrás un poco"
+    assert _is_farther(e.value.candidate.intent.to_json(), 2)
 
 
 @pytest.mark.parametrize("text", ["back", "go back", "back home", "go back home"])
