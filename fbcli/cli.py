@@ -100,15 +100,18 @@ def rate_arg(lang: str = "en"):
     return check
 
 
-def _session_options(p: Parser, *, on_a_subcommand: bool = False) -> None:
-    """The options of a session. `on_a_subcommand` (fbcli repl): only those of the interactive
-    prompt, and none set unless given there (what was given before the subcommand stays)."""
+NOT_INTERACTIVE = ("--json", "--strict", "--voice", "--realtime", "--rate", "--command")
+NOT_TYPED = ("--voice", "--realtime", "--rate", "--command")       # `do` says typed lines, as -c
+
+
+def _session_options(p: Parser, *, on_a_subcommand: bool = False, leave_out: tuple = NOT_INTERACTIVE) -> None:
+    """The options of a session. `on_a_subcommand` (fbcli repl, do): all but those in `leave_out`,
+    and none set unless given there (what was given before the subcommand stays)."""
     t, lang = p.t, p.lang
-    not_interactive = ("--json", "--strict", "--voice", "--realtime", "--rate", "--command")
 
     def add(*names, **kw):
         if on_a_subcommand:
-            if any(n in not_interactive for n in names):
+            if any(n in leave_out for n in names):
                 return
             kw["default"] = argparse.SUPPRESS
         p.add_argument(*names, **kw)
@@ -235,6 +238,7 @@ def build_parser(lang: str = "en") -> Parser:
                                       "y termina."))
     dp.add_argument("utterances", nargs="+", type=as_text, metavar=t("utterances", "frases"), help=t("utterances, e.g. 'put the cube on the shelf' OK",
                                                     "frases, p. ej. \"pon el cubo en la estantería\" vale"))
+    _session_options(dp, on_a_subcommand=True, leave_out=NOT_TYPED)     # `fbcli do "…" --db x` as `fbcli --db x do "…"`
 
     ep = sub.add_parser("export", help=t("JSON of a user's learned parameters and events",
                                          "JSON de los parámetros aprendidos y los eventos de un usuario"),

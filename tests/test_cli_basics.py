@@ -92,6 +92,25 @@ def test_fbcli_repl_is_the_prompt_with_its_own_help_and_the_session_options(run_
     assert "fbcli repl --help" in run_fbcli("--help").stdout
 
 
+def test_fbcli_do_takes_the_session_options_after_it_as_fbcli_does_before_it(run_fbcli, tmp_path):
+    """`fbcli do "put the cube in the box" --db x.sqlite3` was a usage error ("unrecognized
+    arguments"): a newcomer puts options after the subcommand, as `fbcli repl` and `report` take them."""
+    from fbcli.cli import build_parser
+    a = build_parser().parse_args(["--seed", "2", "do", "put the cube in the box", "OK", "--json", "--user", "ana"])
+    assert (a.command, a.utterances, a.seed, a.json, a.user) == ("do", ["put the cube in the box", "OK"], 2, True, "ana")
+    db = str(tmp_path / "x.sqlite3")
+    after = run_fbcli("do", "put the cube in the box", "--db", db, "--seed", "1", "--plots", "none", "--user", "ana")
+    before = run_fbcli("--db", str(tmp_path / "y.sqlite3"), "--seed", "1", "--plots", "none", "--user", "ana",
+                       "do", "put the cube in the box")
+    assert after.returncode == 0, after.stderr
+    assert after.stdout == before.stdout and "Holding the cube in the box" in after.stdout
+    assert (tmp_path / "x.sqlite3").exists()
+    r = run_fbcli("do", "hola", "--json", "--strict", "--lang", "es")
+    assert r.returncode == 1 and '"ok": false' in r.stdout and "No entendí «hola»" in r.stdout
+    r = run_fbcli("do", "hi", "--realtime")                   # typed lines only, as -c
+    assert r.returncode == 2 and "unrecognized arguments: --realtime" in r.stderr
+
+
 HELP_SCREENS = (("--help",), ("repl", "--help"), ("parse", "--help"), ("do", "--help"), ("export", "--help"),
                 ("import", "--help"), ("report", "--help"), ("db", "--help"), ("db", "check", "--help"),
                 ("db", "rename-user", "--help"), ("listen", "--help"))
