@@ -61,6 +61,10 @@ MESSAGES: dict[str, tuple[str, str]] = {
                 "for example 'put the cube in the middle of the table'.",
                 "Todavía no hay ninguna tarea que corregir: pídeme algo primero, "
                 "por ejemplo «coloca el cubo en el centro de la mesa»."),
+    "no_task_reset": ("There is no task in hand to reset — reset forgets what you taught me for the last "
+                      "command; 'reset all' forgets everything you taught me.",
+                      "No hay ninguna tarea en curso que reiniciar: «reinicia» olvida lo que me enseñaste para la "
+                      "última orden; «reinicia todo» olvida todo lo que me enseñaste."),
     "reverse_alone": ("The other way from what? No correction to turn round yet: tell me the direction, "
                       "for example 'a little more to the left'.",
                       "¿Al revés de qué? Aún no hay ninguna corrección que invertir: dime la dirección, "

@@ -52,7 +52,7 @@ def act(s, text: str, m: Meta, lang: str) -> Steps:
     if m.action not in ACTIONS:
         raise DialogueError(f"unknown action {m.action}", f"acción desconocida {m.action}")
     if m.action in NEED_TASK and s.run is None and m.arg != "all":
-        return s._turn(text, lang, say("no_task", lang), ok=False, intent=m)
+        return s._turn(text, lang, say(NEED_TASK[m.action], lang), ok=False, intent=m)
     if m.action in MOVES:
         return (yield from MOVES[m.action](s, text, m, lang))
     return SAYS[m.action](s, text, m, lang)
@@ -383,4 +383,4 @@ MOVES: dict[str, Callable[..., Steps]] = {             # a Session path: yields 
     "quit": quit_, "repeat": repeat, "stop": stop, "set_user": set_user, "undo": undo,
 }
 ACTIONS: dict[str, Callable] = {**SAYS, **MOVES}       # every action by name
-NEED_TASK = ("reset",)                   # `reset all` and undo need none
+NEED_TASK = {"reset": "no_task_reset"}   # what each says with no task in hand (`reset all`, undo need none)

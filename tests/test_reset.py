@@ -178,3 +178,13 @@ def test_reset_and_reset_all_in_both_languages(text, arg):
     from fbcli.language import Parser
     intent = Parser().parse(text)
     assert (intent.kind, intent.action, intent.arg) == ("meta", "reset", arg)
+
+
+def test_reset_with_no_task_in_hand_says_what_reset_does_not_that_there_is_nothing_to_correct(make_session):
+    """It said "There is no task to correct yet": reset is no correction, and `reset all` needs no task."""
+    s = make_session()
+    t = s.handle("reset")
+    assert not t.ok and "correct" not in t.message and "'reset all' forgets everything" in t.message
+    t = s.handle("reinicia")
+    assert not t.ok and "corregir" not in t.message and "«reinicia todo» olvida todo" in t.message
+    assert s.db.history("ana", None, limit=10) == []
