@@ -251,6 +251,8 @@ def build_parser(lang: str = "en") -> Parser:
     ep.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
     ep.add_argument("-o", "--output", default="-", type=name_arg("output", lang), metavar=t("OUTPUT", "SALIDA"),
                     help=t("file to write (default: stdout)", "archivo que escribir (por defecto: la salida)"))
+    ep.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
+                    help=t("language of its messages", "idioma de sus mensajes"))
 
     ip = sub.add_parser("import", help=t("read back a file written by export", "lee un archivo escrito por export"),
                         description=t("Merge a file written by `fbcli export` into the task database.",
@@ -258,6 +260,8 @@ def build_parser(lang: str = "en") -> Parser:
     ip.add_argument("file", type=name_arg("file", lang), metavar=t("file", "archivo"),
                     help=t("the JSON file written by export", "el archivo JSON escrito por export"))
     ip.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
+    ip.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
+                    help=t("language of its messages", "idioma de sus mensajes"))
 
     rp = sub.add_parser("report", help=t("learning curves: corrections and dispersion per execution, per user and task",
                                          "curvas de aprendizaje: correcciones y dispersión por ejecución, por "

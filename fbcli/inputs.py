@@ -6,6 +6,7 @@ hang fbcli.
 """
 from __future__ import annotations
 
+import errno
 import os
 import stat
 
@@ -16,6 +17,21 @@ class Refused(ValueError):
     def __init__(self, en: str, es: str):
         super().__init__(en)
         self.en, self.es = en, es
+
+
+#: what the usual reasons a file cannot be read or written are called in Spanish (the OS says them in English)
+OS_REASONS_ES = {errno.ENOENT: "no existe", errno.EACCES: "no hay permiso", errno.EPERM: "no está permitido",
+                 errno.EISDIR: "es un directorio", errno.ENOTDIR: "una parte de la ruta no es un directorio",
+                 errno.ELOOP: "demasiados enlaces simbólicos", errno.ENAMETOOLONG: "el nombre es demasiado largo",
+                 errno.EROFS: "el sistema de archivos es de solo lectura", errno.ENOSPC: "no queda espacio en el disco",
+                 errno.EDQUOT: "se ha superado la cuota de disco", errno.EBUSY: "está ocupado"}
+
+
+def os_reason(exc: OSError) -> tuple[str, str]:
+    """Why `exc` could not read or write a file, in English and Spanish (the OS's words, marked as
+    English, when the reason is not a usual one)."""
+    en = exc.strerror or str(exc)
+    return en, OS_REASONS_ES.get(exc.errno, f"{en} (en inglés)")
 
 
 def _size(n: int) -> str:

@@ -7,6 +7,7 @@ from pathlib import Path
 import platformdirs
 
 from fbcli.errors import TaskDBError
+from fbcli.inputs import os_reason
 from fbcli.private import private_dir
 
 FILE_NAME = "taskdb.sqlite3"
@@ -34,8 +35,9 @@ def default_db_path(create: bool = True) -> str:
         try:
             private_dir(d)
         except OSError as exc:
-            raise TaskDBError(f"Cannot create the data directory {d}: {exc.strerror}. "
+            en, es = os_reason(exc)
+            raise TaskDBError(f"Cannot create the data directory {d}: {en}. "
                               "Set FBCLI_DB or pass --db to use another file.",
-                              f"No se puede crear el directorio de datos {d}: {exc.strerror}. "
+                              f"No se puede crear el directorio de datos {d}: {es}. "
                               "Define FBCLI_DB o usa --db para usar otro archivo.") from None
     return str(d / FILE_NAME)

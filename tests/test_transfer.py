@@ -221,8 +221,8 @@ def test_a_file_that_cannot_be_read_is_said_in_spanish_too(run_fbcli, tmp_path):
     r = run_fbcli("--lang", "es", "import", str(tmp_path / "nowhere.json"))
     assert r.returncode == 2 and "no existe; no se ha cambiado nada." in r.stderr, r.stderr
     assert "No such file" not in r.stderr and "Traceback" not in r.stderr
-    from fbcli.transfer import _os_reason
-    assert _os_reason(OSError(5, "Input/output error")) == ("Input/output error", "Input/output error (en inglés)")
+    from fbcli.inputs import os_reason
+    assert os_reason(OSError(5, "Input/output error")) == ("Input/output error", "Input/output error (en inglés)")
 
 
 def test_an_unknown_user_is_named_as_fbcli_names_outside_text(run_fbcli):
@@ -233,3 +233,25 @@ def test_an_unknown_user_is_named_as_fbcli_names_outside_text(run_fbcli):
     assert r.returncode == 2 and "There is no user 'O'Brien<U+202E>' in this task database." in r.stderr, r.stderr
     r = run_fbcli("--lang", "es", "db", "rename-user", "a\x1b[2Jb", "c")
     assert r.returncode == 2 and "No hay ningún usuario «a^[[2Jb»" in r.stderr, r.stderr
+
+
+def test_a_file_that_cannot_be_written_is_said_in_spanish_and_counts_agree(run_fbcli, tmp_path):
+    """`report --html` / `export -o` into a missing directory or onto a directory said the OS's English
+    (and "it is not a regular file") inside a Spanish sentence; «Informe (1 ejecuciones)» did not agree;
+    export and import took no --lang after them, as report does."""
+    assert run_fbcli("--user", "ana", "-c", "put the cube in the box", "-c", "a little more to the left").returncode == 0
+    (tmp_path / "adir").mkdir()
+    r = run_fbcli("report", "--html", str(tmp_path / "nowhere" / "r.html"), "--lang", "es")
+    assert r.returncode == 2 and r.stderr.endswith("r.html: no existe.\n") and "No such" not in r.stderr
+    r = run_fbcli("report", "--html", str(tmp_path / "adir"), "--lang", "es")
+    assert r.returncode == 2 and "no es un archivo normal (fbcli solo reemplaza archivos normales)" in r.stderr
+    r = run_fbcli("report", "--html", str(tmp_path / "r.html"), "--lang", "es")
+    assert r.returncode == 0 and r.stderr.startswith("Informe (1 ejecución) escrito en ")
+    r = run_fbcli("report", "--html", str(tmp_path / "r.html"))
+    assert r.returncode == 0 and r.stderr.startswith("Report (1 execution) written to ")
+    r = run_fbcli("export", "--user", "ana", "-o", str(tmp_path / "nowhere" / "a.json"), "--lang", "es")
+    assert r.returncode == 2 and "a.json: no existe." in r.stderr
+    r = run_fbcli("import", str(tmp_path / "adir"), "--lang", "es")
+    assert r.returncode == 2 and "adir: es un directorio; no se ha cambiado nada." in r.stderr, r.stderr
+    r = run_fbcli("--lang", "es", "--config", str(tmp_path / "adir"), "-c", "ayuda")
+    assert "adir: es un directorio; uso los valores por defecto" in r.stderr, r.stderr

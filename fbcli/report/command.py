@@ -9,6 +9,7 @@ from typing import Any
 
 from fbcli.config import database
 from fbcli.errors import FbcliError, TaskDBError
+from fbcli.messages import count
 from fbcli.migration_notes import say_migration_notes
 from fbcli.render import can_encode, to_ascii
 from fbcli.sanitise import visible
@@ -84,8 +85,9 @@ def run(args: Any) -> int:
         if args.html:
             _write(args.html, render_html(doc, lang=lang))
             n = len(doc["executions"])
-            print(f"Informe ({n} ejecuciones) escrito en {visible(args.html)}." if lang == "es"
-                  else f"Report ({n} executions) written to {visible(args.html)}.", file=sys.stderr)
+            runs = count(n, "execution", lang)
+            print(f"Informe ({runs}) escrito en {visible(args.html)}." if lang == "es"
+                  else f"Report ({runs}) written to {visible(args.html)}.", file=sys.stderr)
         if args.json:
             sys.stdout.write(json_text(finite_or_null(doc), indent=1) + "\n")
         elif not args.html:
