@@ -222,12 +222,14 @@ def limit_key(key: str, spec, value: float) -> str:
 def room_to_move(run: TaskRun, room, name: str, value: float) -> tuple[float, str] | None:
     """A position correction of `name` to `value` (normalised) through what lies at the place: None
     when its way is free (or `name` is not place.x / place.y), else (the farthest value it can take
-    on its way, beside the first thing in the way, and that thing)."""
+    on its way, beside the first thing in the way, and that thing). A thing whose room begins less
+    than MIN_MOVE short of the way's end, on a way of MIN_MOVE or more, is not what stops it: the
+    end (the place's edge, say, where the hammer's room begins on the table) is."""
     if name not in PLACE_XY or not all(n in run.values for n in PLACE_XY):
         return None
     start, end = _way(run, name, value)
     hit = room.in_the_way(start, end)
-    if hit is None:
+    if hit is None or (math.dist(hit[0], end) < MIN_MOVE <= math.dist(start, hit[0])):
         return None
     point, thing = hit
     return run.specs[name].from_world(point[PLACE_XY.index(name)]), thing

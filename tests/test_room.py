@@ -12,7 +12,7 @@ from fake_robot import FakeRobot
 from fbcli import planning
 from fbcli.dialogue import Session
 from fbcli.messages import shift_text
-from fbcli.params import model_from_dict, new_model
+from fbcli.params import ParamSpec, model_from_dict, new_model
 from fbcli.render import Style, render_turn
 from fbcli.robot import Robot, layout
 from fbcli.robot.room import CLEARANCE, Room, footprint, spec_box
@@ -302,6 +302,46 @@ def test_a_correction_into_another_tool_stops_beside_it(session):
     assert len(session.db.history("ana", None, limit=100)) == events
     es = session.handle("un poco más a la izquierda")
     assert not es.ok and "el destornillador está en medio" in es.message
+
+
+@BOTH
+@pytest.mark.parametrize("lang, command, correction, edge, hammer", [
+    ("en", "put the cube in the middle of the table", "1 m to the left",
+     "That is the edge of the table: I stopped there.", "hammer"),
+    ("es", "pon el cubo en el centro de la mesa", "99999999999999999999999 cm a la izquierda",
+     "Ese es el borde de la mesa: me he detenido ahí.", "martillo")])
+def test_a_correction_stopped_by_the_places_edge_names_the_edge_not_a_tool_beyond_it(
+        session, lang, command, correction, edge, hammer):
+    """The table's left edge (-0.10 m) is where the hammer's room begins (its head ends 5 cm short
+    of it, plus the open fingers and the clearance): a correction to the edge was told as stopped
+    beside the hammer. The edge stopped it; the hammer is only named when it stops the object short."""
+    assert session.handle(command).ok
+    t = session.handle(correction)
+    assert t.ok, t.message
+    assert t.message.endswith(edge) and hammer not in t.message
+    assert t.to_json().get("room") is None
+    x = t.to_json()["parameters"]["place.x"]
+    assert x["world"] == pytest.approx(layout.PLACES["table"].x[0])
+    assert session.robot.object_position("cube")[0] == pytest.approx(-0.10, abs=0.005)
+    assert _boxes_apart(session.robot, "cube", "hammer") > 0.0
+
+
+def test_a_thing_whose_room_begins_within_a_millimetre_of_the_ways_end_does_not_stop_it():
+    """The end of the way, not a thing whose room begins less than MIN_MOVE short of it, is the
+    limit of a move; a thing stops a move short by more, or one that starts beside it."""
+    room = Room.around("table", ((-0.05, 0.05), (-0.05, 0.05)), [("hammer", ((-0.25, -0.15), (-0.1, 0.1)))])
+    assert room.blocked[0][1][0][1] == pytest.approx(-0.09)
+    run = planning.TaskRun("store", {"object": "cube", "place": "table"}, "k", None, "", {}, {})
+    for name, lo, hi in (("place.x", -0.10, 0.40), ("place.y", -0.15, 0.10)):
+        run.specs[name] = ParamSpec(name=name, world_lo=lo, world_hi=hi, unit="m")
+    x = run.specs["place.x"]
+    run.values.update({"place.x": 0.5, "place.y": 0.5})                  # at (0.15, -0.025) m
+    assert planning.room_to_move(run, room, "place.x", x.from_world(-0.09 - 0.0005)) is None
+    stop, thing = planning.room_to_move(run, room, "place.x", x.from_world(-0.09 - 0.0015))
+    assert thing == "hammer" and x.to_world(stop) == pytest.approx(-0.09, abs=1e-5)
+    run.values["place.x"] = stop                                       # beside it: a tiny move into it
+    stop, thing = planning.room_to_move(run, room, "place.x", x.from_world(-0.09 - 0.0005))
+    assert thing == "hammer" and x.to_world(stop) == pytest.approx(-0.09, abs=1e-5)
 
 
 def test_the_room_is_told_in_spanish(session):
