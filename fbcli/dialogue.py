@@ -277,11 +277,19 @@ class Session:
         held = self.run.args.get("object") if self.run is not None and self.run.phase == "window" else None
         tdef = self.library.task(cmd.task)
         args = planning.task_args(cmd, tdef.place)
-        for obj in Program.parse(tdef.program_text).grasped(args):
-            self.robot.check_grasp(obj)         # refused before what is held is let go (RobotError)
-        prev_steps = yield from self._close_window()
+        program = Program.parse(tdef.program_text)
+        in_hand = self._robot.held if self._robot is not None else None
+        kept = in_hand is not None and program.carried(in_hand, args) is not None   # carried on (robot.start)
+        for obj in program.grasped(args):
+            if not (kept and obj == in_hand):
+                self.robot.check_grasp(obj)     # refused before what is held is let go (RobotError)
+        if kept and self.run is not None:
+            self.run.phase = "done"             # its window closes; the object stays in the gripper
+        prev_steps = [] if kept else (yield from self._close_window())
         # the new command let go of what was held: every answer says so, a refusal too
         let_go = say("finished_prev", lang, obj=held) + " " if prev_steps and held not in (None, "button") else ""
+        let_go += say("kept_hold", lang, obj=in_hand) + " " if kept else ""
+        put_back = None if kept or self._robot is None else self._robot.held    # robot.start puts it back
         run = self._plan(cmd.task, tdef, args)
         placement = self._free_place(run)
         if placement is not None and placement.outcome == "no_room":
@@ -308,6 +316,8 @@ class Session:
             if not let_go:
                 raise
             return self._turn(text, lang, let_go + e.message(lang), ok=False, intent=cmd, steps=tuple(prev_steps))
+        if put_back is not None and self.robot.held != put_back:
+            let_go += say("put_back", lang, obj=put_back) + " "
         failed = [s for s in steps if not s.ok]
         force = max((s.force for s in steps if s.force is not None), default=None)
         if failed:

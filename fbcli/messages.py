@@ -56,6 +56,10 @@ MESSAGES: dict[str, tuple[str, str]] = {
                          "Bien. No hay nada pendiente de aprobar."),
     "finished_prev": ("(Let go of the {obj} without learning from it.)",
                       "(He soltado {obj_es} sin aprender nada.)"),
+    "kept_hold": ("(I was holding the {obj} already, so I kept hold of {obj_it}.)",
+                  "(Ya tenía {obj_es} en la mano, así que no {obj_lo} he soltado.)"),
+    "put_back": ("(Put the {obj} back where I picked {obj_it} up.)",
+                 "(He dejado {obj_es} donde {obj_lo} cogí.)"),
     "no_task": ("There is no task to correct yet — ask me to do something first, "
                 "for example 'put the cube in the middle of the table'.",
                 "Todavía no hay ninguna tarea que corregir: pídeme algo primero, "

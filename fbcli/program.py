@@ -186,6 +186,19 @@ class Program:
         return tuple(str(task_args.get(s.target_args[0], s.target_args[0]))
                      for s in self.steps if s.target is Target.GRASP)
 
+    def carried(self, held: str, task_args: Mapping[str, Any]) -> "Program | None":
+        """The program for an arm that holds `held` already: without the steps that would take it
+        (its leading OPENs, MOVE grasp of `held`, CLOSE), so the object is carried on, never let
+        fall and grasped again; None when the program does not begin by taking `held`."""
+        i = 0
+        while i < len(self.steps) and self.steps[i].op is Op.OPEN:
+            i += 1
+        grasp, close = self.steps[i:i + 2] if i + 2 <= len(self.steps) else (None, None)
+        if grasp is None or grasp.target is not Target.GRASP or close.op is not Op.CLOSE \
+                or str(task_args.get(grasp.target_args[0], grasp.target_args[0])) != held:
+            return None
+        return Program(self.steps[i + 2:])
+
     def split(self) -> tuple[tuple[Instruction, ...], tuple[Instruction, ...]]:
         """The steps before WAIT and those after it (empty when there is no WAIT)."""
         for i, s in enumerate(self.steps):

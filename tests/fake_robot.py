@@ -42,6 +42,7 @@ class FakeRobot:
         self._values: dict[str, float] = dict(DEFAULTS)
         self._after: tuple[Instruction, ...] = ()
         self._waiting = False
+        self._taken_at: dict[str, tuple[float, float, float]] = {}   # object -> the TCP that grasped it
 
     # -- RobotPort -------------------------------------------------------------
     @property
@@ -52,17 +53,28 @@ class FakeRobot:
     def holding(self) -> bool:
         return self._held is not None
 
+    @property
+    def held(self) -> str | None:
+        return self._held
+
     def start(self, program: Program, task_args: Mapping, values: Mapping[str, float]) -> list[StepResult]:
         merged = {**DEFAULTS, **{k: float(v) for k, v in values.items()}}
         _check_values(merged)
         args = dict(task_args)
+        carried = program.carried(self._held, args) if self._held is not None else None
+        program = carried or program
         for s in program.steps:
             if s.target is Target.GRASP:
                 self._position(str(args.get(s.target_args[0], s.target_args[0])))
             elif s.target is Target.PLACE:
                 self.check_place(args.get("place"), {n: merged[a] for n, a in zip(PLACE_PARAMS, s.target_args)
                                                      if isinstance(a, str) and a in merged})
-        results = self.finish() if self._waiting else []
+        if carried is not None:            # as Robot.start: held already, carried on
+            self._waiting, self._after, results = False, (), []
+        else:
+            results = self.finish() if self._waiting else []
+            if self._held is not None and not self._put_back(results):
+                return results
         self._program, self._args, self._values = program, args, merged
         before, self._after = program.split()
         if self._run(before, results) and any(s.op is Op.WAIT for s in program.steps):
@@ -141,6 +153,14 @@ class FakeRobot:
         self.closed = True
 
     # -- execution -------------------------------------------------------------
+    def _put_back(self, results: list[StepResult]) -> bool:
+        """As Robot._put_back: to the TCP that grasped the held object, let go, away."""
+        self._args, self._after = {"object": self._held}, ()
+        move, *rest = Program.parse("MOVE grasp(object) speed\nOPEN\nDEPART 0.10 speed").steps
+        results.append(self._result(move.to_text(), True,
+                                    self._travel(self._taken_at[self._held], self._num("speed"), True)))
+        return self._run(rest, results)
+
     def _run(self, steps, results: list[StepResult]) -> bool:
         for s in steps:
             if s.op is Op.WAIT:
@@ -171,7 +191,7 @@ class FakeRobot:
             ox, oy, oz = self._objects[obj]
             if math.dist(self._tcp, (ox, oy, oz - self._height(obj) / 2 + layout.GRASP_TCP_HEIGHT)) > 1e-6:
                 return self._result(text, False, dt, error=f"the gripper closed without holding the {obj}")
-            self._held = obj
+            self._held, self._taken_at[obj] = obj, self._tcp
             return self._result(text, True, dt)
         if s.op is Op.MOVE:
             return self._result(text, True, self._travel(self._target(s), self._num(s.arg("speed")), True))

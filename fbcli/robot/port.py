@@ -20,11 +20,16 @@ class RobotPort(Protocol):
         """In the feedback window: stopped at the program's WAIT."""
 
     @property
+    def held(self) -> str | None:
+        """The object in the gripper now, else None (a program that begins by taking it carries it on)."""
+
+    @property
     def control(self) -> Control:
         """In-flight control of the motion in progress (the Session reads `in_flight`)."""
 
     def start(self, program: Program, task_args: Mapping, values: Mapping[str, float]) -> list[StepResult]:
-        """Run `program` until its WAIT or its end (a pending feedback window is finished first)."""
+        """Run `program` until its WAIT or its end: the object held carried on when the program begins by
+        taking it, else a pending feedback window finished first and what is still held put back."""
 
     def finish(self) -> list[StepResult]:
         """The steps after WAIT (let go, move away); nothing when not waiting."""

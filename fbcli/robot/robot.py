@@ -41,7 +41,9 @@ WARM_DISTANCE = 0.10               # m: IK for a target this near the commanded 
 CLEAR_STEP = 0.01                  # m between the points of a move checked for clearance (coarse physics)
 ABOVE_CLEARANCE = 0.03             # fingertips this far above an item after MOVE above(item)
 ROOM_HEIGHT = 0.30                 # m above a place's surface: what lies this low there takes its room
+PUT_BACK_DROP = 0.003              # m above where it lay that a held tool is put back and let go
 _REGRASP = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE place(place.x, place.y, place.z) speed")
+_PUT_BACK = Program.parse("MOVE grasp(object) speed\nOPEN\nDEPART 0.10 speed")   # back to the grasp it was taken at
 
 _CARRIES = (Op.MOVE, Op.APPROACH, Op.DEPART, Op.HOME, Op.PRESS)   # what carries a held object
 
@@ -87,6 +89,7 @@ class Robot:
         self.motion.coarse = self._clear_move
         self._grip_offset = np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])   # TCP - held object's underside centre
         self._last_reachable: tuple | None = None  # the last check_place that passed (place, TCP, orn, q)
+        self._taken_at: dict[str, tuple] = {}      # object -> (its underside's centre, TCP orientation) when grasped
 
     # -- queries ---------------------------------------------------------------
     @property
@@ -98,6 +101,11 @@ class Robot:
     def holding(self) -> bool:
         """The task object is between both fingers, touching them (or fixed to them: grasp.py)."""
         return self.grasp.holding
+
+    @property
+    def held(self) -> str | None:
+        """The object in the gripper now (held as `holding` says), else None."""
+        return self.grasp.held if self.holding else None
 
     @property
     def friction_failures(self) -> int:
@@ -168,7 +176,10 @@ class Robot:
     # start, finish and move_held run at once; their *_steps twins are the same calls as
     # generators that pause between two control periods while a front end listens (steps.py)
     def start(self, program: Program, task_args: Mapping, values: Mapping[str, float]) -> list[StepResult]:
-        """Run `program` until its WAIT (or its end). A pending feedback window is finished first."""
+        """Run `program` until its WAIT (or its end). A program that begins by taking the object
+        held now carries it on (Program.carried: the window closes, nothing is let go); otherwise
+        a pending feedback window is finished first, and an object still held after it is put back
+        where it was grasped (MOVE grasp, OPEN, DEPART 0.10) before the program runs."""
         return at_once(self.start_steps(program, task_args, values))
 
     def finish(self) -> list[StepResult]:
@@ -186,8 +197,15 @@ class Robot:
         merged = {**DEFAULTS, **_floats(values)}
         self._check_values(merged)
         args = dict(task_args)
+        carried = program.carried(self.held, args) if self.held is not None else None
+        program = carried or program
         self._precheck(program, args, merged)
-        results = (yield from self._finish()) if self._waiting else []
+        if carried is not None:            # held already: the window closes, the object stays held
+            self._waiting, self._after_wait, results = False, (), []
+        else:
+            results = (yield from self._finish()) if self._waiting else []
+            if self.held is not None and not (yield from self._put_back(results)):
+                return results
         self._program, self._args, self._values = program, args, merged
         before, self._after_wait = program.split()
         has_wait = any(s.op is Op.WAIT for s in program.steps)
@@ -210,6 +228,29 @@ class Robot:
         results: list[StepResult] = []
         yield from self._run(self._after_wait, results)
         return results
+
+    def _put_back(self, results: list[StepResult]) -> Steps:
+        """Put the object held down where it was grasped (`_PUT_BACK`): moved from above to the
+        grasp it was taken at, PUT_BACK_DROP higher, let go, and away. False when a step failed."""
+        obj = self.grasp.held
+        bottom, orn = self._taken_at[obj]
+        self._args, self._after_wait = {"object": obj}, ()
+        move, *rest = _PUT_BACK.steps
+        tcp = tuple(float(v) for v in bottom + self._grip_offset + np.array([0.0, 0.0, PUT_BACK_DROP]))
+        t0 = self.motion.time
+        self.control.begin(move.to_text(), self._value("speed"), False)
+        try:
+            dt = yield from self.motion.move_from_above(tcp, self._value("speed"), orn, hop=True)
+            r = self._after_move(move.to_text(), dt)
+        except Halted as e:
+            yield from self._halted()
+            r = self._result(move.to_text(), False, self.motion.time - t0, error=e.message_en)
+        except RobotError as e:
+            r = self._result(move.to_text(), False, 0.0, error=e.message_en)
+        finally:
+            self.control.end()
+        results.append(r)
+        return r.ok and (yield from self._run(rest, results))
 
     def set_values(self, values: Mapping[str, float]) -> None:
         """Change speed / force (or other values) for the steps that follow."""
@@ -355,6 +396,7 @@ class Robot:
             self.grasp.take(obj, squeeze(obj, self._value(s.arg("force"))))
             tcp = np.array(m.tcp_pose()[:3])
             self._grip_offset = tcp - self._bottom(obj)
+            self._taken_at[obj] = (self._bottom(obj), m.orn)
             m.watch = self.grasp.watch
             return self._result(text, True, dt)
         if s.op is Op.MOVE:

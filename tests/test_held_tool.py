@@ -1,0 +1,153 @@
+"""A tool in the gripper is never let fall by the next command (Robot.start, Program.carried):
+a command that takes it again carries it on; any other one puts it back where it was picked up,
+and says so. On the real PyBullet arm, in both languages, and through `fbcli --json`."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from fake_robot import FakeRobot
+
+from fbcli.dialogue import Session
+from fbcli.robot import Program, Robot, layout
+from taskdb import TaskDB, load_library
+
+BOTH = pytest.mark.parametrize("session", ["fake", pytest.param("pybullet", marks=pytest.mark.physical)],
+                               indirect=True)
+PHYSICAL = pytest.mark.parametrize("session", [pytest.param("pybullet", marks=pytest.mark.physical)],
+                                   indirect=True)
+TAKE = ("OPEN", "MOVE grasp(object) speed", "CLOSE force")
+STORE = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE place(place.x, place.y, place.z) speed\n"
+                      "WAIT\nOPEN\nDEPART 0.10 speed")
+
+
+@pytest.fixture
+def session(tmp_path, request):
+    """A Session on the PyBullet arm (param "pybullet") or the kinematic one."""
+    robot = Robot(seed=0) if getattr(request, "param", "fake") == "pybullet" else FakeRobot()
+    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
+    yield Session(db=db, library=load_library(), rng=np.random.default_rng(2), robot_factory=lambda: robot,
+                  user="ana")
+    db.close()
+    robot.close()
+
+
+def _ops(turn) -> list[str]:
+    return [s.op for s in turn.steps]
+
+
+def _lowest(turn, obj_z0: float) -> float:
+    """The lowest the task object was seen during the turn's steps (its frame's z)."""
+    return min([s.object_position[2] for s in turn.steps if s.object_position is not None] + [obj_z0])
+
+
+# -- the program (pure) ------------------------------------------------------------------------
+def test_a_program_that_takes_the_held_object_is_carried_on_without_its_taking_steps():
+    carried = STORE.carried("hammer", {"object": "hammer"})
+    assert carried is not None and carried.to_text() == \
+        "MOVE place(place.x, place.y, place.z) speed\nWAIT\nOPEN\nDEPART 0.1 speed\n"
+    assert STORE.carried("cube", {"object": "hammer"}) is None          # it takes another object
+    assert Program.parse("MOVE above(button) speed\nPRESS force speed\nWAIT").carried("hammer", {}) is None
+    assert Program.parse("HOME speed").carried("hammer", {"object": "hammer"}) is None
+    assert Program.parse("MOVE grasp(object) speed\nWAIT").carried("hammer", {"object": "hammer"}) is None   # no CLOSE
+
+
+# -- carried on ----------------------------------------------------------------------------------
+@BOTH
+@pytest.mark.parametrize("pick, then, note, where", [
+    ("pick up the hammer", "put it on the shelf",
+     "(I was holding the hammer already, so I kept hold of it.) Holding the hammer on the shelf", "shelf"),
+    ("pick up the hammer", "give it to me",
+     "(I was holding the hammer already, so I kept hold of it.) Holding the hammer at the hand-over point", "operator"),
+    ("coge el martillo", "ponlo en la estantería",
+     "(Ya tenía el martillo en la mano, así que no lo he soltado.) Sostengo el martillo en la estantería", "shelf"),
+    ("coge el martillo", "dámelo",
+     "(Ya tenía el martillo en la mano, así que no lo he soltado.) Sostengo el martillo en el punto de entrega",
+     "operator")])
+def test_a_store_or_give_of_the_tool_held_carries_it_straight_there(session, pick, then, note, where):
+    """`pick up the hammer` held it 15 cm up; `put it on the shelf` began with OPEN: the hammer fell
+    onto the table (z 0.884 -> 0.734 m) and was grasped again, and nothing said it was let go."""
+    robot = session.robot
+    first = session.handle(pick)
+    assert first.ok and robot.held == "hammer"
+    held_z = robot.object_position("hammer")[2]
+    assert held_z > layout.TABLE_TOP + 0.14
+    t = session.handle(then)
+    assert t.ok, t.message
+    assert t.message.startswith(note)
+    assert not set(TAKE) & set(_ops(t))
+    assert _ops(t) == ["MOVE place(place.x, place.y, place.z) speed", "WAIT"]
+    assert _lowest(t, held_z) > layout.TABLE_TOP + 0.10           # never dropped to the table on the way
+    assert robot.waiting and robot.held == "hammer"
+    x, y, _ = robot.object_position("hammer")
+    (x0, x1), (y0, y1) = layout.PLACES[where].support
+    assert x0 <= x <= x1 and y0 <= y <= y1
+    ok = session.handle("OK" if pick.startswith("pick") else "vale")
+    assert ok.ok and [s.op for s in ok.steps] == ["OPEN", "DEPART 0.1 speed"] and robot.held is None
+
+
+@BOTH
+def test_a_store_window_then_give_of_the_same_tool_carries_it_on_from_the_place(session):
+    robot = session.robot
+    assert session.handle("put the hammer on the shelf").ok and robot.waiting
+    t = session.handle("give it to me")
+    assert t.ok and t.message.startswith("(I was holding the hammer already, so I kept hold of it.) Holding")
+    assert "Let go" not in t.message and _ops(t) == ["MOVE place(place.x, place.y, place.z) speed", "WAIT"]
+    assert session.run.task == "give" and robot.held == "hammer"
+    x, y, _ = robot.object_position("hammer")
+    (x0, x1), (y0, y1) = layout.PLACES["operator"].support
+    assert x0 <= x <= x1 and y0 <= y <= y1
+
+
+# -- put back ------------------------------------------------------------------------------------
+@BOTH
+@pytest.mark.parametrize("pick, approve, then, note", [
+    ("pick up the hammer", None, "put the cube in the box", "(Put the hammer back where I picked it up.) Holding the cube"),
+    ("pick up the hammer", "OK", "press the button", "(Put the hammer back where I picked it up.) Pressed"),
+    ("coge el martillo", None, "pon el cubo en la caja", "(He dejado el martillo donde lo cogí.) Sostengo el cubo"),
+    ("coge el martillo", "vale", "dame el destornillador",
+     "(He dejado el martillo donde lo cogí.) Sostengo el destornillador")])
+def test_a_command_on_another_object_puts_the_held_tool_back_where_it_was_picked_up(
+        session, pick, approve, then, note):
+    """While the hammer is held up (in its window, or after its OK), a command on something else
+    first lowers it onto the spot it was picked from, lets go and moves away, and says so."""
+    robot = session.robot
+    start = robot.object_position("hammer")
+    assert session.handle(pick).ok and robot.held == "hammer"
+    if approve:
+        assert session.handle(approve).ok and robot.held == "hammer"
+    t = session.handle(then)
+    assert t.ok, t.message
+    assert t.message.startswith(note)
+    assert _ops(t)[:3] == ["MOVE grasp(object) speed", "OPEN", "DEPART 0.1 speed"]
+    assert all(s.ok for s in t.steps)
+    assert robot.held != "hammer"
+    assert robot.object_position("hammer") == pytest.approx(start, abs=0.005)   # back where it lay, at rest
+
+
+@PHYSICAL
+def test_the_tool_put_back_lies_still_where_it_was_and_nothing_else_moved(session):
+    robot = session.robot
+    before = {o: robot.object_position(o) for o in layout.OBJECTS}
+    assert session.handle("pick up the hammer").ok
+    assert session.handle("put the cube in the box").ok
+    for o in ("screwdriver", "wrench", "pliers", "hammer"):
+        assert robot.object_position(o) == pytest.approx(before[o], abs=0.005), o
+    z = robot.object_position("hammer")[2]
+    robot.motion.step(240)                                        # a second later: it lies still
+    assert robot.object_position("hammer")[2] == pytest.approx(z, abs=5e-4)
+
+
+def test_the_reviewers_json_session_keeps_the_hammer_in_the_gripper(run_fbcli):
+    """The command the reviewer ran: the second line's steps have no OPEN and the hammer never
+    falls to the table (it did: z 0.884 -> 0.734 m, then it was grasped again)."""
+    r = run_fbcli("--json", "--seed", "2", "do", "pick up the hammer", "put it on the shelf")
+    assert r.returncode == 0, r.stderr
+    pick, store = (json.loads(line) for line in r.stdout.splitlines())
+    held_z = pick["robot"]["object_position"][2]
+    assert held_z == pytest.approx(0.884, abs=0.005)
+    ops = [s["op"] for s in store["robot"]["steps"]]
+    assert "OPEN" not in ops and "CLOSE force" not in ops
+    assert min(s["object_position"][2] for s in store["robot"]["steps"]) > 0.80
+    assert store["message"].startswith("(I was holding the hammer already, so I kept hold of it.)")
