@@ -271,9 +271,11 @@ class Session:
         return (yield Move(self.robot, "finish"))
 
     def _command(self, text: str, cmd: Command, lang: str) -> Steps:
-        if cmd.object is None and cmd.task in planning.NEEDS_OBJECT and self.run is not None \
-                and self.run.args.get("object") not in (None, "button"):
-            cmd = replace(cmd, object=self.run.args["object"])        # "put it on the shelf"
+        it = self.run.args.get("object") if self.run is not None else None
+        if it in (None, "button") and self._robot is not None:
+            it = self._robot.held                                     # the tool held (carried home, say)
+        if cmd.object is None and cmd.task in planning.NEEDS_OBJECT and it not in (None, "button"):
+            cmd = replace(cmd, object=it)                             # "put it on the shelf"
         held = self.run.args.get("object") if self.run is not None and self.run.phase == "window" else None
         tdef = self.library.task(cmd.task)
         args = planning.task_args(cmd, tdef.place)

@@ -199,6 +199,11 @@ class Program:
             return None
         return Program(self.steps[i + 2:])
 
+    def uses_gripper(self) -> bool:
+        """Whether the program opens or closes the gripper, grasps or presses: it needs the gripper
+        free (a held tool is put down first); one that only moves the arm carries a tool along."""
+        return any(s.op in (Op.OPEN, Op.CLOSE, Op.PRESS) or s.target is Target.GRASP for s in self.steps)
+
     def split(self) -> tuple[tuple[Instruction, ...], tuple[Instruction, ...]]:
         """The steps before WAIT and those after it (empty when there is no WAIT)."""
         for i, s in enumerate(self.steps):

@@ -73,7 +73,7 @@ class FakeRobot:
             self._waiting, self._after, results = False, (), []
         else:
             results = self.finish() if self._waiting else []
-            if self._held is not None and not self._put_back(results):
+            if self._held is not None and program.uses_gripper() and not self._put_back(results):
                 return results
         self._program, self._args, self._values = program, args, merged
         before, self._after = program.split()

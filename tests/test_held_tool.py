@@ -53,6 +53,12 @@ def test_a_program_that_takes_the_held_object_is_carried_on_without_its_taking_s
     assert Program.parse("MOVE grasp(object) speed\nWAIT").carried("hammer", {"object": "hammer"}) is None   # no CLOSE
 
 
+def test_a_program_uses_the_gripper_when_it_opens_closes_grasps_or_presses():
+    assert STORE.uses_gripper() and Program.parse("MOVE above(button) speed\nPRESS force speed").uses_gripper()
+    assert not Program.parse("HOME speed").uses_gripper()
+    assert not Program.parse("MOVE above(button) speed\nDEPART 0.1 speed").uses_gripper()
+
+
 # -- carried on ----------------------------------------------------------------------------------
 @BOTH
 @pytest.mark.parametrize("pick, then, note, where", [
@@ -98,6 +104,18 @@ def test_a_store_window_then_give_of_the_same_tool_carries_it_on_from_the_place(
     x, y, _ = robot.object_position("hammer")
     (x0, x1), (y0, y1) = layout.PLACES["operator"].support
     assert x0 <= x <= x1 and y0 <= y <= y1
+
+
+@BOTH
+def test_going_home_carries_the_tool_held_along(session):
+    """HOME only moves the arm: the tool stays in the gripper (nothing is said to be let go)."""
+    robot = session.robot
+    assert session.handle("pick up the hammer").ok
+    t = session.handle("go home")
+    assert t.ok and t.message == "Back at the rest pose." and robot.held == "hammer"
+    assert _ops(t) == ["HOME speed"]
+    t = session.handle("put it on the shelf")                     # carried on from home
+    assert t.ok and t.message.startswith("(I was holding the hammer already") and robot.held == "hammer"
 
 
 # -- put back ------------------------------------------------------------------------------------

@@ -179,7 +179,8 @@ class Robot:
         """Run `program` until its WAIT (or its end). A program that begins by taking the object
         held now carries it on (Program.carried: the window closes, nothing is let go); otherwise
         a pending feedback window is finished first, and an object still held after it is put back
-        where it was grasped (MOVE grasp, OPEN, DEPART 0.10) before the program runs."""
+        where it was grasped (MOVE grasp, OPEN, DEPART 0.10) before a program that uses the gripper
+        (Program.uses_gripper: press, another object's grasp); HOME carries it along."""
         return at_once(self.start_steps(program, task_args, values))
 
     def finish(self) -> list[StepResult]:
@@ -204,7 +205,7 @@ class Robot:
             self._waiting, self._after_wait, results = False, (), []
         else:
             results = (yield from self._finish()) if self._waiting else []
-            if self.held is not None and not (yield from self._put_back(results)):
+            if self.held is not None and program.uses_gripper() and not (yield from self._put_back(results)):
                 return results
         self._program, self._args, self._values = program, args, merged
         before, self._after_wait = program.split()
