@@ -1,6 +1,7 @@
 """`fbcli db check`: is a task database sound? The engine's own check, the schema version, the counts,
 and what taskdb promises of its data: learned equals the replay of the log for every user, every
-undo names an earlier event of its user, every user key is the key of its name; and (not a problem)
+undo names an earlier event of its user, every user key is the key of its name, every key names a
+task, parameter and arguments fbcli knows (taskdb/known.py); and (not a problem)
 the namesakes kept apart. Reads only."""
 from __future__ import annotations
 
@@ -8,6 +9,8 @@ import json
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
+from taskdb.known import unknown
+from taskdb.library import load_library
 from taskdb.names import kept_apart, user_key
 from taskdb.schema import SCHEMA_VERSION
 
@@ -63,9 +66,27 @@ def _reference_problems(conn: Any) -> list[str]:
     return out
 
 
+def _domain_problems(conn: Any) -> list[str]:
+    """Stored keys that name a task, parameter, object, place or region fbcli does not know
+    (taskdb.known): what an import before session 9 let in, or a hand-edited database."""
+    library = load_library()
+    rows: dict[tuple, dict[str, int]] = {}
+    for table in ("learned", "events"):
+        for task, akey, param, n in conn.execute(
+                f"SELECT task, args_key, param, count(*) FROM {table} GROUP BY task, args_key, param"):
+            rows.setdefault((task, akey, param), {"learned": 0, "events": 0})[table] = n
+    out = []
+    for (task, akey, param), n in sorted(rows.items(), key=repr):
+        why = unknown(task, akey, param, library)
+        if why is not None:
+            out.append(f"task {task}, {akey}, {param} ({n['learned']} learned, {n['events']} events) names "
+                       f"what fbcli does not know: {why[0]}")
+    return out
+
+
 def check(conn: Any) -> CheckReport:
     """The report on an open backends.Connection (read-only is enough); TaskDB.check() calls it."""
     counts = {t: conn.execute(f"SELECT count(*) FROM {t}").fetchone()[0] for t in TABLES}
-    problems = conn.integrity() + _replay_problems(conn) + _reference_problems(conn)
+    problems = conn.integrity() + _replay_problems(conn) + _reference_problems(conn) + _domain_problems(conn)
     return CheckReport(conn.where, conn.dialect, conn.schema_version(), SCHEMA_VERSION, counts, problems,
                        kept_apart(conn))

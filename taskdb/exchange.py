@@ -13,6 +13,8 @@ from typing import Any, Iterable
 from fbcli.errors import TaskDBError
 
 from taskdb import validate as v
+from taskdb.known import unknown
+from taskdb.library import load_library
 from taskdb.schema import SCHEMA_VERSION
 
 FORMAT = "fbcli-export"
@@ -170,23 +172,35 @@ def _event(w: str, e: Any, uids: set[str]) -> EventRow:
     return ev
 
 
-def _validate(d: Any) -> ExportDoc:
+def _known(where: str, row: ParamRow | EventRow, library: Any) -> None:
+    """Invalid unless the row's task, parameter and arguments are ones fbcli knows (taskdb.known)."""
+    why = unknown(row.task, row.args_key, row.param, library)
+    if why is not None:
+        raise v.Invalid(where, *why)
+
+
+def _validate(d: Any, library: Any) -> ExportDoc:
     v.unicode_only("the file", d, "el archivo")
     _header(d)
     user = v.text("user", d["user"])
     params = _parameters(d["parameters"])
+    for i, p in enumerate(params):
+        _known(f"parameters[{i}]", p, library)
     events, uids = [], set()
     for i, e in enumerate(d["events"]):
         ev = _event(f"events[{i}]", e, uids)
+        _known(f"events[{i}]", ev, library)
         uids.add(ev.uid)
         events.append(ev)
     return ExportDoc(user, params, tuple(events))
 
 
-def validate_export(d: Any) -> ExportDoc:
-    """The checked contents of an export document; TaskDBError saying where and why otherwise."""
+def validate_export(d: Any, library: Any = None) -> ExportDoc:
+    """The checked contents of an export document; TaskDBError saying where and why otherwise.
+    Every key must name a task of `library` (default: the seed library), one of its parameters,
+    and objects, places and regions fbcli knows."""
     try:
-        return _validate(d)
+        return _validate(d, library if library is not None else load_library())
     except v.Invalid as bad:
         raise bad.as_error("Not a valid fbcli export, nothing was changed: ",
                            "No es una exportación válida de fbcli, no se ha cambiado nada: ") from None

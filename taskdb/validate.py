@@ -13,7 +13,7 @@ import re
 from typing import Any
 
 from fbcli.errors import FbcliError, TaskDBError
-from fbcli.numerals import number, number_list
+from fbcli.numerals import number as numeral, number_list  # not number(): this module's own check
 
 from taskdb.models import dump_model
 
@@ -212,11 +212,11 @@ def params_model(where: str, d: Any) -> Any:
         raise Invalid(where, f"not a valid model ({exc})", f"no es un modelo válido ({exc})") from None
     if not (math.isfinite(center) and 0.0 <= center <= 1.0):
         raise Invalid(where, f"its centre {center:g} is outside [0, 1]",
-                      f"su centro {number(center, 'g', 'es')} está fuera de [0; 1]")
+                      f"su centro {numeral(center, 'g', 'es')} está fuera de [0; 1]")
     for name, x in (("dispersion", disp), ("prior", prior)) + tuple(("spread", s) for s in spreads):
         if not (math.isfinite(x) and 0.0 < x <= MAX_SPREAD) and not (name == "prior" and x == 0.0):
             raise Invalid(where, f"its {name} {x:g} is not in (0, {MAX_SPREAD:g}]",
-                          f"su {name} {number(x, 'g', 'es')} no está en (0; {number(MAX_SPREAD, 'g', 'es')}]")
+                          f"su {name} {numeral(x, 'g', 'es')} no está en (0; {numeral(MAX_SPREAD, 'g', 'es')}]")
     return m
 
 

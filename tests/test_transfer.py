@@ -139,6 +139,20 @@ BAD = [
     ("bad args_key", _set(["parameters", 0, "args_key"], "nope"), "args_key"),
     ("newer format", _set(["version"], 99), "newer"),
     ("string number", _set(["events", 0, "time"], "yesterday"), "events[0].time"),
+    ("absurd spread", _set(["parameters", 1, "model", "alpha_l"], 20.5), "is not in (0, 10]"),
+    # names the domain does not have (session 9): the first bad entry is named, nothing is written
+    ("unknown task", _set(["parameters", 1, "task"], "dance"), "parameters[1]: there is no task 'dance'"),
+    ("unknown parameter", _set(["parameters", 1, "param"], "place.w"),
+     "parameters[1]: task store has no parameter 'place.w'"),
+    ("unknown object and place", _set(["parameters", 2, "args_key"], args_key("unicorn", "moon", None)),
+     "parameters[2]: there is no object 'unicorn'"),
+    ("unknown place", _set(["parameters", 2, "args_key"], args_key("cube", "moon", None)),
+     "parameters[2]: there is no place 'moon'"),
+    ("unknown region", _set(["parameters", 2, "args_key"], args_key("cube", "table", "attic")),
+     "there is no region 'attic'"),
+    ("unknown argument", _set(["parameters", 2, "args_key"], json.dumps({"object": "cube", "colour": "red"})),
+     "no argument 'colour'"),
+    ("unknown task in the log", _set(["events", 5, "task"], "dance"), "events[5]: there is no task 'dance'"),
 ]
 
 
@@ -233,3 +247,23 @@ def test_an_unknown_user_is_named_as_fbcli_names_outside_text(run_fbcli):
     assert r.returncode == 2 and "There is no user 'O'Brien<U+202E>' in this task database." in r.stderr, r.stderr
     r = run_fbcli("--lang", "es", "db", "rename-user", "a\x1b[2Jb", "c")
     assert r.returncode == 2 and "No hay ningún usuario «a^[[2Jb»" in r.stderr, r.stderr
+
+
+def test_db_check_reports_rows_that_name_what_fbcli_does_not_know(run_fbcli, tmp_path):
+    """Rows an import let in before session 9 (or a hand-edited database): `db check` says so."""
+    db_path = tmp_path / "taskdb.sqlite3"
+    _teach(db_path)
+    r = run_fbcli("db", "check")
+    assert r.returncode == 0 and "All sound" in r.stdout, r.stdout
+    with TaskDB.open(str(db_path)) as db:
+        db.record("ana", "dance", KEY, "place.x", "position", None, None, 0.1, 0.2, None, fz(0.2))
+        db.record("ana", "store", args_key("unicorn", "moon", None), "place.x", "position", None, None, 0.1, 0.2,
+                  None, fz(0.2))
+        db.record("ana", "store", KEY, "place.w", "position", None, None, 0.1, 0.2, None, fz(0.2))
+    r = run_fbcli("db", "check")
+    assert r.returncode == 1 and "All sound" not in r.stdout
+    assert "PROBLEM: task dance" in r.stdout and "there is no task 'dance'" in r.stdout
+    assert "there is no object 'unicorn'" in r.stdout and "has no parameter 'place.w'" in r.stdout
+    assert "(1 learned, 1 events)" in r.stdout
+    rep = json.loads(run_fbcli("db", "check", "--json").stdout)
+    assert not rep["ok"] and sum("does not know" in p for p in rep["problems"]) == 3
