@@ -100,15 +100,18 @@ def rate_arg(lang: str = "en"):
     return check
 
 
-def _session_options(p: Parser, *, on_a_subcommand: bool = False) -> None:
-    """The options of a session. `on_a_subcommand` (fbcli repl): only those of the interactive
-    prompt, and none set unless given there (what was given before the subcommand stays)."""
+NOT_INTERACTIVE = ("--json", "--strict", "--voice", "--realtime", "--rate", "--command")
+NOT_TYPED = ("--voice", "--realtime", "--rate", "--command")       # `do` says typed lines, as -c
+
+
+def _session_options(p: Parser, *, on_a_subcommand: bool = False, leave_out: tuple = NOT_INTERACTIVE) -> None:
+    """The options of a session. `on_a_subcommand` (fbcli repl, do): all but those in `leave_out`,
+    and none set unless given there (what was given before the subcommand stays)."""
     t, lang = p.t, p.lang
-    not_interactive = ("--json", "--strict", "--voice", "--realtime", "--rate", "--command")
 
     def add(*names, **kw):
         if on_a_subcommand:
-            if any(n in not_interactive for n in names):
+            if any(n in leave_out for n in names):
                 return
             kw["default"] = argparse.SUPPRESS
         p.add_argument(*names, **kw)
@@ -235,6 +238,7 @@ def build_parser(lang: str = "en") -> Parser:
                                       "y termina."))
     dp.add_argument("utterances", nargs="+", type=as_text, metavar=t("utterances", "frases"), help=t("utterances, e.g. 'put the cube on the shelf' OK",
                                                     "frases, p. ej. \"pon el cubo en la estantería\" vale"))
+    _session_options(dp, on_a_subcommand=True, leave_out=NOT_TYPED)     # `fbcli do "…" --db x` as `fbcli --db x do "…"`
 
     ep = sub.add_parser("export", help=t("JSON of a user's learned parameters and events",
                                          "JSON de los parámetros aprendidos y los eventos de un usuario"),
@@ -247,6 +251,8 @@ def build_parser(lang: str = "en") -> Parser:
     ep.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
     ep.add_argument("-o", "--output", default="-", type=name_arg("output", lang), metavar=t("OUTPUT", "SALIDA"),
                     help=t("file to write (default: stdout)", "archivo que escribir (por defecto: la salida)"))
+    ep.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
+                    help=t("language of its messages", "idioma de sus mensajes"))
 
     ip = sub.add_parser("import", help=t("read back a file written by export", "lee un archivo escrito por export"),
                         description=t("Merge a file written by `fbcli export` into the task database.",
@@ -254,6 +260,8 @@ def build_parser(lang: str = "en") -> Parser:
     ip.add_argument("file", type=name_arg("file", lang), metavar=t("file", "archivo"),
                     help=t("the JSON file written by export", "el archivo JSON escrito por export"))
     ip.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
+    ip.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
+                    help=t("language of its messages", "idioma de sus mensajes"))
 
     rp = sub.add_parser("report", help=t("learning curves: corrections and dispersion per execution, per user and task",
                                          "curvas de aprendizaje: correcciones y dispersión por ejecución, por "
