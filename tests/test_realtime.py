@@ -104,6 +104,9 @@ def test_timeline_lines_parse():
     assert parse_line(0, "@0.8 much more slowly").at == 0.8
     assert parse_line(0, "@1.2s stop").text == "stop"
     assert parse_line(0, "@ soon stop").error is not None
+    assert parse_line(0, "@0,8 mucho más despacio").at == 0.8      # the Spanish decimal comma, as «3,5 cm»
+    assert parse_line(0, "@,5 para") == Line(0, "para", at=0.5)
+    assert parse_line(0, "@abc más").error[1] == "Una línea con tiempo es «@SEGUNDOS frase», por ejemplo «@0,8 más despacio»."
     assert parse_line(0, "more slowly").at is None
     lines = list(script(io.StringIO("@0.1 x\n# c\n\ngo home\n@1 stop\nOK\n")))
     assert [(h.text if h else None, [t.text for t in ts]) for h, ts in groups(lines)] == \

@@ -6,7 +6,7 @@ import re
 from dataclasses import dataclass
 from typing import IO, Iterable, Iterator
 
-_TIMED = re.compile(r"@\s*(\d+(?:\.\d*)?|\.\d+)\s*s?\s+(\S.*)$")
+_TIMED = re.compile(r"@\s*(\d+(?:[.,]\d*)?|[.,]\d+)\s*s?\s+(\S.*)$")     # «@0,8»: a decimal comma too
 
 
 @dataclass(frozen=True)
@@ -24,16 +24,16 @@ class Line:
 
 
 def parse_line(index: int, raw: str) -> Line:
-    """`@0.8 much more slowly` -> Line(at=0.8, text="much more slowly"); other lines as they are."""
+    """`@0.8 much more slowly` (or «@0,8 …») -> Line(at=0.8, text="much more slowly"); other lines as they are."""
     line = raw.strip()
     if not line.startswith("@"):
         return Line(index, line)
     m = _TIMED.match(line)
     if m is None:
         return Line(index, line, error=(
-            "a timed line is '@SECONDS utterance', for example '@0.8 more slowly'",
-            "una línea con tiempo es «@SEGUNDOS frase», por ejemplo «@0.8 más despacio»"))
-    return Line(index, m.group(2).strip(), at=float(m.group(1)))
+            "A timed line is '@SECONDS utterance', for example '@0.8 more slowly'.",
+            "Una línea con tiempo es «@SEGUNDOS frase», por ejemplo «@0,8 más despacio»."))
+    return Line(index, m.group(2).strip(), at=float(m.group(1).replace(",", ".")))
 
 
 def script(stream: IO[str]) -> Iterator[Line]:
