@@ -75,7 +75,12 @@ def rename_user(target: str, name: str, new_name: str, lang: str) -> int:
     with TaskDB.open(target) as db:
         say_migration_notes(db, lang, sys.stderr)      # the groups it then keeps apart: what to rename
         old = db.rename_user(name, new_name)
+    same = old == new_name
     old, new = quote(old, lang), quote(new_name, lang)
+    if same:                                           # "bob" -> "bob": a rename that renames nothing
+        _print(f"{old} ya se llama así; no se ha cambiado nada." if lang == "es"
+               else f"{old} is called that already; nothing was changed.")
+        return 0
     _print(f"{old} se llama ahora {new}; lo que enseñó sigue siendo suyo." if lang == "es"
           else f"{old} is now called {new}; what it taught stays its own.")
     return 0

@@ -334,9 +334,9 @@ class TaskDB:
             other = self._conn.execute("SELECT id, name FROM users WHERE (name = ? OR key = ?) AND id != ?",
                                        (new_name, user_key(new_name), uid)).fetchone()
             if other is not None:
-                raise TaskDBError(f"There is already a user {other[1]!r} (the same name, case and accents aside); "
-                                  "nothing was changed. Choose another name.",
-                                  f"Ya hay un usuario {other[1]!r} (el mismo nombre, sin contar mayúsculas ni "
+                raise TaskDBError(f"There is already a user '{visible(other[1])}' (the same name, case and accents "
+                                  "aside); nothing was changed. Choose another name.",
+                                  f"Ya hay un usuario «{visible(other[1])}» (el mismo nombre, sin contar mayúsculas ni "
                                   "acentos); no se ha cambiado nada. Elige otro nombre.")
             self._conn.execute("UPDATE users SET name = ?, key = ? WHERE id = ?", (new_name, user_key(new_name), uid))
             for other_id, other_name in self._conn.execute(

@@ -384,3 +384,22 @@ def test_renaming_the_first_of_a_kept_apart_pair_gives_its_key_to_the_other(tmp_
         assert db.check().ok
         with pytest.raises(TaskDBError, match="no user 'nadie'"):
             db.rename_user("nadie", "x")
+
+
+def test_rename_user_names_users_as_fbcli_does_and_says_when_it_renames_nothing(run_fbcli):
+    """«Ya hay un usuario 'carl'» quoted with Python's repr in Spanish (and "O'Brien" came back as
+    "\\"O'Brien\\""); `rename-user bob bob` said "'bob' is now called 'bob'"; an empty NEW_NAME was told
+    to "leave the option out for the default" — there is no option and no default."""
+    assert run_fbcli("--user", "bob", "-c", "help").returncode == 0
+    assert run_fbcli("--user", "O'Brien", "-c", "help").returncode == 0
+    r = run_fbcli("db", "rename-user", "bob", "o'brien", "--lang", "es")
+    assert r.returncode == 2 and "Ya hay un usuario «O'Brien» (el mismo nombre" in r.stderr, r.stderr
+    r = run_fbcli("db", "rename-user", "bob", "O'BRIEN")
+    assert r.returncode == 2 and "There is already a user 'O'Brien' (the same name" in r.stderr, r.stderr
+    r = run_fbcli("db", "rename-user", "bob", "bob")
+    assert r.returncode == 0 and r.stdout == "'bob' is called that already; nothing was changed.\n"
+    assert run_fbcli("db", "rename-user", "bob", "bob", "--lang", "es").stdout == \
+        "«bob» ya se llama así; no se ha cambiado nada.\n"
+    r = run_fbcli("db", "rename-user", "bob", " ")
+    assert r.returncode == 2 and r.stderr.rstrip().endswith("the new name must not be empty")
+    assert "leave the option out" in run_fbcli("--user", "", "-c", "help").stderr      # an option: it has a default
