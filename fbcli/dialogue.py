@@ -291,7 +291,7 @@ class Session:
         # the new command let go of what was held: every answer says so, a refusal too
         let_go = say("finished_prev", lang, obj=held) + " " if prev_steps and held not in (None, "button") else ""
         let_go += say("kept_hold", lang, obj=in_hand) + " " if kept else ""
-        put_back = None if kept or self._robot is None else self._robot.held    # robot.start puts it back
+        put_back = None if kept or self._robot is None or not program.uses_gripper() else self._robot.held
         run = self._plan(cmd.task, tdef, args)
         placement = self._free_place(run)
         if placement is not None and placement.outcome == "no_room":
@@ -318,8 +318,9 @@ class Session:
             if not let_go:
                 raise
             return self._turn(text, lang, let_go + e.message(lang), ok=False, intent=cmd, steps=tuple(prev_steps))
-        if put_back is not None and self.robot.held != put_back:
-            let_go += say("put_back", lang, obj=put_back) + " "
+        let_go_at = next((i for i, s in enumerate(steps) if s.op == "OPEN"), None)
+        if put_back is not None and let_go_at is not None and all(s.ok for s in steps[:let_go_at + 1]):
+            let_go += say("put_back", lang, obj=put_back) + " "      # robot.start put it down first
         failed = [s for s in steps if not s.ok]
         force = max((s.force for s in steps if s.force is not None), default=None)
         if failed:

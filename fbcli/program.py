@@ -188,8 +188,10 @@ class Program:
 
     def carried(self, held: str, task_args: Mapping[str, Any]) -> "Program | None":
         """The program for an arm that holds `held` already: without the steps that would take it
-        (its leading OPENs, MOVE grasp of `held`, CLOSE), so the object is carried on, never let
-        fall and grasped again; None when the program does not begin by taking `held`."""
+        (its leading OPENs, MOVE grasp of `held`, CLOSE), so the object is carried on to the
+        program's place, never let fall and grasped again; None when the program does not begin
+        by taking `held`, or takes it to no place (a pick of it again is done again, from where
+        it was picked up)."""
         i = 0
         while i < len(self.steps) and self.steps[i].op is Op.OPEN:
             i += 1
@@ -197,7 +199,8 @@ class Program:
         if grasp is None or grasp.target is not Target.GRASP or close.op is not Op.CLOSE \
                 or str(task_args.get(grasp.target_args[0], grasp.target_args[0])) != held:
             return None
-        return Program(self.steps[i + 2:])
+        rest = self.steps[i + 2:]
+        return Program(rest) if any(s.target is Target.PLACE for s in rest) else None
 
     def uses_gripper(self) -> bool:
         """Whether the program opens or closes the gripper, grasps or presses: it needs the gripper

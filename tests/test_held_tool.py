@@ -51,6 +51,8 @@ def test_a_program_that_takes_the_held_object_is_carried_on_without_its_taking_s
     assert Program.parse("MOVE above(button) speed\nPRESS force speed\nWAIT").carried("hammer", {}) is None
     assert Program.parse("HOME speed").carried("hammer", {"object": "hammer"}) is None
     assert Program.parse("MOVE grasp(object) speed\nWAIT").carried("hammer", {"object": "hammer"}) is None   # no CLOSE
+    pick = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nDEPART 0.15 speed\nWAIT")
+    assert pick.carried("hammer", {"object": "hammer"}) is None        # taken to no place: picked again
 
 
 def test_a_program_uses_the_gripper_when_it_opens_closes_grasps_or_presses():
@@ -119,6 +121,22 @@ def test_going_home_carries_the_tool_held_along(session):
 
 
 # -- put back ------------------------------------------------------------------------------------
+@BOTH
+@pytest.mark.parametrize("pick, again, note", [
+    ("pick up the hammer", "repeat", "(Put the hammer back where I picked it up.) Holding up the hammer"),
+    ("coge el martillo", "coge el martillo", "(He dejado el martillo donde lo cogí.) Sostengo el martillo en alto")])
+def test_picking_up_the_tool_held_again_does_the_pick_again_from_where_it_lay(session, pick, again, note):
+    """A pick teaches its speed and force by doing it: done again, the tool is put back and picked
+    up again (not lifted 15 cm higher), and it ends as high as the first time."""
+    robot = session.robot
+    assert session.handle(pick).ok
+    first = robot.object_position("hammer")
+    t = session.handle(again)
+    assert t.ok and t.message.startswith(note)
+    assert _ops(t) == ["MOVE grasp(object) speed", "OPEN", "DEPART 0.1 speed", *TAKE, "DEPART 0.15 speed", "WAIT"]
+    assert robot.object_position("hammer") == pytest.approx(first, abs=0.005)
+
+
 @BOTH
 @pytest.mark.parametrize("pick, approve, then, note", [
     ("pick up the hammer", None, "put the cube in the box", "(Put the hammer back where I picked it up.) Holding the cube"),
