@@ -4,26 +4,8 @@ one language the grammar does not hold ("hola", "perdón", "olvídalo") mark it 
 "I understood X but it stops there" lists the words expected in the answer's language."""
 from __future__ import annotations
 
-import numpy as np
 import pytest
-from fake_robot import FakeRobot
-
-from fbcli.dialogue import Session
-from fbcli.language import Parser
-from taskdb import TaskDB, load_library
-
-
-@pytest.fixture(scope="module")
-def parser():
-    return Parser()
-
-
-@pytest.fixture
-def session(tmp_path, parser):
-    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
-    yield Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=FakeRobot,
-                  user="ana", parser=parser)
-    db.close()
+from fake_session import new_session, parser, session  # noqa: F401
 
 
 @pytest.mark.parametrize("text", ["hola", "olvídalo", "perdón", "Perdona", "buenos días"])
@@ -59,8 +41,6 @@ def test_with_no_conversation_yet_an_utterance_of_no_language_is_answered_in_eng
 
 
 def test_the_lang_preference_still_wins(tmp_path, parser):
-    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
-    s = Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=FakeRobot,
-                user="ana", parser=parser, lang="en")
+    s = new_session(tmp_path, parser, lang="en")
     assert s.handle("pon el cubo en la caja").lang == "en" and s.handle("hola").lang == "en"
-    db.close()
+    s.db.close()

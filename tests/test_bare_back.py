@@ -4,28 +4,10 @@ direction, away from the operator like "further back" and «atrás» (docs/langu
 alone are corrections in the grammar."""
 from __future__ import annotations
 
-import numpy as np
 import pytest
-from fake_robot import FakeRobot
-
-from fbcli.dialogue import Session
-from fbcli.language import Parser
-from taskdb import TaskDB, load_library
+from fake_session import parser, session  # noqa: F401
 
 FARTHER = {"kind": "correction", "feedback": "position", "axis": "y", "direction": 1}
-
-
-@pytest.fixture(scope="module")
-def parser():
-    return Parser()
-
-
-@pytest.fixture
-def session(tmp_path, parser):
-    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
-    yield Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=FakeRobot,
-                  user="ana", parser=parser)
-    db.close()
 
 
 def _is_farther(intent_json, level=None):

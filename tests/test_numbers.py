@@ -4,27 +4,10 @@ does not write is asked about), numbers no amount can be are refused, a zero amo
 and full-width letters are folded (NFKC) before the grammar reads them."""
 from __future__ import annotations
 
-import numpy as np
 import pytest
-from fake_robot import FakeRobot
+from fake_session import parser, session  # noqa: F401
 
-from fbcli.dialogue import Session
-from fbcli.language import Parser
 from fbcli.language.errors import ParseError
-from taskdb import TaskDB, load_library
-
-
-@pytest.fixture(scope="module")
-def parser():
-    return Parser()
-
-
-@pytest.fixture
-def session(tmp_path, parser):
-    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
-    yield Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=FakeRobot,
-                  user="ana", parser=parser)
-    db.close()
 
 
 @pytest.mark.parametrize("text, lang", [("-2 cm to the left", "en"), ("−2 cm a la izquierda", "es"),
