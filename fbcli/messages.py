@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import re
+import textwrap
 
 from fbcli.domain import (FAMILY_ES, OBJECTS_ES, PLACES_EN, PLACES_ES, PLURAL_OBJECTS,  # noqa: F401  (re-exported)
                           REGIONS_ES, TASKS_ES)
@@ -436,15 +437,26 @@ def step_gloss(op_text: str, lang: str) -> str | None:
     return " ".join([head, *numbers]) + (f"; {', '.join(named)}" if named else "")
 
 
-def program_lines(text: str, lang: str) -> list[str]:
+def program_lines(text: str, lang: str, width: int | None = None) -> list[str]:
     """A program's text form as shown: its lines (code in both languages); in Spanish each with
-    what it does as the program's own comment («# ir al lugar …»), so it stays valid program text."""
+    what it does as the program's own comment («# ir al lugar …»), so it stays valid program text:
+    beside the code when every line fits `width` (None: any width), else on comment lines of its
+    own under it ("  # …", wrapped). An instruction is never broken."""
     lines = text.splitlines()
     glosses = [step_gloss(ln, lang) for ln in lines]
     if not any(glosses):
         return lines
     wide = max(len(ln) for ln in lines)
-    return [f"{ln:<{wide}}  # {g}" if g else ln for ln, g in zip(lines, glosses)]
+    beside = [f"{ln:<{wide}}  # {g}" if g else ln for ln, g in zip(lines, glosses)]
+    if width is None or all(len(x) <= width for x in beside):
+        return beside
+    out = []
+    for ln, g in zip(lines, glosses):
+        out.append(ln)
+        if g:
+            out += textwrap.wrap(g, max(10, width - 4), initial_indent="  # ", subsequent_indent="  # ",
+                                 break_on_hyphens=False)
+    return out
 
 
 def say(key: str, lang: str, **fields) -> str:

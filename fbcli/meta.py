@@ -304,8 +304,7 @@ def show(s, text: str, m: Meta, lang: str) -> Turn:
         key = "nothing_to_show" if what == "parameters" else "no_task"
         return s._turn(text, lang, say(key, lang), ok=False, intent=m)
     if what == "program":
-        return s._turn(text, lang, label("program", lang) + ":", intent=m,
-                       lines=tuple(program_lines(run.program_text, lang)))
+        return s._turn(text, lang, label("program", lang) + ":", intent=m, listing=run.program_text)
     changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "show", source=run.sources.get(n),
                                 use=run.uses.get(n), moved=n in run.moved) for n in run.values)
     return s._turn(text, lang, label("parameters", lang) + ":", intent=m, changes=changes,

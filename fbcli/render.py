@@ -298,15 +298,17 @@ def _turn_lines(turn, style: Style, scene) -> list[str]:
         return out
     changes = list(turn.changes)
     events = {c.event for c in changes}
-    listing = bool(turn.lines) or events == {"show"}          # help, show …: the heading first
+    listing = bool(turn.lines) or events == {"show"} or bool(turn.listing)    # help, show …: the heading first
     if turn.program_text and turn.task:
         out.extend(fit([task_line(turn, lang, style.verbose)], width))
         if style.verbose:
             out.append(label("program", lang) + ":")
-            out.extend("  " + ln for ln in program_lines(turn.program_text, lang))
+            out.extend(listing_lines(turn.program_text, lang, width, "  "))
     out += step_lines(turn.steps, style, lang)
     if listing or turn.table:
         out += fit([turn.message], width)
+        if turn.listing:
+            out += listing_lines(turn.listing, lang, width)
         table = turn.table if not style.ascii else \
             tuple(tuple(KEEP.join(to_ascii(p) for p in c.split(KEEP)) for c in r) for r in turn.table)
         out += table_lines(table, width)          # laid out as shown: "->" is two columns
@@ -323,6 +325,12 @@ def _turn_lines(turn, style: Style, scene) -> list[str]:
 
 KEEP = TABLE_KEEP    # a table cell's unbreakable space (fbcli/turn.py)
 SAID_MIN = 16        # the last column (free text: what was said) narrows first, to this many columns
+
+
+def listing_lines(text: str, lang: str, width: int, indent: str = "") -> list[str]:
+    """A program listing in `width` columns (messages.program_lines: a Spanish gloss under its
+    instruction when beside it does not fit); an instruction wider than the width alone wraps."""
+    return fit([indent + ln for ln in program_lines(text, lang, width - len(indent))], width)
 
 
 def table_lines(rows, width: int, indent: int = 2, gap: int = 2) -> list[str]:

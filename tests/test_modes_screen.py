@@ -147,3 +147,21 @@ def test_the_task_line_says_the_task_in_words_and_only_verbose_adds_its_ids(sess
     else:                                       # a Spanish screen shows no internal name (test_spanish_names)
         assert said in verbose and ids not in " ".join(verbose)
     assert t.to_json()["task"]["name"] in ("store", "give", "press")        # the JSON keeps the ids
+
+
+@pytest.mark.parametrize("width", [80, 50])       # 45: the widest instruction, indented
+def test_a_spanish_program_listing_fits_and_never_breaks_an_instruction(session, width):
+    """--verbose printed «MOVE place(place.x, place.y, place.z) speed  # ir al lugar (…); velocidad»
+    101 columns wide at 80, and `muestra el programa` broke that instruction over two lines; now the
+    gloss goes on comment lines under its instruction when beside it does not fit."""
+    from fbcli.robot.program import Program
+    t = session.handle("coloca el cubo en la caja")
+    shown = turn_lines(session, t, Style(width=width, plots="none", verbose=True))
+    listing = turn_lines(session, session.handle("muestra el programa"), Style(width=width, plots="none"))
+    code = Program.parse(t.program_text).to_text().splitlines()
+    for lines, indent in ((shown, "  "), (listing, "")):
+        assert all(len(x) <= width for x in lines), [x for x in lines if len(x) > width]
+        assert all(indent + c in lines for c in code)              # each instruction whole, on its own line
+    body = listing[listing.index("Programa:") + 1:]
+    assert Program.parse("\n".join(body)).to_text() == Program.parse(t.program_text).to_text()   # still a program
+    assert any(x.startswith("  # ir al lugar (lugar.x,") for x in body)
