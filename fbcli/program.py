@@ -186,6 +186,27 @@ class Program:
         return tuple(str(task_args.get(s.target_args[0], s.target_args[0]))
                      for s in self.steps if s.target is Target.GRASP)
 
+    def carried(self, held: str, task_args: Mapping[str, Any]) -> "Program | None":
+        """The program for an arm that holds `held` already: without the steps that would take it
+        (its leading OPENs, MOVE grasp of `held`, CLOSE), so the object is carried on to the
+        program's place, never let fall and grasped again; None when the program does not begin
+        by taking `held`, or takes it to no place (a pick of it again is done again, from where
+        it was picked up)."""
+        i = 0
+        while i < len(self.steps) and self.steps[i].op is Op.OPEN:
+            i += 1
+        grasp, close = self.steps[i:i + 2] if i + 2 <= len(self.steps) else (None, None)
+        if grasp is None or grasp.target is not Target.GRASP or close.op is not Op.CLOSE \
+                or str(task_args.get(grasp.target_args[0], grasp.target_args[0])) != held:
+            return None
+        rest = self.steps[i + 2:]
+        return Program(rest) if any(s.target is Target.PLACE for s in rest) else None
+
+    def uses_gripper(self) -> bool:
+        """Whether the program opens or closes the gripper, grasps or presses: it needs the gripper
+        free (a held tool is put down first); one that only moves the arm carries a tool along."""
+        return any(s.op in (Op.OPEN, Op.CLOSE, Op.PRESS) or s.target is Target.GRASP for s in self.steps)
+
     def split(self) -> tuple[tuple[Instruction, ...], tuple[Instruction, ...]]:
         """The steps before WAIT and those after it (empty when there is no WAIT)."""
         for i, s in enumerate(self.steps):

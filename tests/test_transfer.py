@@ -139,6 +139,20 @@ BAD = [
     ("bad args_key", _set(["parameters", 0, "args_key"], "nope"), "args_key"),
     ("newer format", _set(["version"], 99), "newer"),
     ("string number", _set(["events", 0, "time"], "yesterday"), "events[0].time"),
+    ("absurd spread", _set(["parameters", 1, "model", "alpha_l"], 20.5), "is not in (0, 10]"),
+    # names the domain does not have (session 9): the first bad entry is named, nothing is written
+    ("unknown task", _set(["parameters", 1, "task"], "dance"), "parameters[1]: there is no task 'dance'"),
+    ("unknown parameter", _set(["parameters", 1, "param"], "place.w"),
+     "parameters[1]: task store has no parameter 'place.w'"),
+    ("unknown object and place", _set(["parameters", 2, "args_key"], args_key("unicorn", "moon", None)),
+     "parameters[2]: there is no object 'unicorn'"),
+    ("unknown place", _set(["parameters", 2, "args_key"], args_key("cube", "moon", None)),
+     "parameters[2]: there is no place 'moon'"),
+    ("unknown region", _set(["parameters", 2, "args_key"], args_key("cube", "table", "attic")),
+     "there is no region 'attic'"),
+    ("unknown argument", _set(["parameters", 2, "args_key"], json.dumps({"object": "cube", "colour": "red"})),
+     "no argument 'colour'"),
+    ("unknown task in the log", _set(["events", 5, "task"], "dance"), "events[5]: there is no task 'dance'"),
 ]
 
 
@@ -221,8 +235,8 @@ def test_a_file_that_cannot_be_read_is_said_in_spanish_too(run_fbcli, tmp_path):
     r = run_fbcli("--lang", "es", "import", str(tmp_path / "nowhere.json"))
     assert r.returncode == 2 and "no existe; no se ha cambiado nada." in r.stderr, r.stderr
     assert "No such file" not in r.stderr and "Traceback" not in r.stderr
-    from fbcli.transfer import _os_reason
-    assert _os_reason(OSError(5, "Input/output error")) == ("Input/output error", "Input/output error (en inglés)")
+    from fbcli.inputs import os_reason
+    assert os_reason(OSError(5, "Input/output error")) == ("Input/output error", "Input/output error (en inglés)")
 
 
 def test_an_unknown_user_is_named_as_fbcli_names_outside_text(run_fbcli):
@@ -233,3 +247,45 @@ def test_an_unknown_user_is_named_as_fbcli_names_outside_text(run_fbcli):
     assert r.returncode == 2 and "There is no user 'O'Brien<U+202E>' in this task database." in r.stderr, r.stderr
     r = run_fbcli("--lang", "es", "db", "rename-user", "a\x1b[2Jb", "c")
     assert r.returncode == 2 and "No hay ningún usuario «a^[[2Jb»" in r.stderr, r.stderr
+
+
+def test_a_file_that_cannot_be_written_is_said_in_spanish_and_counts_agree(run_fbcli, tmp_path):
+    """`report --html` / `export -o` into a missing directory or onto a directory said the OS's English
+    (and "it is not a regular file") inside a Spanish sentence; «Informe (1 ejecuciones)» did not agree;
+    export and import took no --lang after them, as report does."""
+    assert run_fbcli("--user", "ana", "-c", "put the cube in the box", "-c", "a little more to the left").returncode == 0
+    (tmp_path / "adir").mkdir()
+    r = run_fbcli("report", "--html", str(tmp_path / "nowhere" / "r.html"), "--lang", "es")
+    assert r.returncode == 2 and r.stderr.endswith("r.html: no existe.\n") and "No such" not in r.stderr
+    r = run_fbcli("report", "--html", str(tmp_path / "adir"), "--lang", "es")
+    assert r.returncode == 2 and "no es un archivo normal (fbcli solo reemplaza archivos normales)" in r.stderr
+    r = run_fbcli("report", "--html", str(tmp_path / "r.html"), "--lang", "es")
+    assert r.returncode == 0 and r.stderr.startswith("Informe (1 ejecución) escrito en ")
+    r = run_fbcli("report", "--html", str(tmp_path / "r.html"))
+    assert r.returncode == 0 and r.stderr.startswith("Report (1 execution) written to ")
+    r = run_fbcli("export", "--user", "ana", "-o", str(tmp_path / "nowhere" / "a.json"), "--lang", "es")
+    assert r.returncode == 2 and "a.json: no existe." in r.stderr
+    r = run_fbcli("import", str(tmp_path / "adir"), "--lang", "es")
+    assert r.returncode == 2 and "adir: es un directorio; no se ha cambiado nada." in r.stderr, r.stderr
+    r = run_fbcli("--lang", "es", "--config", str(tmp_path / "adir"), "-c", "ayuda")
+    assert "adir: es un directorio; uso los valores por defecto" in r.stderr, r.stderr
+
+
+def test_db_check_reports_rows_that_name_what_fbcli_does_not_know(run_fbcli, tmp_path):
+    """Rows an import let in before session 9 (or a hand-edited database): `db check` says so."""
+    db_path = tmp_path / "taskdb.sqlite3"
+    _teach(db_path)
+    r = run_fbcli("db", "check")
+    assert r.returncode == 0 and "All sound" in r.stdout, r.stdout
+    with TaskDB.open(str(db_path)) as db:
+        db.record("ana", "dance", KEY, "place.x", "position", None, None, 0.1, 0.2, None, fz(0.2))
+        db.record("ana", "store", args_key("unicorn", "moon", None), "place.x", "position", None, None, 0.1, 0.2,
+                  None, fz(0.2))
+        db.record("ana", "store", KEY, "place.w", "position", None, None, 0.1, 0.2, None, fz(0.2))
+    r = run_fbcli("db", "check")
+    assert r.returncode == 1 and "All sound" not in r.stdout
+    assert "PROBLEM: task dance" in r.stdout and "there is no task 'dance'" in r.stdout
+    assert "there is no object 'unicorn'" in r.stdout and "has no parameter 'place.w'" in r.stdout
+    assert "(1 learned, 1 events)" in r.stdout
+    rep = json.loads(run_fbcli("db", "check", "--json").stdout)
+    assert not rep["ok"] and sum("does not know" in p for p in rep["problems"]) == 3
