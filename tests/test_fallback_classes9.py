@@ -67,6 +67,17 @@ ASKED = [
     # the other way and a hedge said apart, where the grammar has the hedged reverse (Spanish)
     ("un pelín para el otro lado", {"reverse": True, "level": 1}),
     ("al revés, un poco", {"reverse": True, "level": 2}),
+    # from w20-w21's classes: "yet", "come to me", "keep coming", nautical words, usted's, «no … tanto»
+    ("yet a bit to the left", {"axis": "x", "direction": -1, "level": 2}),
+    ("come over to me a bit", {"axis": "y", "direction": -1}),
+    ("keep it coming", {"elliptical": True, "level": 3}),
+    ("avast there", {"action": "stop"}),
+    ("belay that order", {"action": "undo"}),
+    ("no lo estrujes tanto", {"axis": "force", "direction": -1, "level": 2}),
+    ("no corra tanto", {"axis": "speed", "direction": -1, "level": 2}),
+    ("tráigame el cubo, se lo ruego", {"task": "give", "object": "cube"}),
+    ("put the hammer at the bottom of the table", {"task": "store", "object": "hammer"}),
+    ("esatto", {"kind": "approval"}),
     # glued Spanish
     ("un poco mas enla caja", None),
 ]

@@ -320,6 +320,8 @@ class Fallback:
         """An English word of the grammar in a Spanish candidate as its Spanish word ("too" demasiado,
         "left" izquierda: lexicon.RESPELLINGS' Spanish table, `_ES_FOR_EN`), else `word`."""
         low = word.lower()
+        if "'" in low and low in RESPELLINGS["es"]:
+            return " ".join(RESPELLINGS["es"][low])      # «pa'l» para el, «pa'» para
         ts = self._terminals(low)
         if not ts or any(lang_of(t) != "en" for t in ts):
             return word

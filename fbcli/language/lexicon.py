@@ -267,6 +267,7 @@ diantre caracho carajo dizque porfis ché chamo hostia hostias ostia carallo nen
 rojo roja azul verde amarillo amarilla negro negra blanco blanca gris naranja grande pequeño pequeña
 muna yan ayan ayun sige diba ba kasi yata ar wor already ag howzit nè tidy nobbut usted ustedes
 yay yey woohoo yippee hooray yalla ugh urgh argh chango
+ecco allora dai
 """.split())
 
 
@@ -347,6 +348,9 @@ lickle little | likle little | lil' little | li'l little | ickle little | tiddly
 nuff lots | gwaan go | gwan go | farda further | fudda further | furda further | fada further
 fuhther further | furthur further | furder further | farder farther | father farther | farer farther
 kidogo a_little | polepole slowly | haraka faster | upesi faster | tafadhali please | asante thanks
+grazie thanks | merci thanks | danke thanks | obrigado thanks | perfetto perfect | parfait perfect | bene good
+bitte please | prego please | genau exactly | esatto exactly | exactement exactly | voila perfect
+avast stop
 zyada much | dheere slowly | konti a_little | bilis faster | dahan-dahan slowly
 mair more | mo more | moar more | mor more | moore more | mower more | moor more | mo' more
 les less | lessa less | tree three | soff soft | sof soft | hart hard | haad hard
@@ -397,6 +401,14 @@ põe pon | pega coge | obrigado gracias | obrigada gracias | cima arriba | baixo
 isso eso | fin extremo | longe lejos | perto cerca | bom bien | perfeito perfecto | desfaz deshaz | desfaça deshaz | passou te_pasaste
 devagarzinho despacito | pouquinho poquito | esquerdo izquierda
 haga haz | deshaga deshaz | ponga pon | tenga ten | salga sal | vaya ve | detenga para
+cheque vale | chequé vale | chequeado vale | entrégueme dame | entregueme dame | entrégame dame | deme dame
+páseme pásame | paseme pásame | tráigame tráeme | traigame tráeme | alcánceme alcánzame | alcanceme alcánzame
+reduzca reduce | aumente aumenta | disminuya disminuye | mueva mueve | acerque acerca
+pare para | espere espera | repita repite | siga sigue | vuelva vuelve
+suba sube | baje baja | coja coge | agarre agarra | guarde guarda | pulse pulsa | presione presiona | apriete aprieta
+afloje afloja | considerablemente mucho | notablemente mucho | sensiblemente mucho | enormemente muchísimo
+ligeramente un_poco | levemente un_poco | mínimamente un_poquito | minimamente un_poquito | inmediatamente ya
+enseguida ya
 déjelo déjalo | dejelo déjalo | póngalo ponlo | pongalo ponlo | muévalo muévelo | muevalo muévelo
 súbalo súbelo | subalo súbelo | bájelo bájalo | bajelo bájalo | tráigalo tráelo | traigalo tráelo
 ala a_la | alas a_las | enla en_la | dela de_la | pala para_la | porla por_la | enel en_el | delo de_lo
@@ -476,6 +488,26 @@ send the arm home = go home | send it home = go home | send it back home = go ho
 again from the top = again | again from the beginning = again | again from scratch = again
 from the top again = again | it from the top = it again | that from the top = that again | over from the top = over
 it from the beginning = it again | that from the beginning = that again
+# session 9, from w20-w21 (each a class): "yet" / "still" for more; "come to me" for closer; "keep
+# coming"; nautical stops and take-backs (avast, belay that); a table's bottom as its far end
+yet more = even more | yet a little = a little | yet a bit = a bit | yet a tad = a tad
+yet a touch = a touch | yet again = again | still a little = a little | still a bit = a bit
+still a tad = a tad | yet further = even further | yet closer = even closer
+come to me = come closer | come towards me = come closer | come toward me = come closer | come over to me = come closer
+come my way = come closer | come back to me = come closer | come on over = come closer
+keep coming = keep going | keep it coming = keep going | keep on coming = keep going | carry on = keep going
+avast = stop | avast there = stop | belay that = undo | belay that order = undo | belay = stop | heave to = stop
+the bottom of the table = the far end of the table | bottom of the table = far end of the table
+the top of the table = the near end of the table | the back of the table = the far end of the table
+creep it = nudge it a tiny bit | inch it = nudge it a tiny bit | creep her = nudge it a tiny bit | inch her = nudge it a tiny bit
+ease it down = move it down | ease her down = move it down | ease him down = move it down | ease it left = move it left
+ease it right = move it right | ease her left = move it left | ease her right = move it right
+slew left = move left | slew right = move right | slew it left = move it left | slew it right = move it right
+traverse left = move left | traverse right = move right | truck left = move left | truck right = move right
+crab left = move left | crab right = move right
+don't speed up so much = not so fast | don't go so fast = not so fast | don't rush so much = not so fast
+don't squeeze it so much = not so hard | don't squeeze so much = not so hard | don't press so much = not so hard
+don't grip it so much = not so hard | don't push so much = not so hard | don't squash it so much = not so hard
 # … and other Englishes' loan words of amount and manner (Hindi / Urdu, Tagalog), as the Swahili above
 thoda sa = a little | thoda thoda = a tiny bit | thodi si = a little | zyada zyada = very much | dheere dheere = much slower
 jaldi jaldi = much faster | konti pa = a little more | konti lang = a tiny bit | dahan dahan = slowly | bilis bilis = much faster
@@ -527,6 +559,15 @@ lleva el brazo a casa = vuelve a casa | mándalo a su sitio = vuelve a casa | re
 otra vez desde el principio = otra vez | desde el principio otra vez = otra vez | de nuevo desde el principio = de nuevo
 repite desde el principio = repite | hazlo desde el principio = hazlo otra vez | repítelo desde el principio = repítelo
 desde cero otra vez = otra vez | otra vez desde cero = otra vez
+# session 9, from w20-w21 (each a class): a negated subjunctive with «tanto» («no le aceleres tanto» = no
+# tan rápido), usted's frames («si es tan amable», «se lo ruego»), «ven» toward the speaker, Mexican
+# «ahí tantito», «por hoy» framing a quit
+si es tan amable = por favor | si fuera tan amable = por favor | se lo ruego = por favor | le ruego = por favor
+se lo agradezco = por favor | se lo pido = por favor | le agradecería = por favor | le agradeceria = por favor
+ven hacia mí = hacia mí | ven hacia mi = hacia mí | ven para acá = para acá | vente para acá = para acá
+ven acá = para acá | ven aquí = para acá | vente = para acá | ven más cerca = más cerca
+ahí tantito = un poquito | ahi tantito = un poquito | ya estuvo por hoy = | por hoy = | por hoy ya =
+la última corrección = | la ultima corrección = | la última = | la ultima = | el último cambio = | el ultimo cambio =
 sin apuro = más despacio | de una = | a ver si = | tú sabes = | ya sabes = | la verdad = | por fa = porfa
 """,
 }
@@ -612,8 +653,15 @@ CHAT_SYNONYMS = {w: (t,) for chat in (CHAT_ES, CHAT_EN) for w, t in chat.items()
 # holding it too much"; session 9): its object ("it", West African "am") is left out as the grammar does
 _GRIP_VERBS = "squeeze squeezing grip gripping press pressing hold holding clamp clamping pinch pinching".split()
 _GRIP_TOO_MUCH = {(v, *o, "too", "much"): (v, "too", "hard") for v in _GRIP_VERBS for o in ((), ("it",), ("am",))}
+# a negated subjunctive with «tanto» turns its request round at the grammar's «no tan» («no le aceleres
+# tanto» no tan rápido, «no lo apachurres tanto» no tan fuerte; session 9): the verb says the manner
+_NOT_SO_VERBS = {"aceleres": "rápido", "corras": "rápido", "apures": "rápido", "aprietes": "fuerte",
+                 "apachurres": "fuerte", "estrujes": "fuerte", "espachurres": "fuerte", "aplastes": "fuerte",
+                 "agarres": "fuerte", "empujes": "fuerte", "presiones": "fuerte", "frenes": "despacio"}
+_NOT_SO_TANTO = {("no", *c, form, "tanto"): ("no", "tan", manner) for v, manner in _NOT_SO_VERBS.items()
+                 for form in (v, v[:-1]) for c in ((), ("le",), ("lo",), ("la",), ("te",))}   # tú's and usted's
 RESPELLED_PHRASES = {lang: {**{tuple(said.split()): tuple(meant.split()) for said, meant in AMOUNT_HEDGES[lang].items()
-                              if " " in said}, **(_GRIP_TOO_MUCH if lang == "en" else {}), **_phrase_table(t)}
+                              if " " in said}, **(_GRIP_TOO_MUCH if lang == "en" else _NOT_SO_TANTO), **_phrase_table(t)}
                      for lang, t in _RESPELL_PHRASES.items()}
 
 
@@ -736,6 +784,8 @@ def respell(text: str, lang: str, spelled, native, known=None) -> tuple[str, int
         if (word[:1].isalpha() or word[:1] == "'") and not native(word):
             if cut and rest and head in _ELIDED.get(lang, {}) and (native(rest) or native("h" + rest)):
                 new = [_ELIDED[lang][head], rest if native(rest) else "h" + rest]     # t'shelf, d'aquí, t'as
+            elif lang == "es" and out and out[-1].lower() == "no" and native(word + "s"):
+                new = None                                    # «no apriete»: usted's subjunctive (the rules)
             elif word in table or word.strip("'") in table:
                 new = list(table.get(word) or table[word.strip("'")])
             elif known is None or not known(word):          # rules only for a word of no language

@@ -515,6 +515,13 @@ class Parser:
             return intent
         return None
 
+    def _robot_work(self, said: str) -> bool:
+        """Whether `said` (a repair's first part) is a request the grammar reads as it is typed."""
+        try:
+            return not lower_case_name(self.parse_exact(said))
+        except ParseError:
+            return False
+
     def _repair_stands(self, reading: Reading, kind: str) -> bool:
         """A repair's second part stands on its own when it is a whole command or meta request, or
         when its first part was about the robot's work too (it parses, or would with its spelling put
@@ -547,7 +554,7 @@ class Parser:
         if not normalise(reading.text).strip():
             return None
         found = self.nearest(normalise(reading.text), None, clauses=reading.text)
-        if found is None and reading.repaired_from is not None:
+        if found is None and reading.repaired_from is not None and self._robot_work(reading.repaired_from):
             try:                 # the repair's second part asked about as it would be on its own
                 self._read_text(reading.text, True, whole=False)     # ("left, scratch that, rigt")
             except ParseError as e:
