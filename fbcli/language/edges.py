@@ -135,6 +135,10 @@ def _doubts(seg: list[str], tokens: list[str], after: list[str]) -> bool:
     return "?" in "".join(after) or first in _STATEMENT
 
 
+# lead words that are also a verb of the utterance («va» = OK in Mexico, and "it goes": «va un poco
+# lento» is a complaint, faster, never «un poco lento»): dropped at the start only where punctuation
+# sets them apart (at the end, «demasiado rápido va», a tag as before)
+BOUND = frozenset({"va"})
 # phrases with a DANGER word that turn nothing: Latin-American «no más» = "just"
 _JUST = frozenset({"no mas"})
 # words that say something alone (thanks = an approval) but only courtesy or urgency at an edge
@@ -280,7 +284,7 @@ class Edges:
             if not k or not any(is_word(t) for t in toks[k:]):
                 return toks, danger
             seg = toks[:k]
-            if self._bound(seg) and not _punct(toks[k]):
+            if (self._bound(seg) or {fold(w) for w in seg} & BOUND) and not _punct(toks[k]):
                 # a meaningful word: only when a mark follows it ("right, …")
                 k2 = 0
                 for n in sorted(self.lead, reverse=True):

@@ -69,11 +69,32 @@ def _inverted(words: list[str]) -> bool:
     return False
 
 
+# a question for a reason ("why are you so slow?", «¿por qué vas tan lento?») is no request; "why
+# don't you …", "why not …", «¿por qué no …?» suggest one and are left to the grammar and the fallback
+_WHY = (("why",), ("how", "come"), ("por", "que"))
+_SUGGESTING = frozenset("don't dont not no".split())
+
+
+def reason_question(text: str) -> bool:
+    """Whether `text` asks "why" / "how come" / «por qué» anywhere ("mate, why are you so slow"),
+    not as a suggestion ("why not …", "why don't you …")."""
+    words = _words(text)
+    for i in range(len(words)):
+        for opening in _WHY:
+            n = len(opening)
+            if tuple(words[i:i + n]) == opening and not (len(words) > i + n and words[i + n] in _SUGGESTING):
+                return True
+    return False
+
+
 def copula_question(text: str) -> bool:
     """Whether `text` asks a yes/no question about where or how something is, with a copula and no
     modal or request word: "is the cube in the box?", "the pliers are on the table?", «¿está el cubo
     en la caja?», «¿el martillo está en el estante?» (not "can you put …?", «¿puedes poner …?»);
-    in English also unmarked ("mate, is the hammer on the shelf"), as a «¿» alone marks Spanish."""
+    in English also unmarked ("mate, is the hammer on the shelf"), as a «¿» alone marks Spanish;
+    and a question for a reason ("why are you so slow?", reason_question)."""
+    if reason_question(text):
+        return True
     for segment in _questions(text):
         words = _words(segment)
         if not words or set(words) <= _APPROVING:

@@ -43,6 +43,8 @@ _PA = {"l": "al", "cá": "acá", "ca": "acá", "llá": "allá", "lla": "allá", 
        "bajo": "abajo", "abajo": "abajo", "dentro": "adentro", "fuera": "afuera", "lado": "al lado",
        "quí": "aquí", "ahí": "ahí", "llí": "allí", "rrib": "arriba"}
 _USTED = frozenset({"usted", "ustedes"})
+# «va» (it goes) before what a complaint says of it: the grammar's «vas» (you go)
+_VA_COMPLAINT = frozenset(fold(w) for w in "muy demasiado tan un algo bastante super súper lento rápido despacio".split())
 _EN_NUMBERS = frozenset("one two three four five six seven eight nine ten eleven twelve fifteen twenty half couple".split())
 # English words written cut with an apostrophe after them ("o' the table", "wi' it", "an' then")
 _EN_CUT = lexicon.ENGLISH_CUTS
@@ -131,6 +133,10 @@ class Variants:
                     out.append(rep)
                     i += 2
                     continue
+            if fold(t) == "va" and nxt is not None and fold(nxt) in _VA_COMPLAINT:
+                out.append("vas")          # «va muy rápido», «va un poco lento»: it goes (a complaint) = vas
+                i += 1
+                continue
             if fold(t) == "na" and i and is_word(tokens[i - 1]) and nxt != "'" and _verb_like(tokens[i - 1]) \
                     and (nxt is None or fold(nxt) not in ("mas", "de", "que")):
                 i += 1                     # Paraguayan «poné na el martillo», «mové na un poco»: a softener

@@ -1,0 +1,116 @@
+"""Session 9's classes (docs/language.md, "Session 9"): each read exactly in both languages where the
+kind exists in both, each with the forms that must not change; a test here fails when its class breaks."""
+from __future__ import annotations
+
+import itertools
+
+import pytest
+
+from fbcli.language import ParseError, Parser
+
+
+@pytest.fixture(scope="module")
+def parser():
+    return Parser()
+
+
+def _same(parser, typed, meant):
+    """`typed` parses exactly, to what the in-grammar `meant` means (its lang included)."""
+    assert parser.parse(typed) == parser.parse_exact(meant), typed
+
+
+def _not_acted(parser, text):
+    with pytest.raises(ParseError):
+        parser.parse(text)
+
+
+# ---------------------------------------------------------------- direction safety: complaints
+# A complaint about slowness asks for more speed: "so slow" is faster, never slower. Every complaint
+# form below (a subject or none, an intensifier, a plain adjective of speed, force or position) is
+# either read as the opposite of its adjective or not acted on and not asked in the adjective's own
+# direction. ("so close" / «qué cerca» are left out: "nearly there" as much as "too close".)
+_EN_SUBJECTS = ["", "it's ", "you're ", "that's ", "it is ", "you are ", "this is ", "you're going ",
+                "you're moving ", "it's still ", "ugh, it's ", "man, you're "]
+_EN_INTENSIFIERS = ["so ", "too ", "very ", "way too ", "a bit too ", "really ", "super ", "much too "]
+_EN_WORDS = {"slow": ("speed", -1), "slowly": ("speed", -1), "fast": ("speed", 1), "quick": ("speed", 1),
+             "high": ("z", 1), "low": ("z", -1), "hard": ("force", 1), "rough": ("force", 1),
+             "strong": ("force", 1), "tight": ("force", 1), "gentle": ("force", -1), "soft": ("force", -1),
+             "far left": ("x", -1), "far right": ("x", 1), "far": ("y", 1), "far away": ("y", 1)}
+_ES_SUBJECTS = ["", "está ", "vas ", "es ", "va ", "estás yendo ", "lo tienes ", "oye, está ", "uf, vas "]
+_ES_INTENSIFIERS = ["muy ", "tan ", "demasiado ", "un poco ", "super ", "bien "]
+_ES_WORDS = {"lento": ("speed", -1), "despacio": ("speed", -1), "rápido": ("speed", 1), "alto": ("z", 1),
+             "bajo": ("z", -1), "fuerte": ("force", 1), "duro": ("force", 1), "lejos": ("y", 1),
+             "a la izquierda": ("x", -1), "a la derecha": ("x", 1), "suave": ("force", -1)}
+
+
+def _complaints():
+    for s, i, (w, d) in itertools.product(_EN_SUBJECTS, _EN_INTENSIFIERS, _EN_WORDS.items()):
+        if s or i not in ("very ", "really ", "super "):        # bare "very slow" may say how to go
+            yield s + i + w, d
+            yield s + i + w + "!", d
+    for s, i, (w, d) in itertools.product(_ES_SUBJECTS, _ES_INTENSIFIERS, _ES_WORDS.items()):
+        if s or (i not in ("super ", "bien ", "un poco ") and w not in ("despacio", "suave")):
+            yield s + i + w, d
+            yield "¡" + s + i + w + "!", d
+    for w, d in _ES_WORDS.items():
+        yield "qué " + w, d
+        yield "¡qué " + w + "!", d
+
+
+def _direction(parser, text):
+    """(how, axis, sign) of what `text` is read or asked as; None when refused."""
+    try:
+        got, how = parser.parse(text), "exact"
+    except ParseError as e:
+        if e.candidate is None:
+            return None
+        got, how = e.candidate.intent, "asked"
+    return how, got.axis, got.direction
+
+
+def test_no_complaint_is_read_or_asked_in_its_own_direction(parser):
+    wrong = [(t, r) for t, (axis, sign) in _complaints()
+             if (r := _direction(parser, t)) is not None and r[1:] == (axis, sign)]
+    assert wrong == []
+
+
+@pytest.mark.parametrize("typed,meant", [
+    ("so slow", "faster"), ("it's so slow", "faster"), ("it's so slow!", "faster"), ("you're so slow", "faster"),
+    ("this is so slow", "faster"), ("you're moving so slowly", "faster"), ("it's very slow", "faster"),
+    ("so fast", "slower"), ("so hard", "softer"), ("you're pressing so hard", "softer"), ("so high", "lower"),
+    ("it's so far left", "too far left"), ("it's really fast", "slower"),
+    ("qué lento", "más rápido"), ("¡qué lento vas!", "más rápido"), ("es tan lento", "más rápido"),
+    ("vas tan lento", "más rápido"), ("está tan alto", "más abajo"), ("va muy rápido", "más despacio"),
+    ("lo tienes muy alto", "más abajo"),
+])
+def test_a_complaint_with_so_very_tan_que_is_the_opposite(parser, typed, meant):
+    got, want = parser.parse(typed), parser.parse_exact(meant)
+    assert (got.axis, got.direction, got.lang) == (want.axis, want.direction, want.lang), typed
+
+
+@pytest.mark.parametrize("typed,meant", [
+    ("so, slower", "slower"), ("so put the cube on the shelf", "put the cube on the shelf"),
+    ("so slow down", "slow down"), ("ok so move it left", "move it left"), ("not so slow", "not so slow"),
+    ("not so fast", "not so fast"), ("no tan rápido", "no tan rápido"), ("muy alto", "muy alto"),
+])
+def test_a_discourse_so_and_the_negations_stay(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", ["ve muy despacio", "hazlo muy despacio", "muy despacio"])
+def test_muy_with_an_adverb_after_a_verb_is_no_complaint(parser, text):
+    """«ve muy despacio» says how to go (slower): never read as a complaint (faster)."""
+    r = _direction(parser, text)
+    assert r is None or r[0] == "asked" and r[1:] == ("speed", -1)
+
+
+@pytest.mark.parametrize("text", ["why are you so slow?", "why you are so slow today?", "why is it so high",
+                                  "how come it's so slow", "¿por qué vas tan lento?"])
+def test_a_question_for_a_reason_is_neither_acted_on_nor_asked(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None
+
+
+def test_why_dont_you_is_a_suggestion(parser):
+    _same(parser, "why don't you move it left", "move it left")
