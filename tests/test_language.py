@@ -107,8 +107,10 @@ def test_lang_is_the_majority_of_the_words(parser):
 
 
 def test_words_glued_together_are_not_split(parser):
+    # the grammar never splits "ala" into "a" + "la" (the readings read «ala» before a direction or a
+    # place as «a la»: «ala izquierda»; not before anything else)
     with pytest.raises(ParseError) as e:
-        parser.parse("ala izquierda")
+        parser.parse("ala abajo")
     assert e.value.word == "ala"
     with pytest.raises(ParseError) as e:
         parser.parse("more to the lefty")

@@ -114,3 +114,63 @@ def test_a_question_for_a_reason_is_neither_acted_on_nor_asked(parser, text):
 
 def test_why_dont_you_is_a_suggestion(parser):
     _same(parser, "why don't you move it left", "move it left")
+
+
+# ---------------------------------------------------------------- session 9's classes (w17-w19's misses)
+@pytest.mark.parametrize("typed,meant", [
+    # the other way, with a hedge: back at the hedge's level
+    ("a bit the other way", "the other way a bit"), ("go the other way a little", "the other way a little"),
+    ("para el otro lado, un poco", "un poco para el otro lado"),
+    # an overshoot and its remedy: the remedy
+    ("you've gone past it, the other way a bit", "the other way a bit"), ("you went past it", "you overshot it"),
+    ("te pasaste, pa'l otro lado un chin", "para el otro lado un chin"), ("you overshot it, a bit lower", "a bit lower"),
+    # complaint subjects: being, sitting, looking, seeming; «se ve», «parece», «queda»; "with it", "there"
+    ("you're being too rough with it", "too hard"), ("you're squeezing it too hard", "too hard"),
+    ("it's sitting too low", "too low"), ("it looks too high", "too high"), ("it seems a bit far left", "a bit too far left"),
+    ("se ve muy alto", "está muy alto"), ("parece muy lento", "vas muy lento"), ("bit too far left there", "a bit too far left"),
+    ("eso quedó muy a la izquierda", "quedó muy a la izquierda"),
+    # directions and force words
+    ("a little more to my left", "a little more to the left"), ("a smidge deeper", "a smidge lower"),
+    ("más hondo", "más abajo"), ("no tan duro", "no tan fuerte"), ("apriétalo más duro", "apriétalo más fuerte"),
+    ("firmer grip, please", "a firmer grip"), ("handle it with more care", "with more care"),
+    ("ease off the grip a bit", "ease off on the grip a bit"), ("careful, a bit gentler with it", "a bit gentler"),
+    ("a very small bit nearer", "a tiny bit nearer"), ("otro chin", "otro poquito"),
+    # commands: a bare tool asked for, "there" pointing at it, pick then store, throw, send home
+    ("screwdriver, please", "give me the screwdriver"), ("el destornillador, por favor", "dame el destornillador"),
+    ("pass me the wrench there", "pass me the wrench"), ("dame la llave inglesa ahí", "dame la llave inglesa"),
+    ("take the wrench and set it down at the far end of the table", "put the wrench at the far end of the table"),
+    ("grab the cube and then put it on the shelf", "put the cube on the shelf"),
+    ("could ya throw the hammer up on the shelf for me", "put the hammer on the shelf"),
+    ("send the arm home", "go home"), ("head on back to the home position", "go back to the home position"),
+    ("use el modelo beta", "usa el modelo beta"), ("tráemelo más pa'cá", "más para acá"),
+    ("ahí déjalo", "vale"), ("that's bang on", "perfect"),
+    # readings: usted frames, colloquial forms, run-together «a la», dropped s, Catalan diminutives, pidgin
+    ("¿me hace el favor de guardar el destornillador en el estante?", "guarda el destornillador en el estante"),
+    ("kindly assist me to store the screwdriver on the shelf", "store the screwdriver on the shelf"),
+    ("apreta el botón", "aprieta el botón"), ("ves y mete el martillo en la estantería", "mete el martillo en la estantería"),
+    ("un poquito mas ala derecha", "un poquito más a la derecha"), ("más lejo", "más lejos"),
+    ("má pa' la derecha", "más para la derecha"), ("un poquet más a la derecha", "un poquito más a la derecha"),
+    ("una miajica a la derecha", "un poquito a la derecha"), ("mogollón más hacia mí", "mucho más hacia mí"),
+    ("put am on the shelf", "put it on the shelf"), ("press am harder", "press it harder"),
+    ("lift it up small", "lift it up a little"), ("move am small small to the right", "move it a tiny bit to the right"),
+    ("ugh, it's way too far to the right", "way too far to the right"), ("chuta, está muy a la izquierda", "está muy a la izquierda"),
+    ("sasa put the spanner in the centre of the table", "put the spanner in the centre of the table"),
+])
+def test_session9_classes(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
+@pytest.mark.parametrize("text", [
+    "throw it away", "throw the hammer",        # "throw" stores only with a place
+    "the small cube", "I am hungry",            # "small", "am" only after a verb
+    "too far left, the other way",              # a complaint and a turn: no remedy to take
+    "¡ala, qué bien!",                          # «ala» the interjection is no «a la»
+])
+def test_session9_classes_leave_these_alone(parser, text):
+    with pytest.raises(ParseError):
+        parser.parse_exact(text)
+    try:
+        got = parser.parse(text)
+    except ParseError:
+        return
+    assert got.kind == "approval" and text.startswith("¡ala"), text

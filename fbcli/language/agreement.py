@@ -6,6 +6,8 @@
   and direction, the utterance is that correction, at the one level or amount any of them gives (a
   clause with no hedge is level 3 and says nothing about the size). Two sizes ("a bit lower, a lot
   lower") or two directions ("left, right") are no agreement: nothing is read, the fallback asks.
+  An overshoot and its remedy ("you overshot it, back to the left a little", «te pasaste, pa'l otro
+  lado un chin», "you've gone past it, the other way a bit"): the remedy, which says more.
 * `one_request`: one request, and clauses that only echo it ("pick up the cube. the CUBE.") or
   explain it ("grip it harder, it's slipping").
 * `two_requests`: two requests joined by "but" / "and" / «pero» / «y» ("put it on the shelf, but
@@ -51,6 +53,14 @@ def agreed(text: str, parse: Callable[[str], Intent | None]) -> Correction | Non
     parts = clauses(text)
     if len(parts) < 2:
         return None
+    if len(parts) == 2:
+        first = parse(parts[0])
+        if _overshoot(first):
+            remedy = parse(parts[1])
+            if isinstance(remedy, Correction) and (remedy.direction is not None or remedy.reverse) \
+                    and remedy.lang == first.lang:
+                return remedy
+            return None
     said: list[Correction] = []
     plain: list[Correction] = []          # the clauses whose level is a size said (not a turned form's)
     for part in parts:
@@ -68,6 +78,11 @@ def agreed(text: str, parse: Callable[[str], Intent | None]) -> Correction | Non
     pick = next((c for c in plain if (c.level, c.amount) in sized), plain[0])
     langs = {c.lang for c in said}
     return pick if len(langs) == 1 else None
+
+
+def _overshoot(intent: Intent | None) -> bool:
+    """"you overshot it", «te pasaste»: the last correction turned round, with no direction of its own."""
+    return isinstance(intent, Correction) and intent.reverse and intent.elliptical and intent.direction is None
 
 
 # what joins two requests in one utterance ("put it on the shelf, but slowly", "move it left and up",

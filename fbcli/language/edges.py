@@ -56,7 +56,10 @@ LEADS = {
         i'm thinking|i feel|in my opinion|if you ask me|to be honest|tbh|quick question|one more thing|
         eish|ag|ag man|nobbut|ag no man|ja|jo|yoh|haibo|hayi|yeah nah|nah yeah|yeah no|eh up|ey up|now then then|
         ayan|ayan na|sige|sige na|hay naku|naku|ay|aray|yalla|yallah|wallah|habibi|davai|nu|nu ok|
-        hang about|half a mo|bless|oh my days|bruh moment|dude|well well""",
+        hang about|half a mo|bless|oh my days|bruh moment|dude|well well|
+        ugh|urgh|argh|gah|bah|pfft|phew|yikes|welp|sheesh|shoot|dang it|darn it|oh man|oh god|oh gosh|
+        oh my|oh my god|omg|ahem|mhm|uh huh|beauty|oya|ehen|haba|chai|kai|sasa|basi|haya|aki|poa|chalo|
+        arey|aiya|aiyoh|oy vey|ayo|yoo""",
     "es": """eh|ehm|em|emm|este|ah|ay|uy|oh|ohh|bueno|pues|pos|venga|vale|oye|oiga|oigan|mira|mire|fíjate|
         a ver|haber|hola|holi|buenas|buenos días|buenas tardes|buenas noches|ojo|vaya|hombre|mujer|joder|
         jo|ostras|hostia|caray|caramba|órale|ándale|ándele|híjole|chale|ey|epa|épale|upa|che|bo|ya|ok|okey|
@@ -68,7 +71,10 @@ LEADS = {
         óyeme|escucha|escúchame|dígame|a ver a ver|bueno bueno|vale vale|venga venga|ehh|emmm|mmmm|aver|
         ahora bien|pues bien|o sea que|digamos|la verdad|la verdad es que|yo diría que|diría que|me da que|
         pienso que|supongo que|parece que|ya sabes|acho|pijo|chacho|ta|uay|ombe|wepa|ea|jolín|jolines|
-        ño|ñó|mano|oye mano|mira mano|ay bendito|bendito|diantre|caracho|epale|ps|pos sí""",
+        ño|ñó|mano|oye mano|mira mano|ay bendito|bendito|diantre|caracho|epale|ps|pos sí|
+        chuta|chuta madre|chucha|pucha|púchica|aupa|aúpa|vinga|uf|uff|buah|bua|puf|ayayay|carajo|
+        caracoles|rayos|cónchale|asu|atatay|jope|mecachis|córcholis|ostia|anda ya|venga ya|ay dios|
+        dios mío|madre mía|uy madre|chispas|no manches|huy|ups|de ley|ñoo|ve y|ves y|anda y|vete y|vaya y""",
 }
 # at the end: tags, thanks, please, urgency, radio procedure
 TAGS = {
@@ -90,7 +96,8 @@ TAGS = {
         pa|lang|na|naman|muna|ha|nga|talaga|ar|leh|meh|wor|ga|ge|mun|butt|is it|that is|so it is|
         so it does|go on|go on then|duw|duw duw|there's a good boy|there's a good girl|there's a good lad|
         there's a good lass|there's a good robot|good lad|good boy|good girl|shame|hey|now now|just now|
-        inshallah|yalla|yallah|habibi|first|first of all|if you will|for once|will ya now""",
+        inshallah|yalla|yallah|habibi|first|first of all|if you will|for once|will ya now|
+        b'y|abi|abeg|biko|shey|sef|ehn|bana|bwana|yaar|na|ji""",
     "es": """vale|sí|no|eh|ok|okey|ya|va|sale|bueno|verdad|de acuerdo|me oyes|me entiendes|sabes|listo|dale|
         por favor|porfa|porfi|porfis|xfa|gracias|muchas gracias|mil gracias|te lo agradezco|
         se lo agradezco|please|pues|po|ya po|nomás|no más|ahora|ya mismo|ahorita|cuando puedas|si puedes|
@@ -101,7 +108,8 @@ TAGS = {
         me explico|estamos|de una vez|ahorita mismo|porfiss|plis|che|boludo|loco|cachai|no crees|
         verdad que sí|vos|tú|quieres|puedes|podrías|quiere|puede|podría|sí porfa|
         acho|pijo|mano|manito|chico|ps|pue|oíste|me oíste|mi niño|mi niña|niño|niña|mijo|ve pues|pues sí|
-        primero|de primero|si me hace el favor|si es tan amable|por favor se lo pido|se lo pido|te lo pido""",
+        primero|de primero|si me hace el favor|si es tan amable|por favor se lo pido|se lo pido|te lo pido|
+        no ve|oe|viste|ché|pues mano|manín|de ley""",
 }
 # words of an edge phrase that are also a direction, a sequence or a turn in the grammar: never a
 # clause dropped on its own ("move it left, right"), at the end only as a tag question ("…, right?"),

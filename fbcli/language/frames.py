@@ -38,7 +38,8 @@ EN_BASE = [" ".join(p) for p in product(_MODAL, _YOU)] + [
     would you kindly|could you kindly|would you please|could you please|can you please|will you please|
     i'd be grateful if you could|i'd be grateful if you would|would you care to|care to|
     why don't you|how about you|maybe you could|perhaps you could|you may|feel free to|
-    i need ya to|need you to|want you to|gonna need you to|help me|help me to|can you help me|
+    i need ya to|need you to|want you to|gonna need you to|help me|help me to|can you help me|assist me to|
+    assist me in|kindly assist me to|please assist me to|
     could you help me|we need to|we should|we have to|we're going to|we gotta|we must|let us|
     now we need to|next we need to|then we need to|we can|we could""".replace("\n", " ").split("|")
 EN_ING = """would you mind|do you mind|would you mind terribly|would ya mind|mind|how about|what about|
@@ -49,7 +50,7 @@ ES_MODAL = """puedes|podrías|podés|puede|podría|pudieras|pudiera|podrías por
     vas a|a ver si puedes|serías capaz de|me ayudas a|ayúdame a|quieres|querés|te animas a|vamos a|
     tenemos que|podemos|debemos|hay que|ahora hay que|ahora vamos a|
     te molestaría|le molestaría|podrías tú|puedes tú|sería posible|es posible|se puede""".replace("\n", " ").split("|")
-ES_FIXED = """me harías el favor de|me haces el favor de|hazme el favor de|hágame el favor de|haz el favor de|
+ES_FIXED = """me harías el favor de|me haces el favor de|me haz el favor de|hazme el favor de|hágame el favor de|haz el favor de|
     haga el favor de|me hace el favor de|me haría el favor de|serías tan amable de|sería tan amable de|
     sería usted tan amable de|serías tan amable que|me haces un favor y|hazme un favor y|
     me puedes hacer el favor de|me podrías hacer el favor de|me hacés el favor de|haceme el favor de|

@@ -449,7 +449,8 @@ AMOUNT_HEDGES = {
            "una chispita": "un poquitito", "un chispa": "un poquitito", "una chispa": "un poquitito",
            "una mijita": "un poquitito", "una miaja": "un poco", "una migaja": "un poquitito",
            "un pelo de rana": "un poquitito", "un tris": "un poquitito", "una nadita": "un poquitito",
-           "un pellizco": "un poquitito"},
+           "un pellizco": "un poquitito", "mogollón": "mucho", "un mogollón": "mucho",
+           "una miajita": "un poquito", "una miajica": "un poquito", "una miqueta": "un poquito"},
 }
 _LARGE_HEDGES = frozenset({"a lot", "a whole lot", "mucho", "muchísimo"})
 

@@ -224,6 +224,11 @@ class Morphology:
                 hit = self._first(attach(b, c) for c in dict.fromkeys((clitics, own)) for b in _usted_to_tu(v))
                 if hit:
                     return hit
+            if not clitics and not accented_end:
+                # a tú imperative said without its stem's diphthong (apreta -> aprieta)
+                hit = self._first(s + v[-1] for s in _diphthongs(v[:-1])[1:])
+                if hit:
+                    return hit
         return None
 
     # -- English
@@ -278,11 +283,13 @@ _DRAWN = re.compile(r"(\w)\1{2,}")
 # Spanish diminutives of other regions, the same size: poquitico, poquillo -> the grammar's poquito
 # (a doubled one, poquititito or cachitito, is smaller: left to the fallback's lexicon)
 _DIMINUTIVE = [(re.compile(p + r"$"), r) for p, r in (
-    (r"itic(o|a|os|as)", r"it\1"), (r"ic(o|a|os|as)", r"it\1"), (r"ill(o|a|os|as)", r"it\1"))]
+    (r"itic(o|a|os|as)", r"it\1"), (r"ic(o|a|os|as)", r"it\1"), (r"ill(o|a|os|as)", r"it\1"),
+    (r"et", r"ito"), (r"eta", r"ita"))]          # Catalan and Valencian -et, -eta: «poquet» poquito
 
 
 def diminutive_bases(word: str) -> list[str]:
-    """The forms a Spanish diminutive may stand for, most alike first (poquitico -> poquito)."""
+    """The forms a Spanish diminutive may stand for, most alike first (poquitico -> poquito, poquet ->
+    poquito)."""
     w = word.lower()
     return [rx.sub(r, w) for rx, r in _DIMINUTIVE if rx.search(w) and len(w) > 5]
 

@@ -43,6 +43,8 @@ _PA = {"l": "al", "cá": "acá", "ca": "acá", "llá": "allá", "lla": "allá", 
        "bajo": "abajo", "abajo": "abajo", "dentro": "adentro", "fuera": "afuera", "lado": "al lado",
        "quí": "aquí", "ahí": "ahí", "llí": "allí", "rrib": "arriba"}
 _USTED = frozenset({"usted", "ustedes"})
+# «ala» written for «a la» before a direction or a place (not the interjection «¡ala!»)
+_ALA_BEFORE = frozenset(fold(w) for w in "derecha izquierda mesa caja estantería estanteria balda repisa otra".split())
 # «va» (it goes) before what a complaint says of it: the grammar's «vas» (you go)
 _VA_COMPLAINT = frozenset(fold(w) for w in "muy demasiado tan un algo bastante super súper lento rápido despacio".split())
 _EN_NUMBERS = frozenset("one two three four five six seven eight nine ten eleven twelve fifteen twenty half couple".split())
@@ -110,6 +112,8 @@ class Variants:
         """`tokens` with the variants of the classes above in the grammar's words."""
         tokens = [t for t in tokens if fold(t) not in _EXPLETIVES or self._known(t, None)]
         tokens = _without_than(tokens)
+        if lang != "es":
+            tokens = _pidgin(tokens)             # before a word said twice is read once ("small small")
         tokens = _reduplicated(_dialect_not_so(_determiners(tokens, lang)), lang)
         if lang != "en":                 # «vaya usted más despacio»: the courteous subject says nothing more
             tokens = overshoot_alone(self._spanish([t for t in tokens if fold(t) not in _USTED]))
@@ -133,6 +137,10 @@ class Variants:
                     out.append(rep)
                     i += 2
                     continue
+            if fold(t) == "ala" and nxt is not None and fold(nxt) in _ALA_BEFORE:
+                out += ["a", "la"]         # «a la» run together: «más ala derecha»
+                i += 1
+                continue
             if fold(t) == "va" and nxt is not None and fold(nxt) in _VA_COMPLAINT:
                 out.append("vas")          # «va muy rápido», «va un poco lento»: it goes (a complaint) = vas
                 i += 1
@@ -171,8 +179,10 @@ class Variants:
             cands.append(low[:-2] + "ado")
         if low.endswith("ío"):
             cands.append(low[:-2] + "ido")
-        if low[-1:] in "áéí" and len(low) > 2:
+        if low[-1:] in "áéí" and len(low) >= 2:          # «má» más, «verdá» verdad
             cands += [low + "d", low + "s"]
+        elif low[-1:] == "o" and len(low) >= 4:           # a final s dropped unwritten: «lejo» lejos (not
+            cands.append(low + "s")                       # -a / -e: «coloque» is usted, not «coloques»
         for c in cands:
             if c and self._es(c):
                 return self._es(c)
@@ -574,3 +584,36 @@ def _some(tokens: list[str]) -> list[str]:
         k = words[-1]
         return tokens[:k] + ["a", "bit"] + tokens[k + 1:]
     return tokens
+
+
+# West African Pidgin and Indian English: "am" for "it" after a verb ("put am on the shelf", "press am
+# harder"; never after "I"), "small" for a little and "small small" for a tiny bit after a verb, "it"
+# or a direction ("lift it up small", "move am small small to the right"; never before a noun)
+_SMALL_AFTER = frozenset("it am up down left right closer nearer further farther higher lower faster slower "
+                         "harder softer back over me forward".split())
+_SMALL_BEFORE = frozenset({None, "to", "up", "down", "left", "right", "closer", "nearer", "further", "farther",
+                           "higher", "lower", "faster", "slower", "harder", "softer", "more", "back", "please"})
+
+
+def _pidgin(tokens: list[str]) -> list[str]:
+    out: list[str] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        low = fold(t) if is_word(t) else t
+        prev = next((fold(w) for w in reversed(out) if is_word(w)), None)
+        if low == "am" and prev is not None and prev != "i" and lexicon.is_verb(prev):
+            out.append("it")
+            i += 1
+            continue
+        if low == "small" and prev is not None and (prev in _SMALL_AFTER or lexicon.is_verb(prev)):
+            twice = i + 1 < len(tokens) and fold(tokens[i + 1]) == "small"
+            j = i + 2 if twice else i + 1
+            nxt = next((fold(w) for w in tokens[j:j + 1] if is_word(w)), None)
+            if nxt in _SMALL_BEFORE:
+                out += ["a", "tiny", "bit"] if twice else ["a", "little"]
+                i = j
+                continue
+        out.append(t)
+        i += 1
+    return out
