@@ -57,10 +57,16 @@ def agreed(text: str, parse: Callable[[str], Intent | None]) -> Correction | Non
         first = parse(parts[0])
         if _overshoot(first):
             remedy = parse(parts[1])
-            if isinstance(remedy, Correction) and (remedy.direction is not None or remedy.reverse) \
-                    and remedy.lang == first.lang:
-                return remedy
-            return None
+            if remedy is None and _back(parts[1]):             # "back a little": back by a little
+                rest = [t for t in tokenise(parts[1]) if fold(t) not in _BACK]
+                remedy = parse(join(rest)) if any(is_word(t) for t in rest) else None
+            if not isinstance(remedy, Correction) or remedy.lang != first.lang:
+                return None
+            if _back(parts[1]) and (remedy.elliptical or (remedy.axis, remedy.direction) == ("y", 1)):
+                # "you passed it, back a little", "overshot, bring it back a touch": back the way it came
+                return Correction(None, None, None, remedy.level, remedy.amount, elliptical=True, reverse=True,
+                                  lang=remedy.lang)
+            return remedy if remedy.direction is not None or remedy.reverse else None
     said: list[Correction] = []
     plain: list[Correction] = []          # the clauses whose level is a size said (not a turned form's)
     for part in parts:
@@ -78,6 +84,14 @@ def agreed(text: str, parse: Callable[[str], Intent | None]) -> Correction | Non
     pick = next((c for c in plain if (c.level, c.amount) in sized), plain[0])
     langs = {c.lang for c in said}
     return pick if len(langs) == 1 else None
+
+
+_BACK = frozenset(fold(w) for w in "back atrás vuelta".split())
+
+
+def _back(clause: str) -> bool:
+    """Whether a remedy says "back" (after an overshoot: the way it came, not away from the operator)."""
+    return any(fold(t) in _BACK for t in tokenise(clause))
 
 
 def _overshoot(intent: Intent | None) -> bool:

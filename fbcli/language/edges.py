@@ -59,7 +59,8 @@ LEADS = {
         hang about|half a mo|bless|oh my days|bruh moment|dude|well well|
         ugh|urgh|argh|gah|bah|pfft|phew|yikes|welp|sheesh|shoot|dang it|darn it|oh man|oh god|oh gosh|
         oh my|oh my god|omg|ahem|mhm|uh huh|beauty|oya|ehen|haba|chai|kai|sasa|basi|haya|aki|poa|chalo|
-        arey|aiya|aiyoh|oy vey|ayo|yoo""",
+        arey|aiya|aiyoh|oy vey|ayo|yoo|ecco|allora|dai|ok allora|bene|mamma mia|voilà|voila|alors|bon|
+        na ja|no dobra|dobra|no to|tak|nu dobre|ja ja|genau|also gut""",
     "es": """eh|ehm|em|emm|este|ah|ay|uy|oh|ohh|bueno|pues|pos|venga|vale|oye|oiga|oigan|mira|mire|fíjate|
         a ver|haber|hola|holi|buenas|buenos días|buenas tardes|buenas noches|ojo|vaya|hombre|mujer|joder|
         jo|ostras|hostia|caray|caramba|órale|ándale|ándele|híjole|chale|ey|epa|épale|upa|che|bo|ya|ok|okey|
@@ -97,7 +98,9 @@ TAGS = {
         so it does|go on|go on then|duw|duw duw|there's a good boy|there's a good girl|there's a good lad|
         there's a good lass|there's a good robot|good lad|good boy|good girl|shame|hey|now now|just now|
         inshallah|yalla|yallah|habibi|first|first of all|if you will|for once|will ya now|
-        b'y|abi|abeg|biko|shey|sef|ehn|bana|bwana|yaar|na|ji""",
+        b'y|abi|abeg|biko|shey|sef|ehn|bana|bwana|yaar|na|ji|grazie|grazie mille|per favore|prego|merci|
+        merci beaucoup|s'il vous plaît|danke|danke schön|bitte|obrigado|obrigada|dziękuję|dzięki|proszę|
+        spasibo|mamma mia""",
     "es": """vale|sí|no|eh|ok|okey|ya|va|sale|bueno|verdad|de acuerdo|me oyes|me entiendes|sabes|listo|dale|
         por favor|porfa|porfi|porfis|xfa|gracias|muchas gracias|mil gracias|te lo agradezco|
         se lo agradezco|please|pues|po|ya po|nomás|no más|ahora|ya mismo|ahorita|cuando puedas|si puedes|
@@ -109,7 +112,8 @@ TAGS = {
         verdad que sí|vos|tú|quieres|puedes|podrías|quiere|puede|podría|sí porfa|
         acho|pijo|mano|manito|chico|ps|pue|oíste|me oíste|mi niño|mi niña|niño|niña|mijo|ve pues|pues sí|
         primero|de primero|si me hace el favor|si es tan amable|por favor se lo pido|se lo pido|te lo pido|
-        no ve|oe|viste|ché|pues mano|manín|de ley""",
+        no ve|oe|viste|ché|pues mano|manín|de ley|se lo ruego|te lo ruego|inmediatamente|de inmediato|
+        grazie|obrigado|obrigada|merci|ideay|idiay""",
 }
 # words of an edge phrase that are also a direction, a sequence or a turn in the grammar: never a
 # clause dropped on its own ("move it left, right"), at the end only as a tag question ("…, right?"),
@@ -156,7 +160,7 @@ COURTESY = frozenset(fold(w) for w in "please thanks thank cheers gracias now ah
 # dropped at an edge, comes back as the grammar's courtesy trailer (Stripped.thanks), which may not
 # follow a bare amount ("thanks a lot" is no correction); a thanks is never a correction
 THANKS = frozenset(fold(w) for w in """thanks thank thx ty tq ta cheers appreciated appreciate obliged
-    gracias agradezco""".split())
+    gracias agradezco grazie merci danke obrigado obrigada dziękuję dzięki spasibo""".split())
 
 
 def _split(block: str) -> list[str]:

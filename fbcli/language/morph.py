@@ -134,6 +134,7 @@ def _usted_to_tu(form: str) -> list[str]:
         stem = form[:-1]
         stem = re.sub(r"j$", "g", stem) if stem.endswith("j") else stem
         stem = re.sub(r"z$", "c", stem)
+        stem = re.sub(r"zc$", "c", stem)             # reduzca -> reduce, conduzca -> conduce
         stem = re.sub(r"g$", "gu", stem) if stem.endswith("ig") else stem
         out = [stem + "e"]
         if form.endswith("ga"):
@@ -146,9 +147,12 @@ class Morphology:
     """The rules above against one grammar's words: `known(spelling)` says whether a Spanish (or,
     for english(), English) word of the grammar is spelt so, and returns its spelling there."""
 
-    def __init__(self, spanish: Callable[[str], str | None], english: Callable[[str], str | None]):
+    def __init__(self, spanish: Callable[[str], str | None], english: Callable[[str], str | None],
+                 verb: Callable[[str], bool] = lambda w: False):
+        """`verb(word)`: whether a word of the grammar is a verb (a stem change is taken only to one)."""
         self._es = spanish
         self._en = english
+        self._verb = verb
 
     def _first(self, forms) -> str | None:
         for f in forms:
@@ -227,7 +231,7 @@ class Morphology:
             if not clitics and not accented_end:
                 # a tú imperative said without its stem's diphthong (apreta -> aprieta)
                 hit = self._first(s + v[-1] for s in _diphthongs(v[:-1])[1:])
-                if hit:
+                if hit and self._verb(fold(hit)):           # never a misspelling: «izquerda» is asked
                     return hit
         return None
 
@@ -278,7 +282,11 @@ CHAT_EN = {"u": "you", "ya": "you", "yu": "you", "ur": "your", "pls": "please", 
            "n": "and", "rite": "right", "rlly": "really", "rly": "really", "tho": "though", "b": "be"}
 CHAT_ES = {"xfa": "por favor", "xfavor": "por favor", "porfis": "porfa", "porfi": "porfa", "plis": "por favor",
            "q": "que", "k": "que", "ke": "que", "d": "de", "x": "por", "pal": "para el", "pa'l": "para el",
-           "tb": "también", "tmb": "también", "ta": "está", "tá": "está", "toy": "estoy"}
+           "tb": "también", "tmb": "también", "ta": "está", "tá": "está", "toy": "estoy",
+           "grazie": "gracias", "obrigado": "gracias", "obrigada": "gracias", "merci": "gracias"}
+# a learner's thanks in the first language (Italian, French, German, Portuguese, Polish): the grammar's
+CHAT_EN.update({"grazie": "thanks", "merci": "thanks", "danke": "thanks", "obrigado": "thanks",
+                "obrigada": "thanks", "dziękuję": "thanks", "dzięki": "thanks", "spasibo": "thanks"})
 _DRAWN = re.compile(r"(\w)\1{2,}")
 # Spanish diminutives of other regions, the same size: poquitico, poquillo -> the grammar's poquito
 # (a doubled one, poquititito or cachitito, is smaller: left to the fallback's lexicon)

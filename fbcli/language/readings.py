@@ -82,7 +82,7 @@ class Readings:
         known = set().union(*self._by_fold.values())
         self.edges = Edges(lambda p: any(w in known for w in p.split()) and parses(p))
         self.morph = Morphology(lambda w: self._by_fold["es"].get(fold(w)),
-                                lambda w: self._by_fold["en"].get(fold(w)))
+                                lambda w: self._by_fold["en"].get(fold(w)), lexicon.is_verb)
         self.frames = Frames(self.morph)
         self.respell = lexicon.Respeller(vocab)
         self.variants = Variants(lambda w: self._by_fold["es"].get(fold(w)) or self._by_fold[None].get(fold(w)),

@@ -45,6 +45,9 @@ _PA = {"l": "al", "cá": "acá", "ca": "acá", "llá": "allá", "lla": "allá", 
 _USTED = frozenset({"usted", "ustedes"})
 # «ala» written for «a la» before a direction or a place (not the interjection «¡ala!»)
 _ALA_BEFORE = frozenset(fold(w) for w in "derecha izquierda mesa caja estantería estanteria balda repisa otra".split())
+# «bien» as "very" between a complaint's verb and its adjective (never «está bien» alone: an approval)
+_BIEN_BEFORE = frozenset(fold(w) for w in "lento rápido rapido despacio alto bajo lejos cerca fuerte duro recio".split())
+_BIEN_AFTER = frozenset(fold(w) for w in "vas va está esta estás estas es quedó quedo".split())
 # «va» (it goes) before what a complaint says of it: the grammar's «vas» (you go)
 _VA_COMPLAINT = frozenset(fold(w) for w in "muy demasiado tan un algo bastante super súper lento rápido despacio".split())
 _EN_NUMBERS = frozenset("one two three four five six seven eight nine ten eleven twelve fifteen twenty half couple".split())
@@ -113,7 +116,7 @@ class Variants:
         tokens = [t for t in tokens if fold(t) not in _EXPLETIVES or self._known(t, None)]
         tokens = _without_than(tokens)
         if lang != "es":
-            tokens = _pidgin(tokens)             # before a word said twice is read once ("small small")
+            tokens = _pidgin(_learner(tokens))   # before a word said twice is read once ("small small")
         tokens = _reduplicated(_dialect_not_so(_determiners(tokens, lang)), lang)
         if lang != "en":                 # «vaya usted más despacio»: the courteous subject says nothing more
             tokens = overshoot_alone(self._spanish([t for t in tokens if fold(t) not in _USTED]))
@@ -139,6 +142,11 @@ class Variants:
                     continue
             if fold(t) == "ala" and nxt is not None and fold(nxt) in _ALA_BEFORE:
                 out += ["a", "la"]         # «a la» run together: «más ala derecha»
+                i += 1
+                continue
+            if fold(t) == "bien" and nxt is not None and fold(nxt) in _BIEN_BEFORE and out and \
+                    fold(out[-1]) in _BIEN_AFTER:
+                out.append("muy")          # «vas bien rápido», «está bien alto»: very (Latin America)
                 i += 1
                 continue
             if fold(t) == "va" and nxt is not None and fold(nxt) in _VA_COMPLAINT:
@@ -616,4 +624,27 @@ def _pidgin(tokens: list[str]) -> list[str]:
                 continue
         out.append(t)
         i += 1
+    return out
+
+
+# a learner's prepositions and adverbs (Romance, Slavic speakers' English): "of" before an amount after
+# a verb or a direction ("move it of 2 centimeters", "go down of 1.5 cm": by), "yet" for "still" before
+# more of it ("yet a little to the left", "yet more": ancora)
+_OF_AFTER = frozenset("it down up left right back forward forwards over closer further farther higher lower "
+                      "faster slower move go".split())
+_YET_BEFORE = frozenset({"more", "a", "a little", "little", "bit"})
+
+
+def _learner(tokens: list[str]) -> list[str]:
+    out: list[str] = []
+    for i, t in enumerate(tokens):
+        low = fold(t) if is_word(t) else t
+        nxt = next((fold(w) for w in tokens[i + 1:i + 2]), None)
+        prev = next((fold(w) for w in reversed(out) if is_word(w)), None)
+        if low == "of" and prev in _OF_AFTER and nxt is not None and (nxt[:1].isdigit() or nxt in _EN_NUMBERS):
+            out.append("by")
+        elif low == "yet" and nxt in _YET_BEFORE and (prev is None or not is_word(out[-1])):
+            out.append("still")
+        else:
+            out.append(t)
     return out
