@@ -160,11 +160,33 @@ def test_session9_classes(parser, typed, meant):
     _same(parser, typed, meant)
 
 
+@pytest.mark.parametrize("typed,meant", [            # from w20-w21's misses, after the leave-out measure
+    ("yet a little to the left", "still a little to the left"), ("still a little more", "a little more"),
+    ("go down of 1.5 cm", "go down 1.5 cm"), ("perfect, grazie", "perfect, thanks"), ("ecco, that's it!", "that's it"),
+    ("vas bien rápido", "vas muy rápido"), ("no le aceleres tanto", "no tan rápido"),
+    ("no lo apachurres tanto", "no aprietes tanto"), ("apriétalo más recio", "apriétalo más fuerte"),
+    ("jálalo pa'cá", "más para acá"), ("slew left a touch", "a touch to the left"), ("lower away", "lower"),
+    ("keep coming", "keep going"), ("come to me a bit", "a bit closer"), ("all stop!", "stop"), ("avast", "stop"),
+    ("belay that", "undo that"), ("more delicately", "more gently"), ("a bit softer on the grip", "a bit softer"),
+    ("way too far over to the right", "way too far to the right"), ("very very slightly up", "a tiny bit up"),
+    ("shove it further out", "further away"), ("haul it in closer", "closer"),
+    ("can you land the cube in the middle of the table", "put the cube in the middle of the table"),
+    ("entrégueme el martillo, si es tan amable", "dame el martillo"), ("reduzca la velocidad, se lo ruego", "reduce la velocidad"),
+    ("deshaga la última corrección", "deshaz eso"), ("utilice el modelo beta", "usa el modelo beta"),
+    ("considerablemente más abajo", "mucho más abajo"), ("you passed it, back a little", "the other way a little"),
+    ("overshot, bring it back a touch", "the other way a touch"),
+])
+def test_session9_classes_from_w20_w21(parser, typed, meant):
+    _same(parser, typed, meant)
+
+
 @pytest.mark.parametrize("text", [
     "throw it away", "throw the hammer",        # "throw" stores only with a place
     "the small cube", "I am hungry",            # "small", "am" only after a verb
     "too far left, the other way",              # a complaint and a turn: no remedy to take
     "¡ala, qué bien!",                          # «ala» the interjection is no «a la»
+    "un poco más a la izquerda",                # a misspelling is asked, never read as a stem change
+    "sing higher", "move it of course",
 ])
 def test_session9_classes_leave_these_alone(parser, text):
     with pytest.raises(ParseError):
