@@ -2,6 +2,11 @@
 latency of a failed parse with its nearest-sentence fallback (p50/p95).
 
     python bench/parse.py [--rounds N] [--load-runs N]
+    python bench/parse.py --in-grammar [--rounds N] [--root CHECKOUT]   # the in-grammar parse only
+
+`--in-grammar` times the in-grammar table alone (no load times, no fallback set: seconds, not
+minutes), one line of JSON; `--root` times another checkout's fbcli on the same table (to compare
+two checkouts interleaved, docs/benchmarks.md).
 
 The fallback set: the paraphrase rows (tests/data/paraphrases.tsv) that do not parse, seeded near
 misses of every paraphrase row (bench/paraphrase.py) that do not parse, and the out-of-domain list;
@@ -62,6 +67,31 @@ def _failing(parser) -> list[str]:
     return out
 
 
+def _pct(xs: list[float], q: float) -> float:
+    """The `q` quantile of the sorted nanosecond times `xs`, in µs."""
+    return xs[min(len(xs) - 1, int(q * len(xs)))] / 1000
+
+
+def _in_grammar(parser, rounds: int) -> tuple[list[float], list[int]]:
+    """Per-utterance medians and all samples (ns, sorted) of `rounds` parses of each in-grammar row,
+    after one parse of each (the states' scanners made)."""
+    from fbcli.language import ParseError
+    per_utterance, samples = [], []
+    for u in _utterances():
+        try:
+            parser.parse(u)
+        except ParseError:
+            pass
+        ts = []
+        for _ in range(rounds):
+            t = time.perf_counter_ns()
+            parser.parse(u)
+            ts.append(time.perf_counter_ns() - t)
+        samples += ts
+        per_utterance.append(statistics.median(ts))
+    return sorted(per_utterance), sorted(samples)
+
+
 def _load_times(mode: str, cache_dir: str, runs: int) -> dict[str, float]:
     samples = []
     for _ in range(runs):
@@ -76,10 +106,17 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rounds", type=int, default=20, help="parses of each utterance (default 20)")
     ap.add_argument("--load-runs", type=int, default=3, help="fresh interpreters per load measurement")
+    ap.add_argument("--in-grammar", action="store_true", help="time the in-grammar table only (one JSON line)")
+    ap.add_argument("--root", type=Path, default=ROOT, help="the checkout whose fbcli is timed (default: this one)")
     args = ap.parse_args()
 
-    sys.path.insert(0, str(ROOT))
+    sys.path.insert(0, str(args.root))
     from fbcli.language import Parser, ParseError
+    if args.in_grammar:
+        per_utterance, _ = _in_grammar(Parser(), args.rounds)
+        print(json.dumps({"root": str(args.root), "utterances": len(per_utterance), "rounds": args.rounds,
+                          "p50_us": _pct(per_utterance, 0.50), "p99_us": _pct(per_utterance, 0.99)}))
+        return 0
 
     with tempfile.TemporaryDirectory() as cache:
         cold = _load_times("nocache", cache, args.load_runs)
@@ -89,25 +126,8 @@ def main() -> int:
         parser = Parser(cache_dir=cache)
 
     utterances = _utterances()
-    per_utterance = []
-    samples = []
-    for u in utterances:
-        try:
-            parser.parse(u)
-        except ParseError:
-            pass
-        ts = []
-        for _ in range(args.rounds):
-            t = time.perf_counter_ns()
-            parser.parse(u)
-            ts.append(time.perf_counter_ns() - t)
-        samples += ts
-        per_utterance.append(statistics.median(ts))
-    samples.sort()
-    per_utterance.sort()
-
-    def pct(xs, q):
-        return xs[min(len(xs) - 1, int(q * len(xs)))] / 1000
+    per_utterance, samples = _in_grammar(parser, args.rounds)
+    pct = _pct
 
     failing = _failing(parser)
     fb = []

@@ -196,3 +196,32 @@ def test_session9_classes_leave_these_alone(parser, text):
     except ParseError:
         return
     assert got.kind == "approval" and text.startswith("¡ala"), text
+
+
+# ---------------------------------------------------------------- copula questions and statements
+@pytest.mark.parametrize("text", [
+    "the hammer's on the shelf", "the cube is still in the box", "the pliers are on the table", "it's in the box",
+    "my hammer was here", "the screwdriver's there?", "el martillo está en el estante", "el martillo esta en el estante",
+    "los alicates están en la mesa", "el cubo quedó en la caja", "¿el martillo sigue en la caja?",
+])
+def test_a_statement_of_where_something_is_is_neither_done_nor_asked(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None
+
+
+@pytest.mark.parametrize("text,kind", [("it's too far left", "correction"), ("eso quedó muy a la izquierda", "correction"),
+                                       ("put the hammer on the shelf", "command"), ("the hammer goes on the shelf", "command"),
+                                       ("está muy alto", "correction"), ("¿está bien así?", "approval")])
+def test_a_complaint_or_a_request_is_no_statement(parser, text, kind):
+    assert parser.parse(text).kind == kind
+
+
+def test_in_grammar_text_never_runs_the_copula_checks(monkeypatch):
+    """The checks run only where the grammar refused (docs/benchmarks.md: the hot path pays nothing)."""
+    import fbcli.language.parser as parser_module
+    p = Parser()
+    for name in ("copula_question", "copula_statement"):
+        monkeypatch.setattr(parser_module, name, lambda text: pytest.fail(f"{name} on in-grammar text"))
+    assert p.parse("a little more to the left").direction == -1
+    assert p.parse("¿puedes poner el cubo en la caja?").task == "store"

@@ -73,7 +73,7 @@ LEADS = {
         ahora bien|pues bien|o sea que|digamos|la verdad|la verdad es que|yo diría que|diría que|me da que|
         pienso que|supongo que|parece que|ya sabes|acho|pijo|chacho|ta|uay|ombe|wepa|ea|jolín|jolines|
         ño|ñó|mano|oye mano|mira mano|ay bendito|bendito|diantre|caracho|epale|ps|pos sí|
-        chuta|chuta madre|chucha|pucha|púchica|aupa|aúpa|vinga|uf|uff|buah|bua|puf|ayayay|carajo|
+        chuta|chuta madre|chucha|pucha|aupa|aúpa|vinga|uf|uff|buah|bua|puf|ayayay|carajo|
         caracoles|rayos|cónchale|asu|atatay|jope|mecachis|córcholis|ostia|anda ya|venga ya|ay dios|
         dios mío|madre mía|uy madre|chispas|no manches|huy|ups|de ley|ñoo|ve y|ves y|anda y|vete y|vaya y""",
 }

@@ -16,7 +16,7 @@ from fbcli.language.intent import Intent, lower_case_name
 from fbcli.language.lexicon import RESPELLINGS, is_verb
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, normalise
-from fbcli.language.safety import copula_question, moved_place, state_not_name
+from fbcli.language.safety import copula_question, copula_statement, moved_place, state_not_name
 from fbcli.language.tokens import fold, is_word, join, match_before, phrase_index, tokenise
 from fbcli.language.vocab import FILLERS, PLACEHOLDER_WORDS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
 
@@ -208,6 +208,15 @@ def _question_error(text: str, lang: str | None) -> ParseError:
         "Para pedir un movimiento, dilo como una petición: «pon el martillo en la estantería».", lang=lang or "en")
 
 
+def _statement_error(text: str, lang: str | None) -> ParseError:
+    """"the hammer's on the shelf", «el martillo está en el estante»: a statement, no request."""
+    return ParseError(
+        "That says where or how something is; it is no request, so nothing was done. "
+        "To ask for a move, say it as a request: 'put the hammer on the shelf'.",
+        "Eso dice dónde o cómo está algo; no es una petición, así que no se ha hecho nada. "
+        "Para pedir un movimiento, dilo como una petición: «pon el martillo en la estantería».", lang=lang or "en")
+
+
 def _place_error(place: str, lang: str) -> ParseError:
     """"move the table to the left": the object named is a place; only the tools can be moved."""
     return ParseError(
@@ -289,17 +298,22 @@ class Parser:
             raise ParseError("That line holds a NUL character (^@); nothing was done.",
                              "Esa línea contiene un carácter NUL (^@); no se ha hecho nada.",
                              lang=self._vocab.guess_lang(text.replace("\x00", " ")))
-        if copula_question(text):
-            raise _question_error(text, self._vocab.guess_lang(text))
+        typed = text
         if "?" in text:
             text = without_tag_question(text)
         norm = normalise(text)
         if not norm.strip():
             raise ParseError.empty()
         try:
-            return self._parse(norm)
+            return self._parse(norm)       # the grammar takes no copula question or statement as a request
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(norm, e)
+        # only now, where the grammar refused: a question or a statement of where or how something is
+        # is neither read again nor asked about ("is the hammer on the shelf?", «el martillo está en …»)
+        if copula_question(typed):
+            raise _question_error(typed, self._vocab.guess_lang(typed))
+        if copula_statement(typed):
+            raise _statement_error(typed, self._vocab.guess_lang(typed))
         place = moved_place(text)
         if place is not None:        # "move the table to the left": never asked as "move to the left"
             raise _place_error(place, err.lang)

@@ -115,6 +115,33 @@ def copula_question(text: str) -> bool:
     return any(_inverted(_words(s)) for s in re.split(r"[.!?;:…]", text))
 
 
+# a statement of where or how a tool is ("the hammer's on the shelf", "the cube is still in the box",
+# «el martillo está en el estante»): a determiner, a tool or place, a copula; for "it" / «eso» a copula
+# and a word of place after it ("it's on the shelf"; not "it's too far left", a complaint)
+_TOOLS = frozenset(("hammer hammers cube cubes block blocks screwdriver screwdrivers wrench wrenches spanner "
+                    "spanners pliers button martillo cubo bloque destornillador llave alicates tenazas boton "
+                    "box table shelf caja mesa estante estanteria repisa balda").split())
+_EN_STATED = frozenset("is was are were isn't wasn't seems looks sits stays remains".split())
+_ES_STATED = frozenset("esta estan estaba estaban sigue siguen queda quedan quedo quedaron".split())
+_PLACED = frozenset("on in at inside under near by beside behind here there en sobre dentro encima debajo "
+                    "aqui ahi alli".split())
+_STATE_DETERMINERS = frozenset("the my your this that these those el la los las mi tu este ese esta esa".split())
+
+
+def copula_statement(text: str) -> bool:
+    """Whether `text` says where or how something is: "the hammer's on the shelf", "the pliers are on
+    the table", «el martillo está en el estante», "it's in the box" (not "it's too far left")."""
+    words = _words(text)
+    for i, w in enumerate(words):
+        noun, cop = (w[:-2], "is") if w.endswith("'s") else (w, words[i + 1] if i + 1 < len(words) else "")
+        after = words[i + 1] if w.endswith("'s") else (words[i + 2] if i + 2 < len(words) else "")
+        if noun in _TOOLS and i and words[i - 1] in _STATE_DETERMINERS and (cop in _EN_STATED or cop in _ES_STATED):
+            return True
+        if noun in ("it", "eso", "esto") and (cop in _EN_STATED or cop in _ES_STATED) and after in _PLACED:
+            return True
+    return False
+
+
 # places and furniture a request may name as its object by mistake (fbcli moves only the tools)
 PLACE_WORDS = frozenset(("table tables shelf shelves box boxes bin crate desk bench workbench floor wall tray "
                          "cupboard drawer counter rack mesa mesas estante estantes estanteria repisa caja cajas "

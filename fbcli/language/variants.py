@@ -373,6 +373,9 @@ _NOUNS_ES = frozenset(fold(w) for w in "cubo bloque martillo destornillador llav
 _DEMONSTRATIVE_EN = frozenset("that this those these yonder dat dis".split())
 _DEMONSTRATIVE_ES = {"ese": "el", "este": "el", "aquel": "el", "esa": "la", "esta": "la", "aquella": "la",
                      "esos": "los", "estos": "los", "esas": "las", "estas": "las"}
+# what follows the copula «está» in a statement of where or how something is
+_LOCATIVE_ES = frozenset(fold(w) for w in """en sobre encima dentro debajo bajo junto cerca lejos al a arriba
+    abajo aquí aqui ahí ahi allí alli allá alla acá aca bien mal listo lista""".split())
 _BARE_BEFORE = frozenset("to on in at into onto from of near by with under over onto inside".split())
 
 
@@ -475,8 +478,9 @@ def _determiners(tokens: list[str], lang: str | None) -> list[str]:
             out.append(_DEMONSTRATIVE_ES[low])
             continue
         if lang != "en" and low in _DEMONSTRATIVE_ES and prev in _NOUNS_ES and len(out) >= 2 \
-                and fold(out[-2]) in ("el", "la", "los", "las"):
-            continue                                              # «el botón ese»
+                and fold(out[-2]) == _DEMONSTRATIVE_ES[low] and t.lower() != "está" and nxt not in _LOCATIVE_ES:
+            continue                                              # «el botón ese»; never the verb «está»
+            #                                                       («el martillo está / esta en el estante»)
         if lang != "es" and low in _NOUNS_EN and (not prev or prev in _BARE_BEFORE or lexicon.is_verb(prev)) \
                 and prev not in ("the", "a", "my", "your"):
             out += ["the", t]                                     # "bring cube to table"
