@@ -23,7 +23,7 @@ from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, and_lis
                             task_phrase)
 from fbcli.numerals import number
 from fbcli.params import Update, convert, model_from_dict
-from fbcli.report.progress import progress_lines
+from fbcli.report.progress import progress
 from fbcli.stepwise import Move, Steps
 from fbcli.turn import TABLE_KEEP, ParamChange, Turn
 
@@ -298,8 +298,8 @@ def show(s, text: str, m: Meta, lang: str) -> Turn:
     if what == "history":
         return _history(s, text, m, lang)
     if what == "progress":            # the report of this user (and of the current task key, if any)
-        head, lines = progress_lines(s.db, s.user, run.task if run else None, run.args_key if run else None, lang)
-        return s._turn(text, lang, head, intent=m, lines=lines)
+        head, shown = progress(s.db, s.user, run.task if run else None, run.args_key if run else None, lang)
+        return s._turn(text, lang, head, intent=m, progress=shown)
     if run is None:
         key = "nothing_to_show" if what == "parameters" else "no_task"
         return s._turn(text, lang, say(key, lang), ok=False, intent=m)

@@ -298,7 +298,7 @@ def _turn_lines(turn, style: Style, scene) -> list[str]:
         return out
     changes = list(turn.changes)
     events = {c.event for c in changes}
-    listing = bool(turn.lines) or events == {"show"} or bool(turn.listing)    # help, show …: the heading first
+    listing = bool(turn.lines) or events == {"show"} or bool(turn.listing) or turn.progress is not None
     if turn.program_text and turn.task:
         out.extend(fit([task_line(turn, lang, style.verbose)], width))
         if style.verbose:
@@ -309,6 +309,8 @@ def _turn_lines(turn, style: Style, scene) -> list[str]:
         out += fit([turn.message], width)
         if turn.listing:
             out += listing_lines(turn.listing, lang, width)
+        if turn.progress is not None:           # show progress: the report laid out to this width
+            out += fit(turn.progress.lines(width, style.ascii), width)
         table = turn.table if not style.ascii else \
             tuple(tuple(KEEP.join(to_ascii(p) for p in c.split(KEEP)) for c in r) for r in turn.table)
         out += table_lines(table, width)          # laid out as shown: "->" is two columns

@@ -59,6 +59,7 @@ class Turn:
     robot_state: dict[str, Any] | None = None   # {"object", "object_position", "force"}
     program_text: str | None = None             # printed with a new command
     listing: str | None = None                  # a program's text to list (show program), laid out to the width
+    progress: Any = None                        # show progress: a report.progress.Progress, laid out to the width
     lines: tuple[str, ...] = field(default=())  # extra text (help, show)
     table: tuple[tuple[str, ...], ...] = ()     # a table to lay out to the width (header row first;
                                                 #   TABLE_KEEP: a space no line breaks at)

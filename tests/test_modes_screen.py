@@ -165,3 +165,28 @@ def test_a_spanish_program_listing_fits_and_never_breaks_an_instruction(session,
     body = listing[listing.index("Programa:") + 1:]
     assert Program.parse("\n".join(body)).to_text() == Program.parse(t.program_text).to_text()   # still a program
     assert any(x.startswith("  # ir al lugar (lugar.x,") for x in body)
+
+
+@pytest.mark.parametrize("width", [80, 44])
+def test_show_progress_is_laid_out_to_the_width_it_is_shown_in(session, width):
+    """`show progress` was drawn 76 columns wide and then word-wrapped: at 44 its tables' rows and
+    its plots' axes broke apart. Now the report is laid out at the screen's width: a table too wide
+    goes in column groups, each led by the run number; a plot is as wide as the screen."""
+    for line in ("put the cube in the box", "a little more to the left", "OK", "put the cube in the box",
+                 "more slowly", "OK"):
+        assert session.handle(line).ok
+    t = session.handle("show progress")
+    assert t.ok and t.message == "Progress of ana:"
+    shown = turn_lines(session, t, Style(width=width, plots="none"))
+    assert all(len(x) <= width for x in shown), [x for x in shown if len(x) > width]
+    axes = [x for x in shown if "└" in x]
+    assert len(axes) == 2 and all(set(x.strip()) <= {"└", "─"} for x in axes)      # each axis one line
+    heads = [x.split() for x in shown if x.startswith("#")]
+    assert heads and all(h[0] == "#" for h in heads)
+    cells = " ".join(" ".join(h) for h in heads)
+    for name in ("corr.", "place.x", "speed", "force", "OK", "undone", "reset"):
+        assert name in cells                                   # no column lost
+    if width == 44:
+        assert len(heads) > 2                                  # the wide tables in groups
+    ascii_ = turn_lines(session, t, Style(width=width, ascii=True, plots="none"))
+    assert any("+-" in x for x in ascii_) and all(len(x) <= width for x in ascii_)

@@ -248,11 +248,12 @@ def test_show_progress_in_the_session_is_the_report_of_the_user_and_task(scripte
     ana = _session(scripted, robot, "ana")
     t = ana.handle("show progress")                     # no task yet: every key of Ana's
     assert t.ok and t.message == "Progress of Ana:"
-    rows = [line.split() for line in t.lines]           # one user: no user column
+    lines = t.progress.lines(76)                         # laid out at the width it is shown in
+    rows = [line.split() for line in lines]           # one user: no user column
     runs = [(r[0], r[1]) for r in rows if len(r) > 2 and r[0].isdigit() and r[1].isdigit()]
     assert runs == [(str(i), str(e[2])) for i, e in enumerate((e for e in EXPECTED if e[:2] == ("Ana", KEY)), 1)] \
         + [("1", "0")]
-    assert any("corrections per execution" in line for line in t.lines)
+    assert any("corrections per execution" in line for line in lines)
     # the cube's key becomes current (what follows is about); whether the grasp succeeds is not the
     # point: carla's screwdriver lies leaning on the cube, and the grasp under it succeeds or not
     # with a few mm anywhere before (R_CLEAR 0.42 -> 0.425 m failed it at 3e644a7)
@@ -260,9 +261,10 @@ def test_show_progress_in_the_session_is_the_report_of_the_user_and_task(scripte
     assert cube.task == {"name": "store", "args": {"object": "cube", "place": "table", "region": "middle"}}, cube.message
     t = ana.handle("muestra el progreso")               # the current key only, in Spanish
     assert t.message == "Progreso de Ana:"
-    assert any("correcciones por ejecución" in line for line in t.lines)
-    assert not any("screwdriver" in line for line in t.lines)
-    assert max(len(line) for line in t.lines) <= 76
+    lines = t.progress.lines(76)
+    assert any("correcciones por ejecución" in line for line in lines)
+    assert not any("screwdriver" in line for line in lines)
+    assert max(len(line) for line in lines) <= 76
     dora = _session(scripted, robot, "dora")
     t = dora.handle("show progress")
     assert t.ok and "No progress yet for dora" in t.message

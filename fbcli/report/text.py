@@ -24,12 +24,38 @@ def lines_of(table: Table, left: int = 2) -> list[str]:
             for r in [header, *rows]]
 
 
-def _one_user(table: Table) -> list[str]:
-    """The table without its user column when every row is the same user's (the title says whose)."""
+def fitted(table: Table, width: int, left: int = 2, keep: int = 1) -> list[str]:
+    """lines_of(table) in `width` columns: when its rows are wider, its columns in groups one under
+    the other (a blank line between), each group led by the first `keep` columns (who, which run)."""
+    lines = lines_of(table, left)
+    if all(len(x) <= width for x in lines) or len(table[0]) <= keep + 1:
+        return lines
+    head, rows = table
+    widths = [max(len(c) for c in col) for col in zip(head, *rows)]
+    lead = sum(widths[:keep]) + 2 * keep
+    groups, cur, used = [], [], lead
+    for i in range(keep, len(head)):
+        if cur and used + widths[i] > width:
+            groups.append(cur)
+            cur, used = [], lead
+        cur.append(i)
+        used += widths[i] + 2
+    groups.append(cur)
+    out: list[str] = []
+    for g in groups:
+        cols = list(range(keep)) + g
+        part = ([head[i] for i in cols], [[r[i] for i in cols] for r in rows])
+        out += ([""] if out else []) + lines_of(part, min(left, keep))
+    return out
+
+
+def _one_user(table: Table, width: int = 10**6) -> list[str]:
+    """The table without its user column when every row is the same user's (the title says whose),
+    in `width` columns (fitted)."""
     head, rows = table
     if len({r[0] for r in rows}) == 1:
-        return lines_of((head[1:], [r[1:] for r in rows]), left=0)
-    return lines_of(table)
+        return fitted((head[1:], [r[1:] for r in rows]), width, left=0)
+    return fitted(table, width, keep=2)
 
 
 def key_lines(doc: dict[str, Any], task: str, akey: str, *, width: int, ascii: bool, lang: str) -> list[str]:
@@ -40,8 +66,8 @@ def key_lines(doc: dict[str, Any], task: str, akey: str, *, width: int, ascii: b
     lines = [rule * 2 + " " + title + " " + rule * max(2, width - len(title) - 4), ""]
     for sentence in key_sentences(doc, task, akey, lang):
         lines += textwrap.wrap(sentence, width)
-    lines += [""] + _one_user(execution_table(rows, lang, ok)) + [""]
-    lines += [label("params", lang)] + _one_user(measure_table(rows, lang, pm))
+    lines += [""] + _one_user(execution_table(rows, lang, ok), width) + [""]
+    lines += [label("params", lang)] + _one_user(measure_table(rows, lang, pm), width)
     for title, series, integer in key_plots(doc, task, akey, lang):
         lines += ["", title] + series_plot(series, width=max(10, width - 12), height=PLOT_HEIGHT, ascii=ascii,
                                            integer=integer, lang=lang)
@@ -58,10 +84,10 @@ def render(doc: dict[str, Any], *, width: int = 80, ascii: bool = False, lang: s
     lines.append(label("overview", lang, users=count(len(doc["users"]), "user", lang),
                        keys=count(len(keys), "key", lang), runs=count(len(doc["executions"]), "execution", lang),
                        events=count(doc.get("events", "?"), "event", lang)))
-    lines += ["", label("summary", lang)] + lines_of(summary_table(doc, lang, full=False))
+    lines += ["", label("summary", lang)] + fitted(summary_table(doc, lang, full=False), width, keep=2)
     lines += [""] + textwrap.wrap(label("median_note", lang), width)
     if len(doc["methods"]) > 1:
-        lines += ["", label("methods", lang)] + lines_of(method_table(doc, lang))
+        lines += ["", label("methods", lang)] + fitted(method_table(doc, lang), width, keep=2)
     lines.append("")
     for task, akey in keys:
         lines += key_lines(doc, task, akey, width=width, ascii=ascii, lang=lang)
