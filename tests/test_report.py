@@ -365,3 +365,49 @@ def test_the_reports_counts_are_the_messages_counts():
     from fbcli.report import labels
     assert not hasattr(labels, "counted") and not hasattr(labels, "COUNTED")
     assert messages.count(3, "execution", "es") == "3 ejecuciones" and messages.count("?", "event", "en") == "? events"
+
+
+HOSTILE = ["<!--<script>", "</script><b>x", "a&b>c", "\u2028eve\u2029", "tab\tname", "\u202eana", "李明", "ana"]
+
+
+@pytest.fixture(scope="module")
+def hostile_doc(tmp_path_factory):
+    db = TaskDB.open(str(tmp_path_factory.mktemp("hostile") / "taskdb.sqlite3"))
+    key = args_key("cube", "table", "middle")
+    model = Triangular(0.5, 0.2, 0.2).to_dict()
+    for user in HOSTILE:
+        db.record(user, "store", key, "place.x", "position", "more to the left", None, 0.5, 0.4, None, model)
+        db.record(user, "store", key, "place.x", "approval", "OK", None, 0.4, 0.4, None, model)
+    doc = build(db)
+    db.close()
+    assert sorted(doc["users"]) == sorted(HOSTILE)
+    return doc
+
+
+def test_the_json_in_the_html_round_trips_whatever_the_names(hostile_doc):
+    """As an HTML parser reads a script element: its text runs to the first '</script' — and after
+    '<!--<script>' the parser would skip that one — so no '<' may be left raw in it."""
+    page = render_html(hostile_doc)
+    opening = '<script type="application/json" id="report-data">'
+    start = page.index(opening) + len(opening)
+    data = page[start:page.index("</script", start)]
+    assert "<" not in data and ">" not in data and "&" not in data and "\u2028" not in data
+    assert json.loads(data) == json.loads(json.dumps(hostile_doc))
+    assert page.index("</script", start) == page.rindex("</script")      # the element fbcli ended
+
+
+def test_the_text_reports_columns_line_up_as_shown(hostile_doc):
+    import unicodedata
+
+    from fbcli.sanitise import visible
+
+    def shown_width(line: str) -> int:          # a terminal's columns: CJK takes two
+        return sum(2 if unicodedata.east_asian_width(c) == "W" else 1 for c in line)
+    lines = render_text(hostile_doc, width=100)
+    head = lines.index(next(ln for ln in lines if ln.startswith("Summary"))) + 1
+    table = lines[head:head + 1 + len(HOSTILE)]
+    assert all(visible(ln) == ln for ln in table)                        # spelt as printed: <U+202E>, ^I
+    assert any("<U+202E>ana" in ln for ln in table) and any("tab^Iname" in ln for ln in table)
+    assert len({shown_width(ln) for ln in table}) == 1, table            # right-aligned: one width
+    runs = [shown_width(ln[:ln.index("store")]) for ln in table[1:]]     # the key column starts in one place
+    assert len(set(runs)) == 1, table

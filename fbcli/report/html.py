@@ -88,6 +88,21 @@ def _key(doc: dict[str, Any], task: str, akey: str, lang: str) -> str:
     return "".join(parts)
 
 
+# Inside a <script> element the HTML parser looks for "</script" and, after "<!--", for "<script"
+# (which hides the next "</script>"): no "<" may be left raw, nor ">" and "&" for good measure. In
+# JSON those appear only within strings, where "\u003c" is the same text.
+_SCRIPT_UNSAFE = str.maketrans({"<": "\\u003c", ">": "\\u003e", "&": "\\u0026", "\u2028": "\\u2028",
+                                "\u2029": "\\u2029"})
+
+
+def script_json(doc: Any) -> str:
+    """`doc` as JSON that a <script type="application/json"> element holds verbatim: whatever
+    its strings hold (a user named "<!--<script>" or "</script>"), the element ends where fbcli
+    ended it and its text json.loads back to `doc`."""
+    text = json.dumps(doc, ensure_ascii=True, allow_nan=False)
+    return text.translate(_SCRIPT_UNSAFE)
+
+
 def render_html(doc: dict[str, Any], *, lang: str = "en") -> str:
     """The whole report as one HTML document (the JSON document is embedded, for re-use)."""
     title = label("title", lang)
@@ -105,7 +120,7 @@ def render_html(doc: dict[str, Any], *, lang: str = "en") -> str:
             body += [f"<h2>{_e(label('methods', lang))}</h2>", _table(*method_table(doc, lang), "methods")]
         body += [_key(doc, task, akey, lang) for task, akey in task_keys(doc)]
         body.append(f'<p class="note">{_e(label("segment_note", lang))}</p>')
-    data = json.dumps(doc, ensure_ascii=True, allow_nan=False).replace("</", "<\\/")
+    data = script_json(doc)
     return (f'<!DOCTYPE html>\n<html lang="{lang}"><head><meta charset="utf-8"><title>{_e(title)}</title>'
             f"<style>{CSS}</style></head><body>{''.join(body)}"
             f'<script type="application/json" id="report-data">{data}</script></body></html>\n')

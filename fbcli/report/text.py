@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import textwrap
+import unicodedata
 from typing import Any
 
 from fbcli.messages import count
 from fbcli.plots import series_plot
+from fbcli.sanitise import visible
 from fbcli.report.document import key_label, rows_of, task_keys
 from fbcli.report.labels import label
 from fbcli.report.tables import (Table, execution_table, key_plots, key_sentences, measure_table,
@@ -15,12 +17,26 @@ from fbcli.report.tables import (Table, execution_table, key_plots, key_sentence
 PLOT_HEIGHT = 7
 
 
+def shown_width(text: str) -> int:
+    """The columns `text` takes on a terminal once printed: as `visible` spells it (a U+202E is
+    '<U+202E>', a tab '^I'), a wide or full-width character two, a combining mark none."""
+    return sum(0 if unicodedata.combining(ch) or unicodedata.category(ch) in ("Mn", "Me", "Cf")
+               else 2 if unicodedata.east_asian_width(ch) in ("W", "F") else 1 for ch in visible(text))
+
+
+def _pad(cell: str, width: int, right: bool) -> str:
+    shown = visible(cell)
+    gap = " " * max(0, width - shown_width(shown))
+    return gap + shown if right else shown + gap
+
+
 def lines_of(table: Table, left: int = 2) -> list[str]:
-    """Columns padded to their widest cell; the first `left` columns left-aligned, the rest right."""
+    """Columns padded to their widest cell as shown (`shown_width`, every cell spelt by `visible`);
+    the first `left` columns left-aligned, the rest right."""
     header, rows = table
     cols = list(zip(header, *rows)) if rows else [(h,) for h in header]
-    widths = [max(len(c) for c in col) for col in cols]
-    return ["  ".join(c.ljust(w) if i < left else c.rjust(w) for i, (c, w) in enumerate(zip(r, widths))).rstrip()
+    widths = [max(shown_width(c) for c in col) for col in cols]
+    return ["  ".join(_pad(c, w, i >= left) for i, (c, w) in enumerate(zip(r, widths))).rstrip()
             for r in [header, *rows]]
 
 
