@@ -58,15 +58,17 @@ NAMES = {"user": ("the user name", "el nombre de usuario"), "new_name": ("the ne
          "output": ("the output path", "la ruta de salida"), "file": ("the file name", "el nombre del archivo")}
 
 
-def name_arg(what: str, lang: str = "en", text_only: bool = False):
+def name_arg(what: str, lang: str = "en", text_only: bool = False, positional: bool = False):
     """A --user / --db value (`what`: a key of NAMES): refused when empty or blank (it would
     silently mean the default); `text_only` (a user name): also when it is not valid UTF-8 (a path
-    may be any bytes)."""
+    may be any bytes). `positional`: an argument, not an option (there is no default to fall back on)."""
     en, es = NAMES[what]
 
     def check(text: str) -> str:
         if "\x00" in text:
             raise _bad(lang, f"{en} must not contain NUL", f"{es} no puede contener NUL")
+        if not text.strip() and positional:
+            raise _bad(lang, f"{en} must not be empty", f"{es} no puede estar vacío")
         if not text.strip():
             raise _bad(lang, f"{en} must not be empty (leave the option out for the default)",
                        f"{es} no puede estar vacío (omite la opción para el valor por defecto)")
@@ -255,7 +257,7 @@ def build_parser(lang: str = "en") -> Parser:
     ip = sub.add_parser("import", help=t("read back a file written by export", "lee un archivo escrito por export"),
                         description=t("Merge a file written by `fbcli export` into the task database.",
                                       "Une a la base de datos de tareas un archivo escrito por `fbcli export`."))
-    ip.add_argument("file", type=name_arg("file", lang), metavar=t("file", "archivo"),
+    ip.add_argument("file", type=name_arg("file", lang, positional=True), metavar=t("file", "archivo"),
                     help=t("the JSON file written by export", "el archivo JSON escrito por export"))
     ip.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
 
@@ -315,9 +317,9 @@ def build_parser(lang: str = "en") -> Parser:
                                        "because their names differ only in case or accents.",
                                        "Da al usuario NOMBRE el nombre NUEVO_NOMBRE: p. ej. a uno de dos usuarios "
                                        "separados porque sus nombres solo difieren en mayúsculas o acentos."))
-    dr.add_argument("name", metavar=t("NAME", "NOMBRE"), type=name_arg("user", lang, text_only=True),
+    dr.add_argument("name", metavar=t("NAME", "NOMBRE"), type=name_arg("user", lang, text_only=True, positional=True),
                     help=t("the user's name now", "el nombre del usuario ahora"))
-    dr.add_argument("new_name", metavar=t("NEW_NAME", "NUEVO_NOMBRE"), type=name_arg("new_name", lang, text_only=True),
+    dr.add_argument("new_name", metavar=t("NEW_NAME", "NUEVO_NOMBRE"), type=name_arg("new_name", lang, text_only=True, positional=True),
                     help=t("the name to give", "el nombre que darle"))
     for d in (dc, dm, dr):
         d.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)

@@ -9,7 +9,7 @@ from pathlib import Path
 from platformdirs import user_config_dir
 
 from fbcli.domain import FAMILIES
-from fbcli.inputs import Refused, read_limited
+from fbcli.inputs import Refused, os_reason, read_limited
 from fbcli.lang import operator_lang
 from fbcli.sanitise import visible
 from taskdb import default_db_path
@@ -66,7 +66,7 @@ def _load(explicit: str | None) -> tuple[Config, list[tuple[str, str]]]:
         elif isinstance(e, UnicodeDecodeError):
             why = (f"not UTF-8 (byte {e.start}: {e.reason})", f"no es UTF-8 (el byte {e.start} no vale)")
         else:
-            why = (e.strerror or str(e),) * 2
+            why = os_reason(e)
         return Config(), [(f"cannot read config file {shown}: {visible(why[0])}; using the defaults",
                            f"no se puede leer el archivo de configuración {shown}: {visible(why[1])}; "
                            "uso los valores por defecto")]

@@ -6,8 +6,22 @@ hang fbcli.
 """
 from __future__ import annotations
 
+import errno
 import os
 import stat
+
+#: what the usual reasons a file cannot be read or written are called in Spanish (the OS says them in English)
+OS_REASONS_ES = {errno.ENOENT: "no existe", errno.EACCES: "no hay permiso", errno.EPERM: "no hay permiso",
+                 errno.EISDIR: "es un directorio", errno.ENOTDIR: "una parte de la ruta no es un directorio",
+                 errno.ELOOP: "demasiados enlaces simbólicos", errno.ENAMETOOLONG: "el nombre es demasiado largo",
+                 errno.ENOSPC: "no queda espacio en el disco", errno.EROFS: "el sistema de archivos es de solo lectura",
+                 errno.EIO: "error de entrada/salida", errno.ENXIO: "no hay tal dispositivo o dirección"}
+
+
+def os_reason(exc: OSError) -> tuple[str, str]:
+    """Why `exc` failed, in English (the OS's words) and Spanish (the OS's words, marked, when unknown)."""
+    en = exc.strerror or str(exc)
+    return en, OS_REASONS_ES.get(exc.errno, f"{en} (en inglés)")
 
 
 class Refused(ValueError):

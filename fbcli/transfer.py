@@ -1,7 +1,6 @@
 """`fbcli export` and `fbcli import`: a user's learned parameters and events, as JSON."""
 from __future__ import annotations
 
-import errno
 import os
 import stat
 import sys
@@ -10,7 +9,7 @@ from typing import Any
 
 from fbcli.config import database
 from fbcli.errors import FbcliError, TaskDBError
-from fbcli.inputs import Refused, read_limited
+from fbcli.inputs import Refused, os_reason, read_limited
 from fbcli.messages import operator_lang
 from fbcli.migration_notes import say_migration_notes
 from fbcli.sanitise import NotFiniteError, json_text, visible
@@ -27,8 +26,10 @@ def _lang(args: Any) -> str:
 MAX_IMPORT_BYTES = 64 * 1024 * 1024
 
 
-def _cannot_write(path: str, why: str) -> TaskDBError:
-    return TaskDBError(f"Cannot write {visible(path)}: {why}.", f"No se puede escribir {visible(path)}: {why}.")
+def _cannot_write(path: str, why: OSError | tuple[str, str]) -> TaskDBError:
+    """`why`: the OSError, or (English, Spanish)."""
+    en, es = os_reason(why) if isinstance(why, OSError) else why
+    return TaskDBError(f"Cannot write {visible(path)}: {en}.", f"No se puede escribir {visible(path)}: {es}.")
 
 
 def _write(path: str, text: str) -> str:
@@ -44,22 +45,23 @@ def _write(path: str, text: str) -> str:
     except FileNotFoundError:
         st = None
     except OSError as exc:
-        raise _cannot_write(path, exc.strerror) from None
+        raise _cannot_write(path, exc) from None
     if st is not None and (stat.S_ISFIFO(st.st_mode) or stat.S_ISCHR(st.st_mode)):
         try:
             fd = os.open(target, os.O_WRONLY | os.O_APPEND | getattr(os, "O_NOCTTY", 0))
             with os.fdopen(fd, "w", encoding="utf-8") as f:
                 f.write(text)
         except OSError as exc:
-            raise _cannot_write(path, exc.strerror) from None
+            raise _cannot_write(path, exc) from None
         return target
     if st is not None and not stat.S_ISREG(st.st_mode):
-        raise _cannot_write(path, "it is not a regular file (fbcli replaces only regular files)")
+        raise _cannot_write(path, ("it is not a regular file (fbcli replaces only regular files)",
+                                    "no es un archivo normal (fbcli solo sustituye archivos normales)"))
     directory = os.path.dirname(os.path.abspath(target))
     try:
         fd, tmp = tempfile.mkstemp(prefix=".fbcli-export-", dir=directory)
     except OSError as exc:
-        raise _cannot_write(path, exc.strerror) from None
+        raise _cannot_write(path, exc) from None
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
@@ -73,7 +75,7 @@ def _write(path: str, text: str) -> str:
             os.unlink(tmp)
         except OSError:
             pass
-        raise _cannot_write(path, exc.strerror) from None
+        raise _cannot_write(path, exc) from None
     return target
 
 
@@ -93,19 +95,7 @@ def _read(path: str) -> str:
         raise _refused(path, "it is not text (an export is UTF-8 JSON)",
                        "no es texto (una exportación es JSON en UTF-8)") from None
     except OSError as exc:
-        raise _refused(path, *_os_reason(exc)) from None
-
-
-#: what the usual reasons a file cannot be read are called in Spanish (the OS says them in English)
-_OS_REASONS_ES = {errno.ENOENT: "no existe", errno.EACCES: "no hay permiso para leerlo",
-                  errno.EISDIR: "es un directorio", errno.ENOTDIR: "una parte de la ruta no es un directorio",
-                  errno.ELOOP: "demasiados enlaces simbólicos", errno.ENAMETOOLONG: "el nombre es demasiado largo"}
-
-
-def _os_reason(exc: OSError) -> tuple[str, str]:
-    """Why `exc` could not read a file, in English and Spanish (the OS's words, marked, when unknown)."""
-    en = exc.strerror or str(exc)
-    return en, _OS_REASONS_ES.get(exc.errno, f"{en} (en inglés)")
+        raise _refused(path, *os_reason(exc)) from None
 
 
 def _refused(path: str, en: str, es: str) -> TaskDBError:

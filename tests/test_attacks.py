@@ -122,6 +122,16 @@ def test_3_empty_option_values_are_refused(run_fbcli, flag):
     assert r.returncode == 2 and "must not be empty" in r.stderr and "Traceback" not in r.stderr
 
 
+@pytest.mark.parametrize("args", [("db", "rename-user", "teach", ""), ("db", "rename-user", " ", "ana"),
+                                  ("import", "")])
+def test_3_empty_arguments_are_refused_as_arguments(run_fbcli, args):
+    """An argument has no default to fall back on: its message does not say to leave an option out."""
+    for lang, empty, option in (("en", "must not be empty", "leave the option out"),
+                                ("es", "no puede estar vacío", "omite la opción")):
+        r = run_fbcli("--lang", lang, *args)
+        assert r.returncode == 2 and empty in r.stderr and option not in r.stderr, r.stderr
+
+
 def test_3_empty_user_in_the_config_is_reported(run_fbcli, tmp_path):
     cfg = tmp_path / "c.toml"
     cfg.write_text('user = ""\n', encoding="utf-8")

@@ -95,3 +95,13 @@ def test_the_config_warning_goes_out_in_spanish_with_lang_es(run_fbcli, tmp_path
     f.write_text('plots = "loud"\n', encoding="utf-8")
     r = run_fbcli("--lang", "es", "--config", str(f), "-c", "ayuda")
     assert r.returncode == 0 and "fbcli: archivo de configuración" in r.stderr and "«plots» debe ser" in r.stderr
+
+
+def test_a_config_that_cannot_be_read_says_why_in_spanish(tmp_path):
+    """The OS says "Is a directory" / "Permission denied": a Spanish warning says it in Spanish."""
+    from fbcli import config
+    (warning,) = config.load(str(tmp_path), "es")[1]
+    assert warning == (f"no se puede leer el archivo de configuración {tmp_path}: es un directorio; "
+                       "uso los valores por defecto")
+    (warning,) = config.load(str(tmp_path), "en")[1]
+    assert "Is a directory" in warning

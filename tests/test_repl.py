@@ -508,3 +508,36 @@ def test_an_escape_code_typed_at_the_prompt_is_no_traceback(tmp_path, capsys):
     assert code == 0 and "Traceback" not in out.out + out.err + text and "Press ENTER" not in out.out + out.err
     assert "I did not understand 'red'" in text and "Commands:" in text and "History:" in text
 
+
+
+def test_the_moving_note_is_wrapped_to_a_narrow_terminal_and_erased_whole(tmp_path):
+    """At 40 columns "… starting the simulation (Ctrl-C cancels)" was one line, cut off by the
+    terminal; now it is wrapped, and every line of it is erased when the answer comes."""
+    import io
+    import re
+
+    from prompt_toolkit.application import create_app_session
+    from prompt_toolkit.input import create_pipe_input
+    from prompt_toolkit.output import DummyOutput
+    from rich.console import Console
+
+    from fbcli.modes import repl as repl_mode
+
+    s, db, robot = _pipe_session(tmp_path)
+    buf = io.StringIO()
+    try:
+        with create_pipe_input() as inp:
+            console = Console(file=buf, width=40, force_terminal=True, no_color=True)
+            inp.send_text("pick up the cube\r\x04")
+            with create_app_session(input=inp, output=DummyOutput()):
+                assert repl_mode.run(s, {"ascii": False}, input=inp, output=DummyOutput(), console=console) == 0
+    finally:
+        robot.close()
+        db.close()
+    raw = buf.getvalue()
+    start = raw.index("… starting")
+    end = raw.index(repl_mode.ERASE_LINE_ABOVE, start)
+    note = [re.sub(r"\x1b\[[0-9;]*m", "", ln) for ln in raw[start:end].splitlines()]
+    assert " ".join(ln.strip() for ln in note) == "… starting the simulation (Ctrl-C cancels)"
+    assert len(note) == 2 and all(len(ln) <= 40 for ln in note), note
+    assert raw[end:].startswith(repl_mode.ERASE_LINE_ABOVE * 2)

@@ -411,3 +411,22 @@ def test_the_text_reports_columns_line_up_as_shown(hostile_doc):
     assert len({shown_width(ln) for ln in table}) == 1, table            # right-aligned: one width
     runs = [shown_width(ln[:ln.index("store")]) for ln in table[1:]]     # the key column starts in one place
     assert len(set(runs)) == 1, table
+
+
+def test_a_filter_that_matches_nothing_says_so_not_that_nothing_was_taught(scripted):
+    from fbcli.report.labels import empty_line
+    for filters, en, es in [({"task": "press"}, "No executions match the filter (task press).",
+                             "Ninguna ejecución cumple el filtro (tarea pulsar)."),
+                            ({"since": "2099-01-01", "since_time": 4070908800.0},
+                             "No executions match the filter (since 2099-01-01).",
+                             "Ninguna ejecución cumple el filtro (desde 2099-01-01)."),
+                            ({"users": ["Ana"], "task": "home"}, "No executions match the filter (user Ana, task home).",
+                             "Ninguna ejecución cumple el filtro (usuario Ana, tarea volver a casa).")]:
+        doc = build(scripted, users=filters.get("users"), task=filters.get("task"), since=filters.get("since_time"),
+                    filters=filters)
+        assert doc["executions"] == [] and scripted.event_count() > 0
+        assert render_text(doc)[-1] == en and render_text(doc, lang="es")[-1] == es
+        assert empty_line(doc, "en") == en and f'<p class="empty">{en}</p>' in render_html(doc)
+        assert "nothing has been corrected" not in " ".join(render_text(doc))
+    empty = build(scripted, users=None, task=None, since=None, filters={})
+    assert empty["executions"]                           # no filter: the runs are all there

@@ -235,8 +235,19 @@ def test_a_file_that_cannot_be_read_is_said_in_spanish_too(run_fbcli, tmp_path):
     r = run_fbcli("--lang", "es", "import", str(tmp_path / "nowhere.json"))
     assert r.returncode == 2 and "no existe; no se ha cambiado nada." in r.stderr, r.stderr
     assert "No such file" not in r.stderr and "Traceback" not in r.stderr
-    from fbcli.transfer import _os_reason
-    assert _os_reason(OSError(5, "Input/output error")) == ("Input/output error", "Input/output error (en inglés)")
+    from fbcli.inputs import os_reason
+    assert os_reason(OSError(18, "Invalid cross-device link")) == ("Invalid cross-device link",
+                                                                   "Invalid cross-device link (en inglés)")
+    assert os_reason(OSError(5, "Input/output error")) == ("Input/output error", "error de entrada/salida")
+
+
+def test_a_file_that_cannot_be_written_is_said_in_spanish_too(run_fbcli, tmp_path):
+    _teach(tmp_path / "taskdb.sqlite3")
+    r = run_fbcli("--lang", "es", "export", "--user", "ana", "-o", str(tmp_path))
+    assert r.returncode == 2 and "no es un archivo normal (fbcli solo sustituye archivos normales)" in r.stderr
+    r = run_fbcli("--lang", "es", "export", "--user", "ana", "-o", str(tmp_path / "nowhere" / "ana.json"))
+    assert r.returncode == 2 and "No se puede escribir" in r.stderr and "no existe" in r.stderr, r.stderr
+    assert "No such file" not in r.stderr
 
 
 def test_an_unknown_user_is_named_as_fbcli_names_outside_text(run_fbcli):

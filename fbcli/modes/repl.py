@@ -410,12 +410,13 @@ def _loop(session, opts: dict, *, input, output, console, at_prompt, notes) -> i
                     line, parsed = answered, _parsed(s, answered)
             with interrupts:
                 handling = True
-                working = moving_note(s, _to_act(s, line, parsed)) if console.is_terminal else None
-                if working:
-                    console.print(working, style="dim", soft_wrap=True)
+                note = moving_note(s, _to_act(s, line, parsed)) if console.is_terminal else None
+                working = fit([note], style().width) if note else []     # wrapped: never cut off
+                for part in working:
+                    console.print(part, style="dim", soft_wrap=True)
                 turn = safe_handle(s, line, parsed=parsed)
                 if working and not interrupts.requested:
-                    console.file.write(ERASE_LINE_ABOVE)     # the note goes: the answer takes its place
+                    console.file.write(ERASE_LINE_ABOVE * len(working))   # the note goes: the answer takes its place
                     console.file.flush()
         except FbcliError as e:           # the deferred session could not start (bad database ...)
             return leave(2, f"fbcli: {visible(e.message(lang))}")

@@ -8,7 +8,7 @@ from typing import Any
 
 from fbcli.numerals import number
 from fbcli.report.document import key_label, rows_of, task_keys
-from fbcli.report.labels import label
+from fbcli.report.labels import empty_line, label
 from fbcli.report.tables import (execution_table, key_plots, key_sentences, measure_table, method_table, num,
                                  summary_table)
 
@@ -110,8 +110,7 @@ def render_html(doc: dict[str, Any], *, lang: str = "en") -> str:
     if doc.get("database"):
         body.append(f'<p class="note">{_e(doc["database"])}</p>')
     if not doc["executions"]:
-        users = doc["filters"].get("users") or []
-        body.append(f'<p class="empty">{_e(label("empty", lang, which=(" (" + ", ".join(users) + ")") if users else ""))}</p>')
+        body.append(f'<p class="empty">{_e(empty_line(doc, lang))}</p>')
     else:
         body.append(f"<p>{_e(label('overview', lang, users=len(doc['users']), keys=len(task_keys(doc)), runs=len(doc['executions']), events=doc.get('events', '?')))}</p>")
         body += [f"<h2>{_e(label('summary', lang))}</h2>", _table(*summary_table(doc, lang), "summary"),

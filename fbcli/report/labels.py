@@ -1,11 +1,15 @@
 """Words of the report's tables and plots, in English and Spanish (the JSON keys stay English)."""
 from __future__ import annotations
 
+from fbcli.domain import TASKS_ES
+
 LABELS = {
     "title": ("fbcli report", "informe de fbcli"),
     "overview": ("{users}, {keys}, {runs} from {events}", "{users}, {keys}, {runs} de {events}"),
     "empty": ("No executions in the log{which}: nothing has been corrected or approved yet.",
               "No hay ejecuciones en el registro{which}: aún no se ha corregido ni aprobado nada."),
+    "empty_filtered": ("No executions match the filter ({which}).",
+                       "Ninguna ejecución cumple el filtro ({which})."),
     "summary": ("Summary (per user and task key)", "Resumen (por usuario y tarea)"),
     "methods": ("Model families and update rules compared", "Familias de modelos y reglas comparadas"),
     "user": ("user", "usuario"), "key": ("task key", "tarea"), "runs": ("runs", "ejec."),
@@ -34,6 +38,25 @@ LABELS = {
                  "{user}: {runs}, {corr}; primera {first}, siguientes {later} "
                  "(mediana); primera sin ninguna: {clean}; {ok}, {undone}, {resets}"),
 }
+
+
+def empty_line(doc: dict, lang: str) -> str:
+    """What a report with no executions says: that nothing matches the filter when `doc` was built
+    with one (task, --since; users only when other than every user), else that nothing is logged."""
+    f = doc.get("filters") or {}
+    es = lang == "es"
+    users, task, since = f.get("users") or [], f.get("task"), f.get("since")
+    if not (task or since):
+        return label("empty", lang, which=(" (" + ", ".join(users) + ")") if users else "")
+    which = []
+    if users:
+        which.append(("usuario " if es else "user ") + ", ".join(users))
+    if task:
+        which.append(f"tarea {TASKS_ES.get(task, task)}" if es else f"task {task}")
+    if since:
+        which.append(("desde " if es else "since ") + str(since))
+    return label("empty_filtered", lang, which=", ".join(which))
+
 
 def label(key: str, lang: str, **kw) -> str:
     """The report's word or sentence `key` in `lang`, formatted with `kw`."""

@@ -10,7 +10,7 @@ from fbcli.messages import count
 from fbcli.plots import series_plot
 from fbcli.sanitise import visible
 from fbcli.report.document import key_label, rows_of, task_keys
-from fbcli.report.labels import label
+from fbcli.report.labels import empty_line, label
 from fbcli.report.tables import (Table, execution_table, key_plots, key_sentences, measure_table,
                                  method_table, summary_table)
 
@@ -69,8 +69,7 @@ def render(doc: dict[str, Any], *, width: int = 80, ascii: bool = False, lang: s
     keys = task_keys(doc)
     lines = [label("title", lang) + (f" — {doc['database']}" if doc.get("database") else "")]
     if not doc["executions"]:
-        users = doc["filters"].get("users") or []
-        return lines + [label("empty", lang, which=(" (" + ", ".join(users) + ")") if users else "")]
+        return lines + [empty_line(doc, lang)]
     lines.append(label("overview", lang, users=count(len(doc["users"]), "user", lang),
                        keys=count(len(keys), "key", lang), runs=count(len(doc["executions"]), "execution", lang),
                        events=count(doc.get("events", "?"), "event", lang)))
