@@ -61,15 +61,15 @@ NAMES = {"user": ("the user name", "el nombre de usuario"), "new_name": ("the ne
 def name_arg(what: str, lang: str = "en", text_only: bool = False, positional: bool = False):
     """A --user / --db value (`what`: a key of NAMES): refused when empty or blank (it would
     silently mean the default); `text_only` (a user name): also when it is not valid UTF-8 (a path
-    may be any bytes). `positional`: an argument, not an option (there is no default to fall back on)."""
+    may be any bytes); `positional`: an argument, not an option (no default to fall back to)."""
     en, es = NAMES[what]
 
     def check(text: str) -> str:
         if "\x00" in text:
             raise _bad(lang, f"{en} must not contain NUL", f"{es} no puede contener NUL")
-        if not text.strip() and positional:
-            raise _bad(lang, f"{en} must not be empty", f"{es} no puede estar vacío")
         if not text.strip():
+            if positional:                             # no option to leave out: the name itself is missing
+                raise _bad(lang, f"{en} must not be empty", f"{es} no puede estar vacío")
             raise _bad(lang, f"{en} must not be empty (leave the option out for the default)",
                        f"{es} no puede estar vacío (omite la opción para el valor por defecto)")
         if text_only and as_text(text) != text:
@@ -253,6 +253,8 @@ def build_parser(lang: str = "en") -> Parser:
     ep.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
     ep.add_argument("-o", "--output", default="-", type=name_arg("output", lang), metavar=t("OUTPUT", "SALIDA"),
                     help=t("file to write (default: stdout)", "archivo que escribir (por defecto: la salida)"))
+    ep.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
+                    help=t("language of its messages", "idioma de sus mensajes"))
 
     ip = sub.add_parser("import", help=t("read back a file written by export", "lee un archivo escrito por export"),
                         description=t("Merge a file written by `fbcli export` into the task database.",
@@ -260,6 +262,8 @@ def build_parser(lang: str = "en") -> Parser:
     ip.add_argument("file", type=name_arg("file", lang, positional=True), metavar=t("file", "archivo"),
                     help=t("the JSON file written by export", "el archivo JSON escrito por export"))
     ip.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
+    ip.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
+                    help=t("language of its messages", "idioma de sus mensajes"))
 
     rp = sub.add_parser("report", help=t("learning curves: corrections and dispersion per execution, per user and task",
                                          "curvas de aprendizaje: correcciones y dispersión por ejecución, por "

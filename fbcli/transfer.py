@@ -27,7 +27,7 @@ MAX_IMPORT_BYTES = 64 * 1024 * 1024
 
 
 def _cannot_write(path: str, why: OSError | tuple[str, str]) -> TaskDBError:
-    """`why`: the OSError, or (English, Spanish)."""
+    """Writing `path` failed: `why` the OSError (its reason said in both languages) or (English, Spanish)."""
     en, es = os_reason(why) if isinstance(why, OSError) else why
     return TaskDBError(f"Cannot write {visible(path)}: {en}.", f"No se puede escribir {visible(path)}: {es}.")
 
@@ -56,7 +56,7 @@ def _write(path: str, text: str) -> str:
         return target
     if st is not None and not stat.S_ISREG(st.st_mode):
         raise _cannot_write(path, ("it is not a regular file (fbcli replaces only regular files)",
-                                    "no es un archivo normal (fbcli solo sustituye archivos normales)"))
+                                   "no es un archivo normal (fbcli solo reemplaza archivos normales)"))
     directory = os.path.dirname(os.path.abspath(target))
     try:
         fd, tmp = tempfile.mkstemp(prefix=".fbcli-export-", dir=directory)
