@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import re
+import textwrap
 
 from fbcli.domain import (FAMILY_ES, OBJECTS_ES, PLACES_EN, PLACES_ES, PLURAL_OBJECTS,  # noqa: F401  (re-exported)
                           REGIONS_ES, TASKS_ES)
@@ -190,6 +191,10 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "amount_too_large": ("That amount is too large to be a distance or a percentage; nothing was changed.",
                          "Esa cantidad es demasiado grande para ser una distancia o un porcentaje; no se ha "
                          "cambiado nada."),
+    "amount_zero": ("An amount of 0 asks for no change, so nothing moved and nothing was learned: say how much, "
+                    "e.g. '2 cm to the left' or '20 % faster'.",
+                    "Una cantidad de 0 no pide ningún cambio, así que no se ha movido ni aprendido nada: di "
+                    "cuánto, por ejemplo «2 cm a la izquierda» o «20 % más rápido»."),
     "next_correction": ("Say OK to keep this, correct me again, or undo.",
                         "Di vale para quedártelo, corrígeme otra vez o deshaz."),
     "next_done": ("What next? Give me a new command, or say 'repeat'.",
@@ -436,15 +441,26 @@ def step_gloss(op_text: str, lang: str) -> str | None:
     return " ".join([head, *numbers]) + (f"; {', '.join(named)}" if named else "")
 
 
-def program_lines(text: str, lang: str) -> list[str]:
+def program_lines(text: str, lang: str, width: int | None = None) -> list[str]:
     """A program's text form as shown: its lines (code in both languages); in Spanish each with
-    what it does as the program's own comment («# ir al lugar …»), so it stays valid program text."""
+    what it does as the program's own comment («# ir al lugar …»), so it stays valid program text:
+    beside the code when every line fits `width` (None: any width), else on comment lines of its
+    own under it ("  # …", wrapped). An instruction is never broken."""
     lines = text.splitlines()
     glosses = [step_gloss(ln, lang) for ln in lines]
     if not any(glosses):
         return lines
     wide = max(len(ln) for ln in lines)
-    return [f"{ln:<{wide}}  # {g}" if g else ln for ln, g in zip(lines, glosses)]
+    beside = [f"{ln:<{wide}}  # {g}" if g else ln for ln, g in zip(lines, glosses)]
+    if width is None or all(len(x) <= width for x in beside):
+        return beside
+    out = []
+    for ln, g in zip(lines, glosses):
+        out.append(ln)
+        if g:
+            out += textwrap.wrap(g, max(10, width - 4), initial_indent="  # ", subsequent_indent="  # ",
+                                 break_on_hyphens=False)
+    return out
 
 
 def say(key: str, lang: str, **fields) -> str:
