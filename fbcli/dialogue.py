@@ -255,6 +255,9 @@ class Session:
         a nearest sentence (a pending proposal), else the error (with a suggestion when there is one;
         pointing to help when not even its first word was taken)."""
         lang = self.language(self._own_lang(text, getattr(e, "lang", None)))
+        if confirm.reply(text) == "no":         # "no" with no question asked: what it can mean here
+            key = "no_alone_window" if self.run is not None and self.run.phase == "window" else "no_alone"
+            return self._turn(text, lang, say(key, lang), ok=False)
         candidate = getattr(e, "candidate", None)
         if candidate is not None:
             return self.propose(text, confirm.Proposal(candidate.text, candidate.intent, "paraphrase",

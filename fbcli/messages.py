@@ -70,6 +70,14 @@ MESSAGES: dict[str, tuple[str, str]] = {
                       "command; 'reset all' forgets everything you taught me.",
                       "No hay ninguna tarea en curso que reiniciar: «reinicia» olvida lo que me enseñaste para la "
                       "última orden; «reinicia todo» olvida todo lo que me enseñaste."),
+    "no_alone_window": ("No? Tell me what to change, for example 'a little more to the left' or 'more slowly', "
+                        "or say undo to take back the last correction.",
+                        "¿No? Dime qué cambio, por ejemplo «un poco más a la izquierda» o «más despacio», o di "
+                        "«deshaz» para quitar la última corrección."),
+    "no_alone": ("There is no question waiting for a yes or no. Give me a command, for example 'put the cube "
+                 "in the middle of the table'.",
+                 "No hay ninguna pregunta esperando un sí o un no. Dame una orden, por ejemplo «coloca el cubo "
+                 "en el centro de la mesa»."),
     "reverse_alone": ("The other way from what? No correction to turn round yet: tell me the direction, "
                       "for example 'a little more to the left'.",
                       "¿Al revés de qué? Aún no hay ninguna corrección que invertir: dime la dirección, "
