@@ -95,4 +95,8 @@ class Turn:
             out["room"] = self.room
         if self.expanded is not None:
             out["expanded"] = self.expanded
+        if self.lines:                                  # help's other lines, a listing's note
+            out["lines"] = list(self.lines)
+        if self.listing is not None:                    # show program: the program's text
+            out["program"] = self.listing
         return out

@@ -63,3 +63,17 @@ def test_json_answers_are_flushed_line_by_line(tmp_path):
         p.stdin.close()
         p.wait(timeout=60)
     assert p.returncode == 0
+
+
+def test_help_and_show_program_give_a_program_all_they_say(run_fbcli):
+    """--json gave only `message` ("Commands: …", "Program:"): the rest of help and the program
+    itself were lost to a program. Now `lines` and `program`; the history table stays out (its cells
+    are formatted for a person: `fbcli export` has the events as data)."""
+    import json as _json
+    r = run_fbcli("--json", "--seed", "1", input="help\nput the cube in the box\nshow program\nshow history\n")
+    assert r.returncode == 0, r.stderr
+    help_, _, program, history = (_json.loads(x) for x in r.stdout.splitlines())
+    assert help_["message"].startswith("Commands:") and any(x.startswith("Corrections:") for x in help_["lines"])
+    assert any(x.startswith("Órdenes:") for x in help_["lines"])
+    assert program["program"].splitlines()[:2] == ["OPEN", "MOVE grasp(object) speed"]
+    assert "table" not in history and "lines" not in program
