@@ -34,6 +34,29 @@ def cached_copy(tmp_path) -> Path:
 
 
 @pytest.fixture
+def fake_session(tmp_path):
+    """A factory of Sessions on one database under tmp_path and the kinematic FakeRobot (for tests
+    of the dialogue and the screen, where physics is not the point): user "ana", seed 0, no shared
+    priors unless asked; what it made is closed after the test."""
+    import numpy as np                 # lazy: only the tests that make a session need them
+    from fake_robot import FakeRobot
+    from fbcli.dialogue import Session
+    from taskdb import TaskDB, load_library
+    made = []
+
+    def make(*, seed: int = 0, user: str = "ana", lang: str = "auto", shared_priors: bool = False) -> Session:
+        db, robot = TaskDB.open(str(tmp_path / "taskdb.sqlite3")), FakeRobot()
+        made.append((db, robot))
+        return Session(db=db, library=load_library(), rng=np.random.default_rng(seed), robot_factory=lambda: robot,
+                       user=user, lang=lang, shared_priors=shared_priors)
+
+    yield make
+    for db, robot in made:
+        robot.close()
+        db.close()
+
+
+@pytest.fixture
 def run_fbcli(tmp_path):
     """Run `python -m fbcli ARGS` with stdin `input`; the database and config live under tmp_path,
     the grammar's tables in the run's shared cache home (tests/cache_home.py)."""

@@ -3,21 +3,16 @@ planning.MIN_MOVE of its place's edge and a speed or force at its range's edge a
 same way — nothing moves, nothing is learned — with the messages each has always said."""
 from __future__ import annotations
 
-import numpy as np
 import pytest
-from fake_robot import FakeRobot
 
 from fbcli import planning
 from fbcli.dialogue import Session, at_limit
 from fbcli.params import ParamSpec
-from taskdb import TaskDB, load_library
 
 
 @pytest.fixture
-def session(tmp_path):
-    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
-    yield Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=FakeRobot, user="ana")
-    db.close()
+def session(fake_session):
+    return fake_session(shared_priors=True)
 
 
 def test_a_length_is_at_its_limit_with_less_than_min_move_of_room():

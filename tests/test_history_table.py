@@ -5,25 +5,18 @@ from __future__ import annotations
 
 import re
 
-import numpy as np
 import pytest
-from fake_robot import FakeRobot
 
-from fbcli.dialogue import Session
 from fbcli.render import Style, render_turn, table_lines
 from fbcli.turn import TABLE_KEEP
-from taskdb import TaskDB, load_library
 
 LINES = ("put the hammer at the other end of the table", "a little more to the left", "much more slowly", "OK",
          "put the pliers on the left of the table", "a tiny bit further", "show history")
 
 
 @pytest.fixture
-def session(tmp_path):
-    db, robot = TaskDB.open(str(tmp_path / "t.sqlite3")), FakeRobot()
-    yield Session(db=db, library=load_library(), rng=np.random.default_rng(5), robot_factory=lambda: robot,
-                  user="ana", shared_priors=False)
-    db.close()
+def session(fake_session):
+    return fake_session(seed=5)
 
 
 def _history(session):

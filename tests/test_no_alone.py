@@ -3,20 +3,13 @@ not, that's, undo" (and 'nope' listed the grammar's first words). Now it says wh
 there — while the arm holds the object, what to say instead — and changes nothing."""
 from __future__ import annotations
 
-import numpy as np
 import pytest
-from fake_robot import FakeRobot
 
-from fbcli.dialogue import Session
-from taskdb import TaskDB, load_library
 
 
 @pytest.fixture
-def session(tmp_path):
-    db, robot = TaskDB.open(str(tmp_path / "t.sqlite3")), FakeRobot()
-    yield Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=lambda: robot,
-                  user="ana", shared_priors=False)
-    db.close()
+def session(fake_session):
+    return fake_session()
 
 
 def test_no_before_any_task_says_no_question_is_waiting(session):

@@ -7,15 +7,12 @@ import re
 
 import numpy as np
 import pytest
-from fake_robot import FakeRobot
 
-from fbcli.dialogue import Session
 from fbcli.messages import say
 from fbcli.numerals import in_words, localised, number, number_list
 from fbcli.plots import series_plot
 from fbcli.render import Style, render_turn
 from fbcli.report import build, render_html, render_text
-from taskdb import TaskDB, load_library
 
 POINT = re.compile(r"\d\.\d")
 
@@ -42,11 +39,8 @@ def test_a_sentences_numbers_are_localised_but_its_counts_are_not():
 
 
 @pytest.fixture
-def session(tmp_path):
-    db, robot = TaskDB.open(str(tmp_path / "t.sqlite3")), FakeRobot()
-    yield Session(db=db, library=load_library(), rng=np.random.default_rng(3), robot_factory=lambda: robot,
-                  user="ana", lang="es")
-    db.close()
+def session(fake_session):
+    return fake_session(seed=3, lang="es", shared_priors=True)
 
 
 SPANISH = ("coloca el martillo en el otro extremo de la mesa", "un poco más a la izquierda", "más despacio",

@@ -4,23 +4,17 @@ only "the task's parameters are back to what they were before it", and a user wa
 to pick the object up again. Inside the window, undo still moves the held object back."""
 from __future__ import annotations
 
-import numpy as np
 import pytest
-from fake_robot import FakeRobot
 
 from fbcli.dialogue import Session
-from taskdb import TaskDB, load_library
 
 STAYS_EN = "The arm did not move back: the pliers stay where they are."
 STAYS_ES = "El brazo no ha vuelto atrás: los alicates se quedan donde están."
 
 
 @pytest.fixture
-def session(tmp_path):
-    db, robot = TaskDB.open(str(tmp_path / "t.sqlite3")), FakeRobot()
-    yield Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=lambda: robot,
-                  user="ana", shared_priors=False)
-    db.close()
+def session(fake_session):
+    return fake_session()
 
 
 def _world(s: Session):
