@@ -58,16 +58,18 @@ NAMES = {"user": ("the user name", "el nombre de usuario"), "new_name": ("the ne
          "output": ("the output path", "la ruta de salida"), "file": ("the file name", "el nombre del archivo")}
 
 
-def name_arg(what: str, lang: str = "en", text_only: bool = False):
+def name_arg(what: str, lang: str = "en", text_only: bool = False, positional: bool = False):
     """A --user / --db value (`what`: a key of NAMES): refused when empty or blank (it would
     silently mean the default); `text_only` (a user name): also when it is not valid UTF-8 (a path
-    may be any bytes)."""
+    may be any bytes); `positional`: an argument, not an option (no default to fall back to)."""
     en, es = NAMES[what]
 
     def check(text: str) -> str:
         if "\x00" in text:
             raise _bad(lang, f"{en} must not contain NUL", f"{es} no puede contener NUL")
         if not text.strip():
+            if positional:                             # no option to leave out: the name itself is missing
+                raise _bad(lang, f"{en} must not be empty", f"{es} no puede estar vacío")
             raise _bad(lang, f"{en} must not be empty (leave the option out for the default)",
                        f"{es} no puede estar vacío (omite la opción para el valor por defecto)")
         if text_only and as_text(text) != text:
@@ -100,15 +102,18 @@ def rate_arg(lang: str = "en"):
     return check
 
 
-def _session_options(p: Parser, *, on_a_subcommand: bool = False) -> None:
-    """The options of a session. `on_a_subcommand` (fbcli repl): only those of the interactive
-    prompt, and none set unless given there (what was given before the subcommand stays)."""
+NOT_INTERACTIVE = ("--json", "--strict", "--voice", "--realtime", "--rate", "--command")
+NOT_TYPED = ("--voice", "--realtime", "--rate", "--command")       # `do` says typed lines, as -c
+
+
+def _session_options(p: Parser, *, on_a_subcommand: bool = False, leave_out: tuple = NOT_INTERACTIVE) -> None:
+    """The options of a session. `on_a_subcommand` (fbcli repl, do): all but those in `leave_out`,
+    and none set unless given there (what was given before the subcommand stays)."""
     t, lang = p.t, p.lang
-    not_interactive = ("--json", "--strict", "--voice", "--realtime", "--rate", "--command")
 
     def add(*names, **kw):
         if on_a_subcommand:
-            if any(n in not_interactive for n in names):
+            if any(n in leave_out for n in names):
                 return
             kw["default"] = argparse.SUPPRESS
         p.add_argument(*names, **kw)
@@ -235,6 +240,7 @@ def build_parser(lang: str = "en") -> Parser:
                                       "y termina."))
     dp.add_argument("utterances", nargs="+", type=as_text, metavar=t("utterances", "frases"), help=t("utterances, e.g. 'put the cube on the shelf' OK",
                                                     "frases, p. ej. \"pon el cubo en la estantería\" vale"))
+    _session_options(dp, on_a_subcommand=True, leave_out=NOT_TYPED)     # `fbcli do "…" --db x` as `fbcli --db x do "…"`
 
     ep = sub.add_parser("export", help=t("JSON of a user's learned parameters and events",
                                          "JSON de los parámetros aprendidos y los eventos de un usuario"),
@@ -247,13 +253,17 @@ def build_parser(lang: str = "en") -> Parser:
     ep.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
     ep.add_argument("-o", "--output", default="-", type=name_arg("output", lang), metavar=t("OUTPUT", "SALIDA"),
                     help=t("file to write (default: stdout)", "archivo que escribir (por defecto: la salida)"))
+    ep.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
+                    help=t("language of its messages", "idioma de sus mensajes"))
 
     ip = sub.add_parser("import", help=t("read back a file written by export", "lee un archivo escrito por export"),
                         description=t("Merge a file written by `fbcli export` into the task database.",
                                       "Une a la base de datos de tareas un archivo escrito por `fbcli export`."))
-    ip.add_argument("file", type=name_arg("file", lang), metavar=t("file", "archivo"),
+    ip.add_argument("file", type=name_arg("file", lang, positional=True), metavar=t("file", "archivo"),
                     help=t("the JSON file written by export", "el archivo JSON escrito por export"))
     ip.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)
+    ip.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
+                    help=t("language of its messages", "idioma de sus mensajes"))
 
     rp = sub.add_parser("report", help=t("learning curves: corrections and dispersion per execution, per user and task",
                                          "curvas de aprendizaje: correcciones y dispersión por ejecución, por "
@@ -311,9 +321,9 @@ def build_parser(lang: str = "en") -> Parser:
                                        "because their names differ only in case or accents.",
                                        "Da al usuario NOMBRE el nombre NUEVO_NOMBRE: p. ej. a uno de dos usuarios "
                                        "separados porque sus nombres solo difieren en mayúsculas o acentos."))
-    dr.add_argument("name", metavar=t("NAME", "NOMBRE"), type=name_arg("user", lang, text_only=True),
+    dr.add_argument("name", metavar=t("NAME", "NOMBRE"), type=name_arg("user", lang, text_only=True, positional=True),
                     help=t("the user's name now", "el nombre del usuario ahora"))
-    dr.add_argument("new_name", metavar=t("NEW_NAME", "NUEVO_NOMBRE"), type=name_arg("new_name", lang, text_only=True),
+    dr.add_argument("new_name", metavar=t("NEW_NAME", "NUEVO_NOMBRE"), type=name_arg("new_name", lang, text_only=True, positional=True),
                     help=t("the name to give", "el nombre que darle"))
     for d in (dc, dm, dr):
         d.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)

@@ -2,11 +2,13 @@
 from __future__ import annotations
 
 import re
+import textwrap
 
 from fbcli.domain import (FAMILY_ES, OBJECTS_ES, PLACES_EN, PLACES_ES, PLURAL_OBJECTS,  # noqa: F401  (re-exported)
                           REGIONS_ES, TASKS_ES)
 from fbcli.errors import RobotError
 from fbcli.lang import operator_lang  # noqa: F401  (re-exported: messages.operator_lang)
+from fbcli.numerals import in_words, localised, number
 from fbcli.program import Instruction, Op, Target
 
 MESSAGES: dict[str, tuple[str, str]] = {
@@ -18,8 +20,8 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "home": ("Back at the rest pose.", "De vuelta en la posición inicial."),
     "moved": ("Moved {param} by {delta_world} to {world}; the function is now centred at {center:.3f}, "
               "dispersion {dispersion:.3f}.",
-              "He movido {param} {delta_world} hasta {world}; la función queda centrada en {center:.3f}, "
-              "dispersión {dispersion:.3f}."),
+              "He movido {param} {delta_world} hasta {world}; la función queda centrada en {center:.3f} "
+              "con dispersión {dispersion:.3f}."),
     "clipped": ("That is the edge of the {place_en}: I stopped there.",
                 "Ese es el borde {de_place_es}: me he detenido ahí."),
     "clipped.low": ("That is as low as the {obj} {obj_goes} above the {place_en}: I stopped there.",
@@ -39,7 +41,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
                       "Ya {obj_esta} {obj_es} lo más alto que {obj_lo} sostengo sobre {place_es} ({world}). No se ha movido "
                       "nada ni se ha aprendido nada."),
     "accuracy": ("{Param} now {world} for what follows (centre {center:.3f}, dispersion {dispersion:.3f}).",
-                 "{Param} queda en {world} para lo que sigue (centro {center:.3f}, dispersión {dispersion:.3f})."),
+                 "{Param} queda en {world} para lo que sigue (centro {center:.3f}; dispersión {dispersion:.3f})."),
     "accuracy_at_limit.high": ("{Param} is at its highest already ({world}): nothing changed and nothing was "
                                "learned.",
                                "{Param} ya está al máximo ({world}): no ha cambiado nada ni se ha aprendido nada."),
@@ -56,10 +58,26 @@ MESSAGES: dict[str, tuple[str, str]] = {
                          "Bien. No hay nada pendiente de aprobar."),
     "finished_prev": ("(Let go of the {obj} without learning from it.)",
                       "(He soltado {obj_es} sin aprender nada.)"),
+    "kept_hold": ("(I was holding the {obj} already, so I kept hold of {obj_it}.)",
+                  "(Ya tenía {obj_es} en la mano, así que no {obj_lo} he soltado.)"),
+    "put_back": ("(Put the {obj} back where I picked {obj_it} up.)",
+                 "(He dejado {obj_es} donde {obj_lo} cogí.)"),
     "no_task": ("There is no task to correct yet — ask me to do something first, "
                 "for example 'put the cube in the middle of the table'.",
                 "Todavía no hay ninguna tarea que corregir: pídeme algo primero, "
                 "por ejemplo «coloca el cubo en el centro de la mesa»."),
+    "no_task_reset": ("There is no task in hand to reset — reset forgets what you taught me for the last "
+                      "command; 'reset all' forgets everything you taught me.",
+                      "No hay ninguna tarea en curso que reiniciar: «reinicia» olvida lo que me enseñaste para la "
+                      "última orden; «reinicia todo» olvida todo lo que me enseñaste."),
+    "no_alone_window": ("No? Tell me what to change, for example 'a little more to the left' or 'more slowly', "
+                        "or say undo to take back the last correction.",
+                        "¿No? Dime qué cambio, por ejemplo «un poco más a la izquierda» o «más despacio», o di "
+                        "«deshaz» para quitar la última corrección."),
+    "no_alone": ("There is no question waiting for a yes or no. Give me a command, for example 'put the cube "
+                 "in the middle of the table'.",
+                 "No hay ninguna pregunta esperando un sí o un no. Dame una orden, por ejemplo «coloca el cubo "
+                 "en el centro de la mesa»."),
     "reverse_alone": ("The other way from what? No correction to turn round yet: tell me the direction, "
                       "for example 'a little more to the left'.",
                       "¿Al revés de qué? Aún no hay ninguna corrección que invertir: dime la dirección, "
@@ -106,11 +124,14 @@ MESSAGES: dict[str, tuple[str, str]] = {
                      "ha deshecho nada."),
     "robot_failed": ("The robot could not do that: {why}", "El robot no ha podido hacerlo: {why}"),
     "undone": ("Undid '{what}': {param} is back to centre {center:.3f}, dispersion {dispersion:.3f}.",
-               "He deshecho «{what}»: {param} vuelve al centro {center:.3f}, dispersión {dispersion:.3f}."),
+               "He deshecho «{what}»: {param} vuelve al centro {center:.3f} con dispersión {dispersion:.3f}."),
     "undone_plain": ("Undid '{what}': {param} is back to its defaults.",
                      "He deshecho «{what}»: {param} vuelve a sus valores iniciales."),
     "undone_all": ("Undid '{what}': the task's parameters are back to what they were before it.",
                    "He deshecho «{what}»: los parámetros de la tarea vuelven a estar como antes."),
+    "undone_world_stays": ("The arm did not move back: the {obj} {obj_stays} where {obj_they} {obj_is}.",
+                           "El brazo no ha vuelto atrás: {obj_es} se {obj_queda} donde {obj_esta}."),
+    "undone_arm_stays": ("The arm did not move back.", "El brazo no ha vuelto atrás."),
     "nothing_to_undo": ("There is nothing to undo for this task.", "No hay nada que deshacer en esta tarea."),
     "nothing_to_undo_any": ("There is nothing left to undo.", "No queda nada que deshacer."),
     "reset.one": ("Forgot what you taught me to {what}: {names} is back to its default.",
@@ -159,6 +180,9 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "stopped": ("Stopped; nothing was learned from this run.", "Parado; no he aprendido nada de esta ejecución."),
     "stopped_kept": ("Stopped. What you taught during this run is kept ({what}); nothing else was learned.",
                      "Parado. Me quedo con lo que me enseñaste durante esta ejecución ({what}); no he aprendido nada más."),
+    "cancelled_by_stop": ("Cancelled by the stop that came after it: nothing moved, nothing was learned.",
+                          "Cancelado por la orden de parar que vino después: no se ha movido nada ni se ha "
+                          "aprendido nada."),
     "realtime_timing": ("at {at:.3f} s (simulated): fastest joint {before:.3f} {arrow} {after:.3f} rad/s",
                         "a los {at:.3f} s (simulados): articulación más rápida {before:.3f} {arrow} {after:.3f} rad/s"),
     "rt_idle": ("idle — say a command", "en reposo: di una orden"),
@@ -175,6 +199,10 @@ MESSAGES: dict[str, tuple[str, str]] = {
     "amount_too_large": ("That amount is too large to be a distance or a percentage; nothing was changed.",
                          "Esa cantidad es demasiado grande para ser una distancia o un porcentaje; no se ha "
                          "cambiado nada."),
+    "amount_zero": ("An amount of 0 asks for no change, so nothing moved and nothing was learned: say how much, "
+                    "e.g. '2 cm to the left' or '20 % faster'.",
+                    "Una cantidad de 0 no pide ningún cambio, así que no se ha movido ni aprendido nada: di "
+                    "cuánto, por ejemplo «2 cm a la izquierda» o «20 % más rápido»."),
     "next_correction": ("Say OK to keep this, correct me again, or undo.",
                         "Di vale para quedártelo, corrígeme otra vez o deshaz."),
     "next_done": ("What next? Give me a new command, or say 'repeat'.",
@@ -392,7 +420,7 @@ def _arg_es(arg, name: str = "distance") -> str:
     """A program argument in Spanish: a parameter by its label, the task's object, a scene item, a
     number in the SI unit of the argument it is (`name`: metres for a target's coordinates)."""
     if not isinstance(arg, str):
-        return f"{arg:g} {_ARG_UNITS.get(name, '')}".rstrip()
+        return f"{number(arg, 'g', 'es')} {_ARG_UNITS.get(name, '')}".rstrip()
     if arg == "object":
         return "el objeto"
     return OBJECTS_ES.get(arg, param_label(arg, "es"))
@@ -421,20 +449,32 @@ def step_gloss(op_text: str, lang: str) -> str | None:
     return " ".join([head, *numbers]) + (f"; {', '.join(named)}" if named else "")
 
 
-def program_lines(text: str, lang: str) -> list[str]:
+def program_lines(text: str, lang: str, width: int | None = None) -> list[str]:
     """A program's text form as shown: its lines (code in both languages); in Spanish each with
-    what it does as the program's own comment («# ir al lugar …»), so it stays valid program text."""
+    what it does as the program's own comment («# ir al lugar …»), so it stays valid program text:
+    beside the code when every line fits `width` (None: any width), else on comment lines of its
+    own under it ("  # …", wrapped). An instruction is never broken."""
     lines = text.splitlines()
     glosses = [step_gloss(ln, lang) for ln in lines]
     if not any(glosses):
         return lines
     wide = max(len(ln) for ln in lines)
-    return [f"{ln:<{wide}}  # {g}" if g else ln for ln, g in zip(lines, glosses)]
+    beside = [f"{ln:<{wide}}  # {g}" if g else ln for ln, g in zip(lines, glosses)]
+    if width is None or all(len(x) <= width for x in beside):
+        return beside
+    out = []
+    for ln, g in zip(lines, glosses):
+        out.append(ln)
+        if g:
+            out += textwrap.wrap(g, max(10, width - 4), initial_indent="  # ", subsequent_indent="  # ",
+                                 break_on_hyphens=False)
+    return out
 
 
 def say(key: str, lang: str, **fields) -> str:
-    """The message `key` in `lang` ("en" or "es"), formatted with `fields` (`param`: a parameter id).
-    A key written in two forms, "KEY.one" and "KEY.many", is chosen by the count `fields["n"]`."""
+    """The message `key` in `lang` ("en" or "es"), formatted with `fields` (`param`: a parameter id;
+    a number with `lang`'s decimal sign, fbcli/numerals.py). A key written in two forms, "KEY.one"
+    and "KEY.many", is chosen by the count `fields["n"]`."""
     if key not in MESSAGES:
         key += ".one" if fields.get("n") == 1 else ".many"
     en, es = MESSAGES[key]
@@ -451,18 +491,20 @@ def say(key: str, lang: str, **fields) -> str:
     if "param" in fields:                                     # an id ("place.x") -> its name here
         fields["param"] = param_name(fields["param"], lang)
         fields["Param"] = fields["param"][:1].upper() + fields["param"][1:]
-    return (es if lang == "es" else en).format(**fields)
+    return (es if lang == "es" else en).format(**localised(fields, lang))
 
 
 def agreement(name: str, role: str = "obj") -> dict[str, str]:
     """The words that agree in number with the object `name` (PLURAL_OBJECTS), as say() fields of `role`
-    ("obj" | "other"): {obj_is} is / are, {obj_lies}, {obj_goes}, {obj_was}, {obj_it} it / them, {obj_they}
-    it / they; «{obj_esta}» está / están, «{obj_estaba}», «{obj_puede}», «{obj_lo}» lo / los; and the
+    ("obj" | "other"): {obj_is} is / are, {obj_lies}, {obj_goes}, {obj_was}, {obj_stays}, {obj_it} it / them,
+    {obj_they} it / they; «{obj_esta}» está / están, «{obj_estaba}», «{obj_puede}», «{obj_queda}», «{obj_lo}»
+    lo / los; and the
     Spanish name and verb capitalised to open a sentence ({Obj_es}, {Obj_esta})."""
     many = name in PLURAL_OBJECTS
-    words = dict(zip(("is", "lies", "goes", "was", "it", "they", "esta", "estaba", "puede", "lo"),
-                     ("are", "lie", "go", "were", "them", "they", "están", "estaban", "pueden", "los") if many else
-                     ("is", "lies", "goes", "was", "it", "it", "está", "estaba", "puede", "lo")))
+    words = dict(zip(("is", "lies", "goes", "was", "it", "they", "stays", "esta", "estaba", "puede", "lo", "queda"),
+                     ("are", "lie", "go", "were", "them", "they", "stay", "están", "estaban", "pueden", "los",
+                      "quedan") if many else
+                     ("is", "lies", "goes", "was", "it", "it", "stays", "está", "estaba", "puede", "lo", "queda")))
     out = {f"{role}_{k}": v for k, v in words.items()}
     es = OBJECTS_ES.get(name, name)
     out[role[:1].upper() + role[1:] + "_es"] = es[:1].upper() + es[1:]
@@ -498,7 +540,7 @@ def step_error(text: str | None, lang: str) -> str:
         names = [g for g in m.groups() if g in OBJECTS_ES or g in PLACES_ES]
         obj = OBJECTS_ES.get(names[0], names[0]) if names and names[0] in OBJECTS_ES else ""
         place = PLACES_ES.get(names[-1], names[-1]) if names and names[-1] in PLACES_ES else ""
-        return es.format(*m.groups(), obj=obj, place=place)
+        return in_words(es.format(*m.groups(), obj=obj, place=place), lang)
     return text
 
 
@@ -525,20 +567,20 @@ def shift_text(first, to, lang: str) -> str:
             continue
         en, es = SHIFT_WORDS[name]
         words = es if lang == "es" else en
-        parts.append(f"{abs(d) * 100:.1f} cm {words[0] if d > 0 else words[1]}")
-        where.append(f"{param_name(name, lang)} {'en ' if lang == 'es' else ''}{float(b):+.3f} m")
+        parts.append(f"{number(abs(d) * 100, '.1f', lang)} cm {words[0] if d > 0 else words[1]}")
+        where.append(f"{param_name(name, lang)} {'en ' if lang == 'es' else ''}{number(float(b), '+.3f', lang)} m")
     if not parts:
         return "a menos de 1 mm" if lang == "es" else "less than 1 mm away"
     return f"{and_list(parts, lang)} ({', '.join(where)})"
 
 
-def world_text(spec, x: float) -> str:
-    """A normalised value in its parameter's world units: "+0.215 m", "26.2 %", "10.9 N"."""
+def world_text(spec, x: float, lang: str) -> str:
+    """A normalised value in its parameter's world units: "+0.215 m", "26.2 %", "10.9 N" («+0,215 m»)."""
     w = float(spec.to_world(x))
-    return f"{w:+.3f} m" if spec.unit == "m" else f"{w:.1f} {spec.unit}"
+    return f"{number(w, '+.3f', lang)} m" if spec.unit == "m" else f"{number(w, '.1f', lang)} {spec.unit}"
 
 
-def delta_text(spec, delta: float | None) -> str:
-    """A normalised displacement in world units: "-5.6 cm", "+4.0 %"."""
+def delta_text(spec, delta: float | None, lang: str) -> str:
+    """A normalised displacement in world units: "-5.6 cm", "+4.0 %" («-5,6 cm»)."""
     d = float(delta or 0.0) * (spec.world_hi - spec.world_lo)
-    return f"{d * 100:+.1f} cm" if spec.unit == "m" else f"{d:+.1f} {spec.unit}"
+    return f"{number(d * 100, '+.1f', lang)} cm" if spec.unit == "m" else f"{number(d, '+.1f', lang)} {spec.unit}"

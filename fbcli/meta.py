@@ -21,10 +21,11 @@ from fbcli.language.intent import Meta
 from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, and_list, count, event_word, label,
                             param_label, param_name, program_lines, say, shift_text, task_name,
                             task_phrase)
+from fbcli.numerals import number
 from fbcli.params import Update, convert, model_from_dict
-from fbcli.report.progress import progress_lines
+from fbcli.report.progress import progress
 from fbcli.stepwise import Move, Steps
-from fbcli.turn import ParamChange, Turn
+from fbcli.turn import TABLE_KEEP, ParamChange, Turn
 
 HELP_EN = (
     "Commands:    put the screwdriver at the other end of the table · pick up the hammer · "
@@ -51,7 +52,7 @@ def act(s, text: str, m: Meta, lang: str) -> Steps:
     if m.action not in ACTIONS:
         raise DialogueError(f"unknown action {m.action}", f"acción desconocida {m.action}")
     if m.action in NEED_TASK and s.run is None and m.arg != "all":
-        return s._turn(text, lang, say("no_task", lang), ok=False, intent=m)
+        return s._turn(text, lang, say(NEED_TASK[m.action], lang), ok=False, intent=m)
     if m.action in MOVES:
         return (yield from MOVES[m.action](s, text, m, lang))
     return SAYS[m.action](s, text, m, lang)
@@ -160,12 +161,24 @@ def undo(s, text: str, m: Meta, lang: str) -> Steps:
         else:
             s.robot.set_values(run.robot_values())
     msg = _undone_message(s, ev, run, lang)
+    if changes and _world_stays(run, ev):           # said plainly: nothing moved back
+        obj = run.args.get("object")
+        msg += " " + (say("undone_arm_stays", lang) if obj in (None, "button") else
+                      say("undone_world_stays", lang, obj=obj))
     if back is not None:
         msg += " " + say("undo_room_nearest" if back.outcome == "nearest" else "room_stopped_beside", lang,
                          obj=run.args["object"], other=back.in_the_way, how=shift_text(back.first, back.to, lang))
     after = say("next_correction" if run.phase == "window" else "next_done", lang)    # what to do now
     return s._turn(text, lang, msg, intent=m, changes=tuple(changes), steps=tuple(steps),
                    room=back.to_json() if back is not None else None, next=after if changes else None)
+
+
+def _world_stays(run, ev) -> bool:
+    """Undoing `ev` takes back what was learned from a motion the window no longer holds: an OK (the
+    object let go, the arm moved away) or a move of the held object, after the window closed. Undo
+    never moves the arm then — it may be reaching for nothing, or for what the operator took (give):
+    the message says so, and `repeat` runs the task again with what is restored."""
+    return run.phase != "window" and ev.args_key == run.args_key and ev.kind in ("approval", "position")
 
 
 def _reverts_value(run, ev) -> bool:
@@ -285,14 +298,13 @@ def show(s, text: str, m: Meta, lang: str) -> Turn:
     if what == "history":
         return _history(s, text, m, lang)
     if what == "progress":            # the report of this user (and of the current task key, if any)
-        head, lines = progress_lines(s.db, s.user, run.task if run else None, run.args_key if run else None, lang)
-        return s._turn(text, lang, head, intent=m, lines=lines)
+        head, shown = progress(s.db, s.user, run.task if run else None, run.args_key if run else None, lang)
+        return s._turn(text, lang, head, intent=m, progress=shown)
     if run is None:
         key = "nothing_to_show" if what == "parameters" else "no_task"
         return s._turn(text, lang, say(key, lang), ok=False, intent=m)
     if what == "program":
-        return s._turn(text, lang, label("program", lang) + ":", intent=m,
-                       lines=tuple(program_lines(run.program_text, lang)))
+        return s._turn(text, lang, label("program", lang) + ":", intent=m, listing=run.program_text)
     changes = tuple(ParamChange(n, run.specs[n], run.models[n], run.values[n], "show", source=run.sources.get(n),
                                 use=run.uses.get(n), moved=n in run.moved) for n in run.values)
     return s._turn(text, lang, label("parameters", lang) + ":", intent=m, changes=changes,
@@ -328,12 +340,24 @@ def _history(s, text: str, m: Meta, lang: str) -> Turn:
     return s._turn(text, lang, head, intent=m, table=table, lines=lines)
 
 
-def event_row(e, lang: str = "en") -> tuple[str, ...]:
-    """One row of `show history`: when, task, object/place, parameter, event, value before → after,
-    what was said — in `lang`."""
-    vb = "—" if e.value_before is None else f"{e.value_before:.3f}"
-    va = "—" if e.value_after is None else f"{e.value_after:.3f}"
-    when = time.strftime("%m-%d %H:%M", time.localtime(e.time)) if e.time else "—"
+def _when(t: float | None, now: float) -> str:
+    """When an event was, for a history row: its time of day today ("07:36"), else with its date
+    ("12-16 18:02", one unit in the table: TABLE_KEEP)."""
+    if not t:
+        return "—"
+    at = time.localtime(t)
+    if time.strftime("%Y-%m-%d", at) == time.strftime("%Y-%m-%d", time.localtime(now)):
+        return time.strftime("%H:%M", at)
+    return time.strftime("%m-%d" + TABLE_KEEP + "%H:%M", at)
+
+
+def event_row(e, lang: str = "en", now: float | None = None) -> tuple[str, ...]:
+    """One row of `show history`: when (`now`: the time it is, for "today"), task, object/place,
+    parameter, event, value before → after, what was said — in `lang`."""
+    now = time.time() if now is None else now
+    vb = "—" if e.value_before is None else number(e.value_before, ".3f", lang)
+    va = "—" if e.value_after is None else number(e.value_after, ".3f", lang)
+    when = _when(e.time, now)
     args = _args(e.args_key)
     es = lang == "es"
 
@@ -342,8 +366,9 @@ def event_row(e, lang: str = "en") -> tuple[str, ...]:
     where = name(OBJECTS_ES, args.get("object"))
     if args.get("place"):
         where += "→" + name(PLACES_ES, args["place"])
-    if args.get("region"):
-        where += " (" + (name(REGIONS_ES, args["region"]) if es else args["region"].replace("_", " ")) + ")"
+    if args.get("region"):              # the region wraps as one (TABLE_KEEP): "(far end)", not "(far" "end)"
+        region = name(REGIONS_ES, args["region"]) if es else args["region"].replace("_", " ")
+        where += " (" + region.replace(" ", TABLE_KEEP) + ")"
     task = TASKS_ES.get(e.task, e.task) if es else e.task
     return (when, task, where or "—", param_label(e.param, lang) if e.param else "", event_word(e.kind, lang),
             f"{vb}→{va}", e.utterance or "")
@@ -357,4 +382,4 @@ MOVES: dict[str, Callable[..., Steps]] = {             # a Session path: yields 
     "quit": quit_, "repeat": repeat, "stop": stop, "set_user": set_user, "undo": undo,
 }
 ACTIONS: dict[str, Callable] = {**SAYS, **MOVES}       # every action by name
-NEED_TASK = ("reset",)                   # `reset all` and undo need none
+NEED_TASK = {"reset": "no_task_reset"}   # what each says with no task in hand (`reset all`, undo need none)

@@ -4,6 +4,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+#: in a Turn.table cell, a space its words wrap across as one ("(far end)"); laid out as a space
+TABLE_KEEP = "\xa0"
+
 
 @dataclass(frozen=True)
 class ParamChange:
@@ -55,13 +58,17 @@ class Turn:
     steps: tuple[Any, ...] = ()                 # fbcli.robot StepResult
     robot_state: dict[str, Any] | None = None   # {"object", "object_position", "force"}
     program_text: str | None = None             # printed with a new command
+    listing: str | None = None                  # a program's text to list (show program), laid out to the width
+    progress: Any = None                        # show progress: a report.progress.Progress, laid out to the width
     lines: tuple[str, ...] = field(default=())  # extra text (help, show)
-    table: tuple[tuple[str, ...], ...] = ()     # a table to lay out to the width (header row first)
+    table: tuple[tuple[str, ...], ...] = ()     # a table to lay out to the width (header row first;
+                                                #   TABLE_KEEP: a space no line breaks at)
     quit: bool = False
     understood_as: dict[str, Any] | None = None  # {"text", "intent", "distance"}: a proposal pending
     voice: dict[str, Any] | None = None          # {"heard", "confidence", "outcome"} (voice front end)
     room: dict[str, Any] | None = None           # {"in_the_way", "outcome"[, "draws"]}: something lay at the place
     next: str | None = None                      # what the operator can do next, when the Session knows it
+    expanded: str | None = None                  # what an alias typed as `input` stood for ("?" -> "help")
 
     @property
     def asks(self) -> bool:
@@ -86,4 +93,10 @@ class Turn:
             out["voice"] = self.voice
         if self.room is not None:
             out["room"] = self.room
+        if self.expanded is not None:
+            out["expanded"] = self.expanded
+        if self.lines:                                  # help's other lines, a listing's note
+            out["lines"] = list(self.lines)
+        if self.listing is not None:                    # show program: the program's text
+            out["program"] = self.listing
         return out

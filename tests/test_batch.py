@@ -30,7 +30,7 @@ def test_plain_ascii_when_the_output_cannot_show_unicode(run_fbcli):
 def test_quit_ends_the_script(run_fbcli):
     r = run_fbcli("--seed", "1", input="help\nquit\nput the cube in the middle of the table\n")
     assert r.returncode == 0
-    assert "Bye." in r.stdout and "Task: store" not in r.stdout
+    assert "Bye." in r.stdout and "Task:" not in r.stdout
 
 
 CMD = "put the cube in the middle of the table"
@@ -85,7 +85,7 @@ def test_question_mark_is_help_and_clear_explains_itself(run_fbcli):
 def test_spanish_screen_labels_are_spanish(run_fbcli):
     r = run_fbcli("--seed", "1", input="coloca el cubo en el centro de la mesa\nmás despacio\n")
     out = r.stdout
-    assert "Tarea: guardar" in out and "pasos" in out and "Vista desde arriba" in out
+    assert "Tarea: colocar el cubo en el centro de la mesa" in out and "pasos" in out and "Vista desde arriba" in out
     assert "(antes" in out and "centro" in out and "dispersión" in out
     for english in ("Task:", "(was", "centre ", "dispersion ", "before", "Top view"):
         assert english not in out
@@ -173,7 +173,7 @@ def test_a_whole_piped_session_fits_the_width(run_fbcli, columns):
     assert r.returncode == 0, r.stderr
     lines = r.stdout.splitlines()
     assert r.stdout.count("› ") == WHOLE_SESSION.count("\n")          # every line answered
-    for needle in ("Commands:", "Parameters:", "History:", "✗", "Tarea: guardar", "Historial:", "Bye."):
+    for needle in ("Commands:", "Parameters:", "History:", "✗", "Tarea: colocar", "Historial:", "Bye."):
         assert needle in r.stdout, needle
     wide = [(n, len(x), x) for n, x in enumerate(lines, 1) if len(x) > columns]
     assert not wide, wide[:3]
@@ -204,3 +204,26 @@ def test_an_internal_failure_is_one_line_in_the_operators_language_never_a_trace
     monkeypatch.setenv("FBCLI_DEBUG", "1")
     safe_handle(Failing("en"), "hi")
     assert "Traceback" in capsys.readouterr().err
+
+
+def test_json_strict_stops_where_text_strict_stops(run_fbcli):
+    import json
+    for mode in ((), ("--json",)):
+        r = run_fbcli("--strict", *mode, input="blah\ngo home\n")
+        assert r.returncode == 1, (mode, r.stdout)
+        assert "go home" not in r.stdout and "rest pose" not in r.stdout
+    r = run_fbcli("--strict", "--json", input="blah\ngo home\n")
+    turns = [json.loads(line) for line in r.stdout.splitlines()]
+    assert [t["input"] for t in turns] == ["blah"] and not turns[0]["ok"]
+
+
+def test_json_input_is_as_typed_and_clear_is_answered_in_its_language(run_fbcli):
+    import json
+    r = run_fbcli("--json", "--strict", input="?\nclear\nlimpia\nhelp\n")
+    assert r.returncode == 0, r.stdout
+    q, clear, limpia, help_ = [json.loads(line) for line in r.stdout.splitlines()]
+    assert q["input"] == "?" and q["expanded"] == "help" and q["ok"] and q["intent"]["action"] == "help"
+    assert q["message"] == help_["message"] and "expanded" not in help_
+    assert clear["ok"] and clear["input"] == "clear" and "interactive prompt" in clear["message"]
+    assert limpia["ok"] and limpia["input"] == "limpia"
+    assert "interactivo" in limpia["message"] and "understand" not in limpia["message"]

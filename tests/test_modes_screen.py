@@ -98,7 +98,7 @@ def test_piped_realtime_speaks_spanish_and_keeps_what_was_taught(run_fbcli):
     assert r.returncode == 0, r.stderr
     out = r.stdout
     assert "El robot no ha podido hacerlo: parado por el operador" in out
-    assert "a los 2.000 s (simulados): articulación más rápida" in out
+    assert "a los 2,000 s (simulados): articulación más rápida" in out
     assert "Me quedo con lo que me enseñaste durante esta ejecución (más despacio)" in out
     assert "0.00 └" not in out and "stopped" not in out and " at " not in out
     assert max(len(x) for x in out.splitlines()) <= 80
@@ -120,8 +120,73 @@ def test_show_history_rows_are_spanish_in_a_spanish_session(session):
     assert t.message == "Historial:"
     head, *rows = t.table
     assert head[:3] == ("cuándo", "objeto/lugar", "parám.")
-    words = " ".join(" ".join(r) for r in rows)
+    words = " ".join(" ".join(r) for r in rows).replace("\xa0", " ")       # turn.TABLE_KEEP: one unit
     for es in ("destornillador→mesa (otro extremo)", "posición", "magnitud", "aprobación", "reiniciado"):
         assert es in words, es
     for en in ("screwdriver", "position", "accuracy", "approval", "reset ", "far end"):
         assert en not in words, en
+
+
+@pytest.mark.parametrize("lang,line,said", [
+    ("en", "put the hammer at the other end of the table", "Task: put the hammer at the other end of the table"),
+    ("es", "coloca el martillo en el otro extremo de la mesa",
+     "Tarea: colocar el martillo en el otro extremo de la mesa"),
+    ("en", "give me the pliers", "Task: give you the pliers"),
+    ("es", "pulsa el botón", "Tarea: pulsar el botón"),
+])
+def test_the_task_line_says_the_task_in_words_and_only_verbose_adds_its_ids(session, lang, line, said):
+    """It said "Task: store  object=hammer place=table region=far_end": ids a newcomer has to decode."""
+    t = session.handle(line)
+    assert t.ok
+    shown = turn_lines(session, t, Style(width=100, plots="none"))
+    assert said in shown and not any("=" in x or "far_end" in x for x in shown)
+    verbose = turn_lines(session, t, Style(width=160, plots="none", verbose=True))
+    ids = " ".join(f"{k}={v}" for k, v in t.task["args"].items() if v)
+    if lang == "en":
+        assert f"{said}  ({t.task['name']} {ids})" in verbose
+    else:                                       # a Spanish screen shows no internal name (test_spanish_names)
+        assert said in verbose and ids not in " ".join(verbose)
+    assert t.to_json()["task"]["name"] in ("store", "give", "press")        # the JSON keeps the ids
+
+
+@pytest.mark.parametrize("width", [80, 50])       # 45: the widest instruction, indented
+def test_a_spanish_program_listing_fits_and_never_breaks_an_instruction(session, width):
+    """--verbose printed «MOVE place(place.x, place.y, place.z) speed  # ir al lugar (…); velocidad»
+    101 columns wide at 80, and `muestra el programa` broke that instruction over two lines; now the
+    gloss goes on comment lines under its instruction when beside it does not fit."""
+    from fbcli.robot.program import Program
+    t = session.handle("coloca el cubo en la caja")
+    shown = turn_lines(session, t, Style(width=width, plots="none", verbose=True))
+    listing = turn_lines(session, session.handle("muestra el programa"), Style(width=width, plots="none"))
+    code = Program.parse(t.program_text).to_text().splitlines()
+    for lines, indent in ((shown, "  "), (listing, "")):
+        assert all(len(x) <= width for x in lines), [x for x in lines if len(x) > width]
+        assert all(indent + c in lines for c in code)              # each instruction whole, on its own line
+    body = listing[listing.index("Programa:") + 1:]
+    assert Program.parse("\n".join(body)).to_text() == Program.parse(t.program_text).to_text()   # still a program
+    assert any(x.startswith("  # ir al lugar (lugar.x,") for x in body)
+
+
+@pytest.mark.parametrize("width", [80, 44])
+def test_show_progress_is_laid_out_to_the_width_it_is_shown_in(session, width):
+    """`show progress` was drawn 76 columns wide and then word-wrapped: at 44 its tables' rows and
+    its plots' axes broke apart. Now the report is laid out at the screen's width: a table too wide
+    goes in column groups, each led by the run number; a plot is as wide as the screen."""
+    for line in ("put the cube in the box", "a little more to the left", "OK", "put the cube in the box",
+                 "more slowly", "OK"):
+        assert session.handle(line).ok
+    t = session.handle("show progress")
+    assert t.ok and t.message == "Progress of ana:"
+    shown = turn_lines(session, t, Style(width=width, plots="none"))
+    assert all(len(x) <= width for x in shown), [x for x in shown if len(x) > width]
+    axes = [x for x in shown if "└" in x]
+    assert len(axes) == 2 and all(set(x.strip()) <= {"└", "─"} for x in axes)      # each axis one line
+    heads = [x.split() for x in shown if x.startswith("#")]
+    assert heads and all(h[0] == "#" for h in heads)
+    cells = " ".join(" ".join(h) for h in heads)
+    for name in ("corr.", "place.x", "speed", "force", "OK", "undone", "reset"):
+        assert name in cells                                   # no column lost
+    if width == 44:
+        assert len(heads) > 2                                  # the wide tables in groups
+    ascii_ = turn_lines(session, t, Style(width=width, ascii=True, plots="none"))
+    assert any("+-" in x for x in ascii_) and all(len(x) <= width for x in ascii_)

@@ -17,11 +17,12 @@ from typing import Callable
 
 from fbcli.errors import ParseError
 from fbcli.messages import say
-from fbcli.modes.common import safe_advance, safe_handle
+from fbcli.modes.common import clear_turn, safe_advance, safe_handle
 from fbcli.realtime.timeline import Line
 from fbcli.robot.motion import DT
 from fbcli.turn import Turn
 
+KEPT_AFTER_STOP = ("help", "show", "quit")   # meta actions a stop does not cancel (Live.cancel_waiting)
 AFTER_STEPS = 24          # joint velocities "after" are read this many steps (0.1 s) after a line
 
 
@@ -128,8 +129,9 @@ class Live:
         if not ctl.in_flight or ctl.halt_requested:
             self.waiting.append(line)
             return
-        if line.error is not None:
-            self._add(line, self.error_turn(line), self._record())
+        if line.error is not None or clear_turn(self.session, line.text) is not None:
+            self._add(line, self.error_turn(line) if line.error else clear_turn(self.session, line.text),
+                      self._record())
             return
         kind, intent = self.classify(line.text)
         if kind == "wait":
@@ -138,6 +140,7 @@ class Live:
         rec = self._record()
         if kind == "stop":
             turn = self.stop_turn(line.text, intent)
+            self.cancel_waiting(turn.lang, rec)
         elif isinstance(intent, ParseError):    # answered (not understood) without moving
             turn = self.session.not_understood(line.text, intent)
         else:                       # "now": the session re-times or re-targets through the robot
@@ -175,6 +178,26 @@ class Live:
             return turn
         return replace(turn, message=say("stopped_kept", turn.lang, what="; ".join(kept)))
 
+    def cancel_waiting(self, lang: str, rec: _Record) -> None:
+        """A stop cancels what was said before it and waited for the motion to end: each such line
+        is answered "not done" (nothing moves, nothing is learned). Only a question (help, show)
+        and quit still wait: they neither move the arm nor teach it."""
+        keep: deque = deque()
+        for line in self.waiting:
+            try:
+                intent = self.session.parse(line.text)
+            except ParseError:
+                intent = None
+            if intent is not None and intent.kind == "meta" and intent.action in KEPT_AFTER_STOP:
+                keep.append(line)
+                continue
+            msg = say("cancelled_by_stop", lang)
+            run = getattr(self.session, "run", None)
+            turn = Turn(input=line.text, ok=False, message=msg, error=msg, lang=lang, intent=intent,
+                        task=run.task_json() if run is not None else None)
+            self._add(line, turn, _Record(rec.at, rec.before, rec.due))
+        self.waiting = keep
+
     def error_turn(self, line: Line) -> Turn:
         return self.session.refuse(line.text, *line.error)
 
@@ -183,6 +206,9 @@ class Live:
         """A line handled as usual (the arm is idle): its Turn, timed if the line was."""
         if line.error is not None:
             return self._done(line, self.error_turn(line), self._record())
+        cleared = clear_turn(self.session, line.text)
+        if cleared is not None:
+            return self._done(line, cleared, self._record())
         rec = self._record()
         turn = safe_advance(self.session, line.text, between=self.apply_queued)
         return self._done(line, turn, rec)
