@@ -202,6 +202,7 @@ def test_session9_classes_leave_these_alone(parser, text):
 @pytest.mark.parametrize("text", [
     "the hammer's on the shelf", "the cube is still in the box", "the pliers are on the table", "it's in the box",
     "my hammer was here", "the screwdriver's there?", "el martillo está en el estante", "el martillo esta en el estante",
+    "the hammer's", "where's the cube's",
     "los alicates están en la mesa", "el cubo quedó en la caja", "¿el martillo sigue en la caja?",
 ])
 def test_a_statement_of_where_something_is_is_neither_done_nor_asked(parser, text):

@@ -138,8 +138,8 @@ def copula_statement(text: str) -> bool:
     the table", «el martillo está en el estante», "it's in the box" (not "it's too far left")."""
     words = _words(text)
     for i, w in enumerate(words):
-        noun, cop = (w[:-2], "is") if w.endswith("'s") else (w, words[i + 1] if i + 1 < len(words) else "")
-        after = words[i + 1] if w.endswith("'s") else (words[i + 2] if i + 2 < len(words) else "")
+        rest = words[i + 1:] + ["", ""]
+        noun, cop, after = (w[:-2], "is", rest[0]) if w.endswith("'s") else (w, rest[0], rest[1])
         if noun in _TOOLS and i and words[i - 1] in _STATE_DETERMINERS and (cop in _EN_STATED or cop in _ES_STATED):
             return True
         if noun in ("it", "eso", "esto") and (cop in _EN_STATED or cop in _ES_STATED) and after in _PLACED:
