@@ -131,19 +131,27 @@ _ES_STATED = frozenset("esta estan estaba estaban sigue siguen queda quedan qued
 _PLACED = frozenset("on in at inside under near by beside behind here there en sobre dentro encima debajo "
                     "aqui ahi alli".split())
 _STATE_DETERMINERS = frozenset("the my your this that these those el la los las mi tu este ese esta esa".split())
+_STILL = frozenset("still already not now sitting lying".split())
 
 
 def copula_statement(text: str) -> bool:
     """Whether `text` says where or how something is: "the hammer's on the shelf", "the pliers are on
-    the table", «el martillo está en el estante», "it's in the box" (not "it's too far left")."""
-    words = _words(text)
-    for i, w in enumerate(words):
-        rest = words[i + 1:] + ["", ""]
-        noun, cop, after = (w[:-2], "is", rest[0]) if w.endswith("'s") else (w, rest[0], rest[1])
-        if noun in _TOOLS and i and words[i - 1] in _STATE_DETERMINERS and (cop in _EN_STATED or cop in _ES_STATED):
+    the table", «el martillo está en el estante», "it's in the box" (not "it's too far left"). The
+    statement opens a clause that only a word of address or an interjection comes before ("mate, the
+    hammer's on the shelf"; not "not so strong, the cube is not made of steel": a reason)."""
+    for k, clause in enumerate(c for c in re.split(r"[,;.!?…¿¡]|\.\.\.|—", text) if _words(c)):
+        words = _words(clause) + ["", "", ""]
+        first, second = words[0], words[1]
+        if first in _STATE_DETERMINERS and (second in _TOOLS or second[:-2] in _TOOLS and second.endswith("'s")):
+            cop, after = ("is", words[2]) if second.endswith("'s") else (words[2], words[3])
+            if (cop in _EN_STATED or cop in _ES_STATED) and (not second.endswith("'s") or after in _PLACED
+                                                             or after in _STILL or after == "to"):
+                return True
+        if first in ("it's", "its") and second in _PLACED or \
+                first in ("it", "eso", "esto") and (second in _EN_STATED or second in _ES_STATED) and words[2] in _PLACED:
             return True
-        if noun in ("it", "eso", "esto") and (cop in _EN_STATED or cop in _ES_STATED) and after in _PLACED:
-            return True
+        if len(_words(clause)) > 1 or is_verb(first):      # a clause that says something: no statement after it
+            return False
     return False
 
 
