@@ -68,36 +68,36 @@ WRITER_FLOORS = {
     # w3 / w4: held out, scored once in session 5 (56b8201), then tuned on; their wrong rows are the
     # writers' own conventions ("a tad", «un toque», «un cachito», "again").
     "paraphrases_w3.tsv": (150, 118, 144, 1),
-    "paraphrases_w4.tsv": (150, 110, 138, 2),
+    "paraphrases_w4.tsv": (150, 112, 138, 2),
     # w5 / w6: held out, scored once in session 5 (39d41e2), tuned on in session 6 (floors at c2d772b)
-    "paraphrases_w5.tsv": (150, 120, 140, 2),
-    "paraphrases_w6.tsv": (150, 103, 146, 0),
+    "paraphrases_w5.tsv": (150, 120, 141, 2),
+    "paraphrases_w6.tsv": (150, 104, 146, 0),
     # w7 … w11: held out in session 6 (paraphrases_fresh_w7.tsv …), scored once at c2d772b, tuned on from
     # session 7; floors at 014906e, one row under its exact and first-ask counts. Session 7's fallback
     # (respellings and the clause classes, tests/test_fallback_respell.py) raised every first-ask floor
     # to one row under what it measured (w3-w11)
-    "paraphrases_w7.tsv": (150, 79, 127, 2),     # its second wrong row: «pa'trá'» toward the operator (w7 alone;
+    "paraphrases_w7.tsv": (150, 88, 129, 2),     # its second wrong row: «pa'trá'» toward the operator (w7 alone;
     #                                             «atrás» / "back" away for the others, docs/language.md session 8)
-    "paraphrases_w8.tsv": (150, 96, 136, 2),
+    "paraphrases_w8.tsv": (150, 100, 137, 2),
     "paraphrases_w9.tsv": (150, 99, 141, 2),
     "paraphrases_w10.tsv": (150, 53, 140, 0),
     "paraphrases_w11.tsv": (150, 127, 144, 1),
     # w12 … w16: held out in session 7 (paraphrases_fresh_w12.tsv …), scored once at a16f8fe, tuned on from
     # session 8; floors at e70af71, one row under its exact and first-ask counts. Session 8's classes
     # (docs/language.md) raised every floor to one row under what they measured (wrong: as measured)
-    "paraphrases_w12.tsv": (150, 128, 146, 0),   # session 8 review: its two "N mil" rows asked, not acted (a US mil is 1/1000 in)
-    "paraphrases_w13.tsv": (150, 107, 141, 4),
-    "paraphrases_w14.tsv": (150, 108, 144, 0),
-    "paraphrases_w15.tsv": (150, 113, 139, 1),
-    "paraphrases_w16.tsv": (150, 103, 135, 3),
+    "paraphrases_w12.tsv": (150, 129, 146, 0),   # session 8 review: its two "N mil" rows asked, not acted (a US mil is 1/1000 in)
+    "paraphrases_w13.tsv": (150, 110, 142, 4),
+    "paraphrases_w14.tsv": (150, 110, 144, 0),
+    "paraphrases_w15.tsv": (150, 116, 141, 1),
+    "paraphrases_w16.tsv": (150, 106, 136, 3),
     # w17 … w21: held out in session 8 (paraphrases_fresh_w17.tsv …), scored once at 3957ebe, tuned on from
     # session 9; floors at 6e7d7a7, one row under its exact and first-ask counts (wrong: as measured, all
     # convention disagreements: hedge levels one step off, "again" as the meta repeat)
-    "paraphrases_w17.tsv": (150, 93, 128, 0),
-    "paraphrases_w18.tsv": (150, 118, 138, 0),
-    "paraphrases_w19.tsv": (150, 116, 139, 3),
-    "paraphrases_w20.tsv": (150, 109, 133, 7),
-    "paraphrases_w21.tsv": (150, 107, 130, 4),
+    "paraphrases_w17.tsv": (150, 121, 136, 0),
+    "paraphrases_w18.tsv": (150, 132, 144, 0),
+    "paraphrases_w19.tsv": (150, 133, 145, 3),
+    "paraphrases_w20.tsv": (150, 122, 140, 7),
+    "paraphrases_w21.tsv": (150, 128, 141, 4),
 }
 
 

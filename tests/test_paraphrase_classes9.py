@@ -7,21 +7,7 @@ import itertools
 import pytest
 
 from fbcli.language import ParseError, Parser
-
-
-@pytest.fixture(scope="module")
-def parser():
-    return Parser()
-
-
-def _same(parser, typed, meant):
-    """`typed` parses exactly, to what the in-grammar `meant` means (its lang included)."""
-    assert parser.parse(typed) == parser.parse_exact(meant), typed
-
-
-def _not_acted(parser, text):
-    with pytest.raises(ParseError):
-        parser.parse(text)
+from test_paraphrase_classes8 import _same, parser  # noqa: F401 (the module's parser fixture)
 
 
 # ---------------------------------------------------------------- direction safety: complaints

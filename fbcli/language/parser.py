@@ -195,22 +195,16 @@ def _thanks_error(text: str, lang: str) -> ParseError:
         "la última corrección mucho. No se ha hecho nada.", lang=lang)
 
 
-def _question_error(text: str, lang: str | None) -> ParseError:
-    """"is the hammer on the shelf?", «¿el martillo está en el estante?»: a question, no request."""
+def _question_error(text: str, lang: str | None, statement: bool = False) -> ParseError:
+    """"is the hammer on the shelf?", «¿el martillo está en el estante?»: a question, no request;
+    `statement`: "the hammer's on the shelf", «el martillo está en el estante», a statement."""
+    said = ("That says where or how something is; it is no request, so nothing was done. ",
+            "Eso dice dónde o cómo está algo; no es una petición, así que no se ha hecho nada. ") if statement else \
+           ("That is a question about where or how something is; I cannot answer it, and nothing was done. ",
+            "Eso es una pregunta sobre dónde o cómo está algo; no sé responderla y no se ha hecho nada. ")
     return ParseError(
-        "That is a question about where or how something is; I cannot answer it, and nothing was done. "
-        "To ask for a move, say it as a request: 'put the hammer on the shelf'.",
-        "Eso es una pregunta sobre dónde o cómo está algo; no sé responderla y no se ha hecho nada. "
-        "Para pedir un movimiento, dilo como una petición: «pon el martillo en la estantería».", lang=lang or "en")
-
-
-def _statement_error(text: str, lang: str | None) -> ParseError:
-    """"the hammer's on the shelf", «el martillo está en el estante»: a statement, no request."""
-    return ParseError(
-        "That says where or how something is; it is no request, so nothing was done. "
-        "To ask for a move, say it as a request: 'put the hammer on the shelf'.",
-        "Eso dice dónde o cómo está algo; no es una petición, así que no se ha hecho nada. "
-        "Para pedir un movimiento, dilo como una petición: «pon el martillo en la estantería».", lang=lang or "en")
+        said[0] + "To ask for a move, say it as a request: 'put the hammer on the shelf'.",
+        said[1] + "Para pedir un movimiento, dilo como una petición: «pon el martillo en la estantería».", lang=lang or "en")
 
 
 def _place_error(place: str, lang: str) -> ParseError:
@@ -312,7 +306,7 @@ class Parser:
         if copula_question(typed):
             raise _question_error(typed, self._vocab.guess_lang(typed))
         if copula_statement(typed):
-            raise _statement_error(typed, self._vocab.guess_lang(typed))
+            raise _question_error(typed, self._vocab.guess_lang(typed), statement=True)
         place = moved_place(text)
         if place is not None:        # "move the table to the left": never asked as "move to the left"
             raise _place_error(place, err.lang)
