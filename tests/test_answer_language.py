@@ -24,20 +24,19 @@ def test_english_only_words_are_answered_in_english_even_after_spanish(session, 
 
 def test_an_utterance_of_no_language_is_answered_in_the_conversations(session):
     assert session.handle("pon el cubo en la caja").lang == "es"
-    t = session.handle("no")
-    assert t.lang == "es" and t.message.startswith("Entendí «no» pero ahí se acaba; después espero: ")
-    expected = t.message.split("espero: ")[1].split(", ")
-    assert "deshaz" in expected and not {"not", "that's", "undo"} & set(expected)
+    t = session.handle("no")                 # a no with no question asked (tests/test_no_alone.py)
+    assert t.lang == "es" and t.message.startswith("¿No? Dime qué cambio")
+    assert "«deshaz»" in t.message and "undo" not in t.message
     assert session.handle("2 cm").lang == "es"                      # the last correction again (none: said so)
     assert session.handle("OK").lang == "es"
     assert session.handle("dame el cubo").ok
     assert session.handle("2 cm to the left").lang == "en"          # English now: the conversation follows
-    assert session.handle("no").message.startswith("I understood 'no' but it stops there; after it I expect: ")
+    assert session.handle("no").message.startswith("No? Tell me what to change")
 
 
 def test_with_no_conversation_yet_an_utterance_of_no_language_is_answered_in_english(session):
     t = session.handle("no")
-    assert t.lang == "en" and t.message.startswith("I understood 'no'")
+    assert t.lang == "en" and t.message.startswith("There is no question waiting for a yes or no.")
 
 
 def test_the_lang_preference_still_wins(tmp_path, parser):
