@@ -5,32 +5,16 @@ from __future__ import annotations
 
 import json
 
-import numpy as np
 import pytest
-from fake_robot import FakeRobot
+from test_room import BOTH, session  # noqa: F401  (session: the fixture, on the PyBullet or the kinematic arm)
 
-from fbcli.dialogue import Session
-from fbcli.robot import Program, Robot, layout
-from taskdb import TaskDB, load_library
+from fbcli.robot import Program, layout
 
-BOTH = pytest.mark.parametrize("session", ["fake", pytest.param("pybullet", marks=pytest.mark.physical)],
-                               indirect=True)
 PHYSICAL = pytest.mark.parametrize("session", [pytest.param("pybullet", marks=pytest.mark.physical)],
                                    indirect=True)
 TAKE = ("OPEN", "MOVE grasp(object) speed", "CLOSE force")
 STORE = Program.parse("OPEN\nMOVE grasp(object) speed\nCLOSE force\nMOVE place(place.x, place.y, place.z) speed\n"
                       "WAIT\nOPEN\nDEPART 0.10 speed")
-
-
-@pytest.fixture
-def session(tmp_path, request):
-    """A Session on the PyBullet arm (param "pybullet") or the kinematic one."""
-    robot = Robot(seed=0) if getattr(request, "param", "fake") == "pybullet" else FakeRobot()
-    db = TaskDB.open(str(tmp_path / "taskdb.sqlite3"))
-    yield Session(db=db, library=load_library(), rng=np.random.default_rng(2), robot_factory=lambda: robot,
-                  user="ana")
-    db.close()
-    robot.close()
 
 
 def _ops(turn) -> list[str]:

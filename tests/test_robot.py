@@ -385,3 +385,28 @@ def test_realtime_pacing_does_not_change_the_simulation():
             r.set_realtime(0)
         r.close()
     assert runs[0] == runs[1]
+
+
+def test_a_grasp_checked_again_with_nothing_moved_is_not_solved_again(fresh, monkeypatch):
+    """The Session checks a command's grasps, then start() checks them again before anything moves:
+    the second check of the same object, lying where it did, from the same arm pose, reuses the
+    first one's answer (the check is a pure function of those: its IK restarts draw from a
+    generator of their own). Once the object or the arm has moved, it is solved again."""
+    robot = fresh
+    solves = []
+    real = robot.kin.solve
+    monkeypatch.setattr(robot.kin, "solve", lambda *a, **k: solves.append(a[0]) or real(*a, **k))
+    robot.check_grasp("cube")
+    first = len(solves)
+    assert first == 2                                   # above it, and the grasp pose
+    robot.check_grasp("cube")
+    assert len(solves) == first
+    robot.check_grasp("hammer")                         # another object: solved
+    assert len(solves) == 2 * first
+    robot.p.resetBasePositionAndOrientation(robot.scene.objects["cube"], (0.1, 0.0, layout.TABLE_TOP + 0.02),
+                                            (0, 0, 0, 1))
+    robot.check_grasp("cube")                           # it moved: solved again
+    assert len(solves) == 3 * first
+    res = robot.start(Program.parse(SEEDS["pick"]), {"object": "cube", "place": None}, {"speed": 0.8, "force": 10})
+    assert all(s.ok for s in res) and robot.holding
+    assert len(solves) > 3 * first + 2                  # its grasp checked already; the moves solve theirs

@@ -90,6 +90,7 @@ class Robot:
         self._grip_offset = np.array([0.0, 0.0, layout.GRASP_TCP_HEIGHT])   # TCP - held object's underside centre
         self._last_reachable: tuple | None = None  # the last check_place that passed (place, TCP, orn, q)
         self._taken_at: dict[str, tuple] = {}      # object -> (its underside's centre, TCP orientation) when grasped
+        self._last_graspable: tuple | None = None  # the last check_grasp that passed (object, pose, q)
 
     # -- queries ---------------------------------------------------------------
     @property
@@ -238,18 +239,11 @@ class Robot:
         self._args, self._after_wait = {"object": obj}, ()
         move, *rest = _PUT_BACK.steps
         tcp = tuple(float(v) for v in bottom + self._grip_offset + np.array([0.0, 0.0, PUT_BACK_DROP]))
-        t0 = self.motion.time
-        self.control.begin(move.to_text(), self._value("speed"), False)
-        try:
+
+        def down() -> Steps:
             dt = yield from self.motion.move_from_above(tcp, self._value("speed"), orn, hop=True)
-            r = self._after_move(move.to_text(), dt)
-        except Halted as e:
-            yield from self._halted()
-            r = self._result(move.to_text(), False, self.motion.time - t0, error=e.message_en)
-        except RobotError as e:
-            r = self._result(move.to_text(), False, 0.0, error=e.message_en)
-        finally:
-            self.control.end()
+            return self._after_move(move.to_text(), dt)
+        r = yield from self._attempt(move.to_text(), down())
         results.append(r)
         return r.ok and (yield from self._run(rest, results))
 
@@ -308,21 +302,14 @@ class Robot:
         if self._waiting and self.holding:
             pl = layout.place(self._args["place"])
             tcp = self._place_tcp(pl, *pl.at(merged))
-            t0 = self.motion.time
-            self.control.begin(place_step.to_text(), self._value("speed"), False)
-            try:
+
+            def carry() -> Steps:
                 dt = yield from self.motion.move_line(tcp, self._value("speed"))
                 dt += yield from self._true_up(values=merged)
                 ok = self.holding
-                results.append(self._result(place_step.to_text(), ok, dt,
-                                            error=None if ok else "the object slipped out of the gripper"))
-            except Halted as e:
-                yield from self._halted()
-                results.append(self._result(place_step.to_text(), False, self.motion.time - t0, error=e.message_en))
-            except RobotError as e:
-                results.append(self._result(place_step.to_text(), False, 0.0, error=e.message_en))
-            finally:
-                self.control.end()
+                return self._result(place_step.to_text(), ok, dt,
+                                    error=None if ok else "the object slipped out of the gripper")
+            results.append((yield from self._attempt(place_step.to_text(), carry())))
             return results
         self._waiting = False
         if (yield from self._run(_REGRASP.steps, results, hop=True)):
@@ -353,23 +340,28 @@ class Robot:
                 break
             if s.op in _CARRIES and self.grasp.lock():      # the grasp is verified: hold it
                 self.motion.hold_fingers(self.grasp.squeeze)
-            t0 = self.motion.time
-            speed = self._values.get("speed", DEFAULTS["speed"])
-            self.control.begin(s.to_text(), float(speed), s.op is Op.MOVE and s.target is Target.PLACE)
-            try:
-                r = yield from self._exec(s, hop)
-            except Halted as e:
-                yield from self._halted()
-                r = self._result(s.to_text(), False, self.motion.time - t0, error=e.message_en)
-            except RobotError as e:
-                r = self._result(s.to_text(), False, 0.0, error=e.message_en)
-            finally:
-                self.control.end()
+            r = yield from self._attempt(s.to_text(), self._exec(s, hop), s.op is Op.MOVE and s.target is Target.PLACE)
             results.append(r)
             if not r.ok:
                 self._waiting = False
                 return False
         return True
+
+    def _attempt(self, text: str, step: Steps, retargetable: bool = False) -> Steps:
+        """Run one step (`step`: a generator returning its StepResult) as `text` under in-flight
+        control (`retargetable`: a move to the place); a halt or a RobotError in it is its failed
+        StepResult (after a halt the arm holds: `_halted`)."""
+        t0 = self.motion.time
+        self.control.begin(text, float(self._values.get("speed", DEFAULTS["speed"])), retargetable)
+        try:
+            return (yield from step)
+        except Halted as e:
+            yield from self._halted()
+            return self._result(text, False, self.motion.time - t0, error=e.message_en)
+        except RobotError as e:
+            return self._result(text, False, 0.0, error=e.message_en)
+        finally:
+            self.control.end()
 
     def _exec(self, s: Instruction, hop: bool = False) -> Steps:
         """One instruction (docs/robot.md "Programs and execution"); returns its StepResult."""
@@ -526,6 +518,9 @@ class Robot:
         grasp pose, as MOVE grasp goes there. Its IK restarts draw from a generator of its own,
         so the robot's draws, and so every motion after it, stay what they were."""
         pos, orn = self._grasp_pose(obj)
+        key = (obj, pos, orn, tuple(self.motion.q_cmd))
+        if key == self._last_graspable:
+            return                      # just checked (the Session checks a command's grasps, then start)
         above = (pos[0], pos[1], max(layout.TRAVEL_Z, pos[2] + layout.APPROACH_CLEARANCE))
         seed, rng = self.motion.q_cmd, np.random.default_rng(0)
         for target in (above, pos):
@@ -540,6 +535,7 @@ class Robot:
                     f"en ({x:.3f}, {y:.3f}) m, "
                     f"a {z:.3f} m del suelo. No se ha movido nada ni se ha aprendido nada.")
             seed = sol.q
+        self._last_graspable = key
 
     def _place_tcp(self, pl: layout.Place, x: float, y: float, z: float) -> tuple[float, float, float]:
         """The TCP that puts the held object's underside centre at (x, y) and z above `pl`'s surface."""
