@@ -58,10 +58,13 @@ NAMES = {"user": ("the user name", "el nombre de usuario"), "new_name": ("the ne
          "output": ("the output path", "la ruta de salida"), "file": ("the file name", "el nombre del archivo")}
 
 
-def name_arg(what: str, lang: str = "en", text_only: bool = False, positional: bool = False):
+def name_arg(what: str, lang: str = "en", text_only: bool = False, positional: bool = False,
+             new_user: bool = False):
     """A --user / --db value (`what`: a key of NAMES): refused when empty or blank (it would
     silently mean the default); `text_only` (a user name): also when it is not valid UTF-8 (a path
-    may be any bytes); `positional`: an argument, not an option (no default to fall back to)."""
+    may be any bytes); `positional`: an argument, not an option (no default to fall back to);
+    `new_user` (a name a user may be given): NFKC-folded ("ｔｅａｃｈ" is "teach") and refused when
+    it holds a path separator or a control character (taskdb.names.name_refusal)."""
     en, es = NAMES[what]
 
     def check(text: str) -> str:
@@ -75,6 +78,12 @@ def name_arg(what: str, lang: str = "en", text_only: bool = False, positional: b
         if text_only and as_text(text) != text:
             shown = visible(as_text(text))
             raise _bad(lang, f"{en} is not valid UTF-8 text: {shown!r}", f"{es} no es texto UTF-8 válido: «{shown}»")
+        if new_user:
+            from taskdb.names import entered_name, name_refusal   # lazy: the taskdb package, only when a name is given
+            text = entered_name(text)
+            why = name_refusal(text)
+            if why is not None:
+                raise _bad(lang, f"{why[0]}: '{visible(text)}'", f"{why[1]}: «{visible(text)}»")
         return text
     check.__name__ = what          # argparse names the type in its messages
     return check
@@ -117,7 +126,7 @@ def _session_options(p: Parser, *, on_a_subcommand: bool = False, leave_out: tup
                 return
             kw["default"] = argparse.SUPPRESS
         p.add_argument(*names, **kw)
-    add("--user", default=None, type=name_arg("user", lang, text_only=True), metavar=t("USER", "USUARIO"),
+    add("--user", default=None, type=name_arg("user", lang, text_only=True, new_user=True), metavar=t("USER", "USUARIO"),
                    help=t("who is teaching (default: $FBCLI_USER, else the OS user)",
                           "quién enseña (por defecto: $FBCLI_USER, si no el usuario del sistema)"))
     add("--db", default=None, type=name_arg("db", lang), help=t(*DB_HELP))
@@ -323,7 +332,7 @@ def build_parser(lang: str = "en") -> Parser:
                                        "separados porque sus nombres solo difieren en mayúsculas o acentos."))
     dr.add_argument("name", metavar=t("NAME", "NOMBRE"), type=name_arg("user", lang, text_only=True, positional=True),
                     help=t("the user's name now", "el nombre del usuario ahora"))
-    dr.add_argument("new_name", metavar=t("NEW_NAME", "NUEVO_NOMBRE"), type=name_arg("new_name", lang, text_only=True, positional=True),
+    dr.add_argument("new_name", metavar=t("NEW_NAME", "NUEVO_NOMBRE"), type=name_arg("new_name", lang, text_only=True, positional=True, new_user=True),
                     help=t("the name to give", "el nombre que darle"))
     for d in (dc, dm, dr):
         d.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)

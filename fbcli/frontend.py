@@ -8,6 +8,7 @@ import threading
 
 from fbcli import config as config_mod
 from fbcli.errors import FbcliError
+from fbcli.lang import operator_lang
 from fbcli.migration_notes import StartNotes, say_migration_notes
 from fbcli.modes import json as json_mode
 from fbcli.modes import text
@@ -15,6 +16,7 @@ from fbcli.modes.common import given_lines, script_lines
 from fbcli.render import Style, can_encode
 from fbcli.sanitise import visible
 from fbcli.warmup import warm_parser
+from taskdb.names import entered_name, name_refusal
 
 
 def resolve_options(args) -> dict:
@@ -27,7 +29,7 @@ def resolve_options(args) -> dict:
     except Exception:  # no passwd entry in some containers
         os_user = "operator"
     return {
-        "user": args.user or os.environ.get("FBCLI_USER") or cfg.user or os_user,
+        "user": entered_name(args.user or os.environ.get("FBCLI_USER") or cfg.user or os_user),
         "db": args.db or (None if os.environ.get("FBCLI_DB") else cfg.db),
         "family": args.model or cfg.model,
         "rules": args.rules or cfg.rules or "adaptive",
@@ -114,8 +116,24 @@ def output_style(opts: dict):
                           verbose=opts.get("verbose", False))
 
 
+def user_refused(opts: dict) -> str | None:
+    """The message when the user name (from $FBCLI_USER, the config or the OS; --user is checked by
+    its option) cannot be a user name: a path separator or a control character (names.name_refusal)."""
+    why = name_refusal(opts["user"])
+    if why is None:
+        return None
+    lang = opts["lang"] if opts["lang"] in ("en", "es") else operator_lang(None)
+    en, es = why
+    return (f"fbcli: {es}: «{visible(opts['user'])}» (de $FBCLI_USER, la configuración o el sistema)" if lang == "es"
+            else f"fbcli: {en}: '{visible(opts['user'])}' (from $FBCLI_USER, the config or the OS)")
+
+
 def run(args) -> int:
     opts = resolve_options(args)
+    refused = user_refused(opts)
+    if refused is not None:
+        print(refused, file=sys.stderr)
+        return 2
     one_shot = bool(getattr(args, "commands", None))
     interactive = not (one_shot or args.json or args.voice or args.realtime) \
         and sys.stdin.isatty() and sys.stdout.isatty()

@@ -168,6 +168,10 @@ MESSAGES: dict[str, tuple[str, str]] = {
                  "(for example 'I am Ana María', 'I am O'Brien'). Nothing changed.",
                  "Un nombre tiene como mucho 64 caracteres: hasta tres palabras, cada una empezando por una "
                  "letra (por ejemplo «soy Ana María», «soy O'Brien»). No ha cambiado nada."),
+    "bad_user_chars": ("No user was changed: {why}, and '{typed}' has one. I will not cut it down to '{name}', "
+                       "which could be someone else's name.",
+                       "No he cambiado de usuario: {why}, y «{typed}» lo tiene. No lo recorto a «{name}», que "
+                       "podría ser el nombre de otra persona."),
     "nothing_to_repeat": ("There is nothing to repeat yet.", "Todavía no hay nada que repetir."),
     "stopped": ("Stopped; nothing was learned from this run.", "Parado; no he aprendido nada de esta ejecución."),
     "stopped_kept": ("Stopped. What you taught during this run is kept ({what}); nothing else was learned.",

@@ -25,7 +25,9 @@ from fbcli.numerals import number
 from fbcli.params import Update, convert, model_from_dict
 from fbcli.report.progress import progress_lines
 from fbcli.stepwise import Move, Steps
+from fbcli.sanitise import visible
 from fbcli.turn import TABLE_KEEP, ParamChange, Turn
+from taskdb.names import name_refusal
 
 HELP_EN = (
     "Commands:    put the screwdriver at the other end of the table · pick up the hammer · "
@@ -82,6 +84,10 @@ def stop(s, text: str, m: Meta, lang: str) -> Steps:
 
 def set_user(s, text: str, m: Meta, lang: str) -> Steps:
     name = (m.arg or "").strip()
+    why = name_refusal(text)          # the line as typed: the grammar reads "I am ../../x" as "x"
+    if why is not None:
+        return s._turn(text, lang, say("bad_user_chars", lang, why=why[lang == "es"], typed=visible(text),
+                                       name=visible(name)), ok=False, intent=m)
     if not (1 <= len(name) <= 64) or any(unicodedata.category(ch)[0] == "C" for ch in name):
         return s._turn(text, lang, say("bad_user", lang), ok=False, intent=m)
     held = s.run.args.get("object") if s.run is not None and s.run.phase == "window" else None

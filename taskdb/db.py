@@ -20,7 +20,7 @@ from taskdb.check import check as check_database
 from taskdb.exchange import ExportDoc, ImportResult, export_document, validate_export
 from taskdb.library import Library, load_library
 from taskdb.models import dump_model, load_model
-from taskdb.names import find_user, kept_apart, user_key
+from taskdb.names import compatible_folded, find_user, kept_apart, user_key
 from taskdb.schema import ACCENT_FREE_KEYS
 
 BUSY_TIMEOUT_S = 10.0
@@ -269,8 +269,9 @@ class TaskDB:
             row = self._find_user(name)
             if row is None:
                 with self.transaction():
+                    new = compatible_folded(name)     # "ｔｅａｃｈ" is created as "teach"
                     self._conn.execute("INSERT INTO users (name, created, key) VALUES (?, ?, ?)"
-                                       " ON CONFLICT DO NOTHING", (name, time.time(), user_key(name)))
+                                       " ON CONFLICT DO NOTHING", (new, time.time(), user_key(new)))
                     row = self._find_user(name)
         self._users[name] = row[0]
         return row[0]

@@ -24,12 +24,47 @@ def user_key(name: str) -> str:
     return " ".join(unicodedata.normalize("NFC", "".join(kept)).split())
 
 
+def entered_name(name: str) -> str:
+    """A user name as fbcli takes it in: NFKC, then NFC — full-width "ｔｅａｃｈ" is "teach", a
+    ligature "ﬁ" is "fi" (the grammar folds an utterance the same way: fbcli/language/normalise.py)."""
+    return unicodedata.normalize("NFC", unicodedata.normalize("NFKC", name))
+
+
+def compatible_folded(name: str) -> str:
+    """`name` as typed unless it holds compatibility forms (full-width letters, ligatures): then
+    entered_name(name). A name typed decomposed ("José" with a combining accent) stays as typed."""
+    folded = entered_name(name)
+    return name if folded == unicodedata.normalize("NFC", name) else folded
+
+
+#: what a user name may not hold: a path separator, or a control, format or unassigned character
+_NOT_IN_NAMES = ("/", "\\")
+
+
+def name_refusal(name: str) -> tuple[str, str] | None:
+    """Why (English, Spanish) `name` cannot be a new user name: it holds a path separator ("../x")
+    or a control or format character (a tab, U+202E); None when it can. Said instead of cutting the
+    name down to what is left ("x": maybe someone else's name)."""
+    if any(sep in name for sep in _NOT_IN_NAMES):
+        return ("a user name cannot contain '/' or '\\'", "un nombre de usuario no puede contener «/» ni «\\»")
+    if any(unicodedata.category(ch)[0] == "C" for ch in name):
+        return ("a user name cannot contain control characters (a tab, an escape, a direction mark)",
+                "un nombre de usuario no puede contener caracteres de control (un tabulador, un escape, una "
+                "marca de dirección)")
+    return None
+
+
 def find_user(conn: Any, name: str) -> tuple[int, str] | None:
-    """(id, name as first typed) of the user `name` names: that exact name, else its key.
+    """(id, name as first typed) of the user `name` names: that exact name, else its key, else
+    (a full-width or other compatibility form) the same for entered_name(name).
 
     `conn`: a backends.Connection (or anything with execute(sql, params) taking `?` placeholders)."""
-    return conn.execute("SELECT id, name FROM users WHERE name = ? OR key = ? ORDER BY name = ? DESC LIMIT 1",
-                        (name, user_key(name), name)).fetchone()
+    row = conn.execute("SELECT id, name FROM users WHERE name = ? OR key = ? ORDER BY name = ? DESC LIMIT 1",
+                       (name, user_key(name), name)).fetchone()
+    folded = entered_name(name)
+    if row is None and folded != name:
+        return find_user(conn, folded)
+    return row
 
 
 @dataclass(frozen=True)

@@ -93,7 +93,12 @@ def test_1_a_user_name_with_escapes_is_shown_by_export_and_import(run_fbcli, tmp
 def test_1_db_commands_show_the_escapes_in_names_and_paths(run_fbcli, tmp_path):
     evil = "\x1b]0;pwned\x07bob\u202e"
     assert run_fbcli("--user", "ana", "-c", "help").returncode == 0
-    r = run_fbcli("db", "rename-user", "ana", evil)
+    r = run_fbcli("db", "rename-user", "ana", evil)             # no new name of that kind (session 9) ...
+    assert r.returncode == 2 and _no_controls(r.stdout + r.stderr) and "^[]0;pwned^Gbob<U+202E>" in r.stderr
+    from taskdb import TaskDB
+    with TaskDB.open(str(tmp_path / "taskdb.sqlite3")) as db:   # ... but a database may hold one already
+        db.user(evil)
+    r = run_fbcli("db", "rename-user", evil, "bob")
     assert r.returncode == 0 and _no_controls(r.stdout + r.stderr) and "^[]0;pwned^Gbob<U+202E>" in r.stdout
     r = run_fbcli("db", "check", "--db", str(tmp_path / "\x1b[2Jnowhere" / "x.sqlite3"))
     assert r.returncode == 2 and _no_controls(r.stdout + r.stderr) and "^[[2Jnowhere" in r.stderr
@@ -549,3 +554,21 @@ def test_15_a_user_name_that_is_not_utf8_is_a_usage_error_and_changes_nothing(tm
     err = r.stderr.decode("utf-8")
     assert r.returncode == 2 and "is not valid UTF-8 text" in err and "internal error" not in err, err
     assert not (tmp_path / "taskdb.sqlite3").exists()                   # refused before anything opened
+
+
+def test_3_a_user_name_with_a_path_separator_or_control_character_is_refused(run_fbcli):
+    """--user, $FBCLI_USER and a new name are refused, said in the operator's language, rather than kept
+    or cut; a full-width name is the same user as the one typed plainly."""
+    for args, env, en in [(("--user", "../../x"), {}, "a user name cannot contain '/' or '\\': '../../x'"),
+                          (("--user", "a\tb"), {}, "control characters"),
+                          ((), {"FBCLI_USER": "ana/b"}, "'ana/b' (from $FBCLI_USER, the config or the OS)"),
+                          (("db", "rename-user", "tester", "x\\y"), {}, "cannot contain '/' or '\\'")]:
+        r = run_fbcli(*args, "-c", "help", env=env) if args[:1] != ("db",) else run_fbcli(*args, env=env)
+        assert r.returncode == 2 and en in r.stderr and "Traceback" not in r.stderr, r.stderr
+    r = run_fbcli("--lang", "es", "--user", "../x", "-c", "help")
+    assert r.returncode == 2 and "no puede contener «/» ni «\\»" in r.stderr
+    assert run_fbcli("--user", "teach", "-c", "help").returncode == 0
+    r = run_fbcli("--user", "ｔｅａｃｈ", "--json", "-c", "I am ｔｅａｃｈ")
+    assert json.loads(r.stdout)["message"].startswith("Hello, teach."), r.stdout
+    r = run_fbcli("db", "check", "--json")
+    assert json.loads(r.stdout)["counts"]["users"] == 1          # one user: teach

@@ -226,3 +226,23 @@ def test_a_refused_name_is_told_the_rule_the_grammar_keeps(session):
         assert "'.'" not in t.message and "«.»" not in t.message
     for name in ("Ana María", "O'Brien-Smith"):                  # what the message offers is taken
         assert session.handle(f"I am {name}").ok and session.user == name
+
+
+@pytest.mark.parametrize("text, lang, why", [
+    ("I am ../../x", "en", "cannot contain '/' or '\\'"), ("soy ana\\b", "es", "no puede contener «/» ni «\\»"),
+    ("I am tab\tx", "en", "control characters"), ("soy ana\x07b", "es", "caracteres de control")])
+def test_a_name_with_a_path_separator_or_a_control_character_is_refused_not_cut(session, text, lang, why):
+    """The grammar reads "I am ../../x" as "x" (someone else's name, maybe): the line is refused."""
+    session.db.user("x")
+    t = session.handle(text)
+    assert not t.ok and session.user == "ana" and why in t.message, t.message
+    assert t.lang == lang and ("No user was changed" if lang == "en" else "No he cambiado de usuario") in t.message
+    assert "\t" not in t.message and "\x07" not in t.message            # spelt out: ^I, ^G
+    assert sorted(session.db.users()) == ["ana", "x"]
+
+
+def test_a_full_width_name_is_the_same_user(session):
+    session.handle("I am teach")
+    assert session.handle("I am ｔｅａｃｈ").ok and session.user == "teach"
+    assert session.db.user("ｔｅａｃｈ") == session.db.user("teach") and "ｔｅａｃｈ" not in session.db.users()
+    assert session.db.user("ｂｏｂ") == session.db.user("bob") and "bob" in session.db.users()   # created folded
