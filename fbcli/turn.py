@@ -58,6 +58,8 @@ class Turn:
     steps: tuple[Any, ...] = ()                 # fbcli.robot StepResult
     robot_state: dict[str, Any] | None = None   # {"object", "object_position", "force"}
     program_text: str | None = None             # printed with a new command
+    listing: str | None = None                  # a program's text to list (show program), laid out to the width
+    progress: Any = None                        # show progress: a report.progress.Progress, laid out to the width
     lines: tuple[str, ...] = field(default=())  # extra text (help, show)
     table: tuple[tuple[str, ...], ...] = ()     # a table to lay out to the width (header row first;
                                                 #   TABLE_KEEP: a space no line breaks at)
@@ -93,4 +95,8 @@ class Turn:
             out["room"] = self.room
         if self.expanded is not None:
             out["expanded"] = self.expanded
+        if self.lines:                                  # help's other lines, a listing's note
+            out["lines"] = list(self.lines)
+        if self.listing is not None:                    # show program: the program's text
+            out["program"] = self.listing
         return out
