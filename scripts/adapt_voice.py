@@ -40,6 +40,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "scripts"))
 
 from fbcli.voice import denoise, evaluate  # noqa: E402
+from fbcli.voice.decoder import reset_noise  # noqa: E402
 from fbcli.voice.models import find_model  # noqa: E402
 
 OUT = ROOT / "fbcli" / "voice" / "data" / "en-us.mllr"
@@ -72,12 +73,25 @@ class FrontEnd:
         lib.fe_process_frames.argtypes = [ctypes.c_void_p, P(P(ctypes.c_int16)), P(ctypes.c_size_t),
                                           P(P(ctypes.c_float)), P(ctypes.c_int32)]
         lib.fe_end_utt.argtypes = [ctypes.c_void_p, P(ctypes.c_float), P(ctypes.c_int32)]
-        self.fe = lib.fe_init_auto_r(lib.ps_config_parse_json(None, json.dumps(params).encode()))
-        self.ncep = lib.fe_get_output_size(self.fe)
+        lib.fe_free.argtypes = [ctypes.c_void_p]
+        self.config = lib.ps_config_parse_json(None, json.dumps(params).encode())
+        fe = lib.fe_init_auto_r(self.config)
+        self.ncep = lib.fe_get_output_size(fe)
+        lib.fe_free(fe)
 
     def cepstra(self, samples: np.ndarray) -> np.ndarray:
-        """(frames, 13) float32 cepstra of a whole utterance, as acmod_process_full_raw makes them."""
-        lib, fe = self.lib, self.fe
+        """(frames, 13) float32 cepstra of a whole utterance, as acmod_process_full_raw makes them from
+        the initial noise statistics (a front end of its own for each utterance, as the recogniser
+        resets its decoder's before each search: fbcli/voice/decoder.py)."""
+        lib = self.lib
+        fe = lib.fe_init_auto_r(self.config)
+        try:
+            return self._cepstra(fe, samples)
+        finally:
+            lib.fe_free(fe)
+
+    def _cepstra(self, fe, samples: np.ndarray) -> np.ndarray:
+        lib = self.lib
         x = np.ascontiguousarray(samples, dtype=np.int16)
         n, nfr = ctypes.c_size_t(len(x)), ctypes.c_int32(0)
         lib.fe_process_frames(fe, None, ctypes.byref(n), None, ctypes.byref(nfr))
@@ -146,12 +160,14 @@ def align(dec, raw: bytes, text: str) -> list[tuple[str, int, int]] | None:
     """[(base phone, first frame, frames)] of the forced alignment of `text`, None if it fails."""
     try:
         dec.set_align_text(text)
+        reset_noise(dec)
         dec.start_utt()
         dec.process_raw(raw, full_utt=True)
         dec.end_utt()
         if dec.hyp() is None:
             return None
         dec.set_alignment()
+        reset_noise(dec)
         dec.start_utt()
         dec.process_raw(raw, full_utt=True)
         dec.end_utt()

@@ -47,6 +47,7 @@ def test_features_are_pocketsphinx_s_own(adapt):
         d.process_cep(fe.cepstra(a.samples).tobytes(), full_utt=True)
         d.end_utt()
         from_cep = (d.hyp().hypstr, d.hyp().score, d.n_frames())
+        decoder.reset_noise(d)                  # the audio from the state the recogniser decodes from
         d.start_utt()
         d.process_raw(a.raw(), full_utt=True)
         d.end_utt()

@@ -129,15 +129,29 @@ def test_held_out_recognition_keeps_its_floor(recognizer, set_name, condition):
     assert round(either * len(rows)) >= least_either and round(act * len(rows)) >= least_act, detail
 
 
+def test_every_utterance_decodes_from_one_state(recognizer):
+    """A recording decodes the same in a fresh recogniser and in one that has decoded other speech
+    first (clean and noisy, adapted and not): nothing an utterance leaves in the decoder (its noise
+    statistics) reaches the next, as for each push-to-talk utterance, each `listen` file, each bench
+    and calibration row."""
+    from fbcli.voice.engine import open_recognizer
+    clean = audio.load(DATA / "pos_x_l2.wav")
+    noisy = audio.add_white_noise(clean, 10.0, np.random.default_rng(1))
+    fresh = [open_recognizer("en").recognise(a) for a in (clean, noisy)]
+    for other in ("cmd_store_hammer_near.wav", "oog_weather.wav"):
+        o = audio.load(DATA / other)
+        recognizer.recognise(o)
+        recognizer.recognise(audio.add_babble(o, 10.0, [clean], np.random.default_rng(2)))
+    after = [recognizer.recognise(a) for a in (clean, noisy)]
+    assert [(r.heard, r.ratio, r.evidence) for r in after] == [(r.heard, r.ratio, r.evidence) for r in fresh]
+
+
 def test_listen_answer_shapes(recognizer, tmp_path):
-    recognizer.new_stream()          # as `fbcli listen` decodes its first file: nothing carried from other decodes
     good = answer(str(DATA / "ok_ok.wav"), recognizer, parse)
     assert set(good) == {"file", "ok", "outcome", "heard", "confidence", "intent"}
     assert good["ok"] and good["outcome"] == "act" and good["intent"]["kind"] == "approval"
-    recognizer.new_stream()
     unsure = answer(str(DATA / "pos_x_l5.wav"), recognizer, parse)
     assert unsure["ok"] is False and unsure["outcome"] == "confirm" and unsure["intent"]["level"] == 5
-    recognizer.new_stream()
     bad = answer(str(DATA / "oog_weather.wav"), recognizer, parse)
     assert bad["ok"] is False and bad["outcome"] == "refuse" and "not understood" in bad["error"]
     assert "intent" not in bad

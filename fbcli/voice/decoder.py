@@ -35,7 +35,7 @@ DECODER_SETTINGS = {"bestpath": False, "topn": 4, "compallsen": False, "beam": 1
                     "wbeam": 1e-40}
 # Bump when what recognise() computes changes (evidence, noise suppression, coverage): the
 # calibration's cache of decoded fixtures (scripts/calibrate_voice.py) is keyed by it.
-EVIDENCE_VERSION = "3"          # 3: log_phones (a decoded row of version 3 before it gets it from its text)
+EVIDENCE_VERSION = "4"          # 4: every search from reset noise statistics; 3: log_phones
 # A recording whose loudest sample is under -40 dBFS holds no speech: nothing is heard (the
 # grammar search would still return a sentence, and the confidence would not always refuse it).
 SILENCE_PEAK = 328
@@ -83,6 +83,17 @@ def speech_frames(audio: Audio) -> np.ndarray:
 def default_calibration() -> conf_mod.Calibration:
     """The calibration shipped with fbcli (fbcli/voice/calibration.py)."""
     return conf_mod.Calibration.from_json(CALIBRATION)
+
+
+def reset_noise(d) -> None:
+    """Put the noise statistics of pocketsphinx's front end (`remove_noise`) back to their initial
+    state: without it each search starts from what the decoder heard before, so the same recording
+    decodes differently after other ones. With it every search of every utterance starts from one
+    state — a fresh decoder's, as a push-to-talk utterance does (batch CMN keeps nothing between
+    utterances; the noise statistics are the only history)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)     # "unnecessary", says pocketsphinx 5
+        d.start_stream()
 
 
 def _ln(x: float) -> float:
@@ -139,6 +150,7 @@ class Recognizer:
         — segments without silence and fillers; `adapted`: by the decoder with the MLLR transform."""
         d = self._adapted if adapted else self._dec
         d.activate_search(search)
+        reset_noise(d)
         d.start_utt()
         d.process_raw(raw, full_utt=True)
         d.end_utt()
@@ -195,15 +207,6 @@ class Recognizer:
             conf = float(post)
         return Recognition(heard, round(conf, 4), ratio, frames, uncovered, audio.seconds,
                            time.perf_counter() - t0, snr, denoised, evidence)
-
-    def new_stream(self) -> None:
-        """Forget the noise statistics pocketsphinx's front end carries from one utterance to the next
-        (`remove_noise`): what follows decodes as in a fresh recogniser. Without it a recording's
-        evidence depends a little on what was decoded before it (docs/voice.md, "Figures")."""
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", DeprecationWarning)     # "unnecessary", says pocketsphinx 5
-            for d in {id(self._dec): self._dec, id(self._adapted): self._adapted}.values():
-                d.start_stream()
 
     def close(self) -> None:
         self._dec = self._adapted = None
