@@ -3,14 +3,15 @@
 
     .venv/bin/python scripts/adapt_voice.py [--out fbcli/voice/data/en-us.mllr] [--iterations 2]
                                             [--sets espeak,natural] [--conditions clean] [--silence]
+                                            [--no-prime]
 
 sphinxtrain (bw, mllr_solve) is not installed here and not packaged, so this does what they would,
 with numpy, from pocketsphinx's own pieces:
 
-* the features: pocketsphinx's front end (its C `fe_*` functions, through ctypes, configured from
-  the model's feat.params; tests/test_voice_adapt.py checks that decoding these cepstra gives the
-  same hypothesis and score as decoding the audio), then batch CMN and the 1s_c_d_dd deltas as
-  pocketsphinx computes them;
+* the features: the recogniser's own (fbcli/voice/features.py: pocketsphinx's front end through
+  ctypes, from the state the recogniser decodes from; tests/test_voice_adapt.py checks that decoding
+  these cepstra gives the same hypothesis and score as decoding the audio), then batch CMN and the
+  1s_c_d_dd deltas as pocketsphinx computes them;
 * the alignment: the decoder forced to the calib sentence's words (`set_align_text`, then
   `set_alignment`): each frame's phone, whose codebook it is (the model is phonetically tied: one
   codebook of 128 Gaussians per base phone and per stream);
@@ -28,7 +29,6 @@ from __future__ import annotations
 
 import ctypes
 import glob
-import json
 import re
 import sys
 from pathlib import Path
@@ -40,69 +40,12 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "scripts"))
 
 from fbcli.voice import denoise, evaluate  # noqa: E402
-from fbcli.voice.decoder import reset_noise  # noqa: E402
+from fbcli.voice.decoder import NOISE_PRIME  # noqa: E402
+from fbcli.voice.features import Cepstra  # noqa: E402
 from fbcli.voice.models import find_model  # noqa: E402
 
 OUT = ROOT / "fbcli" / "voice" / "data" / "en-us.mllr"
 VARFLOOR = 1e-4          # pocketsphinx's default -varfloor
-P = ctypes.POINTER
-
-
-class FrontEnd:
-    """pocketsphinx's own MFCC front end (the C library inside the Python extension), as the decoder
-    configures it from the model's feat.params."""
-
-    def __init__(self, hmm: str):
-        import pocketsphinx
-        self.lib = lib = ctypes.CDLL(glob.glob(pocketsphinx.__path__[0] + "/_pocketsphinx*.so")[0])
-        params = {"samprate": 16000}
-        for line in Path(hmm, "feat.params").read_text().splitlines():
-            name, _, value = line.strip().lstrip("-").partition(" ")
-            if name in ("lowerf", "upperf", "nfilt", "lifter"):
-                params[name] = float(value) if "." in value else int(value)
-            elif name == "transform":
-                params[name] = value
-            elif name == "remove_noise":
-                params[name] = value == "yes"
-        lib.ps_config_parse_json.restype = ctypes.c_void_p
-        lib.ps_config_parse_json.argtypes = [ctypes.c_void_p, ctypes.c_char_p]
-        lib.fe_init_auto_r.restype = ctypes.c_void_p
-        lib.fe_init_auto_r.argtypes = [ctypes.c_void_p]
-        lib.fe_get_output_size.argtypes = [ctypes.c_void_p]
-        lib.fe_start_utt.argtypes = [ctypes.c_void_p]
-        lib.fe_process_frames.argtypes = [ctypes.c_void_p, P(P(ctypes.c_int16)), P(ctypes.c_size_t),
-                                          P(P(ctypes.c_float)), P(ctypes.c_int32)]
-        lib.fe_end_utt.argtypes = [ctypes.c_void_p, P(ctypes.c_float), P(ctypes.c_int32)]
-        lib.fe_free.argtypes = [ctypes.c_void_p]
-        self.config = lib.ps_config_parse_json(None, json.dumps(params).encode())
-        fe = lib.fe_init_auto_r(self.config)
-        self.ncep = lib.fe_get_output_size(fe)
-        lib.fe_free(fe)
-
-    def cepstra(self, samples: np.ndarray) -> np.ndarray:
-        """(frames, 13) float32 cepstra of a whole utterance, as acmod_process_full_raw makes them from
-        the initial noise statistics (a front end of its own for each utterance, as the recogniser
-        resets its decoder's before each search: fbcli/voice/decoder.py)."""
-        lib = self.lib
-        fe = lib.fe_init_auto_r(self.config)
-        try:
-            return self._cepstra(fe, samples)
-        finally:
-            lib.fe_free(fe)
-
-    def _cepstra(self, fe, samples: np.ndarray) -> np.ndarray:
-        lib = self.lib
-        x = np.ascontiguousarray(samples, dtype=np.int16)
-        n, nfr = ctypes.c_size_t(len(x)), ctypes.c_int32(0)
-        lib.fe_process_frames(fe, None, ctypes.byref(n), None, ctypes.byref(nfr))
-        out = np.zeros((nfr.value + 1, self.ncep), dtype=np.float32)
-        rows = (P(ctypes.c_float) * len(out))(*[r.ctypes.data_as(P(ctypes.c_float)) for r in out])
-        ptr = ctypes.pointer(x.ctypes.data_as(P(ctypes.c_int16)))
-        n, k, tail = ctypes.c_size_t(len(x)), ctypes.c_int32(nfr.value), ctypes.c_int32(0)
-        lib.fe_start_utt(fe)
-        lib.fe_process_frames(fe, ptr, ctypes.byref(n), rows, ctypes.byref(k))
-        lib.fe_end_utt(fe, rows[k.value], ctypes.byref(tail))
-        return out[:k.value + tail.value]
 
 
 def features(cep: np.ndarray) -> np.ndarray:
@@ -156,20 +99,19 @@ def words_of(text: str, known: set[str]) -> str | None:
     return " ".join(words) if words and all(w in known for w in words) else None
 
 
-def align(dec, raw: bytes, text: str) -> list[tuple[str, int, int]] | None:
-    """[(base phone, first frame, frames)] of the forced alignment of `text`, None if it fails."""
+def align(dec, cep: np.ndarray, text: str) -> list[tuple[str, int, int]] | None:
+    """[(base phone, first frame, frames)] of the forced alignment of `text` to the utterance's cepstra
+    (features.Cepstra), None if it fails. Each pass gets a copy: pocketsphinx normalises it in place."""
     try:
         dec.set_align_text(text)
-        reset_noise(dec)
         dec.start_utt()
-        dec.process_raw(raw, full_utt=True)
+        dec.process_cep(cep.tobytes(), full_utt=True)
         dec.end_utt()
         if dec.hyp() is None:
             return None
         dec.set_alignment()
-        reset_noise(dec)
         dec.start_utt()
-        dec.process_raw(raw, full_utt=True)
+        dec.process_cep(cep.tobytes(), full_utt=True)
         dec.end_utt()
         al = dec.get_alignment()
     except RuntimeError:
@@ -256,12 +198,16 @@ def main(argv: list[str]) -> int:
     # adaptation on files it was not estimated on (voice_levers.py --mllr-cv)
     exclude = int(argv[argv.index("--exclude-fold") + 1]) if "--exclude-fold" in argv else None
     model = find_model("en")
-    fe = FrontEnd(model.hmm)
+    def decoder(**kw):
+        return Decoder(hmm=model.hmm, dict=model.dictionary, lm=None, samprate=16000, logfn="/dev/null",
+                       bestpath=False, **kw)
+    prime = NOISE_PRIME and "--no-prime" not in argv            # --no-prime: features from the initial state
+    fe = Cepstra.of(decoder(), prime)               # the recogniser's features (fbcli/voice/decoder.py)
     cb_of = ciphone_ids(model.hmm)
     means0 = read_gauden(str(Path(model.hmm, "means")))
     var = np.maximum(read_gauden(str(Path(model.hmm, "variances"))), VARFLOOR)
     known = model.words()
-    data = []                                       # (raw, features, words) of the calib sentences
+    data = []                                       # (cepstra, features, words) of the calib sentences
     for s in sets:
         fxs = evaluate.fixtures(s)
         for fx in fxs:
@@ -271,15 +217,13 @@ def main(argv: list[str]) -> int:
             if text is None:
                 continue
             for c in conditions:
-                a, _, _ = denoise.prepare(evaluate.noisy(fx, c, fxs))
-                data.append((a.raw(), features(fe.cepstra(a.samples)), text))
+                cep = fe(denoise.prepare(evaluate.noisy(fx, c, fxs))[0].samples)
+                data.append((cep, features(cep), text))
     A = np.stack([np.eye(means0.shape[3])] * means0.shape[1])
     b = np.zeros((means0.shape[1], means0.shape[3]))
     for it in range(iterations):
-        kw = {"mllr": str(out)} if it else {}
-        dec = Decoder(hmm=model.hmm, dict=model.dictionary, lm=None, samprate=16000, logfn="/dev/null",
-                      bestpath=False, **kw)
-        utts = [(f, al) for raw, f, text in data if (al := align(dec, raw, text))]
+        dec = decoder(**({"mllr": str(out)} if it else {}))
+        utts = [(f, al) for cep, f, text in data if (al := align(dec, cep, text))]
         stats = accumulate(utts, transform_means(means0, A, b), var, cb_of, silence)   # posteriors: the model as adapted so far
         A, b = estimate(stats, means0, var)
         write_mllr(out, A, b)

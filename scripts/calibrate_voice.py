@@ -62,7 +62,11 @@ def code_key(settings: dict | None = None) -> str:
     front, options = FrontEnd.split(settings)
     fields = {k: v for k, v in asdict(front).items() if k not in KEYED_FROM_DEFAULT or KEYED_FROM_DEFAULT[k] != v}
     model = find_model("en")
+    options.setdefault("noise_prime", decoder.NOISE_PRIME)       # the shipped values keyed as if named
+    for k, v in decoder.NOISY_SETTINGS.items():
+        options.setdefault(f"noisy_{k}", v)
     mllr = options.pop("mllr", model.mllr)            # keyed by its content, not its path
+    denoised = options.pop("mllr_denoised", model.mllr_denoised)
     if not mllr:
         options.pop("mllr_noisy", None)
     h = hashlib.sha256(json.dumps([{**decoder.DECODER_SETTINGS, **options}, decoder.EVIDENCE_VERSION, fields],
@@ -70,6 +74,8 @@ def code_key(settings: dict | None = None) -> str:
     h.update(Path(compile_grammar(model).fsg_path).read_bytes())
     if mllr:
         h.update(b"mllr" + Path(mllr).read_bytes())
+    if denoised:                                      # absent: the key as before there was one
+        h.update(b"mllr_denoised" + Path(denoised).read_bytes())
     return h.hexdigest()[:16]
 
 

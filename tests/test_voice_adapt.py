@@ -33,26 +33,33 @@ def test_the_solution_recovers_a_known_transform(adapt):
 
 
 def test_features_are_pocketsphinx_s_own(adapt):
-    """The front end through ctypes makes the cepstra the decoder makes: decoding them gives the same
-    hypothesis and path score as decoding the audio."""
+    """The front end through ctypes (fbcli/voice/features.py) makes the cepstra the decoder makes:
+    decoding them gives the same hypothesis and path score as a fresh decoder decoding the audio.
+    Primed, the noise statistics are those the decoder has after hearing the recording once."""
+    import warnings
+
     from fbcli.voice import audio, decoder, denoise
     from fbcli.voice.engine import open_recognizer
+    from fbcli.voice.features import Cepstra
     rec = open_recognizer("en")
-    fe = adapt.FrontEnd(rec.model.hmm)
+    d = rec._dec
+    d.activate_search(decoder.GRAMMAR_SEARCH)
+
+    def decode(cep=None, raw=None):
+        d.start_utt()
+        d.process_cep(cep.tobytes(), full_utt=True) if cep is not None else d.process_raw(raw, full_utt=True)
+        d.end_utt()
+        return d.hyp().hypstr, d.hyp().score, d.n_frames()
+
     for name in ("cmd_store_hammer_near.wav", "pos_x_l2.wav"):
         a = denoise.prepare(audio.load(DATA / name))[0]
-        d = rec._dec
-        d.activate_search(decoder.GRAMMAR_SEARCH)
-        d.start_utt()
-        d.process_cep(fe.cepstra(a.samples).tobytes(), full_utt=True)
-        d.end_utt()
-        from_cep = (d.hyp().hypstr, d.hyp().score, d.n_frames())
-        decoder.reset_noise(d)                  # the audio from the state the recogniser decodes from
-        d.start_utt()
-        d.process_raw(a.raw(), full_utt=True)
-        d.end_utt()
-        assert from_cep == (d.hyp().hypstr, d.hyp().score, d.n_frames()), name
-    feats = adapt.features(fe.cepstra(a.samples))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", DeprecationWarning)
+            d.start_stream()                    # the noise statistics as a fresh decoder has them
+        from_raw = decode(raw=a.raw())
+        assert decode(Cepstra.of(d)(a.samples)) == from_raw, name
+        assert decode(Cepstra.of(d, prime=True)(a.samples)) == decode(raw=a.raw()), name   # after hearing it
+    feats = adapt.features(Cepstra.of(d)(a.samples))
     assert feats.shape[1] == 39 and np.allclose(feats[:, 13:].mean(axis=0), 0.0, atol=0.5)
 
 
@@ -64,8 +71,8 @@ def test_an_identity_transform_changes_nothing_and_the_shipped_one_is_loaded(ada
     from fbcli.voice.models import BUNDLED_MLLR, find_model
     ident = tmp_path / "identity.mllr"
     adapt.write_mllr(ident, np.stack([np.eye(13)] * 3), np.zeros((3, 13)))
-    raw = denoise.prepare(audio.load(DATA / "pos_x_l2.wav"))[0].raw()
     plain = open_recognizer("en", settings={"mllr": None})
+    raw = plain._cepstra(denoise.prepare(audio.load(DATA / "pos_x_l2.wav"))[0].samples)
     same = open_recognizer("en", settings={"mllr": str(ident)})
     assert plain._decode(decoder.GRAMMAR_SEARCH, raw)[:2] == same._decode(decoder.GRAMMAR_SEARCH, raw)[:2]
     assert BUNDLED_MLLR.is_file() and find_model("en").mllr == str(BUNDLED_MLLR)

@@ -113,11 +113,10 @@ def test_espeak_voices_clean_held_out(recognizer):
     assert either >= 0.90, detail
 
 
-# Floors under the targets above, a row below session 8's held figures (docs/voice.md): the strict
-# xfails say the targets are not met; these fail when recognition drops below today's.
-# Acted on, natural clean: 10 in bench/voice.py's decode, 8 in the tests' (a decoder carries its noise
-# statistics from one utterance to the next, so the order of decoding moves a sentence or two).
-HELD_FLOORS = {("natural", "clean"): (24, 7), ("natural", "white10"): (16, 0), ("natural", "babble10"): (9, 0),
+# Floors under the targets above, a row below the held figures (docs/voice.md): the strict xfails
+# say the targets are not met; these fail when recognition drops below today's. Every utterance decodes
+# from one state (decoder.reset_noise), so the tests' decode is the bench's.
+HELD_FLOORS = {("natural", "clean"): (25, 4), ("natural", "white10"): (14, 0), ("natural", "babble10"): (9, 0),
                ("espeak", "clean"): (26, 0)}
 
 

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import math
 import time
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,6 +21,7 @@ from fbcli.voice.audio import RATE, Audio, frame_power
 from fbcli.voice.calibration import CALIBRATION
 from fbcli.voice.denoise import FrontEnd, prepare
 from fbcli.voice.errors import VoiceError, extra_missing
+from fbcli.voice.features import Cepstra
 from fbcli.voice.models import AcousticModel
 
 MAX_UNCOVERED = 0.25  # seconds of speech outside every recognised word: heard only in part
@@ -33,12 +33,15 @@ GRAMMAR_SEARCH, PHONE_SEARCH = "fbcli_grammar", "fbcli_phones"
 # these, docs/voice.md).
 DECODER_SETTINGS = {"bestpath": False, "topn": 4, "compallsen": False, "beam": 1e-60, "pbeam": 1e-60,
                     "wbeam": 1e-40}
+# Over those, for the decoder of recordings the front end cleans (measured on the calib part; docs/voice.md)
+NOISY_SETTINGS: dict = {}
 # Bump when what recognise() computes changes (evidence, noise suppression, coverage): the
 # calibration's cache of decoded fixtures (scripts/calibrate_voice.py) is keyed by it.
-EVIDENCE_VERSION = "4"          # 4: every search from reset noise statistics; 3: log_phones
+EVIDENCE_VERSION = "5"          # 5: the features made once from one state (features.Cepstra); 3: log_phones
 # A recording whose loudest sample is under -40 dBFS holds no speech: nothing is heard (the
 # grammar search would still return a sentence, and the confidence would not always refuse it).
 SILENCE_PEAK = 328
+NOISE_PRIME = True    # features.Cepstra settles the noise statistics on the utterance first (docs/voice.md)
 
 
 @dataclass(frozen=True)
@@ -85,17 +88,6 @@ def default_calibration() -> conf_mod.Calibration:
     return conf_mod.Calibration.from_json(CALIBRATION)
 
 
-def reset_noise(d) -> None:
-    """Put the noise statistics of pocketsphinx's front end (`remove_noise`) back to their initial
-    state: without it each search starts from what the decoder heard before, so the same recording
-    decodes differently after other ones. With it every search of every utterance starts from one
-    state — a fresh decoder's, as a push-to-talk utterance does (batch CMN keeps nothing between
-    utterances; the noise statistics are the only history)."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", DeprecationWarning)     # "unnecessary", says pocketsphinx 5
-        d.start_stream()
-
-
 def _ln(x: float) -> float:
     return math.log(x) if x > 0 else float("-inf")
 
@@ -124,18 +116,28 @@ class Recognizer:
         # 10 dB on the calib part: docs/voice.md, "Adaptation").
         self.mllr = options.pop("mllr", model.mllr)
         self.mllr_noisy = bool(options.pop("mllr_noisy", False))
+        # a transform of its own for the recordings the front end cleans ("mllr_denoised": None: none)
+        self.mllr_denoised = options.pop("mllr_denoised", model.mllr_denoised)
+        # the noise statistics of pocketsphinx's front end settled on the utterance before its features
+        # are made (features.Cepstra); off: from their initial state
+        prime = bool(options.pop("noise_prime", NOISE_PRIME))
+        # "noisy_<option>": a pocketsphinx option for the decoder of cleaned recordings only
+        noisy = {k[6:]: options.pop(k) for k in [k for k in options if k.startswith("noisy_")]}
         self.settings = {**DECODER_SETTINGS, **options}
+        self.noisy_settings = {**self.settings, **NOISY_SETTINGS, **noisy}
         t0 = time.perf_counter()
-        self._dec = self._open(Decoder, model, fsg_path, None)               # the model as it is
-        self._adapted = self._open(Decoder, model, fsg_path, self.mllr) if self.mllr else self._dec
+        self._dec = self._open(Decoder, model, fsg_path, self.mllr_denoised, self.noisy_settings)  # cleaned ones
+        self._adapted = self._open(Decoder, model, fsg_path, self.mllr, self.settings) \
+            if self.mllr or self.noisy_settings != self.settings else self._dec
         self._lnbase = math.log(float(self._dec.config["logbase"]))
+        self._cepstra = Cepstra.of(self._dec, prime)       # both decoders' front end (the transform is not in it)
         self.startup_seconds = time.perf_counter() - t0
 
-    def _open(self, Decoder, model: AcousticModel, fsg_path: str, mllr: str | None):
+    def _open(self, Decoder, model: AcousticModel, fsg_path: str, mllr: str | None, settings: dict):
         """A pocketsphinx decoder with the grammar search and the phone loop (and `mllr` applied)."""
         try:
             dec = Decoder(hmm=model.hmm, dict=model.dictionary, lm=None, samprate=RATE, logfn="/dev/null",
-                          **self.settings, **({"mllr": mllr} if mllr else {}))
+                          **settings, **({"mllr": mllr} if mllr else {}))
             dec.add_fsg(GRAMMAR_SEARCH, dec.read_fsg(fsg_path))
             if model.phone_lm:
                 dec.add_allphone_file(PHONE_SEARCH, model.phone_lm)
@@ -144,15 +146,15 @@ class Recognizer:
                              f"el reconocedor de voz no arranca con el modelo de {model.source}: {e}") from None
         return dec
 
-    def _decode(self, search: str, raw: bytes, adapted: bool = False
+    def _decode(self, search: str, cep: np.ndarray, adapted: bool = False
                 ) -> tuple[str, float, float, int, list[tuple[str, int, int, float]]]:
         """(hypothesis, ln path score, posterior, frames, [(word or phone, start, end, ln acoustic score)])
-        — segments without silence and fillers; `adapted`: by the decoder with the MLLR transform."""
+        of the utterance's cepstra (features.Cepstra) — segments without silence and fillers;
+        `adapted`: by the decoder with the MLLR transform."""
         d = self._adapted if adapted else self._dec
         d.activate_search(search)
-        reset_noise(d)
         d.start_utt()
-        d.process_raw(raw, full_utt=True)
+        d.process_cep(cep.tobytes(), full_utt=True)   # a copy each time: pocketsphinx normalises it in place
         d.end_utt()
         h = d.hyp()
         n = d.n_frames()
@@ -177,19 +179,19 @@ class Recognizer:
         if not len(audio.samples) or int(np.max(np.abs(audio.samples.astype(np.int32)))) < SILENCE_PEAK:
             return Recognition("", 0.0, None, 0, 0.0, audio.seconds, time.perf_counter() - t0)
         audio, snr, denoised = prepare(audio, None if self.suppress_noise else float("-inf"), self.front)
-        raw = audio.raw()
+        cep = self._cepstra(audio.samples)      # once, from one state, for both searches
         adapted = self.mllr_noisy or not denoised
-        heard, s_g, post, frames, words = self._decode(GRAMMAR_SEARCH, raw, adapted)
+        heard, s_g, post, frames, words = self._decode(GRAMMAR_SEARCH, cep, adapted)
         speech = speech_frames(audio)
         covered = np.zeros(len(speech), dtype=bool)
         for _, a, b, _ in words:
             covered[a:b + 1] = True
         uncovered = float(np.count_nonzero(speech & ~covered)) / 100.0
         ratio, evidence = None, None
-        if not heard or frames == 0:
-            conf = 0.0
+        if not heard or frames == 0 or uncovered > MAX_UNCOVERED:
+            conf = 0.0      # refused whatever the phone loop would say (understand): not searched
         elif self.model.phone_lm:
-            _, s_p, _, _, phones = self._decode(PHONE_SEARCH, raw, adapted)
+            _, s_p, _, _, phones = self._decode(PHONE_SEARCH, cep, adapted)
             n_speech = max(int(np.count_nonzero(speech)), 1)
             ratio = (s_g - s_p) / (n_speech * self._lnbase) if math.isfinite(s_g) and math.isfinite(s_p) else float("-inf")
             hyp_phones = [p for w, *_ in words for p in self._phones(w)]
@@ -210,3 +212,4 @@ class Recognizer:
 
     def close(self) -> None:
         self._dec = self._adapted = None
+        self._cepstra.close()

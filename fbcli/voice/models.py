@@ -24,6 +24,8 @@ LANGS = ("en", "es")
 # fbcli's MLLR mean transform of the bundled en-us model, estimated on the calib part of the voice
 # fixtures (scripts/adapt_voice.py; docs/voice.md, "Adaptation")
 BUNDLED_MLLR = Path(__file__).resolve().parent / "data" / "en-us.mllr"
+# and one estimated on the calib part's noisy recordings as the front end cleans them, for those
+BUNDLED_MLLR_DENOISED = Path(__file__).resolve().parent / "data" / "en-us-denoised.mllr"
 
 
 @dataclass(frozen=True)
@@ -34,6 +36,7 @@ class AcousticModel:
     phone_lm: str | None         # phone language model (None: confidence from the posterior only)
     source: str                  # where it was found, for messages
     mllr: str | None = None      # an MLLR mean transform pocketsphinx applies to the model (`-mllr`), or None
+    mllr_denoised: str | None = None   # one for recordings the front end cleaned (None: the model as it is)
 
     def words(self) -> set[str]:
         """Every word the dictionary can pronounce (alternates `word(2)` folded in)."""
@@ -76,9 +79,10 @@ def bundled_en() -> AcousticModel:
         raise extra_missing() from None
     base = Path(get_model_path())
     mllr = BUNDLED_MLLR if BUNDLED_MLLR.is_file() else None
+    denoised = BUNDLED_MLLR_DENOISED if BUNDLED_MLLR_DENOISED.is_file() else None
     return AcousticModel("en", str(base / "en-us" / "en-us"), str(base / "en-us" / "cmudict-en-us.dict"),
                          str(base / "en-us" / "en-us-phone.lm.bin"), "pocketsphinx en-us",
-                         str(mllr) if mllr else None)
+                         str(mllr) if mllr else None, str(denoised) if denoised else None)
 
 
 def no_model(lang: str) -> VoiceError:
