@@ -40,6 +40,18 @@ from fbcli.stepwise import Motion, Move, Steps, drive
 from fbcli.turn import ParamChange, Turn
 
 
+def at_limit(spec, value: float, direction: int) -> bool:
+    """Whether `value` (normalised) is at its parameter's limit on the side `direction` points to, so a
+    correction that way moves nothing and teaches nothing (both feedbacks refuse it): a length (place.x,
+    y, z) with less than planning.MIN_MOVE of room left to its domain's edge, any other parameter at the
+    edge itself (ParamSpec.at_edge)."""
+    if spec.unit not in LENGTHS:
+        return spec.at_edge(value, direction)
+    lo, hi = spec.domain
+    room = (hi - value) if direction > 0 else (value - lo)
+    return room * abs(spec.span) * LENGTHS[spec.unit] < planning.MIN_MOVE
+
+
 class Session:
     """One operator's conversation with the robot; all state is here, injected, none global."""
 
@@ -62,6 +74,7 @@ class Session:
         self.last_command: Command | None = None
         self.pending: confirm.Proposal | None = None     # asked "did you mean …?", not yet answered
         self._pending_lang = "en"
+        self._said_lang: str | None = None              # the last understood utterance's own language
         self._db_session: tuple[str, int] | None = None   # (user, the execution's sessions row), on first write
         self._conversation: int | None = None             # the first such row of this Session
         self.db.user(user)
@@ -99,8 +112,14 @@ class Session:
             self._robot = None
 
     def language(self, intent_lang: str | None = None) -> str:
-        """The answer's language: the --lang preference, else the utterance's, else English."""
-        return self.lang_pref if self.lang_pref in ("en", "es") else (intent_lang or "en")
+        """The answer's language: the --lang preference, else the utterance's, else the conversation's
+        (the last understood utterance's: "no" after «pon el cubo en la caja»), else English."""
+        return self.lang_pref if self.lang_pref in ("en", "es") else (intent_lang or self._said_lang or "en")
+
+    def _own_lang(self, text: str, lang: str | None) -> str | None:
+        """`lang` when the words of `text` mark a language (Parser.language_of), else None."""
+        marks = getattr(self.parser, "language_of", None)
+        return lang if marks is None or marks(text) else None
 
     def _robot_state(self, force: float | None = None) -> dict[str, Any] | None:
         if self._robot is None or self.run is None:
@@ -187,7 +206,11 @@ class Session:
     def _act(self, intent: Intent, text: str) -> Steps:
         self.pending = None
         text = unicodedata.normalize("NFC", text)
-        lang = self.language(intent.lang)
+        if self.run is not None and self.run.phase == "window" and hasattr(self.parser, "while_correcting"):
+            intent = self.parser.while_correcting(text, intent)     # a bare "back": further back, not home
+        own = self._own_lang(text, intent.lang)
+        self._said_lang = own or self._said_lang
+        lang = self.language(own)
         try:
             if intent.kind == "command":
                 return (yield from self._command(text, intent, lang))
@@ -231,7 +254,7 @@ class Session:
         """The Turn of an utterance the grammar does not take: "did you mean …?" when the parser found
         a nearest sentence (a pending proposal), else the error (with a suggestion when there is one;
         pointing to help when not even its first word was taken)."""
-        lang = self.language(getattr(e, "lang", None))
+        lang = self.language(self._own_lang(text, getattr(e, "lang", None)))
         candidate = getattr(e, "candidate", None)
         if candidate is not None:
             return self.propose(text, confirm.Proposal(candidate.text, candidate.intent, "paraphrase",
@@ -259,17 +282,27 @@ class Session:
         return (yield Move(self.robot, "finish"))
 
     def _command(self, text: str, cmd: Command, lang: str) -> Steps:
-        if cmd.object is None and cmd.task in planning.NEEDS_OBJECT and self.run is not None \
-                and self.run.args.get("object") not in (None, "button"):
-            cmd = replace(cmd, object=self.run.args["object"])        # "put it on the shelf"
+        it = self.run.args.get("object") if self.run is not None else None
+        if it in (None, "button") and self._robot is not None:
+            it = self._robot.held                                     # the tool held (carried home, say)
+        if cmd.object is None and cmd.task in planning.NEEDS_OBJECT and it not in (None, "button"):
+            cmd = replace(cmd, object=it)                             # "put it on the shelf"
         held = self.run.args.get("object") if self.run is not None and self.run.phase == "window" else None
         tdef = self.library.task(cmd.task)
         args = planning.task_args(cmd, tdef.place)
-        for obj in Program.parse(tdef.program_text).grasped(args):
-            self.robot.check_grasp(obj)         # refused before what is held is let go (RobotError)
-        prev_steps = yield from self._close_window()
+        program = Program.parse(tdef.program_text)
+        in_hand = self._robot.held if self._robot is not None else None
+        kept = in_hand is not None and program.carried(in_hand, args) is not None   # carried on (robot.start)
+        for obj in program.grasped(args):
+            if not (kept and obj == in_hand):
+                self.robot.check_grasp(obj)     # refused before what is held is let go (RobotError)
+        if kept and self.run is not None:
+            self.run.phase = "done"             # its window closes; the object stays in the gripper
+        prev_steps = [] if kept else (yield from self._close_window())
         # the new command let go of what was held: every answer says so, a refusal too
         let_go = say("finished_prev", lang, obj=held) + " " if prev_steps and held not in (None, "button") else ""
+        let_go += say("kept_hold", lang, obj=in_hand) + " " if kept else ""
+        put_back = None if kept or self._robot is None or not program.uses_gripper() else self._robot.held
         run = self._plan(cmd.task, tdef, args)
         placement = self._free_place(run)
         if placement is not None and placement.outcome == "no_room":
@@ -296,6 +329,9 @@ class Session:
             if not let_go:
                 raise
             return self._turn(text, lang, let_go + e.message(lang), ok=False, intent=cmd, steps=tuple(prev_steps))
+        let_go_at = next((i for i, s in enumerate(steps) if s.op == "OPEN"), None)
+        if put_back is not None and let_go_at is not None and all(s.ok for s in steps[:let_go_at + 1]):
+            let_go += say("put_back", lang, obj=put_back) + " "      # robot.start put it down first
         failed = [s for s in steps if not s.ok]
         force = max((s.force for s in steps if s.force is not None), default=None)
         if failed:
@@ -446,12 +482,18 @@ class Session:
         size = float(c.amount.value)
         if not math.isfinite(size):               # "10000…(400 digits) mm": no float holds it
             raise DialogueError(say("amount_too_large", "en"), say("amount_too_large", "es"))
+        if size == 0:                             # "0 cm to the left", "-0 cm": a move of nothing teaches nothing
+            raise DialogueError(say("amount_zero", "en"), say("amount_zero", "es"))
         return (size, unit)
 
     def _position(self, text: str, c: Correction, name: str, lang: str) -> Steps:
         run = self.run
         spec, model, value = run.specs[name], run.models[name], run.values[name]
         amount = self._amount(c, name)
+        if at_limit(spec, value, c.direction):    # at the place's edge already: nothing moves, nothing is learned
+            return self._turn(text, lang, say(planning.limit_key("at_limit", spec, value), lang, obj=run.args["object"],
+                                              place=run.args["place"], param=name, world=world_text(spec, value, lang)),
+                              ok=False, intent=c)
         upd = position_feedback(model, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules)
         room = self._room(run)
         in_the_way = None if room is None else planning.room_to_move(run, room, name, upd.value)
@@ -463,11 +505,6 @@ class Session:
                                   ok=False, intent=c, room={"in_the_way": thing, "outcome": "blocked"})
             amount = (moved, spec.unit)
             upd = position_feedback(model, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules)
-        moves = abs(upd.value - value) * abs(spec.span) * LENGTHS.get(spec.unit, 1.0)      # metres
-        if upd.clipped and moves < planning.MIN_MOVE:    # at the place's edge already: nothing moves, nothing is learned
-            return self._turn(text, lang, say(planning.limit_key("at_limit", spec, upd.value), lang, obj=run.args["object"],
-                                              place=run.args["place"], param=name, world=world_text(spec, value)),
-                              ok=False, intent=c)
         new_values = dict(run.values, **{name: upd.value})
         trial = replace(run, values=new_values)
         try:
@@ -487,8 +524,8 @@ class Session:
         self.last_correction = c
         change = ParamChange(name, spec, upd.model, upd.value, "position", before=model, value_before=value,
                              delta=upd.delta, clipped=upd.clipped)
-        msg = say("moved", lang, param=name, delta_world=delta_text(spec, upd.delta),
-                  world=world_text(spec, upd.value), center=upd.model.center, dispersion=upd.model.dispersion)
+        msg = say("moved", lang, param=name, delta_world=delta_text(spec, upd.delta, lang),
+                  world=world_text(spec, upd.value, lang), center=upd.model.center, dispersion=upd.model.dispersion)
         if upd.clipped:
             msg += " " + say(planning.limit_key("clipped", spec, upd.value), lang, obj=run.args.get("object"),
                              place=run.args.get("place"))
@@ -501,9 +538,9 @@ class Session:
         run = self.run
         spec, model, value = run.specs[name], run.models[name], run.values[name]
         amount = self._amount(c, name)
-        if spec.at_edge(value, c.direction):     # at its limit already: nothing changes, nothing is learned
+        if at_limit(spec, value, c.direction):   # at its limit already: nothing changes, nothing is learned
             return self._turn(text, lang, say("accuracy_at_limit." + ("high" if c.direction > 0 else "low"), lang,
-                                              param=name, world=world_text(spec, value)), ok=False, intent=c)
+                                              param=name, world=world_text(spec, value, lang)), ok=False, intent=c)
         upd = self._persist(name, "accuracy", text, c, value, lambda m: accuracy_feedback(
             m, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules))
         run.values[name], run.models[name] = upd.value, upd.model
@@ -512,7 +549,7 @@ class Session:
         self.last_correction = c
         change = ParamChange(name, spec, upd.model, upd.value, "accuracy", before=model, value_before=value,
                              delta=upd.delta, clipped=upd.clipped)
-        msg = say("accuracy", lang, param=name, world=world_text(spec, upd.value),
+        msg = say("accuracy", lang, param=name, world=world_text(spec, upd.value, lang),
                   center=upd.model.center, dispersion=upd.model.dispersion)
         return self._turn(text, lang, msg, intent=c, changes=(change,), robot_state=self._robot_state())
 

@@ -248,11 +248,12 @@ def test_show_progress_in_the_session_is_the_report_of_the_user_and_task(scripte
     ana = _session(scripted, robot, "ana")
     t = ana.handle("show progress")                     # no task yet: every key of Ana's
     assert t.ok and t.message == "Progress of Ana:"
-    rows = [line.split() for line in t.lines]           # one user: no user column
+    lines = t.progress.lines(76)                         # laid out at the width it is shown in
+    rows = [line.split() for line in lines]           # one user: no user column
     runs = [(r[0], r[1]) for r in rows if len(r) > 2 and r[0].isdigit() and r[1].isdigit()]
     assert runs == [(str(i), str(e[2])) for i, e in enumerate((e for e in EXPECTED if e[:2] == ("Ana", KEY)), 1)] \
         + [("1", "0")]
-    assert any("corrections per execution" in line for line in t.lines)
+    assert any("corrections per execution" in line for line in lines)
     # the cube's key becomes current (what follows is about); whether the grasp succeeds is not the
     # point: carla's screwdriver lies leaning on the cube, and the grasp under it succeeds or not
     # with a few mm anywhere before (R_CLEAR 0.42 -> 0.425 m failed it at 3e644a7)
@@ -260,9 +261,10 @@ def test_show_progress_in_the_session_is_the_report_of_the_user_and_task(scripte
     assert cube.task == {"name": "store", "args": {"object": "cube", "place": "table", "region": "middle"}}, cube.message
     t = ana.handle("muestra el progreso")               # the current key only, in Spanish
     assert t.message == "Progreso de Ana:"
-    assert any("correcciones por ejecución" in line for line in t.lines)
-    assert not any("screwdriver" in line for line in t.lines)
-    assert max(len(line) for line in t.lines) <= 76
+    lines = t.progress.lines(76)
+    assert any("correcciones por ejecución" in line for line in lines)
+    assert not any("screwdriver" in line for line in lines)
+    assert max(len(line) for line in lines) <= 76
     dora = _session(scripted, robot, "dora")
     t = dora.handle("show progress")
     assert t.ok and "No progress yet for dora" in t.message
@@ -365,3 +367,68 @@ def test_the_reports_counts_are_the_messages_counts():
     from fbcli.report import labels
     assert not hasattr(labels, "counted") and not hasattr(labels, "COUNTED")
     assert messages.count(3, "execution", "es") == "3 ejecuciones" and messages.count("?", "event", "en") == "? events"
+
+
+HOSTILE = ["<!--<script>", "</script><b>x", "a&b>c", "\u2028eve\u2029", "tab\tname", "\u202eana", "李明", "ana"]
+
+
+@pytest.fixture(scope="module")
+def hostile_doc(tmp_path_factory):
+    db = TaskDB.open(str(tmp_path_factory.mktemp("hostile") / "taskdb.sqlite3"))
+    key = args_key("cube", "table", "middle")
+    model = Triangular(0.5, 0.2, 0.2).to_dict()
+    for user in HOSTILE:
+        db.record(user, "store", key, "place.x", "position", "more to the left", None, 0.5, 0.4, None, model)
+        db.record(user, "store", key, "place.x", "approval", "OK", None, 0.4, 0.4, None, model)
+    doc = build(db)
+    db.close()
+    assert sorted(doc["users"]) == sorted(HOSTILE)
+    return doc
+
+
+def test_the_json_in_the_html_round_trips_whatever_the_names(hostile_doc):
+    """As an HTML parser reads a script element: its text runs to the first '</script' — and after
+    '<!--<script>' the parser would skip that one — so no '<' may be left raw in it."""
+    page = render_html(hostile_doc)
+    opening = '<script type="application/json" id="report-data">'
+    start = page.index(opening) + len(opening)
+    data = page[start:page.index("</script", start)]
+    assert "<" not in data and ">" not in data and "&" not in data and "\u2028" not in data
+    assert json.loads(data) == json.loads(json.dumps(hostile_doc))
+    assert page.index("</script", start) == page.rindex("</script")      # the element fbcli ended
+
+
+def test_the_text_reports_columns_line_up_as_shown(hostile_doc):
+    import unicodedata
+
+    from fbcli.sanitise import visible
+
+    def shown_width(line: str) -> int:          # a terminal's columns: CJK takes two
+        return sum(2 if unicodedata.east_asian_width(c) == "W" else 1 for c in line)
+    lines = render_text(hostile_doc, width=100)
+    head = lines.index(next(ln for ln in lines if ln.startswith("Summary"))) + 1
+    table = lines[head:head + 1 + len(HOSTILE)]
+    assert all(visible(ln) == ln for ln in table)                        # spelt as printed: <U+202E>, ^I
+    assert any("<U+202E>ana" in ln for ln in table) and any("tab^Iname" in ln for ln in table)
+    assert len({shown_width(ln) for ln in table}) == 1, table            # right-aligned: one width
+    runs = [shown_width(ln[:ln.index("store")]) for ln in table[1:]]     # the key column starts in one place
+    assert len(set(runs)) == 1, table
+
+
+def test_a_filter_that_matches_nothing_says_so_not_that_nothing_was_taught(scripted):
+    from fbcli.report.labels import empty_line
+    for filters, en, es in [({"task": "press"}, "No executions match the filter (task press).",
+                             "Ninguna ejecución cumple el filtro (tarea pulsar)."),
+                            ({"since": "2099-01-01", "since_time": 4070908800.0},
+                             "No executions match the filter (since 2099-01-01).",
+                             "Ninguna ejecución cumple el filtro (desde 2099-01-01)."),
+                            ({"users": ["Ana"], "task": "home"}, "No executions match the filter (user Ana, task home).",
+                             "Ninguna ejecución cumple el filtro (usuario Ana, tarea volver a casa).")]:
+        doc = build(scripted, users=filters.get("users"), task=filters.get("task"), since=filters.get("since_time"),
+                    filters=filters)
+        assert doc["executions"] == [] and scripted.event_count() > 0
+        assert render_text(doc)[-1] == en and render_text(doc, lang="es")[-1] == es
+        assert empty_line(doc, "en") == en and f'<p class="empty">{en}</p>' in render_html(doc)
+        assert "nothing has been corrected" not in " ".join(render_text(doc))
+    empty = build(scripted, users=None, task=None, since=None, filters={})
+    assert empty["executions"]                           # no filter: the runs are all there

@@ -12,7 +12,8 @@ from fake_robot import FakeRobot
 from fbcli import planning
 from fbcli.dialogue import Session
 from fbcli.messages import shift_text
-from fbcli.params import model_from_dict, new_model
+from fbcli.numerals import number
+from fbcli.params import ParamSpec, model_from_dict, new_model
 from fbcli.render import Style, render_turn
 from fbcli.robot import Robot, layout
 from fbcli.robot.room import CLEARANCE, Room, footprint, spec_box
@@ -195,6 +196,9 @@ def test_a_tool_is_never_let_go_on_top_of_another(session):
 
 
 def test_a_taken_taught_place_is_said_in_spanish_and_show_says_it_until_the_place_moves(session):
+    def es(x, fmt):                               # a Spanish sentence's numbers: decimal commas
+        return number(x, fmt, "es")
+
     assert session.handle("pon el destornillador en la estantería").ok
     assert session.handle("vale").ok
     _teach(session, "wrench", session.run.values["place.x"], session.run.values["place.y"])
@@ -203,12 +207,13 @@ def test_a_taken_taught_place_is_said_in_spanish_and_show_says_it_until_the_plac
     shift = (room["to"][0] - room["from"][0]) * 100
     assert "(como me enseñaste: la y del lugar, la z del lugar) (El sitio que me enseñaste para la llave " \
            "inglesa está ocupado: ahí está el destornillador. En su lugar he tomado el sitio libre más " \
-           f"cercano, {shift:.1f} cm a la derecha (la x del lugar en {room['to'][0]:+.3f} m).) Sostengo" in t.message
+           f"cercano, {es(shift, '.1f')} cm a la derecha (la x del lugar en {es(room['to'][0], '+.3f')} m).) Sostengo" \
+        in t.message
     assert "enseñaste: la x" not in t.message
     shown = session.handle("muestra los parámetros")
     assert shown.lines == ("No como me enseñaste: la x del lugar. En el sitio que me enseñaste para la llave "
                            "inglesa está el destornillador, así que he tomado el sitio libre más cercano, "
-                           f"{shift:.1f} cm a la derecha (la x del lugar en {room['to'][0]:+.3f} m).",)
+                           f"{es(shift, '.1f')} cm a la derecha (la x del lugar en {es(room['to'][0], '+.3f')} m).",)
     assert session.handle("un poco más a la derecha").ok
     assert session.handle("muestra los parámetros").lines == ()    # corrected: no longer that spot
 
@@ -217,7 +222,7 @@ def test_a_shift_is_said_along_both_axes_and_never_as_nothing():
     assert shift_text((0.60, 0.30), (0.62, 0.285), "en") == \
         "2.0 cm to the right and 1.5 cm closer (place x +0.620 m, place y +0.285 m)"
     assert shift_text((0.60, 0.30), (0.59, 0.32), "es") == \
-        "1.0 cm a la izquierda y 2.0 cm más lejos (la x del lugar en +0.590 m, la y del lugar en +0.320 m)"
+        "1,0 cm a la izquierda y 2,0 cm más lejos (la x del lugar en +0,590 m, la y del lugar en +0,320 m)"
     assert shift_text((0.60, 0.30), (0.6001, 0.30), "en") == "less than 1 mm away"
 
 
@@ -302,6 +307,46 @@ def test_a_correction_into_another_tool_stops_beside_it(session):
     assert len(session.db.history("ana", None, limit=100)) == events
     es = session.handle("un poco más a la izquierda")
     assert not es.ok and "el destornillador está en medio" in es.message
+
+
+@BOTH
+@pytest.mark.parametrize("lang, command, correction, edge, hammer", [
+    ("en", "put the cube in the middle of the table", "1 m to the left",
+     "That is the edge of the table: I stopped there.", "hammer"),
+    ("es", "pon el cubo en el centro de la mesa", "99999999999999999999999 cm a la izquierda",
+     "Ese es el borde de la mesa: me he detenido ahí.", "martillo")])
+def test_a_correction_stopped_by_the_places_edge_names_the_edge_not_a_tool_beyond_it(
+        session, lang, command, correction, edge, hammer):
+    """The table's left edge (-0.10 m) is where the hammer's room begins (its head ends 5 cm short
+    of it, plus the open fingers and the clearance): a correction to the edge was told as stopped
+    beside the hammer. The edge stopped it; the hammer is only named when it stops the object short."""
+    assert session.handle(command).ok
+    t = session.handle(correction)
+    assert t.ok, t.message
+    assert t.message.endswith(edge) and hammer not in t.message
+    assert t.to_json().get("room") is None
+    x = t.to_json()["parameters"]["place.x"]
+    assert x["world"] == pytest.approx(layout.PLACES["table"].x[0])
+    assert session.robot.object_position("cube")[0] == pytest.approx(-0.10, abs=0.005)
+    assert _boxes_apart(session.robot, "cube", "hammer") > 0.0
+
+
+def test_a_thing_whose_room_begins_within_a_millimetre_of_the_ways_end_does_not_stop_it():
+    """The end of the way, not a thing whose room begins less than MIN_MOVE short of it, is the
+    limit of a move; a thing stops a move short by more, or one that starts beside it."""
+    room = Room.around("table", ((-0.05, 0.05), (-0.05, 0.05)), [("hammer", ((-0.25, -0.15), (-0.1, 0.1)))])
+    assert room.blocked[0][1][0][1] == pytest.approx(-0.09)
+    run = planning.TaskRun("store", {"object": "cube", "place": "table"}, "k", None, "", {}, {})
+    for name, lo, hi in (("place.x", -0.10, 0.40), ("place.y", -0.15, 0.10)):
+        run.specs[name] = ParamSpec(name=name, world_lo=lo, world_hi=hi, unit="m")
+    x = run.specs["place.x"]
+    run.values.update({"place.x": 0.5, "place.y": 0.5})                  # at (0.15, -0.025) m
+    assert planning.room_to_move(run, room, "place.x", x.from_world(-0.09 - 0.0005)) is None
+    stop, thing = planning.room_to_move(run, room, "place.x", x.from_world(-0.09 - 0.0015))
+    assert thing == "hammer" and x.to_world(stop) == pytest.approx(-0.09, abs=1e-5)
+    run.values["place.x"] = stop                                       # beside it: a tiny move into it
+    stop, thing = planning.room_to_move(run, room, "place.x", x.from_world(-0.09 - 0.0005))
+    assert thing == "hammer" and x.to_world(stop) == pytest.approx(-0.09, abs=1e-5)
 
 
 def test_the_room_is_told_in_spanish(session):

@@ -21,7 +21,8 @@ from collections import deque
 from typing import Callable
 
 from fbcli.messages import operator_lang, say, step_gloss
-from fbcli.modes.common import internal_error, turn_lines
+from fbcli.modes.common import internal_error, is_clear, turn_lines
+from fbcli.numerals import number
 from fbcli.realtime.live import Live, Outcome
 from fbcli.realtime.timeline import Line
 from fbcli.render import Style, echo
@@ -38,7 +39,7 @@ def status_text(robot, heard: str | None = None, lang: str = "en") -> str:
         return ""
     n = 20
     done = int(round(max(0.0, min(1.0, ctl.progress)) * n))
-    text = f"▶ {step_gloss(op, lang) or op}  [{'#' * done}{'.' * (n - done)}] {ctl.progress:4.0%}  t={robot.sim_time:7.2f} s"
+    text = f"▶ {step_gloss(op, lang) or op}  [{'#' * done}{'.' * (n - done)}] {ctl.progress:4.0%}  t={number(robot.sim_time, '7.2f', lang)} s"
     return text + ("  · " + say("rt_heard", lang, heard=heard) if heard else "")
 
 
@@ -182,6 +183,7 @@ class PromptThread(threading.Thread):
         # lazy: prompt_toolkit (and the REPL's completer, which needs it) only on a terminal
         from prompt_toolkit import PromptSession
         from prompt_toolkit.application import create_app_session
+        from prompt_toolkit.shortcuts import clear as clear_screen
 
         from fbcli.repl import GrammarCompleter
 
@@ -204,7 +206,9 @@ class PromptThread(threading.Thread):
                     continue
                 except EOFError:
                     break
-                if text.strip():
+                if is_clear(text):                  # a terminal: the screen is cleared, nothing said
+                    clear_screen()
+                elif text.strip():
                     self.worker.say(text.strip())
 
 
