@@ -302,6 +302,9 @@ def build_parser(lang: str = "en") -> Parser:
 
     dp = sub.add_parser("db", help=t("the task database: check its health, or create / upgrade its schema",
                                      "la base de datos de tareas: comprueba su salud, o crea / actualiza su esquema"))
+    dp.add_argument("--db", default=argparse.SUPPRESS, type=name_arg("db", lang), help=db_help)   # `fbcli db --db x check`
+    dp.add_argument("--lang", choices=("auto", "en", "es"), default=argparse.SUPPRESS,
+                    help=t("language of its messages", "idioma de sus mensajes"))
     dsub = dp.add_subparsers(dest="action", metavar="{check,migrate,rename-user}", required=True)
     dc = dsub.add_parser("check", help=t("schema version, counts, integrity, learned == replay of the log",
                                          "versión del esquema, recuentos, integridad, lo aprendido == el registro "

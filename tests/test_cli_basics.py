@@ -190,3 +190,14 @@ def test_every_subcommand_says_what_it_does_and_names_the_database_as_fbcli_does
             for action in sub._actions:
                 if "--db" in action.option_strings:
                     assert action.help == DB_HELP[lang == "es"], (lang, path, action.help)
+
+
+def test_fbcli_db_takes_db_and_lang_before_its_action_too():
+    """`fbcli db --db x.sqlite3 check` said "invalid choice: 'x.sqlite3'": the database went where
+    the action belongs. Before or after the action now; after it wins."""
+    from fbcli.cli import build_parser
+    p = build_parser()
+    a = p.parse_args(["db", "--db", "x.sqlite3", "--lang", "es", "check"])
+    assert (a.action, a.db, a.lang) == ("check", "x.sqlite3", "es")
+    assert p.parse_args(["db", "--db", "x.sqlite3", "check", "--db", "y.sqlite3"]).db == "y.sqlite3"
+    assert p.parse_args(["db", "rename-user", "a", "b", "--db", "z.sqlite3"]).db == "z.sqlite3"
