@@ -1,5 +1,7 @@
 """The project's error types, one per layer; front ends catch `FbcliError`."""
 
+from fbcli.numerals import in_words
+
 
 class FbcliError(Exception):
     """Base of every error fbcli reports to a user (never shown as a traceback).
@@ -25,7 +27,20 @@ class ParamError(FbcliError):
 
 
 class RobotError(FbcliError):
-    """The simulated robot cannot do what was asked (robot layer)."""
+    """The simulated robot cannot do what was asked (robot layer).
+
+    Its Spanish wording is shown with decimal commas («(0,000; -0,450) m») however it was written
+    (`:.3f`): `message("es")` passes it through numerals.in_words, so no robot message can forget.
+    `verbatim=True` keeps a wording as written (one that quotes program text, which keeps its points).
+    """
+
+    def __init__(self, message_en: str, message_es: str | None = None, *, verbatim: bool = False):
+        super().__init__(message_en, message_es)
+        self.verbatim = verbatim
+
+    def message(self, lang: str = "en") -> str:
+        text = super().message(lang)
+        return text if self.verbatim else in_words(text, lang)
 
 
 class TaskDBError(FbcliError):

@@ -46,7 +46,7 @@ _MOVE = re.compile(r"MOVE\s+([a-z]+)\s*\(([^)]*)\)\s*(.*)$", re.IGNORECASE)
 
 
 def _err(en: str, es: str) -> RobotError:
-    return RobotError(en, es)
+    return RobotError(en, es, verbatim=True)     # it quotes program text: its numbers keep their points
 
 
 def _arg(token: str, line: str) -> Arg:

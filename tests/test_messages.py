@@ -251,6 +251,6 @@ def test_a_plural_tool_out_of_reach_is_said_in_the_plural():
         with pytest.raises(RobotError) as e:
             r.check_grasp("pliers")
         assert e.value.message("en").startswith("The pliers lie where the arm cannot reach them, at (0.000, -0.450) m")
-        assert e.value.message("es").startswith("Los alicates están donde el brazo no llega, en (0.000, -0.450) m")
+        assert e.value.message("es").startswith("Los alicates están donde el brazo no llega, en (0,000; -0,450) m")
     finally:
         r.close()

@@ -1,5 +1,6 @@
 """The simulated PA-10 (real PyBullet, DIRECT): kinematics, tasks end to end, corrections, determinism."""
 import math
+import re
 import subprocess
 import sys
 
@@ -248,7 +249,7 @@ def test_an_object_out_of_reach_is_refused_before_anything_moves():
         with pytest.raises(RobotError) as e:
             r.start(Program.parse(SEEDS[task]), args, v)
         assert e.value.message("en").startswith("The cube lies where the arm cannot reach it, at (0.000, -0.450) m, ")
-        assert e.value.message("es").startswith("El cubo está donde el brazo no llega, en (0.000, -0.450) m, ")
+        assert e.value.message("es").startswith("El cubo está donde el brazo no llega, en (0,000; -0,450) m, ")
     assert r.sim_time == t0 and r.motion.joints() == q0 and not r.waiting
     assert {o: r.object_position(o) for o in layout.OBJECTS} == before
     assert r.rng.bit_generator.state == rng          # the check draws from a generator of its own
@@ -258,6 +259,39 @@ def test_an_object_out_of_reach_is_refused_before_anything_moves():
     assert not t.ok and t.message.endswith("above the floor. Nothing moved and nothing was learned.")
     assert not s.handle("pon el cubo en la estantería").ok
     assert r.motion.joints() == q0 and db.history("ana", None, limit=10) == []
+
+
+def test_a_spanish_robot_refusal_has_decimal_commas_on_the_screen_and_in_the_json():
+    """The reviewer's repro: the pliers knocked to (0, -0.45) and «pon los alicates en el centro de
+    la mesa» answered «en (0.000, -0.450) m, a 0.012 m» beside a screen of «+0,600 m». Every
+    RobotError's Spanish wording now reads with decimal commas (errors.RobotError.message)."""
+    import json
+    import numpy as np
+    from fbcli.dialogue import Session
+    from fbcli.robot.plan import unreachable
+    from taskdb import TaskDB, load_library
+    r = Robot(seed=5)
+    r.p.resetBasePositionAndOrientation(r.scene.objects["pliers"], (0.0, -0.45, 0.02), (0, 0, 0, 1))
+    r.motion.step(48)
+    db = TaskDB.open(":memory:")
+    s = Session(db=db, library=load_library(), rng=np.random.default_rng(0), robot_factory=lambda: r, user="ana")
+    t = s.handle("pon los alicates en el centro de la mesa")
+    assert not t.ok and "Los alicates están donde el brazo no llega, en (0,000; -0,450) m, a 0," in t.message
+    assert not re.search(r"\d\.\d", t.message), t.message
+    assert json.loads(json.dumps(t.to_json()))["message"] == t.message
+    en = s.handle("put the pliers in the middle of the table")
+    assert not en.ok and "at (0.000, -0.450) m, 0.0" in en.message
+    # the place's and the planner's refusals, which say("unreachable", why=…) quotes
+    with pytest.raises(RobotError) as e:
+        r.check_place("table", _mid(r, "table", **{"place.x": 1.6}))
+    assert "(1,600; " in e.value.message("es") and "(1.600, " in e.value.message("en")
+    assert unreachable((0.3, -0.2, 0.05)).message("es") == "ninguna postura del brazo alcanza (0,300; -0,200; 0,050) m"
+    # a program error quotes program text: its numbers keep their points
+    with pytest.raises(RobotError) as e:
+        Program.parse("MOVE place(0.5, x)")
+    assert "0.5" in e.value.message("es")
+    db.close()
+    r.close()
 
 
 def test_a_refused_unreachable_object_does_not_let_go_of_the_held_tool():

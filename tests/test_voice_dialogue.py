@@ -10,7 +10,7 @@ from fake_robot import FakeRobot
 from fbcli.dialogue import Session
 from fbcli.language import parse
 from fbcli.voice.session_voice import holding, silence_turn, spoken_turn
-from fbcli.voice.understand import Understanding
+from fbcli.voice.understand import Understanding, understand
 from taskdb import TaskDB, load_library
 
 
@@ -93,6 +93,14 @@ def test_refuse_says_what_was_heard_and_moves_nothing(session):
     j = t.to_json()
     assert not t.ok and "fine fine" in j["message"] and j["voice"]["outcome"] == "refuse"
     assert not j.get("steps") and session.last_correction is None
+
+
+def test_a_spanish_refusal_quotes_the_confidence_with_a_decimal_comma(session):
+    _started(session)
+    u = understand("un poco más a la izquierda", 0.42, parse, decide=lambda c, risky: "refuse")
+    assert "(0.42)" in spoken_turn(session, u, "en").message
+    session.lang_pref = "es"                   # --lang es
+    assert "confianza demasiado baja (0,42)" in spoken_turn(session, u, "es").message
 
 
 def test_spanish_question(session):

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from fbcli.errors import ParseError
+from fbcli.numerals import number
 from fbcli.voice.confidence import is_risky
 
 
@@ -65,7 +66,7 @@ def understand(heard: str, confidence: float, parse: Callable[[str], Any], *,
     if outcome == "refuse":
         return _refuse(heard, confidence,
                        f"not understood: '{heard}' was heard with too low a confidence ({confidence:.2f})",
-                       f"no entendido: se oyó «{heard}» con una confianza demasiado baja ({confidence:.2f})")
+                       f"no entendido: se oyó «{heard}» con una confianza demasiado baja ({number(confidence, '.2f', 'es')})")
     return Understanding(outcome, heard, confidence, intent)
 
 
