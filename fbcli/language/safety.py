@@ -144,15 +144,22 @@ def copula_statement(text: str) -> bool:
         first, second = words[0], words[1]
         if first in _STATE_DETERMINERS and (second in _TOOLS or second[:-2] in _TOOLS and second.endswith("'s")):
             cop, after = ("is", words[2]) if second.endswith("'s") else (words[2], words[3])
-            if (cop in _EN_STATED or cop in _ES_STATED) and (not second.endswith("'s") or after in _PLACED
-                                                             or after in _STILL or after == "to"):
-                return True
+            if (cop in _EN_STATED or cop in _ES_STATED) and (after in _PLACED or after in _STILL or after == "to"
+                                                             or after == "" and second.endswith("'s")):
+                return _alone(text, k)        # "the cube is fragile, so gentler please": a reason, no statement
         if first in ("it's", "its") and second in _PLACED or \
                 first in ("it", "eso", "esto") and (second in _EN_STATED or second in _ES_STATED) and words[2] in _PLACED:
-            return True
+            return _alone(text, k)
         if len(_words(clause)) > 1 or is_verb(first):      # a clause that says something: no statement after it
             return False
     return False
+
+
+def _alone(text: str, k: int) -> bool:
+    """Whether the clauses after the `k`-th (with words) are at most a tag or a word of address (two
+    words): "the hammer's on the shelf, right?", not "…, put it in the box"."""
+    later = [c for c in re.split(r"[,;.!?…¿¡]|\.\.\.|—", text) if _words(c)][k + 1:]
+    return all(len(_words(c)) <= 2 and not is_verb(_words(c)[0]) for c in later)
 
 
 # places and furniture a request may name as its object by mistake (fbcli moves only the tools)
