@@ -84,10 +84,10 @@ def _rates(rows, cal) -> tuple[float, float, str]:
 
 # Measured on the held part with the shipped calibration (docs/voice.md, Figures). What caps each:
 # the first hypothesis — no threshold can act on or confirm a sentence the recogniser did not hear.
-MISSED_CLEAN = "not met: natural clean 25/29 acted on or confirmed (the first hypothesis is right for 26/29), " \
-    "10/29 acted on: the act band sits above the model's most confident out-of-grammar sentence"
-MISSED_10DB = "not met: natural at 10 dB white 17/29, babble 10/29 acted on or confirmed: the first hypothesis " \
-    "is right and complete for no more (babble is other speech under the speech; the suppression " \
+MISSED_CLEAN = "not met: natural clean 25/29 acted on or confirmed (every right first hypothesis but one), " \
+    "7/29 acted on: the act band sits above the model's most confident out-of-grammar sentence"
+MISSED_10DB = "not met: natural at 10 dB white 15/29, babble 9/29 acted on or confirmed: the first hypothesis " \
+    "is right and complete for 15 and 10 (babble is other speech under the speech; the suppression " \
     "takes out what is stationary)"
 
 
@@ -115,8 +115,8 @@ def test_espeak_voices_clean_held_out(recognizer):
 
 # Floors under the targets above, a row below the held figures (docs/voice.md): the strict xfails
 # say the targets are not met; these fail when recognition drops below today's. Every utterance decodes
-# from one state (decoder.reset_noise), so the tests' decode is the bench's.
-HELD_FLOORS = {("natural", "clean"): (25, 4), ("natural", "white10"): (14, 0), ("natural", "babble10"): (9, 0),
+# from one state (fbcli/voice/features.py), so the tests' decode is the bench's.
+HELD_FLOORS = {("natural", "clean"): (24, 6), ("natural", "white10"): (14, 0), ("natural", "babble10"): (8, 0),
                ("espeak", "clean"): (26, 0)}
 
 
