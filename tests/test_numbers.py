@@ -87,3 +87,9 @@ def test_full_width_letters_are_folded_and_ok_approves(parser, session):
     assert session.handle("give me the cube").ok
     t = session.handle("ＯＫ")
     assert t.ok and t.to_json()["parameters"] and session.run.phase == "done"
+
+
+def test_only_width_and_font_forms_are_folded():
+    from fbcli.language.normalise import folded
+    assert folded("ＯＫ？ ２ｃｍ 𝐎𝐊\u3000") == "OK? 2cm OK "
+    assert folded("nº 2 … ﬁ") == "nº 2 … ﬁ"           # «nº» must not read "no", nor "…" three dots

@@ -1,4 +1,4 @@
-"""Normalise an utterance for the grammar: NFKC and NFC, blank punctuation, keep every character's position."""
+"""Normalise an utterance for the grammar: width forms folded, NFC, blank punctuation, keep every character's position."""
 from __future__ import annotations
 
 import re
@@ -14,10 +14,21 @@ _LONE_MARKS = re.compile(r"(?<!\d)[.,]|[.,](?!\d)|(?<!\w)'|'(?!\w)")
 _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u200b-\u200f\u2028\u2029\ufeff]")
 
 
+# The compatibility forms NFKC folds here: full- and half-width forms ("ＯＫ", "２ｃｍ", "？") and
+# letters of a mathematical font ("𝐎𝐊"). Not the rest of NFKC: "nº" would read "no", "…" three dots.
+_FOLDED_FORMS = ("<wide>", "<narrow>", "<font>")
+
+
+def _fold_char(c: str) -> str:
+    return unicodedata.normalize("NFKC", c) if unicodedata.decomposition(c).startswith(_FOLDED_FORMS) else c
+
+
 def folded(text: str) -> str:
-    """`text` NFKC- then NFC-normalised: full-width and other compatibility forms folded ("ＯＫ" is
-    "OK", "２ｃｍ" is "2cm", "ﬁ" is "fi"), accents composed."""
-    return unicodedata.normalize("NFC", unicodedata.normalize("NFKC", text))
+    """`text` with its width and font forms NFKC-folded (above), then NFC-normalised: "ＯＫ" is
+    "OK", accents composed. Each folded character stays one character."""
+    if text.isascii():
+        return text
+    return unicodedata.normalize("NFC", "".join(_fold_char(c) for c in text))
 
 
 def apostrophes(text: str) -> str:
@@ -26,7 +37,7 @@ def apostrophes(text: str) -> str:
 
 
 def normalise(text: str) -> str:
-    """Fold `text` (NFKC, NFC) and blank punctuation, fillers' commas and control characters.
+    """Fold `text` (width forms, NFC) and blank punctuation, fillers' commas and control characters.
 
     The result has exactly the length of ``folded(text)``: each removed
     mark becomes one space, so token positions can be quoted back from it. Case is kept (the

@@ -14,6 +14,8 @@ import re
 
 from fbcli.language.errors import ParseError
 from fbcli.language.normalise import collapse, normalise
+from fbcli.language.tokens import tokenise
+from fbcli.language.variants import signed_axes
 
 MARKS = {"en": (".", ","), "es": (",", ".")}      # (decimal mark, thousands separator)
 # a minus sign before a number, not inside one ("2-3 cm" is a range, "left-2" glued): "-2 cm", "− 2 cm"
@@ -100,11 +102,18 @@ def _unclear(raw: str, values: list[float], lang: str, foreign: bool = False) ->
     raise err
 
 
+def _signed_axis(text: str) -> bool:
+    """Whether `text` names a signed axis whose sign the amount's agrees with ("move it -x -2 cm":
+    variants.signed_axes reads it; "+x -2 cm" it refuses, and so does `checked`)."""
+    tokens = tokenise(text)
+    return signed_axes(tokens, None) != tokens
+
+
 def checked(text: str, guess_lang) -> None:
     """Refuse, before any parse, an amount with a sign ("-2 cm to the left": a direction word says
     which way, so a sign contradicts it or turns it round twice) and a number no amount can be
     ("NaN cm", "1e309 cm", "inf cm"). `guess_lang(text)`: the language the refusal is given in."""
-    if _SIGNED.search(text):
+    if _SIGNED.search(text) and not _signed_axis(text):
         said = collapse(normalise(text))
         raise ParseError(
             f"'{said}' gives the amount a sign as well as a direction word, which either contradicts it or "
