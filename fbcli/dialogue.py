@@ -52,6 +52,14 @@ def at_limit(spec, value: float, direction: int) -> bool:
     return room * abs(spec.span) * LENGTHS[spec.unit] < planning.MIN_MOVE
 
 
+def limit_json(name: str, spec, value: float, direction: int) -> dict:
+    """Turn JSON "at_limit" of a correction refused at its limit: the value its message quotes, as numbers."""
+    lo, hi = spec.domain
+    return {"param": name, "value": round(float(value), 6), "world": round(spec.to_world(value), 6),
+            "unit": spec.unit, "limit": round(spec.to_world(hi if direction > 0 else lo), 6),
+            "direction": direction}
+
+
 class Session:
     """One operator's conversation with the robot; all state is here, injected, none global."""
 
@@ -496,7 +504,7 @@ class Session:
         if at_limit(spec, value, c.direction):    # at the place's edge already: nothing moves, nothing is learned
             return self._turn(text, lang, say(planning.limit_key("at_limit", spec, value), lang, obj=run.args["object"],
                                               place=run.args["place"], param=name, world=world_text(spec, value, lang)),
-                              ok=False, intent=c)
+                              ok=False, intent=c, at_limit=limit_json(name, spec, value, c.direction))
         upd = position_feedback(model, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules)
         room = self._room(run)
         in_the_way = None if room is None else planning.room_to_move(run, room, name, upd.value)
@@ -543,7 +551,8 @@ class Session:
         amount = self._amount(c, name)
         if at_limit(spec, value, c.direction):   # at its limit already: nothing changes, nothing is learned
             return self._turn(text, lang, say("accuracy_at_limit." + ("high" if c.direction > 0 else "low"), lang,
-                                              param=name, world=world_text(spec, value, lang)), ok=False, intent=c)
+                                              param=name, world=world_text(spec, value, lang)), ok=False, intent=c,
+                              at_limit=limit_json(name, spec, value, c.direction))
         upd = self._persist(name, "accuracy", text, c, value, lambda m: accuracy_feedback(
             m, spec, value, c.direction, c.level or 3, amount=amount, rules=self.rules))
         run.values[name], run.models[name] = upd.value, upd.model

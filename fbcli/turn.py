@@ -69,6 +69,8 @@ class Turn:
     room: dict[str, Any] | None = None           # {"in_the_way", "outcome"[, "draws"]}: something lay at the place
     next: str | None = None                      # what the operator can do next, when the Session knows it
     expanded: str | None = None                  # what an alias typed as `input` stood for ("?" -> "help")
+    at_limit: dict[str, Any] | None = None       # {"param", "value", "world", "unit", "limit", "direction"}:
+                                                 #   a correction refused at its parameter's limit
 
     @property
     def asks(self) -> bool:
@@ -95,6 +97,8 @@ class Turn:
             out["room"] = self.room
         if self.expanded is not None:
             out["expanded"] = self.expanded
+        if self.at_limit is not None:
+            out["at_limit"] = self.at_limit
         if self.lines:                                  # help's other lines, a listing's note
             out["lines"] = list(self.lines)
         if self.listing is not None:                    # show program: the program's text

@@ -44,3 +44,24 @@ def test_a_position_less_than_a_millimetre_from_the_edge_is_refused_like_one_at_
         assert not t.ok and t.message == said and t.to_json()["parameters"] == {}
     assert len(session.db.history("ana", None, limit=100)) == events and session.run.values == values
     assert session.handle("a little more to the left").ok       # the other way is free
+
+
+def test_a_refused_turn_carries_the_value_it_quotes_in_its_json(session):
+    """Its message is prose (a decimal comma in Spanish) and its "parameters" is empty: the value it
+    quotes is Turn JSON "at_limit" too, as numbers (docs/interfaces.md)."""
+    assert session.handle("give me the cube").ok
+    assert session.handle("1 m to the right").ok
+    for text in ("a little more to the right", "un poco más a la derecha"):
+        j = session.handle(text).to_json()
+        quoted = "+0,150 m" if "derecha" in text else "+0.150 m"
+        assert not j["ok"] and j["parameters"] == {} and quoted in j["message"]
+        assert j["at_limit"] == {"param": "place.x", "value": 1.0, "world": 0.15, "unit": "m", "limit": 0.15,
+                                 "direction": 1}
+    spec = session.run.specs["speed"]
+    session.run.values["speed"] = spec.domain[1]                 # at its fastest
+    j = session.handle("un poco más rápido").to_json()
+    assert not j["ok"] and j["parameters"] == {} and "ya está al máximo" in j["message"]
+    assert j["at_limit"] == {"param": "speed", "value": round(spec.domain[1], 6),
+                             "world": round(spec.to_world(spec.domain[1]), 6), "unit": spec.unit,
+                             "limit": round(spec.to_world(spec.domain[1]), 6), "direction": 1}
+    assert "at_limit" not in session.handle("a little slower").to_json()
