@@ -14,8 +14,14 @@ class FbcliError(Exception):
         self.message_en = message_en
         self.message_es = message_es or message_en
 
+    #: whether `message("es")` shows its numbers with decimal commas (numerals.in_words), however
+    #: they were written (`:.3f`, `:g`): so no message of such a class can forget. Off for a class
+    #: whose texts quote a user's input or a path (ParseError, TaskDBError).
+    decimal_commas = False
+
     def message(self, lang: str = "en") -> str:
-        return self.message_es if lang == "es" else self.message_en
+        text = self.message_es if lang == "es" else self.message_en
+        return in_words(text, lang) if self.decimal_commas and not getattr(self, "verbatim", False) else text
 
 
 class ParseError(FbcliError):
@@ -25,22 +31,21 @@ class ParseError(FbcliError):
 class ParamError(FbcliError):
     """A parameter model was asked for something it cannot do (params layer)."""
 
+    decimal_commas = True
+
 
 class RobotError(FbcliError):
     """The simulated robot cannot do what was asked (robot layer).
 
-    Its Spanish wording is shown with decimal commas («(0,000; -0,450) m») however it was written
-    (`:.3f`): `message("es")` passes it through numerals.in_words, so no robot message can forget.
-    `verbatim=True` keeps a wording as written (one that quotes program text, which keeps its points).
+    Its Spanish wording has decimal commas («(0,000; -0,450) m»: `decimal_commas`); `verbatim=True`
+    keeps one as written (one that quotes program text, which keeps its points).
     """
+
+    decimal_commas = True
 
     def __init__(self, message_en: str, message_es: str | None = None, *, verbatim: bool = False):
         super().__init__(message_en, message_es)
         self.verbatim = verbatim
-
-    def message(self, lang: str = "en") -> str:
-        text = super().message(lang)
-        return text if self.verbatim else in_words(text, lang)
 
 
 class TaskDBError(FbcliError):
@@ -49,3 +54,5 @@ class TaskDBError(FbcliError):
 
 class DialogueError(FbcliError):
     """The session cannot act on a well-formed intent (dialogue layer)."""
+
+    decimal_commas = True

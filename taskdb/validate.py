@@ -207,7 +207,7 @@ def params_model(where: str, d: Any) -> Any:
         spreads = tuple(float(s) for s in (m.spreads() if hasattr(m, "spreads") else ()))
         prior = float(getattr(m, "prior", 0.0) or 0.0)
     except FbcliError as exc:
-        raise Invalid(where, exc.message_en, exc.message_es) from None
+        raise Invalid(where, exc.message("en"), exc.message("es")) from None
     except (TypeError, ValueError, ArithmeticError) as exc:     # in case a params check lets one through
         raise Invalid(where, f"not a valid model ({exc})", f"no es un modelo válido ({exc})") from None
     if not (math.isfinite(center) and 0.0 <= center <= 1.0):

@@ -289,3 +289,17 @@ def test_db_check_reports_rows_that_name_what_fbcli_does_not_know(run_fbcli, tmp
     assert "(1 learned, 1 events)" in r.stdout
     rep = json.loads(run_fbcli("db", "check", "--json").stdout)
     assert not rep["ok"] and sum("does not know" in p for p in rep["problems"]) == 3
+
+
+def test_a_bad_models_number_is_said_with_a_decimal_comma_in_spanish(run_fbcli, tmp_path):
+    """A parameter model's own refusal (fbcli/params, a ParamError written with `:g`) reaches a
+    Spanish user with the language's decimal sign, like every other number he reads."""
+    doc = _doc(tmp_path, run_fbcli)
+    _set(["parameters", 1, "model", "prior"], 20000.5)(doc)
+    f = tmp_path / "bad.json"
+    f.write_text(json.dumps(doc), encoding="utf-8")
+    es = run_fbcli("--lang", "es", "import", str(f), "--db", str(tmp_path / "t.sqlite3"))
+    en = run_fbcli("import", str(f), "--db", str(tmp_path / "t.sqlite3"))
+    assert es.returncode == en.returncode == 2
+    assert "20000,5" in es.stderr and "20000.5" not in es.stderr, es.stderr
+    assert "20000.5" in en.stderr, en.stderr

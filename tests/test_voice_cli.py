@@ -428,4 +428,4 @@ def test_device_probe_refuses_a_recorder_that_exits_or_never_streams(tmp_path, m
     _install_recorder(tmp_path, "#!{python}\nimport time\ntime.sleep(600)\n")
     with pytest.raises(VoiceError, match="gave no sound") as e:
         session_voice.find_recorder().probe(wait_s=0.5)
-    assert "no dio sonido en 0.5 s" in e.value.message("es") and "gave" not in e.value.message("es")
+    assert "no dio sonido en 0,5 s" in e.value.message("es") and "gave" not in e.value.message("es")

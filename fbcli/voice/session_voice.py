@@ -18,6 +18,7 @@ import numpy as np
 
 from fbcli.batch import safe_handle
 from fbcli.confirm import Proposal, reply
+from fbcli.numerals import number
 from fbcli.render import Style, render_turn
 from fbcli.sanitise import finite_or_null, json_text, visible
 from fbcli.voice import audio
@@ -94,7 +95,7 @@ class Recorder:
                 self._died()
             self.stop()
             raise no_device(f"{self.argv[0]} gave no sound for {wait_s:g} s",
-                            f"{self.argv[0]} no dio sonido en {wait_s:g} s")
+                            f"{self.argv[0]} no dio sonido en {number(wait_s, 'g', 'es')} s")
         self.stop()
 
     @staticmethod
