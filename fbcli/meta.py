@@ -23,9 +23,11 @@ from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, and_lis
                             task_phrase)
 from fbcli.numerals import number
 from fbcli.params import Update, convert, model_from_dict
-from fbcli.report.progress import progress_lines
+from fbcli.report.progress import progress
 from fbcli.stepwise import Move, Steps
+from fbcli.sanitise import visible
 from fbcli.turn import TABLE_KEEP, ParamChange, Turn
+from taskdb.names import name_refusal
 
 HELP_EN = (
     "Commands:    put the screwdriver at the other end of the table · pick up the hammer · "
@@ -82,6 +84,10 @@ def stop(s, text: str, m: Meta, lang: str) -> Steps:
 
 def set_user(s, text: str, m: Meta, lang: str) -> Steps:
     name = (m.arg or "").strip()
+    why = name_refusal(text)          # the line as typed: the grammar reads "I am ../../x" as "x"
+    if why is not None:
+        return s._turn(text, lang, say("bad_user_chars", lang, why=why[lang == "es"], typed=visible(text),
+                                       name=visible(name)), ok=False, intent=m)
     if not (1 <= len(name) <= 64) or any(unicodedata.category(ch)[0] == "C" for ch in name):
         return s._turn(text, lang, say("bad_user", lang), ok=False, intent=m)
     held = s.run.args.get("object") if s.run is not None and s.run.phase == "window" else None
@@ -298,8 +304,8 @@ def show(s, text: str, m: Meta, lang: str) -> Turn:
     if what == "history":
         return _history(s, text, m, lang)
     if what == "progress":            # the report of this user (and of the current task key, if any)
-        head, lines = progress_lines(s.db, s.user, run.task if run else None, run.args_key if run else None, lang)
-        return s._turn(text, lang, head, intent=m, lines=lines)
+        head, shown = progress(s.db, s.user, run.task if run else None, run.args_key if run else None, lang)
+        return s._turn(text, lang, head, intent=m, progress=shown)
     if run is None:
         key = "nothing_to_show" if what == "parameters" else "no_task"
         return s._turn(text, lang, say(key, lang), ok=False, intent=m)
