@@ -74,11 +74,32 @@ def _inverted(words: list[str]) -> bool:
     return False
 
 
+# a question for a reason ("why are you so slow?", «¿por qué vas tan lento?») is no request; "why
+# don't you …", "why not …", «¿por qué no …?» suggest one and are left to the grammar and the fallback
+_WHY = (("why",), ("how", "come"), ("por", "que"))
+_SUGGESTING = frozenset("don't dont not no".split())
+
+
+def reason_question(text: str) -> bool:
+    """Whether `text` asks "why" / "how come" / «por qué» anywhere ("mate, why are you so slow"),
+    not as a suggestion ("why not …", "why don't you …")."""
+    words = _words(text)
+    for i in range(len(words)):
+        for opening in _WHY:
+            n = len(opening)
+            if tuple(words[i:i + n]) == opening and not (len(words) > i + n and words[i + n] in _SUGGESTING):
+                return True
+    return False
+
+
 def copula_question(text: str) -> bool:
     """Whether `text` asks a yes/no question about where or how something is, with a copula and no
     modal or request word: "is the cube in the box?", "the pliers are on the table?", «¿está el cubo
     en la caja?», «¿el martillo está en el estante?» (not "can you put …?", «¿puedes poner …?»);
-    in English also unmarked ("mate, is the hammer on the shelf"), as a «¿» alone marks Spanish."""
+    in English also unmarked ("mate, is the hammer on the shelf"), as a «¿» alone marks Spanish;
+    and a question for a reason ("why are you so slow?", reason_question)."""
+    if reason_question(text):
+        return True
     for segment in _questions(text):
         words = _words(segment)
         if not words or set(words) <= _APPROVING:
@@ -97,6 +118,48 @@ def copula_question(text: str) -> bool:
             if w in _ES_SER and i == 0:                       # «¿es el cubo rojo?»
                 return True
     return any(_inverted(_words(s)) for s in re.split(r"[.!?;:…]", text))
+
+
+# a statement of where or how a tool is ("the hammer's on the shelf", "the cube is still in the box",
+# «el martillo está en el estante»): a determiner, a tool or place, a copula; for "it" / «eso» a copula
+# and a word of place after it ("it's on the shelf"; not "it's too far left", a complaint)
+_TOOLS = frozenset(("hammer hammers cube cubes block blocks screwdriver screwdrivers wrench wrenches spanner "
+                    "spanners pliers button martillo cubo bloque destornillador llave alicates tenazas boton "
+                    "box table shelf caja mesa estante estanteria repisa balda").split())
+_EN_STATED = frozenset("is was are were isn't wasn't seems looks sits stays remains".split())
+_ES_STATED = frozenset("esta estan estaba estaban sigue siguen queda quedan quedo quedaron".split())
+_PLACED = frozenset("on in at inside under near by beside behind here there en sobre dentro encima debajo "
+                    "aqui ahi alli".split())
+_STATE_DETERMINERS = frozenset("the my your this that these those el la los las mi tu este ese esta esa".split())
+_STILL = frozenset("still already not now sitting lying".split())
+
+
+def copula_statement(text: str) -> bool:
+    """Whether `text` says where or how something is: "the hammer's on the shelf", "the pliers are on
+    the table", «el martillo está en el estante», "it's in the box" (not "it's too far left"). The
+    statement opens a clause that only a word of address or an interjection comes before ("mate, the
+    hammer's on the shelf"; not "not so strong, the cube is not made of steel": a reason)."""
+    for k, clause in enumerate(c for c in re.split(r"[,;.!?…¿¡]|\.\.\.|—", text) if _words(c)):
+        words = _words(clause) + ["", "", ""]
+        first, second = words[0], words[1]
+        if first in _STATE_DETERMINERS and (second in _TOOLS or second[:-2] in _TOOLS and second.endswith("'s")):
+            cop, after = ("is", words[2]) if second.endswith("'s") else (words[2], words[3])
+            if (cop in _EN_STATED or cop in _ES_STATED) and (after in _PLACED or after in _STILL or after == "to"
+                                                             or after == "" and second.endswith("'s")):
+                return _alone(text, k)        # "the cube is fragile, so gentler please": a reason, no statement
+        if first in ("it's", "its") and second in _PLACED or \
+                first in ("it", "eso", "esto") and (second in _EN_STATED or second in _ES_STATED) and words[2] in _PLACED:
+            return _alone(text, k)
+        if len(_words(clause)) > 1 or is_verb(first):      # a clause that says something: no statement after it
+            return False
+    return False
+
+
+def _alone(text: str, k: int) -> bool:
+    """Whether the clauses after the `k`-th (with words) are at most a tag or a word of address (two
+    words): "the hammer's on the shelf, right?", not "…, put it in the box"."""
+    later = [c for c in re.split(r"[,;.!?…¿¡]|\.\.\.|—", text) if _words(c)][k + 1:]
+    return all(len(_words(c)) <= 2 and not is_verb(_words(c)[0]) for c in later)
 
 
 # places and furniture a request may name as its object by mistake (fbcli moves only the tools)
