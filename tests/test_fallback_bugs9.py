@@ -68,8 +68,8 @@ def test_scratch_that_with_nothing_after_still_takes_back(parser):
 # --- Spanish proposals are well-spelt Spanish -------------------------------------------------------
 
 @pytest.mark.parametrize("text,asked", [
-    ("mas ala izquierda", "más a la izquierda"),
-    ("un poquito mas ala derecha", "un poquito más a la derecha"),
+    ("mas a la izqierda", "más a la izquierda"),
+    ("un poquito mas a la derecah", "un poquito más a la derecha"),
     ("mas despasio", "más despacio"),
     ("esta muy alto vale", "está muy alto"),
     ("está un poquito too far pa' la derecha", "está un poquito demasiado para la derecha"),

@@ -85,25 +85,37 @@ ASKED = [
 
 @pytest.mark.parametrize("text,expected", [a for a in ASKED if a[1] is not None], ids=[a[0] for a in ASKED if a[1]])
 def test_class_is_asked_never_acted_on(parser, text, expected):
-    c = _asked(parser, text)
-    assert c is not None, text
-    got = c.intent.to_json()
-    assert {k: got.get(k) for k in expected} == expected, (text, c.text, got)
-    assert parser.parse_exact(c.text) == c.intent
+    """Asked about (the fallback's), or read exactly where the grammar reads the class itself now (the
+    grammar's own session-9 work, e.g. "it's looking too far left"): either way with the class's meaning."""
+    try:
+        got = parser.parse(text).to_json()
+    except ParseError as e:
+        c = e.candidate
+        assert c is not None, text
+        got = c.intent.to_json()
+        assert parser.parse_exact(c.text) == c.intent
+    assert {k: got.get(k) for k in expected} == expected, (text, got)
 
 
 def test_spanish_tool_named_alone_gets_its_article(parser):
-    assert _asked(parser, "tenazas, porfa").text == "dame las tenazas"
-    assert _asked(parser, "llave inglesa, por favor").text == "dame la llave inglesa"
-    assert _asked(parser, "alicates porfa").text == "dame los alicates"
+    """When the fallback asks (the grammar reads some of these itself since session 9), the article is the noun's."""
+    for text, asked in (("tenazas, porfa", "dame las tenazas"), ("llave inglesa, por favor", "dame la llave inglesa"),
+                        ("alicates porfa", "dame los alicates")):
+        try:
+            assert parser.parse(text).to_json()["task"] == "give"
+        except ParseError as e:
+            assert e.candidate is not None and e.candidate.text == asked
 
 
 def test_english_reverse_with_a_hedge_is_not_asked_at_another_level(parser):
     """The grammar has no English "the other way" with a hedge: asking "the other way" for "a bit the
     other way" would move by another amount than the user said, so nothing is asked."""
     for text in ("a bit the other way", "the other way a little", "a tiny bit in the other direction"):
-        c = _asked(parser, text)
-        assert c is None or c.intent.to_json().get("level") in (1, 2), (text, c and c.text)
+        try:
+            got = parser.parse(text).to_json()            # the grammar reads it itself since session 9
+        except ParseError as e:
+            got = e.candidate.intent.to_json() if e.candidate is not None else {"level": 1}
+        assert got.get("level") in (1, 2), (text, got)
 
 
 REFUSED = [
