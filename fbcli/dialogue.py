@@ -214,7 +214,8 @@ class Session:
     def _act(self, intent: Intent, text: str) -> Steps:
         self.pending = None
         text = unicodedata.normalize("NFC", text)
-        if self.run is not None and self.run.phase == "window" and hasattr(self.parser, "while_correcting"):
+        if (self.run is not None and self.run.phase == "window" and "place.y" in self.run.specs
+                and hasattr(self.parser, "while_correcting")):      # a pick or press has no place to move back
             intent = self.parser.while_correcting(text, intent)     # a bare "back": further back, not home
         own = self._own_lang(text, intent.lang)
         self._said_lang = own or self._said_lang
@@ -307,12 +308,9 @@ class Session:
         for obj in program.grasped(args):
             if not (kept and obj == in_hand):
                 self.robot.check_grasp(obj)     # refused before what is held is let go (RobotError)
-        if kept and self.run is not None:
-            self.run.phase = "done"             # its window closes; the object stays in the gripper
         prev_steps = [] if kept else (yield from self._close_window())
         # the new command let go of what was held: every answer says so, a refusal too
         let_go = say("finished_prev", lang, obj=held) + " " if prev_steps and held not in (None, "button") else ""
-        let_go += say("kept_hold", lang, obj=in_hand) + " " if kept else ""
         put_back = None if kept or self._robot is None or not program.uses_gripper() else self._robot.held
         run = self._plan(cmd.task, tdef, args)
         placement = self._free_place(run)
@@ -340,6 +338,10 @@ class Session:
             if not let_go:
                 raise
             return self._turn(text, lang, let_go + e.message(lang), ok=False, intent=cmd, steps=tuple(prev_steps))
+        if kept:        # the new run started: the last window closes, the object stays in the gripper
+            if prev[0] is not None:
+                prev[0].phase = "done"
+            let_go += say("kept_hold", lang, obj=in_hand) + " "
         let_go_at = next((i for i, s in enumerate(steps) if s.op == "OPEN"), None)
         if put_back is not None and let_go_at is not None and all(s.ok for s in steps[:let_go_at + 1]):
             let_go += say("put_back", lang, obj=put_back) + " "      # robot.start put it down first

@@ -84,7 +84,7 @@ MESSAGES: dict[str, tuple[str, str]] = {
                       "por ejemplo «un poco más a la izquierda»."),
     "ellipsis_alone": ("More of what? Tell me the direction first, for example 'a little more to the left'.",
                        "¿Más de qué? Dime primero la dirección, por ejemplo «un poco más a la izquierda»."),
-    "no_param": ("The task '{task}' has no {param} to correct.", "La tarea «{task_es}» no tiene {param} que corregir."),
+    "no_param": ("The task '{task_en}' has no {param} to correct.", "La tarea «{task_es}» no tiene {param} que corregir."),
     "need_object": ("Which object? For example 'pick up the hammer'.",
                     "¿Qué objeto? Por ejemplo «coge el martillo»."),
     "unreachable": ("I cannot reach that: {why} Nothing moved and nothing was learned.",
@@ -372,6 +372,9 @@ def task_phrase(task: str, args: dict, lang: str) -> str:
     return " ".join((es if lang == "es" else en).format(where=where, obj=obj, obj_es=OBJECTS_ES.get(obj, obj)).split())
 
 
+TASKS_EN = {"pick": "pick up", "home": "go home"}     # a task's id as the user says it, where the two differ
+
+
 def task_name(task: str, lang: str) -> str:
     """A task's id as a sentence says it: "store" / «guardar»."""
     return TASKS_ES.get(task, task) if lang == "es" else task
@@ -491,6 +494,7 @@ def say(key: str, lang: str, **fields) -> str:
     fields.setdefault("place_en", PLACES_EN.get(fields.get("place", ""), fields.get("place", "")))
     fields.setdefault("de_place_es", _de(fields["place_es"]))
     fields.setdefault("task_es", TASKS_ES.get(fields.get("task", ""), fields.get("task", "")))
+    fields.setdefault("task_en", TASKS_EN.get(fields.get("task", ""), fields.get("task", "")))
     fields.setdefault("at", place_at(fields.get("place"), fields.get("region"), lang))
     if "param" in fields:                                     # an id ("place.x") -> its name here
         fields["param"] = param_name(fields["param"], lang)
@@ -502,15 +506,17 @@ def agreement(name: str, role: str = "obj") -> dict[str, str]:
     """The words that agree in number with the object `name` (PLURAL_OBJECTS), as say() fields of `role`
     ("obj" | "other"): {obj_is} is / are, {obj_lies}, {obj_goes}, {obj_was}, {obj_stays}, {obj_it} it / them,
     {obj_they} it / they; «{obj_esta}» está / están, «{obj_estaba}», «{obj_puede}», «{obj_queda}», «{obj_lo}»
-    lo / los; and the
+    lo / los / la / las (the gender of the Spanish name's article); and the
     Spanish name and verb capitalised to open a sentence ({Obj_es}, {Obj_esta})."""
     many = name in PLURAL_OBJECTS
     words = dict(zip(("is", "lies", "goes", "was", "it", "they", "stays", "esta", "estaba", "puede", "lo", "queda"),
                      ("are", "lie", "go", "were", "them", "they", "stay", "están", "estaban", "pueden", "los",
                       "quedan") if many else
                      ("is", "lies", "goes", "was", "it", "it", "stays", "está", "estaba", "puede", "lo", "queda")))
-    out = {f"{role}_{k}": v for k, v in words.items()}
     es = OBJECTS_ES.get(name, name)
+    if es.startswith(("la ", "las ")):                    # «la llave inglesa»: «la», not «lo»
+        words["lo"] = "las" if many else "la"
+    out = {f"{role}_{k}": v for k, v in words.items()}
     out[role[:1].upper() + role[1:] + "_es"] = es[:1].upper() + es[1:]
     out[role[:1].upper() + role[1:] + "_esta"] = words["esta"][:1].upper() + words["esta"][1:]
     return out

@@ -58,3 +58,19 @@ def test_a_bare_back_with_no_window_open_goes_home(session):
     assert session.handle("OK").ok
     t = session.handle("back")
     assert t.ok and session.run.task == "home" and t.message == "Back at the rest pose."
+
+
+@pytest.mark.parametrize("task", ["pick up the hammer", "press the button"])
+def test_a_bare_back_in_a_pick_or_press_window_goes_home(session, task):
+    """A pick or press has no place to move back (no place.y): a bare "back" keeps going home."""
+    assert session.handle(task).ok and session.run.phase == "window"
+    t = session.handle("back")
+    assert t.ok and session.run.task == "home" and t.message == "Back at the rest pose.", t.message
+
+
+@pytest.mark.parametrize("text, said", [("a bit higher", "The task 'pick up' has no place z to correct."),
+                                        ("un poco más alto", "La tarea «coger» no tiene la z del lugar que corregir.")])
+def test_a_correction_the_task_has_no_parameter_for_names_the_task_in_words(session, text, said):
+    assert session.handle("pick up the hammer").ok
+    t = session.handle(text)
+    assert not t.ok and t.message == said and "'pick'" not in t.message

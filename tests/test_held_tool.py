@@ -171,3 +171,30 @@ def test_the_reviewers_json_session_keeps_the_hammer_in_the_gripper(run_fbcli):
     assert "OPEN" not in ops and "CLOSE force" not in ops
     assert min(s["object_position"][2] for s in store["robot"]["steps"]) > 0.80
     assert store["message"].startswith("(I was holding the hammer already, so I kept hold of it.)")
+
+
+# -- a refusal changes nothing ------------------------------------------------------------------
+@BOTH
+def test_a_refused_command_on_the_tool_held_keeps_its_window_and_says_nothing_was_kept(session):
+    """'put it in the box' with the box full is refused: the pick's window stays open (OK still
+    approves the pick) and the answer does not say the hammer was kept hold of (nothing happened)."""
+    for cmd in ("put the wrench in the box", "OK", "put the pliers in the box", "OK", "pick up the hammer"):
+        assert session.handle(cmd).ok, cmd
+    t = session.handle("put it in the box")
+    assert not t.ok and t.message.startswith("There is no free room for the hammer in the box."), t.message
+    assert "kept hold" not in t.message and not t.steps
+    assert session.run.task == "pick" and session.run.phase == "window" and session.robot.held == "hammer"
+    ok = session.handle("OK")
+    assert ok.ok and ok.message.startswith("Good"), ok.message
+    assert ok.changes                                           # the pick's speed and force were learned
+
+
+# -- Spanish agreement --------------------------------------------------------------------------
+@BOTH
+@pytest.mark.parametrize("then, note", [
+    ("ponla en la estantería", "(Ya tenía la llave inglesa en la mano, así que no la he soltado.) Sostengo"),
+    ("pon el cubo en la caja", "(He dejado la llave inglesa donde la cogí.) Sostengo el cubo")])
+def test_the_notes_on_a_feminine_tool_held_say_la_not_lo(session, then, note):
+    assert session.handle("coge la llave").ok and session.robot.held == "wrench"
+    t = session.handle(then)
+    assert t.ok and t.message.startswith(note), t.message

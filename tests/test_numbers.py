@@ -93,3 +93,22 @@ def test_only_width_and_font_forms_are_folded():
     from fbcli.language.normalise import folded
     assert folded("ＯＫ？ ２ｃｍ 𝐎𝐊\u3000") == "OK? 2cm OK "
     assert folded("nº 2 … ﬁ") == "nº 2 … ﬁ"           # «nº» must not read "no", nor "…" three dots
+
+
+@pytest.mark.parametrize("text, name, lang", [("I am Nan", "Nan", "en"), ("soy Nan", "Nan", "es"),
+                                              ("me llamo Nan", "Nan", "es"), ("I am Inf", "Inf", "en")])
+def test_a_user_called_nan_is_set_not_refused_as_an_amount(parser, text, name, lang):
+    """NaN and inf are refused only where an amount stands (before a unit): a name is a name."""
+    assert parser.parse(text).to_json() == {"kind": "meta", "action": "set_user", "arg": name, "lang": lang}
+
+
+@pytest.mark.parametrize("text", ["a bit to the left - 2 cm", "more to the left – 2 cm", "a bit to the left — 2 cm"])
+def test_a_spaced_dash_after_words_is_punctuation_not_a_sign(parser, text):
+    intent = parser.parse(text).to_json()
+    assert intent["axis"] == "x" and intent["direction"] == -1 and intent["amount"] == {"value": 2, "unit": "cm"}
+
+
+def test_a_sign_refusal_quotes_the_sign_as_typed(parser):
+    with pytest.raises(ParseError) as e:
+        parser.parse("more to the left –2 cm")
+    assert "'more to the left –2 cm'" in e.value.message("en")

@@ -13,15 +13,20 @@ from __future__ import annotations
 import re
 
 from fbcli.language.errors import ParseError
-from fbcli.language.normalise import collapse, normalise
 from fbcli.language.tokens import tokenise
 from fbcli.language.variants import signed_axes
 
 MARKS = {"en": (".", ","), "es": (",", ".")}      # (decimal mark, thousands separator)
-# a minus sign before a number, not inside one ("2-3 cm" is a range, "left-2" glued): "-2 cm", "− 2 cm"
-_SIGNED = re.compile(r"(?<![\w.,])[-\u2212\u2012\u2013\ufe63](?=\s*\d)")
-# what reads as a number no amount can be: NaN, infinity, an exponent ("1e309")
-_NOT_A_NUMBER = re.compile(r"(?<!\w)(?:nan|inf|infinity|infinito|infinita|\d+(?:[.,]\d+)*e[+-]?\d+)(?!\w)", re.I)
+_DASH = r"[-\u2212\u2012\u2013\ufe63]"
+# a minus sign: written against a number, not inside one ("2-3 cm" is a range, "left-2" glued), or opening
+# the utterance ("-2 cm", "- 2 cm"); a spaced dash after words is punctuation ("to the left - 2 cm")
+_SIGNED = re.compile(rf"(?<![\w.,]){_DASH}(?=\d)|^\s*{_DASH}(?=\s*\d)")
+# a unit after an amount: where a number no amount can be is refused ("NaN cm"; "I am Nan" is a name)
+_UNIT = (r"(?:%|mm|cms?|m|mill?im\w*|milím\w*|centim\w*|centím\w*|met(?:re|er|ro)s?|per\s*cent|"
+         r"por\s+ciento|inch(?:es)?|pulgadas?)(?!\w)")
+# what reads as a number no amount can be, in an amount's place: NaN, infinity, an exponent ("1e309")
+_NOT_A_NUMBER = re.compile(r"(?<!\w)(?:nan|inf|infinity|infinito|infinita|\d+(?:[.,]\d+)*e[+-]?\d+)"
+                           rf"(?=\s*{_UNIT})", re.I)
 
 
 def _strict(raw: str, lang: str) -> float | None:
@@ -114,7 +119,7 @@ def checked(text: str, guess_lang) -> None:
     which way, so a sign contradicts it or turns it round twice) and a number no amount can be
     ("NaN cm", "1e309 cm", "inf cm"). `guess_lang(text)`: the language the refusal is given in."""
     if _SIGNED.search(text) and not _signed_axis(text):
-        said = collapse(normalise(text))
+        said = " ".join(text.split())         # as typed: normalise() drops a dash other than '-'
         raise ParseError(
             f"'{said}' gives the amount a sign as well as a direction word, which either contradicts it or "
             "turns it round twice, so nothing was done. Say the amount without a sign and the direction, "
