@@ -6,6 +6,8 @@
   and direction, the utterance is that correction, at the one level or amount any of them gives (a
   clause with no hedge is level 3 and says nothing about the size). Two sizes ("a bit lower, a lot
   lower") or two directions ("left, right") are no agreement: nothing is read, the fallback asks.
+  An overshoot and its remedy ("you overshot it, back to the left a little", «te pasaste, pa'l otro
+  lado un chin», "you've gone past it, the other way a bit"): the remedy, which says more.
 * `one_request`: one request, and clauses that only echo it ("pick up the cube. the CUBE.") or
   explain it ("grip it harder, it's slipping").
 * `two_requests`: two requests joined by "but" / "and" / «pero» / «y» ("put it on the shelf, but
@@ -52,6 +54,20 @@ def agreed(text: str, parse: Callable[[str], Intent | None]) -> Correction | Non
     parts = clauses(text)
     if len(parts) < 2:
         return None
+    if len(parts) == 2:
+        first = parse(parts[0])
+        if _overshoot(first):
+            remedy = parse(parts[1])
+            if remedy is None and _back(parts[1]):             # "back a little": back by a little
+                rest = [t for t in tokenise(parts[1]) if fold(t) not in _BACK]
+                remedy = parse(join(rest)) if any(is_word(t) for t in rest) else None
+            if not isinstance(remedy, Correction) or remedy.lang != first.lang:
+                return None
+            if _back(parts[1]) and (remedy.elliptical or (remedy.axis, remedy.direction) == ("y", 1)):
+                # "you passed it, back a little", "overshot, bring it back a touch": back the way it came
+                return Correction(None, None, None, remedy.level, remedy.amount, elliptical=True, reverse=True,
+                                  lang=remedy.lang)
+            return remedy if remedy.direction is not None or remedy.reverse else None
     said: list[Correction] = []
     plain: list[Correction] = []          # the clauses whose level is a size said (not a turned form's)
     for part in parts:
@@ -69,6 +85,19 @@ def agreed(text: str, parse: Callable[[str], Intent | None]) -> Correction | Non
     pick = next((c for c in plain if (c.level, c.amount) in sized), plain[0])
     langs = {c.lang for c in said}
     return pick if len(langs) == 1 else None
+
+
+_BACK = frozenset(fold(w) for w in "back atrás vuelta".split())
+
+
+def _back(clause: str) -> bool:
+    """Whether a remedy says "back" (after an overshoot: the way it came, not away from the operator)."""
+    return any(fold(t) in _BACK for t in tokenise(clause))
+
+
+def _overshoot(intent: Intent | None) -> bool:
+    """"you overshot it", «te pasaste»: the last correction turned round, with no direction of its own."""
+    return isinstance(intent, Correction) and intent.reverse and intent.elliptical and intent.direction is None
 
 
 # what joins two requests in one utterance ("put it on the shelf, but slowly", "move it left and up",

@@ -56,7 +56,11 @@ LEADS = {
         i'm thinking|i feel|in my opinion|if you ask me|to be honest|tbh|quick question|one more thing|
         eish|ag|ag man|nobbut|ag no man|ja|jo|yoh|haibo|hayi|yeah nah|nah yeah|yeah no|eh up|ey up|now then then|
         ayan|ayan na|sige|sige na|hay naku|naku|ay|aray|yalla|yallah|wallah|habibi|davai|nu|nu ok|
-        hang about|half a mo|bless|oh my days|bruh moment|dude|well well""",
+        hang about|half a mo|bless|oh my days|bruh moment|dude|well well|
+        ugh|urgh|argh|gah|bah|pfft|phew|yikes|welp|sheesh|shoot|dang it|darn it|oh man|oh god|oh gosh|
+        oh my|oh my god|omg|ahem|mhm|uh huh|beauty|oya|ehen|haba|chai|kai|sasa|basi|haya|aki|poa|chalo|
+        arey|aiya|aiyoh|oy vey|ayo|yoo|ecco|allora|dai|ok allora|bene|mamma mia|voilà|voila|alors|bon|
+        na ja|no dobra|dobra|no to|tak|nu dobre|ja ja|genau|also gut""",
     "es": """eh|ehm|em|emm|este|ah|ay|uy|oh|ohh|bueno|pues|pos|venga|vale|oye|oiga|oigan|mira|mire|fíjate|
         a ver|haber|hola|holi|buenas|buenos días|buenas tardes|buenas noches|ojo|vaya|hombre|mujer|joder|
         jo|ostras|hostia|caray|caramba|órale|ándale|ándele|híjole|chale|ey|epa|épale|upa|che|bo|ya|ok|okey|
@@ -68,7 +72,10 @@ LEADS = {
         óyeme|escucha|escúchame|dígame|a ver a ver|bueno bueno|vale vale|venga venga|ehh|emmm|mmmm|aver|
         ahora bien|pues bien|o sea que|digamos|la verdad|la verdad es que|yo diría que|diría que|me da que|
         pienso que|supongo que|parece que|ya sabes|acho|pijo|chacho|ta|uay|ombe|wepa|ea|jolín|jolines|
-        ño|ñó|mano|oye mano|mira mano|ay bendito|bendito|diantre|caracho|epale|ps|pos sí""",
+        ño|ñó|mano|oye mano|mira mano|ay bendito|bendito|diantre|caracho|epale|ps|pos sí|
+        chuta|chuta madre|chucha|pucha|aupa|aúpa|vinga|uf|uff|buah|bua|puf|ayayay|carajo|
+        caracoles|rayos|cónchale|asu|atatay|jope|mecachis|córcholis|ostia|anda ya|venga ya|ay dios|
+        dios mío|madre mía|uy madre|chispas|no manches|huy|ups|de ley|ñoo|ve y|ves y|anda y|vete y|vaya y""",
 }
 # at the end: tags, thanks, please, urgency, radio procedure
 TAGS = {
@@ -90,7 +97,10 @@ TAGS = {
         pa|lang|na|naman|muna|ha|nga|talaga|ar|leh|meh|wor|ga|ge|mun|butt|is it|that is|so it is|
         so it does|go on|go on then|duw|duw duw|there's a good boy|there's a good girl|there's a good lad|
         there's a good lass|there's a good robot|good lad|good boy|good girl|shame|hey|now now|just now|
-        inshallah|yalla|yallah|habibi|first|first of all|if you will|for once|will ya now""",
+        inshallah|yalla|yallah|habibi|first|first of all|if you will|for once|will ya now|
+        b'y|abi|abeg|biko|shey|sef|ehn|bana|bwana|yaar|na|ji|grazie|grazie mille|per favore|prego|merci|
+        merci beaucoup|s'il vous plaît|danke|danke schön|bitte|obrigado|obrigada|dziękuję|dzięki|proszę|
+        spasibo|mamma mia""",
     "es": """vale|sí|no|eh|ok|okey|ya|va|sale|bueno|verdad|de acuerdo|me oyes|me entiendes|sabes|listo|dale|
         por favor|porfa|porfi|porfis|xfa|gracias|muchas gracias|mil gracias|te lo agradezco|
         se lo agradezco|please|pues|po|ya po|nomás|no más|ahora|ya mismo|ahorita|cuando puedas|si puedes|
@@ -101,7 +111,9 @@ TAGS = {
         me explico|estamos|de una vez|ahorita mismo|porfiss|plis|che|boludo|loco|cachai|no crees|
         verdad que sí|vos|tú|quieres|puedes|podrías|quiere|puede|podría|sí porfa|
         acho|pijo|mano|manito|chico|ps|pue|oíste|me oíste|mi niño|mi niña|niño|niña|mijo|ve pues|pues sí|
-        primero|de primero|si me hace el favor|si es tan amable|por favor se lo pido|se lo pido|te lo pido""",
+        primero|de primero|si me hace el favor|si es tan amable|por favor se lo pido|se lo pido|te lo pido|
+        no ve|oe|viste|ché|pues mano|manín|de ley|se lo ruego|te lo ruego|inmediatamente|de inmediato|
+        grazie|obrigado|obrigada|merci|ideay|idiay""",
 }
 # words of an edge phrase that are also a direction, a sequence or a turn in the grammar: never a
 # clause dropped on its own ("move it left, right"), at the end only as a tag question ("…, right?"),
@@ -135,6 +147,10 @@ def _doubts(seg: list[str], tokens: list[str], after: list[str]) -> bool:
     return "?" in "".join(after) or first in _STATEMENT
 
 
+# lead words that are also a verb of the utterance («va» = OK in Mexico, and "it goes": «va un poco
+# lento» is a complaint, faster, never «un poco lento»): dropped at the start only where punctuation
+# sets them apart (at the end, «demasiado rápido va», a tag as before)
+BOUND = frozenset({"va"})
 # phrases with a DANGER word that turn nothing: Latin-American «no más» = "just"
 _JUST = frozenset({"no mas"})
 # words that say something alone (thanks = an approval) but only courtesy or urgency at an edge
@@ -144,7 +160,7 @@ COURTESY = frozenset(fold(w) for w in "please thanks thank cheers gracias now ah
 # dropped at an edge, comes back as the grammar's courtesy trailer (Stripped.thanks), which may not
 # follow a bare amount ("thanks a lot" is no correction); a thanks is never a correction
 THANKS = frozenset(fold(w) for w in """thanks thank thx ty tq ta cheers appreciated appreciate obliged
-    gracias agradezco""".split())
+    gracias agradezco grazie merci danke obrigado obrigada dziękuję dzięki spasibo""".split())
 
 
 def _split(block: str) -> list[str]:
@@ -280,7 +296,7 @@ class Edges:
             if not k or not any(is_word(t) for t in toks[k:]):
                 return toks, danger
             seg = toks[:k]
-            if self._bound(seg) and not _punct(toks[k]):
+            if (self._bound(seg) or {fold(w) for w in seg} & BOUND) and not _punct(toks[k]):
                 # a meaningful word: only when a mark follows it ("right, …")
                 k2 = 0
                 for n in sorted(self.lead, reverse=True):

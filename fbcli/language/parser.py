@@ -16,7 +16,7 @@ from fbcli.language.intent import Intent, lower_case_name
 from fbcli.language.lexicon import PROHIBITIONS, RESPELLINGS, is_verb, negates
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, folded, normalise
-from fbcli.language.safety import copula_question, moved_place, state_not_name
+from fbcli.language.safety import copula_question, copula_statement, moved_place, state_not_name
 from fbcli.language.tokens import fold, is_word, join, match_before, phrase_index, tokenise
 from fbcli.language.vocab import FILLERS, PLACEHOLDER_WORDS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
 
@@ -195,13 +195,16 @@ def _thanks_error(text: str, lang: str) -> ParseError:
         "la última corrección mucho. No se ha hecho nada.", lang=lang)
 
 
-def _question_error(text: str, lang: str | None) -> ParseError:
-    """"is the hammer on the shelf?", «¿el martillo está en el estante?»: a question, no request."""
+def _question_error(text: str, lang: str | None, statement: bool = False) -> ParseError:
+    """"is the hammer on the shelf?", «¿el martillo está en el estante?»: a question, no request;
+    `statement`: "the hammer's on the shelf", «el martillo está en el estante», a statement."""
+    said = ("That says where or how something is; it is no request, so nothing was done. ",
+            "Eso dice dónde o cómo está algo; no es una petición, así que no se ha hecho nada. ") if statement else \
+           ("That is a question about where or how something is; I cannot answer it, and nothing was done. ",
+            "Eso es una pregunta sobre dónde o cómo está algo; no sé responderla y no se ha hecho nada. ")
     return ParseError(
-        "That is a question about where or how something is; I cannot answer it, and nothing was done. "
-        "To ask for a move, say it as a request: 'put the hammer on the shelf'.",
-        "Eso es una pregunta sobre dónde o cómo está algo; no sé responderla y no se ha hecho nada. "
-        "Para pedir un movimiento, dilo como una petición: «pon el martillo en la estantería».", lang=lang or "en")
+        said[0] + "To ask for a move, say it as a request: 'put the hammer on the shelf'.",
+        said[1] + "Para pedir un movimiento, dilo como una petición: «pon el martillo en la estantería».", lang=lang or "en")
 
 
 def _place_error(place: str, lang: str) -> ParseError:
@@ -288,17 +291,22 @@ class Parser:
                              "Esa línea contiene un carácter NUL (^@); no se ha hecho nada.",
                              lang=self._vocab.guess_lang(text.replace("\x00", " ")))
         numbers.checked(text, self._vocab.guess_lang)       # "-2 cm to the left", "NaN cm": refused
-        if copula_question(text):
-            raise _question_error(text, self._vocab.guess_lang(text))
+        typed = text
         if "?" in text:
             text = without_tag_question(text)
         norm = normalise(text)
         if not norm.strip():
             raise ParseError.empty()
         try:
-            return self._parse(norm)
+            return self._parse(norm)       # the grammar takes no copula question or statement as a request
         except (UnexpectedInput, _Refused) as e:
             err = self._explain(norm, e)
+        # only now, where the grammar refused: a question or a statement of where or how something is
+        # is neither read again nor asked about ("is the hammer on the shelf?", «el martillo está en …»)
+        if copula_question(typed):
+            raise _question_error(typed, self._vocab.guess_lang(typed))
+        if copula_statement(typed):
+            raise _question_error(typed, self._vocab.guess_lang(typed), statement=True)
         place = moved_place(text)
         if place is not None:        # "move the table to the left": never asked as "move to the left"
             raise _place_error(place, err.lang)

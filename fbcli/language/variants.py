@@ -43,6 +43,13 @@ _PA = {"l": "al", "cá": "acá", "ca": "acá", "llá": "allá", "lla": "allá", 
        "bajo": "abajo", "abajo": "abajo", "dentro": "adentro", "fuera": "afuera", "lado": "al lado",
        "quí": "aquí", "ahí": "ahí", "llí": "allí", "rrib": "arriba"}
 _USTED = frozenset({"usted", "ustedes"})
+# «ala» written for «a la» before a direction or a place (not the interjection «¡ala!»)
+_ALA_BEFORE = frozenset(fold(w) for w in "derecha izquierda mesa caja estantería estanteria balda repisa otra".split())
+# «bien» as "very" between a complaint's verb and its adjective (never «está bien» alone: an approval)
+_BIEN_BEFORE = frozenset(fold(w) for w in "lento rápido rapido despacio alto bajo lejos cerca fuerte duro recio".split())
+_BIEN_AFTER = frozenset(fold(w) for w in "vas va está esta estás estas es quedó quedo".split())
+# «va» (it goes) before what a complaint says of it: the grammar's «vas» (you go)
+_VA_COMPLAINT = frozenset(fold(w) for w in "muy demasiado tan un algo bastante super súper lento rápido despacio".split())
 _EN_NUMBERS = frozenset("one two three four five six seven eight nine ten eleven twelve fifteen twenty half couple".split())
 # English words written cut with an apostrophe after them ("o' the table", "wi' it", "an' then")
 _EN_CUT = lexicon.ENGLISH_CUTS
@@ -108,6 +115,8 @@ class Variants:
         """`tokens` with the variants of the classes above in the grammar's words."""
         tokens = [t for t in tokens if fold(t) not in _EXPLETIVES or self._known(t, None)]
         tokens = _without_than(tokens)
+        if lang != "es":
+            tokens = _pidgin(_learner(tokens))   # before a word said twice is read once ("small small")
         tokens = _reduplicated(_dialect_not_so(_determiners(tokens, lang)), lang)
         if lang != "en":                 # «vaya usted más despacio»: the courteous subject says nothing more
             tokens = overshoot_alone(self._spanish([t for t in tokens if fold(t) not in _USTED]))
@@ -131,6 +140,19 @@ class Variants:
                     out.append(rep)
                     i += 2
                     continue
+            if fold(t) == "ala" and nxt is not None and fold(nxt) in _ALA_BEFORE:
+                out += ["a", "la"]         # «a la» run together: «más ala derecha»
+                i += 1
+                continue
+            if fold(t) == "bien" and nxt is not None and fold(nxt) in _BIEN_BEFORE and out and \
+                    fold(out[-1]) in _BIEN_AFTER:
+                out.append("muy")          # «vas bien rápido», «está bien alto»: very (Latin America)
+                i += 1
+                continue
+            if fold(t) == "va" and nxt is not None and fold(nxt) in _VA_COMPLAINT:
+                out.append("vas")          # «va muy rápido», «va un poco lento»: it goes (a complaint) = vas
+                i += 1
+                continue
             if fold(t) == "na" and i and is_word(tokens[i - 1]) and nxt != "'" and _verb_like(tokens[i - 1]) \
                     and (nxt is None or fold(nxt) not in ("mas", "de", "que")):
                 i += 1                     # Paraguayan «poné na el martillo», «mové na un poco»: a softener
@@ -165,8 +187,10 @@ class Variants:
             cands.append(low[:-2] + "ado")
         if low.endswith("ío"):
             cands.append(low[:-2] + "ido")
-        if low[-1:] in "áéí" and len(low) > 2:
+        if low[-1:] in "áéí" and len(low) >= 2:          # «má» más, «verdá» verdad
             cands += [low + "d", low + "s"]
+        elif low[-1:] == "o" and len(low) >= 4:           # a final s dropped unwritten: «lejo» lejos (not
+            cands.append(low + "s")                       # -a / -e: «coloque» is usted, not «coloques»
         for c in cands:
             if c and self._es(c):
                 return self._es(c)
@@ -349,6 +373,9 @@ _NOUNS_ES = frozenset(fold(w) for w in "cubo bloque martillo destornillador llav
 _DEMONSTRATIVE_EN = frozenset("that this those these yonder dat dis".split())
 _DEMONSTRATIVE_ES = {"ese": "el", "este": "el", "aquel": "el", "esa": "la", "esta": "la", "aquella": "la",
                      "esos": "los", "estos": "los", "esas": "las", "estas": "las"}
+# what follows the copula «está» in a statement of where or how something is
+_LOCATIVE_ES = frozenset(fold(w) for w in """en sobre encima dentro debajo bajo junto cerca lejos al a arriba
+    abajo aquí aqui ahí ahi allí alli allá alla acá aca bien mal listo lista""".split())
 _BARE_BEFORE = frozenset("to on in at into onto from of near by with under over onto inside".split())
 
 
@@ -450,8 +477,9 @@ def _determiners(tokens: list[str], lang: str | None) -> list[str]:
             out.append(_DEMONSTRATIVE_ES[low])
             continue
         if lang != "en" and low in _DEMONSTRATIVE_ES and prev in _NOUNS_ES and len(out) >= 2 \
-                and fold(out[-2]) in ("el", "la", "los", "las"):
-            continue                                              # «el botón ese»
+                and fold(out[-2]) == _DEMONSTRATIVE_ES[low] and t.lower() != "está" and nxt not in _LOCATIVE_ES:
+            continue                                              # «el botón ese»; never the verb «está»
+            #                                                       («el martillo está / esta en el estante»)
         if lang != "es" and low in _NOUNS_EN and (not prev or prev in _BARE_BEFORE or lexicon.is_verb(prev)) \
                 and prev not in ("the", "a", "my", "your"):
             out += ["the", t]                                     # "bring cube to table"
@@ -567,3 +595,59 @@ def _some(tokens: list[str]) -> list[str]:
         k = words[-1]
         return tokens[:k] + ["a", "bit"] + tokens[k + 1:]
     return tokens
+
+
+# West African Pidgin and Indian English: "am" for "it" after a verb ("put am on the shelf", "press am
+# harder"; never after "I"), "small" for a little and "small small" for a tiny bit after a verb, "it"
+# or a direction ("lift it up small", "move am small small to the right"; never before a noun)
+_SMALL_AFTER = frozenset("it am up down left right closer nearer further farther higher lower faster slower "
+                         "harder softer back over me forward".split())
+_SMALL_BEFORE = frozenset({None, "to", "up", "down", "left", "right", "closer", "nearer", "further", "farther",
+                           "higher", "lower", "faster", "slower", "harder", "softer", "more", "back", "please"})
+
+
+def _pidgin(tokens: list[str]) -> list[str]:
+    out: list[str] = []
+    i = 0
+    while i < len(tokens):
+        t = tokens[i]
+        low = fold(t) if is_word(t) else t
+        prev = next((fold(w) for w in reversed(out) if is_word(w)), None)
+        if low == "am" and prev is not None and prev != "i" and lexicon.is_verb(prev):
+            out.append("it")
+            i += 1
+            continue
+        if low == "small" and prev is not None and (prev in _SMALL_AFTER or lexicon.is_verb(prev)):
+            twice = i + 1 < len(tokens) and fold(tokens[i + 1]) == "small"
+            j = i + 2 if twice else i + 1
+            nxt = next((fold(w) for w in tokens[j:j + 1] if is_word(w)), None)
+            if nxt in _SMALL_BEFORE:
+                out += ["a", "tiny", "bit"] if twice else ["a", "little"]
+                i = j
+                continue
+        out.append(t)
+        i += 1
+    return out
+
+
+# a learner's prepositions and adverbs (Romance, Slavic speakers' English): "of" before an amount after
+# a verb or a direction ("move it of 2 centimeters", "go down of 1.5 cm": by), "yet" for "still" before
+# more of it ("yet a little to the left", "yet more": ancora)
+_OF_AFTER = frozenset("it down up left right back forward forwards over closer further farther higher lower "
+                      "faster slower move go".split())
+_YET_BEFORE = frozenset({"more", "a", "a little", "little", "bit"})
+
+
+def _learner(tokens: list[str]) -> list[str]:
+    out: list[str] = []
+    for i, t in enumerate(tokens):
+        low = fold(t) if is_word(t) else t
+        nxt = next((fold(w) for w in tokens[i + 1:i + 2]), None)
+        prev = next((fold(w) for w in reversed(out) if is_word(w)), None)
+        if low == "of" and prev in _OF_AFTER and nxt is not None and (nxt[:1].isdigit() or nxt in _EN_NUMBERS):
+            out.append("by")
+        elif low == "yet" and nxt in _YET_BEFORE and (prev is None or not is_word(out[-1])):
+            out.append("still")
+        else:
+            out.append(t)
+    return out
