@@ -36,7 +36,7 @@ def _check_text(r: Any, lang: str) -> list[str]:
         lines.append("Todo en orden: el registro reproduce lo aprendido." if es
                      else "All sound: the log replays to what is learned.")
     else:
-        lines += [("PROBLEMA: " if es else "PROBLEM: ") + p for p in r.problems]
+        lines += [("PROBLEMA: " if es else "PROBLEM: ") + p for p in r.problems_in(lang)]
     return lines + [kept_apart_note(g, lang) for g in r.kept_apart]
 
 

@@ -10,6 +10,7 @@ members; front ends never call them directly.
 from __future__ import annotations
 
 import json
+import re
 import time
 import unicodedata
 from typing import Callable
@@ -18,6 +19,8 @@ from fbcli import planning
 from fbcli.domain import FAMILIES, FAMILY_ES, TASKS, bare_es
 from fbcli.errors import DialogueError
 from fbcli.language.intent import Meta
+from fbcli.language.normalise import normalise
+from fbcli.textfold import folded
 from fbcli.messages import (OBJECTS_ES, PLACES_ES, REGIONS_ES, TASKS_ES, and_list, count, event_word, label,
                             param_label, param_name, program_lines, say, shift_text, task_name,
                             task_phrase)
@@ -84,7 +87,10 @@ def stop(s, text: str, m: Meta, lang: str) -> Steps:
 
 def set_user(s, text: str, m: Meta, lang: str) -> Steps:
     name = (m.arg or "").strip()
-    why = name_refusal(text)          # the line as typed: the grammar reads "I am ../../x" as "x"
+    # the line as typed (the grammar reads "I am ../../x" as "x"), its whitespace as spaces: a tab
+    # between the carrier phrase and the name is whitespace; then the name as typed ("ana\tb")
+    line = "".join(" " if ch.isspace() else ch for ch in text)
+    why = name_refusal(line) or name_refusal(_typed_name(text, name))
     if why is not None:
         return s._turn(text, lang, say("bad_user_chars", lang, why=why[lang == "es"], typed=visible(text),
                                        name=visible(name)), ok=False, intent=m)
@@ -98,6 +104,18 @@ def set_user(s, text: str, m: Meta, lang: str) -> Steps:
     known = bool(s.db.parameters(name))
     msg = say("set_user" if known else "new_user", lang, user=name)
     return s._turn(text, lang, _let_go_note(held, "finished_prev", lang) + msg, intent=m, steps=tuple(steps))
+
+
+def _typed_name(text: str, name: str) -> str:
+    """The part of `text` the grammar read as `name` (its words, whatever whitespace between them),
+    as typed; `name` itself when it cannot be found there."""
+    words = name.split()
+    if not words:
+        return name
+    typed = folded(text)             # normalise() keeps folded(text)'s positions
+    pattern = re.compile(r"\s+".join(re.escape(w) for w in words), re.IGNORECASE)
+    found = list(pattern.finditer(normalise(typed)))
+    return typed[found[-1].start():found[-1].end()] if found else name
 
 
 def _let_go_note(held: str | None, key: str, lang: str) -> str:

@@ -26,10 +26,15 @@ class CheckReport:
     counts: dict[str, int]
     problems: list[str] = field(default_factory=list)
     kept_apart: list[list[str]] = field(default_factory=list)   # namesakes not merged (names.kept_apart)
+    problems_es: list[str] = field(default_factory=list)  # `problems` in Spanish where they have it
 
     @property
     def ok(self) -> bool:
         return not self.problems
+
+    def problems_in(self, lang: str) -> list[str]:
+        """`problems` in `lang` ("es": problems_es, where it holds them all)."""
+        return self.problems_es if lang == "es" and len(self.problems_es) == len(self.problems) else self.problems
 
     def to_json(self) -> dict[str, Any]:
         return dict(asdict(self), ok=self.ok)
@@ -79,14 +84,18 @@ def _domain_problems(conn: Any) -> list[str]:
     for (task, akey, param), n in sorted(rows.items(), key=repr):
         why = unknown(task, akey, param, library)
         if why is not None:
-            out.append(f"task {task}, {akey}, {param} ({n['learned']} learned, {n['events']} events) names "
-                       f"what fbcli does not know: {why[0]}")
+            out.append((f"task {task}, {akey}, {param} ({n['learned']} learned, {n['events']} events) names "
+                        f"what fbcli does not know: {why[0]}",
+                        f"tarea {task}, {akey}, {param} (aprendidos: {n['learned']}, eventos: {n['events']}) "
+                        f"nombra lo que fbcli no conoce: {why[1]}"))
     return out
 
 
 def check(conn: Any) -> CheckReport:
     """The report on an open backends.Connection (read-only is enough); TaskDB.check() calls it."""
     counts = {t: conn.execute(f"SELECT count(*) FROM {t}").fetchone()[0] for t in TABLES}
-    problems = conn.integrity() + _replay_problems(conn) + _reference_problems(conn) + _domain_problems(conn)
-    return CheckReport(conn.where, conn.dialect, conn.schema_version(), SCHEMA_VERSION, counts, problems,
-                       kept_apart(conn))
+    english = conn.integrity() + _replay_problems(conn) + _reference_problems(conn)
+    domain = _domain_problems(conn)
+    return CheckReport(conn.where, conn.dialect, conn.schema_version(), SCHEMA_VERSION, counts,
+                       english + [en for en, _ in domain], kept_apart(conn),
+                       english + [es for _, es in domain])

@@ -5,6 +5,8 @@ import unicodedata
 from dataclasses import dataclass
 from typing import Any, Callable
 
+from fbcli.textfold import folded
+
 SQL_FUNCTION = "fbcli_user_key"      # user_key() as an SQL function (migration 004 calls it)
 
 
@@ -25,9 +27,10 @@ def user_key(name: str) -> str:
 
 
 def entered_name(name: str) -> str:
-    """A user name as fbcli takes it in: NFKC, then NFC — full-width "ｔｅａｃｈ" is "teach", a
-    ligature "ﬁ" is "fi" (the grammar folds an utterance the same way: fbcli/language/normalise.py)."""
-    return unicodedata.normalize("NFC", unicodedata.normalize("NFKC", name))
+    """A user name as fbcli takes it in: the fold an utterance gets (fbcli.textfold.folded):
+    width and font forms folded, then NFC — full-width "ｔｅａｃｈ" is "teach", but "Mª" stays "Mª"
+    (one rule for names and utterances, not full NFKC)."""
+    return folded(name)
 
 
 def compatible_folded(name: str) -> str:

@@ -11,7 +11,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 BASE = ("fbcli.domain", "fbcli.errors", "fbcli.private", "fbcli.sanitise", "fbcli.inputs", "fbcli.lang",
-        "fbcli.numerals")
+        "fbcli.numerals", "fbcli.textfold")
 PURE = ("fbcli.language", "fbcli.params", "fbcli.program", "fbcli.robot", "taskdb")
 CORE = ("fbcli.dialogue", "fbcli.meta", "fbcli.planning", "fbcli.confirm", "fbcli.messages", "fbcli.turn",
         "fbcli.stepwise", "fbcli.migration_notes")

@@ -2,7 +2,8 @@
 from __future__ import annotations
 
 import re
-import unicodedata
+
+from fbcli.textfold import folded
 
 MAX_CHARS = 500
 
@@ -12,23 +13,6 @@ _APOSTROPHES = str.maketrans({c: "'" for c in "’‘ʼ′"})
 # "." and "," stay only as decimal separators (2.5 cm, 2,5 cm); "'" only inside a word (that's).
 _LONE_MARKS = re.compile(r"(?<!\d)[.,]|[.,](?!\d)|(?<!\w)'|'(?!\w)")
 _CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u200b-\u200f\u2028\u2029\ufeff]")
-
-
-# The compatibility forms NFKC folds here: full- and half-width forms ("ＯＫ", "２ｃｍ", "？") and
-# letters of a mathematical font ("𝐎𝐊"). Not the rest of NFKC: "nº" would read "no", "…" three dots.
-_FOLDED_FORMS = ("<wide>", "<narrow>", "<font>")
-
-
-def _fold_char(c: str) -> str:
-    return unicodedata.normalize("NFKC", c) if unicodedata.decomposition(c).startswith(_FOLDED_FORMS) else c
-
-
-def folded(text: str) -> str:
-    """`text` with its width and font forms NFKC-folded (above), then NFC-normalised: "ＯＫ" is
-    "OK", accents composed. Each folded character stays one character."""
-    if text.isascii():
-        return text
-    return unicodedata.normalize("NFC", "".join(_fold_char(c) for c in text))
 
 
 def apostrophes(text: str) -> str:
