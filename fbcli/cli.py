@@ -59,12 +59,13 @@ NAMES = {"user": ("the user name", "el nombre de usuario"), "new_name": ("the ne
 
 
 def name_arg(what: str, lang: str = "en", text_only: bool = False, positional: bool = False,
-             new_user: bool = False):
+             new_user: bool = False, refuse: bool = True):
     """A --user / --db value (`what`: a key of NAMES): refused when empty or blank (it would
     silently mean the default); `text_only` (a user name): also when it is not valid UTF-8 (a path
     may be any bytes); `positional`: an argument, not an option (no default to fall back to);
     `new_user` (a name a user may be given): NFKC-folded ("ｔｅａｃｈ" is "teach") and refused when
-    it holds a path separator or a control character (taskdb.names.name_refusal)."""
+    it holds a path separator or a control character (taskdb.names.name_refusal) unless not `refuse`
+    (--user: a name the database already holds is its user's; fbcli/frontend.py's user_refused)."""
     en, es = NAMES[what]
 
     def check(text: str) -> str:
@@ -81,7 +82,7 @@ def name_arg(what: str, lang: str = "en", text_only: bool = False, positional: b
         if new_user:
             from taskdb.names import entered_name, name_refusal   # lazy: the taskdb package, only when a name is given
             text = entered_name(text)
-            why = name_refusal(text)
+            why = name_refusal(text) if refuse else None
             if why is not None:
                 raise _bad(lang, f"{why[0]}: '{visible(text)}'", f"{why[1]}: «{visible(text)}»")
         return text
@@ -126,7 +127,7 @@ def _session_options(p: Parser, *, on_a_subcommand: bool = False, leave_out: tup
                 return
             kw["default"] = argparse.SUPPRESS
         p.add_argument(*names, **kw)
-    add("--user", default=None, type=name_arg("user", lang, text_only=True, new_user=True), metavar=t("USER", "USUARIO"),
+    add("--user", default=None, type=name_arg("user", lang, text_only=True, new_user=True, refuse=False), metavar=t("USER", "USUARIO"),
                    help=t("who is teaching (default: $FBCLI_USER, else the OS user)",
                           "quién enseña (por defecto: $FBCLI_USER, si no el usuario del sistema)"))
     add("--db", default=None, type=name_arg("db", lang), help=t(*DB_HELP))

@@ -7,7 +7,7 @@ import sys
 import threading
 
 from fbcli import config as config_mod
-from fbcli.errors import FbcliError
+from fbcli.errors import FbcliError, TaskDBError
 from fbcli.lang import operator_lang
 from fbcli.migration_notes import StartNotes, say_migration_notes
 from fbcli.modes import json as json_mode
@@ -30,6 +30,7 @@ def resolve_options(args) -> dict:
         os_user = "operator"
     return {
         "user": entered_name(args.user or os.environ.get("FBCLI_USER") or cfg.user or os_user),
+        "user_from_option": bool(args.user),
         "db": args.db or (None if os.environ.get("FBCLI_DB") else cfg.db),
         "family": args.model or cfg.model,
         "rules": args.rules or cfg.rules or "adaptive",
@@ -71,6 +72,9 @@ def make_session(opts: dict, warm: bool = False, at_prompt=None, on_open=None):
 
 def _session_on(db, opts: dict, warm: bool, at_prompt):
     """make_session's Session on the open database `db`."""
+    refused = user_refused(opts, db)
+    if refused is not None:
+        raise TaskDBError(refused.removeprefix("fbcli: "))
     # lazy: built in the REPL's background thread (repl.Deferred), the prompt already up
     import numpy as np
 
@@ -116,16 +120,36 @@ def output_style(opts: dict):
                           verbose=opts.get("verbose", False))
 
 
-def user_refused(opts: dict) -> str | None:
-    """The message when the user name (from $FBCLI_USER, the config or the OS; --user is checked by
-    its option) cannot be a user name: a path separator or a control character (names.name_refusal)."""
+def user_refused(opts: dict, db=None) -> str | None:
+    """The message when the user name (--user, $FBCLI_USER, the config or the OS) cannot be a NEW
+    user name (a path separator or a control character: names.name_refusal) and the database does
+    not already hold it (`db`: the open TaskDB; None before it is open: then only a database file
+    that does not exist yet is known not to hold it). A name an older fbcli let in is kept, so its
+    user keeps what it taught; the refusal says how such a user is renamed."""
     why = name_refusal(opts["user"])
     if why is None:
         return None
+    if db is not None and db.user_name(opts["user"]) is not None:
+        return None
+    if db is None and _may_hold_users(opts["db"]):
+        return None                      # said, if need be, once it is open (_session_on)
     lang = opts["lang"] if opts["lang"] in ("en", "es") else operator_lang(None)
     en, es = why
-    return (f"fbcli: {es}: «{visible(opts['user'])}» (de $FBCLI_USER, la configuración o el sistema)" if lang == "es"
-            else f"fbcli: {en}: '{visible(opts['user'])}' (from $FBCLI_USER, the config or the OS)")
+    name = visible(opts["user"])
+    if lang == "es":
+        where = "" if opts.get("user_from_option") else " (de $FBCLI_USER, la configuración o el sistema)"
+        return (f"fbcli: {es}: «{name}»{where}. Ningún usuario de la base de datos se llama así; un usuario "
+                f"que ya lo tenga se renombra con: fbcli db rename-user NOMBRE NUEVO_NOMBRE")
+    where = "" if opts.get("user_from_option") else " (from $FBCLI_USER, the config or the OS)"
+    return (f"fbcli: {en}: '{name}'{where}. No user of the database has that name; a user who already "
+            f"has one is renamed with: fbcli db rename-user NAME NEW_NAME")
+
+
+def _may_hold_users(target: str | None) -> bool:
+    """Whether the task database `target` (None: the default) may exist already: a URL, or a file there."""
+    from taskdb import default_db_path   # lazy: the taskdb package, only for a name that needs it
+    target = target or str(default_db_path())
+    return "://" in target or os.path.exists(target)
 
 
 def run(args) -> int:

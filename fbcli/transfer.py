@@ -15,6 +15,7 @@ from fbcli.migration_notes import say_migration_notes
 from fbcli.sanitise import NotFiniteError, json_text, visible
 from taskdb import TaskDB
 from taskdb.backends import is_server_url
+from taskdb.db import new_name_refused
 from taskdb.exchange import load_export
 
 
@@ -130,6 +131,9 @@ def import_file(db_path: str, path: str, lang: str = "en"):
     """Validate the export at `path` and import it into `db_path`; the ImportResult (migration
     notes on stderr in `lang`, as for export)."""
     doc = load_export(_read(path), visible(path))       # validated before the database is even opened
+    refused = new_name_refused(doc.user)
+    if refused is not None and not is_server_url(db_path) and not os.path.exists(db_path):
+        raise refused                                   # no database to hold that user: none is created
     with TaskDB.open(db_path) as db:
         say_migration_notes(db, lang, sys.stderr)
         return db.import_data(doc)

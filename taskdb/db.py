@@ -20,7 +20,7 @@ from taskdb.check import check as check_database
 from taskdb.exchange import ExportDoc, ImportResult, export_document, validate_export
 from taskdb.library import Library, load_library
 from taskdb.models import dump_model, load_model
-from taskdb.names import compatible_folded, find_user, kept_apart, user_key
+from taskdb.names import compatible_folded, find_user, kept_apart, name_refusal, user_key
 from taskdb.schema import ACCENT_FREE_KEYS
 
 BUSY_TIMEOUT_S = 10.0
@@ -105,6 +105,22 @@ def _check(step, *args, **kw):
 
 def _text(where: str, value: Any, limit: int = v.MAX_NAME, optional: bool = False) -> str | None:
     return _check(v.text, where, value, limit, optional, where_es=_LABELS_ES.get(where, where))
+
+
+def new_name_refused(name: str) -> TaskDBError | None:
+    """The error an import of a file whose user is `name` meets when `name` cannot be a new user's
+    (names.name_refusal) and the database does not hold it; None when it can be."""
+    why = name_refusal(name)
+    if why is None:
+        return None
+    shown = visible(name)
+    return TaskDBError(
+        f"The file's user '{shown}' is not one of this database's, and {why[0]}; nothing was imported. "
+        f"Rename that user where it was exported (fbcli db rename-user NAME NEW_NAME), export again and "
+        f"import that file.",
+        f"El usuario del archivo, «{shown}», no es de esta base de datos y {why[1]}; no se ha importado nada. "
+        f"Renombra a ese usuario donde se exportó (fbcli db rename-user NOMBRE NUEVO_NOMBRE), expórtalo de "
+        f"nuevo e importa ese archivo.")
 
 
 class TaskDB:
@@ -275,6 +291,13 @@ class TaskDB:
                     row = self._find_user(name)
         self._users[name] = row[0]
         return row[0]
+
+    def _refuse_new_name(self, name: str) -> None:
+        """new_name_refused(name) raised when no user has `name` yet: an import does not create such a
+        user (one an older fbcli let in keeps it)."""
+        refused = new_name_refused(name)
+        if refused is not None and self._find_user(name) is None:
+            raise refused
 
     def _find_user(self, name: str) -> tuple[int, str] | None:
         return find_user(self._conn, name)
@@ -673,6 +696,7 @@ class TaskDB:
         """
         doc = d if isinstance(d, ExportDoc) else validate_export(d)
         with self.transaction():
+            self._refuse_new_name(doc.user)
             uid = self._uid(doc.user, create=True)
             before = self._learned_models(uid)
             added, skipped, touched = self._import_events(uid, doc)

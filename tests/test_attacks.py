@@ -84,6 +84,11 @@ def test_1_a_user_name_with_escapes_is_shown_by_export_and_import(run_fbcli, tmp
     evil = "\x1b]0;pwned\x07ana"
     f = tmp_path / "x.json"
     f.write_text(json.dumps(_doc(user=evil)), encoding="utf-8")
+    r = run_fbcli("import", str(f))                 # a new user of that name: refused, shown (session 9 review)
+    assert r.returncode == 2 and _no_controls(r.stdout + r.stderr) and "^[]0;pwned^Gana" in r.stderr
+    from taskdb import TaskDB
+    with TaskDB.open(str(tmp_path / "taskdb.sqlite3")) as db:   # one an older fbcli let in: imported into
+        db.user(evil)
     r = run_fbcli("import", str(f))
     assert r.returncode == 0 and _no_controls(r.stdout + r.stderr) and "^[]0;pwned^Gana" in r.stdout
     r = run_fbcli("export", "--user", evil, "-o", str(tmp_path / "out.json"))

@@ -48,3 +48,35 @@ def test_db_check_says_unknown_names_in_spanish(run_fbcli, tmp_path):
     r = run_fbcli("db", "check", "--json")
     doc = json.loads(r.stdout)
     assert len(doc["problems_es"]) == len(doc["problems"]) == 1
+
+
+def test_an_old_user_with_a_slash_keeps_its_data_and_a_new_one_is_told_how_to_rename(run_fbcli, tmp_path):
+    """--user 'ana/b', taught before session 9, is accepted; a new 'bob/c' is refused with
+    `fbcli db rename-user`, and so is an import whose user is new and has such a name (nothing written)."""
+    db_path = tmp_path / "taskdb.sqlite3"
+    with TaskDB.open(str(db_path)) as db:           # what an older fbcli let in
+        db.record("ana/b", "store", args_key("screwdriver", "shelf", "left"), "place.x", "position", None, None,
+                  0.1, 0.2, None, fz(0.2))
+    r = run_fbcli("--user", "ana/b", "--json", "-c", "help")
+    assert r.returncode == 0 and "cannot contain" not in r.stderr, r.stderr
+    for args, env in [(("--user", "bob/c"), {}), ((), {"FBCLI_USER": "bob/c"})]:
+        r = run_fbcli(*args, "-c", "help", env=env)
+        assert r.returncode == 2 and "cannot contain '/'" in r.stderr and "fbcli db rename-user" in r.stderr, r.stderr
+    r = run_fbcli("--lang", "es", "--user", "bob/c", "-c", "ayuda")
+    assert r.returncode == 2 and "fbcli db rename-user NOMBRE NUEVO_NOMBRE" in r.stderr, r.stderr
+    r = run_fbcli("export", "--user", "ana/b", "-o", str(tmp_path / "a.json"))
+    assert r.returncode == 0, r.stderr
+    doc = json.loads((tmp_path / "a.json").read_text(encoding="utf-8"))
+    doc["user"] = "x/y\u202e"
+    (tmp_path / "bad.json").write_text(json.dumps(doc), encoding="utf-8")
+    with TaskDB.open(str(db_path)) as db:
+        before = (db.users(), len(db.history("ana/b")))
+    r = run_fbcli("import", str(tmp_path / "bad.json"))
+    assert r.returncode == 2 and "nothing was imported" in r.stderr and "fbcli db rename-user" in r.stderr, r.stderr
+    assert "Imported" not in r.stdout
+    with TaskDB.open(str(db_path)) as db:
+        assert (db.users(), len(db.history("ana/b"))) == before
+    r = run_fbcli("import", str(tmp_path / "bad.json"), "--db", str(tmp_path / "new.sqlite3"))
+    assert r.returncode == 2 and not (tmp_path / "new.sqlite3").exists()
+    r = run_fbcli("import", str(tmp_path / "a.json"))          # a user the database holds: imported
+    assert r.returncode == 0 and "Imported for ana/b" in r.stdout, r.stdout + r.stderr
