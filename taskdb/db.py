@@ -20,6 +20,7 @@ from taskdb.check import check as check_database
 from taskdb.exchange import ExportDoc, ImportResult, export_document, validate_export
 from taskdb.library import Library, load_library
 from taskdb.models import dump_model, load_model
+from taskdb.known import args_key  # noqa: F401 - taskdb.args_key, the one canonical form
 from taskdb.names import compatible_folded, find_user, kept_apart, name_refusal, user_key
 from taskdb.schema import ACCENT_FREE_KEYS
 
@@ -45,11 +46,6 @@ _STORED = "FROM learned WHERE user_id = ? AND task = ? AND args_key = ? AND para
 _EVENT_COLS = ("e.id, e.time, u.name, e.task, e.args_key, e.param, e.kind, e.utterance, e.intent, "
                "e.value_before, e.value_after, e.model_before, e.model_after, e.undoes, e.batch, e.uid, "
                "e.session_id, e.had_before")
-
-
-def args_key(object: str | None = None, place: str | None = None, region: str | None = None) -> str:
-    """The key of a task's arguments (docs/interfaces.md): sorted JSON of object, place, region."""
-    return json.dumps({"object": object, "place": place, "region": region}, sort_keys=True)
 
 
 @dataclass(frozen=True)

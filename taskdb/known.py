@@ -13,8 +13,14 @@ ARGUMENTS = {"object": OBJECTS, "place": SCENE_PLACES, "region": REGIONS}   # wh
 ARGUMENTS_ES = {"object": "el objeto", "place": "el lugar", "region": "la zona"}
 
 
-def unknown(task: str, args_key: str, param: str, library: Any) -> tuple[str, str] | None:
-    """Why (English, Spanish) the key (task, args_key, param) names something fbcli does not know
+def args_key(object: str | None = None, place: str | None = None, region: str | None = None) -> str:
+    """The key of a task's arguments (docs/interfaces.md): sorted JSON of object, place, region --
+    all three, null where unset, as the session builds it (fbcli/planning.py) and looks it up."""
+    return json.dumps({"object": object, "place": place, "region": region}, sort_keys=True)
+
+
+def unknown(task: str, key: str, param: str, library: Any) -> tuple[str, str] | None:
+    """Why (English, Spanish) the key (task, key: an args_key, param) names something fbcli does not know
     — the first such name: the task, its parameter, then each argument; None when all are known.
     `library`: taskdb.library.Library."""
     if task not in library.tasks:
@@ -27,7 +33,7 @@ def unknown(task: str, args_key: str, param: str, library: Any) -> tuple[str, st
         return (f"task {task} has no parameter {_q(param)} (its parameters are {known})",
                 f"la tarea {task} no tiene el parámetro «{visible(param)}» (sus parámetros son {known})")
     try:
-        args = json.loads(args_key)
+        args = json.loads(key)
     except ValueError:
         args = None
     if not isinstance(args, dict):
@@ -40,6 +46,12 @@ def unknown(task: str, args_key: str, param: str, library: Any) -> tuple[str, st
             known = ", ".join(ARGUMENTS[name])
             return (f"there is no {name} {_q(value)} (the {name}s are {known})",
                     f"no existe {ARGUMENTS_ES[name]} «{visible(str(value))}» (son {known})")
+    canonical = args_key(**args)
+    if key != canonical:        # a session never reads another spelling of the same arguments
+        return (f"its arguments are not written as fbcli writes them: {_q(key)}, not {canonical} "
+                f"(all of object, place and region, sorted, null where unset)",
+                f"sus argumentos no están escritos como los escribe fbcli: «{visible(key)}», no {canonical} "
+                f"(object, place y region, en orden, null si no hay)")
     return None
 
 

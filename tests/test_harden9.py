@@ -80,3 +80,31 @@ def test_an_old_user_with_a_slash_keeps_its_data_and_a_new_one_is_told_how_to_re
     assert r.returncode == 2 and not (tmp_path / "new.sqlite3").exists()
     r = run_fbcli("import", str(tmp_path / "a.json"))          # a user the database holds: imported
     assert r.returncode == 0 and "Imported for ana/b" in r.stdout, r.stdout + r.stderr
+
+
+def test_an_args_key_not_in_the_sessions_form_is_refused_by_import_and_reported_by_check(run_fbcli, tmp_path):
+    """An args_key without '"region": null' imported ("14 parameters changed") but no session read it
+    (place.x "source": "default"); import refuses it, db check reports one already stored."""
+    r = run_fbcli("--user", "ana", "-c", "give me the pliers", "-c", "a little more to the left", "-c", "OK")
+    assert r.returncode == 0, r.stderr
+    r = run_fbcli("export", "--user", "ana", "-o", str(tmp_path / "a.json"))
+    assert r.returncode == 0, r.stderr
+    doc = json.loads((tmp_path / "a.json").read_text(encoding="utf-8"))
+    short = json.dumps({k: v for k, v in json.loads(doc["parameters"][0]["args_key"]).items() if v is not None})
+    assert short != doc["parameters"][0]["args_key"]
+    doc["user"] = "bob"
+    doc["parameters"][0]["args_key"] = short
+    (tmp_path / "bad.json").write_text(json.dumps(doc), encoding="utf-8")
+    r = run_fbcli("import", str(tmp_path / "bad.json"))
+    assert r.returncode == 2 and "parameters[0]: its arguments are not written as fbcli writes them" in r.stderr, \
+        r.stdout + r.stderr
+    r = run_fbcli("import", str(tmp_path / "bad.json"), "--lang", "es")
+    assert r.returncode == 2 and "no están escritos como los escribe fbcli" in r.stderr, r.stderr
+    with TaskDB.open(str(tmp_path / "taskdb.sqlite3")) as db:
+        assert "bob" not in db.users()
+        assert run_fbcli("db", "check").returncode == 0
+        db.record("ana", "give", short, "place.x", "position", None, None, 0.1, 0.2, None, fz(0.2))
+    r = run_fbcli("db", "check")
+    assert r.returncode == 1 and "its arguments are not written as fbcli writes them" in r.stdout, r.stdout
+    r = run_fbcli("--user", "ana", "--json", "-c", "give me the pliers")     # the right form is what it reads
+    assert json.loads(r.stdout.splitlines()[0])["parameters"]["place.x"]["source"] == "learned", r.stdout
