@@ -46,8 +46,6 @@ HELD_OOD_MISSES = {
     "stack the hammer on the crate": "w7: 'stack' / 'crate' read through as a store on a place",
     "tráeme un cafecito, porfa": "w9: «tráeme» read as a give with the unknown object left out",
     # session 9's held-out writers, scored once at a8dd181 (the first two mapped at the start, 49f1e3c, too)
-    "Chale, how far?": "w22: a greeting asked about as «che far» (much more, elliptical)",
-    "What is the time right now?": "w22: a question asked about as 'right now' (a move to the right)",
     "Throw the cube in the bin": "w25 means a rubbish bin; paraphrases.tsv and utterances.tsv read 'bin' as the box",
 }
 _AXES = {"x": "position", "y": "position", "z": "position", "speed": "accuracy", "force": "accuracy"}

@@ -212,3 +212,70 @@ def test_in_grammar_text_never_runs_the_copula_checks(monkeypatch):
         monkeypatch.setattr(parser_module, name, lambda text: pytest.fail(f"{name} on in-grammar text"))
     assert p.parse("a little more to the left").direction == -1
     assert p.parse("¿puedes poner el cubo en la caja?").task == "store"
+
+
+# ---------------------------------------------------------------- wh-questions
+# A question opening with a wh-word (after an optional interjection or name) asks for something no
+# robot does: never acted on, never asked about ("What is the time right now?" was asked as 'right now',
+# "Chale, how far?" as «che far»). "how about …" / "what about …" / «¿qué tal …?» suggest and stay.
+@pytest.mark.parametrize("text", [
+    "What is the time right now?", "what time is it?", "Chale, how far?", "Robbie, where is the hammer?",
+    "how are you today?", "who made you?", "which one is the cube?", "when do we start?",
+    "mate, what's the weather like right now?", "how high is the shelf?",
+    "¿Qué hora es ahora?", "¿dónde está el martillo?", "oye, ¿cómo estás?", "¿cuándo empezamos?",
+    "¿quién te hizo?", "¿cuál es el cubo?", "Robbie, ¿cuánto falta?",
+])
+def test_a_wh_question_is_neither_done_nor_asked(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None
+
+
+@pytest.mark.parametrize("text", [
+    "how about a bit more to the left?", "what about a little further left?", "¿qué tal un poco más a la izquierda?",
+    "why not a bit more to the left?",
+])
+def test_a_suggesting_wh_opening_is_no_question(parser, text):
+    from fbcli.language.safety import wh_question
+    assert not wh_question(text)
+
+
+# ---------------------------------------------------------------- an unknown verb of a request frame
+# "can you VERB …" / «¿puedes VERB …?» with a verb fbcli does not know is never respelt into an
+# approval or a stop ("can you cook jollof" was asked as 'can you cool'); a known verb still reads.
+@pytest.mark.parametrize("text", [
+    "Robbie, Please can you cook jollof for me", "could you cook the rice", "would you cook dinner",
+    "can you cook jollof", "please cook me some rice", "¿puedes cocinar arroz?", "¿podrías cocinar algo?",
+])
+def test_an_unknown_request_verb_is_no_approval(parser, text):
+    try:
+        intent = parser.parse(text)
+    except ParseError as e:
+        intent = e.candidate.intent if e.candidate is not None else None
+    assert intent is None or not (intent.kind == "approval" or getattr(intent, "action", None) == "stop")
+
+
+@pytest.mark.parametrize("text,kind", [("can you stop", "meta"), ("cool", "approval"), ("could you move a bit left", "correction")])
+def test_a_known_request_verb_still_reads(parser, text, kind):
+    assert parser.parse(text).kind == kind
+
+
+# ---------------------------------------------------------------- a temporal "right now" / "right away"
+# "right now" / "right away" after no word of a move is a time, never the direction right (nor "away"):
+# neither acted on as a move nor asked about as one; "to the right now" keeps its direction.
+@pytest.mark.parametrize("text", [
+    "right now", "right away", "do it right now please", "the time right now", "What is the time right now?",
+    "I need it right away", "is the camera recording right now?",
+])
+def test_a_temporal_right_is_no_direction(parser, text):
+    try:
+        intent = parser.parse(text)
+    except ParseError as e:
+        intent = e.candidate.intent if e.candidate is not None else None
+    assert intent is None or not (getattr(intent, "axis", None) == "x" or getattr(intent, "axis", None) == "y")
+
+
+@pytest.mark.parametrize("text,direction", [("bit more to the right now, love", 1), ("it's a little too far to the right now", -1),
+                                            ("a bit left right now", -1)])
+def test_a_right_of_a_move_keeps_its_direction(parser, text, direction):
+    assert parser.parse(text).direction == direction

@@ -269,7 +269,6 @@ WRAPPED_HELD_MISSES: dict[str, str] = {
     # "is it safe to stand here? sorry, sorry, a bit more" (w16's question): mended in session 8, the
     # question refused whole (fbcli/language/safety.py)
     # session 9's held-out writers, scored once at a8dd181: asked about, never acted on
-    "Robbie, Please can you cook jollof for me": "w22: 'can you cook' asked about as 'can you cool' (an approval)",
 }
 
 

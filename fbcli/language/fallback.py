@@ -232,7 +232,31 @@ class Fallback:
         chosen = self._chosen(text, raw, n, whole)
         if chosen is not None and whole:
             chosen = self._with_typed_hedge(text, chosen)
+        if chosen is not None and self.unknown_verb_approved(text, chosen):
+            return None
         return None if chosen is None or lower_case_name(chosen.intent) else chosen
+
+    def unknown_verb_approved(self, text: str, chosen: Candidate) -> bool:
+        """Whether `chosen` approves or stops where `text` asks for an unknown verb in a request frame
+        ("can you cook jollof" is never 'can you cool', «¿puedes cocinar …?» never a stop): the verb
+        only spelt near a word of the grammar, not one of it."""
+        kind = chosen.intent.kind
+        if kind != "approval" and not (kind == "meta" and getattr(chosen.intent, "action", None) == "stop"):
+            return False
+        words = [w.lower() for w in _WORD.findall(text)]
+        for i, w in enumerate(words[:-1]):
+            if i and words[i - 1] in _NOT_ASKED:          # «que se puede caer»: it may fall, no request
+                continue
+            if w in _REQUEST_FRAME or (w in _ASKING and words[i + 1] in _YOU):
+                verb = words[i + 2] if w in _ASKING and i + 2 < len(words) else words[i + 1]
+                if verb in _YOU or verb in _REQUEST_FRAME:
+                    continue
+                shown = [w.lower() for w in _WORD.findall(chosen.text)]
+                typo = any(verb.startswith(c) and len(verb) - len(c) <= 1 for c in shown)   # "stopp"
+                if not (typo or verb in self._vocab.by_spelling or verb in SYNONYMS or verb in CHAT_SYNONYMS
+                        or verb in FILLERS or slots.knows(verb)):
+                    return True
+        return False
 
     def _reversed_with_hedge(self, text: str):
         """"The other way" and a hedge said apart ("a bit the other way", «para el otro lado, un poco»,
@@ -942,6 +966,13 @@ def release_asked(text: str, is_object) -> str | None:
             return "en" if lead[0] in _RELEASE_EN else "es"
     return None
 
+
+# a request frame before its verb: "can you / could you / would you / will you VERB", "please VERB",
+# «¿puedes / podrías / puede / podés VERB?»
+_ASKING = frozenset("can could would will".split())
+_YOU = frozenset("you u ya".split())
+_NOT_ASKED = frozenset("se que lo la le no it that this which".split())
+_REQUEST_FRAME = frozenset("please pls plz puedes podrias podrías puede podria podría podes podés pueden".split())
 
 _RELEASE_EN = frozenset("let release open ungrip unclamp unclench drop".split())
 

@@ -17,7 +17,8 @@ from fbcli.language.intent import Intent, lower_case_name
 from fbcli.language.lexicon import PROHIBITIONS, RESPELLINGS, common_lang, is_verb, negates
 from fbcli.language.lexer import UnexpectedInput
 from fbcli.language.normalise import MAX_CHARS, collapse, folded, normalise
-from fbcli.language.safety import copula_question, copula_statement, moved_place, state_not_name
+from fbcli.language.safety import (copula_question, copula_statement, moved_place, state_not_name,
+                                   without_temporal_right)
 from fbcli.language.tokens import fold, is_word, join, match_before, phrase_index, tokenise
 from fbcli.language.vocab import FILLERS, PLACEHOLDER_WORDS, PLACEHOLDERS, Vocabulary, decide_lang, lang_of
 
@@ -292,6 +293,7 @@ class Parser:
                              "Esa línea contiene un carácter NUL (^@); no se ha hecho nada.",
                              lang=self._refusal_lang(text.replace("\x00", " ")))
         numbers.checked(text, self._vocab.guess_lang)       # "-2 cm to the left", "NaN cm": refused
+        text = without_temporal_right(text)                 # "do it right now": a time, not the right
         typed = text
         if "?" in text:
             text = without_tag_question(text)
@@ -350,6 +352,8 @@ class Parser:
             if found is None and not readings:
                 found = self.nearest(norm, err.suggestion, clauses=text)
             err.candidate = self._fallback().well_spelt(found or self._spelled(norm, err.suggestion))
+            if err.candidate is not None and self._fallback().unknown_verb_approved(text, err.candidate):
+                err.candidate = None       # "can you cook rice" is never asked as 'cool nice'
             if err.candidate is not None:
                 err.lang = err.candidate.intent.lang      # asked in the language of what is proposed
             if err.candidate is not None and _thanked_amount(norm, err.candidate):

@@ -92,13 +92,59 @@ def reason_question(text: str) -> bool:
     return False
 
 
+# a wh-question ("what is the time?", "Chale, how far?", «¿dónde está el martillo?»), after an optional
+# interjection or name (one clause of one or two words): asks, never requests; "how about …", "what
+# about …", "what if …", «¿qué tal …?», «¿y si …?» suggest a move and are left to the grammar and fallback
+_SUGGESTS = frozenset("about 'bout bout if tal".split())
+_ADDRESS_WORDS = 2
+# a question about fbcli itself is a request for help or a report ("what can I say?", "how to use?",
+# «¿qué sabes hacer?», «¿qué has aprendido?»): left to the grammar and the fallback
+_ABOUT_FBCLI = frozenset(("help say use controls commands learned learnt taught ayuda ayudame ayudeme decir "
+                          "digo usar uso funciona hacer aprendido").split())
+
+
+def wh_question(text: str) -> bool:
+    """Whether a question segment of `text` opens with a wh-word (what / where / when / who / which /
+    how, «qué / dónde / cuándo / quién / cuál / cómo / cuánto»), after an optional interjection or
+    name ("Chale, how far?", "Robbie, what time is it?"), not as a suggestion ("how about …")."""
+    if _ABOUT_FBCLI & set(_words(text)):
+        return False
+    for segment in _questions(text):
+        clauses = [c for c in (_words(c) for c in _CLAUSE.split(segment)) if c]
+        if len(clauses) > 1 and len(clauses[0]) <= _ADDRESS_WORDS and clauses[0][0] not in _WH:
+            clauses = clauses[1:]
+        words = clauses[0] if clauses else []
+        if words and words[0] in _WH - {"why"} and not (len(words) > 1 and words[1] in _SUGGESTS):
+            return True
+    return False
+
+
+# "right now" / "right away" after no word of a move ("What is the time right now?", "do it right away"):
+# a time, never the direction right; "to the right now", "more right now", "move right now" keep it
+_TEMPORAL_RIGHT = re.compile(r"\b(right)(\s+)(now|away)\b", re.IGNORECASE)
+_MOVE_BEFORE_RIGHT = frozenset(("the to more further farther bit little tad touch slightly go move turn shift "
+                                "slide towards toward far your my").split())
+
+
+def without_temporal_right(text: str) -> str:
+    """`text` with each temporal "right now" / "right away" read as "now" (of the same length: the
+    words' positions stay), unless a word of a move comes before "right"."""
+    def now(m: re.Match) -> str:
+        before = _words(text[:m.start()])
+        if before and before[-1] in _MOVE_BEFORE_RIGHT:
+            return m.group(0)
+        return " " * len(m.group(1) + m.group(2)) + "now" + " " * (len(m.group(3)) - 3)
+    return _TEMPORAL_RIGHT.sub(now, text)
+
+
 def copula_question(text: str) -> bool:
     """Whether `text` asks a yes/no question about where or how something is, with a copula and no
     modal or request word: "is the cube in the box?", "the pliers are on the table?", «¿está el cubo
     en la caja?», «¿el martillo está en el estante?» (not "can you put …?", «¿puedes poner …?»);
     in English also unmarked ("mate, is the hammer on the shelf"), as a «¿» alone marks Spanish;
-    and a question for a reason ("why are you so slow?", reason_question)."""
-    if reason_question(text):
+    and a question for a reason ("why are you so slow?", reason_question) or a wh-question
+    ("what is the time right now?", wh_question)."""
+    if reason_question(text) or wh_question(text):
         return True
     for segment in _questions(text):
         words = _words(segment)
