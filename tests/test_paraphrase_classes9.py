@@ -279,3 +279,13 @@ def test_a_temporal_right_is_no_direction(parser, text):
                                             ("a bit left right now", -1)])
 def test_a_right_of_a_move_keeps_its_direction(parser, text, direction):
     assert parser.parse(text).direction == direction
+
+
+# ---------------------------------------------------------------- a cut word in a mixed proposal
+# An unknown word is never respelt into a word cut from it («che» from "chale") in a proposal that
+# mixes that word's language with another's ("Chale, how far" was asked as «che far»).
+@pytest.mark.parametrize("text", ["Chale, how far", "chale far", "chale, more left", "chale, so far so good"])
+def test_a_cut_word_never_makes_a_mixed_proposal(parser, text):
+    with pytest.raises(ParseError) as e:
+        parser.parse(text)
+    assert e.value.candidate is None or "che" not in e.value.candidate.text.split()

@@ -268,7 +268,10 @@ def test_out_of_domain_with_vocatives_frames_or_repairs_is_never_mapped(parser):
 WRAPPED_HELD_MISSES: dict[str, str] = {
     # "is it safe to stand here? sorry, sorry, a bit more" (w16's question): mended in session 8, the
     # question refused whole (fbcli/language/safety.py)
-    # session 9's held-out writers, scored once at a8dd181: asked about, never acted on
+    # session 9's held-out writers, scored once at a8dd181: asked about, never acted on ("Chale, how
+    # far?" itself is a wh-question; unmarked, after a second word of address, "how far" is asked as 'far')
+    "Chale, how far, Kwame": "w22: an unmarked 'how far' after a greeting asked about as 'far'",
+    "Robbie, Chale, how far": "w22: an unmarked 'how far' after a greeting asked about as 'far'",
 }
 
 

@@ -236,6 +236,27 @@ class Fallback:
             return None
         return None if chosen is None or lower_case_name(chosen.intent) else chosen
 
+    def cut_and_mixed(self, text: str, chosen: Candidate) -> bool:
+        """Whether `chosen` respells an unknown word of `text` into a word cut from it ("chale" into
+        «che») and mixes that word's language with another's ("Chale, how far" is never «che far»)."""
+        typed = {w.lower() for w in _WORD.findall(text)}
+        shown = [w.lower() for w in _WORD.findall(chosen.text)]
+        langs = {self._vocab.guess_lang(w, default=None) for w in shown} - {None}
+        if len(langs) < 2:
+            return False
+        for c in shown:
+            if c in typed:
+                continue
+            for t in typed:
+                if len(t) - len(c) >= 2 and t[0] == c[0] and not self.known_exactly(t) and _within(c, t):
+                    return True
+        return False
+
+    def known_exactly(self, word: str) -> bool:
+        """Whether `word` is a word of the grammar, the lexicon or slots.py as typed (no respelling)."""
+        return (word in self._vocab.by_spelling or word in SYNONYMS or word in CHAT_SYNONYMS
+                or word in FILLERS or slots.knows(word))
+
     def unknown_verb_approved(self, text: str, chosen: Candidate) -> bool:
         """Whether `chosen` approves or stops where `text` asks for an unknown verb in a request frame
         ("can you cook jollof" is never 'can you cool', «¿puedes cocinar …?» never a stop): the verb
@@ -971,6 +992,12 @@ def release_asked(text: str, is_object) -> str | None:
 # «¿puedes / podrías / puede / podés VERB?»
 _ASKING = frozenset("can could would will".split())
 _YOU = frozenset("you u ya".split())
+def _within(short: str, long: str) -> bool:
+    """Whether the letters of `short` appear in `long` in order (a word cut from it)."""
+    it = iter(long)
+    return all(ch in it for ch in short)
+
+
 _NOT_ASKED = frozenset("se que lo la le no it that this which".split())
 _REQUEST_FRAME = frozenset("please pls plz puedes podrias podrías puede podria podría podes podés pueden".split())
 

@@ -352,7 +352,8 @@ class Parser:
             if found is None and not readings:
                 found = self.nearest(norm, err.suggestion, clauses=text)
             err.candidate = self._fallback().well_spelt(found or self._spelled(norm, err.suggestion))
-            if err.candidate is not None and self._fallback().unknown_verb_approved(text, err.candidate):
+            if err.candidate is not None and (self._fallback().unknown_verb_approved(text, err.candidate)
+                                              or self._fallback().cut_and_mixed(text, err.candidate)):
                 err.candidate = None       # "can you cook rice" is never asked as 'cool nice'
             if err.candidate is not None:
                 err.lang = err.candidate.intent.lang      # asked in the language of what is proposed
