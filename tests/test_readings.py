@@ -260,7 +260,7 @@ def test_out_of_domain_with_vocatives_frames_or_repairs_is_never_mapped(parser):
     texts = _decorated()
     assert len(texts) > 4000
     mapped = [t for t in texts if pt.judge(parser, t, {}) != "refused"]
-    assert mapped == sorted(WRAPPED_HELD_MISSES)
+    assert sorted(mapped) == sorted(WRAPPED_HELD_MISSES)
 
 
 # Found when session 7's held-out writers were scored once (their sentences wrapped as above); left
