@@ -139,7 +139,7 @@ def user_refused(opts: dict, db=None) -> str | None:
     if lang == "es":
         where = "" if opts.get("user_from_option") else " (de $FBCLI_USER, la configuración o el sistema)"
         return (f"fbcli: {es}: «{name}»{where}. Ningún usuario de la base de datos se llama así; un usuario "
-                f"que ya lo tenga se renombra con: fbcli db rename-user NOMBRE NUEVO_NOMBRE")
+                f"que ya lleva ese nombre se renombra con: fbcli db rename-user NOMBRE NUEVO_NOMBRE")
     where = "" if opts.get("user_from_option") else " (from $FBCLI_USER, the config or the OS)"
     return (f"fbcli: {en}: '{name}'{where}. No user of the database has that name; a user who already "
             f"has one is renamed with: fbcli db rename-user NAME NEW_NAME")
