@@ -189,7 +189,9 @@ def _words(text: str) -> list[str]:
 
 def test_spoken_grammar_drops_the_paths_other_speech_was_heard_as(dfa, wide_dfa):
     """Real speech saying other things was heard as these; the typed grammar keeps them, the spoken one not."""
-    for heard in ("then upwards", "fine fine", "okay so right now", "seven m closer", "robot robot more to the left",
+    # "okay so right now": no longer typed either since session 9 (a temporal "right now" is no move)
+    assert wide_dfa is not None and not fsg.accepts(dfa, _words("okay so right now"))
+    for heard in ("then upwards", "fine fine", "seven m closer", "robot robot more to the left",
                   "so and then a little more to the left now", "four mm upwards",
                   # heard in the fourth session's decodes, on the grammar before spoken_forms.py (no one says them)
                   "four metre upwards", "massively more care", "to the left a pinch", "a hint nearer",
